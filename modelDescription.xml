@@ -1,0 +1,226 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- The single source of truth for USMContact's variables: build.rs reads this
+     file and generates the value references, the variable table and the GUID
+     check; a variable here without code (or code without a variable) fails
+     the build. Value references are unique across all types and follow the
+     order of the ScalarVariables. -->
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="USMContact"
+  guid="{3104ab10-09d2-4bbb-b661-94b4b0b1e73c}"
+  description="Stator/rotor contact interface of a rotary travelling-wave ultrasonic motor (Maas, Ide, Grotstollen): elastic contact layer, Coulomb friction, general non-ideal wave; rotor dynamics (9), (10)."
+  author="USMContact developers"
+  version="0.1.0"
+  generationTool="USMContact build.rs"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+
+  <ModelExchange
+    modelIdentifier="USMContact"
+    needsExecutionTool="false"
+    completedIntegratorStepNotNeeded="true"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+
+  <CoSimulation
+    modelIdentifier="USMContact"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+
+  <UnitDefinitions>
+    <Unit name="1"/>
+    <Unit name="s"><BaseUnit s="1"/></Unit>
+    <Unit name="m"><BaseUnit m="1"/>
+      <DisplayUnit name="um" factor="1e6"/>
+      <DisplayUnit name="mm" factor="1e3"/>
+    </Unit>
+    <Unit name="m/s"><BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="mm/s" factor="1e3"/>
+    </Unit>
+    <Unit name="1/m"><BaseUnit m="-1"/></Unit>
+    <Unit name="rad"><BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1"/>
+      <DisplayUnit name="rpm" factor="9.549296585513721"/>
+    </Unit>
+    <Unit name="rad/s2"><BaseUnit rad="1" s="-2"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
+    <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="N/m"><BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="N/mm" factor="1e-3"/>
+    </Unit>
+    <Unit name="N.m"><BaseUnit kg="1" m="2" s="-2"/></Unit>
+    <Unit name="N.s/m"><BaseUnit kg="1" s="-1"/></Unit>
+    <Unit name="W"><BaseUnit kg="1" m="2" s="-3"/></Unit>
+    <Unit name="Hz"><BaseUnit s="-1"/>
+      <DisplayUnit name="kHz" factor="1e-3"/>
+    </Unit>
+    <Unit name="kg"><BaseUnit kg="1"/></Unit>
+    <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
+  </UnitDefinitions>
+
+  <TypeDefinitions>
+    <SimpleType name="Excitation" description="Where the stator's modal motion comes from">
+      <Enumeration>
+        <Item name="sinusoidal" value="1" description="w1 = w1_hat sin(omega_s t), w2 = w2_hat sin(omega_s t + phi_m), omega_s = 2 pi f_s, from the FMU's time"/>
+        <Item name="modal_inputs" value="2" description="instantaneous modal motion w1, w2, w1_dot, w2_dot from an external stator model"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ContactMode" description="Instantaneous contact, or its average over a carrier period">
+      <Enumeration>
+        <Item name="instantaneous" value="1" description="closed-form contact at every instant (carrier ripple resolved)"/>
+        <Item name="period_averaged" value="2" description="contact averaged over one carrier period with w_R, omega_R frozen (sinusoidal excitation only): fast system-level runs"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+
+  <LogCategories>
+    <Category name="logEvents" description="Initialisation, mode changes, resets"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logAll" description="Everything, including every call"/>
+  </LogCategories>
+
+  <DefaultExperiment startTime="0.0" stopTime="0.05" tolerance="1e-6"/>
+
+  <ModelVariables>
+    <!-- 1 --><ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time t">
+      <Real unit="s"/></ScalarVariable>
+
+    <!-- Parameters of Table I -->
+    <!-- 2 --><ScalarVariable name="n" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="n: number of wavelengths (nodal diameters) on the contact circle, k = n/R_w (Table I)">
+      <Real unit="1" min="1" start="11"/></ScalarVariable>
+    <!-- 3 --><ScalarVariable name="a" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="a: distance of the stator surface from the neutral plane, v_h = -a dw/dx dot (Table I)">
+      <Real unit="m" displayUnit="mm" min="0" start="4.5e-3"/></ScalarVariable>
+    <!-- 4 --><ScalarVariable name="cN_k" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="c_N/k: stiffness of the contact layer, p = c_N (w_hat cos kx - w_R) (6) (Table I: 8950 N/mm)">
+      <Real unit="N/m" displayUnit="N/mm" min="0" start="8.95e6"/></ScalarVariable>
+    <!-- 5 --><ScalarVariable name="R_w" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="R_w: mean radius of the contact area, v_R = omega_R R_w (Table I)">
+      <Real unit="m" displayUnit="mm" min="0" start="0.044"/></ScalarVariable>
+    <!-- 6 --><ScalarVariable name="mu" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="mu: Coulomb friction coefficient, tau = mu p sgn(slip) (7) (Table I)">
+      <Real unit="1" min="0" start="0.12"/></ScalarVariable>
+
+    <!-- Parameters the paper does not give (assumed, see parameters.md) -->
+    <!-- 7 --><ScalarVariable name="f_s" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="f_s: feeding (carrier) frequency of the sinusoidal excitation; assumed, inferred from the paper's P_m,max = 3.2 W (not in Table I)">
+      <Real unit="Hz" displayUnit="kHz" min="0" start="45000"/></ScalarVariable>
+    <!-- 8 --><ScalarVariable name="m_R" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="m_R: rotor mass in (9); assumed (not in Table I)">
+      <Real unit="kg" min="0" start="0.1"/></ScalarVariable>
+    <!-- 9 --><ScalarVariable name="d_Z" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="d_Z: axial damping in (9), about 15 % of critical; assumed (not in Table I)">
+      <Real unit="N.s/m" min="0" start="2000"/></ScalarVariable>
+    <!-- 10 --><ScalarVariable name="J" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="J: inertia of rotor and load in (10); assumed rotor alone (not in Table I)">
+      <Real unit="kg.m2" min="0" start="1e-4"/></ScalarVariable>
+    <!-- 11 --><ScalarVariable name="v_lock" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="v_lock: crest speed below which the self-locking treatment of a still stator acts (creep at most v_lock/R_w under a holding load up to mu F_N R_w); pure Coulomb above; assumed (not in the paper)">
+      <Real unit="m/s" displayUnit="mm/s" min="0" start="1e-4"/></ScalarVariable>
+    <!-- 12 --><ScalarVariable name="excitation" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Excitation: 1 sinusoidal (w1_hat, w2_hat, phi_m at f_s), 2 modal inputs (w1, w2, w1_dot, w2_dot) from a stator model">
+      <Enumeration declaredType="Excitation" start="1"/></ScalarVariable>
+    <!-- 13 --><ScalarVariable name="contact_mode" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Contact: 1 instantaneous, 2 averaged over a carrier period (sinusoidal excitation only)">
+      <Enumeration declaredType="ContactMode" start="1"/></ScalarVariable>
+    <!-- 14 --><ScalarVariable name="equilibrium_start" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="Start at axial equilibrium: w_R with F_Rz = F_N for the initial excitation (period-averaged for a non-ideal wave), w_R_dot = 0; false: the states' start values">
+      <Boolean start="true"/></ScalarVariable>
+
+    <!-- Inputs -->
+    <!-- 15 --><ScalarVariable name="F_N" valueReference="14" causality="input" variability="continuous" description="F_N: axial force applied to the rotor (disc spring), (9) (Table I: 400 N)">
+      <Real unit="N" min="0" start="400"/></ScalarVariable>
+    <!-- 16 --><ScalarVariable name="M_L" valueReference="15" causality="input" variability="continuous" description="M_L: load torque on the rotor, J domega_R/dt = M_R - M_L (10); same sign as M_R when it brakes">
+      <Real unit="N.m" start="0"/></ScalarVariable>
+    <!-- 17 --><ScalarVariable name="w1_hat" valueReference="16" causality="input" variability="continuous" description="w1_hat: amplitude of the sine mode, w1 = w1_hat sin(omega_s t) (excitation = 1; rated 0.98 um)">
+      <Real unit="m" displayUnit="um" min="0" start="0.98e-6"/></ScalarVariable>
+    <!-- 18 --><ScalarVariable name="w2_hat" valueReference="17" causality="input" variability="continuous" description="w2_hat: amplitude of the cosine mode, w2 = w2_hat sin(omega_s t + phi_m) (excitation = 1; rated 0.98 um)">
+      <Real unit="m" displayUnit="um" min="0" start="0.98e-6"/></ScalarVariable>
+    <!-- 19 --><ScalarVariable name="phi_m" valueReference="18" causality="input" variability="continuous" description="phi_m: temporal phase of mode 2 against mode 1 (excitation = 1); +90 deg ideal wave, rotor turns negative; -90 deg turns positive">
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/></ScalarVariable>
+    <!-- 20 --><ScalarVariable name="w1" valueReference="19" causality="input" variability="continuous" description="w1: modal amplitude of the sine mode (1) from a stator model (excitation = 2)">
+      <Real unit="m" displayUnit="um" start="0"/></ScalarVariable>
+    <!-- 21 --><ScalarVariable name="w2" valueReference="20" causality="input" variability="continuous" description="w2: modal amplitude of the cosine mode (2) from a stator model (excitation = 2)">
+      <Real unit="m" displayUnit="um" start="0"/></ScalarVariable>
+    <!-- 22 --><ScalarVariable name="w1_dot" valueReference="21" causality="input" variability="continuous" description="w1_dot: modal velocity of the sine mode from a stator model (excitation = 2)">
+      <Real unit="m/s" displayUnit="mm/s" start="0"/></ScalarVariable>
+    <!-- 23 --><ScalarVariable name="w2_dot" valueReference="22" causality="input" variability="continuous" description="w2_dot: modal velocity of the cosine mode from a stator model (excitation = 2)">
+      <Real unit="m/s" displayUnit="mm/s" start="0"/></ScalarVariable>
+
+    <!-- States and their derivatives -->
+    <!-- 24 --><ScalarVariable name="w_R" valueReference="23" causality="local" variability="continuous" initial="approx" description="w_R: axial rotor position, separation of the undeformed contact layer from the stator surface at w = 0 (state of (9)); computed at initialisation when equilibrium_start">
+      <Real unit="m" displayUnit="um" nominal="1e-6" start="0"/></ScalarVariable>
+    <!-- 25 --><ScalarVariable name="der(w_R)" valueReference="24" causality="local" variability="continuous" description="dw_R/dt">
+      <Real unit="m/s" derivative="24"/></ScalarVariable>
+    <!-- 26 --><ScalarVariable name="w_R_dot" valueReference="25" causality="local" variability="continuous" initial="approx" description="w_R_dot: axial rotor velocity (state of (9)); 0 at initialisation when equilibrium_start">
+      <Real unit="m/s" displayUnit="mm/s" nominal="1e-3" start="0"/></ScalarVariable>
+    <!-- 27 --><ScalarVariable name="der(w_R_dot)" valueReference="26" causality="local" variability="continuous" description="d2w_R/dt2 = (F_Rz - F_N - d_Z w_R_dot)/m_R (9)">
+      <Real unit="m/s2" derivative="26"/></ScalarVariable>
+    <!-- 28 --><ScalarVariable name="omega_R" valueReference="27" causality="output" variability="continuous" initial="exact" description="omega_R: rotor angular velocity (state of (10)), v_R = omega_R R_w">
+      <Real unit="rad/s" displayUnit="rpm" nominal="1" start="0"/></ScalarVariable>
+    <!-- 29 --><ScalarVariable name="der(omega_R)" valueReference="28" causality="local" variability="continuous" description="domega_R/dt = (M_R - M_L)/J (10)">
+      <Real unit="rad/s2" derivative="28"/></ScalarVariable>
+
+    <!-- Outputs -->
+    <!-- 30 --><ScalarVariable name="M_R" valueReference="29" causality="output" variability="continuous" description="M_R: driving torque of the contact on the rotor, R_w n integral of tau over the contact (8)">
+      <Real unit="N.m"/></ScalarVariable>
+    <!-- 31 --><ScalarVariable name="F_Rz" valueReference="30" causality="output" variability="continuous" description="F_Rz: axial contact force, n integral of p over the contact (9)">
+      <Real unit="N"/></ScalarVariable>
+    <!-- 32 --><ScalarVariable name="p_t" valueReference="31" causality="output" variability="continuous" description="p_t: tangential input power, n integral of v_h tau over the contact (12)">
+      <Real unit="W"/></ScalarVariable>
+    <!-- 33 --><ScalarVariable name="F_d1" valueReference="32" causality="output" variability="continuous" description="F_d1: modal reaction force of the contact on the sine mode (add to the stator's modal equation); F_d1 w1_dot + F_d2 w2_dot = -(p_n + p_t)">
+      <Real unit="N"/></ScalarVariable>
+    <!-- 34 --><ScalarVariable name="F_d2" valueReference="33" causality="output" variability="continuous" description="F_d2: modal reaction force of the contact on the cosine mode (add to the stator's modal equation)">
+      <Real unit="N"/></ScalarVariable>
+
+    <!-- Calculated diagnostics -->
+    <!-- 35 --><ScalarVariable name="p_n" valueReference="34" causality="local" variability="continuous" description="p_n: normal input power, n integral of p times the vertical surface velocity (11); period average 0 at constant w_R">
+      <Real unit="W"/></ScalarVariable>
+    <!-- 36 --><ScalarVariable name="P_m" valueReference="35" causality="local" variability="continuous" description="P_m = M_R omega_R: mechanical output power of the contact">
+      <Real unit="W"/></ScalarVariable>
+    <!-- 37 --><ScalarVariable name="kx_0" valueReference="36" causality="local" variability="continuous" description="k x0: half contact length as wave phase, w_R = w_hat cos(k x0); 0 lifted off, pi full contact">
+      <Real unit="rad" displayUnit="deg"/></ScalarVariable>
+    <!-- 38 --><ScalarVariable name="kx_c" valueReference="37" causality="local" variability="continuous" description="k x_c (5): phase of the horizontal velocity wave against the displacement wave">
+      <Real unit="rad" displayUnit="deg"/></ScalarVariable>
+    <!-- 39 --><ScalarVariable name="d_sp" valueReference="38" causality="local" variability="continuous" description="d_sp (4): direction of the surface points, -1 or +1 (0 without vibration)">
+      <Real unit="1"/></ScalarVariable>
+    <!-- 40 --><ScalarVariable name="w_hat" valueReference="39" causality="local" variability="continuous" description="w_hat = sqrt(w1^2 + w2^2): travelling-wave amplitude (3)">
+      <Real unit="m" displayUnit="um"/></ScalarVariable>
+    <!-- 41 --><ScalarVariable name="v_h_hat" valueReference="40" causality="local" variability="continuous" description="v_h_hat = a k sqrt(w1_dot^2 + w2_dot^2): crest speed of the surface points (4)">
+      <Real unit="m/s"/></ScalarVariable>
+    <!-- 42 --><ScalarVariable name="speed_rpm" valueReference="41" causality="local" variability="continuous" description="rotor speed omega_R in revolutions per minute">
+      <Real unit="1"/></ScalarVariable>
+  </ModelVariables>
+
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="28"/>
+      <Unknown index="30" dependencies="17 18 19 20 21 22 23 24 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="17 18 19 20 21 24" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="17 18 19 20 21 22 23 24 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="17 18 19 20 21 22 23 24 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="17 18 19 20 21 22 23 24 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Outputs>
+    <Derivatives>
+      <Unknown index="25" dependencies="26" dependenciesKind="constant"/>
+      <Unknown index="27" dependencies="15 17 18 19 20 21 24 26" dependenciesKind="constant dependent dependent dependent dependent dependent dependent constant"/>
+      <Unknown index="29" dependencies="15 16 17 18 19 20 21 22 23 24 28" dependenciesKind="dependent constant dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    </Derivatives>
+    <InitialUnknowns>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

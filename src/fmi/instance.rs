@@ -1,0 +1,473 @@
+//! One FMU instance: the FMI 2.0 state machine, variable access, and the
+//! Model Exchange and Co-Simulation operations. Safe code: [`super::abi`]
+//! turns C pointers into the slices and values used here.
+use serde::{Deserialize, Serialize};
+
+use super::logger::{Category, Logger};
+use super::model::{Evaluated, Model, Value};
+use super::vars::{Causality, Initial, Var, Variability, GUID, N_STATES};
+use crate::solver::Integrator;
+
+/// Which interface the importer instantiated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
+}
+
+/// The states of the FMI 2.0 state machine (ME and CS together).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Mode {
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+}
+
+use Mode::*;
+
+/// Modes in which the variables can be read.
+pub const READABLE: &[Mode] = &[
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+];
+/// Modes in which the FMU state can be got, set and serialised.
+pub const STATEFUL: &[Mode] = &[
+    Instantiated,
+    InitializationMode,
+    EventMode,
+    ContinuousTimeMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+];
+/// Modes in which `fmi2Terminate` is allowed.
+pub const TERMINABLE: &[Mode] = &[
+    EventMode,
+    ContinuousTimeMode,
+    StepComplete,
+    StepFailed,
+    Error,
+];
+
+/// Why a call failed: the message goes to the log, the status to the importer.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Failure {
+    /// fmi2Error: the instance goes to the Error mode.
+    Error(String),
+    /// fmi2Discard: nothing happened, the instance stays where it was.
+    Discard(String),
+}
+
+pub type CallResult<T = ()> = Result<T, Failure>;
+
+fn err<T>(msg: impl Into<String>) -> CallResult<T> {
+    Err(Failure::Error(msg.into()))
+}
+
+/// Default relative tolerance of the Co-Simulation solver when the importer gives none.
+pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+
+/// The part of an instance that an FMU state captures: everything that
+/// decides its future, nothing of the importer's (logger, name).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot {
+    /// Format version of the serialised state.
+    pub version: u32,
+    pub guid: String,
+    pub interface: Interface,
+    pub mode: Mode,
+    pub model: Model,
+    pub solver: Integrator,
+    pub tolerance: Option<f64>,
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+}
+
+pub const SNAPSHOT_VERSION: u32 = 1;
+
+pub struct Instance {
+    pub log: Logger,
+    pub s: Snapshot,
+    /// What `s.model` computes at its current time, states and inputs.
+    cache: Option<Evaluated>,
+}
+
+impl Instance {
+    pub fn new(interface: Interface, log: Logger) -> Self {
+        let model = Model::from_start_values();
+        let solver = Integrator::new(DEFAULT_TOLERANCE, model.nominals());
+        Instance {
+            log,
+            s: Snapshot {
+                version: SNAPSHOT_VERSION,
+                guid: GUID.to_string(),
+                interface,
+                mode: Instantiated,
+                model,
+                solver,
+                tolerance: None,
+                start_time: 0.0,
+                stop_time: None,
+            },
+            cache: None,
+        }
+    }
+
+    pub fn mode(&self) -> Mode {
+        self.s.mode
+    }
+
+    pub fn interface(&self) -> Interface {
+        self.s.interface
+    }
+
+    /// Refuses a call in a mode the FMI 2.0 state machine does not allow it in.
+    pub fn require(&self, function: &str, allowed: &[Mode]) -> CallResult {
+        if allowed.contains(&self.s.mode) {
+            Ok(())
+        } else {
+            err(format!(
+                "{function} is not allowed in {:?} (allowed in {allowed:?})",
+                self.s.mode
+            ))
+        }
+    }
+
+    /// Refuses a call that belongs to the other interface.
+    pub fn require_interface(&self, function: &str, interface: Interface) -> CallResult {
+        if self.s.interface == interface {
+            Ok(())
+        } else {
+            err(format!("{function} is a {interface:?} function, but this instance was instantiated for {:?}", self.s.interface))
+        }
+    }
+
+    /// Moves to the Error mode after a failed call (fmi2Error).
+    pub fn fail(&mut self) {
+        self.s.mode = Error;
+    }
+
+    fn invalidate(&mut self) {
+        self.cache = None;
+    }
+
+    /// In Initialization Mode the states follow the parameters and inputs
+    /// (axial equilibrium), so every read sees the values exit would give.
+    fn refresh_initial_state(&mut self) -> CallResult {
+        if self.s.mode == InitializationMode {
+            let x = self.s.model.initial_state().map_err(Failure::Error)?;
+            if x != self.s.model.x {
+                self.s.model.x = x;
+                self.invalidate();
+            }
+        }
+        Ok(())
+    }
+
+    fn evaluated(&mut self) -> CallResult<Evaluated> {
+        self.refresh_initial_state()?;
+        if let Some(e) = self.cache {
+            return Ok(e);
+        }
+        let e = self.s.model.evaluate();
+        self.cache = Some(e);
+        Ok(e)
+    }
+
+    fn var(vr: u32) -> CallResult<Var> {
+        Var::from_vr(vr).ok_or_else(|| Failure::Error(format!("unknown value reference {vr}")))
+    }
+
+    // ---- common functions ----------------------------------------------
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> CallResult {
+        if !start_time.is_finite() {
+            return err(format!("startTime = {start_time} is not finite"));
+        }
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0 && tol < 1.0) {
+                return err(format!("tolerance = {tol} must be in (0, 1)"));
+            }
+        }
+        if let Some(stop) = stop_time {
+            if !(stop.is_finite() && stop >= start_time) {
+                return err(format!(
+                    "stopTime = {stop} must be finite and not before startTime = {start_time}"
+                ));
+            }
+        }
+        self.s.tolerance = tolerance;
+        self.s.start_time = start_time;
+        self.s.stop_time = stop_time;
+        self.s.model.time = start_time;
+        self.invalidate();
+        Ok(())
+    }
+
+    pub fn enter_initialization_mode(&mut self) -> CallResult {
+        self.s.mode = InitializationMode;
+        self.s.model.time = self.s.start_time;
+        self.invalidate();
+        self.refresh_initial_state()?;
+        self.log.log(
+            Category::Events,
+            &format!("entered Initialization Mode at t = {}", self.s.start_time),
+        );
+        Ok(())
+    }
+
+    pub fn exit_initialization_mode(&mut self) -> CallResult {
+        self.s.model.check_consistency().map_err(Failure::Error)?;
+        self.refresh_initial_state()?;
+        let rtol = self.s.tolerance.unwrap_or(DEFAULT_TOLERANCE);
+        self.s.solver = Integrator::new(rtol, self.s.model.nominals());
+        self.s.solver.set_max_step(self.s.model.max_solver_step());
+        self.s.mode = match self.s.interface {
+            Interface::ModelExchange => EventMode,
+            Interface::CoSimulation => StepComplete,
+        };
+        let x = self.s.model.x;
+        self.log.log(Category::Events, &format!("initialised: w_R = {:e} m, w_R_dot = {:e} m/s, omega_R = {} rad/s, solver rtol = {rtol:e}", x[0], x[1], x[2]));
+        Ok(())
+    }
+
+    pub fn terminate(&mut self) -> CallResult {
+        self.s.mode = Terminated;
+        Ok(())
+    }
+
+    pub fn reset(&mut self) {
+        let interface = self.s.interface;
+        let fresh = Instance::new(interface, Logger::disabled());
+        self.s = fresh.s;
+        self.invalidate();
+        self.log.log(Category::Events, "reset to the start values");
+    }
+
+    /// Reads the variables `vrs` into `out` through `convert`, which refuses a
+    /// variable of another type.
+    pub fn get<T>(
+        &mut self,
+        vrs: &[u32],
+        out: &mut [T],
+        convert: impl Fn(Var, Value) -> CallResult<T>,
+    ) -> CallResult {
+        let e = self.evaluated()?;
+        for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
+            let v = Self::var(*vr)?;
+            *slot = convert(v, self.s.model.get(v, &e))?;
+        }
+        Ok(())
+    }
+
+    /// Whether `v` may be set in the current mode (FMI 2.0, §2.2.7 table of
+    /// causality/variability/initial against the state machine).
+    fn settable(&self, v: Var) -> CallResult {
+        let info = v.info();
+        let mode = self.s.mode;
+        let ok = match (info.causality, info.variability) {
+            (Causality::Input, _) => matches!(
+                mode,
+                Instantiated | InitializationMode | EventMode | ContinuousTimeMode | StepComplete
+            ),
+            (Causality::Parameter, Variability::Fixed) => {
+                matches!(mode, Instantiated | InitializationMode)
+            }
+            (Causality::Parameter, Variability::Tunable) => matches!(
+                mode,
+                Instantiated | InitializationMode | EventMode | StepComplete
+            ),
+            _ if Model::is_state(v) && matches!(info.initial, Initial::Exact | Initial::Approx) => {
+                matches!(mode, Instantiated | InitializationMode)
+            }
+            _ => false,
+        };
+        if ok {
+            Ok(())
+        } else if info.variability == Variability::Fixed && info.causality == Causality::Parameter {
+            err(format!("{} is a fixed parameter: it can be set only before fmi2ExitInitializationMode (now {mode:?})", info.name))
+        } else if Model::is_state(v) {
+            err(format!("{} is a state: set its start value before fmi2ExitInitializationMode, or use fmi2SetContinuousStates (Model Exchange)", info.name))
+        } else {
+            err(format!(
+                "{} ({:?}, {:?}) cannot be set in {mode:?}",
+                info.name, info.causality, info.variability
+            ))
+        }
+    }
+
+    /// Sets the variables `vrs` to `values`: all are checked before any is
+    /// applied, so a refused call changes nothing.
+    pub fn set(&mut self, vrs: &[u32], values: &[Value]) -> CallResult {
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = Self::var(*vr)?;
+            self.settable(v)?;
+            Model::check(v, *value).map_err(Failure::Error)?;
+        }
+        for (vr, value) in vrs.iter().zip(values) {
+            let v = Self::var(*vr)?;
+            self.s.model.set(v, *value).map_err(Failure::Error)?;
+        }
+        if !vrs.is_empty() {
+            self.invalidate();
+        }
+        Ok(())
+    }
+
+    // ---- Model Exchange ------------------------------------------------
+
+    pub fn set_time(&mut self, t: f64) -> CallResult {
+        if !t.is_finite() {
+            return err(format!("time = {t} is not finite"));
+        }
+        self.s.model.time = t;
+        self.invalidate();
+        Ok(())
+    }
+
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> CallResult {
+        if x.len() != N_STATES {
+            return err(format!(
+                "nx = {} but the model has {N_STATES} states",
+                x.len()
+            ));
+        }
+        if let Some((i, xi)) = x.iter().enumerate().find(|(_, xi)| !xi.is_finite()) {
+            return err(format!("state {i} = {xi} is not finite"));
+        }
+        self.s.model.x.copy_from_slice(x);
+        self.invalidate();
+        Ok(())
+    }
+
+    pub fn get_continuous_states(&mut self, out: &mut [f64]) -> CallResult {
+        if out.len() != N_STATES {
+            return err(format!(
+                "nx = {} but the model has {N_STATES} states",
+                out.len()
+            ));
+        }
+        self.refresh_initial_state()?;
+        out.copy_from_slice(&self.s.model.x);
+        Ok(())
+    }
+
+    pub fn get_derivatives(&mut self, out: &mut [f64]) -> CallResult {
+        if out.len() != N_STATES {
+            return err(format!(
+                "nx = {} but the model has {N_STATES} states",
+                out.len()
+            ));
+        }
+        let e = self.evaluated()?;
+        if let Some((i, d)) = e.dx.iter().enumerate().find(|(_, d)| !d.is_finite()) {
+            return err(format!(
+                "derivative {i} = {d} at t = {}: states or inputs out of the model's range",
+                self.s.model.time
+            ));
+        }
+        out.copy_from_slice(&e.dx);
+        Ok(())
+    }
+
+    pub fn get_nominals(&mut self, out: &mut [f64]) -> CallResult {
+        if out.len() != N_STATES {
+            return err(format!(
+                "nx = {} but the model has {N_STATES} states",
+                out.len()
+            ));
+        }
+        out.copy_from_slice(&self.s.model.nominals());
+        Ok(())
+    }
+
+    // ---- Co-Simulation -------------------------------------------------
+
+    /// Integrates from `t0` (the master's communication point, which must be
+    /// the FMU's time) to t0 + h, inputs held constant.
+    pub fn do_step(&mut self, t0: f64, h: f64) -> CallResult {
+        if !(t0.is_finite() && h.is_finite() && h >= 0.0) {
+            return err(format!("currentCommunicationPoint = {t0}, communicationStepSize = {h}: need finite values and h >= 0"));
+        }
+        let t_fmu = self.s.model.time;
+        if (t0 - t_fmu).abs() > 1e-9 * (1.0 + t_fmu.abs()) {
+            return err(format!(
+                "currentCommunicationPoint = {t0} s is not the FMU's time {t_fmu} s"
+            ));
+        }
+        let t1 = t0 + h;
+        if h > 0.0 {
+            let mut x = self.s.model.x;
+            let model = &self.s.model;
+            let result = self
+                .s
+                .solver
+                .advance(&mut |t, x| model.rhs(t, x), t0, &mut x, t1);
+            if let Err(e) = result {
+                self.s.mode = StepFailed;
+                self.invalidate();
+                return err(format!(
+                    "the solver failed between t = {t0} s and {t1} s: {e}"
+                ));
+            }
+            self.s.model.x = x;
+        }
+        self.s.model.time = t1;
+        self.invalidate();
+        Ok(())
+    }
+
+    // ---- FMU state -----------------------------------------------------
+
+    pub fn snapshot(&self) -> Snapshot {
+        self.s.clone()
+    }
+
+    pub fn restore(&mut self, s: &Snapshot) -> CallResult {
+        if s.guid != GUID || s.version != SNAPSHOT_VERSION {
+            return err(format!("FMU state of version {} for GUID {} does not fit this FMU (version {SNAPSHOT_VERSION}, GUID {GUID})", s.version, s.guid));
+        }
+        if s.interface != self.s.interface {
+            return err(format!(
+                "FMU state of a {:?} instance given to a {:?} instance",
+                s.interface, self.s.interface
+            ));
+        }
+        self.s = s.clone();
+        self.invalidate();
+        Ok(())
+    }
+
+    pub fn serialize(s: &Snapshot) -> CallResult<Vec<u8>> {
+        serde_json::to_vec(s)
+            .map_err(|e| Failure::Error(format!("cannot serialise the FMU state: {e}")))
+    }
+
+    pub fn deserialize(bytes: &[u8]) -> CallResult<Snapshot> {
+        let s: Snapshot = serde_json::from_slice(bytes).map_err(|e| {
+            Failure::Error(format!(
+                "the bytes are not a serialised USMContact FMU state: {e}"
+            ))
+        })?;
+        if s.guid != GUID || s.version != SNAPSHOT_VERSION {
+            return err(format!("serialised FMU state of version {} for GUID {} does not fit this FMU (version {SNAPSHOT_VERSION}, GUID {GUID})", s.version, s.guid));
+        }
+        Ok(s)
+    }
+}

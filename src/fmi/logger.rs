@@ -1,0 +1,165 @@
+//! Logging through the importer's fmi2CallbackLogger, honouring
+//! fmi2SetDebugLogging. Messages are formatted in Rust and passed as the
+//! argument of a "%s" format, so no '%' in a message reaches the variadic
+//! logger as a conversion.
+use std::ffi::{c_char, CStr, CString};
+
+use fmi_sys::fmi2::{
+    fmi2CallbackLogger, fmi2ComponentEnvironment, fmi2Status, fmi2Status_fmi2Discard,
+    fmi2Status_fmi2Error, fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
+};
+
+use super::vars::LOG_CATEGORIES;
+
+/// The categories of <LogCategories>, in their order there.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Category {
+    Events = 0,
+    StatusWarning = 1,
+    StatusDiscard = 2,
+    StatusError = 3,
+    StatusFatal = 4,
+    All = 5,
+}
+
+const CATEGORY_NAMES: [&CStr; 6] = [
+    c"logEvents",
+    c"logStatusWarning",
+    c"logStatusDiscard",
+    c"logStatusError",
+    c"logStatusFatal",
+    c"logAll",
+];
+
+// The XML's categories and these must be the same list.
+const _: () = {
+    assert!(LOG_CATEGORIES.len() == CATEGORY_NAMES.len());
+};
+
+pub struct Logger {
+    callback: fmi2CallbackLogger,
+    environment: fmi2ComponentEnvironment,
+    instance_name: CString,
+    enabled: [bool; 6],
+}
+
+// The environment pointer is the importer's: we only hand it back.
+unsafe impl Send for Logger {}
+
+impl Logger {
+    /// A logger that calls `callback` (may be None: then nothing is logged).
+    /// Errors are logged even with `logging_on` false, until the importer
+    /// switches logStatusError off with fmi2SetDebugLogging.
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        environment: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        let mut enabled = [logging_on; 6];
+        enabled[Category::StatusError as usize] = true;
+        enabled[Category::StatusFatal as usize] = true;
+        Logger {
+            callback,
+            environment,
+            instance_name: to_cstring(instance_name),
+            enabled,
+        }
+    }
+
+    pub fn disabled() -> Self {
+        Logger {
+            callback: None,
+            environment: std::ptr::null_mut(),
+            instance_name: CString::default(),
+            enabled: [false; 6],
+        }
+    }
+
+    pub fn instance_name(&self) -> &str {
+        self.instance_name.to_str().unwrap_or("?")
+    }
+
+    /// fmi2SetDebugLogging: `categories` empty means all of them.
+    pub fn set_debug_logging(
+        &mut self,
+        logging_on: bool,
+        categories: &[&str],
+    ) -> Result<(), String> {
+        if categories.is_empty() {
+            self.enabled = [logging_on; 6];
+            return Ok(());
+        }
+        for name in categories {
+            let i = LOG_CATEGORIES
+                .iter()
+                .position(|c| c == name)
+                .ok_or_else(|| {
+                    format!(
+                        "unknown log category \"{name}\" (known: {})",
+                        LOG_CATEGORIES.join(", ")
+                    )
+                })?;
+            self.enabled[i] = logging_on;
+        }
+        Ok(())
+    }
+
+    fn enabled(&self, c: Category) -> bool {
+        self.enabled[c as usize]
+            || (c != Category::StatusError
+                && c != Category::StatusFatal
+                && self.enabled[Category::All as usize])
+    }
+
+    /// An informational message in category `c`.
+    pub fn log(&self, c: Category, message: &str) {
+        if self.enabled(c) {
+            self.emit(fmi2Status_fmi2OK, c, message);
+        }
+    }
+
+    pub fn error(&self, message: &str) {
+        if self.enabled(Category::StatusError) {
+            self.emit(fmi2Status_fmi2Error, Category::StatusError, message);
+        }
+    }
+
+    pub fn warning(&self, message: &str) {
+        if self.enabled(Category::StatusWarning) {
+            self.emit(fmi2Status_fmi2Warning, Category::StatusWarning, message);
+        }
+    }
+
+    pub fn discard(&self, message: &str) {
+        if self.enabled(Category::StatusDiscard) {
+            self.emit(fmi2Status_fmi2Discard, Category::StatusDiscard, message);
+        }
+    }
+
+    fn emit(&self, status: fmi2Status, c: Category, message: &str) {
+        let Some(callback) = self.callback else {
+            return;
+        };
+        let message = to_cstring(message);
+        let format: *const c_char = c"%s".as_ptr();
+        // SAFETY: the importer gave `callback` for this instance; every
+        // pointer is a valid NUL-terminated string that outlives the call,
+        // and the one variadic argument matches the "%s" format.
+        unsafe {
+            callback(
+                self.environment,
+                self.instance_name.as_ptr(),
+                status,
+                CATEGORY_NAMES[c as usize].as_ptr(),
+                format,
+                message.as_ptr(),
+            );
+        }
+    }
+}
+
+/// A C string of `s`, with any NUL replaced so nothing is lost silently.
+fn to_cstring(s: &str) -> CString {
+    CString::new(s.replace('\0', "\\0")).unwrap_or_default()
+}

@@ -1,0 +1,512 @@
+//! The FMU's variables mapped onto the physics: parameters, inputs, states,
+//! and what they compute. Safe code; the exhaustive matches over [`Var`]
+//! are what keeps modelDescription.xml and the code from drifting apart.
+use serde::{Deserialize, Serialize};
+
+use super::vars::{Causality, Var, VarType, STATE_NOMINALS};
+use crate::physics::{
+    self, rotor_rhs, ContactParams, Excitation, ModalMotion, RotorParams, Sinusoidal,
+};
+
+/// `excitation` (enumeration in modelDescription.xml).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ExcitationMode {
+    Sinusoidal = 1,
+    ModalInputs = 2,
+}
+
+/// `contact_mode` (enumeration in modelDescription.xml).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ContactMode {
+    Instantaneous = 1,
+    PeriodAveraged = 2,
+}
+
+/// The continuous inputs, held as the importer set them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    pub f_n: f64,
+    pub m_l: f64,
+    pub w1_hat: f64,
+    pub w2_hat: f64,
+    pub phi_m: f64,
+    pub w1: f64,
+    pub w2: f64,
+    pub w1_dot: f64,
+    pub w2_dot: f64,
+}
+
+impl Inputs {
+    /// The modal motion given by a stator model (excitation = 2).
+    pub fn modal(&self) -> ModalMotion {
+        ModalMotion {
+            w1: self.w1,
+            w2: self.w2,
+            w1_dot: self.w1_dot,
+            w2_dot: self.w2_dot,
+        }
+    }
+}
+
+/// Everything the model computes at one (t, x): outputs, diagnostics, derivatives.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Evaluated {
+    pub m_r: f64,
+    pub f_rz: f64,
+    pub p_t: f64,
+    pub p_n: f64,
+    pub f_d1: f64,
+    pub f_d2: f64,
+    pub kx0: f64,
+    pub kx_c: f64,
+    pub d_sp: f64,
+    pub w_hat: f64,
+    pub v_h_hat: f64,
+    pub dx: [f64; 3],
+}
+
+/// A scalar value of any FMI type, as it crosses the API.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+impl Value {
+    fn as_f64(self) -> f64 {
+        match self {
+            Value::Real(v) => v,
+            Value::Integer(v) => v as f64,
+            Value::Boolean(v) => f64::from(u8::from(v)),
+        }
+    }
+}
+
+/// Parameters, inputs, states and time of one instance.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Model {
+    pub contact: ContactParams,
+    pub rotor: RotorParams,
+    pub f_s: f64,
+    pub excitation: ExcitationMode,
+    pub contact_mode: ContactMode,
+    pub equilibrium_start: bool,
+    pub inputs: Inputs,
+    /// States (w_R, ẇ_R, ω_R) as the importer gave them before initialisation.
+    pub start_x: [f64; 3],
+    /// Current states (w_R, ẇ_R, ω_R).
+    pub x: [f64; 3],
+    pub time: f64,
+}
+
+impl Default for Model {
+    fn default() -> Self {
+        Self::from_start_values()
+    }
+}
+
+/// The start attribute of `v` in modelDescription.xml.
+fn start(v: Var) -> f64 {
+    v.info().start.unwrap_or(0.0)
+}
+
+impl Model {
+    /// Every variable at its start value from modelDescription.xml.
+    pub fn from_start_values() -> Self {
+        let x = [start(Var::w_R), start(Var::w_R_dot), start(Var::omega_R)];
+        Model {
+            contact: ContactParams {
+                n: start(Var::n),
+                a: start(Var::a),
+                cn_k: start(Var::cN_k),
+                r_w: start(Var::R_w),
+                mu: start(Var::mu),
+                v_lock: start(Var::v_lock),
+            },
+            rotor: RotorParams {
+                m_r: start(Var::m_R),
+                d_z: start(Var::d_Z),
+                j: start(Var::J),
+            },
+            f_s: start(Var::f_s),
+            excitation: if start(Var::excitation) == 2.0 {
+                ExcitationMode::ModalInputs
+            } else {
+                ExcitationMode::Sinusoidal
+            },
+            contact_mode: if start(Var::contact_mode) == 2.0 {
+                ContactMode::PeriodAveraged
+            } else {
+                ContactMode::Instantaneous
+            },
+            equilibrium_start: start(Var::equilibrium_start) != 0.0,
+            inputs: Inputs {
+                f_n: start(Var::F_N),
+                m_l: start(Var::M_L),
+                w1_hat: start(Var::w1_hat),
+                w2_hat: start(Var::w2_hat),
+                phi_m: start(Var::phi_m),
+                w1: start(Var::w1),
+                w2: start(Var::w2),
+                w1_dot: start(Var::w1_dot),
+                w2_dot: start(Var::w2_dot),
+            },
+            start_x: x,
+            x,
+            time: 0.0,
+        }
+    }
+
+    pub fn sinusoidal(&self) -> Sinusoidal {
+        Sinusoidal {
+            w1_hat: self.inputs.w1_hat,
+            w2_hat: self.inputs.w2_hat,
+            phi_m: self.inputs.phi_m,
+            f_s: self.f_s,
+        }
+    }
+
+    /// The stator's modal motion at time t.
+    pub fn modal(&self, t: f64) -> ModalMotion {
+        match self.excitation {
+            ExcitationMode::Sinusoidal => self.sinusoidal().at(t),
+            ExcitationMode::ModalInputs => self.inputs.modal(),
+        }
+    }
+
+    /// The longest step the Co-Simulation solver may take: a quarter of the
+    /// ripple period when the instantaneous contact ripples (a non-ideal
+    /// sinusoidal wave), so a step cannot alias over it; unbounded otherwise.
+    pub fn max_solver_step(&self) -> f64 {
+        let ripples = self.excitation == ExcitationMode::Sinusoidal
+            && self.contact_mode == ContactMode::Instantaneous
+            && !self.sinusoidal().is_ideal();
+        if ripples {
+            0.125 / self.f_s
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// Right-hand side d/dt (w_R, ẇ_R, ω_R): the hot path, no diagnostics.
+    #[inline]
+    pub fn rhs(&self, t: f64, x: &[f64; 3]) -> [f64; 3] {
+        let (f_rz, m_r) = match self.contact_mode {
+            ContactMode::Instantaneous => {
+                let c = physics::evaluate(&self.contact, &self.modal(t), x[0], x[2]);
+                (c.f_rz, c.m_r)
+            }
+            ContactMode::PeriodAveraged => {
+                let a = physics::period_average(&self.contact, &self.sinusoidal(), x[0], x[2]);
+                (a.f_rz, a.m_r)
+            }
+        };
+        rotor_rhs(&self.rotor, x, f_rz, m_r, self.inputs.f_n, self.inputs.m_l)
+    }
+
+    /// Outputs, diagnostics and derivatives at the current time and states.
+    pub fn evaluate(&self) -> Evaluated {
+        let (t, x) = (self.time, &self.x);
+        let c = physics::evaluate(&self.contact, &self.modal(t), x[0], x[2]);
+        let mut e = Evaluated {
+            m_r: c.m_r,
+            f_rz: c.f_rz,
+            p_t: c.p_t,
+            p_n: c.p_n,
+            f_d1: c.f_d1,
+            f_d2: c.f_d2,
+            kx0: c.kx0,
+            kx_c: c.kx_c,
+            d_sp: c.d_sp,
+            w_hat: c.w_hat,
+            v_h_hat: c.v_h_hat,
+            dx: [0.0; 3],
+        };
+        if self.contact_mode == ContactMode::PeriodAveraged {
+            // Averages drive the rotor; the stator sees the fundamentals of
+            // the modal forces at the current carrier phase.
+            let a = physics::period_average(&self.contact, &self.sinusoidal(), x[0], x[2]);
+            let (s, co) = (self.sinusoidal().omega_s() * t).sin_cos();
+            e.m_r = a.m_r;
+            e.f_rz = a.f_rz;
+            e.p_t = a.p_t;
+            e.p_n = a.p_n;
+            e.f_d1 = a.f_d1_cos * co + a.f_d1_sin * s;
+            e.f_d2 = a.f_d2_cos * co + a.f_d2_sin * s;
+        }
+        e.dx = rotor_rhs(
+            &self.rotor,
+            x,
+            e.f_rz,
+            e.m_r,
+            self.inputs.f_n,
+            self.inputs.m_l,
+        );
+        e
+    }
+
+    /// The states at the end of initialisation: axial equilibrium for the
+    /// initial excitation (ẇ_R = 0) when `equilibrium_start`, else the start values.
+    pub fn initial_state(&self) -> Result<[f64; 3], String> {
+        let mut x = self.start_x;
+        if self.equilibrium_start {
+            let exc = match (self.excitation, self.contact_mode) {
+                (ExcitationMode::Sinusoidal, _) if self.sinusoidal().is_ideal() => {
+                    Excitation::Amplitude(self.inputs.w1_hat)
+                }
+                (ExcitationMode::Sinusoidal, _) => Excitation::Sinusoidal(self.sinusoidal()),
+                (ExcitationMode::ModalInputs, _) => {
+                    Excitation::Amplitude(self.inputs.w1.hypot(self.inputs.w2))
+                }
+            };
+            x[0] = physics::axial_equilibrium(&self.contact, &exc, self.inputs.f_n)
+                .map_err(|e| format!("axial equilibrium for F_N = {} N: {e}", self.inputs.f_n))?;
+            x[1] = 0.0;
+        }
+        Ok(x)
+    }
+
+    /// Combinations of parameters that cannot run together.
+    pub fn check_consistency(&self) -> Result<(), String> {
+        if self.contact_mode == ContactMode::PeriodAveraged
+            && self.excitation != ExcitationMode::Sinusoidal
+        {
+            return Err("contact_mode = 2 (period_averaged) needs excitation = 1 (sinusoidal): there is no carrier period to average over with modal inputs".into());
+        }
+        Ok(())
+    }
+
+    /// Nominal values of the states.
+    pub fn nominals(&self) -> [f64; 3] {
+        STATE_NOMINALS
+    }
+
+    /// The value of variable `v`; `e` holds what was computed at (time, x).
+    pub fn get(&self, v: Var, e: &Evaluated) -> Value {
+        use Value::*;
+        let i = &self.inputs;
+        match v {
+            Var::time => Real(self.time),
+            Var::n => Real(self.contact.n),
+            Var::a => Real(self.contact.a),
+            Var::cN_k => Real(self.contact.cn_k),
+            Var::R_w => Real(self.contact.r_w),
+            Var::mu => Real(self.contact.mu),
+            Var::f_s => Real(self.f_s),
+            Var::m_R => Real(self.rotor.m_r),
+            Var::d_Z => Real(self.rotor.d_z),
+            Var::J => Real(self.rotor.j),
+            Var::v_lock => Real(self.contact.v_lock),
+            Var::excitation => Integer(self.excitation as i32),
+            Var::contact_mode => Integer(self.contact_mode as i32),
+            Var::equilibrium_start => Boolean(self.equilibrium_start),
+            Var::F_N => Real(i.f_n),
+            Var::M_L => Real(i.m_l),
+            Var::w1_hat => Real(i.w1_hat),
+            Var::w2_hat => Real(i.w2_hat),
+            Var::phi_m => Real(i.phi_m),
+            Var::w1 => Real(i.w1),
+            Var::w2 => Real(i.w2),
+            Var::w1_dot => Real(i.w1_dot),
+            Var::w2_dot => Real(i.w2_dot),
+            Var::w_R => Real(self.x[0]),
+            Var::w_R_dot => Real(self.x[1]),
+            Var::omega_R => Real(self.x[2]),
+            Var::der_w_R => Real(e.dx[0]),
+            Var::der_w_R_dot => Real(e.dx[1]),
+            Var::der_omega_R => Real(e.dx[2]),
+            Var::M_R => Real(e.m_r),
+            Var::F_Rz => Real(e.f_rz),
+            Var::p_t => Real(e.p_t),
+            Var::F_d1 => Real(e.f_d1),
+            Var::F_d2 => Real(e.f_d2),
+            Var::p_n => Real(e.p_n),
+            Var::P_m => Real(e.m_r * self.x[2]),
+            Var::kx_0 => Real(e.kx0),
+            Var::kx_c => Real(e.kx_c),
+            Var::d_sp => Real(e.d_sp),
+            Var::w_hat => Real(e.w_hat),
+            Var::v_h_hat => Real(e.v_h_hat),
+            Var::speed_rpm => Real(self.x[2] * 30.0 / std::f64::consts::PI),
+        }
+    }
+
+    /// Checks `value` for `v` without applying it: the type, finiteness,
+    /// modelDescription's min/max, and the strict physical bounds that an
+    /// inclusive min cannot say (a length or a mass of 0). Nothing is clamped.
+    pub fn check(v: Var, value: Value) -> Result<(), String> {
+        let info = v.info();
+        let name = info.name;
+        let type_ok = matches!(
+            (info.ty, value),
+            (VarType::Real, Value::Real(_))
+                | (VarType::Integer | VarType::Enumeration, Value::Integer(_))
+                | (VarType::Boolean, Value::Boolean(_))
+        );
+        if !type_ok {
+            return Err(format!("{name} is of type {:?}, not {value:?}", info.ty));
+        }
+        let x = value.as_f64();
+        if !x.is_finite() {
+            return Err(format!("{name} = {x} is not a finite number"));
+        }
+        if let Some(min) = info.min {
+            if x < min {
+                return Err(format!("{name} = {x} is below its minimum {min}"));
+            }
+        }
+        if let Some(max) = info.max {
+            if x > max {
+                return Err(format!("{name} = {x} is above its maximum {max}"));
+            }
+        }
+        let positive = matches!(
+            v,
+            Var::a | Var::cN_k | Var::R_w | Var::f_s | Var::m_R | Var::J | Var::v_lock
+        );
+        if positive && x <= 0.0 {
+            return Err(format!("{name} = {x} must be > 0"));
+        }
+        if matches!(v, Var::excitation | Var::contact_mode) && !(x == 1.0 || x == 2.0) {
+            return Err(format!(
+                "{name} = {x} is not an item of its enumeration (1 or 2)"
+            ));
+        }
+        Ok(())
+    }
+
+    /// Sets `v` to `value` after [`Model::check`]. Which variables may be set in
+    /// which mode is the instance's business, not the model's.
+    pub fn set(&mut self, v: Var, value: Value) -> Result<(), String> {
+        Self::check(v, value)?;
+        let x = value.as_f64();
+        let i = &mut self.inputs;
+        match v {
+            Var::n => self.contact.n = x,
+            Var::a => self.contact.a = x,
+            Var::cN_k => self.contact.cn_k = x,
+            Var::R_w => self.contact.r_w = x,
+            Var::mu => self.contact.mu = x,
+            Var::f_s => self.f_s = x,
+            Var::m_R => self.rotor.m_r = x,
+            Var::d_Z => self.rotor.d_z = x,
+            Var::J => self.rotor.j = x,
+            Var::v_lock => self.contact.v_lock = x,
+            Var::excitation => {
+                self.excitation = if x == 2.0 {
+                    ExcitationMode::ModalInputs
+                } else {
+                    ExcitationMode::Sinusoidal
+                }
+            }
+            Var::contact_mode => {
+                self.contact_mode = if x == 2.0 {
+                    ContactMode::PeriodAveraged
+                } else {
+                    ContactMode::Instantaneous
+                }
+            }
+            Var::equilibrium_start => self.equilibrium_start = x != 0.0,
+            Var::F_N => i.f_n = x,
+            Var::M_L => i.m_l = x,
+            Var::w1_hat => i.w1_hat = x,
+            Var::w2_hat => i.w2_hat = x,
+            Var::phi_m => i.phi_m = x,
+            Var::w1 => i.w1 = x,
+            Var::w2 => i.w2 = x,
+            Var::w1_dot => i.w1_dot = x,
+            Var::w2_dot => i.w2_dot = x,
+            Var::w_R => self.start_x[0] = x,
+            Var::w_R_dot => self.start_x[1] = x,
+            Var::omega_R => self.start_x[2] = x,
+            Var::time
+            | Var::der_w_R
+            | Var::der_w_R_dot
+            | Var::der_omega_R
+            | Var::M_R
+            | Var::F_Rz
+            | Var::p_t
+            | Var::F_d1
+            | Var::F_d2
+            | Var::p_n
+            | Var::P_m
+            | Var::kx_0
+            | Var::kx_c
+            | Var::d_sp
+            | Var::w_hat
+            | Var::v_h_hat
+            | Var::speed_rpm => {
+                return Err(format!(
+                    "{} is calculated by the FMU and cannot be set",
+                    v.info().name
+                ))
+            }
+        }
+        if matches!(v, Var::w_R | Var::w_R_dot | Var::omega_R) {
+            self.x = self.start_x;
+        }
+        Ok(())
+    }
+
+    /// Whether `v` is a state (settable only as a start value).
+    pub fn is_state(v: Var) -> bool {
+        matches!(v, Var::w_R | Var::w_R_dot | Var::omega_R)
+    }
+
+    /// Whether `v` is an input.
+    pub fn is_input(v: Var) -> bool {
+        v.info().causality == Causality::Input
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn start_values_are_the_papers() {
+        let m = Model::from_start_values();
+        assert_eq!(m.contact, ContactParams::TABLE_I);
+        assert_eq!(m.rotor, RotorParams::DEFAULT);
+        assert_eq!(m.f_s, 45e3);
+        assert_eq!(m.inputs.f_n, 400.0);
+        assert_eq!(m.excitation, ExcitationMode::Sinusoidal);
+    }
+
+    #[test]
+    fn impossible_values_are_refused_not_clamped() {
+        let mut m = Model::from_start_values();
+        assert!(m.set(Var::n, Value::Real(0.5)).is_err());
+        assert!(m.set(Var::a, Value::Real(0.0)).is_err());
+        assert!(m.set(Var::mu, Value::Real(-0.1)).is_err());
+        assert!(m.set(Var::F_N, Value::Real(-1.0)).is_err());
+        assert!(m.set(Var::F_N, Value::Real(f64::NAN)).is_err());
+        assert!(m.set(Var::M_L, Value::Real(f64::INFINITY)).is_err());
+        assert!(m.set(Var::excitation, Value::Integer(3)).is_err());
+        assert!(m.set(Var::M_R, Value::Real(1.0)).is_err());
+        assert!(m.set(Var::F_N, Value::Integer(1)).is_err());
+        assert_eq!(m, Model::from_start_values());
+        m.set(Var::F_N, Value::Real(300.0)).unwrap_or_default();
+        assert_eq!(m.inputs.f_n, 300.0);
+    }
+
+    #[test]
+    fn every_variable_reads_back_what_was_set() {
+        let mut m = Model::from_start_values();
+        let e = Evaluated::default();
+        for v in Var::ALL {
+            let info = v.info();
+            if matches!(info.causality, Causality::Parameter | Causality::Input)
+                || Model::is_state(v)
+            {
+                let value = match (info.ty, m.get(v, &e)) {
+                    (VarType::Real, Value::Real(x)) => Value::Real(x * 1.5 + 1.0),
+                    (_, other) => other,
+                };
+                assert_eq!(m.set(v, value), Ok(()), "{}", info.name);
+                assert_eq!(m.get(v, &e), value, "{}", info.name);
+            }
+        }
+    }
+}
