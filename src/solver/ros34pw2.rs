@@ -1,0 +1,232 @@
+//! One step of the Rosenbrock-W method ROS34PW2 and the finite-difference
+//! Jacobian it runs on. Fixed size (N = 3), stack only.
+//!
+//! Coefficients: Rang & Angermann (2005), BIT 45, 761–787, method ROS34PW2,
+//! in the Hairer–Wanner form (Solving ODE II, §IV.7, eq. (7.4'') for
+//! non-autonomous problems)
+//!
+//! ```text
+//! (I − h γ W) k_i = h f(t + α_i h, x + Σ_{j<i} α_ij k_j) + h W Σ_{j<i} γ_ij k_j + h² γ_i f_t
+//! x₁ = x + Σ b_i k_i,     error estimate  Σ (b_i − b̂_i) k_i
+//! ```
+//!
+//! with `α_i = Σ_j α_ij`, `γ_i = Σ_{j≤i} γ_ij` and `W ≈ ∂f/∂x`, `f_t ≈ ∂f/∂t`
+//! arbitrary approximations (W-method). The digits were cross-checked against
+//! two independent transcriptions (PETSc `TSROSWRA34PW2`, MATLODE
+//! `Coefficients_ROS34PW2`); `tests/solver.rs` verifies the order conditions
+//! and the empirical order.
+
+// The coefficients are written with the 17 digits of the source, to be
+// checkable against it digit by digit.
+#![allow(clippy::excessive_precision)]
+
+use super::N;
+use nalgebra::{SMatrix, SVector};
+
+/// Stages.
+pub const S: usize = 4;
+/// Diagonal γ (L-stability needs it to be a root of a cubic; 0.4358665215…).
+pub const GAMMA: f64 = 4.3586652150845900e-01;
+/// α_ij, strictly lower triangular.
+pub const ALPHA: [[f64; S]; S] = [
+    [0.0, 0.0, 0.0, 0.0],
+    [8.7173304301691801e-01, 0.0, 0.0, 0.0],
+    [8.4457060015369423e-01, -1.1299064236484185e-01, 0.0, 0.0],
+    [0.0, 0.0, 1.0, 0.0],
+];
+/// γ_ij, strictly lower part (the diagonal is [`GAMMA`]).
+pub const GAMMA_IJ: [[f64; S]; S] = [
+    [0.0, 0.0, 0.0, 0.0],
+    [-8.7173304301691801e-01, 0.0, 0.0, 0.0],
+    [-9.0338057013044082e-01, 5.4180672388095326e-02, 0.0, 0.0],
+    [
+        2.4212380706095346e-01,
+        -1.2232505839045147e+00,
+        5.4526025533510214e-01,
+        0.0,
+    ],
+];
+/// Weights of the order-3 solution.
+pub const B: [f64; S] = [
+    2.4212380706095346e-01,
+    -1.2232505839045147e+00,
+    1.5452602553351020e+00,
+    4.3586652150845900e-01,
+];
+/// Weights of the embedded order-2 solution.
+pub const B_HAT: [f64; S] = [
+    3.7810903145819369e-01,
+    -9.6042292212423178e-02,
+    5.0000000000000000e-01,
+    2.1793326075422950e-01,
+];
+/// Order of the solution and of the embedded solution.
+pub const ORDER: u32 = 3;
+pub const ORDER_EMBEDDED: u32 = 2;
+
+/// α_i = Σ_j α_ij: stage times as fractions of h.
+pub fn alpha_sum(i: usize) -> f64 {
+    ALPHA[i % S].iter().sum()
+}
+
+/// γ_i = γ + Σ_{j<i} γ_ij: weight of h² f_t in stage i.
+pub fn gamma_sum(i: usize) -> f64 {
+    GAMMA + GAMMA_IJ[i % S].iter().sum::<f64>()
+}
+
+/// Approximate derivatives of f at one point: `dfdx[i][j] = ∂f_i/∂x_j`,
+/// `dfdt[i] = ∂f_i/∂t`. Any approximation keeps the order (W-method); only
+/// stability for the stiff modes needs it to be close.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Jacobian {
+    pub dfdx: [[f64; N]; N],
+    pub dfdt: [f64; N],
+}
+
+/// Why a step could not be computed (the caller shrinks h and retries).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepFailure {
+    /// f returned NaN/Inf at a stage, or a stage became non-finite.
+    NonFinite,
+    /// I − hγW is singular to working precision.
+    Singular,
+}
+
+/// Result of one step: the new state and the local error estimate
+/// (difference of the order-3 and order-2 solutions).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StepResult {
+    pub x1: [f64; N],
+    pub err: [f64; N],
+}
+
+pub(crate) fn all_finite(v: &[f64; N]) -> bool {
+    v.iter().all(|x| x.is_finite())
+}
+
+/// Forward-difference Jacobian at (t, x), reusing `f0 = f(t, x)`: N + 1
+/// evaluations. `nominal` sets the perturbation for states near zero, `h`
+/// the time scale for ∂f/∂t when t is near zero. Returns `None` if any
+/// value is non-finite.
+// `!(a > 0.0)` on purpose: NaN must fail the test too.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
+pub fn fd_jacobian<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+    f: &mut F,
+    t: f64,
+    x: &[f64; N],
+    f0: &[f64; N],
+    h: f64,
+    nominal: &[f64; N],
+) -> Option<Jacobian> {
+    let sqrt_eps = f64::EPSILON.sqrt();
+    let mut dfdx = [[0.0; N]; N];
+    for j in 0..N {
+        let mut xp = *x;
+        let del = sqrt_eps * x[j].abs().max(nominal[j].abs());
+        xp[j] = x[j] + del;
+        // The increment actually applied, so rounding of x+δ does not bias the slope.
+        let del = xp[j] - x[j];
+        if !(del > 0.0) {
+            return None;
+        }
+        let fj = f(t, &xp);
+        for i in 0..N {
+            dfdx[i][j] = (fj[i] - f0[i]) / del;
+        }
+    }
+    let mut ts = t.abs().max(h.abs());
+    if !(ts > 0.0) || !ts.is_finite() {
+        ts = 1.0;
+    }
+    let tp = t + sqrt_eps * ts;
+    let dt = tp - t;
+    if !(dt > 0.0) {
+        return None;
+    }
+    let ft = f(tp, x);
+    let mut dfdt = [0.0; N];
+    for i in 0..N {
+        dfdt[i] = (ft[i] - f0[i]) / dt;
+    }
+    let ok =
+        dfdt.iter().all(|v| v.is_finite()) && dfdx.iter().all(|r| r.iter().all(|v| v.is_finite()));
+    if ok {
+        Some(Jacobian { dfdx, dfdt })
+    } else {
+        None
+    }
+}
+
+/// One ROS34PW2 step of size h from (t, x), given `f0 = f(t, x)` and an
+/// approximate Jacobian. Evaluates f three times (stages 2–4).
+///
+/// The linear systems are solved in variables scaled by `scale` (the
+/// nominal values): the states differ by six orders of magnitude, and
+/// equilibrating the rows keeps partial pivoting meaningful.
+pub fn step<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+    f: &mut F,
+    t: f64,
+    x: &[f64; N],
+    f0: &[f64; N],
+    h: f64,
+    jac: &Jacobian,
+    scale: &[f64; N],
+) -> Result<StepResult, StepFailure> {
+    // W̃ = D⁻¹ W D, D = diag(scale): I − hγW̃ is what we factorise.
+    let w = SMatrix::<f64, N, N>::from_fn(|i, j| jac.dfdx[i][j]);
+    let m = SMatrix::<f64, N, N>::from_fn(|i, j| {
+        let id = if i == j { 1.0 } else { 0.0 };
+        id - h * GAMMA * jac.dfdx[i][j] * scale[j] / scale[i]
+    });
+    let lu = m.lu();
+    if !lu.is_invertible() {
+        return Err(StepFailure::Singular);
+    }
+    let ft = SVector::<f64, N>::from_fn(|i, _| jac.dfdt[i]);
+    let x0 = SVector::<f64, N>::from_fn(|i, _| x[i]);
+    let mut k = [SVector::<f64, N>::zeros(); S];
+    for i in 0..S {
+        let fi = if i == 0 {
+            SVector::<f64, N>::from_fn(|r, _| f0[r])
+        } else {
+            let mut y = x0;
+            for j in 0..i {
+                if ALPHA[i][j] != 0.0 {
+                    y += k[j] * ALPHA[i][j];
+                }
+            }
+            let ya: [f64; N] = y.into();
+            if !all_finite(&ya) {
+                return Err(StepFailure::NonFinite);
+            }
+            let v = f(t + alpha_sum(i) * h, &ya);
+            if !all_finite(&v) {
+                return Err(StepFailure::NonFinite);
+            }
+            SVector::<f64, N>::from_fn(|r, _| v[r])
+        };
+        let mut gk = SVector::<f64, N>::zeros();
+        for j in 0..i {
+            gk += k[j] * GAMMA_IJ[i][j];
+        }
+        let rhs = fi * h + (w * gk) * h + ft * (h * h * gamma_sum(i));
+        let rhs_s = SVector::<f64, N>::from_fn(|r, _| rhs[r] / scale[r]);
+        let sol = lu.solve(&rhs_s).ok_or(StepFailure::Singular)?;
+        k[i] = SVector::<f64, N>::from_fn(|r, _| sol[r] * scale[r]);
+    }
+    let mut x1 = x0;
+    let mut err = SVector::<f64, N>::zeros();
+    for i in 0..S {
+        x1 += k[i] * B[i];
+        err += k[i] * (B[i] - B_HAT[i]);
+    }
+    let res = StepResult {
+        x1: x1.into(),
+        err: err.into(),
+    };
+    if all_finite(&res.x1) && all_finite(&res.err) {
+        Ok(res)
+    } else {
+        Err(StepFailure::NonFinite)
+    }
+}

@@ -1,0 +1,689 @@
+//! Tests of the Co-Simulation integrator (ROS34PW2) against closed forms,
+//! its order conditions, empirical order, robustness and state round trip.
+
+use nalgebra::{SMatrix, SVector};
+use usm_contact::solver::ros34pw2;
+use usm_contact::solver::*;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+// ---------------------------------------------------------------------------
+// Allocation counter, per thread (the test harness allocates on other threads).
+
+struct Counting;
+thread_local! {
+    static ALLOCS: Cell<u64> = const { Cell::new(0) };
+}
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, n: usize) -> *mut u8 {
+        let _ = ALLOCS.try_with(|c| c.set(c.get() + 1));
+        unsafe { System.realloc(p, l, n) }
+    }
+}
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+fn allocs() -> u64 {
+    ALLOCS.with(|c| c.get())
+}
+
+// ---------------------------------------------------------------------------
+// Helpers.
+
+/// max_i |x_i − e_i| / (atol_i + rtol·|e_i|): the error in units of the tolerance.
+fn err_in_tol(integ: &Integrator, x: &[f64; N], exact: &[f64; N]) -> f64 {
+    let atol = integ.atol();
+    (0..N)
+        .map(|i| (x[i] - exact[i]).abs() / (atol[i] + integ.rtol() * exact[i].abs()))
+        .fold(0.0, f64::max)
+}
+
+fn max_abs_diff(a: &[f64; N], b: &[f64; N]) -> f64 {
+    (0..N).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max)
+}
+
+/// Closed form of x'' + 2ζω x' + ω² x = a + c sin(Ωt), x(0) = x0, x'(0) = v0
+/// (underdamped): returns (x, x').
+#[allow(clippy::too_many_arguments)]
+fn forced_oscillator(
+    zeta: f64,
+    w: f64,
+    a: f64,
+    c: f64,
+    big_w: f64,
+    x0: f64,
+    v0: f64,
+    t: f64,
+) -> (f64, f64) {
+    let d = (w * w - big_w * big_w).powi(2) + (2.0 * zeta * w * big_w).powi(2);
+    let pa = c * (w * w - big_w * big_w) / d;
+    let pb = -c * 2.0 * zeta * w * big_w / d;
+    let xs = a / (w * w);
+    let wd = w * (1.0 - zeta * zeta).sqrt();
+    let c1 = x0 - xs - pb;
+    let c2 = (v0 - pa * big_w + zeta * w * c1) / wd;
+    let e = (-zeta * w * t).exp();
+    let (s, co) = (wd * t).sin_cos();
+    let (sp, cp) = (big_w * t).sin_cos();
+    let x = xs + pa * sp + pb * cp + e * (c1 * co + c2 * s);
+    let v = pa * big_w * cp - pb * big_w * sp
+        + e * (-zeta * w * (c1 * co + c2 * s) + wd * (-c1 * s + c2 * co));
+    (x, v)
+}
+
+/// A rotor-like model with the time scales of the motor (Table I defaults):
+/// Hertz-like one-sided contact (stiffness ≈ 4.3e8 N/m at F_N = 400 N),
+/// m_R = 0.1 kg, d_Z = 2000 N·s/m, a ripple |sin(ω_s t)| at 2·f_s with kinks,
+/// and a torque/speed characteristic with run-up ≈ 0.1–1 ms.
+fn rotor(ripple: f64) -> impl FnMut(f64, &[f64; N]) -> [f64; N] {
+    let (m, d, f_n, j): (f64, f64, f64, f64) = (0.1, 2000.0, 400.0, 1e-4);
+    let delta_eq = 1.5 * f_n / 4.3e8;
+    let kc = f_n / delta_eq.powf(1.5);
+    let w0 = 0.5e-6; // stator surface height the rotor presses on
+    let ws = 2.0 * std::f64::consts::PI * 45e3;
+    let (mu, rw, omega0, m_load) = (0.3, 0.044, 7.0, 2.0);
+    move |t: f64, x: &[f64; N]| {
+        let pen = w0 - x[0];
+        let fc = if pen > 0.0 { kc * pen.powf(1.5) } else { 0.0 };
+        let fc = fc * (1.0 + ripple * (ws * t).sin().abs());
+        let torque = mu * fc * rw * (1.0 - x[2] / omega0);
+        [x[1], (fc - f_n - d * x[1]) / m, (torque - m_load) / j]
+    }
+}
+const ROTOR_NOMINAL: [f64; N] = [1e-6, 1e-3, 5.0];
+fn rotor_x0() -> [f64; N] {
+    [0.0, 0.0, 0.0]
+}
+
+// ---------------------------------------------------------------------------
+// Coefficients.
+
+#[test]
+fn order_conditions_and_l_stability() {
+    type M4 = SMatrix<f64, 4, 4>;
+    type V4 = SVector<f64, 4>;
+    let a = M4::from_fn(|i, j| ros34pw2::ALPHA[i][j]);
+    let g = M4::from_fn(|i, j| {
+        if i == j {
+            ros34pw2::GAMMA
+        } else {
+            ros34pw2::GAMMA_IJ[i][j]
+        }
+    });
+    let b = V4::from_fn(|i, _| ros34pw2::B[i]);
+    let bh = V4::from_fn(|i, _| ros34pw2::B_HAT[i]);
+    let one = V4::repeat(1.0);
+    let c = a * one;
+    let c2 = c.component_mul(&c);
+    let tol = 1e-14;
+    let check = |name: &str, v: f64, want: f64| {
+        assert!((v - want).abs() < tol, "{name}: {v} vs {want}");
+    };
+    // Order 3 of the W-method: the exact solution has no term in the
+    // arbitrary matrix W, so every elementary weight with Γ must vanish.
+    check("b·1", b.dot(&one), 1.0);
+    check("b·c", b.dot(&c), 0.5);
+    check("b·c²", b.dot(&c2), 1.0 / 3.0);
+    check("b·Ac", b.dot(&(a * c)), 1.0 / 6.0);
+    check("b·Γ1", b.dot(&(g * one)), 0.0);
+    check("b·ΓΓ1", b.dot(&(g * g * one)), 0.0);
+    check("b·Γc", b.dot(&(g * c)), 0.0);
+    check("b·AΓ1", b.dot(&(a * g * one)), 0.0);
+    // Embedded order 2 (as a W-method).
+    check("b̂·1", bh.dot(&one), 1.0);
+    check("b̂·c", bh.dot(&c), 0.5);
+    check("b̂·Γ1", bh.dot(&(g * one)), 0.0);
+    // The embedded method must not be of order 3, or the estimate is void.
+    assert!((bh.dot(&c2) - 1.0 / 3.0).abs() > 1e-3);
+    // L-stability: R(∞) = 1 − bᵀ(A+Γ)⁻¹1 = 0 (and for the embedded method too).
+    let inv = (a + g).try_inverse().expect("A+Γ invertible");
+    check("R(∞)", 1.0 - b.dot(&(inv * one)), 0.0);
+    // The embedded method is only A-stable-ish at infinity: |R̂(∞)| < 1.
+    let rh_inf = 1.0 - bh.dot(&(inv * one));
+    println!("R̂(∞) = {rh_inf}");
+    assert!(rh_inf.abs() < 1.0, "R̂(∞) = {rh_inf}");
+    // A-stability spot check: |R(iy)| ≤ 1 on the imaginary axis.
+    for k in 0..200 {
+        let y = 10f64.powf(-3.0 + 0.05 * k as f64);
+        // R(z) = 1 + z bᵀ (I − z(A+Γ))⁻¹ 1, evaluated in complex arithmetic.
+        use nalgebra::Complex;
+        let z = Complex::new(0.0, y);
+        let m = SMatrix::<Complex<f64>, 4, 4>::from_fn(|i, j| {
+            let id = if i == j { 1.0 } else { 0.0 };
+            Complex::new(id, 0.0) - z * (a[(i, j)] + g[(i, j)])
+        });
+        let s = m
+            .lu()
+            .solve(&SVector::<Complex<f64>, 4>::repeat(Complex::new(1.0, 0.0)))
+            .expect("solvable");
+        let r = Complex::new(1.0, 0.0)
+            + z * (0..4).fold(Complex::new(0.0, 0.0), |acc, i| acc + s[i] * b[i]);
+        assert!(r.norm() <= 1.0 + 1e-12, "|R({y}i)| = {}", r.norm());
+    }
+}
+
+// ---------------------------------------------------------------------------
+// Closed forms.
+
+#[test]
+fn exponential_decay_error_follows_tolerance() {
+    let mut f = |_t: f64, x: &[f64; N]| [-x[0], -2.0 * x[1], -0.5 * x[2]];
+    let t1: f64 = 5.0;
+    let exact = [(-t1).exp(), (-2.0 * t1).exp(), (-0.5 * t1).exp()];
+    let mut prev = f64::INFINITY;
+    for k in 4..=8 {
+        let rtol = 10f64.powi(-k);
+        let mut integ = Integrator::new(rtol, [1.0; N]);
+        let mut x = [1.0; N];
+        integ.advance(&mut f, 0.0, &mut x, t1).unwrap();
+        let e = err_in_tol(&integ, &x, &exact);
+        let abs = max_abs_diff(&x, &exact);
+        println!(
+            "decay rtol {rtol:e}: err {abs:.3e} = {e:.2} tol, {:?}",
+            integ.stats()
+        );
+        assert!(e < 5.0, "rtol {rtol:e}: error {e} tolerances");
+        assert!(abs < 0.5 * prev, "error must fall with the tolerance");
+        prev = abs;
+    }
+}
+
+#[test]
+fn damped_oscillator_error_follows_tolerance() {
+    let (zeta, w) = (0.05, 2.0 * std::f64::consts::PI);
+    let mut f = |_t: f64, x: &[f64; N]| [x[1], -2.0 * zeta * w * x[1] - w * w * x[0], -3.0 * x[2]];
+    let t1 = 3.0;
+    let (xe, ve) = forced_oscillator(zeta, w, 0.0, 0.0, 1.0, 1.0, 0.0, t1);
+    let exact = [xe, ve, (-3.0 * t1).exp()];
+    let mut prev = f64::INFINITY;
+    for k in 4..=8 {
+        let rtol = 10f64.powi(-k);
+        let mut integ = Integrator::new(rtol, [1.0, w, 1.0]);
+        let mut x = [1.0, 0.0, 1.0];
+        integ.advance(&mut f, 0.0, &mut x, t1).unwrap();
+        let e = err_in_tol(&integ, &x, &exact);
+        let abs = max_abs_diff(&x, &exact);
+        println!(
+            "oscillator rtol {rtol:e}: err {abs:.3e} = {e:.2} tol, {:?}",
+            integ.stats()
+        );
+        assert!(e < 20.0, "rtol {rtol:e}: error {e} tolerances");
+        assert!(abs < 0.5 * prev, "error must fall with the tolerance");
+        prev = abs;
+    }
+}
+
+#[test]
+fn stiff_linear_system_takes_few_steps() {
+    // x' = P D P⁻¹ x with eigenvalues −1e7, −1, −10, coupled (non-normal).
+    type M3 = SMatrix<f64, 3, 3>;
+    let p = M3::new(1.0, 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 0.0, 2.0);
+    let pinv = p.try_inverse().unwrap();
+    let lam = [-1e7, -1.0, -10.0];
+    let a = p * M3::from_diagonal(&SVector::from(lam)) * pinv;
+    let mut f = move |_t: f64, x: &[f64; N]| {
+        let y = a * SVector::from(*x);
+        [y[0], y[1], y[2]]
+    };
+    let x0 = [1.0, 2.0, -1.0];
+    let t1 = 5.0;
+    let z0 = pinv * SVector::from(x0);
+    let ze = SVector::<f64, 3>::from_fn(|i, _| z0[i] * (lam[i] * t1).exp());
+    let xe = p * ze;
+    let exact = [xe[0], xe[1], xe[2]];
+    let mut integ = Integrator::new(1e-6, [1.0; N]);
+    let mut x = x0;
+    integ.advance(&mut f, 0.0, &mut x, t1).unwrap();
+    let st = integ.stats();
+    let e = err_in_tol(&integ, &x, &exact);
+    println!("stiff: err {e:.2} tol, {st:?}");
+    assert!(e < 20.0, "error {e} tolerances");
+    // An explicit method would need > 1e7 steps; accuracy alone needs ~100.
+    assert!(st.steps < 200, "{st:?}");
+    assert!(st.rejected < 20, "{st:?}");
+    // The stiff transient is over after ~1e-6 s: the late steps are large.
+    assert!(integ.step_size().unwrap() > 0.05);
+}
+
+#[test]
+fn forced_oscillator_matches_closed_form() {
+    let (zeta, w, big_w) = (0.1, 5.0, 3.0);
+    let mut f = move |t: f64, x: &[f64; N]| {
+        [
+            x[1],
+            (big_w * t).sin() - 2.0 * zeta * w * x[1] - w * w * x[0],
+            (big_w * t).cos(),
+        ]
+    };
+    let t1 = 10.0;
+    let (xe, ve) = forced_oscillator(zeta, w, 0.0, 1.0, big_w, 1.0, 0.0, t1);
+    let exact = [xe, ve, (big_w * t1).sin() / big_w];
+    for rtol in [1e-4, 1e-6, 1e-8] {
+        let mut integ = Integrator::new(rtol, [1.0, w, 1.0]);
+        let mut x = [1.0, 0.0, 0.0];
+        integ.advance(&mut f, 0.0, &mut x, t1).unwrap();
+        let e = err_in_tol(&integ, &x, &exact);
+        println!("forced rtol {rtol:e}: {e:.2} tol, {:?}", integ.stats());
+        assert!(e < 20.0, "rtol {rtol:e}: error {e} tolerances");
+    }
+}
+
+#[test]
+fn rotor_scaled_forced_oscillator_with_stiff_speed() {
+    // m ẅ + d ẇ + k w = F0 + F1 sin(2π·90 kHz·t) at the motor's scales
+    // (w ~ 1e-6 m), plus ω̇ = −1e7 (ω − 5): tolerances must follow the nominals.
+    let (m, d, k, f0, f1): (f64, f64, f64, f64, f64) = (0.1, 2000.0, 4.3e8, 400.0, 20.0);
+    let w = (k / m).sqrt();
+    let zeta = d / (2.0 * (k * m).sqrt());
+    let big_w = 2.0 * std::f64::consts::PI * 90e3;
+    let lam = 1e7;
+    let mut f = move |t: f64, x: &[f64; N]| {
+        [
+            x[1],
+            (f0 + f1 * (big_w * t).sin() - d * x[1] - k * x[0]) / m,
+            -lam * (x[2] - 5.0),
+        ]
+    };
+    let t1 = 0.5e-3;
+    let (xe, ve) = forced_oscillator(zeta, w, f0 / m, f1 / m, big_w, 0.0, 0.0, t1);
+    let exact = [xe, ve, 5.0 + (0.0 - 5.0) * (-lam * t1).exp()];
+    let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
+    let mut x = [0.0; N];
+    integ.advance(&mut f, 0.0, &mut x, t1).unwrap();
+    let e = err_in_tol(&integ, &x, &exact);
+    println!(
+        "rotor-scale oscillator: {e:.2} tol, x {x:?} vs {exact:?}, {:?}",
+        integ.stats()
+    );
+    assert!(e < 20.0, "error {e} tolerances");
+}
+
+// ---------------------------------------------------------------------------
+// Communication-step independence, steady state, Jacobian reuse.
+
+fn run_pieces(ripple: f64, rtol: f64, t_end: f64, pieces: u64) -> ([f64; N], Stats) {
+    let mut f = rotor(ripple);
+    let mut integ = Integrator::new(rtol, ROTOR_NOMINAL);
+    let mut x = rotor_x0();
+    for k in 0..pieces {
+        // Communication points computed, not accumulated.
+        let ta = t_end * k as f64 / pieces as f64;
+        let tb = t_end * (k + 1) as f64 / pieces as f64;
+        integ.advance(&mut f, ta, &mut x, tb).unwrap();
+    }
+    (x, integ.stats())
+}
+
+#[test]
+fn result_independent_of_communication_step() {
+    let rtol = 1e-6;
+    let t_end = 1e-3;
+    let reference = run_pieces(0.05, 1e-9, t_end, 1).0;
+    let one = run_pieces(0.05, rtol, t_end, 1);
+    let micro = run_pieces(0.05, rtol, t_end, 1000); // T/1000 = 1 µs pieces
+    let odd = run_pieces(0.05, rtol, t_end, 333); // not commensurate with the carrier
+    let integ = Integrator::new(rtol, ROTOR_NOMINAL);
+    for (name, (x, st)) in [("1", one), ("1000 × 1 µs", micro), ("333", odd)] {
+        let e = err_in_tol(&integ, &x, &reference);
+        println!("{name} pieces: {e:.2} tol vs reference, {st:?}");
+        assert!(e < 20.0, "{name}: {e} tolerances off the reference");
+    }
+    let d1 = err_in_tol(&integ, &one.0, &micro.0);
+    let d2 = err_in_tol(&integ, &one.0, &odd.0);
+    println!("1 vs 1000: {d1:.2} tol, 1 vs 333: {d2:.2} tol");
+    assert!(d1 < 20.0 && d2 < 20.0);
+    // 1 µs pieces are below the natural step: about one step each, no more.
+    assert!(micro.1.steps <= 1000 + one.1.steps, "{:?}", micro.1);
+}
+
+#[test]
+fn steady_state_takes_communication_sized_steps() {
+    // Ideal wave (no ripple): the solution settles and, in 1 ms communication
+    // steps, each call should take one step once the transient is over —
+    // the clipped last step must not shrink the remembered step size.
+    let mut f = rotor(0.0);
+    let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
+    let mut x = rotor_x0();
+    let dt = 1e-3;
+    let mut late_steps = 0;
+    for k in 0..60u64 {
+        let before = integ.stats().steps;
+        integ
+            .advance(&mut f, k as f64 * dt, &mut x, (k + 1) as f64 * dt)
+            .unwrap();
+        if k >= 40 {
+            late_steps += integ.stats().steps - before;
+        }
+    }
+    let st = integ.stats();
+    println!("steady: x {x:?}, h {:?}, {st:?}", integ.step_size());
+    assert!(late_steps <= 20, "{late_steps} steps in the last 20 calls");
+    assert!(integ.step_size().unwrap() >= dt);
+    assert!(st.jacobians * 3 < st.steps, "Jacobian reused: {st:?}");
+    // Expected steady state: axial balance and torque = load.
+    assert!((x[2] - 7.0 * (1.0 - 2.0 / (0.3 * 400.0 * 0.044))).abs() < 1e-4);
+    assert!(x[1].abs() < 1e-8);
+}
+
+#[test]
+fn clipped_step_keeps_step_size_memory() {
+    let mut f = rotor(0.0);
+    let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
+    let mut x = rotor_x0();
+    integ.advance(&mut f, 0.0, &mut x, 0.05).unwrap();
+    let h = integ.step_size().unwrap();
+    assert!(h > 1e-3, "settled: h = {h}");
+    // A short communication step clips; the memory must survive it.
+    integ.advance(&mut f, 0.05, &mut x, 0.05 + 1e-7).unwrap();
+    assert!(
+        integ.step_size().unwrap() >= h,
+        "{:?} < {h}",
+        integ.step_size()
+    );
+}
+
+#[test]
+fn max_step_is_respected() {
+    let mut f = rotor(0.0);
+    let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
+    integ.set_max_step(1e-6);
+    let mut x = rotor_x0();
+    integ.advance(&mut f, 0.0, &mut x, 1e-3).unwrap();
+    assert!(integ.stats().steps >= 1000, "{:?}", integ.stats());
+}
+
+#[test]
+fn reset_forgets_step_and_jacobian() {
+    let mut f = rotor(0.0);
+    let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
+    let mut x = rotor_x0();
+    integ.advance(&mut f, 0.0, &mut x, 1e-3).unwrap();
+    assert!(integ.step_size().is_some());
+    let before = integ.stats();
+    integ.reset();
+    assert_eq!(integ.step_size(), None);
+    assert_eq!(integ.stats(), before, "counters survive reset");
+    integ.advance(&mut f, 1e-3, &mut x, 1e-3 + 1e-9).unwrap();
+    assert_eq!(integ.stats().jacobians, before.jacobians + 1);
+}
+
+// ---------------------------------------------------------------------------
+// Empirical order of the fixed-step method.
+
+/// y0' = −2t y0² (y0 = 1/(1+t²)), y'' + y = cos t (y = t sin t / 2).
+fn order_problem(t: f64, x: &[f64; N]) -> [f64; N] {
+    [-2.0 * t * x[0] * x[0], x[2], -x[1] + t.cos()]
+}
+fn order_exact(t: f64) -> [f64; N] {
+    [
+        1.0 / (1.0 + t * t),
+        0.5 * t * t.sin(),
+        0.5 * (t.sin() + t * t.cos()),
+    ]
+}
+
+/// Fixed-step integration; `jac_mode`: 0 = fresh FD Jacobian every step,
+/// 1 = a wrong one (½·∂f/∂x, ∂f/∂t = 0), testing the W-property.
+/// `embedded`: advance with the order-2 solution instead.
+#[allow(clippy::needless_range_loop)]
+fn fixed_step_error(n: u32, jac_mode: u8, embedded: bool) -> f64 {
+    let (t0, t1) = (0.0, 2.0);
+    let h = (t1 - t0) / n as f64;
+    let mut f = order_problem;
+    let mut x = order_exact(t0);
+    let nominal = [1.0; N];
+    for k in 0..n {
+        let t = t0 + h * k as f64;
+        let f0 = f(t, &x);
+        let mut jac = ros34pw2::fd_jacobian(&mut f, t, &x, &f0, h, &nominal).unwrap();
+        if jac_mode == 1 {
+            for r in jac.dfdx.iter_mut() {
+                for v in r.iter_mut() {
+                    *v *= 0.5;
+                }
+            }
+            jac.dfdt = [0.0; N];
+        }
+        let r = ros34pw2::step(&mut f, t, &x, &f0, h, &jac, &nominal).unwrap();
+        for i in 0..N {
+            x[i] = if embedded {
+                r.x1[i] - r.err[i]
+            } else {
+                r.x1[i]
+            };
+        }
+    }
+    max_abs_diff(&x, &order_exact(t1))
+}
+
+fn observed_orders(jac_mode: u8, embedded: bool) -> Vec<f64> {
+    let ns = [10, 20, 40, 80, 160];
+    let errs: Vec<f64> = ns
+        .iter()
+        .map(|&n| fixed_step_error(n, jac_mode, embedded))
+        .collect();
+    let orders: Vec<f64> = errs.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+    let es: Vec<String> = errs.iter().map(|e| format!("{e:.2e}")).collect();
+    println!("jac {jac_mode} embedded {embedded}: errors {es:?}, orders {orders:.3?}");
+    orders
+}
+
+#[test]
+fn empirical_order_is_three() {
+    let o = observed_orders(0, false);
+    let last = *o.last().unwrap();
+    assert!((last - 3.0).abs() < 0.15, "order {o:?}");
+}
+
+#[test]
+fn empirical_order_is_three_with_wrong_jacobian() {
+    // W-method: the order does not depend on the Jacobian being exact.
+    let o = observed_orders(1, false);
+    let last = *o.last().unwrap();
+    assert!((last - 3.0).abs() < 0.2, "order {o:?}");
+}
+
+#[test]
+fn embedded_order_is_two() {
+    let o = observed_orders(0, true);
+    let last = *o.last().unwrap();
+    assert!((last - 2.0).abs() < 0.2, "order {o:?}");
+}
+
+#[test]
+fn l_stable_step_damps_infinitely_stiff_mode() {
+    // y' = λ(y − cos t) with λh = −1e12: one step lands on the slow manifold.
+    let lam = -1e12;
+    let mut f = move |t: f64, x: &[f64; N]| [lam * (x[0] - t.cos()), -x[1], 0.0];
+    let (t, h) = (0.3, 0.1);
+    let x = [5.0, 1.0, 0.0];
+    let f0 = f(t, &x);
+    let jac = ros34pw2::fd_jacobian(&mut f, t, &x, &f0, h, &[1.0; N]).unwrap();
+    let r = ros34pw2::step(&mut f, t, &x, &f0, h, &jac, &[1.0; N]).unwrap();
+    assert!((r.x1[0] - (t + h).cos()).abs() < 1e-4, "{:?}", r.x1);
+}
+
+// ---------------------------------------------------------------------------
+// Robustness.
+
+#[test]
+fn nan_rhs_gives_error() {
+    let mut f = |_t: f64, _x: &[f64; N]| [f64::NAN, 0.0, 0.0];
+    let mut integ = Integrator::new(1e-6, [1.0; N]);
+    let mut x = [1.0; N];
+    let r = integ.advance(&mut f, 0.0, &mut x, 1.0);
+    assert!(
+        matches!(r, Err(SolverError::NonFinite { t }) if t == 0.0),
+        "{r:?}"
+    );
+    assert_eq!(x, [1.0; N]);
+    println!("{}", r.unwrap_err());
+}
+
+#[test]
+fn nan_later_gives_error_not_a_loop() {
+    // Finite up to t = 0.5, NaN beyond: the step before must fail cleanly.
+    let mut calls = 0u64;
+    let mut f = |t: f64, x: &[f64; N]| {
+        calls += 1;
+        if t > 0.5 {
+            [f64::INFINITY, 0.0, 0.0]
+        } else {
+            [-x[0], 0.0, 1.0]
+        }
+    };
+    let mut integ = Integrator::new(1e-6, [1.0; N]);
+    let mut x = [1.0, 0.0, 0.0];
+    let r = integ.advance(&mut f, 0.0, &mut x, 1.0);
+    println!("{r:?} after {calls} calls, x {x:?}");
+    match r {
+        Err(SolverError::NonFinite { t }) => {
+            assert!(t <= 0.5);
+            // x is the accepted state at t.
+            assert!((x[2] - t).abs() < 1e-6 && (x[0] - (-t).exp()).abs() < 1e-5);
+        }
+        other => panic!("expected NonFinite, got {other:?}"),
+    }
+    assert!(calls < 10_000);
+}
+
+#[test]
+fn non_finite_input_gives_error() {
+    let mut f = |_t: f64, x: &[f64; N]| [-x[0], 0.0, 0.0];
+    let mut integ = Integrator::new(1e-6, [1.0; N]);
+    let mut x = [f64::NAN, 0.0, 0.0];
+    assert!(matches!(
+        integ.advance(&mut f, 0.0, &mut x, 1.0),
+        Err(SolverError::NonFinite { .. })
+    ));
+    let mut x = [1.0, 0.0, 0.0];
+    assert!(matches!(
+        integ.advance(&mut f, 0.0, &mut x, f64::INFINITY),
+        Err(SolverError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        integ.advance(&mut f, 1.0, &mut x, 0.5),
+        Err(SolverError::StepTooSmall { .. })
+    ));
+    assert_eq!(integ.advance(&mut f, 1.0, &mut x, 1.0), Ok(()));
+}
+
+#[test]
+fn too_many_steps_is_reported() {
+    let mut f = |_t: f64, x: &[f64; N]| [-x[0], 0.0, 0.0];
+    let mut integ = Integrator::new(1e-6, [1.0; N]);
+    integ.set_max_step(1e-3);
+    integ.set_max_steps(10);
+    let mut x = [1.0, 0.0, 0.0];
+    let r = integ.advance(&mut f, 0.0, &mut x, 1.0);
+    match r {
+        Err(SolverError::TooManySteps { t }) => {
+            assert!(t > 0.0 && t < 0.02);
+            assert!((x[0] - (-t).exp()).abs() < 1e-6);
+        }
+        other => panic!("expected TooManySteps, got {other:?}"),
+    }
+}
+
+#[test]
+fn step_too_small_is_reported() {
+    // x' = x², x(0) = 1 blows up at t = 1: steps shrink until they vanish
+    // against t.
+    let mut f = |_t: f64, x: &[f64; N]| [x[0] * x[0], 0.0, 0.0];
+    let mut integ = Integrator::new(1e-6, [1.0; N]);
+    let mut x = [1.0, 0.0, 0.0];
+    let r = integ.advance(&mut f, 0.0, &mut x, 2.0);
+    println!("{r:?} x {x:?} {:?}", integ.stats());
+    match r {
+        Err(SolverError::StepTooSmall { t, h }) => {
+            // The numerical blow-up is a little late (global error near the pole).
+            assert!((t - 1.0).abs() < 1e-4 && h < 1e-13, "t {t} h {h}");
+            assert!(x[0] > 1e9, "x {x:?} at {t}");
+        }
+        other => panic!("expected StepTooSmall, got {other:?}"),
+    }
+    assert!(integ.stats().steps + integ.stats().rejected < 100_000);
+}
+
+#[test]
+fn advance_does_not_allocate() {
+    let mut f = rotor(0.05);
+    let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
+    let mut x = rotor_x0();
+    integ.advance(&mut f, 0.0, &mut x, 1e-5).unwrap();
+    let before = allocs();
+    for k in 1..200u64 {
+        integ
+            .advance(&mut f, k as f64 * 1e-5, &mut x, (k + 1) as f64 * 1e-5)
+            .unwrap();
+    }
+    integ.reset();
+    integ.advance(&mut f, 2e-3, &mut x, 3e-3).unwrap();
+    assert_eq!(allocs() - before, 0, "heap allocations inside advance");
+    // The counter does count (so the assertion above can fail).
+    let v: Vec<u8> = std::hint::black_box(Vec::with_capacity(10));
+    assert!(allocs() > before && v.capacity() >= 10);
+}
+
+// ---------------------------------------------------------------------------
+// Serialisation.
+
+#[test]
+fn serde_round_trip_continues_bit_for_bit() {
+    let mut f = rotor(0.05);
+    // Tolerances with long decimal expansions, to catch lossy float text.
+    let mut integ = Integrator::new(
+        1.234_567_890_123_456_7e-6,
+        [1.000_000_000_000_000_2e-6, 3.3e-3 / 3.0, 7.1],
+    );
+    let mut x = rotor_x0();
+    let n = 100u64;
+    let dt = 1e-5;
+    for k in 0..n / 2 {
+        integ
+            .advance(&mut f, k as f64 * dt, &mut x, (k + 1) as f64 * dt)
+            .unwrap();
+    }
+    let json = serde_json::to_string(&integ).unwrap();
+    let mut restored: Integrator = serde_json::from_str(&json).unwrap();
+    let mut cloned = integ.clone();
+    assert_eq!(restored, integ);
+    assert!(integ.step_size().is_some() && integ.stats().jacobians > 0);
+    let (mut xr, mut xc) = (x, x);
+    let (mut fr, mut fc) = (rotor(0.05), rotor(0.05));
+    for k in n / 2..n {
+        let (ta, tb) = (k as f64 * dt, (k + 1) as f64 * dt);
+        integ.advance(&mut f, ta, &mut x, tb).unwrap();
+        restored.advance(&mut fr, ta, &mut xr, tb).unwrap();
+        cloned.advance(&mut fc, ta, &mut xc, tb).unwrap();
+    }
+    let bits = |v: &[f64; N]| v.map(f64::to_bits);
+    assert_eq!(bits(&x), bits(&xr));
+    assert_eq!(bits(&x), bits(&xc));
+    assert_eq!(restored, integ);
+    assert_eq!(cloned, integ);
+    // And the JSON of the continued runs is identical too.
+    assert_eq!(
+        serde_json::to_string(&restored).unwrap(),
+        serde_json::to_string(&integ).unwrap()
+    );
+}
+
+#[test]
+fn new_sanitises_arguments() {
+    let i = Integrator::new(f64::NAN, [0.0, f64::INFINITY, -2.0]);
+    assert_eq!(i.rtol(), 1e-6);
+    assert_eq!(i.atol(), [1e-6, 1e-6, 2e-6]);
+    assert_eq!(Integrator::new(1.0, [1.0; N]).rtol(), 0.1);
+    let a = Integrator::new(1e-6, [1e-6, 1e-3, 5.0]).atol();
+    for (v, want) in a.iter().zip([1e-12, 1e-9, 5e-6]) {
+        assert!((v / want - 1.0).abs() < 1e-15, "{a:?}");
+    }
+}
