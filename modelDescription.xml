@@ -95,7 +95,7 @@
     <Category name="logAll" description="Everything, including every call"/>
   </LogCategories>
 
-  <DefaultExperiment startTime="0.0" stopTime="0.05" tolerance="1e-6"/>
+  <DefaultExperiment startTime="0.0" stopTime="0.05" tolerance="1e-4"/>
 
   <ModelVariables>
     <!-- 1 --><ScalarVariable name="time" valueReference="0" causality="independent" variability="continuous" description="Simulation time t">

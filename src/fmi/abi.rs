@@ -79,7 +79,9 @@ fn guarded(
     let inst = &mut comp.instance;
     match result {
         Ok(Ok(())) => {
-            inst.log.log(Category::All, &format!("{function}: ok"));
+            if inst.log.enabled(Category::All) {
+                inst.log.log(Category::All, &format!("{function}: ok"));
+            }
             OK
         }
         Ok(Err(Failure::Discard(msg))) => {

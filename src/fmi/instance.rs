@@ -76,7 +76,7 @@ fn err<T>(msg: impl Into<String>) -> CallResult<T> {
 }
 
 /// Default relative tolerance of the Co-Simulation solver when the importer gives none.
-pub const DEFAULT_TOLERANCE: f64 = 1e-6;
+pub const DEFAULT_TOLERANCE: f64 = 1e-4;
 
 /// The part of an instance that an FMU state captures: everything that
 /// decides its future, nothing of the importer's (logger, name).
@@ -237,6 +237,9 @@ impl Instance {
         self.refresh_initial_state()?;
         let rtol = self.s.tolerance.unwrap_or(DEFAULT_TOLERANCE);
         self.s.solver = Integrator::new(rtol, self.s.model.nominals());
+        if self.s.solver.rtol() != rtol {
+            self.log.warning(&format!("fmi2ExitInitializationMode: tolerance {rtol:e} is outside the solver's range; using {:e}", self.s.solver.rtol()));
+        }
         self.s.solver.set_max_step(self.s.model.max_solver_step());
         self.s.mode = match self.s.interface {
             Interface::ModelExchange => EventMode,

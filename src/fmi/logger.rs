@@ -105,7 +105,9 @@ impl Logger {
         Ok(())
     }
 
-    fn enabled(&self, c: Category) -> bool {
+    /// Whether messages of category `c` reach the importer (check before
+    /// formatting one, so a silent call does not allocate).
+    pub fn enabled(&self, c: Category) -> bool {
         self.enabled[c as usize]
             || (c != Category::StatusError
                 && c != Category::StatusFatal
