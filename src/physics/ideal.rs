@@ -209,9 +209,10 @@ mod tests {
 
     #[test]
     fn g_series_and_closed_form_agree() {
-        for &q in &[0.0099, 0.01, 0.0101] {
+        for &q in &[0.0099_f64, 0.01, 0.0101] {
             let closed = q.sin() - q * q.cos();
-            assert!((g(q) - closed).abs() <= 1e-12 * closed);
+            // The closed form itself is only good to eps/q² ≈ 2e-12 here.
+            assert!((g(q) - closed).abs() <= 1e-10 * closed);
         }
         assert!((g(PI / 2.0) - 1.0).abs() < 1e-15);
         assert!((g(PI) - PI).abs() < 1e-15);
@@ -233,13 +234,14 @@ mod tests {
 
     #[test]
     fn range_rules_are_continuous() {
-        // At v = cos q (case 1 → case 4) and at v = 1 (case 1 → 5a).
+        // At v = cos q (case 1 → case 4) and at v = 1 (case 1 → 5a); at v = 1
+        // the driving zone opens like acos v ≈ √(2(1 − v)).
         for &q in &[0.3, 1.0, PI / 2.0, 2.2, 3.0] {
-            let c = q.cos();
+            let c: f64 = q.cos();
             for &v0 in &[c, 1.0] {
-                let a = power_norm(v0 - 1e-9, q);
-                let b = power_norm(v0 + 1e-9, q);
-                assert!((a - b).abs() < 1e-7, "q = {q}, v = {v0}: {a} vs {b}");
+                let a = power_norm(v0 - 1e-14, q);
+                let b = power_norm(v0 + 1e-14, q);
+                assert!((a - b).abs() < 1e-5, "q = {q}, v = {v0}: {a} vs {b}");
             }
         }
         // All braking: torque −1, all driving: +1.
