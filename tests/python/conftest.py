@@ -1,0 +1,50 @@
+"""Session fixtures: build the FMU once (pack/build), or take $USMCONTACT_FMU."""
+import os
+import shutil
+import subprocess
+import zipfile
+from pathlib import Path
+
+import pytest
+from fmpy import extract, read_model_description
+
+from usm import Model
+
+ROOT = Path(__file__).resolve().parents[2]
+FMU_DEFAULT = ROOT / "target" / "fmu" / "USMContact.fmu"
+
+
+def _zip_it_ourselves(dest):
+    """Fallback while pack/build does not exist: cargo build --release and zip."""
+    subprocess.run(["cargo", "build", "--release", "--lib"], cwd=ROOT, check=True)
+    so = ROOT / "target" / "release" / "libusm_contact.so"
+    fmu = dest / "USMContact.fmu"
+    with zipfile.ZipFile(fmu, "w", zipfile.ZIP_DEFLATED) as z:
+        z.write(ROOT / "modelDescription.xml", "modelDescription.xml")
+        z.write(so, "binaries/linux64/USMContact.so")
+    return fmu
+
+
+@pytest.fixture(scope="session")
+def fmu_path(tmp_path_factory):
+    env = os.environ.get("USMCONTACT_FMU")
+    if env:
+        p = Path(env)
+        assert p.is_file(), f"$USMCONTACT_FMU={env} does not exist"
+        return p
+    build = ROOT / "pack" / "build"
+    if build.is_file() and os.access(build, os.X_OK):
+        subprocess.run([str(build)], cwd=ROOT, check=True)
+        assert FMU_DEFAULT.is_file(), f"pack/build did not write {FMU_DEFAULT}"
+        # copy, so that a concurrent rebuild cannot change the FMU under the tests
+        dest = tmp_path_factory.mktemp("fmu") / "USMContact.fmu"
+        shutil.copy(FMU_DEFAULT, dest)
+        return dest
+    return _zip_it_ourselves(tmp_path_factory.mktemp("fmu"))
+
+
+@pytest.fixture(scope="session")
+def model(fmu_path, tmp_path_factory):
+    unzipdir = extract(str(fmu_path), unzipdir=str(tmp_path_factory.mktemp("unzipped")))
+    md = read_model_description(unzipdir)
+    return Model(fmu_path, unzipdir, md)
