@@ -1,1 +1,91 @@
-fn main(){}
+//! Cost of one instantaneous contact evaluation (closed form, §4) and of one
+//! carrier-period average.
+use criterion::{criterion_group, criterion_main, Criterion};
+use std::hint::black_box;
+use usm_contact::physics::{evaluate, period_average, ContactParams, ModalMotion, Sinusoidal};
+
+const W: f64 = 0.98e-6;
+const WS: f64 = 2.0 * std::f64::consts::PI * 45e3;
+
+fn bench_evaluate(c: &mut Criterion) {
+    let p = ContactParams::TABLE_I;
+    let t: f64 = 3.7e-6;
+    let (s, co) = (WS * t).sin_cos();
+    let q: f64 = 0.695 * std::f64::consts::PI;
+    // Ideal wave (φm = 90°), case 1 at v = 0.43.
+    let ideal = ModalMotion {
+        w1: W * s,
+        w2: W * co,
+        w1_dot: W * WS * co,
+        w2_dot: -W * WS * s,
+    };
+    let v_hat = p.a * p.k() * WS * W;
+    let inputs = [
+        ("ideal_case1", ideal, W * q.cos(), -0.43 * v_hat / p.r_w),
+        // Non-ideal: ŵ2 = 0.7 ŵ1, φm = 60°.
+        (
+            "non_ideal",
+            ModalMotion {
+                w1: W * s,
+                w2: 0.7 * W * (WS * t + 1.047).sin(),
+                w1_dot: W * WS * co,
+                w2_dot: 0.7 * W * WS * (WS * t + 1.047).cos(),
+            },
+            0.3 * W,
+            -0.2 * v_hat / p.r_w,
+        ),
+        // Full contact (w_R < −ŵ).
+        ("full_contact", ideal, -1.3 * W, 0.1 * v_hat / p.r_w),
+        // Lifted off.
+        ("lift_off", ideal, 1.1 * W, 0.0),
+    ];
+    let mut g = c.benchmark_group("evaluate");
+    for (name, m, w_r, om) in inputs {
+        g.bench_function(name, |b| {
+            b.iter(|| evaluate(black_box(&p), black_box(&m), black_box(w_r), black_box(om)))
+        });
+    }
+    g.finish();
+}
+
+fn bench_period_average(c: &mut Criterion) {
+    let p = ContactParams::TABLE_I;
+    let v_hat = p.a * p.k() * WS * W;
+    let q: f64 = 0.695 * std::f64::consts::PI;
+    let mut g = c.benchmark_group("period_average");
+    for (name, exc) in [
+        (
+            "ideal",
+            Sinusoidal {
+                w1_hat: W,
+                w2_hat: W,
+                phi_m: std::f64::consts::FRAC_PI_2,
+                f_s: 45e3,
+            },
+        ),
+        (
+            "non_ideal",
+            Sinusoidal {
+                w1_hat: W,
+                w2_hat: 0.7 * W,
+                phi_m: 1.047,
+                f_s: 45e3,
+            },
+        ),
+    ] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                period_average(
+                    black_box(&p),
+                    black_box(&exc),
+                    black_box(W * q.cos()),
+                    black_box(-0.43 * v_hat / p.r_w),
+                )
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, bench_evaluate, bench_period_average);
+criterion_main!(benches);

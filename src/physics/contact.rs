@@ -3,7 +3,70 @@
 //!
 //! API CONTRACT (used by the FMI shell; keep the signatures):
 //! `evaluate(&ContactParams, &ModalMotion, w_r, omega_r) -> Contact`.
+//!
+//! # Frame and integrals
+//!
+//! Everything is integrated in the wave phase θ = k·x, so `c_N dx = (c_N/k) dθ`.
+//! The atan2 frame of §2 (φ = atan2(w1, w2), β = atan2(ẇ2, ẇ1), ψ = φ + β) is
+//! used through its sines and cosines only (sin φ = w1/ŵ, …), which is the same
+//! frame without its singular cases: ŵ = 0 gives φ = 0, R = 0 gives β = 0.
+//! The contact zone is Z = [−q, q], q = k·x0; the slip s = v_h − v_R with
+//! v_h = −v̂_h cos(θ + ψ) changes sign only at the stick points, which split Z
+//! into at most three intervals; each is integrated with the antiderivatives
+//! of §4. The modal forces (§5) use cos(θ+φ) = cos(θ+ψ)cos β + sin(θ+ψ)sin β,
+//! so only ∫δ, ∫δ cos(θ+ψ), ∫δ sin(θ+ψ) are needed per interval.
+//!
+//! # Case mapping (paper's cases 1–5b)
+//!
+//! In the paper's frame (4), (5), `v_h = d_sp v̂_h cos(θ + kx_c)` with
+//! kx_c ∈ (−π/2, π/2]; the paper's "driving" zone (τ has the sign d_sp) is the
+//! arc D = [θ_l, θ_r] = [−kx_c − α, −kx_c + α], α = acos(d_sp v_R / v̂_h)
+//! ∈ (0, π). θ_l is the left stick point (the paper's −x_sl·k), θ_r the right
+//! one (x_sr·k). Because |kx_c| ≤ π/2, θ_l ∈ [−3π/2, π/2), θ_r ∈ [−π/2, 3π/2),
+//! and the paper's inequalities become, tested in this order:
+//!
+//! | case | condition | pattern along Z (D drive, B brake) |
+//! |---|---|---|
+//! | 5a | \|v_R\| ≥ v̂_h (incl. tangency, a double root, no split) | B |
+//! | 1  | θ_l ≥ −q and θ_r ≤ q | B D B |
+//! | 2b | θ_l < −(2π − q): θ_l's image θ_l + 2π lies in Z | D B D |
+//! | 3b | θ_r > 2π − q: θ_r's image θ_r − 2π lies in Z | D B D |
+//! | 5b | θ_r < −q or θ_l > q | B |
+//! | 2a | θ_l < −q and θ_r < q | D B |
+//! | 4  | θ_l < −q and θ_r ≥ q | D |
+//! | 3a | −q ≤ θ_l < q (so θ_r > q) | B D |
+//! | 5b | θ_l = q (the tie the paper leaves open) | B |
+//!
+//! That is: the case is the drive/brake pattern of Z, and D B D is 2b when
+//! the left stick point is the one that wrapped into Z from the adjoining
+//! contact (the drive arc leans left, kx_c > 0), 3b when the right one did.
+//! A direct stick point counts as inside on the closed Z, an image only on
+//! the open Z, exactly as the paper's ≤ / < say. With full contact
+//! (q = π, w_R ≤ −ŵ) the same tests give 1, 2b or 3b only. R = 0 is
+//! `NoVibration`; w_R ≥ ŵ is `LiftOff`. `stick_points` lists the sign changes
+//! of s in Z (a tangency is none), ascending, in (−π, π].
+//!
+//! # Self-locking (§4, degenerate case R → 0)
+//!
+//! With λ = clamp(v̂_h / v_lock, 0, 1), the tangential stress is
+//! τ = λ·μ p sgn(s) + (1 − λ)·μ p sat(−v_R / v_lock). For v̂_h ≥ v_lock the
+//! result is pure Coulomb, bit for bit; at R = 0 it is a slip band of width
+//! v_lock: M_R = μ F_Rz R_w sat(−v_R / v_lock), so a still stator holds up to
+//! μ F_N R_w with a creep ≤ v_lock / R_w and M_R is continuous in ω_R and in R.
+//! M_R, p_t, F_d1, F_d2 are linear in τ, so the power identity of §5 holds for
+//! the blend. Friction still only dissipates, though the regularised part
+//! alone need not (its τ ignores v_h): with X = ∫ p s, the Coulomb part gives
+//! ∫ p|s| ≥ |X|, the regularised part σ X with σ = sat(−v_R/v_lock); where
+//! σ X < 0 one has |v_R| < v̂_h < v_lock, so |σ| < λ and
+//! λ|X| + (1 − λ)σX ≥ |X|(λ − (1 − λ)λ) ≥ 0.
+//!
+//! # Conditioning
+//!
+//! Near lift-off (q → 0) the integrals are differences of O(ŵ q) terms and
+//! lose relative precision like eps/q²; their absolute error stays at
+//! eps·n(c_N/k)ŵ.
 use super::params::ContactParams;
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// The stator's modal motion at one instant (eq. 1, 2): modal amplitudes
 /// w1 (sine mode), w2 (cosine mode), m, and their velocities, m/s.
@@ -16,7 +79,8 @@ pub struct ModalMotion {
 }
 
 /// The paper's contact cases (by where the stick points fall), plus the
-/// two cases the paper does not number.
+/// two cases the paper does not number. The exact mapping is in the module
+/// docs.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash)]
 pub enum ContactCase {
     /// No contact: w_R ≥ ŵ (rotor lifted off).
@@ -75,9 +139,275 @@ pub struct Contact {
     pub case: ContactCase,
 }
 
+/// sgn with sgn(0) = 0 (`f64::signum` gives ±1 at ±0).
+#[inline]
+fn sgn(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// One point θ of Z with sin θ, cos θ and u = θ + ψ.
+#[derive(Clone, Copy)]
+struct Pt {
+    th: f64,
+    s: f64,
+    c: f64,
+    su: f64,
+    cu: f64,
+}
+
+/// The wave's fixed data the antiderivatives need.
+#[derive(Clone, Copy)]
+struct Wave {
+    w_hat: f64,
+    w_r: f64,
+    s_psi: f64,
+    c_psi: f64,
+}
+
+impl Wave {
+    /// Antiderivatives of §4 in θ (θ0 = ψ): [∫δ, ∫δ cos(θ+ψ), ∫δ sin(θ+ψ)] dθ.
+    #[inline]
+    fn anti(&self, p: &Pt) -> [f64; 3] {
+        let s2 = p.s * p.cu + p.c * p.su; // sin(2θ + ψ)
+        let c2 = p.c * p.cu - p.s * p.su; // cos(2θ + ψ)
+        [
+            self.w_hat * p.s - self.w_r * p.th,
+            self.w_hat * (0.5 * p.th * self.c_psi + 0.25 * s2) - self.w_r * p.su,
+            self.w_hat * (0.5 * p.th * self.s_psi - 0.25 * c2) + self.w_r * p.cu,
+        ]
+    }
+
+    /// The point θ of Z given sin θ, cos θ.
+    #[inline]
+    fn at(&self, th: f64, s: f64, c: f64) -> Pt {
+        Pt {
+            th,
+            s,
+            c,
+            su: s * self.c_psi + c * self.s_psi,
+            cu: c * self.c_psi - s * self.s_psi,
+        }
+    }
+}
+
+/// Paper frame (4), (5) from sin ψ, cos ψ: (kx_c, d_sp), kx_c ∈ (−π/2, π/2],
+/// with the cos ψ = 0 rule of §2.
+#[inline]
+fn paper_frame(s_psi: f64, c_psi: f64) -> (f64, f64) {
+    let (kx_c, d_sp) = if c_psi > 0.0 {
+        ((s_psi / c_psi).atan(), -1.0)
+    } else if c_psi < 0.0 {
+        ((s_psi / c_psi).atan(), 1.0)
+    } else if s_psi < 0.0 {
+        (FRAC_PI_2, 1.0) // ψ ≡ −π/2
+    } else {
+        (FRAC_PI_2, -1.0) // ψ ≡ π/2
+    };
+    // atan of a huge ratio can round to −π/2; the same wave with kx_c = π/2.
+    if kx_c <= -FRAC_PI_2 {
+        (FRAC_PI_2, -d_sp)
+    } else {
+        (kx_c, d_sp)
+    }
+}
+
+/// The paper's case from the stick points θ_l, θ_r and q (module docs).
+#[inline]
+fn classify(l: f64, r: f64, q: f64) -> ContactCase {
+    if l >= -q && r <= q {
+        ContactCase::Case1
+    } else if l < -(TAU - q) {
+        ContactCase::Case2b
+    } else if r > TAU - q {
+        ContactCase::Case3b
+    } else if r < -q || l > q {
+        ContactCase::Case5b
+    } else if l < -q {
+        if r < q {
+            ContactCase::Case2a
+        } else {
+            ContactCase::Case4
+        }
+    } else if l < q {
+        ContactCase::Case3a
+    } else {
+        ContactCase::Case5b
+    }
+}
+
 /// Instantaneous contact outputs for modal motion `m`, axial rotor position
 /// `w_r` (m) and rotor angular velocity `omega_r` (rad/s).
 pub fn evaluate(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Contact {
-    let _ = (p, m, w_r, omega_r);
-    Contact::default()
+    let k = p.k();
+    // §2 wave frame, eq. (3)-(5).
+    let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
+    let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
+    let (s_phi, c_phi) = if w_hat > 0.0 {
+        (m.w1 / w_hat, m.w2 / w_hat)
+    } else {
+        (0.0, 1.0)
+    };
+    let (s_beta, c_beta) = if r > 0.0 {
+        (m.w2_dot / r, m.w1_dot / r)
+    } else {
+        (0.0, 1.0)
+    };
+    let s_psi = s_phi * c_beta + c_phi * s_beta;
+    let c_psi = c_phi * c_beta - s_phi * s_beta;
+    let v_hat = p.a * k * r;
+    let v_r = omega_r * p.r_w;
+    let (kx_c, d_sp) = if r > 0.0 {
+        paper_frame(s_psi, c_psi)
+    } else {
+        (0.0, 0.0)
+    };
+
+    let mut out = Contact {
+        w_hat,
+        v_h_hat: v_hat,
+        kx_c,
+        d_sp,
+        ..Contact::default()
+    };
+    if w_r >= w_hat {
+        return out; // LiftOff: no contact.
+    }
+    // Half contact length (§3); full contact includes ŵ = 0 with w_R < 0.
+    let (q, sq, cq) = if w_r <= -w_hat {
+        (PI, 0.0, -1.0)
+    } else {
+        let c = (w_r / w_hat).clamp(-1.0, 1.0);
+        (c.acos(), ((1.0 - c) * (1.0 + c)).sqrt(), c)
+    };
+    out.kx0 = q;
+
+    // Whole-zone integrals: ∫_Z δ dθ and ∫_Z δ cos θ dθ (δ is even in θ).
+    let z0 = 2.0 * (w_hat * sq - w_r * q);
+    let n1 = w_hat * (q + sq * cq) - 2.0 * w_r * sq;
+    let kk = p.n * p.cn_k;
+    let wave = Wave {
+        w_hat,
+        w_r,
+        s_psi,
+        c_psi,
+    };
+
+    // Signed tangential sums Σ sgn(s) ∫ [δ, δ cos(θ+ψ), δ sin(θ+ψ)] dθ.
+    let mut t = [0.0; 3];
+    if v_hat > 0.0 {
+        let cp = d_sp * v_r / v_hat;
+        if cp.abs() >= 1.0 {
+            // |v_R| ≥ v̂_h: s has the sign of −v_R all over Z (tangency: no split).
+            out.case = ContactCase::Case5a;
+            let sg = sgn(-v_r);
+            t = [sg * z0, sg * c_psi * n1, sg * s_psi * n1];
+        } else {
+            let alpha = cp.acos();
+            let sa = ((1.0 - cp) * (1.0 + cp)).sqrt();
+            let (l, rr) = (-kx_c - alpha, -kx_c + alpha);
+            out.case = classify(l, rr, q);
+            // sin, cos of kx_c; ψ − kx_c ≡ 0 (d_sp = −1) or π (d_sp = +1).
+            let (s_k, c_k) = (-d_sp * s_psi, -d_sp * c_psi);
+            // Stick point with sin, cos of θ + kx_c = (sv, cp).
+            let stick = |th: f64, sv: f64| Pt {
+                th,
+                s: sv * c_k - cp * s_k,
+                c: cp * c_k + sv * s_k,
+                su: -d_sp * sv,
+                cu: -d_sp * cp,
+            };
+            // Splits of Z with the paper-sign σ' (+1 drive) just before them:
+            // θ_l enters D, θ_r leaves it. Direct roots on closed Z, images on open Z.
+            let mut pts = [(stick(0.0, 0.0), 0.0); 2];
+            let mut n = 0usize;
+            if l >= -q && l <= q {
+                pts[n] = (stick(l, -sa), -1.0);
+                n += 1;
+            } else if l + TAU < q {
+                pts[n] = (stick(l + TAU, -sa), -1.0);
+                n += 1;
+            }
+            if rr >= -q && rr <= q {
+                pts[n] = (stick(rr, sa), 1.0);
+                n += 1;
+            } else if rr - TAU > -q {
+                pts[n] = (stick(rr - TAU, sa), 1.0);
+                n += 1;
+            }
+            if n == 2 && pts[0].0.th > pts[1].0.th {
+                pts.swap(0, 1);
+            }
+            let first = if n > 0 {
+                pts[0].1
+            } else if l < -q && rr > q {
+                1.0
+            } else {
+                -1.0
+            };
+            let last = if n == 1 { -first } else { first };
+            // Σ σ_i [G(t_i) − G(t_{i−1})] with alternating σ, regrouped per point.
+            let g_hi = wave.anti(&wave.at(q, sq, cq));
+            let g_lo = wave.anti(&wave.at(-q, -sq, cq));
+            for i in 0..3 {
+                t[i] = last * g_hi[i] - first * g_lo[i];
+            }
+            for (j, (pt, before)) in pts.iter().take(n).enumerate() {
+                let g = wave.anti(pt);
+                for i in 0..3 {
+                    t[i] += 2.0 * before * g[i];
+                }
+                // Reported in (−π, π]; only θ = −π at full contact needs folding.
+                out.stick_points[j] = if pt.th <= -PI { pt.th + TAU } else { pt.th };
+            }
+            if n == 2 && out.stick_points[0] > out.stick_points[1] {
+                out.stick_points.swap(0, 1);
+            }
+            out.n_stick = n as u8;
+            // σ' → sgn(s) = d_sp σ'.
+            for ti in t.iter_mut() {
+                *ti *= d_sp;
+            }
+        }
+    } else {
+        // R = 0: s = −v_R all over Z (Coulomb; the blend below replaces it).
+        out.case = ContactCase::NoVibration;
+        let sg = sgn(-v_r);
+        t = [sg * z0, sg * c_psi * n1, sg * s_psi * n1];
+    }
+
+    // Self-locking blend (module docs): λ = 1 leaves pure Coulomb untouched.
+    let lam = if p.v_lock > 0.0 {
+        (v_hat / p.v_lock).min(1.0)
+    } else {
+        1.0
+    };
+    if !(lam >= 1.0) {
+        let sr = if p.v_lock > 0.0 {
+            (-v_r / p.v_lock).clamp(-1.0, 1.0)
+        } else {
+            sgn(-v_r)
+        };
+        let reg = [sr * z0, sr * c_psi * n1, sr * s_psi * n1];
+        let lam = if lam > 0.0 { lam } else { 0.0 };
+        for i in 0..3 {
+            t[i] = lam * t[i] + (1.0 - lam) * reg[i];
+        }
+    }
+
+    // §3 table and §5, times n.
+    let mu = p.mu;
+    let akmu = p.a * k * mu;
+    out.f_rz = kk * z0;
+    out.m_r = mu * p.r_w * kk * t[0];
+    out.p_t = -mu * v_hat * kk * t[1];
+    out.p_n = kk * r * s_psi * n1;
+    out.f_d1 = kk * (-s_phi * n1 + akmu * (t[1] * c_beta + t[2] * s_beta));
+    out.f_d2 = kk * (-c_phi * n1 - akmu * (t[2] * c_beta - t[1] * s_beta));
+    out
 }
