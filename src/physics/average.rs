@@ -22,6 +22,8 @@
 //!   its tolerance. The interval list is a fixed-size array: no heap.
 //! - Ideal wave (`Sinusoidal::is_ideal`): the contact is constant and the
 //!   modal reactions rotate rigidly with the wave: one evaluation.
+// `!(x > y)` is deliberate: it is true for NaN, which must take the safe branch.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 use super::contact::{evaluate, Contact, ModalMotion};
 use super::{excitation::Sinusoidal, params::ContactParams};
 use std::f64::consts::PI;

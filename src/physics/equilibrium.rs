@@ -9,6 +9,8 @@
 //! [`period_average`](super::average::period_average). F_Rz is
 //! non-increasing in w_R with dF_Rz/dw_R = −2n(c_N/k)·k x0 (Leibniz: the
 //! overlap vanishes at the contact edge), which a safeguarded Newton uses.
+// `!(x > y)` is deliberate: it is true for NaN, which must take the safe branch.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 use super::average::{amplitude_range, amplitude_ripple, integrate_unit};
 use super::ideal::{f_rz_of_w_r, kx0, q_of_g};
 use super::{excitation::Sinusoidal, params::ContactParams, PhysicsError};

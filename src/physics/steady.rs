@@ -20,6 +20,8 @@
 //! Sign convention (§2, §7): with φm = +90° the surface points at the crest
 //! move in −x̂, so the rotor turns negative (ω_R < 0, M_R < 0, and a load
 //! that it drives is M_L < 0).
+// `!(x > y)` is deliberate: it is true for NaN, which must take the safe branch.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 use super::average::{amplitude_range, period_average_report};
 use super::equilibrium::{axial_equilibrium, Excitation};
 use super::{excitation::Sinusoidal, params::ContactParams, PhysicsError};
