@@ -28,7 +28,12 @@ impl Sinusoidal {
         let ws = self.omega_s();
         let (s1, c1) = (ws * t).sin_cos();
         let (s2, c2) = (ws * t + self.phi_m).sin_cos();
-        ModalMotion { w1: self.w1_hat * s1, w2: self.w2_hat * s2, w1_dot: self.w1_hat * ws * c1, w2_dot: self.w2_hat * ws * c2 }
+        ModalMotion {
+            w1: self.w1_hat * s1,
+            w2: self.w2_hat * s2,
+            w1_dot: self.w1_hat * ws * c1,
+            w2_dot: self.w2_hat * ws * c2,
+        }
     }
 
     /// Ideal wave: equal amplitudes and |φm| = 90°, so ŵ, ψ and the contact are

@@ -33,8 +33,12 @@ pub enum PhysicsError {
 impl std::fmt::Display for PhysicsError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            PhysicsError::OutOfRange(name, v) => write!(f, "{name} = {v} is out of its physical range"),
-            PhysicsError::NoConvergence(what, detail) => write!(f, "{what} did not converge: {detail}"),
+            PhysicsError::OutOfRange(name, v) => {
+                write!(f, "{name} = {v} is out of its physical range")
+            }
+            PhysicsError::NoConvergence(what, detail) => {
+                write!(f, "{what} did not converge: {detail}")
+            }
         }
     }
 }

@@ -22,7 +22,14 @@ pub struct ContactParams {
 
 impl ContactParams {
     /// Table I of the paper.
-    pub const TABLE_I: ContactParams = ContactParams { n: 11.0, a: 4.5e-3, cn_k: 8.95e6, r_w: 0.044, mu: 0.12, v_lock: 1e-4 };
+    pub const TABLE_I: ContactParams = ContactParams {
+        n: 11.0,
+        a: 4.5e-3,
+        cn_k: 8.95e6,
+        r_w: 0.044,
+        mu: 0.12,
+        v_lock: 1e-4,
+    };
 
     /// k = n / R_w, wave number on the contact circle, 1/m.
     #[inline]
@@ -55,7 +62,11 @@ pub struct RotorParams {
 }
 
 impl RotorParams {
-    pub const DEFAULT: RotorParams = RotorParams { m_r: 0.1, d_z: 2000.0, j: 1e-4 };
+    pub const DEFAULT: RotorParams = RotorParams {
+        m_r: 0.1,
+        d_z: 2000.0,
+        j: 1e-4,
+    };
 }
 
 impl Default for RotorParams {

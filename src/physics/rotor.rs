@@ -13,7 +13,18 @@ impl RotorState {
 /// (N·m), axial force `f_n` (N) and load torque `m_l` (N·m):
 /// m_R ẅ_R + d_Z ẇ_R = F_Rz − F_N (9);  J ω̇_R = M_R − M_L (10).
 #[inline]
-pub fn rotor_rhs(r: &RotorParams, x: &[f64; 3], f_rz: f64, m_r: f64, f_n: f64, m_l: f64) -> [f64; 3] {
+pub fn rotor_rhs(
+    r: &RotorParams,
+    x: &[f64; 3],
+    f_rz: f64,
+    m_r: f64,
+    f_n: f64,
+    m_l: f64,
+) -> [f64; 3] {
     let w_r_dot = x[RotorState::W_R_DOT];
-    [w_r_dot, (f_rz - f_n - r.d_z * w_r_dot) / r.m_r, (m_r - m_l) / r.j]
+    [
+        w_r_dot,
+        (f_rz - f_n - r.d_z * w_r_dot) / r.m_r,
+        (m_r - m_l) / r.j,
+    ]
 }
