@@ -1,0 +1,32 @@
+//! Integration tests of USMContact's FMI 2.0 C ABI, driven through the built
+//! cdylib (loaded with libloading, functions looked up by name with the
+//! fmi-sys function-pointer types), with the importer's logger captured.
+//!
+//! - `instantiate`: fmi2Instantiate's checks, GUID, NULLs, '%' in strings
+//! - `pointers`: NULL/foreign components and arrays, unknown references, types
+//! - `state_machine`: calls in the wrong state, Error mode, fmi2Reset
+//! - `values`: NaN/±Inf and physically impossible values, nothing clamped
+//! - `logging`: categories, fmi2SetDebugLogging
+//! - `dynamics`: Model Exchange (RK4 written here) and Co-Simulation runs
+//! - `fmu_state`: Get/Set/Free FMUstate, (de)serialisation, garbage bytes
+//! - `parallel`: many instances in threads stay independent
+
+#[path = "fmi_abi/harness.rs"]
+mod harness;
+
+#[path = "fmi_abi/dynamics.rs"]
+mod dynamics;
+#[path = "fmi_abi/fmu_state.rs"]
+mod fmu_state;
+#[path = "fmi_abi/instantiate.rs"]
+mod instantiate;
+#[path = "fmi_abi/logging.rs"]
+mod logging;
+#[path = "fmi_abi/parallel.rs"]
+mod parallel;
+#[path = "fmi_abi/pointers.rs"]
+mod pointers;
+#[path = "fmi_abi/state_machine.rs"]
+mod state_machine;
+#[path = "fmi_abi/values.rs"]
+mod values;

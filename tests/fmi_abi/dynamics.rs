@@ -1,0 +1,229 @@
+//! Model Exchange (explicit RK4 written here) and Co-Simulation runs at the
+//! rated point: direction of rotation, ME against CS, independence of the
+//! communication step.
+use crate::harness::*;
+use std::f64::consts::FRAC_PI_2;
+
+pub const T_END: f64 = 5e-3;
+pub const TOL: f64 = 1e-6;
+
+/// A CS instance at the rated point with `phi_m`, initialised.
+pub fn cs_at(prefix: &str, phi_m: f64, f_n: f64, tol: f64) -> Inst {
+    let i = Inst::new(CS, prefix);
+    i.ok(i.set_reals(&[PHI_M, F_N], &[phi_m, f_n]), "phi_m, F_N");
+    i.initialize(Some(tol));
+    i
+}
+
+/// CS run from rest to `t_end` in steps of `h`: (instance, values of RECORDED at the end).
+pub fn cs_run(prefix: &str, phi_m: f64, f_n: f64, t_end: f64, h: f64) -> (Inst, Vec<f64>) {
+    let i = cs_at(prefix, phi_m, f_n, TOL);
+    let n = (t_end / h).round() as usize;
+    i.steps(0.0, h, n);
+    let v = i.reals(&RECORDED);
+    (i, v)
+}
+
+/// Explicit RK4 through the ME interface, with `n` steps of `h`, an event
+/// iteration at the start and one half way; returns the end states.
+pub fn me_rk4(i: &Inst, h: f64, n: usize) -> [f64; 3] {
+    i.event_iteration_to_ct();
+    let (s, mut x) = i.get_states();
+    i.ok(s, "fmi2GetContinuousStates");
+    let f = |t: f64, x: &[f64; 3]| -> [f64; 3] {
+        i.ok(i.set_time(t), "fmi2SetTime");
+        i.ok(i.set_states(x), "fmi2SetContinuousStates");
+        let (s, d) = i.get_derivatives();
+        i.ok(s, "fmi2GetDerivatives");
+        d
+    };
+    let axpy =
+        |x: &[f64; 3], a: f64, k: &[f64; 3]| [x[0] + a * k[0], x[1] + a * k[1], x[2] + a * k[2]];
+    let mut t = 0.0;
+    for step in 0..n {
+        let k1 = f(t, &x);
+        let k2 = f(t + h / 2.0, &axpy(&x, h / 2.0, &k1));
+        let k3 = f(t + h / 2.0, &axpy(&x, h / 2.0, &k2));
+        let k4 = f(t + h, &axpy(&x, h, &k3));
+        for j in 0..3 {
+            x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+        }
+        t = (step + 1) as f64 * h;
+        i.ok(i.set_time(t), "fmi2SetTime");
+        i.ok(i.set_states(&x), "fmi2SetContinuousStates");
+        let (s, enter, term) = i.completed_integrator_step();
+        i.ok(s, "fmi2CompletedIntegratorStep");
+        assert!(!term, "terminateSimulation");
+        if enter || step == n / 2 {
+            i.ok(i.enter_event_mode(), "fmi2EnterEventMode");
+            i.event_iteration_to_ct();
+        }
+    }
+    x
+}
+
+pub fn me_at(prefix: &str, phi_m: f64, f_n: f64) -> Inst {
+    let i = Inst::new(ME, prefix);
+    i.ok(i.set_reals(&[PHI_M, F_N], &[phi_m, f_n]), "phi_m, F_N");
+    i.initialize(None);
+    i
+}
+
+#[test]
+fn co_simulation_turns_the_rotor_in_the_papers_directions() {
+    // phi_m = -90 deg: positive; +90 deg: negative (d_sp = -1).
+    for (phi_m, sign) in [(-FRAC_PI_2, 1.0), (FRAC_PI_2, -1.0)] {
+        let i = cs_at("cs-dir", phi_m, 400.0, TOL);
+        // Equilibrium start: F_Rz = F_N, w_R_dot = 0, omega_R = 0.
+        let f_rz = i.real(F_RZ);
+        assert!(
+            (f_rz - 400.0).abs() < 1e-6 * 400.0,
+            "F_Rz = {f_rz} at the axial equilibrium"
+        );
+        assert_eq!(i.real(W_R_DOT), 0.0);
+        assert_eq!(i.real(OMEGA_R), 0.0);
+        let w_r = i.real(W_R);
+        assert!(
+            w_r.abs() < 0.98e-6 && w_r != 0.0,
+            "w_R = {w_r} within the wave amplitude"
+        );
+        assert_eq!(i.real(D_SP), sign, "d_sp at phi_m = {phi_m} (+90 deg: -1)");
+        assert!(
+            i.real(MR_OUT) * sign > 0.0,
+            "driving torque M_R = {} at rest",
+            i.real(MR_OUT)
+        );
+        let t = i.steps(0.0, 5e-4, 10);
+        assert!((t - T_END).abs() < 1e-15);
+        let omega = i.real(OMEGA_R);
+        assert!(
+            omega * sign > 0.5,
+            "omega_R = {omega} rad/s after 5 ms at phi_m = {phi_m}"
+        );
+        assert!(
+            omega.abs() < 100.0,
+            "omega_R = {omega}: bounded by the crest speed"
+        );
+        assert_eq!(i.real(SPEED_RPM), omega * 30.0 / std::f64::consts::PI);
+        // Still at the axial equilibrium (ideal wave): F_Rz = F_N.
+        let f_rz = i.real(F_RZ);
+        assert!(
+            (f_rz - 400.0).abs() < 1e-3 * 400.0,
+            "F_Rz = {f_rz} after 5 ms"
+        );
+    }
+}
+
+#[test]
+fn model_exchange_rk4_agrees_with_co_simulation() {
+    for (phi_m, sign) in [(-FRAC_PI_2, 1.0), (FRAC_PI_2, -1.0)] {
+        let me = me_at("me-rk4", phi_m, 400.0);
+        let h = 1e-6;
+        let x = me_rk4(&me, h, (T_END / h).round() as usize);
+        assert!((me.real(TIME) - T_END).abs() < 1e-12);
+        assert_eq!(
+            me.real(OMEGA_R).to_bits(),
+            x[2].to_bits(),
+            "GetReal(omega_R) is the state set"
+        );
+        let (s, d) = me.get_derivatives();
+        me.ok(s, "fmi2GetDerivatives");
+        assert_eq!(me.real(DER_OMEGA_R).to_bits(), d[2].to_bits());
+        assert_eq!(me.real(DER_W_R).to_bits(), d[0].to_bits());
+        assert!(
+            x[2] * sign > 0.5,
+            "ME omega_R = {} at phi_m = {phi_m}",
+            x[2]
+        );
+
+        let (_cs, v) = cs_run("cs-vs-me", phi_m, 400.0, T_END, 5e-4);
+        let omega_cs = v[3];
+        let rel = (x[2] - omega_cs).abs() / omega_cs.abs();
+        assert!(
+            rel < 0.01,
+            "omega_R at 5 ms: ME {} vs CS {omega_cs} ({:.3} %)",
+            x[2],
+            rel * 100.0
+        );
+        // Axial position too (ideal wave: the rotor stays at its equilibrium).
+        let dw = (x[0] - v[1]).abs();
+        assert!(
+            dw < 0.01 * v[1].abs() + 1e-9,
+            "w_R: ME {} vs CS {}",
+            x[0],
+            v[1]
+        );
+    }
+}
+
+#[test]
+fn model_exchange_nominals_and_initial_states() {
+    let i = me_at("me-nominals", -FRAC_PI_2, 400.0);
+    let mut nom = [0.0; 3];
+    let s = unsafe { (api().fmi2GetNominalsOfContinuousStates)(i.c, nom.as_mut_ptr(), 3) };
+    i.ok(s, "fmi2GetNominalsOfContinuousStates");
+    assert_eq!(
+        nom,
+        [1e-6, 1e-3, 1.0],
+        "the nominals of modelDescription.xml"
+    );
+    let (s, x) = i.get_states();
+    i.ok(s, "fmi2GetContinuousStates");
+    assert_eq!(x[0], i.real(W_R));
+    assert_eq!(x[1], 0.0);
+    assert_eq!(x[2], 0.0);
+    // The same equilibrium in ME and CS.
+    let c = cs_at("cs-nominals", -FRAC_PI_2, 400.0, TOL);
+    assert_eq!(c.real(W_R).to_bits(), x[0].to_bits());
+}
+
+#[test]
+fn co_simulation_result_is_independent_of_the_communication_step() {
+    // 1 ms of simulated time: 1000 steps of 1 us against 1 step of 1 ms
+    // (and 4 of 250 us): the same end state within the tolerance times a
+    // small factor. Inputs are constant, so only the solver's error differs.
+    let t_end = 1e-3;
+    let (_a, fine) = cs_run("cs-fine", -FRAC_PI_2, 400.0, t_end, 1e-6);
+    let (_b, coarse) = cs_run("cs-coarse", -FRAC_PI_2, 400.0, t_end, 1e-3);
+    let (_c, mid) = cs_run("cs-mid", -FRAC_PI_2, 400.0, t_end, 2.5e-4);
+    assert!((fine[0] - t_end).abs() < 1e-12 && coarse[0] == t_end);
+    let factor = 100.0;
+    // (index in RECORDED, nominal)
+    for (k, what, nominal) in [(1, "w_R", 1e-6), (2, "w_R_dot", 1e-3), (3, "omega_R", 1.0)] {
+        for (other, label) in [(&coarse, "1 ms"), (&mid, "250 us")] {
+            let scale = nominal + fine[k].abs();
+            let err = (fine[k] - other[k]).abs() / scale;
+            assert!(
+                err < factor * TOL,
+                "{what} at 1 ms: 1 us steps {} vs {label} steps {} (relative {err:e} >= {:e})",
+                fine[k],
+                other[k],
+                factor * TOL
+            );
+        }
+    }
+    assert!(fine[3] > 0.0, "the rotor started: omega_R = {}", fine[3]);
+}
+
+#[test]
+fn co_simulation_honours_the_tolerance() {
+    // A tighter tolerance gets closer to a reference than a looser one.
+    let run = |tol: f64| {
+        let i = cs_at("cs-tol", -FRAC_PI_2, 400.0, tol);
+        i.steps(0.0, 1e-3, 2);
+        i.real(OMEGA_R)
+    };
+    let reference = run(1e-9);
+    let loose = run(1e-3);
+    let tight = run(1e-6);
+    let e_loose = (loose - reference).abs();
+    let e_tight = (tight - reference).abs();
+    assert!(
+        e_tight <= e_loose + 1e-12,
+        "tol 1e-6 error {e_tight:e} vs tol 1e-3 error {e_loose:e}"
+    );
+    assert!(
+        e_tight < 1e-4 * reference.abs().max(1.0),
+        "tol 1e-6: omega_R {tight} vs {reference}"
+    );
+}

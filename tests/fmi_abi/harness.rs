@@ -1,0 +1,670 @@
+//! Loads the built cdylib with libloading, looks every FMI 2.0 function up
+//! by name with the fmi-sys function-pointer types, captures the FMU's log
+//! messages through fmi-sys's C logger handler and the `log` crate, and wraps
+//! one instance in [`Inst`].
+#![allow(non_snake_case, dead_code)]
+
+use std::ffi::{c_void, CStr, CString};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::{Mutex, OnceLock};
+
+use fmi_sys::fmi2::*;
+use libloading::Library;
+
+pub use fmi_sys::fmi2::{fmi2Component, fmi2EventInfo, fmi2FMUstate, fmi2Status};
+
+pub const OK: fmi2Status = fmi2Status_fmi2OK;
+pub const WARNING: fmi2Status = fmi2Status_fmi2Warning;
+pub const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
+pub const ERROR: fmi2Status = fmi2Status_fmi2Error;
+pub const FATAL: fmi2Status = fmi2Status_fmi2Fatal;
+
+pub const ME: fmi2Type = fmi2Type_fmi2ModelExchange;
+pub const CS: fmi2Type = fmi2Type_fmi2CoSimulation;
+
+pub const GUID: &str = "{3104ab10-09d2-4bbb-b661-94b4b0b1e73c}";
+
+// ---- value references (0-based order of modelDescription.xml) ----------
+
+pub const TIME: u32 = 0;
+pub const N: u32 = 1;
+pub const A: u32 = 2;
+pub const CN_K: u32 = 3;
+pub const R_W: u32 = 4;
+pub const MU: u32 = 5;
+pub const F_S: u32 = 6;
+pub const M_R: u32 = 7;
+pub const D_Z: u32 = 8;
+pub const J: u32 = 9;
+pub const V_LOCK: u32 = 10;
+pub const EXCITATION: u32 = 11;
+pub const CONTACT_MODE: u32 = 12;
+pub const EQUILIBRIUM_START: u32 = 13;
+pub const F_N: u32 = 14;
+pub const M_L: u32 = 15;
+pub const W1_HAT: u32 = 16;
+pub const W2_HAT: u32 = 17;
+pub const PHI_M: u32 = 18;
+pub const W1: u32 = 19;
+pub const W2: u32 = 20;
+pub const W1_DOT: u32 = 21;
+pub const W2_DOT: u32 = 22;
+pub const W_R: u32 = 23;
+pub const DER_W_R: u32 = 24;
+pub const W_R_DOT: u32 = 25;
+pub const DER_W_R_DOT: u32 = 26;
+pub const OMEGA_R: u32 = 27;
+pub const DER_OMEGA_R: u32 = 28;
+pub const MR_OUT: u32 = 29;
+pub const F_RZ: u32 = 30;
+pub const P_T: u32 = 31;
+pub const F_D1: u32 = 32;
+pub const F_D2: u32 = 33;
+pub const P_N: u32 = 34;
+pub const P_M: u32 = 35;
+pub const KX_0: u32 = 36;
+pub const KX_C: u32 = 37;
+pub const D_SP: u32 = 38;
+pub const W_HAT: u32 = 39;
+pub const V_H_HAT: u32 = 40;
+pub const SPEED_RPM: u32 = 41;
+/// One past the last value reference.
+pub const N_VARS: u32 = 42;
+
+/// Names by value reference, as in modelDescription.xml.
+pub const NAMES: [&str; N_VARS as usize] = [
+    "time",
+    "n",
+    "a",
+    "cN_k",
+    "R_w",
+    "mu",
+    "f_s",
+    "m_R",
+    "d_Z",
+    "J",
+    "v_lock",
+    "excitation",
+    "contact_mode",
+    "equilibrium_start",
+    "F_N",
+    "M_L",
+    "w1_hat",
+    "w2_hat",
+    "phi_m",
+    "w1",
+    "w2",
+    "w1_dot",
+    "w2_dot",
+    "w_R",
+    "der(w_R)",
+    "w_R_dot",
+    "der(w_R_dot)",
+    "omega_R",
+    "der(omega_R)",
+    "M_R",
+    "F_Rz",
+    "p_t",
+    "F_d1",
+    "F_d2",
+    "p_n",
+    "P_m",
+    "kx_0",
+    "kx_c",
+    "d_sp",
+    "w_hat",
+    "v_h_hat",
+    "speed_rpm",
+];
+
+pub fn name(vr: u32) -> &'static str {
+    NAMES[vr as usize]
+}
+
+/// Real parameters (fixed).
+pub const REAL_PARAMETERS: [u32; 10] = [N, A, CN_K, R_W, MU, F_S, M_R, D_Z, J, V_LOCK];
+/// Real inputs (continuous).
+pub const REAL_INPUTS: [u32; 9] = [F_N, M_L, W1_HAT, W2_HAT, PHI_M, W1, W2, W1_DOT, W2_DOT];
+/// States, settable as start values before initialisation.
+pub const STATES: [u32; 3] = [W_R, W_R_DOT, OMEGA_R];
+/// What the dynamics tests record at each communication point.
+pub const RECORDED: [u32; 8] = [TIME, W_R, W_R_DOT, OMEGA_R, MR_OUT, F_RZ, P_T, F_D1];
+
+// ---- the library -------------------------------------------------------
+
+/// `Option<F>` -> `F`: the fmi-sys types are `Option<unsafe extern "C" fn ..>`.
+pub trait OptFn {
+    type F;
+}
+impl<F> OptFn for Option<F> {
+    type F = F;
+}
+
+macro_rules! api {
+    ($($f:ident : $t:ident),* $(,)?) => {
+        /// Every FMI 2.0 function of the cdylib, looked up by name.
+        pub struct Api { $(pub $f: <$t as OptFn>::F,)* }
+        impl Api {
+            unsafe fn load(lib: &Library) -> Api {
+                Api { $($f: {
+                    let sym = unsafe { lib.get::<$t>(stringify!($f).as_bytes()) }
+                        .unwrap_or_else(|e| panic!("{} is not exported: {e}", stringify!($f)));
+                    (*sym).unwrap_or_else(|| panic!("{} resolves to NULL", stringify!($f)))
+                },)* }
+            }
+        }
+    };
+}
+
+api! {
+    fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE, fmi2GetVersion: fmi2GetVersionTYPE,
+    fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE, fmi2Instantiate: fmi2InstantiateTYPE,
+    fmi2FreeInstance: fmi2FreeInstanceTYPE, fmi2SetupExperiment: fmi2SetupExperimentTYPE,
+    fmi2EnterInitializationMode: fmi2EnterInitializationModeTYPE, fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE,
+    fmi2Terminate: fmi2TerminateTYPE, fmi2Reset: fmi2ResetTYPE,
+    fmi2GetReal: fmi2GetRealTYPE, fmi2GetInteger: fmi2GetIntegerTYPE, fmi2GetBoolean: fmi2GetBooleanTYPE, fmi2GetString: fmi2GetStringTYPE,
+    fmi2SetReal: fmi2SetRealTYPE, fmi2SetInteger: fmi2SetIntegerTYPE, fmi2SetBoolean: fmi2SetBooleanTYPE, fmi2SetString: fmi2SetStringTYPE,
+    fmi2GetFMUstate: fmi2GetFMUstateTYPE, fmi2SetFMUstate: fmi2SetFMUstateTYPE, fmi2FreeFMUstate: fmi2FreeFMUstateTYPE,
+    fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE, fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE,
+    fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE, fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE,
+    fmi2EnterEventMode: fmi2EnterEventModeTYPE, fmi2NewDiscreteStates: fmi2NewDiscreteStatesTYPE,
+    fmi2EnterContinuousTimeMode: fmi2EnterContinuousTimeModeTYPE, fmi2CompletedIntegratorStep: fmi2CompletedIntegratorStepTYPE,
+    fmi2SetTime: fmi2SetTimeTYPE, fmi2SetContinuousStates: fmi2SetContinuousStatesTYPE,
+    fmi2GetDerivatives: fmi2GetDerivativesTYPE, fmi2GetEventIndicators: fmi2GetEventIndicatorsTYPE,
+    fmi2GetContinuousStates: fmi2GetContinuousStatesTYPE, fmi2GetNominalsOfContinuousStates: fmi2GetNominalsOfContinuousStatesTYPE,
+    fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE, fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE,
+    fmi2DoStep: fmi2DoStepTYPE, fmi2CancelStep: fmi2CancelStepTYPE,
+    fmi2GetStatus: fmi2GetStatusTYPE, fmi2GetRealStatus: fmi2GetRealStatusTYPE, fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE,
+    fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE, fmi2GetStringStatus: fmi2GetStringStatusTYPE,
+}
+
+struct Loaded {
+    _lib: Library,
+    api: Api,
+}
+
+pub fn library_path() -> PathBuf {
+    let exe = std::env::current_exe().expect("current_exe");
+    let file = format!(
+        "{}usm_contact{}",
+        std::env::consts::DLL_PREFIX,
+        std::env::consts::DLL_SUFFIX
+    );
+    // target/<profile>/deps/fmi_abi-xxxx -> target/<profile>/
+    let deps = exe.parent().expect("exe has a folder");
+    let profile = deps.parent().expect("deps has a parent");
+    let p = profile.join(&file);
+    if p.exists() {
+        p
+    } else {
+        deps.join(&file)
+    }
+}
+
+/// The FMU's functions (the library is loaded once and never unloaded).
+pub fn api() -> &'static Api {
+    static LOADED: OnceLock<Loaded> = OnceLock::new();
+    &LOADED
+        .get_or_init(|| {
+            let path = library_path();
+            // SAFETY: the crate's own cdylib; its initialisers are Rust's.
+            let lib = unsafe { Library::new(&path) }
+                .unwrap_or_else(|e| panic!("cannot load {}: {e}", path.display()));
+            let api = unsafe { Api::load(&lib) };
+            Loaded { _lib: lib, api }
+        })
+        .api
+}
+
+// ---- the log capture ---------------------------------------------------
+
+#[derive(Debug, Clone)]
+pub struct Entry {
+    /// The instance name the FMU passed to the logger.
+    pub instance: String,
+    pub level: log::Level,
+    pub message: String,
+}
+
+static LOGS: Mutex<Vec<Entry>> = Mutex::new(Vec::new());
+
+struct Capture;
+
+impl log::Log for Capture {
+    fn enabled(&self, _: &log::Metadata) -> bool {
+        true
+    }
+    fn log(&self, record: &log::Record) {
+        let e = Entry {
+            instance: record.target().to_string(),
+            level: record.level(),
+            message: record.args().to_string(),
+        };
+        LOGS.lock().unwrap_or_else(|p| p.into_inner()).push(e);
+    }
+    fn flush(&self) {}
+}
+
+static CAPTURE: Capture = Capture;
+
+pub fn init_logging() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        log::set_logger(&CAPTURE).expect("no other logger in this test binary");
+        log::set_max_level(log::LevelFilter::Trace);
+    });
+}
+
+/// Removes and returns the messages the FMU logged for instance name `name`.
+pub fn take_logs(name: &str) -> Vec<Entry> {
+    let mut all = LOGS.lock().unwrap_or_else(|p| p.into_inner());
+    let (mine, rest): (Vec<Entry>, Vec<Entry>) = all.drain(..).partition(|e| e.instance == name);
+    *all = rest;
+    mine
+}
+
+/// The callbacks every instance gets: fmi-sys's C variadic handler, which
+/// formats the message and hands it to the `log` crate (target = instance name).
+pub fn callbacks() -> &'static fmi2CallbackFunctions {
+    init_logging();
+    struct Sync(fmi2CallbackFunctions);
+    unsafe impl std::marker::Sync for Sync {}
+    unsafe impl Send for Sync {}
+    static CB: OnceLock<Sync> = OnceLock::new();
+    &CB.get_or_init(|| {
+        Sync(fmi2CallbackFunctions {
+            logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: std::ptr::null_mut(),
+        })
+    })
+    .0
+}
+
+/// A process-wide unique instance name, so parallel tests find their own messages.
+pub fn unique(prefix: &str) -> String {
+    static COUNT: AtomicUsize = AtomicUsize::new(0);
+    format!("{prefix}#{}", COUNT.fetch_add(1, Ordering::Relaxed))
+}
+
+/// Whether `msg` mentions the variable `var` as a whole word (so "n" is not
+/// found inside "not"). Identifier characters include '(' ')' for der(..).
+pub fn mentions(msg: &str, var: &str) -> bool {
+    let ident = |c: char| c.is_ascii_alphanumeric() || c == '_';
+    let mut from = 0;
+    while let Some(i) = msg[from..].find(var) {
+        let start = from + i;
+        let end = start + var.len();
+        let before = msg[..start].chars().next_back();
+        let after = msg[end..].chars().next();
+        if !before.is_some_and(ident) && !after.is_some_and(ident) {
+            return true;
+        }
+        from = start + 1;
+    }
+    false
+}
+
+pub fn status_name(s: fmi2Status) -> &'static str {
+    match s {
+        OK => "fmi2OK",
+        WARNING => "fmi2Warning",
+        DISCARD => "fmi2Discard",
+        ERROR => "fmi2Error",
+        FATAL => "fmi2Fatal",
+        _ => "fmi2Pending/unknown",
+    }
+}
+
+#[track_caller]
+pub fn assert_status(got: fmi2Status, want: fmi2Status, what: &str) {
+    assert_eq!(
+        got,
+        want,
+        "{what}: got {}, want {}",
+        status_name(got),
+        status_name(want)
+    );
+}
+
+// ---- one instance ------------------------------------------------------
+
+/// An FMU instance, freed on drop.
+pub struct Inst {
+    pub c: fmi2Component,
+    pub name: String,
+    pub kind: fmi2Type,
+}
+
+pub fn cstr(s: &str) -> CString {
+    CString::new(s).expect("no NUL")
+}
+
+/// fmi2Instantiate with the given raw arguments (NULL-able), the right callbacks.
+pub fn instantiate_raw(
+    name: Option<&str>,
+    kind: fmi2Type,
+    guid: Option<&str>,
+    functions: *const fmi2CallbackFunctions,
+    logging_on: bool,
+) -> fmi2Component {
+    let name = name.map(cstr);
+    let guid = guid.map(cstr);
+    let resources = cstr("file:///nonexistent/resources");
+    unsafe {
+        (api().fmi2Instantiate)(
+            name.as_ref().map_or(std::ptr::null(), |s| s.as_ptr()),
+            kind,
+            guid.as_ref().map_or(std::ptr::null(), |s| s.as_ptr()),
+            resources.as_ptr(),
+            functions,
+            0,
+            logging_on as fmi2Boolean,
+        )
+    }
+}
+
+impl Inst {
+    pub fn new(kind: fmi2Type, prefix: &str) -> Inst {
+        Self::with_logging(kind, prefix, false)
+    }
+
+    pub fn with_logging(kind: fmi2Type, prefix: &str, logging_on: bool) -> Inst {
+        let name = unique(prefix);
+        let c = instantiate_raw(Some(&name), kind, Some(GUID), callbacks(), logging_on);
+        assert!(
+            !c.is_null(),
+            "fmi2Instantiate({name}) returned NULL: {:?}",
+            take_logs(&name)
+        );
+        Inst { c, name, kind }
+    }
+
+    pub fn logs(&self) -> Vec<Entry> {
+        take_logs(&self.name)
+    }
+
+    pub fn clear_logs(&self) {
+        take_logs(&self.name);
+    }
+
+    /// Asserts `status` is fmi2Error and that an error message of this
+    /// instance names `function` and every variable in `vars`.
+    #[track_caller]
+    pub fn expect_error(&self, status: fmi2Status, function: &str, vars: &[&str]) {
+        let logs = self.logs();
+        assert_eq!(
+            status,
+            ERROR,
+            "{function} ({vars:?}) on {}: got {}, want fmi2Error; log: {logs:#?}",
+            self.name,
+            status_name(status)
+        );
+        let found = logs.iter().any(|e| {
+            e.level == log::Level::Error
+                && e.message.contains(function)
+                && vars.iter().all(|v| mentions(&e.message, v))
+        });
+        assert!(
+            found,
+            "no error message of {} naming {function} and {vars:?}; log: {logs:#?}",
+            self.name
+        );
+    }
+
+    /// Asserts fmi2OK, showing the log if not.
+    #[track_caller]
+    pub fn ok(&self, status: fmi2Status, what: &str) {
+        if status != OK {
+            panic!(
+                "{what} on {}: got {}, want fmi2OK; log: {:#?}",
+                self.name,
+                status_name(status),
+                self.logs()
+            );
+        }
+    }
+
+    // -- raw wrappers returning the status --
+
+    pub fn setup_experiment(&self, tol: Option<f64>, t0: f64, stop: Option<f64>) -> fmi2Status {
+        unsafe {
+            (api().fmi2SetupExperiment)(
+                self.c,
+                tol.is_some() as fmi2Boolean,
+                tol.unwrap_or(0.0),
+                t0,
+                stop.is_some() as fmi2Boolean,
+                stop.unwrap_or(0.0),
+            )
+        }
+    }
+    pub fn enter_init(&self) -> fmi2Status {
+        unsafe { (api().fmi2EnterInitializationMode)(self.c) }
+    }
+    pub fn exit_init(&self) -> fmi2Status {
+        unsafe { (api().fmi2ExitInitializationMode)(self.c) }
+    }
+    pub fn terminate(&self) -> fmi2Status {
+        unsafe { (api().fmi2Terminate)(self.c) }
+    }
+    pub fn reset(&self) -> fmi2Status {
+        unsafe { (api().fmi2Reset)(self.c) }
+    }
+    pub fn set_debug_logging(&self, on: bool, categories: &[&str]) -> fmi2Status {
+        let owned: Vec<CString> = categories.iter().map(|s| cstr(s)).collect();
+        let ptrs: Vec<fmi2String> = owned.iter().map(|s| s.as_ptr()).collect();
+        unsafe {
+            (api().fmi2SetDebugLogging)(
+                self.c,
+                on as fmi2Boolean,
+                ptrs.len(),
+                if ptrs.is_empty() {
+                    std::ptr::null()
+                } else {
+                    ptrs.as_ptr()
+                },
+            )
+        }
+    }
+
+    pub fn get_reals(&self, vrs: &[u32]) -> (fmi2Status, Vec<f64>) {
+        let mut v = vec![f64::from_bits(0x7ff8_dead_beef_0001); vrs.len()];
+        let s = unsafe { (api().fmi2GetReal)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        (s, v)
+    }
+    /// Reads one Real, asserting fmi2OK.
+    #[track_caller]
+    pub fn real(&self, vr: u32) -> f64 {
+        let (s, v) = self.get_reals(&[vr]);
+        self.ok(s, &format!("fmi2GetReal({})", name(vr)));
+        v[0]
+    }
+    #[track_caller]
+    pub fn reals(&self, vrs: &[u32]) -> Vec<f64> {
+        let (s, v) = self.get_reals(vrs);
+        self.ok(s, "fmi2GetReal");
+        v
+    }
+    pub fn set_reals(&self, vrs: &[u32], values: &[f64]) -> fmi2Status {
+        assert_eq!(vrs.len(), values.len());
+        unsafe { (api().fmi2SetReal)(self.c, vrs.as_ptr(), vrs.len(), values.as_ptr()) }
+    }
+    pub fn set_real(&self, vr: u32, value: f64) -> fmi2Status {
+        self.set_reals(&[vr], &[value])
+    }
+    pub fn get_integers(&self, vrs: &[u32]) -> (fmi2Status, Vec<i32>) {
+        let mut v = vec![-7777; vrs.len()];
+        let s = unsafe { (api().fmi2GetInteger)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        (s, v)
+    }
+    pub fn set_integer(&self, vr: u32, value: i32) -> fmi2Status {
+        unsafe { (api().fmi2SetInteger)(self.c, &vr, 1, &value) }
+    }
+    pub fn get_booleans(&self, vrs: &[u32]) -> (fmi2Status, Vec<i32>) {
+        let mut v = vec![-7777; vrs.len()];
+        let s = unsafe { (api().fmi2GetBoolean)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
+        (s, v)
+    }
+    pub fn set_boolean(&self, vr: u32, value: bool) -> fmi2Status {
+        let v = value as fmi2Boolean;
+        unsafe { (api().fmi2SetBoolean)(self.c, &vr, 1, &v) }
+    }
+
+    pub fn do_step(&self, t: f64, h: f64) -> fmi2Status {
+        unsafe { (api().fmi2DoStep)(self.c, t, h, 1) }
+    }
+
+    // ME
+    pub fn set_time(&self, t: f64) -> fmi2Status {
+        unsafe { (api().fmi2SetTime)(self.c, t) }
+    }
+    pub fn set_states(&self, x: &[f64]) -> fmi2Status {
+        unsafe { (api().fmi2SetContinuousStates)(self.c, x.as_ptr(), x.len()) }
+    }
+    pub fn get_states(&self) -> (fmi2Status, [f64; 3]) {
+        let mut x = [f64::NAN; 3];
+        let s = unsafe { (api().fmi2GetContinuousStates)(self.c, x.as_mut_ptr(), 3) };
+        (s, x)
+    }
+    pub fn get_derivatives(&self) -> (fmi2Status, [f64; 3]) {
+        let mut x = [f64::NAN; 3];
+        let s = unsafe { (api().fmi2GetDerivatives)(self.c, x.as_mut_ptr(), 3) };
+        (s, x)
+    }
+    pub fn enter_event_mode(&self) -> fmi2Status {
+        unsafe { (api().fmi2EnterEventMode)(self.c) }
+    }
+    pub fn enter_ct_mode(&self) -> fmi2Status {
+        unsafe { (api().fmi2EnterContinuousTimeMode)(self.c) }
+    }
+    pub fn new_discrete_states(&self) -> (fmi2Status, fmi2EventInfo) {
+        let mut info = fmi2EventInfo {
+            newDiscreteStatesNeeded: 7,
+            terminateSimulation: 7,
+            nominalsOfContinuousStatesChanged: 7,
+            valuesOfContinuousStatesChanged: 7,
+            nextEventTimeDefined: 7,
+            nextEventTime: f64::NAN,
+        };
+        let s = unsafe { (api().fmi2NewDiscreteStates)(self.c, &mut info) };
+        (s, info)
+    }
+    pub fn completed_integrator_step(&self) -> (fmi2Status, bool, bool) {
+        let (mut enter, mut term) = (7, 7);
+        let s = unsafe { (api().fmi2CompletedIntegratorStep)(self.c, 1, &mut enter, &mut term) };
+        (s, enter != 0, term != 0)
+    }
+
+    // FMU state
+    pub fn get_state(&self, s: &mut fmi2FMUstate) -> fmi2Status {
+        unsafe { (api().fmi2GetFMUstate)(self.c, s) }
+    }
+    pub fn set_state(&self, s: fmi2FMUstate) -> fmi2Status {
+        unsafe { (api().fmi2SetFMUstate)(self.c, s) }
+    }
+    pub fn free_state(&self, s: &mut fmi2FMUstate) -> fmi2Status {
+        unsafe { (api().fmi2FreeFMUstate)(self.c, s) }
+    }
+    /// Serialises `s`, asserting fmi2OK.
+    #[track_caller]
+    pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
+        let mut size = 0usize;
+        let st = unsafe { (api().fmi2SerializedFMUstateSize)(self.c, s, &mut size) };
+        self.ok(st, "fmi2SerializedFMUstateSize");
+        assert!(size > 0);
+        let mut buf = vec![0u8; size];
+        let st = unsafe {
+            (api().fmi2SerializeFMUstate)(self.c, s, buf.as_mut_ptr() as *mut fmi2Byte, size)
+        };
+        self.ok(st, "fmi2SerializeFMUstate");
+        buf
+    }
+    pub fn deserialize(&self, bytes: &[u8], s: &mut fmi2FMUstate) -> fmi2Status {
+        unsafe {
+            (api().fmi2DeSerializeFMUstate)(
+                self.c,
+                bytes.as_ptr() as *const fmi2Byte,
+                bytes.len(),
+                s,
+            )
+        }
+    }
+
+    // -- composite steps --
+
+    /// SetupExperiment(tol, 0), Enter- and ExitInitializationMode, asserting fmi2OK;
+    /// for ME also the event-mode handshake into Continuous-Time Mode when `to_ct`.
+    #[track_caller]
+    pub fn initialize(&self, tol: Option<f64>) {
+        self.ok(self.setup_experiment(tol, 0.0, None), "fmi2SetupExperiment");
+        self.ok(self.enter_init(), "fmi2EnterInitializationMode");
+        self.ok(self.exit_init(), "fmi2ExitInitializationMode");
+    }
+
+    /// ME: NewDiscreteStates until no more are needed, then Continuous-Time Mode.
+    #[track_caller]
+    pub fn event_iteration_to_ct(&self) {
+        for _ in 0..10 {
+            let (s, info) = self.new_discrete_states();
+            self.ok(s, "fmi2NewDiscreteStates");
+            assert_eq!(info.terminateSimulation, 0, "terminateSimulation");
+            assert!(
+                info.newDiscreteStatesNeeded == 0 || info.newDiscreteStatesNeeded == 1,
+                "newDiscreteStatesNeeded not written"
+            );
+            assert!(info.nextEventTimeDefined == 0 || info.nextEventTimeDefined == 1);
+            if info.newDiscreteStatesNeeded == 0 {
+                self.ok(self.enter_ct_mode(), "fmi2EnterContinuousTimeMode");
+                return;
+            }
+        }
+        panic!("event iteration does not converge");
+    }
+
+    /// CS: DoStep from `t` in `n` steps of `h`, asserting fmi2OK; returns the end time.
+    #[track_caller]
+    pub fn steps(&self, mut t: f64, h: f64, n: usize) -> f64 {
+        for _ in 0..n {
+            let s = self.do_step(t, h);
+            if s != OK {
+                panic!(
+                    "fmi2DoStep({t}, {h}) on {}: {}; log: {:#?}",
+                    self.name,
+                    status_name(s),
+                    self.logs()
+                );
+            }
+            t += h;
+        }
+        t
+    }
+}
+
+impl Drop for Inst {
+    fn drop(&mut self) {
+        unsafe { (api().fmi2FreeInstance)(self.c) };
+        take_logs(&self.name);
+    }
+}
+
+/// The bit patterns of `v`, for bit-for-bit comparisons.
+pub fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+pub fn c_str(p: *const std::ffi::c_char) -> String {
+    assert!(!p.is_null());
+    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+}
+
+pub fn null<T>() -> *mut T {
+    std::ptr::null_mut()
+}
+
+pub fn void_ptr<T>(p: &mut T) -> *mut c_void {
+    p as *mut T as *mut c_void
+}
