@@ -387,14 +387,10 @@ pub fn evaluate(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> C
     } else {
         1.0
     };
-    if !(lam >= 1.0) {
-        let sr = if p.v_lock > 0.0 {
-            (-v_r / p.v_lock).clamp(-1.0, 1.0)
-        } else {
-            sgn(-v_r)
-        };
+    if lam < 1.0 {
+        // Here v_lock > 0: the slip band sat(−v_R / v_lock).
+        let sr = (-v_r / p.v_lock).clamp(-1.0, 1.0);
         let reg = [sr * z0, sr * c_psi * n1, sr * s_psi * n1];
-        let lam = if lam > 0.0 { lam } else { 0.0 };
         for i in 0..3 {
             t[i] = lam * t[i] + (1.0 - lam) * reg[i];
         }
