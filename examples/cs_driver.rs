@@ -3,7 +3,8 @@
 //!
 //! Build:  cargo build --release --example cs_driver
 //! Usage:  target/release/examples/cs_driver --lib DIR/binaries/linux64/USMContact.so \
-//!             [--guid GUID | --md modelDescription.xml] [--repeats N] [--cases ideal,nonideal,averaged] [--stop 1.0] [--step 1e-3]
+//!             [--guid GUID | --md modelDescription.xml] [--repeats N]
+//!             [--cases ideal,nonideal,averaged] [--stop 1.0] [--step 1e-3] [--tol RTOL]
 //!
 //! Output: one CSV line per case on stdout,
 //! `case,stop_time,step,repeats,median_s,min_s,max_s,rtf_median,omega_R_end,M_R_end`
@@ -144,7 +145,7 @@ fn ok(status: fmi2Status, what: &str) {
 
 /// One run: instantiate, set up, initialise, then the timed DoStep loop.
 /// Returns (wall seconds of the loop, ω_R and M_R at the end).
-fn run(api: &Api, guid: &CString, case: Case, stop: f64, step: f64) -> (f64, f64, f64) {
+fn run(api: &Api, guid: &CString, case: Case, stop: f64, step: f64, tol: Option<f64>) -> (f64, f64, f64) {
     let name = CString::new("bench").unwrap();
     let callbacks = fmi2CallbackFunctions {
         logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
@@ -177,9 +178,14 @@ fn run(api: &Api, guid: &CString, case: Case, stop: f64, step: f64) -> (f64, f64
             (api.set_real)(c, vrs.as_ptr(), vrs.len(), vals.as_ptr()),
             "fmi2SetReal(inputs)",
         );
-        // No tolerance given: the FMU's default (1e-6), as fmpy does for CS.
+        // --tol: the tolerance an importer gives (pack/bench passes the
+        // DefaultExperiment's, as fmpy does); none: the FMU's own default.
+        let (tol_defined, tol_value) = match tol {
+            Some(t) => (1, t),
+            None => (0, 0.0),
+        };
         ok(
-            (api.setup_experiment)(c, 0, 0.0, 0.0, 1, stop),
+            (api.setup_experiment)(c, tol_defined, tol_value, 0.0, 1, stop),
             "fmi2SetupExperiment",
         );
         ok((api.enter_init)(c), "fmi2EnterInitializationMode");
@@ -236,6 +242,7 @@ fn main() {
     let mut cases = String::from("ideal,nonideal,averaged");
     let mut stop = 1.0f64;
     let mut step = 1e-3f64;
+    let mut tol: Option<f64> = None;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut val = || args.next().unwrap_or_else(|| panic!("{a} needs a value"));
@@ -247,8 +254,9 @@ fn main() {
             "--cases" => cases = val(),
             "--stop" => stop = val().parse().expect("--stop SECONDS"),
             "--step" => step = val().parse().expect("--step SECONDS"),
+            "--tol" => tol = Some(val().parse().expect("--tol RTOL")),
             "-h" | "--help" => {
-                eprintln!("usage: cs_driver [--lib PATH] [--guid GUID | --md modelDescription.xml] [--repeats N] [--cases ideal,nonideal,averaged] [--stop S] [--step S]");
+                eprintln!("usage: cs_driver [--lib PATH] [--guid GUID | --md modelDescription.xml] [--repeats N] [--cases ideal,nonideal,averaged] [--stop S] [--step S] [--tol RTOL]");
                 return;
             }
             other => panic!("unknown argument {other}"),
@@ -268,7 +276,7 @@ fn main() {
         let mut walls = Vec::with_capacity(repeats);
         let mut last = (0.0, 0.0);
         for _ in 0..repeats.max(1) {
-            let (w, om, m) = run(&api, &guid, case, stop, step);
+            let (w, om, m) = run(&api, &guid, case, stop, step, tol);
             walls.push(w);
             last = (om, m);
         }
