@@ -471,6 +471,90 @@ impl Instance {
         if s.guid != GUID || s.version != SNAPSHOT_VERSION {
             return err(format!("serialised FMU state of version {} for GUID {} does not fit this FMU (version {SNAPSHOT_VERSION}, GUID {GUID})", s.version, s.guid));
         }
+        // Well-formed JSON can still carry values no setter would accept.
+        let e = Evaluated::default();
+        for v in Var::ALL {
+            if matches!(v.info().causality, Causality::Parameter | Causality::Input) {
+                Model::check(v, s.model.get(v, &e))
+                    .map_err(|m| Failure::Error(format!("serialised FMU state: {m}")))?;
+            }
+        }
+        if let Some(x) = s
+            .model
+            .x
+            .iter()
+            .chain(&s.model.start_x)
+            .chain([&s.model.time])
+            .find(|x| !x.is_finite())
+        {
+            return err(format!("serialised FMU state: a state or the time is {x}"));
+        }
+        s.model.check_consistency().map_err(Failure::Error)?;
         Ok(s)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn instance() -> Instance {
+        Instance::new(Interface::CoSimulation, Logger::disabled())
+    }
+
+    #[test]
+    fn serialised_state_round_trips() {
+        let i = instance();
+        let bytes = Instance::serialize(&i.snapshot()).unwrap_or_default();
+        assert_eq!(Instance::deserialize(&bytes), Ok(i.snapshot()));
+    }
+
+    #[test]
+    fn deserialising_refuses_garbage_and_impossible_values() {
+        let i = instance();
+        let json = String::from_utf8(Instance::serialize(&i.snapshot()).unwrap_or_default())
+            .unwrap_or_default();
+        assert!(json.contains("\"m_r\":0.1"), "{json}");
+        for bad in [
+            json.replace("\"m_r\":0.1", "\"m_r\":-0.1"),
+            json.replace("\"version\":1", "\"version\":2"),
+            json[..json.len() / 2].to_string(),
+            "\u{0}\u{ff}garbage".into(),
+            String::new(),
+        ] {
+            assert!(
+                matches!(
+                    Instance::deserialize(bad.as_bytes()),
+                    Err(Failure::Error(_))
+                ),
+                "accepted {bad:.80}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_refused_set_changes_nothing() {
+        let mut i = instance();
+        let before = i.snapshot();
+        // F_N valid, n impossible: neither may be applied.
+        let r = i.set(
+            &[Var::F_N.vr(), Var::n.vr()],
+            &[Value::Real(300.0), Value::Real(0.5)],
+        );
+        assert!(matches!(r, Err(Failure::Error(m)) if m.contains("n = 0.5")));
+        assert_eq!(i.snapshot(), before);
+    }
+
+    #[test]
+    fn fixed_parameters_are_frozen_after_initialisation() {
+        let mut i = instance();
+        assert_eq!(i.set(&[Var::mu.vr()], &[Value::Real(0.2)]), Ok(()));
+        i.enter_initialization_mode().unwrap_or_default();
+        i.exit_initialization_mode().unwrap_or_default();
+        assert_eq!(i.mode(), Mode::StepComplete);
+        assert!(
+            matches!(i.set(&[Var::mu.vr()], &[Value::Real(0.3)]), Err(Failure::Error(m)) if m.contains("mu is a fixed parameter"))
+        );
+        assert_eq!(i.set(&[Var::M_L.vr()], &[Value::Real(0.3)]), Ok(()));
     }
 }
