@@ -177,31 +177,53 @@ fn model_exchange_nominals_and_initial_states() {
     assert_eq!(c.real(W_R).to_bits(), x[0].to_bits());
 }
 
+/// CS run with the Real variables `set` before initialisation.
+fn cs_run_with(prefix: &str, set: &[(u32, f64)], t_end: f64, h: f64) -> Vec<f64> {
+    let i = Inst::new(CS, prefix);
+    for &(vr, x) in set {
+        i.ok(i.set_real(vr, x), name(vr));
+    }
+    i.initialize(Some(TOL));
+    let t = i.steps(0.0, h, (t_end / h).round() as usize);
+    assert!((t - t_end).abs() < 1e-12, "t = {t}");
+    i.reals(&RECORDED)
+}
+
+#[track_caller]
+fn assert_same_end_state(fine: &[f64], other: &[f64], label: &str, factor: f64) {
+    // (index in RECORDED, name, nominal)
+    for (k, what, nominal) in [(1, "w_R", 1e-6), (2, "w_R_dot", 1e-3), (3, "omega_R", 1.0)] {
+        let scale = nominal + fine[k].abs();
+        let err = (fine[k] - other[k]).abs() / scale;
+        assert!(
+            err < factor * TOL,
+            "{label}: {what} with 1 us steps {} vs {} (relative {err:e} >= {:e})",
+            fine[k],
+            other[k],
+            factor * TOL
+        );
+    }
+}
+
 #[test]
 fn co_simulation_result_is_independent_of_the_communication_step() {
-    // 1 ms of simulated time: 1000 steps of 1 us against 1 step of 1 ms
-    // (and 4 of 250 us): the same end state within the tolerance times a
+    // Ideal wave, 5 ms from rest: 5000 steps of 1 us against 5 steps of 1 ms
+    // (and 20 of 250 us): the same end state within the tolerance times a
     // small factor. Inputs are constant, so only the solver's error differs.
-    let t_end = 1e-3;
-    let (_a, fine) = cs_run("cs-fine", -FRAC_PI_2, 400.0, t_end, 1e-6);
-    let (_b, coarse) = cs_run("cs-coarse", -FRAC_PI_2, 400.0, t_end, 1e-3);
-    let (_c, mid) = cs_run("cs-mid", -FRAC_PI_2, 400.0, t_end, 2.5e-4);
-    assert!((fine[0] - t_end).abs() < 1e-12 && coarse[0] == t_end);
-    let factor = 100.0;
-    // (index in RECORDED, nominal)
-    for (k, what, nominal) in [(1, "w_R", 1e-6), (2, "w_R_dot", 1e-3), (3, "omega_R", 1.0)] {
-        for (other, label) in [(&coarse, "1 ms"), (&mid, "250 us")] {
-            let scale = nominal + fine[k].abs();
-            let err = (fine[k] - other[k]).abs() / scale;
-            assert!(
-                err < factor * TOL,
-                "{what} at 1 ms: 1 us steps {} vs {label} steps {} (relative {err:e} >= {:e})",
-                fine[k],
-                other[k],
-                factor * TOL
-            );
-        }
-    }
+    let set = [(PHI_M, -FRAC_PI_2)];
+    let fine = cs_run_with("cs-fine", &set, T_END, 1e-6);
+    let coarse = cs_run_with("cs-coarse", &set, T_END, 1e-3);
+    let mid = cs_run_with("cs-mid", &set, T_END, 2.5e-4);
+    assert_same_end_state(&fine, &coarse, "ideal wave, 1 ms steps", 10.0);
+    assert_same_end_state(&fine, &mid, "ideal wave, 250 us steps", 10.0);
+    assert!(fine[3] > 0.5, "the rotor started: omega_R = {}", fine[3]);
+
+    // Non-ideal wave (carrier ripple resolved by the solver), 1 ms:
+    // 1000 steps of 1 us against 1 step of 1 ms.
+    let set = [(PHI_M, -1.2), (W2_HAT, 0.8e-6)];
+    let fine = cs_run_with("cs-fine-ripple", &set, 1e-3, 1e-6);
+    let coarse = cs_run_with("cs-coarse-ripple", &set, 1e-3, 1e-3);
+    assert_same_end_state(&fine, &coarse, "non-ideal wave, 1 ms step", 10.0);
     assert!(fine[3] > 0.0, "the rotor started: omega_R = {}", fine[3]);
 }
 

@@ -323,3 +323,74 @@ fn freed_twice_foreign_and_dangling_states_are_errors() {
     }
     drop(k);
 }
+
+/// Well-formed serialised states whose values no fmi2SetReal would accept
+/// (or whose solver numbers are not finite) are garbage too: refused by
+/// fmi2DeSerializeFMUstate or fmi2SetFMUstate, never run.
+#[test]
+fn tampered_well_formed_states_are_refused() {
+    let src = cs_at("tamper-src", -FRAC_PI_2, 400.0, TOL);
+    src.steps(0.0, H, 1);
+    let mut s: fmi2FMUstate = null_mut();
+    src.ok(src.get_state(&mut s), "fmi2GetFMUstate");
+    let good = String::from_utf8(src.serialize(s)).expect("JSON text");
+    let nan_bits = f64::NAN.to_bits().to_string();
+    let cases: Vec<(&str, &str, String)> = vec![
+        ("n < 1", "\"n\":11.0", "\"n\":-1.0".into()),
+        ("c_N/k = 0", "\"cn_k\":8950000.0", "\"cn_k\":0.0".into()),
+        ("R_w < 0", "\"r_w\":0.044", "\"r_w\":-0.044".into()),
+        ("mu < 0", "\"mu\":0.12", "\"mu\":-0.12".into()),
+        ("J = 0", "\"j\":0.0001", "\"j\":0.0".into()),
+        ("m_R < 0", "\"m_r\":0.1", "\"m_r\":-0.1".into()),
+        ("f_s = 0", "\"f_s\":45000.0", "\"f_s\":0.0".into()),
+        ("F_N < 0", "\"f_n\":400.0", "\"f_n\":-400.0".into()),
+        (
+            "period-averaged with modal inputs",
+            "\"excitation\":\"Sinusoidal\",\"contact_mode\":\"Instantaneous\"",
+            "\"excitation\":\"ModalInputs\",\"contact_mode\":\"PeriodAveraged\"".into(),
+        ),
+        (
+            "solver rtol NaN",
+            "\"rtol\":4517329193108106637",
+            format!("\"rtol\":{nan_bits}"),
+        ),
+    ];
+    let mut accepted = Vec::new();
+    for (what, from, to) in &cases {
+        assert!(
+            good.contains(from),
+            "serialised format changed ({from} not found): update this test"
+        );
+        let bytes = good.replacen(from, to, 1).into_bytes();
+        let i = Inst::new(CS, "tamper");
+        let mut st: fmi2FMUstate = null_mut();
+        let d = i.deserialize(&bytes, &mut st);
+        let status = if d == OK { i.set_state(st) } else { d };
+        let logs = i.logs();
+        if status == OK {
+            // Accepted: at least it must not panic when run.
+            let step = i.do_step(i.real(TIME), H);
+            let logs = i.logs();
+            assert!(
+                !logs.iter().any(|e| e.message.contains("panic")),
+                "{what}: {logs:#?}"
+            );
+            accepted.push(format!(
+                "{what} (then fmi2DoStep gave {})",
+                status_name(step)
+            ));
+        } else {
+            assert_eq!(status, ERROR, "{what}");
+            assert!(
+                logs.iter().any(|e| e.level == log::Level::Error
+                    && (e.message.contains("fmi2DeSerializeFMUstate")
+                        || e.message.contains("fmi2SetFMUstate"))),
+                "{what}: the refusal is logged: {logs:#?}"
+            );
+        }
+    }
+    assert!(
+        accepted.is_empty(),
+        "tampered states accepted: {accepted:#?}"
+    );
+}

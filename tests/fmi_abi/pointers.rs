@@ -3,6 +3,9 @@ use crate::harness::*;
 use fmi_sys::fmi2::*;
 use std::ptr::{null, null_mut};
 
+/// (function, what is NULL, the call).
+type Case<'a> = (&'a str, &'a str, Box<dyn Fn() -> fmi2Status + 'a>);
+
 /// Calls every function that takes a component with `c` and otherwise valid
 /// arguments; returns (function, status).
 fn call_all(c: fmi2Component) -> Vec<(&'static str, fmi2Status)> {
@@ -226,7 +229,6 @@ fn null_arrays_with_nvr_are_errors() {
     let r = [0.0];
     let i = [0i32];
     let s: [fmi2String; 1] = [null()];
-    type Case<'a> = (&'a str, &'a str, Box<dyn Fn() -> fmi2Status + 'a>);
     let cases: Vec<Case> = vec![
         (
             "fmi2GetReal",
@@ -395,7 +397,7 @@ fn null_arrays_of_model_exchange_and_co_simulation_functions() {
         inst.event_iteration_to_ct();
     };
     let c = inst.c;
-    let cases: Vec<(&str, &str, Box<dyn Fn() -> fmi2Status>)> = vec![
+    let cases: Vec<Case> = vec![
         (
             "fmi2SetContinuousStates",
             "x",

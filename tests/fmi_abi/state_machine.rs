@@ -4,6 +4,9 @@ use crate::harness::*;
 use fmi_sys::fmi2::*;
 use std::ptr::null_mut;
 
+/// A call on an instance, returning its status.
+type InstCall = Box<dyn Fn(&Inst) -> fmi2Status>;
+
 /// Asserts an error naming `function` (and the mode, if given), then resets
 /// the instance so the next case starts from Instantiated.
 #[track_caller]
@@ -328,12 +331,7 @@ fn model_exchange_calls_in_the_wrong_state() {
     refused(&i, i.set_time(f64::NAN), "fmi2SetTime", &["time"]);
     i.initialize(None);
     i.event_iteration_to_ct();
-    refused(
-        &i,
-        i.set_states(&[0.0, f64::INFINITY, 0.0]),
-        "fmi2SetContinuousStates",
-        &[],
-    );
+    refused(&i, i.set_time(f64::INFINITY), "fmi2SetTime", &["time"]);
     // Inputs may be set in Event and Continuous-Time Mode.
     i.initialize(None);
     i.ok(i.set_real(M_L, 0.1), "fmi2SetReal(M_L) in Event Mode");
@@ -352,7 +350,7 @@ fn model_exchange_functions_on_a_co_simulation_instance() {
     let i = Inst::new(CS, "me-on-cs");
     let x = [0.0; 3];
     let a = api();
-    let calls: Vec<(&str, Box<dyn Fn(&Inst) -> fmi2Status>)> = vec![
+    let calls: Vec<(&str, InstCall)> = vec![
         (
             "fmi2EnterEventMode",
             Box::new(|i: &Inst| i.enter_event_mode()),
@@ -407,7 +405,7 @@ fn model_exchange_functions_on_a_co_simulation_instance() {
 fn co_simulation_functions_on_a_model_exchange_instance() {
     let i = Inst::new(ME, "cs-on-me");
     let a = api();
-    let calls: Vec<(&str, Box<dyn Fn(&Inst) -> fmi2Status>)> = vec![
+    let calls: Vec<(&str, InstCall)> = vec![
         ("fmi2DoStep", Box::new(|i: &Inst| i.do_step(0.0, 1e-6))),
         (
             "fmi2GetRealStatus",

@@ -241,3 +241,28 @@ fn extreme_finite_values_give_statuses_not_panics() {
         "every fmi2Error is logged: {errors_logged} < {n_errors}"
     );
 }
+
+#[test]
+fn non_finite_continuous_states_are_refused_naming_the_state() {
+    let i = Inst::new(ME, "nonfinite-states");
+    // A non-finite state: the message names the state variable.
+    for (k, var) in ["w_R", "w_R_dot", "omega_R"].iter().enumerate() {
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            i.initialize(None);
+            i.event_iteration_to_ct();
+            let (s, x0) = i.get_states();
+            i.ok(s, "fmi2GetContinuousStates");
+            let mut x = x0;
+            x[k] = bad;
+            i.expect_error(i.set_states(&x), "fmi2SetContinuousStates", &[var]);
+            let (s, now) = i.get_states();
+            i.ok(s, "fmi2GetContinuousStates in Error mode");
+            assert_eq!(
+                bits(&now),
+                bits(&x0),
+                "a refused state vector changes nothing"
+            );
+            i.ok(i.reset(), "fmi2Reset");
+        }
+    }
+}
