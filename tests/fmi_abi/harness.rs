@@ -184,6 +184,10 @@ struct Loaded {
     api: Api,
 }
 
+/// The cdylib this test binary was built with: target/<profile>/ (where
+/// cargo uplifts it) or target/<profile>/deps/ (where rustc writes it), the
+/// newer of the two: the uplifted copy can be stale when only a test target
+/// was rebuilt.
 pub fn library_path() -> PathBuf {
     let exe = std::env::current_exe().expect("current_exe");
     let file = format!(
@@ -194,12 +198,12 @@ pub fn library_path() -> PathBuf {
     // target/<profile>/deps/fmi_abi-xxxx -> target/<profile>/
     let deps = exe.parent().expect("exe has a folder");
     let profile = deps.parent().expect("deps has a parent");
-    let p = profile.join(&file);
-    if p.exists() {
-        p
-    } else {
-        deps.join(&file)
-    }
+    let mtime = |p: &PathBuf| std::fs::metadata(p).and_then(|m| m.modified()).ok();
+    [profile.join(&file), deps.join(&file)]
+        .into_iter()
+        .filter(|p| p.exists())
+        .max_by_key(mtime)
+        .unwrap_or_else(|| panic!("{file} not found next to {}", exe.display()))
 }
 
 /// The FMU's functions (the library is loaded once and never unloaded).
