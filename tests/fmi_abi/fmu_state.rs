@@ -354,6 +354,16 @@ fn tampered_well_formed_states_are_refused() {
             "\"rtol\":4517329193108106637",
             format!("\"rtol\":{nan_bits}"),
         ),
+        (
+            "solver h_max NaN",
+            "\"h_max\":9218868437227405312",
+            format!("\"h_max\":{nan_bits}"),
+        ),
+        (
+            "tolerance < 0",
+            "\"tolerance\":1e-6",
+            "\"tolerance\":-1.0".into(),
+        ),
     ];
     let mut accepted = Vec::new();
     for (what, from, to) in &cases {
