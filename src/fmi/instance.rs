@@ -5,7 +5,7 @@ use serde::{Deserialize, Serialize};
 
 use super::logger::{Category, Logger};
 use super::model::{Evaluated, Model, Value};
-use super::vars::{Causality, Initial, Var, Variability, GUID, N_STATES};
+use super::vars::{Causality, Initial, Var, Variability, DERIVATIVES, GUID, N_STATES, STATES};
 use crate::solver::Integrator;
 
 /// Which interface the importer instantiated.
@@ -352,7 +352,10 @@ impl Instance {
             ));
         }
         if let Some((i, xi)) = x.iter().enumerate().find(|(_, xi)| !xi.is_finite()) {
-            return err(format!("state {i} = {xi} is not finite"));
+            return err(format!(
+                "state {} = {xi} is not finite",
+                STATES[i].info().name
+            ));
         }
         self.s.model.x.copy_from_slice(x);
         self.invalidate();
@@ -381,7 +384,8 @@ impl Instance {
         let e = self.evaluated()?;
         if let Some((i, d)) = e.dx.iter().enumerate().find(|(_, d)| !d.is_finite()) {
             return err(format!(
-                "derivative {i} = {d} at t = {}: states or inputs out of the model's range",
+                "{} = {d} at t = {}: states or inputs out of the model's range",
+                DERIVATIVES[i].info().name,
                 self.s.model.time
             ));
         }
@@ -488,6 +492,12 @@ impl Instance {
             .find(|x| !x.is_finite())
         {
             return err(format!("serialised FMU state: a state or the time is {x}"));
+        }
+        if let Some(tol) = s
+            .tolerance
+            .filter(|t| !(t.is_finite() && *t > 0.0 && *t < 1.0))
+        {
+            return err(format!("serialised FMU state: tolerance = {tol}"));
         }
         s.model.check_consistency().map_err(Failure::Error)?;
         Ok(s)

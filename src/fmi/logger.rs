@@ -87,7 +87,15 @@ impl Logger {
         categories: &[&str],
     ) -> Result<(), String> {
         if categories.is_empty() {
+            // Errors stay on unless switched off by name: an importer that
+            // silences debug output still wants to know why a call failed.
+            let keep = [
+                self.enabled[Category::StatusError as usize],
+                self.enabled[Category::StatusFatal as usize],
+            ];
             self.enabled = [logging_on; 6];
+            self.enabled[Category::StatusError as usize] |= keep[0];
+            self.enabled[Category::StatusFatal as usize] |= keep[1];
             return Ok(());
         }
         for name in categories {

@@ -109,7 +109,7 @@ pub struct Stats {
 /// that stores every `f64` as its bit pattern, so a restore continues bit
 /// for bit whatever the float formatting of the serde format.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize, PartialEq)]
-#[serde(from = "repr::Repr", into = "repr::Repr")]
+#[serde(try_from = "repr::Repr", into = "repr::Repr")]
 pub struct Integrator {
     rtol: f64,
     nominal: [f64; N],
@@ -521,9 +521,35 @@ mod repr {
         }
     }
 
-    impl From<Repr> for Integrator {
-        fn from(r: Repr) -> Self {
-            Integrator {
+    impl TryFrom<Repr> for Integrator {
+        type Error = String;
+
+        /// Refuses what `new` and `advance` could never have produced, so a
+        /// tampered serialised state cannot reach the stepper.
+        fn try_from(r: Repr) -> Result<Self, String> {
+            let positive = |x: f64| x.is_finite() && x > 0.0;
+            let (rtol, h, h_max) = (f(r.rtol), f(r.h), f(r.h_max));
+            if !(rtol.is_finite() && (1e-13..=0.1).contains(&rtol)) {
+                return Err(format!("solver rtol = {rtol}"));
+            }
+            if !fa(&r.nominal).into_iter().chain(fa(&r.atol)).all(positive) {
+                return Err("solver nominal or atol not finite and positive".into());
+            }
+            if !(h.is_finite() && h >= 0.0) || !(h_max > 0.0) {
+                return Err(format!("solver step h = {h}, h_max = {h_max}"));
+            }
+            if let Some(j) = &r.jac {
+                if !j
+                    .dfdx
+                    .iter()
+                    .flatten()
+                    .chain(&j.dfdt)
+                    .all(|&v| f(v).is_finite())
+                {
+                    return Err("solver Jacobian not finite".into());
+                }
+            }
+            Ok(Integrator {
                 rtol: f(r.rtol),
                 nominal: fa(&r.nominal),
                 atol: fa(&r.atol),
@@ -541,7 +567,7 @@ mod repr {
                     rhs_evals: r.rhs_evals,
                     jacobians: r.jacobians,
                 },
-            }
+            })
         }
     }
 }
