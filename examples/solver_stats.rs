@@ -48,7 +48,6 @@ fn main() {
             nom[1] = v.parse().expect("USM_NOM_WDOT");
             let rtol = inst.s.solver.rtol();
             inst.s.solver = usm_contact::solver::Integrator::new(rtol, nom);
-            inst.s.solver.set_max_step(inst.s.model.max_solver_step());
         }
         let n = (stop / step).round() as u64;
         let t0 = Instant::now();

@@ -240,7 +240,6 @@ impl Instance {
         if self.s.solver.rtol() != rtol {
             self.log.warning(&format!("fmi2ExitInitializationMode: tolerance {rtol:e} is outside the solver's range; using {:e}", self.s.solver.rtol()));
         }
-        self.s.solver.set_max_step(self.s.model.max_solver_step());
         self.s.mode = match self.s.interface {
             Interface::ModelExchange => EventMode,
             Interface::CoSimulation => StepComplete,
@@ -419,6 +418,15 @@ impl Instance {
             ));
         }
         let t1 = t0 + h;
+        // Inputs may have changed the regime since the last step: a step
+        // over a rippling right-hand side is at most an eighth of the carrier
+        // period, so it cannot alias over the ripple.
+        let h_max = if self.s.model.ripples() {
+            0.125 / self.s.model.f_s
+        } else {
+            f64::INFINITY
+        };
+        self.s.solver.set_max_step(h_max);
         if h > 0.0 {
             let mut x = self.s.model.x;
             let model = &self.s.model;

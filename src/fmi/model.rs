@@ -175,18 +175,13 @@ impl Model {
         }
     }
 
-    /// The longest step the Co-Simulation solver may take: a quarter of the
-    /// ripple period when the instantaneous contact ripples (a non-ideal
-    /// sinusoidal wave), so a step cannot alias over it; unbounded otherwise.
-    pub fn max_solver_step(&self) -> f64 {
-        let ripples = self.excitation == ExcitationMode::Sinusoidal
+    /// Whether the right-hand side ripples with the carrier: instantaneous
+    /// contact under a non-ideal sinusoidal wave. Otherwise it is constant
+    /// in time while the inputs are held.
+    pub fn ripples(&self) -> bool {
+        self.excitation == ExcitationMode::Sinusoidal
             && self.contact_mode == ContactMode::Instantaneous
-            && !self.sinusoidal().is_ideal();
-        if ripples {
-            0.125 / self.f_s
-        } else {
-            f64::INFINITY
-        }
+            && !self.sinusoidal().is_ideal()
     }
 
     /// Right-hand side d/dt (w_R, ẇ_R, ω_R): the hot path, no diagnostics.
