@@ -687,3 +687,38 @@ fn new_sanitises_arguments() {
         assert!((v / want - 1.0).abs() < 1e-15, "{a:?}");
     }
 }
+
+#[test]
+fn equilibrium_distance_is_the_scaled_newton_step_and_needs_stability() {
+    // x' = A (x − x*) with A stable: the distance is ‖x − x*‖ in tolerance units.
+    let xs = [1e-6, 0.0, 2.0];
+    let stable = move |_t: f64, x: &[f64; N]| {
+        [
+            x[1],
+            -4e8 * (x[0] - xs[0]) - 2e4 * x[1],
+            -3e3 * (x[2] - xs[2]),
+        ]
+    };
+    let mut integ = Integrator::new(1e-4, ROTOR_NOMINAL);
+    let x = [xs[0], 0.0, xs[2] + 1e-3];
+    let d = integ
+        .equilibrium_distance(&mut { stable }, 0.0, &x)
+        .unwrap();
+    let want = integ.distance(&x, &xs);
+    println!("distance {d} vs {want}");
+    assert!((d - want).abs() < 1e-6 * want, "{d} vs {want}");
+    // The same point of an unstable system is no equilibrium to hold.
+    let unstable = move |_t: f64, x: &[f64; N]| {
+        [
+            x[1],
+            -4e8 * (x[0] - xs[0]) - 2e4 * x[1],
+            3e3 * (x[2] - xs[2]),
+        ]
+    };
+    let mut integ = Integrator::new(1e-4, ROTOR_NOMINAL);
+    assert_eq!(integ.equilibrium_distance(&mut { unstable }, 0.0, &x), None);
+    // A neutral direction (singular Jacobian) neither.
+    let neutral = move |_t: f64, x: &[f64; N]| [x[1], -4e8 * (x[0] - xs[0]) - 2e4 * x[1], 0.0];
+    let mut integ = Integrator::new(1e-4, ROTOR_NOMINAL);
+    assert_eq!(integ.equilibrium_distance(&mut { neutral }, 0.0, &x), None);
+}

@@ -4,7 +4,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::logger::{Category, Logger};
-use super::model::{Evaluated, Model, Value};
+use super::model::{Evaluated, Inputs, Model, Value};
 use super::vars::{Causality, Initial, Var, Variability, DERIVATIVES, GUID, N_STATES, STATES};
 use crate::solver::Integrator;
 
@@ -92,9 +92,17 @@ pub struct Snapshot {
     pub tolerance: Option<f64>,
     pub start_time: f64,
     pub stop_time: Option<f64>,
+    /// Set when Co-Simulation found the states at a stable equilibrium under
+    /// these inputs (time-invariant right-hand side only): while the inputs
+    /// stay the same, a doStep leaves the states where they are.
+    pub steady_under: Option<Inputs>,
 }
 
 pub const SNAPSHOT_VERSION: u32 = 1;
+
+/// Distance from an equilibrium (in units of the solver tolerance) below
+/// which Co-Simulation holds the states at it; see `Snapshot::steady_under`.
+pub const STEADY_TOLERANCE: f64 = 1e-3;
 
 pub struct Instance {
     pub log: Logger,
@@ -119,6 +127,7 @@ impl Instance {
                 tolerance: None,
                 start_time: 0.0,
                 stop_time: None,
+                steady_under: None,
             },
             cache: None,
         }
@@ -421,14 +430,18 @@ impl Instance {
         // Inputs may have changed the regime since the last step: a step
         // over a rippling right-hand side is at most an eighth of the carrier
         // period, so it cannot alias over the ripple.
-        let h_max = if self.s.model.ripples() {
+        let ripples = self.s.model.ripples();
+        self.s.solver.set_max_step(if ripples {
             0.125 / self.s.model.f_s
         } else {
             f64::INFINITY
-        };
-        self.s.solver.set_max_step(h_max);
-        if h > 0.0 {
-            let mut x = self.s.model.x;
+        });
+        if self.s.steady_under != Some(self.s.model.inputs) {
+            self.s.steady_under = None;
+        }
+        if h > 0.0 && self.s.steady_under.is_none() {
+            let x0 = self.s.model.x;
+            let mut x = x0;
             let model = &self.s.model;
             let result = self
                 .s
@@ -442,6 +455,21 @@ impl Instance {
                 ));
             }
             self.s.model.x = x;
+            // A state that a whole step left practically unchanged may sit at a
+            // stable equilibrium of a time-invariant right-hand side; if it is
+            // within 1e-3 of the tolerance of one, it stays there while the
+            // inputs do, and later steps need no integration.
+            if !ripples && self.s.solver.distance(&x0, &x) <= STEADY_TOLERANCE {
+                let model = &self.s.model;
+                let d = self
+                    .s
+                    .solver
+                    .equilibrium_distance(&mut |t, x| model.rhs(t, x), t1, &x);
+                if d.is_some_and(|d| d <= STEADY_TOLERANCE) {
+                    self.s.steady_under = Some(self.s.model.inputs);
+                    self.log.log(Category::Events, &format!("steady state at t = {t1} s: omega_R = {} rad/s, held while the inputs are", x[2]));
+                }
+            }
         }
         self.s.model.time = t1;
         self.invalidate();
@@ -574,5 +602,91 @@ mod tests {
             matches!(i.set(&[Var::mu.vr()], &[Value::Real(0.3)]), Err(Failure::Error(m)) if m.contains("mu is a fixed parameter"))
         );
         assert_eq!(i.set(&[Var::M_L.vr()], &[Value::Real(0.3)]), Ok(()));
+    }
+}
+
+#[cfg(test)]
+mod steady_hold_tests {
+    use super::*;
+    use crate::physics::steady::{steady_state, Operating};
+
+    /// Co-Simulation in period-averaged mode at φm = −60°, M_L = 0.5 N·m,
+    /// 1 ms steps for `ms` ms.
+    fn run(ms: u32) -> Instance {
+        let mut i = Instance::new(Interface::CoSimulation, Logger::disabled());
+        let set = [
+            (Var::contact_mode, Value::Integer(2)),
+            (Var::phi_m, Value::Real(-60f64.to_radians())),
+            (Var::M_L, Value::Real(0.5)),
+        ];
+        for (v, x) in set {
+            assert_eq!(i.set(&[v.vr()], &[x]), Ok(()));
+        }
+        assert_eq!(i.enter_initialization_mode(), Ok(()));
+        assert_eq!(i.exit_initialization_mode(), Ok(()));
+        for k in 0..ms {
+            assert_eq!(i.do_step(f64::from(k) * 1e-3, 1e-3), Ok(()));
+        }
+        i
+    }
+
+    #[test]
+    fn a_steady_state_is_held_where_the_core_puts_it() {
+        let mut i = run(40);
+        assert!(i.s.steady_under.is_some(), "no steady state found in 40 ms");
+        let exc = i.s.model.sinusoidal();
+        let want = steady_state(&i.s.model.contact, &exc, 400.0, Operating::Torque(0.5))
+            .map(|s| s.omega_r)
+            .unwrap_or(f64::NAN);
+        let got = i.s.model.x[2];
+        // The hold may leave the state 1e-3 tolerance off the equilibrium;
+        // the steady solver is good to about 1e-8.
+        assert!(
+            (got - want).abs() <= 2.0 * DEFAULT_TOLERANCE * want.abs(),
+            "omega_R {got} vs steady {want}"
+        );
+        // Held: further steps take no solver step and leave the state.
+        let (x, steps) = (i.s.model.x, i.s.solver.stats().steps);
+        assert_eq!(i.do_step(0.04, 1e-3), Ok(()));
+        assert_eq!((i.s.model.x, i.s.solver.stats().steps), (x, steps));
+        assert_eq!(i.s.model.time, 0.041);
+    }
+
+    #[test]
+    fn a_changed_input_releases_the_hold() {
+        let mut i = run(40);
+        let omega_before = i.s.model.x[2];
+        assert_eq!(i.set(&[Var::M_L.vr()], &[Value::Real(1.0)]), Ok(()));
+        for k in 40..80 {
+            assert_eq!(i.do_step(f64::from(k) * 1e-3, 1e-3), Ok(()));
+        }
+        let exc = i.s.model.sinusoidal();
+        let want = steady_state(&i.s.model.contact, &exc, 400.0, Operating::Torque(1.0))
+            .map(|s| s.omega_r)
+            .unwrap_or(f64::NAN);
+        let got = i.s.model.x[2];
+        assert!(
+            got < omega_before - 0.1,
+            "the heavier load did not slow the rotor: {got} vs {omega_before}"
+        );
+        assert!(
+            (got - want).abs() <= 2.0 * DEFAULT_TOLERANCE * want.abs(),
+            "omega_R {got} vs steady {want}"
+        );
+    }
+
+    #[test]
+    fn a_rippling_right_hand_side_is_never_held() {
+        let mut i = Instance::new(Interface::CoSimulation, Logger::disabled());
+        assert_eq!(
+            i.set(&[Var::phi_m.vr()], &[Value::Real(-60f64.to_radians())]),
+            Ok(())
+        );
+        assert_eq!(i.enter_initialization_mode(), Ok(()));
+        assert_eq!(i.exit_initialization_mode(), Ok(()));
+        for k in 0..10 {
+            assert_eq!(i.do_step(f64::from(k) * 1e-3, 1e-3), Ok(()));
+        }
+        assert!(i.s.steady_under.is_none());
     }
 }

@@ -231,6 +231,64 @@ impl Integrator {
         (s / N as f64).sqrt()
     }
 
+    /// Difference of two states in tolerance units (the step-control norm).
+    pub fn distance(&self, a: &[f64; N], b: &[f64; N]) -> f64 {
+        let mut d = [0.0; N];
+        for i in 0..N {
+            d[i] = a[i] - b[i];
+        }
+        self.norm(&d, a, b)
+    }
+
+    /// How far `x` is from the equilibrium of a right-hand side that does not
+    /// depend on time, in tolerance units: ‖J⁻¹ f(x)‖, the Newton step to
+    /// the equilibrium of the linearisation. `None` when the linearisation
+    /// is singular or not attracting (Routh–Hurwitz on the characteristic
+    /// polynomial of J), since then closeness says nothing about the future.
+    /// Uses the cached Jacobian when there is one (near an equilibrium it is
+    /// taken at practically the same point); one or five RHS evaluations.
+    pub fn equilibrium_distance<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        x: &[f64; N],
+    ) -> Option<f64> {
+        let f0 = self.eval(f, t, x).ok()?;
+        if self.jac.is_none() {
+            self.stats.jacobians += 1;
+            let mut n_ev = 0u64;
+            let mut fc = |tt: f64, xx: &[f64; N]| {
+                n_ev += 1;
+                f(tt, xx)
+            };
+            self.jac =
+                ros34pw2::fd_jacobian(&mut fc, t, x, &f0, self.h.max(f64::EPSILON), &self.nominal);
+            self.stats.rhs_evals += n_ev;
+            self.jac_age = 0;
+        }
+        let j = nalgebra::SMatrix::<f64, N, N>::from_fn(|r, c| {
+            self.jac.as_ref().map_or(f64::NAN, |jac| jac.dfdx[r][c])
+        });
+        // s³ + c2 s² + c1 s + c0: all roots in the left half-plane iff
+        // c2 > 0, c0 > 0 and c2 c1 > c0.
+        let c2 = -j.trace();
+        let c1 = j[(0, 0)] * j[(1, 1)] - j[(0, 1)] * j[(1, 0)] + j[(0, 0)] * j[(2, 2)]
+            - j[(0, 2)] * j[(2, 0)]
+            + j[(1, 1)] * j[(2, 2)]
+            - j[(1, 2)] * j[(2, 1)];
+        let c0 = -j.determinant();
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !(c2 > 0.0 && c0 > 0.0 && c2 * c1 > c0) {
+            return None;
+        }
+        let delta = j
+            .lu()
+            .solve(&nalgebra::SVector::<f64, N>::from_column_slice(&f0))?;
+        let delta: [f64; N] = delta.into();
+        let d = self.norm(&delta, x, x);
+        d.is_finite().then_some(d)
+    }
+
     /// Starting step (Hairer, Nørsett & Wanner, Solving ODE I, §II.4),
     /// bounded by the interval and the cap.
     fn initial_step<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
