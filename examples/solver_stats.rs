@@ -24,7 +24,7 @@ fn main() {
     let tol: Option<f64> = std::env::var("USM_TOL")
         .ok()
         .map(|s| s.parse().expect("USM_TOL"));
-    println!("case,stop,wall_s,rtf,steps,rejected,rhs_evals,jacobians,rhs_per_sim_s,steps_per_sim_s,ns_per_rhs");
+    println!("case,stop,wall_s,rtf,steps,rejected,rhs_evals,jacobians,rhs_per_sim_s,steps_per_sim_s,ns_per_rhs,w_R_end,w_R_dot_end,omega_R_end");
     for (name, phi_deg, mode) in [
         ("ideal", -90.0f64, 1),
         ("nonideal", -60.0, 1),
@@ -59,6 +59,7 @@ fn main() {
             }
         }
         let wall = t0.elapsed().as_secs_f64();
+        let x_end = inst.s.model.x;
         if std::env::var("USM_RIPPLE").is_ok() {
             // ripple of the states over two carrier periods at the end, sampled at 0.25 us
             let mut lo = [f64::INFINITY; 3];
@@ -91,7 +92,7 @@ fn main() {
         let ns = t1.elapsed().as_secs_f64() / reps as f64 * 1e9;
         std::hint::black_box(acc);
         println!(
-            "{name},{stop},{wall:.4},{:.2},{},{},{},{},{:.0},{:.0},{ns:.0}",
+            "{name},{stop},{wall:.4},{:.2},{},{},{},{},{:.0},{:.0},{ns:.0},{:.9e},{:.4e},{:.9}",
             stop / wall,
             s.steps,
             s.rejected,
@@ -99,6 +100,9 @@ fn main() {
             s.jacobians,
             s.rhs_evals as f64 / stop,
             s.steps as f64 / stop,
+            x_end[0],
+            x_end[1],
+            x_end[2],
         );
     }
     // one period average at the rated non-ideal point: how many contact evaluations
