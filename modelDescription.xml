@@ -156,8 +156,8 @@
       <Real unit="m" displayUnit="um" nominal="1e-6" start="0"/></ScalarVariable>
     <!-- 25 --><ScalarVariable name="der(w_R)" valueReference="24" causality="local" variability="continuous" description="dw_R/dt">
       <Real unit="m/s" derivative="24"/></ScalarVariable>
-    <!-- 26 --><ScalarVariable name="w_R_dot" valueReference="25" causality="local" variability="continuous" initial="approx" description="w_R_dot: axial rotor velocity (state of (9)); 0 at initialisation when equilibrium_start">
-      <Real unit="m/s" displayUnit="mm/s" nominal="1e-3" start="0"/></ScalarVariable>
+    <!-- 26 --><ScalarVariable name="w_R_dot" valueReference="25" causality="local" variability="continuous" initial="approx" description="w_R_dot: axial rotor velocity (state of (9)); 0 at initialisation when equilibrium_start. Nominal 0.06 m/s = w_R nominal times the axial contact mode (about 2 pi 10 kHz), so the solver weighs position and velocity errors of that mode alike">
+      <Real unit="m/s" displayUnit="mm/s" nominal="0.06" start="0"/></ScalarVariable>
     <!-- 27 --><ScalarVariable name="der(w_R_dot)" valueReference="26" causality="local" variability="continuous" description="d2w_R/dt2 = (F_Rz - F_N - d_Z w_R_dot)/m_R (9)">
       <Real unit="m/s2" derivative="26"/></ScalarVariable>
     <!-- 28 --><ScalarVariable name="omega_R" valueReference="27" causality="output" variability="continuous" initial="exact" description="omega_R: rotor angular velocity (state of (10)), v_R = omega_R R_w">

@@ -145,7 +145,14 @@ fn ok(status: fmi2Status, what: &str) {
 
 /// One run: instantiate, set up, initialise, then the timed DoStep loop.
 /// Returns (wall seconds of the loop, ω_R and M_R at the end).
-fn run(api: &Api, guid: &CString, case: Case, stop: f64, step: f64, tol: Option<f64>) -> (f64, f64, f64) {
+fn run(
+    api: &Api,
+    guid: &CString,
+    case: Case,
+    stop: f64,
+    step: f64,
+    tol: Option<f64>,
+) -> (f64, f64, f64) {
     let name = CString::new("bench").unwrap();
     let callbacks = fmi2CallbackFunctions {
         logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),

@@ -86,7 +86,7 @@ fn main() {
         let t1 = Instant::now();
         let mut acc = 0.0;
         for k in 0..reps {
-            let d = m.rhs(k as f64 * 1.1e-7, &m.x);
+            let d = m.rhs()(k as f64 * 1.1e-7, &m.x);
             acc += d[2];
         }
         let ns = t1.elapsed().as_secs_f64() / reps as f64 * 1e9;

@@ -443,10 +443,7 @@ impl Instance {
             let x0 = self.s.model.x;
             let mut x = x0;
             let model = &self.s.model;
-            let result = self
-                .s
-                .solver
-                .advance(&mut |t, x| model.rhs(t, x), t0, &mut x, t1);
+            let result = self.s.solver.advance(&mut model.rhs(), t0, &mut x, t1);
             if let Err(e) = result {
                 self.s.mode = StepFailed;
                 self.invalidate();
@@ -461,10 +458,7 @@ impl Instance {
             // inputs do, and later steps need no integration.
             if !ripples && self.s.solver.distance(&x0, &x) <= STEADY_TOLERANCE {
                 let model = &self.s.model;
-                let d = self
-                    .s
-                    .solver
-                    .equilibrium_distance(&mut |t, x| model.rhs(t, x), t1, &x);
+                let d = self.s.solver.equilibrium_distance(&mut model.rhs(), t1, &x);
                 if d.is_some_and(|d| d <= STEADY_TOLERANCE) {
                     self.s.steady_under = Some(self.s.model.inputs);
                     self.log.log(Category::Events, &format!("steady state at t = {t1} s: omega_R = {} rad/s, held while the inputs are", x[2]));

@@ -184,20 +184,28 @@ impl Model {
             && !self.sinusoidal().is_ideal()
     }
 
-    /// Right-hand side d/dt (w_R, ẇ_R, ω_R): the hot path, no diagnostics.
-    #[inline]
-    pub fn rhs(&self, t: f64, x: &[f64; 3]) -> [f64; 3] {
-        let (f_rz, m_r) = match self.contact_mode {
-            ContactMode::Instantaneous => {
-                let c = physics::evaluate(&self.contact, &self.modal(t), x[0], x[2]);
-                (c.f_rz, c.m_r)
-            }
-            ContactMode::PeriodAveraged => {
-                let a = physics::period_average(&self.contact, &self.sinusoidal(), x[0], x[2]);
-                (a.f_rz, a.m_r)
-            }
-        };
-        rotor_rhs(&self.rotor, x, f_rz, m_r, self.inputs.f_n, self.inputs.m_l)
+    /// The right-hand side d/dt (w_R, ẇ_R, ω_R) for the solver, with the
+    /// inputs as they are now: the hot path, no diagnostics.
+    pub fn rhs(&self) -> impl Fn(f64, &[f64; 3]) -> [f64; 3] + '_ {
+        let carrier = self.sinusoidal().carrier();
+        let modal = self.inputs.modal();
+        move |t, x| {
+            let (f_rz, m_r) = match (self.contact_mode, self.excitation) {
+                (ContactMode::Instantaneous, ExcitationMode::Sinusoidal) => {
+                    let c = physics::evaluate(&self.contact, &carrier.at(t), x[0], x[2]);
+                    (c.f_rz, c.m_r)
+                }
+                (ContactMode::Instantaneous, ExcitationMode::ModalInputs) => {
+                    let c = physics::evaluate(&self.contact, &modal, x[0], x[2]);
+                    (c.f_rz, c.m_r)
+                }
+                (ContactMode::PeriodAveraged, _) => {
+                    let a = physics::period_average(&self.contact, &self.sinusoidal(), x[0], x[2]);
+                    (a.f_rz, a.m_r)
+                }
+            };
+            rotor_rhs(&self.rotor, x, f_rz, m_r, self.inputs.f_n, self.inputs.m_l)
+        }
     }
 
     /// Outputs, diagnostics and derivatives at the current time and states.

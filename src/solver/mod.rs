@@ -378,6 +378,10 @@ impl Integrator {
         let mut attempts: u64 = 0;
         let mut fail_retries: u32 = 0;
         let mut last_rejected = false;
+        // A single rejection is usually a kink of the contact, not a bad
+        // Jacobian: a W-method keeps its order with a stale one, so only a
+        // second rejection in a row asks for a fresh one.
+        let mut rejected_in_a_row = 0u32;
         loop {
             if attempts >= self.max_steps {
                 *x = xc;
@@ -405,7 +409,10 @@ impl Integrator {
             }
 
             let stale = self.jac_age > 0;
-            if self.jac.is_none() || self.jac_age >= MAX_JAC_AGE || (last_rejected && stale) {
+            if self.jac.is_none()
+                || self.jac_age >= MAX_JAC_AGE
+                || (rejected_in_a_row >= 2 && stale)
+            {
                 self.stats.jacobians += 1;
                 let mut n_ev = 0u64;
                 let mut fc = |tt: f64, xx: &[f64; N]| {
@@ -463,6 +470,7 @@ impl Integrator {
                     }
                     self.h = FAC_FAIL * h_step;
                     last_rejected = true;
+                    rejected_in_a_row += 1;
                 }
                 Ok((r, err)) => {
                     let fac_max = if last_rejected { 1.0 } else { FAC_MAX };
@@ -486,6 +494,7 @@ impl Integrator {
                             h_new
                         };
                         last_rejected = false;
+                        rejected_in_a_row = 0;
                         if last {
                             *x = xc;
                             return Ok(());
@@ -501,6 +510,7 @@ impl Integrator {
                         self.stats.rejected += 1;
                         self.h = h_new;
                         last_rejected = true;
+                        rejected_in_a_row += 1;
                     }
                 }
             }

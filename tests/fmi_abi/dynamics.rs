@@ -164,7 +164,7 @@ fn model_exchange_nominals_and_initial_states() {
     i.ok(s, "fmi2GetNominalsOfContinuousStates");
     assert_eq!(
         nom,
-        [1e-6, 1e-3, 1.0],
+        [1e-6, 0.06, 1.0],
         "the nominals of modelDescription.xml"
     );
     let (s, x) = i.get_states();
@@ -192,7 +192,7 @@ fn cs_run_with(prefix: &str, set: &[(u32, f64)], t_end: f64, h: f64) -> Vec<f64>
 #[track_caller]
 fn assert_same_end_state(fine: &[f64], other: &[f64], label: &str, factor: f64) {
     // (index in RECORDED, name, nominal)
-    for (k, what, nominal) in [(1, "w_R", 1e-6), (2, "w_R_dot", 1e-3), (3, "omega_R", 1.0)] {
+    for (k, what, nominal) in [(1, "w_R", 1e-6), (2, "w_R_dot", 0.06), (3, "omega_R", 1.0)] {
         let scale = nominal + fine[k].abs();
         let err = (fine[k] - other[k]).abs() / scale;
         assert!(
