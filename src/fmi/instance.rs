@@ -1,6 +1,7 @@
 //! One FMU instance: the FMI 2.0 state machine, variable access, and the
 //! Model Exchange and Co-Simulation operations. Safe code: [`super::abi`]
 //! turns C pointers into the slices and values used here.
+#![forbid(unsafe_code)]
 use serde::{Deserialize, Serialize};
 
 use super::logger::{Category, Logger};

@@ -1,6 +1,7 @@
 //! The FMU's variables mapped onto the physics: parameters, inputs, states,
 //! and what they compute. Safe code; the exhaustive matches over [`Var`]
 //! are what keeps modelDescription.xml and the code from drifting apart.
+#![forbid(unsafe_code)]
 use serde::{Deserialize, Serialize};
 
 use super::vars::{Causality, Var, VarType, STATE_NOMINALS};

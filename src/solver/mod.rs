@@ -35,6 +35,7 @@
 //! (w_R ~ 1e-6 m, ẇ_R ~ 1e-3 m/s, ω_R ~ 1 rad/s), so a single absolute
 //! tolerance would be meaningless. The norm is the RMS over components; a
 //! step is accepted when it is ≤ 1.
+#![forbid(unsafe_code)]
 
 pub mod ros34pw2;
 
