@@ -31,16 +31,6 @@ pub enum Mode {
 
 use Mode::*;
 
-/// Modes in which the variables can be read.
-pub const READABLE: &[Mode] = &[
-    InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
-    StepComplete,
-    StepFailed,
-    Terminated,
-    Error,
-];
 /// Modes in which the FMU state can be got, set and serialised.
 pub const STATEFUL: &[Mode] = &[
     Instantiated,
@@ -52,6 +42,8 @@ pub const STATEFUL: &[Mode] = &[
     Terminated,
     Error,
 ];
+/// Modes in which the variables can be read: all of those but Instantiated.
+pub const READABLE: &[Mode] = STATEFUL.split_at(1).1;
 /// Modes in which `fmi2Terminate` is allowed.
 pub const TERMINABLE: &[Mode] = &[
     EventMode,

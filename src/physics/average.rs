@@ -25,7 +25,7 @@
 // `!(x > y)` is deliberate: it is true for NaN, which must take the safe branch.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 use super::contact::{evaluate, Contact, ModalMotion};
-use super::{excitation::Sinusoidal, params::ContactParams};
+use super::{excitation::Sinusoidal, params::ContactParams, roots};
 use std::f64::consts::PI;
 
 /// Carrier-period averages, and the fundamental Fourier components of the
@@ -188,7 +188,12 @@ fn edge_crossings(
                 let f1 = f(x1);
                 if (f0 < 0.0 && f1 > 0.0) || (f0 > 0.0 && f1 < 0.0) {
                     if *n < out.len() {
-                        out[*n] = illinois(&f, x0, f0, x1, f1).rem_euclid(1.0);
+                        let root =
+                            roots::illinois(&mut |x| f(x), x0, f0, x1, f1, 60, |_, _, a, b| {
+                                b - a < 1e-14
+                            });
+                        // The last iterate serves even unconverged: a cut need not be exact.
+                        out[*n] = root.unwrap_or_else(|x| x).rem_euclid(1.0);
                         *n += 1;
                     }
                 }
@@ -197,38 +202,6 @@ fn edge_crossings(
             }
         }
     }
-}
-
-/// Root of a smooth f on [a, b] with f(a), f(b) of opposite signs.
-fn illinois<F: Fn(f64) -> f64>(f: &F, mut a: f64, mut fa: f64, mut b: f64, mut fb: f64) -> f64 {
-    let mut side = 0i8;
-    let mut x = 0.5 * (a + b);
-    for _ in 0..60 {
-        x = (a * fb - b * fa) / (fb - fa);
-        if !(x > a && x < b) {
-            x = 0.5 * (a + b);
-        }
-        let fx = f(x);
-        if !fx.is_finite() || fx == 0.0 || b - a < 1e-14 {
-            break;
-        }
-        if (fx < 0.0) == (fa < 0.0) {
-            a = x;
-            fa = fx;
-            if side == 1 {
-                fb *= 0.5;
-            }
-            side = 1;
-        } else {
-            b = x;
-            fb = fx;
-            if side == -1 {
-                fa *= 0.5;
-            }
-            side = -1;
-        }
-    }
-    x
 }
 
 /// Period averages through a caller-supplied contact evaluation (the same

@@ -11,6 +11,7 @@ pub mod equilibrium;
 pub mod excitation;
 pub mod ideal;
 pub mod params;
+pub mod roots;
 pub mod rotor;
 pub mod steady;
 

@@ -24,7 +24,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 use super::average::{amplitude_range, period_average_report};
 use super::equilibrium::{axial_equilibrium, Excitation};
-use super::{excitation::Sinusoidal, params::ContactParams, PhysicsError};
+use super::{excitation::Sinusoidal, params::ContactParams, roots, PhysicsError};
 
 /// The operating point is fixed by either the load torque or the speed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -208,36 +208,15 @@ fn speed_for_torque(
         return Ok(flat_edge(&mut g, a, b, tol_m, false));
     }
     // Invariant: a < b, ga > 0 > gb.
-    let mut side = 0i8;
-    for _ in 0..200 {
-        let mut x = (a * gb - b * ga) / (gb - ga);
-        if !(x > a && x < b) {
-            x = 0.5 * (a + b);
-        }
-        let gx = g(x);
-        if gx.abs() <= tol_m || (b - a) <= 1e-12 * om {
-            return Ok(x);
-        }
-        if gx > 0.0 {
-            a = x;
-            ga = gx;
-            if side == 1 {
-                gb *= 0.5;
-            }
-            side = 1;
-        } else {
-            b = x;
-            gb = gx;
-            if side == -1 {
-                ga *= 0.5;
-            }
-            side = -1;
-        }
-    }
-    Err(PhysicsError::NoConvergence(
-        "steady speed",
-        format!("M_L = {m_l}, bracket [{a}, {b}]"),
-    ))
+    roots::illinois(&mut g, a, ga, b, gb, 200, |_, gx, a, b| {
+        gx.abs() <= tol_m || (b - a) <= 1e-12 * om
+    })
+    .map_err(|x| {
+        PhysicsError::NoConvergence(
+            "steady speed",
+            format!("M_L = {m_l}, bracket [{a}, {b}], last {x}"),
+        )
+    })
 }
 
 /// Edge of the flat range of a non-increasing g at its level 0: bisection
