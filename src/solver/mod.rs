@@ -51,6 +51,8 @@ pub const N: usize = 3;
 const MAX_JAC_AGE: u32 = 8;
 /// Step-size controller: safety factor and bounds of the change per step.
 const SAFETY: f64 = 0.9;
+// The controller's exponent is 1/(embedded order + 1) = 1/3: a cube root.
+const _: () = assert!(ros34pw2::ORDER_EMBEDDED == 2);
 const FAC_MIN: f64 = 0.2;
 const FAC_MAX: f64 = 5.0;
 /// Shrink factor after a non-finite stage or a singular iteration matrix.
@@ -476,8 +478,7 @@ impl Integrator {
                 Ok((r, err)) => {
                     let fac_max = if last_rejected { 1.0 } else { FAC_MAX };
                     let fac = if err > 0.0 {
-                        (SAFETY * err.powf(-1.0 / (ros34pw2::ORDER_EMBEDDED as f64 + 1.0)))
-                            .clamp(FAC_MIN, fac_max)
+                        (SAFETY / err.cbrt()).clamp(FAC_MIN, fac_max)
                     } else {
                         fac_max
                     };

@@ -178,10 +178,9 @@ pub fn step<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
         let id = if i == j { 1.0 } else { 0.0 };
         id - h * GAMMA * jac.dfdx[i][j] * scale[j] / scale[i]
     });
-    let lu = m.lu();
-    if !lu.is_invertible() {
-        return Err(StepFailure::Singular);
-    }
+    // 3×3: nalgebra inverts by cofactors, cheaper than an LU and four
+    // triangular solves; the scaling keeps the matrix near the identity.
+    let m_inv = m.try_inverse().ok_or(StepFailure::Singular)?;
     let ft = SVector::<f64, N>::from_fn(|i, _| jac.dfdt[i]);
     let x0 = SVector::<f64, N>::from_fn(|i, _| x[i]);
     let mut k = [SVector::<f64, N>::zeros(); S];
@@ -211,7 +210,7 @@ pub fn step<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
         }
         let rhs = fi * h + (w * gk) * h + ft * (h * h * gamma_sum(i));
         let rhs_s = SVector::<f64, N>::from_fn(|r, _| rhs[r] / scale[r]);
-        let sol = lu.solve(&rhs_s).ok_or(StepFailure::Singular)?;
+        let sol = m_inv * rhs_s;
         k[i] = SVector::<f64, N>::from_fn(|r, _| sol[r] * scale[r]);
     }
     let mut x1 = x0;
