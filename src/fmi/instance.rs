@@ -97,6 +97,9 @@ pub const SNAPSHOT_VERSION: u32 = 1;
 /// which Co-Simulation holds the states at it; see `Snapshot::steady_under`.
 pub const STEADY_TOLERANCE: f64 = 1e-3;
 
+/// Solver steps allowed in one doStep whatever its length.
+const MIN_SOLVER_STEPS: u64 = 1_000_000;
+
 pub struct Instance {
     pub log: Logger,
     pub s: Snapshot,
@@ -423,12 +426,21 @@ impl Instance {
         // Inputs may have changed the regime since the last step: a step
         // over a rippling right-hand side is at most an eighth of the carrier
         // period, so it cannot alias over the ripple.
+        // The cap on solver steps per doStep guards against a stalled solver,
+        // not against long communication steps: with a resolved ripple it
+        // grows with the carrier periods in the step (about 25 steps per
+        // period at the default tolerance, so 2000 leaves ample room).
         let ripples = self.s.model.ripples();
-        self.s.solver.set_max_step(if ripples {
-            0.125 / self.s.model.f_s
+        if ripples {
+            let periods = h * self.s.model.f_s;
+            self.s.solver.set_max_step(0.125 / self.s.model.f_s);
+            self.s
+                .solver
+                .set_max_steps(MIN_SOLVER_STEPS.saturating_add((2000.0 * periods) as u64));
         } else {
-            f64::INFINITY
-        });
+            self.s.solver.set_max_step(f64::INFINITY);
+            self.s.solver.set_max_steps(MIN_SOLVER_STEPS);
+        }
         if self.s.steady_under != Some(self.s.model.inputs) {
             self.s.steady_under = None;
         }

@@ -110,3 +110,25 @@ def test_averaged_mode_matches_running_average(model):
         err = np.max(np.abs(avg[k][ta] - fund))
         print(f"{k}: fundamental amplitude {amp:.3f} N, averaged-mode deviation {err:.4f} N")
         assert err < 5e-3 * amp
+
+
+@pytest.mark.parametrize("phi_m_deg, contact_mode", [(-90.0, 1), (-60.0, 1), (-60.0, 2)])
+def test_one_second_communication_step_matches_millisecond_steps(model, phi_m_deg, contact_mode):
+    """From 1 ms to 1 s communication steps the result is the same within the
+    tolerance: one doStep of 1 s (45 000 carrier periods resolved inside it for
+    the non-ideal wave) against 1000 doSteps of 1 ms, from rest."""
+    start = ideal_inputs(phi_m_deg=phi_m_deg, M_L=0.5, contact_mode=contact_mode)
+    ends = []
+    for h in (1.0, 1e-3):
+        inst = model.slave(instance_name=f"long-{h}", **start)
+        try:
+            inst.run(1.0, h, ["omega_R"])
+            ends.append(inst.get("omega_R", "w_R", "w_R_dot"))
+        finally:
+            inst.free()
+    (w_long, x_long, v_long), (w_ms, x_ms, v_ms) = ends
+    print(f"phi_m={phi_m_deg} mode {contact_mode}: omega_R {w_long:.9f} (1 s step) vs {w_ms:.9f} (1 ms steps)")
+    assert w_ms > 2.0, "the rotor did not run up"
+    tol = 1e-4  # the FMU's default tolerance
+    assert abs(w_long - w_ms) <= 10 * tol * (1.0 + abs(w_ms))
+    assert abs(x_long - x_ms) <= 10 * tol * (1e-6 + abs(x_ms))
