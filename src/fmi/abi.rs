@@ -43,7 +43,7 @@ const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
 /// The component behind `c`, if it is one of ours and alive.
 unsafe fn component<'a>(c: fmi2Component) -> Option<&'a mut Component> {
     let p = c as *mut Component;
-    if p.is_null() || (p as usize) % std::mem::align_of::<Component>() != 0 {
+    if p.is_null() || !(p as usize).is_multiple_of(std::mem::align_of::<Component>()) {
         return None;
     }
     // SAFETY: the importer passes what fmi2Instantiate returned; the magic

@@ -24,6 +24,8 @@
 //!   modal reactions rotate rigidly with the wave: one evaluation.
 // `!(x > y)` is deliberate: it is true for NaN, which must take the safe branch.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
+// Component loops over parallel fixed-size arrays read clearer with an index.
+#![allow(clippy::needless_range_loop)]
 use super::contact::{evaluate, Contact, ModalMotion};
 use super::{excitation::Sinusoidal, params::ContactParams, roots};
 use std::f64::consts::PI;
@@ -186,16 +188,13 @@ fn edge_crossings(
             for j in 1..=EDGE_SAMPLES {
                 let x1 = xa + (xb - xa) * j as f64 / EDGE_SAMPLES as f64;
                 let f1 = f(x1);
-                if (f0 < 0.0 && f1 > 0.0) || (f0 > 0.0 && f1 < 0.0) {
-                    if *n < out.len() {
-                        let root =
-                            roots::illinois(&mut |x| f(x), x0, f0, x1, f1, 60, |_, _, a, b| {
-                                b - a < 1e-14
-                            });
-                        // The last iterate serves even unconverged: a cut need not be exact.
-                        out[*n] = root.unwrap_or_else(|x| x).rem_euclid(1.0);
-                        *n += 1;
-                    }
+                if ((f0 < 0.0 && f1 > 0.0) || (f0 > 0.0 && f1 < 0.0)) && *n < out.len() {
+                    let root = roots::illinois(&mut |x| f(x), x0, f0, x1, f1, 60, |_, _, a, b| {
+                        b - a < 1e-14
+                    });
+                    // The last iterate serves even unconverged: a cut need not be exact.
+                    out[*n] = root.unwrap_or_else(|x| x).rem_euclid(1.0);
+                    *n += 1;
                 }
                 x0 = x1;
                 f0 = f1;

@@ -127,7 +127,7 @@ pub fn kx0(w_hat: f64, w_r: f64) -> f64 {
 /// Inverse of g on [0, π]: q with sin q − q cos q = y, for 0 ≤ y ≤ π.
 /// Safeguarded Newton (g' = q sin q) inside a shrinking bisection bracket.
 pub fn q_of_g(y: f64) -> Result<f64, PhysicsError> {
-    if !y.is_finite() || y < 0.0 || y > PI * (1.0 + 1e-15) {
+    if !y.is_finite() || !(0.0..=PI * (1.0 + 1e-15)).contains(&y) {
         return Err(PhysicsError::OutOfRange("sin q - q cos q", y));
     }
     if y >= PI {
@@ -173,7 +173,7 @@ pub fn q_of_f_n(p: &ContactParams, w_hat: f64, f_n: f64) -> Result<f64, PhysicsE
         return Err(PhysicsError::OutOfRange("F_N", f_n));
     }
     let scale = 2.0 * p.n * p.cn_k * w_hat.abs();
-    if !(scale > 0.0) || !scale.is_finite() {
+    if !(scale.is_finite() && scale > 0.0) {
         return Err(PhysicsError::OutOfRange("w_hat", w_hat));
     }
     let y = f_n / scale;

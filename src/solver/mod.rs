@@ -605,7 +605,7 @@ mod repr {
             if !fa(&r.nominal).into_iter().chain(fa(&r.atol)).all(positive) {
                 return Err("solver nominal or atol not finite and positive".into());
             }
-            if !(h.is_finite() && h >= 0.0) || !(h_max > 0.0) {
+            if !(h.is_finite() && h >= 0.0 && h_max > 0.0) {
                 return Err(format!("solver step h = {h}, h_max = {h_max}"));
             }
             if let Some(j) = &r.jac {
