@@ -131,6 +131,22 @@ fn generate(xml: &str) -> Result<String, String> {
     }
     let model_identifier = identifiers.into_iter().next().unwrap_or_default();
 
+    // The tolerance an importer is told to use is also the solver's default.
+    let default_tolerance: f64 = root
+        .children()
+        .find(|n| n.has_tag_name("DefaultExperiment"))
+        .and_then(|n| n.attribute("tolerance"))
+        .ok_or(
+            "DefaultExperiment needs a tolerance: it is also the Co-Simulation solver's default",
+        )?
+        .parse()
+        .map_err(|e| format!("DefaultExperiment tolerance: {e}"))?;
+    if !(default_tolerance > 0.0 && default_tolerance < 1.0) {
+        return Err(format!(
+            "DefaultExperiment tolerance {default_tolerance} must be in (0, 1)"
+        ));
+    }
+
     let categories: Vec<String> = root
         .children()
         .find(|n| n.has_tag_name("LogCategories"))
@@ -329,6 +345,14 @@ fn generate(xml: &str) -> Result<String, String> {
         "pub const MODEL_IDENTIFIER: &str = {model_identifier:?};"
     );
     let _ = writeln!(w, "pub const N_EVENT_INDICATORS: usize = {n_events};");
+    let _ = writeln!(
+        w,
+        "/// DefaultExperiment's tolerance: the solver's when fmi2SetupExperiment gives none."
+    );
+    let _ = writeln!(
+        w,
+        "pub const DEFAULT_TOLERANCE: f64 = {default_tolerance:?};"
+    );
     let _ = writeln!(w, "pub const N_STATES: usize = {};", derivatives.len());
     let _ = writeln!(w, "/// Log categories of <LogCategories>, in order.");
     let _ = writeln!(

@@ -6,7 +6,9 @@ use serde::{Deserialize, Serialize};
 
 use super::logger::{Category, Logger};
 use super::model::{Evaluated, Inputs, Model, Value};
-use super::vars::{Causality, Initial, Var, Variability, DERIVATIVES, GUID, N_STATES, STATES};
+use super::vars::{
+    Causality, Initial, Var, Variability, DEFAULT_TOLERANCE, DERIVATIVES, GUID, N_STATES, STATES,
+};
 use crate::solver::Integrator;
 
 /// Which interface the importer instantiated.
@@ -68,9 +70,6 @@ fn err<T>(msg: impl Into<String>) -> CallResult<T> {
     Err(Failure::Error(msg.into()))
 }
 
-/// Default relative tolerance of the Co-Simulation solver when the importer gives none.
-pub const DEFAULT_TOLERANCE: f64 = 1e-4;
-
 /// The part of an instance that an FMU state captures: everything that
 /// decides its future, nothing of the importer's (logger, name).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -93,6 +92,26 @@ pub struct Snapshot {
 
 pub const SNAPSHOT_VERSION: u32 = 1;
 
+impl Snapshot {
+    /// A freshly instantiated FMU: every variable at its start value.
+    pub fn new(interface: Interface) -> Self {
+        let model = Model::from_start_values();
+        let solver = Integrator::new(DEFAULT_TOLERANCE, model.nominals());
+        Snapshot {
+            version: SNAPSHOT_VERSION,
+            guid: GUID.to_string(),
+            interface,
+            mode: Instantiated,
+            model,
+            solver,
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+            steady_under: None,
+        }
+    }
+}
+
 /// Distance from an equilibrium (in units of the solver tolerance) below
 /// which Co-Simulation holds the states at it; see `Snapshot::steady_under`.
 pub const STEADY_TOLERANCE: f64 = 1e-3;
@@ -109,22 +128,9 @@ pub struct Instance {
 
 impl Instance {
     pub fn new(interface: Interface, log: Logger) -> Self {
-        let model = Model::from_start_values();
-        let solver = Integrator::new(DEFAULT_TOLERANCE, model.nominals());
         Instance {
             log,
-            s: Snapshot {
-                version: SNAPSHOT_VERSION,
-                guid: GUID.to_string(),
-                interface,
-                mode: Instantiated,
-                model,
-                solver,
-                tolerance: None,
-                start_time: 0.0,
-                stop_time: None,
-                steady_under: None,
-            },
+            s: Snapshot::new(interface),
             cache: None,
         }
     }
@@ -260,9 +266,7 @@ impl Instance {
     }
 
     pub fn reset(&mut self) {
-        let interface = self.s.interface;
-        let fresh = Instance::new(interface, Logger::disabled());
-        self.s = fresh.s;
+        self.s = Snapshot::new(self.s.interface);
         self.invalidate();
         self.log.log(Category::Events, "reset to the start values");
     }
