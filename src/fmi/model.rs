@@ -457,11 +457,6 @@ impl Model {
     pub fn is_state(v: Var) -> bool {
         matches!(v, Var::w_R | Var::w_R_dot | Var::omega_R)
     }
-
-    /// Whether `v` is an input.
-    pub fn is_input(v: Var) -> bool {
-        v.info().causality == Causality::Input
-    }
 }
 
 #[cfg(test)]
