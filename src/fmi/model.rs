@@ -4,7 +4,7 @@
 #![forbid(unsafe_code)]
 use serde::{Deserialize, Serialize};
 
-use super::vars::{Causality, Var, VarType, STATE_NOMINALS};
+use super::vars::{Var, VarType, STATE_NOMINALS};
 use crate::physics::{
     self, rotor_rhs, ContactParams, Excitation, ModalMotion, RotorParams, Sinusoidal,
 };
@@ -462,6 +462,7 @@ impl Model {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi::vars::Causality;
 
     #[test]
     fn start_values_are_the_papers() {
