@@ -2,7 +2,7 @@
 //! that must hold for every input, whatever the case. The quadrature tests
 //! (contact_quadrature.rs) check the values; these check the structure.
 use proptest::prelude::*;
-use usm_contact::physics::{evaluate, Contact, ContactParams, ModalMotion};
+use usm_contact::physics::{contact::forces, evaluate, Contact, ContactParams, ModalMotion};
 
 const P: ContactParams = ContactParams::TABLE_I;
 /// Modal amplitudes up to 2 µm, velocities up to 2 µm · 2π · 45 kHz.
@@ -76,5 +76,12 @@ proptest! {
         let r = evaluate(&P, &turned, wr, 0.5 * om);
         let (force, _, _) = scales(&m, &c);
         prop_assert!((r.f_rz - c.f_rz).abs() <= 1e-9 * force, "F_Rz {} vs {}", c.f_rz, r.f_rz);
+    }
+
+    #[test]
+    fn the_solvers_forces_are_the_full_evaluations(m in motion(), wr in -2.5e-6..2.5e-6f64, om in -10.0..10.0f64) {
+        let c = evaluate(&P, &m, wr, om);
+        let (f_rz, m_r) = forces(&P, &m, wr, om);
+        prop_assert_eq!((f_rz.to_bits(), m_r.to_bits()), (c.f_rz.to_bits(), c.m_r.to_bits()));
     }
 }

@@ -193,12 +193,10 @@ impl Model {
         move |t, x| {
             let (f_rz, m_r) = match (self.contact_mode, self.excitation) {
                 (ContactMode::Instantaneous, ExcitationMode::Sinusoidal) => {
-                    let c = physics::evaluate(&self.contact, &carrier.at(t), x[0], x[2]);
-                    (c.f_rz, c.m_r)
+                    physics::contact::forces(&self.contact, &carrier.at(t), x[0], x[2])
                 }
                 (ContactMode::Instantaneous, ExcitationMode::ModalInputs) => {
-                    let c = physics::evaluate(&self.contact, &modal, x[0], x[2]);
-                    (c.f_rz, c.m_r)
+                    physics::contact::forces(&self.contact, &modal, x[0], x[2])
                 }
                 (ContactMode::PeriodAveraged, _) => {
                     let a = physics::period_average(&self.contact, &self.sinusoidal(), x[0], x[2]);
