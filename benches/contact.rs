@@ -2,7 +2,9 @@
 //! carrier-period average.
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
-use usm_contact::physics::{evaluate, period_average, ContactParams, ModalMotion, Sinusoidal};
+use usm_contact::physics::{
+    contact::forces, evaluate, period_average, ContactParams, ModalMotion, Sinusoidal,
+};
 
 const W: f64 = 0.98e-6;
 const WS: f64 = 2.0 * std::f64::consts::PI * 45e3;
@@ -43,6 +45,14 @@ fn bench_evaluate(c: &mut Criterion) {
     for (name, m, w_r, om) in inputs {
         g.bench_function(name, |b| {
             b.iter(|| evaluate(black_box(&p), black_box(&m), black_box(w_r), black_box(om)))
+        });
+    }
+    g.finish();
+    // What the solver's right-hand side calls: F_Rz and M_R only.
+    let mut g = c.benchmark_group("forces");
+    for (name, m, w_r, om) in &inputs[..2] {
+        g.bench_function(*name, |b| {
+            b.iter(|| forces(black_box(&p), black_box(m), black_box(*w_r), black_box(*om)))
         });
     }
     g.finish();
