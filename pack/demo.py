@@ -561,45 +561,43 @@ def exp_startup(fmu, quick):
     return series
 
 
-def plot_startup(series, out):
-    fig, axs = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
-    keys = (("w_R", 1e6, "w_R  [µm]"), ("omega_R", 30 / math.pi, "ω_R  [rpm]"),
-            ("M_R", 1.0, "M_R  [N·m]"), ("F_Rz", 1.0, "F_Rz  [N]"))
-    for name, style in (("instantaneous", "C0-"), ("averaged", "C1--")):
-        rec = series.get(name) or []
-        if not rec:
-            continue
-        t = np.array([r[0] for r in rec]) * 1e3
-        for ax, (k, s, lab) in zip(axs, keys):
-            ax.plot(t, np.array([r[1][k] for r in rec]) * s, style, lw=1, label=f"contact_mode = {name}")
-            ax.set_ylabel(lab)
-            ax.grid(alpha=0.3)
-    axs[2].axhline(-0.5, color="grey", lw=0.6, ls=":")
-    axs[2].axhline(-1.0, color="grey", lw=0.6, ls=":")
-    axs[0].legend(fontsize=8)
-    axs[-1].set_xlabel("time  [ms]")
-    axs[0].set_title("Start-up from rest, φm = +90°, F_N = 400 N; M_L = −0.5 → −1.0 N·m at 10 ms")
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "startup_transient.png"), dpi=120)
-    plt.close(fig)
+STARTUP_KEYS = (("w_R", 1e6, "w_R  [µm]"), ("omega_R", 30 / math.pi, "ω_R  [rpm]"),
+                ("M_R", 1.0, "M_R  [N·m]"), ("F_Rz", 1.0, "F_Rz  [N]"))
 
+
+def plot_transients(series, runs, out, filename, title, lw, load_lines=()):
+    """w_R, ω_R, M_R, F_Rz over time for the recorded runs [(name, style)]."""
     fig, axs = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
-    for name, style in (("instantaneous, phi_m = +60 deg", "C0-"), ("averaged, phi_m = +60 deg", "C1--")):
+    for name, style in runs:
         rec = series.get(name) or []
         if not rec:
             continue
         t = np.array([r[0] for r in rec]) * 1e3
-        for ax, (k, s, lab) in zip(axs, keys):
-            ax.plot(t, np.array([r[1][k] for r in rec]) * s, style, lw=0.8,
+        for ax, (k, s, lab) in zip(axs, STARTUP_KEYS):
+            ax.plot(t, np.array([r[1][k] for r in rec]) * s, style, lw=lw,
                     label=f"contact_mode = {name.split(',')[0]}")
             ax.set_ylabel(lab)
             ax.grid(alpha=0.3)
+    for m in load_lines:
+        axs[2].axhline(m, color="grey", lw=0.6, ls=":")
     axs[0].legend(fontsize=8)
     axs[-1].set_xlabel("time  [ms]")
-    axs[0].set_title("Start-up, non-ideal wave φm = +60°: the first ms (ripple at 2 f_s = 90 kHz)")
+    axs[0].set_title(title)
     fig.tight_layout()
-    fig.savefig(os.path.join(out, "startup_nonideal_1ms.png"), dpi=120)
+    fig.savefig(os.path.join(out, filename), dpi=120)
     plt.close(fig)
+
+
+def plot_startup(series, out):
+    plot_transients(series, (("instantaneous", "C0-"), ("averaged", "C1--")), out,
+                    "startup_transient.png",
+                    "Start-up from rest, φm = +90°, F_N = 400 N; M_L = −0.5 → −1.0 N·m at 10 ms",
+                    lw=1, load_lines=(-0.5, -1.0))
+    plot_transients(series, (("instantaneous, phi_m = +60 deg", "C0-"),
+                             ("averaged, phi_m = +60 deg", "C1--")), out,
+                    "startup_nonideal_1ms.png",
+                    "Start-up, non-ideal wave φm = +60°: the first ms (ripple at 2 f_s = 90 kHz)",
+                    lw=0.8)
 
 
 # --------------------------------------------------------------------------
