@@ -1,108 +1,100 @@
-//! Where the Co-Simulation time goes: runs the bench cases on an `Instance`
-//! (the rlib, not the C API) and prints the solver's work counters per
-//! simulated second, plus the average cost of one right-hand side.
+//! Where the Co-Simulation time goes: runs the bench cases on the shell's
+//! `Instance` of the model (the rlib, not the C API) and prints the
+//! solver's work counters per simulated second, and the average cost of one
+//! right-hand side at the final state.
 //!
-//! cargo run --release --example solver_stats [-- STOP_SECONDS]
+//! cargo run --release --example solver_stats -- [--stop 0.1] [--step 1e-3] [--tol 1e-4]
 use std::time::Instant;
 
-use usm_contact::fmi::instance::{Instance, Interface};
-use usm_contact::fmi::logger::Logger;
-use usm_contact::fmi::model::Value;
-use usm_contact::fmi::vars::Var;
+use fmi2_shell::{Experiment, Instance, Interface, Logger, Value};
+use usm_contact::model::vars::{state, Var};
+use usm_contact::model::UsmContact;
 use usm_contact::physics;
 
+/// Command line (see the module doc).
+#[derive(clap::Parser)]
+struct Args {
+    /// Simulated seconds per case.
+    #[arg(long, default_value_t = 0.1)]
+    stop: f64,
+    /// Communication step, s.
+    #[arg(long, default_value_t = 1e-3)]
+    step: f64,
+    /// Tolerance for fmi2SetupExperiment (none: the FMU's default).
+    #[arg(long)]
+    tol: Option<f64>,
+}
+
+/// A Co-Simulation instance at F_N = 400 N, M_L = 0.5 N·m, initialised.
+fn instance(a: &Args, phi_deg: f64, mode: i32) -> Instance<UsmContact> {
+    let mut inst = Instance::new(Interface::CoSimulation, Logger::disabled());
+    let set = [
+        (Var::contact_mode, Value::Integer(mode)),
+        (Var::F_N, Value::Real(400.0)),
+        (Var::M_L, Value::Real(0.5)),
+        (Var::phi_m, Value::Real(phi_deg.to_radians())),
+    ];
+    for (v, x) in set {
+        inst.set(&[v.vr()], &[x])
+            .unwrap_or_else(|e| panic!("{e:?}"));
+    }
+    let exp = Experiment {
+        tolerance: a.tol,
+        start_time: 0.0,
+        stop_time: Some(a.stop),
+    };
+    inst.setup_experiment(exp).unwrap();
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    inst
+}
+
+/// Nanoseconds per right-hand-side call at the model's final state.
+fn rhs_cost(m: &UsmContact, reps: u32) -> f64 {
+    let t1 = Instant::now();
+    let mut acc = 0.0;
+    for k in 0..reps {
+        let d = m.vars.rhs()(f64::from(k) * 1.1e-7, &m.vars.x);
+        acc += d[state::omega_R];
+    }
+    std::hint::black_box(acc);
+    t1.elapsed().as_secs_f64() / f64::from(reps) * 1e9
+}
+
 fn main() {
-    let stop: f64 = std::env::args()
-        .nth(1)
-        .map(|s| s.parse().expect("STOP_SECONDS"))
-        .unwrap_or(0.1);
-    let step: f64 = std::env::var("USM_STEP")
-        .ok()
-        .map(|s| s.parse().expect("USM_STEP"))
-        .unwrap_or(1e-3);
-    // USM_TOL: the tolerance given to fmi2SetupExperiment (none: the FMU's default)
-    let tol: Option<f64> = std::env::var("USM_TOL")
-        .ok()
-        .map(|s| s.parse().expect("USM_TOL"));
+    let a = <Args as clap::Parser>::parse();
     println!("case,stop,wall_s,rtf,steps,rejected,rhs_evals,jacobians,rhs_per_sim_s,steps_per_sim_s,ns_per_rhs,w_R_end,w_R_dot_end,omega_R_end");
     for (name, phi_deg, mode) in [
-        ("ideal", -90.0f64, 1),
+        ("ideal", -90.0, 1),
         ("nonideal", -60.0, 1),
         ("averaged", -60.0, 2),
     ] {
-        let mut inst = Instance::new(Interface::CoSimulation, Logger::disabled());
-        let set = |inst: &mut Instance, v: Var, x: Value| {
-            inst.set(&[v.vr()], &[x])
-                .unwrap_or_else(|e| panic!("{e:?}"))
-        };
-        set(&mut inst, Var::contact_mode, Value::Integer(mode));
-        set(&mut inst, Var::F_N, Value::Real(400.0));
-        set(&mut inst, Var::M_L, Value::Real(0.5));
-        set(&mut inst, Var::phi_m, Value::Real(phi_deg.to_radians()));
-        inst.setup_experiment(tol, 0.0, Some(stop)).unwrap();
-        inst.enter_initialization_mode().unwrap();
-        inst.exit_initialization_mode().unwrap();
-        if let Ok(v) = std::env::var("USM_NOM_WDOT") {
-            // experiment: another nominal (so atol) for w_R_dot
-            let mut nom = inst.s.model.nominals();
-            nom[1] = v.parse().expect("USM_NOM_WDOT");
-            let rtol = inst.s.solver.rtol();
-            inst.s.solver = usm_contact::solver::Integrator::new(rtol, nom);
-        }
-        let n = (stop / step).round() as u64;
+        let mut inst = instance(&a, phi_deg, mode);
+        let n = (a.stop / a.step).round() as u64;
         let t0 = Instant::now();
         for i in 0..n {
-            if let Err(e) = inst.do_step(i as f64 * step, step) {
-                let s = inst.s.solver.stats();
-                println!("{name}: do_step({}, {step}) failed: {e:?}; stats {s:?}, proposed h {:?}, x {:?}", i as f64 * step, inst.s.solver.step_size(), inst.s.model.x);
+            if let Err(e) = inst.do_step(i as f64 * a.step, a.step) {
+                println!("{name}: do_step at {} failed: {e:?}", i as f64 * a.step);
                 std::process::exit(1);
             }
         }
         let wall = t0.elapsed().as_secs_f64();
-        let x_end = inst.s.model.x;
-        if std::env::var("USM_RIPPLE").is_ok() {
-            // ripple of the states over two carrier periods at the end, sampled at 0.25 us
-            let mut lo = [f64::INFINITY; 3];
-            let mut hi = [f64::NEG_INFINITY; 3];
-            let mut t = n as f64 * step;
-            for _ in 0..178 {
-                inst.do_step(t, 0.25e-6).unwrap();
-                t += 0.25e-6;
-                for k in 0..3 {
-                    lo[k] = lo[k].min(inst.s.model.x[k]);
-                    hi[k] = hi[k].max(inst.s.model.x[k]);
-                }
-            }
-            let nom = inst.s.model.nominals();
-            let at = inst.s.solver.atol();
-            for k in 0..3 {
-                eprintln!("{name}: state {k}: peak-to-peak ripple {:.3e} (nominal {:e}, atol {:e}, mean {:.3e})", hi[k] - lo[k], nom[k], at[k], 0.5 * (hi[k] + lo[k]));
-            }
-        }
-        let s = inst.s.solver.stats();
-        // cost of one rhs at the final state, measured alone
-        let m = &inst.s.model;
-        let reps = if mode == 2 { 2_000 } else { 200_000 };
-        let t1 = Instant::now();
-        let mut acc = 0.0;
-        for k in 0..reps {
-            let d = m.rhs()(k as f64 * 1.1e-7, &m.x);
-            acc += d[2];
-        }
-        let ns = t1.elapsed().as_secs_f64() / reps as f64 * 1e9;
-        std::hint::black_box(acc);
+        let m = inst.model();
+        let (s, x) = (m.solver.stats(), m.vars.x);
+        let ns = rhs_cost(m, if mode == 2 { 2_000 } else { 200_000 });
         println!(
-            "{name},{stop},{wall:.4},{:.2},{},{},{},{},{:.0},{:.0},{ns:.0},{:.9e},{:.4e},{:.9}",
-            stop / wall,
+            "{name},{},{wall:.4},{:.2},{},{},{},{},{:.0},{:.0},{ns:.0},{:.9e},{:.4e},{:.9}",
+            a.stop,
+            a.stop / wall,
             s.steps,
             s.rejected,
             s.rhs_evals,
             s.jacobians,
-            s.rhs_evals as f64 / stop,
-            s.steps as f64 / stop,
-            x_end[0],
-            x_end[1],
-            x_end[2],
+            s.rhs_evals as f64 / a.stop,
+            s.steps as f64 / a.stop,
+            x[state::w_R],
+            x[state::w_R_dot],
+            x[state::omega_R],
         );
     }
     // one period average at the rated non-ideal point: how many contact evaluations

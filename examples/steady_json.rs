@@ -6,81 +6,74 @@
 //!
 //! `--loads` are fractions of the Coulomb limit μ F_N R_w, signed by the
 //! driving direction of the wave (as pack/sweep does). Prints one JSON object
-//! {"params": {...}, "points": [{w_hat, F_N, phi_m, M_L, omega_R, torque, P_m,
-//! p_t, eta, kx0, ok, error}]} on stdout. Default parameters: Table I, f_s 45 kHz.
+//! {"params": {...}, "points": [{w_hat, F_N, phi_m_deg, load, M_L, omega_R,
+//! torque, P_m, p_t, eta, kx0, ok, error}]} on stdout (non-finite numbers as
+//! null). Default parameters: Table I, f_s 45 kHz.
+use serde_json::{json, Value};
 use usm_contact::physics::steady::{driving_direction, steady_state, Operating};
 use usm_contact::physics::{ContactParams, Sinusoidal};
 
-fn list(s: &str) -> Vec<f64> {
-    s.split(',')
-        .filter(|x| !x.trim().is_empty())
-        .map(|x| {
-            x.trim()
-                .parse()
-                .unwrap_or_else(|_| panic!("not a number: {x}"))
-        })
-        .collect()
+/// The grid (see the module doc).
+#[derive(clap::Parser)]
+struct Args {
+    /// Wave amplitudes ŵ1 = ŵ2, m.
+    #[arg(long, value_delimiter = ',', default_value = "0.98e-6")]
+    w_hat: Vec<f64>,
+    /// Axial forces F_N, N.
+    #[arg(long, value_delimiter = ',', default_value = "400")]
+    f_n: Vec<f64>,
+    /// Temporal phases φm, degrees.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "-90",
+        allow_negative_numbers = true
+    )]
+    phi_m_deg: Vec<f64>,
+    /// Loads as fractions of μ F_N R_w.
+    #[arg(long, value_delimiter = ',', default_value = "0,0.2,0.4")]
+    loads: Vec<f64>,
+    /// Carrier frequency, Hz.
+    #[arg(long, default_value_t = 45e3)]
+    f_s: f64,
 }
 
-fn num(x: f64) -> String {
-    if x.is_finite() {
-        format!("{x:e}")
-    } else {
-        "null".into()
+/// One grid point, solved.
+fn point(p: &ContactParams, exc: &Sinusoidal, f_n: f64, phi_deg: f64, load: f64) -> Value {
+    let m_l = driving_direction(exc) * load * p.mu * f_n * p.r_w;
+    let mut v =
+        json!({"w_hat": exc.w1_hat, "F_N": f_n, "phi_m_deg": phi_deg, "load": load, "M_L": m_l});
+    let extra = match steady_state(p, exc, f_n, Operating::Torque(m_l)) {
+        Ok(s) => json!({"omega_R": s.omega_r, "torque": s.torque, "P_m": s.p_m, "p_t": s.p_t,
+                        "eta": s.eta, "kx0": s.kx0, "ok": true, "error": null}),
+        Err(e) => json!({"ok": false, "error": e.to_string()}),
+    };
+    if let (Some(o), Value::Object(e)) = (v.as_object_mut(), extra) {
+        o.extend(e);
     }
+    v
 }
 
 fn main() {
-    let mut w_hat = vec![0.98e-6];
-    let mut f_n = vec![400.0];
-    let mut phi_m = vec![-90.0];
-    let mut loads = vec![0.0, 0.2, 0.4];
-    let mut f_s = 45e3;
-    let mut args = std::env::args().skip(1);
-    while let Some(a) = args.next() {
-        let v = args.next().unwrap_or_else(|| panic!("{a} needs a value"));
-        match a.as_str() {
-            "--w-hat" => w_hat = list(&v),
-            "--f-n" => f_n = list(&v),
-            "--phi-m-deg" => phi_m = list(&v),
-            "--loads" => loads = list(&v),
-            "--f-s" => f_s = v.parse().expect("--f-s HZ"),
-            other => panic!("unknown argument {other}"),
-        }
-    }
+    let a = <Args as clap::Parser>::parse();
     let p = ContactParams::TABLE_I;
-    let mut out = Vec::new();
-    for &w in &w_hat {
-        for &fnn in &f_n {
-            for &ph in &phi_m {
+    let mut points = Vec::new();
+    for &w in &a.w_hat {
+        for &f_n in &a.f_n {
+            for &ph in &a.phi_m_deg {
                 let exc = Sinusoidal {
                     w1_hat: w,
                     w2_hat: w,
                     phi_m: ph.to_radians(),
-                    f_s,
+                    f_s: a.f_s,
                 };
-                let d = driving_direction(&exc);
-                for &l in &loads {
-                    let m_l = d * l * p.mu * fnn * p.r_w;
-                    let r = steady_state(&p, &exc, fnn, Operating::Torque(m_l));
-                    let line = match r {
-                        Ok(s) => format!(
-                            "{{\"w_hat\": {}, \"F_N\": {}, \"phi_m_deg\": {}, \"load\": {}, \"M_L\": {}, \"omega_R\": {}, \"torque\": {}, \"P_m\": {}, \"p_t\": {}, \"eta\": {}, \"kx0\": {}, \"ok\": true, \"error\": null}}",
-                            num(w), num(fnn), num(ph), num(l), num(m_l), num(s.omega_r), num(s.torque), num(s.p_m), num(s.p_t), num(s.eta), num(s.kx0)
-                        ),
-                        Err(e) => format!(
-                            "{{\"w_hat\": {}, \"F_N\": {}, \"phi_m_deg\": {}, \"load\": {}, \"M_L\": {}, \"ok\": false, \"error\": {:?}}}",
-                            num(w), num(fnn), num(ph), num(l), num(m_l), e.to_string()
-                        ),
-                    };
-                    out.push(line);
-                }
+                points.extend(a.loads.iter().map(|&l| point(&p, &exc, f_n, ph, l)));
             }
         }
     }
-    println!(
-        "{{\"params\": {{\"n\": {}, \"a\": {}, \"cN_k\": {}, \"R_w\": {}, \"mu\": {}, \"f_s\": {}}},\n \"points\": [\n  {}\n ]}}",
-        num(p.n), num(p.a), num(p.cn_k), num(p.r_w), num(p.mu), num(f_s),
-        out.join(",\n  ")
-    );
+    let out = json!({
+        "params": {"n": p.n, "a": p.a, "cN_k": p.cn_k, "R_w": p.r_w, "mu": p.mu, "f_s": a.f_s},
+        "points": points,
+    });
+    println!("{out}");
 }

@@ -22,7 +22,8 @@ use std::cell::Cell;
 use std::ffi::CString;
 
 use fmi_sys::fmi2::*;
-use usm_contact::fmi::abi::*;
+use usm_contact::fmi::*;
+use usm_contact::model::vars::{Var, GUID};
 
 // ---- the counting allocator -------------------------------------------
 
@@ -94,17 +95,26 @@ fn count<R>(f: impl FnOnce() -> R) -> (u64, R) {
 
 // ---- FMU helpers ---------------------------------------------------------
 
-/// Value references (0-based order of modelDescription.xml).
-const VR_CONTACT_MODE: u32 = 12;
-const VR_F_N: u32 = 14;
-const VR_M_L: u32 = 15;
-const VR_W1_HAT: u32 = 16;
-const VR_W2_HAT: u32 = 17;
-const VR_PHI_M: u32 = 18;
-const VR_OMEGA_R: u32 = 27;
-const INPUTS: [u32; 5] = [VR_F_N, VR_M_L, VR_W1_HAT, VR_W2_HAT, VR_PHI_M];
-/// M_R, F_Rz, p_t, F_d1, F_d2, omega_R, P_m, kx_0.
-const OUTPUTS: [u32; 8] = [29, 30, 31, 32, 33, VR_OMEGA_R, 35, 36];
+/// Value references, from the generated table.
+const VR_CONTACT_MODE: u32 = Var::contact_mode as u32;
+const VR_OMEGA_R: u32 = Var::omega_R as u32;
+const INPUTS: [u32; 5] = [
+    Var::F_N as u32,
+    Var::M_L as u32,
+    Var::w1_hat as u32,
+    Var::w2_hat as u32,
+    Var::phi_m as u32,
+];
+const OUTPUTS: [u32; 8] = [
+    Var::M_R as u32,
+    Var::F_Rz as u32,
+    Var::p_t as u32,
+    Var::F_d1 as u32,
+    Var::F_d2 as u32,
+    VR_OMEGA_R,
+    Var::P_m as u32,
+    Var::kx_0 as u32,
+];
 
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const RAD: f64 = std::f64::consts::PI / 180.0;
@@ -128,7 +138,7 @@ struct Names {
 fn names() -> Names {
     Names {
         name: CString::new("alloc-test").unwrap(),
-        guid: CString::new(usm_contact::fmi::vars::GUID).unwrap(),
+        guid: CString::new(GUID).unwrap(),
         callbacks: callbacks(),
     }
 }

@@ -234,7 +234,7 @@ fn garbage_serialized_bytes_are_errors() {
         ("truncated to half", good[..good.len() / 2].to_vec()),
         ("truncated by one byte", good[..good.len() - 1].to_vec()),
         ("one byte", good[..1].to_vec()),
-        ("wrong version", replace("\"version\":1", "\"version\":2")),
+        ("wrong version", replace("\"version\":2", "\"version\":3")),
         (
             "wrong GUID",
             replace(GUID, "{00000000-0000-0000-0000-000000000000}"),

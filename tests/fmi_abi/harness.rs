@@ -11,6 +11,7 @@ use std::sync::{Mutex, OnceLock};
 
 use fmi_sys::fmi2::*;
 use libloading::Library;
+use usm_contact::model::vars::Var;
 
 pub use fmi_sys::fmi2::{fmi2Component, fmi2EventInfo, fmi2FMUstate, fmi2Status};
 
@@ -23,103 +24,57 @@ pub const FATAL: fmi2Status = fmi2Status_fmi2Fatal;
 pub const ME: fmi2Type = fmi2Type_fmi2ModelExchange;
 pub const CS: fmi2Type = fmi2Type_fmi2CoSimulation;
 
-pub const GUID: &str = "{3104ab10-09d2-4bbb-b661-94b4b0b1e73c}";
+pub const GUID: &str = usm_contact::model::vars::GUID;
 
-// ---- value references (0-based order of modelDescription.xml) ----------
+// ---- value references, from the generated table (short names for the tests) --
 
-pub const TIME: u32 = 0;
-pub const N: u32 = 1;
-pub const A: u32 = 2;
-pub const CN_K: u32 = 3;
-pub const R_W: u32 = 4;
-pub const MU: u32 = 5;
-pub const F_S: u32 = 6;
-pub const M_R: u32 = 7;
-pub const D_Z: u32 = 8;
-pub const J: u32 = 9;
-pub const V_LOCK: u32 = 10;
-pub const EXCITATION: u32 = 11;
-pub const CONTACT_MODE: u32 = 12;
-pub const EQUILIBRIUM_START: u32 = 13;
-pub const F_N: u32 = 14;
-pub const M_L: u32 = 15;
-pub const W1_HAT: u32 = 16;
-pub const W2_HAT: u32 = 17;
-pub const PHI_M: u32 = 18;
-pub const W1: u32 = 19;
-pub const W2: u32 = 20;
-pub const W1_DOT: u32 = 21;
-pub const W2_DOT: u32 = 22;
-pub const W_R: u32 = 23;
-pub const DER_W_R: u32 = 24;
-pub const W_R_DOT: u32 = 25;
-pub const DER_W_R_DOT: u32 = 26;
-pub const OMEGA_R: u32 = 27;
-pub const DER_OMEGA_R: u32 = 28;
-pub const MR_OUT: u32 = 29;
-pub const F_RZ: u32 = 30;
-pub const P_T: u32 = 31;
-pub const F_D1: u32 = 32;
-pub const F_D2: u32 = 33;
-pub const P_N: u32 = 34;
-pub const P_M: u32 = 35;
-pub const KX_0: u32 = 36;
-pub const KX_C: u32 = 37;
-pub const D_SP: u32 = 38;
-pub const W_HAT: u32 = 39;
-pub const V_H_HAT: u32 = 40;
-pub const SPEED_RPM: u32 = 41;
+pub const TIME: u32 = Var::time as u32;
+pub const N: u32 = Var::n as u32;
+pub const A: u32 = Var::a as u32;
+pub const CN_K: u32 = Var::cN_k as u32;
+pub const R_W: u32 = Var::R_w as u32;
+pub const MU: u32 = Var::mu as u32;
+pub const F_S: u32 = Var::f_s as u32;
+pub const M_R: u32 = Var::m_R as u32;
+pub const D_Z: u32 = Var::d_Z as u32;
+pub const J: u32 = Var::J as u32;
+pub const V_LOCK: u32 = Var::v_lock as u32;
+pub const EXCITATION: u32 = Var::excitation as u32;
+pub const CONTACT_MODE: u32 = Var::contact_mode as u32;
+pub const EQUILIBRIUM_START: u32 = Var::equilibrium_start as u32;
+pub const F_N: u32 = Var::F_N as u32;
+pub const M_L: u32 = Var::M_L as u32;
+pub const W1_HAT: u32 = Var::w1_hat as u32;
+pub const W2_HAT: u32 = Var::w2_hat as u32;
+pub const PHI_M: u32 = Var::phi_m as u32;
+pub const W1: u32 = Var::w1 as u32;
+pub const W2: u32 = Var::w2 as u32;
+pub const W1_DOT: u32 = Var::w1_dot as u32;
+pub const W2_DOT: u32 = Var::w2_dot as u32;
+pub const W_R: u32 = Var::w_R as u32;
+pub const DER_W_R: u32 = Var::der_w_R as u32;
+pub const W_R_DOT: u32 = Var::w_R_dot as u32;
+pub const DER_W_R_DOT: u32 = Var::der_w_R_dot as u32;
+pub const OMEGA_R: u32 = Var::omega_R as u32;
+pub const DER_OMEGA_R: u32 = Var::der_omega_R as u32;
+pub const MR_OUT: u32 = Var::M_R as u32;
+pub const F_RZ: u32 = Var::F_Rz as u32;
+pub const P_T: u32 = Var::p_t as u32;
+pub const F_D1: u32 = Var::F_d1 as u32;
+pub const F_D2: u32 = Var::F_d2 as u32;
+pub const P_N: u32 = Var::p_n as u32;
+pub const P_M: u32 = Var::P_m as u32;
+pub const KX_0: u32 = Var::kx_0 as u32;
+pub const KX_C: u32 = Var::kx_c as u32;
+pub const D_SP: u32 = Var::d_sp as u32;
+pub const W_HAT: u32 = Var::w_hat as u32;
+pub const V_H_HAT: u32 = Var::v_h_hat as u32;
+pub const SPEED_RPM: u32 = Var::speed_rpm as u32;
 /// One past the last value reference.
-pub const N_VARS: u32 = 42;
-
-/// Names by value reference, as in modelDescription.xml.
-pub const NAMES: [&str; N_VARS as usize] = [
-    "time",
-    "n",
-    "a",
-    "cN_k",
-    "R_w",
-    "mu",
-    "f_s",
-    "m_R",
-    "d_Z",
-    "J",
-    "v_lock",
-    "excitation",
-    "contact_mode",
-    "equilibrium_start",
-    "F_N",
-    "M_L",
-    "w1_hat",
-    "w2_hat",
-    "phi_m",
-    "w1",
-    "w2",
-    "w1_dot",
-    "w2_dot",
-    "w_R",
-    "der(w_R)",
-    "w_R_dot",
-    "der(w_R_dot)",
-    "omega_R",
-    "der(omega_R)",
-    "M_R",
-    "F_Rz",
-    "p_t",
-    "F_d1",
-    "F_d2",
-    "p_n",
-    "P_m",
-    "kx_0",
-    "kx_c",
-    "d_sp",
-    "w_hat",
-    "v_h_hat",
-    "speed_rpm",
-];
+pub const N_VARS: u32 = Var::ALL.len() as u32;
 
 pub fn name(vr: u32) -> &'static str {
-    NAMES[vr as usize]
+    Var::ALL[vr as usize].info().name
 }
 
 /// Real parameters (fixed).
@@ -133,31 +88,9 @@ pub const RECORDED: [u32; 8] = [TIME, W_R, W_R_DOT, OMEGA_R, MR_OUT, F_RZ, P_T, 
 
 // ---- the library -------------------------------------------------------
 
-/// `Option<F>` -> `F`: the fmi-sys types are `Option<unsafe extern "C" fn ..>`.
-pub trait OptFn {
-    type F;
-}
-impl<F> OptFn for Option<F> {
-    type F = F;
-}
-
-macro_rules! api {
-    ($($f:ident : $t:ident),* $(,)?) => {
-        /// Every FMI 2.0 function of the cdylib, looked up by name.
-        pub struct Api { $(pub $f: <$t as OptFn>::F,)* }
-        impl Api {
-            unsafe fn load(lib: &Library) -> Api {
-                Api { $($f: {
-                    let sym = unsafe { lib.get::<$t>(stringify!($f).as_bytes()) }
-                        .unwrap_or_else(|e| panic!("{} is not exported: {e}", stringify!($f)));
-                    (*sym).unwrap_or_else(|| panic!("{} resolves to NULL", stringify!($f)))
-                },)* }
-            }
-        }
-    };
-}
-
-usm_contact::fmi2_functions!(api);
+#[path = "../common/fmi_api.rs"]
+mod fmi_api;
+pub use fmi_api::Api;
 
 struct Loaded {
     _lib: Library,

@@ -18,14 +18,10 @@ fn value_references_match_model_description() {
         };
         found.push((attr("name"), attr("valueReference").parse::<u32>().unwrap()));
     }
-    let want: Vec<(String, u32)> = NAMES
-        .iter()
-        .enumerate()
-        .map(|(i, n)| (n.to_string(), i as u32))
-        .collect();
+    let want: Vec<(String, u32)> = (0..N_VARS).map(|vr| (name(vr).to_string(), vr)).collect();
     assert_eq!(
         found, want,
-        "the tests' value-reference table is out of date"
+        "the generated value-reference table does not match modelDescription.xml"
     );
     assert!(xml.contains(&format!("guid=\"{GUID}\"")));
 }

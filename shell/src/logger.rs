@@ -9,9 +9,7 @@ use fmi_sys::fmi2::{
     fmi2Status_fmi2Error, fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
 };
 
-use super::vars::LOG_CATEGORIES;
-
-/// The categories of <LogCategories>, in their order there.
+/// The categories of `<LogCategories>`, in their order there.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Category {
     Events = 0,
@@ -31,10 +29,40 @@ const CATEGORY_NAMES: [&CStr; 6] = [
     c"logAll",
 ];
 
-// The XML's categories and these must be the same list.
-const _: () = {
-    assert!(LOG_CATEGORIES.len() == CATEGORY_NAMES.len());
-};
+/// The names of the categories, in the order modelDescription.xml must
+/// list them in `<LogCategories>`.
+pub const CATEGORIES: [&str; 6] = [
+    "logEvents",
+    "logStatusWarning",
+    "logStatusDiscard",
+    "logStatusError",
+    "logStatusFatal",
+    "logAll",
+];
+
+/// Whether a model's `<LogCategories>` are the shell's (a compile-time check
+/// in the generated code).
+pub const fn same_categories(xml: &[&str]) -> bool {
+    if xml.len() != CATEGORIES.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < xml.len() {
+        let (a, b) = (xml[i].as_bytes(), CATEGORIES[i].as_bytes());
+        if a.len() != b.len() {
+            return false;
+        }
+        let mut j = 0;
+        while j < a.len() {
+            if a[j] != b[j] {
+                return false;
+            }
+            j += 1;
+        }
+        i += 1;
+    }
+    true
+}
 
 pub struct Logger {
     callback: fmi2CallbackLogger,
@@ -99,15 +127,12 @@ impl Logger {
             return Ok(());
         }
         for name in categories {
-            let i = LOG_CATEGORIES
-                .iter()
-                .position(|c| c == name)
-                .ok_or_else(|| {
-                    format!(
-                        "unknown log category \"{name}\" (known: {})",
-                        LOG_CATEGORIES.join(", ")
-                    )
-                })?;
+            let i = CATEGORIES.iter().position(|c| c == name).ok_or_else(|| {
+                format!(
+                    "unknown log category \"{name}\" (known: {})",
+                    CATEGORIES.join(", ")
+                )
+            })?;
             self.enabled[i] = logging_on;
         }
         Ok(())

@@ -1,13 +1,22 @@
 //! The FMU's variables mapped onto the physics: parameters, inputs, states,
-//! and what they compute. Safe code; the exhaustive matches over [`Var`]
-//! are what keeps modelDescription.xml and the code from drifting apart.
+//! and what they compute. The exhaustive matches over [`Var`] are what keeps
+//! modelDescription.xml and the code from drifting apart.
 #![forbid(unsafe_code)]
+use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
-use super::vars::{Var, VarType, STATE_NOMINALS};
+use super::vars::{state, Var, N_STATES, STATE_NOMINALS};
 use crate::physics::{
     self, rotor_rhs, ContactParams, Excitation, ModalMotion, RotorParams, Sinusoidal,
 };
+
+// The physics' rotor right-hand side (9), (10) orders its state vector as
+// modelDescription.xml does: a reordered XML fails to compile here.
+const _: () = assert!(
+    state::w_R == physics::RotorState::W_R
+        && state::w_R_dot == physics::RotorState::W_R_DOT
+        && state::omega_R == physics::RotorState::OMEGA_R
+);
 
 /// `excitation` (enumeration in modelDescription.xml).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -63,30 +72,12 @@ pub struct Evaluated {
     pub d_sp: f64,
     pub w_hat: f64,
     pub v_h_hat: f64,
-    pub dx: [f64; 3],
-}
-
-/// A scalar value of any FMI type, as it crosses the API.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Value {
-    Real(f64),
-    Integer(i32),
-    Boolean(bool),
-}
-
-impl Value {
-    fn as_f64(self) -> f64 {
-        match self {
-            Value::Real(v) => v,
-            Value::Integer(v) => v as f64,
-            Value::Boolean(v) => f64::from(u8::from(v)),
-        }
-    }
+    pub dx: [f64; N_STATES],
 }
 
 /// Parameters, inputs, states and time of one instance.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Model {
+pub struct Variables {
     pub contact: ContactParams,
     pub rotor: RotorParams,
     pub f_s: f64,
@@ -94,14 +85,14 @@ pub struct Model {
     pub contact_mode: ContactMode,
     pub equilibrium_start: bool,
     pub inputs: Inputs,
-    /// States (w_R, ẇ_R, ω_R) as the importer gave them before initialisation.
-    pub start_x: [f64; 3],
-    /// Current states (w_R, ẇ_R, ω_R).
-    pub x: [f64; 3],
+    /// States as the importer gave them before initialisation.
+    pub start_x: [f64; N_STATES],
+    /// Current states, in the order of `vars::STATES` (index with `vars::state`).
+    pub x: [f64; N_STATES],
     pub time: f64,
 }
 
-impl Default for Model {
+impl Default for Variables {
     fn default() -> Self {
         Self::from_start_values()
     }
@@ -112,11 +103,11 @@ fn start(v: Var) -> f64 {
     v.info().start.unwrap_or(0.0)
 }
 
-impl Model {
+impl Variables {
     /// Every variable at its start value from modelDescription.xml.
     pub fn from_start_values() -> Self {
-        let x = [start(Var::w_R), start(Var::w_R_dot), start(Var::omega_R)];
-        Model {
+        let x = super::vars::STATES.map(start);
+        Variables {
             contact: ContactParams {
                 n: start(Var::n),
                 a: start(Var::a),
@@ -187,19 +178,34 @@ impl Model {
 
     /// The right-hand side d/dt (w_R, ẇ_R, ω_R) for the solver, with the
     /// inputs as they are now: the hot path, no diagnostics.
-    pub fn rhs(&self) -> impl Fn(f64, &[f64; 3]) -> [f64; 3] + '_ {
+    pub fn rhs(&self) -> impl Fn(f64, &[f64; N_STATES]) -> [f64; N_STATES] + '_ {
         let carrier = self.sinusoidal().carrier();
         let modal = self.inputs.modal();
         move |t, x| {
             let (f_rz, m_r) = match (self.contact_mode, self.excitation) {
                 (ContactMode::Instantaneous, ExcitationMode::Sinusoidal) => {
-                    physics::contact::forces(&self.contact, &carrier.at(t), x[0], x[2])
+                    physics::contact::forces(
+                        &self.contact,
+                        &carrier.at(t),
+                        x[state::w_R],
+                        x[state::omega_R],
+                    )
                 }
                 (ContactMode::Instantaneous, ExcitationMode::ModalInputs) => {
-                    physics::contact::forces(&self.contact, &modal, x[0], x[2])
+                    physics::contact::forces(
+                        &self.contact,
+                        &modal,
+                        x[state::w_R],
+                        x[state::omega_R],
+                    )
                 }
                 (ContactMode::PeriodAveraged, _) => {
-                    let a = physics::period_average(&self.contact, &self.sinusoidal(), x[0], x[2]);
+                    let a = physics::period_average(
+                        &self.contact,
+                        &self.sinusoidal(),
+                        x[state::w_R],
+                        x[state::omega_R],
+                    );
                     (a.f_rz, a.m_r)
                 }
             };
@@ -210,7 +216,12 @@ impl Model {
     /// Outputs, diagnostics and derivatives at the current time and states.
     pub fn evaluate(&self) -> Evaluated {
         let (t, x) = (self.time, &self.x);
-        let c = physics::evaluate(&self.contact, &self.modal(t), x[0], x[2]);
+        let c = physics::evaluate(
+            &self.contact,
+            &self.modal(t),
+            x[state::w_R],
+            x[state::omega_R],
+        );
         let mut e = Evaluated {
             m_r: c.m_r,
             f_rz: c.f_rz,
@@ -223,12 +234,17 @@ impl Model {
             d_sp: c.d_sp,
             w_hat: c.w_hat,
             v_h_hat: c.v_h_hat,
-            dx: [0.0; 3],
+            dx: [0.0; N_STATES],
         };
         if self.contact_mode == ContactMode::PeriodAveraged {
             // Averages drive the rotor; the stator sees the fundamentals of
             // the modal forces at the current carrier phase.
-            let a = physics::period_average(&self.contact, &self.sinusoidal(), x[0], x[2]);
+            let a = physics::period_average(
+                &self.contact,
+                &self.sinusoidal(),
+                x[state::w_R],
+                x[state::omega_R],
+            );
             let (s, co) = (self.sinusoidal().omega_s() * t).sin_cos();
             e.m_r = a.m_r;
             e.f_rz = a.f_rz;
@@ -250,7 +266,7 @@ impl Model {
 
     /// The states at the end of initialisation: axial equilibrium for the
     /// initial excitation (ẇ_R = 0) when `equilibrium_start`, else the start values.
-    pub fn initial_state(&self) -> Result<[f64; 3], String> {
+    pub fn initial_state(&self) -> Result<[f64; N_STATES], String> {
         let mut x = self.start_x;
         if self.equilibrium_start {
             let exc = match (self.excitation, self.contact_mode) {
@@ -262,9 +278,9 @@ impl Model {
                     Excitation::Amplitude(self.inputs.w1.hypot(self.inputs.w2))
                 }
             };
-            x[0] = physics::axial_equilibrium(&self.contact, &exc, self.inputs.f_n)
+            x[state::w_R] = physics::axial_equilibrium(&self.contact, &exc, self.inputs.f_n)
                 .map_err(|e| format!("axial equilibrium for F_N = {} N: {e}", self.inputs.f_n))?;
-            x[1] = 0.0;
+            x[state::w_R_dot] = 0.0;
         }
         Ok(x)
     }
@@ -280,7 +296,7 @@ impl Model {
     }
 
     /// Nominal values of the states.
-    pub fn nominals(&self) -> [f64; 3] {
+    pub fn nominals(&self) -> [f64; N_STATES] {
         STATE_NOMINALS
     }
 
@@ -312,57 +328,33 @@ impl Model {
             Var::w2 => Real(i.w2),
             Var::w1_dot => Real(i.w1_dot),
             Var::w2_dot => Real(i.w2_dot),
-            Var::w_R => Real(self.x[0]),
-            Var::w_R_dot => Real(self.x[1]),
-            Var::omega_R => Real(self.x[2]),
-            Var::der_w_R => Real(e.dx[0]),
-            Var::der_w_R_dot => Real(e.dx[1]),
-            Var::der_omega_R => Real(e.dx[2]),
+            Var::w_R => Real(self.x[state::w_R]),
+            Var::w_R_dot => Real(self.x[state::w_R_dot]),
+            Var::omega_R => Real(self.x[state::omega_R]),
+            Var::der_w_R => Real(e.dx[state::w_R]),
+            Var::der_w_R_dot => Real(e.dx[state::w_R_dot]),
+            Var::der_omega_R => Real(e.dx[state::omega_R]),
             Var::M_R => Real(e.m_r),
             Var::F_Rz => Real(e.f_rz),
             Var::p_t => Real(e.p_t),
             Var::F_d1 => Real(e.f_d1),
             Var::F_d2 => Real(e.f_d2),
             Var::p_n => Real(e.p_n),
-            Var::P_m => Real(e.m_r * self.x[2]),
+            Var::P_m => Real(e.m_r * self.x[state::omega_R]),
             Var::kx_0 => Real(e.kx0),
             Var::kx_c => Real(e.kx_c),
             Var::d_sp => Real(e.d_sp),
             Var::w_hat => Real(e.w_hat),
             Var::v_h_hat => Real(e.v_h_hat),
-            Var::speed_rpm => Real(self.x[2] * 30.0 / std::f64::consts::PI),
+            Var::speed_rpm => Real(self.x[state::omega_R] * 30.0 / std::f64::consts::PI),
         }
     }
 
-    /// Checks `value` for `v` without applying it: the type, finiteness,
-    /// modelDescription's min/max, and the strict physical bounds that an
-    /// inclusive min cannot say (a length or a mass of 0). Nothing is clamped.
+    /// The physical bounds that the XML's inclusive min cannot say (a
+    /// length or a mass of 0) and the enumerations' items; the shell has
+    /// checked type, finiteness and min/max. Nothing is clamped.
     pub fn check(v: Var, value: Value) -> Result<(), String> {
-        let info = v.info();
-        let name = info.name;
-        let type_ok = matches!(
-            (info.ty, value),
-            (VarType::Real, Value::Real(_))
-                | (VarType::Integer | VarType::Enumeration, Value::Integer(_))
-                | (VarType::Boolean, Value::Boolean(_))
-        );
-        if !type_ok {
-            return Err(format!("{name} is of type {:?}, not {value:?}", info.ty));
-        }
-        let x = value.as_f64();
-        if !x.is_finite() {
-            return Err(format!("{name} = {x} is not a finite number"));
-        }
-        if let Some(min) = info.min {
-            if x < min {
-                return Err(format!("{name} = {x} is below its minimum {min}"));
-            }
-        }
-        if let Some(max) = info.max {
-            if x > max {
-                return Err(format!("{name} = {x} is above its maximum {max}"));
-            }
-        }
+        let (name, x) = (v.info().name, value.as_f64());
         let positive = matches!(
             v,
             Var::a | Var::cN_k | Var::R_w | Var::f_s | Var::m_R | Var::J | Var::v_lock
@@ -378,10 +370,9 @@ impl Model {
         Ok(())
     }
 
-    /// Sets `v` to `value` after [`Model::check`]. Which variables may be set in
-    /// which mode is the instance's business, not the model's.
-    pub fn set(&mut self, v: Var, value: Value) -> Result<(), String> {
-        Self::check(v, value)?;
+    /// Sets `v` to a checked `value`. Which variables may be set in which
+    /// mode is the shell's business, not the model's.
+    pub fn set(&mut self, v: Var, value: Value) {
         let x = value.as_f64();
         let i = &mut self.inputs;
         match v {
@@ -419,9 +410,9 @@ impl Model {
             Var::w2 => i.w2 = x,
             Var::w1_dot => i.w1_dot = x,
             Var::w2_dot => i.w2_dot = x,
-            Var::w_R => self.start_x[0] = x,
-            Var::w_R_dot => self.start_x[1] = x,
-            Var::omega_R => self.start_x[2] = x,
+            Var::w_R => self.start_x[state::w_R] = x,
+            Var::w_R_dot => self.start_x[state::w_R_dot] = x,
+            Var::omega_R => self.start_x[state::omega_R] = x,
             Var::time
             | Var::der_w_R
             | Var::der_w_R_dot
@@ -438,33 +429,24 @@ impl Model {
             | Var::d_sp
             | Var::w_hat
             | Var::v_h_hat
-            | Var::speed_rpm => {
-                return Err(format!(
-                    "{} is calculated by the FMU and cannot be set",
-                    v.info().name
-                ))
-            }
+            // Calculated: never settable in any mode, so the shell never
+            // calls this for them.
+            | Var::speed_rpm => {}
         }
-        if matches!(v, Var::w_R | Var::w_R_dot | Var::omega_R) {
+        if v.info().is_state {
             self.x = self.start_x;
         }
-        Ok(())
-    }
-
-    /// Whether `v` is a state (settable only as a start value).
-    pub fn is_state(v: Var) -> bool {
-        matches!(v, Var::w_R | Var::w_R_dot | Var::omega_R)
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi::vars::Causality;
+    use fmi2_shell::{Causality, VarType};
 
     #[test]
     fn start_values_are_the_papers() {
-        let m = Model::from_start_values();
+        let m = Variables::from_start_values();
         assert_eq!(m.contact, ContactParams::TABLE_I);
         assert_eq!(m.rotor, RotorParams::DEFAULT);
         assert_eq!(m.f_s, 45e3);
@@ -473,36 +455,17 @@ mod tests {
     }
 
     #[test]
-    fn impossible_values_are_refused_not_clamped() {
-        let mut m = Model::from_start_values();
-        assert!(m.set(Var::n, Value::Real(0.5)).is_err());
-        assert!(m.set(Var::a, Value::Real(0.0)).is_err());
-        assert!(m.set(Var::mu, Value::Real(-0.1)).is_err());
-        assert!(m.set(Var::F_N, Value::Real(-1.0)).is_err());
-        assert!(m.set(Var::F_N, Value::Real(f64::NAN)).is_err());
-        assert!(m.set(Var::M_L, Value::Real(f64::INFINITY)).is_err());
-        assert!(m.set(Var::excitation, Value::Integer(3)).is_err());
-        assert!(m.set(Var::M_R, Value::Real(1.0)).is_err());
-        assert!(m.set(Var::F_N, Value::Integer(1)).is_err());
-        assert_eq!(m, Model::from_start_values());
-        m.set(Var::F_N, Value::Real(300.0)).unwrap_or_default();
-        assert_eq!(m.inputs.f_n, 300.0);
-    }
-
-    #[test]
     fn every_variable_reads_back_what_was_set() {
-        let mut m = Model::from_start_values();
+        let mut m = Variables::from_start_values();
         let e = Evaluated::default();
         for v in Var::ALL {
             let info = v.info();
-            if matches!(info.causality, Causality::Parameter | Causality::Input)
-                || Model::is_state(v)
-            {
+            if matches!(info.causality, Causality::Parameter | Causality::Input) || info.is_state {
                 let value = match (info.ty, m.get(v, &e)) {
                     (VarType::Real, Value::Real(x)) => Value::Real(x * 1.5 + 1.0),
                     (_, other) => other,
                 };
-                assert_eq!(m.set(v, value), Ok(()), "{}", info.name);
+                m.set(v, value);
                 assert_eq!(m.get(v, &e), value, "{}", info.name);
             }
         }

@@ -1,0 +1,141 @@
+//! Build-time reader of an FMI 2.0 `modelDescription.xml`, the single source
+//! of truth for an FMU's variables. A model crate's build.rs calls [`build`];
+//! it parses the XML into typed data ([`parse`]), checks it ([`validate`]),
+//! and writes `$OUT_DIR/variables.rs` ([`emit`]): the `Var` enum (one variant
+//! per ScalarVariable, named as in the XML), the variable table of
+//! `fmi2_shell`, the GUID, the state and derivative indices with a
+//! compile-time check of their pairing, and the state nominals. Models match
+//! exhaustively on `Var`, so a variable without code, or code without a
+//! variable, does not compile.
+
+mod emit;
+mod parse;
+mod validate;
+
+pub use emit::emit;
+pub use parse::parse;
+pub use validate::validate;
+
+use std::path::{Path, PathBuf};
+
+/// FMI 2.0 variable types this generator supports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    Enumeration,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+    /// No `initial` attribute.
+    None,
+}
+
+/// One ScalarVariable.
+#[derive(Clone, Debug)]
+pub struct Variable {
+    pub name: String,
+    /// `name` as a Rust identifier: `der(w_R)` → `der_w_R`.
+    pub ident: String,
+    pub vr: u32,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Initial,
+    pub start: Option<f64>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub nominal: Option<f64>,
+    /// 1-based index of the state this is the derivative of.
+    pub derivative_of: Option<usize>,
+    pub description: String,
+}
+
+/// One `<Unknown>` of ModelStructure (indices 1-based, as in the XML).
+#[derive(Clone, Debug)]
+pub struct Unknown {
+    pub index: usize,
+    pub dependencies: Vec<usize>,
+}
+
+/// What a model crate needs of modelDescription.xml.
+#[derive(Clone, Debug)]
+pub struct Description {
+    pub fmi_version: String,
+    pub guid: String,
+    pub model_name: String,
+    /// The `modelIdentifier`s of `<ModelExchange>` and `<CoSimulation>`.
+    pub model_identifiers: Vec<String>,
+    pub n_event_indicators: usize,
+    pub default_tolerance: Option<f64>,
+    pub log_categories: Vec<String>,
+    pub variables: Vec<Variable>,
+    pub outputs: Vec<Unknown>,
+    pub derivatives: Vec<Unknown>,
+    pub initial_unknowns: Vec<Unknown>,
+}
+
+impl Description {
+    /// (derivative, state) as 0-based variable indices, in the order of the
+    /// derivatives in ModelVariables: the order of the state vector.
+    pub fn state_pairs(&self) -> Vec<(usize, usize)> {
+        self.variables
+            .iter()
+            .enumerate()
+            .filter_map(|(i, v)| v.derivative_of.map(|s| (i, s - 1)))
+            .collect()
+    }
+}
+
+/// Reads `xml_path` (relative to the crate's manifest directory), checks it
+/// and writes `$OUT_DIR/variables.rs`. On any error, prints it and exits
+/// with status 1, so the build fails naming the XML's mistake.
+pub fn build(xml_path: &str) {
+    println!("cargo:rerun-if-changed={xml_path}");
+    let result = env_path("CARGO_MANIFEST_DIR").and_then(|manifest| {
+        let out = env_path("OUT_DIR")?.join("variables.rs");
+        generate_file(&manifest.join(xml_path), &out)
+    });
+    if let Err(e) = result {
+        eprintln!("{xml_path}: {e}");
+        std::process::exit(1);
+    }
+}
+
+fn env_path(name: &str) -> Result<PathBuf, String> {
+    std::env::var(name)
+        .map(PathBuf::from)
+        .map_err(|_| format!("cargo did not set {name}"))
+}
+
+/// parse → validate → emit, from the file `xml` to the file `out`.
+pub fn generate_file(xml: &Path, out: &Path) -> Result<(), String> {
+    let text = std::fs::read_to_string(xml).map_err(|e| format!("{}: {e}", xml.display()))?;
+    let d = parse(&text)?;
+    validate(&d)?;
+    std::fs::write(out, emit(&d)).map_err(|e| format!("{}: {e}", out.display()))
+}

@@ -1,0 +1,145 @@
+//! A generic FMI 2.0 shell, Model Exchange and Co-Simulation.
+//!
+//! The shell owns everything an FMU does for any model: the C ABI ([`abi`],
+//! the only `unsafe` code of the project, and the [`export_fmi2!`] macro that
+//! gives a model its 44 exported functions), the one state-machine table
+//! ([`machine`]), the value checks of the variable table, FMU state capture,
+//! serialisation and validation, and logging through the importer's
+//! callback ([`logger`]). A model plugs in through the [`Model`] trait, and
+//! its variable table comes from its own modelDescription.xml through the
+//! build-time generator `fmi2_codegen`. The shell knows nothing of what the
+//! model computes.
+#![deny(unsafe_op_in_unsafe_fn)]
+
+/// Calls macro `$m` with every FMI 2.0 function this FMU exports, each with
+/// its fmi-sys function-pointer type: `name: TYPE, ...`. One list for the
+/// compile-time signature check and for importers (tests, drivers).
+#[macro_export]
+macro_rules! fmi2_functions {
+    ($m:ident) => {
+        $m! {
+    fmi2GetTypesPlatform: fmi2GetTypesPlatformTYPE, fmi2GetVersion: fmi2GetVersionTYPE,
+    fmi2SetDebugLogging: fmi2SetDebugLoggingTYPE, fmi2Instantiate: fmi2InstantiateTYPE,
+    fmi2FreeInstance: fmi2FreeInstanceTYPE, fmi2SetupExperiment: fmi2SetupExperimentTYPE,
+    fmi2EnterInitializationMode: fmi2EnterInitializationModeTYPE, fmi2ExitInitializationMode: fmi2ExitInitializationModeTYPE,
+    fmi2Terminate: fmi2TerminateTYPE, fmi2Reset: fmi2ResetTYPE,
+    fmi2GetReal: fmi2GetRealTYPE, fmi2GetInteger: fmi2GetIntegerTYPE, fmi2GetBoolean: fmi2GetBooleanTYPE, fmi2GetString: fmi2GetStringTYPE,
+    fmi2SetReal: fmi2SetRealTYPE, fmi2SetInteger: fmi2SetIntegerTYPE, fmi2SetBoolean: fmi2SetBooleanTYPE, fmi2SetString: fmi2SetStringTYPE,
+    fmi2GetFMUstate: fmi2GetFMUstateTYPE, fmi2SetFMUstate: fmi2SetFMUstateTYPE, fmi2FreeFMUstate: fmi2FreeFMUstateTYPE,
+    fmi2SerializedFMUstateSize: fmi2SerializedFMUstateSizeTYPE, fmi2SerializeFMUstate: fmi2SerializeFMUstateTYPE,
+    fmi2DeSerializeFMUstate: fmi2DeSerializeFMUstateTYPE, fmi2GetDirectionalDerivative: fmi2GetDirectionalDerivativeTYPE,
+    fmi2EnterEventMode: fmi2EnterEventModeTYPE, fmi2NewDiscreteStates: fmi2NewDiscreteStatesTYPE,
+    fmi2EnterContinuousTimeMode: fmi2EnterContinuousTimeModeTYPE, fmi2CompletedIntegratorStep: fmi2CompletedIntegratorStepTYPE,
+    fmi2SetTime: fmi2SetTimeTYPE, fmi2SetContinuousStates: fmi2SetContinuousStatesTYPE,
+    fmi2GetDerivatives: fmi2GetDerivativesTYPE, fmi2GetEventIndicators: fmi2GetEventIndicatorsTYPE,
+    fmi2GetContinuousStates: fmi2GetContinuousStatesTYPE, fmi2GetNominalsOfContinuousStates: fmi2GetNominalsOfContinuousStatesTYPE,
+    fmi2SetRealInputDerivatives: fmi2SetRealInputDerivativesTYPE, fmi2GetRealOutputDerivatives: fmi2GetRealOutputDerivativesTYPE,
+    fmi2DoStep: fmi2DoStepTYPE, fmi2CancelStep: fmi2CancelStepTYPE,
+    fmi2GetStatus: fmi2GetStatusTYPE, fmi2GetRealStatus: fmi2GetRealStatusTYPE, fmi2GetIntegerStatus: fmi2GetIntegerStatusTYPE,
+    fmi2GetBooleanStatus: fmi2GetBooleanStatusTYPE, fmi2GetStringStatus: fmi2GetStringStatusTYPE,
+        }
+    };
+}
+
+pub mod abi;
+pub mod instance;
+pub mod logger;
+pub mod machine;
+mod variables;
+
+pub use instance::{Experiment, Instance, Snapshot};
+pub use logger::{Category, Logger};
+pub use machine::{Interface, Mode};
+pub use variables::{
+    Causality, Initial, ModelDescription, Value, VarInfo, VarType, Variability, Variable,
+};
+
+/// Re-exported for the code [`export_fmi2!`] expands to.
+pub use fmi_sys::fmi2;
+
+/// Why a call failed: the message goes to the log, the status to the importer.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Failure {
+    /// fmi2Error: the instance goes to the Error mode.
+    Error(String),
+    /// fmi2Discard: the call did not do what was asked (a step that stopped
+    /// early); the instance can still be asked where it stopped.
+    Discard(String),
+}
+
+impl From<String> for Failure {
+    fn from(msg: String) -> Self {
+        Failure::Error(msg)
+    }
+}
+
+pub type CallResult<T = ()> = Result<T, Failure>;
+
+/// A model of the shell: what it computes, and its own Co-Simulation policy.
+///
+/// The shell calls these only in the modes the FMI 2.0 state machine allows,
+/// with value references already checked against the variable table, values
+/// already checked for type, finiteness and min/max, and array lengths
+/// already checked against the number of states. Everything that the FMU
+/// state must capture lives in the model value itself (it is cloned and
+/// serialised with serde), nothing of the importer's.
+pub trait Model:
+    Clone
+    + PartialEq
+    + std::fmt::Debug
+    + serde::Serialize
+    + serde::de::DeserializeOwned
+    + Send
+    + 'static
+{
+    /// The generated variable enum of modelDescription.xml.
+    type Var: Variable;
+
+    /// The generated description of modelDescription.xml.
+    fn description() -> &'static ModelDescription;
+
+    /// Every variable at its start value.
+    fn from_start_values() -> Self;
+
+    /// The model's time (the independent variable).
+    fn time(&self) -> f64;
+
+    /// Model Exchange fmi2SetTime, and fmi2SetupExperiment's start time.
+    fn set_time(&mut self, t: f64);
+
+    /// Checks of `value` for `v` beyond the variable table's type, finiteness
+    /// and min/max (a physical bound the XML cannot say, for instance).
+    fn check(v: Self::Var, value: Value) -> Result<(), String>;
+
+    /// The value of `v` now.
+    fn get(&mut self, v: Self::Var) -> Result<Value, String>;
+
+    /// Sets `v` to a value that passed every check; the shell has decided
+    /// that `v` may be set in the current mode.
+    fn set(&mut self, v: Self::Var, value: Value);
+
+    /// fmi2EnterInitializationMode, with the experiment's set-up.
+    fn enter_initialization(&mut self, exp: &Experiment) -> Result<(), String>;
+
+    /// fmi2ExitInitializationMode: consistency checks, the solver set up.
+    fn exit_initialization(&mut self, exp: &Experiment, log: &Logger) -> Result<(), String>;
+
+    /// The continuous states (`x.len()` is the number of states).
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String>;
+
+    /// Model Exchange: new finite states from the importer's solver.
+    fn set_continuous_states(&mut self, x: &[f64]);
+
+    /// Model Exchange: the state derivatives at the current time, states and inputs.
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String>;
+
+    /// Nominal values of the states.
+    fn nominals(&self, out: &mut [f64]);
+
+    /// Co-Simulation: integrates from `t0` (the model's time) to `t0 + h`.
+    fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult;
+
+    /// Invariants of a deserialised model that no setter could have broken
+    /// (the shell has checked the GUID, the version and the mode).
+    fn validate(&self) -> Result<(), String>;
+}

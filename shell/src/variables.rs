@@ -1,0 +1,122 @@
+//! The variable table as the generated code gives it, and the checks every
+//! value passes before a model sees it.
+#![forbid(unsafe_code)]
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum VarType {
+    Real,
+    Integer,
+    Boolean,
+    Enumeration,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+    /// No `initial` attribute.
+    None,
+}
+
+/// What modelDescription.xml says of one variable.
+#[derive(Debug)]
+pub struct VarInfo {
+    pub name: &'static str,
+    pub ty: VarType,
+    pub causality: Causality,
+    pub variability: Variability,
+    pub initial: Initial,
+    /// A continuous state (it has a `der(...)` in the XML).
+    pub is_state: bool,
+    pub start: Option<f64>,
+    pub min: Option<f64>,
+    pub max: Option<f64>,
+    pub nominal: Option<f64>,
+}
+
+/// What the shell needs of a whole modelDescription.xml.
+#[derive(Debug)]
+pub struct ModelDescription {
+    pub guid: &'static str,
+    pub model_name: &'static str,
+    /// By value reference (the generator makes them equal to the position).
+    pub variables: &'static [VarInfo],
+    pub n_states: usize,
+    /// Value references of the states, in the order of the state vector.
+    pub states: &'static [u32],
+    /// Value references of their derivatives, in the same order.
+    pub derivatives: &'static [u32],
+    pub n_event_indicators: usize,
+    pub log_categories: &'static [&'static str],
+}
+
+/// The generated variable enum of a model.
+pub trait Variable: Copy + std::fmt::Debug + PartialEq + 'static {
+    fn from_vr(vr: u32) -> Option<Self>;
+    fn info(self) -> &'static VarInfo;
+}
+
+/// A scalar value of any FMI type, as it crosses the API.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value {
+    Real(f64),
+    Integer(i32),
+    Boolean(bool),
+}
+
+impl Value {
+    pub fn as_f64(self) -> f64 {
+        match self {
+            Value::Real(v) => v,
+            Value::Integer(v) => f64::from(v),
+            Value::Boolean(v) => f64::from(u8::from(v)),
+        }
+    }
+}
+
+impl VarInfo {
+    /// Type, finiteness and the XML's min/max; nothing is clamped.
+    pub fn check(&self, value: Value) -> Result<(), String> {
+        let name = self.name;
+        let type_ok = matches!(
+            (self.ty, value),
+            (VarType::Real, Value::Real(_))
+                | (VarType::Integer | VarType::Enumeration, Value::Integer(_))
+                | (VarType::Boolean, Value::Boolean(_))
+        );
+        if !type_ok {
+            return Err(format!("{name} is of type {:?}, not {value:?}", self.ty));
+        }
+        let x = value.as_f64();
+        if !x.is_finite() {
+            return Err(format!("{name} = {x} is not a finite number"));
+        }
+        if let Some(min) = self.min.filter(|&m| x < m) {
+            return Err(format!("{name} = {x} is below its minimum {min}"));
+        }
+        if let Some(max) = self.max.filter(|&m| x > m) {
+            return Err(format!("{name} = {x} is above its maximum {max}"));
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,258 @@
+//! USMContact as a model of the generic FMI shell (`fmi2_shell::Model`):
+//! the variables ([`variables`]), what is cached between calls, the
+//! initialisation at axial equilibrium, and the model's own Co-Simulation
+//! policy — the step cap over the carrier ripple, the per-doStep work budget
+//! and the steady-state hold. Safe code; the shell does the C ABI.
+#![forbid(unsafe_code)]
+use fmi2_shell::{CallResult, Category, Experiment, Failure, Logger, ModelDescription, Value};
+use serde::{Deserialize, Serialize};
+
+pub mod variables;
+pub mod vars;
+
+use crate::solver::Integrator;
+pub use variables::{ContactMode, Evaluated, ExcitationMode, Inputs, Variables};
+use vars::{state, Var, DEFAULT_TOLERANCE, N_STATES};
+
+/// Distance from an equilibrium (in units of the solver tolerance) below
+/// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
+pub const STEADY_TOLERANCE: f64 = 1e-3;
+
+/// Solver steps allowed in one doStep whatever its length.
+const MIN_SOLVER_STEPS: u64 = 1_000_000;
+
+/// What the variables compute at the current time, states and inputs; not
+/// part of the FMU state (it is derived), so equal whatever it holds.
+#[derive(Debug, Clone, Copy, Default)]
+struct Cache(Option<Evaluated>);
+
+impl PartialEq for Cache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+/// One USMContact instance's model: everything that decides its future.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UsmContact {
+    pub vars: Variables,
+    /// The Co-Simulation solver, set up at fmi2ExitInitializationMode.
+    pub solver: Integrator,
+    /// Set when Co-Simulation found the states at a stable equilibrium under
+    /// these inputs (time-invariant right-hand side only): while the inputs
+    /// stay the same, a doStep leaves the states where they are.
+    pub steady_under: Option<Inputs>,
+    /// In Initialization Mode the states follow the parameters and inputs.
+    initializing: bool,
+    #[serde(skip)]
+    cache: Cache,
+}
+
+impl UsmContact {
+    fn invalidate(&mut self) {
+        self.cache = Cache(None);
+    }
+
+    /// In Initialization Mode the states follow the parameters and inputs
+    /// (axial equilibrium), so every read sees the values exit would give.
+    fn refresh_initial_state(&mut self) -> Result<(), String> {
+        if self.initializing {
+            let x = self.vars.initial_state()?;
+            if x != self.vars.x {
+                self.vars.x = x;
+                self.invalidate();
+            }
+        }
+        Ok(())
+    }
+
+    fn evaluated(&mut self) -> Result<Evaluated, String> {
+        self.refresh_initial_state()?;
+        if let Some(e) = self.cache.0 {
+            return Ok(e);
+        }
+        let e = self.vars.evaluate();
+        self.cache = Cache(Some(e));
+        Ok(e)
+    }
+
+    /// The step limits of a doStep of length `h`: a step over a rippling
+    /// right-hand side is at most an eighth of the carrier period, so it
+    /// cannot alias over the ripple. The cap on solver steps guards against a
+    /// stalled solver, not against long communication steps: with a resolved
+    /// ripple it grows with the carrier periods in the step (about 25 steps
+    /// per period at the default tolerance, so 2000 leaves ample room).
+    fn limit_steps(&mut self, h: f64, ripples: bool) {
+        if ripples {
+            let f_s = self.vars.f_s;
+            self.solver.set_max_step(0.125 / f_s);
+            let periods = h * f_s;
+            self.solver
+                .set_max_steps(MIN_SOLVER_STEPS.saturating_add((2000.0 * periods) as u64));
+        } else {
+            self.solver.set_max_step(f64::INFINITY);
+            self.solver.set_max_steps(MIN_SOLVER_STEPS);
+        }
+    }
+
+    /// A state that a whole step left practically unchanged may sit at a
+    /// stable equilibrium of a time-invariant right-hand side; if it is
+    /// within 1e-3 of the tolerance of one, it stays there while the inputs
+    /// do, and later steps need no integration.
+    fn detect_steady_state(&mut self, x0: &[f64; N_STATES], t1: f64, log: &Logger) {
+        let x = self.vars.x;
+        if self.solver.distance(x0, &x) > STEADY_TOLERANCE {
+            return;
+        }
+        let d = self
+            .solver
+            .equilibrium_distance(&mut self.vars.rhs(), t1, &x);
+        if d.is_some_and(|d| d <= STEADY_TOLERANCE) {
+            self.steady_under = Some(self.vars.inputs);
+            log.log(
+                Category::Events,
+                &format!(
+                    "steady state at t = {t1} s: omega_R = {} rad/s, held while the inputs are",
+                    x[state::omega_R]
+                ),
+            );
+        }
+    }
+}
+
+impl fmi2_shell::Model for UsmContact {
+    type Var = Var;
+
+    fn description() -> &'static ModelDescription {
+        &vars::DESCRIPTION
+    }
+
+    fn from_start_values() -> Self {
+        let vars = Variables::from_start_values();
+        UsmContact {
+            solver: Integrator::new(DEFAULT_TOLERANCE, vars.nominals()),
+            vars,
+            steady_under: None,
+            initializing: false,
+            cache: Cache(None),
+        }
+    }
+
+    fn time(&self) -> f64 {
+        self.vars.time
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.vars.time = t;
+        self.invalidate();
+    }
+
+    fn check(v: Var, value: Value) -> Result<(), String> {
+        Variables::check(v, value)
+    }
+
+    fn get(&mut self, v: Var) -> Result<Value, String> {
+        let e = self.evaluated()?;
+        Ok(self.vars.get(v, &e))
+    }
+
+    fn set(&mut self, v: Var, value: Value) {
+        self.vars.set(v, value);
+        self.invalidate();
+    }
+
+    fn enter_initialization(&mut self, exp: &Experiment) -> Result<(), String> {
+        self.vars.time = exp.start_time;
+        self.initializing = true;
+        self.invalidate();
+        self.refresh_initial_state()
+    }
+
+    fn exit_initialization(&mut self, exp: &Experiment, log: &Logger) -> Result<(), String> {
+        self.vars.check_consistency()?;
+        self.refresh_initial_state()?;
+        self.initializing = false;
+        let rtol = exp.tolerance.unwrap_or(DEFAULT_TOLERANCE);
+        self.solver = Integrator::new(rtol, self.vars.nominals());
+        if self.solver.rtol() != rtol {
+            log.warning(&format!("fmi2ExitInitializationMode: tolerance {rtol:e} is outside the solver's range; using {:e}", self.solver.rtol()));
+        }
+        let x = self.vars.x;
+        log.log(
+            Category::Events,
+            &format!(
+                "initialised: w_R = {:e} m, w_R_dot = {:e} m/s, omega_R = {} rad/s, solver rtol = {rtol:e}",
+                x[state::w_R],
+                x[state::w_R_dot],
+                x[state::omega_R]
+            ),
+        );
+        Ok(())
+    }
+
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
+        self.refresh_initial_state()?;
+        x.copy_from_slice(&self.vars.x);
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.vars.x.copy_from_slice(x);
+        self.invalidate();
+    }
+
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        dx.copy_from_slice(&self.evaluated()?.dx);
+        Ok(())
+    }
+
+    fn nominals(&self, out: &mut [f64]) {
+        out.copy_from_slice(&self.vars.nominals());
+    }
+
+    /// Integrates from `t0` to `t0 + h` with the inputs held, unless the
+    /// states are held at a steady state of these inputs.
+    fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
+        let t1 = t0 + h;
+        // Inputs may have changed the regime since the last step.
+        let ripples = self.vars.ripples();
+        self.limit_steps(h, ripples);
+        if self.steady_under != Some(self.vars.inputs) {
+            self.steady_under = None;
+        }
+        if h > 0.0 && self.steady_under.is_none() {
+            let x0 = self.vars.x;
+            let mut x = x0;
+            let result = self.solver.advance(&mut self.vars.rhs(), t0, &mut x, t1);
+            if let Err(e) = result {
+                self.invalidate();
+                return Err(Failure::Error(format!(
+                    "the solver failed between t = {t0} s and {t1} s: {e}"
+                )));
+            }
+            self.vars.x = x;
+            if !ripples {
+                self.detect_steady_state(&x0, t1, log);
+            }
+        }
+        self.vars.time = t1;
+        self.invalidate();
+        Ok(())
+    }
+
+    fn validate(&self) -> Result<(), String> {
+        let v = &self.vars;
+        if let Some(x) =
+            v.x.iter()
+                .chain(&v.start_x)
+                .chain([&v.time])
+                .find(|x| !x.is_finite())
+        {
+            return Err(format!("a state or the time is {x}"));
+        }
+        v.check_consistency()
+    }
+}
+
+#[cfg(test)]
+mod tests;
