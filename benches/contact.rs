@@ -1,5 +1,5 @@
-//! Cost of one instantaneous contact evaluation (closed form, §4) and of one
-//! carrier-period average.
+//! Cost of one instantaneous contact evaluation (closed form,
+//! docs/contact-model.md §4) and of one carrier-period average.
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use usm_contact::physics::{

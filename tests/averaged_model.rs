@@ -1,5 +1,5 @@
-//! The period-averaged model (§7) and the axial equilibrium (§6) against
-//! brute-force time quadrature written here.
+//! The period-averaged model (docs/contact-model.md §7) and the axial
+//! equilibrium (§6) against brute-force time quadrature written here.
 use std::f64::consts::PI;
 use usm_contact::physics::average::{amplitude_range, period_average_report};
 use usm_contact::physics::equilibrium::mean_axial_force;
@@ -121,7 +121,7 @@ fn period_average_matches_brute_force_quadrature() {
                 NAMES[j]
             );
         }
-        // p_n is the rate of change of the elastic energy: no average (§5).
+        // p_n is the rate of change of the elastic energy: no average (§3).
         assert!(
             got[3].abs() <= 1e-7 * sc[3],
             "case {case}: ⟨p_n⟩ = {}",

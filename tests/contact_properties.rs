@@ -18,7 +18,8 @@ fn motion() -> impl Strategy<Value = ModalMotion> {
     })
 }
 
-/// Force, torque and power scales of one evaluation (the absolute floors of §4).
+/// Force, torque and power scales of one evaluation (the absolute floors of
+/// docs/contact-model.md §4).
 fn scales(m: &ModalMotion, c: &Contact) -> (f64, f64, f64) {
     let force = 2.0 * P.n * P.cn_k * c.w_hat.max(1e-9);
     let torque = force * P.mu * P.r_w;

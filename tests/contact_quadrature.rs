@@ -1,7 +1,7 @@
 //! `evaluate` (closed form) against brute-force quadrature of the integrands.
 //!
 //! The reference works in the stator frame x̂ (phase X = k x̂) straight from
-//! eq. (1), (2), (6), (7) and §5: w = w1 sin X + w2 cos X, v_h from
+//! eq. (1), (2), (6), (7) and docs/contact-model.md §5: w = w1 sin X + w2 cos X, v_h from
 //! u = −a ∂w/∂x̂, modal forces by virtual work. It never uses the wave frame,
 //! the stick-point formula or the antiderivatives: breakpoints are sign changes
 //! of δ and s on a fine grid refined by bisection, each piece is integrated by

@@ -1,6 +1,6 @@
-//! The ideal-wave oracle (13), (14), F_Rz(q) (9) and the table of §8,
-//! against the steady-state solver on the averaged model (which goes
-//! through `contact::evaluate`).
+//! The ideal-wave oracle (13), (14), F_Rz(q) (9) and the table of
+//! docs/contact-model.md §8, against the steady-state solver on the averaged
+//! model (which goes through `contact::evaluate`).
 use std::f64::consts::PI;
 use usm_contact::physics::ideal::{self, efficiency, f_rz_of_q, power_norm, q_of_f_n, torque_norm};
 use usm_contact::physics::steady::{steady_state, Operating};

@@ -4,7 +4,7 @@
 //! API CONTRACT (used by the FMI shell; keep the signature):
 //! `period_average(&ContactParams, &Sinusoidal, w_r, omega_r) -> Averaged`.
 //!
-//! Method (§7):
+//! Method (docs/contact-model.md §7):
 //! - F_Rz, M_R, p_t, p_n have period T_s/2; F_d1, F_d2 are antiperiodic over
 //!   T_s/2 (odd harmonics only), so F_d·cos ω_s t, F_d·sin ω_s t have period
 //!   T_s/2 too: everything is integrated over one half period.

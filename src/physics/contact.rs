@@ -1,5 +1,5 @@
-//! Instantaneous contact for the general non-ideal wave (§2–§5, eq. 3–8, 12),
-//! in closed form: no loop over x, no allocation.
+//! Instantaneous contact for the general non-ideal wave (docs/contact-model.md
+//! §2–§5; eq. 3–8, 12), in closed form: no loop over x, no allocation.
 //!
 //! API CONTRACT (used by the FMI shell; keep the signatures):
 //! `evaluate(&ContactParams, &ModalMotion, w_r, omega_r) -> Contact`.

@@ -1,4 +1,4 @@
-//! Axial equilibrium: w_R such that F_Rz = F_N (§6).
+//! Axial equilibrium: w_R such that F_Rz = F_N (docs/contact-model.md §6).
 //!
 //! API CONTRACT (used by the FMI shell; keep the signature):
 //! `axial_equilibrium(&ContactParams, w_hat_profile, f_n) -> Result<f64, PhysicsError>`

@@ -1,4 +1,4 @@
-//! Sinusoidal excitation of the two modes (§7).
+//! Sinusoidal excitation of the two modes (docs/contact-model.md §7).
 use super::contact::ModalMotion;
 use serde::{Deserialize, Serialize};
 

@@ -1,4 +1,5 @@
-//! Normalised ideal-wave results (13), (14) and F_Rz(q) (§8): the first oracle.
+//! Normalised ideal-wave results (13), (14) and F_Rz(q)
+//! (docs/contact-model.md §8): the first oracle.
 //!
 //! Ideal wave: ŵ1 = ŵ2 = ŵ, |φm| = 90°, so ŵ, ψ and the contact are constant.
 //! `v = v_R / v̂_h` is the rotor speed taken positive in the driving direction,

@@ -2,7 +2,8 @@
 //!
 //! Equation numbers refer to Maas, Ide, Grotstollen, "Characteristics of
 //! inverter-fed ultrasonic motors — optimization of stator/rotor-interface";
-//! section numbers (§) to `shared/design/contact-model.md`.
+//! section numbers (§) to `docs/contact-model.md`, parameter sources to
+//! `docs/parameters.md`.
 #![forbid(unsafe_code)]
 
 pub mod average;

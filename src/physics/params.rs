@@ -1,4 +1,4 @@
-//! Parameters of the interface (Table I) and of the rotor (parameters.md).
+//! Parameters of the interface (Table I) and of the rotor (docs/parameters.md).
 use serde::{Deserialize, Serialize};
 
 /// Contact-interface parameters, Table I of the paper.
@@ -50,7 +50,7 @@ impl Default for ContactParams {
     }
 }
 
-/// Rotor parameters: not in Table I, engineering estimates (parameters.md).
+/// Rotor parameters: not in Table I, engineering estimates (docs/parameters.md).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RotorParams {
     /// m_R: rotor mass, kg.

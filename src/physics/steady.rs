@@ -4,7 +4,7 @@
 //! At steady state the rotor's axial motion is at rest on average,
 //! ⟨F_Rz⟩(w_R) = F_N (9), and J ω̇_R = 0 = ⟨M_R⟩(ω_R) − M_L (10). With w_R and
 //! ω_R constant over a carrier period, (11) is η_S/R = ⟨M_R⟩ ω_R / ⟨p_t⟩
-//! (⟨p_n⟩ = 0 at constant w_R, §5).
+//! (⟨p_n⟩ = 0 at constant w_R, docs/contact-model.md §3).
 //!
 //! ⟨M_R⟩ is non-increasing in ω_R (τ = μ p sgn(v_h − v_R)) and runs from
 //! +μ F_N R_w (rotor faster than every surface point in the negative
@@ -17,7 +17,7 @@
 //! range nearest the motoring characteristic is returned (for an ideal wave
 //! with q < π/2 and M_L = ∓μ F_N R_w in the driving direction: v = cos q).
 //!
-//! Sign convention (§2, §7): with φm = +90° the surface points at the crest
+//! Sign convention (§2, §9): with φm = +90° the surface points at the crest
 //! move in −x̂, so the rotor turns negative (ω_R < 0, M_R < 0, and a load
 //! that it drives is M_L < 0).
 // `!(x > y)` is deliberate: it is true for NaN, which must take the safe branch.
