@@ -160,3 +160,49 @@ fn print_default_parameters() {
     assert!(s.h_tooth > 0.0);
     assert!((d.h_base - s.z_neutral + s.h_tooth - d.a).abs() < 1e-15);
 }
+
+/// Plausibility of the defaults at the rated point: with the linear stand-in
+/// for the contact (≈ 7.7 W of tangential input power at ŵ = 0.98 µm,
+/// F_N = 400 N) the inverter reaches ŵ at a realistic DC-link voltage and
+/// current.
+#[test]
+fn rated_operating_point() {
+    let p = StatorParams::default();
+    let v_dc = common::rated_v_dc(&p);
+    let d = drive(v_dc);
+    let x = envelope::steady_state_linear_load(&p, &d, common::K_C, common::D_C, 0.0);
+    let inp = envelope::Inputs {
+        drive: d,
+        coeffs: envelope::linear_load_coefficients(&x, d.omega(), common::K_C, common::D_C),
+    };
+    let ph = envelope::phasors(&p, &x, &inp);
+    let pw = envelope::powers(&p, &x, &inp);
+    let e: f64 = envelope::stored_energy(&p, &x, &inp).iter().sum();
+    let a = envelope::modal_amplitudes(&x);
+    let m = p.phase[0];
+    let f_loaded = ((m.k + common::K_C) / m.m).sqrt() / TAU;
+    println!(
+        "V_dc {v_dc:.2} V (fundamental {:.2} V), |u| {:.2} V, |i| {:.4} A, w_hat {:.4e} m, phi_m {:.2} deg, loaded f_m {:.1} Hz",
+        ph[0].v_s.abs(),
+        ph[0].u.abs(),
+        ph[0].i_l.abs(),
+        a.w_hat[0],
+        a.phi_m.to_degrees(),
+        f_loaded
+    );
+    let sum = |f: fn(&usm_stator::instantaneous::Powers) -> f64| pw.iter().map(f).sum::<f64>();
+    println!(
+        "P_in {:.3} W = copper {:.3} + dielectric {:.3} + damping {:.3} + contact {:.3}; <E> {:.4e} J; contact from coefficients {:.3} W",
+        sum(|w| w.p_in),
+        sum(|w| w.p_copper),
+        sum(|w| w.p_dielectric),
+        sum(|w| w.p_damping),
+        sum(|w| w.p_contact),
+        e,
+        envelope::contact_power_from_coefficients(&x, &inp)
+    );
+    assert!((sum(|w| w.p_contact) / 7.74 - 1.0).abs() < 0.01);
+    assert!(sum(|w| w.net()).abs() < 1e-9 * sum(|w| w.p_in));
+    assert!(v_dc > 10.0 && v_dc < 400.0 && ph[0].i_l.abs() < 2.0);
+    assert!(f_loaded < d.f_s && f_loaded > 0.97 * d.f_s);
+}
