@@ -154,3 +154,58 @@ fn frequency_step_envelope_and_instantaneous_agree() {
         assert!(e < 1e-5);
     }
 }
+
+/// Square wave in the instantaneous model: the network is linear, so the
+/// harmonics of the square wave leave the fundamentals untouched — they must
+/// equal the envelope's steady state (which uses (4/π)(V_dc/2)). Prints what
+/// the envelope leaves out: the harmonic content of current, terminal voltage
+/// and displacement.
+#[test]
+fn square_wave_fundamentals_equal_envelope() {
+    use usm_stator::source;
+    let p = StatorParams::default();
+    let d = drive(rated_v_dc(&p));
+    let steps = 400; // multiple of 4: switchings of both phases on step boundaries
+    let h = 1.0 / d.f_s / steps as f64;
+    let mut x = [0.0; 9];
+    let mut last: Vec<(f64, [f64; 3])> = vec![];
+    for k in 0..600 * steps {
+        let th = x[8] + 0.5 * h * d.omega();
+        let v = [0, 1].map(|q| source::voltage(Waveform::Square, &d, th, q));
+        let f = |y: &[f64; 9]| {
+            let mut out = [0.0; 9];
+            for q in 0..2 {
+                let f_d = -K_C * y[idx(q, W)] - D_C * y[idx(q, W_DOT)];
+                let b = inst::phase_rhs(&p.phase[q], y, q, v[q], f_d);
+                out[4 * q..4 * q + 4].copy_from_slice(&b);
+            }
+            out[8] = d.omega();
+            out
+        };
+        if k >= 599 * steps {
+            let o = inst::outputs(
+                &p,
+                &x,
+                &inst::Inputs {
+                    drive: d,
+                    f_d: [0.0; 2],
+                },
+            );
+            last.push((x[8], [o[0].i_l, o[0].u, o[0].w]));
+        }
+        rk4(&f, &mut x, h);
+    }
+    let xe = env::steady_state_linear_load(&p, &d, K_C, D_C, 0.0);
+    let ph = env::phasors(&p, &xe, &env_inputs(&xe, &d))[0];
+    let th: Vec<f64> = last.iter().map(|s| s.0).collect();
+    for (j, (name, z)) in [("i", ph.i_l), ("u", ph.u), ("w", ph.w)].iter().enumerate() {
+        let sig: Vec<f64> = last.iter().map(|s| s.1[j]).collect();
+        let (fs, fc) = fourier(&th, &sig);
+        let err = (fs - z.re).hypot(fc - z.im) / z.abs();
+        let ms: f64 = sig.iter().map(|v| v * v).sum::<f64>() / sig.len() as f64;
+        let harm =
+            (ms - 0.5 * (fs * fs + fc * fc)).max(0.0).sqrt() / (0.5f64).sqrt() / fs.hypot(fc);
+        println!("square wave {name}: fundamental vs envelope {err:.1e}, harmonics rms / fundamental rms {harm:.2e}");
+        assert!(err < 1e-4);
+    }
+}

@@ -55,8 +55,9 @@ fn frequency_step_keeps_phase_continuous() {
 
 /// Envelope: the phasors and θ are states, so the reconstructed displacement
 /// w = Im{W e^{jθ}} cannot jump. The velocity phasor jωW + Ẇ does depend on
-/// ω: its jump, of relative size Δω/ω, is the averaging error of a step
-/// (the instantaneous model's velocity is continuous).
+/// ω, but to first order the step's Ẇ = S⁻¹(H(ω) − H(ω'))W ≈ −jΔω W cancels
+/// the change of jωW: what is left, O((Δω/ω)²), is the averaging error of a
+/// step (the instantaneous model's velocity is continuous).
 #[test]
 fn envelope_at_frequency_step() {
     let p = StatorParams::default();
@@ -69,10 +70,10 @@ fn envelope_at_frequency_step() {
     assert_eq!(env::at(before[1].w, x[8]), env::at(after[1].w, x[8]));
     let jump = (after[1].w_dot - before[1].w_dot).abs() / before[1].w_dot.abs();
     println!(
-        "envelope velocity phasor jump at a 45 -> 46 kHz step: {jump:.4} (Δf/f = {:.4})",
-        1.0 / 45.0
+        "envelope velocity phasor jump at a 45 -> 46 kHz step: {jump:.2e} ((Δf/f)² = {:.2e})",
+        (1.0f64 / 45.0).powi(2)
     );
-    assert!(jump < 3.0 / 45.0);
+    assert!(jump < (1.0f64 / 45.0).powi(2));
     assert_eq!(
         env::rhs(&p, &x, &env::Inputs { drive: d, coeffs })[8],
         TAU * 46e3
