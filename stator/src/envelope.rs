@@ -307,6 +307,13 @@ pub fn at(x: C64, theta: f64) -> f64 {
     x.re * theta.sin() + x.im * theta.cos()
 }
 
+/// Instantaneous modal motion (w_i, ẇ_i) reconstructed at the state's carrier
+/// phase θ: what an envelope stator gives a contact FMU with excitation = 2.
+pub fn modal_motion(p: &StatorParams, x: &[f64; N], inp: &Inputs) -> [(f64, f64); 2] {
+    let ph = phasors(p, x, inp);
+    [0, 1].map(|q| (at(ph[q].w, x[THETA]), at(ph[q].w_dot, x[THETA])))
+}
+
 /// Closed-form steady state (Ż = 0) with a linear modal load F_d = −k_c w − d_c ẇ
 /// on each mode: solves (H + diag(0, k_c + jωd_c)) Z = (V̂_s, 0). Returns the
 /// envelope state.

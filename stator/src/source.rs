@@ -3,10 +3,11 @@
 //! resonance).
 use crate::complex::C64;
 use crate::params::Waveform;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
 
 /// Inverter commands, common to both formulations.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Drive {
     /// Switching frequency f_s, Hz (θ̇ = 2π f_s).
     pub f_s: f64,
