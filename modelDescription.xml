@@ -71,21 +71,6 @@
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
   </UnitDefinitions>
 
-  <TypeDefinitions>
-    <SimpleType name="Excitation" description="Where the stator's modal motion comes from">
-      <Enumeration>
-        <Item name="sinusoidal" value="1" description="w1 = w1_hat sin(omega_s t), w2 = w2_hat sin(omega_s t + phi_m), omega_s = 2 pi f_s, from the FMU's time"/>
-        <Item name="modal_inputs" value="2" description="instantaneous modal motion w1, w2, w1_dot, w2_dot from an external stator model"/>
-      </Enumeration>
-    </SimpleType>
-    <SimpleType name="ContactMode" description="Instantaneous contact, or its average over a carrier period">
-      <Enumeration>
-        <Item name="instantaneous" value="1" description="closed-form contact at every instant (carrier ripple resolved)"/>
-        <Item name="period_averaged" value="2" description="contact averaged over one carrier period with w_R, omega_R frozen (sinusoidal excitation only): fast system-level runs"/>
-      </Enumeration>
-    </SimpleType>
-  </TypeDefinitions>
-
   <LogCategories>
     <Category name="logEvents" description="Initialisation, mode changes, resets"/>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
@@ -124,10 +109,10 @@
       <Real unit="kg.m2" min="0" start="1e-4"/></ScalarVariable>
     <!-- 11 --><ScalarVariable name="v_lock" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="v_lock: crest speed below which the self-locking treatment of a still stator acts (creep at most v_lock/R_w under a holding load up to mu F_N R_w); pure Coulomb above; assumed (not in the paper)">
       <Real unit="m/s" displayUnit="mm/s" min="0" start="1e-4"/></ScalarVariable>
-    <!-- 12 --><ScalarVariable name="excitation" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Excitation: 1 sinusoidal (w1_hat, w2_hat, phi_m at f_s), 2 modal inputs (w1, w2, w1_dot, w2_dot) from a stator model">
-      <Enumeration declaredType="Excitation" start="1"/></ScalarVariable>
-    <!-- 13 --><ScalarVariable name="contact_mode" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Contact: 1 instantaneous, 2 averaged over a carrier period (sinusoidal excitation only)">
-      <Enumeration declaredType="ContactMode" start="1"/></ScalarVariable>
+    <!-- 12 --><ScalarVariable name="excitation" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Excitation, one of two items (any other value is refused with fmi2Error): 1 = sinusoidal: w1 = w1_hat sin(omega_s t), w2 = w2_hat sin(omega_s t + phi_m), omega_s = 2 pi f_s, from the FMU's time; 2 = modal_inputs: instantaneous modal motion w1, w2, w1_dot, w2_dot from an external stator model">
+      <Integer min="1" max="2" start="1"/></ScalarVariable>
+    <!-- 13 --><ScalarVariable name="contact_mode" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Contact mode, one of two items (any other value is refused with fmi2Error): 1 = instantaneous: closed-form contact at every instant, carrier ripple resolved; 2 = period_averaged: contact averaged over one carrier period with w_R, omega_R frozen, for fast system-level runs (needs excitation = 1)">
+      <Integer min="1" max="2" start="1"/></ScalarVariable>
     <!-- 14 --><ScalarVariable name="equilibrium_start" valueReference="13" causality="parameter" variability="fixed" initial="exact" description="Start at axial equilibrium: w_R with F_Rz = F_N for the initial excitation (period-averaged for a non-ideal wave), w_R_dot = 0; false: the states' start values">
       <Boolean start="true"/></ScalarVariable>
 
