@@ -30,6 +30,7 @@ start value against min/max of the FMU's modelDescription.xml first and
 raises ValueError; `check_bounds=False` hands any value to the FMU unchecked.
 """
 import math
+import time
 import xml.etree.ElementTree as ET
 import zipfile
 
@@ -186,3 +187,25 @@ class System:
     def status(self):
         """libcosim's execution status (current_time in ns, real_time_factor, ...)."""
         return self.ex.status()
+
+
+def time_steps(fmu_path, step, instances, stop, repeats, log_level="FATAL", **start):
+    """Wall time of `stop` simulated seconds in libcosim, without observers:
+    `instances` copies of the FMU with the same start values, each one's M_R
+    connected to the next one's M_L (a chain, so data moves every step).
+    The first step (initialisation) is not timed; the rest run in one
+    libcosim call.  Returns {"walls": [s, ...], "steps": n}."""
+    n = round(stop / step)
+    walls = []
+    for _ in range(repeats):
+        s = System(step, log_level=log_level, observe=False)
+        names = [f"usm{k}" for k in range(instances)]
+        for name in names:
+            s.add(fmu_path, name, **start)
+        for a, b in zip(names, names[1:]):
+            s.connect(f"{a}.M_R", f"{b}.M_L")
+        s.advance(1)
+        t0 = time.perf_counter()
+        s.advance(n)
+        walls.append(time.perf_counter() - t0)
+    return {"walls": walls, "steps": n}
