@@ -77,7 +77,7 @@
     <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
     <Category name="logStatusError" description="Calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
-    <Category name="logAll" description="Everything, including every call"/>
+    <Category name="logAll" description="Everything, including a message for every successful call; only when named in fmi2SetDebugLogging (loggingOn alone does not switch it on: per-call messages cost several times the call)"/>
   </LogCategories>
 
   <DefaultExperiment startTime="0.0" stopTime="0.05" tolerance="1e-4"/>

@@ -76,8 +76,12 @@ unsafe impl Send for Logger {}
 
 impl Logger {
     /// A logger that calls `callback` (may be None: then nothing is logged).
-    /// Errors are logged even with `logging_on` false, until the importer
-    /// switches logStatusError off with fmi2SetDebugLogging.
+    /// `logging_on` switches on every category but logAll: a message per
+    /// successful call costs several times the call itself (importers such
+    /// as libcosim instantiate with loggingOn = true), so it comes only when
+    /// the importer names logAll in fmi2SetDebugLogging. Errors are logged
+    /// even with `logging_on` false, until the importer switches
+    /// logStatusError off with fmi2SetDebugLogging.
     pub fn new(
         callback: fmi2CallbackLogger,
         environment: fmi2ComponentEnvironment,
@@ -87,6 +91,7 @@ impl Logger {
         let mut enabled = [logging_on; 6];
         enabled[Category::StatusError as usize] = true;
         enabled[Category::StatusFatal as usize] = true;
+        enabled[Category::All as usize] = false;
         Logger {
             callback,
             environment,
@@ -108,7 +113,9 @@ impl Logger {
         self.instance_name.to_str().unwrap_or("?")
     }
 
-    /// fmi2SetDebugLogging: `categories` empty means all of them.
+    /// fmi2SetDebugLogging: `categories` empty means all of them, except
+    /// that logAll (a message per call) is switched on only by its name;
+    /// switching all off includes it.
     pub fn set_debug_logging(
         &mut self,
         logging_on: bool,
@@ -121,9 +128,11 @@ impl Logger {
                 self.enabled[Category::StatusError as usize],
                 self.enabled[Category::StatusFatal as usize],
             ];
+            let per_call = self.enabled[Category::All as usize] && logging_on;
             self.enabled = [logging_on; 6];
             self.enabled[Category::StatusError as usize] |= keep[0];
             self.enabled[Category::StatusFatal as usize] |= keep[1];
+            self.enabled[Category::All as usize] = per_call;
             return Ok(());
         }
         for name in categories {

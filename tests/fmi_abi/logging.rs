@@ -77,17 +77,30 @@ fn log_all_gives_a_message_per_call() {
             "logAll on: a message for {f}; got {logs:#?}"
         );
     }
-    // Instantiating with loggingOn = true does the same.
+    // Instantiating with loggingOn = true logs events, but no per-call
+    // messages: those need logAll by name (libcosim instantiates with
+    // loggingOn = true, and a message per call costs more than the call).
     let j = Inst::with_logging(CS, "log-on", true);
     busy(&j);
     let logs = j.logs();
     assert!(
-        logs.iter().any(|e| e.message.contains("fmi2DoStep")),
-        "{logs:#?}"
+        !logs.iter().any(|e| e.message.contains(": ok")),
+        "loggingOn alone: no per-call messages; {logs:#?}"
     );
     assert!(
         logs.iter().any(|e| e.message.contains("instantiated")),
         "{logs:#?}"
+    );
+    // All categories on (an empty list) still leaves logAll to its name.
+    j.ok(j.set_debug_logging(true, &[]), "all on");
+    j.clear_logs();
+    j.steps(2e-5, 1e-5, 1);
+    assert!(!j.logs().iter().any(|e| e.message.contains(": ok")));
+    j.ok(j.set_debug_logging(true, &["logAll"]), "logAll on by name");
+    j.steps(3e-5, 1e-5, 1);
+    assert!(
+        j.logs().iter().any(|e| e.message.contains("fmi2DoStep: ok")),
+        "logAll by name: per-call messages"
     );
 
     // logAll off again: nothing more, but errors still arrive.
