@@ -2,15 +2,16 @@
 import os
 import shutil
 import subprocess
+import sys
 import zipfile
 from pathlib import Path
 
 import pytest
-from fmpy import extract, read_model_description
-
-from usm import Model
 
 ROOT = Path(__file__).resolve().parents[2]
+# pack/fmus.py: the one FMU wrapper of the scripts and the tests
+sys.path.insert(0, str(ROOT / "pack"))
+from fmus import FMU  # noqa: E402
 FMU_DEFAULT = ROOT / "target" / "fmu" / "USMContact.fmu"
 
 
@@ -45,6 +46,5 @@ def fmu_path(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def model(fmu_path, tmp_path_factory):
-    unzipdir = extract(str(fmu_path), unzipdir=str(tmp_path_factory.mktemp("unzipped")))
-    md = read_model_description(unzipdir)
-    return Model(fmu_path, unzipdir, md)
+    """The FMU extracted once per session (pack/fmus.FMU)."""
+    return FMU.open(fmu_path, unzipdir=tmp_path_factory.mktemp("unzipped"))

@@ -5,9 +5,7 @@ from fmpy.validation import validate_fmu
 import numpy as np
 import pytest
 
-from fmpy.fmi2 import FMU2Slave
-
-from usm import Instance, ideal_inputs
+from rated import ideal_inputs
 
 OUT = ["omega_R", "M_R", "F_Rz", "p_t", "F_d1", "F_d2", "w_R"]
 
@@ -95,7 +93,7 @@ def test_start_time_sets_carrier_phase(model):
     T = 1.0 / 45e3
     fd = []
     for t0 in (0.0, T / 4):
-        inst = Instance(model, FMU2Slave, "t0", None, ideal_inputs(), start_time=t0)
+        inst = model.slave("t0", start_time=t0, **ideal_inputs())
         try:
             fd.append(inst.get("F_d1", "F_d2"))
         finally:

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from oracle import IdealWave
-from usm import ideal_inputs
+from rated import ideal_inputs
 
 F_S = 45e3
 T_S = 1.0 / F_S

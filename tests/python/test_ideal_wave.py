@@ -9,7 +9,7 @@ import math
 import pytest
 
 from oracle import IdealWave
-from usm import ideal_inputs
+from rated import ideal_inputs
 
 W_HAT = 0.98e-6
 LOADS = [0.3, 0.6, 0.9, 1.2]

@@ -87,8 +87,8 @@ def cosimulate(model, h, t_end=T_END, coupled=True, hold="linear"):
     try:
         for i in range(n + 1):
             if coupled:
-                inst.fmu.setReal(vr_in, y[:4])
-                out = inst.fmu.getReal(vr_out)
+                inst.raw.setReal(vr_in, y[:4])
+                out = inst.raw.getReal(vr_out)
                 fd1, fd2, p_n, p_t = out[0], out[1], out[2], out[3]
                 # §5 at every instant, with the inputs just set (direct feedthrough)
                 scale = abs(fd1 * y[2]) + abs(fd2 * y[3]) + abs(p_n) + abs(p_t) + 1e-30
@@ -120,7 +120,7 @@ def cosimulate(model, h, t_end=T_END, coupled=True, hold="linear"):
                 break
             y = rk4(t, y, h, fd)
             if coupled:
-                inst.fmu.doStep(t, h)
+                inst.raw.doStep(t, h)
             t = (i + 1) * h
     finally:
         if inst is not None:

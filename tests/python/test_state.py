@@ -2,7 +2,7 @@
 import numpy as np
 from fmpy.fmi2 import fmi2Real
 
-from usm import ideal_inputs
+from rated import ideal_inputs
 
 T_S = 1.0 / 45e3
 H = T_S / 8
@@ -16,16 +16,16 @@ def test_get_set_fmu_state_cs_bit_for_bit(model):
     try:
         s.run(0.001, H, NAMES)
         t1 = s.t
-        state = s.fmu.getFMUstate()
+        state = s.raw.getFMUstate()
         _, first = s.run(t1 + 0.0005, H, NAMES)
         # change inputs on the way, so a state that ignored them would be caught
         s.set(M_L=0.9, F_N=350.0)
         s.run(s.t + 0.0002, H, NAMES)
-        s.fmu.setFMUstate(state)
+        s.raw.setFMUstate(state)
         s.t = t1
         s.set(M_L=0.4, F_N=400.0)
         _, again = s.run(t1 + 0.0005, H, NAMES)
-        s.fmu.freeFMUstate(state)
+        s.raw.freeFMUstate(state)
     finally:
         s.free()
     assert first.shape == again.shape
@@ -37,25 +37,25 @@ def test_serialize_deserialize_into_a_new_instance_bit_for_bit(model):
     b = model.slave("b", **START)
     try:
         a.run(0.001, H, NAMES)
-        state = a.fmu.getFMUstate()
-        blob = a.fmu.serializeFMUstate(state)
-        a.fmu.freeFMUstate(state)
+        state = a.raw.getFMUstate()
+        blob = a.raw.serializeFMUstate(state)
+        a.raw.freeFMUstate(state)
         assert isinstance(blob, bytes) and len(blob) > 0
         t1 = a.t
         _, ref = a.run(t1 + 0.0005, H, NAMES)
 
         b.run(0.0003, H, NAMES)  # b elsewhere in time; the state must replace all of it
-        sb = b.fmu.deSerializeFMUstate(blob)
-        b.fmu.setFMUstate(sb)
-        b.fmu.freeFMUstate(sb)
+        sb = b.raw.deSerializeFMUstate(blob)
+        b.raw.setFMUstate(sb)
+        b.raw.freeFMUstate(sb)
         b.t = t1
         _, got = b.run(t1 + 0.0005, H, NAMES)
         # serializing again gives the same bytes (deterministic encoding)
-        st2 = b.fmu.getFMUstate()
-        st1 = a.fmu.getFMUstate()
-        assert b.fmu.serializeFMUstate(st2) == a.fmu.serializeFMUstate(st1)
-        a.fmu.freeFMUstate(st1)
-        b.fmu.freeFMUstate(st2)
+        st2 = b.raw.getFMUstate()
+        st1 = a.raw.getFMUstate()
+        assert b.raw.serializeFMUstate(st2) == a.raw.serializeFMUstate(st1)
+        a.raw.freeFMUstate(st1)
+        b.raw.freeFMUstate(st2)
     finally:
         a.free()
         b.free()
@@ -78,7 +78,7 @@ def test_get_set_fmu_state_model_exchange(model):
     x = {"w_R": -0.3e-6, "w_R_dot": 1e-4, "omega_R": 2.0}
     x2 = {"w_R": -0.2e-6, "w_R_dot": 0.0, "omega_R": 3.0}
     m = model.model("me", **START)
-    f = m.fmu
+    f = m.raw
     try:
         f.setTime(3.7e-6)
         f.setContinuousStates(_real_array([x[k] for k in order]), 3)
