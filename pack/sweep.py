@@ -17,7 +17,11 @@ interface".
 
 The points run in parallel on Dask (dask.distributed): a LocalCluster by
 default, or an existing cluster given by --scheduler ADDRESS; with a tqdm
-progress bar. Each finished point is appended to points.csv at once, so a
+progress bar. The client reads the FMU once and sends its bytes to every
+worker (a WorkerPlugin, once per worker, extracted into the worker's local
+directory under its sha256), and to the workers of an existing cluster also
+this module and the two it imports: a worker needs Python with fmpy, numpy
+and dask[distributed] installed, never the client's files. Each finished point is appended to points.csv at once, so a
 re-run (same --out) resumes: points already in points.csv are not run again.
 A failed point is reported and retried (--retries); one that still fails is
 written to failed.csv and listed at the end, never silently dropped (and a
@@ -34,22 +38,25 @@ Lists are comma-separated values or START:STOP:COUNT (inclusive linspace).
 """
 import argparse
 import csv
+import hashlib
 import math
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
 import time
-import traceback
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from distributed.diagnostics.plugin import WorkerPlugin
+
+from fmus import FMU
+from idealwave import MOTOR_PARAMS, Motor
+
+PACK = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(PACK)
 DEFAULT_FMU = os.path.join(ROOT, "target", "fmu", "USMContact.fmu")
-THIS_FILE = os.path.abspath(__file__)
-
-# Table I of the paper and the FMU's f_s default (read back from the FMU's
-# start values at run time; these are only the fallbacks).
-PARAMS = dict(n=11.0, a=4.5e-3, cN_k=8.95e6, R_w=0.044, mu=0.12, f_s=45e3)
+# what a worker imports by name (run_point, FMUCache, Inject): uploaded to
+# the workers of an existing cluster, in this order (each imports the former)
+WORKER_MODULES = ("fmus.py", "idealwave.py", "sweep.py")
 
 POINT_FIELDS = ["w_hat", "F_N", "phi_m_deg", "load", "M_L", "omega_R", "M_R", "P_m", "p_t",
                 "eta", "kx_0", "t_end", "steady", "attempt", "worker", "wall_s"]
@@ -79,69 +86,75 @@ def driving_direction(phi_m_rad):
 
 
 def p_hat(w_hat, prm):
-    """P_hat = mu n c_N a omega_s w_hat^2, c_N = (c_N/k) k, k = n / R_w (13)."""
-    k = prm["n"] / prm["R_w"]
-    return prm["mu"] * prm["n"] * prm["cN_k"] * k * prm["a"] * 2 * math.pi * prm["f_s"] * w_hat ** 2
+    """P_hat = mu n c_N a omega_s w_hat^2 (13), prm: the MOTOR_PARAMS by name."""
+    return Motor(**{k: prm[k] for k in MOTOR_PARAMS}).p_hat(w_hat)
+
+
+# ---- the FMU on the workers ------------------------------------------------
+
+class FMUCache(WorkerPlugin):
+    """Carries the FMU's bytes to every worker of the cluster, present and
+    future (Client.register_plugin sends it once per worker), which extracts
+    them once into its local directory under the sha256: a worker never
+    needs a path on the client's machine."""
+
+    def __init__(self, data):
+        self.data = data
+        self.sha256 = hashlib.sha256(data).hexdigest()
+        self.name = plugin_name(self.sha256)
+        self.fmu = None
+
+    def setup(self, worker):
+        cache = os.path.join(worker.local_directory, "usm-fmu-cache")
+        self.fmu = FMU.from_bytes(self.data, cache)
+        self.data = None  # extracted: the bytes are not needed any more
+
+
+def plugin_name(sha256):
+    return f"usm-fmu-{sha256}"
+
+
+def worker_fmu(sha256):
+    """The FMU that FMUCache extracted on this worker."""
+    from distributed import get_worker
+    return get_worker().plugins[plugin_name(sha256)].fmu
 
 
 # ---- one operating point (runs on a Dask worker) --------------------------
 
-_CACHE = {}
+def _to_steady(inst, step, t_max, chunk, rtol):
+    """DoStep of `step` until steady or t_max: (t reached, steady?)."""
+    last, n_steps = None, int(round(t_max / step))
+    for i in range(n_steps):
+        inst.step(step)
+        if (i + 1) % chunk == 0:
+            om, m_r, p_t, wdot = inst.get("omega_R", "M_R", "p_t", "w_R_dot")
+            if not all(math.isfinite(v) for v in (om, m_r, p_t)):
+                raise RuntimeError(f"non-finite outputs at t = {inst.t}: {om}, {m_r}, {p_t}")
+            if last is not None and abs(om - last) <= rtol * max(abs(om), 1.0) and abs(wdot) < 1e-6:
+                return (i + 1) * step, True
+            last = om
+    return n_steps * step, False
 
 
-def _fmu(fmu_path):
-    """A new FMU2Slave (fmpy's freeInstance unloads the library, so a slave
-    serves one run) on the FMU extracted once per worker process."""
-    from fmpy.fmi2 import FMU2Slave
-    if fmu_path not in _CACHE:
-        from fmpy import extract, read_model_description
-        unzipdir = extract(fmu_path, unzipdir=tempfile.mkdtemp(prefix="usm-sweep-"))
-        md = read_model_description(unzipdir)
-        vr = {v.name: v.valueReference for v in md.modelVariables}
-        _CACHE[fmu_path] = (md, vr, unzipdir)
-    md, vr, unzipdir = _CACHE[fmu_path]
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="sweep")
-    return md, vr, slave
-
-
-def run_point(fmu_path, point, attempt=1, inject=None, step=2e-3, t_max=0.5, chunk=10, rtol=1e-7):
+def run_point(fmu, point, attempt=1, inject=None, step=2e-3, t_max=0.5, chunk=10, rtol=1e-7):
     """One operating point through the FMU (CS, period-averaged), from rest to
     steady state: DoStep of `step` s, every `chunk` steps compare omega_R with
     the previous check; steady when it moved by less than rtol (relative, with
-    a floor of 1e-6 rad/s) and the axial velocity is at rest. Raises on an FMU
-    error (the caller retries)."""
+    a floor of 1e-6 rad/s) and the axial velocity is at rest. fmu: a
+    fmus.FMU, or the sha256 of one that FMUCache holds on this worker.
+    Raises on an FMU error (the caller retries)."""
     if inject and inject(point, attempt):
         raise RuntimeError(f"injected failure (attempt {attempt})")
     t_wall = time.perf_counter()
-    md, vr, fmu = _fmu(fmu_path)
+    if isinstance(fmu, str):
+        fmu = worker_fmu(fmu)
     phi = point["phi_m_deg"] * math.pi / 180.0
-    fmu.instantiate()
-    try:
-        fmu.setupExperiment(startTime=0.0)
-        fmu.setInteger([vr["contact_mode"]], [2])
-        fmu.setReal([vr["F_N"], vr["M_L"], vr["w1_hat"], vr["w2_hat"], vr["phi_m"]],
-                    [point["F_N"], point["M_L"], point["w_hat"], point["w_hat"], phi])
-        fmu.enterInitializationMode()
-        fmu.exitInitializationMode()
-        outs = [vr[n] for n in ("omega_R", "M_R", "p_t", "kx_0", "w_R_dot")]
-        t, last, steady = 0.0, None, False
-        n_steps = int(round(t_max / step))
-        for i in range(n_steps):
-            fmu.doStep(currentCommunicationPoint=t, communicationStepSize=step)
-            t = (i + 1) * step
-            if (i + 1) % chunk == 0:
-                om, m_r, p_t, kx0, wdot = fmu.getReal(outs)
-                if not all(math.isfinite(v) for v in (om, m_r, p_t)):
-                    raise RuntimeError(f"non-finite outputs at t = {t}: {om}, {m_r}, {p_t}")
-                if last is not None and abs(om - last) <= rtol * max(abs(om), 1.0) and abs(wdot) < 1e-6:
-                    steady = True
-                    break
-                last = om
-        om, m_r, p_t, kx0 = fmu.getReal(outs[:4])
-        fmu.terminate()
-    finally:
-        fmu.freeInstance()
+    # a new instance per point: fmpy's freeInstance unloads the library
+    with fmu.slave("sweep", contact_mode=2, F_N=point["F_N"], M_L=point["M_L"],
+                   w1_hat=point["w_hat"], w2_hat=point["w_hat"], phi_m=phi) as inst:
+        t, steady = _to_steady(inst, step, t_max, chunk, rtol)
+        om, m_r, p_t, kx0 = inst.get("omega_R", "M_R", "p_t", "kx_0")
     p_m = m_r * om
     eta = p_m / p_t if p_t != 0 else 0.0
     try:
@@ -194,15 +207,11 @@ def read_points(path):
         return rows
 
 
-def fmu_params(fmu_path):
-    """Table I parameters and f_s as the FMU's start values say."""
-    from fmpy import read_model_description
-    md = read_model_description(fmu_path)
-    prm = dict(PARAMS)
-    for v in md.modelVariables:
-        if v.name in prm and v.start is not None:
-            prm[v.name] = float(v.start)
-    return prm
+def fmu_params(fmu_data):
+    """Table I parameters and f_s (MOTOR_PARAMS) as the FMU's start values say."""
+    with tempfile.TemporaryDirectory(prefix="usm-sweep-md-") as tmp:
+        fmu = FMU.from_bytes(fmu_data, tmp)
+        return {k: float(v) for k, v in fmu.start_values(*MOTOR_PARAMS).items()}
 
 
 def build_fmu():
@@ -210,91 +219,99 @@ def build_fmu():
     subprocess.run([sys.executable, build], cwd=ROOT, check=True, stdout=subprocess.DEVNULL)
 
 
-def run_sweep(a, log=print):
-    """Runs the missing points of the grid; returns (all rows, failed list, counts)."""
-    from dask.distributed import Client, LocalCluster, as_completed
-    from tqdm import tqdm
-
-    os.makedirs(a.out, exist_ok=True)
-    prm = fmu_params(a.fmu)
+def plan(a, prm, points_csv):
+    """(grid, rows already in points.csv, points to run, index in the grid)."""
     pts = grid(a.w_hat, a.f_n, a.phi_m_deg, a.loads, prm)
     index = {key_of(p): i for i, p in enumerate(pts)}
-    points_csv = os.path.join(a.out, "points.csv")
-    done_rows = [r for r in read_points(points_csv) if key_of(r) in index]
-    done = {key_of(r) for r in read_points(points_csv)}
+    earlier = read_points(points_csv)
+    done_rows = [r for r in earlier if key_of(r) in index]
+    done = {key_of(r) for r in earlier}
     todo = [p for p in pts if key_of(p) not in done]
-    n_resumed = len(pts) - len(todo)
-    if a.limit is not None:
-        todo = todo[: a.limit]
-    log(f"pack/sweep: {len(pts)} points in the grid, {n_resumed} already in {points_csv}, "
-        f"{len(todo)} to run")
-    inject = Inject(a.inject_failures, index) if a.inject_failures else None
+    return pts, done_rows, todo, index
 
-    new_file = not os.path.exists(points_csv) or os.path.getsize(points_csv) == 0
-    failed = []
-    fresh = []
-    if todo:
-        cluster = None
+
+def connect(a, fmu_data, log):
+    """(client, LocalCluster or None): a cluster whose every worker holds the
+    FMU (FMUCache). An existing cluster's workers also get this module and
+    the two it imports (upload_file); local ones import them from the
+    sys.path they inherit."""
+    from dask.distributed import Client, LocalCluster
+    cluster = None
+    if a.scheduler:
+        client = Client(a.scheduler, timeout=60)
+        log(f"pack/sweep: on the cluster at {a.scheduler} ({len(client.scheduler_info()['workers'])} workers)")
+    else:
+        cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None, silence_logs=40)
+        client = Client(cluster)
+        log(f"pack/sweep: local cluster, {a.workers} worker processes")
+    try:
         if a.scheduler:
-            client = Client(a.scheduler)
-            log(f"pack/sweep: on the cluster at {a.scheduler} ({len(client.scheduler_info()['workers'])} workers)")
-        else:
-            cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
-                                   dashboard_address=None, silence_logs=40)
-            client = Client(cluster)
-            log(f"pack/sweep: local cluster, {a.workers} worker processes")
-        try:
-            if a.scheduler:
-                # remote workers import this module (run_point, Inject) by name;
-                # local ones find it on the sys.path they inherit
-                client.upload_file(THIS_FILE)
-            fmu = os.path.abspath(a.fmu)
-            kw = dict(step=a.step, t_max=a.t_max)
-            attempts = {}
+            for name in WORKER_MODULES:
+                client.upload_file(os.path.join(PACK, name))
+        client.register_plugin(FMUCache(fmu_data))
+    except BaseException:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+        raise
+    return client, cluster
 
-            def submit(p, attempt):
-                attempts[key_of(p)] = attempt
-                return client.submit(run_point, fmu, p, attempt, inject, pure=False, **kw)
 
-            futs = {submit(p, 1): p for p in todo}
-            ac = as_completed(list(futs))
-            with open(points_csv, "a", newline="") as f, \
-                    tqdm(total=len(todo), desc="sweep", unit="pt", file=sys.stderr,
-                         disable=a.no_progress) as bar:
-                w = csv.DictWriter(f, fieldnames=POINT_FIELDS, extrasaction="ignore")
-                if new_file:
-                    w.writeheader()
-                for fut in ac:
-                    p = futs.pop(fut)
-                    try:
-                        r = fut.result()
-                    except Exception as e:  # noqa: BLE001 -- report every failure
-                        att = attempts[key_of(p)]
-                        msg = f"{type(e).__name__}: {e}".strip()
-                        if att <= a.retries:
-                            tqdm.write(f"pack/sweep: point w_hat={p['w_hat']:g} F_N={p['F_N']:g} "
-                                       f"phi_m={p['phi_m_deg']:g} load={p['load']:g} failed "
-                                       f"(attempt {att}): {msg}; retrying", file=sys.stderr)
-                            nf = submit(p, att + 1)
-                            futs[nf] = p
-                            ac.add(nf)
-                        else:
-                            tqdm.write(f"pack/sweep: point w_hat={p['w_hat']:g} F_N={p['F_N']:g} "
-                                       f"phi_m={p['phi_m_deg']:g} load={p['load']:g} FAILED after "
-                                       f"{att} attempts: {msg}", file=sys.stderr)
-                            failed.append(dict(p, attempts=att, error=msg))
-                            bar.update(1)
-                        continue
-                    w.writerow(r)
-                    f.flush()
-                    fresh.append(r)
+def _say_failed(p, att, msg, final):
+    from tqdm import tqdm
+    what = f"FAILED after {att} attempts: {msg}" if final else f"failed (attempt {att}): {msg}; retrying"
+    tqdm.write(f"pack/sweep: point w_hat={p['w_hat']:g} F_N={p['F_N']:g} "
+               f"phi_m={p['phi_m_deg']:g} load={p['load']:g} {what}", file=sys.stderr)
+
+
+def collect(a, client, todo, run, points_csv):
+    """Submits todo, appends each finished point to points_csv at once,
+    retries a failed one up to a.retries times: (fresh rows, failed points).
+    run(point, attempt) is the task."""
+    from dask.distributed import as_completed
+    from tqdm import tqdm
+    new_file = not os.path.exists(points_csv) or os.path.getsize(points_csv) == 0
+    attempts, failed, fresh = {}, [], []
+
+    def submit(p, attempt):
+        attempts[key_of(p)] = attempt
+        return client.submit(run, p, attempt, pure=False)
+
+    futs = {submit(p, 1): p for p in todo}
+    ac = as_completed(list(futs))
+    with open(points_csv, "a", newline="") as f, \
+            tqdm(total=len(todo), desc="sweep", unit="pt", file=sys.stderr,
+                 disable=a.no_progress) as bar:
+        w = csv.DictWriter(f, fieldnames=POINT_FIELDS, extrasaction="ignore")
+        if new_file:
+            w.writeheader()
+        for fut in ac:
+            p = futs.pop(fut)
+            try:
+                r = fut.result()
+            except Exception as e:  # noqa: BLE001 -- report every failure
+                att = attempts[key_of(p)]
+                msg = f"{type(e).__name__}: {e}".strip()
+                _say_failed(p, att, msg, final=att > a.retries)
+                if att <= a.retries:
+                    nf = submit(p, att + 1)
+                    futs[nf] = p
+                    ac.add(nf)
+                else:
+                    failed.append(dict(p, attempts=att, error=msg))
                     bar.update(1)
-        finally:
-            client.close()
-            if cluster is not None:
-                cluster.close()
+                continue
+            w.writerow(r)
+            f.flush()
+            fresh.append(r)
+            bar.update(1)
+    return fresh, failed
 
-    failed_csv = os.path.join(a.out, "failed.csv")
+
+def write_failed(out, failed):
+    """failed.csv, or its removal when nothing failed (a resumed run)."""
+    failed_csv = os.path.join(out, "failed.csv")
     if failed:
         with open(failed_csv, "w", newline="") as f:
             w = csv.DictWriter(f, fieldnames=list(KEY_FIELDS) + ["M_L", "attempts", "error"],
@@ -303,8 +320,39 @@ def run_sweep(a, log=print):
             w.writerows(failed)
     elif os.path.exists(failed_csv):
         os.remove(failed_csv)
-    rows = done_rows + fresh
-    return rows, failed, dict(grid=len(pts), skipped=n_resumed, ran=len(fresh), failed=len(failed)), prm
+
+
+def run_sweep(a, log=print):
+    """Runs the missing points of the grid: (all rows, failed list, counts, prm).
+    The FMU is read once, here; the workers get its bytes, never its path."""
+    from functools import partial
+    os.makedirs(a.out, exist_ok=True)
+    with open(a.fmu, "rb") as f:
+        fmu_data = f.read()
+    prm = fmu_params(fmu_data)
+    points_csv = os.path.join(a.out, "points.csv")
+    pts, done_rows, todo, index = plan(a, prm, points_csv)
+    n_resumed = len(pts) - len(todo)
+    if a.limit is not None:
+        todo = todo[: a.limit]
+    log(f"pack/sweep: {len(pts)} points in the grid, {n_resumed} already in {points_csv}, "
+        f"{len(todo)} to run")
+    inject = Inject(a.inject_failures, index) if a.inject_failures else None
+    fresh, failed = [], []
+    if todo:
+        client, cluster = connect(a, fmu_data, log)
+        # the task: run_point(sha256, point, attempt, inject=..., ...)
+        run = partial(run_point, hashlib.sha256(fmu_data).hexdigest(), inject=inject,
+                      step=a.step, t_max=a.t_max)
+        try:
+            fresh, failed = collect(a, client, todo, run, points_csv)
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+    write_failed(a.out, failed)
+    return (done_rows + fresh, failed,
+            dict(grid=len(pts), skipped=n_resumed, ran=len(fresh), failed=len(failed)), prm)
 
 
 # ---- analysis ----------------------------------------------------------------
@@ -476,16 +524,10 @@ def main(argv=None):
         a.fmu = DEFAULT_FMU
     if not os.path.exists(a.fmu):
         sys.exit(f"pack/sweep: no FMU at {a.fmu}")
-    # a private copy: a concurrent pack/build cannot change the FMU under the workers
-    tmp = tempfile.mkdtemp(prefix="usm-sweep-fmu-")
-    fmu_copy = os.path.join(tmp, "USMContact.fmu")
-    shutil.copy(a.fmu, fmu_copy)
-    a.fmu = fmu_copy
     t0 = time.perf_counter()
-    try:
-        rows, failed, counts, prm = run_sweep(a)
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
+    # the FMU is read into memory once, so a concurrent pack/build cannot
+    # change it under the workers
+    rows, failed, counts, prm = run_sweep(a)
     wall = time.perf_counter() - t0
     summary, optimum = analyse(rows, prm) if rows else ([], [])
     write_csv(os.path.join(a.out, "summary.csv"), summary)

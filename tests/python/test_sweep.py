@@ -54,7 +54,7 @@ def core():
     rows = [dict(w_hat=p["w_hat"], F_N=p["F_N"], phi_m_deg=p["phi_m_deg"], load=p["load"],
                  M_L=p["M_L"], omega_R=p["omega_R"], M_R=p["torque"], P_m=p["P_m"], p_t=p["p_t"],
                  eta=p["eta"], kx_0=p["kx0"], steady=1) for p in data["points"]]
-    prm = dict(sweep.PARAMS, **{k: data["params"][k] for k in ("n", "a", "cN_k", "R_w", "mu", "f_s")})
+    prm = {k: data["params"][k] for k in sweep.MOTOR_PARAMS}
     return rows, prm
 
 
@@ -162,3 +162,105 @@ def test_failed_points_are_retried_then_reported(fmu_path, tmp_path):
     assert sweep.main(small + ["--out", str(out2)]) == 0
     assert len(points(out2)) == 6
     assert not (out2 / "failed.csv").exists()
+
+
+# A preload for the cluster's processes: refuse to open any file under the
+# client's directory, as on a machine that cannot see the client's files.
+DENY_CLIENT_FILES = '''
+import os, sys
+_DENY = os.environ["USM_DENY_PREFIX"]
+def _hook(event, args):
+    if event == "open" and isinstance(args[0], (str, bytes, os.PathLike)):
+        p = os.path.abspath(os.fsdecode(args[0]))
+        if p == _DENY or p.startswith(_DENY + os.sep):
+            raise PermissionError(f"worker may not read the client's file {p}")
+sys.addaudithook(_hook)
+'''
+
+
+def _dask(role, cwd, env, *args):
+    """A dask scheduler or worker in its own process (the distributed CLI)."""
+    return subprocess.Popen([sys.executable, "-m", f"distributed.cli.dask_{role}", *args],
+                            cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+
+
+def _stop(procs):
+    for p in procs:
+        p.terminate()
+    for p in procs:
+        try:
+            p.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait(timeout=10)
+
+
+@pytest.fixture
+def separate_cluster(tmp_path):
+    """A scheduler and two workers as separate processes on 127.0.0.1, in
+    their own working directory, without pack/ on their path, and unable to
+    open anything under the client's directory: (scheduler address, client dir)."""
+    import json
+    import os
+    import time
+    client_dir, cluster_dir = tmp_path / "client", tmp_path / "cluster"
+    client_dir.mkdir()
+    cluster_dir.mkdir()
+    (cluster_dir / "deny_client_files.py").write_text(DENY_CLIENT_FILES)
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
+    env["USM_DENY_PREFIX"] = str(client_dir)
+    sched_file = cluster_dir / "scheduler.json"
+    procs = [_dask("scheduler", cluster_dir, env, "--host", "127.0.0.1", "--port", "0",
+                   "--no-dashboard", "--scheduler-file", str(sched_file))]
+    try:
+        deadline = time.monotonic() + 60
+        while not sched_file.exists() or not sched_file.read_text().strip():
+            assert time.monotonic() < deadline, "the dask scheduler did not start in 60 s"
+            assert procs[0].poll() is None, "the dask scheduler exited"
+            time.sleep(0.2)
+        time.sleep(0.2)  # the file is written whole, but give it a moment
+        address = json.loads(sched_file.read_text())["address"]
+        procs.append(_dask("worker", cluster_dir, env, address, "--nworkers", "2", "--nthreads", "1",
+                           "--host", "127.0.0.1", "--no-dashboard",
+                           "--local-directory", str(cluster_dir / "work"),
+                           "--preload", str(cluster_dir / "deny_client_files.py")))
+        from distributed import Client
+        with Client(address, timeout=60) as c:
+            c.wait_for_workers(2, timeout=90)
+            # the guard works: a worker cannot open a file the client can
+            probe = client_dir / "probe.txt"
+            probe.write_text("client only")
+            with pytest.raises(PermissionError):
+                c.submit(open, str(probe), pure=False).result(timeout=60)
+        yield address, client_dir
+    finally:
+        _stop(procs)
+
+
+def test_sweep_on_a_cluster_that_cannot_see_the_client_files(fmu_path, separate_cluster, core,
+                                                             monkeypatch):
+    """--scheduler: the workers get the FMU's bytes and the sweep's modules,
+    not a path: every point succeeds although no worker may open the client's
+    copy of the FMU (or any temporary file the client makes)."""
+    import shutil
+    import tempfile
+    address, client_dir = separate_cluster
+    fmu = client_dir / "USMContact.fmu"
+    shutil.copy(fmu_path, fmu)
+    tmp = client_dir / "tmp"
+    tmp.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp))  # the client's temporary files too
+    out = client_dir / "out"
+    args = ["--w-hat", "0.98e-6", "--f-n", "400", "--phi-m-deg", "-90", "--loads", "0:0.6:3",
+            "--retries", "0", "--no-progress", "--no-plots", "--scheduler", address,
+            "--fmu", str(fmu), "--out", str(out)]
+    assert sweep.main(args) == 0
+    rows = points(out)
+    assert len(rows) == 3 and all(r["steady"] == "1" for r in rows)
+    assert all(r["worker"].startswith("tcp://127.0.0.1:") for r in rows)
+    # the same steady states as the core's solver (as in test_steady_states_match_the_core)
+    ref = {sweep.key_of(c): c for c in core[0]}
+    for r in rows:
+        c = ref[sweep.key_of({k: float(r[k]) for k in sweep.KEY_FIELDS})]
+        assert math.isclose(float(r["omega_R"]), c["omega_R"], rel_tol=1e-4, abs_tol=1e-4), (c, r)
+        assert math.isclose(float(r["M_R"]), c["M_R"], rel_tol=1e-5, abs_tol=1e-6), (c, r)
