@@ -1,15 +1,22 @@
 """pack/sweep on a small grid (LocalCluster, 2 workers): resume, retries and
 reported failures, and F_N,opt against the core's averaged steady-state
 solver (physics::steady, through examples/steady_json) and against the
-closed-form ideal-wave results (13), (14) of contact-model.md section 8."""
+closed-form ideal-wave results (13), (14) of contact-model.md section 8; and
+on a scheduler and workers in separate processes that cannot see the
+client's files (--scheduler)."""
 import csv
 import json
 import math
+import os
+import shutil
 import subprocess
 import sys
+import tempfile
+import time
 from pathlib import Path
 
 import pytest
+from distributed import Client
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "pack"))
@@ -185,6 +192,7 @@ def _dask(role, cwd, env, *args):
 
 
 def _stop(procs):
+    """SIGTERM, then SIGKILL whatever is still running after 20 s."""
     for p in procs:
         p.terminate()
     for p in procs:
@@ -199,10 +207,8 @@ def _stop(procs):
 def separate_cluster(tmp_path):
     """A scheduler and two workers as separate processes on 127.0.0.1, in
     their own working directory, without pack/ on their path, and unable to
-    open anything under the client's directory: (scheduler address, client dir)."""
-    import json
-    import os
-    import time
+    open anything under the client's directory: (scheduler address, client dir).
+    Bounded in time (60-90 s waits), stopped and reaped afterwards."""
     client_dir, cluster_dir = tmp_path / "client", tmp_path / "cluster"
     client_dir.mkdir()
     cluster_dir.mkdir()
@@ -224,7 +230,6 @@ def separate_cluster(tmp_path):
                            "--host", "127.0.0.1", "--no-dashboard",
                            "--local-directory", str(cluster_dir / "work"),
                            "--preload", str(cluster_dir / "deny_client_files.py")))
-        from distributed import Client
         with Client(address, timeout=60) as c:
             c.wait_for_workers(2, timeout=90)
             # the guard works: a worker cannot open a file the client can
@@ -233,6 +238,8 @@ def separate_cluster(tmp_path):
             with pytest.raises(PermissionError):
                 c.submit(open, str(probe), pure=False).result(timeout=60)
         yield address, client_dir
+        with Client(address, timeout=30) as c:
+            c.shutdown()  # scheduler and workers together: faster than signals
     finally:
         _stop(procs)
 
@@ -242,8 +249,6 @@ def test_sweep_on_a_cluster_that_cannot_see_the_client_files(fmu_path, separate_
     """--scheduler: the workers get the FMU's bytes and the sweep's modules,
     not a path: every point succeeds although no worker may open the client's
     copy of the FMU (or any temporary file the client makes)."""
-    import shutil
-    import tempfile
     address, client_dir = separate_cluster
     fmu = client_dir / "USMContact.fmu"
     shutil.copy(fmu_path, fmu)
