@@ -9,6 +9,7 @@ import json
 import math
 import os
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
@@ -188,18 +189,20 @@ sys.addaudithook(_hook)
 def _dask(role, cwd, env, *args):
     """A dask scheduler or worker in its own process (the distributed CLI)."""
     return subprocess.Popen([sys.executable, "-m", f"distributed.cli.dask_{role}", *args],
-                            cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
+                            cwd=cwd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT,
+                            start_new_session=True)
 
 
 def _stop(procs):
-    """SIGTERM, then SIGKILL whatever is still running after 20 s."""
-    for p in procs:
+    """Stops the processes one after the other, last started first (the
+    workers while their scheduler still answers): SIGTERM, and SIGKILL to
+    the process group (each was started in its own session) after 20 s."""
+    for p in reversed(procs):
         p.terminate()
-    for p in procs:
         try:
             p.wait(timeout=20)
         except subprocess.TimeoutExpired:
-            p.kill()
+            os.killpg(p.pid, signal.SIGKILL)
             p.wait(timeout=10)
 
 
@@ -238,8 +241,6 @@ def separate_cluster(tmp_path):
             with pytest.raises(PermissionError):
                 c.submit(open, str(probe), pure=False).result(timeout=60)
         yield address, client_dir
-        with Client(address, timeout=30) as c:
-            c.shutdown()  # scheduler and workers together: faster than signals
     finally:
         _stop(procs)
 
