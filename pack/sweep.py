@@ -127,6 +127,7 @@ def _to_steady(inst, step, t_max, chunk, rtol):
     last, n_steps = None, int(round(t_max / step))
     for i in range(n_steps):
         inst.step(step)
+        inst.t = (i + 1) * step  # exact multiples of step, not a running sum that drifts
         if (i + 1) % chunk == 0:
             om, m_r, p_t, wdot = inst.get("omega_R", "M_R", "p_t", "w_R_dot")
             if not all(math.isfinite(v) for v in (om, m_r, p_t)):
