@@ -53,6 +53,7 @@ class FMU:
         self.var = {v.name: v for v in md.modelVariables}
         self.vr = {name: v.valueReference for name, v in self.var.items()}
         self._n_instances = 0
+        self._real_vrs = {}
 
     @classmethod
     def open(cls, fmu_path, unzipdir=None):
@@ -98,6 +99,19 @@ class FMU:
             return self.var[name]
         except KeyError:
             raise KeyError(f"{self.md.modelName} has no variable {name!r}") from None
+
+    def real_vrs(self, names):
+        """The value references of names if all are Real (one getReal call
+        reads them), else None; remembered per tuple of names, because the
+        experiments read the same few outputs after every step."""
+        try:
+            return self._real_vrs[names]
+        except KeyError:
+            pass
+        all_real = all(self.variable(n).type == "Real" for n in names)
+        vrs = [self.vr[n] for n in names] if all_real else None
+        self._real_vrs[names] = vrs
+        return vrs
 
     def slave(self, instance_name=None, guid=None, tolerance=None, start_time=0.0, **start):
         """A Co-Simulation instance with the start values set, initialised."""
@@ -161,9 +175,9 @@ class Instance:
     def get(self, *names):
         """Values by name, each read with the getter of its type: a list,
         or the value itself when one name is given."""
-        types = {self.owner.variable(n).type for n in names}
-        if types == {"Real"}:  # the common case, in one call
-            vals = list(self.raw.getReal([self.owner.vr[n] for n in names]))
+        real_vrs = self.owner.real_vrs(names)
+        if real_vrs is not None:  # the common case, in one call
+            vals = list(self.raw.getReal(real_vrs))
         else:
             vals = [getattr(self.raw, _ACCESS[self.owner.var[n].type][1])([self.owner.vr[n]])[0]
                     for n in names]
