@@ -399,19 +399,43 @@ fn max_step_is_respected() {
     assert!(integ.stats().steps >= 1000, "{:?}", integ.stats());
 }
 
+/// The FD-Jacobian path gives today the bits it gave before the solver was
+/// restructured (values recorded from that code): a refactoring that
+/// changes a single rounding shows up here.
 #[test]
-fn reset_forgets_step_and_jacobian() {
-    let mut f = rotor(0.0);
-    let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
-    let mut x = rotor_x0();
-    integ.advance(&mut f, 0.0, &mut x, 1e-3).unwrap();
-    assert!(integ.step_size().is_some());
-    let before = integ.stats();
-    integ.reset();
-    assert_eq!(integ.step_size(), None);
-    assert_eq!(integ.stats(), before, "counters survive reset");
-    integ.advance(&mut f, 1e-3, &mut x, 1e-3 + 1e-9).unwrap();
-    assert_eq!(integ.stats().jacobians, before.jacobians + 1);
+fn results_bit_identical_to_recorded() {
+    let cases = [
+        (
+            0.0,
+            [0xbeae0afcea33ea35, 0x3ceb4d28ad02bd14, 0x401164d93641e9f5],
+            (1499, 39, 6866, 188),
+            4542503522391573472,
+        ),
+        (
+            0.05,
+            [0xbead10cb321ffda8, 0xbed79612e0735260, 0x401164d65a5d3cc2],
+            (19248, 1780, 92453, 2530),
+            4515876467994081571,
+        ),
+    ];
+    for (ripple, x_bits, (steps, rejected, rhs_evals, jacobians), h_bits) in cases {
+        let mut f = rotor(ripple);
+        let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
+        let mut x = rotor_x0();
+        for k in 0..300u64 {
+            let (ta, tb) = (k as f64 * 1e-5, (k + 1) as f64 * 1e-5);
+            integ.advance(&mut f, ta, &mut x, tb).unwrap();
+        }
+        let want = Stats {
+            steps,
+            rejected,
+            rhs_evals,
+            jacobians,
+        };
+        assert_eq!(x.map(f64::to_bits), x_bits, "ripple {ripple}: {x:?}");
+        assert_eq!(integ.stats(), want, "ripple {ripple}");
+        assert_eq!(integ.step_size().map(f64::to_bits), Some(h_bits));
+    }
 }
 
 // ---------------------------------------------------------------------------
@@ -624,8 +648,9 @@ fn advance_does_not_allocate() {
             .advance(&mut f, k as f64 * 1e-5, &mut x, (k + 1) as f64 * 1e-5)
             .unwrap();
     }
-    integ.reset();
-    integ.advance(&mut f, 2e-3, &mut x, 3e-3).unwrap();
+    // A fresh integrator: the starting step and the first Jacobian too.
+    let mut fresh = Integrator::new(1e-6, ROTOR_NOMINAL);
+    fresh.advance(&mut f, 2e-3, &mut x, 3e-3).unwrap();
     assert_eq!(allocs() - before, 0, "heap allocations inside advance");
     // The counter does count (so the assertion above can fail).
     let v: Vec<u8> = std::hint::black_box(Vec::with_capacity(10));
@@ -653,6 +678,9 @@ fn serde_round_trip_continues_bit_for_bit() {
     }
     let json = serde_json::to_string(&integ).unwrap();
     let mut restored: Integrator = serde_json::from_str(&json).unwrap();
+    // The restored value writes the same text (a signed zero or a last
+    // digit lost in the round trip would show here).
+    assert_eq!(serde_json::to_string(&restored).unwrap(), json);
     let mut cloned = integ.clone();
     assert_eq!(restored, integ);
     assert!(integ.step_size().is_some() && integ.stats().jacobians > 0);
@@ -674,6 +702,57 @@ fn serde_round_trip_continues_bit_for_bit() {
         serde_json::to_string(&restored).unwrap(),
         serde_json::to_string(&integ).unwrap()
     );
+}
+
+/// Replaces the first `from` in the JSON of `integ` by `to` and parses it.
+fn tampered(integ: &Integrator, from: &str, to: &str) -> Result<Integrator, String> {
+    let json = serde_json::to_string(integ).unwrap();
+    assert!(json.contains(from), "{from} not in {json}");
+    serde_json::from_str(&json.replacen(from, to, 1)).map_err(|e| e.to_string())
+}
+
+#[test]
+fn validate_refuses_what_the_solver_never_produces() {
+    let mut f = rotor(0.0);
+    let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
+    let mut x = rotor_x0();
+    integ.set_max_step(1e-4);
+    integ.advance(&mut f, 0.0, &mut x, 1e-3).unwrap();
+    assert_eq!(integ.validate(), Ok(()));
+    let json = serde_json::to_string(&integ).unwrap();
+    // No float in the JSON that the parser cannot carry (infinity would be null).
+    assert!(json.contains("\"h_max\":0.0001"), "{json}");
+    let mut uncapped = integ.clone();
+    uncapped.set_max_step(f64::INFINITY);
+    assert_eq!(uncapped.validate(), Ok(()));
+    let back: Integrator =
+        serde_json::from_str(&serde_json::to_string(&uncapped).unwrap()).unwrap();
+    assert_eq!(back, uncapped);
+    let rtol = "\"rtol\":1e-6";
+    let h_max = "\"h_max\":0.0001";
+    let cases = [
+        (rtol, "\"rtol\":0.5"),
+        (rtol, "\"rtol\":1e-14"),
+        (rtol, "\"rtol\":-1e-6"),
+        ("\"nominal\":[", "\"nominal\":[-"),
+        ("\"atol\":[", "\"atol\":[-"),
+        ("\"h\":", "\"h\":-1.0,\"_h\":"),
+        (h_max, "\"h_max\":0.0"),
+        (h_max, "\"h_max\":-1e-4"),
+        ("\"max_steps\":1000000", "\"max_steps\":0"),
+    ];
+    for (from, to) in cases {
+        // Each parses: it is validate that refuses it.
+        let i = tampered(&integ, from, to).unwrap_or_else(|e| panic!("{to}: {e}"));
+        let r = i.validate();
+        assert!(r.is_err(), "{to}: accepted");
+        println!("{to}: {}", r.unwrap_err());
+    }
+    // Non-finite numbers (a non-finite Jacobian among them) cannot even be
+    // written in JSON: the parser refuses them.
+    assert!(tampered(&integ, h_max, "\"h_max\":1e999").is_err());
+    assert!(tampered(&integ, rtol, "\"rtol\":NaN").is_err());
+    assert!(tampered(&integ, "\"dfdx\":[[", "\"dfdx\":[[-1e999,").is_err());
 }
 
 #[test]

@@ -250,6 +250,7 @@ impl fmi2_shell::Model for UsmContact {
         {
             return Err(format!("a state or the time is {x}"));
         }
+        self.solver.validate()?;
         v.check_consistency()
     }
 }

@@ -12,8 +12,8 @@
 //! regularisation with ∂ω̇/∂ω down to −1e7 1/s. Under an ideal wave the
 //! solution settles and steps must grow towards the communication step,
 //! limited by accuracy, not stability: that needs an L-stable implicit
-//! method. A linearly implicit one costs one 3×3 LU per step and no Newton
-//! iteration. Being a *W*-method, it keeps order 3 with an approximate or
+//! method. A linearly implicit one costs one 3×3 inverse per step and no
+//! Newton iteration. Being a *W*-method, it keeps order 3 with an approximate or
 //! stale Jacobian (and ∂f/∂t), so the finite-difference Jacobian
 //! (N + 1 = 4 right-hand-side calls, the dominant cost) is reused over
 //! several steps.
@@ -22,7 +22,9 @@
 //! The FMU needs, all at once: no heap allocation inside a `doStep`; no
 //! panic paths (it is called from C); the *whole* solver state — step size,
 //! cached Jacobian and its age — serialisable with serde so that
-//! `fmi2SerializeFMUstate` + restore continues bit for bit; a fixed 3-state
+//! `fmi2SerializeFMUstate` + restore continues bit for bit (serde_json with
+//! its `float_roundtrip` feature parses every float it wrote back to the
+//! same bits); a fixed 3-state
 //! stiff system with Jacobian reuse across steps and across communication
 //! points. General-purpose ODE crates are built for arbitrary dimension
 //! (heap vectors/matrices) and keep their controller state private, so
@@ -39,7 +41,7 @@
 
 pub mod ros34pw2;
 
-use ros34pw2::{Jacobian, StepFailure};
+use ros34pw2::Jacobian;
 use std::fmt;
 
 /// Number of states: (w_R, ẇ_R, ω_R).
@@ -62,6 +64,9 @@ const FAC_FAIL: f64 = 0.25;
 const MAX_FAIL_RETRIES: u32 = 8;
 /// Default cap on step attempts (accepted + rejected) per `advance`.
 const DEFAULT_MAX_STEPS: u64 = 1_000_000;
+/// Range of the relative tolerance.
+const RTOL_MIN: f64 = 1e-13;
+const RTOL_MAX: f64 = 0.1;
 
 /// Failure of [`Integrator::advance`]. On error, `x` holds the last accepted
 /// state, which is the state at the reported `t`.
@@ -97,8 +102,8 @@ impl fmt::Display for SolverError {
 
 impl std::error::Error for SolverError {}
 
-/// Work counters, cumulative since [`Integrator::new`] (not cleared by `reset`).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+/// Work counters, cumulative since [`Integrator::new`].
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Stats {
     pub steps: u64,
     pub rejected: u64,
@@ -108,24 +113,56 @@ pub struct Stats {
 
 /// Adaptive ROS34PW2 integrator for the 3 rotor states; see the module doc.
 ///
-/// All state lives here (no heap), and serialises through a representation
-/// that stores every `f64` as its bit pattern, so a restore continues bit
-/// for bit whatever the float formatting of the serde format.
+/// All state lives here (no heap) and serialises as it is: a restore
+/// continues bit for bit. A deserialised value is only as sound as its
+/// source: check it with [`validate`](Self::validate) before stepping.
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize, PartialEq)]
-#[serde(try_from = "repr::Repr", into = "repr::Repr")]
 pub struct Integrator {
     rtol: f64,
     nominal: [f64; N],
     atol: [f64; N],
     /// Proposed step size for the next step; 0 = unknown (choose automatically).
     h: f64,
-    /// Optional cap on the step; `f64::INFINITY` = none.
-    h_max: f64,
+    /// Optional cap on the step (an `Option` rather than an infinite cap,
+    /// which JSON could not carry).
+    h_max: Option<f64>,
     max_steps: u64,
     jac: Option<Jacobian>,
     /// Accepted steps since `jac` was evaluated; 0 = at the current point.
     jac_age: u32,
     stats: Stats,
+}
+
+/// The controller's memory within one [`Integrator::advance`] call.
+#[derive(Default)]
+struct Control {
+    /// Step attempts, accepted or not.
+    attempts: u64,
+    /// Attempts that failed outright (non-finite stage, singular matrix).
+    fail_retries: u32,
+    last_rejected: bool,
+    /// A single rejection is usually a kink of the contact, not a bad
+    /// Jacobian: a W-method keeps its order with a stale one, so only a
+    /// second rejection in a row asks for a fresh one.
+    rejected_in_a_row: u32,
+}
+
+impl Control {
+    fn rejected(&mut self) {
+        self.last_rejected = true;
+        self.rejected_in_a_row += 1;
+    }
+}
+
+/// The next step to attempt.
+#[derive(Clone, Copy)]
+struct Planned {
+    /// The proposal after the cap, before clipping to the interval.
+    h_prop: f64,
+    /// The step taken.
+    h: f64,
+    /// It lands on the end of the interval.
+    last: bool,
 }
 
 impl Integrator {
@@ -138,7 +175,7 @@ impl Integrator {
         let rtol = if rtol.is_nan() {
             1e-6
         } else {
-            rtol.clamp(1e-13, 0.1)
+            rtol.clamp(RTOL_MIN, RTOL_MAX)
         };
         let mut nom = [1.0; N];
         let mut atol = [0.0; N];
@@ -152,7 +189,7 @@ impl Integrator {
             nominal: nom,
             atol,
             h: 0.0,
-            h_max: f64::INFINITY,
+            h_max: None,
             max_steps: DEFAULT_MAX_STEPS,
             jac: None,
             jac_age: 0,
@@ -160,12 +197,32 @@ impl Integrator {
         }
     }
 
-    /// Forget the step size and the Jacobian, e.g. after an input
-    /// discontinuity or when the states were set. Counters are kept.
-    pub fn reset(&mut self) {
-        self.h = 0.0;
-        self.jac = None;
-        self.jac_age = 0;
+    /// Refuses what `new` and `advance` could never have produced (a
+    /// tampered or corrupted serialised state), so that it cannot reach the
+    /// stepper: `rtol` in [1e-13, 0.1], nominal values and absolute
+    /// tolerances finite and positive, a finite step h ≥ 0, a cap (if any)
+    /// finite and positive, at least one step allowed, a finite Jacobian.
+    pub fn validate(&self) -> Result<(), String> {
+        let positive = |x: &f64| x.is_finite() && *x > 0.0;
+        if !(RTOL_MIN..=RTOL_MAX).contains(&self.rtol) {
+            return Err(format!("solver rtol = {}", self.rtol));
+        }
+        if !self.nominal.iter().chain(&self.atol).all(positive) {
+            return Err("solver nominal or atol not finite and positive".into());
+        }
+        if !(self.h.is_finite() && self.h >= 0.0 && self.h_max.as_ref().is_none_or(positive)) {
+            return Err(format!(
+                "solver step h = {}, h_max = {:?}",
+                self.h, self.h_max
+            ));
+        }
+        if self.max_steps == 0 {
+            return Err("solver max_steps = 0".into());
+        }
+        if self.jac.as_ref().is_some_and(|j| !j.is_finite()) {
+            return Err("solver Jacobian not finite".into());
+        }
+        Ok(())
     }
 
     pub fn stats(&self) -> Stats {
@@ -176,11 +233,7 @@ impl Integrator {
     /// non-ideal wave is integrated instantaneously. `h <= 0`, NaN or
     /// infinity remove the cap.
     pub fn set_max_step(&mut self, h: f64) {
-        self.h_max = if h.is_finite() && h > 0.0 {
-            h
-        } else {
-            f64::INFINITY
-        };
+        self.h_max = (h.is_finite() && h > 0.0).then_some(h);
     }
 
     /// Cap the step attempts (accepted + rejected) per [`advance`](Self::advance)
@@ -190,7 +243,7 @@ impl Integrator {
     }
 
     /// Step size the next step will try (before the cap and clipping);
-    /// `None` until chosen, and after [`reset`](Self::reset).
+    /// `None` until chosen.
     pub fn step_size(&self) -> Option<f64> {
         if self.h > 0.0 {
             Some(self.h)
@@ -243,6 +296,32 @@ impl Integrator {
         self.norm(&d, a, b)
     }
 
+    /// Evaluates a fresh Jacobian at (t, x) (`f0 = f(t, x)`, `h` the time
+    /// scale of ∂f/∂t) and caches it; `None`, leaving the cache as it was,
+    /// if it is not finite.
+    fn fresh_jacobian<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        x: &[f64; N],
+        f0: &[f64; N],
+        h: f64,
+    ) -> Option<Jacobian> {
+        self.stats.jacobians += 1;
+        let mut n_ev = 0u64;
+        let mut fc = |tt: f64, xx: &[f64; N]| {
+            n_ev += 1;
+            f(tt, xx)
+        };
+        let jac = ros34pw2::fd_jacobian(&mut fc, t, x, f0, h, &self.nominal);
+        self.stats.rhs_evals += n_ev;
+        if jac.is_some() {
+            self.jac = jac;
+            self.jac_age = 0;
+        }
+        jac
+    }
+
     /// How far `x` is from the equilibrium of a right-hand side that does not
     /// depend on time, in tolerance units: ‖J⁻¹ f(x)‖, the Newton step to
     /// the equilibrium of the linearisation. `None` when the linearisation
@@ -257,21 +336,11 @@ impl Integrator {
         x: &[f64; N],
     ) -> Option<f64> {
         let f0 = self.eval(f, t, x).ok()?;
-        if self.jac.is_none() {
-            self.stats.jacobians += 1;
-            let mut n_ev = 0u64;
-            let mut fc = |tt: f64, xx: &[f64; N]| {
-                n_ev += 1;
-                f(tt, xx)
-            };
-            self.jac =
-                ros34pw2::fd_jacobian(&mut fc, t, x, &f0, self.h.max(f64::EPSILON), &self.nominal);
-            self.stats.rhs_evals += n_ev;
-            self.jac_age = 0;
-        }
-        let j = nalgebra::SMatrix::<f64, N, N>::from_fn(|r, c| {
-            self.jac.as_ref().map_or(f64::NAN, |jac| jac.dfdx[r][c])
-        });
+        let jac = match self.jac {
+            Some(j) => j,
+            None => self.fresh_jacobian(f, t, x, &f0, self.h.max(f64::EPSILON))?,
+        };
+        let j = nalgebra::SMatrix::<f64, N, N>::from_fn(|r, c| jac.dfdx[r][c]);
         // s³ + c2 s² + c1 s + c0: all roots in the left half-plane iff
         // c2 > 0, c0 > 0 and c2 c1 > c0.
         let c2 = -j.trace();
@@ -302,7 +371,7 @@ impl Integrator {
         f0: &[f64; N],
         span: f64,
     ) -> f64 {
-        let hcap = span.min(self.h_max);
+        let hcap = self.h_max.map_or(span, |cap| span.min(cap));
         let d0 = self.norm(x, x, x);
         let d1 = self.norm(f0, x, x);
         let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {
@@ -346,7 +415,9 @@ impl Integrator {
     /// clipped to land on it. The proposed step size is kept across calls,
     /// and a clipped step does not shrink it, so results do not depend on
     /// the communication step beyond the tolerance. The Jacobian is kept
-    /// across calls too; call [`reset`](Self::reset) after a discontinuity.
+    /// across calls too: after a discontinuity of the inputs it is stale,
+    /// which a W-method tolerates; the error control rejects what the jump
+    /// spoils, and two rejections in a row bring a fresh Jacobian.
     ///
     /// `t1 == t0` does nothing; `t1 < t0` gives `StepTooSmall` with `h < 0`.
     /// NaN/Inf from f at a trial stage (or a singular I − hγW) retries the
@@ -362,6 +433,22 @@ impl Integrator {
         x: &mut [f64; N],
         t1: f64,
     ) -> Result<(), SolverError> {
+        let mut xc = *x;
+        let result = self.integrate(f, t0, &mut xc, t1);
+        // The one exit, on success and on failure: `xc` always holds the
+        // last accepted state.
+        *x = xc;
+        result
+    }
+
+    /// The loop of [`advance`](Self::advance) on the accepted state `x`.
+    fn integrate<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+        &mut self,
+        f: &mut F,
+        t0: f64,
+        x: &mut [f64; N],
+        t1: f64,
+    ) -> Result<(), SolverError> {
         if !t0.is_finite() || !t1.is_finite() || !ros34pw2::all_finite(x) {
             return Err(SolverError::NonFinite { t: t0 });
         }
@@ -371,273 +458,148 @@ impl Integrator {
         if t1 == t0 {
             return Ok(());
         }
-        let span = t1 - t0;
         let mut t = t0;
-        let mut xc = *x;
-        let mut f0 = self.eval(f, t, &xc)?;
+        let mut f0 = self.eval(f, t, x)?;
         if !(self.h > 0.0 && self.h.is_finite()) {
-            self.h = self.initial_step(f, t, &xc, &f0, span);
+            self.h = self.initial_step(f, t, x, &f0, t1 - t0);
         }
-        let mut attempts: u64 = 0;
-        let mut fail_retries: u32 = 0;
-        let mut last_rejected = false;
-        // A single rejection is usually a kink of the contact, not a bad
-        // Jacobian: a W-method keeps its order with a stale one, so only a
-        // second rejection in a row asks for a fresh one.
-        let mut rejected_in_a_row = 0u32;
+        let mut ctl = Control::default();
         loop {
-            if attempts >= self.max_steps {
-                *x = xc;
-                return Err(SolverError::TooManySteps { t });
-            }
-            attempts += 1;
-
-            let h_prop = self.h.min(self.h_max);
-            let remaining = t1 - t;
-            // Land on t1; split the rest in two rather than leave a sliver.
-            let (h_step, last) = if h_prop >= remaining {
-                (remaining, true)
-            } else if 2.0 * h_prop > remaining {
-                (0.5 * remaining, false)
-            } else {
-                (h_prop, false)
-            };
-            let hmin = 16.0 * f64::EPSILON * t.abs().max(t1.abs());
-            // Negated so that a NaN step also stops here.
-            #[allow(clippy::neg_cmp_op_on_partial_ord)]
-            let too_small = !(h_step > hmin);
-            if !last && too_small {
-                *x = xc;
-                return Err(SolverError::StepTooSmall { t, h: h_step });
-            }
-
-            let stale = self.jac_age > 0;
-            if self.jac.is_none()
-                || self.jac_age >= MAX_JAC_AGE
-                || (rejected_in_a_row >= 2 && stale)
-            {
-                self.stats.jacobians += 1;
-                let mut n_ev = 0u64;
-                let mut fc = |tt: f64, xx: &[f64; N]| {
-                    n_ev += 1;
-                    f(tt, xx)
-                };
-                let jac = ros34pw2::fd_jacobian(&mut fc, t, &xc, &f0, h_step, &self.nominal);
-                self.stats.rhs_evals += n_ev;
-                match jac {
-                    Some(j) => {
-                        self.jac = Some(j);
-                        self.jac_age = 0;
-                    }
-                    None => {
-                        *x = xc;
-                        return Err(SolverError::NonFinite { t });
-                    }
+            let plan = self.plan(&mut ctl, t, t1)?;
+            let jac = self.jacobian(f, &ctl, t, x, &f0, plan.h)?;
+            if let Some(x1) = self.attempt(f, &mut ctl, t, x, &f0, &jac, plan)? {
+                *x = x1;
+                if plan.last {
+                    return Ok(());
                 }
+                t += plan.h;
+                f0 = self.eval(f, t, x)?;
             }
-            let jac = match &self.jac {
-                Some(j) => *j,
-                None => {
-                    *x = xc;
+        }
+    }
+
+    /// The step to attempt from `t`: the proposal, capped, clipped to land
+    /// on `t1` (and split in two rather than leave a sliver). Counts the
+    /// attempt against `max_steps`.
+    fn plan(&self, ctl: &mut Control, t: f64, t1: f64) -> Result<Planned, SolverError> {
+        if ctl.attempts >= self.max_steps {
+            return Err(SolverError::TooManySteps { t });
+        }
+        ctl.attempts += 1;
+        let h_prop = self.h_max.map_or(self.h, |cap| self.h.min(cap));
+        let remaining = t1 - t;
+        let (h, last) = if h_prop >= remaining {
+            (remaining, true)
+        } else if 2.0 * h_prop > remaining {
+            (0.5 * remaining, false)
+        } else {
+            (h_prop, false)
+        };
+        let hmin = 16.0 * f64::EPSILON * t.abs().max(t1.abs());
+        // Negated so that a NaN step also stops here.
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        let too_small = !(h > hmin);
+        if !last && too_small {
+            return Err(SolverError::StepTooSmall { t, h });
+        }
+        Ok(Planned { h_prop, h, last })
+    }
+
+    /// The Jacobian for a step from (t, x): the cached one unless there is
+    /// none, it is [`MAX_JAC_AGE`] steps old, or a stale one was followed
+    /// by two rejections in a row.
+    fn jacobian<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+        &mut self,
+        f: &mut F,
+        ctl: &Control,
+        t: f64,
+        x: &[f64; N],
+        f0: &[f64; N],
+        h: f64,
+    ) -> Result<Jacobian, SolverError> {
+        let stale = self.jac_age > 0;
+        match self.jac {
+            Some(j) if self.jac_age < MAX_JAC_AGE && !(ctl.rejected_in_a_row >= 2 && stale) => {
+                Ok(j)
+            }
+            _ => self
+                .fresh_jacobian(f, t, x, f0, h)
+                .ok_or(SolverError::NonFinite { t }),
+        }
+    }
+
+    /// One attempted step: `Some(x1)` if accepted, `None` if rejected (the
+    /// proposal is then smaller). A step that could not be computed is
+    /// retried smaller, but only [`MAX_FAIL_RETRIES`] times per call.
+    #[allow(clippy::too_many_arguments)]
+    fn attempt<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+        &mut self,
+        f: &mut F,
+        ctl: &mut Control,
+        t: f64,
+        x: &[f64; N],
+        f0: &[f64; N],
+        jac: &Jacobian,
+        plan: Planned,
+    ) -> Result<Option<[f64; N]>, SolverError> {
+        let mut n_ev = 0u64;
+        let mut fc = |tt: f64, xx: &[f64; N]| {
+            n_ev += 1;
+            f(tt, xx)
+        };
+        let res = ros34pw2::step(&mut fc, t, x, f0, plan.h, jac, &self.nominal);
+        self.stats.rhs_evals += n_ev;
+        let trial = res.ok().and_then(|r| {
+            let err = self.norm(&r.err, x, &r.x1);
+            err.is_finite().then_some((r.x1, err))
+        });
+        match trial {
+            Some((x1, err)) => Ok(self.control(ctl, err, plan).then_some(x1)),
+            None => {
+                // A too-large step can leave the domain of f or hit a
+                // singular I − hγW.
+                ctl.fail_retries += 1;
+                self.stats.rejected += 1;
+                if ctl.fail_retries > MAX_FAIL_RETRIES {
                     return Err(SolverError::NonFinite { t });
                 }
+                self.h = FAC_FAIL * plan.h;
+                ctl.rejected();
+                Ok(None)
+            }
+        }
+    }
+
+    /// Step-size controller (Hairer & Wanner, Solving ODE II, §IV.8,
+    /// with the exponent 1/(embedded order + 1)): accepts the step when the
+    /// error norm `err` is ≤ 1 and sets the next proposal; no growth right
+    /// after a rejection.
+    fn control(&mut self, ctl: &mut Control, err: f64, plan: Planned) -> bool {
+        let fac_max = if ctl.last_rejected { 1.0 } else { FAC_MAX };
+        let fac = if err > 0.0 {
+            (SAFETY / err.cbrt()).clamp(FAC_MIN, fac_max)
+        } else {
+            fac_max
+        };
+        let h_new = plan.h * fac;
+        if err <= 1.0 {
+            self.stats.steps += 1;
+            self.jac_age = self.jac_age.saturating_add(1);
+            // A clipped step that went well says nothing against the
+            // unclipped proposal: keep the larger one.
+            self.h = if plan.h < plan.h_prop && fac >= 1.0 {
+                h_new.max(plan.h_prop)
+            } else {
+                h_new
             };
-
-            let mut n_ev = 0u64;
-            let mut fc = |tt: f64, xx: &[f64; N]| {
-                n_ev += 1;
-                f(tt, xx)
-            };
-            let res = ros34pw2::step(&mut fc, t, &xc, &f0, h_step, &jac, &self.nominal);
-            self.stats.rhs_evals += n_ev;
-            let res = match res {
-                Ok(r) => {
-                    let e = self.norm(&r.err, &xc, &r.x1);
-                    if e.is_finite() {
-                        Ok((r, e))
-                    } else {
-                        Err(StepFailure::NonFinite)
-                    }
-                }
-                Err(e) => Err(e),
-            };
-            match res {
-                Err(_) => {
-                    // A too-large step can leave the domain of f or hit a
-                    // singular I − hγW: retry smaller, but only a few times.
-                    fail_retries += 1;
-                    self.stats.rejected += 1;
-                    if fail_retries > MAX_FAIL_RETRIES {
-                        *x = xc;
-                        return Err(SolverError::NonFinite { t });
-                    }
-                    self.h = FAC_FAIL * h_step;
-                    last_rejected = true;
-                    rejected_in_a_row += 1;
-                }
-                Ok((r, err)) => {
-                    let fac_max = if last_rejected { 1.0 } else { FAC_MAX };
-                    let fac = if err > 0.0 {
-                        (SAFETY / err.cbrt()).clamp(FAC_MIN, fac_max)
-                    } else {
-                        fac_max
-                    };
-                    let h_new = h_step * fac;
-                    if err <= 1.0 {
-                        self.stats.steps += 1;
-                        self.jac_age = self.jac_age.saturating_add(1);
-                        xc = r.x1;
-                        t = if last { t1 } else { t + h_step };
-                        // A clipped step that went well says nothing against
-                        // the unclipped proposal: keep the larger one.
-                        self.h = if h_step < h_prop && fac >= 1.0 {
-                            h_new.max(h_prop)
-                        } else {
-                            h_new
-                        };
-                        last_rejected = false;
-                        rejected_in_a_row = 0;
-                        if last {
-                            *x = xc;
-                            return Ok(());
-                        }
-                        f0 = match self.eval(f, t, &xc) {
-                            Ok(v) => v,
-                            Err(e) => {
-                                *x = xc;
-                                return Err(e);
-                            }
-                        };
-                    } else {
-                        self.stats.rejected += 1;
-                        self.h = h_new;
-                        last_rejected = true;
-                        rejected_in_a_row += 1;
-                    }
-                }
-            }
-        }
-    }
-}
-
-/// Serialised form: every `f64` as its IEEE bit pattern (`u64`), so that no
-/// float formatting/parsing (serde_json's default parser is not exactly
-/// round-trip) can change a bit of the restored state.
-mod repr {
-    use super::{Integrator, Jacobian, Stats, N};
-
-    fn b(v: f64) -> u64 {
-        v.to_bits()
-    }
-    fn f(v: u64) -> f64 {
-        f64::from_bits(v)
-    }
-    fn ba(v: &[f64; N]) -> [u64; N] {
-        let mut o = [0; N];
-        for i in 0..N {
-            o[i] = v[i].to_bits();
-        }
-        o
-    }
-    fn fa(v: &[u64; N]) -> [f64; N] {
-        let mut o = [0.0; N];
-        for i in 0..N {
-            o[i] = f64::from_bits(v[i]);
-        }
-        o
-    }
-
-    #[derive(serde::Serialize, serde::Deserialize)]
-    pub struct JacRepr {
-        dfdx: [[u64; N]; N],
-        dfdt: [u64; N],
-    }
-
-    #[derive(serde::Serialize, serde::Deserialize)]
-    pub struct Repr {
-        rtol: u64,
-        nominal: [u64; N],
-        atol: [u64; N],
-        h: u64,
-        h_max: u64,
-        max_steps: u64,
-        jac: Option<JacRepr>,
-        jac_age: u32,
-        steps: u64,
-        rejected: u64,
-        rhs_evals: u64,
-        jacobians: u64,
-    }
-
-    impl From<Integrator> for Repr {
-        fn from(s: Integrator) -> Self {
-            Repr {
-                rtol: b(s.rtol),
-                nominal: ba(&s.nominal),
-                atol: ba(&s.atol),
-                h: b(s.h),
-                h_max: b(s.h_max),
-                max_steps: s.max_steps,
-                jac: s.jac.map(|j| JacRepr {
-                    dfdx: j.dfdx.map(|r| ba(&r)),
-                    dfdt: ba(&j.dfdt),
-                }),
-                jac_age: s.jac_age,
-                steps: s.stats.steps,
-                rejected: s.stats.rejected,
-                rhs_evals: s.stats.rhs_evals,
-                jacobians: s.stats.jacobians,
-            }
-        }
-    }
-
-    impl TryFrom<Repr> for Integrator {
-        type Error = String;
-
-        /// Refuses what `new` and `advance` could never have produced, so a
-        /// tampered serialised state cannot reach the stepper.
-        fn try_from(r: Repr) -> Result<Self, String> {
-            let positive = |x: f64| x.is_finite() && x > 0.0;
-            let (rtol, h, h_max) = (f(r.rtol), f(r.h), f(r.h_max));
-            if !(rtol.is_finite() && (1e-13..=0.1).contains(&rtol)) {
-                return Err(format!("solver rtol = {rtol}"));
-            }
-            if !fa(&r.nominal).into_iter().chain(fa(&r.atol)).all(positive) {
-                return Err("solver nominal or atol not finite and positive".into());
-            }
-            if !(h.is_finite() && h >= 0.0 && h_max > 0.0) {
-                return Err(format!("solver step h = {h}, h_max = {h_max}"));
-            }
-            if let Some(j) = &r.jac {
-                if !j
-                    .dfdx
-                    .iter()
-                    .flatten()
-                    .chain(&j.dfdt)
-                    .all(|&v| f(v).is_finite())
-                {
-                    return Err("solver Jacobian not finite".into());
-                }
-            }
-            Ok(Integrator {
-                rtol: f(r.rtol),
-                nominal: fa(&r.nominal),
-                atol: fa(&r.atol),
-                h: f(r.h),
-                h_max: f(r.h_max),
-                max_steps: r.max_steps.max(1),
-                jac: r.jac.map(|j| Jacobian {
-                    dfdx: j.dfdx.map(|r| fa(&r)),
-                    dfdt: fa(&j.dfdt),
-                }),
-                jac_age: r.jac_age,
-                stats: Stats {
-                    steps: r.steps,
-                    rejected: r.rejected,
-                    rhs_evals: r.rhs_evals,
-                    jacobians: r.jacobians,
-                },
-            })
+            ctl.last_rejected = false;
+            ctl.rejected_in_a_row = 0;
+            true
+        } else {
+            self.stats.rejected += 1;
+            self.h = h_new;
+            ctl.rejected();
+            false
         }
     }
 }

@@ -77,10 +77,17 @@ pub fn gamma_sum(i: usize) -> f64 {
 /// Approximate derivatives of f at one point: `dfdx[i][j] = ∂f_i/∂x_j`,
 /// `dfdt[i] = ∂f_i/∂t`. Any approximation keeps the order (W-method); only
 /// stability for the stiff modes needs it to be close.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Jacobian {
     pub dfdx: [[f64; N]; N],
     pub dfdt: [f64; N],
+}
+
+impl Jacobian {
+    /// Every entry finite: the stepper can use it.
+    pub fn is_finite(&self) -> bool {
+        all_finite(&self.dfdt) && self.dfdx.iter().all(all_finite)
+    }
 }
 
 /// Why a step could not be computed (the caller shrinks h and retries).
@@ -148,21 +155,17 @@ pub fn fd_jacobian<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
     for i in 0..N {
         dfdt[i] = (ft[i] - f0[i]) / dt;
     }
-    let ok =
-        dfdt.iter().all(|v| v.is_finite()) && dfdx.iter().all(|r| r.iter().all(|v| v.is_finite()));
-    if ok {
-        Some(Jacobian { dfdx, dfdt })
-    } else {
-        None
-    }
+    let jac = Jacobian { dfdx, dfdt };
+    jac.is_finite().then_some(jac)
 }
 
 /// One ROS34PW2 step of size h from (t, x), given `f0 = f(t, x)` and an
 /// approximate Jacobian. Evaluates f three times (stages 2–4).
 ///
 /// The linear systems are solved in variables scaled by `scale` (the
-/// nominal values): the states differ by six orders of magnitude, and
-/// equilibrating the rows keeps partial pivoting meaningful.
+/// nominal values): the states differ by six orders of magnitude, and in
+/// scaled variables I − hγW̃ stays near the identity for small h, which
+/// keeps its cofactor inverse well conditioned.
 pub fn step<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
     f: &mut F,
     t: f64,

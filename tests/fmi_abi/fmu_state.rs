@@ -334,7 +334,6 @@ fn tampered_well_formed_states_are_refused() {
     let mut s: fmi2FMUstate = null_mut();
     src.ok(src.get_state(&mut s), "fmi2GetFMUstate");
     let good = String::from_utf8(src.serialize(s)).expect("JSON text");
-    let nan_bits = f64::NAN.to_bits().to_string();
     let cases: Vec<(&str, &str, String)> = vec![
         ("n < 1", "\"n\":11.0", "\"n\":-1.0".into()),
         ("c_N/k = 0", "\"cn_k\":8950000.0", "\"cn_k\":0.0".into()),
@@ -349,15 +348,15 @@ fn tampered_well_formed_states_are_refused() {
             "\"excitation\":\"Sinusoidal\",\"contact_mode\":\"Instantaneous\"",
             "\"excitation\":\"ModalInputs\",\"contact_mode\":\"PeriodAveraged\"".into(),
         ),
+        // JSON has no NaN or infinity: the solver's numbers are tampered
+        // with to values its parser accepts but the solver never produces.
+        ("solver rtol > 0.1", "\"rtol\":1e-6", "\"rtol\":0.5".into()),
+        ("solver rtol < 0", "\"rtol\":1e-6", "\"rtol\":-1e-6".into()),
+        ("solver h_max = 0", "\"h_max\":null", "\"h_max\":0.0".into()),
         (
-            "solver rtol NaN",
-            "\"rtol\":4517329193108106637",
-            format!("\"rtol\":{nan_bits}"),
-        ),
-        (
-            "solver h_max NaN",
-            "\"h_max\":9218868437227405312",
-            format!("\"h_max\":{nan_bits}"),
+            "solver h_max < 0",
+            "\"h_max\":null",
+            "\"h_max\":-1e-3".into(),
         ),
         (
             "tolerance < 0",
