@@ -37,16 +37,19 @@ fn allocs() -> u64 {
 // ---------------------------------------------------------------------------
 // Helpers.
 
+/// The rotor's number of states, of most test problems here.
+const N: usize = 3;
+
 /// max_i |x_i − e_i| / (atol_i + rtol·|e_i|): the error in units of the tolerance.
-fn err_in_tol(integ: &Integrator, x: &[f64; N], exact: &[f64; N]) -> f64 {
+fn err_in_tol<const M: usize>(integ: &Integrator<M>, x: &[f64; M], exact: &[f64; M]) -> f64 {
     let atol = integ.atol();
-    (0..N)
+    (0..M)
         .map(|i| (x[i] - exact[i]).abs() / (atol[i] + integ.rtol() * exact[i].abs()))
         .fold(0.0, f64::max)
 }
 
-fn max_abs_diff(a: &[f64; N], b: &[f64; N]) -> f64 {
-    (0..N).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max)
+fn max_abs_diff<const M: usize>(a: &[f64; M], b: &[f64; M]) -> f64 {
+    (0..M).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max)
 }
 
 /// Closed form of x'' + 2ζω x' + ω² x = a + c sin(Ωt), x(0) = x0, x'(0) = v0
@@ -677,7 +680,7 @@ fn serde_round_trip_continues_bit_for_bit() {
             .unwrap();
     }
     let json = serde_json::to_string(&integ).unwrap();
-    let mut restored: Integrator = serde_json::from_str(&json).unwrap();
+    let mut restored: Integrator<N> = serde_json::from_str(&json).unwrap();
     // The restored value writes the same text (a signed zero or a last
     // digit lost in the round trip would show here).
     assert_eq!(serde_json::to_string(&restored).unwrap(), json);
@@ -705,7 +708,7 @@ fn serde_round_trip_continues_bit_for_bit() {
 }
 
 /// Replaces the first `from` in the JSON of `integ` by `to` and parses it.
-fn tampered(integ: &Integrator, from: &str, to: &str) -> Result<Integrator, String> {
+fn tampered(integ: &Integrator<N>, from: &str, to: &str) -> Result<Integrator<N>, String> {
     let json = serde_json::to_string(integ).unwrap();
     assert!(json.contains(from), "{from} not in {json}");
     serde_json::from_str(&json.replacen(from, to, 1)).map_err(|e| e.to_string())
@@ -725,7 +728,7 @@ fn validate_refuses_what_the_solver_never_produces() {
     let mut uncapped = integ.clone();
     uncapped.set_max_step(f64::INFINITY);
     assert_eq!(uncapped.validate(), Ok(()));
-    let back: Integrator =
+    let back: Integrator<N> =
         serde_json::from_str(&serde_json::to_string(&uncapped).unwrap()).unwrap();
     assert_eq!(back, uncapped);
     let rtol = "\"rtol\":1e-6";
@@ -800,4 +803,159 @@ fn equilibrium_distance_is_the_scaled_newton_step_and_needs_stability() {
     let neutral = move |_t: f64, x: &[f64; N]| [x[1], -4e8 * (x[0] - xs[0]) - 2e4 * x[1], 0.0];
     let mut integ = Integrator::new(1e-4, ROTOR_NOMINAL);
     assert_eq!(integ.equilibrium_distance(&mut { neutral }, 0.0, &x), None);
+}
+
+// ---------------------------------------------------------------------------
+// Other numbers of states: 9 (the stator's), solved by the LU path.
+
+const N9: usize = 9;
+type M9 = SMatrix<f64, N9, N9>;
+
+/// x' = A x with A = P D P⁻¹, eigenvalues from −1e7 to −0.5, P coupling
+/// neighbours (non-normal): returns A, P, P⁻¹ and the eigenvalues.
+fn stiff_nine() -> (M9, M9, M9, [f64; N9]) {
+    let lam = [-1e7, -0.5, -1e5, -1.0, -1e3, -2.0, -10.0, -3.0, -5.0];
+    let p = M9::from_fn(|i, j| {
+        if i == j {
+            1.0
+        } else if j == (i + 1) % N9 {
+            0.5
+        } else if j == (i + 4) % N9 {
+            -0.25
+        } else {
+            0.0
+        }
+    });
+    let pinv = p.try_inverse().expect("P invertible");
+    let a = p * M9::from_diagonal(&SVector::from(lam)) * pinv;
+    (a, p, pinv, lam)
+}
+
+#[test]
+fn stiff_nine_state_system_matches_closed_form() {
+    let (a, p, pinv, lam) = stiff_nine();
+    let mut f = move |_t: f64, x: &[f64; N9]| -> [f64; N9] { (a * SVector::from(*x)).into() };
+    let x0 = [1.0, 2.0, -1.0, 0.5, 0.0, -2.0, 1.5, 1.0, -0.5];
+    let t1 = 5.0;
+    let z0 = pinv * SVector::from(x0);
+    let exact: [f64; N9] =
+        (p * SVector::<f64, N9>::from_fn(|i, _| z0[i] * (lam[i] * t1).exp())).into();
+    let mut prev = f64::INFINITY;
+    for rtol in [1e-4, 1e-6, 1e-8] {
+        let mut integ = Integrator::new(rtol, [1.0; N9]);
+        let mut x = x0;
+        integ.advance(&mut f, 0.0, &mut x, t1).unwrap();
+        let st = integ.stats();
+        let e = err_in_tol(&integ, &x, &exact);
+        let abs = max_abs_diff(&x, &exact);
+        println!("stiff 9: rtol {rtol:e}: {e:.2} tol ({abs:.2e}), {st:?}");
+        assert!(e < 20.0, "rtol {rtol:e}: error {e} tolerances");
+        assert!(abs < 0.5 * prev, "error must fall with the tolerance");
+        prev = abs;
+        // An explicit method would need > 1e7 steps.
+        assert!(st.steps < 2000, "{st:?}");
+        assert_eq!(st.rhs_evals, {
+            // per attempt 3 stages, per Jacobian N + 1, per accepted step
+            // one f0, plus the first f0 and the starting-step probe
+            3 * (st.steps + st.rejected) + 10 * st.jacobians + st.steps + 1
+        });
+    }
+}
+
+/// Smooth non-autonomous problems with closed forms, side by side:
+/// y' = −2t y² (twice, 1/(1+t²)), a resonantly forced oscillator
+/// (t sin t / 2), a rotation (cos t, −sin t), and an oscillator driven by the
+/// state x₆ = t (cos t + 0.1, sin t + 0.1 t).
+fn nine_problem(t: f64, x: &[f64; N9]) -> [f64; N9] {
+    [
+        -2.0 * t * x[0] * x[0],
+        x[2],
+        -x[1] + t.cos(),
+        x[4],
+        -x[3],
+        -2.0 * t * x[5] * x[5],
+        1.0,
+        -x[8] + 0.1 * x[6],
+        x[7],
+    ]
+}
+fn nine_exact(t: f64) -> [f64; N9] {
+    let r = 1.0 / (1.0 + t * t);
+    let (s, c) = t.sin_cos();
+    [
+        r,
+        0.5 * t * s,
+        0.5 * (s + t * c),
+        c,
+        -s,
+        r,
+        t,
+        c + 0.1,
+        s + 0.1 * t,
+    ]
+}
+
+#[test]
+fn empirical_order_is_three_for_nine_states() {
+    let ns = [10u32, 20, 40, 80, 160];
+    let errs: Vec<f64> = ns
+        .iter()
+        .map(|&n| {
+            let (t0, t1) = (0.0, 2.0);
+            let h = (t1 - t0) / f64::from(n);
+            let mut f = nine_problem;
+            let mut x = nine_exact(t0);
+            for k in 0..n {
+                let t = t0 + h * f64::from(k);
+                let f0 = f(t, &x);
+                let jac = ros34pw2::fd_jacobian(&mut f, t, &x, &f0, h, &[1.0; N9]).unwrap();
+                x = ros34pw2::step(&mut f, t, &x, &f0, h, &jac, &[1.0; N9])
+                    .unwrap()
+                    .x1;
+            }
+            max_abs_diff(&x, &nine_exact(t1))
+        })
+        .collect();
+    let orders: Vec<f64> = errs.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+    println!("9 states: errors {errs:?}, orders {orders:.3?}");
+    let last = *orders.last().unwrap();
+    assert!((last - 3.0).abs() < 0.15, "order {orders:?}");
+}
+
+#[test]
+fn equilibrium_distance_is_not_known_beyond_three_states() {
+    // Stable, at its equilibrium: for N = 3 this would be Some(0).
+    let (a, ..) = stiff_nine();
+    let mut f = move |_t: f64, x: &[f64; N9]| -> [f64; N9] { (a * SVector::from(*x)).into() };
+    let mut integ = Integrator::new(1e-6, [1.0; N9]);
+    assert_eq!(integ.equilibrium_distance(&mut f, 0.0, &[0.0; N9]), None);
+    let mut g = |_t: f64, x: &[f64; 2]| [-x[0], -x[1]];
+    let mut integ = Integrator::new(1e-6, [1.0; 2]);
+    assert_eq!(integ.equilibrium_distance(&mut g, 0.0, &[0.0; 2]), None);
+}
+
+#[test]
+fn nine_state_round_trip_continues_bit_for_bit_without_allocating() {
+    let (a, ..) = stiff_nine();
+    let mut f = move |t: f64, x: &[f64; N9]| -> [f64; N9] {
+        let mut d: [f64; N9] = (a * SVector::from(*x)).into();
+        d[0] += (1e3 * t).sin();
+        d
+    };
+    let mut integ = Integrator::new(1e-6, [1.0; N9]);
+    let mut x = [1.0; N9];
+    integ.advance(&mut f, 0.0, &mut x, 1e-3).unwrap();
+    let json = serde_json::to_string(&integ).unwrap();
+    let mut restored: Integrator<N9> = serde_json::from_str(&json).unwrap();
+    assert_eq!(restored.validate(), Ok(()));
+    let mut xr = x;
+    let before = allocs();
+    for k in 1..50u64 {
+        let (ta, tb) = (k as f64 * 1e-3, (k + 1) as f64 * 1e-3);
+        integ.advance(&mut f, ta, &mut x, tb).unwrap();
+        restored.advance(&mut f, ta, &mut xr, tb).unwrap();
+    }
+    assert_eq!(allocs() - before, 0, "heap allocations inside advance");
+    assert_eq!(x.map(f64::to_bits), xr.map(f64::to_bits));
+    assert_eq!(restored, integ);
 }

@@ -37,7 +37,7 @@ impl PartialEq for Cache {
 pub struct UsmContact {
     pub vars: Variables,
     /// The Co-Simulation solver, set up at fmi2ExitInitializationMode.
-    pub solver: Integrator,
+    pub solver: Integrator<N_STATES>,
     /// Set when Co-Simulation found the states at a stable equilibrium under
     /// these inputs (time-invariant right-hand side only): while the inputs
     /// stay the same, a doStep leaves the states where they are.

@@ -12,11 +12,11 @@
 //! regularisation with ∂ω̇/∂ω down to −1e7 1/s. Under an ideal wave the
 //! solution settles and steps must grow towards the communication step,
 //! limited by accuracy, not stability: that needs an L-stable implicit
-//! method. A linearly implicit one costs one 3×3 inverse per step and no
-//! Newton iteration. Being a *W*-method, it keeps order 3 with an approximate or
-//! stale Jacobian (and ∂f/∂t), so the finite-difference Jacobian
-//! (N + 1 = 4 right-hand-side calls, the dominant cost) is reused over
-//! several steps.
+//! method. A linearly implicit one costs one small linear factorisation per
+//! step (a cofactor inverse for 3 states) and no Newton iteration. Being a
+//! *W*-method, it keeps order 3 with an approximate or stale Jacobian (and
+//! ∂f/∂t), so the finite-difference Jacobian (N + 1 right-hand-side calls,
+//! 4 for the rotor, the dominant cost) is reused over several steps.
 //!
 //! # Why written here rather than taken from an integrator crate
 //! The FMU needs, all at once: no heap allocation inside a `doStep`; no
@@ -24,8 +24,8 @@
 //! cached Jacobian and its age — serialisable with serde so that
 //! `fmi2SerializeFMUstate` + restore continues bit for bit (serde_json with
 //! its `float_roundtrip` feature parses every float it wrote back to the
-//! same bits); a fixed 3-state
-//! stiff system with Jacobian reuse across steps and across communication
+//! same bits); a small stiff system of fixed size (the 3 rotor states, the
+//! stator's 9) with Jacobian reuse across steps and across communication
 //! points. General-purpose ODE crates are built for arbitrary dimension
 //! (heap vectors/matrices) and keep their controller state private, so
 //! meeting all of this would mean forking one; the method itself is ~300
@@ -39,13 +39,11 @@
 //! step is accepted when it is ≤ 1.
 #![forbid(unsafe_code)]
 
+mod linear;
 pub mod ros34pw2;
 
-use ros34pw2::Jacobian;
+pub use ros34pw2::Jacobian;
 use std::fmt;
-
-/// Number of states: (w_R, ẇ_R, ω_R).
-pub const N: usize = 3;
 
 /// The Jacobian is re-evaluated after this many accepted steps even when
 /// all goes well (the contact switches between regimes; a W-method is
@@ -111,13 +109,18 @@ pub struct Stats {
     pub jacobians: u64,
 }
 
-/// Adaptive ROS34PW2 integrator for the 3 rotor states; see the module doc.
+/// Adaptive ROS34PW2 integrator for `N` states; see the module doc.
 ///
 /// All state lives here (no heap) and serialises as it is: a restore
 /// continues bit for bit. A deserialised value is only as sound as its
 /// source: check it with [`validate`](Self::validate) before stepping.
+/// Serialisable for `N` ≤ 32 (serde's array implementations).
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize, PartialEq)]
-pub struct Integrator {
+#[serde(bound(
+    serialize = "[f64; N]: serde::Serialize, [[f64; N]; N]: serde::Serialize",
+    deserialize = "[f64; N]: serde::Deserialize<'de>, [[f64; N]; N]: serde::Deserialize<'de>"
+))]
+pub struct Integrator<const N: usize> {
     rtol: f64,
     nominal: [f64; N],
     atol: [f64; N],
@@ -127,10 +130,44 @@ pub struct Integrator {
     /// which JSON could not carry).
     h_max: Option<f64>,
     max_steps: u64,
-    jac: Option<Jacobian>,
+    jac: Option<Jacobian<N>>,
     /// Accepted steps since `jac` was evaluated; 0 = at the current point.
     jac_age: u32,
     stats: Stats,
+}
+
+/// J⁻¹ f₀ (the Newton step to the equilibrium of the linearisation, with the
+/// opposite sign) if J is 3×3 and all its eigenvalues have negative real parts;
+/// `None` otherwise (another N, singular, or not attracting).
+fn newton_step_if_stable<const N: usize>(dfdx: &[[f64; N]; N], f0: &[f64; N]) -> Option<[f64; N]> {
+    let rows: &[[f64; N]; 3] = dfdx.as_slice().try_into().ok()?;
+    let mut j3 = [[0.0; 3]; 3];
+    for (r, row) in rows.iter().enumerate() {
+        j3[r] = row.as_slice().try_into().ok()?;
+    }
+    let f3: &[f64; 3] = f0.as_slice().try_into().ok()?;
+    let delta = newton_step_if_stable_3(&j3, f3)?;
+    delta.as_slice().try_into().ok()
+}
+
+/// [`newton_step_if_stable`] for N = 3: Routh–Hurwitz on the characteristic
+/// polynomial.
+fn newton_step_if_stable_3(dfdx: &[[f64; 3]; 3], f0: &[f64; 3]) -> Option<[f64; 3]> {
+    let j = nalgebra::Matrix3::from_fn(|r, c| dfdx[r][c]);
+    // s³ + c2 s² + c1 s + c0: all roots in the left half-plane iff
+    // c2 > 0, c0 > 0 and c2 c1 > c0.
+    let c2 = -j.trace();
+    let c1 = j[(0, 0)] * j[(1, 1)] - j[(0, 1)] * j[(1, 0)] + j[(0, 0)] * j[(2, 2)]
+        - j[(0, 2)] * j[(2, 0)]
+        + j[(1, 1)] * j[(2, 2)]
+        - j[(1, 2)] * j[(2, 1)];
+    let c0 = -j.determinant();
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    if !(c2 > 0.0 && c0 > 0.0 && c2 * c1 > c0) {
+        return None;
+    }
+    let delta = j.lu().solve(&nalgebra::Vector3::from_column_slice(f0))?;
+    Some(delta.into())
 }
 
 /// The controller's memory within one [`Integrator::advance`] call.
@@ -165,7 +202,7 @@ struct Planned {
     last: bool,
 }
 
-impl Integrator {
+impl<const N: usize> Integrator<N> {
     /// Integrator with relative tolerance `rtol` and absolute tolerances
     /// `atol_i = rtol · nominal_i`.
     ///
@@ -306,7 +343,7 @@ impl Integrator {
         x: &[f64; N],
         f0: &[f64; N],
         h: f64,
-    ) -> Option<Jacobian> {
+    ) -> Option<Jacobian<N>> {
         self.stats.jacobians += 1;
         let mut n_ev = 0u64;
         let mut fc = |tt: f64, xx: &[f64; N]| {
@@ -327,6 +364,8 @@ impl Integrator {
     /// the equilibrium of the linearisation. `None` when the linearisation
     /// is singular or not attracting (Routh–Hurwitz on the characteristic
     /// polynomial of J), since then closeness says nothing about the future.
+    /// The stability test is written for N = 3 only: for any other N the
+    /// answer is `None`, "not known to be stable".
     /// Uses the cached Jacobian when there is one (near an equilibrium it is
     /// taken at practically the same point); one or five RHS evaluations.
     pub fn equilibrium_distance<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
@@ -340,23 +379,7 @@ impl Integrator {
             Some(j) => j,
             None => self.fresh_jacobian(f, t, x, &f0, self.h.max(f64::EPSILON))?,
         };
-        let j = nalgebra::SMatrix::<f64, N, N>::from_fn(|r, c| jac.dfdx[r][c]);
-        // s³ + c2 s² + c1 s + c0: all roots in the left half-plane iff
-        // c2 > 0, c0 > 0 and c2 c1 > c0.
-        let c2 = -j.trace();
-        let c1 = j[(0, 0)] * j[(1, 1)] - j[(0, 1)] * j[(1, 0)] + j[(0, 0)] * j[(2, 2)]
-            - j[(0, 2)] * j[(2, 0)]
-            + j[(1, 1)] * j[(2, 2)]
-            - j[(1, 2)] * j[(2, 1)];
-        let c0 = -j.determinant();
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
-        if !(c2 > 0.0 && c0 > 0.0 && c2 * c1 > c0) {
-            return None;
-        }
-        let delta = j
-            .lu()
-            .solve(&nalgebra::SVector::<f64, N>::from_column_slice(&f0))?;
-        let delta: [f64; N] = delta.into();
+        let delta = newton_step_if_stable(&jac.dfdx, &f0)?;
         let d = self.norm(&delta, x, x);
         d.is_finite().then_some(d)
     }
@@ -516,7 +539,7 @@ impl Integrator {
         x: &[f64; N],
         f0: &[f64; N],
         h: f64,
-    ) -> Result<Jacobian, SolverError> {
+    ) -> Result<Jacobian<N>, SolverError> {
         let stale = self.jac_age > 0;
         match self.jac {
             Some(j) if self.jac_age < MAX_JAC_AGE && !(ctl.rejected_in_a_row >= 2 && stale) => {
@@ -539,7 +562,7 @@ impl Integrator {
         t: f64,
         x: &[f64; N],
         f0: &[f64; N],
-        jac: &Jacobian,
+        jac: &Jacobian<N>,
         plan: Planned,
     ) -> Result<Option<[f64; N]>, SolverError> {
         let mut n_ev = 0u64;

@@ -1,5 +1,5 @@
 //! One step of the Rosenbrock-W method ROS34PW2 and the finite-difference
-//! Jacobian it runs on. Fixed size (N = 3), stack only.
+//! Jacobian it runs on. Any fixed number of states `N`, stack only.
 //!
 //! Coefficients: Rang & Angermann (2005), BIT 45, 761–787, method ROS34PW2,
 //! in the Hairer–Wanner form (Solving ODE II, §IV.7, eq. (7.4'') for
@@ -20,7 +20,7 @@
 // checkable against it digit by digit.
 #![allow(clippy::excessive_precision)]
 
-use super::N;
+use super::linear::Factored;
 use nalgebra::{SMatrix, SVector};
 
 /// Stages.
@@ -77,13 +77,19 @@ pub fn gamma_sum(i: usize) -> f64 {
 /// Approximate derivatives of f at one point: `dfdx[i][j] = ∂f_i/∂x_j`,
 /// `dfdt[i] = ∂f_i/∂t`. Any approximation keeps the order (W-method); only
 /// stability for the stiff modes needs it to be close.
+///
+/// Serialisable for `N` ≤ 32 (serde's array implementations).
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct Jacobian {
+#[serde(bound(
+    serialize = "[f64; N]: serde::Serialize, [[f64; N]; N]: serde::Serialize",
+    deserialize = "[f64; N]: serde::Deserialize<'de>, [[f64; N]; N]: serde::Deserialize<'de>"
+))]
+pub struct Jacobian<const N: usize> {
     pub dfdx: [[f64; N]; N],
     pub dfdt: [f64; N],
 }
 
-impl Jacobian {
+impl<const N: usize> Jacobian<N> {
     /// Every entry finite: the stepper can use it.
     pub fn is_finite(&self) -> bool {
         all_finite(&self.dfdt) && self.dfdx.iter().all(all_finite)
@@ -102,12 +108,12 @@ pub enum StepFailure {
 /// Result of one step: the new state and the local error estimate
 /// (difference of the order-3 and order-2 solutions).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct StepResult {
+pub struct StepResult<const N: usize> {
     pub x1: [f64; N],
     pub err: [f64; N],
 }
 
-pub(crate) fn all_finite(v: &[f64; N]) -> bool {
+pub(crate) fn all_finite<const N: usize>(v: &[f64; N]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
@@ -117,14 +123,14 @@ pub(crate) fn all_finite(v: &[f64; N]) -> bool {
 /// value is non-finite.
 // `!(a > 0.0)` on purpose: NaN must fail the test too.
 #[allow(clippy::neg_cmp_op_on_partial_ord)]
-pub fn fd_jacobian<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+pub fn fd_jacobian<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]>(
     f: &mut F,
     t: f64,
     x: &[f64; N],
     f0: &[f64; N],
     h: f64,
     nominal: &[f64; N],
-) -> Option<Jacobian> {
+) -> Option<Jacobian<N>> {
     let sqrt_eps = f64::EPSILON.sqrt();
     let mut dfdx = [[0.0; N]; N];
     for j in 0..N {
@@ -165,25 +171,24 @@ pub fn fd_jacobian<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
 /// The linear systems are solved in variables scaled by `scale` (the
 /// nominal values): the states differ by six orders of magnitude, and in
 /// scaled variables I − hγW̃ stays near the identity for small h, which
-/// keeps its cofactor inverse well conditioned.
-pub fn step<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+/// keeps the cofactor inverse (N = 3) and the pivot choice of the LU
+/// (other N) well conditioned.
+pub fn step<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]>(
     f: &mut F,
     t: f64,
     x: &[f64; N],
     f0: &[f64; N],
     h: f64,
-    jac: &Jacobian,
+    jac: &Jacobian<N>,
     scale: &[f64; N],
-) -> Result<StepResult, StepFailure> {
+) -> Result<StepResult<N>, StepFailure> {
     // W̃ = D⁻¹ W D, D = diag(scale): I − hγW̃ is what we factorise.
     let w = SMatrix::<f64, N, N>::from_fn(|i, j| jac.dfdx[i][j]);
     let m = SMatrix::<f64, N, N>::from_fn(|i, j| {
         let id = if i == j { 1.0 } else { 0.0 };
         id - h * GAMMA * jac.dfdx[i][j] * scale[j] / scale[i]
     });
-    // 3×3: nalgebra inverts by cofactors, cheaper than an LU and four
-    // triangular solves; the scaling keeps the matrix near the identity.
-    let m_inv = m.try_inverse().ok_or(StepFailure::Singular)?;
+    let m = Factored::new(m).ok_or(StepFailure::Singular)?;
     let ft = SVector::<f64, N>::from_fn(|i, _| jac.dfdt[i]);
     let x0 = SVector::<f64, N>::from_fn(|i, _| x[i]);
     let mut k = [SVector::<f64, N>::zeros(); S];
@@ -213,7 +218,7 @@ pub fn step<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
         }
         let rhs = fi * h + (w * gk) * h + ft * (h * h * gamma_sum(i));
         let rhs_s = SVector::<f64, N>::from_fn(|r, _| rhs[r] / scale[r]);
-        let sol = m_inv * rhs_s;
+        let sol = m.solve(&rhs_s);
         k[i] = SVector::<f64, N>::from_fn(|r, _| sol[r] * scale[r]);
     }
     let mut x1 = x0;
