@@ -959,3 +959,140 @@ fn nine_state_round_trip_continues_bit_for_bit_without_allocating() {
     assert_eq!(x.map(f64::to_bits), xr.map(f64::to_bits));
     assert_eq!(restored, integ);
 }
+
+// ---------------------------------------------------------------------------
+// A Jacobian from the right-hand side (Rhs::jacobian).
+
+/// Manufactured linear non-autonomous problem x' = A x + g(t) with the
+/// solution x(t) = (sin 2t, cos t, 1/(1+t)): g = x' − A x. Its exact
+/// Jacobian is ∂f/∂x = A, ∂f/∂t = g'(t) = x'' − A x'.
+const LIN_A: [[f64; N]; N] = [[-2.0, 1.0, 0.0], [-1.0, -3.0, 0.5], [0.2, 0.0, -10.0]];
+fn lin_x(t: f64) -> [[f64; N]; 3] {
+    let (s2, c2) = (2.0 * t).sin_cos();
+    let (s, c) = t.sin_cos();
+    let r = 1.0 / (1.0 + t);
+    // x, x', x''
+    [
+        [s2, c, r],
+        [2.0 * c2, -s, -r * r],
+        [-4.0 * s2, -c, 2.0 * r * r * r],
+    ]
+}
+fn mat_vec(a: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
+    std::array::from_fn(|i| (0..N).map(|j| a[i][j] * v[j]).sum())
+}
+fn lin_f(t: f64, x: &[f64; N]) -> [f64; N] {
+    let [xe, dxe, _] = lin_x(t);
+    let (ax, axe) = (mat_vec(&LIN_A, x), mat_vec(&LIN_A, &xe));
+    std::array::from_fn(|i| ax[i] + dxe[i] - axe[i])
+}
+fn lin_jac(t: f64, _x: &[f64; N]) -> Option<Jacobian<N>> {
+    let [_, dxe, ddxe] = lin_x(t);
+    let adxe = mat_vec(&LIN_A, &dxe);
+    Some(Jacobian {
+        dfdx: LIN_A,
+        dfdt: std::array::from_fn(|i| ddxe[i] - adxe[i]),
+    })
+}
+
+/// Integrates the linear problem over [0, 2] through `advance` in `n` equal
+/// steps: `n` calls, each one step (a loose tolerance lets the proposal
+/// exceed the interval, so every step is clipped to it): the error at
+/// t = 2 and the stats.
+fn lin_fixed_steps<R: Rhs<N>>(f: &mut R, n: u32) -> (f64, Stats) {
+    let mut integ = Integrator::new(0.1, [1e3; N]);
+    let mut x = lin_x(0.0)[0];
+    for k in 0..n {
+        let (ta, tb) = (
+            2.0 * f64::from(k) / f64::from(n),
+            2.0 * f64::from(k + 1) / f64::from(n),
+        );
+        integ.advance(f, ta, &mut x, tb).unwrap();
+    }
+    let st = integ.stats();
+    assert_eq!((st.steps, st.rejected), (u64::from(n), 0), "fixed steps");
+    (max_abs_diff(&x, &lin_x(2.0)[0]), st)
+}
+
+#[test]
+fn exact_jacobian_path_keeps_order_three() {
+    let ns = [10u32, 20, 40, 80, 160];
+    let mut calls = 0u64;
+    let mut exact = WithJacobian(lin_f, |t: f64, x: &[f64; N]| {
+        calls += 1;
+        lin_jac(t, x)
+    });
+    let mut orders = Vec::new();
+    let mut prev: Option<(f64, f64)> = None;
+    for &n in &ns {
+        let (e_exact, st) = lin_fixed_steps(&mut exact, n);
+        let (e_fd, st_fd) = lin_fixed_steps(&mut lin_f, n);
+        // No differences: f only for the three stages, and per call f0
+        // (and the starting step's probe in the first).
+        assert_eq!(st.rhs_evals, 3 * st.steps + st.steps + 1, "{st:?}");
+        assert_eq!(st_fd.rhs_evals, st.rhs_evals + 4 * st_fd.jacobians);
+        assert_eq!(st.jacobians, st_fd.jacobians);
+        // A linear f: differences are exact but for rounding, and so is
+        // the agreement of the two paths.
+        assert!(
+            (e_exact - e_fd).abs() < 1e-3 * e_fd + 1e-12,
+            "{e_exact} vs {e_fd}"
+        );
+        if let Some((pe, pf)) = prev {
+            orders.push(((pe / e_exact).log2(), (pf / e_fd).log2()));
+        }
+        prev = Some((e_exact, e_fd));
+    }
+    println!("orders (exact, FD): {orders:.3?}");
+    let calls_made = calls;
+    assert!(calls_made > 0, "the Jacobian hook was used");
+    let (last_exact, last_fd) = *orders.last().unwrap();
+    assert!((last_exact - 3.0).abs() < 0.15, "{orders:?}");
+    assert!((last_fd - 3.0).abs() < 0.15, "{orders:?}");
+}
+
+#[test]
+fn jacobian_none_is_the_fd_default_bit_for_bit() {
+    // A right-hand side that declines to give its Jacobian runs exactly as
+    // the plain closure (whose bits results_bit_identical_to_recorded pins).
+    let run = |with_hook: bool| {
+        let mut f = rotor(0.05);
+        let mut declining = WithJacobian(rotor(0.05), |_t: f64, _x: &[f64; N]| None);
+        let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
+        let mut x = rotor_x0();
+        for k in 0..100u64 {
+            let (ta, tb) = (k as f64 * 1e-5, (k + 1) as f64 * 1e-5);
+            if with_hook {
+                integ.advance(&mut declining, ta, &mut x, tb).unwrap();
+            } else {
+                integ.advance(&mut f, ta, &mut x, tb).unwrap();
+            }
+        }
+        (x.map(f64::to_bits), integ)
+    };
+    let (a, ia) = run(false);
+    let (b, ib) = run(true);
+    assert_eq!(a, b);
+    assert_eq!(ia, ib);
+}
+
+#[test]
+fn non_finite_exact_jacobian_gives_error() {
+    let mut f = WithJacobian(
+        |_t: f64, x: &[f64; N]| [-x[0], 0.0, 0.0],
+        |_t: f64, _x: &[f64; N]| {
+            Some(Jacobian {
+                dfdx: [[f64::NAN; N]; N],
+                dfdt: [0.0; N],
+            })
+        },
+    );
+    let mut integ = Integrator::new(1e-6, [1.0; N]);
+    let mut x = [1.0, 0.0, 0.0];
+    let r = integ.advance(&mut f, 0.0, &mut x, 1.0);
+    assert!(
+        matches!(r, Err(SolverError::NonFinite { t }) if t == 0.0),
+        "{r:?}"
+    );
+    assert_eq!(x, [1.0, 0.0, 0.0]);
+}

@@ -16,7 +16,8 @@
 //! step (a cofactor inverse for 3 states) and no Newton iteration. Being a
 //! *W*-method, it keeps order 3 with an approximate or stale Jacobian (and
 //! ∂f/∂t), so the finite-difference Jacobian (N + 1 right-hand-side calls,
-//! 4 for the rotor, the dominant cost) is reused over several steps.
+//! 4 for the rotor, the dominant cost) is reused over several steps; a
+//! model with a closed-form Jacobian can hand it over instead ([`Rhs`]).
 //!
 //! # Why written here rather than taken from an integrator crate
 //! The FMU needs, all at once: no heap allocation inside a `doStep`; no
@@ -44,6 +45,51 @@ pub mod ros34pw2;
 
 pub use ros34pw2::Jacobian;
 use std::fmt;
+
+/// A right-hand side x' = f(t, x) of `N` states, for [`Integrator`].
+///
+/// Every `FnMut(f64, &[f64; N]) -> [f64; N]` closure is one, with the
+/// default Jacobian: forward differences (N + 1 evaluations of f). A model
+/// that knows ∂f/∂x and ∂f/∂t in closed form implements
+/// [`jacobian`](Rhs::jacobian) (or wraps its closures in [`WithJacobian`]):
+/// cheaper, and exact where differences lose digits. Being a W-method, the
+/// solver keeps its order with either.
+pub trait Rhs<const N: usize> {
+    /// f(t, x).
+    fn f(&mut self, t: f64, x: &[f64; N]) -> [f64; N];
+
+    /// ∂f/∂x and ∂f/∂t at (t, x), if known in closed form; `None` (the
+    /// default) lets the solver take forward differences. A non-finite
+    /// entry fails the step like a non-finite f.
+    fn jacobian(&mut self, t: f64, x: &[f64; N]) -> Option<Jacobian<N>> {
+        let _ = (t, x);
+        None
+    }
+}
+
+impl<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]> Rhs<N> for F {
+    fn f(&mut self, t: f64, x: &[f64; N]) -> [f64; N] {
+        self(t, x)
+    }
+}
+
+/// A right-hand side `.0` with its Jacobian `.1` (`None` where the closed
+/// form is not available: forward differences there).
+pub struct WithJacobian<F, J>(pub F, pub J);
+
+impl<const N: usize, F, J> Rhs<N> for WithJacobian<F, J>
+where
+    F: FnMut(f64, &[f64; N]) -> [f64; N],
+    J: FnMut(f64, &[f64; N]) -> Option<Jacobian<N>>,
+{
+    fn f(&mut self, t: f64, x: &[f64; N]) -> [f64; N] {
+        (self.0)(t, x)
+    }
+
+    fn jacobian(&mut self, t: f64, x: &[f64; N]) -> Option<Jacobian<N>> {
+        (self.1)(t, x)
+    }
+}
 
 /// The Jacobian is re-evaluated after this many accepted steps even when
 /// all goes well (the contact switches between regimes; a W-method is
@@ -298,14 +344,14 @@ impl<const N: usize> Integrator<N> {
         self.atol
     }
 
-    fn eval<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+    fn eval<F: Rhs<N>>(
         &mut self,
         f: &mut F,
         t: f64,
         x: &[f64; N],
     ) -> Result<[f64; N], SolverError> {
         self.stats.rhs_evals += 1;
-        let v = f(t, x);
+        let v = f.f(t, x);
         if ros34pw2::all_finite(&v) {
             Ok(v)
         } else {
@@ -333,10 +379,11 @@ impl<const N: usize> Integrator<N> {
         self.norm(&d, a, b)
     }
 
-    /// Evaluates a fresh Jacobian at (t, x) (`f0 = f(t, x)`, `h` the time
-    /// scale of ∂f/∂t) and caches it; `None`, leaving the cache as it was,
+    /// Evaluates a fresh Jacobian at (t, x) — the right-hand side's own if
+    /// it has one, else forward differences (`f0 = f(t, x)`, `h` the time
+    /// scale of ∂f/∂t) — and caches it; `None`, leaving the cache as it was,
     /// if it is not finite.
-    fn fresh_jacobian<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+    fn fresh_jacobian<F: Rhs<N>>(
         &mut self,
         f: &mut F,
         t: f64,
@@ -345,13 +392,19 @@ impl<const N: usize> Integrator<N> {
         h: f64,
     ) -> Option<Jacobian<N>> {
         self.stats.jacobians += 1;
-        let mut n_ev = 0u64;
-        let mut fc = |tt: f64, xx: &[f64; N]| {
-            n_ev += 1;
-            f(tt, xx)
+        let jac = match f.jacobian(t, x) {
+            Some(exact) => Some(exact).filter(Jacobian::is_finite),
+            None => {
+                let mut n_ev = 0u64;
+                let mut fc = |tt: f64, xx: &[f64; N]| {
+                    n_ev += 1;
+                    f.f(tt, xx)
+                };
+                let jac = ros34pw2::fd_jacobian(&mut fc, t, x, f0, h, &self.nominal);
+                self.stats.rhs_evals += n_ev;
+                jac
+            }
         };
-        let jac = ros34pw2::fd_jacobian(&mut fc, t, x, f0, h, &self.nominal);
-        self.stats.rhs_evals += n_ev;
         if jac.is_some() {
             self.jac = jac;
             self.jac_age = 0;
@@ -367,8 +420,9 @@ impl<const N: usize> Integrator<N> {
     /// The stability test is written for N = 3 only: for any other N the
     /// answer is `None`, "not known to be stable".
     /// Uses the cached Jacobian when there is one (near an equilibrium it is
-    /// taken at practically the same point); one or five RHS evaluations.
-    pub fn equilibrium_distance<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+    /// taken at practically the same point); one RHS evaluation, and
+    /// without a cached Jacobian a fresh one (N + 1 more by differences).
+    pub fn equilibrium_distance<F: Rhs<N>>(
         &mut self,
         f: &mut F,
         t: f64,
@@ -386,7 +440,7 @@ impl<const N: usize> Integrator<N> {
 
     /// Starting step (Hairer, Nørsett & Wanner, Solving ODE I, §II.4),
     /// bounded by the interval and the cap.
-    fn initial_step<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+    fn initial_step<F: Rhs<N>>(
         &mut self,
         f: &mut F,
         t: f64,
@@ -408,7 +462,7 @@ impl<const N: usize> Integrator<N> {
             x1[i] += h0 * f0[i];
         }
         self.stats.rhs_evals += 1;
-        let f1 = f(t + h0, &x1);
+        let f1 = f.f(t + h0, &x1);
         if !ros34pw2::all_finite(&f1) {
             // Probe left the domain of f: start small, the controller grows h.
             return (0.01 * h0).min(hcap);
@@ -449,7 +503,7 @@ impl<const N: usize> Integrator<N> {
     /// At most `max_steps` attempts (default 1e6, [`set_max_steps`](Self::set_max_steps))
     /// per call, then `TooManySteps`.
     /// On error, `x` is the last accepted state (at the `t` in the error).
-    pub fn advance<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+    pub fn advance<F: Rhs<N>>(
         &mut self,
         f: &mut F,
         t0: f64,
@@ -465,7 +519,7 @@ impl<const N: usize> Integrator<N> {
     }
 
     /// The loop of [`advance`](Self::advance) on the accepted state `x`.
-    fn integrate<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+    fn integrate<F: Rhs<N>>(
         &mut self,
         f: &mut F,
         t0: f64,
@@ -531,7 +585,7 @@ impl<const N: usize> Integrator<N> {
     /// The Jacobian for a step from (t, x): the cached one unless there is
     /// none, it is [`MAX_JAC_AGE`] steps old, or a stale one was followed
     /// by two rejections in a row.
-    fn jacobian<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+    fn jacobian<F: Rhs<N>>(
         &mut self,
         f: &mut F,
         ctl: &Control,
@@ -555,7 +609,7 @@ impl<const N: usize> Integrator<N> {
     /// proposal is then smaller). A step that could not be computed is
     /// retried smaller, but only [`MAX_FAIL_RETRIES`] times per call.
     #[allow(clippy::too_many_arguments)]
-    fn attempt<F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+    fn attempt<F: Rhs<N>>(
         &mut self,
         f: &mut F,
         ctl: &mut Control,
@@ -568,7 +622,7 @@ impl<const N: usize> Integrator<N> {
         let mut n_ev = 0u64;
         let mut fc = |tt: f64, xx: &[f64; N]| {
             n_ev += 1;
-            f(tt, xx)
+            f.f(tt, xx)
         };
         let res = ros34pw2::step(&mut fc, t, x, f0, plan.h, jac, &self.nominal);
         self.stats.rhs_evals += n_ev;
