@@ -37,16 +37,19 @@ fn allocs() -> u64 {
 // ---------------------------------------------------------------------------
 // Helpers.
 
+/// The rotor's number of states, of most test problems here.
+const N: usize = 3;
+
 /// max_i |x_i − e_i| / (atol_i + rtol·|e_i|): the error in units of the tolerance.
-fn err_in_tol(integ: &Integrator, x: &[f64; N], exact: &[f64; N]) -> f64 {
+fn err_in_tol<const M: usize>(integ: &Integrator<M>, x: &[f64; M], exact: &[f64; M]) -> f64 {
     let atol = integ.atol();
-    (0..N)
+    (0..M)
         .map(|i| (x[i] - exact[i]).abs() / (atol[i] + integ.rtol() * exact[i].abs()))
         .fold(0.0, f64::max)
 }
 
-fn max_abs_diff(a: &[f64; N], b: &[f64; N]) -> f64 {
-    (0..N).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max)
+fn max_abs_diff<const M: usize>(a: &[f64; M], b: &[f64; M]) -> f64 {
+    (0..M).map(|i| (a[i] - b[i]).abs()).fold(0.0, f64::max)
 }
 
 /// Closed form of x'' + 2ζω x' + ω² x = a + c sin(Ωt), x(0) = x0, x'(0) = v0
@@ -399,19 +402,43 @@ fn max_step_is_respected() {
     assert!(integ.stats().steps >= 1000, "{:?}", integ.stats());
 }
 
+/// The FD-Jacobian path gives today the bits it gave before the solver was
+/// restructured (values recorded from that code): a refactoring that
+/// changes a single rounding shows up here.
 #[test]
-fn reset_forgets_step_and_jacobian() {
-    let mut f = rotor(0.0);
-    let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
-    let mut x = rotor_x0();
-    integ.advance(&mut f, 0.0, &mut x, 1e-3).unwrap();
-    assert!(integ.step_size().is_some());
-    let before = integ.stats();
-    integ.reset();
-    assert_eq!(integ.step_size(), None);
-    assert_eq!(integ.stats(), before, "counters survive reset");
-    integ.advance(&mut f, 1e-3, &mut x, 1e-3 + 1e-9).unwrap();
-    assert_eq!(integ.stats().jacobians, before.jacobians + 1);
+fn results_bit_identical_to_recorded() {
+    let cases = [
+        (
+            0.0,
+            [0xbeae0afcea33ea35, 0x3ceb4d28ad02bd14, 0x401164d93641e9f5],
+            (1499, 39, 6866, 188),
+            4542503522391573472,
+        ),
+        (
+            0.05,
+            [0xbead10cb321ffda8, 0xbed79612e0735260, 0x401164d65a5d3cc2],
+            (19248, 1780, 92453, 2530),
+            4515876467994081571,
+        ),
+    ];
+    for (ripple, x_bits, (steps, rejected, rhs_evals, jacobians), h_bits) in cases {
+        let mut f = rotor(ripple);
+        let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
+        let mut x = rotor_x0();
+        for k in 0..300u64 {
+            let (ta, tb) = (k as f64 * 1e-5, (k + 1) as f64 * 1e-5);
+            integ.advance(&mut f, ta, &mut x, tb).unwrap();
+        }
+        let want = Stats {
+            steps,
+            rejected,
+            rhs_evals,
+            jacobians,
+        };
+        assert_eq!(x.map(f64::to_bits), x_bits, "ripple {ripple}: {x:?}");
+        assert_eq!(integ.stats(), want, "ripple {ripple}");
+        assert_eq!(integ.step_size().map(f64::to_bits), Some(h_bits));
+    }
 }
 
 // ---------------------------------------------------------------------------
@@ -624,8 +651,9 @@ fn advance_does_not_allocate() {
             .advance(&mut f, k as f64 * 1e-5, &mut x, (k + 1) as f64 * 1e-5)
             .unwrap();
     }
-    integ.reset();
-    integ.advance(&mut f, 2e-3, &mut x, 3e-3).unwrap();
+    // A fresh integrator: the starting step and the first Jacobian too.
+    let mut fresh = Integrator::new(1e-6, ROTOR_NOMINAL);
+    fresh.advance(&mut f, 2e-3, &mut x, 3e-3).unwrap();
     assert_eq!(allocs() - before, 0, "heap allocations inside advance");
     // The counter does count (so the assertion above can fail).
     let v: Vec<u8> = std::hint::black_box(Vec::with_capacity(10));
@@ -652,7 +680,10 @@ fn serde_round_trip_continues_bit_for_bit() {
             .unwrap();
     }
     let json = serde_json::to_string(&integ).unwrap();
-    let mut restored: Integrator = serde_json::from_str(&json).unwrap();
+    let mut restored: Integrator<N> = serde_json::from_str(&json).unwrap();
+    // The restored value writes the same text (a signed zero or a last
+    // digit lost in the round trip would show here).
+    assert_eq!(serde_json::to_string(&restored).unwrap(), json);
     let mut cloned = integ.clone();
     assert_eq!(restored, integ);
     assert!(integ.step_size().is_some() && integ.stats().jacobians > 0);
@@ -674,6 +705,57 @@ fn serde_round_trip_continues_bit_for_bit() {
         serde_json::to_string(&restored).unwrap(),
         serde_json::to_string(&integ).unwrap()
     );
+}
+
+/// Replaces the first `from` in the JSON of `integ` by `to` and parses it.
+fn tampered(integ: &Integrator<N>, from: &str, to: &str) -> Result<Integrator<N>, String> {
+    let json = serde_json::to_string(integ).unwrap();
+    assert!(json.contains(from), "{from} not in {json}");
+    serde_json::from_str(&json.replacen(from, to, 1)).map_err(|e| e.to_string())
+}
+
+#[test]
+fn validate_refuses_what_the_solver_never_produces() {
+    let mut f = rotor(0.0);
+    let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
+    let mut x = rotor_x0();
+    integ.set_max_step(1e-4);
+    integ.advance(&mut f, 0.0, &mut x, 1e-3).unwrap();
+    assert_eq!(integ.validate(), Ok(()));
+    let json = serde_json::to_string(&integ).unwrap();
+    // No float in the JSON that the parser cannot carry (infinity would be null).
+    assert!(json.contains("\"h_max\":0.0001"), "{json}");
+    let mut uncapped = integ.clone();
+    uncapped.set_max_step(f64::INFINITY);
+    assert_eq!(uncapped.validate(), Ok(()));
+    let back: Integrator<N> =
+        serde_json::from_str(&serde_json::to_string(&uncapped).unwrap()).unwrap();
+    assert_eq!(back, uncapped);
+    let rtol = "\"rtol\":1e-6";
+    let h_max = "\"h_max\":0.0001";
+    let cases = [
+        (rtol, "\"rtol\":0.5"),
+        (rtol, "\"rtol\":1e-14"),
+        (rtol, "\"rtol\":-1e-6"),
+        ("\"nominal\":[", "\"nominal\":[-"),
+        ("\"atol\":[", "\"atol\":[-"),
+        ("\"h\":", "\"h\":-1.0,\"_h\":"),
+        (h_max, "\"h_max\":0.0"),
+        (h_max, "\"h_max\":-1e-4"),
+        ("\"max_steps\":1000000", "\"max_steps\":0"),
+    ];
+    for (from, to) in cases {
+        // Each parses: it is validate that refuses it.
+        let i = tampered(&integ, from, to).unwrap_or_else(|e| panic!("{to}: {e}"));
+        let r = i.validate();
+        assert!(r.is_err(), "{to}: accepted");
+        println!("{to}: {}", r.unwrap_err());
+    }
+    // Non-finite numbers (a non-finite Jacobian among them) cannot even be
+    // written in JSON: the parser refuses them.
+    assert!(tampered(&integ, h_max, "\"h_max\":1e999").is_err());
+    assert!(tampered(&integ, rtol, "\"rtol\":NaN").is_err());
+    assert!(tampered(&integ, "\"dfdx\":[[", "\"dfdx\":[[-1e999,").is_err());
 }
 
 #[test]
@@ -721,4 +803,296 @@ fn equilibrium_distance_is_the_scaled_newton_step_and_needs_stability() {
     let neutral = move |_t: f64, x: &[f64; N]| [x[1], -4e8 * (x[0] - xs[0]) - 2e4 * x[1], 0.0];
     let mut integ = Integrator::new(1e-4, ROTOR_NOMINAL);
     assert_eq!(integ.equilibrium_distance(&mut { neutral }, 0.0, &x), None);
+}
+
+// ---------------------------------------------------------------------------
+// Other numbers of states: 9 (the stator's), solved by the LU path.
+
+const N9: usize = 9;
+type M9 = SMatrix<f64, N9, N9>;
+
+/// x' = A x with A = P D P⁻¹, eigenvalues from −1e7 to −0.5, P coupling
+/// neighbours (non-normal): returns A, P, P⁻¹ and the eigenvalues.
+fn stiff_nine() -> (M9, M9, M9, [f64; N9]) {
+    let lam = [-1e7, -0.5, -1e5, -1.0, -1e3, -2.0, -10.0, -3.0, -5.0];
+    let p = M9::from_fn(|i, j| {
+        if i == j {
+            1.0
+        } else if j == (i + 1) % N9 {
+            0.5
+        } else if j == (i + 4) % N9 {
+            -0.25
+        } else {
+            0.0
+        }
+    });
+    let pinv = p.try_inverse().expect("P invertible");
+    let a = p * M9::from_diagonal(&SVector::from(lam)) * pinv;
+    (a, p, pinv, lam)
+}
+
+#[test]
+fn stiff_nine_state_system_matches_closed_form() {
+    let (a, p, pinv, lam) = stiff_nine();
+    let mut f = move |_t: f64, x: &[f64; N9]| -> [f64; N9] { (a * SVector::from(*x)).into() };
+    let x0 = [1.0, 2.0, -1.0, 0.5, 0.0, -2.0, 1.5, 1.0, -0.5];
+    let t1 = 5.0;
+    let z0 = pinv * SVector::from(x0);
+    let exact: [f64; N9] =
+        (p * SVector::<f64, N9>::from_fn(|i, _| z0[i] * (lam[i] * t1).exp())).into();
+    let mut prev = f64::INFINITY;
+    for rtol in [1e-4, 1e-6, 1e-8] {
+        let mut integ = Integrator::new(rtol, [1.0; N9]);
+        let mut x = x0;
+        integ.advance(&mut f, 0.0, &mut x, t1).unwrap();
+        let st = integ.stats();
+        let e = err_in_tol(&integ, &x, &exact);
+        let abs = max_abs_diff(&x, &exact);
+        println!("stiff 9: rtol {rtol:e}: {e:.2} tol ({abs:.2e}), {st:?}");
+        assert!(e < 20.0, "rtol {rtol:e}: error {e} tolerances");
+        assert!(abs < 0.5 * prev, "error must fall with the tolerance");
+        prev = abs;
+        // An explicit method would need > 1e7 steps.
+        assert!(st.steps < 2000, "{st:?}");
+        assert_eq!(st.rhs_evals, {
+            // per attempt 3 stages, per Jacobian N + 1, per accepted step
+            // one f0, plus the first f0 and the starting-step probe
+            3 * (st.steps + st.rejected) + 10 * st.jacobians + st.steps + 1
+        });
+    }
+}
+
+/// Smooth non-autonomous problems with closed forms, side by side:
+/// y' = −2t y² (twice, 1/(1+t²)), a resonantly forced oscillator
+/// (t sin t / 2), a rotation (cos t, −sin t), and an oscillator driven by the
+/// state x₆ = t (cos t + 0.1, sin t + 0.1 t).
+fn nine_problem(t: f64, x: &[f64; N9]) -> [f64; N9] {
+    [
+        -2.0 * t * x[0] * x[0],
+        x[2],
+        -x[1] + t.cos(),
+        x[4],
+        -x[3],
+        -2.0 * t * x[5] * x[5],
+        1.0,
+        -x[8] + 0.1 * x[6],
+        x[7],
+    ]
+}
+fn nine_exact(t: f64) -> [f64; N9] {
+    let r = 1.0 / (1.0 + t * t);
+    let (s, c) = t.sin_cos();
+    [
+        r,
+        0.5 * t * s,
+        0.5 * (s + t * c),
+        c,
+        -s,
+        r,
+        t,
+        c + 0.1,
+        s + 0.1 * t,
+    ]
+}
+
+#[test]
+fn empirical_order_is_three_for_nine_states() {
+    let ns = [10u32, 20, 40, 80, 160];
+    let errs: Vec<f64> = ns
+        .iter()
+        .map(|&n| {
+            let (t0, t1) = (0.0, 2.0);
+            let h = (t1 - t0) / f64::from(n);
+            let mut f = nine_problem;
+            let mut x = nine_exact(t0);
+            for k in 0..n {
+                let t = t0 + h * f64::from(k);
+                let f0 = f(t, &x);
+                let jac = ros34pw2::fd_jacobian(&mut f, t, &x, &f0, h, &[1.0; N9]).unwrap();
+                x = ros34pw2::step(&mut f, t, &x, &f0, h, &jac, &[1.0; N9])
+                    .unwrap()
+                    .x1;
+            }
+            max_abs_diff(&x, &nine_exact(t1))
+        })
+        .collect();
+    let orders: Vec<f64> = errs.windows(2).map(|w| (w[0] / w[1]).log2()).collect();
+    println!("9 states: errors {errs:?}, orders {orders:.3?}");
+    let last = *orders.last().unwrap();
+    assert!((last - 3.0).abs() < 0.15, "order {orders:?}");
+}
+
+#[test]
+fn equilibrium_distance_is_not_known_beyond_three_states() {
+    // Stable, at its equilibrium: for N = 3 this would be Some(0).
+    let (a, ..) = stiff_nine();
+    let mut f = move |_t: f64, x: &[f64; N9]| -> [f64; N9] { (a * SVector::from(*x)).into() };
+    let mut integ = Integrator::new(1e-6, [1.0; N9]);
+    assert_eq!(integ.equilibrium_distance(&mut f, 0.0, &[0.0; N9]), None);
+    let mut g = |_t: f64, x: &[f64; 2]| [-x[0], -x[1]];
+    let mut integ = Integrator::new(1e-6, [1.0; 2]);
+    assert_eq!(integ.equilibrium_distance(&mut g, 0.0, &[0.0; 2]), None);
+}
+
+#[test]
+fn nine_state_round_trip_continues_bit_for_bit_without_allocating() {
+    let (a, ..) = stiff_nine();
+    let mut f = move |t: f64, x: &[f64; N9]| -> [f64; N9] {
+        let mut d: [f64; N9] = (a * SVector::from(*x)).into();
+        d[0] += (1e3 * t).sin();
+        d
+    };
+    let mut integ = Integrator::new(1e-6, [1.0; N9]);
+    let mut x = [1.0; N9];
+    integ.advance(&mut f, 0.0, &mut x, 1e-3).unwrap();
+    let json = serde_json::to_string(&integ).unwrap();
+    let mut restored: Integrator<N9> = serde_json::from_str(&json).unwrap();
+    assert_eq!(restored.validate(), Ok(()));
+    let mut xr = x;
+    let before = allocs();
+    for k in 1..50u64 {
+        let (ta, tb) = (k as f64 * 1e-3, (k + 1) as f64 * 1e-3);
+        integ.advance(&mut f, ta, &mut x, tb).unwrap();
+        restored.advance(&mut f, ta, &mut xr, tb).unwrap();
+    }
+    assert_eq!(allocs() - before, 0, "heap allocations inside advance");
+    assert_eq!(x.map(f64::to_bits), xr.map(f64::to_bits));
+    assert_eq!(restored, integ);
+}
+
+// ---------------------------------------------------------------------------
+// A Jacobian from the right-hand side (Rhs::jacobian).
+
+/// Manufactured linear non-autonomous problem x' = A x + g(t) with the
+/// solution x(t) = (sin 2t, cos t, 1/(1+t)): g = x' − A x. Its exact
+/// Jacobian is ∂f/∂x = A, ∂f/∂t = g'(t) = x'' − A x'.
+const LIN_A: [[f64; N]; N] = [[-2.0, 1.0, 0.0], [-1.0, -3.0, 0.5], [0.2, 0.0, -10.0]];
+fn lin_x(t: f64) -> [[f64; N]; 3] {
+    let (s2, c2) = (2.0 * t).sin_cos();
+    let (s, c) = t.sin_cos();
+    let r = 1.0 / (1.0 + t);
+    // x, x', x''
+    [
+        [s2, c, r],
+        [2.0 * c2, -s, -r * r],
+        [-4.0 * s2, -c, 2.0 * r * r * r],
+    ]
+}
+fn mat_vec(a: &[[f64; N]; N], v: &[f64; N]) -> [f64; N] {
+    std::array::from_fn(|i| (0..N).map(|j| a[i][j] * v[j]).sum())
+}
+fn lin_f(t: f64, x: &[f64; N]) -> [f64; N] {
+    let [xe, dxe, _] = lin_x(t);
+    let (ax, axe) = (mat_vec(&LIN_A, x), mat_vec(&LIN_A, &xe));
+    std::array::from_fn(|i| ax[i] + dxe[i] - axe[i])
+}
+fn lin_jac(t: f64, _x: &[f64; N]) -> Option<Jacobian<N>> {
+    let [_, dxe, ddxe] = lin_x(t);
+    let adxe = mat_vec(&LIN_A, &dxe);
+    Some(Jacobian {
+        dfdx: LIN_A,
+        dfdt: std::array::from_fn(|i| ddxe[i] - adxe[i]),
+    })
+}
+
+/// Integrates the linear problem over [0, 2] through `advance` in `n` equal
+/// steps: `n` calls, each one step (a loose tolerance lets the proposal
+/// exceed the interval, so every step is clipped to it): the error at
+/// t = 2 and the stats.
+fn lin_fixed_steps<R: Rhs<N>>(f: &mut R, n: u32) -> (f64, Stats) {
+    let mut integ = Integrator::new(0.1, [1e3; N]);
+    let mut x = lin_x(0.0)[0];
+    for k in 0..n {
+        let (ta, tb) = (
+            2.0 * f64::from(k) / f64::from(n),
+            2.0 * f64::from(k + 1) / f64::from(n),
+        );
+        integ.advance(f, ta, &mut x, tb).unwrap();
+    }
+    let st = integ.stats();
+    assert_eq!((st.steps, st.rejected), (u64::from(n), 0), "fixed steps");
+    (max_abs_diff(&x, &lin_x(2.0)[0]), st)
+}
+
+#[test]
+fn exact_jacobian_path_keeps_order_three() {
+    let ns = [10u32, 20, 40, 80, 160];
+    let mut calls = 0u64;
+    let mut exact = WithJacobian(lin_f, |t: f64, x: &[f64; N]| {
+        calls += 1;
+        lin_jac(t, x)
+    });
+    let mut orders = Vec::new();
+    let mut prev: Option<(f64, f64)> = None;
+    for &n in &ns {
+        let (e_exact, st) = lin_fixed_steps(&mut exact, n);
+        let (e_fd, st_fd) = lin_fixed_steps(&mut lin_f, n);
+        // No differences: f only for the three stages, and per call f0
+        // (and the starting step's probe in the first).
+        assert_eq!(st.rhs_evals, 3 * st.steps + st.steps + 1, "{st:?}");
+        assert_eq!(st_fd.rhs_evals, st.rhs_evals + 4 * st_fd.jacobians);
+        assert_eq!(st.jacobians, st_fd.jacobians);
+        // A linear f: differences are exact but for rounding, and so is
+        // the agreement of the two paths.
+        assert!(
+            (e_exact - e_fd).abs() < 1e-3 * e_fd + 1e-12,
+            "{e_exact} vs {e_fd}"
+        );
+        if let Some((pe, pf)) = prev {
+            orders.push(((pe / e_exact).log2(), (pf / e_fd).log2()));
+        }
+        prev = Some((e_exact, e_fd));
+    }
+    println!("orders (exact, FD): {orders:.3?}");
+    let calls_made = calls;
+    assert!(calls_made > 0, "the Jacobian hook was used");
+    let (last_exact, last_fd) = *orders.last().unwrap();
+    assert!((last_exact - 3.0).abs() < 0.15, "{orders:?}");
+    assert!((last_fd - 3.0).abs() < 0.15, "{orders:?}");
+}
+
+#[test]
+fn jacobian_none_is_the_fd_default_bit_for_bit() {
+    // A right-hand side that declines to give its Jacobian runs exactly as
+    // the plain closure (whose bits results_bit_identical_to_recorded pins).
+    let run = |with_hook: bool| {
+        let mut f = rotor(0.05);
+        let mut declining = WithJacobian(rotor(0.05), |_t: f64, _x: &[f64; N]| None);
+        let mut integ = Integrator::new(1e-6, ROTOR_NOMINAL);
+        let mut x = rotor_x0();
+        for k in 0..100u64 {
+            let (ta, tb) = (k as f64 * 1e-5, (k + 1) as f64 * 1e-5);
+            if with_hook {
+                integ.advance(&mut declining, ta, &mut x, tb).unwrap();
+            } else {
+                integ.advance(&mut f, ta, &mut x, tb).unwrap();
+            }
+        }
+        (x.map(f64::to_bits), integ)
+    };
+    let (a, ia) = run(false);
+    let (b, ib) = run(true);
+    assert_eq!(a, b);
+    assert_eq!(ia, ib);
+}
+
+#[test]
+fn non_finite_exact_jacobian_gives_error() {
+    let mut f = WithJacobian(
+        |_t: f64, x: &[f64; N]| [-x[0], 0.0, 0.0],
+        |_t: f64, _x: &[f64; N]| {
+            Some(Jacobian {
+                dfdx: [[f64::NAN; N]; N],
+                dfdt: [0.0; N],
+            })
+        },
+    );
+    let mut integ = Integrator::new(1e-6, [1.0; N]);
+    let mut x = [1.0, 0.0, 0.0];
+    let r = integ.advance(&mut f, 0.0, &mut x, 1.0);
+    assert!(
+        matches!(r, Err(SolverError::NonFinite { t }) if t == 0.0),
+        "{r:?}"
+    );
+    assert_eq!(x, [1.0, 0.0, 0.0]);
 }
