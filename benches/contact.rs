@@ -3,7 +3,8 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use usm_contact::physics::{
-    contact::forces, evaluate, period_average, ContactParams, ModalMotion, Sinusoidal,
+    axial_equilibrium, contact::forces, evaluate, period_average, ContactParams, Excitation,
+    ModalMotion, Sinusoidal,
 };
 
 const W: f64 = 0.98e-6;
@@ -83,13 +84,37 @@ fn bench_period_average(c: &mut Criterion) {
             },
         ),
     ] {
+        let (w_r, om) = (W * q.cos(), -0.43 * v_hat / p.r_w);
         g.bench_function(name, |b| {
             b.iter(|| {
                 period_average(
                     black_box(&p),
                     black_box(&exc),
-                    black_box(W * q.cos()),
-                    black_box(-0.43 * v_hat / p.r_w),
+                    black_box(w_r),
+                    black_box(om),
+                )
+            })
+        });
+    }
+    // The operating point of the Co-Simulation start-up in pack/bench
+    // (φm = −60°, equal amplitudes, F_N = 400 N): at ω_R = 3.8 rad/s there is
+    // no kink in the period (partial contact throughout, no stick-point
+    // birth); at 6 rad/s stick points are born and die twice a half period.
+    let rated = Sinusoidal {
+        w1_hat: W,
+        w2_hat: W,
+        phi_m: (-60.0f64).to_radians(),
+        f_s: 45e3,
+    };
+    let w_r = axial_equilibrium(&p, &Excitation::Sinusoidal(rated), 400.0).unwrap_or(0.0);
+    for (name, om) in [("rated_3.8", 3.8), ("rated_6", 6.0)] {
+        g.bench_function(name, |b| {
+            b.iter(|| {
+                period_average(
+                    black_box(&p),
+                    black_box(&rated),
+                    black_box(w_r),
+                    black_box(om),
                 )
             })
         });

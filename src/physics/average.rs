@@ -4,34 +4,60 @@
 //! API CONTRACT (used by the FMI shell; keep the signature):
 //! `period_average(&ContactParams, &Sinusoidal, w_r, omega_r) -> Averaged`.
 //!
-//! Method (§7):
-//! - F_Rz, M_R, p_t, p_n have period T_s/2; F_d1, F_d2 are antiperiodic over
-//!   T_s/2 (odd harmonics only), so F_d·cos ω_s t, F_d·sin ω_s t have period
-//!   T_s/2 too: everything is integrated over one half period.
-//! - ŵ²(t) and R²(t) = ẇ1² + ẇ2² are both `A ∓ ½|Z| cos(2ω_s t + γ)` with
-//!   `Z = ŵ1² + ŵ2² e^{2iφm}`, so the instants where the contact changes its
-//!   nature with a non-smooth (√ or ^{3/2}) dependence on t are known in
-//!   closed form: lift-off (ŵ = w_R), onset of full contact (ŵ = −w_R) and the
-//!   birth of a pair of stick points (a k R = |v_R|). The half period is cut
-//!   there (cyclically, so that no artificial cut remains), and each piece is
-//!   mapped by t = t_a + (t_b − t_a)·u²(3 − 2u), whose vanishing Jacobian at
-//!   both ends turns those endpoint singularities into smooth integrands.
-//! - Remaining kinks (a stick point crossing the contact edge: a jump in the
-//!   second derivative) are left to global adaptive Gauss–Kronrod (G7/K15),
-//!   bisecting the piece with the largest error until every output meets
-//!   its tolerance. The interval list is a fixed-size array: no heap.
+//! # What is known of the integrand, and how it is used (§7)
+//!
+//! - Half-period symmetry: t → t + T_s/2 negates (w1, w2, ẇ1, ẇ2), which
+//!   leaves ŵ, R and ψ, hence F_Rz, M_R, p_t, p_n, k x0, unchanged and negates
+//!   F_d1, F_d2 (odd harmonics only). F_d·cos ω_s t and F_d·sin ω_s t then have
+//!   period T_s/2 as well: every output is integrated over one half period.
+//!   There is no further symmetry in general: time reversal flips the surface
+//!   speed against v_R, and the mirror x → −x flips v_R itself.
+//! - Kinks at known instants. ŵ²(t) and R²(t)/ω_s² = ẇ1² + ẇ2² are
+//!   `A ∓ h cos(2ω_s t + γ)` ([`amplitude_ripple`]), so lift-off (ŵ = w_R),
+//!   onset of full contact (ŵ = −w_R), the birth of a pair of stick points
+//!   (a k R = |v_R|) and the edges of the self-locking band (a k R = v_lock)
+//!   are found in closed form. A stick point crossing a contact edge (slip
+//!   zero at k x = ±q) is a root of a cubic in cos(2ω_s t + γ)
+//!   ([`edge_crossings`]), also found exactly, none missed.
+//! - Without any such instant (the common case at the rated point, e.g.
+//!   φm = −60°, F_N = 400 N: partial contact throughout, no stick-point
+//!   birth) the integrand is periodic and analytic: the trapezoid rule,
+//!   spectrally accurate for it, with nested doubling from 8 nodes
+//!   ([`periodic_trapezoid`]); 32 evaluations there.
+//! - With kinks, every output is an analytic function of t between them.
+//!   Each piece is mapped by t = t_a + (t_b − t_a)·u²(3 − 2u), whose Jacobian
+//!   vanishes at both ends: the √ and ^{3/2} behaviour at lift-off, full
+//!   contact and stick-point birth becomes analytic in u, and a
+//!   Gauss–Legendre rule (10, 20 or 40 nodes, by the piece's length)
+//!   converges geometrically. Its error is estimated without extra
+//!   evaluations from the last two discrete Legendre coefficients of the
+//!   samples: for geometric convergence the Gauss error is about their
+//!   square over the integrand's size, with a margin of ρ² (ρ the rate).
+//!   A piece whose estimate fails is re-done with the next rule, or halved
+//!   when its observed decay says a larger rule would not do (a singularity
+//!   near the real axis: near-tangent configurations). Fixed-size arrays:
+//!   no heap.
 //! - Ideal wave (`Sinusoidal::is_ideal`): the contact is constant and the
 //!   modal reactions rotate rigidly with the wave: one evaluation.
+//!
+//! Accuracy (tests/envelope.rs, against an independent adaptive quadrature
+//! over the full period): ≤ ~1e-11 relative in all outputs, the tolerance
+//! being `REL_TOL` = 1e-10 on conservative estimates. The previous method
+//! (adaptive G7/K15 with its pessimistic |K15 − G7| estimate, all pieces
+//! bisected, edge crossings searched by sampling) needed 90–150 evaluations
+//! at the rated point and a tolerance of 3e-7.
 // `!(x > y)` is deliberate: it is true for NaN, which must take the safe branch.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 // Component loops over parallel fixed-size arrays read clearer with an index.
 #![allow(clippy::needless_range_loop)]
-use super::contact::{evaluate, Contact, ModalMotion};
+use super::contact::{evaluate, ModalMotion};
 use super::{excitation::Sinusoidal, params::ContactParams, roots};
 use std::f64::consts::PI;
 
 /// Carrier-period averages, and the fundamental Fourier components of the
-/// modal forces: F_d(t) ≈ c·cos(ω_s t) + s·sin(ω_s t).
+/// modal forces on the carrier phase θ1 = ω_s t of mode 1, for BOTH modes:
+/// F_d1(t) ≈ `f_d1_cos`·cos ω_s t + `f_d1_sin`·sin ω_s t, and the same for F_d2
+/// (for F_d2 on its own mode's phase θ2 = ω_s t + φm see [`Averaged::envelope`]).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Averaged {
     pub f_rz: f64,
@@ -42,6 +68,35 @@ pub struct Averaged {
     pub f_d1_sin: f64,
     pub f_d2_cos: f64,
     pub f_d2_sin: f64,
+}
+
+/// The fundamentals of the modal forces on each mode's own phase (the
+/// envelope outputs): with θ1 = ω_s t, θ2 = ω_s t + φm,
+/// F_di(t) ≈ `f_di_sin`·sin θi + `f_di_cos`·cos θi, i.e.
+/// `f_di_sin` = (2/T_s)∫F_di sin θi dt, `f_di_cos` = (2/T_s)∫F_di cos θi dt (N).
+/// The sin parts act on mode i like a stiffness, the cos parts like a
+/// damping: ½ω_s(ŵ1 `f_d1_cos` + ŵ2 `f_d2_cos`) = −⟨p_n + p_t⟩.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Envelope {
+    pub f_d1_sin: f64,
+    pub f_d1_cos: f64,
+    pub f_d2_sin: f64,
+    pub f_d2_cos: f64,
+}
+
+impl Averaged {
+    /// The four envelope coefficients for the excitation's phase `phi_m`
+    /// (rad): mode 1 as it is, mode 2 turned from the phase ω_s t onto
+    /// θ2 = ω_s t + φm (cos(θ2 − φm) and sin(θ2 − φm) expanded).
+    pub fn envelope(&self, phi_m: f64) -> Envelope {
+        let (s, c) = phi_m.sin_cos();
+        Envelope {
+            f_d1_sin: self.f_d1_sin,
+            f_d1_cos: self.f_d1_cos,
+            f_d2_sin: self.f_d2_sin * c + self.f_d2_cos * s,
+            f_d2_cos: self.f_d2_cos * c - self.f_d2_sin * s,
+        }
+    }
 }
 
 /// [`Averaged`] plus what the averaging cost and the mean half contact
@@ -58,14 +113,19 @@ pub struct AverageReport {
     pub converged: bool,
 }
 
-/// Relative tolerance on each average, applied to the Kronrod–Gauss
-/// difference |K15 − G7|, which over-estimates the K15 error by orders of
-/// magnitude (measured: 3e-7 gives ≤ 2e-8 actual error, random inputs).
-const REL_TOL: f64 = 3e-7;
+/// Relative tolerance on each average, applied to the Legendre-tail error
+/// estimate of the pieces (see the module docs).
+const REL_TOL: f64 = 1e-10;
 /// Absolute floor, as a fraction of the natural scale of each output.
-const FLOOR: f64 = 1e-3;
-/// Size of the interval list: 128 pieces ≈ 3800 evaluations at most.
-const MAX_SEG: usize = 128;
+const FLOOR: f64 = 1e-2;
+/// Size of the interval list for the bisection fallback.
+const MAX_SEG: usize = 32;
+/// Capacity for cuts: 2 (lift-off / full contact) + 2 (stick-point birth) +
+/// 3 (self-locking band and R minimum) + 6 (edge crossings).
+const MAX_CUTS: usize = 16;
+/// Cuts closer than this (fraction of the half period) are merged: a kink
+/// that close to a piece end costs at most ~δ^{3/2} of the integral.
+const MERGE: f64 = 1e-9;
 
 /// Carrier-period averages with w_R (m) and ω_R (rad/s) frozen, through
 /// [`contact::evaluate`](super::contact::evaluate).
@@ -80,153 +140,7 @@ pub fn period_average_report(
     w_r: f64,
     omega_r: f64,
 ) -> AverageReport {
-    period_average_with(p, exc, w_r, omega_r, |m| evaluate(p, m, w_r, omega_r))
-}
-
-/// ŵ² and R²/ω_s² = ẇ1² + ẇ2² over ω_s² of the sinusoidal excitation:
-/// `ŵ² = A − ½|Z| cos(2ω_s t + γ)`, `R²/ω_s² = A + ½|Z| cos(2ω_s t + γ)`.
-/// Returns (A, |Z|/2, γ).
-#[inline]
-pub fn amplitude_ripple(exc: &Sinusoidal) -> (f64, f64, f64) {
-    let (a1, a2) = (exc.w1_hat * exc.w1_hat, exc.w2_hat * exc.w2_hat);
-    let (s, c) = (2.0 * exc.phi_m).sin_cos();
-    let (zr, zi) = (a1 + a2 * c, a2 * s);
-    (0.5 * (a1 + a2), 0.5 * zr.hypot(zi), zi.atan2(zr))
-}
-
-/// (ŵ_min, ŵ_max) over the period, m.
-pub fn amplitude_range(exc: &Sinusoidal) -> (f64, f64) {
-    let (a, h, _) = amplitude_ripple(exc);
-    ((a - h).max(0.0).sqrt(), (a + h).max(0.0).sqrt())
-}
-
-/// Capacity for cuts: 2 (lift-off / full contact) + 2 (stick-point birth) +
-/// edge crossings; more are left to the adaptive bisection.
-const MAX_CUTS: usize = 16;
-/// Samples per half period in the search for edge crossings.
-const EDGE_SAMPLES: usize = 16;
-
-/// Instants (as fractions x ∈ [0, 1) of the half period, 2ω_s t = 2πx) where
-/// `A + sign·h·cos(2πx + γ) = level`.
-fn crossings(a: f64, h: f64, gamma: f64, sign: f64, level: f64, out: &mut [f64], n: &mut usize) {
-    if !(h > 0.0) {
-        return;
-    }
-    let c = sign * (level - a) / h;
-    if !(c > -1.0 && c < 1.0) {
-        return;
-    }
-    let ac = c.acos();
-    for root in [ac - gamma, -ac - gamma] {
-        let x = (root / (2.0 * PI)).rem_euclid(1.0);
-        if *n < out.len() && x.is_finite() {
-            out[*n] = if x >= 1.0 { 0.0 } else { x };
-            *n += 1;
-        }
-    }
-}
-
-/// Slip at the contact edge k x = ±q (sign = ±1), times −ŵ²: with
-/// R cos ψ = (w2ẇ1 − w1ẇ2)/ŵ, R sin ψ = (w1ẇ1 + w2ẇ2)/ŵ (§2) and
-/// cos q = w_R/ŵ, it is a k ŵ² R cos(ψ ± q) + v_R ŵ², smooth up to lift-off
-/// and the onset of full contact (where sin q = 0).
-#[inline]
-fn edge_slip(m: &ModalMotion, ak: f64, v_r: f64, w_r: f64, sign: f64) -> f64 {
-    let w2 = m.w1 * m.w1 + m.w2 * m.w2;
-    let d = (w2 - w_r * w_r).max(0.0);
-    let rc = m.w2 * m.w1_dot - m.w1 * m.w2_dot;
-    let rs = m.w1 * m.w1_dot + m.w2 * m.w2_dot;
-    ak * (rc * w_r - sign * rs * d.sqrt()) + v_r * w2
-}
-
-/// Instants where a stick point crosses a contact edge (slip zero at ±x0)
-/// while the contact is partial: the torque, powers and modal forces have a
-/// jump in their second derivative there. Found by sampling each
-/// partial-contact piece [xa, xb] (between the lift-off / full-contact cuts
-/// `wcuts`) and Illinois refinement of the cheap [`edge_slip`]; a pair of
-/// crossings closer than the sampling is missed and left to the adaptive
-/// quadrature.
-fn edge_crossings(
-    exc: &Sinusoidal,
-    ak: f64,
-    v_r: f64,
-    w_r: f64,
-    wcuts: &[f64],
-    out: &mut [f64],
-    n: &mut usize,
-) {
-    let half_t = PI / exc.omega_s();
-    if !(half_t.is_finite() && half_t > 0.0) {
-        return;
-    }
-    let partial = |x: f64| {
-        let m = exc.at(x * half_t);
-        m.w1 * m.w1 + m.w2 * m.w2 > w_r * w_r
-    };
-    let mut pieces = [(0.0, 1.0); 2];
-    let np = match wcuts.len() {
-        0 => 1,
-        1 => {
-            pieces[0] = (wcuts[0], wcuts[0] + 1.0);
-            1
-        }
-        _ => {
-            let (c0, c1) = (wcuts[0].min(wcuts[1]), wcuts[0].max(wcuts[1]));
-            pieces[0] = (c0, c1);
-            pieces[1] = (c1, c0 + 1.0);
-            2
-        }
-    };
-    for &(xa, xb) in &pieces[..np] {
-        if !(xb > xa) || !partial(0.5 * (xa + xb)) {
-            continue;
-        }
-        for sign in [1.0, -1.0] {
-            let f = |x: f64| edge_slip(&exc.at(x * half_t), ak, v_r, w_r, sign);
-            let mut x0 = xa;
-            let mut f0 = f(x0);
-            for j in 1..=EDGE_SAMPLES {
-                let x1 = xa + (xb - xa) * j as f64 / EDGE_SAMPLES as f64;
-                let f1 = f(x1);
-                if ((f0 < 0.0 && f1 > 0.0) || (f0 > 0.0 && f1 < 0.0)) && *n < out.len() {
-                    let root = roots::illinois(&mut |x| f(x), x0, f0, x1, f1, 60, |_, _, a, b| {
-                        b - a < 1e-14
-                    });
-                    // The last iterate serves even unconverged: a cut need not be exact.
-                    out[*n] = root.unwrap_or_else(|x| x).rem_euclid(1.0);
-                    *n += 1;
-                }
-                x0 = x1;
-                f0 = f1;
-            }
-        }
-    }
-}
-
-/// Period averages through a caller-supplied contact evaluation (the same
-/// w_R and ω_R must be frozen inside `eval`). `period_average` is this with
-/// `contact::evaluate`.
-pub fn period_average_with<E: FnMut(&ModalMotion) -> Contact>(
-    p: &ContactParams,
-    exc: &Sinusoidal,
-    w_r: f64,
-    omega_r: f64,
-    eval: E,
-) -> AverageReport {
-    period_average_with_tol(p, exc, w_r, omega_r, REL_TOL, eval)
-}
-
-/// [`period_average_with`] with a relative tolerance `rel_tol` on each
-/// output (floor: `FLOOR` × its natural scale) instead of the default.
-pub fn period_average_with_tol<E: FnMut(&ModalMotion) -> Contact>(
-    p: &ContactParams,
-    exc: &Sinusoidal,
-    w_r: f64,
-    omega_r: f64,
-    rel_tol: f64,
-    mut eval: E,
-) -> AverageReport {
-    let (w_min, w_max) = amplitude_range(exc);
+    let (_, w_max) = amplitude_range(exc);
     // Lifted off at every instant: no contact, no force (ŵ(t) = w_R only at
     // isolated instants).
     if w_r >= w_max {
@@ -235,112 +149,43 @@ pub fn period_average_with_tol<E: FnMut(&ModalMotion) -> Contact>(
             ..Default::default()
         };
     }
+    // Still stator (constant in time, no fundamental) or ideal wave.
+    if w_max == 0.0 || exc.is_ideal() {
+        return constant_contact(p, exc, w_r, omega_r);
+    }
+    let mut buf = [0.0_f64; MAX_CUTS];
+    let nc = kink_instants(p, exc, w_r, omega_r, &mut buf);
+    let cuts = &buf[..nc];
+    let scales = output_scales(p, exc, w_r);
     let ws = exc.omega_s();
-    // Still stator: constant in time, no fundamental.
-    if w_max == 0.0 {
-        let c = eval(&exc.at(0.0));
-        let avg = Averaged {
-            f_rz: c.f_rz,
-            m_r: c.m_r,
-            p_t: c.p_t,
-            p_n: c.p_n,
-            ..Default::default()
-        };
-        return AverageReport {
-            avg,
-            kx0_mean: c.kx0,
-            evaluations: 1,
-            converged: true,
-        };
-    }
-    if exc.is_ideal() {
-        // The wave rotates rigidly: φ = ω_s t (φm = +90°) or π − ω_s t (−90°),
-        // and (F_d1, F_d2) rotates with it, so the instant t = 0 gives all.
-        let c = eval(&exc.at(0.0));
-        let sg = if exc.phi_m > 0.0 { 1.0 } else { -1.0 };
-        let avg = Averaged {
-            f_rz: c.f_rz,
-            m_r: c.m_r,
-            p_t: c.p_t,
-            p_n: c.p_n,
-            f_d1_cos: c.f_d1,
-            f_d1_sin: sg * c.f_d2,
-            f_d2_cos: c.f_d2,
-            f_d2_sin: -sg * c.f_d1,
-        };
-        return AverageReport {
-            avg,
-            kx0_mean: c.kx0,
-            evaluations: 1,
-            converged: true,
-        };
-    }
-
-    // Cuts where the integrand is not smooth (see module doc).
-    let (a, h, gamma) = amplitude_ripple(exc);
-    let mut cuts = [0.0_f64; MAX_CUTS];
-    let mut nc = 0;
-    if w_r != 0.0 {
-        crossings(a, h, gamma, -1.0, w_r * w_r, &mut cuts, &mut nc);
-    }
-    let n_w = nc;
-    let ak = p.a * p.k();
-    let v_r = omega_r * p.r_w;
-    if ak > 0.0 && ws > 0.0 && v_r != 0.0 {
-        let lvl = v_r / (ak * ws);
-        crossings(a, h, gamma, 1.0, lvl * lvl, &mut cuts, &mut nc);
-    }
-    let wcuts = [cuts[0], cuts[1]];
-    edge_crossings(exc, ak, v_r, w_r, &wcuts[..n_w], &mut cuts, &mut nc);
-    let cuts = &mut cuts[..nc];
-    cuts.sort_unstable_by(|x, y| x.total_cmp(y));
-    // Merge cuts closer than the quadrature could use.
-    let mut m = 0;
-    for i in 0..cuts.len() {
-        if m == 0 || cuts[i] - cuts[m - 1] > 1e-9 {
-            cuts[m] = cuts[i];
-            m += 1;
-        }
-    }
-    if m > 1 && cuts[0] + 1.0 - cuts[m - 1] <= 1e-9 {
-        m -= 1;
-    }
-    let cuts = &cuts[..m];
-
-    // Natural scales of the outputs, for the absolute floor of the tolerance.
-    let f_s = 2.0 * PI * p.n * p.cn_k * (w_max + (-w_r).max(0.0));
-    let r_max = ws * (2.0 * a - w_min * w_min).max(0.0).sqrt();
-    let scales = [
-        f_s,
-        p.mu * f_s * p.r_w,
-        p.mu * f_s * ak * r_max,
-        f_s * r_max,
-        f_s * (1.0 + p.mu * ak),
-        f_s * (1.0 + p.mu * ak),
-        f_s * (1.0 + p.mu * ak),
-        f_s * (1.0 + p.mu * ak),
-        PI,
-    ];
-    let half_t = PI / ws;
+    let (w1h, w2h) = (exc.w1_hat, exc.w2_hat);
+    let (sp, cp) = exc.phi_m.sin_cos();
     let mut evals = 0usize;
+    // x ∈ [0, 2): fraction of the half period, ω_s t = π x.
     let mut f = |x: f64| -> [f64; 9] {
         evals += 1;
-        let t = x * half_t;
-        let c = eval(&exc.at(t));
-        let (s, co) = (ws * t).sin_cos();
+        let (s1, c1) = (PI * x).sin_cos();
+        let (s2, c2) = (s1 * cp + c1 * sp, c1 * cp - s1 * sp);
+        let m = ModalMotion {
+            w1: w1h * s1,
+            w2: w2h * s2,
+            w1_dot: w1h * ws * c1,
+            w2_dot: w2h * ws * c2,
+        };
+        let c = evaluate(p, &m, w_r, omega_r);
         [
             c.f_rz,
             c.m_r,
             c.p_t,
             c.p_n,
-            2.0 * c.f_d1 * co,
-            2.0 * c.f_d1 * s,
-            2.0 * c.f_d2 * co,
-            2.0 * c.f_d2 * s,
+            2.0 * c.f_d1 * c1,
+            2.0 * c.f_d1 * s1,
+            2.0 * c.f_d2 * c1,
+            2.0 * c.f_d2 * s1,
             c.kx0,
         ]
     };
-    let (v, converged) = integrate_unit(cuts, &mut f, &scales, rel_tol);
+    let (v, converged) = integrate_unit(cuts, &mut f, &scales, REL_TOL);
     let avg = Averaged {
         f_rz: v[0],
         m_r: v[1],
@@ -359,37 +204,287 @@ pub fn period_average_with_tol<E: FnMut(&ModalMotion) -> Contact>(
     }
 }
 
-/// G7/K15 nodes and weights on [−1, 1] (QUADPACK qk15).
-const XGK: [f64; 8] = [
-    0.991_455_371_120_812_6,
-    0.949_107_912_342_758_5,
-    0.864_864_423_359_769_1,
-    0.741_531_185_599_394_4,
-    0.586_087_235_467_691_1,
-    0.405_845_151_377_397_2,
-    0.207_784_955_007_898_5,
-    0.0,
-];
-const WGK: [f64; 8] = [
-    0.022_935_322_010_529_22,
-    0.063_092_092_629_978_55,
-    0.104_790_010_322_250_2,
-    0.140_653_259_715_525_9,
-    0.169_004_726_639_267_9,
-    0.190_350_578_064_785_4,
-    0.204_432_940_075_298_9,
-    0.209_482_141_084_727_8,
-];
-/// Gauss weights for XGK[1], XGK[3], XGK[5], XGK[7].
-const WG: [f64; 4] = [
-    0.129_484_966_168_869_7,
-    0.279_705_391_489_276_7,
-    0.381_830_050_505_118_9,
-    0.417_959_183_673_469_4,
+/// Still stator or ideal wave: one evaluation gives everything.
+fn constant_contact(p: &ContactParams, exc: &Sinusoidal, w_r: f64, omega_r: f64) -> AverageReport {
+    let c = evaluate(p, &exc.at(0.0), w_r, omega_r);
+    let mut avg = Averaged {
+        f_rz: c.f_rz,
+        m_r: c.m_r,
+        p_t: c.p_t,
+        p_n: c.p_n,
+        ..Default::default()
+    };
+    if exc.is_ideal() {
+        // The wave rotates rigidly: φ = ω_s t (φm = +90°) or π − ω_s t (−90°),
+        // and (F_d1, F_d2) rotates with it, so the instant t = 0 gives all.
+        let sg = if exc.phi_m > 0.0 { 1.0 } else { -1.0 };
+        avg.f_d1_cos = c.f_d1;
+        avg.f_d1_sin = sg * c.f_d2;
+        avg.f_d2_cos = c.f_d2;
+        avg.f_d2_sin = -sg * c.f_d1;
+    }
+    AverageReport {
+        avg,
+        kx0_mean: c.kx0,
+        evaluations: 1,
+        converged: true,
+    }
+}
+
+/// Natural scales of the nine integrated outputs, for the absolute floor
+/// of the tolerance.
+fn output_scales(p: &ContactParams, exc: &Sinusoidal, w_r: f64) -> [f64; 9] {
+    let (a, _, _) = amplitude_ripple(exc);
+    let (w_min, w_max) = amplitude_range(exc);
+    let ak = p.a * p.k();
+    let f_s = 2.0 * PI * p.n * p.cn_k * (w_max + (-w_r).max(0.0));
+    let r_max = exc.omega_s() * (2.0 * a - w_min * w_min).max(0.0).sqrt();
+    let f_d = f_s * (1.0 + p.mu * ak);
+    [
+        f_s,
+        p.mu * f_s * p.r_w,
+        p.mu * f_s * ak * r_max,
+        f_s * r_max,
+        f_d,
+        f_d,
+        f_d,
+        f_d,
+        PI,
+    ]
+}
+
+/// ŵ² and R²/ω_s² = ẇ1² + ẇ2² over ω_s² of the sinusoidal excitation:
+/// `ŵ² = A − ½|Z| cos(2ω_s t + γ)`, `R²/ω_s² = A + ½|Z| cos(2ω_s t + γ)`,
+/// `Z = ŵ1² + ŵ2² e^{2iφm}`. Returns (A, h = |Z|/2, γ).
+#[inline]
+pub fn amplitude_ripple(exc: &Sinusoidal) -> (f64, f64, f64) {
+    let (a1, a2) = (exc.w1_hat * exc.w1_hat, exc.w2_hat * exc.w2_hat);
+    let (s, c) = (2.0 * exc.phi_m).sin_cos();
+    let (zr, zi) = (a1 + a2 * c, a2 * s);
+    (0.5 * (a1 + a2), 0.5 * zr.hypot(zi), zi.atan2(zr))
+}
+
+/// (ŵ_min, ŵ_max) over the period, m.
+pub fn amplitude_range(exc: &Sinusoidal) -> (f64, f64) {
+    let (a, h, _) = amplitude_ripple(exc);
+    ((a - h).max(0.0).sqrt(), (a + h).max(0.0).sqrt())
+}
+
+/// Appends x ∈ [0, 1) (fraction of the half period, 2ω_s t = 2πx) for
+/// X = 2πx + γ, if there is room.
+#[inline]
+fn push_phase(big_x: f64, gamma: f64, out: &mut [f64], n: &mut usize) {
+    let x = ((big_x - gamma) / (2.0 * PI)).rem_euclid(1.0);
+    if *n < out.len() && x.is_finite() {
+        out[*n] = if x >= 1.0 { 0.0 } else { x };
+        *n += 1;
+    }
+}
+
+/// Instants (as fractions x ∈ [0, 1) of the half period, 2ω_s t = 2πx) where
+/// `A + sign·h·cos(2πx + γ) = level`.
+fn crossings(a: f64, h: f64, gamma: f64, sign: f64, level: f64, out: &mut [f64], n: &mut usize) {
+    if !(h > 0.0) {
+        return;
+    }
+    let c = sign * (level - a) / h;
+    if !(c > -1.0 && c < 1.0) {
+        return;
+    }
+    let ac = c.acos();
+    push_phase(ac, gamma, out, n);
+    push_phase(-ac, gamma, out, n);
+}
+
+/// The kink instants of the integrand in one half period (module docs),
+/// sorted, near-duplicates merged; returns how many were written to `out`.
+fn kink_instants(
+    p: &ContactParams,
+    exc: &Sinusoidal,
+    w_r: f64,
+    omega_r: f64,
+    out: &mut [f64; MAX_CUTS],
+) -> usize {
+    let (a, h, gamma) = amplitude_ripple(exc);
+    let mut n = 0;
+    // Lift-off (w_R > 0) or onset of full contact (w_R < 0): ŵ² = w_R².
+    if w_r != 0.0 {
+        crossings(a, h, gamma, -1.0, w_r * w_r, out, &mut n);
+    }
+    let ak = p.a * p.k();
+    let ws = exc.omega_s();
+    let v_r = omega_r * p.r_w;
+    if ak > 0.0 && ws > 0.0 {
+        if v_r != 0.0 {
+            // Birth of a pair of stick points: a k R = |v_R|.
+            let lvl = v_r / (ak * ws);
+            crossings(a, h, gamma, 1.0, lvl * lvl, out, &mut n);
+        }
+        if p.v_lock > 0.0 {
+            // Edges of the self-locking band a k R < v_lock, and inside it the
+            // R minimum, where the direction β of the surface velocity can turn.
+            let lvl = p.v_lock / (ak * ws);
+            let before = n;
+            crossings(a, h, gamma, 1.0, lvl * lvl, out, &mut n);
+            if n > before {
+                push_phase(PI, gamma, out, &mut n);
+            }
+        }
+        let (_, w_max) = amplitude_range(exc);
+        let nu = v_r / (ak * ws * w_max);
+        edge_crossings(exc, a, h, gamma, w_r / w_max, nu, out, &mut n);
+    }
+    let cuts = &mut out[..n];
+    cuts.sort_unstable_by(|x, y| x.total_cmp(y));
+    let mut m = 0;
+    for i in 0..cuts.len() {
+        if m == 0 || cuts[i] - cuts[m - 1] > MERGE {
+            cuts[m] = cuts[i];
+            m += 1;
+        }
+    }
+    if m > 1 && cuts[0] + 1.0 - cuts[m - 1] <= MERGE {
+        m -= 1;
+    }
+    m
+}
+
+/// Instants where a stick point crosses a contact edge k x = ±q while the
+/// contact is partial: the torque, powers and modal forces have a jump in
+/// their second derivative there.
+///
+/// In units of ŵ_max (lengths) and a k ω_s ŵ_max (speeds), with
+/// X = 2ω_s t + γ, c = cos X: w2ẇ1 − w1ẇ2 = ω_s ŵ1ŵ2 sin φm is constant,
+/// w1ẇ1 + w2ẇ2 = ω_s h sin X, and the slip at the edge (cos q = w_R/ŵ,
+/// R cos ψ = (w2ẇ1 − w1ẇ2)/ŵ, R sin ψ = (w1ẇ1 + w2ẇ2)/ŵ, §2), times −ŵ², is
+/// `B − ν h c ∓ h sin X·√(E − h c)` with ν = v_R, E = A − w_R²,
+/// B = ŵ1ŵ2 sin φm·w_R + ν A. Squaring removes both the edge sign and the
+/// sign of sin X: each root c ∈ (−1, 1) of the cubic
+/// `h²(1 − c²)(E − h c) − (B − ν h c)²` with E − h c > 0 (partial contact)
+/// gives the two crossings X = ±acos c, one on each edge.
+#[allow(clippy::too_many_arguments)]
+fn edge_crossings(
+    exc: &Sinusoidal,
+    a: f64,
+    h: f64,
+    gamma: f64,
+    wr: f64,
+    nu: f64,
+    out: &mut [f64],
+    n: &mut usize,
+) {
+    let (_, w_max) = amplitude_range(exc);
+    let l2 = w_max * w_max;
+    let (an, hn) = (a / l2, h / l2);
+    let s12 = exc.w1_hat * exc.w2_hat * exc.phi_m.sin() / l2;
+    let e = an - wr * wr;
+    let b = s12 * wr + nu * an;
+    // Cubic p3 c³ + p2 c² + p1 c + p0.
+    let h2 = hn * hn;
+    let coef = [
+        h2 * e - b * b,
+        hn * (2.0 * b * nu - h2),
+        -h2 * (e + nu * nu),
+        h2 * hn,
+    ];
+    if !(hn > 0.0) || coef.iter().any(|v| !v.is_finite()) {
+        return;
+    }
+    let mut roots = [0.0; 3];
+    let nr = cubic_roots_in(&coef, -1.0, 1.0, &mut roots);
+    for &c in &roots[..nr] {
+        if e - hn * c > 0.0 {
+            let ac = c.clamp(-1.0, 1.0).acos();
+            push_phase(ac, gamma, out, n);
+            push_phase(-ac, gamma, out, n);
+        }
+    }
+}
+
+/// Real roots in (lo, hi) of Σ coef[i] cⁱ (degree ≤ 3), ascending: the
+/// interval is split at the critical points, and each monotone part with a
+/// sign change is solved by Illinois.
+fn cubic_roots_in(coef: &[f64; 4], lo: f64, hi: f64, out: &mut [f64; 3]) -> usize {
+    let poly = |c: f64| ((coef[3] * c + coef[2]) * c + coef[1]) * c + coef[0];
+    // Critical points: 3 p3 c² + 2 p2 c + p1 = 0 (stable quadratic formula).
+    let (qa, qb, qc) = (3.0 * coef[3], 2.0 * coef[2], coef[1]);
+    let mut brk = [lo, hi, hi, hi];
+    let mut nb = 1;
+    let disc = qb * qb - 4.0 * qa * qc;
+    if qa != 0.0 && disc > 0.0 {
+        let t = -0.5 * (qb + qb.signum() * disc.sqrt());
+        for r in [t / qa, if t != 0.0 { qc / t } else { f64::NAN }] {
+            if r > lo && r < hi {
+                brk[nb] = r;
+                nb += 1;
+            }
+        }
+    } else if qa == 0.0 && qb != 0.0 {
+        let r = -qc / qb;
+        if r > lo && r < hi {
+            brk[nb] = r;
+            nb += 1;
+        }
+    }
+    brk[nb] = hi;
+    let brk = &mut brk[..=nb];
+    brk.sort_unstable_by(|x, y| x.total_cmp(y));
+    let mut nr = 0;
+    for w in brk.windows(2) {
+        let (x0, x1) = (w[0], w[1]);
+        let (f0, f1) = (poly(x0), poly(x1));
+        if f0 == 0.0 && x0 > lo && nr < 3 {
+            out[nr] = x0;
+            nr += 1;
+        }
+        if (f0 < 0.0 && f1 > 0.0) || (f0 > 0.0 && f1 < 0.0) {
+            let mut f = poly;
+            let r = roots::illinois(&mut f, x0, f0, x1, f1, 100, |_, _, a, b| b - a < 1e-15);
+            // The last iterate serves even unconverged: a cut need not be exact.
+            if nr < 3 {
+                out[nr] = r.unwrap_or_else(|x| x);
+                nr += 1;
+            }
+        }
+    }
+    nr
+}
+
+/// A Gauss–Legendre rule with the two rows that give its last two discrete
+/// Legendre coefficients.
+struct Rule {
+    x: &'static [f64],
+    w: &'static [f64],
+    ta: &'static [f64],
+    tb: &'static [f64],
+}
+
+/// The rules a piece may use, in increasing order.
+const RULES: [Rule; 3] = [
+    Rule {
+        x: &X10,
+        w: &W10,
+        ta: &TA10,
+        tb: &TB10,
+    },
+    Rule {
+        x: &X20,
+        w: &W20,
+        ta: &TA20,
+        tb: &TB20,
+    },
+    Rule {
+        x: &X40,
+        w: &W40,
+        ta: &TA40,
+        tb: &TB40,
+    },
 ];
 
 /// One piece: x = xa + (xb − xa)·s(u), u ∈ [ua, ub], s the smoothing map
-/// (or the identity).
+/// u²(3 − 2u) (or the identity), with the value of rule `RULES[order]`, its
+/// error estimate, and per output the size C of the integrand's variation
+/// and the observed decay ln ρ of its Legendre coefficients.
 #[derive(Clone, Copy)]
 struct Seg<const N: usize> {
     xa: f64,
@@ -397,8 +492,11 @@ struct Seg<const N: usize> {
     ua: f64,
     ub: f64,
     mapped: bool,
+    order: usize,
     val: [f64; N],
     err: [f64; N],
+    size: [f64; N],
+    ln_rho: [f64; N],
 }
 
 impl<const N: usize> Seg<N> {
@@ -408,116 +506,274 @@ impl<const N: usize> Seg<N> {
         ua: 0.0,
         ub: 0.0,
         mapped: false,
+        order: 0,
         val: [0.0; N],
         err: [0.0; N],
+        size: [0.0; N],
+        ln_rho: [0.0; N],
     };
 
+    /// The piece by rule `RULES[order]` and its Legendre-tail error
+    /// estimate (module docs): the last two discrete coefficients
+    /// |a_{n−1}| + |a_{n−2}| ~ C ρ^{−(n−1)}, the Gauss error ~ C ρ^{−2n},
+    /// with C the size of the integrand's variation.
+    #[allow(clippy::too_many_arguments)]
     fn new<F: FnMut(f64) -> [f64; N]>(
         xa: f64,
         xb: f64,
         ua: f64,
         ub: f64,
         mapped: bool,
+        order: usize,
         f: &mut F,
     ) -> Self {
+        let rule = &RULES[order];
+        let n = rule.x.len();
+        let c = 0.5 * (ua + ub);
+        let hw = 0.5 * (ub - ua);
+        let d = xb - xa;
         let mut s = Seg {
             xa,
             xb,
             ua,
             ub,
             mapped,
-            val: [0.0; N],
-            err: [0.0; N],
+            order,
+            ..Self::ZERO
         };
-        s.rule(f);
+        let mut ta = [0.0; N];
+        let mut tb = [0.0; N];
+        let mut lo = [f64::INFINITY; N];
+        let mut hi = [f64::NEG_INFINITY; N];
+        for i in 0..n {
+            let u = c + hw * rule.x[i];
+            let (m, dm) = if mapped {
+                (u * u * (3.0 - 2.0 * u), 6.0 * u * (1.0 - u))
+            } else {
+                (u, 1.0)
+            };
+            let y = f(xa + d * m);
+            let j = d * dm;
+            for k in 0..N {
+                let g = y[k] * j;
+                s.val[k] += rule.w[i] * g;
+                ta[k] += rule.ta[i] * g;
+                tb[k] += rule.tb[i] * g;
+                lo[k] = lo[k].min(g);
+                hi[k] = hi[k].max(g);
+            }
+        }
+        for k in 0..N {
+            s.val[k] *= hw;
+            let tail = 2.0 * hw * (ta[k].abs() + tb[k].abs());
+            s.size[k] = hw * (hi[k] - lo[k]);
+            s.err[k] = square_law(tail, s.size[k]);
+            s.ln_rho[k] = if tail > 0.0 && s.size[k] > tail {
+                (s.size[k] / tail).ln() / (n - 1) as f64
+            } else {
+                0.0
+            };
+        }
         s
     }
 
-    /// Integrand times Jacobian at u.
-    #[inline]
-    fn at<F: FnMut(f64) -> [f64; N]>(&self, u: f64, f: &mut F) -> [f64; N] {
-        let d = self.xb - self.xa;
-        let (s, ds) = if self.mapped {
-            (u * u * (3.0 - 2.0 * u), 6.0 * u * (1.0 - u))
-        } else {
-            (u, 1.0)
-        };
-        let mut y = f(self.xa + d * s);
-        let j = d * ds;
-        for yi in y.iter_mut() {
-            *yi *= j;
+    /// The next larger rule, if the decay observed says it could bring
+    /// every output to `tol` (within a factor 4 in nodes: the estimate of ρ
+    /// from a short rule is pessimistic, measured), else None (bisect).
+    fn next_order(&self, tol: &[f64; N]) -> Option<usize> {
+        if self.order + 1 >= RULES.len() {
+            return None;
         }
-        y
-    }
-
-    fn rule<F: FnMut(f64) -> [f64; N]>(&mut self, f: &mut F) {
-        let c = 0.5 * (self.ua + self.ub);
-        let hw = 0.5 * (self.ub - self.ua);
-        // Values at the 15 Kronrod nodes, ordered as −x_0 … −x_6, 0, x_6 … x_0.
-        let mut fv = [[0.0; N]; 15];
-        let mut wk = [0.0; 15];
-        let mut wgt = [0.0; 15];
-        for j in 0..7 {
-            fv[j] = self.at(c - hw * XGK[j], f);
-            fv[14 - j] = self.at(c + hw * XGK[j], f);
-            wk[j] = WGK[j];
-            wk[14 - j] = WGK[j];
-            if j % 2 == 1 {
-                wgt[j] = WG[j / 2];
-                wgt[14 - j] = WG[j / 2];
+        let max_nodes = RULES[RULES.len() - 1].x.len() as f64;
+        for k in 0..N {
+            if self.err[k] <= tol[k] {
+                continue;
+            }
+            if !(self.ln_rho[k] > 0.0 && tol[k] > 0.0) {
+                return None;
+            }
+            // C ρ^{−2n} ≤ tol.
+            let n = (self.size[k] / tol[k]).ln() / (2.0 * self.ln_rho[k]);
+            if !(n <= 4.0 * max_nodes) {
+                return None;
             }
         }
-        fv[7] = self.at(c, f);
-        wk[7] = WGK[7];
-        wgt[7] = WG[3];
-        for i in 0..N {
-            let (mut k, mut g) = (0.0, 0.0);
-            for j in 0..15 {
-                k += wk[j] * fv[j][i];
-                g += wgt[j] * fv[j][i];
-            }
-            let raw = (hw * (k - g)).abs();
-            self.val[i] = hw * k;
-            self.err[i] = raw;
-        }
+        Some(self.order + 1)
     }
 }
 
+/// The rule a piece of `len` (fraction of the half period) starts with:
+/// the near-singularities of the integrand off the real axis (ŵ = |w_R|,
+/// ŵ = 0, R = 0, a k R = |v_R| at complex t) are typically ~0.1 away, so a
+/// long piece needs the long rule anyway (measured at the rated point).
+fn initial_order(len: f64) -> usize {
+    if len <= 0.25 {
+        0
+    } else if len <= 0.5 {
+        1
+    } else {
+        2
+    }
+}
+
+/// Error estimate of a geometrically converging rule from `d` ~ C ρ^{−m},
+/// the size of the terms it leaves out at the previous resolution, and the
+/// size C of the integrand's variation over the piece: the rule's own error
+/// is then ~ C ρ^{−2m} = d²/C (d itself when d ≥ C, or C = 0). A NaN
+/// propagates, on purpose.
+#[inline]
+fn square_law(d: f64, c: f64) -> f64 {
+    if c > 0.0 {
+        d * (d / c).min(1.0)
+    } else {
+        d
+    }
+}
+
+/// Error of the newest of three nested estimates whose differences were
+/// `d_old` and then `d`: the ratio d/d_old assumed to persist one more step
+/// (exact for an algebraic or constant-ratio decay, pessimistic by the
+/// ratio's inverse once the decay is geometric in N, i.e. squared).
+#[inline]
+fn ratio_law(d: f64, d_old: f64) -> f64 {
+    if d_old > d {
+        d * (d / d_old)
+    } else {
+        d
+    }
+}
+
+/// Trapezoid nodes of the first level of [`periodic_trapezoid`].
+const TRAP_START: usize = 8;
+/// Most trapezoid nodes before the fallback to Gauss pieces.
+const TRAP_MAX: usize = 256;
+
+/// ∫₀¹ f(x) dx for a 1-periodic f analytic on the real line (no cut): the
+/// trapezoid rule, whose error for a function analytic in the strip
+/// |Im x| < σ falls like e^{−2πσN}, faster per node than Gauss rules on
+/// sub-intervals. Nested doubling N = 8, 16, … reuses every value, and
+/// [`ratio_law`] on the last two differences |T_N − T_{N/2}| gives the error
+/// of T_N. The plainer d²/C law fails here: before N resolves a narrow
+/// feature (a stick-point pair nearly born) the differences fall by a
+/// constant ratio per doubling, not a squared one (measured: it accepted
+/// T_32 with a 5e-9 error). `None` when `TRAP_MAX` nodes do not meet the
+/// tolerance.
+fn periodic_trapezoid<const N: usize, F: FnMut(f64) -> [f64; N]>(
+    f: &mut F,
+    scales: &[f64; N],
+    rel_tol: f64,
+) -> Option<[f64; N]> {
+    let mut sum = [0.0; N];
+    let mut n = 0;
+    let mut prev = [0.0; N];
+    let mut prev_d = [0.0; N];
+    while n < TRAP_MAX {
+        // The new nodes: all of the first level, then the midpoints.
+        let (count, step, first) = if n == 0 {
+            (TRAP_START, 1.0 / TRAP_START as f64, 0.0)
+        } else {
+            (n, 1.0 / n as f64, 0.5 / n as f64)
+        };
+        for j in 0..count {
+            let y = f(first + j as f64 * step);
+            for k in 0..N {
+                sum[k] += y[k];
+            }
+        }
+        let level = if n == 0 { 0 } else { n.trailing_zeros() };
+        n += count;
+        let t: [f64; N] = std::array::from_fn(|k| sum[k] / n as f64);
+        let d: [f64; N] = std::array::from_fn(|k| (t[k] - prev[k]).abs());
+        // Three levels are needed for two differences.
+        if level > TRAP_START.trailing_zeros() {
+            let err: [f64; N] = std::array::from_fn(|k| ratio_law(d[k], prev_d[k]));
+            if t.iter().chain(err.iter()).any(|v| !v.is_finite()) {
+                return None;
+            }
+            if meets(&t, &err, scales, rel_tol).1 {
+                return Some(t);
+            }
+        }
+        prev = t;
+        prev_d = d;
+    }
+    None
+}
+
+/// The initial pieces of [0, 1) cut (cyclically) at `cuts`, as
+/// (xa, xb, mapped): `n` pieces written to `out`, which has room for
+/// `cuts.len()` + 1.
+fn initial_pieces(cuts: &[f64], out: &mut [(f64, f64, bool)]) -> usize {
+    if cuts.is_empty() {
+        // No known singularity: two plain pieces.
+        out[0] = (0.0, 0.5, false);
+        out[1] = (0.5, 1.0, false);
+        return 2;
+    }
+    let mut n = 0;
+    for (i, &xa) in cuts.iter().enumerate() {
+        let xb = if i + 1 < cuts.len() {
+            cuts[i + 1]
+        } else {
+            cuts[0] + 1.0
+        };
+        if xb > xa {
+            out[n] = (xa, xb, true);
+            n += 1;
+        }
+    }
+    if n == 0 {
+        // All cuts coincide: one full cyclic piece from there.
+        out[0] = (cuts[0], cuts[0] + 1.0, true);
+        n = 1;
+    }
+    n
+}
+
+/// Tolerances `rel_tol`·max(|I|, `FLOOR`·scale) and whether `err` meets them.
+fn meets<const N: usize>(
+    total: &[f64; N],
+    err: &[f64; N],
+    scales: &[f64; N],
+    rel_tol: f64,
+) -> ([f64; N], bool) {
+    let mut tol = [0.0; N];
+    for i in 0..N {
+        tol[i] = rel_tol * total[i].abs().max(FLOOR * scales[i].abs());
+    }
+    let ok = (0..N).all(|i| err[i] <= tol[i]);
+    (tol, ok)
+}
+
 /// ∫₀¹ f(x) dx for a 1-periodic f, cut (cyclically) at `cuts` ⊂ [0, 1)
-/// (sorted), each output to `REL_TOL`·max(|I|, `FLOOR`·scale).
-/// Returns the integrals and whether the tolerance was met.
+/// (sorted, at most `MAX_CUTS`), each output to
+/// `rel_tol`·max(|I|, `FLOOR`·scale). Returns the integrals and whether the
+/// tolerance was met.
+///
+/// Without cuts: [`periodic_trapezoid`]. With cuts (or if that fails):
+/// global adaptive over the pieces, each started with the Gauss rule its
+/// length suggests; the worst piece (error over tolerance) is re-done with
+/// the next larger rule if its observed decay says that could do, else
+/// halved in u.
 pub(crate) fn integrate_unit<const N: usize, F: FnMut(f64) -> [f64; N]>(
     cuts: &[f64],
     f: &mut F,
     scales: &[f64; N],
     rel_tol: f64,
 ) -> ([f64; N], bool) {
-    let mut segs = [Seg::<N>::ZERO; MAX_SEG];
-    let mut ns = 0;
+    let cuts = &cuts[..cuts.len().min(MAX_CUTS)];
     if cuts.is_empty() {
-        // No known singularity: two plain pieces.
-        segs[0] = Seg::new(0.0, 0.5, 0.0, 1.0, false, f);
-        segs[1] = Seg::new(0.5, 1.0, 0.0, 1.0, false, f);
-        ns = 2;
-    } else {
-        for (i, &xa) in cuts.iter().enumerate() {
-            let xb = if i + 1 < cuts.len() {
-                cuts[i + 1]
-            } else {
-                cuts[0] + 1.0
-            };
-            if xb > xa && ns < MAX_SEG {
-                segs[ns] = Seg::new(xa, xb, 0.0, 1.0, true, f);
-                ns += 1;
-            }
-        }
-        if ns == 0 {
-            // All cuts coincide: one full cyclic piece from there.
-            segs[0] = Seg::new(cuts[0], cuts[0] + 1.0, 0.0, 1.0, true, f);
-            ns = 1;
+        if let Some(v) = periodic_trapezoid(f, scales, rel_tol) {
+            return (v, true);
         }
     }
-    let mut tol = [0.0; N];
+    let mut pieces = [(0.0, 0.0, false); MAX_CUTS + 1];
+    let np = initial_pieces(cuts, &mut pieces);
+    let mut segs = [Seg::<N>::ZERO; MAX_SEG];
+    for (s, &(xa, xb, mapped)) in segs.iter_mut().zip(&pieces[..np]) {
+        *s = Seg::new(xa, xb, 0.0, 1.0, mapped, initial_order(xb - xa), f);
+    }
+    let mut ns = np;
     loop {
         let mut total = [0.0; N];
         let mut err = [0.0; N];
@@ -527,44 +783,461 @@ pub(crate) fn integrate_unit<const N: usize, F: FnMut(f64) -> [f64; N]>(
                 err[i] += s.err[i];
             }
         }
-        for i in 0..N {
-            tol[i] = rel_tol * total[i].abs().max(FLOOR * scales[i].abs());
-        }
-        if total.iter().any(|v| !v.is_finite()) {
+        if total.iter().chain(err.iter()).any(|v| !v.is_finite()) {
             return (total, false);
         }
-        let ok = (0..N).all(|i| err[i] <= tol[i]);
-        if ok || ns + 1 > MAX_SEG {
-            return (total, ok);
+        let (tol, ok) = meets(&total, &err, scales, rel_tol);
+        if ok {
+            return (total, true);
         }
-        // Split the piece with the largest error relative to its tolerance.
-        let mut worst = 0;
-        let mut worst_r = -1.0;
-        for (j, s) in segs[..ns].iter().enumerate() {
-            let mut r = 0.0_f64;
-            for i in 0..N {
-                let q = if tol[i] > 0.0 {
-                    s.err[i] / tol[i]
-                } else if s.err[i] > 0.0 {
-                    f64::MAX
-                } else {
-                    0.0
-                };
-                r = r.max(q);
-            }
-            if r > worst_r {
-                worst_r = r;
-                worst = j;
-            }
-        }
+        let worst = worst_piece(&segs[..ns], &tol);
         let s = segs[worst];
+        if let Some(order) = s.next_order(&tol) {
+            segs[worst] = Seg::new(s.xa, s.xb, s.ua, s.ub, s.mapped, order, f);
+            continue;
+        }
         let um = 0.5 * (s.ua + s.ub);
-        if !(um > s.ua && um < s.ub) {
-            // Cannot split any further (or NaN): give up with what we have.
+        if ns + 1 > MAX_SEG || !(um > s.ua && um < s.ub) {
+            // Out of room, or cannot split any further: the best estimate.
             return (total, false);
         }
-        segs[worst] = Seg::new(s.xa, s.xb, s.ua, um, s.mapped, f);
-        segs[ns] = Seg::new(s.xa, s.xb, um, s.ub, s.mapped, f);
+        let order = s.order.saturating_sub(1);
+        segs[worst] = Seg::new(s.xa, s.xb, s.ua, um, s.mapped, order, f);
+        segs[ns] = Seg::new(s.xa, s.xb, um, s.ub, s.mapped, order, f);
         ns += 1;
+    }
+}
+
+/// The piece with the largest error relative to the tolerance.
+fn worst_piece<const N: usize>(segs: &[Seg<N>], tol: &[f64; N]) -> usize {
+    let mut worst = 0;
+    let mut worst_r = -1.0;
+    for (j, s) in segs.iter().enumerate() {
+        let mut r = 0.0_f64;
+        for i in 0..N {
+            let q = if tol[i] > 0.0 {
+                s.err[i] / tol[i]
+            } else if s.err[i] > 0.0 {
+                f64::MAX
+            } else {
+                0.0
+            };
+            r = r.max(q);
+        }
+        if r > worst_r {
+            worst_r = r;
+            worst = j;
+        }
+    }
+    worst
+}
+
+/// 10-point Gauss–Legendre nodes on [−1, 1].
+const X10: [f64; 10] = [
+    -0.9739065285171717,
+    -0.8650633666889845,
+    -0.6794095682990244,
+    -0.4333953941292472,
+    -0.14887433898163122,
+    0.14887433898163122,
+    0.4333953941292472,
+    0.6794095682990244,
+    0.8650633666889845,
+    0.9739065285171717,
+];
+/// 10-point Gauss–Legendre weights.
+const W10: [f64; 10] = [
+    0.06667134430868814,
+    0.1494513491505804,
+    0.219086362515982,
+    0.2692667193099965,
+    0.2955242247147528,
+    0.2955242247147528,
+    0.2692667193099965,
+    0.219086362515982,
+    0.1494513491505804,
+    0.06667134430868814,
+];
+/// (2j + 1)/2·w_i·P_j(x_i), j = 9: Σ_i of it times g_i is the discrete
+/// Legendre coefficient a_j of the sampled integrand.
+const TA10: [f64; 10] = [
+    -0.07872948881977154,
+    0.26055550546134276,
+    -0.4614236659817267,
+    0.628279653017819,
+    -0.7222179086488291,
+    0.7222179086488291,
+    -0.628279653017819,
+    0.4614236659817267,
+    -0.26055550546134276,
+    0.07872948881977154,
+];
+/// (2j + 1)/2·w_i·P_j(x_i), j = 8: Σ_i of it times g_i is the discrete
+/// Legendre coefficient a_j of the sampled integrand.
+const TB10: [f64; 10] = [
+    0.144830863724745,
+    -0.42574993188706245,
+    0.5921584570032412,
+    -0.5143321814813059,
+    0.20309279264038213,
+    0.20309279264038213,
+    -0.5143321814813059,
+    0.5921584570032412,
+    -0.42574993188706245,
+    0.144830863724745,
+];
+/// 20-point Gauss–Legendre nodes on [−1, 1].
+const X20: [f64; 20] = [
+    -0.993128599185095,
+    -0.9639719272779138,
+    -0.912234428251326,
+    -0.8391169718222188,
+    -0.7463319064601508,
+    -0.636053680726515,
+    -0.5108670019508271,
+    -0.37370608871541955,
+    -0.22778585114164507,
+    -0.07652652113349734,
+    0.07652652113349734,
+    0.22778585114164507,
+    0.37370608871541955,
+    0.5108670019508271,
+    0.636053680726515,
+    0.7463319064601508,
+    0.8391169718222188,
+    0.912234428251326,
+    0.9639719272779138,
+    0.993128599185095,
+];
+/// 20-point Gauss–Legendre weights.
+const W20: [f64; 20] = [
+    0.017614007139150893,
+    0.040601429800386446,
+    0.06267204833410879,
+    0.08327674157670471,
+    0.1019301198172407,
+    0.1181945319615186,
+    0.1316886384491769,
+    0.1420961093183824,
+    0.14917298647260424,
+    0.15275338713072628,
+    0.15275338713072628,
+    0.14917298647260424,
+    0.1420961093183824,
+    0.1316886384491769,
+    0.1181945319615186,
+    0.1019301198172407,
+    0.08327674157670471,
+    0.06267204833410879,
+    0.040601429800386446,
+    0.017614007139150893,
+];
+/// (2j + 1)/2·w_i·P_j(x_i), j = 19: Σ_i of it times g_i is the discrete
+/// Legendre coefficient a_j of the sampled integrand.
+const TA20: [f64; 20] = [
+    -0.021416031600054647,
+    0.07390578438010252,
+    -0.14141296162008368,
+    0.21644186508752788,
+    -0.2929997149232358,
+    0.3657933000208384,
+    -0.43015043504117584,
+    0.4821106367038117,
+    -0.5185550825232178,
+    0.5373281811555966,
+    -0.5373281811555966,
+    0.5185550825232178,
+    -0.4821106367038117,
+    0.43015043504117584,
+    -0.3657933000208384,
+    0.2929997149232358,
+    -0.21644186508752788,
+    0.14141296162008368,
+    -0.07390578438010252,
+    0.021416031600054647,
+];
+/// (2j + 1)/2·w_i·P_j(x_i), j = 18: Σ_i of it times g_i is the discrete
+/// Legendre coefficient a_j of the sampled integrand.
+const TB20: [f64; 20] = [
+    0.041418332533338376,
+    -0.13873656589564648,
+    0.2512139774242344,
+    -0.3536811352151885,
+    0.4258408592497237,
+    -0.45308286683916044,
+    0.42793355453058834,
+    -0.3508528512481702,
+    0.2300222053129453,
+    -0.08007550985266397,
+    -0.08007550985266397,
+    0.2300222053129453,
+    -0.3508528512481702,
+    0.42793355453058834,
+    -0.45308286683916044,
+    0.4258408592497237,
+    -0.3536811352151885,
+    0.2512139774242344,
+    -0.13873656589564648,
+    0.041418332533338376,
+];
+/// 40-point Gauss–Legendre nodes on [−1, 1].
+const X40: [f64; 40] = [
+    -0.9982377097105591,
+    -0.990726238699457,
+    -0.9772599499837743,
+    -0.9579168192137917,
+    -0.9328128082786765,
+    -0.9020988069688742,
+    -0.8659595032122595,
+    -0.8246122308333117,
+    -0.7783056514265194,
+    -0.7273182551899271,
+    -0.6719566846141796,
+    -0.6125538896679802,
+    -0.5494671250951282,
+    -0.4830758016861787,
+    -0.413779204371605,
+    -0.3419940908257585,
+    -0.2681521850072537,
+    -0.1926975807013711,
+    -0.11608407067525521,
+    -0.038772417506050816,
+    0.038772417506050816,
+    0.11608407067525521,
+    0.1926975807013711,
+    0.2681521850072537,
+    0.3419940908257585,
+    0.413779204371605,
+    0.4830758016861787,
+    0.5494671250951282,
+    0.6125538896679802,
+    0.6719566846141796,
+    0.7273182551899271,
+    0.7783056514265194,
+    0.8246122308333117,
+    0.8659595032122595,
+    0.9020988069688742,
+    0.9328128082786765,
+    0.9579168192137917,
+    0.9772599499837743,
+    0.990726238699457,
+    0.9982377097105591,
+];
+/// 40-point Gauss–Legendre weights.
+const W40: [f64; 40] = [
+    0.004521277098536349,
+    0.010498284531153814,
+    0.016421058381906828,
+    0.022245849194166653,
+    0.027937006980023434,
+    0.03346019528254789,
+    0.03878216797447219,
+    0.04387090818567321,
+    0.04869580763507193,
+    0.0532278469839367,
+    0.05743976909939129,
+    0.061306242492928834,
+    0.06480401345660076,
+    0.06791204581523368,
+    0.07061164739128656,
+    0.07288658239580377,
+    0.07472316905796794,
+    0.07611036190062598,
+    0.07703981816424763,
+    0.07750594797842451,
+    0.07750594797842451,
+    0.07703981816424763,
+    0.07611036190062598,
+    0.07472316905796794,
+    0.07288658239580377,
+    0.07061164739128656,
+    0.06791204581523368,
+    0.06480401345660076,
+    0.061306242492928834,
+    0.05743976909939129,
+    0.0532278469839367,
+    0.04869580763507193,
+    0.04387090818567321,
+    0.03878216797447219,
+    0.03346019528254789,
+    0.027937006980023434,
+    0.022245849194166653,
+    0.016421058381906828,
+    0.010498284531153814,
+    0.004521277098536349,
+];
+/// (2j + 1)/2·w_i·P_j(x_i), j = 39: Σ_i of it times g_i is the discrete
+/// Legendre coefficient a_j of the sampled integrand.
+const TA40: [f64; 40] = [
+    -0.005572434390716076,
+    0.01944218174935007,
+    -0.037947246404766634,
+    0.05978992298385884,
+    -0.08411630405708458,
+    0.11023686817560509,
+    -0.13754261121620884,
+    0.165472320606339,
+    -0.1934988570759952,
+    0.22112394077438474,
+    -0.2478771830577168,
+    0.27331736347088675,
+    -0.29703490047821884,
+    0.31865491006693347,
+    -0.33784047493178176,
+    0.35429587360243736,
+    -0.36776959433696843,
+    0.3780570069809901,
+    -0.38500259944984044,
+    0.3885017104890411,
+    -0.3885017104890411,
+    0.38500259944984044,
+    -0.3780570069809901,
+    0.36776959433696843,
+    -0.35429587360243736,
+    0.33784047493178176,
+    -0.31865491006693347,
+    0.29703490047821884,
+    -0.27331736347088675,
+    0.2478771830577168,
+    -0.22112394077438474,
+    0.1934988570759952,
+    -0.165472320606339,
+    0.13754261121620884,
+    -0.11023686817560509,
+    0.08411630405708458,
+    -0.05978992298385884,
+    0.037947246404766634,
+    -0.01944218174935007,
+    0.005572434390716076,
+];
+/// (2j + 1)/2·w_i·P_j(x_i), j = 38: Σ_i of it times g_i is the discrete
+/// Legendre coefficient a_j of the sampled integrand.
+const TB40: [f64; 40] = [
+    0.010982597155515082,
+    -0.038029864844660234,
+    0.07321776814135474,
+    -0.11307898741337642,
+    0.15491761454698563,
+    -0.1963392343441111,
+    0.23515865406427022,
+    -0.2694022681179369,
+    0.2973409373980788,
+    -0.3175311760621918,
+    0.32885462100411095,
+    -0.33055036631557627,
+    0.32223693043688995,
+    -0.3039219144338521,
+    0.27599833192252415,
+    -0.2392273417577102,
+    0.19470776828597636,
+    -0.14383337531173682,
+    0.08823937205849482,
+    -0.029740066413051304,
+    -0.029740066413051304,
+    0.08823937205849482,
+    -0.14383337531173682,
+    0.19470776828597636,
+    -0.2392273417577102,
+    0.27599833192252415,
+    -0.3039219144338521,
+    0.32223693043688995,
+    -0.33055036631557627,
+    0.32885462100411095,
+    -0.3175311760621918,
+    0.2973409373980788,
+    -0.2694022681179369,
+    0.23515865406427022,
+    -0.1963392343441111,
+    0.15491761454698563,
+    -0.11307898741337642,
+    0.07321776814135474,
+    -0.038029864844660234,
+    0.010982597155515082,
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Slip at the contact edges θ = ±k x0 at half-period fraction x, from
+    /// `evaluate` (v_h = d_sp v̂_h cos(θ + k x_c), eq. 5), over v̂_h; None
+    /// unless the contact is partial.
+    fn edge_slips(
+        p: &ContactParams,
+        e: &Sinusoidal,
+        w_r: f64,
+        om: f64,
+        x: f64,
+    ) -> Option<[f64; 2]> {
+        let c = evaluate(p, &e.at(x * 0.5 / e.f_s), w_r, om);
+        if !(c.kx0 > 0.0 && c.kx0 < PI && c.v_h_hat > 0.0) {
+            return None;
+        }
+        let s = |th: f64| (c.d_sp * c.v_h_hat * (th + c.kx_c).cos() - om * p.r_w) / c.v_h_hat;
+        Some([s(c.kx0), s(-c.kx0)])
+    }
+
+    /// The cubic finds every edge crossing a fine sampling sees, and each
+    /// instant it gives is one.
+    #[test]
+    fn edge_crossings_are_the_zeros_of_the_edge_slip() {
+        let p = ContactParams::TABLE_I;
+        let mut st = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rnd = || {
+            st ^= st << 13;
+            st ^= st >> 7;
+            st ^= st << 17;
+            (st >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut found = 0;
+        for _ in 0..200 {
+            let e = Sinusoidal {
+                w1_hat: 1e-6 * (0.2 + rnd()),
+                w2_hat: 1e-6 * (0.2 + rnd()),
+                phi_m: (2.0 * rnd() - 1.0) * PI,
+                f_s: 40e3,
+            };
+            let (_, w_max) = amplitude_range(&e);
+            let w_r = (2.0 * rnd() - 1.0) * w_max;
+            let vh = p.a * p.k() * e.omega_s() * w_max;
+            let om = (2.0 * rnd() - 1.0) * vh / p.r_w;
+            let (a, h, gamma) = amplitude_ripple(&e);
+            let nu = om * p.r_w / (p.a * p.k() * e.omega_s() * w_max);
+            let mut cuts = [0.0; 6];
+            let mut n = 0;
+            edge_crossings(&e, a, h, gamma, w_r / w_max, nu, &mut cuts, &mut n);
+            for &x in &cuts[..n] {
+                let s = edge_slips(&p, &e, w_r, om, x).expect("partial contact");
+                assert!(
+                    s[0].abs().min(s[1].abs()) < 1e-7,
+                    "{e:?}: slip {s:?} at {x}"
+                );
+            }
+            // Sign changes of either edge's slip on a fine grid.
+            let m = 4000;
+            let mut prev: Option<[f64; 2]> = None;
+            for j in 0..=m {
+                let x = j as f64 / m as f64;
+                let cur = edge_slips(&p, &e, w_r, om, x);
+                if let (Some(a), Some(b)) = (prev, cur) {
+                    for k in 0..2 {
+                        if a[k] * b[k] < 0.0 {
+                            let near = cuts[..n].iter().any(|&c| {
+                                (c - x).abs() < 2.0 / m as f64
+                                    || (c - x).abs() > 1.0 - 2.0 / m as f64
+                            });
+                            assert!(
+                                near,
+                                "{e:?} w_R {w_r:e} ω_R {om}: crossing near {x} missed, cuts {:?}",
+                                &cuts[..n]
+                            );
+                            found += 1;
+                        }
+                    }
+                }
+                prev = cur;
+            }
+        }
+        assert!(found > 20, "only {found} crossings: the test sees too few");
     }
 }

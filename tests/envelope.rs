@@ -1,0 +1,392 @@
+//! The period average (§7) and its envelope coefficients against Fourier
+//! integrals of the instantaneous contact, taken here by an independent
+//! global adaptive Gauss–Kronrod quadrature over the FULL carrier period
+//! (no half-period symmetry, no knowledge of the kink instants).
+use std::collections::BinaryHeap;
+use usm_contact::physics::average::{amplitude_range, period_average_report, Envelope};
+use usm_contact::physics::{evaluate, ContactParams, Sinusoidal};
+
+/// Outputs of the reference: F_Rz, M_R, p_t, p_n, then the envelope
+/// coefficients F_d1 sin, F_d1 cos, F_d2 sin, F_d2 cos on θ1, θ2.
+const K: usize = 8;
+const NAMES: [&str; K] = [
+    "F_Rz", "M_R", "p_t", "p_n", "F_d1_sin", "F_d1_cos", "F_d2_sin", "F_d2_cos",
+];
+
+/// The integrand at t: averages (1/T) and Fourier projections (2/T) are
+/// applied by the caller's normalisation.
+fn integrand(p: &ContactParams, s: &Sinusoidal, w_r: f64, om: f64, t: f64) -> [f64; K] {
+    let ws = s.omega_s();
+    let (th1, th2) = (ws * t, ws * t + s.phi_m);
+    let c = evaluate(p, &s.at(t), w_r, om);
+    [
+        c.f_rz,
+        c.m_r,
+        c.p_t,
+        c.p_n,
+        2.0 * c.f_d1 * th1.sin(),
+        2.0 * c.f_d1 * th1.cos(),
+        2.0 * c.f_d2 * th2.sin(),
+        2.0 * c.f_d2 * th2.cos(),
+    ]
+}
+
+/// G7/K15 on [a, b]: (Kronrod value, |K − G|) per output.
+fn gk15<F: Fn(f64) -> [f64; K]>(f: &F, a: f64, b: f64) -> ([f64; K], [f64; K]) {
+    const XK: [f64; 8] = [
+        0.991_455_371_120_812_6,
+        0.949_107_912_342_758_5,
+        0.864_864_423_359_769_1,
+        0.741_531_185_599_394_4,
+        0.586_087_235_467_691_1,
+        0.405_845_151_377_397_2,
+        0.207_784_955_007_898_5,
+        0.0,
+    ];
+    const WK: [f64; 8] = [
+        0.022_935_322_010_529_22,
+        0.063_092_092_629_978_55,
+        0.104_790_010_322_250_2,
+        0.140_653_259_715_525_9,
+        0.169_004_726_639_267_9,
+        0.190_350_578_064_785_4,
+        0.204_432_940_075_298_9,
+        0.209_482_141_084_727_8,
+    ];
+    const WG: [f64; 4] = [
+        0.129_484_966_168_869_7,
+        0.279_705_391_489_276_7,
+        0.381_830_050_505_118_9,
+        0.417_959_183_673_469_4,
+    ];
+    let (c, hw) = (0.5 * (a + b), 0.5 * (b - a));
+    let (mut kv, mut gv) = ([0.0; K], [0.0; K]);
+    let mut add = |x: f64, wk: f64, wg: f64| {
+        let y = f(x);
+        for i in 0..K {
+            kv[i] += wk * y[i];
+            gv[i] += wg * y[i];
+        }
+    };
+    for j in 0..7 {
+        let wg = if j % 2 == 1 { WG[j / 2] } else { 0.0 };
+        add(c - hw * XK[j], WK[j], wg);
+        add(c + hw * XK[j], WK[j], wg);
+    }
+    add(c, WK[7], WG[3]);
+    let mut e = [0.0; K];
+    for i in 0..K {
+        kv[i] *= hw;
+        e[i] = (hw * (kv[i] / hw - gv[i])).abs();
+    }
+    (kv, e)
+}
+
+/// Interval of the global adaptive reference, ordered by its worst error
+/// relative to the tolerance.
+struct Iv {
+    key: f64,
+    a: f64,
+    b: f64,
+    v: [f64; K],
+    e: [f64; K],
+}
+impl PartialEq for Iv {
+    fn eq(&self, o: &Self) -> bool {
+        self.key == o.key
+    }
+}
+impl Eq for Iv {}
+impl PartialOrd for Iv {
+    fn partial_cmp(&self, o: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Iv {
+    fn cmp(&self, o: &Self) -> std::cmp::Ordering {
+        self.key.total_cmp(&o.key)
+    }
+}
+
+/// Means over one full period: (1/T)∫ of the integrand, each output to an
+/// absolute `tol[i]` on the sum of |K − G| (itself a gross over-estimate of
+/// the K15 error). Returns (values, error bound).
+fn reference(
+    p: &ContactParams,
+    s: &Sinusoidal,
+    w_r: f64,
+    om: f64,
+    tol: &[f64; K],
+) -> ([f64; K], [f64; K]) {
+    let tp = 1.0 / s.f_s;
+    let f = |t: f64| {
+        let mut y = integrand(p, s, w_r, om, t);
+        for v in y.iter_mut() {
+            *v /= tp;
+        }
+        y
+    };
+    let key = |e: &[f64; K]| (0..K).map(|i| e[i] / tol[i]).fold(0.0, f64::max);
+    // Enough initial pieces that no feature wider than ~1e-5 T (the
+    // self-locking band of a standing wave is ~1e-4 T) slips between nodes.
+    let n0 = 4096;
+    let mut heap = BinaryHeap::with_capacity(2 * n0);
+    let (mut et, mut vt) = ([0.0; K], [0.0; K]);
+    let push = |heap: &mut BinaryHeap<Iv>, et: &mut [f64; K], vt: &mut [f64; K], a, b| {
+        let (v, e) = gk15(&f, a, b);
+        for i in 0..K {
+            et[i] += e[i];
+            vt[i] += v[i];
+        }
+        heap.push(Iv {
+            key: key(&e),
+            a,
+            b,
+            v,
+            e,
+        });
+    };
+    for j in 0..n0 {
+        let (a, b) = (tp * j as f64 / n0 as f64, tp * (j + 1) as f64 / n0 as f64);
+        push(&mut heap, &mut et, &mut vt, a, b);
+    }
+    for _ in 0..200_000 {
+        if (0..K).all(|i| et[i] <= 0.5 * tol[i]) {
+            // Exact sums (the running ones drift by rounding).
+            let (mut e, mut v) = ([0.0; K], [0.0; K]);
+            for iv in heap.iter() {
+                for i in 0..K {
+                    e[i] += iv.e[i];
+                    v[i] += iv.v[i];
+                }
+            }
+            return (v, e);
+        }
+        let w = heap.pop().unwrap();
+        for i in 0..K {
+            et[i] -= w.e[i];
+            vt[i] -= w.v[i];
+        }
+        let m = 0.5 * (w.a + w.b);
+        push(&mut heap, &mut et, &mut vt, w.a, m);
+        push(&mut heap, &mut et, &mut vt, m, w.b);
+    }
+    panic!("reference quadrature did not converge");
+}
+
+/// Natural scales of the outputs (absolute floors).
+fn scales(p: &ContactParams, s: &Sinusoidal, w_r: f64) -> [f64; K] {
+    let (_, w_max) = amplitude_range(s);
+    let f = 2.0 * p.n * p.cn_k * (w_max + (-w_r).max(0.0));
+    let vh = p.a * p.k() * s.omega_s() * w_max;
+    [
+        f,
+        p.mu * f * p.r_w,
+        p.mu * f * vh,
+        f * vh / (p.a * p.k()),
+        f,
+        f,
+        f,
+        f,
+    ]
+}
+
+/// Relative accuracy demanded of the average, and its absolute floor as a
+/// fraction of the natural scale.
+const REL: f64 = 1e-9;
+const ABS: f64 = 1e-12;
+
+fn as_array(avg: &usm_contact::physics::Averaged, e: &Envelope) -> [f64; K] {
+    [
+        avg.f_rz, avg.m_r, avg.p_t, avg.p_n, e.f_d1_sin, e.f_d1_cos, e.f_d2_sin, e.f_d2_cos,
+    ]
+}
+
+/// Checks one configuration; returns the worst error relative to the
+/// tolerance.
+fn check(p: &ContactParams, s: &Sinusoidal, w_r: f64, om: f64, what: &str) -> f64 {
+    let sc = scales(p, s, w_r);
+    let tol_ref: [f64; K] = std::array::from_fn(|i| 0.1 * ABS * sc[i]);
+    let (want, ref_err) = reference(p, s, w_r, om, &tol_ref);
+    let r = period_average_report(p, s, w_r, om);
+    assert!(r.converged, "{what}: not converged");
+    let got = as_array(&r.avg, &r.avg.envelope(s.phi_m));
+    let mut worst = 0.0_f64;
+    for i in 0..K {
+        let tol = REL * want[i].abs() + ABS * sc[i] + ref_err[i];
+        let d = (got[i] - want[i]).abs();
+        assert!(
+            d <= tol,
+            "{what} {s:?} w_R {w_r:e} ω_R {om}: {} = {} vs reference {} (diff {d:e}, tol {tol:e})",
+            NAMES[i],
+            got[i],
+            want[i]
+        );
+        worst = worst.max(d / tol);
+    }
+    worst
+}
+
+fn exc(w1: f64, w2: f64, phi_deg: f64) -> Sinusoidal {
+    Sinusoidal {
+        w1_hat: w1,
+        w2_hat: w2,
+        phi_m: phi_deg.to_radians(),
+        f_s: 45e3,
+    }
+}
+
+/// A crest speed v̂_h of the excitation, for choosing ω_R.
+fn om_of(p: &ContactParams, s: &Sinusoidal, v: f64) -> f64 {
+    let (_, w_max) = amplitude_range(s);
+    v * p.a * p.k() * s.omega_s() * w_max / p.r_w
+}
+
+const W: f64 = 0.98e-6;
+
+#[test]
+fn ideal_waves() {
+    let p = ContactParams::TABLE_I;
+    for phi in [90.0, -90.0] {
+        let s = exc(W, W, phi);
+        for (w_r, v) in [
+            (0.3 * W, -0.43),
+            (-0.5 * W, 0.2),
+            (-1.3 * W, -0.1),
+            (0.9 * W, 1.3),
+        ] {
+            check(&p, &s, w_r, om_of(&p, &s, v), "ideal");
+        }
+    }
+}
+
+#[test]
+fn non_ideal_waves() {
+    let p = ContactParams::TABLE_I;
+    for phi in [-60.0, -30.0, 60.0, 150.0] {
+        let s = exc(W, W, phi);
+        for (w_r, v) in [
+            (-0.5657e-6, 0.0),
+            (-0.5657e-6, -0.3),
+            (0.2 * W, -0.43),
+            (0.9 * W, 0.1),
+            (-0.8 * W, 0.6),
+        ] {
+            check(&p, &s, w_r, om_of(&p, &s, v), "non-ideal");
+        }
+    }
+}
+
+#[test]
+fn unequal_amplitudes() {
+    let p = ContactParams::TABLE_I;
+    for (w1, w2, phi) in [
+        (W, 0.7 * W, 60.0),
+        (0.5 * W, W, -90.0),
+        (1.1 * W, 0.9 * W, -23.0),
+    ] {
+        let s = exc(w1, w2, phi);
+        for (w_r, v) in [(0.1 * W, -0.3), (-0.6 * W, 0.05), (0.6 * W, -0.9)] {
+            check(&p, &s, w_r, om_of(&p, &s, v), "unequal");
+        }
+    }
+}
+
+/// w_R above the crest: nothing at all; far below the trough: full contact
+/// at every instant.
+#[test]
+fn lift_off_and_full_contact() {
+    let p = ContactParams::TABLE_I;
+    let s = exc(W, 0.8 * W, -60.0);
+    let (w_min, w_max) = amplitude_range(&s);
+    for w_r in [w_max * (1.0 + 1e-12), 2.0 * w_max] {
+        let r = period_average_report(&p, &s, w_r, 1.0);
+        let got = as_array(&r.avg, &r.avg.envelope(s.phi_m));
+        assert_eq!(got, [0.0; K], "lifted off at w_R {w_r:e}");
+    }
+    for w_r in [-1.01 * w_max, -2.0 * w_max, -0.99 * w_min] {
+        for v in [0.0, -0.4, 0.9, 1.5] {
+            check(&p, &s, w_r, om_of(&p, &s, v), "full contact");
+        }
+    }
+}
+
+/// Random configurations, from deep full contact to partial lift-off,
+/// speeds on both sides of the crest speed.
+#[test]
+fn random_configurations() {
+    let p = ContactParams::TABLE_I;
+    let mut st = 0x0123_4567_89ab_cdefu64;
+    let mut rnd = || {
+        st ^= st << 13;
+        st ^= st >> 7;
+        st ^= st << 17;
+        (st >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut worst = 0.0_f64;
+    for case in 0..40 {
+        let s = exc(
+            W * (0.2 + rnd()),
+            W * (0.2 + rnd()),
+            (2.0 * rnd() - 1.0) * 180.0,
+        );
+        let (_, w_max) = amplitude_range(&s);
+        let w_r = (2.4 * rnd() - 1.4) * w_max;
+        let om = om_of(&p, &s, 2.4 * rnd() - 1.2);
+        worst = worst.max(check(&p, &s, w_r, om, &format!("case {case}")));
+    }
+    println!("worst error / tolerance: {worst:.3e}");
+}
+
+/// ½ω_s(ŵ1 F_d1_cos + ŵ2 F_d2_cos) = −⟨p_n + p_t⟩: the stator loses what it
+/// feeds into the contact, period by period (the instantaneous identity of
+/// §5 averaged), to rounding.
+#[test]
+fn averaged_power_identity() {
+    let p = ContactParams::TABLE_I;
+    for (w1, w2, phi) in [
+        (W, W, -60.0),
+        (W, 0.7 * W, 60.0),
+        (W, W, 90.0),
+        (0.4 * W, W, -130.0),
+    ] {
+        let s = exc(w1, w2, phi);
+        for (w_r, v) in [
+            (0.2 * W, -0.43),
+            (-0.6 * W, 0.3),
+            (-1.5 * W, -0.2),
+            (0.5 * W, 1.4),
+        ] {
+            let a = period_average_report(&p, &s, w_r, om_of(&p, &s, v)).avg;
+            let e = a.envelope(s.phi_m);
+            let lhs = 0.5 * s.omega_s() * (w1 * e.f_d1_cos + w2 * e.f_d2_cos);
+            let rhs = -(a.p_n + a.p_t);
+            let sc = scales(&p, &s, w_r)[2];
+            assert!(
+                (lhs - rhs).abs() <= 1e-12 * sc,
+                "{s:?} w_R {w_r:e}: {lhs} vs {rhs}"
+            );
+        }
+    }
+}
+
+/// One mode still (a standing wave): finite, the still mode's own
+/// projections are still defined (its phase θi is), the reference agrees,
+/// and a mode with ŵi = 0 takes no power.
+#[test]
+fn one_mode_still() {
+    let p = ContactParams::TABLE_I;
+    for (w1, w2) in [(W, 0.0), (0.0, W)] {
+        for phi in [-60.0, 0.0, 90.0] {
+            let s = exc(w1, w2, phi);
+            for (w_r, v) in [(0.3 * W, -0.2), (-0.5 * W, 0.0), (-1.2 * W, 0.4)] {
+                check(&p, &s, w_r, om_of(&p, &s, v), "standing wave");
+                let a = period_average_report(&p, &s, w_r, om_of(&p, &s, v)).avg;
+                let e = a.envelope(s.phi_m);
+                let lhs = 0.5 * s.omega_s() * (w1 * e.f_d1_cos + w2 * e.f_d2_cos);
+                let sc = scales(&p, &s, w_r)[2];
+                assert!((lhs + a.p_n + a.p_t).abs() <= 1e-12 * sc);
+            }
+        }
+    }
+}
