@@ -292,8 +292,9 @@ fn unequal_amplitudes() {
     }
 }
 
-/// w_R above the crest: nothing at all; far below the trough: full contact
-/// at every instant.
+/// w_R above the crest: nothing at all; below −ŵ_max: full contact at every
+/// instant; just above −ŵ_min: partial contact at every instant, close to
+/// the full-contact tangency.
 #[test]
 fn lift_off_and_full_contact() {
     let p = ContactParams::TABLE_I;

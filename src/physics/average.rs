@@ -28,7 +28,7 @@
 //!   Each piece is mapped by t = t_a + (t_b − t_a)·u²(3 − 2u), whose Jacobian
 //!   vanishes at both ends: the √ and ^{3/2} behaviour at lift-off, full
 //!   contact and stick-point birth becomes analytic in u, and a
-//!   Gauss–Legendre rule (10, 20 or 40 nodes, by the piece's length)
+//!   Gauss–Legendre rule (10, 20, 40 or 80 nodes, by the piece's length)
 //!   converges geometrically. Its error is estimated without extra
 //!   evaluations from the last two discrete Legendre coefficients of the
 //!   samples: for geometric convergence the Gauss error is about their
@@ -41,8 +41,9 @@
 //!   modal reactions rotate rigidly with the wave: one evaluation.
 //!
 //! Accuracy (tests/envelope.rs, against an independent adaptive quadrature
-//! over the full period): ≤ ~1e-11 relative in all outputs, the tolerance
-//! being `REL_TOL` = 1e-10 on conservative estimates. The previous method
+//! over the full period): every output within 1.3e-2 of (1e-9 relative +
+//! 1e-12 of its natural scale), the tolerance here being `REL_TOL` = 1e-10
+//! on conservative estimates. The previous method
 //! (adaptive G7/K15 with its pessimistic |K15 − G7| estimate, all pieces
 //! bisected, edge crossings searched by sampling) needed 90–150 evaluations
 //! at the rated point and a tolerance of 3e-7.
