@@ -18,12 +18,12 @@
 //!   (a k R = |v_R|) and the edges of the self-locking band (a k R = v_lock)
 //!   are found in closed form. A stick point crossing a contact edge (slip
 //!   zero at k x = ±q) is a root of a cubic in cos(2ω_s t + γ)
-//!   ([`edge_crossings`]), also found exactly, none missed.
+//!   (`edge_crossings`), also found exactly, none missed.
 //! - Without any such instant (the common case at the rated point, e.g.
 //!   φm = −60°, F_N = 400 N: partial contact throughout, no stick-point
 //!   birth) the integrand is periodic and analytic: the trapezoid rule,
 //!   spectrally accurate for it, with nested doubling from 8 nodes
-//!   ([`periodic_trapezoid`]); 32 evaluations there.
+//!   (`periodic_trapezoid`); 32 evaluations there.
 //! - With kinks, every output is an analytic function of t between them.
 //!   Each piece is mapped by t = t_a + (t_b − t_a)·u²(3 − 2u), whose Jacobian
 //!   vanishes at both ends: the √ and ^{3/2} behaviour at lift-off, full
