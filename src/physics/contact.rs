@@ -152,13 +152,45 @@ fn sgn(x: f64) -> f64 {
 }
 
 /// One point θ of Z with sin θ, cos θ and u = θ + ψ.
-#[derive(Clone, Copy)]
-struct Pt {
-    th: f64,
-    s: f64,
-    c: f64,
+#[derive(Clone, Copy, Default)]
+pub(crate) struct Pt {
+    pub(crate) th: f64,
+    pub(crate) s: f64,
+    pub(crate) c: f64,
     su: f64,
     cu: f64,
+}
+
+/// The split of Z by the slip's sign at one instant, kept for the exact
+/// partial derivatives (`physics::jacobian`): the signed integral of any
+/// antiderivative F over Z is `scale·(last·F(q) − first·F(−q) + Σ_j 2·before_j·F(θ_j))`
+/// with θ_j = `pts[j].th` (the stick points, j < `n`), the same regrouping
+/// `contact` uses. A uniform sign (cases 5a, R = 0) is n = 0,
+/// first = last = 1, scale = sgn(−v_R).
+#[derive(Clone, Copy, Default)]
+pub(crate) struct Split {
+    /// q = k·x0 with sin q, cos q (§3).
+    pub(crate) q: f64,
+    pub(crate) sq: f64,
+    pub(crate) cq: f64,
+    /// sin φ, cos φ, sin β, cos β of the §2 frame.
+    pub(crate) s_phi: f64,
+    pub(crate) c_phi: f64,
+    pub(crate) s_beta: f64,
+    pub(crate) c_beta: f64,
+    /// sin α = √(1 − (v_R/v̂_h)²): |∂s/∂θ| = v̂_h sin α at every stick point.
+    pub(crate) sa: f64,
+    pub(crate) n: usize,
+    pub(crate) pts: [Pt; 2],
+    pub(crate) before: [f64; 2],
+    pub(crate) first: f64,
+    pub(crate) last: f64,
+    pub(crate) scale: f64,
+    /// Coulomb sums Σ sgn(s) ∫ [δ, δ cos(θ+ψ), δ sin(θ+ψ)] dθ before the blend.
+    pub(crate) t_coulomb: [f64; 3],
+    /// Blend weight λ and slip band sat(−v_R / v_lock) (module docs).
+    pub(crate) lam: f64,
+    pub(crate) sr: f64,
 }
 
 /// The wave's fixed data the antiderivatives need.
@@ -260,6 +292,18 @@ pub fn forces(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> (f6
 
 #[inline(always)]
 fn contact(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Contact {
+    contact_split(p, m, w_r, omega_r).0
+}
+
+/// [`evaluate`] together with the split of Z it integrated over; the split
+/// is only stored, so `evaluate` and `forces` compute exactly as before.
+#[inline(always)]
+pub(crate) fn contact_split(
+    p: &ContactParams,
+    m: &ModalMotion,
+    w_r: f64,
+    omega_r: f64,
+) -> (Contact, Split) {
     let k = p.k();
     // §2 wave frame, eq. (3)-(5).
     let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
@@ -292,7 +336,7 @@ fn contact(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Contac
         ..Contact::default()
     };
     if w_r >= w_hat {
-        return out; // LiftOff: no contact.
+        return (out, Split::default()); // LiftOff: no contact.
     }
     // Half contact length (§3); full contact includes ŵ = 0 with w_R < 0.
     let (q, sq, cq) = if w_r <= -w_hat {
@@ -302,6 +346,18 @@ fn contact(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Contac
         (c.acos(), ((1.0 - c) * (1.0 + c)).sqrt(), c)
     };
     out.kx0 = q;
+    let mut sp = Split {
+        q,
+        sq,
+        cq,
+        s_phi,
+        c_phi,
+        s_beta,
+        c_beta,
+        first: 1.0,
+        last: 1.0,
+        ..Split::default()
+    };
 
     // Whole-zone integrals: ∫_Z δ dθ and ∫_Z δ cos θ dθ (δ is even in θ).
     let z0 = 2.0 * (w_hat * sq - w_r * q);
@@ -322,6 +378,7 @@ fn contact(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Contac
             // |v_R| ≥ v̂_h: s has the sign of −v_R all over Z (tangency: no split).
             out.case = ContactCase::Case5a;
             let sg = sgn(-v_r);
+            sp.scale = sg;
             t = [sg * z0, sg * c_psi * n1, sg * s_psi * n1];
         } else {
             let alpha = cp.acos();
@@ -385,6 +442,16 @@ fn contact(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Contac
                 out.stick_points.swap(0, 1);
             }
             out.n_stick = n as u8;
+            sp = Split {
+                sa,
+                n,
+                pts: [pts[0].0, pts[1].0],
+                before: [pts[0].1, pts[1].1],
+                first,
+                last,
+                scale: d_sp,
+                ..sp
+            };
             // σ' → sgn(s) = d_sp σ'.
             for ti in t.iter_mut() {
                 *ti *= d_sp;
@@ -394,6 +461,7 @@ fn contact(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Contac
         // R = 0: s = −v_R all over Z (Coulomb; the blend below replaces it).
         out.case = ContactCase::NoVibration;
         let sg = sgn(-v_r);
+        sp.scale = sg;
         t = [sg * z0, sg * c_psi * n1, sg * s_psi * n1];
     }
 
@@ -403,9 +471,12 @@ fn contact(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Contac
     } else {
         1.0
     };
+    sp.t_coulomb = t;
+    sp.lam = lam;
     if lam < 1.0 {
         // Here v_lock > 0: the slip band sat(−v_R / v_lock).
         let sr = (-v_r / p.v_lock).clamp(-1.0, 1.0);
+        sp.sr = sr;
         let reg = [sr * z0, sr * c_psi * n1, sr * s_psi * n1];
         for i in 0..3 {
             t[i] = lam * t[i] + (1.0 - lam) * reg[i];
@@ -421,5 +492,5 @@ fn contact(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Contac
     out.p_n = kk * r * s_psi * n1;
     out.f_d1 = kk * (-s_phi * n1 + akmu * (t[1] * c_beta + t[2] * s_beta));
     out.f_d2 = kk * (-c_phi * n1 - akmu * (t[2] * c_beta - t[1] * s_beta));
-    out
+    (out, sp)
 }
