@@ -90,7 +90,8 @@ impl ContactJacobian {
     /// The outputs' derivative along a direction of the variables:
     /// Σ_v d[o][v]·dv[v].
     pub fn along(&self, dv: &[f64; NV]) -> [f64; NO] {
-        self.d.map(|row| row.iter().zip(dv).map(|(a, b)| a * b).sum())
+        self.d
+            .map(|row| row.iter().zip(dv).map(|(a, b)| a * b).sum())
     }
 
     /// The outputs' derivative along a direction of the modal motion alone.
@@ -240,15 +241,14 @@ fn blend(p: &ContactParams, sp: &Split, v_r: f64, z: &mut Sums) {
 fn outputs(p: &ContactParams, m: &ModalMotion, z: &Sums) -> [[f64; NV]; NO] {
     let kk = p.n * p.cn_k;
     let (mu, akmu) = (p.mu, p.a * p.k() * p.mu);
+    let (dw, dt) = (&z.dw, &z.dt);
     let mut d = [[0.0; NV]; NO];
-    for v in 0..NV {
-        d[Out::F_RZ][v] = kk * z.dw[0][v];
-        d[Out::M_R][v] = mu * p.r_w * kk * z.dt[0][v];
-        d[Out::F_D1][v] = kk * (-z.dw[2][v] + akmu * z.dt[1][v]);
-        d[Out::F_D2][v] = kk * (-z.dw[1][v] - akmu * z.dt[2][v]);
-        d[Out::P_N][v] = kk * (m.w1_dot * z.dw[2][v] + m.w2_dot * z.dw[1][v]);
-        d[Out::P_T][v] = -akmu * kk * (m.w1_dot * z.dt[1][v] - m.w2_dot * z.dt[2][v]);
-    }
+    d[Out::F_RZ] = std::array::from_fn(|v| kk * dw[0][v]);
+    d[Out::M_R] = std::array::from_fn(|v| mu * p.r_w * kk * dt[0][v]);
+    d[Out::F_D1] = std::array::from_fn(|v| kk * (-dw[2][v] + akmu * dt[1][v]));
+    d[Out::F_D2] = std::array::from_fn(|v| kk * (-dw[1][v] - akmu * dt[2][v]));
+    d[Out::P_N] = std::array::from_fn(|v| kk * (m.w1_dot * dw[2][v] + m.w2_dot * dw[1][v]));
+    d[Out::P_T] = std::array::from_fn(|v| -akmu * kk * (m.w1_dot * dt[1][v] - m.w2_dot * dt[2][v]));
     // The velocities' own factors in p_n and p_t.
     d[Out::P_N][Var::W1_DOT] += kk * z.w[2];
     d[Out::P_N][Var::W2_DOT] += kk * z.w[1];
@@ -303,7 +303,12 @@ pub fn sinusoidal_sensitivity(e: &Sinusoidal, t: f64) -> [ModalMotion; 4] {
         m(s1, 0.0, ws * c1, 0.0),
         m(0.0, s2, 0.0, ws * c2),
         m(0.0, a2 * c2, 0.0, -a2 * ws * s2),
-        m(a1 * ws * c1, a2 * ws * c2, -a1 * ws * ws * s1, -a2 * ws * ws * s2),
+        m(
+            a1 * ws * c1,
+            a2 * ws * c2,
+            -a1 * ws * ws * s1,
+            -a2 * ws * ws * s2,
+        ),
     ]
 }
 
@@ -347,7 +352,10 @@ impl RotorJacobian {
 pub fn rotor_jacobian(r: &RotorParams, cj: &ContactJacobian) -> RotorJacobian {
     let (f, mr) = (&cj.d[Out::F_RZ], &cj.d[Out::M_R]);
     let mut df_dmotion = [[0.0; 4]; 3];
-    for (k, v) in [Var::W1, Var::W2, Var::W1_DOT, Var::W2_DOT].into_iter().enumerate() {
+    for (k, v) in [Var::W1, Var::W2, Var::W1_DOT, Var::W2_DOT]
+        .into_iter()
+        .enumerate()
+    {
         df_dmotion[1][k] = f[v] / r.m_r;
         df_dmotion[2][k] = mr[v] / r.j;
     }

@@ -19,8 +19,8 @@ pub mod steady;
 pub use average::{period_average, Averaged};
 pub use contact::{evaluate, Contact, ContactCase, ModalMotion};
 pub use equilibrium::{axial_equilibrium, Excitation};
-pub use jacobian::{contact_jacobian, ContactJacobian};
 pub use excitation::Sinusoidal;
+pub use jacobian::{contact_jacobian, ContactJacobian};
 pub use params::{ContactParams, RotorParams};
 pub use rotor::{rotor_rhs, RotorState};
 
