@@ -97,5 +97,93 @@ fn bench_period_average(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench_evaluate, bench_period_average);
+/// Exact partial derivatives (`physics::jacobian`) beside what the solver's
+/// finite-difference Jacobian costs: 4 further `forces` calls (3 states, t).
+fn bench_jacobian(c: &mut Criterion) {
+    use usm_contact::physics::jacobian::{
+        carrier_rate, contact_jacobian, rhs_jacobian, sinusoidal_jacobian,
+    };
+    use usm_contact::physics::RotorParams;
+    let p = ContactParams::TABLE_I;
+    let r = RotorParams::DEFAULT;
+    let t: f64 = 3.7e-6;
+    let v_hat = p.a * p.k() * WS * W;
+    let q: f64 = 0.695 * std::f64::consts::PI;
+    let ideal = Sinusoidal {
+        w1_hat: W,
+        w2_hat: W,
+        phi_m: std::f64::consts::FRAC_PI_2,
+        f_s: 45e3,
+    };
+    let non_ideal = Sinusoidal {
+        w2_hat: 0.7 * W,
+        phi_m: 1.047,
+        ..ideal
+    };
+    // The states of `bench_evaluate`: ideal case 1, non-ideal, full contact.
+    let cases = [
+        (
+            "ideal_case1",
+            ideal,
+            [W * q.cos(), 0.0, -0.43 * v_hat / p.r_w],
+        ),
+        ("non_ideal", non_ideal, [0.3 * W, 0.0, -0.2 * v_hat / p.r_w]),
+        ("full_contact", ideal, [-1.3 * W, 0.0, 0.1 * v_hat / p.r_w]),
+    ];
+    let mut g = c.benchmark_group("jacobian");
+    for (name, e, x) in cases {
+        let m = e.at(t);
+        g.bench_function(format!("contact_jacobian/{name}"), |b| {
+            b.iter(|| {
+                contact_jacobian(
+                    black_box(&p),
+                    black_box(&m),
+                    black_box(x[0]),
+                    black_box(x[2]),
+                )
+            })
+        });
+    }
+    let (_, e, x) = cases[1];
+    g.bench_function("sinusoidal_jacobian/non_ideal", |b| {
+        b.iter(|| {
+            sinusoidal_jacobian(
+                black_box(&p),
+                &r,
+                black_box(&e),
+                black_box(t),
+                black_box(&x),
+            )
+        })
+    });
+    let carrier = e.carrier();
+    // What the W-method needs (∂f/∂x, ∂f/∂t) from the exact partials.
+    g.bench_function("rhs_jacobian/non_ideal", |b| {
+        b.iter(|| {
+            let m = carrier.at(black_box(t));
+            rhs_jacobian(&p, &r, &m, &carrier_rate(&m, WS), black_box(&x))
+        })
+    });
+    // The solver's right-hand side is forces at carrier.at(t): 4 calls.
+    let f = |t: f64, w_r: f64, om: f64| forces(&p, &carrier.at(t), w_r, om);
+    g.bench_function("fd_4_forces/non_ideal", |b| {
+        b.iter(|| {
+            let (t, x) = (black_box(t), black_box(x));
+            (
+                f(t, x[0] + 1e-14, x[2]),
+                f(t, x[0], x[2]),
+                f(t, x[0], x[2] + 1e-8),
+                f(t + 1e-14, x[0], x[2]),
+            )
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(
+    benches,
+    bench_evaluate,
+    bench_period_average,
+    bench_jacobian
+);
 criterion_main!(benches);

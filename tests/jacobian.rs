@@ -9,8 +9,8 @@
 //! H·S_v. An entry passes when |exact − fd| ≤ RTOL·|fd| + FLOOR·S_o/S_v.
 use proptest::prelude::*;
 use usm_contact::physics::jacobian::{
-    contact_jacobian, output_rates, rotor_jacobian, sinusoidal_jacobian, sinusoidal_motion_rate,
-    ContactJacobian, Out, Var, NO, NV,
+    carrier_rate, contact_jacobian, output_rates, rhs_jacobian, rotor_jacobian,
+    sinusoidal_jacobian, sinusoidal_motion_rate, ContactJacobian, Out, Var, NO, NV,
 };
 use usm_contact::physics::{
     contact::forces, evaluate, rotor_rhs, ContactCase, ContactParams, ModalMotion, RotorParams,
@@ -678,6 +678,16 @@ fn the_sinusoidal_chain_rule_gives_the_excitation_and_time_derivatives() {
         &rhs_scale().map(|v| v * e.omega_s()),
     );
     assert!(sj.dfdt[1].abs() > 1e-3 * rhs_scale()[1] * e.omega_s());
+    // The solver's form: the carrier's rate from the motion itself.
+    let m = e.at(t);
+    let (_, rj, dfdt) = rhs_jacobian(&P, &r, &m, &carrier_rate(&m, e.omega_s()), &x);
+    assert_eq!(rj, sj.rotor);
+    assert_close3(
+        "rhs_jacobian ∂f/∂t",
+        &dfdt,
+        &sj.dfdt,
+        &rhs_scale().map(|v| v * e.omega_s() * 1e-3),
+    );
     // The ideal wave: F_Rz and M_R are constant in time, so ∂f/∂t vanishes.
     let ideal = Sinusoidal {
         w2_hat: W,

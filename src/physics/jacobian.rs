@@ -312,12 +312,25 @@ pub fn sinusoidal_sensitivity(e: &Sinusoidal, t: f64) -> [ModalMotion; 4] {
     ]
 }
 
+/// ∂m/∂t of the sinusoidal excitation at fixed (ŵ1, ŵ2, φm), from the motion
+/// m itself (§7: ∂w/∂t = ẇ, ∂ẇ/∂t = −ω_s² w), without trigonometry.
+#[inline]
+pub fn carrier_rate(m: &ModalMotion, omega_s: f64) -> ModalMotion {
+    let ws2 = omega_s * omega_s;
+    ModalMotion {
+        w1: m.w1_dot,
+        w2: m.w2_dot,
+        w1_dot: -ws2 * m.w1,
+        w2_dot: -ws2 * m.w2,
+    }
+}
+
 /// The rate of the sinusoidal modal motion when the excitation's inputs
 /// (ŵ1, ŵ2, φm) change at `exc_dot` per second: ∂m/∂t + Σ ∂m/∂u · u̇.
 pub fn sinusoidal_motion_rate(e: &Sinusoidal, t: f64, exc_dot: &[f64; 3]) -> ModalMotion {
     let sens = sinusoidal_sensitivity(e, t);
     let mut r = sens[3];
-    for (s, u) in sens.iter().zip(exc_dot) {
+    for (s, u) in sens[..3].iter().zip(exc_dot) {
         r.w1 += s.w1 * u;
         r.w2 += s.w2 * u;
         r.w1_dot += s.w1_dot * u;
@@ -369,6 +382,23 @@ pub fn rotor_jacobian(r: &RotorParams, cj: &ContactJacobian) -> RotorJacobian {
         df_dml: [0.0, 0.0, -1.0 / r.j],
         df_dmotion,
     }
+}
+
+/// What a W-method needs at (t, x) (ROS34PW2, (7.4'')): the contact's
+/// partials, ∂f/∂x and ∂f/∂t = ∂f/∂m · ṁ, for the modal motion m at t and
+/// its rate `m_rate` ([`carrier_rate`] for the sinusoidal excitation; zero
+/// for modal inputs held over the step). One contact evaluation.
+pub fn rhs_jacobian(
+    p: &ContactParams,
+    r: &RotorParams,
+    m: &ModalMotion,
+    m_rate: &ModalMotion,
+    x: &[f64; 3],
+) -> (ContactJacobian, RotorJacobian, [f64; 3]) {
+    let cj = contact_jacobian(p, m, x[0], x[2]);
+    let rj = rotor_jacobian(r, &cj);
+    let dfdt = rj.along_motion(m_rate);
+    (cj, rj, dfdt)
 }
 
 /// The rotor Jacobian under the sinusoidal excitation at time t: ∂f/∂x,
