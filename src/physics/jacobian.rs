@@ -455,8 +455,10 @@ pub struct OutputRates {
 
 /// dy/dt = ∂y/∂x·ẋ + ∂y/∂u·u̇ with ẋ from (9), (10) at state x: ẇ_R is the
 /// state x[1], ω̇_R = (M_R − M_L)/J; `m_dot` is the rate of the modal
-/// motion (the importer's input derivatives with excitation = 2, or
-/// [`sinusoidal_motion_rate`], which holds ∂y/∂t), `m_l_dot` that of M_L.
+/// motion and `m_l_dot` that of M_L. For the sinusoidal excitation
+/// `m_dot` is [`sinusoidal_motion_rate`] (it carries ∂y/∂t); with
+/// excitation = 2 it is the importer's input derivatives (for w1, w2 the
+/// inputs w1_dot, w2_dot are their kinematic rates, should none be set).
 pub fn output_rates(
     cj: &ContactJacobian,
     r: &RotorParams,
