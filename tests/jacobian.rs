@@ -288,9 +288,10 @@ fn the_self_locking_blend_matches_central_differences() {
 #[test]
 fn a_still_stator_has_the_slip_band_derivative_and_a_one_sided_one_in_the_velocity() {
     // R = 0: λ = 0, M_R = μ F_Rz R_w sat(−v_R/v_lock). Smooth in w_R, ω_R,
-    // w1, w2 (central differences); in ẇ it is a cone in |ẇ|, and the
-    // returned ∂/∂ẇ1 is the one-sided derivative along +ẇ1 (the ray β = 0
-    // the contact uses at R = 0), ∂/∂ẇ2 the limit of the gradient along it.
+    // w1, w2 (central differences). In ẇ, λ ∝ |ẇ|: for v_R ≠ 0 a cone, and
+    // the returned columns are the one-sided derivatives along +ẇ1, +ẇ2; for
+    // v_R = 0 (rotor at rest) the contact is odd in ẇ, so central
+    // differences give the same columns.
     let sv = var_scale();
     let om = P.v_lock / P.r_w;
     let local = [
@@ -303,25 +304,32 @@ fn a_still_stator_has_the_slip_band_derivative_and_a_one_sided_one_in_the_veloci
     ];
     let mut x = state(W, 0.3, 0.0, 0.0, 2.0, 0.0);
     x[Var::OMEGA_R] = 0.3 * om;
-    let j = jac(&P, &x);
-    assert_eq!(j.value.case, ContactCase::NoVibration);
-    for v in [Var::W_R, Var::OMEGA_R, Var::W1, Var::W2, Var::W2_DOT] {
-        let fd = central(&P, &x, v, H * local[v]);
-        assert!(
-            misfit(&j, v, &fd, local[v]) <= 1.0,
-            "column {v}: {:?} vs {fd:?}",
-            j.d.map(|r| r[v])
-        );
+    let mut rest = x;
+    rest[Var::OMEGA_R] = 0.0;
+    // The usual initial state: stator off (ŵ = 0), rotor resting on it.
+    let off = [-0.5 * W, 0.0, 0.0, 0.0, 0.0, 0.0];
+    for (name, x) in [("R = 0", x), ("R = 0, ω_R = 0", rest), ("stator off", off)] {
+        let j = jac(&P, &x);
+        assert_eq!(j.value.case, ContactCase::NoVibration, "{name}");
+        let odd = x[Var::OMEGA_R] == 0.0;
+        for v in 0..NV {
+            let h = H * local[v];
+            let fd = if v >= Var::W1_DOT && !odd {
+                one_sided(&P, &x, v, h, 1.0)
+            } else {
+                central(&P, &x, v, h)
+            };
+            let m = misfit(&j, v, &fd, local[v]);
+            assert!(
+                m <= 1.0,
+                "{name}, column {v}: {:?} vs {fd:?}",
+                j.d.map(|r| r[v])
+            );
+        }
+        // The band's stiffness: ∂M_R/∂ω_R = −μ F_Rz R_w² / v_lock.
+        let want = -P.mu * j.value.f_rz * P.r_w * P.r_w / P.v_lock;
+        assert!((j.d[Out::M_R][Var::OMEGA_R] - want).abs() <= 1e-12 * want.abs());
     }
-    let fd = one_sided(&P, &x, Var::W1_DOT, H * local[Var::W1_DOT], 1.0);
-    assert!(
-        misfit(&j, Var::W1_DOT, &fd, local[4]) <= 1.0,
-        "{:?} vs {fd:?}",
-        j.d.map(|r| r[Var::W1_DOT])
-    );
-    // The band's stiffness: ∂M_R/∂ω_R = −μ F_Rz R_w² / v_lock.
-    let want = -P.mu * j.value.f_rz * P.r_w * P.r_w / P.v_lock;
-    assert!((j.d[Out::M_R][Var::OMEGA_R] - want).abs() <= 1e-12 * want.abs());
 }
 
 /// The two one-sided columns of v at x agree with each other and with the

@@ -40,10 +40,11 @@
 //! - **Self-locking blend**: λ = min(v̂_h / v_lock, 1) kinks at v̂_h = v_lock,
 //!   sat(−v_R / v_lock) at |v_R| = v_lock; inside the band ∂M_R/∂ω_R is
 //!   about −(1 − λ) μ F_Rz R_w² / v_lock, the stiffest entry of the system.
-//! - **R = 0**: the contact depends on |ẇ| (a cone), so it has no gradient in
-//!   (ẇ1, ẇ2) there. Returned is the limit along the ray the contact itself
-//!   uses at R = 0 (β = 0, i.e. +ẇ1): ∂/∂ẇ1 is the one-sided derivative along
-//!   +ẇ1. With v_lock = 0, sgn(−v_R) jumps at v_R = 0 (a step, derivative 0 off it).
+//! - **R = 0** (still stator): λ ∝ |ẇ|, so for v_R ≠ 0 the contact is a cone
+//!   in (ẇ1, ẇ2) with no gradient; returned are the one-sided derivatives
+//!   along +ẇ1 and +ẇ2. For v_R = 0 it is odd in ẇ and these are the true
+//!   partials. With v_lock = 0, sgn(−v_R) jumps at v_R = 0 (a step;
+//!   derivative 0 off it).
 //!
 //! At a kink the value returned is the derivative of the branch that
 //! [`super::contact::evaluate`] takes at that point.
@@ -207,19 +208,66 @@ fn to_stator(sp: &Split, t: [f64; 3]) -> [f64; 3] {
     ]
 }
 
+/// A velocity column of the blend: ∂λ/∂ẇ_i and the Coulomb sums T_coul that
+/// multiply it.
+type Ray = (usize, f64, [f64; 3]);
+
+/// The blend's velocity columns. For R > 0, λ = a k R / v_lock with
+/// ∂R/∂ẇ = (cos β, sin β). At R = 0, R = |ẇ| has no gradient: the columns
+/// are then the one-sided derivatives along +ẇ1 and +ẇ2, with ∂λ = a k / v_lock
+/// and T_coul its limit along that ray: sgn(−v_R)·W (case 5a) for v_R ≠ 0,
+/// and for v_R = 0 the split of Z at β = 0 or π/2 (any R > 0 gives it). At
+/// v_R = 0 the contact is odd in ẇ, so these are true partial derivatives.
+fn rays(
+    p: &ContactParams,
+    c: &Contact,
+    sp: &Split,
+    m: &ModalMotion,
+    w_r: f64,
+    v_r: f64,
+) -> [Ray; 2] {
+    let akl = p.a * p.k() / p.v_lock;
+    let tc = to_stator(sp, sp.t_coulomb);
+    if c.v_h_hat > 0.0 {
+        return [
+            (Var::W1_DOT, akl * sp.c_beta, tc),
+            (Var::W2_DOT, akl * sp.s_beta, tc),
+        ];
+    }
+    let ray = |w1_dot, w2_dot| {
+        if v_r != 0.0 {
+            tc
+        } else {
+            ray_sums(
+                p,
+                &ModalMotion {
+                    w1_dot,
+                    w2_dot,
+                    ..*m
+                },
+                w_r,
+            )
+        }
+    };
+    [
+        (Var::W1_DOT, akl, ray(1.0, 0.0)),
+        (Var::W2_DOT, akl, ray(0.0, 1.0)),
+    ]
+}
+
+/// T_coul in the stator frame for the motion `m` and v_R = 0 (one more
+/// evaluation, only for a still stator under a rotor at rest).
+#[inline(never)]
+fn ray_sums(p: &ContactParams, m: &ModalMotion, w_r: f64) -> [f64; 3] {
+    let (_, sp) = contact_split(p, m, w_r, 0.0);
+    to_stator(&sp, sp.t_coulomb)
+}
+
 /// The self-locking blend T = λ T_coul + (1 − λ) σ W, σ = sat(−v_R/v_lock)
 /// (module docs of [`super::contact`]), applied to the sums and their rows.
-fn blend(p: &ContactParams, sp: &Split, v_r: f64, z: &mut Sums) {
-    if sp.lam >= 1.0 {
-        return; // pure Coulomb (also v_lock = 0)
-    }
+fn blend(p: &ContactParams, sp: &Split, v_r: f64, rays: &[Ray; 2], z: &mut Sums) {
     let (lam, sr) = (sp.lam, sp.sr);
-    let ak = p.a * p.k();
-    // λ = a k R / v_lock with ∂R/∂ẇ = (cos β, sin β); σ' = −R_w / v_lock in the band.
-    let dlam = [
-        (Var::W1_DOT, ak * sp.c_beta / p.v_lock),
-        (Var::W2_DOT, ak * sp.s_beta / p.v_lock),
-    ];
+    // ∂σ/∂ω_R = −R_w / v_lock inside the band, 0 outside.
     let dsr = if (v_r / p.v_lock).abs() < 1.0 {
         -p.r_w / p.v_lock
     } else {
@@ -230,8 +278,8 @@ fn blend(p: &ContactParams, sp: &Split, v_r: f64, z: &mut Sums) {
             z.dt[i][v] = lam * z.dt[i][v] + (1.0 - lam) * sr * z.dw[i][v];
         }
         z.dt[i][Var::OMEGA_R] += (1.0 - lam) * z.w[i] * dsr;
-        for (col, dl) in dlam {
-            z.dt[i][col] += (z.t[i] - sr * z.w[i]) * dl;
+        for (col, dl, tc) in rays {
+            z.dt[i][*col] += (tc[i] - sr * z.w[i]) * dl;
         }
         z.t[i] = lam * z.t[i] + (1.0 - lam) * sr * z.w[i];
     }
@@ -280,7 +328,12 @@ pub fn contact_jacobian(
         t: to_stator(&sp, sp.t_coulomb),
         dt: coulomb(p, &c, &sp, w_r),
     };
-    blend(p, &sp, omega_r * p.r_w, &mut z);
+    if sp.lam < 1.0 {
+        // Only here is v_lock > 0 (pure Coulomb otherwise).
+        let v_r = omega_r * p.r_w;
+        let r = rays(p, &c, &sp, m, w_r, v_r);
+        blend(p, &sp, v_r, &r, &mut z);
+    }
     out.d = outputs(p, m, &z);
     out
 }
