@@ -115,12 +115,15 @@ fn misfits(p: &ContactParams, x: &X, sv: &[f64; NV]) -> [f64; NV] {
     std::array::from_fn(|v| misfit(&j, v, &central(p, x, v, H * sv[v]), sv[v]))
 }
 
-/// The case, the number of stick points and full contact stay the same
-/// within MARGIN·sv in every variable: no kink within reach of the steps.
+/// The case, the number of stick points, full contact and the blend's
+/// branches (λ < 1, inside the slip band) stay the same within MARGIN·sv in
+/// every variable: no kink within reach of the steps.
 fn interior(p: &ContactParams, x: &X, sv: &[f64; NV]) -> bool {
     let key = |x: &X| {
         let c = evaluate(p, &motion(x), x[Var::W_R], x[Var::OMEGA_R]);
-        (c.case, c.n_stick, c.kx0 == std::f64::consts::PI)
+        let v_r = x[Var::OMEGA_R] * P.r_w;
+        let blend = (c.v_h_hat < p.v_lock, v_r.abs() < p.v_lock);
+        (c.case, c.n_stick, c.kx0 == std::f64::consts::PI, blend)
     };
     let k0 = key(x);
     (0..NV).all(|v| {
@@ -533,6 +536,26 @@ proptest! {
         let sv = var_scale();
         prop_assume!(interior(&P, &x, &sv));
         let m = misfits(&P, &x, &sv);
+        prop_assert!(m.iter().all(|v| *v <= 1.0), "misfits {m:?} at {x:?}, {:?}", case(&P, &x));
+    }
+
+    #[test]
+    fn random_self_locking_states_match_central_differences(
+        x in any_state(),
+        r in 0.0..2.0f64,
+        beta in -3.2..3.2f64,
+        c in -3.0..3.0f64,
+    ) {
+        // R up to 2 v_lock/(a k), v_R up to 3 v̂_h: the blend and the band.
+        let r = r * r_lock();
+        let mut x = x;
+        x[Var::W1_DOT] = r * beta.cos();
+        x[Var::W2_DOT] = r * beta.sin();
+        x[Var::OMEGA_R] = c * P.a * P.k() * r / P.r_w;
+        let sv = var_scale();
+        let local = [sv[0], P.v_lock / P.r_w, sv[2], sv[3], r_lock(), r_lock()];
+        prop_assume!(interior(&P, &x, &local));
+        let m = misfits(&P, &x, &local);
         prop_assert!(m.iter().all(|v| *v <= 1.0), "misfits {m:?} at {x:?}, {:?}", case(&P, &x));
     }
 
