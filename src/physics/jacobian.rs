@@ -35,11 +35,16 @@
 //!   (no stick points) on the 5a side: a square-root kink.
 //! - **Lift-off** (w_R → ŵ): F_Rz ∝ (ŵ − w_R)^{3/2}, so the first derivatives
 //!   tend to 0 continuously, the second ones are unbounded.
-//! - **A stick point crossing ±q** (case changes 1 ↔ 2a/3a, 2a ↔ 4, …,
-//!   full-contact onset): continuous, because δ(±q) = 0.
+//! - **A stick point crossing ±q** (case changes 1 ↔ 2a/3a, 2a ↔ 4, …):
+//!   continuous, because δ(±q) = 0; the second derivatives jump.
+//! - **Onset of full contact** (w_R → −ŵ): continuous (∂F_Rz/∂w_R =
+//!   −2n(c_N/k)q → −2πn(c_N/k)), but q = acos(w_R/ŵ) has an infinite slope,
+//!   so from the partial-contact side the Jacobian changes like √(w_R + ŵ).
 //! - **Self-locking blend**: λ = min(v̂_h / v_lock, 1) kinks at v̂_h = v_lock,
 //!   sat(−v_R / v_lock) at |v_R| = v_lock; inside the band ∂M_R/∂ω_R is
-//!   about −(1 − λ) μ F_Rz R_w² / v_lock, the stiffest entry of the system.
+//!   about −(1 − λ) μ F_Rz R_w² / v_lock, the stiffest entry of the system
+//!   (∂ω̇_R/∂ω_R ≈ −1e7 1/s with Table I, F_Rz = 400 N, J = 1e-4 kg·m²),
+//!   and it drops to the Coulomb value just outside the band.
 //! - **R = 0** (still stator): λ ∝ |ẇ|, so for v_R ≠ 0 the contact is a cone
 //!   in (ẇ1, ẇ2) with no gradient; returned are the one-sided derivatives
 //!   along +ẇ1 and +ẇ2. For v_R = 0 it is odd in ẇ and these are the true
@@ -89,7 +94,7 @@ pub struct ContactJacobian {
 
 impl ContactJacobian {
     /// The outputs' derivative along a direction of the variables:
-    /// Σ_v d[o][v]·dv[v].
+    /// `Σ_v d[o][v]·dv[v]`.
     pub fn along(&self, dv: &[f64; NV]) -> [f64; NO] {
         self.d
             .map(|row| row.iter().zip(dv).map(|(a, b)| a * b).sum())
@@ -507,7 +512,7 @@ pub struct OutputRates {
 }
 
 /// dy/dt = ∂y/∂x·ẋ + ∂y/∂u·u̇ with ẋ from (9), (10) at state x: ẇ_R is the
-/// state x[1], ω̇_R = (M_R − M_L)/J; `m_dot` is the rate of the modal
+/// state `x[1]`, ω̇_R = (M_R − M_L)/J; `m_dot` is the rate of the modal
 /// motion and `m_l_dot` that of M_L. For the sinusoidal excitation
 /// `m_dot` is [`sinusoidal_motion_rate`] (it carries ∂y/∂t); with
 /// excitation = 2 it is the importer's input derivatives (for w1, w2 the
