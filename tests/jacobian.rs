@@ -3,10 +3,19 @@
 //! case boundaries (one-sided where the Jacobian kinks), over random states,
 //! and the derivative of the power balance of §5.
 //!
-//! Scales: S_v for each variable (ŵ for positions, the modal velocity ŵω_s,
-//! v̂_h/R_w for ω_R) and S_o for each output (forces 2n(c_N/k)ŵ, torque
-//! μ R_w times that, powers force times speed). The finite-difference step is
-//! H·S_v. An entry passes when |exact − fd| ≤ RTOL·|fd| + FLOOR·S_o/S_v.
+//! Scales: s_v for each variable (ŵ for positions, the modal velocity ŵω_s,
+//! v̂_h/R_w for ω_R, or smaller local ones near lift-off, tangency and in
+//! the self-locking band) and S_o for each output (forces 2n(c_N/k)ŵ,
+//! torque μ R_w times that, powers force times speed). The step is H·s_v.
+//! An entry passes when |exact − fd| ≤ RTOL·|fd| + FLOOR·S_o/s_v, with
+//! RTOL = 1e-6, FLOOR = 1e-9: central differences at H = 1e-5 are good to
+//! ~1e-10 relative here (truncation (H/MARGIN)² plus rounding eps/H), so a
+//! misfit below 1 means six correct digits; over 15 600 random interior
+//! states the worst misfit measured was 0.15. A wrong or dropped term moves
+//! an entry by O(1) of itself: `a_dropped_stick_point_term_cannot_pass`
+//! checks that the pure boundary-term columns are ≥ 1e4·FLOOR of their
+//! scale, and mutating the stick-point weight, an interior antiderivative,
+//! a blend term or a velocity factor of p_t each failed several tests.
 use proptest::prelude::*;
 use usm_contact::physics::jacobian::{
     carrier_rate, contact_jacobian, output_rates, rhs_jacobian, rotor_jacobian,
@@ -103,8 +112,7 @@ fn misfit(j: &ContactJacobian, v: usize, fd: &[f64; NO], sv: f64) -> f64 {
 /// case boundary that a state needs for central differences to be valid.
 const H: f64 = 1e-5;
 const MARGIN: f64 = 0.1;
-/// The tolerance of the smooth tests (see the module docs): the measured
-/// misfits of central differences at H are below 1e-9 relative.
+/// The tolerance of the smooth tests (module docs).
 const RTOL: f64 = 1e-6;
 const FLOOR: f64 = 1e-9;
 
