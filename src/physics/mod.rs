@@ -11,6 +11,7 @@ pub mod contact;
 pub mod equilibrium;
 pub mod excitation;
 pub mod ideal;
+pub mod jacobian;
 pub mod params;
 pub mod roots;
 pub mod rotor;
@@ -20,6 +21,7 @@ pub use average::{period_average, Averaged};
 pub use contact::{evaluate, Contact, ContactCase, ModalMotion};
 pub use equilibrium::{axial_equilibrium, Excitation};
 pub use excitation::Sinusoidal;
+pub use jacobian::{contact_jacobian, ContactJacobian};
 pub use params::{ContactParams, RotorParams};
 pub use rotor::{rotor_rhs, RotorState};
 
