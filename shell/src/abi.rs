@@ -79,16 +79,28 @@ fn guarded<M: Model>(
     report(&mut comp.instance, f.name(), result)
 }
 
+/// The status of a call, its failure logged (and a success, under logAll).
+#[inline]
 fn report<M: Model>(
     inst: &mut Instance<M>,
     function: &str,
     result: std::thread::Result<CallResult>,
 ) -> fmi2Status {
     match result {
+        Ok(Ok(())) if !inst.log.enabled(Category::All) => OK,
+        other => report_logged(inst, function, other),
+    }
+}
+
+#[cold]
+fn report_logged<M: Model>(
+    inst: &mut Instance<M>,
+    function: &str,
+    result: std::thread::Result<CallResult>,
+) -> fmi2Status {
+    match result {
         Ok(Ok(())) => {
-            if inst.log.enabled(Category::All) {
-                inst.log.log(Category::All, &format!("{function}: ok"));
-            }
+            inst.log.log(Category::All, &format!("{function}: ok"));
             OK
         }
         Ok(Err(Failure::Discard(msg))) => {

@@ -105,7 +105,11 @@ impl<M: Model> Instance<M> {
     }
 
     /// Refuses a call that the state-machine table does not allow now.
+    #[inline]
     pub fn allow(&self, f: Function) -> CallResult {
+        if machine::allowed(f, self.s.mode, self.s.interface) {
+            return Ok(());
+        }
         match machine::refusal(f, self.s.mode, self.s.interface) {
             Some(msg) => err(msg),
             None => Ok(()),

@@ -149,6 +149,7 @@ impl Logger {
 
     /// Whether messages of category `c` reach the importer (check before
     /// formatting one, so a silent call does not allocate).
+    #[inline]
     pub fn enabled(&self, c: Category) -> bool {
         self.enabled[c as usize]
             || (c != Category::StatusError

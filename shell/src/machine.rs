@@ -49,6 +49,7 @@ impl Mode {
 pub struct Modes(u16);
 
 impl Modes {
+    #[inline]
     pub const fn contains(self, m: Mode) -> bool {
         self.0 & m.bit() != 0
     }
@@ -174,6 +175,7 @@ const fn cs(modes: Modes) -> Rule {
 }
 
 /// The state-machine table.
+#[inline]
 pub fn rule(f: Function) -> Rule {
     use Function::*;
     match f {
@@ -201,7 +203,16 @@ pub fn rule(f: Function) -> Rule {
     }
 }
 
+/// Whether `f` may be called in `mode` of `interface` (the hot path of
+/// every call: inlined, no allocation).
+#[inline]
+pub fn allowed(f: Function, mode: Mode, interface: Interface) -> bool {
+    let r = rule(f);
+    r.modes.contains(mode) && r.interface.is_none_or(|i| i == interface)
+}
+
 /// Why `f` may not be called in `mode` of `interface`, if it may not.
+#[cold]
 pub fn refusal(f: Function, mode: Mode, interface: Interface) -> Option<String> {
     let r = rule(f);
     if !r.modes.contains(mode) {
