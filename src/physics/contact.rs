@@ -1,9 +1,6 @@
 //! Instantaneous contact for the general non-ideal wave (docs/contact-model.md
 //! §2–§5; eq. 3–8, 12), in closed form: no loop over x, no allocation.
 //!
-//! API CONTRACT (used by the FMI shell; keep the signatures):
-//! `evaluate(&ContactParams, &ModalMotion, w_r, omega_r) -> Contact`.
-//!
 //! # Frame and integrals
 //!
 //! Everything is integrated in the wave phase θ = k·x, so `c_N dx = (c_N/k) dθ`.
@@ -295,17 +292,26 @@ fn contact(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Contac
     contact_split(p, m, w_r, omega_r).0
 }
 
-/// [`evaluate`] together with the split of Z it integrated over; the split
-/// is only stored, so `evaluate` and `forces` compute exactly as before.
+/// The §2 wave frame of one instant, eq. (3)–(5).
+#[derive(Clone, Copy)]
+struct Frame {
+    w_hat: f64,
+    r: f64,
+    s_phi: f64,
+    c_phi: f64,
+    s_beta: f64,
+    c_beta: f64,
+    s_psi: f64,
+    c_psi: f64,
+    v_hat: f64,
+    v_r: f64,
+    kx_c: f64,
+    d_sp: f64,
+}
+
 #[inline(always)]
-pub(crate) fn contact_split(
-    p: &ContactParams,
-    m: &ModalMotion,
-    w_r: f64,
-    omega_r: f64,
-) -> (Contact, Split) {
+fn frame(p: &ContactParams, m: &ModalMotion, omega_r: f64) -> Frame {
     let k = p.k();
-    // §2 wave frame, eq. (3)-(5).
     let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
     let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
     let (s_phi, c_phi) = if w_hat > 0.0 {
@@ -320,19 +326,43 @@ pub(crate) fn contact_split(
     };
     let s_psi = s_phi * c_beta + c_phi * s_beta;
     let c_psi = c_phi * c_beta - s_phi * s_beta;
-    let v_hat = p.a * k * r;
-    let v_r = omega_r * p.r_w;
     let (kx_c, d_sp) = if r > 0.0 {
         paper_frame(s_psi, c_psi)
     } else {
         (0.0, 0.0)
     };
-
-    let mut out = Contact {
+    Frame {
         w_hat,
-        v_h_hat: v_hat,
+        r,
+        s_phi,
+        c_phi,
+        s_beta,
+        c_beta,
+        s_psi,
+        c_psi,
+        v_hat: p.a * k * r,
+        v_r: omega_r * p.r_w,
         kx_c,
         d_sp,
+    }
+}
+
+/// [`evaluate`] together with the split of Z it integrated over; the split
+/// is only stored, so `evaluate` and `forces` compute exactly as before.
+#[inline(always)]
+pub(crate) fn contact_split(
+    p: &ContactParams,
+    m: &ModalMotion,
+    w_r: f64,
+    omega_r: f64,
+) -> (Contact, Split) {
+    let f = frame(p, m, omega_r);
+    let (w_hat, s_psi, c_psi) = (f.w_hat, f.s_psi, f.c_psi);
+    let mut out = Contact {
+        w_hat,
+        v_h_hat: f.v_hat,
+        kx_c: f.kx_c,
+        d_sp: f.d_sp,
         ..Contact::default()
     };
     if w_r >= w_hat {
@@ -350,124 +380,27 @@ pub(crate) fn contact_split(
         q,
         sq,
         cq,
-        s_phi,
-        c_phi,
-        s_beta,
-        c_beta,
+        s_phi: f.s_phi,
+        c_phi: f.c_phi,
+        s_beta: f.s_beta,
+        c_beta: f.c_beta,
         first: 1.0,
         last: 1.0,
         ..Split::default()
     };
-
     // Whole-zone integrals: ∫_Z δ dθ and ∫_Z δ cos θ dθ (δ is even in θ).
     let z0 = 2.0 * (w_hat * sq - w_r * q);
     let n1 = w_hat * (q + sq * cq) - 2.0 * w_r * sq;
-    let kk = p.n * p.cn_k;
     let wave = Wave {
         w_hat,
         w_r,
         s_psi,
         c_psi,
     };
-
-    // Signed tangential sums Σ sgn(s) ∫ [δ, δ cos(θ+ψ), δ sin(θ+ψ)] dθ.
-    let mut t = [0.0; 3];
-    if v_hat > 0.0 {
-        let cp = d_sp * v_r / v_hat;
-        if cp.abs() >= 1.0 {
-            // |v_R| ≥ v̂_h: s has the sign of −v_R all over Z (tangency: no split).
-            out.case = ContactCase::Case5a;
-            let sg = sgn(-v_r);
-            sp.scale = sg;
-            t = [sg * z0, sg * c_psi * n1, sg * s_psi * n1];
-        } else {
-            let alpha = cp.acos();
-            let sa = ((1.0 - cp) * (1.0 + cp)).sqrt();
-            let (l, rr) = (-kx_c - alpha, -kx_c + alpha);
-            out.case = classify(l, rr, q);
-            // sin, cos of kx_c; ψ − kx_c ≡ 0 (d_sp = −1) or π (d_sp = +1).
-            let (s_k, c_k) = (-d_sp * s_psi, -d_sp * c_psi);
-            // Stick point with sin, cos of θ + kx_c = (sv, cp).
-            let stick = |th: f64, sv: f64| Pt {
-                th,
-                s: sv * c_k - cp * s_k,
-                c: cp * c_k + sv * s_k,
-                su: -d_sp * sv,
-                cu: -d_sp * cp,
-            };
-            // Splits of Z with the paper-sign σ' (+1 drive) just before them:
-            // θ_l enters D, θ_r leaves it. Direct roots on closed Z, images on open Z.
-            let mut pts = [(stick(0.0, 0.0), 0.0); 2];
-            let mut n = 0usize;
-            if l >= -q && l <= q {
-                pts[n] = (stick(l, -sa), -1.0);
-                n += 1;
-            } else if l + TAU < q {
-                pts[n] = (stick(l + TAU, -sa), -1.0);
-                n += 1;
-            }
-            if rr >= -q && rr <= q {
-                pts[n] = (stick(rr, sa), 1.0);
-                n += 1;
-            } else if rr - TAU > -q {
-                pts[n] = (stick(rr - TAU, sa), 1.0);
-                n += 1;
-            }
-            if n == 2 && pts[0].0.th > pts[1].0.th {
-                pts.swap(0, 1);
-            }
-            let first = if n > 0 {
-                pts[0].1
-            } else if l < -q && rr > q {
-                1.0
-            } else {
-                -1.0
-            };
-            let last = if n == 1 { -first } else { first };
-            // Σ σ_i [G(t_i) − G(t_{i−1})] with alternating σ, regrouped per point.
-            let g_hi = wave.anti(&wave.at(q, sq, cq));
-            let g_lo = wave.anti(&wave.at(-q, -sq, cq));
-            for i in 0..3 {
-                t[i] = last * g_hi[i] - first * g_lo[i];
-            }
-            for (j, (pt, before)) in pts.iter().take(n).enumerate() {
-                let g = wave.anti(pt);
-                for i in 0..3 {
-                    t[i] += 2.0 * before * g[i];
-                }
-                // Reported in (−π, π]; only θ = −π at full contact needs folding.
-                out.stick_points[j] = if pt.th <= -PI { pt.th + TAU } else { pt.th };
-            }
-            if n == 2 && out.stick_points[0] > out.stick_points[1] {
-                out.stick_points.swap(0, 1);
-            }
-            out.n_stick = n as u8;
-            sp = Split {
-                sa,
-                n,
-                pts: [pts[0].0, pts[1].0],
-                before: [pts[0].1, pts[1].1],
-                first,
-                last,
-                scale: d_sp,
-                ..sp
-            };
-            // σ' → sgn(s) = d_sp σ'.
-            for ti in t.iter_mut() {
-                *ti *= d_sp;
-            }
-        }
-    } else {
-        // R = 0: s = −v_R all over Z (Coulomb; the blend below replaces it).
-        out.case = ContactCase::NoVibration;
-        let sg = sgn(-v_r);
-        sp.scale = sg;
-        t = [sg * z0, sg * c_psi * n1, sg * s_psi * n1];
-    }
-
+    let mut t = signed_sums(&f, &wave, z0, n1, &mut out, &mut sp);
     // Self-locking blend (module docs): λ = 1 leaves pure Coulomb untouched.
     let lam = if p.v_lock > 0.0 {
-        (v_hat / p.v_lock).min(1.0)
+        (f.v_hat / p.v_lock).min(1.0)
     } else {
         1.0
     };
@@ -475,22 +408,156 @@ pub(crate) fn contact_split(
     sp.lam = lam;
     if lam < 1.0 {
         // Here v_lock > 0: the slip band sat(−v_R / v_lock).
-        let sr = (-v_r / p.v_lock).clamp(-1.0, 1.0);
+        let sr = (-f.v_r / p.v_lock).clamp(-1.0, 1.0);
         sp.sr = sr;
         let reg = [sr * z0, sr * c_psi * n1, sr * s_psi * n1];
         for i in 0..3 {
             t[i] = lam * t[i] + (1.0 - lam) * reg[i];
         }
     }
+    integrals_to_outputs(p, &f, z0, n1, &t, &mut out);
+    (out, sp)
+}
 
-    // §3 table and §5, times n.
+/// §3 table and §5, times n: the outputs from the zone integrals z0, n1 and
+/// the signed tangential sums t.
+#[inline(always)]
+fn integrals_to_outputs(
+    p: &ContactParams,
+    f: &Frame,
+    z0: f64,
+    n1: f64,
+    t: &[f64; 3],
+    out: &mut Contact,
+) {
+    let kk = p.n * p.cn_k;
     let mu = p.mu;
-    let akmu = p.a * k * mu;
+    let akmu = p.a * p.k() * mu;
     out.f_rz = kk * z0;
     out.m_r = mu * p.r_w * kk * t[0];
-    out.p_t = -mu * v_hat * kk * t[1];
-    out.p_n = kk * r * s_psi * n1;
-    out.f_d1 = kk * (-s_phi * n1 + akmu * (t[1] * c_beta + t[2] * s_beta));
-    out.f_d2 = kk * (-c_phi * n1 - akmu * (t[2] * c_beta - t[1] * s_beta));
-    (out, sp)
+    out.p_t = -mu * f.v_hat * kk * t[1];
+    out.p_n = kk * f.r * f.s_psi * n1;
+    out.f_d1 = kk * (-f.s_phi * n1 + akmu * (t[1] * f.c_beta + t[2] * f.s_beta));
+    out.f_d2 = kk * (-f.c_phi * n1 - akmu * (t[2] * f.c_beta - t[1] * f.s_beta));
+}
+
+/// Signed tangential sums Σ sgn(s) ∫ [δ, δ cos(θ+ψ), δ sin(θ+ψ)] dθ over Z,
+/// with the case, the stick points and the split recorded.
+#[inline(always)]
+fn signed_sums(
+    f: &Frame,
+    wave: &Wave,
+    z0: f64,
+    n1: f64,
+    out: &mut Contact,
+    sp: &mut Split,
+) -> [f64; 3] {
+    let (s_psi, c_psi) = (f.s_psi, f.c_psi);
+    if f.v_hat > 0.0 {
+        let cp = f.d_sp * f.v_r / f.v_hat;
+        if cp.abs() >= 1.0 {
+            // |v_R| ≥ v̂_h: s has the sign of −v_R all over Z (tangency: no split).
+            out.case = ContactCase::Case5a;
+            let sg = sgn(-f.v_r);
+            sp.scale = sg;
+            [sg * z0, sg * c_psi * n1, sg * s_psi * n1]
+        } else {
+            split_at_stick_points(f, wave, cp, out, sp)
+        }
+    } else {
+        // R = 0: s = −v_R all over Z (Coulomb; the blend replaces it).
+        out.case = ContactCase::NoVibration;
+        let sg = sgn(-f.v_r);
+        sp.scale = sg;
+        [sg * z0, sg * c_psi * n1, sg * s_psi * n1]
+    }
+}
+
+/// The signed sums when the slip changes sign at stick points (|v_R| < v̂_h).
+#[inline(always)]
+fn split_at_stick_points(
+    f: &Frame,
+    wave: &Wave,
+    cp: f64,
+    out: &mut Contact,
+    sp: &mut Split,
+) -> [f64; 3] {
+    let (q, sq, cq, d_sp) = (sp.q, sp.sq, sp.cq, f.d_sp);
+    let alpha = cp.acos();
+    let sa = ((1.0 - cp) * (1.0 + cp)).sqrt();
+    let (l, rr) = (-f.kx_c - alpha, -f.kx_c + alpha);
+    out.case = classify(l, rr, q);
+    // sin, cos of kx_c; ψ − kx_c ≡ 0 (d_sp = −1) or π (d_sp = +1).
+    let (s_k, c_k) = (-d_sp * f.s_psi, -d_sp * f.c_psi);
+    // Stick point with sin, cos of θ + kx_c = (sv, cp).
+    let stick = |th: f64, sv: f64| Pt {
+        th,
+        s: sv * c_k - cp * s_k,
+        c: cp * c_k + sv * s_k,
+        su: -d_sp * sv,
+        cu: -d_sp * cp,
+    };
+    // Splits of Z with the paper-sign σ' (+1 drive) just before them:
+    // θ_l enters D, θ_r leaves it. Direct roots on closed Z, images on open Z.
+    let mut pts = [(stick(0.0, 0.0), 0.0); 2];
+    let mut n = 0usize;
+    if l >= -q && l <= q {
+        pts[n] = (stick(l, -sa), -1.0);
+        n += 1;
+    } else if l + TAU < q {
+        pts[n] = (stick(l + TAU, -sa), -1.0);
+        n += 1;
+    }
+    if rr >= -q && rr <= q {
+        pts[n] = (stick(rr, sa), 1.0);
+        n += 1;
+    } else if rr - TAU > -q {
+        pts[n] = (stick(rr - TAU, sa), 1.0);
+        n += 1;
+    }
+    if n == 2 && pts[0].0.th > pts[1].0.th {
+        pts.swap(0, 1);
+    }
+    let first = if n > 0 {
+        pts[0].1
+    } else if l < -q && rr > q {
+        1.0
+    } else {
+        -1.0
+    };
+    let last = if n == 1 { -first } else { first };
+    // Σ σ_i [G(t_i) − G(t_{i−1})] with alternating σ, regrouped per point.
+    let g_hi = wave.anti(&wave.at(q, sq, cq));
+    let g_lo = wave.anti(&wave.at(-q, -sq, cq));
+    let mut t = [0.0; 3];
+    for i in 0..3 {
+        t[i] = last * g_hi[i] - first * g_lo[i];
+    }
+    for (j, (pt, before)) in pts.iter().take(n).enumerate() {
+        let g = wave.anti(pt);
+        for i in 0..3 {
+            t[i] += 2.0 * before * g[i];
+        }
+        // Reported in (−π, π]; only θ = −π at full contact needs folding.
+        out.stick_points[j] = if pt.th <= -PI { pt.th + TAU } else { pt.th };
+    }
+    if n == 2 && out.stick_points[0] > out.stick_points[1] {
+        out.stick_points.swap(0, 1);
+    }
+    out.n_stick = n as u8;
+    *sp = Split {
+        sa,
+        n,
+        pts: [pts[0].0, pts[1].0],
+        before: [pts[0].1, pts[1].1],
+        first,
+        last,
+        scale: d_sp,
+        ..*sp
+    };
+    // σ' → sgn(s) = d_sp σ'.
+    for ti in t.iter_mut() {
+        *ti *= d_sp;
+    }
+    t
 }

@@ -99,7 +99,9 @@ fn log_all_gives_a_message_per_call() {
     j.ok(j.set_debug_logging(true, &["logAll"]), "logAll on by name");
     j.steps(3e-5, 1e-5, 1);
     assert!(
-        j.logs().iter().any(|e| e.message.contains("fmi2DoStep: ok")),
+        j.logs()
+            .iter()
+            .any(|e| e.message.contains("fmi2DoStep: ok")),
         "logAll by name: per-call messages"
     );
 
