@@ -1,7 +1,7 @@
 //! Axial equilibrium: w_R such that F_Rz = F_N (docs/contact-model.md §6).
 //!
 //! F_Rz (9) depends on the wave only through ŵ (the pressure ignores slip), so
-//! it is taken here in closed form, [`f_rz_of_w_r`](super::ideal::f_rz_of_w_r), and for sinusoidal
+//! it is taken here in closed form, [`f_rz_of_w_r`], and for sinusoidal
 //! excitation averaged over the period with the same quadrature as
 //! [`period_average`](super::average::period_average). F_Rz is
 //! non-increasing in w_R with dF_Rz/dw_R = −2n(c_N/k)·k x0 (Leibniz: the
