@@ -29,8 +29,8 @@
     modelIdentifier="USMContact"
     needsExecutionTool="false"
     canHandleVariableCommunicationStepSize="true"
-    canInterpolateInputs="false"
-    maxOutputDerivativeOrder="0"
+    canInterpolateInputs="true"
+    maxOutputDerivativeOrder="1"
     canRunAsynchronuously="false"
     canBeInstantiatedOnlyOncePerProcess="false"
     canNotUseMemoryManagementFunctions="true"
@@ -99,7 +99,7 @@
       <Real unit="1" min="0" start="0.12"/></ScalarVariable>
 
     <!-- Parameters the paper does not give (assumed, see parameters.md) -->
-    <!-- 7 --><ScalarVariable name="f_s" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="f_s: feeding (carrier) frequency of the sinusoidal excitation; assumed, inferred from the paper's P_m,max = 3.2 W (not in Table I)">
+    <!-- 7 --><ScalarVariable name="f_s" valueReference="6" causality="input" variability="continuous" description="f_s: feeding (carrier) frequency of the sinusoidal excitation, a continuous input (frequency-controlled drives, sweeps): the carrier phase theta integrates 2 pi f_s, so it stays continuous when f_s changes; start 45 kHz, assumed, inferred from the paper's P_m,max = 3.2 W (not in Table I)">
       <Real unit="Hz" displayUnit="kHz" min="0" start="45000"/></ScalarVariable>
     <!-- 8 --><ScalarVariable name="m_R" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="m_R: rotor mass in (9); assumed (not in Table I)">
       <Real unit="kg" min="0" start="0.1"/></ScalarVariable>
@@ -179,21 +179,40 @@
       <Real unit="m/s"/></ScalarVariable>
     <!-- 42 --><ScalarVariable name="speed_rpm" valueReference="41" causality="local" variability="continuous" description="rotor speed omega_R in revolutions per minute">
       <Real unit="1"/></ScalarVariable>
+
+    <!-- Carrier phase (4th state) and the envelope interface -->
+    <!-- 43 --><ScalarVariable name="theta" valueReference="42" causality="local" variability="continuous" initial="calculated" description="theta: carrier phase of the sinusoidal excitation, w1 = w1_hat sin(theta), w2 = w2_hat sin(theta + phi_m), theta(t) = theta(t0) + integral of 2 pi f_s dt; 2 pi f_s t0 at initialisation. A state in Model Exchange (the importer's solver carries it); in Co-Simulation the FMU integrates it and reduces it modulo 2 pi at a communication point when f_s changes">
+      <Real unit="rad" nominal="6.283185307179586"/></ScalarVariable>
+    <!-- 44 --><ScalarVariable name="der(theta)" valueReference="43" causality="local" variability="continuous" description="dtheta/dt = 2 pi f_s">
+      <Real unit="rad/s" derivative="43"/></ScalarVariable>
+    <!-- 45 --><ScalarVariable name="F_d1_sin" valueReference="44" causality="output" variability="continuous" description="Envelope of F_d1 (contact_mode = 2, or read in contact_mode = 1 with sinusoidal excitation): F_d1 = F_d1_sin sin(theta) + F_d1_cos cos(theta), fundamental over one carrier period at the current w_R, omega_R; 0 with excitation = 2">
+      <Real unit="N"/></ScalarVariable>
+    <!-- 46 --><ScalarVariable name="F_d1_cos" valueReference="45" causality="output" variability="continuous" description="Envelope of F_d1, the part along cos(theta), i.e. along the mode's velocity: 0.5 omega_s (w1_hat F_d1_cos + w2_hat F_d2_cos) = -mean(p_n + p_t)">
+      <Real unit="N"/></ScalarVariable>
+    <!-- 47 --><ScalarVariable name="F_d2_sin" valueReference="46" causality="output" variability="continuous" description="Envelope of F_d2 in mode 2's own phase theta2 = theta + phi_m: F_d2 = F_d2_sin sin(theta2) + F_d2_cos cos(theta2)">
+      <Real unit="N"/></ScalarVariable>
+    <!-- 48 --><ScalarVariable name="F_d2_cos" valueReference="47" causality="output" variability="continuous" description="Envelope of F_d2, the part along cos(theta + phi_m), along mode 2's velocity">
+      <Real unit="N"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>
     <Outputs>
       <Unknown index="28"/>
-      <Unknown index="30" dependencies="17 18 19 20 21 22 23 24 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="31" dependencies="17 18 19 20 21 24" dependenciesKind="dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="32" dependencies="17 18 19 20 21 22 23 24 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="33" dependencies="17 18 19 20 21 22 23 24 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="34" dependencies="17 18 19 20 21 22 23 24 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="7 17 18 19 20 21 22 23 24 28 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="31" dependencies="7 17 18 19 20 21 24 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="32" dependencies="7 17 18 19 20 21 22 23 24 28 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="33" dependencies="7 17 18 19 20 21 22 23 24 28 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="34" dependencies="7 17 18 19 20 21 22 23 24 28 43" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="45" dependencies="7 17 18 19 20 21 22 23 24 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="46" dependencies="7 17 18 19 20 21 22 23 24 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="47" dependencies="7 17 18 19 20 21 22 23 24 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="48" dependencies="7 17 18 19 20 21 22 23 24 28" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
       <Unknown index="25" dependencies="26" dependenciesKind="constant"/>
-      <Unknown index="27" dependencies="15 17 18 19 20 21 24 26" dependenciesKind="constant dependent dependent dependent dependent dependent dependent constant"/>
-      <Unknown index="29" dependencies="15 16 17 18 19 20 21 22 23 24 28" dependenciesKind="dependent constant dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="27" dependencies="7 15 17 18 19 20 21 24 26 43" dependenciesKind="dependent constant dependent dependent dependent dependent dependent dependent constant dependent"/>
+      <Unknown index="29" dependencies="7 15 16 17 18 19 20 21 22 23 24 28 43" dependenciesKind="dependent dependent constant dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="7" dependenciesKind="dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="24"/>
@@ -206,6 +225,12 @@
       <Unknown index="32"/>
       <Unknown index="33"/>
       <Unknown index="34"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

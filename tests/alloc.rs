@@ -248,21 +248,21 @@ fn me_case(contact_mode: i32, phi_m_deg: f64) {
         let mut info = fmi2EventInfo::default();
         assert_eq!(fmi2NewDiscreteStates(c, &mut info), OK);
         assert_eq!(fmi2EnterContinuousTimeMode(c), OK);
-        let mut x = [0.0; 3];
-        assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), 3), OK);
+        let mut x = [0.0; 4];
+        assert_eq!(fmi2GetContinuousStates(c, x.as_mut_ptr(), 4), OK);
         let h = 1e-7;
         let mut t = 0.0;
-        let mut dx = [0.0; 3];
+        let mut dx = [0.0; 4];
         let mut out = [0.0; OUTPUTS.len()];
-        let mut run = |t: &mut f64, x: &mut [f64; 3], counted: bool| -> [u64; 5] {
+        let mut run = |t: &mut f64, x: &mut [f64; 4], counted: bool| -> [u64; 5] {
             let (a_time, s) = count(|| fmi2SetTime(c, *t));
             assert_eq!(s, OK);
-            let (a_x, s) = count(|| fmi2SetContinuousStates(c, x.as_ptr(), 3));
+            let (a_x, s) = count(|| fmi2SetContinuousStates(c, x.as_ptr(), 4));
             assert_eq!(s, OK);
             let vals = [400.0, 0.5, 0.98e-6, 0.98e-6, phi_m_deg * RAD];
             let (a_set, s) = count(|| fmi2SetReal(c, INPUTS.as_ptr(), INPUTS.len(), vals.as_ptr()));
             assert_eq!(s, OK);
-            let (a_der, s) = count(|| fmi2GetDerivatives(c, dx.as_mut_ptr(), 3));
+            let (a_der, s) = count(|| fmi2GetDerivatives(c, dx.as_mut_ptr(), 4));
             assert_eq!(s, OK);
             let (a_get, s) =
                 count(|| fmi2GetReal(c, OUTPUTS.as_ptr(), OUTPUTS.len(), out.as_mut_ptr()));
@@ -272,7 +272,7 @@ fn me_case(contact_mode: i32, phi_m_deg: f64) {
             let (a_done, s) =
                 count(|| fmi2CompletedIntegratorStep(c, 1, &mut enter_event, &mut terminate));
             assert_eq!(s, OK);
-            for i in 0..3 {
+            for i in 0..4 {
                 x[i] += h * dx[i];
             }
             *t += h;

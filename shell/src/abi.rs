@@ -688,32 +688,106 @@ pub unsafe fn fmi2GetNominalsOfContinuousStates<M: Model>(
 
 // ---- Co-Simulation -----------------------------------------------------
 
+/// The variable of `vr` if it is a Real of causality `want` and continuous
+/// variability, for the input and output derivatives.
+fn derivative_var<M: Model>(vr: u32, want: crate::Causality) -> CallResult<M::Var> {
+    use crate::Variable;
+    let v = M::Var::from_vr(vr)
+        .ok_or_else(|| Failure::Error(format!("unknown value reference {vr}")))?;
+    let info = v.info();
+    let ok = info.causality == want
+        && info.ty == crate::VarType::Real
+        && info.variability == crate::Variability::Continuous;
+    if ok {
+        Ok(v)
+    } else {
+        Err(Failure::Error(format!(
+            "{} is not a continuous Real {want:?}: it has no time derivatives here",
+            info.name
+        )))
+    }
+}
+
+/// Inputs follow u + u' (t - t0) + u'' (t - t0)^2 / 2 over the steps from
+/// the communication point t0 where they were set; a later fmi2SetReal of
+/// an input resets its derivatives (the FMU's rule, documented: FMI 2.0
+/// itself states none). Everything is checked before anything is applied.
 pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *const fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
 ) -> fmi2Status {
-    guarded::<M>(c, Function::fmi2SetRealInputDerivatives, |_| {
-        Err(Failure::Error(
-            "not supported (canInterpolateInputs = false): inputs are held constant over a step"
-                .into(),
-        ))
+    guarded::<M>(c, Function::fmi2SetRealInputDerivatives, |comp| {
+        let (vrs, orders, vals) = unsafe {
+            (
+                slice(vr, nvr, "vr")?,
+                slice(order, nvr, "order")?,
+                slice(value, nvr, "value")?,
+            )
+        };
+        let max = M::MAX_INPUT_DERIVATIVE_ORDER;
+        for ((&r, &k), &x) in vrs.iter().zip(orders).zip(vals) {
+            let v = derivative_var::<M>(r, crate::Causality::Input)?;
+            let name = crate::Variable::info(v).name;
+            if !(1..=max).contains(&k) {
+                return Err(Failure::Error(format!(
+                    "order {k} for {name}: input derivatives of order 1 to {max} are supported"
+                )));
+            }
+            if !x.is_finite() {
+                return Err(Failure::Error(format!(
+                    "derivative {k} of {name} = {x} is not finite"
+                )));
+            }
+        }
+        for ((&r, &k), &x) in vrs.iter().zip(orders).zip(vals) {
+            let v = derivative_var::<M>(r, crate::Causality::Input)?;
+            comp.instance.model_mut().set_input_derivative(v, k, x);
+        }
+        Ok(())
     })
 }
 
+/// The outputs' time derivatives at the current time; 0 for an order above
+/// maxOutputDerivativeOrder, as the standard says.
 pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
     c: fmi2Component,
-    _vr: *const fmi2ValueReference,
-    _nvr: usize,
-    _order: *const fmi2Integer,
-    _value: *mut fmi2Real,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded::<M>(c, Function::fmi2GetRealOutputDerivatives, |_| {
-        Err(Failure::Error(
-            "not supported (maxOutputDerivativeOrder = 0)".into(),
-        ))
+    guarded::<M>(c, Function::fmi2GetRealOutputDerivatives, |comp| {
+        let (vrs, orders, out) = unsafe {
+            (
+                slice(vr, nvr, "vr")?,
+                slice(order, nvr, "order")?,
+                slice_mut(value, nvr, "value")?,
+            )
+        };
+        for ((&r, &k), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
+            let v = derivative_var::<M>(r, crate::Causality::Output)?;
+            let name = crate::Variable::info(v).name;
+            if k < 1 {
+                return Err(Failure::Error(format!(
+                    "order {k} for {name}: the order must be at least 1"
+                )));
+            }
+            let d = if k > M::MAX_OUTPUT_DERIVATIVE_ORDER {
+                0.0
+            } else {
+                comp.instance.model_mut().output_derivative(v, k)?
+            };
+            if !d.is_finite() {
+                return Err(Failure::Error(format!(
+                    "derivative {k} of {name} = {d} is not finite"
+                )));
+            }
+            *slot = d;
+        }
+        Ok(())
     })
 }
 

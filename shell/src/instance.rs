@@ -104,6 +104,12 @@ impl<M: Model> Instance<M> {
         &self.s.model
     }
 
+    /// For the ABI functions that only forward to the model (the input and
+    /// output derivatives of Co-Simulation).
+    pub fn model_mut(&mut self) -> &mut M {
+        &mut self.s.model
+    }
+
     /// Refuses a call that the state-machine table does not allow now.
     pub fn allow(&self, f: Function) -> CallResult {
         match machine::refusal(f, self.s.mode, self.s.interface) {

@@ -142,4 +142,24 @@ pub trait Model:
     /// Invariants of a deserialised model that no setter could have broken
     /// (the shell has checked the GUID, the version and the mode).
     fn validate(&self) -> Result<(), String>;
+
+    /// Co-Simulation: the highest order of input derivatives the model
+    /// uses (canInterpolateInputs); 0 refuses fmi2SetRealInputDerivatives.
+    const MAX_INPUT_DERIVATIVE_ORDER: i32 = 0;
+
+    /// Co-Simulation: maxOutputDerivativeOrder of the model description.
+    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 0;
+
+    /// fmi2SetRealInputDerivatives: the `order`-th time derivative of the
+    /// continuous Real input `v` at the beginning of the communication
+    /// step. The shell has checked `v`, the order (1 to
+    /// `MAX_INPUT_DERIVATIVE_ORDER`) and that `value` is finite.
+    fn set_input_derivative(&mut self, _v: Self::Var, _order: i32, _value: f64) {}
+
+    /// fmi2GetRealOutputDerivatives: the `order`-th time derivative of the
+    /// Real output `v` at the current time (1 ≤ order ≤
+    /// `MAX_OUTPUT_DERIVATIVE_ORDER`; the shell answers 0 above it).
+    fn output_derivative(&mut self, _v: Self::Var, _order: i32) -> Result<f64, String> {
+        Ok(0.0)
+    }
 }

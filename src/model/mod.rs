@@ -10,13 +10,27 @@ use serde::{Deserialize, Serialize};
 pub mod variables;
 pub mod vars;
 
+use crate::physics::excitation::PhaseLaw;
 use crate::solver::Integrator;
-pub use variables::{ContactMode, Evaluated, ExcitationMode, Inputs, Variables};
-use vars::{state, Var, DEFAULT_TOLERANCE, N_STATES};
+pub use variables::{
+    ContactMode, Envelope, Evaluated, ExcitationMode, InputRates, Inputs, Rotor, Variables,
+    N_ROTOR, PHASE_SPAN,
+};
+use vars::{state, Var, DEFAULT_TOLERANCE};
 
 /// Distance from an equilibrium (in units of the solver tolerance) below
 /// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
 pub const STEADY_TOLERANCE: f64 = 1e-3;
+
+/// The carrier phase over which output derivatives are differenced (rad).
+const OUTPUT_RATE_PHASE: f64 = 1e-4;
+
+fn is_envelope(v: Var) -> bool {
+    matches!(
+        v,
+        Var::F_d1_sin | Var::F_d1_cos | Var::F_d2_sin | Var::F_d2_cos
+    )
+}
 
 /// Solver steps allowed in one doStep whatever its length.
 const MIN_SOLVER_STEPS: u64 = 1_000_000;
@@ -76,15 +90,60 @@ impl UsmContact {
         Ok(e)
     }
 
+    /// [`Self::evaluated`], with the envelope of the modal forces computed
+    /// if `v` is one of its outputs and it is not there yet: with the
+    /// instantaneous contact it costs a period average, only when read.
+    fn evaluated_with(&mut self, v: Var) -> Result<Evaluated, String> {
+        let mut e = self.evaluated()?;
+        if e.envelope.is_none() && is_envelope(v) {
+            e.envelope = Some(self.vars.envelope());
+            self.cache = Cache(Some(e));
+        }
+        Ok(e)
+    }
+
+    /// d/dt of output `v` now: exact for ω_R (its state derivative); for
+    /// the others, as a placeholder until the contact's closed-form partial
+    /// derivatives are in, a central difference of the model's own
+    /// evaluation along its motion, t ± δ with the states moved by ±δ ẋ and
+    /// the inputs along their derivatives (error O(δ²), δ = 1e-4/ω_s, about
+    /// 3.5e-10 s at 45 kHz: 1e-8 of the carrier's own rate of change).
+    fn output_rate(&mut self, v: Var) -> Result<f64, String> {
+        let e = self.evaluated()?;
+        if v == Var::omega_R {
+            return Ok(e.dx[state::omega_R]);
+        }
+        let omega_s = self.vars.inputs_now().sinusoidal().omega_s();
+        let dt = OUTPUT_RATE_PHASE / omega_s.max(1.0);
+        let at = |s: f64| {
+            let mut w = self.vars.clone();
+            w.time += s * dt;
+            for (x, d) in w.x.iter_mut().zip(e.dx) {
+                *x += s * dt * d;
+            }
+            let mut ev = w.evaluate();
+            if ev.envelope.is_none() && is_envelope(v) {
+                ev.envelope = Some(w.envelope());
+            }
+            w.get(v, &ev).as_f64()
+        };
+        Ok((at(1.0) - at(-1.0)) / (2.0 * dt))
+    }
+
     /// The step limits of a doStep of length `h`: a step over a rippling
     /// right-hand side is at most an eighth of the carrier period, so it
     /// cannot alias over the ripple. The cap on solver steps guards against a
     /// stalled solver, not against long communication steps: with a resolved
     /// ripple it grows with the carrier periods in the step (about 25 steps
     /// per period at the default tolerance, so 2000 leaves ample room).
-    fn limit_steps(&mut self, h: f64, ripples: bool) {
+    fn limit_steps(&mut self, t0: f64, h: f64, ripples: bool) {
         if ripples {
-            let f_s = self.vars.f_s;
+            // The fastest carrier over the step, if f_s changes within it.
+            let f_s = if self.vars.rates.active {
+                self.vars.max_f_s(t0, t0 + h)
+            } else {
+                self.vars.inputs.f_s
+            };
             self.solver.set_max_step(0.125 / f_s);
             let periods = h * f_s;
             self.solver
@@ -99,14 +158,14 @@ impl UsmContact {
     /// stable equilibrium of a time-invariant right-hand side; if it is
     /// within 1e-3 of the tolerance of one, it stays there while the inputs
     /// do, and later steps need no integration.
-    fn detect_steady_state(&mut self, x0: &[f64; N_STATES], t1: f64, log: &Logger) {
-        let x = self.vars.x;
+    fn detect_steady_state(&mut self, x0: &Rotor, t1: f64, law: PhaseLaw, log: &Logger) {
+        let x = self.vars.rotor_states();
         if self.solver.distance(x0, &x) > STEADY_TOLERANCE {
             return;
         }
         let d = self
             .solver
-            .equilibrium_distance(&mut self.vars.rhs(), t1, &x);
+            .equilibrium_distance(&mut self.vars.rhs(law), t1, &x);
         if d.is_some_and(|d| d <= STEADY_TOLERANCE) {
             self.steady_under = Some(self.vars.inputs);
             log.log(
@@ -116,6 +175,23 @@ impl UsmContact {
                     x[state::omega_R]
                 ),
             );
+        }
+    }
+
+    /// Re-anchors the held-f_s phase law θ = θ_a + ω_s (t − t_a) at `t0`,
+    /// with θ reduced modulo 2π, when f_s changed (the old law no longer
+    /// holds), when f_s follows its derivatives (the law starts from θ(t0)
+    /// each step), or when θ − θ_a has grown past [`PHASE_SPAN`]. A run
+    /// with f_s held keeps θ = ω_s t bit for bit up to that span.
+    fn anchor_phase(&mut self, t0: f64) {
+        let v = &mut self.vars;
+        let th = v.x[state::theta];
+        if v.anchor_stale || v.rates.d[9] != [0.0; 2] || (th - v.anchor.0).abs() > PHASE_SPAN {
+            let reduced = th.rem_euclid(std::f64::consts::TAU);
+            v.x[state::theta] = reduced;
+            v.anchor = (reduced, t0);
+            v.anchor_stale = false;
+            self.invalidate();
         }
     }
 }
@@ -130,7 +206,7 @@ impl fmi2_shell::Model for UsmContact {
     fn from_start_values() -> Self {
         let vars = Variables::from_start_values();
         UsmContact {
-            solver: Integrator::new(DEFAULT_TOLERANCE, vars.nominals()),
+            solver: Integrator::new(DEFAULT_TOLERANCE, vars.rotor_nominals()),
             vars,
             steady_under: None,
             initializing: false,
@@ -152,7 +228,7 @@ impl fmi2_shell::Model for UsmContact {
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
-        let e = self.evaluated()?;
+        let e = self.evaluated_with(v)?;
         Ok(self.vars.get(v, &e))
     }
 
@@ -173,7 +249,10 @@ impl fmi2_shell::Model for UsmContact {
         self.refresh_initial_state()?;
         self.initializing = false;
         let rtol = exp.tolerance.unwrap_or(DEFAULT_TOLERANCE);
-        self.solver = Integrator::new(rtol, self.vars.nominals());
+        self.solver = Integrator::new(rtol, self.vars.rotor_nominals());
+        // θ = ω_s t since t = 0 (initial_state): the held-f_s law from (0, 0).
+        self.vars.anchor = (0.0, 0.0);
+        self.vars.anchor_stale = false;
         if self.solver.rtol() != rtol {
             log.warning(&format!("fmi2ExitInitializationMode: tolerance {rtol:e} is outside the solver's range; using {:e}", self.solver.rtol()));
         }
@@ -210,34 +289,59 @@ impl fmi2_shell::Model for UsmContact {
         out.copy_from_slice(&self.vars.nominals());
     }
 
-    /// Integrates from `t0` to `t0 + h` with the inputs held, unless the
-    /// states are held at a steady state of these inputs.
+    /// Integrates from `t0` to `t0 + h` with the inputs held, or along
+    /// their derivatives if set, unless the states are held at a steady
+    /// state of these inputs. The rotor's states go to the solver; the
+    /// carrier phase θ follows its closed form over the step.
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
         let t1 = t0 + h;
+        self.anchor_phase(t0);
+        let law = self.vars.phase_law();
         // Inputs may have changed the regime since the last step.
         let ripples = self.vars.ripples();
-        self.limit_steps(h, ripples);
-        if self.steady_under != Some(self.vars.inputs) {
+        self.limit_steps(t0, h, ripples);
+        // Inputs that follow derivatives are not time-invariant: no hold.
+        let time_invariant = !self.vars.rates.active;
+        if !time_invariant || self.steady_under != Some(self.vars.inputs) {
             self.steady_under = None;
         }
         if h > 0.0 && self.steady_under.is_none() {
-            let x0 = self.vars.x;
+            let x0 = self.vars.rotor_states();
             let mut x = x0;
-            let result = self.solver.advance(&mut self.vars.rhs(), t0, &mut x, t1);
+            let result = self.solver.advance(&mut self.vars.rhs(law), t0, &mut x, t1);
             if let Err(e) = result {
                 self.invalidate();
                 return Err(Failure::Error(format!(
                     "the solver failed between t = {t0} s and {t1} s: {e}"
                 )));
             }
-            self.vars.x = x;
-            if !ripples {
-                self.detect_steady_state(&x0, t1, log);
+            self.vars.set_rotor_states(&x);
+            if !ripples && time_invariant {
+                self.detect_steady_state(&x0, t1, law, log);
             }
         }
+        self.vars.x[state::theta] = law.theta(t1);
         self.vars.time = t1;
         self.invalidate();
         Ok(())
+    }
+
+    /// Second order pays: with the modal inputs a quadratic extrapolation
+    /// of w, ẇ over the step follows the carrier to O(h³).
+    const MAX_INPUT_DERIVATIVE_ORDER: i32 = 2;
+    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 1;
+
+    fn set_input_derivative(&mut self, v: Var, order: i32, value: f64) {
+        if let Some(k) = Inputs::slot(v) {
+            let t = self.vars.time;
+            self.vars.rates.set(k, order as usize, value, t);
+            self.steady_under = None;
+            self.invalidate();
+        }
+    }
+
+    fn output_derivative(&mut self, v: Var, _order: i32) -> Result<f64, String> {
+        self.output_rate(v)
     }
 
     fn validate(&self) -> Result<(), String> {

@@ -110,13 +110,22 @@ mod steady_hold {
             "omega_R {got} vs steady {want}"
         );
         // Held: further steps take no solver step and leave the state.
-        let (x, steps) = (i.model().vars.x, i.model().solver.stats().steps);
+        // The carrier phase θ goes on turning (θ = ω_s t, f_s held).
+        let (x, steps) = (
+            i.model().vars.rotor_states(),
+            i.model().solver.stats().steps,
+        );
         assert_eq!(i.do_step(0.04, 1e-3), Ok(()));
         assert_eq!(
-            (i.model().vars.x, i.model().solver.stats().steps),
+            (
+                i.model().vars.rotor_states(),
+                i.model().solver.stats().steps
+            ),
             (x, steps)
         );
         assert_eq!(i.model().vars.time, 0.041);
+        let ws = i.model().vars.sinusoidal().omega_s();
+        assert_eq!(i.model().vars.x[state::theta], ws * 0.041);
     }
 
     #[test]

@@ -7,16 +7,31 @@ use serde::{Deserialize, Serialize};
 
 use super::vars::{state, Var, N_STATES, STATE_NOMINALS};
 use crate::physics::{
-    self, rotor_rhs, ContactParams, Excitation, ModalMotion, RotorParams, Sinusoidal,
+    self, excitation::Carrier, excitation::PhaseLaw, rotor_rhs, Averaged, ContactParams,
+    Excitation, ModalMotion, RotorParams, Sinusoidal,
 };
 
+/// The rotor's states (9), (10): the first three of the state vector, and
+/// all the Co-Simulation solver integrates (the carrier phase θ, the 4th,
+/// is integrated in closed form beside it).
+pub const N_ROTOR: usize = 3;
+pub type Rotor = [f64; N_ROTOR];
+
 // The physics' rotor right-hand side (9), (10) orders its state vector as
-// modelDescription.xml does: a reordered XML fails to compile here.
+// modelDescription.xml does, with θ after the rotor's: a reordered XML
+// fails to compile here.
 const _: () = assert!(
     state::w_R == physics::RotorState::W_R
         && state::w_R_dot == physics::RotorState::W_R_DOT
         && state::omega_R == physics::RotorState::OMEGA_R
+        && state::theta == N_ROTOR
+        && N_STATES == N_ROTOR + 1
 );
+
+/// Phase spans (rad) beyond which Co-Simulation re-anchors θ at a
+/// communication point even while f_s is held: ω_s (t − t_a) then never
+/// exceeds 2^20 rad, whose rounding is 2.3e-10 rad.
+pub const PHASE_SPAN: f64 = 1_048_576.0;
 
 /// `excitation` (enumeration in modelDescription.xml).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -44,9 +59,120 @@ pub struct Inputs {
     pub w2: f64,
     pub w1_dot: f64,
     pub w2_dot: f64,
+    /// f_s, the feeding (carrier) frequency, Hz.
+    pub f_s: f64,
+}
+
+/// Number of continuous Real inputs.
+pub const N_INPUTS: usize = 10;
+
+/// The first and second time derivatives of the inputs from
+/// fmi2SetRealInputDerivatives, each about the time its value or
+/// derivative was set (the beginning of that communication step): over a
+/// step an input follows u + u' (t − t_ref) + ½ u'' (t − t_ref)². A
+/// fmi2SetReal of an input resets its derivatives to 0.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct InputRates {
+    pub d: [[f64; 2]; N_INPUTS],
+    pub t_ref: [f64; N_INPUTS],
+    /// Whether any derivative is nonzero (the inputs then vary in time).
+    pub active: bool,
+}
+
+impl InputRates {
+    fn refresh(&mut self) {
+        self.active = self.d.iter().flatten().any(|&d| d != 0.0);
+    }
+
+    /// Sets derivative `order` (1 or 2) of input slot `k` at time `t`, the
+    /// beginning of the communication step: the polynomial starts there
+    /// from the value last set (set the value first, as the standard's
+    /// examples do; the other order is kept).
+    pub fn set(&mut self, k: usize, order: usize, value: f64, t: f64) {
+        self.t_ref[k] = t;
+        self.d[k][order - 1] = value;
+        self.refresh();
+    }
+
+    /// A fmi2SetReal of input slot `k`: its derivatives are reset.
+    pub fn reset(&mut self, k: usize) {
+        self.d[k] = [0.0; 2];
+        self.refresh();
+    }
 }
 
 impl Inputs {
+    /// The slot of input `v` in [`Inputs::to_array`], if it is a continuous Real input.
+    pub fn slot(v: Var) -> Option<usize> {
+        Some(match v {
+            Var::F_N => 0,
+            Var::M_L => 1,
+            Var::w1_hat => 2,
+            Var::w2_hat => 3,
+            Var::phi_m => 4,
+            Var::w1 => 5,
+            Var::w2 => 6,
+            Var::w1_dot => 7,
+            Var::w2_dot => 8,
+            Var::f_s => 9,
+            _ => return None,
+        })
+    }
+
+    pub fn to_array(&self) -> [f64; N_INPUTS] {
+        [
+            self.f_n,
+            self.m_l,
+            self.w1_hat,
+            self.w2_hat,
+            self.phi_m,
+            self.w1,
+            self.w2,
+            self.w1_dot,
+            self.w2_dot,
+            self.f_s,
+        ]
+    }
+
+    pub fn from_array(a: [f64; N_INPUTS]) -> Self {
+        let [f_n, m_l, w1_hat, w2_hat, phi_m, w1, w2, w1_dot, w2_dot, f_s] = a;
+        Inputs {
+            f_n,
+            m_l,
+            w1_hat,
+            w2_hat,
+            phi_m,
+            w1,
+            w2,
+            w1_dot,
+            w2_dot,
+            f_s,
+        }
+    }
+
+    /// The inputs at time `t` along their polynomials.
+    pub fn at(&self, r: &InputRates, t: f64) -> Inputs {
+        if !r.active {
+            return *self;
+        }
+        let mut a = self.to_array();
+        for (k, x) in a.iter_mut().enumerate() {
+            let u = t - r.t_ref[k];
+            *x += u * (r.d[k][0] + 0.5 * u * r.d[k][1]);
+        }
+        Inputs::from_array(a)
+    }
+
+    /// The sinusoidal excitation these inputs give.
+    pub fn sinusoidal(&self) -> Sinusoidal {
+        Sinusoidal {
+            w1_hat: self.w1_hat,
+            w2_hat: self.w2_hat,
+            phi_m: self.phi_m,
+            f_s: self.f_s,
+        }
+    }
+
     /// The modal motion given by a stator model (excitation = 2).
     pub fn modal(&self) -> ModalMotion {
         ModalMotion {
@@ -73,6 +199,33 @@ pub struct Evaluated {
     pub w_hat: f64,
     pub v_h_hat: f64,
     pub dx: [f64; N_STATES],
+    /// The envelope of the modal forces, when it was computed.
+    pub envelope: Option<Envelope>,
+}
+
+/// The fundamental harmonic of the modal reaction forces over one carrier
+/// period, each in its own mode's phase (θ1 = θ, θ2 = θ + φm):
+/// F_di ≈ sin·sin θi + cos·cos θi, N.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Envelope {
+    pub f_d1_sin: f64,
+    pub f_d1_cos: f64,
+    pub f_d2_sin: f64,
+    pub f_d2_cos: f64,
+}
+
+impl Envelope {
+    /// From the period average, whose mode-2 pair is along sin θ, cos θ
+    /// (§7): turned by φm onto θ2, with θ = θ2 − φm.
+    pub fn of(a: &Averaged, phi_m: f64) -> Self {
+        let (sp, cp) = phi_m.sin_cos();
+        Envelope {
+            f_d1_sin: a.f_d1_sin,
+            f_d1_cos: a.f_d1_cos,
+            f_d2_sin: a.f_d2_cos * sp + a.f_d2_sin * cp,
+            f_d2_cos: a.f_d2_cos * cp - a.f_d2_sin * sp,
+        }
+    }
 }
 
 /// Parameters, inputs, states and time of one instance.
@@ -80,11 +233,16 @@ pub struct Evaluated {
 pub struct Variables {
     pub contact: ContactParams,
     pub rotor: RotorParams,
-    pub f_s: f64,
     pub excitation: ExcitationMode,
     pub contact_mode: ContactMode,
     pub equilibrium_start: bool,
     pub inputs: Inputs,
+    /// The input derivatives (Co-Simulation).
+    pub rates: InputRates,
+    /// Co-Simulation's held-f_s phase law θ = θ_a + ω_s (t − t_a): (θ_a, t_a).
+    pub anchor: (f64, f64),
+    /// Set when f_s changed: the next doStep re-anchors θ.
+    pub anchor_stale: bool,
     /// States as the importer gave them before initialisation.
     pub start_x: [f64; N_STATES],
     /// Current states, in the order of `vars::STATES` (index with `vars::state`).
@@ -121,7 +279,6 @@ impl Variables {
                 d_z: start(Var::d_Z),
                 j: start(Var::J),
             },
-            f_s: start(Var::f_s),
             excitation: if start(Var::excitation) == 2.0 {
                 ExcitationMode::ModalInputs
             } else {
@@ -143,82 +300,141 @@ impl Variables {
                 w2: start(Var::w2),
                 w1_dot: start(Var::w1_dot),
                 w2_dot: start(Var::w2_dot),
+                f_s: start(Var::f_s),
             },
+            rates: InputRates::default(),
+            anchor: (0.0, 0.0),
+            anchor_stale: false,
             start_x: x,
             x,
             time: 0.0,
         }
     }
 
+    /// The sinusoidal excitation of the inputs as set.
     pub fn sinusoidal(&self) -> Sinusoidal {
-        Sinusoidal {
-            w1_hat: self.inputs.w1_hat,
-            w2_hat: self.inputs.w2_hat,
-            phi_m: self.inputs.phi_m,
-            f_s: self.f_s,
+        self.inputs.sinusoidal()
+    }
+
+    /// The inputs at the current time (along their derivatives, if set).
+    pub fn inputs_now(&self) -> Inputs {
+        self.inputs.at(&self.rates, self.time)
+    }
+
+    /// The stator's modal motion for inputs `i` at carrier phase θ.
+    fn modal(&self, i: &Inputs, theta: f64) -> ModalMotion {
+        match self.excitation {
+            ExcitationMode::Sinusoidal => i.sinusoidal().carrier().at_phase(theta),
+            ExcitationMode::ModalInputs => i.modal(),
         }
     }
 
-    /// The stator's modal motion at time t.
-    pub fn modal(&self, t: f64) -> ModalMotion {
-        match self.excitation {
-            ExcitationMode::Sinusoidal => self.sinusoidal().at(t),
-            ExcitationMode::ModalInputs => self.inputs.modal(),
+    /// The rotor states, the first three of the state vector.
+    pub fn rotor_states(&self) -> Rotor {
+        [self.x[0], self.x[1], self.x[2]]
+    }
+
+    pub fn set_rotor_states(&mut self, r: &Rotor) {
+        self.x[..N_ROTOR].copy_from_slice(r);
+    }
+
+    /// The carrier phase law over a Co-Simulation step from the current
+    /// time: f_s along its derivatives from θ now, else the held-f_s anchor.
+    pub fn phase_law(&self) -> PhaseLaw {
+        let k = 9;
+        if self.rates.d[k] != [0.0; 2] {
+            let [f1, f2] = self.rates.d[k];
+            PhaseLaw {
+                theta0: self.x[state::theta],
+                t0: self.time,
+                t_ref: self.rates.t_ref[k],
+                f: [self.inputs.f_s, f1, f2],
+            }
+        } else {
+            PhaseLaw::held(self.anchor.0, self.anchor.1, self.inputs.f_s)
         }
+    }
+
+    /// The largest f_s over [t0, t1] along its derivatives, Hz.
+    pub fn max_f_s(&self, t0: f64, t1: f64) -> f64 {
+        let law = self.phase_law();
+        let [_, f1, f2] = law.f;
+        let mut f = law.f_s(t0).max(law.f_s(t1));
+        if f2 != 0.0 {
+            let tv = law.t_ref - f1 / f2;
+            if tv > t0 && tv < t1 {
+                f = f.max(law.f_s(tv));
+            }
+        }
+        f
     }
 
     /// Whether the right-hand side ripples with the carrier: instantaneous
     /// contact under a non-ideal sinusoidal wave. Otherwise it is constant
     /// in time while the inputs are held.
     pub fn ripples(&self) -> bool {
+        // θ and f_s are the ripple's phase and rate, not its presence.
         self.excitation == ExcitationMode::Sinusoidal
             && self.contact_mode == ContactMode::Instantaneous
             && !self.sinusoidal().is_ideal()
     }
 
     /// The right-hand side d/dt (w_R, ẇ_R, ω_R) for the solver, with the
-    /// inputs as they are now: the hot path, no diagnostics.
-    pub fn rhs(&self) -> impl Fn(f64, &[f64; N_STATES]) -> [f64; N_STATES] + '_ {
+    /// carrier phase along `law` and the inputs along their derivatives
+    /// (held if none are set): the hot path, no diagnostics.
+    pub fn rhs(&self, law: PhaseLaw) -> impl Fn(f64, &Rotor) -> Rotor + '_ {
         let carrier = self.sinusoidal().carrier();
-        let modal = self.inputs.modal();
         move |t, x| {
-            let (f_rz, m_r) = match (self.contact_mode, self.excitation) {
-                (ContactMode::Instantaneous, ExcitationMode::Sinusoidal) => {
-                    physics::contact::forces(
-                        &self.contact,
-                        &carrier.at(t),
-                        x[state::w_R],
-                        x[state::omega_R],
-                    )
-                }
-                (ContactMode::Instantaneous, ExcitationMode::ModalInputs) => {
-                    physics::contact::forces(
-                        &self.contact,
-                        &modal,
-                        x[state::w_R],
-                        x[state::omega_R],
-                    )
-                }
-                (ContactMode::PeriodAveraged, _) => {
-                    let a = physics::period_average(
-                        &self.contact,
-                        &self.sinusoidal(),
-                        x[state::w_R],
-                        x[state::omega_R],
-                    );
-                    (a.f_rz, a.m_r)
-                }
-            };
-            rotor_rhs(&self.rotor, x, f_rz, m_r, self.inputs.f_n, self.inputs.m_l)
+            if self.rates.active {
+                let i = self.inputs.at(&self.rates, t);
+                self.rotor_rhs(&i, &i.sinusoidal().carrier(), law.theta(t), x)
+            } else {
+                self.rotor_rhs(&self.inputs, &carrier, law.theta(t), x)
+            }
         }
+    }
+
+    #[inline]
+    fn rotor_rhs(&self, i: &Inputs, carrier: &Carrier, theta: f64, x: &Rotor) -> Rotor {
+        let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
+        let (f_rz, m_r) = match (self.contact_mode, self.excitation) {
+            (ContactMode::Instantaneous, ExcitationMode::Sinusoidal) => {
+                physics::contact::forces(&self.contact, &carrier.at_phase(theta), w_r, omega_r)
+            }
+            (ContactMode::Instantaneous, ExcitationMode::ModalInputs) => {
+                physics::contact::forces(&self.contact, &i.modal(), w_r, omega_r)
+            }
+            (ContactMode::PeriodAveraged, _) => {
+                let a = physics::period_average(&self.contact, &i.sinusoidal(), w_r, omega_r);
+                (a.f_rz, a.m_r)
+            }
+        };
+        rotor_rhs(&self.rotor, x, f_rz, m_r, i.f_n, i.m_l)
+    }
+
+    /// The envelope of the modal forces at the current time and states
+    /// (sinusoidal excitation; zero with modal inputs, which have no carrier).
+    pub fn envelope(&self) -> Envelope {
+        if self.excitation != ExcitationMode::Sinusoidal {
+            return Envelope::default();
+        }
+        let i = self.inputs_now();
+        let a = physics::period_average(
+            &self.contact,
+            &i.sinusoidal(),
+            self.x[state::w_R],
+            self.x[state::omega_R],
+        );
+        Envelope::of(&a, i.phi_m)
     }
 
     /// Outputs, diagnostics and derivatives at the current time and states.
     pub fn evaluate(&self) -> Evaluated {
-        let (t, x) = (self.time, &self.x);
+        let (x, i) = (&self.x, self.inputs_now());
+        let theta = x[state::theta];
         let c = physics::evaluate(
             &self.contact,
-            &self.modal(t),
+            &self.modal(&i, theta),
             x[state::w_R],
             x[state::omega_R],
         );
@@ -235,17 +451,19 @@ impl Variables {
             w_hat: c.w_hat,
             v_h_hat: c.v_h_hat,
             dx: [0.0; N_STATES],
+            envelope: None,
         };
         if self.contact_mode == ContactMode::PeriodAveraged {
             // Averages drive the rotor; the stator sees the fundamentals of
             // the modal forces at the current carrier phase.
             let a = physics::period_average(
                 &self.contact,
-                &self.sinusoidal(),
+                &i.sinusoidal(),
                 x[state::w_R],
                 x[state::omega_R],
             );
-            let (s, co) = (self.sinusoidal().omega_s() * t).sin_cos();
+            e.envelope = Some(Envelope::of(&a, i.phi_m));
+            let (s, co) = theta.sin_cos();
             e.m_r = a.m_r;
             e.f_rz = a.f_rz;
             e.p_t = a.p_t;
@@ -253,21 +471,25 @@ impl Variables {
             e.f_d1 = a.f_d1_cos * co + a.f_d1_sin * s;
             e.f_d2 = a.f_d2_cos * co + a.f_d2_sin * s;
         }
-        e.dx = rotor_rhs(
+        let r = rotor_rhs(
             &self.rotor,
-            x,
+            &self.rotor_states(),
             e.f_rz,
             e.m_r,
-            self.inputs.f_n,
-            self.inputs.m_l,
+            i.f_n,
+            i.m_l,
         );
+        e.dx[..N_ROTOR].copy_from_slice(&r);
+        e.dx[state::theta] = i.sinusoidal().omega_s();
         e
     }
 
     /// The states at the end of initialisation: axial equilibrium for the
-    /// initial excitation (ẇ_R = 0) when `equilibrium_start`, else the start values.
+    /// initial excitation (ẇ_R = 0) when `equilibrium_start`, else the start
+    /// values; the carrier phase θ = ω_s t0, as if f_s had been held since t = 0.
     pub fn initial_state(&self) -> Result<[f64; N_STATES], String> {
         let mut x = self.start_x;
+        x[state::theta] = self.sinusoidal().omega_s() * self.time;
         if self.equilibrium_start {
             let exc = match (self.excitation, self.contact_mode) {
                 (ExcitationMode::Sinusoidal, _) if self.sinusoidal().is_ideal() => {
@@ -300,6 +522,11 @@ impl Variables {
         STATE_NOMINALS
     }
 
+    /// Nominal values of the rotor's states, the solver's.
+    pub fn rotor_nominals(&self) -> Rotor {
+        [STATE_NOMINALS[0], STATE_NOMINALS[1], STATE_NOMINALS[2]]
+    }
+
     /// The value of variable `v`; `e` holds what was computed at (time, x).
     pub fn get(&self, v: Var, e: &Evaluated) -> Value {
         use Value::*;
@@ -311,7 +538,7 @@ impl Variables {
             Var::cN_k => Real(self.contact.cn_k),
             Var::R_w => Real(self.contact.r_w),
             Var::mu => Real(self.contact.mu),
-            Var::f_s => Real(self.f_s),
+            Var::f_s => Real(i.f_s),
             Var::m_R => Real(self.rotor.m_r),
             Var::d_Z => Real(self.rotor.d_z),
             Var::J => Real(self.rotor.j),
@@ -347,6 +574,12 @@ impl Variables {
             Var::w_hat => Real(e.w_hat),
             Var::v_h_hat => Real(e.v_h_hat),
             Var::speed_rpm => Real(self.x[state::omega_R] * 30.0 / std::f64::consts::PI),
+            Var::theta => Real(self.x[state::theta]),
+            Var::der_theta => Real(e.dx[state::theta]),
+            Var::F_d1_sin => Real(e.envelope.unwrap_or_default().f_d1_sin),
+            Var::F_d1_cos => Real(e.envelope.unwrap_or_default().f_d1_cos),
+            Var::F_d2_sin => Real(e.envelope.unwrap_or_default().f_d2_sin),
+            Var::F_d2_cos => Real(e.envelope.unwrap_or_default().f_d2_cos),
         }
     }
 
@@ -381,7 +614,10 @@ impl Variables {
             Var::cN_k => self.contact.cn_k = x,
             Var::R_w => self.contact.r_w = x,
             Var::mu => self.contact.mu = x,
-            Var::f_s => self.f_s = x,
+            Var::f_s => {
+                i.f_s = x;
+                self.anchor_stale = true;
+            }
             Var::m_R => self.rotor.m_r = x,
             Var::d_Z => self.rotor.d_z = x,
             Var::J => self.rotor.j = x,
@@ -414,6 +650,12 @@ impl Variables {
             Var::w_R_dot => self.start_x[state::w_R_dot] = x,
             Var::omega_R => self.start_x[state::omega_R] = x,
             Var::time
+            | Var::theta
+            | Var::der_theta
+            | Var::F_d1_sin
+            | Var::F_d1_cos
+            | Var::F_d2_sin
+            | Var::F_d2_cos
             | Var::der_w_R
             | Var::der_w_R_dot
             | Var::der_omega_R
@@ -433,6 +675,9 @@ impl Variables {
             // calls this for them.
             | Var::speed_rpm => {}
         }
+        if let Some(k) = Inputs::slot(v) {
+            self.rates.reset(k);
+        }
         if v.info().is_state {
             self.x = self.start_x;
         }
@@ -442,14 +687,14 @@ impl Variables {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use fmi2_shell::{Causality, VarType};
+    use fmi2_shell::{Causality, Initial, VarType};
 
     #[test]
     fn start_values_are_the_papers() {
         let m = Variables::from_start_values();
         assert_eq!(m.contact, ContactParams::TABLE_I);
         assert_eq!(m.rotor, RotorParams::DEFAULT);
-        assert_eq!(m.f_s, 45e3);
+        assert_eq!(m.inputs.f_s, 45e3);
         assert_eq!(m.inputs.f_n, 400.0);
         assert_eq!(m.excitation, ExcitationMode::Sinusoidal);
     }
@@ -460,7 +705,8 @@ mod tests {
         let e = Evaluated::default();
         for v in Var::ALL {
             let info = v.info();
-            if matches!(info.causality, Causality::Parameter | Causality::Input) || info.is_state {
+            let settable_state = info.is_state && info.initial != Initial::Calculated;
+            if matches!(info.causality, Causality::Parameter | Causality::Input) || settable_state {
                 let value = match (info.ty, m.get(v, &e)) {
                     (VarType::Real, Value::Real(x)) => Value::Real(x * 1.5 + 1.0),
                     (_, other) => other,

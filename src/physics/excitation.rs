@@ -1,8 +1,10 @@
-//! Sinusoidal excitation of the two modes (docs/contact-model.md §7).
+//! Sinusoidal excitation of the two modes (docs/contact-model.md §7), and
+//! the carrier phase θ that it runs on.
 use super::contact::ModalMotion;
 use serde::{Deserialize, Serialize};
 
-/// w1 = ŵ1 sin(ω_s t), w2 = ŵ2 sin(ω_s t + φm), ω_s = 2π f_s.
+/// w1 = ŵ1 sin θ, w2 = ŵ2 sin(θ + φm), θ̇ = ω_s = 2π f_s; for a held f_s
+/// from θ(0) = 0, θ = ω_s t.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Sinusoidal {
     /// ŵ1, amplitude of the sine mode, m.
@@ -60,12 +62,20 @@ pub struct Carrier {
 }
 
 impl Carrier {
-    /// Modal motion at time t, s: sin(ω_s t + φm) and cos(ω_s t + φm) by
-    /// the addition theorems.
+    /// Modal motion at time t, s, for θ = ω_s t.
     #[inline]
     pub fn at(&self, t: f64) -> ModalMotion {
+        self.at_phase(self.omega_s * t)
+    }
+
+    /// Modal motion at the carrier phase θ, rad, turning at θ̇ = ω_s:
+    /// sin(θ + φm) and cos(θ + φm) by the addition theorems. The velocities
+    /// take the carrier's rate only: ŵ1, ŵ2, φm are envelopes, slow
+    /// against the carrier, and are treated as constant here.
+    #[inline]
+    pub fn at_phase(&self, theta: f64) -> ModalMotion {
         let ws = self.omega_s;
-        let (s1, c1) = (ws * t).sin_cos();
+        let (s1, c1) = theta.sin_cos();
         let s2 = s1 * self.cos_phi + c1 * self.sin_phi;
         let c2 = c1 * self.cos_phi - s1 * self.sin_phi;
         ModalMotion {
@@ -77,9 +87,93 @@ impl Carrier {
     }
 }
 
+/// θ(t) = θ(t0) + ∫ 2π f_s dt for a feeding frequency that is a polynomial
+/// of at most second order over an interval, f_s(t) = f0 + f1 u + ½ f2 u²
+/// with u = t − t_ref (an input with its derivatives, set at t_ref). Exact.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PhaseLaw {
+    /// θ at `t0`, rad.
+    pub theta0: f64,
+    pub t0: f64,
+    /// Where the polynomial of f_s is anchored, s.
+    pub t_ref: f64,
+    /// f0, f1, f2: f_s and its first two time derivatives at t_ref.
+    pub f: [f64; 3],
+}
+
+impl PhaseLaw {
+    /// A held f_s from θ(t0) = θ0.
+    pub fn held(theta0: f64, t0: f64, f_s: f64) -> Self {
+        PhaseLaw {
+            theta0,
+            t0,
+            t_ref: t0,
+            f: [f_s, 0.0, 0.0],
+        }
+    }
+
+    fn is_held(&self) -> bool {
+        self.f[1] == 0.0 && self.f[2] == 0.0
+    }
+
+    /// ∫ f_s from t_ref to t_ref + u.
+    fn cycles(&self, u: f64) -> f64 {
+        u * (self.f[0] + u * (0.5 * self.f[1] + u * self.f[2] / 6.0))
+    }
+
+    /// θ(t), rad. A held f_s gives θ0 + ω_s (t − t0), which for θ0 = 0,
+    /// t0 = 0 is bit for bit ω_s t.
+    #[inline]
+    pub fn theta(&self, t: f64) -> f64 {
+        if self.is_held() {
+            return self.theta0 + 2.0 * std::f64::consts::PI * self.f[0] * (t - self.t0);
+        }
+        let c = self.cycles(t - self.t_ref) - self.cycles(self.t0 - self.t_ref);
+        self.theta0 + 2.0 * std::f64::consts::PI * c
+    }
+
+    /// f_s(t), Hz.
+    #[inline]
+    pub fn f_s(&self, t: f64) -> f64 {
+        let u = t - self.t_ref;
+        self.f[0] + u * (self.f[1] + 0.5 * u * self.f[2])
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn phase_law_integrates_a_quadratic_frequency_exactly() {
+        let law = PhaseLaw {
+            theta0: 1.3,
+            t0: 2e-3,
+            t_ref: 1.5e-3,
+            f: [45e3, -2e6, 3e9],
+        };
+        // Simpson's rule is exact for the quadratic f_s.
+        let t = 2.4e-3;
+        let m = 0.5 * (law.t0 + t);
+        let want = law.theta0
+            + 2.0 * std::f64::consts::PI * (t - law.t0) / 6.0
+                * (law.f_s(law.t0) + 4.0 * law.f_s(m) + law.f_s(t));
+        assert!(
+            (law.theta(t) - want).abs() <= 1e-12 * want.abs(),
+            "{} vs {want}",
+            law.theta(t)
+        );
+        assert_eq!(law.theta(law.t0), law.theta0);
+        let held = PhaseLaw::held(0.0, 0.0, 45e3);
+        let ws = Sinusoidal {
+            w1_hat: 1.0,
+            w2_hat: 1.0,
+            phi_m: 0.0,
+            f_s: 45e3,
+        }
+        .omega_s();
+        assert_eq!(held.theta(1.234e-3).to_bits(), (ws * 1.234e-3).to_bits());
+    }
 
     #[test]
     fn carrier_is_the_excitation_of_section_7() {

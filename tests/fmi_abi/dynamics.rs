@@ -26,26 +26,25 @@ pub fn cs_run(prefix: &str, phi_m: f64, f_n: f64, t_end: f64, h: f64) -> (Inst, 
 
 /// Explicit RK4 through the ME interface, with `n` steps of `h`, an event
 /// iteration at the start and one half way; returns the end states.
-pub fn me_rk4(i: &Inst, h: f64, n: usize) -> [f64; 3] {
+pub fn me_rk4(i: &Inst, h: f64, n: usize) -> [f64; NX] {
     i.event_iteration_to_ct();
     let (s, mut x) = i.get_states();
     i.ok(s, "fmi2GetContinuousStates");
-    let f = |t: f64, x: &[f64; 3]| -> [f64; 3] {
+    let f = |t: f64, x: &[f64; NX]| -> [f64; NX] {
         i.ok(i.set_time(t), "fmi2SetTime");
         i.ok(i.set_states(x), "fmi2SetContinuousStates");
         let (s, d) = i.get_derivatives();
         i.ok(s, "fmi2GetDerivatives");
         d
     };
-    let axpy =
-        |x: &[f64; 3], a: f64, k: &[f64; 3]| [x[0] + a * k[0], x[1] + a * k[1], x[2] + a * k[2]];
+    let axpy = |x: &[f64; NX], a: f64, k: &[f64; NX]| std::array::from_fn(|j| x[j] + a * k[j]);
     let mut t = 0.0;
     for step in 0..n {
         let k1 = f(t, &x);
         let k2 = f(t + h / 2.0, &axpy(&x, h / 2.0, &k1));
         let k3 = f(t + h / 2.0, &axpy(&x, h / 2.0, &k2));
         let k4 = f(t + h, &axpy(&x, h, &k3));
-        for j in 0..3 {
+        for j in 0..NX {
             x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
         }
         t = (step + 1) as f64 * h;
@@ -159,12 +158,12 @@ fn model_exchange_rk4_agrees_with_co_simulation() {
 #[test]
 fn model_exchange_nominals_and_initial_states() {
     let i = me_at("me-nominals", -FRAC_PI_2, 400.0);
-    let mut nom = [0.0; 3];
-    let s = unsafe { (api().fmi2GetNominalsOfContinuousStates)(i.c, nom.as_mut_ptr(), 3) };
+    let mut nom = [0.0; NX];
+    let s = unsafe { (api().fmi2GetNominalsOfContinuousStates)(i.c, nom.as_mut_ptr(), NX) };
     i.ok(s, "fmi2GetNominalsOfContinuousStates");
     assert_eq!(
         nom,
-        [1e-6, 0.06, 1.0],
+        [1e-6, 0.06, 1.0, std::f64::consts::TAU],
         "the nominals of modelDescription.xml"
     );
     let (s, x) = i.get_states();

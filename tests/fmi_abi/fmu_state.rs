@@ -73,14 +73,20 @@ fn model_exchange_fmu_state_restores_time_states_and_mode() {
     let i = me_at("state-me", FRAC_PI_2, 400.0);
     i.event_iteration_to_ct();
     i.ok(i.set_time(1e-4), "SetTime");
-    i.ok(i.set_states(&[-0.4e-6, 1e-4, -0.5]), "SetContinuousStates");
+    i.ok(
+        i.set_states(&[-0.4e-6, 1e-4, -0.5, 2.0]),
+        "SetContinuousStates",
+    );
     let (s0, d0) = i.get_derivatives();
     i.ok(s0, "GetDerivatives");
     let mut s: fmi2FMUstate = null_mut();
     i.ok(i.get_state(&mut s), "fmi2GetFMUstate");
     let bytes = i.serialize(s);
     i.ok(i.set_time(2e-4), "SetTime");
-    i.ok(i.set_states(&[-0.3e-6, 0.0, -1.0]), "SetContinuousStates");
+    i.ok(
+        i.set_states(&[-0.3e-6, 0.0, -1.0, 3.0]),
+        "SetContinuousStates",
+    );
     i.ok(i.set_real(F_N, 100.0), "F_N");
     i.ok(i.enter_event_mode(), "event mode");
     i.ok(i.set_state(s), "fmi2SetFMUstate");
@@ -88,7 +94,7 @@ fn model_exchange_fmu_state_restores_time_states_and_mode() {
     assert_eq!(i.real(TIME), 1e-4);
     let (st, x) = i.get_states();
     i.ok(st, "GetContinuousStates");
-    assert_eq!(x, [-0.4e-6, 1e-4, -0.5]);
+    assert_eq!(x, [-0.4e-6, 1e-4, -0.5, 2.0]);
     let (st, d) = i.get_derivatives();
     i.ok(st, "GetDerivatives");
     assert_eq!(bits(&d), bits(&d0));

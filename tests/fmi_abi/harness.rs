@@ -78,9 +78,11 @@ pub fn name(vr: u32) -> &'static str {
 }
 
 /// Real parameters (fixed).
-pub const REAL_PARAMETERS: [u32; 10] = [N, A, CN_K, R_W, MU, F_S, M_R, D_Z, J, V_LOCK];
+pub const REAL_PARAMETERS: [u32; 9] = [N, A, CN_K, R_W, MU, M_R, D_Z, J, V_LOCK];
 /// Real inputs (continuous).
-pub const REAL_INPUTS: [u32; 9] = [F_N, M_L, W1_HAT, W2_HAT, PHI_M, W1, W2, W1_DOT, W2_DOT];
+pub const REAL_INPUTS: [u32; 10] = [F_N, M_L, W1_HAT, W2_HAT, PHI_M, W1, W2, W1_DOT, W2_DOT, F_S];
+/// Number of continuous states: the rotor's three and the carrier phase θ.
+pub const NX: usize = 4;
 /// States, settable as start values before initialisation.
 pub const STATES: [u32; 3] = [W_R, W_R_DOT, OMEGA_R];
 /// What the dynamics tests record at each communication point.
@@ -442,14 +444,14 @@ impl Inst {
     pub fn set_states(&self, x: &[f64]) -> fmi2Status {
         unsafe { (api().fmi2SetContinuousStates)(self.c, x.as_ptr(), x.len()) }
     }
-    pub fn get_states(&self) -> (fmi2Status, [f64; 3]) {
-        let mut x = [f64::NAN; 3];
-        let s = unsafe { (api().fmi2GetContinuousStates)(self.c, x.as_mut_ptr(), 3) };
+    pub fn get_states(&self) -> (fmi2Status, [f64; NX]) {
+        let mut x = [f64::NAN; NX];
+        let s = unsafe { (api().fmi2GetContinuousStates)(self.c, x.as_mut_ptr(), NX) };
         (s, x)
     }
-    pub fn get_derivatives(&self) -> (fmi2Status, [f64; 3]) {
-        let mut x = [f64::NAN; 3];
-        let s = unsafe { (api().fmi2GetDerivatives)(self.c, x.as_mut_ptr(), 3) };
+    pub fn get_derivatives(&self) -> (fmi2Status, [f64; NX]) {
+        let mut x = [f64::NAN; NX];
+        let s = unsafe { (api().fmi2GetDerivatives)(self.c, x.as_mut_ptr(), NX) };
         (s, x)
     }
     pub fn enter_event_mode(&self) -> fmi2Status {

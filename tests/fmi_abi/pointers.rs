@@ -449,9 +449,9 @@ fn null_arrays_of_model_exchange_and_co_simulation_functions() {
         &["nx"],
     );
     me_ct(&inst);
-    let mut x = [0.0; 4];
+    let mut x = [0.0; 5];
     inst.expect_error(
-        unsafe { (a.fmi2GetDerivatives)(c, x.as_mut_ptr(), 4) },
+        unsafe { (a.fmi2GetDerivatives)(c, x.as_mut_ptr(), 5) },
         "fmi2GetDerivatives",
         &["nx"],
     );
@@ -620,11 +620,8 @@ fn unsupported_functions_are_errors_that_say_so() {
     };
     inst.expect_error(s, "fmi2GetDirectionalDerivative", &[]);
     again(&inst);
-    let s = unsafe {
-        (a.fmi2SetRealInputDerivatives)(inst.c, [F_N].as_ptr(), 1, [1].as_ptr(), [0.0].as_ptr())
-    };
-    inst.expect_error(s, "fmi2SetRealInputDerivatives", &[]);
-    again(&inst);
+    // Output derivatives are not available in Initialization Mode (input
+    // derivatives are supported: tests/fmi_abi/derivatives.rs).
     let s = unsafe {
         (a.fmi2GetRealOutputDerivatives)(inst.c, vr.as_ptr(), 1, [1].as_ptr(), out.as_mut_ptr())
     };

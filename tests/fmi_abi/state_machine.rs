@@ -562,7 +562,10 @@ fn reset_returns_to_the_start_values() {
         } else {
             i.event_iteration_to_ct();
             i.ok(i.set_time(1e-3), "fmi2SetTime");
-            i.ok(i.set_states(&[0.2e-6, 0.0, 1.0]), "fmi2SetContinuousStates");
+            i.ok(
+                i.set_states(&[0.2e-6, 0.0, 1.0, 0.0]),
+                "fmi2SetContinuousStates",
+            );
         }
         // Reset from a running instance, and from the Error mode.
         i.ok(i.reset(), "fmi2Reset");

@@ -76,15 +76,16 @@ def main(unzipdir, case):
             else:
                 from fmpy.fmi2 import fmi2Real
                 where = f"getDerivatives({i})"
-                dx = (fmi2Real * 3)()
-                fmu.getDerivatives(dx, 3)
-                x = (fmi2Real * 3)()
-                fmu.getContinuousStates(x, 3)
-                for j in range(3):
+                nx = 4  # w_R, w_R_dot, omega_R, theta
+                dx = (fmi2Real * nx)()
+                fmu.getDerivatives(dx, nx)
+                x = (fmi2Real * nx)()
+                fmu.getContinuousStates(x, nx)
+                for j in range(nx):
                     x[j] += h * dx[j]
                 where = f"setTime({i})"
                 fmu.setTime(t + h)
-                fmu.setContinuousStates(x, 3)
+                fmu.setContinuousStates(x, nx)
                 where = f"getReal({i})"
                 fmu.getReal([vr["M_R"], vr["F_d1"]])
             t += h

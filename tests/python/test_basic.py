@@ -24,19 +24,21 @@ def test_model_description_contract(model):
     assert md.modelExchange is not None and md.coSimulation is not None
     assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier == "USMContact"
     want = {
-        "parameter": ["n", "a", "cN_k", "R_w", "mu", "f_s", "m_R", "d_Z", "J", "v_lock",
+        "parameter": ["n", "a", "cN_k", "R_w", "mu", "m_R", "d_Z", "J", "v_lock",
                       "excitation", "contact_mode", "equilibrium_start"],
-        "input": ["F_N", "M_L", "w1_hat", "w2_hat", "phi_m", "w1", "w2", "w1_dot", "w2_dot"],
-        "output": ["omega_R", "M_R", "F_Rz", "p_t", "F_d1", "F_d2"],
+        "input": ["F_N", "M_L", "w1_hat", "w2_hat", "phi_m", "w1", "w2", "w1_dot", "w2_dot",
+                  "f_s"],
+        "output": ["omega_R", "M_R", "F_Rz", "p_t", "F_d1", "F_d2",
+                   "F_d1_sin", "F_d1_cos", "F_d2_sin", "F_d2_cos"],
         "local": ["w_R", "w_R_dot", "p_n", "P_m", "kx_0", "kx_c", "d_sp", "w_hat",
-                  "v_h_hat", "speed_rpm"],
+                  "v_h_hat", "speed_rpm", "theta"],
     }
     for causality, names in want.items():
         for name in names:
             assert name in model.var, name
             assert model.var[name].causality == causality, (name, model.var[name].causality)
     states = sorted(d.variable.name for d in md.derivatives)
-    assert states == ["der(omega_R)", "der(w_R)", "der(w_R_dot)"]
+    assert states == ["der(omega_R)", "der(theta)", "der(w_R)", "der(w_R_dot)"]
     units = {"F_N": "N", "M_L": "N.m", "w1_hat": "m", "phi_m": "rad", "omega_R": "rad/s",
              "M_R": "N.m", "p_t": "W", "w_R": "m"}
     for name, unit in units.items():

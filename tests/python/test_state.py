@@ -75,23 +75,24 @@ def _derivatives(f, nx):
 def test_get_set_fmu_state_model_exchange(model):
     """ME: the state carries time, continuous states and inputs."""
     order = [d.variable.derivative.name for d in model.md.derivatives]
-    x = {"w_R": -0.3e-6, "w_R_dot": 1e-4, "omega_R": 2.0}
-    x2 = {"w_R": -0.2e-6, "w_R_dot": 0.0, "omega_R": 3.0}
+    x = {"w_R": -0.3e-6, "w_R_dot": 1e-4, "omega_R": 2.0, "theta": 0.4}
+    x2 = {"w_R": -0.2e-6, "w_R_dot": 0.0, "omega_R": 3.0, "theta": 1.1}
+    nx = len(order)
     m = model.model("me", **START)
     f = m.fmu
     try:
         f.setTime(3.7e-6)
-        f.setContinuousStates(_real_array([x[k] for k in order]), 3)
-        d0 = _derivatives(f, 3)
+        f.setContinuousStates(_real_array([x[k] for k in order]), nx)
+        d0 = _derivatives(f, nx)
         out0 = m.get(*NAMES)
         state = f.getFMUstate()
         f.setTime(9e-6)
-        f.setContinuousStates(_real_array([x2[k] for k in order]), 3)
+        f.setContinuousStates(_real_array([x2[k] for k in order]), nx)
         m.set(M_L=1.1, F_N=300.0)
-        assert _derivatives(f, 3) != d0
+        assert _derivatives(f, nx) != d0
         f.setFMUstate(state)
         f.freeFMUstate(state)
-        assert _derivatives(f, 3) == d0
+        assert _derivatives(f, nx) == d0
         assert m.get(*NAMES) == out0
     finally:
         m.free()
