@@ -14,6 +14,8 @@
 #[path = "fmi_abi/harness.rs"]
 mod harness;
 
+#[path = "fmi_abi/derivatives.rs"]
+mod derivatives;
 #[path = "fmi_abi/dynamics.rs"]
 mod dynamics;
 #[path = "fmi_abi/fmu_state.rs"]

@@ -701,8 +701,13 @@ fn derivative_var<M: Model>(vr: u32, want: crate::Causality) -> CallResult<M::Va
     if ok {
         Ok(v)
     } else {
+        let want = if want == crate::Causality::Input {
+            "input"
+        } else {
+            "output"
+        };
         Err(Failure::Error(format!(
-            "{} is not a continuous Real {want:?}: it has no time derivatives here",
+            "{} is not a continuous Real {want}: it has no time derivatives here",
             info.name
         )))
     }

@@ -22,9 +22,6 @@ use vars::{state, Var, DEFAULT_TOLERANCE};
 /// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
 pub const STEADY_TOLERANCE: f64 = 1e-3;
 
-/// The carrier phase over which output derivatives are differenced (rad).
-const OUTPUT_RATE_PHASE: f64 = 1e-4;
-
 fn is_envelope(v: Var) -> bool {
     matches!(
         v,
@@ -102,32 +99,38 @@ impl UsmContact {
         Ok(e)
     }
 
-    /// d/dt of output `v` now: exact for ω_R (its state derivative); for
-    /// the others, as a placeholder until the contact's closed-form partial
-    /// derivatives are in, a central difference of the model's own
-    /// evaluation along its motion, t ± δ with the states moved by ±δ ẋ and
-    /// the inputs along their derivatives (error O(δ²), δ = 1e-4/ω_s, about
-    /// 3.5e-10 s at 45 kHz: 1e-8 of the carrier's own rate of change).
-    fn output_rate(&mut self, v: Var) -> Result<f64, String> {
+    /// dⁿ/dtⁿ of output `v` now (n = `order`, 1 or 2): d/dt of ω_R is
+    /// exact (its state derivative), d²/dt² that of der(ω_R); the rest is,
+    /// as a placeholder until the contact's closed-form partial derivatives
+    /// are in, a central difference of the model's own evaluation along its
+    /// motion: t ± δ, the states moved by ±δ ẋ + ½δ² ẍ, the inputs along
+    /// their derivatives. ẍ: w_R from ẅ_R, θ from ḟ_s, ω_R (second order
+    /// only) from a first difference of der(ω_R); ẇ_R, which no output
+    /// depends on, without. δ = 1e-4/ω_s for the first derivative
+    /// (3.5e-10 s at 45 kHz; error about 1e-8 of the carrier's rate),
+    /// 1e-3/ω_s for the second (rounding about 1e-7 of ω_s² times the output).
+    fn output_rate(&mut self, v: Var, order: i32) -> Result<f64, String> {
         let e = self.evaluated()?;
-        if v == Var::omega_R {
-            return Ok(e.dx[state::omega_R]);
-        }
-        let omega_s = self.vars.inputs_now().sinusoidal().omega_s();
-        let dt = OUTPUT_RATE_PHASE / omega_s.max(1.0);
-        let at = |s: f64| {
-            let mut w = self.vars.clone();
-            w.time += s * dt;
-            for (x, d) in w.x.iter_mut().zip(e.dx) {
-                *x += s * dt * d;
-            }
-            let mut ev = w.evaluate();
-            if ev.envelope.is_none() && is_envelope(v) {
-                ev.envelope = Some(w.envelope());
-            }
-            w.get(v, &ev).as_f64()
+        // ω_R is a state: its derivatives are those of der(ω_R), one order lower.
+        let (v, order) = match (v, order) {
+            (Var::omega_R, 1) => return Ok(e.dx[state::omega_R]),
+            (Var::omega_R, _) => (Var::der_omega_R, 1),
+            _ => (v, order),
         };
-        Ok((at(1.0) - at(-1.0)) / (2.0 * dt))
+        let omega_s = self.vars.inputs_now().sinusoidal().omega_s().max(1.0);
+        let mut acc = [0.0; vars::N_STATES];
+        acc[state::w_R] = e.dx[state::w_R_dot];
+        acc[state::theta] = 2.0 * std::f64::consts::PI * self.vars.f_s_rate();
+        if order == 1 {
+            let dt = 1e-4 / omega_s;
+            let at = |s| self.vars.shifted(v, &e.dx, &acc, s * dt);
+            return Ok((at(1.0) - at(-1.0)) / (2.0 * dt));
+        }
+        let dt = 1e-3 / omega_s;
+        let der = |s| self.vars.shifted(Var::der_omega_R, &e.dx, &acc, s * dt);
+        acc[state::omega_R] = (der(1.0) - der(-1.0)) / (2.0 * dt);
+        let at = |s| self.vars.shifted(v, &e.dx, &acc, s * dt);
+        Ok((at(1.0) - 2.0 * at(0.0) + at(-1.0)) / (dt * dt))
     }
 
     /// The step limits of a doStep of length `h`: a step over a rippling
@@ -186,7 +189,10 @@ impl UsmContact {
     fn anchor_phase(&mut self, t0: f64) {
         let v = &mut self.vars;
         let th = v.x[state::theta];
-        if v.anchor_stale || v.rates.d[9] != [0.0; 2] || (th - v.anchor.0).abs() > PHASE_SPAN {
+        if v.anchor_stale
+            || v.rates.d[variables::F_S_SLOT] != [0.0; 2]
+            || (th - v.anchor.0).abs() > PHASE_SPAN
+        {
             let reduced = th.rem_euclid(std::f64::consts::TAU);
             v.x[state::theta] = reduced;
             v.anchor = (reduced, t0);
@@ -329,7 +335,7 @@ impl fmi2_shell::Model for UsmContact {
     /// Second order pays: with the modal inputs a quadratic extrapolation
     /// of w, ẇ over the step follows the carrier to O(h³).
     const MAX_INPUT_DERIVATIVE_ORDER: i32 = 2;
-    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 1;
+    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 2;
 
     fn set_input_derivative(&mut self, v: Var, order: i32, value: f64) {
         if let Some(k) = Inputs::slot(v) {
@@ -340,8 +346,8 @@ impl fmi2_shell::Model for UsmContact {
         }
     }
 
-    fn output_derivative(&mut self, v: Var, _order: i32) -> Result<f64, String> {
-        self.output_rate(v)
+    fn output_derivative(&mut self, v: Var, order: i32) -> Result<f64, String> {
+        self.output_rate(v, order)
     }
 
     fn validate(&self) -> Result<(), String> {

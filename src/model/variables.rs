@@ -65,6 +65,8 @@ pub struct Inputs {
 
 /// Number of continuous Real inputs.
 pub const N_INPUTS: usize = 10;
+/// The slot of f_s in [`Inputs::to_array`] and [`InputRates`].
+pub const F_S_SLOT: usize = 9;
 
 /// The first and second time derivatives of the inputs from
 /// fmi2SetRealInputDerivatives, each about the time its value or
@@ -114,7 +116,7 @@ impl Inputs {
             Var::w2 => 6,
             Var::w1_dot => 7,
             Var::w2_dot => 8,
-            Var::f_s => 9,
+            Var::f_s => F_S_SLOT,
             _ => return None,
         })
     }
@@ -341,7 +343,7 @@ impl Variables {
     /// The carrier phase law over a Co-Simulation step from the current
     /// time: f_s along its derivatives from θ now, else the held-f_s anchor.
     pub fn phase_law(&self) -> PhaseLaw {
-        let k = 9;
+        let k = F_S_SLOT;
         if self.rates.d[k] != [0.0; 2] {
             let [f1, f2] = self.rates.d[k];
             PhaseLaw {
@@ -353,6 +355,12 @@ impl Variables {
         } else {
             PhaseLaw::held(self.anchor.0, self.anchor.1, self.inputs.f_s)
         }
+    }
+
+    /// df_s/dt now, Hz/s (0 unless f_s has input derivatives).
+    pub fn f_s_rate(&self) -> f64 {
+        let [f1, f2] = self.rates.d[F_S_SLOT];
+        f1 + f2 * (self.time - self.rates.t_ref[F_S_SLOT])
     }
 
     /// The largest f_s over [t0, t1] along its derivatives, Hz.
@@ -410,6 +418,25 @@ impl Variables {
             }
         };
         rotor_rhs(&self.rotor, x, f_rz, m_r, i.f_n, i.m_l)
+    }
+
+    /// Output `v` at time + d, with the states moved to x + d ẋ + ½d² ẍ
+    /// and the inputs along their derivatives: the model's own motion, for
+    /// differences in time.
+    pub fn shifted(&self, v: Var, dx: &[f64; N_STATES], ddx: &[f64; N_STATES], d: f64) -> f64 {
+        let mut w = self.clone();
+        w.time += d;
+        for ((x, v), a) in w.x.iter_mut().zip(dx).zip(ddx) {
+            *x += d * v + 0.5 * d * d * a;
+        }
+        let mut e = w.evaluate();
+        if matches!(
+            v,
+            Var::F_d1_sin | Var::F_d1_cos | Var::F_d2_sin | Var::F_d2_cos
+        ) {
+            e.envelope = Some(w.envelope());
+        }
+        w.get(v, &e).as_f64()
     }
 
     /// The envelope of the modal forces at the current time and states

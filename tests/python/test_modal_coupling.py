@@ -1,5 +1,9 @@
 """Modal-input mode (excitation = 2) co-simulated with a two-mode stator model.
 
+(The last test compares held inputs with input and output derivatives through
+stator_coupling.py, which uses fmpy directly; bench_modal_coupling.py beside it
+measures all step sizes.)
+
 The stator: two damped oscillators  m w_i'' + d w_i' + c w_i = f_i(t) + F_di,
 resonant at f_s = 45 kHz, driven in quadrature (phi_m = -90 deg: positive rotation)
 so that the free amplitude is 1 um. A Python master loop couples it with the FMU
@@ -17,6 +21,7 @@ import numpy as np
 import pytest
 
 from oracle import IdealWave
+import stator_coupling as sc
 
 F_S = 45e3
 OMEGA = 2 * math.pi * F_S
@@ -221,3 +226,26 @@ def test_energy_balance_closes_to_the_coupling_error(runs):
     assert 0.4 < z2["residual"] / z1["residual"] < 0.6
     # the zero hold's first-order error is far larger: it is the coupling, not the FMU
     assert abs(z1["residual"]) > 10 * abs(r1["residual"])
+
+
+@pytest.fixture(scope="module")
+def derivative_runs(fmu_path):
+    fmu = sc.Fmu(fmu_path)
+    ref = sc.monolithic(fmu, 1e-7)
+    return ref, {(h, m): sc.cosimulate(fmu, h, m)
+                 for h, m in ((0.2e-6, "held"), (2e-6, "held"), (2e-6, "deriv2"))}
+
+
+def test_input_and_output_derivatives_at_2us_beat_held_values_at_0_2us(derivative_runs):
+    """The goal of the coupling interface: second-order input derivatives with
+    quadratically extrapolated F_d at 2 us communication steps reach the error that
+    held values give at 0.2 us, against the Model Exchange reference."""
+    ref, r = derivative_runs
+    err = {k: (abs(v["omega"] / ref - 1), abs(v["residual"] / v["contact"])) for k, v in r.items()}
+    for k, (e_omega, e_energy) in err.items():
+        print(f"h = {k[0] * 1e6:g} us, {k[1]}: omega_R error {100 * e_omega:.3f} %, "
+              f"energy residual {100 * e_energy:.3f} % of the contact energy")
+    held, fast, held_fast = err[(0.2e-6, "held")], err[(2e-6, "deriv2")], err[(2e-6, "held")]
+    assert fast[0] < held[0] and fast[1] < held[1]
+    # the derivatives do it, not the step: held values at 2 us are far off
+    assert held_fast[0] > 5 * held[0] and held_fast[1] > 5 * held[1]
