@@ -264,3 +264,24 @@ fn a_set_real_resets_only_that_inputs_derivatives() {
     assert_eq!(i.set(&[Var::w2.vr()], &[Value::Real(1e-7)]), Ok(()));
     assert!(!i.model().vars.rates.active);
 }
+
+#[test]
+fn exact_output_derivatives_follow_the_sinusoidal_inputs_derivatives() {
+    // ŵ1, ŵ2, φm and f_s all changing over the step, non-ideal wave.
+    let (i, t) = run(
+        cs(&[(Var::phi_m, -1.1), (Var::w2_hat, 0.8e-6), (Var::M_L, 0.3)]),
+        5e-4,
+    );
+    let mut i = i;
+    let m = i.model_mut();
+    for (v, d1, d2) in [
+        (Var::w1_hat, 2e-2, -3e2),
+        (Var::w2_hat, -1e-2, 5e2),
+        (Var::phi_m, 3e4, 1e8),
+        (Var::f_s, -3e6, 2e9),
+    ] {
+        m.set_input_derivative(v, 1, d1);
+        m.set_input_derivative(v, 2, d2);
+    }
+    rates_match_the_trajectory(i, &OUTPUTS, t, 2e-9, [1e-4, f64::MAX]);
+}

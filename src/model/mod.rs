@@ -99,11 +99,12 @@ impl UsmContact {
         Ok(e)
     }
 
-    /// dⁿ/dtⁿ of output `v` now (n = `order`, 1 or 2): d/dt of ω_R is
-    /// exact (its state derivative), d²/dt² that of der(ω_R); the rest is,
-    /// as a placeholder until the contact's closed-form partial derivatives
-    /// are in, a central difference of the model's own evaluation along its
-    /// motion: t ± δ, the states moved by ±δ ẋ + ½δ² ẍ, the inputs along
+    /// dⁿ/dtⁿ of output `v` now (n = `order`, 1 or 2) along the model's
+    /// own motion. Exact: d/dt of ω_R (its state derivative) and, with the
+    /// instantaneous contact, d/dt of F_Rz, M_R, p_t, F_d1, F_d2 (the
+    /// contact's partial derivatives along the motion). The rest (second
+    /// derivatives, the period-averaged contact, the envelope) is a central
+    /// difference of the model's own evaluation along its motion: t ± δ, the states moved by ±δ ẋ + ½δ² ẍ, the inputs along
     /// their derivatives. ẍ: w_R from ẅ_R, θ from ḟ_s, ω_R (second order
     /// only) from a first difference of der(ω_R); ẇ_R, which no output
     /// depends on, without. δ = 1e-4/ω_s for the first derivative
@@ -117,6 +118,20 @@ impl UsmContact {
             (Var::omega_R, _) => (Var::der_omega_R, 1),
             _ => (v, order),
         };
+        if order == 1 && self.vars.contact_mode == ContactMode::Instantaneous {
+            use crate::physics::jacobian::Out;
+            let slot = match v {
+                Var::F_Rz => Some(Out::F_RZ),
+                Var::M_R => Some(Out::M_R),
+                Var::p_t => Some(Out::P_T),
+                Var::F_d1 => Some(Out::F_D1),
+                Var::F_d2 => Some(Out::F_D2),
+                _ => None,
+            };
+            if let Some(k) = slot {
+                return Ok(self.vars.contact_rates(&e.dx)[k]);
+            }
+        }
         let omega_s = self.vars.inputs_now().sinusoidal().omega_s().max(1.0);
         let mut acc = [0.0; vars::N_STATES];
         acc[state::w_R] = e.dx[state::w_R_dot];

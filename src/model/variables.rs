@@ -420,6 +420,58 @@ impl Variables {
         rotor_rhs(&self.rotor, x, f_rz, m_r, i.f_n, i.m_l)
     }
 
+    /// du/dt of every input now along its derivatives (0 where none is set).
+    pub fn input_rates_now(&self) -> [f64; N_INPUTS] {
+        let r = &self.rates;
+        std::array::from_fn(|k| r.d[k][0] + r.d[k][1] * (self.time - r.t_ref[k]))
+    }
+
+    /// d/dt of the modal motion the contact sees now: the importer's input
+    /// derivatives (excitation = 2), or the sinusoidal excitation's rate with
+    /// θ̇ = 2π f_s, θ̈ = 2π ḟ_s and the rates of ŵ1, ŵ2, φm (§7).
+    fn modal_rate(&self, i: &Inputs) -> ModalMotion {
+        let u = self.input_rates_now();
+        if self.excitation == ExcitationMode::ModalInputs {
+            return ModalMotion {
+                w1: u[5],
+                w2: u[6],
+                w1_dot: u[7],
+                w2_dot: u[8],
+            };
+        }
+        let (th1, th2) = (self.x[state::theta], self.x[state::theta] + i.phi_m);
+        let (s1, c1) = th1.sin_cos();
+        let (s2, c2) = th2.sin_cos();
+        let tau = 2.0 * std::f64::consts::PI;
+        let (rate, accel) = (tau * i.f_s, tau * u[F_S_SLOT]);
+        let (a1, a2, phi_dot) = (u[2], u[3], u[4]);
+        ModalMotion {
+            w1: a1 * s1 + i.w1_hat * rate * c1,
+            w2: a2 * s2 + i.w2_hat * (rate + phi_dot) * c2,
+            w1_dot: (a1 * rate + i.w1_hat * accel) * c1 - i.w1_hat * rate * rate * s1,
+            w2_dot: (a2 * rate + i.w2_hat * accel) * c2 - i.w2_hat * rate * (rate + phi_dot) * s2,
+        }
+    }
+
+    /// d/dt of (F_Rz, M_R, p_t, p_n, F_d1, F_d2) of the instantaneous
+    /// contact now, in closed form: the contact's partial derivatives
+    /// (`physics::jacobian`) along ẇ_R, ω̇_R and the modal motion's rate.
+    pub fn contact_rates(&self, dx: &[f64; N_STATES]) -> [f64; 6] {
+        let i = self.inputs_now();
+        let m = self.modal(&i, self.x[state::theta]);
+        let (w_r, omega_r) = (self.x[state::w_R], self.x[state::omega_R]);
+        let cj = physics::jacobian::contact_jacobian(&self.contact, &m, w_r, omega_r);
+        let dm = self.modal_rate(&i);
+        cj.along(&[
+            dx[state::w_R],
+            dx[state::omega_R],
+            dm.w1,
+            dm.w2,
+            dm.w1_dot,
+            dm.w2_dot,
+        ])
+    }
+
     /// Output `v` at time + d, with the states moved to x + d ẋ + ½d² ẍ
     /// and the inputs along their derivatives: the model's own motion, for
     /// differences in time.
