@@ -375,6 +375,21 @@ impl fmi2_shell::Model for UsmContact {
         {
             return Err(format!("a state or the time is {x}"));
         }
+        let r = &v.rates;
+        if let Some(x) =
+            r.d.iter()
+                .flatten()
+                .chain(&r.t_ref)
+                .chain([&v.anchor.0, &v.anchor.1])
+                .find(|x| !x.is_finite())
+        {
+            return Err(format!(
+                "an input derivative or the carrier phase's anchor is {x}"
+            ));
+        }
+        if r.active != r.d.iter().flatten().any(|&d| d != 0.0) {
+            return Err("the input derivatives' flag disagrees with them".into());
+        }
         v.check_consistency()
     }
 }

@@ -41,6 +41,23 @@ mod instance {
     }
 
     #[test]
+    fn input_derivatives_and_the_phase_anchor_are_part_of_the_state() {
+        use fmi2_shell::Model;
+        let mut i = instance();
+        i.model_mut().set_input_derivative(Var::f_s, 1, -2e6);
+        i.model_mut().set_input_derivative(Var::w1, 2, 3.0);
+        let bytes = Inst::serialize(&i.snapshot()).unwrap_or_default();
+        let back = Inst::deserialize(&bytes);
+        assert_eq!(back, Ok(i.snapshot()));
+        let json = String::from_utf8(bytes).unwrap_or_default();
+        let bad = json.replace("\"active\":true", "\"active\":false");
+        assert_ne!(bad, json);
+        assert!(
+            matches!(Inst::deserialize(bad.as_bytes()), Err(Failure::Error(m)) if m.contains("flag"))
+        );
+    }
+
+    #[test]
     fn a_refused_set_changes_nothing() {
         let mut i = instance();
         let before = i.snapshot();
