@@ -181,7 +181,7 @@
       <Real unit="1"/></ScalarVariable>
 
     <!-- Carrier phase (4th state) and the envelope interface -->
-    <!-- 43 --><ScalarVariable name="theta" valueReference="42" causality="local" variability="continuous" initial="calculated" description="theta: carrier phase of the sinusoidal excitation, w1 = w1_hat sin(theta), w2 = w2_hat sin(theta + phi_m), theta(t) = theta(t0) + integral of 2 pi f_s dt; 2 pi f_s t0 at initialisation. A state in Model Exchange (the importer's solver carries it); in Co-Simulation the FMU integrates it and reduces it modulo 2 pi at a communication point when f_s changes">
+    <!-- 43 --><ScalarVariable name="theta" valueReference="42" causality="local" variability="continuous" initial="calculated" description="theta: carrier phase of the sinusoidal excitation, w1 = w1_hat sin(theta), w2 = w2_hat sin(theta + phi_m), theta(t) = theta(t0) + integral of 2 pi f_s dt; 2 pi f_s t0 at initialisation. A state in Model Exchange (the importer's solver carries it); in Co-Simulation the FMU integrates it (exactly for a held f_s or one with input derivatives) and reduces it modulo 2 pi at a communication point when f_s changes or follows derivatives, and every 2^20 rad">
       <Real unit="rad" nominal="6.283185307179586"/></ScalarVariable>
     <!-- 44 --><ScalarVariable name="der(theta)" valueReference="43" causality="local" variability="continuous" description="dtheta/dt = 2 pi f_s">
       <Real unit="rad/s" derivative="43"/></ScalarVariable>
