@@ -41,6 +41,23 @@ mod instance {
     }
 
     #[test]
+    fn input_derivatives_and_the_phase_anchor_are_part_of_the_state() {
+        use fmi2_shell::Model;
+        let mut i = instance();
+        i.model_mut().set_input_derivative(Var::f_s, 1, -2e6);
+        i.model_mut().set_input_derivative(Var::w1, 2, 3.0);
+        let bytes = Inst::serialize(&i.snapshot()).unwrap_or_default();
+        let back = Inst::deserialize(&bytes);
+        assert_eq!(back, Ok(i.snapshot()));
+        let json = String::from_utf8(bytes).unwrap_or_default();
+        let bad = json.replace("\"active\":true", "\"active\":false");
+        assert_ne!(bad, json);
+        assert!(
+            matches!(Inst::deserialize(bad.as_bytes()), Err(Failure::Error(m)) if m.contains("flag"))
+        );
+    }
+
+    #[test]
     fn a_refused_set_changes_nothing() {
         let mut i = instance();
         let before = i.snapshot();
@@ -110,13 +127,22 @@ mod steady_hold {
             "omega_R {got} vs steady {want}"
         );
         // Held: further steps take no solver step and leave the state.
-        let (x, steps) = (i.model().vars.x, i.model().solver.stats().steps);
+        // The carrier phase θ goes on turning (θ = ω_s t, f_s held).
+        let (x, steps) = (
+            i.model().vars.rotor_states(),
+            i.model().solver.stats().steps,
+        );
         assert_eq!(i.do_step(0.04, 1e-3), Ok(()));
         assert_eq!(
-            (i.model().vars.x, i.model().solver.stats().steps),
+            (
+                i.model().vars.rotor_states(),
+                i.model().solver.stats().steps
+            ),
             (x, steps)
         );
         assert_eq!(i.model().vars.time, 0.041);
+        let ws = i.model().vars.sinusoidal().omega_s();
+        assert_eq!(i.model().vars.x[state::theta], ws * 0.041);
     }
 
     #[test]
