@@ -13,8 +13,8 @@ pub mod vars;
 use crate::physics::excitation::PhaseLaw;
 use crate::solver::Integrator;
 pub use variables::{
-    ContactMode, Envelope, Evaluated, ExcitationMode, InputRates, Inputs, Rotor, Variables,
-    N_ROTOR, PHASE_SPAN,
+    ContactMode, Evaluated, ExcitationMode, InputRates, Inputs, Rotor, Variables, N_ROTOR,
+    PHASE_SPAN,
 };
 use vars::{state, Var, DEFAULT_TOLERANCE};
 

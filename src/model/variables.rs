@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use super::vars::{state, Var, N_STATES, STATE_NOMINALS};
 use crate::physics::{
-    self, excitation::Carrier, excitation::PhaseLaw, rotor_rhs, Averaged, ContactParams,
+    self, excitation::Carrier, excitation::PhaseLaw, rotor_rhs, ContactParams, Envelope,
     Excitation, ModalMotion, RotorParams, Sinusoidal,
 };
 
@@ -203,31 +203,6 @@ pub struct Evaluated {
     pub dx: [f64; N_STATES],
     /// The envelope of the modal forces, when it was computed.
     pub envelope: Option<Envelope>,
-}
-
-/// The fundamental harmonic of the modal reaction forces over one carrier
-/// period, each in its own mode's phase (θ1 = θ, θ2 = θ + φm):
-/// F_di ≈ sin·sin θi + cos·cos θi, N.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Envelope {
-    pub f_d1_sin: f64,
-    pub f_d1_cos: f64,
-    pub f_d2_sin: f64,
-    pub f_d2_cos: f64,
-}
-
-impl Envelope {
-    /// From the period average, whose mode-2 pair is along sin θ, cos θ
-    /// (§7): turned by φm onto θ2, with θ = θ2 − φm.
-    pub fn of(a: &Averaged, phi_m: f64) -> Self {
-        let (sp, cp) = phi_m.sin_cos();
-        Envelope {
-            f_d1_sin: a.f_d1_sin,
-            f_d1_cos: a.f_d1_cos,
-            f_d2_sin: a.f_d2_cos * sp + a.f_d2_sin * cp,
-            f_d2_cos: a.f_d2_cos * cp - a.f_d2_sin * sp,
-        }
-    }
 }
 
 /// Parameters, inputs, states and time of one instance.
@@ -504,7 +479,7 @@ impl Variables {
             self.x[state::w_R],
             self.x[state::omega_R],
         );
-        Envelope::of(&a, i.phi_m)
+        a.envelope(i.phi_m)
     }
 
     /// Outputs, diagnostics and derivatives at the current time and states.
@@ -541,7 +516,7 @@ impl Variables {
                 x[state::w_R],
                 x[state::omega_R],
             );
-            e.envelope = Some(Envelope::of(&a, i.phi_m));
+            e.envelope = Some(a.envelope(i.phi_m));
             let (s, co) = theta.sin_cos();
             e.m_r = a.m_r;
             e.f_rz = a.f_rz;

@@ -17,7 +17,7 @@ pub mod roots;
 pub mod rotor;
 pub mod steady;
 
-pub use average::{period_average, Averaged};
+pub use average::{period_average, Averaged, Envelope};
 pub use contact::{evaluate, Contact, ContactCase, ModalMotion};
 pub use equilibrium::{axial_equilibrium, Excitation};
 pub use excitation::Sinusoidal;
