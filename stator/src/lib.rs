@@ -15,6 +15,7 @@
 //! Parameters and their derivation: [`params`], docs/stator.md.
 pub mod complex;
 pub mod envelope;
+pub mod exact;
 pub mod instantaneous;
 pub mod params;
 pub mod source;

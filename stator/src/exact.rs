@@ -1,0 +1,200 @@
+//! Exact propagation of the linear stator over an interval with held inputs.
+//!
+//! Between the square wave's switching instants, and for a held switching
+//! frequency, both formulations are linear and time-invariant once the
+//! held inputs are made states with zero derivative: `ż = M z`, so
+//! `z(t + τ) = e^{Mτ} z(t)` to rounding, whatever τ. The sinusoidal source
+//! of the instantaneous formulation joins the state as a harmonic
+//! oscillator (a, b) = V̂ (sin θ_p, cos θ_p), `ȧ = ω b`, `ḃ = −ω a`, so the
+//! fundamental is exact too.
+//!
+//! The exponential is computed by nalgebra's scaling-and-squaring Padé on
+//! the matrix balanced by the states' magnitudes (`D⁻¹ M D` with D the
+//! nominal magnitudes), so that currents, volts and micrometres weigh alike.
+// Matrix loops over parallel fixed-size arrays read clearer with an index.
+#![allow(clippy::needless_range_loop)]
+use crate::complex::{inv2, mat_mul, C64};
+use crate::envelope;
+use crate::instantaneous;
+use crate::params::PhaseParams;
+use nalgebra::{Const, DimMin, SMatrix};
+use std::f64::consts::PI;
+
+/// Augmented instantaneous state of one phase: i, u_C, w, ẇ (the model's,
+/// in [`instantaneous`]'s order), then the source pair (a, b) and the
+/// contact force F_d.
+pub const NI: usize = 7;
+/// Augmented envelope state of one phase: Q_s, Q_c, W_s, W_c (as in
+/// [`envelope`]), then the held phasors V̂_s (re, im) and F̂_d (re, im).
+pub const NE: usize = 8;
+
+/// Index of the source pair and the force in the instantaneous augmented state.
+pub const SRC_A: usize = 4;
+pub const SRC_B: usize = 5;
+pub const FORCE: usize = 6;
+
+/// Magnitudes of the augmented states at rated operation (for balancing only).
+const INST_SCALE: [f64; NI] = [0.6, 150.0, 1e-6, 0.3, 40.0, 40.0, 100.0];
+const ENV_SCALE: [f64; NE] = [2e-6, 2e-6, 1e-6, 1e-6, 40.0, 40.0, 100.0, 100.0];
+
+pub type Mat<const N: usize> = [[f64; N]; N];
+
+/// The system matrix M of one phase's instantaneous augmented state, for a
+/// source oscillating at `omega_src` rad/s (0: a constant source level `a`).
+pub fn inst_matrix(ph: &PhaseParams, omega_src: f64) -> Mat<NI> {
+    let a = instantaneous::phase_matrix(ph);
+    let mut m = [[0.0; NI]; NI];
+    for r in 0..4 {
+        m[r][..4].copy_from_slice(&a[r]);
+    }
+    // L di/dt = v_s − …, v_s = a
+    m[0][SRC_A] = 1.0 / ph.l;
+    // m ẅ = … + F_d
+    m[3][FORCE] = 1.0 / ph.m;
+    m[SRC_A][SRC_B] = omega_src;
+    m[SRC_B][SRC_A] = -omega_src;
+    m
+}
+
+/// The real 2×2 block of multiplication by the complex c at (row, col).
+fn put(m: &mut Mat<NE>, row: usize, col: usize, c: C64) {
+    m[row][col] = c.re;
+    m[row][col + 1] = -c.im;
+    m[row + 1][col] = c.im;
+    m[row + 1][col + 1] = c.re;
+}
+
+/// The system matrix of one phase's envelope augmented state at the
+/// carrier ω: Ż = S⁻¹(F̂ − H Z) with F̂ = (V̂_s, F̂_d) held.
+pub fn env_matrix(ph: &PhaseParams, omega: f64) -> Mat<NE> {
+    let (s, h) = envelope::phase_matrices(ph, omega);
+    let si = inv2(&s);
+    let g = mat_mul(&si, &h);
+    let mut m = [[0.0; NE]; NE];
+    for r in 0..2 {
+        for c in 0..2 {
+            put(&mut m, 2 * r, 2 * c, -g[r][c]);
+            put(&mut m, 2 * r, 4 + 2 * c, si[r][c]);
+        }
+    }
+    m
+}
+
+/// e^{Mτ}, computed on the balanced matrix D⁻¹ M D τ.
+fn expm<const N: usize>(m: &Mat<N>, scale: &[f64; N], tau: f64) -> Mat<N>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    let bal = SMatrix::<f64, N, N>::from_fn(|r, c| m[r][c] * scale[c] / scale[r] * tau);
+    let e = bal.exp();
+    let mut out = [[0.0; N]; N];
+    for r in 0..N {
+        for c in 0..N {
+            out[r][c] = e[(r, c)] * scale[r] / scale[c];
+        }
+    }
+    out
+}
+
+/// Transition matrix of the instantaneous augmented state over τ.
+pub fn inst_transition(ph: &PhaseParams, omega_src: f64, tau: f64) -> Mat<NI> {
+    expm(&inst_matrix(ph, omega_src), &INST_SCALE, tau)
+}
+
+/// Transition matrix of the envelope augmented state over τ.
+pub fn env_transition(ph: &PhaseParams, omega: f64, tau: f64) -> Mat<NE> {
+    expm(&env_matrix(ph, omega), &ENV_SCALE, tau)
+}
+
+/// Φ z.
+pub fn apply<const N: usize>(phi: &Mat<N>, z: &[f64; N]) -> [f64; N] {
+    let mut out = [0.0; N];
+    for r in 0..N {
+        out[r] = phi[r].iter().zip(z).map(|(a, b)| a * b).sum();
+    }
+    out
+}
+
+/// Index k of the half period that phase p's carrier phase θ_p is in,
+/// θ_p ∈ [kπ, (k+1)π) (the square wave is + for even k). A θ_p that
+/// rounding left within 1e-12 (relative) short of a switching instant counts
+/// as past it, so a step or an event that ends on a switching instant
+/// takes it.
+pub fn half_period(theta_p: f64) -> f64 {
+    let r = theta_p / PI;
+    (r + 1e-12 * (1.0 + r.abs())).floor()
+}
+
+/// Square-wave level (+1 or −1) of half period k.
+pub fn level(k: f64) -> f64 {
+    if k.rem_euclid(2.0) == 0.0 {
+        1.0
+    } else {
+        -1.0
+    }
+}
+
+/// Which transition matrix a propagation asks for: `reuse` is set for the
+/// lengths that recur from step to step (the whole step, a whole half
+/// period), so that a cache keeps those and not the odd remainders.
+pub type Transition<'a, const N: usize> = &'a mut dyn FnMut(f64, bool) -> Mat<N>;
+
+/// Advances one phase of the instantaneous formulation by `h` under the
+/// square wave ±`v_half`, which switches where the phase's carrier phase
+/// θ_p (θ_p0 at the start, rate ω) crosses a multiple of π: exact
+/// propagation between the switching instants. `x` is (i, u_C, w, ẇ),
+/// `phi(τ, reuse)` gives [`inst_transition`] with ω_src = 0.
+pub fn square_phase_step(
+    x: &mut [f64; 4],
+    f_d: f64,
+    (theta_p0, omega, h): (f64, f64, f64),
+    v_half: f64,
+    phi: Transition<NI>,
+) {
+    let mut k = half_period(theta_p0);
+    let mut to_switch = ((k + 1.0) * PI - theta_p0) / omega;
+    let mut left = h;
+    let mut at_switch = false;
+    loop {
+        let z = [x[0], x[1], x[2], x[3], level(k) * v_half, 0.0, f_d];
+        let (tau, last) = if to_switch >= left {
+            (left, true)
+        } else {
+            (to_switch, false)
+        };
+        let reuse = if last {
+            !at_switch && tau == h
+        } else {
+            at_switch
+        };
+        let z = apply(&phi(tau, reuse), &z);
+        x.copy_from_slice(&z[..4]);
+        if last {
+            return;
+        }
+        left -= tau;
+        k += 1.0;
+        at_switch = true;
+        to_switch = PI / omega;
+    }
+}
+
+/// Advances one phase of the instantaneous formulation by `h` under the
+/// fundamental source V̂ sin θ_p (θ_p0 at the start): one exact propagation
+/// with the source as the oscillator (a, b); `phi` is [`inst_transition`]
+/// with ω_src = ω over h.
+pub fn sine_phase_step(x: &mut [f64; 4], f_d: f64, v_hat: f64, theta_p0: f64, phi: &Mat<NI>) {
+    let (s, c) = theta_p0.sin_cos();
+    let z = [x[0], x[1], x[2], x[3], v_hat * s, v_hat * c, f_d];
+    let z = apply(phi, &z);
+    x.copy_from_slice(&z[..4]);
+}
+
+/// Advances one phase of the envelope formulation, `z` = (Q_s, Q_c, W_s,
+/// W_c), with the source and contact-force phasors held; `phi` is
+/// [`env_transition`] over the step.
+pub fn envelope_phase_step(z: &mut [f64; 4], v_s: C64, f_d: C64, phi: &Mat<NE>) {
+    let a = [z[0], z[1], z[2], z[3], v_s.re, v_s.im, f_d.re, f_d.im];
+    let a = apply(phi, &a);
+    z.copy_from_slice(&a[..4]);
+}
