@@ -99,8 +99,65 @@ def _table(rows, with_source=False):
     return "\n".join(out)
 
 
+def generate_stator(root, variables):
+    """USMStator's page: the prose here, the tables from modelDescription.xml."""
+    by = lambda pred: [v for v in variables if pred(v)]
+    params = by(lambda v: v["causality"] == "parameter")
+    inputs = by(lambda v: v["causality"] == "input")
+    outputs = by(lambda v: v["causality"] == "output")
+    states = by(lambda v: v["causality"] == "local" and v["initial"] == "exact")
+    ders = by(lambda v: v["name"].startswith("der("))
+    other = by(lambda v: v["causality"] == "local" and v not in states and v not in ders)
+    de = root.find("DefaultExperiment")
+    return f"""<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8">
+<title>USMStator {_esc(root.get('version'))} — stator and inverter of travelling-wave ultrasonic motors</title>
+<style>{STYLE}</style></head><body>
+<h1>USMStator {_esc(root.get('version'))}</h1>
+<p>{_esc(root.get('description'))}</p>
+<p>FMI {_esc(root.get('fmiVersion'))}, Model Exchange and Co-Simulation in one archive;
+GUID <code>{_esc(root.get('guid'))}</code>. Default experiment: {_esc(de.get('startTime'))} s to
+{_esc(de.get('stopTime'))} s, tolerance {_esc(de.get('tolerance'))}, step {_esc(de.get('stepSize'))} s.</p>
+
+<h2>What the model is</h2>
+<p>Two orthogonal bending modes of the stator ring, each a modal oscillator
+m ẅ + d ẇ + k w = α u + F_d driven by its phase's ceramic (clamped capacitance C_p, dielectric
+loss R_s, force factor α), each ceramic fed by a half bridge through a series coil L, R_L.
+Phase 2's carrier leads phase 1's by the phase shift Δ. It gives USMContact its modal motion and takes
+back the contact's modal forces.</p>
+<ul>
+<li><code>formulation = 1</code> (instantaneous): every carrier period resolved; couple to USMContact with
+<code>excitation = 2</code>: w1, w2, w1_dot, w2_dot → USMContact, its F_d1, F_d2 → F_d1, F_d2.</li>
+<li><code>formulation = 2</code> (envelope): phasors relative to the carrier phase θ, no carrier in the states;
+couple to USMContact's period-averaged mode (<code>contact_mode = 2</code>): w1_hat, w2_hat, phi_m → USMContact,
+its fundamental coefficients → F_d1_sin, F_d1_cos, F_d2_sin, F_d2_cos; keep the two f_s equal.</li>
+<li>The state vector is the union of both formulations' states: the one not selected keeps its
+start values, with zero derivatives.</li>
+<li>Co-Simulation integrates exactly (matrix exponentials, inputs held over the step). Model Exchange
+with the square wave announces every switching instant as a time event.</li>
+</ul>
+
+<h2>Parameters</h2>
+<p>All assumed (the paper gives none); derived from a stated ring and inverter design in docs/stator.md.</p>
+{_table(params)}
+<h2>Inputs</h2>
+{_table(inputs)}
+<h2>Outputs</h2>
+{_table(outputs)}
+<h2>States</h2>
+{_table(states)}
+<h2>Derivatives</h2>
+{_table(ders)}
+<h2>Calculated diagnostics (local variables)</h2>
+{_table(other)}
+</body></html>
+"""
+
+
 def generate(md_path):
     root, variables, units, enums = read_variables(md_path)
+    if root.get("modelName") == "USMStator":
+        return generate_stator(root, variables)
     by = lambda pred: [v for v in variables if pred(v)]
     params = by(lambda v: v["causality"] == "parameter")
     inputs = by(lambda v: v["causality"] == "input")

@@ -588,15 +588,18 @@ pub unsafe fn fmi2NewDiscreteStates<M: Model>(
     c: fmi2Component,
     fmi2eventInfo: *mut fmi2EventInfo,
 ) -> fmi2Status {
-    guarded::<M>(c, Function::fmi2NewDiscreteStates, |_| {
+    guarded::<M>(c, Function::fmi2NewDiscreteStates, |comp| {
         let info = unsafe { out(fmi2eventInfo, "eventInfo")? };
-        // No discrete states, no time events: the contact is continuous.
+        // The model's discrete update settles in one call, and it leaves
+        // the continuous states and their nominals alone: only the time of
+        // the next event is the model's to say.
+        let next = comp.instance.new_discrete_states();
         info.newDiscreteStatesNeeded = fmi2False as fmi2Boolean;
         info.terminateSimulation = fmi2False as fmi2Boolean;
         info.nominalsOfContinuousStatesChanged = fmi2False as fmi2Boolean;
         info.valuesOfContinuousStatesChanged = fmi2False as fmi2Boolean;
-        info.nextEventTimeDefined = fmi2False as fmi2Boolean;
-        info.nextEventTime = 0.0;
+        info.nextEventTimeDefined = next.is_some() as fmi2Boolean;
+        info.nextEventTime = next.unwrap_or(0.0);
         Ok(())
     })
 }

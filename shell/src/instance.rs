@@ -245,6 +245,12 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// fmi2NewDiscreteStates: the model's discrete update, and its next
+    /// time event.
+    pub fn new_discrete_states(&mut self) -> Option<f64> {
+        self.s.model.new_discrete_states()
+    }
+
     pub fn enter_continuous_time_mode(&mut self) -> CallResult {
         self.s.mode = Mode::ContinuousTimeMode;
         Ok(())

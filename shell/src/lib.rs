@@ -139,6 +139,14 @@ pub trait Model:
     /// Co-Simulation: integrates from `t0` (the model's time) to `t0 + h`.
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult;
 
+    /// Model Exchange fmi2NewDiscreteStates: updates the discrete states at
+    /// the current (event) time and returns the next time event, if any
+    /// (a time after the current one). The default: a continuous model
+    /// with no discrete states and no time events.
+    fn new_discrete_states(&mut self) -> Option<f64> {
+        None
+    }
+
     /// Invariants of a deserialised model that no setter could have broken
     /// (the shell has checked the GUID, the version and the mode).
     fn validate(&self) -> Result<(), String>;

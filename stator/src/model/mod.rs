@@ -1,0 +1,274 @@
+//! USMStator as a model of the generic FMI shell (`fmi2_shell::Model`):
+//! the variables ([`variables`]), the switching events of the square wave
+//! in Model Exchange, and Co-Simulation by exact propagation
+//! ([`crate::exact`]): with the inputs held over a communication step the
+//! stator is linear and time-invariant between switching instants, so a
+//! step is a product of matrix exponentials, cached while ω and the step
+//! length stay the same. Safe code; the shell does the C ABI.
+#![forbid(unsafe_code)]
+use fmi2_shell::{CallResult, Category, Experiment, Logger, ModelDescription, Value};
+use serde::{Deserialize, Serialize};
+
+pub mod variables;
+pub mod vars;
+
+use crate::exact::{self, Mat, NE, NI};
+use crate::params::{PhaseParams, Waveform};
+use crate::{envelope, source};
+pub use variables::{Evaluated, Formulation, Inputs, Variables};
+use vars::{state, Var, N_STATES, STATE_NOMINALS};
+
+/// What a cached transition matrix was computed for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Key {
+    omega: f64,
+    tau: f64,
+    phase: PhaseParams,
+}
+
+/// One cached transition matrix.
+type Slot<const N: usize> = Option<(Key, Mat<N>)>;
+
+/// `slot`'s matrix if it was made for `key`, else `make()` stored there.
+fn cached<const N: usize>(slot: &mut Slot<N>, key: Key, make: impl FnOnce() -> Mat<N>) -> Mat<N> {
+    match slot {
+        Some((k, m)) if *k == key => *m,
+        _ => {
+            let m = make();
+            *slot = Some((key, m));
+            m
+        }
+    }
+}
+
+/// Derived data, not part of the FMU state (recomputed bit for bit from
+/// it), so equal whatever it holds.
+#[derive(Debug, Clone, Default)]
+struct Cache {
+    evaluated: Option<Evaluated>,
+    /// Fundamental source over the step.
+    sine: Slot<NI>,
+    /// Square wave: the whole step without a switching, and a whole half period.
+    full: Slot<NI>,
+    half: Slot<NI>,
+    envelope: Slot<NE>,
+}
+
+impl PartialEq for Cache {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
+/// One USMStator instance's model: everything that decides its future.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UsmStator {
+    pub vars: Variables,
+    #[serde(skip)]
+    cache: Cache,
+}
+
+impl UsmStator {
+    fn invalidate(&mut self) {
+        self.cache.evaluated = None;
+    }
+
+    fn evaluated(&mut self) -> Evaluated {
+        if let Some(e) = self.cache.evaluated {
+            return e;
+        }
+        let e = self.vars.evaluate();
+        self.cache.evaluated = Some(e);
+        e
+    }
+
+    /// The instantaneous formulation over h: each phase on its own (the
+    /// phases are independent blocks), θ advanced exactly.
+    fn step_instantaneous(&mut self, h: f64) {
+        let (v, c) = (&mut self.vars, &mut self.cache);
+        let (ph, d) = (v.phase, v.inputs.drive());
+        let (omega, theta0, xi) = (d.omega(), v.x[state::theta], v.inst_x());
+        let key = |omega, tau| Key {
+            omega,
+            tau,
+            phase: ph,
+        };
+        let half_period = std::f64::consts::PI / omega;
+        for q in 0..2 {
+            let mut s = [0, 1, 2, 3].map(|k| xi[4 * q + k]);
+            let th = d.phase_of(theta0, q);
+            let f_d = v.inputs.f_d[q];
+            match v.waveform {
+                Waveform::Square => {
+                    let mut phi = |tau: f64, reuse: bool| {
+                        let make = || exact::inst_transition(&ph, 0.0, tau);
+                        match reuse {
+                            true if tau == h => cached(&mut c.full, key(0.0, tau), make),
+                            true if tau == half_period => cached(&mut c.half, key(0.0, tau), make),
+                            _ => make(),
+                        }
+                    };
+                    let v_half = 0.5 * d.v_dc;
+                    exact::square_phase_step(&mut s, f_d, (th, omega, h), v_half, &mut phi);
+                }
+                Waveform::Fundamental => {
+                    let phi = cached(&mut c.sine, key(omega, h), || {
+                        exact::inst_transition(&ph, omega, h)
+                    });
+                    let v_hat = source::fundamental_amplitude(d.v_dc);
+                    exact::sine_phase_step(&mut s, f_d, v_hat, th, &phi);
+                }
+            }
+            v.set_inst_phase(q, &s);
+        }
+        v.x[state::theta] = theta0 + omega * h;
+    }
+
+    /// The envelope formulation over h, the contact's force phasors held
+    /// at their values at the step's start (the coefficients are held
+    /// inputs; the mode's phase they turn with moves little in a step).
+    fn step_envelope(&mut self, h: f64) {
+        let (v, c) = (&mut self.vars, &mut self.cache);
+        let (ph, inp) = (v.phase, v.inputs.envelope());
+        let omega = inp.drive.omega();
+        let xe = v.env_x();
+        let forces = envelope::phasor_forces(&xe, &inp.coeffs);
+        let key = Key {
+            omega,
+            tau: h,
+            phase: ph,
+        };
+        let phi = cached(&mut c.envelope, key, || {
+            exact::env_transition(&ph, omega, h)
+        });
+        for q in 0..2 {
+            let mut z = [0, 1, 2, 3].map(|k| xe[4 * q + k]);
+            exact::envelope_phase_step(&mut z, source::phasor(&inp.drive, q), forces[q], &phi);
+            v.set_env_phase(q, &z);
+        }
+        v.x[state::theta] = xe[envelope::THETA] + omega * h;
+    }
+}
+
+impl fmi2_shell::Model for UsmStator {
+    type Var = Var;
+
+    fn description() -> &'static ModelDescription {
+        &vars::DESCRIPTION
+    }
+
+    fn from_start_values() -> Self {
+        UsmStator {
+            vars: Variables::from_start_values(),
+            cache: Cache::default(),
+        }
+    }
+
+    fn time(&self) -> f64 {
+        self.vars.time
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.vars.time = t;
+        self.invalidate();
+    }
+
+    fn check(v: Var, value: Value) -> Result<(), String> {
+        Variables::check(v, value)
+    }
+
+    fn get(&mut self, v: Var) -> Result<Value, String> {
+        let e = self.evaluated();
+        Ok(self.vars.get(v, &e))
+    }
+
+    fn set(&mut self, v: Var, value: Value) {
+        self.vars.set(v, value);
+        self.invalidate();
+    }
+
+    fn enter_initialization(&mut self, exp: &Experiment) -> Result<(), String> {
+        self.vars.time = exp.start_time;
+        self.invalidate();
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self, _exp: &Experiment, log: &Logger) -> Result<(), String> {
+        self.vars.update_levels();
+        self.invalidate();
+        let v = &self.vars;
+        log.log(
+            Category::Events,
+            &format!(
+                "initialised: formulation {:?}, waveform {:?}, f_s = {} Hz, V_dc = {} V, theta = {} rad",
+                v.formulation, v.waveform, v.inputs.f_s, v.inputs.v_dc, v.x[state::theta]
+            ),
+        );
+        Ok(())
+    }
+
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
+        x.copy_from_slice(&self.vars.x);
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.vars.x.copy_from_slice(x);
+        self.invalidate();
+    }
+
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        dx.copy_from_slice(&self.evaluated().dx);
+        Ok(())
+    }
+
+    fn nominals(&self, out: &mut [f64]) {
+        out.copy_from_slice(&STATE_NOMINALS);
+    }
+
+    /// Exact propagation from `t0` to `t0 + h` with the inputs held.
+    fn do_step(&mut self, t0: f64, h: f64, _log: &Logger) -> CallResult {
+        if h > 0.0 {
+            match self.vars.formulation {
+                Formulation::Instantaneous => self.step_instantaneous(h),
+                Formulation::Envelope => self.step_envelope(h),
+            }
+        }
+        self.vars.time = t0 + h;
+        self.vars.update_levels();
+        self.invalidate();
+        Ok(())
+    }
+
+    /// The square wave's switching instants are time events: the level
+    /// after the current instant, and the next instant.
+    fn new_discrete_states(&mut self) -> Option<f64> {
+        if !self.vars.switches() {
+            return None;
+        }
+        self.vars.update_levels();
+        self.invalidate();
+        Some(self.vars.next_switch_time())
+    }
+
+    fn validate(&self) -> Result<(), String> {
+        let v = &self.vars;
+        if let Some(x) =
+            v.x.iter()
+                .chain(&v.start_x)
+                .chain([&v.time])
+                .find(|x| !x.is_finite())
+        {
+            return Err(format!("a state or the time is {x}"));
+        }
+        if v.level.iter().any(|l| l.abs() != 1.0) {
+            return Err(format!("square-wave levels {:?} must be +1 or -1", v.level));
+        }
+        Ok(())
+    }
+}
+
+const _: () = assert!(N_STATES == 17);
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,586 @@
+//! USMStator's variables mapped onto the stator physics: parameters,
+//! inputs, the union state vector of both formulations, and what they
+//! compute. The exhaustive matches over [`Var`] keep modelDescription.xml
+//! and the code together.
+#![forbid(unsafe_code)]
+use fmi2_shell::Value;
+use serde::{Deserialize, Serialize};
+
+use super::vars::{state, Var, N_STATES};
+use crate::envelope::{self, Coefficients};
+use crate::exact;
+use crate::instantaneous::{self as inst, idx, I_L, U_C, W, W_DOT};
+use crate::params::{PhaseParams, StatorParams, Waveform};
+use crate::source::{self, Drive};
+
+/// Positions in the FMU's state vector of the instantaneous model's nine
+/// states, in [`inst`]'s order (per phase i, u_C, w, ẇ; then θ).
+const INST: [usize; 9] = [
+    state::inst_i1,
+    state::inst_uC1,
+    state::inst_w1,
+    state::inst_w1_dot,
+    state::inst_i2,
+    state::inst_uC2,
+    state::inst_w2,
+    state::inst_w2_dot,
+    state::theta,
+];
+/// The same for the envelope model (per phase Q_s, Q_c, W_s, W_c; then θ).
+const ENV: [usize; 9] = [
+    state::env_q1_s,
+    state::env_q1_c,
+    state::env_w1_s,
+    state::env_w1_c,
+    state::env_q2_s,
+    state::env_q2_c,
+    state::env_w2_s,
+    state::env_w2_c,
+    state::theta,
+];
+
+/// `formulation` (an Integer parameter with two items in the XML).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Formulation {
+    Instantaneous = 1,
+    Envelope = 2,
+}
+
+/// The inputs, held as the importer set them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Inputs {
+    pub f_s: f64,
+    pub v_dc: f64,
+    pub phase_shift: f64,
+    /// Instantaneous modal forces F_d1, F_d2 (formulation 1).
+    pub f_d: [f64; 2],
+    /// Fundamental coefficients F_di_sin, F_di_cos (formulation 2).
+    pub f_sin: [f64; 2],
+    pub f_cos: [f64; 2],
+}
+
+impl Inputs {
+    pub fn drive(&self) -> Drive {
+        Drive {
+            f_s: self.f_s,
+            v_dc: self.v_dc,
+            phase_shift: self.phase_shift,
+        }
+    }
+    pub fn instantaneous(&self) -> inst::Inputs {
+        inst::Inputs {
+            drive: self.drive(),
+            f_d: self.f_d,
+        }
+    }
+    pub fn envelope(&self) -> envelope::Inputs {
+        envelope::Inputs {
+            drive: self.drive(),
+            coeffs: Coefficients {
+                f_sin: self.f_sin,
+                f_cos: self.f_cos,
+            },
+        }
+    }
+}
+
+/// Everything the model computes at one (t, x): outputs and derivatives.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Evaluated {
+    pub w: [f64; 2],
+    pub w_dot: [f64; 2],
+    pub w_hat: [f64; 2],
+    pub phi_m: f64,
+    pub i: [f64; 2],
+    pub v_s: [f64; 2],
+    pub u: [f64; 2],
+    pub i_hat: [f64; 2],
+    pub u_hat: [f64; 2],
+    pub p_in: f64,
+    pub p_copper: f64,
+    pub p_dielectric: f64,
+    pub p_damping: f64,
+    pub p_contact: f64,
+    pub e: f64,
+    pub de_dt: f64,
+    pub dx: [f64; N_STATES],
+}
+
+impl Evaluated {
+    fn add_powers(&mut self, p: &inst::Powers) {
+        self.p_in += p.p_in;
+        self.p_copper += p.p_copper;
+        self.p_dielectric += p.p_dielectric;
+        self.p_damping += p.p_damping;
+        self.p_contact += p.p_contact;
+    }
+    pub fn p_loss(&self) -> f64 {
+        self.p_copper + self.p_dielectric + self.p_damping
+    }
+}
+
+/// Parameters, inputs, states and time of one instance.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Variables {
+    /// Both phases alike.
+    pub phase: PhaseParams,
+    pub formulation: Formulation,
+    pub waveform: Waveform,
+    pub inputs: Inputs,
+    /// States as the importer gave them before initialisation.
+    pub start_x: [f64; N_STATES],
+    /// Current states, indexed with `vars::state`.
+    pub x: [f64; N_STATES],
+    pub time: f64,
+    /// Square-wave level (+1 or −1) of each phase: discrete states, moved
+    /// only at switching instants (events in Model Exchange, the exact
+    /// propagation's split points in Co-Simulation).
+    pub level: [f64; 2],
+}
+
+/// The start attribute of `v` in modelDescription.xml.
+fn start(v: Var) -> f64 {
+    v.info().start.unwrap_or(0.0)
+}
+
+fn item(v: Var) -> i32 {
+    start(v) as i32
+}
+
+impl Variables {
+    /// Every variable at its start value from modelDescription.xml.
+    pub fn from_start_values() -> Self {
+        let x = super::vars::STATES.map(start);
+        let mut v = Variables {
+            phase: PhaseParams {
+                m: start(Var::m),
+                k: start(Var::k),
+                d: start(Var::d),
+                alpha: start(Var::alpha),
+                c_p: start(Var::C_p),
+                r_s: start(Var::R_s),
+                l: start(Var::L),
+                r_l: start(Var::R_L),
+            },
+            formulation: formulation(item(Var::formulation)),
+            waveform: waveform(item(Var::waveform)),
+            inputs: Inputs {
+                f_s: start(Var::f_s),
+                v_dc: start(Var::V_dc),
+                phase_shift: start(Var::phase_shift),
+                f_d: [start(Var::F_d1), start(Var::F_d2)],
+                f_sin: [start(Var::F_d1_sin), start(Var::F_d2_sin)],
+                f_cos: [start(Var::F_d1_cos), start(Var::F_d2_cos)],
+            },
+            start_x: x,
+            x,
+            time: 0.0,
+            level: [1.0; 2],
+        };
+        v.update_levels();
+        v
+    }
+
+    pub fn params(&self) -> StatorParams {
+        StatorParams {
+            phase: [self.phase; 2],
+            waveform: self.waveform,
+        }
+    }
+
+    /// The instantaneous model's state vector.
+    pub fn inst_x(&self) -> [f64; 9] {
+        INST.map(|i| self.x[i])
+    }
+
+    /// The envelope model's state vector.
+    pub fn env_x(&self) -> [f64; 9] {
+        ENV.map(|i| self.x[i])
+    }
+
+    pub fn set_inst_phase(&mut self, q: usize, s: &[f64; 4]) {
+        for (k, v) in s.iter().enumerate() {
+            self.x[INST[4 * q + k]] = *v;
+        }
+    }
+
+    pub fn set_env_phase(&mut self, q: usize, s: &[f64; 4]) {
+        for (k, v) in s.iter().enumerate() {
+            self.x[ENV[4 * q + k]] = *v;
+        }
+    }
+
+    /// Whether the instantaneous square wave switches (the only discrete
+    /// behaviour of the model).
+    pub fn switches(&self) -> bool {
+        self.formulation == Formulation::Instantaneous && self.waveform == Waveform::Square
+    }
+
+    /// The square-wave levels for the current θ (a θ on a switching
+    /// instant takes the level after it).
+    pub fn update_levels(&mut self) {
+        let d = self.inputs.drive();
+        let theta = self.x[state::theta];
+        self.level = [0, 1].map(|p| exact::level(exact::half_period(d.phase_of(theta, p))));
+    }
+
+    /// Time of the next switching instant of either phase.
+    pub fn next_switch_time(&self) -> f64 {
+        let d = self.inputs.drive();
+        let theta = self.x[state::theta];
+        let to = |p: usize| {
+            let th = d.phase_of(theta, p);
+            ((exact::half_period(th) + 1.0) * std::f64::consts::PI - th) / d.omega()
+        };
+        self.time + to(0).min(to(1))
+    }
+
+    /// Source voltage of phase p (instantaneous formulation).
+    fn v_s(&self, theta: f64, p: usize) -> f64 {
+        match self.waveform {
+            Waveform::Square => self.level[p] * 0.5 * self.inputs.v_dc,
+            Waveform::Fundamental => {
+                source::voltage(Waveform::Fundamental, &self.inputs.drive(), theta, p)
+            }
+        }
+    }
+
+    /// Outputs and derivatives at the current time and states.
+    pub fn evaluate(&self) -> Evaluated {
+        match self.formulation {
+            Formulation::Instantaneous => self.evaluate_instantaneous(),
+            Formulation::Envelope => self.evaluate_envelope(),
+        }
+    }
+
+    /// The instantaneous formulation; the amplitudes are quadrature
+    /// estimates from each signal and its derivative over ω.
+    fn evaluate_instantaneous(&self) -> Evaluated {
+        let (xi, ph) = (self.inst_x(), &self.phase);
+        let omega = self.inputs.drive().omega();
+        let theta = xi[inst::THETA];
+        let (sn, cs) = theta.sin_cos();
+        let mut e = Evaluated::default();
+        // quadrature phasors W = (w sin θ + (ẇ/ω) cos θ) + j(w cos θ − (ẇ/ω) sin θ)
+        let mut phasors = [0.0; 9];
+        for q in 0..2 {
+            let (v_s, f_d) = (self.v_s(theta, q), self.inputs.f_d[q]);
+            let d = inst::phase_rhs(ph, &xi, q, v_s, f_d);
+            let s = [I_L, U_C, W, W_DOT].map(|k| xi[idx(q, k)]);
+            let (i, u_c, w, wd) = (s[0], s[1], s[2], s[3]);
+            let u = u_c + ph.r_s * (i - ph.alpha * wd);
+            let du = d[1] + ph.r_s * (d[0] - ph.alpha * d[3]);
+            (e.i[q], e.v_s[q], e.u[q], e.w[q], e.w_dot[q]) = (i, v_s, u, w, wd);
+            e.i_hat[q] = i.hypot(d[0] / omega);
+            e.u_hat[q] = u.hypot(du / omega);
+            e.w_hat[q] = w.hypot(wd / omega);
+            phasors[idx(q, envelope::W_S)] = w * sn + wd / omega * cs;
+            phasors[idx(q, envelope::W_C)] = w * cs - wd / omega * sn;
+            e.add_powers(&inst::phase_powers(ph, &xi, q, v_s, f_d));
+            e.e += 0.5 * (ph.l * i * i + ph.c_p * u_c * u_c + ph.m * wd * wd + ph.k * w * w);
+            e.de_dt += ph.l * i * d[0] + ph.c_p * u_c * d[1] + ph.m * wd * d[3] + ph.k * w * d[2];
+            for k in 0..4 {
+                e.dx[INST[4 * q + k]] = d[k];
+            }
+        }
+        e.phi_m = envelope::modal_amplitudes(&phasors).phi_m;
+        e.dx[state::theta] = omega;
+        e
+    }
+
+    /// The envelope formulation: instantaneous values reconstructed at θ,
+    /// amplitudes the phasors' moduli, powers and energy carrier-period means.
+    fn evaluate_envelope(&self) -> Evaluated {
+        let (p, xe, inp) = (self.params(), self.env_x(), self.inputs.envelope());
+        let theta = xe[envelope::THETA];
+        let ph = envelope::phasors(&p, &xe, &inp);
+        let a = envelope::modal_amplitudes(&xe);
+        let mut e = Evaluated {
+            w_hat: a.w_hat,
+            phi_m: a.phi_m,
+            ..Evaluated::default()
+        };
+        for (q, z) in ph.iter().enumerate() {
+            e.w[q] = envelope::at(z.w, theta);
+            e.w_dot[q] = envelope::at(z.w_dot, theta);
+            e.i[q] = envelope::at(z.i_l, theta);
+            e.v_s[q] = envelope::at(z.v_s, theta);
+            e.u[q] = envelope::at(z.u, theta);
+            e.i_hat[q] = z.i_l.abs();
+            e.u_hat[q] = z.u.abs();
+        }
+        for pw in envelope::powers(&p, &xe, &inp) {
+            e.add_powers(&pw);
+        }
+        e.e = envelope::stored_energy(&p, &xe, &inp).iter().sum();
+        e.de_dt = e.p_in - e.p_loss() - e.p_contact;
+        let dxe = envelope::rhs(&p, &xe, &inp);
+        for (k, d) in dxe.iter().enumerate() {
+            e.dx[ENV[k]] = *d;
+        }
+        e
+    }
+
+    /// The value of variable `v`; `e` holds what was computed at (time, x).
+    pub fn get(&self, v: Var, e: &Evaluated) -> Value {
+        use Value::*;
+        let (i, p, x) = (&self.inputs, &self.phase, &self.x);
+        match v {
+            Var::time => Real(self.time),
+            Var::formulation => Integer(self.formulation as i32),
+            Var::waveform => Integer(waveform_item(self.waveform)),
+            Var::m => Real(p.m),
+            Var::k => Real(p.k),
+            Var::d => Real(p.d),
+            Var::alpha => Real(p.alpha),
+            Var::C_p => Real(p.c_p),
+            Var::R_s => Real(p.r_s),
+            Var::L => Real(p.l),
+            Var::R_L => Real(p.r_l),
+            Var::f_s => Real(i.f_s),
+            Var::V_dc => Real(i.v_dc),
+            Var::phase_shift => Real(i.phase_shift),
+            Var::F_d1 => Real(i.f_d[0]),
+            Var::F_d2 => Real(i.f_d[1]),
+            Var::F_d1_sin => Real(i.f_sin[0]),
+            Var::F_d1_cos => Real(i.f_cos[0]),
+            Var::F_d2_sin => Real(i.f_sin[1]),
+            Var::F_d2_cos => Real(i.f_cos[1]),
+            Var::theta => Real(x[state::theta]),
+            Var::inst_i1 => Real(x[state::inst_i1]),
+            Var::inst_uC1 => Real(x[state::inst_uC1]),
+            Var::inst_w1 => Real(x[state::inst_w1]),
+            Var::inst_w1_dot => Real(x[state::inst_w1_dot]),
+            Var::inst_i2 => Real(x[state::inst_i2]),
+            Var::inst_uC2 => Real(x[state::inst_uC2]),
+            Var::inst_w2 => Real(x[state::inst_w2]),
+            Var::inst_w2_dot => Real(x[state::inst_w2_dot]),
+            Var::env_q1_s => Real(x[state::env_q1_s]),
+            Var::env_q1_c => Real(x[state::env_q1_c]),
+            Var::env_w1_s => Real(x[state::env_w1_s]),
+            Var::env_w1_c => Real(x[state::env_w1_c]),
+            Var::env_q2_s => Real(x[state::env_q2_s]),
+            Var::env_q2_c => Real(x[state::env_q2_c]),
+            Var::env_w2_s => Real(x[state::env_w2_s]),
+            Var::env_w2_c => Real(x[state::env_w2_c]),
+            Var::der_theta
+            | Var::der_inst_i1
+            | Var::der_inst_uC1
+            | Var::der_inst_w1
+            | Var::der_inst_w1_dot
+            | Var::der_inst_i2
+            | Var::der_inst_uC2
+            | Var::der_inst_w2
+            | Var::der_inst_w2_dot
+            | Var::der_env_q1_s
+            | Var::der_env_q1_c
+            | Var::der_env_w1_s
+            | Var::der_env_w1_c
+            | Var::der_env_q2_s
+            | Var::der_env_q2_c
+            | Var::der_env_w2_s
+            | Var::der_env_w2_c => Real(derivative(v, e)),
+            Var::w1
+            | Var::w2
+            | Var::w1_dot
+            | Var::w2_dot
+            | Var::w1_hat
+            | Var::w2_hat
+            | Var::phi_m
+            | Var::i1
+            | Var::i2
+            | Var::v_s1
+            | Var::v_s2
+            | Var::u1
+            | Var::u2
+            | Var::i1_hat
+            | Var::i2_hat
+            | Var::u1_hat
+            | Var::u2_hat
+            | Var::P_in
+            | Var::P_copper
+            | Var::P_dielectric
+            | Var::P_damping
+            | Var::P_contact
+            | Var::P_loss
+            | Var::E
+            | Var::dE_dt => Real(get_output(v, e)),
+        }
+    }
+
+    /// The physical bounds the XML's inclusive min cannot say (a mass, a
+    /// stiffness, a capacitance or an inductance of 0) and the Integer
+    /// parameters' items; the shell has checked type, finiteness and
+    /// min/max. Nothing is clamped.
+    pub fn check(v: Var, value: Value) -> Result<(), String> {
+        let (name, x) = (v.info().name, value.as_f64());
+        if matches!(v, Var::m | Var::k | Var::C_p | Var::L) && x <= 0.0 {
+            return Err(format!("{name} = {x} must be > 0"));
+        }
+        if matches!(v, Var::formulation | Var::waveform) && !(x == 1.0 || x == 2.0) {
+            return Err(format!("{name} = {x} is not one of its items (1 or 2)"));
+        }
+        Ok(())
+    }
+
+    /// Sets `v` to a checked `value`; which variables may be set in which
+    /// mode is the shell's business.
+    pub fn set(&mut self, v: Var, value: Value) {
+        let x = value.as_f64();
+        let (i, p) = (&mut self.inputs, &mut self.phase);
+        match v {
+            Var::formulation => self.formulation = formulation(x as i32),
+            Var::waveform => self.waveform = waveform(x as i32),
+            Var::m => p.m = x,
+            Var::k => p.k = x,
+            Var::d => p.d = x,
+            Var::alpha => p.alpha = x,
+            Var::C_p => p.c_p = x,
+            Var::R_s => p.r_s = x,
+            Var::L => p.l = x,
+            Var::R_L => p.r_l = x,
+            Var::f_s => i.f_s = x,
+            Var::V_dc => i.v_dc = x,
+            Var::phase_shift => i.phase_shift = x,
+            Var::F_d1 => i.f_d[0] = x,
+            Var::F_d2 => i.f_d[1] = x,
+            Var::F_d1_sin => i.f_sin[0] = x,
+            Var::F_d1_cos => i.f_cos[0] = x,
+            Var::F_d2_sin => i.f_sin[1] = x,
+            Var::F_d2_cos => i.f_cos[1] = x,
+            Var::theta
+            | Var::inst_i1
+            | Var::inst_uC1
+            | Var::inst_w1
+            | Var::inst_w1_dot
+            | Var::inst_i2
+            | Var::inst_uC2
+            | Var::inst_w2
+            | Var::inst_w2_dot
+            | Var::env_q1_s
+            | Var::env_q1_c
+            | Var::env_w1_s
+            | Var::env_w1_c
+            | Var::env_q2_s
+            | Var::env_q2_c
+            | Var::env_w2_s
+            | Var::env_w2_c => {
+                let k = super::vars::STATES.iter().position(|s| *s == v);
+                if let Some(k) = k {
+                    self.start_x[k] = x;
+                    self.x = self.start_x;
+                }
+            }
+            // Calculated: never settable, so the shell never calls this for them.
+            Var::time
+            | Var::der_theta
+            | Var::der_inst_i1
+            | Var::der_inst_uC1
+            | Var::der_inst_w1
+            | Var::der_inst_w1_dot
+            | Var::der_inst_i2
+            | Var::der_inst_uC2
+            | Var::der_inst_w2
+            | Var::der_inst_w2_dot
+            | Var::der_env_q1_s
+            | Var::der_env_q1_c
+            | Var::der_env_w1_s
+            | Var::der_env_w1_c
+            | Var::der_env_q2_s
+            | Var::der_env_q2_c
+            | Var::der_env_w2_s
+            | Var::der_env_w2_c
+            | Var::w1
+            | Var::w2
+            | Var::w1_dot
+            | Var::w2_dot
+            | Var::w1_hat
+            | Var::w2_hat
+            | Var::phi_m
+            | Var::i1
+            | Var::i2
+            | Var::v_s1
+            | Var::v_s2
+            | Var::u1
+            | Var::u2
+            | Var::i1_hat
+            | Var::i2_hat
+            | Var::u1_hat
+            | Var::u2_hat
+            | Var::P_in
+            | Var::P_copper
+            | Var::P_dielectric
+            | Var::P_damping
+            | Var::P_contact
+            | Var::P_loss
+            | Var::E
+            | Var::dE_dt => {}
+        }
+        // The current half period follows θ and the phase shift.
+        if matches!(v, Var::phase_shift | Var::theta) {
+            self.update_levels();
+        }
+    }
+}
+
+/// The derivative `v` (one of `vars::DERIVATIVES`).
+fn derivative(v: Var, e: &Evaluated) -> f64 {
+    let k = super::vars::DERIVATIVES.iter().position(|dv| *dv == v);
+    k.map_or(f64::NAN, |k| e.dx[k])
+}
+
+/// The outputs and calculated locals (NaN, refused by the shell, for any
+/// other variable: `get` calls this only for them).
+fn get_output(v: Var, e: &Evaluated) -> f64 {
+    match v {
+        Var::w1 => e.w[0],
+        Var::w2 => e.w[1],
+        Var::w1_dot => e.w_dot[0],
+        Var::w2_dot => e.w_dot[1],
+        Var::w1_hat => e.w_hat[0],
+        Var::w2_hat => e.w_hat[1],
+        Var::phi_m => e.phi_m,
+        Var::i1 => e.i[0],
+        Var::i2 => e.i[1],
+        Var::v_s1 => e.v_s[0],
+        Var::v_s2 => e.v_s[1],
+        Var::u1 => e.u[0],
+        Var::u2 => e.u[1],
+        Var::i1_hat => e.i_hat[0],
+        Var::i2_hat => e.i_hat[1],
+        Var::u1_hat => e.u_hat[0],
+        Var::u2_hat => e.u_hat[1],
+        Var::P_in => e.p_in,
+        Var::P_copper => e.p_copper,
+        Var::P_dielectric => e.p_dielectric,
+        Var::P_damping => e.p_damping,
+        Var::P_contact => e.p_contact,
+        Var::P_loss => e.p_loss(),
+        Var::E => e.e,
+        Var::dE_dt => e.de_dt,
+        _ => f64::NAN,
+    }
+}
+
+fn formulation(item: i32) -> Formulation {
+    if item == 2 {
+        Formulation::Envelope
+    } else {
+        Formulation::Instantaneous
+    }
+}
+
+fn waveform(item: i32) -> Waveform {
+    if item == 2 {
+        Waveform::Fundamental
+    } else {
+        Waveform::Square
+    }
+}
+
+fn waveform_item(w: Waveform) -> i32 {
+    match w {
+        Waveform::Square => 1,
+        Waveform::Fundamental => 2,
+    }
+}
