@@ -1,1 +1,225 @@
+//! Unit tests of the USMStator model: variables, the wiring of both
+//! formulations onto the physics (Co-Simulation's exact steps against RK4
+//! of the Model Exchange derivatives), the energy identity, switching
+//! events and the FMU state.
+use fmi2_shell::{Causality, Experiment, Instance, Interface, Logger, Model, VarType};
 
+use super::vars::{state, Var, N_STATES};
+use super::*;
+
+const EXP: Experiment = Experiment {
+    tolerance: None,
+    start_time: 0.0,
+    stop_time: None,
+};
+
+fn model(formulation: i32, waveform: i32) -> UsmStator {
+    let mut m = UsmStator::from_start_values();
+    m.set(Var::formulation, Value::Integer(formulation));
+    m.set(Var::waveform, Value::Integer(waveform));
+    m.set(Var::F_d1, Value::Real(50.0));
+    m.set(Var::F_d2, Value::Real(-30.0));
+    m.enter_initialization(&EXP).unwrap();
+    m.exit_initialization(&EXP, &Logger::disabled()).unwrap();
+    m
+}
+
+fn real(m: &mut UsmStator, v: Var) -> f64 {
+    m.get(v).unwrap().as_f64()
+}
+
+fn rk4(m: &mut UsmStator, h: f64) {
+    let t = m.time();
+    let x0 = m.vars.x;
+    let mut k = [[0.0; N_STATES]; 4];
+    let coef = [0.0, 0.5, 0.5, 1.0];
+    for s in 0..4 {
+        let mut x = x0;
+        if s > 0 {
+            for i in 0..N_STATES {
+                x[i] += coef[s] * h * k[s - 1][i];
+            }
+        }
+        m.set_time(t + coef[s] * h);
+        m.set_continuous_states(&x);
+        m.derivatives(&mut k[s]).unwrap();
+    }
+    let mut x = x0;
+    for i in 0..N_STATES {
+        x[i] += h / 6.0 * (k[0][i] + 2.0 * k[1][i] + 2.0 * k[2][i] + k[3][i]);
+    }
+    m.set_time(t + h);
+    m.set_continuous_states(&x);
+}
+
+/// Largest difference of the states relative to each state's peak.
+fn worst(a: &[[f64; N_STATES]], b: &[[f64; N_STATES]]) -> f64 {
+    (0..N_STATES)
+        .filter(|&s| s != state::theta)
+        .map(|s| {
+            let peak = a.iter().map(|x| x[s].abs()).fold(0.0, f64::max);
+            let d = a
+                .iter()
+                .zip(b)
+                .map(|(x, y)| (x[s] - y[s]).abs())
+                .fold(0.0, f64::max);
+            if peak > 0.0 {
+                d / peak
+            } else {
+                d
+            }
+        })
+        .fold(0.0, f64::max)
+}
+
+/// Co-Simulation (exact, `coarse` steps per period) against RK4 of the
+/// Model Exchange derivatives (`fine` steps per period, the square wave's
+/// levels updated by fmi2NewDiscreteStates at every step boundary, where
+/// all switching instants fall).
+fn cs_against_me(
+    formulation: i32,
+    waveform: i32,
+    periods: usize,
+    coarse: usize,
+    fine: usize,
+) -> f64 {
+    let (mut cs, mut me) = (model(formulation, waveform), model(formulation, waveform));
+    let period = 1.0 / cs.vars.inputs.f_s;
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    let log = Logger::disabled();
+    for n in 0..periods * coarse {
+        cs.do_step(cs.time(), period / coarse as f64, &log).unwrap();
+        for _ in 0..fine / coarse {
+            rk4(&mut me, period / fine as f64);
+            me.new_discrete_states();
+        }
+        assert!((cs.time() - (n + 1) as f64 * period / coarse as f64).abs() < 1e-15);
+        a.push(me.vars.x);
+        b.push(cs.vars.x);
+    }
+    worst(&a, &b)
+}
+
+#[test]
+fn instantaneous_fundamental_cs_is_exact() {
+    let e = cs_against_me(1, 2, 20, 7, 2800);
+    println!("instantaneous, fundamental: CS (T/7) vs RK4 of ME (T/2800): {e:.2e}");
+    assert!(e < 1e-9, "{e}");
+}
+
+#[test]
+fn instantaneous_square_cs_is_exact_and_me_switches_at_events() {
+    let e = cs_against_me(1, 1, 20, 7, 2800);
+    println!("instantaneous, square: CS (T/7) vs RK4 of ME with events (T/2800): {e:.2e}");
+    assert!(e < 1e-9, "{e}");
+}
+
+#[test]
+fn envelope_cs_is_exact_without_contact_forces() {
+    // zero coefficients: the held force phasor is exact; 0.1 ms steps
+    let (mut cs, mut me) = (model(2, 1), model(2, 1));
+    let log = Logger::disabled();
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for _ in 0..40 {
+        cs.do_step(cs.time(), 1e-4, &log).unwrap();
+        for _ in 0..200 {
+            rk4(&mut me, 5e-7);
+        }
+        a.push(me.vars.x);
+        b.push(cs.vars.x);
+    }
+    let e = worst(&a, &b);
+    println!("envelope: CS (0.1 ms) vs RK4 of ME (0.5 us): {e:.2e}");
+    assert!(e < 1e-9, "{e}");
+}
+
+#[test]
+fn instantaneous_energy_identity_holds() {
+    for w in [1, 2] {
+        let mut m = model(1, w);
+        for _ in 0..123 {
+            m.do_step(m.time(), 1.3e-6, &Logger::disabled()).unwrap();
+        }
+        let p_in = real(&mut m, Var::P_in);
+        let rest =
+            real(&mut m, Var::P_loss) + real(&mut m, Var::P_contact) + real(&mut m, Var::dE_dt);
+        let scale = real(&mut m, Var::P_copper).abs() + p_in.abs() + real(&mut m, Var::P_damping);
+        assert!((p_in - rest).abs() < 1e-12 * scale, "{p_in} vs {rest}");
+        assert!(real(&mut m, Var::P_contact) != 0.0);
+    }
+}
+
+#[test]
+fn next_switch_is_the_earlier_phase_crossing() {
+    let mut m = model(1, 1);
+    let f = m.vars.inputs.f_s;
+    // θ = 0.1 rad: phase 2 (θ + π/2) switches at π, phase 1 at π: 2 meets π first
+    m.set_continuous_states(&{
+        let mut x = m.vars.x;
+        x[state::theta] = 0.1;
+        x
+    });
+    let t = m.new_discrete_states().unwrap();
+    let expect = (std::f64::consts::PI - 0.1 - std::f64::consts::FRAC_PI_2)
+        / (2.0 * std::f64::consts::PI * f);
+    assert!((t - expect).abs() < 1e-18, "{t} vs {expect}");
+    assert_eq!(m.vars.level, [1.0, 1.0]);
+    assert_eq!(model(1, 2).new_discrete_states(), None);
+    assert_eq!(model(2, 1).new_discrete_states(), None);
+}
+
+#[test]
+fn every_variable_reads_back_what_was_set() {
+    let mut m = UsmStator::from_start_values();
+    for v in Var::ALL {
+        let info = v.info();
+        if matches!(info.causality, Causality::Parameter | Causality::Input) || info.is_state {
+            let value = match (info.ty, m.get(v).unwrap()) {
+                (VarType::Real, Value::Real(x)) => Value::Real(x * 0.5 + 0.25),
+                (_, other) => other,
+            };
+            m.set(v, value);
+            assert_eq!(m.get(v).unwrap(), value, "{}", info.name);
+        }
+    }
+}
+
+#[test]
+fn every_output_is_finite_in_both_formulations() {
+    for (f, w) in [(1, 1), (1, 2), (2, 1), (2, 2)] {
+        let mut m = model(f, w);
+        m.do_step(0.0, 1e-5, &Logger::disabled()).unwrap();
+        for v in Var::ALL {
+            let x = real(&mut m, v);
+            assert!(
+                x.is_finite(),
+                "{} = {x} (formulation {f}, waveform {w})",
+                v.info().name
+            );
+        }
+    }
+}
+
+#[test]
+fn serialised_state_continues_bit_for_bit() {
+    type Inst = Instance<UsmStator>;
+    let mut i = Inst::new(Interface::CoSimulation, Logger::disabled());
+    i.enter_initialization_mode().unwrap();
+    i.exit_initialization_mode().unwrap();
+    i.do_step(0.0, 3e-6).unwrap();
+    let bytes = Inst::serialize(&i.snapshot()).unwrap();
+    let restored = Inst::deserialize(&bytes).unwrap();
+    let mut j = Inst::new(Interface::CoSimulation, Logger::disabled());
+    j.restore(&restored).unwrap();
+    for n in 1..50 {
+        let t = n as f64 * 3e-6;
+        i.do_step(t, 3e-6).unwrap();
+        j.do_step(t, 3e-6).unwrap();
+    }
+    assert_eq!(i.model().vars, j.model().vars);
+    let json = String::from_utf8(bytes).unwrap();
+    assert!(json.contains("\"level\":[1.0,"), "{json:.300}");
+    let bad = json.replace("\"level\":[1.0,", "\"level\":[0.5,");
+    let err = Inst::deserialize(bad.as_bytes()).unwrap_err();
+    assert!(format!("{err:?}").contains("levels"), "{err:?}");
+}
