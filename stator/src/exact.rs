@@ -65,9 +65,11 @@ fn put(m: &mut Mat<NE>, row: usize, col: usize, c: C64) {
 }
 
 /// The system matrix of one phase's envelope augmented state at the
-/// carrier ω: Ż = S⁻¹(F̂ − H Z) with F̂ = (V̂_s, F̂_d) held.
-pub fn env_matrix(ph: &PhaseParams, omega: f64) -> Mat<NE> {
-    let (s, h) = envelope::phase_matrices(ph, omega);
+/// carrier ω: Ż = S⁻¹(F̂ − H Z) with F̂ = (V̂_s, F̂_d + g W): the held
+/// phasors and a contact force g W that turns with the mode (g = 0: none).
+pub fn env_matrix(ph: &PhaseParams, omega: f64, g: C64) -> Mat<NE> {
+    let (s, mut h) = envelope::phase_matrices(ph, omega);
+    h[1][1] = h[1][1] - g;
     let si = inv2(&s);
     let g = mat_mul(&si, &h);
     let mut m = [[0.0; NE]; NE];
@@ -101,9 +103,26 @@ pub fn inst_transition(ph: &PhaseParams, omega_src: f64, tau: f64) -> Mat<NI> {
     expm(&inst_matrix(ph, omega_src), &INST_SCALE, tau)
 }
 
-/// Transition matrix of the envelope augmented state over τ.
-pub fn env_transition(ph: &PhaseParams, omega: f64, tau: f64) -> Mat<NE> {
-    expm(&env_matrix(ph, omega), &ENV_SCALE, tau)
+/// Transition matrix of the envelope augmented state over τ, with the
+/// contact force g W of [`env_matrix`].
+pub fn env_transition(ph: &PhaseParams, omega: f64, g: C64, tau: f64) -> Mat<NE> {
+    expm(&env_matrix(ph, omega, g), &ENV_SCALE, tau)
+}
+
+/// The contact's force on one mode in an envelope step: its coefficients
+/// c = F_sin + j F_cos describe F̂ = c W/|W|, a force that turns with the
+/// mode. With |W| held at the step's start |W0| this is linear, g W with
+/// g = c/|W0|, so the mode's phase moves the force within the step (a
+/// spring or damper held this way is exact at any step length). Returns
+/// (g, the held phasor): for W0 = 0 the force is c on the unit phasor, as
+/// [`envelope::phasor_forces`] has it.
+pub fn envelope_force(c: C64, w0: C64) -> (C64, C64) {
+    let r = w0.abs();
+    if r > 0.0 {
+        (c.scale(1.0 / r), C64::ZERO)
+    } else {
+        (C64::ZERO, c)
+    }
 }
 
 /// Φ z.

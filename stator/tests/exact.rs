@@ -139,7 +139,7 @@ fn envelope_with_held_phasors_is_exact() {
     let v = source::phasor(&d, 0);
     let f = C64::new(-40.0, 25.0);
     let h = 1e-4;
-    let phi = exact::env_transition(&ph, omega, h);
+    let phi = exact::env_transition(&ph, omega, C64::ZERO, h);
     let mut z = [0.0; 4];
     let mut x = [0.0; 9];
     let zdot = |y: &[f64; 9]| {

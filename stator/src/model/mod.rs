@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 pub mod variables;
 pub mod vars;
 
+use crate::complex::C64;
 use crate::exact::{self, Mat, NE, NI};
 use crate::params::{PhaseParams, Waveform};
 use crate::{envelope, source};
@@ -23,6 +24,8 @@ use vars::{state, Var, N_STATES, STATE_NOMINALS};
 struct Key {
     omega: f64,
     tau: f64,
+    /// Envelope: the contact's force gain g (0 for the instantaneous formulation).
+    load: (f64, f64),
     phase: PhaseParams,
 }
 
@@ -51,7 +54,8 @@ struct Cache {
     /// Square wave: the whole step without a switching, and a whole half period.
     full: Slot<NI>,
     half: Slot<NI>,
-    envelope: Slot<NE>,
+    /// Envelope, per phase (the contact's gain differs between the modes).
+    envelope: [Slot<NE>; 2],
 }
 
 impl PartialEq for Cache {
@@ -91,6 +95,7 @@ impl UsmStator {
         let key = |omega, tau| Key {
             omega,
             tau,
+            load: (0.0, 0.0),
             phase: ph,
         };
         let half_period = std::f64::consts::PI / omega;
@@ -124,26 +129,28 @@ impl UsmStator {
         v.x[state::theta] = theta0 + omega * h;
     }
 
-    /// The envelope formulation over h, the contact's force phasors held
-    /// at their values at the step's start (the coefficients are held
-    /// inputs; the mode's phase they turn with moves little in a step).
+    /// The envelope formulation over h: the contact's coefficients held,
+    /// their force turning with each mode ([`exact::envelope_force`]).
     fn step_envelope(&mut self, h: f64) {
         let (v, c) = (&mut self.vars, &mut self.cache);
         let (ph, inp) = (v.phase, v.inputs.envelope());
         let omega = inp.drive.omega();
         let xe = v.env_x();
-        let forces = envelope::phasor_forces(&xe, &inp.coeffs);
-        let key = Key {
-            omega,
-            tau: h,
-            phase: ph,
-        };
-        let phi = cached(&mut c.envelope, key, || {
-            exact::env_transition(&ph, omega, h)
-        });
+        let w0 = envelope::w_phasors(&xe);
         for q in 0..2 {
+            let coeff = C64::new(inp.coeffs.f_sin[q], inp.coeffs.f_cos[q]);
+            let (g, f_held) = exact::envelope_force(coeff, w0[q]);
+            let key = Key {
+                omega,
+                tau: h,
+                load: (g.re, g.im),
+                phase: ph,
+            };
+            let phi = cached(&mut c.envelope[q], key, || {
+                exact::env_transition(&ph, omega, g, h)
+            });
             let mut z = [0, 1, 2, 3].map(|k| xe[4 * q + k]);
-            exact::envelope_phase_step(&mut z, source::phasor(&inp.drive, q), forces[q], &phi);
+            exact::envelope_phase_step(&mut z, source::phasor(&inp.drive, q), f_held, &phi);
             v.set_env_phase(q, &z);
         }
         v.x[state::theta] = xe[envelope::THETA] + omega * h;

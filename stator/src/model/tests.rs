@@ -223,3 +223,40 @@ fn serialised_state_continues_bit_for_bit() {
     let err = Inst::deserialize(bad.as_bytes()).unwrap_err();
     assert!(format!("{err:?}").contains("levels"), "{err:?}");
 }
+
+/// The envelope's contact force turns with the mode within a step: a
+/// linear load fed back through its coefficients every 0.2 ms converges to
+/// the closed-form steady state of that load (an explicitly held force
+/// phasor would be unstable at this step).
+#[test]
+fn envelope_linear_load_reaches_the_closed_form_steady_state() {
+    let (k_c, d_c) = (2.61e8, 100.9);
+    let mut m = model(2, 1);
+    let log = Logger::disabled();
+    let omega = m.vars.inputs.drive().omega();
+    for _ in 0..300 {
+        for (q, (s, c)) in [
+            (Var::F_d1_sin, Var::F_d1_cos),
+            (Var::F_d2_sin, Var::F_d2_cos),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let w_hat = envelope::modal_amplitudes(&m.vars.env_x()).w_hat[q];
+            m.set(s, Value::Real(-k_c * w_hat));
+            m.set(c, Value::Real(-d_c * omega * w_hat));
+        }
+        m.do_step(m.time(), 2e-4, &log).unwrap();
+    }
+    let p = m.vars.params();
+    let x = envelope::steady_state_linear_load(&p, &m.vars.inputs.drive(), k_c, d_c, 0.0);
+    let xe = m.vars.env_x();
+    for k in 0..8 {
+        assert!(
+            (xe[k] - x[k]).abs() < 1e-9 * 2e-6,
+            "{k}: {} vs {}",
+            xe[k],
+            x[k]
+        );
+    }
+}

@@ -1,0 +1,281 @@
+"""USMStator.fmu through fmpy: validation, both interfaces, free-decay closed
+forms, the energy chain, hostile inputs, and the FMU state.
+
+Opens the FMU with fmpy directly (FMU2Slave, FMU2Model, simulate_fmu): the
+FMU is $USMSTATOR_FMU, or target/fmu/USMStator.fmu as pack/build writes it.
+"""
+import math
+import os
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2Real
+from fmpy.validation import validate_fmu
+
+ROOT = Path(__file__).resolve().parents[2]
+F_S = 45e3
+# the linear stand-in for the contact at the rated point (as stator/tests/common)
+K_C, D_C = 2.61e8, 100.9
+
+
+@pytest.fixture(scope="session")
+def stator_fmu(tmp_path_factory):
+    env = os.environ.get("USMSTATOR_FMU")
+    p = Path(env) if env else ROOT / "target" / "fmu" / "USMStator.fmu"
+    assert p.is_file(), f"{p} is missing: run pack/build"
+    dest = tmp_path_factory.mktemp("stator") / "USMStator.fmu"
+    shutil.copy(p, dest)
+    return dest
+
+
+@pytest.fixture(scope="session")
+def unzipped(stator_fmu, tmp_path_factory):
+    d = extract(str(stator_fmu), unzipdir=str(tmp_path_factory.mktemp("stator_unzipped")))
+    return d, read_model_description(d)
+
+
+class Slave:
+    """A Co-Simulation instance, initialised with `start` (name -> value)."""
+
+    def __init__(self, unzipped, name="s", **start):
+        d, md = unzipped
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.types = {v.name: v.type for v in md.modelVariables}
+        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=d,
+                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        self.fmu.instantiate()
+        self.fmu.setupExperiment(startTime=0.0)
+        self.fmu.enterInitializationMode()
+        self.set(**start)
+        self.fmu.exitInitializationMode()
+        self.t = 0.0
+
+    def set(self, **values):
+        for k, v in values.items():
+            if self.types[k] == "Integer":
+                self.fmu.setInteger([self.vr[k]], [int(v)])
+            else:
+                self.fmu.setReal([self.vr[k]], [float(v)])
+
+    def get(self, *names):
+        return np.array(self.fmu.getReal([self.vr[n] for n in names]))
+
+    def step(self, h):
+        self.fmu.doStep(self.t, h)
+        self.t += h
+
+    def free(self):
+        self.fmu.terminate()
+        self.fmu.freeInstance()
+
+
+def test_validate_fmu(stator_fmu):
+    assert validate_fmu(str(stator_fmu)) == []
+
+
+def test_model_exchange_announces_switching_events(unzipped):
+    d, md = unzipped
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    m = FMU2Model(guid=md.guid, unzipDirectory=d,
+                  modelIdentifier=md.modelExchange.modelIdentifier, instanceName="me")
+    m.instantiate()
+    m.setupExperiment(startTime=0.0)
+    m.enterInitializationMode()
+    m.exitInitializationMode()
+    info = m.newDiscreteStates()
+    # θ = 0, Δ = 90°: phase 2 (at π/2) switches first, a quarter period on
+    assert info[4], "square wave: nextEventTimeDefined"
+    assert abs(info[5] - 0.25 / F_S) < 1e-15
+    m.enterContinuousTimeMode()
+    n = len(md.derivatives)
+    assert n == 17
+    dx = (fmi2Real * n)()
+    m.getDerivatives(dx, n)
+    assert dx[0] == pytest.approx(2 * math.pi * F_S, rel=1e-15)
+    # at rest the square wave drives both coil currents: +V_dc/2 / L
+    assert dx[1] == pytest.approx(0.5 * 65.3 / m.getReal([vr["L"]])[0], rel=1e-12)
+    m.terminate()
+    m.freeInstance()
+
+
+@pytest.mark.parametrize("form,wave", [(1, 1), (1, 2), (2, 1)])
+def test_model_exchange_follows_co_simulation(stator_fmu, form, wave):
+    """CVode through fmpy (square wave: every switching a time event) against
+    the exact Co-Simulation at the same output points, 1 ms from rest."""
+    names = ["w1", "w2", "i1", "i2", "w1_hat", "i1_hat"]
+    kw = dict(start_values={"formulation": form, "waveform": wave, "F_d1": 40.0},
+              stop_time=1e-3, output_interval=2e-6, output=names)
+    me = simulate_fmu(str(stator_fmu), fmi_type="ModelExchange", solver="CVode",
+                      relative_tolerance=1e-9, **kw)
+    cs = simulate_fmu(str(stator_fmu), fmi_type="CoSimulation", **kw)
+    for n in names:
+        peak = np.max(np.abs(cs[n]))
+        err = np.max(np.abs(np.interp(cs["time"], me["time"], me[n]) - cs[n])) / peak
+        assert peak > 0 and err < 1e-4, (n, err)
+
+
+def damped(x0, sigma, omega0, t):
+    """x'' + 2σx' + ω0² x = 0 from (x0, 0)."""
+    wd = math.sqrt(omega0 ** 2 - sigma ** 2)
+    return x0 * np.exp(-sigma * t) * (np.cos(wd * t) + sigma / wd * np.sin(wd * t))
+
+
+def crossings(t, x):
+    """Zero crossings, linearly interpolated."""
+    i = np.nonzero(np.sign(x[:-1]) != np.sign(x[1:]))[0]
+    return t[i] - x[i] * (t[i + 1] - t[i]) / (x[i + 1] - x[i])
+
+
+@pytest.mark.parametrize("domain", ["mechanical", "electrical"])
+def test_unloaded_free_decay_is_the_closed_form(unzipped, domain):
+    """α = 0 decouples mode and circuit: each rings down as a damped
+    oscillator, f and Q the closed forms, the trajectory the exact solution."""
+    s = Slave(unzipped, V_dc=0.0, alpha=0.0,
+              **({"inst_w1": 1e-6} if domain == "mechanical" else {"inst_uC1": 100.0}))
+    p = dict(zip(["m", "k", "d", "C_p", "R_s", "L", "R_L"],
+                 s.get("m", "k", "d", "C_p", "R_s", "L", "R_L")))
+    if domain == "mechanical":
+        sigma, omega0, q = p["d"] / (2 * p["m"]), math.sqrt(p["k"] / p["m"]), math.sqrt(p["k"] * p["m"]) / p["d"]
+        x0, name = 1e-6, "inst_w1"
+    else:
+        r = p["R_L"] + p["R_s"]
+        sigma, omega0, q = r / (2 * p["L"]), 1 / math.sqrt(p["L"] * p["C_p"]), math.sqrt(p["L"] / p["C_p"]) / r
+        x0, name = 100.0, "inst_uC1"
+    period = 2 * math.pi / omega0
+    h = period / 256
+    ts, xs = [0.0], [s.get(name)[0]]
+    for _ in range(256 * 100):
+        s.step(h)
+        ts.append(s.t)
+        xs.append(s.get(name)[0])
+    s.free()
+    t, x = np.array(ts), np.array(xs)
+    assert np.max(np.abs(x - damped(x0, sigma, omega0, t))) < 1e-9 * x0
+    c = crossings(t, x)
+    f_meas = (len(c) - 1) / 2 / (c[-1] - c[0])
+    f_damped = math.sqrt(omega0 ** 2 - sigma ** 2) / (2 * math.pi)
+    assert f_meas == pytest.approx(f_damped, rel=1e-7)
+    # Q from the decay of the local peaks |x| (one per half period)
+    peaks = [np.max(np.abs(x[(t > a) & (t < b)])) for a, b in zip(c[:-1], c[1:])]
+    sigma_meas = -np.polyfit(0.5 * (c[:-1] + c[1:]), np.log(peaks), 1)[0]
+    q_meas = math.hypot(2 * math.pi * f_meas, sigma_meas) / (2 * sigma_meas)
+    assert q_meas == pytest.approx(q, rel=1e-3)
+
+
+def loaded_run(unzipped, form, wave, h, periods):
+    """The linear contact stand-in fed back every communication step.
+    Returns the outputs at each step's start (after the feedback was set)
+    and at its end (before the next), so that a held input is seen as held."""
+    s = Slave(unzipped, formulation=form, waveform=wave)
+    omega = 2 * math.pi * F_S
+    names = ["P_in", "P_loss", "P_contact", "dE_dt", "E", "w1_hat", "w2_hat"]
+    starts, ends = [], []
+    for _ in range(int(round(periods / F_S / h))):
+        if form == 1:
+            w = s.get("w1", "w2", "w1_dot", "w2_dot")
+            s.set(F_d1=-K_C * w[0] - D_C * w[2], F_d2=-K_C * w[1] - D_C * w[3])
+        else:
+            w_hat = s.get("w1_hat", "w2_hat")
+            s.set(F_d1_sin=-K_C * w_hat[0], F_d2_sin=-K_C * w_hat[1],
+                  F_d1_cos=-D_C * omega * w_hat[0], F_d2_cos=-D_C * omega * w_hat[1])
+        starts.append(s.get(*names))
+        s.step(h)
+        ends.append(s.get(*names))
+    s.free()
+    return np.array(starts), np.array(ends)
+
+
+@pytest.mark.parametrize("wave", [1, 2])
+def test_energy_chain_closes_instantaneous(unzipped, wave):
+    h = 1 / F_S / 400
+    a, b = loaded_run(unzipped, 1, wave, h, 60)
+    for r in (a, b):
+        p_in, p_loss, p_contact, de_dt = r.T[:4]
+        # at every point: P_in = losses + P_contact + dE/dt from the state derivatives
+        scale = np.max(np.abs(p_in))
+        assert np.max(np.abs(p_in - p_loss - p_contact - de_dt)) < 1e-9 * scale
+    # along the run: ∫(P_in − P_loss − P_contact) dt = ΔE, trapezoid per step
+    # (the square wave's P_in jumps inside steps, so only the fundamental)
+    if wave == 2:
+        net = lambda r: r[:, 0] - r[:, 1] - r[:, 2]
+        integral = np.sum(0.5 * h * (net(a) + net(b)))
+        e0, e1 = a[0, 4], b[-1, 4]
+        p_in = np.sum(0.5 * h * (a[:, 0] + b[:, 0]))
+        assert abs(integral - (e1 - e0)) < 1e-4 * p_in, (integral, e1 - e0, p_in)
+        assert np.mean(b[-400:, 2]) > 1.0
+
+
+def test_energy_chain_closes_envelope_steady_state(unzipped):
+    _, r = loaded_run(unzipped, 2, 1, 1e-4, 1800)  # 40 ms
+    p_in, p_loss, p_contact, de_dt, e, w1, w2 = r[-1]
+    assert abs(p_in - p_loss - p_contact) < 1e-6 * p_in
+    omega = 2 * math.pi * F_S
+    assert p_contact == pytest.approx(0.5 * D_C * omega ** 2 * (w1 ** 2 + w2 ** 2), rel=1e-6)
+    # the rated point: V_dc = 65.3 V gives ŵ = 0.98 µm with this load
+    assert w1 == pytest.approx(0.98e-6, rel=1e-3)
+
+
+@pytest.mark.parametrize("name,value", [
+    ("f_s", float("nan")), ("V_dc", float("inf")), ("f_s", 0.0), ("f_s", 2e6),
+    ("V_dc", -1.0), ("F_d1", float("nan")), ("k", 0.0), ("C_p", -1e-9),
+])
+def test_hostile_reals_are_errors(unzipped, name, value):
+    s = Slave(unzipped)
+    before = s.get("w1", "i1")
+    with pytest.raises(Exception):
+        s.set(**{name: value})
+    s.fmu.freeInstance()
+    assert np.all(np.isfinite(before))
+
+
+@pytest.mark.parametrize("name,value", [("formulation", 3), ("waveform", 0)])
+def test_hostile_items_are_errors(unzipped, name, value):
+    d, md = unzipped
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="USMStator", instanceName="x")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    with pytest.raises(Exception):
+        s.setInteger([vr[name]], [value])
+    s.freeInstance()
+
+
+def run_outputs(s, n, h):
+    names = ["w1", "w2", "w1_dot", "w2_dot", "i1", "u2", "P_in", "theta"]
+    out = []
+    for _ in range(n):
+        s.set(F_d1=-K_C * s.get("w1")[0])
+        s.step(h)
+        out.append(s.get(*names))
+    return np.array(out)
+
+
+@pytest.mark.parametrize("form", [1, 2])
+def test_fmu_state_round_trip_bit_for_bit(unzipped, form):
+    h = 2e-6 if form == 1 else 1e-4
+    a = Slave(unzipped, "a", formulation=form)
+    run_outputs(a, 300, h)
+    t1 = a.t
+    state = a.fmu.getFMUstate()
+    blob = a.fmu.serializeFMUstate(state)
+    first = run_outputs(a, 200, h)
+    # get/set in the same instance
+    a.fmu.setFMUstate(state)
+    a.t = t1
+    again = run_outputs(a, 200, h)
+    a.fmu.freeFMUstate(state)
+    # deserialise into a fresh instance
+    b = Slave(unzipped, "b", formulation=form)
+    st = b.fmu.deSerializeFMUstate(blob)
+    b.fmu.setFMUstate(st)
+    b.fmu.freeFMUstate(st)
+    b.t = t1
+    third = run_outputs(b, 200, h)
+    a.free()
+    b.free()
+    assert np.array_equal(first, again)
+    assert np.array_equal(first, third)
