@@ -98,6 +98,54 @@ where
     out
 }
 
+/// e^{Mτ} z without the matrix: the Taylor series on the balanced
+/// system, in sub-steps whose balanced norm is at most 1 (so every series
+/// converges to rounding within 20 terms). For the odd interval lengths
+/// of a square wave's switching instants, which no cache would reuse.
+pub fn expv<const N: usize>(m: &Mat<N>, scale: &[f64; N], tau: f64, z: &[f64; N]) -> [f64; N] {
+    let mut bal = [[0.0; N]; N];
+    let mut norm: f64 = 0.0;
+    for c in 0..N {
+        let mut col = 0.0;
+        for r in 0..N {
+            bal[r][c] = m[r][c] * scale[c] / scale[r] * tau;
+            col += bal[r][c].abs();
+        }
+        norm = norm.max(col);
+    }
+    let steps = norm.ceil().max(1.0);
+    for row in bal.iter_mut() {
+        for e in row.iter_mut() {
+            *e /= steps;
+        }
+    }
+    let mut y: [f64; N] = std::array::from_fn(|k| z[k] / scale[k]);
+    for _ in 0..steps as usize {
+        let (mut term, mut sum) = (y, y);
+        for n in 1..=30 {
+            term = apply(&bal, &term);
+            let k = 1.0 / n as f64;
+            let mut size: f64 = 0.0;
+            for (t, s) in term.iter_mut().zip(sum.iter_mut()) {
+                *t *= k;
+                *s += *t;
+                size = size.max(t.abs());
+            }
+            if size <= 1e-18 * sum.iter().fold(0.0, |a: f64, b| a.max(b.abs())) {
+                break;
+            }
+        }
+        y = sum;
+    }
+    std::array::from_fn(|k| y[k] * scale[k])
+}
+
+/// [`expv`] for the instantaneous augmented state of one phase, ω_src = 0
+/// (the square wave's constant level).
+pub fn inst_expv(ph: &PhaseParams, tau: f64, z: &[f64; NI]) -> [f64; NI] {
+    expv(&inst_matrix(ph, 0.0), &INST_SCALE, tau, z)
+}
+
 /// Transition matrix of the instantaneous augmented state over τ.
 pub fn inst_transition(ph: &PhaseParams, omega_src: f64, tau: f64) -> Mat<NI> {
     expm(&inst_matrix(ph, omega_src), &INST_SCALE, tau)
@@ -153,22 +201,23 @@ pub fn level(k: f64) -> f64 {
     }
 }
 
-/// Which transition matrix a propagation asks for: `reuse` is set for the
-/// lengths that recur from step to step (the whole step, a whole half
-/// period), so that a cache keeps those and not the odd remainders.
-pub type Transition<'a, const N: usize> = &'a mut dyn FnMut(f64, bool) -> Mat<N>;
+/// Propagates an augmented state over τ: `prop(τ, reuse, z)` = e^{Mτ} z;
+/// `reuse` is set for the lengths that recur from step to step (the whole
+/// step, a whole half period), which a cache keeps as matrices, and not for
+/// the odd remainders ([`expv`]).
+pub type Transition<'a, const N: usize> = &'a mut dyn FnMut(f64, bool, &[f64; N]) -> [f64; N];
 
 /// Advances one phase of the instantaneous formulation by `h` under the
 /// square wave ±`v_half`, which switches where the phase's carrier phase
 /// θ_p (θ_p0 at the start, rate ω) crosses a multiple of π: exact
 /// propagation between the switching instants. `x` is (i, u_C, w, ẇ),
-/// `phi(τ, reuse)` gives [`inst_transition`] with ω_src = 0.
+/// `prop` propagates with ω_src = 0.
 pub fn square_phase_step(
     x: &mut [f64; 4],
     f_d: f64,
     (theta_p0, omega, h): (f64, f64, f64),
     v_half: f64,
-    phi: Transition<NI>,
+    prop: Transition<NI>,
 ) {
     let mut k = half_period(theta_p0);
     let mut to_switch = ((k + 1.0) * PI - theta_p0) / omega;
@@ -186,7 +235,7 @@ pub fn square_phase_step(
         } else {
             at_switch
         };
-        let z = apply(&phi(tau, reuse), &z);
+        let z = prop(tau, reuse, &z);
         x.copy_from_slice(&z[..4]);
         if last {
             return;

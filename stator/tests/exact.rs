@@ -71,7 +71,11 @@ fn exact_run(p: &StatorParams, v_dc: f64) -> Vec<[f64; 8]> {
     let h = 1.0 / d.f_s / STEPS as f64;
     let ph = p.phase[0];
     let sine = exact::inst_transition(&ph, d.omega(), h);
-    let mut phi = |tau: f64, _reuse: bool| exact::inst_transition(&ph, 0.0, tau);
+    // the matrix for the recurring lengths, the series for the others, as the FMU does
+    let mut phi = |tau: f64, reuse: bool, z: &[f64; NI]| match reuse {
+        true => exact::apply(&exact::inst_transition(&ph, 0.0, tau), z),
+        false => exact::inst_expv(&ph, tau, z),
+    };
     let mut x = [[0.0; 4]; 2];
     let mut out = Vec::new();
     for n in 0..PERIODS * STEPS {
@@ -177,4 +181,22 @@ fn half_period_takes_a_switching_instant_rounded_short() {
     assert_eq!(exact::level(k), 1.0);
     assert_eq!(exact::level(k + 1.0), -1.0);
     let _ = NI;
+}
+
+/// The series propagation equals the Padé matrix exponential times the
+/// vector, for short, half-period and long (sub-stepped) intervals.
+#[test]
+fn series_propagation_equals_the_matrix_exponential() {
+    let ph = StatorParams::default().phase[0];
+    let z = [0.3, -120.0, 7e-7, 0.2, 32.65, 0.0, 80.0];
+    let scale = [0.6, 150.0, 1e-6, 0.3, 40.0, 40.0, 100.0];
+    for tau in [1e-9, 3.3e-6, 0.5 / 45e3, 1e-3] {
+        let a = exact::inst_expv(&ph, tau, &z);
+        let b = exact::apply(&exact::inst_transition(&ph, 0.0, tau), &z);
+        let e = (0..NI)
+            .map(|k| (a[k] - b[k]).abs() / scale[k])
+            .fold(0.0, f64::max);
+        println!("tau = {tau:e}: series vs Pade {e:.1e} of the nominals");
+        assert!(e < 1e-11, "{tau}: {e}");
+    }
 }

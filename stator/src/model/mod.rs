@@ -105,16 +105,17 @@ impl UsmStator {
             let f_d = v.inputs.f_d[q];
             match v.waveform {
                 Waveform::Square => {
-                    let mut phi = |tau: f64, reuse: bool| {
+                    let mut prop = |tau: f64, reuse: bool, z: &[f64; NI]| {
                         let make = || exact::inst_transition(&ph, 0.0, tau);
-                        match reuse {
-                            true if tau == h => cached(&mut c.full, key(0.0, tau), make),
-                            true if tau == half_period => cached(&mut c.half, key(0.0, tau), make),
-                            _ => make(),
-                        }
+                        let slot = match reuse {
+                            true if tau == h => &mut c.full,
+                            true if tau == half_period => &mut c.half,
+                            _ => return exact::inst_expv(&ph, tau, z),
+                        };
+                        exact::apply(&cached(slot, key(0.0, tau), make), z)
                     };
                     let v_half = 0.5 * d.v_dc;
-                    exact::square_phase_step(&mut s, f_d, (th, omega, h), v_half, &mut phi);
+                    exact::square_phase_step(&mut s, f_d, (th, omega, h), v_half, &mut prop);
                 }
                 Waveform::Fundamental => {
                     let phi = cached(&mut c.sine, key(omega, h), || {
