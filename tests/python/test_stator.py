@@ -279,3 +279,44 @@ def test_fmu_state_round_trip_bit_for_bit(unzipped, form):
     b.free()
     assert np.array_equal(first, again)
     assert np.array_equal(first, third)
+
+
+def test_coupled_to_usmcontact_instantaneous(unzipped, tmp_path):
+    """USMStator (instantaneous) drives USMContact (excitation = 2) at 1 µs
+    steps: the power the stator gives the contact is the contact's
+    p_n + p_t at every communication point, and Δ = +90° turns the rotor
+    negative (USMContact's sign convention for φm = +90°)."""
+    env = os.environ.get("USMCONTACT_FMU")
+    contact = Path(env) if env else ROOT / "target" / "fmu" / "USMContact.fmu"
+    assert contact.is_file(), f"{contact} is missing: run pack/build"
+    d = extract(str(contact), unzipdir=str(tmp_path / "contact"))
+    md = read_model_description(d)
+    cv = {v.name: v.valueReference for v in md.modelVariables}
+    c = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="USMContact", instanceName="c")
+    c.instantiate()
+    c.setupExperiment(startTime=0.0)
+    c.enterInitializationMode()
+    c.setInteger([cv["excitation"]], [2])
+    c.setBoolean([cv["equilibrium_start"]], [False])
+    c.exitInitializationMode()
+    s = Slave(unzipped)
+    modal = ["w1", "w2", "w1_dot", "w2_dot"]
+    h, t, worst, scale = 1e-6, 0.0, 0.0, 0.0
+    for _ in range(5000):
+        c.setReal([cv[n] for n in modal], list(s.get(*modal)))
+        f = c.getReal([cv["F_d1"], cv["F_d2"]])
+        s.set(F_d1=f[0], F_d2=f[1])
+        p_n, p_t = c.getReal([cv["p_n"], cv["p_t"]])
+        p_contact = s.get("P_contact")[0]
+        worst = max(worst, abs(p_contact - (p_n + p_t)))
+        scale = max(scale, abs(p_contact))
+        c.doStep(t, h)
+        s.step(h)
+        t += h
+    omega_r = c.getReal([cv["omega_R"]])[0]
+    c.terminate()
+    c.freeInstance()
+    s.free()
+    assert scale > 1.0
+    assert worst < 1e-9 * scale, worst
+    assert omega_r < -1.0, omega_r
