@@ -2,7 +2,8 @@
 forms, the energy chain, hostile inputs, and the FMU state.
 
 Opens the FMU with fmpy directly (FMU2Slave, FMU2Model, simulate_fmu): the
-FMU is $USMSTATOR_FMU, or target/fmu/USMStator.fmu as pack/build writes it.
+FMU is $USMSTATOR_FMU, or target/fmu/USMStator.fmu as pack/build writes it;
+USMContact for the coupled test is conftest's fmu_path.
 """
 import math
 import os
@@ -22,7 +23,8 @@ K_C, D_C = 2.61e8, 100.9
 
 
 @pytest.fixture(scope="session")
-def stator_fmu(tmp_path_factory):
+def stator_fmu(fmu_path, tmp_path_factory):
+    # fmu_path (conftest) runs pack/build unless $USMCONTACT_FMU is set
     env = os.environ.get("USMSTATOR_FMU")
     p = Path(env) if env else ROOT / "target" / "fmu" / "USMStator.fmu"
     assert p.is_file(), f"{p} is missing: run pack/build"
@@ -281,15 +283,12 @@ def test_fmu_state_round_trip_bit_for_bit(unzipped, form):
     assert np.array_equal(first, third)
 
 
-def test_coupled_to_usmcontact_instantaneous(unzipped, tmp_path):
+def test_coupled_to_usmcontact_instantaneous(unzipped, fmu_path, tmp_path):
     """USMStator (instantaneous) drives USMContact (excitation = 2) at 1 µs
     steps: the power the stator gives the contact is the contact's
     p_n + p_t at every communication point, and Δ = +90° turns the rotor
     negative (USMContact's sign convention for φm = +90°)."""
-    env = os.environ.get("USMCONTACT_FMU")
-    contact = Path(env) if env else ROOT / "target" / "fmu" / "USMContact.fmu"
-    assert contact.is_file(), f"{contact} is missing: run pack/build"
-    d = extract(str(contact), unzipdir=str(tmp_path / "contact"))
+    d = extract(str(fmu_path), unzipdir=str(tmp_path / "contact"))
     md = read_model_description(d)
     cv = {v.name: v.valueReference for v in md.modelVariables}
     c = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="USMContact", instanceName="c")
