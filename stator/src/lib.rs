@@ -1,6 +1,10 @@
 //! Piezoelectric stator of a rotary travelling-wave ultrasonic motor with its
-//! two-phase resonant inverter: plain physics for a companion FMU of the
-//! USMContact contact model (Maas, Ide, Grotstollen). No FMI here.
+//! two-phase resonant inverter, and the USMStator FMU built from it, the
+//! companion of the USMContact contact model (Maas, Ide, Grotstollen).
+//!
+//! Two rooms, kept apart: the physics (every module but [`model`] and
+//! [`fmi`]: plain Rust, no FMI), and the FMU — [`model`] plugs the physics
+//! into the generic shell `fmi2_shell`, [`fmi`] holds the exported functions.
 //!
 //! Two orthogonal bending modes (the sine and cosine modes of the paper's
 //! (1), (2)) are modal oscillators driven by the ceramic through a force factor
@@ -11,6 +15,8 @@
 //!   forces F_d1, F_d2 enter the modal equations directly.
 //! - [`envelope`]: carrier-free phasor model; the contact enters through its
 //!   fundamental-harmonic coefficients.
+//! - [`exact`]: exact propagation of both over an interval with held inputs
+//!   (matrix exponentials), what the FMU's Co-Simulation steps with.
 //!
 //! Parameters and their derivation: [`params`], docs/stator.md.
 pub mod complex;
@@ -22,6 +28,7 @@ pub mod source;
 
 pub use params::{PhaseParams, StatorDesign, StatorParams, Waveform};
 pub use source::Drive;
+
 pub mod model;
 
 /// The 44 exported FMI 2.0 functions of USMStator (`fmi2DoStep`, ...),
