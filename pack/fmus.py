@@ -12,6 +12,13 @@ and survives a parameter changing type.
     with fmu.slave(F_N=400.0, contact_mode=2) as inst:
         inst.step(1e-3)
         omega, torque = inst.get("omega_R", "M_R")
+
+Beyond that: input and output derivatives of a Co-Simulation step
+(set_input_derivatives, output_derivatives), the state vector of Model
+Exchange for a solver loop of the caller's own (states, set_states,
+derivatives, set_time), and FMU.instantiate for tests that drive the
+initialisation themselves, e.g. with bad input. Whatever is not wrapped is on
+Instance.raw, fmpy's object, so no script or test opens an FMU another way.
 """
 import hashlib
 import os
@@ -20,7 +27,7 @@ import tempfile
 
 import numpy as np
 from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi2 import FMU2Model, FMU2Slave
+from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2Real
 
 # setter/getter of fmpy's FMU2 classes per model-description type
 _ACCESS = {
@@ -52,6 +59,8 @@ class FMU:
         self.md = md
         self.var = {v.name: v for v in md.modelVariables}
         self.vr = {name: v.valueReference for name, v in self.var.items()}
+        # Model Exchange: the continuous states in the order of the state vector
+        self.state_names = [d.variable.derivative.name for d in md.derivatives]
         self._n_instances = 0
         self._real_vrs = {}
 
@@ -60,6 +69,12 @@ class FMU:
         """Extract fmu_path (into unzipdir, or a new temporary directory)."""
         unzipdir = extract(str(fmu_path), unzipdir=None if unzipdir is None else str(unzipdir))
         return cls(unzipdir, read_model_description(unzipdir), fmu_path)
+
+    @classmethod
+    def unzipped(cls, unzipdir):
+        """An FMU already extracted into unzipdir (its model description read
+        from there, so an edited copy is taken as it is)."""
+        return cls(unzipdir, read_model_description(str(unzipdir)))
 
     @classmethod
     def from_bytes(cls, data, cache_dir):
@@ -113,14 +128,25 @@ class FMU:
         self._real_vrs[names] = vrs
         return vrs
 
-    def slave(self, instance_name=None, guid=None, tolerance=None, start_time=0.0, **start):
-        """A Co-Simulation instance with the start values set, initialised."""
-        return Instance(self, FMU2Slave, instance_name, guid, start, tolerance, start_time)
+    def instantiate(self, me=False, instance_name=None, guid=None, logging_on=False):
+        """fmi2Instantiate only (Model Exchange if me, else Co-Simulation):
+        an Instance with nothing set and not initialised, for a caller that
+        goes on with Instance.initialize, or with the raw calls one by one
+        (hostile-input tests that must know which call refused)."""
+        return Instance(self, FMU2Model if me else FMU2Slave, instance_name, guid, logging_on)
 
-    def model(self, instance_name=None, guid=None, tolerance=None, start_time=0.0, **start):
+    def slave(self, instance_name=None, guid=None, tolerance=None, start_time=0.0,
+              logging_on=False, **start):
+        """A Co-Simulation instance with the start values set, initialised."""
+        inst = self.instantiate(False, instance_name, guid, logging_on)
+        return inst.initialize(tolerance, start_time, **start)
+
+    def model(self, instance_name=None, guid=None, tolerance=None, start_time=0.0,
+              logging_on=False, **start):
         """A Model Exchange instance with the start values set, initialised,
         in continuous-time mode."""
-        return Instance(self, FMU2Model, instance_name, guid, start, tolerance, start_time)
+        inst = self.instantiate(True, instance_name, guid, logging_on)
+        return inst.initialize(tolerance, start_time, **start)
 
     def simulate(self, start_values=None, output=None, **kw):
         """fmpy.simulate_fmu on the extracted FMU; the result as a structured
@@ -139,7 +165,7 @@ class Instance:
     the calls this class does not wrap, e.g. FMU states), `t` the time the
     caller has stepped to, `values` everything set by name so far."""
 
-    def __init__(self, fmu, cls, instance_name, guid, start, tolerance=None, start_time=0.0):
+    def __init__(self, fmu, cls, instance_name=None, guid=None, logging_on=False):
         self.owner = fmu
         self.is_me = cls is FMU2Model
         kind = fmu.md.modelExchange if self.is_me else fmu.md.coSimulation
@@ -149,21 +175,33 @@ class Instance:
                        modelIdentifier=kind.modelIdentifier,
                        instanceName=instance_name or fmu._next_name())
         self.values = {}
+        self.t = 0.0
+        # the ME state vector and its derivatives, as ctypes arrays and numpy views
+        nx = len(fmu.state_names)
+        self._x, self._dx = (fmi2Real * nx)(), (fmi2Real * nx)()
+        self._xv, self._dxv = (np.ctypeslib.as_array(a) if nx else np.zeros(0)
+                               for a in (self._x, self._dx))
+        self.raw.instantiate(loggingOn=logging_on)
+
+    def initialize(self, tolerance=None, start_time=0.0, **start):
+        """Set the start values, set up the experiment and initialise; Model
+        Exchange then iterates the events (USMContact has none) and enters
+        continuous-time mode. Frees the instance if any of it fails.
+        Returns self."""
         self.t = start_time
-        self.raw.instantiate()
         try:
             self.set(**start)
             self.raw.setupExperiment(tolerance=tolerance, startTime=start_time)
             self.raw.enterInitializationMode()
             self.raw.exitInitializationMode()
             if self.is_me:
-                # event iteration (USMContact has no events), then continuous time
                 while self.raw.newDiscreteStates()[0]:
                     pass
                 self.raw.enterContinuousTimeMode()
         except Exception:
             self.raw.freeInstance()
             raise
+        return self
 
     def set(self, **values):
         """Set variables by name, each with the setter of its declared type."""
@@ -171,6 +209,20 @@ class Instance:
             setter, _, conv = _ACCESS[self.owner.variable(name).type]
             getattr(self.raw, setter)([self.owner.vr[name]], [conv(value)])
             self.values[name] = value
+
+    def set_reals(self, names, values):
+        """Real variables in one fmi2SetReal call: names a tuple (its value
+        references are looked up once per tuple), values in the same order.
+        For master loops that set the same inputs at every step."""
+        vrs = self._reals(names)
+        self.raw.setReal(vrs, [float(v) for v in values])
+        self.values.update(zip(names, values))
+
+    def _reals(self, names):
+        vrs = self.owner.real_vrs(tuple(names))
+        if vrs is None:
+            raise TypeError(f"not all of {names} are Real")
+        return vrs
 
     def get(self, *names):
         """Values by name, each read with the getter of its type: a list,
@@ -188,10 +240,55 @@ class Instance:
         vals = self.get(*names)
         return dict(zip(names, vals if len(names) > 1 else [vals]))
 
-    def step(self, h):
-        """One Co-Simulation step of h from self.t."""
+    def step(self, h, t=None):
+        """One Co-Simulation step of h from t, by default from self.t (a
+        master with a clock of its own, e.g. i * h, passes it: a running sum
+        of h rounds differently)."""
+        if t is not None:
+            self.t = t
         self.raw.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
         self.t += h
+
+    def set_input_derivatives(self, names, order, values):
+        """fmi2SetRealInputDerivatives (Co-Simulation): the order-th time
+        derivatives of the named Real inputs at the current communication
+        point, with which the FMU extrapolates them over the next doStep.
+        order is one int for all names or one per name (orders 1 and 2 may be
+        mixed in one call)."""
+        orders = [order] * len(names) if isinstance(order, int) else list(order)
+        self.raw.setRealInputDerivatives(self._reals(names), orders, [float(v) for v in values])
+
+    def output_derivatives(self, names, order):
+        """fmi2GetRealOutputDerivatives (Co-Simulation): the order-th time
+        derivatives of the named Real outputs at the current communication
+        point, as a list; order as in set_input_derivatives (a name may
+        appear twice, once per order)."""
+        orders = [order] * len(names) if isinstance(order, int) else list(order)
+        return list(self.raw.getRealOutputDerivatives(self._reals(names), orders))
+
+    # Model Exchange, for a solver loop of the caller's own: the vectors are
+    # in the order of FMU.state_names.
+
+    def set_time(self, t):
+        """fmi2SetTime; self.t follows."""
+        self.raw.setTime(t)
+        self.t = t
+
+    def states(self):
+        """The continuous states (fmi2GetContinuousStates), a new numpy array."""
+        self.raw.getContinuousStates(self._x, len(self._x))
+        return self._xv.copy()
+
+    def set_states(self, x):
+        """fmi2SetContinuousStates from any sequence of len(state_names) numbers."""
+        self._xv[:] = x
+        self.raw.setContinuousStates(self._x, len(self._x))
+
+    def derivatives(self):
+        """The state derivatives at the time, states and inputs set
+        (fmi2GetDerivatives), a new numpy array."""
+        self.raw.getDerivatives(self._dx, len(self._dx))
+        return self._dxv.copy()
 
     def run(self, t_end, h, names, every=1):
         """Steps of h up to t_end, recording names after every `every`-th
@@ -205,11 +302,14 @@ class Instance:
                 rows.append(self.get(*names) if len(names) > 1 else [self.get(*names)])
         return np.array(ts), np.array(rows)
 
-    def free(self):
+    def free(self, terminate=True):
         """terminate and freeInstance (fmpy also unloads the library then, so
-        an instance is used for one run only)."""
+        an instance is used for one run only); terminate=False frees only,
+        for an instance that an error left in no state to terminate, or
+        one never initialised."""
         try:
-            self.raw.terminate()
+            if terminate:
+                self.raw.terminate()
         finally:
             self.raw.freeInstance()
 
