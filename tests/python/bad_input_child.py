@@ -10,13 +10,15 @@ import sys
 import tempfile
 from pathlib import Path
 
-from fmpy import read_model_description, simulate_fmu
-from fmpy.fmi2 import FMU2Model, FMU2Slave
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "pack"))
+from fmus import FMU  # noqa: E402
 
 
 def main(unzipdir, case):
-    md = read_model_description(unzipdir)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
+    """Through pack/fmus.py as far as it goes: FMU.instantiate, then fmpy's
+    raw calls one by one, so that the step that refused is known."""
+    model = FMU.unzipped(unzipdir)
+    md = model.md
     where = "setup"
 
     if case == "wrong_guid_md":
@@ -29,32 +31,30 @@ def main(unzipdir, case):
             xml = xml.replace(md.guid, "{00000000-1111-2222-3333-444444444444}")
             (dst / "modelDescription.xml").write_text(xml)
             where = "simulate_fmu"
-            simulate_fmu(str(dst), fmi_type="CoSimulation", stop_time=1e-4, validate=False)
+            FMU.unzipped(dst).simulate(fmi_type="CoSimulation", stop_time=1e-4)
             return dict(raised=False, where=where, msg="", status=None)
         except Exception as e:  # noqa: BLE001 - the point is that it raises
             return dict(raised=True, where=where, msg=str(e), status=getattr(e, "status", None))
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
 
-    cls = FMU2Model if case.endswith("_me") else FMU2Slave
+    me = case.endswith("_me")
     guid = "{deadbeef-0000-0000-0000-000000000000}" if case.startswith("bogus_guid") else md.guid
-    fmu = cls(guid=guid, unzipDirectory=unzipdir, modelIdentifier="USMContact",
-              instanceName="bad")
-    instantiated = False
+    inst = None
     try:
         where = "instantiate"
-        fmu.instantiate()
-        instantiated = True
+        inst = model.instantiate(me, "bad", guid)
+        fmu = inst.raw
         if case.startswith("n_half"):
             where = "setReal(n)"
-            fmu.setReal([vr["n"]], [0.5])
+            inst.set(n=0.5)
         where = "setupExperiment"
         fmu.setupExperiment(startTime=0.0)
         where = "enterInitializationMode"
         fmu.enterInitializationMode()
         where = "exitInitializationMode"
         fmu.exitInitializationMode()
-        if cls is FMU2Model:
+        if me:
             fmu.newDiscreteStates()
             fmu.enterContinuousTimeMode()
         t = 0.0
@@ -63,38 +63,32 @@ def main(unzipdir, case):
             if i == 5:
                 if case.startswith("nan_F_N"):
                     where = "setReal(F_N=nan)"
-                    fmu.setReal([vr["F_N"]], [math.nan])
+                    inst.set(F_N=math.nan)
                 elif case.startswith("negative_F_N"):
                     where = "setReal(F_N<0)"
-                    fmu.setReal([vr["F_N"]], [-50.0])
+                    inst.set(F_N=-50.0)
                 elif case.startswith("nan_w1_hat"):
                     where = "setReal(w1_hat=nan)"
-                    fmu.setReal([vr["w1_hat"]], [math.nan])
-            if cls is FMU2Slave:
+                    inst.set(w1_hat=math.nan)
+            if not me:
                 where = f"doStep({i})"
-                fmu.doStep(t, h)
+                inst.step(h, t)
             else:
-                from fmpy.fmi2 import fmi2Real
                 where = f"getDerivatives({i})"
-                nx = 4  # w_R, w_R_dot, omega_R, theta
-                dx = (fmi2Real * nx)()
-                fmu.getDerivatives(dx, nx)
-                x = (fmi2Real * nx)()
-                fmu.getContinuousStates(x, nx)
-                for j in range(nx):
-                    x[j] += h * dx[j]
+                dx = inst.derivatives()
+                x = inst.states() + h * dx
                 where = f"setTime({i})"
-                fmu.setTime(t + h)
-                fmu.setContinuousStates(x, nx)
+                inst.set_time(t + h)
+                inst.set_states(x)
                 where = f"getReal({i})"
-                fmu.getReal([vr["M_R"], vr["F_d1"]])
+                inst.get("M_R", "F_d1")
             t += h
         return dict(raised=False, where=where, msg="", status=None)
     except Exception as e:  # noqa: BLE001
         return dict(raised=True, where=where, msg=str(e), status=getattr(e, "status", None))
     finally:
-        if instantiated:
-            fmu.freeInstance()
+        if inst is not None:
+            inst.free(terminate=False)
 
 
 if __name__ == "__main__":

@@ -11,15 +11,17 @@ import sys
 import time
 from pathlib import Path
 
-from stator_coupling import Fmu, cosimulate, monolithic
+from stator_coupling import cosimulate, monolithic
 
 ROOT = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "pack"))
+from fmus import FMU  # noqa: E402
 
 
 def main():
     path = sys.argv[1] if len(sys.argv) > 1 else ROOT / "target" / "fmu" / "USMContact.fmu"
     repeats = int(sys.argv[2]) if len(sys.argv) > 2 else 3
-    fmu = Fmu(path)
+    fmu = FMU.open(path)
     t = time.perf_counter()
     ref = monolithic(fmu, 5e-8)
     print(f"reference (ME, RK4 at 0.05 us on stator + contact): omega_R = {ref:.6f} rad/s "

@@ -1,4 +1,4 @@
-"""A two-mode stator co-simulated with USMContact (excitation = 2), fmpy directly.
+"""A two-mode stator co-simulated with USMContact (excitation = 2), through pack/fmus.py.
 
 The stator of test_modal_coupling.py: m w_i'' + d w_i' + c w_i = f_i(t) + F_di,
 resonant at 45 kHz, driven in quadrature. The master integrates it with RK4
@@ -19,8 +19,6 @@ import math
 import time
 
 import numpy as np
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2Real
 
 F_S = 45e3
 OMEGA = 2 * math.pi * F_S
@@ -33,25 +31,12 @@ F_HAT = D_ST * OMEGA * W_FREE
 T_END = 3e-3
 M_L = 0.3
 SUBSTEP = 1e-7
-INPUTS = ["w1", "w2", "w1_dot", "w2_dot"]
+INPUTS = ("w1", "w2", "w1_dot", "w2_dot")
 
 
-class Fmu:
-    def __init__(self, path):
-        self.dir = extract(str(path))
-        self.md = read_model_description(self.dir)
-        self.vr = {v.name: v.valueReference for v in self.md.modelVariables}
-
-    def open(self, cls, name, y):
-        f = cls(guid=self.md.guid, unzipDirectory=self.dir, modelIdentifier="USMContact",
-                instanceName=name)
-        f.instantiate()
-        f.setInteger([self.vr["excitation"]], [2])
-        f.setReal([self.vr[k] for k in ["F_N", "M_L"] + INPUTS], [400.0, M_L] + list(y[:4]))
-        f.setupExperiment(startTime=0.0)
-        f.enterInitializationMode()
-        f.exitInitializationMode()
-        return f
+def start_values(y):
+    """Modal inputs, the stator's initial motion y[:4] in them."""
+    return dict(excitation=2, F_N=400.0, M_L=M_L, **dict(zip(INPUTS, y[:4])))
 
 
 def forcing(t):
@@ -95,12 +80,10 @@ def cosimulate(fmu, h, method="held", t_end=T_END):
     residual = E_in - damping - int(p_n + p_t) dt - Delta E_stored, where the
     contact energy is what the FMU says it took (p_n + p_t by the trapezoid
     over the communication points) and the rest is what the stator saw."""
-    vr = fmu.vr
     y = free_start()
     e0 = stored(y)
-    f = fmu.open(FMU2Slave, f"stator-{method}", y)
-    ins = [vr[k] for k in INPUTS]
-    outs = [vr[k] for k in ("F_d1", "F_d2", "p_n", "p_t")]
+    f = fmu.slave(f"stator-{method}", **start_values(y))
+    outs = ("F_d1", "F_d2", "p_n", "p_t")
     fd_refs = outs[:2]
     n = int(round(t_end / h))
     sub = max(1, int(math.ceil(h / SUBSTEP - 1e-9)))
@@ -110,8 +93,8 @@ def cosimulate(fmu, h, method="held", t_end=T_END):
     for j in range(n + 1):
         t = j * h
         c0 = time.perf_counter()
-        f.setReal(ins, list(y[:4]))
-        fd1, fd2, p_n, p_t = f.getReal(outs)
+        f.set_reals(INPUTS, y[:4])
+        fd1, fd2, p_n, p_t = f.get(*outs)
         if prev is not None:
             contact += 0.5 * h * (prev + p_n + p_t)
         prev = p_n + p_t
@@ -120,14 +103,14 @@ def cosimulate(fmu, h, method="held", t_end=T_END):
         s1 = s2 = q1 = q2 = 0.0
         if method != "held":
             a = stator_rhs(t, y, fd1, fd2)[2:4]
-            f.setRealInputDerivatives(ins, [1] * 4, [y[2], y[3], a[0], a[1]])
-            s1, s2 = f.getRealOutputDerivatives(fd_refs, [1, 1])
+            f.set_input_derivatives(INPUTS, 1, [y[2], y[3], a[0], a[1]])
+            s1, s2 = f.output_derivatives(fd_refs, 1)
             if method == "deriv2":
                 r1, r2 = forcing_rate(t)
                 j1 = (r1 + s1 - D_ST * a[0] - C_ST * y[2]) / M_ST
                 j2 = (r2 + s2 - D_ST * a[1] - C_ST * y[3]) / M_ST
-                f.setRealInputDerivatives(ins, [2] * 4, [a[0], a[1], j1, j2])
-                s1, s2, q1, q2 = f.getRealOutputDerivatives(fd_refs * 2, [1, 1, 2, 2])
+                f.set_input_derivatives(INPUTS, 2, [a[0], a[1], j1, j2])
+                s1, s2, q1, q2 = f.output_derivatives(fd_refs * 2, (1, 1, 2, 2))
         in_fmu += time.perf_counter() - c0
 
         def rhs(tt, yy, t=t, fd=(fd1, fd2, s1, s2, q1, q2)):
@@ -139,12 +122,11 @@ def cosimulate(fmu, h, method="held", t_end=T_END):
         for k in range(sub):
             y = rk4(rhs, t + k * hs, y, hs)
         c0 = time.perf_counter()
-        f.doStep(t, h)
+        f.step(h, t)
         in_fmu += time.perf_counter() - c0
     wall = time.perf_counter() - wall
-    omega = f.getReal([vr["omega_R"]])[0]
-    f.terminate()
-    f.freeInstance()
+    omega = f.get("omega_R")
+    f.free()
     residual = y[4] - y[5] - contact - (stored(y) - e0)
     return dict(h=h, method=method, omega=omega, residual=residual, contact=contact,
                 w_contact=y[6], wall=wall, in_fmu=in_fmu)
@@ -153,31 +135,20 @@ def cosimulate(fmu, h, method="held", t_end=T_END):
 def monolithic(fmu, h=5e-8, t_end=T_END):
     """The coupled system as one ODE through Model Exchange: RK4 on
     (stator, FMU states) with the contact forces evaluated at every stage."""
-    vr = fmu.vr
     y = free_start()
-    f = fmu.open(FMU2Model, "monolithic", y)
-    f.enterContinuousTimeMode()
-    nx = fmu.md.numberOfContinuousStates
-    x = (fmi2Real * nx)()
-    dx = (fmi2Real * nx)()
-    f.getContinuousStates(x, nx)
-    z = np.concatenate([y, np.array(x[:])])
-    ins = [vr[k] for k in INPUTS]
-    fd_refs = [vr["F_d1"], vr["F_d2"]]
+    f = fmu.model("monolithic", **start_values(y))
+    z = np.concatenate([y, f.states()])
 
     def rhs(t, z):
-        f.setTime(t)
-        f.setReal(ins, list(z[:4]))
-        f.setContinuousStates((fmi2Real * nx)(*z[7:]), nx)
-        fd1, fd2 = f.getReal(fd_refs)
-        f.getDerivatives(dx, nx)
-        return np.concatenate([stator_rhs(t, z[:7], fd1, fd2), np.array(dx[:])])
+        f.set_time(t)
+        f.set_reals(INPUTS, z[:4])
+        f.set_states(z[7:])
+        fd1, fd2 = f.get("F_d1", "F_d2")
+        return np.concatenate([stator_rhs(t, z[:7], fd1, fd2), f.derivatives()])
 
     n = int(round(t_end / h))
     for j in range(n):
         z = rk4(rhs, j * h, z, h)
-    order = [d.variable.derivative.name for d in fmu.md.derivatives]
-    omega = z[7 + order.index("omega_R")]
-    f.terminate()
-    f.freeInstance()
+    omega = z[7 + fmu.state_names.index("omega_R")]
+    f.free()
     return omega

@@ -6,21 +6,15 @@ stable while |1 + h lambda| < 1 for both eigenvalues, i.e. h < -2 Re(lambda)/|la
 = (d_Z/m_R)/(k_c/m_R) = d_Z/k_c: 4.65 us with the default parameters at F_N = 400 N.
 Below it the rotor lands on the closed-form speed (13); above it the axial mode grows
 (here from an axial offset of 0.02 um) and the run ends elsewhere or not at all.
-Uses fmpy directly.
+The Euler loop is this test's own, on pack/fmus.py's Model Exchange state vector.
 """
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Model, fmi2Real
 
 from oracle import TABLE_I, IdealWave, contact_half_length
 
-ROOT = Path(__file__).resolve().parents[2]
-FMU = Path(os.environ.get("USMCONTACT_FMU", ROOT / "target" / "fmu" / "USMContact.fmu"))
 M_R, D_Z, F_N, W_HAT = 0.1, 2000.0, 400.0, 0.98e-6
 T_END = 30e-3
 
@@ -34,42 +28,22 @@ def euler_limit():
     return h, k_c, lam
 
 
-@pytest.fixture(scope="module")
-def fmu():
-    d = extract(str(FMU))
-    return d, read_model_description(d)
-
-
-def euler(fmu, h):
-    d, md = fmu
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    f = FMU2Model(guid=md.guid, unzipDirectory=d, modelIdentifier="USMContact",
-                  instanceName="euler")
-    f.instantiate()
-    f.setReal([vr["phi_m"]], [-math.pi / 2])
-    f.setupExperiment(startTime=0.0)
-    f.enterInitializationMode()
-    f.exitInitializationMode()
-    f.enterContinuousTimeMode()
-    nx = md.numberOfContinuousStates
-    order = [s.variable.derivative.name for s in md.derivatives]
-    x, dx = (fmi2Real * nx)(), (fmi2Real * nx)()
-    f.getContinuousStates(x, nx)
+def euler(model, h):
+    f = model.model("euler", phi_m=-math.pi / 2)
+    order = model.state_names
+    x = f.states()
     x[order.index("w_R")] += 0.02e-6  # off the axial equilibrium: the mode is excited
-    f.setContinuousStates(x, nx)
-    t, omega = 0.0, math.nan
+    f.set_states(x)
+    omega = math.nan
     try:
         for i in range(int(round(T_END / h))):
-            f.getDerivatives(dx, nx)
-            for j in range(nx):
-                x[j] += h * dx[j]
-            t = (i + 1) * h
-            f.setTime(t)
-            f.setContinuousStates(x, nx)
+            x = x + h * f.derivatives()
+            f.set_time((i + 1) * h)
+            f.set_states(x)
         omega = x[order.index("omega_R")]
     except Exception:  # noqa: BLE001 - the FMU refusing a diverged state is a failure too
         pass
-    f.freeInstance()
+    f.free(terminate=False)
     return omega
 
 
@@ -82,10 +56,10 @@ def test_the_limit_is_d_z_over_the_contact_stiffness():
 
 
 @pytest.mark.parametrize("factor", [0.5, 0.95, 1.05, 2.0])
-def test_euler_lands_on_the_closed_form_only_below_the_limit(fmu, factor):
+def test_euler_lands_on_the_closed_form_only_below_the_limit(model, factor):
     h_lim = euler_limit()[0]
     h = factor * h_lim
-    omega = euler(fmu, h)
+    omega = euler(model, h)
     want = IdealWave(F_N=F_N, w_hat=W_HAT).omega_at_torque(0.0)
     print(f"Euler h = {h * 1e6:.3f} us ({factor} x limit): omega_R = {omega:.6f} rad/s, "
           f"closed form {want:.6f}")

@@ -3,7 +3,8 @@
 libcosim (FMI Library underneath) ignores FMI 2.0 Enumeration variables, so
 excitation and contact_mode are Integer parameters with min 1, max 2.  These
 tests set them in libcosim and compare each run with the same run driven
-step by step through fmpy's FMU2Slave: the same binary, inputs and steps, so
+step by step through fmpy (Co-Simulation instances of pack/fmus.py): the
+same binary, inputs and steps, so
 the results must agree to the solver tolerance (in fact they are identical).
 Each comparison also checks that the other value of the mode gives a result
 far outside that tolerance, so a mode libcosim dropped would fail the test.
@@ -16,8 +17,6 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
 pytest.importorskip("libcosimpy", reason="libcosimpy is not installed (pip install -r requirements.txt)")
@@ -25,6 +24,7 @@ from libcosimpy.CosimEnums import CosimVariableCausality, CosimVariableType  # n
 
 PACK = Path(__file__).resolve().parents[2] / "pack"
 sys.path.insert(0, str(PACK))
+from fmus import FMU  # noqa: E402
 from libcosim_run import System  # noqa: E402
 
 DEG = math.pi / 180.0
@@ -34,9 +34,9 @@ NONIDEAL_AVERAGED = dict(contact_mode=2, phi_m=-60.0 * DEG, M_L=0.5)
 
 @pytest.fixture(scope="module")
 def fmu(fmu_path, tmp_path_factory):
-    """(fmu path, unzipped directory, model description)."""
-    d = extract(str(fmu_path), unzipdir=str(tmp_path_factory.mktemp("libcosim")))
-    return str(fmu_path), d, read_model_description(d)
+    """(fmu path, the FMU opened by pack/fmus.py, its model description)."""
+    model = FMU.open(fmu_path, unzipdir=tmp_path_factory.mktemp("libcosim"))
+    return str(fmu_path), model, model.md
 
 
 def rtol(md):
@@ -48,36 +48,26 @@ def fmpy_run(fmu, instances, links, n, observe):
     to an output takes that output's value at the current communication point;
     then all instances step by H.  instances: {name: start values};
     links: [("a.M_R", "b.M_L")]; observe: ["a.omega_R", ...] after each step."""
-    _, d, md = fmu
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    ints = {v.name for v in md.modelVariables if v.type == "Integer"}
-    slaves = {}
-    for name, start in instances.items():
-        s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="USMContact", instanceName=name)
-        s.instantiate()
-        s.setupExperiment(startTime=0.0)
-        for k, x in start.items():
-            (s.setInteger if k in ints else s.setReal)([vr[k]], [x])
-        s.enterInitializationMode()
-        s.exitInitializationMode()
-        slaves[name] = s
+    model = fmu[1]
+    slaves = {name: model.slave(name, **start) for name, start in instances.items()}
 
     def get(full):
         name, var = full.split(".")
-        return slaves[name].getReal([vr[var]])[0]
+        return slaves[name].get(var)
 
     rows = []
-    for k in range(n):
-        held = [(dst, get(src)) for src, dst in links]
-        for dst, x in held:
-            name, var = dst.split(".")
-            slaves[name].setReal([vr[var]], [x])
+    try:
+        for k in range(n):
+            held = [(dst, get(src)) for src, dst in links]
+            for dst, x in held:
+                name, var = dst.split(".")
+                slaves[name].set(**{var: x})
+            for s in slaves.values():
+                s.step(H, k * H)
+            rows.append([get(o) for o in observe])
+    finally:
         for s in slaves.values():
-            s.doStep(k * H, H)
-        rows.append([get(o) for o in observe])
-    for s in slaves.values():
-        s.terminate()
-        s.freeInstance()
+            s.free()
     return dict(zip(observe, np.array(rows).T))
 
 
@@ -203,12 +193,11 @@ def test_value_3_is_refused_by_the_fmu_in_libcosim(fmu, var):
 
 @pytest.mark.parametrize("var", ["excitation", "contact_mode"])
 def test_value_3_is_refused_by_the_fmu_in_fmpy(fmu, var, capfd):
-    _, d, md = fmu
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="USMContact", instanceName="usm")
-    s.instantiate(loggingOn=True)
-    with pytest.raises(Exception, match="fmi2SetInteger failed"):
-        s.setInteger([vr[var]], [3])
-    s.freeInstance()
+    s = fmu[1].instantiate(instance_name="usm", logging_on=True)
+    try:
+        with pytest.raises(Exception, match="fmi2SetInteger failed"):
+            s.set(**{var: 3})
+    finally:
+        s.free(terminate=False)
     out = capfd.readouterr()
     assert f"{var} = 3 is above its maximum 2" in out.out + out.err

@@ -1,13 +1,13 @@
 """Modal-input mode (excitation = 2) co-simulated with a two-mode stator model.
 
 (The last test compares held inputs with input and output derivatives through
-stator_coupling.py, which uses fmpy directly; bench_modal_coupling.py beside it
+stator_coupling.py; bench_modal_coupling.py beside it
 measures all step sizes.)
 
 The stator: two damped oscillators  m w_i'' + d w_i' + c w_i = f_i(t) + F_di,
 resonant at f_s = 45 kHz, driven in quadrature (phi_m = -90 deg: positive rotation)
 so that the free amplitude is 1 um. A Python master loop couples it with the FMU
-(fmpy FMU2Slave): at each communication point the stator's w, w_dot go into the FMU,
+(Co-Simulation through pack/fmus.py): at each communication point the stator's w, w_dot go into the FMU,
 its F_d1, F_d2 come back and are held over the step while RK4 integrates the stator.
 
 Energy balance of the stator over the run:
@@ -79,8 +79,6 @@ def cosimulate(model, h, t_end=T_END, coupled=True, hold="linear"):
     if coupled:
         inst = model.slave("stator_coupled", excitation=2, F_N=400.0, M_L=M_L,
                            w1=y[0], w2=y[1], w1_dot=y[2], w2_dot=y[3])
-        vr_in = [model.vr[k] for k in ("w1", "w2", "w1_dot", "w2_dot")]
-        vr_out = [model.vr[k] for k in NAMES]
     contact = 0.0  # int (p_n + p_t) dt, trapezoid over the communication points
     prev = None
     fd_prev = None
@@ -92,8 +90,8 @@ def cosimulate(model, h, t_end=T_END, coupled=True, hold="linear"):
     try:
         for i in range(n + 1):
             if coupled:
-                inst.raw.setReal(vr_in, y[:4])
-                out = inst.raw.getReal(vr_out)
+                inst.set_reals(("w1", "w2", "w1_dot", "w2_dot"), y[:4])
+                out = inst.get(*NAMES)
                 fd1, fd2, p_n, p_t = out[0], out[1], out[2], out[3]
                 # §5 at every instant, with the inputs just set (direct feedthrough)
                 scale = abs(fd1 * y[2]) + abs(fd2 * y[3]) + abs(p_n) + abs(p_t) + 1e-30
@@ -125,7 +123,7 @@ def cosimulate(model, h, t_end=T_END, coupled=True, hold="linear"):
                 break
             y = rk4(t, y, h, fd)
             if coupled:
-                inst.raw.doStep(t, h)
+                inst.step(h, t)
             t = (i + 1) * h
     finally:
         if inst is not None:
@@ -229,10 +227,9 @@ def test_energy_balance_closes_to_the_coupling_error(runs):
 
 
 @pytest.fixture(scope="module")
-def derivative_runs(fmu_path):
-    fmu = sc.Fmu(fmu_path)
-    ref = sc.monolithic(fmu, 1e-7)
-    return ref, {(h, m): sc.cosimulate(fmu, h, m)
+def derivative_runs(model):
+    ref = sc.monolithic(model, 1e-7)
+    return ref, {(h, m): sc.cosimulate(model, h, m)
                  for h, m in ((0.2e-6, "held"), (2e-6, "held"), (2e-6, "deriv2"))}
 
 

@@ -1,6 +1,5 @@
 """FMU state get/set and serialization; two instances in one process."""
 import numpy as np
-from fmpy.fmi2 import fmi2Real
 
 from rated import ideal_inputs
 
@@ -62,37 +61,26 @@ def test_serialize_deserialize_into_a_new_instance_bit_for_bit(model):
     assert np.array_equal(ref, got), np.max(np.abs(ref - got))
 
 
-def _real_array(values):
-    return (fmi2Real * len(values))(*values)
-
-
-def _derivatives(f, nx):
-    dx = (fmi2Real * nx)()
-    f.getDerivatives(dx, nx)
-    return list(dx)
-
-
 def test_get_set_fmu_state_model_exchange(model):
     """ME: the state carries time, continuous states and inputs."""
-    order = [d.variable.derivative.name for d in model.md.derivatives]
+    order = model.state_names
     x = {"w_R": -0.3e-6, "w_R_dot": 1e-4, "omega_R": 2.0, "theta": 0.4}
     x2 = {"w_R": -0.2e-6, "w_R_dot": 0.0, "omega_R": 3.0, "theta": 1.1}
-    nx = len(order)
     m = model.model("me", **START)
     f = m.raw
     try:
-        f.setTime(3.7e-6)
-        f.setContinuousStates(_real_array([x[k] for k in order]), nx)
-        d0 = _derivatives(f, nx)
+        m.set_time(3.7e-6)
+        m.set_states([x[k] for k in order])
+        d0 = list(m.derivatives())
         out0 = m.get(*NAMES)
         state = f.getFMUstate()
-        f.setTime(9e-6)
-        f.setContinuousStates(_real_array([x2[k] for k in order]), nx)
+        m.set_time(9e-6)
+        m.set_states([x2[k] for k in order])
         m.set(M_L=1.1, F_N=300.0)
-        assert _derivatives(f, nx) != d0
+        assert list(m.derivatives()) != d0
         f.setFMUstate(state)
         f.freeFMUstate(state)
-        assert _derivatives(f, nx) == d0
+        assert list(m.derivatives()) == d0
         assert m.get(*NAMES) == out0
     finally:
         m.free()
