@@ -266,6 +266,18 @@ class Instance:
         orders = [order] * len(names) if isinstance(order, int) else list(order)
         return list(self.raw.getRealOutputDerivatives(self._reals(names), orders))
 
+    def directional_derivative(self, unknowns, knowns, seed):
+        """fmi2GetDirectionalDerivative: sum over j of d unknown_i / d known_j
+        times seed_j, for Real variables by name, as a list. Refused here,
+        before any C call, unless the model description declares
+        providesDirectionalDerivative for this interface."""
+        kind = self.owner.md.modelExchange if self.is_me else self.owner.md.coSimulation
+        if not kind.providesDirectionalDerivative:
+            raise NotImplementedError(
+                f"{self.owner.md.modelName} does not provide directional derivatives")
+        return list(self.raw.getDirectionalDerivative(
+            self._reals(unknowns), self._reals(knowns), [float(v) for v in seed]))
+
     # Model Exchange, for a solver loop of the caller's own: the vectors are
     # in the order of FMU.state_names.
 

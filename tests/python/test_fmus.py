@@ -1,9 +1,12 @@
 """pack/fmus.py, the FMU wrapper everything else uses: the setter follows each
 variable's declared type, start values come typed from the model
-description, and FMU.from_bytes extracts an FMU once per sha256."""
+description, FMU.from_bytes extracts an FMU once per sha256, and the Model
+Exchange vector and derivative helpers reach the FMU."""
 import hashlib
+import math
 import os
 
+import numpy as np
 import pytest
 
 from fmus import FMU
@@ -66,3 +69,38 @@ def test_from_bytes_extracts_once_per_sha256(fmu_path, tmp_path):
     with b.slave(F_N=400.0, contact_mode=2) as inst:
         inst.step(1e-3)
         assert inst.get("F_Rz") > 0
+
+
+def test_model_exchange_state_vector_and_output_derivatives(model):
+    """The ME vector helpers follow the model description's state order, and
+    d omega_R/dt from fmi2GetRealOutputDerivatives is der(omega_R) (the FMU
+    gives the state derivative exactly)."""
+    m = model.model("me-vector", M_L=0.7)
+    try:
+        assert model.state_names == ["w_R", "w_R_dot", "omega_R", "theta"]
+        x = m.states()
+        x[model.state_names.index("omega_R")] = 2.5
+        m.set_states(x)
+        assert m.get("omega_R") == 2.5
+        dx = m.derivatives()
+        assert dx[model.state_names.index("omega_R")] == m.get("der(omega_R)")
+        assert dx[3] == 2 * np.pi * m.get("f_s")
+    finally:
+        m.free()
+    with model.slave("cs-rates", M_L=0.7) as s:
+        s.step(1e-4)
+        d1 = s.output_derivatives(("omega_R",), 1)[0]
+        assert d1 == s.get("der(omega_R)") and d1 != 0.0
+        # one order per name, and a name twice
+        both = s.output_derivatives(("omega_R", "omega_R"), (1, 2))
+        assert both[0] == d1 and np.isfinite(both[1])
+        # the slope of f_s reaches the FMU: theta integrates the ramp
+        # (held, it would end 2 pi * 0.5e6 * h^2 = 0.031 rad short)
+        s.set(f_s=44e3)
+        s.set_input_derivatives(("f_s",), 1, [1e6])
+        th0, h = s.get("theta"), 1e-4
+        s.step(h)
+        want = th0 + 2 * np.pi * (44e3 * h + 0.5 * 1e6 * h * h)
+        assert abs(math.remainder(s.get("theta") - want, 2 * math.pi)) < 1e-9
+        with pytest.raises(NotImplementedError, match="directional derivatives"):
+            s.directional_derivative(("M_R",), ("M_L",), [1.0])
