@@ -216,7 +216,7 @@ fn output_derivatives_follow_the_trajectory_period_averaged() {
     let mut outs = OUTPUTS.to_vec();
     outs.extend([Var::F_d1_sin, Var::F_d1_cos, Var::F_d2_sin, Var::F_d2_cos]);
     // Second differences of the trajectory cannot check the second order
-    // here: the period average's quadrature (3e-7) is noise over 1e-8 s.
+    // here: the period average's quadrature (1e-10 relative) is noise over 1e-8 s.
     rates_match_the_trajectory(i, &outs, t, 2e-9, [1e-4, f64::MAX]);
 }
 
