@@ -109,7 +109,7 @@
       <Real unit="kg.m2" min="0" start="1e-4"/></ScalarVariable>
     <!-- 11 --><ScalarVariable name="v_lock" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="v_lock: crest speed below which the self-locking treatment of a still stator acts (creep at most v_lock/R_w under a holding load up to mu F_N R_w); pure Coulomb above; assumed (not in the paper)">
       <Real unit="m/s" displayUnit="mm/s" min="0" start="1e-4"/></ScalarVariable>
-    <!-- 12 --><ScalarVariable name="excitation" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Excitation, one of two items (any other value is refused with fmi2Error): 1 = sinusoidal: w1 = w1_hat sin(omega_s t), w2 = w2_hat sin(omega_s t + phi_m), omega_s = 2 pi f_s, from the FMU's time; 2 = modal_inputs: instantaneous modal motion w1, w2, w1_dot, w2_dot from an external stator model">
+    <!-- 12 --><ScalarVariable name="excitation" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Excitation, one of two items (any other value is refused with fmi2Error): 1 = sinusoidal: w1 = w1_hat sin(theta), w2 = w2_hat sin(theta + phi_m), on the carrier phase theta = theta(t0) + integral of 2 pi f_s dt; 2 = modal_inputs: instantaneous modal motion w1, w2, w1_dot, w2_dot from an external stator model">
       <Integer min="1" max="2" start="1"/></ScalarVariable>
     <!-- 13 --><ScalarVariable name="contact_mode" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Contact mode, one of two items (any other value is refused with fmi2Error): 1 = instantaneous: closed-form contact at every instant, carrier ripple resolved; 2 = period_averaged: contact averaged over one carrier period with w_R, omega_R frozen, for fast system-level runs (needs excitation = 1)">
       <Integer min="1" max="2" start="1"/></ScalarVariable>
@@ -121,9 +121,9 @@
       <Real unit="N" min="0" start="400"/></ScalarVariable>
     <!-- 16 --><ScalarVariable name="M_L" valueReference="15" causality="input" variability="continuous" description="M_L: load torque on the rotor, J domega_R/dt = M_R - M_L (10); same sign as M_R when it brakes">
       <Real unit="N.m" start="0"/></ScalarVariable>
-    <!-- 17 --><ScalarVariable name="w1_hat" valueReference="16" causality="input" variability="continuous" description="w1_hat: amplitude of the sine mode, w1 = w1_hat sin(omega_s t) (excitation = 1; rated 0.98 um)">
+    <!-- 17 --><ScalarVariable name="w1_hat" valueReference="16" causality="input" variability="continuous" description="w1_hat: amplitude of the sine mode, w1 = w1_hat sin(theta), theta the carrier phase (excitation = 1; rated 0.98 um)">
       <Real unit="m" displayUnit="um" min="0" start="0.98e-6"/></ScalarVariable>
-    <!-- 18 --><ScalarVariable name="w2_hat" valueReference="17" causality="input" variability="continuous" description="w2_hat: amplitude of the cosine mode, w2 = w2_hat sin(omega_s t + phi_m) (excitation = 1; rated 0.98 um)">
+    <!-- 18 --><ScalarVariable name="w2_hat" valueReference="17" causality="input" variability="continuous" description="w2_hat: amplitude of the cosine mode, w2 = w2_hat sin(theta + phi_m), theta the carrier phase (excitation = 1; rated 0.98 um)">
       <Real unit="m" displayUnit="um" min="0" start="0.98e-6"/></ScalarVariable>
     <!-- 19 --><ScalarVariable name="phi_m" valueReference="18" causality="input" variability="continuous" description="phi_m: temporal phase of mode 2 against mode 1 (excitation = 1); +90 deg ideal wave, rotor turns negative; -90 deg turns positive">
       <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/></ScalarVariable>
