@@ -39,6 +39,7 @@ struct Component<M: Model> {
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
+const WARNING: fmi2Status = fmi2Status_fmi2Warning;
 
 /// The component behind `c`, if it is one of ours and alive.
 unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Component<M>> {
@@ -90,6 +91,10 @@ fn report<M: Model>(
                 inst.log.log(Category::All, &format!("{function}: ok"));
             }
             OK
+        }
+        Ok(Err(Failure::Warning(msg))) => {
+            inst.log.warning(&format!("{function}: {msg}"));
+            WARNING
         }
         Ok(Err(Failure::Discard(msg))) => {
             inst.log.discard(&format!("{function}: {msg}"));
@@ -200,11 +205,9 @@ pub unsafe fn fmi2Instantiate<M: Model>(
         // SAFETY: a non-NULL callback struct is the importer's, valid for the call.
         let functions = unsafe { functions.as_ref() }?;
         // SAFETY: non-NULL strings from the importer are NUL-terminated.
-        let name = (!instanceName.is_null()).then(|| {
-            unsafe { CStr::from_ptr(instanceName) }
-                .to_string_lossy()
-                .into_owned()
-        });
+        let raw = (!instanceName.is_null()).then(|| unsafe { CStr::from_ptr(instanceName) });
+        let utf8 = raw.is_none_or(|r| r.to_str().is_ok());
+        let name = raw.map(|r| r.to_string_lossy().into_owned());
         let log = Logger::new(
             functions.logger,
             functions.componentEnvironment,
@@ -238,6 +241,9 @@ pub unsafe fn fmi2Instantiate<M: Model>(
                 ))
             }
         };
+        if !utf8 {
+            log.warning(&format!("fmi2Instantiate: instanceName is not UTF-8; this log shows it as {name:?}, with U+FFFD for each invalid byte"));
+        }
         let instance = Instance::<M>::new(interface, log);
         instance.log.log(
             Category::Events,
@@ -490,6 +496,19 @@ pub unsafe fn fmi2FreeFMUstate<M: Model>(
     FMUstate: *mut fmi2FMUstate,
 ) -> fmi2Status {
     guarded::<M>(c, Function::fmi2FreeFMUstate, |comp| {
+        if FMUstate.is_null() {
+            return Err(Failure::Error("FMUstate is NULL".into()));
+        }
+        // fmusim of the Reference FMUs passes the state itself, not its
+        // address. A registered state is a Box of ours, never a caller's
+        // slot, so the pointer is unambiguous: free it, and say so.
+        let given = FMUstate as *mut Snapshot<M>;
+        if comp.states.contains(&given) {
+            comp.states.retain(|s| *s != given);
+            // SAFETY: registered, so made by Box::into_raw here and not yet freed.
+            drop(unsafe { Box::from_raw(given) });
+            return Err(Failure::Warning("given the FMU state itself instead of its address (fmi2FMUstate* expected, FMI 2.0 section 2.1.8); freed it, but the caller's handle could not be set to NULL".into()));
+        }
         let slot = unsafe { out(FMUstate, "FMUstate")? };
         if slot.is_null() {
             return Ok(());

@@ -21,6 +21,11 @@ pub struct Experiment {
     pub stop_time: Option<f64>,
 }
 
+/// The largest |time| accepted: at 1e12 s (about 31 700 years) one unit in
+/// the last place of a double is 1.2e-4 s, so no dynamics is resolved
+/// beyond it, and DBL_MAX would overflow the first step (t + h = inf).
+pub const MAX_TIME: f64 = 1e12;
+
 impl Experiment {
     /// The checks of fmi2SetupExperiment, also applied to deserialised states.
     fn check(&self) -> Result<(), String> {
@@ -29,15 +34,19 @@ impl Experiment {
             start_time,
             stop_time,
         } = *self;
-        if !start_time.is_finite() {
-            return Err(format!("startTime = {start_time} is not finite"));
+        if !(start_time.is_finite() && start_time.abs() <= MAX_TIME) {
+            return Err(format!(
+                "startTime = {start_time} s is not a finite time within +-{MAX_TIME:e} s (beyond it a double cannot resolve a millisecond)"
+            ));
         }
         if let Some(tol) = tolerance.filter(|t| !(t.is_finite() && *t > 0.0 && *t < 1.0)) {
             return Err(format!("tolerance = {tol} must be in (0, 1)"));
         }
-        if let Some(stop) = stop_time.filter(|s| !(s.is_finite() && *s >= start_time)) {
+        if let Some(stop) =
+            stop_time.filter(|s| !(s.is_finite() && *s >= start_time && *s <= MAX_TIME))
+        {
             return Err(format!(
-                "stopTime = {stop} must be finite and not before startTime = {start_time}"
+                "stopTime = {stop} must be finite, not before startTime = {start_time} and at most {MAX_TIME:e} s"
             ));
         }
         Ok(())
@@ -58,8 +67,27 @@ pub struct Snapshot<M> {
     pub model: M,
 }
 
-/// Format version of serialised FMU states.
-pub const SNAPSHOT_VERSION: u32 = 2;
+/// Format version of serialised FMU states (3: framed with a CRC-32).
+pub const SNAPSHOT_VERSION: u32 = 3;
+
+/// The frame of a serialised FMU state: this header, the CRC-32 of the
+/// JSON payload as 8 hex digits, a newline, then the payload.
+const FRAME: &[u8] = b"fmi2_shell FMU state crc32=";
+const FRAME_LEN: usize = FRAME.len() + 9;
+
+/// CRC-32 (IEEE 802.3, reflected, polynomial 0xEDB88320), bit by bit: a
+/// state is a few kB, so no table is worth its space. It detects every
+/// single-bit and every burst error of up to 32 bits.
+pub fn crc32(bytes: &[u8]) -> u32 {
+    let mut crc = !0u32;
+    for &b in bytes {
+        crc ^= u32::from(b);
+        for _ in 0..8 {
+            crc = (crc >> 1) ^ (0xEDB8_8320 & (crc & 1).wrapping_neg());
+        }
+    }
+    !crc
+}
 
 impl<M: Model> Snapshot<M> {
     /// A freshly instantiated FMU: every variable at its start value.
@@ -160,6 +188,11 @@ impl<M: Model> Instance<M> {
         self.s
             .model
             .exit_initialization(&self.s.experiment, &self.log)?;
+        self.check_finite(false).map_err(|m| {
+            Failure::Error(format!(
+                "{m}: the parameters or inputs are outside what the model can compute"
+            ))
+        })?;
         self.s.mode = match self.s.interface {
             Interface::ModelExchange => Mode::EventMode,
             Interface::CoSimulation => Mode::StepComplete,
@@ -188,6 +221,13 @@ impl<M: Model> Instance<M> {
     ) -> CallResult {
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let v = Self::var(*vr)?;
+            let initial_unknown = v.info().is_state || M::description().derivatives.contains(vr);
+            if !machine::gettable_in(v.info(), initial_unknown, self.s.mode) {
+                return err(format!(
+                    "{} cannot be read in Initialization Mode: only outputs, parameters, inputs and the InitialUnknowns can (FMI 2.0.4 footnote 2 of sections 3.2.3 and 4.2.4)",
+                    v.info().name
+                ));
+            }
             let value = self.s.model.get(v)?;
             if let Value::Real(x) = value {
                 if !x.is_finite() {
@@ -203,6 +243,30 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// The first Real variable (only the outputs if `outputs_only`) that
+    /// is not finite now, as a message naming it.
+    fn check_finite(&mut self, outputs_only: bool) -> Result<(), String> {
+        let md = M::description();
+        for (vr, info) in md.variables.iter().enumerate() {
+            if outputs_only && info.causality != crate::Causality::Output {
+                continue;
+            }
+            let Some(v) = M::Var::from_vr(vr as u32) else {
+                continue;
+            };
+            if let Value::Real(x) = self.s.model.get(v)? {
+                if !x.is_finite() {
+                    return Err(format!(
+                        "{} = {x} at t = {}",
+                        info.name,
+                        self.s.model.time()
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+
     /// Whether `v` may be set now, with the reason if not.
     fn settable(&self, v: M::Var) -> CallResult {
         use crate::{Causality, Variability};
@@ -214,7 +278,7 @@ impl<M: Model> Instance<M> {
         if (info.causality, info.variability) == (Causality::Parameter, Variability::Fixed) {
             err(format!("{name} is a fixed parameter: it can be set only before fmi2ExitInitializationMode (now {mode:?})"))
         } else if info.is_state {
-            err(format!("{name} is a state: set its start value before fmi2ExitInitializationMode, or use fmi2SetContinuousStates (Model Exchange)"))
+            err(format!("{name} is a state (initial = {:?}): set its start value in Instantiated (initial = exact: or in Initialization Mode), or use fmi2SetContinuousStates in Continuous-Time Mode (Model Exchange); now {mode:?}", info.initial))
         } else {
             err(format!(
                 "{name} ({:?}, {:?}) cannot be set in {mode:?}",
@@ -270,7 +334,15 @@ impl<M: Model> Instance<M> {
 
     pub fn get_continuous_states(&mut self, out: &mut [f64]) -> CallResult {
         Self::check_states_len(out.len())?;
-        Ok(self.s.model.continuous_states(out)?)
+        self.s.model.continuous_states(out)?;
+        if let Some((i, xi)) = out.iter().enumerate().find(|(_, x)| !x.is_finite()) {
+            let md = M::description();
+            return err(format!(
+                "state {} = {xi}: the parameters or inputs are outside what the model can compute",
+                md.variables[md.states[i] as usize].name
+            ));
+        }
+        Ok(())
     }
 
     pub fn get_derivatives(&mut self, out: &mut [f64]) -> CallResult {
@@ -316,7 +388,33 @@ impl<M: Model> Instance<M> {
                 "currentCommunicationPoint = {t0} s is not the FMU's time {t_fmu} s"
             ));
         }
-        self.s.model.do_step(t0, h, &self.log)
+        if !(t0 + h).is_finite() || (t0 + h).abs() > MAX_TIME {
+            return err(format!(
+                "the step would end at t = {} s, beyond +-{MAX_TIME:e} s",
+                t0 + h
+            ));
+        }
+        // The model is plain data: keeping it costs a copy, no allocation.
+        let before = self.s.model.clone();
+        let result = self.s.model.do_step(t0, h, &self.log).and_then(|()| {
+            // The importer reads the outputs next anyway: evaluating them
+            // here fills the cache its fmi2GetReal then uses.
+            self.check_finite(true).map_err(|m| {
+                Failure::Discard(format!(
+                    "{m}: the step ran the model out of its range; the FMU stays at t = {t0} s"
+                ))
+            })
+        });
+        match result {
+            Err(Failure::Discard(m)) => {
+                if !self.s.model.time().is_finite() || self.check_finite(true).is_err() {
+                    self.s.model = before;
+                }
+                self.s.mode = Mode::StepFailed;
+                Err(Failure::Discard(m))
+            }
+            other => other,
+        }
     }
 
     /// fmi2LastSuccessfulTime: the model's time, where the last step ended.
@@ -350,23 +448,47 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// The frame (header, CRC-32 of the payload) followed by the JSON payload.
     pub fn serialize(s: &Snapshot<M>) -> CallResult<Vec<u8>> {
-        serde_json::to_vec(s)
-            .map_err(|e| Failure::Error(format!("cannot serialise the FMU state: {e}")))
+        let payload = serde_json::to_vec(s)
+            .map_err(|e| Failure::Error(format!("cannot serialise the FMU state: {e}")))?;
+        let mut bytes = Vec::with_capacity(FRAME_LEN + payload.len());
+        bytes.extend_from_slice(FRAME);
+        bytes.extend_from_slice(format!("{:08x}\n", crc32(&payload)).as_bytes());
+        bytes.extend_from_slice(&payload);
+        Ok(bytes)
+    }
+
+    /// The payload of a framed state whose CRC-32 matches.
+    fn unframe(bytes: &[u8]) -> Result<&[u8], String> {
+        let (head, payload) = bytes
+            .split_at_checked(FRAME_LEN)
+            .filter(|(h, _)| h.starts_with(FRAME) && h[FRAME_LEN - 1] == b'\n')
+            .ok_or("no fmi2_shell FMU state header (made by another FMU or version?)")?;
+        let stored = std::str::from_utf8(&head[FRAME.len()..FRAME_LEN - 1])
+            .ok()
+            .and_then(|h| u32::from_str_radix(h, 16).ok())
+            .ok_or("the header's checksum is not 8 hex digits")?;
+        let actual = crc32(payload);
+        if stored != actual {
+            return Err(format!("checksum mismatch (stored {stored:08x}, computed {actual:08x}): the bytes were corrupted"));
+        }
+        Ok(payload)
     }
 
     /// Bytes → a state that no setter sequence could not have produced is
     /// refused: identity, mode of the interface, experiment, every parameter
     /// and input through the setters' checks, then the model's invariants.
     pub fn deserialize(bytes: &[u8]) -> CallResult<Snapshot<M>> {
-        let mut s: Snapshot<M> = serde_json::from_slice(bytes).map_err(|e| {
+        let bad = |m: String| Failure::Error(format!("serialised FMU state: {m}"));
+        let payload = Self::unframe(bytes).map_err(bad)?;
+        let mut s: Snapshot<M> = serde_json::from_slice(payload).map_err(|e| {
             Failure::Error(format!(
                 "the bytes are not a serialised {} FMU state: {e}",
                 M::description().model_name
             ))
         })?;
         Self::check_identity(&s)?;
-        let bad = |m: String| Failure::Error(format!("serialised FMU state: {m}"));
         if !s.mode.belongs_to(s.interface) {
             return Err(bad(format!(
                 "mode {:?} is not a mode of {:?}",
@@ -374,9 +496,32 @@ impl<M: Model> Instance<M> {
             )));
         }
         s.experiment.check().map_err(bad)?;
+        Self::check_time(&s).map_err(bad)?;
         Self::check_settable_values(&mut s.model).map_err(bad)?;
-        s.model.validate().map_err(bad)?;
+        s.model.validate(&s.experiment, s.mode).map_err(bad)?;
         Ok(s)
+    }
+
+    /// Times in order: before initialisation the model is at startTime
+    /// (fmi2SetupExperiment put it there); in Co-Simulation it only moves
+    /// forward from there. (Model Exchange time is the importer's, set with
+    /// fmi2SetTime: only its range is checked.)
+    fn check_time(s: &Snapshot<M>) -> Result<(), String> {
+        let (t, t0) = (s.model.time(), s.experiment.start_time);
+        if !(t.is_finite() && t.abs() <= MAX_TIME) {
+            return Err(format!("time = {t} s is not within +-{MAX_TIME:e} s"));
+        }
+        let before_init = matches!(s.mode, Mode::Instantiated | Mode::InitializationMode);
+        if before_init && t != t0 {
+            return Err(format!(
+                "time = {t} s in {:?}, but startTime = {t0} s",
+                s.mode
+            ));
+        }
+        if s.interface == Interface::CoSimulation && t < t0 {
+            return Err(format!("time = {t} s is before startTime = {t0} s"));
+        }
+        Ok(())
     }
 
     /// Every parameter, input and state start value as the setters check it.

@@ -65,6 +65,9 @@ pub enum Failure {
     /// fmi2Discard: the call did not do what was asked (a step that stopped
     /// early); the instance can still be asked where it stopped.
     Discard(String),
+    /// fmi2Warning: the call did what was asked, but the importer should
+    /// know something (a tolerated misuse, for instance); the mode stays.
+    Warning(String),
 }
 
 impl From<String> for Failure {
@@ -139,7 +142,11 @@ pub trait Model:
     /// Co-Simulation: integrates from `t0` (the model's time) to `t0 + h`.
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult;
 
-    /// Invariants of a deserialised model that no setter could have broken
-    /// (the shell has checked the GUID, the version and the mode).
-    fn validate(&self) -> Result<(), String>;
+    /// A deserialised model: rebuilds what is derived (caches, solver
+    /// tolerances, anything held from an earlier step) instead of trusting
+    /// it, and checks the invariants no setter sequence could break, given
+    /// the experiment and the mode (the shell has checked the GUID, the
+    /// version, the mode against the interface, the experiment and every
+    /// parameter and input through the setters' checks).
+    fn validate(&mut self, exp: &Experiment, mode: Mode) -> Result<(), String>;
 }

@@ -88,38 +88,43 @@ const fn modes(list: &[Mode]) -> Modes {
     Modes(bits)
 }
 
-/// Every mode: the FMU state functions and fmi2Reset work in all of them.
+/// Every mode of both interfaces.
 pub const ANY: Modes = modes(&ALL_MODES);
-/// Every mode but Instantiated: where variables can be read.
-const READABLE: Modes = modes(&[
+const NONE: Modes = modes(&[]);
+/// The modes of Model Exchange, in the standard's column order (§3.2.3).
+const ME_ALL: Modes = modes(&[
+    Instantiated,
     InitializationMode,
     EventMode,
     ContinuousTimeMode,
+    Terminated,
+    Error,
+]);
+/// The modes of Co-Simulation this FMU reaches (§4.2.4); stepInProgress and
+/// stepCanceled need an asynchronous step (canRunAsynchronuously = false).
+const CS_ALL: Modes = modes(&[
+    Instantiated,
+    InitializationMode,
     StepComplete,
     StepFailed,
     Terminated,
     Error,
 ]);
-/// Where some variable may be set (which one, the variable's causality and
-/// variability decide: [`settable_in`]).
-const SETTABLE: Modes = modes(&[
-    Instantiated,
+/// ME: where variables, states and derivatives can be read (Get*, §3.2.3:
+/// Initialization Mode under footnote 2, Error under footnote 7).
+const ME_READ: Modes = modes(&[
     InitializationMode,
     EventMode,
     ContinuousTimeMode,
-    StepComplete,
-]);
-const TERMINABLE: Modes = modes(&[
-    EventMode,
-    ContinuousTimeMode,
-    StepComplete,
-    StepFailed,
+    Terminated,
     Error,
 ]);
-const ME_READABLE: Modes = modes(&[
+/// CS: where variables can be read (§4.2.4: Initialization Mode under
+/// footnote 2, stepFailed under 8, Error under 7).
+const CS_READ: Modes = modes(&[
     InitializationMode,
-    EventMode,
-    ContinuousTimeMode,
+    StepComplete,
+    StepFailed,
     Terminated,
     Error,
 ]);
@@ -144,96 +149,154 @@ macro_rules! function_enum {
 
 crate::fmi2_functions!(function_enum);
 
-/// Where a function may be called.
+/// Where a function may be called: its row of the standard's table for
+/// each interface (an empty set: not a function of that interface, or never
+/// callable with an instance of this FMU).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Rule {
-    pub modes: Modes,
-    /// `None`: both interfaces.
-    pub interface: Option<Interface>,
+    pub me: Modes,
+    pub cs: Modes,
 }
 
-const fn both(modes: Modes) -> Rule {
-    Rule {
-        modes,
-        interface: None,
-    }
+const fn both(me: Modes, cs: Modes) -> Rule {
+    Rule { me, cs }
 }
 
-const fn me(modes: Modes) -> Rule {
-    Rule {
-        modes,
-        interface: Some(Interface::ModelExchange),
-    }
-}
-
-const fn cs(modes: Modes) -> Rule {
-    Rule {
-        modes,
-        interface: Some(Interface::CoSimulation),
-    }
-}
-
-/// The state-machine table.
+/// The state-machine table: FMI 2.0.4 §3.2.3 (Model Exchange) and §4.2.4
+/// (Co-Simulation), row by row. A footnote that depends on the variable
+/// (Get* in Initialization Mode, every Set*) is decided per variable by
+/// [`gettable_in`] and [`settable_in`] inside the modes given here.
 pub fn rule(f: Function) -> Rule {
     use Function::*;
+    let m = |l: &[Mode]| modes(l);
     match f {
-        fmi2GetTypesPlatform | fmi2GetVersion | fmi2Instantiate | fmi2FreeInstance => both(ANY),
-        fmi2SetDebugLogging | fmi2Reset => both(ANY),
-        fmi2SetupExperiment | fmi2EnterInitializationMode => both(modes(&[Instantiated])),
-        fmi2ExitInitializationMode => both(modes(&[InitializationMode])),
-        fmi2Terminate => both(TERMINABLE),
-        fmi2GetReal | fmi2GetInteger | fmi2GetBoolean | fmi2GetString => both(READABLE),
-        fmi2SetReal | fmi2SetInteger | fmi2SetBoolean | fmi2SetString => both(SETTABLE),
-        fmi2GetFMUstate | fmi2SetFMUstate | fmi2FreeFMUstate => both(ANY),
-        fmi2SerializedFMUstateSize | fmi2SerializeFMUstate | fmi2DeSerializeFMUstate => both(ANY),
-        fmi2GetDirectionalDerivative => both(ANY),
-        fmi2EnterEventMode | fmi2SetTime | fmi2SetContinuousStates => {
-            me(modes(&[EventMode, ContinuousTimeMode]))
+        fmi2GetTypesPlatform | fmi2GetVersion => both(ANY, ANY),
+        // No instance exists yet: the guard never sees it.
+        fmi2Instantiate => both(NONE, NONE),
+        fmi2SetDebugLogging | fmi2FreeInstance | fmi2Reset => both(ME_ALL, CS_ALL),
+        fmi2SetupExperiment | fmi2EnterInitializationMode => {
+            both(m(&[Instantiated]), m(&[Instantiated]))
         }
-        fmi2NewDiscreteStates | fmi2EnterContinuousTimeMode => me(modes(&[EventMode])),
-        fmi2CompletedIntegratorStep => me(modes(&[ContinuousTimeMode])),
-        fmi2GetDerivatives | fmi2GetEventIndicators | fmi2GetContinuousStates => me(ME_READABLE),
-        fmi2GetNominalsOfContinuousStates => me(ANY),
-        fmi2SetRealInputDerivatives | fmi2GetRealOutputDerivatives | fmi2CancelStep => both(ANY),
-        fmi2DoStep => cs(modes(&[StepComplete])),
+        fmi2ExitInitializationMode => both(m(&[InitializationMode]), m(&[InitializationMode])),
+        fmi2Terminate => both(
+            m(&[EventMode, ContinuousTimeMode]),
+            m(&[StepComplete, StepFailed]),
+        ),
+        fmi2GetReal | fmi2GetInteger | fmi2GetBoolean | fmi2GetString => both(ME_READ, CS_READ),
+        fmi2SetReal => both(
+            m(&[
+                Instantiated,
+                InitializationMode,
+                EventMode,
+                ContinuousTimeMode,
+            ]),
+            m(&[Instantiated, InitializationMode, StepComplete]),
+        ),
+        fmi2SetInteger | fmi2SetBoolean | fmi2SetString => both(
+            m(&[Instantiated, InitializationMode, EventMode]),
+            m(&[Instantiated, InitializationMode, StepComplete]),
+        ),
+        fmi2GetFMUstate | fmi2SetFMUstate | fmi2FreeFMUstate => both(ME_ALL, CS_ALL),
+        fmi2SerializedFMUstateSize | fmi2SerializeFMUstate | fmi2DeSerializeFMUstate => {
+            both(ME_ALL, CS_ALL)
+        }
+        fmi2GetDirectionalDerivative => both(ME_READ, CS_READ),
+        fmi2EnterEventMode => both(m(&[EventMode, ContinuousTimeMode]), NONE),
+        fmi2NewDiscreteStates | fmi2EnterContinuousTimeMode => both(m(&[EventMode]), NONE),
+        fmi2CompletedIntegratorStep | fmi2SetContinuousStates => {
+            both(m(&[ContinuousTimeMode]), NONE)
+        }
+        // 2.0.1+ footnote 8: in Event Mode only for a purely discrete-time
+        // FMU, which this one (it has continuous states) is not.
+        fmi2SetTime => both(m(&[ContinuousTimeMode]), NONE),
+        fmi2GetEventIndicators | fmi2GetContinuousStates | fmi2GetDerivatives => {
+            both(ME_READ, NONE)
+        }
+        // Allowed in Initialization Mode from 2.0.3 on.
+        fmi2GetNominalsOfContinuousStates => both(ME_ALL, NONE),
+        fmi2SetRealInputDerivatives => {
+            both(NONE, m(&[Instantiated, InitializationMode, StepComplete]))
+        }
+        fmi2GetRealOutputDerivatives => {
+            both(NONE, m(&[StepComplete, StepFailed, Terminated, Error]))
+        }
+        fmi2DoStep => both(NONE, m(&[StepComplete])),
+        // Only in stepInProgress, which a synchronous FMU never enters.
+        fmi2CancelStep => both(NONE, NONE),
         fmi2GetStatus | fmi2GetRealStatus | fmi2GetIntegerStatus | fmi2GetBooleanStatus
-        | fmi2GetStringStatus => cs(READABLE),
+        | fmi2GetStringStatus => both(NONE, m(&[StepComplete, StepFailed, Terminated])),
+    }
+}
+
+/// The modes `f` may be called in with an instance of `interface`.
+pub fn allowed(f: Function, interface: Interface) -> Modes {
+    let r = rule(f);
+    match interface {
+        Interface::ModelExchange => r.me,
+        Interface::CoSimulation => r.cs,
     }
 }
 
 /// Why `f` may not be called in `mode` of `interface`, if it may not.
 pub fn refusal(f: Function, mode: Mode, interface: Interface) -> Option<String> {
-    let r = rule(f);
-    if !r.modes.contains(mode) {
+    let here = allowed(f, interface);
+    if here.contains(mode) {
+        return None;
+    }
+    let other = match interface {
+        Interface::ModelExchange => Interface::CoSimulation,
+        Interface::CoSimulation => Interface::ModelExchange,
+    };
+    if here == NONE && allowed(f, other) != NONE {
         return Some(format!(
-            "{} is not allowed in {mode:?} (allowed in {:?})",
-            f.name(),
-            r.modes.list()
+            "{} is a {other:?} function, but this instance was instantiated for {interface:?}",
+            f.name()
         ));
     }
-    match r.interface {
-        Some(i) if i != interface => Some(format!(
-            "{} is a {i:?} function, but this instance was instantiated for {interface:?}",
-            f.name()
-        )),
-        _ => None,
-    }
+    Some(format!(
+        "{} is not allowed in {mode:?} (allowed in {:?})",
+        f.name(),
+        here.list()
+    ))
 }
 
-/// Whether a variable of this kind may be set in `mode` (FMI 2.0's table of
-/// causality, variability and initial against the state machine).
+/// Whether a variable may be read in `mode` (the modes of the Get* row
+/// already checked). FMI 2.0.4 footnote 2 allows, in Initialization Mode,
+/// outputs and the `<InitialUnknowns>` (here the states with initial =
+/// "approx" and the derivatives, `initial_unknown`). Deliberately more
+/// lenient: parameters and inputs may be read back there too — their value
+/// is the one the importer set (or the start value), fixed by nothing the
+/// FMU computes, so reading it cannot show an unfinished result; what the
+/// footnote guards against, values not yet initialised, cannot happen.
+pub fn gettable_in(info: &crate::VarInfo, initial_unknown: bool, mode: Mode) -> bool {
+    use crate::Causality as C;
+    mode != InitializationMode
+        || initial_unknown
+        || matches!(info.causality, C::Output | C::Parameter | C::Input)
+}
+
+/// Whether a variable of this kind may be set in `mode` (the modes of the
+/// Set* row already checked): the footnotes of §3.2.3 and §4.2.4.
+/// - Instantiated (1): variability != constant and initial = exact or
+///   approx. Deliberately more lenient for inputs (no initial attribute, so
+///   excluded since 2.0.1): FMI 2.0 itself, FMPy's `simulate_fmu` and most
+///   importers set input start values before fmi2EnterInitializationMode,
+///   and the value is the same as if set just after it (footnote 3).
+/// - Initialization Mode (3): variability != constant and initial = exact,
+///   or causality = input.
+/// - Event Mode (4) and stepComplete (6): inputs, and tunable parameters.
+/// - Continuous-Time Mode (5, fmi2SetReal only): continuous inputs.
 pub fn settable_in(info: &crate::VarInfo, mode: Mode) -> bool {
     use crate::{Causality as C, Initial as I, Variability as V};
-    let allowed = match (info.causality, info.variability) {
-        (C::Input, _) => SETTABLE,
-        (C::Parameter, V::Fixed) => modes(&[Instantiated, InitializationMode]),
-        (C::Parameter, V::Tunable) => {
-            modes(&[Instantiated, InitializationMode, EventMode, StepComplete])
+    let input = info.causality == C::Input;
+    let not_constant = info.variability != V::Constant;
+    match mode {
+        Instantiated => input || (not_constant && matches!(info.initial, I::Exact | I::Approx)),
+        InitializationMode => input || (not_constant && info.initial == I::Exact),
+        EventMode | StepComplete => {
+            input || (info.causality == C::Parameter && info.variability == V::Tunable)
         }
-        _ if info.is_state && matches!(info.initial, I::Exact | I::Approx) => {
-            modes(&[Instantiated, InitializationMode])
-        }
-        _ => modes(&[]),
-    };
-    allowed.contains(mode)
+        ContinuousTimeMode => input && info.variability == V::Continuous,
+        StepFailed | Terminated | Error => false,
+    }
 }

@@ -4,13 +4,15 @@
 //! policy — the step cap over the carrier ripple, the per-doStep work budget
 //! and the steady-state hold. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
-use fmi2_shell::{CallResult, Category, Experiment, Failure, Logger, ModelDescription, Value};
+use fmi2_shell::{
+    CallResult, Category, Experiment, Failure, Logger, Mode, ModelDescription, Value,
+};
 use serde::{Deserialize, Serialize};
 
 pub mod variables;
 pub mod vars;
 
-use crate::solver::Integrator;
+use crate::solver::{Integrator, SolverError};
 pub use variables::{ContactMode, Evaluated, ExcitationMode, Inputs, Variables};
 use vars::{state, Var, DEFAULT_TOLERANCE, N_STATES};
 
@@ -18,8 +20,14 @@ use vars::{state, Var, DEFAULT_TOLERANCE, N_STATES};
 /// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
 pub const STEADY_TOLERANCE: f64 = 1e-3;
 
-/// Solver steps allowed in one doStep whatever its length.
-const MIN_SOLVER_STEPS: u64 = 1_000_000;
+/// The work budget of one doStep, in solver step attempts, whatever its
+/// length: beyond it the step ends with fmi2Discard at the last accepted
+/// point. Each attempt costs 4 to 8 contact evaluations; 20 000 attempts keep
+/// a doStep well under a second on a slow machine (see the README's
+/// Reliability section) and still cover about 800 carrier periods with the
+/// ripple resolved (about 25 attempts per period at the default tolerance),
+/// 18 ms at 45 kHz.
+pub const STEP_BUDGET: u64 = 20_000;
 
 /// What the variables compute at the current time, states and inputs; not
 /// part of the FMU state (it is derived), so equal whatever it holds.
@@ -76,23 +84,52 @@ impl UsmContact {
         Ok(e)
     }
 
-    /// The step limits of a doStep of length `h`: a step over a rippling
-    /// right-hand side is at most an eighth of the carrier period, so it
-    /// cannot alias over the ripple. The cap on solver steps guards against a
-    /// stalled solver, not against long communication steps: with a resolved
-    /// ripple it grows with the carrier periods in the step (about 25 steps
-    /// per period at the default tolerance, so 2000 leaves ample room).
-    fn limit_steps(&mut self, h: f64, ripples: bool) {
-        if ripples {
-            let f_s = self.vars.f_s;
-            self.solver.set_max_step(0.125 / f_s);
-            let periods = h * f_s;
-            self.solver
-                .set_max_steps(MIN_SOLVER_STEPS.saturating_add((2000.0 * periods) as u64));
+    /// The step limits of a doStep: a step over a rippling right-hand side
+    /// is at most an eighth of the carrier period, so it cannot alias over
+    /// the ripple; the number of attempts is the fixed [`STEP_BUDGET`], so
+    /// the work of one call is bounded whatever f_s and h are.
+    fn limit_steps(&mut self, ripples: bool) {
+        let h_max = if ripples {
+            0.125 / self.vars.f_s
         } else {
-            self.solver.set_max_step(f64::INFINITY);
-            self.solver.set_max_steps(MIN_SOLVER_STEPS);
+            f64::INFINITY
+        };
+        self.solver.set_max_step(h_max);
+        self.solver.set_max_steps(STEP_BUDGET);
+    }
+
+    /// Whether `steady_under` of a deserialised state still holds: the same
+    /// inputs, a right-hand side constant in time, and the states within
+    /// [`STEADY_TOLERANCE`] of a stable equilibrium (checked on a copy of
+    /// the solver, so the restored state stays as it was serialised).
+    fn steady_hold_holds(&self) -> bool {
+        self.steady_under == Some(self.vars.inputs)
+            && !self.vars.ripples()
+            && self
+                .solver
+                .clone()
+                .equilibrium_distance(&mut self.vars.rhs(), self.vars.time, &self.vars.x)
+                .is_some_and(|d| d <= STEADY_TOLERANCE)
+    }
+
+    /// The solver a state in `mode` must have: the start one before
+    /// initialisation, else the one exit_initialization built from the
+    /// experiment's tolerance and the nominals.
+    fn check_solver(&self, exp: &Experiment, mode: Mode) -> Result<(), String> {
+        let rtol = match mode {
+            Mode::Instantiated | Mode::InitializationMode => DEFAULT_TOLERANCE,
+            _ => exp.tolerance.unwrap_or(DEFAULT_TOLERANCE),
+        };
+        let expected = Integrator::new(rtol, self.vars.nominals());
+        if self.solver.rtol() != rtol || self.solver.atol() != expected.atol() {
+            return Err(format!(
+                "solver rtol = {:e}, atol = {:?}, but the experiment and the nominals give rtol = {rtol:e}, atol = {:?}",
+                self.solver.rtol(),
+                self.solver.atol(),
+                expected.atol()
+            ));
         }
+        Ok(())
     }
 
     /// A state that a whole step left practically unchanged may sit at a
@@ -171,12 +208,15 @@ impl fmi2_shell::Model for UsmContact {
     fn exit_initialization(&mut self, exp: &Experiment, log: &Logger) -> Result<(), String> {
         self.vars.check_consistency()?;
         self.refresh_initial_state()?;
-        self.initializing = false;
         let rtol = exp.tolerance.unwrap_or(DEFAULT_TOLERANCE);
-        self.solver = Integrator::new(rtol, self.vars.nominals());
-        if self.solver.rtol() != rtol {
-            log.warning(&format!("fmi2ExitInitializationMode: tolerance {rtol:e} is outside the solver's range; using {:e}", self.solver.rtol()));
+        let solver = Integrator::new(rtol, self.vars.nominals());
+        if solver.rtol() != rtol {
+            // Not clamped: a result computed at another tolerance than the
+            // one asked for would be reported as if it met it.
+            return Err(format!("tolerance {rtol:e} is outside what the solver can honour in double precision ({:e} is the nearest it can)", solver.rtol()));
         }
+        self.solver = solver;
+        self.initializing = false;
         let x = self.vars.x;
         log.log(
             Category::Events,
@@ -211,12 +251,15 @@ impl fmi2_shell::Model for UsmContact {
     }
 
     /// Integrates from `t0` to `t0 + h` with the inputs held, unless the
-    /// states are held at a steady state of these inputs.
+    /// states are held at a steady state of these inputs. A solver that
+    /// stops early (work budget spent, non-finite right-hand side, step too
+    /// small) ends the step with fmi2Discard, the states and time at its
+    /// last accepted point, which fmi2LastSuccessfulTime then reports.
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
         let t1 = t0 + h;
         // Inputs may have changed the regime since the last step.
         let ripples = self.vars.ripples();
-        self.limit_steps(h, ripples);
+        self.limit_steps(ripples);
         if self.steady_under != Some(self.vars.inputs) {
             self.steady_under = None;
         }
@@ -224,13 +267,25 @@ impl fmi2_shell::Model for UsmContact {
             let x0 = self.vars.x;
             let mut x = x0;
             let result = self.solver.advance(&mut self.vars.rhs(), t0, &mut x, t1);
+            self.vars.x = x;
+            self.invalidate();
             if let Err(e) = result {
-                self.invalidate();
-                return Err(Failure::Error(format!(
-                    "the solver failed between t = {t0} s and {t1} s: {e}"
+                let t = match e {
+                    SolverError::NonFinite { t }
+                    | SolverError::StepTooSmall { t, .. }
+                    | SolverError::TooManySteps { t } => t,
+                };
+                self.vars.time = t;
+                let why = match e {
+                    SolverError::TooManySteps { .. } => {
+                        format!("the work budget of {STEP_BUDGET} solver steps per doStep is spent")
+                    }
+                    other => other.to_string(),
+                };
+                return Err(Failure::Discard(format!(
+                    "{why}; stopped at t = {t} s of [{t0}, {t1}] s (fmi2LastSuccessfulTime): retry from a saved FMU state with a shorter communication step"
                 )));
             }
-            self.vars.x = x;
             if !ripples {
                 self.detect_steady_state(&x0, t1, log);
             }
@@ -240,7 +295,16 @@ impl fmi2_shell::Model for UsmContact {
         Ok(())
     }
 
-    fn validate(&self) -> Result<(), String> {
+    /// Rebuilds the derived data of a deserialised state and checks the
+    /// invariants: finite states and time, consistent parameters, the
+    /// initialisation flag agreeing with the mode, the states equal to
+    /// their start values before initialisation, the solver's tolerances
+    /// those the experiment and the nominals give, and the steady-state
+    /// hold re-derived (dropped unless it still holds). The solver's step
+    /// size and Jacobian are kept, so a restored run continues bit for bit;
+    /// they only steer the step control of a W-method, whose results meet
+    /// the tolerance with any finite Jacobian.
+    fn validate(&mut self, exp: &Experiment, mode: Mode) -> Result<(), String> {
         let v = &self.vars;
         if let Some(x) =
             v.x.iter()
@@ -250,7 +314,19 @@ impl fmi2_shell::Model for UsmContact {
         {
             return Err(format!("a state or the time is {x}"));
         }
-        v.check_consistency()
+        v.check_consistency()?;
+        if self.initializing != (mode == Mode::InitializationMode) {
+            return Err(format!("initialising = {} in {mode:?}", self.initializing));
+        }
+        if mode == Mode::Instantiated && v.x != v.start_x {
+            return Err("the states differ from their start values before initialisation".into());
+        }
+        self.check_solver(exp, mode)?;
+        self.invalidate();
+        if !self.steady_hold_holds() {
+            self.steady_under = None;
+        }
+        Ok(())
     }
 }
 

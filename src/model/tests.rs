@@ -26,9 +26,17 @@ mod instance {
         let json = String::from_utf8(Inst::serialize(&i.snapshot()).unwrap_or_default())
             .unwrap_or_default();
         assert!(json.contains("\"m_r\":0.1"), "{json}");
+        // The checksum recomputed after an edit, so that the invariant
+        // checks, not the CRC, must refuse it.
+        let reframe = |t: String| {
+            let (_, payload) = t.split_once('\n').unwrap_or_default();
+            let crc = fmi2_shell::instance::crc32(payload.as_bytes());
+            format!("fmi2_shell FMU state crc32={crc:08x}\n{payload}")
+        };
         for bad in [
-            json.replace("\"m_r\":0.1", "\"m_r\":-0.1"),
-            json.replace("\"version\":2", "\"version\":3"),
+            reframe(json.replace("\"m_r\":0.1", "\"m_r\":-0.1")),
+            reframe(json.replace("\"version\":3", "\"version\":4")),
+            json.replace("\"m_r\":0.1", "\"m_r\":0.2"),
             json[..json.len() / 2].to_string(),
             "\u{0}\u{ff}garbage".into(),
             String::new(),

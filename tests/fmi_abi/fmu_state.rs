@@ -217,7 +217,8 @@ fn garbage_serialized_bytes_are_errors() {
             t.contains(from),
             "serialised format changed ({from} not found): update this test"
         );
-        t.replacen(from, to, 1).into_bytes()
+        // The checksum recomputed: only the invariant checks can refuse it.
+        reframe(t.replacen(from, to, 1).as_bytes())
     };
     let mut pseudo = Vec::with_capacity(4096);
     let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
@@ -234,7 +235,7 @@ fn garbage_serialized_bytes_are_errors() {
         ("truncated to half", good[..good.len() / 2].to_vec()),
         ("truncated by one byte", good[..good.len() - 1].to_vec()),
         ("one byte", good[..1].to_vec()),
-        ("wrong version", replace("\"version\":2", "\"version\":3")),
+        ("wrong version", replace("\"version\":3", "\"version\":4")),
         (
             "wrong GUID",
             replace(GUID, "{00000000-0000-0000-0000-000000000000}"),

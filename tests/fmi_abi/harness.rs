@@ -585,3 +585,32 @@ pub fn null<T>() -> *mut T {
 pub fn void_ptr<T>(p: &mut T) -> *mut c_void {
     p as *mut T as *mut c_void
 }
+
+// ---- additions for the reliability tests ----
+
+/// Serialised FMU-state bytes with the header's CRC-32 recomputed for the
+/// (possibly edited) JSON payload after the header line: a hand-built state
+/// that only the invariant checks can refuse.
+pub fn reframe(bytes: &[u8]) -> Vec<u8> {
+    let nl = bytes
+        .iter()
+        .position(|&b| b == b'\n')
+        .expect("a header line");
+    let payload = &bytes[nl + 1..];
+    let mut out = b"fmi2_shell FMU state crc32=".to_vec();
+    out.extend_from_slice(format!("{:08x}\n", fmi2_shell::instance::crc32(payload)).as_bytes());
+    out.extend_from_slice(payload);
+    out
+}
+
+/// Whether FMI 2.0.4 footnote 2 (plus the FMU's documented leniency for
+/// parameters and inputs) lets `vr` be read in Initialization Mode: outputs,
+/// parameters, inputs, states and state derivatives (the InitialUnknowns).
+pub fn readable_in_init(vr: u32) -> bool {
+    use fmi2_shell::Causality as C;
+    let info = Var::ALL[vr as usize].info();
+    let md = &usm_contact::model::vars::DESCRIPTION;
+    matches!(info.causality, C::Output | C::Parameter | C::Input)
+        || info.is_state
+        || md.derivatives.contains(&vr)
+}
