@@ -88,27 +88,27 @@
 
     <!-- Parameters of Table I -->
     <!-- 2 --><ScalarVariable name="n" valueReference="1" causality="parameter" variability="fixed" initial="exact" description="n: number of wavelengths (nodal diameters) on the contact circle, k = n/R_w (Table I)">
-      <Real unit="1" min="1" start="11"/></ScalarVariable>
+      <Real unit="1" min="1" max="100" start="11"/></ScalarVariable>
     <!-- 3 --><ScalarVariable name="a" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="a: distance of the stator surface from the neutral plane, v_h = -a dw/dx dot (Table I)">
-      <Real unit="m" displayUnit="mm" min="0" start="4.5e-3"/></ScalarVariable>
+      <Real unit="m" displayUnit="mm" min="1e-6" max="0.05" start="4.5e-3"/></ScalarVariable>
     <!-- 4 --><ScalarVariable name="cN_k" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="c_N/k: stiffness of the contact layer, p = c_N (w_hat cos kx - w_R) (6) (Table I: 8950 N/mm)">
-      <Real unit="N/m" displayUnit="N/mm" min="0" start="8.95e6"/></ScalarVariable>
+      <Real unit="N/m" displayUnit="N/mm" min="1e4" max="1e10" start="8.95e6"/></ScalarVariable>
     <!-- 5 --><ScalarVariable name="R_w" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="R_w: mean radius of the contact area, v_R = omega_R R_w (Table I)">
-      <Real unit="m" displayUnit="mm" min="0" start="0.044"/></ScalarVariable>
+      <Real unit="m" displayUnit="mm" min="1e-3" max="1" start="0.044"/></ScalarVariable>
     <!-- 6 --><ScalarVariable name="mu" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="mu: Coulomb friction coefficient, tau = mu p sgn(slip) (7) (Table I)">
-      <Real unit="1" min="0" start="0.12"/></ScalarVariable>
+      <Real unit="1" min="0" max="1" start="0.12"/></ScalarVariable>
 
     <!-- Parameters the paper does not give (assumed, see parameters.md) -->
     <!-- 7 --><ScalarVariable name="f_s" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="f_s: feeding (carrier) frequency of the sinusoidal excitation; assumed, inferred from the paper's P_m,max = 3.2 W (not in Table I)">
-      <Real unit="Hz" displayUnit="kHz" min="0" start="45000"/></ScalarVariable>
+      <Real unit="Hz" displayUnit="kHz" min="1e3" max="1e6" start="45000"/></ScalarVariable>
     <!-- 8 --><ScalarVariable name="m_R" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="m_R: rotor mass in (9); assumed (not in Table I)">
-      <Real unit="kg" min="0" start="0.1"/></ScalarVariable>
+      <Real unit="kg" min="1e-4" max="100" start="0.1"/></ScalarVariable>
     <!-- 9 --><ScalarVariable name="d_Z" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="d_Z: axial damping in (9), about 15 % of critical; assumed (not in Table I)">
-      <Real unit="N.s/m" min="0" start="2000"/></ScalarVariable>
+      <Real unit="N.s/m" min="0" max="1e6" start="2000"/></ScalarVariable>
     <!-- 10 --><ScalarVariable name="J" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="J: inertia of rotor and load in (10); assumed rotor alone (not in Table I)">
-      <Real unit="kg.m2" min="0" start="1e-4"/></ScalarVariable>
+      <Real unit="kg.m2" min="1e-10" max="10" start="1e-4"/></ScalarVariable>
     <!-- 11 --><ScalarVariable name="v_lock" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="v_lock: crest speed below which the self-locking treatment of a still stator acts (creep at most v_lock/R_w under a holding load up to mu F_N R_w); pure Coulomb above; assumed (not in the paper)">
-      <Real unit="m/s" displayUnit="mm/s" min="0" start="1e-4"/></ScalarVariable>
+      <Real unit="m/s" displayUnit="mm/s" min="1e-9" max="1e-2" start="1e-4"/></ScalarVariable>
     <!-- 12 --><ScalarVariable name="excitation" valueReference="11" causality="parameter" variability="fixed" initial="exact" description="Excitation, one of two items (any other value is refused with fmi2Error): 1 = sinusoidal: w1 = w1_hat sin(omega_s t), w2 = w2_hat sin(omega_s t + phi_m), omega_s = 2 pi f_s, from the FMU's time; 2 = modal_inputs: instantaneous modal motion w1, w2, w1_dot, w2_dot from an external stator model">
       <Integer min="1" max="2" start="1"/></ScalarVariable>
     <!-- 13 --><ScalarVariable name="contact_mode" valueReference="12" causality="parameter" variability="fixed" initial="exact" description="Contact mode, one of two items (any other value is refused with fmi2Error): 1 = instantaneous: closed-form contact at every instant, carrier ripple resolved; 2 = period_averaged: contact averaged over one carrier period with w_R, omega_R frozen, for fast system-level runs (needs excitation = 1)">

@@ -10,6 +10,10 @@
 //! - `dynamics`: Model Exchange (RK4 written here) and Co-Simulation runs
 //! - `fmu_state`: Get/Set/Free FMUstate, (de)serialisation, garbage bytes
 //! - `parallel`: many instances in threads stay independent
+//! - `standard_table`: every function in every state against the standard's
+//!   tables (fuzz/standard.rs), every variable against the footnotes
+//! - `reliability`: bounded doSteps, non-finite results, FMU-state checks,
+//!   the fmusim FreeFMUstate misuse, non-UTF-8 instance names
 
 #[path = "fmi_abi/harness.rs"]
 mod harness;
@@ -26,6 +30,12 @@ mod logging;
 mod parallel;
 #[path = "fmi_abi/pointers.rs"]
 mod pointers;
+#[path = "fmi_abi/reliability.rs"]
+mod reliability;
+#[path = "../fuzz/standard.rs"]
+mod standard;
+#[path = "fmi_abi/standard_table.rs"]
+mod standard_table;
 #[path = "fmi_abi/state_machine.rs"]
 mod state_machine;
 #[path = "fmi_abi/values.rs"]

@@ -465,10 +465,18 @@ impl<M: Model> Instance<M> {
             .split_at_checked(FRAME_LEN)
             .filter(|(h, _)| h.starts_with(FRAME) && h[FRAME_LEN - 1] == b'\n')
             .ok_or("no fmi2_shell FMU state header (made by another FMU or version?)")?;
-        let stored = std::str::from_utf8(&head[FRAME.len()..FRAME_LEN - 1])
+        // Exactly as written (lowercase): from_str_radix alone would also
+        // take 'A' for 'a', letting a flipped bit of the header pass.
+        let digits = &head[FRAME.len()..FRAME_LEN - 1];
+        let stored = std::str::from_utf8(digits)
             .ok()
+            .filter(|_| {
+                digits
+                    .iter()
+                    .all(|b| matches!(b, b'0'..=b'9' | b'a'..=b'f'))
+            })
             .and_then(|h| u32::from_str_radix(h, 16).ok())
-            .ok_or("the header's checksum is not 8 hex digits")?;
+            .ok_or("the header's checksum is not 8 lowercase hex digits")?;
         let actual = crc32(payload);
         if stored != actual {
             return Err(format!("checksum mismatch (stored {stored:08x}, computed {actual:08x}): the bytes were corrupted"));

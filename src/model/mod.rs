@@ -121,11 +121,14 @@ impl UsmContact {
             _ => exp.tolerance.unwrap_or(DEFAULT_TOLERANCE),
         };
         let expected = Integrator::new(rtol, self.vars.nominals());
-        if self.solver.rtol() != rtol || self.solver.atol() != expected.atol() {
+        let s = &self.solver;
+        if s.rtol() != rtol || s.atol() != expected.atol() || s.nominal() != expected.nominal() {
             return Err(format!(
-                "solver rtol = {:e}, atol = {:?}, but the experiment and the nominals give rtol = {rtol:e}, atol = {:?}",
-                self.solver.rtol(),
-                self.solver.atol(),
+                "solver rtol = {:e}, nominal = {:?}, atol = {:?}, but the experiment and the model give rtol = {rtol:e}, nominal = {:?}, atol = {:?}",
+                s.rtol(),
+                s.nominal(),
+                s.atol(),
+                expected.nominal(),
                 expected.atol()
             ));
         }

@@ -203,6 +203,11 @@ impl Integrator {
         self.rtol
     }
 
+    /// The nominal values the absolute tolerances are scaled by.
+    pub fn nominal(&self) -> [f64; N] {
+        self.nominal
+    }
+
     /// `atol_i = rtol · nominal_i`.
     pub fn atol(&self) -> [f64; N] {
         self.atol

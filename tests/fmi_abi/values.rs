@@ -133,8 +133,9 @@ fn physically_impossible_values_are_refused_not_clamped() {
         (D_Z, 0.0),
         (F_N, 0.0),
         (W1_HAT, 0.0),
-        (A, 1e-12),
-        (J, 1e-12),
+        // The physical minima of modelDescription.xml (docs/parameters.md).
+        (A, 1e-6),
+        (J, 1e-10),
     ] {
         i.ok(i.set_real(vr, x), &format!("{} = {x}", name(vr)));
         i.ok(i.enter_init(), "enter");
