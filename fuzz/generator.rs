@@ -665,6 +665,11 @@ impl<'s, S: Source> Driver<'s, S> {
                     self.handles[k].live = false;
                 }
             }
+            // A freed state passed as if it were a slot is a dangling
+            // pointer: the FMU has to read through it and cannot tell it
+            // from a caller's slot that the allocator put there (the
+            // standard asks for a valid pointer), so only live states.
+            _ if !live => {}
             _ => {
                 // The fmusim misuse: the state itself instead of its address.
                 let s = self.call(

@@ -221,13 +221,6 @@ impl<M: Model> Instance<M> {
     ) -> CallResult {
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let v = Self::var(*vr)?;
-            let initial_unknown = v.info().is_state || M::description().derivatives.contains(vr);
-            if !machine::gettable_in(v.info(), initial_unknown, self.s.mode) {
-                return err(format!(
-                    "{} cannot be read in Initialization Mode: only outputs, parameters, inputs and the InitialUnknowns can (FMI 2.0.4 footnote 2 of sections 3.2.3 and 4.2.4)",
-                    v.info().name
-                ));
-            }
             let value = self.s.model.get(v)?;
             if let Value::Real(x) = value {
                 if !x.is_finite() {

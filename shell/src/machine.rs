@@ -164,8 +164,8 @@ const fn both(me: Modes, cs: Modes) -> Rule {
 
 /// The state-machine table: FMI 2.0.4 §3.2.3 (Model Exchange) and §4.2.4
 /// (Co-Simulation), row by row. A footnote that depends on the variable
-/// (Get* in Initialization Mode, every Set*) is decided per variable by
-/// [`gettable_in`] and [`settable_in`] inside the modes given here.
+/// (every Set*) is decided per variable by [`settable_in`] inside the modes
+/// given here.
 pub fn rule(f: Function) -> Rule {
     use Function::*;
     let m = |l: &[Mode]| modes(l);
@@ -182,6 +182,14 @@ pub fn rule(f: Function) -> Rule {
             m(&[EventMode, ContinuousTimeMode]),
             m(&[StepComplete, StepFailed]),
         ),
+        // Footnote 2 (Initialization Mode) allows only outputs and the
+        // InitialUnknowns there; this FMU is deliberately more lenient and
+        // lets every variable be read: libcosim (OSP) reads all variables
+        // right after fmi2EnterInitializationMode and aborts the process
+        // on fmi2Error, and nothing read there is unfinished (the model
+        // recomputes its initial state from the current parameters and
+        // inputs for every read), so nothing the footnote guards against
+        // can happen.
         fmi2GetReal | fmi2GetInteger | fmi2GetBoolean | fmi2GetString => both(ME_READ, CS_READ),
         fmi2SetReal => both(
             m(&[
@@ -258,21 +266,6 @@ pub fn refusal(f: Function, mode: Mode, interface: Interface) -> Option<String> 
         f.name(),
         here.list()
     ))
-}
-
-/// Whether a variable may be read in `mode` (the modes of the Get* row
-/// already checked). FMI 2.0.4 footnote 2 allows, in Initialization Mode,
-/// outputs and the `<InitialUnknowns>` (here the states with initial =
-/// "approx" and the derivatives, `initial_unknown`). Deliberately more
-/// lenient: parameters and inputs may be read back there too — their value
-/// is the one the importer set (or the start value), fixed by nothing the
-/// FMU computes, so reading it cannot show an unfinished result; what the
-/// footnote guards against, values not yet initialised, cannot happen.
-pub fn gettable_in(info: &crate::VarInfo, initial_unknown: bool, mode: Mode) -> bool {
-    use crate::Causality as C;
-    mode != InitializationMode
-        || initial_unknown
-        || matches!(info.causality, C::Output | C::Parameter | C::Input)
 }
 
 /// Whether a variable of this kind may be set in `mode` (the modes of the

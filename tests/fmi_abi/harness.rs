@@ -602,15 +602,3 @@ pub fn reframe(bytes: &[u8]) -> Vec<u8> {
     out.extend_from_slice(payload);
     out
 }
-
-/// Whether FMI 2.0.4 footnote 2 (plus the FMU's documented leniency for
-/// parameters and inputs) lets `vr` be read in Initialization Mode: outputs,
-/// parameters, inputs, states and state derivatives (the InitialUnknowns).
-pub fn readable_in_init(vr: u32) -> bool {
-    use fmi2_shell::Causality as C;
-    let info = Var::ALL[vr as usize].info();
-    let md = &usm_contact::model::vars::DESCRIPTION;
-    matches!(info.causality, C::Output | C::Parameter | C::Input)
-        || info.is_state
-        || md.derivatives.contains(&vr)
-}

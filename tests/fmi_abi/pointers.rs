@@ -521,21 +521,9 @@ fn unknown_value_references_are_errors() {
 fn every_variable_reads_with_its_own_type_only() {
     let inst = in_init("types");
     // Reals.
-    // Initialization Mode: what FMI 2.0.4 footnote 2 allows (the table now
-    // refuses the other locals and time there, so they are read below,
-    // after initialisation).
     let reals: Vec<u32> = (0..N_VARS)
         .filter(|&v| ![EXCITATION, CONTACT_MODE, EQUILIBRIUM_START].contains(&v))
         .collect();
-    let in_init: Vec<u32> = reals
-        .iter()
-        .copied()
-        .filter(|&v| readable_in_init(v))
-        .collect();
-    let (s, v) = inst.get_reals(&in_init);
-    inst.ok(s, "fmi2GetReal(Reals readable in Initialization Mode)");
-    assert!(v.iter().all(|x| x.is_finite()), "{v:?}");
-    inst.ok(inst.exit_init(), "fmi2ExitInitializationMode");
     let (s, v) = inst.get_reals(&reals);
     inst.ok(s, "fmi2GetReal(all Reals)");
     assert!(v.iter().all(|x| x.is_finite()), "{v:?}");

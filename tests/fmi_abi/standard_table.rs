@@ -6,7 +6,7 @@ use crate::harness::*;
 use crate::standard::{allowed, State, TABLE};
 use fmi_sys::fmi2::*;
 use std::ptr::null_mut;
-use usm_contact::model::vars::{Var, DESCRIPTION};
+use usm_contact::model::vars::Var;
 
 /// Whether the FMU's log says the state machine refused the call.
 fn refused_by_table(logs: &[Entry]) -> bool {
@@ -224,7 +224,7 @@ fn may_set(v: Var, state: State, me: bool) -> bool {
 
 #[test]
 fn every_variable_is_settable_and_readable_as_the_footnotes_say() {
-    use fmi2_shell::{Causality as C, VarType};
+    use fmi2_shell::VarType;
     for kind in [ME, CS] {
         let me = kind == ME;
         for state in State::ALL {
@@ -250,12 +250,10 @@ fn every_variable_is_settable_and_readable_as_the_footnotes_say() {
                 i.ok(i.set_state(snapshot), "back");
                 if info.ty == VarType::Real && allowed("fmi2GetReal", me, state) {
                     let (status, _) = i.get_reals(&[vr]);
-                    // Footnote 2 (2.0.4): outputs and InitialUnknowns (the
-                    // states and derivatives here); leniency: parameters, inputs.
-                    let want = state != State::Initialization
-                        || matches!(info.causality, C::Output | C::Parameter | C::Input)
-                        || info.is_state
-                        || DESCRIPTION.derivatives.contains(&vr);
+                    // Footnote 2 (2.0.4) allows outputs and InitialUnknowns
+                    // in Initialization Mode; the FMU's documented leniency
+                    // (machine.rs, for libcosim) every variable.
+                    let want = true;
                     assert_eq!(
                         status == OK,
                         want,

@@ -535,9 +535,7 @@ fn reset_returns_to_the_start_values() {
         fresh.ok(fresh.enter_init(), "enter");
         let start: Vec<f64> = fresh.reals(
             &(0..N_VARS)
-                // What Initialization Mode may read (FMI 2.0.4 footnote 2).
                 .filter(|v| ![EXCITATION, CONTACT_MODE, EQUILIBRIUM_START].contains(v))
-                .filter(|&v| readable_in_init(v))
                 .collect::<Vec<_>>(),
         );
 
@@ -577,9 +575,7 @@ fn reset_returns_to_the_start_values() {
         assert_eq!(b, vec![1]);
         let now: Vec<f64> = i.reals(
             &(0..N_VARS)
-                // What Initialization Mode may read (FMI 2.0.4 footnote 2).
                 .filter(|v| ![EXCITATION, CONTACT_MODE, EQUILIBRIUM_START].contains(v))
-                .filter(|&v| readable_in_init(v))
                 .collect::<Vec<_>>(),
         );
         assert_eq!(
@@ -594,9 +590,7 @@ fn reset_returns_to_the_start_values() {
         i.ok(i.enter_init(), "enter");
         let now: Vec<f64> = i.reals(
             &(0..N_VARS)
-                // What Initialization Mode may read (FMI 2.0.4 footnote 2).
                 .filter(|v| ![EXCITATION, CONTACT_MODE, EQUILIBRIUM_START].contains(v))
-                .filter(|&v| readable_in_init(v))
                 .collect::<Vec<_>>(),
         );
         assert_eq!(bits(&now), bits(&start));

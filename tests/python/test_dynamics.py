@@ -112,14 +112,17 @@ def test_averaged_mode_matches_running_average(model):
         assert err < 5e-3 * amp
 
 
-@pytest.mark.parametrize("phi_m_deg, contact_mode", [(-90.0, 1), (-60.0, 1), (-60.0, 2)])
-def test_one_second_communication_step_matches_millisecond_steps(model, phi_m_deg, contact_mode):
-    """From 1 ms to 1 s communication steps the result is the same within the
-    tolerance: one doStep of 1 s (45 000 carrier periods resolved inside it for
-    the non-ideal wave) against 1000 doSteps of 1 ms, from rest."""
+@pytest.mark.parametrize("phi_m_deg, contact_mode, h_long",
+                         [(-90.0, 1, 1.0), (-60.0, 1, 1e-2), (-60.0, 2, 1.0)])
+def test_long_communication_steps_match_millisecond_steps(model, phi_m_deg, contact_mode, h_long):
+    """From 1 ms to long communication steps the result is the same within the
+    tolerance: doSteps of h_long against doSteps of 1 ms, from rest, over 1 s.
+    With the carrier ripple resolved (non-ideal wave, instantaneous contact)
+    the long step is 10 ms (450 carrier periods): a 1 s step there needs more
+    solver steps than the work budget of one doStep (see the next test)."""
     start = ideal_inputs(phi_m_deg=phi_m_deg, M_L=0.5, contact_mode=contact_mode)
     ends = []
-    for h in (1.0, 1e-3):
+    for h in (h_long, 1e-3):
         inst = model.slave(instance_name=f"long-{h}", **start)
         try:
             inst.run(1.0, h, ["omega_R"])
@@ -132,3 +135,27 @@ def test_one_second_communication_step_matches_millisecond_steps(model, phi_m_de
     tol = 1e-4  # the FMU's default tolerance
     assert abs(w_long - w_ms) <= 10 * tol * (1.0 + abs(w_ms))
     assert abs(x_long - x_ms) <= 10 * tol * (1e-6 + abs(x_ms))
+
+
+def test_a_step_beyond_the_work_budget_is_discarded_and_can_be_retried(model):
+    """One doStep of 1 s with the carrier resolved (45 000 periods, about a
+    million solver steps) exceeds the work budget of a call: fmi2Discard, and
+    fmi2LastSuccessfulTime says where the FMU stopped (FMI 2.0 section 4.2.3);
+    from an FMU state saved before, shorter steps succeed."""
+    from fmpy.fmi1 import FMICallException
+    start = ideal_inputs(phi_m_deg=-60.0, M_L=0.5, contact_mode=1)
+    inst = model.slave(instance_name="budget", **start)
+    try:
+        state = inst.fmu.getFMUstate()
+        with pytest.raises(FMICallException) as e:
+            inst.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=1.0)
+        assert e.value.status == 2  # fmi2Discard
+        last = inst.fmu.getRealStatus(2)  # fmi2LastSuccessfulTime
+        assert 0.0 < last < 1.0
+        assert inst.fmu.getReal([model.vr["time"]])[0] == last
+        inst.fmu.setFMUstate(state)
+        inst.fmu.freeFMUstate(state)
+        for k in range(3):
+            inst.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+    finally:
+        inst.free()
