@@ -188,7 +188,7 @@ impl<M: Model> Instance<M> {
         self.s
             .model
             .exit_initialization(&self.s.experiment, &self.log)?;
-        self.check_finite(false).map_err(|m| {
+        self.check_finite().map_err(|m| {
             Failure::Error(format!(
                 "{m}: the parameters or inputs are outside what the model can compute"
             ))
@@ -236,14 +236,10 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
-    /// The first Real variable (only the outputs if `outputs_only`) that
-    /// is not finite now, as a message naming it.
-    fn check_finite(&mut self, outputs_only: bool) -> Result<(), String> {
+    /// The first Real variable that is not finite now, as a message naming it.
+    fn check_finite(&mut self) -> Result<(), String> {
         let md = M::description();
         for (vr, info) in md.variables.iter().enumerate() {
-            if outputs_only && info.causality != crate::Causality::Output {
-                continue;
-            }
             let Some(v) = M::Var::from_vr(vr as u32) else {
                 continue;
             };
@@ -387,27 +383,16 @@ impl<M: Model> Instance<M> {
                 t0 + h
             ));
         }
-        // The model is plain data: keeping it costs a copy, no allocation.
-        let before = self.s.model.clone();
-        let result = self.s.model.do_step(t0, h, &self.log).and_then(|()| {
-            // The importer reads the outputs next anyway: evaluating them
-            // here fills the cache its fmi2GetReal then uses.
-            self.check_finite(true).map_err(|m| {
-                Failure::Discard(format!(
-                    "{m}: the step ran the model out of its range; the FMU stays at t = {t0} s"
-                ))
-            })
-        });
-        match result {
-            Err(Failure::Discard(m)) => {
-                if !self.s.model.time().is_finite() || self.check_finite(true).is_err() {
-                    self.s.model = before;
-                }
-                self.s.mode = Mode::StepFailed;
-                Err(Failure::Discard(m))
-            }
-            other => other,
+        // The model keeps its states finite (its solver refuses a
+        // non-finite right-hand side); outputs are checked where they are
+        // computed, when read (`get`): evaluating them here would cost a
+        // full evaluation per step that an importer not reading them never
+        // asked for.
+        let result = self.s.model.do_step(t0, h, &self.log);
+        if matches!(result, Err(Failure::Discard(_))) {
+            self.s.mode = Mode::StepFailed;
         }
+        result
     }
 
     /// fmi2LastSuccessfulTime: the model's time, where the last step ended.
