@@ -17,4 +17,9 @@ fuzz_target!(|data: &[u8]| {
     let mut stats = generator::Stats::default();
     let mut src = generator::Bytes::new(data);
     generator::Driver::run(&mut src, 200, Duration::from_secs(1), &mut stats);
+    // The slow calls, for the record (pack/fuzz's log): the slowest of a run
+    // is the largest of these.
+    if stats.max_call > Duration::from_millis(20) {
+        eprintln!("slow call: {:?} {}", stats.max_call, stats.max_call_what);
+    }
 });

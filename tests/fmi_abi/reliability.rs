@@ -192,6 +192,7 @@ fn every_single_bit_flip_of_a_serialised_state_is_refused() {
         i.ok(i.reset(), "reset");
         i.clear_logs();
     }
+    eprintln!("{refused} of {} single-bit flips refused", good.len() * 8);
     assert_eq!(refused, good.len() * 8, "every flip refused");
 }
 
