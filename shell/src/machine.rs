@@ -278,7 +278,10 @@ pub fn refusal(f: Function, mode: Mode, interface: Interface) -> Option<String> 
 /// - Initialization Mode (3): variability != constant and initial = exact,
 ///   or causality = input.
 /// - Event Mode (4) and stepComplete (6): inputs, and tunable parameters.
-/// - Continuous-Time Mode (5, fmi2SetReal only): continuous inputs.
+/// - Continuous-Time Mode (5, fmi2SetReal only): continuous inputs. (The
+///   AsciiDoc edition of 2.0.1+ adds continuous-time states, the released
+///   Word/PDF text does not; states here change through
+///   fmi2SetContinuousStates, whose values the importer's solver owns.)
 pub fn settable_in(info: &crate::VarInfo, mode: Mode) -> bool {
     use crate::{Causality as C, Initial as I, Variability as V};
     let input = info.causality == C::Input;
