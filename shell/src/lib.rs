@@ -65,6 +65,9 @@ pub enum Failure {
     /// fmi2Discard: the call did not do what was asked (a step that stopped
     /// early); the instance can still be asked where it stopped.
     Discard(String),
+    /// fmi2Warning: the call did what was asked, but the importer should
+    /// know something (a tolerated misuse, for instance); the mode stays.
+    Warning(String),
 }
 
 impl From<String> for Failure {
@@ -147,9 +150,13 @@ pub trait Model:
         None
     }
 
-    /// Invariants of a deserialised model that no setter could have broken
-    /// (the shell has checked the GUID, the version and the mode).
-    fn validate(&self) -> Result<(), String>;
+    /// A deserialised model: rebuilds what is derived (caches, solver
+    /// tolerances, anything held from an earlier step) instead of trusting
+    /// it, and checks the invariants no setter sequence could break, given
+    /// the experiment and the mode (the shell has checked the GUID, the
+    /// version, the mode against the interface, the experiment and every
+    /// parameter and input through the setters' checks).
+    fn validate(&mut self, exp: &Experiment, mode: Mode) -> Result<(), String>;
 
     /// Co-Simulation: the highest order of input derivatives the model
     /// uses (canInterpolateInputs); 0 refuses fmi2SetRealInputDerivatives.

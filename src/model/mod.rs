@@ -4,14 +4,16 @@
 //! policy — the step cap over the carrier ripple, the per-doStep work budget
 //! and the steady-state hold. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
-use fmi2_shell::{CallResult, Category, Experiment, Failure, Logger, ModelDescription, Value};
+use fmi2_shell::{
+    CallResult, Category, Experiment, Failure, Logger, Mode, ModelDescription, Value,
+};
 use serde::{Deserialize, Serialize};
 
 pub mod variables;
 pub mod vars;
 
 use crate::physics::excitation::PhaseLaw;
-use crate::solver::Integrator;
+use crate::solver::{Integrator, SolverError};
 pub use variables::{
     ContactMode, Evaluated, ExcitationMode, InputRates, Inputs, Rotor, Variables, N_ROTOR,
     PHASE_SPAN,
@@ -29,8 +31,14 @@ fn is_envelope(v: Var) -> bool {
     )
 }
 
-/// Solver steps allowed in one doStep whatever its length.
-const MIN_SOLVER_STEPS: u64 = 1_000_000;
+/// The work budget of one doStep, in solver step attempts, whatever its
+/// length: beyond it the step ends with fmi2Discard at the last accepted
+/// point. Each attempt costs 4 to 8 contact evaluations; 20 000 attempts keep
+/// a doStep well under a second on a slow machine (see the README's
+/// Reliability section) and still cover about 800 carrier periods with the
+/// ripple resolved (about 25 attempts per period at the default tolerance),
+/// 18 ms at 45 kHz.
+pub const STEP_BUDGET: u64 = 20_000;
 
 /// What the variables compute at the current time, states and inputs; not
 /// part of the FMU state (it is derived), so equal whatever it holds.
@@ -148,28 +156,67 @@ impl UsmContact {
         Ok((at(1.0) - 2.0 * at(0.0) + at(-1.0)) / (dt * dt))
     }
 
-    /// The step limits of a doStep of length `h`: a step over a rippling
-    /// right-hand side is at most an eighth of the carrier period, so it
-    /// cannot alias over the ripple. The cap on solver steps guards against a
-    /// stalled solver, not against long communication steps: with a resolved
-    /// ripple it grows with the carrier periods in the step (about 25 steps
-    /// per period at the default tolerance, so 2000 leaves ample room).
+    /// The step limits of a doStep: a step over a rippling right-hand side
+    /// is at most an eighth of the (shortest) carrier period in the step, so
+    /// it cannot alias over the ripple; the number of attempts is the fixed
+    /// [`STEP_BUDGET`], so the work of one call is bounded whatever f_s and
+    /// h are.
     fn limit_steps(&mut self, t0: f64, h: f64, ripples: bool) {
-        if ripples {
+        let h_max = if ripples {
             // The fastest carrier over the step, if f_s changes within it.
             let f_s = if self.vars.rates.active {
                 self.vars.max_f_s(t0, t0 + h)
             } else {
                 self.vars.inputs.f_s
             };
-            self.solver.set_max_step(0.125 / f_s);
-            let periods = h * f_s;
-            self.solver
-                .set_max_steps(MIN_SOLVER_STEPS.saturating_add((2000.0 * periods) as u64));
+            0.125 / f_s
         } else {
-            self.solver.set_max_step(f64::INFINITY);
-            self.solver.set_max_steps(MIN_SOLVER_STEPS);
+            f64::INFINITY
+        };
+        self.solver.set_max_step(h_max);
+        self.solver.set_max_steps(STEP_BUDGET);
+    }
+
+    /// Whether `steady_under` of a deserialised state still holds: the same
+    /// inputs, a right-hand side constant in time, and the states within
+    /// [`STEADY_TOLERANCE`] of a stable equilibrium (checked on a copy of
+    /// the solver, so the restored state stays as it was serialised).
+    fn steady_hold_holds(&self) -> bool {
+        self.steady_under == Some(self.vars.inputs)
+            && !self.vars.ripples()
+            && !self.vars.rates.active
+            && self
+                .solver
+                .clone()
+                .equilibrium_distance(
+                    &mut self.vars.rhs(self.vars.phase_law()),
+                    self.vars.time,
+                    &self.vars.rotor_states(),
+                )
+                .is_some_and(|d| d <= STEADY_TOLERANCE)
+    }
+
+    /// The solver a state in `mode` must have: the start one before
+    /// initialisation, else the one exit_initialization built from the
+    /// experiment's tolerance and the nominals.
+    fn check_solver(&self, exp: &Experiment, mode: Mode) -> Result<(), String> {
+        let rtol = match mode {
+            Mode::Instantiated | Mode::InitializationMode => DEFAULT_TOLERANCE,
+            _ => exp.tolerance.unwrap_or(DEFAULT_TOLERANCE),
+        };
+        let expected = Integrator::new(rtol, self.vars.rotor_nominals());
+        let s = &self.solver;
+        if s.rtol() != rtol || s.atol() != expected.atol() || s.nominal() != expected.nominal() {
+            return Err(format!(
+                "solver rtol = {:e}, nominal = {:?}, atol = {:?}, but the experiment and the model give rtol = {rtol:e}, nominal = {:?}, atol = {:?}",
+                s.rtol(),
+                s.nominal(),
+                s.atol(),
+                expected.nominal(),
+                expected.atol()
+            ));
         }
+        Ok(())
     }
 
     /// A state that a whole step left practically unchanged may sit at a
@@ -268,15 +315,18 @@ impl fmi2_shell::Model for UsmContact {
     fn exit_initialization(&mut self, exp: &Experiment, log: &Logger) -> Result<(), String> {
         self.vars.check_consistency()?;
         self.refresh_initial_state()?;
-        self.initializing = false;
         let rtol = exp.tolerance.unwrap_or(DEFAULT_TOLERANCE);
-        self.solver = Integrator::new(rtol, self.vars.rotor_nominals());
+        let solver = Integrator::new(rtol, self.vars.rotor_nominals());
+        if solver.rtol() != rtol {
+            // Not clamped: a result computed at another tolerance than the
+            // one asked for would be reported as if it met it.
+            return Err(format!("tolerance {rtol:e} is outside what the solver can honour in double precision ({:e} is the nearest it can)", solver.rtol()));
+        }
         // θ = ω_s t since t = 0 (initial_state): the held-f_s law from (0, 0).
         self.vars.anchor = (0.0, 0.0);
         self.vars.anchor_stale = false;
-        if self.solver.rtol() != rtol {
-            log.warning(&format!("fmi2ExitInitializationMode: tolerance {rtol:e} is outside the solver's range; using {:e}", self.solver.rtol()));
-        }
+        self.solver = solver;
+        self.initializing = false;
         let x = self.vars.x;
         log.log(
             Category::Events,
@@ -313,7 +363,10 @@ impl fmi2_shell::Model for UsmContact {
     /// Integrates from `t0` to `t0 + h` with the inputs held, or along
     /// their derivatives if set, unless the states are held at a steady
     /// state of these inputs. The rotor's states go to the solver; the
-    /// carrier phase θ follows its closed form over the step.
+    /// carrier phase θ follows its closed form over the step. A solver that
+    /// stops early (work budget spent, non-finite right-hand side, step too
+    /// small) ends the step with fmi2Discard, the states and time at its
+    /// last accepted point, which fmi2LastSuccessfulTime then reports.
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
         let t1 = t0 + h;
         self.anchor_phase(t0);
@@ -330,13 +383,26 @@ impl fmi2_shell::Model for UsmContact {
             let x0 = self.vars.rotor_states();
             let mut x = x0;
             let result = self.solver.advance(&mut self.vars.rhs(law), t0, &mut x, t1);
+            self.vars.set_rotor_states(&x);
+            self.invalidate();
             if let Err(e) = result {
-                self.invalidate();
-                return Err(Failure::Error(format!(
-                    "the solver failed between t = {t0} s and {t1} s: {e}"
+                let t = match e {
+                    SolverError::NonFinite { t }
+                    | SolverError::StepTooSmall { t, .. }
+                    | SolverError::TooManySteps { t } => t,
+                };
+                self.vars.time = t;
+                self.vars.x[state::theta] = law.theta(t);
+                let why = match e {
+                    SolverError::TooManySteps { .. } => {
+                        format!("the work budget of {STEP_BUDGET} solver steps per doStep is spent")
+                    }
+                    other => other.to_string(),
+                };
+                return Err(Failure::Discard(format!(
+                    "{why}; stopped at t = {t} s of [{t0}, {t1}] s (fmi2LastSuccessfulTime): retry from a saved FMU state with a shorter communication step"
                 )));
             }
-            self.vars.set_rotor_states(&x);
             if !ripples && time_invariant {
                 self.detect_steady_state(&x0, t1, law, log);
             }
@@ -365,7 +431,16 @@ impl fmi2_shell::Model for UsmContact {
         self.output_rate(v, order)
     }
 
-    fn validate(&self) -> Result<(), String> {
+    /// Rebuilds the derived data of a deserialised state and checks the
+    /// invariants: finite states and time, consistent parameters, the
+    /// initialisation flag agreeing with the mode, the states equal to
+    /// their start values before initialisation, the solver's tolerances
+    /// those the experiment and the nominals give, and the steady-state
+    /// hold re-derived (dropped unless it still holds). The solver's step
+    /// size and Jacobian are kept, so a restored run continues bit for bit;
+    /// they only steer the step control of a W-method, whose results meet
+    /// the tolerance with any finite Jacobian.
+    fn validate(&mut self, exp: &Experiment, mode: Mode) -> Result<(), String> {
         let v = &self.vars;
         if let Some(x) =
             v.x.iter()
@@ -391,7 +466,19 @@ impl fmi2_shell::Model for UsmContact {
         if r.active != r.d.iter().flatten().any(|&d| d != 0.0) {
             return Err("the input derivatives' flag disagrees with them".into());
         }
-        v.check_consistency()
+        v.check_consistency()?;
+        if self.initializing != (mode == Mode::InitializationMode) {
+            return Err(format!("initialising = {} in {mode:?}", self.initializing));
+        }
+        if mode == Mode::Instantiated && v.x != v.start_x {
+            return Err("the states differ from their start values before initialisation".into());
+        }
+        self.check_solver(exp, mode)?;
+        self.invalidate();
+        if !self.steady_hold_holds() {
+            self.steady_under = None;
+        }
+        Ok(())
     }
 }
 

@@ -6,7 +6,7 @@
 //! step is a product of matrix exponentials, cached while ω and the step
 //! length stay the same. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
-use fmi2_shell::{CallResult, Category, Experiment, Logger, ModelDescription, Value};
+use fmi2_shell::{CallResult, Category, Experiment, Logger, Mode, ModelDescription, Value};
 use serde::{Deserialize, Serialize};
 
 pub mod variables;
@@ -259,7 +259,10 @@ impl fmi2_shell::Model for UsmStator {
         Some(self.vars.next_switch_time())
     }
 
-    fn validate(&self) -> Result<(), String> {
+    /// Finite states and time, square-wave levels of ±1; the cached
+    /// propagators are dropped (derived data, rebuilt on the next step).
+    fn validate(&mut self, _exp: &Experiment, _mode: Mode) -> Result<(), String> {
+        self.invalidate();
         let v = &self.vars;
         if let Some(x) =
             v.x.iter()

@@ -220,6 +220,10 @@ fn serialised_state_continues_bit_for_bit() {
     let json = String::from_utf8(bytes).unwrap();
     assert!(json.contains("\"level\":[1.0,"), "{json:.300}");
     let bad = json.replace("\"level\":[1.0,", "\"level\":[0.5,");
+    // The checksum recomputed, so that the invariant check must refuse it.
+    let (_, payload) = bad.split_once('\n').unwrap();
+    let crc = fmi2_shell::instance::crc32(payload.as_bytes());
+    let bad = format!("fmi2_shell FMU state crc32={crc:08x}\n{payload}");
     let err = Inst::deserialize(bad.as_bytes()).unwrap_err();
     assert!(format!("{err:?}").contains("levels"), "{err:?}");
 }
