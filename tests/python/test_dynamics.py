@@ -146,16 +146,16 @@ def test_a_step_beyond_the_work_budget_is_discarded_and_can_be_retried(model):
     start = ideal_inputs(phi_m_deg=-60.0, M_L=0.5, contact_mode=1)
     inst = model.slave(instance_name="budget", **start)
     try:
-        state = inst.fmu.getFMUstate()
+        state = inst.raw.getFMUstate()
         with pytest.raises(FMICallException) as e:
-            inst.fmu.doStep(currentCommunicationPoint=0.0, communicationStepSize=1.0)
+            inst.raw.doStep(currentCommunicationPoint=0.0, communicationStepSize=1.0)
         assert e.value.status == 2  # fmi2Discard
-        last = inst.fmu.getRealStatus(2)  # fmi2LastSuccessfulTime
+        last = inst.raw.getRealStatus(2)  # fmi2LastSuccessfulTime
         assert 0.0 < last < 1.0
-        assert inst.fmu.getReal([model.vr["time"]])[0] == last
-        inst.fmu.setFMUstate(state)
-        inst.fmu.freeFMUstate(state)
+        assert inst.raw.getReal([model.vr["time"]])[0] == last
+        inst.raw.setFMUstate(state)
+        inst.raw.freeFMUstate(state)
         for k in range(3):
-            inst.fmu.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
+            inst.raw.doStep(currentCommunicationPoint=k * 1e-3, communicationStepSize=1e-3)
     finally:
         inst.free()
