@@ -1,0 +1,9 @@
+"""The inverter-fed drive: USMStator (inverter + stator) and USMContact
+(stator/rotor contact + rotor) coupled, run by three masters:
+
+- system:     the two FMUs, their start values and connections per formulation
+- cs_fmpy:    Co-Simulation through pack/fmus.py (a short Jacobi loop)
+- cs_libcosim: Co-Simulation in libcosim from pack/osp/<formulation>/OspSystemStructure.xml
+- me_ref:     both in Model Exchange, one stiff solver (scipy solve_ivp)
+- energy:     the energy chain from the recorded signals
+"""

@@ -1,0 +1,74 @@
+"""The drive in Co-Simulation through pack/fmus.py: a Jacobi master with
+libcosim's schedule (before each step every connected input takes its
+output's value at the current communication point, then both FMUs step)."""
+import sys
+
+from .system import COMMANDS, LINKS, ROOT, fmu_paths, split, start_values
+
+sys.path.insert(0, str(ROOT / "pack"))
+from fmus import FMU  # noqa: E402
+
+
+class FmpyDrive:
+    """Both FMUs as fmus.Instance slaves; set(), step(), get() by 'fmu.var'."""
+
+    def __init__(self, form, step, waveform=1, fmus=None, order="jacobi", **commands):
+        self.form, self.h, self.t, self.order = form, step, 0.0, order
+        fmus = fmus or {k: FMU.open(p) for k, p in fmu_paths().items()}
+        start = start_values(form, waveform)
+        for cmd, value in commands.items():
+            for full in COMMANDS[cmd]:
+                inst, var = split(full)
+                start[inst][var] = value
+        self.links = [(split(a), split(b)) for a, b in LINKS[form]]
+        # libcosim hands the stator's initial outputs to the contact's inputs
+        # in initialisation mode, so the contact initialises (equilibrium_start)
+        # at the stator's initial motion: the same here
+        self.inst = {"stator": fmus["stator"].slave(instance_name="stator", **start["stator"])}
+        for (a, va), (b, vb) in self.links:
+            if a == "stator":
+                start["contact"][vb] = self.inst["stator"].get(va)
+        self.inst["contact"] = fmus["contact"].slave(instance_name="contact", **start["contact"])
+
+    def command(self, **commands):
+        """Set the master's inputs (V_dc, f_s, phase_shift, F_N, M_L)."""
+        for cmd, value in commands.items():
+            for full in COMMANDS[cmd]:
+                inst, var = split(full)
+                self.inst[inst].set(**{var: value})
+
+    def step(self):
+        """One communication step. order "jacobi" (libcosim's): every input
+        takes its output as it was before any input was set; "seidel": the
+        stator's outputs go to the contact first, then the contact's outputs,
+        now consistent with the stator's present motion (its modal forces
+        depend on w1, w2 directly), go back to the stator."""
+        if self.order == "jacobi":
+            held = [(b, self.inst[a[0]].get(a[1])) for a, b in self.links]
+            for (inst, var), x in held:
+                self.inst[inst].set(**{var: x})
+        else:
+            for a, b in self.links:
+                self.inst[b[0]].set(**{b[1]: self.inst[a[0]].get(a[1])})
+        for i in self.inst.values():
+            i.step(self.h)
+        self.t += self.h
+
+    def get(self, names):
+        """Values of 'fmu.var' names, in order."""
+        by = {}
+        for n in names:
+            by.setdefault(split(n)[0], []).append(split(n)[1])
+        vals = {k: dict(zip(v, self.inst[k].get(*v) if len(v) > 1 else [self.inst[k].get(*v)]))
+                for k, v in by.items()}
+        return [vals[split(n)[0]][split(n)[1]] for n in names]
+
+    def free(self):
+        for i in self.inst.values():
+            i.free()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.free()

@@ -1,0 +1,77 @@
+"""The drive in libcosim, loaded from its OSP system-structure file:
+libcosim's fixed-step Jacobi master does the coupling; this module only
+sets the commands (an override manipulator) and reads values (a last-value
+observer) between steps, with the interface of cs_fmpy.FmpyDrive."""
+import tempfile
+
+from libcosimpy.CosimEnums import CosimVariableType
+from libcosimpy.CosimExecution import CosimExecution
+from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
+from libcosimpy.CosimManipulator import CosimManipulator
+from libcosimpy.CosimObserver import CosimObserver
+
+from . import osp
+from .system import COMMANDS, split, start_values
+
+
+class CosimDrive:
+    """set by command(), step(), get('fmu.var'); step None = the file's base step."""
+
+    def __init__(self, form, step=None, waveform=1, observe=True, log_level="ERROR", **commands):
+        log_output_level(getattr(CosimLogLevel, log_level))
+        self.form, self.t = form, 0.0
+        self.h = step or osp.BASE_STEP[form]
+        path = osp.osp_file(form) if step is None else self._temp_file(form, step)
+        self.ex = CosimExecution.from_osp_config_file(str(path))
+        self.index = {s.name.decode(): s.index for s in self.ex.slave_infos()}
+        self.vars = {n: {v.name.decode(): (v.reference, CosimVariableType(v.type))
+                         for v in self.ex.slave_variables(i)} for n, i in self.index.items()}
+        self.man = CosimManipulator.create_override()
+        self.ex.add_manipulator(self.man)
+        self.obs = CosimObserver.create_last_value() if observe else None
+        if self.obs is not None:
+            self.ex.add_observer(self.obs)
+        if waveform != start_values(form)["stator"].get("waveform", 1):
+            self._initial("stator", "waveform", waveform)
+        for cmd, value in commands.items():
+            for full in COMMANDS[cmd]:
+                self._initial(*split(full), value)
+
+    def _temp_file(self, form, step):
+        self._tmp = tempfile.TemporaryDirectory()
+        return osp.write(form, step, self._tmp.name)
+
+    def _initial(self, inst, var, value):
+        vr, typ = self.vars[inst][var]
+        if typ == CosimVariableType.INTEGER:
+            self.ex.integer_initial_value(self.index[inst], vr, int(value))
+        else:
+            self.ex.real_initial_value(self.index[inst], vr, float(value))
+
+    def command(self, **commands):
+        """Override inputs from the next step on (V_dc, f_s, phase_shift, F_N, M_L)."""
+        for cmd, value in commands.items():
+            for full in COMMANDS[cmd]:
+                inst, var = split(full)
+                self.man.slave_real_values(self.index[inst], [self.vars[inst][var][0]], [float(value)])
+
+    def step(self, n=1):
+        if not self.ex.step(n):
+            raise RuntimeError(f"libcosim step failed at t = {self.t}")
+        self.t += n * self.h
+
+    def get(self, names):
+        out = []
+        for full in names:
+            inst, var = split(full)
+            out.append(self.obs.last_real_values(self.index[inst], [self.vars[inst][var][0]])[0])
+        return out
+
+    def free(self):
+        pass
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.free()
