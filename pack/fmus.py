@@ -18,6 +18,8 @@ import os
 import shutil
 import tempfile
 
+from ctypes import POINTER, c_double
+
 import numpy as np
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi2 import FMU2Model, FMU2Slave
@@ -192,6 +194,30 @@ class Instance:
         """One Co-Simulation step of h from self.t."""
         self.raw.doStep(currentCommunicationPoint=self.t, communicationStepSize=h)
         self.t += h
+
+    # Model Exchange: the continuous states and their derivatives as numpy
+    # arrays, for an importer's own solver (e.g. scipy's solve_ivp)
+    @property
+    def n_states(self):
+        return self.owner.md.numberOfContinuousStates
+
+    def states(self):
+        x = np.empty(self.n_states)
+        self.raw.getContinuousStates(x.ctypes.data_as(POINTER(c_double)), x.size)
+        return x
+
+    def set_states(self, x, t=None):
+        """Set the continuous states (and the time t, when given)."""
+        if t is not None:
+            self.raw.setTime(t)
+            self.t = t
+        x = np.ascontiguousarray(x, dtype=float)
+        self.raw.setContinuousStates(x.ctypes.data_as(POINTER(c_double)), x.size)
+
+    def derivatives(self):
+        dx = np.empty(self.n_states)
+        self.raw.getDerivatives(dx.ctypes.data_as(POINTER(c_double)), dx.size)
+        return dx
 
     def run(self, t_end, h, names, every=1):
         """Steps of h up to t_end, recording names after every `every`-th

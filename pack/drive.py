@@ -1,0 +1,176 @@
+"""pack/drive: the inverter-fed drive, USMStator + USMContact, in libcosim
+(from pack/osp/*/OspSystemStructure.xml), in FMPy (pack/fmus.py) and as the
+Model Exchange reference (scipy BDF); figures and CSV into out/drive/.
+
+  1 start-up from rest (instantaneous, carrier resolved; envelope beside it)
+  2 frequency characteristic: f_s staircase down through the loaded resonance
+    and back up, at two axial forces (envelope, libcosim)
+  3 controlled drive, 1.2 s (envelope, libcosim): speed by V_dc with
+    F_N = F_N,opt(w_hat), speed step and load step; speed by f_s
+  4 envelope vs instantaneous over a common window; ME reference vs CS
+Each run's energy chain is printed and written to energy.csv.
+"""
+import argparse
+import csv
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import idealwave  # noqa: E402
+from drivesim import control, energy, record  # noqa: E402
+from drivesim.cs_fmpy import FMU, FmpyDrive  # noqa: E402
+from drivesim.cs_libcosim import CosimDrive  # noqa: E402
+from drivesim.me_ref import MeDrive  # noqa: E402
+from drivesim.system import fmu_paths  # noqa: E402
+from drivesim import plots  # noqa: E402
+
+OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "out", "drive")
+SHOW = ["stator.i1", "stator.i2", "stator.i1_hat", "stator.w1", "stator.w2", "stator.w1_hat",
+        "stator.w2_hat", "stator.phi_m", "contact.w_R", "contact.omega_R", "contact.M_R",
+        "stator.V_dc", "stator.f_s", "contact.F_N"]
+NAMES = list(dict.fromkeys(SHOW + energy.SIGNALS))
+J, M_R_AX = 1e-4, 0.1  # USMContact's J and m_R start values
+
+
+def write_csv(name, r, every=1):
+    with open(os.path.join(OUT, name), "w", newline="") as f:
+        w = csv.writer(f)
+        keys = ["time"] + [k for k in r if k != "time"]
+        w.writerow(keys)
+        for i in range(0, len(r["time"]), every):
+            w.writerow([f"{r[k][i]:.9g}" for k in keys])
+
+
+ENERGY_ROWS = []
+
+
+def chain(tag, r, quad=None):
+    c = energy.chain(r["time"], r, J, M_R_AX, quad)
+    ENERGY_ROWS.append({"run": tag, **c})
+    print(f"  energy {tag}: input {c['input']:.4g} J, residual {c['residual_rel']:+.2e} of it "
+          f"(stator {c['stator_residual_rel']:+.1e}, interface {c['interface_mismatch_rel']:+.1e}, "
+          f"rotor {c['rotor_residual_rel']:+.1e})")
+    return c
+
+
+def startup(a):
+    t_end = 0.002 if a.quick else 0.01
+    print(f"1 start-up from rest, {t_end * 1e3:.0f} ms, M_L = 0.5 N.m")
+    with FmpyDrive("inst", 0.5e-6, order="seidel", M_L=0.5) as d:
+        inst = record.run(d, t_end, NAMES, every=1, progress=True)
+    chain("startup inst (FMPy Seidel, 0.5 us)", inst)
+    with CosimDrive("env", 1e-3, M_L=0.5) as d:
+        env = record.run(d, max(t_end, 0.01), NAMES)
+    chain("startup env (libcosim, 1 ms)", env)
+    write_csv("startup_instantaneous.csv", inst, every=10)
+    write_csv("startup_envelope.csv", env)
+    plots.startup(OUT, inst, env)
+    return inst, env
+
+
+def freq_char(a):
+    df = 500.0 if a.quick else 250.0
+    settle = 0.02 if a.quick else 0.04
+    down = np.arange(48e3, 42.5e3 - 1, -df)
+    levels = np.concatenate([down, down[::-1][1:]])
+    res = {}
+    for fn in (200.0, 400.0):
+        steps = [(i * settle, f) for i, f in enumerate(levels)]
+        with CosimDrive("env", 1e-3, M_L=0.3, F_N=fn, f_s=levels[0]) as d:
+            r = record.run(d, len(levels) * settle, NAMES,
+                           controller=lambda t, v: dict(f_s=control.profile(t + 1e-9, steps)))
+        chain(f"frequency staircase F_N = {fn:.0f} N", r)
+        n = int(round(settle / 1e-3))
+        idx = [(i + 1) * n for i in range(len(levels))]  # last point of each level
+        res[fn] = {"f_s": levels, **{k: r[k][idx] for k in ("contact.omega_R", "stator.w1_hat", "stator.i1_hat")},
+                   "dir": np.r_[np.full(len(down), -1), np.full(len(down) - 1, 1)]}
+        write_csv(f"frequency_staircase_FN{fn:.0f}.csv", r)
+    print(f"2 frequency characteristic: {len(levels)} levels, {settle * 1e3:.0f} ms each")
+    for fn, v in res.items():
+        i = int(np.argmax(v["stator.w1_hat"]))
+        print(f"  F_N = {fn:.0f} N: peak w_hat {v['stator.w1_hat'][i] * 1e6:.2f} um at {v['f_s'][i] / 1e3:.2f} kHz "
+              f"({'down' if v['dir'][i] < 0 else 'up'}), speed there {v['contact.omega_R'][i]:.2f} rad/s")
+    plots.freq_char(OUT, res)
+    return res
+
+
+def controlled(a):
+    t_end = 0.3 if a.quick else 1.2
+    ts, tl = t_end / 3, 2 * t_end / 3
+    motor = idealwave.Motor.from_fmu(FMU.open(fmu_paths()["contact"]))
+    fpw = control.fn_opt_factor(motor)
+    speed, load = [(0, 3.0), (ts, 4.5)], [(0, 0.3), (tl, 0.8)]
+    runs = {}
+    with CosimDrive("env", 1e-3, M_L=0.3, V_dc=40.0) as d:
+        runs["V_dc"] = record.run(d, t_end, NAMES, controller=control.amplitude_drive(d.h, speed, load, fpw),
+                                  progress=True)
+    with CosimDrive("env", 1e-3, M_L=0.3, f_s=47.5e3) as d:
+        runs["f_s"] = record.run(d, t_end, NAMES, controller=control.frequency_drive(d.h, speed, load),
+                                 progress=True)
+    print(f"3 controlled drive, {t_end:.1f} s: speed step 3 -> 4.5 rad/s at {ts:.2f} s, load 0.3 -> 0.8 N.m at {tl:.2f} s")
+    for k, r in runs.items():
+        chain(f"controlled by {k}", r)
+        write_csv(f"controlled_{k}.csv", r)
+        end = r["contact.omega_R"][-1]
+        print(f"  by {k}: final speed {end:.3f} rad/s, V_dc {r['stator.V_dc'][-1]:.1f} V, "
+              f"f_s {r['stator.f_s'][-1] / 1e3:.2f} kHz, F_N {r['contact.F_N'][-1]:.0f} N")
+    plots.controlled(OUT, runs, fpw)
+    return runs
+
+
+def agreement(a, inst, env):
+    """Envelope vs instantaneous (1 ms means of the instantaneous run against the
+    envelope's 1 ms points, after the first ms), ME reference vs libcosim."""
+    print("4 agreement")
+    rows = []
+    te, n = env["time"], len(inst["time"])
+    for k in range(2, int(round(inst["time"][-1] / 1e-3)) + 1):
+        sel = (inst["time"] > (k - 1) * 1e-3) & (inst["time"] <= k * 1e-3)
+        j = int(np.argmin(abs(te - k * 1e-3)))
+        rows.append([k * 1e-3] + [np.mean(inst[s][sel]) / env[s][j] - 1
+                                  for s in ("stator.w1_hat", "contact.omega_R", "stator.i1_hat")])
+    rows = np.array(rows) if rows else np.zeros((0, 4))
+    for i, s in enumerate(("w_hat", "omega_R", "i_hat"), 1):
+        if len(rows):
+            print(f"  envelope vs instantaneous, {s}: max |relative difference| {np.max(abs(rows[:, i])):.2e} "
+                  f"over 1..{rows[-1, 0] * 1e3:.0f} ms (1 ms means)")
+    t_end = 0.01 if a.quick else 0.02
+    me = MeDrive("env", M_L=0.5)
+    out, quad, _ = me.run(t_end, NAMES, np.linspace(0, t_end, int(round(t_end / 1e-3)) + 1), rtol=1e-8)
+    me.free()
+    chain("ME reference env (BDF)", out, quad)
+    with CosimDrive("env", 1e-3, M_L=0.5) as d:
+        cs = record.run(d, t_end, NAMES)
+    late = out["time"] >= 5e-3
+    for s in ("stator.w1_hat", "contact.omega_R", "stator.i1_hat"):
+        dev = np.max(abs(cs[s][late] - out[s][late])) / np.max(abs(out[s]))
+        print(f"  ME reference vs libcosim (1 ms), {s}: max difference {dev:.2e} of its peak (t >= 5 ms)")
+    return rows
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--quick", action="store_true", help="short runs (smoke test)")
+    p.add_argument("--only", default="1234", help="experiments to run, e.g. 13")
+    a = p.parse_args(argv)
+    os.makedirs(OUT, exist_ok=True)
+    inst = env = None
+    if "1" in a.only or "4" in a.only:
+        inst, env = startup(a)
+    if "2" in a.only:
+        freq_char(a)
+    if "3" in a.only:
+        controlled(a)
+    if "4" in a.only:
+        agreement(a, inst, env)
+    with open(os.path.join(OUT, "energy.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(ENERGY_ROWS[0]))
+        w.writeheader()
+        w.writerows(ENERGY_ROWS)
+    print(f"figures and CSV in {OUT}")
+
+
+if __name__ == "__main__":
+    main()
