@@ -1,0 +1,109 @@
+"""The drive: USMStator + USMContact coupled (pack/drivesim).
+
+- the committed OSP system-structure files are what drivesim/osp.py generates;
+- libcosim (from the OSP file) and the FMPy master (pack/fmus.py) give the
+  same run: same step, same connections, a command changed mid-run;
+- the energy chain closes in the Model Exchange reference (exact coupling):
+  instantaneous formulation to 1e-4 of the input; envelope: the stator's
+  balance and the rotor's each to 1e-4;
+- the ME reference and Co-Simulation reach the same steady state;
+- envelope vs instantaneous formulation at steady state.
+"""
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("libcosimpy")
+pytest.importorskip("scipy")
+PACK = Path(__file__).resolve().parents[2] / "pack"
+sys.path.insert(0, str(PACK))
+from drivesim import energy, osp, record  # noqa: E402
+from drivesim.cs_fmpy import FMU, FmpyDrive  # noqa: E402
+from drivesim.cs_libcosim import CosimDrive  # noqa: E402
+from drivesim.me_ref import MeDrive  # noqa: E402
+from drivesim.system import LINKS, fmu_paths  # noqa: E402
+
+J, M_R = 1e-4, 0.1
+NAMES = ["stator.w1_hat", "stator.phi_m", "contact.omega_R", "contact.w_R", "stator.i1_hat", "stator.P_in"]
+
+
+@pytest.fixture(scope="module")
+def fmus(fmu_path):
+    """Both FMUs as pack/build wrote them (conftest's fmu_path builds them)."""
+    paths = fmu_paths()
+    assert paths["stator"].is_file(), "pack/build did not write USMStator.fmu"
+    return {k: FMU.open(p) for k, p in paths.items()}
+
+
+@pytest.mark.parametrize("form", sorted(LINKS))
+def test_osp_file_is_current(form):
+    assert osp.osp_file(form).read_text() == osp.xml(form)
+
+
+def test_libcosim_matches_fmpy(fmus):
+    """Envelope, 1 ms steps, 60 ms, V_dc stepped at 30 ms: both masters agree
+    to 1e-9 of each signal's peak (measured 3e-12)."""
+    runs = []
+    for d in (FmpyDrive("env", 1e-3, fmus=fmus, M_L=0.5), CosimDrive("env", 1e-3, M_L=0.5)):
+        with d:
+            runs.append(np.array(record.run(d, 0.06, NAMES, controller=lambda t, v: (
+                {"V_dc": 50.0} if t > 0.03 - 1e-9 else {}))["contact.omega_R"]))
+    a, b = runs
+    assert np.max(abs(a)) > 4.0
+    assert np.max(abs(a[1:] - b[1:])) < 1e-9 * np.max(abs(a))
+    assert abs(a[-1] - a[25]) > 0.5  # the command acted
+
+
+def test_energy_chain_me_instantaneous(fmus):
+    """ME reference, instantaneous (fundamental waveform), 0.4 ms from rest:
+    ∫P_in = losses + friction + axial + load + ΔE + Δ½Jω² to 1e-4 of ∫P_in."""
+    me = MeDrive("inst", fmus=fmus, M_L=0.5)
+    out, quad, _ = me.run(4e-4, energy.SIGNALS, np.linspace(0, 4e-4, 41), rtol=1e-8)
+    me.free()
+    c = energy.chain(out["time"], out, J, M_R, quad)
+    assert c["input"] > 1e-3
+    assert abs(c["residual_rel"]) < 1e-4, c
+    assert c["friction"] > 0 and c["stator_losses"] > 0 and c["d_E_stator"] > 0
+
+
+def test_energy_chain_me_envelope(fmus):
+    """ME reference, envelope, 20 ms from rest: the stator's balance and the
+    rotor's each close to 1e-4 of ∫P_in; the interface (the stator's mean
+    contact power vs the contact's mean p_n + p_t) differs by the envelope's
+    transient terms, measured 5e-4, bounded here by 2e-3."""
+    me = MeDrive("env", fmus=fmus, M_L=0.5)
+    out, quad, _ = me.run(0.02, energy.SIGNALS, np.linspace(0, 0.02, 21), rtol=1e-8)
+    me.free()
+    c = energy.chain(out["time"], out, J, M_R, quad)
+    assert abs(c["stator_residual_rel"]) < 1e-4, c
+    assert abs(c["rotor_residual_rel"]) < 1e-6, c
+    assert abs(c["interface_mismatch_rel"]) < 2e-3, c
+
+
+def test_me_reference_and_co_simulation_reach_the_same_state(fmus):
+    """Envelope: ME (BDF, exact coupling) vs libcosim at 1 ms after 20 ms:
+    the coupling error has decayed, the steady state is the same to 1e-5."""
+    me = MeDrive("env", fmus=fmus, M_L=0.5)
+    out, _, _ = me.run(0.02, NAMES, [0.02], rtol=1e-9)
+    me.free()
+    with CosimDrive("env", 1e-3, M_L=0.5) as d:
+        cs = record.run(d, 0.02, NAMES)
+    for n in ("stator.w1_hat", "contact.omega_R", "stator.i1_hat"):
+        assert abs(cs[n][-1] / out[n][-1] - 1) < 1e-5, n
+
+
+def test_envelope_agrees_with_instantaneous(fmus):
+    """Steady state at M_L = 0.5 N·m: the instantaneous formulation (FMPy,
+    stator -> contact -> stator in each step, 0.5 µs, mean over the 5th ms)
+    against the envelope (1 ms, at 30 ms): speed within 2 % (measured 1.1 %, the
+    instantaneous run's first-order coupling error: 2.3 % at 1 µs)."""
+    with FmpyDrive("inst", 0.5e-6, fmus=fmus, order="seidel", M_L=0.5) as d:
+        inst = record.run(d, 0.005, NAMES)
+    with FmpyDrive("env", 1e-3, fmus=fmus, M_L=0.5) as d:
+        env = record.run(d, 0.03, NAMES)  # settled
+    late = inst["time"] > 0.004
+    w_i = np.mean(inst["contact.omega_R"][late])
+    assert abs(w_i / env["contact.omega_R"][-1] - 1) < 0.02, (w_i, env["contact.omega_R"][-1])
+    assert abs(np.mean(inst["stator.w1_hat"][late]) / env["stator.w1_hat"][-1] - 1) < 0.02
