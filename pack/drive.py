@@ -59,7 +59,7 @@ def startup(a):
     t_end = 0.002 if a.quick else 0.01
     print(f"1 start-up from rest, {t_end * 1e3:.0f} ms, M_L = 0.5 N.m")
     with FmpyDrive("inst", 0.5e-6, order="seidel", M_L=0.5) as d:
-        inst = record.run(d, t_end, NAMES, every=1, progress=True)
+        inst = record.run(d, t_end, NAMES, every=1, progress=True, pre=energy.SIGNALS)
     chain("startup inst (FMPy Seidel, 0.5 us)", inst)
     with CosimDrive("env", 1e-3, M_L=0.5) as d:
         env = record.run(d, max(t_end, 0.01), NAMES)
@@ -106,9 +106,19 @@ def controlled(a):
     with CosimDrive("env", 1e-3, M_L=0.3, V_dc=40.0) as d:
         runs["V_dc"] = record.run(d, t_end, NAMES, controller=control.amplitude_drive(d.h, speed, load, fpw),
                                   progress=True)
-    with CosimDrive("env", 1e-3, M_L=0.3, f_s=47.5e3) as d:
+    # on the resonance's upper flank libcosim's Jacobi coupling (inputs one
+    # step late) is unstable at 0.5 ms and above, stable at 0.25 ms; the FMPy
+    # loop with stator -> contact -> stator in each step is stable at 1 ms
+    with CosimDrive("env", 2.5e-4, M_L=0.3, f_s=47.5e3) as d:
         runs["f_s"] = record.run(d, t_end, NAMES, controller=control.frequency_drive(d.h, speed, load),
-                                 progress=True)
+                                 every=4, progress=True)
+    with FmpyDrive("env", 1e-3, order="seidel", M_L=0.3, f_s=47.5e3) as d:
+        seidel = record.run(d, t_end, NAMES, controller=control.frequency_drive(d.h, speed, load))
+    n = min(len(seidel["time"]), len(runs["f_s"]["time"]))
+    late = seidel["time"][:n] > 0.05
+    dev = np.max(abs(seidel["contact.omega_R"][:n] - runs["f_s"]["contact.omega_R"][:n])[late])
+    print(f"  f_s loop: libcosim (Jacobi, 0.25 ms) vs FMPy (stator -> contact -> stator, 1 ms): "
+          f"max |d omega_R| {dev:.3g} rad/s after 50 ms")
     print(f"3 controlled drive, {t_end:.1f} s: speed step 3 -> 4.5 rad/s at {ts:.2f} s, load 0.3 -> 0.8 N.m at {tl:.2f} s")
     for k, r in runs.items():
         chain(f"controlled by {k}", r)
@@ -124,26 +134,32 @@ def agreement(a, inst, env):
     """Envelope vs instantaneous (1 ms means of the instantaneous run against the
     envelope's 1 ms points, after the first ms), ME reference vs libcosim."""
     print("4 agreement")
+    # 1 ms windows after the start-up (from 5 ms): the instantaneous run's
+    # mean speed and the fundamentals of w1 and i1 (projection on the carrier
+    # 2 pi f_s t over the window's 45 periods) against the envelope at the window's end
     rows = []
-    te, n = env["time"], len(inst["time"])
-    for k in range(2, int(round(inst["time"][-1] / 1e-3)) + 1):
+    te = env["time"]
+    for k in range(6, int(round(inst["time"][-1] / 1e-3)) + 1):
         sel = (inst["time"] > (k - 1) * 1e-3) & (inst["time"] <= k * 1e-3)
         j = int(np.argmin(abs(te - k * 1e-3)))
-        rows.append([k * 1e-3] + [np.mean(inst[s][sel]) / env[s][j] - 1
-                                  for s in ("stator.w1_hat", "contact.omega_R", "stator.i1_hat")])
+        ph = np.exp(-2j * np.pi * inst["stator.f_s"][sel] * inst["time"][sel])
+        rms = [abs(2 * np.mean(inst[s][sel] * ph)) for s in ("stator.w1", "stator.i1")]
+        rows.append([k * 1e-3, rms[0] / env["stator.w1_hat"][j] - 1,
+                     np.mean(inst["contact.omega_R"][sel]) / env["contact.omega_R"][j] - 1,
+                     rms[1] / env["stator.i1_hat"][j] - 1])
     rows = np.array(rows) if rows else np.zeros((0, 4))
     for i, s in enumerate(("w_hat", "omega_R", "i_hat"), 1):
         if len(rows):
-            print(f"  envelope vs instantaneous, {s}: max |relative difference| {np.max(abs(rows[:, i])):.2e} "
-                  f"over 1..{rows[-1, 0] * 1e3:.0f} ms (1 ms means)")
+            print(f"  envelope (libcosim, 1 ms) vs instantaneous (square wave, FMPy, 0.5 us), {s}: "
+                  f"max |relative difference| {np.max(abs(rows[:, i])):.2e} over 5..{rows[-1, 0] * 1e3:.0f} ms")
     t_end = 0.01 if a.quick else 0.02
     me = MeDrive("env", M_L=0.5)
-    out, quad, _ = me.run(t_end, NAMES, np.linspace(0, t_end, int(round(t_end / 1e-3)) + 1), rtol=1e-8)
+    out, quad, _ = me.run(t_end, NAMES, np.linspace(1e-3, t_end, int(round(t_end / 1e-3))), rtol=1e-8)
     me.free()
     chain("ME reference env (BDF)", out, quad)
     with CosimDrive("env", 1e-3, M_L=0.5) as d:
         cs = record.run(d, t_end, NAMES)
-    late = out["time"] >= 5e-3
+    late = out["time"] >= 5e-3 - 1e-9
     for s in ("stator.w1_hat", "contact.omega_R", "stator.i1_hat"):
         dev = np.max(abs(cs[s][late] - out[s][late])) / np.max(abs(out[s]))
         print(f"  ME reference vs libcosim (1 ms), {s}: max difference {dev:.2e} of its peak (t >= 5 ms)")
@@ -165,6 +181,7 @@ def main(argv=None):
         controlled(a)
     if "4" in a.only:
         agreement(a, inst, env)
+    plots.energy(OUT, ENERGY_ROWS)
     with open(os.path.join(OUT, "energy.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(ENERGY_ROWS[0]))
         w.writeheader()

@@ -13,7 +13,8 @@ from .system import fmu_paths
 # key: (what, master, formulation, step or None, simulated seconds)
 CASES = {
     "drive_libcosim_env_1ms": ("libcosim", "env", 1e-3, 1.0),
-    "drive_libcosim_env_0.5ms": ("libcosim", "env", 5e-4, 1.0),
+    "drive_libcosim_env_2ms": ("libcosim", "env", 2e-3, 1.0),
+    "drive_libcosim_env_5ms": ("libcosim", "env", 5e-3, 1.0),
     "drive_libcosim_inst_0.2us": ("libcosim", "inst", 2e-7, 2e-3),
     "drive_fmpy_env_1ms": ("fmpy", "env", 1e-3, 1.0),
     "drive_fmpy_inst_0.5us": ("fmpy", "inst", 5e-7, 2e-3),

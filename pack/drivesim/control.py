@@ -54,7 +54,7 @@ def amplitude_drive(h, speed_steps, load_steps, fn_per_w, fn_min=100.0):
 
 def frequency_drive(h, speed_steps, load_steps, f0=47.5e3, lo=46.8e3, hi=49e3):
     """Speed loop on f_s at fixed V_dc on the upper flank of the loaded resonance (about 46.5 kHz, pack/drive experiment 2): raising f_s slows."""
-    pi = PI(kp=-20.0, ki=-1000.0, u0=f0, lo=lo, hi=hi, h=h)
+    pi = PI(kp=-40.0, ki=-3000.0, u0=f0, lo=lo, hi=hi, h=h)
 
     def ctl(t, v):
         e = profile(t, speed_steps) - v["contact.omega_R"]

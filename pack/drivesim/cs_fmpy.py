@@ -43,6 +43,11 @@ class FmpyDrive:
         stator's outputs go to the contact first, then the contact's outputs,
         now consistent with the stator's present motion (its modal forces
         depend on w1, w2 directly), go back to the stator."""
+        self.exchange()
+        self.advance()
+
+    def exchange(self):
+        """Connected inputs take their outputs (the first half of step())."""
         if self.order == "jacobi":
             held = [(b, self.inst[a[0]].get(a[1])) for a, b in self.links]
             for (inst, var), x in held:
@@ -50,6 +55,9 @@ class FmpyDrive:
         else:
             for a, b in self.links:
                 self.inst[b[0]].set(**{b[1]: self.inst[a[0]].get(a[1])})
+
+    def advance(self):
+        """Both FMUs step by h with the inputs as set (the second half of step())."""
         for i in self.inst.values():
             i.step(self.h)
         self.t += self.h

@@ -65,7 +65,7 @@ def controlled(out, runs, fpw):
         t = r["time"]
         ax[0, j].plot(t, r["contact.omega_R"])
         ax[0, j].set_ylabel("ω_R / (rad/s)")
-        ax[0, j].set_title(f"speed by {k}")
+        ax[0, j].set_title(f"speed by {k} (step {t[1] - t[0]:g} s recorded)")
         ax[1, j].plot(t, r["stator.w1_hat"] * 1e6, label="ŵ1")
         ax[1, j].plot(t, r["stator.w2_hat"] * 1e6, label="ŵ2")
         ax[1, j].set_ylabel("ŵ / µm")
@@ -79,5 +79,30 @@ def controlled(out, runs, fpw):
             a.grid(alpha=0.3)
         ax[1, j].legend(fontsize=7)
         ax[3, j].legend(fontsize=7)
-    fig.suptitle(f"Controlled drive (envelope, libcosim, 1 ms): F_N = {fpw * 1e-6:.1f} N/µm · ŵ in the V_dc loop")
+    fig.suptitle(f"Controlled drive (envelope, libcosim): F_N = {fpw * 1e-6:.1f} N/µm · ŵ in the V_dc loop")
     _save(fig, out, "controlled.png")
+
+
+TERMS = ["stator_losses", "friction", "axial_path", "load", "d_E_stator", "d_E_rotor"]
+
+
+def energy(out, rows):
+    """Each run's energy chain as stacked bars, fractions of the input; the
+    residual and its split written beside."""
+    fig, ax = plt.subplots(figsize=(10, 0.6 * len(rows) + 2))
+    for i, r in enumerate(rows):
+        left = 0.0
+        for k, term in enumerate(TERMS):
+            w = r[term] / r["input"]
+            ax.barh(i, w, left=left, color=f"C{k}", label=term if i == 0 else None)
+            left += w
+        ax.text(1.02, i, f"residual {r['residual_rel']:+.1e} (stator {r['stator_residual_rel']:+.0e}, "
+                f"interface {r['interface_mismatch_rel']:+.0e}, rotor {r['rotor_residual_rel']:+.0e})",
+                va="center", fontsize=7)
+    ax.set_yticks(range(len(rows)), [r["run"] for r in rows], fontsize=7)
+    ax.set_xlim(0, 2.1)
+    ax.axvline(1.0, color="k", lw=0.8)
+    ax.set_xlabel("fraction of the electrical input ∫P_in")
+    ax.legend(fontsize=7, loc="lower right")
+    ax.set_title("Energy chain: input = losses + friction + axial + load + ΔE_stator + Δ½Jω²")
+    _save(fig, out, "energy_chain.png")

@@ -107,3 +107,34 @@ def test_envelope_agrees_with_instantaneous(fmus):
     w_i = np.mean(inst["contact.omega_R"][late])
     assert abs(w_i / env["contact.omega_R"][-1] - 1) < 0.02, (w_i, env["contact.omega_R"][-1])
     assert abs(np.mean(inst["stator.w1_hat"][late]) / env["stator.w1_hat"][-1] - 1) < 0.02
+
+
+def test_energy_chain_co_simulation_instantaneous(fmus):
+    """FMPy, instantaneous (fundamental), 0.5 µs, 1 ms from rest, powers
+    integrated per step from its start (inputs set) to its end: the stator's
+    balance closes to 1e-3 of the input (measured 3e-4) and the rotor's to
+    1e-6 (3e-8); the interface term is the coupling error of held inputs
+    (measured -0.39 of the input), bounded here to show it is there."""
+    with FmpyDrive("inst", 0.5e-6, fmus=fmus, order="seidel", waveform=2, M_L=0.5) as d:
+        r = record.run(d, 1e-3, energy.SIGNALS, pre=energy.SIGNALS)
+    c = energy.chain(r["time"], r, J, M_R, None)
+    assert abs(c["stator_residual_rel"]) < 1e-3, c
+    assert abs(c["rotor_residual_rel"]) < 1e-6, c
+    assert 0.05 < abs(c["interface_mismatch_rel"]) < 1.0, c
+
+
+def test_jacobi_unstable_on_the_upper_flank_seidel_is_not(fmus):
+    """f_s = 47.6 kHz, above the loaded resonance: libcosim's Jacobi coupling
+    (each FMU gets the other's outputs of the last point) at 1 ms does not
+    settle; stator -> contact -> stator in each step does, at the steady
+    state of the ME reference (exact coupling) to 1e-5."""
+    speeds = {}
+    for order in ("jacobi", "seidel"):
+        with FmpyDrive("env", 1e-3, fmus=fmus, order=order, M_L=0.3, f_s=47.6e3) as d:
+            speeds[order] = record.run(d, 0.15, ["contact.omega_R"])["contact.omega_R"]
+    me = MeDrive("env", fmus=fmus, M_L=0.3, f_s=47.6e3)
+    out, _, _ = me.run(0.08, ["contact.omega_R"], [0.08], rtol=1e-7)
+    me.free()
+    assert np.std(speeds["jacobi"][-50:]) > 0.1
+    assert np.std(speeds["seidel"][-50:]) < 1e-9
+    assert abs(speeds["seidel"][-1] / out["contact.omega_R"][-1] - 1) < 1e-5
