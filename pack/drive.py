@@ -70,29 +70,48 @@ def startup(a):
     return inst, env
 
 
+def _staircase(drive, levels, settle):
+    """f_s held at each level for `settle`; per level the values at its end and
+    the spread of omega_R over its last 10 ms (0 when settled)."""
+    steps = [(i * settle, f) for i, f in enumerate(levels)]
+    r = record.run(drive, len(levels) * settle, NAMES,
+                   controller=lambda t, v: dict(f_s=control.profile(t + 1e-9, steps)),
+                   pre=energy.SIGNALS if isinstance(drive, FmpyDrive) else None)
+    n, m = int(round(settle / drive.h)), int(round(0.01 / drive.h))
+    idx = [(i + 1) * n - 1 for i in range(len(levels))]
+    spread = np.array([np.ptp(r["contact.omega_R"][i - m:i + 1]) for i in idx])
+    return r, {"f_s": levels, "spread": spread,
+               **{k: r[k][idx] for k in ("contact.omega_R", "stator.w1_hat", "stator.i1_hat")}}
+
+
 def freq_char(a):
+    """FMPy with stator -> contact -> stator in each step (stable at 1 ms over
+    the whole range), and libcosim's Jacobi coupling at 1 ms beside it, which
+    does not settle on the resonance's upper flank."""
     df = 500.0 if a.quick else 250.0
     settle = 0.02 if a.quick else 0.04
     down = np.arange(48e3, 42.5e3 - 1, -df)
     levels = np.concatenate([down, down[::-1][1:]])
-    res = {}
+    direction = np.r_[np.full(len(down), -1), np.full(len(down) - 1, 1)]
+    res, jac = {}, {}
     for fn in (200.0, 400.0):
-        steps = [(i * settle, f) for i, f in enumerate(levels)]
-        with CosimDrive("env", 1e-3, M_L=0.3, F_N=fn, f_s=levels[0]) as d:
-            r = record.run(d, len(levels) * settle, NAMES,
-                           controller=lambda t, v: dict(f_s=control.profile(t + 1e-9, steps)))
-        chain(f"frequency staircase F_N = {fn:.0f} N", r)
-        n = int(round(settle / 1e-3))
-        idx = [(i + 1) * n for i in range(len(levels))]  # last point of each level
-        res[fn] = {"f_s": levels, **{k: r[k][idx] for k in ("contact.omega_R", "stator.w1_hat", "stator.i1_hat")},
-                   "dir": np.r_[np.full(len(down), -1), np.full(len(down) - 1, 1)]}
+        with FmpyDrive("env", 1e-3, order="seidel", M_L=0.3, F_N=fn, f_s=levels[0]) as d:
+            r, res[fn] = _staircase(d, levels, settle)
+        chain(f"frequency staircase F_N = {fn:.0f} N (FMPy seidel, 1 ms)", r)
         write_csv(f"frequency_staircase_FN{fn:.0f}.csv", r)
-    print(f"2 frequency characteristic: {len(levels)} levels, {settle * 1e3:.0f} ms each")
+        with CosimDrive("env", 1e-3, M_L=0.3, F_N=fn, f_s=levels[0]) as d:
+            _, jac[fn] = _staircase(d, levels, settle)
+        res[fn]["dir"] = jac[fn]["dir"] = direction
+    print(f"2 frequency characteristic: {len(levels)} levels, {settle * 1e3:.0f} ms each, M_L = 0.3 N.m")
     for fn, v in res.items():
-        i = int(np.argmax(v["stator.w1_hat"]))
-        print(f"  F_N = {fn:.0f} N: peak w_hat {v['stator.w1_hat'][i] * 1e6:.2f} um at {v['f_s'][i] / 1e3:.2f} kHz "
-              f"({'down' if v['dir'][i] < 0 else 'up'}), speed there {v['contact.omega_R'][i]:.2f} rad/s")
-    plots.freq_char(OUT, res)
+        up = v["f_s"] > 46e3
+        i = int(np.argmax(np.where(up, v["stator.w1_hat"], 0)))
+        bad = v["f_s"][jac[fn]["spread"] > 1e-3 * np.max(v["contact.omega_R"])]
+        print(f"  F_N = {fn:.0f} N: loaded resonance w_hat {v['stator.w1_hat'][i] * 1e6:.2f} um at "
+              f"{v['f_s'][i] / 1e3:.2f} kHz ({'down' if v['dir'][i] < 0 else 'up'}), speed {v['contact.omega_R'][i]:.2f} rad/s; "
+              f"unsettled levels: FMPy {int(np.sum(v['spread'] > 1e-3 * np.max(v['contact.omega_R'])))}, "
+              f"libcosim {len(bad)} ({', '.join(f'{x / 1e3:.2f}' for x in sorted(set(bad)))} kHz)")
+    plots.freq_char(OUT, res, jac)
     return res
 
 
@@ -113,7 +132,9 @@ def controlled(a):
         runs["f_s"] = record.run(d, t_end, NAMES, controller=control.frequency_drive(d.h, speed, load),
                                  every=4, progress=True)
     with FmpyDrive("env", 1e-3, order="seidel", M_L=0.3, f_s=47.5e3) as d:
-        seidel = record.run(d, t_end, NAMES, controller=control.frequency_drive(d.h, speed, load))
+        seidel = record.run(d, t_end, NAMES, controller=control.frequency_drive(d.h, speed, load),
+                            pre=energy.SIGNALS)
+    chain("controlled by f_s (FMPy seidel, 1 ms)", seidel)
     n = min(len(seidel["time"]), len(runs["f_s"]["time"]))
     late = seidel["time"][:n] > 0.05
     dev = np.max(abs(seidel["contact.omega_R"][:n] - runs["f_s"]["contact.omega_R"][:n])[late])

@@ -41,7 +41,7 @@ def startup(out, inst, env):
     _save(fig, out, "startup.png")
 
 
-def freq_char(out, res):
+def freq_char(out, res, jac):
     fig, ax = plt.subplots(3, 1, figsize=(7, 9), sharex=True)
     for fn, v in res.items():
         for d, ls in ((-1, "-"), (1, "--")):
@@ -50,12 +50,17 @@ def freq_char(out, res):
             ax[0].plot(v["f_s"][m] / 1e3, v["contact.omega_R"][m], ls, marker=".", label=lab)
             ax[1].plot(v["f_s"][m] / 1e3, v["stator.w1_hat"][m] * 1e6, ls, marker=".", label=lab)
             ax[2].plot(v["f_s"][m] / 1e3, v["stator.i1_hat"][m], ls, marker=".", label=lab)
+        j = jac[fn]
+        bad = j["spread"] > 1e-3 * max(v["contact.omega_R"])
+        ax[0].plot(j["f_s"][bad] / 1e3, j["contact.omega_R"][bad], "kx", ms=5,
+                   label="libcosim 1 ms, not settled" if fn == min(res) else None)
     for a, yl in zip(ax, ("ω_R / (rad/s)", "ŵ1 / µm", "î1 / A")):
         a.set_ylabel(yl)
         a.grid(alpha=0.3)
         a.legend(fontsize=7)
     ax[2].set_xlabel("f_s / kHz")
-    fig.suptitle("Frequency characteristic (V_dc = 65.3 V, M_L = 0.3 N·m), staircase down and up")
+    fig.suptitle("Frequency characteristic (V_dc = 65.3 V, M_L = 0.3 N·m), staircase down and up\n"
+                 "FMPy, stator → contact → stator in each 1 ms step; ×: libcosim's Jacobi at 1 ms")
     _save(fig, out, "frequency_characteristic.png")
 
 
