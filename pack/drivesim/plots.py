@@ -101,11 +101,11 @@ def energy(out, rows):
             w = r[term] / r["input"]
             ax.barh(i, w, left=left, color=f"C{k}", label=term if i == 0 else None)
             left += w
-        ax.text(1.02, i, f"residual {r['residual_rel']:+.1e} (stator {r['stator_residual_rel']:+.0e}, "
+        ax.text(1.65, i, f"residual {r['residual_rel']:+.1e} (stator {r['stator_residual_rel']:+.0e}, "
                 f"interface {r['interface_mismatch_rel']:+.0e}, rotor {r['rotor_residual_rel']:+.0e})",
                 va="center", fontsize=7)
     ax.set_yticks(range(len(rows)), [r["run"] for r in rows], fontsize=7)
-    ax.set_xlim(0, 2.1)
+    ax.set_xlim(0, 2.9)
     ax.axvline(1.0, color="k", lw=0.8)
     ax.set_xlabel("fraction of the electrical input ∫P_in")
     ax.legend(fontsize=7, loc="lower right")
