@@ -34,12 +34,14 @@ class MeDrive:
                 start["contact"][vb] = self.s.get(va)
         self.c = fmus["contact"].model(instance_name="contact", **start["contact"])
         self.inst = {"stator": self.s, "contact": self.c}
-        self.ns, self.nc = self.s.n_states, self.c.n_states
+        self.ns, self.nc = len(self.s.states()), len(self.c.states())
         self.M_L = self.c.get("M_L")
 
     def _couple(self, t, y):
-        self.s.set_states(y[:self.ns], t)
-        self.c.set_states(y[self.ns:self.ns + self.nc], t)
+        for inst in (self.s, self.c):
+            inst.set_time(t)
+        self.s.set_states(y[:self.ns])
+        self.c.set_states(y[self.ns:self.ns + self.nc])
         for (a, va), (b, vb) in self.links:  # stator -> contact first: no loop
             if a == "stator":
                 self.c.set(**{vb: self.s.get(va)})
