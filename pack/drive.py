@@ -58,15 +58,19 @@ def chain(tag, r, quad=None):
 def startup(a):
     t_end = 0.002 if a.quick else 0.01
     print(f"1 start-up from rest, {t_end * 1e3:.0f} ms, M_L = 0.5 N.m")
-    with FmpyDrive("inst", 0.5e-6, order="seidel", M_L=0.5) as d:
+    with FmpyDrive("inst", 0.5e-6, order="midpoint", M_L=0.5) as d:
         inst = record.run(d, t_end, NAMES, every=1, progress=True, pre=energy.SIGNALS)
-    chain("startup inst (FMPy Seidel, 0.5 us)", inst)
+    chain("startup inst (FMPy midpoint, 0.5 us)", inst)
+    with FmpyDrive("env", 1e-4, order="seidel", M_L=0.5) as d:
+        env = record.run(d, max(t_end, 0.01), NAMES, pre=energy.SIGNALS)
+    chain("startup env (FMPy seidel, 0.1 ms)", env)
     with CosimDrive("env", 1e-3, M_L=0.5) as d:
-        env = record.run(d, max(t_end, 0.01), NAMES)
-    chain("startup env (libcosim, 1 ms)", env)
+        envc = record.run(d, max(t_end, 0.01), NAMES)
+    chain("startup env (libcosim, 1 ms)", envc)
     write_csv("startup_instantaneous.csv", inst, every=10)
     write_csv("startup_envelope.csv", env)
-    plots.startup(OUT, inst, env)
+    write_csv("startup_envelope_libcosim.csv", envc)
+    plots.startup(OUT, inst, env, envc)
     return inst, env
 
 
@@ -171,7 +175,7 @@ def agreement(a, inst, env):
     rows = np.array(rows) if rows else np.zeros((0, 4))
     for i, s in enumerate(("w_hat", "omega_R", "i_hat"), 1):
         if len(rows):
-            print(f"  envelope (libcosim, 1 ms) vs instantaneous (square wave, FMPy, 0.5 us), {s}: "
+            print(f"  envelope (FMPy seidel, 0.1 ms) vs instantaneous (square wave, FMPy midpoint, 0.5 us), {s}: "
                   f"max |relative difference| {np.max(abs(rows[:, i])):.2e} over 5..{rows[-1, 0] * 1e3:.0f} ms")
     t_end = 0.01 if a.quick else 0.02
     me = MeDrive("env", M_L=0.5)

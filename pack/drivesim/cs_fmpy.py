@@ -13,7 +13,13 @@ class FmpyDrive:
     """Both FMUs as fmus.Instance slaves; set(), step(), get() by 'fmu.var'."""
 
     def __init__(self, form, step, waveform=1, fmus=None, order="jacobi", **commands):
+        """order: "jacobi", "seidel", or "midpoint" (instantaneous only):
+        Seidel, and the contact extrapolates w1, w2 with the rates w1_dot,
+        w2_dot (its input derivatives), and the stator gets the modal forces
+        at mid-step, F_d + (h/2) dF_d/dt from the contact's exact output
+        derivatives: both sides' held-input error becomes second order."""
         self.form, self.h, self.t, self.order = form, step, 0.0, order
+        self._wdot_prev = None
         fmus = fmus or {k: FMU.open(p) for k, p in fmu_paths().items()}
         start = start_values(form, waveform)
         for cmd, value in commands.items():
@@ -52,9 +58,24 @@ class FmpyDrive:
             held = [(b, self.inst[a[0]].get(a[1])) for a, b in self.links]
             for (inst, var), x in held:
                 self.inst[inst].set(**{var: x})
-        else:
+        elif self.order == "seidel":
             for a, b in self.links:
                 self.inst[b[0]].set(**{b[1]: self.inst[a[0]].get(a[1])})
+        else:
+            self._exchange_midpoint()
+
+    def _exchange_midpoint(self):
+        s, c = self.inst["stator"], self.inst["contact"]
+        w = s.get("w1", "w2", "w1_dot", "w2_dot")
+        c.set(w1=w[0], w2=w[1], w1_dot=w[2], w2_dot=w[3])
+        # rates: w_dot exactly; w_ddot by the difference over the last step
+        acc = [0.0, 0.0] if self._wdot_prev is None else \
+            [(w[2] - self._wdot_prev[0]) / self.h, (w[3] - self._wdot_prev[1]) / self.h]
+        self._wdot_prev = (w[2], w[3])
+        c.set_input_derivatives(["w1", "w2", "w1_dot", "w2_dot"], 1, [w[2], w[3]] + acc)
+        f = c.get("F_d1", "F_d2")
+        df = c.output_derivatives(["F_d1", "F_d2"], 1)
+        s.set(F_d1=f[0] + 0.5 * self.h * df[0], F_d2=f[1] + 0.5 * self.h * df[1])
 
     def advance(self):
         """Both FMUs step by h with the inputs as set (the second half of step())."""

@@ -13,25 +13,27 @@ def _save(fig, out, name):
     plt.close(fig)
 
 
-def startup(out, inst, env):
+def startup(out, inst, env, envc):
+    """inst: instantaneous run; env: envelope (fine steps); envc: envelope in libcosim (1 ms)."""
     fig, ax = plt.subplots(5, 1, figsize=(8, 11), sharex=True)
     t, te = inst["time"] * 1e3, env["time"] * 1e3
     ax[0].plot(t, inst["stator.i1"], lw=0.3, label="i1")
     ax[0].plot(t, inst["stator.i2"], lw=0.3, label="i2")
-    ax[0].plot(te, env["stator.i1_hat"], "k.-", label="î1 envelope")
+    ax[0].plot(te, env["stator.i1_hat"], "k-", label="î1 envelope")
     ax[0].set_ylabel("phase current / A")
     ax[1].plot(t, inst["stator.w1"] * 1e6, lw=0.3, label="w1")
     ax[1].plot(t, inst["stator.w2"] * 1e6, lw=0.3, label="w2")
-    ax[1].plot(te, env["stator.w1_hat"] * 1e6, "k.-", label="ŵ1 envelope")
+    ax[1].plot(te, env["stator.w1_hat"] * 1e6, "k-", label="ŵ1 envelope")
     ax[1].set_ylabel("modal amplitude / µm")
     ax[2].plot(t, inst["contact.w_R"] * 1e6, lw=0.5, label="instantaneous")
-    ax[2].plot(te, env["contact.w_R"] * 1e6, "k.-", label="envelope")
+    ax[2].plot(te, env["contact.w_R"] * 1e6, "k-", label="envelope")
     ax[2].set_ylabel("w_R / µm")
     ax[3].plot(t, inst["contact.omega_R"], label="instantaneous")
-    ax[3].plot(te, env["contact.omega_R"], "k.-", label="envelope")
+    ax[3].plot(te, env["contact.omega_R"], "k-", label="envelope (0.1 ms)")
+    ax[3].plot(envc["time"] * 1e3, envc["contact.omega_R"], "rx", label="envelope, libcosim 1 ms")
     ax[3].set_ylabel("ω_R / (rad/s)")
     ax[4].plot(t, inst["contact.M_R"], lw=0.3, label="instantaneous")
-    ax[4].plot(te, env["contact.M_R"], "k.-", label="envelope")
+    ax[4].plot(te, env["contact.M_R"], "k-", label="envelope")
     ax[4].set_ylabel("M_R / N·m")
     ax[4].set_xlabel("t / ms")
     for a in ax:

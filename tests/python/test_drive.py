@@ -110,17 +110,25 @@ def test_envelope_agrees_with_instantaneous(fmus):
 
 
 def test_energy_chain_co_simulation_instantaneous(fmus):
-    """FMPy, instantaneous (fundamental), 0.5 µs, 1 ms from rest, powers
-    integrated per step from its start (inputs set) to its end: the stator's
-    balance closes to 1e-3 of the input (measured 3e-4) and the rotor's to
-    1e-6 (3e-8); the interface term is the coupling error of held inputs
-    (measured -0.39 of the input), bounded here to show it is there."""
-    with FmpyDrive("inst", 0.5e-6, fmus=fmus, order="seidel", waveform=2, M_L=0.5) as d:
-        r = record.run(d, 1e-3, energy.SIGNALS, pre=energy.SIGNALS)
-    c = energy.chain(r["time"], r, J, M_R, None)
-    assert abs(c["stator_residual_rel"]) < 1e-3, c
-    assert abs(c["rotor_residual_rel"]) < 1e-6, c
-    assert 0.05 < abs(c["interface_mismatch_rel"]) < 1.0, c
+    """FMPy, instantaneous (fundamental), 0.5 µs, 2 ms from rest, powers
+    integrated per step from its start (inputs set) to its end. Held inputs
+    (Seidel order): the stator's balance closes to 1e-3 of the input and the
+    rotor's to 1e-6, but the interface, the coupling error, is a large part of
+    the input. Midpoint order (the contact extrapolates w with w_dot, the
+    stator gets F_d at mid-step from the contact's output derivatives) brings
+    the interface term down by more than 10x (measured: held -0.39 of the
+    input, stator 3e-4, rotor 3e-8; midpoint interface -0.012, total -0.010)."""
+    c = {}
+    for order in ("seidel", "midpoint"):
+        with FmpyDrive("inst", 0.5e-6, fmus=fmus, order=order, waveform=2, M_L=0.5) as d:
+            r = record.run(d, 2e-3, energy.SIGNALS, pre=energy.SIGNALS)
+        c[order] = energy.chain(r["time"], r, J, M_R, None)
+    s_, m_ = c["seidel"], c["midpoint"]
+    assert abs(s_["stator_residual_rel"]) < 1e-3, s_
+    assert abs(s_["rotor_residual_rel"]) < 1e-6, s_
+    assert abs(s_["interface_mismatch_rel"]) > 0.1, s_
+    assert abs(m_["interface_mismatch_rel"]) < 0.1 * abs(s_["interface_mismatch_rel"]), (s_, m_)
+    assert abs(m_["residual_rel"]) < 0.03, m_
 
 
 def test_jacobi_unstable_on_the_upper_flank_seidel_is_not(fmus):
