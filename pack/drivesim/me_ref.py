@@ -11,7 +11,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from .cs_fmpy import FMU
-from .system import LINKS, fmu_paths, split, start_values
+from .system import COMMANDS, LINKS, fmu_paths, split, start_values
 
 QUAD = ["stator.P_in", "stator.P_loss", "stator.P_contact", "contact.p_n", "contact.p_t", "contact.P_m"]
 
@@ -22,7 +22,6 @@ class MeDrive:
         start = start_values(form, waveform=2)
         if form == "inst":  # held modal inputs are exact here: no equilibrium guess at w = 0
             start["contact"]["equilibrium_start"] = True
-        from .system import COMMANDS
         for cmd, value in commands.items():
             for full in COMMANDS[cmd]:
                 inst, var = split(full)
