@@ -188,6 +188,13 @@ def agreement(a, inst, env):
     for s in ("stator.w1_hat", "contact.omega_R", "stator.i1_hat"):
         dev = np.max(abs(cs[s][late] - out[s][late])) / np.max(abs(out[s]))
         print(f"  ME reference vs libcosim (1 ms), {s}: max difference {dev:.2e} of its peak (t >= 5 ms)")
+    # the Seidel run at 0.1 ms (start-up, experiment 1) at the ME's points up to its end
+    k = [int(np.argmin(abs(env["time"] - t))) for t in out["time"]]
+    both = late & (out["time"] <= env["time"][-1] + 1e-9)
+    for s in ("stator.w1_hat", "contact.omega_R", "stator.i1_hat"):
+        dev = np.max(abs(env[s][k][both] - out[s][both])) / np.max(abs(out[s]))
+        print(f"  ME reference vs FMPy Seidel (0.1 ms), {s}: max difference {dev:.2e} of its peak "
+              f"(5..{env['time'][-1] * 1e3:.0f} ms)")
     return rows
 
 

@@ -146,3 +146,23 @@ def test_jacobi_unstable_on_the_upper_flank_seidel_is_not(fmus):
     assert np.std(speeds["jacobi"][-50:]) > 0.1
     assert np.std(speeds["seidel"][-50:]) < 1e-9
     assert abs(speeds["seidel"][-1] / out["contact.omega_R"][-1] - 1) < 1e-5
+
+
+def test_me_reference_and_co_simulation_transient(fmus):
+    """Envelope start-up, 5..10 ms: the FMPy loop in Seidel order at 0.1 ms
+    follows the ME reference within 5e-3 of each signal's peak (measured
+    1.2e-3 w_hat, 5.9e-4 omega_R, 1.9e-3 i_hat); libcosim's Jacobi at 1 ms,
+    the coarse coupling, does not (measured 5e-2 in omega_R)."""
+    names = ["stator.w1_hat", "contact.omega_R", "stator.i1_hat"]
+    te = np.arange(5, 11) * 1e-3
+    me = MeDrive("env", fmus=fmus, M_L=0.5)
+    out, _, _ = me.run(0.01, names, te, rtol=1e-8)
+    me.free()
+    with FmpyDrive("env", 1e-4, fmus=fmus, order="seidel", M_L=0.5) as d:
+        fine = record.run(d, 0.01, names, every=10)
+    with CosimDrive("env", 1e-3, M_L=0.5) as d:
+        coarse = record.run(d, 0.01, names)
+    for n in names:
+        peak = np.max(abs(out[n]))
+        assert np.max(abs(fine[n][4:] - out[n])) < 5e-3 * peak, n
+    assert np.max(abs(coarse["contact.omega_R"][4:] - out["contact.omega_R"])) > 1e-2 * np.max(out["contact.omega_R"])
