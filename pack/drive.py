@@ -1,0 +1,225 @@
+"""pack/drive: the inverter-fed drive, USMStator + USMContact, in libcosim
+(from pack/osp/*/OspSystemStructure.xml), in FMPy (pack/fmus.py) and as the
+Model Exchange reference (scipy BDF); figures and CSV into out/drive/.
+
+  1 start-up from rest (instantaneous, carrier resolved; envelope beside it)
+  2 frequency characteristic: f_s staircase down through the loaded resonance
+    and back up, at two axial forces (envelope, libcosim)
+  3 controlled drive, 1.2 s (envelope, libcosim): speed by V_dc with
+    F_N = F_N,opt(w_hat), speed step and load step; speed by f_s
+  4 envelope vs instantaneous over a common window; ME reference vs CS
+Each run's energy chain is printed and written to energy.csv.
+"""
+import argparse
+import csv
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import idealwave  # noqa: E402
+from drivesim import control, energy, record  # noqa: E402
+from drivesim.cs_fmpy import FMU, FmpyDrive  # noqa: E402
+from drivesim.cs_libcosim import CosimDrive  # noqa: E402
+from drivesim.me_ref import MeDrive  # noqa: E402
+from drivesim.system import fmu_paths  # noqa: E402
+from drivesim import plots  # noqa: E402
+
+OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "out", "drive")
+SHOW = ["stator.i1", "stator.i2", "stator.i1_hat", "stator.w1", "stator.w2", "stator.w1_hat",
+        "stator.w2_hat", "stator.phi_m", "contact.w_R", "contact.omega_R", "contact.M_R",
+        "stator.V_dc", "stator.f_s", "contact.F_N"]
+NAMES = list(dict.fromkeys(SHOW + energy.SIGNALS))
+J, M_R_AX = 1e-4, 0.1  # USMContact's J and m_R start values
+
+
+def write_csv(name, r, every=1):
+    with open(os.path.join(OUT, name), "w", newline="") as f:
+        w = csv.writer(f)
+        keys = ["time"] + [k for k in r if k != "time"]
+        w.writerow(keys)
+        for i in range(0, len(r["time"]), every):
+            w.writerow([f"{r[k][i]:.9g}" for k in keys])
+
+
+ENERGY_ROWS = []
+
+
+def chain(tag, r, quad=None):
+    c = energy.chain(r["time"], r, J, M_R_AX, quad)
+    ENERGY_ROWS.append({"run": tag, **c})
+    print(f"  energy {tag}: input {c['input']:.4g} J, residual {c['residual_rel']:+.2e} of it "
+          f"(stator {c['stator_residual_rel']:+.1e}, interface {c['interface_mismatch_rel']:+.1e}, "
+          f"rotor {c['rotor_residual_rel']:+.1e})")
+    return c
+
+
+def startup(a):
+    t_end = 0.002 if a.quick else 0.01
+    print(f"1 start-up from rest, {t_end * 1e3:.0f} ms, M_L = 0.5 N.m")
+    with FmpyDrive("inst", 0.5e-6, order="midpoint", M_L=0.5) as d:
+        inst = record.run(d, t_end, NAMES, every=1, progress=True, pre=energy.SIGNALS)
+    chain("startup inst (FMPy midpoint, 0.5 us)", inst)
+    with FmpyDrive("env", 1e-4, order="seidel", M_L=0.5) as d:
+        env = record.run(d, max(t_end, 0.01), NAMES, pre=energy.SIGNALS)
+    chain("startup env (FMPy seidel, 0.1 ms)", env)
+    with CosimDrive("env", 1e-3, M_L=0.5) as d:
+        envc = record.run(d, max(t_end, 0.01), NAMES)
+    chain("startup env (libcosim, 1 ms)", envc)
+    write_csv("startup_instantaneous.csv", inst, every=10)
+    write_csv("startup_envelope.csv", env)
+    write_csv("startup_envelope_libcosim.csv", envc)
+    plots.startup(OUT, inst, env, envc)
+    return inst, env
+
+
+def _staircase(drive, levels, settle):
+    """f_s held at each level for `settle`; per level the values at its end and
+    the spread of omega_R over its last 10 ms (0 when settled)."""
+    steps = [(i * settle, f) for i, f in enumerate(levels)]
+    r = record.run(drive, len(levels) * settle, NAMES,
+                   controller=lambda t, v: dict(f_s=control.profile(t + 1e-9, steps)),
+                   pre=energy.SIGNALS if isinstance(drive, FmpyDrive) else None)
+    n, m = int(round(settle / drive.h)), int(round(0.01 / drive.h))
+    idx = [(i + 1) * n - 1 for i in range(len(levels))]
+    spread = np.array([np.ptp(r["contact.omega_R"][i - m:i + 1]) for i in idx])
+    return r, {"f_s": levels, "spread": spread,
+               **{k: r[k][idx] for k in ("contact.omega_R", "stator.w1_hat", "stator.i1_hat")}}
+
+
+def freq_char(a):
+    """FMPy with stator -> contact -> stator in each step (stable at 1 ms over
+    the whole range), and libcosim's Jacobi coupling at 1 ms beside it, which
+    does not settle on the resonance's upper flank."""
+    df = 500.0 if a.quick else 250.0
+    settle = 0.02 if a.quick else 0.04
+    down = np.arange(48e3, 42.5e3 - 1, -df)
+    levels = np.concatenate([down, down[::-1][1:]])
+    direction = np.r_[np.full(len(down), -1), np.full(len(down) - 1, 1)]
+    res, jac = {}, {}
+    for fn in (200.0, 400.0):
+        with FmpyDrive("env", 1e-3, order="seidel", M_L=0.3, F_N=fn, f_s=levels[0]) as d:
+            r, res[fn] = _staircase(d, levels, settle)
+        chain(f"frequency staircase F_N = {fn:.0f} N (FMPy seidel, 1 ms)", r)
+        write_csv(f"frequency_staircase_FN{fn:.0f}.csv", r)
+        with CosimDrive("env", 1e-3, M_L=0.3, F_N=fn, f_s=levels[0]) as d:
+            _, jac[fn] = _staircase(d, levels, settle)
+        res[fn]["dir"] = jac[fn]["dir"] = direction
+    print(f"2 frequency characteristic: {len(levels)} levels, {settle * 1e3:.0f} ms each, M_L = 0.3 N.m")
+    for fn, v in res.items():
+        up = v["f_s"] > 46e3
+        i = int(np.argmax(np.where(up, v["stator.w1_hat"], 0)))
+        bad = v["f_s"][jac[fn]["spread"] > 1e-3 * np.max(v["contact.omega_R"])]
+        print(f"  F_N = {fn:.0f} N: loaded resonance w_hat {v['stator.w1_hat'][i] * 1e6:.2f} um at "
+              f"{v['f_s'][i] / 1e3:.2f} kHz ({'down' if v['dir'][i] < 0 else 'up'}), speed {v['contact.omega_R'][i]:.2f} rad/s; "
+              f"unsettled levels: FMPy {int(np.sum(v['spread'] > 1e-3 * np.max(v['contact.omega_R'])))}, "
+              f"libcosim {len(bad)} ({', '.join(f'{x / 1e3:.2f}' for x in sorted(set(bad)))} kHz)")
+    plots.freq_char(OUT, res, jac)
+    return res
+
+
+def controlled(a):
+    t_end = 0.3 if a.quick else 1.2
+    ts, tl = t_end / 3, 2 * t_end / 3
+    motor = idealwave.Motor.from_fmu(FMU.open(fmu_paths()["contact"]))
+    fpw = control.fn_opt_factor(motor)
+    speed, load = [(0, 3.0), (ts, 4.5)], [(0, 0.3), (tl, 0.8)]
+    runs = {}
+    with CosimDrive("env", 1e-3, M_L=0.3, V_dc=40.0) as d:
+        runs["V_dc"] = record.run(d, t_end, NAMES, controller=control.amplitude_drive(d.h, speed, load, fpw),
+                                  progress=True)
+    # on the resonance's upper flank libcosim's Jacobi coupling (inputs one
+    # step late) is unstable at 0.5 ms and above, stable at 0.25 ms; the FMPy
+    # loop with stator -> contact -> stator in each step is stable at 1 ms
+    with CosimDrive("env", 2.5e-4, M_L=0.3, f_s=47.5e3) as d:
+        runs["f_s"] = record.run(d, t_end, NAMES, controller=control.frequency_drive(d.h, speed, load),
+                                 every=4, progress=True)
+    with FmpyDrive("env", 1e-3, order="seidel", M_L=0.3, f_s=47.5e3) as d:
+        seidel = record.run(d, t_end, NAMES, controller=control.frequency_drive(d.h, speed, load),
+                            pre=energy.SIGNALS)
+    chain("controlled by f_s (FMPy seidel, 1 ms)", seidel)
+    n = min(len(seidel["time"]), len(runs["f_s"]["time"]))
+    late = seidel["time"][:n] > 0.05
+    dev = np.max(abs(seidel["contact.omega_R"][:n] - runs["f_s"]["contact.omega_R"][:n])[late])
+    print(f"  f_s loop: libcosim (Jacobi, 0.25 ms) vs FMPy (stator -> contact -> stator, 1 ms): "
+          f"max |d omega_R| {dev:.3g} rad/s after 50 ms")
+    print(f"3 controlled drive, {t_end:.1f} s: speed step 3 -> 4.5 rad/s at {ts:.2f} s, load 0.3 -> 0.8 N.m at {tl:.2f} s")
+    for k, r in runs.items():
+        chain(f"controlled by {k}", r)
+        write_csv(f"controlled_{k}.csv", r)
+        end = r["contact.omega_R"][-1]
+        print(f"  by {k}: final speed {end:.3f} rad/s, V_dc {r['stator.V_dc'][-1]:.1f} V, "
+              f"f_s {r['stator.f_s'][-1] / 1e3:.2f} kHz, F_N {r['contact.F_N'][-1]:.0f} N")
+    plots.controlled(OUT, runs, fpw)
+    return runs
+
+
+def agreement(a, inst, env):
+    """Envelope vs instantaneous (1 ms means of the instantaneous run against the
+    envelope's 1 ms points, after the first ms), ME reference vs libcosim."""
+    print("4 agreement")
+    # 1 ms windows after the start-up (from 5 ms): the instantaneous run's
+    # mean speed and the fundamentals of w1 and i1 (projection on the carrier
+    # 2 pi f_s t over the window's 45 periods) against the envelope at the window's end
+    rows = []
+    te = env["time"]
+    for k in range(6, int(round(inst["time"][-1] / 1e-3)) + 1):
+        sel = (inst["time"] > (k - 1) * 1e-3) & (inst["time"] <= k * 1e-3)
+        j = int(np.argmin(abs(te - k * 1e-3)))
+        ph = np.exp(-2j * np.pi * inst["stator.f_s"][sel] * inst["time"][sel])
+        rms = [abs(2 * np.mean(inst[s][sel] * ph)) for s in ("stator.w1", "stator.i1")]
+        rows.append([k * 1e-3, rms[0] / env["stator.w1_hat"][j] - 1,
+                     np.mean(inst["contact.omega_R"][sel]) / env["contact.omega_R"][j] - 1,
+                     rms[1] / env["stator.i1_hat"][j] - 1])
+    rows = np.array(rows) if rows else np.zeros((0, 4))
+    for i, s in enumerate(("w_hat", "omega_R", "i_hat"), 1):
+        if len(rows):
+            print(f"  envelope (FMPy seidel, 0.1 ms) vs instantaneous (square wave, FMPy midpoint, 0.5 us), {s}: "
+                  f"max |relative difference| {np.max(abs(rows[:, i])):.2e} over 5..{rows[-1, 0] * 1e3:.0f} ms")
+    t_end = 0.01 if a.quick else 0.02
+    me = MeDrive("env", M_L=0.5)
+    out, quad, _ = me.run(t_end, NAMES, np.linspace(1e-3, t_end, int(round(t_end / 1e-3))), rtol=1e-8)
+    me.free()
+    chain("ME reference env (BDF)", out, quad)
+    with CosimDrive("env", 1e-3, M_L=0.5) as d:
+        cs = record.run(d, t_end, NAMES)
+    late = out["time"] >= 5e-3 - 1e-9
+    for s in ("stator.w1_hat", "contact.omega_R", "stator.i1_hat"):
+        dev = np.max(abs(cs[s][late] - out[s][late])) / np.max(abs(out[s]))
+        print(f"  ME reference vs libcosim (1 ms), {s}: max difference {dev:.2e} of its peak (t >= 5 ms)")
+    # the Seidel run at 0.1 ms (start-up, experiment 1) at the ME's points up to its end
+    k = [int(np.argmin(abs(env["time"] - t))) for t in out["time"]]
+    both = late & (out["time"] <= env["time"][-1] + 1e-9)
+    for s in ("stator.w1_hat", "contact.omega_R", "stator.i1_hat"):
+        dev = np.max(abs(env[s][k][both] - out[s][both])) / np.max(abs(out[s]))
+        print(f"  ME reference vs FMPy Seidel (0.1 ms), {s}: max difference {dev:.2e} of its peak "
+              f"(5..{env['time'][-1] * 1e3:.0f} ms)")
+    return rows
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--quick", action="store_true", help="short runs (smoke test)")
+    p.add_argument("--only", default="1234", help="experiments to run, e.g. 13")
+    a = p.parse_args(argv)
+    os.makedirs(OUT, exist_ok=True)
+    inst = env = None
+    if "1" in a.only or "4" in a.only:
+        inst, env = startup(a)
+    if "2" in a.only:
+        freq_char(a)
+    if "3" in a.only:
+        controlled(a)
+    if "4" in a.only:
+        agreement(a, inst, env)
+    plots.energy(OUT, ENERGY_ROWS)
+    with open(os.path.join(OUT, "energy.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(ENERGY_ROWS[0]))
+        w.writeheader()
+        w.writerows(ENERGY_ROWS)
+    print(f"figures and CSV in {OUT}")
+
+
+if __name__ == "__main__":
+    main()
