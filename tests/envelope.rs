@@ -391,3 +391,83 @@ fn one_mode_still() {
         }
     }
 }
+
+/// Periods without a kink, where the trapezoid rule's error is predicted
+/// from the nearest complex singularity: the singularity brought close to
+/// the real axis from the kink-free side, i.e. partial contact throughout
+/// with w_R → ±ŵ_min (the onset of lift-off or full contact nearly
+/// touched), and no stick-point birth with |v_R| → a k R_min from below or
+/// → a k R_max from above (a pair nearly born).
+#[test]
+fn near_tangent_kink_free_periods() {
+    let p = ContactParams::TABLE_I;
+    let mut worst = 0.0_f64;
+    for (w1, w2, phi) in [(W, W, -60.0), (W, 0.8 * W, 45.0), (0.7 * W, W, -120.0)] {
+        let s = exc(w1, w2, phi);
+        let (w_min, _) = amplitude_range(&s);
+        let (a, h, _) = usm_contact::physics::average::amplitude_ripple(&s);
+        let v_of_r = |r2: f64| p.a * p.k() * s.omega_s() * r2.sqrt() / p.r_w;
+        let (om_lo, om_hi) = (v_of_r(a - h), v_of_r(a + h));
+        for eps in [1e-1, 1e-2, 1e-3, 1e-4] {
+            for w_r in [-(1.0 - eps) * w_min, (1.0 - eps) * w_min, -0.577e-6] {
+                for om in [0.5 * om_lo, (1.0 - eps) * om_lo, -(1.0 + eps) * om_hi] {
+                    let what = format!("eps {eps}");
+                    worst = worst.max(check(&p, &s, w_r, om, &what));
+                }
+            }
+        }
+    }
+    println!("worst error / tolerance: {worst:.3e}");
+}
+
+/// The integrand the average uses (`contact::loads`, with its shorter
+/// case-1 path) is the instantaneous contact of `evaluate`, to rounding, at
+/// random instants of every case, and in particular at the boundaries of
+/// case 1 (a stick point on a contact edge).
+#[test]
+fn loads_match_evaluate() {
+    use usm_contact::physics::contact::loads;
+    use usm_contact::physics::{ContactCase, ModalMotion};
+    let p = ContactParams::TABLE_I;
+    let mut st = 0x2545_f491_4f6c_dd1du64;
+    let mut rnd = || {
+        st ^= st << 13;
+        st ^= st >> 7;
+        st ^= st << 17;
+        (st >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let ws = 2.0 * std::f64::consts::PI * 45e3;
+    let mut case1 = 0;
+    for _ in 0..20_000 {
+        let m = ModalMotion {
+            w1: W * (2.0 * rnd() - 1.0),
+            w2: W * (2.0 * rnd() - 1.0),
+            w1_dot: W * ws * (2.0 * rnd() - 1.0),
+            w2_dot: W * ws * (2.0 * rnd() - 1.0),
+        };
+        let w_r = W * (2.8 * rnd() - 1.4);
+        let v = p.a * p.k() * ws * W * (3.0 * rnd() - 1.5);
+        let om = v / p.r_w;
+        let c = evaluate(&p, &m, w_r, om);
+        case1 += usize::from(c.case == ContactCase::Case1);
+        let l = loads(&p, &m, w_r, om);
+        let f_s = 2.0 * std::f64::consts::PI * p.n * p.cn_k * 2.0 * W;
+        let pairs = [
+            (l.f_rz, c.f_rz, f_s),
+            (l.m_r, c.m_r, p.mu * f_s * p.r_w),
+            (l.p_t, c.p_t, p.mu * f_s * p.a * p.k() * ws * W),
+            (l.p_n, c.p_n, f_s * ws * W),
+            (l.f_d1, c.f_d1, f_s),
+            (l.f_d2, c.f_d2, f_s),
+            (l.kx0, c.kx0, std::f64::consts::PI),
+        ];
+        for (j, (a, b, sc)) in pairs.into_iter().enumerate() {
+            assert!(
+                (a - b).abs() <= 1e-13 * sc,
+                "{m:?} w_R {w_r:e} ω_R {om} ({:?}): output {j}: {a} vs {b}",
+                c.case
+            );
+        }
+    }
+    assert!(case1 > 2000, "case 1 drawn {case1} times");
+}

@@ -19,8 +19,15 @@
 //! - Without any such instant (the common case at the rated point, e.g.
 //!   φm = −60°, F_N = 400 N: partial contact throughout, no stick-point
 //!   birth) the integrand is periodic and analytic: the trapezoid rule,
-//!   spectrally accurate for it, with nested doubling from 8 nodes
-//!   (`periodic_trapezoid`); 32 evaluations there.
+//!   spectrally accurate for it, with nested doubling from 12 nodes
+//!   (`periodic_trapezoid`). The same closed forms place the integrand's
+//!   complex singularities (`strip_sources`), which gives the rate at which
+//!   the error falls: T_24 is accepted from |T_24 − T_12| alone; 24
+//!   evaluations there (32 with the rate observed over three levels).
+//! - Each evaluation is `contact::loads`: the closed form of
+//!   `contact::evaluate` inlined into the loop, with sin ω_s t, cos ω_s t by
+//!   rotation along the nodes and, in case 1 (the rated point's case at
+//!   every instant), without the atan of the frame.
 //! - With kinks, every output is an analytic function of t between them.
 //!   Each piece is mapped by t = t_a + (t_b − t_a)·u²(3 − 2u), whose Jacobian
 //!   vanishes at both ends: the √ and ^{3/2} behaviour at lift-off, full
@@ -48,7 +55,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 // Component loops over parallel fixed-size arrays read clearer with an index.
 #![allow(clippy::needless_range_loop)]
-use super::contact::{evaluate, ModalMotion};
+use super::contact::{evaluate, loads, ModalMotion};
 use super::{excitation::Sinusoidal, params::ContactParams, roots};
 use std::f64::consts::PI;
 
@@ -138,7 +145,9 @@ pub fn period_average_report(
     w_r: f64,
     omega_r: f64,
 ) -> AverageReport {
-    let (_, w_max) = amplitude_range(exc);
+    // ŵ², R² ripple once: its atan2 and hypot are a visible share here.
+    let rip = amplitude_ripple(exc);
+    let (_, w_max) = range_of(rip.0, rip.1);
     // Lifted off at every instant: no contact, no force (ŵ(t) = w_R only at
     // isolated instants).
     if w_r >= w_max {
@@ -152,17 +161,18 @@ pub fn period_average_report(
         return constant_contact(p, exc, w_r, omega_r);
     }
     let mut buf = [0.0_f64; MAX_CUTS];
-    let nc = kink_instants(p, exc, w_r, omega_r, &mut buf);
+    let nc = kink_instants(p, exc, rip, w_r, omega_r, &mut buf);
     let cuts = &buf[..nc];
-    let scales = output_scales(p, exc, w_r);
+    let scales = output_scales(p, exc, rip, w_r);
     let ws = exc.omega_s();
     let (w1h, w2h) = (exc.w1_hat, exc.w2_hat);
     let (sp, cp) = exc.phi_m.sin_cos();
     let mut evals = 0usize;
-    // x ∈ [0, 2): fraction of the half period, ω_s t = π x.
-    let mut f = |x: f64| -> [f64; 9] {
+    // At the instant with sin ω_s t = s1, cos ω_s t = c1 (ω_s t = π x, x the
+    // fraction of the half period): the sine and cosine come from the
+    // caller, by rotation along the trapezoid's nodes.
+    let mut g = |_x: f64, s1: f64, c1: f64| -> [f64; 9] {
         evals += 1;
-        let (s1, c1) = (PI * x).sin_cos();
         let (s2, c2) = (s1 * cp + c1 * sp, c1 * cp - s1 * sp);
         let m = ModalMotion {
             w1: w1h * s1,
@@ -170,7 +180,7 @@ pub fn period_average_report(
             w1_dot: w1h * ws * c1,
             w2_dot: w2h * ws * c2,
         };
-        let c = evaluate(p, &m, w_r, omega_r);
+        let c = loads(p, &m, w_r, omega_r);
         [
             c.f_rz,
             c.m_r,
@@ -183,7 +193,13 @@ pub fn period_average_report(
             c.kx0,
         ]
     };
-    let (v, converged) = integrate_unit(cuts, &mut f, &scales, REL_TOL);
+    let sources = strip_sources(p, exc, rip, w_r, omega_r);
+    let strip = if cuts.is_empty() {
+        Some(&sources[..])
+    } else {
+        None
+    };
+    let (v, converged) = integrate_cut(cuts, &mut g, &scales, REL_TOL, strip);
     let avg = Averaged {
         f_rz: v[0],
         m_r: v[1],
@@ -231,9 +247,13 @@ fn constant_contact(p: &ContactParams, exc: &Sinusoidal, w_r: f64, omega_r: f64)
 
 /// Natural scales of the nine integrated outputs, for the absolute floor
 /// of the tolerance.
-fn output_scales(p: &ContactParams, exc: &Sinusoidal, w_r: f64) -> [f64; 9] {
-    let (a, _, _) = amplitude_ripple(exc);
-    let (w_min, w_max) = amplitude_range(exc);
+fn output_scales(
+    p: &ContactParams,
+    exc: &Sinusoidal,
+    (a, h, _): (f64, f64, f64),
+    w_r: f64,
+) -> [f64; 9] {
+    let (w_min, w_max) = range_of(a, h);
     let ak = p.a * p.k();
     let f_s = 2.0 * PI * p.n * p.cn_k * (w_max + (-w_r).max(0.0));
     let r_max = exc.omega_s() * (2.0 * a - w_min * w_min).max(0.0).sqrt();
@@ -265,6 +285,12 @@ pub fn amplitude_ripple(exc: &Sinusoidal) -> (f64, f64, f64) {
 /// (ŵ_min, ŵ_max) over the period, m.
 pub fn amplitude_range(exc: &Sinusoidal) -> (f64, f64) {
     let (a, h, _) = amplitude_ripple(exc);
+    range_of(a, h)
+}
+
+/// (ŵ_min, ŵ_max) from A and h of [`amplitude_ripple`].
+#[inline]
+fn range_of(a: f64, h: f64) -> (f64, f64) {
     ((a - h).max(0.0).sqrt(), (a + h).max(0.0).sqrt())
 }
 
@@ -299,11 +325,11 @@ fn crossings(a: f64, h: f64, gamma: f64, sign: f64, level: f64, out: &mut [f64],
 fn kink_instants(
     p: &ContactParams,
     exc: &Sinusoidal,
+    (a, h, gamma): (f64, f64, f64),
     w_r: f64,
     omega_r: f64,
     out: &mut [f64; MAX_CUTS],
 ) -> usize {
-    let (a, h, gamma) = amplitude_ripple(exc);
     let mut n = 0;
     // Lift-off (w_R > 0) or onset of full contact (w_R < 0): ŵ² = w_R².
     if w_r != 0.0 {
@@ -328,7 +354,7 @@ fn kink_instants(
                 push_phase(PI, gamma, out, &mut n);
             }
         }
-        let (_, w_max) = amplitude_range(exc);
+        let (_, w_max) = range_of(a, h);
         let nu = v_r / (ak * ws * w_max);
         edge_crossings(exc, a, h, gamma, w_r / w_max, nu, out, &mut n);
     }
@@ -345,6 +371,64 @@ fn kink_instants(
         m -= 1;
     }
     m
+}
+
+/// The integrand's complex singularities nearest the real axis, for a
+/// period without kinks: per source its distance σ in X = 2ω_s t + γ (the
+/// trapezoid error on the half period falls like e^{−σN}) and, per output,
+/// the factor by which the algebraic part of that error falls per doubling
+/// of N (see [`periodic_trapezoid`]).
+///
+/// Without a kink one closed-form expression holds over the whole period,
+/// so its singularities are those of its ingredients alone: the acos of q
+/// at ŵ = |w_R|, the acos of the stick-point half width α at a k R = |v_R|,
+/// the square roots and quotients at ŵ = 0 and R = 0, and (to be safe) the
+/// edges a k R = v_lock of the self-locking band. A stick point meeting a
+/// contact edge switches between two expressions on the real axis only: no
+/// singularity of either. Each is a level `A ± h cos X = level` with no real
+/// root, cos X = c, |c| > 1: at X = ±i acosh|c| (+ π if c < 0).
+///
+/// The algebraic factor is 2^{−β−1} for an error ∝ N^{−β−1} e^{−σN}, i.e. a
+/// singularity (t − t0)^β: ^{3/2} in the forces and powers at the onset of
+/// lift-off or full contact (the gap closes like a parabola's segment), ½ in
+/// k x0 there and in every output at a stick-point birth (α ∝ √), and −½
+/// (1/ŵ, 1/R) at ŵ = 0, R = 0 and at the band edges.
+fn strip_sources(
+    p: &ContactParams,
+    exc: &Sinusoidal,
+    (a, h, _): (f64, f64, f64),
+    w_r: f64,
+    omega_r: f64,
+) -> [(f64, [f64; 9]); 4] {
+    let dist = |sign: f64, level: f64| {
+        let c = (sign * (level - a) / h).abs();
+        if h > 0.0 && c > 1.0 {
+            c.acosh()
+        } else if h > 0.0 {
+            0.0
+        } else {
+            f64::INFINITY
+        }
+    };
+    let mut zone = [ALG_THREE_HALVES; 9];
+    zone[8] = ALG_HALF;
+    let ak = p.a * p.k();
+    let ws = exc.omega_s();
+    let (mut stick, mut band) = (f64::INFINITY, f64::INFINITY);
+    if ak > 0.0 && ws > 0.0 {
+        let lvl = omega_r * p.r_w / (ak * ws);
+        stick = dist(1.0, lvl * lvl);
+        if p.v_lock > 0.0 {
+            let lvl = p.v_lock / (ak * ws);
+            band = dist(1.0, lvl * lvl);
+        }
+    }
+    [
+        (dist(-1.0, w_r * w_r), zone),
+        (dist(1.0, 0.0), [ALG_MINUS_HALF; 9]),
+        (stick, [ALG_HALF; 9]),
+        (band, [ALG_MINUS_HALF; 9]),
+    ]
 }
 
 /// Instants where a stick point crosses a contact edge k x = ±q while the
@@ -371,7 +455,7 @@ fn edge_crossings(
     out: &mut [f64],
     n: &mut usize,
 ) {
-    let (_, w_max) = amplitude_range(exc);
+    let (_, w_max) = range_of(a, h);
     let l2 = w_max * w_max;
     let (an, hn) = (a / l2, h / l2);
     let s12 = exc.w1_hat * exc.w2_hat * exc.phi_m.sin() / l2;
@@ -649,50 +733,98 @@ fn ratio_law(d: f64, d_old: f64) -> f64 {
     }
 }
 
-/// Trapezoid nodes of the first level of [`periodic_trapezoid`].
+/// Trapezoid nodes of the first level of [`periodic_trapezoid`] without,
+/// and with, a known strip of analyticity.
 const TRAP_START: usize = 8;
+const TRAP_START_STRIP: usize = 12;
 /// Most trapezoid nodes before the fallback to Gauss pieces.
 const TRAP_MAX: usize = 256;
+/// Ratios E_N / (E_{N/2} e^{−σN/2}) of trapezoid errors beyond the
+/// exponential: 2^{−β−1} for a singularity (t − t0)^β, whose error is
+/// ∝ N^{−β−1} e^{−σN} ([`strip_sources`]); β = 3/2, 1/2, −1/2.
+const ALG_THREE_HALVES: f64 = 0.176_776_695_296_636_9;
+const ALG_HALF: f64 = 0.353_553_390_593_273_8;
+const ALG_MINUS_HALF: f64 = std::f64::consts::FRAC_1_SQRT_2;
 
-/// ∫₀¹ f(x) dx for a 1-periodic f analytic on the real line (no cut): the
-/// trapezoid rule, whose error for a function analytic in the strip
-/// |Im x| < σ falls like e^{−2πσN}, faster per node than Gauss rules on
-/// sub-intervals. Nested doubling N = 8, 16, … reuses every value, and
-/// [`ratio_law`] on the last two differences |T_N − T_{N/2}| gives the error
-/// of T_N. The plainer d²/C law fails here: before N resolves a narrow
-/// feature (a stick-point pair nearly born) the differences fall by a
-/// constant ratio per doubling, not a squared one (measured: it accepted
-/// T_32 with a 5e-9 error). `None` when `TRAP_MAX` nodes do not meet the
-/// tolerance.
-fn periodic_trapezoid<const N: usize, F: FnMut(f64) -> [f64; N]>(
-    f: &mut F,
+/// ∫₀¹ g(x, sin πx, cos πx) dx for a 1-periodic integrand analytic on the
+/// real line (no cut): the trapezoid rule, whose error for a function
+/// analytic in the strip |Im 2πx| < σ falls like e^{−σN}, faster per node
+/// than Gauss rules on sub-intervals. Nested doubling reuses every value;
+/// sin πx, cos πx of the nodes come by rotation (one `sin_cos` per level).
+///
+/// The error of T_N, from d = |T_N − T_{N/2}| ≈ |E_{N/2}|:
+/// - `strip` = Some(σ), the distance of the nearest complex singularity
+///   ([`strip_width`]): E_N ≈ E_{N/2}·2^{−3/2} e^{−σN/2}, or d²/C (C the
+///   integrand's variation over the nodes) when larger, which guards the
+///   case where N/2 had not yet resolved the integrand. Levels 12, 24, …:
+///   at the rated point T_24 meets the tolerance (T_24 is within 3e-11 of
+///   the converged value there, measured).
+/// - `None`: [`ratio_law`] on the last two differences, from 8 nodes; the
+///   plainer d²/C law alone fails here: before N resolves a narrow feature
+///   (a stick-point pair nearly born) the differences fall by a constant
+///   ratio per doubling, not a squared one (measured: it accepted T_32 with
+///   a 5e-9 error).
+///
+/// `None` when `TRAP_MAX` nodes do not meet the tolerance.
+fn periodic_trapezoid<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
+    g: &mut G,
     scales: &[f64; N],
     rel_tol: f64,
+    strip: Option<&[(f64, [f64; N])]>,
 ) -> Option<[f64; N]> {
+    let start = if strip.is_some() {
+        TRAP_START_STRIP
+    } else {
+        TRAP_START
+    };
     let mut sum = [0.0; N];
+    let mut lo = [f64::INFINITY; N];
+    let mut hi = [f64::NEG_INFINITY; N];
     let mut n = 0;
+    let mut levels = 0;
     let mut prev = [0.0; N];
     let mut prev_d = [0.0; N];
     while n < TRAP_MAX {
         // The new nodes: all of the first level, then the midpoints.
         let (count, step, first) = if n == 0 {
-            (TRAP_START, 1.0 / TRAP_START as f64, 0.0)
+            (start, 1.0 / start as f64, 0.0)
         } else {
             (n, 1.0 / n as f64, 0.5 / n as f64)
         };
+        let (mut sn, mut cs) = (PI * first).sin_cos();
+        let (ds, dc) = (PI * step).sin_cos();
         for j in 0..count {
-            let y = f(first + j as f64 * step);
+            let y = g(first + j as f64 * step, sn, cs);
+            (sn, cs) = (sn * dc + cs * ds, cs * dc - sn * ds);
             for k in 0..N {
                 sum[k] += y[k];
+                lo[k] = lo[k].min(y[k]);
+                hi[k] = hi[k].max(y[k]);
             }
         }
-        let level = if n == 0 { 0 } else { n.trailing_zeros() };
         n += count;
+        levels += 1;
         let t: [f64; N] = std::array::from_fn(|k| sum[k] / n as f64);
         let d: [f64; N] = std::array::from_fn(|k| (t[k] - prev[k]).abs());
-        // Three levels are needed for two differences.
-        if level > TRAP_START.trailing_zeros() {
-            let err: [f64; N] = std::array::from_fn(|k| ratio_law(d[k], prev_d[k]));
+        let err: Option<[f64; N]> = match strip {
+            Some(sources) if levels >= 2 => {
+                // E_N/E_{N/2} predicted: the slowest of the sources.
+                let mut rate = [0.0_f64; N];
+                for (sigma, alg) in sources {
+                    let e = (-0.5 * sigma * n as f64).exp();
+                    for k in 0..N {
+                        rate[k] = rate[k].max(alg[k] * e);
+                    }
+                }
+                Some(std::array::from_fn(|k| {
+                    (d[k] * rate[k]).max(square_law(d[k], hi[k] - lo[k]))
+                }))
+            }
+            // Three levels are needed for two differences.
+            None if levels >= 3 => Some(std::array::from_fn(|k| ratio_law(d[k], prev_d[k]))),
+            _ => None,
+        };
+        if let Some(err) = err {
             if t.iter().chain(err.iter()).any(|v| !v.is_finite()) {
                 return None;
             }
@@ -767,12 +899,28 @@ pub(crate) fn integrate_unit<const N: usize, F: FnMut(f64) -> [f64; N]>(
     scales: &[f64; N],
     rel_tol: f64,
 ) -> ([f64; N], bool) {
+    integrate_cut(cuts, &mut |x, _, _| f(x), scales, rel_tol, None)
+}
+
+/// [`integrate_unit`] for an integrand `g(x, sin πx, cos πx)`, with the
+/// strip of analyticity `strip` (see [`periodic_trapezoid`]) when known.
+fn integrate_cut<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
+    cuts: &[f64],
+    g: &mut G,
+    scales: &[f64; N],
+    rel_tol: f64,
+    strip: Option<&[(f64, [f64; N])]>,
+) -> ([f64; N], bool) {
     let cuts = &cuts[..cuts.len().min(MAX_CUTS)];
     if cuts.is_empty() {
-        if let Some(v) = periodic_trapezoid(f, scales, rel_tol) {
+        if let Some(v) = periodic_trapezoid(g, scales, rel_tol, strip) {
             return (v, true);
         }
     }
+    let f = &mut |x: f64| {
+        let (s, c) = (PI * x).sin_cos();
+        g(x, s, c)
+    };
     let mut pieces = [(0.0, 0.0, false); MAX_CUTS + 1];
     let np = initial_pieces(cuts, &mut pieces);
     let mut segs = [Seg::<N>::ZERO; MAX_SEG];

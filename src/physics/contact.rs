@@ -561,3 +561,152 @@ fn split_at_stick_points(
     }
     t
 }
+
+/// The outputs a period average integrates (SI units, as in [`Contact`]).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Loads {
+    pub f_rz: f64,
+    pub m_r: f64,
+    pub p_t: f64,
+    pub p_n: f64,
+    pub f_d1: f64,
+    pub f_d2: f64,
+    /// k·x0, rad.
+    pub kx0: f64,
+}
+
+/// [`evaluate`]'s integrated outputs, inlined into a loop over many
+/// instants (the period average), with a shorter path for the common case 1
+/// (both stick points inside a partial contact, B D B).
+///
+/// In case 1 the signed sums depend on the stick points θ_l = −kx_c − α,
+/// θ_r = −kx_c + α only through their sines and cosines (which need no
+/// angle) and through θ_r − θ_l = 2α: kx_c, the one atan of the frame, is
+/// not needed. Case 1 itself is l ≥ −q and θ_r ≤ q, i.e. α + |kx_c| ≤ q with
+/// α + |kx_c| ∈ (0, 3π/2) and q ∈ (0, π): sin(α + |kx_c|) ≥ 0 and
+/// cos(α + |kx_c|) ≥ cos q, both products of known sines and cosines. Near
+/// that boundary (within 1e-12), and in every other case, the general
+/// closed form runs as it is.
+#[inline(always)]
+pub fn loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Loads {
+    if let Some(l) = case1_loads(p, m, w_r, omega_r) {
+        return l;
+    }
+    let c = contact(p, m, w_r, omega_r);
+    Loads {
+        f_rz: c.f_rz,
+        m_r: c.m_r,
+        p_t: c.p_t,
+        p_n: c.p_n,
+        f_d1: c.f_d1,
+        f_d2: c.f_d2,
+        kx0: c.kx0,
+    }
+}
+
+/// [`loads`] in case 1 with a clear margin, else None.
+// `!(x < y)` is deliberate: a NaN must take the general path.
+#[allow(clippy::neg_cmp_op_on_partial_ord)]
+#[inline(always)]
+fn case1_loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Option<Loads> {
+    // Margin on the sine and cosine tests: ties go to the general path.
+    const MARGIN: f64 = 1e-12;
+    let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
+    let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
+    // Partial contact and surface motion only.
+    if !(w_r < w_hat && w_r > -w_hat && r > 0.0) {
+        return None;
+    }
+    // Two reciprocals for the six quotients (to rounding the same).
+    let (iw, ir) = (1.0 / w_hat, 1.0 / r);
+    let (s_phi, c_phi) = (m.w1 * iw, m.w2 * iw);
+    let (s_beta, c_beta) = (m.w2_dot * ir, m.w1_dot * ir);
+    let s_psi = s_phi * c_beta + c_phi * s_beta;
+    let c_psi = c_phi * c_beta - s_phi * s_beta;
+    // d_sp of `paper_frame` (cos ψ = 0 is left to the general path).
+    let d_sp = if c_psi > 0.0 {
+        -1.0
+    } else if c_psi < 0.0 {
+        1.0
+    } else {
+        return None;
+    };
+    let ak = p.a * p.k();
+    let v_hat = ak * r;
+    let v_r = omega_r * p.r_w;
+    let cp = d_sp * v_r / ak * ir;
+    if !(cp.abs() < 1.0) {
+        return None;
+    }
+    let sa = ((1.0 - cp) * (1.0 + cp)).sqrt();
+    // sin, cos of kx_c ∈ (−π/2, π/2) (cos kx_c > 0 here).
+    let (s_k, c_k) = (-d_sp * s_psi, -d_sp * c_psi);
+    let cq = (w_r * iw).clamp(-1.0, 1.0);
+    let sin_sum = sa * c_k + cp * s_k.abs();
+    let cos_sum = cp * c_k - sa * s_k.abs();
+    if !(sin_sum > MARGIN && cos_sum > cq + MARGIN) {
+        return None;
+    }
+    let (q, sq) = (cq.acos(), ((1.0 - cq) * (1.0 + cq)).sqrt());
+    let alpha = cp.acos();
+    let f = Frame {
+        w_hat,
+        r,
+        s_phi,
+        c_phi,
+        s_beta,
+        c_beta,
+        s_psi,
+        c_psi,
+        v_hat,
+        v_r,
+        kx_c: f64::NAN, // not needed in case 1
+        d_sp,
+    };
+    let wave = Wave {
+        w_hat,
+        w_r,
+        s_psi,
+        c_psi,
+    };
+    // The stick points shifted by +kx_c (θ = ∓α): only their difference
+    // enters the sums, and their sines and cosines are those of θ itself.
+    let stick = |th: f64, sv: f64| Pt {
+        th,
+        s: sv * c_k - cp * s_k,
+        c: cp * c_k + sv * s_k,
+        su: -d_sp * sv,
+        cu: -d_sp * cp,
+    };
+    let z0 = 2.0 * (w_hat * sq - w_r * q);
+    let n1 = w_hat * (q + sq * cq) - 2.0 * w_r * sq;
+    // B D B: first = last = −1, θ_l enters D (−1 before it), θ_r leaves (+1).
+    let g_hi = wave.anti(&wave.at(q, sq, cq));
+    let g_lo = wave.anti(&wave.at(-q, -sq, cq));
+    let g_l = wave.anti(&stick(-alpha, -sa));
+    let g_r = wave.anti(&stick(alpha, sa));
+    let mut t = [0.0; 3];
+    for i in 0..3 {
+        t[i] = d_sp * (g_lo[i] - g_hi[i] + 2.0 * (g_r[i] - g_l[i]));
+    }
+    // λ = 1 (no division) above the self-locking band.
+    if v_hat < p.v_lock {
+        let lam = v_hat / p.v_lock;
+        let sr = (-v_r / p.v_lock).clamp(-1.0, 1.0);
+        let reg = [sr * z0, sr * c_psi * n1, sr * s_psi * n1];
+        for i in 0..3 {
+            t[i] = lam * t[i] + (1.0 - lam) * reg[i];
+        }
+    }
+    let mut out = Contact::default();
+    integrals_to_outputs(p, &f, z0, n1, &t, &mut out);
+    Some(Loads {
+        f_rz: out.f_rz,
+        m_r: out.m_r,
+        p_t: out.p_t,
+        p_n: out.p_n,
+        f_d1: out.f_d1,
+        f_d2: out.f_d2,
+        kx0: q,
+    })
+}
