@@ -3,8 +3,9 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
 use usm_contact::physics::{
-    axial_equilibrium, contact::forces, evaluate, period_average, ContactParams, Excitation,
-    ModalMotion, Sinusoidal,
+    axial_equilibrium,
+    contact::{forces, loads},
+    evaluate, period_average, ContactParams, Excitation, ModalMotion, Sinusoidal,
 };
 
 const W: f64 = 0.98e-6;
@@ -54,6 +55,15 @@ fn bench_evaluate(c: &mut Criterion) {
     for (name, m, w_r, om) in &inputs[..2] {
         g.bench_function(*name, |b| {
             b.iter(|| forces(black_box(&p), black_box(m), black_box(*w_r), black_box(*om)))
+        });
+    }
+    g.finish();
+    // What one node of the period average computes (contact::loads: the
+    // integrated outputs, case 1 without the frame's atan).
+    let mut g = c.benchmark_group("loads");
+    for (name, m, w_r, om) in &inputs[..2] {
+        g.bench_function(*name, |b| {
+            b.iter(|| loads(black_box(&p), black_box(m), black_box(*w_r), black_box(*om)))
         });
     }
     g.finish();

@@ -46,8 +46,9 @@
 //!
 //! Accuracy (tests/envelope.rs, against an independent adaptive quadrature
 //! over the full period): every output within 1.3e-2 of (1e-9 relative +
-//! 1e-12 of its natural scale), the tolerance here being `REL_TOL` = 1e-10
-//! on conservative estimates. The previous method
+//! 1e-12 of its natural scale) in random configurations, within 0.15 of it
+//! in kink-free periods with a singularity brought near the real axis, the
+//! tolerance here being `REL_TOL` = 1e-10 on conservative estimates. The previous method
 //! (adaptive G7/K15 with its pessimistic |K15 − G7| estimate, all pieces
 //! bisected, edge crossings searched by sampling) needed 90–150 evaluations
 //! at the rated point and a tolerance of 3e-7.
@@ -753,12 +754,14 @@ const ALG_MINUS_HALF: f64 = std::f64::consts::FRAC_1_SQRT_2;
 /// sin πx, cos πx of the nodes come by rotation (one `sin_cos` per level).
 ///
 /// The error of T_N, from d = |T_N − T_{N/2}| ≈ |E_{N/2}|:
-/// - `strip` = Some(σ), the distance of the nearest complex singularity
-///   ([`strip_width`]): E_N ≈ E_{N/2}·2^{−3/2} e^{−σN/2}, or d²/C (C the
+/// - `strip` = the integrand's complex singularities ([`strip_sources`]:
+///   per source its distance σ and per output the algebraic factor a):
+///   E_N ≈ E_{N/2}·max over the sources of a·e^{−σN/2}, or d²/C (C the
 ///   integrand's variation over the nodes) when larger, which guards the
 ///   case where N/2 had not yet resolved the integrand. Levels 12, 24, …:
-///   at the rated point T_24 meets the tolerance (T_24 is within 3e-11 of
-///   the converged value there, measured).
+///   at the rated point T_24 meets the tolerance (measured there: T_24
+///   within 3.4e-11 relative of the converged value, T_20 only 8e-10, so 24
+///   is about the least a trapezoid rule can do at this tolerance).
 /// - `None`: [`ratio_law`] on the last two differences, from 8 nodes; the
 ///   plainer d²/C law alone fails here: before N resolves a narrow feature
 ///   (a stick-point pair nearly born) the differences fall by a constant
