@@ -471,3 +471,40 @@ fn loads_match_evaluate() {
     }
     assert!(case1 > 2000, "case 1 drawn {case1} times");
 }
+
+/// Random kink-free periods (partial contact throughout, no stick-point
+/// birth): the trapezoid path with its predicted error, across excitations.
+/// The tightest output is ⟨p_n⟩ (zero, its tolerance the floor alone, as
+/// the quadrature's own): measured at 0.65 of the tolerance.
+#[test]
+fn random_kink_free_periods() {
+    let p = ContactParams::TABLE_I;
+    let mut st = 0x6a09_e667_f3bc_c908u64;
+    let mut rnd = || {
+        st ^= st << 13;
+        st ^= st >> 7;
+        st ^= st << 17;
+        (st >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let mut worst = 0.0_f64;
+    for case in 0..60 {
+        let s = exc(
+            W * (0.3 + rnd()),
+            W * (0.3 + rnd()),
+            (2.0 * rnd() - 1.0) * 180.0,
+        );
+        let (w_min, _) = amplitude_range(&s);
+        let (a, h, _) = usm_contact::physics::average::amplitude_ripple(&s);
+        let w_r = (2.0 * rnd() - 1.0) * w_min;
+        let v_of_r = |r2: f64| p.a * p.k() * s.omega_s() * r2.max(0.0).sqrt() / p.r_w;
+        let u = rnd();
+        // Stick points at every instant, or none (above the crest speed).
+        let om = if u < 0.7 {
+            (2.0 * u / 0.7 - 1.0) * v_of_r(a - h)
+        } else {
+            -(1.0 + u) * v_of_r(a + h)
+        };
+        worst = worst.max(check(&p, &s, w_r, om, &format!("case {case}")));
+    }
+    println!("worst error / tolerance: {worst:.3e}");
+}
