@@ -801,8 +801,10 @@ fn periodic_trapezoid<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
             (sn, cs) = (sn * dc + cs * ds, cs * dc - sn * ds);
             for k in 0..N {
                 sum[k] += y[k];
-                lo[k] = lo[k].min(y[k]);
-                hi[k] = hi[k].max(y[k]);
+                // Plain comparisons (one instruction each, unlike the NaN
+                // rules of f64::min): a NaN sample reaches `sum` anyway.
+                lo[k] = if y[k] < lo[k] { y[k] } else { lo[k] };
+                hi[k] = if y[k] > hi[k] { y[k] } else { hi[k] };
             }
         }
         n += count;
