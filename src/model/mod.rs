@@ -182,7 +182,8 @@ impl UsmContact {
     /// [`STEADY_TOLERANCE`] of a stable equilibrium (checked on a copy of
     /// the solver, so the restored state stays as it was serialised).
     fn steady_hold_holds(&self) -> bool {
-        self.steady_under == Some(self.vars.inputs)
+        self.steady_under
+            .is_some_and(|held| self.vars.inputs.same_to_rounding(&held))
             && !self.vars.ripples()
             && !self.vars.rates.active
             && self
@@ -376,7 +377,8 @@ impl fmi2_shell::Model for UsmContact {
         self.limit_steps(t0, h, ripples);
         // Inputs that follow derivatives are not time-invariant: no hold.
         let time_invariant = !self.vars.rates.active;
-        if !time_invariant || self.steady_under != Some(self.vars.inputs) {
+        let held = self.steady_under;
+        if !time_invariant || !held.is_some_and(|h| self.vars.inputs.same_to_rounding(&h)) {
             self.steady_under = None;
         }
         if h > 0.0 && self.steady_under.is_none() {

@@ -181,6 +181,37 @@ mod steady_hold {
     }
 
     #[test]
+    fn a_last_bit_change_keeps_the_hold_and_a_drift_releases_it() {
+        let mut i = run(40);
+        assert!(i.model().steady_under.is_some());
+        let (x, steps) = (
+            i.model().vars.rotor_states(),
+            i.model().solver.stats().steps,
+        );
+        // One unit in the last place of w1_hat, as another FMU's output
+        // changes in steady state: still held, no solver step.
+        let w = i.model().vars.inputs.w1_hat;
+        let bumped = f64::from_bits(w.to_bits() + 1);
+        assert_eq!(i.set(&[Var::w1_hat.vr()], &[Value::Real(bumped)]), Ok(()));
+        assert_eq!(i.do_step(0.04, 1e-3), Ok(()));
+        let now = (
+            i.model().vars.rotor_states(),
+            i.model().solver.stats().steps,
+        );
+        assert_eq!(now, (x, steps));
+        // A drift that adds up past the rounding (1e-9 relative) releases it.
+        assert_eq!(
+            i.set(&[Var::w1_hat.vr()], &[Value::Real(w * (1.0 + 1e-9))]),
+            Ok(())
+        );
+        assert_eq!(i.do_step(0.041, 1e-3), Ok(()));
+        assert!(
+            i.model().solver.stats().steps > steps,
+            "a real change must be integrated"
+        );
+    }
+
+    #[test]
     fn a_rippling_right_hand_side_is_never_held() {
         let mut i = Inst::new(Interface::CoSimulation, Logger::disabled());
         assert_eq!(

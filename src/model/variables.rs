@@ -63,6 +63,12 @@ pub struct Inputs {
     pub f_s: f64,
 }
 
+/// Relative change of an input below which a steady-state hold stays
+/// (about 4500 units in the last place: rounding, not a change of the
+/// operating point; the states' error it allows is ~1e-12 relative, far
+/// below any solver tolerance).
+pub const HOLD_ROUNDING: f64 = 1e-12;
+
 /// Number of continuous Real inputs.
 pub const N_INPUTS: usize = 10;
 /// The slot of f_s in [`Inputs::to_array`] and [`InputRates`].
@@ -119,6 +125,18 @@ impl Inputs {
             Var::f_s => F_S_SLOT,
             _ => return None,
         })
+    }
+
+    /// Whether these inputs are `held` to rounding: each within
+    /// [`HOLD_ROUNDING`] of it, relative. A master that passes another
+    /// FMU's outputs (a stator model in steady state) changes them in their
+    /// last bits every step; that must not release a steady-state hold, while
+    /// any real change, or a drift that adds up past it, does.
+    pub fn same_to_rounding(&self, held: &Inputs) -> bool {
+        self.to_array()
+            .iter()
+            .zip(held.to_array())
+            .all(|(a, b)| (a - b).abs() <= HOLD_ROUNDING * a.abs().max(b.abs()))
     }
 
     pub fn to_array(&self) -> [f64; N_INPUTS] {

@@ -155,7 +155,10 @@ fn no_non_finite_value_leaves_with_ok() {
     let i = Inst::new(ME, "me-overflow");
     i.initialize(None);
     i.event_iteration_to_ct();
-    i.ok(i.set_states(&[-1e308, 0.0, 0.0, 0.0]), "fmi2SetContinuousStates");
+    i.ok(
+        i.set_states(&[-1e308, 0.0, 0.0, 0.0]),
+        "fmi2SetContinuousStates",
+    );
     let (s, d) = i.get_derivatives();
     assert!(s != OK || d.iter().all(|x| x.is_finite()), "{d:?}");
     let (s, v) = i.get_reals(&[DER_OMEGA_R, DER_W_R_DOT, MR_OUT, F_RZ, P_T]);
