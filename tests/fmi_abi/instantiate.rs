@@ -55,11 +55,9 @@ fn instantiate_model_exchange_and_co_simulation() {
 
 #[test]
 fn wrong_guid_returns_null_and_logs() {
-    for guid in [
-        "{00000000-0000-0000-0000-000000000000}",
-        "",
-        "3104ab10-09d2-4bbb-b661-94b4b0b1e73c",
-    ] {
+    // The right GUID without its braces is a wrong one too.
+    let unbraced = GUID.trim_start_matches('{').trim_end_matches('}').to_string();
+    for guid in ["{00000000-0000-0000-0000-000000000000}", "", unbraced.as_str()] {
         let name = unique("wrong-guid");
         let c = instantiate_raw(Some(&name), CS, Some(guid), callbacks(), false);
         assert!(c.is_null(), "wrong GUID {guid:?} must give NULL");
