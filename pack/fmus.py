@@ -16,7 +16,7 @@ and survives a parameter changing type.
 Beyond that: input and output derivatives of a Co-Simulation step
 (set_input_derivatives, output_derivatives), the state vector of Model
 Exchange for a solver loop of the caller's own (states, set_states,
-derivatives, set_time), and FMU.instantiate for tests that drive the
+derivatives, set_time, next_event_time), and FMU.instantiate for tests that drive the
 initialisation themselves, e.g. with bad input. Whatever is not wrapped is on
 Instance.raw, fmpy's object, so no script or test opens an FMU another way.
 """
@@ -176,6 +176,9 @@ class Instance:
                        instanceName=instance_name or fmu._next_name())
         self.values = {}
         self.t = 0.0
+        # Model Exchange: the next time event the FMU announced at the end of
+        # its last event iteration (fmi2NewDiscreteStates), None if none
+        self.next_event_time = None
         # the ME state vector and its derivatives, as ctypes arrays and numpy views
         nx = len(fmu.state_names)
         self._x, self._dx = (fmi2Real * nx)(), (fmi2Real * nx)()
@@ -185,7 +188,8 @@ class Instance:
 
     def initialize(self, tolerance=None, start_time=0.0, **start):
         """Set the start values, set up the experiment and initialise; Model
-        Exchange then iterates the events (USMContact has none) and enters
+        Exchange then iterates the events (USMContact has none; USMStator's
+        square wave announces time events, see next_event_time) and enters
         continuous-time mode. Frees the instance if any of it fails.
         Returns self."""
         self.t = start_time
@@ -195,13 +199,24 @@ class Instance:
             self.raw.enterInitializationMode()
             self.raw.exitInitializationMode()
             if self.is_me:
-                while self.raw.newDiscreteStates()[0]:
-                    pass
+                self._iterate_events()
                 self.raw.enterContinuousTimeMode()
         except Exception:
             self.raw.freeInstance()
             raise
         return self
+
+    def _iterate_events(self):
+        """Model Exchange, in initialisation or event mode: fmi2NewDiscreteStates
+        until the FMU needs no further iteration; the last call's time event is
+        kept as self.next_event_time (None when it announces none)."""
+        while True:
+            info = self.raw.newDiscreteStates()
+            # fmpy's tuple: (newDiscreteStatesNeeded, terminateSimulation,
+            # nominalsChanged, valuesChanged, nextEventTimeDefined, nextEventTime)
+            self.next_event_time = info[5] if info[4] else None
+            if not info[0]:
+                return
 
     def set(self, **values):
         """Set variables by name, each with the setter of its declared type."""

@@ -1,9 +1,9 @@
 """USMStator.fmu through fmpy: validation, both interfaces, free-decay closed
 forms, the energy chain, hostile inputs, and the FMU state.
 
-Opens the FMU with fmpy directly (FMU2Slave, FMU2Model, simulate_fmu): the
-FMU is $USMSTATOR_FMU, or target/fmu/USMStator.fmu as pack/build writes it;
-USMContact for the coupled test is conftest's fmu_path.
+Opens the FMU through pack/fmus.py like every other test: the FMU is
+$USMSTATOR_FMU, or target/fmu/USMStator.fmu as pack/build writes it;
+USMContact for the coupled test is conftest's `model`.
 """
 import math
 import os
@@ -12,9 +12,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2Real
 from fmpy.validation import validate_fmu
+from fmus import FMU
 
 ROOT = Path(__file__).resolve().parents[2]
 F_S = 45e3
@@ -34,85 +33,37 @@ def stator_fmu(fmu_path, tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
-def unzipped(stator_fmu, tmp_path_factory):
-    d = extract(str(stator_fmu), unzipdir=str(tmp_path_factory.mktemp("stator_unzipped")))
-    return d, read_model_description(d)
-
-
-class Slave:
-    """A Co-Simulation instance, initialised with `start` (name -> value)."""
-
-    def __init__(self, unzipped, name="s", **start):
-        d, md = unzipped
-        self.vr = {v.name: v.valueReference for v in md.modelVariables}
-        self.types = {v.name: v.type for v in md.modelVariables}
-        self.fmu = FMU2Slave(guid=md.guid, unzipDirectory=d,
-                             modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
-        self.fmu.instantiate()
-        self.fmu.setupExperiment(startTime=0.0)
-        self.fmu.enterInitializationMode()
-        self.set(**start)
-        self.fmu.exitInitializationMode()
-        self.t = 0.0
-
-    def set(self, **values):
-        for k, v in values.items():
-            if self.types[k] == "Integer":
-                self.fmu.setInteger([self.vr[k]], [int(v)])
-            else:
-                self.fmu.setReal([self.vr[k]], [float(v)])
-
-    def get(self, *names):
-        return np.array(self.fmu.getReal([self.vr[n] for n in names]))
-
-    def step(self, h):
-        self.fmu.doStep(self.t, h)
-        self.t += h
-
-    def free(self):
-        self.fmu.terminate()
-        self.fmu.freeInstance()
+def stator(stator_fmu, tmp_path_factory):
+    """USMStator extracted once per session (pack/fmus.FMU)."""
+    return FMU.open(stator_fmu, unzipdir=tmp_path_factory.mktemp("stator_unzipped"))
 
 
 def test_validate_fmu(stator_fmu):
     assert validate_fmu(str(stator_fmu)) == []
 
 
-def test_model_exchange_announces_switching_events(unzipped):
-    d, md = unzipped
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    m = FMU2Model(guid=md.guid, unzipDirectory=d,
-                  modelIdentifier=md.modelExchange.modelIdentifier, instanceName="me")
-    m.instantiate()
-    m.setupExperiment(startTime=0.0)
-    m.enterInitializationMode()
-    m.exitInitializationMode()
-    info = m.newDiscreteStates()
-    # θ = 0, Δ = 90°: phase 2 (at π/2) switches first, a quarter period on
-    assert info[4], "square wave: nextEventTimeDefined"
-    assert abs(info[5] - 0.25 / F_S) < 1e-15
-    m.enterContinuousTimeMode()
-    n = len(md.derivatives)
-    assert n == 17
-    dx = (fmi2Real * n)()
-    m.getDerivatives(dx, n)
-    assert dx[0] == pytest.approx(2 * math.pi * F_S, rel=1e-15)
-    # at rest the square wave drives both coil currents: +V_dc/2 / L
-    assert dx[1] == pytest.approx(0.5 * 65.3 / m.getReal([vr["L"]])[0], rel=1e-12)
-    m.terminate()
-    m.freeInstance()
+def test_model_exchange_announces_switching_events(stator):
+    # the initialisation's event iteration ends with the square wave's first time event
+    with stator.model() as m:
+        # θ = 0, Δ = 90°: phase 2 (at π/2) switches first, a quarter period on
+        assert m.next_event_time is not None, "square wave: nextEventTimeDefined"
+        assert abs(m.next_event_time - 0.25 / F_S) < 1e-15
+        assert len(stator.state_names) == 17
+        dx = m.derivatives()
+        assert dx[0] == pytest.approx(2 * math.pi * F_S, rel=1e-15)
+        # at rest the square wave drives both coil currents: +V_dc/2 / L
+        assert dx[1] == pytest.approx(0.5 * 65.3 / m.get("L"), rel=1e-12)
 
 
 @pytest.mark.parametrize("form,wave", [(1, 1), (1, 2), (2, 1)])
-def test_model_exchange_follows_co_simulation(stator_fmu, form, wave):
+def test_model_exchange_follows_co_simulation(stator, form, wave):
     """CVode through fmpy (square wave: every switching a time event) against
     the exact Co-Simulation at the same output points, 1 ms from rest."""
     names = ["w1", "w2", "i1", "i2", "w1_hat", "i1_hat"]
     kw = dict(start_values={"formulation": form, "waveform": wave, "F_d1": 40.0},
               stop_time=1e-3, output_interval=2e-6, output=names)
-    me = simulate_fmu(str(stator_fmu), fmi_type="ModelExchange", solver="CVode",
-                      relative_tolerance=1e-9, **kw)
-    cs = simulate_fmu(str(stator_fmu), fmi_type="CoSimulation", **kw)
+    me = stator.simulate(fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-9, **kw)
+    cs = stator.simulate(fmi_type="CoSimulation", **kw)
     for n in names:
         peak = np.max(np.abs(cs[n]))
         err = np.max(np.abs(np.interp(cs["time"], me["time"], me[n]) - cs[n])) / peak
@@ -132,10 +83,10 @@ def crossings(t, x):
 
 
 @pytest.mark.parametrize("domain", ["mechanical", "electrical"])
-def test_unloaded_free_decay_is_the_closed_form(unzipped, domain):
+def test_unloaded_free_decay_is_the_closed_form(stator, domain):
     """α = 0 decouples mode and circuit: each rings down as a damped
     oscillator, f and Q the closed forms, the trajectory the exact solution."""
-    s = Slave(unzipped, V_dc=0.0, alpha=0.0,
+    s = stator.slave(V_dc=0.0, alpha=0.0,
               **({"inst_w1": 1e-6} if domain == "mechanical" else {"inst_uC1": 100.0}))
     p = dict(zip(["m", "k", "d", "C_p", "R_s", "L", "R_L"],
                  s.get("m", "k", "d", "C_p", "R_s", "L", "R_L")))
@@ -148,11 +99,11 @@ def test_unloaded_free_decay_is_the_closed_form(unzipped, domain):
         x0, name = 100.0, "inst_uC1"
     period = 2 * math.pi / omega0
     h = period / 256
-    ts, xs = [0.0], [s.get(name)[0]]
+    ts, xs = [0.0], [s.get(name)]
     for _ in range(256 * 100):
         s.step(h)
         ts.append(s.t)
-        xs.append(s.get(name)[0])
+        xs.append(s.get(name))
     s.free()
     t, x = np.array(ts), np.array(xs)
     assert np.max(np.abs(x - damped(x0, sigma, omega0, t))) < 1e-9 * x0
@@ -167,11 +118,11 @@ def test_unloaded_free_decay_is_the_closed_form(unzipped, domain):
     assert q_meas == pytest.approx(q, rel=1e-3)
 
 
-def loaded_run(unzipped, form, wave, h, periods):
+def loaded_run(stator, form, wave, h, periods):
     """The linear contact stand-in fed back every communication step.
     Returns the outputs at each step's start (after the feedback was set)
     and at its end (before the next), so that a held input is seen as held."""
-    s = Slave(unzipped, formulation=form, waveform=wave)
+    s = stator.slave(formulation=form, waveform=wave)
     omega = 2 * math.pi * F_S
     names = ["P_in", "P_loss", "P_contact", "dE_dt", "E", "w1_hat", "w2_hat"]
     starts, ends = [], []
@@ -191,9 +142,9 @@ def loaded_run(unzipped, form, wave, h, periods):
 
 
 @pytest.mark.parametrize("wave", [1, 2])
-def test_energy_chain_closes_instantaneous(unzipped, wave):
+def test_energy_chain_closes_instantaneous(stator, wave):
     h = 1 / F_S / 400
-    a, b = loaded_run(unzipped, 1, wave, h, 60)
+    a, b = loaded_run(stator, 1, wave, h, 60)
     for r in (a, b):
         p_in, p_loss, p_contact, de_dt = r.T[:4]
         # at every point: P_in = losses + P_contact + dE/dt from the state derivatives
@@ -210,8 +161,8 @@ def test_energy_chain_closes_instantaneous(unzipped, wave):
         assert np.mean(b[-400:, 2]) > 1.0
 
 
-def test_energy_chain_closes_envelope_steady_state(unzipped):
-    _, r = loaded_run(unzipped, 2, 1, 1e-4, 1800)  # 40 ms
+def test_energy_chain_closes_envelope_steady_state(stator):
+    _, r = loaded_run(stator, 2, 1, 1e-4, 1800)  # 40 ms
     p_in, p_loss, p_contact, de_dt, e, w1, w2 = r[-1]
     assert abs(p_in - p_loss - p_contact) < 1e-6 * p_in
     omega = 2 * math.pi * F_S
@@ -224,57 +175,55 @@ def test_energy_chain_closes_envelope_steady_state(unzipped):
     ("f_s", float("nan")), ("V_dc", float("inf")), ("f_s", 0.0), ("f_s", 2e6),
     ("V_dc", -1.0), ("F_d1", float("nan")), ("k", 0.0), ("C_p", -1e-9),
 ])
-def test_hostile_reals_are_errors(unzipped, name, value):
-    s = Slave(unzipped)
+def test_hostile_reals_are_errors(stator, name, value):
+    s = stator.slave()
     before = s.get("w1", "i1")
     with pytest.raises(Exception):
         s.set(**{name: value})
-    s.fmu.freeInstance()
+    s.free(terminate=False)
     assert np.all(np.isfinite(before))
 
 
 @pytest.mark.parametrize("name,value", [("formulation", 3), ("waveform", 0)])
-def test_hostile_items_are_errors(unzipped, name, value):
-    d, md = unzipped
-    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="USMStator", instanceName="x")
-    s.instantiate()
-    s.setupExperiment(startTime=0.0)
-    s.enterInitializationMode()
-    vr = {v.name: v.valueReference for v in md.modelVariables}
+def test_hostile_items_are_errors(stator, name, value):
+    # refused in initialisation mode, the call driven one by one
+    s = stator.instantiate()
+    s.raw.setupExperiment(startTime=0.0)
+    s.raw.enterInitializationMode()
     with pytest.raises(Exception):
-        s.setInteger([vr[name]], [value])
-    s.freeInstance()
+        s.set(**{name: value})
+    s.free(terminate=False)
 
 
 def run_outputs(s, n, h):
     names = ["w1", "w2", "w1_dot", "w2_dot", "i1", "u2", "P_in", "theta"]
     out = []
     for _ in range(n):
-        s.set(F_d1=-K_C * s.get("w1")[0])
+        s.set(F_d1=-K_C * s.get("w1"))
         s.step(h)
         out.append(s.get(*names))
     return np.array(out)
 
 
 @pytest.mark.parametrize("form", [1, 2])
-def test_fmu_state_round_trip_bit_for_bit(unzipped, form):
+def test_fmu_state_round_trip_bit_for_bit(stator, form):
     h = 2e-6 if form == 1 else 1e-4
-    a = Slave(unzipped, "a", formulation=form)
+    a = stator.slave("a", formulation=form)
     run_outputs(a, 300, h)
     t1 = a.t
-    state = a.fmu.getFMUstate()
-    blob = a.fmu.serializeFMUstate(state)
+    state = a.raw.getFMUstate()
+    blob = a.raw.serializeFMUstate(state)
     first = run_outputs(a, 200, h)
     # get/set in the same instance
-    a.fmu.setFMUstate(state)
+    a.raw.setFMUstate(state)
     a.t = t1
     again = run_outputs(a, 200, h)
-    a.fmu.freeFMUstate(state)
+    a.raw.freeFMUstate(state)
     # deserialise into a fresh instance
-    b = Slave(unzipped, "b", formulation=form)
-    st = b.fmu.deSerializeFMUstate(blob)
-    b.fmu.setFMUstate(st)
-    b.fmu.freeFMUstate(st)
+    b = stator.slave("b", formulation=form)
+    st = b.raw.deSerializeFMUstate(blob)
+    b.raw.setFMUstate(st)
+    b.raw.freeFMUstate(st)
     b.t = t1
     third = run_outputs(b, 200, h)
     a.free()
@@ -283,38 +232,27 @@ def test_fmu_state_round_trip_bit_for_bit(unzipped, form):
     assert np.array_equal(first, third)
 
 
-def test_coupled_to_usmcontact_instantaneous(unzipped, fmu_path, tmp_path):
+def test_coupled_to_usmcontact_instantaneous(stator, model):
     """USMStator (instantaneous) drives USMContact (excitation = 2) at 1 µs
     steps: the power the stator gives the contact is the contact's
     p_n + p_t at every communication point, and Δ = +90° turns the rotor
     negative (USMContact's sign convention for φm = +90°)."""
-    d = extract(str(fmu_path), unzipdir=str(tmp_path / "contact"))
-    md = read_model_description(d)
-    cv = {v.name: v.valueReference for v in md.modelVariables}
-    c = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier="USMContact", instanceName="c")
-    c.instantiate()
-    c.setupExperiment(startTime=0.0)
-    c.enterInitializationMode()
-    c.setInteger([cv["excitation"]], [2])
-    c.setBoolean([cv["equilibrium_start"]], [False])
-    c.exitInitializationMode()
-    s = Slave(unzipped)
-    modal = ["w1", "w2", "w1_dot", "w2_dot"]
-    h, t, worst, scale = 1e-6, 0.0, 0.0, 0.0
+    c = model.slave("c", excitation=2, equilibrium_start=False)
+    s = stator.slave()
+    modal = ("w1", "w2", "w1_dot", "w2_dot")
+    h, worst, scale = 1e-6, 0.0, 0.0
     for _ in range(5000):
-        c.setReal([cv[n] for n in modal], list(s.get(*modal)))
-        f = c.getReal([cv["F_d1"], cv["F_d2"]])
+        c.set_reals(modal, s.get(*modal))
+        f = c.get("F_d1", "F_d2")
         s.set(F_d1=f[0], F_d2=f[1])
-        p_n, p_t = c.getReal([cv["p_n"], cv["p_t"]])
-        p_contact = s.get("P_contact")[0]
+        p_n, p_t = c.get("p_n", "p_t")
+        p_contact = s.get("P_contact")
         worst = max(worst, abs(p_contact - (p_n + p_t)))
         scale = max(scale, abs(p_contact))
-        c.doStep(t, h)
+        c.step(h)
         s.step(h)
-        t += h
-    omega_r = c.getReal([cv["omega_R"]])[0]
-    c.terminate()
-    c.freeInstance()
+    omega_r = c.get("omega_R")
+    c.free()
     s.free()
     assert scale > 1.0
     assert worst < 1e-9 * scale, worst
