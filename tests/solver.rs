@@ -416,9 +416,11 @@ fn results_bit_identical_to_recorded() {
         ),
         (
             0.05,
-            [0xbead10cb321ffda8, 0xbed79612e0735260, 0x401164d65a5d3cc2],
+            // Re-recorded when ∂f/∂t's difference step became the step h
+            // instead of √eps·t (same step counts; ω_R changed by 3e-13).
+            [0xbead10cb321ffa7a, 0xbed79612e44d9928, 0x401164d65a5d3b7f],
             (19248, 1780, 92453, 2530),
-            4515876467994081571,
+            4515876467320315388,
         ),
     ];
     for (ripple, x_bits, (steps, rejected, rhs_evals, jacobians), h_bits) in cases {

@@ -65,6 +65,15 @@ pub trait Rhs<const N: usize> {
         let _ = (t, x);
         None
     }
+
+    /// Accepted steps after which the Jacobian is re-evaluated even when
+    /// all goes well (default [`MAX_JAC_AGE`]). A right-hand side whose
+    /// closed-form Jacobian costs about one evaluation of f can ask for 1:
+    /// with the Jacobian of the current point the W-method is a true
+    /// Rosenbrock method.
+    fn max_jacobian_age(&self) -> u32 {
+        MAX_JAC_AGE
+    }
 }
 
 impl<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]> Rhs<N> for F {
@@ -94,7 +103,7 @@ where
 /// The Jacobian is re-evaluated after this many accepted steps even when
 /// all goes well (the contact switches between regimes; a W-method is
 /// accurate with a stale one but stability of the stiff modes is not).
-const MAX_JAC_AGE: u32 = 8;
+pub const MAX_JAC_AGE: u32 = 8;
 /// Step-size controller: safety factor and bounds of the change per step.
 const SAFETY: f64 = 0.9;
 // The controller's exponent is 1/(embedded order + 1) = 1/3: a cube root.
@@ -583,7 +592,7 @@ impl<const N: usize> Integrator<N> {
     }
 
     /// The Jacobian for a step from (t, x): the cached one unless there is
-    /// none, it is [`MAX_JAC_AGE`] steps old, or a stale one was followed
+    /// none, it is [`Rhs::max_jacobian_age`] steps old, or a stale one was followed
     /// by two rejections in a row.
     fn jacobian<F: Rhs<N>>(
         &mut self,
@@ -595,10 +604,9 @@ impl<const N: usize> Integrator<N> {
         h: f64,
     ) -> Result<Jacobian<N>, SolverError> {
         let stale = self.jac_age > 0;
+        let max_age = f.max_jacobian_age().max(1);
         match self.jac {
-            Some(j) if self.jac_age < MAX_JAC_AGE && !(ctl.rejected_in_a_row >= 2 && stale) => {
-                Ok(j)
-            }
+            Some(j) if self.jac_age < max_age && !(ctl.rejected_in_a_row >= 2 && stale) => Ok(j),
             _ => self
                 .fresh_jacobian(f, t, x, f0, h)
                 .ok_or(SolverError::NonFinite { t }),

@@ -119,7 +119,7 @@ pub(crate) fn all_finite<const N: usize>(v: &[f64; N]) -> bool {
 
 /// Forward-difference Jacobian at (t, x), reusing `f0 = f(t, x)`: N + 1
 /// evaluations. `nominal` sets the perturbation for states near zero, `h`
-/// the time scale for ∂f/∂t when t is near zero. Returns `None` if any
+/// (the step) the time scale for ∂f/∂t. Returns `None` if any
 /// value is non-finite.
 // `!(a > 0.0)` on purpose: NaN must fail the test too.
 #[allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -147,11 +147,15 @@ pub fn fd_jacobian<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]>(
             dfdx[i][j] = (fj[i] - f0[i]) / del;
         }
     }
-    let mut ts = t.abs().max(h.abs());
+    // The time increment scales with the step, not with t: √eps·t is a
+    // sizeable part of a carrier period late in a run (7 % at t = 100 s,
+    // 45 kHz). It is kept above 1e3 ulp of t so that rounding t + δ costs
+    // at most 1e-3 of the slope.
+    let mut ts = h.abs();
     if !(ts > 0.0) || !ts.is_finite() {
         ts = 1.0;
     }
-    let tp = t + sqrt_eps * ts;
+    let tp = t + (sqrt_eps * ts).max(1e3 * f64::EPSILON * t.abs());
     let dt = tp - t;
     if !(dt > 0.0) {
         return None;
@@ -235,5 +239,34 @@ pub fn step<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]>(
         Ok(res)
     } else {
         Err(StepFailure::NonFinite)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// ∂f/∂t of a 45 kHz carrier late in a run (t = 100 s) and at its
+    /// start: the difference step follows the solver's step, not t (√eps·t
+    /// would be 7 % of a carrier period at 100 s and miss the slope by
+    /// tens of per cent).
+    #[test]
+    fn time_derivative_of_a_carrier_is_right_late_in_a_run() {
+        let ws = 2.0 * std::f64::consts::PI * 45e3;
+        let mut f = |t: f64, x: &[f64; 1]| [(ws * t).sin() + x[0]];
+        for t in [1e-4, 1.0, 100.0, 3600.0] {
+            let x = [0.0];
+            let f0 = f(t, &x);
+            let j = fd_jacobian(&mut f, t, &x, &f0, 1e-6, &[1.0]).unwrap();
+            let exact = ws * (ws * t).cos();
+            // Rounding of ω_s·t (about 2e-16·ω_s t rad) against the
+            // increment, 1e3 ulp of t at least: about 1e-3 of ω_s.
+            assert!(
+                (j.dfdt[0] - exact).abs() <= 2e-3 * ws,
+                "t = {t}: df/dt = {:e}, exact {exact:e}",
+                j.dfdt[0]
+            );
+            assert!((j.dfdx[0][0] - 1.0).abs() < 1e-7);
+        }
     }
 }
