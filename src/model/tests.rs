@@ -215,3 +215,109 @@ mod values {
         assert_eq!(i.model().vars.inputs.f_n, 300.0);
     }
 }
+
+/// The Co-Simulation right-hand side's closed-form Jacobian against fourth-order
+/// differences of its own f: ∂f/∂x, and ∂f/∂t along the carrier phase law
+/// and the input derivatives (f_s, the amplitudes, φm, F_N, M_L, the modal
+/// inputs all moving).
+mod rhs_jacobian {
+    use super::super::variables::{ExcitationMode, Variables};
+    use super::*;
+    use crate::solver::Rhs;
+
+    fn fd4(f: &mut impl FnMut(f64) -> [f64; 3], h: f64) -> [f64; 3] {
+        let (p1, m1, p2, m2) = (f(h), f(-h), f(2.0 * h), f(-2.0 * h));
+        std::array::from_fn(|i| (8.0 * (p1[i] - m1[i]) - (p2[i] - m2[i])) / (12.0 * h))
+    }
+
+    fn check(v: &Variables, t: f64, x: [f64; 3], case: &str) {
+        let law = v.phase_law();
+        let mut r = v.rotor_rhs_with_jacobian(law);
+        let j = r
+            .jacobian(t, &x)
+            .unwrap_or_else(|| panic!("{case}: no Jacobian"));
+        let steps = [1e-11, 1e-5, 1e-5];
+        // Row scales: the largest change of f_i over any column's step.
+        let mut cols = Vec::new();
+        for (c, h) in steps.into_iter().enumerate() {
+            let fd = fd4(
+                &mut |d| {
+                    let mut y = x;
+                    y[c] += d;
+                    r.f(t, &y)
+                },
+                h,
+            );
+            cols.push((h, fd, std::array::from_fn::<f64, 3, _>(|i| j.dfdx[i][c])));
+        }
+        let ht = 1e-9;
+        let fd_t = fd4(&mut |d| r.f(t + d, &x), ht);
+        cols.push((ht, fd_t, j.dfdt));
+        for i in 0..3 {
+            let scale = cols
+                .iter()
+                .map(|(h, fd, _)| (fd[i] * h).abs())
+                .fold(0.0, f64::max);
+            for (k, (h, fd, ex)) in cols.iter().enumerate() {
+                assert!(
+                    ((ex[i] - fd[i]) * h).abs() <= 1e-6 * scale,
+                    "{case}: row {i} column {k}: exact {:e}, differences {:e}",
+                    ex[i],
+                    fd[i]
+                );
+            }
+        }
+    }
+
+    fn rated() -> Variables {
+        let mut v = Variables::from_start_values();
+        v.inputs.phi_m = (-60.0f64).to_radians();
+        v.inputs.m_l = 0.5;
+        v.x[state::w_R] = v.initial_state().map(|x| x[0]).unwrap_or(0.0);
+        v.x[state::omega_R] = 2.5;
+        v
+    }
+
+    #[test]
+    fn sinusoidal_with_held_inputs() {
+        let v = rated();
+        for t in [0.0, 3.3e-6, 1e-3, 2.0] {
+            check(&v, t, v.rotor_states(), &format!("held, t = {t}"));
+        }
+    }
+
+    #[test]
+    fn sinusoidal_with_every_input_moving() {
+        let mut v = rated();
+        let t0 = 1e-3;
+        v.time = t0;
+        for (k, d) in [
+            (0, [2e4, -1e6]),
+            (1, [3.0, 10.0]),
+            (2, [1e-4, 0.0]),
+            (3, [-2e-4, 1e-2]),
+            (4, [50.0, 0.0]),
+            (9, [-2e6, 1e8]),
+        ] {
+            v.rates.set(k, 1, d[0], t0);
+            v.rates.set(k, 2, d[1], t0);
+        }
+        for t in [t0, t0 + 7e-6, t0 + 1e-4] {
+            check(&v, t, v.rotor_states(), &format!("moving, t = {t}"));
+        }
+    }
+
+    #[test]
+    fn modal_inputs_moving() {
+        let mut v = rated();
+        v.excitation = ExcitationMode::ModalInputs;
+        v.inputs.w1 = 0.4e-6;
+        v.inputs.w2 = 0.7e-6;
+        v.inputs.w1_dot = 0.2;
+        v.inputs.w2_dot = -0.1;
+        for (k, d) in [(5, 0.2), (6, -0.1), (7, -1e4), (8, 2e4), (0, 1e3)] {
+            v.rates.set(k, 1, d, 0.0);
+        }
+        check(&v, 1e-6, v.rotor_states(), "modal inputs");
+    }
+}

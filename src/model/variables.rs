@@ -377,6 +377,16 @@ impl Variables {
         }
     }
 
+    /// [`Self::rhs`] with the closed-form Jacobian of the instantaneous
+    /// contact, for the Co-Simulation solver.
+    pub fn rotor_rhs_with_jacobian(&self, law: PhaseLaw) -> RotorRhs<'_> {
+        RotorRhs {
+            vars: self,
+            law,
+            carrier: self.sinusoidal().carrier(),
+        }
+    }
+
     #[inline]
     fn rotor_rhs(&self, i: &Inputs, carrier: &Carrier, theta: f64, x: &Rotor) -> Rotor {
         let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
@@ -397,8 +407,13 @@ impl Variables {
 
     /// du/dt of every input now along its derivatives (0 where none is set).
     pub fn input_rates_now(&self) -> [f64; N_INPUTS] {
+        self.input_rates_at(self.time)
+    }
+
+    /// du/dt of every input at time `t` along its derivatives.
+    pub fn input_rates_at(&self, t: f64) -> [f64; N_INPUTS] {
         let r = &self.rates;
-        std::array::from_fn(|k| r.d[k][0] + r.d[k][1] * (self.time - r.t_ref[k]))
+        std::array::from_fn(|k| r.d[k][0] + r.d[k][1] * (t - r.t_ref[k]))
     }
 
     /// d/dt of the modal motion the contact sees now: the importer's input
@@ -406,25 +421,12 @@ impl Variables {
     /// θ̇ = 2π f_s, θ̈ = 2π ḟ_s and the rates of ŵ1, ŵ2, φm (§7).
     fn modal_rate(&self, i: &Inputs) -> ModalMotion {
         let u = self.input_rates_now();
-        if self.excitation == ExcitationMode::ModalInputs {
-            return ModalMotion {
-                w1: u[5],
-                w2: u[6],
-                w1_dot: u[7],
-                w2_dot: u[8],
-            };
-        }
-        let (th1, th2) = (self.x[state::theta], self.x[state::theta] + i.phi_m);
-        let (s1, c1) = th1.sin_cos();
-        let (s2, c2) = th2.sin_cos();
-        let tau = 2.0 * std::f64::consts::PI;
-        let (rate, accel) = (tau * i.f_s, tau * u[F_S_SLOT]);
-        let (a1, a2, phi_dot) = (u[2], u[3], u[4]);
-        ModalMotion {
-            w1: a1 * s1 + i.w1_hat * rate * c1,
-            w2: a2 * s2 + i.w2_hat * (rate + phi_dot) * c2,
-            w1_dot: (a1 * rate + i.w1_hat * accel) * c1 - i.w1_hat * rate * rate * s1,
-            w2_dot: (a2 * rate + i.w2_hat * accel) * c2 - i.w2_hat * rate * (rate + phi_dot) * s2,
+        match self.excitation {
+            ExcitationMode::ModalInputs => modal_direction(&u),
+            ExcitationMode::Sinusoidal => {
+                let theta_dot = std::f64::consts::TAU * i.f_s;
+                sinusoidal_direction(i, self.x[state::theta], &u, theta_dot)
+            }
         }
     }
 
@@ -735,6 +737,118 @@ impl Variables {
         if v.info().is_state {
             self.x = self.start_x;
         }
+    }
+}
+
+/// The change of the modal inputs' motion (excitation = 2) along a
+/// direction `du` of the inputs (slots of [`Inputs::to_array`]).
+pub(super) fn modal_direction(du: &[f64; N_INPUTS]) -> ModalMotion {
+    ModalMotion {
+        w1: du[5],
+        w2: du[6],
+        w1_dot: du[7],
+        w2_dot: du[8],
+    }
+}
+
+/// The change of the sinusoidal modal motion (§7) at carrier phase θ,
+/// w1 = ŵ1 sin θ, w2 = ŵ2 sin(θ + φm), ẇ1 = ŵ1 ω_s cos θ,
+/// ẇ2 = ŵ2 ω_s cos(θ + φm) with ω_s = 2π f_s, along a direction `du` of
+/// the inputs (ŵ1, ŵ2, φm, f_s enter) and `d_theta` of θ. With the input
+/// rates and θ̇ = 2π f_s it is the motion's time derivative.
+pub(super) fn sinusoidal_direction(
+    i: &Inputs,
+    theta: f64,
+    du: &[f64; N_INPUTS],
+    d_theta: f64,
+) -> ModalMotion {
+    let tau = std::f64::consts::TAU;
+    let (s1, c1) = theta.sin_cos();
+    let (s2, c2) = (theta + i.phi_m).sin_cos();
+    let (ws, d_ws) = (tau * i.f_s, tau * du[F_S_SLOT]);
+    let (a1, a2, d_phi) = (du[2], du[3], du[4]);
+    let d_theta2 = d_theta + d_phi;
+    ModalMotion {
+        w1: a1 * s1 + i.w1_hat * d_theta * c1,
+        w2: a2 * s2 + i.w2_hat * d_theta2 * c2,
+        w1_dot: (a1 * ws + i.w1_hat * d_ws) * c1 - i.w1_hat * ws * d_theta * s1,
+        w2_dot: (a2 * ws + i.w2_hat * d_ws) * c2 - i.w2_hat * ws * d_theta2 * s2,
+    }
+}
+
+/// Accepted steps between Jacobians when the closed form is used: it costs
+/// about what one evaluation of f does (`benches/contact.rs`), so it is
+/// taken at every step and the W-method runs as a true Rosenbrock method.
+const EXACT_JACOBIAN_AGE: u32 = super::super::solver::MAX_JAC_AGE;
+
+/// The Co-Simulation right-hand side of [`Variables::rhs`] with the
+/// closed-form Jacobian of the instantaneous contact
+/// (`physics::jacobian`): ∂f/∂x, and ∂f/∂t along the carrier phase law
+/// and the input derivatives. The period-averaged contact has none here:
+/// the solver takes forward differences for it.
+pub struct RotorRhs<'a> {
+    vars: &'a Variables,
+    law: PhaseLaw,
+    carrier: Carrier,
+}
+
+impl RotorRhs<'_> {
+    /// The inputs at time `t` (along their derivatives, if any are set).
+    #[inline]
+    fn inputs_at(&self, t: f64) -> Inputs {
+        let v = self.vars;
+        if v.rates.active {
+            v.inputs.at(&v.rates, t)
+        } else {
+            v.inputs
+        }
+    }
+}
+
+impl crate::solver::Rhs<N_ROTOR> for RotorRhs<'_> {
+    #[inline]
+    fn f(&mut self, t: f64, x: &Rotor) -> Rotor {
+        let v = self.vars;
+        let theta = self.law.theta(t);
+        if v.rates.active {
+            let i = v.inputs.at(&v.rates, t);
+            v.rotor_rhs(&i, &i.sinusoidal().carrier(), theta, x)
+        } else {
+            v.rotor_rhs(&v.inputs, &self.carrier, theta, x)
+        }
+    }
+
+    fn jacobian(&mut self, t: f64, x: &Rotor) -> Option<crate::solver::Jacobian<N_ROTOR>> {
+        let v = self.vars;
+        if v.contact_mode != ContactMode::Instantaneous {
+            return None;
+        }
+        let i = self.inputs_at(t);
+        let u = v.input_rates_at(t);
+        let (m, m_rate) = match v.excitation {
+            ExcitationMode::ModalInputs => (i.modal(), modal_direction(&u)),
+            ExcitationMode::Sinusoidal => {
+                let theta = self.law.theta(t);
+                let theta_dot = std::f64::consts::TAU * self.law.f_s(t);
+                (
+                    i.sinusoidal().carrier().at_phase(theta),
+                    sinusoidal_direction(&i, theta, &u, theta_dot),
+                )
+            }
+        };
+        let (_, rj, mut dfdt) =
+            physics::jacobian::rhs_jacobian(&v.contact, &v.rotor, &m, &m_rate, x);
+        for (k, d) in dfdt.iter_mut().enumerate() {
+            *d += rj.df_dfn[k] * u[0] + rj.df_dml[k] * u[1];
+        }
+        Some(crate::solver::Jacobian {
+            dfdx: rj.dfdx,
+            dfdt,
+        })
+    }
+
+    fn max_jacobian_age(&self) -> u32 {
+        EXACT_JACOBIAN_AGE
     }
 }
 
