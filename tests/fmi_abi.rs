@@ -7,6 +7,7 @@
 //! - `state_machine`: calls in the wrong state, Error mode, fmi2Reset
 //! - `values`: NaN/±Inf and physically impossible values, nothing clamped
 //! - `logging`: categories, fmi2SetDebugLogging
+//! - `directional`: fmi2GetDirectionalDerivative against differences, its refusals
 //! - `dynamics`: Model Exchange (RK4 written here) and Co-Simulation runs
 //! - `fmu_state`: Get/Set/Free FMUstate, (de)serialisation, garbage bytes
 //! - `parallel`: many instances in threads stay independent
@@ -16,6 +17,8 @@ mod harness;
 
 #[path = "fmi_abi/derivatives.rs"]
 mod derivatives;
+#[path = "fmi_abi/directional.rs"]
+mod directional;
 #[path = "fmi_abi/dynamics.rs"]
 mod dynamics;
 #[path = "fmi_abi/fmu_state.rs"]

@@ -572,19 +572,62 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     })
 }
 
+/// FMI 2.0 semantics: the unknowns are state derivatives or outputs, the
+/// knowns continuous states or continuous Real inputs; anything else is
+/// refused with a message that names the variable, before the model is
+/// asked ([`Model::directional_derivative`]).
 pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
     c: fmi2Component,
-    _vUnknown_ref: *const fmi2ValueReference,
-    _nUnknown: usize,
-    _vKnown_ref: *const fmi2ValueReference,
-    _nKnown: usize,
-    _dvKnown: *const fmi2Real,
-    _dvUnknown: *mut fmi2Real,
+    vUnknown_ref: *const fmi2ValueReference,
+    nUnknown: usize,
+    vKnown_ref: *const fmi2ValueReference,
+    nKnown: usize,
+    dvKnown: *const fmi2Real,
+    dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    guarded::<M>(c, Function::fmi2GetDirectionalDerivative, |_| {
-        Err(Failure::Error(
-            "not provided (providesDirectionalDerivative = false)".into(),
-        ))
+    guarded::<M>(c, Function::fmi2GetDirectionalDerivative, |comp| {
+        let (unknown, known, dv_known, dv_unknown) = unsafe {
+            (
+                slice(vUnknown_ref, nUnknown, "vUnknown_ref")?,
+                slice(vKnown_ref, nKnown, "vKnown_ref")?,
+                slice(dvKnown, nKnown, "dvKnown")?,
+                slice_mut(dvUnknown, nUnknown, "dvUnknown")?,
+            )
+        };
+        let d = M::description();
+        let info = |vr: u32| {
+            d.variables
+                .get(vr as usize)
+                .ok_or_else(|| Failure::Error(format!("unknown value reference {vr}")))
+        };
+        for &vr in unknown {
+            let v = info(vr)?;
+            if !(d.derivatives.contains(&vr) || v.causality == crate::Causality::Output) {
+                return Err(Failure::Error(format!(
+                    "vUnknown_ref {vr} ({}) is neither a state derivative nor an output",
+                    v.name
+                )));
+            }
+        }
+        for (&vr, dv) in known.iter().zip(dv_known) {
+            let v = info(vr)?;
+            let input = v.causality == crate::Causality::Input
+                && v.variability == crate::Variability::Continuous
+                && v.ty == crate::VarType::Real;
+            if !(d.states.contains(&vr) || input) {
+                return Err(Failure::Error(format!(
+                    "vKnown_ref {vr} ({}) is neither a continuous state nor a continuous Real input",
+                    v.name
+                )));
+            }
+            if !dv.is_finite() {
+                return Err(Failure::Error(format!("dvKnown for {} is {dv}", v.name)));
+            }
+        }
+        comp.instance
+            .model_mut()
+            .directional_derivative(unknown, known, dv_known, dv_unknown)
+            .map_err(Failure::Error)
     })
 }
 

@@ -162,4 +162,21 @@ pub trait Model:
     fn output_derivative(&mut self, _v: Self::Var, _order: i32) -> Result<f64, String> {
         Ok(0.0)
     }
+
+    /// fmi2GetDirectionalDerivative: `dv_unknown[i]` = Σ_j ∂(unknown i)/∂(known j)
+    /// · `dv_known[j]` at the current time, states and inputs. The shell has
+    /// checked that every value reference is one of the variable table, that
+    /// each unknown is a state derivative or an output and each known a
+    /// continuous state or a continuous Real input, that the lengths agree
+    /// and that `dv_known` is finite. The default refuses: the model then
+    /// declares providesDirectionalDerivative = false.
+    fn directional_derivative(
+        &mut self,
+        _unknown: &[u32],
+        _known: &[u32],
+        _dv_known: &[f64],
+        _dv_unknown: &mut [f64],
+    ) -> Result<(), String> {
+        Err("not provided (providesDirectionalDerivative = false)".into())
+    }
 }

@@ -7,14 +7,15 @@
 use fmi2_shell::{CallResult, Category, Experiment, Failure, Logger, ModelDescription, Value};
 use serde::{Deserialize, Serialize};
 
+pub mod directional;
 pub mod variables;
 pub mod vars;
 
 use crate::physics::excitation::PhaseLaw;
 use crate::solver::Integrator;
 pub use variables::{
-    ContactMode, Evaluated, ExcitationMode, InputRates, Inputs, Rotor, Variables, N_ROTOR,
-    PHASE_SPAN,
+    ContactMode, Evaluated, ExcitationMode, InputRates, Inputs, Rotor, RotorRhs, Variables,
+    N_ROTOR, PHASE_SPAN,
 };
 use vars::{state, Var, DEFAULT_TOLERANCE};
 
@@ -181,9 +182,9 @@ impl UsmContact {
         if self.solver.distance(x0, &x) > STEADY_TOLERANCE {
             return;
         }
-        let d = self
-            .solver
-            .equilibrium_distance(&mut self.vars.rhs(law), t1, &x);
+        let d =
+            self.solver
+                .equilibrium_distance(&mut self.vars.rotor_rhs_with_jacobian(law), t1, &x);
         if d.is_some_and(|d| d <= STEADY_TOLERANCE) {
             self.steady_under = Some(self.vars.inputs);
             log.log(
@@ -329,7 +330,8 @@ impl fmi2_shell::Model for UsmContact {
         if h > 0.0 && self.steady_under.is_none() {
             let x0 = self.vars.rotor_states();
             let mut x = x0;
-            let result = self.solver.advance(&mut self.vars.rhs(law), t0, &mut x, t1);
+            let mut rhs = self.vars.rotor_rhs_with_jacobian(law);
+            let result = self.solver.advance(&mut rhs, t0, &mut x, t1);
             if let Err(e) = result {
                 self.invalidate();
                 return Err(Failure::Error(format!(
@@ -363,6 +365,36 @@ impl fmi2_shell::Model for UsmContact {
 
     fn output_derivative(&mut self, v: Var, order: i32) -> Result<f64, String> {
         self.output_rate(v, order)
+    }
+
+    /// The closed forms of [`Variables::directional`] (differences for the period
+    /// average and the envelope), at the values the states and inputs have
+    /// now; in Initialization Mode the states are taken as they are (the
+    /// axial equilibrium's own dependence on F_N is not followed).
+    fn directional_derivative(
+        &mut self,
+        unknown: &[u32],
+        known: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), String> {
+        use fmi2_shell::Variable;
+        let var = |vr: u32| Var::from_vr(vr).ok_or_else(|| format!("unknown value reference {vr}"));
+        self.refresh_initial_state()?;
+        let mut d = directional::Direction::default();
+        for (&vr, &dv) in known.iter().zip(dv_known) {
+            d.add(var(vr)?, dv)?;
+        }
+        let mut envelope = false;
+        for &vr in unknown {
+            let row = directional::unknown_row(var(vr)?)?;
+            envelope |= is_envelope(directional::UNKNOWNS[row]);
+        }
+        let all = self.vars.directional(&d, envelope);
+        for (&vr, out) in unknown.iter().zip(dv_unknown.iter_mut()) {
+            *out = all[directional::unknown_row(var(vr)?)?];
+        }
+        Ok(())
     }
 
     fn validate(&self) -> Result<(), String> {
