@@ -776,10 +776,12 @@ pub(super) fn sinusoidal_direction(
     }
 }
 
-/// Accepted steps between Jacobians when the closed form is used: it costs
-/// about what one evaluation of f does (`benches/contact.rs`), so it is
-/// taken at every step and the W-method runs as a true Rosenbrock method.
-const EXACT_JACOBIAN_AGE: u32 = super::super::solver::MAX_JAC_AGE;
+/// Accepted steps between Jacobians when the closed form is used: the
+/// solver's default. Taking it at every step (a true Rosenbrock method)
+/// was measured on the non-ideal start-up: the same steps and rejections to
+/// the count, 1/3 slower (the steps are bounded by accuracy on the ripple,
+/// which the Jacobian's age does not change).
+const EXACT_JACOBIAN_AGE: u32 = crate::solver::MAX_JAC_AGE;
 
 /// The Co-Simulation right-hand side of [`Variables::rhs`] with the
 /// closed-form Jacobian of the instantaneous contact
