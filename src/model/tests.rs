@@ -321,3 +321,64 @@ mod rhs_jacobian {
         check(&v, 1e-6, v.rotor_states(), "modal inputs");
     }
 }
+
+/// The resolved ripple under the periodic step controller: ω_R after a
+/// non-ideal start-up (F_N = 400 N, M_L = 0.5 N·m, 1 ms steps) within the
+/// tolerance of a 1e-9 reference, at φm = −45° (full contact during part
+/// of the period), −60° and −75°, and fewer than 5 % of the steps rejected
+/// (the plain controller, following the periodic error estimate, rejects
+/// about a quarter).
+mod resolved_ripple {
+    use super::*;
+    use fmi2_shell::Experiment;
+
+    fn run(phi_deg: f64, tol: f64, ms: u32) -> Inst {
+        let mut i = Inst::new(Interface::CoSimulation, Logger::disabled());
+        for (v, x) in [
+            (Var::phi_m, phi_deg.to_radians()),
+            (Var::F_N, 400.0),
+            (Var::M_L, 0.5),
+        ] {
+            assert_eq!(i.set(&[v.vr()], &[Value::Real(x)]), Ok(()));
+        }
+        let exp = Experiment {
+            tolerance: Some(tol),
+            start_time: 0.0,
+            stop_time: None,
+        };
+        assert_eq!(i.setup_experiment(exp), Ok(()));
+        assert_eq!(i.enter_initialization_mode(), Ok(()));
+        assert_eq!(i.exit_initialization_mode(), Ok(()));
+        for k in 0..ms {
+            assert_eq!(i.do_step(f64::from(k) * 1e-3, 1e-3), Ok(()));
+        }
+        i
+    }
+
+    #[test]
+    fn omega_r_within_the_tolerance_of_a_tight_reference() {
+        for phi in [-45.0, -60.0, -75.0] {
+            let reference = run(phi, 1e-9, 10).model().vars.x[state::omega_R];
+            let i = run(phi, 1e-4, 10);
+            let m = i.model();
+            let om = m.vars.x[state::omega_R];
+            let tol = m.solver.atol()[state::omega_R] + m.solver.rtol() * reference.abs();
+            assert!(
+                (om - reference).abs() <= tol,
+                "phi_m {phi}: omega_R {om} vs reference {reference} ({:.2} tolerances)",
+                (om - reference).abs() / tol
+            );
+            let s = m.solver.stats();
+            println!(
+                "phi_m {phi}: omega_R {om} vs {reference}: {:.3} tol, {s:?}",
+                (om - reference).abs() / tol
+            );
+            assert!(
+                s.rejected * 20 < s.steps,
+                "phi_m {phi}: {} rejections in {} steps",
+                s.rejected,
+                s.steps
+            );
+        }
+    }
+}

@@ -384,6 +384,7 @@ impl Variables {
             vars: self,
             law,
             carrier: self.sinusoidal().carrier(),
+            ripples: self.ripples(),
         }
     }
 
@@ -792,6 +793,8 @@ pub struct RotorRhs<'a> {
     vars: &'a Variables,
     law: PhaseLaw,
     carrier: Carrier,
+    /// [`Variables::ripples`]: the error estimate repeats with the carrier.
+    ripples: bool,
 }
 
 impl RotorRhs<'_> {
@@ -851,6 +854,11 @@ impl crate::solver::Rhs<N_ROTOR> for RotorRhs<'_> {
 
     fn max_jacobian_age(&self) -> u32 {
         EXACT_JACOBIAN_AGE
+    }
+
+    /// The carrier period while the right-hand side ripples with it.
+    fn error_period(&self, t: f64) -> Option<f64> {
+        (self.ripples && self.law.f_s(t) > 0.0).then(|| 1.0 / self.law.f_s(t))
     }
 }
 

@@ -74,6 +74,16 @@ pub trait Rhs<const N: usize> {
     fn max_jacobian_age(&self) -> u32 {
         MAX_JAC_AGE
     }
+
+    /// The period (s) of a periodic forcing at time t, if f has one, over
+    /// which the local error estimate repeats: the controller then sizes
+    /// the step for the largest error of the last period, not for the
+    /// last step's (see [`Integrator`]'s `peak`). `None` (the default):
+    /// the plain controller.
+    fn error_period(&self, t: f64) -> Option<f64> {
+        let _ = t;
+        None
+    }
 }
 
 impl<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]> Rhs<N> for F {
@@ -106,6 +116,9 @@ where
 pub const MAX_JAC_AGE: u32 = 8;
 /// Step-size controller: safety factor and bounds of the change per step.
 const SAFETY: f64 = 0.9;
+/// The periodic controller's safety factor: its prediction is the largest
+/// error of a whole period, not one step's.
+const SAFETY_PERIODIC: f64 = 0.97;
 // The controller's exponent is 1/(embedded order + 1) = 1/3: a cube root.
 const _: () = assert!(ros34pw2::ORDER_EMBEDDED == 2);
 const FAC_MIN: f64 = 0.2;
@@ -188,7 +201,42 @@ pub struct Integrator<const N: usize> {
     jac: Option<Jacobian<N>>,
     /// Accepted steps since `jac` was evaluated; 0 = at the current point.
     jac_age: u32,
+    /// With a periodic forcing ([`Rhs::error_period`]): the largest error
+    /// constant err/h³ seen in the current and in the previous window of
+    /// one period, and when the current window began.
+    #[serde(default)]
+    peak: Peak,
     stats: Stats,
+}
+
+/// The periodic controller's memory (see [`Rhs::error_period`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+struct Peak {
+    current: f64,
+    previous: f64,
+    window_start: f64,
+}
+
+impl Peak {
+    /// Records the error constant `c` at time `t` and returns the largest
+    /// over the last one to two periods.
+    fn record(&mut self, c: f64, t: f64, period: f64) -> f64 {
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !(t - self.window_start < period) || t < self.window_start {
+            self.previous = self.current;
+            self.current = 0.0;
+            self.window_start = t;
+        }
+        self.current = self.current.max(c);
+        self.current.max(self.previous)
+    }
+
+    fn is_valid(&self) -> bool {
+        [self.current, self.previous]
+            .iter()
+            .all(|x| x.is_finite() && *x >= 0.0)
+            && self.window_start.is_finite()
+    }
 }
 
 /// J⁻¹ f₀ (the Newton step to the equilibrium of the linearisation, with the
@@ -285,6 +333,7 @@ impl<const N: usize> Integrator<N> {
             max_steps: DEFAULT_MAX_STEPS,
             jac: None,
             jac_age: 0,
+            peak: Peak::default(),
             stats: Stats::default(),
         }
     }
@@ -310,6 +359,9 @@ impl<const N: usize> Integrator<N> {
         }
         if self.max_steps == 0 {
             return Err("solver max_steps = 0".into());
+        }
+        if !self.peak.is_valid() {
+            return Err(format!("solver error peak {:?}", self.peak));
         }
         if self.jac.as_ref().is_some_and(|j| !j.is_finite()) {
             return Err("solver Jacobian not finite".into());
@@ -639,7 +691,10 @@ impl<const N: usize> Integrator<N> {
             err.is_finite().then_some((r.x1, err))
         });
         match trial {
-            Some((x1, err)) => Ok(self.control(ctl, err, plan).then_some(x1)),
+            Some((x1, err)) => {
+                let period = f.error_period(t);
+                Ok(self.control(ctl, err, plan, t, period).then_some(x1))
+            }
             None => {
                 // A too-large step can leave the domain of f or hit a
                 // singular I − hγW.
@@ -655,16 +710,55 @@ impl<const N: usize> Integrator<N> {
         }
     }
 
+    /// The periodic controller's factor (see [`Self::control`]) for an
+    /// accepted step; the plain one, `plain`, after a rejection. Only
+    /// unclipped steps are recorded (a short last step's error can be
+    /// rounding, which does not scale with h³), and the peak only
+    /// withholds growth: an accepted step never shrinks the next, so an
+    /// error estimate that does not follow h³ cannot make the steps collapse.
+    fn periodic_factor(&mut self, err: f64, plan: Planned, t: f64, period: f64, plain: f64) -> f64 {
+        let h3 = plan.h * plan.h * plan.h;
+        let unclipped = plan.h >= 0.5 * plan.h_prop && h3 > 0.0;
+        let peak = if unclipped {
+            self.peak.record(err / h3, t, period)
+        } else {
+            self.peak.current.max(self.peak.previous)
+        };
+        if err > 1.0 || !(peak > 0.0) {
+            return plain;
+        }
+        let predicted = SAFETY_PERIODIC / (peak * h3).cbrt();
+        predicted.clamp(plain.min(1.0), plain)
+    }
+
     /// Step-size controller (Hairer & Wanner, Solving ODE II, §IV.8,
     /// with the exponent 1/(embedded order + 1)): accepts the step when the
     /// error norm `err` is ≤ 1 and sets the next proposal; no growth right
     /// after a rejection.
-    fn control(&mut self, ctl: &mut Control, err: f64, plan: Planned) -> bool {
+    ///
+    /// With a periodic forcing of period T ([`Rhs::error_period`]) the
+    /// error estimate repeats along the period, and the plain controller
+    /// grows the step where it is small only to be rejected where it is
+    /// large. There the factor comes from the largest error constant
+    /// err/h³ of the last one to two periods instead: a step size that
+    /// holds over the whole period.
+    fn control(
+        &mut self,
+        ctl: &mut Control,
+        err: f64,
+        plan: Planned,
+        t: f64,
+        period: Option<f64>,
+    ) -> bool {
         let fac_max = if ctl.last_rejected { 1.0 } else { FAC_MAX };
-        let fac = if err > 0.0 {
+        let plain = if err > 0.0 {
             (SAFETY / err.cbrt()).clamp(FAC_MIN, fac_max)
         } else {
             fac_max
+        };
+        let fac = match period {
+            Some(p) if p > 0.0 && p.is_finite() => self.periodic_factor(err, plan, t, p, plain),
+            _ => plain,
         };
         let h_new = plan.h * fac;
         if err <= 1.0 {
