@@ -716,6 +716,8 @@ impl<const N: usize> Integrator<N> {
     /// rounding, which does not scale with h³), and the peak only
     /// withholds growth: an accepted step never shrinks the next, so an
     /// error estimate that does not follow h³ cannot make the steps collapse.
+    // `!(peak > 0.0)` on purpose: NaN must fall back to the plain factor too.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
     fn periodic_factor(&mut self, err: f64, plan: Planned, t: f64, period: f64, plain: f64) -> f64 {
         let h3 = plan.h * plan.h * plan.h;
         let unclipped = plan.h >= 0.5 * plan.h_prop && h3 > 0.0;
