@@ -325,9 +325,9 @@ mod rhs_jacobian {
 /// The resolved ripple under the periodic step controller: ω_R after a
 /// non-ideal start-up (F_N = 400 N, M_L = 0.5 N·m, 1 ms steps) within the
 /// tolerance of a 1e-9 reference, at φm = −45° (full contact during part
-/// of the period), −60°, −75°, −85° and −89° (nearly ideal), and fewer than 5 % of the steps rejected
-/// (the plain controller, following the periodic error estimate, rejects
-/// about a quarter).
+/// of the period), −60°, −75°, −85° and −89° (nearly ideal), and fewer
+/// than 5 % of the steps rejected (the plain controller, following the
+/// periodic error estimate, rejects 30–43 % from −45° to −85°).
 mod resolved_ripple {
     use super::*;
     use fmi2_shell::Experiment;
