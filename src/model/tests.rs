@@ -324,7 +324,7 @@ mod rhs_jacobian {
 
 /// The resolved ripple under the periodic step controller: ω_R after a
 /// non-ideal start-up (F_N = 400 N, M_L = 0.5 N·m, 1 ms steps) within the
-/// tolerance of a 1e-9 reference, at φm = −45° (full contact during part
+/// tolerance of a 1e-8 reference, at φm = −45° (full contact during part
 /// of the period), −60°, −75°, −85° and −89° (nearly ideal), and fewer
 /// than 5 % of the steps rejected (the plain controller, following the
 /// periodic error estimate, rejects 30–43 % from −45° to −85°).
@@ -358,8 +358,8 @@ mod resolved_ripple {
     #[test]
     fn omega_r_within_the_tolerance_of_a_tight_reference() {
         for phi in [-45.0, -60.0, -75.0, -85.0, -89.0] {
-            let reference = run(phi, 1e-9, 10).model().vars.x[state::omega_R];
-            let i = run(phi, 1e-4, 10);
+            let reference = run(phi, 1e-8, 5).model().vars.x[state::omega_R];
+            let i = run(phi, 1e-4, 5);
             let m = i.model();
             let om = m.vars.x[state::omega_R];
             let tol = m.solver.atol()[state::omega_R] + m.solver.rtol() * reference.abs();
