@@ -65,6 +65,29 @@ pub trait Rhs<const N: usize> {
         let _ = (t, x);
         None
     }
+
+    /// Accepted steps after which the Jacobian is re-evaluated even when
+    /// all goes well (default [`MAX_JAC_AGE`]). A right-hand side whose
+    /// closed-form Jacobian costs about one evaluation of f can ask for 1:
+    /// with the Jacobian of the current point the W-method is a true
+    /// Rosenbrock method.
+    fn max_jacobian_age(&self) -> u32 {
+        MAX_JAC_AGE
+    }
+
+    /// The period (s) of a periodic forcing at time t, if f has one, over
+    /// which the local error estimate repeats: the controller then sizes
+    /// the step for the largest error of the last period, not for the
+    /// last step's (see [`Integrator`]'s `peak`). `None` (the default):
+    /// the plain controller. It pays when the error constant varies little
+    /// along the period and the plain controller keeps overshooting (the
+    /// contact's ripple: rejections 5.8 → 0 per period, 15–20 % fewer
+    /// evaluations); where the constant varies several-fold, sizing every
+    /// step for the worst phase costs steps.
+    fn error_period(&self, t: f64) -> Option<f64> {
+        let _ = t;
+        None
+    }
 }
 
 impl<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]> Rhs<N> for F {
@@ -94,9 +117,12 @@ where
 /// The Jacobian is re-evaluated after this many accepted steps even when
 /// all goes well (the contact switches between regimes; a W-method is
 /// accurate with a stale one but stability of the stiff modes is not).
-const MAX_JAC_AGE: u32 = 8;
+pub const MAX_JAC_AGE: u32 = 8;
 /// Step-size controller: safety factor and bounds of the change per step.
 const SAFETY: f64 = 0.9;
+/// The periodic controller's safety factor: its prediction is the largest
+/// error of a whole period, not one step's.
+const SAFETY_PERIODIC: f64 = 0.97;
 // The controller's exponent is 1/(embedded order + 1) = 1/3: a cube root.
 const _: () = assert!(ros34pw2::ORDER_EMBEDDED == 2);
 const FAC_MIN: f64 = 0.2;
@@ -179,7 +205,42 @@ pub struct Integrator<const N: usize> {
     jac: Option<Jacobian<N>>,
     /// Accepted steps since `jac` was evaluated; 0 = at the current point.
     jac_age: u32,
+    /// With a periodic forcing ([`Rhs::error_period`]): the largest error
+    /// constant err/h³ seen in the current and in the previous window of
+    /// one period, and when the current window began.
+    #[serde(default)]
+    peak: Peak,
     stats: Stats,
+}
+
+/// The periodic controller's memory (see [`Rhs::error_period`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+struct Peak {
+    current: f64,
+    previous: f64,
+    window_start: f64,
+}
+
+impl Peak {
+    /// Records the error constant `c` at time `t` and returns the largest
+    /// over the last one to two periods.
+    fn record(&mut self, c: f64, t: f64, period: f64) -> f64 {
+        #[allow(clippy::neg_cmp_op_on_partial_ord)]
+        if !(t - self.window_start < period) || t < self.window_start {
+            self.previous = self.current;
+            self.current = 0.0;
+            self.window_start = t;
+        }
+        self.current = self.current.max(c);
+        self.current.max(self.previous)
+    }
+
+    fn is_valid(&self) -> bool {
+        [self.current, self.previous]
+            .iter()
+            .all(|x| x.is_finite() && *x >= 0.0)
+            && self.window_start.is_finite()
+    }
 }
 
 /// J⁻¹ f₀ (the Newton step to the equilibrium of the linearisation, with the
@@ -276,6 +337,7 @@ impl<const N: usize> Integrator<N> {
             max_steps: DEFAULT_MAX_STEPS,
             jac: None,
             jac_age: 0,
+            peak: Peak::default(),
             stats: Stats::default(),
         }
     }
@@ -301,6 +363,9 @@ impl<const N: usize> Integrator<N> {
         }
         if self.max_steps == 0 {
             return Err("solver max_steps = 0".into());
+        }
+        if !self.peak.is_valid() {
+            return Err(format!("solver error peak {:?}", self.peak));
         }
         if self.jac.as_ref().is_some_and(|j| !j.is_finite()) {
             return Err("solver Jacobian not finite".into());
@@ -588,7 +653,7 @@ impl<const N: usize> Integrator<N> {
     }
 
     /// The Jacobian for a step from (t, x): the cached one unless there is
-    /// none, it is [`MAX_JAC_AGE`] steps old, or a stale one was followed
+    /// none, it is [`Rhs::max_jacobian_age`] steps old, or a stale one was followed
     /// by two rejections in a row.
     fn jacobian<F: Rhs<N>>(
         &mut self,
@@ -600,10 +665,9 @@ impl<const N: usize> Integrator<N> {
         h: f64,
     ) -> Result<Jacobian<N>, SolverError> {
         let stale = self.jac_age > 0;
+        let max_age = f.max_jacobian_age().max(1);
         match self.jac {
-            Some(j) if self.jac_age < MAX_JAC_AGE && !(ctl.rejected_in_a_row >= 2 && stale) => {
-                Ok(j)
-            }
+            Some(j) if self.jac_age < max_age && !(ctl.rejected_in_a_row >= 2 && stale) => Ok(j),
             _ => self
                 .fresh_jacobian(f, t, x, f0, h)
                 .ok_or(SolverError::NonFinite { t }),
@@ -636,7 +700,10 @@ impl<const N: usize> Integrator<N> {
             err.is_finite().then_some((r.x1, err))
         });
         match trial {
-            Some((x1, err)) => Ok(self.control(ctl, err, plan).then_some(x1)),
+            Some((x1, err)) => {
+                let period = f.error_period(t);
+                Ok(self.control(ctl, err, plan, t, period).then_some(x1))
+            }
             None => {
                 // A too-large step can leave the domain of f or hit a
                 // singular I − hγW.
@@ -652,16 +719,57 @@ impl<const N: usize> Integrator<N> {
         }
     }
 
+    /// The periodic controller's factor (see [`Self::control`]) for an
+    /// accepted step; the plain one, `plain`, after a rejection. Only
+    /// unclipped steps are recorded (a short last step's error can be
+    /// rounding, which does not scale with h³), and the peak only
+    /// withholds growth: an accepted step never shrinks the next, so an
+    /// error estimate that does not follow h³ cannot make the steps collapse.
+    // `!(peak > 0.0)` on purpose: NaN must fall back to the plain factor too.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    fn periodic_factor(&mut self, err: f64, plan: Planned, t: f64, period: f64, plain: f64) -> f64 {
+        let h3 = plan.h * plan.h * plan.h;
+        let unclipped = plan.h >= 0.5 * plan.h_prop && h3 > 0.0;
+        let peak = if unclipped {
+            self.peak.record(err / h3, t, period)
+        } else {
+            self.peak.current.max(self.peak.previous)
+        };
+        if err > 1.0 || !(peak > 0.0) {
+            return plain;
+        }
+        let predicted = SAFETY_PERIODIC / (peak * h3).cbrt();
+        predicted.clamp(plain.min(1.0), plain)
+    }
+
     /// Step-size controller (Hairer & Wanner, Solving ODE II, §IV.8,
     /// with the exponent 1/(embedded order + 1)): accepts the step when the
     /// error norm `err` is ≤ 1 and sets the next proposal; no growth right
     /// after a rejection.
-    fn control(&mut self, ctl: &mut Control, err: f64, plan: Planned) -> bool {
+    ///
+    /// With a periodic forcing of period T ([`Rhs::error_period`]) the
+    /// error estimate repeats along the period, and the plain controller
+    /// grows the step where it is small only to be rejected where it is
+    /// large. There the factor comes from the largest error constant
+    /// err/h³ of the last one to two periods instead: a step size that
+    /// holds over the whole period.
+    fn control(
+        &mut self,
+        ctl: &mut Control,
+        err: f64,
+        plan: Planned,
+        t: f64,
+        period: Option<f64>,
+    ) -> bool {
         let fac_max = if ctl.last_rejected { 1.0 } else { FAC_MAX };
-        let fac = if err > 0.0 {
+        let plain = if err > 0.0 {
             (SAFETY / err.cbrt()).clamp(FAC_MIN, fac_max)
         } else {
             fac_max
+        };
+        let fac = match period {
+            Some(p) if p > 0.0 && p.is_finite() => self.periodic_factor(err, plan, t, p, plain),
+            _ => plain,
         };
         let h_new = plan.h * fac;
         if err <= 1.0 {
@@ -683,5 +791,77 @@ impl<const N: usize> Integrator<N> {
             ctl.rejected();
             false
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A damped oscillator driven at 90 kHz (the contact's 2 f_s ripple),
+    /// x'' + 2ζω0 x' + ω0² x = cos ωt, with or without its forcing period
+    /// told to the controller.
+    struct Forced {
+        period: Option<f64>,
+    }
+
+    const W: f64 = 2.0 * std::f64::consts::PI * 90e3;
+    const W0: f64 = 2.0 * std::f64::consts::PI * 10e3;
+    const ZETA: f64 = 0.15;
+
+    impl Rhs<2> for Forced {
+        fn f(&mut self, t: f64, x: &[f64; 2]) -> [f64; 2] {
+            [
+                x[1],
+                (W * t).cos() - 2.0 * ZETA * W0 * x[1] - W0 * W0 * x[0],
+            ]
+        }
+        fn error_period(&self, _t: f64) -> Option<f64> {
+            self.period
+        }
+    }
+
+    /// The forced (periodic) solution, which the run starts on.
+    fn steady(t: f64) -> [f64; 2] {
+        let (re, im) = (W0 * W0 - W * W, 2.0 * ZETA * W0 * W);
+        let d = re * re + im * im;
+        let (a, b) = (re / d, im / d); // x = a cos ωt + b sin ωt
+        let (s, c) = (W * t).sin_cos();
+        [a * c + b * s, W * (-a * s + b * c)]
+    }
+
+    fn run(period: Option<f64>) -> (f64, Stats) {
+        let x0 = steady(0.0);
+        let nominal = [x0[0].abs().max(1e-12), x0[1].abs().max(1e-12)];
+        let mut integ = Integrator::new(1e-4, nominal);
+        let mut f = Forced { period };
+        let mut x = x0;
+        let t1 = 2e-3;
+        for k in 0..20 {
+            let (a, b) = (k as f64 * 1e-4, (k + 1) as f64 * 1e-4);
+            integ.advance(&mut f, a, &mut x, b).unwrap();
+        }
+        (integ.distance(&x, &steady(t1)), integ.stats())
+    }
+
+    #[test]
+    fn periodic_controller_stops_the_rejections_and_keeps_the_accuracy() {
+        let (e_plain, plain) = run(None);
+        let (e_periodic, periodic) = run(Some(1.0 / 90e3));
+        assert!(plain.rejected * 10 > plain.steps, "plain: {plain:?}");
+        assert!(
+            periodic.rejected * 100 < periodic.steps,
+            "periodic: {periodic:?}"
+        );
+        // Not asserted: here the error constant varies several-fold along
+        // the period, so sizing every step for the worst phase costs about
+        // twice the steps of the plain controller (18 433 against 9 639).
+        // It pays where the constant varies little and the plain controller
+        // oscillates: the contact's ripple (`Rhs::error_period`).
+        // Global error after 180 forcing periods, in tolerance units.
+        assert!(
+            e_periodic < 20.0 && e_plain < 20.0,
+            "{e_periodic} {e_plain}"
+        );
     }
 }
