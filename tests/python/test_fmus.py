@@ -102,5 +102,7 @@ def test_model_exchange_state_vector_and_output_derivatives(model):
         s.step(h)
         want = th0 + 2 * np.pi * (44e3 * h + 0.5 * 1e6 * h * h)
         assert abs(math.remainder(s.get("theta") - want, 2 * math.pi)) < 1e-9
-        with pytest.raises(NotImplementedError, match="directional derivatives"):
-            s.directional_derivative(("M_R",), ("M_L",), [1.0])
+        # USMContact provides directional derivatives: J domega_R/dt = M_R - M_L (10)
+        # gives d der(omega_R) / d M_L = -1/J, and M_R does not depend on M_L.
+        d_der, d_mr = s.directional_derivative(("der(omega_R)", "M_R"), ("M_L",), [1.0])
+        assert d_der == pytest.approx(-1.0 / s.get("J"), rel=1e-12) and d_mr == 0.0
