@@ -602,9 +602,11 @@ fn calculated_variables_cannot_be_set() {
 }
 
 #[test]
-fn unsupported_functions_are_errors_that_say_so() {
+fn refused_derivative_requests_and_cancel_step_are_errors_that_say_so() {
     let inst = in_init("unsupported");
     let a = api();
+    // m_R is a parameter: neither a derivative or output (unknown) nor a
+    // state or continuous input (known) of a directional derivative.
     let vr = [M_R];
     let mut out = [0.0];
     let s = unsafe {
@@ -618,7 +620,7 @@ fn unsupported_functions_are_errors_that_say_so() {
             out.as_mut_ptr(),
         )
     };
-    inst.expect_error(s, "fmi2GetDirectionalDerivative", &[]);
+    inst.expect_error(s, "fmi2GetDirectionalDerivative", &["m_R"]);
     again(&inst);
     // Output derivatives are not available in Initialization Mode (input
     // derivatives are supported: tests/fmi_abi/derivatives.rs).
