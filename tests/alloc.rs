@@ -310,6 +310,44 @@ fn get_derivatives_period_averaged_does_not_allocate() {
     me_case(2, -60.0);
 }
 
+/// fmi2GetDirectionalDerivative, what an importer's implicit solver calls
+/// at every Newton iteration: the state derivatives along the states and an
+/// input, instantaneous contact, in Co-Simulation after a step.
+#[test]
+fn directional_derivative_does_not_allocate() {
+    let n = names();
+    unsafe {
+        let c = instantiate(&n, fmi2Type_fmi2CoSimulation);
+        initialise(c, 1, -60.0);
+        cs_step(c, 0.0, 1e-4, -60.0, 0.5);
+        let unknown = [
+            Var::der_w_R_dot as u32,
+            Var::der_omega_R as u32,
+            Var::M_R as u32,
+        ];
+        let known = [Var::w_R as u32, VR_OMEGA_R, Var::M_L as u32];
+        let seed = [1.0, 0.5, 0.25];
+        let mut out = [0.0; 3];
+        let call = |out: &mut [f64; 3]| {
+            fmi2GetDirectionalDerivative(
+                c,
+                unknown.as_ptr(),
+                3,
+                known.as_ptr(),
+                3,
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        assert_eq!(call(&mut out), OK); // warm-up
+        let (a, s) = count(|| call(&mut out));
+        assert_eq!(s, OK);
+        assert!(out.iter().all(|v| v.is_finite()), "{out:?}");
+        assert_eq!(a, 0, "allocations in fmi2GetDirectionalDerivative");
+        fmi2FreeInstance(c);
+    }
+}
+
 /// One instance's memory: heap held after fmi2Instantiate (the boxed
 /// component and what it owns), after initialisation and after running;
 /// peak during initialisation; all freed by fmi2FreeInstance.
