@@ -78,6 +78,18 @@ impl From<String> for Failure {
 
 pub type CallResult<T = ()> = Result<T, Failure>;
 
+/// What a model derives from its FMU state (caches of evaluations,
+/// propagators): marked `#[serde(skip)]` where it is a field, and equal
+/// whatever it holds, so it never makes two FMU states differ.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Derived<T>(pub T);
+
+impl<T> PartialEq for Derived<T> {
+    fn eq(&self, _: &Self) -> bool {
+        true
+    }
+}
+
 /// A model of the shell: what it computes, and its own Co-Simulation policy.
 ///
 /// The shell calls these only in the modes the FMI 2.0 state machine allows,

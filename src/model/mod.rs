@@ -5,7 +5,7 @@
 //! and the steady-state hold. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
-    CallResult, Category, Experiment, Failure, Logger, Mode, ModelDescription, Value,
+    CallResult, Category, Derived, Experiment, Failure, Logger, Mode, ModelDescription, Value,
 };
 use serde::{Deserialize, Serialize};
 
@@ -41,16 +41,8 @@ fn is_envelope(v: Var) -> bool {
 /// 18 ms at 45 kHz.
 pub const STEP_BUDGET: u64 = 20_000;
 
-/// What the variables compute at the current time, states and inputs; not
-/// part of the FMU state (it is derived), so equal whatever it holds.
-#[derive(Debug, Clone, Copy, Default)]
-struct Cache(Option<Evaluated>);
-
-impl PartialEq for Cache {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
+/// What the variables compute at the current time, states and inputs.
+type Cache = Derived<Option<Evaluated>>;
 
 /// One USMContact instance's model: everything that decides its future.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -70,7 +62,7 @@ pub struct UsmContact {
 
 impl UsmContact {
     fn invalidate(&mut self) {
-        self.cache = Cache(None);
+        self.cache = Derived(None);
     }
 
     /// In Initialization Mode the states follow the parameters and inputs
@@ -92,7 +84,7 @@ impl UsmContact {
             return Ok(e);
         }
         let e = self.vars.evaluate();
-        self.cache = Cache(Some(e));
+        self.cache = Derived(Some(e));
         Ok(e)
     }
 
@@ -103,7 +95,7 @@ impl UsmContact {
         let mut e = self.evaluated()?;
         if e.envelope.is_none() && is_envelope(v) {
             e.envelope = Some(self.vars.envelope());
-            self.cache = Cache(Some(e));
+            self.cache = Derived(Some(e));
         }
         Ok(e)
     }
@@ -280,7 +272,7 @@ impl fmi2_shell::Model for UsmContact {
             vars,
             steady_under: None,
             initializing: false,
-            cache: Cache(None),
+            cache: Derived(None),
         }
     }
 

@@ -6,7 +6,9 @@
 //! step is a product of matrix exponentials, cached while ω and the step
 //! length stay the same. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
-use fmi2_shell::{CallResult, Category, Experiment, Logger, Mode, ModelDescription, Value};
+use fmi2_shell::{
+    CallResult, Category, Derived, Experiment, Logger, Mode, ModelDescription, Value,
+};
 use serde::{Deserialize, Serialize};
 
 pub mod variables;
@@ -45,7 +47,7 @@ fn cached<const N: usize>(slot: &mut Slot<N>, key: Key, make: impl FnOnce() -> M
 }
 
 /// Derived data, not part of the FMU state (recomputed bit for bit from
-/// it), so equal whatever it holds.
+/// it): held as a `Derived`, equal whatever it holds.
 #[derive(Debug, Clone, Default)]
 struct Cache {
     evaluated: Option<Evaluated>,
@@ -58,38 +60,32 @@ struct Cache {
     envelope: [Slot<NE>; 2],
 }
 
-impl PartialEq for Cache {
-    fn eq(&self, _: &Self) -> bool {
-        true
-    }
-}
-
 /// One USMStator instance's model: everything that decides its future.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct UsmStator {
     pub vars: Variables,
     #[serde(skip)]
-    cache: Cache,
+    cache: Derived<Cache>,
 }
 
 impl UsmStator {
     fn invalidate(&mut self) {
-        self.cache.evaluated = None;
+        self.cache.0.evaluated = None;
     }
 
     fn evaluated(&mut self) -> Evaluated {
-        if let Some(e) = self.cache.evaluated {
+        if let Some(e) = self.cache.0.evaluated {
             return e;
         }
         let e = self.vars.evaluate();
-        self.cache.evaluated = Some(e);
+        self.cache.0.evaluated = Some(e);
         e
     }
 
     /// The instantaneous formulation over h: each phase on its own (the
     /// phases are independent blocks), θ advanced exactly.
     fn step_instantaneous(&mut self, h: f64) {
-        let (v, c) = (&mut self.vars, &mut self.cache);
+        let (v, c) = (&mut self.vars, &mut self.cache.0);
         let (ph, d) = (v.phase, v.inputs.drive());
         let (omega, theta0, xi) = (d.omega(), v.x[state::theta], v.inst_x());
         let key = |omega, tau| Key {
@@ -133,7 +129,7 @@ impl UsmStator {
     /// The envelope formulation over h: the contact's coefficients held,
     /// their force turning with each mode ([`exact::envelope_force`]).
     fn step_envelope(&mut self, h: f64) {
-        let (v, c) = (&mut self.vars, &mut self.cache);
+        let (v, c) = (&mut self.vars, &mut self.cache.0);
         let (ph, inp) = (v.phase, v.inputs.envelope());
         let omega = inp.drive.omega();
         let xe = v.env_x();
@@ -168,7 +164,7 @@ impl fmi2_shell::Model for UsmStator {
     fn from_start_values() -> Self {
         UsmStator {
             vars: Variables::from_start_values(),
-            cache: Cache::default(),
+            cache: Derived::default(),
         }
     }
 
