@@ -18,42 +18,7 @@ pub use validate::validate;
 
 use std::path::{Path, PathBuf};
 
-/// FMI 2.0 variable types this generator supports.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum VarType {
-    Real,
-    Integer,
-    Boolean,
-    Enumeration,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Causality {
-    Parameter,
-    CalculatedParameter,
-    Input,
-    Output,
-    Local,
-    Independent,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Variability {
-    Constant,
-    Fixed,
-    Tunable,
-    Discrete,
-    Continuous,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Initial {
-    Exact,
-    Approx,
-    Calculated,
-    /// No `initial` attribute.
-    None,
-}
+pub use fmi2_types::{Causality, Initial, VarType, Variability};
 
 /// One ScalarVariable.
 #[derive(Clone, Debug)]
