@@ -399,24 +399,52 @@ pub(crate) fn contact_split(
     };
     let mut t = signed_sums(&f, &wave, z0, n1, &mut out, &mut sp);
     // Self-locking blend (module docs): λ = 1 leaves pure Coulomb untouched.
+    sp.t_coulomb = t;
+    (sp.lam, sp.sr) = self_locking_blend(p, &f, z0, n1, &mut t);
+    integrals_to_outputs(p, &f, z0, n1, &t, &mut out);
+    (out, sp)
+}
+
+/// The self-locking blend (module docs) of the Coulomb sums `t`:
+/// τ = λ·Coulomb + (1 − λ)·μp·sat(−v_R/v_lock) with λ = min(v̂_h/v_lock, 1);
+/// λ = 1 leaves pure Coulomb untouched. Returns (λ, sat(−v_R/v_lock)), the
+/// latter 0 when λ = 1.
+#[inline(always)]
+fn self_locking_blend(
+    p: &ContactParams,
+    f: &Frame,
+    z0: f64,
+    n1: f64,
+    t: &mut [f64; 3],
+) -> (f64, f64) {
     let lam = if p.v_lock > 0.0 {
         (f.v_hat / p.v_lock).min(1.0)
     } else {
         1.0
     };
-    sp.t_coulomb = t;
-    sp.lam = lam;
     if lam < 1.0 {
         // Here v_lock > 0: the slip band sat(−v_R / v_lock).
         let sr = (-f.v_r / p.v_lock).clamp(-1.0, 1.0);
-        sp.sr = sr;
-        let reg = [sr * z0, sr * c_psi * n1, sr * s_psi * n1];
+        let reg = [sr * z0, sr * f.c_psi * n1, sr * f.s_psi * n1];
         for i in 0..3 {
             t[i] = lam * t[i] + (1.0 - lam) * reg[i];
         }
+        return (lam, sr);
     }
-    integrals_to_outputs(p, &f, z0, n1, &t, &mut out);
-    (out, sp)
+    (lam, 0.0)
+}
+
+/// The stick point θ whose sin, cos of θ + kx_c are (`sv`, `cp`), from sin,
+/// cos of kx_c (`s_k`, `c_k`) and d_sp (ψ − kx_c ≡ 0 or π).
+#[inline(always)]
+fn stick_point(th: f64, sv: f64, cp: f64, s_k: f64, c_k: f64, d_sp: f64) -> Pt {
+    Pt {
+        th,
+        s: sv * c_k - cp * s_k,
+        c: cp * c_k + sv * s_k,
+        su: -d_sp * sv,
+        cu: -d_sp * cp,
+    }
 }
 
 /// §3 table and §5, times n: the outputs from the zone integrals z0, n1 and
@@ -490,13 +518,7 @@ fn split_at_stick_points(
     // sin, cos of kx_c; ψ − kx_c ≡ 0 (d_sp = −1) or π (d_sp = +1).
     let (s_k, c_k) = (-d_sp * f.s_psi, -d_sp * f.c_psi);
     // Stick point with sin, cos of θ + kx_c = (sv, cp).
-    let stick = |th: f64, sv: f64| Pt {
-        th,
-        s: sv * c_k - cp * s_k,
-        c: cp * c_k + sv * s_k,
-        su: -d_sp * sv,
-        cu: -d_sp * cp,
-    };
+    let stick = |th: f64, sv: f64| stick_point(th, sv, cp, s_k, c_k, d_sp);
     // Splits of Z with the paper-sign σ' (+1 drive) just before them:
     // θ_l enters D, θ_r leaves it. Direct roots on closed Z, images on open Z.
     let mut pts = [(stick(0.0, 0.0), 0.0); 2];
@@ -671,13 +693,7 @@ fn case1_loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Op
     };
     // The stick points shifted by +kx_c (θ = ∓α): only their difference
     // enters the sums, and their sines and cosines are those of θ itself.
-    let stick = |th: f64, sv: f64| Pt {
-        th,
-        s: sv * c_k - cp * s_k,
-        c: cp * c_k + sv * s_k,
-        su: -d_sp * sv,
-        cu: -d_sp * cp,
-    };
+    let stick = |th: f64, sv: f64| stick_point(th, sv, cp, s_k, c_k, d_sp);
     let z0 = 2.0 * (w_hat * sq - w_r * q);
     let n1 = w_hat * (q + sq * cq) - 2.0 * w_r * sq;
     // B D B: first = last = −1, θ_l enters D (−1 before it), θ_r leaves (+1).
@@ -689,15 +705,7 @@ fn case1_loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Op
     for i in 0..3 {
         t[i] = d_sp * (g_lo[i] - g_hi[i] + 2.0 * (g_r[i] - g_l[i]));
     }
-    // λ = 1 (no division) above the self-locking band.
-    if v_hat < p.v_lock {
-        let lam = v_hat / p.v_lock;
-        let sr = (-v_r / p.v_lock).clamp(-1.0, 1.0);
-        let reg = [sr * z0, sr * c_psi * n1, sr * s_psi * n1];
-        for i in 0..3 {
-            t[i] = lam * t[i] + (1.0 - lam) * reg[i];
-        }
-    }
+    self_locking_blend(p, &f, z0, n1, &mut t);
     let mut out = Contact::default();
     integrals_to_outputs(p, &f, z0, n1, &t, &mut out);
     Some(Loads {
