@@ -1006,8 +1006,9 @@ impl Map {
 
 /// One piece: x = xa + (xb − xa)·s(u), u ∈ [ua, ub], s its [`Map`], with
 /// the value of rule `RULES[order]`, its error estimate, and per output the
-/// size C of the integrand's variation and the observed decay ln ρ of its
-/// Legendre coefficients.
+/// size C of the integrand's variation and the size of its last two
+/// Legendre coefficients (whose ratio to C gives the observed decay ρ,
+/// [`Seg::ln_rho`], needed only when the piece fails).
 #[derive(Clone, Copy)]
 struct Seg<const N: usize> {
     xa: f64,
@@ -1019,7 +1020,7 @@ struct Seg<const N: usize> {
     val: [f64; N],
     err: [f64; N],
     size: [f64; N],
-    ln_rho: [f64; N],
+    tail: [f64; N],
 }
 
 impl<const N: usize> Seg<N> {
@@ -1033,7 +1034,7 @@ impl<const N: usize> Seg<N> {
         val: [0.0; N],
         err: [0.0; N],
         size: [0.0; N],
-        ln_rho: [0.0; N],
+        tail: [0.0; N],
     };
 
     /// The piece by rule `RULES[order]` and its Legendre-tail error
@@ -1078,8 +1079,9 @@ impl<const N: usize> Seg<N> {
                 s.val[k] += rule.w[i] * g;
                 ta[k] += rule.ta[i] * g;
                 tb[k] += rule.tb[i] * g;
-                lo[k] = lo[k].min(g);
-                hi[k] = hi[k].max(g);
+                // Plain comparisons, as in `periodic_trapezoid`.
+                lo[k] = if g < lo[k] { g } else { lo[k] };
+                hi[k] = if g > hi[k] { g } else { hi[k] };
             }
         }
         for k in 0..N {
@@ -1087,13 +1089,20 @@ impl<const N: usize> Seg<N> {
             let tail = 2.0 * hw * (ta[k].abs() + tb[k].abs());
             s.size[k] = hw * (hi[k] - lo[k]);
             s.err[k] = square_law(tail, s.size[k]);
-            s.ln_rho[k] = if tail > 0.0 && s.size[k] > tail {
-                (s.size[k] / tail).ln() / (n - 1) as f64
-            } else {
-                0.0
-            };
+            s.tail[k] = tail;
         }
         s
+    }
+
+    /// The observed decay ln ρ of output `k`'s Legendre coefficients,
+    /// |a_{n−1}| + |a_{n−2}| ~ C ρ^{−(n−1)} (0 when it does not decay).
+    fn ln_rho(&self, k: usize) -> f64 {
+        let (tail, size) = (self.tail[k], self.size[k]);
+        if tail > 0.0 && size > tail {
+            (size / tail).ln() / (RULES[self.order].x.len() - 1) as f64
+        } else {
+            0.0
+        }
     }
 
     /// A larger rule, if the decay observed says it could bring
@@ -1108,11 +1117,12 @@ impl<const N: usize> Seg<N> {
             if self.err[k] <= tol[k] {
                 continue;
             }
-            if !(self.ln_rho[k] > 0.0 && tol[k] > 0.0) {
+            let ln_rho = self.ln_rho(k);
+            if !(ln_rho > 0.0 && tol[k] > 0.0) {
                 return None;
             }
             // C ρ^{−2n} ≤ tol.
-            let n = (self.size[k] / tol[k]).ln() / (2.0 * self.ln_rho[k]);
+            let n = (self.size[k] / tol[k]).ln() / (2.0 * ln_rho);
             if !(n <= 4.0 * max_nodes) {
                 return None;
             }
