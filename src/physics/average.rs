@@ -1041,8 +1041,12 @@ impl<const N: usize> Seg<N> {
     /// estimate (module docs): the last two discrete coefficients
     /// |a_{n−1}| + |a_{n−2}| ~ C ρ^{−(n−1)}, the Gauss error ~ C ρ^{−2n},
     /// with C the size of the integrand's variation.
+    ///
+    /// sin πx, cos πx of the nodes: one `sin_cos` at the middle x0 of the
+    /// piece's x-range, the offsets π(x − x0) (|·| ≤ π/2) by
+    /// [`sin_cos_near`], and the sum formulas.
     #[allow(clippy::too_many_arguments)]
-    fn new<F: FnMut(f64) -> [f64; N]>(
+    fn new<F: FnMut(f64, f64, f64) -> [f64; N]>(
         xa: f64,
         xb: f64,
         ua: f64,
@@ -1069,10 +1073,14 @@ impl<const N: usize> Seg<N> {
         let mut tb = [0.0; N];
         let mut lo = [f64::INFINITY; N];
         let mut hi = [f64::NEG_INFINITY; N];
+        let m0 = 0.5 * (mapped.at(ua).0 + mapped.at(ub).0);
+        let (s0, c0) = (PI * (xa + d * m0)).sin_cos();
+        let pd = PI * d;
         for i in 0..n {
             let u = c + hw * rule.x[i];
             let (m, dm) = mapped.at(u);
-            let y = f(xa + d * m);
+            let (sd, cd) = sin_cos_near(pd * (m - m0));
+            let y = f(xa + d * m, s0 * cd + c0 * sd, c0 * cd - s0 * sd);
             let j = d * dm;
             for k in 0..N {
                 let g = y[k] * j;
@@ -1135,6 +1143,54 @@ impl<const N: usize> Seg<N> {
             .position(|r| r.x.len() as f64 >= want)
             .or(Some(RULES.len() - 1))
     }
+}
+
+/// sin θ, cos θ for |θ| ≤ π/2 (the node offsets of [`Seg::new`]): the
+/// Taylor polynomials through θ²¹ and θ²², whose remainders there are
+/// below 1.3e-18 and 8e-20, so the result is within a few ulp of
+/// `sin_cos`; about half its cost at the nodes, with no range reduction
+/// and no call.
+#[inline(always)]
+fn sin_cos_near(t: f64) -> (f64, f64) {
+    // 1/k! for k = 2..=22 (the factorials are exact in f64).
+    const S: [f64; 10] = [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+        -1.0 / 1_307_674_368_000.0,
+        1.0 / 355_687_428_096_000.0,
+        -1.0 / 121_645_100_408_832_000.0,
+        1.0 / 51_090_942_171_709_440_000.0,
+    ];
+    const C: [f64; 11] = [
+        -1.0 / 2.0,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40_320.0,
+        -1.0 / 3_628_800.0,
+        1.0 / 479_001_600.0,
+        -1.0 / 87_178_291_200.0,
+        1.0 / 20_922_789_888_000.0,
+        -1.0 / 6_402_373_705_728_000.0,
+        1.0 / 2_432_902_008_176_640_000.0,
+        -1.0 / 1_124_000_727_777_607_680_000.0,
+    ];
+    // Estrin's scheme: short dependency chains, the node loop is latency
+    // bound.
+    let z = t * t;
+    let (z2, z4) = (z * z, z * z * (z * z));
+    let z8 = z4 * z4;
+    let pair = |c: &[f64], k: usize| c[k] + c[k + 1] * z;
+    let ps = (pair(&S, 0) + z2 * pair(&S, 2))
+        + z4 * (pair(&S, 4) + z2 * pair(&S, 6))
+        + z8 * pair(&S, 8);
+    let pc = (pair(&C, 0) + z2 * pair(&C, 2))
+        + z4 * (pair(&C, 4) + z2 * pair(&C, 6))
+        + z8 * (pair(&C, 8) + z2 * C[10]);
+    (t + t * z * ps, 1.0 + z * pc)
 }
 
 /// The rule a piece of `len` (fraction of the half period) starts with:
@@ -1483,10 +1539,7 @@ fn integrate_cut<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
             return (v, true);
         }
     }
-    let f = &mut |x: f64| {
-        let (s, c) = (PI * x).sin_cos();
-        g(x, s, c)
-    };
+    let f = g;
     let mut pieces = [(0.0, 0.0, Map::Plain); MAX_PIECES];
     let np = initial_pieces(known, &mut pieces);
     let mut segs = [Seg::<N>::ZERO; MAX_SEG];
