@@ -7,8 +7,18 @@
 //!   leaves ŵ, R and ψ, hence F_Rz, M_R, p_t, p_n, k x0, unchanged and negates
 //!   F_d1, F_d2 (odd harmonics only). F_d·cos ω_s t and F_d·sin ω_s t then have
 //!   period T_s/2 as well: every output is integrated over one half period.
-//!   There is no further symmetry in general: time reversal flips the surface
-//!   speed against v_R, and the mirror x → −x flips v_R itself.
+//! - Mirror symmetry: about the extrema x_a of ŵ² (and R²), the reflection
+//!   x → 2x_a − x keeps ŵ, R and cos ψ (ŵR cos ψ = ŵ1 ŵ2 ω_s sin φm is
+//!   constant) and negates sin ψ (ŵR sin ψ = ½ dŵ²/dt), for any amplitudes
+//!   and φm. Time reversal alone would flip the surface speed against v_R;
+//!   together with the mirror about the crest (k x_c → −k x_c) it does not:
+//!   the contact zone, the pressure and the slip distribution are reflected
+//!   about the crest, so F_Rz, M_R, p_t, k x0 and the wave-frame components
+//!   f_n, f_a of (F_d1, F_d2) are even, p_n and f_b odd (`Loads::f_n`). A
+//!   kinked period is integrated over [x_a, x_a + ½] only, each node giving
+//!   the mirror instant's row too, from the same contact evaluation and
+//!   that instant's own directions (`integrate_folded`). ⟨p_n⟩ is then 0
+//!   exactly, as it must be at frozen w_R.
 //! - Kinks at known instants. ŵ²(t) and R²(t)/ω_s² = ẇ1² + ẇ2² are
 //!   `A ∓ h cos(2ω_s t + γ)` ([`amplitude_ripple`]), so lift-off (ŵ = w_R),
 //!   onset of full contact (ŵ = −w_R), the birth of a pair of stick points
@@ -26,8 +36,9 @@
 //!   evaluations there (32 with the rate observed over three levels).
 //! - Each evaluation is `contact::loads`: the closed form of
 //!   `contact::evaluate` inlined into the loop, with sin ω_s t, cos ω_s t by
-//!   rotation along the nodes and, in case 1 (the rated point's case at
-//!   every instant), without the atan of the frame.
+//!   rotation along the trapezoid's nodes (one `sin_cos` and a polynomial
+//!   per node on a Gauss piece, `sin_cos_near`) and, in case 1 (the rated
+//!   point's case at every instant), without the atan of the frame.
 //! - With kinks, every output is an analytic function of t between them,
 //!   and each cut knows its `Kink`: a square root on one side only
 //!   (lift-off and full contact: the partial-contact side; a stick-point
@@ -47,8 +58,11 @@
 //!   (ρ the rate). A piece whose estimate fails is re-done with a rule of
 //!   at least 1.6× the nodes, or halved when its observed decay says a
 //!   larger rule would not do. Fixed-size arrays: no heap. The bench's
-//!   non-ideal case: 58 evaluations (10 + 24 + 24), 110 before the split
-//!   and the one-sided maps.
+//!   non-ideal case: 34 evaluations folded (10 + 24 on the half between
+//!   the axes), 58 unfolded (10 + 24 + 24), 110 before the split and the
+//!   one-sided maps. [`period_average_jacobian`] and
+//!   [`averaged_force_partials`] do not fold: they integrate the whole
+//!   half period with the same pieces as before.
 //! - The partial derivatives of the averages ([`period_average_jacobian`],
 //!   [`averaged_force_partials`]) ride along at the same nodes: the
 //!   integrand is continuous at every kink, so the moving kink instants add
@@ -69,7 +83,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 // Component loops over parallel fixed-size arrays read clearer with an index.
 #![allow(clippy::needless_range_loop)]
-use super::contact::{evaluate, loads, ModalMotion};
+use super::contact::{directions, evaluate, loads, ModalMotion};
 use super::jacobian::{contact_jacobian, force_partials, Out};
 use super::{excitation::Sinusoidal, params::ContactParams, roots};
 use std::f64::consts::PI;
@@ -170,10 +184,20 @@ pub fn period_average_report(
         Regime::Constant => return constant_contact(p, exc, w_r, omega_r),
         Regime::Varying(rip) => rip,
     };
-    let (v, evaluations, converged) = integrate_period(p, exc, rip, w_r, omega_r, |m, s1, c1| {
+    let node = |m: &ModalMotion, s1, c1, mirror: Mirror| {
         let c = loads(p, m, w_r, omega_r);
-        sample_row([c.f_rz, c.m_r, c.p_t, c.p_n, c.f_d1, c.f_d2, c.kx0], s1, c1)
-    });
+        let row = sample_row([c.f_rz, c.m_r, c.p_t, c.p_n, c.f_d1, c.f_d2, c.kx0], s1, c1);
+        let Some((mm, s1m, c1m)) = mirror else {
+            return row;
+        };
+        // The mirror instant: the same contact in the wave's frame with
+        // sin ψ, hence p_n and f_b, negated (module docs), turned into
+        // (F_d1, F_d2) by that instant's own directions.
+        let (f1, f2) = directions(&mm).modal_forces(c.f_n, c.f_a, -c.f_b);
+        let r2 = sample_row([c.f_rz, c.m_r, c.p_t, -c.p_n, f1, f2, c.kx0], s1m, c1m);
+        std::array::from_fn(|k| row[k] + r2[k])
+    };
+    let (v, evaluations, converged) = integrate_period(p, exc, rip, (w_r, omega_r), true, node);
     AverageReport {
         avg: averaged_of(&v),
         kx0_mean: v[8],
@@ -221,20 +245,29 @@ fn regime(exc: &Sinusoidal, w_r: f64) -> Regime {
     }
 }
 
+/// The mirror instant handed to a folded node ([`integrate_period`]): its
+/// motion and sin ω_s t, cos ω_s t there.
+type Mirror = Option<(ModalMotion, f64, f64)>;
+
 /// The half-period integral (= the period mean) of `node(m, sin ω_s t,
-/// cos ω_s t)` over the motion m of `exc`, whose first nine entries are the
-/// integrated outputs in the order of [`output_scales`]: they set the kinks'
-/// pieces, the rules and the error control. Entries beyond the ninth ride
-/// along at the same nodes without a tolerance of their own (scale ∞): the
-/// partial derivatives of the averaged Jacobians. Returns the integrals,
-/// the number of evaluations and whether the tolerance was met.
+/// cos ω_s t, None)` over the motion m of `exc`, whose first nine entries
+/// are the integrated outputs in the order of [`output_scales`]: they set
+/// the kinks' pieces, the rules and the error control. Entries beyond the
+/// ninth ride along at the same nodes without a tolerance of their own
+/// (scale ∞): the partial derivatives of the averaged Jacobians. Returns
+/// the integrals, the number of evaluations and whether the tolerance was
+/// met.
+///
+/// `fold`: a kinked period is integrated over the quarter period between
+/// two mirror axes of the motion only ([`integrate_folded`]), and `node`
+/// is given the mirror instant as well and returns the sum of both rows.
 #[inline]
-fn integrate_period<const N: usize, F: FnMut(&ModalMotion, f64, f64) -> [f64; N]>(
+fn integrate_period<const N: usize, F: FnMut(&ModalMotion, f64, f64, Mirror) -> [f64; N]>(
     p: &ContactParams,
     exc: &Sinusoidal,
     rip: (f64, f64, f64),
-    w_r: f64,
-    omega_r: f64,
+    (w_r, omega_r): (f64, f64),
+    fold: bool,
     mut node: F,
 ) -> ([f64; N], usize, bool) {
     let mut buf = [0.0_f64; MAX_CUTS];
@@ -246,21 +279,20 @@ fn integrate_period<const N: usize, F: FnMut(&ModalMotion, f64, f64) -> [f64; N]
     let ws = exc.omega_s();
     let (w1h, w2h) = (exc.w1_hat, exc.w2_hat);
     let (sp, cp) = exc.phi_m.sin_cos();
-    let mut evals = 0usize;
-    // At the instant with sin ω_s t = s1, cos ω_s t = c1 (ω_s t = π x, x the
+    // The motion at sin ω_s t = s1, cos ω_s t = c1 (ω_s t = π x, x the
     // fraction of the half period): the sine and cosine come from the
-    // caller, by rotation along the trapezoid's nodes.
-    let mut g = |_x: f64, s1: f64, c1: f64| -> [f64; N] {
-        evals += 1;
+    // quadratures (rotation along the trapezoid's nodes, one sin_cos per
+    // Gauss piece).
+    let motion = move |s1: f64, c1: f64| {
         let (s2, c2) = (s1 * cp + c1 * sp, c1 * cp - s1 * sp);
-        let m = ModalMotion {
+        ModalMotion {
             w1: w1h * s1,
             w2: w2h * s2,
             w1_dot: w1h * ws * c1,
             w2_dot: w2h * ws * c2,
-        };
-        node(&m, s1, c1)
+        }
     };
+    let mut evals = 0usize;
     let (v, converged) = if cuts.is_empty() {
         let s = strip_sources(p, exc, rip, w_r, omega_r);
         let sources: [(f64, [f64; N]); 4] = s.map(|(sigma, alg)| {
@@ -269,8 +301,11 @@ fn integrate_period<const N: usize, F: FnMut(&ModalMotion, f64, f64) -> [f64; N]
                 std::array::from_fn(|k| if k < 9 { alg[k] } else { 1.0 }),
             )
         });
-        let known = Known::cuts(cuts);
-        integrate_cut(&known, &mut g, &scales, REL_TOL, Some(&sources[..]))
+        let mut g = |_x: f64, s1: f64, c1: f64| {
+            evals += 1;
+            node(&motion(s1, c1), s1, c1, None)
+        };
+        integrate_cut(&Known::cuts(cuts), &mut g, &scales, REL_TOL, Some(&sources[..]))
     } else {
         let mut sites = [(0.0, 0.0); MAX_SITES];
         let ns = singular_sites(exc, rip, w_r, p, omega_r, &mut sites);
@@ -280,7 +315,23 @@ fn integrate_period<const N: usize, F: FnMut(&ModalMotion, f64, f64) -> [f64; N]
             rip,
             sites: &sites[..ns],
         };
-        integrate_cut(&known, &mut g, &scales, REL_TOL, None)
+        if fold {
+            let x_a = mirror_axis(rip);
+            let (s_ax, c_ax) = (2.0 * PI * x_a).sin_cos();
+            let mut g = |_x: f64, s1: f64, c1: f64| {
+                evals += 1;
+                // sin, cos of π(2 x_a − x).
+                let (s1m, c1m) = (s_ax * c1 - c_ax * s1, c_ax * c1 + s_ax * s1);
+                node(&motion(s1, c1), s1, c1, Some((motion(s1m, c1m), s1m, c1m)))
+            };
+            integrate_folded(&known, x_a, &mut g, &scales)
+        } else {
+            let mut g = |_x: f64, s1: f64, c1: f64| {
+                evals += 1;
+                node(&motion(s1, c1), s1, c1, None)
+            };
+            integrate_cut(&known, &mut g, &scales, REL_TOL, None)
+        }
     };
     (v, evals, converged)
 }
@@ -335,7 +386,7 @@ pub fn averaged_force_partials(
         }
         Regime::Varying(rip) => rip,
     };
-    let (v, evaluations, _) = integrate_period(p, exc, rip, w_r, omega_r, |m, s1, c1| {
+    let node = |m: &ModalMotion, s1, c1, _: Mirror| {
         let (c, d) = force_partials(p, m, w_r, omega_r);
         let mut out = [0.0; 13];
         out[..9].copy_from_slice(&sample_row(
@@ -345,7 +396,8 @@ pub fn averaged_force_partials(
         ));
         out[9..].copy_from_slice(&[d[0][0], d[0][1], d[1][0], d[1][1]]);
         out
-    });
+    };
+    let (v, evaluations, _) = integrate_period(p, exc, rip, (w_r, omega_r), false, node);
     AveragedForces {
         f_rz: v[0],
         m_r: v[1],
@@ -423,7 +475,7 @@ pub fn period_average_jacobian(
     let (w1h, w2h) = (exc.w1_hat, exc.w2_hat);
     let (sp, cp) = exc.phi_m.sin_cos();
     let tau = 2.0 * PI;
-    let (v, evaluations, _) = integrate_period(p, exc, rip, w_r, omega_r, |m, s1, c1| {
+    let node = |m: &ModalMotion, s1: f64, c1: f64, _: Mirror| {
         let cj = contact_jacobian(p, m, w_r, omega_r);
         let c = &cj.value;
         let (s2, c2) = (s1 * cp + c1 * sp, c1 * cp - s1 * sp);
@@ -458,7 +510,8 @@ pub fn period_average_jacobian(
             }
         }
         out
-    });
+    };
+    let (v, evaluations, _) = integrate_period(p, exc, rip, (w_r, omega_r), false, node);
     AveragedJacobian {
         avg: averaged_of(&v),
         d: std::array::from_fn(|o| std::array::from_fn(|k| v[9 + 6 * o + k])),
@@ -1539,15 +1592,91 @@ fn integrate_cut<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
             return (v, true);
         }
     }
-    let f = g;
     let mut pieces = [(0.0, 0.0, Map::Plain); MAX_PIECES];
     let np = initial_pieces(known, &mut pieces);
+    integrate_pieces(&pieces[..np], known.sites, g, scales, rel_tol)
+}
+
+/// The mirror axis x_a ∈ [0, ½) of the motion (fraction of the half
+/// period): ŵ² and R² are even about it (`A ∓ h cos(2πx + γ)`,
+/// 2πx_a + γ ≡ 0 mod π), and so is c_psi·ŵR = ŵ1 ŵ2 ω_s sin φm, while
+/// s_psi·ŵR = ½ dŵ²/dt is odd.
+fn mirror_axis((_, _, gamma): (f64, f64, f64)) -> f64 {
+    (-gamma / (2.0 * PI)).rem_euclid(0.5)
+}
+
+/// The kinked half period folded at its mirror axes: reflected about x_a
+/// (x → 2x_a − x, the same as 2x_a + 1 − x since each row has period 1),
+/// the motion keeps ŵ, R and cos ψ and negates sin ψ, so the contact in
+/// the wave's frame is the mirror image of itself (the pressure and the
+/// slip distribution reflected about the crest), and its kinks (levels
+/// of ŵ² and R², stick points meeting the zone's edges) come in mirror
+/// pairs. ∫ over [x_a, x_a + 1) = ∫ over [x_a, x_a + ½] of the row plus the
+/// mirror's row, which `g` returns: one contact evaluation for two
+/// instants.
+fn integrate_folded<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
+    known: &Known,
+    x_a: f64,
+    g: &mut G,
+    scales: &[f64; N],
+) -> ([f64; N], bool) {
+    let mut pieces = [(0.0, 0.0, Map::Plain); MAX_PIECES];
+    let np = half_pieces(known, x_a, &mut pieces);
+    integrate_pieces(&pieces[..np], known.sites, g, scales, REL_TOL)
+}
+
+/// The pieces of [x_a, x_a + ½] cut at the known cuts inside it (taken
+/// modulo 1), mapped at the cuts as [`initial_pieces`] does; the axes are
+/// plain ends unless a cut lies on them (within `MERGE`). Then split at
+/// the complex singularities as there. Returns the count.
+fn half_pieces(known: &Known, x_a: f64, out: &mut [(f64, f64, Map); MAX_PIECES]) -> usize {
+    // Piece ends with the index of their cut, if any.
+    let mut ends = [(0.0, None::<usize>); MAX_CUTS + 2];
+    let (mut at_a, mut at_b, mut n) = (None, None, 1);
+    for (i, &c) in known.cuts.iter().enumerate() {
+        let y = x_a + (c - x_a).rem_euclid(1.0);
+        if y - x_a <= MERGE || x_a + 1.0 - y <= MERGE {
+            at_a = Some(i);
+        } else if (y - x_a - 0.5).abs() <= MERGE {
+            at_b = Some(i);
+        } else if y < x_a + 0.5 {
+            // Insertion in order (at most MAX_CUTS).
+            let mut j = n;
+            while j > 1 && ends[j - 1].0 > y {
+                ends[j] = ends[j - 1];
+                j -= 1;
+            }
+            ends[j] = (y, Some(i));
+            n += 1;
+        }
+    }
+    ends[0] = (x_a, at_a);
+    ends[n] = (x_a + 0.5, at_b);
+    let maps = |e: Option<usize>, xa: f64, xb: f64| e.is_some_and(|i| known.maps(i, xa, xb));
+    for j in 0..n {
+        let ((xa, ea), (xb, eb)) = (ends[j], ends[j + 1]);
+        out[j] = (xa, xb, Map::of(maps(ea, xa, xb), maps(eb, xa, xb)));
+    }
+    for &(x_r, sigma) in known.sites {
+        n = split_at_site(out, n, x_r, sigma);
+    }
+    n
+}
+
+/// [`integrate_cut`]'s adaptive loop over the initial `pieces`.
+fn integrate_pieces<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
+    pieces: &[(f64, f64, Map)],
+    sites: &[(f64, f64)],
+    f: &mut G,
+    scales: &[f64; N],
+    rel_tol: f64,
+) -> ([f64; N], bool) {
     let mut segs = [Seg::<N>::ZERO; MAX_SEG];
-    for (s, &(xa, xb, mapped)) in segs.iter_mut().zip(&pieces[..np]) {
-        let order = first_order(xa, xb, known.sites);
+    for (s, &(xa, xb, mapped)) in segs.iter_mut().zip(pieces) {
+        let order = first_order(xa, xb, sites);
         *s = Seg::new(xa, xb, 0.0, 1.0, mapped, order, f);
     }
-    let mut ns = np;
+    let mut ns = pieces.len();
     loop {
         let mut total = [0.0; N];
         let mut err = [0.0; N];

@@ -609,6 +609,64 @@ pub struct Loads {
     pub f_d2: f64,
     /// k·x0, rad.
     pub kx0: f64,
+    /// (F_d1, F_d2) in the wave's frame (N), [`Directions::modal_forces`]:
+    /// `f_n` along the wave position (sin φ, cos φ) (−n c_N/k times the
+    /// pressure moment ∫δ cos θ), `f_a`, `f_b` along the surface velocity
+    /// (cos β, sin β) and across it (sin β, −cos β) (the friction sums
+    /// over cos(θ+ψ), sin(θ+ψ)). They depend on the motion through ŵ, R and
+    /// ψ alone, `f_b` odd and the others even in sin ψ.
+    pub f_n: f64,
+    pub f_a: f64,
+    pub f_b: f64,
+}
+
+/// The directions of a modal motion (§2, as [`evaluate`] forms them): ŵ,
+/// R = |(ẇ1, ẇ2)|, (sin φ, cos φ) = (w1, w2)/ŵ and (sin β, cos β) =
+/// (ẇ2, ẇ1)/R, each (0, 1) where ŵ or R is 0.
+#[derive(Debug, Clone, Copy)]
+pub struct Directions {
+    pub w_hat: f64,
+    pub r: f64,
+    pub s_phi: f64,
+    pub c_phi: f64,
+    pub s_beta: f64,
+    pub c_beta: f64,
+}
+
+/// [`Directions`] of `m`.
+#[inline(always)]
+pub fn directions(m: &ModalMotion) -> Directions {
+    let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
+    let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
+    let (s_phi, c_phi) = if w_hat > 0.0 {
+        (m.w1 / w_hat, m.w2 / w_hat)
+    } else {
+        (0.0, 1.0)
+    };
+    let (s_beta, c_beta) = if r > 0.0 {
+        (m.w2_dot / r, m.w1_dot / r)
+    } else {
+        (0.0, 1.0)
+    };
+    Directions {
+        w_hat,
+        r,
+        s_phi,
+        c_phi,
+        s_beta,
+        c_beta,
+    }
+}
+
+impl Directions {
+    /// (F_d1, F_d2) from their wave-frame components ([`Loads::f_n`]).
+    #[inline(always)]
+    pub fn modal_forces(&self, f_n: f64, f_a: f64, f_b: f64) -> (f64, f64) {
+        (
+            f_n * self.s_phi + f_a * self.c_beta + f_b * self.s_beta,
+            f_n * self.c_phi + f_a * self.s_beta - f_b * self.c_beta,
+        )
+    }
 }
 
 /// [`evaluate`]'s integrated outputs, inlined into a loop over many
@@ -629,6 +687,19 @@ pub fn loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Load
         return l;
     }
     let c = contact(p, m, w_r, omega_r);
+    // The wave-frame components: f_n from the pressure moment
+    // n1 = ŵ(q + sin q cos q) − 2 w_R sin q (0 without contact), the
+    // friction parts by projecting the rest on (cos β, sin β), (sin β, −cos β).
+    let d = directions(m);
+    let n1 = if w_r < d.w_hat {
+        let cq = (w_r / d.w_hat).clamp(-1.0, 1.0);
+        let sq = ((1.0 - cq) * (1.0 + cq)).sqrt();
+        d.w_hat * (c.kx0 + sq * cq) - 2.0 * w_r * sq
+    } else {
+        0.0
+    };
+    let f_n = -p.n * p.cn_k * n1;
+    let (g1, g2) = (c.f_d1 - f_n * d.s_phi, c.f_d2 - f_n * d.c_phi);
     Loads {
         f_rz: c.f_rz,
         m_r: c.m_r,
@@ -637,6 +708,9 @@ pub fn loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Load
         f_d1: c.f_d1,
         f_d2: c.f_d2,
         kx0: c.kx0,
+        f_n,
+        f_a: g1 * d.c_beta + g2 * d.s_beta,
+        f_b: g1 * d.s_beta - g2 * d.c_beta,
     }
 }
 
@@ -722,6 +796,8 @@ fn case1_loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Op
     self_locking_blend(p, &f, z0, n1, &mut t);
     let mut out = Contact::default();
     integrals_to_outputs(p, &f, z0, n1, &t, &mut out);
+    let kk = p.n * p.cn_k;
+    let akmu = ak * p.mu;
     Some(Loads {
         f_rz: out.f_rz,
         m_r: out.m_r,
@@ -730,5 +806,8 @@ fn case1_loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Op
         f_d1: out.f_d1,
         f_d2: out.f_d2,
         kx0: q,
+        f_n: -kk * n1,
+        f_a: kk * akmu * t[1],
+        f_b: kk * akmu * t[2],
     })
 }
