@@ -17,7 +17,8 @@
 //!   f_n, f_a of (F_d1, F_d2) are even, p_n and f_b odd (`Loads::f_n`). A
 //!   kinked period is integrated over [x_a, x_a + ½] only, each node giving
 //!   the mirror instant's row too, from the same contact evaluation and
-//!   that instant's own directions (`integrate_folded`). ⟨p_n⟩ is then 0
+//!   that instant's own directions (`integrate_folded`); the trapezoid of a
+//!   kink-free period evaluates half of its nodes. ⟨p_n⟩ is then 0
 //!   exactly, as it must be at frozen w_R.
 //! - Kinks at known instants. ŵ²(t) and R²(t)/ω_s² = ẇ1² + ẇ2² are
 //!   `A ∓ h cos(2ω_s t + γ)` ([`amplitude_ripple`]), so lift-off (ŵ = w_R),
@@ -32,8 +33,10 @@
 //!   spectrally accurate for it, with nested doubling from 12 nodes
 //!   (`periodic_trapezoid`). The same closed forms place the integrand's
 //!   complex singularities (`strip_sources`), which gives the rate at which
-//!   the error falls: T_24 is accepted from |T_24 − T_12| alone; 24
-//!   evaluations there (32 with the rate observed over three levels).
+//!   the error falls: T_24 is accepted from |T_24 − T_12| alone. With the
+//!   grid laid from a mirror axis the nodes pair with their mirrors: 13
+//!   evaluations for T_24 there (24 unfolded, 32 with the rate observed
+//!   over three levels).
 //! - Each evaluation is `contact::loads`: the closed form of
 //!   `contact::evaluate` inlined into the loop, with sin ω_s t, cos ω_s t by
 //!   rotation along the trapezoid's nodes (one `sin_cos` and a polynomial
@@ -293,43 +296,52 @@ fn integrate_period<const N: usize, F: FnMut(&ModalMotion, f64, f64, Mirror) -> 
         }
     };
     let mut evals = 0usize;
-    let (v, converged) = if cuts.is_empty() {
+    let mut sites = [(0.0, 0.0); MAX_SITES];
+    let ns = if cuts.is_empty() {
+        0
+    } else {
+        singular_sites(exc, rip, w_r, p, omega_r, &mut sites)
+    };
+    let known = Known {
+        cuts,
+        kinds: &kinds[..nc],
+        rip,
+        sites: &sites[..ns],
+    };
+    let strip = || {
         let s = strip_sources(p, exc, rip, w_r, omega_r);
-        let sources: [(f64, [f64; N]); 4] = s.map(|(sigma, alg)| {
-            (
-                sigma,
-                std::array::from_fn(|k| if k < 9 { alg[k] } else { 1.0 }),
-            )
-        });
+        s.map(|(sigma, alg): (f64, [f64; 9])| {
+            let a: [f64; N] = std::array::from_fn(|k| if k < 9 { alg[k] } else { 1.0 });
+            (sigma, a)
+        })
+    };
+    let (v, converged) = if fold {
+        let x_a = mirror_axis(rip);
+        let (s_ax, c_ax) = (2.0 * PI * x_a).sin_cos();
+        let mut g = |_x: f64, s1: f64, c1: f64| {
+            evals += 1;
+            // sin, cos of π(2 x_a − x).
+            let (s1m, c1m) = (s_ax * c1 - c_ax * s1, c_ax * c1 + s_ax * s1);
+            node(&motion(s1, c1), s1, c1, Some((motion(s1m, c1m), s1m, c1m)))
+        };
+        let trap = if cuts.is_empty() {
+            periodic_trapezoid(&mut g, &scales, REL_TOL, Some(&strip()[..]), Some(x_a))
+        } else {
+            None
+        };
+        match trap {
+            Some(v) => (v, true),
+            None => integrate_folded(&known, x_a, &mut g, &scales),
+        }
+    } else {
         let mut g = |_x: f64, s1: f64, c1: f64| {
             evals += 1;
             node(&motion(s1, c1), s1, c1, None)
         };
-        integrate_cut(&Known::cuts(cuts), &mut g, &scales, REL_TOL, Some(&sources[..]))
-    } else {
-        let mut sites = [(0.0, 0.0); MAX_SITES];
-        let ns = singular_sites(exc, rip, w_r, p, omega_r, &mut sites);
-        let known = Known {
-            cuts,
-            kinds: &kinds[..nc],
-            rip,
-            sites: &sites[..ns],
-        };
-        if fold {
-            let x_a = mirror_axis(rip);
-            let (s_ax, c_ax) = (2.0 * PI * x_a).sin_cos();
-            let mut g = |_x: f64, s1: f64, c1: f64| {
-                evals += 1;
-                // sin, cos of π(2 x_a − x).
-                let (s1m, c1m) = (s_ax * c1 - c_ax * s1, c_ax * c1 + s_ax * s1);
-                node(&motion(s1, c1), s1, c1, Some((motion(s1m, c1m), s1m, c1m)))
-            };
-            integrate_folded(&known, x_a, &mut g, &scales)
+        if cuts.is_empty() {
+            let known = Known::cuts(cuts);
+            integrate_cut(&known, &mut g, &scales, REL_TOL, Some(&strip()[..]))
         } else {
-            let mut g = |_x: f64, s1: f64, c1: f64| {
-                evals += 1;
-                node(&motion(s1, c1), s1, c1, None)
-            };
             integrate_cut(&known, &mut g, &scales, REL_TOL, None)
         }
     };
@@ -1323,13 +1335,26 @@ const ALG_MINUS_HALF: f64 = std::f64::consts::FRAC_1_SQRT_2;
 ///   ratio per doubling, not a squared one (measured: it accepted T_32 with
 ///   a 5e-9 error).
 ///
+/// `fold` = Some(x_a): `g` is folded at the mirror axis x_a
+/// ([`integrate_folded`]), returning the sum of the rows at x and 2x_a − x.
+/// The nodes x_a + j/N pair with their mirrors (j with N − j on the first
+/// level, the midpoints j + ½ with N − j − ½ after), so half of each
+/// level is evaluated; the two self-mirrored nodes of the first level (x_a,
+/// x_a + ½) count half. The same T_N to rounding, and a range C no larger
+/// than the unfolded one (that of the pair means).
+///
 /// `None` when `TRAP_MAX` nodes do not meet the tolerance.
 fn periodic_trapezoid<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
     g: &mut G,
     scales: &[f64; N],
     rel_tol: f64,
     strip: Option<&[(f64, [f64; N])]>,
+    fold: Option<f64>,
 ) -> Option<[f64; N]> {
+    let (x0, half) = match fold {
+        Some(x_a) => (x_a, 0.5),
+        None => (0.0, 1.0),
+    };
     let start = if strip.is_some() {
         TRAP_START_STRIP
     } else {
@@ -1349,17 +1374,25 @@ fn periodic_trapezoid<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
         } else {
             (n, 1.0 / n as f64, 0.5 / n as f64)
         };
-        let (mut sn, mut cs) = (PI * first).sin_cos();
+        let (mut sn, mut cs) = (PI * (x0 + first)).sin_cos();
         let (ds, dc) = (PI * step).sin_cos();
-        for j in 0..count {
-            let y = g(first + j as f64 * step, sn, cs);
+        let todo = match (fold, n) {
+            (None, _) => count,
+            (Some(_), 0) => count / 2 + 1,
+            (Some(_), _) => count / 2,
+        };
+        for j in 0..todo {
+            let y = g(x0 + first + j as f64 * step, sn, cs);
             (sn, cs) = (sn * dc + cs * ds, cs * dc - sn * ds);
+            let own = fold.is_some() && n == 0 && (j == 0 || 2 * j == count);
+            let w = if own { 0.5 } else { 1.0 };
             for k in 0..N {
-                sum[k] += y[k];
+                sum[k] += w * y[k];
                 // Plain comparisons (one instruction each, unlike the NaN
                 // rules of f64::min): a NaN sample reaches `sum` anyway.
-                lo[k] = if y[k] < lo[k] { y[k] } else { lo[k] };
-                hi[k] = if y[k] > hi[k] { y[k] } else { hi[k] };
+                let yk = half * y[k];
+                lo[k] = if yk < lo[k] { yk } else { lo[k] };
+                hi[k] = if yk > hi[k] { yk } else { hi[k] };
             }
         }
         n += count;
@@ -1588,7 +1621,7 @@ fn integrate_cut<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
     strip: Option<&[(f64, [f64; N])]>,
 ) -> ([f64; N], bool) {
     if known.cuts.is_empty() {
-        if let Some(v) = periodic_trapezoid(g, scales, rel_tol, strip) {
+        if let Some(v) = periodic_trapezoid(g, scales, rel_tol, strip, None) {
             return (v, true);
         }
     }
