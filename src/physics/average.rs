@@ -86,7 +86,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 // Component loops over parallel fixed-size arrays read clearer with an index.
 #![allow(clippy::needless_range_loop)]
-use super::contact::{directions, evaluate, loads, ModalMotion};
+use super::contact::{directions_with, evaluate, loads, ModalMotion};
 use super::jacobian::{contact_jacobian, force_partials, Out};
 use super::{excitation::Sinusoidal, params::ContactParams, roots};
 use std::f64::consts::PI;
@@ -195,8 +195,11 @@ pub fn period_average_report(
         };
         // The mirror instant: the same contact in the wave's frame with
         // sin ψ, hence p_n and f_b, negated (module docs), turned into
-        // (F_d1, F_d2) by that instant's own directions.
-        let (f1, f2) = directions(&mm).modal_forces(c.f_n, c.f_a, -c.f_b);
+        // (F_d1, F_d2) by that instant's own directions (with ŵ and R of
+        // this one, equal to its own).
+        let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
+        let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
+        let (f1, f2) = directions_with(&mm, w_hat, r).modal_forces(c.f_n, c.f_a, -c.f_b);
         let r2 = sample_row([c.f_rz, c.m_r, c.p_t, -c.p_n, f1, f2, c.kx0], s1m, c1m);
         std::array::from_fn(|k| row[k] + r2[k])
     };

@@ -638,13 +638,22 @@ pub struct Directions {
 pub fn directions(m: &ModalMotion) -> Directions {
     let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
     let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
+    directions_with(m, w_hat, r)
+}
+
+/// [`Directions`] of `m` whose ŵ and R are known (the mirror instant of
+/// the period average has those of its partner): two reciprocals, as in
+/// [`loads`]' case 1, which the compiler then shares.
+#[inline(always)]
+pub fn directions_with(m: &ModalMotion, w_hat: f64, r: f64) -> Directions {
+    let (iw, ir) = (1.0 / w_hat, 1.0 / r);
     let (s_phi, c_phi) = if w_hat > 0.0 {
-        (m.w1 / w_hat, m.w2 / w_hat)
+        (m.w1 * iw, m.w2 * iw)
     } else {
         (0.0, 1.0)
     };
     let (s_beta, c_beta) = if r > 0.0 {
-        (m.w2_dot / r, m.w1_dot / r)
+        (m.w2_dot * ir, m.w1_dot * ir)
     } else {
         (0.0, 1.0)
     };
