@@ -63,9 +63,11 @@
 //!   larger rule would not do. Fixed-size arrays: no heap. The bench's
 //!   non-ideal case: 34 evaluations folded (10 + 24 on the half between
 //!   the axes), 58 unfolded (10 + 24 + 24), 110 before the split and the
-//!   one-sided maps. [`period_average_jacobian`] and
-//!   [`averaged_force_partials`] do not fold: they integrate the whole
-//!   half period with the same pieces as before.
+//!   one-sided maps. [`averaged_force_partials`] folds as well (the
+//!   partials of F_Rz and M_R are even); [`period_average_jacobian`] does
+//!   not (the motion's derivatives along ŵ1, ŵ2, φm, f_s do not map onto
+//!   the mirror's): it integrates the whole half period, with the pieces
+//!   of before.
 //! - The partial derivatives of the averages ([`period_average_jacobian`],
 //!   [`averaged_force_partials`]) ride along at the same nodes: the
 //!   integrand is continuous at every kink, so the moving kink instants add
@@ -86,7 +88,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 // Component loops over parallel fixed-size arrays read clearer with an index.
 #![allow(clippy::needless_range_loop)]
-use super::contact::{directions_with, evaluate, loads, ModalMotion};
+use super::contact::{directions_with, evaluate, loads, wave_parts, ModalMotion};
 use super::jacobian::{contact_jacobian, force_partials, Out};
 use super::{excitation::Sinusoidal, params::ContactParams, roots};
 use std::f64::consts::PI;
@@ -189,19 +191,8 @@ pub fn period_average_report(
     };
     let node = |m: &ModalMotion, s1, c1, mirror: Mirror| {
         let c = loads(p, m, w_r, omega_r);
-        let row = sample_row([c.f_rz, c.m_r, c.p_t, c.p_n, c.f_d1, c.f_d2, c.kx0], s1, c1);
-        let Some((mm, s1m, c1m)) = mirror else {
-            return row;
-        };
-        // The mirror instant: the same contact in the wave's frame with
-        // sin ψ, hence p_n and f_b, negated (module docs), turned into
-        // (F_d1, F_d2) by that instant's own directions (with ŵ and R of
-        // this one, equal to its own).
-        let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
-        let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
-        let (f1, f2) = directions_with(&mm, w_hat, r).modal_forces(c.f_n, c.f_a, -c.f_b);
-        let r2 = sample_row([c.f_rz, c.m_r, c.p_t, -c.p_n, f1, f2, c.kx0], s1m, c1m);
-        std::array::from_fn(|k| row[k] + r2[k])
+        let outs = [c.f_rz, c.m_r, c.p_t, c.p_n, c.f_d1, c.f_d2, c.kx0];
+        folded_row(m, outs, [c.f_n, c.f_a, c.f_b], s1, c1, mirror)
     };
     let (v, evaluations, converged) = integrate_period(p, exc, rip, (w_r, omega_r), true, node);
     AverageReport {
@@ -401,24 +392,52 @@ pub fn averaged_force_partials(
         }
         Regime::Varying(rip) => rip,
     };
-    let node = |m: &ModalMotion, s1, c1, _: Mirror| {
+    let node = |m: &ModalMotion, s1, c1, mirror: Mirror| {
         let (c, d) = force_partials(p, m, w_r, omega_r);
+        let outs = [c.f_rz, c.m_r, c.p_t, c.p_n, c.f_d1, c.f_d2, c.kx0];
+        let parts = wave_parts(p, m, w_r, &c);
+        // F_Rz and M_R are even about the mirror axis for every (w_R,
+        // ω_R), hence so are their partials: the mirror doubles them.
+        let k = if mirror.is_some() { 2.0 } else { 1.0 };
         let mut out = [0.0; 13];
-        out[..9].copy_from_slice(&sample_row(
-            [c.f_rz, c.m_r, c.p_t, c.p_n, c.f_d1, c.f_d2, c.kx0],
-            s1,
-            c1,
-        ));
-        out[9..].copy_from_slice(&[d[0][0], d[0][1], d[1][0], d[1][1]]);
+        out[..9].copy_from_slice(&folded_row(m, outs, parts, s1, c1, mirror));
+        out[9..].copy_from_slice(&[d[0][0], d[0][1], d[1][0], d[1][1]].map(|v| k * v));
         out
     };
-    let (v, evaluations, _) = integrate_period(p, exc, rip, (w_r, omega_r), false, node);
+    let (v, evaluations, _) = integrate_period(p, exc, rip, (w_r, omega_r), true, node);
     AveragedForces {
         f_rz: v[0],
         m_r: v[1],
         d: [[v[9], v[10]], [v[11], v[12]]],
         evaluations,
     }
+}
+
+/// [`sample_row`] at the node with motion `m`, plus, with the `mirror`
+/// instant (folded periods, [`integrate_period`]), the mirror's row: the
+/// same contact in the wave's frame with sin ψ, hence p_n and f_b,
+/// negated (module docs), turned into (F_d1, F_d2) by that instant's own
+/// directions (with ŵ and R of this one, equal to its own). `parts` =
+/// [`Loads::f_n`](super::contact::Loads::f_n), `f_a`, `f_b`.
+#[inline(always)]
+fn folded_row(
+    m: &ModalMotion,
+    outs: [f64; 7],
+    [f_n, f_a, f_b]: [f64; 3],
+    s1: f64,
+    c1: f64,
+    mirror: Mirror,
+) -> [f64; 9] {
+    let row = sample_row(outs, s1, c1);
+    let Some((mm, s1m, c1m)) = mirror else {
+        return row;
+    };
+    let [f_rz, m_r, p_t, p_n, _, _, kx0] = outs;
+    let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
+    let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
+    let (f1, f2) = directions_with(&mm, w_hat, r).modal_forces(f_n, f_a, -f_b);
+    let r2 = sample_row([f_rz, m_r, p_t, -p_n, f1, f2, kx0], s1m, c1m);
+    std::array::from_fn(|k| row[k] + r2[k])
 }
 
 /// One sample of the averaged integrand from the instantaneous (F_Rz, M_R,

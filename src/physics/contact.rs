@@ -696,9 +696,27 @@ pub fn loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Load
         return l;
     }
     let c = contact(p, m, w_r, omega_r);
-    // The wave-frame components: f_n from the pressure moment
-    // n1 = ŵ(q + sin q cos q) − 2 w_R sin q (0 without contact), the
-    // friction parts by projecting the rest on (cos β, sin β), (sin β, −cos β).
+    let [f_n, f_a, f_b] = wave_parts(p, m, w_r, &c);
+    Loads {
+        f_rz: c.f_rz,
+        m_r: c.m_r,
+        p_t: c.p_t,
+        p_n: c.p_n,
+        f_d1: c.f_d1,
+        f_d2: c.f_d2,
+        kx0: c.kx0,
+        f_n,
+        f_a,
+        f_b,
+    }
+}
+
+/// [`Loads::f_n`], `f_a`, `f_b` of the contact `c` at the motion `m`: f_n
+/// from the pressure moment n1 = ŵ(q + sin q cos q) − 2 w_R sin q (0
+/// without contact), the friction parts by projecting the rest of
+/// (F_d1, F_d2) on (cos β, sin β) and (sin β, −cos β).
+#[inline(always)]
+pub fn wave_parts(p: &ContactParams, m: &ModalMotion, w_r: f64, c: &Contact) -> [f64; 3] {
     let d = directions(m);
     let n1 = if w_r < d.w_hat {
         let cq = (w_r / d.w_hat).clamp(-1.0, 1.0);
@@ -709,18 +727,7 @@ pub fn loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Load
     };
     let f_n = -p.n * p.cn_k * n1;
     let (g1, g2) = (c.f_d1 - f_n * d.s_phi, c.f_d2 - f_n * d.c_phi);
-    Loads {
-        f_rz: c.f_rz,
-        m_r: c.m_r,
-        p_t: c.p_t,
-        p_n: c.p_n,
-        f_d1: c.f_d1,
-        f_d2: c.f_d2,
-        kx0: c.kx0,
-        f_n,
-        f_a: g1 * d.c_beta + g2 * d.s_beta,
-        f_b: g1 * d.s_beta - g2 * d.c_beta,
-    }
+    [f_n, g1 * d.c_beta + g2 * d.s_beta, g1 * d.s_beta - g2 * d.c_beta]
 }
 
 /// [`loads`] in case 1 with a clear margin, else None.
