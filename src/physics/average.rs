@@ -7,8 +7,19 @@
 //!   leaves ŵ, R and ψ, hence F_Rz, M_R, p_t, p_n, k x0, unchanged and negates
 //!   F_d1, F_d2 (odd harmonics only). F_d·cos ω_s t and F_d·sin ω_s t then have
 //!   period T_s/2 as well: every output is integrated over one half period.
-//!   There is no further symmetry in general: time reversal flips the surface
-//!   speed against v_R, and the mirror x → −x flips v_R itself.
+//! - Mirror symmetry: about the extrema x_a of ŵ² (and R²), the reflection
+//!   x → 2x_a − x keeps ŵ, R and cos ψ (ŵR cos ψ = ŵ1 ŵ2 ω_s sin φm is
+//!   constant) and negates sin ψ (ŵR sin ψ = ½ dŵ²/dt), for any amplitudes
+//!   and φm. Time reversal alone would flip the surface speed against v_R;
+//!   together with the mirror about the crest (k x_c → −k x_c) it does not:
+//!   the contact zone, the pressure and the slip distribution are reflected
+//!   about the crest, so F_Rz, M_R, p_t, k x0 and the wave-frame components
+//!   f_n, f_a of (F_d1, F_d2) are even, p_n and f_b odd (`Loads::f_n`). A
+//!   kinked period is integrated over [x_a, x_a + ½] only, each node giving
+//!   the mirror instant's row too, from the same contact evaluation and
+//!   that instant's own directions (`integrate_folded`); the trapezoid of a
+//!   kink-free period evaluates half of its nodes. ⟨p_n⟩ is then 0
+//!   exactly, as it must be at frozen w_R.
 //! - Kinks at known instants. ŵ²(t) and R²(t)/ω_s² = ẇ1² + ẇ2² are
 //!   `A ∓ h cos(2ω_s t + γ)` ([`amplitude_ripple`]), so lift-off (ŵ = w_R),
 //!   onset of full contact (ŵ = −w_R), the birth of a pair of stick points
@@ -22,12 +33,15 @@
 //!   spectrally accurate for it, with nested doubling from 12 nodes
 //!   (`periodic_trapezoid`). The same closed forms place the integrand's
 //!   complex singularities (`strip_sources`), which gives the rate at which
-//!   the error falls: T_24 is accepted from |T_24 − T_12| alone; 24
-//!   evaluations there (32 with the rate observed over three levels).
+//!   the error falls: T_24 is accepted from |T_24 − T_12| alone. With the
+//!   grid laid from a mirror axis the nodes pair with their mirrors: 13
+//!   evaluations for T_24 there (24 unfolded, 32 with the rate observed
+//!   over three levels).
 //! - Each evaluation is `contact::loads`: the closed form of
 //!   `contact::evaluate` inlined into the loop, with sin ω_s t, cos ω_s t by
-//!   rotation along the nodes and, in case 1 (the rated point's case at
-//!   every instant), without the atan of the frame.
+//!   rotation along the trapezoid's nodes (one `sin_cos` and a polynomial
+//!   per node on a Gauss piece, `sin_cos_near`) and, in case 1 (the rated
+//!   point's case at every instant), without the atan of the frame.
 //! - With kinks, every output is an analytic function of t between them,
 //!   and each cut knows its `Kink`: a square root on one side only
 //!   (lift-off and full contact: the partial-contact side; a stick-point
@@ -47,8 +61,13 @@
 //!   (ρ the rate). A piece whose estimate fails is re-done with a rule of
 //!   at least 1.6× the nodes, or halved when its observed decay says a
 //!   larger rule would not do. Fixed-size arrays: no heap. The bench's
-//!   non-ideal case: 58 evaluations (10 + 24 + 24), 110 before the split
-//!   and the one-sided maps.
+//!   non-ideal case: 34 evaluations folded (10 + 24 on the half between
+//!   the axes), 58 unfolded (10 + 24 + 24), 110 before the split and the
+//!   one-sided maps. [`averaged_force_partials`] folds as well (the
+//!   partials of F_Rz and M_R are even); [`period_average_jacobian`] does
+//!   not (the motion's derivatives along ŵ1, ŵ2, φm, f_s do not map onto
+//!   the mirror's): it integrates the whole half period, with the pieces
+//!   of before.
 //! - The partial derivatives of the averages ([`period_average_jacobian`],
 //!   [`averaged_force_partials`]) ride along at the same nodes: the
 //!   integrand is continuous at every kink, so the moving kink instants add
@@ -69,7 +88,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 // Component loops over parallel fixed-size arrays read clearer with an index.
 #![allow(clippy::needless_range_loop)]
-use super::contact::{evaluate, loads, ModalMotion};
+use super::contact::{directions_with, evaluate, loads, wave_parts, ModalMotion};
 use super::jacobian::{contact_jacobian, force_partials, Out};
 use super::{excitation::Sinusoidal, params::ContactParams, roots};
 use std::f64::consts::PI;
@@ -170,10 +189,12 @@ pub fn period_average_report(
         Regime::Constant => return constant_contact(p, exc, w_r, omega_r),
         Regime::Varying(rip) => rip,
     };
-    let (v, evaluations, converged) = integrate_period(p, exc, rip, w_r, omega_r, |m, s1, c1| {
+    let node = |m: &ModalMotion, s1, c1, mirror: Mirror| {
         let c = loads(p, m, w_r, omega_r);
-        sample_row([c.f_rz, c.m_r, c.p_t, c.p_n, c.f_d1, c.f_d2, c.kx0], s1, c1)
-    });
+        let outs = [c.f_rz, c.m_r, c.p_t, c.p_n, c.f_d1, c.f_d2, c.kx0];
+        folded_row(m, outs, [c.f_n, c.f_a, c.f_b], s1, c1, mirror)
+    };
+    let (v, evaluations, converged) = integrate_period(p, exc, rip, (w_r, omega_r), true, node);
     AverageReport {
         avg: averaged_of(&v),
         kx0_mean: v[8],
@@ -221,20 +242,29 @@ fn regime(exc: &Sinusoidal, w_r: f64) -> Regime {
     }
 }
 
+/// The mirror instant handed to a folded node ([`integrate_period`]): its
+/// motion and sin ω_s t, cos ω_s t there.
+type Mirror = Option<(ModalMotion, f64, f64)>;
+
 /// The half-period integral (= the period mean) of `node(m, sin ω_s t,
-/// cos ω_s t)` over the motion m of `exc`, whose first nine entries are the
-/// integrated outputs in the order of [`output_scales`]: they set the kinks'
-/// pieces, the rules and the error control. Entries beyond the ninth ride
-/// along at the same nodes without a tolerance of their own (scale ∞): the
-/// partial derivatives of the averaged Jacobians. Returns the integrals,
-/// the number of evaluations and whether the tolerance was met.
+/// cos ω_s t, None)` over the motion m of `exc`, whose first nine entries
+/// are the integrated outputs in the order of [`output_scales`]: they set
+/// the kinks' pieces, the rules and the error control. Entries beyond the
+/// ninth ride along at the same nodes without a tolerance of their own
+/// (scale ∞): the partial derivatives of the averaged Jacobians. Returns
+/// the integrals, the number of evaluations and whether the tolerance was
+/// met.
+///
+/// `fold`: a kinked period is integrated over the quarter period between
+/// two mirror axes of the motion only ([`integrate_folded`]), and `node`
+/// is given the mirror instant as well and returns the sum of both rows.
 #[inline]
-fn integrate_period<const N: usize, F: FnMut(&ModalMotion, f64, f64) -> [f64; N]>(
+fn integrate_period<const N: usize, F: FnMut(&ModalMotion, f64, f64, Mirror) -> [f64; N]>(
     p: &ContactParams,
     exc: &Sinusoidal,
     rip: (f64, f64, f64),
-    w_r: f64,
-    omega_r: f64,
+    (w_r, omega_r): (f64, f64),
+    fold: bool,
     mut node: F,
 ) -> ([f64; N], usize, bool) {
     let mut buf = [0.0_f64; MAX_CUTS];
@@ -246,41 +276,68 @@ fn integrate_period<const N: usize, F: FnMut(&ModalMotion, f64, f64) -> [f64; N]
     let ws = exc.omega_s();
     let (w1h, w2h) = (exc.w1_hat, exc.w2_hat);
     let (sp, cp) = exc.phi_m.sin_cos();
-    let mut evals = 0usize;
-    // At the instant with sin ω_s t = s1, cos ω_s t = c1 (ω_s t = π x, x the
+    // The motion at sin ω_s t = s1, cos ω_s t = c1 (ω_s t = π x, x the
     // fraction of the half period): the sine and cosine come from the
-    // caller, by rotation along the trapezoid's nodes.
-    let mut g = |_x: f64, s1: f64, c1: f64| -> [f64; N] {
-        evals += 1;
+    // quadratures (rotation along the trapezoid's nodes, one sin_cos per
+    // Gauss piece).
+    let motion = move |s1: f64, c1: f64| {
         let (s2, c2) = (s1 * cp + c1 * sp, c1 * cp - s1 * sp);
-        let m = ModalMotion {
+        ModalMotion {
             w1: w1h * s1,
             w2: w2h * s2,
             w1_dot: w1h * ws * c1,
             w2_dot: w2h * ws * c2,
-        };
-        node(&m, s1, c1)
+        }
     };
-    let (v, converged) = if cuts.is_empty() {
-        let s = strip_sources(p, exc, rip, w_r, omega_r);
-        let sources: [(f64, [f64; N]); 4] = s.map(|(sigma, alg)| {
-            (
-                sigma,
-                std::array::from_fn(|k| if k < 9 { alg[k] } else { 1.0 }),
-            )
-        });
-        let known = Known::cuts(cuts);
-        integrate_cut(&known, &mut g, &scales, REL_TOL, Some(&sources[..]))
+    let mut evals = 0usize;
+    let mut sites = [(0.0, 0.0); MAX_SITES];
+    let ns = if cuts.is_empty() {
+        0
     } else {
-        let mut sites = [(0.0, 0.0); MAX_SITES];
-        let ns = singular_sites(exc, rip, w_r, p, omega_r, &mut sites);
-        let known = Known {
-            cuts,
-            kinds: &kinds[..nc],
-            rip,
-            sites: &sites[..ns],
+        singular_sites(exc, rip, w_r, p, omega_r, &mut sites)
+    };
+    let known = Known {
+        cuts,
+        kinds: &kinds[..nc],
+        rip,
+        sites: &sites[..ns],
+    };
+    let strip = || {
+        let s = strip_sources(p, exc, rip, w_r, omega_r);
+        s.map(|(sigma, alg): (f64, [f64; 9])| {
+            let a: [f64; N] = std::array::from_fn(|k| if k < 9 { alg[k] } else { 1.0 });
+            (sigma, a)
+        })
+    };
+    let (v, converged) = if fold {
+        let x_a = mirror_axis(rip);
+        let (s_ax, c_ax) = (2.0 * PI * x_a).sin_cos();
+        let mut g = |_x: f64, s1: f64, c1: f64| {
+            evals += 1;
+            // sin, cos of π(2 x_a − x).
+            let (s1m, c1m) = (s_ax * c1 - c_ax * s1, c_ax * c1 + s_ax * s1);
+            node(&motion(s1, c1), s1, c1, Some((motion(s1m, c1m), s1m, c1m)))
         };
-        integrate_cut(&known, &mut g, &scales, REL_TOL, None)
+        let trap = if cuts.is_empty() {
+            periodic_trapezoid(&mut g, &scales, REL_TOL, Some(&strip()[..]), Some(x_a))
+        } else {
+            None
+        };
+        match trap {
+            Some(v) => (v, true),
+            None => integrate_folded(&known, x_a, &mut g, &scales),
+        }
+    } else {
+        let mut g = |_x: f64, s1: f64, c1: f64| {
+            evals += 1;
+            node(&motion(s1, c1), s1, c1, None)
+        };
+        if cuts.is_empty() {
+            let known = Known::cuts(cuts);
+            integrate_cut(&known, &mut g, &scales, REL_TOL, Some(&strip()[..]))
+        } else {
+            integrate_cut(&known, &mut g, &scales, REL_TOL, None)
+        }
     };
     (v, evals, converged)
 }
@@ -335,23 +392,52 @@ pub fn averaged_force_partials(
         }
         Regime::Varying(rip) => rip,
     };
-    let (v, evaluations, _) = integrate_period(p, exc, rip, w_r, omega_r, |m, s1, c1| {
+    let node = |m: &ModalMotion, s1, c1, mirror: Mirror| {
         let (c, d) = force_partials(p, m, w_r, omega_r);
+        let outs = [c.f_rz, c.m_r, c.p_t, c.p_n, c.f_d1, c.f_d2, c.kx0];
+        let parts = wave_parts(p, m, w_r, &c);
+        // F_Rz and M_R are even about the mirror axis for every (w_R,
+        // ω_R), hence so are their partials: the mirror doubles them.
+        let k = if mirror.is_some() { 2.0 } else { 1.0 };
         let mut out = [0.0; 13];
-        out[..9].copy_from_slice(&sample_row(
-            [c.f_rz, c.m_r, c.p_t, c.p_n, c.f_d1, c.f_d2, c.kx0],
-            s1,
-            c1,
-        ));
-        out[9..].copy_from_slice(&[d[0][0], d[0][1], d[1][0], d[1][1]]);
+        out[..9].copy_from_slice(&folded_row(m, outs, parts, s1, c1, mirror));
+        out[9..].copy_from_slice(&[d[0][0], d[0][1], d[1][0], d[1][1]].map(|v| k * v));
         out
-    });
+    };
+    let (v, evaluations, _) = integrate_period(p, exc, rip, (w_r, omega_r), true, node);
     AveragedForces {
         f_rz: v[0],
         m_r: v[1],
         d: [[v[9], v[10]], [v[11], v[12]]],
         evaluations,
     }
+}
+
+/// [`sample_row`] at the node with motion `m`, plus, with the `mirror`
+/// instant (folded periods, [`integrate_period`]), the mirror's row: the
+/// same contact in the wave's frame with sin ψ, hence p_n and f_b,
+/// negated (module docs), turned into (F_d1, F_d2) by that instant's own
+/// directions (with ŵ and R of this one, equal to its own). `parts` =
+/// [`Loads::f_n`](super::contact::Loads::f_n), `f_a`, `f_b`.
+#[inline(always)]
+fn folded_row(
+    m: &ModalMotion,
+    outs: [f64; 7],
+    [f_n, f_a, f_b]: [f64; 3],
+    s1: f64,
+    c1: f64,
+    mirror: Mirror,
+) -> [f64; 9] {
+    let row = sample_row(outs, s1, c1);
+    let Some((mm, s1m, c1m)) = mirror else {
+        return row;
+    };
+    let [f_rz, m_r, p_t, p_n, _, _, kx0] = outs;
+    let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
+    let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
+    let (f1, f2) = directions_with(&mm, w_hat, r).modal_forces(f_n, f_a, -f_b);
+    let r2 = sample_row([f_rz, m_r, p_t, -p_n, f1, f2, kx0], s1m, c1m);
+    std::array::from_fn(|k| row[k] + r2[k])
 }
 
 /// One sample of the averaged integrand from the instantaneous (F_Rz, M_R,
@@ -423,7 +509,7 @@ pub fn period_average_jacobian(
     let (w1h, w2h) = (exc.w1_hat, exc.w2_hat);
     let (sp, cp) = exc.phi_m.sin_cos();
     let tau = 2.0 * PI;
-    let (v, evaluations, _) = integrate_period(p, exc, rip, w_r, omega_r, |m, s1, c1| {
+    let node = |m: &ModalMotion, s1: f64, c1: f64, _: Mirror| {
         let cj = contact_jacobian(p, m, w_r, omega_r);
         let c = &cj.value;
         let (s2, c2) = (s1 * cp + c1 * sp, c1 * cp - s1 * sp);
@@ -458,7 +544,8 @@ pub fn period_average_jacobian(
             }
         }
         out
-    });
+    };
+    let (v, evaluations, _) = integrate_period(p, exc, rip, (w_r, omega_r), false, node);
     AveragedJacobian {
         avg: averaged_of(&v),
         d: std::array::from_fn(|o| std::array::from_fn(|k| v[9 + 6 * o + k])),
@@ -1006,8 +1093,9 @@ impl Map {
 
 /// One piece: x = xa + (xb − xa)·s(u), u ∈ [ua, ub], s its [`Map`], with
 /// the value of rule `RULES[order]`, its error estimate, and per output the
-/// size C of the integrand's variation and the observed decay ln ρ of its
-/// Legendre coefficients.
+/// size C of the integrand's variation and the size of its last two
+/// Legendre coefficients (whose ratio to C gives the observed decay ρ,
+/// [`Seg::ln_rho`], needed only when the piece fails).
 #[derive(Clone, Copy)]
 struct Seg<const N: usize> {
     xa: f64,
@@ -1019,7 +1107,7 @@ struct Seg<const N: usize> {
     val: [f64; N],
     err: [f64; N],
     size: [f64; N],
-    ln_rho: [f64; N],
+    tail: [f64; N],
 }
 
 impl<const N: usize> Seg<N> {
@@ -1033,15 +1121,19 @@ impl<const N: usize> Seg<N> {
         val: [0.0; N],
         err: [0.0; N],
         size: [0.0; N],
-        ln_rho: [0.0; N],
+        tail: [0.0; N],
     };
 
     /// The piece by rule `RULES[order]` and its Legendre-tail error
     /// estimate (module docs): the last two discrete coefficients
     /// |a_{n−1}| + |a_{n−2}| ~ C ρ^{−(n−1)}, the Gauss error ~ C ρ^{−2n},
     /// with C the size of the integrand's variation.
+    ///
+    /// sin πx, cos πx of the nodes: one `sin_cos` at the middle x0 of the
+    /// piece's x-range, the offsets π(x − x0) (|·| ≤ π/2) by
+    /// [`sin_cos_near`], and the sum formulas.
     #[allow(clippy::too_many_arguments)]
-    fn new<F: FnMut(f64) -> [f64; N]>(
+    fn new<F: FnMut(f64, f64, f64) -> [f64; N]>(
         xa: f64,
         xb: f64,
         ua: f64,
@@ -1068,18 +1160,23 @@ impl<const N: usize> Seg<N> {
         let mut tb = [0.0; N];
         let mut lo = [f64::INFINITY; N];
         let mut hi = [f64::NEG_INFINITY; N];
+        let m0 = 0.5 * (mapped.at(ua).0 + mapped.at(ub).0);
+        let (s0, c0) = (PI * (xa + d * m0)).sin_cos();
+        let pd = PI * d;
         for i in 0..n {
             let u = c + hw * rule.x[i];
             let (m, dm) = mapped.at(u);
-            let y = f(xa + d * m);
+            let (sd, cd) = sin_cos_near(pd * (m - m0));
+            let y = f(xa + d * m, s0 * cd + c0 * sd, c0 * cd - s0 * sd);
             let j = d * dm;
             for k in 0..N {
                 let g = y[k] * j;
                 s.val[k] += rule.w[i] * g;
                 ta[k] += rule.ta[i] * g;
                 tb[k] += rule.tb[i] * g;
-                lo[k] = lo[k].min(g);
-                hi[k] = hi[k].max(g);
+                // Plain comparisons, as in `periodic_trapezoid`.
+                lo[k] = if g < lo[k] { g } else { lo[k] };
+                hi[k] = if g > hi[k] { g } else { hi[k] };
             }
         }
         for k in 0..N {
@@ -1087,13 +1184,20 @@ impl<const N: usize> Seg<N> {
             let tail = 2.0 * hw * (ta[k].abs() + tb[k].abs());
             s.size[k] = hw * (hi[k] - lo[k]);
             s.err[k] = square_law(tail, s.size[k]);
-            s.ln_rho[k] = if tail > 0.0 && s.size[k] > tail {
-                (s.size[k] / tail).ln() / (n - 1) as f64
-            } else {
-                0.0
-            };
+            s.tail[k] = tail;
         }
         s
+    }
+
+    /// The observed decay ln ρ of output `k`'s Legendre coefficients,
+    /// |a_{n−1}| + |a_{n−2}| ~ C ρ^{−(n−1)} (0 when it does not decay).
+    fn ln_rho(&self, k: usize) -> f64 {
+        let (tail, size) = (self.tail[k], self.size[k]);
+        if tail > 0.0 && size > tail {
+            (size / tail).ln() / (RULES[self.order].x.len() - 1) as f64
+        } else {
+            0.0
+        }
     }
 
     /// A larger rule, if the decay observed says it could bring
@@ -1108,11 +1212,12 @@ impl<const N: usize> Seg<N> {
             if self.err[k] <= tol[k] {
                 continue;
             }
-            if !(self.ln_rho[k] > 0.0 && tol[k] > 0.0) {
+            let ln_rho = self.ln_rho(k);
+            if !(ln_rho > 0.0 && tol[k] > 0.0) {
                 return None;
             }
             // C ρ^{−2n} ≤ tol.
-            let n = (self.size[k] / tol[k]).ln() / (2.0 * self.ln_rho[k]);
+            let n = (self.size[k] / tol[k]).ln() / (2.0 * ln_rho);
             if !(n <= 4.0 * max_nodes) {
                 return None;
             }
@@ -1125,6 +1230,54 @@ impl<const N: usize> Seg<N> {
             .position(|r| r.x.len() as f64 >= want)
             .or(Some(RULES.len() - 1))
     }
+}
+
+/// sin θ, cos θ for |θ| ≤ π/2 (the node offsets of [`Seg::new`]): the
+/// Taylor polynomials through θ²¹ and θ²², whose remainders there are
+/// below 1.3e-18 and 8e-20, so the result is within a few ulp of
+/// `sin_cos`; about half its cost at the nodes, with no range reduction
+/// and no call.
+#[inline(always)]
+fn sin_cos_near(t: f64) -> (f64, f64) {
+    // 1/k! for k = 2..=22 (the factorials are exact in f64).
+    const S: [f64; 10] = [
+        -1.0 / 6.0,
+        1.0 / 120.0,
+        -1.0 / 5040.0,
+        1.0 / 362_880.0,
+        -1.0 / 39_916_800.0,
+        1.0 / 6_227_020_800.0,
+        -1.0 / 1_307_674_368_000.0,
+        1.0 / 355_687_428_096_000.0,
+        -1.0 / 121_645_100_408_832_000.0,
+        1.0 / 51_090_942_171_709_440_000.0,
+    ];
+    const C: [f64; 11] = [
+        -1.0 / 2.0,
+        1.0 / 24.0,
+        -1.0 / 720.0,
+        1.0 / 40_320.0,
+        -1.0 / 3_628_800.0,
+        1.0 / 479_001_600.0,
+        -1.0 / 87_178_291_200.0,
+        1.0 / 20_922_789_888_000.0,
+        -1.0 / 6_402_373_705_728_000.0,
+        1.0 / 2_432_902_008_176_640_000.0,
+        -1.0 / 1_124_000_727_777_607_680_000.0,
+    ];
+    // Estrin's scheme: short dependency chains, the node loop is latency
+    // bound.
+    let z = t * t;
+    let (z2, z4) = (z * z, z * z * (z * z));
+    let z8 = z4 * z4;
+    let pair = |c: &[f64], k: usize| c[k] + c[k + 1] * z;
+    let ps = (pair(&S, 0) + z2 * pair(&S, 2))
+        + z4 * (pair(&S, 4) + z2 * pair(&S, 6))
+        + z8 * pair(&S, 8);
+    let pc = (pair(&C, 0) + z2 * pair(&C, 2))
+        + z4 * (pair(&C, 4) + z2 * pair(&C, 6))
+        + z8 * (pair(&C, 8) + z2 * C[10]);
+    (t + t * z * ps, 1.0 + z * pc)
 }
 
 /// The rule a piece of `len` (fraction of the half period) starts with:
@@ -1204,13 +1357,26 @@ const ALG_MINUS_HALF: f64 = std::f64::consts::FRAC_1_SQRT_2;
 ///   ratio per doubling, not a squared one (measured: it accepted T_32 with
 ///   a 5e-9 error).
 ///
+/// `fold` = Some(x_a): `g` is folded at the mirror axis x_a
+/// ([`integrate_folded`]), returning the sum of the rows at x and 2x_a − x.
+/// The nodes x_a + j/N pair with their mirrors (j with N − j on the first
+/// level, the midpoints j + ½ with N − j − ½ after), so half of each
+/// level is evaluated; the two self-mirrored nodes of the first level (x_a,
+/// x_a + ½) count half. The same T_N to rounding, and a range C no larger
+/// than the unfolded one (that of the pair means).
+///
 /// `None` when `TRAP_MAX` nodes do not meet the tolerance.
 fn periodic_trapezoid<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
     g: &mut G,
     scales: &[f64; N],
     rel_tol: f64,
     strip: Option<&[(f64, [f64; N])]>,
+    fold: Option<f64>,
 ) -> Option<[f64; N]> {
+    let (x0, half) = match fold {
+        Some(x_a) => (x_a, 0.5),
+        None => (0.0, 1.0),
+    };
     let start = if strip.is_some() {
         TRAP_START_STRIP
     } else {
@@ -1230,17 +1396,25 @@ fn periodic_trapezoid<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
         } else {
             (n, 1.0 / n as f64, 0.5 / n as f64)
         };
-        let (mut sn, mut cs) = (PI * first).sin_cos();
+        let (mut sn, mut cs) = (PI * (x0 + first)).sin_cos();
         let (ds, dc) = (PI * step).sin_cos();
-        for j in 0..count {
-            let y = g(first + j as f64 * step, sn, cs);
+        let todo = match (fold, n) {
+            (None, _) => count,
+            (Some(_), 0) => count / 2 + 1,
+            (Some(_), _) => count / 2,
+        };
+        for j in 0..todo {
+            let y = g(x0 + first + j as f64 * step, sn, cs);
             (sn, cs) = (sn * dc + cs * ds, cs * dc - sn * ds);
+            let own = fold.is_some() && n == 0 && (j == 0 || 2 * j == count);
+            let w = if own { 0.5 } else { 1.0 };
             for k in 0..N {
-                sum[k] += y[k];
+                sum[k] += w * y[k];
                 // Plain comparisons (one instruction each, unlike the NaN
                 // rules of f64::min): a NaN sample reaches `sum` anyway.
-                lo[k] = if y[k] < lo[k] { y[k] } else { lo[k] };
-                hi[k] = if y[k] > hi[k] { y[k] } else { hi[k] };
+                let yk = half * y[k];
+                lo[k] = if yk < lo[k] { yk } else { lo[k] };
+                hi[k] = if yk > hi[k] { yk } else { hi[k] };
             }
         }
         n += count;
@@ -1469,22 +1643,95 @@ fn integrate_cut<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
     strip: Option<&[(f64, [f64; N])]>,
 ) -> ([f64; N], bool) {
     if known.cuts.is_empty() {
-        if let Some(v) = periodic_trapezoid(g, scales, rel_tol, strip) {
+        if let Some(v) = periodic_trapezoid(g, scales, rel_tol, strip, None) {
             return (v, true);
         }
     }
-    let f = &mut |x: f64| {
-        let (s, c) = (PI * x).sin_cos();
-        g(x, s, c)
-    };
     let mut pieces = [(0.0, 0.0, Map::Plain); MAX_PIECES];
     let np = initial_pieces(known, &mut pieces);
+    integrate_pieces(&pieces[..np], known.sites, g, scales, rel_tol)
+}
+
+/// The mirror axis x_a ∈ [0, ½) of the motion (fraction of the half
+/// period): ŵ² and R² are even about it (`A ∓ h cos(2πx + γ)`,
+/// 2πx_a + γ ≡ 0 mod π), and so is c_psi·ŵR = ŵ1 ŵ2 ω_s sin φm, while
+/// s_psi·ŵR = ½ dŵ²/dt is odd.
+fn mirror_axis((_, _, gamma): (f64, f64, f64)) -> f64 {
+    (-gamma / (2.0 * PI)).rem_euclid(0.5)
+}
+
+/// The kinked half period folded at its mirror axes: reflected about x_a
+/// (x → 2x_a − x, the same as 2x_a + 1 − x since each row has period 1),
+/// the motion keeps ŵ, R and cos ψ and negates sin ψ, so the contact in
+/// the wave's frame is the mirror image of itself (the pressure and the
+/// slip distribution reflected about the crest), and its kinks (levels
+/// of ŵ² and R², stick points meeting the zone's edges) come in mirror
+/// pairs. ∫ over [x_a, x_a + 1) = ∫ over [x_a, x_a + ½] of the row plus the
+/// mirror's row, which `g` returns: one contact evaluation for two
+/// instants.
+fn integrate_folded<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
+    known: &Known,
+    x_a: f64,
+    g: &mut G,
+    scales: &[f64; N],
+) -> ([f64; N], bool) {
+    let mut pieces = [(0.0, 0.0, Map::Plain); MAX_PIECES];
+    let np = half_pieces(known, x_a, &mut pieces);
+    integrate_pieces(&pieces[..np], known.sites, g, scales, REL_TOL)
+}
+
+/// The pieces of [x_a, x_a + ½] cut at the known cuts inside it (taken
+/// modulo 1), mapped at the cuts as [`initial_pieces`] does; the axes are
+/// plain ends unless a cut lies on them (within `MERGE`). Then split at
+/// the complex singularities as there. Returns the count.
+fn half_pieces(known: &Known, x_a: f64, out: &mut [(f64, f64, Map); MAX_PIECES]) -> usize {
+    // Piece ends with the index of their cut, if any.
+    let mut ends = [(0.0, None::<usize>); MAX_CUTS + 2];
+    let (mut at_a, mut at_b, mut n) = (None, None, 1);
+    for (i, &c) in known.cuts.iter().enumerate() {
+        let y = x_a + (c - x_a).rem_euclid(1.0);
+        if y - x_a <= MERGE || x_a + 1.0 - y <= MERGE {
+            at_a = Some(i);
+        } else if (y - x_a - 0.5).abs() <= MERGE {
+            at_b = Some(i);
+        } else if y < x_a + 0.5 {
+            // Insertion in order (at most MAX_CUTS).
+            let mut j = n;
+            while j > 1 && ends[j - 1].0 > y {
+                ends[j] = ends[j - 1];
+                j -= 1;
+            }
+            ends[j] = (y, Some(i));
+            n += 1;
+        }
+    }
+    ends[0] = (x_a, at_a);
+    ends[n] = (x_a + 0.5, at_b);
+    let maps = |e: Option<usize>, xa: f64, xb: f64| e.is_some_and(|i| known.maps(i, xa, xb));
+    for j in 0..n {
+        let ((xa, ea), (xb, eb)) = (ends[j], ends[j + 1]);
+        out[j] = (xa, xb, Map::of(maps(ea, xa, xb), maps(eb, xa, xb)));
+    }
+    for &(x_r, sigma) in known.sites {
+        n = split_at_site(out, n, x_r, sigma);
+    }
+    n
+}
+
+/// [`integrate_cut`]'s adaptive loop over the initial `pieces`.
+fn integrate_pieces<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
+    pieces: &[(f64, f64, Map)],
+    sites: &[(f64, f64)],
+    f: &mut G,
+    scales: &[f64; N],
+    rel_tol: f64,
+) -> ([f64; N], bool) {
     let mut segs = [Seg::<N>::ZERO; MAX_SEG];
-    for (s, &(xa, xb, mapped)) in segs.iter_mut().zip(&pieces[..np]) {
-        let order = first_order(xa, xb, known.sites);
+    for (s, &(xa, xb, mapped)) in segs.iter_mut().zip(pieces) {
+        let order = first_order(xa, xb, sites);
         *s = Seg::new(xa, xb, 0.0, 1.0, mapped, order, f);
     }
-    let mut ns = np;
+    let mut ns = pieces.len();
     loop {
         let mut total = [0.0; N];
         let mut err = [0.0; N];
