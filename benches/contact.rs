@@ -77,8 +77,10 @@ fn bench_period_average(c: &mut Criterion) {
     // ideal: the shortcut, one evaluation. non_ideal (ŵ2 = 0.7 ŵ1, φm = 60°,
     // w_R = ŵ cos 0.695π, ω_R = −0.43 v̂/R_w): full contact near ŵ_min, so two
     // kinks a half period (x ≈ 0.8715, 0.9655), and a stick-point birth at
-    // complex t (σ = 0.12 of the half period) inside the long piece, which is
-    // split there: 10 + 24 + 24 = 58 evaluations (110 with the long piece
+    // complex t (σ = 0.12 of the half period) inside the long piece. Folded at
+    // the mirror axes of the motion (docs/contact-model.md §7): from one axis
+    // to the next, 10 nodes on the full-contact piece and 24 up to the axis the
+    // singularity sits on, 34 evaluations (58 unfolded, 110 with the long piece
     // whole). The counts are printed by `cargo run --release --example
     // solver_stats`.
     for (name, exc) in [
@@ -116,8 +118,10 @@ fn bench_period_average(c: &mut Criterion) {
     // The operating point of the Co-Simulation start-up in pack/bench
     // (φm = −60°, equal amplitudes, F_N = 400 N): at ω_R = 3.8 rad/s there is
     // no kink in the period (partial contact throughout, no stick-point
-    // birth): the trapezoid, 24 evaluations; at 6 rad/s stick points are born
-    // and die twice a half period: 3 Gauss pieces, 60 evaluations.
+    // birth): the trapezoid laid from a mirror axis, 13 evaluations (24
+    // unfolded); at 6 rad/s stick points are born and die twice a half
+    // period: Gauss pieces between one axis and the next, 30 evaluations (60
+    // unfolded).
     let rated = Sinusoidal {
         w1_hat: W,
         w2_hat: W,
