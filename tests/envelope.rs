@@ -496,3 +496,151 @@ fn random_kink_free_periods() {
     }
     println!("worst error / tolerance: {worst:.3e}");
 }
+
+/// Worst error / tolerance of one configuration per output, without
+/// asserting (for the sweeps that list every miss).
+fn ratios(p: &ContactParams, s: &Sinusoidal, w_r: f64, om: f64, refine: f64) -> ([f64; K], usize) {
+    let sc = scales(p, s, w_r);
+    let tol_ref: [f64; K] = std::array::from_fn(|i| refine * ABS * sc[i]);
+    let (want, ref_err) = reference(p, s, w_r, om, &tol_ref);
+    let r = period_average_report(p, s, w_r, om);
+    let got = as_array(&r.avg, &r.avg.envelope(s.phi_m));
+    let q = std::array::from_fn(|i| {
+        let tol = REL * want[i].abs() + ABS * sc[i] + ref_err[i];
+        (got[i] - want[i]).abs() / tol
+    });
+    (q, r.evaluations)
+}
+
+/// The draws of `random_configurations`, `n` of them.
+fn random_draws(n: usize) -> Vec<(Sinusoidal, f64, f64)> {
+    let p = ContactParams::TABLE_I;
+    let mut rng = Rng(0x0123_4567_89ab_cdefu64);
+    let mut rnd = || rng.next();
+    (0..n)
+        .map(|_| {
+            let s = exc(
+                W * (0.2 + rnd()),
+                W * (0.2 + rnd()),
+                (2.0 * rnd() - 1.0) * 180.0,
+            );
+            let (_, w_max) = amplitude_range(&s);
+            let w_r = (2.4 * rnd() - 1.4) * w_max;
+            let om = om_of(&p, &s, 2.4 * rnd() - 1.2);
+            (s, w_r, om)
+        })
+        .collect()
+}
+
+/// `random_configurations` over 1000 draws, every case above the
+/// tolerance listed (slow: `cargo test --release --test envelope --
+/// --ignored sweep_1000 --nocapture`).
+#[test]
+#[ignore]
+fn sweep_1000() {
+    let p = ContactParams::TABLE_I;
+    let (mut worst, mut misses, mut evals) = (0.0_f64, 0, 0);
+    for (case, (s, w_r, om)) in random_draws(1000).into_iter().enumerate() {
+        let (q, n) = ratios(&p, &s, w_r, om, 0.1);
+        evals += n;
+        let m = q.iter().copied().fold(0.0, f64::max);
+        worst = worst.max(m);
+        if m > 1.0 {
+            misses += 1;
+            let bad: Vec<String> = (0..K)
+                .filter(|&i| q[i] > 1.0)
+                .map(|i| format!("{} {:.1}", NAMES[i], q[i]))
+                .collect();
+            println!(
+                "case {case}: ŵ1 {:e} ŵ2 {:e} φm {} w_R {w_r:e} ω_R {om}: {}",
+                s.w1_hat,
+                s.w2_hat,
+                s.phi_m,
+                bad.join(", ")
+            );
+            let (q2, _) = ratios(&p, &s, w_r, om, 0.001);
+            println!(
+                "   refined reference: {:?}",
+                q2.map(|v| (v * 100.0).round() / 100.0)
+            );
+        }
+    }
+    println!("misses {misses}, worst {worst:.3e}, evaluations {evals}");
+}
+
+/// Plain composite G7/K15 over `m` equal pieces of the full period: no
+/// error estimate to be fooled (for arbitrating between references).
+fn brute(p: &ContactParams, s: &Sinusoidal, w_r: f64, om: f64, m: usize) -> [f64; K] {
+    let tp = 1.0 / s.f_s;
+    let f = |t: f64| integrand(p, s, w_r, om, t).map(|v| v / tp);
+    let mut v = [0.0; K];
+    for j in 0..m {
+        let (a, b) = (tp * j as f64 / m as f64, tp * (j + 1) as f64 / m as f64);
+        let (k, _) = gk15(&f, a, b);
+        for i in 0..K {
+            v[i] += k[i];
+        }
+    }
+    v
+}
+
+/// The misses of the 1000-draw sweep ([`sweep_1000`]) where the average is
+/// off and the reference right (plain composite G7/K15 on 10⁵ and 4·10⁵
+/// pieces agrees with `reference` to 0.00 of the tolerance for each):
+/// draws 443, 579 and 901 of `random_draws`, M_R, p_t and F_d*_cos at
+/// 40–275× the tolerance. Cause found (not yet fixed): in each, an edge
+/// crossing (`Kink::Smooth`, left plain) lies 1e-6–1e-5 of the half period
+/// from a stick-point birth or a lift-off (`Kink::Sqrt`). The piece beyond
+/// the edge crossing has that square-root branch point just outside its
+/// end (its expression continues analytically through the crossing to the
+/// branch point), so its Gauss rule converges like ρ ≈ 1 + √(4δ/L)
+/// (δ ≈ 3e-6, L ≈ 0.2) and the Legendre-tail estimate (square law) takes
+/// the slow algebraic decay for convergence. Mapping the Smooth ends
+/// (experiment) cut the worst to 1.4× for 443 and cleared 579 and 901,
+/// not enough: the map must be anchored at the branch point (Seg's u-range
+/// starting at s⁻¹(δ/(L + δ)) on a piece mapped from the Sqrt cut).
+#[test]
+#[ignore]
+fn near_coincident_edge_crossing_and_square_root() {
+    let p = ContactParams::TABLE_I;
+    let draws = random_draws(902);
+    for case in [443usize, 579, 901] {
+        let (s, w_r, om) = draws[case];
+        check(&p, &s, w_r, om, &format!("draw {case}"));
+    }
+}
+
+/// The misses of the sweep where the reference is off instead: for draws
+/// 85 and 397 the average agrees with plain composite G7/K15 on 4·10⁵
+/// pieces (0.03 and 1.8 of the tolerance, the latter still falling with
+/// the pieces) while `reference` stays at 10× and 37× (its |K − G| sum
+/// fooled; refining its tolerance 100-fold does not move it). Prints the
+/// ratios of both against the composite rule.
+#[test]
+#[ignore]
+fn arbitrate() {
+    let p = ContactParams::TABLE_I;
+    for case in [85usize, 397, 443, 579, 901] {
+        let (s, w_r, om) = random_draws(case + 1)[case];
+        let sc = scales(&p, &s, w_r);
+        let tol_ref: [f64; K] = std::array::from_fn(|i| 0.1 * ABS * sc[i]);
+        let (want, _) = reference(&p, &s, w_r, om, &tol_ref);
+        let r = period_average_report(&p, &s, w_r, om);
+        let got = as_array(&r.avg, &r.avg.envelope(s.phi_m));
+        for m in [100_000, 400_000] {
+            let b = brute(&p, &s, w_r, om, m);
+            let q = |x: &[f64; K]| -> Vec<String> {
+                (0..K)
+                    .map(|i| {
+                        format!(
+                            "{:.2}",
+                            (x[i] - b[i]).abs() / (REL * b[i].abs() + ABS * sc[i])
+                        )
+                    })
+                    .collect()
+            };
+            println!("case {case} m {m}: reference {:?}", q(&want));
+            println!("case {case} m {m}: average   {:?}", q(&got));
+        }
+    }
+}
