@@ -584,23 +584,20 @@ fn brute(p: &ContactParams, s: &Sinusoidal, w_r: f64, om: f64, m: usize) -> [f64
     v
 }
 
-/// The misses of the 1000-draw sweep ([`sweep_1000`]) where the average is
+/// The misses of the 1000-draw sweep ([`sweep_1000`]) where the average was
 /// off and the reference right (plain composite G7/K15 on 10⁵ and 4·10⁵
 /// pieces agrees with `reference` to 0.00 of the tolerance for each):
 /// draws 443, 579 and 901 of `random_draws`, M_R, p_t and F_d*_cos at
-/// 40–275× the tolerance. Cause found (not yet fixed): in each, an edge
-/// crossing (`Kink::Smooth`, left plain) lies 1e-6–1e-5 of the half period
-/// from a stick-point birth or a lift-off (`Kink::Sqrt`). The piece beyond
-/// the edge crossing has that square-root branch point just outside its
-/// end (its expression continues analytically through the crossing to the
-/// branch point), so its Gauss rule converges like ρ ≈ 1 + √(4δ/L)
-/// (δ ≈ 3e-6, L ≈ 0.2) and the Legendre-tail estimate (square law) takes
-/// the slow algebraic decay for convergence. Mapping the Smooth ends
-/// (experiment) cut the worst to 1.4× for 443 and cleared 579 and 901,
-/// not enough: the map must be anchored at the branch point (Seg's u-range
-/// starting at s⁻¹(δ/(L + δ)) on a piece mapped from the Sqrt cut).
+/// 40–275× the tolerance before the fix. In each, an edge crossing
+/// (`Kink::Smooth`, an unmapped piece end) lies 1e-6–1e-5 of the half
+/// period from a stick-point birth or a lift-off (`Kink::Sqrt`). The piece
+/// beyond the edge crossing has that square-root branch point just outside
+/// its end (its expression continues analytically through the crossing to
+/// the branch point), so its Gauss rule converged like ρ ≈ 1 + √(4δ/L)
+/// (δ ≈ 3e-6, L ≈ 0.2) and the Legendre-tail estimate (square law) took the
+/// slow algebraic decay for convergence. Fixed by anchoring that piece's
+/// end map at the branch point (`Known::anchored` in physics::average).
 #[test]
-#[ignore]
 fn near_coincident_edge_crossing_and_square_root() {
     let p = ContactParams::TABLE_I;
     let draws = random_draws(902);
@@ -611,23 +608,26 @@ fn near_coincident_edge_crossing_and_square_root() {
 }
 
 /// The misses of the sweep where the reference is off instead: for draws
-/// 85 and 397 the average agrees with plain composite G7/K15 on 4·10⁵
-/// pieces (0.03 and 1.8 of the tolerance, the latter still falling with
-/// the pieces) while `reference` stays at 10× and 37× (its |K − G| sum
-/// fooled; refining its tolerance 100-fold does not move it). Prints the
-/// ratios of both against the composite rule.
+/// 85, 211, 397 and 441 the average agrees with plain composite G7/K15 on
+/// 6.4·10⁶ pieces to 0.07 of the tolerance at most (the composite rule
+/// converges slowly at the kinks: on 4·10⁵ pieces it is still 4.6 of the
+/// tolerance away in 211, on 1.6·10⁶ 0.3) while `reference`
+/// stays at 10×, 6.6×, 35× and 1.4× (its |K − G| sum fooled; refining its
+/// tolerance 100-fold does not move it). Prints the ratios of both against
+/// the composite rule (slow: about a minute); 443, 579 and 901 are the draws
+/// of [`near_coincident_edge_crossing_and_square_root`].
 #[test]
 #[ignore]
 fn arbitrate() {
     let p = ContactParams::TABLE_I;
-    for case in [85usize, 397, 443, 579, 901] {
+    for case in [85usize, 211, 397, 441, 443, 579, 901] {
         let (s, w_r, om) = random_draws(case + 1)[case];
         let sc = scales(&p, &s, w_r);
         let tol_ref: [f64; K] = std::array::from_fn(|i| 0.1 * ABS * sc[i]);
         let (want, _) = reference(&p, &s, w_r, om, &tol_ref);
         let r = period_average_report(&p, &s, w_r, om);
         let got = as_array(&r.avg, &r.avg.envelope(s.phi_m));
-        for m in [100_000, 400_000] {
+        for m in [400_000, 6_400_000] {
             let b = brute(&p, &s, w_r, om, m);
             let q = |x: &[f64; K]| -> Vec<String> {
                 (0..K)

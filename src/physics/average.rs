@@ -48,7 +48,14 @@
 //!   birth: the side with stick points), analytic on both (edge
 //!   crossings), or other. A piece end where this piece has the square
 //!   root is mapped (t ∝ u² there, `Map`): the √ and ^{3/2} behaviour
-//!   becomes analytic in u; the other ends keep s′ = 1.
+//!   becomes analytic in u; the other ends keep s′ = 1. A piece end that
+//!   is a cut but unmapped (an edge crossing, or the analytic side of a
+//!   square root) with a cut whose square root reaches this piece less
+//!   than the piece's length beyond it has the map anchored at that
+//!   branch point instead (`Known::anchored`): the expression continues
+//!   through the unmapped cut, and a branch point 1e-6 of the half period
+//!   outside the piece would make its Gauss rule converge algebraically,
+//!   which the error estimate below cannot see.
 //! - The levels without a real root are complex singularities at a known
 //!   real part and distance σ (`singular_sites`). A piece that holds one
 //!   with σ small against its length is split at its real part, and every
@@ -76,11 +83,14 @@
 //!   modal reactions rotate rigidly with the wave: one evaluation.
 //!
 //! Accuracy (tests/envelope.rs, against an independent adaptive quadrature
-//! over the full period): every output within 1.3e-2 of (1e-9 relative +
-//! 1e-12 of its natural scale) in random configurations, within 6.1e-2 of
-//! it in periods with a singularity brought near the real axis, within 0.65
-//! of it in random kink-free periods, the tolerance here being `REL_TOL` =
-//! 1e-10 on conservative estimates. The first method
+//! over the full period): every output within 3.0e-2 of (1e-9 relative +
+//! 1e-12 of its natural scale) in random configurations, within 2.4e-2 of
+//! it in periods with a singularity brought near the real axis, within
+//! 3.9e-2 of it in random kink-free periods, the tolerance here being
+//! `REL_TOL` = 1e-10 on conservative estimates. Over 1000 random
+//! configurations (`sweep_1000`) the 4 cases above that are the
+//! reference's misses (a plain composite rule on 6.4e6 pieces agrees with
+//! this average to 0.07 of it there, `arbitrate`). The first method
 //! (adaptive G7/K15 with its pessimistic |K15 − G7| estimate, all pieces
 //! bisected, edge crossings searched by sampling) needed 90–150 evaluations
 //! at the rated point and a tolerance of 3e-7.
@@ -1076,6 +1086,31 @@ impl Map {
         }
     }
 
+    /// Whether the start and the end are kinks.
+    fn kinks(self) -> (bool, bool) {
+        match self {
+            Map::Plain => (false, false),
+            Map::Both => (true, true),
+            Map::Start => (true, false),
+            Map::End => (false, true),
+        }
+    }
+
+    /// u ∈ [0, 1] with s(u) = `s` ∈ [0, 1], by bisection (s is increasing;
+    /// needed once per anchored piece end, [`Known::anchored`]).
+    fn inverse(self, s: f64) -> f64 {
+        let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if self.at(mid).0 < s {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    }
+
     /// s(u) and s′(u).
     #[inline]
     fn at(self, u: f64) -> (f64, f64) {
@@ -1485,6 +1520,71 @@ impl<'a> Known<'a> {
             .get(i)
             .is_none_or(|k| k.maps(self.rip, 0.5 * (xa + xb)))
     }
+
+    /// The distance δ ∈ (0, `len`) beyond the piece end `x` (outward:
+    /// `dir` = +1 past an end, −1 before a start) to the nearest cut, if
+    /// `x` is itself a cut, and that nearest cut is one where the piece
+    /// (xa, xb) would need the end map: the piece's expression continues
+    /// through the unmapped cut at `x` (an edge crossing, or the analytic
+    /// side of a square root) to that one's branch point.
+    fn branch_beyond(&self, x: f64, dir: f64, (xa, xb): (f64, f64)) -> Option<f64> {
+        let len = xb - xa;
+        let mut at_end = false;
+        let mut nearest: Option<(f64, usize)> = None;
+        for (i, &c) in self.cuts.iter().enumerate() {
+            let d = (dir * (c - x)).rem_euclid(1.0);
+            if d <= MERGE || d >= 1.0 - MERGE {
+                at_end = true;
+            } else if nearest.is_none_or(|(dn, _)| d < dn) {
+                nearest = Some((d, i));
+            }
+        }
+        let (d, i) = nearest?;
+        (at_end && d < len && self.maps(i, xa, xb)).then_some(d)
+    }
+
+    /// The piece (xa, xb, `map`) as a [`Seg`] takes it: (ya, yb, ua, ub,
+    /// map), x = ya + (yb − ya)·s(u) over u ∈ [ua, ub]. Where an unmapped
+    /// end of the piece is a cut with a square-root branch point δ beyond
+    /// it ([`Known::branch_beyond`]; an edge crossing 1e-6 of the half
+    /// period from a stick-point birth, say), the map is anchored at the
+    /// branch point instead: the span reaches out to it, the end map sits
+    /// there, and the rule covers only the piece's part of u. Then the
+    /// square root is analytic in u on the piece as well, where the plain
+    /// end's Gauss rule would converge like ρ ≈ 1 + √(4δ/L) only, slowly
+    /// enough to fool the Legendre-tail estimate (tests/envelope.rs,
+    /// `near_coincident_edge_crossing_and_square_root`); no evaluation
+    /// more.
+    fn anchored(&self, xa: f64, xb: f64, map: Map) -> (f64, f64, f64, f64, Map) {
+        let (ka, kb) = map.kinks();
+        let da = if ka {
+            None
+        } else {
+            self.branch_beyond(xa, -1.0, (xa, xb))
+        };
+        let db = if kb {
+            None
+        } else {
+            self.branch_beyond(xb, 1.0, (xa, xb))
+        };
+        if da.is_none() && db.is_none() {
+            return (xa, xb, 0.0, 1.0, map);
+        }
+        let (ya, yb) = (xa - da.unwrap_or(0.0), xb + db.unwrap_or(0.0));
+        let m = Map::of(ka || da.is_some(), kb || db.is_some());
+        let span = yb - ya;
+        let ua = if da.is_some() {
+            m.inverse((xa - ya) / span)
+        } else {
+            0.0
+        };
+        let ub = if db.is_some() {
+            m.inverse((xb - ya) / span)
+        } else {
+            1.0
+        };
+        (ya, yb, ua, ub, m)
+    }
 }
 
 /// The initial pieces of [0, 1) cut (cyclically) at the known cuts, as
@@ -1578,12 +1678,7 @@ fn split_at_site(out: &mut [(f64, f64, Map); MAX_PIECES], n: usize, x_r: f64, si
         for x in [x_r, x_r + 1.0] {
             let inside = x - xa > 0.5 * sigma && xb - x > 0.5 * sigma;
             if inside && sigma < SPLIT_SIGMA * (xb - xa) {
-                let (ka, kb) = match map {
-                    Map::Plain => (false, false),
-                    Map::Both => (true, true),
-                    Map::Start => (true, false),
-                    Map::End => (false, true),
-                };
+                let (ka, kb) = map.kinks();
                 out[j] = (xa, x, Map::of(ka, false));
                 out[n] = (x, xb, Map::of(false, kb));
                 return n + 1;
@@ -1649,7 +1744,7 @@ fn integrate_cut<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
     }
     let mut pieces = [(0.0, 0.0, Map::Plain); MAX_PIECES];
     let np = initial_pieces(known, &mut pieces);
-    integrate_pieces(&pieces[..np], known.sites, g, scales, rel_tol)
+    integrate_pieces(&pieces[..np], known, g, scales, rel_tol)
 }
 
 /// The mirror axis x_a ∈ [0, ½) of the motion (fraction of the half
@@ -1677,7 +1772,7 @@ fn integrate_folded<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
 ) -> ([f64; N], bool) {
     let mut pieces = [(0.0, 0.0, Map::Plain); MAX_PIECES];
     let np = half_pieces(known, x_a, &mut pieces);
-    integrate_pieces(&pieces[..np], known.sites, g, scales, REL_TOL)
+    integrate_pieces(&pieces[..np], known, g, scales, REL_TOL)
 }
 
 /// The pieces of [x_a, x_a + ½] cut at the known cuts inside it (taken
@@ -1721,15 +1816,16 @@ fn half_pieces(known: &Known, x_a: f64, out: &mut [(f64, f64, Map); MAX_PIECES])
 /// [`integrate_cut`]'s adaptive loop over the initial `pieces`.
 fn integrate_pieces<const N: usize, G: FnMut(f64, f64, f64) -> [f64; N]>(
     pieces: &[(f64, f64, Map)],
-    sites: &[(f64, f64)],
+    known: &Known,
     f: &mut G,
     scales: &[f64; N],
     rel_tol: f64,
 ) -> ([f64; N], bool) {
     let mut segs = [Seg::<N>::ZERO; MAX_SEG];
     for (s, &(xa, xb, mapped)) in segs.iter_mut().zip(pieces) {
-        let order = first_order(xa, xb, sites);
-        *s = Seg::new(xa, xb, 0.0, 1.0, mapped, order, f);
+        let order = first_order(xa, xb, known.sites);
+        let (ya, yb, ua, ub, mapped) = known.anchored(xa, xb, mapped);
+        *s = Seg::new(ya, yb, ua, ub, mapped, order, f);
     }
     let mut ns = pieces.len();
     loop {
