@@ -1,12 +1,16 @@
 //! The period average (§7) and its envelope coefficients against Fourier
 //! integrals of the instantaneous contact, taken here by an independent
 //! global adaptive Gauss–Kronrod quadrature over the FULL carrier period
-//! (no half-period symmetry, no knowledge of the kink instants).
+//! (no half-period symmetry, none of the average's pieces, maps or cut
+//! list: its only knowledge of the kinks is a few extra piece ends at the
+//! level crossings of ŵ and R, found here, `level_instants`).
 #[path = "common/rng.rs"]
 mod rng;
 use rng::Rng;
 use std::collections::BinaryHeap;
-use usm_contact::physics::average::{amplitude_range, period_average_report, Envelope};
+use usm_contact::physics::average::{
+    amplitude_range, amplitude_ripple, period_average_report, Envelope,
+};
 use usm_contact::physics::{evaluate, ContactParams, Sinusoidal};
 
 /// Outputs of the reference: F_Rz, M_R, p_t, p_n, then the envelope
@@ -132,6 +136,11 @@ fn reference(
     let key = |e: &[f64; K]| (0..K).map(|i| e[i] / tol[i]).fold(0.0, f64::max);
     // Enough initial pieces that no feature wider than ~1e-5 T (the
     // self-locking band of a standing wave is ~1e-4 T) slips between nodes.
+    // Extra ends at the level crossings: without them the |K − G| sum was
+    // fooled in 4 of the 1000 draws of `sweep_1000` (85, 211, 397, 441: 1.4
+    // to 35× the test's tolerance off a composite rule on 6.4·10⁶ pieces,
+    // refining the tolerance 100-fold did not move it). An extra end can
+    // only make the pieces finer, never bias a value.
     let n0 = 4096;
     let mut heap = BinaryHeap::with_capacity(2 * n0);
     let (mut et, mut vt) = ([0.0; K], [0.0; K]);
@@ -149,9 +158,12 @@ fn reference(
             e,
         });
     };
-    for j in 0..n0 {
-        let (a, b) = (tp * j as f64 / n0 as f64, tp * (j + 1) as f64 / n0 as f64);
-        push(&mut heap, &mut et, &mut vt, a, b);
+    let mut ends: Vec<f64> = (0..=n0).map(|j| tp * j as f64 / n0 as f64).collect();
+    ends.extend(level_instants(p, s, w_r, om));
+    ends.sort_by(f64::total_cmp);
+    ends.dedup();
+    for w in ends.windows(2) {
+        push(&mut heap, &mut et, &mut vt, w[0], w[1]);
     }
     for _ in 0..200_000 {
         if (0..K).all(|i| et[i] <= 0.5 * tol[i]) {
@@ -175,6 +187,38 @@ fn reference(
         push(&mut heap, &mut et, &mut vt, m, w.b);
     }
     panic!("reference quadrature did not converge");
+}
+
+/// The instants t ∈ (0, T) at which ŵ² = A − h cos X or R²/ω_s² = A + h cos X
+/// (X = 2ω_s t + γ, `amplitude_ripple`) cross a level where the contact
+/// changes its form: lift-off or the onset of full contact (ŵ = |w_R|), the
+/// birth of a pair of stick points (a k R = |v_R|), the edges of the
+/// self-locking band (a k R = v_lock) and the R minimum inside it.
+fn level_instants(p: &ContactParams, s: &Sinusoidal, w_r: f64, om: f64) -> Vec<f64> {
+    let (a, h, gamma) = amplitude_ripple(s);
+    let ws = s.omega_s();
+    let tp = 1.0 / s.f_s;
+    let lv = |v: f64| (v / (p.a * p.k() * ws)).powi(2);
+    let mut xs = Vec::new();
+    for c in [(a - w_r * w_r) / h, (lv(om * p.r_w) - a) / h, (lv(p.v_lock) - a) / h] {
+        if c.abs() < 1.0 {
+            xs.extend([c.acos(), -c.acos()]);
+        }
+    }
+    if p.v_lock > 0.0 && lv(p.v_lock) > a - h {
+        xs.push(std::f64::consts::PI);
+    }
+    let mut t = Vec::new();
+    for x in xs {
+        for k in 0..3 {
+            let tk = (x - gamma + 2.0 * std::f64::consts::PI * k as f64) / (2.0 * ws);
+            let tk = tk.rem_euclid(tp);
+            if tk > 0.0 && tk < tp {
+                t.push(tk);
+            }
+        }
+    }
+    t
 }
 
 /// Natural scales of the outputs (absolute floors).
@@ -533,8 +577,9 @@ fn random_draws(n: usize) -> Vec<(Sinusoidal, f64, f64)> {
 }
 
 /// `random_configurations` over 1000 draws, every case above the
-/// tolerance listed (slow: `cargo test --release --test envelope --
-/// --ignored sweep_1000 --nocapture`).
+/// tolerance listed, none allowed (slow, 8 s: `cargo test --release
+/// --test envelope -- --ignored sweep_1000 --nocapture`). Prints the total
+/// of the average's evaluations as well.
 #[test]
 #[ignore]
 fn sweep_1000() {
@@ -566,6 +611,7 @@ fn sweep_1000() {
         }
     }
     println!("misses {misses}, worst {worst:.3e}, evaluations {evals}");
+    assert_eq!(misses, 0, "worst error / tolerance {worst:.3e}");
 }
 
 /// Plain composite G7/K15 over `m` equal pieces of the full period: no
@@ -607,15 +653,17 @@ fn near_coincident_edge_crossing_and_square_root() {
     }
 }
 
-/// The misses of the sweep where the reference is off instead: for draws
-/// 85, 211, 397 and 441 the average agrees with plain composite G7/K15 on
+/// The misses of the sweep where the reference was off instead: for draws
+/// 85, 211, 397 and 441 the average agreed with plain composite G7/K15 on
 /// 6.4·10⁶ pieces to 0.07 of the tolerance at most (the composite rule
 /// converges slowly at the kinks: on 4·10⁵ pieces it is still 4.6 of the
-/// tolerance away in 211, on 1.6·10⁶ 0.3) while `reference`
-/// stays at 10×, 6.6×, 35× and 1.4× (its |K − G| sum fooled; refining its
-/// tolerance 100-fold does not move it). Prints the ratios of both against
-/// the composite rule (slow: about a minute); 443, 579 and 901 are the draws
-/// of [`near_coincident_edge_crossing_and_square_root`].
+/// tolerance away in 211, on 1.6·10⁶ 0.3) while `reference` stayed at 10×,
+/// 6.6×, 35× and 1.4× (its |K − G| sum fooled; refining its tolerance
+/// 100-fold did not move it) until it was given the level crossings as
+/// extra piece ends (`level_instants`); now both agree with the composite
+/// rule there. Prints the ratios of both against the composite rule (slow:
+/// about a minute); 443, 579 and 901 are the draws of
+/// [`near_coincident_edge_crossing_and_square_root`].
 #[test]
 #[ignore]
 fn arbitrate() {

@@ -87,10 +87,8 @@
 //! 1e-12 of its natural scale) in random configurations, within 2.4e-2 of
 //! it in periods with a singularity brought near the real axis, within
 //! 3.9e-2 of it in random kink-free periods, the tolerance here being
-//! `REL_TOL` = 1e-10 on conservative estimates. Over 1000 random
-//! configurations (`sweep_1000`) the 4 cases above that are the
-//! reference's misses (a plain composite rule on 6.4e6 pieces agrees with
-//! this average to 0.07 of it there, `arbitrate`). The first method
+//! `REL_TOL` = 1e-10 on conservative estimates; within 0.15 of it over
+//! 1000 random configurations (`sweep_1000`). The first method
 //! (adaptive G7/K15 with its pessimistic |K15 − G7| estimate, all pieces
 //! bisected, edge crossings searched by sampling) needed 90–150 evaluations
 //! at the rated point and a tolerance of 3e-7.
