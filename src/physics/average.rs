@@ -1530,7 +1530,9 @@ impl<'a> Known<'a> {
         let mut at_end = false;
         let mut nearest: Option<(f64, usize)> = None;
         for (i, &c) in self.cuts.iter().enumerate() {
-            let d = (dir * (c - x)).rem_euclid(1.0);
+            // Modulo 1 by floor: no fmod on this path.
+            let d = dir * (c - x);
+            let d = d - d.floor();
             if d <= MERGE || d >= 1.0 - MERGE {
                 at_end = true;
             } else if nearest.is_none_or(|(dn, _)| d < dn) {
