@@ -364,18 +364,8 @@ fn lift_off_and_full_contact() {
 #[test]
 fn random_configurations() {
     let p = ContactParams::TABLE_I;
-    let mut rng = Rng(0x0123_4567_89ab_cdefu64);
-    let mut rnd = || rng.next();
     let mut worst = 0.0_f64;
-    for case in 0..40 {
-        let s = exc(
-            W * (0.2 + rnd()),
-            W * (0.2 + rnd()),
-            (2.0 * rnd() - 1.0) * 180.0,
-        );
-        let (_, w_max) = amplitude_range(&s);
-        let w_r = (2.4 * rnd() - 1.4) * w_max;
-        let om = om_of(&p, &s, 2.4 * rnd() - 1.2);
+    for (case, (s, w_r, om)) in random_draws(40).into_iter().enumerate() {
         worst = worst.max(check(&p, &s, w_r, om, &format!("case {case}")));
     }
     println!("worst error / tolerance: {worst:.3e}");
