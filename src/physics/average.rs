@@ -1662,7 +1662,8 @@ fn first_order(xa: f64, xb: f64, sites: &[(f64, f64)]) -> usize {
 /// real axis is split at when σ is below this fraction of its piece's
 /// length: then the Gauss rule on the whole piece converges slowly (the
 /// rate ρ ≈ 1 + 2σ/length, i.e. ~80 nodes at σ = 0.13·length for 1e-10), on
-/// the two parts, with the singularity at an end, ρ ≈ 2 (~20 nodes each).
+/// the two parts, with the singularity above an end, ρ ≈ 1 + √(2σ/ℓ) for a
+/// part of length ℓ (2–3 when σ is comparable to ℓ: ~20 nodes each).
 const SPLIT_SIGMA: f64 = 0.25;
 
 /// Splits the piece of `out[..n]` that holds x_r (modulo 1) at x_r, if σ is
