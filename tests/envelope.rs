@@ -200,7 +200,11 @@ fn level_instants(p: &ContactParams, s: &Sinusoidal, w_r: f64, om: f64) -> Vec<f
     let tp = 1.0 / s.f_s;
     let lv = |v: f64| (v / (p.a * p.k() * ws)).powi(2);
     let mut xs = Vec::new();
-    for c in [(a - w_r * w_r) / h, (lv(om * p.r_w) - a) / h, (lv(p.v_lock) - a) / h] {
+    for c in [
+        (a - w_r * w_r) / h,
+        (lv(om * p.r_w) - a) / h,
+        (lv(p.v_lock) - a) / h,
+    ] {
         if c.abs() < 1.0 {
             xs.extend([c.acos(), -c.acos()]);
         }

@@ -1304,9 +1304,8 @@ fn sin_cos_near(t: f64) -> (f64, f64) {
     let (z2, z4) = (z * z, z * z * (z * z));
     let z8 = z4 * z4;
     let pair = |c: &[f64], k: usize| c[k] + c[k + 1] * z;
-    let ps = (pair(&S, 0) + z2 * pair(&S, 2))
-        + z4 * (pair(&S, 4) + z2 * pair(&S, 6))
-        + z8 * pair(&S, 8);
+    let ps =
+        (pair(&S, 0) + z2 * pair(&S, 2)) + z4 * (pair(&S, 4) + z2 * pair(&S, 6)) + z8 * pair(&S, 8);
     let pc = (pair(&C, 0) + z2 * pair(&C, 2))
         + z4 * (pair(&C, 4) + z2 * pair(&C, 6))
         + z8 * (pair(&C, 8) + z2 * C[10]);

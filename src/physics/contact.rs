@@ -727,7 +727,11 @@ pub fn wave_parts(p: &ContactParams, m: &ModalMotion, w_r: f64, c: &Contact) -> 
     };
     let f_n = -p.n * p.cn_k * n1;
     let (g1, g2) = (c.f_d1 - f_n * d.s_phi, c.f_d2 - f_n * d.c_phi);
-    [f_n, g1 * d.c_beta + g2 * d.s_beta, g1 * d.s_beta - g2 * d.c_beta]
+    [
+        f_n,
+        g1 * d.c_beta + g2 * d.s_beta,
+        g1 * d.s_beta - g2 * d.c_beta,
+    ]
 }
 
 /// [`loads`] in case 1 with a clear margin, else None.
