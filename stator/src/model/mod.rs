@@ -45,12 +45,9 @@ fn cached<T: Copy>(slot: &mut Option<(Key, T)>, key: Key, make: impl FnOnce() ->
 /// [`cached`] without the copy (the ledger's five form matrices).
 fn cached_ref<T>(slot: &mut Option<(Key, T)>, key: Key, make: impl FnOnce() -> T) -> &T {
     if !matches!(slot, Some((k, _)) if *k == key) {
-        *slot = Some((key, make()));
+        *slot = None;
     }
-    match slot {
-        Some((_, m)) => m,
-        None => unreachable!("filled above"),
-    }
+    &slot.get_or_insert_with(|| (key, make())).1
 }
 
 /// Adds one interval's energies to the running integrals.
