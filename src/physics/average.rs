@@ -96,7 +96,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 // Component loops over parallel fixed-size arrays read clearer with an index.
 #![allow(clippy::needless_range_loop)]
-use super::contact::{directions_with, evaluate, loads, wave_parts, ModalMotion};
+use super::contact::{directions, directions_with, evaluate, loads, wave_parts, ModalMotion};
 use super::jacobian::{contact_jacobian, force_partials, Out};
 use super::{excitation::Sinusoidal, params::ContactParams, roots};
 use std::f64::consts::PI;
@@ -200,7 +200,7 @@ pub fn period_average_report(
     let node = |m: &ModalMotion, s1, c1, mirror: Mirror| {
         let c = loads(p, m, w_r, omega_r);
         let outs = [c.f_rz, c.m_r, c.p_t, c.p_n, c.f_d1, c.f_d2, c.kx0];
-        folded_row(m, outs, [c.f_n, c.f_a, c.f_b], s1, c1, mirror)
+        folded_row(outs, [c.f_n, c.f_a, c.f_b], (c.w_hat, c.r), s1, c1, mirror)
     };
     let (v, evaluations, converged) = integrate_period(p, exc, rip, (w_r, omega_r), true, node);
     AverageReport {
@@ -403,12 +403,13 @@ pub fn averaged_force_partials(
     let node = |m: &ModalMotion, s1, c1, mirror: Mirror| {
         let (c, d) = force_partials(p, m, w_r, omega_r);
         let outs = [c.f_rz, c.m_r, c.p_t, c.p_n, c.f_d1, c.f_d2, c.kx0];
-        let parts = wave_parts(p, m, w_r, &c);
+        let dir = directions(m);
+        let parts = wave_parts(p, &dir, w_r, &c);
         // F_Rz and M_R are even about the mirror axis for every (w_R,
         // ω_R), hence so are their partials: the mirror doubles them.
         let k = if mirror.is_some() { 2.0 } else { 1.0 };
         let mut out = [0.0; 13];
-        out[..9].copy_from_slice(&folded_row(m, outs, parts, s1, c1, mirror));
+        out[..9].copy_from_slice(&folded_row(outs, parts, (dir.w_hat, dir.r), s1, c1, mirror));
         out[9..].copy_from_slice(&[d[0][0], d[0][1], d[1][0], d[1][1]].map(|v| k * v));
         out
     };
@@ -426,12 +427,13 @@ pub fn averaged_force_partials(
 /// same contact in the wave's frame with sin ψ, hence p_n and f_b,
 /// negated (module docs), turned into (F_d1, F_d2) by that instant's own
 /// directions (with ŵ and R of this one, equal to its own). `parts` =
-/// [`Loads::f_n`](super::contact::Loads::f_n), `f_a`, `f_b`.
+/// [`Loads::f_n`](super::contact::Loads::f_n), `f_a`, `f_b`; `(w_hat, r)`
+/// those of the node's motion.
 #[inline(always)]
 fn folded_row(
-    m: &ModalMotion,
     outs: [f64; 7],
     [f_n, f_a, f_b]: [f64; 3],
+    (w_hat, r): (f64, f64),
     s1: f64,
     c1: f64,
     mirror: Mirror,
@@ -441,8 +443,6 @@ fn folded_row(
         return row;
     };
     let [f_rz, m_r, p_t, p_n, _, _, kx0] = outs;
-    let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
-    let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
     let (f1, f2) = directions_with(&mm, w_hat, r).modal_forces(f_n, f_a, -f_b);
     let r2 = sample_row([f_rz, m_r, p_t, -p_n, f1, f2, kx0], s1m, c1m);
     std::array::from_fn(|k| row[k] + r2[k])

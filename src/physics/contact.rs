@@ -326,18 +326,14 @@ struct Frame {
 #[inline(always)]
 fn frame(p: &ContactParams, m: &ModalMotion, omega_r: f64) -> Frame {
     let k = p.k();
-    let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
-    let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
-    let (s_phi, c_phi) = if w_hat > 0.0 {
-        (m.w1 / w_hat, m.w2 / w_hat)
-    } else {
-        (0.0, 1.0)
-    };
-    let (s_beta, c_beta) = if r > 0.0 {
-        (m.w2_dot / r, m.w1_dot / r)
-    } else {
-        (0.0, 1.0)
-    };
+    let Directions {
+        w_hat,
+        r,
+        s_phi,
+        c_phi,
+        s_beta,
+        c_beta,
+    } = directions(m);
     let s_psi = s_phi * c_beta + c_phi * s_beta;
     let c_psi = c_phi * c_beta - s_phi * s_beta;
     let (kx_c, d_sp) = if r > 0.0 {
@@ -618,6 +614,10 @@ pub struct Loads {
     pub f_n: f64,
     pub f_a: f64,
     pub f_b: f64,
+    /// ŵ and R = |(ẇ1, ẇ2)| of the motion (m, m/s): the mirror instant of
+    /// a folded period average has the same ([`directions_with`]).
+    pub w_hat: f64,
+    pub r: f64,
 }
 
 /// The directions of a modal motion (§2, as [`evaluate`] forms them): ŵ,
@@ -633,17 +633,34 @@ pub struct Directions {
     pub c_beta: f64,
 }
 
-/// [`Directions`] of `m`.
+/// [`Directions`] of `m`, by division (the §2 frame of [`evaluate`]).
 #[inline(always)]
 pub fn directions(m: &ModalMotion) -> Directions {
     let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
     let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
-    directions_with(m, w_hat, r)
+    let (s_phi, c_phi) = if w_hat > 0.0 {
+        (m.w1 / w_hat, m.w2 / w_hat)
+    } else {
+        (0.0, 1.0)
+    };
+    let (s_beta, c_beta) = if r > 0.0 {
+        (m.w2_dot / r, m.w1_dot / r)
+    } else {
+        (0.0, 1.0)
+    };
+    Directions {
+        w_hat,
+        r,
+        s_phi,
+        c_phi,
+        s_beta,
+        c_beta,
+    }
 }
 
 /// [`Directions`] of `m` whose ŵ and R are known (the mirror instant of
-/// the period average has those of its partner): two reciprocals, as in
-/// [`loads`]' case 1, which the compiler then shares.
+/// the period average has those of its partner; [`loads`]' case 1): two
+/// reciprocals for the four quotients, to rounding [`directions`].
 #[inline(always)]
 pub fn directions_with(m: &ModalMotion, w_hat: f64, r: f64) -> Directions {
     let (iw, ir) = (1.0 / w_hat, 1.0 / r);
@@ -696,7 +713,8 @@ pub fn loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Load
         return l;
     }
     let c = contact(p, m, w_r, omega_r);
-    let [f_n, f_a, f_b] = wave_parts(p, m, w_r, &c);
+    let d = directions(m);
+    let [f_n, f_a, f_b] = wave_parts(p, &d, w_r, &c);
     Loads {
         f_rz: c.f_rz,
         m_r: c.m_r,
@@ -708,16 +726,18 @@ pub fn loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Load
         f_n,
         f_a,
         f_b,
+        w_hat: d.w_hat,
+        r: d.r,
     }
 }
 
-/// [`Loads::f_n`], `f_a`, `f_b` of the contact `c` at the motion `m`: f_n
+/// [`Loads::f_n`], `f_a`, `f_b` of the contact `c` at a motion with
+/// directions `d`: f_n
 /// from the pressure moment n1 = ŵ(q + sin q cos q) − 2 w_R sin q (0
 /// without contact), the friction parts by projecting the rest of
 /// (F_d1, F_d2) on (cos β, sin β) and (sin β, −cos β).
 #[inline(always)]
-pub fn wave_parts(p: &ContactParams, m: &ModalMotion, w_r: f64, c: &Contact) -> [f64; 3] {
-    let d = directions(m);
+pub fn wave_parts(p: &ContactParams, d: &Directions, w_r: f64, c: &Contact) -> [f64; 3] {
     let n1 = if w_r < d.w_hat {
         let cq = (w_r / d.w_hat).clamp(-1.0, 1.0);
         let sq = ((1.0 - cq) * (1.0 + cq)).sqrt();
@@ -747,10 +767,16 @@ fn case1_loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Op
     if !(w_r < w_hat && w_r > -w_hat && r > 0.0) {
         return None;
     }
-    // Two reciprocals for the six quotients (to rounding the same).
+    // Two reciprocals for the six quotients (to rounding the same); the
+    // compiler shares them with `directions_with`'s.
     let (iw, ir) = (1.0 / w_hat, 1.0 / r);
-    let (s_phi, c_phi) = (m.w1 * iw, m.w2 * iw);
-    let (s_beta, c_beta) = (m.w2_dot * ir, m.w1_dot * ir);
+    let Directions {
+        s_phi,
+        c_phi,
+        s_beta,
+        c_beta,
+        ..
+    } = directions_with(m, w_hat, r);
     let s_psi = s_phi * c_beta + c_phi * s_beta;
     let c_psi = c_phi * c_beta - s_phi * s_beta;
     // d_sp of `paper_frame` (cos ψ = 0 is left to the general path).
@@ -829,5 +855,7 @@ fn case1_loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Op
         f_n: -kk * n1,
         f_a: kk * akmu * t[1],
         f_b: kk * akmu * t[2],
+        w_hat,
+        r,
     })
 }
