@@ -770,22 +770,20 @@ impl<const N: usize> Integrator<N> {
         plan: Planned,
     ) -> Result<Option<StepAndIntegral<N, M>>, SolverError> {
         let mut n_ev = 0usize;
-        // Σ b_i h g_i summed as the stages come (stage 1 is the step's
-        // start, stages 2–4 are the evaluations `step` makes, in order):
-        // `ros34pw2::quadrature` term by term, without storing the stages.
-        let h = plan.h;
-        let mut dq = f0.1.map(|g0| ros34pw2::B[0] * (h * g0));
+        // The quadrature integrands at the stages: stage 1 is the step's
+        // start, stages 2–4 are the evaluations `step` makes, in order.
+        let mut gs = [f0.1; ros34pw2::S];
         let mut fc = |tt: f64, xx: &[f64; N]| {
             n_ev += 1;
             let (v, gi) = f.f_and_g(tt, xx);
-            let b = ros34pw2::B[n_ev % ros34pw2::S];
-            for (d, g) in dq.iter_mut().zip(gi) {
-                *d += b * (h * g);
+            if let Some(slot) = gs.get_mut(n_ev) {
+                *slot = gi;
             }
             v
         };
         let res = ros34pw2::step(&mut fc, t, x, &f0.0, plan.h, jac, &self.nominal);
         self.stats.rhs_evals += n_ev as u64;
+        let dq = ros34pw2::quadrature(&gs, plan.h);
         let trial = res.ok().and_then(|r| {
             let err = self.norm(&r.err, x, &r.x1);
             err.is_finite().then_some((r.x1, err))
