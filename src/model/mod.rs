@@ -127,11 +127,10 @@ impl UsmContact {
     fn evaluated_with(&mut self, v: Var) -> Result<Evaluated, String> {
         let mut e = self.evaluated()?;
         if e.envelope.is_none() && is_envelope(v) {
-            e.envelope = Some(at_held_inputs(
-                &mut self.vars,
-                self.steady_under,
-                Variables::envelope,
-            ));
+            let memo = &mut self.average.0;
+            e.envelope = Some(at_held_inputs(&mut self.vars, self.steady_under, |v| {
+                v.envelope_memo(memo)
+            }));
             self.cache = Derived(Some(e));
         }
         Ok(e)

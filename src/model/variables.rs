@@ -544,17 +544,23 @@ impl Variables {
     /// The envelope of the modal forces at the current time and states
     /// (sinusoidal excitation; zero with modal inputs, which have no carrier).
     pub fn envelope(&self) -> Envelope {
+        self.envelope_memo(&mut None)
+    }
+
+    /// [`Self::envelope`], its period average taken from `memo` when that
+    /// holds the same arguments (a held steady state read step after step).
+    pub fn envelope_memo(&self, memo: &mut AverageMemo) -> Envelope {
         if self.excitation != ExcitationMode::Sinusoidal {
             return Envelope::default();
         }
         let i = self.inputs_now();
-        let a = physics::period_average(
-            &self.contact,
-            &i.sinusoidal(),
+        let args = (
+            self.contact,
+            i.sinusoidal(),
             self.x[state::w_R],
             self.x[state::omega_R],
         );
-        a.envelope(i.phi_m)
+        memo_average(memo, args).envelope(i.phi_m)
     }
 
     /// Outputs, diagnostics and derivatives at the current time and states.
