@@ -105,14 +105,16 @@ where
 /// has a balanced norm of a few units.
 pub const MAX_SERIES_SUBSTEPS: f64 = 64.0;
 
-/// e^{Mτ} z without the matrix: the Taylor series on the balanced
-/// system, in sub-steps whose balanced norm is at most 1 (so every series
-/// converges to rounding within 20 terms). For the odd interval lengths
-/// of a square wave's switching instants, which no cache would reuse.
-pub fn expv<const N: usize>(m: &Mat<N>, scale: &[f64; N], tau: f64, z: &[f64; N]) -> [f64; N]
-where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
-{
+/// The balanced D⁻¹MD·τ of [`expv`] divided into sub-steps of column norm
+/// at most 1, and their number; None when that number would exceed
+/// [`MAX_SERIES_SUBSTEPS`] or the norm is NaN (then the matrix exponential
+/// does the job). Shared with the ledger's series, which must take the
+/// same sub-steps.
+pub(crate) fn balanced_substeps<const N: usize>(
+    m: &Mat<N>,
+    scale: &[f64; N],
+    tau: f64,
+) -> Option<(Mat<N>, f64)> {
     let mut bal = [[0.0; N]; N];
     let mut norm: f64 = 0.0;
     for c in 0..N {
@@ -124,9 +126,7 @@ where
         norm = norm.max(col);
     }
     if norm.is_nan() || norm > MAX_SERIES_SUBSTEPS {
-        // Extreme parameters (a stiff mode) or a NaN: sub-steps would be
-        // unbounded in number; scaling and squaring costs log₂ of the norm.
-        return apply(&expm(m, scale, tau), z);
+        return None;
     }
     let steps = norm.ceil().max(1.0);
     for row in bal.iter_mut() {
@@ -134,6 +134,22 @@ where
             *e /= steps;
         }
     }
+    Some((bal, steps))
+}
+
+/// e^{Mτ} z without the matrix: the Taylor series on the balanced
+/// system, in sub-steps whose balanced norm is at most 1 (so every series
+/// converges to rounding within 20 terms). For the odd interval lengths
+/// of a square wave's switching instants, which no cache would reuse.
+pub fn expv<const N: usize>(m: &Mat<N>, scale: &[f64; N], tau: f64, z: &[f64; N]) -> [f64; N]
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    let Some((bal, steps)) = balanced_substeps(m, scale, tau) else {
+        // Extreme parameters (a stiff mode) or a NaN: sub-steps would be
+        // unbounded in number; scaling and squaring costs log₂ of the norm.
+        return apply(&expm(m, scale, tau), z);
+    };
     let mut y: [f64; N] = std::array::from_fn(|k| z[k] / scale[k]);
     for _ in 0..steps as usize {
         let (mut term, mut sum) = (y, y);

@@ -190,31 +190,18 @@ pub fn env_energies(ph: &PhaseParams, omega: f64, g: C64, m: &Mat<NE>, x: &Mat<N
 /// balanced system in sub-steps of norm ≤ 1 (as [`crate::exact::expv`]),
 /// y(σ) = Σ c_k σ^k with c_k = Bᵏy/k!, so each product of two linear
 /// functionals a·y, b·y integrates to τ_j Σ_{k,l} (a·c_k)(b·c_l)/(k+l+1),
-/// the series summed until its terms fall below 10⁻¹⁸ of the sum.
-pub fn inst_energies_series(ph: &PhaseParams, tau: f64, z0: &[f64; NI]) -> Energies {
+/// the series summed until its terms fall below 10⁻¹⁸ of the sum. Also
+/// returns the state at τ: the same sub-steps and terms as
+/// [`crate::exact::inst_expv`], so bit for bit its result.
+pub fn inst_energies_series(ph: &PhaseParams, tau: f64, z0: &[f64; NI]) -> (Energies, [f64; NI]) {
     const K: usize = 31;
     let m = inst_matrix(ph, 0.0);
     let d = &INST_SCALE;
-    let mut bal = [[0.0; NI]; NI];
-    let mut norm: f64 = 0.0;
-    for c in 0..NI {
-        let mut col = 0.0;
-        for r in 0..NI {
-            bal[r][c] = m[r][c] * d[c] / d[r] * tau;
-            col += bal[r][c].abs();
-        }
-        norm = norm.max(col);
-    }
-    if norm.is_nan() || norm > crate::exact::MAX_SERIES_SUBSTEPS {
+    let Some((bal, steps)) = crate::exact::balanced_substeps(&m, d, tau) else {
         // as in expv: bounded work for any parameters
-        return inst_energies_from_forms(&inst_forms(ph, 0.0, tau), z0);
-    }
-    let steps = norm.ceil().max(1.0);
-    for row in bal.iter_mut() {
-        for e in row.iter_mut() {
-            *e /= steps;
-        }
-    }
+        let e = inst_energies_from_forms(&inst_forms(ph, 0.0, tau), z0);
+        return (e, crate::exact::inst_expv(ph, tau, z0));
+    };
     // the functionals i, ẇ, a, F_d and i − αẇ on the balanced state
     let f = |k: usize| -> [f64; NI] { std::array::from_fn(|j| if j == k { d[k] } else { 0.0 }) };
     let mut ic = f(0);
@@ -264,7 +251,7 @@ pub fn inst_energies_series(ph: &PhaseParams, tau: f64, z0: &[f64; NI]) -> Energ
         out[4] -= prod(force, wd);
         y = sum;
     }
-    out
+    (out, std::array::from_fn(|k| y[k] * d[k]))
 }
 
 /// The Gram integral of the instantaneous augmented state over τ from z0.
@@ -472,7 +459,9 @@ mod tests {
         let z0 = [0.3, 120.0, 1e-6, 0.2, 32.6, 0.0, 80.0];
         for tau in [1e-7, 1.3e-6, 5e-6, 2e-5] {
             let a = inst_energies(&ph, &inst_gram(&ph, 0.0, tau, &z0));
-            let b = inst_energies_series(&ph, tau, &z0);
+            let (b, z1) = inst_energies_series(&ph, tau, &z0);
+            // the state it returns is the propagator's, bit for bit
+            assert_eq!(z1, crate::exact::inst_expv(&ph, tau, &z0), "{tau}");
             let big = a.iter().fold(0.0, |m: f64, x| m.max(x.abs()));
             for (x, y) in a.iter().zip(&b) {
                 assert!((x - y).abs() < 1e-11 * big, "{tau}: {a:?} vs {b:?}");

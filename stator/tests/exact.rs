@@ -214,7 +214,7 @@ fn a_stiff_mode_costs_bounded_work() {
     let z = [0.3, -120.0, 7e-10, 0.2, 32.65, 0.0, 80.0];
     let t = std::time::Instant::now();
     let a = exact::inst_expv(&ph, 1e-5, &z);
-    let e = usm_stator::ledger::inst_energies_series(&ph, 1e-5, &z);
+    let (e, z1) = usm_stator::ledger::inst_energies_series(&ph, 1e-5, &z);
     let dt = t.elapsed();
     let b = exact::apply(&exact::inst_transition(&ph, 0.0, 1e-5), &z);
     let f = usm_stator::ledger::inst_energies_from_forms(
@@ -223,6 +223,7 @@ fn a_stiff_mode_costs_bounded_work() {
     );
     assert!(a.iter().chain(&e).all(|v| v.is_finite()));
     assert_eq!(a, b);
+    assert_eq!(z1, a);
     assert_eq!(e, f);
     // a hang detector for a debug build, not a benchmark (it was seconds)
     assert!(dt < std::time::Duration::from_secs(2), "{dt:?}");

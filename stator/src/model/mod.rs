@@ -154,8 +154,9 @@ impl UsmStator {
                             true if tau == h => (&mut c.full, &mut c.full_forms),
                             true if tau == half_period => (&mut c.half, &mut c.half_forms),
                             _ => {
-                                add(energy, ledger::inst_energies_series(&ph, tau, z));
-                                return exact::inst_expv(&ph, tau, z);
+                                let (e, z1) = ledger::inst_energies_series(&ph, tau, z);
+                                add(energy, e);
+                                return z1;
                             }
                         };
                         let w =
