@@ -53,15 +53,22 @@ fn steps(i: &mut Inst, t0: f64, h: f64, n: u32) -> f64 {
 
 /// Ideal wave in its held steady state: the energies grow at the held
 /// powers, E_t at p_t, E_m at M_R ω_R = M_L ω_R (E_load's rate), E_n at
-/// p_n ≈ 0 (constant w_R: the layer's stored energy does not change).
+/// p_n ≈ 0 (constant w_R: the layer's stored energy does not change). Held
+/// twice, at M_L = 0.3 and then at 0.5: the second hold must grow at its own
+/// powers, not at those remembered from the first.
 #[test]
 fn ideal_wave_steady_state_energies_grow_at_the_powers() {
     let mut i = start(
         Interface::CoSimulation,
         1e-6,
-        &[(Var::phi_m, -PI / 2.0), (Var::M_L, 0.5)],
+        &[(Var::phi_m, -PI / 2.0), (Var::M_L, 0.3)],
     );
     let t = steps(&mut i, 0.0, 1e-3, 300);
+    assert!(i.model().steady_under.is_some(), "no steady state by {t} s");
+    let first = (get(&mut i, Var::p_t), get(&mut i, Var::omega_R));
+    let t = steps(&mut i, t, 1e-3, 50);
+    assert_eq!(i.set(&[Var::M_L.vr()], &[Value::Real(0.5)]), Ok(()));
+    let t = steps(&mut i, t, 1e-3, 300);
     assert!(i.model().steady_under.is_some(), "no steady state by {t} s");
     let e0 = energies(&mut i);
     let (p_t, p_n) = (get(&mut i, Var::p_t), get(&mut i, Var::p_n));
@@ -82,6 +89,8 @@ fn ideal_wave_steady_state_energies_grow_at_the_powers() {
     assert!((m_r - 0.5).abs() < 1e-6, "M_R = {m_r} at steady state");
     assert!(p_n.abs() <= 1e-9 * p_t, "p_n = {p_n}, p_t = {p_t}");
     assert!((rate(0) - p_n).abs() <= 1e-9 * p_t);
+    // a load of 0.5 N·m slows the rotor: other powers than the first hold's
+    assert!(om < first.1 && (p_t - first.0).abs() > 1e-3 * p_t, "{first:?}: {p_t}, {om}");
     // Friction only dissipates, over the whole run too.
     assert!(e1[1] > e1[2] && e1[2] > 0.0, "{e1:?}");
 }
