@@ -90,7 +90,10 @@ fn ideal_wave_steady_state_energies_grow_at_the_powers() {
     assert!(p_n.abs() <= 1e-9 * p_t, "p_n = {p_n}, p_t = {p_t}");
     assert!((rate(0) - p_n).abs() <= 1e-9 * p_t);
     // a load of 0.5 N·m slows the rotor: other powers than the first hold's
-    assert!(om < first.1 && (p_t - first.0).abs() > 1e-3 * p_t, "{first:?}: {p_t}, {om}");
+    assert!(
+        om < first.1 && (p_t - first.0).abs() > 1e-3 * p_t,
+        "{first:?}: {p_t}, {om}"
+    );
     // Friction only dissipates, over the whole run too.
     assert!(e1[1] > e1[2] && e1[2] > 0.0, "{e1:?}");
 }
