@@ -157,53 +157,7 @@ impl<'a> Cases<'a> {
     }
 
     fn null_component(&mut self) {
-        let a = self.api;
-        let c: fmi2Component = null_mut();
-        let (vr, mut r, mut i) = (0u32, 0.0, 0);
-        let mut st: fmi2FMUstate = null_mut();
-        let mut x = vec![0.0; self.desc.n_states];
-        let nx = x.len();
-        // SAFETY (every call): a NULL component, which the FMU must refuse
-        // before it reads anything else.
-        let calls: Vec<(&str, fmi2Status)> = unsafe {
-            vec![
-                (
-                    "fmi2SetDebugLogging",
-                    (a.fmi2SetDebugLogging)(c, 0, 0, null()),
-                ),
-                (
-                    "fmi2SetupExperiment",
-                    (a.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 1.0),
-                ),
-                (
-                    "fmi2EnterInitializationMode",
-                    (a.fmi2EnterInitializationMode)(c),
-                ),
-                (
-                    "fmi2ExitInitializationMode",
-                    (a.fmi2ExitInitializationMode)(c),
-                ),
-                ("fmi2Terminate", (a.fmi2Terminate)(c)),
-                ("fmi2Reset", (a.fmi2Reset)(c)),
-                ("fmi2GetReal", (a.fmi2GetReal)(c, &vr, 1, &mut r)),
-                ("fmi2GetInteger", (a.fmi2GetInteger)(c, &vr, 1, &mut i)),
-                ("fmi2SetReal", (a.fmi2SetReal)(c, &vr, 1, &r)),
-                ("fmi2SetInteger", (a.fmi2SetInteger)(c, &vr, 1, &i)),
-                ("fmi2GetFMUstate", (a.fmi2GetFMUstate)(c, &mut st)),
-                ("fmi2SetFMUstate", (a.fmi2SetFMUstate)(c, st)),
-                ("fmi2DoStep", (a.fmi2DoStep)(c, 0.0, 1e-3, 0)),
-                ("fmi2SetTime", (a.fmi2SetTime)(c, 0.0)),
-                (
-                    "fmi2GetDerivatives",
-                    (a.fmi2GetDerivatives)(c, x.as_mut_ptr(), nx),
-                ),
-                (
-                    "fmi2SetContinuousStates",
-                    (a.fmi2SetContinuousStates)(c, x.as_ptr(), nx),
-                ),
-                ("fmi2GetRealStatus", (a.fmi2GetRealStatus)(c, 2, &mut r)),
-            ]
-        };
+        let calls = crate::fmi_api::call_all(self.api, null_mut(), 0, self.desc.n_states);
         for (f, s) in calls {
             self.expect(format!("{f}(NULL component)"), s, ERROR);
         }

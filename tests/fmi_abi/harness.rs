@@ -100,7 +100,7 @@ pub const RECORDED: [u32; 8] = [TIME, W_R, W_R_DOT, OMEGA_R, MR_OUT, F_RZ, P_T, 
 
 #[path = "../common/fmi_api.rs"]
 mod fmi_api;
-pub use fmi_api::Api;
+pub use fmi_api::{call_all, Api};
 
 struct Loaded {
     _lib: Library,

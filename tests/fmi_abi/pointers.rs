@@ -2,177 +2,14 @@
 use crate::harness::*;
 use fmi_sys::fmi2::*;
 use std::ptr::{null, null_mut};
+use usm_contact::model::vars::N_STATES;
 
 /// (function, what is NULL, the call).
 type Case<'a> = (&'a str, &'a str, Box<dyn Fn() -> fmi2Status + 'a>);
 
-/// Calls every function that takes a component with `c` and otherwise valid
-/// arguments; returns (function, status).
-fn call_all(c: fmi2Component) -> Vec<(&'static str, fmi2Status)> {
-    let a = api();
-    let vr = [F_N];
-    let mut r = [0.0f64; 3];
-    let mut i = [0i32; 3];
-    let mut s: [fmi2String; 1] = [null()];
-    let mut st: fmi2Status = OK;
-    let mut state: fmi2FMUstate = null_mut();
-    let mut size = 0usize;
-    let mut bytes = [0 as fmi2Byte; 16];
-    let mut info = fmi2EventInfo::default();
-    let (mut b1, mut b2) = (0, 0);
-    let cat = cstr("logAll");
-    let cats = [cat.as_ptr()];
-    let order = [1i32];
-    unsafe {
-        vec![
-            (
-                "fmi2SetDebugLogging",
-                (a.fmi2SetDebugLogging)(c, 1, 1, cats.as_ptr()),
-            ),
-            (
-                "fmi2SetupExperiment",
-                (a.fmi2SetupExperiment)(c, 0, 0.0, 0.0, 0, 0.0),
-            ),
-            (
-                "fmi2EnterInitializationMode",
-                (a.fmi2EnterInitializationMode)(c),
-            ),
-            (
-                "fmi2ExitInitializationMode",
-                (a.fmi2ExitInitializationMode)(c),
-            ),
-            ("fmi2Terminate", (a.fmi2Terminate)(c)),
-            ("fmi2Reset", (a.fmi2Reset)(c)),
-            (
-                "fmi2GetReal",
-                (a.fmi2GetReal)(c, vr.as_ptr(), 1, r.as_mut_ptr()),
-            ),
-            (
-                "fmi2GetInteger",
-                (a.fmi2GetInteger)(c, vr.as_ptr(), 1, i.as_mut_ptr()),
-            ),
-            (
-                "fmi2GetBoolean",
-                (a.fmi2GetBoolean)(c, vr.as_ptr(), 1, i.as_mut_ptr()),
-            ),
-            (
-                "fmi2GetString",
-                (a.fmi2GetString)(c, vr.as_ptr(), 1, s.as_mut_ptr()),
-            ),
-            (
-                "fmi2SetReal",
-                (a.fmi2SetReal)(c, vr.as_ptr(), 1, r.as_ptr()),
-            ),
-            (
-                "fmi2SetInteger",
-                (a.fmi2SetInteger)(c, vr.as_ptr(), 1, i.as_ptr()),
-            ),
-            (
-                "fmi2SetBoolean",
-                (a.fmi2SetBoolean)(c, vr.as_ptr(), 1, i.as_ptr()),
-            ),
-            (
-                "fmi2SetString",
-                (a.fmi2SetString)(c, vr.as_ptr(), 1, s.as_ptr()),
-            ),
-            ("fmi2GetFMUstate", (a.fmi2GetFMUstate)(c, &mut state)),
-            ("fmi2SetFMUstate", (a.fmi2SetFMUstate)(c, state)),
-            ("fmi2FreeFMUstate", (a.fmi2FreeFMUstate)(c, &mut state)),
-            (
-                "fmi2SerializedFMUstateSize",
-                (a.fmi2SerializedFMUstateSize)(c, state, &mut size),
-            ),
-            (
-                "fmi2SerializeFMUstate",
-                (a.fmi2SerializeFMUstate)(c, state, bytes.as_mut_ptr(), 16),
-            ),
-            (
-                "fmi2DeSerializeFMUstate",
-                (a.fmi2DeSerializeFMUstate)(c, bytes.as_ptr(), 16, &mut state),
-            ),
-            (
-                "fmi2GetDirectionalDerivative",
-                (a.fmi2GetDirectionalDerivative)(
-                    c,
-                    vr.as_ptr(),
-                    1,
-                    vr.as_ptr(),
-                    1,
-                    r.as_ptr(),
-                    r.as_mut_ptr(),
-                ),
-            ),
-            ("fmi2EnterEventMode", (a.fmi2EnterEventMode)(c)),
-            (
-                "fmi2NewDiscreteStates",
-                (a.fmi2NewDiscreteStates)(c, &mut info),
-            ),
-            (
-                "fmi2EnterContinuousTimeMode",
-                (a.fmi2EnterContinuousTimeMode)(c),
-            ),
-            (
-                "fmi2CompletedIntegratorStep",
-                (a.fmi2CompletedIntegratorStep)(c, 1, &mut b1, &mut b2),
-            ),
-            ("fmi2SetTime", (a.fmi2SetTime)(c, 0.0)),
-            (
-                "fmi2SetContinuousStates",
-                (a.fmi2SetContinuousStates)(c, r.as_ptr(), 3),
-            ),
-            (
-                "fmi2GetDerivatives",
-                (a.fmi2GetDerivatives)(c, r.as_mut_ptr(), 3),
-            ),
-            (
-                "fmi2GetEventIndicators",
-                (a.fmi2GetEventIndicators)(c, r.as_mut_ptr(), 0),
-            ),
-            (
-                "fmi2GetContinuousStates",
-                (a.fmi2GetContinuousStates)(c, r.as_mut_ptr(), 3),
-            ),
-            (
-                "fmi2GetNominalsOfContinuousStates",
-                (a.fmi2GetNominalsOfContinuousStates)(c, r.as_mut_ptr(), 3),
-            ),
-            (
-                "fmi2SetRealInputDerivatives",
-                (a.fmi2SetRealInputDerivatives)(c, vr.as_ptr(), 1, order.as_ptr(), r.as_ptr()),
-            ),
-            (
-                "fmi2GetRealOutputDerivatives",
-                (a.fmi2GetRealOutputDerivatives)(c, vr.as_ptr(), 1, order.as_ptr(), r.as_mut_ptr()),
-            ),
-            ("fmi2DoStep", (a.fmi2DoStep)(c, 0.0, 1e-6, 1)),
-            ("fmi2CancelStep", (a.fmi2CancelStep)(c)),
-            (
-                "fmi2GetStatus",
-                (a.fmi2GetStatus)(c, fmi2StatusKind_fmi2DoStepStatus, &mut st),
-            ),
-            (
-                "fmi2GetRealStatus",
-                (a.fmi2GetRealStatus)(c, fmi2StatusKind_fmi2LastSuccessfulTime, r.as_mut_ptr()),
-            ),
-            (
-                "fmi2GetIntegerStatus",
-                (a.fmi2GetIntegerStatus)(c, fmi2StatusKind_fmi2DoStepStatus, i.as_mut_ptr()),
-            ),
-            (
-                "fmi2GetBooleanStatus",
-                (a.fmi2GetBooleanStatus)(c, fmi2StatusKind_fmi2Terminated, i.as_mut_ptr()),
-            ),
-            (
-                "fmi2GetStringStatus",
-                (a.fmi2GetStringStatus)(c, fmi2StatusKind_fmi2PendingStatus, s.as_mut_ptr()),
-            ),
-        ]
-    }
-}
-
 #[test]
 fn null_component_is_an_error_for_every_function() {
-    let results = call_all(null_mut());
+    let results = call_all(api(), null_mut(), F_N, N_STATES);
     assert_eq!(results.len(), 40);
     for (f, s) in results {
         assert_status(s, ERROR, &format!("{f}(NULL component)"));
@@ -186,7 +23,7 @@ fn foreign_component_pointer_is_an_error() {
     // Not made by fmi2Instantiate: zeroed memory, large enough for any read.
     let mut junk = vec![0u64; 1 << 14];
     let c = junk.as_mut_ptr() as fmi2Component;
-    for (f, s) in call_all(c) {
+    for (f, s) in call_all(api(), c, F_N, N_STATES) {
         assert_status(s, ERROR, &format!("{f}(foreign component)"));
     }
     unsafe { (api().fmi2FreeInstance)(c) };
@@ -196,7 +33,7 @@ fn foreign_component_pointer_is_an_error() {
     );
     // Misaligned pointer.
     let c = (junk.as_mut_ptr() as *mut u8).wrapping_add(1) as fmi2Component;
-    for (f, s) in call_all(c) {
+    for (f, s) in call_all(api(), c, F_N, N_STATES) {
         assert_status(s, ERROR, &format!("{f}(misaligned component)"));
     }
 }
