@@ -167,6 +167,23 @@ pub struct Stats {
     pub max_call_what: String,
 }
 
+impl Stats {
+    /// The generator reached the places every FMU has, or it tested
+    /// nothing: long steps that succeed, accepted Model Exchange state
+    /// vectors, calls outside the state table, bit flips of saved states,
+    /// hand-edited states both accepted and refused.
+    pub fn assert_coverage(&self) {
+        assert!(self.long_steps_ok > 0, "no step of 1 ms or more succeeded");
+        assert!(self.state_vectors_ok > 0, "no ME state vector was accepted");
+        assert!(self.refused_by_table > 0, "no call outside the table");
+        assert!(self.bit_flips_refused > 0, "no bit flip tried");
+        assert!(
+            self.edits_accepted > 0 && self.edits_refused > 0,
+            "hand-edited states: none accepted or none refused"
+        );
+    }
+}
+
 const OK: fmi2Status = fmi2Status_fmi2OK;
 const WARNING: fmi2Status = fmi2Status_fmi2Warning;
 const DISCARD: fmi2Status = fmi2Status_fmi2Discard;

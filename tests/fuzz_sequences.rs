@@ -45,15 +45,5 @@ fn random_call_sequences_keep_the_properties() {
     // USMContact's solver has a work budget per doStep: long stiff steps
     // are discarded (and fmi2LastSuccessfulTime checked).
     assert!(stats.steps_discarded > 0, "no fmi2DoStep was discarded");
-    assert!(stats.long_steps_ok > 0, "no step of 1 ms or more succeeded");
-    assert!(
-        stats.state_vectors_ok > 0,
-        "no ME state vector was accepted"
-    );
-    assert!(stats.refused_by_table > 0, "no call outside the table");
-    assert!(stats.bit_flips_refused > 0, "no bit flip tried");
-    assert!(
-        stats.edits_accepted > 0 && stats.edits_refused > 0,
-        "hand-edited states: none accepted or none refused"
-    );
+    stats.assert_coverage();
 }

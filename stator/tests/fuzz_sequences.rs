@@ -52,17 +52,7 @@ fn random_call_sequences_keep_the_properties() {
     // USMStator's Co-Simulation step is an exact propagation with the
     // inputs held (matrix exponentials): it discards only square-wave steps
     // beyond its switching budget, and long steps must succeed.
-    assert!(stats.long_steps_ok > 0, "no step of 1 ms or more succeeded");
-    assert!(
-        stats.state_vectors_ok > 0,
-        "no ME state vector was accepted"
-    );
-    assert!(stats.refused_by_table > 0, "no call outside the table");
-    assert!(stats.bit_flips_refused > 0, "no bit flip tried");
-    assert!(
-        stats.edits_accepted > 0 && stats.edits_refused > 0,
-        "hand-edited states: none accepted or none refused"
-    );
+    stats.assert_coverage();
 }
 
 /// USMContact's property for USMStator: a doStep returns in bounded time.
