@@ -1,36 +1,12 @@
-//! Piezoelectric stator of a rotary travelling-wave ultrasonic motor with its
-//! two-phase resonant inverter, and the USMStator FMU built from it, the
-//! companion of the USMContact contact model (Maas, Ide, Grotstollen).
+//! USMStator, the FMU of a travelling-wave ultrasonic motor's piezoelectric
+//! stator and two-phase resonant inverter, the companion of the USMContact
+//! contact model (Maas, Ide, Grotstollen).
 //!
-//! Two rooms, kept apart: the physics (every module but [`model`] and
-//! [`fmi`]: plain Rust, no FMI), and the FMU — [`model`] plugs the physics
-//! into the generic shell `fmi2_shell`, [`fmi`] holds the exported functions.
-//!
-//! Two orthogonal bending modes (the sine and cosine modes of the paper's
-//! (1), (2)) are modal oscillators driven by the ceramic through a force factor
-//! α; each phase's ceramic (clamped capacitance C_p) is fed by a voltage source
-//! through the series inductance L of the resonant circuit.
-//!
-//! - [`instantaneous`]: every carrier period resolved; the contact's modal
-//!   forces F_d1, F_d2 enter the modal equations directly.
-//! - [`envelope`]: carrier-free phasor model; the contact enters through its
-//!   fundamental-harmonic coefficients.
-//! - [`exact`]: exact propagation of both over an interval with held inputs
-//!   (matrix exponentials), what the FMU's Co-Simulation steps with.
-//! - [`ledger`]: the integrals of every power over such a step, exact too
-//!   (the FMU's integrated energies).
-//!
-//! Parameters and their derivation: [`params`], docs/stator.md.
-pub mod complex;
-pub mod envelope;
-pub mod exact;
-pub mod instantaneous;
-pub mod ledger;
-pub mod params;
-pub mod source;
-
-pub use params::{PhaseParams, StatorDesign, StatorParams, Waveform};
-pub use source::Drive;
+//! Two rooms here: the physics is the crate `usm_stator_physics`
+//! (stator/physics/, plain Rust, no FMI), re-exported at this crate's root;
+//! [`model`] plugs it into the generic shell `fmi2_shell`, [`fmi`] holds the
+//! exported functions.
+pub use usm_stator_physics::*;
 
 pub mod model;
 
