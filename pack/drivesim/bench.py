@@ -9,7 +9,7 @@ libcosim runs each case twice: as it comes, and with the process's calling
 thread pinned to one CPU before the execution is made, so that libcosim's
 worker thread, which inherits the affinity, runs on the same CPU (a
 deployment choice: `taskset -c 0 ...` does the same for a whole run; see
-cs_libcosim.one_cpu and the README).
+cs_libcosim.one_cpu and docs/drive.md, speed).
 
 A narrower command than pack/bench --drive-only (from pack/, no build):
 

@@ -10,7 +10,7 @@ from xml.sax.saxutils import quoteattr
 from .system import LINKS, OSP_DIR, fmu_paths, osp_file, split, start_values  # noqa: F401
 
 # base step of each formulation: the envelope is stable and converged at 1 ms
-# (0.1 ms rings, see README); the instantaneous one is libcosim's Jacobi
+# (0.1 ms rings, see docs/drive.md); the instantaneous one is libcosim's Jacobi
 # coupling, stable at 0.2 us (held modal forces lag the motion).
 BASE_STEP = {"inst": 2e-7, "env": 1e-3}
 NS = "http://opensimulationplatform.com/MSMI/OSPSystemStructure"

@@ -16,7 +16,8 @@ def test_validate_fmu(fmu_path):
 
 
 def test_model_description_contract(model):
-    """The interface's names, causalities, states and units (README, Variables) are all there."""
+    """The interface's names, causalities, states and units (README, Variables; in full
+    docs/parameters.md) are all there."""
     md = model.md
     assert md.fmiVersion == "2.0"
     assert md.modelExchange is not None and md.coSimulation is not None
