@@ -16,18 +16,26 @@ and survives a parameter changing type.
 Beyond that: input and output derivatives of a Co-Simulation step
 (set_input_derivatives, output_derivatives), the state vector of Model
 Exchange for a solver loop of the caller's own (states, set_states,
-derivatives, set_time, next_event_time), and FMU.instantiate for tests that drive the
-initialisation themselves, e.g. with bad input. Whatever is not wrapped is on
-Instance.raw, fmpy's object, so no script or test opens an FMU another way.
+derivatives, set_time, next_event_time, event_update), FMU states (save_state,
+restore_state, serialize, deserialize), fmi2GetRealStatus (real_status), the
+FMU's log messages kept in a list of the caller's (messages=), the status of a
+call that may be refused (status_of), and FMU.instantiate for tests that drive
+the initialisation themselves, e.g. with bad input. Whatever is not wrapped is
+on Instance.raw, fmpy's object, so no script or test opens an FMU another way.
 """
 import hashlib
 import os
 import shutil
 import tempfile
+from ctypes import byref
 
 import numpy as np
 from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi2 import FMU2Model, FMU2Slave, fmi2Real
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import (FMU2Model, FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE,
+                       fmi2LastSuccessfulTime, fmi2Real)
+from fmpy.fmi2 import defaultCallbacks as _fmpy_callbacks
+from fmpy.logging import addLoggerProxy
 
 # setter/getter of fmpy's FMU2 classes per model-description type
 _ACCESS = {
@@ -37,6 +45,32 @@ _ACCESS = {
     "Boolean": ("setBoolean", "getBoolean", bool),
     "String": ("setString", "getString", str),
 }
+
+
+def status_of(call, *args, **kw):
+    """(status, result) of a call that may be refused: the status is 0
+    (fmi2OK) when it returns, else the status of fmpy's FMICallException
+    (2 discard, 3 error, 4 fatal), result then None."""
+    try:
+        return 0, call(*args, **kw)
+    except FMICallException as e:
+        return e.status, None
+
+
+def _capturing_callbacks(messages):
+    """fmi2CallbackFunctions whose logger appends (status, category, message)
+    to the list `messages`; fmpy's native proxy formats the message first
+    (the variadic arguments cannot reach Python), as for fmpy's own logger."""
+    def logger(_env, _instance_name, status, category, message):
+        messages.append((int(status), category.decode("utf-8", "replace"),
+                         message.decode("utf-8", "replace")))
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(logger)
+    cb.allocateMemory = _fmpy_callbacks.allocateMemory
+    cb.freeMemory = _fmpy_callbacks.freeMemory
+    addLoggerProxy(byref(cb))
+    return cb
 
 
 def _parse(typ, text):
@@ -128,24 +162,28 @@ class FMU:
         self._real_vrs[names] = vrs
         return vrs
 
-    def instantiate(self, me=False, instance_name=None, guid=None, logging_on=False):
+    def instantiate(self, me=False, instance_name=None, guid=None, logging_on=False,
+                    messages=None):
         """fmi2Instantiate only (Model Exchange if me, else Co-Simulation):
         an Instance with nothing set and not initialised, for a caller that
         goes on with Instance.initialize, or with the raw calls one by one
-        (hostile-input tests that must know which call refused)."""
-        return Instance(self, FMU2Model if me else FMU2Slave, instance_name, guid, logging_on)
+        (hostile-input tests that must know which call refused). messages: a
+        list that receives the FMU's log messages as (status, category,
+        message) instead of fmpy printing them."""
+        return Instance(self, FMU2Model if me else FMU2Slave, instance_name, guid, logging_on,
+                        messages)
 
     def slave(self, instance_name=None, guid=None, tolerance=None, start_time=0.0,
-              logging_on=False, **start):
+              logging_on=False, messages=None, **start):
         """A Co-Simulation instance with the start values set, initialised."""
-        inst = self.instantiate(False, instance_name, guid, logging_on)
+        inst = self.instantiate(False, instance_name, guid, logging_on, messages)
         return inst.initialize(tolerance, start_time, **start)
 
     def model(self, instance_name=None, guid=None, tolerance=None, start_time=0.0,
-              logging_on=False, **start):
+              logging_on=False, messages=None, **start):
         """A Model Exchange instance with the start values set, initialised,
         in continuous-time mode."""
-        inst = self.instantiate(True, instance_name, guid, logging_on)
+        inst = self.instantiate(True, instance_name, guid, logging_on, messages)
         return inst.initialize(tolerance, start_time, **start)
 
     def simulate(self, start_values=None, output=None, **kw):
@@ -162,10 +200,12 @@ class FMU:
 
 class Instance:
     """One instance of an FMU: `raw` is fmpy's FMU2Slave / FMU2Model (for
-    the calls this class does not wrap, e.g. FMU states), `t` the time the
-    caller has stepped to, `values` everything set by name so far."""
+    the calls this class does not wrap), `t` the time the caller has stepped
+    to, `values` everything set by name so far, `messages` the list the log
+    messages go to (None: fmpy prints them)."""
 
-    def __init__(self, fmu, cls, instance_name=None, guid=None, logging_on=False):
+    def __init__(self, fmu, cls, instance_name=None, guid=None, logging_on=False,
+                 messages=None):
         self.owner = fmu
         self.is_me = cls is FMU2Model
         kind = fmu.md.modelExchange if self.is_me else fmu.md.coSimulation
@@ -184,7 +224,10 @@ class Instance:
         self._x, self._dx = (fmi2Real * nx)(), (fmi2Real * nx)()
         self._xv, self._dxv = (np.ctypeslib.as_array(a) if nx else np.zeros(0)
                                for a in (self._x, self._dx))
-        self.raw.instantiate(loggingOn=logging_on)
+        self.messages = messages
+        # kept on the instance: the FMU calls the logger until it is freed
+        self._callbacks = None if messages is None else _capturing_callbacks(messages)
+        self.raw.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
 
     def initialize(self, tolerance=None, start_time=0.0, **start):
         """Set the start values, set up the experiment and initialise; Model
@@ -217,6 +260,14 @@ class Instance:
             self.next_event_time = info[5] if info[4] else None
             if not info[0]:
                 return
+
+    def event_update(self):
+        """Model Exchange, at a time event (t = next_event_time): enter event
+        mode, iterate the events (next_event_time follows) and go back to
+        continuous-time mode."""
+        self.raw.enterEventMode()
+        self._iterate_events()
+        self.raw.enterContinuousTimeMode()
 
     def set(self, **values):
         """Set variables by name, each with the setter of its declared type."""
@@ -281,17 +332,50 @@ class Instance:
         orders = [order] * len(names) if isinstance(order, int) else list(order)
         return list(self.raw.getRealOutputDerivatives(self._reals(names), orders))
 
-    def directional_derivative(self, unknowns, knowns, seed):
+    def directional_derivative(self, unknowns, knowns, seed, declared_only=True):
         """fmi2GetDirectionalDerivative: sum over j of d unknown_i / d known_j
         times seed_j, for Real variables by name, as a list. Refused here,
         before any C call, unless the model description declares
-        providesDirectionalDerivative for this interface."""
+        providesDirectionalDerivative for this interface (declared_only=False
+        makes the call anyway: to see how the FMU refuses it)."""
         kind = self.owner.md.modelExchange if self.is_me else self.owner.md.coSimulation
-        if not kind.providesDirectionalDerivative:
+        if declared_only and not kind.providesDirectionalDerivative:
             raise NotImplementedError(
                 f"{self.owner.md.modelName} does not provide directional derivatives")
         return list(self.raw.getDirectionalDerivative(
             self._reals(unknowns), self._reals(knowns), [float(v) for v in seed]))
+
+    def real_status(self, kind=fmi2LastSuccessfulTime):
+        """fmi2GetRealStatus (Co-Simulation), by default of
+        fmi2LastSuccessfulTime: where a discarded doStep stopped."""
+        return self.raw.getRealStatus(kind)
+
+    # FMU states: an fmi2FMUstate handle of fmpy, to be freed by free_state.
+
+    def save_state(self):
+        """fmi2GetFMUstate: a new handle holding the instance's state now."""
+        return self.raw.getFMUstate()
+
+    def restore_state(self, state, t):
+        """fmi2SetFMUstate; self.t becomes t, the time the state was saved at."""
+        self.raw.setFMUstate(state)
+        self.t = t
+
+    def free_state(self, state):
+        self.raw.freeFMUstate(state)
+
+    def serialize(self, state):
+        """The bytes of fmi2SerializeFMUstate of a handle of save_state."""
+        return self.raw.serializeFMUstate(state)
+
+    def deserialize(self, blob, t):
+        """fmi2DeSerializeFMUstate of bytes of serialize (from any instance
+        of the FMU), set into this instance (fmi2SetFMUstate) and freed."""
+        state = self.raw.deSerializeFMUstate(blob)
+        try:
+            self.restore_state(state, t)
+        finally:
+            self.free_state(state)
 
     # Model Exchange, for a solver loop of the caller's own: the vectors are
     # in the order of FMU.state_names.

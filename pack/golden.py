@@ -1,73 +1,467 @@
 #!/usr/bin/env python3
-"""Outputs of an FMU, bit for bit, for a fixed set of USMContact runs: the
-before/after check of a refactoring that must not change results.
+"""Golden records: what an FMU computes and answers, bit for bit, over a fixed
+set of runs -- the proof that a change which must not move results (issue
+19's redesign) did not.
 
-    .venv/bin/python pack/golden.py OLD.fmu old.txt
-    .venv/bin/python pack/golden.py NEW.fmu new.txt
-    cmp old.txt new.txt            # or diff, to see which records moved
+    .venv/bin/python pack/golden.py FMU OUT [--messages MSG]
+    .venv/bin/python pack/golden.py --baseline     # rewrite tests/golden/ from target/fmu/
 
-Each line is one record: interface, case, step number, then every Real
-output and local that both builds have (by name, sorted), as hexadecimal
-floats. Cases: the ideal wave, the non-ideal wave resolved and
-period-averaged, unequal amplitudes averaged, and the modal inputs; each in
-Co-Simulation (30 communication steps) and in Model Exchange (50 explicit
-Euler steps of 2 µs on the FMU's own derivatives, so that the importer's
-solver adds nothing of its own).
+The first form writes the records of one FMU (USMContact.fmu or
+USMStator.fmu, or any build of them) to OUT, and the log messages of its
+refused calls to MSG; `cmp` or `diff` two such files to compare two builds.
+tests/python/test_golden.py compares the FMUs under test with the committed
+baseline tests/golden/<model>.txt.gz on every pytest run.
+
+Regenerating the baseline -- only when a change of results is deliberate:
+build the FMUs (pack/build), run `.venv/bin/python pack/golden.py --baseline`
+(it writes tests/golden/<model>.txt.gz with the commit it ran on in its
+header line, and tests/golden/<model>.messages.txt), run
+`git diff --stat tests/golden` and the test, and commit the new records with
+the change that moved them, in a commit whose message says which records
+moved and why. Messages alone may be reworded (issue 23): their file is
+informational and no test compares it.
+
+A record is one line: FMU, interface (cs, me), case, step, what, values.
+`what` names the values: `vars` (every input, output and local of the
+model description by name, sorted: VARIABLE_CAUSALITIES), `der1`/`der2`/...
+(fmi2GetRealOutputDerivatives of every Real output; the order one above
+maxOutputDerivativeOrder, which the standard answers with 0, too), `dd:NAME`
+(fmi2GetDirectionalDerivative of every Outputs and Derivatives unknown of
+the ModelStructure for the seed 1 on the known NAME, every known in turn),
+`restored` and `deserialized` (vars after fmi2SetFMUstate back to a saved
+point, and after deserialising it into a fresh instance: both must equal
+`vars` at the same step), `status CALL` (the status an FMI call returned:
+0 ok, 1 warning, 2 discard, 3 error, 4 fatal, -1 instantiate gave NULL) and
+`event`, `last_successful_time`. Reals are written with float.hex(),
+Integers and Booleans as integers. Nothing timed, no paths, no addresses.
+
+What the runs cover, per FMU (CASES, INPUT_DERIVATIVES, DISCARD):
+- Co-Simulation steps and a hand-made explicit-Euler Model Exchange loop
+  (the importer's solver adds nothing of its own; time events handled at
+  their instants) for every case (USMContact: ideal and non-ideal wave,
+  resolved and period-averaged, unequal amplitudes, modal inputs;
+  USMStator: each formulation and waveform, with and without modal forces);
+- output derivatives after every Co-Simulation step, directional
+  derivatives at a few steps in both interfaces (an FMU that provides none:
+  its refusal, among the error paths);
+- an FMU state saved mid-run, restored and serialised into a fresh instance;
+- steps with input derivatives of orders 1 and 2, set once or at every step;
+- a discarded step (USMContact's work budget, USMStator's switching
+  budget): its status, fmi2LastSuccessfulTime, the variables where it
+  stopped, the retry from a saved state, and a step after a discard;
+- the error paths (ERRORS): the status of each refused call and of the calls
+  after it, in a fresh instance each.
 """
+import gzip
 import math
 import os
+import subprocess
 import sys
+from contextlib import contextmanager
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from fmus import FMU  # noqa: E402
+from fmus import FMU, status_of  # noqa: E402
+from golden_errors import error_paths  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+GOLDEN_DIR = os.path.join(ROOT, "tests", "golden")
+INSTANCE = "golden"
+VARIABLE_CAUSALITIES = ("input", "output", "local")
+
+
+class Case:
+    """A run: start values, Co-Simulation step h_cs (n_cs steps), Model
+    Exchange Euler step h_me (n_me steps)."""
+
+    def __init__(self, start, h_cs, h_me, n_cs=30, n_me=50):
+        self.start, self.h_cs, self.h_me, self.n_cs, self.n_me = start, h_cs, h_me, n_cs, n_me
+
+
+def _stator_cases():
+    forces = dict(F_d1=-4.0, F_d2=2.5, F_d1_sin=-30.0, F_d1_cos=-6.0, F_d2_sin=-25.0,
+                  F_d2_cos=-5.0)
+    cases = {}
+    for form, fname, h_cs, h_me, n_me in ((1, "inst", 2e-6, 1e-7, 100),
+                                          (2, "env", 1e-4, 2e-6, 50)):
+        for wave, wname in ((1, "square"), (2, "fundamental")):
+            start = dict(formulation=form, waveform=wave)
+            cases[f"{fname}_{wname}"] = Case(start, h_cs, h_me, n_me=n_me)
+            cases[f"{fname}_{wname}_forces"] = Case(dict(start, **forces), h_cs, h_me, n_me=n_me)
+    return cases
+
 
 CASES = {
-    "ideal": dict(phi_m=-math.pi / 2, M_L=0.5),
-    "nonideal": dict(phi_m=-math.pi / 3, M_L=0.5),
-    "avg": dict(phi_m=-math.pi / 3, M_L=0.5, contact_mode=2),
-    "avg_unequal": dict(phi_m=-1.2, w2_hat=0.6e-6, M_L=0.2, contact_mode=2),
-    "modal": dict(excitation=2, w1=0.5e-6, w2=0.3e-6, w1_dot=0.1, w2_dot=-0.2, M_L=0.1),
+    "USMContact": {
+        "ideal": Case(dict(phi_m=-math.pi / 2, M_L=0.5), 1e-3, 2e-6),
+        "nonideal": Case(dict(phi_m=-math.pi / 3, M_L=0.5), 1e-4, 2e-6),
+        "avg": Case(dict(phi_m=-math.pi / 3, M_L=0.5, contact_mode=2), 1e-3, 2e-6),
+        "avg_unequal": Case(dict(phi_m=-1.2, w2_hat=0.6e-6, M_L=0.2, contact_mode=2), 1e-3, 2e-6),
+        "modal": Case(dict(excitation=2, w1=0.5e-6, w2=0.3e-6, w1_dot=0.1, w2_dot=-0.2, M_L=0.1),
+                      1e-3, 2e-6),
+    },
+    "USMStator": _stator_cases(),
 }
-# The variables a record holds: the Real outputs and locals of the contact
-# as it was before the carrier phase became a state (so two builds compare).
-NAMES = sorted([
-    "omega_R", "w_R", "w_R_dot", "der(w_R)", "der(w_R_dot)", "der(omega_R)", "M_R", "F_Rz",
-    "p_t", "F_d1", "F_d2", "p_n", "P_m", "kx_0", "kx_c", "d_sp", "w_hat", "v_h_hat", "speed_rpm",
-])
+
+# Co-Simulation with input derivatives: (start, h, steps, set at every step
+# (else once, at the start), [(input, order, value)]); a refusal is recorded
+# and ends the case.
+INPUT_DERIVATIVES = {
+    "USMContact": {
+        "avg_once": (dict(phi_m=-math.pi / 3, M_L=0.5, contact_mode=2), 1e-3, 15, False,
+                     [("M_L", 1, 40.0), ("F_N", 2, -2e5), ("f_s", 1, 2e6), ("w2_hat", 1, 1e-4)]),
+        "ideal_every": (dict(phi_m=-math.pi / 2, M_L=0.2), 1e-3, 15, True,
+                        [("M_L", 1, 30.0), ("M_L", 2, -1e3), ("F_N", 1, 5e3)]),
+        "modal_every": (dict(excitation=2, w1=0.5e-6, w2=0.3e-6, w1_dot=0.1, w2_dot=-0.2),
+                        1e-4, 15, True, [("w1", 1, 1e-3), ("w2", 2, -5.0), ("w1_dot", 1, 10.0)]),
+    },
+    "USMStator": {
+        "inst_order1": (dict(formulation=1), 2e-6, 5, False, [("V_dc", 1, 100.0)]),
+        "env_order2": (dict(formulation=2), 1e-4, 5, False, [("f_s", 2, 1e6)]),
+    },
+}
+
+# A discarded step: (start, short step, the long step that is discarded)
+DISCARD = {
+    "USMContact": (dict(phi_m=-math.pi / 3, M_L=0.5), 1e-4, 1.0),
+    "USMStator": (dict(formulation=1, waveform=1), 2e-6, 1.0),
+}
 
 
-def record(out, tag, inst):
-    out.write(tag + " " + " ".join(float(x).hex() for x in inst.get(*NAMES)) + "\n")
+def _hex(v):
+    if isinstance(v, bool):
+        return str(int(v))
+    if isinstance(v, int):
+        return str(v)
+    return float(v).hex()
 
 
-def co_simulation(fmu, out, name, start):
-    h = 1e-4 if name == "nonideal" else 1e-3
-    with fmu.slave(instance_name="golden", tolerance=1e-4, **start) as inst:
-        for k in range(30):
-            inst.step(h)
-            record(out, f"cs {name} {k}", inst)
+class Recorder:
+    """The records (and the log messages) of one FMU, as lines."""
+
+    def __init__(self, model_name):
+        self.model = model_name
+        self.lines, self.messages = [], []
+
+    def add(self, iface, case, step, what, values):
+        self.lines.append(" ".join([self.model, iface, case, str(step), what]
+                                   + [_hex(v) for v in values]))
+
+    def status(self, iface, case, step, call, status):
+        self.add(iface, case, step, f"status {call}", [int(status)])
+
+    def log(self, iface, case, messages):
+        """The messages of one run, then forgets them (the list is the
+        instance's, so it is emptied in place)."""
+        for status, category, text in messages:
+            self.messages.append(f"{self.model} {iface} {case} {status} {category} {text}")
+        del messages[:]
 
 
-def model_exchange(fmu, out, name, start):
-    h = 2e-6
-    with fmu.model(instance_name="golden", **start) as inst:
+@contextmanager
+def running(rec, iface, case, me=False, **kw):
+    """An initialised instance (fmu.slave or fmu.model with kw) whose log
+    messages go to rec; terminated if it can be and freed at the end, also
+    when a call on it was refused."""
+    fmu = kw.pop("fmu")
+    msgs = []
+    inst = (fmu.model if me else fmu.slave)(instance_name=INSTANCE, messages=msgs, **kw)
+    try:
+        yield inst
+    finally:
+        status_of(inst.raw.terminate)
+        inst.free(terminate=False)
+        rec.log(iface, case, msgs)
+
+
+# ---- what a record reads ------------------------------------------------------
+
+def variable_names(fmu):
+    return sorted(v.name for v in fmu.md.modelVariables if v.causality in VARIABLE_CAUSALITIES)
+
+
+def real_outputs(fmu):
+    return sorted(v.name for v in fmu.md.modelVariables
+                  if v.causality == "output" and v.type == "Real")
+
+
+def max_output_order(fmu):
+    cs = fmu.md.coSimulation
+    return int(cs.maxOutputDerivativeOrder or 0) if cs is not None else 0
+
+
+def provides_dd(fmu, me):
+    kind = fmu.md.modelExchange if me else fmu.md.coSimulation
+    return bool(kind.providesDirectionalDerivative)
+
+
+def structure(fmu):
+    """(unknowns, knowns) of fmi2GetDirectionalDerivative from the
+    ModelStructure: the Outputs and Derivatives unknowns in their order there,
+    the union of their dependencies by name, sorted."""
+    listed = list(fmu.md.outputs) + list(fmu.md.derivatives)
+    unknowns = [u.variable.name for u in listed]
+    knowns = sorted({d.name for u in listed for d in (u.dependencies or [])})
+    return unknowns, knowns
+
+
+def record_vars(rec, inst, iface, case, step, what="vars"):
+    names = variable_names(inst.owner)
+    rec.add(iface, case, step, what, inst.get(*names))
+
+
+def record_output_derivatives(rec, inst, case, step):
+    names = real_outputs(inst.owner)
+    for order in range(1, max_output_order(inst.owner) + 2):
+        status, values = status_of(inst.output_derivatives, names, order)
+        if status:
+            rec.status("cs", case, step, f"fmi2GetRealOutputDerivatives(order={order})", status)
+        else:
+            rec.add("cs", case, step, f"der{order}", values)
+
+
+def record_directional_derivatives(rec, inst, iface, case, step):
+    unknowns, knowns = structure(inst.owner)
+    for known in knowns:
+        status, values = status_of(inst.directional_derivative, unknowns, [known], [1.0])
+        if status:
+            rec.status(iface, case, step, f"fmi2GetDirectionalDerivative({known})", status)
+        else:
+            rec.add(iface, case, step, f"dd:{known}", values)
+
+
+def dd_steps(n):
+    return {0, n // 2, n - 1}
+
+
+# ---- Co-Simulation --------------------------------------------------------------
+
+def cs_steps(rec, inst, case, steps, h, what, dd_at=None):
+    """doStep of h for each step index, recording after each; unless dd_at
+    is None the output derivatives too, and the directional derivatives at
+    the steps of dd_at. False if a step was refused (its status recorded)."""
+    for k in steps:
+        status, _ = status_of(inst.step, h)
+        if status:
+            rec.status("cs", case, k, "fmi2DoStep", status)
+            return False
+        record_vars(rec, inst, "cs", case, k, what)
+        if dd_at is not None:
+            record_output_derivatives(rec, inst, case, k)
+            if provides_dd(inst.owner, False) and k in dd_at:
+                record_directional_derivatives(rec, inst, "cs", case, k)
+    return True
+
+
+def tolerance(fmu):
+    d = fmu.md.defaultExperiment
+    return None if d is None or d.tolerance is None else float(d.tolerance)
+
+
+def co_simulation(fmu, rec, name, case):
+    """The run, then from a state saved a third of the way: restored in
+    the same instance, and deserialised into a fresh one (default start
+    values: the state must carry everything)."""
+    save_at = case.n_cs // 3
+    tol = tolerance(fmu)
+    with running(rec, "cs", name, fmu=fmu, tolerance=tol, **case.start) as inst:
+        dd_at = dd_steps(case.n_cs)
+        if not cs_steps(rec, inst, name, range(save_at + 1), case.h_cs, "vars", dd_at):
+            return
+        t_save, state = inst.t, inst.save_state()
+        blob = inst.serialize(state)
+        rest = range(save_at + 1, case.n_cs)
+        if not cs_steps(rec, inst, name, rest, case.h_cs, "vars", dd_at):
+            return
+        inst.restore_state(state, t_save)
+        inst.free_state(state)
+        cs_steps(rec, inst, name, rest, case.h_cs, "restored")
+    with running(rec, "cs", name, fmu=fmu, tolerance=tol) as fresh:
+        fresh.deserialize(blob, t_save)
+        cs_steps(rec, fresh, name, rest, case.h_cs, "deserialized")
+
+
+def input_derivatives(fmu, rec, name, spec):
+    start, h, n, every, ders = spec
+    case = f"inputder_{name}"
+    names, orders, values = zip(*ders)
+    with running(rec, "cs", case, fmu=fmu, tolerance=tolerance(fmu), **start) as inst:
+        for k in range(n):
+            if every or k == 0:
+                status, _ = status_of(inst.set_input_derivatives, names, list(orders), values)
+                rec.status("cs", case, k, "fmi2SetRealInputDerivatives", status)
+                if status:
+                    return
+            if not cs_steps(rec, inst, case, [k], h, "vars"):
+                return
+            record_output_derivatives(rec, inst, case, k)
+
+
+def discarded_step(fmu, rec, spec):
+    """Two short steps, the long one (discarded), where it stopped, the retry
+    from the state saved before it, and a step right after a second discard."""
+    start, h, h_long = spec
+    case = "discard"
+    with running(rec, "cs", case, fmu=fmu, tolerance=tolerance(fmu), logging_on=True,
+                 **start) as inst:
+        cs_steps(rec, inst, case, range(2), h, "vars")
+        t_save, state = inst.t, inst.save_state()
+        for attempt in (2, 3):
+            status, _ = status_of(inst.raw.doStep, inst.t, h_long)
+            rec.status("cs", case, attempt, f"fmi2DoStep(h={h_long})", status)
+            st, last = status_of(inst.real_status)
+            rec.status("cs", case, attempt, "fmi2GetRealStatus(fmi2LastSuccessfulTime)", st)
+            if not st:
+                rec.add("cs", case, attempt, "last_successful_time", [last])
+            record_vars(rec, inst, "cs", case, attempt)
+            if attempt == 2:
+                inst.restore_state(state, t_save)
+                cs_steps(rec, inst, case, range(10, 13), h, "vars")
+        status, _ = status_of(inst.raw.doStep, inst.t, h)
+        rec.status("cs", case, 4, "fmi2DoStep(after_the_discard)", status)
+        rec.status("cs", case, 4, "fmi2FreeFMUstate", status_of(inst.free_state, state)[0])
+
+
+# ---- Model Exchange -------------------------------------------------------------
+
+def euler_steps(rec, inst, case, steps, h, what, dd_at=()):
+    """Explicit Euler steps of h on the FMU's own derivatives, each ended at
+    the next time event if one comes first (then the event is handled and
+    recorded); the states are re-read after each step, so a run restored
+    from an FMU state starts from that state's states."""
+    for k in steps:
         x = inst.states()
-        for k in range(50):
-            x = x + h * inst.derivatives()
-            inst.set_time(inst.t + h)
-            inst.set_states(x)
-            record(out, f"me {name} {k}", inst)
+        t_event = inst.next_event_time
+        event = t_event is not None and inst.t + h >= t_event
+        t_next = t_event if event else inst.t + h
+        x = x + (t_next - inst.t) * inst.derivatives()
+        inst.set_time(t_next)
+        inst.set_states(x)
+        if event:
+            inst.event_update()
+            rec.add("me", case, k, "event", [t_next, -1.0 if inst.next_event_time is None
+                                             else inst.next_event_time])
+        record_vars(rec, inst, "me", case, k, what)
+        if k in dd_at and provides_dd(inst.owner, True):
+            record_directional_derivatives(rec, inst, "me", case, k)
+
+
+def model_exchange(fmu, rec, name, case):
+    save_at = case.n_me // 3
+    with running(rec, "me", name, me=True, fmu=fmu, **case.start) as inst:
+        dd_at = dd_steps(case.n_me)
+        euler_steps(rec, inst, name, range(save_at + 1), case.h_me, "vars", dd_at)
+        t_save, state, event_save = inst.t, inst.save_state(), inst.next_event_time
+        blob = inst.serialize(state)
+        rest = range(save_at + 1, case.n_me)
+        euler_steps(rec, inst, name, rest, case.h_me, "vars", dd_at)
+        inst.restore_state(state, t_save)
+        inst.free_state(state)
+        inst.next_event_time = event_save  # the importer's, not in the FMU state
+        euler_steps(rec, inst, name, rest, case.h_me, "restored")
+    with running(rec, "me", name, me=True, fmu=fmu) as fresh:
+        fresh.deserialize(blob, t_save)
+        fresh.next_event_time = event_save
+        euler_steps(rec, fresh, name, rest, case.h_me, "deserialized")
+
+
+def record_all(fmu):
+    """Every record of one FMU (extracted, pack/fmus.FMU): a Recorder."""
+    name = fmu.md.modelName
+    rec = Recorder(name)
+    for case_name, case in CASES[name].items():
+        co_simulation(fmu, rec, case_name, case)
+        model_exchange(fmu, rec, case_name, case)
+    for case_name, spec in INPUT_DERIVATIVES[name].items():
+        input_derivatives(fmu, rec, case_name, spec)
+    discarded_step(fmu, rec, DISCARD[name])
+    error_paths(fmu, rec, variable_names(fmu))
+    return rec
+
+
+# ---- files and comparison -------------------------------------------------------
+
+def write_records(path, lines, header=None):
+    """lines to path, gzipped if it ends in .gz (deterministically: no time
+    or name in the gzip header)."""
+    text = "".join(line + "\n" for line in ([header] if header else []) + list(lines))
+    if path.endswith(".gz"):
+        with open(path, "wb") as raw, gzip.GzipFile(fileobj=raw, mode="wb", mtime=0,
+                                                    filename="") as z:
+            z.write(text.encode())
+    else:
+        with open(path, "w") as f:
+            f.write(text)
+
+
+def read_records(path):
+    """The records of a file of write_records, without its # header lines."""
+    opener = gzip.open if path.endswith(".gz") else open
+    with opener(path, "rt") as f:
+        return [line.rstrip("\n") for line in f if not line.startswith("#")]
+
+
+def _case_key(line):
+    return tuple(line.split(" ", 3)[:3])  # FMU, interface, case
+
+
+def first_differences(expected, got):
+    """Per case (FMU, interface, case): the first record that differs, as
+    text; empty when the records are equal line for line."""
+    by_case = {}
+    for lines, side in ((expected, 0), (got, 1)):
+        for line in lines:
+            by_case.setdefault(_case_key(line), ([], []))[side].append(line)
+    out = []
+    for key, (exp, new) in by_case.items():
+        if exp == new:
+            continue
+        i = next((j for j, (a, b) in enumerate(zip(exp, new)) if a != b), min(len(exp), len(new)))
+        out.append(f"{' '.join(key)}: record {i} of {len(exp)} expected / {len(new)} got\n"
+                   f"  expected: {exp[i] if i < len(exp) else '(none)'}\n"
+                   f"  got:      {new[i] if i < len(new) else '(none)'}")
+    return out
+
+
+def source_commit():
+    """The commit of the FMUs' sources, and whether they had changes not
+    committed, for the baseline's header."""
+    def git(*args):
+        return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True,
+                              check=True).stdout.strip()
+    sha = git("rev-parse", "HEAD")
+    dirty = git("status", "--porcelain", "--", "src", "stator", "shell", "build.rs",
+                "modelDescription.xml", "Cargo.toml", "Cargo.lock")
+    return sha + (" with uncommitted changes to the sources" if dirty else "")
+
+
+def baseline_paths(model):
+    return (os.path.join(GOLDEN_DIR, f"{model}.txt.gz"),
+            os.path.join(GOLDEN_DIR, f"{model}.messages.txt"))
+
+
+def baseline():
+    """tests/golden/<model>.txt.gz and .messages.txt from target/fmu/."""
+    os.makedirs(GOLDEN_DIR, exist_ok=True)
+    header = f"# pack/golden.py records of the FMUs built from commit {source_commit()}"
+    for model in CASES:
+        rec = record_all(FMU.open(os.path.join(ROOT, "target", "fmu", model + ".fmu")))
+        records, messages = baseline_paths(model)
+        write_records(records, rec.lines, header)
+        write_records(messages, rec.messages, header)
+        print(f"{records}: {len(rec.lines)} records; {messages}: {len(rec.messages)} messages")
 
 
 def main(argv):
-    if len(argv) != 2:
+    if argv == ["--baseline"]:
+        baseline()
+        return 0
+    if len(argv) not in (2, 4) or (len(argv) == 4 and argv[2] != "--messages"):
         print(__doc__)
         return 2
-    fmu = FMU.open(argv[0])
-    with open(argv[1], "w") as out:
-        for name, start in CASES.items():
-            co_simulation(fmu, out, name, start)
-            model_exchange(fmu, out, name, start)
+    rec = record_all(FMU.open(argv[0]))
+    write_records(argv[1], rec.lines)
+    if len(argv) == 4:
+        write_records(argv[3], rec.messages)
     return 0
 
 

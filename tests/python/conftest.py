@@ -1,4 +1,5 @@
-"""Session fixtures: build the FMU once (pack/build), or take $USMCONTACT_FMU."""
+"""Session fixtures: build the FMUs once (pack/build), or take $USMCONTACT_FMU and
+$USMSTATOR_FMU."""
 import os
 import shutil
 import subprocess
@@ -48,3 +49,20 @@ def fmu_path(tmp_path_factory):
 def model(fmu_path, tmp_path_factory):
     """The FMU extracted once per session (pack/fmus.FMU)."""
     return FMU.open(fmu_path, unzipdir=tmp_path_factory.mktemp("unzipped"))
+
+
+@pytest.fixture(scope="session")
+def stator_fmu(fmu_path, tmp_path_factory):
+    # fmu_path (conftest) runs pack/build unless $USMCONTACT_FMU is set
+    env = os.environ.get("USMSTATOR_FMU")
+    p = Path(env) if env else ROOT / "target" / "fmu" / "USMStator.fmu"
+    assert p.is_file(), f"{p} is missing: run pack/build"
+    dest = tmp_path_factory.mktemp("stator") / "USMStator.fmu"
+    shutil.copy(p, dest)
+    return dest
+
+
+@pytest.fixture(scope="session")
+def stator(stator_fmu, tmp_path_factory):
+    """USMStator extracted once per session (pack/fmus.FMU)."""
+    return FMU.open(stator_fmu, unzipdir=tmp_path_factory.mktemp("stator_unzipped"))

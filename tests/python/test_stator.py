@@ -2,40 +2,18 @@
 forms, the energy chain, hostile inputs, and the FMU state.
 
 Opens the FMU through pack/fmus.py like every other test: the FMU is
-$USMSTATOR_FMU, or target/fmu/USMStator.fmu as pack/build writes it;
-USMContact for the coupled test is conftest's `model`.
+$USMSTATOR_FMU, or target/fmu/USMStator.fmu as pack/build writes it
+(conftest's `stator`); USMContact for the coupled test is conftest's `model`.
 """
 import math
-import os
-import shutil
-from pathlib import Path
 
 import numpy as np
 import pytest
 from fmpy.validation import validate_fmu
-from fmus import FMU
 
-ROOT = Path(__file__).resolve().parents[2]
 F_S = 45e3
 # the linear stand-in for the contact at the rated point (as stator/tests/common)
 K_C, D_C = 2.61e8, 100.9
-
-
-@pytest.fixture(scope="session")
-def stator_fmu(fmu_path, tmp_path_factory):
-    # fmu_path (conftest) runs pack/build unless $USMCONTACT_FMU is set
-    env = os.environ.get("USMSTATOR_FMU")
-    p = Path(env) if env else ROOT / "target" / "fmu" / "USMStator.fmu"
-    assert p.is_file(), f"{p} is missing: run pack/build"
-    dest = tmp_path_factory.mktemp("stator") / "USMStator.fmu"
-    shutil.copy(p, dest)
-    return dest
-
-
-@pytest.fixture(scope="session")
-def stator(stator_fmu, tmp_path_factory):
-    """USMStator extracted once per session (pack/fmus.FMU)."""
-    return FMU.open(stator_fmu, unzipdir=tmp_path_factory.mktemp("stator_unzipped"))
 
 
 def test_validate_fmu(stator_fmu):

@@ -1,0 +1,70 @@
+"""The FMUs under test (conftest's `model` and `stator`) against the committed
+golden records tests/golden/<model>.txt.gz, bit for bit: every output and
+local in both interfaces, output and directional derivatives, FMU state
+round trips, input derivatives, a discarded step and the statuses of the
+error paths (pack/golden.py says what the records hold and how the baseline
+is regenerated when a change of results is deliberate).
+
+Rebuild-independent: the records are made here, from whichever FMUs the
+session tests, and compared with the files; a failure prints, per case, the
+first record that differs.
+"""
+import pytest
+
+import golden
+
+MODELS = ["USMContact", "USMStator"]
+
+
+@pytest.fixture(scope="module")
+def records(request):
+    """{model: the records of the FMU under test}, made once per module."""
+    made = {}
+
+    def get(name):
+        if name not in made:
+            fmu = request.getfixturevalue("model" if name == "USMContact" else "stator")
+            assert fmu.md.modelName == name
+            made[name] = golden.record_all(fmu).lines
+        return made[name]
+    return get
+
+
+def baseline(name):
+    return golden.read_records(golden.baseline_paths(name)[0])
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_records_equal_the_baseline(records, name):
+    got = records(name)
+    diffs = golden.first_differences(baseline(name), got)
+    assert not diffs, (f"{len(diffs)} case(s) of {name} moved from tests/golden "
+                       "(first differing record each):\n" + "\n".join(diffs))
+
+
+@pytest.mark.parametrize("name", MODELS)
+def test_a_restored_fmu_state_repeats_the_run(records, name):
+    """After fmi2SetFMUstate back to a saved point, the steps repeat the
+    first continuation bit for bit (in both interfaces, every case)."""
+    first, again = {}, {}
+    for line in records(name):
+        fmu, iface, case, step, what, values = line.split(" ", 5)
+        if what in ("vars", "restored"):
+            (first if what == "vars" else again)[(iface, case, step)] = values
+    assert again, "no restored records"
+    moved = [key for key, values in again.items() if first.get(key) != values]
+    assert not moved, f"{len(moved)} restored steps differ from the first run: {moved[:5]}"
+
+
+def test_the_comparison_sees_one_changed_digit():
+    """first_differences reports a record with one hex digit changed, in its
+    case only, and a record missing at the end of a case."""
+    lines = baseline("USMContact")
+    i = next(k for k, line in enumerate(lines) if " avg 5 vars " in line)
+    head, last = lines[i].rsplit(" ", 1)
+    digit = "1" if last[-1] != "1" else "2"
+    changed = lines[:i] + [f"{head} {last[:-1]}{digit}"] + lines[i + 1:]
+    diffs = golden.first_differences(lines, changed)
+    assert len(diffs) == 1 and diffs[0].startswith("USMContact cs avg: record "), diffs
+    assert golden.first_differences(lines, lines[:-1])
+    assert golden.first_differences(lines, lines) == []
