@@ -3,12 +3,16 @@
 set of runs -- the proof that a change which must not move results (issue
 19's redesign) did not.
 
+    .venv/bin/python pack/golden.py --check [FMU ...]  # against tests/golden/ (default:
+                                                       # target/fmu/*.fmu); exit 1 if moved
     .venv/bin/python pack/golden.py FMU OUT [--messages MSG]
     .venv/bin/python pack/golden.py --baseline     # rewrite tests/golden/ from target/fmu/
 
-The first form writes the records of one FMU (USMContact.fmu or
-USMStator.fmu, or any build of them) to OUT, and the log messages of its
-refused calls to MSG; `cmp` or `diff` two such files to compare two builds.
+--check prints, per case, the first record that differs from the committed
+baseline (and which values moved, by name). The second form writes the
+records of one FMU (USMContact.fmu or USMStator.fmu, or any build of them)
+to OUT, and the log messages of its refused calls to MSG; `cmp` or `diff`
+two such files to compare two builds.
 tests/python/test_golden.py compares the FMUs under test with the committed
 baseline tests/golden/<model>.txt.gz on every pytest run.
 
@@ -22,6 +26,7 @@ moved and why. Messages alone may be reworded (issue 23): their file is
 informational and no test compares it.
 
 A record is one line: FMU, interface (cs, me), case, step, what, values.
+The first records (interface -, case `names`) name the values of the others.
 `what` names the values: `vars` (every input, output and local of the
 model description by name, sorted: VARIABLE_CAUSALITIES), `der1`/`der2`/...
 (fmi2GetRealOutputDerivatives of every Real output; the order one above
@@ -66,6 +71,8 @@ from golden_errors import error_paths  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 GOLDEN_DIR = os.path.join(ROOT, "tests", "golden")
 INSTANCE = "golden"
+# the case of the records that name the values of the others (first_differences)
+NAMES_CASE = "names"
 VARIABLE_CAUSALITIES = ("input", "output", "local")
 
 
@@ -368,6 +375,10 @@ def record_all(fmu):
     """Every record of one FMU (extracted, pack/fmus.FMU): a Recorder."""
     name = fmu.md.modelName
     rec = Recorder(name)
+    unknowns, knowns = structure(fmu)
+    for what, names in (("vars", variable_names(fmu)), ("der", real_outputs(fmu)),
+                        ("dd", unknowns), ("dd_knowns", knowns)):
+        rec.lines.append(" ".join([name, "-", NAMES_CASE, "0", what] + names))
     for case_name, case in CASES[name].items():
         co_simulation(fmu, rec, case_name, case)
         model_exchange(fmu, rec, case_name, case)
@@ -404,21 +415,51 @@ def _case_key(line):
     return tuple(line.split(" ", 3)[:3])  # FMU, interface, case
 
 
+def _value_names(lines):
+    """{what: names of its values} from the NAMES_CASE records: vars,
+    restored and deserialized name the variables, derN the outputs, dd:*
+    the unknowns."""
+    named = {}
+    for line in lines:
+        fields = line.split(" ")
+        if fields[2] == NAMES_CASE:
+            named[fields[4]] = fields[5:]
+    named["restored"] = named["deserialized"] = named.get("vars", [])
+    return named
+
+
+def _where_they_differ(exp, new, named, most=6):
+    """The values of two records of one kind that differ, by name."""
+    a, b = exp.split(" "), new.split(" ")
+    if a[:5] != b[:5] or len(a) != len(b):
+        return ""
+    what = a[4]
+    names = named.get("der" if what.startswith("der") else "dd" if what.startswith("dd:")
+                      else what, [])
+    diff = [(names[i] if i < len(names) else f"#{i}", x, y)
+            for i, (x, y) in enumerate(zip(a[5:], b[5:])) if x != y]
+    shown = ", ".join(f"{n}: {x} -> {y}" for n, x, y in diff[:most])
+    return f"\n  {len(diff)} values differ: {shown}" + (", ..." if len(diff) > most else "")
+
+
 def first_differences(expected, got):
     """Per case (FMU, interface, case): the first record that differs, as
-    text; empty when the records are equal line for line."""
+    text (with the values that moved, by name); empty when the records are
+    equal line for line."""
     by_case = {}
     for lines, side in ((expected, 0), (got, 1)):
         for line in lines:
             by_case.setdefault(_case_key(line), ([], []))[side].append(line)
+    named = _value_names(expected)
     out = []
     for key, (exp, new) in by_case.items():
         if exp == new:
             continue
         i = next((j for j, (a, b) in enumerate(zip(exp, new)) if a != b), min(len(exp), len(new)))
+        e, n = (exp[i] if i < len(exp) else "(none)"), (new[i] if i < len(new) else "(none)")
         out.append(f"{' '.join(key)}: record {i} of {len(exp)} expected / {len(new)} got\n"
-                   f"  expected: {exp[i] if i < len(exp) else '(none)'}\n"
-                   f"  got:      {new[i] if i < len(new) else '(none)'}")
+                   f"  expected: {e[:200]}\n  got:      {n[:200]}"
+                   + _where_they_differ(e, n, named))
     return out
 
 
@@ -451,10 +492,28 @@ def baseline():
         print(f"{records}: {len(rec.lines)} records; {messages}: {len(rec.messages)} messages")
 
 
+def check(paths):
+    """The FMUs at paths (default target/fmu/) against the baseline: prints
+    the first differing record per case; 1 if any differs."""
+    paths = paths or [os.path.join(ROOT, "target", "fmu", m + ".fmu") for m in CASES]
+    failed = 0
+    for path in paths:
+        fmu = FMU.open(path)
+        expected = read_records(baseline_paths(fmu.md.modelName)[0])
+        diffs = first_differences(expected, record_all(fmu).lines)
+        print(f"{path}: {len(expected)} records, "
+              + (f"{len(diffs)} case(s) differ" if diffs else "all equal to the baseline"))
+        print("\n".join(diffs))
+        failed |= bool(diffs)
+    return int(failed)
+
+
 def main(argv):
     if argv == ["--baseline"]:
         baseline()
         return 0
+    if argv[:1] == ["--check"]:
+        return check(argv[1:])
     if len(argv) not in (2, 4) or (len(argv) == 4 and argv[2] != "--messages"):
         print(__doc__)
         return 2
