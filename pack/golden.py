@@ -27,8 +27,9 @@ informational and no test compares it.
 
 A record is one line: FMU, interface (cs, me), case, step, what, values.
 The first records (interface -, case `names`) name the values of the others.
-`what` names the values: `vars` (every input, output and local of the
-model description by name, sorted: VARIABLE_CAUSALITIES), `der1`/`der2`/...
+`what` names the values: `vars` (every variable of the model description
+-- outputs, locals, states and their derivatives, inputs, parameters, time --
+by name, sorted), `der1`/`der2`/...
 (fmi2GetRealOutputDerivatives of every Real output; the order one above
 maxOutputDerivativeOrder, which the standard answers with 0, too), `dd:NAME`
 (fmi2GetDirectionalDerivative of every Outputs and Derivatives unknown of
@@ -73,7 +74,6 @@ GOLDEN_DIR = os.path.join(ROOT, "tests", "golden")
 INSTANCE = "golden"
 # the case of the records that name the values of the others (first_differences)
 NAMES_CASE = "names"
-VARIABLE_CAUSALITIES = ("input", "output", "local")
 
 
 class Case:
@@ -183,7 +183,7 @@ def running(rec, iface, case, me=False, **kw):
 # ---- what a record reads ------------------------------------------------------
 
 def variable_names(fmu):
-    return sorted(v.name for v in fmu.md.modelVariables if v.causality in VARIABLE_CAUSALITIES)
+    return sorted(v.name for v in fmu.md.modelVariables)
 
 
 def real_outputs(fmu):
