@@ -41,7 +41,7 @@ point, and after deserialising it into a fresh instance: both must equal
 `event`, `last_successful_time`. Reals are written with float.hex(),
 Integers and Booleans as integers. Nothing timed, no paths, no addresses.
 
-What the runs cover, per FMU (CASES, INPUT_DERIVATIVES, DISCARD):
+What the runs cover, per FMU (CASES, INPUT_DERIVATIVES, INPUTS, DISCARD):
 - Co-Simulation steps and a hand-made explicit-Euler Model Exchange loop
   (the importer's solver adds nothing of its own; time events handled at
   their instants) for every case (USMContact: ideal and non-ideal wave,
@@ -52,6 +52,8 @@ What the runs cover, per FMU (CASES, INPUT_DERIVATIVES, DISCARD):
   its refusal, among the error paths);
 - an FMU state saved mid-run, restored and serialised into a fresh instance;
 - steps with input derivatives of orders 1 and 2, set once or at every step;
+- inputs changed before every step in both interfaces (INPUTS), with input
+  derivatives that a later fmi2SetReal of the same input resets;
 - a discarded step (USMContact's work budget, USMStator's switching
   budget): its status, fmi2LastSuccessfulTime, the variables where it
   stopped, the retry from a saved state, and a step after a discard;
@@ -124,6 +126,30 @@ INPUT_DERIVATIVES = {
     "USMStator": {
         "inst_order1": (dict(formulation=1), 2e-6, 5, False, [("V_dc", 1, 100.0)]),
         "env_order2": (dict(formulation=2), 1e-4, 5, False, [("f_s", 2, 1e6)]),
+    },
+}
+
+# Inputs set before every step (CS) or Euler step (ME): (start, h_cs, h_me,
+# steps, values(k) -> {input: value}, CS input derivatives set once before
+# the first step: a later fmi2SetReal of the same input resets them).
+INPUTS = {
+    "USMContact": {
+        "ramp_resolved": (dict(phi_m=-math.pi / 3), 1e-4, 2e-6, 15, lambda k: dict(
+            M_L=0.02 * k, F_N=400.0 - 5.0 * k, f_s=45e3 + 200.0 * k), []),
+        "ramp_avg": (dict(phi_m=-1.2, contact_mode=2), 1e-3, 2e-6, 15, lambda k: dict(
+            M_L=0.03 * k, w1_hat=0.98e-6 - 1e-8 * k, phi_m=-1.2 + 0.01 * k),
+            [("M_L", 1, 30.0), ("F_N", 1, 1e4)]),
+        "modal_driven": (dict(excitation=2), 1e-4, 2e-6, 15, lambda k: dict(
+            w1=0.5e-6 * math.sin(0.7 * k), w2=0.5e-6 * math.cos(0.7 * k),
+            w1_dot=0.2 * math.cos(0.7 * k), w2_dot=-0.2 * math.sin(0.7 * k)), []),
+    },
+    "USMStator": {
+        "inst_driven": (dict(formulation=1, waveform=1), 2e-6, 1e-7, 15, lambda k: dict(
+            V_dc=65.3 + k, f_s=45e3 + 100.0 * k, phase_shift=1.57 - 0.01 * k, F_d1=-1.0 * k,
+            F_d2=0.5 * k), []),
+        "env_driven": (dict(formulation=2), 1e-4, 2e-6, 15, lambda k: dict(
+            V_dc=65.3 + k, f_s=45e3 + 100.0 * k, F_d1_sin=-1.0 * k, F_d1_cos=-0.2 * k,
+            F_d2_sin=-1.0 * k, F_d2_cos=0.1 * k), []),
     },
 }
 
@@ -303,6 +329,42 @@ def input_derivatives(fmu, rec, name, spec):
             record_output_derivatives(rec, inst, case, k)
 
 
+def _set_inputs(rec, inst, iface, case, k, values):
+    """The inputs of step k; False (the status recorded) if refused."""
+    status, _ = status_of(inst.set, **values)
+    if status:
+        rec.status(iface, case, k, "fmi2SetReal(inputs)", status)
+    return not status
+
+
+def driven_cs(fmu, rec, name, spec):
+    start, h, _, n, values, ders = spec
+    case = f"inputs_{name}"
+    with running(rec, "cs", case, fmu=fmu, tolerance=tolerance(fmu), **start) as inst:
+        for k in range(n):
+            if not _set_inputs(rec, inst, "cs", case, k, values(k)):
+                return
+            if k == 0 and ders:
+                names, orders, vals = zip(*ders)
+                status, _ = status_of(inst.set_input_derivatives, names, list(orders), vals)
+                rec.status("cs", case, k, "fmi2SetRealInputDerivatives", status)
+                if status:
+                    return
+            if not cs_steps(rec, inst, case, [k], h, "vars"):
+                return
+            record_output_derivatives(rec, inst, case, k)
+
+
+def driven_me(fmu, rec, name, spec):
+    start, _, h, n, values, _ = spec
+    case = f"inputs_{name}"
+    with running(rec, "me", case, me=True, fmu=fmu, **start) as inst:
+        for k in range(n):
+            if not _set_inputs(rec, inst, "me", case, k, values(k)):
+                return
+            euler_steps(rec, inst, case, [k], h, "vars")
+
+
 def discarded_step(fmu, rec, spec):
     """Two short steps, the long one (discarded), where it stopped, the retry
     from the state saved before it, and a step right after a second discard."""
@@ -384,6 +446,9 @@ def record_all(fmu):
         model_exchange(fmu, rec, case_name, case)
     for case_name, spec in INPUT_DERIVATIVES[name].items():
         input_derivatives(fmu, rec, case_name, spec)
+    for case_name, spec in INPUTS[name].items():
+        driven_cs(fmu, rec, case_name, spec)
+        driven_me(fmu, rec, case_name, spec)
     discarded_step(fmu, rec, DISCARD[name])
     error_paths(fmu, rec, variable_names(fmu))
     return rec
