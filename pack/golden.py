@@ -42,6 +42,8 @@ point, and after deserialising it into a fresh instance: both must equal
 Integers and Booleans as integers. Nothing timed, no paths, no addresses.
 
 What the runs cover, per FMU (CASES, INPUT_DERIVATIVES, INPUTS, DISCARD):
+- the variables (and directional derivatives) in Initialization Mode and
+  right after it, for every case in both interfaces;
 - Co-Simulation steps and a hand-made explicit-Euler Model Exchange loop
   (the importer's solver adds nothing of its own; time events handled at
   their instants) for every case (USMContact: ideal and non-ideal wave,
@@ -433,6 +435,29 @@ def model_exchange(fmu, rec, name, case):
         euler_steps(rec, fresh, name, rest, case.h_me, "deserialized")
 
 
+def initialisation(fmu, rec, name, case, me):
+    """The variables (and directional derivatives) in Initialization Mode
+    and right after it, before any step or Euler step."""
+    iface, msgs = ("me" if me else "cs"), []
+    inst = fmu.instantiate(me, INSTANCE, messages=msgs)
+    try:
+        inst.set(**case.start)
+        calls = (("fmi2SetupExperiment", lambda: inst.raw.setupExperiment(tolerance(fmu))),
+                 ("fmi2EnterInitializationMode", inst.raw.enterInitializationMode))
+        for step, (call, fn) in enumerate(calls):
+            rec.status(iface, f"init_{name}", step, call, status_of(fn)[0])
+        record_vars(rec, inst, iface, f"init_{name}", 2)
+        if provides_dd(fmu, me):
+            record_directional_derivatives(rec, inst, iface, f"init_{name}", 2)
+        status, _ = status_of(inst.raw.exitInitializationMode)
+        rec.status(iface, f"init_{name}", 3, "fmi2ExitInitializationMode", status)
+        record_vars(rec, inst, iface, f"init_{name}", 3)
+    finally:
+        status_of(inst.raw.terminate)
+        inst.free(terminate=False)
+        rec.log(iface, f"init_{name}", msgs)
+
+
 def record_all(fmu):
     """Every record of one FMU (extracted, pack/fmus.FMU): a Recorder."""
     name = fmu.md.modelName
@@ -442,6 +467,8 @@ def record_all(fmu):
                         ("dd", unknowns), ("dd_knowns", knowns)):
         rec.lines.append(" ".join([name, "-", NAMES_CASE, "0", what] + names))
     for case_name, case in CASES[name].items():
+        for me in (False, True):
+            initialisation(fmu, rec, case_name, case, me)
         co_simulation(fmu, rec, case_name, case)
         model_exchange(fmu, rec, case_name, case)
     for case_name, spec in INPUT_DERIVATIVES[name].items():
