@@ -31,7 +31,7 @@ from ctypes import byref
 
 import numpy as np
 from fmpy import extract, read_model_description, simulate_fmu
-from fmpy.fmi1 import FMICallException
+from fmpy.fmi1 import FMICallException, printLogMessage
 from fmpy.fmi2 import (FMU2Model, FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE,
                        fmi2LastSuccessfulTime, fmi2Real)
 from fmpy.fmi2 import defaultCallbacks as _fmpy_callbacks
@@ -57,20 +57,63 @@ def status_of(call, *args, **kw):
         return e.status, None
 
 
-def _capturing_callbacks(messages):
-    """fmi2CallbackFunctions whose logger appends (status, category, message)
-    to the list `messages`; fmpy's native proxy formats the message first
-    (the variadic arguments cannot reach Python), as for fmpy's own logger."""
-    def logger(_env, _instance_name, status, category, message):
+class _LogRouter:
+    """The FMUs' log messages, routed by componentEnvironment to the list of
+    the instance that asked for them (FMU.instantiate(messages=...)).
+
+    fmpy formats a message (the variadic arguments cannot reach Python) in a
+    native proxy that calls ONE process-wide Python logger, the last one
+    given to its addLoggerProxy: a logger per instance would take over the
+    messages of every instance and crash once collected. So there is one,
+    made on first use and kept for the process; the messages of instances
+    not routed here go to fmpy's own printLogMessage, as before."""
+
+    def __init__(self):
+        self.lists = {}
+        self._next = 0
+        self._thunk = fmi2CallbackLoggerTYPE(self._log)  # alive as long as the router
+        proxied = fmi2CallbackFunctions()
+        proxied.logger = self._thunk
+        addLoggerProxy(byref(proxied))  # now proxied.logger is the native proxy
+        self._proxy = proxied.logger
+
+    def _log(self, env, instance_name, status, category, message):
+        messages = self.lists.get(env)
+        if messages is None:
+            printLogMessage(env, instance_name, status, category, message)
+            return
         messages.append((int(status), category.decode("utf-8", "replace"),
                          message.decode("utf-8", "replace")))
 
-    cb = fmi2CallbackFunctions()
-    cb.logger = fmi2CallbackLoggerTYPE(logger)
-    cb.allocateMemory = _fmpy_callbacks.allocateMemory
-    cb.freeMemory = _fmpy_callbacks.freeMemory
-    addLoggerProxy(byref(cb))
-    return cb
+    def callbacks(self, messages):
+        """(fmi2CallbackFunctions for one instance, its key for release)."""
+        self._next += 1
+        self.lists[self._next] = messages
+        cb = fmi2CallbackFunctions()
+        cb.logger = self._proxy
+        cb.allocateMemory = _fmpy_callbacks.allocateMemory
+        cb.freeMemory = _fmpy_callbacks.freeMemory
+        cb.componentEnvironment = self._next
+        return cb, self._next
+
+    def release(self, key):
+        self.lists.pop(key, None)
+
+
+_ROUTER = []  # the one _LogRouter, once made
+
+
+def _capturing_callbacks(messages):
+    """fmi2CallbackFunctions whose logger appends (status, category, message)
+    to the list `messages`, and the key that stops it (_release_callbacks)."""
+    if not _ROUTER:
+        _ROUTER.append(_LogRouter())
+    return _ROUTER[0].callbacks(messages)
+
+
+def _release_callbacks(key):
+    if key is not None:
+        _ROUTER[0].release(key)
 
 
 def _parse(typ, text):
@@ -226,8 +269,13 @@ class Instance:
                                for a in (self._x, self._dx))
         self.messages = messages
         # kept on the instance: the FMU calls the logger until it is freed
-        self._callbacks = None if messages is None else _capturing_callbacks(messages)
-        self.raw.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
+        self._callbacks, self._log_key = (None, None) if messages is None else \
+            _capturing_callbacks(messages)
+        try:
+            self.raw.instantiate(callbacks=self._callbacks, loggingOn=logging_on)
+        except Exception:
+            _release_callbacks(self._log_key)
+            raise
 
     def initialize(self, tolerance=None, start_time=0.0, **start):
         """Set the start values, set up the experiment and initialise; Model
@@ -423,6 +471,7 @@ class Instance:
                 self.raw.terminate()
         finally:
             self.raw.freeInstance()
+            _release_callbacks(self._log_key)
 
     def __enter__(self):
         return self

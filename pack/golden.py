@@ -18,8 +18,8 @@ baseline tests/golden/<model>.txt.gz on every pytest run.
 
 Regenerating the baseline -- only when a change of results is deliberate:
 build the FMUs (pack/build), run `.venv/bin/python pack/golden.py --baseline`
-(it writes tests/golden/<model>.txt.gz with the commit it ran on in its
-header line, and tests/golden/<model>.messages.txt), run
+(it writes tests/golden/<model>.txt.gz with the commit, platform and rustc
+it ran on in its header lines, and tests/golden/<model>.messages.txt), run
 `git diff --stat tests/golden` and the test, and commit the new records with
 the change that moved them, in a commit whose message says which records
 moved and why. Messages alone may be reworded (issue 23): their file is
@@ -35,8 +35,9 @@ maxOutputDerivativeOrder, which the standard answers with 0, too), `dd:NAME`
 (fmi2GetDirectionalDerivative of every Outputs and Derivatives unknown of
 the ModelStructure for the seed 1 on the known NAME, every known in turn),
 `restored` and `deserialized` (vars after fmi2SetFMUstate back to a saved
-point, and after deserialising it into a fresh instance: both must equal
-`vars` at the same step), `status CALL` (the status an FMI call returned:
+point, and after deserialising it into a fresh instance; restored must
+equal `vars` at the same step, test_golden.py checks it; see there for
+deserialized), `status CALL` (the status an FMI call returned:
 0 ok, 1 warning, 2 discard, 3 error, 4 fatal, -1 instantiate gave NULL) and
 `event`, `last_successful_time`. Reals are written with float.hex(),
 Integers and Booleans as integers. Nothing timed, no paths, no addresses.
@@ -59,12 +60,13 @@ What the runs cover, per FMU (CASES, INPUT_DERIVATIVES, INPUTS, DISCARD):
 - a discarded step (USMContact's work budget, USMStator's switching
   budget): its status, fmi2LastSuccessfulTime, the variables where it
   stopped, the retry from a saved state, and a step after a discard;
-- the error paths (ERRORS): the status of each refused call and of the calls
-  after it, in a fresh instance each.
+- the error paths (pack/golden_errors.py): the status of each refused call
+  and of the calls after it, in a fresh instance each.
 """
 import gzip
 import math
 import os
+import platform
 import subprocess
 import sys
 from contextlib import contextmanager
@@ -483,10 +485,10 @@ def record_all(fmu):
 
 # ---- files and comparison -------------------------------------------------------
 
-def write_records(path, lines, header=None):
-    """lines to path, gzipped if it ends in .gz (deterministically: no time
-    or name in the gzip header)."""
-    text = "".join(line + "\n" for line in ([header] if header else []) + list(lines))
+def write_records(path, lines, header=()):
+    """lines to path after the header lines, gzipped if it ends in .gz
+    (deterministically: no time or name in the gzip header)."""
+    text = "".join(line + "\n" for line in list(header) + list(lines))
     if path.endswith(".gz"):
         with open(path, "wb") as raw, gzip.GzipFile(fileobj=raw, mode="wb", mtime=0,
                                                     filename="") as z:
@@ -494,6 +496,28 @@ def write_records(path, lines, header=None):
     else:
         with open(path, "w") as f:
             f.write(text)
+
+
+def platform_tag():
+    """Where records are bit-identical at most: the FMUs call the platform's
+    libm (sin, exp, ...), which another C library or version may round
+    differently in the last bit."""
+    libc = "-".join(platform.libc_ver()) or "no-libc-version"
+    return f"{sys.platform} {platform.machine()} {libc}"
+
+
+def read_header(path):
+    """{key: value} of the "# key: value" header lines of a records file."""
+    opener = gzip.open if path.endswith(".gz") else open
+    out = {}
+    with opener(path, "rt") as f:
+        for line in f:
+            if not line.startswith("#"):
+                break
+            key, sep, value = line[1:].strip().partition(": ")
+            if sep:
+                out[key] = value
+    return out
 
 
 def read_records(path):
@@ -555,16 +579,22 @@ def first_differences(expected, got):
     return out
 
 
+FMU_SOURCES = ("src", "stator", "shell", "build.rs", "modelDescription.xml", "Cargo.toml",
+               "Cargo.lock", "pack/build")
+
+
 def source_commit():
-    """The commit of the FMUs' sources, and whether they had changes not
-    committed, for the baseline's header."""
+    """The commit checked out, the last commit that changed the FMUs'
+    sources, and whether they have changes not committed, for the
+    baseline's header."""
     def git(*args):
         return subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True,
                               check=True).stdout.strip()
-    sha = git("rev-parse", "HEAD")
-    dirty = git("status", "--porcelain", "--", "src", "stator", "shell", "build.rs",
-                "modelDescription.xml", "Cargo.toml", "Cargo.lock")
-    return sha + (" with uncommitted changes to the sources" if dirty else "")
+    head = git("rev-parse", "HEAD")
+    last = git("log", "-1", "--format=%H", "--", *FMU_SOURCES)
+    dirty = git("status", "--porcelain", "--", *FMU_SOURCES)
+    return (f"{head} (the FMUs' sources last changed in {last})"
+            + (", with uncommitted changes to them" if dirty else ""))
 
 
 def baseline_paths(model):
@@ -575,7 +605,11 @@ def baseline_paths(model):
 def baseline():
     """tests/golden/<model>.txt.gz and .messages.txt from target/fmu/."""
     os.makedirs(GOLDEN_DIR, exist_ok=True)
-    header = f"# pack/golden.py records of the FMUs built from commit {source_commit()}"
+    rustc = subprocess.run(["rustc", "--version"], capture_output=True, text=True).stdout
+    header = ["# golden records of pack/golden.py (tests/python/test_golden.py compares them)",
+              f"# commit: {source_commit()}",
+              f"# platform: {platform_tag()}",
+              f"# rustc: {rustc.strip() or 'unknown'}"]
     for model in CASES:
         rec = record_all(FMU.open(os.path.join(ROOT, "target", "fmu", model + ".fmu")))
         records, messages = baseline_paths(model)
