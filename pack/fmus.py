@@ -443,6 +443,13 @@ class Instance:
         self._xv[:] = x
         self.raw.setContinuousStates(self._x, len(self._x))
 
+    def nominals(self):
+        """The nominal values of the continuous states
+        (fmi2GetNominalsOfContinuousStates), a new numpy array."""
+        x = (fmi2Real * len(self._x))()
+        self.raw.getNominalsOfContinuousStates(x, len(x))
+        return np.array(x[:], dtype=float)
+
     def derivatives(self):
         """The state derivatives at the time, states and inputs set
         (fmi2GetDerivatives), a new numpy array."""

@@ -369,6 +369,18 @@ def driven_me(fmu, rec, name, spec):
             euler_steps(rec, inst, case, [k], h, "vars")
 
 
+def record_slave_status(rec, inst, case, step):
+    """fmi2GetStatus and its Integer, Boolean and String kin, of every kind
+    (fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime,
+    fmi2Terminated): status, and the value where it is given."""
+    for getter in ("getStatus", "getIntegerStatus", "getBooleanStatus", "getStringStatus"):
+        for kind in range(4):
+            status, value = status_of(getattr(inst.raw, getter), kind)
+            rec.status("cs", case, step, f"fmi2{getter[0].upper()}{getter[1:]}({kind})", status)
+            if not status and getter != "getStringStatus":
+                rec.add("cs", case, step, f"{getter}({kind})", [value])
+
+
 def discarded_step(fmu, rec, spec):
     """Two short steps, the long one (discarded), where it stopped, the retry
     from the state saved before it, and a step right after a second discard."""
@@ -387,6 +399,7 @@ def discarded_step(fmu, rec, spec):
                 rec.add("cs", case, attempt, "last_successful_time", [last])
             record_vars(rec, inst, "cs", case, attempt)
             if attempt == 2:
+                record_slave_status(rec, inst, case, attempt)
                 inst.restore_state(state, t_save)
                 cs_steps(rec, inst, case, range(10, 13), h, "vars")
         status, _ = status_of(inst.raw.doStep, inst.t, h)
@@ -454,6 +467,11 @@ def initialisation(fmu, rec, name, case, me):
         status, _ = status_of(inst.raw.exitInitializationMode)
         rec.status(iface, f"init_{name}", 3, "fmi2ExitInitializationMode", status)
         record_vars(rec, inst, iface, f"init_{name}", 3)
+        if me:  # the vectors in the order of the state vector, in Event Mode
+            for what, fn in (("states", inst.states), ("derivatives", inst.derivatives),
+                             ("nominals", inst.nominals)):
+                status, values = status_of(fn)
+                rec.add(iface, f"init_{name}", 3, what, values if not status else [status])
     finally:
         status_of(inst.raw.terminate)
         inst.free(terminate=False)
