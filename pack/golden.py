@@ -94,7 +94,7 @@ def _stator_cases():
     forces = dict(F_d1=-4.0, F_d2=2.5, F_d1_sin=-30.0, F_d1_cos=-6.0, F_d2_sin=-25.0,
                   F_d2_cos=-5.0)
     cases = {}
-    for form, fname, h_cs, h_me, n_me in ((1, "inst", 2e-6, 1e-7, 100),
+    for form, fname, h_cs, h_me, n_me in ((1, "inst", 2e-6, 1e-7, 150),
                                           (2, "env", 1e-4, 2e-6, 50)):
         for wave, wname in ((1, "square"), (2, "fundamental")):
             start = dict(formulation=form, waveform=wave)
