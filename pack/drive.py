@@ -1,5 +1,6 @@
 """pack/drive: the inverter-fed drive, USMStator + USMContact, in libcosim
-(from pack/osp/*/OspSystemStructure.xml), in FMPy (pack/fmus.py) and as the
+(from pack/osp/*/OspSystemStructure.xml, or with --ssp from the SSP archive
+target/ssp/TwoFmuDrive.ssp), in FMPy (pack/fmus.py) and as the
 Model Exchange reference (scipy BDF); figures and CSV into out/drive/.
 
   1 start-up from rest (instantaneous, carrier resolved; envelope beside it)
@@ -23,7 +24,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import idealwave  # noqa: E402
-from drivesim import control, energy, record  # noqa: E402
+from drivesim import control, energy, record, ssp  # noqa: E402
 from drivesim.cs_fmpy import FMU, FmpyDrive  # noqa: E402
 from drivesim.cs_libcosim import CosimDrive  # noqa: E402
 from drivesim.me_ref import MeDrive  # noqa: E402
@@ -36,6 +37,10 @@ SHOW = ["stator.i1", "stator.i2", "stator.i1_hat", "stator.w1", "stator.w2", "st
         "stator.V_dc", "stator.f_s", "contact.F_N"]
 NAMES = list(dict.fromkeys(SHOW + energy.SIGNALS))
 J, M_R_AX = 1e-4, 0.1  # USMContact's J and m_R start values
+
+
+# where libcosim takes the system from: {} the OSP files, {"archive": path} the SSP archive (--ssp)
+COSIM = {}
 
 
 def write_csv(name, r, every=1):
@@ -79,7 +84,7 @@ def startup(a):
     with FmpyDrive("env", 1e-4, order="seidel", M_L=0.5, **LEDGER) as d:
         env = record.run(d, max(t_end, 0.01), NAMES)
         chain("startup env (FMPy seidel, 0.1 ms)", env, drive=d)
-    with CosimDrive("env", 1e-3, M_L=0.5, feedback=True) as d:
+    with CosimDrive("env", 1e-3, **COSIM, M_L=0.5, feedback=True) as d:
         envc = record.run(d, max(t_end, 0.01), NAMES)
     chain("startup env (libcosim, 1 ms)", envc)
     write_csv("startup_instantaneous.csv", inst, every=10)
@@ -117,7 +122,7 @@ def freq_char(a):
             r, res[fn] = _staircase(d, levels, settle)
             chain(f"frequency staircase F_N = {fn:.0f} N (FMPy seidel, 1 ms)", r, drive=d)
         write_csv(f"frequency_staircase_FN{fn:.0f}.csv", r)
-        with CosimDrive("env", 1e-3, M_L=0.3, F_N=fn, f_s=levels[0]) as d:
+        with CosimDrive("env", 1e-3, **COSIM, M_L=0.3, F_N=fn, f_s=levels[0]) as d:
             _, jac[fn] = _staircase(d, levels, settle)
         res[fn]["dir"] = jac[fn]["dir"] = direction
     print(f"2 frequency characteristic: {len(levels)} levels, {settle * 1e3:.0f} ms each, M_L = 0.3 N.m")
@@ -140,13 +145,13 @@ def controlled(a):
     fpw = control.fn_opt_factor(motor)
     speed, load = [(0, 3.0), (ts, 4.5)], [(0, 0.3), (tl, 0.8)]
     runs = {}
-    with CosimDrive("env", 1e-3, M_L=0.3, V_dc=40.0, feedback=True) as d:
+    with CosimDrive("env", 1e-3, **COSIM, M_L=0.3, V_dc=40.0, feedback=True) as d:
         runs["V_dc"] = record.run(d, t_end, NAMES, controller=control.amplitude_drive(d.h, speed, load, fpw),
                                   progress=True)
     # on the resonance's upper flank libcosim's Jacobi coupling (inputs one
     # step late) is unstable at 0.5 ms and above, stable at 0.25 ms; the FMPy
     # loop with stator -> contact -> stator in each step is stable at 1 ms
-    with CosimDrive("env", 2.5e-4, M_L=0.3, f_s=47.5e3, feedback=True) as d:
+    with CosimDrive("env", 2.5e-4, **COSIM, M_L=0.3, f_s=47.5e3, feedback=True) as d:
         # every point: the chain from the first step on (from rest, where the
         # port's mismatch is still 0), not from a later point, before which
         # a mismatch made is withheld after it
@@ -200,7 +205,7 @@ def agreement(a, inst, env):
     out, quad, _ = me.run(t_end, NAMES, np.linspace(1e-3, t_end, int(round(t_end / 1e-3))), rtol=1e-8)
     me.free()
     chain("ME reference env (BDF)", out, quad)
-    with CosimDrive("env", 1e-3, M_L=0.5) as d:
+    with CosimDrive("env", 1e-3, **COSIM, M_L=0.5) as d:
         cs = record.run(d, t_end, NAMES)
     late = out["time"] >= 5e-3 - 1e-9
     for s in ("stator.w1_hat", "contact.omega_R", "stator.i1_hat"):
@@ -220,7 +225,15 @@ def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--quick", action="store_true", help="short runs (smoke test)")
     p.add_argument("--only", default="1234", help="experiments to run, e.g. 13")
+    p.add_argument("--ssp", action="store_true",
+                   help=f"libcosim runs from the SSP archive {ssp.ARCHIVE} (pack/build writes it) "
+                        "instead of the OSP files: the same system, bit-identical results")
     a = p.parse_args(argv)
+    if a.ssp:
+        if not ssp.ARCHIVE.is_file():
+            sys.exit(f"pack/drive: {ssp.ARCHIVE} is missing: run pack/build")
+        COSIM["archive"] = ssp.ARCHIVE
+        print(f"libcosim from {ssp.ARCHIVE}")
     os.makedirs(OUT, exist_ok=True)
     inst = env = None
     if "1" in a.only or "4" in a.only:

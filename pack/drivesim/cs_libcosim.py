@@ -1,5 +1,6 @@
-"""The drive in libcosim, loaded from its OSP system-structure file:
-libcosim's fixed-step Jacobi master does the coupling; this module only
+"""The drive in libcosim, loaded from its OSP system-structure file or from
+the SSP archive (ssp.py, the same system): libcosim's fixed-step Jacobi
+master does the coupling; this module only
 sets the commands (an override manipulator) and reads values (a last-value
 observer) between steps, with the interface of cs_fmpy.FmpyDrive.
 
@@ -20,7 +21,7 @@ from libcosimpy.CosimLogging import CosimLogLevel, log_output_level
 from libcosimpy.CosimManipulator import CosimManipulator
 from libcosimpy.CosimObserver import CosimObserver
 
-from . import osp
+from . import osp, ssp
 from .energy import WITHHOLD, withhold
 from .system import COMMANDS, split, start_values
 
@@ -65,15 +66,14 @@ class CosimDrive:
     at ENV_CAP of the force: the rest stays in the mismatch for later steps."""
 
     def __init__(self, form, step=None, waveform=1, observe=True, log_level="ERROR",
-                 feedback=False, **commands):
+                 feedback=False, archive=None, **commands):
         if feedback and not observe:
             raise ValueError("feedback reads the FMUs' integrals through the observer")
         log_output_level(getattr(CosimLogLevel, log_level))
         self.form, self.t, self.feedback, self.mismatch = form, 0.0, feedback, 0.0
         self._f_s = commands.get("f_s")  # the stator's f_s as last commanded
         self.h = step or osp.BASE_STEP[form]
-        path = osp.osp_file(form) if step is None else self._temp_file(form, step)
-        self.ex = CosimExecution.from_osp_config_file(str(path))
+        self.ex = self._execution(form, step, archive)
         self.index = {s.name.decode(): s.index for s in self.ex.slave_infos()}
         self.vars = {n: {v.name.decode(): (v.reference, CosimVariableType(v.type))
                          for v in self.ex.slave_variables(i)} for n, i in self.index.items()}
@@ -87,6 +87,21 @@ class CosimDrive:
         for cmd, value in commands.items():
             for full in COMMANDS[cmd]:
                 self._initial(*split(full), value)
+
+    def _execution(self, form, step, archive):
+        """From the OSP file (archive None), else from the SSP archive at that
+        path: libcosim opens an .ssp's SystemStructure.ssd (formulation env)
+        itself; Instantaneous.ssd it takes from the unpacked archive. The
+        .ssd's annotated base step is osp.BASE_STEP; another step is libcosim's
+        fixed step of the execution."""
+        if archive is None:
+            path = osp.osp_file(form) if step is None else self._temp_file(form, step)
+            return CosimExecution.from_osp_config_file(str(path))
+        path = str(archive)
+        if ssp.SSD_FILE[form] != "SystemStructure.ssd":
+            self._tmp = tempfile.TemporaryDirectory()
+            path = ssp.extract(archive, form, self._tmp.name)
+        return CosimExecution.from_ssp_file(path, step_size=None if step is None else round(step * 1e9))
 
     def _temp_file(self, form, step):
         self._tmp = tempfile.TemporaryDirectory()
