@@ -1,0 +1,161 @@
+"""Both FMUs in Reference-FMUs' fmusim (v0.0.39), an importer this project did
+not write: Co-Simulation, Model Exchange with its CVode, and its FMU state
+round trip through a file. Run where the environment variable FMUSIM names
+an fmusim binary (docs/importers.md says how to build one); skipped otherwise.
+
+- `--interface-type cs`: the FMU's own solver at fmusim's output interval;
+  FMPy's simulate_fmu at the same communication step gives the same run
+  (fmusim prints 16 significant digits: agreement to 1e-14 of each output's peak);
+- `--interface-type me --solver cvode --tolerance 1e-8`: fmusim's CVode
+  (SUNDIALS BDF, Debian's 6.4) against FMPy's CVode at the same relative
+  tolerance and output points, each output to 1e-6 of its peak (measured
+  3e-16: the same integrator with the same settings takes the same steps;
+  another SUNDIALS version may not, hence 100 rtol);
+- the state round trip, in both interfaces: a run to T/2 ends with
+  `--final-fmu-state-file`, a second from T/2 starts with
+  `--initial-fmu-state-file`; its outputs are the one run's to T. fmusim
+  v0.0.39 hands the state itself, not its address, to fmi2FreeFMUstate and
+  stops on any status but fmi2OK (issue 23, item 6): xfail (strict) while
+  the FMU answers that with anything else (today fmi2Warning).
+"""
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+FMUSIM = os.environ.get("FMUSIM")
+pytestmark = pytest.mark.skipif(
+    not FMUSIM, reason="FMUSIM is not set: these tests run Reference-FMUs' fmusim v0.0.39 where "
+    "FMUSIM names its binary (built by hand from source: docs/importers.md)")
+fmpy = pytest.importorskip("fmpy")
+from fmpy import simulate_fmu  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+# per FMU: a stop time, a communication (and output) interval, start values
+# (--start-value), the outputs compared. fmusim ends a run at the first
+# output point within 1e-5 s of the stop time (its FMIIsClose is absolute):
+# an interval above 1e-5 s, or its last points, and a saved state, come early
+CASES = {
+    "USMContact": dict(stop=0.01, interval=1e-4, start={}, outputs=["omega_R", "M_R", "F_Rz"]),
+    "USMStator": dict(stop=1e-3, interval=2.5e-5, start={"waveform": 2},
+                      outputs=["w1", "w2", "i1", "w1_hat", "P_in"]),
+}
+
+
+class FreeStateRefused(AssertionError):
+    """fmusim stopped because the FMU did not answer its fmi2FreeFMUstate(state
+    itself) with fmi2OK: issue 23, item 6."""
+
+
+@pytest.fixture(scope="module")
+def fmusim():
+    path = Path(FMUSIM)
+    assert path.is_file() and os.access(path, os.X_OK), f"FMUSIM={FMUSIM} is not an executable"
+    out = subprocess.run([str(path), "--version"], capture_output=True, text=True, check=True).stdout
+    assert "0.0.39" in out, f"FMUSIM={FMUSIM} is {out.strip()!r}, not fmusim v0.0.39"
+    return path
+
+
+@pytest.fixture(scope="module")
+def fmus(fmu_path):
+    """Both FMUs as pack/build wrote them (conftest's fmu_path runs pack/build)."""
+    paths = {m: ROOT / "target" / "fmu" / f"{m}.fmu" for m in CASES}
+    assert all(p.is_file() for p in paths.values()), paths
+    return paths
+
+
+def run_fmusim(fmusim, fmu, out, *options, start=None):
+    """Runs fmusim, returns the output CSV as a structured array; a failing
+    run raises with fmusim's log (FreeStateRefused for issue 23's item 6)."""
+    cmd = [str(fmusim), "--logging-on", "--log-level", "warning", *options, "--output-file", str(out)]
+    for name, value in (start or {}).items():
+        cmd += ["--start-value", name, repr(value)]
+    cmd.append(str(fmu))
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    log = p.stdout + p.stderr
+    if p.returncode != 0:
+        exc = FreeStateRefused if "FreeFMUstate" in log else AssertionError
+        raise exc(f"{' '.join(cmd)} ended with {p.returncode}:\n{log[-3000:]}")
+    r = np.genfromtxt(out, delimiter=",", names=True, deletechars="")
+    return r
+
+
+def _fmpy(fmu, case, fmi_type, **kw):
+    return simulate_fmu(str(fmu), fmi_type=fmi_type, stop_time=case["stop"],
+                        output_interval=case["interval"], start_values=case["start"],
+                        output=case["outputs"], **kw)
+
+
+def _worst(a, b, names, peak_of=None):
+    """{name: max |a - b| / peak |b| (or of peak_of's)} at the common time points."""
+    assert len(a) == len(b) and np.allclose(a["time"], b["time"], rtol=1e-12, atol=1e-15)
+    out = {}
+    for n in names:
+        assert np.all(np.isfinite(a[n])), n
+        peak = np.max(abs((b if peak_of is None else peak_of)[n]))
+        assert peak > 0, n
+        out[n] = float(np.max(abs(a[n] - b[n])) / peak)
+    return out
+
+
+@pytest.mark.parametrize("model", sorted(CASES))
+def test_cs_equals_fmpy(fmusim, fmus, model, tmp_path):
+    case = CASES[model]
+    r = run_fmusim(fmusim, fmus[model], tmp_path / "cs.csv", "--interface-type", "cs",
+                   "--stop-time", repr(case["stop"]), "--output-interval", repr(case["interval"]),
+                   start=case["start"])
+    ref = _fmpy(fmus[model], case, "CoSimulation")
+    worst = _worst(r, ref, case["outputs"])
+    assert max(worst.values()) < 1e-14, worst
+
+
+@pytest.mark.parametrize("model", sorted(CASES))
+def test_me_cvode_close_to_fmpy(fmusim, fmus, model, tmp_path):
+    case = CASES[model]
+    r = run_fmusim(fmusim, fmus[model], tmp_path / "me.csv", "--interface-type", "me", "--solver", "cvode",
+                   "--tolerance", "1e-8", "--stop-time", repr(case["stop"]),
+                   "--output-interval", repr(case["interval"]), start=case["start"])
+    ref = _fmpy(fmus[model], case, "ModelExchange", solver="CVode", relative_tolerance=1e-8)
+    worst = _worst(r, ref, case["outputs"])
+    assert max(worst.values()) < 1e-6, worst
+
+
+# the state round trip's bound per interface, of each output's peak, measured
+# with a copy of fmusim whose fmi2FreeFMUstate call was corrected by hand:
+# Co-Simulation continues the same run (USMContact 0, USMStator 9.6e-14: the
+# second run's communication points T/2 + k h differ from the whole run's
+# k h in their last bits); Model Exchange restarts CVode (rtol 1e-8) at T/2
+# (USMContact 1.2e-7, USMStator 2.3e-6). Not restoring the state: order 1.
+ROUND_TRIP = {"cs": 1e-12, "me": 1e-5}
+
+
+@pytest.mark.xfail(strict=True, raises=FreeStateRefused,
+                   reason="issue 23 item 6: fmusim v0.0.39 passes the FMU state itself to "
+                          "fmi2FreeFMUstate and stops on the FMU's answer other than fmi2OK "
+                          "(the fix is on the shell's branch)")
+@pytest.mark.parametrize("interface", sorted(ROUND_TRIP))
+@pytest.mark.parametrize("model", sorted(CASES))
+def test_state_round_trip(fmusim, fmus, model, interface, tmp_path):
+    """To T/2 saving the state, then T/2..T from it: the outputs of the one
+    run to T after T/2."""
+    case = CASES[model]
+    half = case["stop"] / 2
+    common = ["--interface-type", interface, "--output-interval", repr(case["interval"])]
+    if interface == "me":
+        common += ["--solver", "cvode", "--tolerance", "1e-8"]
+    whole = run_fmusim(fmusim, fmus[model], tmp_path / "whole.csv", *common,
+                       "--stop-time", repr(case["stop"]), start=case["start"])
+    state = tmp_path / "state.bin"
+    run_fmusim(fmusim, fmus[model], tmp_path / "first.csv", *common, "--stop-time", repr(half),
+               "--final-fmu-state-file", str(state), start=case["start"])
+    assert state.stat().st_size > 0
+    # no start values now: the state holds the parameters and the state
+    # machine's level (fmusim sets start values after restoring the state, and
+    # a fixed parameter is refused there)
+    second = run_fmusim(fmusim, fmus[model], tmp_path / "second.csv", *common, "--start-time", repr(half),
+                        "--stop-time", repr(case["stop"]), "--initial-fmu-state-file", str(state))
+    tail = whole[whole["time"] >= half - 1e-12]
+    worst = _worst(second, tail, case["outputs"], peak_of=whole)
+    assert max(worst.values()) < ROUND_TRIP[interface], worst
