@@ -10,6 +10,7 @@
 - FMPy's simulate_ssp runs it (given the parameter set, which it does not
   take from the .ssd) and agrees with libcosim at the same step.
 """
+import os
 import sys
 import xml.etree.ElementTree as ET
 import zipfile
@@ -42,7 +43,8 @@ def archive(fmu_path, tmp_path_factory):
     """The archive made from the FMUs pack/build wrote (conftest's fmu_path
     runs pack/build, which writes target/ssp/TwoFmuDrive.ssp too)."""
     assert all(p.is_file() for p in fmu_paths().values()), "pack/build did not write both FMUs"
-    assert (ROOT / "target" / "ssp" / "TwoFmuDrive.ssp").is_file(), "pack/build did not write the SSP archive"
+    if not os.environ.get("USMCONTACT_FMU"):  # else conftest ran no pack/build
+        assert (ROOT / "target" / "ssp" / "TwoFmuDrive.ssp").is_file(), "pack/build did not write the SSP archive"
     return Path(ssp.write(tmp_path_factory.mktemp("ssp") / "TwoFmuDrive.ssp"))
 
 
