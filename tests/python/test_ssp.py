@@ -145,33 +145,60 @@ def test_libcosim_runs_it_bit_identical_to_the_osp_file(archive, form, step):
         assert np.array_equal(a[s], b[s]), s
 
 
-def _fmpy(archive, h, t_end, parameters=True):
-    """FMPy's simulate_ssp of SystemStructure.ssd; its row k holds the values
+def _fmpy(archive, h, t_end, parameters=True, extra=None):
+    """FMPy's simulate_ssp of SystemStructure.ssd, given the archive's parameter
+    set (and extra {hierarchical name: Real value}); its row k holds the values
     after the step from k h (its time column: k h)."""
-    return simulate_ssp(str(archive), stop_time=t_end, step_size=h,
-                        parameter_set=ssp.fmpy_parameter_set(archive) if parameters else None)
+    from fmpy.ssp.ssd import Parameter
+    ps = ssp.fmpy_parameter_set(archive) if parameters else None
+    for name, value in (extra or {}).items():
+        p = Parameter(name=name)
+        p.type, p.value = "Real", repr(value)
+        ps.parameters.append(p)
+    return simulate_ssp(str(archive), stop_time=t_end, step_size=h, parameter_set=ps)
+
+
+def _stator_initial_outputs():
+    """{"contact.<input>": value} of the stator's connected outputs after its
+    initialisation (what libcosim hands the contact in initialisation mode)."""
+    from drivesim.cs_fmpy import FMU
+    s = FMU.open(fmu_paths()["stator"]).slave(**start_values("env")["stator"])
+    out = {f"contact.{b.split('.')[1]}": s.get(a.split(".")[1])
+           for a, b in LINKS["env"] if a.startswith("stator.")}
+    s.free()
+    return out
+
+
+def _deviation(got, ref, h):
+    """{signal: |got - ref| / peak |ref| per communication point}."""
+    n = len(ref["time"])
+    assert np.allclose(got["time"][:n] + h, ref["time"], rtol=0, atol=1e-12)
+    return {s: abs(got[s][:n] - ref[s]) / np.max(abs(ref[s])) for s in SIGNALS["env"] if s in got.dtype.names}
 
 
 def test_fmpy_simulate_ssp_agrees_with_libcosim(archive):
     """FMPy's simulate_ssp (Jacobi, like libcosim) against libcosim at the same
     1 ms step over 60 ms, both from the archive: the connectors' signals
     within 1e-5 of each one's peak (measured 7.5e-7, F_d1_cos after the
-    second step), 1e-7 from the 5th step on (measured 5.2e-9). Without the
-    parameter set (FMPy takes none from the .ssd) the stator runs its default
-    formulation and omega_R is off by 1.9 times its peak."""
+    second step), 1e-7 from the 5th step on (measured 5.2e-9). The difference
+    is the contact's initialisation: libcosim hands it the stator's initial
+    outputs (w_hat = 0) in initialisation mode, FMPy sets connected inputs
+    before each step only, so the contact's equilibrium_start solves for its
+    start values (0.98 um); given those outputs as start values too, FMPy
+    is libcosim's run to 1e-13 (measured 4.0e-15). Without the parameter set
+    (FMPy takes none from the .ssd) the stator runs its default formulation
+    and omega_R is off by 1.9 times its peak."""
     h, t_end = 1e-3, 0.06
     ref = _libcosim("env", h, archive=archive)
-    got = _fmpy(archive, h, t_end)
-    n = len(ref["time"])
-    assert np.allclose(got["time"][:n] + h, ref["time"], rtol=0, atol=1e-12)
-    worst, late = {}, {}
-    for s in SIGNALS["env"]:
-        if s in got.dtype.names:
-            d = abs(got[s][:n] - ref[s]) / np.max(abs(ref[s]))
-            worst[s], late[s] = d.max(), d[4:].max()
-    assert set(worst) >= {"stator.w1_hat", "contact.F_d1_cos", "contact.omega_R"}
+    d = _deviation(_fmpy(archive, h, t_end), ref, h)
+    assert set(d) >= {"stator.w1_hat", "contact.F_d1_cos", "contact.omega_R"}
+    worst, late = ({s: v.max() for s, v in d.items()}, {s: v[4:].max() for s, v in d.items()})
     assert max(worst.values()) < 1e-5, worst
     assert max(late.values()) < 1e-7, late
+    init = _stator_initial_outputs()
+    assert set(init) == {"contact.w1_hat", "contact.w2_hat", "contact.phi_m"}
+    same = {s: v.max() for s, v in _deviation(_fmpy(archive, h, t_end, extra=init), ref, h).items()}
+    assert max(same.values()) < 1e-13, same
     off = _fmpy(archive, h, 0.01, parameters=False)
     k = len(off)
     assert np.max(abs(off["contact.omega_R"][4:k] - ref["contact.omega_R"][4:k])) > \
