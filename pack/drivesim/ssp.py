@@ -3,8 +3,8 @@ Structure and Parameterization): the same two FMUs, start values and
 connections as the OSP files (osp.py), from the same lists (system.py).
 
 The archive holds
-    SystemStructure.ssd      the envelope formulation ("env"), the default
-                             system every SSP tool opens
+    SystemStructure.ssd      the envelope formulation ("env"), the system an
+                             SSP tool opens by default
     Instantaneous.ssd        the carrier-resolved formulation ("inst")
     resources/USMStator.fmu, resources/USMContact.fmu
                              the FMI 2.0 Co-Simulation FMUs as pack/build wrote them
