@@ -62,8 +62,26 @@
 //! Near lift-off (q → 0) the integrals are differences of O(ŵ q) terms and
 //! lose relative precision like eps/q²; their absolute error stays at
 //! eps·n(c_N/k)ŵ.
+//!
+//! # Files
+//!
+//! - this one: the outputs of one instant ([`Contact`], [`evaluate`],
+//!   [`forces`]), the stick points, the cases and the signed sums of §4,
+//!   the self-locking blend, the outputs of §3 and §5;
+//! - `frame.rs`: the §2 wave frame and the directions of the modal motion
+//!   ([`Directions`]);
+//! - `integrand.rs`: what the period average integrates ([`Loads`], [`loads`]
+//!   with its case-1 path, [`wave_parts`]).
+
+mod frame;
+mod integrand;
+
+pub use frame::{directions, directions_with, Directions};
+pub use integrand::{loads, wave_parts, Loads};
+
 use super::params::ContactParams;
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use frame::{frame, Frame};
+use std::f64::consts::{PI, TAU};
 
 /// The stator's modal motion at one instant (eq. 1, 2): modal amplitudes
 /// w1 (sine mode), w2 (cosine mode), m, and their velocities, m/s.
@@ -225,27 +243,6 @@ impl Wave {
     }
 }
 
-/// Paper frame (4), (5) from sin ψ, cos ψ: (kx_c, d_sp), kx_c ∈ (−π/2, π/2],
-/// with the cos ψ = 0 rule of §2.
-#[inline]
-fn paper_frame(s_psi: f64, c_psi: f64) -> (f64, f64) {
-    let (kx_c, d_sp) = if c_psi > 0.0 {
-        ((s_psi / c_psi).atan(), -1.0)
-    } else if c_psi < 0.0 {
-        ((s_psi / c_psi).atan(), 1.0)
-    } else if s_psi < 0.0 {
-        (FRAC_PI_2, 1.0) // ψ ≡ −π/2
-    } else {
-        (FRAC_PI_2, -1.0) // ψ ≡ π/2
-    };
-    // atan of a huge ratio can round to −π/2; the same wave with kx_c = π/2.
-    if kx_c <= -FRAC_PI_2 {
-        (FRAC_PI_2, -d_sp)
-    } else {
-        (kx_c, d_sp)
-    }
-}
-
 /// The paper's case from the stick points θ_l, θ_r and q (module docs).
 #[inline]
 fn classify(l: f64, r: f64, q: f64) -> ContactCase {
@@ -304,57 +301,6 @@ pub fn forces_and_powers(
 #[inline(always)]
 fn contact(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Contact {
     contact_split(p, m, w_r, omega_r).0
-}
-
-/// The §2 wave frame of one instant, eq. (3)–(5).
-#[derive(Clone, Copy)]
-struct Frame {
-    w_hat: f64,
-    r: f64,
-    s_phi: f64,
-    c_phi: f64,
-    s_beta: f64,
-    c_beta: f64,
-    s_psi: f64,
-    c_psi: f64,
-    v_hat: f64,
-    v_r: f64,
-    kx_c: f64,
-    d_sp: f64,
-}
-
-#[inline(always)]
-fn frame(p: &ContactParams, m: &ModalMotion, omega_r: f64) -> Frame {
-    let k = p.k();
-    let Directions {
-        w_hat,
-        r,
-        s_phi,
-        c_phi,
-        s_beta,
-        c_beta,
-    } = directions(m);
-    let s_psi = s_phi * c_beta + c_phi * s_beta;
-    let c_psi = c_phi * c_beta - s_phi * s_beta;
-    let (kx_c, d_sp) = if r > 0.0 {
-        paper_frame(s_psi, c_psi)
-    } else {
-        (0.0, 0.0)
-    };
-    Frame {
-        w_hat,
-        r,
-        s_phi,
-        c_phi,
-        s_beta,
-        c_beta,
-        s_psi,
-        c_psi,
-        v_hat: p.a * k * r,
-        v_r: omega_r * p.r_w,
-        kx_c,
-        d_sp,
-    }
 }
 
 /// [`evaluate`] together with the split of Z it integrated over; the split
@@ -592,270 +538,4 @@ fn split_at_stick_points(
         *ti *= d_sp;
     }
     t
-}
-
-/// The outputs a period average integrates (SI units, as in [`Contact`]).
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Loads {
-    pub f_rz: f64,
-    pub m_r: f64,
-    pub p_t: f64,
-    pub p_n: f64,
-    pub f_d1: f64,
-    pub f_d2: f64,
-    /// k·x0, rad.
-    pub kx0: f64,
-    /// (F_d1, F_d2) in the wave's frame (N), [`Directions::modal_forces`]:
-    /// `f_n` along the wave position (sin φ, cos φ) (−n c_N/k times the
-    /// pressure moment ∫δ cos θ), `f_a`, `f_b` along the surface velocity
-    /// (cos β, sin β) and across it (sin β, −cos β) (the friction sums
-    /// over cos(θ+ψ), sin(θ+ψ)). They depend on the motion through ŵ, R and
-    /// ψ alone, `f_b` odd and the others even in sin ψ.
-    pub f_n: f64,
-    pub f_a: f64,
-    pub f_b: f64,
-    /// ŵ and R = |(ẇ1, ẇ2)| of the motion (m, m/s): the mirror instant of
-    /// a folded period average has the same ([`directions_with`]).
-    pub w_hat: f64,
-    pub r: f64,
-}
-
-/// The directions of a modal motion (§2, as [`evaluate`] forms them): ŵ,
-/// R = |(ẇ1, ẇ2)|, (sin φ, cos φ) = (w1, w2)/ŵ and (sin β, cos β) =
-/// (ẇ2, ẇ1)/R, each (0, 1) where ŵ or R is 0.
-#[derive(Debug, Clone, Copy)]
-pub struct Directions {
-    pub w_hat: f64,
-    pub r: f64,
-    pub s_phi: f64,
-    pub c_phi: f64,
-    pub s_beta: f64,
-    pub c_beta: f64,
-}
-
-/// [`Directions`] of `m`, by division (the §2 frame of [`evaluate`]).
-#[inline(always)]
-pub fn directions(m: &ModalMotion) -> Directions {
-    let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
-    let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
-    let (s_phi, c_phi) = if w_hat > 0.0 {
-        (m.w1 / w_hat, m.w2 / w_hat)
-    } else {
-        (0.0, 1.0)
-    };
-    let (s_beta, c_beta) = if r > 0.0 {
-        (m.w2_dot / r, m.w1_dot / r)
-    } else {
-        (0.0, 1.0)
-    };
-    Directions {
-        w_hat,
-        r,
-        s_phi,
-        c_phi,
-        s_beta,
-        c_beta,
-    }
-}
-
-/// [`Directions`] of `m` whose ŵ and R are known (the mirror instant of
-/// the period average has those of its partner; [`loads`]' case 1): two
-/// reciprocals for the four quotients, to rounding [`directions`].
-#[inline(always)]
-pub fn directions_with(m: &ModalMotion, w_hat: f64, r: f64) -> Directions {
-    let (iw, ir) = (1.0 / w_hat, 1.0 / r);
-    let (s_phi, c_phi) = if w_hat > 0.0 {
-        (m.w1 * iw, m.w2 * iw)
-    } else {
-        (0.0, 1.0)
-    };
-    let (s_beta, c_beta) = if r > 0.0 {
-        (m.w2_dot * ir, m.w1_dot * ir)
-    } else {
-        (0.0, 1.0)
-    };
-    Directions {
-        w_hat,
-        r,
-        s_phi,
-        c_phi,
-        s_beta,
-        c_beta,
-    }
-}
-
-impl Directions {
-    /// (F_d1, F_d2) from their wave-frame components ([`Loads::f_n`]).
-    #[inline(always)]
-    pub fn modal_forces(&self, f_n: f64, f_a: f64, f_b: f64) -> (f64, f64) {
-        (
-            f_n * self.s_phi + f_a * self.c_beta + f_b * self.s_beta,
-            f_n * self.c_phi + f_a * self.s_beta - f_b * self.c_beta,
-        )
-    }
-}
-
-/// [`evaluate`]'s integrated outputs, inlined into a loop over many
-/// instants (the period average), with a shorter path for the common case 1
-/// (both stick points inside a partial contact, B D B).
-///
-/// In case 1 the signed sums depend on the stick points θ_l = −kx_c − α,
-/// θ_r = −kx_c + α only through their sines and cosines (which need no
-/// angle) and through θ_r − θ_l = 2α: kx_c, the one atan of the frame, is
-/// not needed. Case 1 itself is l ≥ −q and θ_r ≤ q, i.e. α + |kx_c| ≤ q with
-/// α + |kx_c| ∈ (0, 3π/2) and q ∈ (0, π): sin(α + |kx_c|) ≥ 0 and
-/// cos(α + |kx_c|) ≥ cos q, both products of known sines and cosines. Near
-/// that boundary (within 1e-12), and in every other case, the general
-/// closed form runs as it is.
-#[inline(always)]
-pub fn loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Loads {
-    if let Some(l) = case1_loads(p, m, w_r, omega_r) {
-        return l;
-    }
-    let c = contact(p, m, w_r, omega_r);
-    let d = directions(m);
-    let [f_n, f_a, f_b] = wave_parts(p, &d, w_r, &c);
-    Loads {
-        f_rz: c.f_rz,
-        m_r: c.m_r,
-        p_t: c.p_t,
-        p_n: c.p_n,
-        f_d1: c.f_d1,
-        f_d2: c.f_d2,
-        kx0: c.kx0,
-        f_n,
-        f_a,
-        f_b,
-        w_hat: d.w_hat,
-        r: d.r,
-    }
-}
-
-/// [`Loads::f_n`], `f_a`, `f_b` of the contact `c` at a motion with
-/// directions `d`: f_n
-/// from the pressure moment n1 = ŵ(q + sin q cos q) − 2 w_R sin q (0
-/// without contact), the friction parts by projecting the rest of
-/// (F_d1, F_d2) on (cos β, sin β) and (sin β, −cos β).
-#[inline(always)]
-pub fn wave_parts(p: &ContactParams, d: &Directions, w_r: f64, c: &Contact) -> [f64; 3] {
-    let n1 = if w_r < d.w_hat {
-        let cq = (w_r / d.w_hat).clamp(-1.0, 1.0);
-        let sq = ((1.0 - cq) * (1.0 + cq)).sqrt();
-        d.w_hat * (c.kx0 + sq * cq) - 2.0 * w_r * sq
-    } else {
-        0.0
-    };
-    let f_n = -p.n * p.cn_k * n1;
-    let (g1, g2) = (c.f_d1 - f_n * d.s_phi, c.f_d2 - f_n * d.c_phi);
-    [
-        f_n,
-        g1 * d.c_beta + g2 * d.s_beta,
-        g1 * d.s_beta - g2 * d.c_beta,
-    ]
-}
-
-/// [`loads`] in case 1 with a clear margin, else None.
-// `!(x < y)` is deliberate: a NaN must take the general path.
-#[allow(clippy::neg_cmp_op_on_partial_ord)]
-#[inline(always)]
-fn case1_loads(p: &ContactParams, m: &ModalMotion, w_r: f64, omega_r: f64) -> Option<Loads> {
-    // Margin on the sine and cosine tests: ties go to the general path.
-    const MARGIN: f64 = 1e-12;
-    let w_hat = (m.w1 * m.w1 + m.w2 * m.w2).sqrt();
-    let r = (m.w1_dot * m.w1_dot + m.w2_dot * m.w2_dot).sqrt();
-    // Partial contact and surface motion only.
-    if !(w_r < w_hat && w_r > -w_hat && r > 0.0) {
-        return None;
-    }
-    // Two reciprocals for the six quotients (to rounding the same); the
-    // compiler shares them with `directions_with`'s.
-    let (iw, ir) = (1.0 / w_hat, 1.0 / r);
-    let Directions {
-        s_phi,
-        c_phi,
-        s_beta,
-        c_beta,
-        ..
-    } = directions_with(m, w_hat, r);
-    let s_psi = s_phi * c_beta + c_phi * s_beta;
-    let c_psi = c_phi * c_beta - s_phi * s_beta;
-    // d_sp of `paper_frame` (cos ψ = 0 is left to the general path).
-    let d_sp = if c_psi > 0.0 {
-        -1.0
-    } else if c_psi < 0.0 {
-        1.0
-    } else {
-        return None;
-    };
-    let ak = p.a * p.k();
-    let v_hat = ak * r;
-    let v_r = omega_r * p.r_w;
-    let cp = d_sp * v_r / ak * ir;
-    if !(cp.abs() < 1.0) {
-        return None;
-    }
-    let sa = ((1.0 - cp) * (1.0 + cp)).sqrt();
-    // sin, cos of kx_c ∈ (−π/2, π/2) (cos kx_c > 0 here).
-    let (s_k, c_k) = (-d_sp * s_psi, -d_sp * c_psi);
-    let cq = (w_r * iw).clamp(-1.0, 1.0);
-    let sin_sum = sa * c_k + cp * s_k.abs();
-    let cos_sum = cp * c_k - sa * s_k.abs();
-    if !(sin_sum > MARGIN && cos_sum > cq + MARGIN) {
-        return None;
-    }
-    let (q, sq) = (cq.acos(), ((1.0 - cq) * (1.0 + cq)).sqrt());
-    let alpha = cp.acos();
-    let f = Frame {
-        w_hat,
-        r,
-        s_phi,
-        c_phi,
-        s_beta,
-        c_beta,
-        s_psi,
-        c_psi,
-        v_hat,
-        v_r,
-        kx_c: f64::NAN, // not needed in case 1
-        d_sp,
-    };
-    let wave = Wave {
-        w_hat,
-        w_r,
-        s_psi,
-        c_psi,
-    };
-    // The stick points shifted by +kx_c (θ = ∓α): only their difference
-    // enters the sums, and their sines and cosines are those of θ itself.
-    let stick = |th: f64, sv: f64| stick_point(th, sv, cp, s_k, c_k, d_sp);
-    let z0 = 2.0 * (w_hat * sq - w_r * q);
-    let n1 = w_hat * (q + sq * cq) - 2.0 * w_r * sq;
-    // B D B: first = last = −1, θ_l enters D (−1 before it), θ_r leaves (+1).
-    let g_hi = wave.anti(&wave.at(q, sq, cq));
-    let g_lo = wave.anti(&wave.at(-q, -sq, cq));
-    let g_l = wave.anti(&stick(-alpha, -sa));
-    let g_r = wave.anti(&stick(alpha, sa));
-    let mut t = [0.0; 3];
-    for i in 0..3 {
-        t[i] = d_sp * (g_lo[i] - g_hi[i] + 2.0 * (g_r[i] - g_l[i]));
-    }
-    self_locking_blend(p, &f, z0, n1, &mut t);
-    let mut out = Contact::default();
-    integrals_to_outputs(p, &f, z0, n1, &t, &mut out);
-    let kk = p.n * p.cn_k;
-    let akmu = ak * p.mu;
-    Some(Loads {
-        f_rz: out.f_rz,
-        m_r: out.m_r,
-        p_t: out.p_t,
-        p_n: out.p_n,
-        f_d1: out.f_d1,
-        f_d2: out.f_d2,
-        kx0: q,
-        f_n: -kk * n1,
-        f_a: kk * akmu * t[1],
-        f_b: kk * akmu * t[2],
-        w_hat,
-        r,
-    })
 }
