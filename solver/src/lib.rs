@@ -38,11 +38,26 @@
 //! (w_R ~ 1e-6 m, ẇ_R ~ 1e-3 m/s, ω_R ~ 1 rad/s), so a single absolute
 //! tolerance would be meaningless. The norm is the RMS over components; a
 //! step is accepted when it is ≤ 1.
+//!
+//! # Files
+//! - this one: the right-hand side's traits ([`Rhs`], [`Quadrature`]), the
+//!   [`Integrator`] with its state, tolerances, Jacobian cache, starting
+//!   step and public calls;
+//! - `control.rs`: the step loop of [`Integrator::advance`] and the
+//!   step-size controller, plain and periodic;
+//! - [`ros34pw2`]: the method's coefficients and one step; `linear.rs`: its
+//!   linear solves (one matrix I − hγW̃, four right-hand sides);
+//! - `tests.rs`: the periodic controller's unit test (the integrator
+//!   against closed forms, its order and round trips: tests/solver.rs).
 #![forbid(unsafe_code)]
 
+mod control;
 mod linear;
 pub mod ros34pw2;
+#[cfg(test)]
+mod tests;
 
+use control::Peak;
 pub use ros34pw2::Jacobian;
 use std::fmt;
 
@@ -159,20 +174,6 @@ where
 /// all goes well (the contact switches between regimes; a W-method is
 /// accurate with a stale one but stability of the stiff modes is not).
 pub const MAX_JAC_AGE: u32 = 8;
-/// Step-size controller: safety factor and bounds of the change per step.
-const SAFETY: f64 = 0.9;
-/// The periodic controller's safety factor: its prediction is the largest
-/// error of a whole period, not one step's.
-const SAFETY_PERIODIC: f64 = 0.97;
-// The controller's exponent is 1/(embedded order + 1) = 1/3: a cube root.
-const _: () = assert!(ros34pw2::ORDER_EMBEDDED == 2);
-const FAC_MIN: f64 = 0.2;
-const FAC_MAX: f64 = 5.0;
-/// Shrink factor after a non-finite stage or a singular iteration matrix.
-const FAC_FAIL: f64 = 0.25;
-/// Per `advance`: how many non-finite / singular stage failures are
-/// retried with a smaller step before giving up with `NonFinite`.
-const MAX_FAIL_RETRIES: u32 = 8;
 /// Default cap on step attempts (accepted + rejected) per `advance`.
 const DEFAULT_MAX_STEPS: u64 = 1_000_000;
 /// Range of the relative tolerance.
@@ -254,36 +255,6 @@ pub struct Integrator<const N: usize> {
     stats: Stats,
 }
 
-/// The periodic controller's memory (see [`Rhs::error_period`]).
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
-struct Peak {
-    current: f64,
-    previous: f64,
-    window_start: f64,
-}
-
-impl Peak {
-    /// Records the error constant `c` at time `t` and returns the largest
-    /// over the last one to two periods.
-    fn record(&mut self, c: f64, t: f64, period: f64) -> f64 {
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
-        if !(t - self.window_start < period) || t < self.window_start {
-            self.previous = self.current;
-            self.current = 0.0;
-            self.window_start = t;
-        }
-        self.current = self.current.max(c);
-        self.current.max(self.previous)
-    }
-
-    fn is_valid(&self) -> bool {
-        [self.current, self.previous]
-            .iter()
-            .all(|x| x.is_finite() && *x >= 0.0)
-            && self.window_start.is_finite()
-    }
-}
-
 /// J⁻¹ f₀ (the Newton step to the equilibrium of the linearisation, with the
 /// opposite sign) if J is 3×3 and all its eigenvalues have negative real parts;
 /// `None` otherwise (another N, singular, or not attracting).
@@ -316,41 +287,6 @@ fn newton_step_if_stable_3(dfdx: &[[f64; 3]; 3], f0: &[f64; 3]) -> Option<[f64; 
     }
     let delta = j.lu().solve(&nalgebra::Vector3::from_column_slice(f0))?;
     Some(delta.into())
-}
-
-/// The controller's memory within one [`Integrator::advance`] call.
-#[derive(Default)]
-struct Control {
-    /// Step attempts, accepted or not.
-    attempts: u64,
-    /// Attempts that failed outright (non-finite stage, singular matrix).
-    fail_retries: u32,
-    last_rejected: bool,
-    /// A single rejection is usually a kink of the contact, not a bad
-    /// Jacobian: a W-method keeps its order with a stale one, so only a
-    /// second rejection in a row asks for a fresh one.
-    rejected_in_a_row: u32,
-}
-
-impl Control {
-    fn rejected(&mut self) {
-        self.last_rejected = true;
-        self.rejected_in_a_row += 1;
-    }
-}
-
-/// An accepted step's new state and the quadrature's increment over it.
-type StepAndIntegral<const N: usize, const M: usize> = ([f64; N], [f64; M]);
-
-/// The next step to attempt.
-#[derive(Clone, Copy)]
-struct Planned {
-    /// The proposal after the cap, before clipping to the interval.
-    h_prop: f64,
-    /// The step taken.
-    h: f64,
-    /// It lands on the end of the interval.
-    last: bool,
 }
 
 impl<const N: usize> Integrator<N> {
@@ -661,297 +597,5 @@ impl<const N: usize> Integrator<N> {
         // last accepted state.
         *x = xc;
         result
-    }
-
-    /// The loop of [`advance`](Self::advance) on the accepted state `x`
-    /// and the quadrature `q`.
-    fn integrate<F: Quadrature<N, M>, const M: usize>(
-        &mut self,
-        f: &mut F,
-        t0: f64,
-        x: &mut [f64; N],
-        q: &mut [f64; M],
-        t1: f64,
-    ) -> Result<(), SolverError> {
-        if !t0.is_finite() || !t1.is_finite() || !ros34pw2::all_finite(x) {
-            return Err(SolverError::NonFinite { t: t0 });
-        }
-        if t1 < t0 {
-            return Err(SolverError::StepTooSmall { t: t0, h: t1 - t0 });
-        }
-        if t1 == t0 {
-            return Ok(());
-        }
-        let mut t = t0;
-        let mut f0 = self.eval_g(f, t, x)?;
-        if !(self.h > 0.0 && self.h.is_finite()) {
-            self.h = self.initial_step(f, t, x, &f0.0, t1 - t0);
-        }
-        let mut ctl = Control::default();
-        loop {
-            let plan = self.plan(&mut ctl, t, t1)?;
-            let jac = self.jacobian(f, &ctl, t, x, &f0.0, plan.h)?;
-            if let Some((x1, dq)) = self.attempt(f, &mut ctl, t, x, &f0, &jac, plan)? {
-                *x = x1;
-                for (qi, d) in q.iter_mut().zip(dq) {
-                    *qi += d;
-                }
-                if plan.last {
-                    return Ok(());
-                }
-                t += plan.h;
-                f0 = self.eval_g(f, t, x)?;
-            }
-        }
-    }
-
-    /// The step to attempt from `t`: the proposal, capped, clipped to land
-    /// on `t1` (and split in two rather than leave a sliver). Counts the
-    /// attempt against `max_steps`.
-    fn plan(&self, ctl: &mut Control, t: f64, t1: f64) -> Result<Planned, SolverError> {
-        if ctl.attempts >= self.max_steps {
-            return Err(SolverError::TooManySteps { t });
-        }
-        ctl.attempts += 1;
-        let h_prop = self.h_max.map_or(self.h, |cap| self.h.min(cap));
-        let remaining = t1 - t;
-        let (h, last) = if h_prop >= remaining {
-            (remaining, true)
-        } else if 2.0 * h_prop > remaining {
-            (0.5 * remaining, false)
-        } else {
-            (h_prop, false)
-        };
-        let hmin = 16.0 * f64::EPSILON * t.abs().max(t1.abs());
-        // Negated so that a NaN step also stops here.
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
-        let too_small = !(h > hmin);
-        if !last && too_small {
-            return Err(SolverError::StepTooSmall { t, h });
-        }
-        Ok(Planned { h_prop, h, last })
-    }
-
-    /// The Jacobian for a step from (t, x): the cached one unless there is
-    /// none, it is [`Rhs::max_jacobian_age`] steps old, or a stale one was followed
-    /// by two rejections in a row.
-    fn jacobian<F: Rhs<N>>(
-        &mut self,
-        f: &mut F,
-        ctl: &Control,
-        t: f64,
-        x: &[f64; N],
-        f0: &[f64; N],
-        h: f64,
-    ) -> Result<Jacobian<N>, SolverError> {
-        let stale = self.jac_age > 0;
-        let max_age = f.max_jacobian_age().max(1);
-        match self.jac {
-            Some(j) if self.jac_age < max_age && !(ctl.rejected_in_a_row >= 2 && stale) => Ok(j),
-            _ => self
-                .fresh_jacobian(f, t, x, f0, h)
-                .ok_or(SolverError::NonFinite { t }),
-        }
-    }
-
-    /// One attempted step: `Some((x1, Δq))` if accepted, `None` if
-    /// rejected (the proposal is then smaller). A step that could not be
-    /// computed is retried smaller, but only [`MAX_FAIL_RETRIES`] times per
-    /// call. `f0` is (f, g) at (t, x).
-    #[allow(clippy::too_many_arguments)]
-    fn attempt<F: Quadrature<N, M>, const M: usize>(
-        &mut self,
-        f: &mut F,
-        ctl: &mut Control,
-        t: f64,
-        x: &[f64; N],
-        f0: &([f64; N], [f64; M]),
-        jac: &Jacobian<N>,
-        plan: Planned,
-    ) -> Result<Option<StepAndIntegral<N, M>>, SolverError> {
-        let mut n_ev = 0usize;
-        // The quadrature integrands at the stages: stage 1 is the step's
-        // start, stages 2–4 are the evaluations `step` makes, in order.
-        let mut gs = [f0.1; ros34pw2::S];
-        let mut fc = |tt: f64, xx: &[f64; N]| {
-            n_ev += 1;
-            let (v, gi) = f.f_and_g(tt, xx);
-            if let Some(slot) = gs.get_mut(n_ev) {
-                *slot = gi;
-            }
-            v
-        };
-        let res = ros34pw2::step(&mut fc, t, x, &f0.0, plan.h, jac, &self.nominal);
-        self.stats.rhs_evals += n_ev as u64;
-        let dq = ros34pw2::quadrature(&gs, plan.h);
-        let trial = res.ok().and_then(|r| {
-            let err = self.norm(&r.err, x, &r.x1);
-            err.is_finite().then_some((r.x1, err))
-        });
-        match trial {
-            Some((x1, err)) => {
-                let period = f.error_period(t);
-                let accepted = self.control(ctl, err, plan, t, period);
-                Ok(accepted.then_some((x1, dq)))
-            }
-            None => {
-                // A too-large step can leave the domain of f or hit a
-                // singular I − hγW.
-                ctl.fail_retries += 1;
-                self.stats.rejected += 1;
-                if ctl.fail_retries > MAX_FAIL_RETRIES {
-                    return Err(SolverError::NonFinite { t });
-                }
-                self.h = FAC_FAIL * plan.h;
-                ctl.rejected();
-                Ok(None)
-            }
-        }
-    }
-
-    /// The periodic controller's factor (see [`Self::control`]) for an
-    /// accepted step; the plain one, `plain`, after a rejection. Only
-    /// unclipped steps are recorded (a short last step's error can be
-    /// rounding, which does not scale with h³), and the peak only
-    /// withholds growth: an accepted step never shrinks the next, so an
-    /// error estimate that does not follow h³ cannot make the steps collapse.
-    // `!(peak > 0.0)` on purpose: NaN must fall back to the plain factor too.
-    #[allow(clippy::neg_cmp_op_on_partial_ord)]
-    fn periodic_factor(&mut self, err: f64, plan: Planned, t: f64, period: f64, plain: f64) -> f64 {
-        let h3 = plan.h * plan.h * plan.h;
-        let unclipped = plan.h >= 0.5 * plan.h_prop && h3 > 0.0;
-        let peak = if unclipped {
-            self.peak.record(err / h3, t, period)
-        } else {
-            self.peak.current.max(self.peak.previous)
-        };
-        if err > 1.0 || !(peak > 0.0) {
-            return plain;
-        }
-        let predicted = SAFETY_PERIODIC / (peak * h3).cbrt();
-        predicted.clamp(plain.min(1.0), plain)
-    }
-
-    /// Step-size controller (Hairer & Wanner, Solving ODE II, §IV.8,
-    /// with the exponent 1/(embedded order + 1)): accepts the step when the
-    /// error norm `err` is ≤ 1 and sets the next proposal; no growth right
-    /// after a rejection.
-    ///
-    /// With a periodic forcing of period T ([`Rhs::error_period`]) the
-    /// error estimate repeats along the period, and the plain controller
-    /// grows the step where it is small only to be rejected where it is
-    /// large. There the factor comes from the largest error constant
-    /// err/h³ of the last one to two periods instead: a step size that
-    /// holds over the whole period.
-    fn control(
-        &mut self,
-        ctl: &mut Control,
-        err: f64,
-        plan: Planned,
-        t: f64,
-        period: Option<f64>,
-    ) -> bool {
-        let fac_max = if ctl.last_rejected { 1.0 } else { FAC_MAX };
-        let plain = if err > 0.0 {
-            (SAFETY / err.cbrt()).clamp(FAC_MIN, fac_max)
-        } else {
-            fac_max
-        };
-        let fac = match period {
-            Some(p) if p > 0.0 && p.is_finite() => self.periodic_factor(err, plan, t, p, plain),
-            _ => plain,
-        };
-        let h_new = plan.h * fac;
-        if err <= 1.0 {
-            self.stats.steps += 1;
-            self.jac_age = self.jac_age.saturating_add(1);
-            // A clipped step that went well says nothing against the
-            // unclipped proposal: keep the larger one.
-            self.h = if plan.h < plan.h_prop && fac >= 1.0 {
-                h_new.max(plan.h_prop)
-            } else {
-                h_new
-            };
-            ctl.last_rejected = false;
-            ctl.rejected_in_a_row = 0;
-            true
-        } else {
-            self.stats.rejected += 1;
-            self.h = h_new;
-            ctl.rejected();
-            false
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// A damped oscillator driven at 90 kHz (the contact's 2 f_s ripple),
-    /// x'' + 2ζω0 x' + ω0² x = cos ωt, with or without its forcing period
-    /// told to the controller.
-    struct Forced {
-        period: Option<f64>,
-    }
-
-    const W: f64 = 2.0 * std::f64::consts::PI * 90e3;
-    const W0: f64 = 2.0 * std::f64::consts::PI * 10e3;
-    const ZETA: f64 = 0.15;
-
-    impl Rhs<2> for Forced {
-        fn f(&mut self, t: f64, x: &[f64; 2]) -> [f64; 2] {
-            [
-                x[1],
-                (W * t).cos() - 2.0 * ZETA * W0 * x[1] - W0 * W0 * x[0],
-            ]
-        }
-        fn error_period(&self, _t: f64) -> Option<f64> {
-            self.period
-        }
-    }
-
-    /// The forced (periodic) solution, which the run starts on.
-    fn steady(t: f64) -> [f64; 2] {
-        let (re, im) = (W0 * W0 - W * W, 2.0 * ZETA * W0 * W);
-        let d = re * re + im * im;
-        let (a, b) = (re / d, im / d); // x = a cos ωt + b sin ωt
-        let (s, c) = (W * t).sin_cos();
-        [a * c + b * s, W * (-a * s + b * c)]
-    }
-
-    fn run(period: Option<f64>) -> (f64, Stats) {
-        let x0 = steady(0.0);
-        let nominal = [x0[0].abs().max(1e-12), x0[1].abs().max(1e-12)];
-        let mut integ = Integrator::new(1e-4, nominal);
-        let mut f = Forced { period };
-        let mut x = x0;
-        let t1 = 2e-3;
-        for k in 0..20 {
-            let (a, b) = (k as f64 * 1e-4, (k + 1) as f64 * 1e-4);
-            integ.advance(&mut f, a, &mut x, b).unwrap();
-        }
-        (integ.distance(&x, &steady(t1)), integ.stats())
-    }
-
-    #[test]
-    fn periodic_controller_stops_the_rejections_and_keeps_the_accuracy() {
-        let (e_plain, plain) = run(None);
-        let (e_periodic, periodic) = run(Some(1.0 / 90e3));
-        assert!(plain.rejected * 10 > plain.steps, "plain: {plain:?}");
-        assert!(
-            periodic.rejected * 100 < periodic.steps,
-            "periodic: {periodic:?}"
-        );
-        // Not asserted: here the error constant varies several-fold along
-        // the period, so sizing every step for the worst phase costs about
-        // twice the steps of the plain controller (18 433 against 9 639).
-        // It pays where the constant varies little and the plain controller
-        // oscillates: the contact's ripple (`Rhs::error_period`).
-        // Global error after 180 forcing periods, in tolerance units.
-        assert!(
-            e_periodic < 20.0 && e_plain < 20.0,
-            "{e_periodic} {e_plain}"
-        );
     }
 }
