@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::logger::{Category, Logger};
 use crate::machine::{self, Function, Interface, Mode};
-use crate::{CallResult, Failure, Model, Value, Variable};
+use crate::{CallResult, Failure, Model, Num, Value, Variable};
 
 fn err<T>(msg: impl Into<String>) -> CallResult<T> {
     Err(Failure::Error(msg.into()))
@@ -367,6 +367,14 @@ impl<M: Model> Instance<M> {
     pub fn get_nominals(&mut self, out: &mut [f64]) -> CallResult {
         Self::check_states_len(out.len())?;
         self.s.model.nominals(out);
+        if let Some((i, n)) = out.iter().enumerate().find(|(_, n)| !n.is_finite()) {
+            let md = M::description();
+            return err(format!(
+                "the nominal of state {} = {}: a nominal must be finite",
+                md.variables[md.states[i] as usize].name,
+                Num(*n)
+            ));
+        }
         Ok(())
     }
 

@@ -45,11 +45,13 @@ pub mod abi;
 pub mod instance;
 pub mod logger;
 pub mod machine;
+mod number;
 mod variables;
 
 pub use instance::{Experiment, Instance, Snapshot};
 pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
+pub use number::Num;
 pub use variables::{
     Causality, Initial, ModelDescription, Value, VarInfo, VarType, Variability, Variable,
 };

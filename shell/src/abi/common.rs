@@ -9,7 +9,7 @@ use super::{component, guarded, slice, slice_mut, wrong_type, Component, MAGIC};
 use crate::instance::{Experiment, Instance};
 use crate::logger::{Category, Logger};
 use crate::machine::{Function, Interface};
-use crate::{CallResult, Failure, Model, Value};
+use crate::{CallResult, Failure, Model, Num, Value};
 
 // ---- common functions --------------------------------------------------
 
@@ -359,6 +359,21 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
         comp.instance
             .model_mut()
             .directional_derivative(unknown, known, dv_known, dv_unknown)
-            .map_err(Failure::Error)
+            .map_err(Failure::Error)?;
+        finite_directional_derivatives::<M>(unknown, dv_unknown)
     })
+}
+
+/// No infinity or NaN leaves with fmi2OK: the first non-finite result,
+/// named (the result is linear in the seeds, so the message says so).
+fn finite_directional_derivatives<M: Model>(unknown: &[u32], dv_unknown: &[f64]) -> CallResult {
+    let Some((k, d)) = dv_unknown.iter().enumerate().find(|(_, d)| !d.is_finite()) else {
+        return Ok(());
+    };
+    let vr = unknown[k];
+    let name = M::description().variables[vr as usize].name;
+    Err(Failure::Error(format!(
+        "dvUnknown[{k}] (the derivative of {name}, value reference {vr}) = {}: a result must be finite; it is linear in dvKnown, so smaller seeds may give a finite one, else the states or inputs are beyond what the model can differentiate",
+        Num(*d)
+    )))
 }

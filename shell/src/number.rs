@@ -1,0 +1,51 @@
+//! Numbers in messages: one form for every value a message names.
+#![forbid(unsafe_code)]
+use std::fmt;
+
+/// A floating-point value in its shortest round-trip form, switching to an
+/// exponent where plain digits would run long: `1e-310` and `1e300`, where
+/// `{}` would print some 330 or 300 digits; `0.30000000000000004` tells
+/// itself from `0.3`. (Rust's `{:?}` of an f64, given a name so that every
+/// message of the shell uses the same.)
+#[derive(Clone, Copy, PartialEq)]
+pub struct Num(pub f64);
+
+impl fmt::Display for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Debug::fmt(&self.0, f)
+    }
+}
+
+impl fmt::Debug for Num {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        fmt::Display::fmt(self, f)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Num;
+
+    #[test]
+    fn shortest_round_trip_with_an_exponent_for_the_extremes() {
+        let cases = [
+            (0.3, "0.3"),
+            (0.1 + 0.2, "0.30000000000000004"),
+            (1.0, "1.0"),
+            (-2.5e-3, "-0.0025"),
+            (1e-310, "1e-310"),
+            (5e-324, "5e-324"),
+            (1e300, "1e300"),
+            (f64::MAX, "1.7976931348623157e308"),
+            (f64::NAN, "NaN"),
+            (f64::NEG_INFINITY, "-inf"),
+        ];
+        for (x, want) in cases {
+            let text = Num(x).to_string();
+            assert_eq!(text, want);
+            if x.is_finite() {
+                assert_eq!(text.parse::<f64>().map(f64::to_bits), Ok(x.to_bits()));
+            }
+        }
+    }
+}

@@ -1,0 +1,204 @@
+//! The shell's test model: Dahlquist's test equation with an input,
+//!
+//!   dx/dt = λ x + u,  y = x,
+//!
+//! on the shell as any model is (its variable table generated from
+//! tests/dahlquist/modelDescription.xml by shell/build.rs). Model Exchange
+//! gives the derivative; Co-Simulation steps exactly, with the input
+//! following u + u'(t − t0) over the step when fmi2SetRealInputDerivatives
+//! gave u' (order 1):
+//!
+//!   x(t0 + h) = e^{λh} x + h φ1(λh) u + h² φ2(λh) u',
+//!   φ1(z) = (e^z − 1)/z,  φ2(z) = (e^z − 1 − z)/z².
+//!
+//! A step whose result would not be finite (λ h beyond about 709) is
+//! discarded with the state unchanged: the shell's Discard path.
+#![allow(dead_code)]
+
+use fmi2_shell::{CallResult, Experiment, Failure, Logger, Mode, ModelDescription, Value};
+use serde::{Deserialize, Serialize};
+
+/// The generated variable table of tests/dahlquist/modelDescription.xml.
+pub mod vars {
+    #![allow(clippy::all)]
+    include!(concat!(env!("OUT_DIR"), "/variables.rs"));
+}
+use vars::Var;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Dahlquist {
+    pub t: f64,
+    pub lambda: f64,
+    pub u: f64,
+    pub x: f64,
+    /// du/dt from fmi2SetRealInputDerivatives (0 after fmi2SetReal of u).
+    pub du: f64,
+}
+
+/// φ1(z) = (e^z − 1)/z, 1 at z = 0.
+pub fn phi1(z: f64) -> f64 {
+    if z == 0.0 {
+        1.0
+    } else {
+        z.exp_m1() / z
+    }
+}
+
+/// φ2(z) = (e^z − 1 − z)/z², by its series Σ z^k/(k+2)! near 0 (where
+/// the difference cancels).
+pub fn phi2(z: f64) -> f64 {
+    if z.abs() > 0.5 {
+        return (z.exp_m1() - z) / (z * z);
+    }
+    let (mut term, mut sum) = (0.5, 0.5);
+    for k in 1..30 {
+        term *= z / f64::from(k + 2);
+        sum += term;
+    }
+    sum
+}
+
+impl Dahlquist {
+    /// dx/dt = λ x + u.
+    pub fn rate(&self) -> f64 {
+        self.lambda * self.x + self.u
+    }
+}
+
+impl fmi2_shell::Model for Dahlquist {
+    type Var = Var;
+
+    const MAX_INPUT_DERIVATIVE_ORDER: i32 = 1;
+    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 1;
+
+    fn description() -> &'static ModelDescription {
+        &vars::DESCRIPTION
+    }
+
+    fn from_start_values() -> Self {
+        let start = |v: Var| v.info().start.unwrap_or(0.0);
+        Dahlquist {
+            t: 0.0,
+            lambda: start(Var::lambda),
+            u: start(Var::u),
+            x: start(Var::x),
+            du: 0.0,
+        }
+    }
+
+    fn time(&self) -> f64 {
+        self.t
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.t = t;
+    }
+
+    fn check(_v: Var, _value: Value) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn get(&mut self, v: Var) -> Result<Value, String> {
+        Ok(Value::Real(match v {
+            Var::time => self.t,
+            Var::lambda => self.lambda,
+            Var::u => self.u,
+            Var::x | Var::y => self.x,
+            Var::der_x => self.rate(),
+        }))
+    }
+
+    fn set(&mut self, v: Var, value: Value) {
+        let x = value.as_f64();
+        match v {
+            Var::lambda => self.lambda = x,
+            Var::u => {
+                self.u = x;
+                self.du = 0.0;
+            }
+            Var::x => self.x = x,
+            Var::time | Var::der_x | Var::y => unreachable!("{v:?} is not settable"),
+        }
+    }
+
+    fn enter_initialization(&mut self, _exp: &Experiment) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self, _exp: &Experiment, _log: &Logger) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
+        x[vars::state::x] = self.x;
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.x = x[vars::state::x];
+    }
+
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        dx[vars::derivative::der_x] = self.rate();
+        Ok(())
+    }
+
+    fn nominals(&self, out: &mut [f64]) {
+        out.copy_from_slice(&vars::STATE_NOMINALS);
+    }
+
+    fn do_step(&mut self, t0: f64, h: f64, _log: &Logger) -> CallResult {
+        let z = self.lambda * h;
+        let x = z.exp() * self.x + h * phi1(z) * self.u + h * h * phi2(z) * self.du;
+        if !x.is_finite() {
+            return Err(Failure::Discard(format!(
+                "x would be {x:?} at t = {:?} (lambda h = {z:?}); the state stays at t = {t0:?}",
+                t0 + h
+            )));
+        }
+        self.x = x;
+        self.u += self.du * h;
+        self.t = t0 + h;
+        Ok(())
+    }
+
+    fn validate(&mut self, _exp: &Experiment, _mode: Mode) -> Result<(), String> {
+        for (name, v) in [("t", self.t), ("x", self.x), ("du", self.du)] {
+            if !v.is_finite() {
+                return Err(format!("{name} = {v:?} is not finite"));
+            }
+        }
+        Ok(())
+    }
+
+    fn set_input_derivative(&mut self, _v: Var, _order: i32, value: f64) {
+        self.du = value;
+    }
+
+    fn output_derivative(&mut self, _v: Var, _order: i32) -> Result<f64, String> {
+        Ok(self.rate())
+    }
+
+    fn directional_derivative(
+        &mut self,
+        unknown: &[u32],
+        known: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), String> {
+        let partial = |of: u32, by: u32| match (of, by) {
+            (o, b) if o == Var::der_x as u32 && b == Var::x as u32 => self.lambda,
+            (o, b) if o == Var::der_x as u32 && b == Var::u as u32 => 1.0,
+            (o, b) if o == Var::y as u32 && b == Var::x as u32 => 1.0,
+            _ => 0.0,
+        };
+        for (slot, &of) in dv_unknown.iter_mut().zip(unknown) {
+            *slot = known
+                .iter()
+                .zip(dv_known)
+                .map(|(&by, &seed)| partial(of, by) * seed)
+                .sum();
+        }
+        Ok(())
+    }
+}
