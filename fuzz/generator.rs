@@ -798,9 +798,9 @@ impl<'s, 'f, S: Source> Driver<'s, 'f, S> {
                     },
                 );
                 if live && allowed("fmi2FreeFMUstate", self.me, self.state_before_error()) {
-                    if s != WARNING {
+                    if s != OK {
                         self.fail(&format!(
-                            "FreeFMUstate(state itself) returned {s}, not Warning"
+                            "FreeFMUstate(state itself) returned {s}, not OK (fmusim stops on anything else)"
                         ));
                     }
                     self.handles[k].live = false;

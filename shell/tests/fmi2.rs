@@ -40,6 +40,8 @@ mod fmu_state;
 mod guards;
 #[path = "fmi2/logging.rs"]
 mod logging;
+#[path = "fmi2/misuse.rs"]
+mod misuse;
 #[path = "../../fuzz/standard.rs"]
 mod standard;
 #[path = "fmi2/state_machine.rs"]

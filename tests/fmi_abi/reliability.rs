@@ -300,7 +300,7 @@ fn a_hand_built_steady_state_hold_is_dropped_not_trusted() {
 }
 
 #[test]
-fn free_fmu_state_given_the_state_itself_frees_it_with_a_warning() {
+fn free_fmu_state_given_the_state_itself_frees_it_with_ok_and_a_logged_warning() {
     let i = Inst::with_logging(CS, "fmusim-free", true);
     i.initialize(None);
     let mut s: fmi2FMUstate = null_mut();
@@ -308,7 +308,8 @@ fn free_fmu_state_given_the_state_itself_frees_it_with_a_warning() {
     i.clear_logs();
     // fmusim: fmi2FreeFMUstate(c, state) instead of (c, &state).
     let status = unsafe { (api().fmi2FreeFMUstate)(i.c, s as *mut fmi2FMUstate) };
-    assert_eq!(status, WARNING, "{:#?}", i.logs());
+    // fmi2OK: fmusim v0.0.39 stops on any other status (issue 23 item 6).
+    assert_eq!(status, OK, "{:#?}", i.logs());
     let logs = i.logs();
     assert!(
         logs.iter().any(|e| e.level == log::Level::Warn
@@ -316,8 +317,7 @@ fn free_fmu_state_given_the_state_itself_frees_it_with_a_warning() {
             && e.message.contains("instead of its address")),
         "{logs:#?}"
     );
-    // Freed: no longer usable, and the instance is still fine (Warning
-    // does not change the mode).
+    // Freed: no longer usable, and the instance is still fine.
     i.expect_error(i.set_state(s), "fmi2SetFMUstate", &["FMUstate"]);
     i.ok(i.reset(), "reset");
     i.initialize(None);

@@ -36,6 +36,10 @@ use crate::{CallResult, Failure, Model, VarInfo};
 /// cases instead of being used.
 const MAGIC: u64 = 0x464d_4932_5368_656c; // "FMI2Shel"
 
+/// `repr(C)`, the magic number first: the component check reads these 8
+/// bytes, at offset 0, and nothing else before the pointer is known to be
+/// one of ours, so a foreign pointer to a small block is not read past it.
+#[repr(C)]
 struct Component<M: Model> {
     magic: u64,
     instance: Instance<M>,
@@ -54,10 +58,17 @@ unsafe fn component<'a, M: Model>(c: fmi2Component) -> Option<&'a mut Component<
     if p.is_null() || !(p as usize).is_multiple_of(std::mem::align_of::<Component<M>>()) {
         return None;
     }
-    // SAFETY: the importer passes what fmi2Instantiate returned; the magic
-    // number catches the commonest misuse (a freed component).
-    let comp = unsafe { &mut *p };
-    (comp.magic == MAGIC).then_some(comp)
+    // SAFETY: the importer passes what fmi2Instantiate returned, or at
+    // least (a foreign pointer) a block of 8 readable bytes: only the magic
+    // number, the first field of the repr(C) Component, is read before it
+    // is known to be ours. It catches the commonest misuses (a freed or a
+    // foreign component).
+    let magic = unsafe { p.cast::<u64>().read() };
+    if magic != MAGIC {
+        return None;
+    }
+    // SAFETY: a live component of ours, made by fmi2Instantiate.
+    Some(unsafe { &mut *p })
 }
 
 fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {

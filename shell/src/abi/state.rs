@@ -57,15 +57,18 @@ pub unsafe fn fmi2FreeFMUstate<M: Model>(
         if FMUstate.is_null() {
             return Err(Failure::Error("FMUstate is NULL".into()));
         }
-        // fmusim of the Reference FMUs passes the state itself, not its
-        // address. A registered state is a Box of ours, never a caller's
-        // slot, so the pointer is unambiguous: free it, and say so.
+        // fmusim of the Reference FMUs (v0.0.39) passes the state itself,
+        // not its address, and stops on any status but fmi2OK. A registered
+        // state is a Box of ours, never a caller's slot, so comparing the
+        // pointer with the states handed out (without reading through it)
+        // is unambiguous: free it, answer fmi2OK, and log the mistake.
         let given = FMUstate as *mut Snapshot<M>;
         if comp.states.contains(&given) {
             comp.states.retain(|s| *s != given);
             // SAFETY: registered, so made by Box::into_raw here and not yet freed.
             drop(unsafe { Box::from_raw(given) });
-            return Err(Failure::Warning("given the FMU state itself instead of its address (fmi2FMUstate* expected, FMI 2.0 section 2.1.8); freed it, but the caller's handle could not be set to NULL".into()));
+            comp.instance.log.warning("fmi2FreeFMUstate: given the FMU state itself instead of its address (FMI 2.0.4 section 2.1.8 expects an fmi2FMUstate*); freed it and returned fmi2OK, but the caller's handle could not be set to NULL: do not use it again");
+            return Ok(());
         }
         let slot = unsafe { out(FMUstate, "FMUstate")? };
         if slot.is_null() {

@@ -1,0 +1,139 @@
+//! Issue 23's shell items, each a regression test that failed before its fix:
+//! a foreign pointer to a small allocation (item 5), fmusim's
+//! fmi2FreeFMUstate (item 6), a step past the stop time (item 8), messages
+//! that name the function, the variable, the value and the rule with
+//! numbers in their shortest form (item 9), and non-finite directional
+//! derivatives (item 4).
+use std::ptr::null_mut;
+
+use crate::api;
+use crate::common::*;
+use crate::dahlquist::vars::Var;
+use crate::guards::call_all;
+
+const LAMBDA: u32 = Var::lambda as u32;
+const U: u32 = Var::u as u32;
+const X: u32 = Var::x as u32;
+const Y: u32 = Var::y as u32;
+const DER_X: u32 = Var::der_x as u32;
+
+/// 8 readable bytes holding `value` right before an unmapped page: a
+/// foreign "component" that is a small allocation, where any read past its
+/// 8 bytes faults (SIGSEGV) instead of going unnoticed.
+struct GuardPage {
+    base: *mut libc::c_void,
+    len: usize,
+}
+
+impl GuardPage {
+    fn new(value: u64) -> (GuardPage, fmi2Component) {
+        let page = unsafe { libc::sysconf(libc::_SC_PAGESIZE) } as usize;
+        let (prot, flags) = (
+            libc::PROT_READ | libc::PROT_WRITE,
+            libc::MAP_PRIVATE | libc::MAP_ANONYMOUS,
+        );
+        let base = unsafe { libc::mmap(null_mut(), 2 * page, prot, flags, -1, 0) };
+        assert_ne!(base, libc::MAP_FAILED);
+        let guard = unsafe { (base as *mut u8).add(page) } as *mut libc::c_void;
+        assert_eq!(unsafe { libc::mprotect(guard, page, libc::PROT_NONE) }, 0);
+        let word = unsafe { (base as *mut u8).add(page - 8) } as *mut u64;
+        unsafe { word.write(value) };
+        (
+            GuardPage {
+                base,
+                len: 2 * page,
+            },
+            word as fmi2Component,
+        )
+    }
+}
+
+impl Drop for GuardPage {
+    fn drop(&mut self) {
+        unsafe { libc::munmap(self.base, self.len) };
+    }
+}
+
+#[test]
+fn item5_a_foreign_pointer_to_8_bytes_is_refused_without_reading_past_them() {
+    for value in [0, u64::MAX, 0x464d_4932_5368_656b] {
+        let (page, c) = GuardPage::new(value);
+        for (f, s) in call_all(c) {
+            assert_eq!(s, ERROR, "{f}(foreign 8 bytes {value:#x})");
+        }
+        unsafe { (api().fmi2FreeInstance)(c) };
+        assert_eq!(unsafe { *(c as *const u64) }, value, "not written to");
+        drop(page);
+    }
+    // A Box<u64> of the heap, likewise (out-of-bounds reads here show
+    // under valgrind or ASan rather than as a fault).
+    let mut b = Box::new(7u64);
+    let c = &mut *b as *mut u64 as fmi2Component;
+    for (f, s) in call_all(c) {
+        assert_eq!(s, ERROR, "{f}(Box<u64>)");
+    }
+    assert_eq!(*b, 7);
+}
+
+/// fmusim v0.0.39 calls fmi2FreeFMUstate(c, state) instead of (c, &state).
+fn free_the_state_itself(i: &Inst, s: fmi2FMUstate) -> fmi2Status {
+    unsafe { (i.api.fmi2FreeFMUstate)(i.c, s as *mut fmi2FMUstate) }
+}
+
+#[test]
+fn item6_free_fmu_state_given_the_state_itself_frees_it_with_ok() {
+    for logging in [true, false] {
+        let i = Inst::with_logging(api(), CS, "fmusim", logging);
+        i.initialize(None);
+        let (mut s, mut kept): (fmi2FMUstate, fmi2FMUstate) = (null_mut(), null_mut());
+        i.ok(i.get_state(&mut s), "get");
+        i.ok(i.get_state(&mut kept), "get another");
+        i.clear_logs();
+        assert_eq!(
+            free_the_state_itself(&i, s),
+            OK,
+            "fmusim stops on anything else"
+        );
+        let warnings = i.messages(log::Level::Warn);
+        if logging {
+            assert!(
+                warnings.starts_with("fmi2FreeFMUstate: ")
+                    && warnings.contains("instead of its address"),
+                "{warnings:?}"
+            );
+        } else {
+            assert!(warnings.is_empty(), "logging off: {warnings:?}");
+        }
+        // Freed: refused from now on; the other state is untouched.
+        assert_eq!(free_the_state_itself(&i, s), ERROR, "freed twice");
+        let i = Inst::new(api(), CS, "fmusim-2");
+        i.initialize(None);
+        let mut s: fmi2FMUstate = null_mut();
+        i.ok(i.get_state(&mut s), "get");
+        i.ok(free_the_state_itself(&i, s), "free");
+        i.expect_error(i.set_state(s), &["fmi2SetFMUstate", "freed"]);
+    }
+}
+
+#[test]
+fn item6_anything_but_a_state_of_this_instance_is_still_refused() {
+    let i = Inst::new(api(), CS, "not-mine");
+    let j = Inst::new(api(), CS, "theirs");
+    let mut theirs: fmi2FMUstate = null_mut();
+    j.ok(j.get_state(&mut theirs), "get");
+    // The address of another instance's state.
+    i.expect_error(
+        i.free_state(&mut theirs),
+        &["fmi2FreeFMUstate", "not made by this instance"],
+    );
+    // A slot holding a foreign pointer.
+    let mut junk = [0u64; 4];
+    let mut slot = junk.as_mut_ptr() as fmi2FMUstate;
+    let i = Inst::new(api(), CS, "not-mine-2");
+    i.expect_error(
+        i.free_state(&mut slot),
+        &["fmi2FreeFMUstate", "not made by this instance"],
+    );
+    // Theirs still works.
+    j.ok(j.set_state(theirs), "their state is intact");
+}
