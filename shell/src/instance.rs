@@ -27,6 +27,34 @@ pub struct Experiment {
 pub const MAX_TIME: f64 = 1e12;
 
 impl Experiment {
+    /// FMI 2.0.4 §2.1.6: with a stop time defined, "if the environment
+    /// tries to compute past stopTime the FMU has to return fmi2Error". A
+    /// Co-Simulation step may end past it by rounding only: a relative
+    /// 1e-12 of the stop time (or of the experiment's span, for a stop time
+    /// at 0), far above the sums of steps importers make (FMPy's last step
+    /// ends at 0.30000000000000004 for a stop time of 0.3) and far below a
+    /// step anyone means. Model Exchange time is the importer's (fmi2SetTime):
+    /// integrators evaluate past the stop time and interpolate back, so it
+    /// is not checked there.
+    pub fn check_step_end(&self, t0: f64, h: f64) -> CallResult {
+        let Some(stop) = self.stop_time else {
+            return Ok(());
+        };
+        let margin = 1e-12 * stop.abs().max(stop - self.start_time);
+        if t0 + h <= stop + margin {
+            return Ok(());
+        }
+        err(format!(
+            "the step would end at t = {} s (currentCommunicationPoint {} + communicationStepSize {}), past stopTime = {} s of fmi2SetupExperiment by more than the rounding margin of {} s: FMI 2.0.4 section 2.1.6 requires fmi2Error; a last step of at most {} s ends at the stop time",
+            Num(t0 + h),
+            Num(t0),
+            Num(h),
+            Num(stop),
+            Num(margin),
+            Num(stop - t0)
+        ))
+    }
+
     /// The checks of fmi2SetupExperiment, also applied to deserialised states.
     fn check(&self) -> Result<(), String> {
         let Experiment {
@@ -389,8 +417,9 @@ impl<M: Model> Instance<M> {
 
     // ---- Co-Simulation -------------------------------------------------
 
-    /// Checks the communication point against the model's time, then lets
-    /// the model integrate with its own policy.
+    /// Checks the communication point against the model's time and the
+    /// step's end against the stop time, then lets the model integrate with
+    /// its own policy.
     pub fn do_step(&mut self, t0: f64, h: f64) -> CallResult {
         if !(t0.is_finite() && h.is_finite() && h >= 0.0) {
             return err(format!("currentCommunicationPoint = {t0}, communicationStepSize = {h}: need finite values and h >= 0"));
@@ -407,6 +436,7 @@ impl<M: Model> Instance<M> {
                 t0 + h
             ));
         }
+        self.s.experiment.check_step_end(t0, h)?;
         // The model keeps its states finite (its solver refuses a
         // non-finite right-hand side); outputs are checked where they are
         // computed, when read (`get`): evaluating them here would cost a

@@ -137,3 +137,57 @@ fn item6_anything_but_a_state_of_this_instance_is_still_refused() {
     // Theirs still works.
     j.ok(j.set_state(theirs), "their state is intact");
 }
+
+/// A Co-Simulation instance with stop time `stop`, at time `t` after steps
+/// of `h` (the importer's own sum, as FMPy computes its communication points).
+fn at(stop: f64, h: f64, n: usize) -> (Inst, f64) {
+    let i = Inst::with_logging(api(), CS, "stop", true);
+    i.initialize(Some(stop));
+    let mut t = 0.0;
+    for _ in 0..n {
+        i.ok(i.do_step(t, h), "step before the stop time");
+        t += h;
+    }
+    (i, t)
+}
+
+#[test]
+fn item8_a_step_past_the_stop_time_is_an_error_beyond_rounding() {
+    // Ends exactly at, or by rounding just past, the stop time: allowed.
+    let (i, t) = at(0.3, 0.1, 2);
+    i.ok(
+        i.do_step(t, 0.1),
+        "the last step, ending at 0.1 + 0.1 + 0.1",
+    );
+    assert_eq!(t + 0.1, 0.30000000000000004);
+    let (i, t) = at(1.0, 0.25, 3);
+    i.ok(i.do_step(t, 0.25), "ending exactly at the stop time");
+    // Past it by more than rounding: fmi2Error, naming the function, the
+    // values and the rule, and the step that would have been allowed.
+    let (i, t) = at(0.3, 0.1, 2);
+    let status = i.do_step(t, 0.1 + 1e-9);
+    i.expect_error(
+        status,
+        &[
+            "fmi2DoStep",
+            "stopTime = 0.3",
+            "section 2.1.6",
+            "end at t = 0.300000001 s",
+        ],
+    );
+    let (i, t) = at(1.0, 0.25, 4);
+    i.expect_error(i.do_step(t, 0.25), &["fmi2DoStep", "past stopTime = 1.0"]);
+    // No stop time defined: no limit.
+    let i = Inst::new(api(), CS, "no-stop");
+    i.initialize(None);
+    i.ok(i.do_step(0.0, 1e3), "a long step");
+}
+
+#[test]
+fn item8_model_exchange_may_evaluate_past_the_stop_time() {
+    let i = Inst::new(api(), ME, "me-stop");
+    i.initialize(Some(0.3));
+    i.to_continuous_time();
+    i.ok(i.set_time(0.35), "an integrator's step past the stop time");
+    i.ok(i.get_derivatives(1).0, "evaluated there");
+}
