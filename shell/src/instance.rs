@@ -7,6 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::logger::{Category, Logger};
 use crate::machine::{self, Function, Interface, Mode};
+use crate::variables::unknown_reference;
 use crate::{CallResult, Failure, Model, Num, Value, Variable};
 
 fn err<T>(msg: impl Into<String>) -> CallResult<T> {
@@ -64,17 +65,20 @@ impl Experiment {
         } = *self;
         if !(start_time.is_finite() && start_time.abs() <= MAX_TIME) {
             return Err(format!(
-                "startTime = {start_time} s is not a finite time within +-{MAX_TIME:e} s (beyond it a double cannot resolve a millisecond)"
+                "startTime = {} s is not a finite time within +-{MAX_TIME:e} s (beyond it a double cannot resolve a millisecond)",
+                Num(start_time)
             ));
         }
         if let Some(tol) = tolerance.filter(|t| !(t.is_finite() && *t > 0.0 && *t < 1.0)) {
-            return Err(format!("tolerance = {tol} must be in (0, 1)"));
+            return Err(format!("tolerance = {} must be in (0, 1)", Num(tol)));
         }
         if let Some(stop) =
             stop_time.filter(|s| !(s.is_finite() && *s >= start_time && *s <= MAX_TIME))
         {
             return Err(format!(
-                "stopTime = {stop} must be finite, not before startTime = {start_time} and at most {MAX_TIME:e} s"
+                "stopTime = {} s must be finite, not before startTime = {} s and at most {MAX_TIME:e} s",
+                Num(stop),
+                Num(start_time)
             ));
         }
         Ok(())
@@ -184,7 +188,8 @@ impl<M: Model> Instance<M> {
     }
 
     fn var(vr: u32) -> CallResult<M::Var> {
-        M::Var::from_vr(vr).ok_or_else(|| Failure::Error(format!("unknown value reference {vr}")))
+        M::Var::from_vr(vr)
+            .ok_or_else(|| Failure::Error(unknown_reference(vr, M::description().variables.len())))
     }
 
     fn n_states() -> usize {
@@ -217,7 +222,7 @@ impl<M: Model> Instance<M> {
         let t = self.s.experiment.start_time;
         self.log.log(
             Category::Events,
-            &format!("entered Initialization Mode at t = {t}"),
+            &format!("entered Initialization Mode at t = {}", Num(t)),
         );
         Ok(())
     }
@@ -263,9 +268,10 @@ impl<M: Model> Instance<M> {
             if let Value::Real(x) = value {
                 if !x.is_finite() {
                     return err(format!(
-                        "{} = {x} at t = {}: the states or inputs are out of the model's range",
+                        "{} = {} at t = {}: a result must be finite; the states or inputs are out of the model's range",
                         v.info().name,
-                        self.s.model.time()
+                        Num(x),
+                        Num(self.s.model.time())
                     ));
                 }
             }
@@ -284,9 +290,10 @@ impl<M: Model> Instance<M> {
             if let Value::Real(x) = self.s.model.get(v)? {
                 if !x.is_finite() {
                     return Err(format!(
-                        "{} = {x} at t = {}",
+                        "{} = {} at t = {} (every value must be finite)",
                         info.name,
-                        self.s.model.time()
+                        Num(x),
+                        Num(self.s.model.time())
                     ));
                 }
             }
@@ -349,7 +356,7 @@ impl<M: Model> Instance<M> {
 
     pub fn set_time(&mut self, t: f64) -> CallResult {
         if !t.is_finite() {
-            return err(format!("time = {t} is not finite"));
+            return err(format!("time = {} is not finite", Num(t)));
         }
         self.s.model.set_time(t);
         Ok(())
@@ -359,7 +366,10 @@ impl<M: Model> Instance<M> {
         Self::check_states_len(x.len())?;
         if let Some((i, xi)) = x.iter().enumerate().find(|(_, xi)| !xi.is_finite()) {
             let name = M::description().variables[M::description().states[i] as usize].name;
-            return err(format!("state {name} = {xi} is not finite"));
+            return err(format!(
+                "x[{i}] (state {name}) = {} is not finite",
+                Num(*xi)
+            ));
         }
         self.s.model.set_continuous_states(x);
         Ok(())
@@ -371,8 +381,9 @@ impl<M: Model> Instance<M> {
         if let Some((i, xi)) = out.iter().enumerate().find(|(_, x)| !x.is_finite()) {
             let md = M::description();
             return err(format!(
-                "state {} = {xi}: the parameters or inputs are outside what the model can compute",
-                md.variables[md.states[i] as usize].name
+                "x[{i}] (state {}) = {}: a result must be finite; the parameters or inputs are outside what the model can compute",
+                md.variables[md.states[i] as usize].name,
+                Num(*xi)
             ));
         }
         Ok(())
@@ -384,9 +395,10 @@ impl<M: Model> Instance<M> {
         if let Some((i, d)) = out.iter().enumerate().find(|(_, d)| !d.is_finite()) {
             let md = M::description();
             return err(format!(
-                "{} = {d} at t = {}: states or inputs out of the model's range",
+                "derivatives[{i}] ({}) = {} at t = {}: a result must be finite; the states or inputs are out of the model's range",
                 md.variables[md.derivatives[i] as usize].name,
-                self.s.model.time()
+                Num(*d),
+                Num(self.s.model.time())
             ));
         }
         Ok(())
@@ -422,18 +434,24 @@ impl<M: Model> Instance<M> {
     /// its own policy.
     pub fn do_step(&mut self, t0: f64, h: f64) -> CallResult {
         if !(t0.is_finite() && h.is_finite() && h >= 0.0) {
-            return err(format!("currentCommunicationPoint = {t0}, communicationStepSize = {h}: need finite values and h >= 0"));
+            return err(format!(
+                "currentCommunicationPoint = {}, communicationStepSize = {}: both must be finite, and the step size >= 0",
+                Num(t0),
+                Num(h)
+            ));
         }
         let t_fmu = self.s.model.time();
         if (t0 - t_fmu).abs() > 1e-9 * (1.0 + t_fmu.abs()) {
             return err(format!(
-                "currentCommunicationPoint = {t0} s is not the FMU's time {t_fmu} s"
+                "currentCommunicationPoint = {} s is not the FMU's time {} s (where the last step ended, to a relative 1e-9)",
+                Num(t0),
+                Num(t_fmu)
             ));
         }
         if !(t0 + h).is_finite() || (t0 + h).abs() > MAX_TIME {
             return err(format!(
-                "the step would end at t = {} s, beyond +-{MAX_TIME:e} s",
-                t0 + h
+                "the step would end at t = {} s, beyond +-{MAX_TIME:e} s (beyond it a double cannot resolve a millisecond)",
+                Num(t0 + h)
             ));
         }
         self.s.experiment.check_step_end(t0, h)?;
@@ -549,17 +567,26 @@ impl<M: Model> Instance<M> {
     fn check_time(s: &Snapshot<M>) -> Result<(), String> {
         let (t, t0) = (s.model.time(), s.experiment.start_time);
         if !(t.is_finite() && t.abs() <= MAX_TIME) {
-            return Err(format!("time = {t} s is not within +-{MAX_TIME:e} s"));
+            return Err(format!(
+                "time = {} s is not within +-{MAX_TIME:e} s",
+                Num(t)
+            ));
         }
         let before_init = matches!(s.mode, Mode::Instantiated | Mode::InitializationMode);
         if before_init && t != t0 {
             return Err(format!(
-                "time = {t} s in {:?}, but startTime = {t0} s",
-                s.mode
+                "time = {} s in {:?}, but startTime = {} s (the time before initialisation)",
+                Num(t),
+                s.mode,
+                Num(t0)
             ));
         }
         if s.interface == Interface::CoSimulation && t < t0 {
-            return Err(format!("time = {t} s is before startTime = {t0} s"));
+            return Err(format!(
+                "time = {} s is before startTime = {} s (Co-Simulation time only moves forward)",
+                Num(t),
+                Num(t0)
+            ));
         }
         Ok(())
     }

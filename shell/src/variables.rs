@@ -4,6 +4,8 @@
 
 pub use fmi2_types::{Causality, Initial, VarType, Variability};
 
+use crate::Num;
+
 /// What modelDescription.xml says of one variable.
 #[derive(Debug)]
 pub struct VarInfo {
@@ -60,7 +62,24 @@ impl Value {
     }
 }
 
+/// The refusal of a value reference that is not one of the `n` variables.
+pub(crate) fn unknown_reference(vr: u32, n: usize) -> String {
+    format!(
+        "value reference {vr} is not one of this FMU's (0 to {} in modelDescription.xml)",
+        n.saturating_sub(1)
+    )
+}
+
 impl VarInfo {
+    /// `x` as this variable's type shows it: a Real in its shortest
+    /// round-trip form, an Integer, enumeration or Boolean as an integer.
+    fn show(&self, x: f64) -> String {
+        match self.ty {
+            VarType::Real => Num(x).to_string(),
+            _ => format!("{}", x as i64),
+        }
+    }
+
     /// Type, finiteness and the XML's min/max; nothing is clamped.
     pub fn check(&self, value: Value) -> Result<(), String> {
         let name = self.name;
@@ -71,17 +90,31 @@ impl VarInfo {
                 | (VarType::Boolean, Value::Boolean(_))
         );
         if !type_ok {
-            return Err(format!("{name} is of type {:?}, not {value:?}", self.ty));
+            return Err(format!(
+                "{name} is of type {:?}: the value {value:?} is of another type",
+                self.ty
+            ));
         }
         let x = value.as_f64();
         if !x.is_finite() {
-            return Err(format!("{name} = {x} is not a finite number"));
+            return Err(format!(
+                "{name} = {} is not a finite number (every value must be finite)",
+                Num(x)
+            ));
         }
         if let Some(min) = self.min.filter(|&m| x < m) {
-            return Err(format!("{name} = {x} is below its minimum {min}"));
+            return Err(format!(
+                "{name} = {} is below its minimum {} (min in modelDescription.xml; nothing is clamped)",
+                self.show(x),
+                self.show(min)
+            ));
         }
         if let Some(max) = self.max.filter(|&m| x > m) {
-            return Err(format!("{name} = {x} is above its maximum {max}"));
+            return Err(format!(
+                "{name} = {} is above its maximum {} (max in modelDescription.xml; nothing is clamped)",
+                self.show(x),
+                self.show(max)
+            ));
         }
         Ok(())
     }

@@ -9,6 +9,7 @@ use super::{component, guarded, slice, slice_mut, wrong_type, Component, MAGIC};
 use crate::instance::{Experiment, Instance};
 use crate::logger::{Category, Logger};
 use crate::machine::{Function, Interface};
+use crate::variables::unknown_reference;
 use crate::{CallResult, Failure, Model, Num, Value};
 
 // ---- common functions --------------------------------------------------
@@ -30,16 +31,18 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
     guarded::<M>(c, Function::fmi2SetDebugLogging, |comp| {
         let ptrs = unsafe { slice(categories, nCategories, "categories")? };
         let mut names = Vec::with_capacity(ptrs.len());
-        for &p in ptrs {
+        for (i, &p) in ptrs.iter().enumerate() {
             if p.is_null() {
-                return Err(Failure::Error("a category name is NULL".into()));
+                return Err(Failure::Error(format!(
+                    "categories[{i}] is NULL (each of the nCategories names must be a string)"
+                )));
             }
             // SAFETY: non-NULL category names are NUL-terminated strings.
-            names.push(
-                unsafe { CStr::from_ptr(p) }
-                    .to_str()
-                    .map_err(|_| Failure::Error("a category name is not UTF-8".into()))?,
-            );
+            names.push(unsafe { CStr::from_ptr(p) }.to_str().map_err(|_| {
+                Failure::Error(format!(
+                    "categories[{i}] is not UTF-8 (the category names are ASCII)"
+                ))
+            })?);
         }
         comp.instance
             .log
@@ -330,7 +333,7 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
         let info = |vr: u32| {
             d.variables
                 .get(vr as usize)
-                .ok_or_else(|| Failure::Error(format!("unknown value reference {vr}")))
+                .ok_or_else(|| Failure::Error(unknown_reference(vr, d.variables.len())))
         };
         for &vr in unknown {
             let v = info(vr)?;
@@ -353,7 +356,11 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
                 )));
             }
             if !dv.is_finite() {
-                return Err(Failure::Error(format!("dvKnown for {} is {dv}", v.name)));
+                return Err(Failure::Error(format!(
+                    "dvKnown for {} = {} is not finite (seeds must be finite)",
+                    v.name,
+                    Num(*dv)
+                )));
             }
         }
         comp.instance

@@ -4,7 +4,8 @@ use fmi_sys::fmi2::*;
 
 use super::{guarded, out, slice, slice_mut};
 use crate::machine::Function;
-use crate::{CallResult, Failure, Model};
+use crate::variables::unknown_reference;
+use crate::{CallResult, Failure, Model, Num};
 
 // ---- Co-Simulation -----------------------------------------------------
 
@@ -13,7 +14,7 @@ use crate::{CallResult, Failure, Model};
 fn derivative_var<M: Model>(vr: u32, want: crate::Causality) -> CallResult<M::Var> {
     use crate::Variable;
     let v = M::Var::from_vr(vr)
-        .ok_or_else(|| Failure::Error(format!("unknown value reference {vr}")))?;
+        .ok_or_else(|| Failure::Error(unknown_reference(vr, M::description().variables.len())))?;
     let info = v.info();
     let ok = info.causality == want
         && info.ty == crate::VarType::Real
@@ -27,8 +28,8 @@ fn derivative_var<M: Model>(vr: u32, want: crate::Causality) -> CallResult<M::Va
             "output"
         };
         Err(Failure::Error(format!(
-            "{} is not a continuous Real {want}: it has no time derivatives here",
-            info.name
+            "{} (value reference {vr}: {:?}, {:?}, {:?}) is not a continuous Real {want}: only those have time derivatives here",
+            info.name, info.ty, info.causality, info.variability
         )))
     }
 }
@@ -63,7 +64,8 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
             }
             if !x.is_finite() {
                 return Err(Failure::Error(format!(
-                    "derivative {k} of {name} = {x} is not finite"
+                    "derivative {k} of {name} = {} is not finite (every value must be finite)",
+                    Num(x)
                 )));
             }
         }
@@ -107,7 +109,8 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
             };
             if !d.is_finite() {
                 return Err(Failure::Error(format!(
-                    "derivative {k} of {name} = {d} is not finite"
+                    "derivative {k} of {name} = {}: a result must be finite",
+                    Num(d)
                 )));
             }
             *slot = d;
@@ -157,7 +160,8 @@ pub unsafe fn fmi2GetRealStatus<M: Model>(
     guarded::<M>(c, Function::fmi2GetRealStatus, |comp| {
         if s != fmi2StatusKind_fmi2LastSuccessfulTime {
             return Err(Failure::Discard(format!(
-                "status kind {s} has no Real value"
+                "status kind {s} has no Real value (only fmi2LastSuccessfulTime = {} has)",
+                fmi2StatusKind_fmi2LastSuccessfulTime
             )));
         }
         *unsafe { out(value, "value")? } = comp.instance.last_successful_time();
@@ -172,7 +176,7 @@ pub unsafe fn fmi2GetIntegerStatus<M: Model>(
 ) -> fmi2Status {
     guarded::<M>(c, Function::fmi2GetIntegerStatus, |_| {
         Err(Failure::Discard(format!(
-            "status kind {s} has no Integer value"
+            "status kind {s} has no Integer value (none has)"
         )))
     })
 }
@@ -185,7 +189,8 @@ pub unsafe fn fmi2GetBooleanStatus<M: Model>(
     guarded::<M>(c, Function::fmi2GetBooleanStatus, |_| {
         if s != fmi2StatusKind_fmi2Terminated {
             return Err(Failure::Discard(format!(
-                "status kind {s} has no Boolean value"
+                "status kind {s} has no Boolean value (only fmi2Terminated = {} has)",
+                fmi2StatusKind_fmi2Terminated
             )));
         }
         *unsafe { out(value, "value")? } = fmi2False as fmi2Boolean;
@@ -200,7 +205,7 @@ pub unsafe fn fmi2GetStringStatus<M: Model>(
 ) -> fmi2Status {
     guarded::<M>(c, Function::fmi2GetStringStatus, |_| {
         Err(Failure::Discard(format!(
-            "status kind {s} has no String value"
+            "status kind {s} has no String value (none has)"
         )))
     })
 }

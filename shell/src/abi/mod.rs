@@ -153,7 +153,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> CallResult<&'a [T]>
     }
     if p.is_null() {
         return Err(Failure::Error(format!(
-            "{what} is NULL but its length is {n}"
+            "{what} is NULL but its length is {n} (NULL only with length 0)"
         )));
     }
     // SAFETY: the importer guarantees n readable elements at p.
@@ -166,7 +166,7 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> CallResult<&'a mu
     }
     if p.is_null() {
         return Err(Failure::Error(format!(
-            "{what} is NULL but its length is {n}"
+            "{what} is NULL but its length is {n} (NULL only with length 0)"
         )));
     }
     // SAFETY: the importer guarantees n writable elements at p.
@@ -175,7 +175,11 @@ unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> CallResult<&'a mu
 
 unsafe fn out<'a, T>(p: *mut T, what: &str) -> CallResult<&'a mut T> {
     // SAFETY: non-NULL pointers from the importer point to a writable T.
-    unsafe { p.as_mut() }.ok_or_else(|| Failure::Error(format!("{what} is NULL")))
+    unsafe { p.as_mut() }.ok_or_else(|| {
+        Failure::Error(format!(
+            "{what} is NULL (the result is written there: it must point to memory)"
+        ))
+    })
 }
 
 fn wrong_type(info: &VarInfo, wanted: &str) -> Failure {

@@ -11,7 +11,9 @@ use crate::{CallResult, Failure, Model};
 fn owned_state<M: Model>(comp: &Component<M>, state: fmi2FMUstate) -> CallResult<&Snapshot<M>> {
     let p = state as *mut Snapshot<M>;
     if p.is_null() {
-        return Err(Failure::Error("FMUstate is NULL".into()));
+        return Err(Failure::Error(
+            "FMUstate is NULL (a state made by fmi2GetFMUstate or fmi2DeSerializeFMUstate is expected)".into(),
+        ));
     }
     if !comp.states.contains(&p) {
         return Err(Failure::Error(
@@ -106,7 +108,7 @@ pub unsafe fn fmi2SerializeFMUstate<M: Model>(
         let bytes = Instance::<M>::serialize(owned_state(comp, FMUstate)?)?;
         if bytes.len() > size {
             return Err(Failure::Error(format!(
-                "buffer of {size} bytes, but the state needs {} (ask fmi2SerializedFMUstateSize)",
+                "size = {size} bytes, but the serialised state needs {} (fmi2SerializedFMUstateSize tells)",
                 bytes.len()
             )));
         }

@@ -191,3 +191,132 @@ fn item8_model_exchange_may_evaluate_past_the_stop_time() {
     i.ok(i.set_time(0.35), "an integrator's step past the stop time");
     i.ok(i.get_derivatives(1).0, "evaluated there");
 }
+
+/// `call` on a fresh Co-Simulation instance (Instantiated, logging on) is
+/// refused with a message of at most 400 characters that contains every
+/// piece of `words`.
+#[track_caller]
+fn says(call: impl Fn(&Inst) -> fmi2Status, words: &[&str]) {
+    let i = Inst::with_logging(api(), CS, "says", true);
+    i.clear_logs();
+    let status = call(&i);
+    let msgs: Vec<String> = i.logs().into_iter().map(|e| e.message).collect();
+    assert!(
+        status == ERROR || status == DISCARD,
+        "{words:?}: {} {msgs:?}",
+        status_name(status)
+    );
+    let m = msgs.last().cloned().unwrap_or_default();
+    for w in words {
+        assert!(m.contains(w), "{w:?} not in {m:?}");
+    }
+    assert!(m.len() <= 400, "{} characters: {m}", m.len());
+}
+
+#[test]
+fn item9_refusals_name_function_variable_value_and_rule_in_short_numbers() {
+    says(
+        |i| i.set_real(U, -1e300),
+        &[
+            "fmi2SetReal",
+            "u = -1e300",
+            "minimum -1000000.0",
+            "modelDescription.xml",
+        ],
+    );
+    says(
+        |i| i.set_real(LAMBDA, f64::NAN),
+        &["fmi2SetReal", "lambda = NaN", "finite"],
+    );
+    let in_init = |i: &Inst| i.ok(i.enter_init(), "fmi2EnterInitializationMode");
+    says(
+        |i| {
+            in_init(i);
+            i.get_reals(&[6]).0
+        },
+        &["fmi2GetReal", "value reference 6", "0 to 5"],
+    );
+    says(
+        |i| {
+            i.ok(i.setup(Some(0.0)), "stop time 0");
+            i.ok(i.enter_init(), "enter");
+            i.ok(i.exit_init(), "exit");
+            i.do_step(0.0, 5e-324)
+        },
+        &[
+            "fmi2DoStep",
+            "t = 5e-324 s",
+            "stopTime = 0.0",
+            "section 2.1.6",
+        ],
+    );
+    says(
+        |i| unsafe { (i.api.fmi2SetupExperiment)(i.c, 1, -1e-320, 0.0, 0, 0.0) },
+        &["fmi2SetupExperiment", "tolerance = -1e-320", "(0, 1)"],
+    );
+    says(
+        |i| i.set_input_derivative(U, 3, 1.0),
+        &["fmi2SetRealInputDerivatives", "order 3", "u", "1 to 1"],
+    );
+    says(
+        |i| i.set_input_derivative(U, 1, f64::INFINITY),
+        &["derivative 1 of u = inf", "finite"],
+    );
+    says(
+        |i| {
+            i.initialize(None);
+            let mut r = 0.0;
+            unsafe { (i.api.fmi2GetRealStatus)(i.c, fmi2StatusKind_fmi2DoStepStatus, &mut r) }
+        },
+        &[
+            "fmi2GetRealStatus",
+            "status kind 0",
+            "fmi2LastSuccessfulTime",
+        ],
+    );
+    says(
+        |i| {
+            i.initialize(None);
+            i.do_step(0.1, 0.1)
+        },
+        &[
+            "fmi2DoStep",
+            "currentCommunicationPoint = 0.1 s",
+            "FMU's time 0.0",
+        ],
+    );
+    says(
+        |i| {
+            in_init(i);
+            i.directional(&[Y], &[X], &[f64::NAN]).0
+        },
+        &[
+            "fmi2GetDirectionalDerivative",
+            "dvKnown for x = NaN",
+            "finite",
+        ],
+    );
+}
+
+#[test]
+fn item4_directional_derivatives_that_overflow_are_refused() {
+    let i = Inst::new(api(), ME, "dd-overflow");
+    i.ok(i.set_real(LAMBDA, -1000.0), "lambda");
+    i.initialize(None);
+    // Finite seeds, a finite Jacobian, an infinite product.
+    let (s, d) = i.directional(&[DER_X, Y], &[X], &[1e306]);
+    assert_eq!(s, ERROR, "{d:?} with {}", status_name(s));
+    let errors = i.messages(log::Level::Error);
+    assert!(
+        errors.contains("fmi2GetDirectionalDerivative")
+            && errors.contains("der(x)")
+            && errors.contains("-inf"),
+        "{errors}"
+    );
+    let i = Inst::new(api(), ME, "dd-fine");
+    i.ok(i.set_real(LAMBDA, -1000.0), "lambda");
+    i.initialize(None);
+    let (s, d) = i.directional(&[DER_X, Y], &[X], &[1e300]);
+    i.ok(s, "a finite product");
+    assert_eq!(d, [-1e303, 1e300]);
+}
