@@ -27,21 +27,29 @@ pub struct Experiment {
 /// beyond it, and DBL_MAX would overflow the first step (t + h = inf).
 pub const MAX_TIME: f64 = 1e12;
 
+/// How far past the stop time, relative to it, a Co-Simulation step may
+/// end: FMPy's simulate_fmu takes a communication point within a relative
+/// 1e-9 of the stop time (math.isclose) as the stop time and steps to it
+/// unclamped (start + n · interval, which can end 1e-9 past the stop time
+/// for an interval that does not divide the span, and ends at
+/// 0.30000000000000004 for 0.3 in steps of 0.1); the same 1e-9 the shell
+/// allows between currentCommunicationPoint and its own time. Anything
+/// further is a step past the stop time.
+pub const STOP_TIME_MARGIN: f64 = 1e-9;
+
 impl Experiment {
     /// FMI 2.0.4 §2.1.6: with a stop time defined, "if the environment
     /// tries to compute past stopTime the FMU has to return fmi2Error". A
     /// Co-Simulation step may end past it by rounding only: a relative
-    /// 1e-12 of the stop time (or of the experiment's span, for a stop time
-    /// at 0), far above the sums of steps importers make (FMPy's last step
-    /// ends at 0.30000000000000004 for a stop time of 0.3) and far below a
-    /// step anyone means. Model Exchange time is the importer's (fmi2SetTime):
-    /// integrators evaluate past the stop time and interpolate back, so it
-    /// is not checked there.
+    /// [`STOP_TIME_MARGIN`] of the stop time (or of the experiment's span,
+    /// for a stop time at 0). Model Exchange time is the importer's
+    /// (fmi2SetTime): integrators evaluate past the stop time and
+    /// interpolate back, so it is not checked there.
     pub fn check_step_end(&self, t0: f64, h: f64) -> CallResult {
         let Some(stop) = self.stop_time else {
             return Ok(());
         };
-        let margin = 1e-12 * stop.abs().max(stop - self.start_time);
+        let margin = STOP_TIME_MARGIN * stop.abs().max(stop - self.start_time);
         if t0 + h <= stop + margin {
             return Ok(());
         }

@@ -162,8 +162,17 @@ fn item8_a_step_past_the_stop_time_is_an_error_beyond_rounding() {
     assert_eq!(t + 0.1, 0.30000000000000004);
     let (i, t) = at(1.0, 0.25, 3);
     i.ok(i.do_step(t, 0.25), "ending exactly at the stop time");
+    // FMPy steps to start + n * interval unclamped when it is within a
+    // relative 1e-9 of the stop time (math.isclose): 3 * 0.3333333334.
+    let (i, t) = at(1.0, 0.3333333334, 2);
+    i.ok(i.do_step(t, 0.3333333334), "FMPy's last step, 2e-10 past");
     // Past it by more than rounding: fmi2Error, naming the function, the
     // values and the rule, and the step that would have been allowed.
+    let (i, t) = at(1.0, 0.25, 3);
+    i.expect_error(
+        i.do_step(t, 0.25 + 2e-9),
+        &["fmi2DoStep", "past stopTime = 1.0"],
+    );
     let (i, t) = at(0.3, 0.1, 2);
     let status = i.do_step(t, 0.1 + 1e-9);
     i.expect_error(
