@@ -65,7 +65,7 @@ impl Value {
 /// The refusal of a value reference that is not one of the `n` variables.
 pub(crate) fn unknown_reference(vr: u32, n: usize) -> String {
     format!(
-        "value reference {vr} is not one of this FMU's (0 to {} in modelDescription.xml)",
+        "unknown value reference {vr}: this FMU's are 0 to {} (modelDescription.xml)",
         n.saturating_sub(1)
     )
 }
