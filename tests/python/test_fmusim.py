@@ -15,8 +15,8 @@ an fmusim binary (docs/importers.md says how to build one); skipped otherwise.
   `--final-fmu-state-file`, a second from T/2 starts with
   `--initial-fmu-state-file`; its outputs are the one run's to T. fmusim
   v0.0.39 hands the state itself, not its address, to fmi2FreeFMUstate and
-  stops on any status but fmi2OK (issue 23, item 6): xfail (strict) while
-  the FMU answers that with anything else (today fmi2Warning).
+  stops on any status but fmi2OK (issue 23, item 6): the FMUs recognise
+  their own state by its pointer, free it and answer fmi2OK.
 """
 import os
 import subprocess
@@ -123,7 +123,7 @@ def test_me_cvode_close_to_fmpy(fmusim, fmus, model, tmp_path):
 
 
 # the state round trip's bound per interface, of each output's peak, measured
-# with a copy of fmusim whose fmi2FreeFMUstate call was corrected by hand:
+# (first with a copy of fmusim whose fmi2FreeFMUstate call was corrected by hand):
 # Co-Simulation continues the same run (USMContact 0, USMStator 9.6e-14: the
 # second run's communication points T/2 + k h differ from the whole run's
 # k h in their last bits); Model Exchange restarts CVode (rtol 1e-8) at T/2
@@ -131,10 +131,6 @@ def test_me_cvode_close_to_fmpy(fmusim, fmus, model, tmp_path):
 ROUND_TRIP = {"cs": 1e-12, "me": 1e-5}
 
 
-@pytest.mark.xfail(strict=True, raises=FreeStateRefused,
-                   reason="issue 23 item 6: fmusim v0.0.39 passes the FMU state itself to "
-                          "fmi2FreeFMUstate and stops on the FMU's answer other than fmi2OK "
-                          "(the fix is on the shell's branch)")
 @pytest.mark.parametrize("interface", sorted(ROUND_TRIP))
 @pytest.mark.parametrize("model", sorted(CASES))
 def test_state_round_trip(fmusim, fmus, model, interface, tmp_path):
