@@ -7,6 +7,7 @@
 #![forbid(unsafe_code)]
 
 pub mod average;
+pub mod compliant;
 pub mod contact;
 pub mod equilibrium;
 pub mod excitation;

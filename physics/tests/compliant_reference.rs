@@ -28,7 +28,9 @@ fn base() -> usize {
 fn res(n: usize) -> Resolution {
     Resolution {
         elements: n,
-        steps: n,
+        // Not a multiple of the elements: at ω_R = 0 the elements would all
+        // sample the same phases of their (identical) histories.
+        steps: n + 3,
         warmup: 2,
     }
 }

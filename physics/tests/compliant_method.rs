@@ -1,0 +1,284 @@
+//! The compliant layer's method (usm_contact_physics::compliant,
+//! docs/contact-model.md §11) against the brute-force reference
+//! (tests/common/reference.rs) at the states, and its own
+//! identities: the rigid limit, the energy balance, the power identity of
+//! the modal forces.
+//!
+//! The accuracy table: `cargo test --release -p usm_contact_physics --test
+//! compliant_method -- --nocapture accuracy`.
+mod common;
+use common::reference::{simulate, RefAverages, RefState, Resolution};
+use std::f64::consts::PI;
+use usm_contact_physics::compliant::{self, ideal_wave, CompliantAveraged, Layer};
+use usm_contact_physics::{
+    axial_equilibrium, period_average, ContactParams, Excitation, Sinusoidal,
+};
+
+const W: f64 = 0.98e-6;
+const F_S: f64 = 45e3;
+
+/// Coarse reference resolution (elements; steps per period 3 more, so that
+/// at ω_R = 0 the elements do not all sample the same phases).
+fn base() -> usize {
+    if cfg!(debug_assertions) {
+        400
+    } else {
+        1000
+    }
+}
+
+fn exc(w2: f64, phi_m: f64) -> Sinusoidal {
+    Sinusoidal {
+        w1_hat: W,
+        w2_hat: w2,
+        phi_m,
+        f_s: F_S,
+    }
+}
+
+fn w_r_at(p: &ContactParams, e: &Sinusoidal, f_n: f64) -> f64 {
+    axial_equilibrium(p, &Excitation::Sinusoidal(*e), f_n).unwrap()
+}
+
+fn reference(p: &ContactParams, e: &Sinusoidal, w_r: f64, omega_r: f64, ct_k: f64) -> RefAverages {
+    let st = RefState {
+        w1_hat: e.w1_hat,
+        w2_hat: e.w2_hat,
+        phi_m: e.phi_m,
+        f_s: e.f_s,
+        w_r,
+        omega_r,
+        ct_k,
+    };
+    let run = |n: usize| {
+        simulate(
+            p,
+            &st,
+            Resolution {
+                elements: n,
+                steps: n + 3,
+                warmup: 2,
+            },
+        )
+    };
+    richardson(&run(base()), &run(2 * base()))
+}
+
+/// The reference converges to first order (tests/compliant_reference.rs,
+/// `convergence_study`; its error is up to 0.4 of the tolerance at
+/// 1000 elements at stall with cT/cN = 0.1, halving with each doubling):
+/// 2·fine − coarse removes that term. At 8000 elements the extrapolation
+/// from (1000, 2000) agrees with the method to 5e-4 of the tolerance there.
+fn richardson(c: &RefAverages, f: &RefAverages) -> RefAverages {
+    let x = |a: f64, b: f64| 2.0 * b - a;
+    RefAverages {
+        f_rz: x(c.f_rz, f.f_rz),
+        m_r: x(c.m_r, f.m_r),
+        p_t: x(c.p_t, f.p_t),
+        p_n: x(c.p_n, f.p_n),
+        f_d1_cos: x(c.f_d1_cos, f.f_d1_cos),
+        f_d1_sin: x(c.f_d1_sin, f.f_d1_sin),
+        f_d2_cos: x(c.f_d2_cos, f.f_d2_cos),
+        f_d2_sin: x(c.f_d2_sin, f.f_d2_sin),
+        loss: x(c.loss, f.loss),
+        stored_change: f.stored_change,
+        stick_fraction: x(c.stick_fraction, f.stick_fraction),
+        m_r_period_change: f.m_r_period_change,
+    }
+}
+
+/// The method's no-load speed (⟨M_R⟩ = 0) of a wave, by bisection.
+fn no_load_speed(p: &ContactParams, layer: &Layer, e: &Sinusoidal, w_r: f64) -> f64 {
+    let v_max = p.a * p.k() * e.omega_s() * e.w1_hat.max(e.w2_hat) / p.r_w;
+    let m = |om: f64| {
+        compliant::period_average(p, layer, e, w_r, om)
+            .unwrap()
+            .avg
+            .m_r
+    };
+    let (mut a, mut b) = (-1.2 * v_max, 1.2 * v_max);
+    let fa = m(a);
+    for _ in 0..60 {
+        let c = 0.5 * (a + b);
+        if (m(c) < 0.0) == (fa < 0.0) {
+            a = c;
+        } else {
+            b = c;
+        }
+    }
+    0.5 * (a + b)
+}
+
+struct Row {
+    name: String,
+    ratio: f64,
+    m: CompliantAveraged,
+    r: RefAverages,
+    tol_m: f64,
+    tol_p: f64,
+}
+
+/// The tolerances: 1e-3 of μ F_Rz R_w (torque) and of μ F_Rz v̂_h (power).
+fn row(p: &ContactParams, name: &str, e: &Sinusoidal, w_r: f64, om: f64, ratio: f64) -> Row {
+    let layer = Layer {
+        ct_k: ratio * p.cn_k,
+    };
+    let m = compliant::period_average(p, &layer, e, w_r, om).unwrap();
+    let r = reference(p, e, w_r, om, layer.ct_k);
+    let v_hat = p.a * p.k() * e.omega_s() * e.w1_hat.max(e.w2_hat);
+    Row {
+        name: name.to_string(),
+        ratio,
+        m,
+        r,
+        tol_m: 1e-3 * p.mu * m.avg.f_rz * p.r_w,
+        tol_p: 1e-3 * p.mu * m.avg.f_rz * v_hat,
+    }
+}
+
+fn check_rows(rows: &[Row]) {
+    println!("| state | cT/cN | M_R method | M_R ref | ΔM/tol | p_t method | p_t ref | Δp_t/tol | Δloss/tol | stick m / ref |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for w in rows {
+        let (dm, dp, dl) = (
+            (w.m.avg.m_r - w.r.m_r) / w.tol_m,
+            (w.m.avg.p_t - w.r.p_t) / w.tol_p,
+            (w.m.friction_loss - w.r.loss) / w.tol_p,
+        );
+        println!(
+            "| {} | {} | {:.5} | {:.5} | {dm:.1e} | {:.4} | {:.4} | {dp:.1e} | {dl:.1e} | {:.3} / {:.3} |",
+            w.name, w.ratio, w.m.avg.m_r, w.r.m_r, w.m.avg.p_t, w.r.p_t, w.m.stick_fraction, w.r.stick_fraction
+        );
+        assert!(
+            dm.abs() <= 1.0 && dp.abs() <= 1.0 && dl.abs() <= 1.0,
+            "{}",
+            w.name
+        );
+        // The modal-force fundamentals: their friction part is a k τ, so
+        // the same tolerance scaled by a k (N).
+        let tol_f = w.tol_m / (ContactParams::TABLE_I.r_w)
+            * ContactParams::TABLE_I.a
+            * ContactParams::TABLE_I.k();
+        for (x, y) in [
+            (w.m.avg.f_d1_cos, w.r.f_d1_cos),
+            (w.m.avg.f_d1_sin, w.r.f_d1_sin),
+            (w.m.avg.f_d2_cos, w.r.f_d2_cos),
+            (w.m.avg.f_d2_sin, w.r.f_d2_sin),
+        ] {
+            assert!((x - y).abs() <= tol_f, "{}: F_d {x} vs {y}", w.name);
+        }
+        assert!(
+            (w.m.stick_fraction - w.r.stick_fraction).abs() <= 0.01,
+            "{}",
+            w.name
+        );
+    }
+}
+
+#[test]
+fn accuracy_ideal_wave_against_the_reference() {
+    let p = ContactParams::TABLE_I;
+    let mut rows = Vec::new();
+    for ratio in [1.0, 0.3, 0.1] {
+        let layer = Layer {
+            ct_k: ratio * p.cn_k,
+        };
+        let e = exc(W, PI / 2.0);
+        let w_r = w_r_at(&p, &e, 400.0);
+        let nl = no_load_speed(&p, &layer, &e, w_r);
+        rows.push(row(&p, "ideal 400 N stall", &e, w_r, 0.0, ratio));
+        rows.push(row(&p, "ideal 400 N mid", &e, w_r, 0.5 * nl, ratio));
+        rows.push(row(
+            &p,
+            "ideal 400 N near no-load",
+            &e,
+            w_r,
+            0.97 * nl,
+            ratio,
+        ));
+        rows.push(row(
+            &p,
+            "ideal 100 N (shallow)",
+            &e,
+            w_r_at(&p, &e, 100.0),
+            -3.0,
+            ratio,
+        ));
+        rows.push(row(
+            &p,
+            "ideal 580 N (deep)",
+            &e,
+            w_r_at(&p, &e, 580.0),
+            -2.0,
+            ratio,
+        ));
+        let e2 = exc(W, -PI / 2.0);
+        rows.push(row(&p, "ideal φm = −90°", &e2, w_r, 3.0, ratio));
+    }
+    check_rows(&rows);
+}
+
+#[test]
+fn large_ct_recovers_the_rigid_law() {
+    let p = ContactParams::TABLE_I;
+    for (e, f_n, om) in [
+        (exc(W, PI / 2.0), 400.0, -3.0),
+        (exc(W, PI / 2.0), 400.0, 0.0),
+        (exc(W, -PI / 2.0), 150.0, 6.0),
+        (exc(W, PI / 2.0), 400.0, -8.0),
+    ] {
+        let w_r = w_r_at(&p, &e, f_n);
+        let rig = period_average(&p, &e, w_r, om);
+        let v_hat = p.a * p.k() * e.omega_s() * W;
+        for (ratio, rel) in [(1e4, 2e-3), (1e7, 2e-6)] {
+            let layer = Layer {
+                ct_k: ratio * p.cn_k,
+            };
+            let m = compliant::period_average(&p, &layer, &e, w_r, om).unwrap();
+            let (tm, tp) = (p.mu * rig.f_rz * p.r_w, p.mu * rig.f_rz * v_hat);
+            let d = [(m.avg.m_r - rig.m_r) / tm, (m.avg.p_t - rig.p_t) / tp];
+            println!(
+                "cT/cN {ratio:e}, ω_R {om}: (ΔM_R, Δp_t)/(μF_Rz R_w, μF_Rz v̂_h) {:.1e} {:.1e}",
+                d[0], d[1]
+            );
+            // The stick zones shrink like cN/cT: so do the differences.
+            assert!(d[0].abs() <= rel && d[1].abs() <= rel, "{d:?}");
+            assert_eq!(m.avg.f_rz, rig.f_rz);
+            let f = 2.0 * PI * p.n * p.cn_k * W * (1.0 + p.a * p.k());
+            for (x, y) in [
+                (m.avg.f_d1_cos, rig.f_d1_cos),
+                (m.avg.f_d2_sin, rig.f_d2_sin),
+            ] {
+                assert!((x - y).abs() <= rel * f, "{x} vs {y}");
+            }
+        }
+    }
+}
+
+/// p_t = M_R ω_R + friction loss for the steady field (no stored energy
+/// change), with the loss summed over the slip zones alone, and the modal
+/// forces' power identity F_d1 ẇ1 + F_d2 ẇ2 = −(p_n + p_t) at every phase.
+#[test]
+fn energy_balance_and_power_identity_of_the_ideal_wave() {
+    let p = ContactParams::TABLE_I;
+    let e = exc(W, PI / 2.0);
+    let w_r = w_r_at(&p, &e, 400.0);
+    let v_hat = p.a * p.k() * e.omega_s() * W;
+    for ratio in [1.0, 0.3, 0.1] {
+        let layer = Layer {
+            ct_k: ratio * p.cn_k,
+        };
+        for om in [0.0, -2.0, -4.0, -7.5, 3.0] {
+            let scale = p.mu * 400.0 * v_hat;
+            for th in [0.0, 0.7, 2.9, 4.4] {
+                let m = e.carrier().at_phase(th);
+                let c = ideal_wave::evaluate(&p, &layer, &m, w_r, om).unwrap();
+                let bal = c.p_t - c.m_r * om - c.friction_loss;
+                assert!(bal.abs() <= 1e-9 * scale, "balance {bal}");
+                assert!(c.friction_loss >= 0.0);
+                let id = c.f_d1 * m.w1_dot + c.f_d2 * m.w2_dot + c.p_n + c.p_t;
+                assert!(id.abs() <= 1e-9 * scale, "power identity {id}");
+            }
+        }
+    }
+}
