@@ -21,9 +21,19 @@ const F_S: f64 = 45e3;
 /// at ω_R = 0 the elements do not all sample the same phases).
 fn base() -> usize {
     if cfg!(debug_assertions) {
-        400
+        300
     } else {
         1000
+    }
+}
+
+/// The layer stiffnesses of the accuracy tables: the three in
+/// release, the middle one in debug builds (the reference is slow there).
+fn ratios() -> &'static [f64] {
+    if cfg!(debug_assertions) {
+        &[0.3]
+    } else {
+        &[1.0, 0.3, 0.1]
     }
 }
 
@@ -179,7 +189,7 @@ fn check_rows(rows: &[Row]) {
 fn accuracy_ideal_wave_against_the_reference() {
     let p = ContactParams::TABLE_I;
     let mut rows = Vec::new();
-    for ratio in [1.0, 0.3, 0.1] {
+    for &ratio in ratios() {
         let layer = Layer {
             ct_k: ratio * p.cn_k,
         };
@@ -280,5 +290,143 @@ fn energy_balance_and_power_identity_of_the_ideal_wave() {
                 assert!(id.abs() <= 1e-9 * scale, "power identity {id}");
             }
         }
+    }
+}
+
+#[test]
+fn accuracy_non_ideal_against_the_reference() {
+    let p = ContactParams::TABLE_I;
+    let mut rows = Vec::new();
+    for &ratio in ratios() {
+        let layer = Layer {
+            ct_k: ratio * p.cn_k,
+        };
+        // φm = −60°: the wave turns the rotor positive.
+        let e = exc(W, -PI / 3.0);
+        let w_r = w_r_at(&p, &e, 400.0);
+        let nl = no_load_speed(&p, &layer, &e, w_r);
+        rows.push(row(&p, "φm −60° 400 N stall", &e, w_r, 0.0, ratio));
+        rows.push(row(&p, "φm −60° 400 N mid", &e, w_r, 0.5 * nl, ratio));
+        rows.push(row(
+            &p,
+            "φm −60° 400 N near no-load",
+            &e,
+            w_r,
+            0.97 * nl,
+            ratio,
+        ));
+        // Unequal amplitudes, at 400 N in full contact near ŵ_min.
+        let e = exc(0.7 * W, -PI / 3.0);
+        rows.push(row(
+            &p,
+            "ŵ2 0.7ŵ1 φm −60° 400 N",
+            &e,
+            w_r_at(&p, &e, 400.0),
+            2.0,
+            ratio,
+        ));
+        let e = exc(0.7 * W, PI / 2.0);
+        rows.push(row(
+            &p,
+            "ŵ2 0.7ŵ1 φm 90° 400 N",
+            &e,
+            w_r_at(&p, &e, 400.0),
+            -2.5,
+            ratio,
+        ));
+        let e = exc(0.8 * W, -PI / 3.0);
+        rows.push(row(
+            &p,
+            "ŵ2 0.8ŵ1 φm −60° 120 N (shallow)",
+            &e,
+            w_r_at(&p, &e, 120.0),
+            3.0,
+            ratio,
+        ));
+        rows.push(row(
+            &p,
+            "ŵ2 0.8ŵ1 φm −60° 600 N (deep)",
+            &e,
+            w_r_at(&p, &e, 600.0),
+            1.0,
+            ratio,
+        ));
+    }
+    check_rows(&rows);
+}
+
+/// The non-ideal path (passages in the element's time, trapezoid over their
+/// starts) on the ideal wave: the wave frame's closed form, independently.
+#[test]
+fn passages_reproduce_the_ideal_closed_form() {
+    let p = ContactParams::TABLE_I;
+    for (phi_m, om, f_n) in [
+        (PI / 2.0, 0.0, 400.0),
+        (PI / 2.0, -3.0, 400.0),
+        (-PI / 2.0, 5.0, 150.0),
+    ] {
+        let e = exc(W, phi_m);
+        let w_r = w_r_at(&p, &e, f_n);
+        for ratio in [1.0, 0.1] {
+            let layer = Layer {
+                ct_k: ratio * p.cn_k,
+            };
+            let a = compliant::period_average(&p, &layer, &e, w_r, om).unwrap();
+            let b = compliant::periodic::period_average(&p, &layer, &e, w_r, om, 4).unwrap();
+            let f = p.mu * 400.0;
+            let v_hat = p.a * p.k() * e.omega_s() * W;
+            for (x, y, sc) in [
+                (a.avg.m_r, b.avg.m_r, f * p.r_w),
+                (a.avg.p_t, b.avg.p_t, f * v_hat),
+                (a.friction_loss, b.friction_loss, f * v_hat),
+                (a.avg.f_d1_cos, b.avg.f_d1_cos, f),
+                (a.avg.f_d1_sin, b.avg.f_d1_sin, f),
+                (a.avg.f_d2_cos, b.avg.f_d2_cos, f),
+                (a.avg.f_d2_sin, b.avg.f_d2_sin, f),
+                (a.stick_fraction, b.stick_fraction, 1.0),
+            ] {
+                assert!((x - y).abs() <= 1e-7 * sc, "{x} vs {y}");
+            }
+        }
+    }
+}
+
+/// The non-ideal averages' own identities: p_t = M_R ω_R + loss (periodic
+/// field; the loss from the slip zones alone), the mean power identity of
+/// the envelope ½ω_s(ŵ1 F_d1_cos + ŵ2 F_d2_cos) = −⟨p_t⟩ (§7), and the
+/// rigid limit.
+#[test]
+fn non_ideal_balance_power_identity_and_rigid_limit() {
+    let p = ContactParams::TABLE_I;
+    for (e, f_n, om) in [
+        (exc(W, -PI / 3.0), 400.0, 2.0),
+        (exc(0.7 * W, -PI / 3.0), 400.0, 0.0),
+        (exc(0.8 * W, 2.0), 200.0, -1.5),
+    ] {
+        let w_r = w_r_at(&p, &e, f_n);
+        let v_hat = p.a * p.k() * e.omega_s() * W;
+        let sc = p.mu * f_n * v_hat;
+        for ratio in [1.0, 0.1] {
+            let layer = Layer {
+                ct_k: ratio * p.cn_k,
+            };
+            let m = compliant::period_average(&p, &layer, &e, w_r, om).unwrap();
+            let bal = m.avg.p_t - m.avg.m_r * om - m.friction_loss;
+            assert!(bal.abs() <= 1e-6 * sc, "balance {bal}");
+            let env = m.avg.envelope(e.phi_m);
+            let id =
+                0.5 * e.omega_s() * (e.w1_hat * env.f_d1_cos + e.w2_hat * env.f_d2_cos) + m.avg.p_t;
+            assert!(id.abs() <= 1e-6 * sc, "power identity {id}");
+            assert!(m.friction_loss > 0.0);
+        }
+        let rig = period_average(&p, &e, w_r, om);
+        let layer = Layer { ct_k: 1e5 * p.cn_k };
+        let m = compliant::period_average(&p, &layer, &e, w_r, om).unwrap();
+        let d = [
+            (m.avg.m_r - rig.m_r) / (p.mu * f_n * p.r_w),
+            (m.avg.p_t - rig.p_t) / sc,
+        ];
+        println!("cT/cN 1e5: {d:?}");
+        assert!(d[0].abs() <= 2e-4 && d[1].abs() <= 2e-4, "{d:?}");
     }
 }

@@ -98,10 +98,10 @@ pub struct CompliantContact {
 /// (rad/s) held, for any sinusoidal excitation: closed form for the ideal
 /// wave ([`ideal_wave`]), passages integrated otherwise ([`periodic`]).
 ///
-/// Errors: non-finite or non-positive c_T/k; a contact that is full
-/// (w_R ≤ −ŵ) at some instant, where an element may never leave the stator
-/// and the periodic field does not start undeflected (not treated: the
-/// error names it); a wave that moves slower than the rotor.
+/// Errors: non-finite or non-positive c_T/k or inputs; a wave that does
+/// not outrun the rotor at every instant (near a standing wave, φm → 0);
+/// an element that stays in contact through the trough (full contact) and
+/// never slips, so that its deflection is not determined by the law.
 pub fn period_average(
     p: &ContactParams,
     layer: &Layer,
@@ -110,7 +110,9 @@ pub fn period_average(
     omega_r: f64,
 ) -> Result<CompliantAveraged, PhysicsError> {
     check(layer, exc, w_r, omega_r)?;
-    if exc.is_ideal() {
+    // The ideal wave in full contact (w_R ≤ −ŵ): no element ever leaves the
+    // stator; the passage map's fixed point of `periodic` treats it.
+    if exc.is_ideal() && w_r > -exc.w1_hat {
         ideal_wave::period_average(p, layer, exc, w_r, omega_r)
     } else {
         periodic::period_average(p, layer, exc, w_r, omega_r, periodic::DEFAULT_PASSAGES)

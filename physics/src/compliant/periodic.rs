@@ -1,19 +1,431 @@
-//! The compliant layer under a non-ideal sinusoidal excitation.
+//! The compliant layer's period averages for any sinusoidal excitation
+//! (docs/contact-model.md §11.3): element passages in the element's own time.
+//!
+//! With w_R and ω_R held the layer's field u(x̂, t) is T_s-periodic at every
+//! stator position (the element there at t + T_s has lived the history of
+//! the one there at t, shifted by a period) and λ-periodic in x̂. Every
+//! element passes the wave's trough (θ = π) once per passage, out of contact
+//! as long as the contact is never full, so each passage starts undeflected.
+//! A passage is labelled by the instant t_c it leaves the trough; those
+//! leaving in [t_c, t_c + dt_c) are ρ dt_c per wavelength, ρ = |θ̇_e|/k with
+//! θ̇_e = k v_R − φ̇ the element's rate in the wave frame (φ̇ =
+//! ŵ1ŵ2ω_s sin φm/ŵ², one sign throughout). So, per wavelength,
+//!
+//!   ⟨X⟩ = (1/T_s) ∫₀^{T_s} ρ(t_c) I_X(t_c) dt_c,   I_X = ∫_passage X dt,
+//!
+//! and the passages leaving at t_c + T_s/2 are those at t_c moved by half a
+//! wavelength (w(x̂, t + T_s/2) = w(x̂ + λ/2, t)): one half period of t_c,
+//! trapezoid rule (periodic integrand, kinks where a zone is born).
+//!
+//! Along a passage (t from t_c to t_c + T_s, the element at
+//! kx̂ = π + φ(t_c) + k v_R (t − t_c)) the stator field at its root is the closed form of the
+//! modes (1), (2): δ = w1 sin kx̂ + w2 cos kx̂ − w_R, s = v_h − v_R, and the
+//! stick trajectory y = y_a + K(P(t) − P(t_a)) with P a primitive of s,
+//! P = u_h − v_R a k² W − v_R t, u_h = −a k (w1 cos kx̂ − w2 sin kx̂) the
+//! surface's horizontal displacement and W = −(ẇ1 sin kx̂ + ẇ2 cos kx̂)/ω_s²
+//! a primitive of w along the element's path to a relative (k v_R/ω_s)²
+//! (≈ 1e-7 at the rated point). Zone ends (contact entry and exit, stick
+//! end G_± = y ∓ δ = 0, re-stick H_σ = σ K s − δ̇ = 0) are located on a grid
+//! of [`GRID`] points per period and refined by the Illinois method; each
+//! zone is integrated by Gauss–Legendre on panels of at most T_s/[`PANELS`].
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 use super::{CompliantAveraged, Layer};
-use crate::excitation::Sinusoidal;
+use crate::average::{amplitude_range, Averaged};
+use crate::equilibrium::mean_axial_force;
+use crate::excitation::{Carrier, Sinusoidal};
 use crate::params::ContactParams;
 use crate::PhysicsError;
 
 /// Passage starts per half period of the default average.
 pub const DEFAULT_PASSAGES: usize = 24;
+/// Grid points per period on which zone ends are searched.
+pub const GRID: usize = 64;
+/// Gauss panels per period (at most T_s/PANELS long).
+pub const PANELS: usize = 6;
 
+/// Gauss–Legendre, 8 nodes on [−1, 1].
+const GL_X: [f64; 4] = [
+    0.183_434_642_495_649_8,
+    0.525_532_409_916_329,
+    0.796_666_477_413_626_7,
+    0.960_289_856_497_536_3,
+];
+const GL_W: [f64; 4] = [
+    0.362_683_783_378_362,
+    0.313_706_645_877_887_3,
+    0.222_381_034_453_374_5,
+    0.101_228_536_290_376_3,
+];
+
+/// One element's passage: its motion through the stator field.
+struct Track {
+    carrier: Carrier,
+    omega_s: f64,
+    kappa: f64,
+    t_c: f64,
+    /// sin kx̂, cos kx̂ at t_c.
+    s0: f64,
+    c0: f64,
+    w_r: f64,
+    v_r: f64,
+    ak: f64,
+    /// K = c_T/(μ c_N).
+    k_stick: f64,
+}
+
+/// The field at the element's root at one instant.
+#[derive(Clone, Copy, Default)]
+struct Pt {
+    t: f64,
+    delta: f64,
+    delta_dot: f64,
+    v_h: f64,
+    /// P: primitive of s = v_h − v_R.
+    prim: f64,
+    skx: f64,
+    ckx: f64,
+    /// sin ω_s t, cos ω_s t.
+    s1: f64,
+    c1: f64,
+}
+
+impl Track {
+    fn at(&self, t: f64) -> Pt {
+        let m = self.carrier.at_phase(self.omega_s * t);
+        let (sk, ck) = (self.kappa * (t - self.t_c)).sin_cos();
+        let (s, c) = (self.s0 * ck + self.c0 * sk, self.c0 * ck - self.s0 * sk);
+        let w2s = self.omega_s * self.omega_s;
+        let (s1, c1) = (self.omega_s * t).sin_cos();
+        let wave_w = -(m.w1_dot * s + m.w2_dot * c) / w2s;
+        Pt {
+            t,
+            delta: m.w1 * s + m.w2 * c - self.w_r,
+            delta_dot: m.w1_dot * s + m.w2_dot * c + self.kappa * (m.w1 * c - m.w2 * s),
+            v_h: -self.ak * (m.w1_dot * c - m.w2_dot * s),
+            // u_h − v_R a k² W − v_R (t − t_c), with v_R a k² = a k κ.
+            prim: -self.ak * (m.w1 * c - m.w2 * s)
+                - self.ak * self.kappa * wave_w
+                - self.v_r * (t - self.t_c),
+            skx: s,
+            ckx: c,
+            s1,
+            c1,
+        }
+    }
+}
+
+/// The state along a passage.
+#[derive(Clone, Copy, PartialEq)]
+enum Mode {
+    Out,
+    /// Sliding at y = σ δ.
+    Slip(f64),
+    /// Sticking: y = y_a + K (P − P_a).
+    Stick {
+        y_a: f64,
+        p_a: f64,
+    },
+}
+
+/// What a passage integrates to (per unit element density).
+#[derive(Clone, Copy, Default)]
+struct Sums {
+    /// ∫τ, ∫v_h τ, ∫F_d1 cos ω t, ∫F_d1 sin, ∫F_d2 cos, ∫F_d2 sin, loss, stick time, contact time.
+    v: [f64; 9],
+}
+
+struct Ctx<'a> {
+    p: &'a ContactParams,
+    c_n: f64,
+    mu_cn: f64,
+    period: f64,
+}
+
+impl Mode {
+    fn y(&self, tr: &Track, pt: &Pt) -> f64 {
+        match *self {
+            Mode::Out => 0.0,
+            Mode::Slip(sg) => sg * pt.delta,
+            Mode::Stick { y_a, p_a } => y_a + tr.k_stick * (pt.prim - p_a),
+        }
+    }
+
+    /// The function whose sign change ends this mode, at pt (the end is where
+    /// it turns ≤ 0), for each of the mode's exits.
+    fn ends(&self, tr: &Track, pt: &Pt) -> [f64; 2] {
+        match *self {
+            Mode::Out => [-pt.delta, 1.0],
+            Mode::Slip(sg) => [pt.delta, sg * tr.k_stick * (pt.v_h - tr.v_r) - pt.delta_dot],
+            Mode::Stick { .. } => {
+                let y = self.y(tr, pt);
+                [pt.delta - y, pt.delta + y]
+            }
+        }
+    }
+}
+
+/// Illinois on f with f(a) > 0 ≥ f(b): the first instant where f ≤ 0.
+fn illinois(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64, mut fb: f64) -> f64 {
+    let mut side = 0;
+    for _ in 0..60 {
+        if (b - a).abs() <= 1e-14 * (1.0 + a.abs().max(b.abs())) {
+            break;
+        }
+        let c = (a * fb - b * fa) / (fb - fa);
+        let c = if c > a.min(b) && c < a.max(b) {
+            c
+        } else {
+            0.5 * (a + b)
+        };
+        let fc = f(c);
+        if fc > 0.0 {
+            a = c;
+            fa = fc;
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        } else {
+            b = c;
+            fb = fc;
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    b
+}
+
+/// The next mode after `mode` ended through exit `which` at pt.
+fn next_mode(mode: Mode, which: usize, tr: &Track, pt: &Pt) -> Mode {
+    let stick_at = |y_a: f64| Mode::Stick { y_a, p_a: pt.prim };
+    match mode {
+        Mode::Out => {
+            let rate = tr.k_stick * (pt.v_h - tr.v_r);
+            if rate.abs() > pt.delta_dot {
+                Mode::Slip(rate.signum())
+            } else {
+                stick_at(0.0)
+            }
+        }
+        Mode::Slip(sg) => {
+            if which == 0 {
+                Mode::Out
+            } else {
+                stick_at(sg * pt.delta.max(0.0))
+            }
+        }
+        Mode::Stick { .. } => Mode::Slip(if which == 0 { 1.0 } else { -1.0 }),
+    }
+}
+
+fn integrate_zone(cx: &Ctx, tr: &Track, mode: Mode, a: &Pt, b: &Pt, out: &mut Sums) {
+    if mode == Mode::Out {
+        return;
+    }
+    let panels = ((b.t - a.t) / (cx.period / PANELS as f64)).ceil().max(1.0) as usize;
+    let h = (b.t - a.t) / panels as f64;
+    let ak = cx.p.a * cx.p.k();
+    let mut acc = [0.0; 6];
+    for j in 0..panels {
+        let mid = a.t + (j as f64 + 0.5) * h;
+        for (x, w) in GL_X.iter().zip(GL_W) {
+            for t in [mid - 0.5 * h * x, mid + 0.5 * h * x] {
+                let pt = tr.at(t);
+                let tau = cx.mu_cn * mode.y(tr, &pt);
+                let pr = cx.c_n * pt.delta.max(0.0);
+                let fd1 = -pr * pt.skx + ak * tau * pt.ckx;
+                let fd2 = -pr * pt.ckx - ak * tau * pt.skx;
+                let ww = 0.5 * h * w;
+                acc[0] += ww * tau;
+                acc[1] += ww * pt.v_h * tau;
+                acc[2] += ww * fd1 * pt.c1;
+                acc[3] += ww * fd1 * pt.s1;
+                acc[4] += ww * fd2 * pt.c1;
+                acc[5] += ww * fd2 * pt.s1;
+            }
+        }
+    }
+    for (o, x) in out.v.iter_mut().zip(acc) {
+        *o += x;
+    }
+    out.v[8] += b.t - a.t;
+    match mode {
+        Mode::Slip(_) => {
+            let (ya, yb) = (mode.y(tr, a), mode.y(tr, b));
+            out.v[6] +=
+                acc[1] - tr.v_r * acc[0] - cx.mu_cn / tr.k_stick * 0.5 * (yb * yb - ya * ya);
+        }
+        Mode::Stick { .. } => out.v[7] += b.t - a.t,
+        Mode::Out => {}
+    }
+}
+
+/// The mode an element starts a passage in with state y_c at pt.
+fn start_mode(tr: &Track, pt: &Pt, y_c: f64) -> Mode {
+    if pt.delta <= 0.0 {
+        Mode::Out
+    } else if y_c.abs() < pt.delta {
+        Mode::Stick {
+            y_a: y_c,
+            p_a: pt.prim,
+        }
+    } else {
+        let _ = tr;
+        Mode::Slip(y_c.signum())
+    }
+}
+
+/// One passage from t_c (state y_c at the trough) to `end`, the next
+/// trough: its zones, integrated, and the state y at the end.
+fn passage(cx: &Ctx, tr: &Track, y_c: f64, end: f64) -> Result<(Sums, f64), PhysicsError> {
+    let mut out = Sums::default();
+    let h = cx.period / GRID as f64;
+    let mut a = tr.at(tr.t_c);
+    let mut mode = start_mode(tr, &a, y_c);
+    let mut zone_a = a;
+    let mut zones = 0;
+    let mut next_grid = tr.t_c + h;
+    // The exit functions at the scan's start: a zone starts inside (> 0)
+    // even where the value there rounds to 0 or below.
+    let mut fl = [f64::MIN_POSITIVE; 2];
+    while a.t < end {
+        let b = tr.at(next_grid.min(end));
+        let fb = mode.ends(tr, &b);
+        let hit = (0..2)
+            .filter(|&i| fb[i] <= 0.0)
+            .map(|i| {
+                let f = |t: f64| mode.ends(tr, &tr.at(t))[i];
+                let fa = fl[i].max(f64::MIN_POSITIVE);
+                (illinois(f, a.t, b.t, fa, fb[i]), i)
+            })
+            .min_by(|x, y| x.0.total_cmp(&y.0));
+        let Some((t_end, which)) = hit else {
+            a = b;
+            fl = fb;
+            next_grid += h;
+            continue;
+        };
+        let e = tr.at(t_end);
+        integrate_zone(cx, tr, mode, &zone_a, &e, &mut out);
+        mode = next_mode(mode, which, tr, &e);
+        zones += 1;
+        if zones > 64 {
+            return Err(PhysicsError::NoConvergence(
+                "compliant layer passage",
+                "more than 64 stick/slip zones".into(),
+            ));
+        }
+        a = e;
+        zone_a = e;
+        fl = [f64::MIN_POSITIVE; 2];
+    }
+    integrate_zone(cx, tr, mode, &zone_a, &a, &mut out);
+    Ok((out, mode.y(tr, &a)))
+}
+
+/// A passage whose element is in contact at the trough (the contact is full
+/// there): it carries the state of its previous passage. The passage starts
+/// drift by k v_R T_s/θ̇ per period, so that state is, to that order, the
+/// fixed point of the passage map y_c → y_end, reached as soon as the
+/// passage has slipped (after which it forgets y_c): iterated from 0.
+fn carried_passage(cx: &Ctx, tr: &Track, end: f64, scale: f64) -> Result<Sums, PhysicsError> {
+    let mut y_c = 0.0;
+    for _ in 0..8 {
+        let (s, y_end) = passage(cx, tr, y_c, end)?;
+        if (y_end - y_c).abs() <= 1e-12 * scale {
+            return Ok(s);
+        }
+        y_c = y_end;
+    }
+    Err(PhysicsError::NoConvergence(
+        "compliant layer in full contact",
+        "the deflection carried through the trough has no fixed point (the element never slips)"
+            .into(),
+    ))
+}
+
+/// Period averages of the compliant law for a (non-ideal) sinusoidal
+/// excitation, w_R (m) and ω_R (rad/s) held, with `passages` passage starts
+/// per half period (trapezoid rule).
 pub fn period_average(
-    _p: &ContactParams,
-    _layer: &Layer,
-    _exc: &Sinusoidal,
-    _w_r: f64,
-    _omega_r: f64,
-    _passages: usize,
+    p: &ContactParams,
+    layer: &Layer,
+    exc: &Sinusoidal,
+    w_r: f64,
+    omega_r: f64,
+    passages: usize,
 ) -> Result<CompliantAveraged, PhysicsError> {
-    Err(PhysicsError::OutOfRange("non-ideal", 0.0))
+    let (_, w_max) = amplitude_range(exc);
+    if w_r >= w_max {
+        return Ok(CompliantAveraged::default());
+    }
+    let omega_s = exc.omega_s();
+    let k = p.k();
+    let (v_r, kappa) = (omega_r * p.r_w, k * omega_r * p.r_w);
+    let cross = exc.w1_hat * exc.w2_hat * omega_s * exc.phi_m.sin();
+    if !(cross.abs() / (w_max * w_max) > 2.0 * kappa.abs()) {
+        return Err(PhysicsError::OutOfRange(
+            "omega_R (the wave does not outrun the rotor at every instant)",
+            omega_r,
+        ));
+    }
+    let period = 1.0 / exc.f_s;
+    let cx = Ctx {
+        p,
+        c_n: p.c_n(),
+        mu_cn: p.mu * p.c_n(),
+        period,
+    };
+    let carrier = exc.carrier();
+    let mut acc = [0.0; 9];
+    for j in 0..passages {
+        let t_c = 0.5 * period * j as f64 / passages as f64;
+        let m = carrier.at_phase(omega_s * t_c);
+        let w_hat = m.w1.hypot(m.w2);
+        let tr = Track {
+            carrier,
+            omega_s,
+            kappa,
+            t_c,
+            s0: -m.w1 / w_hat,
+            c0: -m.w2 / w_hat,
+            w_r,
+            v_r,
+            ak: p.a * k,
+            k_stick: layer.k_stick(p),
+        };
+        // ρ = |k v_R − φ̇|/k, φ̇ = ŵ1ŵ2 ω_s sin φm / ŵ².
+        let rho = (kappa - cross / (w_hat * w_hat)).abs() / k;
+
+        // The next trough: one period on, less the element's drift
+        // k v_R T_s at the rate θ̇_e (periodic), to first order in it.
+        let rate = kappa - cross / (w_hat * w_hat);
+        let end = t_c + period - kappa * period / rate;
+        let at_trough = -w_hat - w_r;
+        let s = if at_trough > 0.0 {
+            carried_passage(&cx, &tr, end, w_max)?
+        } else {
+            passage(&cx, &tr, 0.0, end)?.0
+        };
+        for (a, x) in acc.iter_mut().zip(s.v) {
+            *a += rho * x;
+        }
+    }
+    let scale = p.n / passages as f64;
+    Ok(CompliantAveraged {
+        avg: Averaged {
+            f_rz: mean_axial_force(p, exc, w_r).0,
+            m_r: p.r_w * scale * acc[0],
+            p_t: scale * acc[1],
+            p_n: 0.0,
+            f_d1_cos: 2.0 * scale * acc[2],
+            f_d1_sin: 2.0 * scale * acc[3],
+            f_d2_cos: 2.0 * scale * acc[4],
+            f_d2_sin: 2.0 * scale * acc[5],
+        },
+        friction_loss: scale * acc[6],
+        stick_fraction: if acc[8] > 0.0 { acc[7] / acc[8] } else { 0.0 },
+    })
 }
