@@ -32,16 +32,16 @@
 use super::{CompliantAveraged, Layer};
 use crate::average::{amplitude_range, Averaged};
 use crate::equilibrium::mean_axial_force;
-use crate::excitation::{Carrier, Sinusoidal};
+use crate::excitation::Sinusoidal;
 use crate::params::ContactParams;
 use crate::PhysicsError;
 
 /// Passage starts per half period of the default average.
 pub const DEFAULT_PASSAGES: usize = 24;
 /// Grid points per period on which zone ends are searched.
-pub const GRID: usize = 64;
+pub const GRID: usize = 32;
 /// Gauss panels per period (at most T_s/PANELS long).
-pub const PANELS: usize = 6;
+pub const PANELS: usize = 4;
 
 /// Gauss–Legendre, 8 nodes on [−1, 1].
 const GL_X: [f64; 4] = [
@@ -59,7 +59,9 @@ const GL_W: [f64; 4] = [
 
 /// One element's passage: its motion through the stator field.
 struct Track {
-    carrier: Carrier,
+    /// ŵ1, ŵ2 and (sin φm, cos φm).
+    w_hat: (f64, f64),
+    sin_cos_phi: (f64, f64),
     omega_s: f64,
     kappa: f64,
     t_c: f64,
@@ -91,19 +93,22 @@ struct Pt {
 
 impl Track {
     fn at(&self, t: f64) -> Pt {
-        let m = self.carrier.at_phase(self.omega_s * t);
-        let (sk, ck) = (self.kappa * (t - self.t_c)).sin_cos();
+        let ws = self.omega_s;
+        let (s1, c1) = (ws * t).sin_cos();
+        let (sp, cp) = self.sin_cos_phi;
+        let (s2, c2) = (s1 * cp + c1 * sp, c1 * cp - s1 * sp);
+        let (w1, w2) = (self.w_hat.0 * s1, self.w_hat.1 * s2);
+        let (w1d, w2d) = (self.w_hat.0 * ws * c1, self.w_hat.1 * ws * c2);
+        let (sk, ck) = small_sin_cos(self.kappa * (t - self.t_c));
         let (s, c) = (self.s0 * ck + self.c0 * sk, self.c0 * ck - self.s0 * sk);
-        let w2s = self.omega_s * self.omega_s;
-        let (s1, c1) = (self.omega_s * t).sin_cos();
-        let wave_w = -(m.w1_dot * s + m.w2_dot * c) / w2s;
+        let wave_w = -(w1d * s + w2d * c) / (ws * ws);
         Pt {
             t,
-            delta: m.w1 * s + m.w2 * c - self.w_r,
-            delta_dot: m.w1_dot * s + m.w2_dot * c + self.kappa * (m.w1 * c - m.w2 * s),
-            v_h: -self.ak * (m.w1_dot * c - m.w2_dot * s),
+            delta: w1 * s + w2 * c - self.w_r,
+            delta_dot: w1d * s + w2d * c + self.kappa * (w1 * c - w2 * s),
+            v_h: -self.ak * (w1d * c - w2d * s),
             // u_h − v_R a k² W − v_R (t − t_c), with v_R a k² = a k κ.
-            prim: -self.ak * (m.w1 * c - m.w2 * s)
+            prim: -self.ak * (w1 * c - w2 * s)
                 - self.ak * self.kappa * wave_w
                 - self.v_r * (t - self.t_c),
             skx: s,
@@ -111,6 +116,21 @@ impl Track {
             s1,
             c1,
         }
+    }
+}
+
+/// sin x, cos x; by their series for the element's drift k v_R (t − t_c),
+/// a few 1e-3 rad over a passage (exact to rounding below 1e-2).
+#[inline]
+fn small_sin_cos(x: f64) -> (f64, f64) {
+    if x.abs() < 1e-2 {
+        let x2 = x * x;
+        (
+            x * (1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0))),
+            1.0 - x2 / 2.0 * (1.0 - x2 / 12.0 * (1.0 - x2 / 30.0)),
+        )
+    } else {
+        x.sin_cos()
     }
 }
 
@@ -166,9 +186,12 @@ impl Mode {
 
 /// Illinois on f with f(a) > 0 ≥ f(b): the first instant where f ≤ 0.
 fn illinois(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64, mut fb: f64) -> f64 {
+    // 1e-13 of the passage's scale: a zone end that close moves the
+    // integrals by that much.
+    let tol = 1e-13 * (b - a).abs().max(a.abs());
     let mut side = 0;
     for _ in 0..60 {
-        if (b - a).abs() <= 1e-14 * (1.0 + a.abs().max(b.abs())) {
+        if (b - a).abs() <= tol {
             break;
         }
         let c = (a * fb - b * fa) / (fb - fa);
@@ -290,8 +313,9 @@ fn passage(cx: &Ctx, tr: &Track, y_c: f64, end: f64) -> Result<(Sums, f64), Phys
     // The exit functions at the scan's start: a zone starts inside (> 0)
     // even where the value there rounds to 0 or below.
     let mut fl = [f64::MIN_POSITIVE; 2];
+    let mut grid_pt: Option<Pt> = None;
     while a.t < end {
-        let b = tr.at(next_grid.min(end));
+        let b = *grid_pt.get_or_insert_with(|| tr.at(next_grid.min(end)));
         let fb = mode.ends(tr, &b);
         let hit = (0..2)
             .filter(|&i| fb[i] <= 0.0)
@@ -305,6 +329,7 @@ fn passage(cx: &Ctx, tr: &Track, y_c: f64, end: f64) -> Result<(Sums, f64), Phys
             a = b;
             fl = fb;
             next_grid += h;
+            grid_pt = None;
             continue;
         };
         let e = tr.at(t_end);
@@ -385,7 +410,8 @@ pub fn period_average(
         let m = carrier.at_phase(omega_s * t_c);
         let w_hat = m.w1.hypot(m.w2);
         let tr = Track {
-            carrier,
+            w_hat: (exc.w1_hat, exc.w2_hat),
+            sin_cos_phi: exc.phi_m.sin_cos(),
             omega_s,
             kappa,
             t_c,
