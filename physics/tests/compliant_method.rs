@@ -430,3 +430,45 @@ fn non_ideal_balance_power_identity_and_rigid_limit() {
         assert!(d[0].abs() <= 2e-4 && d[1].abs() <= 2e-4, "{d:?}");
     }
 }
+
+/// The issue's figures for the ideal wave at 400 N by the method: no-load
+/// speed and stall torque for cT/cN = ∞ (the rigid law), 1, 0.3, 0.1. The
+/// reference (`compliant_reference -- --ignored issue_figures`: 1000
+/// elements for the speeds, 2000 for the torques) gave 5.446, 4.685, 3.563,
+/// 2.663 rad/s and 1.7652, 1.6446, 1.4053, 1.0093 N·m; the issue says 5.45,
+/// ~4.7, ~3.6, ~2.7 rad/s and 1.77 → ~1.0 N·m.
+#[test]
+fn issue_figures_by_the_method() {
+    let p = ContactParams::TABLE_I;
+    let e = exc(W, PI / 2.0);
+    let w_r = w_r_at(&p, &e, 400.0);
+    let want = [
+        (1e7, 5.446, 1.7652),
+        (1.0, 4.685, 1.6446),
+        (0.3, 3.563, 1.4053),
+        (0.1, 2.663, 1.0093),
+    ];
+    for (ratio, speed, torque) in want {
+        let layer = Layer {
+            ct_k: ratio * p.cn_k,
+        };
+        let nl = no_load_speed(&p, &layer, &e, w_r);
+        let stall = compliant::period_average(&p, &layer, &e, w_r, 0.0).unwrap();
+        let at_nl = compliant::period_average(&p, &layer, &e, w_r, nl).unwrap();
+        let eta_mid = {
+            let m = compliant::period_average(&p, &layer, &e, w_r, 0.5 * nl).unwrap();
+            m.avg.m_r * 0.5 * nl / m.avg.p_t
+        };
+        println!(
+            "cT/cN {ratio:e}: no-load {nl:.4} rad/s, stall {:.4} N·m, stick fraction at stall {:.3}, at no-load {:.3}, η at half the no-load speed {eta_mid:.3}",
+            stall.avg.m_r, stall.stick_fraction, at_nl.stick_fraction
+        );
+        // The reference's own error there is ~1e-3 (first order at 1000).
+        assert!((nl.abs() - speed).abs() <= 0.01, "{nl}");
+        assert!(
+            (stall.avg.m_r.abs() - torque).abs() <= 0.003,
+            "{}",
+            stall.avg.m_r
+        );
+    }
+}

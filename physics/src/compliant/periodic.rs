@@ -17,8 +17,13 @@
 //! wavelength (w(x̂, t + T_s/2) = w(x̂ + λ/2, t)): one half period of t_c,
 //! trapezoid rule (periodic integrand, kinks where a zone is born).
 //!
-//! Along a passage (t from t_c to t_c + T_s, the element at
-//! kx̂ = π + φ(t_c) + k v_R (t − t_c)) the stator field at its root is the closed form of the
+//! An element in contact at the trough (the contact is full at t_c) carries
+//! its deflection into the next passage; its passage starts drift by
+//! k v_R T_s/θ̇_e per period, so its state at the trough is, to that order,
+//! the fixed point of the passage map y_c → y_end (`carried_passage`).
+//!
+//! Along a passage (t from t_c to the next trough,
+//! t_c + T_s − k v_R T_s/θ̇_e, the element at kx̂ = π + φ(t_c) + k v_R (t − t_c)) the stator field at its root is the closed form of the
 //! modes (1), (2): δ = w1 sin kx̂ + w2 cos kx̂ − w_R, s = v_h − v_R, and the
 //! stick trajectory y = y_a + K(P(t) − P(t_a)) with P a primitive of s,
 //! P = u_h − v_R a k² W − v_R t, u_h = −a k (w1 cos kx̂ − w2 sin kx̂) the
