@@ -7,7 +7,7 @@
 //! study and the issue's figures are `#[ignore]`d:
 //! `cargo test --release -p usm_contact_physics --test compliant_reference -- --ignored --nocapture`
 mod common;
-use common::reference::{simulate, RefAverages, RefState, Resolution};
+use common::reference::{simulate, simulate_with_series, RefAverages, RefState, Resolution};
 use std::f64::consts::PI;
 use usm_contact_physics::{
     axial_equilibrium, period_average, ContactParams, Excitation, Sinusoidal,
@@ -252,4 +252,61 @@ fn issue_figures() {
             stall.m_r, stall.stick_fraction
         );
     }
+}
+
+/// The rigid law's period average folds the period about an extremum t_a of
+/// ŵ² (docs §7): the reflection t → 2t_a − t with x → −x maps the contact
+/// onto itself, so M_R(2t_a − t) = M_R(t). It runs every element's passage
+/// backwards, and stick/slip is not invariant under that: with a compliant
+/// layer M_R(t) is not even about t_a, and the fold would be wrong. (The
+/// half-period symmetry M_R(t + T_s/2) = M_R(t) holds for both.)
+#[test]
+fn the_mirror_fold_holds_for_the_rigid_law_only() {
+    let p = ContactParams::TABLE_I;
+    let e = non_ideal();
+    let (a1, a2) = (e.w1_hat * e.w1_hat, e.w2_hat * e.w2_hat);
+    let (zr, zi) = (a1 + a2 * (2.0 * e.phi_m).cos(), a2 * (2.0 * e.phi_m).sin());
+    // ŵ² = A − ½|Z| cos(2ω_s t + γ): an extremum at 2ω_s t_a + γ = 0.
+    let t_a = -zi.atan2(zr) / (2.0 * e.omega_s());
+    let n = base() / 2;
+    let mut odd = Vec::new();
+    for ratio in [1e5, 1.0] {
+        let st = state(&p, e, 400.0, 2.0, ratio);
+        let mut series = Vec::new();
+        let a = simulate_with_series(&p, &st, res(n), Some(&mut series));
+        // M_R at t and at 2 t_a − t, by linear interpolation on the samples
+        // (the series covers one period; M_R has period T_s/2).
+        let period = 1.0 / F_S;
+        let (t0, dt) = (series[0].0, series[1].0 - series[0].0);
+        let at = |t: f64| {
+            let x = (t - t0).rem_euclid(period) / dt;
+            let i = x.floor() as usize % series.len();
+            let j = (i + 1) % series.len();
+            let f = x - x.floor();
+            (1.0 - f) * series[i].1 + f * series[j].1
+        };
+        let worst = (0..200)
+            .map(|i| {
+                let t = t_a + period * i as f64 / 200.0;
+                (at(t) - at(2.0 * t_a - t)).abs()
+            })
+            .fold(0.0, f64::max);
+        let half = (0..200)
+            .map(|i| {
+                let t = t_a + period * i as f64 / 200.0;
+                (at(t) - at(t + 0.5 * period)).abs()
+            })
+            .fold(0.0, f64::max);
+        let scale = p.mu * a.f_rz * p.r_w;
+        println!(
+            "cT/cN {ratio:e}: max |M_R(t) − M_R(2t_a − t)| = {:.2e}, max |M_R(t) − M_R(t + T/2)| = {:.2e} of μF_Rz R_w",
+            worst / scale,
+            half / scale
+        );
+        odd.push((worst / scale, half / scale));
+    }
+    // Rigid: even about t_a to the reference's sampling; compliant: not.
+    assert!(odd[0].0 < 0.02 && odd[0].1 < 0.02, "{odd:?}");
+    assert!(odd[1].1 < 0.02, "{odd:?}");
+    assert!(odd[1].0 > 5.0 * odd[0].0.max(0.01), "{odd:?}");
 }

@@ -210,6 +210,17 @@ fn step(
 
 /// Period averages of the compliant layer at a held state.
 pub fn simulate(p: &ContactParams, st: &RefState, res: Resolution) -> RefAverages {
+    simulate_with_series(p, st, res, None)
+}
+
+/// [`simulate`], also pushing (t, M_R(t)) at every step of the averaged
+/// period into `series`.
+pub fn simulate_with_series(
+    p: &ContactParams,
+    st: &RefState,
+    res: Resolution,
+    mut series: Option<&mut Vec<(f64, f64)>>,
+) -> RefAverages {
     let k = p.n / p.r_w;
     let mut els: Vec<Element> = (0..res.elements)
         .map(|j| {
@@ -238,6 +249,9 @@ pub fn simulate(p: &ContactParams, st: &RefState, res: Resolution) -> RefAverage
             let s = step(p, st, &mut els, t, dt, false);
             m_r_sum += s.m_r;
             if per == res.warmup {
+                if let Some(v) = series.as_deref_mut() {
+                    v.push((t, s.m_r));
+                }
                 let (sn, cs) = (ws * t).sin_cos();
                 acc.f_rz += s.f_rz;
                 acc.m_r += s.m_r;
