@@ -22,7 +22,9 @@
 //! envelope opens faster than the stick rate), else slip with σ = sgn(A cos q + B).
 //! Exit: y → 0 with δ. Each zone's ∫y, ∫y cos ϑ', ∫y sin ϑ' follow from the
 //! antiderivatives of a sine plus a linear term (stick) or of δ (slip).
-use super::{bracketed_root, trig_roots, CompliantAveraged, CompliantContact, Layer, Zone, Zones};
+use super::{
+    bracketed_root, trig_roots, Ang, CompliantAveraged, CompliantContact, Layer, Zone, Zones,
+};
 use crate::average::Averaged;
 use crate::contact::{directions, evaluate as rigid_evaluate, wave_parts, ModalMotion};
 use crate::excitation::Sinusoidal;
@@ -57,58 +59,71 @@ pub struct Profile {
 }
 
 impl Passage {
-    fn delta(&self, x: f64) -> f64 {
-        self.w_hat * x.cos() - self.w_r
+    fn delta(&self, x: &Ang) -> f64 {
+        self.w_hat * x.c - self.w_r
     }
 
     /// G_sg = y_stick − sg·δ for the stick trajectory with constant c, and G'.
-    fn g(&self, c: f64, sg: f64, x: f64) -> (f64, f64) {
-        let (s, co) = x.sin_cos();
+    fn g(&self, c: f64, sg: f64, x: &Ang) -> (f64, f64) {
         (
-            c + self.a * s + self.b * x - sg * (self.w_hat * co - self.w_r),
-            self.a * co + self.b + sg * self.w_hat * s,
+            c + self.a * x.s + self.b * x.x - sg * (self.w_hat * x.c - self.w_r),
+            self.a * x.c + self.b + sg * self.w_hat * x.s,
         )
     }
 
     /// The first re-stick point after x0 of a slip at σ (H_σ turns negative), or q.
-    fn restick(&self, sigma: f64, x0: f64) -> f64 {
+    fn restick(&self, sigma: f64, x0: f64, q: &Ang) -> Ang {
         let (r, n) = trig_roots(sigma * self.a, self.w_hat, -sigma * self.b, x0, self.q);
-        for &x in &r[..n] {
-            if -sigma * self.a * x.sin() + self.w_hat * x.cos() < 0.0 {
-                return x;
+        for z in &r[..n] {
+            if -sigma * self.a * z.s + self.w_hat * z.c < 0.0 {
+                return *z;
             }
         }
-        self.q
+        *q
     }
 
     /// The end of a stick with constant c from x0 and the side it slips to
     /// (0 if it sticks to the exit). `zero` flags which G_± vanish at x0.
-    fn stick_end(&self, c: f64, x0: f64, zero: [bool; 2]) -> (f64, f64) {
-        let mut best = (self.q, 0.0);
+    fn stick_end(&self, c: f64, x0: &Ang, zero: [bool; 2], q: &Ang) -> (Ang, f64) {
+        let mut best = (*q, 0.0);
         for (i, sg) in [1.0, -1.0].into_iter().enumerate() {
             let hi = best.0;
-            let (crit, n) = trig_roots(self.a, sg * self.w_hat, -self.b, x0, hi);
+            let (crit, n) = trig_roots(self.a, sg * self.w_hat, -self.b, x0.x, hi.x);
             // A G that vanishes at x0 starts inward (G_+ < 0 < G_−): its sign
             // there is −sg, whatever the rounding of its value; a critical
             // point recomputed next to x0 (the re-stick point is one) is x0.
-            let mut l = x0;
-            let mut gl = if zero[i] { -sg } else { self.g(c, sg, l).0 };
-            let near = 1e-9 * (1.0 + x0.abs());
-            for &r in crit[..n]
+            let mut l = *x0;
+            let mut gl = if zero[i] { -sg } else { self.g(c, sg, &l).0 };
+            let mut token = zero[i];
+            let near = 1e-9 * (1.0 + x0.x.abs());
+            for r in crit[..n]
                 .iter()
-                .filter(|&&r| r > x0 + near)
+                .filter(|r| r.x > x0.x + near)
                 .chain(std::iter::once(&hi))
             {
                 let gr = self.g(c, sg, r).0;
                 if gl * gr < 0.0 {
-                    let root = bracketed_root(|x| self.g(c, sg, x), l, r, gl.signum());
-                    if root < best.0 {
-                        best = (root, sg);
+                    // Regula falsi for the first guess (unless gl is a sign token).
+                    let guess = if token {
+                        0.5 * (l.x + r.x)
+                    } else {
+                        l.x + (r.x - l.x) * gl / (gl - gr)
+                    };
+                    let root = bracketed_root(
+                        |x| self.g(c, sg, &Ang::new(x)),
+                        l.x,
+                        r.x,
+                        gl.signum(),
+                        guess,
+                    );
+                    if root < best.0.x {
+                        best = (Ang::new(root), sg);
                     }
                     break;
                 }
-                l = r;
+                l = *r;
                 gl = gr;
+                token = false;
             }
         }
         best
@@ -117,26 +132,30 @@ impl Passage {
     /// The zones and integrals of the passage, from entry to exit.
     pub fn solve(&self, v_h_hat_signed: f64, v_r: f64) -> Result<Profile, PhysicsError> {
         let mut pr = Profile::default();
-        let q = self.q;
-        let r0 = self.a * q.cos() + self.b;
-        let mut x = -q;
+        let q = Ang::new(self.q);
+        let r0 = self.a * q.c + self.b;
+        let mut x = Ang {
+            x: -q.x,
+            s: -q.s,
+            c: q.c,
+        };
         // (slip side, stick constant): slip 0 means sticking with y = c + A sin + B x.
-        let (mut side, mut c, mut zero) = if r0.abs() > self.w_hat * q.sin() {
+        let (mut side, mut c, mut zero) = if r0.abs() > self.w_hat * q.s {
             (r0.signum(), 0.0, [false; 2])
         } else {
-            (0.0, self.a * q.sin() + self.b * q, [true; 2])
+            (0.0, self.a * q.s + self.b * q.x, [true; 2])
         };
-        while x < q {
+        while x.x < q.x {
             if side != 0.0 {
-                let end = self.restick(side, x);
-                self.add_slip(&mut pr, side, x, end, v_h_hat_signed, v_r);
+                let end = self.restick(side, x.x, &q);
+                self.add_slip(&mut pr, side, &x, &end, v_h_hat_signed, v_r);
                 pr.zones.push(Zone {
-                    from: x,
-                    to: end,
+                    from: x.x,
+                    to: end.x,
                     slip: side as i8,
                 })?;
-                if end < q {
-                    c = side * self.delta(end) - self.a * end.sin() - self.b * end;
+                if end.x < q.x {
+                    c = side * self.delta(&end) - self.a * end.s - self.b * end.x;
                     zero = if side > 0.0 {
                         [true, false]
                     } else {
@@ -146,11 +165,11 @@ impl Passage {
                 x = end;
                 side = 0.0;
             } else {
-                let (end, sg) = self.stick_end(c, x, zero);
-                self.add_stick(&mut pr, c, x, end);
+                let (end, sg) = self.stick_end(c, &x, zero, &q);
+                self.add_stick(&mut pr, c, &x, &end);
                 pr.zones.push(Zone {
-                    from: x,
-                    to: end,
+                    from: x.x,
+                    to: end.x,
                     slip: 0,
                 })?;
                 x = end;
@@ -160,30 +179,30 @@ impl Passage {
         Ok(pr)
     }
 
-    fn add_stick(&self, pr: &mut Profile, c: f64, a: f64, b: f64) {
+    fn add_stick(&self, pr: &mut Profile, c: f64, a: &Ang, b: &Ang) {
         let (aa, bb) = (self.a, self.b);
-        let f = |x: f64| {
-            let (s, co) = x.sin_cos();
+        let f = |z: &Ang| {
+            let (x, s, co) = (z.x, z.s, z.c);
             [
                 c * x - aa * co + 0.5 * bb * x * x,
                 c * s + 0.5 * aa * s * s + bb * (x * s + co),
-                -c * co + aa * (0.5 * x - 0.25 * (2.0 * x).sin()) + bb * (s - x * co),
+                -c * co + aa * (0.5 * x - 0.5 * s * co) + bb * (s - x * co),
             ]
         };
         let (fa, fb) = (f(a), f(b));
         for ((j, b), a) in pr.j.iter_mut().zip(fb).zip(fa) {
             *j += b - a;
         }
-        pr.stick += b - a;
+        pr.stick += b.x - a.x;
     }
 
-    fn add_slip(&self, pr: &mut Profile, sigma: f64, a: f64, b: f64, vh: f64, v_r: f64) {
+    fn add_slip(&self, pr: &mut Profile, sigma: f64, a: &Ang, b: &Ang, vh: f64, v_r: f64) {
         let (w, wr) = (self.w_hat, self.w_r);
-        let f = |x: f64| {
-            let (s, co) = x.sin_cos();
+        let f = |z: &Ang| {
+            let (x, s, co) = (z.x, z.s, z.c);
             [
                 w * s - wr * x,
-                w * (0.5 * x + 0.25 * (2.0 * x).sin()) - wr * s,
+                w * (0.5 * x + 0.5 * s * co) - wr * s,
                 0.5 * w * s * s + wr * co,
             ]
         };

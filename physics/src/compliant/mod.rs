@@ -177,48 +177,72 @@ impl Zones {
     }
 }
 
-/// The roots of a cos x + b sin x = c in (lo, hi), hi − lo ≤ 2π, ascending.
-fn trig_roots(a: f64, b: f64, c: f64, lo: f64, hi: f64) -> ([f64; 4], usize) {
-    let mut out = [0.0; 4];
+/// An angle with its sine and cosine.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Ang {
+    pub x: f64,
+    pub s: f64,
+    pub c: f64,
+}
+
+impl Ang {
+    pub fn new(x: f64) -> Self {
+        let (s, c) = x.sin_cos();
+        Ang { x, s, c }
+    }
+}
+
+/// The roots of a cos x + b sin x = c in (lo, hi), hi − lo ≤ 2π, ascending,
+/// with their sines and cosines (from those of χ = atan2(b, a) and
+/// α = acos(c/r) by the addition theorems: one atan2 and one acos per call).
+fn trig_roots(a: f64, b: f64, c: f64, lo: f64, hi: f64) -> ([Ang; 4], usize) {
+    let mut out = [Ang::default(); 4];
     let mut n = 0;
-    let r = a.hypot(b);
+    let r = (a * a + b * b).sqrt();
     if !(r > 0.0) || c.abs() > r {
         return (out, 0);
     }
     let chi = b.atan2(a);
-    let alpha = (c / r).clamp(-1.0, 1.0).acos();
+    let (sc, cc) = (b / r, a / r);
+    let ca = (c / r).clamp(-1.0, 1.0);
+    let alpha = ca.acos();
+    let sa = ((1.0 - ca) * (1.0 + ca)).sqrt();
     let tau = std::f64::consts::TAU;
-    for base in [chi - alpha, chi + alpha] {
+    for (base, s, co) in [
+        (chi - alpha, sc * ca - cc * sa, cc * ca + sc * sa),
+        (chi + alpha, sc * ca + cc * sa, cc * ca - sc * sa),
+    ] {
         let mut x = base + tau * ((lo - base) / tau).ceil();
         while x < hi && n < 4 {
             if x > lo {
-                out[n] = x;
+                out[n] = Ang { x, s, c: co };
                 n += 1;
             }
             x += tau;
         }
     }
-    out[..n].sort_by(|x, y| x.total_cmp(y));
+    out[..n].sort_by(|x, y| x.x.total_cmp(&y.x));
     (out, n)
 }
 
-/// A root of f in (a, b), given f' and the sign of f at a (f(b) has the
-/// other): Newton inside the shrinking bracket, bisection when Newton
-/// leaves it.
+/// A root of f in (a, b), given f', the sign of f at a (f(b) has the
+/// other) and a first guess x0 in (a, b): Newton inside the shrinking
+/// bracket, bisection when Newton leaves it. Newton's error squares at each
+/// step, so a step below 1e-9 rad leaves ~1e-18 after it: the stop.
 fn bracketed_root(
     mut f: impl FnMut(f64) -> (f64, f64),
     mut a: f64,
     mut b: f64,
     sign_a: f64,
+    x0: f64,
 ) -> f64 {
-    let fa0 = sign_a;
-    let mut x = 0.5 * (a + b);
+    let mut x = if x0 > a && x0 < b { x0 } else { 0.5 * (a + b) };
     for _ in 0..100 {
         let (fx, dfx) = f(x);
         if fx == 0.0 {
             return x;
         }
-        if (fx < 0.0) == (fa0 < 0.0) {
+        if (fx < 0.0) == (sign_a < 0.0) {
             a = x;
         } else {
             b = x;
@@ -229,7 +253,7 @@ fn bracketed_root(
         } else {
             0.5 * (a + b)
         };
-        if (next - x).abs() <= 1e-15 * (1.0 + x.abs()) || (b - a) <= 1e-15 * (1.0 + x.abs()) {
+        if (next - x).abs() <= 1e-9 * (1.0 + x.abs()) || (b - a) <= 1e-15 * (1.0 + x.abs()) {
             return next;
         }
         x = next;
@@ -246,16 +270,18 @@ mod tests {
         let (a, b, c) = (0.7, -1.3, 0.4);
         let (r, n) = trig_roots(a, b, c, -3.0, 3.0);
         assert_eq!(n, 2);
-        for x in &r[..n] {
+        for z in &r[..n] {
+            let x = z.x;
             assert!((a * x.cos() + b * x.sin() - c).abs() < 1e-14);
-            assert!(*x > -3.0 && *x < 3.0);
+            assert!((z.s - x.sin()).abs() < 1e-15 && (z.c - x.cos()).abs() < 1e-15);
+            assert!(x > -3.0 && x < 3.0);
         }
         assert_eq!(trig_roots(1.0, 0.0, 2.0, -3.0, 3.0).1, 0);
     }
 
     #[test]
     fn bracketed_root_finds_the_root() {
-        let x = bracketed_root(|x: f64| (x.cos() - x, -x.sin() - 1.0), 0.0, 1.0, 1.0);
+        let x = bracketed_root(|x: f64| (x.cos() - x, -x.sin() - 1.0), 0.0, 1.0, 1.0, 0.5);
         assert!((x.cos() - x).abs() < 1e-15);
     }
 }
