@@ -31,8 +31,10 @@
 //! a primitive of w along the element's path to a relative (k v_R/ω_s)²
 //! (≈ 1e-7 at the rated point). Zone ends (contact entry and exit, stick
 //! end G_± = y ∓ δ = 0, re-stick H_σ = σ K s − δ̇ = 0) are located on a grid
-//! of [`GRID`] points per period and refined by the Illinois method; each
-//! zone is integrated by Gauss–Legendre on panels of at most T_s/[`PANELS`].
+//! of [`GRID`] points per period and refined by Newton inside the bracket
+//! (the derivatives in closed form); each
+//! zone is integrated by 6-point Gauss–Legendre on panels of at most
+//! T_s/[`PANELS`].
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 use super::{CompliantAveraged, Layer};
 use crate::average::{amplitude_range, Averaged};
@@ -48,18 +50,19 @@ pub const GRID: usize = 32;
 /// Gauss panels per period (at most T_s/PANELS long).
 pub const PANELS: usize = 4;
 
-/// Gauss–Legendre, 8 nodes on [−1, 1].
-const GL_X: [f64; 4] = [
-    0.183_434_642_495_649_8,
-    0.525_532_409_916_329,
-    0.796_666_477_413_626_7,
-    0.960_289_856_497_536_3,
+/// Gauss–Legendre, 6 nodes on [−1, 1]: on a panel of T_s/4 its error for
+/// the passage's integrands (frequencies up to 2ω_s) is ~(π/2)¹²/12! ≈ 5e-7
+/// relative, three orders below the tolerance and below the
+/// trapezoid's over the passage starts.
+const GL_X: [f64; 3] = [
+    0.238_619_186_083_196_9,
+    0.661_209_386_466_264_5,
+    0.932_469_514_203_152_1,
 ];
-const GL_W: [f64; 4] = [
-    0.362_683_783_378_362,
-    0.313_706_645_877_887_3,
-    0.222_381_034_453_374_5,
-    0.101_228_536_290_376_3,
+const GL_W: [f64; 3] = [
+    0.467_913_934_572_691,
+    0.360_761_573_048_138_6,
+    0.171_324_492_379_170_4,
 ];
 
 /// One element's passage: its motion through the stator field.
@@ -86,6 +89,9 @@ struct Pt {
     t: f64,
     delta: f64,
     delta_dot: f64,
+    /// δ̈ and v̇_h, for Newton on the zone ends.
+    delta_ddot: f64,
+    v_h_dot: f64,
     v_h: f64,
     /// P: primitive of s = v_h − v_R.
     prim: f64,
@@ -111,6 +117,9 @@ impl Track {
             t,
             delta: w1 * s + w2 * c - self.w_r,
             delta_dot: w1d * s + w2d * c + self.kappa * (w1 * c - w2 * s),
+            delta_ddot: -(ws * ws + self.kappa * self.kappa) * (w1 * s + w2 * c)
+                + 2.0 * self.kappa * (w1d * c - w2d * s),
+            v_h_dot: self.ak * (ws * ws * (w1 * c - w2 * s) + self.kappa * (w1d * s + w2d * c)),
             v_h: -self.ak * (w1d * c - w2d * s),
             // u_h − v_R a k² W − v_R (t − t_c), with v_R a k² = a k κ.
             prim: -self.ak * (w1 * c - w2 * s)
@@ -175,52 +184,59 @@ impl Mode {
         }
     }
 
-    /// The function whose sign change ends this mode, at pt (the end is where
-    /// it turns ≤ 0), for each of the mode's exits.
-    fn ends(&self, tr: &Track, pt: &Pt) -> [f64; 2] {
+    /// The functions whose sign change ends this mode, at pt (the end is
+    /// where one turns ≤ 0), for each of the mode's exits, with their
+    /// time derivatives.
+    fn ends(&self, tr: &Track, pt: &Pt) -> [(f64, f64); 2] {
         match *self {
-            Mode::Out => [-pt.delta, 1.0],
-            Mode::Slip(sg) => [pt.delta, sg * tr.k_stick * (pt.v_h - tr.v_r) - pt.delta_dot],
+            Mode::Out => [(-pt.delta, -pt.delta_dot), (1.0, 0.0)],
+            Mode::Slip(sg) => [
+                (pt.delta, pt.delta_dot),
+                (
+                    sg * tr.k_stick * (pt.v_h - tr.v_r) - pt.delta_dot,
+                    sg * tr.k_stick * pt.v_h_dot - pt.delta_ddot,
+                ),
+            ],
             Mode::Stick { .. } => {
                 let y = self.y(tr, pt);
-                [pt.delta - y, pt.delta + y]
+                let y_dot = tr.k_stick * (pt.v_h - tr.v_r);
+                [
+                    (pt.delta - y, pt.delta_dot - y_dot),
+                    (pt.delta + y, pt.delta_dot + y_dot),
+                ]
             }
         }
     }
 }
 
-/// Illinois on f with f(a) > 0 ≥ f(b): the first instant where f ≤ 0.
-fn illinois(f: impl Fn(f64) -> f64, mut a: f64, mut b: f64, mut fa: f64, mut fb: f64) -> f64 {
-    // 1e-13 of the passage's scale: a zone end that close moves the
-    // integrals by that much.
-    let tol = 1e-13 * (b - a).abs().max(a.abs());
-    let mut side = 0;
+/// A root of f in (a, b) with f(a) > 0 ≥ f(b), given f': Newton from the
+/// regula-falsi point inside the shrinking bracket, bisection when it
+/// leaves it; stopped at a step of 1e-9 of the bracket's first width (the
+/// error squares with each step).
+fn newton_in(f: impl Fn(f64) -> (f64, f64), mut a: f64, mut b: f64, fa: f64, fb: f64) -> f64 {
+    let tol = 1e-9 * (b - a);
+    let mut x = if fa - fb > 0.0 {
+        (a * fb - b * fa) / (fb - fa)
+    } else {
+        0.5 * (a + b)
+    };
     for _ in 0..60 {
-        if (b - a).abs() <= tol {
-            break;
+        let (fx, dfx) = f(x);
+        if fx > 0.0 {
+            a = x;
+        } else {
+            b = x;
         }
-        let c = (a * fb - b * fa) / (fb - fa);
-        let c = if c > a.min(b) && c < a.max(b) {
-            c
+        let newton = x - fx / dfx;
+        let next = if newton > a && newton < b {
+            newton
         } else {
             0.5 * (a + b)
         };
-        let fc = f(c);
-        if fc > 0.0 {
-            a = c;
-            fa = fc;
-            if side == -1 {
-                fb *= 0.5;
-            }
-            side = -1;
-        } else {
-            b = c;
-            fb = fc;
-            if side == 1 {
-                fa *= 0.5;
-            }
-            side = 1;
+        if (next - x).abs() <= tol || b - a <= tol {
+            return next;
         }
+        x = next;
     }
     b
 }
@@ -323,16 +339,16 @@ fn passage(cx: &Ctx, tr: &Track, y_c: f64, end: f64) -> Result<(Sums, f64), Phys
         let b = *grid_pt.get_or_insert_with(|| tr.at(next_grid.min(end)));
         let fb = mode.ends(tr, &b);
         let hit = (0..2)
-            .filter(|&i| fb[i] <= 0.0)
+            .filter(|&i| fb[i].0 <= 0.0)
             .map(|i| {
                 let f = |t: f64| mode.ends(tr, &tr.at(t))[i];
                 let fa = fl[i].max(f64::MIN_POSITIVE);
-                (illinois(f, a.t, b.t, fa, fb[i]), i)
+                (newton_in(f, a.t, b.t, fa, fb[i].0), i)
             })
             .min_by(|x, y| x.0.total_cmp(&y.0));
         let Some((t_end, which)) = hit else {
             a = b;
-            fl = fb;
+            fl = [fb[0].0, fb[1].0];
             next_grid += h;
             grid_pt = None;
             continue;
