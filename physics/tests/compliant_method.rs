@@ -222,6 +222,10 @@ fn accuracy_ideal_wave_against_the_reference() {
             -2.0,
             ratio,
         ));
+        // Full contact (F_N > 2πn(c_N/k)ŵ = 606 N): no element leaves the
+        // stator; the passages' fixed point (§11.3).
+        let full = w_r_at(&p, &e, 700.0);
+        rows.push(row(&p, "ideal 700 N (full contact)", &e, full, -2.0, ratio));
         let e2 = exc(W, -PI / 2.0);
         rows.push(row(&p, "ideal φm = −90°", &e2, w_r, 3.0, ratio));
     }
