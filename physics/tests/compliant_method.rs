@@ -476,3 +476,64 @@ fn issue_figures_by_the_method() {
         );
     }
 }
+
+/// M_R(ω_R) is continuous and non-increasing (the rigid law's is, and
+/// `steady_state` relies on it), across stall and the no-load speed, for
+/// the ideal and a non-ideal wave: a scan that a wrong zone at one speed
+/// would break (a spurious stick zone at exactly ω_R = 0 made a 2 % jump).
+#[test]
+fn torque_is_continuous_and_non_increasing_in_the_speed() {
+    let p = ContactParams::TABLE_I;
+    for e in [exc(W, PI / 2.0), exc(0.8 * W, -PI / 3.0)] {
+        let w_r = w_r_at(&p, &e, 400.0);
+        let v_max = p.a * p.k() * e.omega_s() * W / p.r_w;
+        let layer = Layer { ct_k: 0.3 * p.cn_k };
+        let n = 400;
+        let h = 2.4 * v_max / n as f64;
+        let m: Vec<f64> = (0..=n)
+            .map(|i| {
+                // ω_R = 0 exactly at i = n/2.
+                let om = h * (i as f64 - (n / 2) as f64);
+                compliant::period_average(&p, &layer, &e, w_r, om)
+                    .unwrap()
+                    .avg
+                    .m_r
+            })
+            .collect();
+        let scale = p.mu * 400.0 * p.r_w;
+        // The torque falls by at most 2μF_Rz R_w over the range: a step
+        // 20× the mean slope is a jump.
+        let jump = 20.0 * 2.0 * scale / n as f64;
+        for (i, w) in m.windows(2).enumerate() {
+            assert!(
+                w[1] <= w[0] + 1e-9 * scale,
+                "rises at step {i}: {} → {}",
+                w[0],
+                w[1]
+            );
+            assert!(w[0] - w[1] <= jump, "jump at step {i}: {} → {}", w[0], w[1]);
+        }
+    }
+}
+
+/// What the law refuses, and lift-off.
+#[test]
+fn errors_and_lift_off() {
+    let p = ContactParams::TABLE_I;
+    let e = exc(W, PI / 2.0);
+    for ct_k in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(compliant::period_average(&p, &Layer { ct_k }, &e, 0.0, 0.0).is_err());
+    }
+    let layer = Layer { ct_k: p.cn_k };
+    assert!(compliant::period_average(&p, &layer, &e, f64::NAN, 0.0).is_err());
+    // A standing wave (φm = 0): the crest does not travel.
+    let standing = exc(0.8 * W, 0.0);
+    let err = compliant::period_average(&p, &layer, &standing, 0.0, 0.0).unwrap_err();
+    assert!(err.to_string().contains("standing wave"), "{err}");
+    // Lifted off (ŵ_max = ŵ, 1.10ŵ): nothing, for the closed form and the
+    // passages.
+    for e in [exc(W, PI / 2.0), exc(0.7 * W, -1.0)] {
+        let m = compliant::period_average(&p, &layer, &e, 1.2 * W, -2.0).unwrap();
+        assert_eq!(m, compliant::CompliantAveraged::default());
+    }
+}

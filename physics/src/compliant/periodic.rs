@@ -413,7 +413,7 @@ pub fn period_average(
     let cross = exc.w1_hat * exc.w2_hat * omega_s * exc.phi_m.sin();
     if !(cross.abs() / (w_max * w_max) > 2.0 * kappa.abs()) {
         return Err(PhysicsError::OutOfRange(
-            "omega_R (the wave does not outrun the rotor at every instant)",
+            "omega_R (the wave does not outrun the rotor at every instant: a standing wave, phi_m near 0, or a rotor near the wave speed)",
             omega_r,
         ));
     }
