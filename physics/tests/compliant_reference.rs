@@ -198,7 +198,7 @@ fn convergence_study() {
             let (tm, tp) = scales(&p, &a, &exc);
             let d = prev.map(|b| ((b.m_r - a.m_r) / tm, (b.p_t - a.p_t) / tp));
             println!(
-                "N {n:5}: M_R {:.7} p_t {:.6} loss {:.6} stick {:.4} balance/tol_P {:.1e} Δ(M_R, p_t)/tol {:?}",
+                "N {n:5}: M_R {:.7} p_t {:.6} loss {:.6} stick {:.4} balance/(μF_Rz v̂_h) {:.1e} Δ(M_R, p_t)/(μF_Rz R_w, μF_Rz v̂_h) {:?}",
                 a.m_r, a.p_t, a.loss, a.stick_fraction, balance(&a, &st) / tp, d
             );
             prev = Some(a);
