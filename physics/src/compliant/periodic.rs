@@ -307,7 +307,7 @@ fn integrate_zone(cx: &Ctx, tr: &Track, mode: Mode, a: &Pt, b: &Pt, out: &mut Su
 }
 
 /// The mode an element starts a passage in with state y_c at pt.
-fn start_mode(tr: &Track, pt: &Pt, y_c: f64) -> Mode {
+fn start_mode(pt: &Pt, y_c: f64) -> Mode {
     if pt.delta <= 0.0 {
         Mode::Out
     } else if y_c.abs() < pt.delta {
@@ -316,7 +316,6 @@ fn start_mode(tr: &Track, pt: &Pt, y_c: f64) -> Mode {
             p_a: pt.prim,
         }
     } else {
-        let _ = tr;
         Mode::Slip(y_c.signum())
     }
 }
@@ -327,7 +326,7 @@ fn passage(cx: &Ctx, tr: &Track, y_c: f64, end: f64) -> Result<(Sums, f64), Phys
     let mut out = Sums::default();
     let h = cx.period / GRID as f64;
     let mut a = tr.at(tr.t_c);
-    let mut mode = start_mode(tr, &a, y_c);
+    let mut mode = start_mode(&a, y_c);
     let mut zone_a = a;
     let mut zones = 0;
     let mut next_grid = tr.t_c + h;
