@@ -42,6 +42,7 @@ use crate::equilibrium::mean_axial_force;
 use crate::excitation::Sinusoidal;
 use crate::params::ContactParams;
 use crate::PhysicsError;
+use std::f64::consts::PI;
 
 /// Passage starts per half period of the default average.
 pub const DEFAULT_PASSAGES: usize = 24;
@@ -173,6 +174,10 @@ struct Ctx<'a> {
     c_n: f64,
     mu_cn: f64,
     period: f64,
+    /// How long after leaving the trough no element can touch: the phase
+    /// from θ = π to the first θ where contact is possible at some instant,
+    /// at the largest rate |θ̇_e| (0 where the contact is ever full).
+    dry: f64,
 }
 
 impl Mode {
@@ -327,9 +332,12 @@ fn passage(cx: &Ctx, tr: &Track, y_c: f64, end: f64) -> Result<(Sums, f64), Phys
     let h = cx.period / GRID as f64;
     let mut a = tr.at(tr.t_c);
     let mut mode = start_mode(&a, y_c);
+    if mode == Mode::Out && cx.dry > 0.0 {
+        a = tr.at(tr.t_c + cx.dry);
+    }
     let mut zone_a = a;
     let mut zones = 0;
-    let mut next_grid = tr.t_c + h;
+    let mut next_grid = a.t + h;
     // The exit functions at the scan's start: a zone starts inside (> 0)
     // even where the value there rounds to 0 or below.
     let mut fl = [f64::MIN_POSITIVE; 2];
@@ -402,7 +410,7 @@ pub fn period_average(
     omega_r: f64,
     passages: usize,
 ) -> Result<CompliantAveraged, PhysicsError> {
-    let (_, w_max) = amplitude_range(exc);
+    let (w_min, w_max) = amplitude_range(exc);
     if w_r >= w_max {
         return Ok(CompliantAveraged::default());
     }
@@ -417,11 +425,21 @@ pub fn period_average(
         ));
     }
     let period = 1.0 / exc.f_s;
+    let dry = if w_r > -w_min {
+        // Contact needs cos θ_e > w_R/ŵ(t), which is at least w_R/ŵ_max for
+        // w_R ≥ 0 and w_R/ŵ_min for w_R < 0.
+        let bound = w_r / if w_r >= 0.0 { w_max } else { w_min };
+        let reach = PI - bound.clamp(-1.0, 1.0).acos();
+        reach / (kappa.abs() + cross.abs() / (w_min * w_min))
+    } else {
+        0.0
+    };
     let cx = Ctx {
         p,
         c_n: p.c_n(),
         mu_cn: p.mu * p.c_n(),
         period,
+        dry,
     };
     let carrier = exc.carrier();
     let mut acc = [0.0; 9];
