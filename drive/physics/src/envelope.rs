@@ -1,0 +1,110 @@
+//! Formulation 2: the stator's phasors (`usm_stator_physics::envelope`)
+//! with the contact period-averaged at the stator's modal amplitudes
+//! (`usm_contact_physics::period_average`), coupled back through the
+//! fundamental modal-force coefficients: USMStator formulation 2 and
+//! USMContact contact_mode 2 as pack/drivesim links them (stator →
+//! contact: ŵ1, ŵ2, φm; contact → stator: F_d1_sin, F_d1_cos, F_d2_sin,
+//! F_d2_cos; f_s to both), here inside one right-hand side.
+use crate::ledger::{self, Powers};
+use crate::{rotor_x, state, stator_x, DriveParams, Inputs, N};
+use usm_contact_physics::{period_average, rotor_rhs, Averaged, Sinusoidal};
+use usm_stator_physics::complex::C64;
+use usm_stator_physics::envelope::{self as env, Coefficients, ModalAmplitudes};
+
+/// What the contact is given: w1 = ŵ1 sin θ1, w2 = ŵ2 sin(θ1 + φm) at
+/// the stator's f_s (USMContact's excitation = 1 inputs).
+pub fn excitation(u: &Inputs, a: &ModalAmplitudes) -> Sinusoidal {
+    Sinusoidal {
+        w1_hat: a.w_hat[0],
+        w2_hat: a.w_hat[1],
+        phi_m: a.phi_m,
+        f_s: u.f_s,
+    }
+}
+
+/// The stator's modal amplitudes ŵ1, ŵ2, φm (its outputs w1_hat, w2_hat, phi_m).
+pub fn amplitudes(x: &[f64; N]) -> ModalAmplitudes {
+    env::modal_amplitudes(&stator_x(x))
+}
+
+/// The period-averaged contact at the stator's amplitudes and the rotor's
+/// w_R, ω_R (what USMContact contact_mode 2 computes).
+pub fn contact(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Averaged {
+    let exc = excitation(u, &amplitudes(x));
+    period_average(&p.contact, &exc, x[state::W_R], x[state::OMEGA_R])
+}
+
+/// The coefficients on each mode's own phase, as USMContact outputs them
+/// (F_d1_sin, F_d1_cos, F_d2_sin, F_d2_cos) and USMStator takes them.
+pub fn coefficients(avg: &Averaged, phi_m: f64) -> Coefficients {
+    let e = avg.envelope(phi_m);
+    Coefficients {
+        f_sin: [e.f_d1_sin, e.f_d2_sin],
+        f_cos: [e.f_d1_cos, e.f_d2_cos],
+    }
+}
+
+/// The stator's inputs: the drive's commands and the contact's coefficients.
+pub fn stator_inputs(u: &Inputs, coeffs: Coefficients) -> env::Inputs {
+    env::Inputs {
+        drive: u.drive(),
+        coeffs,
+    }
+}
+
+/// Everything one evaluation of the coupled system computes.
+struct Evaluation {
+    dx: [f64; N],
+    avg: Averaged,
+    inp: env::Inputs,
+}
+
+fn evaluate(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Evaluation {
+    let xs = stator_x(x);
+    let a = env::modal_amplitudes(&xs);
+    let avg = period_average(
+        &p.contact,
+        &excitation(u, &a),
+        x[state::W_R],
+        x[state::OMEGA_R],
+    );
+    let inp = stator_inputs(u, coefficients(&avg, a.phi_m));
+    let ds = env::rhs(&p.stator, &xs, &inp);
+    let dr = rotor_rhs(&p.rotor, &rotor_x(x), avg.f_rz, avg.m_r, u.f_n, u.m_l);
+    let mut dx = [0.0; N];
+    dx[..9].copy_from_slice(&ds);
+    dx[state::W_R..state::W_R + 3].copy_from_slice(&dr);
+    dx[state::PHI_R] = x[state::OMEGA_R];
+    Evaluation { dx, avg, inp }
+}
+
+/// dx/dt of the coupled envelope system (θ̇ = 2π f_s, φ̇_R = ω_R).
+pub fn rhs(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> [f64; N] {
+    evaluate(p, u, x).dx
+}
+
+/// [`rhs`] and the powers of the ledger: the stator's carrier-period means
+/// (`envelope::powers`, velocity V̂ = jωW + Ẇ), the part of its contact
+/// power along Ẇ, −½Re{F̂ Ẇ*} (USMStator's P_contact_envelope), the
+/// contact's ⟨p_t⟩, ⟨p_n⟩ and the rotor's.
+pub fn rhs_and_powers(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> ([f64; N], Powers) {
+    let e = evaluate(p, u, x);
+    let xs = stator_x(x);
+    let mut pw = [0.0; ledger::NQ];
+    for s in env::powers(&p.stator, &xs, &e.inp) {
+        ledger::add_stator(&mut pw, &s);
+    }
+    let jw = C64::new(0.0, u.drive().omega());
+    for z in env::phasors(&p.stator, &xs, &e.inp) {
+        let w_rate = z.w_dot - jw * z.w;
+        pw[ledger::E_CONTACT_ENVELOPE] -= 0.5 * (z.f_d * w_rate.conj()).re;
+    }
+    ledger::add_contact(
+        &mut pw,
+        &p.rotor,
+        u,
+        x,
+        (e.avg.f_rz, e.avg.m_r, e.avg.p_t, e.avg.p_n),
+    );
+    (e.dx, pw)
+}

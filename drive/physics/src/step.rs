@@ -1,0 +1,249 @@
+//! Co-Simulation steps of the coupled drive with error control: the
+//! ROS34PW2 Rosenbrock-W solver of `usm_solver` over the 11 solver states
+//! ([`crate::SOLVER_STATES`]) with the exact Jacobian of
+//! [`crate::jacobian`], φ_R and the ledger's energies as quadratures of the
+//! same steps, θ in closed form (θ0 + ω(t − t0) for the held f_s).
+//!
+//! Formulation 1 with the square wave: the switching instants of both
+//! phases are step boundaries (as USMStator's exact propagation splits at
+//! them); between two the levels are held, so the right-hand side is
+//! smooth where the solver integrates it. A step is bounded in work:
+//! [`STEP_BUDGET`] solver attempts per [`Stepper::advance`], whatever h.
+use crate::ledger::{self, NQ};
+use crate::{
+    jacobian, levels_at, nominals, rhs_and_powers, state, DriveParams, Formulation, Inputs, State,
+    N, N_SOLVER, SOLVER_STATES,
+};
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+use usm_solver::{Integrator, Jacobian, Quadrature, Rhs, SolverError, Stats};
+use usm_stator_physics::{exact, Waveform};
+
+/// Solver attempts (accepted or rejected) one [`Stepper::advance`] may
+/// take: beyond it the step stops at its last accepted point with
+/// [`StepError`]. 20 000 as USMContact's doStep.
+pub const STEP_BUDGET: u64 = 20_000;
+
+/// Quadratures of a step: φ_R, then the ledger's NQ energies.
+const NQUAD: usize = 1 + NQ;
+
+/// Why a step stopped early; the state is that of `t`, its last accepted
+/// point (fmi2LastSuccessfulTime).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepError {
+    pub t: f64,
+    pub cause: SolverError,
+}
+
+impl std::fmt::Display for StepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.cause {
+            SolverError::TooManySteps { .. } => write!(
+                f,
+                "the work budget of {STEP_BUDGET} solver steps per step is spent; stopped at t = {} s",
+                self.t
+            ),
+            other => write!(f, "{other}; stopped at t = {} s", self.t),
+        }
+    }
+}
+
+impl std::error::Error for StepError {}
+
+/// The solver and its memory across steps (step size, Jacobian): part of
+/// the FMU state, serialisable, so a restored run continues bit for bit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Stepper {
+    solver: Integrator<N_SOLVER>,
+}
+
+/// The solver states' nominals.
+fn solver_nominals(f: Formulation) -> [f64; N_SOLVER] {
+    let n = nominals(f);
+    SOLVER_STATES.map(|k| n[k])
+}
+
+impl Stepper {
+    /// A solver with relative tolerance `tol` (absolute tolerances `tol`
+    /// times each state's nominal); a tolerance the solver cannot honour in
+    /// double precision (outside [1e-13, 0.1], or NaN) is refused, not clamped.
+    pub fn new(tol: f64, f: Formulation) -> Result<Stepper, String> {
+        let solver = Integrator::new(tol, solver_nominals(f));
+        if solver.rtol() != tol {
+            return Err(format!(
+                "tolerance {tol:e} is outside what the solver can honour ({:e} is the nearest)",
+                solver.rtol()
+            ));
+        }
+        Ok(Stepper { solver })
+    }
+
+    pub fn tolerance(&self) -> f64 {
+        self.solver.rtol()
+    }
+
+    /// The solver's work counters since [`Stepper::new`].
+    pub fn stats(&self) -> Stats {
+        self.solver.stats()
+    }
+
+    /// Advances `s` from `t0` by `h` with the inputs held: the states, θ,
+    /// φ_R and the energies; the square wave's levels after the step; the
+    /// stored energy at its end. A step whose start differs in stored
+    /// energy from the last one's end (a new f_s in formulation 2) books
+    /// the difference as E_retune first. On error the state is that of
+    /// the error's t.
+    pub fn advance(
+        &mut self,
+        p: &DriveParams,
+        u: &Inputs,
+        s: &mut State,
+        t0: f64,
+        h: f64,
+    ) -> Result<(), StepError> {
+        if let Some(end) = s.e_end {
+            s.energy[ledger::E_RETUNE] += ledger::stored(p, u, &s.x).total() - end;
+        }
+        let omega = u.drive().omega();
+        let theta0 = s.x[state::THETA];
+        let budget = self.solver.stats().steps + self.solver.stats().rejected + STEP_BUDGET;
+        self.solver.set_max_step(match p.formulation {
+            // the carrier-resolved states: at most an eighth of a period a step
+            Formulation::Instantaneous => 0.125 / u.f_s,
+            Formulation::Envelope => f64::INFINITY,
+        });
+        let switches =
+            p.formulation == Formulation::Instantaneous && p.stator.waveform == Waveform::Square;
+        let t1 = t0 + h;
+        let mut t = t0;
+        while t < t1 {
+            let end = if switches {
+                next_switch(u, s.x[state::THETA], t).min(t1)
+            } else {
+                t1
+            };
+            let done = self.solver.stats().steps + self.solver.stats().rejected;
+            self.solver.set_max_steps(budget.saturating_sub(done));
+            let piece = Piece {
+                p,
+                u,
+                level: s.level,
+                theta: (theta0, t0, omega),
+            };
+            let r = self.integrate(piece, s, t, end);
+            if let Err(cause) = r {
+                let t_err = match cause {
+                    SolverError::NonFinite { t }
+                    | SolverError::StepTooSmall { t, .. }
+                    | SolverError::TooManySteps { t } => t,
+                };
+                s.x[state::THETA] = theta0 + omega * (t_err - t0);
+                s.update_levels(u);
+                return Err(StepError { t: t_err, cause });
+            }
+            s.x[state::THETA] = theta0 + omega * (end - t0);
+            // the level after a switching instant the piece ended on
+            s.level = levels_at(&u.drive(), s.x[state::THETA]);
+            t = end;
+        }
+        s.x[state::THETA] = theta0 + omega * h;
+        s.update_levels(u);
+        s.e_end = Some(ledger::stored(p, u, &s.x).total());
+        Ok(())
+    }
+
+    /// One smooth piece [t, end] of a step.
+    fn integrate(
+        &mut self,
+        mut f: Piece,
+        s: &mut State,
+        t: f64,
+        end: f64,
+    ) -> Result<(), SolverError> {
+        let mut y = SOLVER_STATES.map(|k| s.x[k]);
+        let mut q = [0.0; NQUAD];
+        q[0] = s.x[state::PHI_R];
+        q[1..].copy_from_slice(&s.energy[..NQ]);
+        let r = self
+            .solver
+            .advance_with_quadrature(&mut f, t, &mut y, &mut q, end);
+        for (k, v) in SOLVER_STATES.iter().zip(y) {
+            s.x[*k] = v;
+        }
+        s.x[state::PHI_R] = q[0];
+        s.energy[..NQ].copy_from_slice(&q[1..]);
+        r
+    }
+}
+
+/// The time of the next switching instant of either phase after the
+/// carrier phase θ at time t (USMStator's `next_switch_time`).
+fn next_switch(u: &Inputs, theta: f64, t: f64) -> f64 {
+    let d = u.drive();
+    let to = |p: usize| {
+        let th = d.phase_of(theta, p);
+        ((exact::half_period(th) + 1.0) * PI - th) / d.omega()
+    };
+    t + to(0).min(to(1))
+}
+
+/// The right-hand side over one smooth piece of a step, for the solver.
+struct Piece<'a> {
+    p: &'a DriveParams,
+    u: &'a Inputs,
+    level: [f64; 2],
+    /// θ = θ0 + ω (t − t0): (θ0, t0, ω).
+    theta: (f64, f64, f64),
+}
+
+impl Piece<'_> {
+    /// The drive's state vector at time t from the solver's states.
+    fn state_at(&self, t: f64, y: &[f64; N_SOLVER]) -> [f64; N] {
+        let (theta0, t0, omega) = self.theta;
+        let mut x = [0.0; N];
+        for (k, v) in SOLVER_STATES.iter().zip(y) {
+            x[*k] = *v;
+        }
+        x[state::THETA] = theta0 + omega * (t - t0);
+        x
+    }
+}
+
+impl Rhs<N_SOLVER> for Piece<'_> {
+    fn f(&mut self, t: f64, y: &[f64; N_SOLVER]) -> [f64; N_SOLVER] {
+        self.f_and_g(t, y).0
+    }
+
+    /// The exact Jacobian's solver block; ∂f/∂t = ∂f/∂θ · ω (the
+    /// fundamental source; 0 for the envelope and the square wave).
+    fn jacobian(&mut self, t: f64, y: &[f64; N_SOLVER]) -> Option<Jacobian<N_SOLVER>> {
+        let x = self.state_at(t, y);
+        let j = jacobian::jacobian(self.p, self.u, &x);
+        let omega = self.theta.2;
+        Some(Jacobian {
+            dfdx: SOLVER_STATES.map(|r| SOLVER_STATES.map(|c| j[r][c])),
+            dfdt: SOLVER_STATES.map(|r| j[r][state::THETA] * omega),
+        })
+    }
+
+    /// The contact's Jacobian costs about one evaluation in formulation 1:
+    /// fresh at every step (a true Rosenbrock method); the period average's
+    /// costs about three averages in formulation 2: reused.
+    fn max_jacobian_age(&self) -> u32 {
+        match self.p.formulation {
+            Formulation::Instantaneous => 1,
+            Formulation::Envelope => usm_solver::MAX_JAC_AGE,
+        }
+    }
+}
+
+impl Quadrature<N_SOLVER, NQUAD> for Piece<'_> {
+    fn f_and_g(&mut self, t: f64, y: &[f64; N_SOLVER]) -> ([f64; N_SOLVER], [f64; NQUAD]) {
+        let x = self.state_at(t, y);
+        let (dx, pw) = rhs_and_powers(self.p, self.u, &self.level, &x);
+        let mut g = [0.0; NQUAD];
+        g[0] = dx[state::PHI_R];
+        g[1..].copy_from_slice(&pw);
+        (SOLVER_STATES.map(|k| dx[k]), g)
+    }
+}

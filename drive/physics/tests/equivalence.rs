@@ -1,0 +1,69 @@
+//! The coupled right-hand side is the composition of the two FMUs' models:
+//! USMStator formulation 2 + USMContact contact_mode 2 (envelope) and
+//! USMStator formulation 1 + USMContact excitation 2 (instantaneous),
+//! set up and coupled as pack/drivesim couples them in Model Exchange,
+//! give the drive's derivatives bit for bit at states along a start-up.
+mod common;
+use common::{get, params_from_fmus, run, TwoFmus};
+use usm_drive_physics::ledger::{self, E_CONTACT, E_CONTACT_ENVELOPE, E_IN, E_N, E_T};
+use usm_drive_physics::{rhs, rhs_and_powers, state, Formulation, Inputs, Waveform, N};
+
+fn states_along(f: Formulation, w: Waveform, t_end: f64, h: f64) -> Vec<[f64; N]> {
+    let p = params_from_fmus(f, w);
+    run(&p, &Inputs::RATED, 1e-6, h, t_end)
+        .into_iter()
+        .map(|(_, s)| s.x)
+        .collect()
+}
+
+fn check(f: Formulation, w: Waveform, t_end: f64, h: f64) {
+    let p = params_from_fmus(f, w);
+    let mut two = TwoFmus::new(&p);
+    let u = Inputs::RATED;
+    let xs = states_along(f, w, t_end, h);
+    assert!(xs.len() > 5);
+    for x in &xs {
+        let level = usm_drive_physics::levels_at(&u.drive(), x[state::THETA]);
+        let want = two.derivatives(&u, x);
+        let got = rhs(&p, &u, &level, x);
+        for k in 0..N {
+            assert_eq!(
+                got[k].to_bits(),
+                want[k].to_bits(),
+                "{f:?} {w:?}: dx[{k}] {} vs the two FMUs' {} at {x:?}",
+                got[k],
+                want[k]
+            );
+        }
+        // the powers: the stator's outputs and the contact's, bit for bit
+        let (_, pw) = rhs_and_powers(&p, &u, &level, x);
+        let (s, c) = (&mut two.stator, &mut two.contact);
+        let pairs = [
+            (pw[E_IN], get(s, "P_in")),
+            (pw[E_CONTACT], get(s, "P_contact")),
+            (pw[E_CONTACT_ENVELOPE], get(s, "P_contact_envelope")),
+            (pw[E_T], get(c, "p_t")),
+            (pw[E_N], get(c, "p_n")),
+            (pw[ledger::E_M], get(c, "P_m")),
+        ];
+        for (k, (a, b)) in pairs.iter().enumerate() {
+            assert_eq!(a.to_bits(), b.to_bits(), "{f:?}: power {k}: {a} vs {b}");
+        }
+    }
+}
+
+#[test]
+fn envelope_is_usmstator_2_with_usmcontact_mode_2() {
+    check(Formulation::Envelope, Waveform::Square, 4e-3, 2e-4);
+}
+
+#[test]
+fn instantaneous_is_usmstator_1_with_usmcontact_excitation_2() {
+    check(
+        Formulation::Instantaneous,
+        Waveform::Fundamental,
+        2e-4,
+        1.3e-5,
+    );
+    check(Formulation::Instantaneous, Waveform::Square, 2e-4, 1.3e-5);
+}
