@@ -47,9 +47,9 @@ fn evaluate(p: &DriveParams, u: &Inputs, level: &[f64; 2], x: &[f64; N]) -> ([f6
     let c = contact(p, x);
     let f_d = [c.f_d1, c.f_d2];
     let mut dx = [0.0; N];
-    for q in 0..2 {
+    for (q, f) in f_d.iter().enumerate() {
         let v_s = source_voltage(p, u, level, xs[state::THETA], q);
-        let d = inst::phase_rhs(&p.stator.phase[q], &xs, q, v_s, f_d[q]);
+        let d = inst::phase_rhs(&p.stator.phase[q], &xs, q, v_s, *f);
         dx[4 * q..4 * q + 4].copy_from_slice(&d);
     }
     dx[state::THETA] = u.drive().omega();
@@ -76,9 +76,9 @@ pub fn rhs_and_powers(
     let xs = stator_x(x);
     let f_d = [c.f_d1, c.f_d2];
     let mut pw = [0.0; ledger::NQ];
-    for q in 0..2 {
+    for (q, f) in f_d.iter().enumerate() {
         let v_s = source_voltage(p, u, level, xs[state::THETA], q);
-        let s = inst::phase_powers(&p.stator.phase[q], &xs, q, v_s, f_d[q]);
+        let s = inst::phase_powers(&p.stator.phase[q], &xs, q, v_s, *f);
         ledger::add_stator(&mut pw, &s);
     }
     ledger::add_contact(&mut pw, &p.rotor, u, x, (c.f_rz, c.m_r, c.p_t, c.p_n));
