@@ -3,8 +3,15 @@
 //! USMStator formulation 1 + USMContact excitation 2 (instantaneous),
 //! set up and coupled as pack/drivesim couples them in Model Exchange,
 //! give the drive's derivatives bit for bit at states along a start-up.
+//!
+//! Debug builds only: the two FMU crates both export the FMI 2.0 symbols,
+//! which an optimised build links twice into one binary.
+#![cfg(debug_assertions)]
 mod common;
-use common::{get, params_from_fmus, run, TwoFmus};
+#[path = "common/fmus.rs"]
+mod fmus;
+use common::run;
+use fmus::{get, params_from_fmus, TwoFmus};
 use usm_drive_physics::ledger::{self, E_CONTACT, E_CONTACT_ENVELOPE, E_IN, E_N, E_T};
 use usm_drive_physics::{rhs, rhs_and_powers, state, Formulation, Inputs, Waveform, N};
 
@@ -66,4 +73,32 @@ fn instantaneous_is_usmstator_1_with_usmcontact_excitation_2() {
         1.3e-5,
     );
     check(Formulation::Instantaneous, Waveform::Square, 2e-4, 1.3e-5);
+}
+
+/// The drive's defaults are the two FMUs' start values (to the digits the
+/// model descriptions print: 1e-6 relative), so the other tests, which take
+/// the defaults, run the motor the FMUs run.
+#[test]
+fn defaults_are_the_fmus_start_values() {
+    let a = params_from_fmus(Formulation::Envelope, Waveform::Square);
+    let b = common::params(Formulation::Envelope, Waveform::Square);
+    let (pa, pb) = (a.stator.phase[0], b.stator.phase[0]);
+    let pairs = [
+        (pa.m, pb.m),
+        (pa.k, pb.k),
+        (pa.d, pb.d),
+        (pa.alpha, pb.alpha),
+        (pa.c_p, pb.c_p),
+        (pa.r_s, pb.r_s),
+        (pa.l, pb.l),
+        (pa.r_l, pb.r_l),
+    ];
+    for (k, (x, y)) in pairs.iter().enumerate() {
+        assert!(
+            (x - y).abs() <= 1e-6 * y.abs(),
+            "stator parameter {k}: {x} vs {y}"
+        );
+    }
+    assert_eq!(a.contact, b.contact);
+    assert_eq!(a.rotor, b.rotor);
 }

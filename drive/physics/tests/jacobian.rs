@@ -4,9 +4,11 @@
 //! micrometres weigh alike): every entry within a bound of the largest of
 //! its row.
 mod common;
-use common::{params_from_fmus, run};
+use common::{params, run};
 use usm_drive_physics::jacobian::jacobian;
-use usm_drive_physics::{levels_at, nominals, rhs, state, DriveParams, Formulation, Inputs, Waveform, N};
+use usm_drive_physics::{
+    levels_at, nominals, rhs, state, DriveParams, Formulation, Inputs, Waveform, N,
+};
 
 /// The largest balanced deviation relative to its row's largest entry.
 fn worst(p: &DriveParams, x: &[f64; N], delta: f64) -> f64 {
@@ -44,7 +46,7 @@ fn worst(p: &DriveParams, x: &[f64; N], delta: f64) -> f64 {
 }
 
 fn check(f: Formulation, w: Waveform, t_end: f64, h: f64, delta: f64, bound: f64) {
-    let p = params_from_fmus(f, w);
+    let p = params(f, w);
     let mut max: f64 = 0.0;
     for (t, s) in run(&p, &Inputs::RATED, 1e-6, h, t_end).iter().skip(1) {
         let e = worst(&p, &s.x, delta);
@@ -56,11 +58,32 @@ fn check(f: Formulation, w: Waveform, t_end: f64, h: f64, delta: f64, bound: f64
 
 #[test]
 fn envelope_jacobian_is_the_derivative() {
-    check(Formulation::Envelope, Waveform::Square, 6e-3, 1e-3, 1e-4, 1e-5);
+    check(
+        Formulation::Envelope,
+        Waveform::Square,
+        6e-3,
+        1e-3,
+        1e-4,
+        1e-5,
+    );
 }
 
 #[test]
 fn instantaneous_jacobian_is_the_derivative() {
-    check(Formulation::Instantaneous, Waveform::Fundamental, 2e-4, 1.7e-5, 1e-6, 1e-6);
-    check(Formulation::Instantaneous, Waveform::Square, 2e-4, 1.7e-5, 1e-6, 1e-6);
+    check(
+        Formulation::Instantaneous,
+        Waveform::Fundamental,
+        2e-4,
+        1.7e-5,
+        1e-6,
+        1e-6,
+    );
+    check(
+        Formulation::Instantaneous,
+        Waveform::Square,
+        2e-4,
+        1.7e-5,
+        1e-6,
+        1e-6,
+    );
 }
