@@ -177,8 +177,9 @@ impl Stepper {
 }
 
 /// The time of the next switching instant of either phase after the
-/// carrier phase θ at time t (USMStator's `next_switch_time`).
-fn next_switch(u: &Inputs, theta: f64, t: f64) -> f64 {
+/// carrier phase θ at time t (USMStator's `next_switch_time`): a step
+/// boundary here, a time event in Model Exchange.
+pub fn next_switch(u: &Inputs, theta: f64, t: f64) -> f64 {
     let d = u.drive();
     let to = |p: usize| {
         let th = d.phase_of(theta, p);

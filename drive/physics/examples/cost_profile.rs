@@ -1,0 +1,54 @@
+//! Where the envelope formulation's time goes along 1 s at 1 ms steps
+//! (start-up from rest, tolerance 1e-6): per window the wall time, the
+//! solver's steps and evaluations, and at its end the cost of one
+//! right-hand side and the contact evaluations of its period average.
+//! `cargo run --release -p usm_drive_physics --example cost_profile`.
+use std::time::Instant;
+use usm_contact_physics::average::period_average_report;
+use usm_drive_physics::{envelope, rhs, state, DriveParams, Inputs, State, Stepper};
+
+fn main() {
+    let p = DriveParams::default();
+    let u = Inputs::RATED;
+    let mut s = State::at_rest(&p, &u).unwrap();
+    let mut st = Stepper::new(1e-6, p.formulation).unwrap();
+    let ends = [0.005, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0];
+    let (mut k, mut t_prev, mut prev) = (0usize, 0.0, st.stats());
+    for &end in &ends {
+        let t0 = Instant::now();
+        while (k as f64) * 1e-3 < end - 1e-9 {
+            st.advance(&p, &u, &mut s, k as f64 * 1e-3, 1e-3).unwrap();
+            k += 1;
+        }
+        let wall = t0.elapsed().as_secs_f64();
+        let now = st.stats();
+        let a = envelope::amplitudes(&s.x);
+        let rep = period_average_report(
+            &p.contact,
+            &envelope::excitation(&u, &a),
+            s.x[state::W_R],
+            s.x[state::OMEGA_R],
+        );
+        let n = 2000;
+        let t1 = Instant::now();
+        for _ in 0..n {
+            std::hint::black_box(rhs(&p, &u, &s.level, std::hint::black_box(&s.x)));
+        }
+        let per = t1.elapsed().as_secs_f64() / n as f64;
+        println!(
+            "{t_prev:.3}-{end:.3} s: wall {:.2} ms, steps {}, rhs {}, jacobians {}; at the end: omega_R {:.4}, w1 {:.4e}, w2 {:.4e}, phi_m {:.2} deg, rhs {:.2} us, {} contact evaluations",
+            wall * 1e3,
+            now.steps - prev.steps,
+            now.rhs_evals - prev.rhs_evals,
+            now.jacobians - prev.jacobians,
+            s.x[state::OMEGA_R],
+            a.w_hat[0],
+            a.w_hat[1],
+            a.phi_m.to_degrees(),
+            per * 1e6,
+            rep.evaluations
+        );
+        t_prev = end;
+        prev = now;
+    }
+}
