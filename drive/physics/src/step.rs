@@ -67,6 +67,11 @@ impl Stepper {
     /// A solver with relative tolerance `tol` (absolute tolerances `tol`
     /// times each state's nominal); a tolerance the solver cannot honour in
     /// double precision (outside [1e-13, 0.1], or NaN) is refused, not clamped.
+    ///
+    /// The ledger closes to about 0.2·tol of the input over the rated
+    /// start-up (the stator's quadratic stored energy against its
+    /// integrated powers): a run that needs it to 1e-8 steps at 1e-8
+    /// (tests/startup.rs).
     pub fn new(tol: f64, f: Formulation) -> Result<Stepper, String> {
         let solver = Integrator::new(tol, solver_nominals(f));
         if solver.rtol() != tol {
@@ -117,10 +122,11 @@ impl Stepper {
         let t1 = t0 + h;
         let mut t = t0;
         while t < t1 {
-            let end = if switches {
-                next_switch(u, s.x[state::THETA], t).min(t1)
-            } else {
-                t1
+            let end = match next_switch(u, s.x[state::THETA], t).min(t1) {
+                // the next instant, unless rounding left none ahead of t
+                // (never seen: it would take |t| beyond 1e4 times the period / eps)
+                e if switches && e > t => e,
+                _ => t1,
             };
             let done = self.solver.stats().steps + self.solver.stats().rejected;
             self.solver.set_max_steps(budget.saturating_sub(done));
