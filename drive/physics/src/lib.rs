@@ -47,6 +47,7 @@
 //!   every power of the ledger ([`Powers`]).
 //! - [`jacobian`]: exact ∂f/∂x composed from the parts' exact Jacobians.
 //! - [`ledger`]: the energies, the stored energy, the closure.
+//! - [`outputs`]: what the FMU outputs, as the two FMUs define it.
 //! - [`step`]: Co-Simulation steps with error control ([`step::Stepper`]).
 #![forbid(unsafe_code)]
 
@@ -54,9 +55,11 @@ pub mod envelope;
 pub mod instantaneous;
 pub mod jacobian;
 pub mod ledger;
+pub mod outputs;
 pub mod step;
 
 pub use ledger::{Closure, Energies, Powers};
+pub use outputs::{outputs, Outputs};
 pub use step::{StepError, Stepper};
 pub use usm_contact_physics::{ContactParams, RotorParams};
 pub use usm_stator_physics::{Drive, StatorParams, Waveform};

@@ -56,6 +56,31 @@ fn check(f: Formulation, w: Waveform, t_end: f64, h: f64) {
         for (k, (a, b)) in pairs.iter().enumerate() {
             assert_eq!(a.to_bits(), b.to_bits(), "{f:?}: power {k}: {a} vs {b}");
         }
+        // the outputs: USMStator's and USMContact's, bit for bit
+        let o = usm_drive_physics::outputs(&p, &u, &level, x);
+        let mut pairs = vec![
+            (o.m_r, get(c, "M_R")),
+            (o.f_rz, get(c, "F_Rz")),
+            (o.omega_r, get(c, "omega_R")),
+            (o.phi_m, get(s, "phi_m")),
+        ];
+        for (q, n) in ["1", "2"].iter().enumerate() {
+            for (v, name) in [
+                (o.w_hat[q], "w{}_hat"),
+                (o.i_hat[q], "i{}_hat"),
+                (o.u_hat[q], "u{}_hat"),
+                (o.v_s[q], "v_s{}"),
+                (o.u[q], "u{}"),
+                (o.i[q], "i{}"),
+                (o.w[q], "w{}"),
+                (o.w_dot[q], "w{}_dot"),
+            ] {
+                pairs.push((v, get(s, &name.replace("{}", n))));
+            }
+        }
+        for (k, (a, b)) in pairs.iter().enumerate() {
+            assert_eq!(a.to_bits(), b.to_bits(), "{f:?}: output {k}: {a} vs {b}");
+        }
     }
 }
 

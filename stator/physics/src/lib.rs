@@ -22,6 +22,7 @@
 
 pub mod complex;
 pub mod envelope;
+pub mod estimates;
 pub mod exact;
 pub mod instantaneous;
 pub mod ledger;

@@ -1,0 +1,50 @@
+//! Amplitude and phase estimates of the instantaneous formulation's
+//! signals, what USMStator outputs as i_hat, u_hat, w_hat and phi_m in
+//! formulation 1: each signal x with its derivative over ω as a
+//! quadrature pair, x̂ = hypot(x, ẋ/ω) (exact for a sinusoid at the
+//! carrier), the modes' phasors W = (w sin θ + (ẇ/ω) cos θ) + j(w cos θ −
+//! (ẇ/ω) sin θ) for φm. For a model that composes the stator (the drive).
+use crate::envelope::{self, W_C, W_S};
+use crate::instantaneous::{self as inst, idx, I_L, U_C, W, W_DOT};
+use crate::params::StatorParams;
+
+/// The estimates of both phases.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Estimates {
+    /// Terminal voltage u = u_C + R_s(i − αẇ) of each phase, V.
+    pub u: [f64; 2],
+    pub i_hat: [f64; 2],
+    pub u_hat: [f64; 2],
+    pub w_hat: [f64; 2],
+    /// arg W2 − arg W1 of the quadrature phasors, in (−π, π], rad.
+    pub phi_m: f64,
+}
+
+/// The estimates at state `x` (instantaneous, θ at index 8) with the
+/// phases' source voltages `v_s` and modal forces `f_d`, carrier ω.
+pub fn instantaneous(
+    p: &StatorParams,
+    x: &[f64; inst::N],
+    v_s: [f64; 2],
+    f_d: [f64; 2],
+    omega: f64,
+) -> Estimates {
+    let (sn, cs) = x[inst::THETA].sin_cos();
+    let mut e = Estimates::default();
+    let mut phasors = [0.0; envelope::N];
+    for q in 0..2 {
+        let ph = &p.phase[q];
+        let d = inst::phase_rhs(ph, x, q, v_s[q], f_d[q]);
+        let [i, u_c, w, wd] = [I_L, U_C, W, W_DOT].map(|k| x[idx(q, k)]);
+        let u = u_c + ph.r_s * (i - ph.alpha * wd);
+        let du = d[1] + ph.r_s * (d[0] - ph.alpha * d[3]);
+        e.u[q] = u;
+        e.i_hat[q] = i.hypot(d[0] / omega);
+        e.u_hat[q] = u.hypot(du / omega);
+        e.w_hat[q] = w.hypot(wd / omega);
+        phasors[envelope::idx(q, W_S)] = w * sn + wd / omega * cs;
+        phasors[envelope::idx(q, W_C)] = w * cs - wd / omega * sn;
+    }
+    e.phi_m = envelope::modal_amplitudes(&phasors).phi_m;
+    e
+}
