@@ -47,7 +47,7 @@
 //!   every power of the ledger ([`Powers`]).
 //! - [`jacobian`]: exact ∂f/∂x composed from the parts' exact Jacobians.
 //! - [`ledger`]: the energies, the stored energy, the closure.
-//! - [`outputs`]: what the FMU outputs, as the two FMUs define it.
+//! - [`mod@outputs`]: what the FMU outputs, as the two FMUs define it.
 //! - [`step`]: Co-Simulation steps with error control ([`step::Stepper`]).
 #![forbid(unsafe_code)]
 
