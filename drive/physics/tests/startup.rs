@@ -153,3 +153,42 @@ fn ledger_closes() {
         assert!(c.axial_damping > 0.0 && c.preload > 0.0 && c.d_stored.total() > 0.0);
     }
 }
+
+/// (iv) against an independent integration: classical RK4 at a fixed
+/// 0.2 µs (inside its stability bound for the self-locking contact at
+/// standstill, ∂ω̇_R/∂ω_R down to −1e7 1/s) of the same right-hand side
+/// from the same state: the 1 ms run at tol 1e-6 within 1e-4 of each peak
+/// at every 1 ms point.
+#[test]
+fn agrees_with_an_independent_integration() {
+    let p = params();
+    let u = Inputs::RATED;
+    let h = 1e-3;
+    let ros = at_points(&p, 1e-6, h, h);
+    let mut s = State::at_rest(&p, &u).unwrap();
+    let dt = 0.2e-6;
+    let per = (h / dt).round() as usize;
+    let mut rk = vec![signals(&p, &s)];
+    let f = |x: &[f64; usm_drive_physics::N]| usm_drive_physics::rhs(&p, &u, &s.level, x);
+    for _ in 0..(T_END / h).round() as usize {
+        for _ in 0..per {
+            let x = s.x;
+            let add = |a: &[f64; 13], k: &[f64; 13], c: f64| -> [f64; 13] {
+                std::array::from_fn(|i| a[i] + c * k[i])
+            };
+            let k1 = f(&x);
+            let k2 = f(&add(&x, &k1, 0.5 * dt));
+            let k3 = f(&add(&x, &k2, 0.5 * dt));
+            let k4 = f(&add(&x, &k3, dt));
+            s.x =
+                std::array::from_fn(|i| x[i] + dt / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]));
+        }
+        rk.push(signals(&p, &s));
+    }
+    let d = deviation(&rk, &ros);
+    println!(
+        "tol 1e-6 at 1 ms vs RK4 at 0.2 us: omega_R {:.2e}, w1_hat {:.2e}, i1_hat {:.2e}",
+        d[0], d[1], d[2]
+    );
+    assert!(d.iter().all(|&e| e < 1e-4), "{d:?}");
+}
