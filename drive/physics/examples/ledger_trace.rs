@@ -55,6 +55,22 @@ fn main() {
         }
     }
     let el = start.elapsed().as_secs_f64();
+    let tot = closure(
+        &s0.energy,
+        &stored(&p, &u, &s0.x),
+        &s.energy,
+        &stored(&p, &u, &s.x),
+    );
+    let r = |v: f64| v / tot.input;
+    println!(
+        "of the input: residual {:.2e}, stator {:.2e}, port {:.2e}, rotor {:.2e}, axial {:.2e}; layer/port {:.2e}",
+        r(tot.residual),
+        r(tot.stator_residual),
+        r(tot.port_residual),
+        r(tot.rotor_residual),
+        r(tot.axial_residual),
+        r(tot.layer_and_port)
+    );
     println!(
         "{:?}: {} s simulated in {el:.4} s wall ({:.0}x real time), {:?}",
         f,

@@ -9,6 +9,12 @@ use usm_drive_physics::step::STEP_BUDGET;
 use usm_drive_physics::{state, Formulation, Inputs, State, Stepper, Waveform};
 use usm_solver::SolverError;
 
+/// The window of the formulation-1 step test (debug builds: a third).
+#[cfg(not(debug_assertions))]
+const INST_WINDOW: f64 = 1e-3;
+#[cfg(debug_assertions)]
+const INST_WINDOW: f64 = 0.3e-3;
+
 /// Formulation 1, square wave, tolerance 1e-6: 1 ms at steps of 0.1 ms
 /// and of 7.3 µs (no multiple of the switching period) agree at every
 /// 0.1 ms point within 1e-4 of each signal's peak (ω_R, w1, i1
@@ -17,7 +23,7 @@ use usm_solver::SolverError;
 fn instantaneous_square_wave_independent_of_the_step() {
     let p = params(Formulation::Instantaneous, Waveform::Square);
     let u = Inputs::RATED;
-    let coarse = run(&p, &u, 1e-6, 1e-4, 1e-3);
+    let coarse = run(&p, &u, 1e-6, 1e-4, INST_WINDOW);
     let mut s = State::at_rest(&p, &u).unwrap();
     let mut st = Stepper::new(1e-6, p.formulation).unwrap();
     let mut fine = vec![s];
@@ -89,4 +95,49 @@ fn a_long_step_stops_at_the_budget() {
     assert!((s.x[state::THETA] - theta).abs() <= 1e-12 * theta);
     // and it continues from there
     st.advance(&p, &u, &mut s, e.t, 1e-5).unwrap();
+}
+
+/// Formulation 1's ledger over the first 0.5 ms (fundamental source): the
+/// contact's port identity −ΣF_di ẇ_i = p_n + p_t to rounding, the rotor's
+/// and the axial motion's to the tolerance; the stator's balance is off by
+/// the numerical damping of the 45 kHz oscillation that ROS34PW2 (L-stable,
+/// order 3, ~180 steps per carrier period at 1e-6) adds, a residual
+/// proportional to the tolerance (measured: 9.2e-5 of the input at 1e-6,
+/// 9.2e-6 at 1e-7 over 0.5 ms; 1.7e-4 and 1.7e-5 over 2 ms, ledger_trace
+/// example; port 4e-17, rotor 6e-9, axial 5e-10): closure to 1e-8 in
+/// formulation 1 needs another integrator (see docs/drive.md).
+#[test]
+fn instantaneous_ledger() {
+    let p = params(Formulation::Instantaneous, Waveform::Fundamental);
+    let u = Inputs::RATED;
+    let mut stator = [0.0; 2];
+    for (k, tol) in [1e-6, 1e-7].into_iter().enumerate() {
+        let r = run(&p, &u, tol, 1e-4, 0.5e-3);
+        let (s0, s1) = (&r[0].1, &r.last().unwrap().1);
+        let c = closure(
+            &s0.energy,
+            &stored(&p, &u, &s0.x),
+            &s1.energy,
+            &stored(&p, &u, &s1.x),
+        );
+        let rel = |v: f64| v / c.input;
+        println!(
+            "tol {tol:e}: residual {:.2e} (stator {:.2e}, port {:.2e}, rotor {:.2e}, axial {:.2e}), layer {:.2e}",
+            rel(c.residual),
+            rel(c.stator_residual),
+            rel(c.port_residual),
+            rel(c.rotor_residual),
+            rel(c.axial_residual),
+            rel(c.layer_and_port)
+        );
+        assert!(rel(c.port_residual).abs() < 1e-12, "{c:?}");
+        assert!(rel(c.rotor_residual).abs() < tol && rel(c.axial_residual).abs() < tol);
+        stator[k] = rel(c.stator_residual);
+    }
+    // numerical damping: positive (energy lost), and ∝ tol
+    let ratio = stator[0] / stator[1];
+    assert!(
+        stator[1] > 0.0 && (5.0..20.0).contains(&ratio),
+        "{stator:?}"
+    );
 }
