@@ -141,3 +141,26 @@ fn instantaneous_ledger() {
         "{stator:?}"
     );
 }
+
+/// The state and the stepper serialise (the FMU state): a run restored
+/// from JSON after 2 ms continues bit for bit.
+#[test]
+fn a_restored_run_continues_bit_for_bit() {
+    let p = params(Formulation::Envelope, Waveform::Square);
+    let u = Inputs::RATED;
+    let mut s = State::at_rest(&p, &u).unwrap();
+    let mut st = Stepper::new(1e-6, p.formulation).unwrap();
+    for k in 0..2 {
+        st.advance(&p, &u, &mut s, k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let json = serde_json::to_string(&(s, st.clone())).unwrap();
+    let (mut s2, mut st2): (State, Stepper) = serde_json::from_str(&json).unwrap();
+    assert_eq!((s2, &st2), (s, &st));
+    for k in 2..4 {
+        st.advance(&p, &u, &mut s, k as f64 * 1e-3, 1e-3).unwrap();
+        st2.advance(&p, &u, &mut s2, k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let bits = |s: &State| s.x.map(f64::to_bits);
+    assert_eq!(bits(&s), bits(&s2));
+    assert_eq!(s.energy.map(f64::to_bits), s2.energy.map(f64::to_bits));
+}
