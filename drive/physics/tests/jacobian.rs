@@ -87,3 +87,71 @@ fn instantaneous_jacobian_is_the_derivative() {
         1e-6,
     );
 }
+
+/// ∂f/∂u against central differences in each input, at the same states:
+/// each column within 1e-6 (envelope: 1e-5) of its largest balanced entry.
+fn check_inputs(f: Formulation, w: Waveform, t_end: f64, h: f64, bound: f64) {
+    use usm_drive_physics::input_jacobian::{input_jacobian, NU};
+    let p = params(f, w);
+    let u0 = Inputs::RATED;
+    let nom = nominals(f);
+    let scale = [1.0, 45e3, 1.0, 400.0, 0.5];
+    let mut max: f64 = 0.0;
+    for (t, s) in run(&p, &u0, 1e-6, h, t_end).iter().skip(1) {
+        let ju = input_jacobian(&p, &u0, &s.level, &s.x);
+        for c in 0..NU {
+            let d = 1e-6 * scale[c];
+            let shift = |k: f64| {
+                let mut u = u0;
+                let v = [
+                    &mut u.v_dc,
+                    &mut u.f_s,
+                    &mut u.phase_shift,
+                    &mut u.f_n,
+                    &mut u.m_l,
+                ];
+                *v.into_iter().nth(c).unwrap() += k * d;
+                rhs(&p, &u, &s.level, &s.x)
+            };
+            let (a, b) = (shift(1.0), shift(-1.0));
+            let fd: Vec<f64> = (0..N)
+                .map(|r| (a[r] - b[r]) / (2.0 * d) * scale[c] / nom[r])
+                .collect();
+            let ex: Vec<f64> = (0..N).map(|r| ju[r][c] * scale[c] / nom[r]).collect();
+            let big = ex.iter().chain(&fd).fold(0.0f64, |m, v| m.max(v.abs()));
+            if big == 0.0 {
+                continue;
+            }
+            let e = ex
+                .iter()
+                .zip(&fd)
+                .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+                / big;
+            assert!(
+                e < bound,
+                "{f:?} {w:?} input {c} at t = {t}: {e:e}\n{ex:?}\n{fd:?}"
+            );
+            max = max.max(e);
+        }
+    }
+    println!("{f:?} {w:?}: inputs, worst {max:.2e} (bound {bound:e})");
+}
+
+#[test]
+fn input_jacobians_are_the_derivatives() {
+    check_inputs(Formulation::Envelope, Waveform::Square, 6e-3, 1e-3, 1e-5);
+    check_inputs(
+        Formulation::Instantaneous,
+        Waveform::Fundamental,
+        2e-4,
+        1.7e-5,
+        1e-6,
+    );
+    check_inputs(
+        Formulation::Instantaneous,
+        Waveform::Square,
+        2e-4,
+        1.7e-5,
+        1e-6,
+    );
+}
