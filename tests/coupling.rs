@@ -4,7 +4,7 @@
 //! against differences of the model's own trajectory.
 use fmi2_shell::{Experiment, Instance, Interface, Logger, Model, Value};
 use std::f64::consts::PI;
-use usm_contact::model::vars::Var;
+use usm_contact::model::vars::{input, Var};
 use usm_contact::model::UsmContact;
 use usm_contact::physics::{self, Sinusoidal};
 
@@ -260,7 +260,10 @@ fn a_set_real_resets_only_that_inputs_derivatives() {
     i.model_mut().set_input_derivative(Var::w2, 2, 5.0);
     assert_eq!(i.set(&[Var::w1.vr()], &[Value::Real(1e-7)]), Ok(()));
     let r = i.model().vars.rates;
-    assert_eq!((r.d[5], r.d[6], r.active), ([0.0; 2], [0.0, 5.0], true));
+    assert_eq!(
+        (r.d[input::w1], r.d[input::w2], r.active),
+        ([0.0; 2], [0.0, 5.0], true)
+    );
     assert_eq!(i.set(&[Var::w2.vr()], &[Value::Real(1e-7)]), Ok(()));
     assert!(!i.model().vars.rates.active);
 }

@@ -42,12 +42,14 @@ macro_rules! fmi2_functions {
 }
 
 pub mod abi;
+pub mod inputs;
 pub mod instance;
 pub mod logger;
 pub mod machine;
 mod number;
 mod variables;
 
+pub use inputs::InputRates;
 pub use instance::{Experiment, Instance, Snapshot};
 pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
@@ -125,8 +127,11 @@ pub trait Model:
     fn set_time(&mut self, t: f64);
 
     /// Checks of `value` for `v` beyond the variable table's type, finiteness
-    /// and min/max (a physical bound the XML cannot say, for instance).
-    fn check(v: Self::Var, value: Value) -> Result<(), String>;
+    /// and min/max (a physical bound the XML cannot say, for instance). The
+    /// default: none, the description says every bound.
+    fn check(_v: Self::Var, _value: Value) -> Result<(), String> {
+        Ok(())
+    }
 
     /// The value of `v` now.
     fn get(&mut self, v: Self::Var) -> Result<Value, String>;

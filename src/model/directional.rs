@@ -13,79 +13,38 @@
 //! continuous there), with respect to w_R, ω_R, ŵ1, ŵ2, φm and f_s; the
 //! fundamentals F_d1, F_d2 at the phase θ add their θ-derivative.
 #![forbid(unsafe_code)]
-use super::variables::{
-    modal_direction, sinusoidal_direction, ExcitationMode, Inputs, F_S_SLOT, N_INPUTS,
-};
-use super::vars::{state, Var, N_STATES, STATES};
+use super::variables::{modal_direction, sinusoidal_direction, Excitation};
+use super::vars::{input, state, Direction, Var, N_UNKNOWNS, UNKNOWNS};
 use super::{ContactMode, Variables};
 use crate::physics::average::{period_average_jacobian, AveragedJacobian};
 use crate::physics::jacobian::{contact_jacobian, Out};
 
-/// The variables whose directional derivative is known, in the order of the
-/// rows of [`Variables::directional`]: the state derivatives, then the
-/// outputs.
-pub const UNKNOWNS: [Var; 14] = [
-    Var::der_w_R,
-    Var::der_w_R_dot,
-    Var::der_omega_R,
-    Var::der_theta,
-    Var::omega_R,
-    Var::M_R,
-    Var::F_Rz,
-    Var::p_t,
-    Var::F_d1,
-    Var::F_d2,
-    Var::F_d1_sin,
-    Var::F_d1_cos,
-    Var::F_d2_sin,
-    Var::F_d2_cos,
-];
-const N_UNKNOWNS: usize = UNKNOWNS.len();
-/// Where the envelope outputs start in [`UNKNOWNS`].
-const FIRST_ENVELOPE: usize = 10;
+/// Where the envelope outputs start in [`UNKNOWNS`] (the rows of
+/// [`Variables::directional`]).
+pub const FIRST_ENVELOPE: usize = 10;
 
-/// A direction in the states and the continuous inputs.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Direction {
-    pub dx: [f64; N_STATES],
-    pub du: [f64; N_INPUTS],
-}
-
-impl Direction {
-    /// Adds `dv` along the known variable `v`; `Err` names what `v` is if
-    /// it is neither a continuous state nor a continuous input.
-    pub fn add(&mut self, v: Var, dv: f64) -> Result<(), String> {
-        if let Some(k) = STATES.iter().position(|s| *s == v) {
-            self.dx[k] += dv;
-        } else if let Some(k) = Inputs::slot(v) {
-            self.du[k] += dv;
-        } else {
-            return Err(format!(
-                "{} is neither a continuous state nor a continuous input: it cannot be a known of fmi2GetDirectionalDerivative",
-                v.info().name
-            ));
-        }
-        Ok(())
-    }
-}
-
-/// The integrated energies E_n, E_t, E_m, E_load: outputs that depend on
-/// the history of a run, not on the present states and inputs (their
-/// dependencies in the ModelStructure are empty), so every directional
-/// derivative of theirs is 0.
-pub fn is_integral(v: Var) -> bool {
-    matches!(v, Var::E_n | Var::E_t | Var::E_m | Var::E_load)
-}
-
-/// The row of `v` in [`UNKNOWNS`], or why it has none.
-pub fn unknown_row(v: Var) -> Result<usize, String> {
-    UNKNOWNS.iter().position(|u| *u == v).ok_or_else(|| {
-        format!(
-            "{} is neither a state derivative nor an output: it cannot be an unknown of fmi2GetDirectionalDerivative",
-            v.info().name
-        )
-    })
-}
+// The rows below are written in the order of the XML's ModelStructure (its
+// derivatives, then its outputs that depend on a known): a reordered XML
+// fails to compile here.
+const _: () = assert!(matches!(
+    UNKNOWNS,
+    [
+        Var::der_w_R,
+        Var::der_w_R_dot,
+        Var::der_omega_R,
+        Var::der_theta,
+        Var::omega_R,
+        Var::M_R,
+        Var::F_Rz,
+        Var::p_t,
+        Var::F_d1,
+        Var::F_d2,
+        Var::F_d1_sin,
+        Var::F_d1_cos,
+        Var::F_d2_sin,
+        Var::F_d2_cos,
+    ]
+));
 
 impl Variables {
     /// The change of every entry of [`UNKNOWNS`] along `d` at the current
@@ -93,16 +52,16 @@ impl Variables {
     /// with the instantaneous contact they cost a period average; 0
     /// otherwise).
     pub fn directional(&self, d: &Direction, envelope: bool) -> [f64; N_UNKNOWNS] {
-        let averaged = self.contact_mode == ContactMode::PeriodAveraged;
+        let averaged = self.params.contact_mode == ContactMode::PeriodAveraged;
         let mut out = if averaged {
             [0.0; N_UNKNOWNS]
         } else {
             self.directional_closed(d)
         };
-        if (averaged || envelope) && self.excitation == ExcitationMode::Sinusoidal {
+        if (averaged || envelope) && self.params.excitation == Excitation::Sinusoidal {
             let i = self.inputs_now();
             let (x, e) = (&self.x, i.sinusoidal());
-            let aj = period_average_jacobian(&self.contact, &e, x[state::w_R], x[state::omega_R]);
+            let aj = period_average_jacobian(&self.contact(), &e, x[state::w_R], x[state::omega_R]);
             let da = averaged_along(&aj, d);
             if averaged {
                 out[..FIRST_ENVELOPE].copy_from_slice(&self.averaged_rows(&aj, &da, d));
@@ -122,14 +81,14 @@ impl Variables {
         da: &[f64; 8],
         d: &Direction,
     ) -> [f64; FIRST_ENVELOPE] {
-        let (dx, du, r, a) = (&d.dx, &d.du, &self.rotor, &aj.avg);
+        let (dx, du, r, a) = (&d.dx, &d.du, &self.rotor(), &aj.avg);
         let (s, c) = self.x[state::theta].sin_cos();
         let dth = dx[state::theta];
         [
             dx[state::w_R_dot],
-            (da[0] - du[0] - r.d_z * dx[state::w_R_dot]) / r.m_r,
-            (da[1] - du[1]) / r.j,
-            std::f64::consts::TAU * du[F_S_SLOT],
+            (da[0] - du[input::F_N] - r.d_z * dx[state::w_R_dot]) / r.m_r,
+            (da[1] - du[input::M_L]) / r.j,
+            std::f64::consts::TAU * du[input::f_s],
             dx[state::omega_R],
             da[1],
             da[0],
@@ -145,24 +104,24 @@ impl Variables {
         let (x, i) = (&self.x, self.inputs_now());
         let (dx, du) = (&d.dx, &d.du);
         let theta = x[state::theta];
-        let (m, dm) = match self.excitation {
-            ExcitationMode::ModalInputs => (i.modal(), modal_direction(du)),
-            ExcitationMode::Sinusoidal => (
+        let (m, dm) = match self.params.excitation {
+            Excitation::ModalInputs => (i.modal(), modal_direction(du)),
+            Excitation::Sinusoidal => (
                 i.sinusoidal().carrier().at_phase(theta),
                 sinusoidal_direction(&i, theta, du, dx[state::theta]),
             ),
         };
-        let cj = contact_jacobian(&self.contact, &m, x[state::w_R], x[state::omega_R]);
+        let cj = contact_jacobian(&self.contact(), &m, x[state::w_R], x[state::omega_R]);
         let dc = cj.along_states_and_motion(dx[state::w_R], dx[state::omega_R], &dm);
-        let r = &self.rotor;
+        let r = &self.rotor();
         let mut out = [0.0; N_UNKNOWNS];
         out[..FIRST_ENVELOPE].copy_from_slice(&[
             dx[state::w_R_dot],
             // m_R ẅ_R = F_Rz − F_N − d_Z ẇ_R (9).
-            (dc[Out::F_RZ] - du[0] - r.d_z * dx[state::w_R_dot]) / r.m_r,
+            (dc[Out::F_RZ] - du[input::F_N] - r.d_z * dx[state::w_R_dot]) / r.m_r,
             // J ω̇_R = M_R − M_L (10).
-            (dc[Out::M_R] - du[1]) / r.j,
-            std::f64::consts::TAU * du[F_S_SLOT],
+            (dc[Out::M_R] - du[input::M_L]) / r.j,
+            std::f64::consts::TAU * du[input::f_s],
             dx[state::omega_R],
             dc[Out::M_R],
             dc[Out::F_RZ],
@@ -180,10 +139,10 @@ fn averaged_along(aj: &AveragedJacobian, d: &Direction) -> [f64; 8] {
     let dv = [
         dx[state::w_R],
         dx[state::omega_R],
-        du[2],
-        du[3],
-        du[4],
-        du[F_S_SLOT],
+        du[input::w1_hat],
+        du[input::w2_hat],
+        du[input::phi_m],
+        du[input::f_s],
     ];
     aj.d.map(|row| row.iter().zip(&dv).map(|(a, b)| a * b).sum())
 }
@@ -194,7 +153,7 @@ fn averaged_along(aj: &AveragedJacobian, d: &Direction) -> [f64; 8] {
 fn envelope_rows(aj: &AveragedJacobian, da: &[f64; 8], phi_m: f64, d: &Direction) -> [f64; 4] {
     let a = &aj.avg;
     let (s, c) = phi_m.sin_cos();
-    let dphi = d.du[4];
+    let dphi = d.du[input::phi_m];
     [
         da[5],
         da[4],

@@ -16,8 +16,8 @@ pub mod vars;
 use crate::physics::excitation::PhaseLaw;
 use crate::solver::{Integrator, SolverError};
 pub use variables::{
-    AverageMemo, ContactMode, Evaluated, ExcitationMode, InputRates, Inputs, Rotor, RotorRhs,
-    Variables, N_ROTOR, PHASE_SPAN,
+    AverageMemo, ContactMode, Evaluated, Excitation, InputRates, Inputs, Parameters, Rotor,
+    RotorRhs, Variables, N_ROTOR, PHASE_SPAN,
 };
 use vars::{state, Var, DEFAULT_TOLERANCE};
 
@@ -155,7 +155,7 @@ impl UsmContact {
             (Var::omega_R, _) => (Var::der_omega_R, 1),
             _ => (v, order),
         };
-        if order == 1 && self.vars.contact_mode == ContactMode::Instantaneous {
+        if order == 1 && self.vars.params.contact_mode == ContactMode::Instantaneous {
             use crate::physics::jacobian::Out;
             let slot = match v {
                 Var::F_Rz => Some(Out::F_RZ),
@@ -304,7 +304,7 @@ impl UsmContact {
         let v = &mut self.vars;
         let th = v.x[state::theta];
         if v.anchor_stale
-            || v.rates.d[variables::F_S_SLOT] != [0.0; 2]
+            || v.rates.d[vars::input::f_s] != [0.0; 2]
             || (th - v.anchor.0).abs() > PHASE_SPAN
         {
             let reduced = th.rem_euclid(std::f64::consts::TAU);
@@ -343,10 +343,6 @@ impl fmi2_shell::Model for UsmContact {
     fn set_time(&mut self, t: f64) {
         self.vars.time = t;
         self.invalidate();
-    }
-
-    fn check(v: Var, value: Value) -> Result<(), String> {
-        Variables::check(v, value)
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
@@ -441,7 +437,7 @@ impl fmi2_shell::Model for UsmContact {
             let mut x = x0;
             let mut energy = self.vars.energy;
             let mut rhs = self.vars.rotor_rhs_with_jacobian(law);
-            let result = if self.vars.integrate_energies {
+            let result = if self.vars.params.integrate_energies {
                 self.solver
                     .advance_with_quadrature(&mut rhs, t0, &mut x, &mut energy, t1)
             } else {
@@ -471,7 +467,7 @@ impl fmi2_shell::Model for UsmContact {
             if !ripples && time_invariant {
                 self.detect_steady_state(&x0, t1, law, log);
             }
-        } else if h > 0.0 && self.vars.integrate_energies {
+        } else if h > 0.0 && self.vars.params.integrate_energies {
             self.hold_energies(h)?;
         }
         self.vars.x[state::theta] = law.theta(t1);
@@ -512,24 +508,23 @@ impl fmi2_shell::Model for UsmContact {
         use fmi2_shell::Variable;
         let var = |vr: u32| Var::from_vr(vr).ok_or_else(|| format!("unknown value reference {vr}"));
         self.refresh_initial_state()?;
-        let mut d = directional::Direction::default();
+        let mut d = vars::Direction::default();
         for (&vr, &dv) in known.iter().zip(dv_known) {
             d.add(var(vr)?, dv)?;
         }
-        let mut envelope = false;
-        for &vr in unknown {
-            let v = var(vr)?;
-            if !directional::is_integral(v) {
-                envelope |= is_envelope(directional::UNKNOWNS[directional::unknown_row(v)?]);
-            }
-        }
+        let envelope = unknown
+            .iter()
+            .any(|&vr| Var::from_vr(vr).is_some_and(is_envelope));
         let all = self.vars.directional(&d, envelope);
         for (&vr, out) in unknown.iter().zip(dv_unknown.iter_mut()) {
             let v = var(vr)?;
-            *out = if directional::is_integral(v) {
-                0.0
-            } else {
-                all[directional::unknown_row(v)?]
+            *out = match v.unknown_row() {
+                Some(row) => all[row],
+                None if v.depends_on_nothing() => 0.0,
+                None => return Err(format!(
+                    "{} is neither a state derivative nor an output: it cannot be an unknown of fmi2GetDirectionalDerivative",
+                    v.info().name
+                )),
             };
         }
         Ok(())
@@ -555,20 +550,9 @@ impl fmi2_shell::Model for UsmContact {
             return Err(format!("a state or the time is {x}"));
         }
         self.solver.validate()?;
-        let r = &v.rates;
-        if let Some(x) =
-            r.d.iter()
-                .flatten()
-                .chain(&r.t_ref)
-                .chain([&v.anchor.0, &v.anchor.1])
-                .find(|x| !x.is_finite())
-        {
-            return Err(format!(
-                "an input derivative or the carrier phase's anchor is {x}"
-            ));
-        }
-        if r.active != r.d.iter().flatten().any(|&d| d != 0.0) {
-            return Err("the input derivatives' flag disagrees with them".into());
+        v.rates.check()?;
+        if let Some(x) = [v.anchor.0, v.anchor.1].iter().find(|x| !x.is_finite()) {
+            return Err(format!("the carrier phase's anchor is {x}"));
         }
         v.check_consistency()?;
         if self.initializing != (mode == Mode::InitializationMode) {

@@ -128,9 +128,14 @@ mod steady_hold {
             "no steady state found in 40 ms"
         );
         let exc = i.model().vars.sinusoidal();
-        let want = steady_state(&i.model().vars.contact, &exc, 400.0, Operating::Torque(0.5))
-            .map(|s| s.omega_r)
-            .unwrap_or(f64::NAN);
+        let want = steady_state(
+            &i.model().vars.contact(),
+            &exc,
+            400.0,
+            Operating::Torque(0.5),
+        )
+        .map(|s| s.omega_r)
+        .unwrap_or(f64::NAN);
         let got = i.model().vars.x[state::omega_R];
         // The hold may leave the state 1e-3 tolerance off the equilibrium;
         // the steady solver is good to about 1e-8.
@@ -166,9 +171,14 @@ mod steady_hold {
             assert_eq!(i.do_step(f64::from(k) * 1e-3, 1e-3), Ok(()));
         }
         let exc = i.model().vars.sinusoidal();
-        let want = steady_state(&i.model().vars.contact, &exc, 400.0, Operating::Torque(1.0))
-            .map(|s| s.omega_r)
-            .unwrap_or(f64::NAN);
+        let want = steady_state(
+            &i.model().vars.contact(),
+            &exc,
+            400.0,
+            Operating::Torque(1.0),
+        )
+        .map(|s| s.omega_r)
+        .unwrap_or(f64::NAN);
         let got = i.model().vars.x[state::omega_R];
         assert!(
             got < omega_before - 0.1,
@@ -309,7 +319,8 @@ mod values {
 /// and the input derivatives (f_s, the amplitudes, φm, F_N, M_L, the modal
 /// inputs all moving).
 mod rhs_jacobian {
-    use super::super::variables::{ExcitationMode, Variables};
+    use super::super::variables::{Excitation, Variables};
+    use super::super::vars::input;
     use super::*;
     use crate::solver::Rhs;
 
@@ -380,12 +391,12 @@ mod rhs_jacobian {
         let t0 = 1e-3;
         v.time = t0;
         for (k, d) in [
-            (0, [2e4, -1e6]),
-            (1, [3.0, 10.0]),
-            (2, [1e-4, 0.0]),
-            (3, [-2e-4, 1e-2]),
-            (4, [50.0, 0.0]),
-            (9, [-2e6, 1e8]),
+            (input::F_N, [2e4, -1e6]),
+            (input::M_L, [3.0, 10.0]),
+            (input::w1_hat, [1e-4, 0.0]),
+            (input::w2_hat, [-2e-4, 1e-2]),
+            (input::phi_m, [50.0, 0.0]),
+            (input::f_s, [-2e6, 1e8]),
         ] {
             v.rates.set(k, 1, d[0], t0);
             v.rates.set(k, 2, d[1], t0);
@@ -398,12 +409,18 @@ mod rhs_jacobian {
     #[test]
     fn modal_inputs_moving() {
         let mut v = rated();
-        v.excitation = ExcitationMode::ModalInputs;
+        v.params.excitation = Excitation::ModalInputs;
         v.inputs.w1 = 0.4e-6;
         v.inputs.w2 = 0.7e-6;
         v.inputs.w1_dot = 0.2;
         v.inputs.w2_dot = -0.1;
-        for (k, d) in [(5, 0.2), (6, -0.1), (7, -1e4), (8, 2e4), (0, 1e3)] {
+        for (k, d) in [
+            (input::w1, 0.2),
+            (input::w2, -0.1),
+            (input::w1_dot, -1e4),
+            (input::w2_dot, 2e4),
+            (input::F_N, 1e3),
+        ] {
             v.rates.set(k, 1, d, 0.0);
         }
         check(&v, 1e-6, v.rotor_states(), "modal inputs");

@@ -5,10 +5,11 @@
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
-use super::vars::{state, Var, N_STATES, STATE_NOMINALS};
+use super::vars::{input, state, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
+pub use super::vars::{ContactMode, Excitation, Inputs, Parameters};
 use crate::physics::{
     self, excitation::Carrier, excitation::PhaseLaw, rotor_rhs, ContactParams, Envelope,
-    Excitation, ModalMotion, RotorParams, Sinusoidal,
+    ModalMotion, RotorParams, Sinusoidal,
 };
 
 /// The arguments of a period average (contact, excitation, w_R, ω_R).
@@ -55,100 +56,17 @@ const _: () = assert!(
 /// exceeds 2^20 rad, whose rounding is 2.3e-10 rad.
 pub const PHASE_SPAN: f64 = 1_048_576.0;
 
-/// `excitation` (enumeration in modelDescription.xml).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum ExcitationMode {
-    Sinusoidal = 1,
-    ModalInputs = 2,
-}
-
-/// `contact_mode` (enumeration in modelDescription.xml).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum ContactMode {
-    Instantaneous = 1,
-    PeriodAveraged = 2,
-}
-
-/// The continuous inputs, held as the importer set them.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Inputs {
-    pub f_n: f64,
-    pub m_l: f64,
-    pub w1_hat: f64,
-    pub w2_hat: f64,
-    pub phi_m: f64,
-    pub w1: f64,
-    pub w2: f64,
-    pub w1_dot: f64,
-    pub w2_dot: f64,
-    /// f_s, the feeding (carrier) frequency, Hz.
-    pub f_s: f64,
-}
-
 /// Relative change of an input below which a steady-state hold stays
 /// (about 4500 units in the last place: rounding, not a change of the
 /// operating point; the states' error it allows is ~1e-12 relative, far
 /// below any solver tolerance).
 pub const HOLD_ROUNDING: f64 = 1e-12;
 
-/// Number of continuous Real inputs.
-pub const N_INPUTS: usize = 10;
-/// The slot of f_s in [`Inputs::to_array`] and [`InputRates`].
-pub const F_S_SLOT: usize = 9;
-
-/// The first and second time derivatives of the inputs from
-/// fmi2SetRealInputDerivatives, each about the time its value or
-/// derivative was set (the beginning of that communication step): over a
-/// step an input follows u + u' (t − t_ref) + ½ u'' (t − t_ref)². A
-/// fmi2SetReal of an input resets its derivatives to 0.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
-pub struct InputRates {
-    pub d: [[f64; 2]; N_INPUTS],
-    pub t_ref: [f64; N_INPUTS],
-    /// Whether any derivative is nonzero (the inputs then vary in time).
-    pub active: bool,
-}
-
-impl InputRates {
-    fn refresh(&mut self) {
-        self.active = self.d.iter().flatten().any(|&d| d != 0.0);
-    }
-
-    /// Sets derivative `order` (1 or 2) of input slot `k` at time `t`, the
-    /// beginning of the communication step: the polynomial starts there
-    /// from the value last set (set the value first, as the standard's
-    /// examples do; the other order is kept).
-    pub fn set(&mut self, k: usize, order: usize, value: f64, t: f64) {
-        self.t_ref[k] = t;
-        self.d[k][order - 1] = value;
-        self.refresh();
-    }
-
-    /// A fmi2SetReal of input slot `k`: its derivatives are reset.
-    pub fn reset(&mut self, k: usize) {
-        self.d[k] = [0.0; 2];
-        self.refresh();
-    }
-}
+/// The input derivatives of Co-Simulation, by input slot (the shell's
+/// policy: [`fmi2_shell::inputs`]).
+pub type InputRates = fmi2_shell::InputRates<N_INPUTS>;
 
 impl Inputs {
-    /// The slot of input `v` in [`Inputs::to_array`], if it is a continuous Real input.
-    pub fn slot(v: Var) -> Option<usize> {
-        Some(match v {
-            Var::F_N => 0,
-            Var::M_L => 1,
-            Var::w1_hat => 2,
-            Var::w2_hat => 3,
-            Var::phi_m => 4,
-            Var::w1 => 5,
-            Var::w2 => 6,
-            Var::w1_dot => 7,
-            Var::w2_dot => 8,
-            Var::f_s => F_S_SLOT,
-            _ => return None,
-        })
-    }
-
     /// Whether these inputs are `held` to rounding: each within
     /// [`HOLD_ROUNDING`] of it, relative. A master that passes another
     /// FMU's outputs (a stator model in steady state) changes them in their
@@ -161,48 +79,12 @@ impl Inputs {
             .all(|(a, b)| (a - b).abs() <= HOLD_ROUNDING * a.abs().max(b.abs()))
     }
 
-    pub fn to_array(&self) -> [f64; N_INPUTS] {
-        [
-            self.f_n,
-            self.m_l,
-            self.w1_hat,
-            self.w2_hat,
-            self.phi_m,
-            self.w1,
-            self.w2,
-            self.w1_dot,
-            self.w2_dot,
-            self.f_s,
-        ]
-    }
-
-    pub fn from_array(a: [f64; N_INPUTS]) -> Self {
-        let [f_n, m_l, w1_hat, w2_hat, phi_m, w1, w2, w1_dot, w2_dot, f_s] = a;
-        Inputs {
-            f_n,
-            m_l,
-            w1_hat,
-            w2_hat,
-            phi_m,
-            w1,
-            w2,
-            w1_dot,
-            w2_dot,
-            f_s,
-        }
-    }
-
     /// The inputs at time `t` along their polynomials.
     pub fn at(&self, r: &InputRates, t: f64) -> Inputs {
         if !r.active {
             return *self;
         }
-        let mut a = self.to_array();
-        for (k, x) in a.iter_mut().enumerate() {
-            let u = t - r.t_ref[k];
-            *x += u * (r.d[k][0] + 0.5 * u * r.d[k][1]);
-        }
-        Inputs::from_array(a)
+        Inputs::from_array(r.at(self.to_array(), t))
     }
 
     /// The sinusoidal excitation these inputs give.
@@ -248,13 +130,7 @@ pub struct Evaluated {
 /// Parameters, inputs, states and time of one instance.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Variables {
-    pub contact: ContactParams,
-    pub rotor: RotorParams,
-    pub excitation: ExcitationMode,
-    pub contact_mode: ContactMode,
-    pub equilibrium_start: bool,
-    /// Whether Co-Simulation integrates [`Self::energy`] (`integrate_energies`).
-    pub integrate_energies: bool,
+    pub params: Parameters,
     pub inputs: Inputs,
     /// The input derivatives (Co-Simulation).
     pub rates: InputRates,
@@ -278,53 +154,13 @@ impl Default for Variables {
     }
 }
 
-/// The start attribute of `v` in modelDescription.xml.
-fn start(v: Var) -> f64 {
-    v.info().start.unwrap_or(0.0)
-}
-
 impl Variables {
     /// Every variable at its start value from modelDescription.xml.
     pub fn from_start_values() -> Self {
-        let x = super::vars::STATES.map(start);
+        let x = super::vars::STATES.map(|v| v.info().start.unwrap_or(0.0));
         Variables {
-            contact: ContactParams {
-                n: start(Var::n),
-                a: start(Var::a),
-                cn_k: start(Var::cN_k),
-                r_w: start(Var::R_w),
-                mu: start(Var::mu),
-                v_lock: start(Var::v_lock),
-            },
-            rotor: RotorParams {
-                m_r: start(Var::m_R),
-                d_z: start(Var::d_Z),
-                j: start(Var::J),
-            },
-            excitation: if start(Var::excitation) == 2.0 {
-                ExcitationMode::ModalInputs
-            } else {
-                ExcitationMode::Sinusoidal
-            },
-            contact_mode: if start(Var::contact_mode) == 2.0 {
-                ContactMode::PeriodAveraged
-            } else {
-                ContactMode::Instantaneous
-            },
-            equilibrium_start: start(Var::equilibrium_start) != 0.0,
-            integrate_energies: start(Var::integrate_energies) != 0.0,
-            inputs: Inputs {
-                f_n: start(Var::F_N),
-                m_l: start(Var::M_L),
-                w1_hat: start(Var::w1_hat),
-                w2_hat: start(Var::w2_hat),
-                phi_m: start(Var::phi_m),
-                w1: start(Var::w1),
-                w2: start(Var::w2),
-                w1_dot: start(Var::w1_dot),
-                w2_dot: start(Var::w2_dot),
-                f_s: start(Var::f_s),
-            },
+            params: Parameters::from_start_values(),
+            inputs: Inputs::from_start_values(),
             rates: InputRates::default(),
             anchor: (0.0, 0.0),
             anchor_stale: false,
@@ -332,6 +168,29 @@ impl Variables {
             x,
             time: 0.0,
             energy: [0.0; N_ENERGY],
+        }
+    }
+
+    /// The contact's parameters (Table I and v_lock).
+    pub fn contact(&self) -> ContactParams {
+        let p = &self.params;
+        ContactParams {
+            n: p.n,
+            a: p.a,
+            cn_k: p.cn_k,
+            r_w: p.r_w,
+            mu: p.mu,
+            v_lock: p.v_lock,
+        }
+    }
+
+    /// The rotor's parameters of (9), (10).
+    pub fn rotor(&self) -> RotorParams {
+        let p = &self.params;
+        RotorParams {
+            m_r: p.m_r,
+            d_z: p.d_z,
+            j: p.j,
         }
     }
 
@@ -347,9 +206,9 @@ impl Variables {
 
     /// The stator's modal motion for inputs `i` at carrier phase θ.
     fn modal(&self, i: &Inputs, theta: f64) -> ModalMotion {
-        match self.excitation {
-            ExcitationMode::Sinusoidal => i.sinusoidal().carrier().at_phase(theta),
-            ExcitationMode::ModalInputs => i.modal(),
+        match self.params.excitation {
+            Excitation::Sinusoidal => i.sinusoidal().carrier().at_phase(theta),
+            Excitation::ModalInputs => i.modal(),
         }
     }
 
@@ -365,7 +224,7 @@ impl Variables {
     /// The carrier phase law over a Co-Simulation step from the current
     /// time: f_s along its derivatives from θ now, else the held-f_s anchor.
     pub fn phase_law(&self) -> PhaseLaw {
-        let k = F_S_SLOT;
+        let k = input::f_s;
         if self.rates.d[k] != [0.0; 2] {
             let [f1, f2] = self.rates.d[k];
             PhaseLaw {
@@ -381,8 +240,7 @@ impl Variables {
 
     /// df_s/dt now, Hz/s (0 unless f_s has input derivatives).
     pub fn f_s_rate(&self) -> f64 {
-        let [f1, f2] = self.rates.d[F_S_SLOT];
-        f1 + f2 * (self.time - self.rates.t_ref[F_S_SLOT])
+        self.rates.rate(input::f_s, self.time)
     }
 
     /// The largest f_s over [t0, t1] along its derivatives, Hz.
@@ -404,8 +262,8 @@ impl Variables {
     /// in time while the inputs are held.
     pub fn ripples(&self) -> bool {
         // θ and f_s are the ripple's phase and rate, not its presence.
-        self.excitation == ExcitationMode::Sinusoidal
-            && self.contact_mode == ContactMode::Instantaneous
+        self.params.excitation == Excitation::Sinusoidal
+            && self.params.contact_mode == ContactMode::Instantaneous
             && !self.sinusoidal().is_ideal()
     }
 
@@ -446,43 +304,43 @@ impl Variables {
         x: &Rotor,
     ) -> (Rotor, [f64; N_ENERGY]) {
         let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
-        let (f_rz, m_r, p_t, p_n) = match (self.contact_mode, self.excitation) {
-            (ContactMode::Instantaneous, ExcitationMode::Sinusoidal) => {
+        let (f_rz, m_r, p_t, p_n) = match (self.params.contact_mode, self.params.excitation) {
+            (ContactMode::Instantaneous, Excitation::Sinusoidal) => {
                 physics::contact::forces_and_powers(
-                    &self.contact,
+                    &self.contact(),
                     &carrier.at_phase(theta),
                     w_r,
                     omega_r,
                 )
             }
-            (ContactMode::Instantaneous, ExcitationMode::ModalInputs) => {
-                physics::contact::forces_and_powers(&self.contact, &i.modal(), w_r, omega_r)
+            (ContactMode::Instantaneous, Excitation::ModalInputs) => {
+                physics::contact::forces_and_powers(&self.contact(), &i.modal(), w_r, omega_r)
             }
             (ContactMode::PeriodAveraged, _) => {
-                let a = physics::period_average(&self.contact, &i.sinusoidal(), w_r, omega_r);
+                let a = physics::period_average(&self.contact(), &i.sinusoidal(), w_r, omega_r);
                 (a.f_rz, a.m_r, a.p_t, a.p_n)
             }
         };
-        let dx = rotor_rhs(&self.rotor, x, f_rz, m_r, i.f_n, i.m_l);
+        let dx = rotor_rhs(&self.rotor(), x, f_rz, m_r, i.f_n, i.m_l);
         (dx, [p_n, p_t, m_r * omega_r, i.m_l * omega_r])
     }
 
     #[inline]
     fn rotor_rhs(&self, i: &Inputs, carrier: &Carrier, theta: f64, x: &Rotor) -> Rotor {
         let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
-        let (f_rz, m_r) = match (self.contact_mode, self.excitation) {
-            (ContactMode::Instantaneous, ExcitationMode::Sinusoidal) => {
-                physics::contact::forces(&self.contact, &carrier.at_phase(theta), w_r, omega_r)
+        let (f_rz, m_r) = match (self.params.contact_mode, self.params.excitation) {
+            (ContactMode::Instantaneous, Excitation::Sinusoidal) => {
+                physics::contact::forces(&self.contact(), &carrier.at_phase(theta), w_r, omega_r)
             }
-            (ContactMode::Instantaneous, ExcitationMode::ModalInputs) => {
-                physics::contact::forces(&self.contact, &i.modal(), w_r, omega_r)
+            (ContactMode::Instantaneous, Excitation::ModalInputs) => {
+                physics::contact::forces(&self.contact(), &i.modal(), w_r, omega_r)
             }
             (ContactMode::PeriodAveraged, _) => {
-                let a = physics::period_average(&self.contact, &i.sinusoidal(), w_r, omega_r);
+                let a = physics::period_average(&self.contact(), &i.sinusoidal(), w_r, omega_r);
                 (a.f_rz, a.m_r)
             }
         };
-        rotor_rhs(&self.rotor, x, f_rz, m_r, i.f_n, i.m_l)
+        rotor_rhs(&self.rotor(), x, f_rz, m_r, i.f_n, i.m_l)
     }
 
     /// du/dt of every input now along its derivatives (0 where none is set).
@@ -492,8 +350,7 @@ impl Variables {
 
     /// du/dt of every input at time `t` along its derivatives.
     pub fn input_rates_at(&self, t: f64) -> [f64; N_INPUTS] {
-        let r = &self.rates;
-        std::array::from_fn(|k| r.d[k][0] + r.d[k][1] * (t - r.t_ref[k]))
+        self.rates.rates_at(t)
     }
 
     /// d/dt of the modal motion the contact sees now: the importer's input
@@ -501,9 +358,9 @@ impl Variables {
     /// θ̇ = 2π f_s, θ̈ = 2π ḟ_s and the rates of ŵ1, ŵ2, φm (§7).
     fn modal_rate(&self, i: &Inputs) -> ModalMotion {
         let u = self.input_rates_now();
-        match self.excitation {
-            ExcitationMode::ModalInputs => modal_direction(&u),
-            ExcitationMode::Sinusoidal => {
+        match self.params.excitation {
+            Excitation::ModalInputs => modal_direction(&u),
+            Excitation::Sinusoidal => {
                 let theta_dot = std::f64::consts::TAU * i.f_s;
                 sinusoidal_direction(i, self.x[state::theta], &u, theta_dot)
             }
@@ -517,7 +374,7 @@ impl Variables {
         let i = self.inputs_now();
         let m = self.modal(&i, self.x[state::theta]);
         let (w_r, omega_r) = (self.x[state::w_R], self.x[state::omega_R]);
-        let cj = physics::jacobian::contact_jacobian(&self.contact, &m, w_r, omega_r);
+        let cj = physics::jacobian::contact_jacobian(&self.contact(), &m, w_r, omega_r);
         let dm = self.modal_rate(&i);
         cj.along_states_and_motion(dx[state::w_R], dx[state::omega_R], &dm)
     }
@@ -550,12 +407,12 @@ impl Variables {
     /// [`Self::envelope`], its period average taken from `memo` when that
     /// holds the same arguments (a held steady state read step after step).
     pub fn envelope_memo(&self, memo: &mut AverageMemo) -> Envelope {
-        if self.excitation != ExcitationMode::Sinusoidal {
+        if self.params.excitation != Excitation::Sinusoidal {
             return Envelope::default();
         }
         let i = self.inputs_now();
         let args = (
-            self.contact,
+            self.contact(),
             i.sinusoidal(),
             self.x[state::w_R],
             self.x[state::omega_R],
@@ -574,7 +431,7 @@ impl Variables {
         let (x, i) = (&self.x, self.inputs_now());
         let theta = x[state::theta];
         let c = physics::evaluate(
-            &self.contact,
+            &self.contact(),
             &self.modal(&i, theta),
             x[state::w_R],
             x[state::omega_R],
@@ -594,13 +451,13 @@ impl Variables {
             dx: [0.0; N_STATES],
             envelope: None,
         };
-        if self.contact_mode == ContactMode::PeriodAveraged {
+        if self.params.contact_mode == ContactMode::PeriodAveraged {
             // Averages drive the rotor; the stator sees the fundamentals of
             // the modal forces at the current carrier phase.
             let a = memo_average(
                 memo,
                 (
-                    self.contact,
+                    self.contact(),
                     i.sinusoidal(),
                     x[state::w_R],
                     x[state::omega_R],
@@ -616,7 +473,7 @@ impl Variables {
             e.f_d2 = a.f_d2_cos * co + a.f_d2_sin * s;
         }
         let r = rotor_rhs(
-            &self.rotor,
+            &self.rotor(),
             &self.rotor_states(),
             e.f_rz,
             e.m_r,
@@ -634,17 +491,17 @@ impl Variables {
     pub fn initial_state(&self) -> Result<[f64; N_STATES], String> {
         let mut x = self.start_x;
         x[state::theta] = self.sinusoidal().omega_s() * self.time;
-        if self.equilibrium_start {
-            let exc = match (self.excitation, self.contact_mode) {
-                (ExcitationMode::Sinusoidal, _) if self.sinusoidal().is_ideal() => {
-                    Excitation::Amplitude(self.inputs.w1_hat)
+        if self.params.equilibrium_start {
+            let exc = match self.params.excitation {
+                Excitation::Sinusoidal if self.sinusoidal().is_ideal() => {
+                    physics::Excitation::Amplitude(self.inputs.w1_hat)
                 }
-                (ExcitationMode::Sinusoidal, _) => Excitation::Sinusoidal(self.sinusoidal()),
-                (ExcitationMode::ModalInputs, _) => {
-                    Excitation::Amplitude(self.inputs.w1.hypot(self.inputs.w2))
+                Excitation::Sinusoidal => physics::Excitation::Sinusoidal(self.sinusoidal()),
+                Excitation::ModalInputs => {
+                    physics::Excitation::Amplitude(self.inputs.w1.hypot(self.inputs.w2))
                 }
             };
-            x[state::w_R] = physics::axial_equilibrium(&self.contact, &exc, self.inputs.f_n)
+            x[state::w_R] = physics::axial_equilibrium(&self.contact(), &exc, self.inputs.f_n)
                 .map_err(|e| format!("axial equilibrium for F_N = {} N: {e}", self.inputs.f_n))?;
             x[state::w_R_dot] = 0.0;
         }
@@ -653,8 +510,8 @@ impl Variables {
 
     /// Combinations of parameters that cannot run together.
     pub fn check_consistency(&self) -> Result<(), String> {
-        if self.contact_mode == ContactMode::PeriodAveraged
-            && self.excitation != ExcitationMode::Sinusoidal
+        if self.params.contact_mode == ContactMode::PeriodAveraged
+            && self.params.excitation != Excitation::Sinusoidal
         {
             return Err("contact_mode = 2 (period_averaged) needs excitation = 1 (sinusoidal): there is no carrier period to average over with modal inputs".into());
         }
@@ -673,166 +530,62 @@ impl Variables {
 
     /// The value of variable `v`; `e` holds what was computed at (time, x).
     pub fn get(&self, v: Var, e: &Evaluated) -> Value {
-        use Value::*;
-        let i = &self.inputs;
-        match v {
-            Var::time => Real(self.time),
-            Var::n => Real(self.contact.n),
-            Var::a => Real(self.contact.a),
-            Var::cN_k => Real(self.contact.cn_k),
-            Var::R_w => Real(self.contact.r_w),
-            Var::mu => Real(self.contact.mu),
-            Var::f_s => Real(i.f_s),
-            Var::m_R => Real(self.rotor.m_r),
-            Var::d_Z => Real(self.rotor.d_z),
-            Var::J => Real(self.rotor.j),
-            Var::v_lock => Real(self.contact.v_lock),
-            Var::excitation => Integer(self.excitation as i32),
-            Var::contact_mode => Integer(self.contact_mode as i32),
-            Var::equilibrium_start => Boolean(self.equilibrium_start),
-            Var::integrate_energies => Boolean(self.integrate_energies),
-            Var::F_N => Real(i.f_n),
-            Var::M_L => Real(i.m_l),
-            Var::w1_hat => Real(i.w1_hat),
-            Var::w2_hat => Real(i.w2_hat),
-            Var::phi_m => Real(i.phi_m),
-            Var::w1 => Real(i.w1),
-            Var::w2 => Real(i.w2),
-            Var::w1_dot => Real(i.w1_dot),
-            Var::w2_dot => Real(i.w2_dot),
-            Var::w_R => Real(self.x[state::w_R]),
-            Var::w_R_dot => Real(self.x[state::w_R_dot]),
-            Var::omega_R => Real(self.x[state::omega_R]),
-            Var::der_w_R => Real(e.dx[state::w_R]),
-            Var::der_w_R_dot => Real(e.dx[state::w_R_dot]),
-            Var::der_omega_R => Real(e.dx[state::omega_R]),
-            Var::M_R => Real(e.m_r),
-            Var::F_Rz => Real(e.f_rz),
-            Var::p_t => Real(e.p_t),
-            Var::F_d1 => Real(e.f_d1),
-            Var::F_d2 => Real(e.f_d2),
-            Var::p_n => Real(e.p_n),
-            Var::P_m => Real(e.m_r * self.x[state::omega_R]),
-            Var::kx_0 => Real(e.kx0),
-            Var::kx_c => Real(e.kx_c),
-            Var::d_sp => Real(e.d_sp),
-            Var::w_hat => Real(e.w_hat),
-            Var::v_h_hat => Real(e.v_h_hat),
-            Var::speed_rpm => Real(self.x[state::omega_R] * 30.0 / std::f64::consts::PI),
-            Var::theta => Real(self.x[state::theta]),
-            Var::der_theta => Real(e.dx[state::theta]),
-            Var::F_d1_sin => Real(e.envelope.unwrap_or_default().f_d1_sin),
-            Var::F_d1_cos => Real(e.envelope.unwrap_or_default().f_d1_cos),
-            Var::F_d2_sin => Real(e.envelope.unwrap_or_default().f_d2_sin),
-            Var::F_d2_cos => Real(e.envelope.unwrap_or_default().f_d2_cos),
-            Var::E_n => Real(self.energy[0]),
-            Var::E_t => Real(self.energy[1]),
-            Var::E_m => Real(self.energy[2]),
-            Var::E_load => Real(self.energy[3]),
+        if let Some(value) = self.params.get(v).or_else(|| self.inputs.get(v)) {
+            return value;
         }
-    }
-
-    /// The physical bounds that the XML's inclusive min cannot say (a
-    /// length or a mass of 0) and the enumerations' items; the shell has
-    /// checked type, finiteness and min/max. Nothing is clamped.
-    pub fn check(v: Var, value: Value) -> Result<(), String> {
-        let (name, x) = (v.info().name, value.as_f64());
-        let positive = matches!(
-            v,
-            Var::a | Var::cN_k | Var::R_w | Var::f_s | Var::m_R | Var::J | Var::v_lock
-        );
-        if positive && x <= 0.0 {
-            return Err(format!("{name} = {x} must be > 0"));
+        if let Some(k) = v.state() {
+            return Value::Real(self.x[k]);
         }
-        if matches!(v, Var::excitation | Var::contact_mode) && !(x == 1.0 || x == 2.0) {
-            return Err(format!(
-                "{name} = {x} is not an item of its enumeration (1 or 2)"
-            ));
+        if let Some(k) = v.derivative() {
+            return Value::Real(e.dx[k]);
         }
-        Ok(())
+        let omega_r = self.x[state::omega_R];
+        let envelope = e.envelope.unwrap_or_default();
+        Value::Real(match v {
+            Var::time => self.time,
+            Var::M_R => e.m_r,
+            Var::F_Rz => e.f_rz,
+            Var::p_t => e.p_t,
+            Var::F_d1 => e.f_d1,
+            Var::F_d2 => e.f_d2,
+            Var::p_n => e.p_n,
+            Var::P_m => e.m_r * omega_r,
+            Var::kx_0 => e.kx0,
+            Var::kx_c => e.kx_c,
+            Var::d_sp => e.d_sp,
+            Var::w_hat => e.w_hat,
+            Var::v_h_hat => e.v_h_hat,
+            Var::speed_rpm => omega_r * 30.0 / std::f64::consts::PI,
+            Var::F_d1_sin => envelope.f_d1_sin,
+            Var::F_d1_cos => envelope.f_d1_cos,
+            Var::F_d2_sin => envelope.f_d2_sin,
+            Var::F_d2_cos => envelope.f_d2_cos,
+            Var::E_n => self.energy[0],
+            Var::E_t => self.energy[1],
+            Var::E_m => self.energy[2],
+            Var::E_load => self.energy[3],
+            // the parameters, inputs, states and derivatives, answered above
+            _ => f64::NAN,
+        })
     }
 
     /// Sets `v` to a checked `value`. Which variables may be set in which
-    /// mode is the shell's business, not the model's.
+    /// mode is the shell's business, not the model's. A new input value
+    /// drops that input's derivatives; a new f_s re-anchors the carrier
+    /// phase at the next step; a state's start value resets the states.
     pub fn set(&mut self, v: Var, value: Value) {
-        let x = value.as_f64();
-        let i = &mut self.inputs;
-        match v {
-            Var::n => self.contact.n = x,
-            Var::a => self.contact.a = x,
-            Var::cN_k => self.contact.cn_k = x,
-            Var::R_w => self.contact.r_w = x,
-            Var::mu => self.contact.mu = x,
-            Var::f_s => {
-                i.f_s = x;
+        if self.params.set(v, value) {
+            return;
+        }
+        if self.inputs.set(v, value) {
+            if v == Var::f_s {
                 self.anchor_stale = true;
             }
-            Var::m_R => self.rotor.m_r = x,
-            Var::d_Z => self.rotor.d_z = x,
-            Var::J => self.rotor.j = x,
-            Var::v_lock => self.contact.v_lock = x,
-            Var::excitation => {
-                self.excitation = if x == 2.0 {
-                    ExcitationMode::ModalInputs
-                } else {
-                    ExcitationMode::Sinusoidal
-                }
+            if let Some(k) = Inputs::slot(v) {
+                self.rates.reset(k);
             }
-            Var::contact_mode => {
-                self.contact_mode = if x == 2.0 {
-                    ContactMode::PeriodAveraged
-                } else {
-                    ContactMode::Instantaneous
-                }
-            }
-            Var::equilibrium_start => self.equilibrium_start = x != 0.0,
-            Var::integrate_energies => self.integrate_energies = x != 0.0,
-            Var::F_N => i.f_n = x,
-            Var::M_L => i.m_l = x,
-            Var::w1_hat => i.w1_hat = x,
-            Var::w2_hat => i.w2_hat = x,
-            Var::phi_m => i.phi_m = x,
-            Var::w1 => i.w1 = x,
-            Var::w2 => i.w2 = x,
-            Var::w1_dot => i.w1_dot = x,
-            Var::w2_dot => i.w2_dot = x,
-            Var::w_R => self.start_x[state::w_R] = x,
-            Var::w_R_dot => self.start_x[state::w_R_dot] = x,
-            Var::omega_R => self.start_x[state::omega_R] = x,
-            Var::time
-            | Var::theta
-            | Var::der_theta
-            | Var::F_d1_sin
-            | Var::F_d1_cos
-            | Var::F_d2_sin
-            | Var::F_d2_cos
-            | Var::der_w_R
-            | Var::der_w_R_dot
-            | Var::der_omega_R
-            | Var::M_R
-            | Var::F_Rz
-            | Var::p_t
-            | Var::F_d1
-            | Var::F_d2
-            | Var::p_n
-            | Var::P_m
-            | Var::kx_0
-            | Var::kx_c
-            | Var::d_sp
-            | Var::w_hat
-            | Var::v_h_hat
-            | Var::E_n
-            | Var::E_t
-            | Var::E_m
-            | Var::E_load
-            // Calculated: never settable in any mode, so the shell never
-            // calls this for them.
-            | Var::speed_rpm => {}
-        }
-        if let Some(k) = Inputs::slot(v) {
-            self.rates.reset(k);
-        }
-        if v.info().is_state {
+        } else if let Some(k) = v.state() {
+            self.start_x[k] = value.as_f64();
             self.x = self.start_x;
         }
     }
@@ -842,10 +595,10 @@ impl Variables {
 /// direction `du` of the inputs (slots of [`Inputs::to_array`]).
 pub(super) fn modal_direction(du: &[f64; N_INPUTS]) -> ModalMotion {
     ModalMotion {
-        w1: du[5],
-        w2: du[6],
-        w1_dot: du[7],
-        w2_dot: du[8],
+        w1: du[input::w1],
+        w2: du[input::w2],
+        w1_dot: du[input::w1_dot],
+        w2_dot: du[input::w2_dot],
     }
 }
 
@@ -863,8 +616,8 @@ pub(super) fn sinusoidal_direction(
     let tau = std::f64::consts::TAU;
     let (s1, c1) = theta.sin_cos();
     let (s2, c2) = (theta + i.phi_m).sin_cos();
-    let (ws, d_ws) = (tau * i.f_s, tau * du[F_S_SLOT]);
-    let (a1, a2, d_phi) = (du[2], du[3], du[4]);
+    let (ws, d_ws) = (tau * i.f_s, tau * du[input::f_s]);
+    let (a1, a2, d_phi) = (du[input::w1_hat], du[input::w2_hat], du[input::phi_m]);
     let d_theta2 = d_theta + d_phi;
     ModalMotion {
         w1: a1 * s1 + i.w1_hat * d_theta * c1,
@@ -943,12 +696,12 @@ impl crate::solver::Rhs<N_ROTOR> for RotorRhs<'_> {
         let v = self.vars;
         let i = self.inputs_at(t);
         let u = v.input_rates_at(t);
-        if v.contact_mode == ContactMode::PeriodAveraged {
+        if v.params.contact_mode == ContactMode::PeriodAveraged {
             return Some(averaged_jacobian(v, &i, &u, x));
         }
-        let (m, m_rate) = match v.excitation {
-            ExcitationMode::ModalInputs => (i.modal(), modal_direction(&u)),
-            ExcitationMode::Sinusoidal => {
+        let (m, m_rate) = match v.params.excitation {
+            Excitation::ModalInputs => (i.modal(), modal_direction(&u)),
+            Excitation::Sinusoidal => {
                 let theta = self.law.theta(t);
                 let theta_dot = std::f64::consts::TAU * self.law.f_s(t);
                 (
@@ -958,9 +711,9 @@ impl crate::solver::Rhs<N_ROTOR> for RotorRhs<'_> {
             }
         };
         let (_, rj, mut dfdt) =
-            physics::jacobian::rhs_jacobian(&v.contact, &v.rotor, &m, &m_rate, x);
+            physics::jacobian::rhs_jacobian(&v.contact(), &v.rotor(), &m, &m_rate, x);
         for (k, d) in dfdt.iter_mut().enumerate() {
-            *d += rj.df_dfn[k] * u[0] + rj.df_dml[k] * u[1];
+            *d += rj.df_dfn[k] * u[input::F_N] + rj.df_dml[k] * u[input::M_L];
         }
         Some(crate::solver::Jacobian {
             dfdx: rj.dfdx,
@@ -992,12 +745,18 @@ fn averaged_jacobian(
     use physics::average::{averaged_force_partials, period_average_jacobian, AvgVar};
     let exc = i.sinusoidal();
     let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
-    let (r, mut dfdt) = (&v.rotor, [0.0, -u[0] / v.rotor.m_r, -u[1] / v.rotor.j]);
-    let exc_rates = [u[2], u[3], u[4], u[F_S_SLOT]];
+    let r = &v.rotor();
+    let mut dfdt = [0.0, -u[input::F_N] / r.m_r, -u[input::M_L] / r.j];
+    let exc_rates = [
+        u[input::w1_hat],
+        u[input::w2_hat],
+        u[input::phi_m],
+        u[input::f_s],
+    ];
     let d = if exc_rates == [0.0; 4] {
-        averaged_force_partials(&v.contact, &exc, w_r, omega_r).d
+        averaged_force_partials(&v.contact(), &exc, w_r, omega_r).d
     } else {
-        let aj = period_average_jacobian(&v.contact, &exc, w_r, omega_r);
+        let aj = period_average_jacobian(&v.contact(), &exc, w_r, omega_r);
         let cols = [AvgVar::W1_HAT, AvgVar::W2_HAT, AvgVar::PHI_M, AvgVar::F_S];
         for (row, den) in [(0, r.m_r), (1, r.j)] {
             let rate: f64 = cols
@@ -1030,11 +789,11 @@ mod tests {
     #[test]
     fn start_values_are_the_papers() {
         let m = Variables::from_start_values();
-        assert_eq!(m.contact, ContactParams::TABLE_I);
-        assert_eq!(m.rotor, RotorParams::DEFAULT);
+        assert_eq!(m.contact(), ContactParams::TABLE_I);
+        assert_eq!(m.rotor(), RotorParams::DEFAULT);
         assert_eq!(m.inputs.f_s, 45e3);
         assert_eq!(m.inputs.f_n, 400.0);
-        assert_eq!(m.excitation, ExcitationMode::Sinusoidal);
+        assert_eq!(m.params.excitation, Excitation::Sinusoidal);
     }
 
     #[test]

@@ -11,6 +11,7 @@ pub fn emit(d: &Description) -> String {
     var_enum(&mut c, d);
     states(&mut c, d);
     table(&mut c, d);
+    crate::emit_typed::emit_typed(&mut c, d);
     c
 }
 
@@ -96,6 +97,25 @@ fn states(c: &mut String, d: &Description) {
         "derivative",
         "Index of each derivative in the derivative vector.",
         pairs.iter().map(|&(der, _)| v(der)),
+    );
+    let arms = |of: &dyn Fn(&(usize, usize)) -> usize| -> String {
+        pairs
+            .iter()
+            .enumerate()
+            .map(|(k, p)| format!("Var::{} => {k}, ", v(of(p)).ident))
+            .collect()
+    };
+    let _ = writeln!(
+        c,
+        "\nimpl Var {{\n\
+         \x20   /// The index of this state in the state vector, if it is one.\n\
+         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   pub fn state(self) -> Option<usize> {{ Some(match self {{ {}_ => return None }}) }}\n\
+         \x20   /// The index of this derivative in the derivative vector, if it is one.\n\
+         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   pub fn derivative(self) -> Option<usize> {{ Some(match self {{ {}_ => return None }}) }}\n}}",
+        arms(&|p| p.1),
+        arms(&|p| p.0)
     );
     for &(der, s) in &pairs {
         let _ = writeln!(

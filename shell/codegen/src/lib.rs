@@ -4,11 +4,14 @@
 //! and writes `$OUT_DIR/variables.rs` ([`emit`]): the `Var` enum (one variant
 //! per ScalarVariable, named as in the XML), the variable table of
 //! `fmi2_shell`, the GUID, the state and derivative indices with a
-//! compile-time check of their pairing, and the state nominals. Models match
-//! exhaustively on `Var`, so a variable without code, or code without a
-//! variable, does not compile.
+//! compile-time check of their pairing, and the state nominals; and the
+//! typed side ([`emit_typed`]): a Rust enum per selector (its items read from
+//! its description), the `Parameters` and `Inputs` structs with one field per
+//! parameter and per input, their start values, get and set by `Var`, and
+//! the inputs' slots.
 
 mod emit;
+mod emit_typed;
 mod parse;
 mod validate;
 
@@ -38,6 +41,17 @@ pub struct Variable {
     /// 1-based index of the state this is the derivative of.
     pub derivative_of: Option<usize>,
     pub description: String,
+    /// The items of a selector (an Integer whose description names every
+    /// value from min to max as `k = item_name`), in value order.
+    pub items: Vec<(i32, String)>,
+}
+
+impl Variable {
+    /// The field of this parameter or input in the generated `Parameters`
+    /// or `Inputs`: its name in lower case (`cN_k` → `cn_k`, `F_N` → `f_n`).
+    pub fn field(&self) -> String {
+        self.ident.to_ascii_lowercase()
+    }
 }
 
 /// One `<Unknown>` of ModelStructure (indices 1-based, as in the XML).
@@ -45,6 +59,9 @@ pub struct Variable {
 pub struct Unknown {
     pub index: usize,
     pub dependencies: Vec<usize>,
+    /// Whether the XML gives `dependencies` (absent: it depends on every
+    /// known; present and empty: on none).
+    pub dependencies_given: bool,
 }
 
 /// What a model crate needs of modelDescription.xml.

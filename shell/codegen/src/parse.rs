@@ -96,13 +96,15 @@ fn variable(sv: Node) -> R<Variable> {
         .children()
         .find(|n| n.is_element())
         .ok_or_else(|| ctx("no type element".into()))?;
+    let ty = var_type(tnode.tag_name().name()).map_err(ctx)?;
+    let description = sv.attribute("description").unwrap_or("");
     Ok(Variable {
         ident: ident(&name).map_err(ctx)?,
         vr: number(sv, "valueReference")
             .and_then(|v| v.ok_or_else(|| "no valueReference".into()))
             .and_then(|v| u32::try_from(v).map_err(|e| e.to_string()))
             .map_err(ctx)?,
-        ty: var_type(tnode.tag_name().name()).map_err(ctx)?,
+        ty,
         causality: causality(sv.attribute("causality")).map_err(ctx)?,
         variability: variability(sv.attribute("variability")).map_err(ctx)?,
         initial: initial(sv.attribute("initial")).map_err(ctx)?,
@@ -111,9 +113,39 @@ fn variable(sv: Node) -> R<Variable> {
         max: float(tnode, "max").map_err(ctx)?,
         nominal: float(tnode, "nominal").map_err(ctx)?,
         derivative_of: number(tnode, "derivative").map_err(ctx)?,
-        description: sv.attribute("description").unwrap_or("").into(),
+        description: description.into(),
+        items: if ty == VarType::Integer {
+            items(description)
+        } else {
+            Vec::new()
+        },
         name,
     })
+}
+
+/// Every `k = item_name` of a description (k an integer, the name lower
+/// case): the items of a selector, as its description states them.
+fn items(description: &str) -> Vec<(i32, String)> {
+    let mut found = Vec::new();
+    for (at, _) in description.match_indices(" = ") {
+        let before = &description[..at];
+        let digits = before.len() - before.trim_end_matches(|c: char| c.is_ascii_digit()).len();
+        let after = &description[at + 3..];
+        let name_len = after
+            .find(|c: char| !(c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_'))
+            .unwrap_or(after.len());
+        let token = &before[..before.len() - digits];
+        // a whole number, not the end of a name (`w1 = ...`)
+        let whole = !token.ends_with(|c: char| c.is_ascii_alphanumeric() || c == '_');
+        let value = before[before.len() - digits..]
+            .parse::<i32>()
+            .ok()
+            .filter(|_| whole);
+        if let (Some(value), true) = (value, name_len > 0) {
+            found.push((value, after[..name_len].to_string()));
+        }
+    }
+    found
 }
 
 /// "der(w_R)" → "der_w_R": the XML name, made a Rust identifier.
@@ -199,6 +231,7 @@ fn unknowns(ms: Node, section: &str) -> R<Vec<Unknown>> {
             Ok(Unknown {
                 index,
                 dependencies,
+                dependencies_given: u.attribute("dependencies").is_some(),
             })
         })
         .collect()

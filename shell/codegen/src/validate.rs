@@ -13,6 +13,8 @@ pub fn validate(d: &Description) -> R {
     derivatives(d)?;
     outputs_listed(d)?;
     derivatives_listed(d)?;
+    selectors(d)?;
+    fields(d)?;
     for (section, list) in [
         ("Outputs", &d.outputs),
         ("Derivatives", &d.derivatives),
@@ -95,6 +97,60 @@ fn derivatives(d: &Description) -> R {
                 v.name, state.name
             ));
         }
+    }
+    Ok(())
+}
+
+/// A selector's description names every value from its min to its max
+/// once, in order, each with its own name: the generated enum's variants.
+fn selectors(d: &Description) -> R {
+    for v in d.variables.iter().filter(|v| !v.items.is_empty()) {
+        let (Some(min), Some(max)) = (v.min, v.max) else {
+            return Err(format!(
+                "{}: a selector (its description names items) needs min and max",
+                v.name
+            ));
+        };
+        let values: Vec<f64> = v.items.iter().map(|(k, _)| f64::from(*k)).collect();
+        let wanted: Vec<f64> = (min as i32..=max as i32).map(f64::from).collect();
+        let mut names: Vec<&String> = v.items.iter().map(|(_, n)| n).collect();
+        names.sort();
+        names.dedup();
+        if values != wanted || names.len() != values.len() {
+            return Err(format!(
+                "{}: its description names the items {:?}, but min..max is {min}..{max}: name each value once, in order, as `k = item_name`",
+                v.name, v.items
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The fields of the generated `Parameters` and `Inputs`: unique, not a
+/// Rust keyword; inputs Real (their slots are f64).
+fn fields(d: &Description) -> R {
+    const KEYWORDS: [&str; 12] = [
+        "as", "fn", "if", "in", "let", "loop", "match", "mod", "ref", "self", "type", "use",
+    ];
+    let mut seen: Vec<String> = Vec::new();
+    for v in &d.variables {
+        if !matches!(v.causality, Causality::Parameter | Causality::Input) {
+            continue;
+        }
+        let f = v.field();
+        if seen.contains(&f) || KEYWORDS.contains(&f.as_str()) {
+            return Err(format!(
+                "{}: its field `{f}` (the name in lower case) is taken or a keyword: rename the variable",
+                v.name
+            ));
+        }
+        if v.causality == Causality::Input && v.ty != VarType::Real {
+            return Err(format!(
+                "{}: the generated Inputs hold Real inputs only",
+                v.name
+            ));
+        }
+        seen.push(f);
     }
     Ok(())
 }

@@ -133,7 +133,7 @@ impl UsmStator {
     /// phases are independent blocks), θ advanced exactly.
     fn step_instantaneous(&mut self, h: f64) {
         let (v, c) = (&mut self.vars, &mut self.cache.0);
-        let (ph, d) = (v.phase, v.inputs.drive());
+        let (ph, d) = (v.phase(), v.inputs.drive());
         let (omega, theta0, xi) = (d.omega(), v.x[state::theta], v.inst_x());
         let key = |omega, tau| Key {
             omega,
@@ -145,8 +145,8 @@ impl UsmStator {
         for q in 0..2 {
             let mut s = [0, 1, 2, 3].map(|k| xi[4 * q + k]);
             let th = d.phase_of(theta0, q);
-            let f_d = v.inputs.f_d[q];
-            match v.waveform {
+            let f_d = v.inputs.f_d()[q];
+            match v.waveform() {
                 Waveform::Square => {
                     let energy = &mut v.energy;
                     let mut prop = |tau: f64, reuse: bool, z: &[f64; NI]| {
@@ -190,7 +190,7 @@ impl UsmStator {
     /// their force turning with each mode ([`exact::envelope_force`]).
     fn step_envelope(&mut self, h: f64) {
         let (v, c) = (&mut self.vars, &mut self.cache.0);
-        let (ph, inp) = (v.phase, v.inputs.envelope());
+        let (ph, inp) = (v.phase(), v.inputs.envelope());
         let omega = inp.drive.omega();
         let xe = v.env_x();
         let w0 = envelope::w_phasors(&xe);
@@ -228,7 +228,7 @@ impl UsmStator {
     /// formulation (the fundamental and the envelope cost the same for any h).
     fn within_switching_budget(&self, h: f64) -> CallResult {
         let v = &self.vars;
-        if v.formulation != Formulation::Instantaneous || v.waveform != Waveform::Square {
+        if v.formulation() != Formulation::Instantaneous || v.waveform() != Waveform::Square {
             return Ok(());
         }
         let half_periods = h * v.inputs.drive().omega() / std::f64::consts::PI;
@@ -307,7 +307,7 @@ impl fmi2_shell::Model for UsmStator {
             Category::Events,
             &format!(
                 "initialised: formulation {:?}, waveform {:?}, f_s = {} Hz, V_dc = {} V, theta = {} rad",
-                v.formulation, v.waveform, v.inputs.f_s, v.inputs.v_dc, v.x[state::theta]
+                v.params.formulation, v.params.waveform, v.inputs.f_s, v.inputs.v_dc, v.x[state::theta]
             ),
         );
         Ok(())
@@ -342,7 +342,7 @@ impl fmi2_shell::Model for UsmStator {
         }
         if h > 0.0 {
             self.book_retune();
-            match self.vars.formulation {
+            match self.vars.formulation() {
                 Formulation::Instantaneous => self.step_instantaneous(h),
                 Formulation::Envelope => self.step_envelope(h),
             }

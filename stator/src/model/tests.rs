@@ -174,7 +174,7 @@ fn ledger(mut m: UsmStator, h: f64, n: usize) -> (f64, f64) {
     let rest = e[1] + e[2] + e[3] + e[4] + stored - e[6];
     assert!(e[..5].iter().all(|x| *x != 0.0), "{e:?}");
     // the envelope's E retunes with f_s; the instantaneous E never jumps
-    let envelope = m.vars.formulation == Formulation::Envelope;
+    let envelope = m.vars.formulation() == Formulation::Envelope;
     assert_eq!(e[5] != 0.0, envelope, "{e:?}");
     assert_eq!(e[6] != 0.0, envelope, "{e:?}");
     ((e[0] - rest) / e[0], e[0])

@@ -7,6 +7,7 @@ use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
 use super::vars::{state, Var, N_STATES};
+pub use super::vars::{Formulation, Inputs, Parameters};
 use crate::complex::C64;
 use crate::envelope::{self, Coefficients};
 use crate::exact;
@@ -54,27 +55,11 @@ pub const ENERGIES: [Var; 7] = [
 /// Index of the retuning jumps in [`ledger::Energies`].
 pub const RETUNE: usize = 6;
 
-/// `formulation` (an Integer parameter with two items in the XML).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Formulation {
-    Instantaneous = 1,
-    Envelope = 2,
-}
-
-/// The inputs, held as the importer set them.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct Inputs {
-    pub f_s: f64,
-    pub v_dc: f64,
-    pub phase_shift: f64,
-    /// Instantaneous modal forces F_d1, F_d2 (formulation 1).
-    pub f_d: [f64; 2],
-    /// Fundamental coefficients F_di_sin, F_di_cos (formulation 2).
-    pub f_sin: [f64; 2],
-    pub f_cos: [f64; 2],
-}
-
 impl Inputs {
+    /// Instantaneous modal forces F_d1, F_d2 (formulation 1).
+    pub fn f_d(&self) -> [f64; 2] {
+        [self.f_d1, self.f_d2]
+    }
     pub fn drive(&self) -> Drive {
         Drive {
             f_s: self.f_s,
@@ -85,15 +70,15 @@ impl Inputs {
     pub fn instantaneous(&self) -> inst::Inputs {
         inst::Inputs {
             drive: self.drive(),
-            f_d: self.f_d,
+            f_d: self.f_d(),
         }
     }
     pub fn envelope(&self) -> envelope::Inputs {
         envelope::Inputs {
             drive: self.drive(),
             coeffs: Coefficients {
-                f_sin: self.f_sin,
-                f_cos: self.f_cos,
+                f_sin: [self.f_d1_sin, self.f_d2_sin],
+                f_cos: [self.f_d1_cos, self.f_d2_cos],
             },
         }
     }
@@ -139,10 +124,7 @@ impl Evaluated {
 /// Parameters, inputs, states and time of one instance.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Variables {
-    /// Both phases alike.
-    pub phase: PhaseParams,
-    pub formulation: Formulation,
-    pub waveform: Waveform,
+    pub params: Parameters,
     pub inputs: Inputs,
     /// States as the importer gave them before initialisation.
     pub start_x: [f64; N_STATES],
@@ -162,40 +144,14 @@ pub struct Variables {
     pub e_end: Option<f64>,
 }
 
-/// The start attribute of `v` in modelDescription.xml.
-fn start(v: Var) -> f64 {
-    v.info().start.unwrap_or(0.0)
-}
-
-fn item(v: Var) -> i32 {
-    start(v) as i32
-}
-
 impl Variables {
     /// Every variable at its start value from modelDescription.xml.
     pub fn from_start_values() -> Self {
+        let start = |v: Var| v.info().start.unwrap_or(0.0);
         let x = super::vars::STATES.map(start);
         let mut v = Variables {
-            phase: PhaseParams {
-                m: start(Var::m),
-                k: start(Var::k),
-                d: start(Var::d),
-                alpha: start(Var::alpha),
-                c_p: start(Var::C_p),
-                r_s: start(Var::R_s),
-                l: start(Var::L),
-                r_l: start(Var::R_L),
-            },
-            formulation: formulation(item(Var::formulation)),
-            waveform: waveform(item(Var::waveform)),
-            inputs: Inputs {
-                f_s: start(Var::f_s),
-                v_dc: start(Var::V_dc),
-                phase_shift: start(Var::phase_shift),
-                f_d: [start(Var::F_d1), start(Var::F_d2)],
-                f_sin: [start(Var::F_d1_sin), start(Var::F_d2_sin)],
-                f_cos: [start(Var::F_d1_cos), start(Var::F_d2_cos)],
-            },
+            params: Parameters::from_start_values(),
+            inputs: Inputs::from_start_values(),
             start_x: x,
             x,
             time: 0.0,
@@ -207,10 +163,38 @@ impl Variables {
         v
     }
 
+    /// The parameters of each phase (both alike).
+    pub fn phase(&self) -> PhaseParams {
+        let p = &self.params;
+        PhaseParams {
+            m: p.m,
+            k: p.k,
+            d: p.d,
+            alpha: p.alpha,
+            c_p: p.c_p,
+            r_s: p.r_s,
+            l: p.l,
+            r_l: p.r_l,
+        }
+    }
+
+    /// The inverter's waveform.
+    pub fn waveform(&self) -> Waveform {
+        match self.params.waveform {
+            super::vars::Waveform::Square => Waveform::Square,
+            super::vars::Waveform::Fundamental => Waveform::Fundamental,
+        }
+    }
+
+    /// The formulation.
+    pub fn formulation(&self) -> Formulation {
+        self.params.formulation
+    }
+
     pub fn params(&self) -> StatorParams {
         StatorParams {
-            phase: [self.phase; 2],
-            waveform: self.waveform,
+            phase: [self.phase(); 2],
+            waveform: self.waveform(),
         }
     }
 
@@ -239,7 +223,7 @@ impl Variables {
     /// Whether the instantaneous square wave switches (the only discrete
     /// behaviour of the model).
     pub fn switches(&self) -> bool {
-        self.formulation == Formulation::Instantaneous && self.waveform == Waveform::Square
+        self.formulation() == Formulation::Instantaneous && self.waveform() == Waveform::Square
     }
 
     /// The square-wave levels for the current θ (a θ on a switching
@@ -263,7 +247,7 @@ impl Variables {
 
     /// Source voltage of phase p (instantaneous formulation).
     fn v_s(&self, theta: f64, p: usize) -> f64 {
-        match self.waveform {
+        match self.waveform() {
             Waveform::Square => self.level[p] * 0.5 * self.inputs.v_dc,
             Waveform::Fundamental => {
                 source::voltage(Waveform::Fundamental, &self.inputs.drive(), theta, p)
@@ -275,7 +259,7 @@ impl Variables {
     /// [`Self::evaluate`]): what the retuning ledger compares.
     pub fn stored_energy(&self) -> f64 {
         let p = self.params();
-        match self.formulation {
+        match self.formulation() {
             Formulation::Instantaneous => inst::stored_energy(&p, &self.inst_x()).iter().sum(),
             Formulation::Envelope => {
                 let inp = self.inputs.envelope();
@@ -288,7 +272,7 @@ impl Variables {
 
     /// Outputs and derivatives at the current time and states.
     pub fn evaluate(&self) -> Evaluated {
-        match self.formulation {
+        match self.formulation() {
             Formulation::Instantaneous => self.evaluate_instantaneous(),
             Formulation::Envelope => self.evaluate_envelope(),
         }
@@ -297,7 +281,7 @@ impl Variables {
     /// The instantaneous formulation; the amplitudes are quadrature
     /// estimates from each signal and its derivative over ω.
     fn evaluate_instantaneous(&self) -> Evaluated {
-        let (xi, ph) = (self.inst_x(), &self.phase);
+        let (xi, ph) = (self.inst_x(), &self.phase());
         let omega = self.inputs.drive().omega();
         let theta = xi[inst::THETA];
         let (sn, cs) = theta.sin_cos();
@@ -305,7 +289,7 @@ impl Variables {
         // quadrature phasors W = (w sin θ + (ẇ/ω) cos θ) + j(w cos θ − (ẇ/ω) sin θ)
         let mut phasors = [0.0; 9];
         for q in 0..2 {
-            let (v_s, f_d) = (self.v_s(theta, q), self.inputs.f_d[q]);
+            let (v_s, f_d) = (self.v_s(theta, q), self.inputs.f_d()[q]);
             let d = inst::phase_rhs(ph, &xi, q, v_s, f_d);
             let s = [I_L, U_C, W, W_DOT].map(|k| xi[idx(q, k)]);
             let (i, u_c, w, wd) = (s[0], s[1], s[2], s[3]);
@@ -366,228 +350,47 @@ impl Variables {
 
     /// The value of variable `v`; `e` holds what was computed at (time, x).
     pub fn get(&self, v: Var, e: &Evaluated) -> Value {
-        use Value::*;
-        let (i, p, x) = (&self.inputs, &self.phase, &self.x);
-        match v {
-            Var::time => Real(self.time),
-            Var::formulation => Integer(self.formulation as i32),
-            Var::waveform => Integer(waveform_item(self.waveform)),
-            Var::m => Real(p.m),
-            Var::k => Real(p.k),
-            Var::d => Real(p.d),
-            Var::alpha => Real(p.alpha),
-            Var::C_p => Real(p.c_p),
-            Var::R_s => Real(p.r_s),
-            Var::L => Real(p.l),
-            Var::R_L => Real(p.r_l),
-            Var::f_s => Real(i.f_s),
-            Var::V_dc => Real(i.v_dc),
-            Var::phase_shift => Real(i.phase_shift),
-            Var::F_d1 => Real(i.f_d[0]),
-            Var::F_d2 => Real(i.f_d[1]),
-            Var::F_d1_sin => Real(i.f_sin[0]),
-            Var::F_d1_cos => Real(i.f_cos[0]),
-            Var::F_d2_sin => Real(i.f_sin[1]),
-            Var::F_d2_cos => Real(i.f_cos[1]),
-            Var::theta => Real(x[state::theta]),
-            Var::inst_i1 => Real(x[state::inst_i1]),
-            Var::inst_uC1 => Real(x[state::inst_uC1]),
-            Var::inst_w1 => Real(x[state::inst_w1]),
-            Var::inst_w1_dot => Real(x[state::inst_w1_dot]),
-            Var::inst_i2 => Real(x[state::inst_i2]),
-            Var::inst_uC2 => Real(x[state::inst_uC2]),
-            Var::inst_w2 => Real(x[state::inst_w2]),
-            Var::inst_w2_dot => Real(x[state::inst_w2_dot]),
-            Var::env_q1_s => Real(x[state::env_q1_s]),
-            Var::env_q1_c => Real(x[state::env_q1_c]),
-            Var::env_w1_s => Real(x[state::env_w1_s]),
-            Var::env_w1_c => Real(x[state::env_w1_c]),
-            Var::env_q2_s => Real(x[state::env_q2_s]),
-            Var::env_q2_c => Real(x[state::env_q2_c]),
-            Var::env_w2_s => Real(x[state::env_w2_s]),
-            Var::env_w2_c => Real(x[state::env_w2_c]),
-            Var::der_theta
-            | Var::der_inst_i1
-            | Var::der_inst_uC1
-            | Var::der_inst_w1
-            | Var::der_inst_w1_dot
-            | Var::der_inst_i2
-            | Var::der_inst_uC2
-            | Var::der_inst_w2
-            | Var::der_inst_w2_dot
-            | Var::der_env_q1_s
-            | Var::der_env_q1_c
-            | Var::der_env_w1_s
-            | Var::der_env_w1_c
-            | Var::der_env_q2_s
-            | Var::der_env_q2_c
-            | Var::der_env_w2_s
-            | Var::der_env_w2_c => Real(derivative(v, e)),
-            Var::w1
-            | Var::w2
-            | Var::w1_dot
-            | Var::w2_dot
-            | Var::w1_hat
-            | Var::w2_hat
-            | Var::phi_m
-            | Var::i1
-            | Var::i2
-            | Var::v_s1
-            | Var::v_s2
-            | Var::u1
-            | Var::u2
-            | Var::i1_hat
-            | Var::i2_hat
-            | Var::u1_hat
-            | Var::u2_hat
-            | Var::P_in
-            | Var::P_copper
-            | Var::P_dielectric
-            | Var::P_damping
-            | Var::P_contact
-            | Var::P_loss
-            | Var::P_contact_envelope
-            | Var::E
-            | Var::dE_dt => Real(get_output(v, e)),
-            Var::E_in
-            | Var::E_copper
-            | Var::E_dielectric
-            | Var::E_damping
-            | Var::E_contact
-            | Var::E_contact_envelope
-            | Var::E_retune => {
-                Real(self.energy[ENERGIES.iter().position(|e_k| *e_k == v).unwrap_or(0)])
-            }
+        if let Some(value) = self.params.get(v).or_else(|| self.inputs.get(v)) {
+            return value;
         }
+        Value::Real(if let Some(k) = v.state() {
+            self.x[k]
+        } else if let Some(k) = v.derivative() {
+            e.dx[k]
+        } else if let Some(k) = ENERGIES.iter().position(|e_k| *e_k == v) {
+            self.energy[k]
+        } else if v == Var::time {
+            self.time
+        } else {
+            get_output(v, e)
+        })
     }
 
     /// The physical bounds the XML's inclusive min cannot say (a mass, a
-    /// stiffness, a capacitance or an inductance of 0) and the Integer
-    /// parameters' items; the shell has checked type, finiteness and
-    /// min/max. Nothing is clamped.
+    /// stiffness, a capacitance or an inductance of 0); the shell has
+    /// checked type, finiteness and min/max. Nothing is clamped.
     pub fn check(v: Var, value: Value) -> Result<(), String> {
         let (name, x) = (v.info().name, value.as_f64());
         if matches!(v, Var::m | Var::k | Var::C_p | Var::L) && x <= 0.0 {
             return Err(format!("{name} = {x} must be > 0"));
         }
-        if matches!(v, Var::formulation | Var::waveform) && !(x == 1.0 || x == 2.0) {
-            return Err(format!("{name} = {x} is not one of its items (1 or 2)"));
-        }
         Ok(())
     }
 
     /// Sets `v` to a checked `value`; which variables may be set in which
-    /// mode is the shell's business.
+    /// mode is the shell's business. A state's start value resets the
+    /// states; the current half period follows θ and the phase shift.
     pub fn set(&mut self, v: Var, value: Value) {
-        let x = value.as_f64();
-        let (i, p) = (&mut self.inputs, &mut self.phase);
-        match v {
-            Var::formulation => self.formulation = formulation(x as i32),
-            Var::waveform => self.waveform = waveform(x as i32),
-            Var::m => p.m = x,
-            Var::k => p.k = x,
-            Var::d => p.d = x,
-            Var::alpha => p.alpha = x,
-            Var::C_p => p.c_p = x,
-            Var::R_s => p.r_s = x,
-            Var::L => p.l = x,
-            Var::R_L => p.r_l = x,
-            Var::f_s => i.f_s = x,
-            Var::V_dc => i.v_dc = x,
-            Var::phase_shift => i.phase_shift = x,
-            Var::F_d1 => i.f_d[0] = x,
-            Var::F_d2 => i.f_d[1] = x,
-            Var::F_d1_sin => i.f_sin[0] = x,
-            Var::F_d1_cos => i.f_cos[0] = x,
-            Var::F_d2_sin => i.f_sin[1] = x,
-            Var::F_d2_cos => i.f_cos[1] = x,
-            Var::theta
-            | Var::inst_i1
-            | Var::inst_uC1
-            | Var::inst_w1
-            | Var::inst_w1_dot
-            | Var::inst_i2
-            | Var::inst_uC2
-            | Var::inst_w2
-            | Var::inst_w2_dot
-            | Var::env_q1_s
-            | Var::env_q1_c
-            | Var::env_w1_s
-            | Var::env_w1_c
-            | Var::env_q2_s
-            | Var::env_q2_c
-            | Var::env_w2_s
-            | Var::env_w2_c => {
-                let k = super::vars::STATES.iter().position(|s| *s == v);
-                if let Some(k) = k {
-                    self.start_x[k] = x;
-                    self.x = self.start_x;
-                }
+        if !self.params.set(v, value) && !self.inputs.set(v, value) {
+            if let Some(k) = v.state() {
+                self.start_x[k] = value.as_f64();
+                self.x = self.start_x;
             }
-            // Calculated: never settable, so the shell never calls this for them.
-            Var::time
-            | Var::der_theta
-            | Var::der_inst_i1
-            | Var::der_inst_uC1
-            | Var::der_inst_w1
-            | Var::der_inst_w1_dot
-            | Var::der_inst_i2
-            | Var::der_inst_uC2
-            | Var::der_inst_w2
-            | Var::der_inst_w2_dot
-            | Var::der_env_q1_s
-            | Var::der_env_q1_c
-            | Var::der_env_w1_s
-            | Var::der_env_w1_c
-            | Var::der_env_q2_s
-            | Var::der_env_q2_c
-            | Var::der_env_w2_s
-            | Var::der_env_w2_c
-            | Var::w1
-            | Var::w2
-            | Var::w1_dot
-            | Var::w2_dot
-            | Var::w1_hat
-            | Var::w2_hat
-            | Var::phi_m
-            | Var::i1
-            | Var::i2
-            | Var::v_s1
-            | Var::v_s2
-            | Var::u1
-            | Var::u2
-            | Var::i1_hat
-            | Var::i2_hat
-            | Var::u1_hat
-            | Var::u2_hat
-            | Var::P_in
-            | Var::P_copper
-            | Var::P_dielectric
-            | Var::P_damping
-            | Var::P_contact
-            | Var::P_loss
-            | Var::P_contact_envelope
-            | Var::E
-            | Var::dE_dt
-            | Var::E_in
-            | Var::E_copper
-            | Var::E_dielectric
-            | Var::E_damping
-            | Var::E_contact
-            | Var::E_contact_envelope
-            | Var::E_retune => {}
         }
-        // The current half period follows θ and the phase shift.
         if matches!(v, Var::phase_shift | Var::theta) {
             self.update_levels();
         }
     }
-}
-
-/// The derivative `v` (one of `vars::DERIVATIVES`).
-fn derivative(v: Var, e: &Evaluated) -> f64 {
-    let k = super::vars::DERIVATIVES.iter().position(|dv| *dv == v);
-    k.map_or(f64::NAN, |k| e.dx[k])
 }
 
 /// The outputs and calculated locals (NaN, refused by the shell, for any
@@ -621,28 +424,5 @@ fn get_output(v: Var, e: &Evaluated) -> f64 {
         Var::E => e.e,
         Var::dE_dt => e.de_dt,
         _ => f64::NAN,
-    }
-}
-
-fn formulation(item: i32) -> Formulation {
-    if item == 2 {
-        Formulation::Envelope
-    } else {
-        Formulation::Instantaneous
-    }
-}
-
-fn waveform(item: i32) -> Waveform {
-    if item == 2 {
-        Waveform::Fundamental
-    } else {
-        Waveform::Square
-    }
-}
-
-fn waveform_item(w: Waveform) -> i32 {
-    match w {
-        Waveform::Square => 1,
-        Waveform::Fundamental => 2,
     }
 }

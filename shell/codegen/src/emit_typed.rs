@@ -1,0 +1,297 @@
+//! [`Description`] → the typed half of `variables.rs`: what a model would
+//! otherwise restate by hand from its modelDescription.xml.
+//!
+//! - one `enum` per selector (an Integer parameter whose description names
+//!   its items, `1 = sinusoidal: ...; 2 = modal_inputs: ...`), named after
+//!   the variable in CamelCase (`contact_mode` → `ContactMode`), its
+//!   variants after the items (`modal_inputs` → `ModalInputs`), with the
+//!   item's value as discriminant;
+//! - `Parameters`: one field per parameter, in the order of the XML, named
+//!   by [`Variable::field`], typed f64, i32, bool or the selector's enum;
+//!   `from_start_values`, `get` and `set` by `Var`;
+//! - `Inputs`: the same for the inputs (Real only), with their slots:
+//!   `N_INPUTS`, `INPUTS`, the index module `input` (`u[input::f_s]`),
+//!   `Inputs::slot`, `to_array` and `from_array`.
+use std::fmt::Write as _;
+
+use crate::{Causality, Description, VarType, Variable};
+
+/// The typed structs of `d`.
+pub fn emit_typed(c: &mut String, d: &Description) {
+    for v in d.variables.iter().filter(|v| !v.items.is_empty()) {
+        selector(c, v);
+    }
+    let parameters: Vec<&Variable> = of(d, Causality::Parameter);
+    let inputs: Vec<&Variable> = of(d, Causality::Input);
+    record(
+        c,
+        "Parameters",
+        "The parameters of modelDescription.xml, one field each, in its order.",
+        &parameters,
+    );
+    record(
+        c,
+        "Inputs",
+        "The inputs of modelDescription.xml, held as the importer set them, one field each, in its order.",
+        &inputs,
+    );
+    input_slots(c, &inputs);
+    directional(c, d);
+}
+
+/// The unknowns of fmi2GetDirectionalDerivative in the order of their
+/// rows: the state derivatives, then the outputs that depend on a known;
+/// the outputs whose ModelStructure dependencies are empty (`dependencies=""`:
+/// the integrated energies, say), whose directional derivatives are 0; and
+/// `Direction`, a direction in the states and inputs.
+fn directional(c: &mut String, d: &Description) {
+    let var = |u: &crate::Unknown| &d.variables[u.index - 1];
+    let constant = |u: &&crate::Unknown| u.dependencies_given && u.dependencies.is_empty();
+    let rows: Vec<&Variable> = d
+        .derivatives
+        .iter()
+        .chain(d.outputs.iter().filter(|u| !constant(u)))
+        .map(var)
+        .collect();
+    let zero: Vec<&Variable> = d.outputs.iter().filter(constant).map(var).collect();
+    let n = rows.len();
+    let names = |vs: &[&Variable]| -> String {
+        vs.iter()
+            .map(|v| format!("Var::{}", v.ident))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let arms: String = rows
+        .iter()
+        .enumerate()
+        .map(|(k, v)| format!("Var::{} => {k}, ", v.ident))
+        .collect();
+    let zero_arms = if zero.is_empty() {
+        "false".to_string()
+    } else {
+        format!("matches!(self, {})", names(&zero).replace(", ", " | "))
+    };
+    let _ = writeln!(
+        c,
+        "
+/// The unknowns of fmi2GetDirectionalDerivative that depend on a known, in
+         /// the order of their rows: the state derivatives, then those outputs.
+         pub const UNKNOWNS: [Var; {n}] = [{}];
+         /// Number of [`UNKNOWNS`].
+pub const N_UNKNOWNS: usize = {n};
+
+         impl Var {{
+             /// The row of this variable in [`UNKNOWNS`], if it is one.
+             #[allow(unreachable_patterns)]
+             pub fn unknown_row(self) -> Option<usize> {{ Some(match self {{ {arms}_ => return None }}) }}
+             /// An output whose ModelStructure dependencies are empty: its directional derivative is 0.
+             pub fn depends_on_nothing(self) -> bool {{ {zero_arms} }}
+}}
+
+         /// A direction in the continuous states and the inputs, for fmi2GetDirectionalDerivative.
+         #[derive(Debug, Clone, Copy, PartialEq)]
+         pub struct Direction {{
+    pub dx: [f64; N_STATES],
+    pub du: [f64; N_INPUTS],
+}}
+
+         impl Default for Direction {{
+             fn default() -> Self {{ Direction {{ dx: [0.0; N_STATES], du: [0.0; N_INPUTS] }} }}
+}}
+
+         impl Direction {{
+             /// Adds `dv` along the known `v`; `Err` names `v` if it is neither a
+             /// continuous state nor an input.
+             pub fn add(&mut self, v: Var, dv: f64) -> Result<(), String> {{
+                 if let Some(k) = v.state() {{ self.dx[k] += dv }}
+                 else if let Some(k) = Inputs::slot(v) {{ self.du[k] += dv }}
+                 else {{ return Err(format!(\"{{}} is neither a continuous state nor a continuous input: it cannot be a known of fmi2GetDirectionalDerivative\", v.info().name)) }}
+                 Ok(())
+    }}
+}}",
+        names(&rows)
+    );
+}
+
+fn of(d: &Description, causality: Causality) -> Vec<&Variable> {
+    d.variables
+        .iter()
+        .filter(|v| v.causality == causality)
+        .collect()
+}
+
+/// `contact_mode` → `ContactMode`.
+pub fn camel(name: &str) -> String {
+    name.split('_')
+        .filter(|p| !p.is_empty())
+        .map(|p| {
+            let mut cs = p.chars();
+            cs.next()
+                .map(|f| f.to_ascii_uppercase().to_string() + cs.as_str())
+                .unwrap_or_default()
+        })
+        .collect()
+}
+
+fn doc(text: &str) -> String {
+    text.replace('\n', " ")
+}
+
+fn selector(c: &mut String, v: &Variable) {
+    let ty = camel(&v.ident);
+    let _ = writeln!(
+        c,
+        "\n/// `{}`: {}\n#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]\npub enum {ty} {{",
+        v.name,
+        doc(&v.description)
+    );
+    for (value, item) in &v.items {
+        let _ = writeln!(
+            c,
+            "    /// `{value} = {item}`\n    {} = {value},",
+            camel(item)
+        );
+    }
+    let arms: String = v
+        .items
+        .iter()
+        .map(|(value, item)| format!("{value} => Some({ty}::{}), ", camel(item)))
+        .collect();
+    let _ = writeln!(
+        c,
+        "}}\n\nimpl {ty} {{\n\
+         \x20   /// The item of value `item`, if it is one.\n\
+         \x20   pub fn from_item(item: i32) -> Option<{ty}> {{ match item {{ {arms}_ => None }} }}\n\
+         \x20   /// The item's value, as fmi2GetInteger gives it.\n\
+         \x20   pub fn item(self) -> i32 {{ self as i32 }}\n}}"
+    );
+}
+
+/// The Rust type of `v`'s field.
+fn field_type(v: &Variable) -> String {
+    match v.ty {
+        _ if !v.items.is_empty() => camel(&v.ident),
+        VarType::Real => "f64".into(),
+        VarType::Integer | VarType::Enumeration => "i32".into(),
+        VarType::Boolean => "bool".into(),
+    }
+}
+
+/// The start value of `v` as a Rust expression of its field's type.
+fn start(v: &Variable) -> String {
+    let x = v.start.unwrap_or(0.0);
+    match v.ty {
+        _ if !v.items.is_empty() => {
+            let item = v.items.iter().find(|(value, _)| f64::from(*value) == x);
+            let name = item.map_or_else(String::new, |(_, n)| camel(n));
+            format!("{}::{name}", camel(&v.ident))
+        }
+        VarType::Real => format!("{x:?}_f64"),
+        VarType::Integer | VarType::Enumeration => format!("{}", x as i32),
+        VarType::Boolean => format!("{}", x != 0.0),
+    }
+}
+
+/// `Value::...` of the field `f` of `v`.
+fn to_value(v: &Variable, f: &str) -> String {
+    match v.ty {
+        _ if !v.items.is_empty() => format!("Value::Integer(self.{f}.item())"),
+        VarType::Real => format!("Value::Real(self.{f})"),
+        VarType::Integer | VarType::Enumeration => format!("Value::Integer(self.{f})"),
+        VarType::Boolean => format!("Value::Boolean(self.{f})"),
+    }
+}
+
+/// The assignment of a checked `value` to the field `f` of `v`. A
+/// selector's value is one of its items (the shell checked min and max); an
+/// impossible one leaves the field as it was.
+fn from_value(v: &Variable, f: &str) -> String {
+    match v.ty {
+        _ if !v.items.is_empty() => format!(
+            "if let Some(item) = {}::from_item(value.as_f64() as i32) {{ self.{f} = item }}",
+            camel(&v.ident)
+        ),
+        VarType::Real => format!("self.{f} = value.as_f64()"),
+        VarType::Integer | VarType::Enumeration => format!("self.{f} = value.as_f64() as i32"),
+        VarType::Boolean => format!("self.{f} = value.as_f64() != 0.0"),
+    }
+}
+
+fn record(c: &mut String, name: &str, what: &str, vars: &[&Variable]) {
+    let _ = writeln!(
+        c,
+        "\n/// {what}\n#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]\npub struct {name} {{"
+    );
+    for v in vars {
+        let _ = writeln!(
+            c,
+            "    /// `{}`: {}\n    pub {}: {},",
+            v.name,
+            doc(&v.description),
+            v.field(),
+            field_type(v)
+        );
+    }
+    let starts: String = vars
+        .iter()
+        .map(|v| format!("{}: {}, ", v.field(), start(v)))
+        .collect();
+    let gets: String = vars
+        .iter()
+        .map(|v| format!("Var::{} => {}, ", v.ident, to_value(v, &v.field())))
+        .collect();
+    let sets: String = vars
+        .iter()
+        .map(|v| format!("Var::{} => {{ {} }} ", v.ident, from_value(v, &v.field())))
+        .collect();
+    let _ = writeln!(
+        c,
+        "}}\n\nimpl {name} {{\n\
+         \x20   /// Every field at its start value in modelDescription.xml.\n\
+         \x20   pub fn from_start_values() -> Self {{ {name} {{ {starts}}} }}\n\
+         \x20   /// The value of `v`, if it is one of these.\n\
+         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   pub fn get(&self, v: Var) -> Option<fmi2_shell::Value> {{ use fmi2_shell::Value; Some(match v {{ {gets}_ => return None }}) }}\n\
+         \x20   /// Sets `v` to a value the shell checked; false if `v` is not one of these.\n\
+         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   pub fn set(&mut self, v: Var, value: fmi2_shell::Value) -> bool {{ match v {{ {sets}_ => return false }} true }}\n}}\n\n\
+         impl Default for {name} {{ fn default() -> Self {{ Self::from_start_values() }} }}"
+    );
+}
+
+fn input_slots(c: &mut String, inputs: &[&Variable]) {
+    let n = inputs.len();
+    let list = |f: &dyn Fn(&Variable) -> String| -> String {
+        inputs.iter().map(|v| f(v)).collect::<Vec<_>>().join(", ")
+    };
+    let _ = writeln!(
+        c,
+        "\n/// Number of inputs: the length of [`Inputs::to_array`].\npub const N_INPUTS: usize = {n};\n\
+         /// The inputs in the order of their slots (the XML's).\n\
+         pub const INPUTS: [Var; {n}] = [{}];\n\n\
+         /// The slot of each input in [`Inputs::to_array`].\n\
+         #[allow(non_upper_case_globals, dead_code)]\npub mod input {{",
+        list(&|v| format!("Var::{}", v.ident))
+    );
+    for (k, v) in inputs.iter().enumerate() {
+        let _ = writeln!(c, "    pub const {}: usize = {k};", v.ident);
+    }
+    let fields = list(&|v| v.field());
+    let selfs = list(&|v| format!("self.{}", v.field()));
+    let slots: String = inputs
+        .iter()
+        .enumerate()
+        .map(|(k, v)| format!("Var::{} => {k}, ", v.ident))
+        .collect();
+    let _ = writeln!(
+        c,
+        "}}\n\nimpl Inputs {{\n\
+         \x20   /// The slot of `v` in [`Inputs::to_array`], if it is an input.\n\
+         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   pub fn slot(v: Var) -> Option<usize> {{ Some(match v {{ {slots}_ => return None }}) }}\n\
+         \x20   /// The inputs by slot.\n\
+         \x20   pub fn to_array(&self) -> [f64; N_INPUTS] {{ [{selfs}] }}\n\
+         \x20   /// The inputs of `a`, by slot.\n\
+         \x20   pub fn from_array(a: [f64; N_INPUTS]) -> Self {{ let [{fields}] = a; Inputs {{ {fields} }} }}\n}}"
+    );
+}
