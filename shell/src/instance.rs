@@ -391,6 +391,14 @@ impl<M: Model> Instance<M> {
 
     /// Checks the communication point against the model's time, then lets
     /// the model integrate with its own policy.
+    ///
+    /// A step the model cannot finish (its work budget spent, a state that
+    /// would not be finite) ends in fmi2Discard with the model's time at the
+    /// last point its states hold, within [t0, t0 + h] (t0 if it refused
+    /// before any work): fmi2LastSuccessfulTime reports it, the instance is
+    /// in StepFailed, and the importer retries from an FMU state it saved. A
+    /// model that left its time outside the step is a fault of the model,
+    /// turned into fmi2Error.
     pub fn do_step(&mut self, t0: f64, h: f64) -> CallResult {
         if !(t0.is_finite() && h.is_finite() && h >= 0.0) {
             return err(format!("currentCommunicationPoint = {t0}, communicationStepSize = {h}: need finite values and h >= 0"));
@@ -414,6 +422,10 @@ impl<M: Model> Instance<M> {
         // asked for.
         let result = self.s.model.do_step(t0, h, &self.log);
         if matches!(result, Err(Failure::Discard(_))) {
+            let t = self.s.model.time();
+            if !(t >= t0.min(t_fmu) && t <= t0 + h) {
+                return err(format!("the model discarded the step [{t0}, {}] s but left its time at {t} s, outside it", t0 + h));
+            }
             self.s.mode = Mode::StepFailed;
         }
         result

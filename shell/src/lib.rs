@@ -46,6 +46,7 @@ pub mod inputs;
 pub mod instance;
 pub mod logger;
 pub mod machine;
+pub mod memo;
 mod number;
 mod variables;
 
@@ -155,8 +156,14 @@ pub trait Model:
     /// Model Exchange: the state derivatives at the current time, states and inputs.
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String>;
 
-    /// Nominal values of the states.
-    fn nominals(&self, out: &mut [f64]);
+    /// Nominal values of the states. The default: the `nominal` of each
+    /// state in modelDescription.xml (1 where it gives none).
+    fn nominals(&self, out: &mut [f64]) {
+        let md = Self::description();
+        for (o, &vr) in out.iter_mut().zip(md.states) {
+            *o = md.variables[vr as usize].nominal.unwrap_or(1.0);
+        }
+    }
 
     /// Co-Simulation: integrates from `t0` (the model's time) to `t0 + h`.
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult;

@@ -316,6 +316,9 @@ impl UsmContact {
     }
 }
 
+// canInterpolateInputs="true" is the input derivatives taken below.
+const _: () = assert!(vars::CAN_INTERPOLATE_INPUTS);
+
 impl fmi2_shell::Model for UsmContact {
     type Var = Var;
 
@@ -408,10 +411,6 @@ impl fmi2_shell::Model for UsmContact {
         Ok(())
     }
 
-    fn nominals(&self, out: &mut [f64]) {
-        out.copy_from_slice(&self.vars.nominals());
-    }
-
     /// Integrates from `t0` to `t0 + h` with the inputs held, or along
     /// their derivatives if set, unless the states are held at a steady
     /// state of these inputs. The rotor's states go to the solver; the
@@ -479,7 +478,7 @@ impl fmi2_shell::Model for UsmContact {
     /// Second order pays: with the modal inputs a quadratic extrapolation
     /// of w, ẇ over the step follows the carrier to O(h³).
     const MAX_INPUT_DERIVATIVE_ORDER: i32 = 2;
-    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 2;
+    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = vars::MAX_OUTPUT_DERIVATIVE_ORDER;
 
     fn set_input_derivative(&mut self, v: Var, order: i32, value: f64) {
         if let Some(k) = Inputs::slot(v) {
@@ -520,7 +519,7 @@ impl fmi2_shell::Model for UsmContact {
             let v = var(vr)?;
             *out = match v.unknown_row() {
                 Some(row) => all[row],
-                None if v.depends_on_nothing() => 0.0,
+                None if v.integral().is_some() => 0.0,
                 None => return Err(format!(
                     "{} is neither a state derivative nor an output: it cannot be an unknown of fmi2GetDirectionalDerivative",
                     v.info().name

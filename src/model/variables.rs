@@ -5,7 +5,7 @@
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
-use super::vars::{input, state, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
+use super::vars::{input, state, Computed, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
 pub use super::vars::{ContactMode, Excitation, Inputs, Parameters};
 use crate::physics::{
     self, excitation::Carrier, excitation::PhaseLaw, rotor_rhs, ContactParams, Envelope,
@@ -19,19 +19,14 @@ type AverageArgs = (ContactParams, Sinusoidal, f64, f64);
 /// steady state (`UsmContact::steady_under`) the outputs, read after every
 /// doStep, average with the same arguments each time: the average, up to
 /// 18 µs, is then not recomputed.
-pub type AverageMemo = Option<(AverageArgs, physics::Averaged)>;
+pub type AverageMemo = fmi2_shell::memo::Slot<AverageArgs, physics::Averaged>;
 
 /// [`physics::period_average`] of `args`, from `memo` if it holds them.
 fn memo_average(memo: &mut AverageMemo, args: AverageArgs) -> physics::Averaged {
-    match memo {
-        Some((k, a)) if *k == args => *a,
-        _ => {
-            let (p, exc, w_r, omega_r) = args;
-            let a = physics::period_average(&p, &exc, w_r, omega_r);
-            *memo = Some((args, a));
-            a
-        }
-    }
+    let (p, exc, w_r, omega_r) = args;
+    fmi2_shell::memo::cached(memo, args, || {
+        physics::period_average(&p, &exc, w_r, omega_r)
+    })
 }
 
 /// The rotor's states (9), (10): the first three of the state vector, and
@@ -518,11 +513,6 @@ impl Variables {
         Ok(())
     }
 
-    /// Nominal values of the states.
-    pub fn nominals(&self) -> [f64; N_STATES] {
-        STATE_NOMINALS
-    }
-
     /// Nominal values of the rotor's states, the solver's.
     pub fn rotor_nominals(&self) -> Rotor {
         [STATE_NOMINALS[0], STATE_NOMINALS[1], STATE_NOMINALS[2]]
@@ -539,33 +529,33 @@ impl Variables {
         if let Some(k) = v.derivative() {
             return Value::Real(e.dx[k]);
         }
+        if let Some(k) = v.integral() {
+            return Value::Real(self.energy[k]);
+        }
+        let Some(c) = v.computed() else {
+            // time: every other kind is answered above
+            return Value::Real(self.time);
+        };
         let omega_r = self.x[state::omega_R];
         let envelope = e.envelope.unwrap_or_default();
-        Value::Real(match v {
-            Var::time => self.time,
-            Var::M_R => e.m_r,
-            Var::F_Rz => e.f_rz,
-            Var::p_t => e.p_t,
-            Var::F_d1 => e.f_d1,
-            Var::F_d2 => e.f_d2,
-            Var::p_n => e.p_n,
-            Var::P_m => e.m_r * omega_r,
-            Var::kx_0 => e.kx0,
-            Var::kx_c => e.kx_c,
-            Var::d_sp => e.d_sp,
-            Var::w_hat => e.w_hat,
-            Var::v_h_hat => e.v_h_hat,
-            Var::speed_rpm => omega_r * 30.0 / std::f64::consts::PI,
-            Var::F_d1_sin => envelope.f_d1_sin,
-            Var::F_d1_cos => envelope.f_d1_cos,
-            Var::F_d2_sin => envelope.f_d2_sin,
-            Var::F_d2_cos => envelope.f_d2_cos,
-            Var::E_n => self.energy[0],
-            Var::E_t => self.energy[1],
-            Var::E_m => self.energy[2],
-            Var::E_load => self.energy[3],
-            // the parameters, inputs, states and derivatives, answered above
-            _ => f64::NAN,
+        Value::Real(match c {
+            Computed::M_R => e.m_r,
+            Computed::F_Rz => e.f_rz,
+            Computed::p_t => e.p_t,
+            Computed::F_d1 => e.f_d1,
+            Computed::F_d2 => e.f_d2,
+            Computed::p_n => e.p_n,
+            Computed::P_m => e.m_r * omega_r,
+            Computed::kx_0 => e.kx0,
+            Computed::kx_c => e.kx_c,
+            Computed::d_sp => e.d_sp,
+            Computed::w_hat => e.w_hat,
+            Computed::v_h_hat => e.v_h_hat,
+            Computed::speed_rpm => omega_r * 30.0 / std::f64::consts::PI,
+            Computed::F_d1_sin => envelope.f_d1_sin,
+            Computed::F_d1_cos => envelope.f_d1_cos,
+            Computed::F_d2_sin => envelope.f_d2_sin,
+            Computed::F_d2_cos => envelope.f_d2_cos,
         })
     }
 
@@ -662,7 +652,12 @@ impl RotorRhs<'_> {
 
 /// The integrated energies (J) since initialisation, Co-Simulation only:
 /// ∫p_n, ∫p_t, ∫M_R ω_R, ∫M_L ω_R (the outputs E_n, E_t, E_m, E_load).
-pub const N_ENERGY: usize = 4;
+pub const N_ENERGY: usize = super::vars::N_INTEGRALS;
+// the energies are the XML's integrals, in the order the powers are written
+const _: () = assert!(matches!(
+    super::vars::INTEGRALS,
+    [Var::E_n, Var::E_t, Var::E_m, Var::E_load]
+));
 pub type Energy = [f64; N_ENERGY];
 
 impl crate::solver::Quadrature<N_ROTOR, N_ENERGY> for RotorRhs<'_> {

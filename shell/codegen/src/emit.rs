@@ -33,9 +33,15 @@ fn header(c: &mut String, d: &Description) {
          /// GUID of modelDescription.xml; fmi2Instantiate refuses any other.\n\
          pub const GUID: &str = {:?};\n\
          /// DefaultExperiment's tolerance: the solver's when fmi2SetupExperiment gives none.\n\
-         pub const DEFAULT_TOLERANCE: f64 = {:?};",
+         pub const DEFAULT_TOLERANCE: f64 = {:?};\n\
+         /// `<CoSimulation maxOutputDerivativeOrder>`: the model's `Model::MAX_OUTPUT_DERIVATIVE_ORDER`.\n\
+         pub const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = {};\n\
+         /// `<CoSimulation canInterpolateInputs>`: whether the model takes input derivatives.\n\
+         pub const CAN_INTERPOLATE_INPUTS: bool = {};",
         d.guid,
-        d.default_tolerance.unwrap_or(1e-4)
+        d.default_tolerance.unwrap_or(1e-4),
+        d.max_output_derivative_order,
+        d.can_interpolate_inputs
     );
 }
 

@@ -37,13 +37,62 @@ pub fn emit_typed(c: &mut String, d: &Description) {
     );
     input_slots(c, &inputs);
     directional(c, d);
+    computed(c, d);
+}
+
+/// `Computed`: the variables a model computes itself — every one that is
+/// not time, a parameter, an input, a state, a derivative or an integral
+/// (the outputs and locals it evaluates) — so its match over them is
+/// exhaustive: a new output without code does not compile.
+fn computed(c: &mut String, d: &Description) {
+    let states: Vec<usize> = d.state_pairs().iter().map(|&(_, s)| s).collect();
+    let integral = |i: usize| {
+        d.outputs
+            .iter()
+            .any(|u| u.index == i + 1 && u.dependencies_given && u.dependencies.is_empty())
+    };
+    let vars: Vec<&Variable> = d
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|&(i, v)| {
+            !matches!(
+                v.causality,
+                Causality::Independent | Causality::Parameter | Causality::Input
+            ) && !states.contains(&i)
+                && v.derivative_of.is_none()
+                && !integral(i)
+        })
+        .map(|(_, v)| v)
+        .collect();
+    let _ = writeln!(
+        c,
+        "\n/// The outputs and locals the model computes (not time, parameters, inputs,\n\
+         /// states, derivatives or integrals).\n\
+         #[allow(non_camel_case_types)]\n\
+         #[derive(Clone, Copy, Debug, PartialEq, Eq)]\npub enum Computed {{"
+    );
+    for v in &vars {
+        let _ = writeln!(c, "    /// {}\n    {},", doc(&v.description), v.ident);
+    }
+    let arms: String = vars
+        .iter()
+        .map(|v| format!("Var::{0} => Computed::{0}, ", v.ident))
+        .collect();
+    let _ = writeln!(
+        c,
+        "}}\n\nimpl Var {{\n\
+         \x20   /// This variable as one the model computes, if it is one.\n\
+         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   pub fn computed(self) -> Option<Computed> {{ Some(match self {{ {arms}_ => return None }}) }}\n}}"
+    );
 }
 
 /// The unknowns of fmi2GetDirectionalDerivative in the order of their
 /// rows: the state derivatives, then the outputs that depend on a known;
 /// the outputs whose ModelStructure dependencies are empty (`dependencies=""`:
-/// the integrated energies, say), whose directional derivatives are 0; and
-/// `Direction`, a direction in the states and inputs.
+/// `INTEGRALS`, the integrated energies, say), whose directional derivatives
+/// are 0; and `Direction`, a direction in the states and inputs.
 fn directional(c: &mut String, d: &Description) {
     let var = |u: &crate::Unknown| &d.variables[u.index - 1];
     let constant = |u: &&crate::Unknown| u.dependencies_given && u.dependencies.is_empty();
@@ -66,50 +115,45 @@ fn directional(c: &mut String, d: &Description) {
         .enumerate()
         .map(|(k, v)| format!("Var::{} => {k}, ", v.ident))
         .collect();
-    let zero_arms = if zero.is_empty() {
-        "false".to_string()
-    } else {
-        format!("matches!(self, {})", names(&zero).replace(", ", " | "))
-    };
+    let zero_arms: String = zero
+        .iter()
+        .enumerate()
+        .map(|(k, v)| format!("Var::{} => {k}, ", v.ident))
+        .collect();
     let _ = writeln!(
         c,
-        "
-/// The unknowns of fmi2GetDirectionalDerivative that depend on a known, in
-         /// the order of their rows: the state derivatives, then those outputs.
-         pub const UNKNOWNS: [Var; {n}] = [{}];
-         /// Number of [`UNKNOWNS`].
-pub const N_UNKNOWNS: usize = {n};
-
-         impl Var {{
-             /// The row of this variable in [`UNKNOWNS`], if it is one.
-             #[allow(unreachable_patterns)]
-             pub fn unknown_row(self) -> Option<usize> {{ Some(match self {{ {arms}_ => return None }}) }}
-             /// An output whose ModelStructure dependencies are empty: its directional derivative is 0.
-             pub fn depends_on_nothing(self) -> bool {{ {zero_arms} }}
-}}
-
-         /// A direction in the continuous states and the inputs, for fmi2GetDirectionalDerivative.
-         #[derive(Debug, Clone, Copy, PartialEq)]
-         pub struct Direction {{
-    pub dx: [f64; N_STATES],
-    pub du: [f64; N_INPUTS],
-}}
-
-         impl Default for Direction {{
-             fn default() -> Self {{ Direction {{ dx: [0.0; N_STATES], du: [0.0; N_INPUTS] }} }}
-}}
-
-         impl Direction {{
-             /// Adds `dv` along the known `v`; `Err` names `v` if it is neither a
-             /// continuous state nor an input.
-             pub fn add(&mut self, v: Var, dv: f64) -> Result<(), String> {{
-                 if let Some(k) = v.state() {{ self.dx[k] += dv }}
-                 else if let Some(k) = Inputs::slot(v) {{ self.du[k] += dv }}
-                 else {{ return Err(format!(\"{{}} is neither a continuous state nor a continuous input: it cannot be a known of fmi2GetDirectionalDerivative\", v.info().name)) }}
-                 Ok(())
-    }}
-}}",
-        names(&rows)
+        "\n/// The unknowns of fmi2GetDirectionalDerivative that depend on a known, in\n\
+         /// the order of their rows: the state derivatives, then those outputs.\n\
+         pub const UNKNOWNS: [Var; {n}] = [{rows}];\n\
+         /// Number of [`UNKNOWNS`].\npub const N_UNKNOWNS: usize = {n};\n\n\
+         /// The outputs whose ModelStructure dependencies are empty (`dependencies=\"\"`):\n\
+         /// integrals over a run (a ledger's energies), not functions of the present\n\
+         /// states and inputs, so their directional derivatives are 0. In the XML's order.\n\
+         pub const INTEGRALS: [Var; {nz}] = [{integrals}];\n\
+         /// Number of [`INTEGRALS`].\npub const N_INTEGRALS: usize = {nz};\n\n\
+         impl Var {{\n\
+         \x20   /// The row of this variable in [`UNKNOWNS`], if it is one.\n\
+         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   pub fn unknown_row(self) -> Option<usize> {{ Some(match self {{ {arms}_ => return None }}) }}\n\
+         \x20   /// The index of this output in [`INTEGRALS`], if it is one.\n\
+         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   pub fn integral(self) -> Option<usize> {{ Some(match self {{ {zero_arms}_ => return None }}) }}\n}}\n\n\
+         /// A direction in the continuous states and the inputs, for fmi2GetDirectionalDerivative.\n\
+         #[derive(Debug, Clone, Copy, PartialEq)]\n\
+         pub struct Direction {{\n    pub dx: [f64; N_STATES],\n    pub du: [f64; N_INPUTS],\n}}\n\n\
+         impl Default for Direction {{\n\
+         \x20   fn default() -> Self {{ Direction {{ dx: [0.0; N_STATES], du: [0.0; N_INPUTS] }} }}\n}}\n\n\
+         impl Direction {{\n\
+         \x20   /// Adds `dv` along the known `v`; `Err` names `v` if it is neither a\n\
+         \x20   /// continuous state nor an input.\n\
+         \x20   pub fn add(&mut self, v: Var, dv: f64) -> Result<(), String> {{\n\
+         \x20       if let Some(k) = v.state() {{ self.dx[k] += dv }}\n\
+         \x20       else if let Some(k) = Inputs::slot(v) {{ self.du[k] += dv }}\n\
+         \x20       else {{ return Err(format!(\"{{}} is neither a continuous state nor a continuous input: it cannot be a known of fmi2GetDirectionalDerivative\", v.info().name)) }}\n\
+         \x20       Ok(())\n    }}\n}}",
+        rows = names(&rows),
+        nz = zero.len(),
+        integrals = names(&zero),
     );
 }
 

@@ -74,6 +74,10 @@ pub struct Description {
     pub model_identifiers: Vec<String>,
     pub n_event_indicators: usize,
     pub default_tolerance: Option<f64>,
+    /// `<CoSimulation maxOutputDerivativeOrder>` (default 0).
+    pub max_output_derivative_order: usize,
+    /// `<CoSimulation canInterpolateInputs>` (default false).
+    pub can_interpolate_inputs: bool,
     pub log_categories: Vec<String>,
     pub variables: Vec<Variable>,
     pub outputs: Vec<Unknown>,

@@ -21,6 +21,14 @@ pub fn parse(xml: &str) -> R<Description> {
             .map(|n| float(n, "tolerance"))
             .transpose()?
             .flatten(),
+        max_output_derivative_order: child(root, "CoSimulation")
+            .map(|cs| number(cs, "maxOutputDerivativeOrder"))
+            .transpose()?
+            .flatten()
+            .unwrap_or(0),
+        can_interpolate_inputs: child(root, "CoSimulation")
+            .and_then(|cs| cs.attribute("canInterpolateInputs"))
+            == Some("true"),
         log_categories: log_categories(root),
         variables: variables(root)?,
         outputs: unknowns(ms, "Outputs")?,

@@ -19,8 +19,9 @@ use crate::exact::{self, Mat, NE, NI};
 use crate::ledger;
 use crate::params::{PhaseParams, Waveform};
 use crate::{envelope, source};
+use fmi2_shell::memo::{cached, cached_lru, cached_ref};
 pub use variables::{Evaluated, Formulation, Inputs, Variables};
-use vars::{state, Var, N_STATES, STATE_NOMINALS};
+use vars::{state, Var, N_STATES};
 
 /// What a cached transition matrix was computed for.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,22 +34,9 @@ struct Key {
 }
 
 /// One cached transition matrix.
-type Slot<const N: usize> = Option<(Key, Mat<N>)>;
+type Slot<const N: usize> = fmi2_shell::memo::Slot<Key, Mat<N>>;
 /// The energy ledger's form matrices cached beside it ([`ledger::inst_forms`]).
-type Forms = Option<(Key, [Mat<NI>; 5])>;
-
-/// `slot`'s matrix if it was made for `key`, else `make()` stored there.
-fn cached<T: Copy>(slot: &mut Option<(Key, T)>, key: Key, make: impl FnOnce() -> T) -> T {
-    *cached_ref(slot, key, make)
-}
-
-/// [`cached`] without the copy (the ledger's five form matrices).
-fn cached_ref<T>(slot: &mut Option<(Key, T)>, key: Key, make: impl FnOnce() -> T) -> &T {
-    if !matches!(slot, Some((k, _)) if *k == key) {
-        *slot = None;
-    }
-    &slot.get_or_insert_with(|| (key, make())).1
-}
+type Forms = fmi2_shell::memo::Slot<Key, [Mat<NI>; 5]>;
 
 /// Adds one interval's energies to the running integrals.
 fn add(total: &mut ledger::Energies, step: ledger::Energies) {
@@ -57,25 +45,11 @@ fn add(total: &mut ledger::Energies, step: ledger::Energies) {
     }
 }
 
-/// [`cached`] over `K` slots, the most recently used first: a miss drops
-/// the least recently used. Coupled under a Jacobi schedule, the envelope's
-/// steady state settles into a short cycle in the last bits of |W| (periods
-/// of 2 and 3 steps seen), so g cycles through a few values; one slot would
-/// recompute the exponential on every step.
-fn cached_lru<const N: usize, const K: usize>(
-    slots: &mut [Slot<N>; K],
-    key: Key,
-    make: impl FnOnce() -> Mat<N>,
-) -> Mat<N> {
-    let hit = slots
-        .iter()
-        .position(|s| matches!(s, Some((k, _)) if *k == key));
-    // The hit (or the least recently used, to be replaced) moves to the front.
-    slots[..=hit.unwrap_or(K - 1)].rotate_right(1);
-    cached(&mut slots[0], key, make)
-}
-
-/// Transitions cached per envelope phase: covers the last-bit cycles.
+/// Transitions cached per envelope phase ([`cached_lru`]): coupled under a
+/// Jacobi schedule, the envelope's steady state settles into a short cycle
+/// in the last bits of |W| (periods of 2 and 3 steps seen), so the contact's
+/// gain g cycles through a few values; one slot would recompute the
+/// exponential on every step.
 const ENVELOPE_SLOTS: usize = 4;
 
 /// Most half periods of the square wave one Co-Simulation step may cross
@@ -328,10 +302,6 @@ impl fmi2_shell::Model for UsmStator {
         Ok(())
     }
 
-    fn nominals(&self, out: &mut [f64]) {
-        out.copy_from_slice(&STATE_NOMINALS);
-    }
-
     /// Exact propagation from `t0` to `t0 + h` with the inputs held.
     fn do_step(&mut self, t0: f64, h: f64, _log: &Logger) -> CallResult {
         if let Err(e) = self.within_switching_budget(h) {
@@ -388,6 +358,8 @@ impl fmi2_shell::Model for UsmStator {
 }
 
 const _: () = assert!(N_STATES == 17);
+// No input or output derivatives: the trait's defaults (order 0) are the XML's.
+const _: () = assert!(!vars::CAN_INTERPOLATE_INPUTS && vars::MAX_OUTPUT_DERIVATIVE_ORDER == 0);
 
 #[cfg(test)]
 mod tests;

@@ -6,7 +6,7 @@
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
-use super::vars::{state, Var, N_STATES};
+use super::vars::{state, Computed, Var, N_STATES};
 pub use super::vars::{Formulation, Inputs, Parameters};
 use crate::complex::C64;
 use crate::envelope::{self, Coefficients};
@@ -42,16 +42,21 @@ const ENV: [usize; 9] = [
     state::theta,
 ];
 
-/// The integrated energies, in the order of [`ledger::Energies`].
-pub const ENERGIES: [Var; 7] = [
-    Var::E_in,
-    Var::E_copper,
-    Var::E_dielectric,
-    Var::E_damping,
-    Var::E_contact,
-    Var::E_contact_envelope,
-    Var::E_retune,
-];
+/// The integrated energies: the XML's integrals (outputs without
+/// dependencies), in the order of [`ledger::Energies`].
+pub use super::vars::INTEGRALS as ENERGIES;
+const _: () = assert!(matches!(
+    ENERGIES,
+    [
+        Var::E_in,
+        Var::E_copper,
+        Var::E_dielectric,
+        Var::E_damping,
+        Var::E_contact,
+        Var::E_contact_envelope,
+        Var::E_retune,
+    ]
+));
 /// Index of the retuning jumps in [`ledger::Energies`].
 pub const RETUNE: usize = 6;
 
@@ -357,12 +362,13 @@ impl Variables {
             self.x[k]
         } else if let Some(k) = v.derivative() {
             e.dx[k]
-        } else if let Some(k) = ENERGIES.iter().position(|e_k| *e_k == v) {
+        } else if let Some(k) = v.integral() {
             self.energy[k]
-        } else if v == Var::time {
-            self.time
+        } else if let Some(c) = v.computed() {
+            get_output(c, e)
         } else {
-            get_output(v, e)
+            // time: every other kind is answered above
+            self.time
         })
     }
 
@@ -393,36 +399,34 @@ impl Variables {
     }
 }
 
-/// The outputs and calculated locals (NaN, refused by the shell, for any
-/// other variable: `get` calls this only for them).
-fn get_output(v: Var, e: &Evaluated) -> f64 {
-    match v {
-        Var::w1 => e.w[0],
-        Var::w2 => e.w[1],
-        Var::w1_dot => e.w_dot[0],
-        Var::w2_dot => e.w_dot[1],
-        Var::w1_hat => e.w_hat[0],
-        Var::w2_hat => e.w_hat[1],
-        Var::phi_m => e.phi_m,
-        Var::i1 => e.i[0],
-        Var::i2 => e.i[1],
-        Var::v_s1 => e.v_s[0],
-        Var::v_s2 => e.v_s[1],
-        Var::u1 => e.u[0],
-        Var::u2 => e.u[1],
-        Var::i1_hat => e.i_hat[0],
-        Var::i2_hat => e.i_hat[1],
-        Var::u1_hat => e.u_hat[0],
-        Var::u2_hat => e.u_hat[1],
-        Var::P_in => e.p_in,
-        Var::P_copper => e.p_copper,
-        Var::P_dielectric => e.p_dielectric,
-        Var::P_damping => e.p_damping,
-        Var::P_contact => e.p_contact,
-        Var::P_loss => e.p_loss(),
-        Var::P_contact_envelope => e.p_contact_envelope,
-        Var::E => e.e,
-        Var::dE_dt => e.de_dt,
-        _ => f64::NAN,
+/// The outputs and calculated locals.
+fn get_output(c: Computed, e: &Evaluated) -> f64 {
+    match c {
+        Computed::w1 => e.w[0],
+        Computed::w2 => e.w[1],
+        Computed::w1_dot => e.w_dot[0],
+        Computed::w2_dot => e.w_dot[1],
+        Computed::w1_hat => e.w_hat[0],
+        Computed::w2_hat => e.w_hat[1],
+        Computed::phi_m => e.phi_m,
+        Computed::i1 => e.i[0],
+        Computed::i2 => e.i[1],
+        Computed::v_s1 => e.v_s[0],
+        Computed::v_s2 => e.v_s[1],
+        Computed::u1 => e.u[0],
+        Computed::u2 => e.u[1],
+        Computed::i1_hat => e.i_hat[0],
+        Computed::i2_hat => e.i_hat[1],
+        Computed::u1_hat => e.u_hat[0],
+        Computed::u2_hat => e.u_hat[1],
+        Computed::P_in => e.p_in,
+        Computed::P_copper => e.p_copper,
+        Computed::P_dielectric => e.p_dielectric,
+        Computed::P_damping => e.p_damping,
+        Computed::P_contact => e.p_contact,
+        Computed::P_loss => e.p_loss(),
+        Computed::P_contact_envelope => e.p_contact_envelope,
+        Computed::E => e.e,
+        Computed::dE_dt => e.de_dt,
     }
 }

@@ -1,0 +1,45 @@
+//! The shell's Co-Simulation invariants through its test model at the
+//! Instance level: a discarded step leaves the model at the last point its
+//! states hold (here its start), reported as fmi2LastSuccessfulTime, in
+//! StepFailed; an FMU state saved before it restores the run bit for bit.
+mod dahlquist;
+
+use dahlquist::{vars::Var, Dahlquist};
+use fmi2_shell::{Experiment, Failure, Instance, Interface, Logger, Mode, Model, Value};
+
+fn running(lambda: f64) -> Instance<Dahlquist> {
+    let mut i = Instance::<Dahlquist>::new(Interface::CoSimulation, Logger::disabled());
+    let exp = Experiment {
+        tolerance: None,
+        start_time: 0.0,
+        stop_time: None,
+    };
+    assert_eq!(i.setup_experiment(exp), Ok(()));
+    assert_eq!(i.set(&[Var::lambda.vr()], &[Value::Real(lambda)]), Ok(()));
+    assert_eq!(i.enter_initialization_mode(), Ok(()));
+    assert_eq!(i.exit_initialization_mode(), Ok(()));
+    i
+}
+
+#[test]
+fn a_discarded_step_leaves_the_instance_at_its_last_accepted_point() {
+    let mut i = running(1.0);
+    assert_eq!(i.do_step(0.0, 0.5), Ok(()));
+    let saved = i.snapshot();
+    let before = i.model().clone();
+    // λ h = 1000: e^{λh} overflows, the model refuses the step
+    let r = i.do_step(0.5, 1000.0);
+    assert!(matches!(r, Err(Failure::Discard(_))), "{r:?}");
+    assert_eq!(i.mode(), Mode::StepFailed);
+    assert_eq!(i.last_successful_time(), 0.5);
+    assert_eq!(i.model(), &before, "the discarded step changed the model");
+    // a retry from the saved state with a shorter step goes on exactly
+    assert_eq!(i.restore(&saved), Ok(()));
+    assert_eq!(i.do_step(0.5, 0.25), Ok(()));
+    let x = i.model().x;
+    let mut j = running(1.0);
+    assert_eq!(j.do_step(0.0, 0.5), Ok(()));
+    assert_eq!(j.do_step(0.5, 0.25), Ok(()));
+    assert_eq!(j.model().x.to_bits(), x.to_bits());
+    assert_eq!(i.model().time(), 0.75);
+}
