@@ -115,10 +115,10 @@ fn states(c: &mut String, d: &Description) {
         c,
         "\nimpl Var {{\n\
          \x20   /// The index of this state in the state vector, if it is one.\n\
-         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
          \x20   pub fn state(self) -> Option<usize> {{ Some(match self {{ {}_ => return None }}) }}\n\
          \x20   /// The index of this derivative in the derivative vector, if it is one.\n\
-         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
          \x20   pub fn derivative(self) -> Option<usize> {{ Some(match self {{ {}_ => return None }}) }}\n}}",
         arms(&|p| p.1),
         arms(&|p| p.0)

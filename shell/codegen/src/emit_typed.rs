@@ -83,7 +83,7 @@ fn computed(c: &mut String, d: &Description) {
         c,
         "}}\n\nimpl Var {{\n\
          \x20   /// This variable as one the model computes, if it is one.\n\
-         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
          \x20   pub fn computed(self) -> Option<Computed> {{ Some(match self {{ {arms}_ => return None }}) }}\n}}"
     );
 }
@@ -133,10 +133,10 @@ fn directional(c: &mut String, d: &Description) {
          /// Number of [`INTEGRALS`].\npub const N_INTEGRALS: usize = {nz};\n\n\
          impl Var {{\n\
          \x20   /// The row of this variable in [`UNKNOWNS`], if it is one.\n\
-         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
          \x20   pub fn unknown_row(self) -> Option<usize> {{ Some(match self {{ {arms}_ => return None }}) }}\n\
          \x20   /// The index of this output in [`INTEGRALS`], if it is one.\n\
-         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
          \x20   pub fn integral(self) -> Option<usize> {{ Some(match self {{ {zero_arms}_ => return None }}) }}\n}}\n\n\
          /// A direction in the continuous states and the inputs, for fmi2GetDirectionalDerivative.\n\
          #[derive(Debug, Clone, Copy, PartialEq)]\n\
@@ -294,10 +294,10 @@ fn record(c: &mut String, name: &str, what: &str, vars: &[&Variable]) {
          \x20   /// Every field at its start value in modelDescription.xml.\n\
          \x20   pub fn from_start_values() -> Self {{ {name} {{ {starts}}} }}\n\
          \x20   /// The value of `v`, if it is one of these.\n\
-         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
          \x20   pub fn get(&self, v: Var) -> Option<fmi2_shell::Value> {{ use fmi2_shell::Value; Some(match v {{ {gets}_ => return None }}) }}\n\
          \x20   /// Sets `v` to a value the shell checked; false if `v` is not one of these.\n\
-         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
          \x20   pub fn set(&mut self, v: Var, value: fmi2_shell::Value) -> bool {{ match v {{ {sets}_ => return false }} true }}\n}}\n\n\
          impl Default for {name} {{ fn default() -> Self {{ Self::from_start_values() }} }}"
     );
@@ -331,7 +331,7 @@ fn input_slots(c: &mut String, inputs: &[&Variable]) {
         c,
         "}}\n\nimpl Inputs {{\n\
          \x20   /// The slot of `v` in [`Inputs::to_array`], if it is an input.\n\
-         \x20   #[allow(unreachable_patterns)]\n\
+         \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
          \x20   pub fn slot(v: Var) -> Option<usize> {{ Some(match v {{ {slots}_ => return None }}) }}\n\
          \x20   /// The inputs by slot.\n\
          \x20   pub fn to_array(&self) -> [f64; N_INPUTS] {{ [{selfs}] }}\n\
