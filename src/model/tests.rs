@@ -490,3 +490,40 @@ mod resolved_ripple {
         }
     }
 }
+
+/// The generated parameter and input structs as the variables hold them.
+mod variables {
+    use super::super::variables::*;
+    use super::super::vars::Var;
+    use crate::physics::{ContactParams, RotorParams};
+    use fmi2_shell::Value;
+    use fmi2_shell::{Causality, Initial, VarType};
+
+    #[test]
+    fn start_values_are_the_papers() {
+        let m = Variables::from_start_values();
+        assert_eq!(m.contact(), ContactParams::TABLE_I);
+        assert_eq!(m.rotor(), RotorParams::DEFAULT);
+        assert_eq!(m.inputs.f_s, 45e3);
+        assert_eq!(m.inputs.f_n, 400.0);
+        assert_eq!(m.params.excitation, Excitation::Sinusoidal);
+    }
+
+    #[test]
+    fn every_variable_reads_back_what_was_set() {
+        let mut m = Variables::from_start_values();
+        let e = Evaluated::default();
+        for v in Var::ALL {
+            let info = v.info();
+            let settable_state = info.is_state && info.initial != Initial::Calculated;
+            if matches!(info.causality, Causality::Parameter | Causality::Input) || settable_state {
+                let value = match (info.ty, m.get(v, &e)) {
+                    (VarType::Real, Value::Real(x)) => Value::Real(x * 1.5 + 1.0),
+                    (_, other) => other,
+                };
+                m.set(v, value);
+                assert_eq!(m.get(v, &e), value, "{}", info.name);
+            }
+        }
+    }
+}
