@@ -42,12 +42,15 @@ macro_rules! fmi2_functions {
 }
 
 pub mod abi;
+pub mod inputs;
 pub mod instance;
 pub mod logger;
 pub mod machine;
+pub mod memo;
 mod number;
 mod variables;
 
+pub use inputs::InputRates;
 pub use instance::{Experiment, Instance, Snapshot};
 pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
@@ -125,8 +128,11 @@ pub trait Model:
     fn set_time(&mut self, t: f64);
 
     /// Checks of `value` for `v` beyond the variable table's type, finiteness
-    /// and min/max (a physical bound the XML cannot say, for instance).
-    fn check(v: Self::Var, value: Value) -> Result<(), String>;
+    /// and min/max (a physical bound the XML cannot say, for instance). The
+    /// default: none, the description says every bound.
+    fn check(_v: Self::Var, _value: Value) -> Result<(), String> {
+        Ok(())
+    }
 
     /// The value of `v` now.
     fn get(&mut self, v: Self::Var) -> Result<Value, String>;
@@ -150,8 +156,14 @@ pub trait Model:
     /// Model Exchange: the state derivatives at the current time, states and inputs.
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String>;
 
-    /// Nominal values of the states.
-    fn nominals(&self, out: &mut [f64]);
+    /// Nominal values of the states. The default: the `nominal` of each
+    /// state in modelDescription.xml (1 where it gives none).
+    fn nominals(&self, out: &mut [f64]) {
+        let md = Self::description();
+        for (o, &vr) in out.iter_mut().zip(md.states) {
+            *o = md.variables[vr as usize].nominal.unwrap_or(1.0);
+        }
+    }
 
     /// Co-Simulation: integrates from `t0` (the model's time) to `t0 + h`.
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult;

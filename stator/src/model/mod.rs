@@ -19,8 +19,9 @@ use crate::exact::{self, Mat, NE, NI};
 use crate::ledger;
 use crate::params::{PhaseParams, Waveform};
 use crate::{envelope, source};
+use fmi2_shell::memo::{cached, cached_lru, cached_ref};
 pub use variables::{Evaluated, Formulation, Inputs, Variables};
-use vars::{state, Var, N_STATES, STATE_NOMINALS};
+use vars::{state, Var, N_STATES};
 
 /// What a cached transition matrix was computed for.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -33,22 +34,9 @@ struct Key {
 }
 
 /// One cached transition matrix.
-type Slot<const N: usize> = Option<(Key, Mat<N>)>;
+type Slot<const N: usize> = fmi2_shell::memo::Slot<Key, Mat<N>>;
 /// The energy ledger's form matrices cached beside it ([`ledger::inst_forms`]).
-type Forms = Option<(Key, [Mat<NI>; 5])>;
-
-/// `slot`'s matrix if it was made for `key`, else `make()` stored there.
-fn cached<T: Copy>(slot: &mut Option<(Key, T)>, key: Key, make: impl FnOnce() -> T) -> T {
-    *cached_ref(slot, key, make)
-}
-
-/// [`cached`] without the copy (the ledger's five form matrices).
-fn cached_ref<T>(slot: &mut Option<(Key, T)>, key: Key, make: impl FnOnce() -> T) -> &T {
-    if !matches!(slot, Some((k, _)) if *k == key) {
-        *slot = None;
-    }
-    &slot.get_or_insert_with(|| (key, make())).1
-}
+type Forms = fmi2_shell::memo::Slot<Key, [Mat<NI>; 5]>;
 
 /// Adds one interval's energies to the running integrals.
 fn add(total: &mut ledger::Energies, step: ledger::Energies) {
@@ -57,25 +45,11 @@ fn add(total: &mut ledger::Energies, step: ledger::Energies) {
     }
 }
 
-/// [`cached`] over `K` slots, the most recently used first: a miss drops
-/// the least recently used. Coupled under a Jacobi schedule, the envelope's
-/// steady state settles into a short cycle in the last bits of |W| (periods
-/// of 2 and 3 steps seen), so g cycles through a few values; one slot would
-/// recompute the exponential on every step.
-fn cached_lru<const N: usize, const K: usize>(
-    slots: &mut [Slot<N>; K],
-    key: Key,
-    make: impl FnOnce() -> Mat<N>,
-) -> Mat<N> {
-    let hit = slots
-        .iter()
-        .position(|s| matches!(s, Some((k, _)) if *k == key));
-    // The hit (or the least recently used, to be replaced) moves to the front.
-    slots[..=hit.unwrap_or(K - 1)].rotate_right(1);
-    cached(&mut slots[0], key, make)
-}
-
-/// Transitions cached per envelope phase: covers the last-bit cycles.
+/// Transitions cached per envelope phase ([`cached_lru`]): coupled under a
+/// Jacobi schedule, the envelope's steady state settles into a short cycle
+/// in the last bits of |W| (periods of 2 and 3 steps seen), so the contact's
+/// gain g cycles through a few values; one slot would recompute the
+/// exponential on every step.
 const ENVELOPE_SLOTS: usize = 4;
 
 /// Most half periods of the square wave one Co-Simulation step may cross
@@ -133,7 +107,7 @@ impl UsmStator {
     /// phases are independent blocks), θ advanced exactly.
     fn step_instantaneous(&mut self, h: f64) {
         let (v, c) = (&mut self.vars, &mut self.cache.0);
-        let (ph, d) = (v.phase, v.inputs.drive());
+        let (ph, d) = (v.phase(), v.inputs.drive());
         let (omega, theta0, xi) = (d.omega(), v.x[state::theta], v.inst_x());
         let key = |omega, tau| Key {
             omega,
@@ -145,8 +119,8 @@ impl UsmStator {
         for q in 0..2 {
             let mut s = [0, 1, 2, 3].map(|k| xi[4 * q + k]);
             let th = d.phase_of(theta0, q);
-            let f_d = v.inputs.f_d[q];
-            match v.waveform {
+            let f_d = v.inputs.f_d()[q];
+            match v.waveform() {
                 Waveform::Square => {
                     let energy = &mut v.energy;
                     let mut prop = |tau: f64, reuse: bool, z: &[f64; NI]| {
@@ -190,7 +164,7 @@ impl UsmStator {
     /// their force turning with each mode ([`exact::envelope_force`]).
     fn step_envelope(&mut self, h: f64) {
         let (v, c) = (&mut self.vars, &mut self.cache.0);
-        let (ph, inp) = (v.phase, v.inputs.envelope());
+        let (ph, inp) = (v.phase(), v.inputs.envelope());
         let omega = inp.drive.omega();
         let xe = v.env_x();
         let w0 = envelope::w_phasors(&xe);
@@ -228,7 +202,7 @@ impl UsmStator {
     /// formulation (the fundamental and the envelope cost the same for any h).
     fn within_switching_budget(&self, h: f64) -> CallResult {
         let v = &self.vars;
-        if v.formulation != Formulation::Instantaneous || v.waveform != Waveform::Square {
+        if v.formulation() != Formulation::Instantaneous || v.waveform() != Waveform::Square {
             return Ok(());
         }
         let half_periods = h * v.inputs.drive().omega() / std::f64::consts::PI;
@@ -307,7 +281,7 @@ impl fmi2_shell::Model for UsmStator {
             Category::Events,
             &format!(
                 "initialised: formulation {:?}, waveform {:?}, f_s = {} Hz, V_dc = {} V, theta = {} rad",
-                v.formulation, v.waveform, v.inputs.f_s, v.inputs.v_dc, v.x[state::theta]
+                v.params.formulation, v.params.waveform, v.inputs.f_s, v.inputs.v_dc, v.x[state::theta]
             ),
         );
         Ok(())
@@ -328,10 +302,6 @@ impl fmi2_shell::Model for UsmStator {
         Ok(())
     }
 
-    fn nominals(&self, out: &mut [f64]) {
-        out.copy_from_slice(&STATE_NOMINALS);
-    }
-
     /// Exact propagation from `t0` to `t0 + h` with the inputs held.
     fn do_step(&mut self, t0: f64, h: f64, _log: &Logger) -> CallResult {
         if let Err(e) = self.within_switching_budget(h) {
@@ -342,7 +312,7 @@ impl fmi2_shell::Model for UsmStator {
         }
         if h > 0.0 {
             self.book_retune();
-            match self.vars.formulation {
+            match self.vars.formulation() {
                 Formulation::Instantaneous => self.step_instantaneous(h),
                 Formulation::Envelope => self.step_envelope(h),
             }
@@ -388,6 +358,8 @@ impl fmi2_shell::Model for UsmStator {
 }
 
 const _: () = assert!(N_STATES == 17);
+// No input or output derivatives: the trait's defaults (order 0) are the XML's.
+const _: () = assert!(!vars::CAN_INTERPOLATE_INPUTS && vars::MAX_OUTPUT_DERIVATIVE_ORDER == 0);
 
 #[cfg(test)]
 mod tests;
