@@ -5,8 +5,9 @@
 #![forbid(unsafe_code)]
 use serde::{Deserialize, Serialize};
 
+use crate::guard::Entry;
 use crate::logger::{Category, Logger};
-use crate::machine::{self, Function, Interface, Mode};
+use crate::machine::{self, Interface, Mode};
 use crate::variables::unknown_reference;
 use crate::{CallResult, Failure, Model, Num, Value, Variable};
 
@@ -180,11 +181,11 @@ impl<M: Model> Instance<M> {
 
     /// Refuses a call that the state-machine table does not allow now.
     #[inline]
-    pub fn allow(&self, f: Function) -> CallResult {
-        if machine::allowed_now(f, self.s.mode, self.s.interface) {
+    pub fn allow<F: Entry>(&self, f: F) -> CallResult {
+        if f.allowed_now(self.s.mode, self.s.interface) {
             return Ok(());
         }
-        match machine::refusal(f, self.s.mode, self.s.interface) {
+        match f.refusal(self.s.mode, self.s.interface) {
             Some(msg) => err(msg),
             None => Ok(()),
         }

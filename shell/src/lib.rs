@@ -42,6 +42,8 @@ macro_rules! fmi2_functions {
 }
 
 pub mod abi;
+pub mod fmu_state;
+pub mod guard;
 pub mod instance;
 pub mod logger;
 pub mod machine;

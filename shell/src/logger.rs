@@ -1,7 +1,8 @@
-//! Logging through the importer's fmi2CallbackLogger, honouring
-//! fmi2SetDebugLogging. Messages are formatted in Rust and passed as the
-//! argument of a "%s" format, so no '%' in a message reaches the variadic
-//! logger as a conversion.
+//! Logging through the importer's callback, honouring SetDebugLogging:
+//! FMI 2.0's fmi2CallbackLogger or FMI 3.0's fmi3LogMessageCallback.
+//! Messages are formatted in Rust; FMI 2.0's variadic logger gets them as
+//! the argument of a "%s" format, so no '%' in a message reaches it as a
+//! conversion (FMI 3.0's callback takes the message as it is).
 use std::ffi::{c_char, CStr, CString};
 
 use fmi_sys::fmi2::{
@@ -64,8 +65,15 @@ pub const fn same_categories(xml: &[&str]) -> bool {
     true
 }
 
+/// The importer's callback of either FMI version.
+#[derive(Clone, Copy)]
+enum Callback {
+    Fmi2(fmi2CallbackLogger),
+    Fmi3(fmi_sys::fmi3::fmi3LogMessageCallback),
+}
+
 pub struct Logger {
-    callback: fmi2CallbackLogger,
+    callback: Callback,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
     enabled: [bool; 6],
@@ -93,16 +101,29 @@ impl Logger {
         enabled[Category::StatusFatal as usize] = true;
         enabled[Category::All as usize] = false;
         Logger {
-            callback,
+            callback: Callback::Fmi2(callback),
             environment,
             instance_name: to_cstring(instance_name),
             enabled,
         }
     }
 
+    /// The same for FMI 3.0's fmi3LogMessageCallback and instanceEnvironment.
+    pub fn new_fmi3(
+        callback: fmi_sys::fmi3::fmi3LogMessageCallback,
+        environment: fmi_sys::fmi3::fmi3InstanceEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Self {
+        Logger {
+            callback: Callback::Fmi3(callback),
+            ..Self::new(None, environment, instance_name, logging_on)
+        }
+    }
+
     pub fn disabled() -> Self {
         Logger {
-            callback: None,
+            callback: Callback::Fmi2(None),
             environment: std::ptr::null_mut(),
             instance_name: CString::default(),
             enabled: [false; 6],
@@ -183,23 +204,30 @@ impl Logger {
     }
 
     fn emit(&self, status: fmi2Status, c: Category, message: &str) {
-        let Some(callback) = self.callback else {
-            return;
-        };
         let message = to_cstring(message);
-        let format: *const c_char = c"%s".as_ptr();
-        // SAFETY: the importer gave `callback` for this instance; every
-        // pointer is a valid NUL-terminated string that outlives the call,
-        // and the one variadic argument matches the "%s" format.
-        unsafe {
-            callback(
-                self.environment,
-                self.instance_name.as_ptr(),
-                status,
-                CATEGORY_NAMES[c as usize].as_ptr(),
-                format,
-                message.as_ptr(),
-            );
+        let category = CATEGORY_NAMES[c as usize].as_ptr();
+        match self.callback {
+            Callback::Fmi2(Some(callback)) => {
+                let format: *const c_char = c"%s".as_ptr();
+                // SAFETY: the importer gave `callback` for this instance; every
+                // pointer is a valid NUL-terminated string that outlives the call,
+                // and the one variadic argument matches the "%s" format.
+                unsafe {
+                    callback(
+                        self.environment,
+                        self.instance_name.as_ptr(),
+                        status,
+                        category,
+                        format,
+                        message.as_ptr(),
+                    );
+                }
+            }
+            Callback::Fmi3(Some(callback)) => {
+                // SAFETY: as above; fmi3Status has fmi2Status's numbers.
+                unsafe { callback(self.environment, status, category, message.as_ptr()) }
+            }
+            Callback::Fmi2(None) | Callback::Fmi3(None) => {}
         }
     }
 }

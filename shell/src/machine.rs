@@ -307,3 +307,16 @@ pub fn settable_in(info: &crate::VarInfo, mode: Mode) -> bool {
         StepFailed | Terminated | Error => false,
     }
 }
+
+impl crate::guard::Entry for Function {
+    fn name(self) -> &'static str {
+        Function::name(self)
+    }
+    #[inline]
+    fn allowed_now(self, mode: Mode, interface: Interface) -> bool {
+        allowed_now(self, mode, interface)
+    }
+    fn refusal(self, mode: Mode, interface: Interface) -> Option<String> {
+        refusal(self, mode, interface)
+    }
+}
