@@ -345,6 +345,24 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// [`Instance::set`] from an iterator of values: small batches stay
+    /// on the stack (setting inputs every step must not allocate).
+    pub fn set_values(&mut self, vrs: &[u32], values: impl Iterator<Item = Value>) -> CallResult {
+        const STACK: usize = 16;
+        if vrs.len() <= STACK {
+            let mut buf = [Value::Real(0.0); STACK];
+            let mut n = 0;
+            for (slot, v) in buf.iter_mut().zip(values) {
+                *slot = v;
+                n += 1;
+            }
+            self.set(vrs, &buf[..n])
+        } else {
+            let vals: Vec<Value> = values.collect();
+            self.set(vrs, &vals)
+        }
+    }
+
     // ---- Model Exchange ------------------------------------------------
 
     pub fn enter_event_mode(&mut self) -> CallResult {

@@ -1,9 +1,11 @@
-//! A generic FMI 2.0 shell, Model Exchange and Co-Simulation.
+//! A generic FMI 2.0 and FMI 3.0 shell, Model Exchange and Co-Simulation.
 //!
-//! The shell owns everything an FMU does for any model: the C ABI ([`abi`],
-//! the only `unsafe` code of the project, and the [`export_fmi2!`] macro that
-//! gives a model its 44 exported functions), the one state-machine table
-//! ([`machine`]), the value checks of the variable table, FMU state capture,
+//! The shell owns everything an FMU does for any model: the C ABIs ([`abi`]
+//! for FMI 2.0 with the [`export_fmi2!`] macro that gives a model its 44
+//! exported functions, [`fmi3`] for FMI 3.0 with [`export_fmi3!`]; with
+//! [`guard`] and [`fmu_state`], which both share, the only `unsafe` code of
+//! the project), one state-machine table per version ([`machine`],
+//! [`fmi3::machine`]), the value checks of the variable table, FMU state capture,
 //! serialisation and validation, and logging through the importer's
 //! callback ([`logger`]). A model plugs in through the [`Model`] trait, and
 //! its variable table comes from its own modelDescription.xml through the
@@ -42,12 +44,14 @@ macro_rules! fmi2_functions {
 }
 
 pub mod abi;
+pub mod fmi3;
 pub mod fmu_state;
 pub mod guard;
 pub mod instance;
 pub mod logger;
 pub mod machine;
 mod number;
+pub mod sensitivity;
 mod variables;
 
 pub use instance::{Experiment, Instance, Snapshot};
@@ -55,7 +59,7 @@ pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
 pub use number::Num;
 pub use variables::{
-    Causality, Initial, ModelDescription, Value, VarInfo, VarType, Variability, Variable,
+    Causality, Initial, ModelDescription, Unknown, Value, VarInfo, VarType, Variability, Variable,
 };
 
 /// Re-exported for the code [`export_fmi2!`] expands to.

@@ -54,7 +54,7 @@ impl Modes {
         self.0 & m.bit() != 0
     }
 
-    const fn union(self, other: Modes) -> Modes {
+    pub(crate) const fn union(self, other: Modes) -> Modes {
         Modes(self.0 | other.0)
     }
 
@@ -79,7 +79,7 @@ const ALL_MODES: [Mode; 8] = [
     Error,
 ];
 
-const fn modes(list: &[Mode]) -> Modes {
+pub(crate) const fn modes(list: &[Mode]) -> Modes {
     let mut bits = 0;
     let mut i = 0;
     while i < list.len() {
@@ -91,7 +91,7 @@ const fn modes(list: &[Mode]) -> Modes {
 
 /// Every mode of both interfaces.
 pub const ANY: Modes = modes(&ALL_MODES);
-const NONE: Modes = modes(&[]);
+pub const NONE: Modes = modes(&[]);
 /// The modes of Model Exchange, in the standard's column order (§3.2.3).
 const ME_ALL: Modes = modes(&[
     Instantiated,

@@ -36,6 +36,18 @@ pub struct ModelDescription {
     pub derivatives: &'static [u32],
     pub n_event_indicators: usize,
     pub log_categories: &'static [&'static str],
+    /// `<ModelStructure>`'s Outputs and Derivatives, by value reference.
+    pub unknowns: &'static [Unknown],
+    /// `<ModelStructure>`'s InitialUnknowns, by value reference.
+    pub initial_unknowns: &'static [Unknown],
+}
+
+/// One unknown of `<ModelStructure>` and the knowns it depends on (value
+/// references; None: no list given, it may depend on every known).
+#[derive(Debug)]
+pub struct Unknown {
+    pub vr: u32,
+    pub dependencies: Option<&'static [u32]>,
 }
 
 /// The generated variable enum of a model.

@@ -156,7 +156,8 @@ fn table(c: &mut String, d: &Description) {
          \x20   guid: GUID,\n    model_name: {:?},\n    variables: &VARIABLES,\n\
          \x20   n_states: N_STATES,\n\
          \x20   states: &[{st}],\n    derivatives: &[{der}],\n    n_event_indicators: {},\n\
-         \x20   log_categories: &[{cats}],\n}};\n\
+         \x20   log_categories: &[{cats}],\n\
+         \x20   unknowns: &[{unknowns}],\n    initial_unknowns: &[{initial}],\n}};\n\
          /// `<LogCategories>` must be the shell's categories, in its order.\n\
          const _: () = assert!(fmi2_shell::logger::same_categories(&[{cats}]));",
         d.model_name,
@@ -164,5 +165,30 @@ fn table(c: &mut String, d: &Description) {
         cats = list(d.log_categories.iter(), |s| format!("{s:?}")),
         st = list(d.state_pairs().iter(), |&(_, s)| s.to_string()),
         der = list(d.state_pairs().iter(), |&(der, _)| der.to_string()),
+        unknowns = unknowns(d, d.outputs.iter().chain(&d.derivatives)),
+        initial = unknowns(d, d.initial_unknowns.iter()),
     );
+}
+
+/// `<ModelStructure>` unknowns as `fmi2_shell::Unknown`s, by value reference.
+fn unknowns<'a>(d: &Description, items: impl Iterator<Item = &'a crate::Unknown>) -> String {
+    let vr = |index: usize| d.variables[index - 1].vr;
+    list(items, |u| {
+        let deps = if u.listed {
+            format!(
+                "Some(&[{}])",
+                u.dependencies
+                    .iter()
+                    .map(|&i| vr(i).to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        } else {
+            "None".into()
+        };
+        format!(
+            "fmi2_shell::Unknown {{ vr: {}, dependencies: {deps} }}",
+            vr(u.index)
+        )
+    })
 }

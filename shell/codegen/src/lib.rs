@@ -44,6 +44,9 @@ pub struct Variable {
 #[derive(Clone, Debug)]
 pub struct Unknown {
     pub index: usize,
+    /// Whether the `dependencies` attribute is there (absent: the unknown
+    /// may depend on every known).
+    pub listed: bool,
     pub dependencies: Vec<usize>,
 }
 

@@ -198,6 +198,7 @@ fn unknowns(ms: Node, section: &str) -> R<Vec<Unknown>> {
                 .collect::<R<_>>()?;
             Ok(Unknown {
                 index,
+                listed: u.attribute("dependencies").is_some(),
                 dependencies,
             })
         })

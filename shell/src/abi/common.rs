@@ -9,8 +9,7 @@ use super::{component, guarded, slice, slice_mut, wrong_type, Component, MAGIC};
 use crate::instance::{Experiment, Instance};
 use crate::logger::{Category, Logger};
 use crate::machine::{Function, Interface};
-use crate::variables::unknown_reference;
-use crate::{CallResult, Failure, Model, Num, Value};
+use crate::{CallResult, Failure, Model, Value};
 
 // ---- common functions --------------------------------------------------
 
@@ -286,31 +285,18 @@ pub unsafe fn fmi2SetString<M: Model>(
     })
 }
 
-/// Small batches stay on the stack: setting inputs every step must not allocate.
 fn set_all<M: Model>(
     comp: &mut Component<M>,
     vrs: &[u32],
     values: impl Iterator<Item = Value>,
 ) -> CallResult {
-    const STACK: usize = 16;
-    if vrs.len() <= STACK {
-        let mut buf = [Value::Real(0.0); STACK];
-        let mut n = 0;
-        for (slot, v) in buf.iter_mut().zip(values) {
-            *slot = v;
-            n += 1;
-        }
-        comp.instance.set(vrs, &buf[..n])
-    } else {
-        let vals: Vec<Value> = values.collect();
-        comp.instance.set(vrs, &vals)
-    }
+    comp.instance.set_values(vrs, values)
 }
 
-/// FMI 2.0 semantics: the unknowns are state derivatives or outputs, the
-/// knowns continuous states or continuous Real inputs; anything else is
-/// refused with a message that names the variable, before the model is
-/// asked ([`Model::directional_derivative`]).
+/// FMI 2.0 semantics ([`crate::sensitivity::directional`]): the unknowns
+/// are state derivatives or outputs, the knowns continuous states or
+/// continuous Real inputs; anything else is refused with a message that
+/// names the variable, before the model is asked.
 pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
     c: fmi2Component,
     vUnknown_ref: *const fmi2ValueReference,
@@ -329,58 +315,18 @@ pub unsafe fn fmi2GetDirectionalDerivative<M: Model>(
                 slice_mut(dvUnknown, nUnknown, "dvUnknown")?,
             )
         };
-        let d = M::description();
-        let info = |vr: u32| {
-            d.variables
-                .get(vr as usize)
-                .ok_or_else(|| Failure::Error(unknown_reference(vr, d.variables.len())))
-        };
-        for &vr in unknown {
-            let v = info(vr)?;
-            if !(d.derivatives.contains(&vr) || v.causality == crate::Causality::Output) {
-                return Err(Failure::Error(format!(
-                    "vUnknown_ref {vr} ({}) is neither a state derivative nor an output",
-                    v.name
-                )));
-            }
-        }
-        for (&vr, dv) in known.iter().zip(dv_known) {
-            let v = info(vr)?;
-            let input = v.causality == crate::Causality::Input
-                && v.variability == crate::Variability::Continuous
-                && v.ty == crate::VarType::Real;
-            if !(d.states.contains(&vr) || input) {
-                return Err(Failure::Error(format!(
-                    "vKnown_ref {vr} ({}) is neither a continuous state nor a continuous Real input",
-                    v.name
-                )));
-            }
-            if !dv.is_finite() {
-                return Err(Failure::Error(format!(
-                    "dvKnown for {} = {} is not finite (seeds must be finite)",
-                    v.name,
-                    Num(*dv)
-                )));
-            }
-        }
-        comp.instance
-            .model_mut()
-            .directional_derivative(unknown, known, dv_known, dv_unknown)
-            .map_err(Failure::Error)?;
-        finite_directional_derivatives::<M>(unknown, dv_unknown)
+        crate::sensitivity::directional(
+            comp.instance.model_mut(),
+            unknown,
+            known,
+            dv_known,
+            dv_unknown,
+            &crate::sensitivity::ArgNames {
+                unknowns: "vUnknown_ref",
+                knowns: "vKnown_ref",
+                seed: "dvKnown",
+                result: "dvUnknown",
+            },
+        )
     })
-}
-
-/// No infinity or NaN leaves with fmi2OK: the first non-finite result,
-/// named (the result is linear in the seeds, so the message says so).
-fn finite_directional_derivatives<M: Model>(unknown: &[u32], dv_unknown: &[f64]) -> CallResult {
-    let Some((k, d)) = dv_unknown.iter().enumerate().find(|(_, d)| !d.is_finite()) else {
-        return Ok(());
-    };
-    let vr = unknown[k];
-    let name = M::description().variables[vr as usize].name;
-    Err(Failure::Error(format!(
-        "dvUnknown[{k}] (the derivative of {name}, value reference {vr}) = {}: a result must be finite; it is linear in dvKnown, so smaller seeds may give a finite one, else the states or inputs are beyond what the model can differentiate",
-        Num(*d)
-    )))
 }

@@ -4,35 +4,10 @@ use fmi_sys::fmi2::*;
 
 use super::{guarded, out, slice, slice_mut};
 use crate::machine::Function;
-use crate::variables::unknown_reference;
-use crate::{CallResult, Failure, Model, Num};
+use crate::sensitivity::derivative_var;
+use crate::{Failure, Model, Num};
 
 // ---- Co-Simulation -----------------------------------------------------
-
-/// The variable of `vr` if it is a Real of causality `want` and continuous
-/// variability, for the input and output derivatives.
-fn derivative_var<M: Model>(vr: u32, want: crate::Causality) -> CallResult<M::Var> {
-    use crate::Variable;
-    let v = M::Var::from_vr(vr)
-        .ok_or_else(|| Failure::Error(unknown_reference(vr, M::description().variables.len())))?;
-    let info = v.info();
-    let ok = info.causality == want
-        && info.ty == crate::VarType::Real
-        && info.variability == crate::Variability::Continuous;
-    if ok {
-        Ok(v)
-    } else {
-        let want = if want == crate::Causality::Input {
-            "input"
-        } else {
-            "output"
-        };
-        Err(Failure::Error(format!(
-            "{} (value reference {vr}: {:?}, {:?}, {:?}) is not a continuous Real {want}: only those have time derivatives here",
-            info.name, info.ty, info.causality, info.variability
-        )))
-    }
-}
 
 /// Inputs follow u + u' (t - t0) + u'' (t - t0)^2 / 2 over the steps from
 /// the communication point t0 where they were set; a later fmi2SetReal of
@@ -94,28 +69,7 @@ pub unsafe fn fmi2GetRealOutputDerivatives<M: Model>(
                 slice_mut(value, nvr, "value")?,
             )
         };
-        for ((&r, &k), slot) in vrs.iter().zip(orders).zip(out.iter_mut()) {
-            let v = derivative_var::<M>(r, crate::Causality::Output)?;
-            let name = crate::Variable::info(v).name;
-            if k < 1 {
-                return Err(Failure::Error(format!(
-                    "order {k} for {name}: the order must be at least 1"
-                )));
-            }
-            let d = if k > M::MAX_OUTPUT_DERIVATIVE_ORDER {
-                0.0
-            } else {
-                comp.instance.model_mut().output_derivative(v, k)?
-            };
-            if !d.is_finite() {
-                return Err(Failure::Error(format!(
-                    "derivative {k} of {name} = {}: a result must be finite",
-                    Num(d)
-                )));
-            }
-            *slot = d;
-        }
-        Ok(())
+        crate::sensitivity::output_derivatives(comp.instance.model_mut(), vrs, orders, out)
     })
 }
 

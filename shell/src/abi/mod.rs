@@ -1,16 +1,17 @@
 //! The FMI 2.0 C ABI of any [`Model`]: one generic function per function of
 //! fmi2Functions.h, Model Exchange and Co-Simulation, and the
 //! [`export_fmi2!`](crate::export_fmi2) macro that exports them, under their
-//! C names, for one model. Split by interface: this module holds what every
-//! entry point shares (the component check, the guard, the C arrays);
+//! C names, for one model. Split by interface: this module holds the FMI
+//! 2.0 magic number and guard (on [`crate::guard`], shared with FMI 3.0);
 //! `common` the functions of both interfaces (instantiation, set-up and
 //! modes, variable access, directional derivatives), `state` the FMU state
 //! and its serialisation, `me` Model Exchange, `cs` Co-Simulation, `export`
-//! the macro. A second FMI version would sit beside this module with its own
-//! guard over the same [`Instance`].
+//! the macro. FMI 3.0 ([`crate::fmi3`]) sits beside this module, on the
+//! same guard ([`crate::guard`]) and [`Instance`](crate::Instance).
 //!
-//! The only `unsafe` of the project lives here and in the logger's one
-//! call. Each entry point:
+//! The only `unsafe` of the project lives here, in [`crate::fmi3`],
+//! [`crate::guard`], [`crate::fmu_state`] and in the logger's calls.
+//! Each entry point:
 //! - checks its pointers (a NULL component or array is an error, not a crash),
 //! - asks the state-machine table whether the call is allowed now
 //!   ([`crate::machine::rule`]),

@@ -1,0 +1,358 @@
+//! The functions of every interface: version, logging, instantiation, the
+//! modes, and the variable dependencies.
+use std::ffi::{c_char, CStr};
+use std::panic::catch_unwind;
+
+use fmi_sys::fmi3::*;
+
+use super::{guarded, Component, Function, MAGIC};
+use crate::guard::{out, slice, slice_mut};
+use crate::instance::{Experiment, Instance};
+use crate::logger::{Category, Logger};
+use crate::machine::Interface;
+use crate::variables::unknown_reference;
+use crate::{CallResult, Failure, Model};
+
+pub fn fmi3GetVersion<M: Model>() -> *const c_char {
+    c"3.0".as_ptr()
+}
+
+pub unsafe fn fmi3SetDebugLogging<M: Model>(
+    c: fmi3Instance,
+    loggingOn: fmi3Boolean,
+    nCategories: usize,
+    categories: *const fmi3String,
+) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3SetDebugLogging, |comp| {
+        let ptrs = unsafe { slice(categories, nCategories, "categories")? };
+        let mut names = Vec::with_capacity(ptrs.len());
+        for (i, &p) in ptrs.iter().enumerate() {
+            if p.is_null() {
+                return Err(Failure::Error(format!(
+                    "categories[{i}] is NULL (each of the nCategories names must be a string)"
+                )));
+            }
+            // SAFETY: non-NULL category names are NUL-terminated strings.
+            names.push(unsafe { CStr::from_ptr(p) }.to_str().map_err(|_| {
+                Failure::Error(format!(
+                    "categories[{i}] is not UTF-8 (the category names are ASCII)"
+                ))
+            })?);
+        }
+        comp.instance
+            .log
+            .set_debug_logging(loggingOn, &names)
+            .map_err(Failure::Error)
+    })
+}
+
+/// What every fmi3Instantiate* receives, and what one interface adds
+/// (`refuse`: a reason to refuse the instantiation, e.g. eventModeUsed).
+struct Request {
+    name: fmi3String,
+    token: fmi3String,
+    logging_on: bool,
+    environment: fmi3InstanceEnvironment,
+    log_message: fmi3LogMessageCallback,
+    interface: Interface,
+}
+
+/// # Safety
+/// The strings are NULL or NUL-terminated.
+unsafe fn instantiate<M: Model>(
+    r: Request,
+    function: &str,
+    refuse: impl FnOnce() -> Option<String>,
+) -> fmi3Instance {
+    let made = catch_unwind(std::panic::AssertUnwindSafe(|| {
+        // SAFETY: non-NULL strings from the importer are NUL-terminated.
+        let raw = (!r.name.is_null()).then(|| unsafe { CStr::from_ptr(r.name) });
+        let utf8 = raw.is_none_or(|s| s.to_str().is_ok());
+        let name = raw.map(|s| s.to_string_lossy().into_owned());
+        let log = Logger::new_fmi3(
+            r.log_message,
+            r.environment,
+            name.as_deref().unwrap_or("?"),
+            r.logging_on,
+        );
+        let fail = |msg: String| {
+            log.error(&format!("{function}: {msg}"));
+            None
+        };
+        let name = match name {
+            Some(n) if !n.trim().is_empty() => n,
+            _ => return fail("instanceName is NULL, empty or white space only".into()),
+        };
+        // SAFETY: as above.
+        let token = (!r.token.is_null()).then(|| {
+            unsafe { CStr::from_ptr(r.token) }
+                .to_string_lossy()
+                .into_owned()
+        });
+        let want = M::description().guid;
+        if token.as_deref() != Some(want) {
+            return fail(format!("instantiationToken {token:?} does not match this FMU's {want}: the modelDescription.xml and the binary are from different builds"));
+        }
+        if let Some(msg) = refuse() {
+            return fail(msg);
+        }
+        if !utf8 {
+            log.warning(&format!("{function}: instanceName is not UTF-8; this log shows it as {name:?}, with U+FFFD for each invalid byte"));
+        }
+        let instance = Instance::<M>::new(r.interface, log);
+        instance.log.log(
+            Category::Events,
+            &format!("instantiated {name} for {:?} (FMI 3.0)", r.interface),
+        );
+        Some(Component::into_raw(MAGIC, instance))
+    }));
+    made.ok().flatten().unwrap_or(std::ptr::null_mut())
+}
+
+pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+) -> fmi3Instance {
+    let r = Request {
+        name: instanceName,
+        token: instantiationToken,
+        logging_on: loggingOn,
+        environment: instanceEnvironment,
+        log_message: logMessage,
+        interface: Interface::ModelExchange,
+    };
+    unsafe { instantiate::<M>(r, "fmi3InstantiateModelExchange", || None) }
+}
+
+/// eventModeUsed is refused (hasEventMode = false: the time events of
+/// Co-Simulation are the model's own, inside the step), and so are
+/// required intermediate variables (no variable has intermediateUpdate).
+/// earlyReturnAllowed is accepted; the FMU never returns early.
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    eventModeUsed: fmi3Boolean,
+    _earlyReturnAllowed: fmi3Boolean,
+    _requiredIntermediateVariables: *const fmi3ValueReference,
+    nRequiredIntermediateVariables: usize,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    _intermediateUpdate: fmi3IntermediateUpdateCallback,
+) -> fmi3Instance {
+    let r = Request {
+        name: instanceName,
+        token: instantiationToken,
+        logging_on: loggingOn,
+        environment: instanceEnvironment,
+        log_message: logMessage,
+        interface: Interface::CoSimulation,
+    };
+    let refuse = || {
+        if eventModeUsed {
+            Some("eventModeUsed = true, but this FMU has no Event Mode in Co-Simulation (hasEventMode = false)".to_string())
+        } else if nRequiredIntermediateVariables > 0 {
+            Some(format!("nRequiredIntermediateVariables = {nRequiredIntermediateVariables}, but no variable of this FMU has intermediateUpdate = true"))
+        } else {
+            None
+        }
+    };
+    unsafe { instantiate::<M>(r, "fmi3InstantiateCoSimulation", refuse) }
+}
+
+#[allow(clippy::too_many_arguments)]
+pub unsafe fn fmi3InstantiateScheduledExecution<M: Model>(
+    instanceName: fmi3String,
+    instantiationToken: fmi3String,
+    _resourcePath: fmi3String,
+    _visible: fmi3Boolean,
+    loggingOn: fmi3Boolean,
+    instanceEnvironment: fmi3InstanceEnvironment,
+    logMessage: fmi3LogMessageCallback,
+    _clockUpdate: fmi3ClockUpdateCallback,
+    _lockPreemption: fmi3LockPreemptionCallback,
+    _unlockPreemption: fmi3UnlockPreemptionCallback,
+) -> fmi3Instance {
+    let r = Request {
+        name: instanceName,
+        token: instantiationToken,
+        logging_on: loggingOn,
+        environment: instanceEnvironment,
+        log_message: logMessage,
+        interface: Interface::CoSimulation,
+    };
+    unsafe {
+        instantiate::<M>(r, "fmi3InstantiateScheduledExecution", || {
+            Some("this FMU offers Model Exchange and Co-Simulation, not Scheduled Execution (no <ScheduledExecution> in modelDescription.xml)".into())
+        })
+    }
+}
+
+pub unsafe fn fmi3FreeInstance<M: Model>(c: fmi3Instance) {
+    // SAFETY: see crate::guard::free.
+    unsafe { crate::guard::free::<M>(c, MAGIC) }
+}
+
+/// FMI 3.0 joins FMI 2.0's fmi2SetupExperiment and
+/// fmi2EnterInitializationMode: the same checks, then the same mode.
+pub unsafe fn fmi3EnterInitializationMode<M: Model>(
+    c: fmi3Instance,
+    toleranceDefined: fmi3Boolean,
+    tolerance: fmi3Float64,
+    startTime: fmi3Float64,
+    stopTimeDefined: fmi3Boolean,
+    stopTime: fmi3Float64,
+) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3EnterInitializationMode, |comp| {
+        comp.instance.setup_experiment(Experiment {
+            tolerance: toleranceDefined.then_some(tolerance),
+            start_time: startTime,
+            stop_time: stopTimeDefined.then_some(stopTime),
+        })?;
+        comp.instance.enter_initialization_mode()
+    })
+}
+
+pub unsafe fn fmi3ExitInitializationMode<M: Model>(c: fmi3Instance) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3ExitInitializationMode, |comp| {
+        comp.instance.exit_initialization_mode()
+    })
+}
+
+pub unsafe fn fmi3EnterEventMode<M: Model>(c: fmi3Instance) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3EnterEventMode, |comp| {
+        comp.instance.enter_event_mode()
+    })
+}
+
+pub unsafe fn fmi3Terminate<M: Model>(c: fmi3Instance) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3Terminate, |comp| comp.instance.terminate())
+}
+
+pub unsafe fn fmi3Reset<M: Model>(c: fmi3Instance) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3Reset, |comp| {
+        comp.instance.reset();
+        Ok(())
+    })
+}
+
+/// Never allowed (no structural parameters): the table refuses it.
+pub unsafe fn fmi3EnterConfigurationMode<M: Model>(c: fmi3Instance) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3EnterConfigurationMode, |_| Ok(()))
+}
+
+/// Never allowed (no structural parameters): the table refuses it.
+pub unsafe fn fmi3ExitConfigurationMode<M: Model>(c: fmi3Instance) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3ExitConfigurationMode, |_| Ok(()))
+}
+
+/// The `<ModelStructure>` entry of `dependent` in the current mode: the
+/// InitialUnknown in Instantiated and Initialization Mode where it has
+/// one, else its Output or ContinuousStateDerivative. None: depends on
+/// every known (no dependencies listed); an error if it is no unknown.
+fn dependencies_of<M: Model>(
+    comp: &Component<M>,
+    dependent: u32,
+) -> CallResult<Option<&'static [u32]>> {
+    use crate::machine::Mode;
+    let d = M::description();
+    let var = d
+        .variables
+        .get(dependent as usize)
+        .ok_or_else(|| Failure::Error(unknown_reference(dependent, d.variables.len())))?;
+    let initial = matches!(
+        comp.instance.mode(),
+        Mode::Instantiated | Mode::InitializationMode
+    );
+    let find = |list: &'static [crate::Unknown]| list.iter().find(|u| u.vr == dependent);
+    let entry = initial
+        .then(|| find(d.initial_unknowns))
+        .flatten()
+        .or_else(|| find(d.unknowns));
+    match entry {
+        Some(u) => Ok(u.dependencies),
+        None => Err(Failure::Error(format!(
+            "{} (value reference {dependent}) is not an unknown of <ModelStructure> (an output, a state derivative or, during initialisation, an initial unknown)",
+            var.name
+        ))),
+    }
+}
+
+/// The knowns of a dependent without a dependency list: every state and
+/// input (the FMI 3.0 knowns of the continuous-time equations).
+fn all_knowns<M: Model>() -> Vec<u32> {
+    let d = M::description();
+    (0..d.variables.len() as u32)
+        .filter(|&vr| {
+            d.states.contains(&vr) || d.variables[vr as usize].causality == crate::Causality::Input
+        })
+        .collect()
+}
+
+pub unsafe fn fmi3GetNumberOfVariableDependencies<M: Model>(
+    c: fmi3Instance,
+    valueReference: fmi3ValueReference,
+    nDependencies: *mut usize,
+) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3GetNumberOfVariableDependencies, |comp| {
+        let n = unsafe { out(nDependencies, "nDependencies")? };
+        *n = match dependencies_of(comp, valueReference)? {
+            Some(list) => list.len(),
+            None => all_knowns::<M>().len(),
+        };
+        Ok(())
+    })
+}
+
+/// The dependencies of the description; their kind is fmi3Dependent (the
+/// description does not say more), on scalars (element index 0).
+pub unsafe fn fmi3GetVariableDependencies<M: Model>(
+    c: fmi3Instance,
+    dependent: fmi3ValueReference,
+    elementIndicesOfDependent: *mut usize,
+    independents: *mut fmi3ValueReference,
+    elementIndicesOfIndependents: *mut usize,
+    dependencyKinds: *mut fmi3DependencyKind,
+    nDependencies: usize,
+) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3GetVariableDependencies, |comp| {
+        let list: Vec<u32> = match dependencies_of(comp, dependent)? {
+            Some(list) => list.to_vec(),
+            None => all_knowns::<M>(),
+        };
+        if nDependencies != list.len() {
+            return Err(Failure::Error(format!(
+                "nDependencies = {nDependencies}, but value reference {dependent} has {} (fmi3GetNumberOfVariableDependencies tells)",
+                list.len()
+            )));
+        }
+        let n = list.len();
+        let (e_dep, ind, e_ind, kinds) = unsafe {
+            (
+                slice_mut(elementIndicesOfDependent, n, "elementIndicesOfDependent")?,
+                slice_mut(independents, n, "independents")?,
+                slice_mut(
+                    elementIndicesOfIndependents,
+                    n,
+                    "elementIndicesOfIndependents",
+                )?,
+                slice_mut(dependencyKinds, n, "dependencyKinds")?,
+            )
+        };
+        for (i, &vr) in list.iter().enumerate() {
+            e_dep[i] = 0;
+            ind[i] = vr;
+            e_ind[i] = 0;
+            kinds[i] = fmi3DependencyKind_fmi3Dependent;
+        }
+        Ok(())
+    })
+}

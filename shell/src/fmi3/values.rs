@@ -1,0 +1,361 @@
+//! fmi3Get / fmi3Set of every FMI 3.0 type. This FMU's variables are
+//! Float64, Int32, Enumeration (read and written as Int64, FMI 3.0.2
+//! §2.2.6.1) and Boolean, all scalars; the other types are refused for
+//! any variable, naming it and its type.
+use fmi_sys::fmi3::*;
+
+use super::{guarded, Component, Function};
+use crate::guard::{slice, slice_mut, wrong_type};
+use crate::variables::unknown_reference;
+use crate::{CallResult, Failure, Model, Value, VarType, Variable};
+
+/// Scalars only: one value per value reference.
+fn check_scalar(nvr: usize, n_values: usize) -> CallResult {
+    if nvr == n_values {
+        return Ok(());
+    }
+    Err(Failure::Error(format!(
+        "nValues = {n_values}, but nValueReferences = {nvr}: every variable of this FMU is a scalar, one value each"
+    )))
+}
+
+/// The variables `vrs` must all be of type `ty` (the function `f` serves
+/// that type only).
+fn check_types<M: Model>(vrs: &[u32], ty: VarType, f: Function) -> CallResult {
+    for &vr in vrs {
+        let v = M::Var::from_vr(vr).ok_or_else(|| {
+            Failure::Error(unknown_reference(vr, M::description().variables.len()))
+        })?;
+        if v.info().ty != ty {
+            return Err(wrong_type(v.info(), f.name()));
+        }
+    }
+    Ok(())
+}
+
+/// The body of a Get of type `ty`: `convert` takes the model's value.
+///
+/// # Safety
+/// The pointers are NULL or hold `nvr` (`n_values`) elements.
+unsafe fn get<M: Model, T>(
+    comp: &mut Component<M>,
+    (vr, nvr): (*const fmi3ValueReference, usize),
+    (values, n_values): (*mut T, usize),
+    (ty, f): (VarType, Function),
+    convert: impl Fn(Value) -> T,
+) -> CallResult {
+    check_scalar(nvr, n_values)?;
+    let (vrs, out) = unsafe {
+        (
+            slice(vr, nvr, "valueReferences")?,
+            slice_mut(values, nvr, "values")?,
+        )
+    };
+    check_types::<M>(vrs, ty, f)?;
+    comp.instance.get(vrs, out, |_, x| Ok(convert(x)))
+}
+
+/// The body of a Set of type `ty`: `convert` makes the model's value (or
+/// refuses it, naming the variable).
+///
+/// # Safety
+/// The pointers are NULL or hold `nvr` (`n_values`) elements.
+unsafe fn set<M: Model, T: Copy>(
+    comp: &mut Component<M>,
+    (vr, nvr): (*const fmi3ValueReference, usize),
+    (values, n_values): (*const T, usize),
+    (ty, f): (VarType, Function),
+    convert: impl Fn(&'static str, T) -> CallResult<Value>,
+) -> CallResult {
+    check_scalar(nvr, n_values)?;
+    let (vrs, vals) = unsafe {
+        (
+            slice(vr, nvr, "valueReferences")?,
+            slice(values, nvr, "values")?,
+        )
+    };
+    check_types::<M>(vrs, ty, f)?;
+    // Small batches stay on the stack (setting inputs every step must not allocate).
+    const STACK: usize = 16;
+    if vrs.len() <= STACK {
+        let mut buf = [Value::Real(0.0); STACK];
+        for (slot, (&r, &x)) in buf.iter_mut().zip(vrs.iter().zip(vals)) {
+            *slot = convert(name::<M>(r), x)?;
+        }
+        comp.instance.set(vrs, &buf[..vrs.len()])
+    } else {
+        let converted = vrs
+            .iter()
+            .zip(vals)
+            .map(|(&r, &x)| convert(name::<M>(r), x))
+            .collect::<CallResult<Vec<Value>>>()?;
+        comp.instance.set(vrs, &converted)
+    }
+}
+
+fn name<M: Model>(vr: u32) -> &'static str {
+    M::description().variables[vr as usize].name
+}
+
+pub unsafe fn fmi3GetFloat64<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    let f = Function::fmi3GetFloat64;
+    guarded::<M>(c, f, |comp| unsafe {
+        get(
+            comp,
+            (vr, nvr),
+            (values, nValues),
+            (VarType::Real, f),
+            |x| x.as_f64(),
+        )
+    })
+}
+
+pub unsafe fn fmi3GetInt32<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Int32,
+    nValues: usize,
+) -> fmi3Status {
+    let f = Function::fmi3GetInt32;
+    guarded::<M>(c, f, |comp| unsafe {
+        get(
+            comp,
+            (vr, nvr),
+            (values, nValues),
+            (VarType::Integer, f),
+            |x| x.as_f64() as i32,
+        )
+    })
+}
+
+/// Enumerations (FMI 3.0 reads them as Int64).
+pub unsafe fn fmi3GetInt64<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Int64,
+    nValues: usize,
+) -> fmi3Status {
+    let f = Function::fmi3GetInt64;
+    guarded::<M>(c, f, |comp| unsafe {
+        get(
+            comp,
+            (vr, nvr),
+            (values, nValues),
+            (VarType::Enumeration, f),
+            |x| x.as_f64() as i64,
+        )
+    })
+}
+
+pub unsafe fn fmi3GetBoolean<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *mut fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    let f = Function::fmi3GetBoolean;
+    guarded::<M>(c, f, |comp| unsafe {
+        get(
+            comp,
+            (vr, nvr),
+            (values, nValues),
+            (VarType::Boolean, f),
+            |x| x.as_f64() != 0.0,
+        )
+    })
+}
+
+pub unsafe fn fmi3SetFloat64<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Float64,
+    nValues: usize,
+) -> fmi3Status {
+    let f = Function::fmi3SetFloat64;
+    guarded::<M>(c, f, |comp| unsafe {
+        set(
+            comp,
+            (vr, nvr),
+            (values, nValues),
+            (VarType::Real, f),
+            |_, x| Ok(Value::Real(x)),
+        )
+    })
+}
+
+pub unsafe fn fmi3SetInt32<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Int32,
+    nValues: usize,
+) -> fmi3Status {
+    let f = Function::fmi3SetInt32;
+    guarded::<M>(c, f, |comp| unsafe {
+        set(
+            comp,
+            (vr, nvr),
+            (values, nValues),
+            (VarType::Integer, f),
+            |_, x| Ok(Value::Integer(x)),
+        )
+    })
+}
+
+/// Enumerations: the value must be one of the type's items, which the
+/// variable's min/max (the items' range) and the model's checks decide.
+pub unsafe fn fmi3SetInt64<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Int64,
+    nValues: usize,
+) -> fmi3Status {
+    let f = Function::fmi3SetInt64;
+    guarded::<M>(c, f, |comp| unsafe {
+        set(
+            comp,
+            (vr, nvr),
+            (values, nValues),
+            (VarType::Enumeration, f),
+            |name, x| {
+                i32::try_from(x).map(Value::Integer).map_err(|_| {
+                    Failure::Error(format!(
+                        "{name} = {x} is not one of its enumeration's items"
+                    ))
+                })
+            },
+        )
+    })
+}
+
+/// Read as bytes: a C bool other than 0 or 1 would be undefined behaviour
+/// as a Rust bool; any non-zero byte is true.
+pub unsafe fn fmi3SetBoolean<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    values: *const fmi3Boolean,
+    nValues: usize,
+) -> fmi3Status {
+    let f = Function::fmi3SetBoolean;
+    guarded::<M>(c, f, |comp| unsafe {
+        set(
+            comp,
+            (vr, nvr),
+            (values as *const u8, nValues),
+            (VarType::Boolean, f),
+            |_, b| Ok(Value::Boolean(b != 0)),
+        )
+    })
+}
+
+macro_rules! refused_types {
+    ($($get:ident, $set:ident: $t:ty;)*) => {$(
+        pub unsafe fn $get<M: Model>(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            _values: *mut $t,
+            _nValues: usize,
+        ) -> fmi3Status {
+            guarded::<M>(c, Function::$get, |_| unsafe { refuse::<M>(vr, nvr, Function::$get) })
+        }
+
+        pub unsafe fn $set<M: Model>(
+            c: fmi3Instance,
+            vr: *const fmi3ValueReference,
+            nvr: usize,
+            _values: *const $t,
+            _nValues: usize,
+        ) -> fmi3Status {
+            guarded::<M>(c, Function::$set, |_| unsafe { refuse::<M>(vr, nvr, Function::$set) })
+        }
+    )*};
+}
+
+refused_types! {
+    fmi3GetFloat32, fmi3SetFloat32: fmi3Float32;
+    fmi3GetInt8, fmi3SetInt8: fmi3Int8;
+    fmi3GetUInt8, fmi3SetUInt8: fmi3UInt8;
+    fmi3GetInt16, fmi3SetInt16: fmi3Int16;
+    fmi3GetUInt16, fmi3SetUInt16: fmi3UInt16;
+    fmi3GetUInt32, fmi3SetUInt32: fmi3UInt32;
+    fmi3GetUInt64, fmi3SetUInt64: fmi3UInt64;
+    fmi3GetString, fmi3SetString: fmi3String;
+}
+
+/// OK for no value references; else the first one refused, named.
+///
+/// # Safety
+/// `vr` is NULL or holds `nvr` references.
+unsafe fn refuse<M: Model>(vr: *const fmi3ValueReference, nvr: usize, f: Function) -> CallResult {
+    let vrs = unsafe { slice(vr, nvr, "valueReferences")? };
+    match vrs.first() {
+        None => Ok(()),
+        Some(&r) => {
+            let v = M::Var::from_vr(r).ok_or_else(|| {
+                Failure::Error(unknown_reference(r, M::description().variables.len()))
+            })?;
+            Err(wrong_type(v.info(), f.name()))
+        }
+    }
+}
+
+pub unsafe fn fmi3GetBinary<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    _valueSizes: *mut usize,
+    _values: *mut fmi3Binary,
+    _nValues: usize,
+) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3GetBinary, |_| unsafe {
+        refuse::<M>(vr, nvr, Function::fmi3GetBinary)
+    })
+}
+
+pub unsafe fn fmi3SetBinary<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    _valueSizes: *const usize,
+    _values: *const fmi3Binary,
+    _nValues: usize,
+) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3SetBinary, |_| unsafe {
+        refuse::<M>(vr, nvr, Function::fmi3SetBinary)
+    })
+}
+
+pub unsafe fn fmi3GetClock<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    _values: *mut fmi3Clock,
+) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3GetClock, |_| unsafe {
+        refuse::<M>(vr, nvr, Function::fmi3GetClock)
+    })
+}
+
+pub unsafe fn fmi3SetClock<M: Model>(
+    c: fmi3Instance,
+    vr: *const fmi3ValueReference,
+    nvr: usize,
+    _values: *const fmi3Clock,
+) -> fmi3Status {
+    guarded::<M>(c, Function::fmi3SetClock, |_| unsafe {
+        refuse::<M>(vr, nvr, Function::fmi3SetClock)
+    })
+}
