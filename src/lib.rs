@@ -23,3 +23,9 @@ pub use usm_solver as solver;
 pub mod fmi {
     fmi2_shell::export_fmi2!(crate::model::UsmContact);
 }
+
+/// The exported FMI 3.0 functions of USMContact (`fmi3DoStep`, ...), the same
+/// model through the shell's FMI 3.0 ABI, in the same binary.
+pub mod fmi3 {
+    fmi2_shell::export_fmi3!(crate::model::UsmContact);
+}

@@ -15,3 +15,9 @@ pub mod model;
 pub mod fmi {
     fmi2_shell::export_fmi2!(crate::model::UsmStator);
 }
+
+/// The exported FMI 3.0 functions of USMStator (`fmi3DoStep`, ...), the same
+/// model through the shell's FMI 3.0 ABI, in the same binary.
+pub mod fmi3 {
+    fmi2_shell::export_fmi3!(crate::model::UsmStator);
+}

@@ -1,0 +1,152 @@
+"""The FMI 3.0 modelDescription.xml of an FMU, derived from its FMI 2.0 one.
+
+The FMI 2.0 description (modelDescription.xml of the crate) stays the single
+source of truth for the variables: pack/build writes this derivation into the
+FMI 3.0 archive, and nothing keeps a second copy by hand.  The mapping
+(FMI 3.0.2 chapter 2.4 against FMI 2.0.4 chapter 2.2):
+
+- guid -> instantiationToken; numberOfEventIndicators -> one
+  <EventIndicator> per indicator in <ModelStructure> (none here);
+- <ModelExchange>/<CoSimulation>: the same capabilities under FMI 3.0's names
+  (canGetAndSetFMUState, providesDirectionalDerivatives, needsCompletedIntegratorStep
+  = not completedIntegratorStepNotNeeded), plus providesAdjointDerivatives
+  (the shell builds the adjoint from the directional derivative) and, for
+  Co-Simulation, hasEventMode, providesIntermediateUpdate and
+  mightReturnEarlyFromDoStep all false (canInterpolateInputs and
+  canRunAsynchronuously have no FMI 3.0 counterpart: FMI 3.0 has no input
+  derivatives, and no asynchronous step);
+- ScalarVariable + Real/Integer/Boolean -> Float64/Int32/Boolean with the same
+  name, value reference, causality, variability, initial, unit, displayUnit,
+  min, max, nominal and start; derivative="<1-based index of the state>" ->
+  derivative="<value reference of the state>";
+- <ModelStructure>: Outputs/Derivatives/InitialUnknowns (1-based indices) ->
+  Output/ContinuousStateDerivative/InitialUnknown (value references);
+- UnitDefinitions, LogCategories, DefaultExperiment: as they are (the log
+  categories' descriptions name fmi3 statuses).
+
+Usage:  python pack/fmi3xml.py IN.xml [OUT.xml]
+"""
+import sys
+import xml.etree.ElementTree as ET
+
+TYPES = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
+TYPE_ATTRS = ("declaredType", "quantity", "unit", "displayUnit", "relativeQuantity",
+              "min", "max", "nominal", "unbounded", "start", "reinit")
+VARIABLE_ATTRS = ("name", "valueReference", "description", "causality", "variability",
+                  "initial", "canHandleMultipleSetPerTimeInstant")
+COMMON_CAPS = ("modelIdentifier", "needsExecutionTool", "canBeInstantiatedOnlyOncePerProcess")
+STRUCTURE = (("Outputs", "Output"), ("Derivatives", "ContinuousStateDerivative"),
+             ("InitialUnknowns", "InitialUnknown"))
+
+
+def _copy(src, dst, names):
+    for n in names:
+        if n in src.attrib:
+            dst.set(n, src.attrib[n])
+
+
+def _interface(src, tag):
+    """<ModelExchange>/<CoSimulation> with FMI 3.0's capability names."""
+    el = ET.Element(tag)
+    _copy(src, el, COMMON_CAPS)
+    renamed = {"canGetAndSetFMUstate": "canGetAndSetFMUState",
+               "canSerializeFMUstate": "canSerializeFMUState",
+               "providesDirectionalDerivative": "providesDirectionalDerivatives"}
+    for old, new in renamed.items():
+        if old in src.attrib:
+            el.set(new, src.attrib[old])
+    if src.get("providesDirectionalDerivative") == "true":
+        el.set("providesAdjointDerivatives", "true")
+    if tag == "ModelExchange":
+        needs = src.get("completedIntegratorStepNotNeeded", "false") != "true"
+        el.set("needsCompletedIntegratorStep", "true" if needs else "false")
+    else:
+        _copy(src, el, ("canHandleVariableCommunicationStepSize", "maxOutputDerivativeOrder"))
+        for flag in ("hasEventMode", "providesIntermediateUpdate", "mightReturnEarlyFromDoStep"):
+            el.set(flag, "false")
+    return el
+
+
+def _variable(sv, state_vr_of_index):
+    (typed,) = [c for c in sv if c.tag in TYPES]
+    el = ET.Element(TYPES[typed.tag])
+    _copy(sv, el, VARIABLE_ATTRS)
+    _copy(typed, el, TYPE_ATTRS)
+    if "derivative" in typed.attrib:
+        el.set("derivative", state_vr_of_index(int(typed.get("derivative"))))
+    return el
+
+
+def _structure(src, vr_of_index):
+    el = ET.Element("ModelStructure")
+    for old, new in STRUCTURE:
+        section = src.find(old)
+        for u in (section if section is not None else []):
+            out = ET.SubElement(el, new, valueReference=vr_of_index(int(u.get("index"))))
+            if "dependencies" in u.attrib:
+                deps = u.get("dependencies").split()
+                out.set("dependencies", " ".join(vr_of_index(int(d)) for d in deps))
+                if "dependenciesKind" in u.attrib:
+                    out.set("dependenciesKind", u.get("dependenciesKind"))
+    return el
+
+
+def derive(fmi2_xml):
+    """The FMI 3.0 description (an ElementTree) of the FMI 2.0 file `fmi2_xml`."""
+    root2 = ET.parse(fmi2_xml).getroot()
+    if root2.get("fmiVersion") != "2.0":
+        raise ValueError(f"{fmi2_xml}: fmiVersion {root2.get('fmiVersion')!r}, expected 2.0")
+    if int(root2.get("numberOfEventIndicators", "0")) != 0:
+        raise ValueError(f"{fmi2_xml}: event indicators are not derived yet")
+    variables = root2.find("ModelVariables").findall("ScalarVariable")
+
+    def vr_of_index(i):
+        return variables[i - 1].get("valueReference")
+
+    root = ET.Element("fmiModelDescription", fmiVersion="3.0")
+    for a in ("modelName", "description", "author", "version", "copyright", "license",
+              "generationTool", "generationDateAndTime", "variableNamingConvention"):
+        if a in root2.attrib:
+            root.set(a, root2.get(a))
+    root.set("instantiationToken", root2.get("guid"))
+    for tag in ("ModelExchange", "CoSimulation"):
+        if root2.find(tag) is not None:
+            root.append(_interface(root2.find(tag), tag))
+    units = root2.find("UnitDefinitions")
+    if units is not None:
+        root.append(units)
+    cats = root2.find("LogCategories")
+    if cats is not None:
+        for c in cats:
+            if "description" in c.attrib:
+                c.set("description", c.get("description").replace("fmi2", "fmi3"))
+        root.append(cats)
+    exp = root2.find("DefaultExperiment")
+    if exp is not None:
+        root.append(exp)
+    mv = ET.SubElement(root, "ModelVariables")
+    for sv in variables:
+        mv.append(_variable(sv, vr_of_index))
+    root.append(_structure(root2.find("ModelStructure"), vr_of_index))
+    tree = ET.ElementTree(root)
+    ET.indent(tree, space="  ")
+    return tree
+
+
+def write(fmi2_xml, out_path):
+    tree = derive(fmi2_xml)
+    with open(out_path, "wb") as f:
+        f.write(b'<?xml version="1.0" encoding="UTF-8"?>\n')
+        f.write(b"<!-- Derived from the FMU's FMI 2.0 modelDescription.xml (the single source) "
+                b"by pack/fmi3xml.py: do not edit. -->\n")
+        tree.write(f, encoding="utf-8", xml_declaration=False)
+        f.write(b"\n")
+
+
+if __name__ == "__main__":
+    if len(sys.argv) not in (2, 3):
+        sys.exit(__doc__)
+    if len(sys.argv) == 3:
+        write(sys.argv[1], sys.argv[2])
+    else:
+        write(sys.argv[1], "/dev/stdout")
