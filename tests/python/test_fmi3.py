@@ -1,0 +1,117 @@
+"""The FMI 3.0 archives (target/fmu/fmi3/, written by pack/build) against
+their FMI 2.0 twins, through FMPy, an importer this project did not write:
+
+- fmpy.validation.validate_fmu finds no problem, and the FMI 3.0
+  description has the FMI 2.0 one's variables (names, value references,
+  causality, variability, units, start values: the derivation keeps them);
+- Co-Simulation: FMPy's simulate_fmu on the same steps gives bit-identical
+  results for every output, both FMUs, several cases (other parameters,
+  modes and step sizes);
+- Model Exchange under FMPy's CVode at rtol 1e-8: within 1e-6 of the FMI 2.0
+  run (relative to max(1, |value|)).
+
+The FMI 3.0 archives are taken beside the FMI 2.0 ones pack/build wrote
+(skipped with a message when $USMCONTACT_FMU points elsewhere and no FMI 3.0
+archive is beside it)."""
+import shutil
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+
+@pytest.fixture(scope="session")
+def pairs(fmu_path, stator_fmu, tmp_path_factory):
+    """{model: (FMI 2.0 archive, FMI 3.0 archive)}, copied for the session."""
+    out = {}
+    dest = tmp_path_factory.mktemp("fmi3")
+    for name, fmi2 in (("USMContact", fmu_path), ("USMStator", stator_fmu)):
+        src = Path(fmi2).parent / "fmi3" / f"{name}.fmu"
+        if not src.is_file():
+            src = Path(__file__).resolve().parents[2] / "target" / "fmu" / "fmi3" / f"{name}.fmu"
+        if not src.is_file():
+            pytest.skip(f"no FMI 3.0 archive of {name} (pack/build writes target/fmu/fmi3/)")
+        shutil.copy(src, dest / f"{name}.fmu")
+        out[name] = (fmi2, dest / f"{name}.fmu")
+    return out
+
+
+def outputs(path):
+    md = read_model_description(path)
+    return [v.name for v in md.modelVariables if v.causality == "output"]
+
+
+@pytest.mark.parametrize("name", ["USMContact", "USMStator"])
+def test_the_fmi3_archive_is_valid_and_has_the_fmi2_variables(pairs, name):
+    fmi2, fmi3 = pairs[name]
+    assert validate_fmu(str(fmi3)) == []
+    md2, md3 = read_model_description(fmi2), read_model_description(fmi3)
+    assert md3.fmiVersion == "3.0"
+    assert md3.instantiationToken == md2.guid
+    assert md3.modelExchange is not None and md3.coSimulation is not None
+    # the adjoint comes with the directional derivative (the shell builds it from it)
+    me2 = md2.modelExchange
+    assert md3.modelExchange.providesAdjointDerivatives == me2.providesDirectionalDerivative
+    # FMI 3.0 names it providesDirectionalDerivatives (the schema's attribute;
+    # FMPy 0.3.32 reads only FMI 2.0's singular name, so read the XML)
+    with zipfile.ZipFile(fmi3) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    for tag in ("ModelExchange", "CoSimulation"):
+        flag = root.find(tag).get("providesDirectionalDerivatives", "false") == "true"
+        assert flag == me2.providesDirectionalDerivative, tag
+    types = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
+
+    def key(v, t):
+        return (v.name, v.valueReference, v.causality, v.variability, t, v.unit,
+                None if v.start is None else str(v.start))
+
+    assert [key(v, t) for v, t in ((v, v.type) for v in md3.modelVariables)] == \
+        [key(v, types[v.type]) for v in md2.modelVariables]
+    assert len(md3.derivatives) == len(md2.derivatives) > 0
+    assert [d.variable.derivative.name for d in md3.derivatives] == \
+        [d.variable.derivative.name for d in md2.derivatives]
+
+
+# (model, start values, stop time, communication step)
+CS_CASES = [
+    ("USMContact", {}, 2e-3, 1e-4),
+    ("USMContact", {"contact_mode": 2, "F_N": 250.0, "M_L": 0.05}, 5e-3, 2.5e-4),
+    ("USMContact", {"excitation": 2, "equilibrium_start": False}, 1e-3, 3e-5),
+    ("USMStator", {}, 2e-4, 1e-5),
+    ("USMStator", {"waveform": 2, "V_dc": 40.0, "F_d1": 2.0}, 3e-4, 7e-6),
+]
+
+
+@pytest.mark.parametrize("name,start,stop,step", CS_CASES)
+def test_co_simulation_is_bit_identical_to_fmi2(pairs, name, start, stop, step):
+    fmi2, fmi3 = pairs[name]
+    kw = dict(fmi_type="CoSimulation", start_values=start, stop_time=stop,
+              output_interval=step, output=outputs(fmi2))
+    r2, r3 = simulate_fmu(str(fmi2), **kw), simulate_fmu(str(fmi3), **kw)
+    assert len(r2) == len(r3) > 3
+    for n in r2.dtype.names:
+        assert np.array_equal(r2[n].view(np.uint64) if r2[n].dtype == np.float64 else r2[n],
+                              r3[n].view(np.uint64) if r3[n].dtype == np.float64 else r3[n]), n
+
+
+ME_CASES = [
+    ("USMContact", {"contact_mode": 2}, 2e-3, 1e-4),
+    ("USMContact", {}, 5e-4, 2e-5),
+    ("USMStator", {}, 2e-4, 1e-5),
+]
+
+
+@pytest.mark.parametrize("name,start,stop,step", ME_CASES)
+def test_model_exchange_under_cvode_agrees_with_fmi2(pairs, name, start, stop, step):
+    fmi2, fmi3 = pairs[name]
+    kw = dict(fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-8,
+              start_values=start, stop_time=stop, output_interval=step, output=outputs(fmi2))
+    r2, r3 = simulate_fmu(str(fmi2), **kw), simulate_fmu(str(fmi3), **kw)
+    assert len(r2) == len(r3) > 3
+    for n in r2.dtype.names:
+        dev = np.max(np.abs(r2[n] - r3[n]) / np.maximum(1.0, np.abs(r2[n])))
+        assert dev <= 1e-6, (n, dev)
