@@ -29,7 +29,7 @@ pub unsafe fn fmi3SetDebugLogging<M: Model>(
         for (i, &p) in ptrs.iter().enumerate() {
             if p.is_null() {
                 return Err(Failure::Error(format!(
-                    "categories[{i}] is NULL (each of the nCategories names must be a string)"
+                    "categories[{i}] is NULL (each of the nCategories category names must be a string)"
                 )));
             }
             // SAFETY: non-NULL category names are NUL-terminated strings.
