@@ -74,6 +74,26 @@
     <Unit name="kg.m2"><BaseUnit kg="1" m="2"/></Unit>
   </UnitDefinitions>
 
+  <!-- The items of the selectors as structured data: each Enumeration type is
+       named after the Integer parameter it enumerates (the parameter stays an
+       Integer here, with min/max the items' range: libcosim drops FMI 2.0
+       Enumeration variables, docs/importers.md). The FMI 3.0 description
+       (pack/fmi3xml.py) makes these parameters Enumerations of these types. -->
+  <TypeDefinitions>
+    <SimpleType name="excitation" description="Excitation of the contact">
+      <Enumeration>
+        <Item name="sinusoidal" value="1" description="w1 = w1_hat sin(theta), w2 = w2_hat sin(theta + phi_m), on the carrier phase theta = theta(t0) + integral of 2 pi f_s dt"/>
+        <Item name="modal_inputs" value="2" description="instantaneous modal motion w1, w2, w1_dot, w2_dot from an external stator model"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="contact_mode" description="Contact mode">
+      <Enumeration>
+        <Item name="instantaneous" value="1" description="closed-form contact at every instant, carrier ripple resolved"/>
+        <Item name="period_averaged" value="2" description="contact averaged over one carrier period with w_R, omega_R frozen, for fast system-level runs (needs excitation = 1)"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+
   <LogCategories>
     <Category name="logEvents" description="Initialisation, mode changes, resets"/>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>

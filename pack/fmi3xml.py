@@ -15,6 +15,11 @@ FMI 3.0 archive, and nothing keeps a second copy by hand.  The mapping
   mightReturnEarlyFromDoStep all false (canInterpolateInputs and
   canRunAsynchronuously have no FMI 3.0 counterpart: FMI 3.0 has no input
   derivatives, and no asynchronous step);
+- TypeDefinitions: SimpleType + Enumeration -> EnumerationType (the items);
+  SimpleType + Real/Integer -> Float64Type/Int32Type;
+- an Integer parameter with an Enumeration type of its own name (the
+  selectors: FMI 2.0 keeps them Integers, which libcosim needs) -> an
+  Enumeration of that type, its min..max the items' values (checked);
 - ScalarVariable + Real/Integer/Boolean -> Float64/Int32/Boolean with the same
   name, value reference, causality, variability, initial, unit, displayUnit,
   min, max, nominal and start; derivative="<1-based index of the state>" ->
@@ -67,8 +72,49 @@ def _interface(src, tag):
     return el
 
 
-def _variable(sv, state_vr_of_index):
+def _enumerations(root2):
+    """{type name: [item values]} of the FMI 2.0 Enumeration SimpleTypes."""
+    out = {}
+    for st in root2.iter("SimpleType"):
+        en = st.find("Enumeration")
+        if en is not None:
+            out[st.get("name")] = [int(i.get("value")) for i in en.findall("Item")]
+    return out
+
+
+def _type_definitions(root2):
+    types = root2.find("TypeDefinitions")
+    if types is None:
+        return None
+    el = ET.Element("TypeDefinitions")
+    for st in types.findall("SimpleType"):
+        (kind,) = list(st)
+        if kind.tag == "Enumeration":
+            t = ET.SubElement(el, "EnumerationType")
+            _copy(st, t, ("name", "description"))
+            _copy(kind, t, ("quantity",))
+            for item in kind.findall("Item"):
+                ET.SubElement(t, "Item", dict(item.attrib))
+        else:
+            t = ET.SubElement(el, {"Real": "Float64Type", "Integer": "Int32Type"}[kind.tag])
+            _copy(st, t, ("name", "description"))
+            _copy(kind, t, TYPE_ATTRS)
+    return el
+
+
+def _variable(sv, state_vr_of_index, enumerations):
     (typed,) = [c for c in sv if c.tag in TYPES]
+    name = sv.get("name")
+    if typed.tag == "Integer" and name in enumerations:
+        values = enumerations[name]
+        bounds = (int(typed.get("min", min(values))), int(typed.get("max", max(values))))
+        if bounds != (min(values), max(values)) or len(values) != bounds[1] - bounds[0] + 1:
+            raise ValueError(f"{name}: min/max {bounds} are not its enumeration's items {values}")
+        el = ET.Element("Enumeration")
+        _copy(sv, el, VARIABLE_ATTRS)
+        el.set("declaredType", name)
+        _copy(typed, el, ("quantity", "min", "max", "start"))
+        return el
     el = ET.Element(TYPES[typed.tag])
     _copy(sv, el, VARIABLE_ATTRS)
     _copy(typed, el, TYPE_ATTRS)
@@ -115,6 +161,9 @@ def derive(fmi2_xml):
     units = root2.find("UnitDefinitions")
     if units is not None:
         root.append(units)
+    types = _type_definitions(root2)
+    if types is not None:
+        root.append(types)
     cats = root2.find("LogCategories")
     if cats is not None:
         for c in cats:
@@ -125,8 +174,9 @@ def derive(fmi2_xml):
     if exp is not None:
         root.append(exp)
     mv = ET.SubElement(root, "ModelVariables")
+    enumerations = _enumerations(root2)
     for sv in variables:
-        mv.append(_variable(sv, vr_of_index))
+        mv.append(_variable(sv, vr_of_index, enumerations))
     root.append(_structure(root2.find("ModelStructure"), vr_of_index))
     tree = ET.ElementTree(root)
     ET.indent(tree, space="  ")

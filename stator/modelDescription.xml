@@ -86,6 +86,26 @@
     </Unit>
   </UnitDefinitions>
 
+  <!-- The items of the selectors as structured data: each Enumeration type is
+       named after the Integer parameter it enumerates (the parameter stays an
+       Integer here, with min/max the items' range: libcosim drops FMI 2.0
+       Enumeration variables, docs/importers.md). The FMI 3.0 description
+       (pack/fmi3xml.py) makes these parameters Enumerations of these types. -->
+  <TypeDefinitions>
+    <SimpleType name="formulation" description="Formulation of the stator">
+      <Enumeration>
+        <Item name="instantaneous" value="1" description="every carrier period resolved, states inst_*, couples to USMContact with excitation = 2 through w1, w2, w1_dot, w2_dot and F_d1, F_d2"/>
+        <Item name="envelope" value="2" description="carrier-free phasors relative to the carrier phase theta, states env_*, couples to USMContact's period-averaged mode through w1_hat, w2_hat, phi_m and F_d1_sin, F_d1_cos, F_d2_sin, F_d2_cos"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="waveform" description="Inverter output waveform">
+      <Enumeration>
+        <Item name="square" value="1" description="half-bridge +-V_dc/2, + for theta_p mod 2 pi in [0, pi) (Model Exchange: its switching instants are time events)"/>
+        <Item name="fundamental" value="2" description="(4/pi)(V_dc/2) sin(theta_p) only"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+
   <LogCategories>
     <Category name="logEvents" description="Initialisation, mode changes, resets"/>
     <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>

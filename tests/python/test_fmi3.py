@@ -64,13 +64,23 @@ def test_the_fmi3_archive_is_valid_and_has_the_fmi2_variables(pairs, name):
         flag = root.find(tag).get("providesDirectionalDerivatives", "false") == "true"
         assert flag == me2.providesDirectionalDerivative, tag
     types = {"Real": "Float64", "Integer": "Int32", "Boolean": "Boolean"}
+    # the selectors: Integers with an Enumeration type of their name in FMI 2.0
+    enums = {t.name: [(i.name, i.value) for i in t.items]
+             for t in md2.typeDefinitions if t.type == "Enumeration"}
+    assert enums, "the selectors' items are TypeDefinitions of the FMI 2.0 description"
+
+    def fmi3_type(v):
+        return "Enumeration" if v.type == "Integer" and v.name in enums else types[v.type]
 
     def key(v, t):
         return (v.name, v.valueReference, v.causality, v.variability, t, v.unit,
                 None if v.start is None else str(v.start))
 
-    assert [key(v, t) for v, t in ((v, v.type) for v in md3.modelVariables)] == \
-        [key(v, types[v.type]) for v in md2.modelVariables]
+    assert [key(v, v.type) for v in md3.modelVariables] == \
+        [key(v, fmi3_type(v)) for v in md2.modelVariables]
+    for v in md3.modelVariables:
+        if v.type == "Enumeration":
+            assert [(i.name, i.value) for i in v.declaredType.items] == enums[v.name]
     assert len(md3.derivatives) == len(md2.derivatives) > 0
     assert [d.variable.derivative.name for d in md3.derivatives] == \
         [d.variable.derivative.name for d in md2.derivatives]

@@ -1,7 +1,11 @@
 //! fmi3Get / fmi3Set of every FMI 3.0 type. This FMU's variables are
-//! Float64, Int32, Enumeration (read and written as Int64, FMI 3.0.2
-//! §2.2.6.1) and Boolean, all scalars; the other types are refused for
-//! any variable, naming it and its type.
+//! Float64, Int32, Enumeration (read and written as Int64, FMI 3.0.2) and
+//! Boolean, all scalars; the other types are refused for any variable,
+//! naming it and its type. The FMI 3.0 Enumerations are the selectors
+//! that the FMI 2.0 description (the single source) keeps as Integers for
+//! libcosim, with their items as TypeDefinitions (pack/fmi3xml.py): in the
+//! variable table they are Integers, so Int64 takes Integer variables as
+//! well as Enumerations (Int32 takes Integers only).
 use fmi_sys::fmi3::*;
 
 use super::{guarded, Component, Function};
@@ -20,13 +24,14 @@ fn check_scalar(nvr: usize, n_values: usize) -> CallResult {
 }
 
 /// The variables `vrs` must all be of type `ty` (the function `f` serves
-/// that type only).
+/// that type only; Int64, [`VarType::Enumeration`], also Integers).
 fn check_types<M: Model>(vrs: &[u32], ty: VarType, f: Function) -> CallResult {
     for &vr in vrs {
         let v = M::Var::from_vr(vr).ok_or_else(|| {
             Failure::Error(unknown_reference(vr, M::description().variables.len()))
         })?;
-        if v.info().ty != ty {
+        let t = v.info().ty;
+        if !(t == ty || (ty == VarType::Enumeration && t == VarType::Integer)) {
             return Err(wrong_type(v.info(), f.name()));
         }
     }
