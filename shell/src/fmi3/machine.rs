@@ -89,6 +89,7 @@ const fn both(me: Modes, cs: Modes) -> Rule {
 
 /// The table, row by row. A Set*'s per-variable conditions are decided by
 /// [`crate::machine::settable_in`] within the modes given here.
+#[inline]
 pub fn rule(f: Function) -> Rule {
     use Function::*;
     let m = |l: &[Mode]| modes(l);
@@ -169,7 +170,9 @@ pub fn rule(f: Function) -> Rule {
     }
 }
 
-/// The modes `f` may be called in with an instance of `interface`.
+/// The modes `f` may be called in with an instance of `interface` (the hot
+/// path of every call: inlined, no allocation).
+#[inline]
 pub fn allowed(f: Function, interface: Interface) -> Modes {
     let r = rule(f);
     match interface {

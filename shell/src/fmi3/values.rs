@@ -30,12 +30,18 @@ fn check_types<M: Model>(vrs: &[u32], ty: VarType, f: Function) -> CallResult {
         let v = M::Var::from_vr(vr).ok_or_else(|| {
             Failure::Error(unknown_reference(vr, M::description().variables.len()))
         })?;
-        let t = v.info().ty;
-        if !(t == ty || (ty == VarType::Enumeration && t == VarType::Integer)) {
+        if !type_ok(v.info().ty, ty) {
             return Err(wrong_type(v.info(), f.name()));
         }
     }
     Ok(())
+}
+
+/// Whether a variable of type `t` is read and written by the functions of
+/// type `ty` (Int64, for Enumerations, also takes Integers).
+#[inline]
+fn type_ok(t: VarType, ty: VarType) -> bool {
+    t == ty || (ty == VarType::Enumeration && t == VarType::Integer)
 }
 
 /// The body of a Get of type `ty`: `convert` takes the model's value.
@@ -56,8 +62,15 @@ unsafe fn get<M: Model, T>(
             slice_mut(values, nvr, "values")?,
         )
     };
-    check_types::<M>(vrs, ty, f)?;
-    comp.instance.get(vrs, out, |_, x| Ok(convert(x)))
+    // The type is checked per variable as it is read (as in FMI 2.0): no
+    // second pass over the references on the hot path.
+    comp.instance.get(vrs, out, |info, x| {
+        if type_ok(info.ty, ty) {
+            Ok(convert(x))
+        } else {
+            Err(wrong_type(info, f.name()))
+        }
+    })
 }
 
 /// The body of a Set of type `ty`: `convert` makes the model's value (or
@@ -79,7 +92,11 @@ unsafe fn set<M: Model, T: Copy>(
             slice(values, nvr, "values")?,
         )
     };
-    check_types::<M>(vrs, ty, f)?;
+    // Float64 and Boolean values of another variable type are refused by
+    // the value checks of Instance::set; Int32 and Int64 values look alike.
+    if matches!(ty, VarType::Integer | VarType::Enumeration) {
+        check_types::<M>(vrs, ty, f)?;
+    }
     // Small batches stay on the stack (setting inputs every step must not allocate).
     const STACK: usize = 16;
     if vrs.len() <= STACK {
@@ -98,8 +115,13 @@ unsafe fn set<M: Model, T: Copy>(
     }
 }
 
+/// The name of `vr` for a conversion's message (an unknown reference is
+/// refused by Instance::set, naming it, before any value is applied).
 fn name<M: Model>(vr: u32) -> &'static str {
-    M::description().variables[vr as usize].name
+    M::description()
+        .variables
+        .get(vr as usize)
+        .map_or("?", |v| v.name)
 }
 
 pub unsafe fn fmi3GetFloat64<M: Model>(
