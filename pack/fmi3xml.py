@@ -26,8 +26,8 @@ FMI 3.0 archive, and nothing keeps a second copy by hand.  The mapping
   derivative="<value reference of the state>";
 - <ModelStructure>: Outputs/Derivatives/InitialUnknowns (1-based indices) ->
   Output/ContinuousStateDerivative/InitialUnknown (value references);
-- UnitDefinitions, LogCategories, DefaultExperiment: as they are (the log
-  categories' descriptions name fmi3 statuses).
+- UnitDefinitions, LogCategories, DefaultExperiment: as they are;
+  descriptions name the FMI 3.0 statuses (fmi3Error for fmi2Error, ...).
 
 Usage:  python pack/fmi3xml.py IN.xml [OUT.xml]
 """
@@ -72,6 +72,18 @@ def _interface(src, tag):
     return el
 
 
+STATUSES = ("OK", "Warning", "Discard", "Error", "Fatal")
+
+
+def _fmi3_statuses(el):
+    """A description's fmi2 statuses (fmi2Error, ...) named as FMI 3.0 names them."""
+    text = el.get("description")
+    if text:
+        for s in STATUSES:
+            text = text.replace("fmi2" + s, "fmi3" + s)
+        el.set("description", text)
+
+
 def _enumerations(root2):
     """{type name: [item values]} of the FMI 2.0 Enumeration SimpleTypes."""
     out = {}
@@ -112,12 +124,14 @@ def _variable(sv, state_vr_of_index, enumerations):
             raise ValueError(f"{name}: min/max {bounds} are not its enumeration's items {values}")
         el = ET.Element("Enumeration")
         _copy(sv, el, VARIABLE_ATTRS)
+        _fmi3_statuses(el)
         el.set("declaredType", name)
         _copy(typed, el, ("quantity", "min", "max", "start"))
         return el
     el = ET.Element(TYPES[typed.tag])
     _copy(sv, el, VARIABLE_ATTRS)
     _copy(typed, el, TYPE_ATTRS)
+    _fmi3_statuses(el)
     if "derivative" in typed.attrib:
         el.set("derivative", state_vr_of_index(int(typed.get("derivative"))))
     return el
@@ -167,8 +181,10 @@ def derive(fmi2_xml):
     cats = root2.find("LogCategories")
     if cats is not None:
         for c in cats:
+            _fmi3_statuses(c)
             if "description" in c.attrib:
-                c.set("description", c.get("description").replace("fmi2", "fmi3"))
+                c.set("description", c.get("description").replace("fmi2SetDebugLogging",
+                                                                  "fmi3SetDebugLogging"))
         root.append(cats)
     exp = root2.find("DefaultExperiment")
     if exp is not None:
