@@ -123,6 +123,37 @@ fn null_and_foreign_instances_are_refused_without_a_crash() {
     assert_eq!(v.to_str(), Ok("3.0"));
 }
 
+/// One binary exports both versions: an FMI 2.0 component (its own magic
+/// number) is refused by the FMI 3.0 functions, and the other way round.
+#[test]
+fn a_component_of_the_other_fmi_version_is_refused() {
+    use fmi2_shell::abi;
+    let name = std::ffi::CString::new("fmi2").unwrap();
+    let guid = std::ffi::CString::new(GUID).unwrap();
+    let callbacks = fmi_sys::fmi2::fmi2CallbackFunctions {
+        logger: None,
+        allocateMemory: None,
+        freeMemory: None,
+        stepFinished: None,
+        componentEnvironment: null_mut(),
+    };
+    let c2 = unsafe {
+        abi::fmi2Instantiate::<Dahlquist>(name.as_ptr(), 1, guid.as_ptr(), null(), &callbacks, 0, 0)
+    };
+    assert!(!c2.is_null());
+    assert_eq!(unsafe { fmi::fmi3Reset(c2) }, ERROR);
+    unsafe { fmi::fmi3FreeInstance(c2) }; // not ours: ignored
+    assert_eq!(
+        unsafe { abi::fmi2Reset::<Dahlquist>(c2) },
+        0,
+        "still alive for FMI 2.0"
+    );
+    let i = Inst::new(Kind::CS);
+    assert_eq!(unsafe { abi::fmi2Reset::<Dahlquist>(i.c) }, 3);
+    i.ok(unsafe { fmi::fmi3Reset(i.c) }, "still alive for FMI 3.0");
+    unsafe { abi::fmi2FreeInstance::<Dahlquist>(c2) };
+}
+
 #[test]
 fn instantiation_checks_token_name_and_the_interfaces_options() {
     let i = instantiate(Kind::CS, "a", "{not-the-token}", false);
