@@ -5,8 +5,9 @@
 #![forbid(unsafe_code)]
 use serde::{Deserialize, Serialize};
 
+use crate::guard::Entry;
 use crate::logger::{Category, Logger};
-use crate::machine::{self, Function, Interface, Mode};
+use crate::machine::{self, Interface, Mode};
 use crate::variables::unknown_reference;
 use crate::{CallResult, Failure, Model, Num, Value, Variable};
 
@@ -180,11 +181,11 @@ impl<M: Model> Instance<M> {
 
     /// Refuses a call that the state-machine table does not allow now.
     #[inline]
-    pub fn allow(&self, f: Function) -> CallResult {
-        if machine::allowed_now(f, self.s.mode, self.s.interface) {
+    pub fn allow<F: Entry>(&self, f: F) -> CallResult {
+        if f.allowed_now(self.s.mode, self.s.interface) {
             return Ok(());
         }
-        match machine::refusal(f, self.s.mode, self.s.interface) {
+        match f.refusal(self.s.mode, self.s.interface) {
             Some(msg) => err(msg),
             None => Ok(()),
         }
@@ -342,6 +343,24 @@ impl<M: Model> Instance<M> {
             self.s.model.set(Self::var(*vr)?, *value);
         }
         Ok(())
+    }
+
+    /// [`Instance::set`] from an iterator of values: small batches stay
+    /// on the stack (setting inputs every step must not allocate).
+    pub fn set_values(&mut self, vrs: &[u32], values: impl Iterator<Item = Value>) -> CallResult {
+        const STACK: usize = 16;
+        if vrs.len() <= STACK {
+            let mut buf = [Value::Real(0.0); STACK];
+            let mut n = 0;
+            for (slot, v) in buf.iter_mut().zip(values) {
+                *slot = v;
+                n += 1;
+            }
+            self.set(vrs, &buf[..n])
+        } else {
+            let vals: Vec<Value> = values.collect();
+            self.set(vrs, &vals)
+        }
     }
 
     // ---- Model Exchange ------------------------------------------------

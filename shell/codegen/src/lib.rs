@@ -58,6 +58,9 @@ impl Variable {
 #[derive(Clone, Debug)]
 pub struct Unknown {
     pub index: usize,
+    /// Whether the `dependencies` attribute is there (absent: the unknown
+    /// may depend on every known).
+    pub listed: bool,
     pub dependencies: Vec<usize>,
     /// Whether the XML gives `dependencies` (absent: it depends on every
     /// known; present and empty: on none).

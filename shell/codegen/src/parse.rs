@@ -238,6 +238,7 @@ fn unknowns(ms: Node, section: &str) -> R<Vec<Unknown>> {
                 .collect::<R<_>>()?;
             Ok(Unknown {
                 index,
+                listed: u.attribute("dependencies").is_some(),
                 dependencies,
                 dependencies_given: u.attribute("dependencies").is_some(),
             })
