@@ -5,7 +5,7 @@
 //! per ScalarVariable, named as in the XML), the variable table of
 //! `fmi2_shell`, the GUID, the state and derivative indices with a
 //! compile-time check of their pairing, and the state nominals; and the
-//! typed side ([`emit_typed`]): a Rust enum per selector (its items read from
+//! typed side (module `emit_typed`): a Rust enum per selector (its items read from
 //! its description), the `Parameters` and `Inputs` structs with one field per
 //! parameter and per input, their start values, get and set by `Var`, and
 //! the inputs' slots.
