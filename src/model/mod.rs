@@ -276,12 +276,24 @@ impl UsmContact {
     /// Over a held steady state the powers are constant (the states, the
     /// inputs and the right-hand side are): the energies grow by the
     /// powers times the step, exactly, with no integration.
+    ///
+    /// The powers are evaluated at the carrier phase θ = 0, not at the
+    /// current θ: a hold needs a right-hand side constant in time, so θ
+    /// changes them only in their last bits (the ideal wave's
+    /// ŵ² (sin² θ + cos² θ)), but those bits would make the cache depend on
+    /// the θ at which it was filled, which no FMU state holds. At θ = 0
+    /// they are a function of the serialised state alone (the held inputs,
+    /// the rotor's states and the parameters), so a deserialised state,
+    /// whose cache is empty, integrates the same bits as the one in memory.
     fn hold_energies(&mut self, h: f64) -> Result<(), Failure> {
         let key = (self.steady_under, self.vars.rotor_states());
         let p = match self.held_powers.0 {
             Some((held, x, p)) if Some(held) == key.0 && x == key.1 => p,
             _ => {
-                let e = self.evaluated().map_err(Failure::Error)?;
+                let mut at_zero = self.vars.clone();
+                at_zero.x[state::theta] = 0.0;
+                let memo = &mut self.average.0;
+                let e = at_held_inputs(&mut at_zero, self.steady_under, |v| v.evaluate_memo(memo));
                 let held = self.steady_under.unwrap_or(self.vars.inputs);
                 let omega_r = key.1[state::omega_R];
                 let p = [e.p_n, e.p_t, e.m_r * omega_r, held.m_l * omega_r];
