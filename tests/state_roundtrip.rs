@@ -6,7 +6,7 @@
 //! — are refused by the one semantic validation with a message naming the
 //! field (issue 23, item 3).
 use fmi2_shell::instance::crc32;
-use fmi2_shell::{Experiment, Instance, Interface, Logger, Snapshot, Value, Variable};
+use fmi2_shell::{Experiment, Instance, Interface, Logger, Snapshot, Value};
 use usm_contact::model::vars::Var;
 use usm_contact::model::UsmContact;
 
@@ -187,24 +187,243 @@ fn a_deserialised_state_continues_bit_for_bit_as_in_memory() {
     );
 }
 
-/// A payload edited as text and framed again with its CRC-32 recomputed:
-/// only the semantic validation can refuse it.
-pub fn forge(bytes: &[u8], edit: impl Fn(&str) -> String) -> Vec<u8> {
-    let nl = bytes.iter().position(|&b| b == b'\n').expect("header");
-    let payload = std::str::from_utf8(&bytes[nl + 1..]).expect("JSON");
-    let edited = edit(payload);
-    assert_ne!(edited, payload, "the edit changed nothing");
+/// A JSON payload framed with its CRC-32 computed: only the semantic
+/// validation can refuse it.
+fn frame(payload: &str) -> Vec<u8> {
     let mut out = format!(
         "fmi2_shell FMU state crc32={:08x}\n",
-        crc32(edited.as_bytes())
+        crc32(payload.as_bytes())
     )
     .into_bytes();
-    out.extend_from_slice(edited.as_bytes());
+    out.extend_from_slice(payload.as_bytes());
     out
 }
 
-#[allow(dead_code)]
-fn snapshot_of(bytes: &[u8]) -> Snapshot<UsmContact> {
+/// The serialised state of `i` as JSON, to edit.
+fn json_of(i: &Inst) -> serde_json::Value {
+    let bytes = Inst::serialize(&i.snapshot()).expect("serialise");
     let nl = bytes.iter().position(|&b| b == b'\n').expect("header");
-    serde_json::from_slice(&bytes[nl + 1..]).expect("a snapshot")
+    serde_json::from_slice(&bytes[nl + 1..]).expect("JSON")
+}
+
+/// `json` with the numbers at `pointer` replaced by `value`.
+fn edited(json: &serde_json::Value, pointer: &str, value: serde_json::Value) -> serde_json::Value {
+    let mut j = json.clone();
+    *j.pointer_mut(pointer)
+        .unwrap_or_else(|| panic!("{pointer} not in the state")) = value;
+    j
+}
+
+/// Framed with a recomputed CRC-32, deserialised; and, as a snapshot built
+/// by hand, given to fmi2SetFMUstate's path: both must refuse it with the
+/// same message, which contains every one of `words`.
+fn assert_refused(what: &str, forged: &serde_json::Value, interface: Interface, words: &[&str]) {
+    let text = serde_json::to_string(forged).expect("JSON");
+    let by_bytes = match Inst::deserialize(&frame(&text)) {
+        Ok(_) => panic!("{what}: deserialised"),
+        Err(e) => format!("{e:?}"),
+    };
+    let snapshot: Snapshot<UsmContact> =
+        serde_json::from_value(forged.clone()).expect("a snapshot");
+    let mut i = Inst::new(interface, Logger::disabled());
+    let before = i.snapshot();
+    let by_set = match i.restore(&snapshot) {
+        Ok(()) => panic!("{what}: fmi2SetFMUstate took it"),
+        Err(e) => format!("{e:?}"),
+    };
+    assert_eq!(
+        i.snapshot(),
+        before,
+        "{what}: a refused state changed the instance"
+    );
+    assert_eq!(by_bytes, by_set, "{what}: the two paths disagree");
+    for w in words {
+        assert!(by_set.contains(w), "{what}: {w:?} not in {by_set}");
+    }
+    eprintln!("{what}: {by_set}");
+}
+
+fn ideal() -> Vec<(Var, f64)> {
+    vec![(Var::phi_m, -std::f64::consts::FRAC_PI_2), (Var::M_L, 0.5)]
+}
+
+#[test]
+fn forged_co_simulation_states_are_refused_by_both_paths() {
+    use fmi2_shell::Model;
+    use serde_json::json;
+    let mut i = initialised(&ideal(), 1e-6, true);
+    record(&mut i, 1e-4, 5);
+    i.model_mut().set_input_derivative(Var::M_L, 1, 30.0);
+    record(&mut i, 1e-4, 2);
+    let t = i.last_successful_time();
+    let good = json_of(&i);
+    // The untouched state passes both paths.
+    let snapshot: Snapshot<UsmContact> = serde_json::from_value(good.clone()).expect("snapshot");
+    Inst::new(Interface::CoSimulation, Logger::disabled())
+        .restore(&snapshot)
+        .expect("the honest state");
+    let cs = Interface::CoSimulation;
+    let cases = [
+        (
+            "anchor in the future",
+            edited(&good, "/model/vars/anchor", json!([0.5, t + 1e-3])),
+            vec!["carrier anchor", "does not match the time"],
+        ),
+        (
+            "anchor before the start",
+            edited(&good, "/model/vars/anchor", json!([0.5, -1.0])),
+            vec!["carrier anchor", "startTime"],
+        ),
+        (
+            "anchor phase 10 rad",
+            edited(&good, "/model/vars/anchor", json!([10.0, t])),
+            vec!["carrier anchor", "[0, 2 pi]"],
+        ),
+        (
+            "theta = 1e15",
+            edited(&good, "/model/vars/x/3", json!(1e15)),
+            vec!["theta = 1000000000000000.0 rad", "2 pi f_s,max"],
+        ),
+        (
+            "an input derivative set in the future",
+            edited(&good, "/model/vars/rates/t_ref/1", json!(t + 1.0)),
+            vec!["M_L", "t_ref", "after the model's time"],
+        ),
+        (
+            "energies without integrate_energies",
+            edited(&good, "/model/vars/integrate_energies", json!(false)),
+            vec!["E_n", "integrate_energies = false"],
+        ),
+        (
+            "mode of Model Exchange",
+            edited(&good, "/mode", json!("ContinuousTimeMode")),
+            vec!["mode = ContinuousTimeMode", "not a mode of CoSimulation"],
+        ),
+        (
+            "time past the stop time",
+            edited(&good, "/experiment/stop_time", json!(t / 2.0)),
+            vec!["stopTime"],
+        ),
+        (
+            "parameter out of range",
+            edited(&good, "/model/vars/contact/mu", json!(-0.1)),
+            vec!["mu"],
+        ),
+        (
+            "initialising after initialisation",
+            edited(&good, "/model/initializing", json!(true)),
+            vec!["initializing = true"],
+        ),
+    ];
+    for (what, forged, words) in cases {
+        assert_refused(what, &forged, cs, &words);
+    }
+    // Non-finite energies cannot be written in JSON: a hand-built snapshot.
+    let mut s = snapshot.clone();
+    s.model.vars.energy[1] = f64::NAN;
+    let e = Inst::new(cs, Logger::disabled())
+        .restore(&s)
+        .expect_err("NaN E_t");
+    assert!(
+        format!("{e:?}").contains("E_t = NaN J is not finite"),
+        "{e:?}"
+    );
+    s.model.vars.energy[1] = f64::NEG_INFINITY;
+    let e = Inst::new(cs, Logger::disabled())
+        .restore(&s)
+        .expect_err("-inf E_t");
+    assert!(format!("{e:?}").contains("E_t = -inf J"), "{e:?}");
+    // A state of the other interface, by fmi2SetFMUstate's path.
+    let e = Inst::new(Interface::ModelExchange, Logger::disabled())
+        .restore(&snapshot)
+        .expect_err("CS into ME");
+    assert!(
+        format!("{e:?}").contains("interface = CoSimulation"),
+        "{e:?}"
+    );
+}
+
+#[test]
+fn forged_model_exchange_and_instantiated_states_are_refused_by_both_paths() {
+    use serde_json::json;
+    let me = Interface::ModelExchange;
+    let mut i = Inst::new(me, Logger::disabled());
+    let fresh = json_of(&i);
+    assert_refused(
+        "states other than the start values in Instantiated",
+        &edited(&fresh, "/model/vars/x/0", json!(1e-7)),
+        me,
+        &["differ from their start values", "Instantiated"],
+    );
+    assert_refused(
+        "theta before initialisation",
+        &edited(
+            &edited(&fresh, "/model/vars/x/3", json!(1e15)),
+            "/model/vars/start_x/3",
+            json!(1e15),
+        ),
+        me,
+        &["theta = 1000000000000000.0 rad", "calculated"],
+    );
+    assert_refused(
+        "energy before initialisation",
+        &edited(&fresh, "/model/vars/energy/0", json!(-1.0)),
+        me,
+        &["E_n = -1.0 J", "Instantiated"],
+    );
+    i.setup_experiment(Experiment {
+        tolerance: None,
+        start_time: 0.0,
+        stop_time: None,
+    })
+    .expect("setup");
+    i.enter_initialization_mode().expect("enter");
+    i.exit_initialization_mode().expect("exit");
+    i.enter_continuous_time_mode().expect("ct");
+    i.set_time(0.01).expect("time");
+    let good = json_of(&i);
+    let cases = [
+        (
+            "a negative energy in Model Exchange",
+            edited(&good, "/model/vars/energy/1", json!(-1e-3)),
+            vec!["E_t = -0.001 J", "Model Exchange"],
+        ),
+        (
+            "an input derivative in Model Exchange",
+            edited(
+                &edited(&good, "/model/vars/rates/d/0/0", json!(5.0)),
+                "/model/vars/rates/active",
+                json!(true),
+            ),
+            vec!["F_N", "0 in Model Exchange"],
+        ),
+        (
+            "a carrier anchor in Model Exchange",
+            edited(&good, "/model/vars/anchor", json!([1.0, 0.005])),
+            vec!["carrier anchor", "(0, 0) until a Co-Simulation step"],
+        ),
+        (
+            "a steady hold in Model Exchange",
+            edited(
+                &good,
+                "/model/steady_under",
+                good.pointer("/model/vars/inputs").expect("inputs").clone(),
+            ),
+            vec!["steady_under", "only a Co-Simulation step"],
+        ),
+        (
+            "a Co-Simulation mode",
+            edited(&good, "/mode", json!("StepComplete")),
+            vec!["mode = StepComplete", "not a mode of ModelExchange"],
+        ),
+    ];
+    for (what, forged, words) in cases {
+        assert_refused(what, &forged, me, &words);
+    }
+    // θ is the importer's in Model Exchange (fmi2SetContinuousStates): any finite one.
+    let big = edited(&good, "/model/vars/x/3", json!(1e15));
+    let snapshot: Snapshot<UsmContact> = serde_json::from_value(big).expect("snapshot");
+    Inst::new(me, Logger::disabled())
+        .restore(&snapshot)
+        .expect("theta = 1e15 in ME");
 }

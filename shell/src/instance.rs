@@ -486,16 +486,49 @@ impl<M: Model> Instance<M> {
         self.s.clone()
     }
 
+    /// fmi2SetFMUstate: the state passes the same validation as a
+    /// deserialised one ([`Self::validate`]) before it is taken, so a
+    /// refused state changes nothing.
     pub fn restore(&mut self, s: &Snapshot<M>) -> CallResult {
-        Self::check_identity(s)?;
-        if s.interface != self.s.interface {
-            return err(format!(
-                "FMU state of a {:?} instance given to a {:?} instance",
-                s.interface, self.s.interface
-            ));
-        }
-        self.s = s.clone();
+        let mut s = s.clone();
+        Self::validate(&mut s, self.s.interface)?;
+        self.s = s;
         Ok(())
+    }
+
+    /// The one validation of an FMU state, shared by fmi2SetFMUstate and
+    /// fmi2DeSerializeFMUstate: a state that no call sequence of this FMU
+    /// could have produced is refused, with a message naming the first
+    /// field that fails, its value and the rule. The shell's generic part:
+    /// identity (format version, GUID), the interface of the instance `into`
+    /// which it goes, the mode a mode of that interface, the experiment as
+    /// fmi2SetupExperiment checks it, the time within the experiment, every
+    /// parameter and input through the setters' checks; then the model's
+    /// own fields and their consistency ([`Model::validate`], which also
+    /// rebuilds what is derived).
+    pub fn validate(s: &mut Snapshot<M>, into: Interface) -> CallResult {
+        let bad = |m: String| Failure::Error(format!("FMU state refused: {m}"));
+        Self::check_identity(s)?;
+        if s.interface != into {
+            return Err(bad(format!(
+                "interface = {:?}, but this instance is {into:?} (a state of one interface cannot go into the other)",
+                s.interface
+            )));
+        }
+        if !s.mode.belongs_to(s.interface) {
+            return Err(bad(format!(
+                "mode = {:?} is not a mode of {:?}",
+                s.mode, s.interface
+            )));
+        }
+        s.experiment
+            .check()
+            .map_err(|m| bad(format!("experiment: {m}")))?;
+        Self::check_time(s).map_err(bad)?;
+        Self::check_settable_values(&mut s.model).map_err(bad)?;
+        s.model
+            .validate(&s.experiment, s.mode, s.interface)
+            .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))
     }
 
     fn check_identity(s: &Snapshot<M>) -> CallResult {
@@ -542,9 +575,9 @@ impl<M: Model> Instance<M> {
         Ok(payload)
     }
 
-    /// Bytes → a state that no setter sequence could not have produced is
-    /// refused: identity, mode of the interface, experiment, every parameter
-    /// and input through the setters' checks, then the model's invariants.
+    /// Bytes → a state: the frame and its CRC-32 (corruption), then the one
+    /// validation of its content ([`Self::validate`], for the interface it
+    /// says; fmi2DeSerializeFMUstate then refuses a state of the other).
     pub fn deserialize(bytes: &[u8]) -> CallResult<Snapshot<M>> {
         let bad = |m: String| Failure::Error(format!("serialised FMU state: {m}"));
         let payload = Self::unframe(bytes).map_err(bad)?;
@@ -554,17 +587,8 @@ impl<M: Model> Instance<M> {
                 M::description().model_name
             ))
         })?;
-        Self::check_identity(&s)?;
-        if !s.mode.belongs_to(s.interface) {
-            return Err(bad(format!(
-                "mode {:?} is not a mode of {:?}",
-                s.mode, s.interface
-            )));
-        }
-        s.experiment.check().map_err(bad)?;
-        Self::check_time(&s).map_err(bad)?;
-        Self::check_settable_values(&mut s.model).map_err(bad)?;
-        s.model.validate(&s.experiment, s.mode).map_err(bad)?;
+        let interface = s.interface;
+        Self::validate(&mut s, interface)?;
         Ok(s)
     }
 
@@ -594,6 +618,13 @@ impl<M: Model> Instance<M> {
                 "time = {} s is before startTime = {} s (Co-Simulation time only moves forward)",
                 Num(t),
                 Num(t0)
+            ));
+        }
+        if s.interface == Interface::CoSimulation && s.experiment.check_step_end(t, 0.0).is_err() {
+            return Err(format!(
+                "time = {} s is past stopTime = {} s (a Co-Simulation step cannot end past it, beyond the rounding margin)",
+                Num(t),
+                Num(s.experiment.stop_time.unwrap_or(f64::INFINITY))
             ));
         }
         Ok(())

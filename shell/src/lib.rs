@@ -164,13 +164,22 @@ pub trait Model:
         None
     }
 
-    /// A deserialised model: rebuilds what is derived (caches, solver
-    /// tolerances, anything held from an earlier step) instead of trusting
-    /// it, and checks the invariants no setter sequence could break, given
-    /// the experiment and the mode (the shell has checked the GUID, the
-    /// version, the mode against the interface, the experiment and every
-    /// parameter and input through the setters' checks).
-    fn validate(&mut self, exp: &Experiment, mode: Mode) -> Result<(), String>;
+    /// The model's part of the one validation of an FMU state that
+    /// fmi2SetFMUstate and fmi2DeSerializeFMUstate share
+    /// ([`Instance::validate`]): checks every field of its own in its range
+    /// and consistent with the others, the experiment, the mode and the
+    /// `interface`, with a message naming the first field that fails, its
+    /// value and the rule; then rebuilds what is derived (caches, anything
+    /// held from an earlier step) instead of trusting it. The shell has
+    /// checked the GUID, the version, the mode against the interface, the
+    /// experiment, the time and every parameter and input through the
+    /// setters' checks. A state this FMU produced must always pass.
+    fn validate(
+        &mut self,
+        exp: &Experiment,
+        mode: Mode,
+        interface: Interface,
+    ) -> Result<(), String>;
 
     /// Co-Simulation: the highest order of input derivatives the model
     /// uses (canInterpolateInputs); 0 refuses fmi2SetRealInputDerivatives.

@@ -93,8 +93,13 @@ impl Model for Faulty {
         self.fault("do_step", 0.0);
         self.0.do_step(t0, h, log)
     }
-    fn validate(&mut self, exp: &Experiment, mode: Mode) -> Result<(), String> {
-        self.0.validate(exp, mode)
+    fn validate(
+        &mut self,
+        exp: &Experiment,
+        mode: Mode,
+        interface: fmi2_shell::Interface,
+    ) -> Result<(), String> {
+        self.0.validate(exp, mode, interface)
     }
     fn set_input_derivative(&mut self, v: Var, order: i32, value: f64) {
         self.0.set_input_derivative(v, order, value)

@@ -5,11 +5,13 @@
 //! and the steady-state hold. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
-    CallResult, Category, Derived, Experiment, Failure, Logger, Mode, ModelDescription, Value,
+    CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode, ModelDescription,
+    Value,
 };
 use serde::{Deserialize, Serialize};
 
 pub mod directional;
+mod validate;
 pub mod variables;
 pub mod vars;
 
@@ -547,49 +549,20 @@ impl fmi2_shell::Model for UsmContact {
         Ok(())
     }
 
-    /// Rebuilds the derived data of a deserialised state and checks the
-    /// invariants: finite states and time, consistent parameters, the
-    /// initialisation flag agreeing with the mode, the states equal to
-    /// their start values before initialisation, the solver's tolerances
-    /// those the experiment and the nominals give, and the steady-state
-    /// hold re-derived (dropped unless it still holds). The solver's step
-    /// size and Jacobian are kept, so a restored run continues bit for bit;
-    /// they only steer the step control of a W-method, whose results meet
-    /// the tolerance with any finite Jacobian.
-    fn validate(&mut self, exp: &Experiment, mode: Mode) -> Result<(), String> {
-        let v = &self.vars;
-        if let Some(x) =
-            v.x.iter()
-                .chain(&v.start_x)
-                .chain([&v.time])
-                .find(|x| !x.is_finite())
-        {
-            return Err(format!("a state or the time is {x}"));
-        }
-        self.solver.validate()?;
-        let r = &v.rates;
-        if let Some(x) =
-            r.d.iter()
-                .flatten()
-                .chain(&r.t_ref)
-                .chain([&v.anchor.0, &v.anchor.1])
-                .find(|x| !x.is_finite())
-        {
-            return Err(format!(
-                "an input derivative or the carrier phase's anchor is {x}"
-            ));
-        }
-        if r.active != r.d.iter().flatten().any(|&d| d != 0.0) {
-            return Err("the input derivatives' flag disagrees with them".into());
-        }
-        v.check_consistency()?;
-        if self.initializing != (mode == Mode::InitializationMode) {
-            return Err(format!("initialising = {} in {mode:?}", self.initializing));
-        }
-        if mode == Mode::Instantiated && v.x != v.start_x {
-            return Err("the states differ from their start values before initialisation".into());
-        }
-        self.check_solver(exp, mode)?;
+    /// Checks every field of a restored or deserialised state and their
+    /// consistency ([`validate::check_fields`]), then rebuilds the derived
+    /// data: the caches dropped, the steady-state hold re-derived (dropped
+    /// unless it still holds). The solver's step size and Jacobian are
+    /// kept, so a restored run continues bit for bit; they only steer the
+    /// step control of a W-method, whose results meet the tolerance with any
+    /// finite Jacobian.
+    fn validate(
+        &mut self,
+        exp: &Experiment,
+        mode: Mode,
+        interface: Interface,
+    ) -> Result<(), String> {
+        validate::check_fields(self, exp, mode, interface)?;
         self.invalidate();
         if !self.steady_hold_holds() {
             self.steady_under = None;

@@ -15,7 +15,9 @@
 //! discarded with the state unchanged: the shell's Discard path.
 #![allow(dead_code)]
 
-use fmi2_shell::{CallResult, Experiment, Failure, Logger, Mode, ModelDescription, Value};
+use fmi2_shell::{
+    CallResult, Experiment, Failure, Interface, Logger, Mode, ModelDescription, Value,
+};
 use serde::{Deserialize, Serialize};
 
 /// The generated variable table of tests/dahlquist/modelDescription.xml.
@@ -162,7 +164,12 @@ impl fmi2_shell::Model for Dahlquist {
         Ok(())
     }
 
-    fn validate(&mut self, _exp: &Experiment, _mode: Mode) -> Result<(), String> {
+    fn validate(
+        &mut self,
+        _exp: &Experiment,
+        _mode: Mode,
+        _interface: Interface,
+    ) -> Result<(), String> {
         for (name, v) in [("t", self.t), ("x", self.x), ("du", self.du)] {
             if !v.is_finite() {
                 return Err(format!("{name} = {v:?} is not finite"));

@@ -7,10 +7,12 @@
 //! length stay the same. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
-    CallResult, Category, Derived, Experiment, Failure, Logger, Mode, ModelDescription, Value,
+    CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode, ModelDescription,
+    Value,
 };
 use serde::{Deserialize, Serialize};
 
+mod validate;
 pub mod variables;
 pub mod vars;
 
@@ -367,23 +369,17 @@ impl fmi2_shell::Model for UsmStator {
         Some(self.vars.next_switch_time())
     }
 
-    /// Finite states and time, square-wave levels of ±1; the cached
-    /// propagators are dropped (derived data, rebuilt on the next step).
-    fn validate(&mut self, _exp: &Experiment, _mode: Mode) -> Result<(), String> {
+    /// Checks every field of a restored or deserialised state and their
+    /// consistency ([`validate::check_fields`]); the cached propagators are
+    /// dropped (derived data, rebuilt on the next step).
+    fn validate(
+        &mut self,
+        _exp: &Experiment,
+        mode: Mode,
+        interface: Interface,
+    ) -> Result<(), String> {
         self.invalidate();
-        let v = &self.vars;
-        if let Some(x) =
-            v.x.iter()
-                .chain(&v.start_x)
-                .chain([&v.time])
-                .find(|x| !x.is_finite())
-        {
-            return Err(format!("a state or the time is {x}"));
-        }
-        if v.level.iter().any(|l| l.abs() != 1.0) {
-            return Err(format!("square-wave levels {:?} must be +1 or -1", v.level));
-        }
-        Ok(())
+        validate::check_fields(self, mode, interface)
     }
 }
 
