@@ -577,8 +577,15 @@ impl<M: Model> Instance<M> {
 
     /// Bytes → a state: the frame and its CRC-32 (corruption), then the one
     /// validation of its content ([`Self::validate`], for the interface it
-    /// says; fmi2DeSerializeFMUstate then refuses a state of the other).
+    /// says).
     pub fn deserialize(bytes: &[u8]) -> CallResult<Snapshot<M>> {
+        Self::deserialize_into(bytes, None)
+    }
+
+    /// [`Self::deserialize`] for an instance of interface `into` (the
+    /// state's own when `None`): fmi2DeSerializeFMUstate refuses a state of
+    /// the other interface in the same validation as fmi2SetFMUstate does.
+    pub fn deserialize_into(bytes: &[u8], into: Option<Interface>) -> CallResult<Snapshot<M>> {
         let bad = |m: String| Failure::Error(format!("serialised FMU state: {m}"));
         let payload = Self::unframe(bytes).map_err(bad)?;
         let mut s: Snapshot<M> = serde_json::from_slice(payload).map_err(|e| {
@@ -587,7 +594,7 @@ impl<M: Model> Instance<M> {
                 M::description().model_name
             ))
         })?;
-        let interface = s.interface;
+        let interface = into.unwrap_or(s.interface);
         Self::validate(&mut s, interface)?;
         Ok(s)
     }

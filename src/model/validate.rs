@@ -65,7 +65,7 @@ fn check_rates(v: &Variables, co_simulation: bool) -> Result<(), String> {
     }
     if r.active != r.d.iter().flatten().any(|&d| d != 0.0) {
         return Err(format!(
-            "rates.active = {} disagrees with the input derivatives (true exactly when one is nonzero)",
+            "the input derivatives' flag rates.active = {} disagrees with them (true exactly when one is nonzero)",
             r.active
         ));
     }

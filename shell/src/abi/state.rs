@@ -127,14 +127,7 @@ pub unsafe fn fmi2DeSerializeFMUstate<M: Model>(
     guarded::<M>(c, Function::fmi2DeSerializeFMUstate, |comp| {
         let bytes = unsafe { slice(serializedState as *const u8, size, "serializedState")? };
         let slot = unsafe { out(FMUstate, "FMUstate")? };
-        let s = Instance::<M>::deserialize(bytes)?;
-        if s.interface != comp.instance.interface() {
-            return Err(Failure::Error(format!(
-                "serialised state of a {:?} instance given to a {:?} instance",
-                s.interface,
-                comp.instance.interface()
-            )));
-        }
+        let s = Instance::<M>::deserialize_into(bytes, Some(comp.instance.interface()))?;
         let p = Box::into_raw(Box::new(s));
         comp.states.push(p);
         *slot = p as fmi2FMUstate;

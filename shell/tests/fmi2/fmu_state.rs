@@ -164,3 +164,128 @@ fn serialise_into_a_short_buffer_is_an_error_that_says_the_size() {
     );
     assert!(buf.iter().all(|&b| b == 0), "nothing written");
 }
+
+/// `bytes` (a serialised state) with its JSON payload edited by `edit` and
+/// the CRC-32 recomputed: only the semantic validation can refuse it.
+fn forged(bytes: &[u8], edit: impl FnOnce(&mut serde_json::Value)) -> Vec<u8> {
+    let nl = bytes.iter().position(|&b| b == b'\n').expect("header");
+    let mut json: serde_json::Value = serde_json::from_slice(&bytes[nl + 1..]).expect("JSON");
+    edit(&mut json);
+    let text = serde_json::to_string(&json).expect("JSON");
+    let crc = fmi2_shell::instance::crc32(text.as_bytes());
+    let mut out = format!("fmi2_shell FMU state crc32={crc:08x}\n").into_bytes();
+    out.extend_from_slice(text.as_bytes());
+    out
+}
+
+/// The shell's generic part of the one validation, with the test model:
+/// each impossible content is refused by fmi2DeSerializeFMUstate (the
+/// CRC-32 recomputed) and, in a state of ours altered in memory, by
+/// fmi2SetFMUstate, with the same message naming the field; the instance
+/// is unchanged by the refusal.
+#[test]
+fn forged_states_are_refused_by_deserialise_and_set_alike() {
+    use fmi2_shell::{Experiment, Interface, Mode, Snapshot};
+    use serde_json::json;
+    type Edit = Box<dyn Fn(&mut Snapshot<crate::dahlquist::Dahlquist>)>;
+    let cases: Vec<(&str, Edit, Vec<&str>)> = vec![
+        (
+            "a Model Exchange mode",
+            Box::new(|s| s.mode = Mode::ContinuousTimeMode),
+            vec!["mode = ContinuousTimeMode", "not a mode of CoSimulation"],
+        ),
+        (
+            "the other interface",
+            Box::new(|s| s.interface = Interface::ModelExchange),
+            vec!["interface = ModelExchange", "this instance is CoSimulation"],
+        ),
+        (
+            "a time before the start",
+            Box::new(|s| s.experiment.start_time = 5.0),
+            vec!["time = 0.30000000000000004 s is before startTime = 5.0 s"],
+        ),
+        (
+            "a time past the stop time",
+            Box::new(|s| s.experiment.stop_time = Some(0.2)),
+            vec!["time = 0.30000000000000004 s is past stopTime = 0.2 s"],
+        ),
+        (
+            "a tolerance of 2",
+            Box::new(|s| s.experiment.tolerance = Some(2.0)),
+            vec!["experiment", "tolerance = 2.0 must be in (0, 1)"],
+        ),
+        (
+            "a parameter past its max",
+            Box::new(|s| s.model.lambda = 1e3),
+            vec!["lambda = 1000.0", "maximum 100.0"],
+        ),
+        (
+            "an input past its min",
+            Box::new(|s| s.model.u = -2e6),
+            vec!["u = -2000000.0", "minimum"],
+        ),
+        (
+            "another time before initialisation",
+            Box::new(|s| {
+                s.mode = Mode::Instantiated;
+                s.experiment = Experiment {
+                    tolerance: None,
+                    start_time: 0.0,
+                    stop_time: None,
+                };
+            }),
+            vec!["time = 0.30000000000000004 s in Instantiated, but startTime = 0.0 s"],
+        ),
+        (
+            "another GUID",
+            Box::new(|s| s.guid = "{not-this-one}".into()),
+            vec!["GUID {not-this-one} does not fit this FMU"],
+        ),
+    ];
+    for (what, edit, words) in cases {
+        let (i, _) = stepped("forged");
+        let mut s: fmi2FMUstate = null_mut();
+        i.ok(i.get_state(&mut s), "get");
+        let bytes = i.serialize(s);
+        // fmi2DeSerializeFMUstate of the edited, re-checksummed bytes.
+        let bad = forged(&bytes, |j| {
+            let mut snap: Snapshot<crate::dahlquist::Dahlquist> =
+                serde_json::from_value(j.clone()).expect("snapshot");
+            edit(&mut snap);
+            *j = serde_json::to_value(&snap).expect("JSON");
+        });
+        let (j, _) = stepped("forged-into");
+        let before = j.get_reals(&[TIME, X, U]).1;
+        let mut d: fmi2FMUstate = null_mut();
+        let status = j.deserialize(&bad, &mut d);
+        let by_bytes = j.messages(log::Level::Error);
+        assert_eq!(status, ERROR, "{what}: deserialised");
+        assert!(d.is_null(), "{what}: no state handed out");
+        // fmi2SetFMUstate of our own state altered in memory: the test owns
+        // the model type, so the handle is a Snapshot<Dahlquist> it may edit.
+        // SAFETY: `s` came from fmi2GetFMUstate of `i` and is not freed.
+        edit(unsafe { &mut *(s as *mut Snapshot<crate::dahlquist::Dahlquist>) });
+        let status = i.set_state(s);
+        let by_set = i.messages(log::Level::Error);
+        assert_eq!(status, ERROR, "{what}: set");
+        assert!(
+            by_bytes.contains("fmi2DeSerializeFMUstate") && by_set.contains("fmi2SetFMUstate"),
+            "{what}: the function is named: {by_bytes} / {by_set}"
+        );
+        for w in &words {
+            assert!(by_bytes.contains(w), "{what}: {w:?} not in {by_bytes}");
+            assert!(by_set.contains(w), "{what}: {w:?} not in {by_set}");
+        }
+        let strip = |m: &str, f: &str| m.replacen(f, "", 1);
+        assert_eq!(
+            strip(&by_bytes, "fmi2DeSerializeFMUstate"),
+            strip(&by_set, "fmi2SetFMUstate"),
+            "{what}: one validation, one message"
+        );
+        assert_eq!(
+            j.get_reals(&[TIME, X, U]).1,
+            before,
+            "{what}: the refusal changed nothing"
+        );
+    }
+}
