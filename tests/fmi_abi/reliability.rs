@@ -352,3 +352,57 @@ fn a_non_utf8_instance_name_is_said_in_the_log() {
         "{logs:#?}"
     );
 }
+
+/// Issue 23 item 3 through the C ABI: states whose content is impossible,
+/// the checksum recomputed, are refused by fmi2DeSerializeFMUstate with an
+/// error naming the function and the field; the model-level cases of both
+/// paths (set and deserialise) are tests/state_roundtrip.rs.
+#[test]
+fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
+    use serde_json::json;
+    let src = cs_at("forge-src", -FRAC_PI_2, 400.0, TOL);
+    let vr = [M_L];
+    let (order, value) = ([1], [30.0]);
+    let s = unsafe {
+        (api().fmi2SetRealInputDerivatives)(src.c, vr.as_ptr(), 1, order.as_ptr(), value.as_ptr())
+    };
+    src.ok(s, "fmi2SetRealInputDerivatives");
+    let t = src.steps(0.0, 1e-5, 2);
+    let mut st: fmi2FMUstate = null_mut();
+    src.ok(src.get_state(&mut st), "get");
+    let good: serde_json::Value = serde_json::from_str(&payload(&src.serialize(st))).expect("JSON");
+    let with = |pointer: &str, v: serde_json::Value| {
+        let mut j = good.clone();
+        *j.pointer_mut(pointer).expect(pointer) = v;
+        reframe(format!("x\n{j}").as_bytes())
+    };
+    let cases = [
+        (
+            "anchor after the time",
+            with("/model/vars/anchor", json!([0.5, t + 1.0])),
+            vec!["carrier anchor", "does not match the time"],
+        ),
+        (
+            "theta = 1e15",
+            with("/model/vars/x/3", json!(1e15)),
+            vec!["theta", "2 pi f_s,max"],
+        ),
+        (
+            "an input derivative from the future",
+            with("/model/vars/rates/t_ref/1", json!(t + 1.0)),
+            vec!["M_L", "t_ref"],
+        ),
+        (
+            "energies without integrate_energies",
+            with("/model/vars/integrate_energies", json!(false)),
+            vec!["E_n", "integrate_energies"],
+        ),
+    ];
+    for (what, bytes, words) in cases {
+        let i = Inst::new(CS, "forged");
+        let mut d: fmi2FMUstate = null_mut();
+        let status = i.deserialize(&bytes, &mut d);
+        i.expect_error(status, "fmi2DeSerializeFMUstate", &words);
+        assert!(d.is_null(), "{what}: a state was handed out");
+    }
+}
