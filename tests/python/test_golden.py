@@ -49,22 +49,27 @@ def test_records_equal_the_baseline(records, name):
 
 @pytest.mark.parametrize("name", MODELS)
 def test_a_restored_fmu_state_repeats_the_run(records, name):
-    """After fmi2SetFMUstate back to a saved point, the steps repeat the
+    """After fmi2SetFMUstate back to a saved point, and after the state is
+    serialised and deserialised into a fresh instance, the steps repeat the
     first continuation bit for bit (in both interfaces, every case).
 
-    The `deserialized` records are held to the baseline only: at 83e687f a
-    state serialised and deserialised (into the same or a fresh instance)
-    continues USMContact's held steady state (cs ideal) with E_n off in its
-    last bits (-8.053260788326957e-17 J, deserialised -8.053260788326241e-17
-    after the next step), every other value equal."""
-    first, again = {}, {}
+    Until issue 23 item 3 the deserialised records were held to the baseline
+    only: USMContact's held steady state (cs ideal) continued with E_n off
+    in its last bits (-8.053260788326957e-17 J, deserialised
+    -8.053260788326241e-17), its held powers cached at the carrier phase of
+    the step that filled the cache; they are now evaluated at theta = 0."""
+    first = {}
+    again = {"restored": {}, "deserialized": {}}
     for line in records(name):
         fmu, iface, case, step, what, values = line.split(" ", 5)
-        if what in ("vars", "restored"):
-            (first if what == "vars" else again)[(iface, case, step)] = values
-    assert again, "no restored records"
-    moved = [key for key, values in again.items() if first.get(key) != values]
-    assert not moved, f"{len(moved)} restored steps differ from the first run: {moved[:5]}"
+        if what == "vars":
+            first[(iface, case, step)] = values
+        elif what in again:
+            again[what][(iface, case, step)] = values
+    for what, got in again.items():
+        assert got, f"no {what} records"
+        moved = [key for key, values in got.items() if first.get(key) != values]
+        assert not moved, f"{len(moved)} {what} steps differ from the first run: {moved[:5]}"
 
 
 def test_the_comparison_sees_one_changed_digit():
