@@ -550,7 +550,7 @@ impl fmi2_shell::Model for UsmContact {
     }
 
     /// Checks every field of a restored or deserialised state and their
-    /// consistency ([`validate::check_fields`]), then rebuilds the derived
+    /// consistency (`validate.rs`: `check_fields`), then rebuilds the derived
     /// data: the caches dropped, the steady-state hold re-derived (dropped
     /// unless it still holds). The solver's step size and Jacobian are
     /// kept, so a restored run continues bit for bit; they only steer the

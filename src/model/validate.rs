@@ -104,7 +104,9 @@ fn check_phase(v: &Variables, exp: &Experiment, mode: Mode, cs: bool) -> Result<
         ));
     }
     let tau = std::f64::consts::TAU;
-    if !initial && !((0.0..=tau).contains(&theta_a) && t_a >= exp.start_time && t_a <= v.time) {
+    let at_a_communication_point =
+        (0.0..=tau).contains(&theta_a) && t_a >= exp.start_time && t_a <= v.time;
+    if !(initial || at_a_communication_point) {
         return Err(format!(
             "{anchor} does not match the time {} s: theta_a must be in [0, 2 pi] and t_a a communication point in [startTime = {} s, time]",
             Num(v.time),

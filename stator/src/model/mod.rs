@@ -370,7 +370,7 @@ impl fmi2_shell::Model for UsmStator {
     }
 
     /// Checks every field of a restored or deserialised state and their
-    /// consistency ([`validate::check_fields`]); the cached propagators are
+    /// consistency (`validate.rs`: `check_fields`); the cached propagators are
     /// dropped (derived data, rebuilt on the next step).
     fn validate(
         &mut self,
