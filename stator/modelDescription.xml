@@ -105,21 +105,21 @@
     <!-- 3 --><ScalarVariable name="waveform" valueReference="2" causality="parameter" variability="fixed" initial="exact" description="Inverter output waveform, one of two items (any other value is refused with fmi2Error): 1 = square: half-bridge +-V_dc/2, + for theta_p mod 2 pi in [0, pi) (Model Exchange: its switching instants are time events); 2 = fundamental: (4/pi)(V_dc/2) sin(theta_p) only. The envelope formulation always takes the fundamental (4/pi)(V_dc/2), so both items give the same envelope">
       <Integer min="1" max="2" start="1"/></ScalarVariable>
     <!-- 4 --><ScalarVariable name="m" valueReference="3" causality="parameter" variability="fixed" initial="exact" description="m: modal mass of each bending mode, modal coordinate = vertical displacement of the contact surface (half the vibrating ring mass); assumed, derived in docs/stator.md (both phases alike)">
-      <Real unit="kg" min="0" start="0.05933854183488753"/></ScalarVariable>
+      <Real unit="kg" min="1e-4" max="10" start="0.05933854183488753"/></ScalarVariable>
     <!-- 5 --><ScalarVariable name="k" valueReference="4" causality="parameter" variability="fixed" initial="exact" description="k: modal stiffness of each mode, electrodes shorted, f_m = sqrt(k/m)/(2 pi) = 43 223 Hz; assumed, derived in docs/stator.md (both phases alike)">
-      <Real unit="N/m" displayUnit="N/mm" min="0" start="4376498141.437979"/></ScalarVariable>
+      <Real unit="N/m" displayUnit="N/mm" min="1e6" max="1e13" start="4376498141.437979"/></ScalarVariable>
     <!-- 6 --><ScalarVariable name="d" valueReference="5" causality="parameter" variability="fixed" initial="exact" description="d: modal damping of each mode, Q_m = sqrt(k m)/d = 300 unloaded; assumed (both phases alike)">
-      <Real unit="N.s/m" min="0" start="53.71685211013859"/></ScalarVariable>
+      <Real unit="N.s/m" min="0" max="1e5" start="53.71685211013859"/></ScalarVariable>
     <!-- 7 --><ScalarVariable name="alpha" valueReference="6" causality="parameter" variability="fixed" initial="exact" description="alpha: force factor of each phase's ceramic: force alpha u on the mode, motional current alpha w_dot; assumed, derived from d31, s11 and the section (both phases alike)">
-      <Real unit="N/V" min="0" start="0.7788897936270274"/></ScalarVariable>
+      <Real unit="N/V" min="0" max="10" start="0.7788897936270274"/></ScalarVariable>
     <!-- 8 --><ScalarVariable name="C_p" valueReference="7" causality="parameter" variability="fixed" initial="exact" description="C_p: clamped capacitance of each phase's ceramic, C_p du_C/dt = i - alpha w_dot; assumed (both phases alike)">
-      <Real unit="F" displayUnit="nF" min="0" start="1.8711213452455744e-08"/></ScalarVariable>
+      <Real unit="F" displayUnit="nF" min="1e-10" max="1e-5" start="1.8711213452455744e-08"/></ScalarVariable>
     <!-- 9 --><ScalarVariable name="R_s" valueReference="8" causality="parameter" variability="fixed" initial="exact" description="R_s: dielectric loss of the ceramic as a resistance in series with C_p, tan(delta)/(omega_nom C_p), tan(delta) = 0.004 at 45 kHz; u = u_C + R_s (i - alpha w_dot); assumed (both phases alike)">
-      <Real unit="Ohm" min="0" start="0.7560763543508284"/></ScalarVariable>
+      <Real unit="Ohm" min="0" max="1e4" start="0.7560763543508284"/></ScalarVariable>
     <!-- 10 --><ScalarVariable name="L" valueReference="9" causality="parameter" variability="fixed" initial="exact" description="L: series inductance of each phase's resonant circuit, resonating with C_p at 45 kHz; L di/dt = v_s - R_L i - u; assumed (both phases alike)">
-      <Real unit="H" displayUnit="mH" min="0" start="0.0006685182730546322"/></ScalarVariable>
+      <Real unit="H" displayUnit="mH" min="1e-6" max="1" start="0.0006685182730546322"/></ScalarVariable>
     <!-- 11 --><ScalarVariable name="R_L" valueReference="10" causality="parameter" variability="fixed" initial="exact" description="R_L: resistance of the series coil, coil Q = 100 at 45 kHz; assumed (both phases alike)">
-      <Real unit="Ohm" min="0" start="1.890190885877071"/></ScalarVariable>
+      <Real unit="Ohm" min="0" max="1e4" start="1.890190885877071"/></ScalarVariable>
     <!-- 12 --><ScalarVariable name="f_s" valueReference="11" causality="input" variability="continuous" description="f_s: switching frequency of the inverter, dtheta/dt = 2 pi f_s (theta continuous when f_s changes); envelope coupling: keep USMContact's f_s parameter equal">
       <Real unit="Hz" displayUnit="kHz" min="1000" max="1000000" start="45000"/></ScalarVariable>
     <!-- 13 --><ScalarVariable name="V_dc" valueReference="12" causality="input" variability="continuous" description="V_dc: DC-link voltage of the half bridges: square wave +-V_dc/2, fundamental amplitude (4/pi)(V_dc/2); start 65.3 V gives w_hat = 0.98 um at the rated contact load">

@@ -16,7 +16,7 @@
 use crate::complex::{inv2, mat_mul, C64};
 use crate::envelope;
 use crate::instantaneous;
-use crate::params::PhaseParams;
+use crate::params::{PhaseParams, Waveform};
 use nalgebra::{Const, DimMin, SMatrix};
 use std::f64::consts::PI;
 
@@ -82,13 +82,132 @@ pub fn env_matrix(ph: &PhaseParams, omega: f64, g: C64) -> Mat<NE> {
     m
 }
 
+/// The largest balanced norm ‖D⁻¹ M D τ‖₁ a propagation may have, 2⁴⁰
+/// ≈ 1.1e12: the work of the exponential grows with log₂ of it (one
+/// squaring per doubling, 40 at most beyond what the Padé approximant
+/// covers), and so does its rounding — an undamped oscillation exponentiated
+/// over a norm ν carries a relative error of about ν·ε, 1e-4 here. A
+/// longer interval is refused by the model ([`max_interval`]). At the
+/// defaults of docs/stator.md the longest interval is 2.9e6 s; over every
+/// vertex of the documented ranges (f_s included, the envelope without a
+/// contact gain) it is at least 46 ms (m = 1e-4 kg, k = 1e13 N/m, α = 10
+/// N/V, C_p = 0.1 nF, R_s = 10 kΩ, L = 1 µH at 1 kHz), and each entry of the
+/// balanced matrix is monotone in each parameter, so the box's worst case is
+/// a vertex (`stator/tests/ranges.rs` runs the corners).
+pub const MAX_EXPONENT_NORM: f64 = 1_099_511_627_776.0;
+
+/// Above this 1-norm nalgebra's exponential is not handed the matrix as it
+/// is: its Padé scaling forms A⁴ … A¹⁰ of the unscaled matrix, which
+/// overflow beyond about 1e30, and an infinite norm made it square 2⁶⁴
+/// times (the hang of issue 23); [`exp_bounded`] halves the matrix first.
+const PADE_NORM_MAX: f64 = 1e20;
+
+/// The 1-norm (largest column sum of magnitudes); NaN if an entry is not
+/// finite.
+pub(crate) fn one_norm<const N: usize, const M: usize>(a: &SMatrix<f64, N, M>) -> f64 {
+    if a.iter().any(|x| !x.is_finite()) {
+        return f64::NAN;
+    }
+    a.column_iter()
+        .map(|c| c.iter().map(|x| x.abs()).sum::<f64>())
+        .fold(0.0, f64::max)
+}
+
+/// e^A in bounded work for any matrix: NaN entries for a non-finite one,
+/// else nalgebra's scaling and squaring, on A/2^j squared j times where the
+/// norm exceeds [`PADE_NORM_MAX`] (j ≤ 1000 for any finite norm).
+pub(crate) fn exp_bounded<const N: usize>(a: SMatrix<f64, N, N>) -> SMatrix<f64, N, N>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    let norm = one_norm(&a);
+    if !norm.is_finite() {
+        return SMatrix::from_element(f64::NAN);
+    }
+    if norm <= PADE_NORM_MAX {
+        return a.exp();
+    }
+    let j = (norm / PADE_NORM_MAX).log2().ceil() as i32;
+    let mut e = (a * 2f64.powi(-j)).exp();
+    for _ in 0..j {
+        e = e * e;
+    }
+    e
+}
+
+/// The balanced rate ‖D⁻¹ M D‖₁ of a system matrix, 1/s: a propagation over
+/// τ exponentiates a matrix of norm rate·τ.
+pub fn balanced_rate<const N: usize>(m: &Mat<N>, scale: &[f64; N]) -> f64 {
+    one_norm(&SMatrix::<f64, N, N>::from_fn(|r, c| {
+        m[r][c] * scale[c] / scale[r]
+    }))
+}
+
+/// The longest interval whose propagation stays within
+/// [`MAX_EXPONENT_NORM`], s (0 if the matrix is not finite).
+pub fn max_interval<const N: usize>(m: &Mat<N>, scale: &[f64; N]) -> f64 {
+    let rate = balanced_rate(m, scale);
+    if rate.is_nan() {
+        return 0.0;
+    }
+    MAX_EXPONENT_NORM / rate
+}
+
+/// [`max_interval`] of the instantaneous augmented state, the source at
+/// `omega_src` (0: the square wave's constant level).
+pub fn inst_max_interval(ph: &PhaseParams, omega_src: f64) -> f64 {
+    max_interval(&inst_matrix(ph, omega_src), &INST_SCALE)
+}
+
+/// [`max_interval`] of the envelope augmented state with the contact's
+/// turning force g W ([`env_matrix`]).
+pub fn env_max_interval(ph: &PhaseParams, omega: f64, g: C64) -> f64 {
+    max_interval(&env_matrix(ph, omega, g), &ENV_SCALE)
+}
+
+/// The longest communication step of the instantaneous formulation whose
+/// propagations all stay within [`MAX_EXPONENT_NORM`]: the fundamental
+/// source exponentiates the whole step, the square wave at most a half
+/// period π/ω (then any step length passes) or the whole step.
+pub fn inst_max_step(ph: &PhaseParams, waveform: Waveform, omega: f64) -> f64 {
+    match waveform {
+        Waveform::Fundamental => inst_max_interval(ph, omega),
+        Waveform::Square => {
+            let limit = inst_max_interval(ph, 0.0);
+            if PI / omega <= limit {
+                f64::INFINITY
+            } else {
+                limit
+            }
+        }
+    }
+}
+
+/// The longest communication step of the envelope formulation within
+/// [`MAX_EXPONENT_NORM`], both phases, with the contact's turning force
+/// ([`envelope_force`]) of the step's start state `xe`.
+pub fn env_max_step(
+    ph: &PhaseParams,
+    omega: f64,
+    coeffs: &envelope::Coefficients,
+    xe: &[f64; envelope::N],
+) -> f64 {
+    let w0 = envelope::w_phasors(xe);
+    (0..2)
+        .map(|q| {
+            let c = C64::new(coeffs.f_sin[q], coeffs.f_cos[q]);
+            env_max_interval(ph, omega, envelope_force(c, w0[q]).0)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
 /// e^{Mτ}, computed on the balanced matrix D⁻¹ M D τ.
 fn expm<const N: usize>(m: &Mat<N>, scale: &[f64; N], tau: f64) -> Mat<N>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
     let bal = SMatrix::<f64, N, N>::from_fn(|r, c| m[r][c] * scale[c] / scale[r] * tau);
-    let e = bal.exp();
+    let e = exp_bounded(bal);
     let mut out = [[0.0; N]; N];
     for r in 0..N {
         for c in 0..N {

@@ -17,7 +17,9 @@
 #![allow(clippy::needless_range_loop)]
 use crate::complex::{inv2, mat_mul, mat_vec, C64, M2};
 use crate::envelope;
-use crate::exact::{inst_matrix, Mat, ENV_SCALE, FORCE, INST_SCALE, NE, NI, SRC_A};
+use crate::exact::{
+    exp_bounded, inst_matrix, one_norm, Mat, ENV_SCALE, FORCE, INST_SCALE, NE, NI, SRC_A,
+};
 use crate::params::PhaseParams;
 use nalgebra::{Const, DimMin, SMatrix};
 
@@ -44,8 +46,17 @@ where
     std::array::from_fn(|r| std::array::from_fn(|c| x[r][c] * scale[r] * scale[c]))
 }
 
-/// ∫₀^τ e^{As} Q e^{Aᵀs} ds = F22ᵀ F12 of e^{Cτ}, C = [[−A, Q], [0, Aᵀ]]
-/// (Van Loan 1978); A and Q given entrywise.
+/// ∫₀^τ e^{As} Q e^{Aᵀs} ds = F22ᵀ F12 of e^{Ch}, C = [[−A, Q], [0, Aᵀ]]
+/// (Van Loan 1978), over τ = 2^j h by doubling: X(2h) = X(h) + Φ X(h) Φᵀ
+/// with Φ = e^{Ah} = F22ᵀ. The block exponential over the whole τ lost
+/// accuracy as e^{2στ} (F12 carries e^{−Aτ}, which grows with the decay
+/// rate σ of the damped modes, cancelled by F22): 1e-3 relative at a 20 ms
+/// step of the default stator, overflow beyond 0.3 s. On a sub-interval
+/// with ‖Ah‖₁ ≤ ½ nothing is lost, and the doubling only adds decaying
+/// terms. Q enters scaled to unit size (X is linear in Q), so the block
+/// exponential needs no squarings. Bounded work for any finite input (j
+/// ≤ log₂ of the norm, ≤ 1100); NaN for a non-finite one. A and Q given
+/// entrywise.
 fn van_loan<const N: usize, const N2: usize>(
     a: impl Fn(usize, usize) -> f64,
     q: impl Fn(usize, usize) -> f64,
@@ -55,16 +66,37 @@ where
     Const<N2>: DimMin<Const<N2>, Output = Const<N2>>,
 {
     assert!(N2 == 2 * N, "van_loan: N2 must be 2N");
+    let a = SMatrix::<f64, N, N>::from_fn(&a);
+    let q = SMatrix::<f64, N, N>::from_fn(&q);
+    let (a_norm, q_size) = (one_norm(&(a * tau)), q.amax());
+    if !(a_norm.is_finite() && q_size.is_finite()) {
+        return [[f64::NAN; N]; N];
+    }
+    if q_size == 0.0 {
+        return [[0.0; N]; N];
+    }
+    let j = if a_norm > 0.5 {
+        (a_norm / 0.5).log2().ceil() as i32
+    } else {
+        0
+    };
+    let h = tau * 2f64.powi(-j);
     let c = SMatrix::<f64, N2, N2>::from_fn(|r, col| match (r < N, col < N) {
-        (true, true) => -a(r, col) * tau,
-        (true, false) => q(r, col - N) * tau,
-        (false, false) => a(col - N, r - N) * tau,
+        (true, true) => -a[(r, col)] * h,
+        (true, false) => q[(r, col - N)] / q_size * h,
+        (false, false) => a[(col - N, r - N)] * h,
         (false, true) => 0.0,
     });
-    let e = c.exp();
-    std::array::from_fn(|r| {
-        std::array::from_fn(|col| (0..N).map(|k| e[(N + k, N + r)] * e[(k, N + col)]).sum())
-    })
+    let e = exp_bounded(c);
+    let f12 = SMatrix::<f64, N, N>::from_fn(|r, col| e[(r, N + col)]);
+    let phi = SMatrix::<f64, N, N>::from_fn(|r, col| e[(N + col, N + r)]);
+    let mut x = phi * f12;
+    let mut phi = phi;
+    for _ in 0..j {
+        x += phi * x * phi.transpose();
+        phi *= phi;
+    }
+    std::array::from_fn(|r| std::array::from_fn(|col| x[(r, col)] * q_size))
 }
 
 /// The form matrices W = ∫₀^τ e^{Mᵀs} P e^{Ms} ds of the five powers of

@@ -241,6 +241,47 @@ impl UsmStator {
         )))
     }
 
+    /// [`exact::MAX_EXPONENT_NORM`]: the propagation's exponentials stay
+    /// within the norm whose squarings keep rounding below 1e-4, checked
+    /// before any work.
+    fn within_exponent_bound(&self, h: f64) -> CallResult {
+        let v = &self.vars;
+        let omega = v.inputs.drive().omega();
+        let max = match v.formulation {
+            Formulation::Instantaneous => exact::inst_max_step(&v.phase, v.waveform, omega),
+            Formulation::Envelope => {
+                exact::env_max_step(&v.phase, omega, &v.inputs.envelope().coeffs, &v.env_x())
+            }
+        };
+        if h <= max {
+            return Ok(());
+        }
+        Err(Failure::Discard(format!(
+            "a step of {h} s would exponentiate the stator's propagation beyond the balanced norm {:e} (the squarings' rounding would pass 1e-4 of an undamped oscillation); the step was not taken (fmi2LastSuccessfulTime = its start): use steps of at most {max:.3e} s at these parameters and inputs{}",
+            exact::MAX_EXPONENT_NORM,
+            match v.formulation {
+                Formulation::Envelope => " (the envelope's contact gain, coefficient/|W| at the step's start, counts: coefficients held at a vanishing amplitude make it unbounded)",
+                Formulation::Instantaneous => "",
+            }
+        )))
+    }
+
+    /// The first state or integrated energy that is not finite after a
+    /// step, by name: inputs that drive the stator without bound (an
+    /// envelope contact coefficient in phase with the velocity that feeds
+    /// the modes energy, F_d*_cos > 0, grows them exponentially).
+    fn first_non_finite(&self) -> Option<&'static str> {
+        let d = &vars::DESCRIPTION;
+        let names = d.states.iter().map(|&vr| d.variables[vr as usize].name);
+        let energies = variables::ENERGIES.iter().map(|e| e.info().name);
+        let v = &self.vars;
+        v.x.iter()
+            .chain(&v.energy)
+            .zip(names.chain(energies))
+            .find(|(x, _)| !x.is_finite())
+            .map(|(_, name)| name)
+    }
+
     /// E at a step's start minus E at the last step's end, into E_retune:
     /// the envelope's E = ¼(…+ ω²(L|Q|² + m|W|²)) follows a new f_s at
     /// the same phasors (a jump the envelope equation does not see; the
@@ -334,18 +375,27 @@ impl fmi2_shell::Model for UsmStator {
 
     /// Exact propagation from `t0` to `t0 + h` with the inputs held.
     fn do_step(&mut self, t0: f64, h: f64, _log: &Logger) -> CallResult {
-        if let Err(e) = self.within_switching_budget(h) {
+        let bounded = self.within_switching_budget(h);
+        if let Err(e) = bounded.and_then(|()| self.within_exponent_bound(h)) {
             // the step's start is where it stopped (the shell lets t0 differ
             // from the model's time by rounding)
             self.vars.time = t0;
             return Err(e);
         }
+        let before = self.vars.clone();
         if h > 0.0 {
             self.book_retune();
             match self.vars.formulation {
                 Formulation::Instantaneous => self.step_instantaneous(h),
                 Formulation::Envelope => self.step_envelope(h),
             }
+        }
+        if let Some(name) = self.first_non_finite() {
+            (self.vars, self.vars.time) = (before, t0);
+            self.invalidate();
+            return Err(Failure::Discard(format!(
+                "{name} is not finite at the end of a step of {h} s: the inputs drive the stator without bound (a contact coefficient F_d*_cos > 0 feeds the modes energy); the step was not taken (fmi2LastSuccessfulTime = its start, state unchanged)"
+            )));
         }
         self.vars.time = t0 + h;
         self.vars.update_levels();
