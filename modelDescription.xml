@@ -121,23 +121,23 @@
 
     <!-- Inputs -->
     <!-- 15 --><ScalarVariable name="F_N" valueReference="14" causality="input" variability="continuous" description="F_N: axial force applied to the rotor (disc spring), (9) (Table I: 400 N)">
-      <Real unit="N" min="0" start="400"/></ScalarVariable>
+      <Real unit="N" min="0" max="1e4" start="400"/></ScalarVariable>
     <!-- 16 --><ScalarVariable name="M_L" valueReference="15" causality="input" variability="continuous" description="M_L: load torque on the rotor, J domega_R/dt = M_R - M_L (10); same sign as M_R when it brakes">
-      <Real unit="N.m" start="0"/></ScalarVariable>
+      <Real unit="N.m" min="-1e4" max="1e4" start="0"/></ScalarVariable>
     <!-- 17 --><ScalarVariable name="w1_hat" valueReference="16" causality="input" variability="continuous" description="w1_hat: amplitude of the sine mode, w1 = w1_hat sin(theta), theta the carrier phase (excitation = 1; rated 0.98 um)">
-      <Real unit="m" displayUnit="um" min="0" start="0.98e-6"/></ScalarVariable>
+      <Real unit="m" displayUnit="um" min="0" max="1e-4" start="0.98e-6"/></ScalarVariable>
     <!-- 18 --><ScalarVariable name="w2_hat" valueReference="17" causality="input" variability="continuous" description="w2_hat: amplitude of the cosine mode, w2 = w2_hat sin(theta + phi_m), theta the carrier phase (excitation = 1; rated 0.98 um)">
-      <Real unit="m" displayUnit="um" min="0" start="0.98e-6"/></ScalarVariable>
+      <Real unit="m" displayUnit="um" min="0" max="1e-4" start="0.98e-6"/></ScalarVariable>
     <!-- 19 --><ScalarVariable name="phi_m" valueReference="18" causality="input" variability="continuous" description="phi_m: temporal phase of mode 2 against mode 1 (excitation = 1); +90 deg ideal wave, rotor turns negative; -90 deg turns positive">
-      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/></ScalarVariable>
+      <Real unit="rad" displayUnit="deg" min="-6.283185307179586" max="6.283185307179586" start="1.5707963267948966"/></ScalarVariable>
     <!-- 20 --><ScalarVariable name="w1" valueReference="19" causality="input" variability="continuous" description="w1: modal amplitude of the sine mode (1) from a stator model (excitation = 2)">
-      <Real unit="m" displayUnit="um" start="0"/></ScalarVariable>
+      <Real unit="m" displayUnit="um" min="-1e-4" max="1e-4" start="0"/></ScalarVariable>
     <!-- 21 --><ScalarVariable name="w2" valueReference="20" causality="input" variability="continuous" description="w2: modal amplitude of the cosine mode (2) from a stator model (excitation = 2)">
-      <Real unit="m" displayUnit="um" start="0"/></ScalarVariable>
+      <Real unit="m" displayUnit="um" min="-1e-4" max="1e-4" start="0"/></ScalarVariable>
     <!-- 22 --><ScalarVariable name="w1_dot" valueReference="21" causality="input" variability="continuous" description="w1_dot: modal velocity of the sine mode from a stator model (excitation = 2)">
-      <Real unit="m/s" displayUnit="mm/s" start="0"/></ScalarVariable>
+      <Real unit="m/s" displayUnit="mm/s" min="-1e3" max="1e3" start="0"/></ScalarVariable>
     <!-- 23 --><ScalarVariable name="w2_dot" valueReference="22" causality="input" variability="continuous" description="w2_dot: modal velocity of the cosine mode from a stator model (excitation = 2)">
-      <Real unit="m/s" displayUnit="mm/s" start="0"/></ScalarVariable>
+      <Real unit="m/s" displayUnit="mm/s" min="-1e3" max="1e3" start="0"/></ScalarVariable>
 
     <!-- States and their derivatives -->
     <!-- 24 --><ScalarVariable name="w_R" valueReference="23" causality="local" variability="continuous" initial="approx" description="w_R: axial rotor position, separation of the undeformed contact layer from the stator surface at w = 0 (state of (9)); computed at initialisation when equilibrium_start">

@@ -13,6 +13,8 @@
 //! - `parallel`: many instances in threads stay independent
 //! - `standard_table`: every function in every state against the standard's
 //!   tables (fuzz/standard.rs), every variable against the footnotes
+//! - `ranges`: every parameter and input at the ends of its range, the
+//!   values of issue 23 refused
 //! - `reliability`: bounded doSteps, non-finite results, FMU-state checks,
 //!   the fmusim FreeFMUstate misuse, non-UTF-8 instance names
 
@@ -35,6 +37,8 @@ mod logging;
 mod parallel;
 #[path = "fmi_abi/pointers.rs"]
 mod pointers;
+#[path = "fmi_abi/ranges.rs"]
+mod ranges;
 #[path = "fmi_abi/reliability.rs"]
 mod reliability;
 #[path = "../fuzz/standard.rs"]

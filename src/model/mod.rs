@@ -459,9 +459,10 @@ impl fmi2_shell::Model for UsmContact {
                 self.vars.time = t;
                 self.vars.x[state::theta] = law.theta(t);
                 let why = match e {
-                    SolverError::TooManySteps { .. } => {
-                        format!("the work budget of {STEP_BUDGET} solver steps per doStep is spent")
-                    }
+                    SolverError::TooManySteps { .. } => format!(
+                        "the work budget of {STEP_BUDGET} solver steps per doStep is spent (steps of at most {:.3e} s, as much as it covered of this one, fit in it at these inputs)",
+                        t - t0
+                    ),
                     other => other.to_string(),
                 };
                 return Err(Failure::Discard(format!(

@@ -6,6 +6,7 @@ use crate::harness::*;
 use fmi_sys::fmi2::*;
 use std::f64::consts::FRAC_PI_2;
 use std::ptr::null_mut;
+use usm_contact::model::vars::Var;
 
 fn last_successful_time(i: &Inst) -> (fmi2Status, f64) {
     let mut t = f64::NAN;
@@ -125,9 +126,16 @@ fn start_and_stop_times_must_make_sense() {
 
 #[test]
 fn no_non_finite_value_leaves_with_ok() {
-    // A force that overflows the equilibrium: refused at initialisation
-    // naming the variable, or finite.
-    for (kind, f_n) in [(CS, 1e308), (ME, 1e308), (CS, f64::MAX)] {
+    // A force that would overflow the equilibrium is beyond F_N's range:
+    // refused when set, naming it.
+    for f_n in [1e308, f64::MAX] {
+        let i = Inst::with_logging(CS, "overflow", true);
+        i.expect_error(i.set_reals(&[F_N], &[f_n]), "fmi2SetReal", &["F_N"]);
+    }
+    // The largest force on the softest layer: refused at initialisation
+    // naming the function, or finite.
+    let f_n = Var::F_N.info().max.expect("F_N's maximum");
+    for kind in [CS, ME] {
         let i = Inst::with_logging(kind, "overflow", true);
         i.ok(i.set_reals(&[F_N, CN_K], &[f_n, 1e4]), "F_N, cN_k");
         i.ok(i.setup_experiment(None, 0.0, None), "setup");
