@@ -468,3 +468,64 @@ fn every_corner_of_the_ranges_runs_or_is_refused_with_a_reason() {
         "unexpected refusals: {unexpected:#?}"
     );
 }
+
+/// A step beyond the exponentials' bound (`exact::MAX_EXPONENT_NORM`) is
+/// refused with fmi2Discard, the state unchanged and
+/// fmi2LastSuccessfulTime at its start, and the step its message names
+/// then passes: at a stiff vertex of the ranges with the fundamental
+/// source (m = 1e-4 kg, k = 1e13 N/m: a 50 MHz mode, at most 3.3 s), a
+/// 100 s step after one of 1 ms.
+#[test]
+fn a_step_beyond_the_exponent_bound_names_a_step_that_passes() {
+    let stiff = [
+        ("m", 1e-4),
+        ("k", 1e13),
+        ("alpha", 10.0),
+        ("C_p", 1e-10),
+        ("R_s", 1e4),
+        ("L", 1e-6),
+        ("f_s", 1e3),
+    ];
+    let i = Inst::new(fmi2Type_fmi2CoSimulation);
+    assert_eq!(i.set_int("waveform", 2), fmi2Status_fmi2OK);
+    for (name, x) in stiff {
+        assert_eq!(i.set(name, x), fmi2Status_fmi2OK, "{name}");
+    }
+    assert_eq!(i.init(), fmi2Status_fmi2OK);
+    assert_eq!(i.step(0.0, 1e-3), fmi2Status_fmi2OK);
+    let before = i.reals();
+    assert_eq!(i.step(1e-3, 100.0), fmi2Status_fmi2Discard);
+    let msg = i.messages().last().cloned().unwrap_or_default();
+    let mut last = f64::NAN;
+    // SAFETY: our live instance, a valid out pointer.
+    let s =
+        unsafe { (i.api.fmi2GetRealStatus)(i.c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut last) };
+    assert_eq!((s, last), (fmi2Status_fmi2OK, 1e-3), "{msg}");
+    let max: f64 = msg
+        .split("use steps of at most ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|x| x.parse().ok())
+        .unwrap_or_else(|| panic!("no step named: {msg}"));
+    assert!(max > 1e-3 && max < 100.0, "{max}: {msg}");
+    // the state as it was: a Discard leaves the instance in stepFailed,
+    // where fmi2GetReal still reads it
+    assert_eq!(
+        i.reals().iter().map(|v| v.1.to_bits()).collect::<Vec<_>>(),
+        before.iter().map(|v| v.1.to_bits()).collect::<Vec<_>>(),
+        "the state changed"
+    );
+    let j = Inst::new(fmi2Type_fmi2CoSimulation);
+    assert_eq!(j.set_int("waveform", 2), fmi2Status_fmi2OK);
+    for (name, x) in stiff {
+        assert_eq!(j.set(name, x), fmi2Status_fmi2OK, "{name}");
+    }
+    assert_eq!(j.init(), fmi2Status_fmi2OK);
+    assert_eq!(j.step(0.0, 1e-3), fmi2Status_fmi2OK);
+    assert_eq!(
+        j.step(1e-3, max),
+        fmi2Status_fmi2OK,
+        "the step named: {max}"
+    );
+    all_finite(&j, "after the named step");
+}

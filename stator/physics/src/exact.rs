@@ -86,14 +86,18 @@ pub fn env_matrix(ph: &PhaseParams, omega: f64, g: C64) -> Mat<NE> {
 /// ≈ 1.1e12: the work of the exponential grows with log₂ of it (one
 /// squaring per doubling, 40 at most beyond what the Padé approximant
 /// covers), and so does its rounding — an undamped oscillation exponentiated
-/// over a norm ν carries a relative error of about ν·ε, 1e-4 here. A
-/// longer interval is refused by the model ([`max_interval`]). At the
-/// defaults of docs/stator.md the longest interval is 2.9e6 s; over every
-/// vertex of the documented ranges (f_s included, the envelope without a
-/// contact gain) it is at least 46 ms (m = 1e-4 kg, k = 1e13 N/m, α = 10
-/// N/V, C_p = 0.1 nF, R_s = 10 kΩ, L = 1 µH at 1 kHz), and each entry of the
-/// balanced matrix is monotone in each parameter, so the box's worst case is
-/// a vertex (`stator/tests/ranges.rs` runs the corners).
+/// over a norm ν carries a relative error of about ν·ε, 1e-4 here. Beyond
+/// it the propagators and the ledger return NaN, which the model turns into
+/// a refused step naming the longest that passes ([`max_interval`]). At
+/// the defaults of docs/stator.md that is 2.3e6 s with the fundamental
+/// source and 9.9e6 s in the envelope; the square wave's exponentials span
+/// at most a half period, within the bound everywhere in the documented
+/// ranges. Over every vertex of the ranges (f_s included) the fundamental
+/// passes steps up to 3.2 s, the envelope without a contact gain 46 ms
+/// (m = 1e-4 kg, k = 1e13 N/m, α = 10 N/V, C_p = 0.1 nF, R_s = 10 kΩ, L =
+/// 1 µH at 1 kHz); each entry of the instantaneous balanced matrix is
+/// monotone in each parameter, so its worst case over the box is a vertex
+/// (`stator/tests/ranges.rs` runs the corners).
 pub const MAX_EXPONENT_NORM: f64 = 1_099_511_627_776.0;
 
 /// Above this 1-norm nalgebra's exponential is not handed the matrix as it
@@ -135,12 +139,12 @@ where
     e
 }
 
-/// The balanced rate ‖D⁻¹ M D‖₁ of a system matrix, 1/s: a propagation over
-/// τ exponentiates a matrix of norm rate·τ.
+/// The balanced rate of a system matrix, the larger of ‖B‖₁ and ‖Bᵀ‖₁
+/// for B = D⁻¹ M D, 1/s: a propagation over τ exponentiates Bτ, the
+/// ledger's forms Bᵀτ ([`crate::ledger`]), each bounded by rate·τ.
 pub fn balanced_rate<const N: usize>(m: &Mat<N>, scale: &[f64; N]) -> f64 {
-    one_norm(&SMatrix::<f64, N, N>::from_fn(|r, c| {
-        m[r][c] * scale[c] / scale[r]
-    }))
+    let b = SMatrix::<f64, N, N>::from_fn(|r, c| m[r][c] * scale[c] / scale[r]);
+    one_norm(&b).max(one_norm(&b.transpose()))
 }
 
 /// The longest interval whose propagation stays within
@@ -201,12 +205,16 @@ pub fn env_max_step(
         .fold(f64::INFINITY, f64::min)
 }
 
-/// e^{Mτ}, computed on the balanced matrix D⁻¹ M D τ.
+/// e^{Mτ}, computed on the balanced matrix D⁻¹ M D τ; NaN beyond
+/// [`MAX_EXPONENT_NORM`] (refused: the caller sees a non-finite result).
 fn expm<const N: usize>(m: &Mat<N>, scale: &[f64; N], tau: f64) -> Mat<N>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
     let bal = SMatrix::<f64, N, N>::from_fn(|r, c| m[r][c] * scale[c] / scale[r] * tau);
+    if !(one_norm(&bal) <= MAX_EXPONENT_NORM) {
+        return [[f64::NAN; N]; N];
+    }
     let e = exp_bounded(bal);
     let mut out = [[0.0; N]; N];
     for r in 0..N {

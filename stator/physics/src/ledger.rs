@@ -18,7 +18,8 @@
 use crate::complex::{inv2, mat_mul, mat_vec, C64, M2};
 use crate::envelope;
 use crate::exact::{
-    exp_bounded, inst_matrix, one_norm, Mat, ENV_SCALE, FORCE, INST_SCALE, NE, NI, SRC_A,
+    exp_bounded, inst_matrix, one_norm, Mat, ENV_SCALE, FORCE, INST_SCALE, MAX_EXPONENT_NORM, NE,
+    NI, SRC_A,
 };
 use crate::params::PhaseParams;
 use nalgebra::{Const, DimMin, SMatrix};
@@ -54,9 +55,9 @@ where
 /// step of the default stator, overflow beyond 0.3 s. On a sub-interval
 /// with ‖Ah‖₁ ≤ ½ nothing is lost, and the doubling only adds decaying
 /// terms. Q enters scaled to unit size (X is linear in Q), so the block
-/// exponential needs no squarings. Bounded work for any finite input (j
-/// ≤ log₂ of the norm, ≤ 1100); NaN for a non-finite one. A and Q given
-/// entrywise.
+/// exponential needs no squarings. Bounded work (j ≤ 41); NaN for a
+/// non-finite input or ‖Aτ‖₁ beyond [`MAX_EXPONENT_NORM`], as the
+/// propagation. A and Q given entrywise.
 fn van_loan<const N: usize, const N2: usize>(
     a: impl Fn(usize, usize) -> f64,
     q: impl Fn(usize, usize) -> f64,
@@ -69,7 +70,8 @@ where
     let a = SMatrix::<f64, N, N>::from_fn(&a);
     let q = SMatrix::<f64, N, N>::from_fn(&q);
     let (a_norm, q_size) = (one_norm(&(a * tau)), q.amax());
-    if !(a_norm.is_finite() && q_size.is_finite()) {
+    // beyond MAX_EXPONENT_NORM refused as the propagation is (NaN)
+    if !(a_norm <= MAX_EXPONENT_NORM && q_size.is_finite()) {
         return [[f64::NAN; N]; N];
     }
     if q_size == 0.0 {

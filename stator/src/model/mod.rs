@@ -89,6 +89,13 @@ const ENVELOPE_SLOTS: usize = 4;
 /// a hostile or mistaken 300 s step must not hold the importer for seconds.
 pub const MAX_SWITCHINGS: f64 = 50_000.0;
 
+/// `max` rounded down to 4 significant digits, for a message's "use steps
+/// of at most": the printed step must itself pass.
+fn step_that_fits(max: f64) -> f64 {
+    let unit = 10f64.powi(max.log10().floor() as i32 - 3);
+    (max * (1.0 - 1e-12) / unit).floor() * unit
+}
+
 /// Derived data, not part of the FMU state (recomputed bit for bit from
 /// it): held as a `Derived`, equal whatever it holds.
 #[derive(Debug, Clone, Default)]
@@ -236,34 +243,45 @@ impl UsmStator {
             return Ok(());
         }
         Err(Failure::Discard(format!(
-            "a step of {h} s crosses {half_periods:.3e} half periods of the square wave, more than the {MAX_SWITCHINGS:.0} one doStep may (each is an exact propagation); the step was not taken (fmi2LastSuccessfulTime = its start): use steps of at most {max:.3e} s",
-            max = MAX_SWITCHINGS * std::f64::consts::PI / v.inputs.drive().omega()
+            "a step of {h} s crosses {half_periods:.3e} half periods of the square wave, more than the {MAX_SWITCHINGS:.0} one doStep may (each is an exact propagation); the step was not taken (fmi2LastSuccessfulTime = its start): use steps of at most {max:e} s",
+            max = step_that_fits(MAX_SWITCHINGS * std::f64::consts::PI / v.inputs.drive().omega())
         )))
     }
 
-    /// [`exact::MAX_EXPONENT_NORM`]: the propagation's exponentials stay
-    /// within the norm whose squarings keep rounding below 1e-4, checked
-    /// before any work.
-    fn within_exponent_bound(&self, h: f64) -> CallResult {
+    /// The longest step whose exponentials stay within
+    /// [`exact::MAX_EXPONENT_NORM`] at the current parameters, inputs and
+    /// (envelope: the contact's gain) states.
+    fn max_exponent_step(&self) -> f64 {
         let v = &self.vars;
         let omega = v.inputs.drive().omega();
-        let max = match v.formulation {
+        match v.formulation {
             Formulation::Instantaneous => exact::inst_max_step(&v.phase, v.waveform, omega),
             Formulation::Envelope => {
                 exact::env_max_step(&v.phase, omega, &v.inputs.envelope().coeffs, &v.env_x())
             }
-        };
-        if h <= max {
-            return Ok(());
         }
-        Err(Failure::Discard(format!(
-            "a step of {h} s would exponentiate the stator's propagation beyond the balanced norm {:e} (the squarings' rounding would pass 1e-4 of an undamped oscillation); the step was not taken (fmi2LastSuccessfulTime = its start): use steps of at most {max:.3e} s at these parameters and inputs{}",
-            exact::MAX_EXPONENT_NORM,
-            match v.formulation {
+    }
+
+    /// Why a step from the current state ended with `name` not finite: the
+    /// exponentials were refused beyond [`exact::MAX_EXPONENT_NORM`] (NaN),
+    /// or the inputs drive the stator without bound.
+    fn unbounded_step(&self, name: &str, h: f64) -> Failure {
+        let max = self.max_exponent_step();
+        let taken = "the step was not taken (fmi2LastSuccessfulTime = its start, state unchanged)";
+        if h > max {
+            let gain = match self.vars.formulation {
                 Formulation::Envelope => " (the envelope's contact gain, coefficient/|W| at the step's start, counts: coefficients held at a vanishing amplitude make it unbounded)",
                 Formulation::Instantaneous => "",
-            }
-        )))
+            };
+            return Failure::Discard(format!(
+                "a step of {h} s would exponentiate the stator's propagation beyond the balanced norm {:e} (the squarings' rounding would pass 1e-4 of an undamped oscillation); {taken}: use steps of at most {:e} s at these parameters and inputs{gain}",
+                exact::MAX_EXPONENT_NORM,
+                step_that_fits(max)
+            ));
+        }
+        Failure::Discard(format!(
+            "{name} is not finite at the end of a step of {h} s: the inputs drive the stator without bound (a contact coefficient F_d*_cos > 0 feeds the modes energy); {taken}"
+        ))
     }
 
     /// The first state or integrated energy that is not finite after a
@@ -271,15 +289,13 @@ impl UsmStator {
     /// envelope contact coefficient in phase with the velocity that feeds
     /// the modes energy, F_d*_cos > 0, grows them exponentially).
     fn first_non_finite(&self) -> Option<&'static str> {
-        let d = &vars::DESCRIPTION;
-        let names = d.states.iter().map(|&vr| d.variables[vr as usize].name);
-        let energies = variables::ENERGIES.iter().map(|e| e.info().name);
         let v = &self.vars;
-        v.x.iter()
-            .chain(&v.energy)
-            .zip(names.chain(energies))
-            .find(|(x, _)| !x.is_finite())
-            .map(|(_, name)| name)
+        let k = v.x.iter().chain(&v.energy).position(|x| !x.is_finite())?;
+        let d = &vars::DESCRIPTION;
+        Some(match d.states.get(k) {
+            Some(&vr) => d.variables[vr as usize].name,
+            None => variables::ENERGIES[k - d.states.len()].info().name,
+        })
     }
 
     /// E at a step's start minus E at the last step's end, into E_retune:
@@ -375,8 +391,7 @@ impl fmi2_shell::Model for UsmStator {
 
     /// Exact propagation from `t0` to `t0 + h` with the inputs held.
     fn do_step(&mut self, t0: f64, h: f64, _log: &Logger) -> CallResult {
-        let bounded = self.within_switching_budget(h);
-        if let Err(e) = bounded.and_then(|()| self.within_exponent_bound(h)) {
+        if let Err(e) = self.within_switching_budget(h) {
             // the step's start is where it stopped (the shell lets t0 differ
             // from the model's time by rounding)
             self.vars.time = t0;
@@ -390,12 +405,12 @@ impl fmi2_shell::Model for UsmStator {
                 Formulation::Envelope => self.step_envelope(h),
             }
         }
+        // the exponentials refuse beyond exact::MAX_EXPONENT_NORM with NaN:
+        // checked on the result, so a step costs no norm beforehand
         if let Some(name) = self.first_non_finite() {
             (self.vars, self.vars.time) = (before, t0);
             self.invalidate();
-            return Err(Failure::Discard(format!(
-                "{name} is not finite at the end of a step of {h} s: the inputs drive the stator without bound (a contact coefficient F_d*_cos > 0 feeds the modes energy); the step was not taken (fmi2LastSuccessfulTime = its start, state unchanged)"
-            )));
+            return Err(self.unbounded_step(name, h));
         }
         self.vars.time = t0 + h;
         self.vars.update_levels();
