@@ -212,7 +212,8 @@ where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
     let bal = SMatrix::<f64, N, N>::from_fn(|r, c| m[r][c] * scale[c] / scale[r] * tau);
-    if !(one_norm(&bal) <= MAX_EXPONENT_NORM) {
+    let norm = one_norm(&bal);
+    if norm.is_nan() || norm > MAX_EXPONENT_NORM {
         return [[f64::NAN; N]; N];
     }
     let e = exp_bounded(bal);

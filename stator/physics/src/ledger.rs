@@ -71,7 +71,7 @@ where
     let q = SMatrix::<f64, N, N>::from_fn(&q);
     let (a_norm, q_size) = (one_norm(&(a * tau)), q.amax());
     // beyond MAX_EXPONENT_NORM refused as the propagation is (NaN)
-    if !(a_norm <= MAX_EXPONENT_NORM && q_size.is_finite()) {
+    if a_norm.is_nan() || a_norm > MAX_EXPONENT_NORM || !q_size.is_finite() {
         return [[f64::NAN; N]; N];
     }
     if q_size == 0.0 {
