@@ -1,0 +1,166 @@
+//! Co-Simulation steps beyond the envelope's start-up: formulation 1 with
+//! the square wave (switching instants as step boundaries) independent of
+//! the communication step, a retuning booked so that the ledger still
+//! closes, and the work budget of one step.
+mod common;
+use common::{params, run};
+use usm_drive_physics::ledger::{closure, stored, E_RETUNE};
+use usm_drive_physics::step::STEP_BUDGET;
+use usm_drive_physics::{state, Formulation, Inputs, State, Stepper, Waveform};
+use usm_solver::SolverError;
+
+/// The window of the formulation-1 step test (debug builds: a third).
+#[cfg(not(debug_assertions))]
+const INST_WINDOW: f64 = 1e-3;
+#[cfg(debug_assertions)]
+const INST_WINDOW: f64 = 0.3e-3;
+
+/// Formulation 1, square wave, tolerance 1e-6: 1 ms at steps of 0.1 ms
+/// and of 7.3 µs (no multiple of the switching period) agree at every
+/// 0.1 ms point within 1e-4 of each signal's peak (ω_R, w1, i1
+/// instantaneous).
+#[test]
+fn instantaneous_square_wave_independent_of_the_step() {
+    let p = params(Formulation::Instantaneous, Waveform::Square);
+    let u = Inputs::RATED;
+    let coarse = run(&p, &u, 1e-6, 1e-4, INST_WINDOW);
+    let mut s = State::at_rest(&p, &u).unwrap();
+    let mut st = Stepper::new(1e-6, p.formulation).unwrap();
+    let mut fine = vec![s];
+    let mut t = 0.0;
+    for k in 1..coarse.len() {
+        let t1 = k as f64 * 1e-4;
+        while t < t1 {
+            let h = (t1 - t).min(7.3e-6);
+            st.advance(&p, &u, &mut s, t, h).unwrap();
+            t = if t + h >= t1 { t1 } else { t + h };
+        }
+        fine.push(s);
+    }
+    let sig = |s: &State| [s.x[state::OMEGA_R], s.x[2], s.x[0]];
+    let a: Vec<_> = coarse.iter().map(|(_, s)| sig(s)).collect();
+    let b: Vec<_> = fine.iter().map(sig).collect();
+    for i in 0..3 {
+        let peak = a.iter().map(|v| v[i].abs()).fold(0.0, f64::max);
+        let d = a
+            .iter()
+            .zip(&b)
+            .map(|(x, y)| (x[i] - y[i]).abs())
+            .fold(0.0, f64::max)
+            / peak;
+        println!("signal {i}: {d:.2e} of its peak {peak:e}");
+        assert!(d < 1e-4, "signal {i}: {d}");
+    }
+}
+
+/// A change of f_s between steps (45 → 44.8 kHz) moves the envelope's
+/// stored energy at the same phasors: booked as E_retune, the ledger
+/// closes over the run as without one (tolerance 1e-9).
+#[test]
+fn retuning_is_booked() {
+    let p = params(Formulation::Envelope, Waveform::Square);
+    let mut u = Inputs::RATED;
+    let mut s = State::at_rest(&p, &u).unwrap();
+    let (s0, e0) = (s, stored(&p, &u, &s.x));
+    let mut st = Stepper::new(1e-9, p.formulation).unwrap();
+    for k in 0..20 {
+        if k == 10 {
+            u.f_s = 44.8e3;
+        }
+        st.advance(&p, &u, &mut s, k as f64 * 1e-4, 1e-4).unwrap();
+    }
+    let c = closure(&s0.energy, &e0, &s.energy, &stored(&p, &u, &s.x));
+    println!(
+        "E_retune {:.3e} of the input, residual {:.2e}",
+        s.energy[E_RETUNE] / c.input,
+        c.residual / c.input
+    );
+    assert!((s.energy[E_RETUNE] / c.input).abs() > 1e-4);
+    assert!((c.residual / c.input).abs() < 1e-8, "{c:?}");
+}
+
+/// A step that would take more than the budget stops with TooManySteps
+/// at its last accepted point, the state consistent with that time.
+#[test]
+fn a_long_step_stops_at_the_budget() {
+    let p = params(Formulation::Instantaneous, Waveform::Fundamental);
+    let u = Inputs::RATED;
+    let mut s = State::at_rest(&p, &u).unwrap();
+    let mut st = Stepper::new(1e-6, p.formulation).unwrap();
+    let e = st.advance(&p, &u, &mut s, 0.0, 10.0).unwrap_err();
+    assert!(matches!(e.cause, SolverError::TooManySteps { .. }), "{e}");
+    assert!(e.t > 0.0 && e.t < 10.0);
+    assert!(st.stats().steps + st.stats().rejected <= STEP_BUDGET);
+    let theta = u.drive().omega() * e.t;
+    assert!((s.x[state::THETA] - theta).abs() <= 1e-12 * theta);
+    // and it continues from there
+    st.advance(&p, &u, &mut s, e.t, 1e-5).unwrap();
+}
+
+/// Formulation 1's ledger over the first 0.5 ms (fundamental source): the
+/// contact's port identity −ΣF_di ẇ_i = p_n + p_t to rounding, the rotor's
+/// and the axial motion's to the tolerance; the stator's balance is off by
+/// the numerical damping of the 45 kHz oscillation that ROS34PW2 (L-stable,
+/// order 3, ~180 steps per carrier period at 1e-6) adds, a residual
+/// proportional to the tolerance (measured: 9.2e-5 of the input at 1e-6,
+/// 9.2e-6 at 1e-7 over 0.5 ms; 1.7e-4 and 1.7e-5 over 2 ms, ledger_trace
+/// example; port 4e-17, rotor 6e-9, axial 5e-10): closure to 1e-8 in
+/// formulation 1 needs another integrator (see docs/drive.md).
+#[test]
+fn instantaneous_ledger() {
+    let p = params(Formulation::Instantaneous, Waveform::Fundamental);
+    let u = Inputs::RATED;
+    let mut stator = [0.0; 2];
+    for (k, tol) in [1e-6, 1e-7].into_iter().enumerate() {
+        let r = run(&p, &u, tol, 1e-4, 0.5e-3);
+        let (s0, s1) = (&r[0].1, &r.last().unwrap().1);
+        let c = closure(
+            &s0.energy,
+            &stored(&p, &u, &s0.x),
+            &s1.energy,
+            &stored(&p, &u, &s1.x),
+        );
+        let rel = |v: f64| v / c.input;
+        println!(
+            "tol {tol:e}: residual {:.2e} (stator {:.2e}, port {:.2e}, rotor {:.2e}, axial {:.2e}), layer {:.2e}",
+            rel(c.residual),
+            rel(c.stator_residual),
+            rel(c.port_residual),
+            rel(c.rotor_residual),
+            rel(c.axial_residual),
+            rel(c.layer_and_port)
+        );
+        assert!(rel(c.port_residual).abs() < 1e-12, "{c:?}");
+        assert!(rel(c.rotor_residual).abs() < tol && rel(c.axial_residual).abs() < tol);
+        stator[k] = rel(c.stator_residual);
+    }
+    // numerical damping: positive (energy lost), and ∝ tol
+    let ratio = stator[0] / stator[1];
+    assert!(
+        stator[1] > 0.0 && (5.0..20.0).contains(&ratio),
+        "{stator:?}"
+    );
+}
+
+/// The state and the stepper serialise (the FMU state): a run restored
+/// from JSON after 2 ms continues bit for bit.
+#[test]
+fn a_restored_run_continues_bit_for_bit() {
+    let p = params(Formulation::Envelope, Waveform::Square);
+    let u = Inputs::RATED;
+    let mut s = State::at_rest(&p, &u).unwrap();
+    let mut st = Stepper::new(1e-6, p.formulation).unwrap();
+    for k in 0..2 {
+        st.advance(&p, &u, &mut s, k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let json = serde_json::to_string(&(s, st.clone())).unwrap();
+    let (mut s2, mut st2): (State, Stepper) = serde_json::from_str(&json).unwrap();
+    assert_eq!((s2, &st2), (s, &st));
+    for k in 2..4 {
+        st.advance(&p, &u, &mut s, k as f64 * 1e-3, 1e-3).unwrap();
+        st2.advance(&p, &u, &mut s2, k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let bits = |s: &State| s.x.map(f64::to_bits);
+    assert_eq!(bits(&s), bits(&s2));
+    assert_eq!(s.energy.map(f64::to_bits), s2.energy.map(f64::to_bits));
+}
