@@ -1,5 +1,6 @@
 //! Cost of the compliant layer's period average (contact law 2) against the
-//! rigid law's, per case (docs/contact-model.md §11.5):
+//! rigid law's, per case, and of its instantaneous outputs at a carrier
+//! phase (docs/contact-model.md §11.6):
 //! `cargo bench -p usm_contact_physics --bench compliant`.
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::f64::consts::PI;
@@ -57,6 +58,18 @@ fn bench(c: &mut Criterion) {
             let layer = Layer {
                 ct_k: ratio * p.cn_k,
             };
+            g.bench_function(format!("{name}/instant_cT_{ratio}"), |b| {
+                b.iter(|| {
+                    compliant::evaluate(
+                        black_box(&p),
+                        black_box(&layer),
+                        black_box(&e),
+                        black_box(1.0),
+                        black_box(w_r),
+                        black_box(om),
+                    )
+                })
+            });
             g.bench_function(format!("{name}/cT_{ratio}"), |b| {
                 b.iter(|| {
                     compliant::period_average(

@@ -283,7 +283,7 @@ fn the_mirror_fold_holds_for_the_rigid_law_only() {
             let i = x.floor() as usize % series.len();
             let j = (i + 1) % series.len();
             let f = x - x.floor();
-            (1.0 - f) * series[i].1 + f * series[j].1
+            (1.0 - f) * series[i].1.m_r + f * series[j].1.m_r
         };
         let worst = (0..200)
             .map(|i| {

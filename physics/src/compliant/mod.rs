@@ -38,6 +38,7 @@ use super::params::ContactParams;
 use super::PhysicsError;
 
 pub mod ideal_wave;
+pub mod instant;
 pub mod periodic;
 
 /// The compliant layer's own parameter.
@@ -116,6 +117,33 @@ pub fn period_average(
         ideal_wave::period_average(p, layer, exc, w_r, omega_r)
     } else {
         periodic::period_average(p, layer, exc, w_r, omega_r, periodic::DEFAULT_PASSAGES)
+    }
+}
+
+/// The compliant law's instantaneous outputs at the carrier phase θ (rad)
+/// of a sinusoidal excitation, with w_R (m) and ω_R (rad/s) held: the
+/// periodic field of [`period_average`] at that instant (its period mean is
+/// the average). Exact for the ideal wave in partial contact (steady in the
+/// wave frame, [`ideal_wave`], ~2 µs); quasi-static otherwise (the field
+/// the held state would have), by 96 passages over the contact arc
+/// ([`instant`]; of the order of the non-ideal average's cost). Errors as
+/// [`period_average`].
+pub fn evaluate(
+    p: &ContactParams,
+    layer: &Layer,
+    exc: &Sinusoidal,
+    theta: f64,
+    w_r: f64,
+    omega_r: f64,
+) -> Result<CompliantContact, PhysicsError> {
+    check(layer, exc, w_r, omega_r)?;
+    if !theta.is_finite() {
+        return Err(PhysicsError::OutOfRange("theta", theta));
+    }
+    if exc.is_ideal() && w_r > -exc.w1_hat {
+        ideal_wave::evaluate(p, layer, &exc.carrier().at_phase(theta), w_r, omega_r)
+    } else {
+        instant::evaluate(p, layer, exc, theta, w_r, omega_r, instant::PANELS)
     }
 }
 

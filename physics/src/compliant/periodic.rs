@@ -67,44 +67,44 @@ const GL_W: [f64; 3] = [
 ];
 
 /// One element's passage: its motion through the stator field.
-struct Track {
+pub(super) struct Track {
     /// ŵ1, ŵ2 and (sin φm, cos φm).
     w_hat: (f64, f64),
     sin_cos_phi: (f64, f64),
     omega_s: f64,
     kappa: f64,
-    t_c: f64,
+    pub(super) t_c: f64,
     /// sin kx̂, cos kx̂ at t_c.
     s0: f64,
     c0: f64,
     w_r: f64,
-    v_r: f64,
+    pub(super) v_r: f64,
     ak: f64,
     /// K = c_T/(μ c_N).
-    k_stick: f64,
+    pub(super) k_stick: f64,
 }
 
 /// The field at the element's root at one instant.
 #[derive(Clone, Copy, Default)]
-struct Pt {
+pub(super) struct Pt {
     t: f64,
-    delta: f64,
-    delta_dot: f64,
+    pub(super) delta: f64,
+    pub(super) delta_dot: f64,
     /// δ̈ and v̇_h, for Newton on the zone ends.
     delta_ddot: f64,
     v_h_dot: f64,
-    v_h: f64,
+    pub(super) v_h: f64,
     /// P: primitive of s = v_h − v_R.
     prim: f64,
-    skx: f64,
-    ckx: f64,
+    pub(super) skx: f64,
+    pub(super) ckx: f64,
     /// sin ω_s t, cos ω_s t.
     s1: f64,
     c1: f64,
 }
 
 impl Track {
-    fn at(&self, t: f64) -> Pt {
+    pub(super) fn at(&self, t: f64) -> Pt {
         let ws = self.omega_s;
         let (s1, c1) = (ws * t).sin_cos();
         let (sp, cp) = self.sin_cos_phi;
@@ -150,8 +150,8 @@ fn small_sin_cos(x: f64) -> (f64, f64) {
 }
 
 /// The state along a passage.
-#[derive(Clone, Copy, PartialEq)]
-enum Mode {
+#[derive(Clone, Copy, PartialEq, Debug)]
+pub(super) enum Mode {
     Out,
     /// Sliding at y = σ δ.
     Slip(f64),
@@ -164,16 +164,16 @@ enum Mode {
 
 /// What a passage integrates to (per unit element density).
 #[derive(Clone, Copy, Default)]
-struct Sums {
+pub(super) struct Sums {
     /// ∫τ, ∫v_h τ, ∫F_d1 cos ω t, ∫F_d1 sin, ∫F_d2 cos, ∫F_d2 sin, loss, stick time, contact time.
-    v: [f64; 9],
+    pub(super) v: [f64; 9],
 }
 
-struct Ctx<'a> {
-    p: &'a ContactParams,
-    c_n: f64,
-    mu_cn: f64,
-    period: f64,
+pub(super) struct Ctx<'a> {
+    pub(super) p: &'a ContactParams,
+    pub(super) c_n: f64,
+    pub(super) mu_cn: f64,
+    pub(super) period: f64,
     /// How long after leaving the trough no element can touch: the phase
     /// from θ = π to the first θ where contact is possible at some instant,
     /// at the largest rate |θ̇_e| (0 where the contact is ever full).
@@ -181,7 +181,7 @@ struct Ctx<'a> {
 }
 
 impl Mode {
-    fn y(&self, tr: &Track, pt: &Pt) -> f64 {
+    pub(super) fn y(&self, tr: &Track, pt: &Pt) -> f64 {
         match *self {
             Mode::Out => 0.0,
             Mode::Slip(sg) => sg * pt.delta,
@@ -327,13 +327,33 @@ fn start_mode(pt: &Pt, y_c: f64) -> Mode {
 
 /// One passage from t_c (state y_c at the trough) to `end`, the next
 /// trough: its zones, integrated, and the state y at the end.
-fn passage(cx: &Ctx, tr: &Track, y_c: f64, end: f64) -> Result<(Sums, f64), PhysicsError> {
+pub(super) fn passage(
+    cx: &Ctx,
+    tr: &Track,
+    y_c: f64,
+    end: f64,
+) -> Result<(Sums, f64, Mode), PhysicsError> {
+    recorded_passage(cx, tr, y_c, end, None)
+}
+
+/// [`passage`], also pushing into `rec` its first mode and every change
+/// (the instant from which a mode holds, the mode).
+pub(super) fn recorded_passage(
+    cx: &Ctx,
+    tr: &Track,
+    y_c: f64,
+    end: f64,
+    mut rec: Option<&mut Vec<(f64, Mode)>>,
+) -> Result<(Sums, f64, Mode), PhysicsError> {
     let mut out = Sums::default();
     let h = cx.period / GRID as f64;
     let mut a = tr.at(tr.t_c);
     let mut mode = start_mode(&a, y_c);
     if mode == Mode::Out && cx.dry > 0.0 {
         a = tr.at(tr.t_c + cx.dry);
+    }
+    if let Some(r) = rec.as_deref_mut() {
+        r.push((a.t, mode));
     }
     let mut zone_a = a;
     let mut zones = 0;
@@ -363,6 +383,9 @@ fn passage(cx: &Ctx, tr: &Track, y_c: f64, end: f64) -> Result<(Sums, f64), Phys
         let e = tr.at(t_end);
         integrate_zone(cx, tr, mode, &zone_a, &e, &mut out);
         mode = next_mode(mode, which, tr, &e);
+        if let Some(r) = rec.as_deref_mut() {
+            r.push((t_end, mode));
+        }
         zones += 1;
         if zones > 64 {
             return Err(PhysicsError::NoConvergence(
@@ -375,7 +398,7 @@ fn passage(cx: &Ctx, tr: &Track, y_c: f64, end: f64) -> Result<(Sums, f64), Phys
         fl = [f64::MIN_POSITIVE; 2];
     }
     integrate_zone(cx, tr, mode, &zone_a, &a, &mut out);
-    Ok((out, mode.y(tr, &a)))
+    Ok((out, mode.y(tr, &a), mode))
 }
 
 /// A passage whose element is in contact at the trough (the contact is full
@@ -383,12 +406,18 @@ fn passage(cx: &Ctx, tr: &Track, y_c: f64, end: f64) -> Result<(Sums, f64), Phys
 /// drift by k v_R T_s/θ̇ per period, so that state is, to that order, the
 /// fixed point of the passage map y_c → y_end, reached as soon as the
 /// passage has slipped (after which it forgets y_c): iterated from 0.
-fn carried_passage(cx: &Ctx, tr: &Track, end: f64, scale: f64) -> Result<Sums, PhysicsError> {
+/// Returns the passage's sums and that state at its start.
+pub(super) fn carried_passage(
+    cx: &Ctx,
+    tr: &Track,
+    end: f64,
+    scale: f64,
+) -> Result<(Sums, f64), PhysicsError> {
     let mut y_c = 0.0;
     for _ in 0..8 {
-        let (s, y_end) = passage(cx, tr, y_c, end)?;
+        let (s, y_end, _) = passage(cx, tr, y_c, end)?;
         if (y_end - y_c).abs() <= 1e-12 * scale {
-            return Ok(s);
+            return Ok((s, y_c));
         }
         y_c = y_end;
     }
@@ -397,6 +426,105 @@ fn carried_passage(cx: &Ctx, tr: &Track, end: f64, scale: f64) -> Result<Sums, P
         "the deflection carried through the trough has no fixed point (the element never slips)"
             .into(),
     ))
+}
+
+/// What every passage of one held state shares.
+pub(super) struct Setup<'a> {
+    pub(super) cx: Ctx<'a>,
+    exc: &'a Sinusoidal,
+    carrier: crate::excitation::Carrier,
+    pub(super) omega_s: f64,
+    pub(super) k: f64,
+    pub(super) kappa: f64,
+    /// ŵ1ŵ2 ω_s sin φm: φ̇ = cross/ŵ².
+    pub(super) cross: f64,
+    pub(super) w_max: f64,
+    w_r: f64,
+    pub(super) v_r: f64,
+    k_stick: f64,
+}
+
+impl<'a> Setup<'a> {
+    /// The held state's setup; `None` where the rotor is lifted off at
+    /// every instant (w_R ≥ ŵ_max); an error where the wave does not
+    /// outrun the rotor at every instant.
+    pub(super) fn new(
+        p: &'a ContactParams,
+        layer: &Layer,
+        exc: &'a Sinusoidal,
+        w_r: f64,
+        omega_r: f64,
+    ) -> Result<Option<Self>, PhysicsError> {
+        let (w_min, w_max) = amplitude_range(exc);
+        if w_r >= w_max {
+            return Ok(None);
+        }
+        let omega_s = exc.omega_s();
+        let k = p.k();
+        let (v_r, kappa) = (omega_r * p.r_w, k * omega_r * p.r_w);
+        let cross = exc.w1_hat * exc.w2_hat * omega_s * exc.phi_m.sin();
+        if !(cross.abs() / (w_max * w_max) > 2.0 * kappa.abs()) {
+            return Err(PhysicsError::OutOfRange(
+                "omega_R (the wave does not outrun the rotor at every instant: a standing wave, phi_m near 0, or a rotor near the wave speed)",
+                omega_r,
+            ));
+        }
+        let dry = if w_r > -w_min {
+            // Contact needs cos θ_e > w_R/ŵ(t), which is at least w_R/ŵ_max for
+            // w_R ≥ 0 and w_R/ŵ_min for w_R < 0.
+            let bound = w_r / if w_r >= 0.0 { w_max } else { w_min };
+            let reach = PI - bound.clamp(-1.0, 1.0).acos();
+            reach / (kappa.abs() + cross.abs() / (w_min * w_min))
+        } else {
+            0.0
+        };
+        Ok(Some(Setup {
+            cx: Ctx {
+                p,
+                c_n: p.c_n(),
+                mu_cn: p.mu * p.c_n(),
+                period: 1.0 / exc.f_s,
+                dry,
+            },
+            exc,
+            carrier: exc.carrier(),
+            omega_s,
+            k,
+            kappa,
+            cross,
+            w_max,
+            w_r,
+            v_r,
+            k_stick: layer.k_stick(p),
+        }))
+    }
+
+    /// θ̇_e = k v_R − φ̇ at t: the element's rate in the wave frame.
+    pub(super) fn rate(&self, t: f64) -> f64 {
+        let m = self.carrier.at_phase(self.omega_s * t);
+        self.kappa - self.cross / (m.w1 * m.w1 + m.w2 * m.w2)
+    }
+
+    /// The passage of the element leaving the trough at t_c, and whether
+    /// it is in contact there (so that it carries its deflection).
+    pub(super) fn track(&self, t_c: f64) -> (Track, bool) {
+        let m = self.carrier.at_phase(self.omega_s * t_c);
+        let w_hat = m.w1.hypot(m.w2);
+        let tr = Track {
+            w_hat: (self.exc.w1_hat, self.exc.w2_hat),
+            sin_cos_phi: self.exc.phi_m.sin_cos(),
+            omega_s: self.omega_s,
+            kappa: self.kappa,
+            t_c,
+            s0: -m.w1 / w_hat,
+            c0: -m.w2 / w_hat,
+            w_r: self.w_r,
+            v_r: self.v_r,
+            ak: self.cx.p.a * self.k,
+            k_stick: self.k_stick,
+        };
+        (tr, -w_hat - self.w_r > 0.0)
+    }
 }
 
 /// Period averages of the compliant law for a (non-ideal) sinusoidal
@@ -410,68 +538,24 @@ pub fn period_average(
     omega_r: f64,
     passages: usize,
 ) -> Result<CompliantAveraged, PhysicsError> {
-    let (w_min, w_max) = amplitude_range(exc);
-    if w_r >= w_max {
+    let Some(su) = Setup::new(p, layer, exc, w_r, omega_r)? else {
         return Ok(CompliantAveraged::default());
-    }
-    let omega_s = exc.omega_s();
-    let k = p.k();
-    let (v_r, kappa) = (omega_r * p.r_w, k * omega_r * p.r_w);
-    let cross = exc.w1_hat * exc.w2_hat * omega_s * exc.phi_m.sin();
-    if !(cross.abs() / (w_max * w_max) > 2.0 * kappa.abs()) {
-        return Err(PhysicsError::OutOfRange(
-            "omega_R (the wave does not outrun the rotor at every instant: a standing wave, phi_m near 0, or a rotor near the wave speed)",
-            omega_r,
-        ));
-    }
-    let period = 1.0 / exc.f_s;
-    let dry = if w_r > -w_min {
-        // Contact needs cos θ_e > w_R/ŵ(t), which is at least w_R/ŵ_max for
-        // w_R ≥ 0 and w_R/ŵ_min for w_R < 0.
-        let bound = w_r / if w_r >= 0.0 { w_max } else { w_min };
-        let reach = PI - bound.clamp(-1.0, 1.0).acos();
-        reach / (kappa.abs() + cross.abs() / (w_min * w_min))
-    } else {
-        0.0
     };
-    let cx = Ctx {
-        p,
-        c_n: p.c_n(),
-        mu_cn: p.mu * p.c_n(),
-        period,
-        dry,
-    };
-    let carrier = exc.carrier();
+    let period = su.cx.period;
     let mut acc = [0.0; 9];
     for j in 0..passages {
         let t_c = 0.5 * period * j as f64 / passages as f64;
-        let m = carrier.at_phase(omega_s * t_c);
-        let w_hat = m.w1.hypot(m.w2);
-        let tr = Track {
-            w_hat: (exc.w1_hat, exc.w2_hat),
-            sin_cos_phi: exc.phi_m.sin_cos(),
-            omega_s,
-            kappa,
-            t_c,
-            s0: -m.w1 / w_hat,
-            c0: -m.w2 / w_hat,
-            w_r,
-            v_r,
-            ak: p.a * k,
-            k_stick: layer.k_stick(p),
-        };
+        let (tr, full_at_trough) = su.track(t_c);
         // ρ = |k v_R − φ̇|/k, φ̇ = ŵ1ŵ2 ω_s sin φm / ŵ².
-        let rho = (kappa - cross / (w_hat * w_hat)).abs() / k;
-
+        let rate = su.rate(t_c);
+        let rho = rate.abs() / su.k;
         // The next trough: one period on, less the element's drift
         // k v_R T_s at the rate θ̇_e (periodic), to first order in it.
-        let rate = kappa - cross / (w_hat * w_hat);
-        let end = t_c + period - kappa * period / rate;
-        let at_trough = -w_hat - w_r;
-        let s = if at_trough > 0.0 {
-            carried_passage(&cx, &tr, end, w_max)?
+        let end = t_c + period - su.kappa * period / rate;
+        let s = if full_at_trough {
+            carried_passage(&su.cx, &tr, end, su.w_max)?.0
         } else {
-            passage(&cx, &tr, 0.0, end)?.0
+            passage(&su.cx, &tr, 0.0, end)?.0
         };
         for (a, x) in acc.iter_mut().zip(s.v) {
             *a += rho * x;

@@ -128,19 +128,21 @@ fn field(p: &ContactParams, st: &RefState, m: &Modes, skx: f64, ckx: f64) -> Fie
     }
 }
 
-/// Sums over the elements at one sample time (per wavelength, times n).
-#[derive(Default, Clone, Copy)]
-struct Sample {
-    f_rz: f64,
-    m_r: f64,
-    p_t: f64,
-    p_n: f64,
-    f_d1: f64,
-    f_d2: f64,
-    loss: f64,
-    stored: f64,
-    contact: f64,
-    stick: f64,
+/// Sums over the elements at one sample time (per wavelength, times n):
+/// the instantaneous outputs, SI units (loss: the last step's mean rate).
+#[derive(Default, Clone, Copy, Debug)]
+pub struct Sample {
+    pub f_rz: f64,
+    pub m_r: f64,
+    pub p_t: f64,
+    pub p_n: f64,
+    pub f_d1: f64,
+    pub f_d2: f64,
+    pub loss: f64,
+    pub stored: f64,
+    /// Elements in contact and elements sticking (counts).
+    pub contact: f64,
+    pub stick: f64,
 }
 
 /// One return-mapping step of every element to time t; the sums at t.
@@ -213,13 +215,13 @@ pub fn simulate(p: &ContactParams, st: &RefState, res: Resolution) -> RefAverage
     simulate_with_series(p, st, res, None)
 }
 
-/// [`simulate`], also pushing (t, M_R(t)) at every step of the averaged
-/// period into `series`.
+/// [`simulate`], also pushing (t, outputs at t) at every step of the
+/// averaged period into `series`.
 pub fn simulate_with_series(
     p: &ContactParams,
     st: &RefState,
     res: Resolution,
-    mut series: Option<&mut Vec<(f64, f64)>>,
+    mut series: Option<&mut Vec<(f64, Sample)>>,
 ) -> RefAverages {
     let k = p.n / p.r_w;
     let mut els: Vec<Element> = (0..res.elements)
@@ -250,7 +252,7 @@ pub fn simulate_with_series(
             m_r_sum += s.m_r;
             if per == res.warmup {
                 if let Some(v) = series.as_deref_mut() {
-                    v.push((t, s.m_r));
+                    v.push((t, s));
                 }
                 let (sn, cs) = (ws * t).sin_cos();
                 acc.f_rz += s.f_rz;
