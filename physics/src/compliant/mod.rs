@@ -39,6 +39,7 @@ use super::PhysicsError;
 
 pub mod ideal_wave;
 pub mod instant;
+pub mod jacobian;
 pub mod periodic;
 
 /// The compliant layer's own parameter.
