@@ -252,9 +252,14 @@ pub fn evaluate(
     omega_r: f64,
     panels: usize,
 ) -> Result<CompliantContact, PhysicsError> {
-    let Some(su) = Setup::new(p, layer, exc, w_r, omega_r)? else {
+    let Some(mut su) = Setup::new(p, layer, exc, w_r, omega_r)? else {
         return Ok(CompliantContact::default());
     };
+    // The search for the passage starts whose mode changes fall at t
+    // compares change instants of neighbouring passages: they need the
+    // zone ends to rounding (with the average's stop, 1e-6 of the bracket,
+    // the stick fraction was off by 0.037 at one state of the tests).
+    su.cx.zone_tol = 1e-9;
     let theta = theta.rem_euclid(TAU);
     let t = theta / su.omega_s;
     let m = exc.carrier().at_phase(theta);
