@@ -14,11 +14,15 @@
 //!
 //!   X(t) = n ∫_{t_c(π+q)}^{t_c(π−q)} ρ(t_c) X_element(t_c, t) dt_c,
 //!
-//! integrated by 6-point Gauss–Legendre on [`PANELS`] panels, each node one
-//! passage run from t_c to t. This is quasi-static for a non-ideal wave: it
-//! is the field the held state would have, not a history of a varying one.
-//! Kinks of the integrand where a zone end passes t are not located; their
-//! error is measured in tests/compliant_instant.rs.
+//! Each element's passage is run from its trough to the next, with its
+//! mode changes recorded; the t_c at which an element's mode changes
+//! exactly at t (a kink of the integrand, or a jump for the loss and the
+//! stick length) are located between [`SCAN`] scan nodes by regula falsi
+//! on that change's instant, and the smooth pieces between them are
+//! integrated by 6-point Gauss–Legendre ([`PANELS`] panels over the arc).
+//! This is quasi-static for a non-ideal wave: it is the field the held
+//! state would have, not a history of a varying one. Cost: ~80–130
+//! passages, 1.4–7 ms per instant (benches/compliant.rs).
 use super::periodic::{carried_passage, recorded_passage, Mode, Setup, Track};
 use super::{CompliantContact, Layer};
 use crate::contact::evaluate as rigid_evaluate;
@@ -193,7 +197,7 @@ fn boundary(su: &Setup, t: f64, j: usize, a: &Run, b: &Run) -> Result<f64, Physi
 /// that covers t for a narrower range of t_c than their spacing is missed
 /// (measured: 9 and 17 nodes left up to 2.4 of the tolerance in M_R, 33
 /// up to 1.3, 65 up to 0.9, tests/compliant_instant.rs).
-const SCAN: usize = 65;
+pub const SCAN: usize = 65;
 
 /// ∫ over t_c in (far, near) of the elements' contributions at t: the
 /// instants where an element's mode changes at t located between scan

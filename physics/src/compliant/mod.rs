@@ -31,6 +31,9 @@
 //! - [`periodic`]: every other sinusoidal excitation. With w_R, ω_R held
 //!   the field is periodic; each element's passage between two troughs is
 //!   integrated in its own time, and the passages are averaged.
+//! - [`instant`]: the periodic field at one carrier phase (quasi-static
+//!   for a non-ideal wave), behind [`evaluate`].
+//! - [`jacobian`]: the averages' partials in w_R, ω_R, ŵ1, ŵ2, φm.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 use super::average::Averaged;
 use super::excitation::Sinusoidal;
@@ -126,8 +129,8 @@ pub fn period_average(
 /// periodic field of [`period_average`] at that instant (its period mean is
 /// the average). Exact for the ideal wave in partial contact (steady in the
 /// wave frame, [`ideal_wave`], ~2 µs); quasi-static otherwise (the field
-/// the held state would have), by 96 passages over the contact arc
-/// ([`instant`]; of the order of the non-ideal average's cost). Errors as
+/// the held state would have), by ~80–130 passages over the contact arc
+/// ([`instant`]; 1.4–7 ms, 5–25 times the non-ideal average). Errors as
 /// [`period_average`].
 pub fn evaluate(
     p: &ContactParams,
