@@ -22,7 +22,7 @@
 //! integrated by 6-point Gauss–Legendre ([`PANELS`] panels over the arc).
 //! This is quasi-static for a non-ideal wave: it is the field the held
 //! state would have, not a history of a varying one. Cost: ~80–130
-//! passages, 1.4–7 ms per instant (benches/compliant.rs).
+//! passages, 0.6–7 ms per instant (benches/compliant.rs).
 use super::periodic::{carried_passage, recorded_passage, Mode, Setup, Track};
 use super::{CompliantContact, Layer};
 use crate::contact::evaluate as rigid_evaluate;

@@ -130,7 +130,7 @@ pub fn period_average(
 /// the average). Exact for the ideal wave in partial contact (steady in the
 /// wave frame, [`ideal_wave`], ~2 µs); quasi-static otherwise (the field
 /// the held state would have), by ~80–130 passages over the contact arc
-/// ([`instant`]; 1.4–7 ms, 5–25 times the non-ideal average). Errors as
+/// ([`instant`]; 0.6–7 ms, 5–25 times the non-ideal average). Errors as
 /// [`period_average`].
 pub fn evaluate(
     p: &ContactParams,

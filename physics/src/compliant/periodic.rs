@@ -51,8 +51,8 @@ pub const GRID: usize = 32;
 /// Newton's stop on a zone end in the average, a fraction of the grid's
 /// bracket (T_s/GRID): a last step of 7e-13 s, after which Newton's
 /// quadratic convergence leaves far less; it saves about a Newton step per
-/// zone end against 1e-9 (the average ~12 % faster, the accuracy table
-/// unchanged).
+/// zone end against 1e-9 (the accuracy table unchanged; the gain, ~12 %
+/// in user time, is within criterion's noise here: docs §11.7).
 pub const ZONE_TOL: f64 = 1e-6;
 /// Gauss panels per period (at most T_s/PANELS long).
 pub const PANELS: usize = 4;
