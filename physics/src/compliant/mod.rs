@@ -31,6 +31,9 @@
 //! - [`periodic`]: every other sinusoidal excitation. With w_R, ω_R held
 //!   the field is periodic; each element's passage between two troughs is
 //!   integrated in its own time, and the passages are averaged.
+//! - [`instant`]: the periodic field at one carrier phase (quasi-static
+//!   for a non-ideal wave), behind [`evaluate`].
+//! - [`jacobian`]: the averages' partials in w_R, ω_R, ŵ1, ŵ2, φm.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 use super::average::Averaged;
 use super::excitation::Sinusoidal;
@@ -38,6 +41,8 @@ use super::params::ContactParams;
 use super::PhysicsError;
 
 pub mod ideal_wave;
+pub mod instant;
+pub mod jacobian;
 pub mod periodic;
 
 /// The compliant layer's own parameter.
@@ -116,6 +121,33 @@ pub fn period_average(
         ideal_wave::period_average(p, layer, exc, w_r, omega_r)
     } else {
         periodic::period_average(p, layer, exc, w_r, omega_r, periodic::DEFAULT_PASSAGES)
+    }
+}
+
+/// The compliant law's instantaneous outputs at the carrier phase θ (rad)
+/// of a sinusoidal excitation, with w_R (m) and ω_R (rad/s) held: the
+/// periodic field of [`period_average`] at that instant (its period mean is
+/// the average). Exact for the ideal wave in partial contact (steady in the
+/// wave frame, [`ideal_wave`], ~2 µs); quasi-static otherwise (the field
+/// the held state would have), by ~80–130 passages over the contact arc
+/// ([`instant`]; 0.6–7 ms, 5–25 times the non-ideal average). Errors as
+/// [`period_average`].
+pub fn evaluate(
+    p: &ContactParams,
+    layer: &Layer,
+    exc: &Sinusoidal,
+    theta: f64,
+    w_r: f64,
+    omega_r: f64,
+) -> Result<CompliantContact, PhysicsError> {
+    check(layer, exc, w_r, omega_r)?;
+    if !theta.is_finite() {
+        return Err(PhysicsError::OutOfRange("theta", theta));
+    }
+    if exc.is_ideal() && w_r > -exc.w1_hat {
+        ideal_wave::evaluate(p, layer, &exc.carrier().at_phase(theta), w_r, omega_r)
+    } else {
+        instant::evaluate(p, layer, exc, theta, w_r, omega_r, instant::PANELS)
     }
 }
 
