@@ -92,6 +92,7 @@
     <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
     <Category name="logStatusError" description="Calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logExplicitStability" description="Model Exchange: one message (status fmi2Warning in the logger; every call still returns fmi2OK) when the importer's steps are forward Euler steps above the explicit stability limit the FMU computes from its Jacobian (h &lt; min -2 Re(lambda)/|lambda|^2 over its eigenvalues lambda) and the states diverge: the results are then wrong; on with loggingOn, or by name in fmi2SetDebugLogging"/>
     <Category name="logAll" description="Everything, including every call"/>
   </LogCategories>
 

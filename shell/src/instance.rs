@@ -150,6 +150,10 @@ impl<M: Model> Snapshot<M> {
 pub struct Instance<M: Model> {
     pub log: Logger,
     s: Snapshot<M>,
+    /// The importer's Model Exchange steps, watched for forward Euler above
+    /// the model's explicit limit (the importer's, not the model's: not in
+    /// the FMU state).
+    monitor: crate::stability::Monitor,
 }
 
 impl<M: Model> Instance<M> {
@@ -157,6 +161,7 @@ impl<M: Model> Instance<M> {
         Instance {
             log,
             s: Snapshot::new(interface),
+            monitor: Default::default(),
         }
     }
 
@@ -258,6 +263,7 @@ impl<M: Model> Instance<M> {
 
     pub fn reset(&mut self) {
         self.s = Snapshot::new(self.s.interface);
+        self.monitor.reset();
         self.log.log(Category::Events, "reset to the start values");
     }
 
@@ -408,6 +414,9 @@ impl<M: Model> Instance<M> {
                 Num(*d),
                 Num(self.s.model.time())
             ));
+        }
+        if self.s.mode == Mode::ContinuousTimeMode {
+            self.monitor.observe(&mut self.s.model, out, &self.log);
         }
         Ok(())
     }

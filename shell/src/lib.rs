@@ -46,6 +46,7 @@ pub mod instance;
 pub mod logger;
 pub mod machine;
 mod number;
+pub mod stability;
 mod variables;
 
 pub use instance::{Experiment, Instance, Snapshot};
@@ -171,6 +172,17 @@ pub trait Model:
     /// version, the mode against the interface, the experiment and every
     /// parameter and input through the setters' checks).
     fn validate(&mut self, exp: &Experiment, mode: Mode) -> Result<(), String>;
+
+    /// Model Exchange: forward Euler's stability limit at the current time,
+    /// states and inputs, s: h* = min −2 Re λ / |λ|² over the eigenvalues λ
+    /// of ∂f/∂x with Re λ < 0 ([`stability::forward_euler_limit`]). The
+    /// shell asks for it only while the importer takes forward Euler steps,
+    /// once per window of steps, and warns when they exceed it and the
+    /// states diverge ([`stability`]). The default, `None`: not known, no
+    /// warning.
+    fn explicit_step_limit(&mut self) -> Option<f64> {
+        None
+    }
 
     /// Co-Simulation: the highest order of input derivatives the model
     /// uses (canInterpolateInputs); 0 refuses fmi2SetRealInputDerivatives.

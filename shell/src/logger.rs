@@ -17,26 +17,34 @@ pub enum Category {
     StatusDiscard = 2,
     StatusError = 3,
     StatusFatal = 4,
-    All = 5,
+    /// Model Exchange: the importer's forward Euler steps exceed the model's
+    /// explicit stability limit and the states diverge ([`crate::stability`]).
+    ExplicitStability = 5,
+    All = 6,
 }
 
-const CATEGORY_NAMES: [&CStr; 6] = [
+/// The number of categories.
+const N: usize = 7;
+
+const CATEGORY_NAMES: [&CStr; N] = [
     c"logEvents",
     c"logStatusWarning",
     c"logStatusDiscard",
     c"logStatusError",
     c"logStatusFatal",
+    c"logExplicitStability",
     c"logAll",
 ];
 
 /// The names of the categories, in the order modelDescription.xml must
 /// list them in `<LogCategories>`.
-pub const CATEGORIES: [&str; 6] = [
+pub const CATEGORIES: [&str; N] = [
     "logEvents",
     "logStatusWarning",
     "logStatusDiscard",
     "logStatusError",
     "logStatusFatal",
+    "logExplicitStability",
     "logAll",
 ];
 
@@ -68,7 +76,7 @@ pub struct Logger {
     callback: fmi2CallbackLogger,
     environment: fmi2ComponentEnvironment,
     instance_name: CString,
-    enabled: [bool; 6],
+    enabled: [bool; N],
 }
 
 // The environment pointer is the importer's: we only hand it back.
@@ -88,7 +96,7 @@ impl Logger {
         instance_name: &str,
         logging_on: bool,
     ) -> Self {
-        let mut enabled = [logging_on; 6];
+        let mut enabled = [logging_on; N];
         enabled[Category::StatusError as usize] = true;
         enabled[Category::StatusFatal as usize] = true;
         enabled[Category::All as usize] = false;
@@ -105,7 +113,7 @@ impl Logger {
             callback: None,
             environment: std::ptr::null_mut(),
             instance_name: CString::default(),
-            enabled: [false; 6],
+            enabled: [false; N],
         }
     }
 
@@ -129,7 +137,7 @@ impl Logger {
                 self.enabled[Category::StatusFatal as usize],
             ];
             let per_call = self.enabled[Category::All as usize] && logging_on;
-            self.enabled = [logging_on; 6];
+            self.enabled = [logging_on; N];
             self.enabled[Category::StatusError as usize] |= keep[0];
             self.enabled[Category::StatusFatal as usize] |= keep[1];
             self.enabled[Category::All as usize] = per_call;
@@ -173,6 +181,16 @@ impl Logger {
     pub fn warning(&self, message: &str) {
         if self.enabled(Category::StatusWarning) {
             self.emit(fmi2Status_fmi2Warning, Category::StatusWarning, message);
+        }
+    }
+
+    /// A message of category `c` that the importer should read as a
+    /// warning (status fmi2Warning in the logger) from a call that itself
+    /// succeeds: the call's status stays fmi2OK (fmusim stops on a returned
+    /// fmi2Warning, but prints a logged one at its default log level).
+    pub fn warn_in(&self, c: Category, message: &str) {
+        if self.enabled(c) {
+            self.emit(fmi2Status_fmi2Warning, c, message);
         }
     }
 

@@ -10,6 +10,7 @@ use fmi2_shell::{
 use serde::{Deserialize, Serialize};
 
 pub mod directional;
+mod stability;
 pub mod variables;
 pub mod vars;
 
@@ -496,6 +497,10 @@ impl fmi2_shell::Model for UsmContact {
 
     fn output_derivative(&mut self, v: Var, order: i32) -> Result<f64, String> {
         self.output_rate(v, order)
+    }
+
+    fn explicit_step_limit(&mut self) -> Option<f64> {
+        self.forward_euler_limit()
     }
 
     /// The closed forms of [`Variables::directional`] (differences for the period

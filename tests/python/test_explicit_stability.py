@@ -15,7 +15,7 @@ Co-Simulation. The limits quoted: forward Euler is stable while
 |1 + h lambda| < 1 for every eigenvalue lambda of the Jacobian,
 h < min -2 Re(lambda)/|lambda|^2 (docs/importers.md).
 """
-import math
+import re
 
 import numpy as np
 import pytest
@@ -27,8 +27,8 @@ CATEGORY = "logExplicitStability"
 # model's own tests: src/model/stability.rs, stator/src/model/stability.rs),
 # a run length for Euler above and below it
 CASES = {
-    "USMContact": dict(start={}, limit=4.65e-6, stop=20e-3),
-    "USMStator": dict(start={"waveform": 2}, limit=1.2e-8, stop=4e-6),
+    "USMContact": dict(start={}, limit=4.653e-6, above=2.0, stop=20e-3),
+    "USMStator": dict(start={"waveform": 2}, limit=2.504e-8, above=4.0, stop=4e-3),
 }
 
 
@@ -59,7 +59,7 @@ def simulate(fmu, solver, messages, **kw):
 @pytest.mark.parametrize("name", CASES)
 def test_euler_above_the_limit_is_warned_once(fmus, name):
     case = CASES[name]
-    h = 2.0 * case["limit"]
+    h = case["above"] * case["limit"]
     messages = []
     r = simulate(fmus[name], "Euler", messages, start_values=case["start"], step_size=h,
                  output_interval=h, stop_time=case["stop"])
@@ -72,7 +72,10 @@ def test_euler_above_the_limit_is_warned_once(fmus, name):
     assert len(warned) == 1, f"{len(warned)} messages in {CATEGORY}: {warned}"
     status, _, text = warned[0]
     assert status == 1  # fmi2Warning in the logger; the calls answered fmi2OK
-    assert f"{h:.3g}" in text and "limit" in text and "forward Euler" in text, text
+    seen = re.search(r"steps of h = (\S+) s", text)
+    assert seen and float(seen.group(1)) == h, text  # the step it saw
+    limit = re.search(r"stability limit: (\S+) s at t", text)
+    assert limit and float(limit.group(1)) == pytest.approx(case["limit"], rel=2e-3), text
 
 
 @pytest.mark.parametrize("name", CASES)

@@ -11,6 +11,7 @@ use fmi2_shell::{
 };
 use serde::{Deserialize, Serialize};
 
+mod stability;
 pub mod variables;
 pub mod vars;
 
@@ -354,6 +355,10 @@ impl fmi2_shell::Model for UsmStator {
             self.vars.e_end = Some(self.vars.stored_energy());
         }
         Ok(())
+    }
+
+    fn explicit_step_limit(&mut self) -> Option<f64> {
+        self.forward_euler_limit()
     }
 
     /// The square wave's switching instants are time events: the level
