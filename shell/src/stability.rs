@@ -24,13 +24,14 @@
 //!
 //! 1. *Forward Euler steps*: each step is x_k = x_{k−1} + h ẋ_{k−1} to a
 //!    relative [`EULER_IDENTITY`], with ẋ_{k−1} the derivatives this FMU
-//!    returned at the previous point, and h the same in every step of the
-//!    run of such steps. An implicit, multistep, Runge–Kutta or
+//!    returned at the previous point (h may vary: a fixed-step importer
+//!    shortens the step that ends at a time event). An implicit, multistep, Runge–Kutta or
 //!    error-controlled solver (CVode, LSODA, Radau, the FMU's own
 //!    Co-Simulation) does not step like that, except by rounding where
 //!    nothing moves (then 3 cannot hold): it is never warned.
-//! 2. *Above the limit*: h > h*, the least limit the model gave at the
-//!    start of each window of [`WINDOW`] steps of the run.
+//! 2. *Above the limit*: h > h*, h the longest step of the run of such
+//!    steps, h* the least limit the model gave at its first step and at the
+//!    start of each window of [`WINDOW`] steps.
 //! 3. *Diverging*: the growth of the unstable mode, seen in the second
 //!    difference of the states, D_k = max_i |x_k − 2x_{k−1} + x_{k−2}|_i /
 //!    nominal_i (for forward Euler h(ẋ_{k−1} − ẋ_{k−2}): ≈ h²ẍ where the
@@ -98,9 +99,11 @@ struct Point {
     dx: Vec<f64>,
 }
 
-/// A run of forward Euler steps of one h.
+/// A run of forward Euler steps.
 #[derive(Debug, Clone, Default)]
 struct Run {
+    /// The longest step of the run (a fixed-step importer shortens the
+    /// steps that end at a time event).
     h: f64,
     t0: f64,
     steps: u64,
@@ -117,6 +120,8 @@ struct Run {
     window_max: (f64, usize),
     /// The windows' maxima so far (with their states).
     maxima: Vec<(f64, usize)>,
+    /// D of the last [`SUSTAINED`] + 1 steps, the newest last.
+    recent: [f64; SUSTAINED + 1],
 }
 
 /// What the shell saw of the importer's steps in Model Exchange (not part
@@ -178,38 +183,42 @@ impl Monitor {
     /// One forward Euler step of length `h`, from `previous` to `self.last`.
     fn step<M: Model>(&mut self, model: &mut M, previous: Point, h: f64, log: &Logger) {
         let now = self.last.as_ref().map_or(&[][..], |p| &p.x[..]);
-        let same_h = |r: &Run| (r.h - h).abs() <= 1e-6 * h;
-        let Some(run) = self.run.as_mut().filter(|r| same_h(r)) else {
+        let Some(run) = self.run.as_mut() else {
             let mut nominals = vec![1.0; now.len()];
             model.nominals(&mut nominals);
-            self.run = Some(Run {
+            let mut run = Run {
                 h,
                 t0: previous.t,
                 nominals,
                 x_before: previous.x,
                 window: u64::from(WINDOW),
                 ..Run::default()
-            });
+            };
+            run.note_limit(model);
+            self.run = Some(run);
             return;
         };
         if run.steps % run.window == 0 {
-            if let Some(limit) = model.explicit_step_limit() {
-                let at = Some((limit, model.time()));
-                run.first_limit = run.first_limit.or(at);
-                if run.limit.is_none_or(|(l, _)| limit < l) {
-                    run.limit = at;
-                }
-            }
+            run.note_limit(model);
         }
+        run.h = run.h.max(h);
         run.steps += 1;
         let d = second_difference(&run.x_before, &previous.x, now, &run.nominals);
         run.x_before = previous.x;
         if d.0 > run.window_max.0 {
             run.window_max = d;
         }
-        if run.steps % run.window == 0 {
+        run.recent.rotate_left(1);
+        run.recent[SUSTAINED] = d.0;
+        let closes = run.steps % run.window == 0;
+        if closes {
             run.close_window();
-            if let Some(message) = run.diverging::<M>(model.time()) {
+        }
+        let growth = run
+            .fast_growth()
+            .or_else(|| closes.then(|| run.slow_growth()).flatten());
+        if let Some(growth) = growth {
+            if let Some(message) = run.diverging::<M>(model.time(), d, &growth) {
                 log.warn_in(Category::ExplicitStability, &message);
                 self.warned = true;
                 self.run = None;
@@ -220,6 +229,17 @@ impl Monitor {
 }
 
 impl Run {
+    /// The model's limit now, kept if it is the first or the least.
+    fn note_limit<M: Model>(&mut self, model: &mut M) {
+        if let Some(limit) = model.explicit_step_limit() {
+            let at = Some((limit, model.time()));
+            self.first_limit = self.first_limit.or(at);
+            if self.limit.is_none_or(|(l, _)| limit < l) {
+                self.limit = at;
+            }
+        }
+    }
+
     /// Keeps this window's maximum; merges neighbours when the windows are
     /// full (their maxima are those of windows twice as long).
     fn close_window(&mut self) {
@@ -241,11 +261,26 @@ impl Run {
         }
     }
 
-    /// The message, if the run's steps exceed the limit and the states
-    /// diverge (rules 2 and 3 of the module's documentation).
-    fn diverging<M: Model>(&self, t: f64) -> Option<String> {
-        let (least, t_least) = self.limit.filter(|&(l, _)| self.h > l)?;
-        let (first, t_first) = self.first_limit?;
+    /// Rule 3 within a few steps: D grew in each of the last [`SUSTAINED`]
+    /// steps, by [`GROWTH`] in all, to [`VISIBLE`] (a mode amplified many
+    /// times per step, which lift-off or overflow ends within a window).
+    fn fast_growth(&self) -> Option<String> {
+        let r = &self.recent;
+        let (first, last) = (r[0], r[SUSTAINED]);
+        let rising = r.windows(2).all(|p| p[1] > p[0]);
+        (self.steps > SUSTAINED as u64 && rising && last >= (GROWTH * first).max(VISIBLE)).then(
+            || {
+                format!(
+                    "{:.0} times what it was {SUSTAINED} steps before",
+                    last / first
+                )
+            },
+        )
+    }
+
+    /// Rule 3 over the run: the last [`SUSTAINED`] windows' maxima all
+    /// [`GROWTH`] times the largest D of the run's first half, and [`VISIBLE`].
+    fn slow_growth(&self) -> Option<String> {
         let n = self.maxima.len();
         if n < 2 * SUSTAINED {
             return None;
@@ -256,18 +291,25 @@ impl Run {
         if !recent.iter().all(|m| m.0 >= threshold) {
             return None;
         }
-        let (d, i) = recent[SUSTAINED - 1];
-        let growth = if first_half > 0.0 {
+        let d = recent[SUSTAINED - 1].0;
+        Some(if first_half > 0.0 {
             format!(
                 "{:.0} times its largest in the first half of those steps",
                 d / first_half
             )
         } else {
             "from 0 in the first half of those steps".to_string()
-        };
+        })
+    }
+
+    /// The message, if the run's steps exceed the limit (rule 2) and D,
+    /// now `(d, i)`, grew (rule 3) as `growth` says.
+    fn diverging<M: Model>(&self, t: f64, (d, i): (f64, usize), growth: &str) -> Option<String> {
+        let (least, t_least) = self.limit.filter(|&(l, _)| self.h > l)?;
+        let (first, t_first) = self.first_limit?;
         let md = M::description();
         let state = md.variables[md.states[i] as usize].name;
-        let limit = if t_least == t_first {
+        let limit = if format!("{least:.3e}") == format!("{first:.3e}") {
             format!("{first:.3e} s at t = {} s", Num(t_first))
         } else {
             format!(
@@ -277,8 +319,8 @@ impl Run {
             )
         };
         Some(format!(
-            "the importer's steps of h = {} s since t = {} s are forward Euler steps (x + h dx/dt) above this FMU's explicit stability limit: {limit} (forward Euler is stable while h < min -2 Re(lambda)/|lambda|^2 over the eigenvalues lambda of the Jacobian). The states diverge: at t = {} s the second difference of {state} is {d:.3} of its nominal after {} steps, {growth}. The results are not a solution of the model: take steps below {least:.3e} s, or an implicit or error-controlled solver such as CVode (logged once)",
-            Num(self.h),
+            "the importer's steps of h = {:.5e} s since t = {} s are forward Euler steps (x + h dx/dt) above this FMU's explicit stability limit: {limit} (forward Euler is stable while h < min -2 Re(lambda)/|lambda|^2 over the eigenvalues lambda of the Jacobian). The states diverge: at t = {} s the second difference of {state} is {d:.3} of its nominal after {} steps, {growth}. The results are not a solution of the model: take steps below {least:.3e} s, or an implicit or error-controlled solver such as CVode (logged once)",
+            self.h,
             Num(self.t0),
             Num(t),
             self.steps,

@@ -73,9 +73,27 @@ def test_euler_above_the_limit_is_warned_once(fmus, name):
     status, _, text = warned[0]
     assert status == 1  # fmi2Warning in the logger; the calls answered fmi2OK
     seen = re.search(r"steps of h = (\S+) s", text)
-    assert seen and float(seen.group(1)) == h, text  # the step it saw
+    assert seen and float(seen.group(1)) == pytest.approx(h, rel=1e-5), text  # the step it saw
     limit = re.search(r"stability limit: (\S+) s at t", text)
     assert limit and float(limit.group(1)) == pytest.approx(case["limit"], rel=2e-3), text
+
+
+# the issue's runs: forward Euler at the default experiment's output interval
+# (fmusim's default; USMContact 1e-4 s = 21 limits, USMStator's square wave at
+# its stepSize 2e-6 s = 80 limits): USMContact ended at -12.19 rad/s, USMStator
+# overflows
+DEFAULT_RUNS = {"USMContact": (1e-4, 0.05), "USMStator": (2e-6, 0.02)}
+
+
+@pytest.mark.parametrize("name", CASES)
+def test_the_issues_default_runs_are_warned_once(fmus, name):
+    h, stop = DEFAULT_RUNS[name]
+    messages = []
+    simulate(fmus[name], "Euler", messages, step_size=h, output_interval=h, stop_time=stop)
+    warned = logged(messages)
+    print(warned)
+    assert len(warned) == 1 and warned[0][0] == 1, warned
+    assert float(re.search(r"steps of h = (\S+) s", warned[0][2]).group(1)) == pytest.approx(h, rel=1e-5)
 
 
 @pytest.mark.parametrize("name", CASES)

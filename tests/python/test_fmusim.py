@@ -66,15 +66,18 @@ def fmus(fmu_path):
     return paths
 
 
-def run_fmusim(fmusim, fmu, out, *options, start=None):
+def run_fmusim(fmusim, fmu, out, *options, start=None, logs=None):
     """Runs fmusim, returns the output CSV as a structured array; a failing
-    run raises with fmusim's log (FreeStateRefused for issue 23's item 6)."""
+    run raises with fmusim's log (FreeStateRefused for issue 23's item 6).
+    logs: a list that receives fmusim's log (stdout and stderr) as one string."""
     cmd = [str(fmusim), "--logging-on", "--log-level", "warning", *options, "--output-file", str(out)]
     for name, value in (start or {}).items():
         cmd += ["--start-value", name, repr(value)]
     cmd.append(str(fmu))
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
     log = p.stdout + p.stderr
+    if logs is not None:
+        logs.append(log)
     if p.returncode != 0:
         exc = FreeStateRefused if "FreeFMUstate" in log else AssertionError
         raise exc(f"{' '.join(cmd)} ended with {p.returncode}:\n{log[-3000:]}")
@@ -155,3 +158,33 @@ def test_state_round_trip(fmusim, fmus, model, interface, tmp_path):
     tail = whole[whole["time"] >= half - 1e-12]
     worst = _worst(second, tail, case["outputs"], peak_of=whole)
     assert max(worst.values()) < ROUND_TRIP[interface], worst
+
+
+# fmusim's default Model Exchange solver, forward Euler at the output interval
+# (issue 23, item 7): per FMU the forward Euler limit at its start values
+# (tests/python/test_explicit_stability.py), a multiple above it, a stop time
+EULER = {
+    "USMContact": dict(limit=4.653e-6, above=2.0, stop=0.02),
+    "USMStator": dict(limit=2.504e-8, above=4.0, stop=4e-3),
+}
+
+
+@pytest.mark.parametrize("factor", ["above", 0.5])
+@pytest.mark.parametrize("model", sorted(CASES))
+def test_me_euler_is_warned_above_the_limit_only(fmusim, fmus, model, factor, tmp_path):
+    """fmusim --interface-type me (its default --solver euler): one message in
+    logExplicitStability (a logged warning; every call answered fmi2OK, or fmusim
+    would have stopped) at a step above the limit, none below it."""
+    e = EULER[model]
+    h = e["limit"] * (e["above"] if factor == "above" else factor)
+    stop = e["stop"] if factor == "above" else e["stop"] / 8
+    logs = []
+    run_fmusim(fmusim, fmus[model], tmp_path / "euler.csv", "--interface-type", "me",
+               "--stop-time", repr(stop), "--output-interval", repr(h), start=CASES[model]["start"],
+               logs=logs)
+    warned = [line for line in logs[0].splitlines() if "forward Euler steps" in line]
+    print(f"{model}, fmusim euler at h = {h:.4g} s:", warned)
+    if factor == "above":
+        assert len(warned) == 1 and warned[0].startswith("[Warning]"), logs[0][-2000:]
+    else:
+        assert warned == [], warned
