@@ -38,14 +38,25 @@
 //!    step resolves the motion, (hλ)² times the mode's amplitude where it
 //!    does not). The run is cut into windows (of [`WINDOW`] steps, doubled
 //!    whenever [`MAX_WINDOWS`] are full, so the memory stays bounded) and
-//!    each window's maximum of D is kept. The states diverge when the last
-//!    [`SUSTAINED`] windows' maxima all exceed [`GROWTH`] times the largest
-//!    D of the first half of the run, and [`VISIBLE`]. A bounded motion,
-//!    however it oscillates, has a first half as large as its second once
-//!    the run spans its period; a ramp from rest at most doubles per
-//!    doubling of the run (t: 2, t³: 8); a single jump (a switching of the
-//!    source) is not in several windows; the unstable mode grows by |1 + hλ|
-//!    per step without end.
+//!    each window's maximum of D is kept. The states diverge when
+//!    - either D grew in each of the last [`SUSTAINED`] steps, by
+//!      [`GROWTH`] in all (a mode amplified many times per step, which
+//!      lift-off or an overflow ends within a window),
+//!    - or the last [`SUSTAINED`] windows' maxima all exceed [`GROWTH`]
+//!      times the largest D of the run's first 1/[`FIRST_PART`] (from
+//!      [`FIRST_PART`] windows on),
+//!
+//!    and D is at least [`VISIBLE`]. A bounded motion has its first eighth
+//!    as large as the rest once that eighth spans its period, a ramp from
+//!    rest ∝ t grows eightfold, a single jump (a switching of the source) is
+//!    in one window only; the unstable mode grows by |1 + hλ| per step until
+//!    the model's nonlinearity bounds it (USMContact's lift-off: from the
+//!    0.02 µm offset of tests/python/test_euler_stability.py at 1.05 times
+//!    the limit it grows about thirtyfold, mostly in the run's later part).
+//!    Forward Euler above h* is unstable whatever the start; the rule only
+//!    waits until the divergence shows (from an exact equilibrium it may
+//!    never: tests/python/test_euler_stability.py's 5 µs run lands on the
+//!    closed form, and is not warned).
 //!
 //! The cost in every importer: per fmi2GetDerivatives a copy of the states
 //! and a comparison (n operations); the model's limit only at a window's
@@ -80,8 +91,12 @@ pub const WINDOW: u32 = 8;
 /// Windows kept: when full, neighbours merge and the window doubles.
 pub const MAX_WINDOWS: usize = 512;
 
-/// Factor by which D must have grown over the first half of the run.
+/// Factor by which D must have grown over its largest in the run's first
+/// 1/[`FIRST_PART`].
 pub const GROWTH: f64 = 10.0;
+
+/// The part of the run D's growth is measured from: its first eighth.
+pub const FIRST_PART: usize = 8;
 
 /// Consecutive windows that must all show that growth.
 pub const SUSTAINED: usize = 3;
@@ -279,26 +294,30 @@ impl Run {
     }
 
     /// Rule 3 over the run: the last [`SUSTAINED`] windows' maxima all
-    /// [`GROWTH`] times the largest D of the run's first half, and [`VISIBLE`].
+    /// [`GROWTH`] times the largest D of the run's first 1/[`FIRST_PART`],
+    /// and [`VISIBLE`].
     fn slow_growth(&self) -> Option<String> {
         let n = self.maxima.len();
-        if n < 2 * SUSTAINED {
+        if n < FIRST_PART.max(2 * SUSTAINED) {
             return None;
         }
         let recent = &self.maxima[n - SUSTAINED..];
-        let first_half = self.maxima[..n / 2].iter().map(|m| m.0).fold(0.0, f64::max);
-        let threshold = (GROWTH * first_half).max(VISIBLE);
+        let first_part = self.maxima[..n / FIRST_PART]
+            .iter()
+            .map(|m| m.0)
+            .fold(0.0, f64::max);
+        let threshold = (GROWTH * first_part).max(VISIBLE);
         if !recent.iter().all(|m| m.0 >= threshold) {
             return None;
         }
         let d = recent[SUSTAINED - 1].0;
-        Some(if first_half > 0.0 {
+        Some(if first_part > 0.0 {
             format!(
-                "{:.0} times its largest in the first half of those steps",
-                d / first_half
+                "{:.0} times its largest in the first 1/{FIRST_PART} of those steps",
+                d / first_part
             )
         } else {
-            "from 0 in the first half of those steps".to_string()
+            format!("from 0 in the first 1/{FIRST_PART} of those steps")
         })
     }
 

@@ -6,7 +6,8 @@ stable while |1 + h lambda| < 1 for both eigenvalues, i.e. h < -2 Re(lambda)/|la
 = (d_Z/m_R)/(k_c/m_R) = d_Z/k_c: 4.65 us with the default parameters at F_N = 400 N.
 Below it the rotor lands on the closed-form speed (13); above it the axial mode grows
 (here from an axial offset of 0.02 um) and the run ends elsewhere or not at all.
-The Euler loop is this test's own, on pack/fmus.py's Model Exchange state vector.
+The Euler loop is this test's own, on pack/fmus.py's Model Exchange state vector;
+above the limit the FMU logs one message in logExplicitStability, below it none.
 """
 import math
 
@@ -28,8 +29,9 @@ def euler_limit():
     return h, k_c, lam
 
 
-def euler(model, h):
-    f = model.model("euler", phi_m=-math.pi / 2)
+def euler(model, h, messages=None):
+    f = model.model("euler", phi_m=-math.pi / 2, logging_on=messages is not None,
+                    messages=messages)
     order = model.state_names
     x = f.states()
     x[order.index("w_R")] += 0.02e-6  # off the axial equilibrium: the mode is excited
@@ -59,12 +61,18 @@ def test_the_limit_is_d_z_over_the_contact_stiffness():
 def test_euler_lands_on_the_closed_form_only_below_the_limit(model, factor):
     h_lim = euler_limit()[0]
     h = factor * h_lim
-    omega = euler(model, h)
+    messages = []
+    omega = euler(model, h, messages)
+    warned = [m for m in messages if m[1] == "logExplicitStability"]
     want = IdealWave(F_N=F_N, w_hat=W_HAT).omega_at_torque(0.0)
     print(f"Euler h = {h * 1e6:.3f} us ({factor} x limit): omega_R = {omega:.6f} rad/s, "
           f"closed form {want:.6f}")
+    print("  logExplicitStability:", [m[2][:160] for m in warned])
     if factor < 1:
         # a steady state of the ODE is a fixed point of Euler: no O(h) error left
         assert omega == pytest.approx(want, rel=1e-6)
+        assert warned == []
     else:
         assert not abs(omega / want - 1) < 1e-2
+        # the FMU saw the forward Euler steps above its limit diverge (issue 23, item 7)
+        assert len(warned) == 1, warned
