@@ -8,7 +8,7 @@
   fmiVersion="2.0"
   modelName="USMContact"
   guid="{3104ab10-09d2-4bbb-b661-94b4b0b1e73c}"
-  description="Stator/rotor contact interface of a rotary travelling-wave ultrasonic motor (Maas, Ide, Grotstollen): elastic contact layer, Coulomb friction, general non-ideal wave; rotor dynamics (9), (10). Model Exchange with an explicit fixed-step solver: forward Euler is stable only for steps h below d_Z/k_c, the axial contact mode's limit (k_c = 2 n (c_N/k) k x0 = 4.3e8 N/m at F_N = 400 N with the defaults, eigenvalues -1.0e4 +- 6.5e4i 1/s: h below 4.65 us; below 3.2 us for any F_N, since k x0 is at most pi); above it the axial mode grows and the run ends at a wrong speed without a message."
+  description="Stator/rotor contact interface of a rotary travelling-wave ultrasonic motor (Maas, Ide, Grotstollen): elastic contact layer, Coulomb friction, general non-ideal wave; rotor dynamics (9), (10). Model Exchange with an explicit fixed-step solver: forward Euler is stable only for steps h below d_Z/k_c, the axial contact mode's limit (k_c = 2 n (c_N/k) k x0 = 4.3e8 N/m at F_N = 400 N with the defaults, eigenvalues -1.0e4 +- 6.5e4i 1/s: h below 4.65 us; below 3.2 us for any F_N, since k x0 is at most pi); above it the axial mode grows and the run ends at a wrong speed; the FMU then logs one warning in the category logExplicitStability once the states diverge."
   author="USMContact developers"
   version="0.1.0"
   generationTool="USMContact build.rs"

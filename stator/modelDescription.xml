@@ -12,7 +12,7 @@
   fmiVersion="2.0"
   modelName="USMStator"
   guid="{47371835-171b-4114-a3a0-88cee991f54a}"
-  description="Piezoelectric stator (two orthogonal bending modes, force factor, clamped capacitance, dielectric loss) of a rotary travelling-wave ultrasonic motor with its two-phase series-L resonant inverter; instantaneous or envelope formulation; companion of USMContact."
+  description="Piezoelectric stator (two orthogonal bending modes, force factor, clamped capacitance, dielectric loss) of a rotary travelling-wave ultrasonic motor with its two-phase series-L resonant inverter; instantaneous or envelope formulation; companion of USMContact. Model Exchange with forward Euler is stable only for steps below 2.5e-8 s (instantaneous formulation) or 5.2e-6 s (envelope), h &lt; min -2 Re(lambda)/|lambda|^2 over the eigenvalues of the Jacobian at the start values; above, the FMU logs one warning in the category logExplicitStability once the states diverge."
   author="USMContact developers"
   version="0.1.0"
   generationTool="USMStator stator/build.rs"

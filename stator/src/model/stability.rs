@@ -56,6 +56,8 @@ mod tests {
         m.set(Var::formulation, Value::Integer(2));
         let h = m.explicit_step_limit().unwrap();
         println!("USMStator forward Euler limit, envelope: {h:e} s");
-        assert!(h > 1e-6, "{h:e}");
+        // the envelope's pair -821 +- 17 684i 1/s (the lower resonance seen
+        // from the carrier, 2.8 kHz away): 2 * 821 / |lambda|^2
+        assert!((5.23e-6..5.25e-6).contains(&h), "{h:e}");
     }
 }
