@@ -117,9 +117,11 @@ def test_cs_equals_fmpy(fmusim, fmus, model, tmp_path):
 @pytest.mark.parametrize("model", sorted(CASES))
 def test_me_cvode_close_to_fmpy(fmusim, fmus, model, tmp_path):
     case = CASES[model]
+    logs = []
     r = run_fmusim(fmusim, fmus[model], tmp_path / "me.csv", "--interface-type", "me", "--solver", "cvode",
                    "--tolerance", "1e-8", "--stop-time", repr(case["stop"]),
-                   "--output-interval", repr(case["interval"]), start=case["start"])
+                   "--output-interval", repr(case["interval"]), start=case["start"], logs=logs)
+    assert "forward Euler steps" not in logs[0]  # no logExplicitStability under CVode
     ref = _fmpy(fmus[model], case, "ModelExchange", solver="CVode", relative_tolerance=1e-8)
     worst = _worst(r, ref, case["outputs"])
     assert max(worst.values()) < 1e-6, worst
