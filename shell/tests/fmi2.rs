@@ -34,6 +34,8 @@ use common::linked_api;
 
 #[path = "fmi2/dynamics.rs"]
 mod dynamics;
+#[path = "fmi2/explicit.rs"]
+mod explicit;
 #[path = "fmi2/fmu_state.rs"]
 mod fmu_state;
 #[path = "fmi2/guards.rs"]

@@ -179,6 +179,11 @@ impl fmi2_shell::Model for Dahlquist {
         Ok(self.rate())
     }
 
+    /// Forward Euler's limit on dx/dt = λ x: 2/|λ| for λ < 0.
+    fn explicit_step_limit(&mut self) -> Option<f64> {
+        fmi2_shell::stability::forward_euler_limit([(self.lambda, 0.0)])
+    }
+
     fn directional_derivative(
         &mut self,
         unknown: &[u32],
