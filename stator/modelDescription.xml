@@ -12,7 +12,7 @@
   fmiVersion="2.0"
   modelName="USMStator"
   guid="{47371835-171b-4114-a3a0-88cee991f54a}"
-  description="Piezoelectric stator (two orthogonal bending modes, force factor, clamped capacitance, dielectric loss) of a rotary travelling-wave ultrasonic motor with its two-phase series-L resonant inverter; instantaneous or envelope formulation; companion of USMContact."
+  description="Piezoelectric stator (two orthogonal bending modes, force factor, clamped capacitance, dielectric loss) of a rotary travelling-wave ultrasonic motor with its two-phase series-L resonant inverter; instantaneous or envelope formulation; companion of USMContact. Model Exchange with forward Euler is stable only for steps below 2.5e-8 s (instantaneous formulation) or 5.2e-6 s (envelope), h &lt; min -2 Re(lambda)/|lambda|^2 over the eigenvalues of the Jacobian at the start values; above, the FMU logs one warning in the category logExplicitStability once the states diverge."
   author="USMContact developers"
   version="0.1.0"
   generationTool="USMStator stator/build.rs"
@@ -112,6 +112,7 @@
     <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
     <Category name="logStatusError" description="Calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logExplicitStability" description="Model Exchange: one message (status fmi2Warning in the logger; every call still returns fmi2OK) when the importer's steps are forward Euler steps above the explicit stability limit the FMU computes from its Jacobian (h &lt; min -2 Re(lambda)/|lambda|^2 over its eigenvalues lambda) and the states diverge: the results are then wrong; on with loggingOn, or by name in fmi2SetDebugLogging"/>
     <Category name="logAll" description="Everything, including every call"/>
   </LogCategories>
 

@@ -151,6 +151,10 @@ impl<M: Model> Snapshot<M> {
 pub struct Instance<M: Model> {
     pub log: Logger,
     s: Snapshot<M>,
+    /// The importer's Model Exchange steps, watched for forward Euler above
+    /// the model's explicit limit (the importer's, not the model's: not in
+    /// the FMU state).
+    monitor: crate::stability::Monitor,
 }
 
 impl<M: Model> Instance<M> {
@@ -158,6 +162,7 @@ impl<M: Model> Instance<M> {
         Instance {
             log,
             s: Snapshot::new(interface),
+            monitor: Default::default(),
         }
     }
 
@@ -259,6 +264,7 @@ impl<M: Model> Instance<M> {
 
     pub fn reset(&mut self) {
         self.s = Snapshot::new(self.s.interface);
+        self.monitor.reset();
         self.log.log(Category::Events, "reset to the start values");
     }
 
@@ -427,6 +433,9 @@ impl<M: Model> Instance<M> {
                 Num(*d),
                 Num(self.s.model.time())
             ));
+        }
+        if self.s.mode == Mode::ContinuousTimeMode {
+            self.monitor.observe(&mut self.s.model, out, &self.log);
         }
         Ok(())
     }
