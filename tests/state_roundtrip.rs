@@ -286,12 +286,12 @@ fn forged_co_simulation_states_are_refused_by_both_paths() {
         ),
         (
             "an input derivative set in the future",
-            edited(&good, "/model/vars/rates/t_ref/1", json!(t + 1.0)),
+            edited(&good, "/model/vars/rates/t_ref/2", json!(t + 1.0)),
             vec!["M_L", "t_ref", "after the model's time"],
         ),
         (
             "energies without integrate_energies",
-            edited(&good, "/model/vars/integrate_energies", json!(false)),
+            edited(&good, "/model/vars/params/integrate_energies", json!(false)),
             vec!["E_n", "integrate_energies = false"],
         ),
         (
@@ -306,7 +306,7 @@ fn forged_co_simulation_states_are_refused_by_both_paths() {
         ),
         (
             "parameter out of range",
-            edited(&good, "/model/vars/contact/mu", json!(-0.1)),
+            edited(&good, "/model/vars/params/mu", json!(-0.1)),
             vec!["mu"],
         ),
         (
@@ -391,7 +391,7 @@ fn forged_model_exchange_and_instantiated_states_are_refused_by_both_paths() {
         (
             "an input derivative in Model Exchange",
             edited(
-                &edited(&good, "/model/vars/rates/d/0/0", json!(5.0)),
+                &edited(&good, "/model/vars/rates/d/1/0", json!(5.0)),
                 "/model/vars/rates/active",
                 json!(true),
             ),

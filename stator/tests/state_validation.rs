@@ -202,7 +202,7 @@ fn forged_stator_states_are_refused_by_both_paths() {
         ),
         (
             "a parameter out of range",
-            edited(&good, "/model/vars/phase/c_p", json!(-1.0)),
+            edited(&good, "/model/vars/params/c_p", json!(-1.0)),
             vec!["C_p"],
         ),
     ];

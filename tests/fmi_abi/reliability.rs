@@ -397,12 +397,12 @@ fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
         ),
         (
             "an input derivative from the future",
-            with("/model/vars/rates/t_ref/1", json!(t + 1.0)),
+            with("/model/vars/rates/t_ref/2", json!(t + 1.0)),
             vec!["M_L", "t_ref"],
         ),
         (
             "energies without integrate_energies",
-            with("/model/vars/integrate_energies", json!(false)),
+            with("/model/vars/params/integrate_energies", json!(false)),
             vec!["E_n", "integrate_energies"],
         ),
     ];

@@ -305,7 +305,7 @@ fn fmu_states_and_their_serialisation_continue_bit_for_bit() {
     let s = unsafe { fmi::fmi3DeserializeFMUState(k.c, bytes.as_ptr(), bytes.len(), &mut other) };
     k.expect_error(
         s,
-        &["CoSimulation instance given to a ModelExchange instance"],
+        &["interface = CoSimulation, but this instance is ModelExchange"],
     );
 }
 
