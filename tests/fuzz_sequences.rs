@@ -1,4 +1,4 @@
-//! The fuzzer's generator (fuzz/generator.rs) as an ordinary test, on
+//! The fuzzer's generator (fuzz/generator/mod.rs) as an ordinary test, on
 //! USMContact: a few thousand random FMI call sequences from a seeded PRNG,
 //! driven through the exported C functions in process, each call checked
 //! against the properties listed in the generator (no panic, no non-finite
@@ -10,7 +10,7 @@
 
 #[path = "common/fmi_api.rs"]
 mod fmi_api;
-#[path = "../fuzz/generator.rs"]
+#[path = "../fuzz/generator/mod.rs"]
 mod generator;
 #[path = "../fuzz/standard.rs"]
 mod standard;

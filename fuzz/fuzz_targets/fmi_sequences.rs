@@ -1,13 +1,13 @@
 //! libFuzzer target: the input bytes choose one FMI call sequence of
 //! USMContact (interface, calls, hostile values, FMU-state edits); the
 //! generator panics, and libFuzzer reports a crash, when a property of
-//! `fuzz/generator.rs` is violated. Release build: a call may take at most
+//! `fuzz/generator/mod.rs` is violated. Release build: a call may take at most
 //! 1 s of wall time.
 #![no_main]
 
 #[path = "../../tests/common/fmi_api.rs"]
 mod fmi_api;
-#[path = "../generator.rs"]
+#[path = "../generator/mod.rs"]
 mod generator;
 #[path = "../standard.rs"]
 mod standard;

@@ -1,12 +1,12 @@
 //! libFuzzer target: as `fmi_sequences.rs`, on USMStator (the companion
 //! FMU on the same shell): the input bytes choose one FMI call sequence; a
-//! violated property of `fuzz/generator.rs` is a crash. Release build: a
+//! violated property of `fuzz/generator/mod.rs` is a crash. Release build: a
 //! call may take at most 1 s of wall time.
 #![no_main]
 
 #[path = "../../tests/common/fmi_api.rs"]
 mod fmi_api;
-#[path = "../generator.rs"]
+#[path = "../generator/mod.rs"]
 mod generator;
 #[path = "../standard.rs"]
 mod standard;

@@ -1,4 +1,4 @@
-//! The fuzzer's generator (../fuzz/generator.rs) on USMStator: random FMI
+//! The fuzzer's generator (../fuzz/generator/mod.rs) on USMStator: random FMI
 //! call sequences from a seeded PRNG through the exported C functions in
 //! process, with the properties and the seeds of USMContact's run
 //! (../tests/fuzz_sequences.rs): no panic, no non-finite value with fmi2OK,
@@ -9,7 +9,7 @@
 
 #[path = "../../tests/common/fmi_api.rs"]
 mod fmi_api;
-#[path = "../../fuzz/generator.rs"]
+#[path = "../../fuzz/generator/mod.rs"]
 mod generator;
 #[path = "../../fuzz/standard.rs"]
 mod standard;

@@ -1,0 +1,300 @@
+//! The FMU-state calls of the driver: get, set, free, serialise, bit flips and hand edits.
+
+use std::ptr::null_mut;
+
+use fmi_sys::fmi2::*;
+
+use super::{real, Driver, Handle, Source, ERROR, OK};
+use crate::standard::{allowed, State};
+
+impl<S: Source> Driver<'_, '_, S> {
+    // ---- FMU state -----------------------------------------------------
+
+    pub(super) fn get_state(&mut self) {
+        let live: Vec<usize> = (0..self.handles.len())
+            .filter(|&k| self.handles[k].live)
+            .collect();
+        let reuse = (!live.is_empty() && self.src.chance(30)).then(|| self.src.pick(&live));
+        let mut slot: fmi2FMUstate = reuse.map_or(null_mut(), |k| self.handles[k].ptr);
+        let (c, f) = (self.c, self.api());
+        let before = self.state;
+        let s = self.call("fmi2GetFMUstate", format!("reuse {reuse:?}"), || {
+            // SAFETY: a slot of ours.
+            unsafe { (f.fmi2GetFMUstate)(c, &mut slot) }
+        });
+        if s == OK {
+            match reuse {
+                Some(k) => self.handles[k].state = before,
+                None => self.push_handle(slot, before),
+            }
+        }
+    }
+
+    pub(super) fn set_or_free_state(&mut self) {
+        if self.handles.is_empty() {
+            return;
+        }
+        let k = self.src.below(self.handles.len());
+        let (ptr, live, state) = (
+            self.handles[k].ptr,
+            self.handles[k].live,
+            self.handles[k].state,
+        );
+        let (c, f) = (self.c, self.api());
+        match self.src.below(3) {
+            0 => {
+                let s = self.call("fmi2SetFMUstate", format!("#{k} live {live}"), || {
+                    // SAFETY: the FMU checks the handle against its own list.
+                    unsafe { (f.fmi2SetFMUstate)(c, ptr) }
+                });
+                if live && s == OK {
+                    self.state = state;
+                } else if !live && s != ERROR {
+                    self.fail("a freed FMU state was accepted");
+                }
+            }
+            1 => {
+                let mut slot = ptr;
+                let s = self.call("fmi2FreeFMUstate", format!("&#{k} live {live}"), || {
+                    // SAFETY: a slot of ours.
+                    unsafe { (f.fmi2FreeFMUstate)(c, &mut slot) }
+                });
+                if live && s == OK {
+                    self.handles[k].live = false;
+                }
+            }
+            // A freed state passed as if it were a slot is a dangling
+            // pointer: the FMU has to read through it and cannot tell it
+            // from a caller's slot that the allocator put there (the
+            // standard asks for a valid pointer), so only live states.
+            _ if !live => {}
+            _ => {
+                // The fmusim misuse: the state itself instead of its address.
+                let s = self.call(
+                    "fmi2FreeFMUstate",
+                    format!("#{k} itself, live {live}"),
+                    || {
+                        // SAFETY: the FMU recognises its own states before any use.
+                        unsafe { (f.fmi2FreeFMUstate)(c, ptr as *mut fmi2FMUstate) }
+                    },
+                );
+                if live && allowed("fmi2FreeFMUstate", self.me, self.state_before_error()) {
+                    if s != OK {
+                        self.fail(&format!(
+                            "FreeFMUstate(state itself) returned {s}, not OK (fmusim stops on anything else)"
+                        ));
+                    }
+                    self.handles[k].live = false;
+                }
+            }
+        }
+    }
+
+    /// The table allows the FMU-state functions in every state.
+    pub(super) fn state_before_error(&self) -> State {
+        self.state
+    }
+
+    pub(super) fn serialise(&mut self, ptr: fmi2FMUstate) -> Option<Vec<u8>> {
+        let (c, f) = (self.c, self.api());
+        let mut size = 0usize;
+        let s = self.call("fmi2SerializedFMUstateSize", String::new(), || {
+            // SAFETY: one writable size.
+            unsafe { (f.fmi2SerializedFMUstateSize)(c, ptr, &mut size) }
+        });
+        if s != OK {
+            return None;
+        }
+        let mut buf = vec![0u8; size];
+        let s = self.call("fmi2SerializeFMUstate", format!("{size}"), || {
+            // SAFETY: a buffer of `size` bytes.
+            unsafe { (f.fmi2SerializeFMUstate)(c, ptr, buf.as_mut_ptr() as *mut fmi2Byte, size) }
+        });
+        (s == OK).then_some(buf)
+    }
+
+    pub(super) fn deserialise(&mut self, bytes: &[u8], what: &str) -> (fmi2Status, fmi2FMUstate) {
+        let (c, f) = (self.c, self.api());
+        let mut out: fmi2FMUstate = null_mut();
+        let s = self.call("fmi2DeSerializeFMUstate", what.into(), || {
+            // SAFETY: `bytes.len()` readable bytes, one slot.
+            unsafe {
+                (f.fmi2DeSerializeFMUstate)(
+                    c,
+                    bytes.as_ptr() as *const fmi2Byte,
+                    bytes.len(),
+                    &mut out,
+                )
+            }
+        });
+        (s, out)
+    }
+
+    pub(super) fn serialise_and_mutate(&mut self) {
+        let live: Vec<usize> = (0..self.handles.len())
+            .filter(|&k| self.handles[k].live)
+            .collect();
+        if live.is_empty() {
+            return;
+        }
+        let k = self.src.pick(&live);
+        let (ptr, state) = (self.handles[k].ptr, self.handles[k].state);
+        let Some(bytes) = self.serialise(ptr) else {
+            return;
+        };
+        match self.src.below(3) {
+            0 => {
+                let (s, p) = self.deserialise(&bytes, "unchanged");
+                let healthy = state != State::Error && self.state != State::Error;
+                if healthy && s != OK {
+                    self.fail("the FMU refused a state it serialised itself");
+                }
+                self.adopt(s, p, state);
+            }
+            1 => {
+                let mut b = bytes.clone();
+                let bit = self.src.below(b.len() * 8);
+                b[bit / 8] ^= 1 << (bit % 8);
+                let (s, p) = self.deserialise(&b, &format!("bit {bit} flipped"));
+                if s == OK {
+                    self.fail(&format!("a state with bit {bit} flipped was accepted"));
+                }
+                self.stats.bit_flips_refused += 1;
+                self.adopt(s, p, state);
+            }
+            _ => self.hand_edit(&bytes),
+        }
+    }
+
+    /// Replaces one number of the JSON payload with a hostile one and
+    /// recomputes the checksum: only the invariant checks stand in the way.
+    pub(super) fn hand_edit(&mut self, bytes: &[u8]) {
+        let Some(nl) = bytes.iter().position(|&b| b == b'\n') else {
+            return;
+        };
+        let text = String::from_utf8_lossy(&bytes[nl + 1..]).into_owned();
+        let numbers: Vec<(usize, usize)> = number_spans(&text);
+        if numbers.is_empty() {
+            return;
+        }
+        let (a, b) = self.src.pick(&numbers);
+        let replacement = match self.src.below(4) {
+            0 => format!(
+                "{}",
+                self.src.pick(&[
+                    0u64,
+                    1,
+                    2,
+                    u64::MAX,
+                    0x7ff8_0000_0000_0000,
+                    0x7ff0_0000_0000_0000
+                ])
+            ),
+            1 => format!("{:e}", real(self.src, None))
+                .replace("inf", "1e999")
+                .replace("NaN", "0"),
+            2 => "null".into(),
+            _ => format!("{}", self.src.below(1000)),
+        };
+        let edited = format!("{}{replacement}{}", &text[..a], &text[b..]);
+        let mut framed = b"fmi2_shell FMU state crc32=".to_vec();
+        framed.extend_from_slice(
+            format!("{:08x}\n", fmi2_shell::instance::crc32(edited.as_bytes())).as_bytes(),
+        );
+        framed.extend_from_slice(edited.as_bytes());
+        let mode = json_mode(&edited);
+        let what = format!("edited {:?} -> {replacement}", &text[a..b]);
+        let (s, p) = self.deserialise(&framed, &what);
+        if s == OK {
+            self.stats.edits_accepted += 1;
+            let Some(state) = mode else {
+                self.fail("accepted a state without a mode");
+            };
+            let (c, f) = (self.c, self.api());
+            let set = self.call("fmi2SetFMUstate", "the edited state".into(), || {
+                // SAFETY: a state the FMU just handed out.
+                unsafe { (f.fmi2SetFMUstate)(c, p) }
+            });
+            self.adopt(s, p, state);
+            if set == OK {
+                self.state = state;
+                self.round_trip_current(state);
+            }
+        } else {
+            self.stats.edits_refused += 1;
+        }
+    }
+
+    /// An accepted state, once set, serialises to one that is accepted again.
+    pub(super) fn round_trip_current(&mut self, state: State) {
+        let mut slot: fmi2FMUstate = null_mut();
+        let (c, f) = (self.c, self.api());
+        let s = self.call("fmi2GetFMUstate", "of the edited state".into(), || {
+            // SAFETY: a slot of ours.
+            unsafe { (f.fmi2GetFMUstate)(c, &mut slot) }
+        });
+        if s != OK {
+            return;
+        }
+        self.adopt(s, slot, state);
+        if let Some(bytes) = self.serialise(slot) {
+            let (s, p) = self.deserialise(&bytes, "round trip of the edited state");
+            if s != OK && state != State::Error {
+                self.fail("an accepted edited state did not survive a round trip");
+            }
+            self.adopt(s, p, state);
+        }
+    }
+
+    pub(super) fn adopt(&mut self, s: fmi2Status, p: fmi2FMUstate, state: State) {
+        if s == OK && !p.is_null() && !self.handles.iter().any(|h| h.ptr == p && h.live) {
+            self.push_handle(p, state);
+        }
+    }
+
+    /// A new state; the allocator may reuse the address of a freed one,
+    /// which then is no longer dead.
+    pub(super) fn push_handle(&mut self, ptr: fmi2FMUstate, state: State) {
+        self.handles.retain(|h| h.ptr != ptr);
+        self.handles.push(Handle {
+            ptr,
+            state,
+            live: true,
+        });
+    }
+}
+
+/// The spans of the JSON numbers in `text`.
+fn number_spans(text: &str) -> Vec<(usize, usize)> {
+    let b = text.as_bytes();
+    let mut spans = Vec::new();
+    let mut i = 0;
+    while i < b.len() {
+        let starts = (b[i] == b'-' || b[i].is_ascii_digit())
+            && (i == 0 || matches!(b[i - 1], b':' | b',' | b'['));
+        if starts {
+            let j = (i + 1..b.len())
+                .find(|&j| !matches!(b[j], b'0'..=b'9' | b'.' | b'e' | b'E' | b'-' | b'+'))
+                .unwrap_or(b.len());
+            spans.push((i, j));
+            i = j;
+        } else {
+            i += 1;
+        }
+    }
+    spans
+}
+
+/// The mode a serialised state's JSON names, as a column of the table.
+fn json_mode(text: &str) -> Option<State> {
+    let at = text.find("\"mode\":\"")? + 8;
+    let name = &text[at..at + text[at..].find('"')?];
+    Some(match name {
+        "Instantiated" => State::Instantiated,
+        "InitializationMode" => State::Initialization,
+        "EventMode" | "StepComplete" => State::EventOrStepComplete,
+        "ContinuousTimeMode" | "StepFailed" => State::ContinuousOrStepFailed,
+        "Terminated" => State::Terminated,
+        _ => State::Error,
+    })
+}
