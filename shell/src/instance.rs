@@ -5,8 +5,9 @@
 #![forbid(unsafe_code)]
 use serde::{Deserialize, Serialize};
 
+use crate::guard::Entry;
 use crate::logger::{Category, Logger};
-use crate::machine::{self, Function, Interface, Mode};
+use crate::machine::{self, Interface, Mode};
 use crate::variables::unknown_reference;
 use crate::{CallResult, Failure, Model, Num, Value, Variable};
 
@@ -180,11 +181,11 @@ impl<M: Model> Instance<M> {
 
     /// Refuses a call that the state-machine table does not allow now.
     #[inline]
-    pub fn allow(&self, f: Function) -> CallResult {
-        if machine::allowed_now(f, self.s.mode, self.s.interface) {
+    pub fn allow<F: Entry>(&self, f: F) -> CallResult {
+        if f.allowed_now(self.s.mode, self.s.interface) {
             return Ok(());
         }
-        match machine::refusal(f, self.s.mode, self.s.interface) {
+        match f.refusal(self.s.mode, self.s.interface) {
             Some(msg) => err(msg),
             None => Ok(()),
         }
@@ -344,6 +345,24 @@ impl<M: Model> Instance<M> {
         Ok(())
     }
 
+    /// [`Instance::set`] from an iterator of values: small batches stay
+    /// on the stack (setting inputs every step must not allocate).
+    pub fn set_values(&mut self, vrs: &[u32], values: impl Iterator<Item = Value>) -> CallResult {
+        const STACK: usize = 16;
+        if vrs.len() <= STACK {
+            let mut buf = [Value::Real(0.0); STACK];
+            let mut n = 0;
+            for (slot, v) in buf.iter_mut().zip(values) {
+                *slot = v;
+                n += 1;
+            }
+            self.set(vrs, &buf[..n])
+        } else {
+            let vals: Vec<Value> = values.collect();
+            self.set(vrs, &vals)
+        }
+    }
+
     // ---- Model Exchange ------------------------------------------------
 
     pub fn enter_event_mode(&mut self) -> CallResult {
@@ -440,6 +459,14 @@ impl<M: Model> Instance<M> {
     /// Checks the communication point against the model's time and the
     /// step's end against the stop time, then lets the model integrate with
     /// its own policy.
+    ///
+    /// A step the model cannot finish (its work budget spent, a state that
+    /// would not be finite) ends in fmi2Discard with the model's time at the
+    /// last point its states hold, within [t0, t0 + h] (t0 if it refused
+    /// before any work): fmi2LastSuccessfulTime reports it, the instance is
+    /// in StepFailed, and the importer retries from an FMU state it saved. A
+    /// model that left its time outside the step is a fault of the model,
+    /// turned into fmi2Error.
     pub fn do_step(&mut self, t0: f64, h: f64) -> CallResult {
         if !(t0.is_finite() && h.is_finite() && h >= 0.0) {
             return err(format!(
@@ -470,6 +497,15 @@ impl<M: Model> Instance<M> {
         // asked for.
         let result = self.s.model.do_step(t0, h, &self.log);
         if matches!(result, Err(Failure::Discard(_))) {
+            let t = self.s.model.time();
+            if !(t >= t0.min(t_fmu) && t <= t0 + h) {
+                return err(format!(
+                    "the model discarded the step [{}, {}] s but left its time at {} s, outside it",
+                    Num(t0),
+                    Num(t0 + h),
+                    Num(t)
+                ));
+            }
             self.s.mode = Mode::StepFailed;
         }
         result

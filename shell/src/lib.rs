@@ -1,9 +1,11 @@
-//! A generic FMI 2.0 shell, Model Exchange and Co-Simulation.
+//! A generic FMI 2.0 and FMI 3.0 shell, Model Exchange and Co-Simulation.
 //!
-//! The shell owns everything an FMU does for any model: the C ABI ([`abi`],
-//! the only `unsafe` code of the project, and the [`export_fmi2!`] macro that
-//! gives a model its 44 exported functions), the one state-machine table
-//! ([`machine`]), the value checks of the variable table, FMU state capture,
+//! The shell owns everything an FMU does for any model: the C ABIs ([`abi`]
+//! for FMI 2.0 with the [`export_fmi2!`] macro that gives a model its 44
+//! exported functions, [`fmi3`] for FMI 3.0 with [`export_fmi3!`]; with
+//! [`guard`] and [`fmu_state`], which both share, the only `unsafe` code of
+//! the project), one state-machine table per version ([`machine`],
+//! [`fmi3::machine`]), the value checks of the variable table, FMU state capture,
 //! serialisation and validation, and logging through the importer's
 //! callback ([`logger`]). A model plugs in through the [`Model`] trait, and
 //! its variable table comes from its own modelDescription.xml through the
@@ -42,18 +44,25 @@ macro_rules! fmi2_functions {
 }
 
 pub mod abi;
+pub mod fmi3;
+pub mod fmu_state;
+pub mod guard;
+pub mod inputs;
 pub mod instance;
 pub mod logger;
 pub mod machine;
+pub mod memo;
 mod number;
+pub mod sensitivity;
 mod variables;
 
+pub use inputs::InputRates;
 pub use instance::{Experiment, Instance, Snapshot};
 pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
 pub use number::Num;
 pub use variables::{
-    Causality, Initial, ModelDescription, Value, VarInfo, VarType, Variability, Variable,
+    Causality, Initial, ModelDescription, Unknown, Value, VarInfo, VarType, Variability, Variable,
 };
 
 /// Re-exported for the code [`export_fmi2!`] expands to.
@@ -125,8 +134,11 @@ pub trait Model:
     fn set_time(&mut self, t: f64);
 
     /// Checks of `value` for `v` beyond the variable table's type, finiteness
-    /// and min/max (a physical bound the XML cannot say, for instance).
-    fn check(v: Self::Var, value: Value) -> Result<(), String>;
+    /// and min/max (a physical bound the XML cannot say, for instance). The
+    /// default: none, the description says every bound.
+    fn check(_v: Self::Var, _value: Value) -> Result<(), String> {
+        Ok(())
+    }
 
     /// The value of `v` now.
     fn get(&mut self, v: Self::Var) -> Result<Value, String>;
@@ -150,8 +162,14 @@ pub trait Model:
     /// Model Exchange: the state derivatives at the current time, states and inputs.
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String>;
 
-    /// Nominal values of the states.
-    fn nominals(&self, out: &mut [f64]);
+    /// Nominal values of the states. The default: the `nominal` of each
+    /// state in modelDescription.xml (1 where it gives none).
+    fn nominals(&self, out: &mut [f64]) {
+        let md = Self::description();
+        for (o, &vr) in out.iter_mut().zip(md.states) {
+            *o = md.variables[vr as usize].nominal.unwrap_or(1.0);
+        }
+    }
 
     /// Co-Simulation: integrates from `t0` (the model's time) to `t0 + h`.
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult;

@@ -11,6 +11,7 @@ pub fn emit(d: &Description) -> String {
     var_enum(&mut c, d);
     states(&mut c, d);
     table(&mut c, d);
+    crate::emit_typed::emit_typed(&mut c, d);
     c
 }
 
@@ -32,9 +33,15 @@ fn header(c: &mut String, d: &Description) {
          /// GUID of modelDescription.xml; fmi2Instantiate refuses any other.\n\
          pub const GUID: &str = {:?};\n\
          /// DefaultExperiment's tolerance: the solver's when fmi2SetupExperiment gives none.\n\
-         pub const DEFAULT_TOLERANCE: f64 = {:?};",
+         pub const DEFAULT_TOLERANCE: f64 = {:?};\n\
+         /// `<CoSimulation maxOutputDerivativeOrder>`: the model's `Model::MAX_OUTPUT_DERIVATIVE_ORDER`.\n\
+         pub const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = {};\n\
+         /// `<CoSimulation canInterpolateInputs>`: whether the model takes input derivatives.\n\
+         pub const CAN_INTERPOLATE_INPUTS: bool = {};",
         d.guid,
-        d.default_tolerance.unwrap_or(1e-4)
+        d.default_tolerance.unwrap_or(1e-4),
+        d.max_output_derivative_order,
+        d.can_interpolate_inputs
     );
 }
 
@@ -97,6 +104,25 @@ fn states(c: &mut String, d: &Description) {
         "Index of each derivative in the derivative vector.",
         pairs.iter().map(|&(der, _)| v(der)),
     );
+    let arms = |of: &dyn Fn(&(usize, usize)) -> usize| -> String {
+        pairs
+            .iter()
+            .enumerate()
+            .map(|(k, p)| format!("Var::{} => {k}, ", v(of(p)).ident))
+            .collect()
+    };
+    let _ = writeln!(
+        c,
+        "\nimpl Var {{\n\
+         \x20   /// The index of this state in the state vector, if it is one.\n\
+         \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
+         \x20   pub fn state(self) -> Option<usize> {{ Some(match self {{ {}_ => return None }}) }}\n\
+         \x20   /// The index of this derivative in the derivative vector, if it is one.\n\
+         \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
+         \x20   pub fn derivative(self) -> Option<usize> {{ Some(match self {{ {}_ => return None }}) }}\n}}",
+        arms(&|p| p.1),
+        arms(&|p| p.0)
+    );
     for &(der, s) in &pairs {
         let _ = writeln!(
             c,
@@ -156,7 +182,8 @@ fn table(c: &mut String, d: &Description) {
          \x20   guid: GUID,\n    model_name: {:?},\n    variables: &VARIABLES,\n\
          \x20   n_states: N_STATES,\n\
          \x20   states: &[{st}],\n    derivatives: &[{der}],\n    n_event_indicators: {},\n\
-         \x20   log_categories: &[{cats}],\n}};\n\
+         \x20   log_categories: &[{cats}],\n\
+         \x20   unknowns: &[{unknowns}],\n    initial_unknowns: &[{initial}],\n}};\n\
          /// `<LogCategories>` must be the shell's categories, in its order.\n\
          const _: () = assert!(fmi2_shell::logger::same_categories(&[{cats}]));",
         d.model_name,
@@ -164,5 +191,30 @@ fn table(c: &mut String, d: &Description) {
         cats = list(d.log_categories.iter(), |s| format!("{s:?}")),
         st = list(d.state_pairs().iter(), |&(_, s)| s.to_string()),
         der = list(d.state_pairs().iter(), |&(der, _)| der.to_string()),
+        unknowns = unknowns(d, d.outputs.iter().chain(&d.derivatives)),
+        initial = unknowns(d, d.initial_unknowns.iter()),
     );
+}
+
+/// `<ModelStructure>` unknowns as `fmi2_shell::Unknown`s, by value reference.
+fn unknowns<'a>(d: &Description, items: impl Iterator<Item = &'a crate::Unknown>) -> String {
+    let vr = |index: usize| d.variables[index - 1].vr;
+    list(items, |u| {
+        let deps = if u.listed {
+            format!(
+                "Some(&[{}])",
+                u.dependencies
+                    .iter()
+                    .map(|&i| vr(i).to_string())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )
+        } else {
+            "None".into()
+        };
+        format!(
+            "fmi2_shell::Unknown {{ vr: {}, dependencies: {deps} }}",
+            vr(u.index)
+        )
+    })
 }
