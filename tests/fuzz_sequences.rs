@@ -33,6 +33,8 @@ fn usm_contact() -> Fmu {
         api: fmi2_shell::fmi2_functions!(linked_api),
         desc: &usm_contact::model::vars::DESCRIPTION,
         max_step: f64::INFINITY,
+        input_derivatives_bounded: false,
+        at_bounds_accepted: true,
     }
 }
 
@@ -46,4 +48,20 @@ fn random_call_sequences_keep_the_properties() {
     // are discarded (and fmi2LastSuccessfulTime checked).
     assert!(stats.steps_discarded > 0, "no fmi2DoStep was discarded");
     stats.assert_coverage();
+    // USMContact interpolates its inputs and gives directional derivatives
+    // (canInterpolateInputs, providesDirectionalDerivative).
+    assert!(
+        stats.overrun_steps > 0,
+        "no step carried an input past its bound"
+    );
+    assert!(stats.extreme_seeds_ok > 0, "no extreme seed answered");
+}
+
+/// The long seeded run: `pack/fuzz SECONDS contact` where cargo-fuzz is not
+/// installed (`FUZZ_SECONDS=600 cargo test --release --test fuzz_sequences
+/// -- --ignored --nocapture long_run`); see `generator::long_run_from_env`.
+#[test]
+#[ignore = "a long run: pack/fuzz SECONDS contact"]
+fn long_run() {
+    generator::long_run_from_env(&usm_contact());
 }

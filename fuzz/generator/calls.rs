@@ -170,6 +170,13 @@ impl<S: Source> Driver<'_, '_, S> {
         } else {
             h
         };
+        self.step(t0, h);
+    }
+
+    /// fmi2DoStep(t0, h), counted, with the checks after a Discard: the
+    /// instance is in stepFailed and fmi2LastSuccessfulTime lies in the step
+    /// (returned with the status).
+    pub(super) fn step(&mut self, t0: f64, h: f64) -> (fmi2Status, f64) {
         let (c, f) = (self.c, self.api());
         let s = self.call("fmi2DoStep", format!("{t0:e}, {h:e}"), || {
             // SAFETY: our live instance.
@@ -196,7 +203,9 @@ impl<S: Source> Driver<'_, '_, S> {
             if s != OK || !(t0 <= last && last <= t0 + h) {
                 self.fail(&format!("after a Discard, fmi2LastSuccessfulTime = {last} (status {s}) is not in [{t0}, {}]", t0 + h));
             }
+            return (DISCARD, last);
         }
+        (s, f64::NAN)
     }
 
     pub(super) fn status_calls(&mut self) {

@@ -37,7 +37,9 @@ use crate::fmi_api::Api;
 use crate::standard::{allowed, State};
 
 mod calls;
+mod forge;
 mod me;
+mod misuse;
 mod source;
 mod state;
 
@@ -52,6 +54,17 @@ pub struct Fmu {
     /// unless the model is known not to bound a doStep's work (then the
     /// test that names the defect says so).
     pub max_step: f64,
+    /// Whether a step whose input derivatives carry an input past its
+    /// bound must be refused (issue 23 item 2): false until that fix lands,
+    /// and the generator counts such steps in [`Stats::known_defect_item2`]
+    /// instead of failing.
+    pub input_derivatives_bounded: bool,
+    /// Whether a parameter or input exactly at its min or max must be
+    /// accepted before initialisation ends: false while the description's
+    /// bounds are not those the model checks (issue 23 item 1: USMStator's
+    /// m, k, C_p and L have min="0" and refuse 0 until the `ranges` branch
+    /// lands); the refusals are then counted in [`Stats::known_defect_item1`].
+    pub at_bounds_accepted: bool,
 }
 
 impl Fmu {
@@ -98,6 +111,28 @@ pub struct Stats {
     pub bit_flips_refused: u64,
     pub edits_accepted: u64,
     pub edits_refused: u64,
+    /// Parameters and inputs set at a bound and accepted; set one ulp
+    /// beyond a bound and refused.
+    pub corners_accepted: u64,
+    pub corners_beyond_refused: u64,
+    /// Co-Simulation steps after input derivatives that carry an input
+    /// past its bound within the step.
+    pub overrun_steps: u64,
+    /// KNOWN DEFECT, issue 23 item 2, recorded and not failed while
+    /// `Fmu::input_derivatives_bounded` is false: such a step returned OK
+    /// with the extrapolated input out of range (or changed the state
+    /// while refusing).
+    pub known_defect_item2: u64,
+    /// KNOWN DEFECT, issue 23 item 1, recorded and not failed while
+    /// `Fmu::at_bounds_accepted` is false: a value exactly at a bound of
+    /// the description refused before initialisation ended.
+    pub known_defect_item1: u64,
+    /// Forged states by payload field: (accepted, refused).
+    pub forged: std::collections::BTreeMap<String, (u64, u64)>,
+    /// Directional derivatives with extreme seeds that returned OK (finite).
+    pub extreme_seeds_ok: u64,
+    /// Calls with a foreign pointer as the component (all refused).
+    pub foreign_refused: u64,
     pub max_call: Duration,
     pub max_call_what: String,
 }
@@ -116,6 +151,19 @@ impl Stats {
             self.edits_accepted > 0 && self.edits_refused > 0,
             "hand-edited states: none accepted or none refused"
         );
+        assert!(
+            self.corners_accepted > 0,
+            "no parameter at a bound accepted"
+        );
+        assert!(
+            self.corners_beyond_refused > 0,
+            "no value beyond a bound tried"
+        );
+        assert!(
+            self.forged.values().any(|&(_, r)| r > 0),
+            "no forged state refused"
+        );
+        assert!(self.foreign_refused > 0, "no foreign pointer tried");
     }
 }
 
@@ -177,18 +225,30 @@ fn real(src: &mut impl Source, info: Option<&VarInfo>) -> f64 {
             -1e300,
             1e-308,
         ]),
-        1 => match info.and_then(|i| if src.chance(50) { i.min } else { i.max }) {
-            // At a bound, or one ulp beyond it.
-            Some(b) if src.chance(50) => b,
-            Some(b) => f64::from_bits(b.to_bits().wrapping_add(1)),
-            None => start,
-        },
+        1 => {
+            let is_max = src.chance(50);
+            match info.and_then(|i| if is_max { i.max } else { i.min }) {
+                // At a bound, or one ulp beyond it.
+                Some(b) if src.chance(50) => b,
+                Some(b) => beyond(b, is_max),
+                None => start,
+            }
+        }
         2 => start,
         _ => {
             let e = src.below(25) as i32 - 12;
             let sign = if src.chance(20) { -1.0 } else { 1.0 };
             sign * start.abs().max(1e-6) * 10f64.powi(e / 2) * (1.0 + src.below(100) as f64 / 50.0)
         }
+    }
+}
+
+/// One ulp outside the bound `b`: above a maximum, below a minimum.
+fn beyond(b: f64, is_max: bool) -> f64 {
+    if is_max {
+        b.next_up()
+    } else {
+        b.next_down()
     }
 }
 
@@ -210,6 +270,99 @@ pub fn run_seeds(fmu: &Fmu, seed0: u64, sequences: u64, calls: usize, max_call: 
         Driver::run(fmu, &mut src, calls, max_call, &mut stats);
     }
     stats
+}
+
+/// What a long seeded run found: the run's counts and, per property
+/// violated, its first line, how often, and the first seed (replay it with
+/// `run_seeds(fmu, seed, 1, calls, ..)`, which panics with the sequence).
+#[derive(Debug, Default)]
+pub struct LongRun {
+    pub stats: Stats,
+    pub findings: std::collections::BTreeMap<String, (u64, u64)>,
+}
+
+/// The seeded runner for a long run (where cargo-fuzz is not installed):
+/// sequences from the seeds `seed0, seed0 + 1, ...` for `duration` of wall
+/// time, a violated property recorded (its message, the seed) and the run
+/// going on with the next seed.
+pub fn run_for(
+    fmu: &Fmu,
+    seed0: u64,
+    duration: Duration,
+    calls: usize,
+    max_call: Duration,
+) -> LongRun {
+    let mut run = LongRun::default();
+    let start = Instant::now();
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let mut seed = seed0;
+    while start.elapsed() < duration {
+        let mut stats = std::mem::take(&mut run.stats);
+        let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            let mut src = Prng::new(seed, 1 << 16);
+            Driver::run(fmu, &mut src, calls, max_call, &mut stats);
+            stats
+        }));
+        match caught {
+            Ok(s) => run.stats = s,
+            Err(payload) => {
+                let msg = payload
+                    .downcast_ref::<String>()
+                    .cloned()
+                    .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
+                    .unwrap_or_default();
+                let first = msg.lines().next().unwrap_or("").to_string();
+                run.findings.entry(first).or_insert((0, seed)).0 += 1;
+                // The sequence's counts are lost with it; count the sequence.
+                run.stats.sequences += 1;
+            }
+        }
+        seed += 1;
+    }
+    std::panic::set_hook(hook);
+    run
+}
+
+/// The long seeded run of `pack/fuzz SECONDS FMU` (an ignored test of
+/// each FMU, in release): `FUZZ_SECONDS` of wall time (default 600) from
+/// the seed `FUZZ_SEED0` (default 0x10_0000, past the seeds of the short
+/// run), 200 calls per sequence; prints the counts and the findings, then
+/// fails if there was one. `FUZZ_REPLAY=seed` replays one sequence instead
+/// and panics with its calls if it violates a property.
+pub fn long_run_from_env(fmu: &Fmu) {
+    let var = |k: &str| std::env::var(k).ok().and_then(|s| s.parse::<u64>().ok());
+    let max_call = Duration::from_secs(1);
+    if let Some(seed) = var("FUZZ_REPLAY") {
+        let stats = run_seeds(fmu, seed, 1, 200, max_call);
+        eprintln!("seed {seed} replayed: no property violated\n{stats:#?}");
+        return;
+    }
+    let (seconds, seed0) = (
+        var("FUZZ_SECONDS").unwrap_or(600),
+        var("FUZZ_SEED0").unwrap_or(0x10_0000),
+    );
+    let run = run_for(fmu, seed0, Duration::from_secs(seconds), 200, max_call);
+    eprintln!(
+        "{} for {seconds} s from seed {seed0}:\n{:#?}",
+        fmu.desc.model_name, run.stats
+    );
+    eprintln!(
+        "{}: sequences {}, calls {}, findings {} (distinct {})",
+        fmu.desc.model_name,
+        run.stats.sequences,
+        run.stats.calls,
+        run.findings.values().map(|f| f.0).sum::<u64>(),
+        run.findings.len()
+    );
+    for (what, (n, seed)) in &run.findings {
+        eprintln!("  {n} x {what}\n    replay: FUZZ_REPLAY={seed}");
+    }
+    assert!(
+        run.findings.is_empty(),
+        "the long run found {} violations",
+        run.findings.len()
+    );
 }
 
 /// One libFuzzer input: one sequence of at most 200 calls, each held to
@@ -372,7 +525,7 @@ impl<'s, 'f, S: Source> Driver<'s, 'f, S> {
         if self.src.chance(50) {
             return self.progress();
         }
-        match self.src.below(20) {
+        match self.src.below(22) {
             0 => self.setup_experiment(),
             1 => self.enter_init(),
             2 => self.exit_init(),
@@ -388,7 +541,8 @@ impl<'s, 'f, S: Source> Driver<'s, 'f, S> {
             15 => self.set_or_free_state(),
             16 => self.serialise_and_mutate(),
             17 | 18 => self.me_call(),
-            _ => self.unsupported_call(),
+            19 => self.unsupported_call(),
+            _ => self.hostile(),
         }
     }
 
@@ -397,6 +551,7 @@ impl<'s, 'f, S: Source> Driver<'s, 'f, S> {
     fn progress(&mut self) {
         let me = self.me;
         match self.state {
+            State::Instantiated if self.src.chance(15) => self.corner(),
             State::Instantiated if self.src.chance(30) => self.setup_experiment(),
             State::Instantiated if self.src.chance(40) => self.set_real(),
             State::Instantiated => self.enter_init(),
@@ -413,6 +568,7 @@ impl<'s, 'f, S: Source> Driver<'s, 'f, S> {
                     self.state = State::ContinuousOrStepFailed;
                 }
             }
+            State::EventOrStepComplete if self.src.chance(10) => self.input_derivative_overrun(),
             State::EventOrStepComplete if self.src.chance(60) => self.do_step(),
             State::EventOrStepComplete => self.get_real(),
             State::ContinuousOrStepFailed if me => self.me_call(),

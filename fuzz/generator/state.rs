@@ -197,32 +197,45 @@ impl<S: Source> Driver<'_, '_, S> {
             _ => format!("{}", self.src.below(1000)),
         };
         let edited = format!("{}{replacement}{}", &text[..a], &text[b..]);
+        let what = format!("edited {:?} -> {replacement}", &text[a..b]);
+        if self.try_edited(&edited, &what) {
+            self.stats.edits_accepted += 1;
+        } else {
+            self.stats.edits_refused += 1;
+        }
+    }
+
+    /// Frames an edited JSON payload with its recomputed checksum (as the
+    /// shell does: the header, the CRC-32 in 8 hex digits, a newline) and
+    /// deserialises it; an accepted state is set, must then behave (every
+    /// Real finite with OK, a short step or the derivatives), and must
+    /// survive a round trip. Whether it was accepted.
+    pub(super) fn try_edited(&mut self, edited: &str, what: &str) -> bool {
         let mut framed = b"fmi2_shell FMU state crc32=".to_vec();
         framed.extend_from_slice(
             format!("{:08x}\n", fmi2_shell::instance::crc32(edited.as_bytes())).as_bytes(),
         );
         framed.extend_from_slice(edited.as_bytes());
-        let mode = json_mode(&edited);
-        let what = format!("edited {:?} -> {replacement}", &text[a..b]);
-        let (s, p) = self.deserialise(&framed, &what);
-        if s == OK {
-            self.stats.edits_accepted += 1;
-            let Some(state) = mode else {
-                self.fail("accepted a state without a mode");
-            };
-            let (c, f) = (self.c, self.api());
-            let set = self.call("fmi2SetFMUstate", "the edited state".into(), || {
-                // SAFETY: a state the FMU just handed out.
-                unsafe { (f.fmi2SetFMUstate)(c, p) }
-            });
-            self.adopt(s, p, state);
-            if set == OK {
-                self.state = state;
-                self.round_trip_current(state);
-            }
-        } else {
-            self.stats.edits_refused += 1;
+        let mode = json_mode(edited);
+        let (s, p) = self.deserialise(&framed, what);
+        if s != OK {
+            return false;
         }
+        let Some(state) = mode else {
+            self.fail("accepted a state without a mode");
+        };
+        let (c, f) = (self.c, self.api());
+        let set = self.call("fmi2SetFMUstate", "the edited state".into(), || {
+            // SAFETY: a state the FMU just handed out.
+            unsafe { (f.fmi2SetFMUstate)(c, p) }
+        });
+        self.adopt(s, p, state);
+        if set == OK {
+            self.state = state;
+            self.behave();
+            self.round_trip_current(self.state);
+        }
+        true
     }
 
     /// An accepted state, once set, serialises to one that is accepted again.
@@ -265,7 +278,7 @@ impl<S: Source> Driver<'_, '_, S> {
 }
 
 /// The spans of the JSON numbers in `text`.
-fn number_spans(text: &str) -> Vec<(usize, usize)> {
+pub(super) fn number_spans(text: &str) -> Vec<(usize, usize)> {
     let b = text.as_bytes();
     let mut spans = Vec::new();
     let mut i = 0;

@@ -35,11 +35,17 @@ const MAX_CALL: Duration = Duration::from_secs(10);
 const MAX_STEP: f64 = 0.1;
 
 fn usm_stator() -> Fmu {
+    usm_stator_cut_to(MAX_STEP)
+}
+
+fn usm_stator_cut_to(max_step: f64) -> Fmu {
     use usm_stator::fmi;
     Fmu {
         api: fmi2_shell::fmi2_functions!(linked_api),
         desc: &usm_stator::model::vars::DESCRIPTION,
-        max_step: MAX_STEP,
+        max_step,
+        input_derivatives_bounded: false,
+        at_bounds_accepted: false,
     }
 }
 
@@ -118,4 +124,14 @@ fn a_long_square_wave_step_returns_in_bounded_time() {
     );
     assert!(dt < MAX_CALL, "a 1000 s step took {dt:?}");
     assert_eq!((q, last), (fmi2Status_fmi2OK, h));
+}
+
+/// The long seeded run: `pack/fuzz SECONDS stator` where cargo-fuzz is not
+/// installed (`FUZZ_SECONDS=600 cargo test --release -p usm_stator --test
+/// fuzz_sequences -- --ignored --nocapture long_run`), every step length
+/// as in the fuzz target; see `generator::long_run_from_env`.
+#[test]
+#[ignore = "a long run: pack/fuzz SECONDS stator"]
+fn long_run() {
+    generator::long_run_from_env(&usm_stator_cut_to(f64::INFINITY));
 }

@@ -1,0 +1,188 @@
+//! Forged FMU states: a serialised state of the FMU whose fields (the
+//! time, θ and the other states, the carrier and input-derivative anchors,
+//! the integrated energies, the square-wave levels, the mode, the
+//! experiment) are edited to impossible or inconsistent values, framed with
+//! a checksum recomputed as the shell does, so that only the FMU's semantic
+//! checks stand in the way. Refused, or accepted and then behaving (no
+//! non-finite value with OK, no crash, a round trip that is accepted).
+//! The fields are found by name in the payload, whatever the model.
+
+use std::ptr::null_mut;
+
+use fmi_sys::fmi2::*;
+
+use super::{Driver, Source, OK};
+
+/// Payload fields worth forging, by their JSON names in either FMU's state
+/// (a name a model does not have is skipped; any other field of the payload
+/// is edited now and then, see [`Driver::forge_state`]).
+const FIELDS: &[&str] = &[
+    "time",
+    "x",
+    "start_x",
+    "anchor",
+    "t_ref",
+    "d",
+    "energy",
+    "e_end",
+    "level",
+    "mode",
+    "interface",
+    "start_time",
+    "stop_time",
+    "tolerance",
+    "steady_under",
+    "anchor_stale",
+];
+
+/// Every mode the shell's states name, and one it does not.
+const MODES: &[&str] = &[
+    "Instantiated",
+    "InitializationMode",
+    "EventMode",
+    "ContinuousTimeMode",
+    "StepComplete",
+    "StepFailed",
+    "Terminated",
+    "Error",
+    "Bogus",
+];
+
+/// Where the JSON value starting at byte `i` of `b` ends (exclusive).
+fn value_end(b: &[u8], i: usize) -> usize {
+    let (mut depth, mut j, mut in_str) = (0i32, i, false);
+    while j < b.len() {
+        let ch = b[j];
+        if in_str {
+            if ch == b'\\' {
+                j += 1;
+            } else if ch == b'"' {
+                in_str = false;
+                if depth == 0 {
+                    return j + 1;
+                }
+            }
+        } else {
+            match ch {
+                b'"' => in_str = true,
+                b'[' | b'{' => depth += 1,
+                b']' | b'}' if depth == 0 => return j,
+                b']' | b'}' => {
+                    depth -= 1;
+                    if depth == 0 {
+                        return j + 1;
+                    }
+                }
+                b',' if depth == 0 => return j,
+                _ => {}
+            }
+        }
+        j += 1;
+    }
+    b.len()
+}
+
+/// The (key, value span) of every `"key":value` in `text`.
+fn fields(text: &str) -> Vec<(String, usize, usize)> {
+    let b = text.as_bytes();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while let Some(k) = text[i..].find("\":") {
+        let end = i + k;
+        let start = text[..end].rfind('"').map_or(end, |s| s + 1);
+        let v = end + 2;
+        out.push((text[start..end].to_string(), v, value_end(b, v)));
+        i = v;
+    }
+    out
+}
+
+impl<S: Source> Driver<'_, '_, S> {
+    /// A value to put in place of `old` (a number, string, array, null...).
+    fn forged_value(&mut self, key: &str, old: &str) -> String {
+        if old.starts_with('"') || key == "mode" || key == "interface" {
+            return format!("\"{}\"", self.src.pick(MODES));
+        }
+        if old == "true" || old == "false" {
+            return if old == "true" {
+                "false".into()
+            } else {
+                "true".into()
+            };
+        }
+        let x: f64 = old.parse().unwrap_or(0.0);
+        let pick = self.src.below(14);
+        match pick {
+            0 => "1e15".into(),
+            1 => "-1e15".into(),
+            2 => "-1.0".into(),
+            3 => "-1e-300".into(),
+            4 => "1e308".into(),
+            5 => "1e999".into(),
+            6 => "null".into(),
+            7 => format!("{:?}", x * (1.0 + 1e-9) + 1e-12),
+            8 => format!("{:?}", x + 1.0),
+            9 => format!("{:?}", x - 1.0),
+            10 => format!("{:?}", -x - 1e-3),
+            11 => "4.94e-324".into(),
+            12 => "0.5".into(),
+            _ => "0".into(),
+        }
+    }
+
+    /// Takes the current state, forges one field (or one element of an
+    /// array field) and offers it back through fmi2DeSerializeFMUstate.
+    pub(super) fn forge_state(&mut self) {
+        let mut slot: fmi2FMUstate = null_mut();
+        let (c, f) = (self.c, self.api());
+        let state = self.state;
+        let s = self.call("fmi2GetFMUstate", "to forge".into(), || {
+            // SAFETY: a slot of ours.
+            unsafe { (f.fmi2GetFMUstate)(c, &mut slot) }
+        });
+        if s != OK {
+            return;
+        }
+        self.adopt(s, slot, state);
+        let Some(bytes) = self.serialise(slot) else {
+            return;
+        };
+        let Some(nl) = bytes.iter().position(|&b| b == b'\n') else {
+            return;
+        };
+        let text = String::from_utf8_lossy(&bytes[nl + 1..]).into_owned();
+        let all = fields(&text);
+        let named: Vec<usize> = (0..all.len())
+            .filter(|&k| FIELDS.contains(&all[k].0.as_str()))
+            .collect();
+        let k = if !named.is_empty() && self.src.chance(85) {
+            self.src.pick(&named)
+        } else if !all.is_empty() {
+            self.src.below(all.len())
+        } else {
+            return;
+        };
+        let (key, mut a, mut b) = all[k].clone();
+        if text[a..b].starts_with('[') {
+            // One element of an array (θ is one of "x"): the k-th number.
+            let numbers = super::state::number_spans(&text[a..b]);
+            if let Some(&(p, q)) = (!numbers.is_empty())
+                .then(|| self.src.pick(&numbers))
+                .as_ref()
+            {
+                (a, b) = (a + p, a + q);
+            }
+        }
+        let old = text[a..b].to_string();
+        let new = self.forged_value(&key, &old);
+        let edited = format!("{}{new}{}", &text[..a], &text[b..]);
+        let what = format!("forged {key}: {old} -> {new}");
+        let accepted = self.try_edited(&edited, &what);
+        let counts = self.stats.forged.entry(key).or_default();
+        if accepted {
+            counts.0 += 1;
+        } else {
+            counts.1 += 1;
+        }
+    }
+}
