@@ -23,7 +23,23 @@
 //!   the FMU took itself (outside Error mode) is accepted back; an accepted
 //!   state, once set, serialises to a state that is accepted again;
 //! - after fmi2Discard from fmi2DoStep, fmi2LastSuccessfulTime lies in the
-//!   step and the instance is in stepFailed.
+//!   step and the instance is in stepFailed;
+//! - the hostile cases of issue 23 (`misuse.rs`, `forge.rs`): a parameter
+//!   or input one ulp beyond its min or max is refused, one at a bound (or
+//!   all at their minima or maxima) accepted before initialisation ends; a
+//!   step whose input derivatives carry an input past its bound is refused
+//!   with the state unchanged or stays within the bound; a forged FMU state
+//!   with a valid checksum is refused or behaves once set; directional
+//!   derivatives of extreme seeds are finite with OK; a foreign pointer as
+//!   the component or as an FMU state is refused and neither written nor
+//!   freed. Known defects still open on main are counted, not failed,
+//!   where the [`Fmu`] says so (`Stats::known_defect_item1`, `_item2`).
+//!
+//! The files: `source.rs` (the bytes), `stats.rs` (the counts), `runs.rs`
+//! (seeded, long and libFuzzer runs), `calls.rs` (common, values,
+//! Co-Simulation), `me.rs` (Model Exchange), `state.rs` (FMU states, bit
+//! flips, hand edits), `forge.rs` (forged states), `misuse.rs` (the other
+//! hostile cases).
 #![allow(clippy::missing_safety_doc, dead_code)]
 
 use std::ffi::c_char;
@@ -40,10 +56,16 @@ mod calls;
 mod forge;
 mod me;
 mod misuse;
+mod runs;
 mod source;
 mod state;
+mod stats;
 
+// Each user (the tests, the fuzz targets) takes the runner it needs.
+#[allow(unused_imports)]
+pub use runs::{fuzz_one, long_run_from_env, run_for, run_seeds, LongRun};
 pub use source::{Bytes, Prng, Source};
+pub use stats::Stats;
 
 /// The FMU under test: its exported functions and its generated table.
 pub struct Fmu {
@@ -87,83 +109,6 @@ impl Fmu {
         (0..self.n_vars())
             .filter(|&v| self.desc.variables[v as usize].ty == VarType::Real)
             .collect()
-    }
-}
-
-/// What a run saw, for the report.
-#[derive(Debug, Default, Clone)]
-pub struct Stats {
-    pub sequences: u64,
-    pub calls: u64,
-    pub ok: u64,
-    pub warnings: u64,
-    pub discards: u64,
-    /// fmi2DoStep's statuses, of all calls above.
-    pub steps_ok: u64,
-    pub steps_discarded: u64,
-    /// Steps of at least 1 ms that returned fmi2OK (many carrier periods).
-    pub long_steps_ok: u64,
-    /// Model Exchange state-vector calls (set, get, derivatives, nominals)
-    /// that returned fmi2OK.
-    pub state_vectors_ok: u64,
-    pub errors: u64,
-    pub refused_by_table: u64,
-    pub bit_flips_refused: u64,
-    pub edits_accepted: u64,
-    pub edits_refused: u64,
-    /// Parameters and inputs set at a bound and accepted; set one ulp
-    /// beyond a bound and refused.
-    pub corners_accepted: u64,
-    pub corners_beyond_refused: u64,
-    /// Co-Simulation steps after input derivatives that carry an input
-    /// past its bound within the step.
-    pub overrun_steps: u64,
-    /// KNOWN DEFECT, issue 23 item 2, recorded and not failed while
-    /// `Fmu::input_derivatives_bounded` is false: such a step returned OK
-    /// with the extrapolated input out of range (or changed the state
-    /// while refusing).
-    pub known_defect_item2: u64,
-    /// KNOWN DEFECT, issue 23 item 1, recorded and not failed while
-    /// `Fmu::at_bounds_accepted` is false: a value exactly at a bound of
-    /// the description refused before initialisation ended.
-    pub known_defect_item1: u64,
-    /// Forged states by payload field: (accepted, refused).
-    pub forged: std::collections::BTreeMap<String, (u64, u64)>,
-    /// Directional derivatives with extreme seeds that returned OK (finite).
-    pub extreme_seeds_ok: u64,
-    /// Calls with a foreign pointer as the component (all refused).
-    pub foreign_refused: u64,
-    pub max_call: Duration,
-    pub max_call_what: String,
-}
-
-impl Stats {
-    /// The generator reached the places every FMU has, or it tested
-    /// nothing: long steps that succeed, accepted Model Exchange state
-    /// vectors, calls outside the state table, bit flips of saved states,
-    /// hand-edited states both accepted and refused.
-    pub fn assert_coverage(&self) {
-        assert!(self.long_steps_ok > 0, "no step of 1 ms or more succeeded");
-        assert!(self.state_vectors_ok > 0, "no ME state vector was accepted");
-        assert!(self.refused_by_table > 0, "no call outside the table");
-        assert!(self.bit_flips_refused > 0, "no bit flip tried");
-        assert!(
-            self.edits_accepted > 0 && self.edits_refused > 0,
-            "hand-edited states: none accepted or none refused"
-        );
-        assert!(
-            self.corners_accepted > 0,
-            "no parameter at a bound accepted"
-        );
-        assert!(
-            self.corners_beyond_refused > 0,
-            "no value beyond a bound tried"
-        );
-        assert!(
-            self.forged.values().any(|&(_, r)| r > 0),
-            "no forged state refused"
-        );
-        assert!(self.foreign_refused > 0, "no foreign pointer tried");
     }
 }
 
@@ -260,123 +205,6 @@ fn vr(src: &mut impl Source, n: u32) -> u32 {
         src.below(n as usize) as u32
     }
 }
-
-/// The deterministic tests' run: `sequences` sequences of at most `calls`
-/// calls each, from the seeds `seed0..seed0 + sequences`.
-pub fn run_seeds(fmu: &Fmu, seed0: u64, sequences: u64, calls: usize, max_call: Duration) -> Stats {
-    let mut stats = Stats::default();
-    for seed in seed0..seed0 + sequences {
-        let mut src = Prng::new(seed, 1 << 16);
-        Driver::run(fmu, &mut src, calls, max_call, &mut stats);
-    }
-    stats
-}
-
-/// What a long seeded run found: the run's counts and, per property
-/// violated, its first line, how often, and the first seed (replay it with
-/// `run_seeds(fmu, seed, 1, calls, ..)`, which panics with the sequence).
-#[derive(Debug, Default)]
-pub struct LongRun {
-    pub stats: Stats,
-    pub findings: std::collections::BTreeMap<String, (u64, u64)>,
-}
-
-/// The seeded runner for a long run (where cargo-fuzz is not installed):
-/// sequences from the seeds `seed0, seed0 + 1, ...` for `duration` of wall
-/// time, a violated property recorded (its message, the seed) and the run
-/// going on with the next seed.
-pub fn run_for(
-    fmu: &Fmu,
-    seed0: u64,
-    duration: Duration,
-    calls: usize,
-    max_call: Duration,
-) -> LongRun {
-    let mut run = LongRun::default();
-    let start = Instant::now();
-    let hook = std::panic::take_hook();
-    std::panic::set_hook(Box::new(|_| {}));
-    let mut seed = seed0;
-    while start.elapsed() < duration {
-        let mut stats = std::mem::take(&mut run.stats);
-        let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-            let mut src = Prng::new(seed, 1 << 16);
-            Driver::run(fmu, &mut src, calls, max_call, &mut stats);
-            stats
-        }));
-        match caught {
-            Ok(s) => run.stats = s,
-            Err(payload) => {
-                let msg = payload
-                    .downcast_ref::<String>()
-                    .cloned()
-                    .or_else(|| payload.downcast_ref::<&str>().map(|s| s.to_string()))
-                    .unwrap_or_default();
-                let first = msg.lines().next().unwrap_or("").to_string();
-                run.findings.entry(first).or_insert((0, seed)).0 += 1;
-                // The sequence's counts are lost with it; count the sequence.
-                run.stats.sequences += 1;
-            }
-        }
-        seed += 1;
-    }
-    std::panic::set_hook(hook);
-    run
-}
-
-/// The long seeded run of `pack/fuzz SECONDS FMU` (an ignored test of
-/// each FMU, in release): `FUZZ_SECONDS` of wall time (default 600) from
-/// the seed `FUZZ_SEED0` (default 0x10_0000, past the seeds of the short
-/// run), 200 calls per sequence; prints the counts and the findings, then
-/// fails if there was one. `FUZZ_REPLAY=seed` replays one sequence instead
-/// and panics with its calls if it violates a property.
-pub fn long_run_from_env(fmu: &Fmu) {
-    let var = |k: &str| std::env::var(k).ok().and_then(|s| s.parse::<u64>().ok());
-    let max_call = Duration::from_secs(1);
-    if let Some(seed) = var("FUZZ_REPLAY") {
-        let stats = run_seeds(fmu, seed, 1, 200, max_call);
-        eprintln!("seed {seed} replayed: no property violated\n{stats:#?}");
-        return;
-    }
-    let (seconds, seed0) = (
-        var("FUZZ_SECONDS").unwrap_or(600),
-        var("FUZZ_SEED0").unwrap_or(0x10_0000),
-    );
-    let run = run_for(fmu, seed0, Duration::from_secs(seconds), 200, max_call);
-    eprintln!(
-        "{} for {seconds} s from seed {seed0}:\n{:#?}",
-        fmu.desc.model_name, run.stats
-    );
-    eprintln!(
-        "{}: sequences {}, calls {}, findings {} (distinct {})",
-        fmu.desc.model_name,
-        run.stats.sequences,
-        run.stats.calls,
-        run.findings.values().map(|f| f.0).sum::<u64>(),
-        run.findings.len()
-    );
-    for (what, (n, seed)) in &run.findings {
-        eprintln!("  {n} x {what}\n    replay: FUZZ_REPLAY={seed}");
-    }
-    assert!(
-        run.findings.is_empty(),
-        "the long run found {} violations",
-        run.findings.len()
-    );
-}
-
-/// One libFuzzer input: one sequence of at most 200 calls, each held to
-/// 1 s (a release build); the slow calls are printed for the record
-/// (pack/fuzz's log: the slowest of a run is the largest of these).
-pub fn fuzz_one(fmu: &Fmu, data: &[u8]) {
-    let mut stats = Stats::default();
-    let mut src = Bytes::new(data);
-    Driver::run(fmu, &mut src, 200, Duration::from_secs(1), &mut stats);
-    if stats.max_call > Duration::from_millis(20) {
-        eprintln!("slow call: {:?} {}", stats.max_call, stats.max_call_what);
-    }
-}
-
 /// A live or dead FMU-state handle of the driver, and the state it holds.
 struct Handle {
     ptr: fmi2FMUstate,
