@@ -132,14 +132,8 @@ pub unsafe fn deserialize<M: Model>(
 ) -> CallResult {
     let bytes = unsafe { slice(bytes, size, "serializedState")? };
     let slot = unsafe { out(slot, "FMUstate")? };
-    let s = Instance::<M>::deserialize(bytes)?;
-    if s.interface != comp.instance.interface() {
-        return Err(Failure::Error(format!(
-            "serialised state of a {:?} instance given to a {:?} instance",
-            s.interface,
-            comp.instance.interface()
-        )));
-    }
+    // The interface is checked in the one validation fmi2SetFMUstate runs too.
+    let s = Instance::<M>::deserialize_into(bytes, Some(comp.instance.interface()))?;
     let p = Box::into_raw(Box::new(s));
     comp.states.push(p);
     *slot = p as *mut c_void;

@@ -97,12 +97,53 @@ impl<const N: usize> InputRates<N> {
             .chain(&self.t_ref)
             .find(|x| !x.is_finite())
         {
-            return Err(format!("an input derivative or its anchor is {x}"));
+            return Err(format!(
+                "an input derivative or its anchor is {}",
+                crate::Num(*x)
+            ));
         }
         if self.active != self.d.iter().flatten().any(|&d| d != 0.0) {
-            return Err("the input derivatives' flag disagrees with them".into());
+            return Err(format!(
+                "the input derivatives' flag rates.active = {} disagrees with them (true exactly when one is nonzero)",
+                self.active
+            ));
         }
         Ok(())
+    }
+
+    /// The semantic check of an FMU state's input derivatives at the
+    /// model's `time`: [`Self::check`], then none in Model Exchange
+    /// (fmi2SetRealInputDerivatives is Co-Simulation's), and each set at a
+    /// time the model has had (`t_ref` ≤ `time`, or 0: set before
+    /// fmi2SetupExperiment moved the time). `name(k)` names input slot k.
+    pub fn check_at(
+        &self,
+        time: f64,
+        co_simulation: bool,
+        name: impl Fn(usize) -> &'static str,
+    ) -> Result<(), String> {
+        for k in 0..N {
+            for (o, d) in self.d[k].iter().enumerate() {
+                if !d.is_finite() || (!co_simulation && *d != 0.0) {
+                    return Err(format!(
+                        "input derivative of order {} of {} = {}: must be finite, and 0 in Model Exchange (fmi2SetRealInputDerivatives is Co-Simulation's)",
+                        o + 1,
+                        name(k),
+                        crate::Num(*d)
+                    ));
+                }
+            }
+            let t_ref = self.t_ref[k];
+            if !t_ref.is_finite() || (self.d[k] != [0.0; 2] && t_ref > time && t_ref != 0.0) {
+                return Err(format!(
+                    "the time its derivatives of {} were set at, t_ref = {} s, is after the model's time {} s (an input derivative is set at the current time)",
+                    name(k),
+                    crate::Num(t_ref),
+                    crate::Num(time)
+                ));
+            }
+        }
+        self.check()
     }
 }
 

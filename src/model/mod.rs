@@ -5,11 +5,13 @@
 //! and the steady-state hold. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
-    CallResult, Category, Derived, Experiment, Failure, Logger, Mode, ModelDescription, Value,
+    CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode, ModelDescription,
+    Value,
 };
 use serde::{Deserialize, Serialize};
 
 pub mod directional;
+mod validate;
 pub mod variables;
 pub mod vars;
 
@@ -276,12 +278,24 @@ impl UsmContact {
     /// Over a held steady state the powers are constant (the states, the
     /// inputs and the right-hand side are): the energies grow by the
     /// powers times the step, exactly, with no integration.
+    ///
+    /// The powers are evaluated at the carrier phase θ = 0, not at the
+    /// current θ: a hold needs a right-hand side constant in time, so θ
+    /// changes them only in their last bits (the ideal wave's
+    /// ŵ² (sin² θ + cos² θ)), but those bits would make the cache depend on
+    /// the θ at which it was filled, which no FMU state holds. At θ = 0
+    /// they are a function of the serialised state alone (the held inputs,
+    /// the rotor's states and the parameters), so a deserialised state,
+    /// whose cache is empty, integrates the same bits as the one in memory.
     fn hold_energies(&mut self, h: f64) -> Result<(), Failure> {
         let key = (self.steady_under, self.vars.rotor_states());
         let p = match self.held_powers.0 {
             Some((held, x, p)) if Some(held) == key.0 && x == key.1 => p,
             _ => {
-                let e = self.evaluated().map_err(Failure::Error)?;
+                let mut at_zero = self.vars.clone();
+                at_zero.x[state::theta] = 0.0;
+                let memo = &mut self.average.0;
+                let e = at_held_inputs(&mut at_zero, self.steady_under, |v| v.evaluate_memo(memo));
                 let held = self.steady_under.unwrap_or(self.vars.inputs);
                 let omega_r = key.1[state::omega_R];
                 let p = [e.p_n, e.p_t, e.m_r * omega_r, held.m_l * omega_r];
@@ -454,9 +468,10 @@ impl fmi2_shell::Model for UsmContact {
                 self.vars.time = t;
                 self.vars.x[state::theta] = law.theta(t);
                 let why = match e {
-                    SolverError::TooManySteps { .. } => {
-                        format!("the work budget of {STEP_BUDGET} solver steps per doStep is spent")
-                    }
+                    SolverError::TooManySteps { .. } => format!(
+                        "the work budget of {STEP_BUDGET} solver steps per doStep is spent (steps of at most {:.3e} s, as much as it covered of this one, fit in it at these inputs)",
+                        t - t0
+                    ),
                     other => other.to_string(),
                 };
                 return Err(Failure::Discard(format!(
@@ -529,38 +544,20 @@ impl fmi2_shell::Model for UsmContact {
         Ok(())
     }
 
-    /// Rebuilds the derived data of a deserialised state and checks the
-    /// invariants: finite states and time, consistent parameters, the
-    /// initialisation flag agreeing with the mode, the states equal to
-    /// their start values before initialisation, the solver's tolerances
-    /// those the experiment and the nominals give, and the steady-state
-    /// hold re-derived (dropped unless it still holds). The solver's step
-    /// size and Jacobian are kept, so a restored run continues bit for bit;
-    /// they only steer the step control of a W-method, whose results meet
-    /// the tolerance with any finite Jacobian.
-    fn validate(&mut self, exp: &Experiment, mode: Mode) -> Result<(), String> {
-        let v = &self.vars;
-        if let Some(x) =
-            v.x.iter()
-                .chain(&v.start_x)
-                .chain([&v.time])
-                .find(|x| !x.is_finite())
-        {
-            return Err(format!("a state or the time is {x}"));
-        }
-        self.solver.validate()?;
-        v.rates.check()?;
-        if let Some(x) = [v.anchor.0, v.anchor.1].iter().find(|x| !x.is_finite()) {
-            return Err(format!("the carrier phase's anchor is {x}"));
-        }
-        v.check_consistency()?;
-        if self.initializing != (mode == Mode::InitializationMode) {
-            return Err(format!("initialising = {} in {mode:?}", self.initializing));
-        }
-        if mode == Mode::Instantiated && v.x != v.start_x {
-            return Err("the states differ from their start values before initialisation".into());
-        }
-        self.check_solver(exp, mode)?;
+    /// Checks every field of a restored or deserialised state and their
+    /// consistency (`validate.rs`: `check_fields`), then rebuilds the derived
+    /// data: the caches dropped, the steady-state hold re-derived (dropped
+    /// unless it still holds). The solver's step size and Jacobian are
+    /// kept, so a restored run continues bit for bit; they only steer the
+    /// step control of a W-method, whose results meet the tolerance with any
+    /// finite Jacobian.
+    fn validate(
+        &mut self,
+        exp: &Experiment,
+        mode: Mode,
+        interface: Interface,
+    ) -> Result<(), String> {
+        validate::check_fields(self, exp, mode, interface)?;
         self.invalidate();
         if !self.steady_hold_holds() {
             self.steady_under = None;

@@ -6,6 +6,7 @@ use crate::harness::*;
 use fmi_sys::fmi2::*;
 use std::f64::consts::FRAC_PI_2;
 use std::ptr::null_mut;
+use usm_contact::model::vars::Var;
 
 fn last_successful_time(i: &Inst) -> (fmi2Status, f64) {
     let mut t = f64::NAN;
@@ -125,9 +126,16 @@ fn start_and_stop_times_must_make_sense() {
 
 #[test]
 fn no_non_finite_value_leaves_with_ok() {
-    // A force that overflows the equilibrium: refused at initialisation
-    // naming the variable, or finite.
-    for (kind, f_n) in [(CS, 1e308), (ME, 1e308), (CS, f64::MAX)] {
+    // A force that would overflow the equilibrium is beyond F_N's range:
+    // refused when set, naming it.
+    for f_n in [1e308, f64::MAX] {
+        let i = Inst::with_logging(CS, "overflow", true);
+        i.expect_error(i.set_reals(&[F_N], &[f_n]), "fmi2SetReal", &["F_N"]);
+    }
+    // The largest force on the softest layer: refused at initialisation
+    // naming the function, or finite.
+    let f_n = Var::F_N.info().max.expect("F_N's maximum");
+    for kind in [CS, ME] {
         let i = Inst::with_logging(kind, "overflow", true);
         i.ok(i.set_reals(&[F_N, CN_K], &[f_n, 1e4]), "F_N, cN_k");
         i.ok(i.setup_experiment(None, 0.0, None), "setup");
@@ -351,4 +359,58 @@ fn a_non_utf8_instance_name_is_said_in_the_log() {
         logs.iter().any(|e| e.message.contains("not UTF-8")),
         "{logs:#?}"
     );
+}
+
+/// Issue 23 item 3 through the C ABI: states whose content is impossible,
+/// the checksum recomputed, are refused by fmi2DeSerializeFMUstate with an
+/// error naming the function and the field; the model-level cases of both
+/// paths (set and deserialise) are tests/state_roundtrip.rs.
+#[test]
+fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
+    use serde_json::json;
+    let src = cs_at("forge-src", -FRAC_PI_2, 400.0, TOL);
+    let vr = [M_L];
+    let (order, value) = ([1], [30.0]);
+    let s = unsafe {
+        (api().fmi2SetRealInputDerivatives)(src.c, vr.as_ptr(), 1, order.as_ptr(), value.as_ptr())
+    };
+    src.ok(s, "fmi2SetRealInputDerivatives");
+    let t = src.steps(0.0, 1e-5, 2);
+    let mut st: fmi2FMUstate = null_mut();
+    src.ok(src.get_state(&mut st), "get");
+    let good: serde_json::Value = serde_json::from_str(&payload(&src.serialize(st))).expect("JSON");
+    let with = |pointer: &str, v: serde_json::Value| {
+        let mut j = good.clone();
+        *j.pointer_mut(pointer).expect(pointer) = v;
+        reframe(format!("x\n{j}").as_bytes())
+    };
+    let cases = [
+        (
+            "anchor after the time",
+            with("/model/vars/anchor", json!([0.5, t + 1.0])),
+            vec!["carrier anchor", "does not match the time"],
+        ),
+        (
+            "theta = 1e15",
+            with("/model/vars/x/3", json!(1e15)),
+            vec!["theta", "2 pi f_s,max"],
+        ),
+        (
+            "an input derivative from the future",
+            with("/model/vars/rates/t_ref/1", json!(t + 1.0)),
+            vec!["M_L", "t_ref"],
+        ),
+        (
+            "energies without integrate_energies",
+            with("/model/vars/integrate_energies", json!(false)),
+            vec!["E_n", "integrate_energies"],
+        ),
+    ];
+    for (what, bytes, words) in cases {
+        let i = Inst::new(CS, "forged");
+        let mut d: fmi2FMUstate = null_mut();
+        let status = i.deserialize(&bytes, &mut d);
+        i.expect_error(status, "fmi2DeSerializeFMUstate", &words);
+        assert!(d.is_null(), "{what}: a state was handed out");
+    }
 }
