@@ -31,7 +31,7 @@ fn fmu() -> &'static generator::Fmu {
             desc: &usm_stator::model::vars::DESCRIPTION,
             max_step,
             input_derivatives_bounded: false,
-            at_bounds_accepted: false,
+            at_bounds_accepted: true,
         }
     })
 }

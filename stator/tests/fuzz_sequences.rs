@@ -45,7 +45,7 @@ fn usm_stator_cut_to(max_step: f64) -> Fmu {
         desc: &usm_stator::model::vars::DESCRIPTION,
         max_step,
         input_derivatives_bounded: false,
-        at_bounds_accepted: false,
+        at_bounds_accepted: true,
     }
 }
 
