@@ -24,8 +24,8 @@ fn fmu() -> &'static generator::Fmu {
             api: fmi2_shell::fmi2_functions!(linked_api),
             desc: &usm_contact::model::vars::DESCRIPTION,
             max_step: f64::INFINITY,
-        input_derivatives_bounded: false,
-        at_bounds_accepted: true,
+            input_derivatives_bounded: false,
+            at_bounds_accepted: true,
         }
     })
 }
