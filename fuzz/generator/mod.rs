@@ -379,7 +379,7 @@ impl<'s, 'f, S: Source> Driver<'s, 'f, S> {
     fn progress(&mut self) {
         let me = self.me;
         match self.state {
-            State::Instantiated if self.src.chance(15) => self.corner(),
+            State::Instantiated if self.src.chance(5) => self.corner(),
             State::Instantiated if self.src.chance(30) => self.setup_experiment(),
             State::Instantiated if self.src.chance(40) => self.set_real(),
             State::Instantiated => self.enter_init(),
