@@ -8,7 +8,7 @@
   fmiVersion="2.0"
   modelName="USMContact"
   guid="{3104ab10-09d2-4bbb-b661-94b4b0b1e73c}"
-  description="Stator/rotor contact interface of a rotary travelling-wave ultrasonic motor (Maas, Ide, Grotstollen): elastic contact layer, Coulomb friction, general non-ideal wave; rotor dynamics (9), (10). Model Exchange with an explicit fixed-step solver: forward Euler is stable only for steps h below d_Z/k_c, the axial contact mode's limit (k_c = 2 n (c_N/k) k x0 = 4.3e8 N/m at F_N = 400 N with the defaults, eigenvalues -1.0e4 +- 6.5e4i 1/s: h below 4.65 us; below 3.2 us for any F_N, since k x0 is at most pi); above it the axial mode grows and the run ends at a wrong speed without a message."
+  description="Stator/rotor contact interface of a rotary travelling-wave ultrasonic motor (Maas, Ide, Grotstollen): elastic contact layer, Coulomb friction, general non-ideal wave; rotor dynamics (9), (10). Model Exchange with an explicit fixed-step solver: forward Euler is stable only for steps h below d_Z/k_c, the axial contact mode's limit (k_c = 2 n (c_N/k) k x0 = 4.3e8 N/m at F_N = 400 N with the defaults, eigenvalues -1.0e4 +- 6.5e4i 1/s: h below 4.65 us; below 3.2 us for any F_N, since k x0 is at most pi); above it the axial mode grows and the run ends at a wrong speed; the FMU then logs one warning in the category logExplicitStability once the states diverge."
   author="USMContact developers"
   version="0.1.0"
   generationTool="USMContact build.rs"
@@ -100,6 +100,7 @@
     <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
     <Category name="logStatusError" description="Calls that return fmi2Error"/>
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
+    <Category name="logExplicitStability" description="Model Exchange: one message (status fmi2Warning in the logger; every call still returns fmi2OK) when the importer's steps are forward Euler steps above the explicit stability limit the FMU computes from its Jacobian (h &lt; min -2 Re(lambda)/|lambda|^2 over its eigenvalues lambda) and the states diverge: the results are then wrong; on with loggingOn, or by name in fmi2SetDebugLogging"/>
     <Category name="logAll" description="Everything, including a message for every successful call; only when named in fmi2SetDebugLogging (loggingOn alone does not switch it on: per-call messages cost several times the call)"/>
   </LogCategories>
 
