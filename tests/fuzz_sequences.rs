@@ -1,4 +1,4 @@
-//! The fuzzer's generator (fuzz/generator.rs) as an ordinary test, on
+//! The fuzzer's generator (fuzz/generator/mod.rs) as an ordinary test, on
 //! USMContact: a few thousand random FMI call sequences from a seeded PRNG,
 //! driven through the exported C functions in process, each call checked
 //! against the properties listed in the generator (no panic, no non-finite
@@ -10,7 +10,7 @@
 
 #[path = "common/fmi_api.rs"]
 mod fmi_api;
-#[path = "../fuzz/generator.rs"]
+#[path = "../fuzz/generator/mod.rs"]
 mod generator;
 #[path = "../fuzz/standard.rs"]
 mod standard;
@@ -33,6 +33,8 @@ fn usm_contact() -> Fmu {
         api: fmi2_shell::fmi2_functions!(linked_api),
         desc: &usm_contact::model::vars::DESCRIPTION,
         max_step: f64::INFINITY,
+        input_derivatives_bounded: false,
+        at_bounds_accepted: true,
     }
 }
 
@@ -46,4 +48,20 @@ fn random_call_sequences_keep_the_properties() {
     // are discarded (and fmi2LastSuccessfulTime checked).
     assert!(stats.steps_discarded > 0, "no fmi2DoStep was discarded");
     stats.assert_coverage();
+    // USMContact interpolates its inputs and gives directional derivatives
+    // (canInterpolateInputs, providesDirectionalDerivative).
+    assert!(
+        stats.overrun_steps > 0,
+        "no step carried an input past its bound"
+    );
+    assert!(stats.extreme_seeds_ok > 0, "no extreme seed answered");
+}
+
+/// The long seeded run: `pack/fuzz SECONDS contact` where cargo-fuzz is not
+/// installed (`FUZZ_SECONDS=600 cargo test --release --test fuzz_sequences
+/// -- --ignored --nocapture long_run`); see `generator::long_run_from_env`.
+#[test]
+#[ignore = "a long run: pack/fuzz SECONDS contact"]
+fn long_run() {
+    generator::long_run_from_env(&usm_contact());
 }

@@ -1,13 +1,13 @@
 //! libFuzzer target: the input bytes choose one FMI call sequence of
 //! USMContact (interface, calls, hostile values, FMU-state edits); the
 //! generator panics, and libFuzzer reports a crash, when a property of
-//! `fuzz/generator.rs` is violated. Release build: a call may take at most
+//! `fuzz/generator/mod.rs` is violated. Release build: a call may take at most
 //! 1 s of wall time.
 #![no_main]
 
 #[path = "../../tests/common/fmi_api.rs"]
 mod fmi_api;
-#[path = "../generator.rs"]
+#[path = "../generator/mod.rs"]
 mod generator;
 #[path = "../standard.rs"]
 mod standard;
@@ -24,6 +24,8 @@ fn fmu() -> &'static generator::Fmu {
             api: fmi2_shell::fmi2_functions!(linked_api),
             desc: &usm_contact::model::vars::DESCRIPTION,
             max_step: f64::INFINITY,
+            input_derivatives_bounded: false,
+            at_bounds_accepted: true,
         }
     })
 }
