@@ -86,7 +86,16 @@ class _LogRouter:
                          message.decode("utf-8", "replace")))
 
     def callbacks(self, messages):
-        """(fmi2CallbackFunctions for one instance, its key for release)."""
+        """(fmi2CallbackFunctions for one instance, its key for release).
+
+        The router's logger is given to addLoggerProxy again each time: an
+        fmpy simulate_fmu(logger=...) in between makes its own the one
+        process-wide logger, and once that is collected the native proxy
+        would call freed memory (a segmentation fault at the next
+        instance's first message)."""
+        proxied = fmi2CallbackFunctions()
+        proxied.logger = self._thunk
+        addLoggerProxy(byref(proxied))
         self._next += 1
         self.lists[self._next] = messages
         cb = fmi2CallbackFunctions()
