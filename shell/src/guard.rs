@@ -191,6 +191,37 @@ fn report_logged<M: Model>(
     }
 }
 
+/// The category names of fmi2SetDebugLogging / fmi3SetDebugLogging: `n`
+/// C strings at `p`, each non-NULL and UTF-8 (one reading for both versions).
+///
+/// # Safety
+/// `p` is NULL or points to `n` pointers, each NULL or a NUL-terminated string.
+pub unsafe fn category_names<'a>(
+    p: *const *const std::ffi::c_char,
+    n: usize,
+) -> CallResult<Vec<&'a str>> {
+    let ptrs = unsafe { slice(p, n, "categories")? };
+    let mut names = Vec::with_capacity(ptrs.len());
+    for (i, &c) in ptrs.iter().enumerate() {
+        if c.is_null() {
+            return Err(Failure::Error(format!(
+                "categories[{i}] is NULL (each of the nCategories category names must be a string)"
+            )));
+        }
+        // SAFETY: non-NULL category names are NUL-terminated strings.
+        names.push(
+            unsafe { std::ffi::CStr::from_ptr(c) }
+                .to_str()
+                .map_err(|_| {
+                    Failure::Error(format!(
+                        "categories[{i}] is not UTF-8 (the category names are ASCII)"
+                    ))
+                })?,
+        );
+    }
+    Ok(names)
+}
+
 /// A slice from a C array; NULL is allowed only for length 0.
 ///
 /// # Safety

@@ -28,21 +28,7 @@ pub unsafe fn fmi2SetDebugLogging<M: Model>(
     categories: *const fmi2String,
 ) -> fmi2Status {
     guarded::<M>(c, Function::fmi2SetDebugLogging, |comp| {
-        let ptrs = unsafe { slice(categories, nCategories, "categories")? };
-        let mut names = Vec::with_capacity(ptrs.len());
-        for (i, &p) in ptrs.iter().enumerate() {
-            if p.is_null() {
-                return Err(Failure::Error(format!(
-                    "categories[{i}] is NULL (each of the nCategories category names must be a string)"
-                )));
-            }
-            // SAFETY: non-NULL category names are NUL-terminated strings.
-            names.push(unsafe { CStr::from_ptr(p) }.to_str().map_err(|_| {
-                Failure::Error(format!(
-                    "categories[{i}] is not UTF-8 (the category names are ASCII)"
-                ))
-            })?);
-        }
+        let names = unsafe { crate::guard::category_names(categories, nCategories)? };
         comp.instance
             .log
             .set_debug_logging(loggingOn != 0, &names)

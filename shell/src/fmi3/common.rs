@@ -6,7 +6,7 @@ use std::panic::catch_unwind;
 use fmi_sys::fmi3::*;
 
 use super::{guarded, Component, Function, MAGIC};
-use crate::guard::{out, slice, slice_mut};
+use crate::guard::{out, slice_mut};
 use crate::instance::{Experiment, Instance};
 use crate::logger::{Category, Logger};
 use crate::machine::Interface;
@@ -24,21 +24,7 @@ pub unsafe fn fmi3SetDebugLogging<M: Model>(
     categories: *const fmi3String,
 ) -> fmi3Status {
     guarded::<M>(c, Function::fmi3SetDebugLogging, |comp| {
-        let ptrs = unsafe { slice(categories, nCategories, "categories")? };
-        let mut names = Vec::with_capacity(ptrs.len());
-        for (i, &p) in ptrs.iter().enumerate() {
-            if p.is_null() {
-                return Err(Failure::Error(format!(
-                    "categories[{i}] is NULL (each of the nCategories category names must be a string)"
-                )));
-            }
-            // SAFETY: non-NULL category names are NUL-terminated strings.
-            names.push(unsafe { CStr::from_ptr(p) }.to_str().map_err(|_| {
-                Failure::Error(format!(
-                    "categories[{i}] is not UTF-8 (the category names are ASCII)"
-                ))
-            })?);
-        }
+        let names = unsafe { crate::guard::category_names(categories, nCategories)? };
         comp.instance
             .log
             .set_debug_logging(loggingOn, &names)
