@@ -25,6 +25,32 @@ fn check_len(what: &str, n: usize, per: &str, want: usize) -> CallResult {
     )))
 }
 
+/// The four C arrays of the directional and the adjoint derivative.
+type Arrays<'a> = (
+    &'a [fmi3ValueReference],
+    &'a [fmi3ValueReference],
+    &'a [fmi3Float64],
+    &'a mut [fmi3Float64],
+);
+
+/// # Safety
+/// Each pointer is NULL or valid for its length (reads; the last, writes).
+unsafe fn arrays<'a>(
+    (unknowns, n_unknowns): (*const fmi3ValueReference, usize),
+    (knowns, n_knowns): (*const fmi3ValueReference, usize),
+    (seed, n_seed): (*const fmi3Float64, usize),
+    (sensitivity, n_sensitivity): (*mut fmi3Float64, usize),
+) -> CallResult<Arrays<'a>> {
+    unsafe {
+        Ok((
+            slice(unknowns, n_unknowns, "unknowns")?,
+            slice(knowns, n_knowns, "knowns")?,
+            slice(seed, n_seed, "seed")?,
+            slice_mut(sensitivity, n_sensitivity, "sensitivity")?,
+        ))
+    }
+}
+
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn fmi3GetDirectionalDerivative<M: Model>(
     c: fmi3Instance,
@@ -41,12 +67,12 @@ pub unsafe fn fmi3GetDirectionalDerivative<M: Model>(
         check_len("nSeed", nSeed, "knowns", nKnowns)?;
         check_len("nSensitivity", nSensitivity, "unknowns", nUnknowns)?;
         let (unknown, known, seed, result) = unsafe {
-            (
-                slice(unknowns, nUnknowns, "unknowns")?,
-                slice(knowns, nKnowns, "knowns")?,
-                slice(seed, nSeed, "seed")?,
-                slice_mut(sensitivity, nSensitivity, "sensitivity")?,
-            )
+            arrays(
+                (unknowns, nUnknowns),
+                (knowns, nKnowns),
+                (seed, nSeed),
+                (sensitivity, nSensitivity),
+            )?
         };
         sensitivity::directional(
             comp.instance.model_mut(),
@@ -77,12 +103,12 @@ pub unsafe fn fmi3GetAdjointDerivative<M: Model>(
         check_len("nSeed", nSeed, "unknowns", nUnknowns)?;
         check_len("nSensitivity", nSensitivity, "knowns", nKnowns)?;
         let (unknown, known, seed, result) = unsafe {
-            (
-                slice(unknowns, nUnknowns, "unknowns")?,
-                slice(knowns, nKnowns, "knowns")?,
-                slice(seed, nSeed, "seed")?,
-                slice_mut(sensitivity, nSensitivity, "sensitivity")?,
-            )
+            arrays(
+                (unknowns, nUnknowns),
+                (knowns, nKnowns),
+                (seed, nSeed),
+                (sensitivity, nSensitivity),
+            )?
         };
         sensitivity::adjoint(
             comp.instance.model_mut(),
