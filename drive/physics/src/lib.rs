@@ -64,7 +64,7 @@ pub use ledger::{Closure, Energies, Powers};
 pub use outputs::{outputs, Outputs};
 pub use step::{StepError, Stepper};
 pub use usm_contact_physics::{ContactParams, RotorParams};
-pub use usm_stator_physics::{Drive, StatorParams, Waveform};
+pub use usm_stator_physics::{Drive, PhaseParams, StatorParams, Waveform};
 
 use serde::{Deserialize, Serialize};
 use usm_stator_physics::exact;

@@ -87,6 +87,27 @@ impl Stepper {
         self.solver.rtol()
     }
 
+    /// Refuses a stepper that [`Stepper::new`] at tolerance `tol` for
+    /// formulation `f` and later steps could not have produced (a tampered
+    /// or corrupted FMU state): the solver's own checks, and its tolerance
+    /// and nominals those of `new`.
+    pub fn validate(&self, tol: f64, f: Formulation) -> Result<(), String> {
+        self.solver.validate()?;
+        let expected = Integrator::new(tol, solver_nominals(f));
+        let s = &self.solver;
+        if s.rtol() != tol || s.nominal() != expected.nominal() || s.atol() != expected.atol() {
+            return Err(format!(
+                "solver rtol = {:e}, nominal = {:?}, atol = {:?}, but tolerance {tol:e} and formulation {f:?} give nominal = {:?}, atol = {:?}",
+                s.rtol(),
+                s.nominal(),
+                s.atol(),
+                expected.nominal(),
+                expected.atol()
+            ));
+        }
+        Ok(())
+    }
+
     /// The solver's work counters since [`Stepper::new`].
     pub fn stats(&self) -> Stats {
         self.solver.stats()

@@ -1,0 +1,378 @@
+//! USMDrive as a model of the generic FMI shell (`fmi2_shell::Model`): the
+//! variables ([`variables`]) onto the drive's physics (`usm_drive_physics`),
+//! Model Exchange (the physics' right-hand side, its exact Jacobian for the
+//! directional derivatives, the square wave's switching instants as time
+//! events) and Co-Simulation (the physics' stepper, ROS34PW2 with error
+//! control, its work budget answered by fmi2Discard). Safe code, no
+//! physics: everything computed is the physics crate's.
+#![forbid(unsafe_code)]
+use fmi2_shell::{
+    CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode, ModelDescription,
+    Value,
+};
+use serde::{Deserialize, Serialize};
+
+mod directional;
+mod stability;
+mod validate;
+pub mod variables;
+pub mod vars;
+
+use crate::ledger::{self, Energies};
+use crate::{levels_at, outputs, rhs, step, DriveParams, Formulation, Outputs, State, Stepper, N};
+use variables::{drive_inputs, drive_params, state_map, Inputs, Parameters};
+use vars::{state, Var, DEFAULT_TOLERANCE, N_STATES};
+
+/// The Co-Simulation solver's tolerance: the experiment's (the
+/// DefaultExperiment's without one), at most 1e-8, where the ledger closes
+/// to 1e-8 of the input (`usm_drive_physics::step::Stepper::new`).
+pub const LEDGER_TOLERANCE: f64 = 1e-8;
+
+/// The solver tolerance of experiment `exp`.
+pub fn solver_tolerance(exp: &Experiment) -> f64 {
+    exp.tolerance
+        .unwrap_or(DEFAULT_TOLERANCE)
+        .min(LEDGER_TOLERANCE)
+}
+
+/// What the current time, states and inputs give (derived, not state).
+#[derive(Debug, Clone, Default)]
+struct Cache {
+    outputs: Option<Outputs>,
+    dx: Option<[f64; N]>,
+}
+
+/// One USMDrive instance's model: everything that decides its future.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UsmDrive {
+    pub params: Parameters,
+    pub inputs: Inputs,
+    /// States as the importer gave them before initialisation.
+    pub start_x: [f64; N_STATES],
+    /// The FMU's state vector (`vars::state`): both formulations' stator
+    /// states, the rotor's; the other formulation's stay at their start.
+    pub x: [f64; N_STATES],
+    pub time: f64,
+    /// The square wave's levels (discrete states, formulation 1).
+    pub level: [f64; 2],
+    /// The ledger's energies (`usm_drive_physics::ledger`), Co-Simulation.
+    pub energy: Energies,
+    /// The stored energy at the last step's end (from initialisation on).
+    pub e_end: Option<f64>,
+    /// The Co-Simulation stepper, set up at fmi2ExitInitializationMode.
+    pub stepper: Option<Stepper>,
+    /// In Initialization Mode the axial states follow F_N (equilibrium_start).
+    initializing: bool,
+    #[serde(skip)]
+    cache: Derived<Cache>,
+}
+
+/// `max` rounded down to 4 significant digits, for a message's "use steps
+/// of at most": the printed step must itself pass (as USMStator's).
+fn step_that_fits(max: f64) -> f64 {
+    let unit = 10f64.powi(max.log10().floor() as i32 - 3);
+    (max * (1.0 - 1e-12) / unit).floor() * unit
+}
+
+impl UsmDrive {
+    fn invalidate(&mut self) {
+        self.cache.0 = Cache::default();
+    }
+
+    pub fn drive_params(&self) -> DriveParams {
+        drive_params(&self.params)
+    }
+
+    pub fn drive_inputs(&self) -> crate::Inputs {
+        drive_inputs(&self.inputs)
+    }
+
+    /// The physics' state vector of the chosen formulation.
+    pub fn physics_x(&self) -> [f64; N] {
+        state_map(self.drive_params().formulation).map(|k| self.x[k])
+    }
+
+    /// The physics' state: the vector, the levels, the ledger.
+    pub fn physics_state(&self) -> State {
+        State {
+            x: self.physics_x(),
+            level: self.level,
+            energy: self.energy,
+            e_end: self.e_end,
+        }
+    }
+
+    fn store(&mut self, s: &State) {
+        for (k, &i) in state_map(self.drive_params().formulation)
+            .iter()
+            .enumerate()
+        {
+            self.x[i] = s.x[k];
+        }
+        (self.level, self.energy, self.e_end) = (s.level, s.energy, s.e_end);
+        self.invalidate();
+    }
+
+    /// Whether the square wave switches (the model's only discrete behaviour).
+    fn switches(&self) -> bool {
+        let p = self.drive_params();
+        p.formulation == Formulation::Instantaneous && p.stator.waveform == crate::Waveform::Square
+    }
+
+    fn update_levels(&mut self) {
+        self.level = levels_at(&self.drive_inputs().drive(), self.x[state::theta]);
+    }
+
+    /// The states from their start values; with equilibrium_start the
+    /// rotor at axial equilibrium on the still stator (the physics'
+    /// `State::at_rest`), at rest axially.
+    fn initial_states(&mut self) -> Result<(), String> {
+        self.x = self.start_x;
+        if self.params.equilibrium_start {
+            let rest = State::at_rest(&self.drive_params(), &self.drive_inputs())?;
+            self.x[state::w_R] = rest.x[usm_drive_physics::state::W_R];
+            self.x[state::w_R_dot] = 0.0;
+        }
+        self.update_levels();
+        self.invalidate();
+        Ok(())
+    }
+
+    /// The derivatives of the physics' states (the FMU's through [`state_map`]).
+    fn physics_dx(&mut self) -> [f64; N] {
+        if let Some(dx) = self.cache.0.dx {
+            return dx;
+        }
+        let dx = rhs(
+            &self.drive_params(),
+            &self.drive_inputs(),
+            &self.level,
+            &self.physics_x(),
+        );
+        self.cache.0.dx = Some(dx);
+        dx
+    }
+
+    fn outputs(&mut self) -> Outputs {
+        if let Some(o) = self.cache.0.outputs {
+            return o;
+        }
+        let (p, u) = (self.drive_params(), self.drive_inputs());
+        let o = outputs(&p, &u, &self.level, &self.physics_x());
+        self.cache.0.outputs = Some(o);
+        o
+    }
+
+    fn stored_energy(&self) -> f64 {
+        ledger::stored(
+            &self.drive_params(),
+            &self.drive_inputs(),
+            &self.physics_x(),
+        )
+        .total()
+    }
+
+    /// A step the stepper refused: the state is left as it was.
+    fn refused(&self, t0: f64, h: f64, e: &step::StepError) -> Failure {
+        let reached = e.t - t0;
+        let advice = if reached > 0.0 {
+            format!(": use steps of at most {:e} s", step_that_fits(reached))
+        } else {
+            String::new()
+        };
+        Failure::Discard(format!(
+            "the step of {h} s from t = {t0} s was not taken (state unchanged, fmi2LastSuccessfulTime = its start): {e}; the solver reached {reached:e} s of it{advice}"
+        ))
+    }
+}
+
+impl fmi2_shell::Model for UsmDrive {
+    type Var = Var;
+
+    fn description() -> &'static ModelDescription {
+        &vars::DESCRIPTION
+    }
+
+    fn from_start_values() -> Self {
+        let x = vars::STATES.map(|v| v.info().start.unwrap_or(0.0));
+        let mut m = UsmDrive {
+            params: Parameters::from_start_values(),
+            inputs: Inputs::from_start_values(),
+            start_x: x,
+            x,
+            time: 0.0,
+            level: [1.0; 2],
+            energy: [0.0; ledger::NE],
+            e_end: None,
+            stepper: None,
+            initializing: false,
+            cache: Derived::default(),
+        };
+        m.update_levels();
+        m
+    }
+
+    fn time(&self) -> f64 {
+        self.time
+    }
+
+    fn set_time(&mut self, t: f64) {
+        self.time = t;
+        self.invalidate();
+    }
+
+    fn get(&mut self, v: Var) -> Result<Value, String> {
+        if let Some(value) = self.params.get(v).or_else(|| self.inputs.get(v)) {
+            return Ok(value);
+        }
+        Ok(Value::Real(if let Some(k) = v.state() {
+            self.x[k]
+        } else if let Some(k) = v.derivative() {
+            let f = self.drive_params().formulation;
+            let dx = self.physics_dx();
+            state_map(f)
+                .iter()
+                .position(|&i| i == k)
+                .map_or(0.0, |j| dx[j])
+        } else if let Some(k) = v.integral() {
+            self.energy[k]
+        } else if let Some(c) = v.computed() {
+            let e = self.stored_energy();
+            variables::output(c, &self.outputs(), e)
+        } else {
+            self.time
+        }))
+    }
+
+    fn set(&mut self, v: Var, value: Value) {
+        if !self.params.set(v, value) && !self.inputs.set(v, value) {
+            if let Some(k) = v.state() {
+                self.start_x[k] = value.as_f64();
+                self.x = self.start_x;
+            }
+        }
+        // in Initialization Mode the axial equilibrium follows F_N and the
+        // parameters; a failure shows at fmi2ExitInitializationMode
+        if self.initializing {
+            let _ = self.initial_states();
+        }
+        // the levels follow θ and Δ (USMStator's rule); in Model Exchange
+        // nothing else moves them between time events
+        if matches!(v, Var::phase_shift | Var::theta) {
+            self.update_levels();
+        }
+        self.invalidate();
+    }
+
+    fn enter_initialization(&mut self, exp: &Experiment) -> Result<(), String> {
+        self.time = exp.start_time;
+        self.initializing = true;
+        let _ = self.initial_states();
+        Ok(())
+    }
+
+    fn exit_initialization(&mut self, exp: &Experiment, log: &Logger) -> Result<(), String> {
+        self.initial_states()?;
+        self.initializing = false;
+        let p = self.drive_params();
+        self.stepper = Some(Stepper::new(solver_tolerance(exp), p.formulation)?);
+        // E at initialisation: a change of f_s before the first step is a
+        // retuning too (E_retune)
+        self.e_end = Some(self.stored_energy());
+        log.log(
+            Category::Events,
+            &format!(
+                "initialised: formulation {:?}, waveform {:?}, f_s = {} Hz, V_dc = {} V, F_N = {} N, w_R = {:e} m, solver tolerance {:e}",
+                p.formulation, p.stator.waveform, self.inputs.f_s, self.inputs.v_dc, self.inputs.f_n, self.x[state::w_R], solver_tolerance(exp)
+            ),
+        );
+        Ok(())
+    }
+
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
+        x.copy_from_slice(&self.x);
+        Ok(())
+    }
+
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.x.copy_from_slice(x);
+        self.invalidate();
+    }
+
+    /// The physics' right-hand side; the other formulation's states 0.
+    fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
+        let d = self.physics_dx();
+        dx.fill(0.0);
+        for (k, &i) in state_map(self.drive_params().formulation)
+            .iter()
+            .enumerate()
+        {
+            dx[i] = d[k];
+        }
+        Ok(())
+    }
+
+    /// The physics' stepper from `t0` to `t0 + h`, the inputs held; beyond
+    /// its work budget or on a solver failure fmi2Discard, nothing changed.
+    fn do_step(&mut self, t0: f64, h: f64, _log: &Logger) -> CallResult {
+        let (p, u) = (self.drive_params(), self.drive_inputs());
+        let mut s = self.physics_state();
+        let stepper = self
+            .stepper
+            .as_mut()
+            .ok_or_else(|| Failure::Error("no solver before fmi2ExitInitializationMode".into()))?;
+        let saved = stepper.clone();
+        if let Err(e) = stepper.advance(&p, &u, &mut s, t0, h) {
+            *stepper = saved;
+            self.time = t0;
+            return Err(self.refused(t0, h, &e));
+        }
+        self.store(&s);
+        self.time = t0 + h;
+        Ok(())
+    }
+
+    fn explicit_step_limit(&mut self) -> Option<f64> {
+        self.forward_euler_limit()
+    }
+
+    /// The square wave's switching instants are time events: the level
+    /// after the current instant, and the next instant.
+    fn new_discrete_states(&mut self) -> Option<f64> {
+        if !self.switches() {
+            return None;
+        }
+        self.update_levels();
+        self.invalidate();
+        let theta = self.x[state::theta];
+        Some(step::next_switch(&self.drive_inputs(), theta, self.time))
+    }
+
+    fn directional_derivative(
+        &mut self,
+        unknown: &[u32],
+        known: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), String> {
+        self.directional(unknown, known, dv_known, dv_unknown)
+    }
+
+    /// Checks every field of a restored or deserialised state
+    /// (`validate.rs`); the caches are dropped.
+    fn validate(
+        &mut self,
+        exp: &Experiment,
+        mode: Mode,
+        interface: Interface,
+    ) -> Result<(), String> {
+        self.invalidate();
+        validate::check_fields(self, exp, mode, interface)
+    }
+}
+
+// No input or output derivatives: the trait's defaults (order 0) are the XML's.
+const _: () = assert!(!vars::CAN_INTERPOLATE_INPUTS && vars::MAX_OUTPUT_DERIVATIVE_ORDER == 0);
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,140 @@
+//! The model's part of the one validation of an FMU state (the shell's
+//! `Instance::validate`, shared by fmi2SetFMUstate and
+//! fmi2DeSerializeFMUstate): every field of [`UsmDrive`] in its range and
+//! consistent with the others, the mode and the interface, or a message
+//! naming the first field that fails, its value and the rule. The shell has
+//! checked the identity, the mode against the interface, the experiment, the
+//! time and every parameter and input through the setters' checks.
+#![forbid(unsafe_code)]
+use fmi2_shell::{Experiment, Interface, Mode, Num};
+
+use super::vars::{state, INTEGRALS, STATES};
+use super::{solver_tolerance, UsmDrive};
+use crate::ledger;
+
+/// Before fmi2ExitInitializationMode: nothing has been integrated yet.
+fn before_initialisation(mode: Mode) -> bool {
+    matches!(mode, Mode::Instantiated | Mode::InitializationMode)
+}
+
+/// The first non-finite number of the states and their start values.
+fn check_finite(m: &UsmDrive) -> Result<(), String> {
+    for (k, (x, x0)) in m.x.iter().zip(&m.start_x).enumerate() {
+        let name = STATES[k].info().name;
+        if !x.is_finite() || !x0.is_finite() {
+            return Err(format!(
+                "x[{k}] ({name}) = {}, its start value {}: not finite",
+                Num(*x),
+                Num(*x0)
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The square wave's levels: ±1, and those of the current θ wherever the
+/// model updates them with θ (Co-Simulation after every step, before
+/// initialisation); Model Exchange moves them at its time events.
+fn check_levels(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), String> {
+    let l = m.level;
+    if l.iter().any(|l| l.abs() != 1.0) {
+        return Err(format!(
+            "the square-wave levels = [{}, {}] must be +1 or -1",
+            Num(l[0]),
+            Num(l[1])
+        ));
+    }
+    let at_theta = crate::levels_at(&m.drive_inputs().drive(), m.x[state::theta]);
+    if (interface == Interface::CoSimulation || before_initialisation(mode)) && at_theta != l {
+        return Err(format!(
+            "the square-wave levels = [{}, {}] are not those of theta = {} rad, [{}, {}] (in {mode:?} of {interface:?} they follow theta)",
+            Num(l[0]),
+            Num(l[1]),
+            Num(m.x[state::theta]),
+            Num(at_theta[0]),
+            Num(at_theta[1])
+        ));
+    }
+    Ok(())
+}
+
+/// The energies: finite; 0 where nothing integrates them (Model Exchange,
+/// before initialisation); the losses (coils, ceramic, modal and axial
+/// damping) not negative beyond the rounding of 1e-9 of the energies' scale.
+fn check_energies(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), String> {
+    let integrated = interface == Interface::CoSimulation && !before_initialisation(mode);
+    let scale: f64 = m.energy.iter().map(|e| e.abs()).sum();
+    let losses = [
+        ledger::E_COPPER,
+        ledger::E_DIELECTRIC,
+        ledger::E_DAMPING,
+        ledger::E_AXIAL_DAMPING,
+    ];
+    for (k, (e, var)) in m.energy.iter().zip(INTEGRALS).enumerate() {
+        let name = var.info().name;
+        if !e.is_finite() || (!integrated && *e != 0.0) {
+            return Err(format!(
+                "{name} = {} J in {mode:?} of {interface:?}: must be finite, and 0 where nothing integrates it (Model Exchange, before initialisation)",
+                Num(*e)
+            ));
+        }
+        if losses.contains(&k) && *e < -1e-9 * scale {
+            return Err(format!(
+                "{name} = {} J is negative: a loss only grows (rounding allows -1e-9 of the energies' scale, {} J)",
+                Num(*e),
+                Num(scale)
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The stored energy at the last step's end and the stepper: both set from
+/// fmi2ExitInitializationMode on, the stepper at the experiment's tolerance.
+fn check_initialised(m: &UsmDrive, exp: &Experiment, mode: Mode) -> Result<(), String> {
+    let before = before_initialisation(mode);
+    match (m.e_end, before) {
+        (Some(e), _) if !e.is_finite() => return Err(format!("e_end = {} J is not finite", Num(e))),
+        (Some(_), true) | (None, false) => {
+            return Err(format!(
+                "e_end = {:?} in {mode:?}: the stored energy at the last step's end is set from fmi2ExitInitializationMode on",
+                m.e_end
+            ))
+        }
+        _ => {}
+    }
+    match (&m.stepper, before) {
+        (Some(s), false) => s.validate(solver_tolerance(exp), m.drive_params().formulation),
+        (None, true) => Ok(()),
+        (s, _) => Err(format!(
+            "stepper {} in {mode:?}: it is set up at fmi2ExitInitializationMode",
+            if s.is_some() { "set" } else { "missing" }
+        )),
+    }
+}
+
+/// The fields of a [`UsmDrive`] state, in order; the first that fails.
+pub(super) fn check_fields(
+    m: &UsmDrive,
+    exp: &Experiment,
+    mode: Mode,
+    interface: Interface,
+) -> Result<(), String> {
+    check_finite(m)?;
+    check_levels(m, mode, interface)?;
+    check_energies(m, mode, interface)?;
+    check_initialised(m, exp, mode)?;
+    if m.initializing != (mode == Mode::InitializationMode) {
+        return Err(format!(
+            "initializing = {} in {mode:?} (true exactly in Initialization Mode)",
+            m.initializing
+        ));
+    }
+    if mode == Mode::Instantiated && m.x != m.start_x {
+        return Err(format!(
+            "the states x = {:?} differ from their start values {:?} in Instantiated (they are the start values until initialisation)",
+            m.x, m.start_x
+        ));
+    }
+    Ok(())
+}

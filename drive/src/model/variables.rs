@@ -1,0 +1,151 @@
+//! USMDrive's variables mapped onto the drive's physics: the generated
+//! `Parameters` and `Inputs` onto `DriveParams` and `Inputs`, the FMU's
+//! state vector (the union of both formulations, as USMStator's) onto the
+//! physics' 13 entries of the chosen formulation, and the outputs. The
+//! exhaustive match over [`Computed`] keeps modelDescription.xml and the
+//! code together.
+#![forbid(unsafe_code)]
+use super::vars::{self, state, Computed, N_STATES};
+pub use super::vars::{Inputs, Parameters};
+use crate::ledger;
+use crate::{
+    ContactParams, DriveParams, Formulation, Outputs, PhaseParams, RotorParams, StatorParams,
+};
+use usm_drive_physics::N;
+
+/// The FMU state of each entry of the physics' state vector
+/// (`usm_drive_physics::state` order), formulation 1.
+const INSTANTANEOUS: [usize; N] = [
+    state::inst_i1,
+    state::inst_uC1,
+    state::inst_w1,
+    state::inst_w1_dot,
+    state::inst_i2,
+    state::inst_uC2,
+    state::inst_w2,
+    state::inst_w2_dot,
+    state::theta,
+    state::w_R,
+    state::w_R_dot,
+    state::omega_R,
+    state::phi_R,
+];
+/// The same for formulation 2 (per phase Q_s, Q_c, W_s, W_c).
+const ENVELOPE: [usize; N] = [
+    state::env_q1_s,
+    state::env_q1_c,
+    state::env_w1_s,
+    state::env_w1_c,
+    state::env_q2_s,
+    state::env_q2_c,
+    state::env_w2_s,
+    state::env_w2_c,
+    state::theta,
+    state::w_R,
+    state::w_R_dot,
+    state::omega_R,
+    state::phi_R,
+];
+
+// The XML's integrals are the ledger's energies, in its order.
+const _: () = assert!(vars::N_INTEGRALS == ledger::NE && N_STATES == 21);
+
+/// The FMU state of each physics entry for formulation `f`.
+pub fn state_map(f: Formulation) -> &'static [usize; N] {
+    match f {
+        Formulation::Instantaneous => &INSTANTANEOUS,
+        Formulation::Envelope => &ENVELOPE,
+    }
+}
+
+/// The drive's parameters from the FMU's (both phases alike, as USMStator's).
+pub fn drive_params(p: &Parameters) -> DriveParams {
+    let phase = PhaseParams {
+        m: p.m,
+        k: p.k,
+        d: p.d,
+        alpha: p.alpha,
+        c_p: p.c_p,
+        r_s: p.r_s,
+        l: p.l,
+        r_l: p.r_l,
+    };
+    DriveParams {
+        stator: StatorParams {
+            phase: [phase; 2],
+            waveform: match p.waveform {
+                vars::Waveform::Square => usm_drive_physics::Waveform::Square,
+                vars::Waveform::Fundamental => usm_drive_physics::Waveform::Fundamental,
+            },
+        },
+        contact: ContactParams {
+            n: p.n,
+            a: p.a,
+            cn_k: p.cn_k,
+            r_w: p.r_w,
+            mu: p.mu,
+            v_lock: p.v_lock,
+        },
+        rotor: RotorParams {
+            m_r: p.m_r,
+            d_z: p.d_z,
+            j: p.j,
+        },
+        formulation: match p.formulation {
+            vars::Formulation::Instantaneous => Formulation::Instantaneous,
+            vars::Formulation::Envelope => Formulation::Envelope,
+        },
+    }
+}
+
+/// The drive's inputs from the FMU's.
+pub fn drive_inputs(u: &Inputs) -> usm_drive_physics::Inputs {
+    usm_drive_physics::Inputs {
+        v_dc: u.v_dc,
+        f_s: u.f_s,
+        phase_shift: u.phase_shift,
+        f_n: u.f_n,
+        m_l: u.m_l,
+    }
+}
+
+/// The value of output or local `c` in `o` (`e_stored`: the drive's stored energy).
+pub fn output(c: Computed, o: &Outputs, e_stored: f64) -> f64 {
+    let pw = &o.powers;
+    match c {
+        Computed::M_R => o.m_r,
+        Computed::F_Rz => o.f_rz,
+        Computed::w1_hat => o.w_hat[0],
+        Computed::w2_hat => o.w_hat[1],
+        Computed::phi_m => o.phi_m,
+        Computed::i1_hat => o.i_hat[0],
+        Computed::i2_hat => o.i_hat[1],
+        Computed::u1_hat => o.u_hat[0],
+        Computed::u2_hat => o.u_hat[1],
+        Computed::v_s1 => o.v_s[0],
+        Computed::v_s2 => o.v_s[1],
+        Computed::u1 => o.u[0],
+        Computed::u2 => o.u[1],
+        Computed::i1 => o.i[0],
+        Computed::i2 => o.i[1],
+        Computed::w1 => o.w[0],
+        Computed::w2 => o.w[1],
+        Computed::w1_dot => o.w_dot[0],
+        Computed::w2_dot => o.w_dot[1],
+        Computed::P_in => pw[ledger::E_IN],
+        Computed::P_copper => pw[ledger::E_COPPER],
+        Computed::P_dielectric => pw[ledger::E_DIELECTRIC],
+        Computed::P_damping => pw[ledger::E_DAMPING],
+        Computed::P_contact => pw[ledger::E_CONTACT],
+        Computed::P_contact_envelope => pw[ledger::E_CONTACT_ENVELOPE],
+        Computed::p_t => pw[ledger::E_T],
+        Computed::p_n => pw[ledger::E_N],
+        Computed::P_m => pw[ledger::E_M],
+        Computed::P_friction => pw[ledger::E_T] - pw[ledger::E_M],
+        Computed::P_load => pw[ledger::E_LOAD],
+        Computed::P_axial => pw[ledger::E_AXIAL],
+        Computed::P_axial_damping => pw[ledger::E_AXIAL_DAMPING],
+        Computed::P_preload => pw[ledger::E_PRELOAD],
+        Computed::E_stored => e_stored,
+    }
+}
