@@ -53,9 +53,12 @@
     <Unit name="rad"><BaseUnit rad="1" />
       <DisplayUnit name="deg" factor="57.29577951308232" />
     </Unit>
-    <Unit name="rad/s"><BaseUnit rad="1" s="-1" /></Unit>
+    <Unit name="rad/s"><BaseUnit rad="1" s="-1" />
+      <DisplayUnit name="rpm" factor="9.549296585513721" />
+    </Unit>
     <Unit name="m"><BaseUnit m="1" />
       <DisplayUnit name="um" factor="1e6" />
+      <DisplayUnit name="mm" factor="1e3" />
     </Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1" />
       <DisplayUnit name="mm/s" factor="1e3" />
