@@ -182,9 +182,22 @@ fn directional_derivatives_are_the_physics_jacobian() {
                 d[k]
             );
         }
-        // an output without an exact derivative is refused, not approximated
-        let (st, _) = m.directional(&[vr("i1_hat")], &[vr("w_R")], &[1.0]);
-        assert_eq!(st, ERROR);
+        // an output without an exact Jacobian: central differences, against
+        // the closed form of w1_hat = |W1| (envelope: along W1_s, W1_s/|W1|;
+        // instantaneous: the estimate hypot(w1, w1_dot/omega), along w1, w1/w1_hat)
+        let (known, at) = match f {
+            Formulation::Envelope => ("env_w1_s", 2),
+            Formulation::Instantaneous => ("inst_w1", 2),
+        };
+        let w1_hat = m.get("w1_hat");
+        let (st, d) = m.directional(&[vr("w1_hat")], &[vr(known)], &[1.0]);
+        assert_eq!(st, OK);
+        let exact = s.x[at] / w1_hat;
+        assert!(
+            (d[0] - exact).abs() < 1e-7 * exact.abs(),
+            "{f:?}: {} vs {exact}",
+            d[0]
+        );
     }
 }
 

@@ -4,15 +4,22 @@
 //! (`usm_drive_physics::input_jacobian`); the outputs that are states
 //! (w_R, ω_R, φ_R) and the two the rotor's rows give exactly, M_R = J ω̇_R +
 //! M_L (10) and F_Rz = m_R ẅ_R + d_Z ẇ_R + F_N (9). The other outputs have
-//! no exact derivative in the physics crate: they are refused by name, not
-//! approximated.
+//! no exact derivative in the physics crate: theirs are central differences
+//! of the physics' outputs along the direction, its largest component
+//! [`RELATIVE_STEP`] of its variable's scale (the state's nominal, the
+//! input's magnitude, at least 1): within 1e-7 of the closed form of ŵ1
+//! in both formulations (tests/fmu.rs), not at the contact's kinks.
 #![forbid(unsafe_code)]
-use super::variables::state_map;
-use super::vars::{input, state, Direction, Var};
+use super::variables::{output, state_map};
+use super::vars::{input, state, Direction, Var, N_INPUTS};
 use super::UsmDrive;
 use crate::input_jacobian::{self, input_jacobian, NU};
 use crate::jacobian::jacobian;
-use crate::N;
+use crate::{ledger, nominals, outputs, Outputs, N};
+
+/// The central differences' step: the direction's largest component, in
+/// units of its variable's scale.
+pub const RELATIVE_STEP: f64 = 1e-6;
 
 /// The inputs in the physics' column order ([`input_jacobian::input`]).
 const INPUT_COLUMNS: [usize; NU] = [
@@ -79,14 +86,48 @@ impl UsmDrive {
                             + rotor.d_z * d.dx[state::w_R_dot]
                             + d.du[input::F_N]
                     }
-                    _ => return Err(format!(
-                        "the directional derivative of {} is not provided (exact only for the state derivatives, w_R, omega_R, phi_R, M_R and F_Rz)",
-                        v.info().name
-                    )),
+                    _ => {
+                        let c = v
+                            .computed()
+                            .ok_or_else(|| format!("{} is not an unknown", v.info().name))?;
+                        let ((hi, e_hi), (lo, e_lo), eps) = self.differences(&d);
+                        (output(c, &hi, e_hi) - output(c, &lo, e_lo)) / (2.0 * eps)
+                    }
                 }
             };
         }
         Ok(())
+    }
+}
+
+impl UsmDrive {
+    /// The outputs and the stored energy at x ± ε d_x, u ± ε d_u, and ε
+    /// (the direction's largest component [`RELATIVE_STEP`] of its scale).
+    #[allow(clippy::type_complexity)]
+    fn differences(&self, d: &Direction) -> ((Outputs, f64), (Outputs, f64), f64) {
+        let (p, u0) = (self.drive_params(), self.inputs.to_array());
+        let (map, nom) = (state_map(p.formulation), nominals(p.formulation));
+        let x0 = self.physics_x();
+        let dx = map.map(|k| d.dx[k]);
+        let ratio_x = (0..N).map(|k| dx[k].abs() / nom[k]);
+        let ratio_u = (0..N_INPUTS).map(|k| d.du[k].abs() / u0[k].abs().max(1.0));
+        let largest = ratio_x.chain(ratio_u).fold(0.0, f64::max);
+        let eps = if largest > 0.0 {
+            RELATIVE_STEP / largest
+        } else {
+            1.0
+        };
+        let at = |s: f64| {
+            let x: [f64; N] = std::array::from_fn(|k| x0[k] + s * eps * dx[k]);
+            let u =
+                super::vars::Inputs::from_array(std::array::from_fn(|k| u0[k] + s * eps * d.du[k]));
+            let u = super::variables::drive_inputs(&u);
+            (
+                outputs(&p, &u, &self.level, &x),
+                ledger::stored(&p, &u, &x).total(),
+            )
+        };
+        (at(1.0), at(-1.0), eps)
     }
 }
 
