@@ -78,6 +78,9 @@ impl UsmDrive {
                 row(k)
             } else if let Some(k) = v.state() {
                 d.dx[k]
+            } else if v.integral().is_some() {
+                // an energy integrated over the run: no function of the present
+                0.0
             } else {
                 match v {
                     Var::M_R => rotor.j * row(state::omega_R) + d.du[input::M_L],
