@@ -6,11 +6,12 @@ set of runs -- the proof that a change which must not move results (issue
     .venv/bin/python pack/golden.py --check [FMU ...]  # against tests/golden/ (default:
                                                        # target/fmu/*.fmu); exit 1 if moved
     .venv/bin/python pack/golden.py FMU OUT [--messages MSG]
-    .venv/bin/python pack/golden.py --baseline     # rewrite tests/golden/ from target/fmu/
+    .venv/bin/python pack/golden.py --baseline [MODEL ...]  # rewrite tests/golden/ from
+                                                            # target/fmu/ (every model or those named)
 
 --check prints, per case, the first record that differs from the committed
 baseline (and which values moved, by name). The second form writes the
-records of one FMU (USMContact.fmu or USMStator.fmu, or any build of them)
+records of one FMU (USMContact.fmu, USMStator.fmu or USMDrive.fmu, or any build of them)
 to OUT, and the log messages of its refused calls to MSG; `cmp` or `diff`
 two such files to compare two builds.
 tests/python/test_golden.py compares the FMUs under test with the committed
@@ -113,6 +114,14 @@ CASES = {
                       1e-3, 2e-6),
     },
     "USMStator": _stator_cases(),
+    # the rated start-up (phase_shift -90 deg, M_L 0.5 N m) in each formulation
+    "USMDrive": {
+        "env": Case(dict(phase_shift=-math.pi / 2, M_L=0.5), 1e-3, 2e-6, n_cs=20),
+        "inst_square": Case(dict(formulation=1, phase_shift=-math.pi / 2, M_L=0.5), 2e-6, 1e-8,
+                            n_cs=20, n_me=100),
+        "inst_fundamental": Case(dict(formulation=1, waveform=2, phase_shift=-math.pi / 2),
+                                 2e-6, 1e-8, n_cs=20, n_me=100),
+    },
 }
 
 # Co-Simulation with input derivatives: (start, h, steps, set at every step
@@ -130,6 +139,10 @@ INPUT_DERIVATIVES = {
     "USMStator": {
         "inst_order1": (dict(formulation=1), 2e-6, 5, False, [("V_dc", 1, 100.0)]),
         "env_order2": (dict(formulation=2), 1e-4, 5, False, [("f_s", 2, 1e6)]),
+    },
+    # canInterpolateInputs = false: the refusal
+    "USMDrive": {
+        "refused": (dict(), 1e-3, 2, False, [("V_dc", 1, 100.0)]),
     },
 }
 
@@ -155,12 +168,17 @@ INPUTS = {
             V_dc=65.3 + k, f_s=45e3 + 100.0 * k, F_d1_sin=-1.0 * k, F_d1_cos=-0.2 * k,
             F_d2_sin=-1.0 * k, F_d2_cos=0.1 * k), []),
     },
+    "USMDrive": {
+        "env_driven": (dict(phase_shift=-math.pi / 2), 1e-3, 2e-6, 10, lambda k: dict(
+            V_dc=65.3 + k, f_s=45e3 + 100.0 * k, F_N=400.0 - 5.0 * k, M_L=0.05 * k), []),
+    },
 }
 
 # A discarded step: (start, short step, the long step that is discarded)
 DISCARD = {
     "USMContact": (dict(phi_m=-math.pi / 3, M_L=0.5), 1e-4, 1.0),
     "USMStator": (dict(formulation=1, waveform=1), 2e-6, 1.0),
+    "USMDrive": (dict(formulation=1, phase_shift=-math.pi / 2), 1e-5, 1.0),
 }
 
 
@@ -597,7 +615,7 @@ def first_differences(expected, got):
     return out
 
 
-FMU_SOURCES = ("src", "stator", "shell", "build.rs", "modelDescription.xml", "Cargo.toml",
+FMU_SOURCES = ("src", "stator", "drive", "shell", "build.rs", "modelDescription.xml", "Cargo.toml",
                "Cargo.lock", "pack/build")
 
 
@@ -620,15 +638,17 @@ def baseline_paths(model):
             os.path.join(GOLDEN_DIR, f"{model}.messages.txt"))
 
 
-def baseline():
-    """tests/golden/<model>.txt.gz and .messages.txt from target/fmu/."""
+def baseline(models=None):
+    """tests/golden/<model>.txt.gz and .messages.txt from target/fmu/, for
+    every model or those named (a new FMU's baseline leaves the others'
+    files, header included, as they are)."""
     os.makedirs(GOLDEN_DIR, exist_ok=True)
     rustc = subprocess.run(["rustc", "--version"], capture_output=True, text=True).stdout
     header = ["# golden records of pack/golden.py (tests/python/test_golden.py compares them)",
               f"# commit: {source_commit()}",
               f"# platform: {platform_tag()}",
               f"# rustc: {rustc.strip() or 'unknown'}"]
-    for model in CASES:
+    for model in models or CASES:
         rec = record_all(FMU.open(os.path.join(ROOT, "target", "fmu", model + ".fmu")))
         records, messages = baseline_paths(model)
         write_records(records, rec.lines, header)
@@ -653,8 +673,8 @@ def check(paths):
 
 
 def main(argv):
-    if argv == ["--baseline"]:
-        baseline()
+    if argv[:1] == ["--baseline"]:
+        baseline(argv[1:])
         return 0
     if argv[:1] == ["--check"]:
         return check(argv[1:])

@@ -66,3 +66,20 @@ def stator_fmu(fmu_path, tmp_path_factory):
 def stator(stator_fmu, tmp_path_factory):
     """USMStator extracted once per session (pack/fmus.FMU)."""
     return FMU.open(stator_fmu, unzipdir=tmp_path_factory.mktemp("stator_unzipped"))
+
+
+@pytest.fixture(scope="session")
+def drive_fmu(fmu_path, tmp_path_factory):
+    # fmu_path (conftest) runs pack/build unless $USMCONTACT_FMU is set
+    env = os.environ.get("USMDRIVE_FMU")
+    p = Path(env) if env else ROOT / "target" / "fmu" / "USMDrive.fmu"
+    assert p.is_file(), f"{p} is missing: run pack/build"
+    dest = tmp_path_factory.mktemp("drive") / "USMDrive.fmu"
+    shutil.copy(p, dest)
+    return dest
+
+
+@pytest.fixture(scope="session")
+def usm_drive(drive_fmu, tmp_path_factory):
+    """USMDrive extracted once per session (pack/fmus.FMU)."""
+    return FMU.open(drive_fmu, unzipdir=tmp_path_factory.mktemp("drive_unzipped"))

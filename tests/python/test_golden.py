@@ -1,4 +1,4 @@
-"""The FMUs under test (conftest's `model` and `stator`) against the committed
+"""The FMUs under test (conftest's `model`, `stator` and `usm_drive`) against the committed
 golden records tests/golden/<model>.txt.gz, bit for bit: every output and
 local in both interfaces, output and directional derivatives, FMU state
 round trips, input derivatives, a discarded step and the statuses of the
@@ -13,7 +13,9 @@ import pytest
 
 import golden
 
-MODELS = ["USMContact", "USMStator"]
+MODELS = ["USMContact", "USMStator", "USMDrive"]
+# the conftest fixture of each
+FIXTURES = {"USMContact": "model", "USMStator": "stator", "USMDrive": "usm_drive"}
 
 
 @pytest.fixture(scope="module")
@@ -23,7 +25,7 @@ def records(request):
 
     def get(name):
         if name not in made:
-            fmu = request.getfixturevalue("model" if name == "USMContact" else "stator")
+            fmu = request.getfixturevalue(FIXTURES[name])
             assert fmu.md.modelName == name
             made[name] = golden.record_all(fmu).lines
         return made[name]
