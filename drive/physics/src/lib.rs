@@ -46,12 +46,14 @@
 //! - [`envelope`], [`instantaneous`]: the coupled right-hand sides and
 //!   every power of the ledger ([`Powers`]).
 //! - [`jacobian`]: exact ∂f/∂x composed from the parts' exact Jacobians;
-//!   [`input_jacobian`]: ∂f/∂u.
+//!   [`input_jacobian`]: ∂f/∂u; [`directional`]: along a direction, the
+//!   right-hand side's and the outputs' (central differences).
 //! - [`ledger`]: the energies, the stored energy, the closure.
 //! - [`mod@outputs`]: what the FMU outputs, as the two FMUs define it.
 //! - [`step`]: Co-Simulation steps with error control ([`step::Stepper`]).
 #![forbid(unsafe_code)]
 
+pub mod directional;
 pub mod envelope;
 pub mod input_jacobian;
 pub mod instantaneous;

@@ -1,0 +1,100 @@
+//! The drive's change along a direction of its states and inputs, for the
+//! FMU's directional derivatives: the right-hand side's from the exact
+//! Jacobians ([`crate::jacobian`], [`crate::input_jacobian`]); the outputs'
+//! by central differences of [`crate::outputs`] (no exact Jacobian of them
+//! is composed), the direction's largest component [`RELATIVE_STEP`] of
+//! its variable's scale (the state's nominal, the input's magnitude, at
+//! least 1).
+use crate::input_jacobian::{input_jacobian, NU};
+use crate::jacobian::jacobian;
+use crate::{ledger, nominals, outputs, DriveParams, Inputs, Outputs, N};
+
+/// A direction: `dx` in [`crate::state`] order, `du` in
+/// [`crate::input_jacobian::input`] order.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Direction {
+    pub dx: [f64; N],
+    pub du: [f64; NU],
+}
+
+/// The central differences' step, in units of the scale of the
+/// direction's largest component.
+pub const RELATIVE_STEP: f64 = 1e-6;
+
+/// The inputs in [`crate::input_jacobian::input`] order.
+pub fn input_array(u: &Inputs) -> [f64; NU] {
+    [u.v_dc, u.f_s, u.phase_shift, u.f_n, u.m_l]
+}
+
+/// The inputs from [`input_array`]'s order.
+pub fn inputs_from(a: [f64; NU]) -> Inputs {
+    let [v_dc, f_s, phase_shift, f_n, m_l] = a;
+    Inputs {
+        v_dc,
+        f_s,
+        phase_shift,
+        f_n,
+        m_l,
+    }
+}
+
+/// (∂f/∂x) dx + (∂f/∂u) du at (x, u).
+pub fn rhs_along(
+    p: &DriveParams,
+    u: &Inputs,
+    level: &[f64; 2],
+    x: &[f64; N],
+    d: &Direction,
+) -> [f64; N] {
+    let (j, ju) = (jacobian(p, u, x), input_jacobian(p, u, level, x));
+    std::array::from_fn(|r| {
+        let states: f64 = (0..N).map(|c| j[r][c] * d.dx[c]).sum();
+        states + (0..NU).map(|c| ju[r][c] * d.du[c]).sum::<f64>()
+    })
+}
+
+/// The outputs and the stored energy on both sides of (x, u) along `d`.
+#[derive(Debug, Clone, Copy)]
+pub struct Differences {
+    /// At (x, u) + ε d and − ε d: the outputs and the stored energy, J.
+    pub ahead: (Outputs, f64),
+    pub behind: (Outputs, f64),
+    pub eps: f64,
+}
+
+impl Differences {
+    /// The central difference of `f` of the outputs and the stored energy.
+    pub fn of(&self, f: impl Fn(&Outputs, f64) -> f64) -> f64 {
+        let ((a, ea), (b, eb)) = (&self.ahead, &self.behind);
+        (f(a, *ea) - f(b, *eb)) / (2.0 * self.eps)
+    }
+}
+
+/// The outputs at (x, u) ± ε d (module docs).
+pub fn output_differences(
+    p: &DriveParams,
+    u: &Inputs,
+    level: &[f64; 2],
+    x: &[f64; N],
+    d: &Direction,
+) -> Differences {
+    let (nom, u0) = (nominals(p.formulation), input_array(u));
+    let ratio_x = (0..N).map(|k| d.dx[k].abs() / nom[k]);
+    let ratio_u = (0..NU).map(|k| d.du[k].abs() / u0[k].abs().max(1.0));
+    let largest = ratio_x.chain(ratio_u).fold(0.0, f64::max);
+    let eps = if largest > 0.0 {
+        RELATIVE_STEP / largest
+    } else {
+        1.0
+    };
+    let at = |s: f64| {
+        let x: [f64; N] = std::array::from_fn(|k| x[k] + s * eps * d.dx[k]);
+        let u = inputs_from(std::array::from_fn(|k| u0[k] + s * eps * d.du[k]));
+        (outputs(p, &u, level, &x), ledger::stored(p, &u, &x).total())
+    };
+    Differences {
+        ahead: at(1.0),
+        behind: at(-1.0),
+        eps,
+    }
+}
