@@ -38,7 +38,7 @@ pub fn solver_tolerance(exp: &Experiment) -> f64 {
 /// What the current time, states and inputs give (derived, not state).
 #[derive(Debug, Clone, Default)]
 struct Cache {
-    outputs: Option<Outputs>,
+    outputs: Option<(Outputs, f64)>,
     dx: Option<[f64; N]>,
 }
 
@@ -140,36 +140,22 @@ impl UsmDrive {
 
     /// The derivatives of the physics' states (the FMU's through [`state_map`]).
     fn physics_dx(&mut self) -> [f64; N] {
-        if let Some(dx) = self.cache.0.dx {
-            return dx;
-        }
-        let dx = rhs(
-            &self.drive_params(),
-            &self.drive_inputs(),
-            &self.level,
-            &self.physics_x(),
-        );
-        self.cache.0.dx = Some(dx);
-        dx
+        let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
+        *self
+            .cache
+            .0
+            .dx
+            .get_or_insert_with(|| rhs(&p, &u, &self.level, &x))
     }
 
-    fn outputs(&mut self) -> Outputs {
-        if let Some(o) = self.cache.0.outputs {
-            return o;
-        }
-        let (p, u) = (self.drive_params(), self.drive_inputs());
-        let o = outputs(&p, &u, &self.level, &self.physics_x());
-        self.cache.0.outputs = Some(o);
-        o
-    }
-
-    fn stored_energy(&self) -> f64 {
-        ledger::stored(
-            &self.drive_params(),
-            &self.drive_inputs(),
-            &self.physics_x(),
-        )
-        .total()
+    /// The outputs and the stored energy.
+    fn outputs(&mut self) -> (Outputs, f64) {
+        let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
+        let level = &self.level;
+        *self.cache.0.outputs.get_or_insert_with(|| {
+            let e = ledger::stored(&p, &u, &x).total();
+            (outputs(&p, &u, level, &x), e)
+        })
     }
 
     /// A step the stepper refused: the state is left as it was.
@@ -237,8 +223,8 @@ impl fmi2_shell::Model for UsmDrive {
         } else if let Some(k) = v.integral() {
             self.energy[k]
         } else if let Some(c) = v.computed() {
-            let e = self.stored_energy();
-            variables::output(c, &self.outputs(), e)
+            let (o, e) = self.outputs();
+            variables::output(c, &o, e)
         } else {
             self.time
         }))
@@ -278,7 +264,7 @@ impl fmi2_shell::Model for UsmDrive {
         self.stepper = Some(Stepper::new(solver_tolerance(exp), p.formulation)?);
         // E at initialisation: a change of f_s before the first step is a
         // retuning too (E_retune)
-        self.e_end = Some(self.stored_energy());
+        self.e_end = Some(self.outputs().1);
         log.log(
             Category::Events,
             &format!(
