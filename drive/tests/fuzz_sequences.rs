@@ -17,10 +17,11 @@ use fmi_api::{linked_api, Api};
 use generator::{run_seeds, Fmu};
 use std::time::Duration;
 
-/// Fewer than the other FMUs' 3000: a step of formulation 1 beyond 0.45 ms
+/// Fewer than the other FMUs' 3000 (the new tests together stay near 40 s in a
+/// debug build): a step of formulation 1 beyond 0.45 ms
 /// spends the solver's whole work budget (20 000 attempts, seconds in a
 /// debug build) before its fmi2Discard.
-const SEQUENCES: u64 = 300;
+const SEQUENCES: u64 = 200;
 const CALLS: usize = 40;
 /// A hang detector, not a benchmark.
 const MAX_CALL: Duration = Duration::from_secs(20);
