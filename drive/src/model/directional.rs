@@ -6,7 +6,7 @@
 //! differences of the physics' outputs, within 1e-7 of the closed form of
 //! ŵ1 in both formulations (tests/fmu.rs), not at the contact's kinks.
 #![forbid(unsafe_code)]
-use super::variables::{output, state_map};
+use super::variables::{output, state_map, to_fmu};
 use super::vars::{input, state, Direction, Var};
 use super::UsmDrive;
 use crate::directional::{self, output_differences, rhs_along};
@@ -48,17 +48,16 @@ impl UsmDrive {
             dx: map.map(|k| d.dx[k]),
             du: INPUT_COLUMNS.map(|k| d.du[k]),
         };
-        let dd = rhs_along(&p, &u, &self.level, &x, &along);
-        let row = |k: usize| map.iter().position(|&i| i == k).map_or(0.0, |j| dd[j]);
+        let row = to_fmu(p.formulation, &rhs_along(&p, &u, &self.level, &x, &along));
         let mut differences = None;
         for (out, &vr) in dv_unknown.iter_mut().zip(unknown) {
             let v = var(vr)?;
             *out = match (v.derivative(), v.state(), v) {
-                (Some(k), _, _) => row(k),
+                (Some(k), _, _) => row[k],
                 (_, Some(k), _) => d.dx[k],
-                (_, _, Var::M_R) => p.rotor.j * row(state::omega_R) + d.du[input::M_L],
+                (_, _, Var::M_R) => p.rotor.j * row[state::omega_R] + d.du[input::M_L],
                 (_, _, Var::F_Rz) => {
-                    p.rotor.m_r * row(state::w_R_dot)
+                    p.rotor.m_r * row[state::w_R_dot]
                         + p.rotor.d_z * d.dx[state::w_R_dot]
                         + d.du[input::F_N]
                 }

@@ -20,7 +20,7 @@ pub mod vars;
 
 use crate::ledger::{self, Energies};
 use crate::{levels_at, outputs, rhs, step, DriveParams, Formulation, Outputs, State, Stepper, N};
-use variables::{drive_inputs, drive_params, state_map, Inputs, Parameters};
+use variables::{drive_inputs, drive_params, state_map, to_fmu, Inputs, Parameters};
 use vars::{state, Var, DEFAULT_TOLERANCE, N_STATES};
 
 /// The Co-Simulation solver's tolerance: the experiment's (the
@@ -214,12 +214,7 @@ impl fmi2_shell::Model for UsmDrive {
         Ok(Value::Real(if let Some(k) = v.state() {
             self.x[k]
         } else if let Some(k) = v.derivative() {
-            let f = self.drive_params().formulation;
-            let dx = self.physics_dx();
-            state_map(f)
-                .iter()
-                .position(|&i| i == k)
-                .map_or(0.0, |j| dx[j])
+            to_fmu(self.drive_params().formulation, &self.physics_dx())[k]
         } else if let Some(k) = v.integral() {
             self.energy[k]
         } else if let Some(c) = v.computed() {
@@ -287,14 +282,7 @@ impl fmi2_shell::Model for UsmDrive {
 
     /// The physics' right-hand side; the other formulation's states 0.
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
-        let d = self.physics_dx();
-        dx.fill(0.0);
-        for (k, &i) in state_map(self.drive_params().formulation)
-            .iter()
-            .enumerate()
-        {
-            dx[i] = d[k];
-        }
+        dx.copy_from_slice(&to_fmu(self.drive_params().formulation, &self.physics_dx()));
         Ok(())
     }
 

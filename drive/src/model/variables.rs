@@ -58,6 +58,16 @@ pub fn state_map(f: Formulation) -> &'static [usize; N] {
     }
 }
 
+/// A vector of the physics' entries (derivatives) in the FMU's state
+/// order, 0 for the other formulation's states.
+pub fn to_fmu(f: Formulation, v: &[f64; N]) -> [f64; N_STATES] {
+    let mut out = [0.0; N_STATES];
+    for (&i, x) in state_map(f).iter().zip(v) {
+        out[i] = *x;
+    }
+    out
+}
+
 /// The drive's parameters from the FMU's (both phases alike, as USMStator's).
 pub fn drive_params(p: &Parameters) -> DriveParams {
     let phase = PhaseParams {
