@@ -1,7 +1,7 @@
 //! The drive's change along a direction of its states and inputs, for the
 //! FMU's directional derivatives: the right-hand side's from the exact
 //! Jacobians ([`crate::jacobian`], [`crate::input_jacobian`]); the outputs'
-//! by central differences of [`crate::outputs`] (no exact Jacobian of them
+//! by central differences of [`crate::outputs()`] (no exact Jacobian of them
 //! is composed), the direction's largest component [`RELATIVE_STEP`] of
 //! its variable's scale (the state's nominal, the input's magnitude, at
 //! least 1).
