@@ -184,3 +184,34 @@ def test_square_wave_time_events_in_model_exchange(drive):
         err = max(err, np.max(np.abs(at - cs[n])) / np.max(np.abs(cs[n])))
     print(f"USMDrive formulation 1, square wave: ME (time events) vs CS {err:.2e} of the peak")
     assert err < 1e-5
+
+
+def test_the_parameters_and_inputs_are_the_two_fmus(paths):
+    """Every parameter and input of USMStator and USMContact keeps its name,
+    type, unit, start value and range in USMDrive, except those formulation
+    fixes (excitation, contact_mode), the ledger's switch integrate_energies
+    (always integrated) and formulation's default (2, envelope)."""
+    from fmpy import read_model_description
+    drive = {v.name: v for v in read_model_description(str(paths["fmi2"])).modelVariables}
+    skip = {"excitation", "contact_mode", "integrate_energies", "formulation",
+            "F_d1", "F_d2", "F_d1_sin", "F_d1_cos", "F_d2_sin", "F_d2_cos",
+            "w1_hat", "w2_hat", "phi_m", "w1", "w2", "w1_dot", "w2_dot"}  # coupling inputs
+    checked = 0
+    for p in fmu_paths().values():
+        for v in read_model_description(str(p)).modelVariables:
+            if v.causality not in ("parameter", "input") or v.name in skip:
+                continue
+            d = drive.get(v.name)
+            assert d is not None, f"{v.name} is missing"
+            for attr in ("type", "causality", "variability", "unit"):
+                assert getattr(d, attr) == getattr(v, attr), (v.name, attr)
+            for attr in ("start", "min", "max"):  # as numbers: 1e3 and 1000 alike
+                a, b = getattr(d, attr), getattr(v, attr)
+                assert (a is None) == (b is None), (v.name, attr)
+                if a is not None and v.type == "Real":
+                    assert float(a) == float(b), (v.name, attr, a, b)
+                elif a is not None:
+                    assert a == b, (v.name, attr, a, b)
+            checked += 1
+    assert checked == 25  # f_s of both
+    assert drive["formulation"].start == "2"
