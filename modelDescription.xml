@@ -92,6 +92,12 @@
         <Item name="period_averaged" value="2" description="contact averaged over one carrier period with w_R, omega_R frozen, for fast system-level runs (needs excitation = 1)"/>
       </Enumeration>
     </SimpleType>
+    <SimpleType name="contact_law" description="Contact law of the layer">
+      <Enumeration>
+        <Item name="rigid" value="1" description="tangentially rigid layer, the paper's equations (6)-(12): sliding wherever v_h differs from v_R"/>
+        <Item name="compliant" value="2" description="tangentially compliant layer of stiffness cT_k with stick zones (docs/contact-model.md 11; needs excitation = 1, and the ideal wave with contact_mode = 1)"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
 
   <LogCategories>
@@ -229,6 +235,16 @@
       <Real unit="J" start="0"/></ScalarVariable>
     <!-- 53 --><ScalarVariable name="integrate_energies" valueReference="52" causality="parameter" variability="fixed" initial="exact" description="Co-Simulation integrates E_n, E_t, E_m, E_load (true: the contact's powers at every solver stage, 9-16 % more time per doStep with the instantaneous contact and the ripple resolved); false: they are not integrated and stay at 0, for long runs that need no energy balance">
       <Boolean start="true"/></ScalarVariable>
+
+    <!-- The compliant contact layer (issue 22, docs/contact-model.md section 11) -->
+    <!-- 54 --><ScalarVariable name="contact_law" valueReference="53" causality="parameter" variability="fixed" initial="exact" description="Contact law, one of two items (any other value is refused with fmi2Error): 1 = rigid: tangentially rigid layer, the paper's equations (6)-(12), sliding wherever v_h differs from v_R; 2 = compliant: tangentially compliant layer of stiffness cT_k, sticking while the tangential stress stays below mu p (docs/contact-model.md section 11); needs excitation = 1; with contact_mode = 1 only the ideal wave (w1_hat = w2_hat, phi_m = +-90 deg), otherwise fmi2Error (the non-ideal instantaneous field costs milliseconds per evaluation: use contact_mode = 2)">
+      <Integer min="1" max="2" start="1"/></ScalarVariable>
+    <!-- 55 --><ScalarVariable name="cT_k" valueReference="54" causality="parameter" variability="fixed" initial="exact" description="c_T/k: tangential stiffness of the contact layer, defined as cN_k is (c_T = cT_k k per metre of arc and of tangential deflection u, stress on the rotor tau = c_T u); contact_law = 2 only; default 0.3 cN_k (a thin isotropic layer with Poisson ratio 0.3 bonded on both faces), assumed (not in the paper)">
+      <Real unit="N/m" displayUnit="N/mm" min="1e4" max="1e12" start="2.685e6"/></ScalarVariable>
+    <!-- 56 --><ScalarVariable name="P_fric" valueReference="55" causality="local" variability="continuous" description="P_fric: friction loss in the contact, n integral of tau times the sliding velocity over the contact (at least 0); contact_law = 1: p_t - M_R omega_R exactly; contact_law = 2: p_t - M_R omega_R - dE/dt of the layer's elastic energy (E constant for the ideal wave and in contact_mode = 2, where P_fric = p_t - P_m)">
+      <Real unit="W"/></ScalarVariable>
+    <!-- 57 --><ScalarVariable name="stick_fraction" valueReference="56" causality="local" variability="continuous" description="Share of the contact length where the layer sticks to the stator (contact_law = 2; the period average of the stick length over that of the contact length in contact_mode = 2); 0 with contact_law = 1, whose rigid layer slides everywhere but at isolated points">
+      <Real unit="1"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -7,12 +7,21 @@ set of runs -- the proof that a change which must not move results (issue
                                                        # target/fmu/*.fmu); exit 1 if moved
     .venv/bin/python pack/golden.py FMU OUT [--messages MSG]
     .venv/bin/python pack/golden.py --baseline     # rewrite tests/golden/ from target/fmu/
+    .venv/bin/python pack/golden.py --common [OLD [NEW]]  # the values of OLD's names unchanged?
 
 --check prints, per case, the first record that differs from the committed
 baseline (and which values moved, by name). The second form writes the
 records of one FMU (USMContact.fmu or USMStator.fmu, or any build of them)
 to OUT, and the log messages of its refused calls to MSG; `cmp` or `diff`
 two such files to compare two builds.
+--common compares records by variable name where they name their values
+(vars, restored, deserialized: a new variable adds a name to each), and
+line for line elsewhere: it shows that a change which only adds variables
+moved none of the old values (OLD: a records file, default the committed
+baseline of each FMU; NEW: a records file or an FMU, default
+target/fmu/<model>.fmu). It prints the names and the cases added (a new
+parameter's error paths) and every old record whose common values differ
+or that is gone; exit 1 if any.
 tests/python/test_golden.py compares the FMUs under test with the committed
 baseline tests/golden/<model>.txt.gz on every pytest run.
 
@@ -652,7 +661,80 @@ def check(paths):
     return int(failed)
 
 
+def _by_name(line, names):
+    """{name: value} of a name-bearing record (vars, restored, deserialized)."""
+    fields = line.split(" ")
+    return dict(zip(names, fields[5:]))
+
+
+def _compare_line(a, b, var_old, var_new, common_names):
+    """None if record b of the new run keeps record a's values (by name for
+    vars, restored and deserialized, whole otherwise), else what moved."""
+    fa, fb = a.split(" "), b.split(" ")
+    if fa[4:5] and fa[4] in ("vars", "restored", "deserialized") and fa[:5] == fb[:5]:
+        va, vb = _by_name(a, var_old), _by_name(b, var_new)
+        diff = [n for n in common_names if va.get(n) != vb.get(n)]
+        return f"{' '.join(fa[:5])}: {', '.join(diff[:6])}" if diff else None
+    return None if a == b else f"expected: {a[:160]}\n  got:      {b[:160]}"
+
+
+def common_differences(old, new):
+    """(names added, cases added, what moved): the records of `old` against
+    those of `new`, case by case; by variable name on the names both have
+    where a record names its values by the variables, line for line
+    otherwise. A case only in `new` (the error paths of a new parameter)
+    is added; one only in `old` has moved."""
+    var_old = _value_names(old).get("vars", [])
+    var_new = _value_names(new).get("vars", [])
+    common_names = [n for n in var_old if n in set(var_new)]
+    cases_old, cases_new = {}, {}
+    for lines, cases in ((old, cases_old), (new, cases_new)):
+        for line in lines:
+            if line.split(" ")[2] == NAMES_CASE and line.split(" ")[4] == "vars":
+                continue
+            cases.setdefault(_case_key(line), []).append(line)
+    moved = []
+    for key, exp in cases_old.items():
+        got = cases_new.get(key)
+        if got is None or len(got) != len(exp):
+            moved.append(f"{' '.join(key)}: {len(exp)} records before, "
+                         f"{len(got or [])} now")
+            continue
+        moved.extend(m for a, b in zip(exp, got)
+                     if (m := _compare_line(a, b, var_old, var_new, common_names)))
+    added = [n for n in var_new if n not in set(var_old)]
+    if [n for n in var_old if n not in set(var_new)]:
+        moved.append("names removed: " + " ".join(n for n in var_old if n not in set(var_new)))
+    new_cases = [" ".join(k) for k in cases_new if k not in cases_old]
+    return added, new_cases, moved
+
+
+def common(argv):
+    """--common [OLD [NEW]]: see the module's docstring."""
+    if argv:
+        pairs = [(argv[0], argv[1] if len(argv) > 1 else None)]
+    else:
+        pairs = [(baseline_paths(m)[0], None) for m in CASES]
+    failed = 0
+    for old_path, new_path in pairs:
+        old = read_records(old_path)
+        model = old[0].split(" ")[0]
+        new_path = new_path or os.path.join(ROOT, "target", "fmu", model + ".fmu")
+        new = (record_all(FMU.open(new_path)).lines if new_path.endswith(".fmu")
+               else read_records(new_path))
+        added, new_cases, moved = common_differences(old, new)
+        print(f"{old_path} against {new_path}: names added {added or 'none'}; "
+              f"cases added {new_cases or 'none'}; {len(old)} records, "
+              + (f"{len(moved)} with values moved" if moved else
+                 "every value of the old names unchanged"))
+        print("\n".join(moved[:20]))
+        failed |= bool(moved)
+    return int(failed)
+
+
 def main(argv):
+    if argv[:1] == ["--common"]:
+        return common(argv[1:])
     if argv == ["--baseline"]:
         baseline()
         return 0

@@ -7,6 +7,7 @@
 //! - `state_machine`: calls in the wrong state, Error mode, fmi2Reset
 //! - `values`: NaN/±Inf and physically impossible values, nothing clamped
 //! - `logging`: categories, fmi2SetDebugLogging
+//! - `compliant`: contact_law = 2, the physics' outputs bit for bit, its refusals
 //! - `directional`: fmi2GetDirectionalDerivative against differences, its refusals
 //! - `dynamics`: Model Exchange (RK4 written here) and Co-Simulation runs
 //! - `fmu_state`: Get/Set/Free FMUstate, (de)serialisation, garbage bytes
@@ -21,6 +22,8 @@
 #[path = "fmi_abi/harness.rs"]
 mod harness;
 
+#[path = "fmi_abi/compliant.rs"]
+mod compliant;
 #[path = "fmi_abi/derivatives.rs"]
 mod derivatives;
 #[path = "fmi_abi/directional.rs"]

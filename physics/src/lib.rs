@@ -13,6 +13,7 @@ pub mod equilibrium;
 pub mod excitation;
 pub mod ideal;
 pub mod jacobian;
+pub mod law;
 pub mod params;
 pub mod roots;
 pub mod rotor;

@@ -13,11 +13,13 @@
 //! continuous there), with respect to w_R, ω_R, ŵ1, ŵ2, φm and f_s; the
 //! fundamentals F_d1, F_d2 at the phase θ add their θ-derivative.
 #![forbid(unsafe_code)]
+use super::law::law_error;
 use super::variables::{modal_direction, sinusoidal_direction, Excitation};
 use super::vars::{input, state, Direction, Var, N_UNKNOWNS, UNKNOWNS};
 use super::{ContactMode, Variables};
-use crate::physics::average::{period_average_jacobian, AveragedJacobian};
+use crate::physics::average::AveragedJacobian;
 use crate::physics::jacobian::{contact_jacobian, Out};
+use crate::physics::law::{period_average_jacobian_with, Law};
 
 /// Where the envelope outputs start in [`UNKNOWNS`] (the rows of
 /// [`Variables::directional`]).
@@ -51,8 +53,16 @@ impl Variables {
     /// time, states and inputs (the envelope rows only if `envelope`, since
     /// with the instantaneous contact they cost a period average; 0
     /// otherwise).
-    pub fn directional(&self, d: &Direction, envelope: bool) -> [f64; N_UNKNOWNS] {
-        let averaged = self.params.contact_mode == ContactMode::PeriodAveraged;
+    pub fn directional(&self, d: &Direction, envelope: bool) -> Result<[f64; N_UNKNOWNS], String> {
+        let law = self.law();
+        // The compliant law in contact_mode = 1 is the ideal wave's steady
+        // field: its forces are the averages and F_d1, F_d2 exactly their
+        // fundamentals at θ, so the averaged rows hold, along every
+        // direction that keeps the wave ideal.
+        let averaged = self.params.contact_mode == ContactMode::PeriodAveraged || law != Law::Rigid;
+        if law != Law::Rigid && self.params.contact_mode == ContactMode::Instantaneous {
+            keeps_the_wave_ideal(d)?;
+        }
         let mut out = if averaged {
             [0.0; N_UNKNOWNS]
         } else {
@@ -61,7 +71,14 @@ impl Variables {
         if (averaged || envelope) && self.params.excitation == Excitation::Sinusoidal {
             let i = self.inputs_now();
             let (x, e) = (&self.x, i.sinusoidal());
-            let aj = period_average_jacobian(&self.contact(), &e, x[state::w_R], x[state::omega_R]);
+            let aj = period_average_jacobian_with(
+                &law,
+                &self.contact(),
+                &e,
+                x[state::w_R],
+                x[state::omega_R],
+            )
+            .map_err(|e| law_error(&e))?;
             let da = averaged_along(&aj, d);
             if averaged {
                 out[..FIRST_ENVELOPE].copy_from_slice(&self.averaged_rows(&aj, &da, d));
@@ -70,7 +87,7 @@ impl Variables {
                 out[FIRST_ENVELOPE..].copy_from_slice(&envelope_rows(&aj, &da, i.phi_m, d));
             }
         }
-        out
+        Ok(out)
     }
 
     /// The rows before the envelope with the period-averaged contact: the
@@ -160,4 +177,16 @@ fn envelope_rows(aj: &AveragedJacobian, da: &[f64; 8], phi_m: f64, d: &Direction
         da[7] * c + da[6] * s + (a.f_d2_cos * c - a.f_d2_sin * s) * dphi,
         da[6] * c - da[7] * s - (a.f_d2_cos * s + a.f_d2_sin * c) * dphi,
     ]
+}
+
+/// The compliant law's instantaneous field is offered for the ideal wave
+/// alone (`law.rs`), so are its derivatives: a direction that changes ŵ1
+/// and ŵ2 differently or φm leaves it, and the quasi-static non-ideal field
+/// has no derivative here.
+fn keeps_the_wave_ideal(d: &Direction) -> Result<(), String> {
+    let du = &d.du;
+    if du[input::w1_hat] != du[input::w2_hat] || du[input::phi_m] != 0.0 {
+        return Err("contact_law = 2 with contact_mode = 1: directional derivatives along w1_hat, w2_hat (other than equally) or phi_m leave the ideal wave, whose instantaneous field alone the compliant law offers; use contact_mode = 2".into());
+    }
+    Ok(())
 }

@@ -11,6 +11,8 @@ use fmi2_shell::{
 use serde::{Deserialize, Serialize};
 
 pub mod directional;
+pub mod law;
+pub mod rhs;
 mod stability;
 mod validate;
 pub mod variables;
@@ -18,9 +20,10 @@ pub mod vars;
 
 use crate::physics::excitation::PhaseLaw;
 use crate::solver::{Integrator, SolverError};
+pub use rhs::RotorRhs;
 pub use variables::{
-    AverageMemo, ContactMode, Evaluated, Excitation, InputRates, Inputs, Parameters, Rotor,
-    RotorRhs, Variables, N_ROTOR, PHASE_SPAN,
+    AverageMemo, ContactLaw, ContactMode, Evaluated, Excitation, InputRates, Inputs, Parameters,
+    Rotor, Variables, N_ROTOR, PHASE_SPAN,
 };
 use vars::{state, Var, DEFAULT_TOLERANCE};
 
@@ -119,7 +122,7 @@ impl UsmContact {
             return Ok(e);
         }
         let memo = &mut self.average.0;
-        let e = at_held_inputs(&mut self.vars, self.steady_under, |v| v.evaluate_memo(memo));
+        let e = at_held_inputs(&mut self.vars, self.steady_under, |v| v.evaluate_memo(memo))?;
         self.cache = Derived(Some(e));
         Ok(e)
     }
@@ -133,7 +136,7 @@ impl UsmContact {
             let memo = &mut self.average.0;
             e.envelope = Some(at_held_inputs(&mut self.vars, self.steady_under, |v| {
                 v.envelope_memo(memo)
-            }));
+            })?);
             self.cache = Derived(Some(e));
         }
         Ok(e)
@@ -158,7 +161,12 @@ impl UsmContact {
             (Var::omega_R, _) => (Var::der_omega_R, 1),
             _ => (v, order),
         };
-        if order == 1 && self.vars.params.contact_mode == ContactMode::Instantaneous {
+        // The closed form is the rigid law's; the compliant law's rates are
+        // differences like the averaged contact's.
+        if order == 1
+            && self.vars.params.contact_mode == ContactMode::Instantaneous
+            && self.vars.params.contact_law == ContactLaw::Rigid
+        {
             use crate::physics::jacobian::Out;
             let slot = match v {
                 Var::F_Rz => Some(Out::F_RZ),
@@ -296,7 +304,8 @@ impl UsmContact {
                 let mut at_zero = self.vars.clone();
                 at_zero.x[state::theta] = 0.0;
                 let memo = &mut self.average.0;
-                let e = at_held_inputs(&mut at_zero, self.steady_under, |v| v.evaluate_memo(memo));
+                let e = at_held_inputs(&mut at_zero, self.steady_under, |v| v.evaluate_memo(memo))
+                    .map_err(Failure::Error)?;
                 let held = self.steady_under.unwrap_or(self.vars.inputs);
                 let omega_r = key.1[state::omega_R];
                 let p = [e.p_n, e.p_t, e.m_r * omega_r, held.m_l * omega_r];
@@ -435,6 +444,8 @@ impl fmi2_shell::Model for UsmContact {
     /// last accepted point, which fmi2LastSuccessfulTime then reports.
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
         let t1 = t0 + h;
+        // Inputs set since the last step may leave what the law accepts.
+        self.vars.check_law_now().map_err(Failure::Error)?;
         self.anchor_phase(t0);
         let law = self.vars.phase_law();
         // Inputs may have changed the regime since the last step.
@@ -472,6 +483,9 @@ impl fmi2_shell::Model for UsmContact {
                     SolverError::TooManySteps { .. } => format!(
                         "the work budget of {STEP_BUDGET} solver steps per doStep is spent (steps of at most {:.3e} s, as much as it covered of this one, fit in it at these inputs)",
                         t - t0
+                    ),
+                    other if self.vars.params.contact_law == ContactLaw::Compliant => format!(
+                        "{other} (the compliant layer, contact_law = 2, has no answer at a trial state of the step: docs/contact-model.md section 11.8)"
                     ),
                     other => other.to_string(),
                 };
@@ -534,7 +548,7 @@ impl fmi2_shell::Model for UsmContact {
         let envelope = unknown
             .iter()
             .any(|&vr| Var::from_vr(vr).is_some_and(is_envelope));
-        let all = self.vars.directional(&d, envelope);
+        let all = self.vars.directional(&d, envelope)?;
         for (&vr, out) in unknown.iter().zip(dv_unknown.iter_mut()) {
             let v = var(vr)?;
             *out = match v.unknown_row() {

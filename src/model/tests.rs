@@ -241,7 +241,7 @@ mod steady_hold {
             let got = outputs(&mut i);
             let mut v = i.model().vars.clone();
             v.inputs = held;
-            let e = v.evaluate();
+            let e = v.evaluate().unwrap();
             let want: Vec<Value> = OUTPUTS.iter().map(|o| v.get(*o, &e)).collect();
             assert_eq!(got, want, "step {k}");
             assert_eq!(i.do_step(0.04 + f64::from(k) * 1e-3, 1e-3), Ok(()));

@@ -5,28 +5,34 @@
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
+use super::rhs::RotorRhs;
 use super::vars::{input, state, Computed, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
-pub use super::vars::{ContactMode, Excitation, Inputs, Parameters};
+pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
 use crate::physics::{
-    self, excitation::Carrier, excitation::PhaseLaw, rotor_rhs, ContactParams, Envelope,
-    ModalMotion, RotorParams, Sinusoidal,
+    self, compliant::CompliantAveraged, excitation::Carrier, excitation::PhaseLaw, law::Law,
+    rotor_rhs, ContactParams, Envelope, ModalMotion, RotorParams, Sinusoidal,
 };
 
-/// The arguments of a period average (contact, excitation, w_R, ω_R).
-type AverageArgs = (ContactParams, Sinusoidal, f64, f64);
+/// The arguments of a period average (law, contact, excitation, w_R, ω_R).
+type AverageArgs = (Law, ContactParams, Sinusoidal, f64, f64);
 
 /// The last period average the outputs took and its arguments. At a held
 /// steady state (`UsmContact::steady_under`) the outputs, read after every
 /// doStep, average with the same arguments each time: the average, up to
-/// 18 µs, is then not recomputed.
-pub type AverageMemo = fmi2_shell::memo::Slot<AverageArgs, physics::Averaged>;
+/// 18 µs (rigid) or a few hundred (compliant, non-ideal wave), is then not
+/// recomputed.
+pub type AverageMemo =
+    fmi2_shell::memo::Slot<AverageArgs, Result<CompliantAveraged, physics::PhysicsError>>;
 
-/// [`physics::period_average`] of `args`, from `memo` if it holds them.
-fn memo_average(memo: &mut AverageMemo, args: AverageArgs) -> physics::Averaged {
-    let (p, exc, w_r, omega_r) = args;
-    fmi2_shell::memo::cached(memo, args, || {
-        physics::period_average(&p, &exc, w_r, omega_r)
+/// [`physics::law::period_average_with`] of `args`, from `memo` if it
+/// holds them; its error named with the parameters (`law.rs`).
+fn memo_average(memo: &mut AverageMemo, args: AverageArgs) -> Result<CompliantAveraged, String> {
+    let (law, p, exc, w_r, omega_r) = args;
+    fmi2_shell::memo::cached_ref(memo, args, || {
+        physics::law::period_average_with(&law, &p, &exc, w_r, omega_r)
     })
+    .clone()
+    .map_err(|e| super::law::law_error(&e))
 }
 
 /// The rotor's states (9), (10): the first three of the state vector, and
@@ -117,6 +123,10 @@ pub struct Evaluated {
     pub d_sp: f64,
     pub w_hat: f64,
     pub v_h_hat: f64,
+    /// The friction loss, W (`P_fric`).
+    pub friction_loss: f64,
+    /// The share of the contact length that sticks (0 with the rigid law).
+    pub stick_fraction: f64,
     pub dx: [f64; N_STATES],
     /// The envelope of the modal forces, when it was computed.
     pub envelope: Option<Envelope>,
@@ -291,7 +301,7 @@ impl Variables {
     /// [`Self::rotor_rhs`] and the powers the energies integrate,
     /// [`Energy`] order: (p_n, p_t, M_R ω_R, M_L ω_R).
     #[inline]
-    fn rotor_rhs_powers(
+    pub(super) fn rotor_rhs_powers(
         &self,
         i: &Inputs,
         carrier: &Carrier,
@@ -299,6 +309,11 @@ impl Variables {
         x: &Rotor,
     ) -> (Rotor, [f64; N_ENERGY]) {
         let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
+        if let Law::Compliant(layer) = self.law() {
+            let [f_rz, m_r, p_t, p_n] = self.compliant_forces(&layer, i, theta, x);
+            let dx = rotor_rhs(&self.rotor(), x, f_rz, m_r, i.f_n, i.m_l);
+            return (dx, [p_n, p_t, m_r * omega_r, i.m_l * omega_r]);
+        }
         let (f_rz, m_r, p_t, p_n) = match (self.params.contact_mode, self.params.excitation) {
             (ContactMode::Instantaneous, Excitation::Sinusoidal) => {
                 physics::contact::forces_and_powers(
@@ -321,8 +336,12 @@ impl Variables {
     }
 
     #[inline]
-    fn rotor_rhs(&self, i: &Inputs, carrier: &Carrier, theta: f64, x: &Rotor) -> Rotor {
+    pub(super) fn rotor_rhs(&self, i: &Inputs, carrier: &Carrier, theta: f64, x: &Rotor) -> Rotor {
         let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
+        if let Law::Compliant(layer) = self.law() {
+            let [f_rz, m_r, ..] = self.compliant_forces(&layer, i, theta, x);
+            return rotor_rhs(&self.rotor(), x, f_rz, m_r, i.f_n, i.m_l);
+        }
         let (f_rz, m_r) = match (self.params.contact_mode, self.params.excitation) {
             (ContactMode::Instantaneous, Excitation::Sinusoidal) => {
                 physics::contact::forces(&self.contact(), &carrier.at_phase(theta), w_r, omega_r)
@@ -383,46 +402,56 @@ impl Variables {
         for ((x, v), a) in w.x.iter_mut().zip(dx).zip(ddx) {
             *x += d * v + 0.5 * d * d * a;
         }
-        let mut e = w.evaluate();
+        // A state the law cannot evaluate: the difference is not a number.
+        let Ok(mut e) = w.evaluate() else {
+            return f64::NAN;
+        };
         if matches!(
             v,
             Var::F_d1_sin | Var::F_d1_cos | Var::F_d2_sin | Var::F_d2_cos
         ) {
-            e.envelope = Some(w.envelope());
+            let Ok(envelope) = w.envelope() else {
+                return f64::NAN;
+            };
+            e.envelope = Some(envelope);
         }
         w.get(v, &e).as_f64()
     }
 
     /// The envelope of the modal forces at the current time and states
     /// (sinusoidal excitation; zero with modal inputs, which have no carrier).
-    pub fn envelope(&self) -> Envelope {
+    pub fn envelope(&self) -> Result<Envelope, String> {
         self.envelope_memo(&mut None)
     }
 
     /// [`Self::envelope`], its period average taken from `memo` when that
     /// holds the same arguments (a held steady state read step after step).
-    pub fn envelope_memo(&self, memo: &mut AverageMemo) -> Envelope {
+    pub fn envelope_memo(&self, memo: &mut AverageMemo) -> Result<Envelope, String> {
         if self.params.excitation != Excitation::Sinusoidal {
-            return Envelope::default();
+            return Ok(Envelope::default());
         }
         let i = self.inputs_now();
         let args = (
+            self.law(),
             self.contact(),
             i.sinusoidal(),
             self.x[state::w_R],
             self.x[state::omega_R],
         );
-        memo_average(memo, args).envelope(i.phi_m)
+        Ok(memo_average(memo, args)?.avg.envelope(i.phi_m))
     }
 
     /// Outputs, diagnostics and derivatives at the current time and states.
-    pub fn evaluate(&self) -> Evaluated {
+    pub fn evaluate(&self) -> Result<Evaluated, String> {
         self.evaluate_memo(&mut None)
     }
 
     /// [`Self::evaluate`], its period average taken from `memo` when that
     /// holds one for the same arguments (and stored there otherwise).
-    pub fn evaluate_memo(&self, memo: &mut AverageMemo) -> Evaluated {
+    /// Errors: what the compliant law refuses (`law.rs`); the rigid law
+    /// always answers.
+    pub fn evaluate_memo(&self, memo: &mut AverageMemo) -> Result<Evaluated, String> {
+        self.check_law_now()?;
         let (x, i) = (&self.x, self.inputs_now());
         let theta = x[state::theta];
         let c = physics::evaluate(
@@ -443,21 +472,35 @@ impl Variables {
             d_sp: c.d_sp,
             w_hat: c.w_hat,
             v_h_hat: c.v_h_hat,
+            friction_loss: c.p_t - c.m_r * x[state::omega_R],
+            stick_fraction: 0.0,
             dx: [0.0; N_STATES],
             envelope: None,
         };
+        if let (Law::Compliant(layer), ContactMode::Instantaneous) =
+            (self.law(), self.params.contact_mode)
+        {
+            self.compliant_instant(&layer, &i, &mut e)?;
+        }
         if self.params.contact_mode == ContactMode::PeriodAveraged {
             // Averages drive the rotor; the stator sees the fundamentals of
             // the modal forces at the current carrier phase.
-            let a = memo_average(
+            let CompliantAveraged {
+                avg: a,
+                friction_loss,
+                stick_fraction,
+            } = memo_average(
                 memo,
                 (
+                    self.law(),
                     self.contact(),
                     i.sinusoidal(),
                     x[state::w_R],
                     x[state::omega_R],
                 ),
-            );
+            )?;
+            e.friction_loss = friction_loss;
+            e.stick_fraction = stick_fraction;
             e.envelope = Some(a.envelope(i.phi_m));
             let (s, co) = theta.sin_cos();
             e.m_r = a.m_r;
@@ -477,7 +520,7 @@ impl Variables {
         );
         e.dx[..N_ROTOR].copy_from_slice(&r);
         e.dx[state::theta] = i.sinusoidal().omega_s();
-        e
+        Ok(e)
     }
 
     /// The states at the end of initialisation: axial equilibrium for the
@@ -510,7 +553,7 @@ impl Variables {
         {
             return Err("contact_mode = 2 (period_averaged) needs excitation = 1 (sinusoidal): there is no carrier period to average over with modal inputs".into());
         }
-        Ok(())
+        self.check_law_now()
     }
 
     /// Nominal values of the rotor's states, the solver's.
@@ -551,6 +594,8 @@ impl Variables {
             Computed::d_sp => e.d_sp,
             Computed::w_hat => e.w_hat,
             Computed::v_h_hat => e.v_h_hat,
+            Computed::P_fric => e.friction_loss,
+            Computed::stick_fraction => e.stick_fraction,
             Computed::speed_rpm => omega_r * 30.0 / std::f64::consts::PI,
             Computed::F_d1_sin => envelope.f_d1_sin,
             Computed::F_d1_cos => envelope.f_d1_cos,
@@ -617,39 +662,6 @@ pub(super) fn sinusoidal_direction(
     }
 }
 
-/// Accepted steps between Jacobians when the closed form is used: the
-/// solver's default. Taking it at every step (a true Rosenbrock method)
-/// was measured on the non-ideal start-up: the same steps and rejections to
-/// the count, 1/3 slower (the steps are bounded by accuracy on the ripple,
-/// which the Jacobian's age does not change).
-const EXACT_JACOBIAN_AGE: u32 = crate::solver::MAX_JAC_AGE;
-
-/// The Co-Simulation right-hand side of [`Variables::rhs`] with the
-/// closed-form Jacobian of the instantaneous contact
-/// (`physics::jacobian`): ∂f/∂x, and ∂f/∂t along the carrier phase law
-/// and the input derivatives; with the period-averaged contact the period
-/// mean of those partials (`physics::average`, through `averaged_jacobian`).
-pub struct RotorRhs<'a> {
-    vars: &'a Variables,
-    law: PhaseLaw,
-    carrier: Carrier,
-    /// [`Variables::ripples`]: the error estimate repeats with the carrier.
-    ripples: bool,
-}
-
-impl RotorRhs<'_> {
-    /// The inputs at time `t` (along their derivatives, if any are set).
-    #[inline]
-    fn inputs_at(&self, t: f64) -> Inputs {
-        let v = self.vars;
-        if v.rates.active {
-            v.inputs.at(&v.rates, t)
-        } else {
-            v.inputs
-        }
-    }
-}
-
 /// The integrated energies (J) since initialisation, Co-Simulation only:
 /// ∫p_n, ∫p_t, ∫M_R ω_R, ∫M_L ω_R (the outputs E_n, E_t, E_m, E_load).
 pub const N_ENERGY: usize = super::vars::N_INTEGRALS;
@@ -659,119 +671,3 @@ const _: () = assert!(matches!(
     [Var::E_n, Var::E_t, Var::E_m, Var::E_load]
 ));
 pub type Energy = [f64; N_ENERGY];
-
-impl crate::solver::Quadrature<N_ROTOR, N_ENERGY> for RotorRhs<'_> {
-    #[inline]
-    fn f_and_g(&mut self, t: f64, x: &Rotor) -> (Rotor, Energy) {
-        let v = self.vars;
-        let theta = self.law.theta(t);
-        if v.rates.active {
-            let i = v.inputs.at(&v.rates, t);
-            v.rotor_rhs_powers(&i, &i.sinusoidal().carrier(), theta, x)
-        } else {
-            v.rotor_rhs_powers(&v.inputs, &self.carrier, theta, x)
-        }
-    }
-}
-
-impl crate::solver::Rhs<N_ROTOR> for RotorRhs<'_> {
-    #[inline]
-    fn f(&mut self, t: f64, x: &Rotor) -> Rotor {
-        let v = self.vars;
-        let theta = self.law.theta(t);
-        if v.rates.active {
-            let i = v.inputs.at(&v.rates, t);
-            v.rotor_rhs(&i, &i.sinusoidal().carrier(), theta, x)
-        } else {
-            v.rotor_rhs(&v.inputs, &self.carrier, theta, x)
-        }
-    }
-
-    fn jacobian(&mut self, t: f64, x: &Rotor) -> Option<crate::solver::Jacobian<N_ROTOR>> {
-        let v = self.vars;
-        let i = self.inputs_at(t);
-        let u = v.input_rates_at(t);
-        if v.params.contact_mode == ContactMode::PeriodAveraged {
-            return Some(averaged_jacobian(v, &i, &u, x));
-        }
-        let (m, m_rate) = match v.params.excitation {
-            Excitation::ModalInputs => (i.modal(), modal_direction(&u)),
-            Excitation::Sinusoidal => {
-                let theta = self.law.theta(t);
-                let theta_dot = std::f64::consts::TAU * self.law.f_s(t);
-                (
-                    i.sinusoidal().carrier().at_phase(theta),
-                    sinusoidal_direction(&i, theta, &u, theta_dot),
-                )
-            }
-        };
-        let (_, rj, mut dfdt) =
-            physics::jacobian::rhs_jacobian(&v.contact(), &v.rotor(), &m, &m_rate, x);
-        for (k, d) in dfdt.iter_mut().enumerate() {
-            *d += rj.df_dfn[k] * u[input::F_N] + rj.df_dml[k] * u[input::M_L];
-        }
-        Some(crate::solver::Jacobian {
-            dfdx: rj.dfdx,
-            dfdt,
-        })
-    }
-
-    fn max_jacobian_age(&self) -> u32 {
-        EXACT_JACOBIAN_AGE
-    }
-
-    /// The carrier period while the right-hand side ripples with it.
-    fn error_period(&self, t: f64) -> Option<f64> {
-        (self.ripples && self.law.f_s(t) > 0.0).then(|| 1.0 / self.law.f_s(t))
-    }
-}
-
-/// The solver's Jacobian with the period-averaged contact: ∂⟨F_Rz⟩, ∂⟨M_R⟩
-/// in closed form (`physics::average`), through (9), (10); ∂f/∂t from the
-/// inputs' rates `u` alone (the average does not depend on the phase).
-/// Only while ŵ1, ŵ2, φm or f_s follow derivatives are their partials needed
-/// (the 6-variable average, about three times the cost).
-fn averaged_jacobian(
-    v: &Variables,
-    i: &Inputs,
-    u: &[f64; N_INPUTS],
-    x: &Rotor,
-) -> crate::solver::Jacobian<N_ROTOR> {
-    use physics::average::{averaged_force_partials, period_average_jacobian, AvgVar};
-    let exc = i.sinusoidal();
-    let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
-    let r = &v.rotor();
-    let mut dfdt = [0.0, -u[input::F_N] / r.m_r, -u[input::M_L] / r.j];
-    let exc_rates = [
-        u[input::w1_hat],
-        u[input::w2_hat],
-        u[input::phi_m],
-        u[input::f_s],
-    ];
-    let d = if exc_rates == [0.0; 4] {
-        averaged_force_partials(&v.contact(), &exc, w_r, omega_r).d
-    } else {
-        let aj = period_average_jacobian(&v.contact(), &exc, w_r, omega_r);
-        let cols = [AvgVar::W1_HAT, AvgVar::W2_HAT, AvgVar::PHI_M, AvgVar::F_S];
-        for (row, den) in [(0, r.m_r), (1, r.j)] {
-            let rate: f64 = cols
-                .iter()
-                .zip(&exc_rates)
-                .map(|(&c, u)| aj.d[row][c] * u)
-                .sum();
-            dfdt[row + 1] += rate / den;
-        }
-        [
-            [aj.d[0][AvgVar::W_R], aj.d[0][AvgVar::OMEGA_R]],
-            [aj.d[1][AvgVar::W_R], aj.d[1][AvgVar::OMEGA_R]],
-        ]
-    };
-    crate::solver::Jacobian {
-        dfdx: [
-            [0.0, 1.0, 0.0],
-            [d[0][0] / r.m_r, -r.d_z / r.m_r, d[0][1] / r.m_r],
-            [d[1][0] / r.j, 0.0, d[1][1] / r.j],
-        ],
-        dfdt,
-    }
-}

@@ -13,7 +13,7 @@ const F_D1_COS: u32 = Var::F_d1_cos as u32;
 const F_D2_SIN: u32 = Var::F_d2_sin as u32;
 const F_D2_COS: u32 = Var::F_d2_cos as u32;
 
-const UNKNOWNS: [u32; 10] = [
+pub const UNKNOWNS: [u32; 10] = [
     DER_W_R,
     DER_W_R_DOT,
     DER_OMEGA_R,
@@ -26,7 +26,7 @@ const UNKNOWNS: [u32; 10] = [
     F_D2,
 ];
 
-fn directional(i: &Inst, unknown: &[u32], known: &[u32], dv: &[f64]) -> (fmi2Status, Vec<f64>) {
+pub fn directional(i: &Inst, unknown: &[u32], known: &[u32], dv: &[f64]) -> (fmi2Status, Vec<f64>) {
     let mut out = vec![f64::NAN; unknown.len()];
     let s = unsafe {
         (api().fmi2GetDirectionalDerivative)(
@@ -66,7 +66,7 @@ fn put(i: &Inst, known: Known, value: f64) {
 }
 
 #[derive(Clone, Copy, Debug)]
-enum Known {
+pub enum Known {
     State(usize),
     Input(u32),
 }
@@ -103,7 +103,7 @@ fn difference(i: &Inst, k: Known, h: f64) -> Vec<f64> {
 
 /// ME instance in Continuous-Time Mode with `set` applied before
 /// initialisation (axial equilibrium) and the states then moved to `x`.
-fn me_case(set: &[(u32, f64)], x: Option<[f64; NX]>) -> Inst {
+pub fn me_case(set: &[(u32, f64)], x: Option<[f64; NX]>) -> Inst {
     let i = Inst::new(ME, "dirder");
     for &(vr, v) in set {
         i.ok(i.set_real(vr, v), "fmi2SetReal");
@@ -121,7 +121,7 @@ fn me_case(set: &[(u32, f64)], x: Option<[f64; NX]>) -> Inst {
 /// `linear` that of a combined direction against the sum of its columns
 /// (exact for a closed form up to rounding; a difference quotient's step
 /// depends on the direction).
-fn check(i: &Inst, knowns: &[(Known, f64)], rel: f64, linear: f64, case: &str) {
+pub fn check(i: &Inst, knowns: &[(Known, f64)], rel: f64, linear: f64, case: &str) {
     let mut columns = Vec::new();
     for &(k, h) in knowns {
         let fd = difference(i, k, h);
@@ -166,7 +166,7 @@ fn check(i: &Inst, knowns: &[(Known, f64)], rel: f64, linear: f64, case: &str) {
     }
 }
 
-fn sinusoidal_knowns() -> Vec<(Known, f64)> {
+pub fn sinusoidal_knowns() -> Vec<(Known, f64)> {
     vec![
         (Known::State(0), 1e-10),
         (Known::State(1), 1e-5),
