@@ -120,6 +120,13 @@ CASES = {
         "avg_unequal": Case(dict(phi_m=-1.2, w2_hat=0.6e-6, M_L=0.2, contact_mode=2), 1e-3, 2e-6),
         "modal": Case(dict(excitation=2, w1=0.5e-6, w2=0.3e-6, w1_dot=0.1, w2_dot=-0.2, M_L=0.1),
                       1e-3, 2e-6),
+        # contact_law = 2, averaged: the ideal wave (closed form in the wave frame) and a
+        # non-ideal one (passages); its instantaneous mode refuses the directional
+        # derivatives along phi_m, w1_hat, w2_hat that these records take
+        "compliant_ideal": Case(dict(phi_m=-math.pi / 2, M_L=0.5, contact_mode=2, contact_law=2,
+                                     cT_k=8.95e6), 1e-3, 2e-6),
+        "compliant_avg": Case(dict(phi_m=-1.2, w2_hat=0.6e-6, M_L=0.2, contact_mode=2,
+                                   contact_law=2, cT_k=0.1 * 8.95e6), 1e-3, 2e-6),
     },
     "USMStator": _stator_cases(),
 }
