@@ -16,6 +16,9 @@ each in pack/experiments/:
   (c) A start-up transient from rest (startup).
   (d) The paper's checkable claims beside what the FMU gives and the
       closed forms (claims, report).
+  (e) Beyond the paper: the tangentially compliant contact layer
+      (contact_law = 2) against the rigid one, speed, efficiency and stick
+      fraction vs torque for c_T/c_N = inf, 1, 0.3, 0.1 (compliant).
 
 The rated point (Table I, f_s, F_N, w_hat) is the FMU's start values.
 Outputs: PNG figures and CSV data in out/, the claims table on stdout and in
@@ -36,7 +39,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 from fmus import FMU  # noqa: E402
-from experiments import claims, normalised, report, speed_torque, startup  # noqa: E402
+from experiments import claims, compliant, normalised, report, speed_torque, startup  # noqa: E402
 from experiments.common import Rated, log, write_csv  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -48,7 +51,7 @@ def parse_args():
     ap.add_argument("--out", default=str(ROOT / "out"))
     ap.add_argument("--tolerance", type=float, default=1e-6)
     ap.add_argument("--quick", action="store_true", help="fewer points (a smoke run)")
-    ap.add_argument("--only", default="abcd", help="experiments to run, e.g. 'ac'")
+    ap.add_argument("--only", default="abcde", help="experiments to run, e.g. 'ac'")
     return ap.parse_args()
 
 
@@ -82,6 +85,12 @@ def run_c(rated, quick, out):
     startup.plot(rated, series, out)
 
 
+def run_e(rated, quick, out):
+    rows = compliant.run(rated, quick)
+    write_csv(out / "compliant_layer.csv", rows)
+    compliant.plot(rated, rows, out)
+
+
 def main():
     args = parse_args()
     out = Path(args.out)
@@ -101,6 +110,8 @@ def main():
         norm_rows = run_b(rated, args.quick, out)
     if "c" in args.only:
         run_c(rated, args.quick, out)
+    if "e" in args.only:
+        run_e(rated, args.quick, out)
     if "d" in args.only:
         if not st_rows:
             st_rows, inst_rows = speed_torque.run(rated, True)

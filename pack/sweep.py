@@ -31,8 +31,16 @@ Outputs in --out (default out/sweep/): points.csv, failed.csv (if any),
 summary.csv (per w_hat, F_N, phi_m), optimum.csv (F_N,opt per w_hat, phi_m),
 speed_torque.png, power_vs_FN.png, FN_opt.png.
 
+Any other parameter of the FMU is a start value of every point by name:
+--set NAME=VALUE, repeated (e.g. the compliant contact layer, --set
+contact_law=2 --set cT_k=2.685e6); the grid's own variables (w1_hat, w2_hat,
+phi_m, F_N, M_L) and contact_mode are refused there. They are written to
+fixed.txt in --out, and a re-run with other --set values into the same --out
+is refused (its points.csv holds another FMU set-up).
+
 Usage: pack/sweep [--w-hat 0.6e-6,0.8e-6,0.98e-6,1.2e-6] [--f-n 50:700:50]
                   [--phi-m-deg -90] [--loads 0:0.95:20] [--workers 2]
+                  [--set NAME=VALUE ...]
                   [--scheduler tcp://HOST:8786] [--out out/sweep] [--fmu PATH]
 Lists are comma-separated values or START:STOP:COUNT (inclusive linspace).
 """
@@ -138,12 +146,14 @@ def _to_steady(inst, step, t_max, chunk, rtol):
     return n_steps * step, False
 
 
-def run_point(fmu, point, attempt=1, inject=None, step=2e-3, t_max=0.5, chunk=10, rtol=1e-7):
+def run_point(fmu, point, attempt=1, inject=None, step=2e-3, t_max=0.5, chunk=10, rtol=1e-7,
+              fixed=None):
     """One operating point through the FMU (CS, period-averaged), from rest to
     steady state: DoStep of `step` s, every `chunk` steps compare omega_R with
     the previous check; steady when it moved by less than rtol (relative, with
     a floor of 1e-6 rad/s) and the axial velocity is at rest. fmu: a
-    fmus.FMU, or the sha256 of one that FMUCache holds on this worker.
+    fmus.FMU, or the sha256 of one that FMUCache holds on this worker;
+    fixed: further start values by name (--set).
     Raises on an FMU error (the caller retries)."""
     if inject and inject(point, attempt):
         raise RuntimeError(f"injected failure (attempt {attempt})")
@@ -153,7 +163,8 @@ def run_point(fmu, point, attempt=1, inject=None, step=2e-3, t_max=0.5, chunk=10
     phi = point["phi_m_deg"] * math.pi / 180.0
     # a new instance per point: fmpy's freeInstance unloads the library
     with fmu.slave("sweep", contact_mode=2, F_N=point["F_N"], M_L=point["M_L"],
-                   w1_hat=point["w_hat"], w2_hat=point["w_hat"], phi_m=phi) as inst:
+                   w1_hat=point["w_hat"], w2_hat=point["w_hat"], phi_m=phi,
+                   **(fixed or {})) as inst:
         t, steady = _to_steady(inst, step, t_max, chunk, rtol)
         om, m_r, p_t, kx0 = inst.get("omega_R", "M_R", "p_t", "kx_0")
     p_m = m_r * om
@@ -323,6 +334,51 @@ def write_failed(out, failed):
         os.remove(failed_csv)
 
 
+# set by the grid or the sweep itself, not by --set
+GRID_VARIABLES = ("w1_hat", "w2_hat", "phi_m", "F_N", "M_L", "contact_mode")
+
+
+def parse_fixed(items):
+    """{name: value} of the --set NAME=VALUE arguments: an integer, a float,
+    or true/false; the FMU's model description decides the setter."""
+    fixed = {}
+    for item in items:
+        name, sep, text = item.partition("=")
+        if not sep or not name:
+            raise SystemExit(f"pack/sweep: --set {item!r} is not NAME=VALUE")
+        if name in GRID_VARIABLES:
+            raise SystemExit(f"pack/sweep: --set {name}: the sweep sets {name} itself "
+                             "(the grid's options)")
+        low = text.strip().lower()
+        if low in ("true", "false"):
+            fixed[name] = low == "true"
+            continue
+        try:
+            fixed[name] = int(text)
+        except ValueError:
+            fixed[name] = float(text)
+    return fixed
+
+
+def check_fixed(out, fixed):
+    """fixed.txt in out holds the --set values its points.csv was run with: a
+    different set-up is refused rather than mixed into the same results."""
+    path = os.path.join(out, "fixed.txt")
+    text = "".join(f"{k}={fixed[k]!r}\n" for k in sorted(fixed))
+    if os.path.exists(path):
+        with open(path) as f:
+            before = f.read()
+        if before != text:
+            raise SystemExit(f"pack/sweep: {out} was run with --set {before.split() or 'nothing'}, "
+                             f"not {text.split() or 'nothing'}: use another --out")
+    elif fixed and os.path.exists(os.path.join(out, "points.csv")):
+        # a points.csv from before fixed.txt existed: run without --set
+        raise SystemExit(f"pack/sweep: {out} was run without --set: use another --out")
+    else:
+        with open(path, "w") as f:
+            f.write(text)
+
+
 def run_sweep(a, log=print):
     """Runs the missing points of the grid: (all rows, failed list, counts, prm).
     The FMU is read once, here; the workers get its bytes, never its path."""
@@ -331,6 +387,9 @@ def run_sweep(a, log=print):
     with open(a.fmu, "rb") as f:
         fmu_data = f.read()
     prm = fmu_params(fmu_data)
+    # --set mu=... moves the Coulomb limit the loads are fractions of
+    prm.update({k: float(v) for k, v in a.fixed.items() if k in prm})
+    check_fixed(a.out, a.fixed)
     points_csv = os.path.join(a.out, "points.csv")
     pts, done_rows, todo, index = plan(a, prm, points_csv)
     n_resumed = len(pts) - len(todo)
@@ -344,7 +403,7 @@ def run_sweep(a, log=print):
         client, cluster = connect(a, fmu_data, log)
         # the task: run_point(sha256, point, attempt, inject=..., ...)
         run = partial(run_point, hashlib.sha256(fmu_data).hexdigest(), inject=inject,
-                      step=a.step, t_max=a.t_max)
+                      step=a.step, t_max=a.t_max, fixed=a.fixed)
         try:
             fresh, failed = collect(a, client, todo, run, points_csv)
         finally:
@@ -513,12 +572,16 @@ def parser():
     ap.add_argument("--limit", type=int, default=None, help="run at most this many new points")
     ap.add_argument("--no-plots", action="store_true")
     ap.add_argument("--no-progress", action="store_true")
+    ap.add_argument("--set", dest="fixed", action="append", default=[], metavar="NAME=VALUE",
+                    help="a start value of every point, any parameter by name "
+                         "(e.g. --set contact_law=2 --set cT_k=2.685e6); repeatable")
     ap.add_argument("--inject-failures", default=None, help=argparse.SUPPRESS)
     return ap
 
 
 def main(argv=None):
     a = parser().parse_args(argv)
+    a.fixed = parse_fixed(a.fixed)
     if a.fmu is None:
         if not a.no_build:
             build_fmu()

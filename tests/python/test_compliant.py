@@ -117,3 +117,20 @@ def test_refused_combinations_name_the_parameters(model, start, words):
         assert any(all(w in m for w in words) for m in errors), errors
     finally:
         inst.free(terminate=False)
+
+
+def test_the_sweep_takes_the_law_by_name(model, tmp_path):
+    """pack/sweep --set contact_law=2 --set cT_k=...: one point run directly
+    (no cluster) lands on the figure; the grid's own variables are refused,
+    and so is a re-run into the same --out with another set-up."""
+    import sweep
+    fixed = sweep.parse_fixed(["contact_law=2", f"cT_k={0.3 * CN_K!r}"])
+    assert fixed == dict(contact_law=2, cT_k=0.3 * CN_K)
+    point = dict(w_hat=0.98e-6, F_N=400.0, phi_m_deg=-90.0, load=0.0, M_L=0.0)
+    r = sweep.run_point(model, point, fixed=fixed)
+    assert r["omega_R"] == pytest.approx(NO_LOAD[0.3], rel=TOL)
+    with pytest.raises(SystemExit):
+        sweep.parse_fixed(["F_N=300"])
+    sweep.check_fixed(str(tmp_path), fixed)
+    with pytest.raises(SystemExit):
+        sweep.check_fixed(str(tmp_path), {})

@@ -1,0 +1,90 @@
+"""(e) Beyond the paper: the tangentially compliant contact layer
+(contact_law = 2, issue 22, docs/contact-model.md section 11) against the
+paper's rigid layer -- speed, efficiency and stick fraction vs torque at
+the rated point (ideal wave, F_N = 400 N) for c_T/c_N = infinity (the rigid
+law, contact_law = 1), 1, 0.3 and 0.1.
+
+Every point is a steady state of the FMU (Co-Simulation, contact_mode = 2)
+under a load torque M_L, as in (a); the compliant curves come from the FMU
+alone (its cT_k = ratio * cN_k), the rigid one is the paper's."""
+import time
+
+import matplotlib.pyplot as plt
+
+from .common import eta_of, log, rpm, settle
+
+RATIOS = (None, 1.0, 0.3, 0.1)  # c_T/c_N; None: the rigid law
+STYLES = {None: "k", 1.0: "C0", 0.3: "C1", 0.1: "C2"}
+
+
+def label(ratio):
+    return "rigid (paper), c_T/c_N = ∞" if ratio is None else f"compliant, c_T/c_N = {ratio:g}"
+
+
+def load_fractions(quick):
+    """Load torques as fractions of mu F_N R_w, from no load towards stall."""
+    step = 0.1 if quick else 0.05
+    light = [] if quick else [0.01, 0.02, 0.03]
+    return [0.0] + light + [round(step * i, 2) for i in range(1, int(0.95 / step) + 1)]
+
+
+def curve(rated, ratio, fracs):
+    """One law's steady states over the loads, one instance; stops past stall."""
+    law = {} if ratio is None else dict(contact_law=2, cT_k=ratio * rated.motor.cN_k)
+    rows = []
+    with rated.instance(phi_m=-1.5707963267948966, contact_mode=2, F_N=rated.F_N,
+                        M_L=0.0, **law) as inst:
+        for f in fracs:
+            m_l = f * rated.m_max
+            inst.set(M_L=m_l)
+            d, ok, tr = settle(inst, m_tol=2e-5 * rated.m_max)
+            fric, stick = inst.get("P_fric", "stick_fraction")
+            rows.append(dict(cT_cN="inf" if ratio is None else ratio, M_L=m_l, M_R=d["M_R"],
+                             omega_R=d["omega_R"], speed_rpm=rpm(d["omega_R"]),
+                             P_m=d["P_m"], p_t=d["p_t"], P_fric=fric, stick_fraction=stick,
+                             eta=eta_of(d["M_R"], d["omega_R"], d["p_t"]), settled=ok))
+            if d["omega_R"] <= 0.0:  # past stall: the layer drags the rotor backwards
+                break
+    return rows
+
+
+def run(rated, quick):
+    log("(e) beyond the paper: the compliant contact layer (contact_law = 2), ideal wave, "
+        f"F_N = {rated.F_N:g} N, c_T/c_N = inf, 1, 0.3, 0.1 (period-averaged contact)")
+    rows = []
+    for ratio in RATIOS:
+        t0 = time.time()
+        rr = curve(rated, ratio, load_fractions(quick))
+        rows += rr
+        log(f"  {label(ratio)}: no-load speed {rr[0]['omega_R']:.3f} rad/s, "
+            f"stick fraction {rr[0]['stick_fraction']:.2f} at no load, "
+            f"{len(rr)} points [{time.time() - t0:.1f} s]")
+    return rows
+
+
+def plot(rated, rows, out):
+    """Speed, efficiency and stick fraction vs torque, one panel each."""
+    fig, axes = plt.subplots(1, 3, figsize=(15, 4.8))
+    for ratio in RATIOS:
+        key = "inf" if ratio is None else ratio
+        rr = [r for r in rows if r["cT_cN"] == key and r["omega_R"] > 0]
+        m = [r["M_R"] for r in rr]
+        style = dict(color=STYLES[ratio], label=label(ratio), ms=4)
+        axes[0].plot(m, [r["speed_rpm"] for r in rr], "o-", **style)
+        axes[1].plot(m, [r["eta"] for r in rr], "o-", **style)
+        axes[2].plot(m, [r["stick_fraction"] for r in rr], "o-", **style)
+    for ax, ylabel in zip(axes, ("speed  [rpm]", "efficiency η_S/R = M_R ω_R / p_t",
+                                 "stick fraction (share of the contact length)")):
+        ax.set_xlabel("torque M_R = M_L  [N·m]")
+        ax.set_ylabel(ylabel)
+        ax.set_xlim(left=0)
+        ax.set_ylim(bottom=0)
+        ax.grid(alpha=0.3)
+    axes[0].axvline(rated.m_max, color="grey", lw=0.8, ls="--")
+    axes[0].legend(fontsize=8)
+    fig.suptitle(f"Tangentially compliant layer (contact_law = 2) vs the paper's rigid one: "
+                 f"ideal wave {rated.w_hat * 1e6:g} µm, F_N = {rated.F_N:g} N, "
+                 f"f_s = {rated.motor.f_s / 1e3:g} kHz, c_N/k = {rated.motor.cN_k:g} N/m")
+    fig.tight_layout()
+    fig.savefig(out / "fig_compliant_layer.png", dpi=120)
+    plt.close(fig)
