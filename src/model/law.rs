@@ -38,14 +38,25 @@ impl Variables {
         }
     }
 
+    /// The combination of parameters the compliant law refuses (modal
+    /// inputs); a state with it cannot be restored either.
+    pub fn check_law_parameters(&self) -> Result<(), String> {
+        if self.params.contact_law == ContactLaw::Compliant
+            && self.params.excitation != Excitation::Sinusoidal
+        {
+            return Err("contact_law = 2 (compliant) needs excitation = 1 (sinusoidal): the layer's deflection depends on the contact's history over the carrier period, which the modal inputs of excitation = 2 do not give; use contact_law = 1 with a stator model".into());
+        }
+        Ok(())
+    }
+
     /// The combinations of parameters and inputs (now) that the compliant
-    /// law refuses (module docs); Ok for the rigid law.
+    /// law refuses (module docs), for an evaluation or a step; Ok for the
+    /// rigid law. (The inputs may leave the ideal wave and come back: a
+    /// state that holds such inputs is valid, only not evaluated.)
     pub fn check_law_now(&self) -> Result<(), String> {
+        self.check_law_parameters()?;
         if self.params.contact_law == ContactLaw::Rigid {
             return Ok(());
-        }
-        if self.params.excitation != Excitation::Sinusoidal {
-            return Err("contact_law = 2 (compliant) needs excitation = 1 (sinusoidal): the layer's deflection depends on the contact's history over the carrier period, which the modal inputs of excitation = 2 do not give; use contact_law = 1 with a stator model".into());
         }
         let i = self.inputs_now();
         if self.params.contact_mode == ContactMode::Instantaneous && !i.sinusoidal().is_ideal() {

@@ -373,6 +373,11 @@ impl fmi2_shell::Model for UsmContact {
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
+        // A parameter or input needs no evaluation (which a refused
+        // combination of them would fail: they stay readable).
+        if let Some(value) = self.vars.params.get(v).or_else(|| self.vars.inputs.get(v)) {
+            return Ok(value);
+        }
         let e = self.evaluated_with(v)?;
         Ok(self.vars.get(v, &e))
     }
@@ -391,6 +396,7 @@ impl fmi2_shell::Model for UsmContact {
 
     fn exit_initialization(&mut self, exp: &Experiment, log: &Logger) -> Result<(), String> {
         self.vars.check_consistency()?;
+        self.vars.check_law_now()?;
         self.refresh_initial_state()?;
         let rtol = exp.tolerance.unwrap_or(DEFAULT_TOLERANCE);
         let solver = Integrator::new(rtol, self.vars.rotor_nominals());

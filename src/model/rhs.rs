@@ -111,10 +111,10 @@ impl crate::solver::Rhs<N_ROTOR> for RotorRhs<'_> {
 /// in closed form (`physics::average`), through (9), (10); ∂f/∂t from the
 /// inputs' rates `u` alone (the average does not depend on the phase).
 /// Only while ŵ1, ŵ2, φm or f_s follow derivatives are their partials needed
-/// (the 6-variable average, about three times the cost). The compliant law:
-/// its partials (`physics::law::period_average_jacobian_with`, differences
-/// of its averages), always; none where it has no answer (the solver then
-/// takes its own differences, and stops on the right-hand side's NaN).
+/// (the 6-variable average, about three times the cost); the compliant law
+/// then takes its own partials (`physics::law::period_average_jacobian_with`,
+/// differences of its averages), none where it has no answer (the solver
+/// then takes its own differences, and stops on the right-hand side's NaN).
 fn averaged_jacobian(
     v: &Variables,
     i: &Inputs,
@@ -134,7 +134,14 @@ fn averaged_jacobian(
         u[input::f_s],
     ];
     let law = v.law();
-    let d = if exc_rates == [0.0; 4] && law == Law::Rigid {
+    // The compliant law with the excitation held: the rigid law's closed-form
+    // partials. ROS34PW2 is a W-method (any Jacobian keeps its order), and
+    // they are exact where it matters, ∂F_Rz (the stiff axial mode: the
+    // pressure is the same for both laws); ∂M_R is the rigid slope, within
+    // a factor of about 2 of the compliant one, which only the slow rotary
+    // mode sees. The compliant partials cost 10 averages (0.1-0.2 ms each
+    // for a non-ideal wave), which made a start-up 3-5 times slower.
+    let d = if exc_rates == [0.0; 4] {
         averaged_force_partials(&v.contact(), &exc, w_r, omega_r).d
     } else {
         let aj = period_average_jacobian_with(&law, &v.contact(), &exc, w_r, omega_r).ok()?;

@@ -553,7 +553,7 @@ impl Variables {
         {
             return Err("contact_mode = 2 (period_averaged) needs excitation = 1 (sinusoidal): there is no carrier period to average over with modal inputs".into());
         }
-        self.check_law_now()
+        self.check_law_parameters()
     }
 
     /// Nominal values of the rotor's states, the solver's.

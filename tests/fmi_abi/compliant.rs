@@ -5,7 +5,7 @@
 //! the parameters, and its directional derivatives match differences.
 use crate::directional::{check, directional, Known, UNKNOWNS};
 use crate::harness::*;
-use fmi_sys::fmi2::fmi2Type;
+use fmi_sys::fmi2::{fmi2FMUstate, fmi2Type};
 use std::f64::consts::FRAC_PI_2;
 use usm_contact::model::vars::Var;
 use usm_contact::physics::compliant::Layer;
@@ -270,4 +270,24 @@ fn compliant_directional_derivatives_match_differences() {
     let i = compliant(ME, 1, 0.3 * 8.95e6, &[]);
     let (s, _) = directional(&i, &UNKNOWNS, &[PHI_M], &[1.0]);
     i.expect_error(s, "fmi2GetDirectionalDerivative", &["contact_law", "phi_m"]);
+}
+
+/// Before initialisation ends any combination may be on its way: the
+/// parameters stay readable and an FMU state holding a refused one restores
+/// (only an evaluation or the end of the initialisation refuses it).
+#[test]
+fn a_refused_combination_on_its_way_stays_readable_and_restorable() {
+    let i = Inst::new(CS, "compliant-on-its-way");
+    i.ok(i.set_integer(CONTACT_LAW, 2), "contact_law");
+    i.ok(i.set_real(PHI_M, -1.0), "phi_m");
+    i.ok(i.setup_experiment(None, 0.0, None), "fmi2SetupExperiment");
+    i.ok(i.enter_init(), "fmi2EnterInitializationMode");
+    assert_eq!(i.reals(&[CT_K, PHI_M]), vec![2.685e6, -1.0]);
+    let mut s: fmi2FMUstate = std::ptr::null_mut();
+    i.ok(i.get_state(&mut s), "fmi2GetFMUstate");
+    i.ok(i.set_state(s), "fmi2SetFMUstate");
+    i.ok(i.set_integer(CONTACT_MODE, 2), "contact_mode");
+    i.ok(i.exit_init(), "fmi2ExitInitializationMode");
+    i.ok(i.free_state(&mut s), "fmi2FreeFMUstate");
+    i.steps(0.0, 1e-3, 2);
 }
