@@ -61,6 +61,17 @@ def test_no_load_speed_of_the_issue(model, ratio):
         assert 0.3 < end["stick_fraction"] <= 1.0
 
 
+@pytest.mark.parametrize("mode", [2, 1])
+def test_model_exchange_reaches_the_figure(model, mode):
+    """The state derivatives of law 2 under FMPy's CVode (Model Exchange),
+    averaged and (the ideal wave) instantaneous: the same no-load speed."""
+    sv = dict(ideal_inputs(), contact_mode=mode, **law(0.3))
+    res = model.simulate(sv, output=["omega_R", "stick_fraction"], fmi_type="ModelExchange",
+                         solver="CVode", stop_time=0.03, output_interval=1e-3)
+    assert float(res["omega_R"][-1]) == pytest.approx(NO_LOAD[0.3], rel=TOL)
+    assert float(res["stick_fraction"][-1]) == pytest.approx(0.71, abs=0.01)
+
+
 def test_a_slightly_wrong_stiffness_misses_the_figure(model):
     """The tolerance above can fail: cT_k 2 % off moves the speed by more."""
     end = run_to_steady(model, 0.3 * 1.02)
