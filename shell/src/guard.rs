@@ -41,15 +41,28 @@ pub struct Component<M: Model> {
     pub instance: Instance<M>,
     /// FMU states handed out by this instance and not yet freed.
     pub states: Vec<*mut Snapshot<M>>,
+    /// FMI 3.0 Co-Simulation: the importer's intermediate update callback
+    /// and what it asked for (None: no callback, or FMI 2.0).
+    pub intermediate: Option<crate::fmi3::Intermediate>,
 }
 
 impl<M: Model> Component<M> {
     /// A new component on the heap, as the importer's opaque pointer.
     pub fn into_raw(magic: u64, instance: Instance<M>) -> *mut c_void {
+        Self::into_raw_with(magic, instance, None)
+    }
+
+    /// The same with FMI 3.0's intermediate update.
+    pub fn into_raw_with(
+        magic: u64,
+        instance: Instance<M>,
+        intermediate: Option<crate::fmi3::Intermediate>,
+    ) -> *mut c_void {
         Box::into_raw(Box::new(Component {
             magic,
             instance,
             states: Vec::new(),
+            intermediate,
         })) as *mut c_void
     }
 

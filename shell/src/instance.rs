@@ -196,6 +196,16 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// Enters or leaves FMI 3.0's Intermediate Update Mode (the shell's
+    /// fmi3DoStep only).
+    pub(crate) fn set_intermediate_update(&mut self, inside: bool) {
+        self.s.mode = if inside {
+            Mode::IntermediateUpdate
+        } else {
+            Mode::StepComplete
+        };
+    }
+
     /// Moves to the Error mode after a failed call (fmi2Error).
     pub fn fail(&mut self) {
         self.s.mode = Mode::Error;
@@ -477,6 +487,17 @@ impl<M: Model> Instance<M> {
     /// model that left its time outside the step is a fault of the model,
     /// turned into fmi2Error.
     pub fn do_step(&mut self, t0: f64, h: f64) -> CallResult {
+        self.do_step_with(t0, h, None)
+    }
+
+    /// [`do_step`](Self::do_step), the model telling `reached` its internal
+    /// points ([`Model::do_step_reporting`]) if given.
+    pub fn do_step_with(
+        &mut self,
+        t0: f64,
+        h: f64,
+        reached: Option<&mut dyn FnMut(f64)>,
+    ) -> CallResult {
         if !(t0.is_finite() && h.is_finite() && h >= 0.0) {
             return err(format!(
                 "currentCommunicationPoint = {}, communicationStepSize = {}: both must be finite, and the step size >= 0",
@@ -504,7 +525,10 @@ impl<M: Model> Instance<M> {
         // computed, when read (`get`): evaluating them here would cost a
         // full evaluation per step that an importer not reading them never
         // asked for.
-        let result = self.s.model.do_step(t0, h, &self.log);
+        let result = match reached {
+            Some(r) => self.s.model.do_step_reporting(t0, h, &self.log, r),
+            None => self.s.model.do_step(t0, h, &self.log),
+        };
         if matches!(result, Err(Failure::Discard(_))) {
             let t = self.s.model.time();
             if !(t >= t0.min(t_fmu) && t <= t0 + h) {
@@ -560,7 +584,7 @@ impl<M: Model> Instance<M> {
                 s.interface
             )));
         }
-        if !s.mode.belongs_to(s.interface) {
+        if !s.mode.belongs_to(s.interface) || s.mode == Mode::IntermediateUpdate {
             return Err(bad(format!(
                 "mode = {:?} is not a mode of {:?}",
                 s.mode, s.interface

@@ -175,6 +175,25 @@ pub trait Model:
     /// Co-Simulation: integrates from `t0` (the model's time) to `t0 + h`.
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult;
 
+    /// Co-Simulation with an importer that watches inside the step (FMI
+    /// 3.0's intermediate update): [`do_step`](Self::do_step), the same
+    /// numbers, and `reached(t)` at each internal point t of the step, in
+    /// increasing order inside (t0, t0 + h): an accepted step of the
+    /// model's solver, a switching instant. That is all a model does; the
+    /// shell makes the values the importer reads at t (those of the same
+    /// model stepped with communication points at each reported point up
+    /// to t, so exactly where an early return leaves it). The default:
+    /// no internal points.
+    fn do_step_reporting(
+        &mut self,
+        t0: f64,
+        h: f64,
+        log: &Logger,
+        _reached: &mut dyn FnMut(f64),
+    ) -> CallResult {
+        self.do_step(t0, h, log)
+    }
+
     /// Model Exchange fmi2NewDiscreteStates: updates the discrete states at
     /// the current (event) time and returns the next time event, if any
     /// (a time after the current one). The default: a continuous model

@@ -24,6 +24,10 @@ pub enum Mode {
     StepFailed,
     Terminated,
     Error,
+    /// FMI 3.0's Intermediate Update Mode (§4.2): inside the importer's
+    /// fmi3IntermediateUpdateCallback during an fmi3DoStep. The shell
+    /// enters and leaves it; an FMU state is never taken in it.
+    IntermediateUpdate,
 }
 
 use Mode::*;
@@ -37,7 +41,7 @@ impl Mode {
     pub fn belongs_to(self, interface: Interface) -> bool {
         let only = match interface {
             Interface::ModelExchange => modes(&[EventMode, ContinuousTimeMode]),
-            Interface::CoSimulation => modes(&[StepComplete, StepFailed]),
+            Interface::CoSimulation => modes(&[StepComplete, StepFailed, IntermediateUpdate]),
         };
         let common = modes(&[Instantiated, InitializationMode, Terminated, Error]);
         common.union(only).contains(self)
@@ -68,7 +72,7 @@ impl Modes {
     }
 }
 
-const ALL_MODES: [Mode; 8] = [
+const ALL_MODES: [Mode; 9] = [
     Instantiated,
     InitializationMode,
     EventMode,
@@ -77,6 +81,7 @@ const ALL_MODES: [Mode; 8] = [
     StepFailed,
     Terminated,
     Error,
+    IntermediateUpdate,
 ];
 
 pub(crate) const fn modes(list: &[Mode]) -> Modes {
@@ -304,7 +309,7 @@ pub fn settable_in(info: &crate::VarInfo, mode: Mode) -> bool {
             input || (info.causality == C::Parameter && info.variability == V::Tunable)
         }
         ContinuousTimeMode => input && info.variability == V::Continuous,
-        StepFailed | Terminated | Error => false,
+        StepFailed | Terminated | Error | IntermediateUpdate => false,
     }
 }
 

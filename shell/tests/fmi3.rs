@@ -8,6 +8,7 @@
 //! - `fmu_state`: round trips that continue bit for bit
 //! - `derivatives`: the adjoint is the transpose of the directional
 //!   derivative, bit for bit; the dependencies of the description
+//! - `intermediate`: the intermediate update callback and early return
 
 mod dahlquist;
 
@@ -18,6 +19,8 @@ pub mod fmi {
 
 #[path = "fmi3/harness.rs"]
 mod harness;
+#[path = "fmi3/intermediate.rs"]
+mod intermediate;
 #[path = "fmi3/standard.rs"]
 mod standard;
 #[path = "fmi3/tests.rs"]

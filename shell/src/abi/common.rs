@@ -93,11 +93,7 @@ pub unsafe fn fmi2Instantiate<M: Model>(
             Category::Events,
             &format!("instantiated {name} for {interface:?}"),
         );
-        Some(Box::into_raw(Box::new(Component {
-            magic: MAGIC,
-            instance,
-            states: Vec::new(),
-        })) as fmi2Component)
+        Some(Component::into_raw(MAGIC, instance) as fmi2Component)
     });
     made.ok().flatten().unwrap_or(std::ptr::null_mut())
 }

@@ -33,7 +33,8 @@ pub unsafe fn fmi3SetDebugLogging<M: Model>(
 }
 
 /// What every fmi3Instantiate* receives, and what one interface adds
-/// (`refuse`: a reason to refuse the instantiation, e.g. eventModeUsed).
+/// (`prepare`: Co-Simulation's intermediate update, or a reason to refuse
+/// the instantiation, e.g. eventModeUsed).
 struct Request {
     name: fmi3String,
     token: fmi3String,
@@ -48,7 +49,7 @@ struct Request {
 unsafe fn instantiate<M: Model>(
     r: Request,
     function: &str,
-    refuse: impl FnOnce() -> Option<String>,
+    prepare: impl FnOnce() -> Result<Option<super::Intermediate>, String>,
 ) -> fmi3Instance {
     let made = catch_unwind(std::panic::AssertUnwindSafe(|| {
         // SAFETY: non-NULL strings from the importer are NUL-terminated.
@@ -79,9 +80,10 @@ unsafe fn instantiate<M: Model>(
         if token.as_deref() != Some(want) {
             return fail(format!("instantiationToken {token:?} does not match this FMU's {want}: the modelDescription.xml and the binary are from different builds"));
         }
-        if let Some(msg) = refuse() {
-            return fail(msg);
-        }
+        let intermediate = match prepare() {
+            Ok(i) => i,
+            Err(msg) => return fail(msg),
+        };
         if !utf8 {
             log.warning(&format!("{function}: instanceName is not UTF-8; this log shows it as {name:?}, with U+FFFD for each invalid byte"));
         }
@@ -90,7 +92,7 @@ unsafe fn instantiate<M: Model>(
             Category::Events,
             &format!("instantiated {name} for {:?} (FMI 3.0)", r.interface),
         );
-        Some(Component::into_raw(MAGIC, instance))
+        Some(Component::into_raw_with(MAGIC, instance, intermediate))
     }));
     made.ok().flatten().unwrap_or(std::ptr::null_mut())
 }
@@ -112,13 +114,14 @@ pub unsafe fn fmi3InstantiateModelExchange<M: Model>(
         log_message: logMessage,
         interface: Interface::ModelExchange,
     };
-    unsafe { instantiate::<M>(r, "fmi3InstantiateModelExchange", || None) }
+    unsafe { instantiate::<M>(r, "fmi3InstantiateModelExchange", || Ok(None)) }
 }
 
 /// eventModeUsed is refused (hasEventMode = false: the time events of
-/// Co-Simulation are the model's own, inside the step), and so are
-/// required intermediate variables (no variable has intermediateUpdate).
-/// earlyReturnAllowed is accepted; the FMU never returns early.
+/// Co-Simulation are the model's own, inside the step). With an
+/// intermediateUpdate callback, the required intermediate variables must
+/// be outputs (intermediateUpdate = true); earlyReturnAllowed lets the
+/// importer ask for an early return in that callback.
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
     instanceName: fmi3String,
@@ -127,12 +130,12 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
     _visible: fmi3Boolean,
     loggingOn: fmi3Boolean,
     eventModeUsed: fmi3Boolean,
-    _earlyReturnAllowed: fmi3Boolean,
-    _requiredIntermediateVariables: *const fmi3ValueReference,
+    earlyReturnAllowed: fmi3Boolean,
+    requiredIntermediateVariables: *const fmi3ValueReference,
     nRequiredIntermediateVariables: usize,
     instanceEnvironment: fmi3InstanceEnvironment,
     logMessage: fmi3LogMessageCallback,
-    _intermediateUpdate: fmi3IntermediateUpdateCallback,
+    intermediateUpdate: fmi3IntermediateUpdateCallback,
 ) -> fmi3Instance {
     let r = Request {
         name: instanceName,
@@ -142,16 +145,24 @@ pub unsafe fn fmi3InstantiateCoSimulation<M: Model>(
         log_message: logMessage,
         interface: Interface::CoSimulation,
     };
-    let refuse = || {
+    let prepare = || {
         if eventModeUsed {
-            Some("eventModeUsed = true, but this FMU has no Event Mode in Co-Simulation (hasEventMode = false)".to_string())
-        } else if nRequiredIntermediateVariables > 0 {
-            Some(format!("nRequiredIntermediateVariables = {nRequiredIntermediateVariables}, but no variable of this FMU has intermediateUpdate = true"))
-        } else {
-            None
+            return Err("eventModeUsed = true, but this FMU has no Event Mode in Co-Simulation (hasEventMode = false)".to_string());
+        }
+        // SAFETY: the importer's array of n value references.
+        unsafe {
+            super::Intermediate::from_arguments::<M>(
+                intermediateUpdate,
+                instanceEnvironment,
+                earlyReturnAllowed,
+                (
+                    requiredIntermediateVariables,
+                    nRequiredIntermediateVariables,
+                ),
+            )
         }
     };
-    unsafe { instantiate::<M>(r, "fmi3InstantiateCoSimulation", refuse) }
+    unsafe { instantiate::<M>(r, "fmi3InstantiateCoSimulation", prepare) }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -177,12 +188,21 @@ pub unsafe fn fmi3InstantiateScheduledExecution<M: Model>(
     };
     unsafe {
         instantiate::<M>(r, "fmi3InstantiateScheduledExecution", || {
-            Some("this FMU offers Model Exchange and Co-Simulation, not Scheduled Execution (no <ScheduledExecution> in modelDescription.xml)".into())
+            Err("this FMU offers Model Exchange and Co-Simulation, not Scheduled Execution (no <ScheduledExecution> in modelDescription.xml)".into())
         })
     }
 }
 
+/// Refused inside the intermediate update callback (the fmi3DoStep that
+/// called it still runs on this instance): logged, nothing freed.
 pub unsafe fn fmi3FreeInstance<M: Model>(c: fmi3Instance) {
+    // SAFETY: see crate::guard::component; the reference ends here.
+    if let Some(comp) = unsafe { crate::guard::component::<M>(c, MAGIC) } {
+        if comp.instance.mode() == crate::Mode::IntermediateUpdate {
+            comp.instance.log.error("fmi3FreeInstance is not allowed in Intermediate Update Mode (inside fmi3DoStep): the instance is not freed");
+            return;
+        }
+    }
     // SAFETY: see crate::guard::free.
     unsafe { crate::guard::free::<M>(c, MAGIC) }
 }

@@ -2,7 +2,7 @@
 //! this FMU without clocks refuses through its table).
 use fmi_sys::fmi3::*;
 
-use super::{guarded, Function};
+use super::{guarded, intermediate, Function};
 use crate::guard::out;
 use crate::{Failure, Model};
 
@@ -13,9 +13,11 @@ pub unsafe fn fmi3EnterStepMode<M: Model>(c: fmi3Instance) -> fmi3Status {
 
 /// The step of FMI 2.0's fmi2DoStep (the same checks, the same model
 /// call, so the same numbers), with FMI 3.0's results: no event handling,
-/// no termination request, no early return (the FMU always reaches the
-/// step's end or discards it), and `lastSuccessfulTime`, the time the
-/// model reached: the step's end, or where a discarded step stopped.
+/// no termination request, and `lastSuccessfulTime`, the time the model
+/// reached: the step's end, where a discarded step stopped, or where the
+/// importer asked for an early return. With an intermediateUpdate
+/// callback, the model reports its internal points and the callbacks
+/// follow the step ([`super::intermediate`]).
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn fmi3DoStep<M: Model>(
     c: fmi3Instance,
@@ -27,7 +29,10 @@ pub unsafe fn fmi3DoStep<M: Model>(
     earlyReturn: *mut fmi3Boolean,
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
-    guarded::<M>(c, Function::fmi3DoStep, |comp| {
+    let (t0, h) = (currentCommunicationPoint, communicationStepSize);
+    let mut points = Vec::new();
+    let mut start = None;
+    let status = guarded::<M>(c, Function::fmi3DoStep, |comp| {
         let (event, term, early, last) = unsafe {
             (
                 out(eventHandlingNeeded, "eventHandlingNeeded")?,
@@ -36,15 +41,26 @@ pub unsafe fn fmi3DoStep<M: Model>(
                 out(lastSuccessfulTime, "lastSuccessfulTime")?,
             )
         };
-        let result = comp
-            .instance
-            .do_step(currentCommunicationPoint, communicationStepSize);
+        let result = if comp.intermediate.is_some() {
+            start = Some(comp.instance.model().clone());
+            let mut reached = |t: f64| points.push(t);
+            comp.instance.do_step_with(t0, h, Some(&mut reached))
+        } else {
+            comp.instance.do_step(t0, h)
+        };
         *event = false;
         *term = false;
         *early = false;
         *last = comp.instance.last_successful_time();
         result
-    })
+    });
+    match start {
+        // SAFETY: the result pointers were checked non-NULL by the step.
+        Some(start) if status == fmi3Status_fmi3OK => unsafe {
+            intermediate::visit::<M>(c, start, &points, earlyReturn, lastSuccessfulTime)
+        },
+        _ => status,
+    }
 }
 
 /// Scheduled Execution only: refused by the table.

@@ -138,6 +138,7 @@ pub unsafe fn fmi3GetOutputDerivatives<M: Model>(
                 slice_mut(values, nvr, "values")?,
             )
         };
+        super::intermediate::check_get(comp, vrs)?;
         sensitivity::output_derivatives(comp.instance.model_mut(), vrs, orders, out)
     })
 }

@@ -14,7 +14,12 @@
 //! no clocks, no structural parameters and no event mode in Co-Simulation
 //! (hasEventMode = false, eventModeUsed refused), so Configuration,
 //! Reconfiguration, Clock Activation and Co-Simulation's Event Mode are
-//! never entered.
+//! never entered. Intermediate Update Mode ([`Mode::IntermediateUpdate`],
+//! §4.2.4) is entered by the shell only, inside fmi3DoStep while the
+//! importer's fmi3IntermediateUpdateCallback runs: there the importer may
+//! get the intermediate variables it required (the outputs) and their
+//! derivatives, and read the variable dependencies; nothing else, not even
+//! fmi3FreeInstance or the FMU state functions.
 #![forbid(unsafe_code)]
 
 use crate::machine::Mode::{self, *};
@@ -107,7 +112,9 @@ pub fn rule(f: Function) -> Rule {
             both(ME_ALL, CS_ALL)
         }
         // From the model description: the same in every mode.
-        fmi3GetNumberOfVariableDependencies | fmi3GetVariableDependencies => both(ME_ALL, CS_ALL),
+        fmi3GetNumberOfVariableDependencies | fmi3GetVariableDependencies => {
+            both(ME_ALL, CS_ALL.union(m(&[IntermediateUpdate])))
+        }
         fmi3EnterInitializationMode => both(m(&[Instantiated]), m(&[Instantiated])),
         fmi3ExitInitializationMode => both(m(&[InitializationMode]), m(&[InitializationMode])),
         // Super state Initialized.
@@ -115,12 +122,14 @@ pub fn rule(f: Function) -> Rule {
             m(&[EventMode, ContinuousTimeMode]),
             m(&[StepComplete, StepFailed]),
         ),
-        // Instantiated: "get variable start values" (§2.3.2).
+        // Instantiated: "get variable start values" (§2.3.2); Intermediate
+        // Update Mode: the required intermediate variables only (checked
+        // per variable by crate::fmi3::intermediate).
         fmi3GetFloat32 | fmi3GetFloat64 | fmi3GetInt8 | fmi3GetUInt8 | fmi3GetInt16
         | fmi3GetUInt16 | fmi3GetInt32 | fmi3GetUInt32 | fmi3GetInt64 | fmi3GetUInt64
         | fmi3GetBoolean | fmi3GetString | fmi3GetBinary | fmi3GetClock => both(
             ME_READ.union(m(&[Instantiated])),
-            CS_READ.union(m(&[Instantiated])),
+            CS_READ.union(m(&[Instantiated, IntermediateUpdate])),
         ),
         fmi3SetFloat32 | fmi3SetFloat64 => both(
             m(&[
@@ -163,7 +172,16 @@ pub fn rule(f: Function) -> Rule {
         | fmi3GetNumberOfContinuousStates => both(ME_ALL, NONE),
         // Co-Simulation (Event Mode is never entered: no fmi3EnterStepMode).
         fmi3EnterStepMode => both(NONE, NONE),
-        fmi3GetOutputDerivatives => both(NONE, m(&[StepComplete, StepFailed, Terminated, Error])),
+        fmi3GetOutputDerivatives => both(
+            NONE,
+            m(&[
+                StepComplete,
+                StepFailed,
+                Terminated,
+                Error,
+                IntermediateUpdate,
+            ]),
+        ),
         fmi3DoStep => both(NONE, m(&[StepComplete])),
         // Scheduled Execution only, which this FMU does not offer.
         fmi3ActivateModelPartition => both(NONE, NONE),
@@ -229,5 +247,6 @@ pub fn mode_name(m: Mode) -> &'static str {
         StepFailed => "Step Mode after a discarded step",
         Terminated => "Terminated",
         Error => "Terminated (after fmi3Error)",
+        IntermediateUpdate => "Intermediate Update Mode",
     }
 }

@@ -12,7 +12,8 @@
 //! Split by topic: `common` (instantiation, modes, dependencies), `values`
 //! (get and set of every FMI 3.0 type), `derivatives` (directional,
 //! adjoint, output derivatives), `state` (FMU state), `me` Model Exchange,
-//! `cs` Co-Simulation, `export` the macro.
+//! `cs` Co-Simulation, `intermediate` its intermediate update, `export` the
+//! macro.
 #![allow(non_snake_case)]
 #![allow(clippy::missing_safety_doc)]
 
@@ -107,6 +108,7 @@ mod common;
 mod cs;
 mod derivatives;
 mod export;
+mod intermediate;
 mod me;
 mod state;
 mod values;
@@ -114,6 +116,7 @@ mod values;
 pub use common::*;
 pub use cs::*;
 pub use derivatives::*;
+pub use intermediate::Intermediate;
 pub use me::*;
 pub use state::*;
 pub use values::*;

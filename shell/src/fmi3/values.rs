@@ -62,6 +62,7 @@ unsafe fn get<M: Model, T>(
             slice_mut(values, nvr, "values")?,
         )
     };
+    super::intermediate::check_get(comp, vrs)?;
     // The type is checked per variable as it is read (as in FMI 2.0): no
     // second pass over the references on the hot path.
     comp.instance.get(vrs, out, |info, x| {

@@ -164,6 +164,22 @@ impl fmi2_shell::Model for Dahlquist {
         Ok(())
     }
 
+    /// Exact for any step: its "internal points" are the quarters of the
+    /// step, for the intermediate update tests.
+    fn do_step_reporting(
+        &mut self,
+        t0: f64,
+        h: f64,
+        log: &Logger,
+        reached: &mut dyn FnMut(f64),
+    ) -> CallResult {
+        self.do_step(t0, h, log)?;
+        for k in 1..4 {
+            reached(t0 + h * f64::from(k) / 4.0);
+        }
+        Ok(())
+    }
+
     fn validate(
         &mut self,
         _exp: &Experiment,

@@ -27,13 +27,14 @@ const ME_MODES: [Mode; 6] = [
     Mode::Terminated,
     Mode::Error,
 ];
-const CS_MODES: [Mode; 6] = [
+const CS_MODES: [Mode; 7] = [
     Mode::Instantiated,
     Mode::InitializationMode,
     Mode::StepComplete,
     Mode::StepFailed,
     Mode::Terminated,
     Mode::Error,
+    Mode::IntermediateUpdate,
 ];
 
 #[test]
@@ -48,8 +49,8 @@ fn every_function_follows_the_standards_table_in_every_mode() {
         let (_, me, cs) =
             row.unwrap_or_else(|| panic!("{} is not in the standard's table", f.name()));
         for (interface, modes, row) in [
-            (Interface::ModelExchange, ME_MODES, me),
-            (Interface::CoSimulation, CS_MODES, cs),
+            (Interface::ModelExchange, &ME_MODES[..], me),
+            (Interface::CoSimulation, &CS_MODES[..], cs),
         ] {
             for (m, want) in modes.iter().zip(row.chars()) {
                 assert_eq!(
@@ -67,7 +68,7 @@ fn every_function_follows_the_standards_table_in_every_mode() {
     }
 }
 
-const ALL_MODES: [Mode; 8] = [
+const ALL_MODES: [Mode; 9] = [
     Mode::Instantiated,
     Mode::InitializationMode,
     Mode::EventMode,
@@ -76,6 +77,7 @@ const ALL_MODES: [Mode; 8] = [
     Mode::StepFailed,
     Mode::Terminated,
     Mode::Error,
+    Mode::IntermediateUpdate,
 ];
 
 #[test]
