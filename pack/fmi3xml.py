@@ -11,8 +11,11 @@ FMI 3.0 archive, and nothing keeps a second copy by hand.  The mapping
   (canGetAndSetFMUState, providesDirectionalDerivatives, needsCompletedIntegratorStep
   = not completedIntegratorStepNotNeeded), plus providesAdjointDerivatives
   (the shell builds the adjoint from the directional derivative) and, for
-  Co-Simulation, hasEventMode, providesIntermediateUpdate and
-  mightReturnEarlyFromDoStep all false (canInterpolateInputs and
+  Co-Simulation, hasEventMode and mightReturnEarlyFromDoStep false,
+  providesIntermediateUpdate and canReturnEarlyAfterIntermediateUpdate true
+  (the shell's, at the model's internal points; the outputs get
+  intermediateUpdate = "true": they are what the importer may read there)
+  (canInterpolateInputs and
   canRunAsynchronuously have no FMI 3.0 counterpart: FMI 3.0 has no input
   derivatives, and no asynchronous step);
 - TypeDefinitions: SimpleType + Enumeration -> EnumerationType (the items);
@@ -67,8 +70,12 @@ def _interface(src, tag):
         el.set("needsCompletedIntegratorStep", "true" if needs else "false")
     else:
         _copy(src, el, ("canHandleVariableCommunicationStepSize", "maxOutputDerivativeOrder"))
-        for flag in ("hasEventMode", "providesIntermediateUpdate", "mightReturnEarlyFromDoStep"):
+        for flag in ("hasEventMode", "mightReturnEarlyFromDoStep"):
             el.set(flag, "false")
+        # the shell's intermediate update (shell/src/fmi3/intermediate.rs):
+        # at the model's internal points, an early return exact there
+        for flag in ("providesIntermediateUpdate", "canReturnEarlyAfterIntermediateUpdate"):
+            el.set(flag, "true")
     return el
 
 
@@ -134,6 +141,8 @@ def _variable(sv, state_vr_of_index, enumerations):
     _fmi3_statuses(el)
     if "derivative" in typed.attrib:
         el.set("derivative", state_vr_of_index(int(typed.get("derivative"))))
+    if sv.get("causality") == "output":
+        el.set("intermediateUpdate", "true")
     return el
 
 

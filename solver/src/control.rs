@@ -96,6 +96,7 @@ impl<const N: usize> Integrator<N> {
         x: &mut [f64; N],
         q: &mut [f64; M],
         t1: f64,
+        reached: &mut dyn FnMut(f64),
     ) -> Result<(), SolverError> {
         if !t0.is_finite() || !t1.is_finite() || !ros34pw2::all_finite(x) {
             return Err(SolverError::NonFinite { t: t0 });
@@ -124,6 +125,7 @@ impl<const N: usize> Integrator<N> {
                     return Ok(());
                 }
                 t += plan.h;
+                reached(t);
                 f0 = self.eval_g(f, t, x)?;
             }
         }

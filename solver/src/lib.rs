@@ -591,8 +591,37 @@ impl<const N: usize> Integrator<N> {
         q: &mut [f64; M],
         t1: f64,
     ) -> Result<(), SolverError> {
+        self.advance_with_quadrature_reporting(f, t0, x, q, t1, &mut |_| {})
+    }
+
+    /// [`advance`](Self::advance), telling `reached` the accepted steps as
+    /// [`advance_with_quadrature_reporting`](Self::advance_with_quadrature_reporting).
+    pub fn advance_reporting<F: Rhs<N>>(
+        &mut self,
+        f: &mut F,
+        t0: f64,
+        x: &mut [f64; N],
+        t1: f64,
+        reached: &mut dyn FnMut(f64),
+    ) -> Result<(), SolverError> {
+        self.advance_with_quadrature_reporting(&mut NoQuadrature(f), t0, x, &mut [], t1, reached)
+    }
+
+    /// [`advance_with_quadrature`](Self::advance_with_quadrature), the same
+    /// steps and numbers, and `reached(t)` at each accepted step's end
+    /// inside (t0, t1) (for an importer that watches inside a
+    /// communication step: FMI 3.0's intermediate update).
+    pub fn advance_with_quadrature_reporting<F: Quadrature<N, M>, const M: usize>(
+        &mut self,
+        f: &mut F,
+        t0: f64,
+        x: &mut [f64; N],
+        q: &mut [f64; M],
+        t1: f64,
+        reached: &mut dyn FnMut(f64),
+    ) -> Result<(), SolverError> {
         let mut xc = *x;
-        let result = self.integrate(f, t0, &mut xc, q, t1);
+        let result = self.integrate(f, t0, &mut xc, q, t1, reached);
         // The one exit, on success and on failure: `xc` always holds the
         // last accepted state.
         *x = xc;

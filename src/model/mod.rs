@@ -434,6 +434,18 @@ impl fmi2_shell::Model for UsmContact {
     /// small) ends the step with fmi2Discard, the states and time at its
     /// last accepted point, which fmi2LastSuccessfulTime then reports.
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
+        self.do_step_reporting(t0, h, log, &mut |_| {})
+    }
+
+    /// The same, the solver's accepted steps reported to the shell (FMI
+    /// 3.0's intermediate update).
+    fn do_step_reporting(
+        &mut self,
+        t0: f64,
+        h: f64,
+        log: &Logger,
+        reached: &mut dyn FnMut(f64),
+    ) -> CallResult {
         let t1 = t0 + h;
         self.anchor_phase(t0);
         let law = self.vars.phase_law();
@@ -452,10 +464,17 @@ impl fmi2_shell::Model for UsmContact {
             let mut energy = self.vars.energy;
             let mut rhs = self.vars.rotor_rhs_with_jacobian(law);
             let result = if self.vars.params.integrate_energies {
-                self.solver
-                    .advance_with_quadrature(&mut rhs, t0, &mut x, &mut energy, t1)
+                self.solver.advance_with_quadrature_reporting(
+                    &mut rhs,
+                    t0,
+                    &mut x,
+                    &mut energy,
+                    t1,
+                    reached,
+                )
             } else {
-                self.solver.advance(&mut rhs, t0, &mut x, t1)
+                self.solver
+                    .advance_reporting(&mut rhs, t0, &mut x, t1, reached)
             };
             self.vars.set_rotor_states(&x);
             self.vars.energy = energy;

@@ -394,6 +394,26 @@ impl fmi2_shell::Model for UsmStator {
         Ok(())
     }
 
+    /// The square wave's switching instants inside the step are its
+    /// internal points (FMI 3.0's intermediate update).
+    fn do_step_reporting(
+        &mut self,
+        t0: f64,
+        h: f64,
+        log: &Logger,
+        reached: &mut dyn FnMut(f64),
+    ) -> CallResult {
+        // (a step beyond the switching budget is refused by do_step)
+        let within = self.within_switching_budget(h).is_ok();
+        let instants = match within {
+            true => self.vars.switching_instants(t0 + h),
+            false => Vec::new(),
+        };
+        self.do_step(t0, h, log)?;
+        instants.into_iter().for_each(reached);
+        Ok(())
+    }
+
     fn explicit_step_limit(&mut self) -> Option<f64> {
         self.forward_euler_limit()
     }

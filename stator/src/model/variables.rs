@@ -250,6 +250,28 @@ impl Variables {
         self.time + to(0).min(to(1))
     }
 
+    /// The switching instants of either phase after the current time and
+    /// before `t_end`, in increasing order (none without switching).
+    pub fn switching_instants(&self, t_end: f64) -> Vec<f64> {
+        let mut instants = Vec::new();
+        if !self.switches() {
+            return instants;
+        }
+        let d = self.inputs.drive();
+        let half = std::f64::consts::PI / d.omega();
+        for p in 0..2 {
+            let th = d.phase_of(self.x[state::theta], p);
+            let first = ((exact::half_period(th) + 1.0) * std::f64::consts::PI - th) / d.omega();
+            let mut k = 0.0;
+            while self.time + first + k * half < t_end {
+                instants.push(self.time + first + k * half);
+                k += 1.0;
+            }
+        }
+        instants.sort_by(f64::total_cmp);
+        instants
+    }
+
     /// Source voltage of phase p (instantaneous formulation).
     fn v_s(&self, theta: f64, p: usize) -> f64 {
         match self.waveform() {
