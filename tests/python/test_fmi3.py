@@ -125,3 +125,95 @@ def test_model_exchange_under_cvode_agrees_with_fmi2(pairs, name, start, stop, s
     for n in r2.dtype.names:
         dev = np.max(np.abs(r2[n] - r3[n]) / np.maximum(1.0, np.abs(r2[n])))
         assert dev <= 1e-6, (n, dev)
+
+
+# ---- intermediate update (FMI 3.0.2 §4.2.4), through FMPy's FMU3Slave ----
+
+def _slave3(path, callback=None, required=(), early=True):
+    """An initialised FMI 3.0 Co-Simulation instance (FMPy), with the callback."""
+    from fmpy import extract
+    from fmpy.fmi3 import FMU3Slave, fmi3IntermediateUpdateCallback  # noqa: F401
+    md = read_model_description(path)
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(path),
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="iu")
+    fmu.instantiate(earlyReturnAllowed=early, intermediateUpdate=callback,
+                    requiredIntermediateVariables=list(required))
+    fmu.enterInitializationMode(startTime=0.0)
+    fmu.exitInitializationMode()
+    return fmu
+
+
+def _output_vrs(path):
+    md = read_model_description(path)
+    return [v.valueReference for v in md.modelVariables if v.causality == "output"]
+
+
+def _split_run(path, vrs, times):
+    """The outputs at each of `times` of a run without callback, split there."""
+    fmu, t, out = _slave3(path), 0.0, []
+    for t1 in times:
+        fmu.doStep(t, t1 - t)
+        t = t1
+        out.append(fmu.getFloat64(vrs))
+    fmu.terminate()
+    fmu.freeInstance()
+    return out
+
+
+IU_CASES = [("USMContact", 3e-4), ("USMStator", 3e-5)]
+
+
+@pytest.mark.parametrize("name,h", IU_CASES)
+def test_intermediate_update_at_internal_points_and_an_exact_early_return(pairs, name, h):
+    """USMContact calls back at its solver's accepted steps, USMStator at the
+    square wave's switching instants, and both at the step's end: increasing
+    times inside (0, h], the outputs there bit for bit those of a run split
+    at the points, the step itself bit for bit the one without callback; an
+    early return at the second point leaves that split run's state, from
+    which the next step continues it."""
+    _, path = pairs[name]
+    vrs = _output_vrs(path)
+    seen, ask = [], {}
+    holder = {}
+
+    def update(env, time, set_requested, get_allowed, finished, can_return, requested, early_time):
+        seen.append((time, holder["fmu"].getFloat64(vrs), bool(can_return), bool(get_allowed),
+                     bool(set_requested), bool(finished)))
+        if ask.get("at") == len(seen) - 1:
+            requested[0] = True
+            early_time[0] = time
+
+    holder["fmu"] = fmu = _slave3(path, update, vrs)
+    _, _, early, last = fmu.doStep(0.0, h)
+    times = [s[0] for s in seen]
+    assert not early and last == h
+    assert len(times) >= 3 and times[-1] == h, times
+    assert all(0.0 < a < b for a, b in zip(times, times[1:])), times
+    assert all(s[3] and not s[4] and s[5] for s in seen)
+    assert [s[2] for s in seen] == [True] * (len(seen) - 1) + [False]
+    want = _split_run(path, vrs, times[:3])
+    for k in range(3):
+        assert np.array_equal(np.array(seen[k][1]).view(np.uint64),
+                              np.array(want[k]).view(np.uint64)), (name, k)
+    plain = _slave3(path)
+    plain.doStep(0.0, h)
+    assert np.array_equal(np.array(fmu.getFloat64(vrs)).view(np.uint64),
+                          np.array(plain.getFloat64(vrs)).view(np.uint64))
+    for f in (fmu, plain):
+        f.terminate()
+        f.freeInstance()
+    # early return at the second point, then on to h
+    seen.clear()
+    ask["at"] = 1
+    holder["fmu"] = fmu = _slave3(path, update, vrs)
+    _, _, early, last = fmu.doStep(0.0, h)
+    assert early and last == times[1] and len(seen) == 2
+    ask.clear()
+    want = _split_run(path, vrs, [times[0], times[1], h])
+    assert np.array_equal(np.array(fmu.getFloat64(vrs)).view(np.uint64),
+                          np.array(want[1]).view(np.uint64))
+    fmu.doStep(last, h - last)
+    got = np.array(fmu.getFloat64(vrs))
+    assert np.array_equal(got.view(np.uint64), np.array(want[2]).view(np.uint64))
+    fmu.terminate()
+    fmu.freeInstance()
