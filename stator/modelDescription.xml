@@ -328,16 +328,25 @@
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies="12 13 14 15 16 17 18 19 20 21 29 37 39 41 43 45 47 49 51 53"/>
     </Outputs>
+    <!-- dependenciesKind where the equations are linear in a known (the instantaneous
+         formulation's phases, stator/physics instantaneous.rs phase_rhs: L di/dt =
+         v_s - R_L i - u, C_p du_C/dt = i - alpha w_dot, dw/dt = w_dot, m dw_dot/dt =
+         alpha u - k w - d w_dot + F_d, u = u_C + R_s (i - alpha w_dot)): the factors are
+         fixed parameters (zero in the envelope formulation, where these states are held:
+         fixed too, the formulation being a fixed parameter); dtheta/dt = 2 pi f_s: the
+         constant factor 2 pi. The source voltage is nonlinear in theta (square wave or
+         sine), so V_dc, theta and phase_shift stay "dependent"; so does every known of
+         the envelope formulation, whose factors depend on omega = 2 pi f_s, an input. -->
     <Derivatives>
-      <Unknown index="22" dependencies="12"/>
-      <Unknown index="24" dependencies="13 21 23 25 29"/>
-      <Unknown index="26" dependencies="23 29"/>
-      <Unknown index="28" dependencies="29"/>
-      <Unknown index="30" dependencies="15 23 25 27 29"/>
-      <Unknown index="32" dependencies="13 14 21 31 33 37"/>
-      <Unknown index="34" dependencies="31 37"/>
-      <Unknown index="36" dependencies="37"/>
-      <Unknown index="38" dependencies="16 31 33 35 37"/>
+      <Unknown index="22" dependencies="12" dependenciesKind="constant"/>
+      <Unknown index="24" dependencies="13 21 23 25 29" dependenciesKind="dependent dependent fixed fixed fixed"/>
+      <Unknown index="26" dependencies="23 29" dependenciesKind="fixed fixed"/>
+      <Unknown index="28" dependencies="29" dependenciesKind="fixed"/>
+      <Unknown index="30" dependencies="15 23 25 27 29" dependenciesKind="fixed fixed fixed fixed fixed"/>
+      <Unknown index="32" dependencies="13 14 21 31 33 37" dependenciesKind="dependent dependent dependent fixed fixed fixed"/>
+      <Unknown index="34" dependencies="31 37" dependenciesKind="fixed fixed"/>
+      <Unknown index="36" dependencies="37" dependenciesKind="fixed"/>
+      <Unknown index="38" dependencies="16 31 33 35 37" dependenciesKind="fixed fixed fixed fixed fixed"/>
       <Unknown index="40" dependencies="12 13 17 18 39 41 43 45"/>
       <Unknown index="42" dependencies="12 13 17 18 39 41 43 45"/>
       <Unknown index="44" dependencies="12 13 17 18 39 41 43 45"/>

@@ -63,7 +63,8 @@ pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
 pub use number::Num;
 pub use variables::{
-    Causality, Initial, ModelDescription, Unknown, Value, VarInfo, VarType, Variability, Variable,
+    Causality, DependencyKind, Initial, ModelDescription, Unknown, Value, VarInfo, VarType,
+    Variability, Variable,
 };
 
 /// Re-exported for the code [`export_fmi2!`] expands to.

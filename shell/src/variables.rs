@@ -48,6 +48,22 @@ pub struct ModelDescription {
 pub struct Unknown {
     pub vr: u32,
     pub dependencies: Option<&'static [u32]>,
+    /// `dependenciesKind`, one per dependency (None: every one dependent).
+    pub kinds: Option<&'static [DependencyKind]>,
+}
+
+/// How a known enters an unknown (FMI 2.0.4 §2.2.8 dependenciesKind, FMI
+/// 3.0.2 §2.4.8): `Dependent` no particular structure; the others linear,
+/// the factor a constant (`Constant`), fixed after initialisation
+/// (`Fixed`), changed only with tunable parameters (`Tunable`) or at events
+/// (`Discrete`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DependencyKind {
+    Dependent,
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
 }
 
 /// The generated variable enum of a model.

@@ -217,3 +217,138 @@ def test_intermediate_update_at_internal_points_and_an_exact_early_return(pairs,
     assert np.array_equal(got.view(np.uint64), np.array(want[2]).view(np.uint64))
     fmu.terminate()
     fmu.freeInstance()
+
+
+# ---- dependenciesKind (FMI 3.0.2 §2.4.8), checked against the equations ----
+
+def _derivative_structure(path):
+    """[(derivative vr, state vr, [(known vr, kind)])] of the FMI 3.0
+    description, in the order of the continuous states."""
+    with zipfile.ZipFile(path) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    state_of = {int(v.get("valueReference")): int(v.get("derivative"))
+                for v in root.find("ModelVariables") if v.get("derivative") is not None}
+    out = []
+    for u in root.find("ModelStructure").findall("ContinuousStateDerivative"):
+        vr = int(u.get("valueReference"))
+        deps = [int(d) for d in u.get("dependencies", "").split()]
+        kinds = u.get("dependenciesKind", " ".join(["dependent"] * len(deps))).split()
+        out.append((vr, state_of[vr], list(zip(deps, kinds))))
+    return out
+
+
+def _me3(path, start):
+    from fmpy import extract
+    from fmpy.fmi3 import FMU3Model
+    md = read_model_description(path)
+    fmu = FMU3Model(guid=md.guid, unzipDirectory=extract(path),
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="kinds")
+    fmu.instantiate()
+    vr_of = {v.name: v.valueReference for v in md.modelVariables}
+    for name, value in start.items():
+        if isinstance(value, int):
+            fmu.setInt64([vr_of[name]], [value])
+        else:
+            fmu.setFloat64([vr_of[name]], [value])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.updateDiscreteStates()
+    fmu.enterContinuousTimeMode()
+    return fmu
+
+
+def _x(fmu, n, get=None):
+    """The continuous states (or, get="der", their derivatives) as a numpy array."""
+    import ctypes
+    a = (ctypes.c_double * n)()
+    (fmu.getContinuousStateDerivatives if get == "der" else fmu.getContinuousStates)(a, n)
+    return np.array(a)
+
+
+def _set_x(fmu, x):
+    import ctypes
+    fmu.setContinuousStates((ctypes.c_double * len(x))(*x), len(x))
+
+
+def _column(fmu, n, x, known, state_vrs, nominal):
+    """d(derivatives)/d(known) at states x by a difference, exact up to
+    rounding where the derivatives are linear in the known; and that
+    rounding's bound."""
+    _set_x(fmu, x)
+    f0 = _x(fmu, n, "der")
+    if known in state_vrs:
+        j = state_vrs.index(known)
+        dx = 1e-2 * nominal[j]
+        xp = np.array(x)
+        xp[j] += dx
+        _set_x(fmu, list(xp))
+        f1 = _x(fmu, n, "der")
+    else:
+        (u,) = fmu.getFloat64([known])
+        dx = 1e-3 * max(abs(u), 1.0)
+        fmu.setFloat64([known], [u + dx])
+        f1 = _x(fmu, n, "der")
+        fmu.setFloat64([known], [u])
+    return (f1 - f0) / dx, 64 * np.finfo(float).eps * (np.abs(f0) + np.abs(f1)) / dx
+
+
+def _non_linear_pairs(path, start, seed=1):
+    """The (derivative, known, kind) pairs of the description whose
+    difference column differs between two random states (each state
+    within its nominal): a declared constant/fixed factor must not."""
+    structure = _derivative_structure(path)
+    state_vrs = [s for _, s, _ in structure]
+    n = len(structure)
+    fmu = _me3(path, start)
+    import ctypes
+    nom = (ctypes.c_double * n)()
+    fmu.getNominalsOfContinuousStates(nom, n)
+    nominal = np.array(nom)
+    rng = np.random.default_rng(seed)
+    points = [list(nominal * rng.uniform(-1, 1, n)) for _ in range(2)]
+    moved = []
+    for k, (dvr, _, deps) in enumerate(structure):
+        for known, kind in deps:
+            (c0, e0), (c1, e1) = [_column(fmu, n, x, known, state_vrs, nominal) for x in points]
+            if abs(c0[k] - c1[k]) > 1e-9 * max(abs(c0[k]), abs(c1[k])) + e0[k] + e1[k]:
+                moved.append((dvr, known, kind))
+    fmu.terminate()
+    fmu.freeInstance()
+    return moved
+
+
+@pytest.mark.parametrize("waveform", [1, 2])
+def test_the_stators_declared_linear_dependencies_have_state_independent_factors(pairs, waveform):
+    """USMStator declares dependenciesKind fixed/constant for the linear
+    terms of its instantaneous equations: their difference columns are the
+    same at two random states (and the check can fail: with the sine wave
+    the source voltage's factor of V_dc moves with theta, declared
+    dependent)."""
+    _, path = pairs["USMStator"]
+    moved = _non_linear_pairs(path, {"waveform": waveform})
+    declared = [m for m in moved if m[2] != "dependent"]
+    assert declared == [], declared
+    if waveform == 2:
+        assert any(kind == "dependent" for _, _, kind in moved), "the check sees a nonlinear term"
+
+
+def test_variable_dependencies_return_the_descriptions_kinds(pairs):
+    """fmi3GetVariableDependencies gives the dependenciesKind of the description."""
+    from fmpy.fmi3 import fmi3DependencyKind
+    _, path = pairs["USMStator"]
+    structure = _derivative_structure(path)
+    names = {"dependent": 5, "constant": 1, "fixed": 2, "tunable": 3, "discrete": 4}
+    fmu = _me3(path, {})
+    import ctypes
+    for dvr, _, deps in structure:
+        n = ctypes.c_size_t()
+        fmu.fmi3GetNumberOfVariableDependencies(fmu.component, dvr, ctypes.byref(n))
+        assert n.value == len(deps)
+        m = n.value
+        e, ind, ei = (ctypes.c_size_t * m)(), (ctypes.c_uint32 * m)(), (ctypes.c_size_t * m)()
+        kinds = (fmi3DependencyKind * m)()
+        fmu.fmi3GetVariableDependencies(fmu.component, dvr, e, ind, ei, kinds, m)
+        assert list(ind) == [d for d, _ in deps]
+        assert list(kinds) == [names[k] for _, k in deps]
+    fmu.terminate()
+    fmu.freeInstance()

@@ -196,6 +196,14 @@ fn table(c: &mut String, d: &Description) {
     );
 }
 
+/// `dependent` -> `Dependent` (a kind checked by validate.rs).
+fn capitalised(k: &str) -> String {
+    let mut c = k.chars();
+    c.next()
+        .map(|f| f.to_ascii_uppercase().to_string() + c.as_str())
+        .unwrap_or_default()
+}
+
 /// `<ModelStructure>` unknowns as `fmi2_shell::Unknown`s, by value reference.
 fn unknowns<'a>(d: &Description, items: impl Iterator<Item = &'a crate::Unknown>) -> String {
     let vr = |index: usize| d.variables[index - 1].vr;
@@ -212,8 +220,18 @@ fn unknowns<'a>(d: &Description, items: impl Iterator<Item = &'a crate::Unknown>
         } else {
             "None".into()
         };
+        let kinds = match &u.kinds {
+            Some(k) => format!(
+                "Some(&[{}])",
+                list(k.iter(), |k| format!(
+                    "fmi2_shell::DependencyKind::{}",
+                    capitalised(k)
+                ))
+            ),
+            None => "None".into(),
+        };
         format!(
-            "fmi2_shell::Unknown {{ vr: {}, dependencies: {deps} }}",
+            "fmi2_shell::Unknown {{ vr: {}, dependencies: {deps}, kinds: {kinds} }}",
             vr(u.index)
         )
     })

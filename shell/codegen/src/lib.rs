@@ -65,6 +65,9 @@ pub struct Unknown {
     /// Whether the XML gives `dependencies` (absent: it depends on every
     /// known; present and empty: on none).
     pub dependencies_given: bool,
+    /// `dependenciesKind`, one per dependency (None: not given, every one
+    /// "dependent"): dependent, constant, fixed, tunable or discrete.
+    pub kinds: Option<Vec<String>>,
 }
 
 /// What a model crate needs of modelDescription.xml.

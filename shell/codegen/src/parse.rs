@@ -236,11 +236,15 @@ fn unknowns(ms: Node, section: &str) -> R<Vec<Unknown>> {
                 .split_whitespace()
                 .map(|d| d.parse().map_err(|e| ctx(format!("dependency {d}: {e}"))))
                 .collect::<R<_>>()?;
+            let kinds = u
+                .attribute("dependenciesKind")
+                .map(|k| k.split_whitespace().map(str::to_string).collect());
             Ok(Unknown {
                 index,
                 listed: u.attribute("dependencies").is_some(),
                 dependencies,
                 dependencies_given: u.attribute("dependencies").is_some(),
+                kinds,
             })
         })
         .collect()

@@ -185,6 +185,37 @@ fn derivatives_listed(d: &Description) -> R {
     Ok(())
 }
 
+/// `dependenciesKind` (FMI 2.0.4 §2.2.8): only with `dependencies`, one
+/// per dependency, each one of the five kinds; the InitialUnknowns take
+/// dependent and constant only (fixed, tunable and discrete factors are
+/// not known before initialisation ends).
+fn kinds_valid(section: &str, u: &Unknown) -> R {
+    let Some(kinds) = &u.kinds else {
+        return Ok(());
+    };
+    let at = |m: String| {
+        Err(format!(
+            "{section}: index {}: dependenciesKind {m}",
+            u.index
+        ))
+    };
+    if !u.dependencies_given || kinds.len() != u.dependencies.len() {
+        return at(format!(
+            "has {} entries for {} dependencies",
+            kinds.len(),
+            u.dependencies.len()
+        ));
+    }
+    let allowed: &[&str] = match section {
+        "InitialUnknowns" => &["dependent", "constant"],
+        _ => &["dependent", "constant", "fixed", "tunable", "discrete"],
+    };
+    match kinds.iter().find(|k| !allowed.contains(&k.as_str())) {
+        Some(k) => at(format!("{k:?} is not one of {allowed:?}")),
+        None => Ok(()),
+    }
+}
+
 /// Indices in range; dependencies only on knowns (inputs, states, time,
 /// parameters).
 fn unknowns_in_range(d: &Description, section: &str, list: &[Unknown]) -> R {
@@ -194,6 +225,7 @@ fn unknowns_in_range(d: &Description, section: &str, list: &[Unknown]) -> R {
         if u.index == 0 || u.index > n {
             return Err(format!("{section}: index {} out of range", u.index));
         }
+        kinds_valid(section, u)?;
         for &dep in &u.dependencies {
             let dv = dep
                 .checked_sub(1)

@@ -11,7 +11,7 @@ use crate::instance::{Experiment, Instance};
 use crate::logger::{Category, Logger};
 use crate::machine::Interface;
 use crate::variables::unknown_reference;
-use crate::{CallResult, Failure, Model};
+use crate::{CallResult, DependencyKind, Failure, Model};
 
 pub fn fmi3GetVersion<M: Model>() -> *const c_char {
     c"3.0".as_ptr()
@@ -267,7 +267,7 @@ pub unsafe fn fmi3ExitConfigurationMode<M: Model>(c: fmi3Instance) -> fmi3Status
 fn dependencies_of<M: Model>(
     comp: &Component<M>,
     dependent: u32,
-) -> CallResult<Option<&'static [u32]>> {
+) -> CallResult<&'static crate::Unknown> {
     use crate::machine::Mode;
     let d = M::description();
     let var = d
@@ -284,7 +284,7 @@ fn dependencies_of<M: Model>(
         .flatten()
         .or_else(|| find(d.unknowns));
     match entry {
-        Some(u) => Ok(u.dependencies),
+        Some(u) => Ok(u),
         None => Err(Failure::Error(format!(
             "{} (value reference {dependent}) is not an unknown of <ModelStructure> (an output, a state derivative or, during initialisation, an initial unknown)",
             var.name
@@ -310,7 +310,7 @@ pub unsafe fn fmi3GetNumberOfVariableDependencies<M: Model>(
 ) -> fmi3Status {
     guarded::<M>(c, Function::fmi3GetNumberOfVariableDependencies, |comp| {
         let n = unsafe { out(nDependencies, "nDependencies")? };
-        *n = match dependencies_of(comp, valueReference)? {
+        *n = match dependencies_of(comp, valueReference)?.dependencies {
             Some(list) => list.len(),
             None => all_knowns::<M>().len(),
         };
@@ -318,8 +318,8 @@ pub unsafe fn fmi3GetNumberOfVariableDependencies<M: Model>(
     })
 }
 
-/// The dependencies of the description; their kind is fmi3Dependent (the
-/// description does not say more), on scalars (element index 0).
+/// The dependencies of the description with their dependenciesKind
+/// (fmi3Dependent where it gives none), on scalars (element index 0).
 pub unsafe fn fmi3GetVariableDependencies<M: Model>(
     c: fmi3Instance,
     dependent: fmi3ValueReference,
@@ -330,10 +330,12 @@ pub unsafe fn fmi3GetVariableDependencies<M: Model>(
     nDependencies: usize,
 ) -> fmi3Status {
     guarded::<M>(c, Function::fmi3GetVariableDependencies, |comp| {
-        let list: Vec<u32> = match dependencies_of(comp, dependent)? {
+        let unknown = dependencies_of(comp, dependent)?;
+        let list: Vec<u32> = match unknown.dependencies {
             Some(list) => list.to_vec(),
             None => all_knowns::<M>(),
         };
+        let kind_of = |i: usize| unknown.kinds.map_or(DependencyKind::Dependent, |k| k[i]);
         if nDependencies != list.len() {
             return Err(Failure::Error(format!(
                 "nDependencies = {nDependencies}, but value reference {dependent} has {} (fmi3GetNumberOfVariableDependencies tells)",
@@ -357,7 +359,13 @@ pub unsafe fn fmi3GetVariableDependencies<M: Model>(
             e_dep[i] = 0;
             ind[i] = vr;
             e_ind[i] = 0;
-            kinds[i] = fmi3DependencyKind_fmi3Dependent;
+            kinds[i] = match kind_of(i) {
+                DependencyKind::Dependent => fmi3DependencyKind_fmi3Dependent,
+                DependencyKind::Constant => fmi3DependencyKind_fmi3Constant,
+                DependencyKind::Fixed => fmi3DependencyKind_fmi3Fixed,
+                DependencyKind::Tunable => fmi3DependencyKind_fmi3Tunable,
+                DependencyKind::Discrete => fmi3DependencyKind_fmi3Discrete,
+            };
         }
         Ok(())
     })

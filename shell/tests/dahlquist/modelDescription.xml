@@ -67,15 +67,17 @@
       <Real/></ScalarVariable>
   </ModelVariables>
   <ModelStructure>
+    <!-- dependenciesKind: y = x (factor 1: constant); dx/dt = lambda x + u
+         (u with factor 1: constant; x with the fixed parameter lambda: fixed) -->
     <Outputs>
-      <Unknown index="6" dependencies="4"/>
+      <Unknown index="6" dependencies="4" dependenciesKind="constant"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="5" dependencies="3 4"/>
+      <Unknown index="5" dependencies="3 4" dependenciesKind="constant fixed"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="5" dependencies="2 3 4"/>
-      <Unknown index="6" dependencies="4"/>
+      <Unknown index="6" dependencies="4" dependenciesKind="constant"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

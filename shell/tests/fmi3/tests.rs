@@ -356,10 +356,15 @@ fn the_adjoint_is_the_transpose_of_the_directional_derivative_bit_for_bit() {
 }
 
 fn dependencies(i: &Inst, vr: u32) -> (fmi3Status, Vec<u32>) {
+    let (s, ind, _) = dependencies_and_kinds(i, vr);
+    (s, ind)
+}
+
+fn dependencies_and_kinds(i: &Inst, vr: u32) -> (fmi3Status, Vec<u32>, Vec<fmi3DependencyKind>) {
     let mut n = 0usize;
     let s = unsafe { fmi::fmi3GetNumberOfVariableDependencies(i.c, vr, &mut n) };
     if s != OK {
-        return (s, vec![]);
+        return (s, vec![], vec![]);
     }
     let (mut e, mut ind, mut ei, mut kinds) = (vec![9; n], vec![0; n], vec![9; n], vec![0; n]);
     let s = unsafe {
@@ -374,8 +379,38 @@ fn dependencies(i: &Inst, vr: u32) -> (fmi3Status, Vec<u32>) {
         )
     };
     assert!(e.iter().chain(&ei).all(|&x| x == 0), "scalars");
-    assert!(kinds.iter().all(|&k| k == fmi3DependencyKind_fmi3Dependent));
-    (s, ind)
+    (s, ind, kinds)
+}
+
+/// The description's dependenciesKind, and what they claim: dx/dt =
+/// lambda x + u is linear in u with the constant factor 1 and in x with
+/// the fixed factor lambda (the directional derivatives are those factors
+/// at any state and input); y = x has the constant factor 1.
+#[test]
+fn the_dependency_kinds_are_the_descriptions_and_the_factors_hold() {
+    const DEPENDENT: fmi3DependencyKind = fmi3DependencyKind_fmi3Dependent;
+    const CONSTANT: fmi3DependencyKind = fmi3DependencyKind_fmi3Constant;
+    const FIXED: fmi3DependencyKind = fmi3DependencyKind_fmi3Fixed;
+    let i = Inst::new(Kind::ME);
+    i.ok(i.set(&[LAMBDA], &[-0.7]), "set");
+    i.ok(i.enter_init(None), "enter");
+    // during initialisation: no kind given for der(x), the default
+    assert_eq!(dependencies_and_kinds(&i, DER_X).2, [DEPENDENT; 3]);
+    assert_eq!(dependencies_and_kinds(&i, Y).2, [CONSTANT]);
+    i.ok(i.exit_init(), "exit");
+    assert_eq!(
+        dependencies_and_kinds(&i, DER_X),
+        (OK, vec![U, X], vec![CONSTANT, FIXED])
+    );
+    assert_eq!(dependencies_and_kinds(&i, Y), (OK, vec![X], vec![CONSTANT]));
+    i.ok(unsafe { fmi::fmi3EnterContinuousTimeMode(i.c) }, "ct");
+    for (x, u) in [(2.0, 0.3), (-5.0, 7.0)] {
+        i.ok(i.set(&[U], &[u]), "u");
+        i.ok(unsafe { fmi::fmi3SetContinuousStates(i.c, &x, 1) }, "x");
+        assert_eq!(i.directional(&[DER_X], &[U], &[1.0]), (OK, vec![1.0]));
+        assert_eq!(i.directional(&[DER_X], &[X], &[1.0]), (OK, vec![-0.7]));
+        assert_eq!(i.directional(&[Y], &[X], &[1.0]), (OK, vec![1.0]));
+    }
 }
 
 #[test]
