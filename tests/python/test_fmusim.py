@@ -1,6 +1,7 @@
 """Both FMUs in Reference-FMUs' fmusim (v0.0.39), an importer this project did
 not write: Co-Simulation, Model Exchange with its CVode, and its FMU state
-round trip through a file. Run where the environment variable FMUSIM names
+round trip through a file, each with the FMI 2.0 archive (target/fmu/) and
+the FMI 3.0 one (target/fmu/fmi3/). Run where the environment variable FMUSIM names
 an fmusim binary (docs/importers.md says how to build one); skipped otherwise.
 
 - `--interface-type cs`: the FMU's own solver at fmusim's output interval;
@@ -58,10 +59,15 @@ def fmusim():
     return path
 
 
+VERSIONS = ["2.0", "3.0"]
+
+
 @pytest.fixture(scope="module")
 def fmus(fmu_path):
-    """Both FMUs as pack/build wrote them (conftest's fmu_path runs pack/build)."""
-    paths = {m: ROOT / "target" / "fmu" / f"{m}.fmu" for m in CASES}
+    """Both FMUs in both FMI versions as pack/build wrote them (conftest's
+    fmu_path runs pack/build): {(model, version): path}."""
+    folder = {"2.0": ROOT / "target" / "fmu", "3.0": ROOT / "target" / "fmu" / "fmi3"}
+    paths = {(m, v): folder[v] / f"{m}.fmu" for m in CASES for v in VERSIONS}
     assert all(p.is_file() for p in paths.values()), paths
     return paths
 
@@ -104,25 +110,27 @@ def _worst(a, b, names, peak_of=None):
 
 
 @pytest.mark.parametrize("model", sorted(CASES))
-def test_cs_equals_fmpy(fmusim, fmus, model, tmp_path):
+@pytest.mark.parametrize("version", VERSIONS)
+def test_cs_equals_fmpy(fmusim, fmus, model, version, tmp_path):
     case = CASES[model]
-    r = run_fmusim(fmusim, fmus[model], tmp_path / "cs.csv", "--interface-type", "cs",
+    r = run_fmusim(fmusim, fmus[model, version], tmp_path / "cs.csv", "--interface-type", "cs",
                    "--stop-time", repr(case["stop"]), "--output-interval", repr(case["interval"]),
                    start=case["start"])
-    ref = _fmpy(fmus[model], case, "CoSimulation")
+    ref = _fmpy(fmus[model, version], case, "CoSimulation")
     worst = _worst(r, ref, case["outputs"])
     assert max(worst.values()) < 1e-14, worst
 
 
 @pytest.mark.parametrize("model", sorted(CASES))
-def test_me_cvode_close_to_fmpy(fmusim, fmus, model, tmp_path):
+@pytest.mark.parametrize("version", VERSIONS)
+def test_me_cvode_close_to_fmpy(fmusim, fmus, model, version, tmp_path):
     case = CASES[model]
     logs = []
-    r = run_fmusim(fmusim, fmus[model], tmp_path / "me.csv", "--interface-type", "me", "--solver", "cvode",
+    r = run_fmusim(fmusim, fmus[model, version], tmp_path / "me.csv", "--interface-type", "me", "--solver", "cvode",
                    "--tolerance", "1e-8", "--stop-time", repr(case["stop"]),
                    "--output-interval", repr(case["interval"]), start=case["start"], logs=logs)
     assert "forward Euler steps" not in logs[0]  # no logExplicitStability under CVode
-    ref = _fmpy(fmus[model], case, "ModelExchange", solver="CVode", relative_tolerance=1e-8)
+    ref = _fmpy(fmus[model, version], case, "ModelExchange", solver="CVode", relative_tolerance=1e-8)
     worst = _worst(r, ref, case["outputs"])
     assert max(worst.values()) < 1e-6, worst
 
@@ -133,12 +141,15 @@ def test_me_cvode_close_to_fmpy(fmusim, fmus, model, tmp_path):
 # second run's communication points T/2 + k h differ from the whole run's
 # k h in their last bits); Model Exchange restarts CVode (rtol 1e-8) at T/2
 # (USMContact 1.2e-7, USMStator 2.3e-6). Not restoring the state: order 1.
+# The FMI 3.0 archives measure the same figures to the digit (the same
+# binary: fmi3GetFMUState/fmi3SerializeFMUState are the FMI 2.0 ones).
 ROUND_TRIP = {"cs": 1e-12, "me": 1e-5}
 
 
 @pytest.mark.parametrize("interface", sorted(ROUND_TRIP))
 @pytest.mark.parametrize("model", sorted(CASES))
-def test_state_round_trip(fmusim, fmus, model, interface, tmp_path):
+@pytest.mark.parametrize("version", VERSIONS)
+def test_state_round_trip(fmusim, fmus, model, version, interface, tmp_path):
     """To T/2 saving the state, then T/2..T from it: the outputs of the one
     run to T after T/2."""
     case = CASES[model]
@@ -146,16 +157,16 @@ def test_state_round_trip(fmusim, fmus, model, interface, tmp_path):
     common = ["--interface-type", interface, "--output-interval", repr(case["interval"])]
     if interface == "me":
         common += ["--solver", "cvode", "--tolerance", "1e-8"]
-    whole = run_fmusim(fmusim, fmus[model], tmp_path / "whole.csv", *common,
+    whole = run_fmusim(fmusim, fmus[model, version], tmp_path / "whole.csv", *common,
                        "--stop-time", repr(case["stop"]), start=case["start"])
     state = tmp_path / "state.bin"
-    run_fmusim(fmusim, fmus[model], tmp_path / "first.csv", *common, "--stop-time", repr(half),
+    run_fmusim(fmusim, fmus[model, version], tmp_path / "first.csv", *common, "--stop-time", repr(half),
                "--final-fmu-state-file", str(state), start=case["start"])
     assert state.stat().st_size > 0
     # no start values now: the state holds the parameters and the state
     # machine's level (fmusim sets start values after restoring the state, and
     # a fixed parameter is refused there)
-    second = run_fmusim(fmusim, fmus[model], tmp_path / "second.csv", *common, "--start-time", repr(half),
+    second = run_fmusim(fmusim, fmus[model, version], tmp_path / "second.csv", *common, "--start-time", repr(half),
                         "--stop-time", repr(case["stop"]), "--initial-fmu-state-file", str(state))
     tail = whole[whole["time"] >= half - 1e-12]
     worst = _worst(second, tail, case["outputs"], peak_of=whole)
@@ -173,7 +184,8 @@ EULER = {
 
 @pytest.mark.parametrize("factor", ["above", 0.5])
 @pytest.mark.parametrize("model", sorted(CASES))
-def test_me_euler_is_warned_above_the_limit_only(fmusim, fmus, model, factor, tmp_path):
+@pytest.mark.parametrize("version", VERSIONS)
+def test_me_euler_is_warned_above_the_limit_only(fmusim, fmus, model, version, factor, tmp_path):
     """fmusim --interface-type me (its default --solver euler): one message in
     logExplicitStability (a logged warning; every call answered fmi2OK, or fmusim
     would have stopped) at a step above the limit, none below it."""
@@ -181,7 +193,7 @@ def test_me_euler_is_warned_above_the_limit_only(fmusim, fmus, model, factor, tm
     h = e["limit"] * (e["above"] if factor == "above" else factor)
     stop = e["stop"] if factor == "above" else e["stop"] / 8
     logs = []
-    run_fmusim(fmusim, fmus[model], tmp_path / "euler.csv", "--interface-type", "me",
+    run_fmusim(fmusim, fmus[model, version], tmp_path / "euler.csv", "--interface-type", "me",
                "--stop-time", repr(stop), "--output-interval", repr(h), start=CASES[model]["start"],
                logs=logs)
     warned = [line for line in logs[0].splitlines() if "forward Euler steps" in line]
