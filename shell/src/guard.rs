@@ -153,19 +153,20 @@ pub unsafe fn guarded<M: Model, F: Entry>(
         comp.instance.allow(f)?;
         body(&mut *comp)
     }));
-    report(&mut comp.instance, f.name(), result)
+    report(&mut comp.instance, f, result)
 }
 
-/// The status of a call, its failure logged (and a success, under logAll).
+/// The status of a call, its failure logged (and a success, under logAll);
+/// the function's name is looked up only for a message.
 #[inline]
-fn report<M: Model>(
+fn report<M: Model, F: Entry>(
     inst: &mut Instance<M>,
-    function: &str,
+    f: F,
     result: std::thread::Result<CallResult>,
 ) -> Status {
     match result {
         Ok(Ok(())) if !inst.log.enabled(Category::All) => OK,
-        other => report_logged(inst, function, other),
+        other => report_logged(inst, f.name(), other),
     }
 }
 

@@ -30,21 +30,20 @@ pub unsafe fn fmi3DoStep<M: Model>(
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
     let (t0, h) = (currentCommunicationPoint, communicationStepSize);
-    let mut points = Vec::new();
-    let mut start = None;
+    // the intermediate update's part (model at the start, reported
+    // points), boxed: the step without callback carries one pointer
+    let mut watched: Option<Box<Watched<M>>> = None;
     let status = guarded::<M>(c, Function::fmi3DoStep, |comp| {
         let (event, term, early, last) = unsafe {
-            (
-                out(eventHandlingNeeded, "eventHandlingNeeded")?,
-                out(terminateSimulation, "terminateSimulation")?,
-                out(earlyReturn, "earlyReturn")?,
-                out(lastSuccessfulTime, "lastSuccessfulTime")?,
-            )
+            results(
+                eventHandlingNeeded,
+                terminateSimulation,
+                earlyReturn,
+                lastSuccessfulTime,
+            )?
         };
         let result = if comp.intermediate.is_some() {
-            start = Some(comp.instance.model().clone());
-            let mut reached = |t: f64| points.push(t);
-            comp.instance.do_step_with(t0, h, Some(&mut reached))
+            step_watched(comp, t0, h, &mut watched)
         } else {
             comp.instance.do_step(t0, h)
         };
@@ -54,13 +53,75 @@ pub unsafe fn fmi3DoStep<M: Model>(
         *last = comp.instance.last_successful_time();
         result
     });
-    match start {
+    match watched {
         // SAFETY: the result pointers were checked non-NULL by the step.
-        Some(start) if status == fmi3Status_fmi3OK => unsafe {
+        Some(w) if status == fmi3Status_fmi3OK => unsafe {
+            let Watched { start, points } = *w;
             intermediate::visit::<M>(c, start, &points, earlyReturn, lastSuccessfulTime)
         },
         _ => status,
     }
+}
+
+/// fmi3DoStep's four result arguments, one test on the hot path.
+///
+/// # Safety
+/// Each pointer is NULL or points to writable memory.
+#[inline]
+#[allow(clippy::type_complexity)]
+unsafe fn results<'a>(
+    e: *mut fmi3Boolean,
+    t: *mut fmi3Boolean,
+    r: *mut fmi3Boolean,
+    l: *mut fmi3Float64,
+) -> crate::CallResult<(&'a mut bool, &'a mut bool, &'a mut bool, &'a mut f64)> {
+    if e.is_null() || t.is_null() || r.is_null() || l.is_null() {
+        return unsafe { null_result(e, t, r, l) };
+    }
+    // SAFETY: non-NULL pointers from the importer point to writable memory.
+    Ok(unsafe { (&mut *e, &mut *t, &mut *r, &mut *l) })
+}
+
+/// The message naming the first NULL result argument.
+#[cold]
+#[allow(clippy::type_complexity)]
+unsafe fn null_result<'a>(
+    e: *mut fmi3Boolean,
+    t: *mut fmi3Boolean,
+    r: *mut fmi3Boolean,
+    l: *mut fmi3Float64,
+) -> crate::CallResult<(&'a mut bool, &'a mut bool, &'a mut bool, &'a mut f64)> {
+    unsafe {
+        Ok((
+            out(e, "eventHandlingNeeded")?,
+            out(t, "terminateSimulation")?,
+            out(r, "earlyReturn")?,
+            out(l, "lastSuccessfulTime")?,
+        ))
+    }
+}
+
+/// The model at a step's start and the internal points it reported.
+struct Watched<M> {
+    start: M,
+    points: Vec<f64>,
+}
+
+/// The step for an importer with an intermediate update callback.
+#[cold]
+#[inline(never)]
+fn step_watched<M: Model>(
+    comp: &mut super::Component<M>,
+    t0: f64,
+    h: f64,
+    watched: &mut Option<Box<Watched<M>>>,
+) -> crate::CallResult {
+    let w = watched.insert(Box::new(Watched {
+        start: comp.instance.model().clone(),
+        points: Vec::new(),
+    }));
+    let mut reached = |t: f64| w.points.push(t);
+    comp.instance.do_step_with(t0, h, Some(&mut reached))
 }
 
 /// Scheduled Execution only: refused by the table.

@@ -14,6 +14,7 @@ use crate::variables::unknown_reference;
 use crate::{CallResult, Failure, Model, Value, VarType, Variable};
 
 /// Scalars only: one value per value reference.
+#[inline]
 fn check_scalar(nvr: usize, n_values: usize) -> CallResult {
     if nvr == n_values {
         return Ok(());
@@ -44,7 +45,9 @@ fn type_ok(t: VarType, ty: VarType) -> bool {
     t == ty || (ty == VarType::Enumeration && t == VarType::Integer)
 }
 
-/// The body of a Get of type `ty`: `convert` takes the model's value.
+/// The body of a Get by `f`: `convert` takes the model's value, or None
+/// for a variable of another type (the value's variant is its type but
+/// for Int32, which takes Integers and not Enumerations).
 ///
 /// # Safety
 /// The pointers are NULL or hold `nvr` (`n_values`) elements.
@@ -52,8 +55,8 @@ unsafe fn get<M: Model, T>(
     comp: &mut Component<M>,
     (vr, nvr): (*const fmi3ValueReference, usize),
     (values, n_values): (*mut T, usize),
-    (ty, f): (VarType, Function),
-    convert: impl Fn(Value) -> T,
+    f: Function,
+    convert: impl Fn(&crate::VarInfo, Value) -> Option<T>,
 ) -> CallResult {
     check_scalar(nvr, n_values)?;
     let (vrs, out) = unsafe {
@@ -66,16 +69,14 @@ unsafe fn get<M: Model, T>(
     // The type is checked per variable as it is read (as in FMI 2.0): no
     // second pass over the references on the hot path.
     comp.instance.get(vrs, out, |info, x| {
-        if type_ok(info.ty, ty) {
-            Ok(convert(x))
-        } else {
-            Err(wrong_type(info, f.name()))
-        }
+        convert(info, x).ok_or_else(|| wrong_type(info, f.name()))
     })
 }
 
-/// The body of a Set of type `ty`: `convert` makes the model's value (or
-/// refuses it, naming the variable).
+/// The body of a Set of type `ty`: `convert` makes the model's value;
+/// `refused` names a value the type cannot hold (Int64's beyond Int32), or
+/// None. Then the path of FMI 2.0's fmi2SetReal ([`crate::Instance::set_values`]:
+/// every value checked before any is applied, small batches on the stack).
 ///
 /// # Safety
 /// The pointers are NULL or hold `nvr` (`n_values`) elements.
@@ -84,7 +85,7 @@ unsafe fn set<M: Model, T: Copy>(
     (vr, nvr): (*const fmi3ValueReference, usize),
     (values, n_values): (*const T, usize),
     (ty, f): (VarType, Function),
-    convert: impl Fn(&'static str, T) -> CallResult<Value>,
+    (convert, refused): (impl Fn(T) -> Value, impl Fn(T) -> Option<String>),
 ) -> CallResult {
     check_scalar(nvr, n_values)?;
     let (vrs, vals) = unsafe {
@@ -97,23 +98,16 @@ unsafe fn set<M: Model, T: Copy>(
     // the value checks of Instance::set; Int32 and Int64 values look alike.
     if matches!(ty, VarType::Integer | VarType::Enumeration) {
         check_types::<M>(vrs, ty, f)?;
-    }
-    // Small batches stay on the stack (setting inputs every step must not allocate).
-    const STACK: usize = 16;
-    if vrs.len() <= STACK {
-        let mut buf = [Value::Real(0.0); STACK];
-        for (slot, (&r, &x)) in buf.iter_mut().zip(vrs.iter().zip(vals)) {
-            *slot = convert(name::<M>(r), x)?;
-        }
-        comp.instance.set(vrs, &buf[..vrs.len()])
-    } else {
-        let converted = vrs
+        if let Some((&r, msg)) = vrs
             .iter()
             .zip(vals)
-            .map(|(&r, &x)| convert(name::<M>(r), x))
-            .collect::<CallResult<Vec<Value>>>()?;
-        comp.instance.set(vrs, &converted)
+            .find_map(|(r, &x)| Some((r, refused(x)?)))
+        {
+            return Err(Failure::Error(format!("{} = {msg}", name::<M>(r))));
+        }
     }
+    comp.instance
+        .set_values(vrs, vals.iter().map(|&x| convert(x)))
 }
 
 /// The name of `vr` for a conversion's message (an unknown reference is
@@ -134,13 +128,10 @@ pub unsafe fn fmi3GetFloat64<M: Model>(
 ) -> fmi3Status {
     let f = Function::fmi3GetFloat64;
     guarded::<M>(c, f, |comp| unsafe {
-        get(
-            comp,
-            (vr, nvr),
-            (values, nValues),
-            (VarType::Real, f),
-            |x| x.as_f64(),
-        )
+        get(comp, (vr, nvr), (values, nValues), f, |_, x| match x {
+            Value::Real(r) => Some(r),
+            _ => None,
+        })
     })
 }
 
@@ -153,13 +144,10 @@ pub unsafe fn fmi3GetInt32<M: Model>(
 ) -> fmi3Status {
     let f = Function::fmi3GetInt32;
     guarded::<M>(c, f, |comp| unsafe {
-        get(
-            comp,
-            (vr, nvr),
-            (values, nValues),
-            (VarType::Integer, f),
-            |x| x.as_f64() as i32,
-        )
+        get(comp, (vr, nvr), (values, nValues), f, |info, x| match x {
+            Value::Integer(i) if info.ty == VarType::Integer => Some(i),
+            _ => None,
+        })
     })
 }
 
@@ -173,13 +161,10 @@ pub unsafe fn fmi3GetInt64<M: Model>(
 ) -> fmi3Status {
     let f = Function::fmi3GetInt64;
     guarded::<M>(c, f, |comp| unsafe {
-        get(
-            comp,
-            (vr, nvr),
-            (values, nValues),
-            (VarType::Enumeration, f),
-            |x| x.as_f64() as i64,
-        )
+        get(comp, (vr, nvr), (values, nValues), f, |_, x| match x {
+            Value::Integer(i) => Some(i64::from(i)),
+            _ => None,
+        })
     })
 }
 
@@ -192,13 +177,10 @@ pub unsafe fn fmi3GetBoolean<M: Model>(
 ) -> fmi3Status {
     let f = Function::fmi3GetBoolean;
     guarded::<M>(c, f, |comp| unsafe {
-        get(
-            comp,
-            (vr, nvr),
-            (values, nValues),
-            (VarType::Boolean, f),
-            |x| x.as_f64() != 0.0,
-        )
+        get(comp, (vr, nvr), (values, nValues), f, |_, x| match x {
+            Value::Boolean(b) => Some(b),
+            _ => None,
+        })
     })
 }
 
@@ -216,7 +198,7 @@ pub unsafe fn fmi3SetFloat64<M: Model>(
             (vr, nvr),
             (values, nValues),
             (VarType::Real, f),
-            |_, x| Ok(Value::Real(x)),
+            (Value::Real, |_| None),
         )
     })
 }
@@ -235,7 +217,7 @@ pub unsafe fn fmi3SetInt32<M: Model>(
             (vr, nvr),
             (values, nValues),
             (VarType::Integer, f),
-            |_, x| Ok(Value::Integer(x)),
+            (Value::Integer, |_| None),
         )
     })
 }
@@ -256,13 +238,14 @@ pub unsafe fn fmi3SetInt64<M: Model>(
             (vr, nvr),
             (values, nValues),
             (VarType::Enumeration, f),
-            |name, x| {
-                i32::try_from(x).map(Value::Integer).map_err(|_| {
-                    Failure::Error(format!(
-                        "{name} = {x} is not one of its enumeration's items"
-                    ))
-                })
-            },
+            (
+                |x| Value::Integer(x as i32),
+                |x| {
+                    i32::try_from(x)
+                        .is_err()
+                        .then(|| format!("{x} is not one of its enumeration's items"))
+                },
+            ),
         )
     })
 }
@@ -283,7 +266,7 @@ pub unsafe fn fmi3SetBoolean<M: Model>(
             (vr, nvr),
             (values as *const u8, nValues),
             (VarType::Boolean, f),
-            |_, b| Ok(Value::Boolean(b != 0)),
+            (|b| Value::Boolean(b != 0), |_| None),
         )
     })
 }
