@@ -127,7 +127,7 @@ def test_model_exchange_under_cvode_agrees_with_fmi2(pairs, name, start, stop, s
         assert dev <= 1e-6, (n, dev)
 
 
-# ---- intermediate update (FMI 3.0.2 §4.2.4), through FMPy's FMU3Slave ----
+# ---- intermediate update (FMI 3.0.2 §4.2.2), through FMPy's FMU3Slave ----
 
 def _slave3(path, callback=None, required=(), early=True):
     """An initialised FMI 3.0 Co-Simulation instance (FMPy), with the callback."""

@@ -17,7 +17,7 @@ pub unsafe fn fmi3EnterStepMode<M: Model>(c: fmi3Instance) -> fmi3Status {
 /// reached: the step's end, where a discarded step stopped, or where the
 /// importer asked for an early return. With an intermediateUpdate
 /// callback, the model reports its internal points and the callbacks
-/// follow the step ([`super::intermediate`]).
+/// follow the step (shell/src/fmi3/intermediate.rs).
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn fmi3DoStep<M: Model>(
     c: fmi3Instance,

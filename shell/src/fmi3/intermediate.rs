@@ -1,4 +1,4 @@
-//! FMI 3.0's intermediate update (FMI 3.0.2 §4.2.4, Intermediate Update
+//! FMI 3.0's intermediate update (FMI 3.0.2 §4.2.2, Intermediate Update
 //! Mode) for any [`Model`]: inside fmi3DoStep the shell calls the
 //! importer's fmi3IntermediateUpdateCallback at the internal points of the
 //! step the model reports ([`Model::do_step_reporting`]) and at the step's
@@ -83,7 +83,7 @@ impl Intermediate {
 }
 
 /// In Intermediate Update Mode only the required intermediate variables
-/// may be read (§4.2.4); elsewhere this costs one comparison.
+/// may be read (§4.2.2); elsewhere this costs one comparison.
 #[inline]
 pub(super) fn check_get<M: Model>(comp: &Component<M>, vrs: &[u32]) -> CallResult {
     if comp.instance.mode() != Mode::IntermediateUpdate {
@@ -193,16 +193,16 @@ unsafe fn callback<M: Model>(c: fmi3Instance, mut view: Option<M>, before: &M) -
     let Some(comp) = (unsafe { component::<M>(c, MAGIC) }) else {
         return Answer::Failed;
     };
-    if let Some(v) = view.as_mut() {
-        std::mem::swap(comp.instance.model_mut(), v);
-    }
-    comp.instance.set_intermediate_update(true);
-    let time = comp.instance.model().time();
     let Some(iu) = comp.intermediate.as_ref() else {
         return Answer::Failed;
     };
     let can_return = view.is_some() && iu.early_return_allowed;
     let (callback, env) = (iu.callback, iu.environment);
+    if let Some(v) = view.as_mut() {
+        std::mem::swap(comp.instance.model_mut(), v);
+    }
+    comp.instance.set_intermediate_update(true);
+    let time = comp.instance.model().time();
     let (mut requested, mut early_time) = (false, time);
     if let Some(f) = callback {
         // SAFETY: the importer's callback, with valid result pointers; no
@@ -254,7 +254,7 @@ unsafe fn callback<M: Model>(c: fmi3Instance, mut view: Option<M>, before: &M) -
 
 /// Where an early return requested with earlyReturnTime `t` leaves the
 /// model: at `view` (the intermediate point) when `t` is at or after it
-/// (the FMU "may compute up to" t, §4.2.4: it stops at the point; so for
+/// (the FMU "may compute up to" t, §4.2.2: it stops at the point; so for
 /// a NaN), else at
 /// `t` exactly, stepped from the previous point `before`.
 fn returned_at<M: Model>(view: M, before: &M, t: f64) -> Result<M, String> {

@@ -15,7 +15,7 @@
 //! (hasEventMode = false, eventModeUsed refused), so Configuration,
 //! Reconfiguration, Clock Activation and Co-Simulation's Event Mode are
 //! never entered. Intermediate Update Mode ([`Mode::IntermediateUpdate`],
-//! §4.2.4) is entered by the shell only, inside fmi3DoStep while the
+//! §4.2.2) is entered by the shell only, inside fmi3DoStep while the
 //! importer's fmi3IntermediateUpdateCallback runs: there the importer may
 //! get the intermediate variables it required (the outputs) and their
 //! derivatives, and read the variable dependencies; nothing else, not even

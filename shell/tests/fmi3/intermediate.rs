@@ -1,4 +1,4 @@
-//! Intermediate update (FMI 3.0.2 §4.2.4) with the test model, whose
+//! Intermediate update (FMI 3.0.2 §4.2.2) with the test model, whose
 //! internal points are the quarters of each step: the callback comes at
 //! increasing times inside (t, t + h], the values read there are those of
 //! the run split at the points, an early return leaves exactly that run's

@@ -10,7 +10,7 @@
 //!   Continuous-Time Mode, Terminated, Terminated after fmi3Error;
 //! - Co-Simulation: Instantiated, Initialization Mode, Step Mode, Step
 //!   Mode after a discarded step, Terminated, Terminated after fmi3Error,
-//!   Intermediate Update Mode (§4.2.4 "Allowed Function Calls": Get of the
+//!   Intermediate Update Mode (§4.2.2 "Allowed Function Calls": Get of the
 //!   intermediate variables, fmi3GetOutputDerivatives and the variable
 //!   dependencies; Set only with intermediateVariableSetRequested, which
 //!   this FMU never requests).
