@@ -248,11 +248,17 @@
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
     </Outputs>
+    <!-- dependenciesKind: dw_R/dt = w_R_dot (the constant factor 1), dtheta/dt = 2 pi f_s
+         (the constant factor 2 pi); in (9) F_N and
+         w_R_dot enter with -1/m_R and -d_Z/m_R, in (10) M_L with -1/J: fixed
+         parameters, which may still be set in Initialization Mode, so the factors are
+         "fixed" (known before fmi2ExitInitializationMode), not "constant" (known before
+         fmi2EnterInitializationMode); the contact forces are nonlinear: "dependent". -->
     <Derivatives>
       <Unknown index="25" dependencies="26" dependenciesKind="constant"/>
-      <Unknown index="27" dependencies="7 15 17 18 19 20 21 24 26 43" dependenciesKind="dependent constant dependent dependent dependent dependent dependent dependent constant dependent"/>
-      <Unknown index="29" dependencies="7 15 16 17 18 19 20 21 22 23 24 28 43" dependenciesKind="dependent dependent constant dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="44" dependencies="7" dependenciesKind="dependent"/>
+      <Unknown index="27" dependencies="7 15 17 18 19 20 21 24 26 43" dependenciesKind="dependent fixed dependent dependent dependent dependent dependent dependent fixed dependent"/>
+      <Unknown index="29" dependencies="7 15 16 17 18 19 20 21 22 23 24 28 43" dependenciesKind="dependent dependent fixed dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="44" dependencies="7" dependenciesKind="constant"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="24"/>

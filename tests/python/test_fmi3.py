@@ -285,11 +285,29 @@ def _column(fmu, n, x, known, state_vrs, nominal):
         f1 = _x(fmu, n, "der")
     else:
         (u,) = fmu.getFloat64([known])
-        dx = 1e-3 * max(abs(u), 1.0)
+        dx = 1e-3 * abs(u) if u != 0.0 else 1e-9  # relative: within the bounds
         fmu.setFloat64([known], [u + dx])
         f1 = _x(fmu, n, "der")
         fmu.setFloat64([known], [u])
     return (f1 - f0) / dx, 64 * np.finfo(float).eps * (np.abs(f0) + np.abs(f1)) / dx
+
+
+def _factors(path, start, pairs, seed=2):
+    """The difference column entries of (derivative index, known) `pairs` at
+    one random state (within the nominals), with these start values."""
+    structure = _derivative_structure(path)
+    state_vrs = [s for _, s, _ in structure]
+    n = len(structure)
+    fmu = _me3(path, start)
+    import ctypes
+    nom = (ctypes.c_double * n)()
+    fmu.getNominalsOfContinuousStates(nom, n)
+    nominal = np.array(nom)
+    x = list(nominal * np.random.default_rng(seed).uniform(-1, 1, n))
+    out = [_column(fmu, n, x, known, state_vrs, nominal)[0][k] for k, known in pairs]
+    fmu.terminate()
+    fmu.freeInstance()
+    return np.array(out)
 
 
 def _non_linear_pairs(path, start, seed=1):
@@ -330,6 +348,40 @@ def test_the_stators_declared_linear_dependencies_have_state_independent_factors
     assert declared == [], declared
     if waveform == 2:
         assert any(kind == "dependent" for _, _, kind in moved), "the check sees a nonlinear term"
+
+
+def test_usmcontacts_declared_linear_dependencies_have_state_independent_factors(pairs):
+    """USMContact's fixed and constant factors (dw_R/dt = w_R_dot; F_N,
+    w_R_dot and M_L in (9), (10)) are the same at two random states."""
+    _, path = pairs["USMContact"]
+    moved = _non_linear_pairs(path, {})
+    declared = [m for m in moved if m[2] != "dependent"]
+    assert declared == [], declared
+
+
+@pytest.mark.parametrize("name", ["USMContact", "USMStator"])
+def test_constant_factors_do_not_move_with_the_fixed_parameters(pairs, name):
+    """A "constant" factor is known before initialisation (FMI 3.0.2
+    §2.4.8): it stays when every fixed Float64 parameter is set 25 % higher
+    in Instantiated, where a "fixed" one may move (and some do: the check can
+    fail)."""
+    _, path = pairs[name]
+    md = read_model_description(path)
+    fixed = {v.name: float(v.start) * 1.25 for v in md.modelVariables
+             if v.causality == "parameter" and v.variability == "fixed" and v.type == "Float64"
+             and v.start is not None and float(v.start) != 0.0}
+    kinds = {}
+    for k, (_, _, deps) in enumerate(_derivative_structure(path)):
+        for known, kind in deps:
+            kinds.setdefault(kind, []).append((k, known))
+    assert kinds.get("constant"), "a constant factor to check"
+    for kind in ("constant", "fixed"):
+        a, b = _factors(path, {}, kinds[kind]), _factors(path, fixed, kinds[kind])
+        same = np.abs(a - b) <= 1e-9 * np.maximum(np.abs(a), np.abs(b))
+        if kind == "constant":
+            assert same.all(), [p for p, s in zip(kinds[kind], same) if not s]
+        else:
+            assert not same.all(), "the fixed parameters move some fixed factor"
 
 
 def test_variable_dependencies_return_the_descriptions_kinds(pairs):
