@@ -24,7 +24,7 @@ fn fmu() -> &'static generator::Fmu {
             api: fmi2_shell::fmi2_functions!(linked_api),
             desc: &usm_contact::model::vars::DESCRIPTION,
             max_step: f64::INFINITY,
-            input_derivatives_bounded: false,
+            input_derivatives_bounded: true,
             at_bounds_accepted: true,
         }
     })

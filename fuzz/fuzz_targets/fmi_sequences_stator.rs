@@ -30,7 +30,7 @@ fn fmu() -> &'static generator::Fmu {
             api: fmi2_shell::fmi2_functions!(linked_api),
             desc: &usm_stator::model::vars::DESCRIPTION,
             max_step,
-            input_derivatives_bounded: false,
+            input_derivatives_bounded: true,
             at_bounds_accepted: true,
         }
     })

@@ -152,12 +152,14 @@ impl<S: Source> Driver<'_, '_, S> {
         (s, out.iter().map(|x| x.to_bits()).collect())
     }
 
-    /// An input derivative (order 1 or 2) set at the start of a
-    /// Co-Simulation step long enough for the extrapolated input to pass
-    /// its bound by a factor 1.5 to 4 of the distance. The step must be
-    /// refused (Discard or Error) with the state unchanged, or end where the
-    /// extrapolated input is still within its range (OK, or a Discard that
-    /// stopped before the bound). Until issue 23 item 2 is fixed
+    /// Input derivatives set at the start of a Co-Simulation step long
+    /// enough for the extrapolated input to pass its bound by a factor 1.5
+    /// to 4 of the distance: of order 1, of order 2, or both, as a parabola
+    /// that peaks past the bound halfway and is back at its value at the
+    /// step's end (an end-only check misses it). The step must be refused
+    /// (Discard or Error) with the state unchanged, or end where the
+    /// extrapolated input stayed within its range (OK, or a Discard that
+    /// stopped before the bound). Where an FMU does not bound them
     /// (`Fmu::input_derivatives_bounded` false), a violation is counted in
     /// `Stats::known_defect_item2`, not failed.
     pub(super) fn input_derivative_overrun(&mut self) {
@@ -183,47 +185,70 @@ impl<S: Source> Driver<'_, '_, S> {
         };
         let tau = 10f64.powi(-(self.src.below(3) as i32) - 4);
         let factor = 1.5 + self.src.below(26) as f64 / 10.0;
-        let order: i32 = if self.src.chance(70) { 1 } else { 2 };
-        let d = if order == 1 {
-            gap / tau
-        } else {
-            2.0 * gap / (tau * tau)
-        };
-        let at = |t: f64| {
-            if order == 1 {
-                u + d * (t - t0)
-            } else {
-                u + 0.5 * d * (t - t0).powi(2)
+        let h = tau * factor;
+        // [u′, u″]: past the bound by `factor` at the end (orders 1, 2), or
+        // at the peak h/2 of u + d1 s − d1 s²/h (both orders)
+        let d = match self.src.below(10) {
+            0..=5 => [gap / tau, 0.0],
+            6..=7 => [0.0, 2.0 * gap / (tau * tau)],
+            _ => {
+                let d1 = 4.0 * factor * gap / h;
+                [d1, -2.0 * d1 / h]
             }
         };
-        let (c, f) = (self.c, self.api());
-        let s = self.call(
-            "fmi2SetRealInputDerivatives",
-            format!("[{}], order {order}, {d:e}", info.name),
-            || {
-                // SAFETY: arrays of one element.
-                unsafe { (f.fmi2SetRealInputDerivatives)(c, &v, 1, &order, &d) }
-            },
-        );
-        if s != OK {
+        let at = |t: f64| u + d[0] * (t - t0) + 0.5 * d[1] * (t - t0).powi(2);
+        let peak = |t1: f64| {
+            let mut ts = vec![t0, t1];
+            if d[1] != 0.0 && t0 - d[0] / d[1] < t1 {
+                ts.push(t0 - d[0] / d[1]);
+            }
+            ts.into_iter().map(at).find(|x| !in_range(info, *x))
+        };
+        let orders: Vec<i32> = [1, 2]
+            .into_iter()
+            .filter(|&k| d[k as usize - 1] != 0.0)
+            .collect();
+        let set = |this: &mut Self, values: [f64; 2]| {
+            let (c, f) = (this.c, this.api());
+            let vrs = vec![v; orders.len()];
+            let vals: Vec<f64> = orders.iter().map(|&k| values[k as usize - 1]).collect();
+            this.call(
+                "fmi2SetRealInputDerivatives",
+                format!("[{}], orders {orders:?}, {vals:?}", info.name),
+                || {
+                    // SAFETY: arrays of orders.len() elements.
+                    unsafe {
+                        (f.fmi2SetRealInputDerivatives)(
+                            c,
+                            vrs.as_ptr(),
+                            vrs.len(),
+                            orders.as_ptr(),
+                            vals.as_ptr(),
+                        )
+                    }
+                },
+            )
+        };
+        if set(self, d) != OK {
             return;
         }
         let before = self.all_reals();
-        let h = tau * factor;
         let (s, last) = self.step(t0, h);
         self.stats.overrun_steps += 1;
         let unchanged = || self.all_reals() == before;
         let violation = match s {
-            OK if !in_range(info, at(t0 + h)) => Some(format!(
-                "returned OK with {} extrapolated to {:e} at the end",
-                info.name,
-                at(t0 + h)
-            )),
-            DISCARD if last > t0 && !in_range(info, at(last)) => Some(format!(
-                "stopped at {last:e} with {} extrapolated to {:e}",
-                info.name,
-                at(last)
-            )),
+            OK => peak(t0 + h).map(|x| {
+                format!(
+                    "returned OK with {} extrapolated to {x:e} within it",
+                    info.name
+                )
+            }),
+            DISCARD if last > t0 => peak(last).map(|x| {
+                format!(
+                    "stopped at {last:e} with {} extrapolated to {x:e}",
+                    info.name
+                )
+            }),
             DISCARD if last == t0 && !unchanged() => {
                 Some("was discarded at its start but changed the state".into())
             }
@@ -235,19 +260,11 @@ impl<S: Source> Driver<'_, '_, S> {
         if self.state == State::EventOrStepComplete {
             // Back to a held input, so that the sequence's next steps cost
             // what ordinary steps cost.
-            let zero = 0.0;
-            self.call(
-                "fmi2SetRealInputDerivatives",
-                format!("[{}], order {order}, 0", info.name),
-                || {
-                    // SAFETY: arrays of one element.
-                    unsafe { (f.fmi2SetRealInputDerivatives)(c, &v, 1, &order, &zero) }
-                },
-            );
+            set(self, [0.0; 2]);
         }
         if let Some(what) = violation {
             let what = format!(
-                "fmi2DoStep({t0:e}, {h:e}) after d^{order}{}/dt^{order} = {d:e} {what}",
+                "fmi2DoStep({t0:e}, {h:e}) after [d/dt, d2/dt2] {} = {d:?} {what}",
                 info.name
             );
             if self.fmu.input_derivatives_bounded {

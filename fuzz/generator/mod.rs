@@ -77,9 +77,9 @@ pub struct Fmu {
     /// test that names the defect says so).
     pub max_step: f64,
     /// Whether a step whose input derivatives carry an input past its
-    /// bound must be refused (issue 23 item 2): false until that fix lands,
-    /// and the generator counts such steps in [`Stats::known_defect_item2`]
-    /// instead of failing.
+    /// bound must be refused (issue 23 item 2, fixed in the shell: true for
+    /// every FMU on it); false counts such steps in
+    /// [`Stats::known_defect_item2`] instead of failing.
     pub input_derivatives_bounded: bool,
     /// Whether a parameter or input exactly at its min or max must be
     /// accepted before initialisation ends: false while the description's

@@ -69,11 +69,19 @@ impl<const N: usize> InputRates<N> {
     pub fn at(&self, mut u: [f64; N], t: f64) -> [f64; N] {
         if self.active {
             for (k, x) in u.iter_mut().enumerate() {
-                let s = t - self.t_ref[k];
-                *x += s * (self.d[k][0] + 0.5 * s * self.d[k][1]);
+                *x = self.polynomial(k, *x).value(t);
             }
         }
         u
+    }
+
+    /// Input slot `k` along its derivatives from `u`, its value as last set.
+    pub fn polynomial(&self, k: usize, u: f64) -> Polynomial {
+        Polynomial {
+            u,
+            d: self.d[k],
+            t_ref: self.t_ref[k],
+        }
     }
 
     /// du/dt of input slot `k` at time `t` (0 where no derivative is set).
@@ -145,6 +153,145 @@ impl<const N: usize> InputRates<N> {
         }
         self.check()
     }
+}
+
+/// One input along its derivatives, as a model uses it within a step:
+/// u(t) = u + s (u′ + ½ u″ s), s = t − t_ref (the module's invariants).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Polynomial {
+    /// The value last set, at `t_ref`.
+    pub u: f64,
+    /// `[u′, u″]`.
+    pub d: [f64; 2],
+    /// The time the polynomial starts from.
+    pub t_ref: f64,
+}
+
+impl Polynomial {
+    /// u(t), evaluated as [`InputRates::at`] does (the same rounding).
+    pub fn value(&self, t: f64) -> f64 {
+        let s = t - self.t_ref;
+        self.u + s * (self.d[0] + 0.5 * s * self.d[1])
+    }
+
+    /// Whether the input varies in time at all.
+    pub fn varies(&self) -> bool {
+        self.d != [0.0; 2]
+    }
+
+    /// The times of u's extreme values over [t0, t1]: the ends and, for
+    /// u″ ≠ 0, the stationary point u′ + u″ s = 0 where it lies inside (a
+    /// polynomial of order ≤ 2 has no other).
+    pub fn extreme_times(&self, t0: f64, t1: f64) -> impl Iterator<Item = f64> {
+        let [d1, d2] = self.d;
+        let stationary = (d2 != 0.0)
+            .then(|| self.t_ref - d1 / d2)
+            .filter(|t| *t > t0 && *t < t1);
+        [t0, t1].into_iter().chain(stationary)
+    }
+
+    /// The first of u's extreme values over [t0, t1] that `check` refuses:
+    /// its time, the value and `check`'s message. None: every value of u
+    /// over [t0, t1] is accepted (`check` accepting an interval of values,
+    /// as min/max and a sign rule do).
+    pub fn refused(
+        &self,
+        t0: f64,
+        t1: f64,
+        check: impl Fn(f64) -> Result<(), String>,
+    ) -> Option<(f64, f64, String)> {
+        self.extreme_times(t0, t1).find_map(|t| {
+            let u = self.value(t);
+            check(u).err().map(|m| (t, u, m))
+        })
+    }
+
+    /// The longest step from `t0`, at most `h`, over which `check` accepts
+    /// every value of u (0 if it refuses u(t0)): by bisection on the step,
+    /// each candidate checked as [`Self::refused`] checks, so a retry with
+    /// this step passes the same test bit for bit.
+    pub fn longest_step(&self, t0: f64, h: f64, check: impl Fn(f64) -> Result<(), String>) -> f64 {
+        let ok = |h: f64| self.refused(t0, t0 + h, &check).is_none();
+        if ok(h) {
+            return h;
+        }
+        let (mut lo, mut hi) = (0.0, h);
+        if !ok(lo) {
+            return 0.0;
+        }
+        // the float halving ends where lo and hi are neighbours (at most
+        // some 1 100 halvings, down to the denormals)
+        loop {
+            let mid = lo + 0.5 * (hi - lo);
+            if mid <= lo || mid >= hi {
+                return lo;
+            }
+            if ok(mid) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+    }
+}
+
+/// Before a Co-Simulation step [t0, t0 + h], issue 23 item 2: every input
+/// with derivatives set keeps, at each of its extreme values over the
+/// step ([`Polynomial::extreme_times`]), to what a value set directly must
+/// meet ([`crate::instance::check_value`]: the variable table's min/max and
+/// the model's own rule, one function for both). Otherwise the step is
+/// refused before any work with fmi2Discard (FMI 2.0.4 §4.2.3: the slave
+/// did only a part of the step, here none of it, and the master may redo
+/// it with a shorter one), the state unchanged; the message names the
+/// variable, the value, the time it would reach it, the bound's rule, and
+/// the longest step from t0 that stays within it.
+pub fn check_step<M: crate::Model>(model: &M, t0: f64, h: f64) -> crate::CallResult {
+    use crate::{Causality, Num, Value, VarType, Variable};
+    for vr in 0..M::description().variables.len() as u32 {
+        let Some(v) = M::Var::from_vr(vr) else {
+            continue;
+        };
+        let info = v.info();
+        if info.causality != Causality::Input || info.ty != VarType::Real {
+            continue;
+        }
+        let Some(p) = model.input_polynomial(v).filter(Polynomial::varies) else {
+            continue;
+        };
+        let check = |u: f64| crate::instance::check_value::<M>(v, Value::Real(u));
+        let Some((t, u, rule)) = p.refused(t0, t0 + h, check) else {
+            continue;
+        };
+        let longest = p.longest_step(t0, h, check);
+        let retry = if longest > 0.0 {
+            format!(
+                "it leaves its range at t = {} s: the longest step from t0 = {} s within it is {} s (restore an FMU state saved before this step and retry with a step up to that)",
+                Num(t0 + longest),
+                Num(t0),
+                Num(longest)
+            )
+        } else {
+            format!(
+                "it is out of range from t0 = {} s on: no step from here keeps it (set {} or its derivatives anew from an FMU state saved before)",
+                Num(t0),
+                info.name
+            )
+        };
+        return Err(crate::Failure::Discard(format!(
+            "{name} along its input derivatives (u = {} at t_ref = {} s, du/dt = {}, d2u/dt2 = {}) would be {} at t = {} s within the step [{}, {}] s: {rule}; nothing was computed, the state stays at t = {} s; {retry}",
+            Num(p.u),
+            Num(p.t_ref),
+            Num(p.d[0]),
+            Num(p.d[1]),
+            Num(u),
+            Num(t),
+            Num(t0),
+            Num(t0 + h),
+            Num(t0),
+            name = info.name,
+        )));
+    }
+    Ok(())
 }
 
 /// serde of `[T; N]` for any N (serde's own stops at 32): a sequence of

@@ -342,8 +342,7 @@ impl<M: Model> Instance<M> {
         for (vr, value) in vrs.iter().zip(values) {
             let v = Self::var(*vr)?;
             self.settable(v)?;
-            v.info().check(*value)?;
-            M::check(v, *value)?;
+            check_value::<M>(v, *value)?;
         }
         for (vr, value) in vrs.iter().zip(values) {
             self.s.model.set(Self::var(*vr)?, *value);
@@ -499,12 +498,13 @@ impl<M: Model> Instance<M> {
             ));
         }
         self.s.experiment.check_step_end(t0, h)?;
+        let result = crate::inputs::check_step(&self.s.model, t0, h);
         // The model keeps its states finite (its solver refuses a
         // non-finite right-hand side); outputs are checked where they are
         // computed, when read (`get`): evaluating them here would cost a
         // full evaluation per step that an importer not reading them never
         // asked for.
-        let result = self.s.model.do_step(t0, h, &self.log);
+        let result = result.and_then(|()| self.s.model.do_step(t0, h, &self.log));
         if matches!(result, Err(Failure::Discard(_))) {
             let t = self.s.model.time();
             if !(t >= t0.min(t_fmu) && t <= t0 + h) {
@@ -691,10 +691,18 @@ impl<M: Model> Instance<M> {
             };
             if matches!(v.info().causality, Causality::Parameter | Causality::Input) {
                 let value = model.get(v)?;
-                v.info().check(value)?;
-                M::check(v, value)?;
+                check_value::<M>(v, value)?;
             }
         }
         Ok(())
     }
+}
+
+/// Whether `value` may be given to `v`: the variable table's type,
+/// finiteness and min/max, then the model's own rule ([`Model::check`]).
+/// The one check of a value set (fmi2SetReal..., a restored FMU state) and
+/// of an input along its derivatives within a step ([`crate::inputs`]).
+pub fn check_value<M: Model>(v: M::Var, value: Value) -> Result<(), String> {
+    v.info().check(value)?;
+    M::check(v, value)
 }

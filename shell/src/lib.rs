@@ -57,7 +57,7 @@ pub mod sensitivity;
 pub mod stability;
 mod variables;
 
-pub use inputs::InputRates;
+pub use inputs::{InputRates, Polynomial};
 pub use instance::{Experiment, Instance, Snapshot};
 pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
@@ -223,6 +223,14 @@ pub trait Model:
     /// step. The shell has checked `v`, the order (1 to
     /// `MAX_INPUT_DERIVATIVE_ORDER`) and that `value` is finite.
     fn set_input_derivative(&mut self, _v: Self::Var, _order: i32, _value: f64) {}
+
+    /// Co-Simulation: the continuous Real input `v` along its derivatives,
+    /// as the model will use it in the next step (None, the default: the
+    /// input is held). Before every step the shell checks its extreme
+    /// values over the step against the bounds ([`inputs::check_step`]).
+    fn input_polynomial(&self, _v: Self::Var) -> Option<inputs::Polynomial> {
+        None
+    }
 
     /// fmi2GetRealOutputDerivatives: the `order`-th time derivative of the
     /// Real output `v` at the current time (1 ≤ order ≤

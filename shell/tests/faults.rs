@@ -104,6 +104,9 @@ impl Model for Faulty {
     fn set_input_derivative(&mut self, v: Var, order: i32, value: f64) {
         self.0.set_input_derivative(v, order, value)
     }
+    fn input_polynomial(&self, v: Var) -> Option<fmi2_shell::Polynomial> {
+        self.0.input_polynomial(v)
+    }
     fn output_derivative(&mut self, v: Var, order: i32) -> Result<f64, String> {
         let d = self.0.output_derivative(v, order)?;
         Ok(self.fault("output_derivative", d))

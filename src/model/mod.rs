@@ -505,6 +505,15 @@ impl fmi2_shell::Model for UsmContact {
         }
     }
 
+    fn input_polynomial(&self, v: Var) -> Option<fmi2_shell::Polynomial> {
+        let k = Inputs::slot(v)?;
+        Some(
+            self.vars
+                .rates
+                .polynomial(k, self.vars.inputs.to_array()[k]),
+        )
+    }
+
     fn output_derivative(&mut self, v: Var, order: i32) -> Result<f64, String> {
         self.output_rate(v, order)
     }

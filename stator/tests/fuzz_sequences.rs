@@ -44,7 +44,7 @@ fn usm_stator_cut_to(max_step: f64) -> Fmu {
         api: fmi2_shell::fmi2_functions!(linked_api),
         desc: &usm_stator::model::vars::DESCRIPTION,
         max_step,
-        input_derivatives_bounded: false,
+        input_derivatives_bounded: true,
         at_bounds_accepted: true,
     }
 }

@@ -414,3 +414,86 @@ fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
         assert!(d.is_null(), "{what}: a state was handed out");
     }
 }
+
+fn set_input_derivative(i: &Inst, vr: u32, order: i32, value: f64) -> fmi2Status {
+    unsafe { (api().fmi2SetRealInputDerivatives)(i.c, &vr, 1, &order, &value) }
+}
+
+/// Issue 23 item 2: an input along its derivatives obeys the bounds of a
+/// value set directly. The fuzzer's case (w1_dot, min −1e3 m/s, driven
+/// down at −1e8 m/s²) and a parabola that peaks past w1's max inside the
+/// step while both ends are in range: each step is refused with
+/// fmi2Discard before any work, the values unchanged, the message naming
+/// the variable, the value, the time, the bound and the longest step; the
+/// step it names then succeeds. On main before the fix both steps
+/// returned fmi2OK.
+#[test]
+fn a_step_carrying_an_input_past_its_bound_along_its_derivatives_is_discarded() {
+    let cases: [(u32, [f64; 2], f64, &[&str]); 2] = [
+        (
+            W1_DOT,
+            [-1e8, 0.0],
+            2e-5,
+            &[
+                "w1_dot along its input derivatives",
+                "would be -2000.0000000000002 at t = 2e-5 s",
+                "below its minimum -1000.0",
+                // 1e-5 s to rounding: −1e8 · 1e-5 is −1000.0000000000001
+                "the longest step from t0 = 0.0 s within it is 9.999999999999999e-6 s",
+            ],
+        ),
+        (
+            // w1 = 1e-4 (4.4 s/τ − 4.4 s²/τ²), τ = 1e-5 s: 1.1e-4 m at τ/2
+            W1,
+            [44.0, -8.8e6],
+            1e-5,
+            &[
+                "w1 along its input derivatives",
+                "at t = 5e-6 s",
+                "above its maximum 0.0001",
+                "leaves its range at t = ",
+            ],
+        ),
+    ];
+    for (vr, [d1, d2], h, words) in cases {
+        let i = Inst::with_logging(CS, "along", true);
+        i.initialize(None);
+        let mut before: fmi2FMUstate = null_mut();
+        i.ok(i.get_state(&mut before), "fmi2GetFMUstate");
+        let set = |i: &Inst| {
+            i.ok(set_input_derivative(i, vr, 1, d1), "order 1");
+            if d2 != 0.0 {
+                i.ok(set_input_derivative(i, vr, 2, d2), "order 2");
+            }
+        };
+        set(&i);
+        let all = real_vrs();
+        let was = i.get_reals(&all);
+        i.clear_logs();
+        assert_eq!(i.do_step(0.0, h), DISCARD, "{}: {:#?}", name(vr), i.logs());
+        let msg: String = i.logs().iter().map(|e| e.message.clone() + "\n").collect();
+        for w in words.iter().chain(&["fmi2DoStep", "nothing was computed"]) {
+            assert!(msg.contains(w), "{w:?} not in {msg}");
+        }
+        assert_eq!(i.get_reals(&all), was, "{}: the state moved", name(vr));
+        assert_eq!(last_successful_time(&i), (OK, 0.0));
+        // the longest step the message names, from the state saved before
+        let longest: f64 = msg
+            .split("within it is ")
+            .nth(1)
+            .and_then(|r| r.split(' ').next())
+            .and_then(|x| x.parse().ok())
+            .expect("a longest step in the message");
+        assert!(longest > 0.0 && longest < h, "longest {longest}");
+        i.ok(i.set_state(before), "fmi2SetFMUstate");
+        set(&i);
+        i.ok(i.do_step(0.0, longest), "the longest step within the bound");
+        let info = Var::ALL[vr as usize].info();
+        let u = i.real(vr);
+        assert!(
+            info.min.is_none_or(|m| u >= m) && info.max.is_none_or(|m| u <= m),
+            "{} = {u} after the longest step",
+            name(vr)
+        );
+    }
+}

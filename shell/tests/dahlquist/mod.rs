@@ -182,6 +182,15 @@ impl fmi2_shell::Model for Dahlquist {
         self.du = value;
     }
 
+    /// u over the step from the current time t0: u + u′ (t − t0).
+    fn input_polynomial(&self, v: Var) -> Option<fmi2_shell::Polynomial> {
+        (v == Var::u).then_some(fmi2_shell::Polynomial {
+            u: self.u,
+            d: [self.du, 0.0],
+            t_ref: self.t,
+        })
+    }
+
     fn output_derivative(&mut self, _v: Var, _order: i32) -> Result<f64, String> {
         Ok(self.rate())
     }
