@@ -16,7 +16,7 @@ use super::{Driver, Source, OK};
 /// Payload fields worth forging, by their JSON names in either FMU's state
 /// (a name a model does not have is skipped; any other field of the payload
 /// is edited now and then, see [`Driver::forge_state`]).
-const FIELDS: &[&str] = &[
+pub(super) const FIELDS: &[&str] = &[
     "time",
     "x",
     "start_x",
@@ -83,7 +83,7 @@ fn value_end(b: &[u8], i: usize) -> usize {
 }
 
 /// The (key, value span) of every `"key":value` in `text`.
-fn fields(text: &str) -> Vec<(String, usize, usize)> {
+pub(super) fn fields(text: &str) -> Vec<(String, usize, usize)> {
     let b = text.as_bytes();
     let mut out = Vec::new();
     let mut i = 0;
@@ -97,39 +97,69 @@ fn fields(text: &str) -> Vec<(String, usize, usize)> {
     out
 }
 
-impl<S: Source> Driver<'_, '_, S> {
-    /// A value to put in place of `old` (a number, string, array, null...).
-    fn forged_value(&mut self, key: &str, old: &str) -> String {
-        if old.starts_with('"') || key == "mode" || key == "interface" {
-            return format!("\"{}\"", self.src.pick(MODES));
-        }
-        if old == "true" || old == "false" {
-            return if old == "true" {
-                "false".into()
-            } else {
-                "true".into()
-            };
-        }
-        let x: f64 = old.parse().unwrap_or(0.0);
-        let pick = self.src.below(14);
-        match pick {
-            0 => "1e15".into(),
-            1 => "-1e15".into(),
-            2 => "-1.0".into(),
-            3 => "-1e-300".into(),
-            4 => "1e308".into(),
-            5 => "1e999".into(),
-            6 => "null".into(),
-            7 => format!("{:?}", x * (1.0 + 1e-9) + 1e-12),
-            8 => format!("{:?}", x + 1.0),
-            9 => format!("{:?}", x - 1.0),
-            10 => format!("{:?}", -x - 1e-3),
-            11 => "4.94e-324".into(),
-            12 => "0.5".into(),
-            _ => "0".into(),
+/// A value to put in place of `old` (a number, string, array, null...).
+pub(super) fn forged_value(src: &mut impl Source, key: &str, old: &str) -> String {
+    if old.starts_with('"') || key == "mode" || key == "interface" {
+        return format!("\"{}\"", src.pick(MODES));
+    }
+    if old == "true" || old == "false" {
+        return if old == "true" {
+            "false".into()
+        } else {
+            "true".into()
+        };
+    }
+    let x: f64 = old.parse().unwrap_or(0.0);
+    match src.below(14) {
+        0 => "1e15".into(),
+        1 => "-1e15".into(),
+        2 => "-1.0".into(),
+        3 => "-1e-300".into(),
+        4 => "1e308".into(),
+        5 => "1e999".into(),
+        6 => "null".into(),
+        7 => format!("{:?}", x * (1.0 + 1e-9) + 1e-12),
+        8 => format!("{:?}", x + 1.0),
+        9 => format!("{:?}", x - 1.0),
+        10 => format!("{:?}", -x - 1e-3),
+        11 => "4.94e-324".into(),
+        12 => "0.5".into(),
+        _ => "0".into(),
+    }
+}
+
+/// One forged field of the JSON payload `text` (a named field mostly, or
+/// one element of an array field): (the edited payload, the key, the
+/// description of the edit). None: nothing to edit.
+pub(super) fn forge_payload(src: &mut impl Source, text: &str) -> Option<(String, String, String)> {
+    let all = fields(text);
+    let named: Vec<usize> = (0..all.len())
+        .filter(|&k| FIELDS.contains(&all[k].0.as_str()))
+        .collect();
+    let k = if !named.is_empty() && src.chance(85) {
+        src.pick(&named)
+    } else if !all.is_empty() {
+        src.below(all.len())
+    } else {
+        return None;
+    };
+    let (key, mut a, mut b) = all[k].clone();
+    if text[a..b].starts_with('[') {
+        // One element of an array (θ is one of "x"): the k-th number.
+        let numbers = super::state::number_spans(&text[a..b]);
+        if !numbers.is_empty() {
+            let (p, q) = src.pick(&numbers);
+            (a, b) = (a + p, a + q);
         }
     }
+    let old = text[a..b].to_string();
+    let new = forged_value(src, &key, &old);
+    let edited = format!("{}{new}{}", &text[..a], &text[b..]);
+    let what = format!("forged {key}: {old} -> {new}");
+    Some((edited, key, what))
+}
 
+impl<S: Source> Driver<'_, '_, S> {
     /// Takes the current state, forges one field (or one element of an
     /// array field) and offers it back through fmi2DeSerializeFMUstate.
     pub(super) fn forge_state(&mut self) {
@@ -151,32 +181,9 @@ impl<S: Source> Driver<'_, '_, S> {
             return;
         };
         let text = String::from_utf8_lossy(&bytes[nl + 1..]).into_owned();
-        let all = fields(&text);
-        let named: Vec<usize> = (0..all.len())
-            .filter(|&k| FIELDS.contains(&all[k].0.as_str()))
-            .collect();
-        let k = if !named.is_empty() && self.src.chance(85) {
-            self.src.pick(&named)
-        } else if !all.is_empty() {
-            self.src.below(all.len())
-        } else {
+        let Some((edited, key, what)) = forge_payload(self.src, &text) else {
             return;
         };
-        let (key, mut a, mut b) = all[k].clone();
-        if text[a..b].starts_with('[') {
-            // One element of an array (θ is one of "x"): the k-th number.
-            let numbers = super::state::number_spans(&text[a..b]);
-            if let Some(&(p, q)) = (!numbers.is_empty())
-                .then(|| self.src.pick(&numbers))
-                .as_ref()
-            {
-                (a, b) = (a + p, a + q);
-            }
-        }
-        let old = text[a..b].to_string();
-        let new = self.forged_value(&key, &old);
-        let edited = format!("{}{new}{}", &text[..a], &text[b..]);
-        let what = format!("forged {key}: {old} -> {new}");
         let accepted = self.try_edited(&edited, &what);
         let counts = self.stats.forged.entry(key).or_default();
         if accepted {

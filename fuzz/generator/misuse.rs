@@ -15,7 +15,7 @@ use super::{beyond, Driver, Source, DISCARD, ERROR, OK, WARNING};
 use crate::standard::State;
 
 /// Seeds of a directional derivative: overflowing, denormal, mixed signs.
-const EXTREME_SEEDS: [f64; 10] = [
+pub(super) const EXTREME_SEEDS: [f64; 10] = [
     1e300,
     -1e300,
     f64::MAX,
@@ -29,7 +29,7 @@ const EXTREME_SEEDS: [f64; 10] = [
 ];
 
 /// Whether `info` is a Real the importer may set: a parameter or an input.
-fn settable_real(info: &VarInfo) -> bool {
+pub(super) fn settable_real(info: &VarInfo) -> bool {
     info.ty == VarType::Real && matches!(info.causality, Causality::Parameter | Causality::Input)
 }
 

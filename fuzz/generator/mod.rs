@@ -53,6 +53,7 @@ use crate::fmi_api::Api;
 use crate::standard::{allowed, State};
 
 mod calls;
+pub mod fmi3;
 mod forge;
 mod me;
 mod misuse;
@@ -63,7 +64,7 @@ mod stats;
 
 // Each user (the tests, the fuzz targets) takes the runner it needs.
 #[allow(unused_imports)]
-pub use runs::{fuzz_one, long_run_from_env, run_for, run_seeds, LongRun};
+pub use runs::{fuzz_one, long_run_from_env, run_for, run_seeds, LongRun, Target};
 pub use source::{Bytes, Prng, Source};
 pub use stats::Stats;
 

@@ -3,15 +3,60 @@
 
 use std::time::{Duration, Instant};
 
-use super::{Bytes, Driver, Fmu, Prng, Stats};
+use super::fmi3::{Driver3, Fmu3};
+use super::{Bytes, Driver, Fmu, Prng, Source, Stats};
+
+/// An FMU through one FMI version: what a run drives.
+pub trait Target {
+    /// The model and the FMI version, for the reports.
+    fn label(&self) -> String;
+    /// One sequence of at most `calls` calls on a new instance.
+    fn sequence<S: Source>(&self, src: &mut S, calls: usize, max_call: Duration, stats: &mut Stats);
+}
+
+impl Target for Fmu {
+    fn label(&self) -> String {
+        format!("{} FMI 2.0", self.desc.model_name)
+    }
+    fn sequence<S: Source>(
+        &self,
+        src: &mut S,
+        calls: usize,
+        max_call: Duration,
+        stats: &mut Stats,
+    ) {
+        Driver::run(self, src, calls, max_call, stats);
+    }
+}
+
+impl Target for Fmu3 {
+    fn label(&self) -> String {
+        format!("{} FMI 3.0", self.desc.model_name)
+    }
+    fn sequence<S: Source>(
+        &self,
+        src: &mut S,
+        calls: usize,
+        max_call: Duration,
+        stats: &mut Stats,
+    ) {
+        Driver3::run(self, src, calls, max_call, stats);
+    }
+}
 
 /// The deterministic tests' run: `sequences` sequences of at most `calls`
 /// calls each, from the seeds `seed0..seed0 + sequences`.
-pub fn run_seeds(fmu: &Fmu, seed0: u64, sequences: u64, calls: usize, max_call: Duration) -> Stats {
+pub fn run_seeds(
+    fmu: &impl Target,
+    seed0: u64,
+    sequences: u64,
+    calls: usize,
+    max_call: Duration,
+) -> Stats {
     let mut stats = Stats::default();
     for seed in seed0..seed0 + sequences {
         let mut src = Prng::new(seed, 1 << 16);
-        Driver::run(fmu, &mut src, calls, max_call, &mut stats);
+        fmu.sequence(&mut src, calls, max_call, &mut stats);
     }
     stats
 }
@@ -30,7 +75,7 @@ pub struct LongRun {
 /// time, a violated property recorded (its message, the seed) and the run
 /// going on with the next seed.
 pub fn run_for(
-    fmu: &Fmu,
+    fmu: &impl Target,
     seed0: u64,
     duration: Duration,
     calls: usize,
@@ -45,7 +90,7 @@ pub fn run_for(
         let mut stats = std::mem::take(&mut run.stats);
         let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             let mut src = Prng::new(seed, 1 << 16);
-            Driver::run(fmu, &mut src, calls, max_call, &mut stats);
+            fmu.sequence(&mut src, calls, max_call, &mut stats);
             stats
         }));
         match caught {
@@ -74,7 +119,7 @@ pub fn run_for(
 /// run), 200 calls per sequence; prints the counts and the findings, then
 /// fails if there was one. `FUZZ_REPLAY=seed` replays one sequence instead
 /// and panics with its calls if it violates a property.
-pub fn long_run_from_env(fmu: &Fmu) {
+pub fn long_run_from_env(fmu: &impl Target) {
     let var = |k: &str| std::env::var(k).ok().and_then(|s| s.parse::<u64>().ok());
     // 1 s per call as the fuzz targets (release); an unoptimised build
     // gets 10 s, as the short seeded run; FUZZ_MAX_CALL_S overrides.
@@ -92,11 +137,12 @@ pub fn long_run_from_env(fmu: &Fmu) {
     let run = run_for(fmu, seed0, Duration::from_secs(seconds), 200, max_call);
     eprintln!(
         "{} for {seconds} s from seed {seed0}:\n{:#?}",
-        fmu.desc.model_name, run.stats
+        fmu.label(),
+        run.stats
     );
     eprintln!(
         "{}: sequences {}, calls {}, findings {} (distinct {})",
-        fmu.desc.model_name,
+        fmu.label(),
         run.stats.sequences,
         run.stats.calls,
         run.findings.values().map(|f| f.0).sum::<u64>(),
@@ -115,10 +161,10 @@ pub fn long_run_from_env(fmu: &Fmu) {
 /// One libFuzzer input: one sequence of at most 200 calls, each held to
 /// 1 s (a release build); the slow calls are printed for the record
 /// (pack/fuzz's log: the slowest of a run is the largest of these).
-pub fn fuzz_one(fmu: &Fmu, data: &[u8]) {
+pub fn fuzz_one(fmu: &impl Target, data: &[u8]) {
     let mut stats = Stats::default();
     let mut src = Bytes::new(data);
-    Driver::run(fmu, &mut src, 200, Duration::from_secs(1), &mut stats);
+    fmu.sequence(&mut src, 200, Duration::from_secs(1), &mut stats);
     if stats.max_call > Duration::from_millis(20) {
         eprintln!("slow call: {:?} {}", stats.max_call, stats.max_call_what);
     }

@@ -173,31 +173,9 @@ impl<S: Source> Driver<'_, '_, S> {
             return;
         };
         let text = String::from_utf8_lossy(&bytes[nl + 1..]).into_owned();
-        let numbers: Vec<(usize, usize)> = number_spans(&text);
-        if numbers.is_empty() {
+        let Some((edited, what)) = hand_edited(self.src, &text) else {
             return;
-        }
-        let (a, b) = self.src.pick(&numbers);
-        let replacement = match self.src.below(4) {
-            0 => format!(
-                "{}",
-                self.src.pick(&[
-                    0u64,
-                    1,
-                    2,
-                    u64::MAX,
-                    0x7ff8_0000_0000_0000,
-                    0x7ff0_0000_0000_0000
-                ])
-            ),
-            1 => format!("{:e}", real(self.src, None))
-                .replace("inf", "1e999")
-                .replace("NaN", "0"),
-            2 => "null".into(),
-            _ => format!("{}", self.src.below(1000)),
         };
-        let edited = format!("{}{replacement}{}", &text[..a], &text[b..]);
-        let what = format!("edited {:?} -> {replacement}", &text[a..b]);
         if self.try_edited(&edited, &what) {
             self.stats.edits_accepted += 1;
         } else {
@@ -211,11 +189,7 @@ impl<S: Source> Driver<'_, '_, S> {
     /// Real finite with OK, a short step or the derivatives), and must
     /// survive a round trip. Whether it was accepted.
     pub(super) fn try_edited(&mut self, edited: &str, what: &str) -> bool {
-        let mut framed = b"fmi2_shell FMU state crc32=".to_vec();
-        framed.extend_from_slice(
-            format!("{:08x}\n", fmi2_shell::instance::crc32(edited.as_bytes())).as_bytes(),
-        );
-        framed.extend_from_slice(edited.as_bytes());
+        let framed = framed(edited);
         let mode = json_mode(edited);
         let (s, p) = self.deserialise(&framed, what);
         if s != OK {
@@ -277,6 +251,48 @@ impl<S: Source> Driver<'_, '_, S> {
     }
 }
 
+/// `text` (a JSON payload) with one number replaced by a hostile one, and
+/// the description of the edit; None: no number in it.
+pub(super) fn hand_edited(src: &mut impl Source, text: &str) -> Option<(String, String)> {
+    let numbers: Vec<(usize, usize)> = number_spans(text);
+    if numbers.is_empty() {
+        return None;
+    }
+    let (a, b) = src.pick(&numbers);
+    let replacement = match src.below(4) {
+        0 => format!(
+            "{}",
+            src.pick(&[
+                0u64,
+                1,
+                2,
+                u64::MAX,
+                0x7ff8_0000_0000_0000,
+                0x7ff0_0000_0000_0000
+            ])
+        ),
+        1 => format!("{:e}", real(src, None))
+            .replace("inf", "1e999")
+            .replace("NaN", "0"),
+        2 => "null".into(),
+        _ => format!("{}", src.below(1000)),
+    };
+    let edited = format!("{}{replacement}{}", &text[..a], &text[b..]);
+    let what = format!("edited {:?} -> {replacement}", &text[a..b]);
+    Some((edited, what))
+}
+
+/// The payload `edited` framed as the shell frames a serialised state:
+/// the header, the CRC-32 of the payload in 8 hex digits, a newline.
+pub(super) fn framed(edited: &str) -> Vec<u8> {
+    let mut framed = b"fmi2_shell FMU state crc32=".to_vec();
+    framed.extend_from_slice(
+        format!("{:08x}\n", fmi2_shell::instance::crc32(edited.as_bytes())).as_bytes(),
+    );
+    framed.extend_from_slice(edited.as_bytes());
+    framed
+}
+
 /// The spans of the JSON numbers in `text`.
 pub(super) fn number_spans(text: &str) -> Vec<(usize, usize)> {
     let b = text.as_bytes();
@@ -298,11 +314,15 @@ pub(super) fn number_spans(text: &str) -> Vec<(usize, usize)> {
     spans
 }
 
+/// The name of the mode a serialised state's JSON payload holds.
+pub(super) fn json_mode_name(text: &str) -> Option<&str> {
+    let at = text.find("\"mode\":\"")? + 8;
+    Some(&text[at..at + text[at..].find('"')?])
+}
+
 /// The mode a serialised state's JSON names, as a column of the table.
 fn json_mode(text: &str) -> Option<State> {
-    let at = text.find("\"mode\":\"")? + 8;
-    let name = &text[at..at + text[at..].find('"')?];
-    Some(match name {
+    Some(match json_mode_name(text)? {
         "Instantiated" => State::Instantiated,
         "InitializationMode" => State::Initialization,
         "EventMode" | "StepComplete" => State::EventOrStepComplete,

@@ -15,11 +15,14 @@ mod generator;
 mod standard;
 
 use fmi_api::{linked_api, Api};
+use generator::fmi3::{linked_api3, Fmu3};
 use generator::{run_seeds, Fmu};
 use std::time::Duration;
 
 /// As USMContact's run: about 100 000 calls.
 const SEQUENCES: u64 = 3000;
+/// The FMI 3.0 sequences.
+const SEQUENCES3: u64 = 1000;
 const CALLS: usize = 40;
 /// A hang detector, not a benchmark (the fuzzer holds release builds to 1 s).
 const MAX_CALL: Duration = Duration::from_secs(10);
@@ -45,6 +48,17 @@ fn usm_stator_cut_to(max_step: f64) -> Fmu {
         desc: &usm_stator::model::vars::DESCRIPTION,
         max_step,
         input_derivatives_bounded: true,
+        at_bounds_accepted: true,
+    }
+}
+
+/// The same binary's FMI 3.0 functions, steps cut as [`usm_stator_cut_to`].
+fn usm_stator3(max_step: f64) -> Fmu3 {
+    use usm_stator::fmi3 as fmi;
+    Fmu3 {
+        api: fmi2_shell::fmi3_functions!(linked_api3),
+        desc: &usm_stator::model::vars::DESCRIPTION,
+        max_step,
         at_bounds_accepted: true,
     }
 }
@@ -134,4 +148,21 @@ fn a_long_square_wave_step_returns_in_bounded_time() {
 #[ignore = "a long run: pack/fuzz SECONDS stator"]
 fn long_run() {
     generator::long_run_from_env(&usm_stator_cut_to(f64::INFINITY));
+}
+
+#[test]
+fn random_fmi3_call_sequences_keep_the_properties() {
+    let fmu = usm_stator3(MAX_STEP);
+    let stats = run_seeds(&fmu, 0x5eed_0000, SEQUENCES3, CALLS, MAX_CALL);
+    eprintln!("{stats:#?}");
+    assert_eq!(stats.sequences, SEQUENCES3);
+    stats.assert_coverage();
+}
+
+/// The long seeded run through FMI 3.0: `pack/fuzz SECONDS stator 3`,
+/// every step length.
+#[test]
+#[ignore = "a long run: pack/fuzz SECONDS stator 3"]
+fn long_run_fmi3() {
+    generator::long_run_from_env(&usm_stator3(f64::INFINITY));
 }
