@@ -464,8 +464,10 @@ impl<M: Model> Instance<M> {
 
     // ---- Co-Simulation -------------------------------------------------
 
-    /// Checks the communication point against the model's time and the
-    /// step's end against the stop time, then lets the model integrate with
+    /// Checks the communication point against the model's time, the
+    /// step's end against the stop time and the inputs along their
+    /// derivatives against their bounds ([`crate::inputs::check_step`]:
+    /// fmi2Discard before any work), then lets the model integrate with
     /// its own policy.
     ///
     /// A step the model cannot finish (its work budget spent, a state that
