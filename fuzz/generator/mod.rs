@@ -39,7 +39,9 @@
 //! (seeded, long and libFuzzer runs), `calls.rs` (common, values,
 //! Co-Simulation), `me.rs` (Model Exchange), `state.rs` (FMU states, bit
 //! flips, hand edits), `forge.rs` (forged states), `misuse.rs` (the other
-//! hostile cases).
+//! hostile cases); `fmi3/` the same through the FMI 3.0 functions
+//! ([`fmi3::Fmu3`], [`fmi3::Driver3`]), and `runs.rs` drives either
+//! ([`Target`]).
 #![allow(clippy::missing_safety_doc, dead_code)]
 
 use std::ffi::c_char;
