@@ -529,3 +529,35 @@ fn a_step_beyond_the_exponent_bound_names_a_step_that_passes() {
     );
     all_finite(&j, "after the named step");
 }
+
+/// Issue 23 item 2 on USMStator: its inputs cannot be carried past their
+/// bounds along input derivatives, because it takes none
+/// (canInterpolateInputs = false, the shell's MAX_INPUT_DERIVATIVE_ORDER
+/// 0): fmi2SetRealInputDerivatives is refused with fmi2Error naming the
+/// order rule for every continuous input, and nothing of it reaches a
+/// step. (The shell's bound check along derivatives, which USMContact's
+/// tests/fmi_abi/reliability.rs exercises, would apply unchanged if the
+/// model ever declared an order: it reads Model::input_polynomial.)
+#[test]
+fn input_derivatives_are_refused_so_no_step_carries_an_input_past_its_bound() {
+    let inputs = DESCRIPTION
+        .variables
+        .iter()
+        .filter(|v| v.ty == VarType::Real && v.causality == Causality::Input);
+    for info in inputs {
+        let i = Inst::new(fmi2Type_fmi2CoSimulation);
+        assert_eq!(i.init(), fmi2Status_fmi2OK);
+        let (r, order, d) = (vr(info.name), 1, -1e300);
+        // SAFETY: our live instance, one-element arrays.
+        let s = unsafe { (i.api.fmi2SetRealInputDerivatives)(i.c, &r, 1, &order, &d) };
+        assert_eq!(s, fmi2Status_fmi2Error, "{}", info.name);
+        let m = i.messages().join("\n");
+        assert!(
+            m.contains("fmi2SetRealInputDerivatives")
+                && m.contains(info.name)
+                && m.contains("order 1 to 0"),
+            "{}: {m}",
+            info.name
+        );
+    }
+}
