@@ -46,7 +46,9 @@ fn the_state_machine_refuses_a_step_before_initialisation() {
 #[test]
 fn out_of_range_values_are_refused_with_a_message_naming_them() {
     for (name, bad) in [
-        ("k", 1e14),
+        ("k1", 1e14),
+        ("V_ratio2", 2.5),
+        ("k_drift", -0.3),
         ("F_N", -1.0),
         ("f_s", 10.0),
         ("mu", 2.0),
@@ -198,6 +200,55 @@ fn directional_derivatives_are_the_physics_jacobian() {
             "{f:?}: {} vs {exact}",
             d[0]
         );
+    }
+}
+
+/// Along the inputs k_drift and V_ratio2 (the right-hand side affine in
+/// each) the derivatives are the central differences of the FMU's own
+/// derivatives, and an output's (w1_hat, u_sensor_hat, phi_i2) those of
+/// the output, at a state of the start-up, both formulations.
+#[test]
+fn directional_derivatives_along_k_drift_and_v_ratio2_are_central_differences() {
+    for (f, t) in [
+        (Formulation::Envelope, 2e-3),
+        (Formulation::Instantaneous, 1.3e-5),
+    ] {
+        let (p, u) = (params(f, Waveform::Fundamental), rated());
+        let s = some_state(&p, &u, t);
+        let m = me_at(f, &s);
+        let outputs = ["w1_hat", "w2_hat", "u_sensor_hat", "phi_i2"];
+        let mut unknowns: Vec<u32> = DERIVATIVES.iter().map(|v| v.vr()).collect();
+        unknowns.extend(outputs.map(vr));
+        for (known, at, delta) in [("k_drift", 0.0, 1e-6), ("V_ratio2", 1.0, 1e-6)] {
+            let (st, d) = m.directional(&unknowns, &[vr(known)], &[1.0]);
+            assert_eq!(st, OK);
+            let values = |x: f64| {
+                assert_eq!(m.set(known, x), OK);
+                let mut v = m.derivatives();
+                v.extend(outputs.map(|o| m.get(o)));
+                v
+            };
+            let (hi, lo) = (values(at + delta), values(at - delta));
+            assert_eq!(m.set(known, at), OK);
+            let fd: Vec<f64> = hi
+                .iter()
+                .zip(&lo)
+                .map(|(a, b)| (a - b) / (2.0 * delta))
+                .collect();
+            let scale = fd[..N_STATES].iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            assert!(scale > 0.0, "{f:?} {known}: no effect");
+            for (k, (e, c)) in d.iter().zip(&fd).enumerate() {
+                let bound = if k < N_STATES {
+                    1e-6 * scale
+                } else {
+                    1e-5 * c.abs().max(1e-12)
+                };
+                assert!(
+                    (e - c).abs() <= bound,
+                    "{f:?} {known} unknown {k}: {e:e} vs {c:e}"
+                );
+            }
+        }
     }
 }
 

@@ -34,6 +34,7 @@ fn drive() -> Drive {
         f_s: 45.2e3,
         v_dc: 80.0,
         phase_shift: 1.3,
+        v_ratio2: 0.93,
     }
 }
 

@@ -217,15 +217,15 @@ fn within_time<T: Send + 'static>(what: &str, f: impl FnOnce() -> T + Send + 'st
 #[test]
 fn the_values_that_hung_do_step_are_refused_when_set() {
     let cases = [
-        ("k", 1e90),
-        ("k", 1e300),
-        ("d", 1e100),
-        ("R_s", 1e100),
-        ("R_L", 1e100),
-        ("C_p", 1e-100),
-        ("m", 1e-300),
-        ("L", 1e-300),
-        ("alpha", 1e200),
+        ("k1", 1e90),
+        ("k2", 1e300),
+        ("d1", 1e100),
+        ("R_s2", 1e100),
+        ("R_L1", 1e100),
+        ("C_p2", 1e-100),
+        ("m1", 1e-300),
+        ("L2", 1e-300),
+        ("alpha1", 1e200),
     ];
     for (name, x) in cases {
         for formulation in [1, 2] {
@@ -473,17 +473,17 @@ fn every_corner_of_the_ranges_runs_or_is_refused_with_a_reason() {
 /// refused with fmi2Discard, the state unchanged and
 /// fmi2LastSuccessfulTime at its start, and the step its message names
 /// then passes: at a stiff vertex of the ranges with the fundamental
-/// source (m = 1e-4 kg, k = 1e13 N/m: a 50 MHz mode, at most 3.3 s), a
+/// source (phase 2: m2 = 1e-4 kg, k2 = 1e13 N/m: a 50 MHz mode, at most 3.3 s), a
 /// 100 s step after one of 1 ms.
 #[test]
 fn a_step_beyond_the_exponent_bound_names_a_step_that_passes() {
     let stiff = [
-        ("m", 1e-4),
-        ("k", 1e13),
-        ("alpha", 10.0),
-        ("C_p", 1e-10),
-        ("R_s", 1e4),
-        ("L", 1e-6),
+        ("m2", 1e-4),
+        ("k2", 1e13),
+        ("alpha2", 10.0),
+        ("C_p2", 1e-10),
+        ("R_s2", 1e4),
+        ("L2", 1e-6),
         ("f_s", 1e3),
     ];
     let i = Inst::new(fmi2Type_fmi2CoSimulation);

@@ -9,6 +9,7 @@ fn next_switch_is_the_next_sign_change() {
         f_s: 45e3,
         v_dc: 100.0,
         phase_shift: 1.1,
+        v_ratio2: 1.0,
     };
     for k in 0..200 {
         let theta = -7.0 + 0.173 * k as f64;
@@ -30,6 +31,7 @@ fn square_wave_fundamental() {
         f_s: 45e3,
         v_dc: 100.0,
         phase_shift: 0.7,
+        v_ratio2: 1.0,
     };
     let n = 100_000;
     for p in 0..2 {

@@ -202,8 +202,8 @@ fn forged_stator_states_are_refused_by_both_paths() {
         ),
         (
             "a parameter out of range",
-            edited(&good, "/model/vars/params/c_p", json!(-1.0)),
-            vec!["C_p"],
+            edited(&good, "/model/vars/params/c_p2", json!(-1.0)),
+            vec!["C_p2"],
         ),
     ];
     for (what, forged, words) in cases {

@@ -213,5 +213,5 @@ def test_the_parameters_and_inputs_are_the_two_fmus(paths):
                 elif a is not None:
                     assert a == b, (v.name, attr, a, b)
             checked += 1
-    assert checked == 25  # f_s of both
+    assert checked == 36  # f_s of both; USMStator per mode and phase, sensor_gain, k_drift, V_ratio2
     assert drive["formulation"].start == "2"

@@ -30,7 +30,7 @@ def test_model_exchange_announces_switching_events(stator):
         dx = m.derivatives()
         assert dx[0] == pytest.approx(2 * math.pi * F_S, rel=1e-15)
         # at rest the square wave drives both coil currents: +V_dc/2 / L
-        assert dx[1] == pytest.approx(0.5 * 65.3 / m.get("L"), rel=1e-12)
+        assert dx[1] == pytest.approx(0.5 * 65.3 / m.get("L1"), rel=1e-12)
 
 
 @pytest.mark.parametrize("form,wave", [(1, 1), (1, 2), (2, 1)])
@@ -64,10 +64,10 @@ def crossings(t, x):
 def test_unloaded_free_decay_is_the_closed_form(stator, domain):
     """α = 0 decouples mode and circuit: each rings down as a damped
     oscillator, f and Q the closed forms, the trajectory the exact solution."""
-    s = stator.slave(V_dc=0.0, alpha=0.0,
+    s = stator.slave(V_dc=0.0, alpha1=0.0,
               **({"inst_w1": 1e-6} if domain == "mechanical" else {"inst_uC1": 100.0}))
-    p = dict(zip(["m", "k", "d", "C_p", "R_s", "L", "R_L"],
-                 s.get("m", "k", "d", "C_p", "R_s", "L", "R_L")))
+    names = ["m", "k", "d", "C_p", "R_s", "L", "R_L"]
+    p = dict(zip(names, s.get(*(n + "1" for n in names))))
     if domain == "mechanical":
         sigma, omega0, q = p["d"] / (2 * p["m"]), math.sqrt(p["k"] / p["m"]), math.sqrt(p["k"] * p["m"]) / p["d"]
         x0, name = 1e-6, "inst_w1"
@@ -151,7 +151,7 @@ def test_energy_chain_closes_envelope_steady_state(stator):
 
 @pytest.mark.parametrize("name,value", [
     ("f_s", float("nan")), ("V_dc", float("inf")), ("f_s", 0.0), ("f_s", 2e6),
-    ("V_dc", -1.0), ("F_d1", float("nan")), ("k", 0.0), ("C_p", -1e-9),
+    ("V_dc", -1.0), ("F_d1", float("nan")), ("k1", 0.0), ("C_p2", -1e-9),
 ])
 def test_hostile_reals_are_errors(stator, name, value):
     s = stator.slave()

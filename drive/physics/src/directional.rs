@@ -23,18 +23,19 @@ pub const RELATIVE_STEP: f64 = 1e-6;
 
 /// The inputs in [`crate::input_jacobian::input`] order.
 pub fn input_array(u: &Inputs) -> [f64; NU] {
-    [u.v_dc, u.f_s, u.phase_shift, u.f_n, u.m_l]
+    [u.v_dc, u.f_s, u.phase_shift, u.f_n, u.m_l, u.v_ratio2]
 }
 
 /// The inputs from [`input_array`]'s order.
 pub fn inputs_from(a: [f64; NU]) -> Inputs {
-    let [v_dc, f_s, phase_shift, f_n, m_l] = a;
+    let [v_dc, f_s, phase_shift, f_n, m_l, v_ratio2] = a;
     Inputs {
         v_dc,
         f_s,
         phase_shift,
         f_n,
         m_l,
+        v_ratio2,
     }
 }
 

@@ -1,9 +1,9 @@
 //! ∂f/∂u: the right-hand side's derivatives with respect to the inputs
-//! (V_dc, f_s, phase_shift, F_N, M_L; [`input`] order), exact, for the
+//! (V_dc, f_s, phase_shift, F_N, M_L, V_ratio2; [`input`] order), exact, for the
 //! FMU's directional derivatives with inputs as knowns.
 //!
 //! Envelope: the source phasors V̂_q = (2V_dc/π) e^{jΔ_q} are linear in
-//! V_dc and turn with Δ (phase 2); f_s moves S = 2jωM + D and
+//! V_dc (phase 2's in V_ratio2 too) and turn with Δ (phase 2); f_s moves S = 2jωM + D and
 //! H = K − ω²M + jωD (∂Ż/∂ω = S⁻¹(∂F̂/∂ω − 2jM Ż − (jD − 2ωM) Z)), the
 //! contact's averages (`period_average_jacobian`'s f_s column) and θ̇.
 //! Instantaneous: the source voltage's V_dc and Δ (fundamental: the
@@ -20,7 +20,7 @@ use usm_stator_physics::instantaneous::{idx, I_L};
 use usm_stator_physics::{source, Waveform};
 
 /// Number of inputs.
-pub const NU: usize = 5;
+pub const NU: usize = 6;
 /// Column of each input.
 pub mod input {
     pub const V_DC: usize = 0;
@@ -28,6 +28,7 @@ pub mod input {
     pub const PHASE_SHIFT: usize = 2;
     pub const F_N: usize = 3;
     pub const M_L: usize = 4;
+    pub const V_RATIO2: usize = 5;
 }
 
 /// ∂f/∂u at (x, u): rows in [`crate::state`] order, columns [`input`].
@@ -87,6 +88,13 @@ fn envelope_columns(p: &DriveParams, u: &Inputs, x: &[f64; N], j: &mut [[f64; NU
         let v1 = source::phasor(&unit_drive, q);
         put(j, q, input::V_DC, mat_vec(&si, [v1, C64::ZERO]));
         if q == 1 {
+            // V̂_2 is linear in V_ratio2
+            let at_unit_ratio = source::Drive {
+                v_ratio2: 1.0,
+                ..u.drive()
+            };
+            let v2 = source::phasor(&at_unit_ratio, q);
+            put(j, q, input::V_RATIO2, mat_vec(&si, [v2, C64::ZERO]));
             let v = source::phasor(&u.drive(), q);
             put(
                 j,
@@ -137,9 +145,17 @@ fn instantaneous_columns(
 ) {
     let theta = x[state::THETA];
     let unit = Inputs { v_dc: 1.0, ..*u };
+    let unit_ratio = Inputs {
+        v_ratio2: 1.0,
+        ..*u
+    };
     for q in 0..2 {
         let l = p.stator.phase[q].l;
         j[idx(q, I_L)][input::V_DC] = instantaneous::source_voltage(p, &unit, level, theta, q) / l;
+        if q == 1 {
+            j[idx(q, I_L)][input::V_RATIO2] =
+                instantaneous::source_voltage(p, &unit_ratio, level, theta, q) / l;
+        }
         if q == 1 && p.stator.waveform == Waveform::Fundamental {
             let dv = source::dvoltage_dtheta(Waveform::Fundamental, &u.drive(), theta, q);
             j[idx(q, I_L)][input::PHASE_SHIFT] = dv / l;

@@ -36,7 +36,7 @@ pub fn contact(p: &DriveParams, x: &[f64; N]) -> Contact {
 /// only), the fundamental at θ.
 pub fn source_voltage(p: &DriveParams, u: &Inputs, level: &[f64; 2], theta: f64, q: usize) -> f64 {
     match p.stator.waveform {
-        Waveform::Square => level[q] * 0.5 * u.v_dc,
+        Waveform::Square => level[q] * 0.5 * u.drive().v_dc_of(q),
         Waveform::Fundamental => source::voltage(Waveform::Fundamental, &u.drive(), theta, q),
     }
 }

@@ -150,6 +150,9 @@ pub struct Inputs {
     pub f_n: f64,
     /// Load torque M_L (10), N·m; brakes when of the sign of M_R.
     pub m_l: f64,
+    /// Phase 2's inverter amplitude relative to phase 1's (its DC link
+    /// V_ratio2 · V_dc; [`Drive::v_ratio2`]).
+    pub v_ratio2: f64,
 }
 
 impl Inputs {
@@ -161,6 +164,7 @@ impl Inputs {
         phase_shift: -std::f64::consts::FRAC_PI_2,
         f_n: 400.0,
         m_l: 0.5,
+        v_ratio2: 1.0,
     };
 
     /// The inverter commands as the stator crate takes them.
@@ -169,6 +173,7 @@ impl Inputs {
             f_s: self.f_s,
             v_dc: self.v_dc,
             phase_shift: self.phase_shift,
+            v_ratio2: self.v_ratio2,
         }
     }
 }

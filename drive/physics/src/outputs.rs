@@ -25,6 +25,9 @@ pub struct Outputs {
     pub phi_m: f64,
     pub i_hat: [f64; 2],
     pub u_hat: [f64; 2],
+    /// arg I − arg U per phase, rad (USMStator's phi_i1, phi_i2:
+    /// [`estimates::current_phase`]).
+    pub phi_i: [f64; 2],
     /// Instantaneous source voltage v_s, terminal voltage u, inverter
     /// current i, modal displacement w and velocity ẇ per phase.
     pub v_s: [f64; 2],
@@ -69,6 +72,7 @@ fn envelope_outputs(p: &DriveParams, u: &Inputs, x: &[f64; N], o: &mut Outputs) 
         o.u[q] = env::at(z.u, theta);
         o.i_hat[q] = z.i_l.abs();
         o.u_hat[q] = z.u.abs();
+        o.phi_i[q] = estimates::current_phase(z.i_l, z.u);
     }
 }
 
@@ -88,6 +92,7 @@ fn instantaneous_outputs(
     let e = estimates::instantaneous(&p.stator, &xs, v_s, [c.f_d1, c.f_d2], dx[state::THETA]);
     (o.m_r, o.f_rz, o.v_s, o.u) = (c.m_r, c.f_rz, v_s, e.u);
     (o.w_hat, o.phi_m, o.i_hat, o.u_hat) = (e.w_hat, e.phi_m, e.i_hat, e.u_hat);
+    o.phi_i = e.phi_i;
     for q in 0..2 {
         o.i[q] = xs[idx(q, I_L)];
         o.w[q] = xs[idx(q, W)];

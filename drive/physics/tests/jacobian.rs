@@ -95,7 +95,7 @@ fn check_inputs(f: Formulation, w: Waveform, t_end: f64, h: f64, bound: f64) {
     let p = params(f, w);
     let u0 = Inputs::RATED;
     let nom = nominals(f);
-    let scale = [1.0, 45e3, 1.0, 400.0, 0.5];
+    let scale = [1.0, 45e3, 1.0, 400.0, 0.5, 1.0];
     let mut max: f64 = 0.0;
     for (t, s) in run(&p, &u0, 1e-6, h, t_end).iter().skip(1) {
         let ju = input_jacobian(&p, &u0, &s.level, &s.x);
@@ -109,6 +109,7 @@ fn check_inputs(f: Formulation, w: Waveform, t_end: f64, h: f64, bound: f64) {
                     &mut u.phase_shift,
                     &mut u.f_n,
                     &mut u.m_l,
+                    &mut u.v_ratio2,
                 ];
                 *v.into_iter().nth(c).unwrap() += k * d;
                 rhs(&p, &u, &s.level, &s.x)

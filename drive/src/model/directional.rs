@@ -5,12 +5,18 @@
 //! the energies 0 (integrals over the run); every other output by central
 //! differences of the physics' outputs, within 1e-7 of the closed form of
 //! ŵ1 in both formulations (tests/fmu.rs), not at the contact's kinks.
+//! The input k_drift is no input of the physics (the model drifts the
+//! stiffness of its parameters, k_i (1 + k_drift)): the right-hand side is
+//! affine in it (stator rows k_i w_i, envelope H = K − ω²M + jωD; the
+//! contact sees the states only), so one difference of unit step is its
+//! column to rounding; the outputs' by central differences as the rest.
 #![forbid(unsafe_code)]
+use super::variables::drive_params;
 use super::variables::{output, state_map, to_fmu};
 use super::vars::{input, state, Direction, Var};
 use super::UsmDrive;
-use crate::directional::{self, output_differences, rhs_along};
-use crate::input_jacobian;
+use crate::directional::{self, output_differences, rhs_along, RELATIVE_STEP};
+use crate::{input_jacobian, ledger, outputs, rhs, DriveParams, N};
 
 /// The FMU's inputs in the physics' column order ([`input_jacobian::input`]).
 const INPUT_COLUMNS: [usize; input_jacobian::NU] = [
@@ -19,6 +25,7 @@ const INPUT_COLUMNS: [usize; input_jacobian::NU] = [
     input::phase_shift,
     input::F_N,
     input::M_L,
+    input::V_ratio2,
 ];
 const _: () = assert!(
     input_jacobian::input::V_DC == 0
@@ -26,6 +33,7 @@ const _: () = assert!(
         && input_jacobian::input::PHASE_SHIFT == 2
         && input_jacobian::input::F_N == 3
         && input_jacobian::input::M_L == 4
+        && input_jacobian::input::V_RATIO2 == 5
 );
 
 impl UsmDrive {
@@ -48,8 +56,20 @@ impl UsmDrive {
             dx: map.map(|k| d.dx[k]),
             du: INPUT_COLUMNS.map(|k| d.du[k]),
         };
-        let row = to_fmu(p.formulation, &rhs_along(&p, &u, &self.level, &x, &along));
+        let dk = d.du[input::k_drift];
+        let mut along_rhs = rhs_along(&p, &u, &self.level, &x, &along);
+        if dk != 0.0 {
+            let (f0, f1) = (
+                rhs(&p, &u, &self.level, &x),
+                rhs(&self.drifted(1.0), &u, &self.level, &x),
+            );
+            for r in 0..N {
+                along_rhs[r] += dk * (f1[r] - f0[r]);
+            }
+        }
+        let row = to_fmu(p.formulation, &along_rhs);
         let mut differences = None;
+        let mut drift = None;
         for (out, &vr) in dv_unknown.iter_mut().zip(unknown) {
             let v = var(vr)?;
             *out = match (v.derivative(), v.state(), v) {
@@ -66,13 +86,39 @@ impl UsmDrive {
                     let c = v
                         .computed()
                         .ok_or_else(|| format!("{} is not an unknown", v.info().name))?;
-                    differences
+                    let gain = self.params.sensor_gain;
+                    let of_state_and_inputs = differences
                         .get_or_insert_with(|| output_differences(&p, &u, &self.level, &x, &along))
-                        .of(|o, e| output(c, o, e))
+                        .of(|o, e| output(c, o, e, gain));
+                    // added only when k_drift moves: a -0.0 stays what it was
+                    match dk {
+                        0.0 => of_state_and_inputs,
+                        _ => {
+                            let [(a, ea), (b, eb)] = *drift.get_or_insert_with(|| {
+                                [1.0, -1.0].map(|s| {
+                                    let p = self.drifted(s * RELATIVE_STEP);
+                                    let e = ledger::stored(&p, &u, &x).total();
+                                    (outputs(&p, &u, &self.level, &x), e)
+                                })
+                            });
+                            of_state_and_inputs
+                                + dk * (output(c, &a, ea, gain) - output(c, &b, eb, gain))
+                                    / (2.0 * RELATIVE_STEP)
+                        }
+                    }
                 }
             };
         }
         Ok(())
+    }
+}
+
+impl UsmDrive {
+    /// The drive's parameters at k_drift moved by `by`.
+    fn drifted(&self, by: f64) -> DriveParams {
+        let mut u = self.inputs;
+        u.k_drift += by;
+        drive_params(&self.params, &u)
     }
 }
 

@@ -80,7 +80,7 @@ impl UsmDrive {
     }
 
     pub fn drive_params(&self) -> DriveParams {
-        drive_params(&self.params)
+        drive_params(&self.params, &self.inputs)
     }
 
     pub fn drive_inputs(&self) -> crate::Inputs {
@@ -219,7 +219,7 @@ impl fmi2_shell::Model for UsmDrive {
             self.energy[k]
         } else if let Some(c) = v.computed() {
             let (o, e) = self.outputs();
-            variables::output(c, &o, e)
+            variables::output(c, &o, e, self.params.sensor_gain)
         } else {
             self.time
         }))

@@ -68,21 +68,34 @@ pub fn to_fmu(f: Formulation, v: &[f64; N]) -> [f64; N_STATES] {
     out
 }
 
-/// The drive's parameters from the FMU's (both phases alike, as USMStator's).
-pub fn drive_params(p: &Parameters) -> DriveParams {
-    let phase = PhaseParams {
-        m: p.m,
-        k: p.k,
-        d: p.d,
-        alpha: p.alpha,
-        c_p: p.c_p,
-        r_s: p.r_s,
-        l: p.l,
-        r_l: p.r_l,
+/// The drive's parameters from the FMU's, per mode and phase as
+/// USMStator's: the modal stiffness drifted by the input k_drift,
+/// k_i (1 + k_drift).
+pub fn drive_params(p: &Parameters, u: &Inputs) -> DriveParams {
+    let stiffness = 1.0 + u.k_drift;
+    let phase_1 = PhaseParams {
+        m: p.m1,
+        k: p.k1 * stiffness,
+        d: p.d1,
+        alpha: p.alpha1,
+        c_p: p.c_p1,
+        r_s: p.r_s1,
+        l: p.l1,
+        r_l: p.r_l1,
+    };
+    let phase_2 = PhaseParams {
+        m: p.m2,
+        k: p.k2 * stiffness,
+        d: p.d2,
+        alpha: p.alpha2,
+        c_p: p.c_p2,
+        r_s: p.r_s2,
+        l: p.l2,
+        r_l: p.r_l2,
     };
     DriveParams {
         stator: StatorParams {
-            phase: [phase; 2],
+            phase: [phase_1, phase_2],
             waveform: match p.waveform {
                 vars::Waveform::Square => usm_drive_physics::Waveform::Square,
                 vars::Waveform::Fundamental => usm_drive_physics::Waveform::Fundamental,
@@ -116,11 +129,13 @@ pub fn drive_inputs(u: &Inputs) -> usm_drive_physics::Inputs {
         phase_shift: u.phase_shift,
         f_n: u.f_n,
         m_l: u.m_l,
+        v_ratio2: u.v_ratio2,
     }
 }
 
-/// The value of output or local `c` in `o` (`e_stored`: the drive's stored energy).
-pub fn output(c: Computed, o: &Outputs, e_stored: f64) -> f64 {
+/// The value of output or local `c` in `o` (`e_stored`: the drive's stored
+/// energy; the sensor voltage is `sensor_gain` times mode 1's displacement).
+pub fn output(c: Computed, o: &Outputs, e_stored: f64, sensor_gain: f64) -> f64 {
     let pw = &o.powers;
     match c {
         Computed::M_R => o.m_r,
@@ -157,5 +172,9 @@ pub fn output(c: Computed, o: &Outputs, e_stored: f64) -> f64 {
         Computed::P_axial_damping => pw[ledger::E_AXIAL_DAMPING],
         Computed::P_preload => pw[ledger::E_PRELOAD],
         Computed::E_stored => e_stored,
+        Computed::u_sensor => sensor_gain * o.w[0],
+        Computed::u_sensor_hat => sensor_gain * o.w_hat[0],
+        Computed::phi_i1 => o.phi_i[0],
+        Computed::phi_i2 => o.phi_i[1],
     }
 }

@@ -3,7 +3,9 @@
 //! formulation 1: each signal x with its derivative over ω as a
 //! quadrature pair, x̂ = hypot(x, ẋ/ω) (exact for a sinusoid at the
 //! carrier), the modes' phasors W = (w sin θ + (ẇ/ω) cos θ) + j(w cos θ −
-//! (ẇ/ω) sin θ) for φm. For a model that composes the stator (the drive).
+//! (ẇ/ω) sin θ) for φm, and those of i and u alike for the current's phase
+//! against the voltage. For a model that composes the stator (the drive).
+use crate::complex::C64;
 use crate::envelope::{self, W_C, W_S};
 use crate::instantaneous::{self as inst, idx, I_L, U_C, W, W_DOT};
 use crate::params::StatorParams;
@@ -18,6 +20,26 @@ pub struct Estimates {
     pub w_hat: [f64; 2],
     /// arg W2 − arg W1 of the quadrature phasors, in (−π, π], rad.
     pub phi_m: f64,
+    /// arg I − arg U of each phase's quadrature phasors ([`current_phase`]), rad.
+    pub phi_i: [f64; 2],
+}
+
+/// The phase of a current phasor against its voltage's, arg I − arg U in
+/// (−π, π] (> 0: the current leads, a capacitive load); 0 where either
+/// vanishes (no phase to speak of).
+pub fn current_phase(i: C64, u: C64) -> f64 {
+    let ratio = i * u.conj();
+    if ratio.re == 0.0 && ratio.im == 0.0 {
+        return 0.0;
+    }
+    ratio.arg()
+}
+
+/// The quadrature phasor X = (x sin θ + (ẋ/ω) cos θ) + j(x cos θ − (ẋ/ω) sin θ)
+/// of a signal x = Im{X e^{jθ}} from its value and rate at θ (`sin_cos` = sin θ, cos θ).
+pub fn quadrature(x: f64, x_dot: f64, omega: f64, sin_cos: (f64, f64)) -> C64 {
+    let (sn, cs) = sin_cos;
+    C64::new(x * sn + x_dot / omega * cs, x * cs - x_dot / omega * sn)
 }
 
 /// The estimates at state `x` (instantaneous, θ at index 8) with the
@@ -42,6 +64,8 @@ pub fn instantaneous(
         e.i_hat[q] = i.hypot(d[0] / omega);
         e.u_hat[q] = u.hypot(du / omega);
         e.w_hat[q] = w.hypot(wd / omega);
+        let quad = |x, x_dot| quadrature(x, x_dot, omega, (sn, cs));
+        e.phi_i[q] = current_phase(quad(i, d[0]), quad(u, du));
         phasors[envelope::idx(q, W_S)] = w * sn + wd / omega * cs;
         phasors[envelope::idx(q, W_C)] = w * cs - wd / omega * sn;
     }

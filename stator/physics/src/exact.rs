@@ -191,7 +191,7 @@ pub fn inst_max_step(ph: &PhaseParams, waveform: Waveform, omega: f64) -> f64 {
 /// [`MAX_EXPONENT_NORM`], both phases, with the contact's turning force
 /// ([`envelope_force`]) of the step's start state `xe`.
 pub fn env_max_step(
-    ph: &PhaseParams,
+    phases: &[PhaseParams; 2],
     omega: f64,
     coeffs: &envelope::Coefficients,
     xe: &[f64; envelope::N],
@@ -200,7 +200,7 @@ pub fn env_max_step(
     (0..2)
         .map(|q| {
             let c = C64::new(coeffs.f_sin[q], coeffs.f_cos[q]);
-            env_max_interval(ph, omega, envelope_force(c, w0[q]).0)
+            env_max_interval(&phases[q], omega, envelope_force(c, w0[q]).0)
         })
         .fold(f64::INFINITY, f64::min)
 }

@@ -78,14 +78,16 @@ fn step_that_fits(max: f64) -> f64 {
 #[derive(Debug, Clone, Default)]
 struct Cache {
     evaluated: Option<Evaluated>,
-    /// Fundamental source over the step.
-    sine: Slot<NI>,
-    sine_forms: Forms,
-    /// Square wave: the whole step without a switching, and a whole half period.
-    full: Slot<NI>,
-    half: Slot<NI>,
-    full_forms: Forms,
-    half_forms: Forms,
+    /// Per phase (their parameters may differ): the fundamental source
+    /// over the step.
+    sine: [Slot<NI>; 2],
+    sine_forms: [Forms; 2],
+    /// Per phase, square wave: the whole step without a switching, and a
+    /// whole half period.
+    full: [Slot<NI>; 2],
+    half: [Slot<NI>; 2],
+    full_forms: [Forms; 2],
+    half_forms: [Forms; 2],
     /// Envelope, per phase (the contact's gain differs between the modes),
     /// the latest [`ENVELOPE_SLOTS`] gains each ([`cached_lru`]).
     envelope: [[Slot<NE>; ENVELOPE_SLOTS]; 2],
@@ -117,16 +119,17 @@ impl UsmStator {
     /// phases are independent blocks), θ advanced exactly.
     fn step_instantaneous(&mut self, h: f64) {
         let (v, c) = (&mut self.vars, &mut self.cache.0);
-        let (ph, d) = (v.phase(), v.inputs.drive());
+        let d = v.inputs.drive();
         let (omega, theta0, xi) = (d.omega(), v.x[state::theta], v.inst_x());
-        let key = |omega, tau| Key {
-            omega,
-            tau,
-            load: (0.0, 0.0),
-            phase: ph,
-        };
         let half_period = std::f64::consts::PI / omega;
         for q in 0..2 {
+            let ph = v.phase(q);
+            let key = |omega, tau| Key {
+                omega,
+                tau,
+                load: (0.0, 0.0),
+                phase: ph,
+            };
             let mut s = [0, 1, 2, 3].map(|k| xi[4 * q + k]);
             let th = d.phase_of(theta0, q);
             let f_d = v.inputs.f_d()[q];
@@ -135,8 +138,8 @@ impl UsmStator {
                     let energy = &mut v.energy;
                     let mut prop = |tau: f64, reuse: bool, z: &[f64; NI]| {
                         let (slot, forms) = match reuse {
-                            true if tau == h => (&mut c.full, &mut c.full_forms),
-                            true if tau == half_period => (&mut c.half, &mut c.half_forms),
+                            true if tau == h => (&mut c.full[q], &mut c.full_forms[q]),
+                            true if tau == half_period => (&mut c.half[q], &mut c.half_forms[q]),
                             _ => {
                                 let (e, z1) = ledger::inst_energies_series(&ph, tau, z);
                                 add(energy, e);
@@ -149,16 +152,16 @@ impl UsmStator {
                         let make = || exact::inst_transition(&ph, 0.0, tau);
                         exact::apply(&cached(slot, key(0.0, tau), make), z)
                     };
-                    let v_half = 0.5 * d.v_dc;
+                    let v_half = 0.5 * d.v_dc_of(q);
                     exact::square_phase_step(&mut s, f_d, (th, omega, h), v_half, &mut prop);
                 }
                 Waveform::Fundamental => {
-                    let phi = cached(&mut c.sine, key(omega, h), || {
+                    let phi = cached(&mut c.sine[q], key(omega, h), || {
                         exact::inst_transition(&ph, omega, h)
                     });
-                    let v_hat = source::fundamental_amplitude(d.v_dc);
+                    let v_hat = source::fundamental_amplitude(d.v_dc_of(q));
                     let z0 = exact::sine_state(&s, f_d, v_hat, th);
-                    let w = cached_ref(&mut c.sine_forms, key(omega, h), || {
+                    let w = cached_ref(&mut c.sine_forms[q], key(omega, h), || {
                         ledger::inst_forms(&ph, omega, h)
                     });
                     add(&mut v.energy, ledger::inst_energies_from_forms(w, &z0));
@@ -174,11 +177,12 @@ impl UsmStator {
     /// their force turning with each mode ([`exact::envelope_force`]).
     fn step_envelope(&mut self, h: f64) {
         let (v, c) = (&mut self.vars, &mut self.cache.0);
-        let (ph, inp) = (v.phase(), v.inputs.envelope());
+        let inp = v.inputs.envelope();
         let omega = inp.drive.omega();
         let xe = v.env_x();
         let w0 = envelope::w_phasors(&xe);
         for q in 0..2 {
+            let ph = v.phase(q);
             let coeff = C64::new(inp.coeffs.f_sin[q], inp.coeffs.f_cos[q]);
             let (g, f_held) = exact::envelope_force(coeff, w0[q]);
             let key = Key {
@@ -232,10 +236,15 @@ impl UsmStator {
         let v = &self.vars;
         let omega = v.inputs.drive().omega();
         match v.formulation() {
-            Formulation::Instantaneous => exact::inst_max_step(&v.phase(), v.waveform(), omega),
-            Formulation::Envelope => {
-                exact::env_max_step(&v.phase(), omega, &v.inputs.envelope().coeffs, &v.env_x())
-            }
+            Formulation::Instantaneous => (0..2)
+                .map(|q| exact::inst_max_step(&v.phase(q), v.waveform(), omega))
+                .fold(f64::INFINITY, f64::min),
+            Formulation::Envelope => exact::env_max_step(
+                &v.params().phase,
+                omega,
+                &v.inputs.envelope().coeffs,
+                &v.env_x(),
+            ),
         }
     }
 

@@ -10,21 +10,20 @@ impl UsmStator {
     /// h* = min −2 Re λ / |λ|² over the eigenvalues λ of the formulation's
     /// exact Jacobian at the current point (θ̇ = 2π f_s depends on no state:
     /// eigenvalue 0, no limit). Instantaneous: each phase's constant 4×4
-    /// matrix of (i_L, u_C, w, ẇ) ([`instantaneous::phase_matrix`]), the
-    /// phases equal; envelope: [`envelope::jacobian`] with the contact's
+    /// matrix of (i_L, u_C, w, ẇ) ([`instantaneous::phase_matrix`]), both
+    /// phases' eigenvalues; envelope: [`envelope::jacobian`] with the contact's
     /// coefficients held, its states only (the instantaneous ones it leaves
     /// at rest, eigenvalue 0).
     pub(super) fn forward_euler_limit(&self) -> Option<f64> {
         let v = &self.vars;
         let eigenvalues = match v.formulation() {
-            Formulation::Instantaneous => {
-                let a = instantaneous::phase_matrix(&v.phase());
-                Matrix4::from_fn(|r, c| a[r][c])
-                    .complex_eigenvalues()
-                    .iter()
-                    .map(|l| (l.re, l.im))
-                    .collect::<Vec<_>>()
-            }
+            Formulation::Instantaneous => (0..2)
+                .flat_map(|q| {
+                    let a = instantaneous::phase_matrix(&v.phase(q));
+                    let l = Matrix4::from_fn(|r, c| a[r][c]).complex_eigenvalues();
+                    l.iter().map(|l| (l.re, l.im)).collect::<Vec<_>>()
+                })
+                .collect::<Vec<_>>(),
             Formulation::Envelope => {
                 let j = envelope::jacobian(&v.params(), &v.env_x(), &v.inputs.envelope());
                 SMatrix::<f64, { envelope::N }, { envelope::N }>::from_fn(|r, c| j[r][c])

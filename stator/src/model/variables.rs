@@ -10,6 +10,7 @@ use super::vars::{state, Computed, Var, N_STATES};
 pub use super::vars::{Formulation, Inputs, Parameters};
 use crate::complex::C64;
 use crate::envelope::{self, Coefficients};
+use crate::estimates::{current_phase, quadrature};
 use crate::exact;
 use crate::instantaneous::{self as inst, idx, I_L, U_C, W, W_DOT};
 use crate::ledger;
@@ -70,6 +71,7 @@ impl Inputs {
             f_s: self.f_s,
             v_dc: self.v_dc,
             phase_shift: self.phase_shift,
+            v_ratio2: self.v_ratio2,
         }
     }
     pub fn instantaneous(&self) -> inst::Inputs {
@@ -101,6 +103,9 @@ pub struct Evaluated {
     pub u: [f64; 2],
     pub i_hat: [f64; 2],
     pub u_hat: [f64; 2],
+    /// arg I − arg U of each phase, rad ([`current_phase`]; instantaneous:
+    /// of the quadrature phasors).
+    pub phi_i: [f64; 2],
     pub p_in: f64,
     pub p_copper: f64,
     pub p_dielectric: f64,
@@ -168,18 +173,32 @@ impl Variables {
         v
     }
 
-    /// The parameters of each phase (both alike).
-    pub fn phase(&self) -> PhaseParams {
+    /// The parameters of phase q (0 or 1) and its mode, the modal
+    /// stiffness drifted by the input k_drift: k_q (1 + k_drift).
+    pub fn phase(&self, q: usize) -> PhaseParams {
         let p = &self.params;
-        PhaseParams {
-            m: p.m,
-            k: p.k,
-            d: p.d,
-            alpha: p.alpha,
-            c_p: p.c_p,
-            r_s: p.r_s,
-            l: p.l,
-            r_l: p.r_l,
+        let stiffness = 1.0 + self.inputs.k_drift;
+        match q {
+            0 => PhaseParams {
+                m: p.m1,
+                k: p.k1 * stiffness,
+                d: p.d1,
+                alpha: p.alpha1,
+                c_p: p.c_p1,
+                r_s: p.r_s1,
+                l: p.l1,
+                r_l: p.r_l1,
+            },
+            _ => PhaseParams {
+                m: p.m2,
+                k: p.k2 * stiffness,
+                d: p.d2,
+                alpha: p.alpha2,
+                c_p: p.c_p2,
+                r_s: p.r_s2,
+                l: p.l2,
+                r_l: p.r_l2,
+            },
         }
     }
 
@@ -198,7 +217,7 @@ impl Variables {
 
     pub fn params(&self) -> StatorParams {
         StatorParams {
-            phase: [self.phase(); 2],
+            phase: [self.phase(0), self.phase(1)],
             waveform: self.waveform(),
         }
     }
@@ -253,7 +272,7 @@ impl Variables {
     /// Source voltage of phase p (instantaneous formulation).
     fn v_s(&self, theta: f64, p: usize) -> f64 {
         match self.waveform() {
-            Waveform::Square => self.level[p] * 0.5 * self.inputs.v_dc,
+            Waveform::Square => self.level[p] * 0.5 * self.inputs.drive().v_dc_of(p),
             Waveform::Fundamental => {
                 source::voltage(Waveform::Fundamental, &self.inputs.drive(), theta, p)
             }
@@ -286,7 +305,7 @@ impl Variables {
     /// The instantaneous formulation; the amplitudes are quadrature
     /// estimates from each signal and its derivative over ω.
     fn evaluate_instantaneous(&self) -> Evaluated {
-        let (xi, ph) = (self.inst_x(), &self.phase());
+        let xi = self.inst_x();
         let omega = self.inputs.drive().omega();
         let theta = xi[inst::THETA];
         let (sn, cs) = theta.sin_cos();
@@ -294,6 +313,7 @@ impl Variables {
         // quadrature phasors W = (w sin θ + (ẇ/ω) cos θ) + j(w cos θ − (ẇ/ω) sin θ)
         let mut phasors = [0.0; 9];
         for q in 0..2 {
+            let ph = &self.phase(q);
             let (v_s, f_d) = (self.v_s(theta, q), self.inputs.f_d()[q]);
             let d = inst::phase_rhs(ph, &xi, q, v_s, f_d);
             let s = [I_L, U_C, W, W_DOT].map(|k| xi[idx(q, k)]);
@@ -304,6 +324,8 @@ impl Variables {
             e.i_hat[q] = i.hypot(d[0] / omega);
             e.u_hat[q] = u.hypot(du / omega);
             e.w_hat[q] = w.hypot(wd / omega);
+            let quad = |x, x_dot| quadrature(x, x_dot, omega, (sn, cs));
+            e.phi_i[q] = current_phase(quad(i, d[0]), quad(u, du));
             phasors[idx(q, envelope::W_S)] = w * sn + wd / omega * cs;
             phasors[idx(q, envelope::W_C)] = w * cs - wd / omega * sn;
             e.add_powers(&inst::phase_powers(ph, &xi, q, v_s, f_d));
@@ -338,6 +360,7 @@ impl Variables {
             e.u[q] = envelope::at(z.u, theta);
             e.i_hat[q] = z.i_l.abs();
             e.u_hat[q] = z.u.abs();
+            e.phi_i[q] = current_phase(z.i_l, z.u);
             let w_rate = z.w_dot - C64::new(0.0, inp.drive.omega()) * z.w;
             e.p_contact_envelope -= 0.5 * (z.f_d * w_rate.conj()).re;
         }
@@ -365,7 +388,7 @@ impl Variables {
         } else if let Some(k) = v.integral() {
             self.energy[k]
         } else if let Some(c) = v.computed() {
-            get_output(c, e)
+            get_output(c, e, self.params.sensor_gain)
         } else {
             // time: every other kind is answered above
             self.time
@@ -377,7 +400,17 @@ impl Variables {
     /// checked type, finiteness and min/max. Nothing is clamped.
     pub fn check(v: Var, value: Value) -> Result<(), String> {
         let (name, x) = (v.info().name, value.as_f64());
-        if matches!(v, Var::m | Var::k | Var::C_p | Var::L) && x <= 0.0 {
+        let positive = [
+            Var::m1,
+            Var::m2,
+            Var::k1,
+            Var::k2,
+            Var::C_p1,
+            Var::C_p2,
+            Var::L1,
+            Var::L2,
+        ];
+        if positive.contains(&v) && x <= 0.0 {
             return Err(format!("{name} = {x} must be > 0"));
         }
         Ok(())
@@ -399,8 +432,9 @@ impl Variables {
     }
 }
 
-/// The outputs and calculated locals.
-fn get_output(c: Computed, e: &Evaluated) -> f64 {
+/// The outputs and calculated locals; the sensor voltage is `sensor_gain`
+/// times mode 1's displacement.
+fn get_output(c: Computed, e: &Evaluated, sensor_gain: f64) -> f64 {
     match c {
         Computed::w1 => e.w[0],
         Computed::w2 => e.w[1],
@@ -428,5 +462,9 @@ fn get_output(c: Computed, e: &Evaluated) -> f64 {
         Computed::P_contact_envelope => e.p_contact_envelope,
         Computed::E => e.e,
         Computed::dE_dt => e.de_dt,
+        Computed::u_sensor => sensor_gain * e.w[0],
+        Computed::u_sensor_hat => sensor_gain * e.w_hat[0],
+        Computed::phi_i1 => e.phi_i[0],
+        Computed::phi_i2 => e.phi_i[1],
     }
 }

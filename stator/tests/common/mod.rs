@@ -35,6 +35,7 @@ pub fn drive(v_dc: f64) -> Drive {
         f_s: 45e3,
         v_dc,
         phase_shift: std::f64::consts::FRAC_PI_2,
+        v_ratio2: 1.0,
     }
 }
 

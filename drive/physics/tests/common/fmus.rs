@@ -47,24 +47,25 @@ pub fn state_index<M: Model>(name: &str) -> usize {
         .unwrap()
 }
 
-/// The drive's parameters from the two FMUs' start values (both phases
-/// as USMStator's shared ones), with `formulation` and `waveform`.
+/// The drive's parameters from the two FMUs' start values (each phase
+/// from USMStator's per-phase ones), with `formulation` and `waveform`.
 pub fn params_from_fmus(formulation: Formulation, waveform: Waveform) -> DriveParams {
     let mut s = UsmStator::from_start_values();
     let mut c = UsmContact::from_start_values();
-    let ph = PhaseParams {
-        m: get(&mut s, "m"),
-        k: get(&mut s, "k"),
-        d: get(&mut s, "d"),
-        alpha: get(&mut s, "alpha"),
-        c_p: get(&mut s, "C_p"),
-        r_s: get(&mut s, "R_s"),
-        l: get(&mut s, "L"),
-        r_l: get(&mut s, "R_L"),
+    let mut phase = |i: usize| PhaseParams {
+        m: get(&mut s, &format!("m{i}")),
+        k: get(&mut s, &format!("k{i}")),
+        d: get(&mut s, &format!("d{i}")),
+        alpha: get(&mut s, &format!("alpha{i}")),
+        c_p: get(&mut s, &format!("C_p{i}")),
+        r_s: get(&mut s, &format!("R_s{i}")),
+        l: get(&mut s, &format!("L{i}")),
+        r_l: get(&mut s, &format!("R_L{i}")),
     };
+    let ph = [phase(1), phase(2)];
     DriveParams {
         stator: StatorParams {
-            phase: [ph, ph],
+            phase: ph,
             waveform,
         },
         contact: ContactParams {
@@ -96,18 +97,19 @@ impl TwoFmus {
     pub fn new(p: &DriveParams) -> TwoFmus {
         let mut s = UsmStator::from_start_values();
         let mut c = UsmContact::from_start_values();
-        let ph = p.stator.phase[0];
-        for (n, v) in [
-            ("m", ph.m),
-            ("k", ph.k),
-            ("d", ph.d),
-            ("alpha", ph.alpha),
-            ("C_p", ph.c_p),
-            ("R_s", ph.r_s),
-            ("L", ph.l),
-            ("R_L", ph.r_l),
-        ] {
-            set(&mut s, n, v);
+        for (i, ph) in p.stator.phase.iter().enumerate() {
+            for (n, v) in [
+                ("m", ph.m),
+                ("k", ph.k),
+                ("d", ph.d),
+                ("alpha", ph.alpha),
+                ("C_p", ph.c_p),
+                ("R_s", ph.r_s),
+                ("L", ph.l),
+                ("R_L", ph.r_l),
+            ] {
+                set(&mut s, &format!("{n}{}", i + 1), v);
+            }
         }
         let wf = match p.stator.waveform {
             Waveform::Square => 1,
