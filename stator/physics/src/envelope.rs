@@ -172,6 +172,48 @@ pub fn phase_zdot(
     mat_vec(&inv2(&s), [v_s - hz[0], f_d - hz[1]])
 }
 
+/// Exact ∂f/∂f_s and ∂f/∂Δ (the phase shift) at (x, inp), the contact
+/// coefficients held. With Ż = S⁻¹(F̂ − H Z), S = 2jωM + D,
+/// H = K − ω²M + jωD and F̂ independent of ω:
+/// ∂Ż/∂ω = −S⁻¹(2jM Ż + (jD − 2ωM) Z), θ̇ = ω, ω = 2π f_s; the source
+/// phasor of phase 2 turns with Δ, ∂V̂₂/∂Δ = jV̂₂ (phase 1's does not).
+pub fn frequency_and_shift_rates(
+    p: &StatorParams,
+    x: &[f64; N],
+    inp: &Inputs,
+) -> ([f64; N], [f64; N]) {
+    let omega = inp.drive.omega();
+    let dx = rhs(p, x, inp);
+    let (mut per_f_s, mut per_shift) = ([0.0; N], [0.0; N]);
+    let put = |out: &mut [f64; N], q: usize, d: [C64; 2]| {
+        (out[idx(q, Q_S)], out[idx(q, Q_C)]) = (d[0].re, d[0].im);
+        (out[idx(q, W_S)], out[idx(q, W_C)]) = (d[1].re, d[1].im);
+    };
+    for q in 0..2 {
+        let ph = &p.phase[q];
+        let (s, _) = phase_matrices(ph, omega);
+        let s_inv = inv2(&s);
+        let (m, d, _) = ph.mdk();
+        let z = [phasor_at(x, q, Q_S), phasor_at(x, q, W_S)];
+        let zd = [phasor_at(&dx, q, Q_S), phasor_at(&dx, q, W_S)];
+        let b: [C64; 2] = std::array::from_fn(|r| {
+            let mut v = C64::new(0.0, 2.0 * m[r]) * zd[r];
+            for (c, zc) in z.iter().enumerate() {
+                let mdiag = if r == c { m[r] } else { 0.0 };
+                v = v + C64::new(-2.0 * omega * mdiag, d[r][c]) * *zc;
+            }
+            v.scale(-std::f64::consts::TAU)
+        });
+        put(&mut per_f_s, q, mat_vec(&s_inv, b));
+        if q == 1 {
+            let v = source::phasor(&inp.drive, q);
+            put(&mut per_shift, q, mat_vec(&s_inv, [C64::J * v, C64::ZERO]));
+        }
+    }
+    per_f_s[THETA] = std::f64::consts::TAU;
+    (per_f_s, per_shift)
+}
+
 /// Exact Jacobian ∂f/∂x with the contact coefficients held (as inputs).
 /// Linear part −S⁻¹H; the force phasors turn with Wi/|Wi|, which adds
 /// S⁻¹·∂F̂/∂W (set to 0 at Wi = 0, where that direction is undefined).

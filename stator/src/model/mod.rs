@@ -12,6 +12,7 @@ use fmi2_shell::{
 };
 use serde::{Deserialize, Serialize};
 
+mod directional;
 mod stability;
 mod validate;
 pub mod variables;
@@ -401,6 +402,16 @@ impl fmi2_shell::Model for UsmStator {
             self.vars.e_end = Some(self.vars.stored_energy());
         }
         Ok(())
+    }
+
+    fn directional_derivative(
+        &mut self,
+        unknown: &[u32],
+        known: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), String> {
+        self.directional(unknown, known, dv_known, dv_unknown)
     }
 
     fn explicit_step_limit(&mut self) -> Option<f64> {

@@ -222,6 +222,15 @@ impl Variables {
         }
     }
 
+    /// The FMU state of each entry of the chosen formulation's physics
+    /// state vector ([`inst`]'s or [`envelope`]'s order).
+    pub fn state_map(&self) -> &'static [usize; 9] {
+        match self.formulation() {
+            Formulation::Instantaneous => &INST,
+            Formulation::Envelope => &ENV,
+        }
+    }
+
     /// The instantaneous model's state vector.
     pub fn inst_x(&self) -> [f64; 9] {
         INST.map(|i| self.x[i])
@@ -434,7 +443,7 @@ impl Variables {
 
 /// The outputs and calculated locals; the sensor voltage is `sensor_gain`
 /// times mode 1's displacement.
-fn get_output(c: Computed, e: &Evaluated, sensor_gain: f64) -> f64 {
+pub fn get_output(c: Computed, e: &Evaluated, sensor_gain: f64) -> f64 {
     match c {
         Computed::w1 => e.w[0],
         Computed::w2 => e.w[1],

@@ -1,0 +1,142 @@
+//! fmi2GetDirectionalDerivative of USMStator. The state derivatives are
+//! exact: the chosen formulation's Jacobian ∂f/∂x
+//! ([`instantaneous::jacobian`], [`envelope::jacobian`], the contact's
+//! coefficients held) and ∂f/∂u — f_s and Δ of the envelope by
+//! [`envelope::frequency_and_shift_rates`], Δ of the instantaneous
+//! fundamental by ∂v_s/∂θ (the square wave's levels are discrete states,
+//! its switching instants events: 0); every other input (V_dc, V_ratio2,
+//! k_drift, the modal forces and coefficients; the instantaneous f_s, which
+//! enters θ̇ = 2π f_s only) enters the right-hand side affinely, so one
+//! difference of unit step is its column to rounding. The outputs by
+//! central differences of the model's evaluation, the direction's largest
+//! component [`RELATIVE_STEP`] of its variable's scale (the state's
+//! nominal, the input's magnitude, at least 1), as USMDrive's; the
+//! integrals 0.
+#![forbid(unsafe_code)]
+use super::variables::{get_output, Evaluated, Formulation, Inputs, Variables};
+use super::vars::{input, Direction, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
+use super::UsmStator;
+use crate::instantaneous::{idx, I_L};
+use crate::params::Waveform;
+use crate::{envelope, instantaneous, source};
+
+/// The central differences' step, in units of the scale of the
+/// direction's largest component.
+pub const RELATIVE_STEP: f64 = 1e-6;
+
+impl UsmStator {
+    /// The shell's fmi2GetDirectionalDerivative (it checked the references,
+    /// their kinds and the lengths).
+    pub(super) fn directional(
+        &self,
+        unknown: &[u32],
+        known: &[u32],
+        dv_known: &[f64],
+        dv_unknown: &mut [f64],
+    ) -> Result<(), String> {
+        let mut d = Direction::default();
+        for (&vr, &dv) in known.iter().zip(dv_known) {
+            d.add(var(vr)?, dv)?;
+        }
+        let v = &self.vars;
+        let rate = rate_along(v, &d);
+        let gain = v.params.sensor_gain;
+        let mut differences = None;
+        for (out, &vr) in dv_unknown.iter_mut().zip(unknown) {
+            let u = var(vr)?;
+            *out = if let Some(k) = u.derivative() {
+                rate[k]
+            } else if u.integral().is_some() {
+                0.0
+            } else {
+                let c = u
+                    .computed()
+                    .ok_or_else(|| format!("{} is not an unknown", u.info().name))?;
+                let (ahead, behind, eps) =
+                    differences.get_or_insert_with(|| output_differences(v, &d));
+                (get_output(c, ahead, gain) - get_output(c, behind, gain)) / (2.0 * *eps)
+            };
+        }
+        Ok(())
+    }
+}
+
+/// (∂f/∂x) dx + (∂f/∂u) du in the FMU's state order (the other
+/// formulation's states have none).
+fn rate_along(v: &Variables, d: &Direction) -> [f64; N_STATES] {
+    let (p, map) = (v.params(), v.state_map());
+    let (j, exact) = match v.formulation() {
+        Formulation::Instantaneous => {
+            let (x, inp) = (v.inst_x(), v.inputs.instantaneous());
+            let mut shift = [0.0; 9];
+            if p.waveform == Waveform::Fundamental {
+                let dv =
+                    source::dvoltage_dtheta(p.waveform, &inp.drive, x[instantaneous::THETA], 1);
+                shift[idx(1, I_L)] = dv / p.phase[1].l;
+            }
+            (
+                instantaneous::jacobian(&p, &x, &inp),
+                [(input::phase_shift, shift)].to_vec(),
+            )
+        }
+        Formulation::Envelope => {
+            let (x, inp) = (v.env_x(), v.inputs.envelope());
+            let (per_f_s, per_shift) = envelope::frequency_and_shift_rates(&p, &x, &inp);
+            let columns = [(input::f_s, per_f_s), (input::phase_shift, per_shift)];
+            (envelope::jacobian(&p, &x, &inp), columns.to_vec())
+        }
+    };
+    let mut rate = [0.0; N_STATES];
+    for (r, &i) in map.iter().enumerate() {
+        rate[i] = (0..9).map(|c| j[r][c] * d.dx[map[c]]).sum();
+    }
+    let (f0, u0) = (v.evaluate().dx, v.inputs.to_array());
+    for (k, &du) in d.du.iter().enumerate().filter(|(_, du)| **du != 0.0) {
+        if let Some((_, column)) = exact.iter().find(|(slot, _)| *slot == k) {
+            for (r, &i) in map.iter().enumerate() {
+                rate[i] += du * column[r];
+            }
+            continue;
+        }
+        // affine in this input: the difference over a unit step
+        let mut shifted = v.clone();
+        let mut u = u0;
+        u[k] += 1.0;
+        shifted.inputs = Inputs::from_array(u);
+        let f1 = shifted.evaluate().dx;
+        for i in 0..N_STATES {
+            rate[i] += du * (f1[i] - f0[i]);
+        }
+    }
+    rate
+}
+
+/// The model evaluated at (x, u) ± ε d, and ε.
+fn output_differences(v: &Variables, d: &Direction) -> (Evaluated, Evaluated, f64) {
+    let u0 = v.inputs.to_array();
+    let ratio_x = (0..N_STATES).map(|k| d.dx[k].abs() / STATE_NOMINALS[k]);
+    let ratio_u = (0..N_INPUTS).map(|k| d.du[k].abs() / u0[k].abs().max(1.0));
+    let largest = ratio_x.chain(ratio_u).fold(0.0, f64::max);
+    let eps = if largest > 0.0 {
+        RELATIVE_STEP / largest
+    } else {
+        1.0
+    };
+    let at = |s: f64| {
+        let mut w = v.clone();
+        for k in 0..N_STATES {
+            w.x[k] += s * eps * d.dx[k];
+        }
+        w.inputs = Inputs::from_array(std::array::from_fn(|k| u0[k] + s * eps * d.du[k]));
+        w.evaluate()
+    };
+    (at(1.0), at(-1.0), eps)
+}
+
+/// The variable of value reference `vr` (the shell checked it is one).
+fn var(vr: u32) -> Result<Var, String> {
+    Var::ALL
+        .get(vr as usize)
+        .copied()
+        .ok_or_else(|| format!("value reference {vr} is not a variable"))
+}
