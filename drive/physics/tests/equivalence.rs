@@ -2,7 +2,10 @@
 //! USMStator formulation 2 + USMContact contact_mode 2 (envelope) and
 //! USMStator formulation 1 + USMContact excitation 2 (instantaneous),
 //! set up and coupled as pack/drivesim couples them in Model Exchange,
-//! give the drive's derivatives bit for bit at states along a start-up.
+//! give the drive's derivatives bit for bit at states along a start-up,
+//! for the stator as designed and as built (mode 2 3 % above mode 1, every
+//! per-phase value of phase 2 a few percent off: the per-phase parameters
+//! reach both sides alike).
 //!
 //! Debug builds only: the two FMU crates both export the FMI 2.0 symbols,
 //! which an optimised build links twice into one binary.
@@ -13,21 +16,40 @@ mod fmus;
 use common::run;
 use fmus::{get, params_from_fmus, TwoFmus};
 use usm_drive_physics::ledger::{self, E_CONTACT, E_CONTACT_ENVELOPE, E_IN, E_N, E_T};
-use usm_drive_physics::{rhs, rhs_and_powers, state, Formulation, Inputs, Waveform, N};
+use usm_drive_physics::{
+    rhs, rhs_and_powers, state, DriveParams, Formulation, Inputs, Waveform, N,
+};
 
-fn states_along(f: Formulation, w: Waveform, t_end: f64, h: f64) -> Vec<[f64; N]> {
-    let p = params_from_fmus(f, w);
-    run(&p, &Inputs::RATED, 1e-6, h, t_end)
+fn states_along(p: &DriveParams, t_end: f64, h: f64) -> Vec<[f64; N]> {
+    run(p, &Inputs::RATED, 1e-6, h, t_end)
         .into_iter()
         .map(|(_, s)| s.x)
         .collect()
 }
 
+/// The FMUs' defaults, or (`built`) phase 2 as a stator as built.
+fn params(f: Formulation, w: Waveform, built: bool) -> DriveParams {
+    let mut p = params_from_fmus(f, w);
+    if built {
+        let ph = &mut p.stator.phase[1];
+        ph.k *= 1.03f64.powi(2);
+        (ph.d, ph.alpha, ph.c_p) = (1.2 * ph.d, 0.97 * ph.alpha, 1.02 * ph.c_p);
+        (ph.r_s, ph.l, ph.r_l) = (1.1 * ph.r_s, 0.99 * ph.l, 1.05 * ph.r_l);
+    }
+    p
+}
+
 fn check(f: Formulation, w: Waveform, t_end: f64, h: f64) {
-    let p = params_from_fmus(f, w);
+    for built in [false, true] {
+        check_params(&params(f, w, built), t_end, h);
+    }
+}
+
+fn check_params(p: &DriveParams, t_end: f64, h: f64) {
+    let (p, f, w) = (*p, p.formulation, p.stator.waveform);
     let mut two = TwoFmus::new(&p);
     let u = Inputs::RATED;
-    let xs = states_along(f, w, t_end, h);
+    let xs = states_along(&p, t_end, h);
     assert!(xs.len() > 5);
     for x in &xs {
         let level = usm_drive_physics::levels_at(&u.drive(), x[state::THETA]);
@@ -63,6 +85,8 @@ fn check(f: Formulation, w: Waveform, t_end: f64, h: f64) {
             (o.f_rz, get(c, "F_Rz")),
             (o.omega_r, get(c, "omega_R")),
             (o.phi_m, get(s, "phi_m")),
+            (o.phi_i[0], get(s, "phi_i1")),
+            (o.phi_i[1], get(s, "phi_i2")),
         ];
         for (q, n) in ["1", "2"].iter().enumerate() {
             for (v, name) in [

@@ -202,6 +202,36 @@ fn co_simulation_energy_ledger_closes() {
     }
 }
 
+/// The control schemes' inputs keep the ledger closed: k_drift (the
+/// stiffness, so E's potential part, jumps at held states: booked in
+/// E_retune in both formulations) and V_ratio2 changed every few steps,
+/// modes 3 % apart.
+#[test]
+fn the_ledger_closes_while_k_drift_and_v_ratio2_move() {
+    for (form, wave, h, n) in [(1, 1, 1.3e-6, 400), (1, 2, 1.3e-6, 400), (2, 1, 1e-4, 200)] {
+        let mut m = model(form, wave);
+        let k2 = real(&mut m, Var::k2) * 1.03f64.powi(2);
+        m.set(Var::k2, Value::Real(k2));
+        let e0 = real(&mut m, Var::E);
+        for k in 0..n {
+            let s = (k / 7) as f64;
+            m.set(Var::k_drift, Value::Real(0.002 * (s * 0.7).sin()));
+            m.set(Var::V_ratio2, Value::Real(1.0 - 0.01 * s.min(20.0)));
+            m.do_step(m.time(), h, &Logger::disabled()).unwrap();
+        }
+        let e: Vec<f64> = super::variables::ENERGIES
+            .iter()
+            .map(|v| real(&mut m, *v))
+            .collect();
+        let stored = real(&mut m, Var::E) - e0;
+        let rest = e[1] + e[2] + e[3] + e[4] + stored - e[6];
+        let r = (e[0] - rest) / e[0];
+        println!("formulation {form}, waveform {wave}: E_retune {:.3e} J of E_in {:.3e} J, ledger residual {r:.2e}", e[6], e[0]);
+        assert!(e[6] != 0.0, "{form} {wave}: the drift's jumps are booked");
+        assert!(r.abs() < 1e-9, "{form} {wave}: {r}");
+    }
+}
+
 /// The integrated input energy against the trapezoids of P_in over steps
 /// 100 times shorter: the integral is the step's, not a sample's.
 #[test]
