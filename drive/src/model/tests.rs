@@ -14,6 +14,55 @@ fn the_defaults_are_the_physics_defaults() {
     assert_eq!(m.drive_params(), DriveParams::default());
 }
 
+/// Each per-mode and per-phase parameter reaches its own phase of the
+/// physics (a swapped or shared field would not), the stiffness drifted by
+/// k_drift, and V_ratio2 reaches phase 2's DC link.
+#[test]
+fn the_per_phase_parameters_reach_their_phase() {
+    let mut m = UsmDrive::from_start_values();
+    let names = ["m", "k", "d", "alpha", "C_p", "R_s", "L", "R_L"];
+    for (q, factor) in [(1, 1.1), (2, 1.3)] {
+        for (n, name) in names.iter().enumerate() {
+            let v = Var::ALL
+                .into_iter()
+                .find(|v| v.info().name == format!("{name}{q}"))
+                .unwrap();
+            let x = v.info().start.unwrap() * (factor + 0.01 * n as f64);
+            m.set(v, Value::Real(x));
+        }
+    }
+    m.set(Var::k_drift, Value::Real(0.05));
+    m.set(Var::V_ratio2, Value::Real(0.8));
+    let p = m.drive_params();
+    let base = DriveParams::default().stator.phase[0];
+    for (q, factor) in [(0, 1.1), (1, 1.3)] {
+        let ph = p.stator.phase[q];
+        let got = [
+            ph.m,
+            ph.k / 1.05,
+            ph.d,
+            ph.alpha,
+            ph.c_p,
+            ph.r_s,
+            ph.l,
+            ph.r_l,
+        ];
+        let want = [
+            base.m, base.k, base.d, base.alpha, base.c_p, base.r_s, base.l, base.r_l,
+        ];
+        for (n, (g, w)) in got.iter().zip(want).enumerate() {
+            let f = factor + 0.01 * n as f64;
+            assert!(
+                (g / (w * f) - 1.0).abs() < 1e-6,
+                "phase {q} parameter {n}: {g} vs {}",
+                w * f
+            );
+        }
+    }
+    let d = m.drive_inputs().drive();
+    assert_eq!((d.v_dc_of(0), d.v_dc_of(1)), (d.v_dc, 0.8 * d.v_dc));
+}
+
 #[test]
 fn the_forward_euler_limits_at_the_start_values() {
     let mut m = UsmDrive::from_start_values();
