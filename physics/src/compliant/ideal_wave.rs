@@ -23,7 +23,7 @@
 //! Exit: y → 0 with δ. Each zone's ∫y, ∫y cos ϑ', ∫y sin ϑ' follow from the
 //! antiderivatives of a sine plus a linear term (stick) or of δ (slip).
 use super::{
-    bracketed_root, trig_roots, Ang, CompliantAveraged, CompliantContact, Layer, Zone, Zones,
+    bracketed_root, trig_roots_pair, Ang, CompliantAveraged, CompliantContact, Layer, Zone, Zones,
 };
 use crate::average::Averaged;
 use crate::contact::{directions, evaluate as rigid_evaluate, wave_parts, ModalMotion};
@@ -72,9 +72,9 @@ impl Passage {
     }
 
     /// The first re-stick point after x0 of a slip at σ (H_σ turns negative), or q.
-    fn restick(&self, sigma: f64, x0: f64, q: &Ang) -> Ang {
-        let (r, n) = trig_roots(sigma * self.a, self.w_hat, -sigma * self.b, x0, self.q);
-        for z in &r[..n] {
+    /// H_σ's zeros are G_σ's critical points (H_σ = σ G_σ').
+    fn restick(&self, crit: &Crit, sigma: f64, x0: f64, q: &Ang) -> Ang {
+        for z in crit.of(sigma).iter().filter(|z| z.x > x0) {
             if -sigma * self.a * z.s + self.w_hat * z.c < 0.0 {
                 return *z;
             }
@@ -84,11 +84,10 @@ impl Passage {
 
     /// The end of a stick with constant c from x0 and the side it slips to
     /// (0 if it sticks to the exit). `zero` flags which G_± vanish at x0.
-    fn stick_end(&self, c: f64, x0: &Ang, zero: [bool; 2], q: &Ang) -> (Ang, f64) {
+    fn stick_end(&self, crit: &Crit, c: f64, x0: &Ang, zero: [bool; 2], q: &Ang) -> (Ang, f64) {
         let mut best = (*q, 0.0);
         for (i, sg) in [1.0, -1.0].into_iter().enumerate() {
             let hi = best.0;
-            let (crit, n) = trig_roots(self.a, sg * self.w_hat, -self.b, x0.x, hi.x);
             // A G that vanishes at x0 starts inward (G_+ < 0 < G_−): its sign
             // there is −sg, whatever the rounding of its value; a critical
             // point recomputed next to x0 (the re-stick point is one) is x0.
@@ -96,9 +95,10 @@ impl Passage {
             let mut gl = if zero[i] { -sg } else { self.g(c, sg, &l).0 };
             let mut token = zero[i];
             let near = 1e-9 * (1.0 + x0.x.abs());
-            for r in crit[..n]
+            for r in crit
+                .of(sg)
                 .iter()
-                .filter(|r| r.x > x0.x + near)
+                .filter(|r| r.x > x0.x + near && r.x < hi.x)
                 .chain(std::iter::once(&hi))
             {
                 let gr = self.g(c, sg, r).0;
@@ -133,6 +133,7 @@ impl Passage {
     pub fn solve(&self, v_h_hat_signed: f64, v_r: f64) -> Result<Profile, PhysicsError> {
         let mut pr = Profile::default();
         let q = Ang::new(self.q);
+        let crit = Crit::new(self, &q);
         let r0 = self.a * q.c + self.b;
         let mut x = Ang {
             x: -q.x,
@@ -147,7 +148,7 @@ impl Passage {
         };
         while x.x < q.x {
             if side != 0.0 {
-                let end = self.restick(side, x.x, &q);
+                let end = self.restick(&crit, side, x.x, &q);
                 self.add_slip(&mut pr, side, &x, &end, v_h_hat_signed, v_r);
                 pr.zones.push(Zone {
                     from: x.x,
@@ -165,7 +166,7 @@ impl Passage {
                 x = end;
                 side = 0.0;
             } else {
-                let (end, sg) = self.stick_end(c, &x, zero, &q);
+                let (end, sg) = self.stick_end(&crit, c, &x, zero, &q);
                 self.add_stick(&mut pr, c, &x, &end);
                 pr.zones.push(Zone {
                     from: x.x,
@@ -217,6 +218,28 @@ impl Passage {
         }
         let (da, db) = (self.delta(a).max(0.0), self.delta(b).max(0.0));
         pr.loss += vh * jz[1] - v_r * jz[0] - 0.5 * (db * db - da * da) / self.k_prime;
+    }
+}
+
+/// The critical points of G_± in (−q, q), ascending: the zeros of
+/// G_±' = A cos ϑ' + B ± ŵ sin ϑ', which are also those of H_± = ±G_±'
+/// (the re-stick points). They do not depend on the stick constant, so one
+/// passage needs them once: one atan2 and one acos for all its zones (the
+/// two equations share r and acos(−B/r); their phases are ±atan2(ŵ, A)).
+struct Crit {
+    plus: ([Ang; 4], usize),
+    minus: ([Ang; 4], usize),
+}
+
+impl Crit {
+    fn new(pass: &Passage, q: &Ang) -> Self {
+        let (plus, minus) = trig_roots_pair(pass.a, pass.w_hat, -pass.b, -q.x, q.x);
+        Crit { plus, minus }
+    }
+
+    fn of(&self, sg: f64) -> &[Ang] {
+        let (r, n) = if sg > 0.0 { &self.plus } else { &self.minus };
+        &r[..*n]
     }
 }
 

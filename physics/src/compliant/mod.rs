@@ -227,35 +227,52 @@ impl Ang {
 /// The roots of a cos x + b sin x = c in (lo, hi), hi − lo ≤ 2π, ascending,
 /// with their sines and cosines (from those of χ = atan2(b, a) and
 /// α = acos(c/r) by the addition theorems: one atan2 and one acos per call).
+#[cfg(test)]
 fn trig_roots(a: f64, b: f64, c: f64, lo: f64, hi: f64) -> ([Ang; 4], usize) {
-    let mut out = [Ang::default(); 4];
-    let mut n = 0;
+    trig_roots_pair(a, b, c, lo, hi).0
+}
+
+/// The roots in (lo, hi), hi − lo ≤ 2π, ascending, with their sines and
+/// cosines, of a cos x + b sin x = c and of a cos x − b sin x = c: both from
+/// χ = atan2(b, a) (the second's phase is −χ) and α = acos(c/r), r = |(a, b)|,
+/// by the addition theorems: one atan2 and one acos for the pair.
+fn trig_roots_pair(a: f64, b: f64, c: f64, lo: f64, hi: f64) -> RootPair {
+    let mut out = ([Ang::default(); 4], 0, [Ang::default(); 4], 0);
     let r = (a * a + b * b).sqrt();
     if !(r > 0.0) || c.abs() > r {
-        return (out, 0);
+        return ((out.0, 0), (out.2, 0));
     }
     let chi = b.atan2(a);
     let (sc, cc) = (b / r, a / r);
     let ca = (c / r).clamp(-1.0, 1.0);
     let alpha = ca.acos();
     let sa = ((1.0 - ca) * (1.0 + ca)).sqrt();
-    let tau = std::f64::consts::TAU;
-    for (base, s, co) in [
-        (chi - alpha, sc * ca - cc * sa, cc * ca + sc * sa),
-        (chi + alpha, sc * ca + cc * sa, cc * ca - sc * sa),
-    ] {
-        let mut x = base + tau * ((lo - base) / tau).ceil();
-        while x < hi && n < 4 {
-            if x > lo {
-                out[n] = Ang { x, s, c: co };
-                n += 1;
+    let roots = |chi: f64, sc: f64, out: &mut [Ang; 4]| {
+        let tau = std::f64::consts::TAU;
+        let mut n = 0;
+        for (base, s, co) in [
+            (chi - alpha, sc * ca - cc * sa, cc * ca + sc * sa),
+            (chi + alpha, sc * ca + cc * sa, cc * ca - sc * sa),
+        ] {
+            let mut x = base + tau * ((lo - base) / tau).ceil();
+            while x < hi && n < 4 {
+                if x > lo {
+                    out[n] = Ang { x, s, c: co };
+                    n += 1;
+                }
+                x += tau;
             }
-            x += tau;
         }
-    }
-    out[..n].sort_by(|x, y| x.x.total_cmp(&y.x));
-    (out, n)
+        out[..n].sort_by(|x, y| x.x.total_cmp(&y.x));
+        n
+    };
+    out.1 = roots(chi, sc, &mut out.0);
+    out.3 = roots(-chi, -sc, &mut out.2);
+    ((out.0, out.1), (out.2, out.3))
 }
+
+/// Two root sets of [`trig_roots_pair`], each (roots, count).
+type RootPair = (([Ang; 4], usize), ([Ang; 4], usize));
 
 /// A root of f in (a, b), given f', the sign of f at a (f(b) has the
 /// other) and a first guess x0 in (a, b): Newton inside the shrinking
