@@ -18,7 +18,8 @@ each in pack/experiments/:
       closed forms (claims, report).
   (e) Beyond the paper: the tangentially compliant contact layer
       (contact_law = 2) against the rigid one, speed, efficiency and stick
-      fraction vs torque for c_T/c_N = inf, 1, 0.3, 0.1 (compliant).
+      fraction vs torque for c_T/c_N = inf, 1, 0.3, 0.1, one figure each
+      (compliant).
 
 The rated point (Table I, f_s, F_N, w_hat) is the FMU's start values.
 Outputs: PNG figures and CSV data in out/, the claims table on stdout and in
