@@ -22,9 +22,7 @@
 //! envelope opens faster than the stick rate), else slip with σ = sgn(A cos q + B).
 //! Exit: y → 0 with δ. Each zone's ∫y, ∫y cos ϑ', ∫y sin ϑ' follow from the
 //! antiderivatives of a sine plus a linear term (stick) or of δ (slip).
-use super::{
-    bracketed_root, trig_roots_pair, Ang, CompliantAveraged, CompliantContact, Layer, Zone, Zones,
-};
+use super::{trig_roots_pair, Ang, CompliantAveraged, CompliantContact, Layer, Zone, Zones};
 use crate::average::Averaged;
 use crate::contact::{directions, evaluate as rigid_evaluate, wave_parts, ModalMotion};
 use crate::excitation::Sinusoidal;
@@ -109,15 +107,9 @@ impl Passage {
                     } else {
                         l.x + (r.x - l.x) * gl / (gl - gr)
                     };
-                    let root = bracketed_root(
-                        |x| self.g(c, sg, &Ang::new(x)),
-                        l.x,
-                        r.x,
-                        gl.signum(),
-                        guess,
-                    );
-                    if root < best.0.x {
-                        best = (Ang::new(root), sg);
+                    let root = self.g_root(c, sg, (l.x, r.x), gl.signum(), guess);
+                    if root.x < best.0.x {
+                        best = (root, sg);
                     }
                     break;
                 }
@@ -127,6 +119,56 @@ impl Passage {
             }
         }
         best
+    }
+
+    /// The root of G_sg (stick constant c) in (a, b), given the sign of G at
+    /// a (G(b) has the other) and a first guess: Halley's iteration (G'' is
+    /// free: the same sine and cosine) inside the shrinking bracket,
+    /// bisection when it leaves it. Its error cubes at each step, with a
+    /// constant ~1/d², d the distance to the nearer end of the bracket (its
+    /// ends are G's critical points or the zone's start, where G' may
+    /// vanish: a stiff layer's stick zones are 1e-7 rad wide, their ends
+    /// that close to a critical point), so a step below 1e-7 d (and 1e-7 of
+    /// 1 + |x|) leaves ~1e-21 d after it: the stop; the sine and cosine
+    /// of that last point follow from the previous ones by the addition
+    /// theorems (the series of the step to d³, d², exact to rounding), so a
+    /// root costs one sin_cos per iteration, two or three in all.
+    fn g_root(&self, c: f64, sg: f64, (mut a, mut b): (f64, f64), sign_a: f64, x0: f64) -> Ang {
+        let (a0, b0) = (a, b);
+        let mut z = Ang::new(if x0 > a && x0 < b { x0 } else { 0.5 * (a + b) });
+        for _ in 0..100 {
+            let (g, g1) = self.g(c, sg, &z);
+            if g == 0.0 {
+                return z;
+            }
+            if (g < 0.0) == (sign_a < 0.0) {
+                a = z.x;
+            } else {
+                b = z.x;
+            }
+            let g2 = -self.a * z.s + sg * self.w_hat * z.c;
+            let halley = z.x - 2.0 * g * g1 / (2.0 * g1 * g1 - g * g2);
+            if halley > a && halley < b {
+                let d = halley - z.x;
+                let near = (halley - a0).min(b0 - halley).min(1.0 + z.x.abs());
+                if d.abs() <= 1e-7 * near {
+                    let (sd, cd) = (d - d * d * d / 6.0, 1.0 - 0.5 * d * d);
+                    return Ang {
+                        x: halley,
+                        s: z.s * cd + z.c * sd,
+                        c: z.c * cd - z.s * sd,
+                    };
+                }
+                z = Ang::new(halley);
+            } else {
+                let mid = 0.5 * (a + b);
+                if b - a <= 1e-15 * (1.0 + mid.abs()) {
+                    return Ang::new(mid);
+                }
+                z = Ang::new(mid);
+            }
+        }
+        z
     }
 
     /// The zones and integrals of the passage, from entry to exit.

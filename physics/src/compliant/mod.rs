@@ -274,42 +274,6 @@ fn trig_roots_pair(a: f64, b: f64, c: f64, lo: f64, hi: f64) -> RootPair {
 /// Two root sets of [`trig_roots_pair`], each (roots, count).
 type RootPair = (([Ang; 4], usize), ([Ang; 4], usize));
 
-/// A root of f in (a, b), given f', the sign of f at a (f(b) has the
-/// other) and a first guess x0 in (a, b): Newton inside the shrinking
-/// bracket, bisection when Newton leaves it. Newton's error squares at each
-/// step, so a step below 1e-9 rad leaves ~1e-18 after it: the stop.
-fn bracketed_root(
-    mut f: impl FnMut(f64) -> (f64, f64),
-    mut a: f64,
-    mut b: f64,
-    sign_a: f64,
-    x0: f64,
-) -> f64 {
-    let mut x = if x0 > a && x0 < b { x0 } else { 0.5 * (a + b) };
-    for _ in 0..100 {
-        let (fx, dfx) = f(x);
-        if fx == 0.0 {
-            return x;
-        }
-        if (fx < 0.0) == (sign_a < 0.0) {
-            a = x;
-        } else {
-            b = x;
-        }
-        let newton = x - fx / dfx;
-        let next = if newton > a && newton < b {
-            newton
-        } else {
-            0.5 * (a + b)
-        };
-        if (next - x).abs() <= 1e-9 * (1.0 + x.abs()) || (b - a) <= 1e-15 * (1.0 + x.abs()) {
-            return next;
-        }
-        x = next;
-    }
-    x
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -326,11 +290,15 @@ mod tests {
             assert!(x > -3.0 && x < 3.0);
         }
         assert_eq!(trig_roots(1.0, 0.0, 2.0, -3.0, 3.0).1, 0);
-    }
-
-    #[test]
-    fn bracketed_root_finds_the_root() {
-        let x = bracketed_root(|x: f64| (x.cos() - x, -x.sin() - 1.0), 0.0, 1.0, 1.0, 0.5);
-        assert!((x.cos() - x).abs() < 1e-15);
+        // The pair's second set solves a cos x − b sin x = c.
+        let ((_, n_plus), (m, n_minus)) = trig_roots_pair(a, b, c, -3.0, 3.0);
+        assert_eq!((n_plus, n_minus), (2, 2));
+        for z in &m[..n_minus] {
+            let x = z.x;
+            assert!((a * x.cos() - b * x.sin() - c).abs() < 1e-14);
+            assert!((z.s - x.sin()).abs() < 1e-15 && (z.c - x.cos()).abs() < 1e-15);
+            assert!(x > -3.0 && x < 3.0);
+        }
+        assert!(m[0].x < m[1].x);
     }
 }
