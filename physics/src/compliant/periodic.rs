@@ -33,8 +33,9 @@
 //! end G_± = y ∓ δ = 0, re-stick H_σ = σ K s − δ̇ = 0) are located on a grid
 //! of [`GRID`] points per period and refined by Newton inside the bracket
 //! (the derivatives in closed form); each
-//! zone is integrated by 6-point Gauss–Legendre on panels of at most
-//! T_s/[`PANELS`].
+//! zone is integrated by 3- to 6-point Gauss–Legendre on panels of at most
+//! T_s/[`PANELS`], the fewest nodes that keep the 6-point rule's error on
+//! the longest panel ([`RULES`]).
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 use super::{CompliantAveraged, Layer};
 use crate::average::{amplitude_range, Averaged};
@@ -57,20 +58,63 @@ pub const ZONE_TOL: f64 = 1e-6;
 /// Gauss panels per period (at most T_s/PANELS long).
 pub const PANELS: usize = 4;
 
-/// Gauss–Legendre, 6 nodes on [−1, 1]: on a panel of T_s/4 its error for
-/// the passage's integrands (frequencies up to 2ω_s) is ~(π/2)¹²/12! ≈ 5e-7
-/// relative, three orders below the tolerance and below the
-/// trapezoid's over the passage starts.
-const GL_X: [f64; 3] = [
-    0.238_619_186_083_196_9,
-    0.661_209_386_466_264_5,
-    0.932_469_514_203_152,
+/// Gauss–Legendre rules on [−1, 1], 3 to 6 nodes (the positive half: nodes,
+/// weights; 0 is a node of the odd ones), and the largest ω h for which
+/// each is used on a panel of length h. The integrands hold frequencies up
+/// to ω = 2ω_s; an n-node rule's error on a panel is ~c_n (ωh)^{2n} of the
+/// amplitude, c_n = (n!)⁴/((2n+1)((2n)!)³) (c_3 = 5.0e-7, c_4 = 5.6e-10,
+/// c_5 = 4.0e-13, c_6 = 1.9e-16). Six nodes on the longest panel, T_s/4
+/// (ωh = π), leave 1.7e-10; each rule is used up to the ωh at which it
+/// leaves no more (0.266, 0.864, 1.84, π), so a zone shorter than a panel —
+/// most are — takes fewer nodes at the same bound.
+struct Rule {
+    x: &'static [f64],
+    w: &'static [f64],
+    max_omega_h: f64,
+}
+
+const RULES: [Rule; 4] = [
+    Rule {
+        x: &[0.0, 0.774_596_669_241_483_4],
+        w: &[0.888_888_888_888_888_8, 0.555_555_555_555_555_6],
+        max_omega_h: 0.266,
+    },
+    Rule {
+        x: &[0.339_981_043_584_856_3, 0.861_136_311_594_052_6],
+        w: &[0.652_145_154_862_546_1, 0.347_854_845_137_453_9],
+        max_omega_h: 0.864,
+    },
+    Rule {
+        x: &[0.0, 0.538_469_310_105_683_1, 0.906_179_845_938_664],
+        w: &[
+            0.568_888_888_888_888_9,
+            0.478_628_670_499_366_5,
+            0.236_926_885_056_189_1,
+        ],
+        max_omega_h: 1.84,
+    },
+    Rule {
+        x: &[
+            0.238_619_186_083_196_9,
+            0.661_209_386_466_264_5,
+            0.932_469_514_203_152,
+        ],
+        w: &[
+            0.467_913_934_572_691,
+            0.360_761_573_048_138_6,
+            0.171_324_492_379_170_4,
+        ],
+        max_omega_h: f64::INFINITY,
+    },
 ];
-const GL_W: [f64; 3] = [
-    0.467_913_934_572_691,
-    0.360_761_573_048_138_6,
-    0.171_324_492_379_170_4,
-];
+
+/// The fewest-node rule that keeps a panel of ωh within the bound of [`RULES`].
+fn rule_for(omega_h: f64) -> &'static Rule {
+    RULES
+        .iter()
+        .find(|r| omega_h <= r.max_omega_h)
+        .unwrap_or(&RULES[3])
+}
 
 /// One element's passage: its motion through the stator field.
 pub(super) struct Track {
@@ -290,11 +334,13 @@ fn integrate_zone(cx: &Ctx, tr: &Track, mode: Mode, a: &Pt, b: &Pt, out: &mut Su
     let panels = ((b.t - a.t) / (cx.period / PANELS as f64)).ceil().max(1.0) as usize;
     let h = (b.t - a.t) / panels as f64;
     let ak = cx.p.a * cx.p.k();
+    let rule = rule_for(2.0 * std::f64::consts::TAU / cx.period * h);
     let mut acc = [0.0; 6];
     for j in 0..panels {
         let mid = a.t + (j as f64 + 0.5) * h;
-        for (x, w) in GL_X.iter().zip(GL_W) {
-            for t in [mid - 0.5 * h * x, mid + 0.5 * h * x] {
+        for (&x, &w) in rule.x.iter().zip(rule.w) {
+            let nodes = [mid - 0.5 * h * x, mid + 0.5 * h * x];
+            for &t in &nodes[..if x == 0.0 { 1 } else { 2 }] {
                 let pt = tr.at(t);
                 let tau = cx.mu_cn * mode.y(tr, &pt);
                 let pr = cx.c_n * pt.delta.max(0.0);
