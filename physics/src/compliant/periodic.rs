@@ -35,7 +35,7 @@
 //! (the derivatives in closed form); each
 //! zone is integrated by 3- to 6-point Gauss–Legendre on panels of at most
 //! T_s/[`PANELS`], the fewest nodes that keep the 6-point rule's error on
-//! the longest panel ([`RULES`]).
+//! the longest panel (`RULES`).
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 use super::{CompliantAveraged, Layer};
 use crate::average::{amplitude_range, Averaged};
