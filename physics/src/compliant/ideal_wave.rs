@@ -16,7 +16,10 @@
 //!   a cos + b sin = c (closed form);
 //! - a stick zone ends where G_± = y − (±δ) reaches 0; G_±' = A cos ϑ' + B
 //!   ± ŵ sin ϑ' has its zeros in closed form, so G_± is monotone between
-//!   known points and its first root is bracketed and found by Newton.
+//!   known points and its first root is bracketed and found by Halley's
+//!   iteration (G'' from the same sine and cosine); the critical points of a
+//!   whole passage come from one atan2 and one acos (they are also the
+//!   re-stick points).
 //!
 //! Entry (ϑ' = −q, δ = 0, y = 0): stick if |A cos q + B| ≤ ŵ sin q (the
 //! envelope opens faster than the stick rate), else slip with σ = sgn(A cos q + B).

@@ -26,8 +26,9 @@
 //! - [`ideal_wave`]: the ideal wave's field is steady in the wave frame,
 //!   so an element's deflection along its contact arc is a 1-D problem in
 //!   the wave phase, solved in closed form (stick: a sine plus a linear
-//!   term; slip: ±δ; the zone ends by closed forms and one bracketed
-//!   Newton per stick zone). Exact instantaneous outputs and averages.
+//!   term; slip: ±δ; the zone ends by closed forms, one atan2 and acos
+//!   per passage, and one bracketed Halley iteration per stick zone).
+//!   Exact instantaneous outputs and averages.
 //! - [`periodic`]: every other sinusoidal excitation. With w_R, ω_R held
 //!   the field is periodic; each element's passage between two troughs is
 //!   integrated in its own time, and the passages are averaged.
