@@ -1,22 +1,30 @@
 //! Where the envelope formulation's time goes along 1 s at 1 ms steps
-//! (start-up from rest, tolerance 1e-6): per window the wall time, the
-//! solver's steps and evaluations, and at its end the cost of one
+//! (start-up from rest, M_L 0.5 -> 0.8 N·m at 0.5 s, tolerance 1e-8 as the
+//! FMU's, or the first argument): per window the wall time, the solver's
+//! steps, rejections, evaluations and Jacobians (one LU factorisation per
+//! attempt, accepted or rejected), and at its end the cost of one
 //! right-hand side and the contact evaluations of its period average.
-//! `cargo run --release -p usm_drive_physics --example cost_profile`.
+//! `cargo run --release -p usm_drive_physics --example cost_profile [-- TOL]`.
 use std::time::Instant;
 use usm_contact_physics::average::period_average_report;
 use usm_drive_physics::{envelope, rhs, state, DriveParams, Inputs, State, Stepper};
 
 fn main() {
     let p = DriveParams::default();
-    let u = Inputs::RATED;
+    let mut u = Inputs::RATED;
+    let tol = std::env::args()
+        .nth(1)
+        .map_or(1e-8, |a| a.parse().expect("a tolerance"));
     let mut s = State::at_rest(&p, &u).unwrap();
-    let mut st = Stepper::new(1e-6, p.formulation).unwrap();
-    let ends = [0.005, 0.02, 0.05, 0.1, 0.2, 0.5, 1.0];
+    let mut st = Stepper::new(tol, p.formulation).unwrap();
+    let ends = [0.005, 0.02, 0.05, 0.1, 0.2, 0.5, 0.52, 0.6, 1.0];
     let (mut k, mut t_prev, mut prev) = (0usize, 0.0, st.stats());
     for &end in &ends {
         let t0 = Instant::now();
         while (k as f64) * 1e-3 < end - 1e-9 {
+            if k == 500 {
+                u.m_l = 0.8;
+            }
             st.advance(&p, &u, &mut s, k as f64 * 1e-3, 1e-3).unwrap();
             k += 1;
         }
@@ -36,9 +44,10 @@ fn main() {
         }
         let per = t1.elapsed().as_secs_f64() / n as f64;
         println!(
-            "{t_prev:.3}-{end:.3} s: wall {:.2} ms, steps {}, rhs {}, jacobians {}; at the end: omega_R {:.4}, w1 {:.4e}, w2 {:.4e}, phi_m {:.2} deg, rhs {:.2} us, {} contact evaluations",
+            "{t_prev:.3}-{end:.3} s: wall {:.2} ms, steps {}, rejected {}, rhs {}, jacobians {}; at the end: omega_R {:.4}, w1 {:.4e}, w2 {:.4e}, phi_m {:.2} deg, rhs {:.2} us, {} contact evaluations",
             wall * 1e3,
             now.steps - prev.steps,
+            now.rejected - prev.rejected,
             now.rhs_evals - prev.rhs_evals,
             now.jacobians - prev.jacobians,
             s.x[state::OMEGA_R],
