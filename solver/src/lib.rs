@@ -47,6 +47,8 @@
 //!   step-size controller, plain and periodic;
 //! - [`ros34pw2`]: the method's coefficients and one step; `linear.rs`: its
 //!   linear solves (one matrix I − hγW̃, four right-hand sides);
+//! - `stability.rs`: whether a Jacobian of any size is attracting (the
+//!   steady-state test of [`Integrator::equilibrium_distance`]);
 //! - `tests.rs`: the periodic controller's unit test (the integrator
 //!   against closed forms, its order and round trips: tests/solver.rs).
 #![forbid(unsafe_code)]
@@ -54,6 +56,7 @@
 mod control;
 mod linear;
 pub mod ros34pw2;
+mod stability;
 #[cfg(test)]
 mod tests;
 
@@ -256,9 +259,18 @@ pub struct Integrator<const N: usize> {
 }
 
 /// J⁻¹ f₀ (the Newton step to the equilibrium of the linearisation, with the
-/// opposite sign) if J is 3×3 and all its eigenvalues have negative real parts;
-/// `None` otherwise (another N, singular, or not attracting).
-fn newton_step_if_stable<const N: usize>(dfdx: &[[f64; N]; N], f0: &[f64; N]) -> Option<[f64; N]> {
+/// opposite sign) if all eigenvalues of J have negative real parts; `None`
+/// otherwise (singular, or not attracting). 3 × 3: Routh–Hurwitz; any other
+/// N: the Cayley-transform test of [`stability`] in the variables scaled by
+/// `nominal`.
+fn newton_step_if_stable<const N: usize>(
+    dfdx: &[[f64; N]; N],
+    f0: &[f64; N],
+    nominal: &[f64; N],
+) -> Option<[f64; N]> {
+    if N != 3 {
+        return stability::newton_step_if_attracting(dfdx, f0, nominal);
+    }
     let rows: &[[f64; N]; 3] = dfdx.as_slice().try_into().ok()?;
     let mut j3 = [[0.0; 3]; 3];
     for (r, row) in rows.iter().enumerate() {
@@ -483,8 +495,9 @@ impl<const N: usize> Integrator<N> {
     /// the equilibrium of the linearisation. `None` when the linearisation
     /// is singular or not attracting (Routh–Hurwitz on the characteristic
     /// polynomial of J), since then closeness says nothing about the future.
-    /// The stability test is written for N = 3 only: for any other N the
-    /// answer is `None`, "not known to be stable".
+    /// For N = 3 stability is Routh–Hurwitz's test, for any other N the
+    /// Cayley-transform test of `stability.rs` (undecided: `None`, "not
+    /// known to be stable").
     /// Uses the cached Jacobian when there is one (near an equilibrium it is
     /// taken at practically the same point); one RHS evaluation, and
     /// without a cached Jacobian a fresh one (N + 1 more by differences).
@@ -499,7 +512,7 @@ impl<const N: usize> Integrator<N> {
             Some(j) => j,
             None => self.fresh_jacobian(f, t, x, &f0, self.h.max(f64::EPSILON))?,
         };
-        let delta = newton_step_if_stable(&jac.dfdx, &f0)?;
+        let delta = newton_step_if_stable(&jac.dfdx, &f0, &self.nominal)?;
         let d = self.norm(&delta, x, x);
         d.is_finite().then_some(d)
     }
