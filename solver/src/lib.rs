@@ -177,6 +177,11 @@ where
 /// all goes well (the contact switches between regimes; a W-method is
 /// accurate with a stale one but stability of the stiff modes is not).
 pub const MAX_JAC_AGE: u32 = 8;
+/// Distance (in units of the tolerance, the step-control norm) from an
+/// equilibrium below which a Co-Simulation step may hold the states at it
+/// ([`Integrator::is_steady`]): the held state is then off the exact
+/// equilibrium by at most a thousandth of what one step may err.
+pub const STEADY_TOLERANCE: f64 = 1e-3;
 /// Default cap on step attempts (accepted + rejected) per `advance`.
 const DEFAULT_MAX_STEPS: u64 = 1_000_000;
 /// Range of the relative tolerance.
@@ -513,6 +518,38 @@ impl<const N: usize> Integrator<N> {
             None => self.fresh_jacobian(f, t, x, &f0, self.h.max(f64::EPSILON))?,
         };
         let delta = newton_step_if_stable(&jac.dfdx, &f0, &self.nominal)?;
+        let d = self.norm(&delta, x, x);
+        d.is_finite().then_some(d)
+    }
+
+    /// Whether a step from `x0` to `x1` (at `t`) ended at a steady state:
+    /// it left the state practically unchanged ([`distance`](Self::distance)
+    /// ≤ [`STEADY_TOLERANCE`]) and `x1` is within [`STEADY_TOLERANCE`] of a
+    /// stable equilibrium ([`equilibrium_distance`](Self::equilibrium_distance)).
+    /// Only meaningful for a right-hand side constant in time with the
+    /// inputs held: then the state may be held there while they are.
+    pub fn is_steady<F: Rhs<N>>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        x0: &[f64; N],
+        x1: &[f64; N],
+    ) -> bool {
+        self.distance(x0, x1) <= STEADY_TOLERANCE
+            && self
+                .equilibrium_distance(f, t, x1)
+                .is_some_and(|d| d <= STEADY_TOLERANCE)
+    }
+
+    /// ‖J⁻¹ f₀‖ in tolerance units with the cached Jacobian, `f0` = f at
+    /// `x`: [`equilibrium_distance`](Self::equilibrium_distance) without its
+    /// evaluation and its stability test, for a state held at a steady
+    /// state (the cached Jacobian found attracting there, and unchanged
+    /// while no step is taken) under inputs that moved slightly. `None`
+    /// without a cached Jacobian or when it is singular.
+    pub fn newton_distance(&self, f0: &[f64; N], x: &[f64; N]) -> Option<f64> {
+        let jac = self.jac?;
+        let delta = linear::Lu::<N>::new(jac.dfdx)?.solve(f0);
         let d = self.norm(&delta, x, x);
         d.is_finite().then_some(d)
     }

@@ -25,8 +25,9 @@ pub use variables::{
 use vars::{state, Var, DEFAULT_TOLERANCE};
 
 /// Distance from an equilibrium (in units of the solver tolerance) below
-/// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
-pub const STEADY_TOLERANCE: f64 = 1e-3;
+/// which Co-Simulation holds the states at it; see `UsmContact::steady_under`
+/// (the solver's rule, shared with USMDrive).
+pub use crate::solver::STEADY_TOLERANCE;
 
 fn is_envelope(v: Var) -> bool {
     matches!(
@@ -258,13 +259,8 @@ impl UsmContact {
     /// do, and later steps need no integration.
     fn detect_steady_state(&mut self, x0: &Rotor, t1: f64, law: PhaseLaw, log: &Logger) {
         let x = self.vars.rotor_states();
-        if self.solver.distance(x0, &x) > STEADY_TOLERANCE {
-            return;
-        }
-        let d =
-            self.solver
-                .equilibrium_distance(&mut self.vars.rotor_rhs_with_jacobian(law), t1, &x);
-        if d.is_some_and(|d| d <= STEADY_TOLERANCE) {
+        let mut rhs = self.vars.rotor_rhs_with_jacobian(law);
+        if self.solver.is_steady(&mut rhs, t1, x0, &x) {
             self.steady_under = Some(self.vars.inputs);
             log.log(
                 Category::Events,

@@ -50,11 +50,32 @@ impl std::fmt::Display for StepError {
 
 impl std::error::Error for StepError {}
 
-/// The solver and its memory across steps (step size, Jacobian): part of
-/// the FMU state, serialisable, so a restored run continues bit for bit.
+/// The solver and its memory across steps (step size, Jacobian, a held
+/// steady state): part of the FMU state, serialisable, so a restored run
+/// continues bit for bit.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Stepper {
     solver: Integrator<N_SOLVER>,
+    /// The steady state the envelope formulation holds, if any.
+    #[serde(default)]
+    hold: Option<Hold>,
+}
+
+/// A steady state of the envelope formulation, held (the solver's rule,
+/// [`Integrator::is_steady`], as USMContact's Co-Simulation holds one):
+/// with the inputs held its right-hand side is constant in time, and the
+/// solver states were found within [`usm_solver::STEADY_TOLERANCE`] of the
+/// tolerance from a stable equilibrium. While held, a step moves no
+/// solver state; φ_R and the energies grow by their constant rates times
+/// the step, θ by ω_s h.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Hold {
+    /// The solver states held.
+    y: [f64; N_SOLVER],
+    /// The inputs under which they were last found steady.
+    inputs: Inputs,
+    /// dφ_R/dt and the ledger's powers there.
+    rates: [f64; NQUAD],
 }
 
 /// The solver states' nominals.
@@ -80,7 +101,12 @@ impl Stepper {
                 solver.rtol()
             ));
         }
-        Ok(Stepper { solver })
+        Ok(Stepper { solver, hold: None })
+    }
+
+    /// The steady state held, if any.
+    pub fn hold(&self) -> Option<&Hold> {
+        self.hold.as_ref()
     }
 
     pub fn tolerance(&self) -> f64 {
@@ -93,6 +119,15 @@ impl Stepper {
     /// and nominals those of `new`.
     pub fn validate(&self, tol: f64, f: Formulation) -> Result<(), String> {
         self.solver.validate()?;
+        if let Some(hold) = &self.hold {
+            let finite = hold.y.iter().chain(&hold.rates).all(|v| v.is_finite());
+            if f != Formulation::Envelope || !finite {
+                return Err(format!(
+                    "a steady-state hold in formulation {f:?} with states {:?} and rates {:?} (only the envelope holds, at finite values)",
+                    hold.y, hold.rates
+                ));
+            }
+        }
         let expected = Integrator::new(tol, solver_nominals(f));
         let s = &self.solver;
         if s.rtol() != tol || s.nominal() != expected.nominal() || s.atol() != expected.atol() {
@@ -130,6 +165,94 @@ impl Stepper {
         if let Some(end) = s.e_end {
             s.energy[ledger::E_RETUNE] += ledger::stored(p, u, &s.x).total() - end;
         }
+        if h > 0.0 && self.holds(p, u, s, t0) {
+            self.advance_held(p, u, s, h);
+            return Ok(());
+        }
+        let y0 = SOLVER_STATES.map(|k| s.x[k]);
+        self.integrate_step(p, u, s, t0, h)?;
+        if p.formulation == Formulation::Envelope && h > 0.0 {
+            self.detect_steady_state(p, u, s, &y0, t0 + h);
+        }
+        Ok(())
+    }
+
+    /// Whether the held steady state (if any) still holds at `s` under `u`:
+    /// the same solver states, and the same inputs, or inputs under which
+    /// the states are still within the steady tolerance of the
+    /// equilibrium (the Newton step with the cached Jacobian, which found
+    /// it attracting: a controller's traffic moves the inputs in their
+    /// last digits every step). Drops the hold otherwise.
+    fn holds(&mut self, p: &DriveParams, u: &Inputs, s: &State, t: f64) -> bool {
+        let Some(hold) = self.hold else {
+            return false;
+        };
+        let y = SOLVER_STATES.map(|k| s.x[k]);
+        if p.formulation != Formulation::Envelope || y != hold.y {
+            self.hold = None;
+            return false;
+        }
+        if *u == hold.inputs {
+            return true;
+        }
+        let (f0, rates) = Piece::new(p, u, s, t).f_and_g(t, &y);
+        let still = self
+            .solver
+            .newton_distance(&f0, &y)
+            .is_some_and(|d| d <= usm_solver::STEADY_TOLERANCE);
+        self.hold = still.then_some(Hold {
+            y,
+            inputs: *u,
+            rates,
+        });
+        still
+    }
+
+    /// A held step: φ_R and the energies by their rates times h, θ by
+    /// ω_s h, the solver states as they are.
+    fn advance_held(&mut self, p: &DriveParams, u: &Inputs, s: &mut State, h: f64) {
+        let Some(hold) = self.hold else { return };
+        s.x[state::PHI_R] += hold.rates[0] * h;
+        for (e, r) in s.energy[..NQ].iter_mut().zip(&hold.rates[1..]) {
+            *e += r * h;
+        }
+        s.x[state::THETA] += u.drive().omega() * h;
+        s.update_levels(u);
+        s.e_end = Some(ledger::stored(p, u, &s.x).total());
+    }
+
+    /// After an integrated envelope step from `y0`: holds the state if it
+    /// is steady ([`Integrator::is_steady`]).
+    fn detect_steady_state(
+        &mut self,
+        p: &DriveParams,
+        u: &Inputs,
+        s: &State,
+        y0: &[f64; N_SOLVER],
+        t1: f64,
+    ) {
+        let y = SOLVER_STATES.map(|k| s.x[k]);
+        let mut piece = Piece::new(p, u, s, t1);
+        if self.solver.is_steady(&mut piece, t1, y0, &y) {
+            let rates = piece.f_and_g(t1, &y).1;
+            self.hold = Some(Hold {
+                y,
+                inputs: *u,
+                rates,
+            });
+        }
+    }
+
+    /// [`Stepper::advance`]'s integration with error control.
+    fn integrate_step(
+        &mut self,
+        p: &DriveParams,
+        u: &Inputs,
+        s: &mut State,
+        t0: f64,
+        h: f64,
+    ) -> Result<(), StepError> {
+        self.hold = None;
         let omega = u.drive().omega();
         let theta0 = s.x[state::THETA];
         let budget = self.solver.stats().steps + self.solver.stats().rejected + STEP_BUDGET;
@@ -224,7 +347,18 @@ struct Piece<'a> {
     theta: (f64, f64, f64),
 }
 
-impl Piece<'_> {
+impl<'a> Piece<'a> {
+    /// The right-hand side at the state `s` with θ = θ(`t`) (a whole piece
+    /// from `t` on, or one point).
+    fn new(p: &'a DriveParams, u: &'a Inputs, s: &State, t: f64) -> Piece<'a> {
+        Piece {
+            p,
+            u,
+            level: s.level,
+            theta: (s.x[state::THETA], t, u.drive().omega()),
+        }
+    }
+
     /// The drive's state vector at time t from the solver's states.
     fn state_at(&self, t: f64, y: &[f64; N_SOLVER]) -> [f64; N] {
         let (theta0, t0, omega) = self.theta;

@@ -1,0 +1,92 @@
+//! The envelope's steady-state hold (`usm_solver::Integrator::is_steady`,
+//! the rule USMContact's Co-Simulation holds by): found after the rated
+//! start-up, right against the same steps integrated without it, kept
+//! under a controller's last-digit traffic, released by a load step.
+mod common;
+use common::params;
+use usm_drive_physics::ledger::{closure, stored, E_IN};
+use usm_drive_physics::{state, Formulation, Inputs, State, Stepper, Waveform};
+
+const TOL: f64 = 1e-6;
+
+/// The rated start-up at 1 ms steps until the stepper holds a steady
+/// state (at most 400 ms): the state, the stepper and the time.
+fn held_after_start_up(p: &usm_drive_physics::DriveParams) -> (State, Stepper, f64) {
+    let u = Inputs::RATED;
+    let mut s = State::at_rest(p, &u).unwrap();
+    let mut st = Stepper::new(TOL, p.formulation).unwrap();
+    for k in 0..400 {
+        st.advance(p, &u, &mut s, k as f64 * 1e-3, 1e-3).unwrap();
+        if st.hold().is_some() {
+            return (s, st, (k + 1) as f64 * 1e-3);
+        }
+    }
+    panic!("no steady state held within 400 ms");
+}
+
+/// 50 held 1 ms steps against the same 50 integrated by a fresh stepper
+/// from the same state: the solver states within the tolerance, φ_R and
+/// every energy within 1e-6 of their scale, and the held run's ledger
+/// closes to 1e-8 of its input.
+#[test]
+fn a_held_steady_state_is_the_integrated_one() {
+    let p = params(Formulation::Envelope, Waveform::Square);
+    let u = Inputs::RATED;
+    let (s0, mut held, t0) = held_after_start_up(&p);
+    println!("held from t = {t0} s, omega_R = {}", s0.x[state::OMEGA_R]);
+    let mut free = Stepper::new(TOL, p.formulation).unwrap();
+    let (mut a, mut b) = (s0, s0);
+    let work = held.stats();
+    for k in 0..50 {
+        let t = t0 + k as f64 * 1e-3;
+        held.advance(&p, &u, &mut a, t, 1e-3).unwrap();
+        free.advance(&p, &u, &mut b, t, 1e-3).unwrap();
+    }
+    assert!(held.hold().is_some());
+    assert_eq!(held.stats(), work, "a held step does no solver work");
+    let n = usm_drive_physics::nominals(p.formulation);
+    for k in 0..usm_drive_physics::N {
+        let scale = n[k] + a.x[k].abs();
+        let d = (a.x[k] - b.x[k]).abs() / scale;
+        println!("state {k}: {d:.2e} of its scale");
+        assert!(d < TOL, "state {k}: {} vs {}", a.x[k], b.x[k]);
+    }
+    let e_in = a.energy[E_IN] - s0.energy[E_IN];
+    for k in 0..a.energy.len() {
+        let d = (a.energy[k] - b.energy[k]).abs() / e_in;
+        assert!(d < TOL, "energy {k}: {} vs {}", a.energy[k], b.energy[k]);
+    }
+    let c = closure(
+        &s0.energy,
+        &stored(&p, &u, &s0.x),
+        &a.energy,
+        &stored(&p, &u, &a.x),
+    );
+    println!(
+        "held ledger residual {:.2e} of the input",
+        c.residual / c.input
+    );
+    assert!((c.residual / c.input).abs() < 1e-8, "{c:?}");
+}
+
+/// V_dc moved in its last digits every step (a controller's traffic)
+/// keeps the hold; a load step (M_L 0.5 → 0.8 N·m) releases it and the
+/// rotor slows.
+#[test]
+fn last_digit_traffic_keeps_the_hold_and_a_load_step_releases_it() {
+    let p = params(Formulation::Envelope, Waveform::Square);
+    let (mut s, mut st, t0) = held_after_start_up(&p);
+    let mut u = Inputs::RATED;
+    let omega0 = s.x[state::OMEGA_R];
+    for k in 0..10 {
+        u.v_dc = Inputs::RATED.v_dc * (1.0 + 1e-13 * (k as f64 + 1.0));
+        st.advance(&p, &u, &mut s, t0 + k as f64 * 1e-3, 1e-3)
+            .unwrap();
+        assert!(st.hold().is_some(), "released at step {k}");
+    }
+    assert_eq!(s.x[state::OMEGA_R], omega0);
+    u.m_l = 0.8;
+    st.advance(&p, &u, &mut s, t0 + 10e-3, 1e-3).unwrap();
+    assert!(st.hold().is_none());
+    assert!(s.x[state::OMEGA_R] < omega0 - 1e-3 * omega0.abs());
+}
