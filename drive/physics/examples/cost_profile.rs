@@ -4,17 +4,63 @@
 //! steps, rejections, evaluations and Jacobians (one LU factorisation per
 //! attempt, accepted or rejected), and at its end the cost of one
 //! right-hand side and the contact evaluations of its period average.
+//! Also whether a steady state is held at the window's end.
 //! `cargo run --release -p usm_drive_physics --example cost_profile [-- TOL]`.
+//!
+//! With `inst` first (`-- inst [TOL]`): formulation 1 (square wave, as the
+//! FMU's default) over its first 1 ms from rest at 0.1 ms steps, per
+//! 0.1 ms the wall time and the solver's work, and the steps per carrier
+//! period.
 use std::time::Instant;
 use usm_contact_physics::average::period_average_report;
-use usm_drive_physics::{envelope, rhs, state, DriveParams, Inputs, State, Stepper};
+use usm_drive_physics::{envelope, rhs, state, DriveParams, Formulation, Inputs, State, Stepper};
+
+/// Formulation 1's first ms at 0.1 ms steps.
+fn instantaneous(tol: f64) {
+    let p = DriveParams {
+        formulation: Formulation::Instantaneous,
+        ..DriveParams::default()
+    };
+    let u = Inputs::RATED;
+    let mut s = State::at_rest(&p, &u).unwrap();
+    let mut st = Stepper::new(tol, p.formulation).unwrap();
+    let start = Instant::now();
+    let mut prev = st.stats();
+    for k in 0..10 {
+        let t0 = Instant::now();
+        st.advance(&p, &u, &mut s, k as f64 * 1e-4, 1e-4).unwrap();
+        let now = st.stats();
+        println!(
+            "{:.1}-{:.1} ms: wall {:.2} ms, steps {} ({:.0} per carrier period), rejected {}, rhs {}, jacobians {}",
+            k as f64 * 0.1,
+            (k + 1) as f64 * 0.1,
+            t0.elapsed().as_secs_f64() * 1e3,
+            now.steps - prev.steps,
+            (now.steps - prev.steps) as f64 / (1e-4 * u.f_s),
+            now.rejected - prev.rejected,
+            now.rhs_evals - prev.rhs_evals,
+            now.jacobians - prev.jacobians
+        );
+        prev = now;
+    }
+    println!(
+        "tolerance {tol:e}: {:.1} ms of wall time per simulated ms, omega_R {:.6e} rad/s at 1 ms",
+        start.elapsed().as_secs_f64() * 1e3,
+        s.x[state::OMEGA_R]
+    );
+}
 
 fn main() {
+    let mut args: Vec<String> = std::env::args().skip(1).collect();
+    if args.first().is_some_and(|a| a == "inst") {
+        let tol = args
+            .get(1)
+            .map_or(1e-8, |a| a.parse().expect("a tolerance"));
+        return instantaneous(tol);
+    }
     let p = DriveParams::default();
     let mut u = Inputs::RATED;
-    let tol = std::env::args()
-        .nth(1)
-        .map_or(1e-8, |a| a.parse().expect("a tolerance"));
+    let tol = args.pop().map_or(1e-8, |a| a.parse().expect("a tolerance"));
     let mut s = State::at_rest(&p, &u).unwrap();
     let mut st = Stepper::new(tol, p.formulation).unwrap();
     let ends = [0.005, 0.02, 0.05, 0.1, 0.2, 0.5, 0.52, 0.6, 1.0];
@@ -44,7 +90,7 @@ fn main() {
         }
         let per = t1.elapsed().as_secs_f64() / n as f64;
         println!(
-            "{t_prev:.3}-{end:.3} s: wall {:.2} ms, steps {}, rejected {}, rhs {}, jacobians {}; at the end: omega_R {:.4}, w1 {:.4e}, w2 {:.4e}, phi_m {:.2} deg, rhs {:.2} us, {} contact evaluations",
+            "{t_prev:.3}-{end:.3} s: wall {:.2} ms, steps {}, rejected {}, rhs {}, jacobians {}; at the end: omega_R {:.4}, w1 {:.4e}, w2 {:.4e}, phi_m {:.2} deg, rhs {:.2} us, {} contact evaluations, held {}",
             wall * 1e3,
             now.steps - prev.steps,
             now.rejected - prev.rejected,
@@ -55,7 +101,8 @@ fn main() {
             a.w_hat[1],
             a.phi_m.to_degrees(),
             per * 1e6,
-            rep.evaluations
+            rep.evaluations,
+            st.hold().is_some()
         );
         t_prev = end;
         prev = now;
