@@ -98,7 +98,8 @@ mod tests {
     use super::*;
 
     /// Block-diagonal 2 × 2 oscillators −σ ± iω and a real pole, in a
-    /// similarity transform that mixes them (non-normal), scaled far apart.
+    /// similarity transform that mixes them (non-normal).
+    #[allow(clippy::needless_range_loop)] // T⁻¹ column by column
     fn mixed(sigma: [f64; 2], omega: [f64; 2], real: f64) -> [[f64; 5]; 5] {
         let mut d = [[0.0; 5]; 5];
         for k in 0..2 {

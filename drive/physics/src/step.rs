@@ -389,12 +389,18 @@ impl Rhs<N_SOLVER> for Piece<'_> {
     }
 
     /// The contact's Jacobian costs about one evaluation in formulation 1:
-    /// fresh at every step (a true Rosenbrock method); the period average's
-    /// costs about three averages in formulation 2: reused.
+    /// fresh at every step (a true Rosenbrock method). The envelope's costs
+    /// about 25 right-hand sides (the period average's): reused for 32
+    /// accepted steps, a W-method's order holds with a stale one and two
+    /// rejections in a row refresh it. Over the rated start-up at 1e-8
+    /// (`--example cost_profile`) that takes 516 → 134 Jacobians for 4 109 →
+    /// 4 203 steps (62 → 34 rejected), 4.8 % fewer instructions in the
+    /// stepper (callgrind); 128 would take 36 for 4 485 steps, and 1 146
+    /// instead of 905 at 1e-6.
     fn max_jacobian_age(&self) -> u32 {
         match self.p.formulation {
             Formulation::Instantaneous => 1,
-            Formulation::Envelope => usm_solver::MAX_JAC_AGE,
+            Formulation::Envelope => 4 * usm_solver::MAX_JAC_AGE,
         }
     }
 }

@@ -45,16 +45,15 @@ fn a_held_steady_state_is_the_integrated_one() {
     assert!(held.hold().is_some());
     assert_eq!(held.stats(), work, "a held step does no solver work");
     let n = usm_drive_physics::nominals(p.formulation);
-    for k in 0..usm_drive_physics::N {
-        let scale = n[k] + a.x[k].abs();
-        let d = (a.x[k] - b.x[k]).abs() / scale;
+    for (k, ((xa, xb), nom)) in a.x.iter().zip(&b.x).zip(&n).enumerate() {
+        let d = (xa - xb).abs() / (nom + xa.abs());
         println!("state {k}: {d:.2e} of its scale");
-        assert!(d < TOL, "state {k}: {} vs {}", a.x[k], b.x[k]);
+        assert!(d < TOL, "state {k}: {xa} vs {xb}");
     }
     let e_in = a.energy[E_IN] - s0.energy[E_IN];
-    for k in 0..a.energy.len() {
-        let d = (a.energy[k] - b.energy[k]).abs() / e_in;
-        assert!(d < TOL, "energy {k}: {} vs {}", a.energy[k], b.energy[k]);
+    for (k, (ea, eb)) in a.energy.iter().zip(&b.energy).enumerate() {
+        let d = (ea - eb).abs() / e_in;
+        assert!(d < TOL, "energy {k}: {ea} vs {eb}");
     }
     let c = closure(
         &s0.energy,
