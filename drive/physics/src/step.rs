@@ -109,6 +109,29 @@ impl Stepper {
         self.hold.as_ref()
     }
 
+    /// After a restored or deserialised state: keeps the hold only if it
+    /// still holds at `s` (the same solver states, within the steady
+    /// tolerance of a stable equilibrium under the inputs it was found at,
+    /// checked on a copy of the solver so that the stepper stays as it was
+    /// serialised), as USMContact re-derives its own. A genuine hold passes
+    /// (the same computation on the same cached Jacobian), so a restored
+    /// run continues bit for bit.
+    pub fn recheck_hold(&mut self, p: &DriveParams, s: &State, t: f64) {
+        let Some(hold) = self.hold else { return };
+        let y = SOLVER_STATES.map(|k| s.x[k]);
+        let mut piece = Piece::new(p, &hold.inputs, s, t);
+        let still = p.formulation == Formulation::Envelope
+            && y == hold.y
+            && self
+                .solver
+                .clone()
+                .equilibrium_distance(&mut piece, t, &y)
+                .is_some_and(|d| d <= usm_solver::STEADY_TOLERANCE);
+        if !still {
+            self.hold = None;
+        }
+    }
+
     pub fn tolerance(&self) -> f64 {
         self.solver.rtol()
     }

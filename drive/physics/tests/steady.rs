@@ -89,3 +89,39 @@ fn last_digit_traffic_keeps_the_hold_and_a_load_step_releases_it() {
     assert!(st.hold().is_none());
     assert!(s.x[state::OMEGA_R] < omega0 - 1e-3 * omega0.abs());
 }
+
+/// A restored hold: kept when genuine (and the run continues bit for bit),
+/// dropped when its states are no longer the state's or not steady (a hold
+/// moved onto the state of the start-up's 5th ms).
+#[test]
+fn a_restored_hold_is_rechecked() {
+    let p = params(Formulation::Envelope, Waveform::Square);
+    let u = Inputs::RATED;
+    let (s, st, t) = held_after_start_up(&p);
+    let json = serde_json::to_string(&st).unwrap();
+    let mut restored: Stepper = serde_json::from_str(&json).unwrap();
+    restored.recheck_hold(&p, &s, t);
+    assert_eq!(restored, st, "a genuine hold is kept as it was");
+    let (mut a, mut b, mut st_a) = (s, s, st.clone());
+    st_a.advance(&p, &u, &mut a, t, 1e-3).unwrap();
+    restored.advance(&p, &u, &mut b, t, 1e-3).unwrap();
+    assert_eq!(a, b);
+
+    let mut moved = s;
+    moved.x[state::OMEGA_R] *= 1.0 + 1e-6;
+    let mut r: Stepper = serde_json::from_str(&json).unwrap();
+    r.recheck_hold(&p, &moved, t);
+    assert!(r.hold().is_none(), "states no longer the held ones");
+
+    let early = common::run(&p, &u, TOL, 1e-3, 5e-3).pop().unwrap().1;
+    let mut v: serde_json::Value = serde_json::from_str(&json).unwrap();
+    let y: Vec<f64> = usm_drive_physics::SOLVER_STATES
+        .iter()
+        .map(|&k| early.x[k])
+        .collect();
+    v["hold"]["y"] = serde_json::json!(y);
+    let mut r: Stepper = serde_json::from_value(v).unwrap();
+    assert!(r.hold().is_some());
+    r.recheck_hold(&p, &early, 5e-3);
+    assert!(r.hold().is_none(), "a hold at a state that is not steady");
+}

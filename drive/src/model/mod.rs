@@ -333,7 +333,8 @@ impl fmi2_shell::Model for UsmDrive {
     }
 
     /// Checks every field of a restored or deserialised state
-    /// (`validate.rs`); the caches are dropped.
+    /// (`validate.rs`); the caches are dropped, and the stepper's
+    /// steady-state hold is kept only if it still holds.
     fn validate(
         &mut self,
         exp: &Experiment,
@@ -341,7 +342,12 @@ impl fmi2_shell::Model for UsmDrive {
         interface: Interface,
     ) -> Result<(), String> {
         self.invalidate();
-        validate::check_fields(self, exp, mode, interface)
+        validate::check_fields(self, exp, mode, interface)?;
+        let (p, s, t) = (self.drive_params(), self.physics_state(), self.time);
+        if let Some(stepper) = self.stepper.as_mut() {
+            stepper.recheck_hold(&p, &s, t);
+        }
+        Ok(())
     }
 }
 
