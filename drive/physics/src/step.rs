@@ -411,18 +411,22 @@ impl Rhs<N_SOLVER> for Piece<'_> {
         })
     }
 
-    /// The contact's Jacobian costs about one evaluation in formulation 1:
-    /// fresh at every step (a true Rosenbrock method). The envelope's costs
-    /// about 25 right-hand sides (the period average's): reused for 32
-    /// accepted steps, a W-method's order holds with a stale one and two
-    /// rejections in a row refresh it. Over the rated start-up at 1e-8
-    /// (`--example cost_profile`) that takes 516 → 134 Jacobians for 4 109 →
-    /// 4 203 steps (62 → 34 rejected), 4.8 % fewer instructions in the
-    /// stepper (callgrind); 128 would take 36 for 4 485 steps, and 1 146
-    /// instead of 905 at 1e-6.
+    /// The Jacobian is kept over accepted steps (a W-method's order holds
+    /// with a stale one; two rejections in a row refresh it). Formulation
+    /// 1: the contact's costs about one evaluation, yet with the steps at
+    /// about 1/200 of a carrier period it barely moves from one step to the
+    /// next: kept 8 steps (the solver's default) instead of fresh at every
+    /// step, the first ms from rest takes the same steps and 18 % fewer
+    /// instructions at 1e-8 (901 → 735 million) and at 1e-6 (196 → 160),
+    /// `cost_profile -- inst TOL` under callgrind. The envelope's costs
+    /// about 25 right-hand sides (the period average's): kept 32 steps.
+    /// Over the rated start-up at 1e-8 (`--example cost_profile`) that
+    /// takes 516 → 134 Jacobians for 4 109 → 4 203 steps (62 → 34
+    /// rejected), 4.8 % fewer instructions in the stepper (callgrind); 128
+    /// would take 36 for 4 485 steps, and 1 146 instead of 905 at 1e-6.
     fn max_jacobian_age(&self) -> u32 {
         match self.p.formulation {
-            Formulation::Instantaneous => 1,
+            Formulation::Instantaneous => usm_solver::MAX_JAC_AGE,
             Formulation::Envelope => 4 * usm_solver::MAX_JAC_AGE,
         }
     }
