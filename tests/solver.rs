@@ -925,15 +925,32 @@ fn empirical_order_is_three_for_nine_states() {
 }
 
 #[test]
-fn equilibrium_distance_is_not_known_beyond_three_states() {
-    // Stable, at its equilibrium: for N = 3 this would be Some(0).
+fn equilibrium_distance_beyond_three_states() {
+    // Stable, at its equilibrium: Some(0) for any N (the Cayley-transform
+    // test of usm_solver's stability.rs beyond N = 3).
     let (a, ..) = stiff_nine();
     let mut f = move |_t: f64, x: &[f64; N9]| -> [f64; N9] { (a * SVector::from(*x)).into() };
     let mut integ = Integrator::new(1e-6, [1.0; N9]);
-    assert_eq!(integ.equilibrium_distance(&mut f, 0.0, &[0.0; N9]), None);
+    assert_eq!(
+        integ.equilibrium_distance(&mut f, 0.0, &[0.0; N9]),
+        Some(0.0)
+    );
+    // x' = −x off its equilibrium by 1e-6 in x₀: the Newton step is the
+    // offset, RMS over two components of 1e-6 / (1e-6 (1 + 1e-6)) and 0.
     let mut g = |_t: f64, x: &[f64; 2]| [-x[0], -x[1]];
     let mut integ = Integrator::new(1e-6, [1.0; 2]);
-    assert_eq!(integ.equilibrium_distance(&mut g, 0.0, &[0.0; 2]), None);
+    let d = integ
+        .equilibrium_distance(&mut g, 0.0, &[1e-6, 0.0])
+        .unwrap();
+    let want = std::f64::consts::FRAC_1_SQRT_2 / (1.0 + 1e-6);
+    assert!((d - want).abs() < 1e-12, "{d} vs {want}");
+    // Unstable (x' = x) or marginal (a rotation): not known to be stable.
+    let mut up = |_t: f64, x: &[f64; 2]| [x[0], 0.5 * x[1]];
+    let mut integ = Integrator::new(1e-6, [1.0; 2]);
+    assert_eq!(integ.equilibrium_distance(&mut up, 0.0, &[0.0; 2]), None);
+    let mut turn = |_t: f64, x: &[f64; 2]| [x[1], -x[0]];
+    let mut integ = Integrator::new(1e-6, [1.0; 2]);
+    assert_eq!(integ.equilibrium_distance(&mut turn, 0.0, &[0.0; 2]), None);
 }
 
 #[test]
