@@ -19,7 +19,7 @@ pub mod variables;
 pub mod vars;
 
 use crate::physics::excitation::PhaseLaw;
-use crate::solver::{Integrator, SolverError};
+use crate::solver::Integrator;
 pub use rhs::RotorRhs;
 pub use variables::{
     AverageMemo, ContactLaw, ContactMode, Evaluated, Excitation, InputRates, Inputs, Parameters,
@@ -29,7 +29,8 @@ use vars::{state, Var, DEFAULT_TOLERANCE};
 
 /// Distance from an equilibrium (in units of the solver tolerance) below
 /// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
-pub const STEADY_TOLERANCE: f64 = 1e-3;
+pub use fmi2_shell::cosim::STEADY_TOLERANCE;
+use fmi2_shell::cosim::{self, StepPlan};
 
 fn is_envelope(v: Var) -> bool {
     matches!(
@@ -196,13 +197,13 @@ impl UsmContact {
         Ok((at(1.0) - 2.0 * at(0.0) + at(-1.0)) / (dt * dt))
     }
 
-    /// The step limits of a doStep: a step over a rippling right-hand side
-    /// is at most an eighth of the (shortest) carrier period in the step, so
-    /// it cannot alias over the ripple; the number of attempts is the fixed
+    /// The plan of a doStep: a step over a rippling right-hand side is at
+    /// most an eighth of the (shortest) carrier period in the step, so it
+    /// cannot alias over the ripple; the number of attempts is the fixed
     /// [`STEP_BUDGET`], so the work of one call is bounded whatever f_s and
     /// h are.
-    fn limit_steps(&mut self, t0: f64, h: f64, ripples: bool) {
-        let h_max = if ripples {
+    fn step_plan(&self, t0: f64, h: f64, ripples: bool) -> StepPlan {
+        let max_step = if ripples {
             // The fastest carrier over the step, if f_s changes within it.
             let f_s = if self.vars.rates.active {
                 self.vars.max_f_s(t0, t0 + h)
@@ -213,28 +214,25 @@ impl UsmContact {
         } else {
             f64::INFINITY
         };
-        self.solver.set_max_step(h_max);
-        self.solver.set_max_steps(STEP_BUDGET);
+        let (t1, budget) = (t0 + h, STEP_BUDGET);
+        StepPlan {
+            t0,
+            t1,
+            max_step,
+            budget,
+        }
     }
 
     /// Whether `steady_under` of a deserialised state still holds: the same
     /// inputs, a right-hand side constant in time, and the states within
-    /// [`STEADY_TOLERANCE`] of a stable equilibrium (checked on a copy of
-    /// the solver, so the restored state stays as it was serialised).
+    /// [`STEADY_TOLERANCE`] of a stable equilibrium ([`cosim::still_settled`]).
     fn steady_hold_holds(&self) -> bool {
+        let (v, law) = (&self.vars, self.vars.phase_law());
         self.steady_under
-            .is_some_and(|held| self.vars.inputs.same_to_rounding(&held))
-            && !self.vars.ripples()
-            && !self.vars.rates.active
-            && self
-                .solver
-                .clone()
-                .equilibrium_distance(
-                    &mut self.vars.rhs(self.vars.phase_law()),
-                    self.vars.time,
-                    &self.vars.rotor_states(),
-                )
-                .is_some_and(|d| d <= STEADY_TOLERANCE)
+            .is_some_and(|held| v.inputs.same_to_rounding(&held))
+            && !v.ripples()
+            && !v.rates.active
+            && cosim::still_settled(&self.solver, &mut v.rhs(law), v.time, &v.rotor_states())
     }
 
     /// The solver a state in `mode` must have: the start one before
@@ -245,34 +243,17 @@ impl UsmContact {
             Mode::Instantiated | Mode::InitializationMode => DEFAULT_TOLERANCE,
             _ => exp.tolerance.unwrap_or(DEFAULT_TOLERANCE),
         };
-        let expected = Integrator::new(rtol, self.vars.rotor_nominals());
-        let s = &self.solver;
-        if s.rtol() != rtol || s.atol() != expected.atol() || s.nominal() != expected.nominal() {
-            return Err(format!(
-                "solver rtol = {:e}, nominal = {:?}, atol = {:?}, but the experiment and the model give rtol = {rtol:e}, nominal = {:?}, atol = {:?}",
-                s.rtol(),
-                s.nominal(),
-                s.atol(),
-                expected.nominal(),
-                expected.atol()
-            ));
-        }
-        Ok(())
+        cosim::check_solver(&self.solver, rtol, self.vars.rotor_nominals())
     }
 
     /// A state that a whole step left practically unchanged may sit at a
-    /// stable equilibrium of a time-invariant right-hand side; if it is
-    /// within 1e-3 of the tolerance of one, it stays there while the inputs
-    /// do, and later steps need no integration.
+    /// stable equilibrium of a time-invariant right-hand side
+    /// ([`cosim::settled`]): it then stays there while the inputs do, and
+    /// later steps need no integration.
     fn detect_steady_state(&mut self, x0: &Rotor, t1: f64, law: PhaseLaw, log: &Logger) {
         let x = self.vars.rotor_states();
-        if self.solver.distance(x0, &x) > STEADY_TOLERANCE {
-            return;
-        }
-        let d =
-            self.solver
-                .equilibrium_distance(&mut self.vars.rotor_rhs_with_jacobian(law), t1, &x);
-        if d.is_some_and(|d| d <= STEADY_TOLERANCE) {
+        let mut rhs = self.vars.rotor_rhs_with_jacobian(law);
+        if cosim::settled(&mut self.solver, &mut rhs, x0, &x, t1) {
             self.steady_under = Some(self.vars.inputs);
             log.log(
                 Category::Events,
@@ -399,12 +380,7 @@ impl fmi2_shell::Model for UsmContact {
         self.vars.check_law_now()?;
         self.refresh_initial_state()?;
         let rtol = exp.tolerance.unwrap_or(DEFAULT_TOLERANCE);
-        let solver = Integrator::new(rtol, self.vars.rotor_nominals());
-        if solver.rtol() != rtol {
-            // Not clamped: a result computed at another tolerance than the
-            // one asked for would be reported as if it met it.
-            return Err(format!("tolerance {rtol:e} is outside what the solver can honour in double precision ({:e} is the nearest it can)", solver.rtol()));
-        }
+        let solver = cosim::solver_for(rtol, self.vars.rotor_nominals())?;
         // θ = ω_s t since t = 0 (initial_state): the held-f_s law from (0, 0).
         self.vars.anchor = (0.0, 0.0);
         self.vars.anchor_stale = false;
@@ -461,71 +437,51 @@ impl fmi2_shell::Model for UsmContact {
         log: &Logger,
         reached: &mut dyn FnMut(f64),
     ) -> CallResult {
-        let t1 = t0 + h;
         // Inputs set since the last step may leave what the law accepts.
         self.vars.check_law_now().map_err(Failure::Error)?;
         self.anchor_phase(t0);
         let law = self.vars.phase_law();
         // Inputs may have changed the regime since the last step.
         let ripples = self.vars.ripples();
-        self.limit_steps(t0, h, ripples);
+        let plan = self.step_plan(t0, h, ripples);
         // Inputs that follow derivatives are not time-invariant: no hold.
         let time_invariant = !self.vars.rates.active;
-        let held = self.steady_under;
-        if !time_invariant || !held.is_some_and(|h| self.vars.inputs.same_to_rounding(&h)) {
-            self.steady_under = None;
-        }
+        let inputs = self.vars.inputs;
+        cosim::keep_hold(&mut self.steady_under, time_invariant, |held| {
+            inputs.same_to_rounding(held)
+        });
         if h > 0.0 && self.steady_under.is_none() {
-            let x0 = self.vars.rotor_states();
+            let (x0, mut energy) = (self.vars.rotor_states(), self.vars.energy);
             let mut x = x0;
-            let mut energy = self.vars.energy;
+            let quadrature = self.vars.params.integrate_energies.then_some(&mut energy);
             let mut rhs = self.vars.rotor_rhs_with_jacobian(law);
-            let result = if self.vars.params.integrate_energies {
-                self.solver.advance_with_quadrature_reporting(
-                    &mut rhs,
-                    t0,
-                    &mut x,
-                    &mut energy,
-                    t1,
-                    reached,
-                )
-            } else {
-                self.solver
-                    .advance_reporting(&mut rhs, t0, &mut x, t1, reached)
-            };
+            let result = cosim::integrate(
+                &mut self.solver,
+                &mut rhs,
+                plan,
+                &mut x,
+                quadrature,
+                reached,
+            );
             self.vars.set_rotor_states(&x);
             self.vars.energy = energy;
             self.invalidate();
-            if let Err(e) = result {
-                let t = match e {
-                    SolverError::NonFinite { t }
-                    | SolverError::StepTooSmall { t, .. }
-                    | SolverError::TooManySteps { t } => t,
-                };
-                self.vars.time = t;
-                self.vars.x[state::theta] = law.theta(t);
-                let why = match e {
-                    SolverError::TooManySteps { .. } => format!(
-                        "the work budget of {STEP_BUDGET} solver steps per doStep is spent (steps of at most {:.3e} s, as much as it covered of this one, fit in it at these inputs)",
-                        t - t0
-                    ),
-                    other if self.vars.params.contact_law == ContactLaw::Compliant => format!(
-                        "{other} (the compliant layer, contact_law = 2, has no answer at a trial state of the step: docs/contact-model.md section 11.8)"
-                    ),
-                    other => other.to_string(),
-                };
-                return Err(Failure::Discard(format!(
-                    "{why}; stopped at t = {t} s of [{t0}, {t1}] s (fmi2LastSuccessfulTime): retry from a saved FMU state with a shorter communication step"
-                )));
+            if let Err(stop) = result {
+                self.vars.time = stop.t();
+                self.vars.x[state::theta] = law.theta(stop.t());
+                let compliant = self.vars.params.contact_law == ContactLaw::Compliant;
+                return Err(stop.discard(|e| compliant.then(|| format!(
+                    "{e} (the compliant layer, contact_law = 2, has no answer at a trial state of the step: docs/contact-model.md section 11.8)"
+                ))));
             }
             if !ripples && time_invariant {
-                self.detect_steady_state(&x0, t1, law, log);
+                self.detect_steady_state(&x0, plan.t1, law, log);
             }
         } else if h > 0.0 && self.vars.params.integrate_energies {
             self.hold_energies(h)?;
         }
-        self.vars.x[state::theta] = law.theta(t1);
-        self.vars.time = t1;
+        self.vars.x[state::theta] = law.theta(plan.t1);
+        self.vars.time = plan.t1;
         self.invalidate();
         Ok(())
     }
