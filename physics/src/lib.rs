@@ -18,6 +18,7 @@ pub mod params;
 pub mod roots;
 pub mod rotor;
 pub mod steady;
+pub mod system;
 
 pub use average::{period_average, Averaged, Envelope};
 pub use contact::{evaluate, Contact, ContactCase, ModalMotion};

@@ -14,12 +14,13 @@
 //! fundamentals F_d1, F_d2 at the phase θ add their θ-derivative.
 #![forbid(unsafe_code)]
 use super::law::law_error;
-use super::variables::{modal_direction, sinusoidal_direction, Excitation};
+use super::variables::Excitation;
 use super::vars::{input, state, Direction, Var, N_UNKNOWNS, UNKNOWNS};
-use super::{ContactMode, Variables};
+use super::{ContactMode, Inputs, Variables};
 use crate::physics::average::AveragedJacobian;
 use crate::physics::jacobian::{contact_jacobian, Out};
 use crate::physics::law::{period_average_jacobian_with, Law};
+use crate::physics::system::sinusoidal_direction;
 
 /// Where the envelope outputs start in [`UNKNOWNS`] (the rows of
 /// [`Variables::directional`]).
@@ -122,10 +123,15 @@ impl Variables {
         let (dx, du) = (&d.dx, &d.du);
         let theta = x[state::theta];
         let (m, dm) = match self.params.excitation {
-            Excitation::ModalInputs => (i.modal(), modal_direction(du)),
+            Excitation::ModalInputs => (i.modal(), Inputs::from_array(*du).modal()),
             Excitation::Sinusoidal => (
                 i.sinusoidal().carrier().at_phase(theta),
-                sinusoidal_direction(&i, theta, du, dx[state::theta]),
+                sinusoidal_direction(
+                    &i.sinusoidal(),
+                    theta,
+                    &Inputs::from_array(*du).sinusoidal(),
+                    dx[state::theta],
+                ),
             ),
         };
         let cj = contact_jacobian(&self.contact(), &m, x[state::w_R], x[state::omega_R]);

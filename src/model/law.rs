@@ -15,11 +15,11 @@
 //!
 //! None of them ever falls back to the rigid law silently.
 #![forbid(unsafe_code)]
-use super::variables::{Evaluated, Rotor};
+use super::variables::Evaluated;
 use super::vars::state;
 use super::{ContactLaw, ContactMode, Excitation, Inputs, Variables};
 use crate::physics::compliant::Layer;
-use crate::physics::law::{compliant_evaluate, period_average_with, Law};
+use crate::physics::law::{compliant_evaluate, Law};
 use crate::physics::PhysicsError;
 
 /// The message of a physics error of the compliant law.
@@ -66,38 +66,6 @@ impl Variables {
             ));
         }
         Ok(())
-    }
-
-    /// (F_Rz, M_R, p_t, p_n) of the compliant law for the rotor's
-    /// right-hand side at the inputs `i`, carrier phase θ and states `x`:
-    /// the period averages (contact_mode = 2) or the instantaneous field
-    /// (contact_mode = 1, the ideal wave). Not a number where the law has
-    /// no answer, so that the solver stops there (the message is the
-    /// evaluation's, [`Self::check_law_now`] or [`law_error`]).
-    pub(super) fn compliant_forces(
-        &self,
-        layer: &Layer,
-        i: &Inputs,
-        theta: f64,
-        x: &Rotor,
-    ) -> [f64; 4] {
-        let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
-        let (p, exc) = (self.contact(), i.sinusoidal());
-        let refused = self.params.excitation != Excitation::Sinusoidal;
-        match self.params.contact_mode {
-            _ if refused => [f64::NAN; 4],
-            ContactMode::PeriodAveraged => {
-                period_average_with(&Law::Compliant(*layer), &p, &exc, w_r, omega_r)
-                    .map_or([f64::NAN; 4], |a| {
-                        [a.avg.f_rz, a.avg.m_r, a.avg.p_t, a.avg.p_n]
-                    })
-            }
-            ContactMode::Instantaneous if exc.is_ideal() => {
-                compliant_evaluate(layer, &p, &exc, theta, w_r, omega_r)
-                    .map_or([f64::NAN; 4], |c| [c.f_rz, c.m_r, c.p_t, c.p_n])
-            }
-            ContactMode::Instantaneous => [f64::NAN; 4],
-        }
     }
 
     /// The instantaneous outputs of the compliant law into `e` (which holds

@@ -8,9 +8,10 @@ use serde::{Deserialize, Serialize};
 use super::rhs::RotorRhs;
 use super::vars::{input, state, Computed, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
+use crate::physics::system::{sinusoidal_direction, Drive, Mode, Source, System};
 use crate::physics::{
-    self, compliant::CompliantAveraged, excitation::Carrier, excitation::PhaseLaw, law::Law,
-    rotor_rhs, ContactParams, Envelope, ModalMotion, RotorParams, Sinusoidal,
+    self, compliant::CompliantAveraged, excitation::PhaseLaw, law::Law, rotor_rhs, ContactParams,
+    Envelope, ModalMotion, RotorParams, Sinusoidal,
 };
 
 /// The arguments of a period average (law, contact, excitation, w_R, ω_R).
@@ -105,6 +106,18 @@ impl Inputs {
             w2: self.w2,
             w1_dot: self.w1_dot,
             w2_dot: self.w2_dot,
+        }
+    }
+
+    /// What these inputs give the physics' [`System`] (or, for a
+    /// direction or the rates of the inputs, its change).
+    pub fn drive(&self) -> Drive {
+        let (wave, modal) = (self.sinusoidal(), self.modal());
+        Drive {
+            wave,
+            modal,
+            f_n: self.f_n,
+            m_l: self.m_l,
         }
     }
 }
@@ -209,12 +222,30 @@ impl Variables {
         self.inputs.at(&self.rates, self.time)
     }
 
+    /// The contact and the rotor as the physics' one right-hand side: the
+    /// law, mode and excitation the parameters select, and their values.
+    pub fn system(&self) -> System {
+        let mode = match self.params.contact_mode {
+            ContactMode::Instantaneous => Mode::Instantaneous,
+            ContactMode::PeriodAveraged => Mode::PeriodAveraged,
+        };
+        let source = match self.params.excitation {
+            Excitation::Sinusoidal => Source::Sinusoidal,
+            Excitation::ModalInputs => Source::ModalInputs,
+        };
+        let (law, contact, rotor) = (self.law(), self.contact(), self.rotor());
+        System {
+            law,
+            mode,
+            source,
+            contact,
+            rotor,
+        }
+    }
+
     /// The stator's modal motion for inputs `i` at carrier phase θ.
     fn modal(&self, i: &Inputs, theta: f64) -> ModalMotion {
-        match self.params.excitation {
-            Excitation::Sinusoidal => i.sinusoidal().carrier().at_phase(theta),
-            Excitation::ModalInputs => i.modal(),
-        }
+        self.system().modal(&i.drive(), theta)
     }
 
     /// The rotor states, the first three of the state vector.
@@ -276,13 +307,14 @@ impl Variables {
     /// carrier phase along `law` and the inputs along their derivatives
     /// (held if none are set): the hot path, no diagnostics.
     pub fn rhs(&self, law: PhaseLaw) -> impl Fn(f64, &Rotor) -> Rotor + '_ {
+        let (system, held) = (self.system(), self.inputs.drive());
         let carrier = self.sinusoidal().carrier();
         move |t, x| {
             if self.rates.active {
                 let i = self.inputs.at(&self.rates, t);
-                self.rotor_rhs(&i, &i.sinusoidal().carrier(), law.theta(t), x)
+                system.rhs(&i.drive(), &i.sinusoidal().carrier(), law.theta(t), x)
             } else {
-                self.rotor_rhs(&self.inputs, &carrier, law.theta(t), x)
+                system.rhs(&held, &carrier, law.theta(t), x)
             }
         }
     }
@@ -292,69 +324,12 @@ impl Variables {
     pub fn rotor_rhs_with_jacobian(&self, law: PhaseLaw) -> RotorRhs<'_> {
         RotorRhs {
             vars: self,
+            system: self.system(),
+            held: self.inputs.drive(),
             law,
             carrier: self.sinusoidal().carrier(),
             ripples: self.ripples(),
         }
-    }
-
-    /// [`Self::rotor_rhs`] and the powers the energies integrate,
-    /// [`Energy`] order: (p_n, p_t, M_R ω_R, M_L ω_R).
-    #[inline]
-    pub(super) fn rotor_rhs_powers(
-        &self,
-        i: &Inputs,
-        carrier: &Carrier,
-        theta: f64,
-        x: &Rotor,
-    ) -> (Rotor, [f64; N_ENERGY]) {
-        let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
-        if let Law::Compliant(layer) = self.law() {
-            let [f_rz, m_r, p_t, p_n] = self.compliant_forces(&layer, i, theta, x);
-            let dx = rotor_rhs(&self.rotor(), x, f_rz, m_r, i.f_n, i.m_l);
-            return (dx, [p_n, p_t, m_r * omega_r, i.m_l * omega_r]);
-        }
-        let (f_rz, m_r, p_t, p_n) = match (self.params.contact_mode, self.params.excitation) {
-            (ContactMode::Instantaneous, Excitation::Sinusoidal) => {
-                physics::contact::forces_and_powers(
-                    &self.contact(),
-                    &carrier.at_phase(theta),
-                    w_r,
-                    omega_r,
-                )
-            }
-            (ContactMode::Instantaneous, Excitation::ModalInputs) => {
-                physics::contact::forces_and_powers(&self.contact(), &i.modal(), w_r, omega_r)
-            }
-            (ContactMode::PeriodAveraged, _) => {
-                let a = physics::period_average(&self.contact(), &i.sinusoidal(), w_r, omega_r);
-                (a.f_rz, a.m_r, a.p_t, a.p_n)
-            }
-        };
-        let dx = rotor_rhs(&self.rotor(), x, f_rz, m_r, i.f_n, i.m_l);
-        (dx, [p_n, p_t, m_r * omega_r, i.m_l * omega_r])
-    }
-
-    #[inline]
-    pub(super) fn rotor_rhs(&self, i: &Inputs, carrier: &Carrier, theta: f64, x: &Rotor) -> Rotor {
-        let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
-        if let Law::Compliant(layer) = self.law() {
-            let [f_rz, m_r, ..] = self.compliant_forces(&layer, i, theta, x);
-            return rotor_rhs(&self.rotor(), x, f_rz, m_r, i.f_n, i.m_l);
-        }
-        let (f_rz, m_r) = match (self.params.contact_mode, self.params.excitation) {
-            (ContactMode::Instantaneous, Excitation::Sinusoidal) => {
-                physics::contact::forces(&self.contact(), &carrier.at_phase(theta), w_r, omega_r)
-            }
-            (ContactMode::Instantaneous, Excitation::ModalInputs) => {
-                physics::contact::forces(&self.contact(), &i.modal(), w_r, omega_r)
-            }
-            (ContactMode::PeriodAveraged, _) => {
-                let a = physics::period_average(&self.contact(), &i.sinusoidal(), w_r, omega_r);
-                (a.f_rz, a.m_r)
-            }
-        };
-        rotor_rhs(&self.rotor(), x, f_rz, m_r, i.f_n, i.m_l)
     }
 
     /// du/dt of every input now along its derivatives (0 where none is set).
@@ -371,12 +346,12 @@ impl Variables {
     /// derivatives (excitation = 2), or the sinusoidal excitation's rate with
     /// θ̇ = 2π f_s, θ̈ = 2π ḟ_s and the rates of ŵ1, ŵ2, φm (§7).
     fn modal_rate(&self, i: &Inputs) -> ModalMotion {
-        let u = self.input_rates_now();
+        let u = Inputs::from_array(self.input_rates_now()).drive();
         match self.params.excitation {
-            Excitation::ModalInputs => modal_direction(&u),
+            Excitation::ModalInputs => u.modal,
             Excitation::Sinusoidal => {
                 let theta_dot = std::f64::consts::TAU * i.f_s;
-                sinusoidal_direction(i, self.x[state::theta], &u, theta_dot)
+                sinusoidal_direction(&i.sinusoidal(), self.x[state::theta], &u.wave, theta_dot)
             }
         }
     }
@@ -623,42 +598,6 @@ impl Variables {
             self.start_x[k] = value.as_f64();
             self.x = self.start_x;
         }
-    }
-}
-
-/// The change of the modal inputs' motion (excitation = 2) along a
-/// direction `du` of the inputs (slots of [`Inputs::to_array`]).
-pub(super) fn modal_direction(du: &[f64; N_INPUTS]) -> ModalMotion {
-    ModalMotion {
-        w1: du[input::w1],
-        w2: du[input::w2],
-        w1_dot: du[input::w1_dot],
-        w2_dot: du[input::w2_dot],
-    }
-}
-
-/// The change of the sinusoidal modal motion (§7) at carrier phase θ,
-/// w1 = ŵ1 sin θ, w2 = ŵ2 sin(θ + φm), ẇ1 = ŵ1 ω_s cos θ,
-/// ẇ2 = ŵ2 ω_s cos(θ + φm) with ω_s = 2π f_s, along a direction `du` of
-/// the inputs (ŵ1, ŵ2, φm, f_s enter) and `d_theta` of θ. With the input
-/// rates and θ̇ = 2π f_s it is the motion's time derivative.
-pub(super) fn sinusoidal_direction(
-    i: &Inputs,
-    theta: f64,
-    du: &[f64; N_INPUTS],
-    d_theta: f64,
-) -> ModalMotion {
-    let tau = std::f64::consts::TAU;
-    let (s1, c1) = theta.sin_cos();
-    let (s2, c2) = (theta + i.phi_m).sin_cos();
-    let (ws, d_ws) = (tau * i.f_s, tau * du[input::f_s]);
-    let (a1, a2, d_phi) = (du[input::w1_hat], du[input::w2_hat], du[input::phi_m]);
-    let d_theta2 = d_theta + d_phi;
-    ModalMotion {
-        w1: a1 * s1 + i.w1_hat * d_theta * c1,
-        w2: a2 * s2 + i.w2_hat * d_theta2 * c2,
-        w1_dot: (a1 * ws + i.w1_hat * d_ws) * c1 - i.w1_hat * ws * d_theta * s1,
-        w2_dot: (a2 * ws + i.w2_hat * d_ws) * c2 - i.w2_hat * ws * d_theta2 * s2,
     }
 }
 
