@@ -15,11 +15,9 @@
 //!
 //! None of them ever falls back to the rigid law silently.
 #![forbid(unsafe_code)]
-use super::variables::Evaluated;
-use super::vars::state;
-use super::{ContactLaw, ContactMode, Excitation, Inputs, Variables};
+use super::{ContactLaw, ContactMode, Excitation, Variables};
 use crate::physics::compliant::Layer;
-use crate::physics::law::{compliant_evaluate, Law};
+use crate::physics::law::Law;
 use crate::physics::PhysicsError;
 
 /// The message of a physics error of the compliant law.
@@ -65,37 +63,6 @@ impl Variables {
                 i.w1_hat, i.w2_hat, i.phi_m
             ));
         }
-        Ok(())
-    }
-
-    /// The instantaneous outputs of the compliant law into `e` (which holds
-    /// the rigid law's geometry: k x_c, d_sp, ŵ, v̂_h, the same for both
-    /// laws): `compliant::evaluate` at the carrier phase θ, as it is.
-    pub(super) fn compliant_instant(
-        &self,
-        layer: &Layer,
-        i: &Inputs,
-        e: &mut Evaluated,
-    ) -> Result<(), String> {
-        let x = &self.x;
-        let c = compliant_evaluate(
-            layer,
-            &self.contact(),
-            &i.sinusoidal(),
-            x[state::theta],
-            x[state::w_R],
-            x[state::omega_R],
-        )
-        .map_err(|e| law_error(&e))?;
-        e.f_rz = c.f_rz;
-        e.m_r = c.m_r;
-        e.p_t = c.p_t;
-        e.p_n = c.p_n;
-        e.f_d1 = c.f_d1;
-        e.f_d2 = c.f_d2;
-        e.kx0 = c.kx0;
-        e.friction_loss = c.friction_loss;
-        e.stick_fraction = c.stick_fraction;
         Ok(())
     }
 }

@@ -10,8 +10,8 @@ use super::vars::{input, state, Computed, Var, N_INPUTS, N_STATES, STATE_NOMINAL
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
 use crate::physics::system::{sinusoidal_direction, Drive, Mode, Source, System};
 use crate::physics::{
-    self, compliant::CompliantAveraged, excitation::PhaseLaw, law::Law, rotor_rhs, ContactParams,
-    Envelope, ModalMotion, RotorParams, Sinusoidal,
+    self, compliant::CompliantAveraged, excitation::PhaseLaw, law::Law, ContactParams, Envelope,
+    ModalMotion, RotorParams, Sinusoidal,
 };
 
 /// The arguments of a period average (law, contact, excitation, w_R, ω_R).
@@ -123,27 +123,7 @@ impl Inputs {
 }
 
 /// Everything the model computes at one (t, x): outputs, diagnostics, derivatives.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Evaluated {
-    pub m_r: f64,
-    pub f_rz: f64,
-    pub p_t: f64,
-    pub p_n: f64,
-    pub f_d1: f64,
-    pub f_d2: f64,
-    pub kx0: f64,
-    pub kx_c: f64,
-    pub d_sp: f64,
-    pub w_hat: f64,
-    pub v_h_hat: f64,
-    /// The friction loss, W (`P_fric`).
-    pub friction_loss: f64,
-    /// The share of the contact length that sticks (0 with the rigid law).
-    pub stick_fraction: f64,
-    pub dx: [f64; N_STATES],
-    /// The envelope of the modal forces, when it was computed.
-    pub envelope: Option<Envelope>,
-}
+pub use crate::physics::system::Evaluated;
 
 /// Parameters, inputs, states and time of one instance.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -428,74 +408,19 @@ impl Variables {
     pub fn evaluate_memo(&self, memo: &mut AverageMemo) -> Result<Evaluated, String> {
         self.check_law_now()?;
         let (x, i) = (&self.x, self.inputs_now());
-        let theta = x[state::theta];
-        let c = physics::evaluate(
-            &self.contact(),
-            &self.modal(&i, theta),
-            x[state::w_R],
-            x[state::omega_R],
-        );
-        let mut e = Evaluated {
-            m_r: c.m_r,
-            f_rz: c.f_rz,
-            p_t: c.p_t,
-            p_n: c.p_n,
-            f_d1: c.f_d1,
-            f_d2: c.f_d2,
-            kx0: c.kx0,
-            kx_c: c.kx_c,
-            d_sp: c.d_sp,
-            w_hat: c.w_hat,
-            v_h_hat: c.v_h_hat,
-            friction_loss: c.p_t - c.m_r * x[state::omega_R],
-            stick_fraction: 0.0,
-            dx: [0.0; N_STATES],
-            envelope: None,
+        let averaged = match self.params.contact_mode {
+            ContactMode::Instantaneous => None,
+            ContactMode::PeriodAveraged => {
+                let args = (self.law(), self.contact(), i.sinusoidal());
+                Some(memo_average(
+                    memo,
+                    (args.0, args.1, args.2, x[state::w_R], x[state::omega_R]),
+                )?)
+            }
         };
-        if let (Law::Compliant(layer), ContactMode::Instantaneous) =
-            (self.law(), self.params.contact_mode)
-        {
-            self.compliant_instant(&layer, &i, &mut e)?;
-        }
-        if self.params.contact_mode == ContactMode::PeriodAveraged {
-            // Averages drive the rotor; the stator sees the fundamentals of
-            // the modal forces at the current carrier phase.
-            let CompliantAveraged {
-                avg: a,
-                friction_loss,
-                stick_fraction,
-            } = memo_average(
-                memo,
-                (
-                    self.law(),
-                    self.contact(),
-                    i.sinusoidal(),
-                    x[state::w_R],
-                    x[state::omega_R],
-                ),
-            )?;
-            e.friction_loss = friction_loss;
-            e.stick_fraction = stick_fraction;
-            e.envelope = Some(a.envelope(i.phi_m));
-            let (s, co) = theta.sin_cos();
-            e.m_r = a.m_r;
-            e.f_rz = a.f_rz;
-            e.p_t = a.p_t;
-            e.p_n = a.p_n;
-            e.f_d1 = a.f_d1_cos * co + a.f_d1_sin * s;
-            e.f_d2 = a.f_d2_cos * co + a.f_d2_sin * s;
-        }
-        let r = rotor_rhs(
-            &self.rotor(),
-            &self.rotor_states(),
-            e.f_rz,
-            e.m_r,
-            i.f_n,
-            i.m_l,
-        );
-        e.dx[..N_ROTOR].copy_from_slice(&r);
-        e.dx[state::theta] = i.sinusoidal().omega_s();
-        Ok(e)
+        self.system()
+            .evaluate(&i.drive(), x, averaged)
+            .map_err(|e| super::law::law_error(&e))
     }
 
     /// The states at the end of initialisation: axial equilibrium for the
@@ -505,16 +430,7 @@ impl Variables {
         let mut x = self.start_x;
         x[state::theta] = self.sinusoidal().omega_s() * self.time;
         if self.params.equilibrium_start {
-            let exc = match self.params.excitation {
-                Excitation::Sinusoidal if self.sinusoidal().is_ideal() => {
-                    physics::Excitation::Amplitude(self.inputs.w1_hat)
-                }
-                Excitation::Sinusoidal => physics::Excitation::Sinusoidal(self.sinusoidal()),
-                Excitation::ModalInputs => {
-                    physics::Excitation::Amplitude(self.inputs.w1.hypot(self.inputs.w2))
-                }
-            };
-            x[state::w_R] = physics::axial_equilibrium(&self.contact(), &exc, self.inputs.f_n)
+            x[state::w_R] = (self.system().axial_equilibrium(&self.inputs.drive()))
                 .map_err(|e| format!("axial equilibrium for F_N = {} N: {e}", self.inputs.f_n))?;
             x[state::w_R_dot] = 0.0;
         }

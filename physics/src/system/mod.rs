@@ -5,12 +5,19 @@
 //! the Jacobian a W-method needs, and the modal motion's change along a
 //! change of the inputs (§7). An FMU's model maps its variables onto
 //! [`System`] and [`Drive`] and asks here.
-use crate::average::{averaged_force_partials, AveragedJacobian, AvgVar};
+mod directional;
+pub use directional::{FIRST_ENVELOPE, N_ROWS};
+
+use crate::average::{averaged_force_partials, AvgVar};
+use crate::compliant::CompliantAveraged;
 use crate::compliant::Layer;
+use crate::equilibrium::Excitation;
 use crate::excitation::Carrier;
-use crate::jacobian::{contact_jacobian, rhs_jacobian, Out};
+use crate::jacobian::rhs_jacobian;
 use crate::law::{compliant_evaluate, period_average_jacobian_with, period_average_with, Law};
-use crate::{contact, period_average, rotor_rhs, ContactParams, ModalMotion, RotorParams};
+use crate::{
+    contact, period_average, rotor_rhs, ContactParams, Envelope, ModalMotion, RotorParams,
+};
 use crate::{PhysicsError, RotorState, Sinusoidal};
 
 /// The rotor's states of (9), (10): w_R, ẇ_R, ω_R ([`RotorState`] order).
@@ -64,6 +71,8 @@ pub type RhsJacobian = ([[f64; 3]; 3], [f64; 3]);
 
 const W_R: usize = RotorState::W_R;
 const OMEGA_R: usize = RotorState::OMEGA_R;
+/// The carrier phase θ's index in the states (w_R, ẇ_R, ω_R, θ).
+const THETA: usize = 3;
 
 impl System {
     /// The stator's modal motion under `d` at carrier phase θ.
@@ -258,152 +267,108 @@ pub fn sinusoidal_direction(
     }
 }
 
-/// The rows of [`System::directional`]: the changes of ẇ_R, ẅ_R, ω̇_R, θ̇
-/// (the state derivatives), then of the outputs ω_R, M_R, F_Rz, p_t,
-/// F_d1, F_d2 and, from [`FIRST_ENVELOPE`] on, of the envelope F_d1_sin,
-/// F_d1_cos, F_d2_sin, F_d2_cos.
-pub const N_ROWS: usize = 14;
-/// Where the envelope rows start in [`System::directional`].
-pub const FIRST_ENVELOPE: usize = 10;
-/// The carrier phase θ's index in the states (w_R, ẇ_R, ω_R, θ).
-const THETA: usize = 3;
+/// Everything the system computes at one instant: the outputs of the
+/// contact (§5, (8), (11), (12)), its diagnostics, and the state
+/// derivatives (w_R, ẇ_R, ω_R, θ).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Evaluated {
+    pub m_r: f64,
+    pub f_rz: f64,
+    pub p_t: f64,
+    pub p_n: f64,
+    pub f_d1: f64,
+    pub f_d2: f64,
+    pub kx0: f64,
+    pub kx_c: f64,
+    pub d_sp: f64,
+    pub w_hat: f64,
+    pub v_h_hat: f64,
+    /// The friction loss p_t − M_R ω_R, W.
+    pub friction_loss: f64,
+    /// The share of the contact length that sticks (0 with the rigid law).
+    pub stick_fraction: f64,
+    pub dx: [f64; 4],
+    /// The envelope of the modal forces, when it was computed.
+    pub envelope: Option<Envelope>,
+}
 
 impl System {
-    /// The change of every row ([`N_ROWS`]) along a change `dx` of the
-    /// states (w_R, ẇ_R, ω_R, θ) and `dd` of the drive, at the drive `d`
-    /// and states `x` (the envelope rows only if `envelope`, since with the
-    /// instantaneous contact they cost a period average; 0 otherwise).
-    ///
-    /// All in closed form. The instantaneous rigid contact: its partial
-    /// derivatives (`jacobian`, where they are discontinuous or unbounded
-    /// is said there) through (9), (10) and, for the sinusoidal excitation,
-    /// the modal motion's dependence on θ, ŵ1, ŵ2, φm and f_s (§7). The
-    /// period average and the envelope: the period average of those
-    /// pointwise partials at the average's own nodes
-    /// (`average::period_average_jacobian`, exact to the quadrature's
-    /// tolerance: the kinks move but the integrand is continuous there),
-    /// with respect to w_R, ω_R, ŵ1, ŵ2, φm and f_s; the fundamentals F_d1,
-    /// F_d2 at the phase θ add their θ-derivative. The compliant law in the
-    /// instantaneous mode is the ideal wave's steady field: its forces are
-    /// the averages and F_d1, F_d2 exactly their fundamentals at θ, so the
-    /// averaged rows hold, along every direction that keeps the wave ideal
-    /// (which the caller checks).
-    pub fn directional(
+    /// The outputs and state derivatives under `d` at the states `x` (w_R,
+    /// ẇ_R, ω_R, θ). The rigid law's geometry (k x_c, d_sp, ŵ, v̂_h, the
+    /// same for both laws), the compliant law's field at θ in the
+    /// instantaneous mode, or, in the period-averaged mode, `averaged`
+    /// (the caller's period average of these arguments, which it may keep):
+    /// the averages drive the rotor, the stator sees the fundamentals of
+    /// the modal forces at θ. Errors: what the compliant law refuses.
+    pub fn evaluate(
         &self,
         d: &Drive,
         x: &[f64; 4],
-        dx: &[f64; 4],
-        dd: &Drive,
-        envelope: bool,
-    ) -> Result<[f64; N_ROWS], PhysicsError> {
-        let averaged = self.mode == Mode::PeriodAveraged || self.law != Law::Rigid;
-        let mut out = if averaged {
-            [0.0; N_ROWS]
-        } else {
-            self.directional_closed(d, x, dx, dd)
-        };
-        if (averaged || envelope) && self.source == Source::Sinusoidal {
-            let e = d.wave;
-            let aj =
-                period_average_jacobian_with(&self.law, &self.contact, &e, x[W_R], x[OMEGA_R])?;
-            let da = averaged_along(&aj, dx, &dd.wave);
-            if averaged {
-                out[..FIRST_ENVELOPE].copy_from_slice(&self.averaged_rows(&aj, &da, x, dx, dd));
-            }
-            if envelope {
-                out[FIRST_ENVELOPE..].copy_from_slice(&envelope_rows(&aj, &da, e.phi_m, dd));
-            }
-        }
-        Ok(out)
-    }
-
-    /// The rows before the envelope with the period-averaged contact: the
-    /// means drive (9), (10), F_d1 and F_d2 are the fundamentals at θ.
-    fn averaged_rows(
-        &self,
-        aj: &AveragedJacobian,
-        da: &[f64; 8],
-        x: &[f64; 4],
-        dx: &[f64; 4],
-        dd: &Drive,
-    ) -> [f64; FIRST_ENVELOPE] {
-        let (r, a) = (&self.rotor, &aj.avg);
-        let (s, c) = x[THETA].sin_cos();
-        let dth = dx[THETA];
-        [
-            dx[RotorState::W_R_DOT],
-            (da[0] - dd.f_n - r.d_z * dx[RotorState::W_R_DOT]) / r.m_r,
-            (da[1] - dd.m_l) / r.j,
-            std::f64::consts::TAU * dd.wave.f_s,
-            dx[OMEGA_R],
-            da[1],
-            da[0],
-            da[2],
-            da[4] * c + da[5] * s + (a.f_d1_sin * c - a.f_d1_cos * s) * dth,
-            da[6] * c + da[7] * s + (a.f_d2_sin * c - a.f_d2_cos * s) * dth,
-        ]
-    }
-
-    /// The closed form of the instantaneous rigid contact; the envelope
-    /// rows are left 0.
-    fn directional_closed(
-        &self,
-        d: &Drive,
-        x: &[f64; 4],
-        dx: &[f64; 4],
-        dd: &Drive,
-    ) -> [f64; N_ROWS] {
+        averaged: Option<CompliantAveraged>,
+    ) -> Result<Evaluated, PhysicsError> {
         let theta = x[THETA];
-        let (m, dm) = match self.source {
-            Source::ModalInputs => (d.modal, dd.modal),
-            Source::Sinusoidal => (
-                d.wave.carrier().at_phase(theta),
-                sinusoidal_direction(&d.wave, theta, &dd.wave, dx[THETA]),
-            ),
+        let (w_r, omega_r) = (x[W_R], x[OMEGA_R]);
+        let c = crate::evaluate(&self.contact, &self.modal(d, theta), w_r, omega_r);
+        let mut e = Evaluated {
+            m_r: c.m_r,
+            f_rz: c.f_rz,
+            p_t: c.p_t,
+            p_n: c.p_n,
+            f_d1: c.f_d1,
+            f_d2: c.f_d2,
+            kx0: c.kx0,
+            kx_c: c.kx_c,
+            d_sp: c.d_sp,
+            w_hat: c.w_hat,
+            v_h_hat: c.v_h_hat,
+            friction_loss: c.p_t - c.m_r * omega_r,
+            stick_fraction: 0.0,
+            dx: [0.0; 4],
+            envelope: None,
         };
-        let cj = contact_jacobian(&self.contact, &m, x[W_R], x[OMEGA_R]);
-        let dc = cj.along_states_and_motion(dx[W_R], dx[OMEGA_R], &dm);
-        let r = &self.rotor;
-        let w_r_ddot = dx[RotorState::W_R_DOT];
-        let mut out = [0.0; N_ROWS];
-        out[..FIRST_ENVELOPE].copy_from_slice(&[
-            w_r_ddot,
-            // m_R ẅ_R = F_Rz − F_N − d_Z ẇ_R (9).
-            (dc[Out::F_RZ] - dd.f_n - r.d_z * w_r_ddot) / r.m_r,
-            // J ω̇_R = M_R − M_L (10).
-            (dc[Out::M_R] - dd.m_l) / r.j,
-            std::f64::consts::TAU * dd.wave.f_s,
-            dx[OMEGA_R],
-            dc[Out::M_R],
-            dc[Out::F_RZ],
-            dc[Out::P_T],
-            dc[Out::F_D1],
-            dc[Out::F_D2],
-        ]);
-        out
+        if let (Law::Compliant(layer), Mode::Instantaneous) = (self.law, self.mode) {
+            let c = compliant_evaluate(&layer, &self.contact, &d.wave, theta, w_r, omega_r)?;
+            (e.f_rz, e.m_r, e.p_t, e.p_n) = (c.f_rz, c.m_r, c.p_t, c.p_n);
+            (e.f_d1, e.f_d2, e.kx0) = (c.f_d1, c.f_d2, c.kx0);
+            (e.friction_loss, e.stick_fraction) = (c.friction_loss, c.stick_fraction);
+        }
+        if let Some(CompliantAveraged {
+            avg: a,
+            friction_loss,
+            stick_fraction,
+        }) = averaged
+        {
+            (e.friction_loss, e.stick_fraction) = (friction_loss, stick_fraction);
+            e.envelope = Some(a.envelope(d.wave.phi_m));
+            let (s, co) = theta.sin_cos();
+            (e.m_r, e.f_rz, e.p_t, e.p_n) = (a.m_r, a.f_rz, a.p_t, a.p_n);
+            e.f_d1 = a.f_d1_cos * co + a.f_d1_sin * s;
+            e.f_d2 = a.f_d2_cos * co + a.f_d2_sin * s;
+        }
+        let r = rotor_rhs(
+            &self.rotor,
+            &[x[0], x[1], x[2]],
+            e.f_rz,
+            e.m_r,
+            d.f_n,
+            d.m_l,
+        );
+        e.dx[..3].copy_from_slice(&r);
+        e.dx[THETA] = d.wave.omega_s();
+        Ok(e)
     }
-}
 
-/// The change of the eight averages ([`AveragedJacobian::d`]'s rows) along
-/// `dx` of the states and `dw` of the wave.
-fn averaged_along(aj: &AveragedJacobian, dx: &[f64; 4], dw: &Sinusoidal) -> [f64; 8] {
-    let dv = [dx[W_R], dx[OMEGA_R], dw.w1_hat, dw.w2_hat, dw.phi_m, dw.f_s];
-    aj.d.map(|row| row.iter().zip(&dv).map(|(a, b)| a * b).sum())
-}
-
-/// The envelope rows F_d1_sin, F_d1_cos, F_d2_sin, F_d2_cos: mode 2's pair
-/// turned onto its own phase by φm (`Averaged::envelope`), so φm enters
-/// once more through the turn.
-fn envelope_rows(aj: &AveragedJacobian, da: &[f64; 8], phi_m: f64, dd: &Drive) -> [f64; 4] {
-    let a = &aj.avg;
-    let (s, c) = phi_m.sin_cos();
-    let dphi = dd.wave.phi_m;
-    [
-        da[5],
-        da[4],
-        da[7] * c + da[6] * s + (a.f_d2_cos * c - a.f_d2_sin * s) * dphi,
-        da[6] * c - da[7] * s - (a.f_d2_cos * s + a.f_d2_sin * c) * dphi,
-    ]
+    /// The axial equilibrium w_R of (9) (ẇ_R = 0) under `d`: for the ideal
+    /// wave's amplitude, the non-ideal wave's period average, or the
+    /// amplitude √(w1² + w2²) of a stator model's modal motion.
+    pub fn axial_equilibrium(&self, d: &Drive) -> Result<f64, PhysicsError> {
+        let exc = match self.source {
+            Source::Sinusoidal if d.wave.is_ideal() => Excitation::Amplitude(d.wave.w1_hat),
+            Source::Sinusoidal => Excitation::Sinusoidal(d.wave),
+            Source::ModalInputs => Excitation::Amplitude(d.modal.w1.hypot(d.modal.w2)),
+        };
+        crate::axial_equilibrium(&self.contact, &exc, d.f_n)
+    }
 }
 
 #[cfg(test)]
