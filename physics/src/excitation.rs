@@ -138,6 +138,20 @@ impl PhaseLaw {
         let u = t - self.t_ref;
         self.f[0] + u * (self.f[1] + 0.5 * u * self.f[2])
     }
+
+    /// The largest f_s over [t0, t1], Hz: at an end, or at the vertex of
+    /// the parabola if it lies inside.
+    pub fn max_f_s(&self, t0: f64, t1: f64) -> f64 {
+        let [_, f1, f2] = self.f;
+        let mut f = self.f_s(t0).max(self.f_s(t1));
+        if f2 != 0.0 {
+            let tv = self.t_ref - f1 / f2;
+            if tv > t0 && tv < t1 {
+                f = f.max(self.f_s(tv));
+            }
+        }
+        f
+    }
 }
 
 #[cfg(test)]

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use super::rhs::RotorRhs;
 use super::vars::{input, state, Computed, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
-use crate::physics::system::{sinusoidal_direction, Drive, Mode, Source, System};
+use crate::physics::system::{Drive, Mode, Source, System};
 use crate::physics::{
     self, compliant::CompliantAveraged, excitation::PhaseLaw, law::Law, ContactParams, Envelope,
     ModalMotion, RotorParams, Sinusoidal,
@@ -223,11 +223,6 @@ impl Variables {
         }
     }
 
-    /// The stator's modal motion for inputs `i` at carrier phase θ.
-    fn modal(&self, i: &Inputs, theta: f64) -> ModalMotion {
-        self.system().modal(&i.drive(), theta)
-    }
-
     /// The rotor states, the first three of the state vector.
     pub fn rotor_states(&self) -> Rotor {
         [self.x[0], self.x[1], self.x[2]]
@@ -261,16 +256,7 @@ impl Variables {
 
     /// The largest f_s over [t0, t1] along its derivatives, Hz.
     pub fn max_f_s(&self, t0: f64, t1: f64) -> f64 {
-        let law = self.phase_law();
-        let [_, f1, f2] = law.f;
-        let mut f = law.f_s(t0).max(law.f_s(t1));
-        if f2 != 0.0 {
-            let tv = law.t_ref - f1 / f2;
-            if tv > t0 && tv < t1 {
-                f = f.max(law.f_s(tv));
-            }
-        }
-        f
+        self.phase_law().max_f_s(t0, t1)
     }
 
     /// Whether the right-hand side ripples with the carrier: instantaneous
@@ -322,30 +308,13 @@ impl Variables {
         self.rates.rates_at(t)
     }
 
-    /// d/dt of the modal motion the contact sees now: the importer's input
-    /// derivatives (excitation = 2), or the sinusoidal excitation's rate with
-    /// θ̇ = 2π f_s, θ̈ = 2π ḟ_s and the rates of ŵ1, ŵ2, φm (§7).
-    fn modal_rate(&self, i: &Inputs) -> ModalMotion {
-        let u = Inputs::from_array(self.input_rates_now()).drive();
-        match self.params.excitation {
-            Excitation::ModalInputs => u.modal,
-            Excitation::Sinusoidal => {
-                let theta_dot = std::f64::consts::TAU * i.f_s;
-                sinusoidal_direction(&i.sinusoidal(), self.x[state::theta], &u.wave, theta_dot)
-            }
-        }
-    }
-
     /// d/dt of (F_Rz, M_R, p_t, p_n, F_d1, F_d2) of the instantaneous
-    /// contact now, in closed form: the contact's partial derivatives
-    /// (`physics::jacobian`) along ẇ_R, ω̇_R and the modal motion's rate.
+    /// contact now, in closed form ([`System::contact_rates`]), the states
+    /// moving at `dx`, the inputs along their derivatives.
     pub fn contact_rates(&self, dx: &[f64; N_STATES]) -> [f64; 6] {
-        let i = self.inputs_now();
-        let m = self.modal(&i, self.x[state::theta]);
-        let (w_r, omega_r) = (self.x[state::w_R], self.x[state::omega_R]);
-        let cj = physics::jacobian::contact_jacobian(&self.contact(), &m, w_r, omega_r);
-        let dm = self.modal_rate(&i);
-        cj.along_states_and_motion(dx[state::w_R], dx[state::omega_R], &dm)
+        let rate = Inputs::from_array(self.input_rates_now()).drive();
+        self.system()
+            .contact_rates(&self.inputs_now().drive(), &rate, &self.x, dx)
     }
 
     /// Output `v` at time + d, with the states moved to x + d ẋ + ½d² ẍ

@@ -131,6 +131,28 @@ impl System {
     }
 }
 
+impl System {
+    /// d/dt of (F_Rz, M_R, p_t, p_n, F_d1, F_d2) of the instantaneous
+    /// contact under `d` changing at `rate`, the states `x` (w_R, ẇ_R, ω_R,
+    /// θ) moving at `dx`, in closed form: the contact's partial derivatives
+    /// (`jacobian`) along ẇ_R, ω̇_R and the modal motion's rate (the stator
+    /// model's, or the wave's with θ̇ = 2π f_s and the rates of ŵ1, ŵ2, φm,
+    /// f_s, §7).
+    pub fn contact_rates(&self, d: &Drive, rate: &Drive, x: &[f64; 4], dx: &[f64; 4]) -> [f64; 6] {
+        let theta = x[THETA];
+        let m = self.modal(d, theta);
+        let cj = contact_jacobian(&self.contact, &m, x[W_R], x[OMEGA_R]);
+        let dm = match self.source {
+            Source::ModalInputs => rate.modal,
+            Source::Sinusoidal => {
+                let theta_dot = std::f64::consts::TAU * d.wave.f_s;
+                sinusoidal_direction(&d.wave, theta, &rate.wave, theta_dot)
+            }
+        };
+        cj.along_states_and_motion(dx[W_R], dx[OMEGA_R], &dm)
+    }
+}
+
 /// The change of the eight averages ([`AveragedJacobian::d`]'s rows) along
 /// `dx` of the states and `dw` of the wave.
 fn averaged_along(aj: &AveragedJacobian, dx: &[f64; 4], dw: &Sinusoidal) -> [f64; 8] {

@@ -103,3 +103,37 @@ fn the_instantaneous_rows_are_central_differences_of_the_evaluation() {
         assert_eq!(got[FIRST_ENVELOPE..], [0.0; 4], "no envelope asked");
     }
 }
+
+#[test]
+fn the_contact_rates_are_central_differences_along_the_motion() {
+    let (d, rate) = (drive(), direction());
+    let x = [-1.0e-6, 1e-4, 8.0, 0.7];
+    for source in [Source::Sinusoidal, Source::ModalInputs] {
+        let s = System {
+            law: Law::Rigid,
+            mode: Mode::Instantaneous,
+            source,
+            contact: ContactParams::default(),
+            rotor: RotorParams::default(),
+        };
+        // The states move at their own derivatives, θ at 2π f_s.
+        let dx = s.evaluate(&d, &x, None).unwrap().dx;
+        let got = s.contact_rates(&d, &rate, &x, &dx);
+        let h = 1e-9;
+        let at = |k: f64| {
+            let xs = std::array::from_fn(|i| x[i] + k * h * dx[i]);
+            let e = s.evaluate(&moved(&d, &rate, k * h), &xs, None).unwrap();
+            [e.f_rz, e.m_r, e.p_t, e.p_n, e.f_d1, e.f_d2]
+        };
+        let (p, m) = (at(1.0), at(-1.0));
+        for r in 0..6 {
+            let fd = (p[r] - m[r]) / (2.0 * h);
+            let tol = 1e-4 * fd.abs().max(got[r].abs()) + 1e-9;
+            assert!(
+                (got[r] - fd).abs() <= tol,
+                "{source:?} rate {r}: {} vs {fd}",
+                got[r]
+            );
+        }
+    }
+}
