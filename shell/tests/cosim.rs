@@ -43,3 +43,17 @@ fn a_discarded_step_leaves_the_instance_at_its_last_accepted_point() {
     assert_eq!(j.model().x.to_bits(), x.to_bits());
     assert_eq!(i.model().time(), 0.75);
 }
+
+/// The generated `Var::standard_value` answers time, the state and its
+/// derivative from the model's arrays, and nothing it cannot know.
+#[test]
+fn the_generated_code_answers_time_states_and_derivatives() {
+    let (x, dx) = ([2.5], [-7.0]);
+    let at = |v: Var| v.standard_value(1.25, &x, &dx, &[]);
+    assert_eq!(at(Var::time), Some(1.25));
+    assert_eq!(at(Var::x), Some(2.5));
+    assert_eq!(at(Var::der_x), Some(-7.0));
+    for v in [Var::lambda, Var::u, Var::y] {
+        assert_eq!(at(v), None, "{v:?} is the model's");
+    }
+}

@@ -426,18 +426,11 @@ impl Variables {
         if let Some(value) = self.params.get(v).or_else(|| self.inputs.get(v)) {
             return value;
         }
-        if let Some(k) = v.state() {
-            return Value::Real(self.x[k]);
-        }
-        if let Some(k) = v.derivative() {
-            return Value::Real(e.dx[k]);
-        }
-        if let Some(k) = v.integral() {
-            return Value::Real(self.energy[k]);
+        if let Some(value) = v.standard_value(self.time, &self.x, &e.dx, &self.energy) {
+            return Value::Real(value);
         }
         let Some(c) = v.computed() else {
-            // time: every other kind is answered above
-            return Value::Real(self.time);
+            unreachable!("{v:?}: the generated code answers every kind but the computed")
         };
         let omega_r = self.x[state::omega_R];
         let envelope = e.envelope.unwrap_or_default();

@@ -38,6 +38,35 @@ pub fn emit_typed(c: &mut String, d: &Description) {
     input_slots(c, &inputs);
     directional(c, d);
     computed(c, d);
+    standard_value(c, d);
+}
+
+/// `Var::standard_value`: the value of every variable whose place the
+/// description alone gives (the independent variable, a state, a state
+/// derivative, an integral), so that a model's getter matches only what it
+/// computes.
+fn standard_value(c: &mut String, d: &Description) {
+    let time = d
+        .variables
+        .iter()
+        .find(|v| v.causality == Causality::Independent)
+        .map_or("None".to_string(), |v| {
+            format!("(self == Var::{}).then_some(time)", v.name)
+        });
+    let _ = write!(
+        c,
+        "\nimpl Var {{\n\
+         \x20   /// This variable's value if it is the independent variable, a state, a state\n\
+         \x20   /// derivative or an integral ([`INTEGRALS`]): from the model's `time`, states `x`,\n\
+         \x20   /// their derivatives `dx` and integrals `q`; `None` for the others.\n\
+         \x20   #[allow(dead_code)]\n\
+         \x20   pub fn standard_value(self, time: f64, x: &[f64], dx: &[f64], q: &[f64]) -> Option<f64> {{\n\
+         \x20       if let Some(k) = self.state() {{ return Some(x[k]); }}\n\
+         \x20       if let Some(k) = self.derivative() {{ return Some(dx[k]); }}\n\
+         \x20       if let Some(k) = self.integral() {{ return Some(q[k]); }}\n\
+         \x20       {time}\n\
+         \x20   }}\n}}\n"
+    );
 }
 
 /// `Computed`: the variables a model computes itself — every one that is
