@@ -181,3 +181,17 @@ pub fn output_derivatives<M: Model>(
     }
     Ok(())
 }
+
+/// dⁿ/dtⁿ at t = 0 (n = `order`, 1 or 2) of `at(δt)`, a model's output
+/// δt away along its own motion, by the central difference of step `dt`:
+/// (at(dt) − at(−dt)) / 2dt, or (at(dt) − 2 at(0) + at(−dt)) / dt² (both
+/// exact for a quadratic), for a model whose outputs' time derivatives
+/// have no closed form. Choosing `dt` is the model's: it knows the time
+/// scale of its outputs.
+pub fn central_difference(order: i32, dt: f64, at: impl Fn(f64) -> f64) -> f64 {
+    if order == 1 {
+        (at(dt) - at(-dt)) / (2.0 * dt)
+    } else {
+        (at(dt) - 2.0 * at(0.0) + at(-dt)) / (dt * dt)
+    }
+}

@@ -57,3 +57,14 @@ fn the_generated_code_answers_time_states_and_derivatives() {
         assert_eq!(at(v), None, "{v:?} is the model's");
     }
 }
+
+/// `sensitivity::central_difference` is exact for a quadratic at both
+/// orders and sees a cubic's second derivative at 0 as 0.
+#[test]
+fn central_differences_are_exact_for_quadratics() {
+    use fmi2_shell::sensitivity::central_difference;
+    let q = |t: f64| 3.0 + 2.0 * t - 5.0 * t * t;
+    assert!((central_difference(1, 0.5, q) - 2.0).abs() < 1e-14);
+    assert!((central_difference(2, 0.5, q) + 10.0).abs() < 1e-13);
+    assert_eq!(central_difference(2, 0.5, |t| t * t * t), 0.0);
+}

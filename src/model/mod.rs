@@ -31,6 +31,7 @@ use vars::{state, Var, DEFAULT_TOLERANCE};
 /// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
 pub use fmi2_shell::cosim::STEADY_TOLERANCE;
 use fmi2_shell::cosim::{self, StepPlan};
+use fmi2_shell::sensitivity::central_difference;
 
 fn is_envelope(v: Var) -> bool {
     matches!(
@@ -185,16 +186,14 @@ impl UsmContact {
         let mut acc = [0.0; vars::N_STATES];
         acc[state::w_R] = e.dx[state::w_R_dot];
         acc[state::theta] = 2.0 * std::f64::consts::PI * self.vars.f_s_rate();
-        if order == 1 {
-            let dt = 1e-4 / omega_s;
-            let at = |s| self.vars.shifted(v, &e.dx, &acc, s * dt);
-            return Ok((at(1.0) - at(-1.0)) / (2.0 * dt));
+        let dt = (if order == 1 { 1e-4 } else { 1e-3 }) / omega_s;
+        if order == 2 {
+            let der = |d| self.vars.shifted(Var::der_omega_R, &e.dx, &acc, d);
+            acc[state::omega_R] = central_difference(1, dt, der);
         }
-        let dt = 1e-3 / omega_s;
-        let der = |s| self.vars.shifted(Var::der_omega_R, &e.dx, &acc, s * dt);
-        acc[state::omega_R] = (der(1.0) - der(-1.0)) / (2.0 * dt);
-        let at = |s| self.vars.shifted(v, &e.dx, &acc, s * dt);
-        Ok((at(1.0) - 2.0 * at(0.0) + at(-1.0)) / (dt * dt))
+        Ok(central_difference(order, dt, |d| {
+            self.vars.shifted(v, &e.dx, &acc, d)
+        }))
     }
 
     /// The plan of a doStep: a step over a rippling right-hand side is at
