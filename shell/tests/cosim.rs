@@ -43,3 +43,28 @@ fn a_discarded_step_leaves_the_instance_at_its_last_accepted_point() {
     assert_eq!(j.model().x.to_bits(), x.to_bits());
     assert_eq!(i.model().time(), 0.75);
 }
+
+/// The generated `Var::standard_value` answers time, the state and its
+/// derivative from the model's arrays, and nothing it cannot know.
+#[test]
+fn the_generated_code_answers_time_states_and_derivatives() {
+    let (x, dx) = ([2.5], [-7.0]);
+    let at = |v: Var| v.standard_value(1.25, &x, &dx, &[]);
+    assert_eq!(at(Var::time), Some(1.25));
+    assert_eq!(at(Var::x), Some(2.5));
+    assert_eq!(at(Var::der_x), Some(-7.0));
+    for v in [Var::lambda, Var::u, Var::y] {
+        assert_eq!(at(v), None, "{v:?} is the model's");
+    }
+}
+
+/// `sensitivity::central_difference` is exact for a quadratic at both
+/// orders and sees a cubic's second derivative at 0 as 0.
+#[test]
+fn central_differences_are_exact_for_quadratics() {
+    use fmi2_shell::sensitivity::central_difference;
+    let q = |t: f64| 3.0 + 2.0 * t - 5.0 * t * t;
+    assert!((central_difference(1, 0.5, q) - 2.0).abs() < 1e-14);
+    assert!((central_difference(2, 0.5, q) + 10.0).abs() < 1e-13);
+    assert_eq!(central_difference(2, 0.5, |t| t * t * t), 0.0);
+}

@@ -15,11 +15,9 @@
 //!
 //! None of them ever falls back to the rigid law silently.
 #![forbid(unsafe_code)]
-use super::variables::{Evaluated, Rotor};
-use super::vars::state;
-use super::{ContactLaw, ContactMode, Excitation, Inputs, Variables};
+use super::{ContactLaw, ContactMode, Excitation, Variables};
 use crate::physics::compliant::Layer;
-use crate::physics::law::{compliant_evaluate, period_average_with, Law};
+use crate::physics::law::Law;
 use crate::physics::PhysicsError;
 
 /// The message of a physics error of the compliant law.
@@ -65,69 +63,6 @@ impl Variables {
                 i.w1_hat, i.w2_hat, i.phi_m
             ));
         }
-        Ok(())
-    }
-
-    /// (F_Rz, M_R, p_t, p_n) of the compliant law for the rotor's
-    /// right-hand side at the inputs `i`, carrier phase θ and states `x`:
-    /// the period averages (contact_mode = 2) or the instantaneous field
-    /// (contact_mode = 1, the ideal wave). Not a number where the law has
-    /// no answer, so that the solver stops there (the message is the
-    /// evaluation's, [`Self::check_law_now`] or [`law_error`]).
-    pub(super) fn compliant_forces(
-        &self,
-        layer: &Layer,
-        i: &Inputs,
-        theta: f64,
-        x: &Rotor,
-    ) -> [f64; 4] {
-        let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
-        let (p, exc) = (self.contact(), i.sinusoidal());
-        let refused = self.params.excitation != Excitation::Sinusoidal;
-        match self.params.contact_mode {
-            _ if refused => [f64::NAN; 4],
-            ContactMode::PeriodAveraged => {
-                period_average_with(&Law::Compliant(*layer), &p, &exc, w_r, omega_r)
-                    .map_or([f64::NAN; 4], |a| {
-                        [a.avg.f_rz, a.avg.m_r, a.avg.p_t, a.avg.p_n]
-                    })
-            }
-            ContactMode::Instantaneous if exc.is_ideal() => {
-                compliant_evaluate(layer, &p, &exc, theta, w_r, omega_r)
-                    .map_or([f64::NAN; 4], |c| [c.f_rz, c.m_r, c.p_t, c.p_n])
-            }
-            ContactMode::Instantaneous => [f64::NAN; 4],
-        }
-    }
-
-    /// The instantaneous outputs of the compliant law into `e` (which holds
-    /// the rigid law's geometry: k x_c, d_sp, ŵ, v̂_h, the same for both
-    /// laws): `compliant::evaluate` at the carrier phase θ, as it is.
-    pub(super) fn compliant_instant(
-        &self,
-        layer: &Layer,
-        i: &Inputs,
-        e: &mut Evaluated,
-    ) -> Result<(), String> {
-        let x = &self.x;
-        let c = compliant_evaluate(
-            layer,
-            &self.contact(),
-            &i.sinusoidal(),
-            x[state::theta],
-            x[state::w_R],
-            x[state::omega_R],
-        )
-        .map_err(|e| law_error(&e))?;
-        e.f_rz = c.f_rz;
-        e.m_r = c.m_r;
-        e.p_t = c.p_t;
-        e.p_n = c.p_n;
-        e.f_d1 = c.f_d1;
-        e.f_d2 = c.f_d2;
-        e.kx0 = c.kx0;
-        e.friction_loss = c.friction_loss;
-        e.stick_fraction = c.stick_fraction;
         Ok(())
     }
 }

@@ -8,9 +8,10 @@ use serde::{Deserialize, Serialize};
 use super::rhs::RotorRhs;
 use super::vars::{input, state, Computed, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
+use crate::physics::system::{Drive, Mode, Source, System};
 use crate::physics::{
-    self, compliant::CompliantAveraged, excitation::Carrier, excitation::PhaseLaw, law::Law,
-    rotor_rhs, ContactParams, Envelope, ModalMotion, RotorParams, Sinusoidal,
+    self, compliant::CompliantAveraged, excitation::PhaseLaw, law::Law, ContactParams, Envelope,
+    ModalMotion, RotorParams, Sinusoidal,
 };
 
 /// The arguments of a period average (law, contact, excitation, w_R, ω_R).
@@ -107,30 +108,22 @@ impl Inputs {
             w2_dot: self.w2_dot,
         }
     }
+
+    /// What these inputs give the physics' [`System`] (or, for a
+    /// direction or the rates of the inputs, its change).
+    pub fn drive(&self) -> Drive {
+        let (wave, modal) = (self.sinusoidal(), self.modal());
+        Drive {
+            wave,
+            modal,
+            f_n: self.f_n,
+            m_l: self.m_l,
+        }
+    }
 }
 
 /// Everything the model computes at one (t, x): outputs, diagnostics, derivatives.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct Evaluated {
-    pub m_r: f64,
-    pub f_rz: f64,
-    pub p_t: f64,
-    pub p_n: f64,
-    pub f_d1: f64,
-    pub f_d2: f64,
-    pub kx0: f64,
-    pub kx_c: f64,
-    pub d_sp: f64,
-    pub w_hat: f64,
-    pub v_h_hat: f64,
-    /// The friction loss, W (`P_fric`).
-    pub friction_loss: f64,
-    /// The share of the contact length that sticks (0 with the rigid law).
-    pub stick_fraction: f64,
-    pub dx: [f64; N_STATES],
-    /// The envelope of the modal forces, when it was computed.
-    pub envelope: Option<Envelope>,
-}
+pub use crate::physics::system::Evaluated;
 
 /// Parameters, inputs, states and time of one instance.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -209,11 +202,24 @@ impl Variables {
         self.inputs.at(&self.rates, self.time)
     }
 
-    /// The stator's modal motion for inputs `i` at carrier phase θ.
-    fn modal(&self, i: &Inputs, theta: f64) -> ModalMotion {
-        match self.params.excitation {
-            Excitation::Sinusoidal => i.sinusoidal().carrier().at_phase(theta),
-            Excitation::ModalInputs => i.modal(),
+    /// The contact and the rotor as the physics' one right-hand side: the
+    /// law, mode and excitation the parameters select, and their values.
+    pub fn system(&self) -> System {
+        let mode = match self.params.contact_mode {
+            ContactMode::Instantaneous => Mode::Instantaneous,
+            ContactMode::PeriodAveraged => Mode::PeriodAveraged,
+        };
+        let source = match self.params.excitation {
+            Excitation::Sinusoidal => Source::Sinusoidal,
+            Excitation::ModalInputs => Source::ModalInputs,
+        };
+        let (law, contact, rotor) = (self.law(), self.contact(), self.rotor());
+        System {
+            law,
+            mode,
+            source,
+            contact,
+            rotor,
         }
     }
 
@@ -250,16 +256,7 @@ impl Variables {
 
     /// The largest f_s over [t0, t1] along its derivatives, Hz.
     pub fn max_f_s(&self, t0: f64, t1: f64) -> f64 {
-        let law = self.phase_law();
-        let [_, f1, f2] = law.f;
-        let mut f = law.f_s(t0).max(law.f_s(t1));
-        if f2 != 0.0 {
-            let tv = law.t_ref - f1 / f2;
-            if tv > t0 && tv < t1 {
-                f = f.max(law.f_s(tv));
-            }
-        }
-        f
+        self.phase_law().max_f_s(t0, t1)
     }
 
     /// Whether the right-hand side ripples with the carrier: instantaneous
@@ -276,13 +273,14 @@ impl Variables {
     /// carrier phase along `law` and the inputs along their derivatives
     /// (held if none are set): the hot path, no diagnostics.
     pub fn rhs(&self, law: PhaseLaw) -> impl Fn(f64, &Rotor) -> Rotor + '_ {
+        let (system, held) = (self.system(), self.inputs.drive());
         let carrier = self.sinusoidal().carrier();
         move |t, x| {
             if self.rates.active {
                 let i = self.inputs.at(&self.rates, t);
-                self.rotor_rhs(&i, &i.sinusoidal().carrier(), law.theta(t), x)
+                system.rhs(&i.drive(), &i.sinusoidal().carrier(), law.theta(t), x)
             } else {
-                self.rotor_rhs(&self.inputs, &carrier, law.theta(t), x)
+                system.rhs(&held, &carrier, law.theta(t), x)
             }
         }
     }
@@ -292,69 +290,12 @@ impl Variables {
     pub fn rotor_rhs_with_jacobian(&self, law: PhaseLaw) -> RotorRhs<'_> {
         RotorRhs {
             vars: self,
+            system: self.system(),
+            held: self.inputs.drive(),
             law,
             carrier: self.sinusoidal().carrier(),
             ripples: self.ripples(),
         }
-    }
-
-    /// [`Self::rotor_rhs`] and the powers the energies integrate,
-    /// [`Energy`] order: (p_n, p_t, M_R ω_R, M_L ω_R).
-    #[inline]
-    pub(super) fn rotor_rhs_powers(
-        &self,
-        i: &Inputs,
-        carrier: &Carrier,
-        theta: f64,
-        x: &Rotor,
-    ) -> (Rotor, [f64; N_ENERGY]) {
-        let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
-        if let Law::Compliant(layer) = self.law() {
-            let [f_rz, m_r, p_t, p_n] = self.compliant_forces(&layer, i, theta, x);
-            let dx = rotor_rhs(&self.rotor(), x, f_rz, m_r, i.f_n, i.m_l);
-            return (dx, [p_n, p_t, m_r * omega_r, i.m_l * omega_r]);
-        }
-        let (f_rz, m_r, p_t, p_n) = match (self.params.contact_mode, self.params.excitation) {
-            (ContactMode::Instantaneous, Excitation::Sinusoidal) => {
-                physics::contact::forces_and_powers(
-                    &self.contact(),
-                    &carrier.at_phase(theta),
-                    w_r,
-                    omega_r,
-                )
-            }
-            (ContactMode::Instantaneous, Excitation::ModalInputs) => {
-                physics::contact::forces_and_powers(&self.contact(), &i.modal(), w_r, omega_r)
-            }
-            (ContactMode::PeriodAveraged, _) => {
-                let a = physics::period_average(&self.contact(), &i.sinusoidal(), w_r, omega_r);
-                (a.f_rz, a.m_r, a.p_t, a.p_n)
-            }
-        };
-        let dx = rotor_rhs(&self.rotor(), x, f_rz, m_r, i.f_n, i.m_l);
-        (dx, [p_n, p_t, m_r * omega_r, i.m_l * omega_r])
-    }
-
-    #[inline]
-    pub(super) fn rotor_rhs(&self, i: &Inputs, carrier: &Carrier, theta: f64, x: &Rotor) -> Rotor {
-        let (w_r, omega_r) = (x[state::w_R], x[state::omega_R]);
-        if let Law::Compliant(layer) = self.law() {
-            let [f_rz, m_r, ..] = self.compliant_forces(&layer, i, theta, x);
-            return rotor_rhs(&self.rotor(), x, f_rz, m_r, i.f_n, i.m_l);
-        }
-        let (f_rz, m_r) = match (self.params.contact_mode, self.params.excitation) {
-            (ContactMode::Instantaneous, Excitation::Sinusoidal) => {
-                physics::contact::forces(&self.contact(), &carrier.at_phase(theta), w_r, omega_r)
-            }
-            (ContactMode::Instantaneous, Excitation::ModalInputs) => {
-                physics::contact::forces(&self.contact(), &i.modal(), w_r, omega_r)
-            }
-            (ContactMode::PeriodAveraged, _) => {
-                let a = physics::period_average(&self.contact(), &i.sinusoidal(), w_r, omega_r);
-                (a.f_rz, a.m_r)
-            }
-        };
-        rotor_rhs(&self.rotor(), x, f_rz, m_r, i.f_n, i.m_l)
     }
 
     /// du/dt of every input now along its derivatives (0 where none is set).
@@ -367,30 +308,13 @@ impl Variables {
         self.rates.rates_at(t)
     }
 
-    /// d/dt of the modal motion the contact sees now: the importer's input
-    /// derivatives (excitation = 2), or the sinusoidal excitation's rate with
-    /// θ̇ = 2π f_s, θ̈ = 2π ḟ_s and the rates of ŵ1, ŵ2, φm (§7).
-    fn modal_rate(&self, i: &Inputs) -> ModalMotion {
-        let u = self.input_rates_now();
-        match self.params.excitation {
-            Excitation::ModalInputs => modal_direction(&u),
-            Excitation::Sinusoidal => {
-                let theta_dot = std::f64::consts::TAU * i.f_s;
-                sinusoidal_direction(i, self.x[state::theta], &u, theta_dot)
-            }
-        }
-    }
-
     /// d/dt of (F_Rz, M_R, p_t, p_n, F_d1, F_d2) of the instantaneous
-    /// contact now, in closed form: the contact's partial derivatives
-    /// (`physics::jacobian`) along ẇ_R, ω̇_R and the modal motion's rate.
+    /// contact now, in closed form ([`System::contact_rates`]), the states
+    /// moving at `dx`, the inputs along their derivatives.
     pub fn contact_rates(&self, dx: &[f64; N_STATES]) -> [f64; 6] {
-        let i = self.inputs_now();
-        let m = self.modal(&i, self.x[state::theta]);
-        let (w_r, omega_r) = (self.x[state::w_R], self.x[state::omega_R]);
-        let cj = physics::jacobian::contact_jacobian(&self.contact(), &m, w_r, omega_r);
-        let dm = self.modal_rate(&i);
-        cj.along_states_and_motion(dx[state::w_R], dx[state::omega_R], &dm)
+        let rate = Inputs::from_array(self.input_rates_now()).drive();
+        self.system()
+            .contact_rates(&self.inputs_now().drive(), &rate, &self.x, dx)
     }
 
     /// Output `v` at time + d, with the states moved to x + d ẋ + ½d² ẍ
@@ -453,74 +377,19 @@ impl Variables {
     pub fn evaluate_memo(&self, memo: &mut AverageMemo) -> Result<Evaluated, String> {
         self.check_law_now()?;
         let (x, i) = (&self.x, self.inputs_now());
-        let theta = x[state::theta];
-        let c = physics::evaluate(
-            &self.contact(),
-            &self.modal(&i, theta),
-            x[state::w_R],
-            x[state::omega_R],
-        );
-        let mut e = Evaluated {
-            m_r: c.m_r,
-            f_rz: c.f_rz,
-            p_t: c.p_t,
-            p_n: c.p_n,
-            f_d1: c.f_d1,
-            f_d2: c.f_d2,
-            kx0: c.kx0,
-            kx_c: c.kx_c,
-            d_sp: c.d_sp,
-            w_hat: c.w_hat,
-            v_h_hat: c.v_h_hat,
-            friction_loss: c.p_t - c.m_r * x[state::omega_R],
-            stick_fraction: 0.0,
-            dx: [0.0; N_STATES],
-            envelope: None,
+        let averaged = match self.params.contact_mode {
+            ContactMode::Instantaneous => None,
+            ContactMode::PeriodAveraged => {
+                let args = (self.law(), self.contact(), i.sinusoidal());
+                Some(memo_average(
+                    memo,
+                    (args.0, args.1, args.2, x[state::w_R], x[state::omega_R]),
+                )?)
+            }
         };
-        if let (Law::Compliant(layer), ContactMode::Instantaneous) =
-            (self.law(), self.params.contact_mode)
-        {
-            self.compliant_instant(&layer, &i, &mut e)?;
-        }
-        if self.params.contact_mode == ContactMode::PeriodAveraged {
-            // Averages drive the rotor; the stator sees the fundamentals of
-            // the modal forces at the current carrier phase.
-            let CompliantAveraged {
-                avg: a,
-                friction_loss,
-                stick_fraction,
-            } = memo_average(
-                memo,
-                (
-                    self.law(),
-                    self.contact(),
-                    i.sinusoidal(),
-                    x[state::w_R],
-                    x[state::omega_R],
-                ),
-            )?;
-            e.friction_loss = friction_loss;
-            e.stick_fraction = stick_fraction;
-            e.envelope = Some(a.envelope(i.phi_m));
-            let (s, co) = theta.sin_cos();
-            e.m_r = a.m_r;
-            e.f_rz = a.f_rz;
-            e.p_t = a.p_t;
-            e.p_n = a.p_n;
-            e.f_d1 = a.f_d1_cos * co + a.f_d1_sin * s;
-            e.f_d2 = a.f_d2_cos * co + a.f_d2_sin * s;
-        }
-        let r = rotor_rhs(
-            &self.rotor(),
-            &self.rotor_states(),
-            e.f_rz,
-            e.m_r,
-            i.f_n,
-            i.m_l,
-        );
-        e.dx[..N_ROTOR].copy_from_slice(&r);
-        e.dx[state::theta] = i.sinusoidal().omega_s();
-        Ok(e)
+        self.system()
+            .evaluate(&i.drive(), x, averaged)
+            .map_err(|e| super::law::law_error(&e))
     }
 
     /// The states at the end of initialisation: axial equilibrium for the
@@ -530,16 +399,7 @@ impl Variables {
         let mut x = self.start_x;
         x[state::theta] = self.sinusoidal().omega_s() * self.time;
         if self.params.equilibrium_start {
-            let exc = match self.params.excitation {
-                Excitation::Sinusoidal if self.sinusoidal().is_ideal() => {
-                    physics::Excitation::Amplitude(self.inputs.w1_hat)
-                }
-                Excitation::Sinusoidal => physics::Excitation::Sinusoidal(self.sinusoidal()),
-                Excitation::ModalInputs => {
-                    physics::Excitation::Amplitude(self.inputs.w1.hypot(self.inputs.w2))
-                }
-            };
-            x[state::w_R] = physics::axial_equilibrium(&self.contact(), &exc, self.inputs.f_n)
+            x[state::w_R] = (self.system().axial_equilibrium(&self.inputs.drive()))
                 .map_err(|e| format!("axial equilibrium for F_N = {} N: {e}", self.inputs.f_n))?;
             x[state::w_R_dot] = 0.0;
         }
@@ -566,18 +426,11 @@ impl Variables {
         if let Some(value) = self.params.get(v).or_else(|| self.inputs.get(v)) {
             return value;
         }
-        if let Some(k) = v.state() {
-            return Value::Real(self.x[k]);
-        }
-        if let Some(k) = v.derivative() {
-            return Value::Real(e.dx[k]);
-        }
-        if let Some(k) = v.integral() {
-            return Value::Real(self.energy[k]);
+        if let Some(value) = v.standard_value(self.time, &self.x, &e.dx, &self.energy) {
+            return Value::Real(value);
         }
         let Some(c) = v.computed() else {
-            // time: every other kind is answered above
-            return Value::Real(self.time);
+            unreachable!("{v:?}: the generated code answers every kind but the computed")
         };
         let omega_r = self.x[state::omega_R];
         let envelope = e.envelope.unwrap_or_default();
@@ -623,42 +476,6 @@ impl Variables {
             self.start_x[k] = value.as_f64();
             self.x = self.start_x;
         }
-    }
-}
-
-/// The change of the modal inputs' motion (excitation = 2) along a
-/// direction `du` of the inputs (slots of [`Inputs::to_array`]).
-pub(super) fn modal_direction(du: &[f64; N_INPUTS]) -> ModalMotion {
-    ModalMotion {
-        w1: du[input::w1],
-        w2: du[input::w2],
-        w1_dot: du[input::w1_dot],
-        w2_dot: du[input::w2_dot],
-    }
-}
-
-/// The change of the sinusoidal modal motion (§7) at carrier phase θ,
-/// w1 = ŵ1 sin θ, w2 = ŵ2 sin(θ + φm), ẇ1 = ŵ1 ω_s cos θ,
-/// ẇ2 = ŵ2 ω_s cos(θ + φm) with ω_s = 2π f_s, along a direction `du` of
-/// the inputs (ŵ1, ŵ2, φm, f_s enter) and `d_theta` of θ. With the input
-/// rates and θ̇ = 2π f_s it is the motion's time derivative.
-pub(super) fn sinusoidal_direction(
-    i: &Inputs,
-    theta: f64,
-    du: &[f64; N_INPUTS],
-    d_theta: f64,
-) -> ModalMotion {
-    let tau = std::f64::consts::TAU;
-    let (s1, c1) = theta.sin_cos();
-    let (s2, c2) = (theta + i.phi_m).sin_cos();
-    let (ws, d_ws) = (tau * i.f_s, tau * du[input::f_s]);
-    let (a1, a2, d_phi) = (du[input::w1_hat], du[input::w2_hat], du[input::phi_m]);
-    let d_theta2 = d_theta + d_phi;
-    ModalMotion {
-        w1: a1 * s1 + i.w1_hat * d_theta * c1,
-        w2: a2 * s2 + i.w2_hat * d_theta2 * c2,
-        w1_dot: (a1 * ws + i.w1_hat * d_ws) * c1 - i.w1_hat * ws * d_theta * s1,
-        w2_dot: (a2 * ws + i.w2_hat * d_ws) * c2 - i.w2_hat * ws * d_theta2 * s2,
     }
 }
 
