@@ -10,6 +10,10 @@ every right-hand side), over the rated start-up from rest (V_dc 65.3 V, f_s
 - (iii) instantaneous (fundamental waveform), Co-Simulation, 1 ms from rest
   against USMStator formulation 1 + USMContact excitation 2 in ME;
 - (iv) FMI 3.0 Co-Simulation bit-identical to FMI 2.0;
+- (v) issue 21's "right at any step" in FMPy's simulate_fmu, each waveform:
+  communication steps of 10 us, 0.1 ms, 1 ms and 10 ms agree at their common
+  points (0, 10, 20 ms) within 1e-4 of each peak, and the 1 ms run is the ME
+  composition within 1e-4 of each peak at every 1 ms point;
 - fmpy validation of both archives; the ledger closes in Co-Simulation.
 
 The longer studies (the 10 us and 0.1 ms steps of issue 21 (a), 2 ms of the
@@ -29,6 +33,7 @@ from fmpy.validation import validate_fmu
 pytest.importorskip("scipy")
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "pack"))
+from drivesim import anystep  # noqa: E402
 from drivesim.cs_fmpy import FMU as DriveFMU  # noqa: E402
 from drivesim.me_ref import MeDrive  # noqa: E402
 from drivesim.system import fmu_paths  # noqa: E402
@@ -123,6 +128,26 @@ def test_instantaneous_co_simulation_is_the_two_fmu_me_composition(drive):
     err = worst(run, ref)
     print(f"USMDrive formulation 1 CS vs the ME composition over {t_end} s: {err:.2e} of the peak")
     assert err < 1e-4
+
+
+@pytest.mark.parametrize("waveform", sorted(anystep.WAVEFORMS))
+def test_right_at_any_step_in_simulate_fmu(drive, envelope_reference, waveform):
+    """(v): one simulate_fmu run per step (output_interval = the step, one
+    doStep per output), tolerance 1e-6; the peaks those of the ME
+    composition. The envelope takes the fundamental of either waveform: the
+    runs of both waveforms are the same bit for bit (checked at 1 ms)."""
+    runs = {h: anystep.usmdrive(h, waveform, drive) for h in anystep.STEPS}
+    peak = {n: np.max(np.abs(envelope_reference[n])) for n, _ in PEAKS}
+    common = np.linspace(0.0, T_END, 3)
+    finest = anystep.at(runs[min(runs)], common)
+    spread = max(anystep.worst(anystep.at(r, common), finest, peak) for r in runs.values())
+    one_ms = anystep.at(runs[1e-3], np.linspace(0.0, T_END, 21))
+    err = anystep.worst(one_ms, envelope_reference, peak)
+    print(f"USMDrive {anystep.WAVEFORMS[waveform]}: steps 10 us .. 10 ms spread {spread:.2e}, "
+          f"1 ms vs the ME composition {err:.2e} of each peak")
+    assert spread < 1e-4 and err < 1e-4
+    other = anystep.usmdrive(1e-3, 3 - waveform, drive)
+    assert all(np.array_equal(other[n], runs[1e-3][n]) for n in ("time", *anystep.PEAKS))
 
 
 def test_fmi3_co_simulation_is_bit_identical_to_fmi2(paths):
