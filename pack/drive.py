@@ -9,6 +9,9 @@ Model Exchange reference (scipy BDF); figures and CSV into out/drive/.
   3 controlled drive, 1.2 s (envelope, libcosim): speed by V_dc with
     F_N = F_N,opt(w_hat), speed step and load step; speed by f_s
   4 envelope vs instantaneous over a common window; ME reference vs CS
+  5 USMDrive (the whole motor as one FMU) right at any step: the rated
+    start-up at 10 us ... 10 ms, each waveform, beside the two-FMU runs
+  6 the paper's control schemes around USMDrive (drivesim/schemes.py)
 Each run's energy chain is printed and written to energy.csv: the FMPy runs
 from their ledger (both FMUs' integrated outputs, the port's mismatch
 withheld), libcosim's from the recorded integrated outputs (the mismatch
@@ -30,6 +33,7 @@ from drivesim.cs_libcosim import CosimDrive  # noqa: E402
 from drivesim.me_ref import MeDrive  # noqa: E402
 from drivesim.system import fmu_paths  # noqa: E402
 from drivesim import plots  # noqa: E402
+from drivesim import anystep, plots_usmdrive, schemes  # noqa: E402
 
 OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "out", "drive")
 SHOW = ["stator.i1", "stator.i2", "stator.i1_hat", "stator.w1", "stator.w2", "stator.w1_hat",
@@ -221,10 +225,61 @@ def agreement(a, inst, env):
     return rows
 
 
+def any_step(a):
+    """USMDrive at every step and the two-FMU runs against the ME reference."""
+    print("5 USMDrive right at any step: rated start-up, 20 ms, envelope, tolerance 1e-6 "
+          "(worst of omega_R, w1_hat, i1_hat, of each peak)")
+    runs, ref, rows = anystep.measure()
+    for label, w, late in rows:
+        print(f"  {label:38s} vs the ME composition: {w:.2e} at every 1 ms point, {late:.2e} from 5 ms")
+    for wf, name in anystep.WAVEFORMS.items():
+        print(f"  USMDrive {name}: the four steps agree at 0, 10, 20 ms within "
+              f"{anystep.spread(runs, wf):.2e} of each peak")
+    pts = np.linspace(0.0, anystep.T_END, 21)
+    table = {"time": pts, **{f"ME.{n}": v for n, v in anystep.at(ref, pts).items()}}
+    for label in plots_usmdrive.STYLE:
+        r = runs[label]
+        for n in anystep.PEAKS:
+            table[f"{label}.{n}"] = np.interp(pts, r["time"], r[n], left=np.nan)
+    write_csv("usmdrive_any_step.csv", table)
+    plots_usmdrive.any_step(OUT, runs, ref, rows)
+
+
+def _report_steps(tag, r, name, steps):
+    for s_ in schemes.step_response(r["time"], r[name], steps):
+        rise = "not reached" if s_["rise"] is None else f"{s_['rise'] * 1e3:.0f} ms"
+        print(f"  {tag}: step to {s_['ref']:g} at {s_['t0'] * 1e3:.0f} ms: rise (to 10 %) {rise}, "
+              f"overshoot {s_['overshoot']:.2%}, zero crossings of the error after the rise "
+              f"{s_['crossings']}, error at the window's end {s_['settled']:.1e}")
+
+
+def control_schemes(a):
+    """Schemes 1, 2, 5 of issue 21 around USMDrive, 1 ms samples."""
+    print("6 control schemes around USMDrive (sampled at 1 ms)")
+    for k, (run, steps, act, title) in {
+        1: (schemes.speed_by_vdc, schemes.VDC_SPEED, "V_dc", "Scheme 1: speed by V_dc (PI, 1 ms samples)"),
+        2: (schemes.speed_by_fs, schemes.FS_SPEED, "f_s",
+            "Scheme 2: speed by f_s on the upper flank (PI, negative gains, 1 ms samples)"),
+    }.items():
+        one, ten = run(progress=True), run(substeps=10, progress=True)
+        _report_steps(f"scheme {k}", one, "omega_R", steps)
+        print(f"  scheme {k}: ten 0.1 ms doSteps per sample vs one 1 ms doStep: max |d omega_R| "
+              f"{schemes.deviation(ten, one):.1e} of its peak, |d {act}| {schemes.deviation(ten, one, act):.1e}")
+        write_csv(f"scheme{k}_speed_by_{act}.csv", one)
+        plots_usmdrive.speed(OUT, f"scheme{k}_speed_by_{act}.png", title,
+                             {"1 ms doStep": one, "10 x 0.1 ms doSteps": ten}, steps, act)
+    pos = schemes.position(progress=True)
+    _report_steps("scheme 5", pos, "phi_R", schemes.POS_STEPS[1:])
+    write_csv("scheme5_position.csv", pos)
+    plots_usmdrive.position(OUT, pos, schemes.POS_STEPS,
+                            f"Scheme 5: position by φ_R (P {schemes.POS_KPOS:g}/s around the speed PI, "
+                            f"signed drive), M_L {schemes.POS_LOAD} N·m")
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--quick", action="store_true", help="short runs (smoke test)")
-    p.add_argument("--only", default="1234", help="experiments to run, e.g. 13")
+    p.add_argument("--only", default="123456", help="experiments to run, e.g. 13")
     p.add_argument("--ssp", action="store_true",
                    help=f"libcosim runs from the SSP archive {ssp.ARCHIVE} (pack/build writes it) "
                         "instead of the OSP files: the same system, bit-identical results")
@@ -244,6 +299,13 @@ def main(argv=None):
         controlled(a)
     if "4" in a.only:
         agreement(a, inst, env)
+    if "5" in a.only:
+        any_step(a)
+    if "6" in a.only:
+        control_schemes(a)
+    if not ENERGY_ROWS:  # experiments 5 and 6 alone keep no two-FMU energy chain
+        print(f"figures and CSV in {OUT}")
+        return
     plots.energy(OUT, ENERGY_ROWS)
     with open(os.path.join(OUT, "energy.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=list(ENERGY_ROWS[0]))
