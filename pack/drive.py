@@ -20,6 +20,7 @@ reference's from its quadratures.
 """
 import argparse
 import csv
+import math
 import os
 import sys
 
@@ -33,7 +34,8 @@ from drivesim.cs_libcosim import CosimDrive  # noqa: E402
 from drivesim.me_ref import MeDrive  # noqa: E402
 from drivesim.system import fmu_paths  # noqa: E402
 from drivesim import plots  # noqa: E402
-from drivesim import anystep, plots_usmdrive, schemes  # noqa: E402
+from drivesim import anystep, plots_usmdrive, schemes, schemes_stator  # noqa: E402
+from drivesim.usmdrive import open_fmu  # noqa: E402
 
 OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "out", "drive")
 SHOW = ["stator.i1", "stator.i2", "stator.i1_hat", "stator.w1", "stator.w2", "stator.w1_hat",
@@ -274,6 +276,43 @@ def control_schemes(a):
     plots_usmdrive.position(OUT, pos, schemes.POS_STEPS,
                             f"Scheme 5: position by φ_R (P {schemes.POS_KPOS:g}/s around the speed PI, "
                             f"signed drive), M_L {schemes.POS_LOAD} N·m")
+    fmu = open_fmu()
+    for k, scheme in ((3, frequency_tracking), (4, unsymmetric_stator)):
+        why = schemes_stator.needs(fmu, k)
+        if why:
+            print(f"  {why}: skipped")
+        else:
+            scheme(fmu)
+
+
+def frequency_tracking(fmu):
+    """Scheme 3: the stiffness drift and the load step, f_s fixed and tracking."""
+    fixed = schemes_stator.tracking(fmu, closed=False, progress=True)
+    track = schemes_stator.tracking(fmu, progress=True)
+    lost = schemes_stator.lost_operating_point(fixed, track)
+    print(f"  scheme 3: phi_i1 held at {math.degrees(track['phi_set']):.1f} deg (measured slope "
+          f"{math.degrees(track['slope']) * 1e3:.2f} deg/kHz); after the +3 % drift omega_R moved by "
+          f"{lost[0]:.1%} at fixed f_s, {lost[1]:.1%} tracking; f_s {track['f_s'][-1] / 1e3:.3f} kHz at "
+          f"the end; final speed fixed {fixed['omega_R'][-1]:.2f}, tracking {track['omega_R'][-1]:.2f} rad/s")
+    for tag, r in (("fixed", fixed), ("tracking", track)):
+        write_csv(f"scheme3_frequency_tracking_{tag}.csv", {n: v for n, v in r.items()
+                                                            if isinstance(v, np.ndarray)})
+    plots_usmdrive.tracking(OUT, fixed, track)
+
+
+def unsymmetric_stator(fmu):
+    """Scheme 4: modes 0, 1, 3 % apart, and 3 % with the wave-symmetry control."""
+    runs = {f"modes {s * 100:g} % apart": schemes_stator.unsymmetric(fmu, s, progress=True)
+            for s in schemes_stator.SPLITS}
+    runs["3 % apart, wave-symmetry control"] = schemes_stator.unsymmetric(fmu, 0.03, control=True,
+                                                                          progress=True)
+    for label, r in runs.items():
+        s = schemes_stator.summary(r)
+        print(f"  scheme 4, {label}: w2_hat/w1_hat {s['ratio']:.3f}, phi_m {s['phi_m']:.1f} deg, "
+              f"omega_R {s['omega_R']:.3f} rad/s, P_in {s['P_in']:.2f} W, losses {s['losses']:.2f} W, "
+              f"P_load/P_in {s['efficiency']:.3f}")
+        write_csv(f"scheme4_{label.replace(' ', '_').replace(',', '').replace('%', 'pc')}.csv", r)
+    plots_usmdrive.unsymmetric(OUT, runs)
 
 
 def main(argv=None):

@@ -97,3 +97,46 @@ def _profile(t, steps):
             v = v0
     return v
 
+
+
+def tracking(out, open_run, closed_run):
+    """Scheme 3: fixed f_s against the phase-tracking loop."""
+    fig, ax = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+    for label, r, st in (("fixed f_s", open_run, dict(ls="--")), ("tracking φ_i1", closed_run, {})):
+        t = r["time"] * 1e3
+        ax[0].plot(t, r["omega_R"], label=label, **st)
+        ax[1].plot(t, r["f_s"] * 1e-3, label=label, **st)
+        ax[2].plot(t, np.degrees(r["phi_i1"]), label=label, **st)
+    ax[2].axhline(np.degrees(closed_run["phi_set"]), color="k", ls=":", label="set point")
+    t = closed_run["time"] * 1e3
+    ax[3].plot(t, closed_run["k_drift"] * 100, label="k_drift / %")
+    ax[3].plot(t, closed_run["M_L"], label="M_L / N·m")
+    for a, y in zip(ax, ("ω_R / (rad/s)", "f_s / kHz", "φ_i1 / °", "")):
+        a.set_ylabel(y)
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    ax[3].set_xlabel("t / ms")
+    fig.suptitle("Scheme 3: frequency tracking after Furuya — the modal stiffness drifts +3 %, "
+                 "then a load step\nf_s fixed (the operating point lost) against f_s holding φ_i1")
+    _save(fig, out, "scheme3_frequency_tracking.png")
+
+
+def unsymmetric(out, runs):
+    """Scheme 4: runs {label: run} of the split stators, controlled or not."""
+    fig, ax = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
+    for label, r in runs.items():
+        t = r["time"] * 1e3
+        st = dict(ls="--") if "control" in label else {}
+        ax[0].plot(t, r["w2_hat"] / r["w1_hat"], label=label, **st)
+        ax[1].plot(t, np.degrees(r["phi_m"]), label=label, **st)
+        ax[2].plot(t, r["omega_R"], label=label, **st)
+        loss = r["P_copper"] + r["P_dielectric"] + r["P_damping"] + r["P_friction"]
+        ax[3].plot(t, loss, label=label, **st)
+    for a, y in zip(ax, ("ŵ2 / ŵ1", "φ_m / °", "ω_R / (rad/s)", "losses / W")):
+        a.set_ylabel(y)
+        a.grid(alpha=0.3)
+        a.legend(fontsize=7)
+    ax[3].set_xlabel("t / ms")
+    fig.suptitle("Scheme 4: the unsymmetric stator (modes 1 % and 3 % apart) and the wave-symmetry "
+                 "control\n(V_ratio2 and phase_shift from the sensor signals, from 100 ms)")
+    _save(fig, out, "scheme4_unsymmetric_stator.png")

@@ -12,7 +12,10 @@ each closed loop checked on what it is for, in about 10 s:
   loaded resonance, and a higher speed takes a lower f_s (the sign of the loop);
 - scheme 5, a position step forward and back by phi_R: the angle reached
   within 1e-2 of the step, overshoot under 2 %, the way back through the
-  reversed travelling wave (phase_shift +90 deg, omega_R < 0).
+  reversed travelling wave (phase_shift +90 deg, omega_R < 0);
+- schemes 3 (frequency tracking) and 4 (the unsymmetric stator and the
+  wave-symmetry control), pack/drivesim/schemes_stator.py: skipped, naming
+  the variables, while USMDrive lacks the stator-as-built variables.
 """
 import sys
 from pathlib import Path
@@ -22,7 +25,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "pack"))
-from drivesim import schemes  # noqa: E402
+from drivesim import schemes, schemes_stator  # noqa: E402
 from drivesim.usmdrive import open_fmu  # noqa: E402
 
 
@@ -85,3 +88,43 @@ def test_position_step_forward_and_back(fmu):
         assert s["settled"] < 1e-2 * 0.3
     back = (r["time"] > steps[1][0]) & (r["time"] < steps[1][0] + 0.05)
     assert np.min(r["omega_R"][back]) < -1.0 and np.max(r["phase_shift"][back]) > 1.5
+
+
+def _needs(fmu, scheme):
+    why = schemes_stator.needs(fmu, scheme)
+    if why:
+        pytest.skip(why)
+
+
+def test_frequency_tracking_holds_the_operating_point(fmu):
+    """Scheme 3: the stiffness drifts +3 % (the resonance about 0.7 kHz up,
+    past the fixed f_s of 47 kHz): at fixed f_s the speed moves by more than
+    20 % of its value before the drift; holding phi_i1, by less than 5 %,
+    f_s following the resonance up, phi_i1 at its set point to 1 deg before
+    the load step and after it."""
+    _needs(fmu, 3)
+    fixed = schemes_stator.tracking(fmu, closed=False)
+    track = schemes_stator.tracking(fmu)
+    lost = schemes_stator.lost_operating_point(fixed, track)
+    print(f"omega_R moved by {lost[0]:.1%} at fixed f_s, {lost[1]:.1%} tracking")
+    assert lost[0] > 0.2 and lost[1] < 0.05
+    assert track["f_s"][-1] > schemes_stator.TRACK_F0 + 300.0
+    for t in (schemes_stator.TRACK_LOAD[1][0] - 1e-3, schemes_stator.TRACK_T_END):
+        err = schemes_stator.wrap(track["phi_i1"][_at(track, t)] - track["phi_set"])
+        assert abs(err) < np.radians(1.0), (t, np.degrees(err))
+
+
+def test_unsymmetric_stator_and_wave_symmetry_control(fmu):
+    """Scheme 4: equal modes give equal amplitudes (k1 = k2 to the bit);
+    3 % apart the wave is no longer symmetric (amplitudes or phi_m off by
+    more than 2 % or 2 deg); the wave-symmetry control restores w2_hat /
+    w1_hat to 1e-3 and phi_m to -90 deg within 0.1 deg."""
+    _needs(fmu, 4)
+    sym = schemes_stator.summary(schemes_stator.unsymmetric(fmu, 0.0))
+    assert abs(sym["ratio"] - 1.0) < 1e-9
+    off = schemes_stator.summary(schemes_stator.unsymmetric(fmu, 0.03))
+    print("3 % apart:", off)
+    assert abs(off["ratio"] - 1.0) > 0.02 or abs(off["phi_m"] + 90.0) > 2.0
+    on = schemes_stator.summary(schemes_stator.unsymmetric(fmu, 0.03, control=True))
+    print("3 % apart, controlled:", on)
+    assert abs(on["ratio"] - 1.0) < 1e-3 and abs(on["phi_m"] + 90.0) < 0.1
