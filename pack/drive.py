@@ -290,10 +290,12 @@ def frequency_tracking(fmu):
     fixed = schemes_stator.tracking(fmu, closed=False, progress=True)
     track = schemes_stator.tracking(fmu, progress=True)
     lost = schemes_stator.lost_operating_point(fixed, track)
-    print(f"  scheme 3: phi_i1 held at {math.degrees(track['phi_set']):.1f} deg (measured slope "
-          f"{math.degrees(track['slope']) * 1e3:.2f} deg/kHz); after the +3 % drift omega_R moved by "
+    phi = np.degrees(track["phi_i1"])
+    print(f"  scheme 3: {track['signal']} held at {track['target']:.2f} (measured slope "
+          f"{track['slope'] * 1e3:.2f} per kHz); after the +3 % drift omega_R moved by "
           f"{lost[0]:.1%} at fixed f_s, {lost[1]:.1%} tracking; f_s {track['f_s'][-1] / 1e3:.3f} kHz at "
-          f"the end; final speed fixed {fixed['omega_R'][-1]:.2f}, tracking {track['omega_R'][-1]:.2f} rad/s")
+          f"the end; final speed fixed {fixed['omega_R'][-1]:.2f}, tracking {track['omega_R'][-1]:.2f} rad/s; "
+          f"phi_i1 (not held) {phi.min():.2f} .. {phi.max():.2f} deg while tracking")
     for tag, r in (("fixed", fixed), ("tracking", track)):
         write_csv(f"scheme3_frequency_tracking_{tag}.csv", {n: v for n, v in r.items()
                                                             if isinstance(v, np.ndarray)})

@@ -102,22 +102,23 @@ def _profile(t, steps):
 def tracking(out, open_run, closed_run):
     """Scheme 3: fixed f_s against the phase-tracking loop."""
     fig, ax = plt.subplots(4, 1, figsize=(9, 10), sharex=True)
-    for label, r, st in (("fixed f_s", open_run, dict(ls="--")), ("tracking φ_i1", closed_run, {})):
+    sig = closed_run["signal"]
+    for label, r, st in (("fixed f_s", open_run, dict(ls="--")), (f"holding {sig}", closed_run, {})):
         t = r["time"] * 1e3
         ax[0].plot(t, r["omega_R"], label=label, **st)
         ax[1].plot(t, r["f_s"] * 1e-3, label=label, **st)
-        ax[2].plot(t, np.degrees(r["phi_i1"]), label=label, **st)
-    ax[2].axhline(np.degrees(closed_run["phi_set"]), color="k", ls=":", label="set point")
+        ax[2].plot(t, r[sig], label=label, **st)
+    ax[2].axhline(closed_run["target"], color="k", ls=":", label="set point")
     t = closed_run["time"] * 1e3
     ax[3].plot(t, closed_run["k_drift"] * 100, label="k_drift / %")
     ax[3].plot(t, closed_run["M_L"], label="M_L / N·m")
-    for a, y in zip(ax, ("ω_R / (rad/s)", "f_s / kHz", "φ_i1 / °", "")):
+    for a, y in zip(ax, ("ω_R / (rad/s)", "f_s / kHz", f"{sig} / V", "")):
         a.set_ylabel(y)
         a.grid(alpha=0.3)
         a.legend(fontsize=7)
     ax[3].set_xlabel("t / ms")
     fig.suptitle("Scheme 3: frequency tracking after Furuya — the modal stiffness drifts +3 %, "
-                 "then a load step\nf_s fixed (the operating point lost) against f_s holding φ_i1")
+                 "then a load step\nf_s fixed (the operating point lost) against f_s holding the sensor amplitude")
     _save(fig, out, "scheme3_frequency_tracking.png")
 
 

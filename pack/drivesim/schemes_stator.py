@@ -4,9 +4,11 @@ amplitude ratio, the current-to-voltage phase and the sensor electrode):
 
 3. frequency tracking after Furuya (the paper's ref. [3]): f_s follows the
    resonance as the modal stiffness drifts (input k_drift) and the load
-   steps, by holding the phase of phase 1's current against its voltage
-   (phi_i1) at its value at the operating point; beside it the same run at
-   fixed f_s, which loses the operating point;
+   steps, by holding the sensor electrode's amplitude (u_sensor_hat) at its
+   value at the operating point (the phase of phase 1's current against its
+   voltage, phi_i1, is recorded beside it: too flat in this motor to hold,
+   see TRACK_SIGNAL); beside it the same run at fixed f_s, which loses the
+   operating point;
 4. the unsymmetric stator: the two modes' frequencies 1 % and 3 % apart
    (k1, k2), what it does to w1_hat / w2_hat, phi_m, the speed and the
    losses; and a wave-symmetry control that restores the travelling wave
@@ -26,7 +28,7 @@ from .usmdrive import UsmDrive, missing
 
 SIGNALS = ["omega_R", "w1_hat", "w2_hat", "phi_m", "i1_hat", "i2_hat", "P_in", "P_copper",
            "P_dielectric", "P_damping", "P_friction", "P_load", "f_s", "phase_shift", "M_L"]
-NEEDS = {3: ["k_drift", "phi_i1"], 4: ["k1", "k2", "V_ratio2", "u_sensor_hat", "sensor_gain"]}
+NEEDS = {3: ["k_drift", "u_sensor_hat", "phi_i1"], 4: ["k1", "k2", "V_ratio2", "u_sensor_hat", "sensor_gain"]}
 
 # scheme 3: from the upper flank at 47 kHz (M_L 0.5 N m, V_dc 65.3 V, about
 # 0.6 kHz above the loaded resonance), the stiffness drifts up by 3 %
@@ -37,6 +39,13 @@ TRACK_LOAD = [(0.0, 0.5), (0.5, 0.8)]
 TRACK_T_END = 0.6
 TRACK_SETTLE = 0.08                      # the operating point settled, its phase taken
 TRACK_GAIN = 0.2                         # of the measured slope, per sample
+# the tracked signal: the sensor amplitude, monotonic on the upper flank
+# (86.6 V at 46.75 kHz, 61.6 at 47, 21.2 at 48); phi_i1 (current against
+# the piezo's terminal voltage u1) is dominated by C_p's current, about 25
+# times the motional one: 89.35 .. 89.62 deg over 45.5 .. 48.5 kHz, its
+# extremum near the resonance, 0.1 deg/kHz on the upper flank (steady
+# states at 0.5 N m, pack/drive prints its range): too flat to hold
+TRACK_SIGNAL = "u_sensor_hat"
 # scheme 4: mode splits f2 / f1 - 1, the rated inputs, the control's start
 SPLITS = (0.0, 0.01, 0.03)
 SYM_T_END = 0.3
@@ -62,36 +71,43 @@ def wrap(x):
     return math.atan2(math.sin(x), math.cos(x))
 
 
-def phase_slope(fmu, h, f0, df=50.0):
-    """(phi_i1 at f0, d phi_i1 / d f_s) at the steady operating point: the
-    loop's gain is set from the slope measured on the plant (its sign
-    included), not assumed."""
-    phases = []
+def slope(fmu, h, f0, signal=None, df=50.0):
+    """(the tracked signal at f0, its derivative d signal / d f_s) at the
+    steady operating point: the loop's gain is set from the slope measured
+    on the plant (its sign included), not assumed."""
+    signal = signal or TRACK_SIGNAL
+    values = []
     for f in (f0, f0 + df):
         with UsmDrive(h, fmu=fmu, phase_shift=-math.pi / 2, f_s=f, M_L=TRACK_LOAD[0][1]) as d:
-            record.run(d, TRACK_SETTLE, ["phi_i1"])
-            phases.append(d.get(["phi_i1"])[0])
-    return phases[0], wrap(phases[1] - phases[0]) / df
+            record.run(d, TRACK_SETTLE, [signal])
+            values.append(d.get([signal])[0])
+    return values[0], _difference(signal, values[1], values[0]) / df
 
 
-def tracking(fmu, h=1e-3, closed=True, progress=False):
+def _difference(signal, a, b):
+    """a - b, wrapped into (-pi, pi] for a phase."""
+    return wrap(a - b) if signal.startswith("phi") else a - b
+
+
+def tracking(fmu, h=1e-3, closed=True, signal=None, progress=False):
     """Scheme 3: the drift and the load step with f_s fixed (closed=False)
-    or f_s moved each sample by TRACK_GAIN of the phase error over the
-    measured slope (an integral loop, about 5 samples' time constant) from
-    TRACK_SETTLE on, holding phi_i1 at its value there."""
-    phi_set, slope = phase_slope(fmu, h, TRACK_F0)
+    or, from TRACK_SETTLE on, f_s moved each sample by TRACK_GAIN of the
+    signal's error over its measured slope (an integral loop, about 5
+    samples' time constant), holding the signal at its value there."""
+    signal = signal or TRACK_SIGNAL
+    target, gain = slope(fmu, h, TRACK_F0, signal)
     state = dict(f_s=TRACK_F0)
 
     def ctl(t, v):
         cmd = dict(k_drift=ramp(t, TRACK_DRIFT), M_L=profile(t, TRACK_LOAD))
         if closed and t >= TRACK_SETTLE:
-            state["f_s"] += TRACK_GAIN * wrap(phi_set - v["phi_i1"]) / slope
+            state["f_s"] += TRACK_GAIN * _difference(signal, target, v[signal]) / gain
             cmd["f_s"] = state["f_s"]
         return cmd
     with UsmDrive(h, fmu=fmu, phase_shift=-math.pi / 2, f_s=TRACK_F0) as d:
-        r = record.run(d, TRACK_T_END, SIGNALS + ["phi_i1", "k_drift"], controller=ctl,
-                       progress=progress)
-    r["phi_set"], r["slope"] = phi_set, slope
+        r = record.run(d, TRACK_T_END, SIGNALS + ["phi_i1", "u_sensor_hat", "k_drift"],
+                       controller=ctl, progress=progress)
+    r["signal"], r["target"], r["slope"] = signal, target, gain
     return r
 
 

@@ -6,14 +6,17 @@ A controller sampled at h steps the FMU once per sample (substeps=1) or in
 `substeps` doSteps of h/substeps with the inputs held: the FMU's error
 control inside each doStep makes both the same trajectory (issue 21)."""
 import math
+import os
 import sys
+from pathlib import Path
 
 from .system import FMU_DIR, ROOT
 
 sys.path.insert(0, str(ROOT / "pack"))
 from fmus import FMU  # noqa: E402
 
-PATH = FMU_DIR / "USMDrive.fmu"
+# $USMDRIVE_FMU: another build of USMDrive (as $USMCONTACT_FMU for the tests)
+PATH = Path(os.environ.get("USMDRIVE_FMU", FMU_DIR / "USMDrive.fmu"))
 # the rated start-up of issue 21 (V_dc 65.3 V, f_s 45 kHz, F_N 400 N are the start values)
 RATED = dict(phase_shift=-math.pi / 2, M_L=0.5)
 

@@ -13,7 +13,7 @@ each closed loop checked on what it is for, in about 10 s:
 - scheme 5, a position step forward and back by phi_R: the angle reached
   within 1e-2 of the step, overshoot under 2 %, the way back through the
   reversed travelling wave (phase_shift +90 deg, omega_R < 0);
-- schemes 3 (frequency tracking) and 4 (the unsymmetric stator and the
+- schemes 3 (frequency tracking on the sensor amplitude) and 4 (the unsymmetric stator and the
   wave-symmetry control), pack/drivesim/schemes_stator.py: skipped, naming
   the variables, while USMDrive lacks the stator-as-built variables.
 """
@@ -97,21 +97,21 @@ def _needs(fmu, scheme):
 
 
 def test_frequency_tracking_holds_the_operating_point(fmu):
-    """Scheme 3: the stiffness drifts +3 % (the resonance about 0.7 kHz up,
-    past the fixed f_s of 47 kHz): at fixed f_s the speed moves by more than
-    20 % of its value before the drift; holding phi_i1, by less than 5 %,
-    f_s following the resonance up, phi_i1 at its set point to 1 deg before
-    the load step and after it."""
+    """Scheme 3: the stiffness drifts +3 % (the resonance up towards the
+    fixed f_s of 47 kHz on its upper flank): at fixed f_s the speed moves by
+    more than 20 % of its value before the drift; holding the sensor
+    amplitude, by less than 5 %, f_s following the resonance up, the
+    amplitude at its set point to 1 % before the load step and after it."""
     _needs(fmu, 3)
     fixed = schemes_stator.tracking(fmu, closed=False)
     track = schemes_stator.tracking(fmu)
     lost = schemes_stator.lost_operating_point(fixed, track)
     print(f"omega_R moved by {lost[0]:.1%} at fixed f_s, {lost[1]:.1%} tracking")
     assert lost[0] > 0.2 and lost[1] < 0.05
-    assert track["f_s"][-1] > schemes_stator.TRACK_F0 + 300.0
+    assert track["f_s"][-1] > schemes_stator.TRACK_F0 + 200.0
     for t in (schemes_stator.TRACK_LOAD[1][0] - 1e-3, schemes_stator.TRACK_T_END):
-        err = schemes_stator.wrap(track["phi_i1"][_at(track, t)] - track["phi_set"])
-        assert abs(err) < np.radians(1.0), (t, np.degrees(err))
+        err = track["u_sensor_hat"][_at(track, t)] / track["target"] - 1.0
+        assert abs(err) < 1e-2, (t, err)
 
 
 def test_unsymmetric_stator_and_wave_symmetry_control(fmu):
