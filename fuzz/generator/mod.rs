@@ -39,7 +39,9 @@
 //! (seeded, long and libFuzzer runs), `calls.rs` (common, values,
 //! Co-Simulation), `me.rs` (Model Exchange), `state.rs` (FMU states, bit
 //! flips, hand edits), `forge.rs` (forged states), `misuse.rs` (the other
-//! hostile cases).
+//! hostile cases); `fmi3/` the same through the FMI 3.0 functions
+//! ([`fmi3::Fmu3`], [`fmi3::Driver3`]), and `runs.rs` drives either
+//! ([`Target`]).
 #![allow(clippy::missing_safety_doc, dead_code)]
 
 use std::ffi::c_char;
@@ -53,6 +55,7 @@ use crate::fmi_api::Api;
 use crate::standard::{allowed, State};
 
 mod calls;
+pub mod fmi3;
 mod forge;
 mod me;
 mod misuse;
@@ -63,7 +66,7 @@ mod stats;
 
 // Each user (the tests, the fuzz targets) takes the runner it needs.
 #[allow(unused_imports)]
-pub use runs::{fuzz_one, long_run_from_env, run_for, run_seeds, LongRun};
+pub use runs::{fuzz_one, long_run_from_env, run_for, run_seeds, LongRun, Target};
 pub use source::{Bytes, Prng, Source};
 pub use stats::Stats;
 
@@ -77,9 +80,9 @@ pub struct Fmu {
     /// test that names the defect says so).
     pub max_step: f64,
     /// Whether a step whose input derivatives carry an input past its
-    /// bound must be refused (issue 23 item 2): false until that fix lands,
-    /// and the generator counts such steps in [`Stats::known_defect_item2`]
-    /// instead of failing.
+    /// bound must be refused (issue 23 item 2, fixed in the shell: true for
+    /// every FMU on it); false counts such steps in
+    /// [`Stats::known_defect_item2`] instead of failing.
     pub input_derivatives_bounded: bool,
     /// Whether a parameter or input exactly at its min or max must be
     /// accepted before initialisation ends: false while the description's

@@ -41,15 +41,28 @@ pub struct Component<M: Model> {
     pub instance: Instance<M>,
     /// FMU states handed out by this instance and not yet freed.
     pub states: Vec<*mut Snapshot<M>>,
+    /// FMI 3.0 Co-Simulation: the importer's intermediate update callback
+    /// and what it asked for (None: no callback, or FMI 2.0).
+    pub intermediate: Option<crate::fmi3::Intermediate>,
 }
 
 impl<M: Model> Component<M> {
     /// A new component on the heap, as the importer's opaque pointer.
     pub fn into_raw(magic: u64, instance: Instance<M>) -> *mut c_void {
+        Self::into_raw_with(magic, instance, None)
+    }
+
+    /// The same with FMI 3.0's intermediate update.
+    pub fn into_raw_with(
+        magic: u64,
+        instance: Instance<M>,
+        intermediate: Option<crate::fmi3::Intermediate>,
+    ) -> *mut c_void {
         Box::into_raw(Box::new(Component {
             magic,
             instance,
             states: Vec::new(),
+            intermediate,
         })) as *mut c_void
     }
 
@@ -140,19 +153,20 @@ pub unsafe fn guarded<M: Model, F: Entry>(
         comp.instance.allow(f)?;
         body(&mut *comp)
     }));
-    report(&mut comp.instance, f.name(), result)
+    report(&mut comp.instance, f, result)
 }
 
-/// The status of a call, its failure logged (and a success, under logAll).
+/// The status of a call, its failure logged (and a success, under logAll);
+/// the function's name is looked up only for a message.
 #[inline]
-fn report<M: Model>(
+fn report<M: Model, F: Entry>(
     inst: &mut Instance<M>,
-    function: &str,
+    f: F,
     result: std::thread::Result<CallResult>,
 ) -> Status {
     match result {
         Ok(Ok(())) if !inst.log.enabled(Category::All) => OK,
-        other => report_logged(inst, function, other),
+        other => report_logged(inst, f.name(), other),
     }
 }
 

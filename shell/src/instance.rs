@@ -196,6 +196,16 @@ impl<M: Model> Instance<M> {
         }
     }
 
+    /// Enters or leaves FMI 3.0's Intermediate Update Mode (the shell's
+    /// fmi3DoStep only).
+    pub(crate) fn set_intermediate_update(&mut self, inside: bool) {
+        self.s.mode = if inside {
+            Mode::IntermediateUpdate
+        } else {
+            Mode::StepComplete
+        };
+    }
+
     /// Moves to the Error mode after a failed call (fmi2Error).
     pub fn fail(&mut self) {
         self.s.mode = Mode::Error;
@@ -342,8 +352,7 @@ impl<M: Model> Instance<M> {
         for (vr, value) in vrs.iter().zip(values) {
             let v = Self::var(*vr)?;
             self.settable(v)?;
-            v.info().check(*value)?;
-            M::check(v, *value)?;
+            check_value::<M>(v, *value)?;
         }
         for (vr, value) in vrs.iter().zip(values) {
             self.s.model.set(Self::var(*vr)?, *value);
@@ -465,8 +474,10 @@ impl<M: Model> Instance<M> {
 
     // ---- Co-Simulation -------------------------------------------------
 
-    /// Checks the communication point against the model's time and the
-    /// step's end against the stop time, then lets the model integrate with
+    /// Checks the communication point against the model's time, the
+    /// step's end against the stop time and the inputs along their
+    /// derivatives against their bounds ([`crate::inputs::check_step`]:
+    /// fmi2Discard before any work), then lets the model integrate with
     /// its own policy.
     ///
     /// A step the model cannot finish (its work budget spent, a state that
@@ -477,6 +488,17 @@ impl<M: Model> Instance<M> {
     /// model that left its time outside the step is a fault of the model,
     /// turned into fmi2Error.
     pub fn do_step(&mut self, t0: f64, h: f64) -> CallResult {
+        self.do_step_with(t0, h, None)
+    }
+
+    /// [`do_step`](Self::do_step), the model telling `reached` its internal
+    /// points ([`Model::do_step_reporting`]) if given.
+    pub fn do_step_with(
+        &mut self,
+        t0: f64,
+        h: f64,
+        reached: Option<&mut dyn FnMut(f64)>,
+    ) -> CallResult {
         if !(t0.is_finite() && h.is_finite() && h >= 0.0) {
             return err(format!(
                 "currentCommunicationPoint = {}, communicationStepSize = {}: both must be finite, and the step size >= 0",
@@ -499,12 +521,16 @@ impl<M: Model> Instance<M> {
             ));
         }
         self.s.experiment.check_step_end(t0, h)?;
+        let result = crate::inputs::check_step(&self.s.model, t0, h);
         // The model keeps its states finite (its solver refuses a
         // non-finite right-hand side); outputs are checked where they are
         // computed, when read (`get`): evaluating them here would cost a
         // full evaluation per step that an importer not reading them never
         // asked for.
-        let result = self.s.model.do_step(t0, h, &self.log);
+        let result = result.and_then(|()| match reached {
+            Some(r) => self.s.model.do_step_reporting(t0, h, &self.log, r),
+            None => self.s.model.do_step(t0, h, &self.log),
+        });
         if matches!(result, Err(Failure::Discard(_))) {
             let t = self.s.model.time();
             if !(t >= t0.min(t_fmu) && t <= t0 + h) {
@@ -560,7 +586,7 @@ impl<M: Model> Instance<M> {
                 s.interface
             )));
         }
-        if !s.mode.belongs_to(s.interface) {
+        if !s.mode.belongs_to(s.interface) || s.mode == Mode::IntermediateUpdate {
             return Err(bad(format!(
                 "mode = {:?} is not a mode of {:?}",
                 s.mode, s.interface
@@ -691,10 +717,18 @@ impl<M: Model> Instance<M> {
             };
             if matches!(v.info().causality, Causality::Parameter | Causality::Input) {
                 let value = model.get(v)?;
-                v.info().check(value)?;
-                M::check(v, value)?;
+                check_value::<M>(v, value)?;
             }
         }
         Ok(())
     }
+}
+
+/// Whether `value` may be given to `v`: the variable table's type,
+/// finiteness and min/max, then the model's own rule ([`Model::check`]).
+/// The one check of a value set (fmi2SetReal..., a restored FMU state) and
+/// of an input along its derivatives within a step ([`crate::inputs`]).
+pub fn check_value<M: Model>(v: M::Var, value: Value) -> Result<(), String> {
+    v.info().check(value)?;
+    M::check(v, value)
 }

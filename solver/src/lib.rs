@@ -47,6 +47,8 @@
 //!   step-size controller, plain and periodic;
 //! - [`ros34pw2`]: the method's coefficients and one step; `linear.rs`: its
 //!   linear solves (one matrix I − hγW̃, four right-hand sides);
+//! - `stability.rs`: whether a Jacobian of any size is attracting (the
+//!   steady-state test of [`Integrator::equilibrium_distance`]);
 //! - `tests.rs`: the periodic controller's unit test (the integrator
 //!   against closed forms, its order and round trips: tests/solver.rs).
 #![forbid(unsafe_code)]
@@ -54,6 +56,7 @@
 mod control;
 mod linear;
 pub mod ros34pw2;
+mod stability;
 #[cfg(test)]
 mod tests;
 
@@ -174,6 +177,11 @@ where
 /// all goes well (the contact switches between regimes; a W-method is
 /// accurate with a stale one but stability of the stiff modes is not).
 pub const MAX_JAC_AGE: u32 = 8;
+/// Distance (in units of the tolerance, the step-control norm) from an
+/// equilibrium below which a Co-Simulation step may hold the states at it
+/// ([`Integrator::is_steady`]): the held state is then off the exact
+/// equilibrium by at most a thousandth of what one step may err.
+pub const STEADY_TOLERANCE: f64 = 1e-3;
 /// Default cap on step attempts (accepted + rejected) per `advance`.
 const DEFAULT_MAX_STEPS: u64 = 1_000_000;
 /// Range of the relative tolerance.
@@ -256,9 +264,18 @@ pub struct Integrator<const N: usize> {
 }
 
 /// J⁻¹ f₀ (the Newton step to the equilibrium of the linearisation, with the
-/// opposite sign) if J is 3×3 and all its eigenvalues have negative real parts;
-/// `None` otherwise (another N, singular, or not attracting).
-fn newton_step_if_stable<const N: usize>(dfdx: &[[f64; N]; N], f0: &[f64; N]) -> Option<[f64; N]> {
+/// opposite sign) if all eigenvalues of J have negative real parts; `None`
+/// otherwise (singular, or not attracting). 3 × 3: Routh–Hurwitz; any other
+/// N: the Cayley-transform test of [`stability`] in the variables scaled by
+/// `nominal`.
+fn newton_step_if_stable<const N: usize>(
+    dfdx: &[[f64; N]; N],
+    f0: &[f64; N],
+    nominal: &[f64; N],
+) -> Option<[f64; N]> {
+    if N != 3 {
+        return stability::newton_step_if_attracting(dfdx, f0, nominal);
+    }
     let rows: &[[f64; N]; 3] = dfdx.as_slice().try_into().ok()?;
     let mut j3 = [[0.0; 3]; 3];
     for (r, row) in rows.iter().enumerate() {
@@ -483,8 +500,9 @@ impl<const N: usize> Integrator<N> {
     /// the equilibrium of the linearisation. `None` when the linearisation
     /// is singular or not attracting (Routh–Hurwitz on the characteristic
     /// polynomial of J), since then closeness says nothing about the future.
-    /// The stability test is written for N = 3 only: for any other N the
-    /// answer is `None`, "not known to be stable".
+    /// For N = 3 stability is Routh–Hurwitz's test, for any other N the
+    /// Cayley-transform test of `stability.rs` (undecided: `None`, "not
+    /// known to be stable").
     /// Uses the cached Jacobian when there is one (near an equilibrium it is
     /// taken at practically the same point); one RHS evaluation, and
     /// without a cached Jacobian a fresh one (N + 1 more by differences).
@@ -499,7 +517,39 @@ impl<const N: usize> Integrator<N> {
             Some(j) => j,
             None => self.fresh_jacobian(f, t, x, &f0, self.h.max(f64::EPSILON))?,
         };
-        let delta = newton_step_if_stable(&jac.dfdx, &f0)?;
+        let delta = newton_step_if_stable(&jac.dfdx, &f0, &self.nominal)?;
+        let d = self.norm(&delta, x, x);
+        d.is_finite().then_some(d)
+    }
+
+    /// Whether a step from `x0` to `x1` (at `t`) ended at a steady state:
+    /// it left the state practically unchanged ([`distance`](Self::distance)
+    /// ≤ [`STEADY_TOLERANCE`]) and `x1` is within [`STEADY_TOLERANCE`] of a
+    /// stable equilibrium ([`equilibrium_distance`](Self::equilibrium_distance)).
+    /// Only meaningful for a right-hand side constant in time with the
+    /// inputs held: then the state may be held there while they are.
+    pub fn is_steady<F: Rhs<N>>(
+        &mut self,
+        f: &mut F,
+        t: f64,
+        x0: &[f64; N],
+        x1: &[f64; N],
+    ) -> bool {
+        self.distance(x0, x1) <= STEADY_TOLERANCE
+            && self
+                .equilibrium_distance(f, t, x1)
+                .is_some_and(|d| d <= STEADY_TOLERANCE)
+    }
+
+    /// ‖J⁻¹ f₀‖ in tolerance units with the cached Jacobian, `f0` = f at
+    /// `x`: [`equilibrium_distance`](Self::equilibrium_distance) without its
+    /// evaluation and its stability test, for a state held at a steady
+    /// state (the cached Jacobian found attracting there, and unchanged
+    /// while no step is taken) under inputs that moved slightly. `None`
+    /// without a cached Jacobian or when it is singular.
+    pub fn newton_distance(&self, f0: &[f64; N], x: &[f64; N]) -> Option<f64> {
+        let jac = self.jac?;
+        let delta = linear::Lu::<N>::new(jac.dfdx)?.solve(f0);
         let d = self.norm(&delta, x, x);
         d.is_finite().then_some(d)
     }
@@ -591,8 +641,37 @@ impl<const N: usize> Integrator<N> {
         q: &mut [f64; M],
         t1: f64,
     ) -> Result<(), SolverError> {
+        self.advance_with_quadrature_reporting(f, t0, x, q, t1, &mut |_| {})
+    }
+
+    /// [`advance`](Self::advance), telling `reached` the accepted steps as
+    /// [`advance_with_quadrature_reporting`](Self::advance_with_quadrature_reporting).
+    pub fn advance_reporting<F: Rhs<N>>(
+        &mut self,
+        f: &mut F,
+        t0: f64,
+        x: &mut [f64; N],
+        t1: f64,
+        reached: &mut dyn FnMut(f64),
+    ) -> Result<(), SolverError> {
+        self.advance_with_quadrature_reporting(&mut NoQuadrature(f), t0, x, &mut [], t1, reached)
+    }
+
+    /// [`advance_with_quadrature`](Self::advance_with_quadrature), the same
+    /// steps and numbers, and `reached(t)` at each accepted step's end
+    /// inside (t0, t1) (for an importer that watches inside a
+    /// communication step: FMI 3.0's intermediate update).
+    pub fn advance_with_quadrature_reporting<F: Quadrature<N, M>, const M: usize>(
+        &mut self,
+        f: &mut F,
+        t0: f64,
+        x: &mut [f64; N],
+        q: &mut [f64; M],
+        t1: f64,
+        reached: &mut dyn FnMut(f64),
+    ) -> Result<(), SolverError> {
         let mut xc = *x;
-        let result = self.integrate(f, t0, &mut xc, q, t1);
+        let result = self.integrate(f, t0, &mut xc, q, t1, reached);
         // The one exit, on success and on failure: `xc` always holds the
         // last accepted state.
         *x = xc;

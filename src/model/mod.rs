@@ -11,6 +11,8 @@ use fmi2_shell::{
 use serde::{Deserialize, Serialize};
 
 pub mod directional;
+pub mod law;
+pub mod rhs;
 mod stability;
 mod validate;
 pub mod variables;
@@ -18,15 +20,17 @@ pub mod vars;
 
 use crate::physics::excitation::PhaseLaw;
 use crate::solver::{Integrator, SolverError};
+pub use rhs::RotorRhs;
 pub use variables::{
-    AverageMemo, ContactMode, Evaluated, Excitation, InputRates, Inputs, Parameters, Rotor,
-    RotorRhs, Variables, N_ROTOR, PHASE_SPAN,
+    AverageMemo, ContactLaw, ContactMode, Evaluated, Excitation, InputRates, Inputs, Parameters,
+    Rotor, Variables, N_ROTOR, PHASE_SPAN,
 };
 use vars::{state, Var, DEFAULT_TOLERANCE};
 
 /// Distance from an equilibrium (in units of the solver tolerance) below
-/// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
-pub const STEADY_TOLERANCE: f64 = 1e-3;
+/// which Co-Simulation holds the states at it; see `UsmContact::steady_under`
+/// (the solver's rule, shared with USMDrive).
+pub use crate::solver::STEADY_TOLERANCE;
 
 fn is_envelope(v: Var) -> bool {
     matches!(
@@ -119,7 +123,7 @@ impl UsmContact {
             return Ok(e);
         }
         let memo = &mut self.average.0;
-        let e = at_held_inputs(&mut self.vars, self.steady_under, |v| v.evaluate_memo(memo));
+        let e = at_held_inputs(&mut self.vars, self.steady_under, |v| v.evaluate_memo(memo))?;
         self.cache = Derived(Some(e));
         Ok(e)
     }
@@ -133,7 +137,7 @@ impl UsmContact {
             let memo = &mut self.average.0;
             e.envelope = Some(at_held_inputs(&mut self.vars, self.steady_under, |v| {
                 v.envelope_memo(memo)
-            }));
+            })?);
             self.cache = Derived(Some(e));
         }
         Ok(e)
@@ -158,7 +162,12 @@ impl UsmContact {
             (Var::omega_R, _) => (Var::der_omega_R, 1),
             _ => (v, order),
         };
-        if order == 1 && self.vars.params.contact_mode == ContactMode::Instantaneous {
+        // The closed form is the rigid law's; the compliant law's rates are
+        // differences like the averaged contact's.
+        if order == 1
+            && self.vars.params.contact_mode == ContactMode::Instantaneous
+            && self.vars.params.contact_law == ContactLaw::Rigid
+        {
             use crate::physics::jacobian::Out;
             let slot = match v {
                 Var::F_Rz => Some(Out::F_RZ),
@@ -258,13 +267,8 @@ impl UsmContact {
     /// do, and later steps need no integration.
     fn detect_steady_state(&mut self, x0: &Rotor, t1: f64, law: PhaseLaw, log: &Logger) {
         let x = self.vars.rotor_states();
-        if self.solver.distance(x0, &x) > STEADY_TOLERANCE {
-            return;
-        }
-        let d =
-            self.solver
-                .equilibrium_distance(&mut self.vars.rotor_rhs_with_jacobian(law), t1, &x);
-        if d.is_some_and(|d| d <= STEADY_TOLERANCE) {
+        let mut rhs = self.vars.rotor_rhs_with_jacobian(law);
+        if self.solver.is_steady(&mut rhs, t1, x0, &x) {
             self.steady_under = Some(self.vars.inputs);
             log.log(
                 Category::Events,
@@ -296,7 +300,8 @@ impl UsmContact {
                 let mut at_zero = self.vars.clone();
                 at_zero.x[state::theta] = 0.0;
                 let memo = &mut self.average.0;
-                let e = at_held_inputs(&mut at_zero, self.steady_under, |v| v.evaluate_memo(memo));
+                let e = at_held_inputs(&mut at_zero, self.steady_under, |v| v.evaluate_memo(memo))
+                    .map_err(Failure::Error)?;
                 let held = self.steady_under.unwrap_or(self.vars.inputs);
                 let omega_r = key.1[state::omega_R];
                 let p = [e.p_n, e.p_t, e.m_r * omega_r, held.m_l * omega_r];
@@ -364,6 +369,11 @@ impl fmi2_shell::Model for UsmContact {
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
+        // A parameter or input needs no evaluation (which a refused
+        // combination of them would fail: they stay readable).
+        if let Some(value) = self.vars.params.get(v).or_else(|| self.vars.inputs.get(v)) {
+            return Ok(value);
+        }
         let e = self.evaluated_with(v)?;
         Ok(self.vars.get(v, &e))
     }
@@ -382,6 +392,7 @@ impl fmi2_shell::Model for UsmContact {
 
     fn exit_initialization(&mut self, exp: &Experiment, log: &Logger) -> Result<(), String> {
         self.vars.check_consistency()?;
+        self.vars.check_law_now()?;
         self.refresh_initial_state()?;
         let rtol = exp.tolerance.unwrap_or(DEFAULT_TOLERANCE);
         let solver = Integrator::new(rtol, self.vars.rotor_nominals());
@@ -434,7 +445,21 @@ impl fmi2_shell::Model for UsmContact {
     /// small) ends the step with fmi2Discard, the states and time at its
     /// last accepted point, which fmi2LastSuccessfulTime then reports.
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
+        self.do_step_reporting(t0, h, log, &mut |_| {})
+    }
+
+    /// The same, the solver's accepted steps reported to the shell (FMI
+    /// 3.0's intermediate update).
+    fn do_step_reporting(
+        &mut self,
+        t0: f64,
+        h: f64,
+        log: &Logger,
+        reached: &mut dyn FnMut(f64),
+    ) -> CallResult {
         let t1 = t0 + h;
+        // Inputs set since the last step may leave what the law accepts.
+        self.vars.check_law_now().map_err(Failure::Error)?;
         self.anchor_phase(t0);
         let law = self.vars.phase_law();
         // Inputs may have changed the regime since the last step.
@@ -452,10 +477,17 @@ impl fmi2_shell::Model for UsmContact {
             let mut energy = self.vars.energy;
             let mut rhs = self.vars.rotor_rhs_with_jacobian(law);
             let result = if self.vars.params.integrate_energies {
-                self.solver
-                    .advance_with_quadrature(&mut rhs, t0, &mut x, &mut energy, t1)
+                self.solver.advance_with_quadrature_reporting(
+                    &mut rhs,
+                    t0,
+                    &mut x,
+                    &mut energy,
+                    t1,
+                    reached,
+                )
             } else {
-                self.solver.advance(&mut rhs, t0, &mut x, t1)
+                self.solver
+                    .advance_reporting(&mut rhs, t0, &mut x, t1, reached)
             };
             self.vars.set_rotor_states(&x);
             self.vars.energy = energy;
@@ -472,6 +504,9 @@ impl fmi2_shell::Model for UsmContact {
                     SolverError::TooManySteps { .. } => format!(
                         "the work budget of {STEP_BUDGET} solver steps per doStep is spent (steps of at most {:.3e} s, as much as it covered of this one, fit in it at these inputs)",
                         t - t0
+                    ),
+                    other if self.vars.params.contact_law == ContactLaw::Compliant => format!(
+                        "{other} (the compliant layer, contact_law = 2, has no answer at a trial state of the step: docs/contact-model.md section 11.8)"
                     ),
                     other => other.to_string(),
                 };
@@ -505,6 +540,15 @@ impl fmi2_shell::Model for UsmContact {
         }
     }
 
+    fn input_polynomial(&self, v: Var) -> Option<fmi2_shell::Polynomial> {
+        let k = Inputs::slot(v)?;
+        Some(
+            self.vars
+                .rates
+                .polynomial(k, self.vars.inputs.to_array()[k]),
+        )
+    }
+
     fn output_derivative(&mut self, v: Var, order: i32) -> Result<f64, String> {
         self.output_rate(v, order)
     }
@@ -534,7 +578,7 @@ impl fmi2_shell::Model for UsmContact {
         let envelope = unknown
             .iter()
             .any(|&vr| Var::from_vr(vr).is_some_and(is_envelope));
-        let all = self.vars.directional(&d, envelope);
+        let all = self.vars.directional(&d, envelope)?;
         for (&vr, out) in unknown.iter().zip(dv_unknown.iter_mut()) {
             let v = var(vr)?;
             *out = match v.unknown_row() {

@@ -125,3 +125,282 @@ def test_model_exchange_under_cvode_agrees_with_fmi2(pairs, name, start, stop, s
     for n in r2.dtype.names:
         dev = np.max(np.abs(r2[n] - r3[n]) / np.maximum(1.0, np.abs(r2[n])))
         assert dev <= 1e-6, (n, dev)
+
+
+# ---- intermediate update (FMI 3.0.2 §4.2.2), through FMPy's FMU3Slave ----
+
+def _slave3(path, callback=None, required=(), early=True):
+    """An initialised FMI 3.0 Co-Simulation instance (FMPy), with the callback."""
+    from fmpy import extract
+    from fmpy.fmi3 import FMU3Slave, fmi3IntermediateUpdateCallback  # noqa: F401
+    md = read_model_description(path)
+    fmu = FMU3Slave(guid=md.guid, unzipDirectory=extract(path),
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="iu")
+    fmu.instantiate(earlyReturnAllowed=early, intermediateUpdate=callback,
+                    requiredIntermediateVariables=list(required))
+    fmu.enterInitializationMode(startTime=0.0)
+    fmu.exitInitializationMode()
+    return fmu
+
+
+def _output_vrs(path):
+    md = read_model_description(path)
+    return [v.valueReference for v in md.modelVariables if v.causality == "output"]
+
+
+def _split_run(path, vrs, times):
+    """The outputs at each of `times` of a run without callback, split there."""
+    fmu, t, out = _slave3(path), 0.0, []
+    for t1 in times:
+        fmu.doStep(t, t1 - t)
+        t = t1
+        out.append(fmu.getFloat64(vrs))
+    fmu.terminate()
+    fmu.freeInstance()
+    return out
+
+
+IU_CASES = [("USMContact", 3e-4), ("USMStator", 3e-5)]
+
+
+@pytest.mark.parametrize("name,h", IU_CASES)
+def test_intermediate_update_at_internal_points_and_an_exact_early_return(pairs, name, h):
+    """USMContact calls back at its solver's accepted steps, USMStator at the
+    square wave's switching instants, and both at the step's end: increasing
+    times inside (0, h], the outputs there bit for bit those of a run split
+    at the points, the step itself bit for bit the one without callback; an
+    early return at the second point leaves that split run's state, from
+    which the next step continues it."""
+    _, path = pairs[name]
+    vrs = _output_vrs(path)
+    seen, ask = [], {}
+    holder = {}
+
+    def update(env, time, set_requested, get_allowed, finished, can_return, requested, early_time):
+        seen.append((time, holder["fmu"].getFloat64(vrs), bool(can_return), bool(get_allowed),
+                     bool(set_requested), bool(finished)))
+        if ask.get("at") == len(seen) - 1:
+            requested[0] = True
+            early_time[0] = time
+
+    holder["fmu"] = fmu = _slave3(path, update, vrs)
+    _, _, early, last = fmu.doStep(0.0, h)
+    times = [s[0] for s in seen]
+    assert not early and last == h
+    assert len(times) >= 3 and times[-1] == h, times
+    assert all(0.0 < a < b for a, b in zip(times, times[1:])), times
+    assert all(s[3] and not s[4] and s[5] for s in seen)
+    assert [s[2] for s in seen] == [True] * (len(seen) - 1) + [False]
+    want = _split_run(path, vrs, times[:3])
+    for k in range(3):
+        assert np.array_equal(np.array(seen[k][1]).view(np.uint64),
+                              np.array(want[k]).view(np.uint64)), (name, k)
+    plain = _slave3(path)
+    plain.doStep(0.0, h)
+    assert np.array_equal(np.array(fmu.getFloat64(vrs)).view(np.uint64),
+                          np.array(plain.getFloat64(vrs)).view(np.uint64))
+    for f in (fmu, plain):
+        f.terminate()
+        f.freeInstance()
+    # early return at the second point, then on to h
+    seen.clear()
+    ask["at"] = 1
+    holder["fmu"] = fmu = _slave3(path, update, vrs)
+    _, _, early, last = fmu.doStep(0.0, h)
+    assert early and last == times[1] and len(seen) == 2
+    ask.clear()
+    want = _split_run(path, vrs, [times[0], times[1], h])
+    assert np.array_equal(np.array(fmu.getFloat64(vrs)).view(np.uint64),
+                          np.array(want[1]).view(np.uint64))
+    fmu.doStep(last, h - last)
+    got = np.array(fmu.getFloat64(vrs))
+    assert np.array_equal(got.view(np.uint64), np.array(want[2]).view(np.uint64))
+    fmu.terminate()
+    fmu.freeInstance()
+
+
+# ---- dependenciesKind (FMI 3.0.2 §2.4.8), checked against the equations ----
+
+def _derivative_structure(path):
+    """[(derivative vr, state vr, [(known vr, kind)])] of the FMI 3.0
+    description, in the order of the continuous states."""
+    with zipfile.ZipFile(path) as z:
+        root = ET.fromstring(z.read("modelDescription.xml"))
+    state_of = {int(v.get("valueReference")): int(v.get("derivative"))
+                for v in root.find("ModelVariables") if v.get("derivative") is not None}
+    out = []
+    for u in root.find("ModelStructure").findall("ContinuousStateDerivative"):
+        vr = int(u.get("valueReference"))
+        deps = [int(d) for d in u.get("dependencies", "").split()]
+        kinds = u.get("dependenciesKind", " ".join(["dependent"] * len(deps))).split()
+        out.append((vr, state_of[vr], list(zip(deps, kinds))))
+    return out
+
+
+def _me3(path, start):
+    from fmpy import extract
+    from fmpy.fmi3 import FMU3Model
+    md = read_model_description(path)
+    fmu = FMU3Model(guid=md.guid, unzipDirectory=extract(path),
+                    modelIdentifier=md.modelExchange.modelIdentifier, instanceName="kinds")
+    fmu.instantiate()
+    vr_of = {v.name: v.valueReference for v in md.modelVariables}
+    for name, value in start.items():
+        if isinstance(value, int):
+            fmu.setInt64([vr_of[name]], [value])
+        else:
+            fmu.setFloat64([vr_of[name]], [value])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.updateDiscreteStates()
+    fmu.enterContinuousTimeMode()
+    return fmu
+
+
+def _x(fmu, n, get=None):
+    """The continuous states (or, get="der", their derivatives) as a numpy array."""
+    import ctypes
+    a = (ctypes.c_double * n)()
+    (fmu.getContinuousStateDerivatives if get == "der" else fmu.getContinuousStates)(a, n)
+    return np.array(a)
+
+
+def _set_x(fmu, x):
+    import ctypes
+    fmu.setContinuousStates((ctypes.c_double * len(x))(*x), len(x))
+
+
+def _column(fmu, n, x, known, state_vrs, nominal):
+    """d(derivatives)/d(known) at states x by a difference, exact up to
+    rounding where the derivatives are linear in the known; and that
+    rounding's bound."""
+    _set_x(fmu, x)
+    f0 = _x(fmu, n, "der")
+    if known in state_vrs:
+        j = state_vrs.index(known)
+        dx = 1e-2 * nominal[j]
+        xp = np.array(x)
+        xp[j] += dx
+        _set_x(fmu, list(xp))
+        f1 = _x(fmu, n, "der")
+    else:
+        (u,) = fmu.getFloat64([known])
+        dx = 1e-3 * abs(u) if u != 0.0 else 1e-9  # relative: within the bounds
+        fmu.setFloat64([known], [u + dx])
+        f1 = _x(fmu, n, "der")
+        fmu.setFloat64([known], [u])
+    return (f1 - f0) / dx, 64 * np.finfo(float).eps * (np.abs(f0) + np.abs(f1)) / dx
+
+
+def _factors(path, start, pairs, seed=2):
+    """The difference column entries of (derivative index, known) `pairs` at
+    one random state (within the nominals), with these start values."""
+    structure = _derivative_structure(path)
+    state_vrs = [s for _, s, _ in structure]
+    n = len(structure)
+    fmu = _me3(path, start)
+    import ctypes
+    nom = (ctypes.c_double * n)()
+    fmu.getNominalsOfContinuousStates(nom, n)
+    nominal = np.array(nom)
+    x = list(nominal * np.random.default_rng(seed).uniform(-1, 1, n))
+    out = [_column(fmu, n, x, known, state_vrs, nominal)[0][k] for k, known in pairs]
+    fmu.terminate()
+    fmu.freeInstance()
+    return np.array(out)
+
+
+def _non_linear_pairs(path, start, seed=1):
+    """The (derivative, known, kind) pairs of the description whose
+    difference column differs between two random states (each state
+    within its nominal): a declared constant/fixed factor must not."""
+    structure = _derivative_structure(path)
+    state_vrs = [s for _, s, _ in structure]
+    n = len(structure)
+    fmu = _me3(path, start)
+    import ctypes
+    nom = (ctypes.c_double * n)()
+    fmu.getNominalsOfContinuousStates(nom, n)
+    nominal = np.array(nom)
+    rng = np.random.default_rng(seed)
+    points = [list(nominal * rng.uniform(-1, 1, n)) for _ in range(2)]
+    moved = []
+    for k, (dvr, _, deps) in enumerate(structure):
+        for known, kind in deps:
+            (c0, e0), (c1, e1) = [_column(fmu, n, x, known, state_vrs, nominal) for x in points]
+            if abs(c0[k] - c1[k]) > 1e-9 * max(abs(c0[k]), abs(c1[k])) + e0[k] + e1[k]:
+                moved.append((dvr, known, kind))
+    fmu.terminate()
+    fmu.freeInstance()
+    return moved
+
+
+@pytest.mark.parametrize("waveform", [1, 2])
+def test_the_stators_declared_linear_dependencies_have_state_independent_factors(pairs, waveform):
+    """USMStator declares dependenciesKind fixed/constant for the linear
+    terms of its instantaneous equations: their difference columns are the
+    same at two random states (and the check can fail: with the sine wave
+    the source voltage's factor of V_dc moves with theta, declared
+    dependent)."""
+    _, path = pairs["USMStator"]
+    moved = _non_linear_pairs(path, {"waveform": waveform})
+    declared = [m for m in moved if m[2] != "dependent"]
+    assert declared == [], declared
+    if waveform == 2:
+        assert any(kind == "dependent" for _, _, kind in moved), "the check sees a nonlinear term"
+
+
+def test_usmcontacts_declared_linear_dependencies_have_state_independent_factors(pairs):
+    """USMContact's fixed and constant factors (dw_R/dt = w_R_dot; F_N,
+    w_R_dot and M_L in (9), (10)) are the same at two random states."""
+    _, path = pairs["USMContact"]
+    moved = _non_linear_pairs(path, {})
+    declared = [m for m in moved if m[2] != "dependent"]
+    assert declared == [], declared
+
+
+@pytest.mark.parametrize("name", ["USMContact", "USMStator"])
+def test_constant_factors_do_not_move_with_the_fixed_parameters(pairs, name):
+    """A "constant" factor is known before initialisation (FMI 3.0.2
+    §2.4.8): it stays when every fixed Float64 parameter is set 25 % higher
+    in Instantiated, where a "fixed" one may move (and some do: the check can
+    fail)."""
+    _, path = pairs[name]
+    md = read_model_description(path)
+    fixed = {v.name: float(v.start) * 1.25 for v in md.modelVariables
+             if v.causality == "parameter" and v.variability == "fixed" and v.type == "Float64"
+             and v.start is not None and float(v.start) != 0.0}
+    kinds = {}
+    for k, (_, _, deps) in enumerate(_derivative_structure(path)):
+        for known, kind in deps:
+            kinds.setdefault(kind, []).append((k, known))
+    assert kinds.get("constant"), "a constant factor to check"
+    for kind in ("constant", "fixed"):
+        a, b = _factors(path, {}, kinds[kind]), _factors(path, fixed, kinds[kind])
+        same = np.abs(a - b) <= 1e-9 * np.maximum(np.abs(a), np.abs(b))
+        if kind == "constant":
+            assert same.all(), [p for p, s in zip(kinds[kind], same) if not s]
+        else:
+            assert not same.all(), "the fixed parameters move some fixed factor"
+
+
+def test_variable_dependencies_return_the_descriptions_kinds(pairs):
+    """fmi3GetVariableDependencies gives the dependenciesKind of the description."""
+    from fmpy.fmi3 import fmi3DependencyKind
+    _, path = pairs["USMStator"]
+    structure = _derivative_structure(path)
+    names = {"dependent": 5, "constant": 1, "fixed": 2, "tunable": 3, "discrete": 4}
+    fmu = _me3(path, {})
+    import ctypes
+    for dvr, _, deps in structure:
+        n = ctypes.c_size_t()
+        fmu.fmi3GetNumberOfVariableDependencies(fmu.component, dvr, ctypes.byref(n))
+        assert n.value == len(deps)
+        m = n.value
+        e, ind, ei = (ctypes.c_size_t * m)(), (ctypes.c_uint32 * m)(), (ctypes.c_size_t * m)()
+        kinds = (fmi3DependencyKind * m)()
+        fmu.fmi3GetVariableDependencies(fmu.component, dvr, e, ind, ei, kinds, m)
+        assert list(ind) == [d for d, _ in deps]
+        assert list(kinds) == [names[k] for _, k in deps]
+    fmu.terminate()
+    fmu.freeInstance()

@@ -16,15 +16,16 @@
 //!   a cos + b sin = c (closed form);
 //! - a stick zone ends where G_± = y − (±δ) reaches 0; G_±' = A cos ϑ' + B
 //!   ± ŵ sin ϑ' has its zeros in closed form, so G_± is monotone between
-//!   known points and its first root is bracketed and found by Newton.
+//!   known points and its first root is bracketed and found by Halley's
+//!   iteration (G'' from the same sine and cosine); the critical points of a
+//!   whole passage come from one atan2 and one acos (they are also the
+//!   re-stick points).
 //!
 //! Entry (ϑ' = −q, δ = 0, y = 0): stick if |A cos q + B| ≤ ŵ sin q (the
 //! envelope opens faster than the stick rate), else slip with σ = sgn(A cos q + B).
 //! Exit: y → 0 with δ. Each zone's ∫y, ∫y cos ϑ', ∫y sin ϑ' follow from the
 //! antiderivatives of a sine plus a linear term (stick) or of δ (slip).
-use super::{
-    bracketed_root, trig_roots, Ang, CompliantAveraged, CompliantContact, Layer, Zone, Zones,
-};
+use super::{trig_roots_pair, Ang, CompliantAveraged, CompliantContact, Layer, Zone, Zones};
 use crate::average::Averaged;
 use crate::contact::{directions, evaluate as rigid_evaluate, wave_parts, ModalMotion};
 use crate::excitation::Sinusoidal;
@@ -72,9 +73,9 @@ impl Passage {
     }
 
     /// The first re-stick point after x0 of a slip at σ (H_σ turns negative), or q.
-    fn restick(&self, sigma: f64, x0: f64, q: &Ang) -> Ang {
-        let (r, n) = trig_roots(sigma * self.a, self.w_hat, -sigma * self.b, x0, self.q);
-        for z in &r[..n] {
+    /// H_σ's zeros are G_σ's critical points (H_σ = σ G_σ').
+    fn restick(&self, crit: &Crit, sigma: f64, x0: f64, q: &Ang) -> Ang {
+        for z in crit.of(sigma).iter().filter(|z| z.x > x0) {
             if -sigma * self.a * z.s + self.w_hat * z.c < 0.0 {
                 return *z;
             }
@@ -84,11 +85,10 @@ impl Passage {
 
     /// The end of a stick with constant c from x0 and the side it slips to
     /// (0 if it sticks to the exit). `zero` flags which G_± vanish at x0.
-    fn stick_end(&self, c: f64, x0: &Ang, zero: [bool; 2], q: &Ang) -> (Ang, f64) {
+    fn stick_end(&self, crit: &Crit, c: f64, x0: &Ang, zero: [bool; 2], q: &Ang) -> (Ang, f64) {
         let mut best = (*q, 0.0);
         for (i, sg) in [1.0, -1.0].into_iter().enumerate() {
             let hi = best.0;
-            let (crit, n) = trig_roots(self.a, sg * self.w_hat, -self.b, x0.x, hi.x);
             // A G that vanishes at x0 starts inward (G_+ < 0 < G_−): its sign
             // there is −sg, whatever the rounding of its value; a critical
             // point recomputed next to x0 (the re-stick point is one) is x0.
@@ -96,9 +96,10 @@ impl Passage {
             let mut gl = if zero[i] { -sg } else { self.g(c, sg, &l).0 };
             let mut token = zero[i];
             let near = 1e-9 * (1.0 + x0.x.abs());
-            for r in crit[..n]
+            for r in crit
+                .of(sg)
                 .iter()
-                .filter(|r| r.x > x0.x + near)
+                .filter(|r| r.x > x0.x + near && r.x < hi.x)
                 .chain(std::iter::once(&hi))
             {
                 let gr = self.g(c, sg, r).0;
@@ -109,15 +110,9 @@ impl Passage {
                     } else {
                         l.x + (r.x - l.x) * gl / (gl - gr)
                     };
-                    let root = bracketed_root(
-                        |x| self.g(c, sg, &Ang::new(x)),
-                        l.x,
-                        r.x,
-                        gl.signum(),
-                        guess,
-                    );
-                    if root < best.0.x {
-                        best = (Ang::new(root), sg);
+                    let root = self.g_root(c, sg, (l.x, r.x), gl.signum(), guess);
+                    if root.x < best.0.x {
+                        best = (root, sg);
                     }
                     break;
                 }
@@ -129,10 +124,61 @@ impl Passage {
         best
     }
 
+    /// The root of G_sg (stick constant c) in (a, b), given the sign of G at
+    /// a (G(b) has the other) and a first guess: Halley's iteration (G'' is
+    /// free: the same sine and cosine) inside the shrinking bracket,
+    /// bisection when it leaves it. Its error cubes at each step, with a
+    /// constant ~1/d², d the distance to the nearer end of the bracket (its
+    /// ends are G's critical points or the zone's start, where G' may
+    /// vanish: a stiff layer's stick zones are 1e-7 rad wide, their ends
+    /// that close to a critical point), so a step below 1e-7 d (and 1e-7 of
+    /// 1 + |x|) leaves ~1e-21 d after it: the stop; the sine and cosine
+    /// of that last point follow from the previous ones by the addition
+    /// theorems (the series of the step to d³, d², exact to rounding), so a
+    /// root costs one sin_cos per iteration, two or three in all.
+    fn g_root(&self, c: f64, sg: f64, (mut a, mut b): (f64, f64), sign_a: f64, x0: f64) -> Ang {
+        let (a0, b0) = (a, b);
+        let mut z = Ang::new(if x0 > a && x0 < b { x0 } else { 0.5 * (a + b) });
+        for _ in 0..100 {
+            let (g, g1) = self.g(c, sg, &z);
+            if g == 0.0 {
+                return z;
+            }
+            if (g < 0.0) == (sign_a < 0.0) {
+                a = z.x;
+            } else {
+                b = z.x;
+            }
+            let g2 = -self.a * z.s + sg * self.w_hat * z.c;
+            let halley = z.x - 2.0 * g * g1 / (2.0 * g1 * g1 - g * g2);
+            if halley > a && halley < b {
+                let d = halley - z.x;
+                let near = (halley - a0).min(b0 - halley).min(1.0 + z.x.abs());
+                if d.abs() <= 1e-7 * near {
+                    let (sd, cd) = (d - d * d * d / 6.0, 1.0 - 0.5 * d * d);
+                    return Ang {
+                        x: halley,
+                        s: z.s * cd + z.c * sd,
+                        c: z.c * cd - z.s * sd,
+                    };
+                }
+                z = Ang::new(halley);
+            } else {
+                let mid = 0.5 * (a + b);
+                if b - a <= 1e-15 * (1.0 + mid.abs()) {
+                    return Ang::new(mid);
+                }
+                z = Ang::new(mid);
+            }
+        }
+        z
+    }
+
     /// The zones and integrals of the passage, from entry to exit.
     pub fn solve(&self, v_h_hat_signed: f64, v_r: f64) -> Result<Profile, PhysicsError> {
         let mut pr = Profile::default();
         let q = Ang::new(self.q);
+        let crit = Crit::new(self, &q);
         let r0 = self.a * q.c + self.b;
         let mut x = Ang {
             x: -q.x,
@@ -147,7 +193,7 @@ impl Passage {
         };
         while x.x < q.x {
             if side != 0.0 {
-                let end = self.restick(side, x.x, &q);
+                let end = self.restick(&crit, side, x.x, &q);
                 self.add_slip(&mut pr, side, &x, &end, v_h_hat_signed, v_r);
                 pr.zones.push(Zone {
                     from: x.x,
@@ -165,7 +211,7 @@ impl Passage {
                 x = end;
                 side = 0.0;
             } else {
-                let (end, sg) = self.stick_end(c, &x, zero, &q);
+                let (end, sg) = self.stick_end(&crit, c, &x, zero, &q);
                 self.add_stick(&mut pr, c, &x, &end);
                 pr.zones.push(Zone {
                     from: x.x,
@@ -217,6 +263,28 @@ impl Passage {
         }
         let (da, db) = (self.delta(a).max(0.0), self.delta(b).max(0.0));
         pr.loss += vh * jz[1] - v_r * jz[0] - 0.5 * (db * db - da * da) / self.k_prime;
+    }
+}
+
+/// The critical points of G_± in (−q, q), ascending: the zeros of
+/// G_±' = A cos ϑ' + B ± ŵ sin ϑ', which are also those of H_± = ±G_±'
+/// (the re-stick points). They do not depend on the stick constant, so one
+/// passage needs them once: one atan2 and one acos for all its zones (the
+/// two equations share r and acos(−B/r); their phases are ±atan2(ŵ, A)).
+struct Crit {
+    plus: ([Ang; 4], usize),
+    minus: ([Ang; 4], usize),
+}
+
+impl Crit {
+    fn new(pass: &Passage, q: &Ang) -> Self {
+        let (plus, minus) = trig_roots_pair(pass.a, pass.w_hat, -pass.b, -q.x, q.x);
+        Crit { plus, minus }
+    }
+
+    fn of(&self, sg: f64) -> &[Ang] {
+        let (r, n) = if sg > 0.0 { &self.plus } else { &self.minus };
+        &r[..*n]
     }
 }
 

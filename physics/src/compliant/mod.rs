@@ -26,8 +26,9 @@
 //! - [`ideal_wave`]: the ideal wave's field is steady in the wave frame,
 //!   so an element's deflection along its contact arc is a 1-D problem in
 //!   the wave phase, solved in closed form (stick: a sine plus a linear
-//!   term; slip: ±δ; the zone ends by closed forms and one bracketed
-//!   Newton per stick zone). Exact instantaneous outputs and averages.
+//!   term; slip: ±δ; the zone ends by closed forms, one atan2 and acos
+//!   per passage, and one bracketed Halley iteration per stick zone).
+//!   Exact instantaneous outputs and averages.
 //! - [`periodic`]: every other sinusoidal excitation. With w_R, ω_R held
 //!   the field is periodic; each element's passage between two troughs is
 //!   integrated in its own time, and the passages are averaged.
@@ -227,71 +228,52 @@ impl Ang {
 /// The roots of a cos x + b sin x = c in (lo, hi), hi − lo ≤ 2π, ascending,
 /// with their sines and cosines (from those of χ = atan2(b, a) and
 /// α = acos(c/r) by the addition theorems: one atan2 and one acos per call).
+#[cfg(test)]
 fn trig_roots(a: f64, b: f64, c: f64, lo: f64, hi: f64) -> ([Ang; 4], usize) {
-    let mut out = [Ang::default(); 4];
-    let mut n = 0;
+    trig_roots_pair(a, b, c, lo, hi).0
+}
+
+/// The roots in (lo, hi), hi − lo ≤ 2π, ascending, with their sines and
+/// cosines, of a cos x + b sin x = c and of a cos x − b sin x = c: both from
+/// χ = atan2(b, a) (the second's phase is −χ) and α = acos(c/r), r = |(a, b)|,
+/// by the addition theorems: one atan2 and one acos for the pair.
+fn trig_roots_pair(a: f64, b: f64, c: f64, lo: f64, hi: f64) -> RootPair {
+    let mut out = ([Ang::default(); 4], 0, [Ang::default(); 4], 0);
     let r = (a * a + b * b).sqrt();
     if !(r > 0.0) || c.abs() > r {
-        return (out, 0);
+        return ((out.0, 0), (out.2, 0));
     }
     let chi = b.atan2(a);
     let (sc, cc) = (b / r, a / r);
     let ca = (c / r).clamp(-1.0, 1.0);
     let alpha = ca.acos();
     let sa = ((1.0 - ca) * (1.0 + ca)).sqrt();
-    let tau = std::f64::consts::TAU;
-    for (base, s, co) in [
-        (chi - alpha, sc * ca - cc * sa, cc * ca + sc * sa),
-        (chi + alpha, sc * ca + cc * sa, cc * ca - sc * sa),
-    ] {
-        let mut x = base + tau * ((lo - base) / tau).ceil();
-        while x < hi && n < 4 {
-            if x > lo {
-                out[n] = Ang { x, s, c: co };
-                n += 1;
+    let roots = |chi: f64, sc: f64, out: &mut [Ang; 4]| {
+        let tau = std::f64::consts::TAU;
+        let mut n = 0;
+        for (base, s, co) in [
+            (chi - alpha, sc * ca - cc * sa, cc * ca + sc * sa),
+            (chi + alpha, sc * ca + cc * sa, cc * ca - sc * sa),
+        ] {
+            let mut x = base + tau * ((lo - base) / tau).ceil();
+            while x < hi && n < 4 {
+                if x > lo {
+                    out[n] = Ang { x, s, c: co };
+                    n += 1;
+                }
+                x += tau;
             }
-            x += tau;
         }
-    }
-    out[..n].sort_by(|x, y| x.x.total_cmp(&y.x));
-    (out, n)
+        out[..n].sort_by(|x, y| x.x.total_cmp(&y.x));
+        n
+    };
+    out.1 = roots(chi, sc, &mut out.0);
+    out.3 = roots(-chi, -sc, &mut out.2);
+    ((out.0, out.1), (out.2, out.3))
 }
 
-/// A root of f in (a, b), given f', the sign of f at a (f(b) has the
-/// other) and a first guess x0 in (a, b): Newton inside the shrinking
-/// bracket, bisection when Newton leaves it. Newton's error squares at each
-/// step, so a step below 1e-9 rad leaves ~1e-18 after it: the stop.
-fn bracketed_root(
-    mut f: impl FnMut(f64) -> (f64, f64),
-    mut a: f64,
-    mut b: f64,
-    sign_a: f64,
-    x0: f64,
-) -> f64 {
-    let mut x = if x0 > a && x0 < b { x0 } else { 0.5 * (a + b) };
-    for _ in 0..100 {
-        let (fx, dfx) = f(x);
-        if fx == 0.0 {
-            return x;
-        }
-        if (fx < 0.0) == (sign_a < 0.0) {
-            a = x;
-        } else {
-            b = x;
-        }
-        let newton = x - fx / dfx;
-        let next = if newton > a && newton < b {
-            newton
-        } else {
-            0.5 * (a + b)
-        };
-        if (next - x).abs() <= 1e-9 * (1.0 + x.abs()) || (b - a) <= 1e-15 * (1.0 + x.abs()) {
-            return next;
-        }
-        x = next;
-    }
-    x
-}
+/// Two root sets of [`trig_roots_pair`], each (roots, count).
+type RootPair = (([Ang; 4], usize), ([Ang; 4], usize));
 
 #[cfg(test)]
 mod tests {
@@ -309,11 +291,15 @@ mod tests {
             assert!(x > -3.0 && x < 3.0);
         }
         assert_eq!(trig_roots(1.0, 0.0, 2.0, -3.0, 3.0).1, 0);
-    }
-
-    #[test]
-    fn bracketed_root_finds_the_root() {
-        let x = bracketed_root(|x: f64| (x.cos() - x, -x.sin() - 1.0), 0.0, 1.0, 1.0, 0.5);
-        assert!((x.cos() - x).abs() < 1e-15);
+        // The pair's second set solves a cos x − b sin x = c.
+        let ((_, n_plus), (m, n_minus)) = trig_roots_pair(a, b, c, -3.0, 3.0);
+        assert_eq!((n_plus, n_minus), (2, 2));
+        for z in &m[..n_minus] {
+            let x = z.x;
+            assert!((a * x.cos() - b * x.sin() - c).abs() < 1e-14);
+            assert!((z.s - x.sin()).abs() < 1e-15 && (z.c - x.cos()).abs() < 1e-15);
+            assert!(x > -3.0 && x < 3.0);
+        }
+        assert!(m[0].x < m[1].x);
     }
 }

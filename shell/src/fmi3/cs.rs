@@ -2,7 +2,7 @@
 //! this FMU without clocks refuses through its table).
 use fmi_sys::fmi3::*;
 
-use super::{guarded, Function};
+use super::{guarded, intermediate, Function};
 use crate::guard::out;
 use crate::{Failure, Model};
 
@@ -13,9 +13,11 @@ pub unsafe fn fmi3EnterStepMode<M: Model>(c: fmi3Instance) -> fmi3Status {
 
 /// The step of FMI 2.0's fmi2DoStep (the same checks, the same model
 /// call, so the same numbers), with FMI 3.0's results: no event handling,
-/// no termination request, no early return (the FMU always reaches the
-/// step's end or discards it), and `lastSuccessfulTime`, the time the
-/// model reached: the step's end, or where a discarded step stopped.
+/// no termination request, and `lastSuccessfulTime`, the time the model
+/// reached: the step's end, where a discarded step stopped, or where the
+/// importer asked for an early return. With an intermediateUpdate
+/// callback, the model reports its internal points and the callbacks
+/// follow the step (shell/src/fmi3/intermediate.rs).
 #[allow(clippy::too_many_arguments)]
 pub unsafe fn fmi3DoStep<M: Model>(
     c: fmi3Instance,
@@ -27,24 +29,99 @@ pub unsafe fn fmi3DoStep<M: Model>(
     earlyReturn: *mut fmi3Boolean,
     lastSuccessfulTime: *mut fmi3Float64,
 ) -> fmi3Status {
-    guarded::<M>(c, Function::fmi3DoStep, |comp| {
+    let (t0, h) = (currentCommunicationPoint, communicationStepSize);
+    // the intermediate update's part (model at the start, reported
+    // points), boxed: the step without callback carries one pointer
+    let mut watched: Option<Box<Watched<M>>> = None;
+    let status = guarded::<M>(c, Function::fmi3DoStep, |comp| {
         let (event, term, early, last) = unsafe {
-            (
-                out(eventHandlingNeeded, "eventHandlingNeeded")?,
-                out(terminateSimulation, "terminateSimulation")?,
-                out(earlyReturn, "earlyReturn")?,
-                out(lastSuccessfulTime, "lastSuccessfulTime")?,
-            )
+            results(
+                eventHandlingNeeded,
+                terminateSimulation,
+                earlyReturn,
+                lastSuccessfulTime,
+            )?
         };
-        let result = comp
-            .instance
-            .do_step(currentCommunicationPoint, communicationStepSize);
+        let result = if comp.intermediate.is_some() {
+            step_watched(comp, t0, h, &mut watched)
+        } else {
+            comp.instance.do_step(t0, h)
+        };
         *event = false;
         *term = false;
         *early = false;
         *last = comp.instance.last_successful_time();
         result
-    })
+    });
+    match watched {
+        // SAFETY: the result pointers were checked non-NULL by the step.
+        Some(w) if status == fmi3Status_fmi3OK => unsafe {
+            let Watched { start, points } = *w;
+            intermediate::visit::<M>(c, start, &points, earlyReturn, lastSuccessfulTime)
+        },
+        _ => status,
+    }
+}
+
+/// fmi3DoStep's four result arguments, one test on the hot path.
+///
+/// # Safety
+/// Each pointer is NULL or points to writable memory.
+#[inline]
+#[allow(clippy::type_complexity)]
+unsafe fn results<'a>(
+    e: *mut fmi3Boolean,
+    t: *mut fmi3Boolean,
+    r: *mut fmi3Boolean,
+    l: *mut fmi3Float64,
+) -> crate::CallResult<(&'a mut bool, &'a mut bool, &'a mut bool, &'a mut f64)> {
+    if e.is_null() || t.is_null() || r.is_null() || l.is_null() {
+        return unsafe { null_result(e, t, r, l) };
+    }
+    // SAFETY: non-NULL pointers from the importer point to writable memory.
+    Ok(unsafe { (&mut *e, &mut *t, &mut *r, &mut *l) })
+}
+
+/// The message naming the first NULL result argument.
+#[cold]
+#[allow(clippy::type_complexity)]
+unsafe fn null_result<'a>(
+    e: *mut fmi3Boolean,
+    t: *mut fmi3Boolean,
+    r: *mut fmi3Boolean,
+    l: *mut fmi3Float64,
+) -> crate::CallResult<(&'a mut bool, &'a mut bool, &'a mut bool, &'a mut f64)> {
+    unsafe {
+        Ok((
+            out(e, "eventHandlingNeeded")?,
+            out(t, "terminateSimulation")?,
+            out(r, "earlyReturn")?,
+            out(l, "lastSuccessfulTime")?,
+        ))
+    }
+}
+
+/// The model at a step's start and the internal points it reported.
+struct Watched<M> {
+    start: M,
+    points: Vec<f64>,
+}
+
+/// The step for an importer with an intermediate update callback.
+#[cold]
+#[inline(never)]
+fn step_watched<M: Model>(
+    comp: &mut super::Component<M>,
+    t0: f64,
+    h: f64,
+    watched: &mut Option<Box<Watched<M>>>,
+) -> crate::CallResult {
+    let w = watched.insert(Box::new(Watched {
+        start: comp.instance.model().clone(),
+        points: Vec::new(),
+    }));
+    let mut reached = |t: f64| w.points.push(t);
+    comp.instance.do_step_with(t0, h, Some(&mut reached))
 }
 
 /// Scheduled Execution only: refused by the table.

@@ -164,6 +164,22 @@ impl fmi2_shell::Model for Dahlquist {
         Ok(())
     }
 
+    /// Exact for any step: its "internal points" are the quarters of the
+    /// step, for the intermediate update tests.
+    fn do_step_reporting(
+        &mut self,
+        t0: f64,
+        h: f64,
+        log: &Logger,
+        reached: &mut dyn FnMut(f64),
+    ) -> CallResult {
+        self.do_step(t0, h, log)?;
+        for k in 1..4 {
+            reached(t0 + h * f64::from(k) / 4.0);
+        }
+        Ok(())
+    }
+
     fn validate(
         &mut self,
         _exp: &Experiment,
@@ -180,6 +196,15 @@ impl fmi2_shell::Model for Dahlquist {
 
     fn set_input_derivative(&mut self, _v: Var, _order: i32, value: f64) {
         self.du = value;
+    }
+
+    /// u over the step from the current time t0: u + u′ (t − t0).
+    fn input_polynomial(&self, v: Var) -> Option<fmi2_shell::Polynomial> {
+        (v == Var::u).then_some(fmi2_shell::Polynomial {
+            u: self.u,
+            d: [self.du, 0.0],
+            t_ref: self.t,
+        })
     }
 
     fn output_derivative(&mut self, _v: Var, _order: i32) -> Result<f64, String> {
