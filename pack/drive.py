@@ -287,6 +287,9 @@ def control_schemes(a):
 
 def frequency_tracking(fmu):
     """Scheme 3: the stiffness drift and the load step, f_s fixed and tracking."""
+    if schemes_stator.drift_is_ignored(fmu):
+        print("  scheme 3: WARNING: this USMDrive ignores a k_drift step once steady "
+              "(its steady hold): the drift below does not reach the stator")
     fixed = schemes_stator.tracking(fmu, closed=False, progress=True)
     track = schemes_stator.tracking(fmu, progress=True)
     lost = schemes_stator.lost_operating_point(fixed, track)

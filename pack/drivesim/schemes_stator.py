@@ -60,6 +60,20 @@ def needs(fmu, scheme):
     return None if not lack else f"scheme {scheme} needs USMDrive with {', '.join(lack)}"
 
 
+def drift_is_ignored(fmu, h=1e-3):
+    """True if USMDrive ignores a k_drift step made once the motor is
+    steady (47 kHz, 0.5 N m: omega_R 8.16 rad/s, 12.94 with k_drift 3 %
+    from the start): main's build at d55a930, whose steady hold (usm_solver
+    Integrator::is_steady) does not count k_drift as a change of the inputs,
+    does; V_dc steps are taken."""
+    def run(kd):
+        with UsmDrive(h, fmu=fmu, phase_shift=-math.pi / 2, f_s=TRACK_F0, M_L=0.5) as d:
+            r = record.run(d, 0.12, ["omega_R"], controller=lambda t, v: dict(k_drift=kd(t)))
+        return r["omega_R"][-1]
+    at_start, stepped = run(lambda t: 0.03), run(lambda t: 0.0 if t < 0.1 else 0.03)
+    return abs(stepped - at_start) > 0.5 * abs(at_start - run(lambda t: 0.0))
+
+
 def ramp(t, points):
     """Piecewise linear through [(t0, v0), (t1, v1)], constant outside."""
     (t0, v0), (t1, v1) = points
