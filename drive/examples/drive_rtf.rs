@@ -5,7 +5,7 @@
 //! way; and the cost of one steady step against one evaluation of the
 //! physics' right-hand side. Medians of 7 runs.
 //!
-//!     cargo run --release -p usm_drive --example rtf
+//!     cargo run --release -p usm_drive --example drive_rtf
 use fmi2_shell::{Instance, Interface, Logger, Value};
 use std::time::Instant;
 use usm_drive::model::vars::Var;
