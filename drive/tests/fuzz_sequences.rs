@@ -14,6 +14,7 @@ mod generator;
 mod standard;
 
 use fmi_api::{linked_api, Api};
+use generator::fmi3::{linked_api3, Fmu3};
 use generator::{run_seeds, Fmu};
 use std::time::Duration;
 
@@ -22,6 +23,8 @@ use std::time::Duration;
 /// spends the solver's whole work budget (20 000 attempts, seconds in a
 /// debug build) before its fmi2Discard.
 const SEQUENCES: u64 = 200;
+/// The FMI 3.0 sequences, as few for the same reason.
+const SEQUENCES3: u64 = 100;
 const CALLS: usize = 40;
 /// A hang detector, not a benchmark.
 const MAX_CALL: Duration = Duration::from_secs(20);
@@ -35,7 +38,18 @@ fn usm_drive(max_step: f64) -> Fmu {
         api: fmi2_shell::fmi2_functions!(linked_api),
         desc: &usm_drive::model::vars::DESCRIPTION,
         max_step,
-        input_derivatives_bounded: false,
+        input_derivatives_bounded: true,
+        at_bounds_accepted: true,
+    }
+}
+
+/// The same binary's FMI 3.0 functions, steps cut as [`usm_drive`].
+fn usm_drive3(max_step: f64) -> Fmu3 {
+    use usm_drive::fmi3 as fmi;
+    Fmu3 {
+        api: fmi2_shell::fmi3_functions!(linked_api3),
+        desc: &usm_drive::model::vars::DESCRIPTION,
+        max_step,
         at_bounds_accepted: true,
     }
 }
@@ -53,11 +67,27 @@ fn random_call_sequences_keep_the_properties() {
     assert_eq!(stats.sequences, SEQUENCES);
 }
 
-/// The long seeded run (`FUZZ_SECONDS=600 cargo test --release -p usm_drive
-/// --test fuzz_sequences -- --ignored --nocapture long_run`), every step
-/// length; see `generator::long_run_from_env`.
+/// The long seeded run: `pack/fuzz SECONDS drive` (`FUZZ_SEEDED=1` where
+/// cargo-fuzz is installed), every step length; see
+/// `generator::long_run_from_env`.
 #[test]
-#[ignore = "a long run"]
+#[ignore = "a long run: pack/fuzz SECONDS drive"]
 fn long_run() {
     generator::long_run_from_env(&usm_drive(f64::INFINITY));
+}
+
+#[test]
+fn random_fmi3_call_sequences_keep_the_properties() {
+    let fmu = usm_drive3(MAX_STEP);
+    let stats = run_seeds(&fmu, 0x5eed_0000, SEQUENCES3, CALLS, MAX_CALL);
+    eprintln!("{stats:#?}");
+    assert_eq!(stats.sequences, SEQUENCES3);
+}
+
+/// The long seeded run through FMI 3.0: `pack/fuzz SECONDS drive 3`,
+/// every step length.
+#[test]
+#[ignore = "a long run: pack/fuzz SECONDS drive 3"]
+fn long_run_fmi3() {
+    generator::long_run_from_env(&usm_drive3(f64::INFINITY));
 }
