@@ -1,0 +1,199 @@
+//! Issue 23 on USMDrive through its exported FMI 2.0 functions: what a
+//! careless or hostile importer does, each case refused with a message
+//! naming the function, the variable, the value and the rule, or answered
+//! with finite values — never OK with a wrong one. Loops run over the
+//! generated variable table, so a new variable is covered unasked.
+mod common;
+
+use common::{messages, vr, Fmu, ERROR, OK};
+use fmi2_shell::fmi2::*;
+use fmi2_shell::{Causality, VarType};
+use std::ptr::null_mut;
+use usm_drive::model::vars::{DERIVATIVES, DESCRIPTION, STATES};
+
+/// The continuous Real inputs of the description.
+fn real_inputs() -> impl Iterator<Item = &'static fmi2_shell::VarInfo> {
+    DESCRIPTION
+        .variables
+        .iter()
+        .filter(|v| v.ty == VarType::Real && v.causality == Causality::Input)
+}
+
+/// Item 2: canInterpolateInputs = false, so fmi2SetRealInputDerivatives is
+/// refused with fmi2Error for every input, naming the function, the
+/// variable and the allowed order; the next step is unaffected (OK).
+#[test]
+fn input_derivatives_are_refused_for_every_input_with_the_order_rule() {
+    let mut n = 0;
+    for info in real_inputs() {
+        let inst = format!("derivative_{}", info.name);
+        let m = Fmu::new(&inst, false);
+        m.init(None, &[]);
+        let (r, order, d) = (vr(info.name), 1, -1e300);
+        let s = unsafe { (m.api.fmi2SetRealInputDerivatives)(m.c, &r, 1, &order, &d) };
+        assert_eq!(s, ERROR, "{}", info.name);
+        let log = messages(&inst).join("\n");
+        assert!(
+            log.contains("fmi2SetRealInputDerivatives")
+                && log.contains(info.name)
+                && log.contains("order 1 to 0"),
+            "{}: {log}",
+            info.name
+        );
+        n += 1;
+    }
+    assert!(n >= 3, "USMDrive has V_dc, f_s, F_N, M_L... as inputs: {n}");
+}
+
+/// Item 8: with a stop time, a step that ends past it by more than the
+/// rounding margin is fmi2Error naming the rule and the step that would
+/// work, the state unchanged; ten steps of 1e-4 s that sum to 1e-3 s up to
+/// rounding (the last from 0.0009000000000000002) reach a stop time of
+/// 1e-3 s and pass.
+#[test]
+fn a_step_past_the_stop_time_is_an_error_within_the_rounding_margin_ok() {
+    let stop = 1e-3;
+    let nine_steps = |inst: &str| {
+        let m = Fmu::new(inst, false);
+        let setup = unsafe { (m.api.fmi2SetupExperiment)(m.c, 0, 0.0, 0.0, 1, stop) };
+        assert_eq!(setup, OK);
+        unsafe {
+            assert_eq!((m.api.fmi2EnterInitializationMode)(m.c), OK);
+            assert_eq!((m.api.fmi2ExitInitializationMode)(m.c), OK);
+        }
+        let mut t = 0.0;
+        for _ in 0..9 {
+            assert_eq!(m.do_step(t, 1e-4), OK, "{:?}", messages(inst));
+            t += 1e-4;
+        }
+        (m, t)
+    };
+    let (m, t) = nine_steps("stop_time_past");
+    let before = m.states();
+    // 2e-4 s ends 1e-4 s past the stop time: refused, nothing moved
+    assert_eq!(m.do_step(t, 2e-4), ERROR);
+    let log = messages("stop_time_past").join("\n");
+    assert!(
+        log.contains("fmi2DoStep")
+            && log.contains("stopTime = 0.001")
+            && log.contains("2.1.6")
+            && log.contains("a last step of at most"),
+        "{log}"
+    );
+    assert_eq!(m.states(), before, "a refused step moved the state");
+    let (m, t) = nine_steps("stop_time_at");
+    assert!(t + 1e-4 > stop, "the steps should end past it by rounding");
+    assert_eq!(m.do_step(t, 1e-4), OK, "{:?}", messages("stop_time_at"));
+}
+
+/// Item 4: directional derivatives seeded with ±1e300 and the largest
+/// double, in Model Exchange along every state and every input: never a
+/// non-finite value with fmi2OK (the FMU refuses the overflow instead).
+#[test]
+fn extreme_directional_seeds_never_give_a_non_finite_value_with_ok() {
+    let m = Fmu::new("seeds", true);
+    m.init(None, &common::RATED);
+    m.continuous_time();
+    let unknowns: Vec<u32> = DERIVATIVES.iter().map(|v| v.vr()).collect();
+    let knowns: Vec<u32> = STATES
+        .iter()
+        .map(|v| v.vr())
+        .chain(real_inputs().map(|v| vr(v.name)))
+        .collect();
+    let (mut refused, mut ok) = (0, 0);
+    for seed in [1e300, -1e300, f64::MAX, 1e-300, 5e-324] {
+        for k in 0..knowns.len() {
+            let (s, out) = m.directional(&unknowns, &knowns[k..=k], &[seed]);
+            if s == OK {
+                assert!(
+                    out.iter().all(|d| d.is_finite()),
+                    "seed {seed} along {}: {out:?} with fmi2OK",
+                    knowns[k]
+                );
+                ok += 1;
+            } else {
+                refused += 1;
+            }
+        }
+        // all seeds at once
+        let dv = vec![seed; knowns.len()];
+        let (s, out) = m.directional(&unknowns, &knowns, &dv);
+        assert!(s != OK || out.iter().all(|d| d.is_finite()), "{seed}");
+    }
+    // small seeds pass, the largest overflow some rows: both paths taken
+    assert!(ok > 0 && refused > 0, "ok {ok}, refused {refused}");
+    let log = messages("seeds").join("\n");
+    assert!(log.contains("fmi2GetDirectionalDerivative"), "{log}");
+}
+
+/// Item 5: a pointer to a small foreign allocation is refused with
+/// fmi2Error by every function tried, and nothing is written through it
+/// (the magic number is the instance's first field, read alone).
+#[test]
+fn a_foreign_component_pointer_is_refused_and_left_untouched() {
+    let api = common::api();
+    let mut foreign: Box<[u64; 2]> = Box::new([0x1234_5678, 0]);
+    let c = foreign.as_mut_ptr() as fmi2Component;
+    let (r, mut v) = (vr("omega_R"), 0.0);
+    unsafe {
+        assert_eq!((api.fmi2GetReal)(c, &r, 1, &mut v), ERROR);
+        assert_eq!((api.fmi2SetReal)(c, &r, 1, &1.0), ERROR);
+        assert_eq!((api.fmi2DoStep)(c, 0.0, 1e-4, 1), ERROR);
+        assert_eq!((api.fmi2EnterInitializationMode)(c), ERROR);
+        assert_eq!((api.fmi2Reset)(c), ERROR);
+    }
+    assert_eq!(
+        *foreign,
+        [0x1234_5678, 0],
+        "written through a foreign pointer"
+    );
+}
+
+/// Item 6: fmusim v0.0.39 hands fmi2FreeFMUstate the state itself instead
+/// of its address: freed with fmi2OK and a logged warning naming the
+/// mistake; the freed state is then refused (fmi2Error), and after
+/// fmi2Reset the instance runs again.
+#[test]
+fn free_fmu_state_given_the_state_itself_frees_it_with_ok_and_a_warning() {
+    let inst = "fmusim_free";
+    let m = Fmu::new(inst, false);
+    m.init(None, &[]);
+    let mut st: fmi2FMUstate = null_mut();
+    unsafe {
+        assert_eq!((m.api.fmi2GetFMUstate)(m.c, &mut st), OK);
+        let freed = (m.api.fmi2FreeFMUstate)(m.c, st as *mut fmi2FMUstate);
+        assert_eq!(freed, OK, "{:?}", messages(inst));
+    }
+    let log = messages(inst).join("\n");
+    assert!(
+        log.contains("fmi2FreeFMUstate") && log.contains("instead of its address"),
+        "{log}"
+    );
+    assert_eq!(unsafe { (m.api.fmi2SetFMUstate)(m.c, st) }, ERROR);
+    assert_eq!(unsafe { (m.api.fmi2Reset)(m.c) }, OK);
+    m.init(None, &[]);
+    assert_eq!(m.do_step(0.0, 1e-4), OK, "{:?}", messages(inst));
+}
+
+/// Item 9, spot checks: a refused value names the function, the variable,
+/// the value in its shortest round-trip form (a denormal is 5e-324, not
+/// 330 digits) and the range.
+#[test]
+fn a_refusal_names_function_variable_value_and_range() {
+    for (name, bad, value) in [
+        ("k", 1e14, "100000000000000"),
+        ("F_N", -5e-324, "-5e-324"),
+        ("f_s", 10.5, "10.5"),
+    ] {
+        let inst = format!("message_{name}");
+        let m = Fmu::new(&inst, false);
+        assert_eq!(m.set(name, bad), ERROR, "{name} = {bad}");
+        let log = messages(&inst).join("\n");
+        assert!(
+            log.contains("fmi2SetReal") && log.contains(name) && log.contains(value),
+            "{name}: {log}"
+        );
+        assert!(log.contains("min") || log.contains("max"), "{name}: {log}");
+        assert!(log.len() < 600, "{name}: a message of {} bytes", log.len());
+    }
+}
