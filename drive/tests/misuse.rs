@@ -4,6 +4,8 @@
 //! with finite values — never OK with a wrong one. Loops run over the
 //! generated variable table, so a new variable is covered unasked.
 mod common;
+#[path = "../../tests/common/fmu_state.rs"]
+mod fmu_state;
 
 use common::{messages, vr, Fmu, ERROR, OK};
 use fmi2_shell::fmi2::*;
@@ -196,4 +198,71 @@ fn a_refusal_names_function_variable_value_and_range() {
         assert!(log.contains("min") || log.contains("max"), "{name}: {log}");
         assert!(log.len() < 600, "{name}: a message of {} bytes", log.len());
     }
+}
+
+/// A serialised state with one field edited and the checksum recomputed.
+fn forged(bytes: &[u8], pointer: &str, v: serde_json::Value) -> Vec<u8> {
+    let mut j: serde_json::Value = serde_json::from_slice(fmu_state::payload(bytes)).expect("JSON");
+    *j.pointer_mut(pointer).expect(pointer) = v;
+    fmu_state::reframe(format!("x\n{j}").as_bytes())
+}
+
+/// Item 3: FMU states whose checksum was recomputed but whose content no
+/// run could produce are refused by fmi2DeSerializeFMUstate with fmi2Error
+/// naming the field, and the instance's own state is unchanged: the time,
+/// the carrier phase θ against the square-wave levels, a negative loss, the
+/// inactive formulation's states, and states off their start values in
+/// Instantiated. The unedited bytes load (OK) and continue bit for bit
+/// (drive/tests/fmu.rs `a_serialised_state_continues_bit_for_bit`).
+#[test]
+fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
+    use serde_json::json;
+    use usm_drive::model::vars::state;
+    let src = Fmu::new("forge_src", false);
+    src.init(None, &common::RATED);
+    assert_eq!(src.do_step(0.0, 1e-4), OK);
+    let good = src.serialize();
+    let theta = src.states()[state::theta];
+    let fresh = Fmu::new("forge_src_instantiated", false);
+    let instantiated = fresh.serialize();
+    let x = |k: usize| format!("/model/x/{k}");
+    let cases = [
+        ("time", forged(&good, "/model/time", json!(-1.0)), "time"),
+        (
+            "theta half a period on",
+            forged(&good, &x(state::theta), json!(theta + std::f64::consts::PI)),
+            "theta",
+        ),
+        (
+            "a negative copper loss",
+            forged(&good, "/model/energy/1", json!(-1.0)),
+            "negative",
+        ),
+        (
+            "formulation 1's current in the envelope",
+            forged(&good, &x(state::inst_i1), json!(1.0)),
+            "inst_i1",
+        ),
+        (
+            "Instantiated, a state off its start",
+            forged(&instantiated, &x(state::omega_R), json!(1.0)),
+            "start values",
+        ),
+    ];
+    for (what, bytes, field) in cases {
+        let inst = format!("forged {what}");
+        let m = Fmu::new(&inst, false);
+        m.init(None, &[]);
+        let before = m.states();
+        assert_eq!(m.deserialize(&bytes), ERROR, "{what}: accepted");
+        let log = messages(&inst).join("\n");
+        assert!(
+            log.contains("fmi2DeSerializeFMUstate") && log.contains(field),
+            "{what}: {log}"
+        );
+        assert_eq!(m.states(), before, "{what}: the state moved");
+    }
+    let m = Fmu::new("forge_good", false);
+    m.init(None, &[]);
+    assert_eq!(m.deserialize(&fmu_state::reframe(&good)), OK);
 }

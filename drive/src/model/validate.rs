@@ -32,6 +32,28 @@ fn check_finite(m: &UsmDrive) -> Result<(), String> {
     Ok(())
 }
 
+/// Co-Simulation from initialisation on steps only the chosen
+/// formulation's states: the other formulation's stay at their start
+/// values (Model Exchange's importer may set them; their derivatives are 0).
+fn check_inactive(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), String> {
+    if interface != Interface::CoSimulation || before_initialisation(mode) {
+        return Ok(());
+    }
+    let formulation = m.drive_params().formulation;
+    let active = super::variables::state_map(formulation);
+    for (k, (x, x0)) in m.x.iter().zip(&m.start_x).enumerate() {
+        if !active.contains(&k) && x != x0 {
+            return Err(format!(
+                "x[{k}] ({}) = {} differs from its start value {}: formulation {formulation:?} does not step it in Co-Simulation",
+                STATES[k].info().name,
+                Num(*x),
+                Num(*x0)
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The square wave's levels: ±1, and those of the current θ wherever the
 /// model updates them with θ (Co-Simulation after every step, before
 /// initialisation); Model Exchange moves them at its time events.
@@ -121,6 +143,7 @@ pub(super) fn check_fields(
     interface: Interface,
 ) -> Result<(), String> {
     check_finite(m)?;
+    check_inactive(m, mode, interface)?;
     check_levels(m, mode, interface)?;
     check_energies(m, mode, interface)?;
     check_initialised(m, exp, mode)?;
