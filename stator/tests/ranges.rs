@@ -17,9 +17,12 @@
 //! Its own test binary: one FMU crate per binary (the C names collide).
 #![allow(non_upper_case_globals)]
 
+#[path = "../../tests/common/corners.rs"]
+mod corners;
 #[path = "../../tests/common/fmi_api.rs"]
 mod fmi_api;
 
+use corners::Corner;
 use fmi2_shell::fmi2::*;
 use fmi2_shell::{Causality, VarType};
 use fmi_api::{linked_api, Api};
@@ -44,20 +47,6 @@ fn vr(name: &str) -> u32 {
         .iter()
         .position(|v| v.name == name)
         .unwrap_or_else(|| panic!("no variable {name}")) as u32
-}
-
-/// The Real parameters and continuous inputs, by name, with their ranges.
-fn ranged() -> Vec<(&'static str, f64, f64, f64)> {
-    DESCRIPTION
-        .variables
-        .iter()
-        .filter(|v| v.ty == VarType::Real)
-        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
-        .map(|v| {
-            let (lo, hi) = (v.min.expect("a min"), v.max.expect("a max"));
-            (v.name, lo, hi, v.start.expect("a start"))
-        })
-        .collect()
 }
 
 /// The messages the FMU logged, by instance name (fmi-sys's variadic C
@@ -315,29 +304,6 @@ fn a_long_step_books_the_energies_of_short_ones() {
     }
 }
 
-/// One corner: the (name, value) pairs set before initialisation.
-type Corner = Vec<(&'static str, f64)>;
-
-/// Each ranged variable at each end with the others at their start
-/// values, then all at their minima and all at their maxima.
-fn corners() -> Vec<(String, Corner)> {
-    let vars = ranged();
-    let mut out = Vec::new();
-    for &(name, lo, hi, _) in &vars {
-        out.push((format!("{name} = {lo:e}"), vec![(name, lo)]));
-        out.push((format!("{name} = {hi:e}"), vec![(name, hi)]));
-    }
-    out.push((
-        "all at min".into(),
-        vars.iter().map(|v| (v.0, v.1)).collect(),
-    ));
-    out.push((
-        "all at max".into(),
-        vars.iter().map(|v| (v.0, v.2)).collect(),
-    ));
-    out
-}
-
 /// What one corner run gave: fmi2OK with every Real finite, or a refusal
 /// with the FMU's message.
 #[derive(Debug, Clone, PartialEq)]
@@ -436,7 +402,7 @@ const EXPECTED_REFUSALS: [(&str, &str); 2] = [
 fn every_corner_of_the_ranges_runs_or_is_refused_with_a_reason() {
     let forms = [(1, 1), (1, 2), (2, 1)];
     let mut outcomes = Vec::new();
-    for (label, corner) in corners() {
+    for (label, corner) in corners::corners(&DESCRIPTION) {
         for form in forms {
             for how in ["CS 1e-4", "CS 1e-3", "ME"] {
                 let what = format!("{label}, formulation/waveform {form:?}, {how}");
