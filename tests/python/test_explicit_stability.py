@@ -29,12 +29,16 @@ CATEGORY = "logExplicitStability"
 CASES = {
     "USMContact": dict(start={}, limit=4.653e-6, above=2.0, stop=20e-3),
     "USMStator": dict(start={"waveform": 2}, limit=2.504e-8, above=4.0, stop=4e-3),
+    # the envelope (default): the still rotor's self-locking creep sets it
+    # (drive/src/model/tests.rs); the warning names the limit where it looks,
+    # after the first step (the creep's slope has steepened: 1.317e-7 s)
+    "USMDrive": dict(start={}, limit=2.152e-7, above=2.0, stop=1e-3, seen=1.317e-7),
 }
 
 
 @pytest.fixture(scope="module")
-def fmus(model, stator):
-    return {"USMContact": model, "USMStator": stator}
+def fmus(model, stator, usm_drive):
+    return {"USMContact": model, "USMStator": stator, "USMDrive": usm_drive}
 
 
 def logged(messages):
@@ -75,14 +79,16 @@ def test_euler_above_the_limit_is_warned_once(fmus, name):
     seen = re.search(r"steps of h = (\S+) s", text)
     assert seen and float(seen.group(1)) == pytest.approx(h, rel=1e-5), text  # the step it saw
     limit = re.search(r"stability limit: (\S+) s at t", text)
-    assert limit and float(limit.group(1)) == pytest.approx(case["limit"], rel=2e-3), text
+    seen_limit = case.get("seen", case["limit"])
+    assert limit and float(limit.group(1)) == pytest.approx(seen_limit, rel=2e-3), text
 
 
 # the runs: forward Euler at the default experiment's output interval
 # (fmusim's default; USMContact 1e-4 s = 21 limits, USMStator's square wave at
 # its stepSize 2e-6 s = 80 limits): USMContact ended at -12.19 rad/s, USMStator
 # overflows
-DEFAULT_RUNS = {"USMContact": (1e-4, 0.05), "USMStator": (2e-6, 0.02)}
+# USMDrive's DefaultExperiment stepSize 1e-3 s is 4600 limits
+DEFAULT_RUNS = {"USMContact": (1e-4, 0.05), "USMStator": (2e-6, 0.02), "USMDrive": (1e-3, 0.02)}
 
 
 @pytest.mark.parametrize("name", CASES)
@@ -151,6 +157,6 @@ def test_co_simulation_is_not_warned(fmus, name):
     assert logged(messages) == []
 
 
-def test_the_category_is_declared_in_both_descriptions(fmus):
+def test_the_category_is_declared_in_every_description(fmus):
     for name, fmu in fmus.items():
         assert CATEGORY in [c.name for c in fmu.md.logCategories], name

@@ -1,4 +1,4 @@
-"""Both FMUs in Reference-FMUs' fmusim (v0.0.39), an importer this project did
+"""The three FMUs in Reference-FMUs' fmusim (v0.0.39), an importer this project did
 not write: Co-Simulation, Model Exchange with its CVode, and its FMU state
 round trip through a file, each with the FMI 2.0 archive (target/fmu/) and
 the FMI 3.0 one (target/fmu/fmi3/). Run where the environment variable FMUSIM names
@@ -42,6 +42,9 @@ CASES = {
     "USMContact": dict(stop=0.01, interval=1e-4, start={}, outputs=["omega_R", "M_R", "F_Rz"]),
     "USMStator": dict(stop=1e-3, interval=2.5e-5, start={"waveform": 2},
                       outputs=["w1", "w2", "i1", "w1_hat", "P_in"]),
+    # the envelope (default), its start-up from rest: the amplitudes rise
+    "USMDrive": dict(stop=2e-3, interval=1e-4, start={},
+                     outputs=["w1_hat", "i1_hat", "F_Rz", "w_R", "P_in"]),
 }
 
 
@@ -64,7 +67,7 @@ VERSIONS = ["2.0", "3.0"]
 
 @pytest.fixture(scope="module")
 def fmus(fmu_path):
-    """Both FMUs in both FMI versions as pack/build wrote them (conftest's
+    """The FMUs in both FMI versions as pack/build wrote them (conftest's
     fmu_path runs pack/build): {(model, version): path}."""
     folder = {"2.0": ROOT / "target" / "fmu", "3.0": ROOT / "target" / "fmu" / "fmi3"}
     paths = {(m, v): folder[v] / f"{m}.fmu" for m in CASES for v in VERSIONS}
@@ -179,6 +182,7 @@ def test_state_round_trip(fmusim, fmus, model, version, interface, tmp_path):
 EULER = {
     "USMContact": dict(limit=4.653e-6, above=2.0, stop=0.02),
     "USMStator": dict(limit=2.504e-8, above=4.0, stop=4e-3),
+    "USMDrive": dict(limit=2.152e-7, above=2.0, stop=1e-3),
 }
 
 
