@@ -246,7 +246,7 @@ fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
         (
             "Instantiated, a state off its start",
             forged(&instantiated, &x(state::omega_R), json!(1.0)),
-            "start values",
+            "omega_R",
         ),
     ];
     for (what, bytes, field) in cases {
@@ -256,6 +256,7 @@ fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
         let before = m.states();
         assert_eq!(m.deserialize(&bytes), ERROR, "{what}: accepted");
         let log = messages(&inst).join("\n");
+        eprintln!("{what}: {}", messages(&inst).last().map_or("", |m| m));
         assert!(
             log.contains("fmi2DeSerializeFMUstate") && log.contains(field),
             "{what}: {log}"

@@ -153,10 +153,13 @@ pub(super) fn check_fields(
             m.initializing
         ));
     }
-    if mode == Mode::Instantiated && m.x != m.start_x {
+    let off_start = m.x.iter().zip(&m.start_x).position(|(x, x0)| x != x0);
+    if let (Mode::Instantiated, Some(k)) = (mode, off_start) {
         return Err(format!(
-            "the states x = {:?} differ from their start values {:?} in Instantiated (they are the start values until initialisation)",
-            m.x, m.start_x
+            "x[{k}] ({}) = {} differs from its start value {} in Instantiated (the states are their start values until initialisation)",
+            STATES[k].info().name,
+            Num(m.x[k]),
+            Num(m.start_x[k])
         ));
     }
     Ok(())
