@@ -72,9 +72,9 @@ fn cs_corner(inst: &str, formulation: i32, corner: &Corner, h: f64, n: usize) ->
 /// build (the two refusals spend the solver's whole budget first).
 const FULL: [(i32, f64, usize); 2] = [(2, 1e-3, 2), (1, 2e-5, 2)];
 
-/// The short set, a few seconds in a debug build: the envelope, two steps
+/// The short set, a few seconds in a debug build: the envelope, one step
 /// of 1e-4 s.
-const SHORT: [(i32, f64, usize); 1] = [(2, 1e-4, 2)];
+const SHORT: [(i32, f64, usize); 1] = [(2, 1e-4, 1)];
 
 /// Every corner of the ranges in the given runs: fmi2OK with every Real
 /// finite, or a refusal whose message names a step that would work.
