@@ -267,3 +267,71 @@ fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
     m.init(None, &[]);
     assert_eq!(m.deserialize(&fmu_state::reframe(&good)), OK);
 }
+
+/// The FMI 3.0 messages of [`a_step_past_the_stop_time_is_an_error_in_fmi3_too`].
+static LOG3: std::sync::Mutex<Vec<String>> = std::sync::Mutex::new(Vec::new());
+
+unsafe extern "C" fn log3(
+    _env: fmi2_shell::fmi3::sys::fmi3InstanceEnvironment,
+    _status: fmi2_shell::fmi3::sys::fmi3Status,
+    _category: fmi2_shell::fmi3::sys::fmi3String,
+    message: fmi2_shell::fmi3::sys::fmi3String,
+) {
+    // SAFETY: the FMU passes a NUL-terminated message.
+    let m = unsafe { std::ffi::CStr::from_ptr(message) };
+    let mut log = LOG3.lock().unwrap_or_else(|p| p.into_inner());
+    log.push(m.to_string_lossy().into_owned());
+}
+
+/// Item 8 through FMI 3.0 (the same exported binary): fmi3DoStep past the
+/// stopTime of fmi3EnterInitializationMode is fmi3Error naming the rule;
+/// the step that ends at it (to rounding) is fmi3OK.
+#[test]
+fn a_step_past_the_stop_time_is_an_error_in_fmi3_too() {
+    use usm_drive::fmi3::*;
+    let token = std::ffi::CString::new(usm_drive::model::vars::GUID).unwrap();
+    let (ok, error) = (0, 3);
+    let run = |h_last: f64| unsafe {
+        let c = fmi3InstantiateCoSimulation(
+            c"stop3".as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            false,
+            true,
+            false,
+            false,
+            std::ptr::null(),
+            0,
+            null_mut(),
+            Some(log3),
+            None,
+        );
+        assert!(!c.is_null());
+        assert_eq!(
+            fmi3EnterInitializationMode(c, false, 0.0, 0.0, true, 1e-3),
+            ok
+        );
+        assert_eq!(fmi3ExitInitializationMode(c), ok);
+        let (mut ev, mut term, mut early, mut last) = (false, false, false, 0.0);
+        let mut t = 0.0;
+        for _ in 0..9 {
+            let s = fmi3DoStep(c, t, 1e-4, false, &mut ev, &mut term, &mut early, &mut last);
+            assert_eq!(s, ok, "{:?}", LOG3.lock().unwrap());
+            t += 1e-4;
+        }
+        let s = fmi3DoStep(
+            c, t, h_last, false, &mut ev, &mut term, &mut early, &mut last,
+        );
+        fmi3FreeInstance(c);
+        s
+    };
+    assert_eq!(run(1e-4), ok, "{:?}", LOG3.lock().unwrap());
+    assert_eq!(run(2e-4), error);
+    let log = LOG3.lock().unwrap().join("\n");
+    assert!(
+        log.contains("fmi3DoStep")
+            && log.contains("stopTime")
+            && log.contains("a last step of at most"),
+        "{log}"
+    );
+}
