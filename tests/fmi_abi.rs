@@ -19,6 +19,8 @@
 //! - `reliability`: bounded doSteps, non-finite results, FMU-state checks,
 //!   the fmusim FreeFMUstate misuse, non-UTF-8 instance names
 
+#[path = "common/fmu_state.rs"]
+mod fmu_state_bytes;
 #[path = "fmi_abi/harness.rs"]
 mod harness;
 

@@ -598,17 +598,6 @@ pub fn void_ptr<T>(p: &mut T) -> *mut c_void {
 
 // ---- additions for the reliability tests ----
 
-/// Serialised FMU-state bytes with the header's CRC-32 recomputed for the
-/// (possibly edited) JSON payload after the header line: a hand-built state
-/// that only the invariant checks can refuse.
-pub fn reframe(bytes: &[u8]) -> Vec<u8> {
-    let nl = bytes
-        .iter()
-        .position(|&b| b == b'\n')
-        .expect("a header line");
-    let payload = &bytes[nl + 1..];
-    let mut out = b"fmi2_shell FMU state crc32=".to_vec();
-    out.extend_from_slice(format!("{:08x}\n", fmi2_shell::instance::crc32(payload)).as_bytes());
-    out.extend_from_slice(payload);
-    out
-}
+// Serialised FMU-state bytes with the header's CRC-32 recomputed: shared
+// with the other FMUs' tests (tests/common/fmu_state.rs).
+pub use crate::fmu_state_bytes::reframe;
