@@ -103,9 +103,8 @@ def test_frequency_tracking_holds_the_operating_point(fmu):
     amplitude, by less than 5 %, f_s following the resonance up, the
     amplitude at its set point to 1 % before the load step and after it."""
     _needs(fmu, 3)
-    if schemes_stator.drift_is_ignored(fmu):
-        pytest.xfail("USMDrive ignores a k_drift change once steady (its steady hold): "
-                     "the drift never reaches the stator")
+    assert not schemes_stator.drift_is_ignored(fmu), \
+        "a k_drift change once steady must reach the stator (the steady hold is released)"
     fixed = schemes_stator.tracking(fmu, closed=False)
     track = schemes_stator.tracking(fmu)
     lost = schemes_stator.lost_operating_point(fixed, track)

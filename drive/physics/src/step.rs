@@ -74,6 +74,11 @@ pub struct Hold {
     y: [f64; N_SOLVER],
     /// The inputs under which they were last found steady.
     inputs: Inputs,
+    /// The effective parameters they were found steady with (the model
+    /// layer derives some from its inputs, e.g. the stiffness drifted by
+    /// USMDrive's k_drift): the held key is everything the right-hand side
+    /// receives, so a change of either re-examines the hold.
+    params: DriveParams,
     /// dφ_R/dt and the ledger's powers there.
     rates: [f64; NQUAD],
 }
@@ -119,7 +124,7 @@ impl Stepper {
     pub fn recheck_hold(&mut self, p: &DriveParams, s: &State, t: f64) {
         let Some(hold) = self.hold else { return };
         let y = SOLVER_STATES.map(|k| s.x[k]);
-        let mut piece = Piece::new(p, &hold.inputs, s, t);
+        let mut piece = Piece::new(&hold.params, &hold.inputs, s, t);
         let still = p.formulation == Formulation::Envelope
             && y == hold.y
             && self
@@ -201,7 +206,7 @@ impl Stepper {
     }
 
     /// Whether the held steady state (if any) still holds at `s` under `u`:
-    /// the same solver states, and the same inputs, or inputs under which
+    /// the same solver states, and the same inputs and parameters, or ones under which
     /// the states are still within the steady tolerance of the
     /// equilibrium (the Newton step with the cached Jacobian, which found
     /// it attracting: a controller's traffic moves the inputs in their
@@ -215,7 +220,7 @@ impl Stepper {
             self.hold = None;
             return false;
         }
-        if *u == hold.inputs {
+        if *u == hold.inputs && *p == hold.params {
             return true;
         }
         let (f0, rates) = Piece::new(p, u, s, t).f_and_g(t, &y);
@@ -226,6 +231,7 @@ impl Stepper {
         self.hold = still.then_some(Hold {
             y,
             inputs: *u,
+            params: *p,
             rates,
         });
         still
@@ -261,6 +267,7 @@ impl Stepper {
             self.hold = Some(Hold {
                 y,
                 inputs: *u,
+                params: *p,
                 rates,
             });
         }

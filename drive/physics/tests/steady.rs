@@ -125,3 +125,64 @@ fn a_restored_hold_is_rechecked() {
     r.recheck_hold(&p, &early, 5e-3);
     assert!(r.hold().is_none(), "a hold at a state that is not steady");
 }
+
+/// The stiffness drifted as USMDrive's k_drift drifts it, k_i (1 + k_drift).
+fn drifted(p: &usm_drive_physics::DriveParams, k_drift: f64) -> usm_drive_physics::DriveParams {
+    let mut q = *p;
+    for phase in &mut q.stator.phase {
+        phase.k *= 1.0 + k_drift;
+    }
+    q
+}
+
+/// Once held, a change of what the right-hand side receives — effective
+/// parameters as well as inputs — releases the hold: 150 steps of 1 ms
+/// from the held state under `p2`, `u2`, against the same steps by a fresh
+/// stepper that never held there; the states within the tolerance of
+/// their scale (the bound of the held-against-integrated test), and ω_R
+/// moved by more than `min_move` rad/s.
+fn change_released(p2: &usm_drive_physics::DriveParams, u2: &Inputs, min_move: f64) {
+    let p = params(Formulation::Envelope, Waveform::Square);
+    let (s0, mut held, t0) = held_after_start_up(&p);
+    let mut free = Stepper::new(TOL, p.formulation).unwrap();
+    let (mut a, mut b) = (s0, s0);
+    for k in 0..150 {
+        let t = t0 + k as f64 * 1e-3;
+        held.advance(p2, u2, &mut a, t, 1e-3).unwrap();
+        free.advance(p2, u2, &mut b, t, 1e-3).unwrap();
+    }
+    let moved = (a.x[state::OMEGA_R] - s0.x[state::OMEGA_R]).abs();
+    println!(
+        "omega_R {} -> {} rad/s (never held: {})",
+        s0.x[state::OMEGA_R],
+        a.x[state::OMEGA_R],
+        b.x[state::OMEGA_R]
+    );
+    assert!(moved > min_move, "omega_R moved by {moved} rad/s only");
+    let n = usm_drive_physics::nominals(p.formulation);
+    for &k in &usm_drive_physics::SOLVER_STATES {
+        let d = (a.x[k] - b.x[k]).abs() / (n[k] + a.x[k].abs());
+        assert!(d < TOL, "state {k}: {} vs {} ({d:.2e})", a.x[k], b.x[k]);
+    }
+}
+
+/// A +3 % drift of the modal stiffness (USMDrive's k_drift, which reaches
+/// the physics through the parameters, not the inputs) once held: the
+/// rotor goes where a run that never held goes (with these parameters
+/// ω_R moves by about 4e-3 rad/s in 150 ms; held, it did not move at all).
+#[test]
+fn a_stiffness_drift_releases_the_hold() {
+    let p = params(Formulation::Envelope, Waveform::Square);
+    change_released(&drifted(&p, 0.03), &Inputs::RATED, 1e-3);
+}
+
+/// Phase 2's inverter amplitude stepped (V_ratio2 1 → 0.8) once held.
+#[test]
+fn a_v_ratio2_step_releases_the_hold() {
+    let p = params(Formulation::Envelope, Waveform::Square);
+    let u = Inputs {
+        v_ratio2: 0.8,
+        ..Inputs::RATED
+    };
+    change_released(&p, &u, 0.1);
+}
