@@ -109,6 +109,12 @@
         <Item name="fundamental" value="2" description="(4/pi)(V_dc/2) sin(theta_p) only" />
       </Enumeration>
     </SimpleType>
+    <SimpleType name="contact_law" description="Contact law of the layer">
+      <Enumeration>
+        <Item name="rigid" value="1" description="tangentially rigid layer, the paper's equations (6)-(12): sliding wherever v_h differs from v_R"/>
+        <Item name="compliant" value="2" description="tangentially compliant layer of stiffness cT_k with stick zones (docs/contact-model.md 11; needs formulation = 2)"/>
+      </Enumeration>
+    </SimpleType>
   </TypeDefinitions>
 
   <LogCategories>
@@ -386,6 +392,11 @@
       <Real unit="rad" displayUnit="deg"/></ScalarVariable>
     <!-- 131 --><ScalarVariable name="phi_i2" valueReference="130" causality="output" variability="continuous" description="phi_i2 = arg I2 - arg U2 in (-pi, pi]: phase of phase 2's current against its terminal voltage u2, as phi_i1">
       <Real unit="rad" displayUnit="deg"/></ScalarVariable>
+    <!-- The compliant contact layer (issue 22, docs/contact-model.md section 11), as USMContact's -->
+    <!-- 132 --><ScalarVariable name="contact_law" valueReference="131" causality="parameter" variability="fixed" initial="exact" description="Contact law, one of two items (any other value is refused with fmi2Error): 1 = rigid: tangentially rigid layer, the paper's equations (6)-(12), sliding wherever v_h differs from v_R; 2 = compliant: tangentially compliant layer of stiffness cT_k, sticking while the tangential stress stays below mu p (docs/contact-model.md section 11), the contact period-averaged as USMContact's contact_mode = 2 computes it; needs formulation = 2 (envelope), otherwise fmi2Error at the end of initialisation (formulation 1 drives the contact by the modal motion, as USMContact's excitation = 2, which the compliant law refuses)">
+      <Integer min="1" max="2" start="1"/></ScalarVariable>
+    <!-- 133 --><ScalarVariable name="cT_k" valueReference="132" causality="parameter" variability="fixed" initial="exact" description="c_T/k: tangential stiffness of the contact layer, defined as cN_k is (c_T = cT_k k per metre of arc and of tangential deflection u, stress on the rotor tau = c_T u); contact_law = 2 only; default 0.3 cN_k (a thin isotropic layer with Poisson ratio 0.3 bonded on both faces), assumed (not in the paper)">
+      <Real unit="N/m" displayUnit="N/mm" min="1e4" max="1e12" start="2.685e6"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

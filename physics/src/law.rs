@@ -15,7 +15,7 @@ use crate::params::ContactParams;
 use crate::PhysicsError;
 
 /// A contact law.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Law {
     /// The paper's layer, tangentially rigid: τ = μp sgn(v_h − v_R) (7).
     Rigid,

@@ -7,7 +7,10 @@
 //! F_d2_cos; f_s to both), here inside one right-hand side.
 use crate::ledger::{self, Powers};
 use crate::{rotor_x, state, stator_x, DriveParams, Inputs, N};
-use usm_contact_physics::{period_average, rotor_rhs, Averaged, Sinusoidal};
+use usm_contact_physics::average::AveragedJacobian;
+use usm_contact_physics::compliant::CompliantAveraged;
+use usm_contact_physics::law::{period_average_jacobian_with, period_average_with};
+use usm_contact_physics::{rotor_rhs, Averaged, Sinusoidal};
 use usm_stator_physics::complex::C64;
 use usm_stator_physics::envelope::{self as env, Coefficients, ModalAmplitudes};
 
@@ -28,10 +31,59 @@ pub fn amplitudes(x: &[f64; N]) -> ModalAmplitudes {
 }
 
 /// The period-averaged contact at the stator's amplitudes and the rotor's
-/// w_R, ω_R (what USMContact contact_mode 2 computes).
+/// w_R, ω_R (what USMContact contact_mode 2 computes), under the law.
 pub fn contact(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Averaged {
+    contact_with_loss(p, u, x).avg
+}
+
+/// [`contact`] with its friction loss and stick fraction.
+pub fn contact_with_loss(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> CompliantAveraged {
     let exc = excitation(u, &amplitudes(x));
-    period_average(&p.contact, &exc, x[state::W_R], x[state::OMEGA_R])
+    averages(p, &exc, x[state::W_R], x[state::OMEGA_R])
+}
+
+/// The contact's averages under the law (`usm_contact_physics::law`, the
+/// dispatch USMContact's model uses: the rigid law bit for bit its
+/// `period_average`). Where the compliant law has no answer (non-finite
+/// arguments, or its zones not found) every value is NaN: a right-hand
+/// side that is not finite, which the solver rejects and the FMU refuses
+/// with an error, as it does a rigid average of non-finite arguments.
+pub fn averages(p: &DriveParams, exc: &Sinusoidal, w_r: f64, omega_r: f64) -> CompliantAveraged {
+    period_average_with(&p.law, &p.contact, exc, w_r, omega_r).unwrap_or(CompliantAveraged {
+        avg: NO_AVERAGES,
+        friction_loss: f64::NAN,
+        stick_fraction: f64::NAN,
+    })
+}
+
+/// The averages where the law has none.
+const NO_AVERAGES: Averaged = Averaged {
+    f_rz: f64::NAN,
+    m_r: f64::NAN,
+    p_t: f64::NAN,
+    p_n: f64::NAN,
+    f_d1_cos: f64::NAN,
+    f_d1_sin: f64::NAN,
+    f_d2_cos: f64::NAN,
+    f_d2_sin: f64::NAN,
+};
+
+/// The averages' partial derivatives under the law
+/// (`law::period_average_jacobian_with`; the rigid law's exact ones bit
+/// for bit), NaN where the law has no answer (as [`averages`]).
+pub fn average_jacobian(
+    p: &DriveParams,
+    exc: &Sinusoidal,
+    w_r: f64,
+    omega_r: f64,
+) -> AveragedJacobian {
+    period_average_jacobian_with(&p.law, &p.contact, exc, w_r, omega_r).unwrap_or(
+        AveragedJacobian {
+            avg: NO_AVERAGES,
+            d: [[f64::NAN; 6]; 8],
+            evaluations: 0,
+        },
+    )
 }
 
 /// The coefficients on each mode's own phase, as USMContact outputs them
@@ -62,12 +114,7 @@ struct Evaluation {
 fn evaluate(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Evaluation {
     let xs = stator_x(x);
     let a = env::modal_amplitudes(&xs);
-    let avg = period_average(
-        &p.contact,
-        &excitation(u, &a),
-        x[state::W_R],
-        x[state::OMEGA_R],
-    );
+    let avg = averages(p, &excitation(u, &a), x[state::W_R], x[state::OMEGA_R]).avg;
     let inp = stator_inputs(u, coefficients(&avg, a.phi_m));
     let ds = env::rhs(&p.stator, &xs, &inp);
     let dr = rotor_rhs(&p.rotor, &rotor_x(x), avg.f_rz, avg.m_r, u.f_n, u.m_l);

@@ -13,7 +13,7 @@
 #![allow(clippy::needless_range_loop)]
 use crate::{envelope, instantaneous, state, stator_x, DriveParams, Formulation, Inputs, N};
 use std::f64::consts::TAU;
-use usm_contact_physics::average::{period_average_jacobian, AvgVar};
+use usm_contact_physics::average::AvgVar;
 use usm_stator_physics::complex::{inv2, mat_vec, C64};
 use usm_stator_physics::envelope as env;
 use usm_stator_physics::instantaneous::{idx, I_L};
@@ -60,8 +60,8 @@ fn put(j: &mut [[f64; NU]; N], q: usize, col: usize, d: [C64; 2]) {
 fn envelope_columns(p: &DriveParams, u: &Inputs, x: &[f64; N], j: &mut [[f64; NU]; N]) {
     let xs = stator_x(x);
     let a = env::modal_amplitudes(&xs);
-    let aj = period_average_jacobian(
-        &p.contact,
+    let aj = envelope::average_jacobian(
+        p,
         &envelope::excitation(u, &a),
         x[state::W_R],
         x[state::OMEGA_R],

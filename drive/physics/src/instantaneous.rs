@@ -21,7 +21,9 @@ pub fn modal_motion(x: &[f64; N]) -> ModalMotion {
     }
 }
 
-/// The instantaneous contact at the modal motion and the rotor's w_R, ω_R.
+/// The instantaneous contact at the modal motion and the rotor's w_R, ω_R:
+/// the rigid law, the only one this formulation takes
+/// ([`DriveParams::check_law`] refuses the other; the FMU at initialisation).
 pub fn contact(p: &DriveParams, x: &[f64; N]) -> Contact {
     contact::evaluate(
         &p.contact,

@@ -9,7 +9,7 @@
 // Matrix loops over parallel fixed-size arrays read clearer with an index.
 #![allow(clippy::needless_range_loop)]
 use crate::{envelope, instantaneous, state, stator_x, DriveParams, Formulation, Inputs, N};
-use usm_contact_physics::average::{period_average_jacobian, AvgVar};
+use usm_contact_physics::average::AvgVar;
 use usm_contact_physics::jacobian::{contact_jacobian, Out, Var};
 use usm_stator_physics::complex::{inv2, C64};
 use usm_stator_physics::envelope::{self as env, W_C, W_S};
@@ -52,7 +52,7 @@ pub fn envelope_jacobian(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Matrix {
     let xs = stator_x(x);
     let a = env::modal_amplitudes(&xs);
     let exc = envelope::excitation(u, &a);
-    let aj = period_average_jacobian(&p.contact, &exc, x[state::W_R], x[state::OMEGA_R]);
+    let aj = envelope::average_jacobian(p, &exc, x[state::W_R], x[state::OMEGA_R]);
     let coeffs = envelope::coefficients(&aj.avg, a.phi_m);
     let inp = envelope::stator_inputs(u, coeffs);
     let mut j = [[0.0; N]; N];

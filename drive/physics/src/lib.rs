@@ -65,6 +65,8 @@ pub mod step;
 pub use ledger::{Closure, Energies, Powers};
 pub use outputs::{outputs, Outputs};
 pub use step::{StepError, Stepper};
+pub use usm_contact_physics::compliant::Layer;
+pub use usm_contact_physics::law::Law;
 pub use usm_contact_physics::{ContactParams, RotorParams};
 pub use usm_stator_physics::{Drive, PhaseParams, StatorParams, Waveform};
 
@@ -115,13 +117,32 @@ pub enum Formulation {
 
 /// Parameters: the stator's (per phase: modal mass, stiffness, damping,
 /// force factor, C_p, R_s, L, R_L; and the waveform), the contact's
-/// (Table I) and the rotor's, and the formulation.
+/// (Table I) and its law, the rotor's, and the formulation.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct DriveParams {
     pub stator: StatorParams,
     pub contact: ContactParams,
     pub rotor: RotorParams,
     pub formulation: Formulation,
+    /// The contact law (USMContact's contact_law): the paper's rigid layer
+    /// or the compliant one (§11), which only the envelope takes
+    /// ([`DriveParams::check_law`]).
+    pub law: Law,
+}
+
+impl DriveParams {
+    /// Refuses a law the formulation cannot take: formulation 1 drives the
+    /// contact by the modal motion (USMContact's excitation 2), for which
+    /// the compliant law has no field (USMContact refuses excitation 2 with
+    /// contact_law 2 alike); the envelope takes both.
+    pub fn check_law(&self) -> Result<(), String> {
+        match (self.formulation, self.law) {
+            (Formulation::Instantaneous, Law::Compliant(_)) => Err(
+                "contact_law = 2 (compliant) needs formulation = 2 (envelope): the layer's deflection depends on the contact's history over the carrier period, which formulation = 1's modal motion (as USMContact's excitation = 2) does not give; use formulation = 2 or contact_law = 1 (rigid)".into(),
+            ),
+            _ => Ok(()),
+        }
+    }
 }
 
 impl Default for DriveParams {
@@ -133,6 +154,7 @@ impl Default for DriveParams {
             contact: ContactParams::default(),
             rotor: RotorParams::default(),
             formulation: Formulation::Envelope,
+            law: Law::Rigid,
         }
     }
 }

@@ -17,7 +17,7 @@ use common::run;
 use fmus::{get, params_from_fmus, TwoFmus};
 use usm_drive_physics::ledger::{self, E_CONTACT, E_CONTACT_ENVELOPE, E_IN, E_N, E_T};
 use usm_drive_physics::{
-    rhs, rhs_and_powers, state, DriveParams, Formulation, Inputs, Waveform, N,
+    rhs, rhs_and_powers, state, DriveParams, Formulation, Inputs, Law, Layer, Waveform, N,
 };
 
 fn states_along(p: &DriveParams, t_end: f64, h: f64) -> Vec<[f64; N]> {
@@ -46,12 +46,17 @@ fn check(f: Formulation, w: Waveform, t_end: f64, h: f64) {
 }
 
 fn check_params(p: &DriveParams, t_end: f64, h: f64) {
+    check_at(p, &states_along(p, t_end, h));
+}
+
+/// The drive's right-hand side, powers and outputs against the two FMUs'
+/// at the states `xs`, bit for bit.
+fn check_at(p: &DriveParams, xs: &[[f64; N]]) {
     let (p, f, w) = (*p, p.formulation, p.stator.waveform);
     let mut two = TwoFmus::new(&p);
     let u = Inputs::RATED;
-    let xs = states_along(&p, t_end, h);
     assert!(xs.len() > 5);
-    for x in &xs {
+    for x in xs {
         let level = usm_drive_physics::levels_at(&u.drive(), x[state::THETA]);
         let want = two.derivatives(&u, x);
         let got = rhs(&p, &u, &level, x);
@@ -111,6 +116,34 @@ fn check_params(p: &DriveParams, t_end: f64, h: f64) {
 #[test]
 fn envelope_is_usmstator_2_with_usmcontact_mode_2() {
     check(Formulation::Envelope, Waveform::Square, 4e-3, 2e-4);
+}
+
+/// The compliant law (USMContact's default c_T/k): USMStator formulation 2
+/// with USMContact contact_mode 2, contact_law 2, bit for bit, for the
+/// ideal wave's defaults and the stator as built (a non-ideal wave), at
+/// the states of the rigid start-up once the wave runs (at rest, ŵ = 0,
+/// the compliant law has no answer in either: a standing wave).
+#[test]
+fn envelope_with_the_compliant_law_is_usmcontact_contact_law_2() {
+    for built in [false, true] {
+        let rigid = params(Formulation::Envelope, Waveform::Square, built);
+        let xs = states_along(&rigid, 4e-3, 2e-4);
+        let p = DriveParams {
+            law: Law::Compliant(Layer { ct_k: 2.685e6 }),
+            ..rigid
+        };
+        check_at(&p, &xs[1..]);
+        // not the rigid law's: the torque differs where the layer sticks
+        let (u, x) = (Inputs::RATED, xs[xs.len() - 1]);
+        let level = usm_drive_physics::levels_at(&u.drive(), x[state::THETA]);
+        let (a, b) = (rhs(&p, &u, &level, &x), rhs(&rigid, &u, &level, &x));
+        println!(
+            "domega_R/dt: compliant {}, rigid {}",
+            a[state::OMEGA_R],
+            b[state::OMEGA_R]
+        );
+        assert!((a[state::OMEGA_R] - b[state::OMEGA_R]).abs() > 1e-3 * b[state::OMEGA_R].abs());
+    }
 }
 
 #[test]

@@ -256,6 +256,7 @@ impl fmi2_shell::Model for UsmDrive {
         self.initial_states()?;
         self.initializing = false;
         let p = self.drive_params();
+        p.check_law()?;
         self.stepper = Some(Stepper::new(solver_tolerance(exp), p.formulation)?);
         // E at initialisation: a change of f_s before the first step is a
         // retuning too (E_retune)
@@ -263,8 +264,8 @@ impl fmi2_shell::Model for UsmDrive {
         log.log(
             Category::Events,
             &format!(
-                "initialised: formulation {:?}, waveform {:?}, f_s = {} Hz, V_dc = {} V, F_N = {} N, w_R = {:e} m, solver tolerance {:e}",
-                p.formulation, p.stator.waveform, self.inputs.f_s, self.inputs.v_dc, self.inputs.f_n, self.x[state::w_R], solver_tolerance(exp)
+                "initialised: formulation {:?}, waveform {:?}, contact law {:?}, f_s = {} Hz, V_dc = {} V, F_N = {} N, w_R = {:e} m, solver tolerance {:e}",
+                p.formulation, p.stator.waveform, p.law, self.inputs.f_s, self.inputs.v_dc, self.inputs.f_n, self.x[state::w_R], solver_tolerance(exp)
             ),
         );
         Ok(())

@@ -127,3 +127,32 @@ fn a_restored_state_that_no_run_could_produce_is_refused_by_name() {
         .unwrap_err();
     assert!(err.contains("where nothing integrates it"), "{err}");
 }
+
+/// contact_law and cT_k reach the physics' law; formulation 1 with
+/// contact_law = 2 is refused at fmi2ExitInitializationMode, the message
+/// naming both, and the envelope takes it.
+#[test]
+fn the_contact_law_reaches_the_physics_and_formulation_1_refuses_law_2() {
+    let exp = Experiment {
+        tolerance: None,
+        start_time: 0.0,
+        stop_time: None,
+    };
+    let log = Logger::disabled();
+    let mut m = UsmDrive::from_start_values();
+    assert_eq!(m.drive_params().law, crate::Law::Rigid);
+    m.set(Var::contact_law, Value::Integer(2));
+    m.set(Var::cT_k, Value::Real(3e6));
+    let law = crate::Law::Compliant(crate::Layer { ct_k: 3e6 });
+    assert_eq!(m.drive_params().law, law);
+    let mut inst = m.clone();
+    inst.set(Var::formulation, Value::Integer(1));
+    inst.enter_initialization(&exp).unwrap();
+    let e = inst.exit_initialization(&exp, &log).unwrap_err();
+    assert!(
+        e.contains("contact_law = 2") && e.contains("formulation = 2"),
+        "{e}"
+    );
+    m.enter_initialization(&exp).unwrap();
+    m.exit_initialization(&exp, &log).unwrap();
+}

@@ -9,7 +9,8 @@ use super::vars::{self, state, Computed, N_STATES};
 pub use super::vars::{Inputs, Parameters};
 use crate::ledger;
 use crate::{
-    ContactParams, DriveParams, Formulation, Outputs, PhaseParams, RotorParams, StatorParams,
+    ContactParams, DriveParams, Formulation, Law, Layer, Outputs, PhaseParams, RotorParams,
+    StatorParams,
 };
 use usm_drive_physics::N;
 
@@ -113,6 +114,10 @@ pub fn drive_params(p: &Parameters, u: &Inputs) -> DriveParams {
             m_r: p.m_r,
             d_z: p.d_z,
             j: p.j,
+        },
+        law: match p.contact_law {
+            vars::ContactLaw::Rigid => Law::Rigid,
+            vars::ContactLaw::Compliant => Law::Compliant(Layer { ct_k: p.ct_k }),
         },
         formulation: match p.formulation {
             vars::Formulation::Instantaneous => Formulation::Instantaneous,

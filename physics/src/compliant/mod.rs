@@ -47,7 +47,7 @@ pub mod jacobian;
 pub mod periodic;
 
 /// The compliant layer's own parameter.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Layer {
     /// c_T/k: tangential stiffness of the layer per unit length of arc over
     /// the wave number, N/m, defined exactly as `ContactParams::cn_k`

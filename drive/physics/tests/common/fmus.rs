@@ -6,7 +6,8 @@
 use fmi2_shell::{Model, Value, Variable};
 use usm_contact::model::UsmContact;
 use usm_drive_physics::{
-    state, ContactParams, DriveParams, Formulation, Inputs, RotorParams, StatorParams, Waveform, N,
+    state, ContactParams, DriveParams, Formulation, Inputs, Law, Layer, RotorParams, StatorParams,
+    Waveform, N,
 };
 use usm_stator::model::UsmStator;
 use usm_stator_physics::PhaseParams;
@@ -82,6 +83,12 @@ pub fn params_from_fmus(formulation: Formulation, waveform: Waveform) -> DrivePa
             j: get(&mut c, "J"),
         },
         formulation,
+        law: match c.get(var::<UsmContact>("contact_law")).unwrap() {
+            Value::Integer(1) => Law::Rigid,
+            _ => Law::Compliant(Layer {
+                ct_k: get(&mut c, "cT_k"),
+            }),
+        },
     }
 }
 
@@ -123,6 +130,10 @@ impl TwoFmus {
         };
         set_int(&mut c, "excitation", excitation);
         set_int(&mut c, "contact_mode", mode);
+        if let Law::Compliant(layer) = p.law {
+            set_int(&mut c, "contact_law", 2);
+            set(&mut c, "cT_k", layer.ct_k);
+        }
         TwoFmus {
             stator: s,
             contact: c,
