@@ -238,5 +238,7 @@ def test_the_parameters_and_inputs_are_the_two_fmus(paths):
                 elif a is not None:
                     assert a == b, (v.name, attr, a, b)
             checked += 1
-    assert checked == 36  # f_s of both; USMStator per mode and phase, sensor_gain, k_drift, V_ratio2
+    # f_s of both; USMStator per mode and phase, sensor_gain, k_drift, V_ratio2;
+    # USMContact's contact_law, cT_k
+    assert checked == 38
     assert drive["formulation"].start == "2"
