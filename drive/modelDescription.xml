@@ -397,6 +397,8 @@
       <Integer min="1" max="2" start="1"/></ScalarVariable>
     <!-- 133 --><ScalarVariable name="cT_k" valueReference="132" causality="parameter" variability="fixed" initial="exact" description="c_T/k: tangential stiffness of the contact layer, defined as cN_k is (c_T = cT_k k per metre of arc and of tangential deflection u, stress on the rotor tau = c_T u); contact_law = 2 only; default 0.3 cN_k (a thin isotropic layer with Poisson ratio 0.3 bonded on both faces), assumed (not in the paper)">
       <Real unit="N/m" displayUnit="N/mm" min="1e4" max="1e12" start="2.685e6"/></ScalarVariable>
+    <!-- 134 --><ScalarVariable name="stick_fraction" valueReference="133" causality="local" variability="continuous" description="Share of the contact length where the layer sticks to the stator (contact_law = 2: the period average of the stick length over that of the contact length, as USMContact's stick_fraction in contact_mode = 2); 0 with contact_law = 1, whose rigid layer slides everywhere but at isolated points. The friction loss is P_friction = p_t - P_m under both laws (USMContact's P_fric: the layer's elastic energy is constant in the period average)">
+      <Real unit="1"/></ScalarVariable>
   </ModelVariables>
 
   <ModelStructure>

@@ -37,6 +37,10 @@ pub struct Outputs {
     pub w_dot: [f64; 2],
     /// The ledger's powers (P_in, each loss, ...; [`crate::ledger`] indices).
     pub powers: Powers,
+    /// Share of the contact length where the layer sticks (the compliant
+    /// law's period average, USMContact's stick_fraction; 0 with the rigid
+    /// law, which slides everywhere but at isolated points).
+    pub stick_fraction: f64,
 }
 
 /// The outputs at state x (`level`: the square wave's, formulation 1).
@@ -60,7 +64,9 @@ pub fn outputs(p: &DriveParams, u: &Inputs, level: &[f64; 2], x: &[f64; N]) -> O
 fn envelope_outputs(p: &DriveParams, u: &Inputs, x: &[f64; N], o: &mut Outputs) {
     let xs = stator_x(x);
     let a = env::modal_amplitudes(&xs);
-    let avg = envelope::contact(p, u, x);
+    let contact = envelope::contact_with_loss(p, u, x);
+    let avg = contact.avg;
+    o.stick_fraction = contact.stick_fraction;
     let inp = envelope::stator_inputs(u, envelope::coefficients(&avg, a.phi_m));
     let theta = x[state::THETA];
     (o.m_r, o.f_rz, o.w_hat, o.phi_m) = (avg.m_r, avg.f_rz, a.w_hat, a.phi_m);

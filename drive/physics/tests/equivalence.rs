@@ -56,6 +56,7 @@ fn check_at(p: &DriveParams, xs: &[[f64; N]]) {
     let mut two = TwoFmus::new(&p);
     let u = Inputs::RATED;
     assert!(xs.len() > 5);
+    let mut worst = 0.0f64;
     for x in xs {
         let level = usm_drive_physics::levels_at(&u.drive(), x[state::THETA]);
         let want = two.derivatives(&u, x);
@@ -93,6 +94,23 @@ fn check_at(p: &DriveParams, xs: &[[f64; N]]) {
             (o.phi_i[0], get(s, "phi_i1")),
             (o.phi_i[1], get(s, "phi_i2")),
         ];
+        if f == Formulation::Envelope {
+            pairs.push((o.stick_fraction, get(c, "stick_fraction")));
+            // USMDrive's P_friction is the ledger's p_t - P_m; USMContact's
+            // P_fric the compliant law's own quadrature of the friction
+            // loss (the rigid law's: p_t - P_m exactly), which agrees with
+            // p_t - P_m to the periodic field's accuracy: measured 3.6e-8 of
+            // p_t for the ideal wave, 3.6e-6 for the stator as built
+            let (a, b) = (pw[E_T] - pw[ledger::E_M], get(c, "P_fric"));
+            let d = (a - b).abs();
+            if pw[E_T] != 0.0 {
+                worst = worst.max(d / pw[E_T].abs());
+            }
+            assert!(d <= 1e-5 * pw[E_T].abs(), "P_friction {a} vs P_fric {b}");
+            if p.law == usm_drive_physics::Law::Rigid {
+                assert_eq!(a.to_bits(), b.to_bits());
+            }
+        }
         for (q, n) in ["1", "2"].iter().enumerate() {
             for (v, name) in [
                 (o.w_hat[q], "w{}_hat"),
@@ -110,6 +128,12 @@ fn check_at(p: &DriveParams, xs: &[[f64; N]]) {
         for (k, (a, b)) in pairs.iter().enumerate() {
             assert_eq!(a.to_bits(), b.to_bits(), "{f:?}: output {k}: {a} vs {b}");
         }
+    }
+    if f == Formulation::Envelope {
+        println!(
+            "{:?}: P_friction against USMContact's P_fric to {worst:.2e} of p_t",
+            p.law
+        );
     }
 }
 

@@ -181,5 +181,6 @@ pub fn output(c: Computed, o: &Outputs, e_stored: f64, sensor_gain: f64) -> f64 
         Computed::u_sensor_hat => sensor_gain * o.w_hat[0],
         Computed::phi_i1 => o.phi_i[0],
         Computed::phi_i2 => o.phi_i[1],
+        Computed::stick_fraction => o.stick_fraction,
     }
 }
