@@ -56,6 +56,22 @@ pub fn averages(p: &DriveParams, exc: &Sinusoidal, w_r: f64, omega_r: f64) -> Co
     })
 }
 
+/// Whether the law has an answer at state `x`: the compliant law's error
+/// (with ŵ1, ŵ2, φm), else nothing. It refuses an absent or standing
+/// wave, so it cannot start from rest (ŵ = 0): the FMU says so at
+/// initialisation rather than a bare NaN derivative.
+pub fn law_answers(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Result<(), String> {
+    let exc = excitation(u, &amplitudes(x));
+    period_average_with(&p.law, &p.contact, &exc, x[state::W_R], x[state::OMEGA_R])
+        .map(|_| ())
+        .map_err(|e| {
+            format!(
+                "contact_law = 2 (compliant) has no answer at w1_hat = {:e} m, w2_hat = {:e} m, phi_m = {} rad, w_R = {:e} m, omega_R = {} rad/s: {e}; the compliant layer needs a running travelling wave (not the stator at rest): start from a running stator's env_* states, or use contact_law = 1",
+                exc.w1_hat, exc.w2_hat, exc.phi_m, x[state::W_R], x[state::OMEGA_R]
+            )
+        })
+}
+
 /// The averages where the law has none.
 const NO_AVERAGES: Averaged = Averaged {
     f_rz: f64::NAN,

@@ -257,6 +257,9 @@ impl fmi2_shell::Model for UsmDrive {
         self.initializing = false;
         let p = self.drive_params();
         p.check_law()?;
+        if p.formulation == Formulation::Envelope {
+            crate::envelope::law_answers(&p, &self.drive_inputs(), &self.physics_x())?;
+        }
         self.stepper = Some(Stepper::new(solver_tolerance(exp), p.formulation)?);
         // E at initialisation: a change of f_s before the first step is a
         // retuning too (E_retune)

@@ -153,6 +153,49 @@ fn the_contact_law_reaches_the_physics_and_formulation_1_refuses_law_2() {
         e.contains("contact_law = 2") && e.contains("formulation = 2"),
         "{e}"
     );
+    // the envelope takes it, though not from rest: the message says why
+    m.enter_initialization(&exp).unwrap();
+    let e = m.exit_initialization(&exp, &log).unwrap_err();
+    assert!(e.contains("running travelling wave"), "{e}");
+}
+
+/// The envelope with contact_law = 2 from a running stator (the rigid
+/// start-up's state at 30 ms as start values): initialised, stepped, the
+/// layer sticking on part of the contact (0 < stick_fraction < 1).
+#[test]
+fn the_envelope_steps_with_the_compliant_law_from_a_running_wave() {
+    let exp = Experiment {
+        tolerance: None,
+        start_time: 0.0,
+        stop_time: None,
+    };
+    let log = Logger::disabled();
+    let (p, u) = (DriveParams::default(), crate::Inputs::RATED);
+    let mut s = State::at_rest(&p, &u).unwrap();
+    let mut st = Stepper::new(1e-6, p.formulation).unwrap();
+    for k in 0..30 {
+        st.advance(&p, &u, &mut s, k as f64 * 1e-3, 1e-3).unwrap();
+    }
+    let mut m = UsmDrive::from_start_values();
+    for (v, x) in [
+        (Var::V_dc, u.v_dc),
+        (Var::f_s, u.f_s),
+        (Var::phase_shift, u.phase_shift),
+        (Var::F_N, u.f_n),
+        (Var::M_L, u.m_l),
+    ] {
+        m.set(v, Value::Real(x));
+    }
+    m.set(Var::equilibrium_start, Value::Boolean(false));
+    m.set(Var::contact_law, Value::Integer(2));
+    for (k, &i) in state_map(Formulation::Envelope).iter().enumerate() {
+        m.set(vars::STATES[i], Value::Real(s.x[k]));
+    }
     m.enter_initialization(&exp).unwrap();
     m.exit_initialization(&exp, &log).unwrap();
+    for k in 0..2 {
+        m.do_step(k as f64 * 1e-3, 1e-3, &log).unwrap();
+    }
+    let stick = m.get(Var::stick_fraction).unwrap().as_f64();
+    assert!(stick > 0.0 && stick < 1.0, "{stick}");
 }
