@@ -92,6 +92,15 @@ INSTANCE = "golden"
 NAMES_CASE = "names"
 
 
+# USMDrive's envelope states after the rigid start-up's 30 ms (the carrier phase left at 0)
+_DRIVE_RUNNING = dict(
+    env_q1_s=1.6993327767191603e-06, env_q1_c=-1.0144856354707494e-06,
+    env_w1_s=-9.802911218037814e-07, env_w1_c=3.446548419441715e-08,
+    env_q2_s=-1.0144856354707505e-06, env_q2_c=-1.6993327767191596e-06,
+    env_w2_s=3.446548419441691e-08, env_w2_c=9.802911218037816e-07,
+    w_R=-5.628665870995935e-07, w_R_dot=2.6208104288372545e-15, omega_R=4.495620910386942)
+
+
 class Case:
     """A run: start values, Co-Simulation step h_cs (n_cs steps), Model
     Exchange Euler step h_me (n_me steps)."""
@@ -130,13 +139,18 @@ CASES = {
                                    contact_law=2, cT_k=0.1 * 8.95e6), 1e-3, 2e-6),
     },
     "USMStator": _stator_cases(),
-    # the rated start-up (phase_shift -90 deg, M_L 0.5 N m) in each formulation
+    # the rated start-up (phase_shift -90 deg, M_L 0.5 N m) in each formulation; the
+    # compliant law (contact_law = 2, envelope only) from the rigid envelope start-up's
+    # state at 30 ms (Co-Simulation at 1 ms): it has no answer at rest (w_hat = 0)
     "USMDrive": {
         "env": Case(dict(phase_shift=-math.pi / 2, M_L=0.5), 1e-3, 2e-6, n_cs=20),
         "inst_square": Case(dict(formulation=1, phase_shift=-math.pi / 2, M_L=0.5), 2e-6, 1e-8,
                             n_cs=20, n_me=100),
         "inst_fundamental": Case(dict(formulation=1, waveform=2, phase_shift=-math.pi / 2),
                                  2e-6, 1e-8, n_cs=20, n_me=100),
+        "env_compliant": Case(dict(phase_shift=-math.pi / 2, M_L=0.5, contact_law=2,
+                                   equilibrium_start=False, **_DRIVE_RUNNING), 1e-3, 2e-6,
+                              n_cs=20),
     },
 }
 
