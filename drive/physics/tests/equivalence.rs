@@ -17,7 +17,7 @@ use common::run;
 use fmus::{get, params_from_fmus, TwoFmus};
 use usm_drive_physics::ledger::{self, E_CONTACT, E_CONTACT_ENVELOPE, E_IN, E_N, E_T};
 use usm_drive_physics::{
-    rhs, rhs_and_powers, state, DriveParams, Formulation, Inputs, Waveform, N,
+    rhs, rhs_and_powers, state, DriveParams, Formulation, Inputs, Law, Layer, Waveform, N,
 };
 
 fn states_along(p: &DriveParams, t_end: f64, h: f64) -> Vec<[f64; N]> {
@@ -46,12 +46,18 @@ fn check(f: Formulation, w: Waveform, t_end: f64, h: f64) {
 }
 
 fn check_params(p: &DriveParams, t_end: f64, h: f64) {
+    check_at(p, &states_along(p, t_end, h));
+}
+
+/// The drive's right-hand side, powers and outputs against the two FMUs'
+/// at the states `xs`, bit for bit.
+fn check_at(p: &DriveParams, xs: &[[f64; N]]) {
     let (p, f, w) = (*p, p.formulation, p.stator.waveform);
     let mut two = TwoFmus::new(&p);
     let u = Inputs::RATED;
-    let xs = states_along(&p, t_end, h);
     assert!(xs.len() > 5);
-    for x in &xs {
+    let mut worst = 0.0f64;
+    for x in xs {
         let level = usm_drive_physics::levels_at(&u.drive(), x[state::THETA]);
         let want = two.derivatives(&u, x);
         let got = rhs(&p, &u, &level, x);
@@ -88,6 +94,23 @@ fn check_params(p: &DriveParams, t_end: f64, h: f64) {
             (o.phi_i[0], get(s, "phi_i1")),
             (o.phi_i[1], get(s, "phi_i2")),
         ];
+        if f == Formulation::Envelope {
+            pairs.push((o.stick_fraction, get(c, "stick_fraction")));
+            // USMDrive's P_friction is the ledger's p_t - P_m; USMContact's
+            // P_fric the compliant law's own quadrature of the friction
+            // loss (the rigid law's: p_t - P_m exactly), which agrees with
+            // p_t - P_m to the periodic field's accuracy: measured 3.6e-8 of
+            // p_t for the ideal wave, 3.6e-6 for the stator as built
+            let (a, b) = (pw[E_T] - pw[ledger::E_M], get(c, "P_fric"));
+            let d = (a - b).abs();
+            if pw[E_T] != 0.0 {
+                worst = worst.max(d / pw[E_T].abs());
+            }
+            assert!(d <= 1e-5 * pw[E_T].abs(), "P_friction {a} vs P_fric {b}");
+            if p.law == usm_drive_physics::Law::Rigid {
+                assert_eq!(a.to_bits(), b.to_bits());
+            }
+        }
         for (q, n) in ["1", "2"].iter().enumerate() {
             for (v, name) in [
                 (o.w_hat[q], "w{}_hat"),
@@ -106,11 +129,45 @@ fn check_params(p: &DriveParams, t_end: f64, h: f64) {
             assert_eq!(a.to_bits(), b.to_bits(), "{f:?}: output {k}: {a} vs {b}");
         }
     }
+    if f == Formulation::Envelope {
+        println!(
+            "{:?}: P_friction against USMContact's P_fric to {worst:.2e} of p_t",
+            p.law
+        );
+    }
 }
 
 #[test]
 fn envelope_is_usmstator_2_with_usmcontact_mode_2() {
     check(Formulation::Envelope, Waveform::Square, 4e-3, 2e-4);
+}
+
+/// The compliant law (USMContact's default c_T/k): USMStator formulation 2
+/// with USMContact contact_mode 2, contact_law 2, bit for bit, for the
+/// ideal wave's defaults and the stator as built (a non-ideal wave), at
+/// the states of the rigid start-up once the wave runs (at rest, ŵ = 0,
+/// the compliant law has no answer in either: a standing wave).
+#[test]
+fn envelope_with_the_compliant_law_is_usmcontact_contact_law_2() {
+    for built in [false, true] {
+        let rigid = params(Formulation::Envelope, Waveform::Square, built);
+        let xs = states_along(&rigid, 4e-3, 2e-4);
+        let p = DriveParams {
+            law: Law::Compliant(Layer { ct_k: 2.685e6 }),
+            ..rigid
+        };
+        check_at(&p, &xs[1..]);
+        // not the rigid law's: the torque differs where the layer sticks
+        let (u, x) = (Inputs::RATED, xs[xs.len() - 1]);
+        let level = usm_drive_physics::levels_at(&u.drive(), x[state::THETA]);
+        let (a, b) = (rhs(&p, &u, &level, &x), rhs(&rigid, &u, &level, &x));
+        println!(
+            "domega_R/dt: compliant {}, rigid {}",
+            a[state::OMEGA_R],
+            b[state::OMEGA_R]
+        );
+        assert!((a[state::OMEGA_R] - b[state::OMEGA_R]).abs() > 1e-3 * b[state::OMEGA_R].abs());
+    }
 }
 
 #[test]

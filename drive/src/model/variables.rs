@@ -9,7 +9,8 @@ use super::vars::{self, state, Computed, N_STATES};
 pub use super::vars::{Inputs, Parameters};
 use crate::ledger;
 use crate::{
-    ContactParams, DriveParams, Formulation, Outputs, PhaseParams, RotorParams, StatorParams,
+    ContactParams, DriveParams, Formulation, Law, Layer, Outputs, PhaseParams, RotorParams,
+    StatorParams,
 };
 use usm_drive_physics::N;
 
@@ -114,6 +115,10 @@ pub fn drive_params(p: &Parameters, u: &Inputs) -> DriveParams {
             d_z: p.d_z,
             j: p.j,
         },
+        law: match p.contact_law {
+            vars::ContactLaw::Rigid => Law::Rigid,
+            vars::ContactLaw::Compliant => Law::Compliant(Layer { ct_k: p.ct_k }),
+        },
         formulation: match p.formulation {
             vars::Formulation::Instantaneous => Formulation::Instantaneous,
             vars::Formulation::Envelope => Formulation::Envelope,
@@ -176,5 +181,6 @@ pub fn output(c: Computed, o: &Outputs, e_stored: f64, sensor_gain: f64) -> f64 
         Computed::u_sensor_hat => sensor_gain * o.w_hat[0],
         Computed::phi_i1 => o.phi_i[0],
         Computed::phi_i2 => o.phi_i[1],
+        Computed::stick_fraction => o.stick_fraction,
     }
 }
