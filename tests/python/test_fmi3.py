@@ -25,11 +25,12 @@ from fmpy.validation import validate_fmu
 
 
 @pytest.fixture(scope="session")
-def pairs(fmu_path, stator_fmu, tmp_path_factory):
+def pairs(fmu_path, stator_fmu, drive_fmu, tmp_path_factory):
     """{model: (FMI 2.0 archive, FMI 3.0 archive)}, copied for the session."""
     out = {}
     dest = tmp_path_factory.mktemp("fmi3")
-    for name, fmi2 in (("USMContact", fmu_path), ("USMStator", stator_fmu)):
+    for name, fmi2 in (("USMContact", fmu_path), ("USMStator", stator_fmu),
+                       ("USMDrive", drive_fmu)):
         src = Path(fmi2).parent / "fmi3" / f"{name}.fmu"
         if not src.is_file():
             src = Path(__file__).resolve().parents[2] / "target" / "fmu" / "fmi3" / f"{name}.fmu"
@@ -45,7 +46,7 @@ def outputs(path):
     return [v.name for v in md.modelVariables if v.causality == "output"]
 
 
-@pytest.mark.parametrize("name", ["USMContact", "USMStator"])
+@pytest.mark.parametrize("name", ["USMContact", "USMStator", "USMDrive"])
 def test_the_fmi3_archive_is_valid_and_has_the_fmi2_variables(pairs, name):
     fmi2, fmi3 = pairs[name]
     assert validate_fmu(str(fmi3)) == []
@@ -93,6 +94,8 @@ CS_CASES = [
     ("USMContact", {"excitation": 2, "equilibrium_start": False}, 1e-3, 3e-5),
     ("USMStator", {}, 2e-4, 1e-5),
     ("USMStator", {"waveform": 2, "V_dc": 40.0, "F_d1": 2.0}, 3e-4, 7e-6),
+    # the rated start-up, envelope (the default formulation)
+    ("USMDrive", {"phase_shift": -1.5707963267948966, "M_L": 0.5}, 5e-3, 5e-4),
 ]
 
 
@@ -112,6 +115,7 @@ ME_CASES = [
     ("USMContact", {"contact_mode": 2}, 2e-3, 1e-4),
     ("USMContact", {}, 5e-4, 2e-5),
     ("USMStator", {}, 2e-4, 1e-5),
+    ("USMDrive", {"phase_shift": -1.5707963267948966, "M_L": 0.5}, 2e-3, 1e-4),
 ]
 
 
