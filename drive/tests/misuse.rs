@@ -183,7 +183,7 @@ fn free_fmu_state_given_the_state_itself_frees_it_with_ok_and_a_warning() {
 #[test]
 fn a_refusal_names_function_variable_value_and_range() {
     for (name, bad, value) in [
-        ("k", 1e14, "100000000000000"),
+        ("k1", 1e14, "100000000000000"),
         ("F_N", -5e-324, "-5e-324"),
         ("f_s", 10.5, "10.5"),
     ] {
