@@ -6,42 +6,11 @@
 //!
 //! `cargo test --release -p usm_contact_physics --test compliant_instant -- --nocapture`
 mod common;
+use common::cases::{base, exc, ratios, w_r_at, F_S, W};
 use common::reference::{simulate_with_series, RefState, Resolution, Sample};
 use std::f64::consts::PI;
 use usm_contact_physics::compliant::{self, instant, Layer};
-use usm_contact_physics::{axial_equilibrium, ContactParams, Excitation, Sinusoidal};
-
-const W: f64 = 0.98e-6;
-const F_S: f64 = 45e3;
-
-fn base() -> usize {
-    if cfg!(debug_assertions) {
-        300
-    } else {
-        1000
-    }
-}
-
-fn ratios() -> &'static [f64] {
-    if cfg!(debug_assertions) {
-        &[0.3]
-    } else {
-        &[1.0, 0.3, 0.1]
-    }
-}
-
-fn exc(w2: f64, phi_m: f64) -> Sinusoidal {
-    Sinusoidal {
-        w1_hat: W,
-        w2_hat: w2,
-        phi_m,
-        f_s: F_S,
-    }
-}
-
-fn w_r_at(p: &ContactParams, e: &Sinusoidal, f_n: f64) -> f64 {
-    axial_equilibrium(p, &Excitation::Sinusoidal(*e), f_n).unwrap()
-}
+use usm_contact_physics::{ContactParams, Sinusoidal};
 
 /// The reference's samples over its last period at n and 2n elements
 /// (steps n + 3 and twice that, so that coarse sample i is fine sample

@@ -7,48 +7,11 @@
 //! The accuracy table: `cargo test --release -p usm_contact_physics --test
 //! compliant_method -- --nocapture accuracy`.
 mod common;
+use common::cases::{base, exc, ratios, w_r_at, W};
 use common::reference::{simulate, RefAverages, RefState, Resolution};
 use std::f64::consts::PI;
 use usm_contact_physics::compliant::{self, ideal_wave, CompliantAveraged, Layer};
-use usm_contact_physics::{
-    axial_equilibrium, period_average, ContactParams, Excitation, Sinusoidal,
-};
-
-const W: f64 = 0.98e-6;
-const F_S: f64 = 45e3;
-
-/// Coarse reference resolution (elements; steps per period 3 more, so that
-/// at ω_R = 0 the elements do not all sample the same phases).
-fn base() -> usize {
-    if cfg!(debug_assertions) {
-        300
-    } else {
-        1000
-    }
-}
-
-/// The layer stiffnesses of the accuracy tables: the three in
-/// release, the middle one in debug builds (the reference is slow there).
-fn ratios() -> &'static [f64] {
-    if cfg!(debug_assertions) {
-        &[0.3]
-    } else {
-        &[1.0, 0.3, 0.1]
-    }
-}
-
-fn exc(w2: f64, phi_m: f64) -> Sinusoidal {
-    Sinusoidal {
-        w1_hat: W,
-        w2_hat: w2,
-        phi_m,
-        f_s: F_S,
-    }
-}
-
-fn w_r_at(p: &ContactParams, e: &Sinusoidal, f_n: f64) -> f64 {
-    axial_equilibrium(p, &Excitation::Sinusoidal(*e), f_n).unwrap()
-}
+use usm_contact_physics::{period_average, ContactParams, Sinusoidal};
 
 fn reference(p: &ContactParams, e: &Sinusoidal, w_r: f64, omega_r: f64, ct_k: f64) -> RefAverages {
     let st = RefState {
