@@ -92,8 +92,8 @@ impl Stopped {
         let t = self.t();
         let why = match self.error {
             SolverError::TooManySteps { .. } => format!(
-                "the work budget of {budget} solver steps per doStep is spent (steps of at most {:.3e} s, as much as it covered of this one, fit in it at these inputs)",
-                t - t0
+                "the work budget of {budget} solver steps per doStep is spent (steps of at most {:e} s, as much as it covered of this one, fit in it at these inputs)",
+                crate::step_that_fits(t - t0)
             ),
             other => detail(&other).unwrap_or_else(|| other.to_string()),
         };

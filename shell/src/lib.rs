@@ -62,7 +62,7 @@ pub use inputs::{InputRates, Polynomial};
 pub use instance::{Experiment, Instance, Snapshot};
 pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
-pub use number::Num;
+pub use number::{step_that_fits, Num};
 pub use variables::{
     Causality, DependencyKind, Initial, ModelDescription, Unknown, Value, VarInfo, VarType,
     Variability, Variable,

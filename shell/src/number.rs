@@ -22,9 +22,34 @@ impl fmt::Debug for Num {
     }
 }
 
+/// `max` rounded down to 4 significant digits, for a message's "use steps
+/// of at most": the printed step must itself pass (rounded to nearest, it
+/// could print a step a little longer than the one that fits).
+/// A `max` that is not positive and finite is returned as it is.
+pub fn step_that_fits(max: f64) -> f64 {
+    if !(max > 0.0 && max.is_finite()) {
+        return max;
+    }
+    let unit = 10f64.powi(max.log10().floor() as i32 - 3);
+    (max * (1.0 - 1e-12) / unit).floor() * unit
+}
+
 #[cfg(test)]
 mod tests {
-    use super::Num;
+    use super::{step_that_fits, Num};
+
+    #[test]
+    fn a_step_that_fits_is_at_most_the_limit_with_4_digits() {
+        for (max, fits) in [
+            (5.7629e-4, 5.762e-4),
+            (4.472e-4, 4.471e-4),
+            (2.3e6, 2.299e6),
+        ] {
+            let s = step_that_fits(max);
+            assert!(s <= max && (s - fits).abs() <= 1e-12 * fits, "{max}: {s}");
+        }
+        assert_eq!(step_that_fits(0.0), 0.0);
+    }
 
     #[test]
     fn shortest_round_trip_with_an_exponent_for_the_extremes() {

@@ -7,8 +7,8 @@
 //! physics: everything computed is the physics crate's.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
-    CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode, ModelDescription,
-    Value,
+    step_that_fits, CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode,
+    ModelDescription, Value,
 };
 use serde::{Deserialize, Serialize};
 
@@ -65,13 +65,6 @@ pub struct UsmDrive {
     initializing: bool,
     #[serde(skip)]
     cache: Derived<Cache>,
-}
-
-/// `max` rounded down to 4 significant digits, for a message's "use steps
-/// of at most": the printed step must itself pass (as USMStator's).
-fn step_that_fits(max: f64) -> f64 {
-    let unit = 10f64.powi(max.log10().floor() as i32 - 3);
-    (max * (1.0 - 1e-12) / unit).floor() * unit
 }
 
 impl UsmDrive {

@@ -7,8 +7,8 @@
 //! length stay the same. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
-    CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode, ModelDescription,
-    Value,
+    step_that_fits, CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode,
+    ModelDescription, Value,
 };
 use serde::{Deserialize, Serialize};
 
@@ -66,13 +66,6 @@ const ENVELOPE_SLOTS: usize = 4;
 /// fmi2Discard before any work, at its start (fmi2LastSuccessfulTime = t0):
 /// a hostile or mistaken 300 s step must not hold the importer for seconds.
 pub const MAX_SWITCHINGS: f64 = 50_000.0;
-
-/// `max` rounded down to 4 significant digits, for a message's "use steps
-/// of at most": the printed step must itself pass.
-fn step_that_fits(max: f64) -> f64 {
-    let unit = 10f64.powi(max.log10().floor() as i32 - 3);
-    (max * (1.0 - 1e-12) / unit).floor() * unit
-}
 
 /// Derived data, not part of the FMU state (recomputed bit for bit from
 /// it): held as a `Derived`, equal whatever it holds.
