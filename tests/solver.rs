@@ -436,6 +436,8 @@ fn results_bit_identical_to_recorded() {
             rejected,
             rhs_evals,
             jacobians,
+            // a closure reports no work of its own: one unit a call
+            work: rhs_evals + jacobians,
         };
         assert_eq!(x.map(f64::to_bits), x_bits, "ripple {ripple}: {x:?}");
         assert_eq!(integ.stats(), want, "ripple {ripple}");
@@ -619,6 +621,64 @@ fn too_many_steps_is_reported() {
         }
         other => panic!("expected TooManySteps, got {other:?}"),
     }
+}
+
+/// x' = −x whose every evaluation reports `cost` work units beyond
+/// itself (a quadrature inside f), counted in `done`.
+struct Costly {
+    cost: u64,
+    done: u64,
+}
+
+impl Rhs<N> for Costly {
+    fn f(&mut self, _t: f64, x: &[f64; N]) -> [f64; N] {
+        self.done += self.cost;
+        [-x[0], 0.0, 0.0]
+    }
+    fn work(&self) -> u64 {
+        self.done
+    }
+}
+
+#[test]
+fn the_work_cap_counts_what_the_rhs_reports() {
+    let run = |cost: u64| {
+        let mut f = Costly { cost, done: 7 };
+        let mut integ = Integrator::new(1e-6, [1.0; N]);
+        integ.set_max_step(1e-4);
+        integ.set_max_work(10_000);
+        let mut x = [1.0, 0.0, 0.0];
+        let r = integ.advance(&mut f, 0.0, &mut x, 1.0);
+        (r, x, integ.stats(), f.done - 7)
+    };
+    // Unit cost: 1 + 1 per evaluation, 4 evaluations a step: about 1 200
+    // steps in 10 000 units, of the 10 000 the interval needs.
+    let (r, x, st, reported) = run(1);
+    let Err(SolverError::TooManySteps { t }) = r else {
+        panic!("expected TooManySteps, got {r:?}")
+    };
+    assert!(
+        (x[0] - (-t).exp()).abs() < 1e-6,
+        "x at its last accepted point {t}"
+    );
+    assert_eq!(st.work, st.rhs_evals + st.jacobians + reported);
+    // The cap bounds the call's work: at most one attempt's beyond it.
+    assert!((10_000..10_000 + 8).contains(&st.work), "{st:?}");
+    // Reported at 99 more a call: the same cap stops 50 times sooner.
+    let (r2, _, st2, reported2) = run(99);
+    let Err(SolverError::TooManySteps { t: t2 }) = r2 else {
+        panic!("expected TooManySteps, got {r2:?}")
+    };
+    assert_eq!(st2.work, st2.rhs_evals + reported2 + st2.jacobians);
+    assert!((10_000..10_000 + 4 * 100).contains(&st2.work), "{st2:?}");
+    assert!(t2 < t / 40.0 && t2 > t / 60.0, "t {t} against {t2}");
+    // No cap (the default): the interval ends, and work is still counted.
+    let mut f = Costly { cost: 3, done: 0 };
+    let mut integ = Integrator::new(1e-6, [1.0; N]);
+    let mut x = [1.0, 0.0, 0.0];
+    integ.advance(&mut f, 0.0, &mut x, 1.0).unwrap();
+    let st = integ.stats();
+    assert_eq!(st.work, 4 * st.rhs_evals + st.jacobians);
 }
 
 #[test]

@@ -51,11 +51,22 @@ impl Peak {
     }
 }
 
+/// The work counters at the start of a call: the solver's evaluations of
+/// f and its Jacobians, and the right-hand side's own [`Rhs::work`].
+#[derive(Clone, Copy, Default)]
+pub(crate) struct WorkMark {
+    rhs_evals: u64,
+    jacobians: u64,
+    reported: u64,
+}
+
 /// The controller's memory within one [`Integrator::advance`] call.
 #[derive(Default)]
 struct Control {
     /// Step attempts, accepted or not.
     attempts: u64,
+    /// The work counters when the call began.
+    start: WorkMark,
     /// Attempts that failed outright (non-finite stage, singular matrix).
     fail_retries: u32,
     last_rejected: bool,
@@ -89,6 +100,7 @@ struct Planned {
 impl<const N: usize> Integrator<N> {
     /// The loop of [`advance`](Self::advance) on the accepted state `x`
     /// and the quadrature `q`.
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn integrate<F: Quadrature<N, M>, const M: usize>(
         &mut self,
         f: &mut F,
@@ -97,6 +109,7 @@ impl<const N: usize> Integrator<N> {
         q: &mut [f64; M],
         t1: f64,
         reached: &mut dyn FnMut(f64),
+        start: WorkMark,
     ) -> Result<(), SolverError> {
         if !t0.is_finite() || !t1.is_finite() || !ros34pw2::all_finite(x) {
             return Err(SolverError::NonFinite { t: t0 });
@@ -112,9 +125,13 @@ impl<const N: usize> Integrator<N> {
         if !(self.h > 0.0 && self.h.is_finite()) {
             self.h = self.initial_step(f, t, x, &f0.0, t1 - t0);
         }
-        let mut ctl = Control::default();
+        let mut ctl = Control {
+            start,
+            ..Control::default()
+        };
         loop {
-            let plan = self.plan(&mut ctl, t, t1)?;
+            let spent = self.work_since(f, &ctl.start);
+            let plan = self.plan(&mut ctl, t, t1, spent)?;
             let jac = self.jacobian(f, &ctl, t, x, &f0.0, plan.h)?;
             if let Some((x1, dq)) = self.attempt(f, &mut ctl, t, x, &f0, &jac, plan)? {
                 *x = x1;
@@ -131,11 +148,31 @@ impl<const N: usize> Integrator<N> {
         }
     }
 
+    /// The work counters now, for [`Self::work_since`].
+    pub(crate) fn work_mark<F: Rhs<N>>(&self, f: &F) -> WorkMark {
+        WorkMark {
+            rhs_evals: self.stats.rhs_evals,
+            jacobians: self.stats.jacobians,
+            reported: f.work(),
+        }
+    }
+
+    /// The work units spent since `start` ([`Stats::work`](crate::Stats)):
+    /// one per evaluation of f and per Jacobian, plus the right-hand
+    /// side's own report.
+    pub(crate) fn work_since<F: Rhs<N>>(&self, f: &F, start: &WorkMark) -> u64 {
+        let evals = self.stats.rhs_evals.saturating_sub(start.rhs_evals);
+        let jacobians = self.stats.jacobians.saturating_sub(start.jacobians);
+        let reported = f.work().saturating_sub(start.reported);
+        evals.saturating_add(jacobians).saturating_add(reported)
+    }
+
     /// The step to attempt from `t`: the proposal, capped, clipped to land
     /// on `t1` (and split in two rather than leave a sliver). Counts the
-    /// attempt against `max_steps`.
-    fn plan(&self, ctl: &mut Control, t: f64, t1: f64) -> Result<Planned, SolverError> {
-        if ctl.attempts >= self.max_steps {
+    /// attempt against `max_steps`; none starts once the call has `spent`
+    /// `max_work` units.
+    fn plan(&self, ctl: &mut Control, t: f64, t1: f64, spent: u64) -> Result<Planned, SolverError> {
+        if ctl.attempts >= self.max_steps || spent >= self.max_work {
             return Err(SolverError::TooManySteps { t });
         }
         ctl.attempts += 1;

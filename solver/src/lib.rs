@@ -106,6 +106,19 @@ pub trait Rhs<const N: usize> {
         let _ = t;
         None
     }
+
+    /// The work this right-hand side has done so far beyond the solver's
+    /// count of its calls, in units of its own that grow with what its
+    /// evaluations cost (counted, never timed, so that a budget on it is
+    /// reproducible bit for bit): e.g. the integrand evaluations of a
+    /// quadrature inside f or inside the Jacobian. Cumulative, from any
+    /// start: the solver reads it at the start of an `advance` and at
+    /// every attempt, and bounds the increase with the calls
+    /// ([`Integrator::set_max_work`]). Default 0: each evaluation of f and
+    /// each Jacobian is one unit.
+    fn work(&self) -> u64 {
+        0
+    }
 }
 
 impl<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]> Rhs<N> for F {
@@ -146,6 +159,9 @@ impl<const N: usize, F: Rhs<N>> Rhs<N> for NoQuadrature<'_, F> {
     }
     fn error_period(&self, t: f64) -> Option<f64> {
         self.0.error_period(t)
+    }
+    fn work(&self) -> u64 {
+        self.0.work()
     }
 }
 
@@ -197,7 +213,9 @@ pub enum SolverError {
     /// The controller asked for a step `h` below the resolution of `t`
     /// (also returned for a backward interval, with `h = t1 − t0 < 0`).
     StepTooSmall { t: f64, h: f64 },
-    /// The cap on step attempts per call was reached at `t`.
+    /// The cap on step attempts or on work units per call
+    /// ([`Integrator::set_max_steps`], [`Integrator::set_max_work`]) was
+    /// reached at `t`.
     TooManySteps { t: f64 },
 }
 
@@ -229,6 +247,10 @@ pub struct Stats {
     pub rejected: u64,
     pub rhs_evals: u64,
     pub jacobians: u64,
+    /// Work units ([`Rhs::work`]): one per evaluation of f and per
+    /// Jacobian, plus what the right-hand side reported beyond them.
+    #[serde(default)]
+    pub work: u64,
 }
 
 /// Adaptive ROS34PW2 integrator for `N` states; see the module doc.
@@ -252,6 +274,10 @@ pub struct Integrator<const N: usize> {
     /// which JSON could not carry).
     h_max: Option<f64>,
     max_steps: u64,
+    /// Cap on the work units per `advance` ([`Stats::work`]); `u64::MAX`:
+    /// none but `max_steps`.
+    #[serde(default = "unbounded")]
+    max_work: u64,
     jac: Option<Jacobian<N>>,
     /// Accepted steps since `jac` was evaluated; 0 = at the current point.
     jac_age: u32,
@@ -261,6 +287,11 @@ pub struct Integrator<const N: usize> {
     #[serde(default)]
     peak: Peak,
     stats: Stats,
+}
+
+/// No cap on the work units (a state serialised before they existed).
+fn unbounded() -> u64 {
+    u64::MAX
 }
 
 /// J⁻¹ f₀ (the Newton step to the equilibrium of the linearisation, with the
@@ -332,6 +363,7 @@ impl<const N: usize> Integrator<N> {
             h: 0.0,
             h_max: None,
             max_steps: DEFAULT_MAX_STEPS,
+            max_work: u64::MAX,
             jac: None,
             jac_age: 0,
             peak: Peak::default(),
@@ -358,8 +390,11 @@ impl<const N: usize> Integrator<N> {
                 self.h, self.h_max
             ));
         }
-        if self.max_steps == 0 {
-            return Err("solver max_steps = 0".into());
+        if self.max_steps == 0 || self.max_work == 0 {
+            return Err(format!(
+                "solver max_steps = {}, max_work = {} (at least 1 each)",
+                self.max_steps, self.max_work
+            ));
         }
         if !self.peak.is_valid() {
             return Err(format!("solver error peak {:?}", self.peak));
@@ -385,6 +420,17 @@ impl<const N: usize> Integrator<N> {
     /// (default 1e6); at least 1.
     pub fn set_max_steps(&mut self, n: u64) {
         self.max_steps = n.max(1);
+    }
+
+    /// Cap the work units per [`advance`](Self::advance): one per
+    /// evaluation of f and per Jacobian, plus what the right-hand side
+    /// reports beyond them ([`Rhs::work`]); at least 1, `u64::MAX` (the
+    /// default) for none. An attempt starts only while the call has spent
+    /// less, so one call spends at most the cap plus one attempt's work.
+    /// Reached: `TooManySteps` at the last accepted point, as the cap on
+    /// attempts.
+    pub fn set_max_work(&mut self, units: u64) {
+        self.max_work = units.max(1);
     }
 
     /// Step size the next step will try (before the cap and clipping);
@@ -671,7 +717,9 @@ impl<const N: usize> Integrator<N> {
         reached: &mut dyn FnMut(f64),
     ) -> Result<(), SolverError> {
         let mut xc = *x;
-        let result = self.integrate(f, t0, &mut xc, q, t1, reached);
+        let start = self.work_mark(f);
+        let result = self.integrate(f, t0, &mut xc, q, t1, reached, start);
+        self.stats.work = self.stats.work.saturating_add(self.work_since(f, &start));
         // The one exit, on success and on failure: `xc` always holds the
         // last accepted state.
         *x = xc;
