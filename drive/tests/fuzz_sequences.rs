@@ -28,16 +28,14 @@ const SEQUENCES3: u64 = 100;
 const CALLS: usize = 40;
 /// A hang detector, not a benchmark.
 const MAX_CALL: Duration = Duration::from_secs(20);
-/// Steps are cut to 0.1 ms: USMDrive does not yet bound a doStep's work by
-/// its cost (issue 23, open): its budget counts solver attempts, and where
-/// the wave is not ideal each right-hand side is a quadrature of the
-/// period average (≈50 µs instead of ≈1.4 µs), so a 1 ms envelope step of
-/// an accepted but far-off stator (phase 2's C_p = 1e-5 F: 9 667 steps,
-/// 38 678 evaluations) takes 2.1 s in release and ≈20 s in a debug build
-/// (`cargo run --release -p usm_drive_physics --example hostile_step`);
-/// the short run had it at 1 ms. The long run (`pack/fuzz SECONDS drive`)
-/// takes every length and reports such steps as findings.
-const MAX_STEP: f64 = 1e-4;
+/// Steps of up to 1 ms, as the other FMUs': a doStep's work is bounded by
+/// what it costs (`usm_drive_physics::step::WORK_BUDGET`, issue 23), so
+/// the fuzzer's far-off stators (phase 2's C_p = 1e-5 F, whose 1 ms
+/// envelope step took 2.1 s in release before,
+/// `cargo run --release -p usm_drive_physics --example hostile_step`) end
+/// in fmi2Discard within the budget. The long run (`pack/fuzz SECONDS
+/// drive`) takes every length.
+const MAX_STEP: f64 = 1e-3;
 
 fn usm_drive(max_step: f64) -> Fmu {
     use usm_drive::fmi;

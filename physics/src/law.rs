@@ -7,7 +7,7 @@
 //! For the rigid law every function returns the rigid computation's own
 //! results, bit for bit (the friction loss and the stick fraction added
 //! beside them): choosing the law costs the rigid law nothing.
-use crate::average::{period_average, period_average_jacobian, AveragedJacobian, AvgVar};
+use crate::average::{period_average_jacobian, period_average_report, AveragedJacobian, AvgVar};
 use crate::compliant::jacobian::{period_average_partials, Row, Var, STEP};
 use crate::compliant::{self, CompliantAveraged, CompliantContact, Layer};
 use crate::excitation::Sinusoidal;
@@ -23,8 +23,25 @@ pub enum Law {
     Compliant(Layer),
 }
 
+/// Work units of the contact's averages, for a solver's budget on what a
+/// step costs (`usm_solver`'s `Rhs::work`): counted, never timed, so that a
+/// budget on them is reproducible. One unit is one contact evaluation of
+/// the rigid average's quadrature (its [`AverageReport::evaluations`](crate::average::AverageReport),
+/// at most about 0.21 µs each in release over 3 000 random periods, kinks
+/// and singular sites included); a node of its Jacobian (the partials
+/// ride along) is [`JACOBIAN_NODE_UNITS`] (≤ 0.42 µs); the compliant law's
+/// average, whose passages are no such evaluations, is charged by what it
+/// measured against them: a non-ideal period [`COMPLIANT_PERIODIC_UNITS`]
+/// (≤ 160 µs over 300 random periods and layers), the ideal wave's closed
+/// form [`COMPLIANT_IDEAL_UNITS`] (≤ 1.6 µs).
+pub const JACOBIAN_NODE_UNITS: u64 = 2;
+/// See [`JACOBIAN_NODE_UNITS`].
+pub const COMPLIANT_PERIODIC_UNITS: u64 = 800;
+/// See [`JACOBIAN_NODE_UNITS`].
+pub const COMPLIANT_IDEAL_UNITS: u64 = 8;
+
 /// Carrier-period averages under `law`, w_R (m) and ω_R (rad/s) held. The
-/// rigid law: [`period_average`] as it is, its friction loss
+/// rigid law: [`crate::average::period_average`] as it is, its friction loss
 /// ⟨p_t⟩ − ⟨M_R⟩ω_R (a rigid layer stores no energy, so the whole
 /// difference is lost in sliding) and stick fraction 0 (it slides
 /// everywhere in contact but at isolated points). The compliant law:
@@ -36,16 +53,44 @@ pub fn period_average_with(
     w_r: f64,
     omega_r: f64,
 ) -> Result<CompliantAveraged, PhysicsError> {
+    period_average_counted(law, p, exc, w_r, omega_r).0
+}
+
+/// [`period_average_with`] (the same values, bit for bit) and its work
+/// units ([`JACOBIAN_NODE_UNITS`]).
+pub fn period_average_counted(
+    law: &Law,
+    p: &ContactParams,
+    exc: &Sinusoidal,
+    w_r: f64,
+    omega_r: f64,
+) -> (Result<CompliantAveraged, PhysicsError>, u64) {
     match law {
         Law::Rigid => {
-            let avg = period_average(p, exc, w_r, omega_r);
-            Ok(CompliantAveraged {
+            let r = period_average_report(p, exc, w_r, omega_r);
+            let avg = r.avg;
+            let a = CompliantAveraged {
                 avg,
                 friction_loss: avg.p_t - avg.m_r * omega_r,
                 stick_fraction: 0.0,
-            })
+            };
+            (Ok(a), r.evaluations as u64)
         }
-        Law::Compliant(layer) => compliant::period_average(p, layer, exc, w_r, omega_r),
+        Law::Compliant(layer) => (
+            compliant::period_average(p, layer, exc, w_r, omega_r),
+            compliant_units(exc, w_r),
+        ),
+    }
+}
+
+/// The work units of one compliant average: the branch
+/// [`compliant::period_average`] takes (the ideal wave's closed form in
+/// partial contact, else the passages).
+fn compliant_units(exc: &Sinusoidal, w_r: f64) -> u64 {
+    if exc.is_ideal() && w_r > -exc.w1_hat {
+        COMPLIANT_IDEAL_UNITS
+    } else {
+        COMPLIANT_PERIODIC_UNITS
     }
 }
 
@@ -81,11 +126,46 @@ pub fn period_average_jacobian_with(
     w_r: f64,
     omega_r: f64,
 ) -> Result<AveragedJacobian, PhysicsError> {
-    let Law::Compliant(layer) = law else {
-        return Ok(period_average_jacobian(p, exc, w_r, omega_r));
-    };
-    let cj = period_average_partials(p, layer, exc, w_r, omega_r, STEP)?;
+    period_average_jacobian_counted(law, p, exc, w_r, omega_r).0
+}
+
+/// [`period_average_jacobian_with`] (the same values, bit for bit) and its
+/// work units: the rigid Jacobian's nodes at [`JACOBIAN_NODE_UNITS`] each,
+/// and for the compliant law its ten averages as well.
+pub fn period_average_jacobian_counted(
+    law: &Law,
+    p: &ContactParams,
+    exc: &Sinusoidal,
+    w_r: f64,
+    omega_r: f64,
+) -> (Result<AveragedJacobian, PhysicsError>, u64) {
     let rigid = period_average_jacobian(p, exc, w_r, omega_r);
+    let rigid_units = JACOBIAN_NODE_UNITS * rigid.evaluations as u64;
+    let Law::Compliant(layer) = law else {
+        return (Ok(rigid), rigid_units);
+    };
+    let units = rigid_units + COMPLIANT_DIFFERENCES * compliant_units(exc, w_r);
+    (
+        compliant_jacobian(layer, p, exc, w_r, omega_r, rigid),
+        units,
+    )
+}
+
+/// The compliant averages [`period_average_partials`] takes: the value and
+/// a central difference in each of its five variables.
+const COMPLIANT_DIFFERENCES: u64 = 10;
+
+/// The compliant law's Jacobian of [`period_average_jacobian_with`] from
+/// the rigid law's (`rigid`, at the same point).
+fn compliant_jacobian(
+    layer: &Layer,
+    p: &ContactParams,
+    exc: &Sinusoidal,
+    w_r: f64,
+    omega_r: f64,
+    rigid: AveragedJacobian,
+) -> Result<AveragedJacobian, PhysicsError> {
+    let cj = period_average_partials(p, layer, exc, w_r, omega_r, STEP)?;
     let v = &cj.value.avg;
     // (row of AveragedJacobian, row of CompliantJacobian, value, a power?)
     let rows = [
@@ -116,7 +196,7 @@ pub fn period_average_jacobian_with(
         avg: *v,
         d,
         // 10 compliant averages (the differences) and one rigid Jacobian.
-        evaluations: 10 + rigid.evaluations,
+        evaluations: COMPLIANT_DIFFERENCES as usize + rigid.evaluations,
     })
 }
 

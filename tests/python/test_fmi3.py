@@ -133,8 +133,9 @@ def test_model_exchange_under_cvode_agrees_with_fmi2(pairs, name, start, stop, s
 
 # ---- intermediate update (FMI 3.0.2 §4.2.2), through FMPy's FMU3Slave ----
 
-def _slave3(path, callback=None, required=(), early=True):
-    """An initialised FMI 3.0 Co-Simulation instance (FMPy), with the callback."""
+def _slave3(path, callback=None, required=(), early=True, enums=None):
+    """An initialised FMI 3.0 Co-Simulation instance (FMPy), with the
+    callback; `enums`: start values of Enumeration parameters by name."""
     from fmpy import extract
     from fmpy.fmi3 import FMU3Slave, fmi3IntermediateUpdateCallback  # noqa: F401
     md = read_model_description(path)
@@ -142,6 +143,9 @@ def _slave3(path, callback=None, required=(), early=True):
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName="iu")
     fmu.instantiate(earlyReturnAllowed=early, intermediateUpdate=callback,
                     requiredIntermediateVariables=list(required))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    for name, value in (enums or {}).items():
+        fmu.setInt64([vr[name]], [value])
     fmu.enterInitializationMode(startTime=0.0)
     fmu.exitInitializationMode()
     return fmu
@@ -152,9 +156,9 @@ def _output_vrs(path):
     return [v.valueReference for v in md.modelVariables if v.causality == "output"]
 
 
-def _split_run(path, vrs, times):
+def _split_run(path, vrs, times, enums=None):
     """The outputs at each of `times` of a run without callback, split there."""
-    fmu, t, out = _slave3(path), 0.0, []
+    fmu, t, out = _slave3(path, enums=enums), 0.0, []
     for t1 in times:
         fmu.doStep(t, t1 - t)
         t = t1
@@ -164,17 +168,23 @@ def _split_run(path, vrs, times):
     return out
 
 
-IU_CASES = [("USMContact", 3e-4), ("USMStator", 3e-5)]
+IU_CASES = [("USMContact", 3e-4, None), ("USMStator", 3e-5, None),
+            # the envelope from rest: its solver's accepted steps
+            ("USMDrive", 1e-4, None),
+            # formulation 1, square wave: accepted steps and switching instants
+            ("USMDrive", 3e-5, {"formulation": 1})]
 
 
-@pytest.mark.parametrize("name,h", IU_CASES)
-def test_intermediate_update_at_internal_points_and_an_exact_early_return(pairs, name, h):
+@pytest.mark.parametrize("name,h,enums", IU_CASES)
+def test_intermediate_update_at_internal_points_and_an_exact_early_return(pairs, name, h, enums):
     """USMContact calls back at its solver's accepted steps, USMStator at the
-    square wave's switching instants, and both at the step's end: increasing
-    times inside (0, h], the outputs there bit for bit those of a run split
-    at the points, the step itself bit for bit the one without callback; an
-    early return at the second point leaves that split run's state, from
-    which the next step continues it."""
+    square wave's switching instants, USMDrive at its stepper's accepted
+    steps (and, formulation 1 with the square wave, the switching instants
+    it splits at), and each at the step's end: increasing times inside
+    (0, h], the outputs there bit for bit those of a run split at the
+    points, the step itself bit for bit the one without callback; an early
+    return at the second point leaves that split run's state, from which
+    the next step continues it."""
     _, path = pairs[name]
     vrs = _output_vrs(path)
     seen, ask = [], {}
@@ -187,7 +197,7 @@ def test_intermediate_update_at_internal_points_and_an_exact_early_return(pairs,
             requested[0] = True
             early_time[0] = time
 
-    holder["fmu"] = fmu = _slave3(path, update, vrs)
+    holder["fmu"] = fmu = _slave3(path, update, vrs, enums=enums)
     _, _, early, last = fmu.doStep(0.0, h)
     times = [s[0] for s in seen]
     assert not early and last == h
@@ -195,11 +205,11 @@ def test_intermediate_update_at_internal_points_and_an_exact_early_return(pairs,
     assert all(0.0 < a < b for a, b in zip(times, times[1:])), times
     assert all(s[3] and not s[4] and s[5] for s in seen)
     assert [s[2] for s in seen] == [True] * (len(seen) - 1) + [False]
-    want = _split_run(path, vrs, times[:3])
+    want = _split_run(path, vrs, times[:3], enums)
     for k in range(3):
         assert np.array_equal(np.array(seen[k][1]).view(np.uint64),
                               np.array(want[k]).view(np.uint64)), (name, k)
-    plain = _slave3(path)
+    plain = _slave3(path, enums=enums)
     plain.doStep(0.0, h)
     assert np.array_equal(np.array(fmu.getFloat64(vrs)).view(np.uint64),
                           np.array(plain.getFloat64(vrs)).view(np.uint64))
@@ -209,11 +219,11 @@ def test_intermediate_update_at_internal_points_and_an_exact_early_return(pairs,
     # early return at the second point, then on to h
     seen.clear()
     ask["at"] = 1
-    holder["fmu"] = fmu = _slave3(path, update, vrs)
+    holder["fmu"] = fmu = _slave3(path, update, vrs, enums=enums)
     _, _, early, last = fmu.doStep(0.0, h)
     assert early and last == times[1] and len(seen) == 2
     ask.clear()
-    want = _split_run(path, vrs, [times[0], times[1], h])
+    want = _split_run(path, vrs, [times[0], times[1], h], enums)
     assert np.array_equal(np.array(fmu.getFloat64(vrs)).view(np.uint64),
                           np.array(want[1]).view(np.uint64))
     fmu.doStep(last, h - last)

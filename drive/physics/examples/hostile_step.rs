@@ -19,12 +19,14 @@ fn main() {
     let r = st.advance(&p, &u, &mut s, 0.0, 1e-3);
     let st2 = st.stats();
     println!(
-        "{:?}: wall {:.3} s, steps {}, rejected {}, rhs {}, jacobians {}",
+        "{:?}: wall {:.3} s, steps {}, rejected {}, rhs {}, jacobians {}, work units {} ({:.3} us each)",
         r.map_err(|e| e.to_string()),
         t0.elapsed().as_secs_f64(),
         st2.steps,
         st2.rejected,
         st2.rhs_evals,
-        st2.jacobians
+        st2.jacobians,
+        st2.work,
+        t0.elapsed().as_secs_f64() * 1e6 / st2.work as f64
     );
 }

@@ -9,7 +9,7 @@ use crate::ledger::{self, Powers};
 use crate::{rotor_x, state, stator_x, DriveParams, Inputs, N};
 use usm_contact_physics::average::AveragedJacobian;
 use usm_contact_physics::compliant::CompliantAveraged;
-use usm_contact_physics::law::{period_average_jacobian_with, period_average_with};
+use usm_contact_physics::law::{period_average_counted, period_average_jacobian_counted};
 use usm_contact_physics::{rotor_rhs, Averaged, Sinusoidal};
 use usm_stator_physics::complex::C64;
 use usm_stator_physics::envelope::{self as env, Coefficients, ModalAmplitudes};
@@ -49,11 +49,25 @@ pub fn contact_with_loss(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Compliant
 /// side that is not finite, which the solver rejects and the FMU refuses
 /// with an error, as it does a rigid average of non-finite arguments.
 pub fn averages(p: &DriveParams, exc: &Sinusoidal, w_r: f64, omega_r: f64) -> CompliantAveraged {
-    period_average_with(&p.law, &p.contact, exc, w_r, omega_r).unwrap_or(CompliantAveraged {
+    averages_counted(p, exc, w_r, omega_r).0
+}
+
+/// [`averages`] and their work units (`law::period_average_counted`: the
+/// rigid quadrature's contact evaluations, the compliant law's charge),
+/// for the stepper's budget.
+pub fn averages_counted(
+    p: &DriveParams,
+    exc: &Sinusoidal,
+    w_r: f64,
+    omega_r: f64,
+) -> (CompliantAveraged, u64) {
+    let (a, units) = period_average_counted(&p.law, &p.contact, exc, w_r, omega_r);
+    let a = a.unwrap_or(CompliantAveraged {
         avg: NO_AVERAGES,
         friction_loss: f64::NAN,
         stick_fraction: f64::NAN,
-    })
+    });
+    (a, units)
 }
 
 /// Whether the law has an answer at state `x`: the compliant law's error
@@ -62,7 +76,8 @@ pub fn averages(p: &DriveParams, exc: &Sinusoidal, w_r: f64, omega_r: f64) -> Co
 /// initialisation rather than a bare NaN derivative.
 pub fn law_answers(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Result<(), String> {
     let exc = excitation(u, &amplitudes(x));
-    period_average_with(&p.law, &p.contact, &exc, x[state::W_R], x[state::OMEGA_R])
+    period_average_counted(&p.law, &p.contact, &exc, x[state::W_R], x[state::OMEGA_R])
+        .0
         .map(|_| ())
         .map_err(|e| {
             format!(
@@ -93,13 +108,24 @@ pub fn average_jacobian(
     w_r: f64,
     omega_r: f64,
 ) -> AveragedJacobian {
-    period_average_jacobian_with(&p.law, &p.contact, exc, w_r, omega_r).unwrap_or(
-        AveragedJacobian {
-            avg: NO_AVERAGES,
-            d: [[f64::NAN; 6]; 8],
-            evaluations: 0,
-        },
-    )
+    average_jacobian_counted(p, exc, w_r, omega_r).0
+}
+
+/// [`average_jacobian`] and its work units
+/// (`law::period_average_jacobian_counted`).
+pub fn average_jacobian_counted(
+    p: &DriveParams,
+    exc: &Sinusoidal,
+    w_r: f64,
+    omega_r: f64,
+) -> (AveragedJacobian, u64) {
+    let (j, units) = period_average_jacobian_counted(&p.law, &p.contact, exc, w_r, omega_r);
+    let j = j.unwrap_or(AveragedJacobian {
+        avg: NO_AVERAGES,
+        d: [[f64::NAN; 6]; 8],
+        evaluations: 0,
+    });
+    (j, units)
 }
 
 /// The coefficients on each mode's own phase, as USMContact outputs them
@@ -125,12 +151,15 @@ struct Evaluation {
     dx: [f64; N],
     avg: Averaged,
     inp: env::Inputs,
+    /// The average's work units ([`averages_counted`]).
+    work: u64,
 }
 
 fn evaluate(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Evaluation {
     let xs = stator_x(x);
     let a = env::modal_amplitudes(&xs);
-    let avg = averages(p, &excitation(u, &a), x[state::W_R], x[state::OMEGA_R]).avg;
+    let (avg, work) = averages_counted(p, &excitation(u, &a), x[state::W_R], x[state::OMEGA_R]);
+    let avg = avg.avg;
     let inp = stator_inputs(u, coefficients(&avg, a.phi_m));
     let ds = env::rhs(&p.stator, &xs, &inp);
     let dr = rotor_rhs(&p.rotor, &rotor_x(x), avg.f_rz, avg.m_r, u.f_n, u.m_l);
@@ -138,7 +167,7 @@ fn evaluate(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Evaluation {
     dx[..9].copy_from_slice(&ds);
     dx[state::W_R..state::W_R + 3].copy_from_slice(&dr);
     dx[state::PHI_R] = x[state::OMEGA_R];
-    Evaluation { dx, avg, inp }
+    Evaluation { dx, avg, inp, work }
 }
 
 /// dx/dt of the coupled envelope system (θ̇ = 2π f_s, φ̇_R = ω_R).
@@ -151,6 +180,12 @@ pub fn rhs(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> [f64; N] {
 /// power along Ẇ, −½Re{F̂ Ẇ*} (USMStator's P_contact_envelope), the
 /// contact's ⟨p_t⟩, ⟨p_n⟩ and the rotor's.
 pub fn rhs_and_powers(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> ([f64; N], Powers) {
+    let (dx, pw, _) = rhs_powers_work(p, u, x);
+    (dx, pw)
+}
+
+/// [`rhs_and_powers`] and the average's work units ([`averages_counted`]).
+pub fn rhs_powers_work(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> ([f64; N], Powers, u64) {
     let e = evaluate(p, u, x);
     let xs = stator_x(x);
     let mut pw = [0.0; ledger::NQ];
@@ -169,5 +204,5 @@ pub fn rhs_and_powers(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> ([f64; N], P
         x,
         (e.avg.f_rz, e.avg.m_r, e.avg.p_t, e.avg.p_n),
     );
-    (e.dx, pw)
+    (e.dx, pw, e.work)
 }

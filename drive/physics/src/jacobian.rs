@@ -22,9 +22,17 @@ pub type Matrix = [[f64; N]; N];
 /// (the square wave's levels do not enter it: between switchings the
 /// source is constant).
 pub fn jacobian(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Matrix {
+    jacobian_work(p, u, x).0
+}
+
+/// [`jacobian`] and its work units beyond one evaluation, for the
+/// stepper's budget: the envelope's average's Jacobian
+/// (`envelope::average_jacobian_counted`); formulation 1's closed form
+/// costs about one evaluation, 0.
+pub fn jacobian_work(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> (Matrix, u64) {
     match p.formulation {
-        Formulation::Envelope => envelope_jacobian(p, u, x),
-        Formulation::Instantaneous => instantaneous_jacobian(p, u, x),
+        Formulation::Envelope => envelope_jacobian_work(p, u, x),
+        Formulation::Instantaneous => (instantaneous_jacobian(p, u, x), 0),
     }
 }
 
@@ -49,10 +57,15 @@ fn put_rotor(j: &mut Matrix, p: &DriveParams, df_rz: &[f64; N], dm_r: &[f64; N])
 
 /// Formulation 2.
 pub fn envelope_jacobian(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Matrix {
+    envelope_jacobian_work(p, u, x).0
+}
+
+/// [`envelope_jacobian`] and its work units.
+fn envelope_jacobian_work(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> (Matrix, u64) {
     let xs = stator_x(x);
     let a = env::modal_amplitudes(&xs);
     let exc = envelope::excitation(u, &a);
-    let aj = envelope::average_jacobian(p, &exc, x[state::W_R], x[state::OMEGA_R]);
+    let (aj, work) = envelope::average_jacobian_counted(p, &exc, x[state::W_R], x[state::OMEGA_R]);
     let coeffs = envelope::coefficients(&aj.avg, a.phi_m);
     let inp = envelope::stator_inputs(u, coeffs);
     let mut j = [[0.0; N]; N];
@@ -92,7 +105,7 @@ pub fn envelope_jacobian(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Matrix {
         }
     }
     put_rotor(&mut j, p, &d_avg(0), &d_avg(1));
-    j
+    (j, work)
 }
 
 /// W/|W|, 1 for W = 0 (as `envelope::phasor_forces`).

@@ -297,8 +297,25 @@ pub fn rhs_and_powers(
     level: &[f64; 2],
     x: &[f64; N],
 ) -> ([f64; N], Powers) {
+    let (dx, pw, _) = rhs_powers_work(p, u, level, x);
+    (dx, pw)
+}
+
+/// [`rhs_and_powers`] and its work units beyond one evaluation, for the
+/// stepper's budget (`usm_solver`'s `Rhs::work`): the envelope's period
+/// average's (`envelope::averages_counted`); formulation 1's closed-form
+/// contact is one evaluation, 0.
+pub fn rhs_powers_work(
+    p: &DriveParams,
+    u: &Inputs,
+    level: &[f64; 2],
+    x: &[f64; N],
+) -> ([f64; N], Powers, u64) {
     match p.formulation {
-        Formulation::Envelope => envelope::rhs_and_powers(p, u, x),
-        Formulation::Instantaneous => instantaneous::rhs_and_powers(p, u, level, x),
+        Formulation::Envelope => envelope::rhs_powers_work(p, u, x),
+        Formulation::Instantaneous => {
+            let (dx, pw) = instantaneous::rhs_and_powers(p, u, level, x);
+            (dx, pw, 0)
+        }
     }
 }

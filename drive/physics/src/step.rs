@@ -7,11 +7,14 @@
 //! Formulation 1 with the square wave: the switching instants of both
 //! phases are step boundaries (as USMStator's exact propagation splits at
 //! them); between two the levels are held, so the right-hand side is
-//! smooth where the solver integrates it. A step is bounded in work:
-//! [`STEP_BUDGET`] solver attempts per [`Stepper::advance`], whatever h.
+//! smooth where the solver integrates it. A step is bounded in work, by
+//! what it costs, whatever h: at most [`WORK_BUDGET`] work units (the
+//! solver's evaluations and Jacobians, and the contact evaluations of the
+//! period averages inside them, `Rhs::work`) and [`STEP_BUDGET`] solver
+//! attempts per [`Stepper::advance`].
 use crate::ledger::{self, NQ};
 use crate::{
-    jacobian, levels_at, nominals, rhs_and_powers, state, DriveParams, Formulation, Inputs, State,
+    jacobian, levels_at, nominals, rhs_powers_work, state, DriveParams, Formulation, Inputs, State,
     N, N_SOLVER, SOLVER_STATES,
 };
 use serde::{Deserialize, Serialize};
@@ -21,8 +24,18 @@ use usm_stator_physics::{exact, Waveform};
 
 /// Solver attempts (accepted or rejected) one [`Stepper::advance`] may
 /// take: beyond it the step stops at its last accepted point with
-/// [`StepError`]. 20 000 as USMContact's doStep.
+/// [`StepError`]. 20 000 as USMContact's doStep: it bounds the steps whose
+/// right-hand side is cheap (formulation 1, the ideal wave's closed form).
 pub const STEP_BUDGET: u64 = 20_000;
+
+/// Work units one [`Stepper::advance`] may spend (`usm_solver`'s
+/// `Integrator::set_max_work`: one per evaluation and per Jacobian, plus
+/// the period averages' contact evaluations, `law::JACOBIAN_NODE_UNITS`):
+/// beyond it the step stops at its last accepted point with [`StepError`].
+/// A unit costs at most about 0.2 µs in release, so a step at most about
+/// 0.8 s on an idle core (docs/reliability.md); the rated start-up
+/// at 1e-8 spends about 20 000 units a millisecond.
+pub const WORK_BUDGET: u64 = 4_000_000;
 
 /// Quadratures of a step: φ_R, then the ledger's NQ energies.
 const NQUAD: usize = 1 + NQ;
@@ -40,7 +53,7 @@ impl std::fmt::Display for StepError {
         match self.cause {
             SolverError::TooManySteps { .. } => write!(
                 f,
-                "the work budget of {STEP_BUDGET} solver steps per step is spent; stopped at t = {} s",
+                "the work budget of one step ({WORK_BUDGET} work units — solver evaluations and the period averages' contact evaluations — or {STEP_BUDGET} solver steps) is spent; stopped at t = {} s",
                 self.t
             ),
             other => write!(f, "{other}; stopped at t = {} s", self.t),
@@ -190,6 +203,23 @@ impl Stepper {
         t0: f64,
         h: f64,
     ) -> Result<(), StepError> {
+        self.advance_reporting(p, u, s, t0, h, &mut |_| {})
+    }
+
+    /// [`Stepper::advance`], the same numbers, and `reached(t)` at each
+    /// internal point of the step in increasing order inside (t0, t0 + h)
+    /// (FMI 3.0's intermediate update): the solver's accepted steps and,
+    /// formulation 1 with the square wave, the switching instants it
+    /// splits at. A held steady state has none: nothing is integrated.
+    pub fn advance_reporting(
+        &mut self,
+        p: &DriveParams,
+        u: &Inputs,
+        s: &mut State,
+        t0: f64,
+        h: f64,
+        reached: &mut dyn FnMut(f64),
+    ) -> Result<(), StepError> {
         if let Some(end) = s.e_end {
             s.energy[ledger::E_RETUNE] += ledger::stored(p, u, &s.x).total() - end;
         }
@@ -198,7 +228,7 @@ impl Stepper {
             return Ok(());
         }
         let y0 = SOLVER_STATES.map(|k| s.x[k]);
-        self.integrate_step(p, u, s, t0, h)?;
+        self.integrate_step(p, u, s, (t0, h), reached)?;
         if p.formulation == Formulation::Envelope && h > 0.0 {
             self.detect_steady_state(p, u, s, &y0, t0 + h);
         }
@@ -279,13 +309,14 @@ impl Stepper {
         p: &DriveParams,
         u: &Inputs,
         s: &mut State,
-        t0: f64,
-        h: f64,
+        (t0, h): (f64, f64),
+        reached: &mut dyn FnMut(f64),
     ) -> Result<(), StepError> {
         self.hold = None;
         let omega = u.drive().omega();
         let theta0 = s.x[state::THETA];
         let budget = self.solver.stats().steps + self.solver.stats().rejected + STEP_BUDGET;
+        let work_budget = self.solver.stats().work + WORK_BUDGET;
         self.solver.set_max_step(match p.formulation {
             // the carrier-resolved states: at most an eighth of a period a step
             Formulation::Instantaneous => 0.125 / u.f_s,
@@ -304,13 +335,16 @@ impl Stepper {
             };
             let done = self.solver.stats().steps + self.solver.stats().rejected;
             self.solver.set_max_steps(budget.saturating_sub(done));
+            let spent = self.solver.stats().work;
+            self.solver.set_max_work(work_budget.saturating_sub(spent));
             let piece = Piece {
                 p,
                 u,
                 level: s.level,
                 theta: (theta0, t0, omega),
+                work: 0,
             };
-            let r = self.integrate(piece, s, t, end);
+            let r = self.integrate(piece, s, (t, end), reached);
             if let Err(cause) = r {
                 let t_err = match cause {
                     SolverError::NonFinite { t }
@@ -324,6 +358,9 @@ impl Stepper {
             s.x[state::THETA] = theta0 + omega * (end - t0);
             // the level after a switching instant the piece ended on
             s.level = levels_at(&u.drive(), s.x[state::THETA]);
+            if end < t1 {
+                reached(end);
+            }
             t = end;
         }
         s.x[state::THETA] = theta0 + omega * h;
@@ -337,8 +374,8 @@ impl Stepper {
         &mut self,
         mut f: Piece,
         s: &mut State,
-        t: f64,
-        end: f64,
+        (t, end): (f64, f64),
+        reached: &mut dyn FnMut(f64),
     ) -> Result<(), SolverError> {
         let mut y = SOLVER_STATES.map(|k| s.x[k]);
         let mut q = [0.0; NQUAD];
@@ -346,7 +383,7 @@ impl Stepper {
         q[1..].copy_from_slice(&s.energy[..NQ]);
         let r = self
             .solver
-            .advance_with_quadrature(&mut f, t, &mut y, &mut q, end);
+            .advance_with_quadrature_reporting(&mut f, t, &mut y, &mut q, end, reached);
         for (k, v) in SOLVER_STATES.iter().zip(y) {
             s.x[*k] = v;
         }
@@ -375,6 +412,8 @@ struct Piece<'a> {
     level: [f64; 2],
     /// θ = θ0 + ω (t − t0): (θ0, t0, ω).
     theta: (f64, f64, f64),
+    /// The work units its evaluations reported ([`Rhs::work`]).
+    work: u64,
 }
 
 impl<'a> Piece<'a> {
@@ -386,6 +425,7 @@ impl<'a> Piece<'a> {
             u,
             level: s.level,
             theta: (s.x[state::THETA], t, u.drive().omega()),
+            work: 0,
         }
     }
 
@@ -410,7 +450,8 @@ impl Rhs<N_SOLVER> for Piece<'_> {
     /// fundamental source; 0 for the envelope and the square wave).
     fn jacobian(&mut self, t: f64, y: &[f64; N_SOLVER]) -> Option<Jacobian<N_SOLVER>> {
         let x = self.state_at(t, y);
-        let j = jacobian::jacobian(self.p, self.u, &x);
+        let (j, work) = jacobian::jacobian_work(self.p, self.u, &x);
+        self.work += work;
         let omega = self.theta.2;
         Some(Jacobian {
             dfdx: SOLVER_STATES.map(|r| SOLVER_STATES.map(|c| j[r][c])),
@@ -437,12 +478,19 @@ impl Rhs<N_SOLVER> for Piece<'_> {
             Formulation::Envelope => 4 * usm_solver::MAX_JAC_AGE,
         }
     }
+
+    /// The contact evaluations of the period averages in its evaluations
+    /// and Jacobians so far (formulation 1: none beyond the calls).
+    fn work(&self) -> u64 {
+        self.work
+    }
 }
 
 impl Quadrature<N_SOLVER, NQUAD> for Piece<'_> {
     fn f_and_g(&mut self, t: f64, y: &[f64; N_SOLVER]) -> ([f64; N_SOLVER], [f64; NQUAD]) {
         let x = self.state_at(t, y);
-        let (dx, pw) = rhs_and_powers(self.p, self.u, &self.level, &x);
+        let (dx, pw, work) = rhs_powers_work(self.p, self.u, &self.level, &x);
+        self.work += work;
         let mut g = [0.0; NQUAD];
         g[0] = dx[state::PHI_R];
         g[1..].copy_from_slice(&pw);

@@ -5,8 +5,8 @@
 mod common;
 use common::{params, run};
 use usm_drive_physics::ledger::{closure, stored, E_RETUNE};
-use usm_drive_physics::step::STEP_BUDGET;
-use usm_drive_physics::{state, Formulation, Inputs, State, Stepper, Waveform};
+use usm_drive_physics::step::{STEP_BUDGET, WORK_BUDGET};
+use usm_drive_physics::{state, DriveParams, Formulation, Inputs, State, Stepper, Waveform};
 use usm_solver::SolverError;
 
 /// The window of the formulation-1 step test (debug builds: a third).
@@ -95,6 +95,42 @@ fn a_long_step_stops_at_the_budget() {
     assert!((s.x[state::THETA] - theta).abs() <= 1e-12 * theta);
     // and it continues from there
     st.advance(&p, &u, &mut s, e.t, 1e-5).unwrap();
+}
+
+/// The budget counts what a step costs, not its attempts: the fuzzer's
+/// far-off stator (phase 2's C_p = 1e-5 F, `examples/hostile_step.rs`),
+/// whose 1 ms envelope step at 1e-8 took 9 667 steps at about 53 µs (the
+/// non-ideal period average's quadrature, some 200 contact evaluations a
+/// call) and 2.1 s, stops at the work budget, well inside the attempts',
+/// at its last accepted point; a retry from the start with the step it
+/// covered passes (what the FMU's message advises).
+#[test]
+fn an_expensive_step_stops_at_the_work_budget() {
+    let mut p = DriveParams::default();
+    p.stator.phase[1].c_p = 1e-5;
+    let u = Inputs {
+        phase_shift: std::f64::consts::FRAC_PI_2,
+        m_l: 0.0,
+        ..Inputs::RATED
+    };
+    let mut s = State::at_rest(&p, &u).unwrap();
+    let mut st = Stepper::new(1e-8, p.formulation).unwrap();
+    let (s0, st0) = (s, st.clone());
+    let e = st.advance(&p, &u, &mut s, 0.0, 1e-3).unwrap_err();
+    assert!(matches!(e.cause, SolverError::TooManySteps { .. }), "{e}");
+    assert!(e.to_string().contains("work units"), "{e}");
+    let w = st.stats();
+    // one attempt's work at most beyond the budget: 4 averages and a Jacobian
+    assert!(
+        (WORK_BUDGET..WORK_BUDGET + 5_000).contains(&w.work),
+        "{w:?}"
+    );
+    assert!(w.steps + w.rejected < STEP_BUDGET / 4, "{w:?}");
+    assert!(e.t > 1e-5 && e.t < 1e-3, "{e}");
+    let theta = u.drive().omega() * e.t;
+    assert!((s.x[state::THETA] - theta).abs() <= 1e-12 * theta);
+    let (mut s, mut st) = (s0, st0);
+    st.advance(&p, &u, &mut s, 0.0, 0.999 * e.t).unwrap();
 }
 
 /// Formulation 1's ledger over the first 0.5 ms (fundamental source): the

@@ -285,7 +285,21 @@ impl fmi2_shell::Model for UsmDrive {
 
     /// The physics' stepper from `t0` to `t0 + h`, the inputs held; beyond
     /// its work budget or on a solver failure fmi2Discard, nothing changed.
-    fn do_step(&mut self, t0: f64, h: f64, _log: &Logger) -> CallResult {
+    fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
+        self.do_step_reporting(t0, h, log, &mut |_| {})
+    }
+
+    /// The same, the stepper's internal points reported to the shell (FMI
+    /// 3.0's intermediate update): its solver's accepted steps and the
+    /// square wave's switching instants (`Stepper::advance_reporting`); a
+    /// held steady state has none.
+    fn do_step_reporting(
+        &mut self,
+        t0: f64,
+        h: f64,
+        _log: &Logger,
+        reached: &mut dyn FnMut(f64),
+    ) -> CallResult {
         let (p, u) = (self.drive_params(), self.drive_inputs());
         let mut s = self.physics_state();
         let stepper = self
@@ -293,7 +307,7 @@ impl fmi2_shell::Model for UsmDrive {
             .as_mut()
             .ok_or_else(|| Failure::Error("no solver before fmi2ExitInitializationMode".into()))?;
         let saved = stepper.clone();
-        if let Err(e) = stepper.advance(&p, &u, &mut s, t0, h) {
+        if let Err(e) = stepper.advance_reporting(&p, &u, &mut s, t0, h, reached) {
             *stepper = saved;
             self.time = t0;
             return Err(self.refused(t0, h, &e));
