@@ -8,7 +8,7 @@
 //! results, bit for bit (the friction loss and the stick fraction added
 //! beside them): choosing the law costs the rigid law nothing.
 use crate::average::{period_average_jacobian, period_average_report, AveragedJacobian, AvgVar};
-use crate::compliant::jacobian::{period_average_partials, Row, Var, STEP};
+use crate::compliant::jacobian::{period_average_partials_counted, Row, Var, STEP};
 use crate::compliant::{self, CompliantAveraged, CompliantContact, Layer};
 use crate::excitation::Sinusoidal;
 use crate::params::ContactParams;
@@ -36,7 +36,7 @@ pub enum Law {
 /// form [`COMPLIANT_IDEAL_UNITS`] (≤ 1.6 µs).
 pub const JACOBIAN_NODE_UNITS: u64 = 2;
 /// See [`JACOBIAN_NODE_UNITS`].
-pub const COMPLIANT_PERIODIC_UNITS: u64 = 800;
+pub const COMPLIANT_FIELD_EVALUATIONS_PER_UNIT: u64 = 4;
 /// See [`JACOBIAN_NODE_UNITS`].
 pub const COMPLIANT_IDEAL_UNITS: u64 = 8;
 
@@ -76,22 +76,20 @@ pub fn period_average_counted(
             };
             (Ok(a), r.evaluations as u64)
         }
-        Law::Compliant(layer) => (
-            compliant::period_average(p, layer, exc, w_r, omega_r),
-            compliant_units(exc, w_r),
-        ),
+        Law::Compliant(layer) => {
+            let mut n = None;
+            let a = compliant::period_average_counted(p, layer, exc, w_r, omega_r, &mut n);
+            (a, compliant_units(n))
+        }
     }
 }
 
-/// The work units of one compliant average: the branch
-/// [`compliant::period_average`] takes (the ideal wave's closed form in
-/// partial contact, else the passages).
-fn compliant_units(exc: &Sinusoidal, w_r: f64) -> u64 {
-    if exc.is_ideal() && w_r > -exc.w1_hat {
-        COMPLIANT_IDEAL_UNITS
-    } else {
-        COMPLIANT_PERIODIC_UNITS
-    }
+/// The work units of the compliant law's averages from their passages'
+/// field evaluations (`None`: the ideal wave's closed form).
+fn compliant_units(field_evaluations: Option<u64>) -> u64 {
+    field_evaluations.map_or(COMPLIANT_IDEAL_UNITS, |n| {
+        n.div_ceil(COMPLIANT_FIELD_EVALUATIONS_PER_UNIT)
+    })
 }
 
 /// The compliant law's instantaneous outputs at the carrier phase θ (rad):
@@ -144,19 +142,20 @@ pub fn period_average_jacobian_counted(
     let Law::Compliant(layer) = law else {
         return (Ok(rigid), rigid_units);
     };
-    let units = rigid_units + COMPLIANT_DIFFERENCES * compliant_units(exc, w_r);
-    (
-        compliant_jacobian(layer, p, exc, w_r, omega_r, rigid),
-        units,
-    )
+    let mut n = None;
+    let j = compliant_jacobian(layer, p, exc, w_r, omega_r, rigid, &mut n);
+    // the partials' own rigid Jacobian beside this one
+    (j, 2 * rigid_units + compliant_units(n))
 }
 
-/// The compliant averages [`period_average_partials`] takes: the value and
-/// a central difference in each of its five variables.
-const COMPLIANT_DIFFERENCES: u64 = 10;
+/// The compliant averages [`period_average_partials`] takes beside the
+/// value: a central difference in each of its five variables.
+const COMPLIANT_DIFFERENCES: usize = 10;
 
 /// The compliant law's Jacobian of [`period_average_jacobian_with`] from
-/// the rigid law's (`rigid`, at the same point).
+/// the rigid law's (`rigid`, at the same point), the field evaluations of
+/// its averages added to `field_evaluations`.
+#[allow(clippy::too_many_arguments)]
 fn compliant_jacobian(
     layer: &Layer,
     p: &ContactParams,
@@ -164,8 +163,9 @@ fn compliant_jacobian(
     w_r: f64,
     omega_r: f64,
     rigid: AveragedJacobian,
+    field_evaluations: &mut Option<u64>,
 ) -> Result<AveragedJacobian, PhysicsError> {
-    let cj = period_average_partials(p, layer, exc, w_r, omega_r, STEP)?;
+    let cj = period_average_partials_counted(p, layer, exc, w_r, omega_r, STEP, field_evaluations)?;
     let v = &cj.value.avg;
     // (row of AveragedJacobian, row of CompliantJacobian, value, a power?)
     let rows = [
@@ -196,7 +196,7 @@ fn compliant_jacobian(
         avg: *v,
         d,
         // 10 compliant averages (the differences) and one rigid Jacobian.
-        evaluations: COMPLIANT_DIFFERENCES as usize + rigid.evaluations,
+        evaluations: COMPLIANT_DIFFERENCES + rigid.evaluations,
     })
 }
 

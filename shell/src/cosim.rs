@@ -57,14 +57,17 @@ pub fn check_solver<const N: usize>(
 }
 
 /// One communication step [t0, t1] for [`integrate`]: its span, the
-/// largest solver step in it and the work budget (solver step attempts,
-/// whatever the span's length).
+/// largest solver step in it and the work budget, whatever the span's
+/// length: `budget` solver step attempts and `work` work units (one per
+/// evaluation and Jacobian, plus what the right-hand side reports,
+/// `usm_solver::Rhs::work`; `u64::MAX`: attempts only).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StepPlan {
     pub t0: f64,
     pub t1: f64,
     pub max_step: f64,
     pub budget: u64,
+    pub work: u64,
 }
 
 /// Where and why a step stopped before its end.
@@ -88,11 +91,22 @@ impl Stopped {
     /// the communication step that fits in it (what this one covered);
     /// `detail` says what the model knows of another stop.
     pub fn discard(&self, detail: impl FnOnce(&SolverError) -> Option<String>) -> Failure {
-        let StepPlan { t0, t1, budget, .. } = self.plan;
+        let StepPlan {
+            t0,
+            t1,
+            budget,
+            work,
+            ..
+        } = self.plan;
         let t = self.t();
+        let units = if work == u64::MAX {
+            String::new()
+        } else {
+            format!(" or {work} work units — solver evaluations and the contact evaluations inside them —")
+        };
         let why = match self.error {
             SolverError::TooManySteps { .. } => format!(
-                "the work budget of {budget} solver steps per doStep is spent (steps of at most {:e} s, as much as it covered of this one, fit in it at these inputs)",
+                "the work budget of {budget} solver steps{units} per doStep is spent (steps of at most {:e} s, as much as it covered of this one, fit in it at these inputs)",
                 crate::step_that_fits(t - t0)
             ),
             other => detail(&other).unwrap_or_else(|| other.to_string()),
@@ -116,6 +130,7 @@ pub fn integrate<const N: usize, const M: usize, F: Quadrature<N, M>>(
 ) -> Result<(), Stopped> {
     solver.set_max_step(plan.max_step);
     solver.set_max_steps(plan.budget);
+    solver.set_max_work(plan.work);
     let (t0, t1) = (plan.t0, plan.t1);
     match q {
         Some(q) => solver.advance_with_quadrature_reporting(rhs, t0, x, q, t1, reached),

@@ -54,6 +54,7 @@ fn plan(t0: f64, t1: f64, budget: u64) -> StepPlan {
         t1,
         max_step: f64::INFINITY,
         budget,
+        work: u64::MAX,
     }
 }
 
@@ -152,6 +153,49 @@ fn a_spent_budget_stops_at_the_last_accepted_point_and_names_the_step_that_fits(
         msg.contains(&format!("stopped at t = {t} s of [0, 100] s")),
         "{msg}"
     );
+}
+
+/// Dahlquist's equation whose every evaluation reports 50 work units (a
+/// quadrature inside it).
+struct Costly(Dahlquist3, u64);
+
+impl Rhs<3> for Costly {
+    fn f(&mut self, t: f64, x: &[f64; 3]) -> [f64; 3] {
+        self.1 += 50;
+        self.0.f(t, x)
+    }
+    fn work(&self) -> u64 {
+        self.1
+    }
+}
+
+impl Quadrature<3, 3> for Costly {
+    fn f_and_g(&mut self, t: f64, x: &[f64; 3]) -> ([f64; 3], [f64; 3]) {
+        (self.f(t, x), *x)
+    }
+}
+
+/// The plan's work units bound the step by what its evaluations cost, with
+/// attempts to spare; the discard says which budget and names the step.
+#[test]
+fn the_work_budget_stops_a_costly_step() {
+    let mut s = solver();
+    let mut rhs = Costly(Dahlquist3 { u: 0.3 }, 0);
+    let (mut x, mut q) = ([1.0, -0.5, 2.0], [0.0; 3]);
+    let p = StepPlan {
+        work: 2_000,
+        ..plan(0.0, 100.0, 1_000_000)
+    };
+    let stop = cosim::integrate(&mut s, &mut rhs, p, &mut x, Some(&mut q), &mut |_| {})
+        .expect_err("2 000 units cannot cover 100 s");
+    let st = s.stats();
+    assert!(st.steps + st.rejected < 15, "{st:?}");
+    assert!((2_000..2_000 + 4 * 51).contains(&st.work), "{st:?}");
+    let Failure::Discard(msg) = stop.discard(|_| None) else {
+        panic!("a spent budget is a discard");
+    };
+    assert!(msg.contains("or 2000 work units"), "{msg}");
+    assert!(msg.contains("steps of at most"), "{msg}");
 }
 
 #[test]

@@ -49,6 +49,13 @@ fn is_envelope(v: Var) -> bool {
 /// 18 ms at 45 kHz.
 pub const STEP_BUDGET: u64 = 20_000;
 
+/// The work budget of one doStep in work units (`solver::Rhs::work`: one
+/// per evaluation and Jacobian, plus the period averages' contact
+/// evaluations and the compliant law's charge, `physics::law`), as
+/// USMDrive's (`usm_drive_physics::step::WORK_BUDGET`): at most about
+/// 0.8 s in release where each evaluation is a quadrature.
+pub const WORK_BUDGET: u64 = 2_500_000;
+
 /// What the variables compute at the current time, states and inputs.
 type Cache = Derived<Option<Evaluated>>;
 
@@ -219,6 +226,7 @@ impl UsmContact {
             t1,
             max_step,
             budget,
+            work: WORK_BUDGET,
         }
     }
 

@@ -27,6 +27,9 @@ pub struct RotorRhs<'a> {
     pub(super) carrier: Carrier,
     /// [`Variables::ripples`]: the error estimate repeats with the carrier.
     pub(super) ripples: bool,
+    /// The work units its evaluations reported (`solver::Rhs::work`: the
+    /// period averages' contact evaluations, the compliant law's charge).
+    pub(super) work: u64,
 }
 
 impl RotorRhs<'_> {
@@ -46,13 +49,16 @@ impl crate::solver::Quadrature<N_ROTOR, N_ENERGY> for RotorRhs<'_> {
     #[inline]
     fn f_and_g(&mut self, t: f64, x: &Rotor) -> (Rotor, Energy) {
         let (v, theta) = (self.vars, self.law.theta(t));
-        if v.rates.active {
+        let (dx, pw, work) = if v.rates.active {
             let i = v.inputs.at(&v.rates, t);
             self.system
-                .rhs_powers(&i.drive(), &i.sinusoidal().carrier(), theta, x)
+                .rhs_powers_work(&i.drive(), &i.sinusoidal().carrier(), theta, x)
         } else {
-            self.system.rhs_powers(&self.held, &self.carrier, theta, x)
-        }
+            self.system
+                .rhs_powers_work(&self.held, &self.carrier, theta, x)
+        };
+        self.work += work;
+        (dx, pw)
     }
 }
 
@@ -60,22 +66,26 @@ impl crate::solver::Rhs<N_ROTOR> for RotorRhs<'_> {
     #[inline]
     fn f(&mut self, t: f64, x: &Rotor) -> Rotor {
         let (v, theta) = (self.vars, self.law.theta(t));
-        if v.rates.active {
+        let (dx, work) = if v.rates.active {
             let i = v.inputs.at(&v.rates, t);
             self.system
-                .rhs(&i.drive(), &i.sinusoidal().carrier(), theta, x)
+                .rhs_work(&i.drive(), &i.sinusoidal().carrier(), theta, x)
         } else {
-            self.system.rhs(&self.held, &self.carrier, theta, x)
-        }
+            self.system.rhs_work(&self.held, &self.carrier, theta, x)
+        };
+        self.work += work;
+        dx
     }
 
     fn jacobian(&mut self, t: f64, x: &Rotor) -> Option<crate::solver::Jacobian<N_ROTOR>> {
         let i = self.inputs_at(t);
         let rate = Inputs::from_array(self.vars.input_rates_at(t)).drive();
         let (theta, theta_dot) = (self.law.theta(t), std::f64::consts::TAU * self.law.f_s(t));
-        let (dfdx, dfdt) = self
+        let (j, work) = self
             .system
-            .jacobian(&i.drive(), &rate, theta, theta_dot, x)?;
+            .jacobian_work(&i.drive(), &rate, theta, theta_dot, x);
+        self.work += work;
+        let (dfdx, dfdt) = j?;
         Some(crate::solver::Jacobian { dfdx, dfdt })
     }
 
@@ -86,5 +96,9 @@ impl crate::solver::Rhs<N_ROTOR> for RotorRhs<'_> {
     /// The carrier period while the right-hand side ripples with it.
     fn error_period(&self, t: f64) -> Option<f64> {
         (self.ripples && self.law.f_s(t) > 0.0).then(|| 1.0 / self.law.f_s(t))
+    }
+
+    fn work(&self) -> u64 {
+        self.work
     }
 }

@@ -295,6 +295,7 @@ impl Variables {
             law,
             carrier: self.sinusoidal().carrier(),
             ripples: self.ripples(),
+            work: 0,
         }
     }
 

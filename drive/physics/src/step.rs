@@ -35,7 +35,7 @@ pub const STEP_BUDGET: u64 = 20_000;
 /// A unit costs at most about 0.2 µs in release, so a step at most about
 /// 0.8 s on an idle core (docs/reliability.md); the rated start-up
 /// at 1e-8 spends about 20 000 units a millisecond.
-pub const WORK_BUDGET: u64 = 4_000_000;
+pub const WORK_BUDGET: u64 = 2_500_000;
 
 /// Quadratures of a step: φ_R, then the ledger's NQ energies.
 const NQUAD: usize = 1 + NQ;

@@ -18,7 +18,7 @@
 //!
 //! Cost: 10 period averages (the centre is not needed), ~2.5–3.5 ms for a
 //! non-ideal wave, ~25 µs for the ideal one.
-use super::{period_average, CompliantAveraged, Layer};
+use super::{period_average_counted, CompliantAveraged, Layer};
 use crate::average::{period_average_jacobian, AvgVar};
 use crate::excitation::Sinusoidal;
 use crate::params::ContactParams;
@@ -98,11 +98,26 @@ pub fn period_average_partials(
     omega_r: f64,
     step: f64,
 ) -> Result<CompliantJacobian, PhysicsError> {
-    let value = period_average(p, layer, exc, w_r, omega_r)?;
+    period_average_partials_counted(p, layer, exc, w_r, omega_r, step, &mut None)
+}
+
+/// [`period_average_partials`], the field evaluations of its eleven
+/// averages in `field_evaluations` as [`period_average_counted`] counts
+/// them.
+pub fn period_average_partials_counted(
+    p: &ContactParams,
+    layer: &Layer,
+    exc: &Sinusoidal,
+    w_r: f64,
+    omega_r: f64,
+    step: f64,
+    field_evaluations: &mut Option<u64>,
+) -> Result<CompliantJacobian, PhysicsError> {
+    let value = period_average_counted(p, layer, exc, w_r, omega_r, field_evaluations)?;
     let h = steps(p, exc, step);
     let mut d = [[0.0; 5]; 8];
     for (var, &hv) in h.iter().enumerate() {
-        let at = |sign: f64| {
+        let mut at = |sign: f64| {
             let (mut e, mut w, mut om) = (*exc, w_r, omega_r);
             match var {
                 Var::W_R => w += sign * hv,
@@ -111,7 +126,7 @@ pub fn period_average_partials(
                 Var::W2_HAT => e.w2_hat += sign * hv,
                 _ => e.phi_m += sign * hv,
             }
-            period_average(p, layer, &e, w, om).map(|a| rows(&a))
+            period_average_counted(p, layer, &e, w, om, field_evaluations).map(|a| rows(&a))
         };
         let (plus, minus) = (at(1.0)?, at(-1.0)?);
         for (row, (a, b)) in d.iter_mut().zip(plus.iter().zip(minus)) {

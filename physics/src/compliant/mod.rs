@@ -115,13 +115,29 @@ pub fn period_average(
     w_r: f64,
     omega_r: f64,
 ) -> Result<CompliantAveraged, PhysicsError> {
+    period_average_counted(p, layer, exc, w_r, omega_r, &mut None)
+}
+
+/// [`period_average`], and in `field_evaluations` the field evaluations of
+/// its passages (what it cost, for a solver's work budget): added to it
+/// for a non-ideal period, left `None` for the ideal wave's closed form.
+pub fn period_average_counted(
+    p: &ContactParams,
+    layer: &Layer,
+    exc: &Sinusoidal,
+    w_r: f64,
+    omega_r: f64,
+    field_evaluations: &mut Option<u64>,
+) -> Result<CompliantAveraged, PhysicsError> {
     check(layer, exc, w_r, omega_r)?;
     // The ideal wave in full contact (w_R ≤ −ŵ): no element ever leaves the
     // stator; the passage map's fixed point of `periodic` treats it.
     if exc.is_ideal() && w_r > -exc.w1_hat {
         ideal_wave::period_average(p, layer, exc, w_r, omega_r)
     } else {
-        periodic::period_average(p, layer, exc, w_r, omega_r, periodic::DEFAULT_PASSAGES)
+        let n = field_evaluations.get_or_insert(0);
+        let passages = periodic::DEFAULT_PASSAGES;
+        periodic::period_average_counted(p, layer, exc, w_r, omega_r, passages, n)
     }
 }
 

@@ -132,6 +132,9 @@ pub(super) struct Track {
     ak: f64,
     /// K = c_T/(μ c_N).
     pub(super) k_stick: f64,
+    /// How often [`Track::at`] evaluated the field: the passage's cost,
+    /// counted for a solver's work budget (`law::period_average_counted`).
+    evaluations: std::cell::Cell<u64>,
 }
 
 /// The field at the element's root at one instant.
@@ -155,6 +158,7 @@ pub(super) struct Pt {
 
 impl Track {
     pub(super) fn at(&self, t: f64) -> Pt {
+        self.evaluations.set(self.evaluations.get() + 1);
         let ws = self.omega_s;
         let (s1, c1) = (ws * t).sin_cos();
         let (sp, cp) = self.sin_cos_phi;
@@ -583,6 +587,7 @@ impl<'a> Setup<'a> {
             v_r: self.v_r,
             ak: self.cx.p.a * self.k,
             k_stick: self.k_stick,
+            evaluations: std::cell::Cell::new(0),
         };
         (tr, -w_hat - self.w_r > 0.0)
     }
@@ -599,6 +604,21 @@ pub fn period_average(
     omega_r: f64,
     passages: usize,
 ) -> Result<CompliantAveraged, PhysicsError> {
+    period_average_counted(p, layer, exc, w_r, omega_r, passages, &mut 0)
+}
+
+/// [`period_average`], the field evaluations of its passages added to
+/// `evaluations` (what it cost, for a solver's work budget; those of a
+/// passage that failed too).
+pub fn period_average_counted(
+    p: &ContactParams,
+    layer: &Layer,
+    exc: &Sinusoidal,
+    w_r: f64,
+    omega_r: f64,
+    passages: usize,
+    evaluations: &mut u64,
+) -> Result<CompliantAveraged, PhysicsError> {
     let Some(su) = Setup::new(p, layer, exc, w_r, omega_r)? else {
         return Ok(CompliantAveraged::default());
     };
@@ -614,10 +634,12 @@ pub fn period_average(
         // k v_R T_s at the rate θ̇_e (periodic), to first order in it.
         let end = t_c + period - su.kappa * period / rate;
         let s = if full_at_trough {
-            carried_passage(&su.cx, &tr, end, su.w_max)?.0
+            carried_passage(&su.cx, &tr, end, su.w_max).map(|r| r.0)
         } else {
-            passage(&su.cx, &tr, 0.0, end)?.0
+            passage(&su.cx, &tr, 0.0, end).map(|r| r.0)
         };
+        *evaluations += tr.evaluations.get();
+        let s = s?;
         for (a, x) in acc.iter_mut().zip(s.v) {
             *a += rho * x;
         }

@@ -8,16 +8,17 @@
 mod directional;
 pub use directional::{FIRST_ENVELOPE, N_ROWS};
 
-use crate::average::{averaged_force_partials, AvgVar};
+use crate::average::{averaged_force_partials, period_average_report, AvgVar};
 use crate::compliant::CompliantAveraged;
 use crate::compliant::Layer;
 use crate::equilibrium::Excitation;
 use crate::excitation::Carrier;
 use crate::jacobian::rhs_jacobian;
-use crate::law::{compliant_evaluate, period_average_jacobian_with, period_average_with, Law};
-use crate::{
-    contact, period_average, rotor_rhs, ContactParams, Envelope, ModalMotion, RotorParams,
+use crate::law::{
+    compliant_evaluate, period_average_counted, period_average_jacobian_counted, Law,
+    COMPLIANT_IDEAL_UNITS, JACOBIAN_NODE_UNITS,
 };
+use crate::{contact, rotor_rhs, ContactParams, Envelope, ModalMotion, RotorParams};
 use crate::{PhysicsError, RotorState, Sinusoidal};
 
 /// The rotor's states of (9), (10): w_R, ẇ_R, ω_R ([`RotorState`] order).
@@ -93,12 +94,29 @@ impl System {
         theta: f64,
         x: &Rotor,
     ) -> (Rotor, Powers) {
+        let (dx, pw, _) = self.rhs_powers_work(d, carrier, theta, x);
+        (dx, pw)
+    }
+
+    /// [`Self::rhs_powers`] and its work units beyond one evaluation, for
+    /// a solver's budget on what a step costs (`law::JACOBIAN_NODE_UNITS`):
+    /// the period average's contact evaluations, the compliant law's charge;
+    /// the instantaneous rigid contact's closed form, 0.
+    #[inline]
+    pub fn rhs_powers_work(
+        &self,
+        d: &Drive,
+        carrier: &Carrier,
+        theta: f64,
+        x: &Rotor,
+    ) -> (Rotor, Powers, u64) {
         let (w_r, omega_r) = (x[W_R], x[OMEGA_R]);
         if let Law::Compliant(layer) = self.law {
-            let [f_rz, m_r, p_t, p_n] = self.compliant_forces(&layer, d, theta, x);
+            let ([f_rz, m_r, p_t, p_n], work) = self.compliant_forces_work(&layer, d, theta, x);
             let dx = rotor_rhs(&self.rotor, x, f_rz, m_r, d.f_n, d.m_l);
-            return (dx, [p_n, p_t, m_r * omega_r, d.m_l * omega_r]);
+            return (dx, [p_n, p_t, m_r * omega_r, d.m_l * omega_r], work);
         }
+        let mut work = 0;
         let (f_rz, m_r, p_t, p_n) = match (self.mode, self.source) {
             (Mode::Instantaneous, Source::Sinusoidal) => {
                 contact::forces_and_powers(&self.contact, &carrier.at_phase(theta), w_r, omega_r)
@@ -107,22 +125,30 @@ impl System {
                 contact::forces_and_powers(&self.contact, &d.modal, w_r, omega_r)
             }
             (Mode::PeriodAveraged, _) => {
-                let a = period_average(&self.contact, &d.wave, w_r, omega_r);
-                (a.f_rz, a.m_r, a.p_t, a.p_n)
+                let r = period_average_report(&self.contact, &d.wave, w_r, omega_r);
+                work = r.evaluations as u64;
+                (r.avg.f_rz, r.avg.m_r, r.avg.p_t, r.avg.p_n)
             }
         };
         let dx = rotor_rhs(&self.rotor, x, f_rz, m_r, d.f_n, d.m_l);
-        (dx, [p_n, p_t, m_r * omega_r, d.m_l * omega_r])
+        (dx, [p_n, p_t, m_r * omega_r, d.m_l * omega_r], work)
     }
 
     /// (9), (10) alone: [`Self::rhs_powers`] without the powers (the hot path).
     #[inline]
     pub fn rhs(&self, d: &Drive, carrier: &Carrier, theta: f64, x: &Rotor) -> Rotor {
+        self.rhs_work(d, carrier, theta, x).0
+    }
+
+    /// [`Self::rhs`] and its work units ([`Self::rhs_powers_work`]).
+    #[inline]
+    pub fn rhs_work(&self, d: &Drive, carrier: &Carrier, theta: f64, x: &Rotor) -> (Rotor, u64) {
         let (w_r, omega_r) = (x[W_R], x[OMEGA_R]);
         if let Law::Compliant(layer) = self.law {
-            let [f_rz, m_r, ..] = self.compliant_forces(&layer, d, theta, x);
-            return rotor_rhs(&self.rotor, x, f_rz, m_r, d.f_n, d.m_l);
+            let ([f_rz, m_r, ..], work) = self.compliant_forces_work(&layer, d, theta, x);
+            return (rotor_rhs(&self.rotor, x, f_rz, m_r, d.f_n, d.m_l), work);
         }
+        let mut work = 0;
         let (f_rz, m_r) = match (self.mode, self.source) {
             (Mode::Instantaneous, Source::Sinusoidal) => {
                 contact::forces(&self.contact, &carrier.at_phase(theta), w_r, omega_r)
@@ -131,11 +157,12 @@ impl System {
                 contact::forces(&self.contact, &d.modal, w_r, omega_r)
             }
             (Mode::PeriodAveraged, _) => {
-                let a = period_average(&self.contact, &d.wave, w_r, omega_r);
-                (a.f_rz, a.m_r)
+                let r = period_average_report(&self.contact, &d.wave, w_r, omega_r);
+                work = r.evaluations as u64;
+                (r.avg.f_rz, r.avg.m_r)
             }
         };
-        rotor_rhs(&self.rotor, x, f_rz, m_r, d.f_n, d.m_l)
+        (rotor_rhs(&self.rotor, x, f_rz, m_r, d.f_n, d.m_l), work)
     }
 
     /// (F_Rz, M_R, p_t, p_n) of the compliant law under `d` at carrier
@@ -145,21 +172,37 @@ impl System {
     /// instantaneous mode, what `compliant` refuses), so that a solver
     /// stops there.
     pub fn compliant_forces(&self, layer: &Layer, d: &Drive, theta: f64, x: &Rotor) -> [f64; 4] {
+        self.compliant_forces_work(layer, d, theta, x).0
+    }
+
+    /// [`Self::compliant_forces`] and its work units
+    /// (`law::period_average_counted`; the ideal wave's instantaneous field
+    /// is its closed form, `law::COMPLIANT_IDEAL_UNITS`).
+    fn compliant_forces_work(
+        &self,
+        layer: &Layer,
+        d: &Drive,
+        theta: f64,
+        x: &Rotor,
+    ) -> ([f64; 4], u64) {
         let (w_r, omega_r) = (x[W_R], x[OMEGA_R]);
         let (p, exc) = (self.contact, d.wave);
         match self.mode {
-            _ if self.source != Source::Sinusoidal => [f64::NAN; 4],
+            _ if self.source != Source::Sinusoidal => ([f64::NAN; 4], 0),
             Mode::PeriodAveraged => {
-                period_average_with(&Law::Compliant(*layer), &p, &exc, w_r, omega_r)
-                    .map_or([f64::NAN; 4], |a| {
-                        [a.avg.f_rz, a.avg.m_r, a.avg.p_t, a.avg.p_n]
-                    })
+                let (a, work) =
+                    period_average_counted(&Law::Compliant(*layer), &p, &exc, w_r, omega_r);
+                let f = a.map_or([f64::NAN; 4], |a| {
+                    [a.avg.f_rz, a.avg.m_r, a.avg.p_t, a.avg.p_n]
+                });
+                (f, work)
             }
             Mode::Instantaneous if exc.is_ideal() => {
-                compliant_evaluate(layer, &p, &exc, theta, w_r, omega_r)
-                    .map_or([f64::NAN; 4], |c| [c.f_rz, c.m_r, c.p_t, c.p_n])
+                let f = compliant_evaluate(layer, &p, &exc, theta, w_r, omega_r)
+                    .map_or([f64::NAN; 4], |c| [c.f_rz, c.m_r, c.p_t, c.p_n]);
+                (f, COMPLIANT_IDEAL_UNITS)
             }
-            Mode::Instantaneous => [f64::NAN; 4],
+            Mode::Instantaneous => ([f64::NAN; 4], 0),
         }
     }
 
@@ -176,8 +219,22 @@ impl System {
         theta_dot: f64,
         x: &Rotor,
     ) -> Option<RhsJacobian> {
+        self.jacobian_work(d, rate, theta, theta_dot, x).0
+    }
+
+    /// [`Self::jacobian`] and its work units (those of
+    /// [`Self::averaged_jacobian_work`]; the instantaneous rigid contact's
+    /// closed form, 0).
+    pub fn jacobian_work(
+        &self,
+        d: &Drive,
+        rate: &Drive,
+        theta: f64,
+        theta_dot: f64,
+        x: &Rotor,
+    ) -> (Option<RhsJacobian>, u64) {
         if self.mode == Mode::PeriodAveraged || self.law != Law::Rigid {
-            return self.averaged_jacobian(d, rate, x);
+            return self.averaged_jacobian_work(d, rate, x);
         }
         let (m, m_rate) = match self.source {
             Source::ModalInputs => (d.modal, rate.modal),
@@ -190,7 +247,7 @@ impl System {
         for (k, dt) in dfdt.iter_mut().enumerate() {
             *dt += rj.df_dfn[k] * rate.f_n + rj.df_dml[k] * rate.m_l;
         }
-        Some((rj.dfdx, dfdt))
+        (Some((rj.dfdx, dfdt)), 0)
     }
 
     /// The Jacobian with the period-averaged contact: ∂⟨F_Rz⟩, ∂⟨M_R⟩ in
@@ -210,35 +267,70 @@ impl System {
     /// (0.1-0.2 ms each for a non-ideal wave), which made a start-up 3-5
     /// times slower.
     pub fn averaged_jacobian(&self, d: &Drive, rate: &Drive, x: &Rotor) -> Option<RhsJacobian> {
-        let (exc, (w_r, omega_r), r) = (d.wave, (x[W_R], x[OMEGA_R]), &self.rotor);
-        let mut dfdt = [0.0, -rate.f_n / r.m_r, -rate.m_l / r.j];
+        self.averaged_jacobian_work(d, rate, x).0
+    }
+
+    /// [`Self::averaged_jacobian`] and its work units: its nodes at
+    /// `law::JACOBIAN_NODE_UNITS` each, or those of
+    /// `law::period_average_jacobian_counted`.
+    pub fn averaged_jacobian_work(
+        &self,
+        d: &Drive,
+        rate: &Drive,
+        x: &Rotor,
+    ) -> (Option<RhsJacobian>, u64) {
+        let (exc, (w_r, omega_r)) = (d.wave, (x[W_R], x[OMEGA_R]));
         let w = &rate.wave;
         let exc_rates = [w.w1_hat, w.w2_hat, w.phi_m, w.f_s];
-        let part = if exc_rates == [0.0; 4] {
-            averaged_force_partials(&self.contact, &exc, w_r, omega_r).d
-        } else {
-            let aj =
-                period_average_jacobian_with(&self.law, &self.contact, &exc, w_r, omega_r).ok()?;
-            let cols = [AvgVar::W1_HAT, AvgVar::W2_HAT, AvgVar::PHI_M, AvgVar::F_S];
-            for (row, den) in [(0, r.m_r), (1, r.j)] {
-                let rate: f64 = cols
-                    .iter()
-                    .zip(&exc_rates)
-                    .map(|(&c, u)| aj.d[row][c] * u)
-                    .sum();
-                dfdt[row + 1] += rate / den;
-            }
-            [
-                [aj.d[0][AvgVar::W_R], aj.d[0][AvgVar::OMEGA_R]],
-                [aj.d[1][AvgVar::W_R], aj.d[1][AvgVar::OMEGA_R]],
-            ]
+        if exc_rates == [0.0; 4] {
+            let a = averaged_force_partials(&self.contact, &exc, w_r, omega_r);
+            let work = JACOBIAN_NODE_UNITS * a.evaluations as u64;
+            return (Some(self.averaged_rhs_jacobian(rate, a.d, None)), work);
+        }
+        let (aj, work) =
+            period_average_jacobian_counted(&self.law, &self.contact, &exc, w_r, omega_r);
+        let Ok(aj) = aj else {
+            return (None, work);
         };
+        let cols = [AvgVar::W1_HAT, AvgVar::W2_HAT, AvgVar::PHI_M, AvgVar::F_S];
+        let rates = [0, 1].map(|row| -> f64 {
+            cols.iter()
+                .zip(&exc_rates)
+                .map(|(&c, u)| aj.d[row][c] * u)
+                .sum()
+        });
+        let part = [
+            [aj.d[0][AvgVar::W_R], aj.d[0][AvgVar::OMEGA_R]],
+            [aj.d[1][AvgVar::W_R], aj.d[1][AvgVar::OMEGA_R]],
+        ];
+        (
+            Some(self.averaged_rhs_jacobian(rate, part, Some(rates))),
+            work,
+        )
+    }
+
+    /// (9), (10)'s Jacobian from ∂⟨F_Rz⟩, ∂⟨M_R⟩/∂(w_R, ω_R) (`part`) and
+    /// their rates along the wave's change (`wave_rates`, none while the
+    /// wave is held).
+    fn averaged_rhs_jacobian(
+        &self,
+        rate: &Drive,
+        part: [[f64; 2]; 2],
+        wave_rates: Option<[f64; 2]>,
+    ) -> RhsJacobian {
+        let r = &self.rotor;
+        let mut dfdt = [0.0, -rate.f_n / r.m_r, -rate.m_l / r.j];
+        if let Some(rates) = wave_rates {
+            for (row, den) in [(0, r.m_r), (1, r.j)] {
+                dfdt[row + 1] += rates[row] / den;
+            }
+        }
         let dfdx = [
             [0.0, 1.0, 0.0],
             [part[0][0] / r.m_r, -r.d_z / r.m_r, part[0][1] / r.m_r],
             [part[1][0] / r.j, 0.0, part[1][1] / r.j],
         ];
-        Some((dfdx, dfdt))
+        (dfdx, dfdt)
     }
 }
 
