@@ -30,10 +30,10 @@ pub enum Law {
 /// at most about 0.21 µs each in release over 3 000 random periods, kinks
 /// and singular sites included); a node of its Jacobian (the partials
 /// ride along) is [`JACOBIAN_NODE_UNITS`] (≤ 0.42 µs); the compliant law's
-/// average, whose passages are no such evaluations, is charged by what it
-/// measured against them: a non-ideal period [`COMPLIANT_PERIODIC_UNITS`]
-/// (≤ 160 µs over 300 random periods and layers), the ideal wave's closed
-/// form [`COMPLIANT_IDEAL_UNITS`] (≤ 1.6 µs).
+/// passages are charged by their field evaluations,
+/// [`COMPLIANT_FIELD_EVALUATIONS_PER_UNIT`] to a unit (≤ 0.061 µs each over
+/// 300 random periods and layers; 1 200–1 800 an average), the ideal
+/// wave's closed form [`COMPLIANT_IDEAL_UNITS`] (≤ 1.6 µs).
 pub const JACOBIAN_NODE_UNITS: u64 = 2;
 /// See [`JACOBIAN_NODE_UNITS`].
 pub const COMPLIANT_FIELD_EVALUATIONS_PER_UNIT: u64 = 4;

@@ -53,7 +53,7 @@ pub const STEP_BUDGET: u64 = 20_000;
 /// per evaluation and Jacobian, plus the period averages' contact
 /// evaluations and the compliant law's charge, `physics::law`), as
 /// USMDrive's (`usm_drive_physics::step::WORK_BUDGET`): at most about
-/// 0.8 s in release where each evaluation is a quadrature.
+/// half a second in release where each evaluation is a quadrature.
 pub const WORK_BUDGET: u64 = 2_500_000;
 
 /// What the variables compute at the current time, states and inputs.

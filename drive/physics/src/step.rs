@@ -33,7 +33,7 @@ pub const STEP_BUDGET: u64 = 20_000;
 /// the period averages' contact evaluations, `law::JACOBIAN_NODE_UNITS`):
 /// beyond it the step stops at its last accepted point with [`StepError`].
 /// A unit costs at most about 0.2 µs in release, so a step at most about
-/// 0.8 s on an idle core (docs/reliability.md); the rated start-up
+/// half a second on an idle core (docs/reliability.md); the rated start-up
 /// at 1e-8 spends about 20 000 units a millisecond.
 pub const WORK_BUDGET: u64 = 2_500_000;
 
