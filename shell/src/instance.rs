@@ -574,7 +574,8 @@ impl<M: Model> Instance<M> {
     /// identity (format version, GUID), the interface of the instance `into`
     /// which it goes, the mode a mode of that interface, the experiment as
     /// fmi2SetupExperiment checks it, the time within the experiment, every
-    /// parameter and input through the setters' checks; then the model's
+    /// parameter and input through the setters' checks, the states and
+    /// integrals from the description ([`crate::state_check`]); then the model's
     /// own fields and their consistency ([`Model::validate`], which also
     /// rebuilds what is derived).
     pub fn validate(s: &mut Snapshot<M>, into: Interface) -> CallResult {
@@ -597,6 +598,10 @@ impl<M: Model> Instance<M> {
             .map_err(|m| bad(format!("experiment: {m}")))?;
         Self::check_time(s).map_err(bad)?;
         Self::check_settable_values(&mut s.model).map_err(bad)?;
+        if let Some(view) = s.model.state_view(s.interface) {
+            crate::state_check::check(M::description(), &view, s.mode, s.interface)
+                .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
+        }
         s.model
             .validate(&s.experiment, s.mode, s.interface)
             .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))

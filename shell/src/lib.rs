@@ -56,6 +56,7 @@ pub mod memo;
 mod number;
 pub mod sensitivity;
 pub mod stability;
+pub mod state_check;
 mod variables;
 
 pub use inputs::{InputRates, Polynomial};
@@ -63,6 +64,7 @@ pub use instance::{Experiment, Instance, Snapshot};
 pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
 pub use number::{step_that_fits, Num};
+pub use state_check::StateView;
 pub use variables::{
     Causality, DependencyKind, Initial, ModelDescription, Unknown, Value, VarInfo, VarType,
     Variability, Variable,
@@ -204,6 +206,14 @@ pub trait Model:
         None
     }
 
+    /// The states, their start values and the integrals of this FMU state
+    /// in `interface`, for the shell's generic checks from the description
+    /// ([`state_check`]), which run before [`validate`](Self::validate).
+    /// The default, `None`: the model checks them itself.
+    fn state_view(&self, _interface: Interface) -> Option<StateView<'_>> {
+        None
+    }
+
     /// The model's part of the one validation of an FMU state that
     /// fmi2SetFMUstate and fmi2DeSerializeFMUstate share
     /// ([`Instance::validate`]): checks every field of its own in its range
@@ -212,8 +222,10 @@ pub trait Model:
     /// value and the rule; then rebuilds what is derived (caches, anything
     /// held from an earlier step) instead of trusting it. The shell has
     /// checked the GUID, the version, the mode against the interface, the
-    /// experiment, the time and every parameter and input through the
-    /// setters' checks. A state this FMU produced must always pass.
+    /// experiment, the time, every parameter and input through the
+    /// setters' checks and, if the model gives its [`state_view`](Self::state_view),
+    /// its states and integrals ([`state_check`]). A state this FMU
+    /// produced must always pass.
     fn validate(
         &mut self,
         exp: &Experiment,

@@ -40,6 +40,10 @@ pub struct ModelDescription {
     pub unknowns: &'static [Unknown],
     /// `<ModelStructure>`'s InitialUnknowns, by value reference.
     pub initial_unknowns: &'static [Unknown],
+    /// The outputs whose dependencies are empty (`dependencies=""`): the
+    /// integrals over a run (`INTEGRALS` of the generated code), by value
+    /// reference in the XML's order.
+    pub integrals: &'static [u32],
 }
 
 /// One unknown of `<ModelStructure>` and the knowns it depends on (value

@@ -183,7 +183,7 @@ fn table(c: &mut String, d: &Description) {
          \x20   n_states: N_STATES,\n\
          \x20   states: &[{st}],\n    derivatives: &[{der}],\n    n_event_indicators: {},\n\
          \x20   log_categories: &[{cats}],\n\
-         \x20   unknowns: &[{unknowns}],\n    initial_unknowns: &[{initial}],\n}};\n\
+         \x20   unknowns: &[{unknowns}],\n    initial_unknowns: &[{initial}],\n    integrals: &[{integrals}],\n}};\n\
          /// `<LogCategories>` must be the shell's categories, in its order.\n\
          const _: () = assert!(fmi2_shell::logger::same_categories(&[{cats}]));",
         d.model_name,
@@ -193,6 +193,12 @@ fn table(c: &mut String, d: &Description) {
         der = list(d.state_pairs().iter(), |&(der, _)| der.to_string()),
         unknowns = unknowns(d, d.outputs.iter().chain(&d.derivatives)),
         initial = unknowns(d, d.initial_unknowns.iter()),
+        integrals = list(
+            d.outputs
+                .iter()
+                .filter(|u| u.dependencies_given && u.dependencies.is_empty()),
+            |u| d.variables[u.index - 1].vr.to_string()
+        ),
     );
 }
 

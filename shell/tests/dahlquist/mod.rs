@@ -180,13 +180,26 @@ impl fmi2_shell::Model for Dahlquist {
         Ok(())
     }
 
+    /// Its one state is its own start value before initialisation (the
+    /// setter sets x itself); no integrals.
+    fn state_view(&self, _interface: Interface) -> Option<fmi2_shell::StateView<'_>> {
+        let x = std::slice::from_ref(&self.x);
+        Some(fmi2_shell::StateView {
+            x,
+            start: x,
+            integrals: &[],
+            integrating: false,
+        })
+    }
+
+    /// x is the shell's ([`Self::state_view`]).
     fn validate(
         &mut self,
         _exp: &Experiment,
         _mode: Mode,
         _interface: Interface,
     ) -> Result<(), String> {
-        for (name, v) in [("t", self.t), ("x", self.x), ("du", self.du)] {
+        for (name, v) in [("t", self.t), ("du", self.du)] {
             if !v.is_finite() {
                 return Err(format!("{name} = {v:?} is not finite"));
             }
