@@ -40,6 +40,9 @@ pub struct StateView<'a> {
     /// with its parameters once initialised (Co-Simulation, say): where it
     /// does not, they stay at their start values.
     pub integrating: bool,
+    /// Where the model integrates them, for the message that refuses one
+    /// off its start ("in Co-Simulation with integrate_energies = true").
+    pub integrated_where: &'static str,
 }
 
 /// Before fmi2ExitInitializationMode: nothing has been integrated yet.
@@ -138,11 +141,11 @@ fn check_integrals(
         in_range(v.name, v, q, true)?;
         if !integrated && q != start_of(v) {
             return Err(format!(
-                "{} = {} in {mode:?} of {interface:?}: it stays at its start {} where nothing integrates it (before initialisation{})",
+                "{} = {} in {mode:?} of {interface:?}: it stays at its start {} where nothing integrates it (it is integrated from fmi2ExitInitializationMode on, {})",
                 v.name,
                 Num(q),
                 Num(start_of(v)),
-                if view.integrating { "" } else { "; this model does not integrate it here" }
+                view.integrated_where
             ));
         }
     }

@@ -74,6 +74,7 @@ fn run(
         start: &start,
         integrals: &q,
         integrating: interface == CS,
+        integrated_where: "in Co-Simulation",
     };
     check(&D, &view, mode, interface)
 }
@@ -184,7 +185,10 @@ fn integrals_finite_in_their_bounds_and_at_their_starts_where_nothing_integrates
     );
     refused(
         run(START, START, [1.0, 0.0], Mode::EventMode, ME),
-        &["E_loss = 1.0", "this model does not integrate it here"],
+        &[
+            "E_loss = 1.0 in EventMode of ModelExchange",
+            "integrated from fmi2ExitInitializationMode on, in Co-Simulation",
+        ],
     );
 }
 
@@ -195,6 +199,7 @@ fn lengths_other_than_the_descriptions_are_refused() {
         start: &[0.5],
         integrals: &[],
         integrating: true,
+        integrated_where: "in Co-Simulation",
     };
     refused(
         check(&D, &view, Mode::StepComplete, CS),

@@ -189,6 +189,7 @@ impl fmi2_shell::Model for Dahlquist {
             start: x,
             integrals: &[],
             integrating: false,
+            integrated_where: "nowhere",
         })
     }
 
