@@ -8,9 +8,13 @@
 //! typed side (module `emit_typed`): a Rust enum per selector (its items read from
 //! its description), the `Parameters` and `Inputs` structs with one field per
 //! parameter and per input, their start values, get and set by `Var`, and
-//! the inputs' slots.
+//! the inputs' slots. A build.rs may declare more with [`Build`]: the
+//! mappings of the generated `Parameters` onto the physics' own types
+//! (module `emit_mapped`: an indexed family `m1, m2, ...` onto one struct
+//! per index, a selector onto the physics' enum).
 
 mod emit;
+mod emit_mapped;
 mod emit_typed;
 mod parse;
 mod validate;
@@ -107,14 +111,71 @@ impl Description {
 /// and writes `$OUT_DIR/variables.rs`. On any error, prints it and exits
 /// with status 1, so the build fails naming the XML's mistake.
 pub fn build(xml_path: &str) {
-    println!("cargo:rerun-if-changed={xml_path}");
-    let result = env_path("CARGO_MANIFEST_DIR").and_then(|manifest| {
-        let out = env_path("OUT_DIR")?.join("variables.rs");
-        generate_file(&manifest.join(xml_path), &out)
-    });
-    if let Err(e) = result {
-        eprintln!("{xml_path}: {e}");
-        std::process::exit(1);
+    Build::new(xml_path).run();
+}
+
+/// [`build`] with mappings of the generated `Parameters` onto the
+/// physics' types, declared by the model crate's build.rs:
+/// `Build::new("modelDescription.xml").family("phase", "crate::PhaseParams").run()`.
+#[derive(Clone, Debug, Default)]
+pub struct Build {
+    xml_path: String,
+    /// (method, type) of [`Build::family`].
+    families: Vec<(String, String)>,
+    /// (selector's name in the XML, type) of [`Build::selector`].
+    selectors: Vec<(String, String)>,
+}
+
+impl Build {
+    pub fn new(xml_path: &str) -> Self {
+        Build {
+            xml_path: xml_path.into(),
+            ..Build::default()
+        }
+    }
+
+    /// `Parameters::method() -> [ty; n]`: the Real parameters named
+    /// `stem1 ... stemn` (every stem with every index), index i as the struct
+    /// literal `ty { stem: self.stemi, ... }`, each stem in lower case a field.
+    pub fn family(mut self, method: &str, ty: &str) -> Self {
+        self.families.push((method.into(), ty.into()));
+        self
+    }
+
+    /// `impl From<Selector> for ty`: the selector `name`'s items onto the
+    /// variants of `ty` of the same names in CamelCase.
+    pub fn selector(mut self, name: &str, ty: &str) -> Self {
+        self.selectors.push((name.into(), ty.into()));
+        self
+    }
+
+    /// Writes `$OUT_DIR/variables.rs`, or prints the error and exits with 1.
+    pub fn run(&self) {
+        let xml_path = &self.xml_path;
+        println!("cargo:rerun-if-changed={xml_path}");
+        let result = env_path("CARGO_MANIFEST_DIR").and_then(|manifest| {
+            let out = env_path("OUT_DIR")?.join("variables.rs");
+            self.generate_file(&manifest.join(xml_path), &out)
+        });
+        if let Err(e) = result {
+            eprintln!("{xml_path}: {e}");
+            std::process::exit(1);
+        }
+    }
+
+    /// parse → validate → emit with the mappings, from `xml` to `out`.
+    pub fn generate_file(&self, xml: &Path, out: &Path) -> Result<(), String> {
+        let text = std::fs::read_to_string(xml).map_err(|e| format!("{}: {e}", xml.display()))?;
+        let d = parse(&text)?;
+        validate(&d)?;
+        let mut code = emit(&d);
+        for (method, ty) in &self.families {
+            emit_mapped::emit_family(&mut code, &d, method, ty)?;
+        }
+        for (name, ty) in &self.selectors {
+            emit_mapped::emit_selector(&mut code, &d, name, ty)?;
+        }
+        std::fs::write(out, code).map_err(|e| format!("{}: {e}", out.display()))
     }
 }
 
@@ -126,8 +187,5 @@ fn env_path(name: &str) -> Result<PathBuf, String> {
 
 /// parse → validate → emit, from the file `xml` to the file `out`.
 pub fn generate_file(xml: &Path, out: &Path) -> Result<(), String> {
-    let text = std::fs::read_to_string(xml).map_err(|e| format!("{}: {e}", xml.display()))?;
-    let d = parse(&text)?;
-    validate(&d)?;
-    std::fs::write(out, emit(&d)).map_err(|e| format!("{}: {e}", out.display()))
+    Build::default().generate_file(xml, out)
 }

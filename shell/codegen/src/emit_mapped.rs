@@ -1,0 +1,126 @@
+//! The mappings a model crate's build.rs declares ([`crate::Build`]) from
+//! its generated `Parameters` onto its physics' own types, so that two
+//! FMUs that share a physics (USMStator and USMDrive the stator's) map
+//! their variables onto it through one generated piece of code each,
+//! checked by the compiler, instead of restating the mapping by hand:
+//!
+//! - an **indexed family** ([`crate::Build::family`]): the Real parameters
+//!   whose names end in a decimal index, `m1, k1, ..., R_L1` and `m2, k2,
+//!   ..., R_L2`, onto one struct per index. `Parameters::NAME()` returns
+//!   `[TYPE; n]`, entry i − 1 the struct literal `TYPE { stem: self.stem_i,
+//!   ... }` with every stem of the family as a field in lower case (`C_p1` →
+//!   `c_p`, `R_L2` → `r_l`): a stem the struct lacks, or a field the XML
+//!   lacks, does not compile;
+//! - a **selector's twin** ([`crate::Build::selector`]): `impl From<Selector>
+//!   for TYPE`, each item onto the variant of the same name (`square` →
+//!   `TYPE::Square`): an item without its variant does not compile.
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+use crate::emit_typed::camel;
+use crate::{Causality, Description, VarType, Variable};
+
+/// `m1` → (`m`, 1), `R_L2` → (`R_L`, 2); None without an index ≥ 1 after a
+/// stem that does not itself end in a digit.
+fn indexed(name: &str) -> Option<(&str, usize)> {
+    let stem = name.trim_end_matches(|c: char| c.is_ascii_digit());
+    let index = name[stem.len()..].parse().ok().filter(|&i| i >= 1)?;
+    (!stem.is_empty() && !name[stem.len()..].starts_with('0')).then_some((stem, index))
+}
+
+/// The indexed Real parameters of `d` as (stem, index → variable), or why
+/// they are no family: each index from 1 to n must have every stem.
+fn family(d: &Description) -> Result<(Vec<&str>, Vec<Vec<&Variable>>), String> {
+    let mut by_stem: BTreeMap<&str, BTreeMap<usize, &Variable>> = BTreeMap::new();
+    let parameters = d
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Parameter);
+    for v in parameters.filter(|v| v.ty == VarType::Real && v.items.is_empty()) {
+        if let Some((stem, i)) = indexed(&v.ident) {
+            by_stem.entry(stem).or_default().insert(i, v);
+        }
+    }
+    let n = by_stem.values().map(|m| m.len()).max().unwrap_or(0);
+    if n < 2 {
+        return Err("no indexed family: fewer than two Real parameters stem1, stem2".into());
+    }
+    // the stems in the XML's order of index 1
+    let mut stems: Vec<&str> = by_stem.keys().copied().collect();
+    stems.sort_by_key(|s| by_stem[s].values().next().map(|v| v.vr));
+    let mut per_index = Vec::new();
+    for i in 1..=n {
+        let row = stems.iter().map(|s| {
+            by_stem[s].get(&i).copied().ok_or_else(|| {
+                format!(
+                    "the indexed family has {s}1 but no {s}{i} (every stem needs indices 1 to {n})"
+                )
+            })
+        });
+        per_index.push(row.collect::<Result<Vec<_>, _>>()?);
+    }
+    Ok((stems, per_index))
+}
+
+/// `Parameters::method() -> [ty; n]`, one struct per index of the family.
+pub fn emit_family(c: &mut String, d: &Description, method: &str, ty: &str) -> Result<(), String> {
+    let (stems, per_index) = family(d)?;
+    let literal = |row: &Vec<&Variable>| {
+        let fields: String = stems
+            .iter()
+            .zip(row)
+            .map(|(s, v)| format!("{}: self.{}, ", s.to_ascii_lowercase(), v.field()))
+            .collect();
+        format!("{ty} {{ {fields}}}")
+    };
+    let entries: Vec<String> = per_index.iter().map(literal).collect();
+    let names: Vec<String> = stems.iter().map(|s| format!("`{s}i`")).collect();
+    let _ = writeln!(
+        c,
+        "\nimpl Parameters {{\n\
+         \x20   /// The indexed family {names} of modelDescription.xml, entry i − 1 the\n\
+         \x20   /// parameters of index i as a `{ty}` (declared in build.rs).\n\
+         \x20   pub fn {method}(&self) -> [{ty}; {n}] {{ [{entries}] }}\n}}",
+        names = names.join(", "),
+        n = per_index.len(),
+        entries = entries.join(", ")
+    );
+    Ok(())
+}
+
+/// `impl From<Selector> for ty`, each item onto its variant of the same name.
+pub fn emit_selector(c: &mut String, d: &Description, name: &str, ty: &str) -> Result<(), String> {
+    let v = d
+        .variables
+        .iter()
+        .find(|v| v.name == name && !v.items.is_empty())
+        .ok_or_else(|| format!("{name} is no selector (an Integer parameter naming its items)"))?;
+    let own = camel(&v.ident);
+    let arms: String = v
+        .items
+        .iter()
+        .map(|(_, item)| format!("{own}::{0} => {ty}::{0}, ", camel(item)))
+        .collect();
+    let _ = writeln!(
+        c,
+        "\nimpl From<{own}> for {ty} {{\n\
+         \x20   /// `{name}`'s item as the physics' `{ty}` (declared in build.rs).\n\
+         \x20   fn from(s: {own}) -> Self {{ match s {{ {arms}}} }}\n}}"
+    );
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::indexed;
+
+    #[test]
+    fn indices_follow_a_stem() {
+        assert_eq!(indexed("m1"), Some(("m", 1)));
+        assert_eq!(indexed("R_L2"), Some(("R_L", 2)));
+        assert_eq!(indexed("alpha12"), Some(("alpha", 12)));
+        for name in ["k_drift", "w1_hat", "V_ratio", "12", "m0", "m01"] {
+            assert_eq!(indexed(name), None, "{name}");
+        }
+    }
+}

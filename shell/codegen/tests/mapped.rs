@@ -1,0 +1,72 @@
+//! The mappings a build.rs declares (`fmi2_codegen::Build`): an indexed
+//! family of parameters onto one struct per index, a selector onto an enum.
+use std::path::PathBuf;
+
+use fmi2_codegen::Build;
+
+/// The shell's test model with `extra` ScalarVariables after its last.
+fn dahlquist_with(extra: &[(&str, &str)]) -> String {
+    let p =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../tests/dahlquist/modelDescription.xml");
+    let xml = std::fs::read_to_string(p).expect("the shell's test model");
+    let vars: String = extra
+        .iter()
+        .enumerate()
+        .map(|(k, (name, start))| {
+            format!(
+                "<ScalarVariable name=\"{name}\" valueReference=\"{}\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\" description=\"{name}\"><Real start=\"{start}\"/></ScalarVariable>\n",
+                6 + k
+            )
+        })
+        .collect();
+    xml.replacen(
+        "  </ModelVariables>",
+        &format!("{vars}  </ModelVariables>"),
+        1,
+    )
+}
+
+fn generate(build: &Build, xml: &str, name: &str) -> Result<String, String> {
+    let dir = std::env::temp_dir().join(format!("codegen-mapped-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let (src, out) = (dir.join("modelDescription.xml"), dir.join("variables.rs"));
+    std::fs::write(&src, xml).expect("write");
+    let result = build.generate_file(&src, &out);
+    let code = std::fs::read_to_string(&out);
+    std::fs::remove_dir_all(&dir).expect("clean up");
+    result.map(|()| code.expect("generated"))
+}
+
+#[test]
+fn an_indexed_family_is_one_struct_literal_per_index_in_the_xml_order() {
+    let xml = dahlquist_with(&[("C_p1", "1"), ("m1", "2"), ("C_p2", "3"), ("m2", "4")]);
+    let build = Build::new("unused").family("phase", "physics::Phase");
+    let code = generate(&build, &xml, "family").expect("valid");
+    assert!(
+        code.contains(
+            "pub fn phase(&self) -> [physics::Phase; 2] { [physics::Phase { c_p: self.c_p1, m: self.m1, }, physics::Phase { c_p: self.c_p2, m: self.m2, }] }"
+        ),
+        "{code}"
+    );
+    // without the declaration nothing is added
+    let plain = generate(&Build::new("unused"), &xml, "plain").expect("valid");
+    assert!(!plain.contains("fn phase"));
+}
+
+#[test]
+fn a_family_with_a_gap_is_refused_naming_the_missing_parameter() {
+    let xml = dahlquist_with(&[("m1", "1"), ("k1", "2"), ("m2", "3")]);
+    let build = Build::new("unused").family("phase", "physics::Phase");
+    let e = generate(&build, &xml, "gap").expect_err("k2 is missing");
+    assert!(e.contains("k1 but no k2"), "{e}");
+    let e = generate(&build, &dahlquist_with(&[]), "none").expect_err("no family");
+    assert!(e.contains("no indexed family"), "{e}");
+}
+
+#[test]
+fn a_selector_maps_onto_the_variants_of_its_items() {
+    let xml = dahlquist_with(&[]);
+    let e = generate(&Build::new("unused").selector("lambda", "E"), &xml, "sel")
+        .expect_err("lambda is a Real");
+    assert!(e.contains("lambda is no selector"), "{e}");
+}
