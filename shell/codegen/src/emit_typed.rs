@@ -36,7 +36,7 @@ pub fn emit_typed(c: &mut String, d: &Description) {
         &inputs,
     );
     input_slots(c, &inputs);
-    directional(c, d);
+    crate::emit_directional::directional(c, d);
     computed(c, d);
     standard_value(c, d);
 }
@@ -114,75 +114,6 @@ fn computed(c: &mut String, d: &Description) {
          \x20   /// This variable as one the model computes, if it is one.\n\
          \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
          \x20   pub fn computed(self) -> Option<Computed> {{ Some(match self {{ {arms}_ => return None }}) }}\n}}"
-    );
-}
-
-/// The unknowns of fmi2GetDirectionalDerivative in the order of their
-/// rows: the state derivatives, then the outputs that depend on a known;
-/// the outputs whose ModelStructure dependencies are empty (`dependencies=""`:
-/// `INTEGRALS`, the integrated energies, say), whose directional derivatives
-/// are 0; and `Direction`, a direction in the states and inputs.
-fn directional(c: &mut String, d: &Description) {
-    let var = |u: &crate::Unknown| &d.variables[u.index - 1];
-    let constant = |u: &&crate::Unknown| u.dependencies_given && u.dependencies.is_empty();
-    let rows: Vec<&Variable> = d
-        .derivatives
-        .iter()
-        .chain(d.outputs.iter().filter(|u| !constant(u)))
-        .map(var)
-        .collect();
-    let zero: Vec<&Variable> = d.outputs.iter().filter(constant).map(var).collect();
-    let n = rows.len();
-    let names = |vs: &[&Variable]| -> String {
-        vs.iter()
-            .map(|v| format!("Var::{}", v.ident))
-            .collect::<Vec<_>>()
-            .join(", ")
-    };
-    let arms: String = rows
-        .iter()
-        .enumerate()
-        .map(|(k, v)| format!("Var::{} => {k}, ", v.ident))
-        .collect();
-    let zero_arms: String = zero
-        .iter()
-        .enumerate()
-        .map(|(k, v)| format!("Var::{} => {k}, ", v.ident))
-        .collect();
-    let _ = writeln!(
-        c,
-        "\n/// The unknowns of fmi2GetDirectionalDerivative that depend on a known, in\n\
-         /// the order of their rows: the state derivatives, then those outputs.\n\
-         pub const UNKNOWNS: [Var; {n}] = [{rows}];\n\
-         /// Number of [`UNKNOWNS`].\npub const N_UNKNOWNS: usize = {n};\n\n\
-         /// The outputs whose ModelStructure dependencies are empty (`dependencies=\"\"`):\n\
-         /// integrals over a run (a ledger's energies), not functions of the present\n\
-         /// states and inputs, so their directional derivatives are 0. In the XML's order.\n\
-         pub const INTEGRALS: [Var; {nz}] = [{integrals}];\n\
-         /// Number of [`INTEGRALS`].\npub const N_INTEGRALS: usize = {nz};\n\n\
-         impl Var {{\n\
-         \x20   /// The row of this variable in [`UNKNOWNS`], if it is one.\n\
-         \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
-         \x20   pub fn unknown_row(self) -> Option<usize> {{ Some(match self {{ {arms}_ => return None }}) }}\n\
-         \x20   /// The index of this output in [`INTEGRALS`], if it is one.\n\
-         \x20   #[allow(unreachable_patterns, unreachable_code)]\n\
-         \x20   pub fn integral(self) -> Option<usize> {{ Some(match self {{ {zero_arms}_ => return None }}) }}\n}}\n\n\
-         /// A direction in the continuous states and the inputs, for fmi2GetDirectionalDerivative.\n\
-         #[derive(Debug, Clone, Copy, PartialEq)]\n\
-         pub struct Direction {{\n    pub dx: [f64; N_STATES],\n    pub du: [f64; N_INPUTS],\n}}\n\n\
-         impl Default for Direction {{\n\
-         \x20   fn default() -> Self {{ Direction {{ dx: [0.0; N_STATES], du: [0.0; N_INPUTS] }} }}\n}}\n\n\
-         impl Direction {{\n\
-         \x20   /// Adds `dv` along the known `v`; `Err` names `v` if it is neither a\n\
-         \x20   /// continuous state nor an input.\n\
-         \x20   pub fn add(&mut self, v: Var, dv: f64) -> Result<(), String> {{\n\
-         \x20       if let Some(k) = v.state() {{ self.dx[k] += dv }}\n\
-         \x20       else if let Some(k) = Inputs::slot(v) {{ self.du[k] += dv }}\n\
-         \x20       else {{ return Err(format!(\"{{}} is neither a continuous state nor a continuous input: it cannot be a known of fmi2GetDirectionalDerivative\", v.info().name)) }}\n\
-         \x20       Ok(())\n    }}\n}}",
-        rows = names(&rows),
-        nz = zero.len(),
-        integrals = names(&zero),
     );
 }
 

@@ -8,9 +8,13 @@
 //! typed side (module `emit_typed`): a Rust enum per selector (its items read from
 //! its description), the `Parameters` and `Inputs` structs with one field per
 //! parameter and per input, their start values, get and set by `Var`, and
-//! the inputs' slots.
+//! the inputs' slots; and the directional derivatives (module
+//! `emit_directional`): the rows of ModelStructure (`UNKNOWNS`,
+//! `INTEGRALS`), `Direction`, and `directional_rows`, the one dispatch of
+//! fmi2GetDirectionalDerivative onto a model's rows.
 
 mod emit;
+mod emit_directional;
 mod emit_typed;
 mod parse;
 mod validate;

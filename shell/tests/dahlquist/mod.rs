@@ -216,6 +216,9 @@ impl fmi2_shell::Model for Dahlquist {
         fmi2_shell::stability::forward_euler_limit([(self.lambda, 0.0)])
     }
 
+    /// The rows of the description's UNKNOWNS, [der(x), y]: the Jacobian
+    /// [[λ, 1], [1, 0]] along the direction (the generated dispatch picks
+    /// the rows the call asks for).
     fn directional_derivative(
         &mut self,
         unknown: &[u32],
@@ -223,19 +226,9 @@ impl fmi2_shell::Model for Dahlquist {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Result<(), String> {
-        let partial = |of: u32, by: u32| match (of, by) {
-            (o, b) if o == Var::der_x as u32 && b == Var::x as u32 => self.lambda,
-            (o, b) if o == Var::der_x as u32 && b == Var::u as u32 => 1.0,
-            (o, b) if o == Var::y as u32 && b == Var::x as u32 => 1.0,
-            _ => 0.0,
-        };
-        for (slot, &of) in dv_unknown.iter_mut().zip(unknown) {
-            *slot = known
-                .iter()
-                .zip(dv_known)
-                .map(|(&by, &seed)| partial(of, by) * seed)
-                .sum();
-        }
-        Ok(())
+        vars::directional_rows(unknown, known, dv_known, dv_unknown, |d, _| {
+            let (dx, du) = (d.dx[vars::state::x], d.du[vars::input::u]);
+            Ok([self.lambda * dx + du, dx])
+        })
     }
 }
