@@ -8,12 +8,16 @@
 //! typed side (module `emit_typed`): a Rust enum per selector (its items read from
 //! its description), the `Parameters` and `Inputs` structs with one field per
 //! parameter and per input, their start values, get and set by `Var`, and
-//! the inputs' slots. A build.rs may declare more with [`Build`]: the
-//! mappings of the generated `Parameters` onto the physics' own types
-//! (module `emit_mapped`: an indexed family `m1, m2, ...` onto one struct
-//! per index, a selector onto the physics' enum).
+//! the inputs' slots; and the directional derivatives (module
+//! `emit_directional`): the rows of ModelStructure (`UNKNOWNS`,
+//! `INTEGRALS`), `Direction`, and `directional_rows`, the one dispatch of
+//! fmi2GetDirectionalDerivative onto a model's rows. A build.rs may declare
+//! more with [`Build`]: the mappings of the generated `Parameters` onto the
+//! physics' own types (module `emit_mapped`: an indexed family `m1, m2, ...`
+//! onto one struct per index, a selector onto the physics' enum).
 
 mod emit;
+mod emit_directional;
 mod emit_mapped;
 mod emit_typed;
 mod parse;
