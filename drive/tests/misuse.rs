@@ -38,7 +38,7 @@ fn input_derivatives_are_refused_for_every_input_with_the_order_rule() {
         assert!(
             log.contains("fmi2SetRealInputDerivatives")
                 && log.contains(info.name)
-                && log.contains("order 1 to 0"),
+                && log.contains("takes no input derivatives"),
             "{}: {log}",
             info.name
         );

@@ -499,8 +499,8 @@ fn a_step_beyond_the_exponent_bound_names_a_step_that_passes() {
 /// Issue 23 item 2 on USMStator: its inputs cannot be carried past their
 /// bounds along input derivatives, because it takes none
 /// (canInterpolateInputs = false, the shell's MAX_INPUT_DERIVATIVE_ORDER
-/// 0): fmi2SetRealInputDerivatives is refused with fmi2Error naming the
-/// order rule for every continuous input, and nothing of it reaches a
+/// 0): fmi2SetRealInputDerivatives is refused with fmi2Error saying it
+/// takes none, for every continuous input, and nothing of it reaches a
 /// step. (The shell's bound check along derivatives, which USMContact's
 /// tests/fmi_abi/reliability.rs exercises, would apply unchanged if the
 /// model ever declared an order: it reads Model::input_polynomial.)
@@ -521,7 +521,7 @@ fn input_derivatives_are_refused_so_no_step_carries_an_input_past_its_bound() {
         assert!(
             m.contains("fmi2SetRealInputDerivatives")
                 && m.contains(info.name)
-                && m.contains("order 1 to 0"),
+                && m.contains("takes no input derivatives"),
             "{}: {m}",
             info.name
         );

@@ -32,6 +32,11 @@ pub unsafe fn fmi2SetRealInputDerivatives<M: Model>(
         for ((&r, &k), &x) in vrs.iter().zip(orders).zip(vals) {
             let v = derivative_var::<M>(r, crate::Causality::Input)?;
             let name = crate::Variable::info(v).name;
+            if max == 0 {
+                return Err(Failure::Error(format!(
+                    "order {k} for {name}: this FMU takes no input derivatives (canInterpolateInputs = false in its description)"
+                )));
+            }
             if !(1..=max).contains(&k) {
                 return Err(Failure::Error(format!(
                     "order {k} for {name}: input derivatives of order 1 to {max} are supported"
