@@ -247,6 +247,10 @@ impl Polynomial {
 /// the longest step from t0 that stays within it.
 pub fn check_step<M: crate::Model>(model: &M, t0: f64, h: f64) -> crate::CallResult {
     use crate::{Causality, Num, Value, VarType, Variable};
+    if M::MAX_INPUT_DERIVATIVE_ORDER == 0 {
+        // fmi2SetRealInputDerivatives refuses every call: no input varies
+        return Ok(());
+    }
     for vr in 0..M::description().variables.len() as u32 {
         let Some(v) = M::Var::from_vr(vr) else {
             continue;
