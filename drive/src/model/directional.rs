@@ -1,60 +1,35 @@
-//! fmi2GetDirectionalDerivative from the physics' `directional` module: the
-//! state derivatives from the exact Jacobians ∂f/∂x and ∂f/∂u; the outputs
-//! that are states (w_R, ω_R, φ_R) and the two the rotor's rows give
-//! exactly, M_R = J ω̇_R + M_L (10) and F_Rz = m_R ẅ_R + d_Z ẇ_R + F_N (9);
-//! the energies 0 (integrals over the run); every other output by central
-//! differences of the physics' outputs, within 1e-7 of the closed form of
-//! ŵ1 in both formulations (tests/fmu.rs), not at the contact's kinks.
-//! The input k_drift is no input of the physics (the model drifts the
-//! stiffness of its parameters, k_i (1 + k_drift)): the right-hand side is
-//! affine in it (stator rows k_i w_i, envelope H = K − ω²M + jωD; the
-//! contact sees the states only), so one difference of unit step is its
-//! column to rounding; the outputs' by central differences as the rest.
+//! The rows of fmi2GetDirectionalDerivative (the description's UNKNOWNS,
+//! dispatched by the generated `vars::directional_rows`) from the physics'
+//! `directional` module: the state derivatives from the exact Jacobians
+//! ∂f/∂x and ∂f/∂u; the two outputs the rotor's rows give exactly,
+//! M_R = J ω̇_R + M_L (10) and F_Rz = m_R ẅ_R + d_Z ẇ_R + F_N (9); every
+//! other computed output by central differences of the physics' outputs,
+//! within 1e-7 of the closed form of ŵ1 in both formulations
+//! (tests/fmu.rs), not at the contact's kinks. (The outputs that are states
+//! and the energies the generated dispatch answers.) The input k_drift is
+//! no input of the physics (the model drifts the stiffness of its
+//! parameters, k_i (1 + k_drift)): the right-hand side is affine in it
+//! (stator rows k_i w_i, envelope H = K − ω²M + jωD; the contact sees the
+//! states only), so one difference of unit step is its column to rounding;
+//! the outputs' by central differences as the rest.
 #![forbid(unsafe_code)]
-use super::variables::drive_params;
-use super::variables::{output, state_map, to_fmu};
-use super::vars::{input, state, Direction, Var};
+use super::variables::{drive_inputs, drive_params, output, state_map, to_fmu};
+use super::vars::{input, state, Computed, Direction, Inputs, Wanted, N_STATES, N_UNKNOWNS};
 use super::UsmDrive;
-use crate::directional::{self, output_differences, rhs_along, RELATIVE_STEP};
-use crate::{input_jacobian, ledger, outputs, rhs, DriveParams, N};
-
-/// The FMU's inputs in the physics' column order ([`input_jacobian::input`]).
-const INPUT_COLUMNS: [usize; input_jacobian::NU] = [
-    input::V_dc,
-    input::f_s,
-    input::phase_shift,
-    input::F_N,
-    input::M_L,
-    input::V_ratio2,
-];
-const _: () = assert!(
-    input_jacobian::input::V_DC == 0
-        && input_jacobian::input::F_S == 1
-        && input_jacobian::input::PHASE_SHIFT == 2
-        && input_jacobian::input::F_N == 3
-        && input_jacobian::input::M_L == 4
-        && input_jacobian::input::V_RATIO2 == 5
-);
+use crate::directional::{self, input_array, output_differences, rhs_along, RELATIVE_STEP};
+use crate::{ledger, outputs, rhs, DriveParams, N};
 
 impl UsmDrive {
-    /// The shell's fmi2GetDirectionalDerivative (it checked the references,
-    /// their kinds and the lengths).
-    pub(super) fn directional(
+    /// The rows of `UNKNOWNS` along `d` (those `wanted`; the others 0).
+    pub(super) fn directional_rows(
         &self,
-        unknown: &[u32],
-        known: &[u32],
-        dv_known: &[f64],
-        dv_unknown: &mut [f64],
-    ) -> Result<(), String> {
-        let mut d = Direction::default();
-        for (&vr, &dv) in known.iter().zip(dv_known) {
-            d.add(var(vr)?, dv)?;
-        }
+        d: &Direction,
+        wanted: &Wanted,
+    ) -> Result<[f64; N_UNKNOWNS], String> {
         let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
-        let map = state_map(p.formulation);
         let along = directional::Direction {
-            dx: map.map(|k| d.dx[k]),
-            du: INPUT_COLUMNS.map(|k| d.du[k]),
+            dx: state_map(p.formulation).map(|k| d.dx[k]),
+            du: input_array(&drive_inputs(&Inputs::from_array(d.du))),
         };
         let dk = d.du[input::k_drift];
         let mut along_rhs = rhs_along(&p, &u, &self.level, &x, &along);
@@ -67,26 +42,19 @@ impl UsmDrive {
                 along_rhs[r] += dk * (f1[r] - f0[r]);
             }
         }
-        let row = to_fmu(p.formulation, &along_rhs);
-        let mut differences = None;
-        let mut drift = None;
-        for (out, &vr) in dv_unknown.iter_mut().zip(unknown) {
-            let v = var(vr)?;
-            *out = match (v.derivative(), v.state(), v) {
-                (Some(k), _, _) => row[k],
-                (_, Some(k), _) => d.dx[k],
-                (_, _, Var::M_R) => p.rotor.j * row[state::omega_R] + d.du[input::M_L],
-                (_, _, Var::F_Rz) => {
-                    p.rotor.m_r * row[state::w_R_dot]
+        let rate = to_fmu(p.formulation, &along_rhs);
+        let mut rows = [0.0; N_UNKNOWNS];
+        rows[..N_STATES].copy_from_slice(&rate);
+        let (gain, mut differences, mut drift) = (self.params.sensor_gain, None, None);
+        for (r, c) in wanted.computed() {
+            rows[r] = match c {
+                Computed::M_R => p.rotor.j * rate[state::omega_R] + d.du[input::M_L],
+                Computed::F_Rz => {
+                    p.rotor.m_r * rate[state::w_R_dot]
                         + p.rotor.d_z * d.dx[state::w_R_dot]
                         + d.du[input::F_N]
                 }
-                _ if v.integral().is_some() => 0.0,
                 _ => {
-                    let c = v
-                        .computed()
-                        .ok_or_else(|| format!("{} is not an unknown", v.info().name))?;
-                    let gain = self.params.sensor_gain;
                     let of_state_and_inputs = differences
                         .get_or_insert_with(|| output_differences(&p, &u, &self.level, &x, &along))
                         .of(|o, e| output(c, o, e, gain));
@@ -109,23 +77,13 @@ impl UsmDrive {
                 }
             };
         }
-        Ok(())
+        Ok(rows)
     }
-}
 
-impl UsmDrive {
     /// The drive's parameters at k_drift moved by `by`.
     fn drifted(&self, by: f64) -> DriveParams {
         let mut u = self.inputs;
         u.k_drift += by;
         drive_params(&self.params, &u)
     }
-}
-
-/// The variable of value reference `vr` (the shell checked it is one).
-fn var(vr: u32) -> Result<Var, String> {
-    Var::ALL
-        .get(vr as usize)
-        .copied()
-        .ok_or_else(|| format!("value reference {vr} is not a variable"))
 }

@@ -326,7 +326,9 @@ impl fmi2_shell::Model for UsmDrive {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Result<(), String> {
-        self.directional(unknown, known, dv_known, dv_unknown)
+        vars::directional_rows(unknown, known, dv_known, dv_unknown, |d, wanted| {
+            self.directional_rows(d, wanted)
+        })
     }
 
     /// Checks every field of a restored or deserialised state
