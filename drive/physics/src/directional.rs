@@ -7,7 +7,7 @@
 //! least 1).
 use crate::input_jacobian::{input_jacobian, NU};
 use crate::jacobian::jacobian;
-use crate::{ledger, nominals, outputs, DriveParams, Inputs, Outputs, N};
+use crate::{nominals, outputs, DriveParams, Inputs, Outputs, N};
 
 /// A direction: `dx` in [`crate::state`] order, `du` in
 /// [`crate::input_jacobian::input`] order.
@@ -91,7 +91,7 @@ pub fn output_differences(
     let at = |s: f64| {
         let x: [f64; N] = std::array::from_fn(|k| x[k] + s * eps * d.dx[k]);
         let u = inputs_from(std::array::from_fn(|k| u0[k] + s * eps * d.du[k]));
-        (outputs(p, &u, level, &x), ledger::stored(p, &u, &x).total())
+        outputs::with_stored(p, &u, level, &x)
     };
     Differences {
         ahead: at(1.0),

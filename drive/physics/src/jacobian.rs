@@ -18,6 +18,15 @@ use usm_stator_physics::instantaneous::{self as inst, idx, W, W_DOT};
 /// A full Jacobian of the drive.
 pub type Matrix = [[f64; N]; N];
 
+/// The eigenvalues λ = (Re, Im) of [`jacobian`] at (x, u): the modes of
+/// the linearisation, whose fastest sets an explicit importer's step limit
+/// (θ and φ_R enter no derivative: eigenvalues 0).
+pub fn eigenvalues(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Vec<(f64, f64)> {
+    let j = jacobian(p, u, x);
+    let l = nalgebra::SMatrix::<f64, N, N>::from_fn(|r, c| j[r][c]).complex_eigenvalues();
+    l.iter().map(|l| (l.re, l.im)).collect()
+}
+
 /// ∂f/∂x of the chosen formulation at (x, u); `level` as in [`crate::rhs`]
 /// (the square wave's levels do not enter it: between switchings the
 /// source is constant).

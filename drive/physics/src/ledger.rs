@@ -56,6 +56,18 @@ pub const E_AXIAL_DAMPING: usize = 11;
 pub const E_PRELOAD: usize = 12;
 /// The retuning jumps of the envelope's stored energy.
 pub const E_RETUNE: usize = 13;
+/// The losses, which only grow: coils, ceramic, modal and axial damping.
+pub const LOSSES: [usize; 4] = [E_COPPER, E_DIELECTRIC, E_DAMPING, E_AXIAL_DAMPING];
+/// The loosest solver tolerance at which the ledger closes to 1e-8 of
+/// the input over a run: a Co-Simulation step integrates at
+/// [`solver_tolerance`].
+pub const TOLERANCE: f64 = 1e-8;
+
+/// The solver tolerance for the `requested` one: at most [`TOLERANCE`].
+pub fn solver_tolerance(requested: f64) -> f64 {
+    requested.min(TOLERANCE)
+}
+
 /// Names of the entries (the FMU's output names).
 pub const NAMES: [&str; NE] = [
     "E_in",

@@ -143,6 +143,24 @@ impl DriveParams {
             _ => Ok(()),
         }
     }
+
+    /// Whether the drive can start at (x, u): a law the formulation takes
+    /// ([`DriveParams::check_law`]) and, in the envelope, one with an
+    /// answer there ([`envelope::law_answers`]).
+    pub fn check_start(&self, u: &Inputs, x: &[f64; N]) -> Result<(), String> {
+        self.check_law()?;
+        if self.formulation == Formulation::Envelope {
+            envelope::law_answers(self, u, x)?;
+        }
+        Ok(())
+    }
+
+    /// Whether the square wave switches (formulation 1 with the square
+    /// wave: the drive's only discrete behaviour, at the instants
+    /// [`step::next_switch`] gives).
+    pub fn switches(&self) -> bool {
+        self.formulation == Formulation::Instantaneous && self.stator.waveform == Waveform::Square
+    }
 }
 
 impl Default for DriveParams {

@@ -43,6 +43,19 @@ pub struct Outputs {
     pub stick_fraction: f64,
 }
 
+impl Outputs {
+    /// The friction loss p_t − P_m: the contact's dissipation (≥ 0).
+    pub fn p_friction(&self) -> f64 {
+        self.powers[crate::ledger::E_T] - self.powers[crate::ledger::E_M]
+    }
+}
+
+/// [`outputs`] and the stored energy ([`crate::ledger::stored`]), J.
+pub fn with_stored(p: &DriveParams, u: &Inputs, level: &[f64; 2], x: &[f64; N]) -> (Outputs, f64) {
+    let e = crate::ledger::stored(p, u, x).total();
+    (outputs(p, u, level, x), e)
+}
+
 /// The outputs at state x (`level`: the square wave's, formulation 1).
 pub fn outputs(p: &DriveParams, u: &Inputs, level: &[f64; 2], x: &[f64; N]) -> Outputs {
     let (dx, powers) = rhs_and_powers(p, u, level, x);

@@ -17,7 +17,7 @@ use super::variables::{drive_inputs, drive_params, output, state_map, to_fmu};
 use super::vars::{input, state, Computed, Direction, Inputs, Wanted, N_STATES, N_UNKNOWNS};
 use super::UsmDrive;
 use crate::directional::{self, input_array, output_differences, rhs_along, RELATIVE_STEP};
-use crate::{ledger, outputs, rhs, DriveParams, N};
+use crate::{outputs, rhs, DriveParams, N};
 
 impl UsmDrive {
     /// The rows of `UNKNOWNS` along `d` (those `wanted`; the others 0).
@@ -65,8 +65,7 @@ impl UsmDrive {
                             let [(a, ea), (b, eb)] = *drift.get_or_insert_with(|| {
                                 [1.0, -1.0].map(|s| {
                                     let p = self.drifted(s * RELATIVE_STEP);
-                                    let e = ledger::stored(&p, &u, &x).total();
-                                    (outputs(&p, &u, &self.level, &x), e)
+                                    outputs::with_stored(&p, &u, &self.level, &x)
                                 })
                             });
                             of_state_and_inputs

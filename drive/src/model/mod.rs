@@ -6,33 +6,27 @@
 //! control, its work budget answered by fmi2Discard). Safe code, no
 //! physics: everything computed is the physics crate's.
 #![forbid(unsafe_code)]
-use fmi2_shell::{
-    step_that_fits, CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode,
-    ModelDescription, Value,
-};
+use fmi2_shell::stability::forward_euler_limit;
+use fmi2_shell::{step_that_fits, CallResult, Category, Derived, Experiment, Failure};
+use fmi2_shell::{Interface, Logger, Mode, ModelDescription, Value};
 use serde::{Deserialize, Serialize};
 
 mod directional;
-mod stability;
 mod validate;
 pub mod variables;
 pub mod vars;
 
+use crate::jacobian::eigenvalues;
 use crate::ledger::{self, Energies};
-use crate::{levels_at, outputs, rhs, step, DriveParams, Formulation, Outputs, State, Stepper, N};
+use crate::{levels_at, outputs, rhs, step, DriveParams, Outputs, State, Stepper, N};
 use variables::{drive_inputs, drive_params, state_map, to_fmu, Inputs, Parameters};
 use vars::{state, Var, DEFAULT_TOLERANCE, N_STATES};
 
 /// The Co-Simulation solver's tolerance: the experiment's (the
-/// DefaultExperiment's without one), at most 1e-8, where the ledger closes
-/// to 1e-8 of the input (`usm_drive_physics::step::Stepper::new`).
-pub const LEDGER_TOLERANCE: f64 = 1e-8;
-
-/// The solver tolerance of experiment `exp`.
+/// DefaultExperiment's without one), at most the ledger's
+/// (`usm_drive_physics::ledger::solver_tolerance`).
 pub fn solver_tolerance(exp: &Experiment) -> f64 {
-    exp.tolerance
-        .unwrap_or(DEFAULT_TOLERANCE)
-        .min(LEDGER_TOLERANCE)
+    ledger::solver_tolerance(exp.tolerance.unwrap_or(DEFAULT_TOLERANCE))
 }
 
 /// What the current time, states and inputs give (derived, not state).
@@ -106,12 +100,6 @@ impl UsmDrive {
         self.invalidate();
     }
 
-    /// Whether the square wave switches (the model's only discrete behaviour).
-    fn switches(&self) -> bool {
-        let p = self.drive_params();
-        p.formulation == Formulation::Instantaneous && p.stator.waveform == crate::Waveform::Square
-    }
-
     fn update_levels(&mut self) {
         self.level = levels_at(&self.drive_inputs().drive(), self.x[state::theta]);
     }
@@ -145,10 +133,11 @@ impl UsmDrive {
     fn outputs(&mut self) -> (Outputs, f64) {
         let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
         let level = &self.level;
-        *self.cache.0.outputs.get_or_insert_with(|| {
-            let e = ledger::stored(&p, &u, &x).total();
-            (outputs(&p, &u, level, &x), e)
-        })
+        *self
+            .cache
+            .0
+            .outputs
+            .get_or_insert_with(|| outputs::with_stored(&p, &u, level, &x))
     }
 
     /// A step the stepper refused: the state is left as it was.
@@ -249,10 +238,7 @@ impl fmi2_shell::Model for UsmDrive {
         self.initial_states()?;
         self.initializing = false;
         let p = self.drive_params();
-        p.check_law()?;
-        if p.formulation == Formulation::Envelope {
-            crate::envelope::law_answers(&p, &self.drive_inputs(), &self.physics_x())?;
-        }
+        p.check_start(&self.drive_inputs(), &self.physics_x())?;
         self.stepper = Some(Stepper::new(solver_tolerance(exp), p.formulation)?);
         // E at initialisation: a change of f_s before the first step is a
         // retuning too (E_retune)
@@ -303,14 +289,17 @@ impl fmi2_shell::Model for UsmDrive {
         Ok(())
     }
 
+    /// h* over the eigenvalues of the physics' exact Jacobian at the
+    /// current point (issue 23, item 7; the shell warns with it).
     fn explicit_step_limit(&mut self) -> Option<f64> {
-        self.forward_euler_limit()
+        let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
+        forward_euler_limit(eigenvalues(&p, &u, &x))
     }
 
     /// The square wave's switching instants are time events: the level
     /// after the current instant, and the next instant.
     fn new_discrete_states(&mut self) -> Option<f64> {
-        if !self.switches() {
+        if !self.drive_params().switches() {
             return None;
         }
         self.update_levels();

@@ -1,5 +1,6 @@
 //! The model's own unit tests (the C ABI's are in drive/tests/).
 use super::*;
+use crate::Formulation;
 use fmi2_shell::Model;
 
 #[test]
@@ -198,4 +199,36 @@ fn the_envelope_steps_with_the_compliant_law_from_a_running_wave() {
     }
     let stick = m.get(Var::stick_fraction).unwrap().as_f64();
     assert!(stick > 0.0 && stick < 1.0, "{stick}");
+}
+
+/// The FMU state of each physics entry, by name: the physics' order
+/// (`usm_drive_physics::state`) written out here, independently of
+/// `variables::physics_order`'s arithmetic on the XML's order.
+#[test]
+fn each_physics_state_maps_onto_the_fmu_state_of_its_name() {
+    let stator = [
+        (
+            "inst_",
+            ["i1", "uC1", "w1", "w1_dot", "i2", "uC2", "w2", "w2_dot"],
+        ),
+        (
+            "env_",
+            [
+                "q1_s", "q1_c", "w1_s", "w1_c", "q2_s", "q2_c", "w2_s", "w2_c",
+            ],
+        ),
+    ];
+    let rotor = ["theta", "w_R", "w_R_dot", "omega_R", "phi_R"];
+    for (f, (prefix, names)) in [Formulation::Instantaneous, Formulation::Envelope]
+        .into_iter()
+        .zip(stator)
+    {
+        let want = names.iter().map(|n| format!("{prefix}{n}"));
+        let want: Vec<String> = want.chain(rotor.iter().map(|n| n.to_string())).collect();
+        let got: Vec<&str> = state_map(f)
+            .iter()
+            .map(|&i| vars::STATES[i].info().name)
+            .collect();
+        assert_eq!(got, want, "{f:?}");
+    }
 }

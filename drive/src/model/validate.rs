@@ -86,12 +86,6 @@ fn check_levels(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), St
 fn check_energies(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), String> {
     let integrated = interface == Interface::CoSimulation && !before_initialisation(mode);
     let scale: f64 = m.energy.iter().map(|e| e.abs()).sum();
-    let losses = [
-        ledger::E_COPPER,
-        ledger::E_DIELECTRIC,
-        ledger::E_DAMPING,
-        ledger::E_AXIAL_DAMPING,
-    ];
     for (k, (e, var)) in m.energy.iter().zip(INTEGRALS).enumerate() {
         let name = var.info().name;
         if !e.is_finite() || (!integrated && *e != 0.0) {
@@ -100,7 +94,7 @@ fn check_energies(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), 
                 Num(*e)
             ));
         }
-        if losses.contains(&k) && *e < -1e-9 * scale {
+        if ledger::LOSSES.contains(&k) && *e < -1e-9 * scale {
             return Err(format!(
                 "{name} = {} J is negative: a loss only grows (rounding allows -1e-9 of the energies' scale, {} J)",
                 Num(*e),

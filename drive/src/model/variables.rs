@@ -15,38 +15,32 @@ use crate::{
 use usm_drive_physics::N;
 
 /// The FMU state of each entry of the physics' state vector
-/// (`usm_drive_physics::state` order), formulation 1.
-const INSTANTANEOUS: [usize; N] = [
-    state::inst_i1,
-    state::inst_uC1,
-    state::inst_w1,
-    state::inst_w1_dot,
-    state::inst_i2,
-    state::inst_uC2,
-    state::inst_w2,
-    state::inst_w2_dot,
-    state::theta,
-    state::w_R,
-    state::w_R_dot,
-    state::omega_R,
-    state::phi_R,
-];
-/// The same for formulation 2 (per phase Q_s, Q_c, W_s, W_c).
-const ENVELOPE: [usize; N] = [
-    state::env_q1_s,
-    state::env_q1_c,
-    state::env_w1_s,
-    state::env_w1_c,
-    state::env_q2_s,
-    state::env_q2_c,
-    state::env_w2_s,
-    state::env_w2_c,
-    state::theta,
-    state::w_R,
-    state::w_R_dot,
-    state::omega_R,
-    state::phi_R,
-];
+/// (`usm_drive_physics::state` order: the 8 stator states, then θ, w_R,
+/// ẇ_R, ω_R, φ_R) for the stator states starting at FMU state `stator`
+/// (the XML lists θ, the 8 instantaneous, the 8 envelope, then the rotor's).
+const fn physics_order(stator: usize) -> [usize; N] {
+    let mut map = [state::theta; N];
+    let mut k = 0;
+    while k < N {
+        map[k] = match k {
+            0..=7 => stator + k,
+            8 => state::theta,
+            _ => state::w_R + k - 9,
+        };
+        k += 1;
+    }
+    map
+}
+/// Formulation 1 (per phase i_L, u_C, w, ẇ) and 2 (Q_s, Q_c, W_s, W_c).
+const INSTANTANEOUS: [usize; N] = physics_order(state::inst_i1);
+const ENVELOPE: [usize; N] = physics_order(state::env_q1_s);
+const _: () = assert!(
+    INSTANTANEOUS[7] == state::inst_w2_dot
+        && ENVELOPE[4] == state::env_q2_s
+        && ENVELOPE[7] == state::env_w2_c
+        && ENVELOPE[12] == state::phi_R
+        && state::phi_R == state::w_R + 3
+);
 
 // The XML's integrals are the ledger's energies, in its order.
 const _: () = assert!(vars::N_INTEGRALS == ledger::NE && N_STATES == 21);
@@ -171,7 +165,7 @@ pub fn output(c: Computed, o: &Outputs, e_stored: f64, sensor_gain: f64) -> f64 
         Computed::p_t => pw[ledger::E_T],
         Computed::p_n => pw[ledger::E_N],
         Computed::P_m => pw[ledger::E_M],
-        Computed::P_friction => pw[ledger::E_T] - pw[ledger::E_M],
+        Computed::P_friction => o.p_friction(),
         Computed::P_load => pw[ledger::E_LOAD],
         Computed::P_axial => pw[ledger::E_AXIAL],
         Computed::P_axial_damping => pw[ledger::E_AXIAL_DAMPING],
