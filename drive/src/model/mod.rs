@@ -8,7 +8,7 @@
 #![forbid(unsafe_code)]
 use fmi2_shell::stability::forward_euler_limit;
 use fmi2_shell::{step_that_fits, CallResult, Category, Derived, Experiment, Failure};
-use fmi2_shell::{Interface, Logger, Mode, ModelDescription, Value};
+use fmi2_shell::{Interface, Logger, Mode, ModelDescription, StateView, Value};
 use serde::{Deserialize, Serialize};
 
 mod directional;
@@ -317,6 +317,18 @@ impl fmi2_shell::Model for UsmDrive {
     ) -> Result<(), String> {
         vars::directional_rows(unknown, known, dv_known, dv_unknown, |d, wanted| {
             self.directional_rows(d, wanted)
+        })
+    }
+
+    /// The states, their start values and the ledger's energies, which
+    /// Co-Simulation integrates, for the shell's checks.
+    fn state_view(&self, interface: Interface) -> Option<StateView<'_>> {
+        Some(StateView {
+            x: &self.x,
+            start: &self.start_x,
+            integrals: &self.energy,
+            integrating: interface == Interface::CoSimulation,
+            integrated_where: "in Co-Simulation",
         })
     }
 

@@ -103,7 +103,14 @@ fn stepped() -> (UsmDrive, Experiment) {
 #[test]
 fn a_restored_state_that_no_run_could_produce_is_refused_by_name() {
     let (m, exp) = stepped();
-    let cs = |m: &mut UsmDrive| m.validate(&exp, Mode::StepComplete, Interface::CoSimulation);
+    // as the shell's Instance::validate: its checks from the description,
+    // then the model's own
+    let check = |m: &mut UsmDrive, mode, interface| {
+        let view = m.state_view(interface).expect("USMDrive gives its state view");
+        fmi2_shell::state_check::check(&vars::DESCRIPTION, &view, mode, interface)?;
+        m.validate(&exp, mode, interface)
+    };
+    let cs = |m: &mut UsmDrive| check(m, Mode::StepComplete, Interface::CoSimulation);
     assert_eq!(cs(&mut m.clone()), Ok(()));
     type Edit = fn(&mut UsmDrive);
     let edits: [(&str, Edit); 7] = [
@@ -122,10 +129,8 @@ fn a_restored_state_that_no_run_could_produce_is_refused_by_name() {
         assert!(err.contains(what), "{what}: {err}");
     }
     // Model Exchange integrates no energy: a state with energies is refused
-    let err = m
-        .clone()
-        .validate(&exp, Mode::ContinuousTimeMode, Interface::ModelExchange)
-        .unwrap_err();
+    let me = (Mode::ContinuousTimeMode, Interface::ModelExchange);
+    let err = check(&mut m.clone(), me.0, me.1).unwrap_err();
     assert!(err.contains("where nothing integrates it"), "{err}");
 }
 

@@ -1,36 +1,20 @@
 //! The model's part of the one validation of an FMU state (the shell's
 //! `Instance::validate`, shared by fmi2SetFMUstate and
-//! fmi2DeSerializeFMUstate): every field of [`UsmDrive`] in its range and
-//! consistent with the others, the mode and the interface, or a message
-//! naming the first field that fails, its value and the rule. The shell has
+//! fmi2DeSerializeFMUstate): its own consistency rules, or a message naming
+//! the first field that fails, its value and the rule. The shell has
 //! checked the identity, the mode against the interface, the experiment, the
-//! time and every parameter and input through the setters' checks.
+//! time, every parameter and input through the setters' checks, and from
+//! the description (`fmi2_shell::state_check`, on [`UsmDrive`]'s
+//! `state_view`) the states and their start values (finite, in range, at
+//! their start in Instantiated) and the energies (finite, 0 where nothing
+//! integrates them).
 #![forbid(unsafe_code)]
+use fmi2_shell::state_check::before_initialisation;
 use fmi2_shell::{Experiment, Interface, Mode, Num};
 
 use super::vars::{state, INTEGRALS, STATES};
 use super::{solver_tolerance, UsmDrive};
 use crate::ledger;
-
-/// Before fmi2ExitInitializationMode: nothing has been integrated yet.
-fn before_initialisation(mode: Mode) -> bool {
-    matches!(mode, Mode::Instantiated | Mode::InitializationMode)
-}
-
-/// The first non-finite number of the states and their start values.
-fn check_finite(m: &UsmDrive) -> Result<(), String> {
-    for (k, (x, x0)) in m.x.iter().zip(&m.start_x).enumerate() {
-        let name = STATES[k].info().name;
-        if !x.is_finite() || !x0.is_finite() {
-            return Err(format!(
-                "x[{k}] ({name}) = {}, its start value {}: not finite",
-                Num(*x),
-                Num(*x0)
-            ));
-        }
-    }
-    Ok(())
-}
 
 /// Co-Simulation from initialisation on steps only the chosen
 /// formulation's states: the other formulation's stay at their start
@@ -80,24 +64,17 @@ fn check_levels(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), St
     Ok(())
 }
 
-/// The energies: finite; 0 where nothing integrates them (Model Exchange,
-/// before initialisation); the losses (coils, ceramic, modal and axial
-/// damping) not negative beyond the rounding of 1e-9 of the energies' scale.
-fn check_energies(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), String> {
-    let integrated = interface == Interface::CoSimulation && !before_initialisation(mode);
+/// The losses (coils, ceramic, modal and axial damping) not negative
+/// beyond the rounding of 1e-9 of the energies' scale.
+fn check_losses(m: &UsmDrive) -> Result<(), String> {
     let scale: f64 = m.energy.iter().map(|e| e.abs()).sum();
-    for (k, (e, var)) in m.energy.iter().zip(INTEGRALS).enumerate() {
-        let name = var.info().name;
-        if !e.is_finite() || (!integrated && *e != 0.0) {
+    for k in ledger::LOSSES {
+        let e = m.energy[k];
+        if e < -1e-9 * scale {
             return Err(format!(
-                "{name} = {} J in {mode:?} of {interface:?}: must be finite, and 0 where nothing integrates it (Model Exchange, before initialisation)",
-                Num(*e)
-            ));
-        }
-        if ledger::LOSSES.contains(&k) && *e < -1e-9 * scale {
-            return Err(format!(
-                "{name} = {} J is negative: a loss only grows (rounding allows -1e-9 of the energies' scale, {} J)",
-                Num(*e),
+                "{} = {} J is negative: a loss only grows (rounding allows -1e-9 of the energies' scale, {} J)",
+                INTEGRALS[k].info().name,
+                Num(e),
                 Num(scale)
             ));
         }
@@ -136,24 +113,14 @@ pub(super) fn check_fields(
     mode: Mode,
     interface: Interface,
 ) -> Result<(), String> {
-    check_finite(m)?;
     check_inactive(m, mode, interface)?;
     check_levels(m, mode, interface)?;
-    check_energies(m, mode, interface)?;
+    check_losses(m)?;
     check_initialised(m, exp, mode)?;
     if m.initializing != (mode == Mode::InitializationMode) {
         return Err(format!(
             "initializing = {} in {mode:?} (true exactly in Initialization Mode)",
             m.initializing
-        ));
-    }
-    let off_start = m.x.iter().zip(&m.start_x).position(|(x, x0)| x != x0);
-    if let (Mode::Instantiated, Some(k)) = (mode, off_start) {
-        return Err(format!(
-            "x[{k}] ({}) = {} differs from its start value {} in Instantiated (the states are their start values until initialisation)",
-            STATES[k].info().name,
-            Num(m.x[k]),
-            Num(m.start_x[k])
         ));
     }
     Ok(())

@@ -63,38 +63,19 @@ pub fn to_fmu(f: Formulation, v: &[f64; N]) -> [f64; N_STATES] {
     out
 }
 
-/// The drive's parameters from the FMU's, per mode and phase as
-/// USMStator's: the modal stiffness drifted by the input k_drift,
-/// k_i (1 + k_drift).
+/// The drive's parameters from the FMU's: the stator's per-phase family
+/// (`Parameters::phase`, generated as USMStator's) with the modal
+/// stiffness drifted by the input k_drift, k_i (1 + k_drift).
 pub fn drive_params(p: &Parameters, u: &Inputs) -> DriveParams {
     let stiffness = 1.0 + u.k_drift;
-    let phase_1 = PhaseParams {
-        m: p.m1,
-        k: p.k1 * stiffness,
-        d: p.d1,
-        alpha: p.alpha1,
-        c_p: p.c_p1,
-        r_s: p.r_s1,
-        l: p.l1,
-        r_l: p.r_l1,
-    };
-    let phase_2 = PhaseParams {
-        m: p.m2,
-        k: p.k2 * stiffness,
-        d: p.d2,
-        alpha: p.alpha2,
-        c_p: p.c_p2,
-        r_s: p.r_s2,
-        l: p.l2,
-        r_l: p.r_l2,
-    };
+    let phase = p.phase().map(|q| PhaseParams {
+        k: q.k * stiffness,
+        ..q
+    });
     DriveParams {
         stator: StatorParams {
-            phase: [phase_1, phase_2],
-            waveform: match p.waveform {
-                vars::Waveform::Square => usm_drive_physics::Waveform::Square,
-                vars::Waveform::Fundamental => usm_drive_physics::Waveform::Fundamental,
-            },
+            phase,
+            waveform: p.waveform.into(),
         },
         contact: ContactParams {
             n: p.n,
@@ -113,10 +94,7 @@ pub fn drive_params(p: &Parameters, u: &Inputs) -> DriveParams {
             vars::ContactLaw::Rigid => Law::Rigid,
             vars::ContactLaw::Compliant => Law::Compliant(Layer { ct_k: p.ct_k }),
         },
-        formulation: match p.formulation {
-            vars::Formulation::Instantaneous => Formulation::Instantaneous,
-            vars::Formulation::Envelope => Formulation::Envelope,
-        },
+        formulation: p.formulation.into(),
     }
 }
 
