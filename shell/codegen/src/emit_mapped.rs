@@ -13,7 +13,10 @@
 //!   lacks, does not compile;
 //! - a **selector's twin** ([`crate::Build::selector`]): `impl From<Selector>
 //!   for TYPE`, each item onto the variant of the same name (`square` →
-//!   `TYPE::Square`): an item without its variant does not compile.
+//!   `TYPE::Square`): an item without its variant does not compile;
+//! - a **record** ([`crate::Build::record`]): named Real parameters (or
+//!   inputs) onto one struct, `Parameters::NAME() -> TYPE` (`Inputs::`),
+//!   each name in lower case a field (`cN_k` → `cn_k`).
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
@@ -106,6 +109,56 @@ pub fn emit_selector(c: &mut String, d: &Description, name: &str, ty: &str) -> R
         "\nimpl From<{own}> for {ty} {{\n\
          \x20   /// `{name}`'s item as the physics' `{ty}` (declared in build.rs).\n\
          \x20   fn from(s: {own}) -> Self {{ match s {{ {arms}}} }}\n}}"
+    );
+    Ok(())
+}
+
+/// `Parameters::method() -> ty` (or `Inputs::`, if the variables are
+/// inputs): the struct literal `ty { name: self.name, ... }` of the Real
+/// variables `names`, each in lower case a field.
+pub fn emit_record(
+    c: &mut String,
+    d: &Description,
+    method: &str,
+    ty: &str,
+    names: &[String],
+) -> Result<(), String> {
+    let mut of = None;
+    let mut fields = String::new();
+    for name in names {
+        let v = d
+            .variables
+            .iter()
+            .find(|v| &v.name == name)
+            .ok_or_else(|| format!("record {method}: no variable {name}"))?;
+        let record = match v.causality {
+            Causality::Parameter => "Parameters",
+            Causality::Input => "Inputs",
+            _ => {
+                return Err(format!(
+                    "record {method}: {name} is neither a parameter nor an input"
+                ))
+            }
+        };
+        if v.ty != VarType::Real || !v.items.is_empty() {
+            return Err(format!("record {method}: {name} is not a Real"));
+        }
+        if of.is_some_and(|r| r != record) {
+            return Err(format!(
+                "record {method}: {name} is not of {}",
+                of.unwrap_or(record)
+            ));
+        }
+        of = Some(record);
+        let _ = write!(fields, "{0}: self.{0}, ", v.field());
+    }
+    let record = of.ok_or_else(|| format!("record {method}: no variables"))?;
+    let _ = writeln!(
+        c,
+        "\nimpl {record} {{\n\
+         \x20   /// {names} of modelDescription.xml as a `{ty}` (declared in build.rs).\n\
+         \x20   pub fn {method}(&self) -> {ty} {{ {ty} {{ {fields}}} }}\n}}",
+        names = names.join(", ")
     );
     Ok(())
 }

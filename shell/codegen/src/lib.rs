@@ -14,7 +14,8 @@
 //! fmi2GetDirectionalDerivative onto a model's rows. A build.rs may declare
 //! more with [`Build`]: the mappings of the generated `Parameters` onto the
 //! physics' own types (module `emit_mapped`: an indexed family `m1, m2, ...`
-//! onto one struct per index, a selector onto the physics' enum).
+//! onto one struct per index, a selector onto the physics' enum, named
+//! variables onto one struct).
 
 mod emit;
 mod emit_directional;
@@ -128,6 +129,8 @@ pub struct Build {
     families: Vec<(String, String)>,
     /// (selector's name in the XML, type) of [`Build::selector`].
     selectors: Vec<(String, String)>,
+    /// (method, type, variables) of [`Build::record`].
+    records: Vec<(String, String, Vec<String>)>,
 }
 
 impl Build {
@@ -150,6 +153,15 @@ impl Build {
     /// variants of `ty` of the same names in CamelCase.
     pub fn selector(mut self, name: &str, ty: &str) -> Self {
         self.selectors.push((name.into(), ty.into()));
+        self
+    }
+
+    /// `Parameters::method() -> ty` (`Inputs::` for inputs): the Real
+    /// parameters (or inputs) `names` as the struct literal
+    /// `ty { name: self.name, ... }`, each name in lower case a field.
+    pub fn record(mut self, method: &str, ty: &str, names: &[&str]) -> Self {
+        let names = names.iter().map(|n| n.to_string()).collect();
+        self.records.push((method.into(), ty.into(), names));
         self
     }
 
@@ -178,6 +190,9 @@ impl Build {
         }
         for (name, ty) in &self.selectors {
             emit_mapped::emit_selector(&mut code, &d, name, ty)?;
+        }
+        for (method, ty, names) in &self.records {
+            emit_mapped::emit_record(&mut code, &d, method, ty, names)?;
         }
         std::fs::write(out, code).map_err(|e| format!("{}: {e}", out.display()))
     }

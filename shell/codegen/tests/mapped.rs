@@ -70,3 +70,39 @@ fn a_selector_maps_onto_the_variants_of_its_items() {
         .expect_err("lambda is a Real");
     assert!(e.contains("lambda is no selector"), "{e}");
 }
+
+#[test]
+fn a_record_is_one_struct_literal_of_the_named_variables_in_lower_case() {
+    let xml = dahlquist_with(&[("cN_k", "1"), ("R_w", "2")]);
+    let build = Build::new("unused")
+        .record("contact", "physics::Contact", &["R_w", "cN_k"])
+        .record("drive", "physics::Drive", &["u"]);
+    let code = generate(&build, &xml, "record").expect("valid");
+    assert!(
+        code.contains(
+            "pub fn contact(&self) -> physics::Contact { physics::Contact { r_w: self.r_w, cn_k: self.cn_k, } }"
+        ),
+        "{code}"
+    );
+    // inputs give a method of Inputs
+    let inputs = code.split("impl Inputs {").skip(1).collect::<String>();
+    assert!(
+        inputs.contains("pub fn drive(&self) -> physics::Drive { physics::Drive { u: self.u, } }"),
+        "{code}"
+    );
+}
+
+#[test]
+fn a_record_of_no_variable_a_non_real_or_mixed_kinds_is_refused_by_name() {
+    let xml = dahlquist_with(&[("R_w", "2")]);
+    for (names, why) in [
+        (&["R_x"][..], "no variable R_x"),
+        (&["x"][..], "x is neither a parameter nor an input"),
+        (&["R_w", "u"][..], "u is not of Parameters"),
+        (&[][..], "no variables"),
+    ] {
+        let build = Build::new("unused").record("r", "T", names);
+        let e = generate(&build, &xml, "bad-record").expect_err(why);
+        assert!(e.contains(why), "{why}: {e}");
+    }
+}
