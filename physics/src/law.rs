@@ -109,7 +109,7 @@ pub fn compliant_evaluate(
 /// The partial derivatives of the eight averages of [`crate::Averaged`]
 /// (rows in its field order) in the rigid law's layout ([`AvgVar`]:
 /// w_R, ω_R, ŵ1, ŵ2, φm, f_s). The rigid law: [`period_average_jacobian`]
-/// as it is. The compliant law: [`period_average_partials`] (central
+/// as it is. The compliant law: [`period_average_partials`](crate::compliant::jacobian::period_average_partials) (central
 /// differences, [`STEP`]) for w_R, ω_R, ŵ1, ŵ2, φm; the rows of F_Rz and
 /// p_n, which depend on the pressure alone, the rigid law's (exact); and
 /// the f_s column exactly from the law's similarity in the carrier phase:
@@ -148,7 +148,7 @@ pub fn period_average_jacobian_counted(
     (j, 2 * rigid_units + compliant_units(n))
 }
 
-/// The compliant averages [`period_average_partials`] takes beside the
+/// The compliant averages [`period_average_partials`](crate::compliant::jacobian::period_average_partials) takes beside the
 /// value: a central difference in each of its five variables.
 const COMPLIANT_DIFFERENCES: usize = 10;
 
@@ -203,6 +203,7 @@ fn compliant_jacobian(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::average::period_average;
 
     fn rated(phi_m: f64, w2: f64) -> (ContactParams, Sinusoidal) {
         let exc = Sinusoidal {
@@ -212,6 +213,38 @@ mod tests {
             f_s: 45e3,
         };
         (ContactParams::TABLE_I, exc)
+    }
+
+    /// The counted twins give the same values to the bit and the work the
+    /// quadratures did: the rigid average's nodes (its report's), its
+    /// Jacobian's at 2 each, the compliant passages' field evaluations.
+    #[test]
+    fn the_counted_twins_count_what_the_quadratures_did() {
+        let (p, exc) = rated(-1.0, 0.7e-6);
+        let (a, units) = period_average_counted(&Law::Rigid, &p, &exc, 0.2e-6, 2.0);
+        let report = period_average_report(&p, &exc, 0.2e-6, 2.0);
+        assert_eq!(a.unwrap().avg, report.avg);
+        assert_eq!(units, report.evaluations as u64);
+        assert!(units > 12, "{units}");
+        let (j, ju) = period_average_jacobian_counted(&Law::Rigid, &p, &exc, 0.2e-6, 2.0);
+        assert_eq!(ju, 2 * j.unwrap().evaluations as u64);
+        let law = Law::Compliant(Layer { ct_k: 2.685e6 });
+        let (c, cu) = period_average_counted(&law, &p, &exc, 0.2e-6, 2.0);
+        assert_eq!(
+            c.unwrap(),
+            period_average_with(&law, &p, &exc, 0.2e-6, 2.0).unwrap()
+        );
+        // some 1 200-1 800 field evaluations, 4 a unit
+        assert!((200..1_000).contains(&cu), "{cu}");
+        let (_, cju) = period_average_jacobian_counted(&law, &p, &exc, 0.2e-6, 2.0);
+        assert!(cju > 10 * cu / 2, "eleven averages: {cju} against {cu}");
+        let ideal = Sinusoidal {
+            w2_hat: exc.w1_hat,
+            phi_m: -std::f64::consts::FRAC_PI_2,
+            ..exc
+        };
+        let (_, iu) = period_average_counted(&law, &p, &ideal, 0.2e-6, 2.0);
+        assert_eq!(iu, COMPLIANT_IDEAL_UNITS);
     }
 
     #[test]

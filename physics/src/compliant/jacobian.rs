@@ -4,7 +4,7 @@
 //!
 //! F_Rz depends on the pressure alone, which the layer leaves as the rigid
 //! law's, so its row is the rigid [`period_average_jacobian`]'s (exact). The
-//! other rows are central differences of [`period_average`], with the step
+//! other rows are central differences of [`period_average`](super::period_average), with the step
 //! of each variable a fixed fraction [`STEP`] of its scale (ŵ_max for w_R,
 //! ŵ1, ŵ2; v̂_h/R_w for ω_R; 1 rad for φm). Why that step: the truncation
 //! error is (h²/6)·f''' ≈ 2e-9 of the output's scale, and the averages'
@@ -87,9 +87,9 @@ pub fn steps(p: &ContactParams, exc: &Sinusoidal, step: f64) -> [f64; 5] {
     ]
 }
 
-/// [`period_average`] and its partials at w_R (m), ω_R (rad/s), with the
+/// [`period_average`](super::period_average) and its partials at w_R (m), ω_R (rad/s), with the
 /// steps the fraction `step` of the scales (see the module; [`STEP`] by
-/// default). Errors: those of [`period_average`] at any of the points.
+/// default). Errors: those of [`period_average`](super::period_average) at any of the points.
 pub fn period_average_partials(
     p: &ContactParams,
     layer: &Layer,
