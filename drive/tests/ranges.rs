@@ -69,9 +69,10 @@ fn cs_corner(inst: &str, formulation: i32, corner: &Corner, h: f64, n: usize) ->
 /// instantaneous formulation at 2e-5 s (its work budget refuses steps over
 /// about 0.45 ms at the defaults, and the corners at f_s = 1 MHz take 20
 /// periods per step), two steps each. 140 runs, about 60 s of CPU in a debug
-/// build; 10 envelope corners (C_p at 1e-10 and 1e-5, R_L at 1e4, alpha2 at
-/// 10, f_s at 1 MHz, all at their maxima) spend the work budget of a doStep
-/// (`step::WORK_BUDGET`) and are refused naming the step that fits.
+/// build; 10 envelope corners (C_p1, C_p2 at 1e-10 and 1e-5, R_L1, R_L2 at
+/// 1e4, alpha1, alpha2 at 10, f_s at 1 MHz, all at their maxima) spend the
+/// work budget of a doStep (`step::WORK_BUDGET`) and are refused naming the
+/// step that fits.
 const FULL: [(i32, f64, usize); 2] = [(2, 1e-3, 2), (1, 2e-5, 2)];
 
 /// The short set, a few seconds in a debug build: the envelope, one step
