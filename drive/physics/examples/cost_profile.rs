@@ -4,7 +4,8 @@
 //! steps, rejections, evaluations and Jacobians (one LU factorisation per
 //! attempt, accepted or rejected), and at its end the cost of one
 //! right-hand side and the contact evaluations of its period average.
-//! Also whether a steady state is held at the window's end.
+//! Also whether a steady state is held at the window's end and the
+//! ledger's residual from t = 0 (of the input); the whole run's counters.
 //! `cargo run --release -p usm_drive_physics --example cost_profile [-- TOL]`.
 //!
 //! With `inst` first (`-- inst [TOL]`): formulation 1 (square wave, as the
@@ -13,7 +14,9 @@
 //! period.
 use std::time::Instant;
 use usm_contact_physics::average::period_average_report;
-use usm_drive_physics::{envelope, rhs, state, DriveParams, Formulation, Inputs, State, Stepper};
+use usm_drive_physics::{
+    envelope, ledger, rhs, state, DriveParams, Formulation, Inputs, State, Stepper,
+};
 
 /// Formulation 1's first ms at 0.1 ms steps.
 fn instantaneous(tol: f64) {
@@ -62,6 +65,7 @@ fn main() {
     let mut u = Inputs::RATED;
     let tol = args.pop().map_or(1e-8, |a| a.parse().expect("a tolerance"));
     let mut s = State::at_rest(&p, &u).unwrap();
+    let s0 = s;
     let mut st = Stepper::new(tol, p.formulation).unwrap();
     let ends = [0.005, 0.02, 0.05, 0.1, 0.2, 0.5, 0.52, 0.6, 1.0];
     let (mut k, mut t_prev, mut prev) = (0usize, 0.0, st.stats());
@@ -90,7 +94,7 @@ fn main() {
         }
         let per = t1.elapsed().as_secs_f64() / n as f64;
         println!(
-            "{t_prev:.3}-{end:.3} s: wall {:.2} ms, steps {}, rejected {}, rhs {}, jacobians {}; at the end: omega_R {:.4}, w1 {:.4e}, w2 {:.4e}, phi_m {:.2} deg, rhs {:.2} us, {} contact evaluations, held {}",
+            "{t_prev:.3}-{end:.3} s: wall {:.2} ms, steps {}, rejected {}, rhs {}, jacobians {}; at the end: omega_R {:.4}, w1 {:.4e}, w2 {:.4e}, phi_m {:.2} deg, rhs {:.2} us, {} contact evaluations, held {}, ledger residual from t = 0 {:.2e} of the input",
             wall * 1e3,
             now.steps - prev.steps,
             now.rejected - prev.rejected,
@@ -102,9 +106,29 @@ fn main() {
             a.phi_m.to_degrees(),
             per * 1e6,
             rep.evaluations,
-            st.hold().is_some()
+            st.hold().is_some(),
+            residual(&p, &u, &s0, &s)
         );
         t_prev = end;
         prev = now;
     }
+    let n = st.stats();
+    println!(
+        "whole run at tolerance {tol:e}: steps {}, rejected {}, rhs {}, jacobians {}; omega_R at the end {:.10}",
+        n.steps, n.rejected, n.rhs_evals, n.jacobians, s.x[state::OMEGA_R]
+    );
+}
+
+/// The ledger's residual from `s0` to `s`, of the input (both stored
+/// energies under `u`: the load step changes no stored energy): what a
+/// change of tolerance must keep within 1e-8 over every run, the
+/// start-up's first 20 ms the hardest (the held steps book balanced rates).
+fn residual(p: &DriveParams, u: &Inputs, s0: &State, s: &State) -> f64 {
+    let c = ledger::closure(
+        &s0.energy,
+        &ledger::stored(p, u, &s0.x),
+        &s.energy,
+        &ledger::stored(p, u, &s.x),
+    );
+    c.residual / c.input
 }
