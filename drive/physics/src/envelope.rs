@@ -125,6 +125,8 @@ struct Evaluation {
     dx: [f64; N],
     avg: Averaged,
     inp: env::Inputs,
+    /// The stator's own derivative (its 9 entries, θ̇ included).
+    ds: [f64; env::N],
 }
 
 fn evaluate(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Evaluation {
@@ -138,7 +140,7 @@ fn evaluate(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> Evaluation {
     dx[..9].copy_from_slice(&ds);
     dx[state::W_R..state::W_R + 3].copy_from_slice(&dr);
     dx[state::PHI_R] = x[state::OMEGA_R];
-    Evaluation { dx, avg, inp }
+    Evaluation { dx, avg, inp, ds }
 }
 
 /// dx/dt of the coupled envelope system (θ̇ = 2π f_s, φ̇_R = ω_R).
@@ -154,11 +156,16 @@ pub fn rhs_and_powers(p: &DriveParams, u: &Inputs, x: &[f64; N]) -> ([f64; N], P
     let e = evaluate(p, u, x);
     let xs = stator_x(x);
     let mut pw = [0.0; ledger::NQ];
-    for s in env::powers(&p.stator, &xs, &e.inp) {
+    // the stator's derivative and phasors once (each was evaluated three
+    // and two times per call before: 5 % of the envelope run's
+    // instructions, callgrind on `--example cost_profile`); the same
+    // operations, so bit for bit the same powers
+    let ph = env::phasors_with_rhs(&p.stator, &xs, &e.inp, &e.ds);
+    for s in env::powers_of(&p.stator, &ph) {
         ledger::add_stator(&mut pw, &s);
     }
     let jw = C64::new(0.0, u.drive().omega());
-    for z in env::phasors(&p.stator, &xs, &e.inp) {
+    for z in ph {
         let w_rate = z.w_dot - jw * z.w;
         pw[ledger::E_CONTACT_ENVELOPE] -= 0.5 * (z.f_d * w_rate.conj()).re;
     }

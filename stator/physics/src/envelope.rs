@@ -283,16 +283,27 @@ pub struct PhasePhasors {
 
 /// Phasors of both phases.
 pub fn phasors(p: &StatorParams, x: &[f64; N], inp: &Inputs) -> [PhasePhasors; 2] {
+    phasors_with_rhs(p, x, inp, &rhs(p, x, inp))
+}
+
+/// [`phasors`] from the derivative `dx` = [`rhs`]`(p, x, inp)` already
+/// evaluated (a caller that needs both computes it once: USMDrive's
+/// right-hand side with its ledger's powers).
+pub fn phasors_with_rhs(
+    p: &StatorParams,
+    x: &[f64; N],
+    inp: &Inputs,
+    dx: &[f64; N],
+) -> [PhasePhasors; 2] {
     let omega = inp.drive.omega();
-    let dx = rhs(p, x, inp);
     let forces = phasor_forces(x, &inp.coeffs);
     let jw = C64::new(0.0, omega);
     [0, 1].map(|q| {
         let ph = &p.phase[q];
         let qz = phasor_at(x, q, Q_S);
         let wz = phasor_at(x, q, W_S);
-        let i_l = jw * qz + phasor_at(&dx, q, Q_S);
-        let w_dot = jw * wz + phasor_at(&dx, q, W_S);
+        let i_l = jw * qz + phasor_at(dx, q, Q_S);
+        let w_dot = jw * wz + phasor_at(dx, q, W_S);
         let u_c = (qz - wz.scale(ph.alpha)).scale(1.0 / ph.c_p);
         PhasePhasors {
             i_l,
@@ -308,7 +319,12 @@ pub fn phasors(p: &StatorParams, x: &[f64; N], inp: &Inputs) -> [PhasePhasors; 2
 /// Carrier-period means of the power flows (same signs as
 /// [`crate::instantaneous::Powers`]): ⟨a b⟩ = ½ Re{A B*}.
 pub fn powers(p: &StatorParams, x: &[f64; N], inp: &Inputs) -> [crate::instantaneous::Powers; 2] {
-    let ph = phasors(p, x, inp);
+    powers_of(p, &phasors(p, x, inp))
+}
+
+/// [`powers`] from the phasors `ph` = [`phasors`]`(p, x, inp)` already
+/// evaluated.
+pub fn powers_of(p: &StatorParams, ph: &[PhasePhasors; 2]) -> [crate::instantaneous::Powers; 2] {
     [0, 1].map(|q| {
         let pp = &p.phase[q];
         let z = &ph[q];
