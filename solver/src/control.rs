@@ -72,6 +72,15 @@ impl Control {
     }
 }
 
+/// A factorised iteration matrix kept within one advance
+/// ([`Rhs::factor_reuse`]): I − h_w γ W of the Jacobian evaluated as the
+/// `generation`-th.
+struct Factorised<const N: usize> {
+    m: crate::linear::Factored<N>,
+    h_w: f64,
+    generation: u64,
+}
+
 /// An accepted step's new state and the quadrature's increment over it.
 type StepAndIntegral<const N: usize, const M: usize> = ([f64; N], [f64; M]);
 
@@ -113,10 +122,12 @@ impl<const N: usize> Integrator<N> {
             self.h = self.initial_step(f, t, x, &f0.0, t1 - t0);
         }
         let mut ctl = Control::default();
+        let mut w = None;
         loop {
             let plan = self.plan(&mut ctl, t, t1)?;
             let jac = self.jacobian(f, &ctl, t, x, &f0.0, plan.h)?;
-            if let Some((x1, dq)) = self.attempt(f, &mut ctl, t, x, &f0, &jac, plan)? {
+            self.iteration_matrix(f, &mut w, &jac, plan.h);
+            if let Some((x1, dq)) = self.attempt(f, &mut ctl, (t, x), &f0, &jac, &w, plan)? {
                 *x = x1;
                 for (qi, d) in q.iter_mut().zip(dq) {
                     *qi += d;
@@ -180,6 +191,32 @@ impl<const N: usize> Integrator<N> {
         }
     }
 
+    /// Leaves in `w` the factorised I − h_w γ W for a step of `h`: the one
+    /// there if it was made with the same Jacobian (by the count of
+    /// Jacobians evaluated) for a step within [`Rhs::factor_reuse`] of h,
+    /// else one made for h (`None` if singular: the attempt then fails as
+    /// a singular step does).
+    fn iteration_matrix<F: Rhs<N>>(
+        &self,
+        f: &F,
+        w: &mut Option<Factorised<N>>,
+        jac: &Jacobian<N>,
+        h: f64,
+    ) {
+        let generation = self.stats.jacobians;
+        let reuse = f.factor_reuse();
+        if let Some(c) = w.as_ref() {
+            if reuse > 0.0 && c.generation == generation && (h / c.h_w - 1.0).abs() <= reuse {
+                return;
+            }
+        }
+        *w = ros34pw2::factor(h, jac, &self.nominal).map(|m| Factorised {
+            m,
+            h_w: h,
+            generation,
+        });
+    }
+
     /// One attempted step: `Some((x1, Δq))` if accepted, `None` if
     /// rejected (the proposal is then smaller). A step that could not be
     /// computed is retried smaller, but only [`MAX_FAIL_RETRIES`] times per
@@ -189,10 +226,10 @@ impl<const N: usize> Integrator<N> {
         &mut self,
         f: &mut F,
         ctl: &mut Control,
-        t: f64,
-        x: &[f64; N],
+        (t, x): (f64, &[f64; N]),
         f0: &([f64; N], [f64; M]),
         jac: &Jacobian<N>,
+        w: &Option<Factorised<N>>,
         plan: Planned,
     ) -> Result<Option<StepAndIntegral<N, M>>, SolverError> {
         let mut n_ev = 0usize;
@@ -207,7 +244,19 @@ impl<const N: usize> Integrator<N> {
             }
             v
         };
-        let res = ros34pw2::step(&mut fc, t, x, &f0.0, plan.h, jac, &self.nominal);
+        let res = match w {
+            Some(w) => ros34pw2::step_factored(
+                &mut fc,
+                t,
+                x,
+                &f0.0,
+                (plan.h, w.h_w),
+                jac,
+                &self.nominal,
+                &w.m,
+            ),
+            None => Err(ros34pw2::StepFailure::Singular),
+        };
         self.stats.rhs_evals += n_ev as u64;
         let dq = ros34pw2::quadrature(&gs, plan.h);
         let trial = res.ok().and_then(|r| {

@@ -106,6 +106,15 @@ pub trait Rhs<const N: usize> {
         let _ = t;
         None
     }
+
+    /// Within one [`Integrator::advance`], the relative change of the step
+    /// h within which the factorised I − h_w γ W of an earlier attempt with
+    /// the same Jacobian is kept instead of factorised anew (the W-method
+    /// with W' = (h_w/h) W, `ros34pw2::step_factored`); 0 (the default):
+    /// factorised at every attempt.
+    fn factor_reuse(&self) -> f64 {
+        0.0
+    }
 }
 
 impl<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]> Rhs<N> for F {
@@ -146,6 +155,9 @@ impl<const N: usize, F: Rhs<N>> Rhs<N> for NoQuadrature<'_, F> {
     }
     fn error_period(&self, t: f64) -> Option<f64> {
         self.0.error_period(t)
+    }
+    fn factor_reuse(&self) -> f64 {
+        self.0.factor_reuse()
     }
 }
 

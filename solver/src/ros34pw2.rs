@@ -186,13 +186,40 @@ pub fn step<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]>(
     jac: &Jacobian<N>,
     scale: &[f64; N],
 ) -> Result<StepResult<N>, StepFailure> {
-    // W̃ = D⁻¹ W D, D = diag(scale): I − hγW̃ is what we factorise.
-    let w = SMatrix::<f64, N, N>::from_fn(|i, j| jac.dfdx[i][j]);
+    let m = factor(h, jac, scale).ok_or(StepFailure::Singular)?;
+    step_factored(f, t, x, f0, (h, h), jac, scale, &m)
+}
+
+/// I − h_w γ W̃ factorised (W̃ = D⁻¹ W D, D = diag(scale)); `None` if singular.
+pub fn factor<const N: usize>(
+    h_w: f64,
+    jac: &Jacobian<N>,
+    scale: &[f64; N],
+) -> Option<Factored<N>> {
     let m = SMatrix::<f64, N, N>::from_fn(|i, j| {
         let id = if i == j { 1.0 } else { 0.0 };
-        id - h * GAMMA * jac.dfdx[i][j] * scale[j] / scale[i]
+        id - h_w * GAMMA * jac.dfdx[i][j] * scale[j] / scale[i]
     });
-    let m = Factored::new(m).ok_or(StepFailure::Singular)?;
+    Factored::new(m)
+}
+
+/// [`step`] of size h = `steps.0` with the matrix `m` = [`factor`]`(h_w)`,
+/// h_w = `steps.1`: the W-method with W' = (h_w / h) W in both of its
+/// places, I − hγW' = I − h_w γ W and h W' Σγ_ij k_j = h_w W Σγ_ij k_j, so
+/// a factorisation made for a nearby step serves (a W-method keeps its
+/// order with any W; h_w = h is [`step`] bit for bit).
+#[allow(clippy::too_many_arguments)]
+pub fn step_factored<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]>(
+    f: &mut F,
+    t: f64,
+    x: &[f64; N],
+    f0: &[f64; N],
+    (h, h_w): (f64, f64),
+    jac: &Jacobian<N>,
+    scale: &[f64; N],
+    m: &Factored<N>,
+) -> Result<StepResult<N>, StepFailure> {
+    let w = SMatrix::<f64, N, N>::from_fn(|i, j| jac.dfdx[i][j]);
     let ft = SVector::<f64, N>::from_fn(|i, _| jac.dfdt[i]);
     let x0 = SVector::<f64, N>::from_fn(|i, _| x[i]);
     let mut k = [SVector::<f64, N>::zeros(); S];
@@ -220,7 +247,7 @@ pub fn step<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]>(
         for j in 0..i {
             gk += k[j] * GAMMA_IJ[i][j];
         }
-        let rhs = fi * h + (w * gk) * h + ft * (h * h * gamma_sum(i));
+        let rhs = fi * h + (w * gk) * h_w + ft * (h * h * gamma_sum(i));
         let rhs_s = SVector::<f64, N>::from_fn(|r, _| rhs[r] / scale[r]);
         let sol = m.solve(&rhs_s);
         k[i] = SVector::<f64, N>::from_fn(|r, _| sol[r] * scale[r]);

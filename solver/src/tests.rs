@@ -69,3 +69,96 @@ fn periodic_controller_stops_the_rejections_and_keeps_the_accuracy() {
         "{e_periodic} {e_plain}"
     );
 }
+
+/// A stiff linear system (eigenvalues −λ and −10, the slow one forced):
+/// x0' = −λ (x0 − cos 50t), x1' = −10 x1 + x0, with or without the
+/// factorised matrix kept within `reuse` of the step.
+struct Stiff {
+    lambda: f64,
+    reuse: f64,
+}
+
+impl Rhs<2> for Stiff {
+    fn f(&mut self, t: f64, x: &[f64; 2]) -> [f64; 2] {
+        [
+            -self.lambda * (x[0] - (50.0 * t).cos()),
+            -10.0 * x[1] + x[0],
+        ]
+    }
+    fn jacobian(&mut self, t: f64, _x: &[f64; 2]) -> Option<Jacobian<2>> {
+        Some(Jacobian {
+            dfdx: [[-self.lambda, 0.0], [1.0, -10.0]],
+            dfdt: [-self.lambda * 50.0 * (50.0 * t).sin(), 0.0],
+        })
+    }
+    fn factor_reuse(&self) -> f64 {
+        self.reuse
+    }
+}
+
+fn stiff_run(lambda: f64, reuse: f64, rtol: f64) -> ([f64; 2], Stats) {
+    let mut integ = Integrator::new(rtol, [1.0, 0.1]);
+    let mut x = [1.0, 0.0];
+    for k in 0..10 {
+        let (a, b) = (k as f64 * 0.01, (k + 1) as f64 * 0.01);
+        integ
+            .advance(&mut Stiff { lambda, reuse }, a, &mut x, b)
+            .unwrap();
+    }
+    (x, integ.stats())
+}
+
+/// `Rhs::factor_reuse`: kept factorisations (W' = (h_w/h) W) leave the
+/// solution within the tolerance of the tight reference. Where the stiff
+/// mode is slow against the steps (λ = 100, hλ < 1) they take the same
+/// steps (127 against 126); where it is fast (λ = 1e3 … 1e6) the inexact W'
+/// costs rejections (31–38, and 50 % more steps at λ ≥ 1e4): why it is
+/// opt-in, measured per model (USMDrive: the same steps within 0.1 %, see
+/// its `Piece::factor_reuse`). With reuse 0 nothing changes:
+/// `step_factored` with h_w = h is `step` bit for bit.
+#[test]
+fn kept_factorisations_keep_the_accuracy() {
+    let integ = Integrator::new(1e-6, [1.0, 0.1]);
+    for lambda in [1e2, 1e3, 1e4, 1e6] {
+        let (reference, _) = stiff_run(lambda, 0.0, 1e-11);
+        let (plain, plain_stats) = stiff_run(lambda, 0.0, 1e-6);
+        let (kept, kept_stats) = stiff_run(lambda, 0.1, 1e-6);
+        let (e_plain, e_kept) = (
+            integ.distance(&plain, &reference),
+            integ.distance(&kept, &reference),
+        );
+        assert!(
+            e_plain < 20.0 && e_kept < 20.0,
+            "{lambda}: {e_plain} {e_kept}"
+        );
+        assert!(
+            kept != plain,
+            "{lambda}: the kept factorisations were not used"
+        );
+        let similar = kept_stats.steps <= plain_stats.steps + plain_stats.steps / 10;
+        assert_eq!(
+            similar,
+            lambda < 5e2,
+            "{lambda}: {kept_stats:?} {plain_stats:?}"
+        );
+    }
+    let jac = Stiff {
+        lambda: 1e6,
+        reuse: 0.0,
+    }
+    .jacobian(0.0, &[1.0, 0.0])
+    .unwrap();
+    let (x, h, scale) = ([1.0, 0.0], 1e-4, [1.0, 0.1]);
+    let mut f = |t: f64, y: &[f64; 2]| {
+        Stiff {
+            lambda: 1e6,
+            reuse: 0.0,
+        }
+        .f(t, y)
+    };
+    let f0 = f(0.0, &x);
+    let a = ros34pw2::step(&mut f, 0.0, &x, &f0, h, &jac, &scale).unwrap();
+    let m = ros34pw2::factor(h, &jac, &scale).unwrap();
+    let b = ros34pw2::step_factored(&mut f, 0.0, &x, &f0, (h, h), &jac, &scale, &m).unwrap();
+    assert!(a.x1 == b.x1 && a.err == b.err);
+}

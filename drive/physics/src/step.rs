@@ -431,6 +431,21 @@ impl Rhs<N_SOLVER> for Piece<'_> {
     /// takes 516 → 134 Jacobians for 4 109 → 4 203 steps (62 → 34
     /// rejected), 4.8 % fewer instructions in the stepper (callgrind); 128
     /// would take 36 for 4 485 steps, and 1 146 instead of 905 at 1e-6.
+    /// The W-method's other freedom: within a step, the factorised
+    /// I − h_w γ W is kept while h stays within 10 % of h_w (W' = (h_w/h) W,
+    /// `usm_solver::ros34pw2::step_factored`), instead of factorised at
+    /// every attempt. Callgrind (the stepper's inclusive count, against
+    /// a factorisation at every attempt): the 1 s envelope run at 1e-8
+    /// (`--example cost_profile 1e-8`) 404.1 → 354.3 million instructions
+    /// (−12.3 %), formulation 1 over 2 ms from rest (`--example inst_window
+    /// TOL`) at 1e-8 1 434 → 967 (−32.6 %), at 1.5e-3 30.7 → 25.7 (−16.3 %);
+    /// the same steps within 0.1 % (the envelope's rejections 38 → 50), the
+    /// ledger's residuals unchanged to two digits (5 ms: 7.72e-9 → 7.76e-9
+    /// of the input). 30 %: more rejections (101) for no further gain.
+    fn factor_reuse(&self) -> f64 {
+        0.1
+    }
+
     fn max_jacobian_age(&self) -> u32 {
         match self.p.formulation {
             Formulation::Instantaneous => usm_solver::MAX_JAC_AGE,
