@@ -1,6 +1,12 @@
 //! modelDescription.xml is the single source of truth for USMStator's
 //! variables: fmi2_codegen parses and checks it and generates the variable
-//! table (`src/model/vars.rs` includes it).
+//! table (`src/model/vars.rs` includes it), with the stator's one mapping
+//! onto its physics that USMDrive shares: the per-phase family m1 … R_L2 as
+//! `Parameters::phase() -> [PhaseParams; 2]` and the waveform selector as
+//! the physics' `Waveform` (then `StatorParams::drifted` adds k_drift).
 fn main() {
-    fmi2_codegen::build("modelDescription.xml");
+    fmi2_codegen::Build::new("modelDescription.xml")
+        .family("phase", "usm_stator_physics::PhaseParams")
+        .selector("waveform", "usm_stator_physics::Waveform")
+        .run();
 }

@@ -250,8 +250,47 @@ impl StatorParams {
             waveform: Waveform::Square,
         }
     }
+    /// The stator as an FMU's parameters and inputs give it (USMStator's
+    /// and USMDrive's one mapping): its phases' parameters (m_i, k_i, d_i,
+    /// α_i, C_pi, R_si, L_i, R_Li of phase i, as their generated family
+    /// `Parameters::phase()` gives them), each modal stiffness drifted by
+    /// the input k_drift, k_i (1 + k_drift) — the resonance moving with
+    /// temperature or wear, f_m by about k_drift/2 — and the waveform.
+    pub fn drifted(phase: [PhaseParams; 2], waveform: Waveform, k_drift: f64) -> Self {
+        let stiffness = 1.0 + k_drift;
+        StatorParams {
+            phase: phase.map(|p| PhaseParams {
+                k: p.k * stiffness,
+                ..p
+            }),
+            waveform,
+        }
+    }
     pub fn with_waveform(mut self, w: Waveform) -> Self {
         self.waveform = w;
         self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_drift_scales_each_stiffness_alone() {
+        let mut b = StatorDesign::default().phase();
+        b.m *= 1.1;
+        b.k *= 1.2;
+        let a = StatorDesign::default().phase();
+        let s = StatorParams::drifted([a, b], Waveform::Fundamental, 0.25);
+        assert_eq!(s.waveform, Waveform::Fundamental);
+        for (p, q) in s.phase.iter().zip([a, b]) {
+            assert_eq!(p.k, q.k * 1.25);
+            assert_eq!(PhaseParams { k: q.k, ..*p }, q);
+        }
+        assert_eq!(
+            StatorParams::drifted([a, b], Waveform::Square, 0.0).phase,
+            [a, b]
+        );
     }
 }

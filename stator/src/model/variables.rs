@@ -173,53 +173,27 @@ impl Variables {
         v
     }
 
-    /// The parameters of phase q (0 or 1) and its mode, the modal
-    /// stiffness drifted by the input k_drift: k_q (1 + k_drift).
-    pub fn phase(&self, q: usize) -> PhaseParams {
+    /// The stator of these parameters and inputs: the generated per-phase
+    /// family onto [`StatorParams::drifted`] (k_i (1 + k_drift)), the
+    /// mapping USMDrive shares.
+    pub fn params(&self) -> StatorParams {
         let p = &self.params;
-        let stiffness = 1.0 + self.inputs.k_drift;
-        match q {
-            0 => PhaseParams {
-                m: p.m1,
-                k: p.k1 * stiffness,
-                d: p.d1,
-                alpha: p.alpha1,
-                c_p: p.c_p1,
-                r_s: p.r_s1,
-                l: p.l1,
-                r_l: p.r_l1,
-            },
-            _ => PhaseParams {
-                m: p.m2,
-                k: p.k2 * stiffness,
-                d: p.d2,
-                alpha: p.alpha2,
-                c_p: p.c_p2,
-                r_s: p.r_s2,
-                l: p.l2,
-                r_l: p.r_l2,
-            },
-        }
+        StatorParams::drifted(p.phase(), p.waveform.into(), self.inputs.k_drift)
+    }
+
+    /// The parameters of phase q (0 or 1) and its mode.
+    pub fn phase(&self, q: usize) -> PhaseParams {
+        self.params().phase[q]
     }
 
     /// The inverter's waveform.
     pub fn waveform(&self) -> Waveform {
-        match self.params.waveform {
-            super::vars::Waveform::Square => Waveform::Square,
-            super::vars::Waveform::Fundamental => Waveform::Fundamental,
-        }
+        self.params.waveform.into()
     }
 
     /// The formulation.
     pub fn formulation(&self) -> Formulation {
         self.params.formulation
-    }
-
-    pub fn params(&self) -> StatorParams {
-        StatorParams {
-            phase: [self.phase(0), self.phase(1)],
-            waveform: self.waveform(),
-        }
     }
 
     /// The FMU state of each entry of the chosen formulation's physics
