@@ -14,6 +14,8 @@
 //!   fundamental-harmonic coefficients.
 //! - [`exact`]: exact propagation of both over an interval with held inputs
 //!   (matrix exponentials), what the FMU's Co-Simulation steps with.
+//! - [`outputs`]: what the stator shows at one instant, in either
+//!   formulation; [`switching`]: the square wave's switching instants.
 //! - [`ledger`]: the integrals of every power over such a step, exact too
 //!   (the FMU's integrated energies).
 //!
@@ -26,8 +28,10 @@ pub mod estimates;
 pub mod exact;
 pub mod instantaneous;
 pub mod ledger;
+pub mod outputs;
 pub mod params;
 pub mod source;
+pub mod switching;
 
 pub use params::{PhaseParams, StatorDesign, StatorParams, Waveform};
 pub use source::Drive;

@@ -54,7 +54,7 @@ impl UsmStator {
                     .ok_or_else(|| format!("{} is not an unknown", u.info().name))?;
                 let (ahead, behind, eps) =
                     differences.get_or_insert_with(|| output_differences(v, &d));
-                (get_output(c, ahead, gain) - get_output(c, behind, gain)) / (2.0 * *eps)
+                (get_output(c, &ahead.out, gain) - get_output(c, &behind.out, gain)) / (2.0 * *eps)
             };
         }
         Ok(())

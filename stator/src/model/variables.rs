@@ -8,14 +8,13 @@ use serde::{Deserialize, Serialize};
 
 use super::vars::{state, Computed, Var, N_STATES};
 pub use super::vars::{Formulation, Inputs, Parameters};
-use crate::complex::C64;
 use crate::envelope::{self, Coefficients};
-use crate::estimates::{current_phase, quadrature};
-use crate::exact;
-use crate::instantaneous::{self as inst, idx, I_L, U_C, W, W_DOT};
+use crate::instantaneous as inst;
 use crate::ledger;
+pub use crate::outputs::Outputs;
 use crate::params::{PhaseParams, StatorParams, Waveform};
-use crate::source::{self, Drive};
+use crate::source::Drive;
+use crate::{outputs, switching};
 
 /// Positions in the FMU's state vector of the instantaneous model's nine
 /// states, in [`inst`]'s order (per phase i, u_C, w, ẇ; then θ).
@@ -91,44 +90,12 @@ impl Inputs {
     }
 }
 
-/// Everything the model computes at one (t, x): outputs and derivatives.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+/// What the physics shows at one (t, x) ([`Outputs`]), with the state's
+/// rate in the FMU's order (0 for the other formulation's states).
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Evaluated {
-    pub w: [f64; 2],
-    pub w_dot: [f64; 2],
-    pub w_hat: [f64; 2],
-    pub phi_m: f64,
-    pub i: [f64; 2],
-    pub v_s: [f64; 2],
-    pub u: [f64; 2],
-    pub i_hat: [f64; 2],
-    pub u_hat: [f64; 2],
-    /// arg I − arg U of each phase, rad ([`current_phase`]; instantaneous:
-    /// of the quadrature phasors).
-    pub phi_i: [f64; 2],
-    pub p_in: f64,
-    pub p_copper: f64,
-    pub p_dielectric: f64,
-    pub p_damping: f64,
-    pub p_contact: f64,
-    /// Envelope: −½Re{F̂ Ẇ*}, the part of p_contact along Ẇ (0 instantaneous).
-    pub p_contact_envelope: f64,
-    pub e: f64,
-    pub de_dt: f64,
+    pub out: Outputs,
     pub dx: [f64; N_STATES],
-}
-
-impl Evaluated {
-    fn add_powers(&mut self, p: &inst::Powers) {
-        self.p_in += p.p_in;
-        self.p_copper += p.p_copper;
-        self.p_dielectric += p.p_dielectric;
-        self.p_damping += p.p_damping;
-        self.p_contact += p.p_contact;
-    }
-    pub fn p_loss(&self) -> f64 {
-        self.p_copper + self.p_dielectric + self.p_damping
-    }
 }
 
 /// Parameters, inputs, states and time of one instance.
@@ -233,55 +200,23 @@ impl Variables {
         self.formulation() == Formulation::Instantaneous && self.waveform() == Waveform::Square
     }
 
-    /// The square-wave levels for the current θ (a θ on a switching
-    /// instant takes the level after it).
+    /// The square-wave levels for the current θ ([`switching::levels`]).
     pub fn update_levels(&mut self) {
-        let d = self.inputs.drive();
-        let theta = self.x[state::theta];
-        self.level = [0, 1].map(|p| exact::level(exact::half_period(d.phase_of(theta, p))));
+        self.level = switching::levels(&self.inputs.drive(), self.x[state::theta]);
     }
 
     /// Time of the next switching instant of either phase.
     pub fn next_switch_time(&self) -> f64 {
-        let d = self.inputs.drive();
-        let theta = self.x[state::theta];
-        let to = |p: usize| {
-            let th = d.phase_of(theta, p);
-            ((exact::half_period(th) + 1.0) * std::f64::consts::PI - th) / d.omega()
-        };
-        self.time + to(0).min(to(1))
+        switching::next_instant(&self.inputs.drive(), self.x[state::theta], self.time)
     }
 
     /// The switching instants of either phase after the current time and
     /// before `t_end`, in increasing order (none without switching).
     pub fn switching_instants(&self, t_end: f64) -> Vec<f64> {
-        let mut instants = Vec::new();
         if !self.switches() {
-            return instants;
+            return Vec::new();
         }
-        let d = self.inputs.drive();
-        let half = std::f64::consts::PI / d.omega();
-        for p in 0..2 {
-            let th = d.phase_of(self.x[state::theta], p);
-            let first = ((exact::half_period(th) + 1.0) * std::f64::consts::PI - th) / d.omega();
-            let mut k = 0.0;
-            while self.time + first + k * half < t_end {
-                instants.push(self.time + first + k * half);
-                k += 1.0;
-            }
-        }
-        instants.sort_by(f64::total_cmp);
-        instants
-    }
-
-    /// Source voltage of phase p (instantaneous formulation).
-    fn v_s(&self, theta: f64, p: usize) -> f64 {
-        match self.waveform() {
-            Waveform::Square => self.level[p] * 0.5 * self.inputs.drive().v_dc_of(p),
-            Waveform::Fundamental => {
-                source::voltage(Waveform::Fundamental, &self.inputs.drive(), theta, p)
-            }
-        }
+        switching::instants(&self.inputs.drive(), self.x[state::theta], self.time, t_end)
     }
 
     /// The stored energy E alone (the E output without the rest of
@@ -301,84 +236,18 @@ impl Variables {
 
     /// Outputs and derivatives at the current time and states.
     pub fn evaluate(&self) -> Evaluated {
-        match self.formulation() {
-            Formulation::Instantaneous => self.evaluate_instantaneous(),
-            Formulation::Envelope => self.evaluate_envelope(),
-        }
-    }
-
-    /// The instantaneous formulation; the amplitudes are quadrature
-    /// estimates from each signal and its derivative over ω.
-    fn evaluate_instantaneous(&self) -> Evaluated {
-        let xi = self.inst_x();
-        let omega = self.inputs.drive().omega();
-        let theta = xi[inst::THETA];
-        let (sn, cs) = theta.sin_cos();
-        let mut e = Evaluated::default();
-        // quadrature phasors W = (w sin θ + (ẇ/ω) cos θ) + j(w cos θ − (ẇ/ω) sin θ)
-        let mut phasors = [0.0; 9];
-        for q in 0..2 {
-            let ph = &self.phase(q);
-            let (v_s, f_d) = (self.v_s(theta, q), self.inputs.f_d()[q]);
-            let d = inst::phase_rhs(ph, &xi, q, v_s, f_d);
-            let s = [I_L, U_C, W, W_DOT].map(|k| xi[idx(q, k)]);
-            let (i, u_c, w, wd) = (s[0], s[1], s[2], s[3]);
-            let u = u_c + ph.r_s * (i - ph.alpha * wd);
-            let du = d[1] + ph.r_s * (d[0] - ph.alpha * d[3]);
-            (e.i[q], e.v_s[q], e.u[q], e.w[q], e.w_dot[q]) = (i, v_s, u, w, wd);
-            e.i_hat[q] = i.hypot(d[0] / omega);
-            e.u_hat[q] = u.hypot(du / omega);
-            e.w_hat[q] = w.hypot(wd / omega);
-            let quad = |x, x_dot| quadrature(x, x_dot, omega, (sn, cs));
-            e.phi_i[q] = current_phase(quad(i, d[0]), quad(u, du));
-            phasors[idx(q, envelope::W_S)] = w * sn + wd / omega * cs;
-            phasors[idx(q, envelope::W_C)] = w * cs - wd / omega * sn;
-            e.add_powers(&inst::phase_powers(ph, &xi, q, v_s, f_d));
-            e.e += 0.5 * (ph.l * i * i + ph.c_p * u_c * u_c + ph.m * wd * wd + ph.k * w * w);
-            e.de_dt += ph.l * i * d[0] + ph.c_p * u_c * d[1] + ph.m * wd * d[3] + ph.k * w * d[2];
-            for k in 0..4 {
-                e.dx[INST[4 * q + k]] = d[k];
+        let p = self.params();
+        let out = match self.formulation() {
+            Formulation::Instantaneous => {
+                outputs::instantaneous(&p, &self.inst_x(), &self.inputs.instantaneous(), self.level)
             }
-        }
-        e.phi_m = envelope::modal_amplitudes(&phasors).phi_m;
-        e.dx[state::theta] = omega;
-        e
-    }
-
-    /// The envelope formulation: instantaneous values reconstructed at θ,
-    /// amplitudes the phasors' moduli, powers and energy carrier-period means.
-    fn evaluate_envelope(&self) -> Evaluated {
-        let (p, xe, inp) = (self.params(), self.env_x(), self.inputs.envelope());
-        let theta = xe[envelope::THETA];
-        let ph = envelope::phasors(&p, &xe, &inp);
-        let a = envelope::modal_amplitudes(&xe);
-        let mut e = Evaluated {
-            w_hat: a.w_hat,
-            phi_m: a.phi_m,
-            ..Evaluated::default()
+            Formulation::Envelope => outputs::envelope(&p, &self.env_x(), &self.inputs.envelope()),
         };
-        for (q, z) in ph.iter().enumerate() {
-            e.w[q] = envelope::at(z.w, theta);
-            e.w_dot[q] = envelope::at(z.w_dot, theta);
-            e.i[q] = envelope::at(z.i_l, theta);
-            e.v_s[q] = envelope::at(z.v_s, theta);
-            e.u[q] = envelope::at(z.u, theta);
-            e.i_hat[q] = z.i_l.abs();
-            e.u_hat[q] = z.u.abs();
-            e.phi_i[q] = current_phase(z.i_l, z.u);
-            let w_rate = z.w_dot - C64::new(0.0, inp.drive.omega()) * z.w;
-            e.p_contact_envelope -= 0.5 * (z.f_d * w_rate.conj()).re;
+        let mut dx = [0.0; N_STATES];
+        for (&i, d) in self.state_map().iter().zip(out.dx) {
+            dx[i] = d;
         }
-        for pw in envelope::powers(&p, &xe, &inp) {
-            e.add_powers(&pw);
-        }
-        e.e = envelope::stored_energy(&p, &xe, &inp).iter().sum();
-        e.de_dt = e.p_in - e.p_loss() - e.p_contact;
-        let dxe = envelope::rhs(&p, &xe, &inp);
-        for (k, d) in dxe.iter().enumerate() {
-            e.dx[ENV[k]] = *d;
-        }
-        e
+        Evaluated { out, dx }
     }
 
     /// The value of variable `v`; `e` holds what was computed at (time, x).
@@ -393,7 +262,7 @@ impl Variables {
         } else if let Some(k) = v.integral() {
             self.energy[k]
         } else if let Some(c) = v.computed() {
-            get_output(c, e, self.params.sensor_gain)
+            get_output(c, &e.out, self.params.sensor_gain)
         } else {
             // time: every other kind is answered above
             self.time
@@ -439,7 +308,7 @@ impl Variables {
 
 /// The outputs and calculated locals; the sensor voltage is `sensor_gain`
 /// times mode 1's displacement.
-pub fn get_output(c: Computed, e: &Evaluated, sensor_gain: f64) -> f64 {
+pub fn get_output(c: Computed, e: &Outputs, sensor_gain: f64) -> f64 {
     match c {
         Computed::w1 => e.w[0],
         Computed::w2 => e.w[1],
