@@ -52,7 +52,9 @@ pub mod inputs;
 pub mod instance;
 pub mod logger;
 pub mod machine;
-pub mod memo;
+/// Keyed caches of derived data: the crate `usm_memo` (memo/), which a
+/// physics crate can use without FMI.
+pub use usm_memo as memo;
 mod number;
 pub mod sensitivity;
 pub mod stability;

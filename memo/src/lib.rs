@@ -1,7 +1,9 @@
 //! Caches of what a model derives from its FMU state (an evaluation, a
 //! period average, a transition matrix), keyed by the arguments they were
-//! made from: held in a model as [`crate::Derived`] fields, so they never
-//! make two FMU states differ, and rebuilt bit for bit on a miss.
+//! made from: held in a model as `fmi2_shell::Derived` fields, so they never
+//! make two FMU states differ, and rebuilt bit for bit on a miss. A crate of
+//! its own without FMI (re-exported as `fmi2_shell::memo`), so that a physics
+//! crate can cache what it derives too (the stator's transition matrices).
 #![forbid(unsafe_code)]
 
 /// One cached value and the key it was made for.
