@@ -16,6 +16,8 @@
 //!   (matrix exponentials), what the FMU's Co-Simulation steps with.
 //! - [`outputs`]: what the stator shows at one instant, in either
 //!   formulation; [`switching`]: the square wave's switching instants.
+//! - [`propagate`]: one Co-Simulation step by [`exact`] and [`ledger`],
+//!   its transitions cached.
 //! - [`ledger`]: the integrals of every power over such a step, exact too
 //!   (the FMU's integrated energies).
 //!
@@ -30,6 +32,7 @@ pub mod instantaneous;
 pub mod ledger;
 pub mod outputs;
 pub mod params;
+pub mod propagate;
 pub mod source;
 pub mod switching;
 

@@ -42,7 +42,7 @@ pub struct Outputs {
     pub e: f64,
     pub de_dt: f64,
     /// The state's rate, in the formulation's own order
-    /// ([`inst`]'s or [`envelope`]'s).
+    /// ([`inst`]'s or [`mod@envelope`]'s).
     pub dx: [f64; 9],
 }
 

@@ -18,43 +18,12 @@ mod validate;
 pub mod variables;
 pub mod vars;
 
-use crate::complex::C64;
-use crate::exact::{self, Mat, NE, NI};
-use crate::ledger;
-use crate::params::{PhaseParams, Waveform};
-use crate::{envelope, source};
-use fmi2_shell::memo::{cached, cached_lru, cached_ref};
+use crate::exact;
+use crate::params::Waveform;
+use crate::propagate::Transitions;
 pub use variables::{Evaluated, Formulation, Inputs, Variables};
+use variables::{ENV, INST};
 use vars::{state, Var, N_STATES};
-
-/// What a cached transition matrix was computed for.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Key {
-    omega: f64,
-    tau: f64,
-    /// Envelope: the contact's force gain g (0 for the instantaneous formulation).
-    load: (f64, f64),
-    phase: PhaseParams,
-}
-
-/// One cached transition matrix.
-type Slot<const N: usize> = fmi2_shell::memo::Slot<Key, Mat<N>>;
-/// The energy ledger's form matrices cached beside it ([`ledger::inst_forms`]).
-type Forms = fmi2_shell::memo::Slot<Key, [Mat<NI>; 5]>;
-
-/// Adds one interval's energies to the running integrals.
-fn add(total: &mut ledger::Energies, step: ledger::Energies) {
-    for (t, e) in total.iter_mut().zip(step) {
-        *t += e;
-    }
-}
-
-/// Transitions cached per envelope phase ([`cached_lru`]): coupled under a
-/// Jacobi schedule, the envelope's steady state settles into a short cycle
-/// in the last bits of |W| (periods of 2 and 3 steps seen), so the contact's
-/// gain g cycles through a few values; one slot would recompute the
-/// exponential on every step.
-const ENVELOPE_SLOTS: usize = 4;
 
 /// Most half periods of the square wave one Co-Simulation step may cross
 /// (per phase): each is one exact propagation with its energy forms, so the
@@ -72,19 +41,7 @@ pub const MAX_SWITCHINGS: f64 = 50_000.0;
 #[derive(Debug, Clone, Default)]
 struct Cache {
     evaluated: Option<Evaluated>,
-    /// Per phase (their parameters may differ): the fundamental source
-    /// over the step.
-    sine: [Slot<NI>; 2],
-    sine_forms: [Forms; 2],
-    /// Per phase, square wave: the whole step without a switching, and a
-    /// whole half period.
-    full: [Slot<NI>; 2],
-    half: [Slot<NI>; 2],
-    full_forms: [Forms; 2],
-    half_forms: [Forms; 2],
-    /// Envelope, per phase (the contact's gain differs between the modes),
-    /// the latest [`ENVELOPE_SLOTS`] gains each ([`cached_lru`]).
-    envelope: [[Slot<NE>; ENVELOPE_SLOTS]; 2],
+    transitions: Transitions,
 }
 
 /// One USMStator instance's model: everything that decides its future.
@@ -109,99 +66,23 @@ impl UsmStator {
         e
     }
 
-    /// The instantaneous formulation over h: each phase on its own (the
-    /// phases are independent blocks), θ advanced exactly.
-    fn step_instantaneous(&mut self, h: f64) {
-        let (v, c) = (&mut self.vars, &mut self.cache.0);
-        let d = v.inputs.drive();
-        let (omega, theta0, xi) = (d.omega(), v.x[state::theta], v.inst_x());
-        let half_period = std::f64::consts::PI / omega;
-        for q in 0..2 {
-            let ph = v.phase(q);
-            let key = |omega, tau| Key {
-                omega,
-                tau,
-                load: (0.0, 0.0),
-                phase: ph,
-            };
-            let mut s = [0, 1, 2, 3].map(|k| xi[4 * q + k]);
-            let th = d.phase_of(theta0, q);
-            let f_d = v.inputs.f_d()[q];
-            match v.waveform() {
-                Waveform::Square => {
-                    let energy = &mut v.energy;
-                    let mut prop = |tau: f64, reuse: bool, z: &[f64; NI]| {
-                        let (slot, forms) = match reuse {
-                            true if tau == h => (&mut c.full[q], &mut c.full_forms[q]),
-                            true if tau == half_period => (&mut c.half[q], &mut c.half_forms[q]),
-                            _ => {
-                                let (e, z1) = ledger::inst_energies_series(&ph, tau, z);
-                                add(energy, e);
-                                return z1;
-                            }
-                        };
-                        let w =
-                            cached_ref(forms, key(0.0, tau), || ledger::inst_forms(&ph, 0.0, tau));
-                        add(energy, ledger::inst_energies_from_forms(w, z));
-                        let make = || exact::inst_transition(&ph, 0.0, tau);
-                        exact::apply(&cached(slot, key(0.0, tau), make), z)
-                    };
-                    let v_half = 0.5 * d.v_dc_of(q);
-                    exact::square_phase_step(&mut s, f_d, (th, omega, h), v_half, &mut prop);
-                }
-                Waveform::Fundamental => {
-                    let phi = cached(&mut c.sine[q], key(omega, h), || {
-                        exact::inst_transition(&ph, omega, h)
-                    });
-                    let v_hat = source::fundamental_amplitude(d.v_dc_of(q));
-                    let z0 = exact::sine_state(&s, f_d, v_hat, th);
-                    let w = cached_ref(&mut c.sine_forms[q], key(omega, h), || {
-                        ledger::inst_forms(&ph, omega, h)
-                    });
-                    add(&mut v.energy, ledger::inst_energies_from_forms(w, &z0));
-                    exact::sine_phase_step(&mut s, f_d, v_hat, th, &phi);
-                }
+    /// The chosen formulation over h by exact propagation
+    /// ([`Transitions`]), its energies into the ledger.
+    fn propagate(&mut self, h: f64) {
+        let (v, t) = (&mut self.vars, &mut self.cache.0.transitions);
+        let p = v.params();
+        match v.formulation() {
+            Formulation::Instantaneous => {
+                let mut x = v.inst_x();
+                t.instantaneous(&p, &v.inputs.instantaneous(), &mut x, &mut v.energy, h);
+                v.set_x(&INST, &x);
             }
-            v.set_inst_phase(q, &s);
+            Formulation::Envelope => {
+                let mut x = v.env_x();
+                t.envelope(&p, &v.inputs.envelope(), &mut x, &mut v.energy, h);
+                v.set_x(&ENV, &x);
+            }
         }
-        v.x[state::theta] = theta0 + omega * h;
-    }
-
-    /// The envelope formulation over h: the contact's coefficients held,
-    /// their force turning with each mode ([`exact::envelope_force`]).
-    fn step_envelope(&mut self, h: f64) {
-        let (v, c) = (&mut self.vars, &mut self.cache.0);
-        let inp = v.inputs.envelope();
-        let omega = inp.drive.omega();
-        let xe = v.env_x();
-        let w0 = envelope::w_phasors(&xe);
-        for q in 0..2 {
-            let ph = v.phase(q);
-            let coeff = C64::new(inp.coeffs.f_sin[q], inp.coeffs.f_cos[q]);
-            let (g, f_held) = exact::envelope_force(coeff, w0[q]);
-            let key = Key {
-                omega,
-                tau: h,
-                load: (g.re, g.im),
-                phase: ph,
-            };
-            let phi = cached_lru(&mut c.envelope[q], key, || {
-                exact::env_transition(&ph, omega, g, h)
-            });
-            let mut z = [0, 1, 2, 3].map(|k| xe[4 * q + k]);
-            let v_s = source::phasor(&inp.drive, q);
-            let e = ledger::env_energies_modal(&ph, omega, g, &z, (v_s, f_held), h).unwrap_or_else(
-                || {
-                    let z0 = [z[0], z[1], z[2], z[3], v_s.re, v_s.im, f_held.re, f_held.im];
-                    let m = exact::env_matrix(&ph, omega, g);
-                    ledger::env_energies(&ph, omega, g, &m, &ledger::env_gram(&m, h, &z0))
-                },
-            );
-            add(&mut v.energy, e);
-            exact::envelope_phase_step(&mut z, v_s, f_held, &phi);
-            v.set_env_phase(q, &z);
-        }
-        v.x[state::theta] = xe[envelope::THETA] + omega * h;
     }
 }
 
@@ -313,10 +194,6 @@ impl fmi2_shell::Model for UsmStator {
         self.invalidate();
     }
 
-    fn check(v: Var, value: Value) -> Result<(), String> {
-        Variables::check(v, value)
-    }
-
     fn get(&mut self, v: Var) -> Result<Value, String> {
         let e = self.evaluated();
         Ok(self.vars.get(v, &e))
@@ -376,10 +253,7 @@ impl fmi2_shell::Model for UsmStator {
         let before = self.vars.clone();
         if h > 0.0 {
             self.book_retune();
-            match self.vars.formulation() {
-                Formulation::Instantaneous => self.step_instantaneous(h),
-                Formulation::Envelope => self.step_envelope(h),
-            }
+            self.propagate(h);
         }
         // the exponentials refuse beyond exact::MAX_EXPONENT_NORM with NaN:
         // checked on the result, so a step costs no norm beforehand

@@ -6,6 +6,7 @@ use fmi2_shell::{Causality, Experiment, Instance, Interface, Logger, Model, VarT
 
 use super::vars::{state, Var, N_STATES};
 use super::*;
+use crate::envelope;
 
 const EXP: Experiment = Experiment {
     tolerance: None,

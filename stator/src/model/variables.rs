@@ -18,7 +18,7 @@ use crate::{outputs, switching};
 
 /// Positions in the FMU's state vector of the instantaneous model's nine
 /// states, in [`inst`]'s order (per phase i, u_C, w, ẇ; then θ).
-const INST: [usize; 9] = [
+pub const INST: [usize; 9] = [
     state::inst_i1,
     state::inst_uC1,
     state::inst_w1,
@@ -30,7 +30,7 @@ const INST: [usize; 9] = [
     state::theta,
 ];
 /// The same for the envelope model (per phase Q_s, Q_c, W_s, W_c; then θ).
-const ENV: [usize; 9] = [
+pub const ENV: [usize; 9] = [
     state::env_q1_s,
     state::env_q1_c,
     state::env_w1_s,
@@ -182,15 +182,10 @@ impl Variables {
         ENV.map(|i| self.x[i])
     }
 
-    pub fn set_inst_phase(&mut self, q: usize, s: &[f64; 4]) {
-        for (k, v) in s.iter().enumerate() {
-            self.x[INST[4 * q + k]] = *v;
-        }
-    }
-
-    pub fn set_env_phase(&mut self, q: usize, s: &[f64; 4]) {
-        for (k, v) in s.iter().enumerate() {
-            self.x[ENV[4 * q + k]] = *v;
+    /// Sets the states of `map` ([`INST`] or [`ENV`]) to `x`.
+    pub fn set_x(&mut self, map: &[usize; 9], x: &[f64; 9]) {
+        for (&i, v) in map.iter().zip(x) {
+            self.x[i] = *v;
         }
     }
 
@@ -267,27 +262,6 @@ impl Variables {
             // time: every other kind is answered above
             self.time
         })
-    }
-
-    /// The physical bounds the XML's inclusive min cannot say (a mass, a
-    /// stiffness, a capacitance or an inductance of 0); the shell has
-    /// checked type, finiteness and min/max. Nothing is clamped.
-    pub fn check(v: Var, value: Value) -> Result<(), String> {
-        let (name, x) = (v.info().name, value.as_f64());
-        let positive = [
-            Var::m1,
-            Var::m2,
-            Var::k1,
-            Var::k2,
-            Var::C_p1,
-            Var::C_p2,
-            Var::L1,
-            Var::L2,
-        ];
-        if positive.contains(&v) && x <= 0.0 {
-            return Err(format!("{name} = {x} must be > 0"));
-        }
-        Ok(())
     }
 
     /// Sets `v` to a checked `value`; which variables may be set in which
