@@ -218,7 +218,7 @@ fn forged_stator_states_are_refused_by_both_paths() {
             .restore(&s)
             .expect_err("NaN")
     );
-    assert!(e.contains("E_in = NaN J is not finite"), "{e}");
+    assert!(e.contains("E_in = NaN is not finite"), "{e}");
 
     let me = Interface::ModelExchange;
     let fresh = json_of(&instance(me, &start));
@@ -226,13 +226,13 @@ fn forged_stator_states_are_refused_by_both_paths() {
         "states other than the start values in Instantiated",
         &edited(&fresh, "/model/vars/x/0", json!(1e-3)),
         me,
-        &["differ from their start values"],
+        &["differs from its start value", "Instantiated"],
     );
     assert_refused(
         "energy before initialisation",
         &edited(&fresh, "/model/vars/energy/0", json!(2.0)),
         me,
-        &["E_in = 2.0 J", "Instantiated"],
+        &["E_in = 2.0 in Instantiated", "stays at its start"],
     );
     assert_refused(
         "stored energy before initialisation",
@@ -247,6 +247,6 @@ fn forged_stator_states_are_refused_by_both_paths() {
         "an energy in Model Exchange",
         &edited(&good, "/model/vars/energy/0", json!(1e-3)),
         me,
-        &["E_in = 0.001 J", "ModelExchange"],
+        &["E_in = 0.001", "ModelExchange", "in Co-Simulation"],
     );
 }

@@ -14,7 +14,9 @@
 //! integrals 0.
 #![forbid(unsafe_code)]
 use super::variables::{get_output, Evaluated, Formulation, Inputs, Variables};
-use super::vars::{input, Direction, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
+use super::vars::{
+    directional_rows, input, Direction, N_INPUTS, N_STATES, N_UNKNOWNS, STATE_NOMINALS,
+};
 use super::UsmStator;
 use crate::instantaneous::{idx, I_L};
 use crate::params::Waveform;
@@ -25,8 +27,9 @@ use crate::{envelope, instantaneous, source};
 pub const RELATIVE_STEP: f64 = 1e-6;
 
 impl UsmStator {
-    /// The shell's fmi2GetDirectionalDerivative (it checked the references,
-    /// their kinds and the lengths).
+    /// The shell's fmi2GetDirectionalDerivative on the generated dispatch
+    /// (`directional_rows`): the state derivatives' rows exact, the
+    /// computed outputs' by central differences.
     pub(super) fn directional(
         &self,
         unknown: &[u32],
@@ -34,30 +37,22 @@ impl UsmStator {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Result<(), String> {
-        let mut d = Direction::default();
-        for (&vr, &dv) in known.iter().zip(dv_known) {
-            d.add(var(vr)?, dv)?;
-        }
         let v = &self.vars;
-        let rate = rate_along(v, &d);
-        let gain = v.params.sensor_gain;
-        let mut differences = None;
-        for (out, &vr) in dv_unknown.iter_mut().zip(unknown) {
-            let u = var(vr)?;
-            *out = if let Some(k) = u.derivative() {
-                rate[k]
-            } else if u.integral().is_some() {
-                0.0
-            } else {
-                let c = u
-                    .computed()
-                    .ok_or_else(|| format!("{} is not an unknown", u.info().name))?;
+        directional_rows(unknown, known, dv_known, dv_unknown, |d, wanted| {
+            let mut rows = [0.0; N_UNKNOWNS];
+            if wanted.any_derivative() {
+                rows[..N_STATES].copy_from_slice(&rate_along(v, d));
+            }
+            let gain = v.params.sensor_gain;
+            let mut differences = None;
+            for (r, c) in wanted.computed() {
                 let (ahead, behind, eps) =
-                    differences.get_or_insert_with(|| output_differences(v, &d));
-                (get_output(c, &ahead.out, gain) - get_output(c, &behind.out, gain)) / (2.0 * *eps)
-            };
-        }
-        Ok(())
+                    differences.get_or_insert_with(|| output_differences(v, d));
+                rows[r] = (get_output(c, &ahead.out, gain) - get_output(c, &behind.out, gain))
+                    / (2.0 * *eps);
+            }
+            Ok(rows)
+        })
     }
 }
 
@@ -131,12 +126,4 @@ fn output_differences(v: &Variables, d: &Direction) -> (Evaluated, Evaluated, f6
         w.evaluate()
     };
     (at(1.0), at(-1.0), eps)
-}
-
-/// The variable of value reference `vr` (the shell checked it is one).
-fn var(vr: u32) -> Result<Var, String> {
-    Var::ALL
-        .get(vr as usize)
-        .copied()
-        .ok_or_else(|| format!("value reference {vr} is not a variable"))
 }

@@ -8,7 +8,7 @@
 #![forbid(unsafe_code)]
 use fmi2_shell::{
     step_that_fits, CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode,
-    ModelDescription, Value,
+    ModelDescription, StateView, Value,
 };
 use serde::{Deserialize, Serialize};
 
@@ -314,6 +314,18 @@ impl fmi2_shell::Model for UsmStator {
         self.vars.update_levels();
         self.invalidate();
         Some(self.vars.next_switch_time())
+    }
+
+    /// The states and energies for the shell's checks from the description:
+    /// the energies are integrated in Co-Simulation only.
+    fn state_view(&self, interface: Interface) -> Option<StateView<'_>> {
+        Some(StateView {
+            x: &self.vars.x,
+            start: &self.vars.start_x,
+            integrals: &self.vars.energy,
+            integrating: interface == Interface::CoSimulation,
+            integrated_where: "in Co-Simulation",
+        })
     }
 
     /// Checks every field of a restored or deserialised state and their

@@ -4,34 +4,17 @@
 //! consistent with the others, the mode and the interface, or a message
 //! naming the first field that fails, its value and the rule. The shell has
 //! checked the identity, the mode against the interface, the experiment, the
-//! time and every parameter and input through the setters' checks.
+//! time, every parameter and input through the setters' checks, and the
+//! states and integrated energies from the description (`state_view`).
 #![forbid(unsafe_code)]
 use fmi2_shell::{Interface, Mode, Num};
 
 use super::variables::{Variables, ENERGIES};
-use super::vars::STATES;
 use super::UsmStator;
 
 /// Before fmi2ExitInitializationMode: nothing has been integrated yet.
 fn before_initialisation(mode: Mode) -> bool {
     matches!(mode, Mode::Instantiated | Mode::InitializationMode)
-}
-
-/// The first non-finite number of the states and their start values.
-fn check_finite(v: &Variables) -> Result<(), String> {
-    for (k, (x, x0)) in v.x.iter().zip(&v.start_x).enumerate() {
-        let name = STATES[k].info().name;
-        if !x.is_finite() {
-            return Err(format!("x[{k}] ({name}) = {} is not finite", Num(*x)));
-        }
-        if !x0.is_finite() {
-            return Err(format!(
-                "start_x[{k}] (start of {name}) = {} is not finite",
-                Num(*x0)
-            ));
-        }
-    }
-    Ok(())
 }
 
 /// The square wave's levels: ±1, and, wherever the model updates them
@@ -64,32 +47,22 @@ fn check_levels(v: &Variables, mode: Mode, interface: Interface) -> Result<(), S
     Ok(())
 }
 
-/// The integrated energies: finite; at their start values where nothing
-/// integrates them (Model Exchange, before initialisation); the losses
-/// E_copper, E_dielectric, E_damping (integrals of a resistance, a
-/// conductance or a damping times a square) not negative beyond the
-/// rounding of the ledger's forms (1e-9 of the energies' scale); E_in,
-/// E_contact, E_contact_envelope and E_retune take either sign.
-fn check_energies(v: &Variables, mode: Mode, interface: Interface) -> Result<(), String> {
-    let integrated = interface == Interface::CoSimulation && !before_initialisation(mode);
+/// The losses E_copper, E_dielectric, E_damping (integrals of a
+/// resistance, a conductance or a damping times a square) not negative
+/// beyond the rounding of the ledger's forms (1e-9 of the energies'
+/// scale; E_in, E_contact, E_contact_envelope and E_retune take either
+/// sign), and the stored energy at the last step's end set from
+/// initialisation on. The shell has checked that they are finite and at
+/// their start values where nothing integrates them ([`UsmStator`]'s
+/// `state_view`).
+fn check_energies(v: &Variables, mode: Mode) -> Result<(), String> {
     let scale: f64 = v.energy.iter().map(|e| e.abs()).sum();
     for (k, (e, var)) in v.energy.iter().zip(ENERGIES).enumerate() {
-        let name = var.info().name;
-        if !e.is_finite() {
-            return Err(format!("{name} = {} J is not finite", Num(*e)));
-        }
-        let start = var.info().start.unwrap_or(0.0);
-        if !integrated && *e != start {
-            return Err(format!(
-                "{name} = {} J in {mode:?} of {interface:?}: it stays at its start {} J where nothing integrates it (Model Exchange, before initialisation)",
-                Num(*e),
-                Num(start)
-            ));
-        }
         let loss = (1..=3).contains(&k);
         if loss && *e < -1e-9 * scale {
             return Err(format!(
-                "{name} = {} J is negative: a loss only grows (rounding allows -1e-9 of the energies' scale, {} J)",
+                "{} = {} J is negative: a loss only grows (rounding allows -1e-9 of the energies' scale, {} J)",
+                var.info().name,
                 Num(*e),
                 Num(scale)
             ));
@@ -108,17 +81,9 @@ fn check_energies(v: &Variables, mode: Mode, interface: Interface) -> Result<(),
     }
 }
 
-/// The fields of a [`UsmStator`] state, in order; the first that fails.
+/// The fields of a [`UsmStator`] state, in order; the first that fails
+/// (the shell has checked the states and energies from the description).
 pub(super) fn check_fields(m: &UsmStator, mode: Mode, interface: Interface) -> Result<(), String> {
-    let v = &m.vars;
-    check_finite(v)?;
-    check_levels(v, mode, interface)?;
-    check_energies(v, mode, interface)?;
-    if mode == Mode::Instantiated && v.x != v.start_x {
-        return Err(format!(
-            "the states x = {:?} differ from their start values {:?} in Instantiated (they are the start values until initialisation)",
-            v.x, v.start_x
-        ));
-    }
-    Ok(())
+    check_levels(&m.vars, mode, interface)?;
+    check_energies(&m.vars, mode)
 }
