@@ -16,7 +16,7 @@
 use crate::complex::{inv2, mat_mul, C64};
 use crate::envelope;
 use crate::instantaneous;
-use crate::params::{PhaseParams, Waveform};
+use crate::params::{PhaseParams, StatorParams, Waveform};
 use nalgebra::{Const, DimMin, SMatrix};
 use std::f64::consts::PI;
 
@@ -185,6 +185,14 @@ pub fn inst_max_step(ph: &PhaseParams, waveform: Waveform, omega: f64) -> f64 {
             }
         }
     }
+}
+
+/// [`inst_max_step`] of both phases, the shorter.
+pub fn inst_max_step_of(p: &StatorParams, omega: f64) -> f64 {
+    p.phase
+        .iter()
+        .map(|ph| inst_max_step(ph, p.waveform, omega))
+        .fold(f64::INFINITY, f64::min)
 }
 
 /// The longest communication step of the envelope formulation within

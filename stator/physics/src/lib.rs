@@ -34,6 +34,7 @@ pub mod outputs;
 pub mod params;
 pub mod propagate;
 pub mod source;
+pub mod stability;
 pub mod switching;
 
 pub use params::{PhaseParams, StatorDesign, StatorParams, Waveform};

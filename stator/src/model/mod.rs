@@ -111,9 +111,7 @@ impl UsmStator {
         let v = &self.vars;
         let omega = v.inputs.drive().omega();
         match v.formulation() {
-            Formulation::Instantaneous => (0..2)
-                .map(|q| exact::inst_max_step(&v.phase(q), v.waveform(), omega))
-                .fold(f64::INFINITY, f64::min),
+            Formulation::Instantaneous => exact::inst_max_step_of(&v.params(), omega),
             Formulation::Envelope => exact::env_max_step(
                 &v.params().phase,
                 omega,

@@ -1,39 +1,20 @@
 //! USMStator's forward Euler limit for Model Exchange importers (issue 23,
 //! item 7; the shell's `fmi2_shell::stability` warns with it).
 use fmi2_shell::stability::forward_euler_limit;
-use nalgebra::{Matrix4, SMatrix};
 
 use super::{Formulation, UsmStator};
-use crate::{envelope, instantaneous};
+use crate::stability;
 
 impl UsmStator {
     /// h* = min −2 Re λ / |λ|² over the eigenvalues λ of the formulation's
-    /// exact Jacobian at the current point (θ̇ = 2π f_s depends on no state:
-    /// eigenvalue 0, no limit). Instantaneous: each phase's constant 4×4
-    /// matrix of (i_L, u_C, w, ẇ) ([`instantaneous::phase_matrix`]), both
-    /// phases' eigenvalues; envelope: [`envelope::jacobian`] with the contact's
-    /// coefficients held, its states only (the instantaneous ones it leaves
-    /// at rest, eigenvalue 0).
+    /// exact Jacobian at the current point ([`stability`]; the other
+    /// formulation's states, at rest, have eigenvalue 0).
     pub(super) fn forward_euler_limit(&self) -> Option<f64> {
-        let v = &self.vars;
-        let eigenvalues = match v.formulation() {
-            Formulation::Instantaneous => (0..2)
-                .flat_map(|q| {
-                    let a = instantaneous::phase_matrix(&v.phase(q));
-                    let l = Matrix4::from_fn(|r, c| a[r][c]).complex_eigenvalues();
-                    l.iter().map(|l| (l.re, l.im)).collect::<Vec<_>>()
-                })
-                .collect::<Vec<_>>(),
-            Formulation::Envelope => {
-                let j = envelope::jacobian(&v.params(), &v.env_x(), &v.inputs.envelope());
-                SMatrix::<f64, { envelope::N }, { envelope::N }>::from_fn(|r, c| j[r][c])
-                    .complex_eigenvalues()
-                    .iter()
-                    .map(|l| (l.re, l.im))
-                    .collect()
-            }
-        };
-        forward_euler_limit(eigenvalues)
+        let (v, p) = (&self.vars, self.vars.params());
+        forward_euler_limit(match v.formulation() {
+            Formulation::Instantaneous => stability::instantaneous(&p),
+            Formulation::Envelope => stability::envelope(&p, &v.env_x(), &v.inputs.envelope()),
+        })
     }
 }
 
