@@ -250,18 +250,13 @@ impl Variables {
         if let Some(value) = self.params.get(v).or_else(|| self.inputs.get(v)) {
             return value;
         }
-        Value::Real(if let Some(k) = v.state() {
-            self.x[k]
-        } else if let Some(k) = v.derivative() {
-            e.dx[k]
-        } else if let Some(k) = v.integral() {
-            self.energy[k]
-        } else if let Some(c) = v.computed() {
-            get_output(c, &e.out, self.params.sensor_gain)
-        } else {
-            // time: every other kind is answered above
-            self.time
-        })
+        let standard = v.standard_value(self.time, &self.x, &e.dx, &self.energy);
+        // every variable is a parameter, an input, a standard one or computed
+        let computed = || {
+            v.computed()
+                .map(|c| get_output(c, &e.out, self.params.sensor_gain))
+        };
+        Value::Real(standard.or_else(computed).unwrap_or(f64::NAN))
     }
 
     /// Sets `v` to a checked `value`; which variables may be set in which
