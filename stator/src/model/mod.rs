@@ -57,13 +57,13 @@ impl UsmStator {
         self.cache.0.evaluated = None;
     }
 
-    fn evaluated(&mut self) -> Evaluated {
-        if let Some(e) = self.cache.0.evaluated {
-            return e;
-        }
-        let e = self.vars.evaluate();
-        self.cache.0.evaluated = Some(e);
-        e
+    /// What the physics shows at the current (t, x), evaluated once.
+    fn evaluated(&mut self) -> &Evaluated {
+        let vars = &self.vars;
+        self.cache
+            .0
+            .evaluated
+            .get_or_insert_with(|| vars.evaluate())
     }
 
     /// The chosen formulation over h by exact propagation
@@ -193,8 +193,9 @@ impl fmi2_shell::Model for UsmStator {
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
-        let e = self.evaluated();
-        Ok(self.vars.get(v, &e))
+        self.evaluated();
+        let e = self.cache.0.evaluated.as_ref().expect("evaluated");
+        Ok(self.vars.get(v, e))
     }
 
     fn set(&mut self, v: Var, value: Value) {
