@@ -10,7 +10,7 @@
 //! f_s never makes the source jump. Apart from v_s(θ) the model is linear.
 // Phase and matrix loops over parallel fixed-size arrays read clearer with an index.
 #![allow(clippy::needless_range_loop)]
-use crate::params::{PhaseParams, StatorParams};
+use crate::params::{PhaseParams, StatorParams, Waveform};
 use crate::source::{self, Drive};
 
 /// Number of states.
@@ -97,6 +97,18 @@ pub fn phase_matrix(ph: &PhaseParams) -> [[f64; 4]; 4] {
             -(ph.d + a * a * rs) / ph.m,
         ],
     ]
+}
+
+/// Exact ∂f/∂Δ (the phase shift): phase 2's source moves with its carrier
+/// θ + Δ, so the fundamental's ∂v_s2/∂θ / L2 enters di2/dt; the square
+/// wave's levels are discrete states (its switching instants events): 0.
+pub fn shift_rate(p: &StatorParams, x: &[f64; N], inp: &Inputs) -> [f64; N] {
+    let mut shift = [0.0; N];
+    if p.waveform == Waveform::Fundamental {
+        let dv = source::dvoltage_dtheta(p.waveform, &inp.drive, x[THETA], 1);
+        shift[idx(1, I_L)] = dv / p.phase[1].l;
+    }
+    shift
 }
 
 /// Exact Jacobian ∂f/∂x (row = equation). Block-diagonal in the phases; the

@@ -3,8 +3,7 @@
 //! ([`instantaneous::jacobian`], [`envelope::jacobian`], the contact's
 //! coefficients held) and ∂f/∂u — f_s and Δ of the envelope by
 //! [`envelope::frequency_and_shift_rates`], Δ of the instantaneous
-//! fundamental by ∂v_s/∂θ (the square wave's levels are discrete states,
-//! its switching instants events: 0); every other input (V_dc, V_ratio2,
+//! formulation by [`instantaneous::shift_rate`]; every other input (V_dc, V_ratio2,
 //! k_drift, the modal forces and coefficients; the instantaneous f_s, which
 //! enters θ̇ = 2π f_s only) enters the right-hand side affinely, so one
 //! difference of unit step is its column to rounding. The outputs by
@@ -18,9 +17,7 @@ use super::vars::{
     directional_rows, input, Direction, N_INPUTS, N_STATES, N_UNKNOWNS, STATE_NOMINALS,
 };
 use super::UsmStator;
-use crate::instantaneous::{idx, I_L};
-use crate::params::Waveform;
-use crate::{envelope, instantaneous, source};
+use crate::{envelope, instantaneous};
 
 /// The central differences' step, in units of the scale of the
 /// direction's largest component.
@@ -63,16 +60,9 @@ fn rate_along(v: &Variables, d: &Direction) -> [f64; N_STATES] {
     let (j, exact) = match v.formulation() {
         Formulation::Instantaneous => {
             let (x, inp) = (v.inst_x(), v.inputs.instantaneous());
-            let mut shift = [0.0; 9];
-            if p.waveform == Waveform::Fundamental {
-                let dv =
-                    source::dvoltage_dtheta(p.waveform, &inp.drive, x[instantaneous::THETA], 1);
-                shift[idx(1, I_L)] = dv / p.phase[1].l;
-            }
-            (
-                instantaneous::jacobian(&p, &x, &inp),
-                [(input::phase_shift, shift)].to_vec(),
-            )
+            let shift = instantaneous::shift_rate(&p, &x, &inp);
+            let columns = [(input::phase_shift, shift)];
+            (instantaneous::jacobian(&p, &x, &inp), columns.to_vec())
         }
         Formulation::Envelope => {
             let (x, inp) = (v.env_x(), v.inputs.envelope());
