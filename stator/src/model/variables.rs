@@ -13,7 +13,6 @@ use crate::instantaneous as inst;
 use crate::ledger;
 pub use crate::outputs::Outputs;
 use crate::params::{PhaseParams, StatorParams, Waveform};
-use crate::source::Drive;
 use crate::{outputs, switching};
 
 /// Positions in the FMU's state vector of the instantaneous model's nine
@@ -64,14 +63,6 @@ impl Inputs {
     /// Instantaneous modal forces F_d1, F_d2 (formulation 1).
     pub fn f_d(&self) -> [f64; 2] {
         [self.f_d1, self.f_d2]
-    }
-    pub fn drive(&self) -> Drive {
-        Drive {
-            f_s: self.f_s,
-            v_dc: self.v_dc,
-            phase_shift: self.phase_shift,
-            v_ratio2: self.v_ratio2,
-        }
     }
     pub fn instantaneous(&self) -> inst::Inputs {
         inst::Inputs {
