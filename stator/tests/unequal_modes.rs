@@ -111,7 +111,7 @@ fn model(formulation: i32, p2: &Phase) -> UsmStator {
     ] {
         set(&mut m, v, x);
     }
-    assert_eq!(m.vars.phase(0).k, p1.k * (1.0 + K_DRIFT));
+    assert_eq!(m.vars.params().phase[0].k, p1.k * (1.0 + K_DRIFT));
     m.enter_initialization(&EXP).unwrap();
     m.exit_initialization(&EXP, &Logger::disabled()).unwrap();
     m

@@ -12,7 +12,7 @@ use crate::envelope::{self, Coefficients};
 use crate::instantaneous as inst;
 use crate::ledger;
 pub use crate::outputs::Outputs;
-use crate::params::{PhaseParams, StatorParams, Waveform};
+use crate::params::{StatorParams, Waveform};
 use crate::{outputs, switching};
 
 /// Positions in the FMU's state vector of the instantaneous model's nine
@@ -137,11 +137,6 @@ impl Variables {
     pub fn params(&self) -> StatorParams {
         let p = &self.params;
         StatorParams::drifted(p.phase(), p.waveform.into(), self.inputs.k_drift)
-    }
-
-    /// The parameters of phase q (0 or 1) and its mode.
-    pub fn phase(&self, q: usize) -> PhaseParams {
-        self.params().phase[q]
     }
 
     /// The inverter's waveform.
