@@ -45,6 +45,7 @@ macro_rules! fmi2_functions {
 
 pub mod abi;
 pub mod cosim;
+pub mod exact_step;
 pub mod fmi3;
 pub mod fmu_state;
 pub mod guard;
