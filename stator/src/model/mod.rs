@@ -7,8 +7,8 @@
 //! length stay the same. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
-    step_that_fits, CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode,
-    ModelDescription, StateView, Value,
+    exact_step, step_that_fits, CallResult, Category, Derived, Experiment, Failure, Interface,
+    Logger, Mode, ModelDescription, StateView, Value,
 };
 use serde::{Deserialize, Serialize};
 
@@ -19,7 +19,6 @@ pub mod variables;
 pub mod vars;
 
 use crate::exact;
-use crate::params::Waveform;
 use crate::propagate::Transitions;
 pub use variables::{Evaluated, Formulation, Inputs, Variables};
 use variables::{ENV, INST};
@@ -90,18 +89,14 @@ impl UsmStator {
     /// [`MAX_SWITCHINGS`] for the square wave of the instantaneous
     /// formulation (the fundamental and the envelope cost the same for any h).
     fn within_switching_budget(&self, h: f64) -> CallResult {
-        let v = &self.vars;
-        if v.formulation() != Formulation::Instantaneous || v.waveform() != Waveform::Square {
+        if !self.vars.switches() {
             return Ok(());
         }
-        let half_periods = h * v.inputs.drive().omega() / std::f64::consts::PI;
-        if half_periods <= MAX_SWITCHINGS {
-            return Ok(());
-        }
-        Err(Failure::Discard(format!(
-            "a step of {h} s crosses {half_periods:.3e} half periods of the square wave, more than the {MAX_SWITCHINGS:.0} one doStep may (each is an exact propagation); the step was not taken (fmi2LastSuccessfulTime = its start): use steps of at most {max:e} s",
-            max = step_that_fits(MAX_SWITCHINGS * std::f64::consts::PI / v.inputs.drive().omega())
-        )))
+        let omega = self.vars.inputs.drive().omega();
+        let half_periods = h * omega / std::f64::consts::PI;
+        let what = "half periods of the square wave (each an exact propagation)";
+        let fits = MAX_SWITCHINGS * std::f64::consts::PI / omega;
+        exact_step::within_bound(h, half_periods, MAX_SWITCHINGS, what, fits)
     }
 
     /// The longest step whose exponentials stay within
@@ -141,20 +136,6 @@ impl UsmStator {
         Failure::Discard(format!(
             "{name} is not finite at the end of a step of {h} s: the inputs drive the stator without bound (a contact coefficient F_d*_cos > 0 feeds the modes energy); {taken}"
         ))
-    }
-
-    /// The first state or integrated energy that is not finite after a
-    /// step, by name: inputs that drive the stator without bound (an
-    /// envelope contact coefficient in phase with the velocity that feeds
-    /// the modes energy, F_d*_cos > 0, grows them exponentially).
-    fn first_non_finite(&self) -> Option<&'static str> {
-        let v = &self.vars;
-        let k = v.x.iter().chain(&v.energy).position(|x| !x.is_finite())?;
-        let d = &vars::DESCRIPTION;
-        Some(match d.states.get(k) {
-            Some(&vr) => d.variables[vr as usize].name,
-            None => variables::ENERGIES[k - d.states.len()].info().name,
-        })
     }
 
     /// E at a step's start minus E at the last step's end, into E_retune:
@@ -256,7 +237,8 @@ impl fmi2_shell::Model for UsmStator {
         }
         // the exponentials refuse beyond exact::MAX_EXPONENT_NORM with NaN:
         // checked on the result, so a step costs no norm beforehand
-        if let Some(name) = self.first_non_finite() {
+        let (x, energy) = (&self.vars.x, &self.vars.energy);
+        if let Some(name) = exact_step::first_non_finite(&vars::DESCRIPTION, x, energy) {
             (self.vars, self.vars.time) = (before, t0);
             self.invalidate();
             return Err(self.unbounded_step(name, h));
