@@ -3,8 +3,7 @@
 //! ([`instantaneous::jacobian`], [`envelope::jacobian`], the contact's
 //! coefficients held) and ∂f/∂u — f_s and Δ of the envelope by
 //! [`envelope::frequency_and_shift_rates`], Δ of the instantaneous
-//! fundamental by ∂v_s/∂θ (the square wave's levels are discrete states,
-//! its switching instants events: 0); every other input (V_dc, V_ratio2,
+//! formulation by [`instantaneous::shift_rate`]; every other input (V_dc, V_ratio2,
 //! k_drift, the modal forces and coefficients; the instantaneous f_s, which
 //! enters θ̇ = 2π f_s only) enters the right-hand side affinely, so one
 //! difference of unit step is its column to rounding. The outputs by
@@ -14,19 +13,20 @@
 //! integrals 0.
 #![forbid(unsafe_code)]
 use super::variables::{get_output, Evaluated, Formulation, Inputs, Variables};
-use super::vars::{input, Direction, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
+use super::vars::{
+    directional_rows, input, Direction, N_INPUTS, N_STATES, N_UNKNOWNS, STATE_NOMINALS,
+};
 use super::UsmStator;
-use crate::instantaneous::{idx, I_L};
-use crate::params::Waveform;
-use crate::{envelope, instantaneous, source};
+use crate::{envelope, instantaneous};
 
 /// The central differences' step, in units of the scale of the
 /// direction's largest component.
 pub const RELATIVE_STEP: f64 = 1e-6;
 
 impl UsmStator {
-    /// The shell's fmi2GetDirectionalDerivative (it checked the references,
-    /// their kinds and the lengths).
+    /// The shell's fmi2GetDirectionalDerivative on the generated dispatch
+    /// (`directional_rows`): the state derivatives' rows exact, the
+    /// computed outputs' by central differences.
     pub(super) fn directional(
         &self,
         unknown: &[u32],
@@ -34,30 +34,22 @@ impl UsmStator {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Result<(), String> {
-        let mut d = Direction::default();
-        for (&vr, &dv) in known.iter().zip(dv_known) {
-            d.add(var(vr)?, dv)?;
-        }
         let v = &self.vars;
-        let rate = rate_along(v, &d);
-        let gain = v.params.sensor_gain;
-        let mut differences = None;
-        for (out, &vr) in dv_unknown.iter_mut().zip(unknown) {
-            let u = var(vr)?;
-            *out = if let Some(k) = u.derivative() {
-                rate[k]
-            } else if u.integral().is_some() {
-                0.0
-            } else {
-                let c = u
-                    .computed()
-                    .ok_or_else(|| format!("{} is not an unknown", u.info().name))?;
+        directional_rows(unknown, known, dv_known, dv_unknown, |d, wanted| {
+            let mut rows = [0.0; N_UNKNOWNS];
+            if wanted.any_derivative() {
+                rows[..N_STATES].copy_from_slice(&rate_along(v, d));
+            }
+            let gain = v.params.sensor_gain;
+            let mut differences = None;
+            for (r, c) in wanted.computed() {
                 let (ahead, behind, eps) =
-                    differences.get_or_insert_with(|| output_differences(v, &d));
-                (get_output(c, ahead, gain) - get_output(c, behind, gain)) / (2.0 * *eps)
-            };
-        }
-        Ok(())
+                    differences.get_or_insert_with(|| output_differences(v, d));
+                rows[r] = (get_output(c, &ahead.out, gain) - get_output(c, &behind.out, gain))
+                    / (2.0 * *eps);
+            }
+            Ok(rows)
+        })
     }
 }
 
@@ -68,16 +60,9 @@ fn rate_along(v: &Variables, d: &Direction) -> [f64; N_STATES] {
     let (j, exact) = match v.formulation() {
         Formulation::Instantaneous => {
             let (x, inp) = (v.inst_x(), v.inputs.instantaneous());
-            let mut shift = [0.0; 9];
-            if p.waveform == Waveform::Fundamental {
-                let dv =
-                    source::dvoltage_dtheta(p.waveform, &inp.drive, x[instantaneous::THETA], 1);
-                shift[idx(1, I_L)] = dv / p.phase[1].l;
-            }
-            (
-                instantaneous::jacobian(&p, &x, &inp),
-                [(input::phase_shift, shift)].to_vec(),
-            )
+            let shift = instantaneous::shift_rate(&p, &x, &inp);
+            let columns = [(input::phase_shift, shift)];
+            (instantaneous::jacobian(&p, &x, &inp), columns.to_vec())
         }
         Formulation::Envelope => {
             let (x, inp) = (v.env_x(), v.inputs.envelope());
@@ -131,12 +116,4 @@ fn output_differences(v: &Variables, d: &Direction) -> (Evaluated, Evaluated, f6
         w.evaluate()
     };
     (at(1.0), at(-1.0), eps)
-}
-
-/// The variable of value reference `vr` (the shell checked it is one).
-fn var(vr: u32) -> Result<Var, String> {
-    Var::ALL
-        .get(vr as usize)
-        .copied()
-        .ok_or_else(|| format!("value reference {vr} is not a variable"))
 }
