@@ -292,7 +292,7 @@ fn forged_co_simulation_states_are_refused_by_both_paths() {
         (
             "energies without integrate_energies",
             edited(&good, "/model/vars/params/integrate_energies", json!(false)),
-            vec!["E_n", "integrate_energies = false"],
+            vec!["E_n", "in Co-Simulation with integrate_energies = true"],
         ),
         (
             "mode of Model Exchange",
@@ -325,14 +325,17 @@ fn forged_co_simulation_states_are_refused_by_both_paths() {
         .restore(&s)
         .expect_err("NaN E_t");
     assert!(
-        format!("{e:?}").contains("E_t = NaN J is not finite"),
+        format!("{e:?}").contains("E_t = NaN is not finite"),
         "{e:?}"
     );
     s.model.vars.energy[1] = f64::NEG_INFINITY;
     let e = Inst::new(cs, Logger::disabled())
         .restore(&s)
         .expect_err("-inf E_t");
-    assert!(format!("{e:?}").contains("E_t = -inf J"), "{e:?}");
+    assert!(
+        format!("{e:?}").contains("E_t = -inf is not finite"),
+        "{e:?}"
+    );
     // A state of the other interface, by fmi2SetFMUstate's path.
     let e = Inst::new(Interface::ModelExchange, Logger::disabled())
         .restore(&snapshot)
@@ -353,7 +356,7 @@ fn forged_model_exchange_and_instantiated_states_are_refused_by_both_paths() {
         "states other than the start values in Instantiated",
         &edited(&fresh, "/model/vars/x/0", json!(1e-7)),
         me,
-        &["differ from their start values", "Instantiated"],
+        &["x[0] (w_R) = 1e-7 differs from its start value 0.0 in Instantiated"],
     );
     assert_refused(
         "theta before initialisation",
@@ -363,13 +366,16 @@ fn forged_model_exchange_and_instantiated_states_are_refused_by_both_paths() {
             json!(1e15),
         ),
         me,
-        &["theta = 1000000000000000.0 rad", "calculated"],
+        &[
+            "start_x[3] (start of theta) = 1000000000000000.0",
+            "calculated",
+        ],
     );
     assert_refused(
         "energy before initialisation",
         &edited(&fresh, "/model/vars/energy/0", json!(-1.0)),
         me,
-        &["E_n = -1.0 J", "Instantiated"],
+        &["E_n = -1.0 in Instantiated", "stays at its start 0.0"],
     );
     i.setup_experiment(Experiment {
         tolerance: None,
@@ -386,7 +392,7 @@ fn forged_model_exchange_and_instantiated_states_are_refused_by_both_paths() {
         (
             "a negative energy in Model Exchange",
             edited(&good, "/model/vars/energy/1", json!(-1e-3)),
-            vec!["E_t = -0.001 J", "Model Exchange"],
+            vec!["E_t = -0.001 in ContinuousTimeMode of ModelExchange"],
         ),
         (
             "an input derivative in Model Exchange",

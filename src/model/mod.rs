@@ -552,6 +552,19 @@ impl fmi2_shell::Model for UsmContact {
         Ok(())
     }
 
+    /// The states, their start values and the energies (the XML's
+    /// integrals), integrated in Co-Simulation when `integrate_energies`.
+    fn state_view(&self, interface: Interface) -> Option<fmi2_shell::StateView<'_>> {
+        Some(fmi2_shell::StateView {
+            x: &self.vars.x,
+            start: &self.vars.start_x,
+            integrals: &self.vars.energy,
+            integrating: interface == Interface::CoSimulation
+                && self.vars.params.integrate_energies,
+            integrated_where: "in Co-Simulation with integrate_energies = true",
+        })
+    }
+
     /// Checks every field of a restored or deserialised state and their
     /// consistency (`validate.rs`: `check_fields`), then rebuilds the derived
     /// data: the caches dropped, the steady-state hold re-derived (dropped

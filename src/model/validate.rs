@@ -4,11 +4,17 @@
 //! consistent with the others, the mode and the experiment, or a message
 //! naming the first field that fails, its value and the rule. The shell has
 //! checked the identity, the mode against the interface, the experiment, the
-//! time and every parameter and input through the setters' checks.
+//! time, every parameter and input through the setters' checks, and from the
+//! description the states, their start values and the energies
+//! ([`UsmContact::state_view`](fmi2_shell::Model::state_view): finite, at
+//! their starts in Instantiated, θ's start 0; E_n, E_t, E_m, E_load finite
+//! and 0 where nothing integrates them). Each energy is a work that takes
+//! either sign (E_n is about -1e-16 J at a held ideal-wave stall, E_m and
+//! E_load negative under a driving load), so none has a declared bound.
 #![forbid(unsafe_code)]
 use fmi2_shell::{Experiment, Interface, Mode, Num};
 
-use super::variables::{Variables, N_ENERGY};
+use super::variables::Variables;
 use super::vars::{input, state, Var, INPUTS};
 use super::UsmContact;
 
@@ -17,26 +23,9 @@ fn before_initialisation(mode: Mode) -> bool {
     matches!(mode, Mode::Instantiated | Mode::InitializationMode)
 }
 
-/// The first non-finite number of the states, their start values and the time.
-fn check_finite(v: &Variables) -> Result<(), String> {
-    let names = super::vars::STATES.map(|s| s.info().name);
-    for (k, x) in v.x.iter().enumerate() {
-        if !x.is_finite() {
-            return Err(format!("x[{k}] ({}) = {} is not finite", names[k], Num(*x)));
-        }
-    }
-    for (k, x) in v.start_x.iter().enumerate() {
-        if !x.is_finite() {
-            return Err(format!(
-                "start_x[{k}] (start of {}) = {} is not finite",
-                names[k],
-                Num(*x)
-            ));
-        }
-    }
-    Ok(())
-}
-
+/// The carrier phase θ and its Co-Simulation anchor (θ_a, t_a): the
+/// anchor (0, 0) until a Co-Simulation step moves it, then at a
+/// communication point with θ_a in [0, 2π]; θ no farther from the
 /// anchor (2π f_s at most over |time − t_a|, f_s along its derivatives).
 fn check_phase(v: &Variables, exp: &Experiment, mode: Mode, cs: bool) -> Result<(), String> {
     let (theta_a, t_a) = v.anchor;
@@ -64,14 +53,9 @@ fn check_phase(v: &Variables, exp: &Experiment, mode: Mode, cs: bool) -> Result<
             Num(exp.start_time)
         ));
     }
+    // theta's start (0: it is calculated) and theta = 0 in Instantiated
+    // are the shell's checks from the description (`state_check`).
     let theta = v.x[state::theta];
-    if v.start_x[state::theta] != 0.0 || (mode == Mode::Instantiated && theta != 0.0) {
-        return Err(format!(
-            "theta = {} rad, its start {} rad: theta is calculated (0 before initialisation)",
-            Num(theta),
-            Num(v.start_x[state::theta])
-        ));
-    }
     if cs && !before_initialisation(mode) {
         let span = (v.time - t_a).abs();
         let [f1, f2] = v.rates.d[input::f_s];
@@ -98,28 +82,6 @@ fn check_phase(v: &Variables, exp: &Experiment, mode: Mode, cs: bool) -> Result<
     Ok(())
 }
 
-/// E_n, E_t, E_m, E_load: finite, and 0 where nothing integrates them (Model
-/// Exchange, before initialisation, `integrate_energies` = false). Each is a
-/// work that takes either sign (E_n is about -1e-16 J at a held ideal-wave
-/// stall, E_m and E_load negative under a driving load), so no sign is checked.
-fn check_energies(v: &Variables, mode: Mode, cs: bool) -> Result<(), String> {
-    const NAMES: [&str; N_ENERGY] = ["E_n", "E_t", "E_m", "E_load"];
-    let integrated = cs && !before_initialisation(mode) && v.params.integrate_energies;
-    for (e, name) in v.energy.iter().zip(NAMES) {
-        if !e.is_finite() {
-            return Err(format!("{name} = {} J is not finite", Num(*e)));
-        }
-        if !integrated && *e != 0.0 {
-            return Err(format!(
-                "{name} = {} J in {mode:?} of {}: it is 0 where nothing integrates it (Model Exchange, before initialisation, integrate_energies = false)",
-                Num(*e),
-                if cs { "Co-Simulation" } else { "Model Exchange" }
-            ));
-        }
-    }
-    Ok(())
-}
-
 /// The fields of a [`UsmContact`] state, in order; the first that fails.
 pub(super) fn check_fields(
     m: &UsmContact,
@@ -129,22 +91,14 @@ pub(super) fn check_fields(
 ) -> Result<(), String> {
     let v = &m.vars;
     let cs = interface == Interface::CoSimulation;
-    check_finite(v)?;
     m.solver.validate()?;
     v.rates.check_at(v.time, cs, |k| INPUTS[k].info().name)?;
     check_phase(v, exp, mode, cs)?;
-    check_energies(v, mode, cs)?;
     v.check_consistency()?;
     if m.initializing != (mode == Mode::InitializationMode) {
         return Err(format!(
             "initializing = {} in {mode:?} (true exactly in Initialization Mode)",
             m.initializing
-        ));
-    }
-    if mode == Mode::Instantiated && v.x != v.start_x {
-        return Err(format!(
-            "the states x = {:?} differ from their start values {:?} in Instantiated (they are the start values until initialisation)",
-            v.x, v.start_x
         ));
     }
     if m.steady_under.is_some() && (!cs || before_initialisation(mode)) {
