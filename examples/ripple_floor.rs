@@ -59,8 +59,9 @@ fn main() {
         // Integrate along the period with tight steps for the states, and
         // probe a step of h from each.
         let mut x = m.vars.rotor_states();
-        let mut f = m.vars.rhs(law);
-        let mut rj = m.vars.rotor_rhs_with_jacobian(law);
+        let mut rj = m.vars.course(law);
+        let mut plain = m.vars.course(law);
+        let mut f = |t: f64, x: &[f64; 3]| plain.f(t, x);
         for k in 0..probes {
             let t = t0 + period * f64::from(k) / f64::from(probes);
             let f0 = f(t, &x);

@@ -76,7 +76,11 @@ fn rhs_cost(m: &UsmContact, reps: u32) -> f64 {
     let t1 = Instant::now();
     let mut acc = 0.0;
     for k in 0..reps {
-        let d = m.vars.rhs(m.vars.phase_law())(f64::from(k) * 1.1e-7, &m.vars.rotor_states());
+        let d = usm_contact::solver::Rhs::f(
+            &mut m.vars.course(m.vars.phase_law()),
+            f64::from(k) * 1.1e-7,
+            &m.vars.rotor_states(),
+        );
         acc += d[state::omega_R];
     }
     std::hint::black_box(acc);

@@ -100,6 +100,13 @@ fn at_held_inputs<R>(
     }
 }
 
+/// `rhs` as a plain function, whose Jacobian the solver takes by
+/// differences (the steady hold's restored test has always done so).
+fn without_jacobian(mut rhs: RotorRhs<'_>) -> impl FnMut(f64, &Rotor) -> Rotor + '_ {
+    use crate::solver::Rhs;
+    move |t, x| rhs.f(t, x)
+}
+
 impl UsmContact {
     fn invalidate(&mut self) {
         self.cache = Derived(None);
@@ -231,7 +238,12 @@ impl UsmContact {
             .is_some_and(|held| v.inputs.same_to_rounding(&held))
             && !v.ripples()
             && !v.rates.active
-            && cosim::still_settled(&self.solver, &mut v.rhs(law), v.time, &v.rotor_states())
+            && cosim::still_settled(
+                &self.solver,
+                &mut without_jacobian(v.course(law)),
+                v.time,
+                &v.rotor_states(),
+            )
     }
 
     /// The solver a state in `mode` must have: the start one before
@@ -251,7 +263,7 @@ impl UsmContact {
     /// later steps need no integration.
     fn detect_steady_state(&mut self, x0: &Rotor, t1: f64, law: PhaseLaw, log: &Logger) {
         let x = self.vars.rotor_states();
-        let mut rhs = self.vars.rotor_rhs_with_jacobian(law);
+        let mut rhs = self.vars.course(law);
         if cosim::settled(&mut self.solver, &mut rhs, x0, &x, t1) {
             self.steady_under = Some(self.vars.inputs);
             log.log(
@@ -453,7 +465,7 @@ impl fmi2_shell::Model for UsmContact {
             let (x0, mut energy) = (self.vars.rotor_states(), self.vars.energy);
             let mut x = x0;
             let quadrature = self.vars.params.integrate_energies.then_some(&mut energy);
-            let mut rhs = self.vars.rotor_rhs_with_jacobian(law);
+            let mut rhs = self.vars.course(law);
             let result = cosim::integrate(
                 &mut self.solver,
                 &mut rhs,

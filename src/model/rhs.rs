@@ -1,90 +1,41 @@
-//! The Co-Simulation right-hand side of the rotor (9), (10) with its
-//! Jacobian and the powers its quadrature integrates, for `usm_solver`: the
-//! inputs along their derivatives and the carrier phase along its law,
-//! handed to the physics' [`System`] (`physics::system`).
+//! The inputs over a Co-Simulation step, held or along their derivatives
+//! (the shell's `InputRates`), as the physics' drive of its right-hand
+//! side over the step (`physics::system::Course`: (9), (10) with its
+//! Jacobian, powers and carrier period, for `usm_solver`).
 #![forbid(unsafe_code)]
-use super::variables::{Energy, Rotor, N_ENERGY, N_ROTOR};
 use super::{Inputs, Variables};
-use crate::physics::excitation::{Carrier, PhaseLaw};
-use crate::physics::system::{Drive, System};
+use crate::physics::excitation::PhaseLaw;
+use crate::physics::system::{Course, Drive, DriveCourse};
 
-/// Accepted steps between Jacobians when the closed form is used: the
-/// solver's default. Taking it at every step (a true Rosenbrock method)
-/// was measured on the non-ideal start-up: the same steps and rejections to
-/// the count, 1/3 slower (the steps are bounded by accuracy on the ripple,
-/// which the Jacobian's age does not change).
-const EXACT_JACOBIAN_AGE: u32 = crate::solver::MAX_JAC_AGE;
-
-/// The Co-Simulation right-hand side of [`Variables::rhs`] with the
-/// Jacobian of [`System::jacobian`]: ∂f/∂x, and ∂f/∂t along the carrier
-/// phase law and the input derivatives.
-pub struct RotorRhs<'a> {
-    pub(super) vars: &'a Variables,
-    pub(super) system: System,
-    /// The inputs as set, for a step with none following derivatives.
-    pub(super) held: Drive,
-    pub(super) law: PhaseLaw,
-    pub(super) carrier: Carrier,
-    /// [`Variables::ripples`]: the error estimate repeats with the carrier.
-    pub(super) ripples: bool,
-}
-
-impl RotorRhs<'_> {
-    /// The inputs at time `t` (along their derivatives, if any are set).
+impl DriveCourse for &Variables {
     #[inline]
-    fn inputs_at(&self, t: f64) -> Inputs {
-        let v = self.vars;
-        if v.rates.active {
-            v.inputs.at(&v.rates, t)
-        } else {
-            v.inputs
-        }
+    fn varies(&self) -> bool {
+        self.rates.active
+    }
+
+    #[inline]
+    fn at(&self, t: f64) -> Drive {
+        self.inputs.at(&self.rates, t).drive()
+    }
+
+    fn rate(&self, t: f64) -> Drive {
+        Inputs::from_array(self.rates.rates_at(t)).drive()
     }
 }
 
-impl crate::solver::Quadrature<N_ROTOR, N_ENERGY> for RotorRhs<'_> {
-    #[inline]
-    fn f_and_g(&mut self, t: f64, x: &Rotor) -> (Rotor, Energy) {
-        let (v, theta) = (self.vars, self.law.theta(t));
-        if v.rates.active {
-            let i = v.inputs.at(&v.rates, t);
-            self.system
-                .rhs_powers(&i.drive(), &i.sinusoidal().carrier(), theta, x)
-        } else {
-            self.system.rhs_powers(&self.held, &self.carrier, theta, x)
-        }
-    }
-}
+/// The right-hand side d/dt (w_R, ẇ_R, ω_R) of Co-Simulation.
+pub type RotorRhs<'a> = Course<&'a Variables>;
 
-impl crate::solver::Rhs<N_ROTOR> for RotorRhs<'_> {
-    #[inline]
-    fn f(&mut self, t: f64, x: &Rotor) -> Rotor {
-        let (v, theta) = (self.vars, self.law.theta(t));
-        if v.rates.active {
-            let i = v.inputs.at(&v.rates, t);
-            self.system
-                .rhs(&i.drive(), &i.sinusoidal().carrier(), theta, x)
-        } else {
-            self.system.rhs(&self.held, &self.carrier, theta, x)
-        }
+impl Variables {
+    /// The right-hand side over a Co-Simulation step from the current
+    /// time, the carrier phase along `law`, for the solver.
+    pub fn course(&self, law: PhaseLaw) -> RotorRhs<'_> {
+        Course::new(self.system(), self.inputs.drive(), self, law)
     }
 
-    fn jacobian(&mut self, t: f64, x: &Rotor) -> Option<crate::solver::Jacobian<N_ROTOR>> {
-        let i = self.inputs_at(t);
-        let rate = Inputs::from_array(self.vars.input_rates_at(t)).drive();
-        let (theta, theta_dot) = (self.law.theta(t), std::f64::consts::TAU * self.law.f_s(t));
-        let (dfdx, dfdt) = self
-            .system
-            .jacobian(&i.drive(), &rate, theta, theta_dot, x)?;
-        Some(crate::solver::Jacobian { dfdx, dfdt })
-    }
-
-    fn max_jacobian_age(&self) -> u32 {
-        EXACT_JACOBIAN_AGE
-    }
-
-    /// The carrier period while the right-hand side ripples with it.
-    fn error_period(&self, t: f64) -> Option<f64> {
-        (self.ripples && self.law.f_s(t) > 0.0).then(|| 1.0 / self.law.f_s(t))
+    /// Whether the right-hand side ripples with the carrier
+    /// (`System::ripples`, under the inputs as set).
+    pub fn ripples(&self) -> bool {
+        self.system().ripples(&self.inputs.drive())
     }
 }

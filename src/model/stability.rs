@@ -19,9 +19,7 @@ impl UsmContact {
         self.refresh_initial_state().ok()?;
         let v = &self.vars;
         let law = PhaseLaw::held(v.x[state::theta], v.time, v.inputs.f_s);
-        let j = v
-            .rotor_rhs_with_jacobian(law)
-            .jacobian(v.time, &v.rotor_states())?;
+        let j = v.course(law).jacobian(v.time, &v.rotor_states())?;
         let eigenvalues = Matrix3::from_fn(|r, c| j.dfdx[r][c]).complex_eigenvalues();
         forward_euler_limit(eigenvalues.iter().map(|l| (l.re, l.im)))
     }

@@ -331,7 +331,7 @@ mod rhs_jacobian {
 
     fn check(v: &Variables, t: f64, x: [f64; 3], case: &str) {
         let law = v.phase_law();
-        let mut r = v.rotor_rhs_with_jacobian(law);
+        let mut r = v.course(law);
         let j = r
             .jacobian(t, &x)
             .unwrap_or_else(|| panic!("{case}: no Jacobian"));

@@ -5,7 +5,6 @@
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
-use super::rhs::RotorRhs;
 use super::vars::{input, state, Computed, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
 use crate::physics::system::{Drive, Mode, Source, System};
@@ -257,45 +256,6 @@ impl Variables {
     /// The largest f_s over [t0, t1] along its derivatives, Hz.
     pub fn max_f_s(&self, t0: f64, t1: f64) -> f64 {
         self.phase_law().max_f_s(t0, t1)
-    }
-
-    /// Whether the right-hand side ripples with the carrier: instantaneous
-    /// contact under a non-ideal sinusoidal wave. Otherwise it is constant
-    /// in time while the inputs are held.
-    pub fn ripples(&self) -> bool {
-        // θ and f_s are the ripple's phase and rate, not its presence.
-        self.params.excitation == Excitation::Sinusoidal
-            && self.params.contact_mode == ContactMode::Instantaneous
-            && !self.sinusoidal().is_ideal()
-    }
-
-    /// The right-hand side d/dt (w_R, ẇ_R, ω_R) for the solver, with the
-    /// carrier phase along `law` and the inputs along their derivatives
-    /// (held if none are set): the hot path, no diagnostics.
-    pub fn rhs(&self, law: PhaseLaw) -> impl Fn(f64, &Rotor) -> Rotor + '_ {
-        let (system, held) = (self.system(), self.inputs.drive());
-        let carrier = self.sinusoidal().carrier();
-        move |t, x| {
-            if self.rates.active {
-                let i = self.inputs.at(&self.rates, t);
-                system.rhs(&i.drive(), &i.sinusoidal().carrier(), law.theta(t), x)
-            } else {
-                system.rhs(&held, &carrier, law.theta(t), x)
-            }
-        }
-    }
-
-    /// [`Self::rhs`] with the closed-form Jacobian of the instantaneous
-    /// contact, for the Co-Simulation solver.
-    pub fn rotor_rhs_with_jacobian(&self, law: PhaseLaw) -> RotorRhs<'_> {
-        RotorRhs {
-            vars: self,
-            system: self.system(),
-            held: self.inputs.drive(),
-            law,
-            carrier: self.sinusoidal().carrier(),
-            ripples: self.ripples(),
-        }
     }
 
     /// du/dt of every input now along its derivatives (0 where none is set).

@@ -5,7 +5,9 @@
 //! the Jacobian a W-method needs, and the modal motion's change along a
 //! change of the inputs (§7). An FMU's model maps its variables onto
 //! [`System`] and [`Drive`] and asks here.
+mod course;
 mod directional;
+pub use course::{Course, DriveCourse};
 pub use directional::{FIRST_ENVELOPE, N_ROWS};
 
 use crate::average::{averaged_force_partials, AvgVar};
@@ -75,6 +77,14 @@ const OMEGA_R: usize = RotorState::OMEGA_R;
 const THETA: usize = 3;
 
 impl System {
+    /// Whether the right-hand side under `d` ripples with the carrier: the
+    /// instantaneous contact under a sinusoidal wave that is not ideal.
+    /// Otherwise it is constant in time while `d` is (θ and f_s are the
+    /// ripple's phase and rate, not its presence).
+    pub fn ripples(&self, d: &Drive) -> bool {
+        self.source == Source::Sinusoidal && self.mode == Mode::Instantaneous && !d.wave.is_ideal()
+    }
+
     /// The stator's modal motion under `d` at carrier phase θ.
     pub fn modal(&self, d: &Drive, theta: f64) -> ModalMotion {
         match self.source {
