@@ -151,3 +151,49 @@ impl VarInfo {
         Ok(())
     }
 }
+
+/// A model's struct built from the generated `Parameters` or `Inputs` by
+/// field name: `fields!(p => ContactParams { n, a, mu })` is
+/// `ContactParams { n: p.n, a: p.a, mu: p.mu }`. The generated fields are
+/// the variables' names in lower case (`cN_k` → `cn_k`), so a physics
+/// struct whose fields are named after the paper's symbols as the
+/// description names them takes them without restating each; a field the
+/// description lacks, or of another type, does not compile.
+///
+/// ```
+/// struct Rotor { m_r: f64, j: f64 }
+/// struct Parameters { m_r: f64, j: f64, mu: f64 }
+/// let p = Parameters { m_r: 2.0, j: 1e-3, mu: 0.2 };
+/// let r = fmi2_shell::fields!(p => Rotor { m_r, j });
+/// assert_eq!((r.m_r, r.j), (2.0, 1e-3));
+/// ```
+#[macro_export]
+macro_rules! fields {
+    ($from:expr => $T:ident { $($field:ident),* $(,)? }) => {{
+        let from = &$from;
+        $T { $($field: from.$field),* }
+    }};
+}
+
+/// A generated selector's item as the model's enum of the same variant
+/// names: `variant!(mode, ContactMode => Mode { Instantaneous, PeriodAveraged })`
+/// matches every item of `ContactMode` (exhaustive: an item added to the
+/// description does not compile until it is listed) onto `Mode`'s variant
+/// of the same name.
+///
+/// ```
+/// #[derive(Clone, Copy)]
+/// enum Selector { Rigid = 1, Compliant = 2 }
+/// #[derive(Debug, PartialEq)]
+/// enum Law { Rigid, Compliant }
+/// let law = fmi2_shell::variant!(Selector::Compliant, Selector => Law { Rigid, Compliant });
+/// assert_eq!(law, Law::Compliant);
+/// ```
+#[macro_export]
+macro_rules! variant {
+    ($value:expr, $From:ident => $To:ident { $($item:ident),* $(,)? }) => {
+        match $value {
+            $($From::$item => $To::$item),*
+        }
+    };
+}

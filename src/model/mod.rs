@@ -192,7 +192,8 @@ impl UsmContact {
         let omega_s = self.vars.inputs_now().sinusoidal().omega_s().max(1.0);
         let mut acc = [0.0; vars::N_STATES];
         acc[state::w_R] = e.dx[state::w_R_dot];
-        acc[state::theta] = 2.0 * std::f64::consts::PI * self.vars.f_s_rate();
+        acc[state::theta] =
+            std::f64::consts::TAU * self.vars.rates.rate(vars::input::f_s, self.vars.time);
         let dt = (if order == 1 { 1e-4 } else { 1e-3 }) / omega_s;
         if order == 2 {
             let der = |d| self.vars.shifted(Var::der_omega_R, &e.dx, &acc, d);
@@ -212,7 +213,7 @@ impl UsmContact {
         let max_step = if ripples {
             // The fastest carrier over the step, if f_s changes within it.
             let f_s = if self.vars.rates.active {
-                self.vars.max_f_s(t0, t0 + h)
+                self.vars.phase_law().max_f_s(t0, t0 + h)
             } else {
                 self.vars.inputs.f_s
             };
@@ -474,7 +475,7 @@ impl fmi2_shell::Model for UsmContact {
                 quadrature,
                 reached,
             );
-            self.vars.set_rotor_states(&x);
+            self.vars.x[..N_ROTOR].copy_from_slice(&x);
             self.vars.energy = energy;
             self.invalidate();
             if let Err(stop) = result {

@@ -90,22 +90,12 @@ impl Inputs {
 
     /// The sinusoidal excitation these inputs give.
     pub fn sinusoidal(&self) -> Sinusoidal {
-        Sinusoidal {
-            w1_hat: self.w1_hat,
-            w2_hat: self.w2_hat,
-            phi_m: self.phi_m,
-            f_s: self.f_s,
-        }
+        fmi2_shell::fields!(self => Sinusoidal { w1_hat, w2_hat, phi_m, f_s })
     }
 
     /// The modal motion given by a stator model (excitation = 2).
     pub fn modal(&self) -> ModalMotion {
-        ModalMotion {
-            w1: self.w1,
-            w2: self.w2,
-            w1_dot: self.w1_dot,
-            w2_dot: self.w2_dot,
-        }
+        fmi2_shell::fields!(self => ModalMotion { w1, w2, w1_dot, w2_dot })
     }
 
     /// What these inputs give the physics' [`System`] (or, for a
@@ -170,25 +160,12 @@ impl Variables {
 
     /// The contact's parameters (Table I and v_lock).
     pub fn contact(&self) -> ContactParams {
-        let p = &self.params;
-        ContactParams {
-            n: p.n,
-            a: p.a,
-            cn_k: p.cn_k,
-            r_w: p.r_w,
-            mu: p.mu,
-            v_lock: p.v_lock,
-        }
+        fmi2_shell::fields!(self.params => ContactParams { n, a, cn_k, r_w, mu, v_lock })
     }
 
     /// The rotor's parameters of (9), (10).
     pub fn rotor(&self) -> RotorParams {
-        let p = &self.params;
-        RotorParams {
-            m_r: p.m_r,
-            d_z: p.d_z,
-            j: p.j,
-        }
+        fmi2_shell::fields!(self.params => RotorParams { m_r, d_z, j })
     }
 
     /// The sinusoidal excitation of the inputs as set.
@@ -204,14 +181,10 @@ impl Variables {
     /// The contact and the rotor as the physics' one right-hand side: the
     /// law, mode and excitation the parameters select, and their values.
     pub fn system(&self) -> System {
-        let mode = match self.params.contact_mode {
-            ContactMode::Instantaneous => Mode::Instantaneous,
-            ContactMode::PeriodAveraged => Mode::PeriodAveraged,
-        };
-        let source = match self.params.excitation {
-            Excitation::Sinusoidal => Source::Sinusoidal,
-            Excitation::ModalInputs => Source::ModalInputs,
-        };
+        use fmi2_shell::variant;
+        let p = &self.params;
+        let mode = variant!(p.contact_mode, ContactMode => Mode { Instantaneous, PeriodAveraged });
+        let source = variant!(p.excitation, Excitation => Source { Sinusoidal, ModalInputs });
         let (law, contact, rotor) = (self.law(), self.contact(), self.rotor());
         System {
             law,
@@ -225,10 +198,6 @@ impl Variables {
     /// The rotor states, the first three of the state vector.
     pub fn rotor_states(&self) -> Rotor {
         [self.x[0], self.x[1], self.x[2]]
-    }
-
-    pub fn set_rotor_states(&mut self, r: &Rotor) {
-        self.x[..N_ROTOR].copy_from_slice(r);
     }
 
     /// The carrier phase law over a Co-Simulation step from the current
@@ -248,31 +217,11 @@ impl Variables {
         }
     }
 
-    /// df_s/dt now, Hz/s (0 unless f_s has input derivatives).
-    pub fn f_s_rate(&self) -> f64 {
-        self.rates.rate(input::f_s, self.time)
-    }
-
-    /// The largest f_s over [t0, t1] along its derivatives, Hz.
-    pub fn max_f_s(&self, t0: f64, t1: f64) -> f64 {
-        self.phase_law().max_f_s(t0, t1)
-    }
-
-    /// du/dt of every input now along its derivatives (0 where none is set).
-    pub fn input_rates_now(&self) -> [f64; N_INPUTS] {
-        self.input_rates_at(self.time)
-    }
-
-    /// du/dt of every input at time `t` along its derivatives.
-    pub fn input_rates_at(&self, t: f64) -> [f64; N_INPUTS] {
-        self.rates.rates_at(t)
-    }
-
     /// d/dt of (F_Rz, M_R, p_t, p_n, F_d1, F_d2) of the instantaneous
     /// contact now, in closed form ([`System::contact_rates`]), the states
     /// moving at `dx`, the inputs along their derivatives.
     pub fn contact_rates(&self, dx: &[f64; N_STATES]) -> [f64; 6] {
-        let rate = Inputs::from_array(self.input_rates_now()).drive();
+        let rate = Inputs::from_array(self.rates.rates_at(self.time)).drive();
         self.system()
             .contact_rates(&self.inputs_now().drive(), &rate, &self.x, dx)
     }
