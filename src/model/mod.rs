@@ -513,12 +513,7 @@ impl fmi2_shell::Model for UsmContact {
     }
 
     fn input_polynomial(&self, v: Var) -> Option<fmi2_shell::Polynomial> {
-        let k = Inputs::slot(v)?;
-        Some(
-            self.vars
-                .rates
-                .polynomial(k, self.vars.inputs.to_array()[k]),
-        )
+        self.vars.inputs.polynomial(&self.vars.rates, v)
     }
 
     fn output_derivative(&mut self, v: Var, order: i32) -> Result<f64, String> {

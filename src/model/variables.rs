@@ -80,14 +80,6 @@ impl Inputs {
             .all(|(a, b)| (a - b).abs() <= HOLD_ROUNDING * a.abs().max(b.abs()))
     }
 
-    /// The inputs at time `t` along their polynomials.
-    pub fn at(&self, r: &InputRates, t: f64) -> Inputs {
-        if !r.active {
-            return *self;
-        }
-        Inputs::from_array(r.at(self.to_array(), t))
-    }
-
     /// The sinusoidal excitation these inputs give.
     pub fn sinusoidal(&self) -> Sinusoidal {
         fmi2_shell::fields!(self => Sinusoidal { w1_hat, w2_hat, phi_m, f_s })

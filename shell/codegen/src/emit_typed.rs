@@ -11,7 +11,9 @@
 //!   `from_start_values`, `get` and `set` by `Var`;
 //! - `Inputs`: the same for the inputs (Real only), with their slots:
 //!   `N_INPUTS`, `INPUTS`, the index module `input` (`u[input::f_s]`),
-//!   `Inputs::slot`, `to_array` and `from_array`.
+//!   `Inputs::slot`, `to_array` and `from_array`, and the inputs along
+//!   their Co-Simulation derivatives (the shell's `InputRates`): `at` and
+//!   `polynomial`.
 use std::fmt::Write as _;
 
 use crate::{Causality, Description, VarType, Variable};
@@ -365,6 +367,13 @@ fn input_slots(c: &mut String, inputs: &[&Variable]) {
          \x20   /// The inputs by slot.\n\
          \x20   pub fn to_array(&self) -> [f64; N_INPUTS] {{ [{selfs}] }}\n\
          \x20   /// The inputs of `a`, by slot.\n\
-         \x20   pub fn from_array(a: [f64; N_INPUTS]) -> Self {{ let [{fields}] = a; Inputs {{ {fields} }} }}\n}}"
+         \x20   pub fn from_array(a: [f64; N_INPUTS]) -> Self {{ let [{fields}] = a; Inputs {{ {fields} }} }}\n\
+         \x20   /// These inputs at time `t` along their Co-Simulation derivatives `r`\n\
+         \x20   /// (the shell's `InputRates`); these themselves while none is set.\n\
+         \x20   #[allow(dead_code)]\n\
+         \x20   pub fn at(&self, r: &fmi2_shell::InputRates<N_INPUTS>, t: f64) -> Self {{ if !r.active {{ return *self; }} Inputs::from_array(r.at(self.to_array(), t)) }}\n\
+         \x20   /// Input `v` along its derivatives `r` (a model's `input_polynomial`); None if `v` is not an input.\n\
+         \x20   #[allow(dead_code)]\n\
+         \x20   pub fn polynomial(&self, r: &fmi2_shell::InputRates<N_INPUTS>, v: Var) -> Option<fmi2_shell::Polynomial> {{ let k = Inputs::slot(v)?; Some(r.polynomial(k, self.to_array()[k])) }}\n}}"
     );
 }
