@@ -36,6 +36,7 @@ impl Variables {
     /// Whether the right-hand side ripples with the carrier
     /// (`System::ripples`, under the inputs as set).
     pub fn ripples(&self) -> bool {
-        self.system().ripples(&self.inputs.drive())
+        let (mode, source) = self.mode_and_source();
+        crate::physics::system::ripples(mode, source, &self.inputs.sinusoidal())
     }
 }

@@ -170,13 +170,20 @@ impl Variables {
         self.inputs.at(&self.rates, self.time)
     }
 
+    /// The contact mode and the excitation the parameters select.
+    pub fn mode_and_source(&self) -> (Mode, Source) {
+        use fmi2_shell::variant;
+        let p = &self.params;
+        (
+            variant!(p.contact_mode, ContactMode => Mode { Instantaneous, PeriodAveraged }),
+            variant!(p.excitation, Excitation => Source { Sinusoidal, ModalInputs }),
+        )
+    }
+
     /// The contact and the rotor as the physics' one right-hand side: the
     /// law, mode and excitation the parameters select, and their values.
     pub fn system(&self) -> System {
-        use fmi2_shell::variant;
-        let p = &self.params;
-        let mode = variant!(p.contact_mode, ContactMode => Mode { Instantaneous, PeriodAveraged });
-        let source = variant!(p.excitation, Excitation => Source { Sinusoidal, ModalInputs });
+        let (mode, source) = self.mode_and_source();
         let (law, contact, rotor) = (self.law(), self.contact(), self.rotor());
         System {
             law,

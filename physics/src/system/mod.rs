@@ -68,6 +68,12 @@ pub struct Drive {
     pub m_l: f64,
 }
 
+/// [`System::ripples`] from the mode, the source and the wave alone (a
+/// model's step plan asks it every step, without building the system).
+pub fn ripples(mode: Mode, source: Source, wave: &Sinusoidal) -> bool {
+    source == Source::Sinusoidal && mode == Mode::Instantaneous && !wave.is_ideal()
+}
+
 /// ∂f/∂x and ∂f/∂t of (9), (10) for a W-method.
 pub type RhsJacobian = ([[f64; 3]; 3], [f64; 3]);
 
@@ -82,7 +88,7 @@ impl System {
     /// Otherwise it is constant in time while `d` is (θ and f_s are the
     /// ripple's phase and rate, not its presence).
     pub fn ripples(&self, d: &Drive) -> bool {
-        self.source == Source::Sinusoidal && self.mode == Mode::Instantaneous && !d.wave.is_ideal()
+        ripples(self.mode, self.source, &d.wave)
     }
 
     /// The stator's modal motion under `d` at carrier phase θ.
