@@ -358,6 +358,11 @@ fn input_slots(c: &mut String, inputs: &[&Variable]) {
         .enumerate()
         .map(|(k, v)| format!("Var::{} => {k}, ", v.ident))
         .collect();
+    let values: String = inputs
+        .iter()
+        .enumerate()
+        .map(|(k, v)| format!("Var::{} => ({k}, self.{}), ", v.ident, v.field()))
+        .collect();
     let _ = writeln!(
         c,
         "}}\n\nimpl Inputs {{\n\
@@ -371,9 +376,11 @@ fn input_slots(c: &mut String, inputs: &[&Variable]) {
          \x20   /// These inputs at time `t` along their Co-Simulation derivatives `r`\n\
          \x20   /// (the shell's `InputRates`); these themselves while none is set.\n\
          \x20   #[allow(dead_code)]\n\
+         \x20   #[inline]\n\
          \x20   pub fn at(&self, r: &fmi2_shell::InputRates<N_INPUTS>, t: f64) -> Self {{ if !r.active {{ return *self; }} Inputs::from_array(r.at(self.to_array(), t)) }}\n\
          \x20   /// Input `v` along its derivatives `r` (a model's `input_polynomial`); None if `v` is not an input.\n\
          \x20   #[allow(dead_code)]\n\
-         \x20   pub fn polynomial(&self, r: &fmi2_shell::InputRates<N_INPUTS>, v: Var) -> Option<fmi2_shell::Polynomial> {{ let k = Inputs::slot(v)?; Some(r.polynomial(k, self.to_array()[k])) }}\n}}"
+         \x20   #[inline]\n\
+         \x20   pub fn polynomial(&self, r: &fmi2_shell::InputRates<N_INPUTS>, v: Var) -> Option<fmi2_shell::Polynomial> {{ let (k, u) = match v {{ {values}_ => return None }}; Some(r.polynomial(k, u)) }}\n}}"
     );
 }
