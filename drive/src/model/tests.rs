@@ -1,5 +1,6 @@
 //! The model's own unit tests (the C ABI's are in drive/tests/).
 use super::*;
+use crate::Formulation;
 use fmi2_shell::Model;
 
 #[test]
@@ -102,7 +103,14 @@ fn stepped() -> (UsmDrive, Experiment) {
 #[test]
 fn a_restored_state_that_no_run_could_produce_is_refused_by_name() {
     let (m, exp) = stepped();
-    let cs = |m: &mut UsmDrive| m.validate(&exp, Mode::StepComplete, Interface::CoSimulation);
+    // as the shell's Instance::validate: its checks from the description,
+    // then the model's own
+    let check = |m: &mut UsmDrive, mode, interface| {
+        let view = m.state_view(interface).expect("USMDrive gives its state view");
+        fmi2_shell::state_check::check(&vars::DESCRIPTION, &view, mode, interface)?;
+        m.validate(&exp, mode, interface)
+    };
+    let cs = |m: &mut UsmDrive| check(m, Mode::StepComplete, Interface::CoSimulation);
     assert_eq!(cs(&mut m.clone()), Ok(()));
     type Edit = fn(&mut UsmDrive);
     let edits: [(&str, Edit); 7] = [
@@ -121,10 +129,8 @@ fn a_restored_state_that_no_run_could_produce_is_refused_by_name() {
         assert!(err.contains(what), "{what}: {err}");
     }
     // Model Exchange integrates no energy: a state with energies is refused
-    let err = m
-        .clone()
-        .validate(&exp, Mode::ContinuousTimeMode, Interface::ModelExchange)
-        .unwrap_err();
+    let me = (Mode::ContinuousTimeMode, Interface::ModelExchange);
+    let err = check(&mut m.clone(), me.0, me.1).unwrap_err();
     assert!(err.contains("where nothing integrates it"), "{err}");
 }
 
@@ -198,4 +204,36 @@ fn the_envelope_steps_with_the_compliant_law_from_a_running_wave() {
     }
     let stick = m.get(Var::stick_fraction).unwrap().as_f64();
     assert!(stick > 0.0 && stick < 1.0, "{stick}");
+}
+
+/// The FMU state of each physics entry, by name: the physics' order
+/// (`usm_drive_physics::state`) written out here, independently of
+/// `variables::physics_order`'s arithmetic on the XML's order.
+#[test]
+fn each_physics_state_maps_onto_the_fmu_state_of_its_name() {
+    let stator = [
+        (
+            "inst_",
+            ["i1", "uC1", "w1", "w1_dot", "i2", "uC2", "w2", "w2_dot"],
+        ),
+        (
+            "env_",
+            [
+                "q1_s", "q1_c", "w1_s", "w1_c", "q2_s", "q2_c", "w2_s", "w2_c",
+            ],
+        ),
+    ];
+    let rotor = ["theta", "w_R", "w_R_dot", "omega_R", "phi_R"];
+    for (f, (prefix, names)) in [Formulation::Instantaneous, Formulation::Envelope]
+        .into_iter()
+        .zip(stator)
+    {
+        let want = names.iter().map(|n| format!("{prefix}{n}"));
+        let want: Vec<String> = want.chain(rotor.iter().map(|n| n.to_string())).collect();
+        let got: Vec<&str> = state_map(f)
+            .iter()
+            .map(|&i| vars::STATES[i].info().name)
+            .collect();
+        assert_eq!(got, want, "{f:?}");
+    }
 }

@@ -15,38 +15,32 @@ use crate::{
 use usm_drive_physics::N;
 
 /// The FMU state of each entry of the physics' state vector
-/// (`usm_drive_physics::state` order), formulation 1.
-const INSTANTANEOUS: [usize; N] = [
-    state::inst_i1,
-    state::inst_uC1,
-    state::inst_w1,
-    state::inst_w1_dot,
-    state::inst_i2,
-    state::inst_uC2,
-    state::inst_w2,
-    state::inst_w2_dot,
-    state::theta,
-    state::w_R,
-    state::w_R_dot,
-    state::omega_R,
-    state::phi_R,
-];
-/// The same for formulation 2 (per phase Q_s, Q_c, W_s, W_c).
-const ENVELOPE: [usize; N] = [
-    state::env_q1_s,
-    state::env_q1_c,
-    state::env_w1_s,
-    state::env_w1_c,
-    state::env_q2_s,
-    state::env_q2_c,
-    state::env_w2_s,
-    state::env_w2_c,
-    state::theta,
-    state::w_R,
-    state::w_R_dot,
-    state::omega_R,
-    state::phi_R,
-];
+/// (`usm_drive_physics::state` order: the 8 stator states, then θ, w_R,
+/// ẇ_R, ω_R, φ_R) for the stator states starting at FMU state `stator`
+/// (the XML lists θ, the 8 instantaneous, the 8 envelope, then the rotor's).
+const fn physics_order(stator: usize) -> [usize; N] {
+    let mut map = [state::theta; N];
+    let mut k = 0;
+    while k < N {
+        map[k] = match k {
+            0..=7 => stator + k,
+            8 => state::theta,
+            _ => state::w_R + k - 9,
+        };
+        k += 1;
+    }
+    map
+}
+/// Formulation 1 (per phase i_L, u_C, w, ẇ) and 2 (Q_s, Q_c, W_s, W_c).
+const INSTANTANEOUS: [usize; N] = physics_order(state::inst_i1);
+const ENVELOPE: [usize; N] = physics_order(state::env_q1_s);
+const _: () = assert!(
+    INSTANTANEOUS[7] == state::inst_w2_dot
+        && ENVELOPE[4] == state::env_q2_s
+        && ENVELOPE[7] == state::env_w2_c
+        && ENVELOPE[12] == state::phi_R
+        && state::phi_R == state::w_R + 3
+);
 
 // The XML's integrals are the ledger's energies, in its order.
 const _: () = assert!(vars::N_INTEGRALS == ledger::NE && N_STATES == 21);
@@ -69,38 +63,19 @@ pub fn to_fmu(f: Formulation, v: &[f64; N]) -> [f64; N_STATES] {
     out
 }
 
-/// The drive's parameters from the FMU's, per mode and phase as
-/// USMStator's: the modal stiffness drifted by the input k_drift,
-/// k_i (1 + k_drift).
+/// The drive's parameters from the FMU's: the stator's per-phase family
+/// (`Parameters::phase`, generated as USMStator's) with the modal
+/// stiffness drifted by the input k_drift, k_i (1 + k_drift).
 pub fn drive_params(p: &Parameters, u: &Inputs) -> DriveParams {
     let stiffness = 1.0 + u.k_drift;
-    let phase_1 = PhaseParams {
-        m: p.m1,
-        k: p.k1 * stiffness,
-        d: p.d1,
-        alpha: p.alpha1,
-        c_p: p.c_p1,
-        r_s: p.r_s1,
-        l: p.l1,
-        r_l: p.r_l1,
-    };
-    let phase_2 = PhaseParams {
-        m: p.m2,
-        k: p.k2 * stiffness,
-        d: p.d2,
-        alpha: p.alpha2,
-        c_p: p.c_p2,
-        r_s: p.r_s2,
-        l: p.l2,
-        r_l: p.r_l2,
-    };
+    let phase = p.phase().map(|q| PhaseParams {
+        k: q.k * stiffness,
+        ..q
+    });
     DriveParams {
         stator: StatorParams {
-            phase: [phase_1, phase_2],
-            waveform: match p.waveform {
-                vars::Waveform::Square => usm_drive_physics::Waveform::Square,
-                vars::Waveform::Fundamental => usm_drive_physics::Waveform::Fundamental,
-            },
+            phase,
+            waveform: p.waveform.into(),
         },
         contact: ContactParams {
             n: p.n,
@@ -119,10 +94,7 @@ pub fn drive_params(p: &Parameters, u: &Inputs) -> DriveParams {
             vars::ContactLaw::Rigid => Law::Rigid,
             vars::ContactLaw::Compliant => Law::Compliant(Layer { ct_k: p.ct_k }),
         },
-        formulation: match p.formulation {
-            vars::Formulation::Instantaneous => Formulation::Instantaneous,
-            vars::Formulation::Envelope => Formulation::Envelope,
-        },
+        formulation: p.formulation.into(),
     }
 }
 
@@ -171,7 +143,7 @@ pub fn output(c: Computed, o: &Outputs, e_stored: f64, sensor_gain: f64) -> f64 
         Computed::p_t => pw[ledger::E_T],
         Computed::p_n => pw[ledger::E_N],
         Computed::P_m => pw[ledger::E_M],
-        Computed::P_friction => pw[ledger::E_T] - pw[ledger::E_M],
+        Computed::P_friction => o.p_friction(),
         Computed::P_load => pw[ledger::E_LOAD],
         Computed::P_axial => pw[ledger::E_AXIAL],
         Computed::P_axial_damping => pw[ledger::E_AXIAL_DAMPING],
