@@ -1,6 +1,30 @@
 //! modelDescription.xml is the single source of truth for the FMU's
 //! variables: fmi2_codegen parses and checks it and generates the variable
-//! table (`src/model/vars.rs` includes it).
+//! table (`src/model/vars.rs` includes it), with the mappings onto the
+//! contact's physics: the contact's and the rotor's parameters
+//! (`Parameters::contact()`, `::rotor()`), the wave and the modal motion of
+//! the inputs (`Inputs::sinusoidal()`, `::modal()`), and the contact mode
+//! and the excitation as the physics' `system::Mode` and `system::Source`.
 fn main() {
-    fmi2_codegen::build("modelDescription.xml");
+    let physics = |ty: &str| format!("usm_contact_physics::{ty}");
+    fmi2_codegen::Build::new("modelDescription.xml")
+        .record(
+            "contact",
+            &physics("ContactParams"),
+            &["n", "a", "cN_k", "R_w", "mu", "v_lock"],
+        )
+        .record("rotor", &physics("RotorParams"), &["m_R", "d_Z", "J"])
+        .record(
+            "sinusoidal",
+            &physics("Sinusoidal"),
+            &["w1_hat", "w2_hat", "phi_m", "f_s"],
+        )
+        .record(
+            "modal",
+            &physics("ModalMotion"),
+            &["w1", "w2", "w1_dot", "w2_dot"],
+        )
+        .selector("contact_mode", &physics("system::Mode"))
+        .selector("excitation", &physics("system::Source"))
+        .run();
 }

@@ -129,7 +129,7 @@ mod steady_hold {
         );
         let exc = i.model().vars.sinusoidal();
         let want = steady_state(
-            &i.model().vars.contact(),
+            &i.model().vars.params.contact(),
             &exc,
             400.0,
             Operating::Torque(0.5),
@@ -172,7 +172,7 @@ mod steady_hold {
         }
         let exc = i.model().vars.sinusoidal();
         let want = steady_state(
-            &i.model().vars.contact(),
+            &i.model().vars.params.contact(),
             &exc,
             400.0,
             Operating::Torque(1.0),
@@ -502,8 +502,8 @@ mod variables {
     #[test]
     fn start_values_are_the_papers() {
         let m = Variables::from_start_values();
-        assert_eq!(m.contact(), ContactParams::TABLE_I);
-        assert_eq!(m.rotor(), RotorParams::DEFAULT);
+        assert_eq!(m.params.contact(), ContactParams::TABLE_I);
+        assert_eq!(m.params.rotor(), RotorParams::DEFAULT);
         assert_eq!(m.inputs.f_s, 45e3);
         assert_eq!(m.inputs.f_n, 400.0);
         assert_eq!(m.params.excitation, Excitation::Sinusoidal);

@@ -10,7 +10,7 @@ pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
 use crate::physics::system::{Drive, Mode, Source, System};
 use crate::physics::{
     self, compliant::CompliantAveraged, excitation::PhaseLaw, law::Law, ContactParams, Envelope,
-    ModalMotion, RotorParams, Sinusoidal,
+    Sinusoidal,
 };
 
 /// The arguments of a period average (law, contact, excitation, w_R, ω_R).
@@ -80,16 +80,6 @@ impl Inputs {
             .all(|(a, b)| (a - b).abs() <= HOLD_ROUNDING * a.abs().max(b.abs()))
     }
 
-    /// The sinusoidal excitation these inputs give.
-    pub fn sinusoidal(&self) -> Sinusoidal {
-        fmi2_shell::fields!(self => Sinusoidal { w1_hat, w2_hat, phi_m, f_s })
-    }
-
-    /// The modal motion given by a stator model (excitation = 2).
-    pub fn modal(&self) -> ModalMotion {
-        fmi2_shell::fields!(self => ModalMotion { w1, w2, w1_dot, w2_dot })
-    }
-
     /// What these inputs give the physics' [`System`] (or, for a
     /// direction or the rates of the inputs, its change).
     pub fn drive(&self) -> Drive {
@@ -150,16 +140,6 @@ impl Variables {
         }
     }
 
-    /// The contact's parameters (Table I and v_lock).
-    pub fn contact(&self) -> ContactParams {
-        fmi2_shell::fields!(self.params => ContactParams { n, a, cn_k, r_w, mu, v_lock })
-    }
-
-    /// The rotor's parameters of (9), (10).
-    pub fn rotor(&self) -> RotorParams {
-        fmi2_shell::fields!(self.params => RotorParams { m_r, d_z, j })
-    }
-
     /// The sinusoidal excitation of the inputs as set.
     pub fn sinusoidal(&self) -> Sinusoidal {
         self.inputs.sinusoidal()
@@ -172,19 +152,15 @@ impl Variables {
 
     /// The contact mode and the excitation the parameters select.
     pub fn mode_and_source(&self) -> (Mode, Source) {
-        use fmi2_shell::variant;
         let p = &self.params;
-        (
-            variant!(p.contact_mode, ContactMode => Mode { Instantaneous, PeriodAveraged }),
-            variant!(p.excitation, Excitation => Source { Sinusoidal, ModalInputs }),
-        )
+        (p.contact_mode.into(), p.excitation.into())
     }
 
     /// The contact and the rotor as the physics' one right-hand side: the
     /// law, mode and excitation the parameters select, and their values.
     pub fn system(&self) -> System {
         let (mode, source) = self.mode_and_source();
-        let (law, contact, rotor) = (self.law(), self.contact(), self.rotor());
+        let (law, contact, rotor) = (self.law(), self.params.contact(), self.params.rotor());
         System {
             law,
             mode,
@@ -265,7 +241,7 @@ impl Variables {
         let i = self.inputs_now();
         let args = (
             self.law(),
-            self.contact(),
+            self.params.contact(),
             i.sinusoidal(),
             self.x[state::w_R],
             self.x[state::omega_R],
@@ -288,7 +264,7 @@ impl Variables {
         let averaged = match self.params.contact_mode {
             ContactMode::Instantaneous => None,
             ContactMode::PeriodAveraged => {
-                let args = (self.law(), self.contact(), i.sinusoidal());
+                let args = (self.law(), self.params.contact(), i.sinusoidal());
                 Some(memo_average(
                     memo,
                     (args.0, args.1, args.2, x[state::w_R], x[state::omega_R]),
