@@ -524,10 +524,13 @@ impl fmi2_shell::Model for UsmContact {
         self.forward_euler_limit()
     }
 
-    /// The closed forms of [`Variables::directional`] (differences for the period
-    /// average and the envelope), at the values the states and inputs have
-    /// now; in Initialization Mode the states are taken as they are (the
-    /// axial equilibrium's own dependence on F_N is not followed).
+    /// The closed forms of [`Variables::directional`] (differences for the
+    /// period average and the envelope, asked for only if an envelope row
+    /// is wanted), at the values the states and inputs have now, through the
+    /// generated dispatch (`vars::directional_rows`: the direction, ω_R's own
+    /// seed, the energies' 0); in Initialization Mode the states are taken
+    /// as they are (the axial equilibrium's own dependence on F_N is not
+    /// followed).
     fn directional_derivative(
         &mut self,
         unknown: &[u32],
@@ -535,29 +538,14 @@ impl fmi2_shell::Model for UsmContact {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Result<(), String> {
-        use fmi2_shell::Variable;
-        let var = |vr: u32| Var::from_vr(vr).ok_or_else(|| format!("unknown value reference {vr}"));
         self.refresh_initial_state()?;
-        let mut d = vars::Direction::default();
-        for (&vr, &dv) in known.iter().zip(dv_known) {
-            d.add(var(vr)?, dv)?;
-        }
-        let envelope = unknown
-            .iter()
-            .any(|&vr| Var::from_vr(vr).is_some_and(is_envelope));
-        let all = self.vars.directional(&d, envelope)?;
-        for (&vr, out) in unknown.iter().zip(dv_unknown.iter_mut()) {
-            let v = var(vr)?;
-            *out = match v.unknown_row() {
-                Some(row) => all[row],
-                None if v.integral().is_some() => 0.0,
-                None => return Err(format!(
-                    "{} is neither a state derivative nor an output: it cannot be an unknown of fmi2GetDirectionalDerivative",
-                    v.info().name
-                )),
-            };
-        }
-        Ok(())
+        let v = &self.vars;
+        vars::directional_rows(unknown, known, dv_known, dv_unknown, |d, wanted| {
+            let envelope = vars::UNKNOWNS
+                .iter()
+                .any(|&u| is_envelope(u) && wanted.contains(u));
+            v.directional(d, envelope)
+        })
     }
 
     /// The states, their start values and the energies (the XML's
