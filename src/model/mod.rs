@@ -100,6 +100,13 @@ fn at_held_inputs<R>(
     }
 }
 
+/// `rhs` as a plain function, whose Jacobian the solver takes by
+/// differences (the steady hold's restored test has always done so).
+fn without_jacobian(mut rhs: RotorRhs<'_>) -> impl FnMut(f64, &Rotor) -> Rotor + '_ {
+    use crate::solver::Rhs;
+    move |t, x| rhs.f(t, x)
+}
+
 impl UsmContact {
     fn invalidate(&mut self) {
         self.cache = Derived(None);
@@ -185,7 +192,8 @@ impl UsmContact {
         let omega_s = self.vars.inputs_now().sinusoidal().omega_s().max(1.0);
         let mut acc = [0.0; vars::N_STATES];
         acc[state::w_R] = e.dx[state::w_R_dot];
-        acc[state::theta] = 2.0 * std::f64::consts::PI * self.vars.f_s_rate();
+        acc[state::theta] =
+            std::f64::consts::TAU * self.vars.rates.rate(vars::input::f_s, self.vars.time);
         let dt = (if order == 1 { 1e-4 } else { 1e-3 }) / omega_s;
         if order == 2 {
             let der = |d| self.vars.shifted(Var::der_omega_R, &e.dx, &acc, d);
@@ -205,7 +213,7 @@ impl UsmContact {
         let max_step = if ripples {
             // The fastest carrier over the step, if f_s changes within it.
             let f_s = if self.vars.rates.active {
-                self.vars.max_f_s(t0, t0 + h)
+                self.vars.phase_law().max_f_s(t0, t0 + h)
             } else {
                 self.vars.inputs.f_s
             };
@@ -231,7 +239,12 @@ impl UsmContact {
             .is_some_and(|held| v.inputs.same_to_rounding(&held))
             && !v.ripples()
             && !v.rates.active
-            && cosim::still_settled(&self.solver, &mut v.rhs(law), v.time, &v.rotor_states())
+            && cosim::still_settled(
+                &self.solver,
+                &mut without_jacobian(v.course(law)),
+                v.time,
+                &v.rotor_states(),
+            )
     }
 
     /// The solver a state in `mode` must have: the start one before
@@ -251,7 +264,7 @@ impl UsmContact {
     /// later steps need no integration.
     fn detect_steady_state(&mut self, x0: &Rotor, t1: f64, law: PhaseLaw, log: &Logger) {
         let x = self.vars.rotor_states();
-        let mut rhs = self.vars.rotor_rhs_with_jacobian(law);
+        let mut rhs = self.vars.course(law);
         if cosim::settled(&mut self.solver, &mut rhs, x0, &x, t1) {
             self.steady_under = Some(self.vars.inputs);
             log.log(
@@ -453,7 +466,7 @@ impl fmi2_shell::Model for UsmContact {
             let (x0, mut energy) = (self.vars.rotor_states(), self.vars.energy);
             let mut x = x0;
             let quadrature = self.vars.params.integrate_energies.then_some(&mut energy);
-            let mut rhs = self.vars.rotor_rhs_with_jacobian(law);
+            let mut rhs = self.vars.course(law);
             let result = cosim::integrate(
                 &mut self.solver,
                 &mut rhs,
@@ -462,7 +475,7 @@ impl fmi2_shell::Model for UsmContact {
                 quadrature,
                 reached,
             );
-            self.vars.set_rotor_states(&x);
+            self.vars.x[..N_ROTOR].copy_from_slice(&x);
             self.vars.energy = energy;
             self.invalidate();
             if let Err(stop) = result {
@@ -500,12 +513,7 @@ impl fmi2_shell::Model for UsmContact {
     }
 
     fn input_polynomial(&self, v: Var) -> Option<fmi2_shell::Polynomial> {
-        let k = Inputs::slot(v)?;
-        Some(
-            self.vars
-                .rates
-                .polynomial(k, self.vars.inputs.to_array()[k]),
-        )
+        self.vars.inputs.polynomial(&self.vars.rates, v)
     }
 
     fn output_derivative(&mut self, v: Var, order: i32) -> Result<f64, String> {
@@ -516,10 +524,13 @@ impl fmi2_shell::Model for UsmContact {
         self.forward_euler_limit()
     }
 
-    /// The closed forms of [`Variables::directional`] (differences for the period
-    /// average and the envelope), at the values the states and inputs have
-    /// now; in Initialization Mode the states are taken as they are (the
-    /// axial equilibrium's own dependence on F_N is not followed).
+    /// The closed forms of [`Variables::directional`] (differences for the
+    /// period average and the envelope, asked for only if an envelope row
+    /// is wanted), at the values the states and inputs have now, through the
+    /// generated dispatch (`vars::directional_rows`: the direction, ω_R's own
+    /// seed, the energies' 0); in Initialization Mode the states are taken
+    /// as they are (the axial equilibrium's own dependence on F_N is not
+    /// followed).
     fn directional_derivative(
         &mut self,
         unknown: &[u32],
@@ -527,29 +538,27 @@ impl fmi2_shell::Model for UsmContact {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Result<(), String> {
-        use fmi2_shell::Variable;
-        let var = |vr: u32| Var::from_vr(vr).ok_or_else(|| format!("unknown value reference {vr}"));
         self.refresh_initial_state()?;
-        let mut d = vars::Direction::default();
-        for (&vr, &dv) in known.iter().zip(dv_known) {
-            d.add(var(vr)?, dv)?;
-        }
-        let envelope = unknown
-            .iter()
-            .any(|&vr| Var::from_vr(vr).is_some_and(is_envelope));
-        let all = self.vars.directional(&d, envelope)?;
-        for (&vr, out) in unknown.iter().zip(dv_unknown.iter_mut()) {
-            let v = var(vr)?;
-            *out = match v.unknown_row() {
-                Some(row) => all[row],
-                None if v.integral().is_some() => 0.0,
-                None => return Err(format!(
-                    "{} is neither a state derivative nor an output: it cannot be an unknown of fmi2GetDirectionalDerivative",
-                    v.info().name
-                )),
-            };
-        }
-        Ok(())
+        let v = &self.vars;
+        vars::directional_rows(unknown, known, dv_known, dv_unknown, |d, wanted| {
+            let envelope = vars::UNKNOWNS
+                .iter()
+                .any(|&u| is_envelope(u) && wanted.contains(u));
+            v.directional(d, envelope)
+        })
+    }
+
+    /// The states, their start values and the energies (the XML's
+    /// integrals), integrated in Co-Simulation when `integrate_energies`.
+    fn state_view(&self, interface: Interface) -> Option<fmi2_shell::StateView<'_>> {
+        Some(fmi2_shell::StateView {
+            x: &self.vars.x,
+            start: &self.vars.start_x,
+            integrals: &self.vars.energy,
+            integrating: interface == Interface::CoSimulation
+                && self.vars.params.integrate_energies,
+            integrated_where: "in Co-Simulation with integrate_energies = true",
+        })
     }
 
     /// Checks every field of a restored or deserialised state and their
