@@ -7,7 +7,7 @@
 //! least 1).
 use crate::input_jacobian::{input_jacobian, NU};
 use crate::jacobian::jacobian;
-use crate::{nominals, outputs, DriveParams, Inputs, Outputs, N};
+use crate::{nominals, outputs, rhs, DriveParams, Inputs, Outputs, N};
 
 /// A direction: `dx` in [`crate::state`] order, `du` in
 /// [`crate::input_jacobian::input`] order.
@@ -69,6 +69,42 @@ impl Differences {
         let ((a, ea), (b, eb)) = (&self.ahead, &self.behind);
         (f(a, *ea) - f(b, *eb)) / (2.0 * self.eps)
     }
+
+    /// `by` times [`Differences::of`] (`by` times the difference, then
+    /// divided: the change along a direction of size `by`).
+    pub fn along(&self, by: f64, f: impl Fn(&Outputs, f64) -> f64) -> f64 {
+        let ((a, ea), (b, eb)) = (&self.ahead, &self.behind);
+        by * (f(a, *ea) - f(b, *eb)) / (2.0 * self.eps)
+    }
+}
+
+/// The outputs at the parameters `ahead` and `behind`, a parameter moved
+/// by ± `eps` (the same x and u): its central differences.
+pub fn parameter_differences(
+    [ahead, behind]: &[DriveParams; 2],
+    eps: f64,
+    u: &Inputs,
+    level: &[f64; 2],
+    x: &[f64; N],
+) -> Differences {
+    Differences {
+        ahead: outputs::with_stored(ahead, u, level, x),
+        behind: outputs::with_stored(behind, u, level, x),
+        eps,
+    }
+}
+
+/// f(p1) − f(p) at (x, u): the column of a parameter the right-hand side
+/// is affine in, for a unit step from `p` to `p1`.
+pub fn rhs_difference(
+    p: &DriveParams,
+    p1: &DriveParams,
+    u: &Inputs,
+    level: &[f64; 2],
+    x: &[f64; N],
+) -> [f64; N] {
+    let (f0, f1) = (rhs(p, u, level, x), rhs(p1, u, level, x));
+    std::array::from_fn(|r| f1[r] - f0[r])
 }
 
 /// The outputs at (x, u) ± ε d (module docs).

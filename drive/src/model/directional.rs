@@ -13,11 +13,12 @@
 //! states only), so one difference of unit step is its column to rounding;
 //! the outputs' by central differences as the rest.
 #![forbid(unsafe_code)]
-use super::variables::{drive_inputs, drive_params, output, state_map, to_fmu};
+use super::variables::{drive_params, output, state_map, to_fmu};
 use super::vars::{input, state, Computed, Direction, Inputs, Wanted, N_STATES, N_UNKNOWNS};
 use super::UsmDrive;
-use crate::directional::{self, input_array, output_differences, rhs_along, RELATIVE_STEP};
-use crate::{outputs, rhs, DriveParams, N};
+use crate::directional::{self, input_array, output_differences, parameter_differences};
+use crate::directional::{rhs_along, rhs_difference, RELATIVE_STEP};
+use crate::{DriveParams, N};
 
 impl UsmDrive {
     /// The rows of `UNKNOWNS` along `d` (those `wanted`; the others 0).
@@ -29,17 +30,14 @@ impl UsmDrive {
         let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
         let along = directional::Direction {
             dx: state_map(p.formulation).map(|k| d.dx[k]),
-            du: input_array(&drive_inputs(&Inputs::from_array(d.du))),
+            du: input_array(&Inputs::from_array(d.du).physics()),
         };
         let dk = d.du[input::k_drift];
         let mut along_rhs = rhs_along(&p, &u, &self.level, &x, &along);
         if dk != 0.0 {
-            let (f0, f1) = (
-                rhs(&p, &u, &self.level, &x),
-                rhs(&self.drifted(1.0), &u, &self.level, &x),
-            );
+            let column = rhs_difference(&p, &self.drifted(1.0), &u, &self.level, &x);
             for r in 0..N {
-                along_rhs[r] += dk * (f1[r] - f0[r]);
+                along_rhs[r] += dk * column[r];
             }
         }
         let rate = to_fmu(p.formulation, &along_rhs);
@@ -62,15 +60,11 @@ impl UsmDrive {
                     match dk {
                         0.0 => of_state_and_inputs,
                         _ => {
-                            let [(a, ea), (b, eb)] = *drift.get_or_insert_with(|| {
-                                [1.0, -1.0].map(|s| {
-                                    let p = self.drifted(s * RELATIVE_STEP);
-                                    outputs::with_stored(&p, &u, &self.level, &x)
-                                })
+                            let drift = drift.get_or_insert_with(|| {
+                                let at = [RELATIVE_STEP, -RELATIVE_STEP].map(|s| self.drifted(s));
+                                parameter_differences(&at, RELATIVE_STEP, &u, &self.level, &x)
                             });
-                            of_state_and_inputs
-                                + dk * (output(c, &a, ea, gain) - output(c, &b, eb, gain))
-                                    / (2.0 * RELATIVE_STEP)
+                            of_state_and_inputs + drift.along(dk, |o, e| output(c, o, e, gain))
                         }
                     }
                 }

@@ -19,7 +19,7 @@ pub mod vars;
 use crate::jacobian::eigenvalues;
 use crate::ledger::{self, Energies};
 use crate::{levels_at, outputs, rhs, step, DriveParams, Outputs, State, Stepper, N};
-use variables::{drive_inputs, drive_params, state_map, to_fmu, Inputs, Parameters};
+use variables::{drive_params, state_map, to_fmu, Inputs, Parameters};
 use vars::{state, Var, DEFAULT_TOLERANCE, N_STATES};
 
 /// The Co-Simulation solver's tolerance: the experiment's (the
@@ -71,7 +71,7 @@ impl UsmDrive {
     }
 
     pub fn drive_inputs(&self) -> crate::Inputs {
-        drive_inputs(&self.inputs)
+        self.inputs.physics()
     }
 
     /// The physics' state vector of the chosen formulation.

@@ -1,5 +1,7 @@
 //! USMDrive's variables mapped onto the drive's physics: the generated
-//! `Parameters` and `Inputs` onto `DriveParams` and `Inputs`, the FMU's
+//! `Parameters` and `Inputs` onto `DriveParams` (with the mappings
+//! drive/build.rs declares: `phase`, `contact`, `rotor`, `Inputs::physics`
+//! for the physics' `Inputs`), the FMU's
 //! state vector (the union of both formulations, as USMStator's) onto the
 //! physics' 13 entries of the chosen formulation, and the outputs. The
 //! exhaustive match over [`Computed`] keeps modelDescription.xml and the
@@ -8,10 +10,7 @@
 use super::vars::{self, state, Computed, N_STATES};
 pub use super::vars::{Inputs, Parameters};
 use crate::ledger;
-use crate::{
-    ContactParams, DriveParams, Formulation, Law, Layer, Outputs, PhaseParams, RotorParams,
-    StatorParams,
-};
+use crate::{DriveParams, Formulation, Law, Layer, Outputs, PhaseParams, StatorParams};
 use usm_drive_physics::N;
 
 /// The FMU state of each entry of the physics' state vector
@@ -77,36 +76,13 @@ pub fn drive_params(p: &Parameters, u: &Inputs) -> DriveParams {
             phase,
             waveform: p.waveform.into(),
         },
-        contact: ContactParams {
-            n: p.n,
-            a: p.a,
-            cn_k: p.cn_k,
-            r_w: p.r_w,
-            mu: p.mu,
-            v_lock: p.v_lock,
-        },
-        rotor: RotorParams {
-            m_r: p.m_r,
-            d_z: p.d_z,
-            j: p.j,
-        },
+        contact: p.contact(),
+        rotor: p.rotor(),
         law: match p.contact_law {
             vars::ContactLaw::Rigid => Law::Rigid,
             vars::ContactLaw::Compliant => Law::Compliant(Layer { ct_k: p.ct_k }),
         },
         formulation: p.formulation.into(),
-    }
-}
-
-/// The drive's inputs from the FMU's.
-pub fn drive_inputs(u: &Inputs) -> usm_drive_physics::Inputs {
-    usm_drive_physics::Inputs {
-        v_dc: u.v_dc,
-        f_s: u.f_s,
-        phase_shift: u.phase_shift,
-        f_n: u.f_n,
-        m_l: u.m_l,
-        v_ratio2: u.v_ratio2,
     }
 }
 
