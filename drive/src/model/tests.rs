@@ -239,3 +239,18 @@ fn each_physics_state_maps_onto_the_fmu_state_of_its_name() {
         assert_eq!(got, want, "{f:?}");
     }
 }
+
+/// The generated dispatch answers the outputs that are states by their
+/// seeds and the energies by 0, without asking the model for a row.
+#[test]
+fn the_dispatch_answers_state_outputs_and_energies_without_the_model() {
+    let vr = |v: Var| v as u32;
+    let unknown = [Var::omega_R, Var::E_in, Var::phi_R, Var::E_retune].map(vr);
+    let known = [Var::omega_R, Var::V_dc, Var::omega_R].map(vr);
+    let mut out = [f64::NAN; 4];
+    vars::directional_rows(&unknown, &known, &[2.0, 5.0, 0.5], &mut out, |_, _| {
+        panic!("no row of the model is wanted")
+    })
+    .unwrap();
+    assert_eq!(out, [2.5, 0.0, 0.0, 0.0]);
+}
