@@ -332,9 +332,10 @@ impl fmi2_shell::Model for UsmDrive {
         })
     }
 
-    /// Checks every field of a restored or deserialised state
-    /// (`validate.rs`); the caches are dropped, and the stepper's
-    /// steady-state hold is kept only if it still holds.
+    /// Checks a restored or deserialised state by the model's own rules
+    /// (`validate.rs`; the shell has checked the states and energies from
+    /// `state_view`); the caches are dropped, and the
+    /// stepper's steady-state hold is kept only if it still holds.
     fn validate(
         &mut self,
         exp: &Experiment,
