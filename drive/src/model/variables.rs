@@ -10,7 +10,7 @@
 use super::vars::{self, state, Computed, N_STATES};
 pub use super::vars::{Inputs, Parameters};
 use crate::ledger;
-use crate::{DriveParams, Formulation, Law, Layer, Outputs, PhaseParams, StatorParams};
+use crate::{DriveParams, Formulation, Law, Layer, Outputs, StatorParams};
 use usm_drive_physics::N;
 
 /// The FMU state of each entry of the physics' state vector
@@ -62,20 +62,13 @@ pub fn to_fmu(f: Formulation, v: &[f64; N]) -> [f64; N_STATES] {
     out
 }
 
-/// The drive's parameters from the FMU's: the stator's per-phase family
-/// (`Parameters::phase`, generated as USMStator's) with the modal
-/// stiffness drifted by the input k_drift, k_i (1 + k_drift).
+/// The drive's parameters from the FMU's: the stator by USMStator's one
+/// mapping (its generated per-phase family, the modal stiffness drifted by
+/// the input k_drift: `StatorParams::drifted`), the contact's and rotor's
+/// records.
 pub fn drive_params(p: &Parameters, u: &Inputs) -> DriveParams {
-    let stiffness = 1.0 + u.k_drift;
-    let phase = p.phase().map(|q| PhaseParams {
-        k: q.k * stiffness,
-        ..q
-    });
     DriveParams {
-        stator: StatorParams {
-            phase,
-            waveform: p.waveform.into(),
-        },
+        stator: StatorParams::drifted(p.phase(), p.waveform.into(), u.k_drift),
         contact: p.contact(),
         rotor: p.rotor(),
         law: match p.contact_law {
