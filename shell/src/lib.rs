@@ -45,6 +45,7 @@ macro_rules! fmi2_functions {
 
 pub mod abi;
 pub mod cosim;
+pub mod exact_step;
 pub mod fmi3;
 pub mod fmu_state;
 pub mod guard;
@@ -52,7 +53,9 @@ pub mod inputs;
 pub mod instance;
 pub mod logger;
 pub mod machine;
-pub mod memo;
+/// Keyed caches of derived data: the crate `usm_memo` (memo/), which a
+/// physics crate can use without FMI.
+pub use usm_memo as memo;
 mod number;
 pub mod sensitivity;
 pub mod stability;

@@ -119,6 +119,15 @@ pub trait Rhs<const N: usize> {
     fn work(&self) -> u64 {
         0
     }
+
+    /// Within one [`Integrator::advance`], the relative change of the step
+    /// h within which the factorised I − h_w γ W of an earlier attempt with
+    /// the same Jacobian is kept instead of factorised anew (the W-method
+    /// with W' = (h_w/h) W, `ros34pw2::step_factored`); 0 (the default):
+    /// factorised at every attempt.
+    fn factor_reuse(&self) -> f64 {
+        0.0
+    }
 }
 
 impl<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]> Rhs<N> for F {
@@ -162,6 +171,9 @@ impl<const N: usize, F: Rhs<N>> Rhs<N> for NoQuadrature<'_, F> {
     }
     fn work(&self) -> u64 {
         self.0.work()
+    }
+    fn factor_reuse(&self) -> f64 {
+        self.0.factor_reuse()
     }
 }
 

@@ -5,13 +5,12 @@
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
-use super::rhs::RotorRhs;
 use super::vars::{input, state, Computed, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
 use crate::physics::system::{Drive, Mode, Source, System};
 use crate::physics::{
     self, compliant::CompliantAveraged, excitation::PhaseLaw, law::Law, ContactParams, Envelope,
-    ModalMotion, RotorParams, Sinusoidal,
+    Sinusoidal,
 };
 
 /// The arguments of a period average (law, contact, excitation, w_R, ω_R).
@@ -81,34 +80,6 @@ impl Inputs {
             .all(|(a, b)| (a - b).abs() <= HOLD_ROUNDING * a.abs().max(b.abs()))
     }
 
-    /// The inputs at time `t` along their polynomials.
-    pub fn at(&self, r: &InputRates, t: f64) -> Inputs {
-        if !r.active {
-            return *self;
-        }
-        Inputs::from_array(r.at(self.to_array(), t))
-    }
-
-    /// The sinusoidal excitation these inputs give.
-    pub fn sinusoidal(&self) -> Sinusoidal {
-        Sinusoidal {
-            w1_hat: self.w1_hat,
-            w2_hat: self.w2_hat,
-            phi_m: self.phi_m,
-            f_s: self.f_s,
-        }
-    }
-
-    /// The modal motion given by a stator model (excitation = 2).
-    pub fn modal(&self) -> ModalMotion {
-        ModalMotion {
-            w1: self.w1,
-            w2: self.w2,
-            w1_dot: self.w1_dot,
-            w2_dot: self.w2_dot,
-        }
-    }
-
     /// What these inputs give the physics' [`System`] (or, for a
     /// direction or the rates of the inputs, its change).
     pub fn drive(&self) -> Drive {
@@ -169,29 +140,6 @@ impl Variables {
         }
     }
 
-    /// The contact's parameters (Table I and v_lock).
-    pub fn contact(&self) -> ContactParams {
-        let p = &self.params;
-        ContactParams {
-            n: p.n,
-            a: p.a,
-            cn_k: p.cn_k,
-            r_w: p.r_w,
-            mu: p.mu,
-            v_lock: p.v_lock,
-        }
-    }
-
-    /// The rotor's parameters of (9), (10).
-    pub fn rotor(&self) -> RotorParams {
-        let p = &self.params;
-        RotorParams {
-            m_r: p.m_r,
-            d_z: p.d_z,
-            j: p.j,
-        }
-    }
-
     /// The sinusoidal excitation of the inputs as set.
     pub fn sinusoidal(&self) -> Sinusoidal {
         self.inputs.sinusoidal()
@@ -202,18 +150,17 @@ impl Variables {
         self.inputs.at(&self.rates, self.time)
     }
 
+    /// The contact mode and the excitation the parameters select.
+    pub fn mode_and_source(&self) -> (Mode, Source) {
+        let p = &self.params;
+        (p.contact_mode.into(), p.excitation.into())
+    }
+
     /// The contact and the rotor as the physics' one right-hand side: the
     /// law, mode and excitation the parameters select, and their values.
     pub fn system(&self) -> System {
-        let mode = match self.params.contact_mode {
-            ContactMode::Instantaneous => Mode::Instantaneous,
-            ContactMode::PeriodAveraged => Mode::PeriodAveraged,
-        };
-        let source = match self.params.excitation {
-            Excitation::Sinusoidal => Source::Sinusoidal,
-            Excitation::ModalInputs => Source::ModalInputs,
-        };
-        let (law, contact, rotor) = (self.law(), self.contact(), self.rotor());
+        let (mode, source) = self.mode_and_source();
+        let (law, contact, rotor) = (self.law(), self.params.contact(), self.params.rotor());
         System {
             law,
             mode,
@@ -226,10 +173,6 @@ impl Variables {
     /// The rotor states, the first three of the state vector.
     pub fn rotor_states(&self) -> Rotor {
         [self.x[0], self.x[1], self.x[2]]
-    }
-
-    pub fn set_rotor_states(&mut self, r: &Rotor) {
-        self.x[..N_ROTOR].copy_from_slice(r);
     }
 
     /// The carrier phase law over a Co-Simulation step from the current
@@ -249,71 +192,11 @@ impl Variables {
         }
     }
 
-    /// df_s/dt now, Hz/s (0 unless f_s has input derivatives).
-    pub fn f_s_rate(&self) -> f64 {
-        self.rates.rate(input::f_s, self.time)
-    }
-
-    /// The largest f_s over [t0, t1] along its derivatives, Hz.
-    pub fn max_f_s(&self, t0: f64, t1: f64) -> f64 {
-        self.phase_law().max_f_s(t0, t1)
-    }
-
-    /// Whether the right-hand side ripples with the carrier: instantaneous
-    /// contact under a non-ideal sinusoidal wave. Otherwise it is constant
-    /// in time while the inputs are held.
-    pub fn ripples(&self) -> bool {
-        // θ and f_s are the ripple's phase and rate, not its presence.
-        self.params.excitation == Excitation::Sinusoidal
-            && self.params.contact_mode == ContactMode::Instantaneous
-            && !self.sinusoidal().is_ideal()
-    }
-
-    /// The right-hand side d/dt (w_R, ẇ_R, ω_R) for the solver, with the
-    /// carrier phase along `law` and the inputs along their derivatives
-    /// (held if none are set): the hot path, no diagnostics.
-    pub fn rhs(&self, law: PhaseLaw) -> impl Fn(f64, &Rotor) -> Rotor + '_ {
-        let (system, held) = (self.system(), self.inputs.drive());
-        let carrier = self.sinusoidal().carrier();
-        move |t, x| {
-            if self.rates.active {
-                let i = self.inputs.at(&self.rates, t);
-                system.rhs(&i.drive(), &i.sinusoidal().carrier(), law.theta(t), x)
-            } else {
-                system.rhs(&held, &carrier, law.theta(t), x)
-            }
-        }
-    }
-
-    /// [`Self::rhs`] with the closed-form Jacobian of the instantaneous
-    /// contact, for the Co-Simulation solver.
-    pub fn rotor_rhs_with_jacobian(&self, law: PhaseLaw) -> RotorRhs<'_> {
-        RotorRhs {
-            vars: self,
-            system: self.system(),
-            held: self.inputs.drive(),
-            law,
-            carrier: self.sinusoidal().carrier(),
-            ripples: self.ripples(),
-            work: 0,
-        }
-    }
-
-    /// du/dt of every input now along its derivatives (0 where none is set).
-    pub fn input_rates_now(&self) -> [f64; N_INPUTS] {
-        self.input_rates_at(self.time)
-    }
-
-    /// du/dt of every input at time `t` along its derivatives.
-    pub fn input_rates_at(&self, t: f64) -> [f64; N_INPUTS] {
-        self.rates.rates_at(t)
-    }
-
     /// d/dt of (F_Rz, M_R, p_t, p_n, F_d1, F_d2) of the instantaneous
     /// contact now, in closed form ([`System::contact_rates`]), the states
     /// moving at `dx`, the inputs along their derivatives.
     pub fn contact_rates(&self, dx: &[f64; N_STATES]) -> [f64; 6] {
-        let rate = Inputs::from_array(self.input_rates_now()).drive();
+        let rate = Inputs::from_array(self.rates.rates_at(self.time)).drive();
         self.system()
             .contact_rates(&self.inputs_now().drive(), &rate, &self.x, dx)
     }
@@ -358,7 +241,7 @@ impl Variables {
         let i = self.inputs_now();
         let args = (
             self.law(),
-            self.contact(),
+            self.params.contact(),
             i.sinusoidal(),
             self.x[state::w_R],
             self.x[state::omega_R],
@@ -381,7 +264,7 @@ impl Variables {
         let averaged = match self.params.contact_mode {
             ContactMode::Instantaneous => None,
             ContactMode::PeriodAveraged => {
-                let args = (self.law(), self.contact(), i.sinusoidal());
+                let args = (self.law(), self.params.contact(), i.sinusoidal());
                 Some(memo_average(
                     memo,
                     (args.0, args.1, args.2, x[state::w_R], x[state::omega_R]),
