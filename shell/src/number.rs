@@ -30,8 +30,11 @@ pub fn step_that_fits(max: f64) -> f64 {
     if !(max > 0.0 && max.is_finite()) {
         return max;
     }
-    let unit = 10f64.powi(max.log10().floor() as i32 - 3);
-    (max * (1.0 - 1e-12) / unit).floor() * unit
+    let exponent = max.log10().floor() as i32 - 3;
+    let digits = (max * (1.0 - 1e-12) / 10f64.powi(exponent)).floor();
+    // parsed from its decimal text, the step prints as those 4 digits
+    // (digits × 10^exponent in floating point can print as 2.2889999999999998e-4)
+    format!("{digits}e{exponent}").parse().unwrap_or(max)
 }
 
 #[cfg(test)]
@@ -49,6 +52,8 @@ mod tests {
             assert!(s <= max && (s - fits).abs() <= 1e-12 * fits, "{max}: {s}");
         }
         assert_eq!(step_that_fits(0.0), 0.0);
+        // printed as its 4 digits, not as the product's rounding error
+        assert_eq!(format!("{:e}", step_that_fits(2.28999e-4)), "2.289e-4");
     }
 
     #[test]
