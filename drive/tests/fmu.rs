@@ -74,7 +74,9 @@ fn co_simulation_is_the_physics_stepper_bit_for_bit() {
         m.init(None, &start);
         let (p, u) = (params(f, w), rated());
         let mut s = State::at_rest(&p, &u).unwrap();
-        let mut st = Stepper::new(1e-8, f).unwrap();
+        // the FMU's solver at the DefaultExperiment's tolerance, as it takes it
+        let tol = ledger::solver_tolerance(usm_drive::model::vars::DEFAULT_TOLERANCE, f);
+        let mut st = Stepper::new(tol, f).unwrap();
         for k in 0..n {
             let t0 = k as f64 * h;
             assert_eq!(m.do_step(t0, h), OK);
@@ -84,6 +86,31 @@ fn co_simulation_is_the_physics_stepper_bit_for_bit() {
         }
         // the envelope's rotor turns within the first millisecond
         assert!(f == Formulation::Instantaneous || m.get("omega_R") > 0.0);
+    }
+}
+
+/// The experiment's tolerance reaches the solver: the envelope's at most
+/// the ledger's 1e-8 (a looser one steps as 1e-8, bit for bit), the
+/// instantaneous formulation's as given (its ledger is not closed by a
+/// tighter one: ledger::solver_tolerance), so 1e-4 and 1e-8 differ there.
+#[test]
+fn the_experiment_tolerance_reaches_the_solver_capped_in_the_envelope_only() {
+    for (f, h, capped) in [
+        (Formulation::Envelope, 1e-3, true),
+        (Formulation::Instantaneous, 2e-5, false),
+    ] {
+        let run = |tol: f64| {
+            let m = Fmu::new("tolerance", false);
+            let mut start = RATED.to_vec();
+            start.push(("formulation", f as i32 as f64));
+            m.init(Some(tol), &start);
+            for k in 0..3 {
+                assert_eq!(m.do_step(k as f64 * h, h), OK);
+            }
+            m.physics_x(f)
+        };
+        let (loose, tight) = (run(1e-4), run(1e-8));
+        assert_eq!(loose == tight, capped, "{f:?}: {loose:?} vs {tight:?}");
     }
 }
 

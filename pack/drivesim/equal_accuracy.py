@@ -14,14 +14,14 @@ fundamental waveform is the two FMUs composed in Model Exchange
 (me_ref.py, BDF at rtol 1e-10, the fundamental waveform: its switchings
 would be time events) over the same window.
 
-USMDrive's FMU runs its solver at min(tolerance, 1e-8) (drive/src/model:
-the envelope's ledger closes to 1e-8 of the input only there), so through
-the FMU 1e-8 is the loosest. The looser tolerances run the same `Stepper`
-through drive/physics/examples/inst_window.rs (a Rust driver of the
-physics, what fmi2DoStep calls minus the shell; at 1e-8 it gives the FMU's
-errors to every printed digit): the loosest of a ladder whose error is no
-larger than the two-FMU run's is what the FMU would give if it honoured the
-experiment's tolerance in formulation 1.
+USMDrive's FMU takes the experiment's tolerance as given in formulation 1
+(in the envelope it caps it at 1e-8, where the ledger closes to 1e-8 of the
+input: drive/physics ledger::solver_tolerance). The ladder of tolerances is
+tried on the same `Stepper` through drive/physics/examples/inst_window.rs (a
+Rust driver of the physics, what fmi2DoStep calls minus the shell; at 1e-8
+it gives the FMU's errors to every printed digit); the loosest whose error
+is no larger than the two-FMU run's is then run and timed through the FMU
+too (FMPy's doStep at 10 us steps), beside the FMU at 1e-8.
 
 Beside libcosim, pack/bench's other two-FMU row, FMPy's Gauss-Seidel loop at
 0.5 us (cs_fmpy): the physics' tolerance is the loosest whose error is no
@@ -216,15 +216,16 @@ def loosest(ref, target, tolerances):
 
 def timed(fmu, tol, repeats):
     """Interleaved rounds: libcosim as it comes and on one CPU (pack/bench's
-    two rows), the FMU at 1e-8, the physics at tol."""
+    two rows), the FMU at 1e-8 and at tol, the physics at tol."""
     walls = {"libcosim": [], "libcosim_1cpu": [], "fmpy_seidel": [], "fmu_1e-8": [],
-             "physics": []}
+             "fmu": [], "physics": []}
     for _ in range(repeats):
         walls["libcosim"].append(libcosim(record=False)[1])
         with one_cpu():
             walls["libcosim_1cpu"].append(libcosim(record=False)[1])
         walls["fmpy_seidel"].append(fmpy_seidel(record=False)[1])
         walls["fmu_1e-8"].append(usmdrive(1e-8, fmu=fmu, record=False)[1])
+        walls["fmu"].append(usmdrive(tol, fmu=fmu, record=False)[1])
         walls["physics"].append(physics(tol)[1]["wall"])
     return walls
 
@@ -248,7 +249,7 @@ def measure(repeats=5, tolerances=LADDER, check_me=False):
     found["error_fmu"], per = error(fmu_run, ref)
     _, c8 = physics(1e-8)
     found["counts_1e-8"] = c8
-    print(f"USMDrive FMU at 1e-8 (its loosest): error {found['error_fmu']:.2e} ({_fmt(per)}), "
+    print(f"USMDrive FMU at 1e-8: error {found['error_fmu']:.2e} ({_fmt(per)}), "
           f"{c8['steps']:.0f} steps, {c8['rhs']:.0f} right-hand sides, {c8['jacobians']:.0f} "
           f"Jacobians", flush=True)
     # the stricter of the two-FMU errors: the physics' run is no less accurate than either
@@ -258,6 +259,9 @@ def measure(repeats=5, tolerances=LADDER, check_me=False):
         return found
     tol, found["error_physics"], found["counts"] = hit
     found["tol"] = tol
+    fmu_tol, _ = usmdrive(tol, fmu=fmu)
+    found["error_fmu_tol"], per = error(fmu_tol, ref)
+    print(f"USMDrive FMU at {tol:g}: error {found['error_fmu_tol']:.3e} ({_fmt(per)})", flush=True)
     walls = timed(fmu, tol, repeats)
     med = {k: statistics.median(v) for k, v in walls.items()}
     found["per_ms"] = {k: v / (T_END * 1e3) * 1e3 for k, v in med.items()}
@@ -267,11 +271,15 @@ def measure(repeats=5, tolerances=LADDER, check_me=False):
     two_fmu = min(med["libcosim"], med["libcosim_1cpu"], med["fmpy_seidel"])
     found["ratio"] = two_fmu / med["physics"]
     found["ratio_fmu"] = two_fmu / med["fmu_1e-8"]
+    found["ratio_fmu_tol"] = two_fmu / med["fmu"]
     print(f"wall ms per simulated ms, medians of {repeats} interleaved rounds: two-FMU libcosim "
           f"{ms['libcosim']:.2f}, on one CPU {ms['libcosim_1cpu']:.2f}, FMPy Seidel at {FMPY_STEP * 1e6:g} us {ms['fmpy_seidel']:.2f} (error "
           f"{found['error_fmpy_seidel']:.2e}) (the fastest of the three is the baseline), "
           f"USMDrive FMU at 1e-8 {ms['fmu_1e-8']:.2f} "
           f"({found['ratio_fmu']:.2f}x the two-FMU speed, error {found['error_fmu']:.1e}), "
+          f"USMDrive FMU at {tol:g} {ms['fmu']:.2f} ({found['ratio_fmu_tol']:.1f}x, error "
+          f"{found['error_fmu_tol']:.2e}; target >= 10x: "
+          f"{'met' if found['ratio_fmu_tol'] >= 10 else 'MISSED'}), "
           f"USMDrive's physics at {tol:g} {ms['physics']:.2f} ({found['ratio']:.1f}x, error "
           f"{found['error_physics']:.2e} <= both two-FMU errors; target >= 10x: "
           f"{'met' if found['ratio'] >= 10 else 'MISSED'})", flush=True)

@@ -194,14 +194,15 @@ def test_envelope_short_steps_agree(drive, envelope_reference, h):
 def test_square_wave_time_events_in_model_exchange(drive):
     """Formulation 1 with the square wave: Model Exchange under CVode
     (rtol 1e-8), the switching instants time events, against Co-Simulation
-    (the switchings step boundaries) over 0.2 ms at every 10 us, within 1e-5
+    at tolerance 1e-8 (the switchings step boundaries) over 0.2 ms at every 10 us, within 1e-5
     of each peak."""
     start = dict(RATED, formulation=1)
     names = [d for d, _ in PEAKS]
     me = drive.simulate(fmi_type="ModelExchange", stop_time=2e-4, output_interval=1e-6,
                         relative_tolerance=1e-8, start_values=start, output=names)
+    # both at 1e-8: formulation 1 takes the experiment's tolerance as given
     cs = drive.simulate(fmi_type="CoSimulation", stop_time=2e-4, output_interval=1e-5,
-                        start_values=start, output=names)
+                        relative_tolerance=1e-8, start_values=start, output=names)
     assert len(me) > 200  # the events' own points besides the 201 outputs
     err = 0.0
     for n in names:
