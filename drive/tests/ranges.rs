@@ -37,28 +37,50 @@ enum Outcome {
 }
 
 /// One corner in Co-Simulation: the formulation, the corner's values,
-/// initialisation and `n` steps of `h`.
-fn cs_corner(inst: &str, formulation: i32, corner: &Corner, h: f64, n: usize) -> Outcome {
+/// initialisation and `n` steps of `h`; or (`follow`), as an adaptive
+/// master would, the same span with every fmi2Discard
+/// restored from the FMU state saved before it and retried at the step its
+/// message names, then on at that step (at most 100 refusals followed).
+fn cs_corner(
+    inst: &str,
+    formulation: i32,
+    corner: &Corner,
+    h: f64,
+    n: usize,
+    follow: bool,
+) -> Outcome {
     let m = Fmu::new(inst, false);
     assert_eq!(m.setup(None), OK);
     assert_eq!(m.set("formulation", formulation.into()), OK);
     for &(name, x) in corner {
         assert_eq!(m.set(name, x), OK, "{inst}: {name} = {x:e} is in range");
     }
+    let refused = || Outcome::Refused(0, messages(inst).last().cloned().unwrap_or_default());
     unsafe {
         assert_eq!((m.api.fmi2EnterInitializationMode)(m.c), OK, "{inst}");
-        let s = (m.api.fmi2ExitInitializationMode)(m.c);
-        if s != OK {
-            return Outcome::Refused(s, messages(inst).last().cloned().unwrap_or_default());
+        if (m.api.fmi2ExitInitializationMode)(m.c) != OK {
+            return refused();
         }
     }
-    for k in 0..n {
-        let s = m.do_step(k as f64 * h, h);
-        if s != OK {
-            return Outcome::Refused(s, messages(inst).last().cloned().unwrap_or_default());
+    let (t_end, mut t, mut step, mut followed) = (n as f64 * h, 0.0, h, 0);
+    while t < t_end * (1.0 - 1e-12) {
+        let h_k = step.min(t_end - t);
+        let saved = follow.then(|| m.serialize());
+        if m.do_step(t, h_k) != OK {
+            let msg = messages(inst).last().cloned().unwrap_or_default();
+            match (step_named(&msg), saved) {
+                (Some(fits), Some(saved)) if followed < 100 && fits < h_k => {
+                    // FMI 2.0.4 §4.2.3: after fmi2Discard, restore and retry
+                    assert_eq!(m.deserialize(&saved), OK, "{inst}");
+                    (step, followed) = (fits, followed + 1);
+                    continue;
+                }
+                _ => return refused(),
+            }
         }
+        t += h_k;
         for (name, x) in all_reals(&m) {
-            assert!(x.is_finite(), "{inst}: {name} = {x} after step {k}");
+            assert!(x.is_finite(), "{inst}: {name} = {x} at t = {t:e}");
         }
     }
     Outcome::Finite
@@ -72,7 +94,10 @@ fn cs_corner(inst: &str, formulation: i32, corner: &Corner, h: f64, n: usize) ->
 /// build; 10 envelope corners (C_p1, C_p2 at 1e-10 and 1e-5, R_L1, R_L2 at
 /// 1e4, alpha1, alpha2 at 10, f_s at 1 MHz, all at their maxima) spend the
 /// work budget of a doStep (`step::WORK_BUDGET`) and are refused naming the
-/// step that fits.
+/// step that fits; each run again as an adaptive master would (restore,
+/// retry at the named step) ends fmi2OK and finite (a named step is what
+/// fits from that state: three of them, C_p1, C_p2 at 1e-5 and all at max,
+/// are refused again further on and retried once more).
 const FULL: [(i32, f64, usize); 2] = [(2, 1e-3, 2), (1, 2e-5, 2)];
 
 /// The short set, a few seconds in a debug build: the envelope, one step
@@ -80,30 +105,40 @@ const FULL: [(i32, f64, usize); 2] = [(2, 1e-3, 2), (1, 2e-5, 2)];
 const SHORT: [(i32, f64, usize); 1] = [(2, 1e-4, 1)];
 
 /// Every corner of the ranges in the given runs: fmi2OK with every Real
-/// finite, or a refusal whose message names a step that would work.
+/// finite, or refusals whose messages name steps that work: the same span
+/// run again, each refusal retried at the step it names, ends fmi2OK.
 fn corners_run_or_are_refused_naming_a_step(runs: &[(i32, f64, usize)]) {
-    let mut outcomes = Vec::new();
+    let (mut runs_done, mut unexplained) = (0, Vec::new());
     for (k, (label, corner)) in corners::corners(&DESCRIPTION).into_iter().enumerate() {
         for &(formulation, h, n) in runs {
             let inst = format!("corner#{k}/{formulation}/{h:e}/");
             let what = format!("{label}, formulation {formulation}, CS {h:e} s");
-            outcomes.push((what, cs_corner(&inst, formulation, &corner, h, n)));
-        }
-    }
-    let mut unexplained = Vec::new();
-    for (what, outcome) in &outcomes {
-        if let Outcome::Refused(s, msg) = outcome {
-            eprintln!("refused: {what}: status {s}: {msg}");
-            if !msg.contains("steps of at most") {
-                unexplained.push(what.clone());
+            runs_done += 1;
+            let Outcome::Refused(_, msg) = cs_corner(&inst, formulation, &corner, h, n, false)
+            else {
+                continue;
+            };
+            eprintln!("refused: {what}: {msg}");
+            // the same span, each refusal retried at the step it names
+            let again = cs_corner(&format!("{inst}follow/"), formulation, &corner, h, n, true);
+            eprintln!("  following the named steps: {again:?}");
+            let works = matches!(again, Outcome::Finite);
+            if !works {
+                unexplained.push(what);
             }
         }
     }
-    eprintln!("{} corner runs", outcomes.len());
+    eprintln!("{runs_done} corner runs");
     assert!(
         unexplained.is_empty(),
-        "refused without a step that works: {unexplained:#?}"
+        "refused without naming a step that works: {unexplained:#?}"
     );
+}
+
+/// The step a refusal names ("... steps of at most 5.762e-4 s ...").
+fn step_named(msg: &str) -> Option<f64> {
+    let rest = msg.split("steps of at most ").nth(1)?;
+    rest.split_whitespace().next()?.parse().ok()
 }
 
 #[test]
@@ -112,10 +147,8 @@ fn every_corner_of_the_ranges_runs_in_short_envelope_steps() {
 }
 
 /// The full set: `cargo test --release -p usm_drive --test ranges --
-/// --ignored --nocapture`. Measured: 92 runs, all fmi2OK and finite but
-/// two refused with fmi2Discard naming the step that works, both the
-/// envelope at 1e-3 s: f_s = 1e6 Hz (use steps of at most 5.762e-4 s) and
-/// all at max (4.472e-4 s).
+/// --ignored --nocapture` (the refusals of `FULL`'s comment, each run
+/// again at the step it names).
 #[test]
 #[ignore = "about a minute in a debug build: run in release"]
 fn every_corner_of_the_ranges_runs_or_is_refused_naming_a_step() {
