@@ -28,12 +28,12 @@ fn all_reals(m: &Fmu) -> Vec<(&'static str, f64)> {
     names.into_iter().zip(x).collect()
 }
 
-/// What one corner run gave: OK with every Real finite, or the refusal's
-/// status and the FMU's last message.
+/// What one corner run gave: OK with every Real finite, or refused, with
+/// the FMU's last message.
 #[derive(Debug)]
 enum Outcome {
     Finite,
-    Refused(u32, String),
+    Refused(String),
 }
 
 /// One corner in Co-Simulation: the formulation, the corner's values,
@@ -55,7 +55,7 @@ fn cs_corner(
     for &(name, x) in corner {
         assert_eq!(m.set(name, x), OK, "{inst}: {name} = {x:e} is in range");
     }
-    let refused = || Outcome::Refused(0, messages(inst).last().cloned().unwrap_or_default());
+    let refused = || Outcome::Refused(messages(inst).last().cloned().unwrap_or_default());
     unsafe {
         assert_eq!((m.api.fmi2EnterInitializationMode)(m.c), OK, "{inst}");
         if (m.api.fmi2ExitInitializationMode)(m.c) != OK {
@@ -114,8 +114,7 @@ fn corners_run_or_are_refused_naming_a_step(runs: &[(i32, f64, usize)]) {
             let inst = format!("corner#{k}/{formulation}/{h:e}/");
             let what = format!("{label}, formulation {formulation}, CS {h:e} s");
             runs_done += 1;
-            let Outcome::Refused(_, msg) = cs_corner(&inst, formulation, &corner, h, n, false)
-            else {
+            let Outcome::Refused(msg) = cs_corner(&inst, formulation, &corner, h, n, false) else {
                 continue;
             };
             eprintln!("refused: {what}: {msg}");
