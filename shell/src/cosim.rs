@@ -161,3 +161,107 @@ pub fn keep_hold<I>(held: &mut Option<I>, time_invariant: bool, same: impl Fn(&I
         *held = None;
     }
 }
+
+/// One communication step of a model that may hold its states at a steady
+/// state ([`step_or_hold`]): the step's plan and length, the inputs a hold
+/// set now would be under, and the model's two rules of a hold.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HoldStep<I> {
+    pub plan: StepPlan,
+    /// The communication step size h (`plan.t1 = plan.t0 + h`); no work
+    /// unless it is positive.
+    pub h: f64,
+    /// The inputs now: a hold set after this step is under them.
+    pub inputs: I,
+    /// The right-hand side does not follow time through the inputs (no
+    /// input follows derivatives): else no hold is kept or set.
+    pub time_invariant: bool,
+    /// The right-hand side does not follow time of itself either (no
+    /// carrier ripple): else no hold is set, however still the states.
+    pub constant_rhs: bool,
+}
+
+/// What [`step_or_hold`] did over a step that did not stop early.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Integrated to the end of the step; `settled` if the states were
+    /// found at a stable equilibrium there and a hold was set.
+    Integrated { settled: bool },
+    /// The states were held, not integrated: the model grows its
+    /// quadratures at their constant rates ([`ConstantRates`]).
+    Held,
+    /// h = 0: nothing to do.
+    Empty,
+}
+
+/// One communication step with the steady-state hold's rule around
+/// [`integrate`]: the hold kept only if time-invariant and the inputs the
+/// held ones (`same`, [`keep_hold`]); without a hold, `x` and `q` integrated
+/// over the plan on a right-hand side from `rhs`, and a hold set at the
+/// inputs of the step if the states settled ([`settled`], only with
+/// `constant_rhs` and `time_invariant`); with one, nothing integrated.
+/// On a stop, `x` and `q` hold the last accepted point ([`Stopped::t`]).
+pub fn step_or_hold<const N: usize, const M: usize, F: Quadrature<N, M>, I: Copy>(
+    solver: &mut Integrator<N>,
+    hold: &mut Option<I>,
+    step: &HoldStep<I>,
+    same: impl Fn(&I) -> bool,
+    mut rhs: impl FnMut() -> F,
+    (x, q): (&mut [f64; N], Option<&mut [f64; M]>),
+    reached: &mut dyn FnMut(f64),
+) -> Result<Outcome, Stopped> {
+    keep_hold(hold, step.time_invariant, same);
+    if step.h <= 0.0 {
+        return Ok(Outcome::Empty);
+    }
+    if hold.is_some() {
+        return Ok(Outcome::Held);
+    }
+    let x0 = *x;
+    integrate(solver, &mut rhs(), step.plan, x, q, reached)?;
+    let settled = step.constant_rhs
+        && step.time_invariant
+        && settled(solver, &mut rhs(), &x0, x, step.plan.t1);
+    if settled {
+        *hold = Some(step.inputs);
+    }
+    Ok(Outcome::Integrated { settled })
+}
+
+/// Quadratures growing at constant rates over a held steady state (the
+/// states, the inputs and the right-hand side constant): by the rates times
+/// the step, exactly, with no integration. The rates are kept with the key
+/// they were evaluated at (e.g. the held inputs and states) and evaluated
+/// again only when it changes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConstantRates<K, const M: usize>(Option<(K, [f64; M])>);
+
+impl<K, const M: usize> Default for ConstantRates<K, M> {
+    fn default() -> Self {
+        ConstantRates(None)
+    }
+}
+
+impl<K: PartialEq, const M: usize> ConstantRates<K, M> {
+    /// `q` grown by h times the rates at `key` (from `rates` unless kept).
+    pub fn grow<E>(
+        &mut self,
+        key: K,
+        q: &mut [f64; M],
+        h: f64,
+        rates: impl FnOnce() -> Result<[f64; M], E>,
+    ) -> Result<(), E> {
+        let p = match &self.0 {
+            Some((k, p)) if *k == key => *p,
+            _ => {
+                let p = rates()?;
+                self.0 = Some((key, p));
+                p
+            }
+        };
+        for (qk, pk) in q.iter_mut().zip(p) {
+            *qk += pk * h;
+        }
+        Ok(())
+    }
+}

@@ -9,6 +9,7 @@ use usm_solver::{Integrator, Quadrature, Rhs};
 const LAMBDA: [f64; 3] = [-1.0, -20.0, -300.0];
 
 /// dx/dt = λ x + u for each λ of [`LAMBDA`]; the quadrature q' = x.
+#[derive(Clone, Copy)]
 struct Dahlquist3 {
     u: f64,
 }
@@ -239,4 +240,213 @@ fn a_tolerance_the_solver_cannot_honour_is_refused_not_clamped() {
     cosim::check_solver(&s, RTOL, [1.0; 3]).expect("the same solver");
     assert!(cosim::check_solver(&s, 1e-6, [1.0; 3]).is_err());
     assert!(cosim::check_solver(&s, RTOL, [2.0, 1.0, 1.0]).is_err());
+}
+
+fn hold_step(
+    t0: f64,
+    h: f64,
+    budget: u64,
+    time_invariant: bool,
+    constant_rhs: bool,
+) -> cosim::HoldStep<f64> {
+    cosim::HoldStep {
+        plan: plan(t0, t0 + h, budget),
+        h,
+        inputs: 0.5,
+        time_invariant,
+        constant_rhs,
+    }
+}
+
+#[test]
+fn step_or_hold_integrates_as_integrate_does_and_sets_a_hold_only_when_settled() {
+    let same = |held: &f64| *held == 0.5;
+    let x0 = [1.0, -2.0, 3.0];
+    // Off an equilibrium: integrated, bit for bit as `integrate`, no hold.
+    let (mut s, mut hold) = (solver(), None);
+    let (mut x, mut q) = (x0, [0.0; 3]);
+    let step = hold_step(0.0, 0.1, 10_000, true, true);
+    let out = cosim::step_or_hold(
+        &mut s,
+        &mut hold,
+        &step,
+        same,
+        || Dahlquist3 { u: 0.5 },
+        (&mut x, Some(&mut q)),
+        &mut |_| {},
+    );
+    assert_eq!(out, Ok(cosim::Outcome::Integrated { settled: false }));
+    assert_eq!(hold, None);
+    let (mut y, mut r) = (x0, [0.0; 3]);
+    cosim::integrate(
+        &mut solver(),
+        &mut Dahlquist3 { u: 0.5 },
+        step.plan,
+        &mut y,
+        Some(&mut r),
+        &mut |_| {},
+    )
+    .unwrap();
+    assert_eq!((x, q), (y, r));
+    // At the equilibrium: integrated, found settled, held under the step's inputs.
+    let eq: [f64; 3] = std::array::from_fn(|k| -0.5 / LAMBDA[k]);
+    let mut x = eq;
+    let step = hold_step(1.0, 0.1, 10_000, true, true);
+    let out = cosim::step_or_hold::<3, 0, _, _>(
+        &mut s,
+        &mut hold,
+        &step,
+        same,
+        || NoQ3(Dahlquist3 { u: 0.5 }),
+        (&mut x, None),
+        &mut |_| {},
+    );
+    assert_eq!(out, Ok(cosim::Outcome::Integrated { settled: true }));
+    assert_eq!(hold, Some(0.5));
+    // Held: no integration (no solver step taken), the states untouched.
+    let before = s.stats();
+    let mut x = [7.0; 3];
+    let out = cosim::step_or_hold::<3, 0, _, _>(
+        &mut s,
+        &mut hold,
+        &step,
+        same,
+        || NoQ3(Dahlquist3 { u: 0.5 }),
+        (&mut x, None),
+        &mut |_| panic!("no step is taken"),
+    );
+    assert_eq!(out, Ok(cosim::Outcome::Held));
+    assert_eq!((x, s.stats()), ([7.0; 3], before));
+    // h = 0: nothing, the hold kept by its rule.
+    let out = cosim::step_or_hold::<3, 0, _, _>(
+        &mut s,
+        &mut hold,
+        &hold_step(1.0, 0.0, 10, true, true),
+        same,
+        || NoQ3(Dahlquist3 { u: 0.5 }),
+        (&mut x, None),
+        &mut |_| {},
+    );
+    assert_eq!((out, hold), (Ok(cosim::Outcome::Empty), Some(0.5)));
+}
+
+#[test]
+fn step_or_hold_releases_and_never_sets_a_hold_against_its_rules() {
+    let eq: [f64; 3] = std::array::from_fn(|k| -0.5 / LAMBDA[k]);
+    let rhs = || NoQ3(Dahlquist3 { u: 0.5 });
+    // Other inputs release the hold; the step is integrated (and settles again).
+    let (mut s, mut hold, mut x) = (solver(), Some(0.25), eq);
+    let out = cosim::step_or_hold::<3, 0, _, _>(
+        &mut s,
+        &mut hold,
+        &hold_step(0.0, 0.1, 10_000, true, true),
+        |h| *h == 0.5,
+        rhs,
+        (&mut x, None),
+        &mut |_| {},
+    );
+    assert_eq!(
+        (out, hold),
+        (Ok(cosim::Outcome::Integrated { settled: true }), Some(0.5))
+    );
+    // Inputs along derivatives release it and set none.
+    let out = cosim::step_or_hold::<3, 0, _, _>(
+        &mut s,
+        &mut hold,
+        &hold_step(0.1, 0.1, 10_000, false, true),
+        |h| *h == 0.5,
+        rhs,
+        (&mut x, None),
+        &mut |_| {},
+    );
+    assert_eq!(
+        (out, hold),
+        (Ok(cosim::Outcome::Integrated { settled: false }), None)
+    );
+    // A right-hand side that follows time of itself sets none, however still.
+    let out = cosim::step_or_hold::<3, 0, _, _>(
+        &mut s,
+        &mut hold,
+        &hold_step(0.2, 0.1, 10_000, true, false),
+        |h| *h == 0.5,
+        rhs,
+        (&mut x, None),
+        &mut |_| {},
+    );
+    assert_eq!(
+        (out, hold),
+        (Ok(cosim::Outcome::Integrated { settled: false }), None)
+    );
+    // A stop leaves the states at the point it names, as `integrate` does.
+    let x0 = [1.0, -2.0, 3.0];
+    let mut x = x0;
+    let step = hold_step(0.0, 100.0, 6, true, true);
+    let stop = cosim::step_or_hold::<3, 0, _, _>(
+        &mut solver(),
+        &mut hold,
+        &step,
+        |h| *h == 0.5,
+        rhs,
+        (&mut x, None),
+        &mut |_| {},
+    )
+    .expect_err("6 attempts cannot cover 100 s");
+    let mut y = x0;
+    let want = cosim::integrate::<3, 0, _>(
+        &mut solver(),
+        &mut rhs(),
+        step.plan,
+        &mut y,
+        None,
+        &mut |_| {},
+    )
+    .expect_err("the same stop");
+    assert_eq!((stop, x, hold), (want, y, None));
+}
+
+#[test]
+fn constant_rates_grow_by_the_step_and_are_evaluated_again_only_for_a_new_key() {
+    let mut rates = cosim::ConstantRates::<u8, 2>::default();
+    let (mut q, mut calls) = ([1.0, 2.0], 0);
+    let at = |k: u8| move || -> Result<[f64; 2], String> { Ok([f64::from(k), -3.0]) };
+    for _ in 0..3 {
+        rates
+            .grow(1, &mut q, 0.5, || {
+                calls += 1;
+                at(1)()
+            })
+            .unwrap();
+    }
+    assert_eq!((q, calls), ([1.0 + 3.0 * 0.5, 2.0 - 3.0 * 1.5], 1));
+    rates
+        .grow(2, &mut q, 0.25, || {
+            calls += 1;
+            at(2)()
+        })
+        .unwrap();
+    assert_eq!((q, calls), ([2.5 + 0.5, -2.5 - 0.75], 2));
+    // A failed evaluation leaves the quadratures as they were and keeps no rates.
+    let err = rates.grow(3, &mut q, 1.0, || Err("no answer".to_string()));
+    assert_eq!((err, q), (Err("no answer".to_string()), [3.0, -3.25]));
+    rates
+        .grow(3, &mut q, 1.0, || {
+            calls += 1;
+            at(3)()
+        })
+        .unwrap();
+    assert_eq!((q, calls), ([6.0, -6.25], 3));
+}
+
+/// [`Dahlquist3`] with no quadratures.
+#[derive(Clone, Copy)]
+struct NoQ3(Dahlquist3);
+impl Rhs<3> for NoQ3 {
+    fn f(&mut self, t: f64, x: &[f64; 3]) -> [f64; 3] {
+        self.0.f(t, x)
+    }
+}
+impl Quadrature<3, 0> for NoQ3 {
+    fn f_and_g(&mut self, t: f64, x: &[f64; 3]) -> ([f64; 3], [f64; 0]) {
+        (self.0.f(t, x), [])
+    }
 }

@@ -18,7 +18,6 @@ mod validate;
 pub mod variables;
 pub mod vars;
 
-use crate::physics::excitation::PhaseLaw;
 use crate::solver::Integrator;
 pub use rhs::RotorRhs;
 pub use variables::{
@@ -71,7 +70,7 @@ pub struct UsmContact {
     /// The powers of [`Self::hold_energies`] at the states and held inputs
     /// they were evaluated at: constant while the hold lasts.
     #[serde(skip)]
-    held_powers: Derived<Option<(Inputs, Rotor, variables::Energy)>>,
+    held_powers: Derived<cosim::ConstantRates<(Inputs, Rotor), { variables::N_ENERGY }>>,
 }
 
 /// `f` of the variables, with the inputs the steady hold was set at
@@ -258,25 +257,6 @@ impl UsmContact {
         cosim::check_solver(&self.solver, rtol, self.vars.rotor_nominals())
     }
 
-    /// A state that a whole step left practically unchanged may sit at a
-    /// stable equilibrium of a time-invariant right-hand side
-    /// ([`cosim::settled`]): it then stays there while the inputs do, and
-    /// later steps need no integration.
-    fn detect_steady_state(&mut self, x0: &Rotor, t1: f64, law: PhaseLaw, log: &Logger) {
-        let x = self.vars.rotor_states();
-        let mut rhs = self.vars.course(law);
-        if cosim::settled(&mut self.solver, &mut rhs, x0, &x, t1) {
-            self.steady_under = Some(self.vars.inputs);
-            log.log(
-                Category::Events,
-                &format!(
-                    "steady state at t = {t1} s: omega_R = {} rad/s, held while the inputs are",
-                    x[state::omega_R]
-                ),
-            );
-        }
-    }
-
     /// Over a held steady state the powers are constant (the states, the
     /// inputs and the right-hand side are): the energies grow by the
     /// powers times the step, exactly, with no integration.
@@ -290,26 +270,19 @@ impl UsmContact {
     /// the rotor's states and the parameters), so a deserialised state,
     /// whose cache is empty, integrates the same bits as the one in memory.
     fn hold_energies(&mut self, h: f64) -> Result<(), Failure> {
-        let key = (self.steady_under, self.vars.rotor_states());
-        let p = match self.held_powers.0 {
-            Some((held, x, p)) if Some(held) == key.0 && x == key.1 => p,
-            _ => {
-                let mut at_zero = self.vars.clone();
-                at_zero.x[state::theta] = 0.0;
-                let memo = &mut self.average.0;
-                let e = at_held_inputs(&mut at_zero, self.steady_under, |v| v.evaluate_memo(memo))
-                    .map_err(Failure::Error)?;
-                let held = self.steady_under.unwrap_or(self.vars.inputs);
-                let omega_r = key.1[state::omega_R];
-                let p = [e.p_n, e.p_t, e.m_r * omega_r, held.m_l * omega_r];
-                self.held_powers = Derived(Some((held, key.1, p)));
-                p
-            }
-        };
-        for (en, pk) in self.vars.energy.iter_mut().zip(p) {
-            *en += pk * h;
-        }
-        Ok(())
+        let x = self.vars.rotor_states();
+        let held = self.steady_under.unwrap_or(self.vars.inputs);
+        let (vars, memo, mut energy) = (&self.vars, &mut self.average.0, self.vars.energy);
+        let grown = self.held_powers.0.grow((held, x), &mut energy, h, || {
+            let mut at_zero = vars.clone();
+            at_zero.x[state::theta] = 0.0;
+            let e = at_held_inputs(&mut at_zero, Some(held), |v| v.evaluate_memo(memo))
+                .map_err(Failure::Error)?;
+            let omega_r = x[state::omega_R];
+            Ok([e.p_n, e.p_t, e.m_r * omega_r, held.m_l * omega_r])
+        });
+        self.vars.energy = energy;
+        grown
     }
 
     /// Re-anchors the held-f_s phase law θ = θ_a + ω_s (t − t_a) at `t0`,
@@ -352,7 +325,7 @@ impl fmi2_shell::Model for UsmContact {
             initializing: false,
             cache: Derived(None),
             average: Derived(None),
-            held_powers: Derived(None),
+            held_powers: Derived(cosim::ConstantRates::default()),
         }
     }
 
@@ -456,29 +429,32 @@ impl fmi2_shell::Model for UsmContact {
         // Inputs may have changed the regime since the last step.
         let ripples = self.vars.ripples();
         let plan = self.step_plan(t0, h, ripples);
-        // Inputs that follow derivatives are not time-invariant: no hold.
-        let time_invariant = !self.vars.rates.active;
         let inputs = self.vars.inputs;
-        cosim::keep_hold(&mut self.steady_under, time_invariant, |held| {
-            inputs.same_to_rounding(held)
-        });
-        if h > 0.0 && self.steady_under.is_none() {
-            let (x0, mut energy) = (self.vars.rotor_states(), self.vars.energy);
-            let mut x = x0;
-            let quadrature = self.vars.params.integrate_energies.then_some(&mut energy);
-            let mut rhs = self.vars.course(law);
-            let result = cosim::integrate(
-                &mut self.solver,
-                &mut rhs,
-                plan,
-                &mut x,
-                quadrature,
-                reached,
-            );
-            self.vars.x[..N_ROTOR].copy_from_slice(&x);
-            self.vars.energy = energy;
-            self.invalidate();
-            if let Err(stop) = result {
+        let step = cosim::HoldStep {
+            plan,
+            h,
+            inputs,
+            // Inputs that follow derivatives are not time-invariant: no hold.
+            time_invariant: !self.vars.rates.active,
+            constant_rhs: !ripples,
+        };
+        let (mut x, mut energy) = (self.vars.rotor_states(), self.vars.energy);
+        let quadrature = self.vars.params.integrate_energies.then_some(&mut energy);
+        let v = &self.vars;
+        let outcome = cosim::step_or_hold(
+            &mut self.solver,
+            &mut self.steady_under,
+            &step,
+            |held| inputs.same_to_rounding(held),
+            || v.course(law),
+            (&mut x, quadrature),
+            reached,
+        );
+        self.vars.x[..N_ROTOR].copy_from_slice(&x);
+        self.vars.energy = energy;
+        self.invalidate();
+        match outcome {
+            Err(stop) => {
                 self.vars.time = stop.t();
                 self.vars.x[state::theta] = law.theta(stop.t());
                 let compliant = self.vars.params.contact_law == ContactLaw::Compliant;
@@ -486,11 +462,18 @@ impl fmi2_shell::Model for UsmContact {
                     "{e} (the compliant layer, contact_law = 2, has no answer at a trial state of the step: docs/contact-model.md section 11.8)"
                 ))));
             }
-            if !ripples && time_invariant {
-                self.detect_steady_state(&x0, plan.t1, law, log);
+            Ok(cosim::Outcome::Integrated { settled: true }) => log.log(
+                Category::Events,
+                &format!(
+                    "steady state at t = {} s: omega_R = {} rad/s, held while the inputs are",
+                    plan.t1,
+                    x[state::omega_R]
+                ),
+            ),
+            Ok(cosim::Outcome::Held) if self.vars.params.integrate_energies => {
+                self.hold_energies(h)?;
             }
-        } else if h > 0.0 && self.vars.params.integrate_energies {
-            self.hold_energies(h)?;
+            Ok(_) => {}
         }
         self.vars.x[state::theta] = law.theta(plan.t1);
         self.vars.time = plan.t1;
