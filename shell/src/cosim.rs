@@ -106,6 +106,12 @@ impl Stopped {
 /// Integrates `x` (and the quadratures `q`, if given) over the step of
 /// `plan`, telling `reached` the accepted points inside it. On a stop, `x`
 /// and `q` hold the last accepted point, [`Stopped::t`].
+///
+/// Not inlined: the solver's loop stays one function of its own whichever
+/// caller (a model's step or [`step_or_hold`]) it is reached from, so that
+/// its inlining does not move with the caller's code (inlined into
+/// `step_or_hold`, USMContact's step cost 1.7 % more instructions).
+#[inline(never)]
 pub fn integrate<const N: usize, const M: usize, F: Quadrature<N, M>>(
     solver: &mut Integrator<N>,
     rhs: &mut F,
