@@ -13,7 +13,8 @@
 //! equilibrium, and kept only while the right-hand side is time-invariant
 //! and the inputs the same.
 #![forbid(unsafe_code)]
-use crate::Failure;
+use crate::state_check::before_initialisation;
+use crate::{Experiment, Failure, Interface, Mode};
 use usm_solver::{Integrator, Quadrature, Rhs, SolverError};
 
 /// Distance from an equilibrium, in units of the solver tolerance, below
@@ -270,4 +271,39 @@ impl<K: PartialEq, const M: usize> ConstantRates<K, M> {
         }
         Ok(())
     }
+}
+
+/// A restored state's solver as its mode requires: the one a model starts
+/// with (`start_rtol`) before initialisation, else the one
+/// fmi2ExitInitializationMode built from the experiment's tolerance
+/// (`start_rtol` where it gives none) and the nominals ([`check_solver`]).
+pub fn check_solver_in<const N: usize>(
+    solver: &Integrator<N>,
+    exp: &Experiment,
+    mode: Mode,
+    start_rtol: f64,
+    nominal: [f64; N],
+) -> Result<(), String> {
+    let rtol = if before_initialisation(mode) {
+        start_rtol
+    } else {
+        exp.tolerance.unwrap_or(start_rtol)
+    };
+    check_solver(solver, rtol, nominal)
+}
+
+/// A restored hold (the model's field `name`, `held` if set) stands only
+/// where a Co-Simulation step after initialisation can have set it.
+pub fn check_hold_in(
+    name: &str,
+    held: bool,
+    mode: Mode,
+    interface: Interface,
+) -> Result<(), String> {
+    if held && (interface != Interface::CoSimulation || before_initialisation(mode)) {
+        return Err(format!(
+            "{name} is set in {mode:?}: only a Co-Simulation step sets a steady-state hold"
+        ));
+    }
+    Ok(())
 }

@@ -450,3 +450,54 @@ impl Quadrature<3, 0> for NoQ3 {
         (self.0.f(t, x), [])
     }
 }
+
+#[test]
+fn a_restored_solver_and_hold_follow_the_mode() {
+    use fmi2_shell::{Experiment, Interface, Mode};
+    let exp = |tolerance| Experiment {
+        tolerance,
+        start_time: 0.0,
+        stop_time: None,
+    };
+    let (start, at_rtol) = (cosim::solver_for(1e-6, [1.0; 3]).unwrap(), solver());
+    // Before initialisation the start solver, whatever the experiment says.
+    for mode in [Mode::Instantiated, Mode::InitializationMode] {
+        cosim::check_solver_in(&start, &exp(Some(RTOL)), mode, 1e-6, [1.0; 3])
+            .expect("the start one");
+        assert!(cosim::check_solver_in(&at_rtol, &exp(Some(RTOL)), mode, 1e-6, [1.0; 3]).is_err());
+    }
+    // After it, the experiment's tolerance, or the start one if it gives none.
+    cosim::check_solver_in(
+        &at_rtol,
+        &exp(Some(RTOL)),
+        Mode::StepComplete,
+        1e-6,
+        [1.0; 3],
+    )
+    .expect("rtol 1e-8");
+    assert!(
+        cosim::check_solver_in(&start, &exp(Some(RTOL)), Mode::StepComplete, 1e-6, [1.0; 3])
+            .is_err()
+    );
+    cosim::check_solver_in(&start, &exp(None), Mode::StepComplete, 1e-6, [1.0; 3])
+        .expect("no tolerance given");
+    let msg = cosim::check_solver_in(&start, &exp(None), Mode::StepComplete, 1e-6, [2.0; 3])
+        .expect_err("other nominals");
+    assert!(msg.contains("nominal"), "{msg}");
+    // A hold only after initialisation, only in Co-Simulation; none is always fine.
+    let cs = Interface::CoSimulation;
+    cosim::check_hold_in("hold", true, Mode::StepComplete, cs).expect("a step set it");
+    for (mode, interface) in [
+        (Mode::Instantiated, cs),
+        (Mode::InitializationMode, cs),
+        (Mode::EventMode, Interface::ModelExchange),
+    ] {
+        let msg = cosim::check_hold_in("hold", true, mode, interface)
+            .expect_err("no step can have set it");
+        assert!(
+            msg.starts_with(&format!("hold is set in {mode:?}")),
+            "{msg}"
+        );
+        cosim::check_hold_in("hold", false, mode, interface).expect("no hold");
+    }
+}

@@ -246,17 +246,6 @@ impl UsmContact {
             )
     }
 
-    /// The solver a state in `mode` must have: the start one before
-    /// initialisation, else the one exit_initialization built from the
-    /// experiment's tolerance and the nominals.
-    fn check_solver(&self, exp: &Experiment, mode: Mode) -> Result<(), String> {
-        let rtol = match mode {
-            Mode::Instantiated | Mode::InitializationMode => DEFAULT_TOLERANCE,
-            _ => exp.tolerance.unwrap_or(DEFAULT_TOLERANCE),
-        };
-        cosim::check_solver(&self.solver, rtol, self.vars.rotor_nominals())
-    }
-
     /// Over a held steady state the powers are constant (the states, the
     /// inputs and the right-hand side are): the energies grow by the
     /// powers times the step, exactly, with no integration.

@@ -12,16 +12,13 @@
 //! either sign (E_n is about -1e-16 J at a held ideal-wave stall, E_m and
 //! E_load negative under a driving load), so none has a declared bound.
 #![forbid(unsafe_code)]
+use fmi2_shell::cosim;
+use fmi2_shell::state_check::before_initialisation;
 use fmi2_shell::{Experiment, Interface, Mode, Num};
 
 use super::variables::Variables;
-use super::vars::{input, state, Var, INPUTS};
+use super::vars::{input, state, Var, DEFAULT_TOLERANCE, INPUTS};
 use super::UsmContact;
-
-/// Before fmi2ExitInitializationMode: nothing has been integrated yet.
-fn before_initialisation(mode: Mode) -> bool {
-    matches!(mode, Mode::Instantiated | Mode::InitializationMode)
-}
 
 /// The carrier phase θ and its Co-Simulation anchor (θ_a, t_a): the
 /// anchor (0, 0) until a Co-Simulation step moves it, then at a
@@ -101,10 +98,6 @@ pub(super) fn check_fields(
             m.initializing
         ));
     }
-    if m.steady_under.is_some() && (!cs || before_initialisation(mode)) {
-        return Err(format!(
-            "steady_under is set in {mode:?}: only a Co-Simulation step sets a steady-state hold"
-        ));
-    }
-    m.check_solver(exp, mode)
+    cosim::check_hold_in("steady_under", m.steady_under.is_some(), mode, interface)?;
+    cosim::check_solver_in(&m.solver, exp, mode, DEFAULT_TOLERANCE, v.rotor_nominals())
 }
