@@ -267,8 +267,7 @@ impl UsmContact {
             at_zero.x[state::theta] = 0.0;
             let e = at_held_inputs(&mut at_zero, Some(held), |v| v.evaluate_memo(memo))
                 .map_err(Failure::Error)?;
-            let omega_r = x[state::omega_R];
-            Ok([e.p_n, e.p_t, e.m_r * omega_r, held.m_l * omega_r])
+            Ok(e.powers(x[state::omega_R], held.m_l))
         });
         self.vars.energy = energy;
         grown

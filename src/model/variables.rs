@@ -214,10 +214,7 @@ impl Variables {
         let Ok(mut e) = w.evaluate() else {
             return f64::NAN;
         };
-        if matches!(
-            v,
-            Var::F_d1_sin | Var::F_d1_cos | Var::F_d2_sin | Var::F_d2_cos
-        ) {
+        if super::is_envelope(v) {
             let Ok(envelope) = w.envelope() else {
                 return f64::NAN;
             };

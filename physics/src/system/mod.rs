@@ -308,6 +308,15 @@ pub struct Evaluated {
     pub envelope: Option<Envelope>,
 }
 
+impl Evaluated {
+    /// The powers at this instant, [`Powers`] order (p_n, p_t, M_R ω_R,
+    /// M_L ω_R), the rotor turning at `omega_r` against the load `m_l`:
+    /// what [`System::rhs_powers`] gives the energies' quadrature.
+    pub fn powers(&self, omega_r: f64, m_l: f64) -> Powers {
+        [self.p_n, self.p_t, self.m_r * omega_r, m_l * omega_r]
+    }
+}
+
 impl System {
     /// The outputs and state derivatives under `d` at the states `x` (w_R,
     /// ẇ_R, ω_R, θ). The rigid law's geometry (k x_c, d_sp, ŵ, v̂_h, the
@@ -438,6 +447,21 @@ mod tests {
                 assert!((j * f[2] * X[2] - (p[2] - p[3])).abs() <= 1e-12 * p[2].abs().max(1.0));
             }
         }
+    }
+
+    #[test]
+    fn the_evaluated_powers_are_those_of_rhs_powers() {
+        let (d, theta) = (drive(), 0.3);
+        let s = system(Mode::Instantaneous, Source::Sinusoidal);
+        let (_, want) = s.rhs_powers(&d, &d.wave.carrier(), theta, &X);
+        let e = s.evaluate(&d, &[X[0], X[1], X[2], theta], None).unwrap();
+        for (got, want) in e.powers(X[2], d.m_l).iter().zip(want) {
+            assert!((got - want).abs() <= 1e-12 * want.abs(), "{got} vs {want}");
+        }
+        assert!(
+            want.iter().all(|p| p.abs() > 0.0),
+            "{want:?}: every power at work"
+        );
     }
 
     #[test]
