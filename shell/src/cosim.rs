@@ -11,7 +11,12 @@
 //! budget bounds the attempts of one call whatever its length; a hold is
 //! set only at a point within [`STEADY_TOLERANCE`] of a stable
 //! equilibrium, and kept only while the right-hand side is time-invariant
-//! and the inputs the same.
+//! and the inputs the same; [`step_or_hold`] integrates as [`integrate`] does,
+//! bit for bit, takes no solver step while a hold stands, and sets one only
+//! after a step that settled under a right-hand side constant in time; the
+//! quadratures of a hold ([`ConstantRates`]) grow by their rates times the
+//! step, the rates evaluated once per key and a failed evaluation leaving
+//! them as they were.
 #![forbid(unsafe_code)]
 use crate::state_check::before_initialisation;
 use crate::{Experiment, Failure, Interface, Mode};

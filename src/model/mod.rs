@@ -2,7 +2,8 @@
 //! the variables ([`variables`]), what is cached between calls, the
 //! initialisation at axial equilibrium, and the model's own Co-Simulation
 //! policy — the step cap over the carrier ripple, the per-doStep work budget
-//! and the steady-state hold. Safe code; the shell does the C ABI.
+//! and what the steady-state hold holds (the step and the hold's rules are
+//! `fmi2_shell::cosim::step_or_hold`'s). Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
     CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode, ModelDescription,
