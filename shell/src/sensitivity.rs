@@ -195,3 +195,25 @@ pub fn central_difference(order: i32, dt: f64, at: impl Fn(f64) -> f64) -> f64 {
         (at(dt) - 2.0 * at(0.0) + at(-dt)) / (dt * dt)
     }
 }
+
+/// The states δt along a model's own motion from `x`, its states moving at
+/// `dx` and accelerating at `ddx`: x + (δt ẋ + ½ δt² ẍ), exact to
+/// O(δt³), what a model's outputs at shifted times
+/// ([`central_difference`] of them: [`along_motion`]) are evaluated at.
+pub fn moved<const N: usize>(x: &[f64; N], dx: &[f64; N], ddx: &[f64; N], dt: f64) -> [f64; N] {
+    std::array::from_fn(|k| x[k] + (dt * dx[k] + 0.5 * dt * dt * ddx[k]))
+}
+
+/// dⁿ/dtⁿ (n = `order`, 1 or 2) of a model's output along its own motion,
+/// for a model that gives only its output at a shifted time:
+/// [`central_difference`] of `output_at(δt, x_δt)`, the output at t + δt
+/// with the states [`moved`] there (the inputs, if they follow
+/// derivatives, are the model's to move by δt).
+pub fn along_motion<const N: usize>(
+    order: i32,
+    dt: f64,
+    (x, dx, ddx): (&[f64; N], &[f64; N], &[f64; N]),
+    output_at: impl Fn(f64, &[f64; N]) -> f64,
+) -> f64 {
+    central_difference(order, dt, |d| output_at(d, &moved(x, dx, ddx, d)))
+}

@@ -68,3 +68,29 @@ fn central_differences_are_exact_for_quadratics() {
     assert!((central_difference(2, 0.5, q) + 10.0).abs() < 1e-13);
     assert_eq!(central_difference(2, 0.5, |t| t * t * t), 0.0);
 }
+
+/// `sensitivity::along_motion` on Dahlquist's motion x(t) = x0 e^{λt}
+/// (ẋ = λx, ẍ = λ²x) of the output y = x1 x2 + c t: ẏ = 2λ x1 x2 + c and
+/// ÿ = 4λ² x1 x2 in closed form.
+#[test]
+fn output_derivatives_along_the_motion_meet_the_closed_form() {
+    use fmi2_shell::sensitivity::{along_motion, moved};
+    let (lambda, c) = (-3.0, 0.25);
+    let x = [1.5, -0.8];
+    let (dx, ddx) = (x.map(|v| lambda * v), x.map(|v| lambda * lambda * v));
+    let y = |d: f64, xd: &[f64; 2]| xd[0] * xd[1] + c * d;
+    let p = x[0] * x[1];
+    let first = along_motion(1, 1e-5, (&x, &dx, &ddx), y);
+    assert!((first - (2.0 * lambda * p + c)).abs() < 1e-8, "{first}");
+    let second = along_motion(2, 1e-3, (&x, &dx, &ddx), y);
+    assert!(
+        (second - 4.0 * lambda * lambda * p).abs() < 1e-4,
+        "{second}"
+    );
+    // The moved states follow the motion to O(dt^3), and not at all at 0.
+    let (d, m) = (1e-3, moved(&x, &dx, &ddx, 1e-3));
+    for k in 0..2 {
+        assert!((m[k] - x[k] * (lambda * d).exp()).abs() < 1e-8, "x{k}");
+    }
+    assert_eq!(moved(&x, &dx, &ddx, 0.0), x);
+}

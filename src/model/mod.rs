@@ -31,7 +31,7 @@ use vars::{state, Var, DEFAULT_TOLERANCE};
 /// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
 pub use fmi2_shell::cosim::STEADY_TOLERANCE;
 use fmi2_shell::cosim::{self, StepPlan};
-use fmi2_shell::sensitivity::central_difference;
+use fmi2_shell::sensitivity::along_motion;
 
 fn is_envelope(v: Var) -> bool {
     matches!(
@@ -156,7 +156,8 @@ impl UsmContact {
     /// instantaneous contact, d/dt of F_Rz, M_R, p_t, F_d1, F_d2 (the
     /// contact's partial derivatives along the motion). The rest (second
     /// derivatives, the period-averaged contact, the envelope) is a central
-    /// difference of the model's own evaluation along its motion: t ± δ, the states moved by ±δ ẋ + ½δ² ẍ, the inputs along
+    /// difference of the model's own evaluation along its motion
+    /// ([`along_motion`]): t ± δ, the states moved by ±δ ẋ + ½δ² ẍ, the inputs along
     /// their derivatives. ẍ: w_R from ẅ_R, θ from ḟ_s, ω_R (second order
     /// only) from a first difference of der(ω_R); ẇ_R, which no output
     /// depends on, without. δ = 1e-4/ω_s for the first derivative
@@ -195,12 +196,13 @@ impl UsmContact {
         acc[state::theta] =
             std::f64::consts::TAU * self.vars.rates.rate(vars::input::f_s, self.vars.time);
         let dt = (if order == 1 { 1e-4 } else { 1e-3 }) / omega_s;
+        let x = &self.vars.x;
         if order == 2 {
-            let der = |d| self.vars.shifted(Var::der_omega_R, &e.dx, &acc, d);
-            acc[state::omega_R] = central_difference(1, dt, der);
+            let der = |d, x: &_| self.vars.shifted(Var::der_omega_R, d, x);
+            acc[state::omega_R] = along_motion(1, dt, (x, &e.dx, &acc), der);
         }
-        Ok(central_difference(order, dt, |d| {
-            self.vars.shifted(v, &e.dx, &acc, d)
+        Ok(along_motion(order, dt, (x, &e.dx, &acc), |d, x| {
+            self.vars.shifted(v, d, x)
         }))
     }
 

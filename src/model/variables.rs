@@ -201,15 +201,13 @@ impl Variables {
             .contact_rates(&self.inputs_now().drive(), &rate, &self.x, dx)
     }
 
-    /// Output `v` at time + d, with the states moved to x + d ẋ + ½d² ẍ
-    /// and the inputs along their derivatives: the model's own motion, for
-    /// differences in time.
-    pub fn shifted(&self, v: Var, dx: &[f64; N_STATES], ddx: &[f64; N_STATES], d: f64) -> f64 {
+    /// Output `v` at time + d with the states `x` (moved along the model's
+    /// own motion, `fmi2_shell::sensitivity::along_motion`) and the inputs
+    /// along their derivatives: for differences in time.
+    pub fn shifted(&self, v: Var, d: f64, x: &[f64; N_STATES]) -> f64 {
         let mut w = self.clone();
         w.time += d;
-        for ((x, v), a) in w.x.iter_mut().zip(dx).zip(ddx) {
-            *x += d * v + 0.5 * d * d * a;
-        }
+        w.x = *x;
         // A state the law cannot evaluate: the difference is not a number.
         let Ok(mut e) = w.evaluate() else {
             return f64::NAN;
