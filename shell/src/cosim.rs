@@ -312,3 +312,32 @@ pub fn check_hold_in(
     }
     Ok(())
 }
+
+/// The inputs a model's outputs are evaluated at while a hold stands: the
+/// held ones where the inputs now are the same to rounding (`same`) but
+/// not bit for bit, and none follows derivatives, so that the outputs stay
+/// as constant as the held states (a master passing another FMU's outputs
+/// moves them in their last bits every step); `None`: the inputs as they are.
+pub fn held_inputs<I: PartialEq>(
+    now: &I,
+    held: Option<I>,
+    time_invariant: bool,
+    same: impl Fn(&I) -> bool,
+) -> Option<I> {
+    held.filter(|h| h != now && time_invariant && same(h))
+}
+
+/// Whether a restored hold (`held`) still stands: the inputs the held ones
+/// (`same`), a right-hand side constant in time (`constant`: no ripple, no
+/// input along derivatives), and the states `x` at `t` still settled on a
+/// right-hand side from `rhs` ([`still_settled`], the solver untouched).
+pub fn hold_stands<const N: usize, F: Rhs<N>, I>(
+    solver: &Integrator<N>,
+    held: Option<&I>,
+    same: impl Fn(&I) -> bool,
+    constant: bool,
+    rhs: impl FnOnce() -> F,
+    (t, x): (f64, &[f64; N]),
+) -> bool {
+    held.is_some_and(same) && constant && still_settled(solver, &mut rhs(), t, x)
+}

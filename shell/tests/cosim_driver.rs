@@ -501,3 +501,63 @@ fn a_restored_solver_and_hold_follow_the_mode() {
         cosim::check_hold_in("hold", false, mode, interface).expect("no hold");
     }
 }
+
+#[test]
+fn outputs_take_the_held_inputs_only_while_the_inputs_differ_in_rounding() {
+    let same = |now: f64| move |held: &f64| (now - held).abs() <= 1e-12 * now.abs();
+    let now = 0.5 * (1.0 + 1e-14);
+    assert_eq!(
+        cosim::held_inputs(&now, Some(0.5), true, same(now)),
+        Some(0.5)
+    );
+    // Bit for bit the held ones, or no hold: the inputs as they are.
+    assert_eq!(cosim::held_inputs(&0.5, Some(0.5), true, same(0.5)), None);
+    assert_eq!(cosim::held_inputs(&now, None, true, same(now)), None);
+    // Along derivatives, or changed for real: as they are.
+    assert_eq!(cosim::held_inputs(&now, Some(0.5), false, same(now)), None);
+    assert_eq!(cosim::held_inputs(&0.6, Some(0.5), true, same(0.6)), None);
+}
+
+#[test]
+fn a_restored_hold_stands_only_at_the_same_inputs_constant_and_still_settled() {
+    let eq: [f64; 3] = std::array::from_fn(|k| -0.5 / LAMBDA[k]);
+    let rhs = || NoQ3(Dahlquist3 { u: 0.5 });
+    let s = solver();
+    let same = |held: &f64| *held == 0.5;
+    assert!(cosim::hold_stands(
+        &s,
+        Some(&0.5),
+        same,
+        true,
+        rhs,
+        (0.0, &eq)
+    ));
+    assert!(!cosim::hold_stands(&s, None, same, true, rhs, (0.0, &eq)));
+    assert!(!cosim::hold_stands(
+        &s,
+        Some(&0.25),
+        same,
+        true,
+        rhs,
+        (0.0, &eq)
+    ));
+    assert!(!cosim::hold_stands(
+        &s,
+        Some(&0.5),
+        same,
+        false,
+        rhs,
+        (0.0, &eq)
+    ));
+    let mut off = eq;
+    off[2] += 100.0 * RTOL;
+    assert!(!cosim::hold_stands(
+        &s,
+        Some(&0.5),
+        same,
+        true,
+        rhs,
+        (0.0, &off)
+    ));
+    assert_eq!(s, solver(), "the restored solver is left as it was");
+}

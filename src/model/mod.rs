@@ -87,16 +87,16 @@ fn at_held_inputs<R>(
     held: Option<Inputs>,
     f: impl FnOnce(&Variables) -> R,
 ) -> R {
-    match held {
-        Some(held)
-            if held != vars.inputs && !vars.rates.active && vars.inputs.same_to_rounding(&held) =>
-        {
-            let now = std::mem::replace(&mut vars.inputs, held);
+    let now = vars.inputs;
+    let same = |held: &Inputs| now.same_to_rounding(held);
+    match cosim::held_inputs(&now, held, !vars.rates.active, same) {
+        Some(held) => {
+            vars.inputs = held;
             let r = f(vars);
             vars.inputs = now;
             r
         }
-        _ => f(vars),
+        None => f(vars),
     }
 }
 
@@ -234,19 +234,17 @@ impl UsmContact {
 
     /// Whether `steady_under` of a deserialised state still holds: the same
     /// inputs, a right-hand side constant in time, and the states within
-    /// [`STEADY_TOLERANCE`] of a stable equilibrium ([`cosim::still_settled`]).
+    /// [`STEADY_TOLERANCE`] of a stable equilibrium ([`cosim::hold_stands`]).
     fn steady_hold_holds(&self) -> bool {
-        let (v, law) = (&self.vars, self.vars.phase_law());
-        self.steady_under
-            .is_some_and(|held| v.inputs.same_to_rounding(&held))
-            && !v.ripples()
-            && !v.rates.active
-            && cosim::still_settled(
-                &self.solver,
-                &mut without_jacobian(v.course(law)),
-                v.time,
-                &v.rotor_states(),
-            )
+        let v = &self.vars;
+        cosim::hold_stands(
+            &self.solver,
+            self.steady_under.as_ref(),
+            |held| v.inputs.same_to_rounding(held),
+            !v.ripples() && !v.rates.active,
+            || without_jacobian(v.course(v.phase_law())),
+            (v.time, &v.rotor_states()),
+        )
     }
 
     /// Over a held steady state the powers are constant (the states, the
