@@ -58,14 +58,24 @@ pub const E_PRELOAD: usize = 12;
 pub const E_RETUNE: usize = 13;
 /// The losses, which only grow: coils, ceramic, modal and axial damping.
 pub const LOSSES: [usize; 4] = [E_COPPER, E_DIELECTRIC, E_DAMPING, E_AXIAL_DAMPING];
-/// The loosest solver tolerance at which the ledger closes to 1e-8 of
-/// the input over a run: a Co-Simulation step integrates at
-/// [`solver_tolerance`].
+/// The loosest solver tolerance at which the envelope formulation's
+/// ledger closes to 1e-8 of the input over a run: its Co-Simulation steps
+/// integrate at [`solver_tolerance`].
 pub const TOLERANCE: f64 = 1e-8;
 
-/// The solver tolerance for the `requested` one: at most [`TOLERANCE`].
-pub fn solver_tolerance(requested: f64) -> f64 {
-    requested.min(TOLERANCE)
+/// The solver tolerance for the `requested` one: at most [`TOLERANCE`] in
+/// the envelope formulation, where that closes the ledger; the requested
+/// one in the instantaneous formulation, whose ledger a tighter tolerance
+/// does not close (ROS34PW2's numerical damping of the carrier-frequency
+/// oscillation leaves a stator residual of about 100× the tolerance over a
+/// few ms, tests/stepping.rs `instantaneous_ledger`), so that capping it
+/// would only cost time (36–42× at equal accuracy, pack/bench
+/// --equal-accuracy).
+pub fn solver_tolerance(requested: f64, formulation: crate::Formulation) -> f64 {
+    match formulation {
+        crate::Formulation::Envelope => requested.min(TOLERANCE),
+        crate::Formulation::Instantaneous => requested,
+    }
 }
 
 /// Names of the entries (the FMU's output names).

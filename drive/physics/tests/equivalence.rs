@@ -7,8 +7,9 @@
 //! per-phase value of phase 2 a few percent off: the per-phase parameters
 //! reach both sides alike).
 //!
-//! Debug builds only: the two FMU crates both export the FMI 2.0 symbols,
-//! which an optimised build links twice into one binary.
+//! The two FMU crates both export the FMI symbols: build.rs links the
+//! tests allowing a symbol defined twice (the tests call none of them).
+//! Debug builds only (the composition is checked bit for bit in debug).
 #![cfg(debug_assertions)]
 mod common;
 #[path = "common/fmus.rs"]

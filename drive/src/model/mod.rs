@@ -22,11 +22,11 @@ use crate::{levels_at, outputs, rhs, step, DriveParams, Outputs, State, Stepper,
 use variables::{drive_params, state_map, to_fmu, Inputs, Parameters};
 use vars::{state, Var, DEFAULT_TOLERANCE, N_STATES};
 
-/// The Co-Simulation solver's tolerance: the experiment's (the
-/// DefaultExperiment's without one), at most the ledger's
-/// (`usm_drive_physics::ledger::solver_tolerance`).
-pub fn solver_tolerance(exp: &Experiment) -> f64 {
-    ledger::solver_tolerance(exp.tolerance.unwrap_or(DEFAULT_TOLERANCE))
+/// The Co-Simulation solver's tolerance for `formulation`: the
+/// experiment's (the DefaultExperiment's without one), in the envelope at
+/// most the ledger's (`usm_drive_physics::ledger::solver_tolerance`).
+pub fn solver_tolerance(exp: &Experiment, formulation: crate::Formulation) -> f64 {
+    ledger::solver_tolerance(exp.tolerance.unwrap_or(DEFAULT_TOLERANCE), formulation)
 }
 
 /// What the current time, states and inputs give (derived, not state).
@@ -239,7 +239,10 @@ impl fmi2_shell::Model for UsmDrive {
         self.initializing = false;
         let p = self.drive_params();
         p.check_start(&self.drive_inputs(), &self.physics_x())?;
-        self.stepper = Some(Stepper::new(solver_tolerance(exp), p.formulation)?);
+        self.stepper = Some(Stepper::new(
+            solver_tolerance(exp, p.formulation),
+            p.formulation,
+        )?);
         // E at initialisation: a change of f_s before the first step is a
         // retuning too (E_retune)
         self.e_end = Some(self.outputs().1);
@@ -247,7 +250,7 @@ impl fmi2_shell::Model for UsmDrive {
             Category::Events,
             &format!(
                 "initialised: formulation {:?}, waveform {:?}, contact law {:?}, f_s = {} Hz, V_dc = {} V, F_N = {} N, w_R = {:e} m, solver tolerance {:e}",
-                p.formulation, p.stator.waveform, p.law, self.inputs.f_s, self.inputs.v_dc, self.inputs.f_n, self.x[state::w_R], solver_tolerance(exp)
+                p.formulation, p.stator.waveform, p.law, self.inputs.f_s, self.inputs.v_dc, self.inputs.f_n, self.x[state::w_R], solver_tolerance(exp, p.formulation)
             ),
         );
         Ok(())

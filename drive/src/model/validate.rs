@@ -97,7 +97,10 @@ fn check_initialised(m: &UsmDrive, exp: &Experiment, mode: Mode) -> Result<(), S
         _ => {}
     }
     match (&m.stepper, before) {
-        (Some(s), false) => s.validate(solver_tolerance(exp), m.drive_params().formulation),
+        (Some(s), false) => {
+            let formulation = m.drive_params().formulation;
+            s.validate(solver_tolerance(exp, formulation), formulation)
+        }
         (None, true) => Ok(()),
         (s, _) => Err(format!(
             "stepper {} in {mode:?}: it is set up at fmi2ExitInitializationMode",
