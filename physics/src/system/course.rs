@@ -37,6 +37,9 @@ pub struct Course<C> {
     /// [`System::ripples`] under the held drive: the error estimate
     /// repeats with the carrier.
     ripples: bool,
+    /// The work units its evaluations reported ([`Rhs::work`]: the period
+    /// averages' contact evaluations, the compliant passages').
+    work: u64,
 }
 
 impl<C: DriveCourse> Course<C> {
@@ -51,6 +54,7 @@ impl<C: DriveCourse> Course<C> {
             carrier: held.wave.carrier(),
             ripples: system.ripples(&held),
             course,
+            work: 0,
         }
     }
 }
@@ -59,12 +63,15 @@ impl<C: DriveCourse> Quadrature<3, 4> for Course<C> {
     #[inline]
     fn f_and_g(&mut self, t: f64, x: &Rotor) -> (Rotor, Powers) {
         let theta = self.law.theta(t);
-        if self.course.varies() {
+        let (dx, pw, work) = if self.course.varies() {
             let d = self.course.at(t);
-            self.system.rhs_powers(&d, &d.wave.carrier(), theta, x)
+            self.system.rhs_powers_work(&d, &d.wave.carrier(), theta, x)
         } else {
-            self.system.rhs_powers(&self.held, &self.carrier, theta, x)
-        }
+            self.system
+                .rhs_powers_work(&self.held, &self.carrier, theta, x)
+        };
+        self.work += work;
+        (dx, pw)
     }
 }
 
@@ -72,24 +79,32 @@ impl<C: DriveCourse> Rhs<3> for Course<C> {
     #[inline]
     fn f(&mut self, t: f64, x: &Rotor) -> Rotor {
         let theta = self.law.theta(t);
-        if self.course.varies() {
+        let (dx, work) = if self.course.varies() {
             let d = self.course.at(t);
-            self.system.rhs(&d, &d.wave.carrier(), theta, x)
+            self.system.rhs_work(&d, &d.wave.carrier(), theta, x)
         } else {
-            self.system.rhs(&self.held, &self.carrier, theta, x)
-        }
+            self.system.rhs_work(&self.held, &self.carrier, theta, x)
+        };
+        self.work += work;
+        dx
     }
 
     fn jacobian(&mut self, t: f64, x: &Rotor) -> Option<Jacobian<3>> {
         let (d, rate) = (self.course.at(t), self.course.rate(t));
         let (theta, theta_dot) = (self.law.theta(t), std::f64::consts::TAU * self.law.f_s(t));
-        let (dfdx, dfdt) = self.system.jacobian(&d, &rate, theta, theta_dot, x)?;
+        let (j, work) = self.system.jacobian_work(&d, &rate, theta, theta_dot, x);
+        self.work += work;
+        let (dfdx, dfdt) = j?;
         Some(Jacobian { dfdx, dfdt })
     }
 
     /// The carrier period while the right-hand side ripples with it.
     fn error_period(&self, t: f64) -> Option<f64> {
         (self.ripples && self.law.f_s(t) > 0.0).then(|| 1.0 / self.law.f_s(t))
+    }
+
+    fn work(&self) -> u64 {
+        self.work
     }
 }
 
