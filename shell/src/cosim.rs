@@ -11,9 +11,15 @@
 //! budget bounds the attempts of one call whatever its length; a hold is
 //! set only at a point within [`STEADY_TOLERANCE`] of a stable
 //! equilibrium, and kept only while the right-hand side is time-invariant
-//! and the inputs the same.
+//! and the inputs the same; [`step_or_hold`] integrates as [`integrate`] does,
+//! bit for bit, takes no solver step while a hold stands, and sets one only
+//! after a step that settled under a right-hand side constant in time; the
+//! quadratures of a hold ([`ConstantRates`]) grow by their rates times the
+//! step, the rates evaluated once per key and a failed evaluation leaving
+//! them as they were.
 #![forbid(unsafe_code)]
-use crate::Failure;
+use crate::state_check::before_initialisation;
+use crate::{Experiment, Failure, Interface, Mode};
 use usm_solver::{Integrator, Quadrature, Rhs, SolverError};
 
 /// Distance from an equilibrium, in units of the solver tolerance, below
@@ -120,6 +126,12 @@ impl Stopped {
 /// Integrates `x` (and the quadratures `q`, if given) over the step of
 /// `plan`, telling `reached` the accepted points inside it. On a stop, `x`
 /// and `q` hold the last accepted point, [`Stopped::t`].
+///
+/// Not inlined: the solver's loop stays one function of its own whichever
+/// caller (a model's step or [`step_or_hold`]) it is reached from, so that
+/// its inlining does not move with the caller's code (inlined into
+/// `step_or_hold`, USMContact's step cost 1.7 % more instructions).
+#[inline(never)]
 pub fn integrate<const N: usize, const M: usize, F: Quadrature<N, M>>(
     solver: &mut Integrator<N>,
     rhs: &mut F,
@@ -175,4 +187,172 @@ pub fn keep_hold<I>(held: &mut Option<I>, time_invariant: bool, same: impl Fn(&I
     if !time_invariant || !held.as_ref().is_some_and(same) {
         *held = None;
     }
+}
+
+/// One communication step of a model that may hold its states at a steady
+/// state ([`step_or_hold`]): the step's plan and length, the inputs a hold
+/// set now would be under, and the model's two rules of a hold.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct HoldStep<I> {
+    pub plan: StepPlan,
+    /// The communication step size h (`plan.t1 = plan.t0 + h`); no work
+    /// unless it is positive.
+    pub h: f64,
+    /// The inputs now: a hold set after this step is under them.
+    pub inputs: I,
+    /// The right-hand side does not follow time through the inputs (no
+    /// input follows derivatives): else no hold is kept or set.
+    pub time_invariant: bool,
+    /// The right-hand side does not follow time of itself either (no
+    /// carrier ripple): else no hold is set, however still the states.
+    pub constant_rhs: bool,
+}
+
+/// What [`step_or_hold`] did over a step that did not stop early.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Outcome {
+    /// Integrated to the end of the step; `settled` if the states were
+    /// found at a stable equilibrium there and a hold was set.
+    Integrated { settled: bool },
+    /// The states were held, not integrated: the model grows its
+    /// quadratures at their constant rates ([`ConstantRates`]).
+    Held,
+    /// h = 0: nothing to do.
+    Empty,
+}
+
+/// One communication step with the steady-state hold's rule around
+/// [`integrate`]: the hold kept only if time-invariant and the inputs the
+/// held ones (`same`, [`keep_hold`]); without a hold, `x` and `q` integrated
+/// over the plan on a right-hand side from `rhs`, and a hold set at the
+/// inputs of the step if the states settled ([`settled`], only with
+/// `constant_rhs` and `time_invariant`); with one, nothing integrated.
+/// On a stop, `x` and `q` hold the last accepted point ([`Stopped::t`]).
+pub fn step_or_hold<const N: usize, const M: usize, F: Quadrature<N, M>, I: Copy>(
+    solver: &mut Integrator<N>,
+    hold: &mut Option<I>,
+    step: &HoldStep<I>,
+    same: impl Fn(&I) -> bool,
+    mut rhs: impl FnMut() -> F,
+    (x, q): (&mut [f64; N], Option<&mut [f64; M]>),
+    reached: &mut dyn FnMut(f64),
+) -> Result<Outcome, Stopped> {
+    keep_hold(hold, step.time_invariant, same);
+    if step.h <= 0.0 {
+        return Ok(Outcome::Empty);
+    }
+    if hold.is_some() {
+        return Ok(Outcome::Held);
+    }
+    let x0 = *x;
+    integrate(solver, &mut rhs(), step.plan, x, q, reached)?;
+    let settled = step.constant_rhs
+        && step.time_invariant
+        && settled(solver, &mut rhs(), &x0, x, step.plan.t1);
+    if settled {
+        *hold = Some(step.inputs);
+    }
+    Ok(Outcome::Integrated { settled })
+}
+
+/// Quadratures growing at constant rates over a held steady state (the
+/// states, the inputs and the right-hand side constant): by the rates times
+/// the step, exactly, with no integration. The rates are kept with the key
+/// they were evaluated at (e.g. the held inputs and states) and evaluated
+/// again only when it changes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConstantRates<K, const M: usize>(Option<(K, [f64; M])>);
+
+impl<K, const M: usize> Default for ConstantRates<K, M> {
+    fn default() -> Self {
+        ConstantRates(None)
+    }
+}
+
+impl<K: PartialEq, const M: usize> ConstantRates<K, M> {
+    /// `q` grown by h times the rates at `key` (from `rates` unless kept).
+    pub fn grow<E>(
+        &mut self,
+        key: K,
+        q: &mut [f64; M],
+        h: f64,
+        rates: impl FnOnce() -> Result<[f64; M], E>,
+    ) -> Result<(), E> {
+        let p = match &self.0 {
+            Some((k, p)) if *k == key => *p,
+            _ => {
+                let p = rates()?;
+                self.0 = Some((key, p));
+                p
+            }
+        };
+        for (qk, pk) in q.iter_mut().zip(p) {
+            *qk += pk * h;
+        }
+        Ok(())
+    }
+}
+
+/// A restored state's solver as its mode requires: the one a model starts
+/// with (`start_rtol`) before initialisation, else the one
+/// fmi2ExitInitializationMode built from the experiment's tolerance
+/// (`start_rtol` where it gives none) and the nominals ([`check_solver`]).
+pub fn check_solver_in<const N: usize>(
+    solver: &Integrator<N>,
+    exp: &Experiment,
+    mode: Mode,
+    start_rtol: f64,
+    nominal: [f64; N],
+) -> Result<(), String> {
+    let rtol = if before_initialisation(mode) {
+        start_rtol
+    } else {
+        exp.tolerance.unwrap_or(start_rtol)
+    };
+    check_solver(solver, rtol, nominal)
+}
+
+/// A restored hold (the model's field `name`, `held` if set) stands only
+/// where a Co-Simulation step after initialisation can have set it.
+pub fn check_hold_in(
+    name: &str,
+    held: bool,
+    mode: Mode,
+    interface: Interface,
+) -> Result<(), String> {
+    if held && (interface != Interface::CoSimulation || before_initialisation(mode)) {
+        return Err(format!(
+            "{name} is set in {mode:?}: only a Co-Simulation step sets a steady-state hold"
+        ));
+    }
+    Ok(())
+}
+
+/// The inputs a model's outputs are evaluated at while a hold stands: the
+/// held ones where the inputs now are the same to rounding (`same`) but
+/// not bit for bit, and none follows derivatives, so that the outputs stay
+/// as constant as the held states (a master passing another FMU's outputs
+/// moves them in their last bits every step); `None`: the inputs as they are.
+pub fn held_inputs<I: PartialEq>(
+    now: &I,
+    held: Option<I>,
+    time_invariant: bool,
+    same: impl Fn(&I) -> bool,
+) -> Option<I> {
+    held.filter(|h| h != now && time_invariant && same(h))
+}
+
+/// Whether a restored hold (`held`) still stands: the inputs the held ones
+/// (`same`), a right-hand side constant in time (`constant`: no ripple, no
+/// input along derivatives), and the states `x` at `t` still settled on a
+/// right-hand side from `rhs` ([`still_settled`], the solver untouched).
+pub fn hold_stands<const N: usize, F: Rhs<N>, I>(
+    solver: &Integrator<N>,
+    held: Option<&I>,
+    same: impl Fn(&I) -> bool,
+    constant: bool,
+    rhs: impl FnOnce() -> F,
+    (t, x): (f64, &[f64; N]),
+) -> bool {
+    held.is_some_and(same) && constant && still_settled(solver, &mut rhs(), t, x)
 }

@@ -2,7 +2,8 @@
 //! the variables ([`variables`]), what is cached between calls, the
 //! initialisation at axial equilibrium, and the model's own Co-Simulation
 //! policy — the step cap over the carrier ripple, the per-doStep work budget
-//! and the steady-state hold. Safe code; the shell does the C ABI.
+//! and what the steady-state hold holds (the step and the hold's rules are
+//! `fmi2_shell::cosim::step_or_hold`'s). Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
     CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode, ModelDescription,
@@ -18,7 +19,6 @@ mod validate;
 pub mod variables;
 pub mod vars;
 
-use crate::physics::excitation::PhaseLaw;
 use crate::solver::Integrator;
 pub use rhs::RotorRhs;
 pub use variables::{
@@ -31,7 +31,7 @@ use vars::{state, Var, DEFAULT_TOLERANCE};
 /// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
 pub use fmi2_shell::cosim::STEADY_TOLERANCE;
 use fmi2_shell::cosim::{self, StepPlan};
-use fmi2_shell::sensitivity::central_difference;
+use fmi2_shell::sensitivity::along_motion;
 
 fn is_envelope(v: Var) -> bool {
     matches!(
@@ -78,7 +78,7 @@ pub struct UsmContact {
     /// The powers of [`Self::hold_energies`] at the states and held inputs
     /// they were evaluated at: constant while the hold lasts.
     #[serde(skip)]
-    held_powers: Derived<Option<(Inputs, Rotor, variables::Energy)>>,
+    held_powers: Derived<cosim::ConstantRates<(Inputs, Rotor), { variables::N_ENERGY }>>,
 }
 
 /// `f` of the variables, with the inputs the steady hold was set at
@@ -94,16 +94,16 @@ fn at_held_inputs<R>(
     held: Option<Inputs>,
     f: impl FnOnce(&Variables) -> R,
 ) -> R {
-    match held {
-        Some(held)
-            if held != vars.inputs && !vars.rates.active && vars.inputs.same_to_rounding(&held) =>
-        {
-            let now = std::mem::replace(&mut vars.inputs, held);
+    let now = vars.inputs;
+    let same = |held: &Inputs| now.same_to_rounding(held);
+    match cosim::held_inputs(&now, held, !vars.rates.active, same) {
+        Some(held) => {
+            vars.inputs = held;
             let r = f(vars);
             vars.inputs = now;
             r
         }
-        _ => f(vars),
+        None => f(vars),
     }
 }
 
@@ -163,7 +163,8 @@ impl UsmContact {
     /// instantaneous contact, d/dt of F_Rz, M_R, p_t, F_d1, F_d2 (the
     /// contact's partial derivatives along the motion). The rest (second
     /// derivatives, the period-averaged contact, the envelope) is a central
-    /// difference of the model's own evaluation along its motion: t ± δ, the states moved by ±δ ẋ + ½δ² ẍ, the inputs along
+    /// difference of the model's own evaluation along its motion
+    /// ([`along_motion`]): t ± δ, the states moved by ±δ ẋ + ½δ² ẍ, the inputs along
     /// their derivatives. ẍ: w_R from ẅ_R, θ from ḟ_s, ω_R (second order
     /// only) from a first difference of der(ω_R); ẇ_R, which no output
     /// depends on, without. δ = 1e-4/ω_s for the first derivative
@@ -202,12 +203,13 @@ impl UsmContact {
         acc[state::theta] =
             std::f64::consts::TAU * self.vars.rates.rate(vars::input::f_s, self.vars.time);
         let dt = (if order == 1 { 1e-4 } else { 1e-3 }) / omega_s;
+        let x = &self.vars.x;
         if order == 2 {
-            let der = |d| self.vars.shifted(Var::der_omega_R, &e.dx, &acc, d);
-            acc[state::omega_R] = central_difference(1, dt, der);
+            let der = |d, x: &_| self.vars.shifted(Var::der_omega_R, d, x);
+            acc[state::omega_R] = along_motion(1, dt, (x, &e.dx, &acc), der);
         }
-        Ok(central_difference(order, dt, |d| {
-            self.vars.shifted(v, &e.dx, &acc, d)
+        Ok(along_motion(order, dt, (x, &e.dx, &acc), |d, x| {
+            self.vars.shifted(v, d, x)
         }))
     }
 
@@ -240,49 +242,17 @@ impl UsmContact {
 
     /// Whether `steady_under` of a deserialised state still holds: the same
     /// inputs, a right-hand side constant in time, and the states within
-    /// [`STEADY_TOLERANCE`] of a stable equilibrium ([`cosim::still_settled`]).
+    /// [`STEADY_TOLERANCE`] of a stable equilibrium ([`cosim::hold_stands`]).
     fn steady_hold_holds(&self) -> bool {
-        let (v, law) = (&self.vars, self.vars.phase_law());
-        self.steady_under
-            .is_some_and(|held| v.inputs.same_to_rounding(&held))
-            && !v.ripples()
-            && !v.rates.active
-            && cosim::still_settled(
-                &self.solver,
-                &mut without_jacobian(v.course(law)),
-                v.time,
-                &v.rotor_states(),
-            )
-    }
-
-    /// The solver a state in `mode` must have: the start one before
-    /// initialisation, else the one exit_initialization built from the
-    /// experiment's tolerance and the nominals.
-    fn check_solver(&self, exp: &Experiment, mode: Mode) -> Result<(), String> {
-        let rtol = match mode {
-            Mode::Instantiated | Mode::InitializationMode => DEFAULT_TOLERANCE,
-            _ => exp.tolerance.unwrap_or(DEFAULT_TOLERANCE),
-        };
-        cosim::check_solver(&self.solver, rtol, self.vars.rotor_nominals())
-    }
-
-    /// A state that a whole step left practically unchanged may sit at a
-    /// stable equilibrium of a time-invariant right-hand side
-    /// ([`cosim::settled`]): it then stays there while the inputs do, and
-    /// later steps need no integration.
-    fn detect_steady_state(&mut self, x0: &Rotor, t1: f64, law: PhaseLaw, log: &Logger) {
-        let x = self.vars.rotor_states();
-        let mut rhs = self.vars.course(law);
-        if cosim::settled(&mut self.solver, &mut rhs, x0, &x, t1) {
-            self.steady_under = Some(self.vars.inputs);
-            log.log(
-                Category::Events,
-                &format!(
-                    "steady state at t = {t1} s: omega_R = {} rad/s, held while the inputs are",
-                    x[state::omega_R]
-                ),
-            );
-        }
+        let v = &self.vars;
+        cosim::hold_stands(
+            &self.solver,
+            self.steady_under.as_ref(),
+            |held| v.inputs.same_to_rounding(held),
+            !v.ripples() && !v.rates.active,
+            || without_jacobian(v.course(v.phase_law())),
+            (v.time, &v.rotor_states()),
+        )
     }
 
     /// Over a held steady state the powers are constant (the states, the
@@ -298,26 +268,18 @@ impl UsmContact {
     /// the rotor's states and the parameters), so a deserialised state,
     /// whose cache is empty, integrates the same bits as the one in memory.
     fn hold_energies(&mut self, h: f64) -> Result<(), Failure> {
-        let key = (self.steady_under, self.vars.rotor_states());
-        let p = match self.held_powers.0 {
-            Some((held, x, p)) if Some(held) == key.0 && x == key.1 => p,
-            _ => {
-                let mut at_zero = self.vars.clone();
-                at_zero.x[state::theta] = 0.0;
-                let memo = &mut self.average.0;
-                let e = at_held_inputs(&mut at_zero, self.steady_under, |v| v.evaluate_memo(memo))
-                    .map_err(Failure::Error)?;
-                let held = self.steady_under.unwrap_or(self.vars.inputs);
-                let omega_r = key.1[state::omega_R];
-                let p = [e.p_n, e.p_t, e.m_r * omega_r, held.m_l * omega_r];
-                self.held_powers = Derived(Some((held, key.1, p)));
-                p
-            }
-        };
-        for (en, pk) in self.vars.energy.iter_mut().zip(p) {
-            *en += pk * h;
-        }
-        Ok(())
+        let x = self.vars.rotor_states();
+        let held = self.steady_under.unwrap_or(self.vars.inputs);
+        let (vars, memo, mut energy) = (&self.vars, &mut self.average.0, self.vars.energy);
+        let grown = self.held_powers.0.grow((held, x), &mut energy, h, || {
+            let mut at_zero = vars.clone();
+            at_zero.x[state::theta] = 0.0;
+            let e = at_held_inputs(&mut at_zero, Some(held), |v| v.evaluate_memo(memo))
+                .map_err(Failure::Error)?;
+            Ok(e.powers(x[state::omega_R], held.m_l))
+        });
+        self.vars.energy = energy;
+        grown
     }
 
     /// Re-anchors the held-f_s phase law θ = θ_a + ω_s (t − t_a) at `t0`,
@@ -360,7 +322,7 @@ impl fmi2_shell::Model for UsmContact {
             initializing: false,
             cache: Derived(None),
             average: Derived(None),
-            held_powers: Derived(None),
+            held_powers: Derived(cosim::ConstantRates::default()),
         }
     }
 
@@ -464,29 +426,32 @@ impl fmi2_shell::Model for UsmContact {
         // Inputs may have changed the regime since the last step.
         let ripples = self.vars.ripples();
         let plan = self.step_plan(t0, h, ripples);
-        // Inputs that follow derivatives are not time-invariant: no hold.
-        let time_invariant = !self.vars.rates.active;
         let inputs = self.vars.inputs;
-        cosim::keep_hold(&mut self.steady_under, time_invariant, |held| {
-            inputs.same_to_rounding(held)
-        });
-        if h > 0.0 && self.steady_under.is_none() {
-            let (x0, mut energy) = (self.vars.rotor_states(), self.vars.energy);
-            let mut x = x0;
-            let quadrature = self.vars.params.integrate_energies.then_some(&mut energy);
-            let mut rhs = self.vars.course(law);
-            let result = cosim::integrate(
-                &mut self.solver,
-                &mut rhs,
-                plan,
-                &mut x,
-                quadrature,
-                reached,
-            );
-            self.vars.x[..N_ROTOR].copy_from_slice(&x);
-            self.vars.energy = energy;
-            self.invalidate();
-            if let Err(stop) = result {
+        let step = cosim::HoldStep {
+            plan,
+            h,
+            inputs,
+            // Inputs that follow derivatives are not time-invariant: no hold.
+            time_invariant: !self.vars.rates.active,
+            constant_rhs: !ripples,
+        };
+        let (mut x, mut energy) = (self.vars.rotor_states(), self.vars.energy);
+        let quadrature = self.vars.params.integrate_energies.then_some(&mut energy);
+        let v = &self.vars;
+        let outcome = cosim::step_or_hold(
+            &mut self.solver,
+            &mut self.steady_under,
+            &step,
+            |held| inputs.same_to_rounding(held),
+            || v.course(law),
+            (&mut x, quadrature),
+            reached,
+        );
+        self.vars.x[..N_ROTOR].copy_from_slice(&x);
+        self.vars.energy = energy;
+        self.invalidate();
+        match outcome {
+            Err(stop) => {
                 self.vars.time = stop.t();
                 self.vars.x[state::theta] = law.theta(stop.t());
                 let compliant = self.vars.params.contact_law == ContactLaw::Compliant;
@@ -494,11 +459,18 @@ impl fmi2_shell::Model for UsmContact {
                     "{e} (the compliant layer, contact_law = 2, has no answer at a trial state of the step: docs/contact-model.md section 11.8)"
                 ))));
             }
-            if !ripples && time_invariant {
-                self.detect_steady_state(&x0, plan.t1, law, log);
+            Ok(cosim::Outcome::Integrated { settled: true }) => log.log(
+                Category::Events,
+                &format!(
+                    "steady state at t = {} s: omega_R = {} rad/s, held while the inputs are",
+                    plan.t1,
+                    x[state::omega_R]
+                ),
+            ),
+            Ok(cosim::Outcome::Held) if self.vars.params.integrate_energies => {
+                self.hold_energies(h)?;
             }
-        } else if h > 0.0 && self.vars.params.integrate_energies {
-            self.hold_energies(h)?;
+            Ok(_) => {}
         }
         self.vars.x[state::theta] = law.theta(plan.t1);
         self.vars.time = plan.t1;
