@@ -83,9 +83,12 @@ fn first_difference(a: &[Vec<(Var, u64)>], b: &[Vec<(Var, u64)>]) -> Option<Stri
     None
 }
 
-fn cases() -> Vec<(String, Vec<(Var, f64)>, f64)> {
+/// A case: its name, the values set before initialisation, and its step.
+type Case<Name> = (Name, Vec<(Var, f64)>, f64);
+
+fn cases() -> Vec<Case<String>> {
     use std::f64::consts::PI;
-    let waves: [(&str, Vec<(Var, f64)>, f64); 5] = [
+    let waves: [Case<&str>; 5] = [
         (
             "ideal",
             vec![(Var::phi_m, -PI / 2.0), (Var::M_L, 0.5)],

@@ -117,8 +117,10 @@ fn check_refuses_what_no_call_sequence_makes() {
     let mut bad = r;
     bad.active = false;
     assert!(bad.check().unwrap_err().contains("flag"));
-    let mut bad = Rates::default();
-    bad.active = true;
+    let bad = Rates {
+        active: true,
+        ..Rates::default()
+    };
     assert!(bad.check().is_err());
 }
 

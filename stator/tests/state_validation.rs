@@ -63,7 +63,10 @@ fn record(i: &mut Inst, h: f64, n: usize) -> Vec<Vec<(Var, u64)>> {
         .collect()
 }
 
-fn cases() -> Vec<(String, Vec<(Var, f64)>, f64)> {
+/// A case: its name, the values set before initialisation, and its step.
+type Case = (String, Vec<(Var, f64)>, f64);
+
+fn cases() -> Vec<Case> {
     let forces = [
         (Var::F_d1, -4.0),
         (Var::F_d2, 2.5),

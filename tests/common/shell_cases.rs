@@ -132,7 +132,15 @@ impl<'a> Cases<'a> {
         let other = CString::from(c"{00000000-0000-0000-0000-000000000000}");
         let empty = CString::from(c"");
         let cs = fmi2Type_fmi2CoSimulation;
-        let refused: [(&str, Option<&CString>, fmi2Type, Option<&CString>, bool); 6] = [
+        // (what, instance name, type, GUID, with callbacks)
+        type Refused<'a> = (
+            &'a str,
+            Option<&'a CString>,
+            fmi2Type,
+            Option<&'a CString>,
+            bool,
+        );
+        let refused: [Refused; 6] = [
             ("wrong GUID", Some(&name), cs, Some(&other), true),
             ("NULL GUID", Some(&name), cs, None, true),
             ("NULL name", None, cs, Some(&guid), true),
