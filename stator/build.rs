@@ -4,7 +4,10 @@
 //! onto its physics that USMDrive shares: the per-phase family m1 … R_L2 as
 //! `Parameters::phase() -> [PhaseParams; 2]` and the waveform selector as
 //! the physics' `Waveform` (then `StatorParams::drifted` adds k_drift); and
-//! the inverter's inputs as the physics' `Drive`.
+//! the inverter's inputs as the physics' `Drive`; and the union state
+//! vector's maps onto either formulation's physics state vector (`INST`,
+//! `ENV`, `Formulation::state_map`), in the order of
+//! `usm_stator_physics::instantaneous` and `::envelope`.
 fn main() {
     fmi2_codegen::Build::new("modelDescription.xml")
         .family("phase", "usm_stator_physics::PhaseParams")
@@ -13,6 +16,32 @@ fn main() {
             "drive",
             "usm_stator_physics::Drive",
             &["f_s", "V_dc", "phase_shift", "V_ratio2"],
+        )
+        .state_map(
+            "formulation",
+            "instantaneous",
+            "INST",
+            &[
+                "inst_i1",
+                "inst_uC1",
+                "inst_w1",
+                "inst_w1_dot", // phase 1: i, u_C, w, ẇ
+                "inst_i2",
+                "inst_uC2",
+                "inst_w2",
+                "inst_w2_dot", // phase 2
+                "theta",
+            ],
+        )
+        .state_map(
+            "formulation",
+            "envelope",
+            "ENV",
+            &[
+                "env_q1_s", "env_q1_c", "env_w1_s", "env_w1_c", // phase 1: Q_s, Q_c, W_s, W_c
+                "env_q2_s", "env_q2_c", "env_w2_s", "env_w2_c", // phase 2
+                "theta",
+            ],
         )
         .run();
 }

@@ -60,6 +60,7 @@ mod number;
 pub mod sensitivity;
 pub mod stability;
 pub mod state_check;
+pub mod state_map;
 mod variables;
 
 pub use inputs::{InputRates, Polynomial};
@@ -68,6 +69,7 @@ pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
 pub use number::{step_that_fits, Num};
 pub use state_check::StateView;
+pub use state_map::StateMap;
 pub use variables::{
     Causality, DependencyKind, Initial, ModelDescription, Unknown, Value, VarInfo, VarType,
     Variability, Variable,

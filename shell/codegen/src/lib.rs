@@ -15,11 +15,14 @@
 //! more with [`Build`]: the mappings of the generated `Parameters` onto the
 //! physics' own types (module `emit_mapped`: an indexed family `m1, m2, ...`
 //! onto one struct per index, a selector onto the physics' enum, named
-//! variables onto one struct).
+//! variables onto one struct), and the state maps of a union state vector
+//! (module `emit_state_map`: per item of a selector, its formulation's
+//! states in the physics' order as an `fmi2_shell::StateMap`).
 
 mod emit;
 mod emit_directional;
 mod emit_mapped;
+mod emit_state_map;
 mod emit_typed;
 mod parse;
 mod validate;
@@ -131,6 +134,8 @@ pub struct Build {
     selectors: Vec<(String, String)>,
     /// (method, type, variables) of [`Build::record`].
     records: Vec<(String, String, Vec<String>)>,
+    /// The declarations of [`Build::state_map`].
+    state_maps: Vec<emit_state_map::Declared>,
 }
 
 impl Build {
@@ -165,6 +170,20 @@ impl Build {
         self
     }
 
+    /// `pub const name: fmi2_shell::StateMap<n>`: the FMU states `states`
+    /// (names as in the XML) in the physics' order, the formulation the
+    /// selector `selector` names `item`; with every item of the selector
+    /// declared, `Selector::state_map(self)` returns each item's map.
+    pub fn state_map(mut self, selector: &str, item: &str, name: &str, states: &[&str]) -> Self {
+        self.state_maps.push(emit_state_map::Declared {
+            selector: selector.into(),
+            item: item.into(),
+            name: name.into(),
+            states: states.iter().map(|s| s.to_string()).collect(),
+        });
+        self
+    }
+
     /// Writes `$OUT_DIR/variables.rs`, or prints the error and exits with 1.
     pub fn run(&self) {
         let xml_path = &self.xml_path;
@@ -194,6 +213,7 @@ impl Build {
         for (method, ty, names) in &self.records {
             emit_mapped::emit_record(&mut code, &d, method, ty, names)?;
         }
+        emit_state_map::emit_state_maps(&mut code, &d, &self.state_maps)?;
         std::fs::write(out, code).map_err(|e| format!("{}: {e}", out.display()))
     }
 }

@@ -106,3 +106,75 @@ fn a_record_of_no_variable_a_non_real_or_mixed_kinds_is_refused_by_name() {
         assert!(e.contains(why), "{why}: {e}");
     }
 }
+
+/// The shell's test model with a selector `form` (1 = one, 2 = two).
+fn dahlquist_with_selector() -> String {
+    let selector = "<ScalarVariable name=\"form\" valueReference=\"6\" causality=\"parameter\" variability=\"fixed\" initial=\"exact\" description=\"Formulation: 1 = one: the first; 2 = two: the second\"><Integer min=\"1\" max=\"2\" start=\"1\"/></ScalarVariable>\n";
+    dahlquist_with(&[]).replacen(
+        "  </ModelVariables>",
+        &format!("{selector}  </ModelVariables>"),
+        1,
+    )
+}
+
+#[test]
+fn a_state_map_per_item_gives_its_constant_and_the_selectors_dispatch() {
+    let build = Build::new("unused")
+        .state_map("form", "one", "ONE", &["x"])
+        .state_map("form", "two", "TWO", &["x"]);
+    let code = generate(&build, &dahlquist_with_selector(), "state-map").expect("valid");
+    assert!(
+        code.contains("pub const ONE: fmi2_shell::StateMap<1> = fmi2_shell::StateMap([state::x]);"),
+        "{code}"
+    );
+    assert!(
+        code.contains("pub fn state_map(self) -> &'static fmi2_shell::StateMap<1> { match self { Form::One => &ONE, Form::Two => &TWO, } }"),
+        "{code}"
+    );
+    // without the declaration nothing is added
+    let plain =
+        generate(&Build::new("unused"), &dahlquist_with_selector(), "no-map").expect("valid");
+    assert!(!plain.contains("StateMap"));
+}
+
+#[test]
+fn a_state_map_of_a_non_state_a_repeat_a_missing_item_or_unequal_lengths_is_refused() {
+    let xml = dahlquist_with_selector();
+    let one = |states: &'static [&'static str]| {
+        Build::new("unused").state_map("form", "one", "ONE", states)
+    };
+    for (build, why) in [
+        (
+            one(&["y"]).state_map("form", "two", "TWO", &["x"]),
+            "y is no continuous state",
+        ),
+        (
+            one(&["x", "x"]).state_map("form", "two", "TWO", &["x"]),
+            "x is named twice",
+        ),
+        (one(&["x"]), "0 for the item two"),
+        (
+            one(&["x"]).state_map("form", "two", "TWO", &[]),
+            "TWO has 0 states, the others 1",
+        ),
+        (
+            one(&["x"])
+                .state_map("form", "two", "TWO", &["x"])
+                .state_map("form", "three", "T", &["x"]),
+            "form has no item three",
+        ),
+        (
+            one(&["x"])
+                .state_map("form", "two", "TWO", &["x"])
+                .state_map("form", "one", "O", &["x"]),
+            "2 for the item one",
+        ),
+        (
+            Build::new("unused").state_map("lambda", "one", "ONE", &["x"]),
+            "lambda: it is no selector",
+        ),
+    ] {
+        let e = generate(&build, &xml, "bad-map").expect_err(why);
+        assert!(e.contains(why), "{why}: {e}");
+    }
+}

@@ -56,7 +56,7 @@ impl UsmStator {
 /// (∂f/∂x) dx + (∂f/∂u) du in the FMU's state order (the other
 /// formulation's states have none).
 fn rate_along(v: &Variables, d: &Direction) -> [f64; N_STATES] {
-    let (p, map) = (v.params(), v.state_map());
+    let (p, map) = (v.params(), v.state_map().indices());
     let (j, exact) = match v.formulation() {
         Formulation::Instantaneous => {
             let (x, inp) = (v.inst_x(), v.inputs.instantaneous());

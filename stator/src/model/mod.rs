@@ -74,12 +74,12 @@ impl UsmStator {
             Formulation::Instantaneous => {
                 let mut x = v.inst_x();
                 t.instantaneous(&p, &v.inputs.instantaneous(), &mut x, &mut v.energy, h);
-                v.set_x(&INST, &x);
+                INST.scatter(&mut v.x, &x);
             }
             Formulation::Envelope => {
                 let mut x = v.env_x();
                 t.envelope(&p, &v.inputs.envelope(), &mut x, &mut v.energy, h);
-                v.set_x(&ENV, &x);
+                ENV.scatter(&mut v.x, &x);
             }
         }
     }

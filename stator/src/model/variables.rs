@@ -3,7 +3,7 @@
 //! compute. The exhaustive matches over [`Var`] keep modelDescription.xml
 //! and the code together.
 #![forbid(unsafe_code)]
-use fmi2_shell::Value;
+use fmi2_shell::{StateMap, Value};
 use serde::{Deserialize, Serialize};
 
 use super::vars::{state, Computed, Var, N_STATES};
@@ -15,31 +15,10 @@ pub use crate::outputs::Outputs;
 use crate::params::{StatorParams, Waveform};
 use crate::{outputs, switching};
 
-/// Positions in the FMU's state vector of the instantaneous model's nine
-/// states, in [`inst`]'s order (per phase i, u_C, w, ẇ; then θ).
-pub const INST: [usize; 9] = [
-    state::inst_i1,
-    state::inst_uC1,
-    state::inst_w1,
-    state::inst_w1_dot,
-    state::inst_i2,
-    state::inst_uC2,
-    state::inst_w2,
-    state::inst_w2_dot,
-    state::theta,
-];
-/// The same for the envelope model (per phase Q_s, Q_c, W_s, W_c; then θ).
-pub const ENV: [usize; 9] = [
-    state::env_q1_s,
-    state::env_q1_c,
-    state::env_w1_s,
-    state::env_w1_c,
-    state::env_q2_s,
-    state::env_q2_c,
-    state::env_w2_s,
-    state::env_w2_c,
-    state::theta,
-];
+/// The FMU states of either formulation in its physics' order
+/// ([`inst`]'s: per phase i, u_C, w, ẇ, then θ; [`envelope`]'s: per phase
+/// Q_s, Q_c, W_s, W_c, then θ), generated from build.rs.
+pub use super::vars::{ENV, INST};
 
 /// The integrated energies: the XML's integrals (outputs without
 /// dependencies), in the order of [`ledger::Energies`].
@@ -151,28 +130,18 @@ impl Variables {
 
     /// The FMU state of each entry of the chosen formulation's physics
     /// state vector ([`inst`]'s or [`envelope`]'s order).
-    pub fn state_map(&self) -> &'static [usize; 9] {
-        match self.formulation() {
-            Formulation::Instantaneous => &INST,
-            Formulation::Envelope => &ENV,
-        }
+    pub fn state_map(&self) -> &'static StateMap<9> {
+        self.formulation().state_map()
     }
 
     /// The instantaneous model's state vector.
     pub fn inst_x(&self) -> [f64; 9] {
-        INST.map(|i| self.x[i])
+        INST.gather(&self.x)
     }
 
     /// The envelope model's state vector.
     pub fn env_x(&self) -> [f64; 9] {
-        ENV.map(|i| self.x[i])
-    }
-
-    /// Sets the states of `map` ([`INST`] or [`ENV`]) to `x`.
-    pub fn set_x(&mut self, map: &[usize; 9], x: &[f64; 9]) {
-        for (&i, v) in map.iter().zip(x) {
-            self.x[i] = *v;
-        }
+        ENV.gather(&self.x)
     }
 
     /// Whether the instantaneous square wave switches (the only discrete
@@ -224,10 +193,7 @@ impl Variables {
             }
             Formulation::Envelope => outputs::envelope(&p, &self.env_x(), &self.inputs.envelope()),
         };
-        let mut dx = [0.0; N_STATES];
-        for (&i, d) in self.state_map().iter().zip(out.dx) {
-            dx[i] = d;
-        }
+        let dx = self.state_map().spread(&out.dx);
         Evaluated { out, dx }
     }
 
