@@ -4,7 +4,9 @@
 //! onto its physics that USMDrive shares: the per-phase family m1 … R_L2 as
 //! `Parameters::phase() -> [PhaseParams; 2]` and the waveform selector as
 //! the physics' `Waveform` (then `StatorParams::drifted` adds k_drift); and
-//! the inverter's inputs as the physics' `Drive`; and the union state
+//! the inverter's inputs as the physics' `Drive`; the computed outputs and
+//! locals as the fields of the physics' `Outputs` (but P_loss, a sum, and
+//! the sensor's voltages, gain times w1); and the union state
 //! vector's maps onto either formulation's physics state vector (`INST`,
 //! `ENV`, `Formulation::state_map`), in the order of
 //! `usm_stator_physics::instantaneous` and `::envelope`.
@@ -16,6 +18,11 @@ fn main() {
             "drive",
             "usm_stator_physics::Drive",
             &["f_s", "V_dc", "phase_shift", "V_ratio2"],
+        )
+        .computed_record(
+            "of_outputs",
+            "usm_stator_physics::outputs::Outputs",
+            &["P_loss", "u_sensor", "u_sensor_hat"],
         )
         .state_map(
             "formulation",

@@ -16,11 +16,17 @@
 //!   `TYPE::Square`): an item without its variant does not compile;
 //! - a **record** ([`crate::Build::record`]): named Real parameters (or
 //!   inputs) onto one struct, `Parameters::NAME() -> TYPE` (`Inputs::`),
-//!   each name in lower case a field (`cN_k` → `cn_k`).
+//!   each name in lower case a field (`cN_k` → `cn_k`);
+//! - the **computed variables as fields** ([`crate::Build::computed_record`]):
+//!   `Computed::NAME(self, &TYPE) -> Option<f64>`, the computed variable
+//!   `stemN_suffix` the entry N − 1 of the array field `stem_suffix` in
+//!   lower case (`w1_hat` → `w_hat[0]`, `v_s2` → `v_s[1]`), any other name
+//!   in lower case a field (`P_in` → `p_in`, `dE_dt` → `de_dt`); None for
+//!   the ones the model computes itself, named in build.rs.
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
-use crate::emit_typed::camel;
+use crate::emit_typed::{camel, computed_variables};
 use crate::{Causality, Description, VarType, Variable};
 
 /// `m1` → (`m`, 1), `R_L2` → (`R_L`, 2); None without an index ≥ 1 after a
@@ -163,9 +169,93 @@ pub fn emit_record(
     Ok(())
 }
 
+/// `w1_hat` → `w_hat[0]`, `v_s2` → `v_s[1]`, `P_in` → `p_in`: the field of
+/// a record that holds the computed variable `ident` (the first decimal
+/// index after a stem is the array's, from 1).
+pub fn record_field(ident: &str) -> String {
+    let lower = ident.to_ascii_lowercase();
+    let Some(at) = lower.find(|c: char| c.is_ascii_digit()) else {
+        return lower;
+    };
+    let digits = lower[at..]
+        .find(|c: char| !c.is_ascii_digit())
+        .map_or(lower.len(), |n| at + n);
+    match lower[at..digits].parse::<usize>() {
+        Ok(i) if i >= 1 && at > 0 && !lower[at..].starts_with('0') => {
+            format!("{}{}[{}]", &lower[..at], &lower[digits..], i - 1)
+        }
+        _ => lower,
+    }
+}
+
+/// `Computed::method(self, &ty) -> Option<f64>`: each computed variable as
+/// its field of `ty` ([`record_field`]), None for those of `except`.
+pub fn emit_computed_record(
+    c: &mut String,
+    d: &Description,
+    method: &str,
+    ty: &str,
+    except: &[String],
+) -> Result<(), String> {
+    let vars = computed_variables(d);
+    if let Some(name) = except.iter().find(|n| !vars.iter().any(|v| &v.name == *n)) {
+        return Err(format!(
+            "computed record {method}: {name} is no computed variable"
+        ));
+    }
+    let mut arms = String::new();
+    let mut own = Vec::new();
+    for v in vars {
+        if except.contains(&v.name) {
+            own.push(format!("Computed::{}", v.ident));
+        } else {
+            let _ = write!(
+                arms,
+                "Computed::{} => e.{}, ",
+                v.ident,
+                record_field(&v.ident)
+            );
+        }
+    }
+    if !own.is_empty() {
+        let _ = write!(arms, "{} => return None, ", own.join(" | "));
+    }
+    let _ = writeln!(
+        c,
+        "
+impl Computed {{
+             /// This variable as its field of a `{ty}` (declared in build.rs; None: {except}).
+             #[inline]
+             pub fn {method}(self, e: &{ty}) -> Option<f64> {{ Some(match self {{ {arms}}}) }}
+}}",
+        except = match except.is_empty() {
+            true => "never".to_string(),
+            false => format!("{}, which the model computes itself", except.join(", ")),
+        }
+    );
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
-    use super::indexed;
+    use super::{indexed, record_field};
+
+    #[test]
+    fn a_computed_variable_is_its_field_or_an_entry_of_an_array_field() {
+        for (ident, field) in [
+            ("w1", "w[0]"),
+            ("w2_dot", "w_dot[1]"),
+            ("i1_hat", "i_hat[0]"),
+            ("v_s2", "v_s[1]"),
+            ("phi_i1", "phi_i[0]"),
+            ("P_in", "p_in"),
+            ("dE_dt", "de_dt"),
+            ("phi_m", "phi_m"),
+            ("x0", "x0"),
+        ] {
+            assert_eq!(record_field(ident), field, "{ident}");
+        }
+    }
 
     #[test]
     fn indices_follow_a_stem() {

@@ -71,19 +71,15 @@ fn standard_value(c: &mut String, d: &Description) {
     );
 }
 
-/// `Computed`: the variables a model computes itself — every one that is
-/// not time, a parameter, an input, a state, a derivative or an integral
-/// (the outputs and locals it evaluates) — so its match over them is
-/// exhaustive: a new output without code does not compile.
-fn computed(c: &mut String, d: &Description) {
+/// The variables of `Computed`, in the XML's order.
+pub fn computed_variables(d: &Description) -> Vec<&Variable> {
     let states: Vec<usize> = d.state_pairs().iter().map(|&(_, s)| s).collect();
     let integral = |i: usize| {
         d.outputs
             .iter()
             .any(|u| u.index == i + 1 && u.dependencies_given && u.dependencies.is_empty())
     };
-    let vars: Vec<&Variable> = d
-        .variables
+    d.variables
         .iter()
         .enumerate()
         .filter(|&(i, v)| {
@@ -95,7 +91,15 @@ fn computed(c: &mut String, d: &Description) {
                 && !integral(i)
         })
         .map(|(_, v)| v)
-        .collect();
+        .collect()
+}
+
+/// `Computed`: the variables a model computes itself — every one that is
+/// not time, a parameter, an input, a state, a derivative or an integral
+/// (the outputs and locals it evaluates) — so its match over them is
+/// exhaustive: a new output without code does not compile.
+fn computed(c: &mut String, d: &Description) {
+    let vars = computed_variables(d);
     let _ = writeln!(
         c,
         "\n/// The outputs and locals the model computes (not time, parameters, inputs,\n\

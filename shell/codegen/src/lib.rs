@@ -134,6 +134,9 @@ pub struct Build {
     selectors: Vec<(String, String)>,
     /// (method, type, variables) of [`Build::record`].
     records: Vec<(String, String, Vec<String>)>,
+    /// (method, type, the names the model computes itself) of
+    /// [`Build::computed_record`].
+    computed_records: Vec<(String, String, Vec<String>)>,
     /// The declarations of [`Build::state_map`].
     state_maps: Vec<emit_state_map::Declared>,
 }
@@ -167,6 +170,16 @@ impl Build {
     pub fn record(mut self, method: &str, ty: &str, names: &[&str]) -> Self {
         let names = names.iter().map(|n| n.to_string()).collect();
         self.records.push((method.into(), ty.into(), names));
+        self
+    }
+
+    /// `Computed::method(self, &ty) -> Option<f64>`: each computed output
+    /// or local as its field of `ty` (`w1_hat` → `w_hat[0]`, `P_in` →
+    /// `p_in`), None for `except`, the names the model computes itself.
+    pub fn computed_record(mut self, method: &str, ty: &str, except: &[&str]) -> Self {
+        let except = except.iter().map(|n| n.to_string()).collect();
+        self.computed_records
+            .push((method.into(), ty.into(), except));
         self
     }
 
@@ -212,6 +225,9 @@ impl Build {
         }
         for (method, ty, names) in &self.records {
             emit_mapped::emit_record(&mut code, &d, method, ty, names)?;
+        }
+        for (method, ty, except) in &self.computed_records {
+            emit_mapped::emit_computed_record(&mut code, &d, method, ty, except)?;
         }
         emit_state_map::emit_state_maps(&mut code, &d, &self.state_maps)?;
         std::fs::write(out, code).map_err(|e| format!("{}: {e}", out.display()))

@@ -178,3 +178,23 @@ fn a_state_map_of_a_non_state_a_repeat_a_missing_item_or_unequal_lengths_is_refu
         assert!(e.contains(why), "{why}: {e}");
     }
 }
+
+#[test]
+fn a_computed_record_reads_each_computed_variable_as_its_field_but_the_named() {
+    let xml = dahlquist_with(&[]);
+    let build = Build::new("unused").computed_record("of", "physics::Out", &[]);
+    let code = generate(&build, &xml, "computed").expect("valid");
+    assert!(
+        code.contains("pub fn of(self, e: &physics::Out) -> Option<f64> { Some(match self { Computed::y => e.y, }) }"),
+        "{code}"
+    );
+    let build = Build::new("unused").computed_record("of", "physics::Out", &["y"]);
+    let code = generate(&build, &xml, "computed-own").expect("valid");
+    assert!(
+        code.contains("Some(match self { Computed::y => return None, })"),
+        "{code}"
+    );
+    let build = Build::new("unused").computed_record("of", "physics::Out", &["x"]);
+    let e = generate(&build, &xml, "computed-bad").expect_err("x is a state");
+    assert!(e.contains("x is no computed variable"), "{e}");
+}

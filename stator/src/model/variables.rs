@@ -227,39 +227,14 @@ impl Variables {
     }
 }
 
-/// The outputs and calculated locals; the sensor voltage is `sensor_gain`
-/// times mode 1's displacement.
+/// The outputs and calculated locals: the fields of [`Outputs`]
+/// (generated, `Computed::of_outputs`), the loss P_loss their sum, the
+/// sensor voltage `sensor_gain` times mode 1's displacement.
 pub fn get_output(c: Computed, e: &Outputs, sensor_gain: f64) -> f64 {
-    match c {
-        Computed::w1 => e.w[0],
-        Computed::w2 => e.w[1],
-        Computed::w1_dot => e.w_dot[0],
-        Computed::w2_dot => e.w_dot[1],
-        Computed::w1_hat => e.w_hat[0],
-        Computed::w2_hat => e.w_hat[1],
-        Computed::phi_m => e.phi_m,
-        Computed::i1 => e.i[0],
-        Computed::i2 => e.i[1],
-        Computed::v_s1 => e.v_s[0],
-        Computed::v_s2 => e.v_s[1],
-        Computed::u1 => e.u[0],
-        Computed::u2 => e.u[1],
-        Computed::i1_hat => e.i_hat[0],
-        Computed::i2_hat => e.i_hat[1],
-        Computed::u1_hat => e.u_hat[0],
-        Computed::u2_hat => e.u_hat[1],
-        Computed::P_in => e.p_in,
-        Computed::P_copper => e.p_copper,
-        Computed::P_dielectric => e.p_dielectric,
-        Computed::P_damping => e.p_damping,
-        Computed::P_contact => e.p_contact,
+    c.of_outputs(e).unwrap_or_else(|| match c {
         Computed::P_loss => e.p_loss(),
-        Computed::P_contact_envelope => e.p_contact_envelope,
-        Computed::E => e.e,
-        Computed::dE_dt => e.de_dt,
         Computed::u_sensor => sensor_gain * e.w[0],
         Computed::u_sensor_hat => sensor_gain * e.w_hat[0],
-        Computed::phi_i1 => e.phi_i[0],
-        Computed::phi_i2 => e.phi_i[1],
-    }
+        _ => unreachable!("every other computed variable is a field of Outputs (build.rs)"),
+    })
 }
