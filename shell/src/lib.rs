@@ -157,8 +157,13 @@ pub trait Model:
     /// that `v` may be set in the current mode.
     fn set(&mut self, v: Self::Var, value: Value);
 
-    /// fmi2EnterInitializationMode, with the experiment's set-up.
-    fn enter_initialization(&mut self, exp: &Experiment) -> Result<(), String>;
+    /// fmi2EnterInitializationMode, with the experiment's set-up. The
+    /// default: the model's time at the experiment's start
+    /// ([`set_time`](Self::set_time)), nothing else.
+    fn enter_initialization(&mut self, exp: &Experiment) -> Result<(), String> {
+        self.set_time(exp.start_time);
+        Ok(())
+    }
 
     /// fmi2ExitInitializationMode: consistency checks, the solver set up.
     fn exit_initialization(&mut self, exp: &Experiment, log: &Logger) -> Result<(), String>;

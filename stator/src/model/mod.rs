@@ -184,12 +184,6 @@ impl fmi2_shell::Model for UsmStator {
         self.invalidate();
     }
 
-    fn enter_initialization(&mut self, exp: &Experiment) -> Result<(), String> {
-        self.vars.time = exp.start_time;
-        self.invalidate();
-        Ok(())
-    }
-
     fn exit_initialization(&mut self, _exp: &Experiment, log: &Logger) -> Result<(), String> {
         self.vars.update_levels();
         // E at initialisation: a change of f_s before the first step is a
