@@ -82,3 +82,21 @@ fn a_model_errors_message_is_passed_on() {
     });
     assert_eq!(e, Err("no derivative here".to_string()));
 }
+
+#[test]
+fn the_difference_step_scales_the_largest_component_and_displaces_along_it() {
+    // x's nominal is 1 (none given), u's scale its magnitude, at least 1
+    let d = vars::Direction {
+        dx: [0.5],
+        du: [-8.0],
+    };
+    // |du| / max(|u|, 1) = 8 / 4 over |dx| / 1 = 0.5
+    assert_eq!(d.difference_step(&[4.0], 1e-6), 1e-6 / 2.0);
+    // below 1 the input's scale is 1: 8 / 1
+    assert_eq!(d.difference_step(&[0.25], 1e-6), 1e-6 / 8.0);
+    assert_eq!(
+        vars::Direction::default().difference_step(&[4.0], 1e-6),
+        1.0
+    );
+    assert_eq!(d.displaced(&[1.0], &[4.0], -0.25), ([0.875], [6.0]));
+}

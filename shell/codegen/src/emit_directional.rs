@@ -115,6 +115,34 @@ impl Wanted {
     }
 }
 
+#[allow(dead_code)]
+impl Direction {
+    /// The step ε of central differences along this direction: `relative`
+    /// over its largest component in units of its variable's scale (a
+    /// state's nominal, an input's magnitude at `u`, at least 1); 1 along
+    /// no direction.
+    pub fn difference_step(&self, u: &[f64; N_INPUTS], relative: f64) -> f64 {
+        let ratio_x = (0..N_STATES).map(|k| self.dx[k].abs() / STATE_NOMINALS[k]);
+        let ratio_u = (0..N_INPUTS).map(|k| self.du[k].abs() / u[k].abs().max(1.0));
+        let largest = ratio_x.chain(ratio_u).fold(0.0, f64::max);
+        if largest > 0.0 {
+            relative / largest
+        } else {
+            1.0
+        }
+    }
+    /// The states `x` and inputs `u` moved by `step` along this direction.
+    pub fn displaced(
+        &self,
+        x: &[f64; N_STATES],
+        u: &[f64; N_INPUTS],
+        step: f64,
+    ) -> ([f64; N_STATES], [f64; N_INPUTS]) {
+        let x = std::array::from_fn(|k| x[k] + step * self.dx[k]);
+        (x, std::array::from_fn(|k| u[k] + step * self.du[k]))
+    }
+}
+
 // The state derivatives are the first rows, in state order.
 const _: () = {
     let mut k = 0;

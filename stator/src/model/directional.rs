@@ -13,9 +13,7 @@
 //! integrals 0.
 #![forbid(unsafe_code)]
 use super::variables::{get_output, Evaluated, Formulation, Inputs, Variables};
-use super::vars::{
-    directional_rows, input, Direction, N_INPUTS, N_STATES, N_UNKNOWNS, STATE_NOMINALS,
-};
+use super::vars::{directional_rows, input, Direction, N_STATES, N_UNKNOWNS};
 use super::UsmStator;
 use crate::{envelope, instantaneous};
 
@@ -96,23 +94,15 @@ fn rate_along(v: &Variables, d: &Direction) -> [f64; N_STATES] {
     rate
 }
 
-/// The model evaluated at (x, u) ± ε d, and ε.
+/// The model evaluated at (x, u) ± ε d, and ε (the generated
+/// `Direction::difference_step`).
 fn output_differences(v: &Variables, d: &Direction) -> (Evaluated, Evaluated, f64) {
     let u0 = v.inputs.to_array();
-    let ratio_x = (0..N_STATES).map(|k| d.dx[k].abs() / STATE_NOMINALS[k]);
-    let ratio_u = (0..N_INPUTS).map(|k| d.du[k].abs() / u0[k].abs().max(1.0));
-    let largest = ratio_x.chain(ratio_u).fold(0.0, f64::max);
-    let eps = if largest > 0.0 {
-        RELATIVE_STEP / largest
-    } else {
-        1.0
-    };
+    let eps = d.difference_step(&u0, RELATIVE_STEP);
     let at = |s: f64| {
         let mut w = v.clone();
-        for k in 0..N_STATES {
-            w.x[k] += s * eps * d.dx[k];
-        }
-        w.inputs = Inputs::from_array(std::array::from_fn(|k| u0[k] + s * eps * d.du[k]));
+        let (x, u) = d.displaced(&v.x, &u0, s * eps);
+        (w.x, w.inputs) = (x, Inputs::from_array(u));
         w.evaluate()
     };
     (at(1.0), at(-1.0), eps)
