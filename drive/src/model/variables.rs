@@ -1,5 +1,7 @@
 //! USMDrive's variables mapped onto the drive's physics: the generated
-//! `Parameters` and `Inputs` onto `DriveParams` and `Inputs`, the FMU's
+//! `Parameters` and `Inputs` onto `DriveParams` (with the mappings
+//! drive/build.rs declares: `phase`, `contact`, `rotor`, `Inputs::physics`
+//! for the physics' `Inputs`), the FMU's
 //! state vector (the union of both formulations, as USMStator's) onto the
 //! physics' 13 entries of the chosen formulation, and the outputs. The
 //! exhaustive match over [`Computed`] keeps modelDescription.xml and the
@@ -8,10 +10,7 @@
 use super::vars::{self, state, Computed, N_STATES};
 pub use super::vars::{Inputs, Parameters};
 use crate::ledger;
-use crate::{
-    ContactParams, DriveParams, Formulation, Law, Layer, Outputs, PhaseParams, RotorParams,
-    StatorParams,
-};
+use crate::{DriveParams, Formulation, Law, Layer, Outputs, StatorParams};
 use usm_drive_physics::N;
 
 /// The FMU state of each entry of the physics' state vector
@@ -63,50 +62,20 @@ pub fn to_fmu(f: Formulation, v: &[f64; N]) -> [f64; N_STATES] {
     out
 }
 
-/// The drive's parameters from the FMU's: the stator's per-phase family
-/// (`Parameters::phase`, generated as USMStator's) with the modal
-/// stiffness drifted by the input k_drift, k_i (1 + k_drift).
+/// The drive's parameters from the FMU's: the stator by USMStator's one
+/// mapping (its generated per-phase family, the modal stiffness drifted by
+/// the input k_drift: `StatorParams::drifted`), the contact's and rotor's
+/// records.
 pub fn drive_params(p: &Parameters, u: &Inputs) -> DriveParams {
-    let stiffness = 1.0 + u.k_drift;
-    let phase = p.phase().map(|q| PhaseParams {
-        k: q.k * stiffness,
-        ..q
-    });
     DriveParams {
-        stator: StatorParams {
-            phase,
-            waveform: p.waveform.into(),
-        },
-        contact: ContactParams {
-            n: p.n,
-            a: p.a,
-            cn_k: p.cn_k,
-            r_w: p.r_w,
-            mu: p.mu,
-            v_lock: p.v_lock,
-        },
-        rotor: RotorParams {
-            m_r: p.m_r,
-            d_z: p.d_z,
-            j: p.j,
-        },
+        stator: StatorParams::drifted(p.phase(), p.waveform.into(), u.k_drift),
+        contact: p.contact(),
+        rotor: p.rotor(),
         law: match p.contact_law {
             vars::ContactLaw::Rigid => Law::Rigid,
             vars::ContactLaw::Compliant => Law::Compliant(Layer { ct_k: p.ct_k }),
         },
         formulation: p.formulation.into(),
-    }
-}
-
-/// The drive's inputs from the FMU's.
-pub fn drive_inputs(u: &Inputs) -> usm_drive_physics::Inputs {
-    usm_drive_physics::Inputs {
-        v_dc: u.v_dc,
-        f_s: u.f_s,
-        phase_shift: u.phase_shift,
-        f_n: u.f_n,
-        m_l: u.m_l,
-        v_ratio2: u.v_ratio2,
     }
 }
 
