@@ -18,6 +18,9 @@
 //!   formulation; [`switching`]: the square wave's switching instants.
 //! - [`propagate`]: one Co-Simulation step by [`exact`] and [`ledger`],
 //!   its transitions cached.
+//! - [`formulated`]: either formulation's state and inputs as one value,
+//!   asked for its outputs, stored energy, longest exact step, eigenvalues
+//!   and step (an FMU whose user picks the formulation matches once).
 //! - [`ledger`]: the integrals of every power over such a step, exact too
 //!   (the FMU's integrated energies).
 //!
@@ -28,6 +31,7 @@ pub mod complex;
 pub mod envelope;
 pub mod estimates;
 pub mod exact;
+pub mod formulated;
 pub mod instantaneous;
 pub mod ledger;
 pub mod outputs;

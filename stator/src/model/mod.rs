@@ -21,7 +21,6 @@ pub mod vars;
 use crate::exact;
 use crate::propagate::Transitions;
 pub use variables::{Evaluated, Formulation, Inputs, Variables};
-use variables::{ENV, INST};
 use vars::{state, Var, N_STATES};
 
 /// Most half periods of the square wave one Co-Simulation step may cross
@@ -69,19 +68,9 @@ impl UsmStator {
     /// ([`Transitions`]), its energies into the ledger.
     fn propagate(&mut self, h: f64) {
         let (v, t) = (&mut self.vars, &mut self.cache.0.transitions);
-        let p = v.params();
-        match v.formulation() {
-            Formulation::Instantaneous => {
-                let mut x = v.inst_x();
-                t.instantaneous(&p, &v.inputs.instantaneous(), &mut x, &mut v.energy, h);
-                INST.scatter(&mut v.x, &x);
-            }
-            Formulation::Envelope => {
-                let mut x = v.env_x();
-                t.envelope(&p, &v.inputs.envelope(), &mut x, &mut v.energy, h);
-                ENV.scatter(&mut v.x, &x);
-            }
-        }
+        let mut f = v.formulated();
+        f.propagate(t, &v.params(), &mut v.energy, h);
+        v.state_map().scatter(&mut v.x, f.x());
     }
 }
 
@@ -103,17 +92,9 @@ impl UsmStator {
     /// [`exact::MAX_EXPONENT_NORM`] at the current parameters, inputs and
     /// (envelope: the contact's gain) states.
     fn max_exponent_step(&self) -> f64 {
-        let v = &self.vars;
-        let omega = v.inputs.drive().omega();
-        match v.formulation() {
-            Formulation::Instantaneous => exact::inst_max_step_of(&v.params(), omega),
-            Formulation::Envelope => exact::env_max_step(
-                &v.params().phase,
-                omega,
-                &v.inputs.envelope().coeffs,
-                &v.env_x(),
-            ),
-        }
+        self.vars
+            .formulated()
+            .max_exponent_step(&self.vars.params())
     }
 
     /// Why a step from the current state ended with `name` not finite: the

@@ -2,19 +2,15 @@
 //! item 7; the shell's `fmi2_shell::stability` warns with it).
 use fmi2_shell::stability::forward_euler_limit;
 
-use super::{Formulation, UsmStator};
-use crate::stability;
+use super::UsmStator;
 
 impl UsmStator {
     /// h* = min −2 Re λ / |λ|² over the eigenvalues λ of the formulation's
-    /// exact Jacobian at the current point ([`stability`]; the other
+    /// exact Jacobian at the current point (`Formulated::eigenvalues`; the other
     /// formulation's states, at rest, have eigenvalue 0).
     pub(super) fn forward_euler_limit(&self) -> Option<f64> {
-        let (v, p) = (&self.vars, self.vars.params());
-        forward_euler_limit(match v.formulation() {
-            Formulation::Instantaneous => stability::instantaneous(&p),
-            Formulation::Envelope => stability::envelope(&p, &v.env_x(), &v.inputs.envelope()),
-        })
+        let v = &self.vars;
+        forward_euler_limit(v.formulated().eigenvalues(&v.params()))
     }
 }
 

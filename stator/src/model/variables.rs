@@ -9,11 +9,12 @@ use serde::{Deserialize, Serialize};
 use super::vars::{state, Computed, Var, N_STATES};
 pub use super::vars::{Formulation, Inputs, Parameters};
 use crate::envelope::{self, Coefficients};
+use crate::formulated::Formulated;
 use crate::instantaneous as inst;
 use crate::ledger;
 pub use crate::outputs::Outputs;
 use crate::params::{StatorParams, Waveform};
-use crate::{outputs, switching};
+use crate::switching;
 
 /// The FMU states of either formulation in its physics' order
 /// ([`inst`]'s: per phase i, u_C, w, ẇ, then θ; [`envelope`]'s: per phase
@@ -169,30 +170,32 @@ impl Variables {
         switching::instants(&self.inputs.drive(), self.x[state::theta], self.time, t_end)
     }
 
+    /// The chosen formulation's state vector and inputs (the square
+    /// wave's levels with the instantaneous ones).
+    pub fn formulated(&self) -> Formulated {
+        let x = self.state_map().gather(&self.x);
+        match self.formulation() {
+            Formulation::Instantaneous => Formulated::Instantaneous {
+                x,
+                inputs: self.inputs.instantaneous(),
+                level: self.level,
+            },
+            Formulation::Envelope => Formulated::Envelope {
+                x,
+                inputs: self.inputs.envelope(),
+            },
+        }
+    }
+
     /// The stored energy E alone (the E output without the rest of
     /// [`Self::evaluate`]): what the retuning ledger compares.
     pub fn stored_energy(&self) -> f64 {
-        let p = self.params();
-        match self.formulation() {
-            Formulation::Instantaneous => inst::stored_energy(&p, &self.inst_x()).iter().sum(),
-            Formulation::Envelope => {
-                let inp = self.inputs.envelope();
-                envelope::stored_energy(&p, &self.env_x(), &inp)
-                    .iter()
-                    .sum()
-            }
-        }
+        self.formulated().stored_energy(&self.params())
     }
 
     /// Outputs and derivatives at the current time and states.
     pub fn evaluate(&self) -> Evaluated {
-        let p = self.params();
-        let out = match self.formulation() {
-            Formulation::Instantaneous => {
-                outputs::instantaneous(&p, &self.inst_x(), &self.inputs.instantaneous(), self.level)
-            }
-            Formulation::Envelope => outputs::envelope(&p, &self.env_x(), &self.inputs.envelope()),
-        };
+        let out = self.formulated().outputs(&self.params());
         let dx = self.state_map().spread(&out.dx);
         Evaluated { out, dx }
     }

@@ -1,0 +1,143 @@
+//! The stator in either formulation at one point: its state vector (in
+//! [`instantaneous`]'s or [`envelope`]'s order) with that formulation's
+//! inputs, so that an FMU which lets its user choose the formulation
+//! (USMStator's `formulation` parameter) asks each physics question once
+//! instead of matching over the formulation for every one: the outputs
+//! ([`outputs`]), the stored energy E, the longest step of the exact
+//! propagation ([`exact`]), the Jacobian's eigenvalues ([`stability`]) and
+//! one Co-Simulation step ([`Transitions`]).
+use crate::ledger::Energies;
+use crate::outputs::{self, Outputs};
+use crate::params::StatorParams;
+use crate::propagate::Transitions;
+use crate::{envelope, exact, instantaneous as inst, stability};
+
+/// One formulation's state vector and inputs.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Formulated {
+    /// Formulation 1, every carrier period resolved: per phase i, u_C, w,
+    /// ẇ, then θ; the square wave's levels (±1 per phase, discrete states).
+    Instantaneous {
+        x: [f64; inst::N],
+        inputs: inst::Inputs,
+        level: [f64; 2],
+    },
+    /// Formulation 2, the phasors relative to the carrier: per phase Q_s,
+    /// Q_c, W_s, W_c, then θ.
+    Envelope {
+        x: [f64; envelope::N],
+        inputs: envelope::Inputs,
+    },
+}
+
+impl Formulated {
+    /// The state vector, in the formulation's order.
+    pub fn x(&self) -> &[f64; 9] {
+        match self {
+            Formulated::Instantaneous { x, .. } | Formulated::Envelope { x, .. } => x,
+        }
+    }
+
+    /// Every output ([`outputs::instantaneous`], [`outputs::envelope`]).
+    pub fn outputs(&self, p: &StatorParams) -> Outputs {
+        match self {
+            Formulated::Instantaneous { x, inputs, level } => {
+                outputs::instantaneous(p, x, inputs, *level)
+            }
+            Formulated::Envelope { x, inputs } => outputs::envelope(p, x, inputs),
+        }
+    }
+
+    /// The stored energy E of both phases (the E output without the rest
+    /// of [`Self::outputs`]).
+    pub fn stored_energy(&self, p: &StatorParams) -> f64 {
+        match self {
+            Formulated::Instantaneous { x, .. } => inst::stored_energy(p, x).iter().sum(),
+            Formulated::Envelope { x, inputs } => {
+                envelope::stored_energy(p, x, inputs).iter().sum()
+            }
+        }
+    }
+
+    /// The longest step whose exponentials stay within
+    /// [`exact::MAX_EXPONENT_NORM`] ([`exact::inst_max_step_of`];
+    /// [`exact::env_max_step`], where the contact's gain counts).
+    pub fn max_exponent_step(&self, p: &StatorParams) -> f64 {
+        match self {
+            Formulated::Instantaneous { inputs, .. } => {
+                exact::inst_max_step_of(p, inputs.drive.omega())
+            }
+            Formulated::Envelope { x, inputs } => {
+                exact::env_max_step(&p.phase, inputs.drive.omega(), &inputs.coeffs, x)
+            }
+        }
+    }
+
+    /// The eigenvalues (re, im) of the exact Jacobian ∂f/∂x ([`stability`]).
+    pub fn eigenvalues(&self, p: &StatorParams) -> Vec<(f64, f64)> {
+        match self {
+            Formulated::Instantaneous { .. } => stability::instantaneous(p),
+            Formulated::Envelope { x, inputs } => stability::envelope(p, x, inputs),
+        }
+    }
+
+    /// The state after `h` with the inputs held, by exact propagation
+    /// ([`Transitions`]), its energies added to `energy`.
+    pub fn propagate(
+        &mut self,
+        t: &mut Transitions,
+        p: &StatorParams,
+        energy: &mut Energies,
+        h: f64,
+    ) {
+        match self {
+            Formulated::Instantaneous { x, inputs, .. } => t.instantaneous(p, inputs, x, energy, h),
+            Formulated::Envelope { x, inputs } => t.envelope(p, inputs, x, energy, h),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::envelope::Coefficients;
+    use crate::params::Waveform;
+    use crate::source::Drive;
+
+    /// The stored energy alone is the E of the full outputs, in either
+    /// formulation (each reads its own states and inputs).
+    #[test]
+    fn the_stored_energy_alone_is_the_outputs_e() {
+        let drive = Drive {
+            f_s: 42e3,
+            v_dc: 120.0,
+            phase_shift: 1.3,
+            v_ratio2: 0.9,
+        };
+        let p = StatorParams::default().with_waveform(Waveform::Fundamental);
+        let x = [0.3, -40.0, 1.1e-6, 0.2, -0.1, 25.0, -0.7e-6, 0.35, 0.9];
+        let inst = Formulated::Instantaneous {
+            x,
+            inputs: inst::Inputs {
+                drive,
+                f_d: [-300.0, 150.0],
+            },
+            level: [1.0, -1.0],
+        };
+        let coeffs = Coefficients {
+            f_sin: [-200.0, 100.0],
+            f_cos: [-50.0, -20.0],
+        };
+        let env = Formulated::Envelope {
+            x,
+            inputs: envelope::Inputs { drive, coeffs },
+        };
+        for f in [inst, env] {
+            let (e, out) = (f.stored_energy(&p), f.outputs(&p).e);
+            assert!(e > 0.0 && (e - out).abs() <= 1e-15 * e, "{e} {out}");
+            assert_eq!(f.x(), &x);
+        }
+        // the envelope's E holds ω² (L|Q|² + m|W|²): not the instantaneous one
+        assert_ne!(inst.stored_energy(&p), env.stored_energy(&p));
+    }
+}
