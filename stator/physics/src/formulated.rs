@@ -4,8 +4,8 @@
 //! (USMStator's `formulation` parameter) asks each physics question once
 //! instead of matching over the formulation for every one: the outputs
 //! ([`outputs`]), the stored energy E, the longest step of the exact
-//! propagation ([`exact`]), the Jacobian's eigenvalues ([`stability`]) and
-//! one Co-Simulation step ([`Transitions`]).
+//! propagation ([`exact`]), the Jacobian and the exact input rates, its
+//! eigenvalues ([`stability`]) and one Co-Simulation step ([`Transitions`]).
 use crate::ledger::Energies;
 use crate::outputs::{self, Outputs};
 use crate::params::StatorParams;
@@ -78,6 +78,28 @@ impl Formulated {
         match self {
             Formulated::Instantaneous { .. } => stability::instantaneous(p),
             Formulated::Envelope { x, inputs } => stability::envelope(p, x, inputs),
+        }
+    }
+
+    /// The exact Jacobian ∂f/∂x ([`inst::jacobian`], [`envelope::jacobian`],
+    /// the contact's coefficients held).
+    pub fn jacobian(&self, p: &StatorParams) -> [[f64; 9]; 9] {
+        match self {
+            Formulated::Instantaneous { x, inputs, .. } => inst::jacobian(p, x, inputs),
+            Formulated::Envelope { x, inputs } => envelope::jacobian(p, x, inputs),
+        }
+    }
+
+    /// The exact ∂f/∂f_s and ∂f/∂Δ ([`envelope::frequency_and_shift_rates`],
+    /// [`inst::shift_rate`]); None for the instantaneous f_s, which enters
+    /// θ̇ = 2π f_s only (affinely: one difference is its column).
+    pub fn frequency_and_shift_rates(&self, p: &StatorParams) -> (Option<[f64; 9]>, [f64; 9]) {
+        match self {
+            Formulated::Instantaneous { x, inputs, .. } => (None, inst::shift_rate(p, x, inputs)),
+            Formulated::Envelope { x, inputs } => {
+                let (per_f_s, per_shift) = envelope::frequency_and_shift_rates(p, x, inputs);
+                (Some(per_f_s), per_shift)
+            }
         }
     }
 

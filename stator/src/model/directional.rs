@@ -1,9 +1,8 @@
 //! fmi2GetDirectionalDerivative of USMStator. The state derivatives are
 //! exact: the chosen formulation's Jacobian ∂f/∂x
-//! ([`instantaneous::jacobian`], [`envelope::jacobian`], the contact's
-//! coefficients held) and ∂f/∂u — f_s and Δ of the envelope by
-//! [`envelope::frequency_and_shift_rates`], Δ of the instantaneous
-//! formulation by [`instantaneous::shift_rate`]; every other input (V_dc, V_ratio2,
+//! ([`Formulated::jacobian`](crate::formulated::Formulated::jacobian), the contact's coefficients held) and ∂f/∂u —
+//! f_s and Δ of the envelope, Δ of the instantaneous formulation
+//! ([`Formulated::frequency_and_shift_rates`](crate::formulated::Formulated::frequency_and_shift_rates)); every other input (V_dc, V_ratio2,
 //! k_drift, the modal forces and coefficients; the instantaneous f_s, which
 //! enters θ̇ = 2π f_s only) enters the right-hand side affinely, so one
 //! difference of unit step is its column to rounding. The outputs by
@@ -12,10 +11,9 @@
 //! nominal, the input's magnitude, at least 1), as USMDrive's; the
 //! integrals 0.
 #![forbid(unsafe_code)]
-use super::variables::{get_output, Evaluated, Formulation, Inputs, Variables};
+use super::variables::{get_output, Evaluated, Inputs, Variables};
 use super::vars::{directional_rows, input, Direction, N_STATES, N_UNKNOWNS};
 use super::UsmStator;
-use crate::{envelope, instantaneous};
 
 /// The central differences' step, in units of the scale of the
 /// direction's largest component.
@@ -55,27 +53,17 @@ impl UsmStator {
 /// formulation's states have none).
 fn rate_along(v: &Variables, d: &Direction) -> [f64; N_STATES] {
     let (p, map) = (v.params(), v.state_map().indices());
-    let (j, exact) = match v.formulation() {
-        Formulation::Instantaneous => {
-            let (x, inp) = (v.inst_x(), v.inputs.instantaneous());
-            let shift = instantaneous::shift_rate(&p, &x, &inp);
-            let columns = [(input::phase_shift, shift)];
-            (instantaneous::jacobian(&p, &x, &inp), columns.to_vec())
-        }
-        Formulation::Envelope => {
-            let (x, inp) = (v.env_x(), v.inputs.envelope());
-            let (per_f_s, per_shift) = envelope::frequency_and_shift_rates(&p, &x, &inp);
-            let columns = [(input::f_s, per_f_s), (input::phase_shift, per_shift)];
-            (envelope::jacobian(&p, &x, &inp), columns.to_vec())
-        }
-    };
+    let f = v.formulated();
+    let j = f.jacobian(&p);
+    let (per_f_s, per_shift) = f.frequency_and_shift_rates(&p);
+    let exact = [(input::f_s, per_f_s), (input::phase_shift, Some(per_shift))];
     let mut rate = [0.0; N_STATES];
     for (r, &i) in map.iter().enumerate() {
         rate[i] = (0..9).map(|c| j[r][c] * d.dx[map[c]]).sum();
     }
     let (f0, u0) = (v.evaluate().dx, v.inputs.to_array());
     for (k, &du) in d.du.iter().enumerate().filter(|(_, du)| **du != 0.0) {
-        if let Some((_, column)) = exact.iter().find(|(slot, _)| *slot == k) {
+        if let Some((_, Some(column))) = exact.iter().find(|(slot, _)| *slot == k) {
             for (r, &i) in map.iter().enumerate() {
                 rate[i] += du * column[r];
             }
