@@ -70,7 +70,7 @@ impl UsmStator {
         let (v, t) = (&mut self.vars, &mut self.cache.0.transitions);
         let mut f = v.formulated();
         f.propagate(t, &v.params(), &mut v.energy, h);
-        v.state_map().scatter(&mut v.x, f.x());
+        v.set_formulated(&f);
     }
 }
 

@@ -135,11 +135,6 @@ impl Variables {
         self.formulation().state_map()
     }
 
-    /// The instantaneous model's state vector.
-    pub fn inst_x(&self) -> [f64; 9] {
-        INST.gather(&self.x)
-    }
-
     /// The envelope model's state vector.
     pub fn env_x(&self) -> [f64; 9] {
         ENV.gather(&self.x)
@@ -173,17 +168,24 @@ impl Variables {
     /// The chosen formulation's state vector and inputs (the square
     /// wave's levels with the instantaneous ones).
     pub fn formulated(&self) -> Formulated {
-        let x = self.state_map().gather(&self.x);
         match self.formulation() {
             Formulation::Instantaneous => Formulated::Instantaneous {
-                x,
+                x: INST.gather(&self.x),
                 inputs: self.inputs.instantaneous(),
                 level: self.level,
             },
             Formulation::Envelope => Formulated::Envelope {
-                x,
+                x: ENV.gather(&self.x),
                 inputs: self.inputs.envelope(),
             },
+        }
+    }
+
+    /// Sets the states of `f`'s formulation to its state vector.
+    pub fn set_formulated(&mut self, f: &Formulated) {
+        match f {
+            Formulated::Instantaneous { x, .. } => INST.scatter(&mut self.x, x),
+            Formulated::Envelope { x, .. } => ENV.scatter(&mut self.x, x),
         }
     }
 
