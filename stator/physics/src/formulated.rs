@@ -1,5 +1,5 @@
 //! The stator in either formulation at one point: its state vector (in
-//! [`instantaneous`]'s or [`envelope`]'s order) with that formulation's
+//! [`instantaneous`](crate::instantaneous)'s or [`envelope`]'s order) with that formulation's
 //! inputs, so that an FMU which lets its user choose the formulation
 //! (USMStator's `formulation` parameter) asks each physics question once
 //! instead of matching over the formulation for every one: the outputs
