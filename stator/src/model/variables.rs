@@ -3,43 +3,23 @@
 //! compute. The exhaustive matches over [`Var`] keep modelDescription.xml
 //! and the code together.
 #![forbid(unsafe_code)]
-use fmi2_shell::Value;
+use fmi2_shell::{StateMap, Value};
 use serde::{Deserialize, Serialize};
 
 use super::vars::{state, Computed, Var, N_STATES};
 pub use super::vars::{Formulation, Inputs, Parameters};
 use crate::envelope::{self, Coefficients};
+use crate::formulated::Formulated;
 use crate::instantaneous as inst;
 use crate::ledger;
 pub use crate::outputs::Outputs;
 use crate::params::{StatorParams, Waveform};
-use crate::{outputs, switching};
+use crate::switching;
 
-/// Positions in the FMU's state vector of the instantaneous model's nine
-/// states, in [`inst`]'s order (per phase i, u_C, w, ẇ; then θ).
-pub const INST: [usize; 9] = [
-    state::inst_i1,
-    state::inst_uC1,
-    state::inst_w1,
-    state::inst_w1_dot,
-    state::inst_i2,
-    state::inst_uC2,
-    state::inst_w2,
-    state::inst_w2_dot,
-    state::theta,
-];
-/// The same for the envelope model (per phase Q_s, Q_c, W_s, W_c; then θ).
-pub const ENV: [usize; 9] = [
-    state::env_q1_s,
-    state::env_q1_c,
-    state::env_w1_s,
-    state::env_w1_c,
-    state::env_q2_s,
-    state::env_q2_c,
-    state::env_w2_s,
-    state::env_w2_c,
-    state::theta,
-];
+/// The FMU states of either formulation in its physics' order
+/// ([`inst`]'s: per phase i, u_C, w, ẇ, then θ; [`envelope`]'s: per phase
+/// Q_s, Q_c, W_s, W_c, then θ), generated from build.rs.
+pub use super::vars::{ENV, INST};
 
 /// The integrated energies: the XML's integrals (outputs without
 /// dependencies), in the order of [`ledger::Energies`].
@@ -151,28 +131,13 @@ impl Variables {
 
     /// The FMU state of each entry of the chosen formulation's physics
     /// state vector ([`inst`]'s or [`envelope`]'s order).
-    pub fn state_map(&self) -> &'static [usize; 9] {
-        match self.formulation() {
-            Formulation::Instantaneous => &INST,
-            Formulation::Envelope => &ENV,
-        }
-    }
-
-    /// The instantaneous model's state vector.
-    pub fn inst_x(&self) -> [f64; 9] {
-        INST.map(|i| self.x[i])
+    pub fn state_map(&self) -> &'static StateMap<9> {
+        self.formulation().state_map()
     }
 
     /// The envelope model's state vector.
     pub fn env_x(&self) -> [f64; 9] {
-        ENV.map(|i| self.x[i])
-    }
-
-    /// Sets the states of `map` ([`INST`] or [`ENV`]) to `x`.
-    pub fn set_x(&mut self, map: &[usize; 9], x: &[f64; 9]) {
-        for (&i, v) in map.iter().zip(x) {
-            self.x[i] = *v;
-        }
+        ENV.gather(&self.x)
     }
 
     /// Whether the instantaneous square wave switches (the only discrete
@@ -200,34 +165,40 @@ impl Variables {
         switching::instants(&self.inputs.drive(), self.x[state::theta], self.time, t_end)
     }
 
+    /// The chosen formulation's state vector and inputs (the square
+    /// wave's levels with the instantaneous ones).
+    pub fn formulated(&self) -> Formulated {
+        match self.formulation() {
+            Formulation::Instantaneous => Formulated::Instantaneous {
+                x: INST.gather(&self.x),
+                inputs: self.inputs.instantaneous(),
+                level: self.level,
+            },
+            Formulation::Envelope => Formulated::Envelope {
+                x: ENV.gather(&self.x),
+                inputs: self.inputs.envelope(),
+            },
+        }
+    }
+
+    /// Sets the states of `f`'s formulation to its state vector.
+    pub fn set_formulated(&mut self, f: &Formulated) {
+        match f {
+            Formulated::Instantaneous { x, .. } => INST.scatter(&mut self.x, x),
+            Formulated::Envelope { x, .. } => ENV.scatter(&mut self.x, x),
+        }
+    }
+
     /// The stored energy E alone (the E output without the rest of
     /// [`Self::evaluate`]): what the retuning ledger compares.
     pub fn stored_energy(&self) -> f64 {
-        let p = self.params();
-        match self.formulation() {
-            Formulation::Instantaneous => inst::stored_energy(&p, &self.inst_x()).iter().sum(),
-            Formulation::Envelope => {
-                let inp = self.inputs.envelope();
-                envelope::stored_energy(&p, &self.env_x(), &inp)
-                    .iter()
-                    .sum()
-            }
-        }
+        self.formulated().stored_energy(&self.params())
     }
 
     /// Outputs and derivatives at the current time and states.
     pub fn evaluate(&self) -> Evaluated {
-        let p = self.params();
-        let out = match self.formulation() {
-            Formulation::Instantaneous => {
-                outputs::instantaneous(&p, &self.inst_x(), &self.inputs.instantaneous(), self.level)
-            }
-            Formulation::Envelope => outputs::envelope(&p, &self.env_x(), &self.inputs.envelope()),
-        };
-        let mut dx = [0.0; N_STATES];
-        for (&i, d) in self.state_map().iter().zip(out.dx) {
-            dx[i] = d;
-        }
+        let out = self.formulated().outputs(&self.params());
+        let dx = self.state_map().spread(&out.dx);
         Evaluated { out, dx }
     }
 
@@ -261,39 +232,14 @@ impl Variables {
     }
 }
 
-/// The outputs and calculated locals; the sensor voltage is `sensor_gain`
-/// times mode 1's displacement.
+/// The outputs and calculated locals: the fields of [`Outputs`]
+/// (generated, `Computed::of_outputs`), the loss P_loss their sum, the
+/// sensor voltage `sensor_gain` times mode 1's displacement.
 pub fn get_output(c: Computed, e: &Outputs, sensor_gain: f64) -> f64 {
-    match c {
-        Computed::w1 => e.w[0],
-        Computed::w2 => e.w[1],
-        Computed::w1_dot => e.w_dot[0],
-        Computed::w2_dot => e.w_dot[1],
-        Computed::w1_hat => e.w_hat[0],
-        Computed::w2_hat => e.w_hat[1],
-        Computed::phi_m => e.phi_m,
-        Computed::i1 => e.i[0],
-        Computed::i2 => e.i[1],
-        Computed::v_s1 => e.v_s[0],
-        Computed::v_s2 => e.v_s[1],
-        Computed::u1 => e.u[0],
-        Computed::u2 => e.u[1],
-        Computed::i1_hat => e.i_hat[0],
-        Computed::i2_hat => e.i_hat[1],
-        Computed::u1_hat => e.u_hat[0],
-        Computed::u2_hat => e.u_hat[1],
-        Computed::P_in => e.p_in,
-        Computed::P_copper => e.p_copper,
-        Computed::P_dielectric => e.p_dielectric,
-        Computed::P_damping => e.p_damping,
-        Computed::P_contact => e.p_contact,
+    c.of_outputs(e).unwrap_or_else(|| match c {
         Computed::P_loss => e.p_loss(),
-        Computed::P_contact_envelope => e.p_contact_envelope,
-        Computed::E => e.e,
-        Computed::dE_dt => e.de_dt,
         Computed::u_sensor => sensor_gain * e.w[0],
         Computed::u_sensor_hat => sensor_gain * e.w_hat[0],
-        Computed::phi_i1 => e.phi_i[0],
-        Computed::phi_i2 => e.phi_i[1],
-    }
+        _ => unreachable!("every other computed variable is a field of Outputs (build.rs)"),
+    })
 }
