@@ -7,59 +7,28 @@
 //! exhaustive match over [`Computed`] keeps modelDescription.xml and the
 //! code together.
 #![forbid(unsafe_code)]
-use super::vars::{self, state, Computed, N_STATES};
+use super::vars::{self, Computed, N_STATES};
 pub use super::vars::{Inputs, Parameters};
 use crate::ledger;
 use crate::{DriveParams, Formulation, Law, Layer, Outputs, StatorParams};
 use usm_drive_physics::N;
 
-/// The FMU state of each entry of the physics' state vector
-/// (`usm_drive_physics::state` order: the 8 stator states, then θ, w_R,
-/// ẇ_R, ω_R, φ_R) for the stator states starting at FMU state `stator`
-/// (the XML lists θ, the 8 instantaneous, the 8 envelope, then the rotor's).
-const fn physics_order(stator: usize) -> [usize; N] {
-    let mut map = [state::theta; N];
-    let mut k = 0;
-    while k < N {
-        map[k] = match k {
-            0..=7 => stator + k,
-            8 => state::theta,
-            _ => state::w_R + k - 9,
-        };
-        k += 1;
-    }
-    map
-}
-/// Formulation 1 (per phase i_L, u_C, w, ẇ) and 2 (Q_s, Q_c, W_s, W_c).
-const INSTANTANEOUS: [usize; N] = physics_order(state::inst_i1);
-const ENVELOPE: [usize; N] = physics_order(state::env_q1_s);
-const _: () = assert!(
-    INSTANTANEOUS[7] == state::inst_w2_dot
-        && ENVELOPE[4] == state::env_q2_s
-        && ENVELOPE[7] == state::env_w2_c
-        && ENVELOPE[12] == state::phi_R
-        && state::phi_R == state::w_R + 3
-);
-
 // The XML's integrals are the ledger's energies, in its order.
 const _: () = assert!(vars::N_INTEGRALS == ledger::NE && N_STATES == 21);
 
-/// The FMU state of each physics entry for formulation `f`.
+/// The FMU state of each physics entry for formulation `f` (the maps
+/// drive/build.rs declares by the states' names).
 pub fn state_map(f: Formulation) -> &'static [usize; N] {
     match f {
-        Formulation::Instantaneous => &INSTANTANEOUS,
-        Formulation::Envelope => &ENVELOPE,
+        Formulation::Instantaneous => &vars::INSTANTANEOUS.0,
+        Formulation::Envelope => &vars::ENVELOPE.0,
     }
 }
 
 /// A vector of the physics' entries (derivatives) in the FMU's state
 /// order, 0 for the other formulation's states.
 pub fn to_fmu(f: Formulation, v: &[f64; N]) -> [f64; N_STATES] {
-    let mut out = [0.0; N_STATES];
-    for (&i, x) in state_map(f).iter().zip(v) {
-        out[i] = *x;
-    }
-    out
+    fmi2_shell::StateMap(*state_map(f)).spread(v)
 }
 
 /// The drive's parameters from the FMU's: the stator by USMStator's one
