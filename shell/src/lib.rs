@@ -111,6 +111,16 @@ impl<T> PartialEq for Derived<T> {
     }
 }
 
+/// A model's time and continuous states (in the order of the description's
+/// states), borrowed mutably from it ([`Model::state_mut`]).
+#[derive(Debug)]
+pub struct StateMut<'a> {
+    /// The model's time.
+    pub time: &'a mut f64,
+    /// Its continuous states.
+    pub x: &'a mut [f64],
+}
+
 /// A model of the shell: what it computes, and its own Co-Simulation policy.
 ///
 /// The shell calls these only in the modes the FMI 2.0 state machine allows,
@@ -140,8 +150,24 @@ pub trait Model:
     /// The model's time (the independent variable).
     fn time(&self) -> f64;
 
+    /// The model's time and continuous states, borrowed mutably: where the
+    /// defaults of [`set_time`](Self::set_time),
+    /// [`continuous_states`](Self::continuous_states) and
+    /// [`set_continuous_states`](Self::set_continuous_states) read and write.
+    fn state_mut(&mut self) -> StateMut<'_>;
+
+    /// Drops what the model derived from its variables (its caches), after
+    /// its time, states or a variable moved. The defaults above call it
+    /// after they write; the default: nothing derived.
+    fn invalidate(&mut self) {}
+
     /// Model Exchange fmi2SetTime, and fmi2SetupExperiment's start time.
-    fn set_time(&mut self, t: f64);
+    /// The default: the time of [`state_mut`](Self::state_mut), then
+    /// [`invalidate`](Self::invalidate).
+    fn set_time(&mut self, t: f64) {
+        *self.state_mut().time = t;
+        self.invalidate();
+    }
 
     /// Checks of `value` for `v` beyond the variable table's type, finiteness
     /// and min/max (a physical bound the XML cannot say, for instance). The
@@ -168,11 +194,20 @@ pub trait Model:
     /// fmi2ExitInitializationMode: consistency checks, the solver set up.
     fn exit_initialization(&mut self, exp: &Experiment, log: &Logger) -> Result<(), String>;
 
-    /// The continuous states (`x.len()` is the number of states).
-    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String>;
+    /// The continuous states (`x.len()` is the number of states). The
+    /// default: those of [`state_mut`](Self::state_mut), as they stand.
+    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
+        x.copy_from_slice(self.state_mut().x);
+        Ok(())
+    }
 
-    /// Model Exchange: new finite states from the importer's solver.
-    fn set_continuous_states(&mut self, x: &[f64]);
+    /// Model Exchange: new finite states from the importer's solver. The
+    /// default: into [`state_mut`](Self::state_mut), then
+    /// [`invalidate`](Self::invalidate).
+    fn set_continuous_states(&mut self, x: &[f64]) {
+        self.state_mut().x.copy_from_slice(x);
+        self.invalidate();
+    }
 
     /// Model Exchange: the state derivatives at the current time, states and inputs.
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String>;

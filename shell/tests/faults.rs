@@ -50,8 +50,8 @@ impl Model for Faulty {
     fn time(&self) -> f64 {
         self.0.time()
     }
-    fn set_time(&mut self, t: f64) {
-        self.0.set_time(t)
+    fn state_mut(&mut self) -> fmi2_shell::StateMut<'_> {
+        self.0.state_mut()
     }
     fn check(v: Var, value: Value) -> Result<(), String> {
         Dahlquist::check(v, value)
@@ -76,9 +76,6 @@ impl Model for Faulty {
         self.0.continuous_states(x)?;
         x[0] = self.fault("continuous_states", x[0]);
         Ok(())
-    }
-    fn set_continuous_states(&mut self, x: &[f64]) {
-        self.0.set_continuous_states(x)
     }
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
         self.0.derivatives(dx)?;

@@ -6,8 +6,8 @@
 //! `fmi2_shell::cosim::step_or_hold`'s). Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
-    CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode, ModelDescription,
-    Value,
+    CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode, Model as _,
+    ModelDescription, StateMut, Value,
 };
 use serde::{Deserialize, Serialize};
 
@@ -115,10 +115,6 @@ fn without_jacobian(mut rhs: RotorRhs<'_>) -> impl FnMut(f64, &Rotor) -> Rotor +
 }
 
 impl UsmContact {
-    fn invalidate(&mut self) {
-        self.cache = Derived(None);
-    }
-
     /// In Initialization Mode the states follow the parameters and inputs
     /// (axial equilibrium), so every read sees the values exit would give.
     fn refresh_initial_state(&mut self) -> Result<(), String> {
@@ -330,9 +326,17 @@ impl fmi2_shell::Model for UsmContact {
         self.vars.time
     }
 
-    fn set_time(&mut self, t: f64) {
-        self.vars.time = t;
-        self.invalidate();
+    fn state_mut(&mut self) -> StateMut<'_> {
+        StateMut {
+            time: &mut self.vars.time,
+            x: &mut self.vars.x,
+        }
+    }
+
+    /// The evaluation at (t, x) dropped; the period average's memo stays
+    /// (keyed on its exact arguments).
+    fn invalidate(&mut self) {
+        self.cache = Derived(None);
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
@@ -387,11 +391,6 @@ impl fmi2_shell::Model for UsmContact {
         self.refresh_initial_state()?;
         x.copy_from_slice(&self.vars.x);
         Ok(())
-    }
-
-    fn set_continuous_states(&mut self, x: &[f64]) {
-        self.vars.x.copy_from_slice(x);
-        self.invalidate();
     }
 
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {

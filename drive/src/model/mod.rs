@@ -8,7 +8,9 @@
 #![forbid(unsafe_code)]
 use fmi2_shell::stability::forward_euler_limit;
 use fmi2_shell::{step_that_fits, CallResult, Category, Derived, Experiment, Failure};
-use fmi2_shell::{Interface, Logger, Mode, ModelDescription, StateView, Value};
+use fmi2_shell::{
+    Interface, Logger, Mode, Model as _, ModelDescription, StateMut, StateView, Value,
+};
 use serde::{Deserialize, Serialize};
 
 mod directional;
@@ -62,10 +64,6 @@ pub struct UsmDrive {
 }
 
 impl UsmDrive {
-    fn invalidate(&mut self) {
-        self.cache.0 = Cache::default();
-    }
-
     pub fn drive_params(&self) -> DriveParams {
         drive_params(&self.params, &self.inputs)
     }
@@ -184,9 +182,16 @@ impl fmi2_shell::Model for UsmDrive {
         self.time
     }
 
-    fn set_time(&mut self, t: f64) {
-        self.time = t;
-        self.invalidate();
+    fn state_mut(&mut self) -> StateMut<'_> {
+        StateMut {
+            time: &mut self.time,
+            x: &mut self.x,
+        }
+    }
+
+    /// The caches of the current point.
+    fn invalidate(&mut self) {
+        self.cache.0 = Cache::default();
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
@@ -254,16 +259,6 @@ impl fmi2_shell::Model for UsmDrive {
             ),
         );
         Ok(())
-    }
-
-    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
-        x.copy_from_slice(&self.x);
-        Ok(())
-    }
-
-    fn set_continuous_states(&mut self, x: &[f64]) {
-        self.x.copy_from_slice(x);
-        self.invalidate();
     }
 
     /// The physics' right-hand side; the other formulation's states 0.

@@ -92,8 +92,11 @@ impl fmi2_shell::Model for Dahlquist {
         self.t
     }
 
-    fn set_time(&mut self, t: f64) {
-        self.t = t;
+    fn state_mut(&mut self) -> fmi2_shell::StateMut<'_> {
+        fmi2_shell::StateMut {
+            time: &mut self.t,
+            x: std::slice::from_mut(&mut self.x),
+        }
     }
 
     fn check(_v: Var, _value: Value) -> Result<(), String> {
@@ -129,15 +132,6 @@ impl fmi2_shell::Model for Dahlquist {
 
     fn exit_initialization(&mut self, _exp: &Experiment, _log: &Logger) -> Result<(), String> {
         Ok(())
-    }
-
-    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
-        x[vars::state::x] = self.x;
-        Ok(())
-    }
-
-    fn set_continuous_states(&mut self, x: &[f64]) {
-        self.x = x[vars::state::x];
     }
 
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {

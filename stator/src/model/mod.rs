@@ -8,7 +8,7 @@
 #![forbid(unsafe_code)]
 use fmi2_shell::{
     exact_step, step_that_fits, CallResult, Category, Derived, Experiment, Failure, Interface,
-    Logger, Mode, ModelDescription, StateView, Value,
+    Logger, Mode, ModelDescription, StateMut, StateView, Value,
 };
 use serde::{Deserialize, Serialize};
 
@@ -51,10 +51,6 @@ pub struct UsmStator {
 }
 
 impl UsmStator {
-    fn invalidate(&mut self) {
-        self.cache.0.evaluated = None;
-    }
-
     /// What the physics shows at the current (t, x), evaluated once.
     fn evaluated(&mut self) -> &Evaluated {
         let vars = &self.vars;
@@ -149,9 +145,17 @@ impl fmi2_shell::Model for UsmStator {
         self.vars.time
     }
 
-    fn set_time(&mut self, t: f64) {
-        self.vars.time = t;
-        self.invalidate();
+    fn state_mut(&mut self) -> StateMut<'_> {
+        StateMut {
+            time: &mut self.vars.time,
+            x: &mut self.vars.x,
+        }
+    }
+
+    /// The evaluation at (t, x) dropped; the propagators stay (cached
+    /// while ω and the step length stay the same).
+    fn invalidate(&mut self) {
+        self.cache.0.evaluated = None;
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
@@ -180,16 +184,6 @@ impl fmi2_shell::Model for UsmStator {
             ),
         );
         Ok(())
-    }
-
-    fn continuous_states(&mut self, x: &mut [f64]) -> Result<(), String> {
-        x.copy_from_slice(&self.vars.x);
-        Ok(())
-    }
-
-    fn set_continuous_states(&mut self, x: &[f64]) {
-        self.vars.x.copy_from_slice(x);
-        self.invalidate();
     }
 
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
