@@ -141,8 +141,14 @@ pub trait Model:
     /// The generated variable enum of modelDescription.xml.
     type Var: Variable;
 
-    /// The generated description of modelDescription.xml.
-    fn description() -> &'static ModelDescription;
+    /// The generated description of modelDescription.xml (its
+    /// `vars::DESCRIPTION`).
+    const DESCRIPTION: &'static ModelDescription;
+
+    /// [`DESCRIPTION`](Self::DESCRIPTION), for generic code.
+    fn description() -> &'static ModelDescription {
+        Self::DESCRIPTION
+    }
 
     /// Every variable at its start value.
     fn from_start_values() -> Self;

@@ -41,9 +41,8 @@ impl Model for Faulty {
     const MAX_INPUT_DERIVATIVE_ORDER: i32 = 1;
     const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 1;
 
-    fn description() -> &'static ModelDescription {
-        &DESCRIPTION
-    }
+    const DESCRIPTION: &'static ModelDescription = &DESCRIPTION;
+
     fn from_start_values() -> Self {
         Faulty(Dahlquist::from_start_values())
     }

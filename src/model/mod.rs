@@ -305,9 +305,7 @@ const _: () = assert!(vars::CAN_INTERPOLATE_INPUTS);
 impl fmi2_shell::Model for UsmContact {
     type Var = Var;
 
-    fn description() -> &'static ModelDescription {
-        &vars::DESCRIPTION
-    }
+    const DESCRIPTION: &'static ModelDescription = &vars::DESCRIPTION;
 
     fn from_start_values() -> Self {
         let vars = Variables::from_start_values();

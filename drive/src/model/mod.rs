@@ -155,9 +155,7 @@ impl UsmDrive {
 impl fmi2_shell::Model for UsmDrive {
     type Var = Var;
 
-    fn description() -> &'static ModelDescription {
-        &vars::DESCRIPTION
-    }
+    const DESCRIPTION: &'static ModelDescription = &vars::DESCRIPTION;
 
     fn from_start_values() -> Self {
         let x = vars::STATES.map(|v| v.info().start.unwrap_or(0.0));

@@ -73,9 +73,7 @@ impl fmi2_shell::Model for Dahlquist {
     const MAX_INPUT_DERIVATIVE_ORDER: i32 = 1;
     const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 1;
 
-    fn description() -> &'static ModelDescription {
-        &vars::DESCRIPTION
-    }
+    const DESCRIPTION: &'static ModelDescription = &vars::DESCRIPTION;
 
     fn from_start_values() -> Self {
         let start = |v: Var| v.info().start.unwrap_or(0.0);

@@ -130,9 +130,7 @@ impl UsmStator {
 impl fmi2_shell::Model for UsmStator {
     type Var = Var;
 
-    fn description() -> &'static ModelDescription {
-        &vars::DESCRIPTION
-    }
+    const DESCRIPTION: &'static ModelDescription = &vars::DESCRIPTION;
 
     fn from_start_values() -> Self {
         UsmStator {
