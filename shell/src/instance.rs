@@ -602,6 +602,7 @@ impl<M: Model> Instance<M> {
             crate::state_check::check(M::description(), &view, s.mode, s.interface)
                 .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
         }
+        s.model.invalidate();
         s.model
             .validate(&s.experiment, s.mode, s.interface)
             .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))

@@ -275,7 +275,8 @@ pub trait Model:
     /// checked the GUID, the version, the mode against the interface, the
     /// experiment, the time, every parameter and input through the
     /// setters' checks and, if the model gives its [`state_view`](Self::state_view),
-    /// its states and integrals ([`state_check`]). A state this FMU
+    /// its states and integrals ([`state_check`]), and dropped the
+    /// model's caches ([`invalidate`](Self::invalidate)). A state this FMU
     /// produced must always pass.
     fn validate(
         &mut self,

@@ -193,6 +193,19 @@ impl Logger {
         }
     }
 
+    /// The one line a model logs at fmi2ExitInitializationMode, what it
+    /// was initialised with: "initialised: {what}" in the Events category,
+    /// formatted only if that is enabled.
+    pub fn initialised(&self, what: std::fmt::Arguments<'_>) {
+        if self.enabled(Category::Events) {
+            self.emit(
+                fmi2Status_fmi2OK,
+                Category::Events,
+                &format!("initialised: {what}"),
+            );
+        }
+    }
+
     pub fn error(&self, message: &str) {
         if self.enabled(Category::StatusError) {
             self.emit(fmi2Status_fmi2Error, Category::StatusError, message);

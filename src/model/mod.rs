@@ -373,15 +373,12 @@ impl fmi2_shell::Model for UsmContact {
         // The energies count from the end of initialisation.
         self.vars.energy = [0.0; variables::N_ENERGY];
         let x = self.vars.x;
-        log.log(
-            Category::Events,
-            &format!(
-                "initialised: w_R = {:e} m, w_R_dot = {:e} m/s, omega_R = {} rad/s, solver rtol = {rtol:e}",
-                x[state::w_R],
-                x[state::w_R_dot],
-                x[state::omega_R]
-            ),
-        );
+        log.initialised(format_args!(
+            "w_R = {:e} m, w_R_dot = {:e} m/s, omega_R = {} rad/s, solver rtol = {rtol:e}",
+            x[state::w_R],
+            x[state::w_R_dot],
+            x[state::omega_R]
+        ));
         Ok(())
     }
 

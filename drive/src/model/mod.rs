@@ -7,7 +7,7 @@
 //! physics: everything computed is the physics crate's.
 #![forbid(unsafe_code)]
 use fmi2_shell::stability::forward_euler_limit;
-use fmi2_shell::{step_that_fits, CallResult, Category, Derived, Experiment, Failure};
+use fmi2_shell::{step_that_fits, CallResult, Derived, Experiment, Failure};
 use fmi2_shell::{
     Interface, Logger, Mode, Model as _, ModelDescription, StateMut, StateView, Value,
 };
@@ -249,13 +249,10 @@ impl fmi2_shell::Model for UsmDrive {
         // E at initialisation: a change of f_s before the first step is a
         // retuning too (E_retune)
         self.e_end = Some(self.outputs().1);
-        log.log(
-            Category::Events,
-            &format!(
-                "initialised: formulation {:?}, waveform {:?}, contact law {:?}, f_s = {} Hz, V_dc = {} V, F_N = {} N, w_R = {:e} m, solver tolerance {:e}",
+        log.initialised(format_args!(
+            "formulation {:?}, waveform {:?}, contact law {:?}, f_s = {} Hz, V_dc = {} V, F_N = {} N, w_R = {:e} m, solver tolerance {:e}",
                 p.formulation, p.stator.waveform, p.law, self.inputs.f_s, self.inputs.v_dc, self.inputs.f_n, self.x[state::w_R], solver_tolerance(exp, p.formulation)
-            ),
-        );
+        ));
         Ok(())
     }
 
@@ -344,15 +341,14 @@ impl fmi2_shell::Model for UsmDrive {
 
     /// Checks a restored or deserialised state by the model's own rules
     /// (`validate.rs`; the shell has checked the states and energies from
-    /// `state_view`); the caches are dropped, and the
-    /// stepper's steady-state hold is kept only if it still holds.
+    /// `state_view`, and dropped the caches); the stepper's steady-state
+    /// hold is kept only if it still holds.
     fn validate(
         &mut self,
         exp: &Experiment,
         mode: Mode,
         interface: Interface,
     ) -> Result<(), String> {
-        self.invalidate();
         validate::check_fields(self, exp, mode, interface)?;
         let (p, s, t) = (self.drive_params(), self.physics_state(), self.time);
         if let Some(stepper) = self.stepper.as_mut() {

@@ -104,12 +104,13 @@ fn stepped() -> (UsmDrive, Experiment) {
 fn a_restored_state_that_no_run_could_produce_is_refused_by_name() {
     let (m, exp) = stepped();
     // as the shell's Instance::validate: its checks from the description,
-    // then the model's own
+    // the caches dropped, then the model's own
     let check = |m: &mut UsmDrive, mode, interface| {
         let view = m
             .state_view(interface)
             .expect("USMDrive gives its state view");
         fmi2_shell::state_check::check(&vars::DESCRIPTION, &view, mode, interface)?;
+        m.invalidate();
         m.validate(&exp, mode, interface)
     };
     let cs = |m: &mut UsmDrive| check(m, Mode::StepComplete, Interface::CoSimulation);

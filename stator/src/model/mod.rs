@@ -7,8 +7,8 @@
 //! length stay the same. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
-    exact_step, step_that_fits, CallResult, Category, Derived, Experiment, Failure, Interface,
-    Logger, Mode, ModelDescription, StateMut, StateView, Value,
+    exact_step, step_that_fits, CallResult, Derived, Experiment, Failure, Interface, Logger, Mode,
+    ModelDescription, StateMut, StateView, Value,
 };
 use serde::{Deserialize, Serialize};
 
@@ -174,13 +174,14 @@ impl fmi2_shell::Model for UsmStator {
         self.vars.e_end = Some(self.vars.stored_energy());
         self.invalidate();
         let v = &self.vars;
-        log.log(
-            Category::Events,
-            &format!(
-                "initialised: formulation {:?}, waveform {:?}, f_s = {} Hz, V_dc = {} V, theta = {} rad",
-                v.params.formulation, v.params.waveform, v.inputs.f_s, v.inputs.v_dc, v.x[state::theta]
-            ),
-        );
+        log.initialised(format_args!(
+            "formulation {:?}, waveform {:?}, f_s = {} Hz, V_dc = {} V, theta = {} rad",
+            v.params.formulation,
+            v.params.waveform,
+            v.inputs.f_s,
+            v.inputs.v_dc,
+            v.x[state::theta]
+        ));
         Ok(())
     }
 
@@ -277,15 +278,14 @@ impl fmi2_shell::Model for UsmStator {
     }
 
     /// Checks every field of a restored or deserialised state and their
-    /// consistency (`validate.rs`: `check_fields`); the cached propagators are
-    /// dropped (derived data, rebuilt on the next step).
+    /// consistency (`validate.rs`: `check_fields`); the shell has dropped the
+    /// evaluation (`invalidate`).
     fn validate(
         &mut self,
         _exp: &Experiment,
         mode: Mode,
         interface: Interface,
     ) -> Result<(), String> {
-        self.invalidate();
         validate::check_fields(self, mode, interface)
     }
 }
