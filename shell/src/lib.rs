@@ -111,6 +111,13 @@ impl<T> PartialEq for Derived<T> {
     }
 }
 
+/// Whether a model takes input derivatives (`MAX_INPUT_DERIVATIVE_ORDER`
+/// above 0) exactly where its description says canInterpolateInputs: the
+/// compile-time check `export_fmi2!` makes for its model.
+pub const fn input_orders_agree<M: Model>() -> bool {
+    (M::MAX_INPUT_DERIVATIVE_ORDER > 0) == M::DESCRIPTION.can_interpolate_inputs
+}
+
 /// A model's time and continuous states (in the order of the description's
 /// states), borrowed mutably from it ([`Model::state_mut`]).
 #[derive(Debug)]
@@ -297,11 +304,13 @@ pub trait Model:
     }
 
     /// Co-Simulation: the highest order of input derivatives the model
-    /// uses (canInterpolateInputs); 0 refuses fmi2SetRealInputDerivatives.
+    /// uses; 0 refuses fmi2SetRealInputDerivatives. Above 0 exactly where
+    /// the description says canInterpolateInputs (checked at compile time
+    /// by `export_fmi2!`, [`input_orders_agree`]).
     const MAX_INPUT_DERIVATIVE_ORDER: i32 = 0;
 
     /// Co-Simulation: maxOutputDerivativeOrder of the model description.
-    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 0;
+    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = Self::DESCRIPTION.max_output_derivative_order;
 
     /// fmi2SetRealInputDerivatives: the `order`-th time derivative of the
     /// continuous Real input `v` at the beginning of the communication

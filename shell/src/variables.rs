@@ -44,6 +44,10 @@ pub struct ModelDescription {
     /// integrals over a run (`INTEGRALS` of the generated code), by value
     /// reference in the XML's order.
     pub integrals: &'static [u32],
+    /// `<CoSimulation maxOutputDerivativeOrder>` (0 where not given).
+    pub max_output_derivative_order: i32,
+    /// `<CoSimulation canInterpolateInputs>`.
+    pub can_interpolate_inputs: bool,
 }
 
 /// One unknown of `<ModelStructure>` and the knowns it depends on (value

@@ -39,6 +39,8 @@ static D: ModelDescription = ModelDescription {
     unknowns: &[],
     initial_unknowns: &[],
     integrals: &[1],
+    max_output_derivative_order: 0,
+    can_interpolate_inputs: false,
 };
 
 #[test]

@@ -56,6 +56,8 @@ static D: ModelDescription = ModelDescription {
     unknowns: &[],
     initial_unknowns: &[],
     integrals: &[2, 3],
+    max_output_derivative_order: 0,
+    can_interpolate_inputs: false,
 };
 
 const CS: Interface = Interface::CoSimulation;

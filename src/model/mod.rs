@@ -299,9 +299,6 @@ impl UsmContact {
     }
 }
 
-// canInterpolateInputs="true" is the input derivatives taken below.
-const _: () = assert!(vars::CAN_INTERPOLATE_INPUTS);
-
 impl fmi2_shell::Model for UsmContact {
     type Var = Var;
 
@@ -475,7 +472,6 @@ impl fmi2_shell::Model for UsmContact {
     /// Second order pays: with the modal inputs a quadratic extrapolation
     /// of w, ẇ over the step follows the carrier to O(h³).
     const MAX_INPUT_DERIVATIVE_ORDER: i32 = 2;
-    const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = vars::MAX_OUTPUT_DERIVATIVE_ORDER;
 
     fn set_input_derivative(&mut self, v: Var, order: i32, value: f64) {
         if let Some(k) = Inputs::slot(v) {

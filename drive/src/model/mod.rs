@@ -358,8 +358,5 @@ impl fmi2_shell::Model for UsmDrive {
     }
 }
 
-// No input or output derivatives: the trait's defaults (order 0) are the XML's.
-const _: () = assert!(!vars::CAN_INTERPOLATE_INPUTS && vars::MAX_OUTPUT_DERIVATIVE_ORDER == 0);
-
 #[cfg(test)]
 mod tests;

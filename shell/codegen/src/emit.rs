@@ -183,7 +183,9 @@ fn table(c: &mut String, d: &Description) {
          \x20   n_states: N_STATES,\n\
          \x20   states: &[{st}],\n    derivatives: &[{der}],\n    n_event_indicators: {},\n\
          \x20   log_categories: &[{cats}],\n\
-         \x20   unknowns: &[{unknowns}],\n    initial_unknowns: &[{initial}],\n    integrals: &[{integrals}],\n}};\n\
+         \x20   unknowns: &[{unknowns}],\n    initial_unknowns: &[{initial}],\n    integrals: &[{integrals}],\n\
+         \x20   max_output_derivative_order: MAX_OUTPUT_DERIVATIVE_ORDER,\n\
+         \x20   can_interpolate_inputs: CAN_INTERPOLATE_INPUTS,\n}};\n\
          /// `<LogCategories>` must be the shell's categories, in its order.\n\
          const _: () = assert!(fmi2_shell::logger::same_categories(&[{cats}]));",
         d.model_name,

@@ -10,6 +10,10 @@
 #[macro_export]
 macro_rules! export_fmi2 {
     ($model:ty) => {
+        const _: () = assert!(
+            $crate::input_orders_agree::<$model>(),
+            "MAX_INPUT_DERIVATIVE_ORDER > 0 exactly where canInterpolateInputs"
+        );
         #[no_mangle]
         pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
             $crate::abi::fmi2GetTypesPlatform::<$model>()

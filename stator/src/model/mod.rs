@@ -291,8 +291,5 @@ impl fmi2_shell::Model for UsmStator {
 }
 
 const _: () = assert!(N_STATES == 17);
-// No input or output derivatives: the trait's defaults (order 0) are the XML's.
-const _: () = assert!(!vars::CAN_INTERPOLATE_INPUTS && vars::MAX_OUTPUT_DERIVATIVE_ORDER == 0);
-
 #[cfg(test)]
 mod tests;
