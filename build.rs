@@ -4,7 +4,10 @@
 //! contact's physics: the contact's and the rotor's parameters
 //! (`Parameters::contact()`, `::rotor()`), the wave and the modal motion of
 //! the inputs (`Inputs::sinusoidal()`, `::modal()`), and the contact mode
-//! and the excitation as the physics' `system::Mode` and `system::Source`.
+//! and the excitation as the physics' `system::Mode` and `system::Source`;
+//! the computed outputs and locals as the fields of the physics'
+//! `system::Evaluated` (`Computed::of_evaluated`; the envelope's four, an
+//! `Option` there, P_m = M_R ω_R and speed_rpm the model's own).
 fn main() {
     let physics = |ty: &str| format!("usm_contact_physics::{ty}");
     fmi2_codegen::Build::new("modelDescription.xml")
@@ -26,5 +29,23 @@ fn main() {
         )
         .selector("contact_mode", &physics("system::Mode"))
         .selector("excitation", &physics("system::Source"))
+        .computed_record_with(
+            "of_evaluated",
+            &physics("system::Evaluated"),
+            &[
+                ("F_d1", "f_d1"),
+                ("F_d2", "f_d2"),
+                ("kx_0", "kx0"),
+                ("P_fric", "friction_loss"),
+            ],
+            &[
+                "P_m",
+                "speed_rpm",
+                "F_d1_sin",
+                "F_d1_cos",
+                "F_d2_sin",
+                "F_d2_cos",
+            ],
+        )
         .run();
 }

@@ -311,29 +311,10 @@ impl Variables {
         let Some(c) = v.computed() else {
             unreachable!("{v:?}: the generated code answers every kind but the computed")
         };
-        let omega_r = self.x[state::omega_R];
-        let envelope = e.envelope.unwrap_or_default();
-        Value::Real(match c {
-            Computed::M_R => e.m_r,
-            Computed::F_Rz => e.f_rz,
-            Computed::p_t => e.p_t,
-            Computed::F_d1 => e.f_d1,
-            Computed::F_d2 => e.f_d2,
-            Computed::p_n => e.p_n,
-            Computed::P_m => e.m_r * omega_r,
-            Computed::kx_0 => e.kx0,
-            Computed::kx_c => e.kx_c,
-            Computed::d_sp => e.d_sp,
-            Computed::w_hat => e.w_hat,
-            Computed::v_h_hat => e.v_h_hat,
-            Computed::P_fric => e.friction_loss,
-            Computed::stick_fraction => e.stick_fraction,
-            Computed::speed_rpm => omega_r * 30.0 / std::f64::consts::PI,
-            Computed::F_d1_sin => envelope.f_d1_sin,
-            Computed::F_d1_cos => envelope.f_d1_cos,
-            Computed::F_d2_sin => envelope.f_d2_sin,
-            Computed::F_d2_cos => envelope.f_d2_cos,
-        })
+        Value::Real(
+            c.of_evaluated(e)
+                .unwrap_or_else(|| own_output(c, e, self.x[state::omega_R])),
+        )
     }
 
     /// Sets `v` to a checked `value`. Which variables may be set in which
@@ -355,6 +336,22 @@ impl Variables {
             self.start_x[k] = value.as_f64();
             self.x = self.start_x;
         }
+    }
+}
+
+/// The outputs that are no field of [`Evaluated`] (build.rs): P_m = M_R ω_R,
+/// the speed in rpm, and the envelope of the modal forces (computed only
+/// when read, so an `Option` there).
+fn own_output(c: Computed, e: &Evaluated, omega_r: f64) -> f64 {
+    let envelope = e.envelope.unwrap_or_default();
+    match c {
+        Computed::P_m => e.m_r * omega_r,
+        Computed::speed_rpm => omega_r * 30.0 / std::f64::consts::PI,
+        Computed::F_d1_sin => envelope.f_d1_sin,
+        Computed::F_d1_cos => envelope.f_d1_cos,
+        Computed::F_d2_sin => envelope.f_d2_sin,
+        Computed::F_d2_cos => envelope.f_d2_cos,
+        _ => unreachable!("every other computed variable is a field of Evaluated (build.rs)"),
     }
 }
 

@@ -22,7 +22,9 @@
 //!   `stemN_suffix` the entry N − 1 of the array field `stem_suffix` in
 //!   lower case (`w1_hat` → `w_hat[0]`, `v_s2` → `v_s[1]`), any other name
 //!   in lower case a field (`P_in` → `p_in`, `dE_dt` → `de_dt`); None for
-//!   the ones the model computes itself, named in build.rs.
+//!   the ones the model computes itself, named in build.rs; a record whose
+//!   fields do not all follow that rule names the others' fields
+//!   ([`crate::Build::computed_record_with`]: `kx_0` → `kx0`).
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
@@ -188,19 +190,39 @@ pub fn record_field(ident: &str) -> String {
     }
 }
 
+/// A computed record declared in build.rs ([`crate::Build::computed_record_with`]).
+#[derive(Clone, Debug, Default)]
+pub struct ComputedRecord {
+    pub method: String,
+    pub ty: String,
+    /// (variable, field) where the field is not [`record_field`]'s.
+    pub fields: Vec<(String, String)>,
+    /// The variables the model computes itself.
+    pub except: Vec<String>,
+}
+
 /// `Computed::method(self, &ty) -> Option<f64>`: each computed variable as
-/// its field of `ty` ([`record_field`]), None for those of `except`.
+/// its field of `ty` (the one declared, else [`record_field`]), None for
+/// those of `except`.
 pub fn emit_computed_record(
     c: &mut String,
     d: &Description,
-    method: &str,
-    ty: &str,
-    except: &[String],
+    r: &ComputedRecord,
 ) -> Result<(), String> {
+    let (method, ty, except) = (&r.method, &r.ty, &r.except);
     let vars = computed_variables(d);
-    if let Some(name) = except.iter().find(|n| !vars.iter().any(|v| &v.name == *n)) {
+    let declared = r.fields.iter().map(|(n, _)| n).chain(except);
+    if let Some(name) = declared
+        .clone()
+        .find(|n| !vars.iter().any(|v| &v.name == *n))
+    {
         return Err(format!(
             "computed record {method}: {name} is no computed variable"
+        ));
+    }
+    if let Some((name, _)) = r.fields.iter().find(|(n, _)| except.contains(n)) {
+        return Err(format!(
+            "computed record {method}: {name} is both a field and computed by the model"
         ));
     }
     let mut arms = String::new();
@@ -208,14 +230,11 @@ pub fn emit_computed_record(
     for v in vars {
         if except.contains(&v.name) {
             own.push(format!("Computed::{}", v.ident));
-        } else {
-            let _ = write!(
-                arms,
-                "Computed::{} => e.{}, ",
-                v.ident,
-                record_field(&v.ident)
-            );
+            continue;
         }
+        let field = r.fields.iter().find(|(n, _)| n == &v.name);
+        let field = field.map_or_else(|| record_field(&v.ident), |(_, f)| f.clone());
+        let _ = write!(arms, "Computed::{} => e.{field}, ", v.ident);
     }
     if !own.is_empty() {
         let _ = write!(arms, "{} => return None, ", own.join(" | "));

@@ -134,9 +134,9 @@ pub struct Build {
     selectors: Vec<(String, String)>,
     /// (method, type, variables) of [`Build::record`].
     records: Vec<(String, String, Vec<String>)>,
-    /// (method, type, the names the model computes itself) of
-    /// [`Build::computed_record`].
-    computed_records: Vec<(String, String, Vec<String>)>,
+    /// The declarations of [`Build::computed_record`] and
+    /// [`Build::computed_record_with`].
+    computed_records: Vec<emit_mapped::ComputedRecord>,
     /// The declarations of [`Build::state_map`].
     state_maps: Vec<emit_state_map::Declared>,
 }
@@ -176,10 +176,30 @@ impl Build {
     /// `Computed::method(self, &ty) -> Option<f64>`: each computed output
     /// or local as its field of `ty` (`w1_hat` → `w_hat[0]`, `P_in` →
     /// `p_in`), None for `except`, the names the model computes itself.
-    pub fn computed_record(mut self, method: &str, ty: &str, except: &[&str]) -> Self {
-        let except = except.iter().map(|n| n.to_string()).collect();
-        self.computed_records
-            .push((method.into(), ty.into(), except));
+    pub fn computed_record(self, method: &str, ty: &str, except: &[&str]) -> Self {
+        self.computed_record_with(method, ty, &[], except)
+    }
+
+    /// [`Build::computed_record`] onto a record whose fields do not all
+    /// follow the naming rule: `fields` gives (variable, field of `ty`) for
+    /// those that do not (`("kx_0", "kx0")`), each a computed variable.
+    pub fn computed_record_with(
+        mut self,
+        method: &str,
+        ty: &str,
+        fields: &[(&str, &str)],
+        except: &[&str],
+    ) -> Self {
+        let own = |names: &[&str]| names.iter().map(|n| n.to_string()).collect();
+        self.computed_records.push(emit_mapped::ComputedRecord {
+            method: method.into(),
+            ty: ty.into(),
+            fields: fields
+                .iter()
+                .map(|(n, f)| (n.to_string(), f.to_string()))
+                .collect(),
+            except: own(except),
+        });
         self
     }
 
@@ -226,8 +246,8 @@ impl Build {
         for (method, ty, names) in &self.records {
             emit_mapped::emit_record(&mut code, &d, method, ty, names)?;
         }
-        for (method, ty, except) in &self.computed_records {
-            emit_mapped::emit_computed_record(&mut code, &d, method, ty, except)?;
+        for record in &self.computed_records {
+            emit_mapped::emit_computed_record(&mut code, &d, record)?;
         }
         emit_state_map::emit_state_maps(&mut code, &d, &self.state_maps)?;
         std::fs::write(out, code).map_err(|e| format!("{}: {e}", out.display()))

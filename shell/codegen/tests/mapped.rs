@@ -198,3 +198,27 @@ fn a_computed_record_reads_each_computed_variable_as_its_field_but_the_named() {
     let e = generate(&build, &xml, "computed-bad").expect_err("x is a state");
     assert!(e.contains("x is no computed variable"), "{e}");
 }
+
+#[test]
+fn a_computed_record_with_declared_fields_reads_those_fields() {
+    let xml = dahlquist_with(&[]);
+    let build =
+        Build::new("unused").computed_record_with("of", "physics::Out", &[("y", "out_y")], &[]);
+    let code = generate(&build, &xml, "computed-with").expect("valid");
+    assert!(
+        code.contains("Some(match self { Computed::y => e.out_y, })"),
+        "{code}"
+    );
+    for (fields, except, why) in [
+        (&[("x", "x")][..], &[][..], "x is no computed variable"),
+        (
+            &[("y", "out_y")][..],
+            &["y"][..],
+            "y is both a field and computed by the model",
+        ),
+    ] {
+        let build = Build::new("unused").computed_record_with("of", "physics::Out", fields, except);
+        let e = generate(&build, &xml, "computed-with-bad").expect_err(why);
+        assert!(e.contains(why), "{why}: {e}");
+    }
+}
