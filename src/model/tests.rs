@@ -526,4 +526,27 @@ mod variables {
             }
         }
     }
+
+    #[test]
+    fn setting_an_input_drops_its_derivatives_and_a_state_start_resets_the_states() {
+        use super::super::vars::{input, state};
+        let mut m = Variables::from_start_values();
+        m.rates.set(input::f_s, 1, 2.0, 0.0);
+        m.rates.set(input::F_N, 1, 3.0, 0.0);
+        m.set(Var::f_s, Value::Real(40e3));
+        assert_eq!(
+            m.rates.d[input::f_s],
+            [0.0; 2],
+            "f_s set: its derivatives dropped"
+        );
+        assert_eq!(m.rates.d[input::F_N], [3.0, 0.0], "F_N's kept");
+        assert!(m.anchor_stale, "a new f_s re-anchors the phase");
+        m.anchor_stale = false;
+        m.set(Var::F_N, Value::Real(300.0));
+        assert!(!m.anchor_stale, "only f_s moves the phase law");
+        m.x[state::omega_R] = 5.0;
+        m.set(Var::w_R, Value::Real(-1e-7));
+        assert_eq!(m.start_x[state::w_R], -1e-7);
+        assert_eq!(m.x, m.start_x, "a state's start resets the states");
+    }
 }

@@ -5,7 +5,7 @@
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
-use super::vars::{input, state, Computed, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
+use super::vars::{input, state, Computed, Described, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
 use crate::physics::system::{Drive, Mode, Source, System};
 use crate::physics::{
@@ -300,41 +300,28 @@ impl Variables {
         [STATE_NOMINALS[0], STATE_NOMINALS[1], STATE_NOMINALS[2]]
     }
 
-    /// The value of variable `v`; `e` holds what was computed at (time, x).
+    /// The value of variable `v`; `e` holds what was computed at (time, x):
+    /// where the description places it (generated, `Var::value`), the
+    /// computed ones the fields of `e` (`Computed::of_evaluated`) or the
+    /// model's own ([`own_output`]).
     pub fn get(&self, v: Var, e: &Evaluated) -> Value {
-        if let Some(value) = self.params.get(v).or_else(|| self.inputs.get(v)) {
-            return value;
-        }
-        if let Some(value) = v.standard_value(self.time, &self.x, &e.dx, &self.energy) {
-            return Value::Real(value);
-        }
-        let Some(c) = v.computed() else {
-            unreachable!("{v:?}: the generated code answers every kind but the computed")
-        };
-        Value::Real(
+        let standard = (self.time, &self.x[..], &e.dx[..], &self.energy[..]);
+        v.value(&self.params, &self.inputs, standard, |c| {
             c.of_evaluated(e)
-                .unwrap_or_else(|| own_output(c, e, self.x[state::omega_R])),
-        )
+                .unwrap_or_else(|| own_output(c, e, self.x[state::omega_R]))
+        })
     }
 
-    /// Sets `v` to a checked `value`. Which variables may be set in which
-    /// mode is the shell's business, not the model's. A new input value
-    /// drops that input's derivatives; a new f_s re-anchors the carrier
-    /// phase at the next step; a state's start value resets the states.
+    /// Sets `v` to a checked `value` where the description places it
+    /// (generated, `Var::set_described`: a state's start value resets the
+    /// states). Which variables may be set in which mode is the shell's
+    /// business, not the model's. A new input value drops that input's
+    /// derivatives; a new f_s re-anchors the carrier phase at the next step.
     pub fn set(&mut self, v: Var, value: Value) {
-        if self.params.set(v, value) {
-            return;
-        }
-        if self.inputs.set(v, value) {
-            if v == Var::f_s {
-                self.anchor_stale = true;
-            }
-            if let Some(k) = Inputs::slot(v) {
-                self.rates.reset(k);
-            }
-        } else if let Some(k) = v.state() {
-            self.start_x[k] = value.as_f64();
-            self.x = self.start_x;
+        let (p, i) = (&mut self.params, &mut self.inputs);
+        if let Described::Input(k) = v.set_described(value, p, i, &mut self.start_x, &mut self.x) {
+            self.rates.reset(k);
+            self.anchor_stale |= v == Var::f_s;
         }
     }
 }

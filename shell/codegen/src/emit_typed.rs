@@ -41,6 +41,7 @@ pub fn emit_typed(c: &mut String, d: &Description) {
     crate::emit_directional::directional(c, d);
     computed(c, d);
     standard_value(c, d);
+    crate::emit_access::emit_access(c, d);
 }
 
 /// `Var::standard_value`: the value of every variable whose place the

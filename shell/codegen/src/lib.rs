@@ -8,7 +8,9 @@
 //! typed side (module `emit_typed`): a Rust enum per selector (its items read from
 //! its description), the `Parameters` and `Inputs` structs with one field per
 //! parameter and per input, their start values, get and set by `Var`, and
-//! the inputs' slots; and the directional derivatives (module
+//! the inputs' slots, and the one getter and setter dispatch by where the
+//! description places a variable (module `emit_access`: `Var::value`,
+//! `Var::set_described`); and the directional derivatives (module
 //! `emit_directional`): the rows of ModelStructure (`UNKNOWNS`,
 //! `INTEGRALS`), `Direction`, and `directional_rows`, the one dispatch of
 //! fmi2GetDirectionalDerivative onto a model's rows. A build.rs may declare
@@ -20,6 +22,7 @@
 //! states in the physics' order as an `fmi2_shell::StateMap`).
 
 mod emit;
+mod emit_access;
 mod emit_directional;
 mod emit_mapped;
 mod emit_state_map;
