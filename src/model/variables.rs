@@ -303,7 +303,7 @@ impl Variables {
     /// The value of variable `v`; `e` holds what was computed at (time, x):
     /// where the description places it (generated, `Var::value`), the
     /// computed ones the fields of `e` (`Computed::of_evaluated`) or the
-    /// model's own ([`own_output`]).
+    /// model's own (`own_output`).
     pub fn get(&self, v: Var, e: &Evaluated) -> Value {
         let standard = (self.time, &self.x[..], &e.dx[..], &self.energy[..]);
         v.value(&self.params, &self.inputs, standard, |c| {
