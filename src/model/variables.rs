@@ -5,7 +5,7 @@
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
-use super::vars::{input, state, Computed, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
+use super::vars::{input, state, Computed, Described, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
 use crate::physics::system::{Drive, Mode, Source, System};
 use crate::physics::{
@@ -300,61 +300,45 @@ impl Variables {
         [STATE_NOMINALS[0], STATE_NOMINALS[1], STATE_NOMINALS[2]]
     }
 
-    /// The value of variable `v`; `e` holds what was computed at (time, x).
+    /// The value of variable `v`; `e` holds what was computed at (time, x):
+    /// where the description places it (generated, `Var::value`), the
+    /// computed ones the fields of `e` (`Computed::of_evaluated`) or the
+    /// model's own (`own_output`).
     pub fn get(&self, v: Var, e: &Evaluated) -> Value {
-        if let Some(value) = self.params.get(v).or_else(|| self.inputs.get(v)) {
-            return value;
-        }
-        if let Some(value) = v.standard_value(self.time, &self.x, &e.dx, &self.energy) {
-            return Value::Real(value);
-        }
-        let Some(c) = v.computed() else {
-            unreachable!("{v:?}: the generated code answers every kind but the computed")
-        };
-        let omega_r = self.x[state::omega_R];
-        let envelope = e.envelope.unwrap_or_default();
-        Value::Real(match c {
-            Computed::M_R => e.m_r,
-            Computed::F_Rz => e.f_rz,
-            Computed::p_t => e.p_t,
-            Computed::F_d1 => e.f_d1,
-            Computed::F_d2 => e.f_d2,
-            Computed::p_n => e.p_n,
-            Computed::P_m => e.m_r * omega_r,
-            Computed::kx_0 => e.kx0,
-            Computed::kx_c => e.kx_c,
-            Computed::d_sp => e.d_sp,
-            Computed::w_hat => e.w_hat,
-            Computed::v_h_hat => e.v_h_hat,
-            Computed::P_fric => e.friction_loss,
-            Computed::stick_fraction => e.stick_fraction,
-            Computed::speed_rpm => omega_r * 30.0 / std::f64::consts::PI,
-            Computed::F_d1_sin => envelope.f_d1_sin,
-            Computed::F_d1_cos => envelope.f_d1_cos,
-            Computed::F_d2_sin => envelope.f_d2_sin,
-            Computed::F_d2_cos => envelope.f_d2_cos,
+        let standard = (self.time, &self.x[..], &e.dx[..], &self.energy[..]);
+        v.value(&self.params, &self.inputs, standard, |c| {
+            c.of_evaluated(e)
+                .unwrap_or_else(|| own_output(c, e, self.x[state::omega_R]))
         })
     }
 
-    /// Sets `v` to a checked `value`. Which variables may be set in which
-    /// mode is the shell's business, not the model's. A new input value
-    /// drops that input's derivatives; a new f_s re-anchors the carrier
-    /// phase at the next step; a state's start value resets the states.
+    /// Sets `v` to a checked `value` where the description places it
+    /// (generated, `Var::set_described`: a state's start value resets the
+    /// states). Which variables may be set in which mode is the shell's
+    /// business, not the model's. A new input value drops that input's
+    /// derivatives; a new f_s re-anchors the carrier phase at the next step.
     pub fn set(&mut self, v: Var, value: Value) {
-        if self.params.set(v, value) {
-            return;
+        let (p, i) = (&mut self.params, &mut self.inputs);
+        if let Described::Input(k) = v.set_described(value, p, i, &mut self.start_x, &mut self.x) {
+            self.rates.reset(k);
+            self.anchor_stale |= v == Var::f_s;
         }
-        if self.inputs.set(v, value) {
-            if v == Var::f_s {
-                self.anchor_stale = true;
-            }
-            if let Some(k) = Inputs::slot(v) {
-                self.rates.reset(k);
-            }
-        } else if let Some(k) = v.state() {
-            self.start_x[k] = value.as_f64();
-            self.x = self.start_x;
-        }
+    }
+}
+
+/// The outputs that are no field of [`Evaluated`] (build.rs): P_m = M_R ω_R,
+/// the speed in rpm, and the envelope of the modal forces (computed only
+/// when read, so an `Option` there).
+fn own_output(c: Computed, e: &Evaluated, omega_r: f64) -> f64 {
+    let envelope = e.envelope.unwrap_or_default();
+    match c {
+        Computed::P_m => e.m_r * omega_r,
+        Computed::speed_rpm => omega_r * 30.0 / std::f64::consts::PI,
+        Computed::F_d1_sin => envelope.f_d1_sin,
+        Computed::F_d1_cos => envelope.f_d1_cos,
+        Computed::F_d2_sin => envelope.f_d2_sin,
+        Computed::F_d2_cos => envelope.f_d2_cos,
+        _ => unreachable!("every other computed variable is a field of Evaluated (build.rs)"),
     }
 }
 
