@@ -45,6 +45,25 @@ pub struct StateView<'a> {
     pub integrated_where: &'static str,
 }
 
+impl<'a> StateView<'a> {
+    /// The view of a model that integrates its integrals in Co-Simulation
+    /// only (its Model Exchange leaves them at their start values).
+    pub fn integrated_in_co_simulation(
+        x: &'a [f64],
+        start: &'a [f64],
+        integrals: &'a [f64],
+        interface: Interface,
+    ) -> Self {
+        StateView {
+            x,
+            start,
+            integrals,
+            integrating: interface == Interface::CoSimulation,
+            integrated_where: "in Co-Simulation",
+        }
+    }
+}
+
 /// Before fmi2ExitInitializationMode: nothing has been integrated yet.
 pub fn before_initialisation(mode: Mode) -> bool {
     matches!(mode, Mode::Instantiated | Mode::InitializationMode)

@@ -63,7 +63,8 @@ static D: ModelDescription = ModelDescription {
 const CS: Interface = Interface::CoSimulation;
 const ME: Interface = Interface::ModelExchange;
 
-/// The view of states `x`, starts `start`, integrals `q`, integrated in CS only.
+/// The view of states `x`, starts `start`, integrals `q`, integrated in CS
+/// only (`StateView::integrated_in_co_simulation`, USMStator's and USMDrive's).
 fn run(
     x: [f64; 2],
     start: [f64; 2],
@@ -71,13 +72,7 @@ fn run(
     mode: Mode,
     interface: Interface,
 ) -> Result<(), String> {
-    let view = StateView {
-        x: &x,
-        start: &start,
-        integrals: &q,
-        integrating: interface == CS,
-        integrated_where: "in Co-Simulation",
-    };
+    let view = StateView::integrated_in_co_simulation(&x, &start, &q, interface);
     check(&D, &view, mode, interface)
 }
 

@@ -330,13 +330,10 @@ impl fmi2_shell::Model for UsmDrive {
     /// The states, their start values and the ledger's energies, which
     /// Co-Simulation integrates, for the shell's checks.
     fn state_view(&self, interface: Interface) -> Option<StateView<'_>> {
-        Some(StateView {
-            x: &self.x,
-            start: &self.start_x,
-            integrals: &self.energy,
-            integrating: interface == Interface::CoSimulation,
-            integrated_where: "in Co-Simulation",
-        })
+        let (x, start, q) = (&self.x, &self.start_x, &self.energy);
+        Some(StateView::integrated_in_co_simulation(
+            x, start, q, interface,
+        ))
     }
 
     /// Checks a restored or deserialised state by the model's own rules

@@ -268,13 +268,10 @@ impl fmi2_shell::Model for UsmStator {
     /// The states and energies for the shell's checks from the description:
     /// the energies are integrated in Co-Simulation only.
     fn state_view(&self, interface: Interface) -> Option<StateView<'_>> {
-        Some(StateView {
-            x: &self.vars.x,
-            start: &self.vars.start_x,
-            integrals: &self.vars.energy,
-            integrating: interface == Interface::CoSimulation,
-            integrated_where: "in Co-Simulation",
-        })
+        let v = &self.vars;
+        Some(StateView::integrated_in_co_simulation(
+            &v.x, &v.start_x, &v.energy, interface,
+        ))
     }
 
     /// Checks every field of a restored or deserialised state and their
