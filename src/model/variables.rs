@@ -5,7 +5,9 @@
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
-use super::vars::{input, state, Computed, Described, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
+use super::vars::{
+    input, state, Described, OwnOfEvaluated, Var, N_INPUTS, N_STATES, STATE_NOMINALS,
+};
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
 use crate::physics::system::{Drive, Mode, Source, System};
 use crate::physics::{
@@ -308,7 +310,7 @@ impl Variables {
         let standard = (self.time, &self.x[..], &e.dx[..], &self.energy[..]);
         v.value(&self.params, &self.inputs, standard, |c| {
             c.of_evaluated(e)
-                .unwrap_or_else(|| own_output(c, e, self.x[state::omega_R]))
+                .unwrap_or_else(|own| own_output(own, e, self.x[state::omega_R]))
         })
     }
 
@@ -329,16 +331,15 @@ impl Variables {
 /// The outputs that are no field of [`Evaluated`] (build.rs): P_m = M_R ω_R,
 /// the speed in rpm, and the envelope of the modal forces (computed only
 /// when read, so an `Option` there).
-fn own_output(c: Computed, e: &Evaluated, omega_r: f64) -> f64 {
+fn own_output(c: OwnOfEvaluated, e: &Evaluated, omega_r: f64) -> f64 {
     let envelope = e.envelope.unwrap_or_default();
     match c {
-        Computed::P_m => e.m_r * omega_r,
-        Computed::speed_rpm => omega_r * 30.0 / std::f64::consts::PI,
-        Computed::F_d1_sin => envelope.f_d1_sin,
-        Computed::F_d1_cos => envelope.f_d1_cos,
-        Computed::F_d2_sin => envelope.f_d2_sin,
-        Computed::F_d2_cos => envelope.f_d2_cos,
-        _ => unreachable!("every other computed variable is a field of Evaluated (build.rs)"),
+        OwnOfEvaluated::P_m => e.m_r * omega_r,
+        OwnOfEvaluated::speed_rpm => omega_r * 30.0 / std::f64::consts::PI,
+        OwnOfEvaluated::F_d1_sin => envelope.f_d1_sin,
+        OwnOfEvaluated::F_d1_cos => envelope.f_d1_cos,
+        OwnOfEvaluated::F_d2_sin => envelope.f_d2_sin,
+        OwnOfEvaluated::F_d2_cos => envelope.f_d2_cos,
     }
 }
 

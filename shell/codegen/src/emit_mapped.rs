@@ -18,11 +18,12 @@
 //!   inputs) onto one struct, `Parameters::NAME() -> TYPE` (`Inputs::`),
 //!   each name in lower case a field (`cN_k` → `cn_k`);
 //! - the **computed variables as fields** ([`crate::Build::computed_record`]):
-//!   `Computed::NAME(self, &TYPE) -> Option<f64>`, the computed variable
+//!   `Computed::NAME(self, &TYPE) -> Result<f64, OwnNAME>`, the computed variable
 //!   `stemN_suffix` the entry N − 1 of the array field `stem_suffix` in
 //!   lower case (`w1_hat` → `w_hat[0]`, `v_s2` → `v_s[1]`), any other name
-//!   in lower case a field (`P_in` → `p_in`, `dE_dt` → `de_dt`); None for
-//!   the ones the model computes itself, named in build.rs; a record whose
+//!   in lower case a field (`P_in` → `p_in`, `dE_dt` → `de_dt`); for the
+//!   ones the model computes itself, named in build.rs, their item of the
+//!   generated enum `OwnNAME` (camel case), matched by the model; a record whose
 //!   fields do not all follow that rule names the others' fields
 //!   ([`crate::Build::computed_record_with`]: `kx_0` → `kx0`).
 use std::collections::BTreeMap;
@@ -201,9 +202,11 @@ pub struct ComputedRecord {
     pub except: Vec<String>,
 }
 
-/// `Computed::method(self, &ty) -> Option<f64>`: each computed variable as
-/// its field of `ty` (the one declared, else [`record_field`]), None for
-/// those of `except`.
+/// `Computed::method(self, &ty) -> Result<f64, Own…>`: each computed
+/// variable as its field of `ty` (the one declared, else [`record_field`]),
+/// and for those of `except` their item of the generated enum `Own` +
+/// camel(method) (`of_outputs` → `OwnOfOutputs`), which the model matches
+/// exhaustively: a variable it computes itself cannot be forgotten.
 pub fn emit_computed_record(
     c: &mut String,
     d: &Description,
@@ -225,32 +228,32 @@ pub fn emit_computed_record(
             "computed record {method}: {name} is both a field and computed by the model"
         ));
     }
-    let mut arms = String::new();
-    let mut own = Vec::new();
+    let own = format!("Own{}", camel(method));
+    let (mut arms, mut items) = (String::new(), String::new());
     for v in vars {
         if except.contains(&v.name) {
-            own.push(format!("Computed::{}", v.ident));
+            let _ = write!(arms, "Computed::{0} => return Err({own}::{0}), ", v.ident);
+            let _ = write!(items, "{}, ", v.ident);
             continue;
         }
         let field = r.fields.iter().find(|(n, _)| n == &v.name);
         let field = field.map_or_else(|| record_field(&v.ident), |(_, f)| f.clone());
         let _ = write!(arms, "Computed::{} => e.{field}, ", v.ident);
     }
-    if !own.is_empty() {
-        let _ = write!(arms, "{} => return None, ", own.join(" | "));
-    }
     let _ = writeln!(
         c,
         "
+/// The computed variables that are no field of a `{ty}`: the model computes them itself.
+#[allow(non_camel_case_types)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum {own} {{ {items}}}
+
 impl Computed {{
-             /// This variable as its field of a `{ty}` (declared in build.rs; None: {except}).
+             /// This variable as its field of a `{ty}` (declared in build.rs), or
+             /// which of the model's own it is.
              #[inline]
-             pub fn {method}(self, e: &{ty}) -> Option<f64> {{ Some(match self {{ {arms}}}) }}
-}}",
-        except = match except.is_empty() {
-            true => "never".to_string(),
-            false => format!("{}, which the model computes itself", except.join(", ")),
-        }
+             pub fn {method}(self, e: &{ty}) -> Result<f64, {own}> {{ Ok(match self {{ {arms}}}) }}
+}}"
     );
     Ok(())
 }

@@ -176,9 +176,11 @@ impl Build {
         self
     }
 
-    /// `Computed::method(self, &ty) -> Option<f64>`: each computed output
-    /// or local as its field of `ty` (`w1_hat` → `w_hat[0]`, `P_in` →
-    /// `p_in`), None for `except`, the names the model computes itself.
+    /// `Computed::method(self, &ty) -> Result<f64, OwnMethod>`: each
+    /// computed output or local as its field of `ty` (`w1_hat` → `w_hat[0]`,
+    /// `P_in` → `p_in`); for `except`, the names the model computes itself,
+    /// their item of the generated enum `Own` + the method in camel case,
+    /// which the model matches exhaustively.
     pub fn computed_record(self, method: &str, ty: &str, except: &[&str]) -> Self {
         self.computed_record_with(method, ty, &[], except)
     }

@@ -185,13 +185,15 @@ fn a_computed_record_reads_each_computed_variable_as_its_field_but_the_named() {
     let build = Build::new("unused").computed_record("of", "physics::Out", &[]);
     let code = generate(&build, &xml, "computed").expect("valid");
     assert!(
-        code.contains("pub fn of(self, e: &physics::Out) -> Option<f64> { Some(match self { Computed::y => e.y, }) }"),
+        code.contains("pub fn of(self, e: &physics::Out) -> Result<f64, OwnOf> { Ok(match self { Computed::y => e.y, }) }")
+            && code.contains("pub enum OwnOf { }"),
         "{code}"
     );
     let build = Build::new("unused").computed_record("of", "physics::Out", &["y"]);
     let code = generate(&build, &xml, "computed-own").expect("valid");
     assert!(
-        code.contains("Some(match self { Computed::y => return None, })"),
+        code.contains("Ok(match self { Computed::y => return Err(OwnOf::y), })")
+            && code.contains("pub enum OwnOf { y, }"),
         "{code}"
     );
     let build = Build::new("unused").computed_record("of", "physics::Out", &["x"]);
@@ -206,7 +208,7 @@ fn a_computed_record_with_declared_fields_reads_those_fields() {
         Build::new("unused").computed_record_with("of", "physics::Out", &[("y", "out_y")], &[]);
     let code = generate(&build, &xml, "computed-with").expect("valid");
     assert!(
-        code.contains("Some(match self { Computed::y => e.out_y, })"),
+        code.contains("Ok(match self { Computed::y => e.out_y, })"),
         "{code}"
     );
     for (fields, except, why) in [

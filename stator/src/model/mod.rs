@@ -53,11 +53,20 @@ pub struct UsmStator {
 impl UsmStator {
     /// What the physics shows at the current (t, x), evaluated once.
     fn evaluated(&mut self) -> &Evaluated {
+        self.with_evaluated().1
+    }
+
+    /// The variables and [`Self::evaluated`], borrowed together (a getter
+    /// reads both).
+    fn with_evaluated(&mut self) -> (&Variables, &Evaluated) {
         let vars = &self.vars;
-        self.cache
-            .0
-            .evaluated
-            .get_or_insert_with(|| vars.evaluate())
+        (
+            vars,
+            self.cache
+                .0
+                .evaluated
+                .get_or_insert_with(|| vars.evaluate()),
+        )
     }
 
     /// The chosen formulation over h by exact propagation
@@ -157,9 +166,8 @@ impl fmi2_shell::Model for UsmStator {
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
-        self.evaluated();
-        let e = self.cache.0.evaluated.as_ref().expect("evaluated");
-        Ok(self.vars.get(v, e))
+        let (vars, e) = self.with_evaluated();
+        Ok(vars.get(v, e))
     }
 
     fn set(&mut self, v: Var, value: Value) {

@@ -6,7 +6,7 @@
 use fmi2_shell::{StateMap, Value};
 use serde::{Deserialize, Serialize};
 
-use super::vars::{state, Computed, Var, N_STATES};
+use super::vars::{state, Computed, OwnOfOutputs, Var, N_STATES};
 pub use super::vars::{Formulation, Inputs, Parameters};
 use crate::envelope::{self, Coefficients};
 use crate::formulated::Formulated;
@@ -236,10 +236,9 @@ impl Variables {
 /// (generated, `Computed::of_outputs`), the loss P_loss their sum, the
 /// sensor voltage `sensor_gain` times mode 1's displacement.
 pub fn get_output(c: Computed, e: &Outputs, sensor_gain: f64) -> f64 {
-    c.of_outputs(e).unwrap_or_else(|| match c {
-        Computed::P_loss => e.p_loss(),
-        Computed::u_sensor => sensor_gain * e.w[0],
-        Computed::u_sensor_hat => sensor_gain * e.w_hat[0],
-        _ => unreachable!("every other computed variable is a field of Outputs (build.rs)"),
+    c.of_outputs(e).unwrap_or_else(|own| match own {
+        OwnOfOutputs::P_loss => e.p_loss(),
+        OwnOfOutputs::u_sensor => sensor_gain * e.w[0],
+        OwnOfOutputs::u_sensor_hat => sensor_gain * e.w_hat[0],
     })
 }
