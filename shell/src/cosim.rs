@@ -47,19 +47,9 @@ pub fn check_solver<const N: usize>(
     rtol: f64,
     nominal: [f64; N],
 ) -> Result<(), String> {
-    let expected = Integrator::new(rtol, nominal);
-    let s = solver;
-    if s.rtol() != rtol || s.atol() != expected.atol() || s.nominal() != expected.nominal() {
-        return Err(format!(
-            "solver rtol = {:e}, nominal = {:?}, atol = {:?}, but the experiment and the model give rtol = {rtol:e}, nominal = {:?}, atol = {:?}",
-            s.rtol(),
-            s.nominal(),
-            s.atol(),
-            expected.nominal(),
-            expected.atol()
-        ));
-    }
-    Ok(())
+    solver
+        .check_made_with(rtol, nominal)
+        .map_err(|e| format!("{e} (the experiment's tolerance and the model's nominals)"))
 }
 
 /// One communication step [t0, t1] for [`integrate`]: its span, the

@@ -469,6 +469,21 @@ impl<const N: usize> Integrator<N> {
         self.atol
     }
 
+    /// Whether this is the solver [`Integrator::new`]`(rtol, nominal)`
+    /// makes, its step size, Jacobian and counters aside (which only steer
+    /// or count): a restored FMU state's check, the message naming what
+    /// differs.
+    pub fn check_made_with(&self, rtol: f64, nominal: [f64; N]) -> Result<(), String> {
+        let expected = Integrator::new(rtol, nominal);
+        if self.rtol == rtol && self.atol == expected.atol && self.nominal == expected.nominal {
+            return Ok(());
+        }
+        Err(format!(
+            "solver rtol = {:e}, nominal = {:?}, atol = {:?}, but rtol = {rtol:e} gives nominal = {:?}, atol = {:?}",
+            self.rtol, self.nominal, self.atol, expected.nominal, expected.atol
+        ))
+    }
+
     fn eval<F: Rhs<N>>(
         &mut self,
         f: &mut F,

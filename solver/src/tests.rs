@@ -162,3 +162,17 @@ fn kept_factorisations_keep_the_accuracy() {
     let b = ros34pw2::step_factored(&mut f, 0.0, &x, &f0, (h, h), &jac, &scale, &m).unwrap();
     assert!(a.x1 == b.x1 && a.err == b.err);
 }
+
+/// A restored solver is the one `new(rtol, nominal)` makes, or the check
+/// names what differs: another rtol, another nominal.
+#[test]
+fn a_solver_is_checked_against_the_one_its_tolerance_makes() {
+    let s = Integrator::new(1e-6, [1.0, 2.0]);
+    assert!(s.check_made_with(1e-6, [1.0, 2.0]).is_ok());
+    let e = s.check_made_with(1e-7, [1.0, 2.0]).unwrap_err();
+    assert!(
+        e.contains("rtol = 1e-6") && e.contains("rtol = 1e-7"),
+        "{e}"
+    );
+    assert!(s.check_made_with(1e-6, [1.0, 3.0]).is_err());
+}

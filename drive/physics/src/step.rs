@@ -169,19 +169,9 @@ impl Stepper {
                 ));
             }
         }
-        let expected = Integrator::new(tol, solver_nominals(f));
-        let s = &self.solver;
-        if s.rtol() != tol || s.nominal() != expected.nominal() || s.atol() != expected.atol() {
-            return Err(format!(
-                "solver rtol = {:e}, nominal = {:?}, atol = {:?}, but tolerance {tol:e} and formulation {f:?} give nominal = {:?}, atol = {:?}",
-                s.rtol(),
-                s.nominal(),
-                s.atol(),
-                expected.nominal(),
-                expected.atol()
-            ));
-        }
-        Ok(())
+        self.solver
+            .check_made_with(tol, solver_nominals(f))
+            .map_err(|e| format!("{e} (tolerance {tol:e}, formulation {f:?})"))
     }
 
     /// The solver's work counters since [`Stepper::new`].
