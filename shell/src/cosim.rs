@@ -19,7 +19,7 @@
 //! them as they were.
 #![forbid(unsafe_code)]
 use crate::state_check::before_initialisation;
-use crate::{Experiment, Failure, Interface, Mode};
+use crate::{CallResult, Category, Experiment, Failure, Interface, Logger, Mode};
 use usm_solver::{Integrator, Quadrature, Rhs, SolverError};
 
 /// Distance from an equilibrium, in units of the solver tolerance, below
@@ -345,4 +345,127 @@ pub fn hold_stands<const N: usize, F: Rhs<N>, I>(
     (t, x): (f64, &[f64; N]),
 ) -> bool {
     held.is_some_and(same) && constant && still_settled(solver, &mut rhs(), t, x)
+}
+
+/// What a [`SolverStep`] model's right-hand side is read from over one
+/// step (its variables, with what it fixed for the step, e.g. a carrier's
+/// phase law), borrowed beside its solver and hold ([`SolverStep::parts`]).
+pub trait StepSource<const N: usize, const M: usize, I> {
+    /// The right-hand side with its quadratures, for the solver.
+    type Rhs: Quadrature<N, M>;
+
+    /// A right-hand side over the step (asked for again for the settled
+    /// test after it).
+    fn rhs(&self) -> Self::Rhs;
+
+    /// Whether the inputs now are the `held` ones, to the model's rounding
+    /// rule ([`keep_hold`]).
+    fn same(&self, held: &I) -> bool;
+}
+
+/// A model whose Co-Simulation step is one [`step_or_hold`] of `N` solver
+/// states and `M` quadratures (its energies, say): the model answers its
+/// physics (the plan and rules of a step, its right-hand side, the states
+/// that follow in closed form, the quadratures' rates over a hold, its
+/// words), [`do_step`] does the rest once for every such model.
+pub trait SolverStep<const N: usize, const M: usize> {
+    /// The inputs a steady-state hold is set under.
+    type Inputs: Copy;
+    /// [`StepSource`] of one step.
+    type Source<'a>: StepSource<N, M, Self::Inputs>
+    where
+        Self: 'a;
+
+    /// Before the step from `t0` of length `h`: the model's refusals
+    /// (inputs it cannot step under), what it moves at a communication
+    /// point, then the step's plan and its rules of a hold.
+    fn begin_step(&mut self, t0: f64, h: f64) -> CallResult<HoldStep<Self::Inputs>>;
+
+    /// The solver's states now and the quadratures, `Some` where the step
+    /// integrates them.
+    fn solver_states(&self) -> ([f64; N], Option<[f64; M]>);
+
+    /// The solver, the hold and the step's source, borrowed apart.
+    fn parts(
+        &mut self,
+    ) -> (
+        &mut Integrator<N>,
+        &mut Option<Self::Inputs>,
+        Self::Source<'_>,
+    );
+
+    /// The states `x` and the quadratures `q` (if integrated) reached at
+    /// `t`, the end of the step or its last accepted point: written with
+    /// the time and whatever follows them in closed form, caches dropped.
+    fn reach(&mut self, t: f64, x: &[f64; N], q: Option<&[f64; M]>);
+
+    /// Over a held step of length `h` (the states not integrated), the
+    /// quadratures `q` grown at their constant rates ([`ConstantRates`]).
+    fn grow_held(&mut self, q: &mut [f64; M], h: f64) -> CallResult;
+
+    /// The log line's words on the states at which a hold was set.
+    fn settled_words(&self, x: &[f64; N]) -> String;
+
+    /// What the model knows of a stop other than a spent budget
+    /// ([`Stopped::discard`]); the default: the solver's own words.
+    fn stop_words(&self, _error: &SolverError) -> Option<String> {
+        None
+    }
+}
+
+/// One communication step of a [`SolverStep`] model from `t0`, of length
+/// `h`: [`SolverStep::begin_step`] (a refusal there leaves the model as it
+/// was), then [`step_or_hold`] on its solver, hold and right-hand side with
+/// the model's accepted points told to `reached`; the model
+/// [`reach`](SolverStep::reach)es the end of the step, or on a stop its
+/// last accepted point, and the step ends with [`Stopped::discard`]
+/// there; over a held step the quadratures grow at their constant rates
+/// ([`SolverStep::grow_held`], only where they are integrated); a hold set
+/// is logged (category Events).
+pub fn do_step<const N: usize, const M: usize, S: SolverStep<N, M>>(
+    model: &mut S,
+    t0: f64,
+    h: f64,
+    log: &Logger,
+    reached: &mut dyn FnMut(f64),
+) -> CallResult<Outcome> {
+    let step = model.begin_step(t0, h)?;
+    let (mut x, mut q) = model.solver_states();
+    let outcome = {
+        let (solver, hold, source) = model.parts();
+        step_or_hold(
+            solver,
+            hold,
+            &step,
+            |held| source.same(held),
+            || source.rhs(),
+            (&mut x, q.as_mut()),
+            reached,
+        )
+    };
+    let t1 = step.plan.t1;
+    let outcome = match outcome {
+        Err(stop) => {
+            model.reach(stop.t(), &x, q.as_ref());
+            return Err(stop.discard(|e| model.stop_words(e)));
+        }
+        Ok(outcome) => outcome,
+    };
+    match outcome {
+        Outcome::Integrated { settled: true } => log.log(
+            Category::Events,
+            &format!(
+                "steady state at t = {t1} s: {}, held while the inputs are",
+                model.settled_words(&x)
+            ),
+        ),
+        Outcome::Held => {
+            if let Some(q) = q.as_mut() {
+                model.grow_held(q, h)?;
+            }
+        }
+        _ => {}
+    }
+    model.reach(t1, &x, q.as_ref());
+    Ok(outcome)
 }
