@@ -332,6 +332,29 @@ pub fn held_inputs<I: PartialEq>(
     held.filter(|h| h != now && time_invariant && same(h))
 }
 
+/// `f` of a model's variables `vars` at the inputs [`held_inputs`] gives:
+/// their inputs (`inputs` of them) swapped for the held ones for the call
+/// and back after it, or as they are (`same(now, held)`: the model's
+/// rounding rule; `time_invariant`: no input follows derivatives).
+pub fn at_held_inputs<V, I: Copy + PartialEq, R>(
+    vars: &mut V,
+    inputs: fn(&mut V) -> &mut I,
+    (held, time_invariant): (Option<I>, bool),
+    same: fn(&I, &I) -> bool,
+    f: impl FnOnce(&V) -> R,
+) -> R {
+    let now = *inputs(vars);
+    match held_inputs(&now, held, time_invariant, |h| same(&now, h)) {
+        Some(held) => {
+            *inputs(vars) = held;
+            let r = f(vars);
+            *inputs(vars) = now;
+            r
+        }
+        None => f(vars),
+    }
+}
+
 /// Whether a restored hold (`held`) still stands: the inputs the held ones
 /// (`same`), a right-hand side constant in time (`constant`: no ripple, no
 /// input along derivatives), and the states `x` at `t` still settled on a

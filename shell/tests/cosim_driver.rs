@@ -563,6 +563,31 @@ fn outputs_take_the_held_inputs_only_while_the_inputs_differ_in_rounding() {
 }
 
 #[test]
+fn outputs_at_the_held_inputs_see_them_and_leave_the_inputs_as_they_were() {
+    /// A model's variables: its input and a state.
+    struct Vars {
+        u: f64,
+        x: f64,
+    }
+    let same = |now: &f64, held: &f64| (now - held).abs() <= 1e-12 * now.abs();
+    let now = 0.5 * (1.0 + 1e-14);
+    let mut v = Vars { u: now, x: 2.0 };
+    let seen = |held, time_invariant, v: &mut Vars| {
+        cosim::at_held_inputs(v, |v| &mut v.u, (held, time_invariant), same, |v| v.u * v.x)
+    };
+    assert_eq!(seen(Some(0.5), true, &mut v), 1.0, "the held input");
+    assert_eq!((v.u, v.x), (now, 2.0), "the input as it was after the call");
+    assert_eq!(
+        seen(Some(0.5), false, &mut v),
+        now * 2.0,
+        "along derivatives"
+    );
+    assert_eq!(seen(None, true, &mut v), now * 2.0, "no hold");
+    v.u = 0.6;
+    assert_eq!(seen(Some(0.5), true, &mut v), 1.2, "a real change");
+}
+
+#[test]
 fn a_restored_hold_stands_only_at_the_same_inputs_constant_and_still_settled() {
     let eq: [f64; 3] = std::array::from_fn(|k| -0.5 / LAMBDA[k]);
     let rhs = || NoQ3(Dahlquist3 { u: 0.5 });
