@@ -152,11 +152,37 @@ impl PhaseLaw {
         }
         f
     }
+
+    /// The longest solver step that resolves the carrier's ripple over
+    /// [t0, t1], s: an eighth of the shortest carrier period 1/f_s in it,
+    /// so that no step can alias over the ripple.
+    pub fn ripple_step(&self, t0: f64, t1: f64) -> f64 {
+        0.125 / self.max_f_s(t0, t1)
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_ripple_step_is_an_eighth_of_the_shortest_period_in_the_step() {
+        let held = PhaseLaw::held(0.3, 1e-3, 45e3);
+        assert_eq!(held.ripple_step(1e-3, 2e-3), 0.125 / 45e3);
+        // f_s = 45 kHz + 1 MHz/s (t - t_ref): fastest at the step's end.
+        let ramp = PhaseLaw {
+            f: [45e3, 1e6, 0.0],
+            ..held
+        };
+        assert_eq!(ramp.ripple_step(1e-3, 2e-3), 0.125 / (45e3 + 1e6 * 1e-3));
+        // A parabola with its vertex inside the step: fastest there.
+        let arch = PhaseLaw {
+            f: [45e3, 1e6, -1e9],
+            ..held
+        };
+        let vertex = 45e3 + 0.5 * 1e6 * 1e-3;
+        assert!((arch.ripple_step(1e-3, 3e-3) - 0.125 / vertex).abs() < 1e-18);
+    }
 
     #[test]
     fn phase_law_integrates_a_quadratic_frequency_exactly() {

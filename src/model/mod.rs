@@ -6,8 +6,8 @@
 //! `fmi2_shell::cosim::step_or_hold`'s). Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
-    CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode, Model as _,
-    ModelDescription, StateMut, Value,
+    CallResult, Derived, Experiment, Interface, Logger, Mode, Model as _, ModelDescription,
+    StateMut, Value,
 };
 use serde::{Deserialize, Serialize};
 
@@ -15,22 +15,24 @@ pub mod directional;
 pub mod law;
 pub mod rhs;
 mod stability;
+mod step;
 mod validate;
 pub mod variables;
 pub mod vars;
 
 use crate::solver::Integrator;
 pub use rhs::RotorRhs;
+pub use step::{STEP_BUDGET, WORK_BUDGET};
 pub use variables::{
     AverageMemo, ContactLaw, ContactMode, Evaluated, Excitation, InputRates, Inputs, Parameters,
     Rotor, Variables, N_ROTOR, PHASE_SPAN,
 };
 use vars::{state, Var, DEFAULT_TOLERANCE};
 
+use fmi2_shell::cosim;
 /// Distance from an equilibrium (in units of the solver tolerance) below
 /// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
 pub use fmi2_shell::cosim::STEADY_TOLERANCE;
-use fmi2_shell::cosim::{self, StepPlan};
 use fmi2_shell::sensitivity::along_motion;
 
 fn is_envelope(v: Var) -> bool {
@@ -39,22 +41,6 @@ fn is_envelope(v: Var) -> bool {
         Var::F_d1_sin | Var::F_d1_cos | Var::F_d2_sin | Var::F_d2_cos
     )
 }
-
-/// The work budget of one doStep, in solver step attempts, whatever its
-/// length: beyond it the step ends with fmi2Discard at the last accepted
-/// point. Each attempt costs 4 to 8 contact evaluations; 20 000 attempts keep
-/// a doStep well under a second on a slow machine (see the README's
-/// Reliability section) and still cover about 800 carrier periods with the
-/// ripple resolved (about 25 attempts per period at the default tolerance),
-/// 18 ms at 45 kHz.
-pub const STEP_BUDGET: u64 = 20_000;
-
-/// The work budget of one doStep in work units (`solver::Rhs::work`: one
-/// per evaluation and Jacobian, plus the period averages' contact
-/// evaluations and the compliant law's charge, `physics::law`), as
-/// USMDrive's (`usm_drive_physics::step::WORK_BUDGET`): at most about
-/// half a second in release where each evaluation is a quadrature.
-pub const WORK_BUDGET: u64 = 2_500_000;
 
 /// What the variables compute at the current time, states and inputs.
 type Cache = Derived<Option<Evaluated>>;
@@ -94,24 +80,8 @@ fn at_held_inputs<R>(
     held: Option<Inputs>,
     f: impl FnOnce(&Variables) -> R,
 ) -> R {
-    let now = vars.inputs;
-    let same = |held: &Inputs| now.same_to_rounding(held);
-    match cosim::held_inputs(&now, held, !vars.rates.active, same) {
-        Some(held) => {
-            vars.inputs = held;
-            let r = f(vars);
-            vars.inputs = now;
-            r
-        }
-        None => f(vars),
-    }
-}
-
-/// `rhs` as a plain function, whose Jacobian the solver takes by
-/// differences (the steady hold's restored test has always done so).
-fn without_jacobian(mut rhs: RotorRhs<'_>) -> impl FnMut(f64, &Rotor) -> Rotor + '_ {
-    use crate::solver::Rhs;
-    move |t, x| rhs.f(t, x)
+    let held = (held, !vars.rates.active);
+    cosim::at_held_inputs(vars, |v| &mut v.inputs, held, Inputs::same_to_rounding, f)
 }
 
 impl UsmContact {
@@ -208,95 +178,6 @@ impl UsmContact {
             self.vars.shifted(v, d, x)
         }))
     }
-
-    /// The plan of a doStep: a step over a rippling right-hand side is at
-    /// most an eighth of the (shortest) carrier period in the step, so it
-    /// cannot alias over the ripple; the number of attempts is the fixed
-    /// [`STEP_BUDGET`], so the work of one call is bounded whatever f_s and
-    /// h are.
-    fn step_plan(&self, t0: f64, h: f64, ripples: bool) -> StepPlan {
-        let max_step = if ripples {
-            // The fastest carrier over the step, if f_s changes within it.
-            let f_s = if self.vars.rates.active {
-                self.vars.phase_law().max_f_s(t0, t0 + h)
-            } else {
-                self.vars.inputs.f_s
-            };
-            0.125 / f_s
-        } else {
-            f64::INFINITY
-        };
-        let (t1, budget) = (t0 + h, STEP_BUDGET);
-        StepPlan {
-            t0,
-            t1,
-            max_step,
-            budget,
-            work: WORK_BUDGET,
-        }
-    }
-
-    /// Whether `steady_under` of a deserialised state still holds: the same
-    /// inputs, a right-hand side constant in time, and the states within
-    /// [`STEADY_TOLERANCE`] of a stable equilibrium ([`cosim::hold_stands`]).
-    fn steady_hold_holds(&self) -> bool {
-        let v = &self.vars;
-        cosim::hold_stands(
-            &self.solver,
-            self.steady_under.as_ref(),
-            |held| v.inputs.same_to_rounding(held),
-            !v.ripples() && !v.rates.active,
-            || without_jacobian(v.course(v.phase_law())),
-            (v.time, &v.rotor_states()),
-        )
-    }
-
-    /// Over a held steady state the powers are constant (the states, the
-    /// inputs and the right-hand side are): the energies grow by the
-    /// powers times the step, exactly, with no integration.
-    ///
-    /// The powers are evaluated at the carrier phase θ = 0, not at the
-    /// current θ: a hold needs a right-hand side constant in time, so θ
-    /// changes them only in their last bits (the ideal wave's
-    /// ŵ² (sin² θ + cos² θ)), but those bits would make the cache depend on
-    /// the θ at which it was filled, which no FMU state holds. At θ = 0
-    /// they are a function of the serialised state alone (the held inputs,
-    /// the rotor's states and the parameters), so a deserialised state,
-    /// whose cache is empty, integrates the same bits as the one in memory.
-    fn hold_energies(&mut self, h: f64) -> Result<(), Failure> {
-        let x = self.vars.rotor_states();
-        let held = self.steady_under.unwrap_or(self.vars.inputs);
-        let (vars, memo, mut energy) = (&self.vars, &mut self.average.0, self.vars.energy);
-        let grown = self.held_powers.0.grow((held, x), &mut energy, h, || {
-            let mut at_zero = vars.clone();
-            at_zero.x[state::theta] = 0.0;
-            let e = at_held_inputs(&mut at_zero, Some(held), |v| v.evaluate_memo(memo))
-                .map_err(Failure::Error)?;
-            Ok(e.powers(x[state::omega_R], held.m_l))
-        });
-        self.vars.energy = energy;
-        grown
-    }
-
-    /// Re-anchors the held-f_s phase law θ = θ_a + ω_s (t − t_a) at `t0`,
-    /// with θ reduced modulo 2π, when f_s changed (the old law no longer
-    /// holds), when f_s follows its derivatives (the law starts from θ(t0)
-    /// each step), or when θ − θ_a has grown past [`PHASE_SPAN`]. A run
-    /// with f_s held keeps θ = ω_s t bit for bit up to that span.
-    fn anchor_phase(&mut self, t0: f64) {
-        let v = &mut self.vars;
-        let th = v.x[state::theta];
-        if v.anchor_stale
-            || v.rates.d[vars::input::f_s] != [0.0; 2]
-            || (th - v.anchor.0).abs() > PHASE_SPAN
-        {
-            let reduced = th.rem_euclid(std::f64::consts::TAU);
-            v.x[state::theta] = reduced;
-            v.anchor = (reduced, t0);
-            v.anchor_stale = false;
-            self.invalidate();
-        }
-    }
 }
 
 impl fmi2_shell::Model for UsmContact {
@@ -392,11 +273,10 @@ impl fmi2_shell::Model for UsmContact {
 
     /// Integrates from `t0` to `t0 + h` with the inputs held, or along
     /// their derivatives if set, unless the states are held at a steady
-    /// state of these inputs. The rotor's states go to the solver; the
-    /// carrier phase θ follows its closed form over the step. A solver that
-    /// stops early (work budget spent, non-finite right-hand side, step too
-    /// small) ends the step with fmi2Discard, the states and time at its
-    /// last accepted point, which fmi2LastSuccessfulTime then reports.
+    /// state of these inputs (`cosim::do_step` on [`cosim::SolverStep`],
+    /// below): the rotor's states go to the solver, the carrier phase θ
+    /// follows its closed form; a stop ends the step with fmi2Discard at the
+    /// solver's last accepted point (fmi2LastSuccessfulTime).
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
         self.do_step_reporting(t0, h, log, &mut |_| {})
     }
@@ -410,63 +290,7 @@ impl fmi2_shell::Model for UsmContact {
         log: &Logger,
         reached: &mut dyn FnMut(f64),
     ) -> CallResult {
-        // Inputs set since the last step may leave what the law accepts.
-        self.vars.check_law_now().map_err(Failure::Error)?;
-        self.anchor_phase(t0);
-        let law = self.vars.phase_law();
-        // Inputs may have changed the regime since the last step.
-        let ripples = self.vars.ripples();
-        let plan = self.step_plan(t0, h, ripples);
-        let inputs = self.vars.inputs;
-        let step = cosim::HoldStep {
-            plan,
-            h,
-            inputs,
-            // Inputs that follow derivatives are not time-invariant: no hold.
-            time_invariant: !self.vars.rates.active,
-            constant_rhs: !ripples,
-        };
-        let (mut x, mut energy) = (self.vars.rotor_states(), self.vars.energy);
-        let quadrature = self.vars.params.integrate_energies.then_some(&mut energy);
-        let v = &self.vars;
-        let outcome = cosim::step_or_hold(
-            &mut self.solver,
-            &mut self.steady_under,
-            &step,
-            |held| inputs.same_to_rounding(held),
-            || v.course(law),
-            (&mut x, quadrature),
-            reached,
-        );
-        self.vars.x[..N_ROTOR].copy_from_slice(&x);
-        self.vars.energy = energy;
-        self.invalidate();
-        match outcome {
-            Err(stop) => {
-                self.vars.time = stop.t();
-                self.vars.x[state::theta] = law.theta(stop.t());
-                let compliant = self.vars.params.contact_law == ContactLaw::Compliant;
-                return Err(stop.discard(|e| compliant.then(|| format!(
-                    "{e} (the compliant layer, contact_law = 2, has no answer at a trial state of the step: docs/contact-model.md section 11.8)"
-                ))));
-            }
-            Ok(cosim::Outcome::Integrated { settled: true }) => log.log(
-                Category::Events,
-                &format!(
-                    "steady state at t = {} s: omega_R = {} rad/s, held while the inputs are",
-                    plan.t1,
-                    x[state::omega_R]
-                ),
-            ),
-            Ok(cosim::Outcome::Held) if self.vars.params.integrate_energies => {
-                self.hold_energies(h)?;
-            }
-            Ok(_) => {}
-        }
-        self.vars.x[state::theta] = law.theta(plan.t1);
-        self.vars.time = plan.t1;
-        self.invalidate();
-        Ok(())
+        cosim::do_step(self, t0, h, log, reached).map(|_| ())
     }
 
     /// Second order pays: with the modal inputs a quadratic extrapolation

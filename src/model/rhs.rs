@@ -3,9 +3,11 @@
 //! side over the step (`physics::system::Course`: (9), (10) with its
 //! Jacobian, powers and carrier period, for `usm_solver`).
 #![forbid(unsafe_code)]
-use super::{Inputs, Variables};
+use super::variables::N_ENERGY;
+use super::{Inputs, Variables, N_ROTOR};
 use crate::physics::excitation::PhaseLaw;
 use crate::physics::system::{Course, Drive, DriveCourse};
+use fmi2_shell::cosim::StepSource;
 
 impl DriveCourse for &Variables {
     #[inline]
@@ -38,5 +40,28 @@ impl Variables {
     pub fn ripples(&self) -> bool {
         let (mode, source) = self.mode_and_source();
         crate::physics::system::ripples(mode, source, &self.inputs.sinusoidal())
+    }
+}
+
+/// One Co-Simulation step's source of the right-hand side
+/// (`fmi2_shell::cosim::StepSource`): the variables and the step's carrier
+/// phase law.
+pub struct StepCourse<'a> {
+    pub vars: &'a Variables,
+    pub law: PhaseLaw,
+}
+
+impl<'a> StepSource<N_ROTOR, N_ENERGY, Inputs> for StepCourse<'a> {
+    type Rhs = RotorRhs<'a>;
+
+    #[inline]
+    fn rhs(&self) -> RotorRhs<'a> {
+        self.vars.course(self.law)
+    }
+
+    /// The inputs the same to rounding ([`Inputs::same_to_rounding`]).
+    #[inline]
+    fn same(&self, held: &Inputs) -> bool {
+        self.vars.inputs.same_to_rounding(held)
     }
 }

@@ -1,0 +1,184 @@
+//! USMContact's answers to the shell's Co-Simulation step
+//! (`fmi2_shell::cosim::do_step` on [`cosim::SolverStep`], which does the
+//! rest): the rotor's three states (9), (10) go to the solver with the
+//! energies as its quadratures, the carrier phase θ follows its closed form
+//! beside them (`physics::excitation::PhaseLaw`), and what only this model
+//! knows — its refusals, the carrier's anchor, the step cap over the
+//! ripple, the budgets, the powers over a hold, its words.
+#![forbid(unsafe_code)]
+use fmi2_shell::cosim::{self, HoldStep, StepPlan};
+use fmi2_shell::{CallResult, Failure, Model as _};
+
+use super::rhs::{RotorRhs, StepCourse};
+use super::variables::{Energy, N_ENERGY};
+use super::vars::{input, state};
+use super::{at_held_inputs, ContactLaw, Inputs, Rotor, UsmContact, N_ROTOR, PHASE_SPAN};
+use crate::solver::{Integrator, SolverError};
+
+/// The work budget of one doStep, in solver step attempts, whatever its
+/// length: beyond it the step ends with fmi2Discard at the last accepted
+/// point. Each attempt costs 4 to 8 contact evaluations; 20 000 attempts keep
+/// a doStep well under a second on a slow machine (see the README's
+/// Reliability section) and still cover about 800 carrier periods with the
+/// ripple resolved (about 25 attempts per period at the default tolerance),
+/// 18 ms at 45 kHz.
+pub const STEP_BUDGET: u64 = 20_000;
+
+/// The work budget of one doStep in work units (`solver::Rhs::work`: one
+/// per evaluation and Jacobian, plus the period averages' contact
+/// evaluations and the compliant law's charge, `physics::law`), as
+/// USMDrive's (`usm_drive_physics::step::WORK_BUDGET`): at most about
+/// half a second in release where each evaluation is a quadrature.
+pub const WORK_BUDGET: u64 = 2_500_000;
+
+/// `rhs` as a plain function, whose Jacobian the solver takes by
+/// differences (the steady hold's restored test has always done so).
+fn without_jacobian(mut rhs: RotorRhs<'_>) -> impl FnMut(f64, &Rotor) -> Rotor + '_ {
+    use crate::solver::Rhs;
+    move |t, x| rhs.f(t, x)
+}
+
+impl UsmContact {
+    /// Whether `steady_under` of a deserialised state still holds: the same
+    /// inputs, a right-hand side constant in time, and the states within
+    /// `STEADY_TOLERANCE` of a stable equilibrium ([`cosim::hold_stands`]).
+    pub(super) fn steady_hold_holds(&self) -> bool {
+        let v = &self.vars;
+        cosim::hold_stands(
+            &self.solver,
+            self.steady_under.as_ref(),
+            |held| v.inputs.same_to_rounding(held),
+            !v.ripples() && !v.rates.active,
+            || without_jacobian(v.course(v.phase_law())),
+            (v.time, &v.rotor_states()),
+        )
+    }
+
+    /// Re-anchors the held-f_s phase law θ = θ_a + ω_s (t − t_a) at `t0`,
+    /// with θ reduced modulo 2π, when f_s changed (the old law no longer
+    /// holds), when f_s follows its derivatives (the law starts from θ(t0)
+    /// each step), or when θ − θ_a has grown past [`PHASE_SPAN`]. A run
+    /// with f_s held keeps θ = ω_s t bit for bit up to that span.
+    fn anchor_phase(&mut self, t0: f64) {
+        let v = &mut self.vars;
+        let th = v.x[state::theta];
+        if v.anchor_stale
+            || v.rates.d[input::f_s] != [0.0; 2]
+            || (th - v.anchor.0).abs() > PHASE_SPAN
+        {
+            let reduced = th.rem_euclid(std::f64::consts::TAU);
+            v.x[state::theta] = reduced;
+            v.anchor = (reduced, t0);
+            v.anchor_stale = false;
+            self.invalidate();
+        }
+    }
+}
+
+impl cosim::SolverStep<N_ROTOR, N_ENERGY> for UsmContact {
+    type Inputs = Inputs;
+    type Source<'a> = StepCourse<'a>;
+
+    /// The law's refusals of inputs set since the last step, the carrier
+    /// phase anchored at `t0`, and the plan: over a rippling right-hand
+    /// side no step longer than `PhaseLaw::ripple_step` (an eighth of the
+    /// shortest carrier period in the step), the fixed budgets whatever f_s
+    /// and h are; no hold kept or set while an input follows derivatives,
+    /// none set while the right-hand side ripples.
+    #[inline]
+    fn begin_step(&mut self, t0: f64, h: f64) -> CallResult<HoldStep<Inputs>> {
+        self.vars.check_law_now().map_err(Failure::Error)?;
+        self.anchor_phase(t0);
+        // Inputs may have changed the regime since the last step.
+        let ripples = self.vars.ripples();
+        let t1 = t0 + h;
+        let max_step = match ripples {
+            true => self.vars.phase_law().ripple_step(t0, t1),
+            false => f64::INFINITY,
+        };
+        Ok(HoldStep {
+            plan: StepPlan {
+                t0,
+                t1,
+                max_step,
+                budget: STEP_BUDGET,
+                work: WORK_BUDGET,
+            },
+            h,
+            inputs: self.vars.inputs,
+            time_invariant: !self.vars.rates.active,
+            constant_rhs: !ripples,
+        })
+    }
+
+    #[inline]
+    fn solver_states(&self) -> (Rotor, Option<Energy>) {
+        let v = &self.vars;
+        (
+            v.rotor_states(),
+            v.params.integrate_energies.then_some(v.energy),
+        )
+    }
+
+    #[inline]
+    fn parts(
+        &mut self,
+    ) -> (
+        &mut Integrator<N_ROTOR>,
+        &mut Option<Inputs>,
+        StepCourse<'_>,
+    ) {
+        let law = self.vars.phase_law();
+        let course = StepCourse {
+            vars: &self.vars,
+            law,
+        };
+        (&mut self.solver, &mut self.steady_under, course)
+    }
+
+    /// The rotor's states and energies, θ on the step's phase law.
+    #[inline]
+    fn reach(&mut self, t: f64, x: &Rotor, q: Option<&Energy>) {
+        let law = self.vars.phase_law();
+        self.vars.x[..N_ROTOR].copy_from_slice(x);
+        if let Some(q) = q {
+            self.vars.energy = *q;
+        }
+        self.vars.x[state::theta] = law.theta(t);
+        self.vars.time = t;
+        self.invalidate();
+    }
+
+    /// The energies grow by the powers times the step: over a held steady
+    /// state the powers are constant (the states, the inputs and the
+    /// right-hand side are). They are evaluated at the carrier phase θ = 0,
+    /// not at the current θ: a hold needs a right-hand side constant in
+    /// time, so θ changes them only in their last bits (the ideal wave's
+    /// ŵ² (sin² θ + cos² θ)), but those bits would make the cache depend on
+    /// the θ at which it was filled, which no FMU state holds. At θ = 0
+    /// they are a function of the serialised state alone (the held inputs,
+    /// the rotor's states and the parameters), so a deserialised state,
+    /// whose cache is empty, integrates the same bits as the one in memory.
+    fn grow_held(&mut self, q: &mut Energy, h: f64) -> CallResult {
+        let x = self.vars.rotor_states();
+        let held = self.steady_under.unwrap_or(self.vars.inputs);
+        let (vars, memo) = (&self.vars, &mut self.average.0);
+        self.held_powers.0.grow((held, x), q, h, || {
+            let mut at_zero = vars.clone();
+            at_zero.x[state::theta] = 0.0;
+            let e = at_held_inputs(&mut at_zero, Some(held), |v| v.evaluate_memo(memo))
+                .map_err(Failure::Error)?;
+            Ok(e.powers(x[state::omega_R], held.m_l))
+        })
+    }
+
+    fn settled_words(&self, x: &Rotor) -> String {
+        format!("omega_R = {} rad/s", x[state::omega_R])
+    }
+
+    fn stop_words(&self, e: &SolverError) -> Option<String> {
+        (self.vars.params.contact_law == ContactLaw::Compliant).then(|| format!(
+            "{e} (the compliant layer, contact_law = 2, has no answer at a trial state of the step: docs/contact-model.md section 11.8)"
+        ))
+    }
+}
