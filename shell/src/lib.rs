@@ -57,6 +57,7 @@ pub mod machine;
 /// physics crate can use without FMI.
 pub use usm_memo as memo;
 mod number;
+pub mod record;
 pub mod sensitivity;
 pub mod stability;
 pub mod state_check;
@@ -68,6 +69,7 @@ pub use instance::{Experiment, Instance, Snapshot};
 pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
 pub use number::{step_that_fits, Num};
+pub use record::{Described, InstanceRecord};
 pub use state_check::StateView;
 pub use state_map::StateMap;
 pub use variables::{
@@ -189,12 +191,50 @@ pub trait Model:
         Ok(())
     }
 
-    /// The value of `v` now.
-    fn get(&mut self, v: Self::Var) -> Result<Value, String>;
+    /// The instance record of the description (the generated
+    /// `vars::Record`: parameters, inputs, input derivatives, start values,
+    /// states, time, integrals), if the model holds one: the defaults of
+    /// [`get`](Self::get), [`set`](Self::set) and
+    /// [`state_view`](Self::state_view) stand on it. Written with
+    /// [`time`](Self::time) and [`state_mut`](Self::state_mut) by
+    /// [`record_access!`]; the default, `None`: the model writes those
+    /// itself.
+    fn record(&self) -> Option<&dyn InstanceRecord<Var = Self::Var>> {
+        None
+    }
+
+    /// [`record`](Self::record), mutably.
+    fn record_mut(&mut self) -> Option<&mut dyn InstanceRecord<Var = Self::Var>> {
+        None
+    }
+
+    /// The value of `v` now. The default: a parameter's or an input's field
+    /// of the [`record`](Self::record); a model overrides it for what it
+    /// computes (asking the record first, which needs no evaluation).
+    fn get(&mut self, v: Self::Var) -> Result<Value, String> {
+        self.record()
+            .and_then(|r| r.held_value(v))
+            .ok_or_else(|| format!("{}: the model computes no value for it", v.info().name))
+    }
 
     /// Sets `v` to a value that passed every check; the shell has decided
-    /// that `v` may be set in the current mode.
-    fn set(&mut self, v: Self::Var, value: Value);
+    /// that `v` may be set in the current mode. The default: where the
+    /// description places it in the [`record`](Self::record_mut)
+    /// ([`InstanceRecord::set_described`]), then the model's own
+    /// consequences, [`after_set`](Self::after_set).
+    fn set(&mut self, v: Self::Var, value: Value) {
+        if let Some(record) = self.record_mut() {
+            let described = record.set_described(v, value);
+            self.after_set(v, described);
+        }
+    }
+
+    /// What the default [`set`](Self::set) does after the record set `v`
+    /// (`described`: what it set). The default: the caches dropped
+    /// ([`invalidate`](Self::invalidate)).
+    fn after_set(&mut self, _v: Self::Var, _described: Described) {
+        self.invalidate();
+    }
 
     /// fmi2EnterInitializationMode, with the experiment's set-up. The
     /// default: the model's time at the experiment's start
@@ -267,9 +307,12 @@ pub trait Model:
     /// The states, their start values and the integrals of this FMU state
     /// in `interface`, for the shell's generic checks from the description
     /// ([`state_check`]), which run before [`validate`](Self::validate).
-    /// The default, `None`: the model checks them itself.
-    fn state_view(&self, _interface: Interface) -> Option<StateView<'_>> {
-        None
+    /// The default: those of the [`record`](Self::record), its integrals
+    /// integrated in Co-Simulation only ([`record::co_simulation_view`]);
+    /// `None` without a record: the model checks them itself.
+    fn state_view(&self, interface: Interface) -> Option<StateView<'_>> {
+        self.record()
+            .map(|r| record::co_simulation_view(r, interface))
     }
 
     /// The model's part of the one validation of an FMU state that

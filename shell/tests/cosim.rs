@@ -36,11 +36,11 @@ fn a_discarded_step_leaves_the_instance_at_its_last_accepted_point() {
     // a retry from the saved state with a shorter step goes on exactly
     assert_eq!(i.restore(&saved), Ok(()));
     assert_eq!(i.do_step(0.5, 0.25), Ok(()));
-    let x = i.model().x;
+    let x = i.model().x();
     let mut j = running(1.0);
     assert_eq!(j.do_step(0.0, 0.5), Ok(()));
     assert_eq!(j.do_step(0.5, 0.25), Ok(()));
-    assert_eq!(j.model().x.to_bits(), x.to_bits());
+    assert_eq!(j.model().x().to_bits(), x.to_bits());
     assert_eq!(i.model().time(), 0.75);
 }
 

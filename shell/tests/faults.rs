@@ -25,10 +25,10 @@ pub struct Faulty(Dahlquist);
 impl Faulty {
     /// Panics under u = 13; under u = 42 gives NaN instead of `x`.
     fn fault(&self, what: &str, x: f64) -> f64 {
-        if self.0.u == PANICS {
+        if self.0.vars.inputs.u == PANICS {
             panic!("the model's {what} panics");
         }
-        if self.0.u == NAN {
+        if self.0.vars.inputs.u == NAN {
             f64::NAN
         } else {
             x

@@ -20,19 +20,9 @@ pub fn emit_access(c: &mut String, _d: &Description) {
     let _ = writeln!(
         c,
         "
-/// What [`Var::set_described`] set.
-#[allow(dead_code)]
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Described {{
-    /// A parameter's field of `Parameters`.
-    Parameter,
-    /// An input's field of `Inputs`, its slot.
-    Input(usize),
-    /// The start value of state k (the states reset to their starts).
-    StateStart(usize),
-    /// Nothing: the variable is neither a parameter, an input nor a state.
-    Other,
-}}
+/// What [`Var::set_described`] set (`fmi2_shell::Described`, of its `InstanceRecord`).
+#[allow(unused_imports)]
+pub use fmi2_shell::Described;
 
 impl Var {{
     /// This variable's value where the description places it: a parameter's or an

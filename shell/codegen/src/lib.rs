@@ -10,7 +10,11 @@
 //! parameter and per input, their start values, get and set by `Var`, and
 //! the inputs' slots, and the one getter and setter dispatch by where the
 //! description places a variable (module `emit_access`: `Var::value`,
-//! `Var::set_described`); and the directional derivatives (module
+//! `Var::set_described`), the instance record on them (module
+//! `emit_record`: `Record<O>`, parameters, inputs, input derivatives where
+//! canInterpolateInputs, the model's own fields `O` flattened beside them,
+//! start values, states, time, integrals, with `fmi2_shell::InstanceRecord`);
+//! and the directional derivatives (module
 //! `emit_directional`): the rows of ModelStructure (`UNKNOWNS`,
 //! `INTEGRALS`), `Direction`, and `directional_rows`, the one dispatch of
 //! fmi2GetDirectionalDerivative onto a model's rows. A build.rs may declare
@@ -25,6 +29,7 @@ mod emit;
 mod emit_access;
 mod emit_directional;
 mod emit_mapped;
+mod emit_record;
 mod emit_state_map;
 mod emit_typed;
 mod parse;

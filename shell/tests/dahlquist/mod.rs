@@ -27,14 +27,12 @@ pub mod vars {
 }
 use vars::Var;
 
+/// The test model: its instance record (generated from the description,
+/// `vars::Record`: λ, u with its derivatives, x's start, x, time) and
+/// nothing of its own.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Dahlquist {
-    pub t: f64,
-    pub lambda: f64,
-    pub u: f64,
-    pub x: f64,
-    /// du/dt from fmi2SetRealInputDerivatives (0 after fmi2SetReal of u).
-    pub du: f64,
+    pub vars: vars::Record,
 }
 
 /// φ1(z) = (e^z − 1)/z, 1 at z = 0.
@@ -61,9 +59,19 @@ pub fn phi2(z: f64) -> f64 {
 }
 
 impl Dahlquist {
-    /// dx/dt = λ x + u.
+    /// dx/dt = λ x + u, u along its derivative now.
     pub fn rate(&self) -> f64 {
-        self.lambda * self.x + self.u
+        self.lambda() * self.x() + self.vars.inputs_now().u
+    }
+
+    /// The state x.
+    pub fn x(&self) -> f64 {
+        self.vars.x[vars::state::x]
+    }
+
+    /// λ.
+    pub fn lambda(&self) -> f64 {
+        self.vars.params.lambda
     }
 }
 
@@ -75,25 +83,11 @@ impl fmi2_shell::Model for Dahlquist {
 
     const DESCRIPTION: &'static ModelDescription = &vars::DESCRIPTION;
 
+    fmi2_shell::record_access!(vars);
+
     fn from_start_values() -> Self {
-        let start = |v: Var| v.info().start.unwrap_or(0.0);
         Dahlquist {
-            t: 0.0,
-            lambda: start(Var::lambda),
-            u: start(Var::u),
-            x: start(Var::x),
-            du: 0.0,
-        }
-    }
-
-    fn time(&self) -> f64 {
-        self.t
-    }
-
-    fn state_mut(&mut self) -> fmi2_shell::StateMut<'_> {
-        fmi2_shell::StateMut {
-            time: &mut self.t,
-            x: std::slice::from_mut(&mut self.x),
+            vars: vars::Record::from_start_values(),
         }
     }
 
@@ -101,27 +95,21 @@ impl fmi2_shell::Model for Dahlquist {
         Ok(())
     }
 
+    /// λ from the record; u as it stands now along its derivative (where
+    /// a step left it); x, its rate and time.
     fn get(&mut self, v: Var) -> Result<Value, String> {
-        Ok(Value::Real(match v {
-            Var::time => self.t,
-            Var::lambda => self.lambda,
-            Var::u => self.u,
-            Var::x | Var::y => self.x,
-            Var::der_x => self.rate(),
-        }))
-    }
-
-    fn set(&mut self, v: Var, value: Value) {
-        let x = value.as_f64();
-        match v {
-            Var::lambda => self.lambda = x,
-            Var::u => {
-                self.u = x;
-                self.du = 0.0;
-            }
-            Var::x => self.x = x,
-            Var::time | Var::der_x | Var::y => unreachable!("{v:?} is not settable"),
+        if v == Var::u {
+            return Ok(Value::Real(self.vars.inputs_now().u));
         }
+        if let Some(value) = self.vars.held_value(v) {
+            return Ok(value);
+        }
+        Ok(Value::Real(match v {
+            Var::time => self.vars.time,
+            Var::x | Var::y => self.x(),
+            Var::der_x => self.rate(),
+            Var::lambda | Var::u => unreachable!("{v:?} is in the record"),
+        }))
     }
 
     fn enter_initialization(&mut self, _exp: &Experiment) -> Result<(), String> {
@@ -142,17 +130,17 @@ impl fmi2_shell::Model for Dahlquist {
     }
 
     fn do_step(&mut self, t0: f64, h: f64, _log: &Logger) -> CallResult {
-        let z = self.lambda * h;
-        let x = z.exp() * self.x + h * phi1(z) * self.u + h * h * phi2(z) * self.du;
+        let z = self.lambda() * h;
+        let (u, du) = (self.vars.inputs_now().u, self.vars.rates.rate(0, t0));
+        let x = z.exp() * self.x() + h * phi1(z) * u + h * h * phi2(z) * du;
         if !x.is_finite() {
             return Err(Failure::Discard(format!(
                 "x would be {x:?} at t = {:?} (lambda h = {z:?}); the state stays at t = {t0:?}",
                 t0 + h
             )));
         }
-        self.x = x;
-        self.u += self.du * h;
-        self.t = t0 + h;
+        self.vars.x[vars::state::x] = x;
+        self.vars.time = t0 + h;
         Ok(())
     }
 
@@ -172,45 +160,29 @@ impl fmi2_shell::Model for Dahlquist {
         Ok(())
     }
 
-    /// Its one state is its own start value before initialisation (the
-    /// setter sets x itself); no integrals.
-    fn state_view(&self, _interface: Interface) -> Option<fmi2_shell::StateView<'_>> {
-        let x = std::slice::from_ref(&self.x);
-        Some(fmi2_shell::StateView {
-            x,
-            start: x,
-            integrals: &[],
-            integrating: false,
-            integrated_where: "nowhere",
-        })
-    }
-
-    /// x is the shell's ([`Self::state_view`]).
+    /// x, its start and the time are the shell's (the record's
+    /// `state_view`, the trait's default); u's derivative is the model's.
     fn validate(
         &mut self,
         _exp: &Experiment,
         _mode: Mode,
-        _interface: Interface,
+        interface: Interface,
     ) -> Result<(), String> {
-        for (name, v) in [("t", self.t), ("du", self.du)] {
-            if !v.is_finite() {
-                return Err(format!("{name} = {v:?} is not finite"));
-            }
+        let cs = interface == Interface::CoSimulation;
+        let names = |k: usize| vars::INPUTS[k].info().name;
+        self.vars.rates.check_at(self.vars.time, cs, names)
+    }
+
+    fn set_input_derivative(&mut self, v: Var, order: i32, value: f64) {
+        if let Some(k) = vars::Inputs::slot(v) {
+            let t = self.vars.time;
+            self.vars.rates.set(k, order as usize, value, t);
         }
-        Ok(())
     }
 
-    fn set_input_derivative(&mut self, _v: Var, _order: i32, value: f64) {
-        self.du = value;
-    }
-
-    /// u over the step from the current time t0: u + u′ (t − t0).
+    /// u along its derivative from the time it was set: u + u′ (t − t_ref).
     fn input_polynomial(&self, v: Var) -> Option<fmi2_shell::Polynomial> {
-        (v == Var::u).then_some(fmi2_shell::Polynomial {
-            u: self.u,
-            d: [self.du, 0.0],
-            t_ref: self.t,
-        })
+        self.vars.inputs.polynomial(&self.vars.rates, v)
     }
 
     fn output_derivative(&mut self, _v: Var, _order: i32) -> Result<f64, String> {
@@ -219,7 +191,7 @@ impl fmi2_shell::Model for Dahlquist {
 
     /// Forward Euler's limit on dx/dt = λ x: 2/|λ| for λ < 0.
     fn explicit_step_limit(&mut self) -> Option<f64> {
-        fmi2_shell::stability::forward_euler_limit([(self.lambda, 0.0)])
+        fmi2_shell::stability::forward_euler_limit([(self.lambda(), 0.0)])
     }
 
     /// The rows of the description's UNKNOWNS, [der(x), y]: the Jacobian
@@ -234,7 +206,7 @@ impl fmi2_shell::Model for Dahlquist {
     ) -> Result<(), String> {
         vars::directional_rows(unknown, known, dv_known, dv_unknown, |d, _| {
             let (dx, du) = (d.dx[vars::state::x], d.du[vars::input::u]);
-            Ok([self.lambda * dx + du, dx])
+            Ok([self.lambda() * dx + du, dx])
         })
     }
 }

@@ -215,12 +215,12 @@ fn forged_states_are_refused_by_deserialise_and_set_alike() {
         ),
         (
             "a parameter past its max",
-            Box::new(|s| s.model.lambda = 1e3),
+            Box::new(|s| s.model.vars.params.lambda = 1e3),
             vec!["lambda = 1000.0", "maximum 100.0"],
         ),
         (
             "an input past its min",
-            Box::new(|s| s.model.u = -2e6),
+            Box::new(|s| s.model.vars.inputs.u = -2e6),
             vec!["u = -2000000.0", "minimum"],
         ),
         (

@@ -1,0 +1,105 @@
+//! [`Description`] → `Record<O>`, the instance record every model held by
+//! hand: the parameters, the inputs, their Co-Simulation derivatives where
+//! the description says canInterpolateInputs (`rates`), the model's own
+//! fields `O` (flattened, so that they serialise beside the others as one
+//! object: a state written before the record was generated reads back),
+//! the states' start values (`start_x`), the states (`x`), the time and the
+//! integrals (`energy`: the description's `INTEGRALS`, in these models
+//! energies); its start values, its getter and setter of the described
+//! variables (`Var::value`, `Var::set_described`, an input's set dropping
+//! its derivatives), and `fmi2_shell::InstanceRecord`, on which the
+//! `Model` trait's defaults stand.
+use std::fmt::Write as _;
+
+use crate::Description;
+
+/// `Record<O>` with its methods and its `fmi2_shell::InstanceRecord`.
+pub fn emit_record(c: &mut String, d: &Description) {
+    let rates = d.can_interpolate_inputs;
+    let (field, start, reset, now) = if rates {
+        (
+            "    /// The input derivatives of Co-Simulation, by input slot (the shell's\n\
+             \x20   /// policy, `fmi2_shell::inputs`).\n\
+             \x20   pub rates: fmi2_shell::InputRates<N_INPUTS>,\n",
+            "rates: Default::default(), ",
+            " if let Described::Input(k) = d { self.rates.reset(k); }",
+            "self.inputs.at(&self.rates, self.time)",
+        )
+    } else {
+        ("", "", "", "self.inputs")
+    };
+    let _ = writeln!(
+        c,
+        "
+/// The instance record of modelDescription.xml: everything it describes of
+/// one instance, and the model's own fields `own` beside them (flattened:
+/// one serialised object).
+#[allow(dead_code)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Record<O = ()> {{
+    pub params: Parameters,
+    pub inputs: Inputs,
+{field}    /// The model's own fields.
+    #[serde(flatten)]
+    pub own: O,
+    /// The states' start values (set before initialisation).
+    pub start_x: [f64; N_STATES],
+    /// The continuous states, in the order of [`STATES`] (index with `state`).
+    pub x: [f64; N_STATES],
+    pub time: f64,
+    /// The integrals ([`INTEGRALS`]), by index (`Var::integral`).
+    #[serde(default)]
+    pub energy: [f64; N_INTEGRALS],
+}}
+
+#[allow(dead_code)]
+impl<O: Default> Record<O> {{
+    /// Every variable at its start value in modelDescription.xml, time 0,
+    /// the model's own fields at their `Default`.
+    pub fn from_start_values() -> Self {{
+        let start = |v: Var| v.info().start.unwrap_or(0.0);
+        let x = STATES.map(start);
+        Record {{ params: Parameters::from_start_values(), inputs: Inputs::from_start_values(), {start}own: O::default(), start_x: x, x, time: 0.0, energy: INTEGRALS.map(start) }}
+    }}
+}}
+
+impl<O: Default> Default for Record<O> {{ fn default() -> Self {{ Self::from_start_values() }} }}
+
+#[allow(dead_code)]
+impl<O> Record<O> {{
+    /// The inputs at the current time (along their derivatives, if any is set).
+    #[inline]
+    pub fn inputs_now(&self) -> Inputs {{ {now} }}
+
+    /// The value of `v` where the description places it ([`Var::value`]): `dx`
+    /// the state derivatives now, `computed` what the model computes.
+    #[inline]
+    pub fn value(&self, v: Var, dx: &[f64], computed: impl FnOnce(Computed) -> f64) -> fmi2_shell::Value {{
+        v.value(&self.params, &self.inputs, (self.time, &self.x[..], dx, &self.energy[..]), computed)
+    }}
+
+    /// The value of `v` if it is a parameter or an input: no evaluation.
+    #[inline]
+    pub fn held_value(&self, v: Var) -> Option<fmi2_shell::Value> {{ self.params.get(v).or_else(|| self.inputs.get(v)) }}
+
+    /// Sets `v` to a checked `value` where the description places it
+    /// ([`Var::set_described`]; an input's derivatives dropped); what it set.
+    #[allow(clippy::let_and_return)]
+    pub fn set(&mut self, v: Var, value: fmi2_shell::Value) -> Described {{
+        let d = v.set_described(value, &mut self.params, &mut self.inputs, &mut self.start_x, &mut self.x);{reset}
+        d
+    }}
+}}
+
+impl<O> fmi2_shell::InstanceRecord for Record<O> {{
+    type Var = Var;
+    fn time(&self) -> f64 {{ self.time }}
+    fn state_mut(&mut self) -> fmi2_shell::StateMut<'_> {{ fmi2_shell::StateMut {{ time: &mut self.time, x: &mut self.x }} }}
+    fn state_view(&self, integrating: bool, integrated_where: &'static str) -> fmi2_shell::StateView<'_> {{
+        fmi2_shell::StateView {{ x: &self.x, start: &self.start_x, integrals: &self.energy, integrating, integrated_where }}
+    }}
+    fn held_value(&self, v: Var) -> Option<fmi2_shell::Value> {{ Record::held_value(self, v) }}
+    fn set_described(&mut self, v: Var, value: fmi2_shell::Value) -> Described {{ self.set(v, value) }}
+}}"
+    );
+}
