@@ -252,6 +252,7 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn exit_initialization_mode(&mut self) -> CallResult {
+        crate::rules::check_parameters(&mut self.s.model)?;
         self.s
             .model
             .exit_initialization(&self.s.experiment, &self.log)?;
@@ -600,6 +601,11 @@ impl<M: Model> Instance<M> {
         Self::check_settable_values(&mut s.model).map_err(bad)?;
         if let Some(view) = s.model.state_view(s.interface) {
             crate::state_check::check(M::description(), &view, s.mode, s.interface)
+                .and_then(|()| crate::rules::check_integrals(M::DESCRIPTION, M::RULES, &view))
+                .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
+        }
+        if !crate::state_check::before_initialisation(s.mode) {
+            crate::rules::check_parameters(&mut s.model)
                 .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
         }
         s.model.invalidate();

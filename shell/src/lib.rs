@@ -57,6 +57,7 @@ pub mod machine;
 /// physics crate can use without FMI.
 pub use usm_memo as memo;
 mod number;
+pub mod rules;
 pub mod sensitivity;
 pub mod stability;
 pub mod state_check;
@@ -68,6 +69,7 @@ pub use instance::{Experiment, Instance, Snapshot};
 pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
 pub use number::{step_that_fits, Num};
+pub use rules::Rule;
 pub use state_check::StateView;
 pub use state_map::StateMap;
 pub use variables::{
@@ -188,6 +190,13 @@ pub trait Model:
     fn check(_v: Self::Var, _value: Value) -> Result<(), String> {
         Ok(())
     }
+
+    /// The rules of its variables beyond each one's min/max, declared once
+    /// as data (its generated `vars::RULES`) and checked by the shell
+    /// ([`rules`]: a combination of parameters at
+    /// fmi2ExitInitializationMode, before [`exit_initialization`](Self::exit_initialization),
+    /// and in a restored state; a loss that only grows). The default: none.
+    const RULES: &'static [Rule] = &[];
 
     /// The value of `v` now.
     fn get(&mut self, v: Self::Var) -> Result<Value, String>;
