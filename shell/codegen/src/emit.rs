@@ -104,6 +104,12 @@ fn states(c: &mut String, d: &Description) {
         "Index of each derivative in the derivative vector.",
         pairs.iter().map(|&(der, _)| v(der)),
     );
+    index_module(
+        c,
+        "integral",
+        "Index of each integral (`INTEGRALS`, the outputs with `dependencies=\"\"`).",
+        integrals(d),
+    );
     let arms = |of: &dyn Fn(&(usize, usize)) -> usize| -> String {
         pairs
             .iter()
@@ -131,6 +137,14 @@ fn states(c: &mut String, d: &Description) {
             v(der).ident
         );
     }
+}
+
+/// The integrals (outputs with `dependencies=""`), in the XML's order.
+pub fn integrals(d: &Description) -> impl Iterator<Item = &Variable> {
+    d.outputs
+        .iter()
+        .filter(|u| u.dependencies_given && u.dependencies.is_empty())
+        .map(|u| &d.variables[u.index - 1])
 }
 
 fn index_module<'a>(

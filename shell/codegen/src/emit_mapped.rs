@@ -25,7 +25,10 @@
 //!   ones the model computes itself, named in build.rs, their item of the
 //!   generated enum `OwnNAME` (camel case), matched by the model; a record whose
 //!   fields do not all follow that rule names the others' fields
-//!   ([`crate::Build::computed_record_with`]: `kx_0` → `kx0`).
+//!   ([`crate::Build::computed_record_with`]: `kx_0` → `kx0`); the rates
+//!   of the integrals ([`crate::Build::integral_rates`]): the rate `P_s` (or
+//!   `p_s`) of the integral `E_s` as `field[integral::E_s]`, an array of
+//!   the record indexed by the generated index of the integrals.
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 
@@ -256,6 +259,66 @@ impl Computed {{
 }}"
     );
     Ok(())
+}
+
+/// The computed variable whose rate integral `E_s` gives: `P_s` or `p_s`
+/// (None for an integral of no computed variable: a jump, E_retune say).
+fn rate_of<'a>(vars: &[&'a Variable], integral: &Variable) -> Result<Option<&'a Variable>, String> {
+    let Some(stem) = integral.name.strip_prefix("E_") else {
+        return Ok(None);
+    };
+    let mut rates = vars.iter().filter(|v| {
+        v.name
+            .strip_prefix("P_")
+            .or_else(|| v.name.strip_prefix("p_"))
+            == Some(stem)
+    });
+    match (rates.next(), rates.next()) {
+        (Some(_), Some(_)) => Err(format!(
+            "integral rates: both P_{stem} and p_{stem} would be the rate of {}",
+            integral.name
+        )),
+        (rate, _) => Ok(rate.copied()),
+    }
+}
+
+/// `r` with the fields [`crate::Build::integral_rates`] declares for its
+/// method: each rate of an integral `E_s` as `field[integral::E_s]`
+/// (a field declared by name stays the declared one).
+pub fn with_integral_rates(
+    d: &Description,
+    r: &ComputedRecord,
+    rates: &[(String, String)],
+) -> Result<ComputedRecord, String> {
+    let mut r = r.clone();
+    let vars = computed_variables(d);
+    for (_, field) in rates.iter().filter(|(m, _)| m == &r.method) {
+        for integral in crate::emit::integrals(d) {
+            let Some(rate) = rate_of(&vars, integral)? else {
+                continue;
+            };
+            let declared = r.fields.iter().any(|(n, _)| n == &rate.name);
+            if !declared && !r.except.contains(&rate.name) {
+                let entry = format!("{field}[integral::{}]", integral.ident);
+                r.fields.push((rate.name.clone(), entry));
+            }
+        }
+    }
+    Ok(r)
+}
+
+/// Every [`crate::Build::integral_rates`] names a declared computed record.
+pub fn check_integral_rates(
+    records: &[ComputedRecord],
+    rates: &[(String, String)],
+) -> Result<(), String> {
+    match rates
+        .iter()
+        .find(|(m, _)| !records.iter().any(|r| &r.method == m))
+    {
+        Some((m, _)) => Err(format!("integral rates of {m}: no computed record {m}")),
+        None => Ok(()),
+    }
 }
 
 #[cfg(test)]

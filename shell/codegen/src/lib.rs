@@ -19,12 +19,17 @@
 //! onto one struct per index, a selector onto the physics' enum, named
 //! variables onto one struct), and the state maps of a union state vector
 //! (module `emit_state_map`: per item of a selector, its formulation's
-//! states in the physics' order as an `fmi2_shell::StateMap`).
+//! states in the physics' order as an `fmi2_shell::StateMap`), the
+//! computed variables that are the rates of integrals as entries of an
+//! array indexed by the generated `integral::` index
+//! ([`Build::integral_rates`]), and the validation rules as data (module
+//! `emit_rules`: `RULES`, checked by the shell's `fmi2_shell::rules`).
 
 mod emit;
 mod emit_access;
 mod emit_directional;
 mod emit_mapped;
+mod emit_rules;
 mod emit_state_map;
 mod emit_typed;
 mod parse;
@@ -142,6 +147,10 @@ pub struct Build {
     computed_records: Vec<emit_mapped::ComputedRecord>,
     /// The declarations of [`Build::state_map`].
     state_maps: Vec<emit_state_map::Declared>,
+    /// The declarations of [`Build::requires`] and [`Build::grows`].
+    rules: Vec<emit_rules::Declared>,
+    /// The declarations of [`Build::integral_rates`]: (method, array field).
+    integral_rates: Vec<(String, String)>,
 }
 
 impl Build {
@@ -222,6 +231,47 @@ impl Build {
         self
     }
 
+    /// A rule of the parameters (`fmi2_shell::Rule::Requires`): with the
+    /// parameter `when` at `item`, the parameter `needs` must be at
+    /// `needed` (a selector's items by name, an Integer's or Boolean's value
+    /// as a number: "1"); `why` completes the shell's standard message
+    /// "`when` = k (item) needs `needs` = j (needed): `why`".
+    pub fn requires(
+        mut self,
+        (when, item): (&str, &str),
+        (needs, needed): (&str, &str),
+        why: &str,
+    ) -> Self {
+        self.rules.push(emit_rules::Declared::Requires {
+            when: (when.into(), item.into()),
+            needs: (needs.into(), needed.into()),
+            why: why.into(),
+        });
+        self
+    }
+
+    /// The integrals `names` only grow (a ledger's losses,
+    /// `fmi2_shell::Rule::Grows`): a restored state with one negative
+    /// beyond rounding is refused by the shell.
+    pub fn grows(mut self, names: &[&str]) -> Self {
+        let rules = names
+            .iter()
+            .map(|n| emit_rules::Declared::Grows(n.to_string()));
+        self.rules.extend(rules);
+        self
+    }
+
+    /// The computed variables that are the rates of the description's
+    /// integrals as entries of the array `field` of the record of
+    /// [`Build::computed_record`] `method`, indexed by the generated
+    /// `integral::E_s`: the rate of the integral `E_s` is the computed
+    /// variable `P_s` (or `p_s`), `e.field[integral::E_s]` (USMDrive's
+    /// powers by ledger term, `P_copper` → `powers[integral::E_copper]`).
+    pub fn integral_rates(mut self, method: &str, field: &str) -> Self {
+        self.integral_rates.push((method.into(), field.into()));
+        self
+    }
+
     /// Writes `$OUT_DIR/variables.rs`, or prints the error and exits with 1.
     pub fn run(&self) {
         let xml_path = &self.xml_path;
@@ -252,8 +302,11 @@ impl Build {
             emit_mapped::emit_record(&mut code, &d, method, ty, names)?;
         }
         for record in &self.computed_records {
-            emit_mapped::emit_computed_record(&mut code, &d, record)?;
+            let record = emit_mapped::with_integral_rates(&d, record, &self.integral_rates)?;
+            emit_mapped::emit_computed_record(&mut code, &d, &record)?;
         }
+        emit_mapped::check_integral_rates(&self.computed_records, &self.integral_rates)?;
+        emit_rules::emit_rules(&mut code, &d, &self.rules)?;
         emit_state_map::emit_state_maps(&mut code, &d, &self.state_maps)?;
         std::fs::write(out, code).map_err(|e| format!("{}: {e}", out.display()))
     }
