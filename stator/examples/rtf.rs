@@ -6,6 +6,11 @@
 //! contact read. Median of 7 runs.
 //!
 //!     cargo run --release -p usm_stator --example rtf
+//!
+//! With `once`, one run of one short case (instantaneous, square wave,
+//! h = 2 us, 2 ms, fed back) for an instruction count:
+//!
+//!     valgrind --tool=callgrind target/release/examples/rtf once
 use fmi2_shell::{Instance, Interface, Logger, Value};
 use std::time::Instant;
 use usm_stator::model::vars::Var;
@@ -65,6 +70,10 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 fn main() {
+    if std::env::args().nth(1).as_deref() == Some("once") {
+        println!("{:.1}", run(1, 1, 2e-6, 2e-3, true));
+        return;
+    }
     println!(
         "formulation  waveform     h        contact  real-time factor (median of 7)  us per step"
     );
