@@ -6,7 +6,7 @@
 //! ([`outputs`]), the stored energy E, the longest step of the exact
 //! propagation ([`exact`]), the Jacobian and the exact input rates, its
 //! eigenvalues ([`stability`]) and one Co-Simulation step ([`Transitions`]).
-use crate::ledger::Energies;
+use crate::ledger::{self, Energies};
 use crate::outputs::{self, Outputs};
 use crate::params::StatorParams;
 use crate::propagate::Transitions;
@@ -103,6 +103,27 @@ impl Formulated {
         }
     }
 
+    /// One Co-Simulation step of `h` in the ledger: E at its start minus
+    /// `e_end`, E at the last step's end (None before any), into
+    /// E_retune ([`ledger::RETUNE`]), then [`Self::propagate`], and E at
+    /// its end into `e_end`. The envelope's E = ¼(…+ ω²(L|Q|² + m|W|²))
+    /// follows a new f_s at the same phasors, a jump the envelope equation
+    /// does not see; the instantaneous E depends on the states alone, so
+    /// it never jumps.
+    pub fn step(
+        &mut self,
+        t: &mut Transitions,
+        p: &StatorParams,
+        (energy, e_end): (&mut Energies, &mut Option<f64>),
+        h: f64,
+    ) {
+        if let Some(end) = *e_end {
+            energy[ledger::RETUNE] += self.stored_energy(p) - end;
+        }
+        self.propagate(t, p, energy, h);
+        *e_end = Some(self.stored_energy(p));
+    }
+
     /// The state after `h` with the inputs held, by exact propagation
     /// ([`Transitions`]), its energies added to `energy`.
     pub fn propagate(
@@ -161,5 +182,69 @@ mod tests {
         }
         // the envelope's E holds ω² (L|Q|² + m|W|²): not the instantaneous one
         assert_ne!(inst.stored_energy(&p), env.stored_energy(&p));
+    }
+
+    /// A step books E's jump since the last step's end as E_retune: the
+    /// envelope's E at a new f_s (the same phasors), none in the
+    /// instantaneous formulation; and E at its end for the next step.
+    #[test]
+    fn a_step_books_the_stored_energys_jump_as_e_retune() {
+        let drive = |f_s| Drive {
+            f_s,
+            v_dc: 120.0,
+            phase_shift: 1.3,
+            v_ratio2: 0.9,
+        };
+        let p = StatorParams::default().with_waveform(Waveform::Fundamental);
+        let x = [0.3, -40.0, 1.1e-6, 0.2, -0.1, 25.0, -0.7e-6, 0.35, 0.9];
+        let coeffs = Coefficients {
+            f_sin: [-200.0, 100.0],
+            f_cos: [-50.0, -20.0],
+        };
+        let env = |f_s| Formulated::Envelope {
+            x,
+            inputs: envelope::Inputs {
+                drive: drive(f_s),
+                coeffs,
+            },
+        };
+        let inst = |f_s| Formulated::Instantaneous {
+            x,
+            inputs: inst::Inputs {
+                drive: drive(f_s),
+                f_d: [-300.0, 150.0],
+            },
+            level: [1.0, -1.0],
+        };
+        let h = 1e-5;
+        for (before, mut after, jumps) in [
+            (env(42e3), env(44e3), true),
+            (inst(42e3), inst(44e3), false),
+        ] {
+            let e_before = before.stored_energy(&p);
+            let e_after = after.stored_energy(&p);
+            let (mut energy, mut e_end) = ([0.0; 7], Some(e_before));
+            let mut moved = after;
+            moved.propagate(&mut Transitions::default(), &p, &mut [0.0; 7], h);
+            after.step(
+                &mut Transitions::default(),
+                &p,
+                (&mut energy, &mut e_end),
+                h,
+            );
+            assert_eq!(energy[ledger::RETUNE], e_after - e_before);
+            assert_eq!(jumps, energy[ledger::RETUNE] != 0.0, "{energy:?}");
+            assert_eq!(after, moved);
+            assert_eq!(e_end, Some(moved.stored_energy(&p)));
+            // before any step (None) nothing is booked
+            let (mut energy, mut e_end) = ([0.0; 7], None);
+            env(44e3).step(
+                &mut Transitions::default(),
+                &p,
+                (&mut energy, &mut e_end),
+                h,
+            );
+            assert_eq!(energy[ledger::RETUNE], 0.0);
+        }
     }
 }

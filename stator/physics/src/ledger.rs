@@ -151,8 +151,13 @@ pub fn form<const N: usize>(x: &Mat<N>, a: &[f64; N], b: &[f64; N]) -> f64 {
 /// copper, dielectric, damping, contact (signs of [`crate::instantaneous::Powers`]),
 /// then the envelope's share of the contact work (0 in the instantaneous
 /// formulation, see [`env_energies`]) and the retuning jumps of the
-/// envelope's stored energy (kept by the model, not by a step).
+/// envelope's stored energy ([`RETUNE`], booked between steps by
+/// [`crate::formulated::Formulated::step`], not by a propagation).
 pub type Energies = [f64; 7];
+
+/// Index of E_retune in [`Energies`]: the jumps of the stored energy E
+/// between one step's end and the next one's start.
+pub const RETUNE: usize = 6;
 
 /// The instantaneous powers of one phase as quadratic forms of its
 /// augmented state (i, u_C, w, ẇ, a, b, F_d), integrated with the Gram

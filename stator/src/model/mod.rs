@@ -69,12 +69,13 @@ impl UsmStator {
         )
     }
 
-    /// The chosen formulation over h by exact propagation
-    /// ([`Transitions`]), its energies into the ledger.
-    fn propagate(&mut self, h: f64) {
+    /// One Co-Simulation step of the chosen formulation over h > 0 by
+    /// exact propagation ([`Transitions`]), its energies and E_retune's
+    /// jump since the last step into the ledger (`Formulated::step`).
+    fn step(&mut self, h: f64) {
         let (v, t) = (&mut self.vars, &mut self.cache.0.transitions);
         let mut f = v.formulated();
-        f.propagate(t, &v.params(), &mut v.energy, h);
+        f.step(t, &v.params(), (&mut v.energy, &mut v.e_end), h);
         v.set_formulated(&f);
     }
 }
@@ -122,17 +123,6 @@ impl UsmStator {
         Failure::Discard(format!(
             "{name} is not finite at the end of a step of {h} s: the inputs drive the stator without bound (a contact coefficient F_d*_cos > 0 feeds the modes energy); {taken}"
         ))
-    }
-
-    /// E at a step's start minus E at the last step's end, into E_retune:
-    /// the envelope's E = ¼(…+ ω²(L|Q|² + m|W|²)) follows a new f_s at
-    /// the same phasors (a jump the envelope equation does not see; the
-    /// instantaneous E depends on the states alone, so it never jumps).
-    fn book_retune(&mut self) {
-        if let Some(end) = self.vars.e_end {
-            let now = self.vars.stored_energy();
-            self.vars.energy[variables::RETUNE] += now - end;
-        }
     }
 }
 
@@ -208,8 +198,7 @@ impl fmi2_shell::Model for UsmStator {
         }
         let before = self.vars.clone();
         if h > 0.0 {
-            self.book_retune();
-            self.propagate(h);
+            self.step(h);
         }
         // the exponentials refuse beyond exact::MAX_EXPONENT_NORM with NaN:
         // checked on the result, so a step costs no norm beforehand
@@ -222,9 +211,6 @@ impl fmi2_shell::Model for UsmStator {
         self.vars.time = t0 + h;
         self.vars.update_levels();
         self.invalidate();
-        if h > 0.0 {
-            self.vars.e_end = Some(self.vars.stored_energy());
-        }
         Ok(())
     }
 

@@ -36,8 +36,6 @@ const _: () = assert!(matches!(
         Var::E_retune,
     ]
 ));
-/// Index of the retuning jumps in [`ledger::Energies`].
-pub const RETUNE: usize = 6;
 
 impl Inputs {
     /// Instantaneous modal forces F_d1, F_d2 (formulation 1).
