@@ -12,41 +12,28 @@
 //! integrals 0.
 #![forbid(unsafe_code)]
 use super::variables::{get_output, Evaluated, Inputs, Variables};
-use super::vars::{directional_rows, input, Direction, N_STATES, N_UNKNOWNS};
-use super::UsmStator;
+use super::vars::{input, Direction, Wanted, N_STATES, N_UNKNOWNS};
 
 /// The central differences' step, in units of the scale of the
 /// direction's largest component.
 pub const RELATIVE_STEP: f64 = 1e-6;
 
-impl UsmStator {
-    /// The shell's fmi2GetDirectionalDerivative on the generated dispatch
-    /// (`directional_rows`): the state derivatives' rows exact, the
-    /// computed outputs' by central differences.
-    pub(super) fn directional(
-        &self,
-        unknown: &[u32],
-        known: &[u32],
-        dv_known: &[f64],
-        dv_unknown: &mut [f64],
-    ) -> Result<(), String> {
-        let v = &self.vars;
-        directional_rows(unknown, known, dv_known, dv_unknown, |d, wanted| {
-            let mut rows = [0.0; N_UNKNOWNS];
-            if wanted.any_derivative() {
-                rows[..N_STATES].copy_from_slice(&rate_along(v, d));
-            }
-            let gain = v.params.sensor_gain;
-            let mut differences = None;
-            for (r, c) in wanted.computed() {
-                let (ahead, behind, eps) =
-                    differences.get_or_insert_with(|| output_differences(v, d));
-                rows[r] = (get_output(c, &ahead.out, gain) - get_output(c, &behind.out, gain))
-                    / (2.0 * *eps);
-            }
-            Ok(rows)
-        })
+/// The rows `wanted` along `d` of [`UNKNOWNS`](super::vars::UNKNOWNS):
+/// the state derivatives' exact, the computed outputs' by central
+/// differences.
+pub(super) fn rows(v: &Variables, d: &Direction, wanted: &Wanted) -> [f64; N_UNKNOWNS] {
+    let mut rows = [0.0; N_UNKNOWNS];
+    if wanted.any_derivative() {
+        rows[..N_STATES].copy_from_slice(&rate_along(v, d));
     }
+    let gain = v.params.sensor_gain;
+    let mut differences = None;
+    for (r, c) in wanted.computed() {
+        let (ahead, behind, eps) = differences.get_or_insert_with(|| output_differences(v, d));
+        rows[r] =
+            (get_output(c, &ahead.out, gain) - get_output(c, &behind.out, gain)) / (2.0 * *eps);
+    }
+    rows
 }
 
 /// (∂f/∂x) dx + (∂f/∂u) du in the FMU's state order (the other

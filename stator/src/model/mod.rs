@@ -6,6 +6,7 @@
 //! step is a product of matrix exponentials, cached while ω and the step
 //! length stay the same. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
+use fmi2_shell::stability::forward_euler_limit;
 use fmi2_shell::{
     exact_step, step_that_fits, CallResult, Derived, Experiment, Failure, Interface, Logger, Mode,
     ModelDescription, StateMut, StateView, Value,
@@ -13,7 +14,6 @@ use fmi2_shell::{
 use serde::{Deserialize, Serialize};
 
 mod directional;
-mod stability;
 mod validate;
 pub mod variables;
 pub mod vars;
@@ -234,6 +234,9 @@ impl fmi2_shell::Model for UsmStator {
         Ok(())
     }
 
+    /// On the generated dispatch (`directional_rows`): the state
+    /// derivatives' rows exact, the computed outputs' by central differences
+    /// ([`directional::rows`]).
     fn directional_derivative(
         &mut self,
         unknown: &[u32],
@@ -241,11 +244,20 @@ impl fmi2_shell::Model for UsmStator {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Result<(), String> {
-        self.directional(unknown, known, dv_known, dv_unknown)
+        let v = &self.vars;
+        vars::directional_rows(unknown, known, dv_known, dv_unknown, |d, wanted| {
+            Ok(directional::rows(v, d, wanted))
+        })
     }
 
+    /// The forward Euler limit for Model Exchange importers (issue 23, item
+    /// 7; the shell warns with it): h* = min −2 Re λ / |λ|² over the
+    /// eigenvalues λ of the formulation's exact Jacobian at the current
+    /// point (`Formulated::eigenvalues`; the other formulation's states, at
+    /// rest, have eigenvalue 0).
     fn explicit_step_limit(&mut self) -> Option<f64> {
-        self.forward_euler_limit()
+        let v = &self.vars;
+        forward_euler_limit(v.formulated().eigenvalues(&v.params()))
     }
 
     /// The square wave's switching instants are time events: the level

@@ -399,3 +399,19 @@ fn envelope_transition_cache_is_derived_data() {
     assert_eq!(a.vars, b.vars);
     assert!(a.vars.x.iter().any(|x| *x != 0.0));
 }
+
+#[test]
+fn the_limits_at_the_defaults() {
+    let mut m = UsmStator::from_start_values();
+    let h = m.explicit_step_limit().unwrap();
+    println!("USMStator forward Euler limit, instantaneous: {h:e} s");
+    // the lower of the two coupled resonances, -876 +- 264 470i 1/s
+    // (42.1 kHz; the upper, -1 560 +- 290 337i, allows 3.7e-8 s)
+    assert!((2.50e-8..2.51e-8).contains(&h), "{h:e}");
+    m.set(Var::formulation, Value::Integer(2));
+    let h = m.explicit_step_limit().unwrap();
+    println!("USMStator forward Euler limit, envelope: {h:e} s");
+    // the envelope's pair -821 +- 17 684i 1/s (the lower resonance seen
+    // from the carrier, 2.8 kHz away): 2 * 821 / |lambda|^2
+    assert!((5.23e-6..5.25e-6).contains(&h), "{h:e}");
+}

@@ -200,30 +200,23 @@ impl Variables {
         Evaluated { out, dx }
     }
 
-    /// The value of variable `v`; `e` holds what was computed at (time, x).
+    /// The value of variable `v` where the description places it
+    /// (generated, `Var::value`); `e` holds what was computed at (time, x).
     pub fn get(&self, v: Var, e: &Evaluated) -> Value {
-        if let Some(value) = self.params.get(v).or_else(|| self.inputs.get(v)) {
-            return value;
-        }
-        let standard = v.standard_value(self.time, &self.x, &e.dx, &self.energy);
-        // every variable is a parameter, an input, a standard one or computed
-        let computed = || {
-            v.computed()
-                .map(|c| get_output(c, &e.out, self.params.sensor_gain))
-        };
-        Value::Real(standard.or_else(computed).unwrap_or(f64::NAN))
+        let standard = (self.time, &self.x[..], &e.dx[..], &self.energy[..]);
+        let gain = self.params.sensor_gain;
+        v.value(&self.params, &self.inputs, standard, |c| {
+            get_output(c, &e.out, gain)
+        })
     }
 
-    /// Sets `v` to a checked `value`; which variables may be set in which
-    /// mode is the shell's business. A state's start value resets the
-    /// states; the current half period follows θ and the phase shift.
+    /// Sets `v` to a checked `value` where the description places it
+    /// (generated, `Var::set_described`: a state's start value resets the
+    /// states); which variables may be set in which mode is the shell's
+    /// business. The current half period follows θ and the phase shift.
     pub fn set(&mut self, v: Var, value: Value) {
-        if !self.params.set(v, value) && !self.inputs.set(v, value) {
-            if let Some(k) = v.state() {
-                self.start_x[k] = value.as_f64();
-                self.x = self.start_x;
-            }
-        }
+        let (p, i) = (&mut self.params, &mut self.inputs);
+        v.set_described(value, p, i, &mut self.start_x, &mut self.x);
         if matches!(v, Var::phase_shift | Var::theta) {
             self.update_levels();
         }
