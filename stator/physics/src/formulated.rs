@@ -8,9 +8,9 @@
 //! eigenvalues ([`stability`]) and one Co-Simulation step ([`Transitions`]).
 use crate::ledger::{self, Energies};
 use crate::outputs::{self, Outputs};
-use crate::params::StatorParams;
+use crate::params::{StatorParams, Waveform};
 use crate::propagate::Transitions;
-use crate::{envelope, exact, instantaneous as inst, stability};
+use crate::{envelope, exact, instantaneous as inst, stability, switching};
 
 /// One formulation's state vector and inputs.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,6 +35,36 @@ impl Formulated {
     pub fn x(&self) -> &[f64; 9] {
         match self {
             Formulated::Instantaneous { x, .. } | Formulated::Envelope { x, .. } => x,
+        }
+    }
+
+    /// Whether the square wave switches: the instantaneous formulation of
+    /// the square waveform (the fundamental and the envelope have no
+    /// discrete levels).
+    pub fn switches(&self, p: &StatorParams) -> bool {
+        matches!(self, Formulated::Instantaneous { .. }) && p.waveform == Waveform::Square
+    }
+
+    /// The switching instants of either phase after time `t` (θ = the last
+    /// state) and before `t_end`, in increasing order
+    /// ([`switching::instants`]); none where it does not switch.
+    pub fn switching_instants(&self, p: &StatorParams, t: f64, t_end: f64) -> Vec<f64> {
+        match self {
+            Formulated::Instantaneous { x, inputs, .. } if self.switches(p) => {
+                switching::instants(&inputs.drive, x[8], t, t_end)
+            }
+            _ => Vec::new(),
+        }
+    }
+
+    /// The next switching instant of either phase after time `t`
+    /// ([`switching::next_instant`]); None where it does not switch.
+    pub fn next_switching(&self, p: &StatorParams, t: f64) -> Option<f64> {
+        match self {
+            Formulated::Instantaneous { x, inputs, .. } if self.switches(p) => {
+                Some(switching::next_instant(&inputs.drive, x[8], t))
+            }
+            _ => None,
         }
     }
 
@@ -144,7 +174,6 @@ impl Formulated {
 mod tests {
     use super::*;
     use crate::envelope::Coefficients;
-    use crate::params::Waveform;
     use crate::source::Drive;
 
     /// The stored energy alone is the E of the full outputs, in either
@@ -182,6 +211,48 @@ mod tests {
         }
         // the envelope's E holds ω² (L|Q|² + m|W|²): not the instantaneous one
         assert_ne!(inst.stored_energy(&p), env.stored_energy(&p));
+    }
+
+    /// The square wave switches in the instantaneous formulation only, at
+    /// the instants of [`switching`]; the fundamental and the envelope never.
+    #[test]
+    fn only_the_instantaneous_square_wave_switches() {
+        let drive = Drive {
+            f_s: 40e3,
+            v_dc: 100.0,
+            phase_shift: 1.3,
+            v_ratio2: 1.0,
+        };
+        let x = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.3];
+        let inputs = inst::Inputs {
+            drive,
+            f_d: [0.0; 2],
+        };
+        let inst = Formulated::Instantaneous {
+            x,
+            inputs,
+            level: [1.0; 2],
+        };
+        let coeffs = Coefficients {
+            f_sin: [0.0; 2],
+            f_cos: [0.0; 2],
+        };
+        let env = Formulated::Envelope {
+            x,
+            inputs: envelope::Inputs { drive, coeffs },
+        };
+        let (t, t_end) = (1e-3, 1e-3 + 1e-4);
+        let square = StatorParams::default();
+        let want = switching::instants(&drive, 0.3, t, t_end);
+        assert_eq!(want.len(), 16);
+        assert_eq!(inst.switching_instants(&square, t, t_end), want);
+        assert_eq!(inst.next_switching(&square, t), Some(want[0]));
+        let fundamental = square.with_waveform(Waveform::Fundamental);
+        for (f, p) in [(inst, fundamental), (env, square), (env, fundamental)] {
+            assert!(!f.switches(&p));
+            assert!(f.switching_instants(&p, t, t_end).is_empty());
+            assert_eq!(f.next_switching(&p, t), None);
+        }
     }
 
     /// A step books E's jump since the last step's end as E_retune: the

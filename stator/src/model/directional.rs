@@ -39,7 +39,7 @@ pub(super) fn rows(v: &Variables, d: &Direction, wanted: &Wanted) -> [f64; N_UNK
 /// (∂f/∂x) dx + (∂f/∂u) du in the FMU's state order (the other
 /// formulation's states have none).
 fn rate_along(v: &Variables, d: &Direction) -> [f64; N_STATES] {
-    let (p, map) = (v.params(), v.state_map().indices());
+    let (p, map) = (v.params(), v.params.formulation.state_map().indices());
     let f = v.formulated();
     let j = f.jacobian(&p);
     let (per_f_s, per_shift) = f.frequency_and_shift_rates(&p);

@@ -84,7 +84,7 @@ impl UsmStator {
     /// [`MAX_SWITCHINGS`] for the square wave of the instantaneous
     /// formulation (the fundamental and the envelope cost the same for any h).
     fn within_switching_budget(&self, h: f64) -> CallResult {
-        if !self.vars.switches() {
+        if !self.vars.formulated().switches(&self.vars.params()) {
             return Ok(());
         }
         let omega = self.vars.inputs.drive().omega();
@@ -110,7 +110,7 @@ impl UsmStator {
         let max = self.max_exponent_step();
         let taken = "the step was not taken (fmi2LastSuccessfulTime = its start, state unchanged)";
         if h > max {
-            let gain = match self.vars.formulation() {
+            let gain = match self.vars.params.formulation {
                 Formulation::Envelope => " (the envelope's contact gain, coefficient/|W| at the step's start, counts: coefficients held at a vanishing amplitude make it unbounded)",
                 Formulation::Instantaneous => "",
             };
@@ -169,7 +169,8 @@ impl fmi2_shell::Model for UsmStator {
         self.vars.update_levels();
         // E at initialisation: a change of f_s before the first step is a
         // retuning too (E_retune)
-        self.vars.e_end = Some(self.vars.stored_energy());
+        let v = &mut self.vars;
+        v.e_end = Some(v.formulated().stored_energy(&v.params()));
         self.invalidate();
         let v = &self.vars;
         log.initialised(format_args!(
@@ -224,9 +225,11 @@ impl fmi2_shell::Model for UsmStator {
         reached: &mut dyn FnMut(f64),
     ) -> CallResult {
         // (a step beyond the switching budget is refused by do_step)
-        let within = self.within_switching_budget(h).is_ok();
+        let (v, within) = (&self.vars, self.within_switching_budget(h).is_ok());
         let instants = match within {
-            true => self.vars.switching_instants(t0 + h),
+            true => v
+                .formulated()
+                .switching_instants(&v.params(), v.time, t0 + h),
             false => Vec::new(),
         };
         self.do_step(t0, h, log)?;
@@ -263,12 +266,11 @@ impl fmi2_shell::Model for UsmStator {
     /// The square wave's switching instants are time events: the level
     /// after the current instant, and the next instant.
     fn new_discrete_states(&mut self) -> Option<f64> {
-        if !self.vars.switches() {
-            return None;
-        }
+        let v = &self.vars;
+        let next = v.formulated().next_switching(&v.params(), v.time)?;
         self.vars.update_levels();
         self.invalidate();
-        Some(self.vars.next_switch_time())
+        Some(next)
     }
 
     /// The states and energies for the shell's checks from the description:

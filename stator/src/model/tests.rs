@@ -4,7 +4,7 @@
 //! events and the FMU state.
 use fmi2_shell::{Causality, Experiment, Instance, Interface, Logger, Model, VarType};
 
-use super::vars::{state, Var, N_STATES};
+use super::vars::{state, Var, ENV, N_STATES};
 use super::*;
 use crate::envelope;
 
@@ -175,7 +175,7 @@ fn ledger(mut m: UsmStator, h: f64, n: usize) -> (f64, f64) {
     let rest = e[1] + e[2] + e[3] + e[4] + stored - e[6];
     assert!(e[..5].iter().all(|x| *x != 0.0), "{e:?}");
     // the envelope's E retunes with f_s; the instantaneous E never jumps
-    let envelope = m.vars.formulation() == Formulation::Envelope;
+    let envelope = m.vars.params.formulation == Formulation::Envelope;
     assert_eq!(e[5] != 0.0, envelope, "{e:?}");
     assert_eq!(e[6] != 0.0, envelope, "{e:?}");
     ((e[0] - rest) / e[0], e[0])
@@ -354,7 +354,7 @@ fn envelope_linear_load_reaches_the_closed_form_steady_state() {
         .into_iter()
         .enumerate()
         {
-            let w_hat = envelope::modal_amplitudes(&m.vars.env_x()).w_hat[q];
+            let w_hat = envelope::modal_amplitudes(&ENV.gather(&m.vars.x)).w_hat[q];
             m.set(s, Value::Real(-k_c * w_hat));
             m.set(c, Value::Real(-d_c * omega * w_hat));
         }
@@ -362,7 +362,7 @@ fn envelope_linear_load_reaches_the_closed_form_steady_state() {
     }
     let p = m.vars.params();
     let x = envelope::steady_state_linear_load(&p, &m.vars.inputs.drive(), k_c, d_c, 0.0);
-    let xe = m.vars.env_x();
+    let xe = ENV.gather(&m.vars.x);
     for k in 0..8 {
         assert!(
             (xe[k] - x[k]).abs() < 1e-9 * 2e-6,

@@ -3,7 +3,7 @@
 //! compute. The exhaustive matches over [`Var`] keep modelDescription.xml
 //! and the code together.
 #![forbid(unsafe_code)]
-use fmi2_shell::{StateMap, Value};
+use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
 use super::vars::{state, Computed, OwnOfOutputs, Var, N_STATES};
@@ -13,7 +13,7 @@ use crate::formulated::Formulated;
 use crate::instantaneous as inst;
 use crate::ledger;
 pub use crate::outputs::Outputs;
-use crate::params::{StatorParams, Waveform};
+use crate::params::StatorParams;
 use crate::switching;
 
 /// The FMU states of either formulation in its physics' order
@@ -36,28 +36,6 @@ const _: () = assert!(matches!(
         Var::E_retune,
     ]
 ));
-
-impl Inputs {
-    /// Instantaneous modal forces F_d1, F_d2 (formulation 1).
-    pub fn f_d(&self) -> [f64; 2] {
-        [self.f_d1, self.f_d2]
-    }
-    pub fn instantaneous(&self) -> inst::Inputs {
-        inst::Inputs {
-            drive: self.drive(),
-            f_d: self.f_d(),
-        }
-    }
-    pub fn envelope(&self) -> envelope::Inputs {
-        envelope::Inputs {
-            drive: self.drive(),
-            coeffs: Coefficients {
-                f_sin: [self.f_d1_sin, self.f_d2_sin],
-                f_cos: [self.f_d1_cos, self.f_d2_cos],
-            },
-        }
-    }
-}
 
 /// What the physics shows at one (t, x) ([`Outputs`]), with the state's
 /// rate in the FMU's order (0 for the other formulation's states).
@@ -117,86 +95,51 @@ impl Variables {
         StatorParams::drifted(p.phase(), p.waveform.into(), self.inputs.k_drift)
     }
 
-    /// The inverter's waveform.
-    pub fn waveform(&self) -> Waveform {
-        self.params.waveform.into()
-    }
-
-    /// The formulation.
-    pub fn formulation(&self) -> Formulation {
-        self.params.formulation
-    }
-
-    /// The FMU state of each entry of the chosen formulation's physics
-    /// state vector ([`inst`]'s or [`envelope`]'s order).
-    pub fn state_map(&self) -> &'static StateMap<9> {
-        self.formulation().state_map()
-    }
-
-    /// The envelope model's state vector.
-    pub fn env_x(&self) -> [f64; 9] {
-        ENV.gather(&self.x)
-    }
-
-    /// Whether the instantaneous square wave switches (the only discrete
-    /// behaviour of the model).
-    pub fn switches(&self) -> bool {
-        self.formulation() == Formulation::Instantaneous && self.waveform() == Waveform::Square
-    }
-
     /// The square-wave levels for the current θ ([`switching::levels`]).
     pub fn update_levels(&mut self) {
         self.level = switching::levels(&self.inputs.drive(), self.x[state::theta]);
     }
 
-    /// Time of the next switching instant of either phase.
-    pub fn next_switch_time(&self) -> f64 {
-        switching::next_instant(&self.inputs.drive(), self.x[state::theta], self.time)
-    }
-
-    /// The switching instants of either phase after the current time and
-    /// before `t_end`, in increasing order (none without switching).
-    pub fn switching_instants(&self, t_end: f64) -> Vec<f64> {
-        if !self.switches() {
-            return Vec::new();
-        }
-        switching::instants(&self.inputs.drive(), self.x[state::theta], self.time, t_end)
-    }
-
-    /// The chosen formulation's state vector and inputs (the square
-    /// wave's levels with the instantaneous ones).
+    /// The chosen formulation's state vector (its generated state map,
+    /// [`INST`] or [`ENV`]) and inputs: the instantaneous modal forces
+    /// F_d1, F_d2 and the square wave's levels, or the envelope's contact
+    /// coefficients.
     pub fn formulated(&self) -> Formulated {
-        match self.formulation() {
+        let (u, drive) = (&self.inputs, self.inputs.drive());
+        match self.params.formulation {
             Formulation::Instantaneous => Formulated::Instantaneous {
                 x: INST.gather(&self.x),
-                inputs: self.inputs.instantaneous(),
+                inputs: inst::Inputs {
+                    drive,
+                    f_d: [u.f_d1, u.f_d2],
+                },
                 level: self.level,
             },
             Formulation::Envelope => Formulated::Envelope {
                 x: ENV.gather(&self.x),
-                inputs: self.inputs.envelope(),
+                inputs: envelope::Inputs {
+                    drive,
+                    coeffs: Coefficients {
+                        f_sin: [u.f_d1_sin, u.f_d2_sin],
+                        f_cos: [u.f_d1_cos, u.f_d2_cos],
+                    },
+                },
             },
         }
     }
 
     /// Sets the states of `f`'s formulation to its state vector.
     pub fn set_formulated(&mut self, f: &Formulated) {
-        match f {
-            Formulated::Instantaneous { x, .. } => INST.scatter(&mut self.x, x),
-            Formulated::Envelope { x, .. } => ENV.scatter(&mut self.x, x),
-        }
-    }
-
-    /// The stored energy E alone (the E output without the rest of
-    /// [`Self::evaluate`]): what the retuning ledger compares.
-    pub fn stored_energy(&self) -> f64 {
-        self.formulated().stored_energy(&self.params())
+        self.params
+            .formulation
+            .state_map()
+            .scatter(&mut self.x, f.x());
     }
 
     /// Outputs and derivatives at the current time and states.
     pub fn evaluate(&self) -> Evaluated {
         let out = self.formulated().outputs(&self.params());
-        let dx = self.state_map().spread(&out.dx);
+        let dx = self.params.formulation.state_map().spread(&out.dx);
         Evaluated { out, dx }
     }
 
