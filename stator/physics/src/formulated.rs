@@ -137,9 +137,9 @@ impl Formulated {
     /// `e_end`, E at the last step's end (None before any), into
     /// E_retune ([`ledger::RETUNE`]), then [`Self::propagate`], and E at
     /// its end into `e_end`. The envelope's E = ¼(…+ ω²(L|Q|² + m|W|²))
-    /// follows a new f_s at the same phasors, a jump the envelope equation
-    /// does not see; the instantaneous E depends on the states alone, so
-    /// it never jumps.
+    /// follows a new f_s at the same phasors, either formulation's E a new
+    /// k_drift at the same states (the potential ½ k w²): jumps the
+    /// equations over a step do not see.
     pub fn step(
         &mut self,
         t: &mut Transitions,
@@ -257,7 +257,8 @@ mod tests {
 
     /// A step books E's jump since the last step's end as E_retune: the
     /// envelope's E at a new f_s (the same phasors), none in the
-    /// instantaneous formulation; and E at its end for the next step.
+    /// instantaneous formulation (whose E does not hold ω); and E at its
+    /// end for the next step.
     #[test]
     fn a_step_books_the_stored_energys_jump_as_e_retune() {
         let drive = |f_s| Drive {

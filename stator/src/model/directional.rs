@@ -39,34 +39,28 @@ pub(super) fn rows(v: &Variables, d: &Direction, wanted: &Wanted) -> [f64; N_UNK
 /// (∂f/∂x) dx + (∂f/∂u) du in the FMU's state order (the other
 /// formulation's states have none).
 fn rate_along(v: &Variables, d: &Direction) -> [f64; N_STATES] {
-    let (p, map) = (v.params(), v.params.formulation.state_map().indices());
-    let f = v.formulated();
-    let j = f.jacobian(&p);
+    let (p, f, map) = (v.params(), v.formulated(), v.params.formulation.state_map());
+    let (j, dx) = (f.jacobian(&p), map.gather(&d.dx));
+    let mut rate: [f64; 9] = std::array::from_fn(|r| (0..9).map(|c| j[r][c] * dx[c]).sum());
     let (per_f_s, per_shift) = f.frequency_and_shift_rates(&p);
     let exact = [(input::f_s, per_f_s), (input::phase_shift, Some(per_shift))];
-    let mut rate = [0.0; N_STATES];
-    for (r, &i) in map.iter().enumerate() {
-        rate[i] = (0..9).map(|c| j[r][c] * d.dx[map[c]]).sum();
-    }
-    let (f0, u0) = (v.evaluate().dx, v.inputs.to_array());
+    let (f0, u0) = (f.outputs(&p).dx, v.inputs.to_array());
     for (k, &du) in d.du.iter().enumerate().filter(|(_, du)| **du != 0.0) {
-        if let Some((_, Some(column))) = exact.iter().find(|(slot, _)| *slot == k) {
-            for (r, &i) in map.iter().enumerate() {
-                rate[i] += du * column[r];
+        let column = match exact.iter().find(|(slot, _)| *slot == k) {
+            Some((_, Some(column))) => *column,
+            _ => {
+                // affine in this input: the difference over a unit step
+                let mut shifted = v.clone();
+                let mut u = u0;
+                u[k] += 1.0;
+                shifted.inputs = Inputs::from_array(u);
+                let f1 = shifted.formulated().outputs(&shifted.params()).dx;
+                std::array::from_fn(|r| f1[r] - f0[r])
             }
-            continue;
-        }
-        // affine in this input: the difference over a unit step
-        let mut shifted = v.clone();
-        let mut u = u0;
-        u[k] += 1.0;
-        shifted.inputs = Inputs::from_array(u);
-        let f1 = shifted.evaluate().dx;
-        for i in 0..N_STATES {
-            rate[i] += du * (f1[i] - f0[i]);
-        }
+        };
+        (0..9).for_each(|r| rate[r] += du * column[r]);
     }
-    rate
+    map.spread(&rate)
 }
 
 /// The model evaluated at (x, u) ± ε d, and ε (the generated

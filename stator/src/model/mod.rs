@@ -23,15 +23,10 @@ use crate::propagate::Transitions;
 pub use variables::{Evaluated, Formulation, Inputs, Variables};
 use vars::{state, Var, N_STATES};
 
-/// Most half periods of the square wave one Co-Simulation step may cross
-/// (per phase): each is one exact propagation with its energy forms, so the
-/// work of a doStep grows with h·f_s. 50 000 is 0.56 s at 45 kHz, 25 ms at
-/// the 1 MHz bound of f_s: 10–20 ms of work in a release build (measured:
-/// `cargo test --release -p usm_stator --test fuzz_sequences a_long`); with
-/// a budget of 200 000 the fuzzer under AddressSanitizer saw a step within it
-/// take 1.36 s, over its 1 s per call. Beyond it the step is refused with
-/// fmi2Discard before any work, at its start (fmi2LastSuccessfulTime = t0):
-/// a hostile or mistaken 300 s step must not hold the importer for seconds.
+/// Most half periods of the square wave (per phase, each one exact
+/// propagation) one Co-Simulation step may cross; beyond, fmi2Discard at its
+/// start before any work (the bound's why and measurement: docs/stator.md,
+/// "Limits of the FMU").
 pub const MAX_SWITCHINGS: f64 = 50_000.0;
 
 /// Derived data, not part of the FMU state (recomputed bit for bit from
@@ -282,16 +277,11 @@ impl fmi2_shell::Model for UsmStator {
         ))
     }
 
-    /// Checks every field of a restored or deserialised state and their
-    /// consistency (`validate.rs`: `check_fields`); the shell has dropped the
-    /// evaluation (`invalidate`).
-    fn validate(
-        &mut self,
-        _exp: &Experiment,
-        mode: Mode,
-        interface: Interface,
-    ) -> Result<(), String> {
-        validate::check_fields(self, mode, interface)
+    /// The model's own fields of a restored or deserialised state
+    /// (`validate.rs`); the shell has dropped the evaluation (`invalidate`).
+    fn validate(&mut self, _: &Experiment, mode: Mode, interface: Interface) -> Result<(), String> {
+        validate::check_levels(&self.vars, mode, interface)?;
+        validate::check_energies(&self.vars, mode)
     }
 }
 
