@@ -4,22 +4,24 @@
 //! (Hairer & Wanner, *Solving ODE II* §IV.8) or periodic
 //! ([`Rhs::error_period`]), with the retries after a failed stage.
 
-use crate::{ros34pw2, Integrator, Jacobian, Quadrature, Rhs, SolverError};
+use crate::{ros34pw2, Integrator, Jacobian, Method, Quadrature, Rhs, SolverError};
 
 /// Step-size controller: safety factor and bounds of the change per step.
 const SAFETY: f64 = 0.9;
 /// The periodic controller's safety factor: its prediction is the largest
 /// error of a whole period, not one step's.
 const SAFETY_PERIODIC: f64 = 0.97;
-// The controller's exponent is 1/(embedded order + 1) = 1/3: a cube root.
+// The controller's exponent is 1/(embedded order + 1) = 1/3 for both
+// methods: a cube root.
 const _: () = assert!(ros34pw2::ORDER_EMBEDDED == 2);
+const _: () = assert!(crate::gauss::ORDER_EMBEDDED == 2);
 const FAC_MIN: f64 = 0.2;
 const FAC_MAX: f64 = 5.0;
 /// Shrink factor after a non-finite stage or a singular iteration matrix.
-const FAC_FAIL: f64 = 0.25;
+pub(crate) const FAC_FAIL: f64 = 0.25;
 /// Per `advance`: how many non-finite / singular stage failures are
 /// retried with a smaller step before giving up with `NonFinite`.
-const MAX_FAIL_RETRIES: u32 = 8;
+pub(crate) const MAX_FAIL_RETRIES: u32 = 8;
 
 /// The periodic controller's memory (see [`Rhs::error_period`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -62,13 +64,13 @@ pub(crate) struct WorkMark {
 
 /// The controller's memory within one [`Integrator::advance`] call.
 #[derive(Default)]
-struct Control {
+pub(crate) struct Control {
     /// Step attempts, accepted or not.
     attempts: u64,
     /// The work counters when the call began.
     start: WorkMark,
     /// Attempts that failed outright (non-finite stage, singular matrix).
-    fail_retries: u32,
+    pub(crate) fail_retries: u32,
     last_rejected: bool,
     /// A single rejection is usually a kink of the contact, not a bad
     /// Jacobian: a W-method keeps its order with a stale one, so only a
@@ -77,7 +79,7 @@ struct Control {
 }
 
 impl Control {
-    fn rejected(&mut self) {
+    pub(crate) fn rejected(&mut self) {
         self.last_rejected = true;
         self.rejected_in_a_row += 1;
     }
@@ -93,17 +95,17 @@ struct Factorised<const N: usize> {
 }
 
 /// An accepted step's new state and the quadrature's increment over it.
-type StepAndIntegral<const N: usize, const M: usize> = ([f64; N], [f64; M]);
+pub(crate) type StepAndIntegral<const N: usize, const M: usize> = ([f64; N], [f64; M]);
 
 /// The next step to attempt.
 #[derive(Clone, Copy)]
-struct Planned {
+pub(crate) struct Planned {
     /// The proposal after the cap, before clipping to the interval.
-    h_prop: f64,
+    pub(crate) h_prop: f64,
     /// The step taken.
-    h: f64,
+    pub(crate) h: f64,
     /// It lands on the end of the interval.
-    last: bool,
+    pub(crate) last: bool,
 }
 
 impl<const N: usize> Integrator<N> {
@@ -139,12 +141,24 @@ impl<const N: usize> Integrator<N> {
             ..Control::default()
         };
         let mut w = None;
+        let mut newton = None;
         loop {
             let spent = self.work_since(f, &ctl.start);
             let plan = self.plan(&mut ctl, t, t1, spent)?;
             let jac = self.jacobian(f, &ctl, t, x, &f0.0, plan.h)?;
-            self.iteration_matrix(f, &mut w, &jac, plan.h);
-            if let Some((x1, dq)) = self.attempt(f, &mut ctl, (t, x), &f0, &jac, &w, plan)? {
+            let accepted = match self.method {
+                Method::Ros34pw2 => {
+                    self.iteration_matrix(f, &mut w, &jac, plan.h);
+                    self.attempt(f, &mut ctl, (t, x), &f0, &jac, &w, plan)?
+                        .map(|(x1, dq)| (x1, dq, None))
+                }
+                Method::GaussLegendre2 => {
+                    self.newton_matrix(f, &mut newton, &jac, plan.h);
+                    self.attempt_gauss(f, &mut ctl, (t, x), &f0, &newton, plan)?
+                        .map(|(x1, dq, f1)| (x1, dq, Some(f1)))
+                }
+            };
+            if let Some((x1, dq, f1)) = accepted {
                 *x = x1;
                 for (qi, d) in q.iter_mut().zip(dq) {
                     *qi += d;
@@ -154,7 +168,11 @@ impl<const N: usize> Integrator<N> {
                 }
                 t += plan.h;
                 reached(t);
-                f0 = self.eval_g(f, t, x)?;
+                // Gauss–Legendre evaluated f(y₁) for its error estimate
+                f0 = match f1 {
+                    Some(f1) => f1,
+                    None => self.eval_g(f, t, x)?,
+                };
             }
         }
     }
@@ -355,7 +373,7 @@ impl<const N: usize> Integrator<N> {
     /// large. There the factor comes from the largest error constant
     /// err/h³ of the last one to two periods instead: a step size that
     /// holds over the whole period.
-    fn control(
+    pub(crate) fn control(
         &mut self,
         ctl: &mut Control,
         err: f64,

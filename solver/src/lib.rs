@@ -1,5 +1,6 @@
 //! Adaptive stiff integrator for Co-Simulation: the L-stable Rosenbrock-W
-//! method ROS34PW2 (order 3, embedded order 2, 4 stages) of
+//! method ROS34PW2 (order 3, embedded order 2, 4 stages; and, chosen by
+//! [`Method`], two-stage Gauss–Legendre collocation, [`gauss`]) of
 //! J. Rang and L. Angermann, "New Rosenbrock W-methods of order 3 for partial
 //! differential algebraic equations of index 1", BIT Numer. Math. 45 (2005)
 //! 761–787. Implementation form, step-size control and starting step follow
@@ -47,6 +48,11 @@
 //!   step-size controller, plain and periodic;
 //! - [`ros34pw2`]: the method's coefficients and one step; `linear.rs`: its
 //!   linear solves (one matrix I − hγW̃, four right-hand sides);
+//! - [`gauss`]: the alternative [`Method::GaussLegendre2`], two-stage
+//!   Gauss–Legendre collocation (order 4, symplectic) by a simplified
+//!   Newton iteration, for a lightly damped oscillation whose energy ledger
+//!   must close whatever the state's error (the same loop, controller,
+//!   budgets and counters; tested in `tests/gauss_legendre.rs`);
 //! - `stability.rs`: whether a Jacobian of any size is attracting (the
 //!   steady-state test of [`Integrator::equilibrium_distance`]);
 //! - `tests.rs`: the periodic controller's unit test (the integrator
@@ -54,6 +60,7 @@
 #![forbid(unsafe_code)]
 
 mod control;
+pub mod gauss;
 mod linear;
 pub mod ros34pw2;
 mod stability;
@@ -201,6 +208,20 @@ where
     }
 }
 
+/// The method an [`Integrator`] steps with (part of its serialised state;
+/// a state serialised before there was a choice is ROS34PW2's).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Method {
+    /// ROS34PW2 (the module docs): L-stable, linearly implicit, order 3.
+    #[default]
+    Ros34pw2,
+    /// Two-stage Gauss–Legendre collocation ([`gauss`]): A-stable,
+    /// symplectic, order 4, its stages by a simplified Newton iteration;
+    /// a quadratic energy's balance, integrated as quadratures of the same
+    /// stages, closes to the Newton tolerance whatever the state's error.
+    GaussLegendre2,
+}
+
 /// The Jacobian is re-evaluated after this many accepted steps even when
 /// all goes well (the contact switches between regimes; a W-method is
 /// accurate with a stale one but stability of the stiff modes is not).
@@ -291,6 +312,9 @@ pub struct Integrator<const N: usize> {
     #[serde(default = "unbounded")]
     max_work: u64,
     jac: Option<Jacobian<N>>,
+    /// The method it steps with ([`Integrator::with_method`]).
+    #[serde(default)]
+    method: Method,
     /// Accepted steps since `jac` was evaluated; 0 = at the current point.
     jac_age: u32,
     /// With a periodic forcing ([`Rhs::error_period`]): the largest error
@@ -377,6 +401,7 @@ impl<const N: usize> Integrator<N> {
             max_steps: DEFAULT_MAX_STEPS,
             max_work: u64::MAX,
             jac: None,
+            method: Method::Ros34pw2,
             jac_age: 0,
             peak: Peak::default(),
             stats: Stats::default(),
@@ -419,6 +444,22 @@ impl<const N: usize> Integrator<N> {
 
     pub fn stats(&self) -> Stats {
         self.stats
+    }
+
+    /// The same integrator stepping with `method` (ROS34PW2 by default).
+    pub fn with_method(mut self, method: Method) -> Self {
+        self.method = method;
+        self
+    }
+
+    /// Steps from now on with `method`; the step size, the Jacobian and the
+    /// counters carry over (they only steer and count).
+    pub fn set_method(&mut self, method: Method) {
+        self.method = method;
+    }
+
+    pub fn method(&self) -> Method {
+        self.method
     }
 
     /// Cap the step size, e.g. a fraction of the carrier period when the
