@@ -6,6 +6,7 @@
 //! step is a product of matrix exponentials, cached while ω and the step
 //! length stay the same. Safe code; the shell does the C ABI.
 #![forbid(unsafe_code)]
+use fmi2_shell::stability::forward_euler_limit;
 use fmi2_shell::{
     exact_step, step_that_fits, CallResult, Derived, Experiment, Failure, Interface, Logger, Mode,
     ModelDescription, StateMut, StateView, Value,
@@ -13,7 +14,6 @@ use fmi2_shell::{
 use serde::{Deserialize, Serialize};
 
 mod directional;
-mod stability;
 mod validate;
 pub mod variables;
 pub mod vars;
@@ -23,15 +23,10 @@ use crate::propagate::Transitions;
 pub use variables::{Evaluated, Formulation, Inputs, Variables};
 use vars::{state, Var, N_STATES};
 
-/// Most half periods of the square wave one Co-Simulation step may cross
-/// (per phase): each is one exact propagation with its energy forms, so the
-/// work of a doStep grows with h·f_s. 50 000 is 0.56 s at 45 kHz, 25 ms at
-/// the 1 MHz bound of f_s: 10–20 ms of work in a release build (measured:
-/// `cargo test --release -p usm_stator --test fuzz_sequences a_long`); with
-/// a budget of 200 000 the fuzzer under AddressSanitizer saw a step within it
-/// take 1.36 s, over its 1 s per call. Beyond it the step is refused with
-/// fmi2Discard before any work, at its start (fmi2LastSuccessfulTime = t0):
-/// a hostile or mistaken 300 s step must not hold the importer for seconds.
+/// Most half periods of the square wave (per phase, each one exact
+/// propagation) one Co-Simulation step may cross; beyond, fmi2Discard at its
+/// start before any work (the bound's why and measurement: docs/stator.md,
+/// "Limits of the FMU").
 pub const MAX_SWITCHINGS: f64 = 50_000.0;
 
 /// Derived data, not part of the FMU state (recomputed bit for bit from
@@ -69,12 +64,13 @@ impl UsmStator {
         )
     }
 
-    /// The chosen formulation over h by exact propagation
-    /// ([`Transitions`]), its energies into the ledger.
-    fn propagate(&mut self, h: f64) {
+    /// One Co-Simulation step of the chosen formulation over h > 0 by
+    /// exact propagation ([`Transitions`]), its energies and E_retune's
+    /// jump since the last step into the ledger (`Formulated::step`).
+    fn step(&mut self, h: f64) {
         let (v, t) = (&mut self.vars, &mut self.cache.0.transitions);
         let mut f = v.formulated();
-        f.propagate(t, &v.params(), &mut v.energy, h);
+        f.step(t, &v.params(), (&mut v.energy, &mut v.e_end), h);
         v.set_formulated(&f);
     }
 }
@@ -83,7 +79,7 @@ impl UsmStator {
     /// [`MAX_SWITCHINGS`] for the square wave of the instantaneous
     /// formulation (the fundamental and the envelope cost the same for any h).
     fn within_switching_budget(&self, h: f64) -> CallResult {
-        if !self.vars.switches() {
+        if !self.vars.formulated().switches(&self.vars.params()) {
             return Ok(());
         }
         let omega = self.vars.inputs.drive().omega();
@@ -109,7 +105,7 @@ impl UsmStator {
         let max = self.max_exponent_step();
         let taken = "the step was not taken (fmi2LastSuccessfulTime = its start, state unchanged)";
         if h > max {
-            let gain = match self.vars.formulation() {
+            let gain = match self.vars.params.formulation {
                 Formulation::Envelope => " (the envelope's contact gain, coefficient/|W| at the step's start, counts: coefficients held at a vanishing amplitude make it unbounded)",
                 Formulation::Instantaneous => "",
             };
@@ -122,17 +118,6 @@ impl UsmStator {
         Failure::Discard(format!(
             "{name} is not finite at the end of a step of {h} s: the inputs drive the stator without bound (a contact coefficient F_d*_cos > 0 feeds the modes energy); {taken}"
         ))
-    }
-
-    /// E at a step's start minus E at the last step's end, into E_retune:
-    /// the envelope's E = ¼(…+ ω²(L|Q|² + m|W|²)) follows a new f_s at
-    /// the same phasors (a jump the envelope equation does not see; the
-    /// instantaneous E depends on the states alone, so it never jumps).
-    fn book_retune(&mut self) {
-        if let Some(end) = self.vars.e_end {
-            let now = self.vars.stored_energy();
-            self.vars.energy[variables::RETUNE] += now - end;
-        }
     }
 }
 
@@ -179,7 +164,8 @@ impl fmi2_shell::Model for UsmStator {
         self.vars.update_levels();
         // E at initialisation: a change of f_s before the first step is a
         // retuning too (E_retune)
-        self.vars.e_end = Some(self.vars.stored_energy());
+        let v = &mut self.vars;
+        v.e_end = Some(v.formulated().stored_energy(&v.params()));
         self.invalidate();
         let v = &self.vars;
         log.initialised(format_args!(
@@ -208,8 +194,7 @@ impl fmi2_shell::Model for UsmStator {
         }
         let before = self.vars.clone();
         if h > 0.0 {
-            self.book_retune();
-            self.propagate(h);
+            self.step(h);
         }
         // the exponentials refuse beyond exact::MAX_EXPONENT_NORM with NaN:
         // checked on the result, so a step costs no norm beforehand
@@ -222,9 +207,6 @@ impl fmi2_shell::Model for UsmStator {
         self.vars.time = t0 + h;
         self.vars.update_levels();
         self.invalidate();
-        if h > 0.0 {
-            self.vars.e_end = Some(self.vars.stored_energy());
-        }
         Ok(())
     }
 
@@ -238,9 +220,11 @@ impl fmi2_shell::Model for UsmStator {
         reached: &mut dyn FnMut(f64),
     ) -> CallResult {
         // (a step beyond the switching budget is refused by do_step)
-        let within = self.within_switching_budget(h).is_ok();
+        let (v, within) = (&self.vars, self.within_switching_budget(h).is_ok());
         let instants = match within {
-            true => self.vars.switching_instants(t0 + h),
+            true => v
+                .formulated()
+                .switching_instants(&v.params(), v.time, t0 + h),
             false => Vec::new(),
         };
         self.do_step(t0, h, log)?;
@@ -248,6 +232,9 @@ impl fmi2_shell::Model for UsmStator {
         Ok(())
     }
 
+    /// On the generated dispatch (`directional_rows`): the state
+    /// derivatives' rows exact, the computed outputs' by central differences
+    /// ([`directional::rows`]).
     fn directional_derivative(
         &mut self,
         unknown: &[u32],
@@ -255,22 +242,30 @@ impl fmi2_shell::Model for UsmStator {
         dv_known: &[f64],
         dv_unknown: &mut [f64],
     ) -> Result<(), String> {
-        self.directional(unknown, known, dv_known, dv_unknown)
+        let v = &self.vars;
+        vars::directional_rows(unknown, known, dv_known, dv_unknown, |d, wanted| {
+            Ok(directional::rows(v, d, wanted))
+        })
     }
 
+    /// The forward Euler limit for Model Exchange importers (issue 23, item
+    /// 7; the shell warns with it): h* = min −2 Re λ / |λ|² over the
+    /// eigenvalues λ of the formulation's exact Jacobian at the current
+    /// point (`Formulated::eigenvalues`; the other formulation's states, at
+    /// rest, have eigenvalue 0).
     fn explicit_step_limit(&mut self) -> Option<f64> {
-        self.forward_euler_limit()
+        let v = &self.vars;
+        forward_euler_limit(v.formulated().eigenvalues(&v.params()))
     }
 
     /// The square wave's switching instants are time events: the level
     /// after the current instant, and the next instant.
     fn new_discrete_states(&mut self) -> Option<f64> {
-        if !self.vars.switches() {
-            return None;
-        }
+        let v = &self.vars;
+        let next = v.formulated().next_switching(&v.params(), v.time)?;
         self.vars.update_levels();
         self.invalidate();
-        Some(self.vars.next_switch_time())
+        Some(next)
     }
 
     /// The states and energies for the shell's checks from the description:
@@ -282,16 +277,11 @@ impl fmi2_shell::Model for UsmStator {
         ))
     }
 
-    /// Checks every field of a restored or deserialised state and their
-    /// consistency (`validate.rs`: `check_fields`); the shell has dropped the
-    /// evaluation (`invalidate`).
-    fn validate(
-        &mut self,
-        _exp: &Experiment,
-        mode: Mode,
-        interface: Interface,
-    ) -> Result<(), String> {
-        validate::check_fields(self, mode, interface)
+    /// The model's own fields of a restored or deserialised state
+    /// (`validate.rs`); the shell has dropped the evaluation (`invalidate`).
+    fn validate(&mut self, _: &Experiment, mode: Mode, interface: Interface) -> Result<(), String> {
+        validate::check_levels(&self.vars, mode, interface)?;
+        validate::check_energies(&self.vars, mode)
     }
 }
 
