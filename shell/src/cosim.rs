@@ -434,6 +434,35 @@ pub trait SolverStep<const N: usize, const M: usize> {
     fn stop_words(&self, _error: &SolverError) -> Option<String> {
         None
     }
+
+    /// Whether the hold of a restored state still stands at its time `t`
+    /// ([`hold_stands`]: the inputs the held ones, `constant` — a
+    /// right-hand side constant in time now —, and the states still
+    /// settled), the solver untouched and the Jacobian taken by differences
+    /// ([`ByDifferences`]), whatever the right-hand side knows.
+    fn restored_hold_stands(&mut self, t: f64, constant: bool) -> bool {
+        let (x, _) = self.solver_states();
+        let (solver, hold, source) = self.parts();
+        hold_stands(
+            solver,
+            hold.as_ref(),
+            |held| source.same(held),
+            constant,
+            || ByDifferences(source.rhs()),
+            (t, &x),
+        )
+    }
+}
+
+/// A right-hand side's f alone: the solver takes its Jacobian by
+/// differences, and every other property is the solver's default (as for
+/// a plain function).
+pub struct ByDifferences<R>(pub R);
+
+impl<const N: usize, R: Rhs<N>> Rhs<N> for ByDifferences<R> {
+    fn f(&mut self, t: f64, x: &[f64; N]) -> [f64; N] {
+        self.0.f(t, x)
+    }
 }
 
 /// One communication step of a [`SolverStep`] model from `t0`, of length

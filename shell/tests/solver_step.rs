@@ -259,3 +259,52 @@ fn a_held_step_takes_no_solver_step_and_grows_only_integrated_quadratures() {
         assert_eq!(m.hold, None);
     }
 }
+
+#[test]
+fn a_restored_hold_stands_only_where_it_still_holds_and_leaves_the_solver_as_it_was() {
+    let mut m = Model::new(equilibrium(), true);
+    assert_eq!(m.step(0.1), Ok(Outcome::Integrated { settled: true }));
+    let solver = m.solver.clone();
+    assert!(m.restored_hold_stands(m.t, true));
+    assert_eq!(m.solver, solver, "checked on a copy of the solver");
+    assert!(
+        !m.restored_hold_stands(m.t, false),
+        "a right-hand side moving in time"
+    );
+    m.u = 0.6;
+    assert!(!m.restored_hold_stands(m.t, true), "other inputs");
+    m.u = 0.5;
+    m.x[2] += 1e-3;
+    assert!(
+        !m.restored_hold_stands(m.t, true),
+        "states off the equilibrium"
+    );
+    m.hold = None;
+    m.x = equilibrium();
+    assert!(!m.restored_hold_stands(m.t, true), "no hold to stand");
+}
+
+#[test]
+fn by_differences_is_the_right_hand_sides_f_alone() {
+    /// A right-hand side that claims a (wrong) closed-form Jacobian.
+    struct Claims(Dahlquist3);
+    impl Rhs<3> for Claims {
+        fn f(&mut self, t: f64, x: &[f64; 3]) -> [f64; 3] {
+            self.0.f(t, x)
+        }
+        fn jacobian(&mut self, _t: f64, _x: &[f64; 3]) -> Option<usm_solver::Jacobian<3>> {
+            Some(usm_solver::Jacobian {
+                dfdx: [[7.0; 3]; 3],
+                dfdt: [0.0; 3],
+            })
+        }
+    }
+    let d = Dahlquist3 {
+        u: 0.5,
+        nan_after: f64::INFINITY,
+    };
+    let mut r = cosim::ByDifferences(Claims(d));
+    let x = [1.0, 2.0, 3.0];
+    assert_eq!(r.f(0.0, &x), Dahlquist3 { ..d }.f(0.0, &x));
+    assert!(r.jacobian(0.0, &x).is_none(), "the solver's differences");
+}
