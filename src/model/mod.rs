@@ -1,9 +1,8 @@
 //! USMContact as a model of the generic FMI shell (`fmi2_shell::Model`):
 //! the variables ([`variables`]), what is cached between calls, the
-//! initialisation at axial equilibrium, and the model's own Co-Simulation
-//! policy — the step cap over the carrier ripple, the per-doStep work budget
-//! and what the steady-state hold holds (the step and the hold's rules are
-//! `fmi2_shell::cosim::step_or_hold`'s). Safe code; the shell does the C ABI.
+//! initialisation at axial equilibrium and the output derivatives; its
+//! answers to the shell's Co-Simulation step are in `step.rs`. Safe code;
+//! the shell does the C ABI.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
     CallResult, Derived, Experiment, Interface, Logger, Mode, Model as _, ModelDescription,
@@ -30,6 +29,7 @@ pub use variables::{
 use vars::{state, Var, DEFAULT_TOLERANCE};
 
 use fmi2_shell::cosim;
+
 /// Distance from an equilibrium (in units of the solver tolerance) below
 /// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
 pub use fmi2_shell::cosim::STEADY_TOLERANCE;
@@ -61,8 +61,8 @@ pub struct UsmContact {
     cache: Cache,
     #[serde(skip)]
     average: Derived<AverageMemo>,
-    /// The powers of [`Self::hold_energies`] at the states and held inputs
-    /// they were evaluated at: constant while the hold lasts.
+    /// The powers of a held step (`step.rs`: `grow_held`) at the states
+    /// and held inputs they were evaluated at: constant while the hold lasts.
     #[serde(skip)]
     held_powers: Derived<cosim::ConstantRates<(Inputs, Rotor), { variables::N_ENERGY }>>,
 }
@@ -358,10 +358,10 @@ impl fmi2_shell::Model for UsmContact {
     /// Checks every field of a restored or deserialised state and their
     /// consistency (`validate.rs`: `check_fields`), then rebuilds the derived
     /// data: the caches dropped, the steady-state hold re-derived (dropped
-    /// unless it still holds). The solver's step size and Jacobian are
-    /// kept, so a restored run continues bit for bit; they only steer the
-    /// step control of a W-method, whose results meet the tolerance with any
-    /// finite Jacobian.
+    /// unless it still holds, `cosim::SolverStep::restored_hold_stands`).
+    /// The solver's step size and Jacobian are kept, so a restored run
+    /// continues bit for bit; they only steer the step control of a
+    /// W-method, whose results meet the tolerance with any finite Jacobian.
     fn validate(
         &mut self,
         exp: &Experiment,
@@ -370,7 +370,9 @@ impl fmi2_shell::Model for UsmContact {
     ) -> Result<(), String> {
         validate::check_fields(self, exp, mode, interface)?;
         self.invalidate();
-        if !self.steady_hold_holds() {
+        // A hold stands only under a right-hand side constant in time.
+        let constant = !self.vars.ripples() && !self.vars.rates.active;
+        if !cosim::SolverStep::restored_hold_stands(self, self.vars.time, constant) {
             self.steady_under = None;
         }
         Ok(())

@@ -9,7 +9,7 @@
 use fmi2_shell::cosim::{self, HoldStep, StepPlan};
 use fmi2_shell::{CallResult, Failure, Model as _};
 
-use super::rhs::{RotorRhs, StepCourse};
+use super::rhs::StepCourse;
 use super::variables::{Energy, N_ENERGY};
 use super::vars::{input, state};
 use super::{at_held_inputs, ContactLaw, Inputs, Rotor, UsmContact, N_ROTOR, PHASE_SPAN};
@@ -31,29 +31,7 @@ pub const STEP_BUDGET: u64 = 20_000;
 /// half a second in release where each evaluation is a quadrature.
 pub const WORK_BUDGET: u64 = 2_500_000;
 
-/// `rhs` as a plain function, whose Jacobian the solver takes by
-/// differences (the steady hold's restored test has always done so).
-fn without_jacobian(mut rhs: RotorRhs<'_>) -> impl FnMut(f64, &Rotor) -> Rotor + '_ {
-    use crate::solver::Rhs;
-    move |t, x| rhs.f(t, x)
-}
-
 impl UsmContact {
-    /// Whether `steady_under` of a deserialised state still holds: the same
-    /// inputs, a right-hand side constant in time, and the states within
-    /// `STEADY_TOLERANCE` of a stable equilibrium ([`cosim::hold_stands`]).
-    pub(super) fn steady_hold_holds(&self) -> bool {
-        let v = &self.vars;
-        cosim::hold_stands(
-            &self.solver,
-            self.steady_under.as_ref(),
-            |held| v.inputs.same_to_rounding(held),
-            !v.ripples() && !v.rates.active,
-            || without_jacobian(v.course(v.phase_law())),
-            (v.time, &v.rotor_states()),
-        )
-    }
-
     /// Re-anchors the held-f_s phase law θ = θ_a + ω_s (t − t_a) at `t0`,
     /// with θ reduced modulo 2π, when f_s changed (the old law no longer
     /// holds), when f_s follows its derivatives (the law starts from θ(t0)
