@@ -386,6 +386,19 @@ pub trait StepSource<const N: usize, const M: usize, I> {
     fn same(&self, held: &I) -> bool;
 }
 
+/// What one step of a [`SolverStep`] model works on, borrowed apart from
+/// the model ([`SolverStep::parts`]).
+pub struct StepParts<'a, const N: usize, const M: usize, I, S> {
+    pub solver: &'a mut Integrator<N>,
+    pub hold: &'a mut Option<I>,
+    /// The source of the step's right-hand side.
+    pub source: S,
+    /// The solver's states now.
+    pub x: [f64; N],
+    /// The quadratures now, `Some` where the step integrates them.
+    pub q: Option<[f64; M]>,
+}
+
 /// A model whose Co-Simulation step is one [`step_or_hold`] of `N` solver
 /// states and `M` quadratures (its energies, say): the model answers its
 /// physics (the plan and rules of a step, its right-hand side, the states
@@ -404,18 +417,9 @@ pub trait SolverStep<const N: usize, const M: usize> {
     /// point, then the step's plan and its rules of a hold.
     fn begin_step(&mut self, t0: f64, h: f64) -> CallResult<HoldStep<Self::Inputs>>;
 
-    /// The solver's states now and the quadratures, `Some` where the step
-    /// integrates them.
-    fn solver_states(&self) -> ([f64; N], Option<[f64; M]>);
-
-    /// The solver, the hold and the step's source, borrowed apart.
-    fn parts(
-        &mut self,
-    ) -> (
-        &mut Integrator<N>,
-        &mut Option<Self::Inputs>,
-        Self::Source<'_>,
-    );
+    /// The solver, the hold, the step's source and the states and
+    /// quadratures now, borrowed apart.
+    fn parts(&mut self) -> StepParts<'_, N, M, Self::Inputs, Self::Source<'_>>;
 
     /// The states `x` and the quadratures `q` (if integrated) reached at
     /// `t`, the end of the step or its last accepted point: written with
@@ -441,15 +445,15 @@ pub trait SolverStep<const N: usize, const M: usize> {
     /// settled), the solver untouched and the Jacobian taken by differences
     /// ([`ByDifferences`]), whatever the right-hand side knows.
     fn restored_hold_stands(&mut self, t: f64, constant: bool) -> bool {
-        let (x, _) = self.solver_states();
-        let (solver, hold, source) = self.parts();
+        let p = self.parts();
+        let source = &p.source;
         hold_stands(
-            solver,
-            hold.as_ref(),
+            p.solver,
+            p.hold.as_ref(),
             |held| source.same(held),
             constant,
             || ByDifferences(source.rhs()),
-            (t, &x),
+            (t, &p.x),
         )
     }
 }
@@ -482,10 +486,15 @@ pub fn do_step<const N: usize, const M: usize, S: SolverStep<N, M>>(
     reached: &mut dyn FnMut(f64),
 ) -> CallResult<Outcome> {
     let step = model.begin_step(t0, h)?;
-    let (mut x, mut q) = model.solver_states();
-    let outcome = {
-        let (solver, hold, source) = model.parts();
-        step_or_hold(
+    let (outcome, x, mut q) = {
+        let StepParts {
+            solver,
+            hold,
+            source,
+            mut x,
+            mut q,
+        } = model.parts();
+        let outcome = step_or_hold(
             solver,
             hold,
             &step,
@@ -493,7 +502,8 @@ pub fn do_step<const N: usize, const M: usize, S: SolverStep<N, M>>(
             || source.rhs(),
             (&mut x, q.as_mut()),
             reached,
-        )
+        );
+        (outcome, x, q)
     };
     let t1 = step.plan.t1;
     let outcome = match outcome {

@@ -7,7 +7,7 @@
 //! stop leaves the model at the last accepted point, in the discard's words;
 //! a refused step leaves the model as it was; a held step takes no solver
 //! step and grows only quadratures that are integrated, at the model's rates.
-use fmi2_shell::cosim::{self, HoldStep, Outcome, SolverStep, StepPlan, StepSource};
+use fmi2_shell::cosim::{self, HoldStep, Outcome, SolverStep, StepParts, StepPlan, StepSource};
 use fmi2_shell::{CallResult, Failure, Logger};
 use usm_solver::{Integrator, Quadrature, Rhs, SolverError};
 
@@ -114,13 +114,14 @@ impl SolverStep<3, 3> for Model {
         })
     }
 
-    fn solver_states(&self) -> ([f64; 3], Option<[f64; 3]>) {
-        (self.x, self.integrating.then_some(self.q))
-    }
-
-    fn parts(&mut self) -> (&mut Integrator<3>, &mut Option<f64>, Dahlquist3) {
-        let rhs = self.rhs();
-        (&mut self.solver, &mut self.hold, rhs)
+    fn parts(&mut self) -> StepParts<'_, 3, 3, f64, Dahlquist3> {
+        StepParts {
+            source: self.rhs(),
+            x: self.x,
+            q: self.integrating.then_some(self.q),
+            solver: &mut self.solver,
+            hold: &mut self.hold,
+        }
     }
 
     fn reach(&mut self, t: f64, x: &[f64; 3], q: Option<&[f64; 3]>) {
