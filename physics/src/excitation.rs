@@ -159,6 +159,16 @@ impl PhaseLaw {
     pub fn ripple_step(&self, t0: f64, t1: f64) -> f64 {
         0.125 / self.max_f_s(t0, t1)
     }
+
+    /// Where a held-f_s law θ = θ_a + ω_s (t − t_a) is anchored anew at a
+    /// communication point: at θ reduced modulo 2π when `due` (f_s
+    /// changed, or follows its derivatives, so the law starts from θ
+    /// there), or when θ has moved more than `span` from θ_a, so that
+    /// ω_s (t − t_a), and its rounding, stays bounded; `None`: the anchor
+    /// stands, and θ = θ_a + ω_s (t − t_a) goes on bit for bit.
+    pub fn reanchored(theta: f64, theta_a: f64, due: bool, span: f64) -> Option<f64> {
+        (due || (theta - theta_a).abs() > span).then(|| theta.rem_euclid(std::f64::consts::TAU))
+    }
 }
 
 #[cfg(test)]
@@ -182,6 +192,17 @@ mod tests {
         };
         let vertex = 45e3 + 0.5 * 1e6 * 1e-3;
         assert!((arch.ripple_step(1e-3, 3e-3) - 0.125 / vertex).abs() < 1e-18);
+    }
+
+    #[test]
+    fn the_anchor_moves_only_when_due_or_past_its_span_to_theta_modulo_two_pi() {
+        let tau = std::f64::consts::TAU;
+        assert_eq!(PhaseLaw::reanchored(10.0, 0.0, false, 100.0), None);
+        let th = PhaseLaw::reanchored(10.0, 0.0, true, 100.0).expect("due");
+        assert_eq!(th, 10.0 - tau);
+        let th = PhaseLaw::reanchored(-1.0, 200.0, false, 100.0).expect("past the span");
+        assert_eq!(th, tau - 1.0);
+        assert!((0.0..tau).contains(&th));
     }
 
     #[test]

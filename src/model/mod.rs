@@ -271,12 +271,7 @@ impl fmi2_shell::Model for UsmContact {
         Ok(())
     }
 
-    /// Integrates from `t0` to `t0 + h` with the inputs held, or along
-    /// their derivatives if set, unless the states are held at a steady
-    /// state of these inputs (`cosim::do_step` on [`cosim::SolverStep`],
-    /// below): the rotor's states go to the solver, the carrier phase θ
-    /// follows its closed form; a stop ends the step with fmi2Discard at the
-    /// solver's last accepted point (fmi2LastSuccessfulTime).
+    /// The shell's `cosim::do_step` on this model's answers (`step.rs`).
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
         self.do_step_reporting(t0, h, log, &mut |_| {})
     }

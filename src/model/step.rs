@@ -6,14 +6,15 @@
 //! knows — its refusals, the carrier's anchor, the step cap over the
 //! ripple, the budgets, the powers over a hold, its words.
 #![forbid(unsafe_code)]
-use fmi2_shell::cosim::{self, HoldStep, StepPlan};
+use fmi2_shell::cosim::{self, HoldStep, StepParts, StepPlan};
 use fmi2_shell::{CallResult, Failure, Model as _};
 
 use super::rhs::StepCourse;
 use super::variables::{Energy, N_ENERGY};
 use super::vars::{input, state};
 use super::{at_held_inputs, ContactLaw, Inputs, Rotor, UsmContact, N_ROTOR, PHASE_SPAN};
-use crate::solver::{Integrator, SolverError};
+use crate::physics::excitation::PhaseLaw;
+use crate::solver::SolverError;
 
 /// The work budget of one doStep, in solver step attempts, whatever its
 /// length: beyond it the step ends with fmi2Discard at the last accepted
@@ -32,22 +33,16 @@ pub const STEP_BUDGET: u64 = 20_000;
 pub const WORK_BUDGET: u64 = 2_500_000;
 
 impl UsmContact {
-    /// Re-anchors the held-f_s phase law θ = θ_a + ω_s (t − t_a) at `t0`,
-    /// with θ reduced modulo 2π, when f_s changed (the old law no longer
-    /// holds), when f_s follows its derivatives (the law starts from θ(t0)
-    /// each step), or when θ − θ_a has grown past [`PHASE_SPAN`]. A run
+    /// Re-anchors the held-f_s phase law at `t0` where
+    /// [`PhaseLaw::reanchored`] says: f_s changed (`anchor_stale`) or
+    /// follows its derivatives, or θ − θ_a passed [`PHASE_SPAN`]. A run
     /// with f_s held keeps θ = ω_s t bit for bit up to that span.
     fn anchor_phase(&mut self, t0: f64) {
         let v = &mut self.vars;
-        let th = v.x[state::theta];
-        if v.anchor_stale
-            || v.rates.d[input::f_s] != [0.0; 2]
-            || (th - v.anchor.0).abs() > PHASE_SPAN
-        {
-            let reduced = th.rem_euclid(std::f64::consts::TAU);
-            v.x[state::theta] = reduced;
-            v.anchor = (reduced, t0);
-            v.anchor_stale = false;
+        let due = v.anchor_stale || v.rates.d[input::f_s] != [0.0; 2];
+        if let Some(theta) = PhaseLaw::reanchored(v.x[state::theta], v.anchor.0, due, PHASE_SPAN) {
+            v.x[state::theta] = theta;
+            (v.anchor, v.anchor_stale) = ((theta, t0), false);
             self.invalidate();
         }
     }
@@ -90,28 +85,18 @@ impl cosim::SolverStep<N_ROTOR, N_ENERGY> for UsmContact {
     }
 
     #[inline]
-    fn solver_states(&self) -> (Rotor, Option<Energy>) {
+    fn parts(&mut self) -> StepParts<'_, N_ROTOR, N_ENERGY, Inputs, StepCourse<'_>> {
         let v = &self.vars;
-        (
-            v.rotor_states(),
-            v.params.integrate_energies.then_some(v.energy),
-        )
-    }
-
-    #[inline]
-    fn parts(
-        &mut self,
-    ) -> (
-        &mut Integrator<N_ROTOR>,
-        &mut Option<Inputs>,
-        StepCourse<'_>,
-    ) {
-        let law = self.vars.phase_law();
-        let course = StepCourse {
-            vars: &self.vars,
-            law,
-        };
-        (&mut self.solver, &mut self.steady_under, course)
+        StepParts {
+            source: StepCourse {
+                vars: v,
+                law: v.phase_law(),
+            },
+            x: v.rotor_states(),
+            q: v.params.integrate_energies.then_some(v.energy),
+            solver: &mut self.solver,
+            hold: &mut self.steady_under,
+        }
     }
 
     /// The rotor's states and energies, θ on the step's phase law.
