@@ -19,10 +19,9 @@ use crate::solver::SolverError;
 /// The work budget of one doStep, in solver step attempts, whatever its
 /// length: beyond it the step ends with fmi2Discard at the last accepted
 /// point. Each attempt costs 4 to 8 contact evaluations; 20 000 attempts keep
-/// a doStep well under a second on a slow machine (see the README's
-/// Reliability section) and still cover about 800 carrier periods with the
-/// ripple resolved (about 25 attempts per period at the default tolerance),
-/// 18 ms at 45 kHz.
+/// a doStep well under a second on a slow machine (docs/reliability.md)
+/// and still cover about 800 carrier periods with the ripple resolved
+/// (about 25 attempts per period at the default tolerance), 18 ms at 45 kHz.
 pub const STEP_BUDGET: u64 = 20_000;
 
 /// The work budget of one doStep in work units (`solver::Rhs::work`: one
