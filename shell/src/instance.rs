@@ -602,6 +602,11 @@ impl<M: Model> Instance<M> {
             crate::state_check::check(M::description(), &view, s.mode, s.interface)
                 .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
         }
+        if let Some(record) = s.model.record() {
+            record
+                .check_input_rates(s.interface)
+                .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
+        }
         s.model.invalidate();
         s.model
             .validate(&s.experiment, s.mode, s.interface)

@@ -325,7 +325,9 @@ pub trait Model:
     /// checked the GUID, the version, the mode against the interface, the
     /// experiment, the time, every parameter and input through the
     /// setters' checks and, if the model gives its [`state_view`](Self::state_view),
-    /// its states and integrals ([`state_check`]), and dropped the
+    /// its states and integrals ([`state_check`]), if it holds a
+    /// [`record`](Self::record), the record's input derivatives
+    /// ([`InstanceRecord::check_input_rates`]), and dropped the
     /// model's caches ([`invalidate`](Self::invalidate)). A state this FMU
     /// produced must always pass.
     fn validate(

@@ -52,6 +52,12 @@ pub trait InstanceRecord {
     /// The value of `v` if it is a parameter or an input (their fields).
     fn held_value(&self, v: Self::Var) -> Option<Value>;
 
+    /// The semantic check of an FMU state's input derivatives, if the
+    /// record holds any ([`crate::InputRates::check_at`]: finite, none in
+    /// Model Exchange, each set at a time the model has had); the shell's,
+    /// before the model's own [`validate`](crate::Model::validate).
+    fn check_input_rates(&self, interface: Interface) -> Result<(), String>;
+
     /// Sets `v` to a checked `value` where the description places it in
     /// the record: a parameter's or an input's field (an input's
     /// derivatives dropped), or a state's start value (the states reset to

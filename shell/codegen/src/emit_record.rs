@@ -16,6 +16,11 @@ use crate::Description;
 /// `Record<O>` with its methods and its `fmi2_shell::InstanceRecord`.
 pub fn emit_record(c: &mut String, d: &Description) {
     let rates = d.can_interpolate_inputs;
+    let check = if rates {
+        "self.rates.check_at(self.time, interface == fmi2_shell::Interface::CoSimulation, |k| INPUTS[k].info().name)"
+    } else {
+        "let _ = interface; Ok(())"
+    };
     let (field, start, reset, now) = if rates {
         (
             "    /// The input derivatives of Co-Simulation, by input slot (the shell's\n\
@@ -78,6 +83,12 @@ impl<O> Record<O> {{
         v.value(&self.params, &self.inputs, (self.time, &self.x[..], dx, &self.energy[..]), computed)
     }}
 
+    /// The states, their start values and the integrals for the shell's
+    /// checks (`Model::state_view`), integrated where `integrating`.
+    pub fn state_view(&self, integrating: bool, integrated_where: &'static str) -> fmi2_shell::StateView<'_> {{
+        fmi2_shell::StateView {{ x: &self.x, start: &self.start_x, integrals: &self.energy, integrating, integrated_where }}
+    }}
+
     /// The value of `v` if it is a parameter or an input: no evaluation.
     #[inline]
     pub fn held_value(&self, v: Var) -> Option<fmi2_shell::Value> {{ self.params.get(v).or_else(|| self.inputs.get(v)) }}
@@ -91,14 +102,18 @@ impl<O> Record<O> {{
     }}
 }}
 
+/// The model's own fields read as the record's (`record.anchor` for
+/// `record.own.anchor`): the record extends them with what the description holds.
+impl<O> std::ops::Deref for Record<O> {{ type Target = O; fn deref(&self) -> &O {{ &self.own }} }}
+impl<O> std::ops::DerefMut for Record<O> {{ fn deref_mut(&mut self) -> &mut O {{ &mut self.own }} }}
+
 impl<O> fmi2_shell::InstanceRecord for Record<O> {{
     type Var = Var;
     fn time(&self) -> f64 {{ self.time }}
     fn state_mut(&mut self) -> fmi2_shell::StateMut<'_> {{ fmi2_shell::StateMut {{ time: &mut self.time, x: &mut self.x }} }}
-    fn state_view(&self, integrating: bool, integrated_where: &'static str) -> fmi2_shell::StateView<'_> {{
-        fmi2_shell::StateView {{ x: &self.x, start: &self.start_x, integrals: &self.energy, integrating, integrated_where }}
-    }}
+    fn state_view(&self, integrating: bool, integrated_where: &'static str) -> fmi2_shell::StateView<'_> {{ Record::state_view(self, integrating, integrated_where) }}
     fn held_value(&self, v: Var) -> Option<fmi2_shell::Value> {{ Record::held_value(self, v) }}
+    fn check_input_rates(&self, interface: fmi2_shell::Interface) -> Result<(), String> {{ {check} }}
     fn set_described(&mut self, v: Var, value: fmi2_shell::Value) -> Described {{ self.set(v, value) }}
 }}"
     );

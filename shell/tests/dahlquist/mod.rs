@@ -160,17 +160,16 @@ impl fmi2_shell::Model for Dahlquist {
         Ok(())
     }
 
-    /// x, its start and the time are the shell's (the record's
-    /// `state_view`, the trait's default); u's derivative is the model's.
+    /// Everything of it is the shell's: x, its start and the time (the
+    /// record's `state_view`, the trait's default), u's derivative (the
+    /// record's `check_input_rates`).
     fn validate(
         &mut self,
         _exp: &Experiment,
         _mode: Mode,
-        interface: Interface,
+        _interface: Interface,
     ) -> Result<(), String> {
-        let cs = interface == Interface::CoSimulation;
-        let names = |k: usize| vars::INPUTS[k].info().name;
-        self.vars.rates.check_at(self.vars.time, cs, names)
+        Ok(())
     }
 
     fn set_input_derivative(&mut self, v: Var, order: i32, value: f64) {

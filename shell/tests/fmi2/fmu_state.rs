@@ -224,6 +224,13 @@ fn forged_states_are_refused_by_deserialise_and_set_alike() {
             vec!["u = -2000000.0", "minimum"],
         ),
         (
+            "an input derivative set after the state's time (the record's)",
+            Box::new(|s| {
+                s.model.vars.rates.set(0, 1, 2.0, 0.5);
+            }),
+            vec!["derivatives of u were set at, t_ref = 0.5 s, is after the model's time"],
+        ),
+        (
             "another time before initialisation",
             Box::new(|s| {
                 s.mode = Mode::Instantiated;
