@@ -7,7 +7,7 @@
 #![forbid(unsafe_code)]
 use fmi2_shell::{
     CallResult, Category, Derived, Experiment, Failure, Interface, Logger, Mode, Model as _,
-    ModelDescription, StateMut, Value,
+    ModelDescription, Value,
 };
 use serde::{Deserialize, Serialize};
 
@@ -317,16 +317,7 @@ impl fmi2_shell::Model for UsmContact {
         }
     }
 
-    fn time(&self) -> f64 {
-        self.vars.time
-    }
-
-    fn state_mut(&mut self) -> StateMut<'_> {
-        StateMut {
-            time: &mut self.vars.time,
-            x: &mut self.vars.x,
-        }
-    }
+    fmi2_shell::record_access!(vars);
 
     /// The evaluation at (t, x) dropped; the period average's memo stays
     /// (keyed on its exact arguments).
@@ -337,15 +328,18 @@ impl fmi2_shell::Model for UsmContact {
     fn get(&mut self, v: Var) -> Result<Value, String> {
         // A parameter or input needs no evaluation (which a refused
         // combination of them would fail: they stay readable).
-        if let Some(value) = self.vars.params.get(v).or_else(|| self.vars.inputs.get(v)) {
+        if let Some(value) = self.vars.held_value(v) {
             return Ok(value);
         }
         let e = self.evaluated_with(v)?;
         Ok(self.vars.get(v, &e))
     }
 
-    fn set(&mut self, v: Var, value: Value) {
-        self.vars.set(v, value);
+    /// After the record's set (an input's derivatives dropped, a state's
+    /// start resetting the states): a new f_s re-anchors the carrier phase
+    /// at the next step.
+    fn after_set(&mut self, v: Var, _described: fmi2_shell::Described) {
+        self.vars.anchor_stale |= v == Var::f_s;
         self.invalidate();
     }
 
@@ -521,14 +515,10 @@ impl fmi2_shell::Model for UsmContact {
     /// The states, their start values and the energies (the XML's
     /// integrals), integrated in Co-Simulation when `integrate_energies`.
     fn state_view(&self, interface: Interface) -> Option<fmi2_shell::StateView<'_>> {
-        Some(fmi2_shell::StateView {
-            x: &self.vars.x,
-            start: &self.vars.start_x,
-            integrals: &self.vars.energy,
-            integrating: interface == Interface::CoSimulation
-                && self.vars.params.integrate_energies,
-            integrated_where: "in Co-Simulation with integrate_energies = true",
-        })
+        let integrating =
+            interface == Interface::CoSimulation && self.vars.params.integrate_energies;
+        let integrated_where = "in Co-Simulation with integrate_energies = true";
+        Some(self.vars.state_view(integrating, integrated_where))
     }
 
     /// Checks every field of a restored or deserialised state and their

@@ -530,10 +530,14 @@ mod variables {
     #[test]
     fn setting_an_input_drops_its_derivatives_and_a_state_start_resets_the_states() {
         use super::super::vars::{input, state};
-        let mut m = Variables::from_start_values();
+        use fmi2_shell::Model;
+        // through the model: the record's set, then its own after_set
+        let mut model = super::super::UsmContact::from_start_values();
+        let m = &mut model.vars;
         m.rates.set(input::f_s, 1, 2.0, 0.0);
         m.rates.set(input::F_N, 1, 3.0, 0.0);
-        m.set(Var::f_s, Value::Real(40e3));
+        model.set(Var::f_s, Value::Real(40e3));
+        let m = &mut model.vars;
         assert_eq!(
             m.rates.d[input::f_s],
             [0.0; 2],
@@ -542,10 +546,12 @@ mod variables {
         assert_eq!(m.rates.d[input::F_N], [3.0, 0.0], "F_N's kept");
         assert!(m.anchor_stale, "a new f_s re-anchors the phase");
         m.anchor_stale = false;
-        m.set(Var::F_N, Value::Real(300.0));
+        model.set(Var::F_N, Value::Real(300.0));
+        let m = &mut model.vars;
         assert!(!m.anchor_stale, "only f_s moves the phase law");
         m.x[state::omega_R] = 5.0;
-        m.set(Var::w_R, Value::Real(-1e-7));
+        model.set(Var::w_R, Value::Real(-1e-7));
+        let m = &model.vars;
         assert_eq!(m.start_x[state::w_R], -1e-7);
         assert_eq!(m.x, m.start_x, "a state's start resets the states");
     }

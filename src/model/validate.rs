@@ -17,7 +17,7 @@ use fmi2_shell::state_check::before_initialisation;
 use fmi2_shell::{Experiment, Interface, Mode, Num};
 
 use super::variables::Variables;
-use super::vars::{input, state, Var, DEFAULT_TOLERANCE, INPUTS};
+use super::vars::{input, state, Var, DEFAULT_TOLERANCE};
 use super::UsmContact;
 
 /// The carrier phase θ and its Co-Simulation anchor (θ_a, t_a): the
@@ -89,7 +89,6 @@ pub(super) fn check_fields(
     let v = &m.vars;
     let cs = interface == Interface::CoSimulation;
     m.solver.validate()?;
-    v.rates.check_at(v.time, cs, |k| INPUTS[k].info().name)?;
     check_phase(v, exp, mode, cs)?;
     v.check_consistency()?;
     if m.initializing != (mode == Mode::InitializationMode) {

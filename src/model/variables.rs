@@ -5,9 +5,7 @@
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
-use super::vars::{
-    input, state, Described, OwnOfEvaluated, Var, N_INPUTS, N_STATES, STATE_NOMINALS,
-};
+use super::vars::{input, state, OwnOfEvaluated, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
 use crate::physics::system::{Drive, Mode, Source, System};
 use crate::physics::{
@@ -98,58 +96,26 @@ impl Inputs {
 /// Everything the model computes at one (t, x): outputs, diagnostics, derivatives.
 pub use crate::physics::system::Evaluated;
 
-/// Parameters, inputs, states and time of one instance.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Variables {
-    pub params: Parameters,
-    pub inputs: Inputs,
-    /// The input derivatives (Co-Simulation).
-    pub rates: InputRates,
-    /// Co-Simulation's held-f_s phase law θ = θ_a + ω_s (t − t_a): (θ_a, t_a).
+/// One instance's variables: the generated record of the description
+/// (parameters, inputs, their derivatives, start values, states, time,
+/// the energies: [`super::vars::Record`]) with USMContact's own beside
+/// them, the carrier anchor ([`CarrierAnchor`], read as `vars.anchor`).
+pub type Variables = super::vars::Record<CarrierAnchor>;
+
+/// Co-Simulation's held-f_s phase law θ = θ_a + ω_s (t − t_a), serialised
+/// beside the record's fields as they always were.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct CarrierAnchor {
+    /// (θ_a, t_a).
     pub anchor: (f64, f64),
     /// Set when f_s changed: the next doStep re-anchors θ.
     pub anchor_stale: bool,
-    /// States as the importer gave them before initialisation.
-    pub start_x: [f64; N_STATES],
-    /// Current states, in the order of `vars::STATES` (index with `vars::state`).
-    pub x: [f64; N_STATES],
-    pub time: f64,
-    /// E_n, E_t, E_m, E_load ([`N_ENERGY`]): integrated by Co-Simulation.
-    #[serde(default)]
-    pub energy: Energy,
-}
-
-impl Default for Variables {
-    fn default() -> Self {
-        Self::from_start_values()
-    }
 }
 
 impl Variables {
-    /// Every variable at its start value from modelDescription.xml.
-    pub fn from_start_values() -> Self {
-        let x = super::vars::STATES.map(|v| v.info().start.unwrap_or(0.0));
-        Variables {
-            params: Parameters::from_start_values(),
-            inputs: Inputs::from_start_values(),
-            rates: InputRates::default(),
-            anchor: (0.0, 0.0),
-            anchor_stale: false,
-            start_x: x,
-            x,
-            time: 0.0,
-            energy: [0.0; N_ENERGY],
-        }
-    }
-
     /// The sinusoidal excitation of the inputs as set.
     pub fn sinusoidal(&self) -> Sinusoidal {
         self.inputs.sinusoidal()
-    }
-
-    /// The inputs at the current time (along their derivatives, if set).
-    pub fn inputs_now(&self) -> Inputs {
-        self.inputs.at(&self.rates, self.time)
     }
 
     /// The contact mode and the excitation the parameters select.
@@ -303,28 +269,14 @@ impl Variables {
     }
 
     /// The value of variable `v`; `e` holds what was computed at (time, x):
-    /// where the description places it (generated, `Var::value`), the
+    /// where the description places it (generated, `Record::value`), the
     /// computed ones the fields of `e` (`Computed::of_evaluated`) or the
     /// model's own (`own_output`).
     pub fn get(&self, v: Var, e: &Evaluated) -> Value {
-        let standard = (self.time, &self.x[..], &e.dx[..], &self.energy[..]);
-        v.value(&self.params, &self.inputs, standard, |c| {
+        self.value(v, &e.dx, |c| {
             c.of_evaluated(e)
                 .unwrap_or_else(|own| own_output(own, e, self.x[state::omega_R]))
         })
-    }
-
-    /// Sets `v` to a checked `value` where the description places it
-    /// (generated, `Var::set_described`: a state's start value resets the
-    /// states). Which variables may be set in which mode is the shell's
-    /// business, not the model's. A new input value drops that input's
-    /// derivatives; a new f_s re-anchors the carrier phase at the next step.
-    pub fn set(&mut self, v: Var, value: Value) {
-        let (p, i) = (&mut self.params, &mut self.inputs);
-        if let Described::Input(k) = v.set_described(value, p, i, &mut self.start_x, &mut self.x) {
-            self.rates.reset(k);
-            self.anchor_stale |= v == Var::f_s;
-        }
     }
 }
 
