@@ -58,6 +58,7 @@ pub mod machine;
 pub use usm_memo as memo;
 mod number;
 pub mod record;
+pub mod rules;
 pub mod sensitivity;
 pub mod stability;
 pub mod state_check;
@@ -70,6 +71,7 @@ pub use logger::{Category, Logger};
 pub use machine::{Interface, Mode};
 pub use number::{step_that_fits, Num};
 pub use record::{Described, InstanceRecord};
+pub use rules::Rule;
 pub use state_check::StateView;
 pub use state_map::StateMap;
 pub use variables::{
@@ -190,6 +192,13 @@ pub trait Model:
     fn check(_v: Self::Var, _value: Value) -> Result<(), String> {
         Ok(())
     }
+
+    /// The rules of its variables beyond each one's min/max, declared once
+    /// as data (its generated `vars::RULES`) and checked by the shell
+    /// ([`rules`]: a combination of parameters at
+    /// fmi2ExitInitializationMode, before [`exit_initialization`](Self::exit_initialization),
+    /// and in a restored state; a loss that only grows). The default: none.
+    const RULES: &'static [Rule] = &[];
 
     /// The instance record of the description (the generated
     /// `vars::Record`: parameters, inputs, input derivatives, start values,
