@@ -7,7 +7,9 @@
 //! and the excitation as the physics' `system::Mode` and `system::Source`;
 //! the computed outputs and locals as the fields of the physics'
 //! `system::Evaluated` (`Computed::of_evaluated`; the envelope's four, an
-//! `Option` there, P_m = M_R ω_R and speed_rpm the model's own).
+//! `Option` there, P_m = M_R ω_R and speed_rpm the model's own); the rule
+//! that the period average needs the carrier (`vars::RULES`, checked by the
+//! shell).
 fn main() {
     let physics = |ty: &str| format!("usm_contact_physics::{ty}");
     fmi2_codegen::Build::new("modelDescription.xml")
@@ -29,6 +31,11 @@ fn main() {
         )
         .selector("contact_mode", &physics("system::Mode"))
         .selector("excitation", &physics("system::Source"))
+        .requires(
+            ("contact_mode", "period_averaged"),
+            ("excitation", "sinusoidal"),
+            "there is no carrier period to average over with modal inputs",
+        )
         .computed_record_with(
             "of_evaluated",
             &physics("system::Evaluated"),

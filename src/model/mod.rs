@@ -303,6 +303,8 @@ impl fmi2_shell::Model for UsmContact {
     type Var = Var;
 
     const DESCRIPTION: &'static ModelDescription = &vars::DESCRIPTION;
+    /// contact_mode = 2 needs excitation = 1 (build.rs).
+    const RULES: &'static [fmi2_shell::Rule] = &vars::RULES;
 
     fn from_start_values() -> Self {
         let vars = Variables::from_start_values();
@@ -351,7 +353,6 @@ impl fmi2_shell::Model for UsmContact {
     }
 
     fn exit_initialization(&mut self, exp: &Experiment, log: &Logger) -> Result<(), String> {
-        self.vars.check_consistency()?;
         self.vars.check_law_now()?;
         self.refresh_initial_state()?;
         let rtol = exp.tolerance.unwrap_or(DEFAULT_TOLERANCE);

@@ -312,6 +312,45 @@ mod values {
         assert_eq!(set(&mut i, Var::F_N, Value::Real(300.0)), Ok(()));
         assert_eq!(i.model().vars.inputs.f_n, 300.0);
     }
+
+    /// The period average needs the carrier (build.rs, `vars::RULES`): an
+    /// importer may pass through the combination while it sets one
+    /// parameter after the other, so it is refused at exit from
+    /// initialisation (by the shell, in its standard message), and in a
+    /// restored state from then on, not before.
+    #[test]
+    fn the_period_average_without_a_carrier_is_refused_where_the_rule_holds() {
+        use fmi2_shell::Experiment;
+        let words = "contact_mode = 2 (period_averaged) needs excitation = 1 (sinusoidal): there is no carrier period to average over with modal inputs";
+        let mut i = Inst::new(Interface::CoSimulation, Logger::disabled());
+        assert_eq!(set(&mut i, Var::contact_mode, Value::Integer(2)), Ok(()));
+        assert_eq!(set(&mut i, Var::excitation, Value::Integer(2)), Ok(()));
+        let passing_through = i.snapshot();
+        assert_eq!(i.restore(&passing_through), Ok(()));
+        let exp = Experiment {
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+        };
+        assert_eq!(i.setup_experiment(exp), Ok(()));
+        assert_eq!(i.enter_initialization_mode(), Ok(()));
+        assert_eq!(
+            i.exit_initialization_mode(),
+            Err(Failure::Error(words.into()))
+        );
+        // a state after initialisation with the combination forged in
+        let mut j = Inst::new(Interface::CoSimulation, Logger::disabled());
+        assert_eq!(j.setup_experiment(exp), Ok(()));
+        assert_eq!(j.enter_initialization_mode(), Ok(()));
+        assert_eq!(j.exit_initialization_mode(), Ok(()));
+        let mut forged = j.snapshot();
+        forged.model.vars.params.contact_mode = super::super::ContactMode::PeriodAveraged;
+        forged.model.vars.params.excitation = super::super::Excitation::ModalInputs;
+        match j.restore(&forged) {
+            Err(Failure::Error(m)) => assert!(m.contains(words), "{m}"),
+            other => panic!("restored: {other:?}"),
+        }
+    }
 }
 
 /// The Co-Simulation right-hand side's closed-form Jacobian against fourth-order

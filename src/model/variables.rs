@@ -253,16 +253,6 @@ impl Variables {
         Ok(x)
     }
 
-    /// Combinations of parameters that cannot run together.
-    pub fn check_consistency(&self) -> Result<(), String> {
-        if self.params.contact_mode == ContactMode::PeriodAveraged
-            && self.params.excitation != Excitation::Sinusoidal
-        {
-            return Err("contact_mode = 2 (period_averaged) needs excitation = 1 (sinusoidal): there is no carrier period to average over with modal inputs".into());
-        }
-        self.check_law_parameters()
-    }
-
     /// Nominal values of the rotor's states, the solver's.
     pub fn rotor_nominals(&self) -> Rotor {
         [STATE_NOMINALS[0], STATE_NOMINALS[1], STATE_NOMINALS[2]]
