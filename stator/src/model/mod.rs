@@ -8,8 +8,8 @@
 #![forbid(unsafe_code)]
 use fmi2_shell::stability::forward_euler_limit;
 use fmi2_shell::{
-    exact_step, step_that_fits, CallResult, Derived, Experiment, Failure, Interface, Logger, Mode,
-    ModelDescription, StateMut, StateView, Value,
+    exact_step, step_that_fits, CallResult, Derived, Described, Experiment, Failure, Interface,
+    Logger, Mode, ModelDescription, Value,
 };
 use serde::{Deserialize, Serialize};
 
@@ -20,7 +20,7 @@ pub mod vars;
 
 use crate::exact;
 use crate::propagate::Transitions;
-pub use variables::{Evaluated, Formulation, Inputs, Variables};
+pub use variables::{get_output, Evaluated, Formulation, Inputs, Variables};
 use vars::{state, Var, N_STATES};
 
 /// Most half periods of the square wave (per phase, each one exact
@@ -70,7 +70,7 @@ impl UsmStator {
     fn step(&mut self, h: f64) {
         let (v, t) = (&mut self.vars, &mut self.cache.0.transitions);
         let mut f = v.formulated();
-        f.step(t, &v.params(), (&mut v.energy, &mut v.e_end), h);
+        f.step(t, &v.params(), (&mut v.energy, &mut v.own.e_end), h);
         v.set_formulated(&f);
     }
 }
@@ -126,21 +126,12 @@ impl fmi2_shell::Model for UsmStator {
 
     const DESCRIPTION: &'static ModelDescription = &vars::DESCRIPTION;
 
+    fmi2_shell::record_access!(vars);
+
     fn from_start_values() -> Self {
         UsmStator {
-            vars: Variables::from_start_values(),
+            vars: Variables::at_start(),
             cache: Derived::default(),
-        }
-    }
-
-    fn time(&self) -> f64 {
-        self.vars.time
-    }
-
-    fn state_mut(&mut self) -> StateMut<'_> {
-        StateMut {
-            time: &mut self.vars.time,
-            x: &mut self.vars.x,
         }
     }
 
@@ -151,12 +142,19 @@ impl fmi2_shell::Model for UsmStator {
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
+        if let Some(value) = self.vars.held_value(v) {
+            return Ok(value);
+        }
         let (vars, e) = self.with_evaluated();
-        Ok(vars.get(v, e))
+        let gain = vars.params.sensor_gain;
+        Ok(vars.value(v, &e.dx, |c| get_output(c, &e.out, gain)))
     }
 
-    fn set(&mut self, v: Var, value: Value) {
-        self.vars.set(v, value);
+    /// The current half period follows θ and the phase shift.
+    fn after_set(&mut self, v: Var, _: Described) {
+        if matches!(v, Var::phase_shift | Var::theta) {
+            self.vars.update_levels();
+        }
         self.invalidate();
     }
 
@@ -165,7 +163,7 @@ impl fmi2_shell::Model for UsmStator {
         // E at initialisation: a change of f_s before the first step is a
         // retuning too (E_retune)
         let v = &mut self.vars;
-        v.e_end = Some(v.formulated().stored_energy(&v.params()));
+        v.own.e_end = Some(v.formulated().stored_energy(&v.params()));
         self.invalidate();
         let v = &self.vars;
         log.initialised(format_args!(
@@ -234,7 +232,7 @@ impl fmi2_shell::Model for UsmStator {
 
     /// On the generated dispatch (`directional_rows`): the state
     /// derivatives' rows exact, the computed outputs' by central differences
-    /// ([`directional::rows`]).
+    /// (`directional::rows`).
     fn directional_derivative(
         &mut self,
         unknown: &[u32],
@@ -266,15 +264,6 @@ impl fmi2_shell::Model for UsmStator {
         self.vars.update_levels();
         self.invalidate();
         Some(next)
-    }
-
-    /// The states and energies for the shell's checks from the description:
-    /// the energies are integrated in Co-Simulation only.
-    fn state_view(&self, interface: Interface) -> Option<StateView<'_>> {
-        let v = &self.vars;
-        Some(StateView::integrated_in_co_simulation(
-            &v.x, &v.start_x, &v.energy, interface,
-        ))
     }
 
     /// The model's own fields of a restored or deserialised state

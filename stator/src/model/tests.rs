@@ -271,7 +271,7 @@ fn next_switch_is_the_earlier_phase_crossing() {
     let expect = (std::f64::consts::PI - 0.1 - std::f64::consts::FRAC_PI_2)
         / (2.0 * std::f64::consts::PI * f);
     assert!((t - expect).abs() < 1e-18, "{t} vs {expect}");
-    assert_eq!(m.vars.level, [1.0, 1.0]);
+    assert_eq!(m.vars.own.level, [1.0, 1.0]);
     assert_eq!(model(1, 2).new_discrete_states(), None);
     assert_eq!(model(2, 1).new_discrete_states(), None);
 }
@@ -334,6 +334,45 @@ fn serialised_state_continues_bit_for_bit() {
     let bad = format!("fmi2_shell FMU state crc32={crc:08x}\n{payload}");
     let err = Inst::deserialize(bad.as_bytes()).unwrap_err();
     assert!(format!("{err:?}").contains("levels"), "{err:?}");
+}
+
+/// A state serialised before the generated record (the hand-written
+/// `Variables`: params, inputs, start_x, x, time, level, energy, e_end)
+/// reads back field for field, and the record writes the same fields.
+#[test]
+fn a_state_of_the_hand_written_variables_reads_back() {
+    #[derive(serde::Serialize)]
+    struct Before {
+        params: vars::Parameters,
+        inputs: Inputs,
+        start_x: [f64; N_STATES],
+        x: [f64; N_STATES],
+        time: f64,
+        level: [f64; 2],
+        energy: [f64; 7],
+        e_end: Option<f64>,
+    }
+    let mut m = model(1, 1);
+    m.set(Var::inst_w1_dot, Value::Real(-0.0));
+    for n in 0..7 {
+        m.do_step(n as f64 * 3e-6, 3e-6, &Logger::disabled())
+            .unwrap();
+    }
+    let v = &m.vars;
+    let before = serde_json::json!({ "vars": Before {
+        params: v.params,
+        inputs: v.inputs,
+        start_x: v.start_x,
+        x: v.x,
+        time: v.time,
+        level: v.own.level,
+        energy: v.energy,
+        e_end: v.own.e_end,
+    }});
+    let back: UsmStator = serde_json::from_value(before.clone()).unwrap();
+    assert_eq!(back.vars, m.vars);
+    assert_eq!(serde_json::to_value(&m).unwrap(), before);
+    assert!(m.vars.own.e_end.is_some() && m.vars.energy[0] != 0.0);
 }
 
 /// The envelope's contact force turns with the mode within a step: a

@@ -20,18 +20,21 @@ fn before_initialisation(mode: Mode) -> bool {
 /// the current θ. Model Exchange moves them at its time events, so there
 /// θ may have passed a switching instant the event has not handled yet.
 pub(super) fn check_levels(v: &Variables, mode: Mode, interface: Interface) -> Result<(), String> {
-    let [l1, l2] = v.level.map(Num);
-    if v.level.iter().any(|l| l.abs() != 1.0) {
+    let [l1, l2] = v.own.level.map(Num);
+    if v.own.level.iter().any(|l| l.abs() != 1.0) {
         return Err(format!(
             "the square-wave levels = [{l1}, {l2}] must be +1 or -1"
         ));
     }
     let mut at_theta = v.clone();
     at_theta.update_levels();
-    if at_theta.level != v.level
+    if at_theta.own.level != v.own.level
         && (interface == Interface::CoSimulation || before_initialisation(mode))
     {
-        let ([a1, a2], theta) = (at_theta.level.map(Num), Num(v.x[super::vars::state::theta]));
+        let ([a1, a2], theta) = (
+            at_theta.own.level.map(Num),
+            Num(v.x[super::vars::state::theta]),
+        );
         return Err(format!(
             "the square-wave levels = [{l1}, {l2}] are not those of theta = {theta} rad, [{a1}, {a2}] (in {mode:?} of {interface:?} they follow theta)"
         ));
@@ -56,7 +59,7 @@ pub(super) fn check_energies(v: &Variables, mode: Mode) -> Result<(), String> {
             Num(scale)
         ));
     }
-    match v.e_end {
+    match v.own.e_end {
         Some(e) if !e.is_finite() => Err(format!("e_end = {} J is not finite", Num(e))),
         Some(e) if before_initialisation(mode) => Err(format!(
             "e_end = {} J in {mode:?}: the stored energy at the last step's end is set from fmi2ExitInitializationMode on",

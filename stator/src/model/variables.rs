@@ -3,15 +3,13 @@
 //! compute. The exhaustive matches over [`Var`] keep modelDescription.xml
 //! and the code together.
 #![forbid(unsafe_code)]
-use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
-use super::vars::{state, Computed, OwnOfOutputs, Var, N_STATES};
+use super::vars::{state, Computed, OwnOfOutputs, Record, Var, N_STATES};
 pub use super::vars::{Formulation, Inputs, Parameters};
 use crate::envelope::{self, Coefficients};
 use crate::formulated::Formulated;
 use crate::instantaneous as inst;
-use crate::ledger;
 pub use crate::outputs::Outputs;
 use crate::params::StatorParams;
 use crate::switching;
@@ -22,7 +20,7 @@ use crate::switching;
 pub use super::vars::{ENV, INST};
 
 /// The integrated energies: the XML's integrals (outputs without
-/// dependencies), in the order of [`ledger::Energies`].
+/// dependencies), in the order of [`crate::ledger::Energies`].
 pub use super::vars::INTEGRALS as ENERGIES;
 const _: () = assert!(matches!(
     ENERGIES,
@@ -45,44 +43,27 @@ pub struct Evaluated {
     pub dx: [f64; N_STATES],
 }
 
-/// Parameters, inputs, states and time of one instance.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Variables {
-    pub params: Parameters,
-    pub inputs: Inputs,
-    /// States as the importer gave them before initialisation.
-    pub start_x: [f64; N_STATES],
-    /// Current states, indexed with `vars::state`.
-    pub x: [f64; N_STATES],
-    pub time: f64,
+/// The model's own fields beside the generated record (`vars::Record`:
+/// parameters, inputs, start values, states, time, the energies E_in …
+/// E_retune, integrated by the Co-Simulation steps only, [`crate::ledger`]).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Own {
     /// Square-wave level (+1 or −1) of each phase: discrete states, moved
     /// only at switching instants (events in Model Exchange, the exact
     /// propagation's split points in Co-Simulation).
     pub level: [f64; 2],
-    /// E_in, E_copper, E_dielectric, E_damping, E_contact,
-    /// E_contact_envelope, E_retune since initialisation (J): integrated by
-    /// the Co-Simulation steps ([`crate::ledger`]), not in Model Exchange.
-    pub energy: ledger::Energies,
     /// E at the end of the last Co-Simulation step or at initialisation
     /// (None before): a step that starts elsewhere adds the jump to E_retune.
     pub e_end: Option<f64>,
 }
 
+/// One instance's variables: the generated record and [`Own`].
+pub type Variables = Record<Own>;
+
 impl Variables {
-    /// Every variable at its start value from modelDescription.xml.
-    pub fn from_start_values() -> Self {
-        let start = |v: Var| v.info().start.unwrap_or(0.0);
-        let x = super::vars::STATES.map(start);
-        let mut v = Variables {
-            params: Parameters::from_start_values(),
-            inputs: Inputs::from_start_values(),
-            start_x: x,
-            x,
-            time: 0.0,
-            level: [1.0; 2],
-            energy: ENERGIES.map(start),
-            e_end: None,
-        };
+    /// Every variable at its start value, the levels those of θ.
+    pub fn at_start() -> Self {
+        let mut v = Variables::from_start_values();
         v.update_levels();
         v
     }
@@ -97,7 +78,7 @@ impl Variables {
 
     /// The square-wave levels for the current θ ([`switching::levels`]).
     pub fn update_levels(&mut self) {
-        self.level = switching::levels(&self.inputs.drive(), self.x[state::theta]);
+        self.own.level = switching::levels(&self.inputs.drive(), self.x[state::theta]);
     }
 
     /// The chosen formulation's state vector (its generated state map,
@@ -113,7 +94,7 @@ impl Variables {
                     drive,
                     f_d: [u.f_d1, u.f_d2],
                 },
-                level: self.level,
+                level: self.own.level,
             },
             Formulation::Envelope => Formulated::Envelope {
                 x: ENV.gather(&self.x),
@@ -141,28 +122,6 @@ impl Variables {
         let out = self.formulated().outputs(&self.params());
         let dx = self.params.formulation.state_map().spread(&out.dx);
         Evaluated { out, dx }
-    }
-
-    /// The value of variable `v` where the description places it
-    /// (generated, `Var::value`); `e` holds what was computed at (time, x).
-    pub fn get(&self, v: Var, e: &Evaluated) -> Value {
-        let standard = (self.time, &self.x[..], &e.dx[..], &self.energy[..]);
-        let gain = self.params.sensor_gain;
-        v.value(&self.params, &self.inputs, standard, |c| {
-            get_output(c, &e.out, gain)
-        })
-    }
-
-    /// Sets `v` to a checked `value` where the description places it
-    /// (generated, `Var::set_described`: a state's start value resets the
-    /// states); which variables may be set in which mode is the shell's
-    /// business. The current half period follows θ and the phase shift.
-    pub fn set(&mut self, v: Var, value: Value) {
-        let (p, i) = (&mut self.params, &mut self.inputs);
-        v.set_described(value, p, i, &mut self.start_x, &mut self.x);
-        if matches!(v, Var::phase_shift | Var::theta) {
-            self.update_levels();
-        }
     }
 }
 
