@@ -1,15 +1,8 @@
-//! fmi2GetDirectionalDerivative of USMStator. The state derivatives are
-//! exact: the chosen formulation's Jacobian ∂f/∂x
-//! ([`Formulated::jacobian`](crate::formulated::Formulated::jacobian), the contact's coefficients held) and ∂f/∂u —
-//! f_s and Δ of the envelope, Δ of the instantaneous formulation
-//! ([`Formulated::frequency_and_shift_rates`](crate::formulated::Formulated::frequency_and_shift_rates)); every other input (V_dc, V_ratio2,
-//! k_drift, the modal forces and coefficients; the instantaneous f_s, which
-//! enters θ̇ = 2π f_s only) enters the right-hand side affinely, so one
-//! difference of unit step is its column to rounding. The outputs by
-//! central differences of the model's evaluation, the direction's largest
-//! component [`RELATIVE_STEP`] of its variable's scale (the state's
-//! nominal, the input's magnitude, at least 1), as USMDrive's; the
-//! integrals 0.
+//! fmi2GetDirectionalDerivative of USMStator: the state derivatives exact
+//! (the formulation's ∂f/∂x and ∂f/∂u, or one difference of unit step for
+//! an input the right-hand side is affine in), the outputs by central
+//! differences, the integrals 0; the why and the accuracy: docs/stator.md,
+//! "Directional derivatives".
 #![forbid(unsafe_code)]
 use super::variables::{get_output, Evaluated, Inputs, Variables};
 use super::vars::{input, Direction, Wanted, N_STATES, N_UNKNOWNS};

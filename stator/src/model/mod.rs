@@ -12,6 +12,7 @@ use fmi2_shell::{
     Logger, Mode, ModelDescription, Value,
 };
 use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
 
 mod directional;
 mod validate;
@@ -46,13 +47,8 @@ pub struct UsmStator {
 }
 
 impl UsmStator {
-    /// What the physics shows at the current (t, x), evaluated once.
-    fn evaluated(&mut self) -> &Evaluated {
-        self.with_evaluated().1
-    }
-
-    /// The variables and [`Self::evaluated`], borrowed together (a getter
-    /// reads both).
+    /// The variables and what the physics shows at the current (t, x),
+    /// evaluated once, borrowed together (a getter reads both).
     fn with_evaluated(&mut self) -> (&Variables, &Evaluated) {
         let vars = &self.vars;
         (
@@ -73,9 +69,7 @@ impl UsmStator {
         f.step(t, &v.params(), (&mut v.energy, &mut v.own.e_end), h);
         v.set_formulated(&f);
     }
-}
 
-impl UsmStator {
     /// [`MAX_SWITCHINGS`] for the square wave of the instantaneous
     /// formulation (the fundamental and the envelope cost the same for any h).
     fn within_switching_budget(&self, h: f64) -> CallResult {
@@ -83,29 +77,22 @@ impl UsmStator {
             return Ok(());
         }
         let omega = self.vars.inputs.drive().omega();
-        let half_periods = h * omega / std::f64::consts::PI;
         let what = "half periods of the square wave (each an exact propagation)";
-        let fits = MAX_SWITCHINGS * std::f64::consts::PI / omega;
+        let (half_periods, fits) = (h * omega / PI, MAX_SWITCHINGS * PI / omega);
         exact_step::within_bound(h, half_periods, MAX_SWITCHINGS, what, fits)
     }
 
-    /// The longest step whose exponentials stay within
-    /// [`exact::MAX_EXPONENT_NORM`] at the current parameters, inputs and
-    /// (envelope: the contact's gain) states.
-    fn max_exponent_step(&self) -> f64 {
-        self.vars
-            .formulated()
-            .max_exponent_step(&self.vars.params())
-    }
-
     /// Why a step from the current state ended with `name` not finite: the
-    /// exponentials were refused beyond [`exact::MAX_EXPONENT_NORM`] (NaN),
-    /// or the inputs drive the stator without bound.
+    /// exponentials were refused beyond [`exact::MAX_EXPONENT_NORM`] (NaN;
+    /// `max` the longest step within it at the current parameters, inputs
+    /// and, envelope: the contact's gain, states), or the inputs drive the
+    /// stator without bound.
     fn unbounded_step(&self, name: &str, h: f64) -> Failure {
-        let max = self.max_exponent_step();
+        let v = &self.vars;
+        let max = v.formulated().max_exponent_step(&v.params());
         let taken = "the step was not taken (fmi2LastSuccessfulTime = its start, state unchanged)";
         if h > max {
-            let gain = match self.vars.params.formulation {
+            let gain = match v.params.formulation {
                 Formulation::Envelope => " (the envelope's contact gain, coefficient/|W| at the step's start, counts: coefficients held at a vanishing amplitude make it unbounded)",
                 Formulation::Instantaneous => "",
             };
@@ -178,7 +165,7 @@ impl fmi2_shell::Model for UsmStator {
     }
 
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
-        dx.copy_from_slice(&self.evaluated().dx);
+        dx.copy_from_slice(&self.with_evaluated().1.dx);
         Ok(())
     }
 
@@ -217,14 +204,11 @@ impl fmi2_shell::Model for UsmStator {
         log: &Logger,
         reached: &mut dyn FnMut(f64),
     ) -> CallResult {
-        // (a step beyond the switching budget is refused by do_step)
-        let (v, within) = (&self.vars, self.within_switching_budget(h).is_ok());
-        let instants = match within {
-            true => v
-                .formulated()
-                .switching_instants(&v.params(), v.time, t0 + h),
-            false => Vec::new(),
-        };
+        if self.within_switching_budget(h).is_err() {
+            return self.do_step(t0, h, log); // refused, before any instant is listed
+        }
+        let (v, end) = (&self.vars, t0 + h);
+        let instants = v.formulated().switching_instants(&v.params(), v.time, end);
         self.do_step(t0, h, log)?;
         instants.into_iter().for_each(reached);
         Ok(())
