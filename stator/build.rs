@@ -9,7 +9,8 @@
 //! the sensor's voltages, gain times w1); and the union state
 //! vector's maps onto either formulation's physics state vector (`INST`,
 //! `ENV`, `Formulation::state_map`), in the order of
-//! `usm_stator_physics::instantaneous` and `::envelope`.
+//! `usm_stator_physics::instantaneous` and `::envelope`; the losses'
+//! integrals as rules that a restored state must keep (they only grow).
 fn main() {
     fmi2_codegen::Build::new("modelDescription.xml")
         .family("phase", "usm_stator_physics::PhaseParams")
@@ -50,5 +51,6 @@ fn main() {
                 "theta",
             ],
         )
+        .grows(&["E_copper", "E_dielectric", "E_damping"])
         .run();
 }

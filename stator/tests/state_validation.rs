@@ -191,12 +191,12 @@ fn forged_stator_states_are_refused_by_both_paths() {
         (
             "a negative copper loss",
             edited(&good, "/model/vars/energy/1", json!(-1.0)),
-            vec!["E_copper = -1.0 J is negative"],
+            vec!["E_copper = -1.0 is negative", "a loss only grows"],
         ),
         (
             "a negative damping loss",
             edited(&good, "/model/vars/energy/3", json!(-1e-3)),
-            vec!["E_damping = -0.001 J is negative"],
+            vec!["E_damping = -0.001 is negative", "a loss only grows"],
         ),
         (
             "no stored energy after initialisation",

@@ -9,7 +9,7 @@
 use fmi2_shell::stability::forward_euler_limit;
 use fmi2_shell::{
     exact_step, step_that_fits, CallResult, Derived, Described, Experiment, Failure, Interface,
-    Logger, Mode, ModelDescription, Value,
+    Logger, Mode, ModelDescription, Rule, Value,
 };
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -112,6 +112,7 @@ impl fmi2_shell::Model for UsmStator {
     type Var = Var;
 
     const DESCRIPTION: &'static ModelDescription = &vars::DESCRIPTION;
+    const RULES: &'static [Rule] = &vars::RULES;
 
     fmi2_shell::record_access!(vars);
 
@@ -254,7 +255,7 @@ impl fmi2_shell::Model for UsmStator {
     /// (`validate.rs`); the shell has dropped the evaluation (`invalidate`).
     fn validate(&mut self, _: &Experiment, mode: Mode, interface: Interface) -> Result<(), String> {
         validate::check_levels(&self.vars, mode, interface)?;
-        validate::check_energies(&self.vars, mode)
+        validate::check_e_end(&self.vars, mode)
     }
 }
 

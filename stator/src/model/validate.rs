@@ -3,11 +3,12 @@
 //! fmi2DeSerializeFMUstate): its own fields in range and consistent, or a
 //! message naming the first that fails, its value and the rule. The shell
 //! has checked the rest: identity, mode, experiment, time, parameters and
-//! inputs, and from the description the states and energies (`state_view`).
+//! inputs, and from the description the states and energies (`state_view`)
+//! and the losses' signs (`vars::RULES`).
 #![forbid(unsafe_code)]
 use fmi2_shell::{Interface, Mode, Num};
 
-use super::variables::{Variables, ENERGIES};
+use super::variables::Variables;
 
 /// Before fmi2ExitInitializationMode: nothing has been integrated yet.
 fn before_initialisation(mode: Mode) -> bool {
@@ -42,23 +43,9 @@ pub(super) fn check_levels(v: &Variables, mode: Mode, interface: Interface) -> R
     Ok(())
 }
 
-/// The losses E_copper, E_dielectric, E_damping (integrals of a
-/// resistance, a conductance or a damping times a square) not negative
-/// beyond the rounding of the ledger's forms (1e-9 of the energies'
-/// scale; E_in, E_contact, E_contact_envelope and E_retune take either
-/// sign), and the stored energy at the last step's end set from
-/// initialisation on.
-pub(super) fn check_energies(v: &Variables, mode: Mode) -> Result<(), String> {
-    let scale: f64 = v.energy.iter().map(|e| e.abs()).sum();
-    let losses = v.energy.iter().zip(ENERGIES).take(4).skip(1);
-    if let Some((e, var)) = losses.into_iter().find(|(e, _)| **e < -1e-9 * scale) {
-        return Err(format!(
-            "{} = {} J is negative: a loss only grows (rounding allows -1e-9 of the energies' scale, {} J)",
-            var.info().name,
-            Num(*e),
-            Num(scale)
-        ));
-    }
+/// The stored energy at the last step's end set from initialisation on
+/// (the losses' signs are the shell's rules, `vars::RULES`).
+pub(super) fn check_e_end(v: &Variables, mode: Mode) -> Result<(), String> {
     match v.own.e_end {
         Some(e) if !e.is_finite() => Err(format!("e_end = {} J is not finite", Num(e))),
         Some(e) if before_initialisation(mode) => Err(format!(
