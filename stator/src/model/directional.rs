@@ -4,7 +4,7 @@
 //! differences, the integrals 0; the why and the accuracy: docs/stator.md,
 //! "Directional derivatives".
 #![forbid(unsafe_code)]
-use super::variables::{get_output, Evaluated, Inputs, Variables};
+use super::variables::{get_output, Inputs, Variables};
 use super::vars::{input, Direction, Wanted, N_STATES, N_UNKNOWNS};
 
 /// The central differences' step, in units of the scale of the
@@ -13,18 +13,25 @@ pub const RELATIVE_STEP: f64 = 1e-6;
 
 /// The rows `wanted` along `d` of [`UNKNOWNS`](super::vars::UNKNOWNS):
 /// the state derivatives' exact, the computed outputs' by central
-/// differences.
+/// differences of the model evaluated at (x, u) ± ε d (ε: the generated
+/// `Direction::difference_step`).
 pub(super) fn rows(v: &Variables, d: &Direction, wanted: &Wanted) -> [f64; N_UNKNOWNS] {
     let mut rows = [0.0; N_UNKNOWNS];
     if wanted.any_derivative() {
         rows[..N_STATES].copy_from_slice(&rate_along(v, d));
     }
-    let gain = v.params.sensor_gain;
-    let mut differences = None;
+    let (u0, gain) = (v.inputs.to_array(), v.params.sensor_gain);
+    let eps = d.difference_step(&u0, RELATIVE_STEP);
+    let at = |s: f64| {
+        let mut w = v.clone();
+        let (x, u) = d.displaced(&v.x, &u0, s * eps);
+        (w.x, w.inputs) = (x, Inputs::from_array(u));
+        w.evaluate().out
+    };
+    let mut sides = None;
     for (r, c) in wanted.computed() {
-        let (ahead, behind, eps) = differences.get_or_insert_with(|| output_differences(v, d));
-        rows[r] =
-            (get_output(c, &ahead.out, gain) - get_output(c, &behind.out, gain)) / (2.0 * *eps);
+        let (ahead, behind) = sides.get_or_insert_with(|| (at(1.0), at(-1.0)));
+        rows[r] = (get_output(c, ahead, gain) - get_output(c, behind, gain)) / (2.0 * eps);
     }
     rows
 }
@@ -54,18 +61,4 @@ fn rate_along(v: &Variables, d: &Direction) -> [f64; N_STATES] {
         (0..9).for_each(|r| rate[r] += du * column[r]);
     }
     map.spread(&rate)
-}
-
-/// The model evaluated at (x, u) ± ε d, and ε (the generated
-/// `Direction::difference_step`).
-fn output_differences(v: &Variables, d: &Direction) -> (Evaluated, Evaluated, f64) {
-    let u0 = v.inputs.to_array();
-    let eps = d.difference_step(&u0, RELATIVE_STEP);
-    let at = |s: f64| {
-        let mut w = v.clone();
-        let (x, u) = d.displaced(&v.x, &u0, s * eps);
-        (w.x, w.inputs) = (x, Inputs::from_array(u));
-        w.evaluate()
-    };
-    (at(1.0), at(-1.0), eps)
 }

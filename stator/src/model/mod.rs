@@ -50,14 +50,8 @@ impl UsmStator {
     /// The variables and what the physics shows at the current (t, x),
     /// evaluated once, borrowed together (a getter reads both).
     fn with_evaluated(&mut self) -> (&Variables, &Evaluated) {
-        let vars = &self.vars;
-        (
-            vars,
-            self.cache
-                .0
-                .evaluated
-                .get_or_insert_with(|| vars.evaluate()),
-        )
+        let (vars, cache) = (&self.vars, &mut self.cache.0);
+        (vars, cache.evaluated.get_or_insert_with(|| vars.evaluate()))
     }
 
     /// One Co-Simulation step of the chosen formulation over h > 0 by
@@ -116,11 +110,12 @@ impl fmi2_shell::Model for UsmStator {
 
     fmi2_shell::record_access!(vars);
 
+    /// Every variable at its start value, the levels those of θ.
     fn from_start_values() -> Self {
-        UsmStator {
-            vars: Variables::at_start(),
-            cache: Derived::default(),
-        }
+        let (vars, cache) = (Variables::from_start_values(), Derived::default());
+        let mut m = UsmStator { vars, cache };
+        m.vars.update_levels();
+        m
     }
 
     /// The evaluation at (t, x) dropped; the propagators stay (cached

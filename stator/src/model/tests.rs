@@ -167,7 +167,7 @@ fn ledger(mut m: UsmStator, h: f64, n: usize) -> (f64, f64) {
         m.set(Var::f_s, Value::Real(44.9e3 + 20.0 * s));
         m.do_step(m.time(), h, &Logger::disabled()).unwrap();
     }
-    let e: Vec<f64> = super::variables::ENERGIES
+    let e: Vec<f64> = super::vars::INTEGRALS
         .iter()
         .map(|v| real(&mut m, *v))
         .collect();
@@ -220,7 +220,7 @@ fn the_ledger_closes_while_k_drift_and_v_ratio2_move() {
             m.set(Var::V_ratio2, Value::Real(1.0 - 0.01 * s.min(20.0)));
             m.do_step(m.time(), h, &Logger::disabled()).unwrap();
         }
-        let e: Vec<f64> = super::variables::ENERGIES
+        let e: Vec<f64> = super::vars::INTEGRALS
             .iter()
             .map(|v| real(&mut m, *v))
             .collect();

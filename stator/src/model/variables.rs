@@ -1,11 +1,11 @@
-//! USMStator's variables mapped onto the stator physics: parameters,
-//! inputs, the union state vector of both formulations, and what they
-//! compute. The exhaustive matches over [`Var`] keep modelDescription.xml
-//! and the code together.
+//! USMStator's variables (the generated record and the model's own
+//! fields) mapped onto the stator physics: the union state vector onto
+//! either formulation's (`INST`, `ENV`, generated from build.rs), and what
+//! they compute.
 #![forbid(unsafe_code)]
 use serde::{Deserialize, Serialize};
 
-use super::vars::{state, Computed, OwnOfOutputs, Record, Var, N_STATES};
+use super::vars::{state, Computed, OwnOfOutputs, Record, Var, ENV, INST, INTEGRALS, N_STATES};
 pub use super::vars::{Formulation, Inputs, Parameters};
 use crate::envelope::{self, Coefficients};
 use crate::formulated::Formulated;
@@ -14,16 +14,10 @@ pub use crate::outputs::Outputs;
 use crate::params::StatorParams;
 use crate::switching;
 
-/// The FMU states of either formulation in its physics' order
-/// ([`inst`]'s: per phase i, u_C, w, ẇ, then θ; [`envelope`]'s: per phase
-/// Q_s, Q_c, W_s, W_c, then θ), generated from build.rs.
-pub use super::vars::{ENV, INST};
-
-/// The integrated energies: the XML's integrals (outputs without
-/// dependencies), in the order of [`crate::ledger::Energies`].
-pub use super::vars::INTEGRALS as ENERGIES;
+// The description's integrals (outputs without dependencies) in the order
+// of the physics' ledger (`crate::ledger::Energies`).
 const _: () = assert!(matches!(
-    ENERGIES,
+    INTEGRALS,
     [
         Var::E_in,
         Var::E_copper,
@@ -61,13 +55,6 @@ pub struct Own {
 pub type Variables = Record<Own>;
 
 impl Variables {
-    /// Every variable at its start value, the levels those of θ.
-    pub fn at_start() -> Self {
-        let mut v = Variables::from_start_values();
-        v.update_levels();
-        v
-    }
-
     /// The stator of these parameters and inputs: the generated per-phase
     /// family onto [`StatorParams::drifted`] (k_i (1 + k_drift)), the
     /// mapping USMDrive shares.
