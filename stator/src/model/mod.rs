@@ -30,8 +30,7 @@ use vars::{state, Var, N_STATES};
 /// "Limits of the FMU").
 pub const MAX_SWITCHINGS: f64 = 50_000.0;
 
-/// Derived data, not part of the FMU state (recomputed bit for bit from
-/// it): held as a `Derived`, equal whatever it holds.
+/// Derived data, recomputed bit for bit from the FMU state (a `Derived`).
 #[derive(Debug, Clone, Default)]
 struct Cache {
     evaluated: Option<Evaluated>,
@@ -52,16 +51,6 @@ impl UsmStator {
     fn with_evaluated(&mut self) -> (&Variables, &Evaluated) {
         let (vars, cache) = (&self.vars, &mut self.cache.0);
         (vars, cache.evaluated.get_or_insert_with(|| vars.evaluate()))
-    }
-
-    /// One Co-Simulation step of the chosen formulation over h > 0 by
-    /// exact propagation ([`Transitions`]), its energies and E_retune's
-    /// jump since the last step into the ledger (`Formulated::step`).
-    fn step(&mut self, h: f64) {
-        let (v, t) = (&mut self.vars, &mut self.cache.0.transitions);
-        let mut f = v.formulated();
-        f.step(t, &v.params(), (&mut v.energy, &mut v.own.e_end), h);
-        v.set_formulated(&f);
     }
 
     /// [`MAX_SWITCHINGS`] for the square wave of the instantaneous
@@ -141,22 +130,18 @@ impl fmi2_shell::Model for UsmStator {
         self.invalidate();
     }
 
-    fn exit_initialization(&mut self, _exp: &Experiment, log: &Logger) -> Result<(), String> {
-        self.vars.update_levels();
+    fn exit_initialization(&mut self, _: &Experiment, log: &Logger) -> Result<(), String> {
+        let v = &mut self.vars;
+        v.update_levels();
         // E at initialisation: a change of f_s before the first step is a
         // retuning too (E_retune)
-        let v = &mut self.vars;
         v.own.e_end = Some(v.formulated().stored_energy(&v.params()));
-        self.invalidate();
-        let v = &self.vars;
+        let (p, u, theta) = (&v.params, &v.inputs, v.x[state::theta]);
         log.initialised(format_args!(
-            "formulation {:?}, waveform {:?}, f_s = {} Hz, V_dc = {} V, theta = {} rad",
-            v.params.formulation,
-            v.params.waveform,
-            v.inputs.f_s,
-            v.inputs.v_dc,
-            v.x[state::theta]
+            "formulation {:?}, waveform {:?}, f_s = {} Hz, V_dc = {} V, theta = {theta} rad",
+            p.formulation, p.waveform, u.f_s, u.v_dc
         ));
+        self.invalidate();
         Ok(())
     }
 
@@ -167,15 +152,18 @@ impl fmi2_shell::Model for UsmStator {
 
     /// Exact propagation from `t0` to `t0 + h` with the inputs held.
     fn do_step(&mut self, t0: f64, h: f64, _log: &Logger) -> CallResult {
-        if let Err(e) = self.within_switching_budget(h) {
-            // the step's start is where it stopped (the shell lets t0 differ
-            // from the model's time by rounding)
-            self.vars.time = t0;
-            return Err(e);
-        }
+        // refused: the step's start is where it stopped (the shell lets t0
+        // differ from the model's time by rounding)
+        self.within_switching_budget(h)
+            .inspect_err(|_| self.vars.time = t0)?;
         let before = self.vars.clone();
         if h > 0.0 {
-            self.step(h);
+            // by exact propagation, its energies and E_retune's jump since
+            // the last step into the ledger (`Formulated::step`)
+            let (v, t) = (&mut self.vars, &mut self.cache.0.transitions);
+            let mut f = v.formulated();
+            f.step(t, &v.params(), (&mut v.energy, &mut v.own.e_end), h);
+            v.set_formulated(&f);
         }
         // the exponentials refuse beyond exact::MAX_EXPONENT_NORM with NaN:
         // checked on the result, so a step costs no norm beforehand
