@@ -8,7 +8,11 @@
 //! `Formulation`, the contact's, the rotor's and the inputs' records
 //! (USMContact's parameters and the drive's inputs by their names), and the
 //! union state vector's maps onto either formulation's 13 physics states
-//! (`INSTANTANEOUS`, `ENVELOPE`), in `usm_drive_physics::state`'s order.
+//! (`INSTANTANEOUS`, `ENVELOPE`), in `usm_drive_physics::state`'s order;
+//! the outputs as the fields of the physics' `Outputs`, the powers its
+//! array by ledger term (the integrals' index, in the ledger's order); and
+//! the rules of the parameters and losses the shell checks
+//! (`fmi2_shell::rules`).
 const CONTACT: [&str; 6] = ["n", "a", "cN_k", "R_w", "mu", "v_lock"];
 /// Every input but k_drift, which drifts the stator's parameters.
 const INPUTS: [&str; 6] = ["V_dc", "f_s", "phase_shift", "F_N", "M_L", "V_ratio2"];
@@ -34,6 +38,11 @@ const ENVELOPE: [&str; 13] = [
     "theta", "w_R", "w_R_dot", "omega_R", "phi_R",
 ];
 
+/// Why formulation 1 cannot take the compliant law (USMContact refuses
+/// excitation 2 with contact_law 2 alike; its instantaneous contact is the
+/// rigid law's).
+const COMPLIANT: &str = "the layer's deflection depends on the contact's history over the carrier period, which formulation = 1's modal motion (as USMContact's excitation = 2) does not give; use formulation = 2 or contact_law = 1 (rigid)";
+
 fn main() {
     fmi2_codegen::Build::new("modelDescription.xml")
         .family("phase", "usm_drive_physics::PhaseParams")
@@ -53,5 +62,18 @@ fn main() {
             &INSTANTANEOUS,
         )
         .state_map("formulation", "envelope", "ENVELOPE", &ENVELOPE)
+        .computed_record_with(
+            "of_outputs",
+            "usm_drive_physics::Outputs",
+            &[("P_friction", "p_friction()")],
+            &["E_stored", "u_sensor", "u_sensor_hat"],
+        )
+        .integral_rates("of_outputs", "powers")
+        .requires(
+            ("contact_law", "compliant"),
+            ("formulation", "envelope"),
+            COMPLIANT,
+        )
+        .grows(&["E_copper", "E_dielectric", "E_damping", "E_axial_damping"])
         .run();
 }

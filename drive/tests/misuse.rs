@@ -211,8 +211,9 @@ fn forged(bytes: &[u8], pointer: &str, v: serde_json::Value) -> Vec<u8> {
 /// run could produce are refused by fmi2DeSerializeFMUstate with fmi2Error
 /// naming the field, and the instance's own state is unchanged: the time,
 /// the carrier phase θ against the square-wave levels, a negative loss, the
-/// inactive formulation's states, and states off their start values in
-/// Instantiated. The unedited bytes load (OK) and continue bit for bit
+/// inactive formulation's states, states off their start values in
+/// Instantiated, and the compliant law in formulation 1 (the shell's rules
+/// of drive/build.rs). The unedited bytes load (OK) and continue bit for bit
 /// (drive/tests/fmu.rs `a_serialised_state_continues_bit_for_bit`).
 #[test]
 fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
@@ -248,6 +249,15 @@ fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
             forged(&instantiated, &x(state::omega_R), json!(1.0)),
             "omega_R",
         ),
+        (
+            "the compliant law in formulation 1",
+            forged(
+                &forged(&good, "/model/params/contact_law", json!("Compliant")),
+                "/model/params/formulation",
+                json!("Instantaneous"),
+            ),
+            "contact_law = 2 (compliant) needs formulation = 2 (envelope)",
+        ),
     ];
     for (what, bytes, field) in cases {
         let inst = format!("forged {what}");
@@ -266,6 +276,34 @@ fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
     let m = Fmu::new("forge_good", false);
     m.init(None, &[]);
     assert_eq!(m.deserialize(&fmu_state::reframe(&good)), OK);
+}
+
+/// The compliant law needs the envelope: fmi2ExitInitializationMode refuses
+/// it in formulation 1 naming both (the shell's rule, drive/build.rs);
+/// formulation 1 with the rigid law starts. (The envelope's compliant law
+/// is refused at rest for another reason: it has no answer on a still
+/// stator, `envelope::law_answers`.)
+#[test]
+fn formulation_1_refuses_the_compliant_law_at_initialisation() {
+    for (formulation, law, expected) in [(1.0, 2.0, ERROR), (1.0, 1.0, OK)] {
+        let inst = format!("law {formulation} {law}");
+        let m = Fmu::new(&inst, false);
+        assert_eq!(m.setup(None), OK);
+        assert_eq!(m.set("formulation", formulation), OK);
+        assert_eq!(m.set("contact_law", law), OK);
+        let exit = unsafe {
+            assert_eq!((m.api.fmi2EnterInitializationMode)(m.c), OK);
+            (m.api.fmi2ExitInitializationMode)(m.c)
+        };
+        assert_eq!(exit, expected, "formulation {formulation}, law {law}");
+        if expected == ERROR {
+            let log = messages(&inst).join("\n");
+            assert!(
+                log.contains("contact_law = 2 (compliant) needs formulation = 2 (envelope): the layer's deflection"),
+                "{log}"
+            );
+        }
+    }
 }
 
 /// The FMI 3.0 messages of [`a_step_past_the_stop_time_is_an_error_in_fmi3_too`].

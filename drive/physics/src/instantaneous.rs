@@ -23,7 +23,8 @@ pub fn modal_motion(x: &[f64; N]) -> ModalMotion {
 
 /// The instantaneous contact at the modal motion and the rotor's w_R, ω_R:
 /// the rigid law, the only one this formulation takes
-/// ([`DriveParams::check_law`] refuses the other; the FMU at initialisation).
+/// (the FMU's rule `contact_law = 2 needs formulation = 2`, drive/build.rs,
+/// refuses the other at initialisation).
 pub fn contact(p: &DriveParams, x: &[f64; N]) -> Contact {
     contact::evaluate(
         &p.contact,

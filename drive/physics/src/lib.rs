@@ -125,30 +125,16 @@ pub struct DriveParams {
     pub rotor: RotorParams,
     pub formulation: Formulation,
     /// The contact law (USMContact's contact_law): the paper's rigid layer
-    /// or the compliant one (§11), which only the envelope takes
-    /// ([`DriveParams::check_law`]).
+    /// or the compliant one (§11), which only the envelope takes (the
+    /// instantaneous formulation's contact is the rigid law's: the FMU's
+    /// rule, drive/build.rs, refuses the other).
     pub law: Law,
 }
 
 impl DriveParams {
-    /// Refuses a law the formulation cannot take: formulation 1 drives the
-    /// contact by the modal motion (USMContact's excitation 2), for which
-    /// the compliant law has no field (USMContact refuses excitation 2 with
-    /// contact_law 2 alike); the envelope takes both.
-    pub fn check_law(&self) -> Result<(), String> {
-        match (self.formulation, self.law) {
-            (Formulation::Instantaneous, Law::Compliant(_)) => Err(
-                "contact_law = 2 (compliant) needs formulation = 2 (envelope): the layer's deflection depends on the contact's history over the carrier period, which formulation = 1's modal motion (as USMContact's excitation = 2) does not give; use formulation = 2 or contact_law = 1 (rigid)".into(),
-            ),
-            _ => Ok(()),
-        }
-    }
-
-    /// Whether the drive can start at (x, u): a law the formulation takes
-    /// ([`DriveParams::check_law`]) and, in the envelope, one with an
-    /// answer there ([`envelope::law_answers`]).
+    /// Whether the drive can start at (x, u): in the envelope, a law with
+    /// an answer there ([`envelope::law_answers`]).
     pub fn check_start(&self, u: &Inputs, x: &[f64; N]) -> Result<(), String> {
-        self.check_law()?;
         if self.formulation == Formulation::Envelope {
             envelope::law_answers(self, u, x)?;
         }

@@ -58,27 +58,3 @@ fn the_ledger_closes_with_the_compliant_law() {
     }
     assert!(c.friction > 0.0 && c.load > 0.0, "{c:?}");
 }
-
-/// Formulation 1 refuses the compliant law, naming both; the envelope and
-/// the rigid law pass.
-#[test]
-fn formulation_1_refuses_the_compliant_law() {
-    let inst = DriveParams {
-        law: Law::Compliant(LAYER),
-        ..params(Formulation::Instantaneous, Waveform::Square)
-    };
-    let e = inst.check_law().unwrap_err();
-    assert!(
-        e.contains("contact_law = 2") && e.contains("formulation = 2"),
-        "{e}"
-    );
-    assert!(DriveParams {
-        formulation: Formulation::Envelope,
-        ..inst
-    }
-    .check_law()
-    .is_ok());
-    assert!(params(Formulation::Instantaneous, Waveform::Square)
-        .check_law()
-        .is_ok());
-}

@@ -156,6 +156,7 @@ impl fmi2_shell::Model for UsmDrive {
     type Var = Var;
 
     const DESCRIPTION: &'static ModelDescription = &vars::DESCRIPTION;
+    const RULES: &'static [fmi2_shell::Rule] = &vars::RULES;
 
     fn from_start_values() -> Self {
         let x = vars::STATES.map(|v| v.info().start.unwrap_or(0.0));

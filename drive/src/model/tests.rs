@@ -110,6 +110,7 @@ fn a_restored_state_that_no_run_could_produce_is_refused_by_name() {
             .state_view(interface)
             .expect("USMDrive gives its state view");
         fmi2_shell::state_check::check(&vars::DESCRIPTION, &view, mode, interface)?;
+        fmi2_shell::rules::check_integrals(&vars::DESCRIPTION, &vars::RULES, &view)?;
         m.invalidate();
         m.validate(&exp, mode, interface)
     };
@@ -138,8 +139,9 @@ fn a_restored_state_that_no_run_could_produce_is_refused_by_name() {
 }
 
 /// contact_law and cT_k reach the physics' law; formulation 1 with
-/// contact_law = 2 is refused at fmi2ExitInitializationMode, the message
-/// naming both, and the envelope takes it.
+/// contact_law = 2 is refused by the rule drive/build.rs declares (the shell
+/// checks it at fmi2ExitInitializationMode: drive/tests/misuse.rs), the
+/// message naming both, and the envelope takes it.
 #[test]
 fn the_contact_law_reaches_the_physics_and_formulation_1_refuses_law_2() {
     let exp = Experiment {
@@ -156,8 +158,8 @@ fn the_contact_law_reaches_the_physics_and_formulation_1_refuses_law_2() {
     assert_eq!(m.drive_params().law, law);
     let mut inst = m.clone();
     inst.set(Var::formulation, Value::Integer(1));
-    inst.enter_initialization(&exp).unwrap();
-    let e = inst.exit_initialization(&exp, &log).unwrap_err();
+    // the shell checks the rule before the model's exit_initialization
+    let e = fmi2_shell::rules::check_parameters(&mut inst).unwrap_err();
     assert!(
         e.contains("contact_law = 2") && e.contains("formulation = 2"),
         "{e}"

@@ -7,14 +7,15 @@
 //! the description (`fmi2_shell::state_check`, on [`UsmDrive`]'s
 //! `state_view`) the states and their start values (finite, in range, at
 //! their start in Instantiated) and the energies (finite, 0 where nothing
-//! integrates them).
+//! integrates them), and the rules drive/build.rs declares
+//! (`fmi2_shell::rules`: the compliant law's formulation, the losses that
+//! only grow).
 #![forbid(unsafe_code)]
 use fmi2_shell::state_check::before_initialisation;
 use fmi2_shell::{Experiment, Interface, Mode, Num};
 
-use super::vars::{state, INTEGRALS, STATES};
+use super::vars::{state, STATES};
 use super::{solver_tolerance, UsmDrive};
-use crate::ledger;
 
 /// Co-Simulation from initialisation on steps only the chosen
 /// formulation's states: the other formulation's stay at their start
@@ -64,24 +65,6 @@ fn check_levels(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), St
     Ok(())
 }
 
-/// The losses (coils, ceramic, modal and axial damping) not negative
-/// beyond the rounding of 1e-9 of the energies' scale.
-fn check_losses(m: &UsmDrive) -> Result<(), String> {
-    let scale: f64 = m.energy.iter().map(|e| e.abs()).sum();
-    for k in ledger::LOSSES {
-        let e = m.energy[k];
-        if e < -1e-9 * scale {
-            return Err(format!(
-                "{} = {} J is negative: a loss only grows (rounding allows -1e-9 of the energies' scale, {} J)",
-                INTEGRALS[k].info().name,
-                Num(e),
-                Num(scale)
-            ));
-        }
-    }
-    Ok(())
-}
-
 /// The stored energy at the last step's end and the stepper: both set from
 /// fmi2ExitInitializationMode on, the stepper at the experiment's tolerance.
 fn check_initialised(m: &UsmDrive, exp: &Experiment, mode: Mode) -> Result<(), String> {
@@ -118,7 +101,6 @@ pub(super) fn check_fields(
 ) -> Result<(), String> {
     check_inactive(m, mode, interface)?;
     check_levels(m, mode, interface)?;
-    check_losses(m)?;
     check_initialised(m, exp, mode)?;
     if m.initializing != (mode == Mode::InitializationMode) {
         return Err(format!(
