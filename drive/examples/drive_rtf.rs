@@ -75,7 +75,12 @@ fn steady_costs() -> (f64, f64) {
     }
     let step = start.elapsed().as_secs_f64() / 200.0;
     let s = i.model();
-    let (p, u, x, level) = (s.drive_params(), s.drive_inputs(), s.physics_x(), s.level);
+    let (p, u, x, level) = (
+        s.drive_params(),
+        s.drive_inputs(),
+        s.physics_x(),
+        s.vars.own.level,
+    );
     let start = Instant::now();
     for _ in 0..2000 {
         std::hint::black_box(usm_drive::rhs(&p, &u, &level, std::hint::black_box(&x)));

@@ -33,9 +33,9 @@ impl UsmDrive {
             du: input_array(&Inputs::from_array(d.du).physics()),
         };
         let dk = d.du[input::k_drift];
-        let mut along_rhs = rhs_along(&p, &u, &self.level, &x, &along);
+        let mut along_rhs = rhs_along(&p, &u, &self.vars.own.level, &x, &along);
         if dk != 0.0 {
-            let column = rhs_difference(&p, &self.drifted(1.0), &u, &self.level, &x);
+            let column = rhs_difference(&p, &self.drifted(1.0), &u, &self.vars.own.level, &x);
             for r in 0..N {
                 along_rhs[r] += dk * column[r];
             }
@@ -43,7 +43,7 @@ impl UsmDrive {
         let rate = to_fmu(p.formulation, &along_rhs);
         let mut rows = [0.0; N_UNKNOWNS];
         rows[..N_STATES].copy_from_slice(&rate);
-        let (gain, mut differences, mut drift) = (self.params.sensor_gain, None, None);
+        let (gain, mut differences, mut drift) = (self.vars.params.sensor_gain, None, None);
         for (r, c) in wanted.computed() {
             rows[r] = match c {
                 Computed::M_R => p.rotor.j * rate[state::omega_R] + d.du[input::M_L],
@@ -54,7 +54,9 @@ impl UsmDrive {
                 }
                 _ => {
                     let of_state_and_inputs = differences
-                        .get_or_insert_with(|| output_differences(&p, &u, &self.level, &x, &along))
+                        .get_or_insert_with(|| {
+                            output_differences(&p, &u, &self.vars.own.level, &x, &along)
+                        })
                         .of(|o, e| output(c, o, e, gain));
                     // added only when k_drift moves: a -0.0 stays what it was
                     match dk {
@@ -62,7 +64,13 @@ impl UsmDrive {
                         _ => {
                             let drift = drift.get_or_insert_with(|| {
                                 let at = [RELATIVE_STEP, -RELATIVE_STEP].map(|s| self.drifted(s));
-                                parameter_differences(&at, RELATIVE_STEP, &u, &self.level, &x)
+                                parameter_differences(
+                                    &at,
+                                    RELATIVE_STEP,
+                                    &u,
+                                    &self.vars.own.level,
+                                    &x,
+                                )
                             });
                             of_state_and_inputs + drift.along(dk, |o, e| output(c, o, e, gain))
                         }
@@ -75,8 +83,8 @@ impl UsmDrive {
 
     /// The drive's parameters at k_drift moved by `by`.
     fn drifted(&self, by: f64) -> DriveParams {
-        let mut u = self.inputs;
+        let mut u = self.vars.inputs;
         u.k_drift += by;
-        drive_params(&self.params, &u)
+        drive_params(&self.vars.params, &u)
     }
 }

@@ -8,9 +8,7 @@
 #![forbid(unsafe_code)]
 use fmi2_shell::stability::forward_euler_limit;
 use fmi2_shell::{step_that_fits, CallResult, Derived, Experiment, Failure};
-use fmi2_shell::{
-    Interface, Logger, Mode, Model as _, ModelDescription, StateMut, StateView, Value,
-};
+use fmi2_shell::{Described, Interface, Logger, Mode, Model as _, ModelDescription, Value};
 use serde::{Deserialize, Serialize};
 
 mod directional;
@@ -19,10 +17,10 @@ pub mod variables;
 pub mod vars;
 
 use crate::jacobian::eigenvalues;
-use crate::ledger::{self, Energies};
+use crate::ledger;
 use crate::{levels_at, outputs, rhs, step, DriveParams, Outputs, State, Stepper, N};
-use variables::{drive_params, state_map, to_fmu, Inputs, Parameters};
-use vars::{state, Var, DEFAULT_TOLERANCE, N_STATES};
+use variables::{drive_params, state_map, to_fmu};
+use vars::{state, Record, Var, DEFAULT_TOLERANCE, N_STATES};
 
 /// The Co-Simulation solver's tolerance for `formulation`: the
 /// experiment's (the DefaultExperiment's without one), in the envelope at
@@ -38,52 +36,53 @@ struct Cache {
     dx: Option<[f64; N]>,
 }
 
-/// One USMDrive instance's model: everything that decides its future.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct UsmDrive {
-    pub params: Parameters,
-    pub inputs: Inputs,
-    /// States as the importer gave them before initialisation.
-    pub start_x: [f64; N_STATES],
-    /// The FMU's state vector (`vars::state`): both formulations' stator
-    /// states, the rotor's; the other formulation's stay at their start.
-    pub x: [f64; N_STATES],
-    pub time: f64,
+/// The model's own fields beside the generated record.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Own {
     /// The square wave's levels (discrete states, formulation 1).
     pub level: [f64; 2],
-    /// The ledger's energies (`usm_drive_physics::ledger`), Co-Simulation.
-    pub energy: Energies,
     /// The stored energy at the last step's end (from initialisation on).
     pub e_end: Option<f64>,
     /// The Co-Simulation stepper, set up at fmi2ExitInitializationMode.
     pub stepper: Option<Stepper>,
     /// In Initialization Mode the axial states follow F_N (equilibrium_start).
-    initializing: bool,
+    pub initializing: bool,
+}
+
+/// One USMDrive instance's model: everything that decides its future. The
+/// record's states `x` are both formulations' stator states and the
+/// rotor's (`vars::state`); the other formulation's stay at their start;
+/// its integrals are the ledger's energies (`usm_drive_physics::ledger`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UsmDrive {
+    #[serde(flatten)]
+    pub vars: Record<Own>,
     #[serde(skip)]
     cache: Derived<Cache>,
 }
 
 impl UsmDrive {
     pub fn drive_params(&self) -> DriveParams {
-        drive_params(&self.params, &self.inputs)
+        drive_params(&self.vars.params, &self.vars.inputs)
     }
 
     pub fn drive_inputs(&self) -> crate::Inputs {
-        self.inputs.physics()
+        self.vars.inputs.physics()
     }
 
     /// The physics' state vector of the chosen formulation.
     pub fn physics_x(&self) -> [f64; N] {
-        state_map(self.drive_params().formulation).map(|k| self.x[k])
+        state_map(self.drive_params().formulation).map(|k| self.vars.x[k])
     }
 
     /// The physics' state: the vector, the levels, the ledger.
     pub fn physics_state(&self) -> State {
+        let own = &self.vars.own;
         State {
             x: self.physics_x(),
-            level: self.level,
-            energy: self.energy,
-            e_end: self.e_end,
+            level: own.level,
+            energy: self.vars.energy,
+            e_end: own.e_end,
         }
     }
 
@@ -92,25 +91,26 @@ impl UsmDrive {
             .iter()
             .enumerate()
         {
-            self.x[i] = s.x[k];
+            self.vars.x[i] = s.x[k];
         }
-        (self.level, self.energy, self.e_end) = (s.level, s.energy, s.e_end);
+        (self.vars.own.level, self.vars.energy) = (s.level, s.energy);
+        self.vars.own.e_end = s.e_end;
         self.invalidate();
     }
 
     fn update_levels(&mut self) {
-        self.level = levels_at(&self.drive_inputs().drive(), self.x[state::theta]);
+        self.vars.own.level = levels_at(&self.drive_inputs().drive(), self.vars.x[state::theta]);
     }
 
     /// The states from their start values; with equilibrium_start the
     /// rotor at axial equilibrium on the still stator (the physics'
     /// `State::at_rest`), at rest axially.
     fn initial_states(&mut self) -> Result<(), String> {
-        self.x = self.start_x;
-        if self.params.equilibrium_start {
+        self.vars.x = self.vars.start_x;
+        if self.vars.params.equilibrium_start {
             let rest = State::at_rest(&self.drive_params(), &self.drive_inputs())?;
-            self.x[state::w_R] = rest.x[usm_drive_physics::state::W_R];
-            self.x[state::w_R_dot] = 0.0;
+            self.vars.x[state::w_R] = rest.x[usm_drive_physics::state::W_R];
+            self.vars.x[state::w_R_dot] = 0.0;
         }
         self.update_levels();
         self.invalidate();
@@ -120,17 +120,18 @@ impl UsmDrive {
     /// The derivatives of the physics' states (the FMU's through [`state_map`]).
     fn physics_dx(&mut self) -> [f64; N] {
         let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
+        let level = &self.vars.own.level;
         *self
             .cache
             .0
             .dx
-            .get_or_insert_with(|| rhs(&p, &u, &self.level, &x))
+            .get_or_insert_with(|| rhs(&p, &u, level, &x))
     }
 
     /// The outputs and the stored energy.
     fn outputs(&mut self) -> (Outputs, f64) {
         let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
-        let level = &self.level;
+        let level = &self.vars.own.level;
         *self
             .cache
             .0
@@ -156,36 +157,19 @@ impl fmi2_shell::Model for UsmDrive {
     type Var = Var;
 
     const DESCRIPTION: &'static ModelDescription = &vars::DESCRIPTION;
+
     const RULES: &'static [fmi2_shell::Rule] = &vars::RULES;
 
+    fmi2_shell::record_access!(vars);
+
     fn from_start_values() -> Self {
-        let x = vars::STATES.map(|v| v.info().start.unwrap_or(0.0));
+        let vars = Record::from_start_values();
         let mut m = UsmDrive {
-            params: Parameters::from_start_values(),
-            inputs: Inputs::from_start_values(),
-            start_x: x,
-            x,
-            time: 0.0,
-            level: [1.0; 2],
-            energy: [0.0; ledger::NE],
-            e_end: None,
-            stepper: None,
-            initializing: false,
+            vars,
             cache: Derived::default(),
         };
         m.update_levels();
         m
-    }
-
-    fn time(&self) -> f64 {
-        self.time
-    }
-
-    fn state_mut(&mut self) -> StateMut<'_> {
-        StateMut {
-            time: &mut self.time,
-            x: &mut self.x,
-        }
     }
 
     /// The caches of the current point.
@@ -193,38 +177,35 @@ impl fmi2_shell::Model for UsmDrive {
         self.cache.0 = Cache::default();
     }
 
+    /// Where the description places `v` (the record), a derivative of the
+    /// physics' right-hand side, a computed one of its outputs.
     fn get(&mut self, v: Var) -> Result<Value, String> {
-        if let Some(value) = self.params.get(v).or_else(|| self.inputs.get(v)) {
+        if let Some(value) = self.vars.held_value(v) {
             return Ok(value);
         }
-        Ok(Value::Real(if let Some(k) = v.state() {
-            self.x[k]
-        } else if let Some(k) = v.derivative() {
-            to_fmu(self.drive_params().formulation, &self.physics_dx())[k]
-        } else if let Some(k) = v.integral() {
-            self.energy[k]
-        } else if let Some(c) = v.computed() {
-            let (o, e) = self.outputs();
-            variables::output(c, &o, e, self.params.sensor_gain)
-        } else {
-            self.time
-        }))
+        let f = self.drive_params().formulation;
+        let dx = match v.derivative() {
+            Some(_) => to_fmu(f, &self.physics_dx()),
+            None => [0.0; N_STATES],
+        };
+        let (o, e) = match v.computed() {
+            Some(_) => self.outputs(),
+            None => (Outputs::default(), 0.0),
+        };
+        let gain = self.vars.params.sensor_gain;
+        Ok(self
+            .vars
+            .value(v, &dx, |c| variables::output(c, &o, e, gain)))
     }
 
-    fn set(&mut self, v: Var, value: Value) {
-        if !self.params.set(v, value) && !self.inputs.set(v, value) {
-            if let Some(k) = v.state() {
-                self.start_x[k] = value.as_f64();
-                self.x = self.start_x;
-            }
-        }
-        // in Initialization Mode the axial equilibrium follows F_N and the
-        // parameters; a failure shows at fmi2ExitInitializationMode
-        if self.initializing {
+    /// After the record set `v`: in Initialization Mode the axial
+    /// equilibrium follows F_N and the parameters (a failure shows at
+    /// fmi2ExitInitializationMode); the levels follow θ and Δ (USMStator's
+    /// rule; in Model Exchange nothing else moves them between time events).
+    fn after_set(&mut self, v: Var, _described: Described) {
+        if self.vars.own.initializing {
             let _ = self.initial_states();
         }
-        // the levels follow θ and Δ (USMStator's rule); in Model Exchange
-        // nothing else moves them between time events
         if matches!(v, Var::phase_shift | Var::theta) {
             self.update_levels();
         }
@@ -232,27 +213,27 @@ impl fmi2_shell::Model for UsmDrive {
     }
 
     fn enter_initialization(&mut self, exp: &Experiment) -> Result<(), String> {
-        self.time = exp.start_time;
-        self.initializing = true;
+        self.vars.time = exp.start_time;
+        self.vars.own.initializing = true;
         let _ = self.initial_states();
         Ok(())
     }
 
     fn exit_initialization(&mut self, exp: &Experiment, log: &Logger) -> Result<(), String> {
         self.initial_states()?;
-        self.initializing = false;
+        self.vars.own.initializing = false;
         let p = self.drive_params();
         p.check_start(&self.drive_inputs(), &self.physics_x())?;
-        self.stepper = Some(Stepper::new(
+        self.vars.own.stepper = Some(Stepper::new(
             solver_tolerance(exp, p.formulation),
             p.formulation,
         )?);
         // E at initialisation: a change of f_s before the first step is a
         // retuning too (E_retune)
-        self.e_end = Some(self.outputs().1);
+        self.vars.own.e_end = Some(self.outputs().1);
         log.initialised(format_args!(
             "formulation {:?}, waveform {:?}, contact law {:?}, f_s = {} Hz, V_dc = {} V, F_N = {} N, w_R = {:e} m, solver tolerance {:e}",
-                p.formulation, p.stator.waveform, p.law, self.inputs.f_s, self.inputs.v_dc, self.inputs.f_n, self.x[state::w_R], solver_tolerance(exp, p.formulation)
+                p.formulation, p.stator.waveform, p.law, self.vars.inputs.f_s, self.vars.inputs.v_dc, self.vars.inputs.f_n, self.vars.x[state::w_R], solver_tolerance(exp, p.formulation)
         ));
         Ok(())
     }
@@ -282,18 +263,18 @@ impl fmi2_shell::Model for UsmDrive {
     ) -> CallResult {
         let (p, u) = (self.drive_params(), self.drive_inputs());
         let mut s = self.physics_state();
-        let stepper = self
-            .stepper
-            .as_mut()
-            .ok_or_else(|| Failure::Error("no solver before fmi2ExitInitializationMode".into()))?;
+        let stepper =
+            self.vars.own.stepper.as_mut().ok_or_else(|| {
+                Failure::Error("no solver before fmi2ExitInitializationMode".into())
+            })?;
         let saved = stepper.clone();
         if let Err(e) = stepper.advance_reporting(&p, &u, &mut s, t0, h, reached) {
             *stepper = saved;
-            self.time = t0;
+            self.vars.time = t0;
             return Err(self.refused(t0, h, &e));
         }
         self.store(&s);
-        self.time = t0 + h;
+        self.vars.time = t0 + h;
         Ok(())
     }
 
@@ -312,8 +293,12 @@ impl fmi2_shell::Model for UsmDrive {
         }
         self.update_levels();
         self.invalidate();
-        let theta = self.x[state::theta];
-        Some(step::next_switch(&self.drive_inputs(), theta, self.time))
+        let theta = self.vars.x[state::theta];
+        Some(step::next_switch(
+            &self.drive_inputs(),
+            theta,
+            self.vars.time,
+        ))
     }
 
     fn directional_derivative(
@@ -328,15 +313,6 @@ impl fmi2_shell::Model for UsmDrive {
         })
     }
 
-    /// The states, their start values and the ledger's energies, which
-    /// Co-Simulation integrates, for the shell's checks.
-    fn state_view(&self, interface: Interface) -> Option<StateView<'_>> {
-        let (x, start, q) = (&self.x, &self.start_x, &self.energy);
-        Some(StateView::integrated_in_co_simulation(
-            x, start, q, interface,
-        ))
-    }
-
     /// Checks a restored or deserialised state by the model's own rules
     /// (`validate.rs`; the shell has checked the states and energies from
     /// `state_view`, and dropped the caches); the stepper's steady-state
@@ -348,8 +324,8 @@ impl fmi2_shell::Model for UsmDrive {
         interface: Interface,
     ) -> Result<(), String> {
         validate::check_fields(self, exp, mode, interface)?;
-        let (p, s, t) = (self.drive_params(), self.physics_state(), self.time);
-        if let Some(stepper) = self.stepper.as_mut() {
+        let (p, s, t) = (self.drive_params(), self.physics_state(), self.vars.time);
+        if let Some(stepper) = self.vars.own.stepper.as_mut() {
             stepper.recheck_hold(&p, &s, t);
         }
         Ok(())

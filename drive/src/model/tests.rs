@@ -69,7 +69,7 @@ fn the_forward_euler_limits_at_the_start_values() {
     let mut m = UsmDrive::from_start_values();
     m.initial_states().unwrap();
     let env = m.explicit_step_limit().unwrap();
-    m.params.formulation = vars::Formulation::Instantaneous;
+    m.vars.params.formulation = vars::Formulation::Instantaneous;
     m.invalidate();
     let inst = m.explicit_step_limit().unwrap();
     println!("USMDrive forward Euler limit: envelope {env:e} s, instantaneous {inst:e} s");
@@ -78,7 +78,8 @@ fn the_forward_euler_limits_at_the_start_values() {
     // 2.15e-7 s in both (the instantaneous' stator modes are faster still)
     assert!((2.15e-7..2.16e-7).contains(&env), "{env:e}");
     assert!((5.05e-8..5.07e-8).contains(&inst), "{inst:e}");
-    let creep = 2.0 * m.params.j * m.params.v_lock / (m.params.mu * 400.0 * m.params.r_w.powi(2));
+    let creep = 2.0 * m.vars.params.j * m.vars.params.v_lock
+        / (m.vars.params.mu * 400.0 * m.vars.params.r_w.powi(2));
     assert!((env / creep - 1.0).abs() < 1e-2, "{env:e} vs {creep:e}");
 }
 
@@ -118,13 +119,15 @@ fn a_restored_state_that_no_run_could_produce_is_refused_by_name() {
     assert_eq!(cs(&mut m.clone()), Ok(()));
     type Edit = fn(&mut UsmDrive);
     let edits: [(&str, Edit); 7] = [
-        ("not finite", |m| m.x[vars::state::omega_R] = f64::NAN),
-        ("square-wave levels", |m| m.level[0] = 0.5),
-        ("are not those of theta", |m| m.level[1] = -m.level[1]),
-        ("is negative", |m| m.energy[ledger::E_COPPER] = -1.0),
-        ("e_end", |m| m.e_end = None),
-        ("stepper missing", |m| m.stepper = None),
-        ("initializing", |m| m.initializing = true),
+        ("not finite", |m| m.vars.x[vars::state::omega_R] = f64::NAN),
+        ("square-wave levels", |m| m.vars.own.level[0] = 0.5),
+        ("are not those of theta", |m| {
+            m.vars.own.level[1] = -m.vars.own.level[1]
+        }),
+        ("is negative", |m| m.vars.energy[ledger::E_COPPER] = -1.0),
+        ("e_end", |m| m.vars.own.e_end = None),
+        ("stepper missing", |m| m.vars.own.stepper = None),
+        ("initializing", |m| m.vars.own.initializing = true),
     ];
     for (what, edit) in edits {
         let mut bad = m.clone();

@@ -26,7 +26,7 @@ fn check_inactive(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), 
     }
     let formulation = m.drive_params().formulation;
     let active = super::variables::state_map(formulation);
-    for (k, (x, x0)) in m.x.iter().zip(&m.start_x).enumerate() {
+    for (k, (x, x0)) in m.vars.x.iter().zip(&m.vars.start_x).enumerate() {
         if !active.contains(&k) && x != x0 {
             return Err(format!(
                 "x[{k}] ({}) = {} differs from its start value {}: formulation {formulation:?} does not step it in Co-Simulation",
@@ -43,7 +43,7 @@ fn check_inactive(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), 
 /// model updates them with θ (Co-Simulation after every step, before
 /// initialisation); Model Exchange moves them at its time events.
 fn check_levels(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), String> {
-    let l = m.level;
+    let l = m.vars.own.level;
     if l.iter().any(|l| l.abs() != 1.0) {
         return Err(format!(
             "the square-wave levels = [{}, {}] must be +1 or -1",
@@ -51,13 +51,13 @@ fn check_levels(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), St
             Num(l[1])
         ));
     }
-    let at_theta = crate::levels_at(&m.drive_inputs().drive(), m.x[state::theta]);
+    let at_theta = crate::levels_at(&m.drive_inputs().drive(), m.vars.x[state::theta]);
     if (interface == Interface::CoSimulation || before_initialisation(mode)) && at_theta != l {
         return Err(format!(
             "the square-wave levels = [{}, {}] are not those of theta = {} rad, [{}, {}] (in {mode:?} of {interface:?} they follow theta)",
             Num(l[0]),
             Num(l[1]),
-            Num(m.x[state::theta]),
+            Num(m.vars.x[state::theta]),
             Num(at_theta[0]),
             Num(at_theta[1])
         ));
@@ -69,17 +69,17 @@ fn check_levels(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), St
 /// fmi2ExitInitializationMode on, the stepper at the experiment's tolerance.
 fn check_initialised(m: &UsmDrive, exp: &Experiment, mode: Mode) -> Result<(), String> {
     let before = before_initialisation(mode);
-    match (m.e_end, before) {
+    match (m.vars.own.e_end, before) {
         (Some(e), _) if !e.is_finite() => return Err(format!("e_end = {} J is not finite", Num(e))),
         (Some(_), true) | (None, false) => {
             return Err(format!(
                 "e_end = {:?} in {mode:?}: the stored energy at the last step's end is set from fmi2ExitInitializationMode on",
-                m.e_end
+                m.vars.own.e_end
             ))
         }
         _ => {}
     }
-    match (&m.stepper, before) {
+    match (&m.vars.own.stepper, before) {
         (Some(s), false) => {
             let formulation = m.drive_params().formulation;
             s.validate(solver_tolerance(exp, formulation), formulation)
@@ -102,10 +102,10 @@ pub(super) fn check_fields(
     check_inactive(m, mode, interface)?;
     check_levels(m, mode, interface)?;
     check_initialised(m, exp, mode)?;
-    if m.initializing != (mode == Mode::InitializationMode) {
+    if m.vars.own.initializing != (mode == Mode::InitializationMode) {
         return Err(format!(
             "initializing = {} in {mode:?} (true exactly in Initialization Mode)",
-            m.initializing
+            m.vars.own.initializing
         ));
     }
     Ok(())
