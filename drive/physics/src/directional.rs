@@ -5,7 +5,7 @@
 //! is composed), the direction's largest component [`RELATIVE_STEP`] of
 //! its variable's scale (the state's nominal, the input's magnitude, at
 //! least 1).
-use crate::input_jacobian::{input_jacobian, NU};
+use crate::input_jacobian::{input, input_jacobian, NU};
 use crate::jacobian::jacobian;
 use crate::{nominals, outputs, rhs, DriveParams, Inputs, Outputs, N};
 
@@ -133,5 +133,88 @@ pub fn output_differences(
         ahead: at(1.0),
         behind: at(-1.0),
         eps,
+    }
+}
+
+/// The drive's change along a direction `d` of its states and inputs and
+/// a drift `dk` of its modal stiffness k_i (1 + k_drift) (the FMU's input
+/// k_drift, no input of the physics: `drifted(by)` gives the parameters at
+/// k_drift moved by `by`). The right-hand side is affine in k_drift
+/// (stator rows k_i w_i, envelope H = K − ω²M + jωD; the contact sees the
+/// states only), so one difference of unit step is its column to
+/// rounding; the outputs' drift is a central difference as the rest.
+pub struct Along<'a> {
+    p: &'a DriveParams,
+    u: &'a Inputs,
+    level: &'a [f64; 2],
+    x: &'a [f64; N],
+    d: Direction,
+    dk: f64,
+    drifted: &'a dyn Fn(f64) -> DriveParams,
+    /// The right-hand side's change, (∂f/∂x) dx + (∂f/∂u) du + (∂f/∂k) dk.
+    pub rate: [f64; N],
+    differences: Option<Differences>,
+    drift: Option<Differences>,
+}
+
+impl<'a> Along<'a> {
+    /// The change along `d` and `dk` at (x, u) of parameters `p`.
+    pub fn new(
+        (p, u, level, x): (&'a DriveParams, &'a Inputs, &'a [f64; 2], &'a [f64; N]),
+        d: Direction,
+        dk: f64,
+        drifted: &'a dyn Fn(f64) -> DriveParams,
+    ) -> Self {
+        let mut rate = rhs_along(p, u, level, x, &d);
+        if dk != 0.0 {
+            let column = rhs_difference(p, &drifted(1.0), u, level, x);
+            for r in 0..N {
+                rate[r] += dk * column[r];
+            }
+        }
+        Along {
+            p,
+            u,
+            level,
+            x,
+            d,
+            dk,
+            drifted,
+            rate,
+            differences: None,
+            drift: None,
+        }
+    }
+
+    /// M_R's change, exact from the rotor's row: M_R = J ω̇_R + M_L (10).
+    pub fn m_r(&self) -> f64 {
+        self.p.rotor.j * self.rate[crate::state::OMEGA_R] + self.d.du[input::M_L]
+    }
+
+    /// F_Rz's change, exact from the axial row: F_Rz = m_R ẅ_R + d_Z ẇ_R + F_N (9).
+    pub fn f_rz(&self) -> f64 {
+        let (r, w_r_dot) = (&self.p.rotor, crate::state::W_R_DOT);
+        r.m_r * self.rate[w_r_dot] + r.d_z * self.d.dx[w_r_dot] + self.d.du[input::F_N]
+    }
+
+    /// The change of `f` of the outputs and the stored energy by central
+    /// differences ([`output_differences`]), the drift's added only when
+    /// k_drift moves (a −0.0 stays what it was); the differences are
+    /// evaluated once, at the first output asked.
+    pub fn output(&mut self, f: impl Fn(&Outputs, f64) -> f64) -> f64 {
+        let (p, u, level, x, d) = (self.p, self.u, self.level, self.x, &self.d);
+        let differences = self
+            .differences
+            .get_or_insert_with(|| output_differences(p, u, level, x, d));
+        let of_state_and_inputs = differences.of(&f);
+        if self.dk == 0.0 {
+            return of_state_and_inputs;
+        }
+        let drifted = self.drifted;
+        let drift = self.drift.get_or_insert_with(|| {
+            let at = [RELATIVE_STEP, -RELATIVE_STEP].map(drifted);
+            parameter_differences(&at, RELATIVE_STEP, u, level, x)
+        });
+        of_state_and_inputs + drift.along(self.dk, f)
     }
 }
