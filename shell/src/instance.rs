@@ -608,6 +608,8 @@ impl<M: Model> Instance<M> {
             crate::rules::check_parameters(&mut s.model)
                 .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
         }
+        crate::rules::check_unstepped(&mut s.model, s.mode, s.interface)
+            .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
         s.model.invalidate();
         s.model
             .validate(&s.experiment, s.mode, s.interface)

@@ -13,10 +13,17 @@
 //!   restored FMU state from initialisation on;
 //! - [`Rule::Grows`], an integral that only grows (a loss of a ledger):
 //!   a restored FMU state whose integral is negative beyond the rounding
-//!   of [`GROWS_ROUNDING`] of the integrals' scale (Σ|q|) is refused.
+//!   of [`GROWS_ROUNDING`] of the integrals' scale (Σ|q|) is refused;
+//! - [`Rule::Unstepped`], the states another formulation of a union state
+//!   vector holds: a restored Co-Simulation state from initialisation on
+//!   with one off its start value is refused.
+//!
+//! Beside them, the standard messages of two rules of a model's own
+//! fields: [`set_from_initialisation`] and [`only_in_initialization`].
 #![forbid(unsafe_code)]
 
-use crate::{Model, ModelDescription, Num, StateView, Variable};
+use crate::state_check::before_initialisation;
+use crate::{Interface, Mode, Model, ModelDescription, Num, StateView, Variable};
 
 /// One value of an Integer, enumeration or Boolean parameter, with the
 /// name of its item for the message (`contact_law = 2 (compliant)`).
@@ -43,6 +50,14 @@ pub enum Rule {
     /// The integral of this value reference (one of the description's
     /// `integrals`) only grows: a loss, not negative beyond rounding.
     Grows(u32),
+    /// With the selector at `when`, Co-Simulation steps none of `states`
+    /// (indices in the state vector: another formulation's of a union
+    /// state vector): from initialisation on they stay at their start
+    /// values (Model Exchange's importer may set them).
+    Unstepped {
+        when: Item,
+        states: &'static [usize],
+    },
 }
 
 /// The rounding a [`Rule::Grows`] integral may be negative by, relative to
@@ -84,13 +99,72 @@ pub fn check_requires(
     Ok(())
 }
 
+/// The value of model `m`'s variable of value reference `vr` now.
+fn value_of<M: Model>(m: &mut M, vr: u32) -> Result<f64, String> {
+    let v = M::Var::from_vr(vr).ok_or_else(|| format!("rule on unknown value reference {vr}"))?;
+    Ok(m.get(v)?.as_f64())
+}
+
 /// [`check_requires`] of model `m`'s [`Model::RULES`] at its values now.
 pub fn check_parameters<M: Model>(m: &mut M) -> Result<(), String> {
-    check_requires(M::DESCRIPTION, M::RULES, |vr| {
-        let v =
-            M::Var::from_vr(vr).ok_or_else(|| format!("rule on unknown value reference {vr}"))?;
-        Ok(m.get(v)?.as_f64())
-    })
+    check_requires(M::DESCRIPTION, M::RULES, |vr| value_of(m, vr))
+}
+
+/// The states' rules ([`Rule::Unstepped`]) of model `m`'s state in `mode`
+/// of `interface` (its [`Model::state_view`]): the first broken, in the
+/// standard message.
+pub fn check_unstepped<M: Model>(
+    m: &mut M,
+    mode: Mode,
+    interface: Interface,
+) -> Result<(), String> {
+    if interface != Interface::CoSimulation || before_initialisation(mode) {
+        return Ok(());
+    }
+    let d = M::DESCRIPTION;
+    for rule in M::RULES {
+        let Rule::Unstepped { when, states } = rule else {
+            continue;
+        };
+        if value_of(m, when.vr)? != f64::from(when.value) {
+            continue;
+        }
+        let Some(view) = m.state_view(interface) else {
+            continue;
+        };
+        if let Some(&k) = states.iter().find(|&&k| view.x[k] != view.start[k]) {
+            return Err(format!(
+                "x[{k}] ({}) = {} differs from its start value {}: with {} Co-Simulation does not step it",
+                d.variables[d.states[k] as usize].name,
+                Num(view.x[k]),
+                Num(view.start[k]),
+                when.show(d)
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A field the model sets at fmi2ExitInitializationMode (its solver, the
+/// stored energy at the last step's end): set exactly from then on.
+pub fn set_from_initialisation(name: &str, set: bool, mode: Mode) -> Result<(), String> {
+    if set == before_initialisation(mode) {
+        let state = if set { "set" } else { "missing" };
+        return Err(format!(
+            "{name} {state} in {mode:?}: it is set from fmi2ExitInitializationMode on"
+        ));
+    }
+    Ok(())
+}
+
+/// A flag the model holds exactly in Initialization Mode.
+pub fn only_in_initialization(name: &str, flag: bool, mode: Mode) -> Result<(), String> {
+    if flag != (mode == Mode::InitializationMode) {
+        return Err(format!(
+            "{name} = {flag} in {mode:?} (true exactly in Initialization Mode)"
+        ));
+    }
+    Ok(())
 }
 
 /// The integrals' rules ([`Rule::Grows`]) of a state `view`: the first

@@ -110,3 +110,39 @@ fn a_rule_on_a_value_reference_that_is_no_integral_is_an_error() {
     let e = check_integrals(&D, &[Rule::Grows(1)], &view).unwrap_err();
     assert!(e.contains("value reference 1, which is no integral"), "{e}");
 }
+
+#[test]
+fn a_field_set_at_initialisation_and_a_flag_of_initialization_mode_have_their_mode() {
+    use fmi2_shell::rules::{only_in_initialization, set_from_initialisation};
+    use fmi2_shell::Mode;
+    for mode in [Mode::Instantiated, Mode::InitializationMode] {
+        assert_eq!(set_from_initialisation("stepper", false, mode), Ok(()));
+        assert_eq!(
+            set_from_initialisation("stepper", true, mode).unwrap_err(),
+            format!("stepper set in {mode:?}: it is set from fmi2ExitInitializationMode on")
+        );
+    }
+    for mode in [
+        Mode::StepComplete,
+        Mode::ContinuousTimeMode,
+        Mode::EventMode,
+    ] {
+        assert_eq!(set_from_initialisation("stepper", true, mode), Ok(()));
+        assert!(set_from_initialisation("stepper", false, mode)
+            .unwrap_err()
+            .starts_with("stepper missing"));
+    }
+    assert_eq!(
+        only_in_initialization("initializing", true, Mode::InitializationMode),
+        Ok(())
+    );
+    assert_eq!(
+        only_in_initialization("initializing", false, Mode::StepComplete),
+        Ok(())
+    );
+    assert_eq!(
+        only_in_initialization("initializing", true, Mode::StepComplete).unwrap_err(),
+        "initializing = true in StepComplete (true exactly in Initialization Mode)"
+    );
+    assert!(only_in_initialization("initializing", false, Mode::InitializationMode).is_err());
+}
