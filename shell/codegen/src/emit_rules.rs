@@ -19,6 +19,9 @@ pub enum Declared {
     },
     /// An integral that only grows.
     Grows(String),
+    /// Per item of this selector with a state map, the states outside its
+    /// map stay at their starts in Co-Simulation.
+    Unstepped(String),
 }
 
 fn variable<'a>(d: &'a Description, name: &str) -> Result<&'a Variable, String> {
@@ -50,10 +53,52 @@ fn item(d: &Description, (name, item): &(String, String)) -> Result<String, Stri
     ))
 }
 
+/// One `Rule::Unstepped` per state map of `selector`: the states outside it.
+fn unstepped(
+    d: &Description,
+    selector: &str,
+    maps: &[crate::emit_state_map::Declared],
+) -> Result<Vec<String>, String> {
+    let of: Vec<_> = maps.iter().filter(|m| m.selector == selector).collect();
+    if of.is_empty() {
+        return Err(format!(
+            "rule: {selector} has no state maps (Build::state_map)"
+        ));
+    }
+    let states: Vec<&Variable> = d
+        .state_pairs()
+        .iter()
+        .map(|&(_, s)| &d.variables[s])
+        .collect();
+    let mut rules = Vec::new();
+    for m in of {
+        let when = item(d, &(selector.to_string(), m.item.clone()))?;
+        let outside: Vec<String> = states
+            .iter()
+            .filter(|v| !m.states.contains(&v.name))
+            .map(|v| format!("state::{}", v.ident))
+            .collect();
+        rules.push(format!(
+            "fmi2_shell::Rule::Unstepped {{ when: {when}, states: &[{}] }}",
+            outside.join(", ")
+        ));
+    }
+    Ok(rules)
+}
+
 /// `pub const RULES`, the declared rules in their order (empty if none).
-pub fn emit_rules(c: &mut String, d: &Description, rules: &[Declared]) -> Result<(), String> {
+pub fn emit_rules(
+    c: &mut String,
+    d: &Description,
+    rules: &[Declared],
+    maps: &[crate::emit_state_map::Declared],
+) -> Result<(), String> {
     let mut entries = Vec::new();
     for r in rules {
+        if let Declared::Unstepped(selector) = r {
+            entries.extend(unstepped(d, selector, maps)?);
+            continue;
+        }
         entries.push(match r {
             Declared::Requires { when, needs, why } => format!(
                 "fmi2_shell::Rule::Requires {{ when: {}, needs: {}, why: {why:?} }}",
@@ -74,6 +119,7 @@ pub fn emit_rules(c: &mut String, d: &Description, rules: &[Declared]) -> Result
                 }
                 format!("fmi2_shell::Rule::Grows({})", v.vr)
             }
+            Declared::Unstepped(_) => continue,
         });
     }
     let _ = writeln!(

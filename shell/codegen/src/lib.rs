@@ -266,6 +266,16 @@ impl Build {
         self
     }
 
+    /// For each item of the selector `selector` with a [`Build::state_map`],
+    /// the states outside its map are not stepped in Co-Simulation
+    /// (`fmi2_shell::Rule::Unstepped`): a restored state from initialisation
+    /// on with one off its start is refused by the shell.
+    pub fn unstepped_in_co_simulation(mut self, selector: &str) -> Self {
+        self.rules
+            .push(emit_rules::Declared::Unstepped(selector.into()));
+        self
+    }
+
     /// The computed variables that are the rates of the description's
     /// integrals as entries of the array `field` of the record of
     /// [`Build::computed_record`] `method`, indexed by the generated
@@ -311,7 +321,7 @@ impl Build {
             emit_mapped::emit_computed_record(&mut code, &d, &record)?;
         }
         emit_mapped::check_integral_rates(&self.computed_records, &self.integral_rates)?;
-        emit_rules::emit_rules(&mut code, &d, &self.rules)?;
+        emit_rules::emit_rules(&mut code, &d, &self.rules, &self.state_maps)?;
         emit_state_map::emit_state_maps(&mut code, &d, &self.state_maps)?;
         std::fs::write(out, code).map_err(|e| format!("{}: {e}", out.display()))
     }

@@ -138,3 +138,22 @@ fn a_rule_on_no_variable_no_item_no_parameter_or_no_integral_fails_the_build() {
         assert!(e.contains(why), "{why}: {e}");
     }
 }
+
+#[test]
+fn the_states_outside_each_state_map_are_unstepped_rules_of_its_item() {
+    let build = Build::new("unused")
+        .state_map("form", "one", "ONE", &["x"])
+        .state_map("form", "two", "TWO", &["x"])
+        .unstepped_in_co_simulation("form");
+    let code = generate(&build, "unstepped").expect("valid");
+    assert!(
+        code.contains("fmi2_shell::Rule::Unstepped { when: fmi2_shell::rules::Item { vr: 6, value: 1, item: \"one\" }, states: &[] }, fmi2_shell::Rule::Unstepped { when: fmi2_shell::rules::Item { vr: 6, value: 2, item: \"two\" }, states: &[] }"),
+        "{code}"
+    );
+    let e = generate(
+        &Build::new("u").unstepped_in_co_simulation("form"),
+        "no-maps",
+    )
+    .expect_err("no state maps");
+    assert!(e.contains("form has no state maps"), "{e}");
+}
