@@ -75,5 +75,6 @@ fn main() {
             COMPLIANT,
         )
         .grows(&["E_copper", "E_dielectric", "E_damping", "E_axial_damping"])
+        .unstepped_in_co_simulation("formulation")
         .run();
 }

@@ -9,35 +9,14 @@
 //! their start in Instantiated) and the energies (finite, 0 where nothing
 //! integrates them), and the rules drive/build.rs declares
 //! (`fmi2_shell::rules`: the compliant law's formulation, the losses that
-//! only grow).
+//! only grow, the other formulation's states unstepped in Co-Simulation).
 #![forbid(unsafe_code)]
+use fmi2_shell::rules::{only_in_initialization, set_from_initialisation};
 use fmi2_shell::state_check::before_initialisation;
 use fmi2_shell::{Experiment, Interface, Mode, Num};
 
-use super::vars::{state, STATES};
+use super::vars::state;
 use super::{solver_tolerance, UsmDrive};
-
-/// Co-Simulation from initialisation on steps only the chosen
-/// formulation's states: the other formulation's stay at their start
-/// values (Model Exchange's importer may set them; their derivatives are 0).
-fn check_inactive(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), String> {
-    if interface != Interface::CoSimulation || before_initialisation(mode) {
-        return Ok(());
-    }
-    let formulation = m.drive_params().formulation;
-    let active = super::variables::state_map(formulation);
-    for (k, (x, x0)) in m.vars.x.iter().zip(&m.vars.start_x).enumerate() {
-        if !active.contains(&k) && x != x0 {
-            return Err(format!(
-                "x[{k}] ({}) = {} differs from its start value {}: formulation {formulation:?} does not step it in Co-Simulation",
-                STATES[k].info().name,
-                Num(*x),
-                Num(*x0)
-            ));
-        }
-    }
-    Ok(())
-}
 
 /// The square wave's levels: ±1, and those of the current θ wherever the
 /// model updates them with θ (Co-Simulation after every step, before
@@ -65,30 +44,27 @@ fn check_levels(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), St
     Ok(())
 }
 
-/// The stored energy at the last step's end and the stepper: both set from
-/// fmi2ExitInitializationMode on, the stepper at the experiment's tolerance.
+/// The stored energy at the last step's end (finite) and the stepper (at
+/// the experiment's tolerance): both set from fmi2ExitInitializationMode on;
+/// `initializing` exactly in Initialization Mode.
 fn check_initialised(m: &UsmDrive, exp: &Experiment, mode: Mode) -> Result<(), String> {
-    let before = before_initialisation(mode);
-    match (m.vars.own.e_end, before) {
-        (Some(e), _) if !e.is_finite() => return Err(format!("e_end = {} J is not finite", Num(e))),
-        (Some(_), true) | (None, false) => {
-            return Err(format!(
-                "e_end = {:?} in {mode:?}: the stored energy at the last step's end is set from fmi2ExitInitializationMode on",
-                m.vars.own.e_end
-            ))
-        }
-        _ => {}
+    let own = &m.vars.own;
+    if let Some(e) = own.e_end.filter(|e| !e.is_finite()) {
+        return Err(format!("e_end = {} J is not finite", Num(e)));
     }
-    match (&m.vars.own.stepper, before) {
-        (Some(s), false) => {
+    set_from_initialisation(
+        "e_end (the stored energy at the last step's end)",
+        own.e_end.is_some(),
+        mode,
+    )?;
+    set_from_initialisation("stepper", own.stepper.is_some(), mode)?;
+    only_in_initialization("initializing", own.initializing, mode)?;
+    match &own.stepper {
+        Some(s) => {
             let formulation = m.drive_params().formulation;
             s.validate(solver_tolerance(exp, formulation), formulation)
         }
-        (None, true) => Ok(()),
-        (s, _) => Err(format!(
-            "stepper {} in {mode:?}: it is set up at fmi2ExitInitializationMode",
-            if s.is_some() { "set" } else { "missing" }
-        )),
+        None => Ok(()),
     }
 }
 
@@ -99,14 +75,6 @@ pub(super) fn check_fields(
     mode: Mode,
     interface: Interface,
 ) -> Result<(), String> {
-    check_inactive(m, mode, interface)?;
     check_levels(m, mode, interface)?;
-    check_initialised(m, exp, mode)?;
-    if m.vars.own.initializing != (mode == Mode::InitializationMode) {
-        return Err(format!(
-            "initializing = {} in {mode:?} (true exactly in Initialization Mode)",
-            m.vars.own.initializing
-        ));
-    }
-    Ok(())
+    check_initialised(m, exp, mode)
 }
