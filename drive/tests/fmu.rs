@@ -6,9 +6,8 @@
 //! are refused with a message.
 mod common;
 
-use common::{messages, vr, Fmu, DISCARD, ERROR, OK, RATED};
+use common::{messages, state_map, vr, Fmu, DISCARD, ERROR, OK, RATED};
 use usm_drive::jacobian::jacobian;
-use usm_drive::model::variables::state_map;
 use usm_drive::model::vars::{DERIVATIVES, N_STATES, STATES};
 use usm_drive::{ledger, rhs, DriveParams, Formulation, Inputs, State, Stepper, Waveform, N};
 

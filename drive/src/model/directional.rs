@@ -8,7 +8,7 @@
 //! (The outputs that are states and the energies the generated dispatch
 //! answers.)
 #![forbid(unsafe_code)]
-use super::variables::{drive_params, output, state_map, to_fmu};
+use super::variables::{drive_params, output};
 use super::vars::{input, Computed, Direction, Inputs, Wanted, N_STATES, N_UNKNOWNS};
 use super::UsmDrive;
 use crate::directional::{self, input_array, Along};
@@ -23,7 +23,7 @@ impl UsmDrive {
     ) -> Result<[f64; N_UNKNOWNS], String> {
         let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
         let dir = directional::Direction {
-            dx: state_map(p.formulation).map(|k| d.dx[k]),
+            dx: self.map().gather(&d.dx),
             du: input_array(&Inputs::from_array(d.du).physics()),
         };
         // the drive's parameters at k_drift moved by `by`
@@ -35,7 +35,7 @@ impl UsmDrive {
         let at = (&p, &u, &self.vars.own.level, &x);
         let mut along = Along::new(at, dir, d.du[input::k_drift], &drifted);
         let mut rows = [0.0; N_UNKNOWNS];
-        rows[..N_STATES].copy_from_slice(&to_fmu(p.formulation, &along.rate));
+        rows[..N_STATES].copy_from_slice(&self.map().spread::<N_STATES>(&along.rate));
         let gain = self.vars.params.sensor_gain;
         for (r, c) in wanted.computed() {
             rows[r] = match c {

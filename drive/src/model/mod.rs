@@ -19,7 +19,8 @@ pub mod vars;
 use crate::jacobian::eigenvalues;
 use crate::ledger;
 use crate::{levels_at, outputs, rhs, step, DriveParams, Outputs, State, Stepper, N};
-use variables::{drive_params, state_map, to_fmu};
+use fmi2_shell::StateMap;
+use variables::drive_params;
 use vars::{state, Record, Var, DEFAULT_TOLERANCE, N_STATES};
 
 /// The Co-Simulation solver's tolerance for `formulation`: the
@@ -70,9 +71,14 @@ impl UsmDrive {
         self.vars.inputs.physics()
     }
 
+    /// The chosen formulation's FMU states in the physics' order.
+    pub fn map(&self) -> &'static StateMap<N> {
+        self.vars.params.formulation.state_map()
+    }
+
     /// The physics' state vector of the chosen formulation.
     pub fn physics_x(&self) -> [f64; N] {
-        state_map(self.drive_params().formulation).map(|k| self.vars.x[k])
+        self.map().gather(&self.vars.x)
     }
 
     /// The physics' state: the vector, the levels, the ledger.
@@ -87,12 +93,7 @@ impl UsmDrive {
     }
 
     fn store(&mut self, s: &State) {
-        for (k, &i) in state_map(self.drive_params().formulation)
-            .iter()
-            .enumerate()
-        {
-            self.vars.x[i] = s.x[k];
-        }
+        self.map().scatter(&mut self.vars.x, &s.x);
         (self.vars.own.level, self.vars.energy) = (s.level, s.energy);
         self.vars.own.e_end = s.e_end;
         self.invalidate();
@@ -117,7 +118,7 @@ impl UsmDrive {
         Ok(())
     }
 
-    /// The derivatives of the physics' states (the FMU's through [`state_map`]).
+    /// The derivatives of the physics' states (the FMU's through [`UsmDrive::map`]).
     fn physics_dx(&mut self) -> [f64; N] {
         let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
         let level = &self.vars.own.level;
@@ -183,9 +184,8 @@ impl fmi2_shell::Model for UsmDrive {
         if let Some(value) = self.vars.held_value(v) {
             return Ok(value);
         }
-        let f = self.drive_params().formulation;
         let dx = match v.derivative() {
-            Some(_) => to_fmu(f, &self.physics_dx()),
+            Some(_) => self.map().spread(&self.physics_dx()),
             None => [0.0; N_STATES],
         };
         let (o, e) = match v.computed() {
@@ -240,7 +240,7 @@ impl fmi2_shell::Model for UsmDrive {
 
     /// The physics' right-hand side; the other formulation's states 0.
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
-        dx.copy_from_slice(&to_fmu(self.drive_params().formulation, &self.physics_dx()));
+        dx.copy_from_slice(&self.map().spread::<N_STATES>(&self.physics_dx()));
         Ok(())
     }
 

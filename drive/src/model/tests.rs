@@ -3,6 +3,14 @@ use super::*;
 use crate::Formulation;
 use fmi2_shell::Model;
 
+/// The FMU state of each physics entry for formulation `f`.
+fn state_map(f: Formulation) -> &'static [usize; N] {
+    match f {
+        Formulation::Instantaneous => &vars::INSTANTANEOUS.0,
+        Formulation::Envelope => &vars::ENVELOPE.0,
+    }
+}
+
 #[test]
 fn the_integrals_are_the_ledgers_energies_in_its_order() {
     let names: Vec<&str> = vars::INTEGRALS.iter().map(|v| v.info().name).collect();

@@ -3,33 +3,18 @@
 //! drive/build.rs declares: `phase`, `contact`, `rotor`, `Inputs::physics`
 //! for the physics' `Inputs`), the FMU's
 //! state vector (the union of both formulations, as USMStator's) onto the
-//! physics' 13 entries of the chosen formulation, and the outputs (the
+//! physics' 13 entries of the chosen formulation (the generated
+//! `Formulation::state_map`, `INSTANTANEOUS` and `ENVELOPE`), and the outputs (the
 //! generated fields of `Outputs`; the exhaustive match over the model's own
 //! keeps modelDescription.xml and the code together).
 #![forbid(unsafe_code)]
 use super::vars::{self, Computed, OwnOfOutputs, N_STATES};
 pub use super::vars::{Inputs, Parameters};
 use crate::ledger;
-use crate::{DriveParams, Formulation, Law, Layer, Outputs, StatorParams};
-use usm_drive_physics::N;
+use crate::{DriveParams, Law, Layer, Outputs, StatorParams};
 
 // The XML's integrals are the ledger's energies, in its order.
 const _: () = assert!(vars::N_INTEGRALS == ledger::NE && N_STATES == 21);
-
-/// The FMU state of each physics entry for formulation `f` (the maps
-/// drive/build.rs declares by the states' names).
-pub fn state_map(f: Formulation) -> &'static [usize; N] {
-    match f {
-        Formulation::Instantaneous => &vars::INSTANTANEOUS.0,
-        Formulation::Envelope => &vars::ENVELOPE.0,
-    }
-}
-
-/// A vector of the physics' entries (derivatives) in the FMU's state
-/// order, 0 for the other formulation's states.
-pub fn to_fmu(f: Formulation, v: &[f64; N]) -> [f64; N_STATES] {
-    fmi2_shell::StateMap(*state_map(f)).spread(v)
-}
 
 /// The drive's parameters from the FMU's: the stator by USMStator's one
 /// mapping (its generated per-phase family, the modal stiffness drifted by

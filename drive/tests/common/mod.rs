@@ -237,7 +237,17 @@ impl Fmu {
     /// The states of the chosen formulation in the physics' order.
     pub fn physics_x(&self, f: usm_drive::Formulation) -> [f64; usm_drive::N] {
         let x = self.states();
-        usm_drive::model::variables::state_map(f).map(|k| x[k])
+        state_map(f).map(|k| x[k])
+    }
+}
+
+/// The FMU state of each physics entry for formulation `f` (the generated
+/// maps of drive/build.rs).
+pub fn state_map(f: usm_drive::Formulation) -> &'static [usize; usm_drive::N] {
+    use usm_drive::model::vars::{ENVELOPE, INSTANTANEOUS};
+    match f {
+        usm_drive::Formulation::Instantaneous => &INSTANTANEOUS.0,
+        usm_drive::Formulation::Envelope => &ENVELOPE.0,
     }
 }
 
