@@ -121,21 +121,15 @@ impl UsmDrive {
     /// The derivatives of the physics' states (the FMU's through [`UsmDrive::map`]).
     fn physics_dx(&mut self) -> [f64; N] {
         let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
-        let level = &self.vars.own.level;
-        *self
-            .cache
-            .0
-            .dx
-            .get_or_insert_with(|| rhs(&p, &u, level, &x))
+        let (level, cache) = (&self.vars.own.level, &mut self.cache.0);
+        *cache.dx.get_or_insert_with(|| rhs(&p, &u, level, &x))
     }
 
     /// The outputs and the stored energy.
     fn outputs(&mut self) -> (Outputs, f64) {
         let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
-        let level = &self.vars.own.level;
-        *self
-            .cache
-            .0
+        let (level, cache) = (&self.vars.own.level, &mut self.cache.0);
+        *cache
             .outputs
             .get_or_insert_with(|| outputs::with_stored(&p, &u, level, &x))
     }

@@ -22,23 +22,15 @@ use super::{solver_tolerance, UsmDrive};
 /// model updates them with θ (Co-Simulation after every step, before
 /// initialisation); Model Exchange moves them at its time events.
 fn check_levels(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), String> {
-    let l = m.vars.own.level;
+    let (l, theta) = (m.vars.own.level, m.vars.x[state::theta]);
     if l.iter().any(|l| l.abs() != 1.0) {
-        return Err(format!(
-            "the square-wave levels = [{}, {}] must be +1 or -1",
-            Num(l[0]),
-            Num(l[1])
-        ));
+        return Err(format!("the square-wave levels = {l:?} must be +1 or -1"));
     }
-    let at_theta = crate::levels_at(&m.drive_inputs().drive(), m.vars.x[state::theta]);
+    let at_theta = crate::levels_at(&m.drive_inputs().drive(), theta);
     if (interface == Interface::CoSimulation || before_initialisation(mode)) && at_theta != l {
         return Err(format!(
-            "the square-wave levels = [{}, {}] are not those of theta = {} rad, [{}, {}] (in {mode:?} of {interface:?} they follow theta)",
-            Num(l[0]),
-            Num(l[1]),
-            Num(m.vars.x[state::theta]),
-            Num(at_theta[0]),
-            Num(at_theta[1])
+            "the square-wave levels = {l:?} are not those of theta = {} rad, {at_theta:?} (in {mode:?} of {interface:?} they follow theta)",
+            Num(theta)
         ));
     }
     Ok(())
@@ -52,11 +44,7 @@ fn check_initialised(m: &UsmDrive, exp: &Experiment, mode: Mode) -> Result<(), S
     if let Some(e) = own.e_end.filter(|e| !e.is_finite()) {
         return Err(format!("e_end = {} J is not finite", Num(e)));
     }
-    set_from_initialisation(
-        "e_end (the stored energy at the last step's end)",
-        own.e_end.is_some(),
-        mode,
-    )?;
+    set_from_initialisation("e_end", own.e_end.is_some(), mode)?;
     set_from_initialisation("stepper", own.stepper.is_some(), mode)?;
     only_in_initialization("initializing", own.initializing, mode)?;
     match &own.stepper {
