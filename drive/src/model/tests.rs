@@ -3,6 +3,14 @@ use super::*;
 use crate::Formulation;
 use fmi2_shell::Model;
 
+/// The FMU state of each physics entry for formulation `f`.
+fn state_map(f: Formulation) -> &'static [usize; N] {
+    match f {
+        Formulation::Instantaneous => &vars::INSTANTANEOUS.0,
+        Formulation::Envelope => &vars::ENVELOPE.0,
+    }
+}
+
 #[test]
 fn the_integrals_are_the_ledgers_energies_in_its_order() {
     let names: Vec<&str> = vars::INTEGRALS.iter().map(|v| v.info().name).collect();
@@ -69,7 +77,7 @@ fn the_forward_euler_limits_at_the_start_values() {
     let mut m = UsmDrive::from_start_values();
     m.initial_states().unwrap();
     let env = m.explicit_step_limit().unwrap();
-    m.params.formulation = vars::Formulation::Instantaneous;
+    m.vars.params.formulation = vars::Formulation::Instantaneous;
     m.invalidate();
     let inst = m.explicit_step_limit().unwrap();
     println!("USMDrive forward Euler limit: envelope {env:e} s, instantaneous {inst:e} s");
@@ -78,7 +86,8 @@ fn the_forward_euler_limits_at_the_start_values() {
     // 2.15e-7 s in both (the instantaneous' stator modes are faster still)
     assert!((2.15e-7..2.16e-7).contains(&env), "{env:e}");
     assert!((5.05e-8..5.07e-8).contains(&inst), "{inst:e}");
-    let creep = 2.0 * m.params.j * m.params.v_lock / (m.params.mu * 400.0 * m.params.r_w.powi(2));
+    let creep = 2.0 * m.vars.params.j * m.vars.params.v_lock
+        / (m.vars.params.mu * 400.0 * m.vars.params.r_w.powi(2));
     assert!((env / creep - 1.0).abs() < 1e-2, "{env:e} vs {creep:e}");
 }
 
@@ -110,6 +119,7 @@ fn a_restored_state_that_no_run_could_produce_is_refused_by_name() {
             .state_view(interface)
             .expect("USMDrive gives its state view");
         fmi2_shell::state_check::check(&vars::DESCRIPTION, &view, mode, interface)?;
+        fmi2_shell::rules::check_integrals(&vars::DESCRIPTION, &vars::RULES, &view)?;
         m.invalidate();
         m.validate(&exp, mode, interface)
     };
@@ -117,13 +127,15 @@ fn a_restored_state_that_no_run_could_produce_is_refused_by_name() {
     assert_eq!(cs(&mut m.clone()), Ok(()));
     type Edit = fn(&mut UsmDrive);
     let edits: [(&str, Edit); 7] = [
-        ("not finite", |m| m.x[vars::state::omega_R] = f64::NAN),
-        ("square-wave levels", |m| m.level[0] = 0.5),
-        ("are not those of theta", |m| m.level[1] = -m.level[1]),
-        ("is negative", |m| m.energy[ledger::E_COPPER] = -1.0),
-        ("e_end", |m| m.e_end = None),
-        ("stepper missing", |m| m.stepper = None),
-        ("initializing", |m| m.initializing = true),
+        ("not finite", |m| m.vars.x[vars::state::omega_R] = f64::NAN),
+        ("square-wave levels", |m| m.vars.own.level[0] = 0.5),
+        ("are not those of theta", |m| {
+            m.vars.own.level[1] = -m.vars.own.level[1]
+        }),
+        ("is negative", |m| m.vars.energy[ledger::E_COPPER] = -1.0),
+        ("e_end", |m| m.vars.own.e_end = None),
+        ("stepper missing", |m| m.vars.own.stepper = None),
+        ("initializing", |m| m.vars.own.initializing = true),
     ];
     for (what, edit) in edits {
         let mut bad = m.clone();
@@ -138,8 +150,9 @@ fn a_restored_state_that_no_run_could_produce_is_refused_by_name() {
 }
 
 /// contact_law and cT_k reach the physics' law; formulation 1 with
-/// contact_law = 2 is refused at fmi2ExitInitializationMode, the message
-/// naming both, and the envelope takes it.
+/// contact_law = 2 is refused by the rule drive/build.rs declares (the shell
+/// checks it at fmi2ExitInitializationMode: drive/tests/misuse.rs), the
+/// message naming both, and the envelope takes it.
 #[test]
 fn the_contact_law_reaches_the_physics_and_formulation_1_refuses_law_2() {
     let exp = Experiment {
@@ -156,8 +169,8 @@ fn the_contact_law_reaches_the_physics_and_formulation_1_refuses_law_2() {
     assert_eq!(m.drive_params().law, law);
     let mut inst = m.clone();
     inst.set(Var::formulation, Value::Integer(1));
-    inst.enter_initialization(&exp).unwrap();
-    let e = inst.exit_initialization(&exp, &log).unwrap_err();
+    // the shell checks the rule before the model's exit_initialization
+    let e = fmi2_shell::rules::check_parameters(&mut inst).unwrap_err();
     assert!(
         e.contains("contact_law = 2") && e.contains("formulation = 2"),
         "{e}"
