@@ -72,8 +72,10 @@ def build_new(dest, env):
     """This tree's cdylibs and the driver; {model: layout}."""
     build = _pack_build()
     crates = [c for _, _, c in build.MODELS]
-    sh(["cargo", "build", "--release", "--example", "cs_driver"]
-       + [x for c in crates for x in ("-p", c)], env=env)
+    # two calls: with --example, cargo builds the example alone (the
+    # cdylibs it links are not copied to target/release)
+    sh(["cargo", "build", "--release"] + [x for c in crates for x in ("-p", c)], env=env)
+    sh(["cargo", "build", "--release", "--example", "cs_driver"], env=env)
     tdir = build.target_dir()
     out = {}
     for model, folder, crate in build.MODELS:
