@@ -246,19 +246,18 @@ impl Polynomial {
 /// variable, the value, the time it would reach it, the bound's rule, and
 /// the longest step from t0 that stays within it.
 pub fn check_step<M: crate::Model>(model: &M, t0: f64, h: f64) -> crate::CallResult {
-    use crate::{Causality, Num, Value, VarType, Variable};
+    use crate::{Num, Value, Variable};
     if M::MAX_INPUT_DERIVATIVE_ORDER == 0 {
         // fmi2SetRealInputDerivatives refuses every call: no input varies
         return Ok(());
     }
-    for vr in 0..M::description().variables.len() as u32 {
+    // The Real inputs only: a scan of every variable here cost USMContact's
+    // held step 2.8 times its instructions (pack/bench --against 83e687f).
+    for &vr in M::description().real_inputs {
         let Some(v) = M::Var::from_vr(vr) else {
             continue;
         };
         let info = v.info();
-        if info.causality != Causality::Input || info.ty != VarType::Real {
-            continue;
-        }
         let Some(p) = model.input_polynomial(v).filter(Polynomial::varies) else {
             continue;
         };

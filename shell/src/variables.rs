@@ -44,6 +44,10 @@ pub struct ModelDescription {
     /// integrals over a run (`INTEGRALS` of the generated code), by value
     /// reference in the XML's order.
     pub integrals: &'static [u32],
+    /// The Real inputs, by value reference in the XML's order: the
+    /// variables whose input derivatives every step checks
+    /// ([`crate::inputs::check_step`]), without a scan of every variable.
+    pub real_inputs: &'static [u32],
     /// `<CoSimulation maxOutputDerivativeOrder>` (0 where not given).
     pub max_output_derivative_order: i32,
     /// `<CoSimulation canInterpolateInputs>`.

@@ -56,6 +56,7 @@ static D: ModelDescription = ModelDescription {
     unknowns: &[],
     initial_unknowns: &[],
     integrals: &[2, 3],
+    real_inputs: &[],
     max_output_derivative_order: 0,
     can_interpolate_inputs: false,
 };

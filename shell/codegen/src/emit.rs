@@ -2,7 +2,7 @@
 //! uses the types of `fmi2_shell::variables`.
 use std::fmt::Write as _;
 
-use crate::{Description, Variable};
+use crate::{Causality, Description, VarType, Variable};
 
 /// The whole generated file.
 pub fn emit(d: &Description) -> String {
@@ -184,6 +184,7 @@ fn table(c: &mut String, d: &Description) {
          \x20   states: &[{st}],\n    derivatives: &[{der}],\n    n_event_indicators: {},\n\
          \x20   log_categories: &[{cats}],\n\
          \x20   unknowns: &[{unknowns}],\n    initial_unknowns: &[{initial}],\n    integrals: &[{integrals}],\n\
+         \x20   real_inputs: &[{real_inputs}],\n\
          \x20   max_output_derivative_order: MAX_OUTPUT_DERIVATIVE_ORDER,\n\
          \x20   can_interpolate_inputs: CAN_INTERPOLATE_INPUTS,\n}};\n\
          /// `<LogCategories>` must be the shell's categories, in its order.\n\
@@ -200,6 +201,12 @@ fn table(c: &mut String, d: &Description) {
                 .iter()
                 .filter(|u| u.dependencies_given && u.dependencies.is_empty()),
             |u| d.variables[u.index - 1].vr.to_string()
+        ),
+        real_inputs = list(
+            d.variables
+                .iter()
+                .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real),
+            |v| v.vr.to_string()
         ),
     );
 }
