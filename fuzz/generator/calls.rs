@@ -1,48 +1,28 @@
-//! The common functions, the values and the Co-Simulation calls of the driver.
+//! The driver's ordinary calls of both versions: modes, Real values,
+//! Co-Simulation steps.
 
-use fmi_sys::fmi2::*;
+use super::{
+    real, vr, Call, Described, Driver, Experiment, Fmi, Source, State, Status, StepResults,
+};
+use super::{DISCARD, OK};
 
-use super::{real, vr, Driver, Source, DISCARD, OK};
-use crate::standard::State;
+impl<F: Fmi, S: Source> Driver<'_, '_, F, S> {
+    // ---- modes ---------------------------------------------------------
 
-impl<S: Source> Driver<'_, '_, S> {
-    // ---- common functions ----------------------------------------------
-
-    pub(super) fn setup_experiment(&mut self) {
-        let (td, tol) = (self.src.chance(70), real(self.src, None) * 1e-1);
-        let start = if self.src.chance(60) {
-            0.0
-        } else {
-            real(self.src, None)
-        };
-        let (sd, stop) = (self.src.chance(50), start + real(self.src, None));
-        let (c, f) = (self.c, self.api());
-        self.call(
-            "fmi2SetupExperiment",
-            format!("{td}, {tol:e}, {start:e}, {sd}, {stop:e}"),
-            // SAFETY: our live instance.
-            || unsafe { (f.fmi2SetupExperiment)(c, td.into(), tol, start, sd.into(), stop) },
-        );
-    }
-
+    /// With a random experiment where the version passes it here (FMI 3.0;
+    /// FMI 2.0 passes it to fmi2SetupExperiment before, `fmi2/calls.rs`).
     pub(super) fn enter_init(&mut self) {
-        let (c, f) = (self.c, self.api());
-        // SAFETY: our live instance.
-        let s = self.call("fmi2EnterInitializationMode", String::new(), || unsafe {
-            (f.fmi2EnterInitializationMode)(c)
-        });
+        let experiment = F::EXPERIMENT_AT_INIT.then(|| Experiment::draw(self.src));
+        let detail = experiment.map_or(String::new(), |e| e.to_string());
+        let s = self.invoke(detail, Call::EnterInitializationMode(experiment));
         if s == OK && self.state != State::Error {
             self.state = State::Initialization;
         }
     }
 
     pub(super) fn exit_init(&mut self) {
-        let (c, f) = (self.c, self.api());
-        // SAFETY: our live instance.
-        let s = self.call("fmi2ExitInitializationMode", String::new(), || unsafe {
-            (f.fmi2ExitInitializationMode)(c)
-        });
-        if s == OK {
+        if self.invoke(String::new(), Call::ExitInitializationMode) == OK {
+            // Model Exchange: Event Mode; Co-Simulation: Step Mode.
             self.state = State::EventOrStepComplete;
             // Every Real is finite right after a successful initialisation.
             self.get_reals(&self.fmu.reals());
@@ -50,27 +30,45 @@ impl<S: Source> Driver<'_, '_, S> {
     }
 
     pub(super) fn terminate(&mut self) {
-        let (c, f) = (self.c, self.api());
-        // SAFETY: our live instance.
-        let s = self.call("fmi2Terminate", String::new(), || unsafe {
-            (f.fmi2Terminate)(c)
-        });
-        if s == OK {
+        if self.invoke(String::new(), Call::Terminate) == OK {
             self.state = State::Terminated;
         }
     }
 
     pub(super) fn reset(&mut self) {
-        let (c, f) = (self.c, self.api());
-        // SAFETY: our live instance.
-        let s = self.call("fmi2Reset", String::new(), || unsafe { (f.fmi2Reset)(c) });
-        if s == OK {
+        if self.invoke(String::new(), Call::Reset) == OK {
             self.state = State::Instantiated;
+        }
+    }
+
+    pub(super) fn enter_continuous_time_mode(&mut self) {
+        if self.invoke(String::new(), Call::EnterContinuousTimeMode) == OK {
+            self.state = State::ContinuousOrStepFailed;
         }
     }
 
     // ---- values --------------------------------------------------------
 
+    /// Sets `vals` with nValues = `n_values` (FMI 3.0: the length of `vals`
+    /// or, to be refused, one more; FMI 2.0 has no nValues).
+    pub(super) fn set_reals(&mut self, vrs: &[u32], vals: &[f64], n_values: usize) -> Status {
+        let names: Vec<&str> = vrs
+            .iter()
+            .map(|&v| self.fmu.info(v).map_or("?", |i| i.name))
+            .collect();
+        let mut buf = vals.to_vec();
+        buf.push(0.0);
+        let detail = format!("{names:?} = {vals:?}, nValues {n_values}");
+        let call = Call::SetReal {
+            vrs,
+            values: &buf,
+            n_values,
+        };
+        self.invoke(detail, call)
+    }
+
+    /// A few Reals, mostly of the table, hostile values among them; where
+    /// the version has nValues, now and then a wrong count (refused).
     pub(super) fn set_real(&mut self) {
         let n = 1 + self.src.below(3);
         let vrs: Vec<u32> = (0..n).map(|_| vr(self.src, self.fmu.n_vars())).collect();
@@ -78,39 +76,14 @@ impl<S: Source> Driver<'_, '_, S> {
             .iter()
             .map(|&v| real(self.src, self.fmu.info(v)))
             .collect();
-        let (c, f) = (self.c, self.api());
-        self.call("fmi2SetReal", format!("{vrs:?}, {vals:?}"), || {
-            // SAFETY: arrays of nvr elements.
-            unsafe { (f.fmi2SetReal)(c, vrs.as_ptr(), vrs.len(), vals.as_ptr()) }
-        });
+        let n_values = vals.len() + usize::from(F::HAS_N_VALUES && self.src.chance(3));
+        self.set_reals(&vrs, &vals, n_values);
     }
 
-    pub(super) fn set_other(&mut self) {
-        let v = vr(self.src, self.fmu.n_vars());
-        let (c, f) = (self.c, self.api());
-        if self.src.chance(50) {
-            let x = self.src.pick(&[0, 1, 2, 3, -1, i32::MAX, i32::MIN]);
-            self.call("fmi2SetInteger", format!("[{v}], [{x}]"), || {
-                // SAFETY: arrays of one element.
-                unsafe { (f.fmi2SetInteger)(c, &v, 1, &x) }
-            });
-        } else {
-            let b = self.src.pick(&[0, 1, 2, -1]);
-            self.call("fmi2SetBoolean", format!("[{v}], [{b}]"), || {
-                // SAFETY: arrays of one element.
-                unsafe { (f.fmi2SetBoolean)(c, &v, 1, &b) }
-            });
-        }
-    }
-
-    pub(super) fn get_reals(&mut self, vrs: &[u32]) -> (fmi2Status, Vec<f64>) {
+    pub(super) fn get_reals(&mut self, vrs: &[u32]) -> (Status, Vec<f64>) {
         let mut out = vec![0.0; vrs.len()];
-        let (c, f) = (self.c, self.api());
-        let s = self.call("fmi2GetReal", format!("{vrs:?}"), || {
-            // SAFETY: arrays of nvr elements.
-            unsafe { (f.fmi2GetReal)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr()) }
-        });
-        self.finite("fmi2GetReal", s, &out);
+        let s = self.invoke(format!("{vrs:?}"), Call::GetReal(vrs, &mut out));
+        self.finite(F::name(&Call::GetReal(&[], &mut [])), s, &out);
         (s, out)
     }
 
@@ -120,31 +93,14 @@ impl<S: Source> Driver<'_, '_, S> {
         self.get_reals(&vrs);
     }
 
-    pub(super) fn get_other(&mut self) {
-        let v = vr(self.src, self.fmu.n_vars());
-        let (c, f) = (self.c, self.api());
-        let mut x = 0;
-        if self.src.chance(50) {
-            self.call("fmi2GetInteger", format!("[{v}]"), || {
-                // SAFETY: arrays of one element.
-                unsafe { (f.fmi2GetInteger)(c, &v, 1, &mut x) }
-            });
-        } else {
-            self.call("fmi2GetBoolean", format!("[{v}]"), || {
-                // SAFETY: arrays of one element.
-                unsafe { (f.fmi2GetBoolean)(c, &v, 1, &mut x) }
-            });
-        }
-    }
-
     // ---- Co-Simulation -------------------------------------------------
 
     /// The model's time, read without counting it as a call of the sequence.
     pub(super) fn time(&self) -> Option<f64> {
-        let (vr, mut t) = (self.fmu.time_vr(), 0.0);
-        // SAFETY: arrays of one element.
-        let s = unsafe { (self.fmu.api.fmi2GetReal)(self.c, &vr, 1, &mut t) };
-        (s == OK).then_some(t)
+        let (vr, mut t) = (self.fmu.time_vr(), [0.0]);
+        // SAFETY: our live instance, arrays of one element.
+        let s = unsafe { self.fmu.call(self.c, Call::GetReal(&[vr], &mut t)) };
+        (s == OK).then_some(t[0])
     }
 
     pub(super) fn do_step(&mut self) {
@@ -165,23 +121,41 @@ impl<S: Source> Driver<'_, '_, S> {
             _ => real(self.src, None).abs(),
         };
         let within = (t0 + h).abs() <= fmi2_shell::instance::MAX_TIME;
-        let h = if h > self.fmu.max_step && within {
-            self.fmu.max_step
+        let h = if h > self.fmu.max_step() && within {
+            self.fmu.max_step()
         } else {
             h
         };
         self.step(t0, h);
     }
 
-    /// fmi2DoStep(t0, h), counted, with the checks after a Discard: the
-    /// instance is in stepFailed and fmi2LastSuccessfulTime lies in the step
-    /// (returned with the status).
-    pub(super) fn step(&mut self, t0: f64, h: f64) -> (fmi2Status, f64) {
-        let (c, f) = (self.c, self.api());
-        let s = self.call("fmi2DoStep", format!("{t0:e}, {h:e}"), || {
-            // SAFETY: our live instance.
-            unsafe { (f.fmi2DoStep)(c, t0, h, 0) }
-        });
+    /// DoStep(t0, h), counted, with its results checked: after OK, what
+    /// FMI 3.0 reports ([`StepResults`]: the step's end, to the rounding of
+    /// the shell's communication-point check, and no event, termination or
+    /// early return); after Discard, the instance in stepFailed and the
+    /// last successful time within the step (returned with the status).
+    pub(super) fn step(&mut self, t0: f64, h: f64) -> (Status, f64) {
+        // Set so that a version that reports nothing is recognised.
+        let mut r = StepResults {
+            event_handling_needed: true,
+            terminate_simulation: true,
+            early_return: true,
+            last_successful_time: f64::NAN,
+        };
+        let s = self.invoke(format!("{t0:e}, {h:e}"), Call::DoStep(t0, h, &mut r));
+        let end = t0 + h;
+        match s {
+            OK if F::REPORTS_STEP_RESULTS => {
+                let last = r.last_successful_time;
+                let near_end = (last - end).abs() <= 1e-9 * (1.0 + end.abs());
+                if !near_end || r.event_handling_needed || r.terminate_simulation || r.early_return
+                {
+                    self.fail(&format!("DoStep OK with {r:?} (end {end:e})"));
+                }
+            }
+            DISCARD => self.state = State::ContinuousOrStepFailed,
+            _ => {}
+        }
         match s {
             OK if h >= 1e-3 => {
                 self.stats.steps_ok += 1;
@@ -191,66 +165,15 @@ impl<S: Source> Driver<'_, '_, S> {
             DISCARD => self.stats.steps_discarded += 1,
             _ => {}
         }
-        if s == DISCARD {
-            self.state = State::ContinuousOrStepFailed;
-            let mut last = f64::NAN;
-            let s = self.call("fmi2GetRealStatus", "fmi2LastSuccessfulTime".into(), || {
-                // SAFETY: our live instance, one writable Real.
-                unsafe {
-                    (f.fmi2GetRealStatus)(c, fmi2StatusKind_fmi2LastSuccessfulTime, &mut last)
-                }
-            });
-            if s != OK || !(t0 <= last && last <= t0 + h) {
-                self.fail(&format!("after a Discard, fmi2LastSuccessfulTime = {last} (status {s}) is not in [{t0}, {}]", t0 + h));
-            }
-            return (DISCARD, last);
+        if s != DISCARD {
+            return (s, r.last_successful_time);
         }
-        (s, f64::NAN)
-    }
-
-    pub(super) fn status_calls(&mut self) {
-        let (c, f) = (self.c, self.api());
-        let kind = self.src.pick(&[
-            fmi2StatusKind_fmi2DoStepStatus,
-            fmi2StatusKind_fmi2PendingStatus,
-            fmi2StatusKind_fmi2LastSuccessfulTime,
-            fmi2StatusKind_fmi2Terminated,
-            77,
-        ]);
-        let (mut r, mut b, mut i, mut st) = (0.0, 0, 0, 0);
-        let mut sp: fmi2String = std::ptr::null();
-        match self.src.below(5) {
-            0 => {
-                let s = self.call("fmi2GetRealStatus", format!("{kind}"), || {
-                    // SAFETY: one writable value.
-                    unsafe { (f.fmi2GetRealStatus)(c, kind, &mut r) }
-                });
-                self.finite("fmi2GetRealStatus", s, &[r]);
-            }
-            1 => {
-                self.call("fmi2GetBooleanStatus", format!("{kind}"), || {
-                    // SAFETY: one writable value.
-                    unsafe { (f.fmi2GetBooleanStatus)(c, kind, &mut b) }
-                });
-            }
-            2 => {
-                self.call("fmi2GetIntegerStatus", format!("{kind}"), || {
-                    // SAFETY: one writable value.
-                    unsafe { (f.fmi2GetIntegerStatus)(c, kind, &mut i) }
-                });
-            }
-            3 => {
-                self.call("fmi2GetStatus", format!("{kind}"), || {
-                    // SAFETY: one writable value.
-                    unsafe { (f.fmi2GetStatus)(c, kind, &mut st) }
-                });
-            }
-            _ => {
-                self.call("fmi2GetStringStatus", format!("{kind}"), || {
-                    // SAFETY: one writable value.
-                    unsafe { (f.fmi2GetStringStatus)(c, kind, &mut sp) }
-                });
-            }
+        let last = F::last_successful_time(self, &r);
+        if !(t0 <= last && last <= end) {
+            self.fail(&format!(
+                "after a Discard, the last successful time {last} is not in [{t0}, {end}]"
+            ));
         }
+        (DISCARD, last)
     }
 }

@@ -5,13 +5,11 @@
 //! a checksum recomputed as the shell does, so that only the FMU's semantic
 //! checks stand in the way. Refused, or accepted and then behaving (no
 //! non-finite value with OK, no crash, a round trip that is accepted).
-//! The fields are found by name in the payload, whatever the model.
+//! The fields are found by name in the payload, whatever the model and
+//! the FMI version.
 
-use std::ptr::null_mut;
-
-use fmi_sys::fmi2::*;
-
-use super::{Driver, Source, OK};
+use super::state::payload;
+use super::{Driver, Fmi, Source};
 
 /// Payload fields worth forging, by their JSON names in either FMU's state
 /// (a name a model does not have is skipped; any other field of the payload
@@ -159,28 +157,16 @@ pub(super) fn forge_payload(src: &mut impl Source, text: &str) -> Option<(String
     Some((edited, key, what))
 }
 
-impl<S: Source> Driver<'_, '_, S> {
+impl<F: Fmi, S: Source> Driver<'_, '_, F, S> {
     /// Takes the current state, forges one field (or one element of an
-    /// array field) and offers it back through fmi2DeSerializeFMUstate.
+    /// array field) and offers it back through DeserializeFMUstate.
     pub(super) fn forge_state(&mut self) {
-        let mut slot: fmi2FMUstate = null_mut();
-        let (c, f) = (self.c, self.api());
-        let state = self.state;
-        let s = self.call("fmi2GetFMUstate", "to forge".into(), || {
-            // SAFETY: a slot of ours.
-            unsafe { (f.fmi2GetFMUstate)(c, &mut slot) }
-        });
-        if s != OK {
-            return;
-        }
-        self.adopt(s, slot, state);
-        let Some(bytes) = self.serialise(slot) else {
+        let Some(slot) = self.take_state("to forge") else {
             return;
         };
-        let Some(nl) = bytes.iter().position(|&b| b == b'\n') else {
+        let Some(text) = self.serialise(slot).and_then(|b| payload(&b)) else {
             return;
         };
-        let text = String::from_utf8_lossy(&bytes[nl + 1..]).into_owned();
         let Some((edited, key, what)) = forge_payload(self.src, &text) else {
             return;
         };

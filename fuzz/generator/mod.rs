@@ -1,60 +1,73 @@
-//! Random FMI 2.0 call sequences with hostile values, driven through the
-//! exported C functions of an FMU built on `fmi2_shell` (USMContact or
-//! USMStator: [`Fmu`]) in process, and the properties every sequence must
-//! keep. Shared, as a module file, by the cargo-fuzz target
-//! (`fuzz/fuzz_targets/fmi_sequences.rs`, bytes from libFuzzer) and the
-//! deterministic tests (`tests/fuzz_sequences.rs` for USMContact,
-//! `stator/tests/fuzz_sequences.rs` for USMStator, bytes from a seeded PRNG).
-//! Everything model-specific (GUID, variables with their bounds, the time
-//! variable, the continuous states) comes from the FMU's generated
-//! `DESCRIPTION`, so a variable added to a modelDescription.xml is fuzzed
-//! without a change here.
+//! Random FMI call sequences with hostile values, driven through the
+//! exported C functions of an FMU built on `fmi2_shell` (USMContact,
+//! USMStator, USMDrive) in process, through FMI 2.0 ([`Fmu`]) or FMI 3.0
+//! ([`fmi3::Fmu3`]): one binary exports fmi2* and fmi3*. Shared, as a module
+//! file, by the cargo-fuzz targets (`fuzz/fuzz_targets/`, bytes from
+//! libFuzzer) and the deterministic tests (each FMU crate's
+//! `tests/fuzz_sequences.rs`, bytes from a seeded PRNG). Everything
+//! model-specific (GUID, variables with their bounds, the time variable, the
+//! continuous states) comes from the FMU's generated `DESCRIPTION`, so a
+//! variable added to a modelDescription.xml is fuzzed without a change here.
+//!
+//! One driver ([`Driver`]) for both versions: a sequence, a misuse, a
+//! hostile value, a state round trip is written once, against the
+//! [`Fmi`] trait (each version's function names, its standard's table and
+//! its ABI, `fmi2/` and `fmi3/`); a version's own functions (FMI 2.0's
+//! fmi2SetupExperiment, status calls and input derivatives; FMI 3.0's
+//! other types, nValues, adjoint derivatives, dependencies and unsupported
+//! functions) are written in its module, with its table of calls.
 //!
 //! Properties, checked after every call (a violation panics with the
 //! sequence so far):
 //! - no panic escapes (a Rust panic would abort the C caller; here it would
 //!   unwind out of the `extern "C"` function and abort the process);
-//! - no non-finite Real leaves with fmi2OK or fmi2Warning;
-//! - a call the standard's table ([`crate::standard`]) does not allow in
-//!   the current state returns fmi2Error; fmi2Discard only from functions
-//!   the standard lets return it; never fmi2Fatal or fmi2Pending;
+//! - no non-finite Real leaves with OK or Warning;
+//! - a call the standard's table does not allow in the current state
+//!   returns Error (FMI 2.0: [`crate::standard`], a transcription of FMI
+//!   2.0.4 §3.2.3 and §4.2.4; FMI 3.0: shell/tests/fmi3/standard.rs, of
+//!   FMI 3.0.2 §2.3, §3.2, §4.2); Discard only from the functions the
+//!   standard lets return it; never Fatal (nor Pending, nor a status
+//!   outside the enum);
 //! - every call returns within `max_call` wall time;
 //! - a single-bit flip of a serialised FMU state is refused; an FMU state
 //!   the FMU took itself (outside Error mode) is accepted back; an accepted
 //!   state, once set, serialises to a state that is accepted again;
-//! - after fmi2Discard from fmi2DoStep, fmi2LastSuccessfulTime lies in the
-//!   step and the instance is in stepFailed;
+//! - after Discard from DoStep the last successful time lies in the step
+//!   (FMI 2.0: fmi2GetRealStatus; FMI 3.0: fmi3DoStep's own result, which
+//!   after OK is the step's end, with no event, termination or early
+//!   return) and the instance is in stepFailed;
+//! - a state vector of the wrong length is refused;
 //! - the hostile cases of issue 23 (`misuse.rs`, `forge.rs`): a parameter
 //!   or input one ulp beyond its min or max is refused, one at a bound (or
 //!   all at their minima or maxima) accepted before initialisation ends; a
 //!   step whose input derivatives carry an input past its bound is refused
-//!   with the state unchanged or stays within the bound; a forged FMU state
-//!   with a valid checksum is refused or behaves once set; directional
-//!   derivatives of extreme seeds are finite with OK; a foreign pointer as
-//!   the component or as an FMU state is refused and neither written nor
-//!   freed. Known defects still open on main are counted, not failed,
-//!   where the [`Fmu`] says so (`Stats::known_defect_item1`, `_item2`).
+//!   with the state unchanged or stays within the bound (FMI 2.0 only: FMI
+//!   3.0 has no input derivatives, `fmi2/overrun.rs`); a forged FMU state
+//!   with a valid checksum is refused or behaves once set; directional (and
+//!   FMI 3.0's adjoint) derivatives of extreme seeds are finite with OK; a
+//!   foreign pointer as the instance or as an FMU state is refused and
+//!   neither written nor freed. Known defects still open on main are
+//!   counted, not failed, where the FMU says so (`Stats::known_defect_item1`,
+//!   `_item2`).
 //!
 //! The files: `source.rs` (the bytes), `stats.rs` (the counts), `runs.rs`
-//! (seeded, long and libFuzzer runs), `calls.rs` (common, values,
-//! Co-Simulation), `me.rs` (Model Exchange), `state.rs` (FMU states, bit
-//! flips, hand edits), `forge.rs` (forged states), `misuse.rs` (the other
-//! hostile cases); `fmi3/` the same through the FMI 3.0 functions
-//! ([`fmi3::Fmu3`], [`fmi3::Driver3`]), and `runs.rs` drives either
-//! ([`Target`]).
+//! (seeded, long and libFuzzer runs), `abi.rs` (the [`Fmi`] trait and its
+//! [`Call`]s), `calls.rs` (modes, values, Co-Simulation), `me.rs` (Model
+//! Exchange), `state.rs` (FMU states, bit flips, hand edits), `forge.rs`
+//! (forged states), `misuse.rs` (the other hostile cases); `fmi2/` and
+//! `fmi3/` the two versions.
 #![allow(clippy::missing_safety_doc, dead_code)]
 
 use std::ffi::c_char;
-use std::ptr::null_mut;
 use std::time::{Duration, Instant};
 
 use fmi2_shell::{Causality, ModelDescription, VarInfo, VarType};
-use fmi_sys::fmi2::*;
 
-use crate::fmi_api::Api;
-use crate::standard::{allowed, State};
+pub use crate::standard::State;
 
+mod abi;
 mod calls;
+pub mod fmi2;
 pub mod fmi3;
 mod forge;
 mod me;
@@ -64,93 +77,48 @@ mod source;
 mod state;
 mod stats;
 
+pub use abi::{Call, Experiment, Fmi, FmuState, Instance, Status, StepResults};
+#[allow(unused_imports)]
+pub use fmi2::Fmu;
 // Each user (the tests, the fuzz targets) takes the runner it needs.
 #[allow(unused_imports)]
-pub use runs::{fuzz_one, long_run_from_env, run_for, run_seeds, LongRun, Target};
+pub use runs::{fuzz_one, long_run_from_env, run_for, run_seeds, LongRun};
 pub use source::{Bytes, Prng, Source};
 pub use stats::Stats;
 
-/// The FMU under test: its exported functions and its generated table.
-pub struct Fmu {
-    pub api: Api,
-    pub desc: &'static ModelDescription,
-    /// The longest finite step the generator asks for (longer ones, which
-    /// the shell would pass to the model, are cut to it): `f64::INFINITY`,
-    /// unless the model is known not to bound a doStep's work (then the
-    /// test that names the defect says so).
-    pub max_step: f64,
-    /// Whether a step whose input derivatives carry an input past its
-    /// bound must be refused (issue 23 item 2, fixed in the shell: true for
-    /// every FMU on it); false counts such steps in
-    /// [`Stats::known_defect_item2`] instead of failing.
-    pub input_derivatives_bounded: bool,
-    /// Whether a parameter or input exactly at its min or max must be
-    /// accepted before initialisation ends: false while the description's
-    /// bounds are not those the model checks (issue 23 item 1: USMStator's
-    /// m, k, C_p and L have min="0" and refuse 0 until the `ranges` branch
-    /// lands); the refusals are then counted in [`Stats::known_defect_item1`].
-    pub at_bounds_accepted: bool,
-}
+// The statuses, the same numbers in both versions (fmi2Status, fmi3Status).
+const OK: Status = 0;
+const WARNING: Status = 1;
+const DISCARD: Status = 2;
+const ERROR: Status = 3;
 
-impl Fmu {
+/// What both versions' FMUs have: the generated table.
+trait Described {
+    fn described(&self) -> &'static ModelDescription;
     fn info(&self, vr: u32) -> Option<&'static VarInfo> {
-        self.desc.variables.get(vr as usize)
+        self.described().variables.get(vr as usize)
     }
     fn n_vars(&self) -> u32 {
-        self.desc.variables.len() as u32
+        self.described().variables.len() as u32
     }
     /// The independent variable (the generator checks there is one).
     fn time_vr(&self) -> u32 {
-        let t = self
-            .desc
-            .variables
+        let vars = &self.described().variables;
+        let t = vars
             .iter()
             .position(|v| v.causality == Causality::Independent);
         t.expect("the model has an independent variable") as u32
     }
     fn reals(&self) -> Vec<u32> {
         (0..self.n_vars())
-            .filter(|&v| self.desc.variables[v as usize].ty == VarType::Real)
+            .filter(|&v| self.described().variables[v as usize].ty == VarType::Real)
             .collect()
     }
 }
 
-const OK: fmi2Status = fmi2Status_fmi2OK;
-const WARNING: fmi2Status = fmi2Status_fmi2Warning;
-const DISCARD: fmi2Status = fmi2Status_fmi2Discard;
-const ERROR: fmi2Status = fmi2Status_fmi2Error;
-
-/// The functions the standard lets return fmi2Discard (§2.1.3, §2.1.7, §4.2.2).
-fn may_discard(f: &str, me: bool) -> bool {
-    let common = f.starts_with("fmi2Set") && f != "fmi2SetFMUstate" && f != "fmi2SetupExperiment";
-    let me_only = [
-        "fmi2GetReal",
-        "fmi2GetDerivatives",
-        "fmi2GetContinuousStates",
-        "fmi2GetEventIndicators",
-    ];
-    let cs_only = [
-        "fmi2DoStep",
-        "fmi2GetStatus",
-        "fmi2GetRealStatus",
-        "fmi2GetIntegerStatus",
-        "fmi2GetBooleanStatus",
-        "fmi2GetStringStatus",
-    ];
-    common
-        || (me && me_only.contains(&f))
-        || (!me && cs_only.contains(&f))
-        // Documented in fmi2Functions.h for SetContinuousStates (ME).
-        || (me && f == "fmi2SetContinuousStates")
-}
-
-fn callbacks() -> fmi2CallbackFunctions {
-    fmi2CallbackFunctions {
-        logger: Some(fmi_sys::fmi2::logger::callback_logger_handler),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: null_mut(),
+impl<F: Fmi> Described for F {
+    fn described(&self) -> &'static ModelDescription {
+        self.desc()
     }
 }
 
@@ -208,18 +176,22 @@ fn vr(src: &mut impl Source, n: u32) -> u32 {
         src.below(n as usize) as u32
     }
 }
+
 /// A live or dead FMU-state handle of the driver, and the state it holds.
+#[derive(Clone, Copy)]
 struct Handle {
-    ptr: fmi2FMUstate,
+    ptr: FmuState,
     state: State,
     live: bool,
 }
 
-/// One instance under test, with the driver's mirror of its state.
-pub struct Driver<'s, 'f, S: Source> {
-    fmu: &'f Fmu,
+/// One instance under test through one FMI version, with the driver's
+/// mirror of its state (a column of the standard's table: both versions'
+/// tables have the same six).
+pub struct Driver<'s, 'f, F: Fmi, S: Source> {
+    fmu: &'f F,
     src: &'s mut S,
-    c: fmi2Component,
+    c: Instance,
     me: bool,
     state: State,
     handles: Vec<Handle>,
@@ -228,43 +200,22 @@ pub struct Driver<'s, 'f, S: Source> {
     pub stats: Stats,
 }
 
-impl<'s, 'f, S: Source> Driver<'s, 'f, S> {
+impl<'s, 'f, F: Fmi, S: Source> Driver<'s, 'f, F, S> {
     /// Runs one sequence of at most `max_calls` calls on one new instance
     /// of `fmu`.
     pub fn run(
-        fmu: &'f Fmu,
+        fmu: &'f F,
         src: &'s mut S,
         max_calls: usize,
         max_call: Duration,
         stats: &mut Stats,
     ) {
         let me = src.chance(40);
-        let name: &[u8] = match src.below(4) {
-            0 => b"fuzz-\xff\xfe-not-utf8\0",
-            1 => b"fuzz %s %n\0",
-            _ => b"fuzz\0",
-        };
-        let cb = callbacks();
-        let guid = std::ffi::CString::new(fmu.desc.guid).unwrap_or_default();
-        let kind = if me {
-            fmi2Type_fmi2ModelExchange
-        } else {
-            fmi2Type_fmi2CoSimulation
-        };
-        let logging = i32::from(src.chance(30));
-        // SAFETY: valid strings and callbacks that outlive the instance.
-        let c = unsafe {
-            (fmu.api.fmi2Instantiate)(
-                name.as_ptr() as *const c_char,
-                kind,
-                guid.as_ptr(),
-                c"file:///tmp".as_ptr(),
-                &cb,
-                0,
-                logging,
-            )
-        };
-        assert!(!c.is_null(), "fmi2Instantiate failed");
+        let name: &[u8] = F::INSTANCE_NAMES[src.below(4).min(2)];
+        let logging = src.chance(30);
+        // SAFETY: a NUL-terminated name.
+        let c = unsafe { fmu.instantiate(name.as_ptr() as *const c_char, me, logging) };
+        assert!(!c.is_null(), "{} instantiation failed", F::VERSION);
         let mut d = Driver {
             fmu,
             src,
@@ -281,30 +232,34 @@ impl<'s, 'f, S: Source> Driver<'s, 'f, S> {
             if d.src.done() {
                 break;
             }
-            d.one_call();
+            F::one_call(&mut d);
         }
         // SAFETY: our live instance; frees its FMU states too.
-        unsafe { (fmu.api.fmi2FreeInstance)(d.c) };
+        unsafe { fmu.free_instance(d.c) };
         *stats = std::mem::take(&mut d.stats);
-    }
-
-    /// The functions, borrowed for `'f`, not from `self`.
-    fn api(&self) -> &'f Api {
-        &self.fmu.api
     }
 
     fn fail(&self, what: &str) -> ! {
         panic!(
-            "property violated: {what}\n{} {} interface, sequence:\n  {}",
-            self.fmu.desc.model_name,
+            "property violated: {what}\n{} {} {} interface, sequence:\n  {}",
+            self.fmu.desc().model_name,
+            F::VERSION,
             if self.me { "ME" } else { "CS" },
             self.log.join("\n  ")
         );
     }
 
+    /// `call` of the function [`Fmi::name`] names, through the driver's
+    /// instance, checked as [`Self::call`] checks it.
+    fn invoke(&mut self, detail: String, call: Call<'_>) -> Status {
+        let (c, fmu) = (self.c, self.fmu);
+        // SAFETY: our live instance, and slices of the lengths the call passes.
+        self.call(F::name(&call), detail, || unsafe { fmu.call(c, call) })
+    }
+
     /// Times `call`, checks the status against the table and updates the
     /// mirror for an Error; returns the status.
-    fn call(&mut self, f: &str, detail: String, call: impl FnOnce() -> fmi2Status) -> fmi2Status {
+    fn call(&mut self, f: &str, detail: String, call: impl FnOnce() -> Status) -> Status {
         self.log.push(format!("{f}({detail}) in {:?}", self.state));
         let t = Instant::now();
         let status = call();
@@ -320,7 +275,7 @@ impl<'s, 'f, S: Source> Driver<'s, 'f, S> {
         if dt > self.max_call {
             self.fail(&format!("{f} took {dt:?}"));
         }
-        let allowed_now = allowed(f, self.me, self.state);
+        let allowed_now = F::allowed(f, self.me, self.state);
         match status {
             OK => self.stats.ok += 1,
             WARNING => self.stats.warnings += 1,
@@ -337,8 +292,8 @@ impl<'s, 'f, S: Source> Driver<'s, 'f, S> {
                 ));
             }
         }
-        if status == DISCARD && !may_discard(f, self.me) {
-            self.fail(&format!("{f} may not return fmi2Discard"));
+        if status == DISCARD && !F::may_discard(f, self.me) {
+            self.fail(&format!("{f} may not return Discard"));
         }
         if status == ERROR {
             self.state = State::Error;
@@ -346,60 +301,27 @@ impl<'s, 'f, S: Source> Driver<'s, 'f, S> {
         status
     }
 
-    fn finite(&self, f: &str, status: fmi2Status, values: &[f64]) {
+    fn finite(&self, f: &str, status: Status, values: &[f64]) {
         if matches!(status, OK | WARNING) && values.iter().any(|v| !v.is_finite()) {
             self.fail(&format!("{f} returned {values:?} with status {status}"));
         }
     }
 
-    fn one_call(&mut self) {
-        if self.src.chance(50) {
-            return self.progress();
-        }
-        match self.src.below(22) {
-            0 => self.setup_experiment(),
-            1 => self.enter_init(),
-            2 => self.exit_init(),
-            3 if self.src.chance(30) => self.terminate(),
-            4 if self.src.chance(30) => self.reset(),
-            5 | 6 => self.set_real(),
-            7 => self.set_other(),
-            8 | 9 => self.get_real(),
-            10 => self.get_other(),
-            11 | 12 => self.do_step(),
-            13 => self.status_calls(),
-            14 => self.get_state(),
-            15 => self.set_or_free_state(),
-            16 => self.serialise_and_mutate(),
-            17 | 18 => self.me_call(),
-            19 => self.unsupported_call(),
-            _ => self.hostile(),
-        }
-    }
-
     /// A call that an importer following the standard would make next, so
-    /// that sequences get past initialisation instead of ending in Error.
+    /// that sequences get past initialisation instead of ending in Error
+    /// (the version's own steps of it: [`Fmi::own_progress`]).
     fn progress(&mut self) {
-        let me = self.me;
-        match self.state {
+        let (me, state) = (self.me, self.state);
+        match state {
             State::Instantiated if self.src.chance(5) => self.corner(),
-            State::Instantiated if self.src.chance(30) => self.setup_experiment(),
+            State::Instantiated if F::own_progress(self) => {}
             State::Instantiated if self.src.chance(40) => self.set_real(),
             State::Instantiated => self.enter_init(),
             State::Initialization if self.src.chance(40) => self.set_real(),
             State::Initialization => self.exit_init(),
             State::EventOrStepComplete if me && self.src.chance(50) => self.me_call(),
-            State::EventOrStepComplete if me => {
-                let (c, f) = (self.c, self.api());
-                let s = self.call("fmi2EnterContinuousTimeMode", String::new(), || {
-                    // SAFETY: our live instance.
-                    unsafe { (f.fmi2EnterContinuousTimeMode)(c) }
-                });
-                if s == OK {
-                    self.state = State::ContinuousOrStepFailed;
-                }
-            }
-            State::EventOrStepComplete if self.src.chance(10) => self.input_derivative_overrun(),
+            State::EventOrStepComplete if me => self.enter_continuous_time_mode(),
+            State::EventOrStepComplete if F::own_progress(self) => {}
             State::EventOrStepComplete if self.src.chance(60) => self.do_step(),
             State::EventOrStepComplete => self.get_real(),
             State::ContinuousOrStepFailed if me => self.me_call(),

@@ -3,51 +3,12 @@
 
 use std::time::{Duration, Instant};
 
-use super::fmi3::{Driver3, Fmu3};
-use super::{Bytes, Driver, Fmu, Prng, Source, Stats};
-
-/// An FMU through one FMI version: what a run drives.
-pub trait Target {
-    /// The model and the FMI version, for the reports.
-    fn label(&self) -> String;
-    /// One sequence of at most `calls` calls on a new instance.
-    fn sequence<S: Source>(&self, src: &mut S, calls: usize, max_call: Duration, stats: &mut Stats);
-}
-
-impl Target for Fmu {
-    fn label(&self) -> String {
-        format!("{} FMI 2.0", self.desc.model_name)
-    }
-    fn sequence<S: Source>(
-        &self,
-        src: &mut S,
-        calls: usize,
-        max_call: Duration,
-        stats: &mut Stats,
-    ) {
-        Driver::run(self, src, calls, max_call, stats);
-    }
-}
-
-impl Target for Fmu3 {
-    fn label(&self) -> String {
-        format!("{} FMI 3.0", self.desc.model_name)
-    }
-    fn sequence<S: Source>(
-        &self,
-        src: &mut S,
-        calls: usize,
-        max_call: Duration,
-        stats: &mut Stats,
-    ) {
-        Driver3::run(self, src, calls, max_call, stats);
-    }
-}
+use super::{Bytes, Driver, Fmi, Prng, Stats};
 
 /// The deterministic tests' run: `sequences` sequences of at most `calls`
 /// calls each, from the seeds `seed0..seed0 + sequences`.
-pub fn run_seeds(
-    fmu: &impl Target,
+pub fn run_seeds<F: Fmi>(
+    fmu: &F,
     seed0: u64,
     sequences: u64,
     calls: usize,
@@ -56,7 +17,7 @@ pub fn run_seeds(
     let mut stats = Stats::default();
     for seed in seed0..seed0 + sequences {
         let mut src = Prng::new(seed, 1 << 16);
-        fmu.sequence(&mut src, calls, max_call, &mut stats);
+        Driver::run(fmu, &mut src, calls, max_call, &mut stats);
     }
     stats
 }
@@ -74,8 +35,8 @@ pub struct LongRun {
 /// sequences from the seeds `seed0, seed0 + 1, ...` for `duration` of wall
 /// time, a violated property recorded (its message, the seed) and the run
 /// going on with the next seed.
-pub fn run_for(
-    fmu: &impl Target,
+pub fn run_for<F: Fmi>(
+    fmu: &F,
     seed0: u64,
     duration: Duration,
     calls: usize,
@@ -90,7 +51,7 @@ pub fn run_for(
         let mut stats = std::mem::take(&mut run.stats);
         let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             let mut src = Prng::new(seed, 1 << 16);
-            fmu.sequence(&mut src, calls, max_call, &mut stats);
+            Driver::run(fmu, &mut src, calls, max_call, &mut stats);
             stats
         }));
         match caught {
@@ -119,7 +80,7 @@ pub fn run_for(
 /// run), 200 calls per sequence; prints the counts and the findings, then
 /// fails if there was one. `FUZZ_REPLAY=seed` replays one sequence instead
 /// and panics with its calls if it violates a property.
-pub fn long_run_from_env(fmu: &impl Target) {
+pub fn long_run_from_env<F: Fmi>(fmu: &F) {
     let var = |k: &str| std::env::var(k).ok().and_then(|s| s.parse::<u64>().ok());
     // 1 s per call as the fuzz targets (release); an unoptimised build
     // gets 10 s, as the short seeded run; FUZZ_MAX_CALL_S overrides.
@@ -137,12 +98,12 @@ pub fn long_run_from_env(fmu: &impl Target) {
     let run = run_for(fmu, seed0, Duration::from_secs(seconds), 200, max_call);
     eprintln!(
         "{} for {seconds} s from seed {seed0}:\n{:#?}",
-        fmu.label(),
+        label(fmu),
         run.stats
     );
     eprintln!(
         "{}: sequences {}, calls {}, findings {} (distinct {})",
-        fmu.label(),
+        label(fmu),
         run.stats.sequences,
         run.stats.calls,
         run.findings.values().map(|f| f.0).sum::<u64>(),
@@ -161,11 +122,16 @@ pub fn long_run_from_env(fmu: &impl Target) {
 /// One libFuzzer input: one sequence of at most 200 calls, each held to
 /// 1 s (a release build); the slow calls are printed for the record
 /// (pack/fuzz's log: the slowest of a run is the largest of these).
-pub fn fuzz_one(fmu: &impl Target, data: &[u8]) {
+pub fn fuzz_one<F: Fmi>(fmu: &F, data: &[u8]) {
     let mut stats = Stats::default();
     let mut src = Bytes::new(data);
-    fmu.sequence(&mut src, 200, Duration::from_secs(1), &mut stats);
+    Driver::run(fmu, &mut src, 200, Duration::from_secs(1), &mut stats);
     if stats.max_call > Duration::from_millis(20) {
         eprintln!("slow call: {:?} {}", stats.max_call, stats.max_call_what);
     }
+}
+
+/// The model and the FMI version, for the reports.
+fn label<F: Fmi>(fmu: &F) -> String {
+    format!("{} {}", fmu.desc().model_name, F::VERSION)
 }

@@ -1,27 +1,17 @@
-//! The FMU-state calls of the driver: get, set, free, serialise, bit flips and hand edits.
+//! The FMU-state calls of the driver, both versions: get, set, free,
+//! serialise, bit flips and hand edits.
 
 use std::ptr::null_mut;
 
-use fmi_sys::fmi2::*;
+use super::{real, Call, Driver, Fmi, FmuState, Handle, Source, State, Status, ERROR, OK};
 
-use super::{real, Driver, Handle, Source, ERROR, OK};
-use crate::standard::{allowed, State};
-
-impl<S: Source> Driver<'_, '_, S> {
-    // ---- FMU state -----------------------------------------------------
-
+impl<F: Fmi, S: Source> Driver<'_, '_, F, S> {
     pub(super) fn get_state(&mut self) {
-        let live: Vec<usize> = (0..self.handles.len())
-            .filter(|&k| self.handles[k].live)
-            .collect();
+        let live = self.live_handles();
         let reuse = (!live.is_empty() && self.src.chance(30)).then(|| self.src.pick(&live));
-        let mut slot: fmi2FMUstate = reuse.map_or(null_mut(), |k| self.handles[k].ptr);
-        let (c, f) = (self.c, self.api());
+        let mut slot: FmuState = reuse.map_or(null_mut(), |k| self.handles[k].ptr);
         let before = self.state;
-        let s = self.call("fmi2GetFMUstate", format!("reuse {reuse:?}"), || {
-            // SAFETY: a slot of ours.
-            unsafe { (f.fmi2GetFMUstate)(c, &mut slot) }
-        });
+        let s = self.invoke(format!("reuse {reuse:?}"), Call::GetState(&mut slot));
         if s == OK {
             match reuse {
                 Some(k) => self.handles[k].state = before,
@@ -30,23 +20,21 @@ impl<S: Source> Driver<'_, '_, S> {
         }
     }
 
+    fn live_handles(&self) -> Vec<usize> {
+        (0..self.handles.len())
+            .filter(|&k| self.handles[k].live)
+            .collect()
+    }
+
     pub(super) fn set_or_free_state(&mut self) {
         if self.handles.is_empty() {
             return;
         }
         let k = self.src.below(self.handles.len());
-        let (ptr, live, state) = (
-            self.handles[k].ptr,
-            self.handles[k].live,
-            self.handles[k].state,
-        );
-        let (c, f) = (self.c, self.api());
+        let Handle { ptr, live, state } = self.handles[k];
         match self.src.below(3) {
             0 => {
-                let s = self.call("fmi2SetFMUstate", format!("#{k} live {live}"), || {
-                    // SAFETY: the FMU checks the handle against its own list.
-                    unsafe { (f.fmi2SetFMUstate)(c, ptr) }
-                });
+                let s = self.invoke(format!("#{k} live {live}"), Call::SetState(ptr));
                 if live && s == OK {
                     self.state = state;
                 } else if !live && s != ERROR {
@@ -55,10 +43,7 @@ impl<S: Source> Driver<'_, '_, S> {
             }
             1 => {
                 let mut slot = ptr;
-                let s = self.call("fmi2FreeFMUstate", format!("&#{k} live {live}"), || {
-                    // SAFETY: a slot of ours.
-                    unsafe { (f.fmi2FreeFMUstate)(c, &mut slot) }
-                });
+                let s = self.invoke(format!("&#{k} live {live}"), Call::FreeState(&mut slot));
                 if live && s == OK {
                     self.handles[k].live = false;
                 }
@@ -70,70 +55,42 @@ impl<S: Source> Driver<'_, '_, S> {
             _ if !live => {}
             _ => {
                 // The fmusim misuse: the state itself instead of its address.
-                let s = self.call(
-                    "fmi2FreeFMUstate",
-                    format!("#{k} itself, live {live}"),
-                    || {
-                        // SAFETY: the FMU recognises its own states before any use.
-                        unsafe { (f.fmi2FreeFMUstate)(c, ptr as *mut fmi2FMUstate) }
-                    },
-                );
-                if live && allowed("fmi2FreeFMUstate", self.me, self.state_before_error()) {
-                    if s != OK {
-                        self.fail(&format!(
-                            "FreeFMUstate(state itself) returned {s}, not OK (fmusim stops on anything else)"
-                        ));
-                    }
+                let call = Call::FreeState(ptr as *mut FmuState);
+                let f = F::name(&call);
+                let s = self.invoke(format!("#{k} itself, live {live}"), call);
+                if F::allowed(f, self.me, self.state) && s != OK {
+                    self.fail(&format!(
+                        "{f}(state itself) returned {s}, not OK (fmusim stops on anything else)"
+                    ));
+                }
+                if s == OK {
                     self.handles[k].live = false;
                 }
             }
         }
     }
 
-    /// The table allows the FMU-state functions in every state.
-    pub(super) fn state_before_error(&self) -> State {
-        self.state
-    }
-
-    pub(super) fn serialise(&mut self, ptr: fmi2FMUstate) -> Option<Vec<u8>> {
-        let (c, f) = (self.c, self.api());
+    pub(super) fn serialise(&mut self, ptr: FmuState) -> Option<Vec<u8>> {
         let mut size = 0usize;
-        let s = self.call("fmi2SerializedFMUstateSize", String::new(), || {
-            // SAFETY: one writable size.
-            unsafe { (f.fmi2SerializedFMUstateSize)(c, ptr, &mut size) }
-        });
-        if s != OK {
+        if self.invoke(String::new(), Call::SerializedSize(ptr, &mut size)) != OK {
             return None;
         }
         let mut buf = vec![0u8; size];
-        let s = self.call("fmi2SerializeFMUstate", format!("{size}"), || {
-            // SAFETY: a buffer of `size` bytes.
-            unsafe { (f.fmi2SerializeFMUstate)(c, ptr, buf.as_mut_ptr() as *mut fmi2Byte, size) }
-        });
+        let s = self.invoke(format!("{size}"), Call::Serialize(ptr, &mut buf));
         (s == OK).then_some(buf)
     }
 
-    pub(super) fn deserialise(&mut self, bytes: &[u8], what: &str) -> (fmi2Status, fmi2FMUstate) {
-        let (c, f) = (self.c, self.api());
-        let mut out: fmi2FMUstate = null_mut();
-        let s = self.call("fmi2DeSerializeFMUstate", what.into(), || {
-            // SAFETY: `bytes.len()` readable bytes, one slot.
-            unsafe {
-                (f.fmi2DeSerializeFMUstate)(
-                    c,
-                    bytes.as_ptr() as *const fmi2Byte,
-                    bytes.len(),
-                    &mut out,
-                )
-            }
-        });
+    pub(super) fn deserialise(&mut self, bytes: &[u8], what: &str) -> (Status, FmuState) {
+        let mut out: FmuState = null_mut();
+        let s = self.invoke(what.into(), Call::Deserialize(bytes, &mut out));
         (s, out)
     }
 
+    /// A live state serialised and offered back unchanged (accepted),
+    /// with one bit flipped (refused) or one number edited (the checksum
+    /// recomputed: accepted or refused, then behaving).
     pub(super) fn serialise_and_mutate(&mut self) {
-        let live: Vec<usize> = (0..self.handles.len())
-            .filter(|&k| self.handles[k].live)
-            .collect();
+        let live = self.live_handles();
         if live.is_empty() {
             return;
         }
@@ -168,11 +125,8 @@ impl<S: Source> Driver<'_, '_, S> {
 
     /// Replaces one number of the JSON payload with a hostile one and
     /// recomputes the checksum: only the invariant checks stand in the way.
-    pub(super) fn hand_edit(&mut self, bytes: &[u8]) {
-        let Some(nl) = bytes.iter().position(|&b| b == b'\n') else {
-            return;
-        };
-        let text = String::from_utf8_lossy(&bytes[nl + 1..]).into_owned();
+    fn hand_edit(&mut self, bytes: &[u8]) {
+        let Some(text) = payload(bytes) else { return };
         let Some((edited, what)) = hand_edited(self.src, &text) else {
             return;
         };
@@ -189,41 +143,38 @@ impl<S: Source> Driver<'_, '_, S> {
     /// Real finite with OK, a short step or the derivatives), and must
     /// survive a round trip. Whether it was accepted.
     pub(super) fn try_edited(&mut self, edited: &str, what: &str) -> bool {
-        let framed = framed(edited);
         let mode = json_mode(edited);
-        let (s, p) = self.deserialise(&framed, what);
+        let (s, p) = self.deserialise(&framed(edited), what);
         if s != OK {
             return false;
         }
         let Some(state) = mode else {
             self.fail("accepted a state without a mode");
         };
-        let (c, f) = (self.c, self.api());
-        let set = self.call("fmi2SetFMUstate", "the edited state".into(), || {
-            // SAFETY: a state the FMU just handed out.
-            unsafe { (f.fmi2SetFMUstate)(c, p) }
-        });
+        let set = self.invoke("the edited state".into(), Call::SetState(p));
         self.adopt(s, p, state);
         if set == OK {
             self.state = state;
             self.behave();
-            self.round_trip_current(self.state);
+            self.round_trip_current();
         }
         true
     }
 
-    /// An accepted state, once set, serialises to one that is accepted again.
-    pub(super) fn round_trip_current(&mut self, state: State) {
-        let mut slot: fmi2FMUstate = null_mut();
-        let (c, f) = (self.c, self.api());
-        let s = self.call("fmi2GetFMUstate", "of the edited state".into(), || {
-            // SAFETY: a slot of ours.
-            unsafe { (f.fmi2GetFMUstate)(c, &mut slot) }
-        });
-        if s != OK {
-            return;
-        }
+    /// The current state taken (and kept as a handle): None if refused.
+    pub(super) fn take_state(&mut self, why: &str) -> Option<FmuState> {
+        let (mut slot, state): (FmuState, State) = (null_mut(), self.state);
+        let s = self.invoke(why.into(), Call::GetState(&mut slot));
         self.adopt(s, slot, state);
+        (s == OK).then_some(slot)
+    }
+
+    /// An accepted state, once set, serialises to one that is accepted again.
+    fn round_trip_current(&mut self) {
+        let state = self.state;
+        let Some(slot) = self.take_state("of the edited state") else {
+            return;
+        };
         if let Some(bytes) = self.serialise(slot) {
             let (s, p) = self.deserialise(&bytes, "round trip of the edited state");
             if s != OK && state != State::Error {
@@ -233,7 +184,7 @@ impl<S: Source> Driver<'_, '_, S> {
         }
     }
 
-    pub(super) fn adopt(&mut self, s: fmi2Status, p: fmi2FMUstate, state: State) {
+    pub(super) fn adopt(&mut self, s: Status, p: FmuState, state: State) {
         if s == OK && !p.is_null() && !self.handles.iter().any(|h| h.ptr == p && h.live) {
             self.push_handle(p, state);
         }
@@ -241,7 +192,7 @@ impl<S: Source> Driver<'_, '_, S> {
 
     /// A new state; the allocator may reuse the address of a freed one,
     /// which then is no longer dead.
-    pub(super) fn push_handle(&mut self, ptr: fmi2FMUstate, state: State) {
+    fn push_handle(&mut self, ptr: FmuState, state: State) {
         self.handles.retain(|h| h.ptr != ptr);
         self.handles.push(Handle {
             ptr,
@@ -251,9 +202,15 @@ impl<S: Source> Driver<'_, '_, S> {
     }
 }
 
+/// The JSON payload of a serialised state (after the header's newline).
+pub(super) fn payload(bytes: &[u8]) -> Option<String> {
+    let nl = bytes.iter().position(|&b| b == b'\n')?;
+    Some(String::from_utf8_lossy(&bytes[nl + 1..]).into_owned())
+}
+
 /// `text` (a JSON payload) with one number replaced by a hostile one, and
 /// the description of the edit; None: no number in it.
-pub(super) fn hand_edited(src: &mut impl Source, text: &str) -> Option<(String, String)> {
+fn hand_edited(src: &mut impl Source, text: &str) -> Option<(String, String)> {
     let numbers: Vec<(usize, usize)> = number_spans(text);
     if numbers.is_empty() {
         return None;
@@ -284,7 +241,7 @@ pub(super) fn hand_edited(src: &mut impl Source, text: &str) -> Option<(String, 
 
 /// The payload `edited` framed as the shell frames a serialised state:
 /// the header, the CRC-32 of the payload in 8 hex digits, a newline.
-pub(super) fn framed(edited: &str) -> Vec<u8> {
+fn framed(edited: &str) -> Vec<u8> {
     let mut framed = b"fmi2_shell FMU state crc32=".to_vec();
     framed.extend_from_slice(
         format!("{:08x}\n", fmi2_shell::instance::crc32(edited.as_bytes())).as_bytes(),
@@ -314,15 +271,10 @@ pub(super) fn number_spans(text: &str) -> Vec<(usize, usize)> {
     spans
 }
 
-/// The name of the mode a serialised state's JSON payload holds.
-pub(super) fn json_mode_name(text: &str) -> Option<&str> {
-    let at = text.find("\"mode\":\"")? + 8;
-    Some(&text[at..at + text[at..].find('"')?])
-}
-
 /// The mode a serialised state's JSON names, as a column of the table.
 fn json_mode(text: &str) -> Option<State> {
-    Some(match json_mode_name(text)? {
+    let at = text.find("\"mode\":\"")? + 8;
+    Some(match &text[at..at + text[at..].find('"')?] {
         "Instantiated" => State::Instantiated,
         "InitializationMode" => State::Initialization,
         "EventMode" | "StepComplete" => State::EventOrStepComplete,

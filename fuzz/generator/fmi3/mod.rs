@@ -1,45 +1,21 @@
-//! The FMI 3.0 side of the generator: random call sequences with hostile
-//! values through the fmi3* functions of an FMU built on the shell (the
-//! same binary exports fmi2* and fmi3*), with the properties of the FMI 2.0
-//! driver ([`super`]) in FMI 3.0's terms:
-//! - no panic escapes, never fmi3Fatal (nor a status outside the enum);
-//! - no non-finite Float64 leaves with fmi3OK or fmi3Warning;
-//! - a call the standard's table (shell/tests/fmi3/standard.rs, a
-//!   transcription of FMI 3.0.2 §2.3, §3.2, §4.2) does not allow in the
-//!   current state returns fmi3Error; fmi3Discard only from the functions
-//!   that may return it;
-//! - every call returns within `max_call` wall time;
-//! - fmi3DoStep's lastSuccessfulTime is the step's end after fmi3OK and
-//!   lies in the step after fmi3Discard; no event, termination or early
-//!   return is reported (the FMU has none);
-//! - a single-bit flip of a serialised FMU state is refused; a state the
-//!   FMU took itself (outside Error) is accepted back; an accepted state,
-//!   once set, serialises to one accepted again;
-//! - issue 23's hostile cases ([`hostile`]): parameters and inputs at and one
-//!   ulp beyond their bounds, all at their minima or maxima; forged FMU
-//!   states with a valid checksum (refused, or accepted and behaving);
-//!   directional and adjoint derivatives of extreme seeds (finite with
-//!   OK); foreign pointers as the instance and as FMU states (fmi3Error,
-//!   never written or freed).
-//!
+//! FMI 3.0 for the driver: the same binaries export the fmi3* functions.
+//! The FMU ([`Fmu3`]), its names, the standard's table
+//! (shell/tests/fmi3/standard.rs, a transcription of FMI 3.0.2 §2.3, §3.2,
+//! §4.2) and the ABI ([`Fmi`] for [`Fmu3`]); its own calls (other types,
+//! output derivatives, dependencies, unsupported functions) in `calls.rs`.
 //! FMI 3.0 has no input derivatives (no fmi3SetInputDerivatives), so the
 //! FMI 2.0 driver's input-derivative case has no counterpart here.
-//! The files: `calls.rs` (values, modes, steps, Model Exchange,
-//! derivatives, unsupported calls), `hostile.rs` (corners, foreign
-//! pointers, extreme seeds, FMU states, bit flips, forged states).
 
 use std::ffi::{c_char, c_void, CStr};
 use std::ptr::{null, null_mut};
-use std::time::{Duration, Instant};
 
-use fmi2_shell::{Causality, ModelDescription, VarInfo, VarType};
+use fmi2_shell::ModelDescription;
 use fmi_sys::fmi3::*;
 
-use super::{Source, Stats};
+use super::{Call, Driver, Experiment, Fmi, Instance, Source, State, Status, StepResults};
 use crate::fmi_api::OptFn;
 
 mod calls;
-mod hostile;
 #[path = "../../../shell/tests/fmi3/standard.rs"]
 mod standard;
 
@@ -74,53 +50,14 @@ pub struct Fmu3 {
     pub at_bounds_accepted: bool,
 }
 
-impl Fmu3 {
-    fn n_vars(&self) -> u32 {
-        self.desc.variables.len() as u32
-    }
-    fn info(&self, vr: u32) -> Option<&'static VarInfo> {
-        self.desc.variables.get(vr as usize)
-    }
-    fn time_vr(&self) -> u32 {
-        let t = self
-            .desc
-            .variables
-            .iter()
-            .position(|v| v.causality == Causality::Independent);
-        t.expect("the model has an independent variable") as u32
-    }
-    fn of_type(&self, ty: VarType) -> Vec<u32> {
-        (0..self.n_vars())
-            .filter(|&v| self.desc.variables[v as usize].ty == ty)
-            .collect()
-    }
-}
-
-const OK: fmi3Status = fmi3Status_fmi3OK;
-const WARNING: fmi3Status = fmi3Status_fmi3Warning;
-const DISCARD: fmi3Status = fmi3Status_fmi3Discard;
-const ERROR: fmi3Status = fmi3Status_fmi3Error;
-
-/// The states of the standard's table (its columns), in both interfaces:
-/// Model Exchange's Event Mode and Continuous-Time Mode are Co-Simulation's
-/// Step Mode and Step Mode after a discarded step.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum State3 {
-    Instantiated,
-    Initialization,
-    EventOrStep,
-    ContinuousOrDiscarded,
-    Terminated,
-    Error,
-}
-
 /// Whether the standard allows `f` in `state` (of Model Exchange if `me`).
-fn allowed(f: &str, me: bool, state: State3) -> bool {
+fn allowed(f: &str, me: bool, state: State) -> bool {
     let (_, me_row, cs_row) = standard::TABLE
         .iter()
         .find(|(name, _, _)| *name == f)
         .unwrap_or_else(|| panic!("{f} is not in the FMI 3.0 table"));
     let row = if me { me_row } else { cs_row };
+    // The columns of both versions' tables are in the same order.
     row.as_bytes()[state as usize] == b'x'
 }
 
@@ -156,60 +93,71 @@ unsafe extern "C" fn read_message(
     }
 }
 
-/// A live or dead FMU-state handle of the driver, and the state it holds.
-#[derive(Clone, Copy)]
-struct Handle {
-    ptr: fmi3FMUState,
-    state: State3,
-    live: bool,
-}
+impl Fmi for Fmu3 {
+    const VERSION: &'static str = "FMI 3.0";
+    const INSTANCE_NAMES: [&'static [u8]; 3] =
+        [b"fuzz3-\xff\xfe-not-utf8\0", b"fuzz3 %s %n\0", b"fuzz3\0"];
+    const EXPERIMENT_AT_INIT: bool = true;
+    const HAS_N_VALUES: bool = true;
+    const REPORTS_STEP_RESULTS: bool = true;
+    const HAS_ADJOINT: bool = true;
+    const FREE_INSTANCE: &'static str = "fmi3FreeInstance";
 
-/// One instance under test, with the driver's mirror of its state.
-pub struct Driver3<'s, 'f, S: Source> {
-    fmu: &'f Fmu3,
-    src: &'s mut S,
-    c: fmi3Instance,
-    me: bool,
-    state: State3,
-    handles: Vec<Handle>,
-    log: Vec<String>,
-    max_call: Duration,
-    pub stats: Stats,
-}
+    fn desc(&self) -> &'static ModelDescription {
+        self.desc
+    }
+    fn max_step(&self) -> f64 {
+        self.max_step
+    }
+    fn at_bounds_accepted(&self) -> bool {
+        self.at_bounds_accepted
+    }
 
-impl<'s, 'f, S: Source> Driver3<'s, 'f, S> {
-    /// Runs one sequence of at most `max_calls` calls on one new instance.
-    pub fn run(
-        fmu: &'f Fmu3,
-        src: &'s mut S,
-        max_calls: usize,
-        max_call: Duration,
-        stats: &mut Stats,
-    ) {
-        let me = src.chance(40);
-        let name: &[u8] = match src.below(4) {
-            0 => b"fuzz3-\xff\xfe-not-utf8\0",
-            1 => b"fuzz3 %s %n\0",
-            _ => b"fuzz3\0",
-        };
-        let token = std::ffi::CString::new(fmu.desc.guid).unwrap_or_default();
-        let logging = src.chance(30);
-        let (name, token) = (name.as_ptr() as *const c_char, token.as_ptr());
-        let env = null_mut::<c_void>();
+    fn name(call: &Call) -> &'static str {
+        match call {
+            Call::EnterInitializationMode(_) => "fmi3EnterInitializationMode",
+            Call::ExitInitializationMode => "fmi3ExitInitializationMode",
+            Call::Terminate => "fmi3Terminate",
+            Call::Reset => "fmi3Reset",
+            Call::GetReal(..) => "fmi3GetFloat64",
+            Call::SetReal { .. } => "fmi3SetFloat64",
+            Call::DoStep(..) => "fmi3DoStep",
+            Call::GetState(_) => "fmi3GetFMUState",
+            Call::SetState(_) => "fmi3SetFMUState",
+            Call::FreeState(_) => "fmi3FreeFMUState",
+            Call::SerializedSize(..) => "fmi3SerializedFMUStateSize",
+            Call::Serialize(..) => "fmi3SerializeFMUState",
+            Call::Deserialize(..) => "fmi3DeserializeFMUState",
+            Call::EnterEventMode => "fmi3EnterEventMode",
+            Call::UpdateDiscreteStates => "fmi3UpdateDiscreteStates",
+            Call::EnterContinuousTimeMode => "fmi3EnterContinuousTimeMode",
+            Call::SetTime(_) => "fmi3SetTime",
+            Call::SetContinuousStates(_) => "fmi3SetContinuousStates",
+            Call::CompletedIntegratorStep => "fmi3CompletedIntegratorStep",
+            Call::GetDerivatives(_) => "fmi3GetContinuousStateDerivatives",
+            Call::GetContinuousStates(_) => "fmi3GetContinuousStates",
+            Call::GetNominals(_) => "fmi3GetNominalsOfContinuousStates",
+            Call::Derivative { adjoint: true, .. } => "fmi3GetAdjointDerivative",
+            Call::Derivative { .. } => "fmi3GetDirectionalDerivative",
+        }
+    }
+    fn allowed(f: &str, me: bool, state: State) -> bool {
+        allowed(f, me, state)
+    }
+    fn may_discard(f: &str, me: bool) -> bool {
+        may_discard(f, me)
+    }
+
+    unsafe fn instantiate(&self, name: *const c_char, me: bool, logging: bool) -> Instance {
+        let token = std::ffi::CString::new(self.desc.guid).unwrap_or_default();
+        let (token, env, f) = (token.as_ptr(), null_mut::<c_void>(), &self.api);
         // SAFETY: valid strings and a callback that outlives the instance.
-        let c = unsafe {
+        unsafe {
             if me {
-                (fmu.api.fmi3InstantiateModelExchange)(
-                    name,
-                    token,
-                    null(),
-                    false,
-                    logging,
-                    env,
-                    Some(read_message),
-                )
+                let log = Some(read_message as _);
+                (f.fmi3InstantiateModelExchange)(name, token, null(), false, logging, env, log)
             } else {
-                (fmu.api.fmi3InstantiateCoSimulation)(
+                (f.fmi3InstantiateCoSimulation)(
                     name,
                     token,
                     null(),
@@ -224,135 +172,118 @@ impl<'s, 'f, S: Source> Driver3<'s, 'f, S> {
                     None,
                 )
             }
-        };
-        assert!(!c.is_null(), "fmi3Instantiate failed");
-        let mut d = Driver3 {
-            fmu,
-            src,
-            c,
-            me,
-            state: State3::Instantiated,
-            handles: Vec::new(),
-            log: Vec::new(),
-            max_call,
-            stats: std::mem::take(stats),
-        };
-        d.stats.sequences += 1;
-        for _ in 0..max_calls {
-            if d.src.done() {
-                break;
+        }
+    }
+
+    unsafe fn free_instance(&self, c: Instance) {
+        // SAFETY: as the caller's.
+        unsafe { (self.api.fmi3FreeInstance)(c) }
+    }
+
+    unsafe fn call(&self, c: Instance, call: Call<'_>) -> Status {
+        let f = &self.api;
+        // SAFETY: as the caller's; every slice passed with its length.
+        unsafe {
+            match call {
+                Call::EnterInitializationMode(e) => {
+                    let e = e.unwrap_or(Experiment::NONE);
+                    let (td, tol, sd) = (e.tolerance_defined, e.tolerance, e.stop_defined);
+                    (f.fmi3EnterInitializationMode)(c, td, tol, e.start, sd, e.stop)
+                }
+                Call::ExitInitializationMode => (f.fmi3ExitInitializationMode)(c),
+                Call::Terminate => (f.fmi3Terminate)(c),
+                Call::Reset => (f.fmi3Reset)(c),
+                Call::GetReal(vrs, out) => {
+                    (f.fmi3GetFloat64)(c, vrs.as_ptr(), vrs.len(), out.as_mut_ptr(), out.len())
+                }
+                Call::SetReal {
+                    vrs,
+                    values,
+                    n_values,
+                } => {
+                    let n = n_values.min(values.len());
+                    (f.fmi3SetFloat64)(c, vrs.as_ptr(), vrs.len(), values.as_ptr(), n)
+                }
+                Call::DoStep(t0, h, r) => (f.fmi3DoStep)(
+                    c,
+                    t0,
+                    h,
+                    false,
+                    &mut r.event_handling_needed,
+                    &mut r.terminate_simulation,
+                    &mut r.early_return,
+                    &mut r.last_successful_time,
+                ),
+                Call::GetState(slot) => (f.fmi3GetFMUState)(c, slot),
+                Call::SetState(s) => (f.fmi3SetFMUState)(c, s),
+                Call::FreeState(slot) => (f.fmi3FreeFMUState)(c, slot),
+                Call::SerializedSize(s, size) => (f.fmi3SerializedFMUStateSize)(c, s, size),
+                Call::Serialize(s, buf) => {
+                    (f.fmi3SerializeFMUState)(c, s, buf.as_mut_ptr(), buf.len())
+                }
+                Call::Deserialize(bytes, out) => {
+                    (f.fmi3DeserializeFMUState)(c, bytes.as_ptr(), bytes.len(), out)
+                }
+                Call::EnterEventMode => (f.fmi3EnterEventMode)(c),
+                Call::UpdateDiscreteStates => {
+                    let [mut b0, mut b1, mut b2, mut b3, mut b4] = [false; 5];
+                    let mut next = 0.0;
+                    let (b0, b1, b2, b3, b4) = (&mut b0, &mut b1, &mut b2, &mut b3, &mut b4);
+                    (f.fmi3UpdateDiscreteStates)(c, b0, b1, b2, b3, b4, &mut next)
+                }
+                Call::EnterContinuousTimeMode => (f.fmi3EnterContinuousTimeMode)(c),
+                Call::SetTime(t) => (f.fmi3SetTime)(c, t),
+                Call::SetContinuousStates(x) => (f.fmi3SetContinuousStates)(c, x.as_ptr(), x.len()),
+                Call::CompletedIntegratorStep => {
+                    let (mut enter, mut terminate) = (true, true);
+                    (f.fmi3CompletedIntegratorStep)(c, true, &mut enter, &mut terminate)
+                }
+                Call::GetDerivatives(out) => {
+                    (f.fmi3GetContinuousStateDerivatives)(c, out.as_mut_ptr(), out.len())
+                }
+                Call::GetContinuousStates(out) => {
+                    (f.fmi3GetContinuousStates)(c, out.as_mut_ptr(), out.len())
+                }
+                Call::GetNominals(out) => {
+                    (f.fmi3GetNominalsOfContinuousStates)(c, out.as_mut_ptr(), out.len())
+                }
+                Call::Derivative {
+                    adjoint,
+                    unknowns,
+                    knowns,
+                    seed,
+                    out,
+                } => {
+                    let g = if adjoint {
+                        f.fmi3GetAdjointDerivative
+                    } else {
+                        f.fmi3GetDirectionalDerivative
+                    };
+                    g(
+                        c,
+                        unknowns.as_ptr(),
+                        unknowns.len(),
+                        knowns.as_ptr(),
+                        knowns.len(),
+                        seed.as_ptr(),
+                        seed.len(),
+                        out.as_mut_ptr(),
+                        out.len(),
+                    )
+                }
             }
-            d.one_call();
-        }
-        // SAFETY: our live instance; frees its FMU states too.
-        unsafe { (fmu.api.fmi3FreeInstance)(d.c) };
-        *stats = std::mem::take(&mut d.stats);
-    }
-
-    fn api(&self) -> &'f Api3 {
-        &self.fmu.api
-    }
-
-    fn fail(&self, what: &str) -> ! {
-        panic!(
-            "property violated: {what}\n{} FMI 3.0 {} interface, sequence:\n  {}",
-            self.fmu.desc.model_name,
-            if self.me { "ME" } else { "CS" },
-            self.log.join("\n  ")
-        );
-    }
-
-    /// Times `call`, checks the status against the table and updates the
-    /// mirror for an Error; returns the status.
-    fn call(&mut self, f: &str, detail: String, call: impl FnOnce() -> fmi3Status) -> fmi3Status {
-        self.log.push(format!("{f}({detail}) in {:?}", self.state));
-        let t = Instant::now();
-        let status = call();
-        let dt = t.elapsed();
-        if let Some(l) = self.log.last_mut() {
-            l.push_str(&format!(" -> {status} in {dt:.1?}"));
-        }
-        self.stats.calls += 1;
-        if dt > self.stats.max_call {
-            self.stats.max_call = dt;
-            self.stats.max_call_what = format!("{f}({detail})");
-        }
-        if dt > self.max_call {
-            self.fail(&format!("{f} took {dt:?}"));
-        }
-        match status {
-            OK => self.stats.ok += 1,
-            WARNING => self.stats.warnings += 1,
-            DISCARD => self.stats.discards += 1,
-            ERROR => self.stats.errors += 1,
-            other => self.fail(&format!("{f} returned status {other}")),
-        }
-        if !allowed(f, self.me, self.state) {
-            self.stats.refused_by_table += 1;
-            if status != ERROR {
-                self.fail(&format!(
-                    "{f} is not allowed in {:?} but returned {status}",
-                    self.state
-                ));
-            }
-        }
-        if status == DISCARD && !may_discard(f, self.me) {
-            self.fail(&format!("{f} may not return fmi3Discard"));
-        }
-        if status == ERROR {
-            self.state = State3::Error;
-        }
-        status
-    }
-
-    fn finite(&self, f: &str, status: fmi3Status, values: &[f64]) {
-        if matches!(status, OK | WARNING) && values.iter().any(|v| !v.is_finite()) {
-            self.fail(&format!("{f} returned {values:?} with status {status}"));
         }
     }
 
-    fn one_call(&mut self) {
-        if self.src.chance(50) {
-            return self.progress();
-        }
-        match self.src.below(20) {
-            0 => self.enter_init(),
-            1 => self.exit_init(),
-            2 if self.src.chance(30) => self.terminate(),
-            3 if self.src.chance(30) => self.reset(),
-            4 | 5 => self.set_float64(),
-            6 => self.set_other(),
-            7 | 8 => self.get_float64(),
-            9 => self.get_other(),
-            10 | 11 => self.do_step(),
-            12 => self.get_state(),
-            13 => self.set_or_free_state(),
-            14 => self.serialise_and_mutate(),
-            15 | 16 => self.me_call(),
-            17 => self.other_call(),
-            _ => self.hostile(),
-        }
+    fn one_call<S: Source>(d: &mut Driver<'_, '_, Self, S>) {
+        d.table_call();
     }
-
-    /// A call that an importer following the standard would make next, so
-    /// that sequences get past initialisation instead of ending in Error.
-    fn progress(&mut self) {
-        let me = self.me;
-        match self.state {
-            State3::Instantiated if self.src.chance(5) => self.corner(),
-            State3::Instantiated if self.src.chance(40) => self.set_float64(),
-            State3::Instantiated => self.enter_init(),
-            State3::Initialization if self.src.chance(40) => self.set_float64(),
-            State3::Initialization => self.exit_init(),
-            State3::EventOrStep if me && self.src.chance(40) => self.me_call(),
-            State3::EventOrStep if me => self.enter_continuous_time_mode(),
-            State3::EventOrStep if self.src.chance(60) => self.do_step(),
-            State3::EventOrStep => self.get_float64(),
-            State3::ContinuousOrDiscarded if me => self.me_call(),
-            State3::ContinuousOrDiscarded | State3::Error if self.src.chance(50) => {
-                self.set_or_free_state()
-            }
-            State3::Terminated | State3::ContinuousOrDiscarded | State3::Error => self.reset(),
-        }
+    /// FMI 3.0 has no call of its own in an importer's progress.
+    fn own_progress<S: Source>(_: &mut Driver<'_, '_, Self, S>) -> bool {
+        false
+    }
+    /// fmi3DoStep's own result.
+    fn last_successful_time<S: Source>(_: &mut Driver<'_, '_, Self, S>, r: &StepResults) -> f64 {
+        r.last_successful_time
     }
 }
