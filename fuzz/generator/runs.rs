@@ -48,7 +48,9 @@ pub fn run_for<F: Fmi>(
     std::panic::set_hook(Box::new(|_| {}));
     let mut seed = seed0;
     while start.elapsed() < duration {
-        let mut stats = std::mem::take(&mut run.stats);
+        // A copy: a sequence that panics takes its copy with it, and the
+        // run's counts so far stay (they were all lost before).
+        let mut stats = run.stats.clone();
         let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             let mut src = Prng::new(seed, 1 << 16);
             Driver::run(fmu, &mut src, calls, max_call, &mut stats);
@@ -64,7 +66,7 @@ pub fn run_for<F: Fmi>(
                     .unwrap_or_default();
                 let first = msg.lines().next().unwrap_or("").to_string();
                 run.findings.entry(first).or_insert((0, seed)).0 += 1;
-                // The sequence's counts are lost with it; count the sequence.
+                // The sequence's own counts are lost with it; count the sequence.
                 run.stats.sequences += 1;
             }
         }
