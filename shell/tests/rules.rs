@@ -43,6 +43,7 @@ static D: ModelDescription = ModelDescription {
     integrals: &[2, 3],
     max_output_derivative_order: 0,
     can_interpolate_inputs: false,
+    real_inputs: &[],
 };
 
 const RULES: [Rule; 2] = [
