@@ -8,10 +8,11 @@
 #![forbid(unsafe_code)]
 use fmi2_shell::stability::forward_euler_limit;
 use fmi2_shell::{
-    exact_step, step_that_fits, CallResult, Derived, Experiment, Failure, Interface, Logger, Mode,
-    ModelDescription, StateMut, StateView, Value,
+    exact_step, step_that_fits, CallResult, Derived, Described, Experiment, Failure, Interface,
+    Logger, Mode, ModelDescription, Rule, Value,
 };
 use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
 
 mod directional;
 mod validate;
@@ -20,7 +21,7 @@ pub mod vars;
 
 use crate::exact;
 use crate::propagate::Transitions;
-pub use variables::{Evaluated, Formulation, Inputs, Variables};
+pub use variables::{get_output, Evaluated, Formulation, Inputs, Variables};
 use vars::{state, Var, N_STATES};
 
 /// Most half periods of the square wave (per phase, each one exact
@@ -29,8 +30,7 @@ use vars::{state, Var, N_STATES};
 /// "Limits of the FMU").
 pub const MAX_SWITCHINGS: f64 = 50_000.0;
 
-/// Derived data, not part of the FMU state (recomputed bit for bit from
-/// it): held as a `Derived`, equal whatever it holds.
+/// Derived data, recomputed bit for bit from the FMU state (a `Derived`).
 #[derive(Debug, Clone, Default)]
 struct Cache {
     evaluated: Option<Evaluated>,
@@ -46,36 +46,13 @@ pub struct UsmStator {
 }
 
 impl UsmStator {
-    /// What the physics shows at the current (t, x), evaluated once.
-    fn evaluated(&mut self) -> &Evaluated {
-        self.with_evaluated().1
-    }
-
-    /// The variables and [`Self::evaluated`], borrowed together (a getter
-    /// reads both).
+    /// The variables and what the physics shows at the current (t, x),
+    /// evaluated once, borrowed together (a getter reads both).
     fn with_evaluated(&mut self) -> (&Variables, &Evaluated) {
-        let vars = &self.vars;
-        (
-            vars,
-            self.cache
-                .0
-                .evaluated
-                .get_or_insert_with(|| vars.evaluate()),
-        )
+        let (vars, cache) = (&self.vars, &mut self.cache.0);
+        (vars, cache.evaluated.get_or_insert_with(|| vars.evaluate()))
     }
 
-    /// One Co-Simulation step of the chosen formulation over h > 0 by
-    /// exact propagation ([`Transitions`]), its energies and E_retune's
-    /// jump since the last step into the ledger (`Formulated::step`).
-    fn step(&mut self, h: f64) {
-        let (v, t) = (&mut self.vars, &mut self.cache.0.transitions);
-        let mut f = v.formulated();
-        f.step(t, &v.params(), (&mut v.energy, &mut v.e_end), h);
-        v.set_formulated(&f);
-    }
-}
-
-impl UsmStator {
     /// [`MAX_SWITCHINGS`] for the square wave of the instantaneous
     /// formulation (the fundamental and the envelope cost the same for any h).
     fn within_switching_budget(&self, h: f64) -> CallResult {
@@ -83,29 +60,22 @@ impl UsmStator {
             return Ok(());
         }
         let omega = self.vars.inputs.drive().omega();
-        let half_periods = h * omega / std::f64::consts::PI;
         let what = "half periods of the square wave (each an exact propagation)";
-        let fits = MAX_SWITCHINGS * std::f64::consts::PI / omega;
+        let (half_periods, fits) = (h * omega / PI, MAX_SWITCHINGS * PI / omega);
         exact_step::within_bound(h, half_periods, MAX_SWITCHINGS, what, fits)
     }
 
-    /// The longest step whose exponentials stay within
-    /// [`exact::MAX_EXPONENT_NORM`] at the current parameters, inputs and
-    /// (envelope: the contact's gain) states.
-    fn max_exponent_step(&self) -> f64 {
-        self.vars
-            .formulated()
-            .max_exponent_step(&self.vars.params())
-    }
-
     /// Why a step from the current state ended with `name` not finite: the
-    /// exponentials were refused beyond [`exact::MAX_EXPONENT_NORM`] (NaN),
-    /// or the inputs drive the stator without bound.
+    /// exponentials were refused beyond [`exact::MAX_EXPONENT_NORM`] (NaN;
+    /// `max` the longest step within it at the current parameters, inputs
+    /// and, envelope: the contact's gain, states), or the inputs drive the
+    /// stator without bound.
     fn unbounded_step(&self, name: &str, h: f64) -> Failure {
-        let max = self.max_exponent_step();
+        let v = &self.vars;
+        let max = v.formulated().max_exponent_step(&v.params());
         let taken = "the step was not taken (fmi2LastSuccessfulTime = its start, state unchanged)";
         if h > max {
-            let gain = match self.vars.params.formulation {
+            let gain = match v.params.formulation {
                 Formulation::Envelope => " (the envelope's contact gain, coefficient/|W| at the step's start, counts: coefficients held at a vanishing amplitude make it unbounded)",
                 Formulation::Instantaneous => "",
             };
@@ -125,23 +95,16 @@ impl fmi2_shell::Model for UsmStator {
     type Var = Var;
 
     const DESCRIPTION: &'static ModelDescription = &vars::DESCRIPTION;
+    const RULES: &'static [Rule] = &vars::RULES;
 
+    fmi2_shell::record_access!(vars);
+
+    /// Every variable at its start value, the levels those of θ.
     fn from_start_values() -> Self {
-        UsmStator {
-            vars: Variables::from_start_values(),
-            cache: Derived::default(),
-        }
-    }
-
-    fn time(&self) -> f64 {
-        self.vars.time
-    }
-
-    fn state_mut(&mut self) -> StateMut<'_> {
-        StateMut {
-            time: &mut self.vars.time,
-            x: &mut self.vars.x,
-        }
+        let (vars, cache) = (Variables::from_start_values(), Derived::default());
+        let mut m = UsmStator { vars, cache };
+        m.vars.update_levels();
+        m
     }
 
     /// The evaluation at (t, x) dropped; the propagators stay (cached
@@ -151,50 +114,56 @@ impl fmi2_shell::Model for UsmStator {
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
+        if let Some(value) = self.vars.held_value(v) {
+            return Ok(value);
+        }
         let (vars, e) = self.with_evaluated();
-        Ok(vars.get(v, e))
+        let gain = vars.params.sensor_gain;
+        Ok(vars.value(v, &e.dx, |c| get_output(c, &e.out, gain)))
     }
 
-    fn set(&mut self, v: Var, value: Value) {
-        self.vars.set(v, value);
+    /// The current half period follows θ and the phase shift.
+    fn after_set(&mut self, v: Var, _: Described) {
+        if matches!(v, Var::phase_shift | Var::theta) {
+            self.vars.update_levels();
+        }
         self.invalidate();
     }
 
-    fn exit_initialization(&mut self, _exp: &Experiment, log: &Logger) -> Result<(), String> {
-        self.vars.update_levels();
+    fn exit_initialization(&mut self, _: &Experiment, log: &Logger) -> Result<(), String> {
+        let v = &mut self.vars;
+        v.update_levels();
         // E at initialisation: a change of f_s before the first step is a
         // retuning too (E_retune)
-        let v = &mut self.vars;
-        v.e_end = Some(v.formulated().stored_energy(&v.params()));
-        self.invalidate();
-        let v = &self.vars;
+        v.own.e_end = Some(v.formulated().stored_energy(&v.params()));
+        let (p, u, theta) = (&v.params, &v.inputs, v.x[state::theta]);
         log.initialised(format_args!(
-            "formulation {:?}, waveform {:?}, f_s = {} Hz, V_dc = {} V, theta = {} rad",
-            v.params.formulation,
-            v.params.waveform,
-            v.inputs.f_s,
-            v.inputs.v_dc,
-            v.x[state::theta]
+            "formulation {:?}, waveform {:?}, f_s = {} Hz, V_dc = {} V, theta = {theta} rad",
+            p.formulation, p.waveform, u.f_s, u.v_dc
         ));
+        self.invalidate();
         Ok(())
     }
 
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
-        dx.copy_from_slice(&self.evaluated().dx);
+        dx.copy_from_slice(&self.with_evaluated().1.dx);
         Ok(())
     }
 
     /// Exact propagation from `t0` to `t0 + h` with the inputs held.
     fn do_step(&mut self, t0: f64, h: f64, _log: &Logger) -> CallResult {
-        if let Err(e) = self.within_switching_budget(h) {
-            // the step's start is where it stopped (the shell lets t0 differ
-            // from the model's time by rounding)
-            self.vars.time = t0;
-            return Err(e);
-        }
+        // refused: the step's start is where it stopped (the shell lets t0
+        // differ from the model's time by rounding)
+        self.within_switching_budget(h)
+            .inspect_err(|_| self.vars.time = t0)?;
         let before = self.vars.clone();
         if h > 0.0 {
-            self.step(h);
+            // by exact propagation, its energies and E_retune's jump since
+            // the last step into the ledger (`Formulated::step`)
+            let (v, t) = (&mut self.vars, &mut self.cache.0.transitions);
+            let mut f = v.formulated();
+            f.step(t, &v.params(), (&mut v.energy, &mut v.own.e_end), h);
+            v.set_formulated(&f);
         }
         // the exponentials refuse beyond exact::MAX_EXPONENT_NORM with NaN:
         // checked on the result, so a step costs no norm beforehand
@@ -219,14 +188,11 @@ impl fmi2_shell::Model for UsmStator {
         log: &Logger,
         reached: &mut dyn FnMut(f64),
     ) -> CallResult {
-        // (a step beyond the switching budget is refused by do_step)
-        let (v, within) = (&self.vars, self.within_switching_budget(h).is_ok());
-        let instants = match within {
-            true => v
-                .formulated()
-                .switching_instants(&v.params(), v.time, t0 + h),
-            false => Vec::new(),
-        };
+        if self.within_switching_budget(h).is_err() {
+            return self.do_step(t0, h, log); // refused, before any instant is listed
+        }
+        let (v, end) = (&self.vars, t0 + h);
+        let instants = v.formulated().switching_instants(&v.params(), v.time, end);
         self.do_step(t0, h, log)?;
         instants.into_iter().for_each(reached);
         Ok(())
@@ -234,7 +200,7 @@ impl fmi2_shell::Model for UsmStator {
 
     /// On the generated dispatch (`directional_rows`): the state
     /// derivatives' rows exact, the computed outputs' by central differences
-    /// ([`directional::rows`]).
+    /// (`directional::rows`).
     fn directional_derivative(
         &mut self,
         unknown: &[u32],
@@ -268,20 +234,11 @@ impl fmi2_shell::Model for UsmStator {
         Some(next)
     }
 
-    /// The states and energies for the shell's checks from the description:
-    /// the energies are integrated in Co-Simulation only.
-    fn state_view(&self, interface: Interface) -> Option<StateView<'_>> {
-        let v = &self.vars;
-        Some(StateView::integrated_in_co_simulation(
-            &v.x, &v.start_x, &v.energy, interface,
-        ))
-    }
-
     /// The model's own fields of a restored or deserialised state
     /// (`validate.rs`); the shell has dropped the evaluation (`invalidate`).
     fn validate(&mut self, _: &Experiment, mode: Mode, interface: Interface) -> Result<(), String> {
         validate::check_levels(&self.vars, mode, interface)?;
-        validate::check_energies(&self.vars, mode)
+        validate::check_e_end(&self.vars, mode)
     }
 }
 
