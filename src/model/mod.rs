@@ -124,17 +124,12 @@ impl UsmContact {
     }
 
     /// dⁿ/dtⁿ of output `v` now (n = `order`, 1 or 2) along the model's
-    /// own motion. Exact: d/dt of ω_R (its state derivative) and, with the
-    /// instantaneous contact, d/dt of F_Rz, M_R, p_t, F_d1, F_d2 (the
-    /// contact's partial derivatives along the motion). The rest (second
-    /// derivatives, the period-averaged contact, the envelope) is a central
-    /// difference of the model's own evaluation along its motion
-    /// ([`along_motion`]): t ± δ, the states moved by ±δ ẋ + ½δ² ẍ, the inputs along
-    /// their derivatives. ẍ: w_R from ẅ_R, θ from ḟ_s, ω_R (second order
-    /// only) from a first difference of der(ω_R); ẇ_R, which no output
-    /// depends on, without. δ = 1e-4/ω_s for the first derivative
-    /// (3.5e-10 s at 45 kHz; error about 1e-8 of the carrier's rate),
-    /// 1e-3/ω_s for the second (rounding about 1e-7 of ω_s² times the output).
+    /// own motion (docs/coupling.md, "Input and output derivatives"): exact
+    /// for d/dt of ω_R and, with the instantaneous rigid contact, of F_Rz,
+    /// M_R, p_t, F_d1, F_d2; else central differences ([`along_motion`]) at
+    /// t ± δ, the states moved by ±δ ẋ + ½δ² ẍ (ẍ: w_R's ẅ_R, θ's 2π ḟ_s,
+    /// ω_R's a first difference of der(ω_R) for the second order; ẇ_R, which
+    /// no output depends on, none), δ = 1e-4/ω_s or 1e-3/ω_s (its error there).
     fn output_rate(&mut self, v: Var, order: i32) -> Result<f64, String> {
         let e = self.evaluated()?;
         // ω_R is a state: its derivatives are those of der(ω_R), one order lower.

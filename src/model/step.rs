@@ -16,19 +16,15 @@ use super::{at_held_inputs, ContactLaw, Inputs, Rotor, UsmContact, N_ROTOR, PHAS
 use crate::physics::excitation::PhaseLaw;
 use crate::solver::SolverError;
 
-/// The work budget of one doStep, in solver step attempts, whatever its
-/// length: beyond it the step ends with fmi2Discard at the last accepted
-/// point. Each attempt costs 4 to 8 contact evaluations; 20 000 attempts keep
-/// a doStep well under a second on a slow machine (docs/reliability.md)
-/// and still cover about 800 carrier periods with the ripple resolved
-/// (about 25 attempts per period at the default tolerance), 18 ms at 45 kHz.
+/// The work budget of one doStep, whatever its length, in solver step
+/// attempts and in work units (`solver::Rhs::work`, as USMDrive's): beyond
+/// either the step ends with fmi2Discard at the last accepted point. The
+/// attempts bound the cheap right-hand sides (4 to 8 contact evaluations
+/// each; 20 000 cover about 800 carrier periods with the ripple resolved,
+/// 18 ms at 45 kHz), the units the costly ones, at most about half a second
+/// in release (docs/reliability.md).
 pub const STEP_BUDGET: u64 = 20_000;
-
-/// The work budget of one doStep in work units (`solver::Rhs::work`: one
-/// per evaluation and Jacobian, plus the period averages' contact
-/// evaluations and the compliant law's charge, `physics::law`), as
-/// USMDrive's (`usm_drive_physics::step::WORK_BUDGET`): at most about
-/// half a second in release where each evaluation is a quadrature.
+/// The same budget in work units (see [`STEP_BUDGET`]).
 pub const WORK_BUDGET: u64 = 2_500_000;
 
 impl UsmContact {
