@@ -3,7 +3,8 @@
 //! experiment's tolerance, one communication step integrated under a work
 //! budget with its accepted steps reported (FMI 3.0's intermediate update),
 //! the discard at the last accepted point with a message naming the step
-//! that fits, and the steady-state hold's rule.
+//! that fits, the steady-state hold's rule, and the whole communication
+//! step of a model that answers [`SolverStep`] ([`do_step`]).
 //!
 //! Invariants (tested in `shell/tests/cosim_driver.rs` on Dahlquist's
 //! equation): a step that stops early leaves the states and quadratures at
@@ -16,7 +17,14 @@
 //! after a step that settled under a right-hand side constant in time; the
 //! quadratures of a hold ([`ConstantRates`]) grow by their rates times the
 //! step, the rates evaluated once per key and a failed evaluation leaving
-//! them as they were.
+//! them as they were. And of a whole step of a [`SolverStep`] model
+//! ([`do_step`], tested in `shell/tests/solver_step.rs`): it is
+//! [`step_or_hold`]'s bit for bit and the model reaches its end; a stop
+//! leaves the model at the last accepted point, as if the step had been
+//! taken whole to there, with the discard's words; a step the model refuses
+//! leaves it as it was; a held step takes no solver step and grows only
+//! quadratures that are integrated; a restored hold stands only where it
+//! still holds, the solver untouched.
 #![forbid(unsafe_code)]
 use crate::state_check::before_initialisation;
 use crate::{CallResult, Category, Experiment, Failure, Interface, Logger, Mode};
