@@ -7,7 +7,9 @@
 #![forbid(unsafe_code)]
 
 use crate::variables::unknown_reference;
-use crate::{CallResult, Causality, Failure, Model, Num, VarType, Variability, Variable};
+use crate::{
+    CallResult, Causality, Failure, Model, ModelDescription, Num, VarType, Variability, Variable,
+};
 
 /// The argument names of one version's directional-derivative function,
 /// for messages.
@@ -150,6 +152,31 @@ pub fn derivative_var<M: Model>(vr: u32, want: Causality) -> CallResult<M::Var> 
     }
 }
 
+/// What the time derivative of order `order` of the variable `vr` is asked
+/// of a model as: the n-th derivative of a continuous state (an output
+/// such as USMContact's ω_R) is the (n − 1)-th of its state derivative,
+/// `Some((der, n − 1))` — for n = 1 the derivative's own value, order 0;
+/// `None`: not a state, the variable's own derivative. So no model writes
+/// that rule; the derivative is the one its `derivatives` give, bit for bit.
+pub fn through_state_derivative(d: &ModelDescription, vr: u32, order: i32) -> Option<(u32, i32)> {
+    let k = d.states.iter().position(|&s| s == vr)?;
+    Some((*d.derivatives.get(k)?, order - 1))
+}
+
+/// The `order`-th derivative of output `v` (value reference `vr`) from the
+/// model, a state's through its derivative ([`through_state_derivative`]).
+fn output_derivative<M: Model>(model: &mut M, v: M::Var, vr: u32, order: i32) -> CallResult<f64> {
+    let Some((der, n)) = through_state_derivative(M::description(), vr, order) else {
+        return Ok(model.output_derivative(v, order)?);
+    };
+    let der = M::Var::from_vr(der)
+        .ok_or_else(|| Failure::Error(unknown_reference(der, M::description().variables.len())))?;
+    Ok(match n {
+        0 => model.get(der)?.as_f64(),
+        n => model.output_derivative(der, n)?,
+    })
+}
+
 /// The outputs' time derivatives at the current time; 0 for an order above
 /// maxOutputDerivativeOrder, as the standard says.
 pub fn output_derivatives<M: Model>(
@@ -169,7 +196,7 @@ pub fn output_derivatives<M: Model>(
         let d = if k > M::MAX_OUTPUT_DERIVATIVE_ORDER {
             0.0
         } else {
-            model.output_derivative(v, k)?
+            output_derivative(model, v, r, k)?
         };
         if !d.is_finite() {
             return Err(Failure::Error(format!(
