@@ -2,6 +2,7 @@
 //! the envelope outputs against brute-force Fourier coefficients and the
 //! averaged power identity, and the Co-Simulation output derivatives
 //! against differences of the model's own trajectory.
+use fmi2_shell::sensitivity::output_derivatives;
 use fmi2_shell::{Experiment, Instance, Interface, Logger, Model, Value};
 use std::f64::consts::PI;
 use usm_contact::model::vars::{input, Var};
@@ -150,7 +151,12 @@ fn rates_match_the_trajectory(mut i: Inst, outputs: &[Var], t0: f64, delta: f64,
         .iter()
         .map(|&v| {
             let mut m = i.model().clone();
-            [1, 2].map(|n| m.output_derivative(v, n).unwrap_or(f64::NAN))
+            // through the shell, which answers a state's (ω_R's) from its derivative
+            [1, 2].map(|n| {
+                let mut d = [f64::NAN];
+                let asked = output_derivatives(&mut m, &[v as u32], &[n], &mut d);
+                asked.map_or(f64::NAN, |()| d[0])
+            })
         })
         .collect();
     assert_eq!(i.do_step(t0 + delta, delta), Ok(()));

@@ -124,20 +124,16 @@ impl UsmContact {
     }
 
     /// dⁿ/dtⁿ of output `v` now (n = `order`, 1 or 2) along the model's
-    /// own motion (docs/coupling.md, "Input and output derivatives"): exact
-    /// for d/dt of ω_R and, with the instantaneous rigid contact, of F_Rz,
+    /// own motion (docs/coupling.md, "Input and output derivatives"; those
+    /// of ω_R, a state, are der(ω_R)'s one order lower, the shell's
+    /// `sensitivity::through_state_derivative`): exact with the
+    /// instantaneous rigid contact for d/dt of F_Rz,
     /// M_R, p_t, F_d1, F_d2; else central differences ([`along_motion`]) at
     /// t ± δ, the states moved by ±δ ẋ + ½δ² ẍ (ẍ: w_R's ẅ_R, θ's 2π ḟ_s,
     /// ω_R's a first difference of der(ω_R) for the second order; ẇ_R, which
     /// no output depends on, none), δ = 1e-4/ω_s or 1e-3/ω_s (its error there).
     fn output_rate(&mut self, v: Var, order: i32) -> Result<f64, String> {
         let e = self.evaluated()?;
-        // ω_R is a state: its derivatives are those of der(ω_R), one order lower.
-        let (v, order) = match (v, order) {
-            (Var::omega_R, 1) => return Ok(e.dx[state::omega_R]),
-            (Var::omega_R, _) => (Var::der_omega_R, 1),
-            _ => (v, order),
-        };
         // The closed form is the rigid law's; the compliant law's rates are
         // differences like the averaged contact's.
         if order == 1
