@@ -6,14 +6,10 @@
 //! inputs, and from the description the states and energies (`state_view`)
 //! and the losses' signs (`vars::RULES`).
 #![forbid(unsafe_code)]
+use fmi2_shell::state_check::before_initialisation;
 use fmi2_shell::{Interface, Mode, Num};
 
 use super::variables::Variables;
-
-/// Before fmi2ExitInitializationMode: nothing has been integrated yet.
-fn before_initialisation(mode: Mode) -> bool {
-    matches!(mode, Mode::Instantiated | Mode::InitializationMode)
-}
 
 /// The square wave's levels: ±1, and, wherever the model updates them
 /// with θ (Co-Simulation after every step, any interface before
@@ -32,10 +28,8 @@ pub(super) fn check_levels(v: &Variables, mode: Mode, interface: Interface) -> R
     if at_theta.own.level != v.own.level
         && (interface == Interface::CoSimulation || before_initialisation(mode))
     {
-        let ([a1, a2], theta) = (
-            at_theta.own.level.map(Num),
-            Num(v.x[super::vars::state::theta]),
-        );
+        let [a1, a2] = at_theta.own.level.map(Num);
+        let theta = Num(v.x[super::vars::state::theta]);
         return Err(format!(
             "the square-wave levels = [{l1}, {l2}] are not those of theta = {theta} rad, [{a1}, {a2}] (in {mode:?} of {interface:?} they follow theta)"
         ));

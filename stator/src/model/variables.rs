@@ -98,10 +98,8 @@ impl Variables {
 
     /// Sets the states of `f`'s formulation to its state vector.
     pub fn set_formulated(&mut self, f: &Formulated) {
-        self.params
-            .formulation
-            .state_map()
-            .scatter(&mut self.x, f.x());
+        let map = self.params.formulation.state_map();
+        map.scatter(&mut self.x, f.x());
     }
 
     /// Outputs and derivatives at the current time and states.
