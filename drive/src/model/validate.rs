@@ -7,105 +7,52 @@
 //! the description (`fmi2_shell::state_check`, on [`UsmDrive`]'s
 //! `state_view`) the states and their start values (finite, in range, at
 //! their start in Instantiated) and the energies (finite, 0 where nothing
-//! integrates them).
+//! integrates them), and the rules drive/build.rs declares
+//! (`fmi2_shell::rules`: the compliant law's formulation, the losses that
+//! only grow, the other formulation's states unstepped in Co-Simulation).
 #![forbid(unsafe_code)]
+use fmi2_shell::rules::{only_in_initialization, set_from_initialisation};
 use fmi2_shell::state_check::before_initialisation;
 use fmi2_shell::{Experiment, Interface, Mode, Num};
 
-use super::vars::{state, INTEGRALS, STATES};
+use super::vars::state;
 use super::{solver_tolerance, UsmDrive};
-use crate::ledger;
-
-/// Co-Simulation from initialisation on steps only the chosen
-/// formulation's states: the other formulation's stay at their start
-/// values (Model Exchange's importer may set them; their derivatives are 0).
-fn check_inactive(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), String> {
-    if interface != Interface::CoSimulation || before_initialisation(mode) {
-        return Ok(());
-    }
-    let formulation = m.drive_params().formulation;
-    let active = super::variables::state_map(formulation);
-    for (k, (x, x0)) in m.x.iter().zip(&m.start_x).enumerate() {
-        if !active.contains(&k) && x != x0 {
-            return Err(format!(
-                "x[{k}] ({}) = {} differs from its start value {}: formulation {formulation:?} does not step it in Co-Simulation",
-                STATES[k].info().name,
-                Num(*x),
-                Num(*x0)
-            ));
-        }
-    }
-    Ok(())
-}
 
 /// The square wave's levels: ±1, and those of the current θ wherever the
 /// model updates them with θ (Co-Simulation after every step, before
 /// initialisation); Model Exchange moves them at its time events.
 fn check_levels(m: &UsmDrive, mode: Mode, interface: Interface) -> Result<(), String> {
-    let l = m.level;
+    let (l, theta) = (m.vars.own.level, m.vars.x[state::theta]);
     if l.iter().any(|l| l.abs() != 1.0) {
-        return Err(format!(
-            "the square-wave levels = [{}, {}] must be +1 or -1",
-            Num(l[0]),
-            Num(l[1])
-        ));
+        return Err(format!("the square-wave levels = {l:?} must be +1 or -1"));
     }
-    let at_theta = crate::levels_at(&m.drive_inputs().drive(), m.x[state::theta]);
+    let at_theta = crate::levels_at(&m.drive_inputs().drive(), theta);
     if (interface == Interface::CoSimulation || before_initialisation(mode)) && at_theta != l {
         return Err(format!(
-            "the square-wave levels = [{}, {}] are not those of theta = {} rad, [{}, {}] (in {mode:?} of {interface:?} they follow theta)",
-            Num(l[0]),
-            Num(l[1]),
-            Num(m.x[state::theta]),
-            Num(at_theta[0]),
-            Num(at_theta[1])
+            "the square-wave levels = {l:?} are not those of theta = {} rad, {at_theta:?} (in {mode:?} of {interface:?} they follow theta)",
+            Num(theta)
         ));
     }
     Ok(())
 }
 
-/// The losses (coils, ceramic, modal and axial damping) not negative
-/// beyond the rounding of 1e-9 of the energies' scale.
-fn check_losses(m: &UsmDrive) -> Result<(), String> {
-    let scale: f64 = m.energy.iter().map(|e| e.abs()).sum();
-    for k in ledger::LOSSES {
-        let e = m.energy[k];
-        if e < -1e-9 * scale {
-            return Err(format!(
-                "{} = {} J is negative: a loss only grows (rounding allows -1e-9 of the energies' scale, {} J)",
-                INTEGRALS[k].info().name,
-                Num(e),
-                Num(scale)
-            ));
-        }
-    }
-    Ok(())
-}
-
-/// The stored energy at the last step's end and the stepper: both set from
-/// fmi2ExitInitializationMode on, the stepper at the experiment's tolerance.
+/// The stored energy at the last step's end (finite) and the stepper (at
+/// the experiment's tolerance): both set from fmi2ExitInitializationMode on;
+/// `initializing` exactly in Initialization Mode.
 fn check_initialised(m: &UsmDrive, exp: &Experiment, mode: Mode) -> Result<(), String> {
-    let before = before_initialisation(mode);
-    match (m.e_end, before) {
-        (Some(e), _) if !e.is_finite() => return Err(format!("e_end = {} J is not finite", Num(e))),
-        (Some(_), true) | (None, false) => {
-            return Err(format!(
-                "e_end = {:?} in {mode:?}: the stored energy at the last step's end is set from fmi2ExitInitializationMode on",
-                m.e_end
-            ))
-        }
-        _ => {}
+    let own = &m.vars.own;
+    if let Some(e) = own.e_end.filter(|e| !e.is_finite()) {
+        return Err(format!("e_end = {} J is not finite", Num(e)));
     }
-    match (&m.stepper, before) {
-        (Some(s), false) => {
+    set_from_initialisation("e_end", own.e_end.is_some(), mode)?;
+    set_from_initialisation("stepper", own.stepper.is_some(), mode)?;
+    only_in_initialization("initializing", own.initializing, mode)?;
+    match &own.stepper {
+        Some(s) => {
             let formulation = m.drive_params().formulation;
             s.validate(solver_tolerance(exp, formulation), formulation)
         }
-        (None, true) => Ok(()),
-        (s, _) => Err(format!(
-            "stepper {} in {mode:?}: it is set up at fmi2ExitInitializationMode",
-            if s.is_some() { "set" } else { "missing" }
-        )),
+        None => Ok(()),
     }
 }
 
@@ -116,15 +63,6 @@ pub(super) fn check_fields(
     mode: Mode,
     interface: Interface,
 ) -> Result<(), String> {
-    check_inactive(m, mode, interface)?;
     check_levels(m, mode, interface)?;
-    check_losses(m)?;
-    check_initialised(m, exp, mode)?;
-    if m.initializing != (mode == Mode::InitializationMode) {
-        return Err(format!(
-            "initializing = {} in {mode:?} (true exactly in Initialization Mode)",
-            m.initializing
-        ));
-    }
-    Ok(())
+    check_initialised(m, exp, mode)
 }
