@@ -201,7 +201,7 @@ fn forged_stator_states_are_refused_by_both_paths() {
         (
             "no stored energy after initialisation",
             edited(&good, "/model/vars/e_end", json!(null)),
-            vec!["e_end = None"],
+            vec!["e_end missing in", "set from fmi2ExitInitializationMode on"],
         ),
         (
             "a parameter out of range",
@@ -241,7 +241,10 @@ fn forged_stator_states_are_refused_by_both_paths() {
         "stored energy before initialisation",
         &edited(&fresh, "/model/vars/e_end", json!(1.0)),
         me,
-        &["e_end = 1.0 J", "Instantiated"],
+        &[
+            "e_end set in Instantiated",
+            "set from fmi2ExitInitializationMode on",
+        ],
     );
     let mut m = initialised(me, &start);
     m.enter_continuous_time_mode().expect("ct");

@@ -6,6 +6,7 @@
 //! inputs, and from the description the states and energies (`state_view`)
 //! and the losses' signs (`vars::RULES`).
 #![forbid(unsafe_code)]
+use fmi2_shell::rules::set_from_initialisation;
 use fmi2_shell::state_check::before_initialisation;
 use fmi2_shell::{Interface, Mode, Num};
 
@@ -37,18 +38,12 @@ pub(super) fn check_levels(v: &Variables, mode: Mode, interface: Interface) -> R
     Ok(())
 }
 
-/// The stored energy at the last step's end set from initialisation on
-/// (the losses' signs are the shell's rules, `vars::RULES`).
+/// The stored energy at the last step's end: finite, and set from
+/// initialisation on (the shell's standard rule; the losses' signs are
+/// the shell's rules too, `vars::RULES`).
 pub(super) fn check_e_end(v: &Variables, mode: Mode) -> Result<(), String> {
-    match v.own.e_end {
-        Some(e) if !e.is_finite() => Err(format!("e_end = {} J is not finite", Num(e))),
-        Some(e) if before_initialisation(mode) => Err(format!(
-            "e_end = {} J in {mode:?}: the stored energy at the last step's end is set from fmi2ExitInitializationMode on",
-            Num(e)
-        )),
-        None if !before_initialisation(mode) => Err(format!(
-            "e_end = None in {mode:?}: fmi2ExitInitializationMode sets the stored energy at the last step's end"
-        )),
-        _ => Ok(()),
+    if let Some(e) = v.own.e_end.filter(|e| !e.is_finite()) {
+        return Err(format!("e_end = {} J is not finite", Num(e)));
     }
+    set_from_initialisation("e_end", v.own.e_end.is_some(), mode)
 }
