@@ -236,6 +236,9 @@ impl<'s, 'f, F: Fmi, S: Source> Driver<'s, 'f, F, S> {
         }
         // SAFETY: our live instance; frees its FMU states too.
         unsafe { fmu.free_instance(d.c) };
+        if std::env::var_os("FUZZ_TRACE").is_some() {
+            eprintln!("sequence:\n  {}", d.log.join("\n  "));
+        }
         *stats = std::mem::take(&mut d.stats);
     }
 

@@ -81,7 +81,8 @@ pub fn run_for<F: Fmi>(
 /// the seed `FUZZ_SEED0` (default 0x10_0000, past the seeds of the short
 /// run), 200 calls per sequence; prints the counts and the findings, then
 /// fails if there was one. `FUZZ_REPLAY=seed` replays one sequence instead
-/// and panics with its calls if it violates a property.
+/// and panics with its calls if it violates a property (`FUZZ_TRACE=1`
+/// prints the calls of every sequence, violating or not).
 pub fn long_run_from_env<F: Fmi>(fmu: &F) {
     let var = |k: &str| std::env::var(k).ok().and_then(|s| s.parse::<u64>().ok());
     // 1 s per call as the fuzz targets (release); an unoptimised build
