@@ -608,6 +608,11 @@ impl<M: Model> Instance<M> {
             crate::rules::check_parameters(&mut s.model)
                 .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
         }
+        if let Some(record) = s.model.record() {
+            record
+                .check_input_rates(s.interface)
+                .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
+        }
         crate::rules::check_unstepped(&mut s.model, s.mode, s.interface)
             .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
         s.model.invalidate();
