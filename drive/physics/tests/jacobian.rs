@@ -156,3 +156,76 @@ fn input_jacobians_are_the_derivatives() {
         1e-6,
     );
 }
+
+/// `directional::Along` against brute force, at states along the rated
+/// start-up: its right-hand side's change along a drift of the modal
+/// stiffness (one unit difference, the right-hand side being affine in
+/// k_drift) equals a central difference of the right-hand side in k_drift,
+/// and its exact rows of M_R (10) and F_Rz (9) along a state direction
+/// equal central differences of the outputs' M_R and F_Rz, each within
+/// 1e-6 of the largest value compared.
+#[test]
+fn along_the_drift_and_the_rotor_rows_are_the_derivatives() {
+    use usm_drive_physics::directional::{Along, Direction};
+    use usm_drive_physics::{outputs, StatorParams};
+    for (f, t_end, h) in [
+        (Formulation::Envelope, 6e-3, 1e-3),
+        (Formulation::Instantaneous, 1e-4, 1.7e-5),
+    ] {
+        let p = params(f, Waveform::Fundamental);
+        let u = Inputs::RATED;
+        let base = p.stator;
+        let drifted = |k: f64| DriveParams {
+            stator: StatorParams::drifted(base.phase, base.waveform, k),
+            ..p
+        };
+        for (t, s) in run(&p, &u, 1e-6, h, t_end).iter().skip(1) {
+            let at = (&p, &u, &s.level, &s.x);
+            let still = Direction {
+                dx: [0.0; N],
+                du: [0.0; 6],
+            };
+            let along = Along::new(at, still, 1.0, &drifted);
+            let k = 1e-6;
+            let (a, b) = (
+                rhs(&drifted(k), &u, &s.level, &s.x),
+                rhs(&drifted(-k), &u, &s.level, &s.x),
+            );
+            let big = along.rate.iter().map(|r| r.abs()).fold(0.0, f64::max);
+            for r in 0..N {
+                let fd = (a[r] - b[r]) / (2.0 * k);
+                assert!(
+                    (along.rate[r] - fd).abs() <= 1e-6 * big,
+                    "{f:?} t = {t}, row {r}: {} vs {fd}",
+                    along.rate[r]
+                );
+            }
+            // along the rotor's velocities and the inputs F_N, M_L
+            let mut d = still;
+            (d.dx[state::W_R_DOT], d.dx[state::OMEGA_R]) = (1e-3, 1.0);
+            (d.du[3], d.du[4]) = (10.0, 0.1);
+            let along = Along::new(at, d, 0.0, &drifted);
+            let e = 1e-6;
+            let shifted = |s_: f64| {
+                let x: [f64; N] = std::array::from_fn(|i| s.x[i] + s_ * e * d.dx[i]);
+                let u = Inputs {
+                    f_n: u.f_n + s_ * e * d.du[3],
+                    m_l: u.m_l + s_ * e * d.du[4],
+                    ..u
+                };
+                outputs::outputs(&p, &u, &s.level, &x)
+            };
+            let (oa, ob) = (shifted(1.0), shifted(-1.0));
+            for (exact, fd, name) in [
+                (along.m_r(), (oa.m_r - ob.m_r) / (2.0 * e), "M_R"),
+                (along.f_rz(), (oa.f_rz - ob.f_rz) / (2.0 * e), "F_Rz"),
+            ] {
+                let big = exact.abs().max(fd.abs());
+                assert!(
+                    (exact - fd).abs() <= 1e-6 * big,
+                    "{f:?} t = {t}, {name}: {exact} vs {fd}"
+                );
+            }
+        }
+    }
+}
