@@ -13,8 +13,12 @@ fn record_of(can_interpolate: bool) -> String {
         "canInterpolateInputs=\"true\"",
         &format!("canInterpolateInputs=\"{can_interpolate}\""),
     );
+    // One directory per call: the tests run in parallel threads of one
+    // process, and two calls with the same flag would remove each other's.
+    static CALLS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let call = CALLS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
     let dir = std::env::temp_dir().join(format!(
-        "codegen-record-{}-{can_interpolate}",
+        "codegen-record-{}-{can_interpolate}-{call}",
         std::process::id()
     ));
     std::fs::create_dir_all(&dir).expect("temp dir");
