@@ -1,8 +1,15 @@
 //! Co-Simulation steps of the coupled drive with error control: the
-//! ROS34PW2 Rosenbrock-W solver of `usm_solver` over the 11 solver states
+//! solver of `usm_solver` over the 11 solver states
 //! ([`crate::SOLVER_STATES`]) with the exact Jacobian of
 //! [`crate::jacobian`], φ_R and the ledger's energies as quadratures of the
-//! same steps, θ in closed form (θ0 + ω(t − t0) for the held f_s).
+//! same steps, θ in closed form (θ0 + ω(t − t0) for the held f_s). The
+//! method by formulation ([`method`]): the envelope's ROS34PW2 (L-stable,
+//! for its stiff start-up), formulation 1's two-stage Gauss–Legendre
+//! collocation, whose quadratic stored energies (the stator's, ½Jω_R²,
+//! ½m_R ẇ_R²) balance their integrated powers on its stages to the Newton
+//! tolerance, so that the carrier-resolved ledger closes whatever the
+//! tolerance (ROS34PW2's damping of the 45 kHz oscillation was an energy
+//! loss of about 100× the tolerance, tests/stepping.rs).
 //!
 //! Formulation 1 with the square wave: the switching instants of both
 //! phases are step boundaries (as USMStator's exact propagation splits at
@@ -19,7 +26,7 @@ use crate::{
 };
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
-use usm_solver::{Integrator, Jacobian, Quadrature, Rhs, SolverError, Stats};
+use usm_solver::{Integrator, Jacobian, Method, Quadrature, Rhs, SolverError, Stats};
 use usm_stator_physics::{exact, Waveform};
 
 /// Solver attempts (accepted or rejected) one [`Stepper::advance`] may
@@ -96,6 +103,19 @@ pub struct Hold {
     rates: [f64; NQUAD],
 }
 
+/// The solver's method for formulation `f`: Gauss–Legendre collocation for
+/// the carrier-resolved formulation 1, where it closes the ledger (module
+/// docs) and, being of order 4 with the step capped at an eighth of a
+/// period, costs fewer evaluations at equal accuracy; ROS34PW2 for the
+/// envelope, whose start-up is stiff (the 10 kHz axial contact mode, the
+/// still stator's self-locking creep) and wants L-stability.
+pub fn method(f: Formulation) -> Method {
+    match f {
+        Formulation::Instantaneous => Method::GaussLegendre2,
+        Formulation::Envelope => Method::Ros34pw2,
+    }
+}
+
 /// The solver states' nominals.
 fn solver_nominals(f: Formulation) -> [f64; N_SOLVER] {
     let n = nominals(f);
@@ -107,12 +127,13 @@ impl Stepper {
     /// times each state's nominal); a tolerance the solver cannot honour in
     /// double precision (outside [1e-13, 0.1], or NaN) is refused, not clamped.
     ///
-    /// The ledger closes to about 0.2·tol of the input over the rated
-    /// start-up (the stator's quadratic stored energy against its
+    /// The envelope's ledger closes to about 0.2·tol of the input over the
+    /// rated start-up (the stator's quadratic stored energy against its
     /// integrated powers): a run that needs it to 1e-8 steps at 1e-8
-    /// (tests/startup.rs).
+    /// (tests/startup.rs). Formulation 1's closes to about 1e-13 at any
+    /// tolerance (the module docs).
     pub fn new(tol: f64, f: Formulation) -> Result<Stepper, String> {
-        let solver = Integrator::new(tol, solver_nominals(f));
+        let solver = Integrator::new(tol, solver_nominals(f)).with_method(method(f));
         if solver.rtol() != tol {
             return Err(format!(
                 "tolerance {tol:e} is outside what the solver can honour ({:e} is the nearest)",
@@ -303,6 +324,8 @@ impl Stepper {
         reached: &mut dyn FnMut(f64),
     ) -> Result<(), StepError> {
         self.hold = None;
+        // (a stepper serialised before the choice carries ROS34PW2)
+        self.solver.set_method(method(p.formulation));
         let omega = u.drive().omega();
         let theta0 = s.x[state::THETA];
         let budget = self.solver.stats().steps + self.solver.stats().rejected + STEP_BUDGET;

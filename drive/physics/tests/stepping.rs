@@ -133,49 +133,54 @@ fn an_expensive_step_stops_at_the_work_budget() {
     st.advance(&p, &u, &mut s, 0.0, 0.999 * e.t).unwrap();
 }
 
-/// Formulation 1's ledger over the first 0.5 ms (fundamental source): the
-/// contact's port identity −ΣF_di ẇ_i = p_n + p_t to rounding, the rotor's
-/// and the axial motion's to the tolerance; the stator's balance is off by
-/// the numerical damping of the 45 kHz oscillation that ROS34PW2 (L-stable,
-/// order 3, ~180 steps per carrier period at 1e-6) adds, a residual
-/// proportional to the tolerance (measured: 9.2e-5 of the input at 1e-6,
-/// 9.2e-6 at 1e-7 over 0.5 ms; 1.7e-4 and 1.7e-5 over 2 ms, ledger_trace
-/// example; port 4e-17, rotor 6e-9, axial 5e-10): closure to 1e-8 in
-/// formulation 1 needs another integrator (see docs/drive.md).
+/// Formulation 1's ledger over the first 0.5 ms from rest, by two-stage
+/// Gauss–Legendre collocation (`usm_solver::Method::GaussLegendre2`): the
+/// stator's, the rotor's and the axial motion's stored energies are
+/// quadratic, so their balances close on the collocation stages to the
+/// Newton tolerance whatever the tolerance of the states, and the contact's
+/// port identity −ΣF_di ẇ_i = p_n + p_t holds pointwise: the ledger closes
+/// to 1e-8 of the input at the loosest tolerance the speed target uses
+/// (1.5e-3), at the FMU's default 1e-6 and at 1e-8, both waveforms (the
+/// square wave's switchings as step boundaries). Measured (release): every
+/// residual below 1e-12 of the input (docs/drive.md); with ROS34PW2 before,
+/// the stator's was its numerical damping of the 45 kHz oscillation, 9.2e-5
+/// of the input at 1e-6 and proportional to the tolerance.
 #[test]
 fn instantaneous_ledger() {
-    let p = params(Formulation::Instantaneous, Waveform::Fundamental);
     let u = Inputs::RATED;
-    let mut stator = [0.0; 2];
-    for (k, tol) in [1e-6, 1e-7].into_iter().enumerate() {
-        let r = run(&p, &u, tol, 1e-4, 0.5e-3);
-        let (s0, s1) = (&r[0].1, &r.last().unwrap().1);
-        let c = closure(
-            &s0.energy,
-            &stored(&p, &u, &s0.x),
-            &s1.energy,
-            &stored(&p, &u, &s1.x),
-        );
-        let rel = |v: f64| v / c.input;
-        println!(
-            "tol {tol:e}: residual {:.2e} (stator {:.2e}, port {:.2e}, rotor {:.2e}, axial {:.2e}), layer {:.2e}",
-            rel(c.residual),
-            rel(c.stator_residual),
-            rel(c.port_residual),
-            rel(c.rotor_residual),
-            rel(c.axial_residual),
-            rel(c.layer_and_port)
-        );
-        assert!(rel(c.port_residual).abs() < 1e-12, "{c:?}");
-        assert!(rel(c.rotor_residual).abs() < tol && rel(c.axial_residual).abs() < tol);
-        stator[k] = rel(c.stator_residual);
+    for waveform in [Waveform::Fundamental, Waveform::Square] {
+        let p = params(Formulation::Instantaneous, waveform);
+        for tol in [1.5e-3, 1e-6, 1e-8] {
+            let r = run(&p, &u, tol, 1e-4, INST_WINDOW.min(0.5e-3));
+            let (s0, s1) = (&r[0].1, &r.last().unwrap().1);
+            let c = closure(
+                &s0.energy,
+                &stored(&p, &u, &s0.x),
+                &s1.energy,
+                &stored(&p, &u, &s1.x),
+            );
+            let rel = |v: f64| v / c.input;
+            println!(
+                "{waveform:?}, tol {tol:e}: residual {:.2e} (stator {:.2e}, port {:.2e}, rotor {:.2e}, axial {:.2e}), layer {:.2e}, ω_R {:.6e}",
+                rel(c.residual),
+                rel(c.stator_residual),
+                rel(c.port_residual),
+                rel(c.rotor_residual),
+                rel(c.axial_residual),
+                rel(c.layer_and_port),
+                s1.x[state::OMEGA_R],
+            );
+            assert!(rel(c.port_residual).abs() < 1e-12, "{c:?}");
+            for part in [
+                c.residual,
+                c.stator_residual,
+                c.rotor_residual,
+                c.axial_residual,
+            ] {
+                assert!(rel(part).abs() < 1e-8, "tol {tol:e}: {c:?}");
+            }
+        }
     }
-    // numerical damping: positive (energy lost), and ∝ tol
-    let ratio = stator[0] / stator[1];
-    assert!(
-        stator[1] > 0.0 && (5.0..20.0).contains(&ratio),
-        "{stator:?}"
-    );
 }
 
 /// The state and the stepper serialise (the FMU state): a run restored
