@@ -73,8 +73,9 @@ pub const ORDER_EMBEDDED: u32 = 2;
 pub const ERR_WEIGHTS: [f64; 4] = [1.0 / 24.0, -1.0 / 24.0, -1.0 / 24.0, 1.0 / 24.0];
 /// The stage equations are solved until the last Newton increment is at
 /// most this, relative to each state's scale (its nominal value plus its
-/// magnitude, RMS over both stages): the residual to which a quadratic
-/// energy's balance closes per step, independent of the tolerance.
+/// magnitude, RMS over both stages), or a hundredth of the tolerance if
+/// that is tighter: the residual to which a quadratic energy's balance
+/// closes per step, independent of the tolerance.
 pub const NEWTON_TOL: f64 = 1e-12;
 /// An increment below this (relative, as [`NEWTON_TOL`]) that no longer
 /// shrinks is rounding: converged.
@@ -155,7 +156,8 @@ fn increment_norm<const N: usize>(
 }
 
 /// Solves the stage equations of a step of `h` from (t, x), `f0` = f(t, x),
-/// by the simplified Newton iteration with `m`, from the explicit guess
+/// by the simplified Newton iteration with `m` to `newton_tol` (relative,
+/// see [`NEWTON_TOL`]), from the explicit guess
 /// Y_i = x + c_i h f0; `fg` evaluates f and the quadrature integrand g and
 /// counts. Returns the stages evaluated at the last iterate (so that y₁ and
 /// the quadrature use the very f and g of the Y_i whose residual the last
@@ -163,6 +165,7 @@ fn increment_norm<const N: usize>(
 pub fn solve_stages<const N: usize, const M: usize, F>(
     fg: &mut F,
     (t, h): (f64, f64),
+    newton_tol: f64,
     x: &[f64; N],
     f0: &[f64; N],
     m: &NewtonMatrix<N>,
@@ -201,7 +204,7 @@ where
             return Err(StageFailure::NonFinite);
         }
         let stagnant = norm > 0.5 * previous;
-        if norm <= NEWTON_TOL || (stagnant && norm <= ROUNDING_FLOOR) {
+        if norm <= newton_tol || (stagnant && norm <= ROUNDING_FLOOR) {
             return Ok(finish(x, h, &fv, &gv, k));
         }
         if stagnant && k > 1 {
@@ -301,7 +304,8 @@ impl<const N: usize> Integrator<N> {
                     n_ev += 1;
                     f.f_and_g(tt, yy)
                 };
-                solve_stages(&mut fg, (t, h), x, &f0.0, &k.m, &self.nominal)
+                let tol = NEWTON_TOL.min(0.01 * self.rtol);
+                solve_stages(&mut fg, (t, h), tol, x, &f0.0, &k.m, &self.nominal)
             }
             None => Err(StageFailure::NonFinite),
         };

@@ -6,7 +6,9 @@
 //! observed, the coefficients' order conditions, the error estimate's
 //! order, and a serde round trip.
 
-use usm_solver::gauss::{error_estimate, solve_stages, NewtonMatrix, A, B, C, ERR_WEIGHTS};
+use usm_solver::gauss::{
+    error_estimate, solve_stages, NewtonMatrix, A, B, C, ERR_WEIGHTS, NEWTON_TOL,
+};
 use usm_solver::{Integrator, Jacobian, Method, Quadrature, Rhs};
 
 const TAU: f64 = 2.0 * std::f64::consts::PI;
@@ -244,7 +246,7 @@ fn error_estimate_is_of_order_two() {
     let mut one_step = |h: f64| {
         let m = NewtonMatrix::new(h, &jac, &[1.0, 1.0]).unwrap();
         let mut fg = |t: f64, y: &[f64; 2]| (f.f(t, y), [0.0; 0]);
-        let st = solve_stages(&mut fg, (0.0, h), &y0, &f0, &m, &[1.0, 1.0]).unwrap();
+        let st = solve_stages(&mut fg, (0.0, h), NEWTON_TOL, &y0, &f0, &m, &[1.0, 1.0]).unwrap();
         let f1 = f.f(h, &st.x1);
         let e = error_estimate(h, &f0, &st.f, &f1);
         let exact = f.exact(h);
