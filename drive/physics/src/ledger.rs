@@ -65,12 +65,10 @@ pub const TOLERANCE: f64 = 1e-8;
 
 /// The solver tolerance for the `requested` one: at most [`TOLERANCE`] in
 /// the envelope formulation, where that closes the ledger; the requested
-/// one in the instantaneous formulation, whose ledger a tighter tolerance
-/// does not close (ROS34PW2's numerical damping of the carrier-frequency
-/// oscillation leaves a stator residual of about 100× the tolerance over a
-/// few ms, tests/stepping.rs `instantaneous_ledger`), so that capping it
-/// would only cost time (36–42× at equal accuracy, pack/bench
-/// --equal-accuracy).
+/// one in the instantaneous formulation, whose Gauss–Legendre collocation
+/// closes the ledger to about 1e-12 of the input at any tolerance
+/// (`step::method`, tests/stepping.rs `instantaneous_ledger`), so that
+/// capping it would only cost time (pack/bench --equal-accuracy).
 pub fn solver_tolerance(requested: f64, formulation: crate::Formulation) -> f64 {
     match formulation {
         crate::Formulation::Envelope => requested.min(TOLERANCE),
