@@ -183,25 +183,44 @@ fn instantaneous_ledger() {
     }
 }
 
-/// The state and the stepper serialise (the FMU state): a run restored
-/// from JSON after 2 ms continues bit for bit.
+/// The state and the stepper serialise (the FMU state), the solver's method
+/// with it: a run restored from JSON after 2 ms (envelope; formulation 1,
+/// Gauss–Legendre, after 0.2 ms) continues bit for bit. A formulation-1
+/// stepper serialised before the method was part of the solver's state
+/// (no `method`: ROS34PW2) still passes `validate` and steps on with
+/// Gauss–Legendre.
 #[test]
 fn a_restored_run_continues_bit_for_bit() {
-    let p = params(Formulation::Envelope, Waveform::Square);
-    let u = Inputs::RATED;
-    let mut s = State::at_rest(&p, &u).unwrap();
-    let mut st = Stepper::new(1e-6, p.formulation).unwrap();
-    for k in 0..2 {
-        st.advance(&p, &u, &mut s, k as f64 * 1e-3, 1e-3).unwrap();
+    for (f, h) in [
+        (Formulation::Envelope, 1e-3),
+        (Formulation::Instantaneous, 1e-4),
+    ] {
+        let p = params(f, Waveform::Square);
+        let u = Inputs::RATED;
+        let mut s = State::at_rest(&p, &u).unwrap();
+        let mut st = Stepper::new(1e-6, p.formulation).unwrap();
+        for k in 0..2 {
+            st.advance(&p, &u, &mut s, k as f64 * h, h).unwrap();
+        }
+        let json = serde_json::to_string(&(s, st.clone())).unwrap();
+        let (mut s2, mut st2): (State, Stepper) = serde_json::from_str(&json).unwrap();
+        assert_eq!((s2, &st2), (s, &st));
+        for k in 2..4 {
+            st.advance(&p, &u, &mut s, k as f64 * h, h).unwrap();
+            st2.advance(&p, &u, &mut s2, k as f64 * h, h).unwrap();
+        }
+        let bits = |s: &State| s.x.map(f64::to_bits);
+        assert_eq!(bits(&s), bits(&s2));
+        assert_eq!(s.energy.map(f64::to_bits), s2.energy.map(f64::to_bits));
+        if f == Formulation::Instantaneous {
+            assert!(json.contains("\"method\":\"GaussLegendre2\""), "{json}");
+            let old = json.replace(",\"method\":\"GaussLegendre2\"", "");
+            let (mut s3, mut st3): (State, Stepper) = serde_json::from_str(&old).unwrap();
+            st3.validate(1e-6, f).unwrap();
+            for k in 2..4 {
+                st3.advance(&p, &u, &mut s3, k as f64 * h, h).unwrap();
+            }
+            assert_eq!(bits(&s3), bits(&s), "the old stepper steps on as the new");
+        }
     }
-    let json = serde_json::to_string(&(s, st.clone())).unwrap();
-    let (mut s2, mut st2): (State, Stepper) = serde_json::from_str(&json).unwrap();
-    assert_eq!((s2, &st2), (s, &st));
-    for k in 2..4 {
-        st.advance(&p, &u, &mut s, k as f64 * 1e-3, 1e-3).unwrap();
-        st2.advance(&p, &u, &mut s2, k as f64 * 1e-3, 1e-3).unwrap();
-    }
-    let bits = |s: &State| s.x.map(f64::to_bits);
-    assert_eq!(bits(&s), bits(&s2));
-    assert_eq!(s.energy.map(f64::to_bits), s2.energy.map(f64::to_bits));
 }
