@@ -1,7 +1,7 @@
 //! Gauss–Legendre collocation with two stages (order 4, A-stable,
 //! symplectic; Hairer, Lubich & Wanner, *Geometric Numerical Integration*
 //! §II.1.3 and §IV.2; Hairer & Wanner, *Solving ODE II* §IV.5, §IV.8 for the
-//! simplified Newton iteration and its stopping rule) for an energy ledger
+//! simplified Newton iteration) for an energy ledger
 //! that closes independently of the state's error.
 //!
 //! ```text
@@ -30,7 +30,7 @@
 //! (tr A = ½, det A = 1/12: the (2,2) Padé denominator), so one N × N LU
 //! per matrix serves, as in ROS34PW2, and no 2N × 2N system is formed. The
 //! matrix only steers the iteration: any W that converges gives the same
-//! stages, so a factorisation is kept across steps while h stays within
+//! stages to the Newton tolerance, so a factorisation is kept across steps while h stays within
 //! [`Rhs::factor_reuse`] of the h it was made for.
 //!
 //! # The error estimate
@@ -38,8 +38,8 @@
 //! anyway): [`ERR_WEIGHTS`], the collocation defect at the step's ends, an
 //! order-2 estimate (the controller's cube root, as ROS34PW2's). Unfiltered:
 //! RADAU5's filter (I − hγ₀W)⁻¹ (Solving ODE II §IV.8) bounds a stiff
-//! component's estimate but shrinks an oscillatory one's as |hω|⁻¹ and
-//! accepts too long steps; this method is for lightly damped oscillations,
+//! component's estimate but shrinks an oscillatory one's by about 1/|hω|
+//! (D⁻¹ by 1/|hω|²) and accepts too long steps; this method is for lightly damped oscillations,
 //! whose energy it keeps, not for stiff decay (A-stable, not L-stable:
 //! R(∞) = 1).
 
