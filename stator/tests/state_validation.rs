@@ -191,17 +191,17 @@ fn forged_stator_states_are_refused_by_both_paths() {
         (
             "a negative copper loss",
             edited(&good, "/model/vars/energy/1", json!(-1.0)),
-            vec!["E_copper = -1.0 J is negative"],
+            vec!["E_copper = -1.0 is negative", "a loss only grows"],
         ),
         (
             "a negative damping loss",
             edited(&good, "/model/vars/energy/3", json!(-1e-3)),
-            vec!["E_damping = -0.001 J is negative"],
+            vec!["E_damping = -0.001 is negative", "a loss only grows"],
         ),
         (
             "no stored energy after initialisation",
             edited(&good, "/model/vars/e_end", json!(null)),
-            vec!["e_end = None"],
+            vec!["e_end missing in", "set from fmi2ExitInitializationMode on"],
         ),
         (
             "a parameter out of range",
@@ -241,7 +241,10 @@ fn forged_stator_states_are_refused_by_both_paths() {
         "stored energy before initialisation",
         &edited(&fresh, "/model/vars/e_end", json!(1.0)),
         me,
-        &["e_end = 1.0 J", "Instantiated"],
+        &[
+            "e_end set in Instantiated",
+            "set from fmi2ExitInitializationMode on",
+        ],
     );
     let mut m = initialised(me, &start);
     m.enter_continuous_time_mode().expect("ct");

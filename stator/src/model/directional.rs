@@ -1,97 +1,64 @@
-//! fmi2GetDirectionalDerivative of USMStator. The state derivatives are
-//! exact: the chosen formulation's Jacobian ∂f/∂x
-//! ([`Formulated::jacobian`](crate::formulated::Formulated::jacobian), the contact's coefficients held) and ∂f/∂u —
-//! f_s and Δ of the envelope, Δ of the instantaneous formulation
-//! ([`Formulated::frequency_and_shift_rates`](crate::formulated::Formulated::frequency_and_shift_rates)); every other input (V_dc, V_ratio2,
-//! k_drift, the modal forces and coefficients; the instantaneous f_s, which
-//! enters θ̇ = 2π f_s only) enters the right-hand side affinely, so one
-//! difference of unit step is its column to rounding. The outputs by
-//! central differences of the model's evaluation, the direction's largest
-//! component [`RELATIVE_STEP`] of its variable's scale (the state's
-//! nominal, the input's magnitude, at least 1), as USMDrive's; the
-//! integrals 0.
+//! fmi2GetDirectionalDerivative of USMStator: the state derivatives exact
+//! (the formulation's ∂f/∂x and ∂f/∂u, or one difference of unit step for
+//! an input the right-hand side is affine in), the outputs by central
+//! differences, the integrals 0; the why and the accuracy: docs/stator.md,
+//! "Directional derivatives".
 #![forbid(unsafe_code)]
-use super::variables::{get_output, Evaluated, Inputs, Variables};
-use super::vars::{directional_rows, input, Direction, N_STATES, N_UNKNOWNS};
-use super::UsmStator;
+use super::variables::{get_output, Inputs, Variables};
+use super::vars::{input, Direction, Wanted, N_STATES, N_UNKNOWNS};
 
 /// The central differences' step, in units of the scale of the
 /// direction's largest component.
 pub const RELATIVE_STEP: f64 = 1e-6;
 
-impl UsmStator {
-    /// The shell's fmi2GetDirectionalDerivative on the generated dispatch
-    /// (`directional_rows`): the state derivatives' rows exact, the
-    /// computed outputs' by central differences.
-    pub(super) fn directional(
-        &self,
-        unknown: &[u32],
-        known: &[u32],
-        dv_known: &[f64],
-        dv_unknown: &mut [f64],
-    ) -> Result<(), String> {
-        let v = &self.vars;
-        directional_rows(unknown, known, dv_known, dv_unknown, |d, wanted| {
-            let mut rows = [0.0; N_UNKNOWNS];
-            if wanted.any_derivative() {
-                rows[..N_STATES].copy_from_slice(&rate_along(v, d));
-            }
-            let gain = v.params.sensor_gain;
-            let mut differences = None;
-            for (r, c) in wanted.computed() {
-                let (ahead, behind, eps) =
-                    differences.get_or_insert_with(|| output_differences(v, d));
-                rows[r] = (get_output(c, &ahead.out, gain) - get_output(c, &behind.out, gain))
-                    / (2.0 * *eps);
-            }
-            Ok(rows)
-        })
-    }
-}
-
-/// (∂f/∂x) dx + (∂f/∂u) du in the FMU's state order (the other
-/// formulation's states have none).
-fn rate_along(v: &Variables, d: &Direction) -> [f64; N_STATES] {
-    let (p, map) = (v.params(), v.state_map().indices());
-    let f = v.formulated();
-    let j = f.jacobian(&p);
-    let (per_f_s, per_shift) = f.frequency_and_shift_rates(&p);
-    let exact = [(input::f_s, per_f_s), (input::phase_shift, Some(per_shift))];
-    let mut rate = [0.0; N_STATES];
-    for (r, &i) in map.iter().enumerate() {
-        rate[i] = (0..9).map(|c| j[r][c] * d.dx[map[c]]).sum();
-    }
-    let (f0, u0) = (v.evaluate().dx, v.inputs.to_array());
-    for (k, &du) in d.du.iter().enumerate().filter(|(_, du)| **du != 0.0) {
-        if let Some((_, Some(column))) = exact.iter().find(|(slot, _)| *slot == k) {
-            for (r, &i) in map.iter().enumerate() {
-                rate[i] += du * column[r];
-            }
-            continue;
-        }
-        // affine in this input: the difference over a unit step
-        let mut shifted = v.clone();
-        let mut u = u0;
-        u[k] += 1.0;
-        shifted.inputs = Inputs::from_array(u);
-        let f1 = shifted.evaluate().dx;
-        for i in 0..N_STATES {
-            rate[i] += du * (f1[i] - f0[i]);
-        }
-    }
-    rate
-}
-
-/// The model evaluated at (x, u) ± ε d, and ε (the generated
+/// The rows `wanted` along `d` of [`UNKNOWNS`](super::vars::UNKNOWNS):
+/// the state derivatives' exact, the computed outputs' by central
+/// differences of the model evaluated at (x, u) ± ε d (ε: the generated
 /// `Direction::difference_step`).
-fn output_differences(v: &Variables, d: &Direction) -> (Evaluated, Evaluated, f64) {
-    let u0 = v.inputs.to_array();
+pub(super) fn rows(v: &Variables, d: &Direction, wanted: &Wanted) -> [f64; N_UNKNOWNS] {
+    let mut rows = [0.0; N_UNKNOWNS];
+    if wanted.any_derivative() {
+        rows[..N_STATES].copy_from_slice(&rate_along(v, d));
+    }
+    let (u0, gain) = (v.inputs.to_array(), v.params.sensor_gain);
     let eps = d.difference_step(&u0, RELATIVE_STEP);
     let at = |s: f64| {
         let mut w = v.clone();
         let (x, u) = d.displaced(&v.x, &u0, s * eps);
         (w.x, w.inputs) = (x, Inputs::from_array(u));
-        w.evaluate()
+        w.evaluate().out
     };
-    (at(1.0), at(-1.0), eps)
+    let mut sides = None;
+    for (r, c) in wanted.computed() {
+        let (ahead, behind) = sides.get_or_insert_with(|| (at(1.0), at(-1.0)));
+        rows[r] = (get_output(c, ahead, gain) - get_output(c, behind, gain)) / (2.0 * eps);
+    }
+    rows
+}
+
+/// (∂f/∂x) dx + (∂f/∂u) du in the FMU's state order (the other
+/// formulation's states have none).
+fn rate_along(v: &Variables, d: &Direction) -> [f64; N_STATES] {
+    let (p, f, map) = (v.params(), v.formulated(), v.params.formulation.state_map());
+    let (j, dx) = (f.jacobian(&p), map.gather(&d.dx));
+    let mut rate: [f64; 9] = std::array::from_fn(|r| (0..9).map(|c| j[r][c] * dx[c]).sum());
+    let (per_f_s, per_shift) = f.frequency_and_shift_rates(&p);
+    let exact = [(input::f_s, per_f_s), (input::phase_shift, Some(per_shift))];
+    let (f0, u0) = (f.outputs(&p).dx, v.inputs.to_array());
+    for (k, &du) in d.du.iter().enumerate().filter(|(_, du)| **du != 0.0) {
+        let column = match exact.iter().find(|(slot, _)| *slot == k) {
+            Some((_, Some(column))) => *column,
+            _ => {
+                // affine in this input: the difference over a unit step
+                let mut shifted = v.clone();
+                let mut u = u0;
+                u[k] += 1.0;
+                shifted.inputs = Inputs::from_array(u);
+                let f1 = shifted.formulated().outputs(&shifted.params()).dx;
+                std::array::from_fn(|r| f1[r] - f0[r])
+            }
+        };
+        (0..9).for_each(|r| rate[r] += du * column[r]);
+    }
+    map.spread(&rate)
 }

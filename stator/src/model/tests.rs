@@ -4,7 +4,7 @@
 //! events and the FMU state.
 use fmi2_shell::{Causality, Experiment, Instance, Interface, Logger, Model, VarType};
 
-use super::vars::{state, Var, N_STATES};
+use super::vars::{state, Var, ENV, N_STATES};
 use super::*;
 use crate::envelope;
 
@@ -167,7 +167,7 @@ fn ledger(mut m: UsmStator, h: f64, n: usize) -> (f64, f64) {
         m.set(Var::f_s, Value::Real(44.9e3 + 20.0 * s));
         m.do_step(m.time(), h, &Logger::disabled()).unwrap();
     }
-    let e: Vec<f64> = super::variables::ENERGIES
+    let e: Vec<f64> = super::vars::INTEGRALS
         .iter()
         .map(|v| real(&mut m, *v))
         .collect();
@@ -175,7 +175,7 @@ fn ledger(mut m: UsmStator, h: f64, n: usize) -> (f64, f64) {
     let rest = e[1] + e[2] + e[3] + e[4] + stored - e[6];
     assert!(e[..5].iter().all(|x| *x != 0.0), "{e:?}");
     // the envelope's E retunes with f_s; the instantaneous E never jumps
-    let envelope = m.vars.formulation() == Formulation::Envelope;
+    let envelope = m.vars.params.formulation == Formulation::Envelope;
     assert_eq!(e[5] != 0.0, envelope, "{e:?}");
     assert_eq!(e[6] != 0.0, envelope, "{e:?}");
     ((e[0] - rest) / e[0], e[0])
@@ -220,7 +220,7 @@ fn the_ledger_closes_while_k_drift_and_v_ratio2_move() {
             m.set(Var::V_ratio2, Value::Real(1.0 - 0.01 * s.min(20.0)));
             m.do_step(m.time(), h, &Logger::disabled()).unwrap();
         }
-        let e: Vec<f64> = super::variables::ENERGIES
+        let e: Vec<f64> = super::vars::INTEGRALS
             .iter()
             .map(|v| real(&mut m, *v))
             .collect();
@@ -271,7 +271,7 @@ fn next_switch_is_the_earlier_phase_crossing() {
     let expect = (std::f64::consts::PI - 0.1 - std::f64::consts::FRAC_PI_2)
         / (2.0 * std::f64::consts::PI * f);
     assert!((t - expect).abs() < 1e-18, "{t} vs {expect}");
-    assert_eq!(m.vars.level, [1.0, 1.0]);
+    assert_eq!(m.vars.own.level, [1.0, 1.0]);
     assert_eq!(model(1, 2).new_discrete_states(), None);
     assert_eq!(model(2, 1).new_discrete_states(), None);
 }
@@ -336,6 +336,45 @@ fn serialised_state_continues_bit_for_bit() {
     assert!(format!("{err:?}").contains("levels"), "{err:?}");
 }
 
+/// A state serialised before the generated record (the hand-written
+/// `Variables`: params, inputs, start_x, x, time, level, energy, e_end)
+/// reads back field for field, and the record writes the same fields.
+#[test]
+fn a_state_of_the_hand_written_variables_reads_back() {
+    #[derive(serde::Serialize)]
+    struct Before {
+        params: vars::Parameters,
+        inputs: Inputs,
+        start_x: [f64; N_STATES],
+        x: [f64; N_STATES],
+        time: f64,
+        level: [f64; 2],
+        energy: [f64; 7],
+        e_end: Option<f64>,
+    }
+    let mut m = model(1, 1);
+    m.set(Var::inst_w1_dot, Value::Real(-0.0));
+    for n in 0..7 {
+        m.do_step(n as f64 * 3e-6, 3e-6, &Logger::disabled())
+            .unwrap();
+    }
+    let v = &m.vars;
+    let before = serde_json::json!({ "vars": Before {
+        params: v.params,
+        inputs: v.inputs,
+        start_x: v.start_x,
+        x: v.x,
+        time: v.time,
+        level: v.own.level,
+        energy: v.energy,
+        e_end: v.own.e_end,
+    }});
+    let back: UsmStator = serde_json::from_value(before.clone()).unwrap();
+    assert_eq!(back.vars, m.vars);
+    assert_eq!(serde_json::to_value(&m).unwrap(), before);
+    assert!(m.vars.own.e_end.is_some() && m.vars.energy[0] != 0.0);
+}
+
 /// The envelope's contact force turns with the mode within a step: a
 /// linear load fed back through its coefficients every 0.2 ms converges to
 /// the closed-form steady state of that load (an explicitly held force
@@ -354,7 +393,7 @@ fn envelope_linear_load_reaches_the_closed_form_steady_state() {
         .into_iter()
         .enumerate()
         {
-            let w_hat = envelope::modal_amplitudes(&m.vars.env_x()).w_hat[q];
+            let w_hat = envelope::modal_amplitudes(&ENV.gather(&m.vars.x)).w_hat[q];
             m.set(s, Value::Real(-k_c * w_hat));
             m.set(c, Value::Real(-d_c * omega * w_hat));
         }
@@ -362,7 +401,7 @@ fn envelope_linear_load_reaches_the_closed_form_steady_state() {
     }
     let p = m.vars.params();
     let x = envelope::steady_state_linear_load(&p, &m.vars.inputs.drive(), k_c, d_c, 0.0);
-    let xe = m.vars.env_x();
+    let xe = ENV.gather(&m.vars.x);
     for k in 0..8 {
         assert!(
             (xe[k] - x[k]).abs() < 1e-9 * 2e-6,
@@ -398,4 +437,20 @@ fn envelope_transition_cache_is_derived_data() {
     }
     assert_eq!(a.vars, b.vars);
     assert!(a.vars.x.iter().any(|x| *x != 0.0));
+}
+
+#[test]
+fn the_limits_at_the_defaults() {
+    let mut m = UsmStator::from_start_values();
+    let h = m.explicit_step_limit().unwrap();
+    println!("USMStator forward Euler limit, instantaneous: {h:e} s");
+    // the lower of the two coupled resonances, -876 +- 264 470i 1/s
+    // (42.1 kHz; the upper, -1 560 +- 290 337i, allows 3.7e-8 s)
+    assert!((2.50e-8..2.51e-8).contains(&h), "{h:e}");
+    m.set(Var::formulation, Value::Integer(2));
+    let h = m.explicit_step_limit().unwrap();
+    println!("USMStator forward Euler limit, envelope: {h:e} s");
+    // the envelope's pair -821 +- 17 684i 1/s (the lower resonance seen
+    // from the carrier, 2.8 kHz away): 2 * 821 / |lambda|^2
+    assert!((5.23e-6..5.25e-6).contains(&h), "{h:e}");
 }

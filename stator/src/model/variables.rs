@@ -1,31 +1,23 @@
-//! USMStator's variables mapped onto the stator physics: parameters,
-//! inputs, the union state vector of both formulations, and what they
-//! compute. The exhaustive matches over [`Var`] keep modelDescription.xml
-//! and the code together.
+//! USMStator's variables (the generated record and the model's own
+//! fields) mapped onto the stator physics: the union state vector onto
+//! either formulation's (`INST`, `ENV`, generated from build.rs), and what
+//! they compute.
 #![forbid(unsafe_code)]
-use fmi2_shell::{StateMap, Value};
 use serde::{Deserialize, Serialize};
 
-use super::vars::{state, Computed, OwnOfOutputs, Var, N_STATES};
+use super::vars::{state, Computed, OwnOfOutputs, Record, Var, ENV, INST, INTEGRALS, N_STATES};
 pub use super::vars::{Formulation, Inputs, Parameters};
 use crate::envelope::{self, Coefficients};
 use crate::formulated::Formulated;
 use crate::instantaneous as inst;
-use crate::ledger;
 pub use crate::outputs::Outputs;
-use crate::params::{StatorParams, Waveform};
+use crate::params::StatorParams;
 use crate::switching;
 
-/// The FMU states of either formulation in its physics' order
-/// ([`inst`]'s: per phase i, u_C, w, ẇ, then θ; [`envelope`]'s: per phase
-/// Q_s, Q_c, W_s, W_c, then θ), generated from build.rs.
-pub use super::vars::{ENV, INST};
-
-/// The integrated energies: the XML's integrals (outputs without
-/// dependencies), in the order of [`ledger::Energies`].
-pub use super::vars::INTEGRALS as ENERGIES;
+// The description's integrals (outputs without dependencies) in the order
+// of the physics' ledger (`crate::ledger::Energies`).
 const _: () = assert!(matches!(
-    ENERGIES,
+    INTEGRALS,
     [
         Var::E_in,
         Var::E_copper,
@@ -36,30 +28,6 @@ const _: () = assert!(matches!(
         Var::E_retune,
     ]
 ));
-/// Index of the retuning jumps in [`ledger::Energies`].
-pub const RETUNE: usize = 6;
-
-impl Inputs {
-    /// Instantaneous modal forces F_d1, F_d2 (formulation 1).
-    pub fn f_d(&self) -> [f64; 2] {
-        [self.f_d1, self.f_d2]
-    }
-    pub fn instantaneous(&self) -> inst::Inputs {
-        inst::Inputs {
-            drive: self.drive(),
-            f_d: self.f_d(),
-        }
-    }
-    pub fn envelope(&self) -> envelope::Inputs {
-        envelope::Inputs {
-            drive: self.drive(),
-            coeffs: Coefficients {
-                f_sin: [self.f_d1_sin, self.f_d2_sin],
-                f_cos: [self.f_d1_cos, self.f_d2_cos],
-            },
-        }
-    }
-}
 
 /// What the physics shows at one (t, x) ([`Outputs`]), with the state's
 /// rate in the FMU's order (0 for the other formulation's states).
@@ -69,48 +37,24 @@ pub struct Evaluated {
     pub dx: [f64; N_STATES],
 }
 
-/// Parameters, inputs, states and time of one instance.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Variables {
-    pub params: Parameters,
-    pub inputs: Inputs,
-    /// States as the importer gave them before initialisation.
-    pub start_x: [f64; N_STATES],
-    /// Current states, indexed with `vars::state`.
-    pub x: [f64; N_STATES],
-    pub time: f64,
+/// The model's own fields beside the generated record (`vars::Record`:
+/// parameters, inputs, start values, states, time, the energies E_in …
+/// E_retune, integrated by the Co-Simulation steps only, [`crate::ledger`]).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Own {
     /// Square-wave level (+1 or −1) of each phase: discrete states, moved
     /// only at switching instants (events in Model Exchange, the exact
     /// propagation's split points in Co-Simulation).
     pub level: [f64; 2],
-    /// E_in, E_copper, E_dielectric, E_damping, E_contact,
-    /// E_contact_envelope, E_retune since initialisation (J): integrated by
-    /// the Co-Simulation steps ([`crate::ledger`]), not in Model Exchange.
-    pub energy: ledger::Energies,
     /// E at the end of the last Co-Simulation step or at initialisation
     /// (None before): a step that starts elsewhere adds the jump to E_retune.
     pub e_end: Option<f64>,
 }
 
-impl Variables {
-    /// Every variable at its start value from modelDescription.xml.
-    pub fn from_start_values() -> Self {
-        let start = |v: Var| v.info().start.unwrap_or(0.0);
-        let x = super::vars::STATES.map(start);
-        let mut v = Variables {
-            params: Parameters::from_start_values(),
-            inputs: Inputs::from_start_values(),
-            start_x: x,
-            x,
-            time: 0.0,
-            level: [1.0; 2],
-            energy: ENERGIES.map(start),
-            e_end: None,
-        };
-        v.update_levels();
-        v
-    }
+/// One instance's variables: the generated record and [`Own`].
+pub type Variables = Record<Own>;
 
+impl Variables {
     /// The stator of these parameters and inputs: the generated per-phase
     /// family onto [`StatorParams::drifted`] (k_i (1 + k_drift)), the
     /// mapping USMDrive shares.
@@ -119,116 +63,50 @@ impl Variables {
         StatorParams::drifted(p.phase(), p.waveform.into(), self.inputs.k_drift)
     }
 
-    /// The inverter's waveform.
-    pub fn waveform(&self) -> Waveform {
-        self.params.waveform.into()
-    }
-
-    /// The formulation.
-    pub fn formulation(&self) -> Formulation {
-        self.params.formulation
-    }
-
-    /// The FMU state of each entry of the chosen formulation's physics
-    /// state vector ([`inst`]'s or [`envelope`]'s order).
-    pub fn state_map(&self) -> &'static StateMap<9> {
-        self.formulation().state_map()
-    }
-
-    /// The envelope model's state vector.
-    pub fn env_x(&self) -> [f64; 9] {
-        ENV.gather(&self.x)
-    }
-
-    /// Whether the instantaneous square wave switches (the only discrete
-    /// behaviour of the model).
-    pub fn switches(&self) -> bool {
-        self.formulation() == Formulation::Instantaneous && self.waveform() == Waveform::Square
-    }
-
     /// The square-wave levels for the current θ ([`switching::levels`]).
     pub fn update_levels(&mut self) {
-        self.level = switching::levels(&self.inputs.drive(), self.x[state::theta]);
+        self.own.level = switching::levels(&self.inputs.drive(), self.x[state::theta]);
     }
 
-    /// Time of the next switching instant of either phase.
-    pub fn next_switch_time(&self) -> f64 {
-        switching::next_instant(&self.inputs.drive(), self.x[state::theta], self.time)
-    }
-
-    /// The switching instants of either phase after the current time and
-    /// before `t_end`, in increasing order (none without switching).
-    pub fn switching_instants(&self, t_end: f64) -> Vec<f64> {
-        if !self.switches() {
-            return Vec::new();
-        }
-        switching::instants(&self.inputs.drive(), self.x[state::theta], self.time, t_end)
-    }
-
-    /// The chosen formulation's state vector and inputs (the square
-    /// wave's levels with the instantaneous ones).
+    /// The chosen formulation's state vector (its generated state map,
+    /// [`INST`] or [`ENV`]) and inputs: the instantaneous modal forces
+    /// F_d1, F_d2 and the square wave's levels, or the envelope's contact
+    /// coefficients.
     pub fn formulated(&self) -> Formulated {
-        match self.formulation() {
+        let (u, drive) = (&self.inputs, self.inputs.drive());
+        match self.params.formulation {
             Formulation::Instantaneous => Formulated::Instantaneous {
                 x: INST.gather(&self.x),
-                inputs: self.inputs.instantaneous(),
-                level: self.level,
+                inputs: inst::Inputs {
+                    drive,
+                    f_d: [u.f_d1, u.f_d2],
+                },
+                level: self.own.level,
             },
             Formulation::Envelope => Formulated::Envelope {
                 x: ENV.gather(&self.x),
-                inputs: self.inputs.envelope(),
+                inputs: envelope::Inputs {
+                    drive,
+                    coeffs: Coefficients {
+                        f_sin: [u.f_d1_sin, u.f_d2_sin],
+                        f_cos: [u.f_d1_cos, u.f_d2_cos],
+                    },
+                },
             },
         }
     }
 
     /// Sets the states of `f`'s formulation to its state vector.
     pub fn set_formulated(&mut self, f: &Formulated) {
-        match f {
-            Formulated::Instantaneous { x, .. } => INST.scatter(&mut self.x, x),
-            Formulated::Envelope { x, .. } => ENV.scatter(&mut self.x, x),
-        }
-    }
-
-    /// The stored energy E alone (the E output without the rest of
-    /// [`Self::evaluate`]): what the retuning ledger compares.
-    pub fn stored_energy(&self) -> f64 {
-        self.formulated().stored_energy(&self.params())
+        let map = self.params.formulation.state_map();
+        map.scatter(&mut self.x, f.x());
     }
 
     /// Outputs and derivatives at the current time and states.
     pub fn evaluate(&self) -> Evaluated {
         let out = self.formulated().outputs(&self.params());
-        let dx = self.state_map().spread(&out.dx);
+        let dx = self.params.formulation.state_map().spread(&out.dx);
         Evaluated { out, dx }
-    }
-
-    /// The value of variable `v`; `e` holds what was computed at (time, x).
-    pub fn get(&self, v: Var, e: &Evaluated) -> Value {
-        if let Some(value) = self.params.get(v).or_else(|| self.inputs.get(v)) {
-            return value;
-        }
-        let standard = v.standard_value(self.time, &self.x, &e.dx, &self.energy);
-        // every variable is a parameter, an input, a standard one or computed
-        let computed = || {
-            v.computed()
-                .map(|c| get_output(c, &e.out, self.params.sensor_gain))
-        };
-        Value::Real(standard.or_else(computed).unwrap_or(f64::NAN))
-    }
-
-    /// Sets `v` to a checked `value`; which variables may be set in which
-    /// mode is the shell's business. A state's start value resets the
-    /// states; the current half period follows θ and the phase shift.
-    pub fn set(&mut self, v: Var, value: Value) {
-        if !self.params.set(v, value) && !self.inputs.set(v, value) {
-            if let Some(k) = v.state() {
-                self.start_x[k] = value.as_f64();
-                self.x = self.start_x;
-            }
-        }
-        if matches!(v, Var::phase_shift | Var::theta) {
-            self.update_levels();
-        }
     }
 }
 
