@@ -160,12 +160,17 @@ def test_fmi3_co_simulation_is_bit_identical_to_fmi2(paths):
         assert np.array_equal(r2[n], r3[n]), n
 
 
-def test_the_ledger_closes_in_co_simulation(drive):
+@pytest.mark.parametrize("formulation, tolerance, t_end, h", [
+    (2, 1e-6, T_END, 1e-3),
+    # formulation 1 (Gauss-Legendre collocation) at its equal-accuracy
+    # tolerance and at the default, 0.5 ms from rest
+    (1, 5e-3, 5e-4, 1e-4), (1, 1e-6, 5e-4, 1e-4)])
+def test_the_ledger_closes_in_co_simulation(drive, formulation, tolerance, t_end, h):
     """E_in + E_retune = every loss + load + layer/port + E_stored - E_stored(0)
-    over the start-up at 1 ms, to 1e-8 of the input; every term named."""
-    with drive.slave(tolerance=1e-6, **RATED) as inst:
+    over the start-up, to 1e-8 of the input; every term named."""
+    with drive.slave(tolerance=tolerance, formulation=formulation, **RATED) as inst:
         e0 = inst.get("E_stored")
-        inst.run(T_END, 1e-3, ["E_in"])
+        inst.run(t_end, h, ["E_in"])
         g = dict(zip(NAMES, inst.get(*NAMES)))
     inp = g["E_in"] + g["E_retune"]
     terms = (g["E_copper"] + g["E_dielectric"] + g["E_damping"] + g["E_t"] - g["E_m"] + g["E_load"]
