@@ -316,12 +316,12 @@ pub trait Model:
     /// The states, their start values and the integrals of this FMU state
     /// in `interface`, for the shell's generic checks from the description
     /// ([`state_check`]), which run before [`validate`](Self::validate).
-    /// The default: those of the [`record`](Self::record), its integrals
-    /// integrated in Co-Simulation only ([`record::co_simulation_view`]);
+    /// The default: those of the [`record`](Self::record), integrated where
+    /// the description's model integrates them
+    /// ([`InstanceRecord::state_view_in`]);
     /// `None` without a record: the model checks them itself.
     fn state_view(&self, interface: Interface) -> Option<StateView<'_>> {
-        self.record()
-            .map(|r| record::co_simulation_view(r, interface))
+        self.record().map(|r| r.state_view_in(interface))
     }
 
     /// The model's part of the one validation of an FMU state that
@@ -369,15 +369,27 @@ pub trait Model:
     /// fmi2SetRealInputDerivatives: the `order`-th time derivative of the
     /// continuous Real input `v` at the beginning of the communication
     /// step. The shell has checked `v`, the order (1 to
-    /// `MAX_INPUT_DERIVATIVE_ORDER`) and that `value` is finite.
-    fn set_input_derivative(&mut self, _v: Self::Var, _order: i32, _value: f64) {}
+    /// `MAX_INPUT_DERIVATIVE_ORDER`) and that `value` is finite. The
+    /// default: into the [`record`](Self::record_mut)'s input derivatives
+    /// at its time, then [`after_set`](Self::after_set) with
+    /// [`Described::InputDerivative`]; nothing without a record.
+    fn set_input_derivative(&mut self, v: Self::Var, order: i32, value: f64) {
+        let Some(record) = self.record_mut() else {
+            return;
+        };
+        if let Some(k) = record.set_input_derivative(v, order as usize, value) {
+            self.after_set(v, Described::InputDerivative(k));
+        }
+    }
 
     /// Co-Simulation: the continuous Real input `v` along its derivatives,
-    /// as the model will use it in the next step (None, the default: the
-    /// input is held). Before every step the shell checks its extreme
-    /// values over the step against the bounds ([`inputs::check_step`]).
-    fn input_polynomial(&self, _v: Self::Var) -> Option<inputs::Polynomial> {
-        None
+    /// as the model will use it in the next step (None: the input is
+    /// held). Before every step the shell checks its extreme values over
+    /// the step against the bounds ([`inputs::check_step`]). The default:
+    /// the [`record`](Self::record)'s ([`InstanceRecord::input_polynomial`]),
+    /// None without one.
+    fn input_polynomial(&self, v: Self::Var) -> Option<inputs::Polynomial> {
+        self.record().and_then(|r| r.input_polynomial(v))
     }
 
     /// fmi2GetRealOutputDerivatives: the `order`-th time derivative of the

@@ -27,6 +27,9 @@ pub enum Described {
     Input(usize),
     /// The start value of state k (the states reset to their starts).
     StateStart(usize),
+    /// A derivative of the input of slot k
+    /// ([`InstanceRecord::set_input_derivative`]).
+    InputDerivative(usize),
     /// Nothing: the variable is neither a parameter, an input nor a state.
     Other,
 }
@@ -49,6 +52,12 @@ pub trait InstanceRecord {
     /// the message).
     fn state_view(&self, integrating: bool, integrated_where: &'static str) -> StateView<'_>;
 
+    /// [`state_view`](Self::state_view), integrated where the description's
+    /// model integrates its integrals (in Co-Simulation, or also only
+    /// while a Boolean parameter says so: `fmi2_codegen::Build::integrated_when`):
+    /// the default of [`Model::state_view`](crate::Model::state_view).
+    fn state_view_in(&self, interface: Interface) -> StateView<'_>;
+
     /// The value of `v` if it is a parameter or an input (their fields).
     fn held_value(&self, v: Self::Var) -> Option<Value>;
 
@@ -58,20 +67,20 @@ pub trait InstanceRecord {
     /// before the model's own [`validate`](crate::Model::validate).
     fn check_input_rates(&self, interface: Interface) -> Result<(), String>;
 
+    /// fmi2SetRealInputDerivatives of the input `v` into the record's
+    /// input derivatives at its time ([`crate::InputRates::set`]): its
+    /// slot, or None if the record holds none.
+    fn set_input_derivative(&mut self, v: Self::Var, order: usize, value: f64) -> Option<usize>;
+
+    /// The input `v` along its derivatives over the next step (None: held,
+    /// or no input).
+    fn input_polynomial(&self, v: Self::Var) -> Option<crate::Polynomial>;
+
     /// Sets `v` to a checked `value` where the description places it in
     /// the record: a parameter's or an input's field (an input's
     /// derivatives dropped), or a state's start value (the states reset to
     /// their starts); what it set.
     fn set_described(&mut self, v: Self::Var, value: Value) -> Described;
-}
-
-/// The view of a record whose integrals are integrated in Co-Simulation
-/// only: the default of [`Model::state_view`](crate::Model::state_view).
-pub fn co_simulation_view<R: InstanceRecord + ?Sized>(
-    record: &R,
-    interface: Interface,
-) -> StateView<'_> {
-    record.state_view(interface == Interface::CoSimulation, "in Co-Simulation")
 }
 
 /// Inside `impl fmi2_shell::Model for M { ... }`: the accessors of the

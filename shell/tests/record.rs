@@ -170,3 +170,22 @@ fn the_model_defaults_stand_on_the_record() {
     }
     assert_eq!(vars::N_INTEGRALS, 0);
 }
+
+#[test]
+fn the_input_derivatives_go_into_the_record_at_its_time() {
+    let mut m = Dahlquist::from_start_values();
+    Model::set(&mut m, Var::u, Value::Real(1.0));
+    *m.state_mut().time = 0.5;
+    let held = m.input_polynomial(Var::u).expect("an input");
+    assert_eq!((held.u, held.d), (1.0, [0.0; 2]), "held");
+    m.set_input_derivative(Var::u, 1, 4.0);
+    assert_eq!((m.vars.rates.d, m.vars.rates.t_ref), ([[4.0, 0.0]], [0.5]));
+    let p = m.input_polynomial(Var::u).expect("along its derivative");
+    assert_eq!((p.u, p.d, p.t_ref), (1.0, [4.0, 0.0], 0.5));
+    assert_eq!(p.value(1.0), 3.0);
+    assert_eq!(m.input_polynomial(Var::lambda), None, "no input");
+    // a new value drops it again
+    Model::set(&mut m, Var::u, Value::Real(2.0));
+    let held = m.input_polynomial(Var::u).expect("an input");
+    assert_eq!((held.u, held.d), (2.0, [0.0; 2]));
+}

@@ -4,14 +4,23 @@ use std::fmt::Write as _;
 
 use crate::{Description, Variable};
 
-/// The whole generated file.
+/// The whole generated file of a description whose integrals are
+/// integrated in Co-Simulation (what [`crate::Build`] adds aside).
 pub fn emit(d: &Description) -> String {
+    emit_with(d, None)
+}
+
+/// [`emit`], the integrals integrated in Co-Simulation only where the
+/// Boolean parameter `integrated_when` is true, if given
+/// ([`crate::Build::integrated_when`], checked by the caller).
+pub fn emit_with(d: &Description, integrated_when: Option<&str>) -> String {
     let mut c = String::new();
     header(&mut c, d);
     var_enum(&mut c, d);
     states(&mut c, d);
     table(&mut c, d);
     crate::emit_typed::emit_typed(&mut c, d);
+    crate::emit_record::emit_record(&mut c, d, integrated_when);
     c
 }
 

@@ -11,21 +11,55 @@
 //! `Model` trait's defaults stand.
 use std::fmt::Write as _;
 
-use crate::Description;
+use crate::{Causality, Description, VarType};
 
-/// `Record<O>` with its methods and its `fmi2_shell::InstanceRecord`.
-pub fn emit_record(c: &mut String, d: &Description) {
+/// That `name` of [`crate::Build::integrated_when`] is a Boolean parameter.
+pub fn check_integrated_when(d: &Description, name: &str) -> Result<(), String> {
+    match d.variables.iter().find(|v| v.name == name) {
+        Some(v) if v.causality == Causality::Parameter && v.ty == VarType::Boolean => Ok(()),
+        _ => Err(format!(
+            "integrated_when: {name} is no Boolean parameter of the description"
+        )),
+    }
+}
+
+/// Where the record's integrals are integrated: (the condition's code, the
+/// words of the shell's message).
+fn integrating(d: &Description, when: Option<&str>) -> (String, String) {
+    let cs = "interface == fmi2_shell::Interface::CoSimulation";
+    match when.and_then(|n| d.variables.iter().find(|v| v.name == n)) {
+        Some(v) => (
+            format!("{cs} && self.params.{}", v.field()),
+            format!("in Co-Simulation with {} = true", v.name),
+        ),
+        None => (cs.to_string(), "in Co-Simulation".to_string()),
+    }
+}
+
+/// `Record<O>` with its methods and its `fmi2_shell::InstanceRecord`; its
+/// integrals integrated in Co-Simulation where `integrated_when` (a Boolean
+/// parameter, checked) is true, if given.
+pub fn emit_record(c: &mut String, d: &Description, integrated_when: Option<&str>) {
+    let (integrating, integrated_where) = integrating(d, integrated_when);
     let rates = d.can_interpolate_inputs;
     let check = if rates {
         "self.rates.check_at(self.time, interface == fmi2_shell::Interface::CoSimulation, |k| INPUTS[k].info().name)"
     } else {
         "let _ = interface; Ok(())"
     };
+    let (set_rate, polynomial) = if rates {
+        (
+            "let k = Inputs::slot(v)?; self.rates.set(k, order, value, self.time); Some(k)",
+            "self.inputs.polynomial(&self.rates, v)",
+        )
+    } else {
+        ("let _ = (v, order, value); None", "let _ = v; None")
+    };
     let (field, start, reset, now) = if rates {
         (
             "    /// The input derivatives of Co-Simulation, by input slot (the shell's\n\
              \x20   /// policy, `fmi2_shell::inputs`).\n\
-             \x20   pub rates: fmi2_shell::InputRates<N_INPUTS>,\n",
+             \x20   pub rates: InputRates,\n",
             "rates: Default::default(), ",
             " if let Described::Input(k) = d { self.rates.reset(k); }",
             "self.inputs.at(&self.rates, self.time)",
@@ -33,6 +67,14 @@ pub fn emit_record(c: &mut String, d: &Description) {
     } else {
         ("", "", "", "self.inputs")
     };
+    if rates {
+        let _ = writeln!(
+            c,
+            "\n/// The input derivatives of Co-Simulation, by input slot (the shell's\n\
+             /// policy, `fmi2_shell::inputs`).\n\
+             pub type InputRates = fmi2_shell::InputRates<N_INPUTS>;"
+        );
+    }
     let _ = writeln!(
         c,
         "
@@ -89,6 +131,12 @@ impl<O> Record<O> {{
         fmi2_shell::StateView {{ x: &self.x, start: &self.start_x, integrals: &self.energy, integrating, integrated_where }}
     }}
 
+    /// The states, their start values and the integrals for the shell's
+    /// checks in `interface`, the integrals integrated {integrated_where}.
+    pub fn state_view_in(&self, interface: fmi2_shell::Interface) -> fmi2_shell::StateView<'_> {{
+        self.state_view({integrating}, {integrated_where:?})
+    }}
+
     /// The value of `v` if it is a parameter or an input: no evaluation.
     #[inline]
     pub fn held_value(&self, v: Var) -> Option<fmi2_shell::Value> {{ self.params.get(v).or_else(|| self.inputs.get(v)) }}
@@ -113,7 +161,10 @@ impl<O> fmi2_shell::InstanceRecord for Record<O> {{
     fn state_mut(&mut self) -> fmi2_shell::StateMut<'_> {{ fmi2_shell::StateMut {{ time: &mut self.time, x: &mut self.x }} }}
     fn state_view(&self, integrating: bool, integrated_where: &'static str) -> fmi2_shell::StateView<'_> {{ Record::state_view(self, integrating, integrated_where) }}
     fn held_value(&self, v: Var) -> Option<fmi2_shell::Value> {{ Record::held_value(self, v) }}
+    fn state_view_in(&self, interface: fmi2_shell::Interface) -> fmi2_shell::StateView<'_> {{ Record::state_view_in(self, interface) }}
     fn check_input_rates(&self, interface: fmi2_shell::Interface) -> Result<(), String> {{ {check} }}
+    fn set_input_derivative(&mut self, v: Var, order: usize, value: f64) -> Option<usize> {{ {set_rate} }}
+    fn input_polynomial(&self, v: Var) -> Option<fmi2_shell::Polynomial> {{ {polynomial} }}
     fn set_described(&mut self, v: Var, value: fmi2_shell::Value) -> Described {{ self.set(v, value) }}
 }}"
     );

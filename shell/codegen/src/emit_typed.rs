@@ -42,7 +42,6 @@ pub fn emit_typed(c: &mut String, d: &Description) {
     computed(c, d);
     standard_value(c, d);
     crate::emit_access::emit_access(c, d);
-    crate::emit_record::emit_record(c, d);
 }
 
 /// `Var::standard_value`: the value of every variable whose place the

@@ -156,6 +156,8 @@ pub struct Build {
     rules: Vec<emit_rules::Declared>,
     /// The declarations of [`Build::integral_rates`]: (method, array field).
     integral_rates: Vec<(String, String)>,
+    /// The Boolean parameter of [`Build::integrated_when`].
+    integrated_when: Option<String>,
 }
 
 impl Build {
@@ -291,12 +293,25 @@ impl Build {
         }
     }
 
+    /// The description's integrals are integrated (in Co-Simulation) only
+    /// while the Boolean parameter `name` is true (USMContact's
+    /// `integrate_energies`): the generated record's `state_view_in`, the
+    /// trait's default `state_view`, says so to the shell's checks.
+    pub fn integrated_when(mut self, name: &str) -> Self {
+        self.integrated_when = Some(name.into());
+        self
+    }
+
     /// parse → validate → emit with the mappings, from `xml` to `out`.
     pub fn generate_file(&self, xml: &Path, out: &Path) -> Result<(), String> {
         let text = std::fs::read_to_string(xml).map_err(|e| format!("{}: {e}", xml.display()))?;
         let d = parse(&text)?;
         validate(&d)?;
-        let mut code = emit(&d);
+        let when = self.integrated_when.as_deref();
+        if let Some(name) = when {
+            emit_record::check_integrated_when(&d, name)?;
+        }
+        let mut code = emit::emit_with(&d, when);
         for (method, ty) in &self.families {
             emit_mapped::emit_family(&mut code, &d, method, ty)?;
         }

@@ -172,18 +172,6 @@ impl fmi2_shell::Model for Dahlquist {
         Ok(())
     }
 
-    fn set_input_derivative(&mut self, v: Var, order: i32, value: f64) {
-        if let Some(k) = vars::Inputs::slot(v) {
-            let t = self.vars.time;
-            self.vars.rates.set(k, order as usize, value, t);
-        }
-    }
-
-    /// u along its derivative from the time it was set: u + u′ (t − t_ref).
-    fn input_polynomial(&self, v: Var) -> Option<fmi2_shell::Polynomial> {
-        self.vars.inputs.polynomial(&self.vars.rates, v)
-    }
-
     fn output_derivative(&mut self, _v: Var, _order: i32) -> Result<f64, String> {
         Ok(self.rate())
     }
