@@ -7,9 +7,10 @@
 //! and the excitation as the physics' `system::Mode` and `system::Source`;
 //! the computed outputs and locals as the fields of the physics'
 //! `system::Evaluated` (`Computed::of_evaluated`; the envelope's four, an
-//! `Option` there, P_m = M_R ω_R and speed_rpm the model's own); the rule
-//! that the period average needs the carrier (`vars::RULES`, checked by the
-//! shell).
+//! `Option` there, P_m = M_R ω_R and speed_rpm the model's own); the
+//! energies integrated in Co-Simulation only with `integrate_energies`
+//! (the record's `state_view_in`), and the rule that the period average
+//! needs the carrier (`vars::RULES`, checked by the shell).
 fn main() {
     let physics = |ty: &str| format!("usm_contact_physics::{ty}");
     fmi2_codegen::Build::new("modelDescription.xml")
@@ -31,6 +32,7 @@ fn main() {
         )
         .selector("contact_mode", &physics("system::Mode"))
         .selector("excitation", &physics("system::Source"))
+        .integrated_when("integrate_energies")
         .requires(
             ("contact_mode", "period_averaged"),
             ("excitation", "sinusoidal"),

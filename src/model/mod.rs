@@ -339,9 +339,12 @@ impl fmi2_shell::Model for UsmContact {
 
     /// After the record's set (an input's derivatives dropped, a state's
     /// start resetting the states): a new f_s re-anchors the carrier phase
-    /// at the next step.
-    fn after_set(&mut self, v: Var, _described: fmi2_shell::Described) {
-        self.vars.anchor_stale |= v == Var::f_s;
+    /// at the next step; an input derivative ends a steady-state hold.
+    fn after_set(&mut self, v: Var, described: fmi2_shell::Described) {
+        match described {
+            fmi2_shell::Described::InputDerivative(_) => self.steady_under = None,
+            _ => self.vars.anchor_stale |= v == Var::f_s,
+        }
         self.invalidate();
     }
 
@@ -468,19 +471,6 @@ impl fmi2_shell::Model for UsmContact {
     /// of w, ẇ over the step follows the carrier to O(h³).
     const MAX_INPUT_DERIVATIVE_ORDER: i32 = 2;
 
-    fn set_input_derivative(&mut self, v: Var, order: i32, value: f64) {
-        if let Some(k) = Inputs::slot(v) {
-            let t = self.vars.time;
-            self.vars.rates.set(k, order as usize, value, t);
-            self.steady_under = None;
-            self.invalidate();
-        }
-    }
-
-    fn input_polynomial(&self, v: Var) -> Option<fmi2_shell::Polynomial> {
-        self.vars.inputs.polynomial(&self.vars.rates, v)
-    }
-
     fn output_derivative(&mut self, v: Var, order: i32) -> Result<f64, String> {
         self.output_rate(v, order)
     }
@@ -511,15 +501,6 @@ impl fmi2_shell::Model for UsmContact {
                 .any(|&u| is_envelope(u) && wanted.contains(u));
             v.directional(d, envelope)
         })
-    }
-
-    /// The states, their start values and the energies (the XML's
-    /// integrals), integrated in Co-Simulation when `integrate_energies`.
-    fn state_view(&self, interface: Interface) -> Option<fmi2_shell::StateView<'_>> {
-        let integrating =
-            interface == Interface::CoSimulation && self.vars.params.integrate_energies;
-        let integrated_where = "in Co-Simulation with integrate_energies = true";
-        Some(self.vars.state_view(integrating, integrated_where))
     }
 
     /// Checks every field of a restored or deserialised state and their

@@ -5,7 +5,7 @@
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
-use super::vars::{input, state, OwnOfEvaluated, Var, N_INPUTS, N_STATES, STATE_NOMINALS};
+use super::vars::{input, state, OwnOfEvaluated, Var, N_STATES, STATE_NOMINALS};
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
 use crate::physics::system::{Drive, Mode, Source, System};
 use crate::physics::{
@@ -63,9 +63,7 @@ pub const PHASE_SPAN: f64 = 1_048_576.0;
 /// below any solver tolerance).
 pub const HOLD_ROUNDING: f64 = 1e-12;
 
-/// The input derivatives of Co-Simulation, by input slot (the shell's
-/// policy: [`fmi2_shell::inputs`]).
-pub type InputRates = fmi2_shell::InputRates<N_INPUTS>;
+pub use super::vars::InputRates;
 
 impl Inputs {
     /// Whether these inputs are `held` to rounding: each within
