@@ -127,7 +127,7 @@ mod steady_hold {
             i.model().steady_under.is_some(),
             "no steady state found in 40 ms"
         );
-        let exc = i.model().vars.sinusoidal();
+        let exc = i.model().vars.inputs.sinusoidal();
         let want = steady_state(
             &i.model().vars.params.contact(),
             &exc,
@@ -158,7 +158,7 @@ mod steady_hold {
             (x, steps)
         );
         assert_eq!(i.model().vars.time, 0.041);
-        let ws = i.model().vars.sinusoidal().omega_s();
+        let ws = i.model().vars.inputs.sinusoidal().omega_s();
         assert_eq!(i.model().vars.x[state::theta], ws * 0.041);
     }
 
@@ -170,7 +170,7 @@ mod steady_hold {
         for k in 40..80 {
             assert_eq!(i.do_step(f64::from(k) * 1e-3, 1e-3), Ok(()));
         }
-        let exc = i.model().vars.sinusoidal();
+        let exc = i.model().vars.inputs.sinusoidal();
         let want = steady_state(
             &i.model().vars.params.contact(),
             &exc,

@@ -1,16 +1,13 @@
-//! The model's part of the one validation of an FMU state (the shell's
-//! `Instance::validate`, shared by fmi2SetFMUstate and
-//! fmi2DeSerializeFMUstate): every field of [`UsmContact`] in its range and
-//! consistent with the others, the mode and the experiment, or a message
-//! naming the first field that fails, its value and the rule. The shell has
-//! checked the identity, the mode against the interface, the experiment, the
-//! time, every parameter and input through the setters' checks, and from the
-//! description the states, their start values and the energies
-//! ([`UsmContact::state_view`](fmi2_shell::Model::state_view): finite, at
-//! their starts in Instantiated, θ's start 0; E_n, E_t, E_m, E_load finite
-//! and 0 where nothing integrates them). Each energy is a work that takes
-//! either sign (E_n is about -1e-16 J at a held ideal-wave stall, E_m and
-//! E_load negative under a driving load), so none has a declared bound.
+//! USMContact's own rules of an FMU state (fmi2SetFMUstate and
+//! fmi2DeSerializeFMUstate), after the shell's generic half (the identity,
+//! mode, experiment, time, parameters and inputs, build.rs's rules, and the
+//! record's states, start values, energies and input derivatives:
+//! docs/architecture.md, "FMU state and serialisation"): the solver, the
+//! carrier anchor and θ's reach, the law's refusals, the initialisation
+//! flag and the steady hold, the first that fails named with its value and
+//! rule. No energy has a declared bound:
+//! each is a work of either sign (E_n about -1e-16 J at a held ideal-wave
+//! stall, E_m and E_load negative under a driving load).
 #![forbid(unsafe_code)]
 use fmi2_shell::cosim;
 use fmi2_shell::state_check::before_initialisation;

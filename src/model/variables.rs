@@ -24,17 +24,6 @@ type AverageArgs = (Law, ContactParams, Sinusoidal, f64, f64);
 pub type AverageMemo =
     fmi2_shell::memo::Slot<AverageArgs, Result<CompliantAveraged, physics::PhysicsError>>;
 
-/// [`physics::law::period_average_with`] of `args`, from `memo` if it
-/// holds them; its error named with the parameters (`law.rs`).
-fn memo_average(memo: &mut AverageMemo, args: AverageArgs) -> Result<CompliantAveraged, String> {
-    let (law, p, exc, w_r, omega_r) = args;
-    fmi2_shell::memo::cached_ref(memo, args, || {
-        physics::law::period_average_with(&law, &p, &exc, w_r, omega_r)
-    })
-    .clone()
-    .map_err(|e| super::law::law_error(&e))
-}
-
 /// The rotor's states (9), (10): the first three of the state vector, and
 /// all the Co-Simulation solver integrates (the carrier phase θ, the 4th,
 /// is integrated in closed form beside it).
@@ -111,11 +100,6 @@ pub struct CarrierAnchor {
 }
 
 impl Variables {
-    /// The sinusoidal excitation of the inputs as set.
-    pub fn sinusoidal(&self) -> Sinusoidal {
-        self.inputs.sinusoidal()
-    }
-
     /// The contact mode and the excitation the parameters select.
     pub fn mode_and_source(&self) -> (Mode, Source) {
         let p = &self.params;
@@ -200,14 +184,7 @@ impl Variables {
             return Ok(Envelope::default());
         }
         let i = self.inputs_now();
-        let args = (
-            self.law(),
-            self.params.contact(),
-            i.sinusoidal(),
-            self.x[state::w_R],
-            self.x[state::omega_R],
-        );
-        Ok(memo_average(memo, args)?.avg.envelope(i.phi_m))
+        Ok(self.average(memo, &i)?.avg.envelope(i.phi_m))
     }
 
     /// Outputs, diagnostics and derivatives at the current time and states.
@@ -221,20 +198,34 @@ impl Variables {
     /// always answers.
     pub fn evaluate_memo(&self, memo: &mut AverageMemo) -> Result<Evaluated, String> {
         self.check_law_now()?;
-        let (x, i) = (&self.x, self.inputs_now());
+        let i = self.inputs_now();
         let averaged = match self.params.contact_mode {
             ContactMode::Instantaneous => None,
-            ContactMode::PeriodAveraged => {
-                let args = (self.law(), self.params.contact(), i.sinusoidal());
-                Some(memo_average(
-                    memo,
-                    (args.0, args.1, args.2, x[state::w_R], x[state::omega_R]),
-                )?)
-            }
+            ContactMode::PeriodAveraged => Some(self.average(memo, &i)?),
         };
         self.system()
-            .evaluate(&i.drive(), x, averaged)
+            .evaluate(&i.drive(), &self.x, averaged)
             .map_err(|e| super::law::law_error(&e))
+    }
+
+    /// [`physics::law::period_average_with`] under the inputs `i` at the
+    /// states now, from `memo` if it holds its arguments; its error named
+    /// with the parameters (`law.rs`).
+    fn average(&self, memo: &mut AverageMemo, i: &Inputs) -> Result<CompliantAveraged, String> {
+        let (w_r, omega_r) = (self.x[state::w_R], self.x[state::omega_R]);
+        let args = (
+            self.law(),
+            self.params.contact(),
+            i.sinusoidal(),
+            w_r,
+            omega_r,
+        );
+        let (law, p, exc, ..) = args;
+        fmi2_shell::memo::cached_ref(memo, args, || {
+            physics::law::period_average_with(&law, &p, &exc, w_r, omega_r)
+        })
+        .clone()
+        .map_err(|e| super::law::law_error(&e))
     }
 
     /// The states at the end of initialisation: axial equilibrium for the
@@ -242,7 +233,7 @@ impl Variables {
     /// values; the carrier phase θ = ω_s t0, as if f_s had been held since t = 0.
     pub fn initial_state(&self) -> Result<[f64; N_STATES], String> {
         let mut x = self.start_x;
-        x[state::theta] = self.sinusoidal().omega_s() * self.time;
+        x[state::theta] = self.inputs.sinusoidal().omega_s() * self.time;
         if self.params.equilibrium_start {
             x[state::w_R] = (self.system().axial_equilibrium(&self.inputs.drive()))
                 .map_err(|e| format!("axial equilibrium for F_N = {} N: {e}", self.inputs.f_n))?;
