@@ -613,6 +613,8 @@ impl<M: Model> Instance<M> {
                 .check_input_rates(s.interface)
                 .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
         }
+        crate::rules::check_unstepped(&mut s.model, s.mode, s.interface)
+            .map_err(|m| bad(format!("{m} (mode {:?})", s.mode)))?;
         s.model.invalidate();
         s.model
             .validate(&s.experiment, s.mode, s.interface)
