@@ -189,3 +189,65 @@ fn the_input_derivatives_go_into_the_record_at_its_time() {
     let held = m.input_polynomial(Var::u).expect("an input");
     assert_eq!((held.u, held.d), (2.0, [0.0; 2]));
 }
+
+/// A model that is its record and nothing else: the trait's defaults alone.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+struct OnlyRecord {
+    vars: Record,
+}
+
+impl Model for OnlyRecord {
+    type Var = Var;
+    const DESCRIPTION: &'static fmi2_shell::ModelDescription = &vars::DESCRIPTION;
+    fmi2_shell::record_access!(vars);
+
+    fn from_start_values() -> Self {
+        OnlyRecord {
+            vars: Record::from_start_values(),
+        }
+    }
+
+    fn exit_initialization(
+        &mut self,
+        _exp: &fmi2_shell::Experiment,
+        _log: &fmi2_shell::Logger,
+    ) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn derivatives(&mut self, _dx: &mut [f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn do_step(&mut self, _t0: f64, _h: f64, _log: &fmi2_shell::Logger) -> fmi2_shell::CallResult {
+        Ok(())
+    }
+
+    fn validate(
+        &mut self,
+        _exp: &fmi2_shell::Experiment,
+        _mode: fmi2_shell::Mode,
+        _interface: Interface,
+    ) -> Result<(), String> {
+        Ok(())
+    }
+}
+
+#[test]
+fn the_default_getter_reads_the_record_and_names_what_it_does_not_hold() {
+    let mut m = OnlyRecord::from_start_values();
+    Model::set(&mut m, Var::lambda, Value::Real(-2.0));
+    Model::set(&mut m, Var::u, Value::Real(0.5));
+    assert_eq!(m.get(Var::lambda), Ok(Value::Real(-2.0)));
+    assert_eq!(m.get(Var::u), Ok(Value::Real(0.5)));
+    assert_eq!(
+        m.get(Var::y),
+        Err("y: the model computes no value for it".to_string())
+    );
+    // the default continuous states and time, through record_access!
+    m.set_time(0.25);
+    m.set_continuous_states(&[7.0]);
+    let mut x = [0.0];
+    m.continuous_states(&mut x).expect("states");
+    assert_eq!((m.vars.time, x, m.vars.start_x), (0.25, [7.0], [1.0]));
+}
