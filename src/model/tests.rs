@@ -20,6 +20,38 @@ mod instance {
         assert_eq!(Inst::deserialize(&bytes), Ok(i.snapshot()));
     }
 
+    /// The generated record writes the fields the hand-written `Variables`
+    /// wrote, in its order (the carrier anchor flattened where it stood):
+    /// a state serialised before the record was generated is the same
+    /// text, and reads back.
+    #[test]
+    fn the_variables_serialise_as_they_always_did() {
+        let i = instance();
+        let json = String::from_utf8(Inst::serialize(&i.snapshot()).unwrap_or_default())
+            .unwrap_or_default();
+        let vars = json.find("\"vars\":{").expect("vars");
+        let fields = [
+            "params",
+            "inputs",
+            "rates",
+            "anchor",
+            "anchor_stale",
+            "start_x",
+            "x",
+            "time",
+            "energy",
+            "solver",
+        ];
+        let at: Vec<usize> = fields
+            .iter()
+            .map(|f| vars + json[vars..].find(&format!("\"{f}\":")).expect(f))
+            .collect();
+        assert!(
+            at.windows(2).all(|w| w[0] < w[1]),
+            "{fields:?} at {at:?}: {json}"
+        );
+    }
+
     #[test]
     fn deserialising_refuses_garbage_and_impossible_values() {
         let i = instance();

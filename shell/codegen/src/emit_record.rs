@@ -61,7 +61,7 @@ pub fn emit_record(c: &mut String, d: &Description, integrated_when: Option<&str
              \x20   /// policy, `fmi2_shell::inputs`).\n\
              \x20   pub rates: InputRates,\n",
             "rates: Default::default(), ",
-            " if let Described::Input(k) = d { self.rates.reset(k); }",
+            "\n        if let Described::Input(k) = d { self.rates.reset(k); }",
             "self.inputs.at(&self.rates, self.time)",
         )
     } else {
