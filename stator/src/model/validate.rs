@@ -6,14 +6,11 @@
 //! inputs, and from the description the states and energies (`state_view`)
 //! and the losses' signs (`vars::RULES`).
 #![forbid(unsafe_code)]
+use fmi2_shell::rules::set_from_initialisation;
+use fmi2_shell::state_check::before_initialisation;
 use fmi2_shell::{Interface, Mode, Num};
 
 use super::variables::Variables;
-
-/// Before fmi2ExitInitializationMode: nothing has been integrated yet.
-fn before_initialisation(mode: Mode) -> bool {
-    matches!(mode, Mode::Instantiated | Mode::InitializationMode)
-}
 
 /// The square wave's levels: ±1, and, wherever the model updates them
 /// with θ (Co-Simulation after every step, any interface before
@@ -32,10 +29,8 @@ pub(super) fn check_levels(v: &Variables, mode: Mode, interface: Interface) -> R
     if at_theta.own.level != v.own.level
         && (interface == Interface::CoSimulation || before_initialisation(mode))
     {
-        let ([a1, a2], theta) = (
-            at_theta.own.level.map(Num),
-            Num(v.x[super::vars::state::theta]),
-        );
+        let [a1, a2] = at_theta.own.level.map(Num);
+        let theta = Num(v.x[super::vars::state::theta]);
         return Err(format!(
             "the square-wave levels = [{l1}, {l2}] are not those of theta = {theta} rad, [{a1}, {a2}] (in {mode:?} of {interface:?} they follow theta)"
         ));
@@ -43,18 +38,12 @@ pub(super) fn check_levels(v: &Variables, mode: Mode, interface: Interface) -> R
     Ok(())
 }
 
-/// The stored energy at the last step's end set from initialisation on
-/// (the losses' signs are the shell's rules, `vars::RULES`).
+/// The stored energy at the last step's end: finite, and set from
+/// initialisation on (the shell's standard rule; the losses' signs are
+/// the shell's rules too, `vars::RULES`).
 pub(super) fn check_e_end(v: &Variables, mode: Mode) -> Result<(), String> {
-    match v.own.e_end {
-        Some(e) if !e.is_finite() => Err(format!("e_end = {} J is not finite", Num(e))),
-        Some(e) if before_initialisation(mode) => Err(format!(
-            "e_end = {} J in {mode:?}: the stored energy at the last step's end is set from fmi2ExitInitializationMode on",
-            Num(e)
-        )),
-        None if !before_initialisation(mode) => Err(format!(
-            "e_end = None in {mode:?}: fmi2ExitInitializationMode sets the stored energy at the last step's end"
-        )),
-        _ => Ok(()),
+    if let Some(e) = v.own.e_end.filter(|e| !e.is_finite()) {
+        return Err(format!("e_end = {} J is not finite", Num(e)));
     }
+    set_from_initialisation("e_end", v.own.e_end.is_some(), mode)
 }
