@@ -1,6 +1,10 @@
-//! The FMU's variables mapped onto the physics: parameters, inputs, states,
-//! and what they compute. The exhaustive matches over [`Var`] are what keeps
-//! modelDescription.xml and the code from drifting apart.
+//! USMContact's variables: the generated instance record (`vars::Record`:
+//! parameters, inputs, their derivatives, states, time, energies) with the
+//! model's own field beside it, the carrier anchor; their mapping onto the
+//! physics' [`System`] and its evaluation with the period average's memo;
+//! the outputs the model computes itself. The exhaustive matches over
+//! [`Var`] are what keeps modelDescription.xml and the code from drifting
+//! apart.
 #![forbid(unsafe_code)]
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
