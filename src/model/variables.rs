@@ -167,7 +167,7 @@ impl Variables {
             return f64::NAN;
         };
         if super::is_envelope(v) {
-            let Ok(envelope) = w.envelope() else {
+            let Ok(envelope) = w.envelope_memo(&mut None) else {
                 return f64::NAN;
             };
             e.envelope = Some(envelope);
@@ -176,13 +176,9 @@ impl Variables {
     }
 
     /// The envelope of the modal forces at the current time and states
-    /// (sinusoidal excitation; zero with modal inputs, which have no carrier).
-    pub fn envelope(&self) -> Result<Envelope, String> {
-        self.envelope_memo(&mut None)
-    }
-
-    /// [`Self::envelope`], its period average taken from `memo` when that
-    /// holds the same arguments (a held steady state read step after step).
+    /// (sinusoidal excitation; zero with modal inputs, which have no
+    /// carrier), its period average taken from `memo` when that holds the
+    /// same arguments (a held steady state read step after step).
     pub fn envelope_memo(&self, memo: &mut AverageMemo) -> Result<Envelope, String> {
         if self.params.excitation != Excitation::Sinusoidal {
             return Ok(Envelope::default());
