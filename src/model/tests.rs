@@ -20,6 +20,38 @@ mod instance {
         assert_eq!(Inst::deserialize(&bytes), Ok(i.snapshot()));
     }
 
+    /// The generated record writes the fields the hand-written `Variables`
+    /// wrote, in its order (the carrier anchor flattened where it stood):
+    /// a state serialised before the record was generated is the same
+    /// text, and reads back.
+    #[test]
+    fn the_variables_serialise_as_they_always_did() {
+        let i = instance();
+        let json = String::from_utf8(Inst::serialize(&i.snapshot()).unwrap_or_default())
+            .unwrap_or_default();
+        let vars = json.find("\"vars\":{").expect("vars");
+        let fields = [
+            "params",
+            "inputs",
+            "rates",
+            "anchor",
+            "anchor_stale",
+            "start_x",
+            "x",
+            "time",
+            "energy",
+            "solver",
+        ];
+        let at: Vec<usize> = fields
+            .iter()
+            .map(|f| vars + json[vars..].find(&format!("\"{f}\":")).expect(f))
+            .collect();
+        assert!(
+            at.windows(2).all(|w| w[0] < w[1]),
+            "{fields:?} at {at:?}: {json}"
+        );
+    }
+
     #[test]
     fn deserialising_refuses_garbage_and_impossible_values() {
         let i = instance();
@@ -127,7 +159,7 @@ mod steady_hold {
             i.model().steady_under.is_some(),
             "no steady state found in 40 ms"
         );
-        let exc = i.model().vars.sinusoidal();
+        let exc = i.model().vars.inputs.sinusoidal();
         let want = steady_state(
             &i.model().vars.params.contact(),
             &exc,
@@ -158,7 +190,7 @@ mod steady_hold {
             (x, steps)
         );
         assert_eq!(i.model().vars.time, 0.041);
-        let ws = i.model().vars.sinusoidal().omega_s();
+        let ws = i.model().vars.inputs.sinusoidal().omega_s();
         assert_eq!(i.model().vars.x[state::theta], ws * 0.041);
     }
 
@@ -170,7 +202,7 @@ mod steady_hold {
         for k in 40..80 {
             assert_eq!(i.do_step(f64::from(k) * 1e-3, 1e-3), Ok(()));
         }
-        let exc = i.model().vars.sinusoidal();
+        let exc = i.model().vars.inputs.sinusoidal();
         let want = steady_state(
             &i.model().vars.params.contact(),
             &exc,
