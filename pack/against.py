@@ -173,6 +173,7 @@ def instructions(side, case, tmp):
 
 def main(rev, rounds=11, callgrind=True, keep=False, out=None):
     t_start = time.time()
+    head = head_rev()  # what is built now (the tree may move while the rounds run)
     env = dict(os.environ, CARGO_INCREMENTAL="0")
     with tempfile.TemporaryDirectory(prefix="usm-against-") as tmp:
         new = build_new(tmp, env)
@@ -187,12 +188,12 @@ def main(rev, rounds=11, callgrind=True, keep=False, out=None):
                       f"{r['ir_new']}", file=sys.stderr, flush=True)
         elif callgrind:
             print("pack/bench --against: no valgrind: instruction counts skipped", file=sys.stderr)
-    report(todo, results, rev, sha, rounds, out or os.path.join(ROOT, "out", "against.csv"),
-           time.time() - t_start)
+    report(todo, results, (rev, sha, head), rounds,
+           out or os.path.join(ROOT, "out", "against.csv"), time.time() - t_start)
 
 
-def report(todo, results, rev, sha, rounds, out, elapsed):
-    head = head_rev()
+def report(todo, results, revs, rounds, out, elapsed):
+    rev, sha, head = revs
     rows = []
     for model, key, case in todo:
         r = results[model, key]
@@ -226,8 +227,12 @@ def report(todo, results, rev, sha, rounds, out, elapsed):
 
 
 def head_rev():
+    """HEAD's short hash, "+" when the tree has changes not committed."""
+    def git(*args):
+        return subprocess.run(["git", *args], cwd=ROOT, check=True, capture_output=True,
+                              text=True).stdout.strip()
     try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=ROOT, check=True,
-                              capture_output=True, text=True).stdout.strip()
+        dirty = git("status", "--porcelain", "--untracked-files=no")
+        return git("rev-parse", "--short", "HEAD") + ("+" if dirty else "")
     except (OSError, subprocess.CalledProcessError):
         return "?"
