@@ -12,8 +12,8 @@ the same Co-Simulation cases through the C API, interleaved in one run.
    old binary and then once on the new one (a driver process each, old, new,
    old, new ...); a process repeats its case so that it runs >= 0.1 s;
    prints and writes (out/against.csv) the medians over the rounds and the
-   ratio new/old per case, with the first and third quartile of the per-round
-   ratios (the machine is shared: read the quartiles as the noise);
+   ratio new/old of the medians per case, with the median and the quartiles
+   of the per-round ratios (the machine is shared: read them as the noise);
 3. instructions: each case once per binary under valgrind --tool=callgrind,
    counting the driver's timed loop alone (--toggle-collect='*timed_loop*'),
    deterministic where the wall clock is not (skipped when valgrind is
@@ -152,7 +152,7 @@ def wall_rounds(todo, old, new, rounds):
         q = statistics.quantiles(ratios, n=4) if len(ratios) > 1 else [ratios[0]] * 3
         out[mk] = dict(old=statistics.median(w_old), new=statistics.median(w_new),
                        ratio=statistics.median(w_new) / statistics.median(w_old),
-                       q1=q[0], q3=q[2], per_process=inner[mk],
+                       paired=statistics.median(ratios), q1=q[0], q3=q[2], per_process=inner[mk],
                        same=reads[mk][0] == reads[mk][1], reads=reads[mk])
     return out
 
@@ -203,7 +203,8 @@ def report(todo, results, revs, rounds, out, elapsed):
         rows.append(dict(model=model, case=key, what=case.what, simulated_s=case.stop,
                          step_s=case.step, per_process=r["per_process"],
                          old_median_s=f"{r['old']:.6g}", new_median_s=f"{r['new']:.6g}",
-                         ratio=f"{r['ratio']:.3f}", ratio_q1=f"{r['q1']:.3f}",
+                         ratio=f"{r['ratio']:.3f}", paired=f"{r['paired']:.3f}",
+                         ratio_q1=f"{r['q1']:.3f}",
                          ratio_q3=f"{r['q3']:.3f}", ir_old=r.get("ir_old", ""),
                          ir_new=r.get("ir_new", ""),
                          ir_ratio=f"{r['ir_new'] / r['ir_old']:.4f}" if "ir_old" in r else "",
@@ -218,11 +219,14 @@ def report(todo, results, revs, rounds, out, elapsed):
     print(f"\nold = {rev} ({sha}), new = this tree ({head}); {rounds} interleaved rounds, "
           f"medians of the wall time of the timed loop; {os.cpu_count()} cores, load "
           f"{os.getloadavg()[0]:.1f}")
+    print("new/old: the ratio of the medians; paired: the median of the rounds' ratios "
+          "(q1-q3 their quartiles)")
     print(f"{'model':10s} {'case':22s} {'old s':>10s} {'new s':>10s} {'new/old':>7s} "
-          f"{'q1-q3':>11s} {'same':4s}  instructions old -> new (ratio, simulated)")
+          f"{'paired':>6s} {'q1-q3':>11s} {'same':4s}  instructions old -> new (ratio, simulated)")
     for r in rows:
         print(f"{r['model']:10s} {r['case']:22s} {r['old_median_s']:>10s} {r['new_median_s']:>10s} "
-              f"{r['ratio']:>7s} {r['ratio_q1'] + '-' + r['ratio_q3']:>11s} {r['same']:4s}  {r['ir']}")
+              f"{r['ratio']:>7s} {r['paired']:>6s} {r['ratio_q1'] + '-' + r['ratio_q3']:>11s} "
+              f"{r['same']:4s}  {r['ir']}")
     print(f"\nwritten: {os.path.relpath(out, ROOT)}; the command took {elapsed / 60:.1f} min")
 
 
