@@ -14,7 +14,6 @@ use serde::{Deserialize, Serialize};
 pub mod directional;
 pub mod law;
 pub mod rhs;
-mod stability;
 mod validate;
 pub mod variables;
 pub mod vars;
@@ -485,8 +484,17 @@ impl fmi2_shell::Model for UsmContact {
         self.output_rate(v, order)
     }
 
+    /// The forward Euler limit for Model Exchange importers (issue 23, item
+    /// 7; the shell warns with it): h* = min −2 Re λ / |λ|² over the
+    /// eigenvalues of the rotor's exact Jacobian of (9), (10) at the current
+    /// time, states and inputs (`Course::eigenvalues`: h* ≈ d_Z/k_c).
     fn explicit_step_limit(&mut self) -> Option<f64> {
-        self.forward_euler_limit()
+        self.refresh_initial_state().ok()?;
+        let v = &self.vars;
+        let law =
+            crate::physics::excitation::PhaseLaw::held(v.x[state::theta], v.time, v.inputs.f_s);
+        let eigenvalues = v.course(law).eigenvalues(v.time, &v.rotor_states())?;
+        fmi2_shell::stability::forward_euler_limit(eigenvalues)
     }
 
     /// The closed forms of [`Variables::directional`] (differences for the

@@ -595,3 +595,26 @@ mod variables {
         assert_eq!(m.x, m.start_x, "a state's start resets the states");
     }
 }
+
+mod stability {
+    use fmi2_shell::{Experiment, Logger, Model};
+
+    use super::UsmContact;
+
+    #[test]
+    fn the_limit_at_the_defaults_is_d_z_over_the_contact_stiffness() {
+        let mut m = UsmContact::from_start_values();
+        let exp = Experiment {
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+        };
+        m.enter_initialization(&exp).unwrap();
+        m.exit_initialization(&exp, &Logger::disabled()).unwrap();
+        let h = m.explicit_step_limit().unwrap();
+        println!("USMContact forward Euler limit at the defaults: {h:e} s");
+        // d_Z / k_c of tests/python/test_euler_stability.py: 4.65 us; the
+        // friction's coupling to omega_R moves it little
+        assert!((4.6e-6..4.7e-6).contains(&h), "{h:e}");
+    }
+}

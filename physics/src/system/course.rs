@@ -59,6 +59,22 @@ impl<C: DriveCourse> Course<C> {
     }
 }
 
+impl<C: DriveCourse> Course<C> {
+    /// The eigenvalues λ = (Re, Im) of the exact Jacobian
+    /// ∂(ẇ_R, ẅ_R, ω̇_R)/∂(w_R, ẇ_R, ω_R) of (9), (10) at (t, x), for an
+    /// explicit solver's stability limit h* = min −2 Re λ / |λ|² (θ̇ = ω_s
+    /// depends on no state: its eigenvalue is 0 and sets no limit). The
+    /// axial contact mode m_R s² + d_Z s + k_c decides it, k_c = −∂F_Rz/∂w_R:
+    /// h* ≈ d_Z/k_c, 4.65 µs at USMContact's defaults (F_N = 400 N); the
+    /// rotational mode alone would allow about 0.5 ms. `None` where the
+    /// Jacobian is not defined ([`Rhs::jacobian`]).
+    pub fn eigenvalues(&mut self, t: f64, x: &Rotor) -> Option<[(f64, f64); 3]> {
+        let j = self.jacobian(t, x)?.dfdx;
+        let l = nalgebra::Matrix3::from_fn(|r, c| j[r][c]).complex_eigenvalues();
+        Some(std::array::from_fn(|k| (l[k].re, l[k].im)))
+    }
+}
+
 impl<C: DriveCourse> Quadrature<3, 4> for Course<C> {
     #[inline]
     fn f_and_g(&mut self, t: f64, x: &Rotor) -> (Rotor, Powers) {
@@ -197,6 +213,52 @@ mod tests {
                 dfdt[r]
             );
         }
+    }
+
+    /// The eigenvalues against the Jacobian's invariants: their sum is its
+    /// trace, the sum of their pairwise products the sum of its principal
+    /// 2×2 minors, their product its determinant; to 1e-6 of the spectral
+    /// radius ρ to the invariant's power (the Schur decomposition's
+    /// eigenvalues are good to about 1e-7 ρ here, where ∂ω̇_R/∂w_R is 5 ρ²
+    /// and its column of ω_R is zero: the exact eigenvalue 0 comes out as
+    /// 4.6e-3 for ρ = 7e4).
+    #[test]
+    fn the_eigenvalues_are_the_jacobians() {
+        let mut c = course(1.2);
+        let t = 3e-6;
+        let j = c.jacobian(t, &X).expect("closed form").dfdx;
+        let l = c.eigenvalues(t, &X).expect("closed form");
+        let mul = |(a, b): (f64, f64), (c, d): (f64, f64)| (a * c - b * d, a * d + b * c);
+        let add = |(a, b): (f64, f64), (c, d): (f64, f64)| (a + c, b + d);
+        let minor = |a: usize, b: usize| j[a][a] * j[b][b] - j[a][b] * j[b][a];
+        let invariants = [
+            j[0][0] + j[1][1] + j[2][2],
+            minor(0, 1) + minor(0, 2) + minor(1, 2),
+            (0..3).map(|k| j[0][k] * cofactor(&j, k)).sum::<f64>(),
+        ];
+        let of_eigenvalues = [
+            add(add(l[0], l[1]), l[2]),
+            add(add(mul(l[0], l[1]), mul(l[0], l[2])), mul(l[1], l[2])),
+            mul(mul(l[0], l[1]), l[2]),
+        ];
+        let rho = l.iter().map(|&(re, im)| re.hypot(im)).fold(0.0, f64::max);
+        for (k, (z, want)) in of_eigenvalues.iter().zip(invariants).enumerate() {
+            let tol = 1e-6 * rho.powi(k as i32 + 1);
+            assert!(
+                (z.0 - want).abs() <= tol && z.1.abs() <= tol,
+                "invariant {k}: {z:?} vs {want:e} ({l:?})"
+            );
+        }
+        assert!(
+            l.iter().any(|&(re, _)| re < 0.0),
+            "the contact damps: {l:?}"
+        );
+    }
+
+    /// The signed cofactor of j[0][k] (expansion along the first row).
+    fn cofactor(j: &[[f64; 3]; 3], k: usize) -> f64 {
+        let (a, b) = ((k + 1) % 3, (k + 2) % 3);
+        j[1][a] * j[2][b] - j[1][b] * j[2][a]
     }
 
     #[test]
