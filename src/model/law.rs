@@ -1,19 +1,9 @@
 //! The contact law (`contact_law`, issue 22): the parameters passed to the
-//! physics' choice of law (`physics::law`), and what USMContact refuses
-//! with the compliant layer (docs/contact-model.md §11.8):
-//!
-//! - excitation = 2 (modal inputs): the layer's deflection depends on the
-//!   contact's history over the carrier period, which instantaneous modal
-//!   inputs do not give;
-//! - contact_mode = 1 (instantaneous) with a wave that is not ideal: the
-//!   physics offers its field only quasi-statically, at 0.6–7 ms per
-//!   evaluation, which a solver calling it 4–8 times per step and ~25
-//!   steps per carrier period cannot afford (contact_mode = 2 averages the
-//!   same law at a few hundred µs per period);
-//! - whatever the physics refuses (`compliant::period_average`: a wave that
-//!   does not outrun the rotor, full contact that never slips), named.
-//!
-//! None of them ever falls back to the rigid law silently.
+//! physics' choice of law (`physics::law`), and what USMContact refuses with
+//! the compliant layer, never falling back to the rigid law silently — modal
+//! inputs, the instantaneous field of a wave that is not ideal (0.6–7 ms per
+//! evaluation), whatever the physics refuses, named: the table and its why
+//! in docs/contact-model.md §11.8.
 #![forbid(unsafe_code)]
 use super::{ContactLaw, ContactMode, Excitation, Variables};
 use crate::physics::compliant::Layer;
@@ -48,9 +38,9 @@ impl Variables {
     }
 
     /// The combinations of parameters and inputs (now) that the compliant
-    /// law refuses (module docs), for an evaluation or a step; Ok for the
-    /// rigid law. (The inputs may leave the ideal wave and come back: a
-    /// state that holds such inputs is valid, only not evaluated.)
+    /// law refuses, for an evaluation or a step; Ok for the rigid law. (The
+    /// inputs may leave the ideal wave and come back: a state that holds
+    /// such inputs is valid, only not evaluated.)
     pub fn check_law_now(&self) -> Result<(), String> {
         self.check_law_parameters()?;
         if self.params.contact_law == ContactLaw::Rigid {

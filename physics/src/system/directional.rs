@@ -34,7 +34,7 @@ impl System {
     /// instantaneous mode is the ideal wave's steady field: its forces are
     /// the averages and F_d1, F_d2 exactly their fundamentals at θ, so the
     /// averaged rows hold, along every direction that keeps the wave ideal
-    /// (which the caller checks).
+    /// (which the caller checks: [`Self::directional_along`]).
     pub fn directional(
         &self,
         d: &Drive,
@@ -62,6 +62,17 @@ impl System {
             }
         }
         Ok(out)
+    }
+
+    /// Whether [`Self::directional`]'s rows hold along the drive's change
+    /// `dd`: everywhere but for the compliant law's instantaneous field,
+    /// which is the ideal wave's steady one (the only one offered in that
+    /// mode) and so has rows only along directions that keep the wave ideal,
+    /// ŵ1 and ŵ2 changed equally and φm not (the quasi-static non-ideal
+    /// field has none here).
+    pub fn directional_along(&self, dd: &Drive) -> bool {
+        let keeps_ideal = dd.wave.w1_hat == dd.wave.w2_hat && dd.wave.phi_m == 0.0;
+        self.law == Law::Rigid || self.mode != Mode::Instantaneous || keeps_ideal
     }
 
     /// The rows before the envelope with the period-averaged contact: the

@@ -137,3 +137,49 @@ fn the_contact_rates_are_central_differences_along_the_motion() {
         }
     }
 }
+
+/// The compliant law's instantaneous field (the ideal wave's) has rows
+/// along the directions that keep the wave ideal alone; every other
+/// system along every direction.
+#[test]
+fn the_compliant_instantaneous_rows_hold_only_where_the_wave_stays_ideal() {
+    let system = |law, mode| System {
+        law,
+        mode,
+        source: Source::Sinusoidal,
+        contact: ContactParams::default(),
+        rotor: RotorParams::default(),
+    };
+    let layer = crate::compliant::Layer { ct_k: 2.685e6 };
+    let along = |w1_hat, w2_hat, phi_m| {
+        let mut dd = direction();
+        dd.wave = Sinusoidal {
+            w1_hat,
+            w2_hat,
+            phi_m,
+            f_s: 100.0,
+        };
+        dd
+    };
+    let (equal, apart, turned) = (
+        along(1e-8, 1e-8, 0.0),
+        along(1e-8, 0.0, 0.0),
+        along(0.0, 0.0, 0.01),
+    );
+    let compliant = system(Law::Compliant(layer), Mode::Instantaneous);
+    assert!(
+        compliant.directional_along(&equal),
+        "ŵ1, ŵ2 equally, F_N, M_L, f_s"
+    );
+    assert!(!compliant.directional_along(&apart), "ŵ1 alone");
+    assert!(!compliant.directional_along(&turned), "φm");
+    for s in [
+        system(Law::Compliant(layer), Mode::PeriodAveraged),
+        system(Law::Rigid, Mode::Instantaneous),
+        system(Law::Rigid, Mode::PeriodAveraged),
+    ] {
+        for dd in [equal, apart, turned, direction()] {
+            assert!(s.directional_along(&dd), "{:?} {:?}", s.law, s.mode);
+        }
+    }
+}
