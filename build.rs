@@ -1,10 +1,11 @@
 //! modelDescription.xml is the single source of truth for the FMU's
 //! variables: fmi2_codegen parses and checks it and generates the variable
 //! table (`src/model/vars.rs` includes it), with the mappings onto the
-//! contact's physics: the contact's and the rotor's parameters
-//! (`Parameters::contact()`, `::rotor()`), the wave and the modal motion of
-//! the inputs (`Inputs::sinusoidal()`, `::modal()`), and the contact mode
-//! and the excitation as the physics' `system::Mode` and `system::Source`;
+//! contact's physics: the contact's, the rotor's and the compliant layer's
+//! parameters (`Parameters::contact()`, `::rotor()`, `::layer()`), the wave
+//! and the modal motion of the inputs (`Inputs::sinusoidal()`, `::modal()`),
+//! and the contact mode and the excitation as the physics' `system::Mode`
+//! and `system::Source`;
 //! the computed outputs and locals as the fields of the physics'
 //! `system::Evaluated` (`Computed::of_evaluated`; the envelope's four, an
 //! `Option` there, P_m = M_R ω_R and speed_rpm the model's own); the rule
@@ -19,6 +20,7 @@ fn main() {
             &["n", "a", "cN_k", "R_w", "mu", "v_lock"],
         )
         .record("rotor", &physics("RotorParams"), &["m_R", "d_Z", "J"])
+        .record("layer", &physics("compliant::Layer"), &["cT_k"])
         .record(
             "sinusoidal",
             &physics("Sinusoidal"),

@@ -6,7 +6,6 @@
 //! in docs/contact-model.md §11.8.
 #![forbid(unsafe_code)]
 use super::{ContactLaw, ContactMode, Excitation, Variables};
-use crate::physics::compliant::Layer;
 use crate::physics::law::Law;
 use crate::physics::PhysicsError;
 
@@ -20,9 +19,7 @@ impl Variables {
     pub fn law(&self) -> Law {
         match self.params.contact_law {
             ContactLaw::Rigid => Law::Rigid,
-            ContactLaw::Compliant => Law::Compliant(Layer {
-                ct_k: self.params.ct_k,
-            }),
+            ContactLaw::Compliant => Law::Compliant(self.params.layer()),
         }
     }
 
