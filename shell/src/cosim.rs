@@ -3,7 +3,8 @@
 //! experiment's tolerance, one communication step integrated under a work
 //! budget with its accepted steps reported (FMI 3.0's intermediate update),
 //! the discard at the last accepted point with a message naming the step
-//! that fits, and the steady-state hold's rule.
+//! that fits, the steady-state hold's rule, and the whole communication
+//! step of a model that answers [`SolverStep`] ([`do_step`]).
 //!
 //! Invariants (tested in `shell/tests/cosim_driver.rs` on Dahlquist's
 //! equation): a step that stops early leaves the states and quadratures at
@@ -16,7 +17,14 @@
 //! after a step that settled under a right-hand side constant in time; the
 //! quadratures of a hold ([`ConstantRates`]) grow by their rates times the
 //! step, the rates evaluated once per key and a failed evaluation leaving
-//! them as they were.
+//! them as they were. And of a whole step of a [`SolverStep`] model
+//! ([`do_step`], tested in `shell/tests/solver_step.rs`): it is
+//! [`step_or_hold`]'s bit for bit and the model reaches its end; a stop
+//! leaves the model at the last accepted point, as if the step had been
+//! taken whole to there, with the discard's words; a step the model refuses
+//! leaves it as it was; a held step takes no solver step and grows only
+//! quadratures that are integrated; a restored hold stands only where it
+//! still holds, the solver untouched.
 #![forbid(unsafe_code)]
 use crate::state_check::before_initialisation;
 use crate::{CallResult, Category, Experiment, Failure, Interface, Logger, Mode};
@@ -332,6 +340,29 @@ pub fn held_inputs<I: PartialEq>(
     held.filter(|h| h != now && time_invariant && same(h))
 }
 
+/// `f` of a model's variables `vars` at the inputs [`held_inputs`] gives:
+/// their inputs (`inputs` of them) swapped for the held ones for the call
+/// and back after it, or as they are (`same(now, held)`: the model's
+/// rounding rule; `time_invariant`: no input follows derivatives).
+pub fn at_held_inputs<V, I: Copy + PartialEq, R>(
+    vars: &mut V,
+    inputs: fn(&mut V) -> &mut I,
+    (held, time_invariant): (Option<I>, bool),
+    same: fn(&I, &I) -> bool,
+    f: impl FnOnce(&V) -> R,
+) -> R {
+    let now = *inputs(vars);
+    match held_inputs(&now, held, time_invariant, |h| same(&now, h)) {
+        Some(held) => {
+            *inputs(vars) = held;
+            let r = f(vars);
+            *inputs(vars) = now;
+            r
+        }
+        None => f(vars),
+    }
+}
+
 /// Whether a restored hold (`held`) still stands: the inputs the held ones
 /// (`same`), a right-hand side constant in time (`constant`: no ripple, no
 /// input along derivatives), and the states `x` at `t` still settled on a
@@ -363,6 +394,19 @@ pub trait StepSource<const N: usize, const M: usize, I> {
     fn same(&self, held: &I) -> bool;
 }
 
+/// What one step of a [`SolverStep`] model works on, borrowed apart from
+/// the model ([`SolverStep::parts`]).
+pub struct StepParts<'a, const N: usize, const M: usize, I, S> {
+    pub solver: &'a mut Integrator<N>,
+    pub hold: &'a mut Option<I>,
+    /// The source of the step's right-hand side.
+    pub source: S,
+    /// The solver's states now.
+    pub x: [f64; N],
+    /// The quadratures now, `Some` where the step integrates them.
+    pub q: Option<[f64; M]>,
+}
+
 /// A model whose Co-Simulation step is one [`step_or_hold`] of `N` solver
 /// states and `M` quadratures (its energies, say): the model answers its
 /// physics (the plan and rules of a step, its right-hand side, the states
@@ -381,18 +425,9 @@ pub trait SolverStep<const N: usize, const M: usize> {
     /// point, then the step's plan and its rules of a hold.
     fn begin_step(&mut self, t0: f64, h: f64) -> CallResult<HoldStep<Self::Inputs>>;
 
-    /// The solver's states now and the quadratures, `Some` where the step
-    /// integrates them.
-    fn solver_states(&self) -> ([f64; N], Option<[f64; M]>);
-
-    /// The solver, the hold and the step's source, borrowed apart.
-    fn parts(
-        &mut self,
-    ) -> (
-        &mut Integrator<N>,
-        &mut Option<Self::Inputs>,
-        Self::Source<'_>,
-    );
+    /// The solver, the hold, the step's source and the states and
+    /// quadratures now, borrowed apart.
+    fn parts(&mut self) -> StepParts<'_, N, M, Self::Inputs, Self::Source<'_>>;
 
     /// The states `x` and the quadratures `q` (if integrated) reached at
     /// `t`, the end of the step or its last accepted point: written with
@@ -410,6 +445,35 @@ pub trait SolverStep<const N: usize, const M: usize> {
     /// ([`Stopped::discard`]); the default: the solver's own words.
     fn stop_words(&self, _error: &SolverError) -> Option<String> {
         None
+    }
+
+    /// Whether the hold of a restored state still stands at its time `t`
+    /// ([`hold_stands`]: the inputs the held ones, `constant` — a
+    /// right-hand side constant in time now —, and the states still
+    /// settled), the solver untouched and the Jacobian taken by differences
+    /// ([`ByDifferences`]), whatever the right-hand side knows.
+    fn restored_hold_stands(&mut self, t: f64, constant: bool) -> bool {
+        let p = self.parts();
+        let source = &p.source;
+        hold_stands(
+            p.solver,
+            p.hold.as_ref(),
+            |held| source.same(held),
+            constant,
+            || ByDifferences(source.rhs()),
+            (t, &p.x),
+        )
+    }
+}
+
+/// A right-hand side's f alone: the solver takes its Jacobian by
+/// differences, and every other property is the solver's default (as for
+/// a plain function).
+pub struct ByDifferences<R>(pub R);
+
+impl<const N: usize, R: Rhs<N>> Rhs<N> for ByDifferences<R> {
+    fn f(&mut self, t: f64, x: &[f64; N]) -> [f64; N] {
+        self.0.f(t, x)
     }
 }
 
@@ -430,10 +494,15 @@ pub fn do_step<const N: usize, const M: usize, S: SolverStep<N, M>>(
     reached: &mut dyn FnMut(f64),
 ) -> CallResult<Outcome> {
     let step = model.begin_step(t0, h)?;
-    let (mut x, mut q) = model.solver_states();
-    let outcome = {
-        let (solver, hold, source) = model.parts();
-        step_or_hold(
+    let (outcome, x, mut q) = {
+        let StepParts {
+            solver,
+            hold,
+            source,
+            mut x,
+            mut q,
+        } = model.parts();
+        let outcome = step_or_hold(
             solver,
             hold,
             &step,
@@ -441,7 +510,8 @@ pub fn do_step<const N: usize, const M: usize, S: SolverStep<N, M>>(
             || source.rhs(),
             (&mut x, q.as_mut()),
             reached,
-        )
+        );
+        (outcome, x, q)
     };
     let t1 = step.plan.t1;
     let outcome = match outcome {
