@@ -8,9 +8,9 @@
 //! and `system::Source`;
 //! the computed outputs and locals as the fields of the physics'
 //! `system::Evaluated` (`Computed::of_evaluated`; the envelope's four, an
-//! `Option` there, P_m = M_R ω_R and speed_rpm the model's own); the rule
-//! that the period average needs the carrier (`vars::RULES`, checked by the
-//! shell).
+//! `Option` there, P_m = M_R ω_R and speed_rpm the model's own); the rules
+//! that the period average and the compliant layer need the carrier
+//! (`vars::RULES`, checked by the shell).
 fn main() {
     let physics = |ty: &str| format!("usm_contact_physics::{ty}");
     fmi2_codegen::Build::new("modelDescription.xml")
@@ -37,6 +37,11 @@ fn main() {
             ("contact_mode", "period_averaged"),
             ("excitation", "sinusoidal"),
             "there is no carrier period to average over with modal inputs",
+        )
+        .requires(
+            ("contact_law", "compliant"),
+            ("excitation", "sinusoidal"),
+            "the layer's deflection depends on the contact's history over the carrier period, which the modal inputs of excitation = 2 do not give; use contact_law = 1 with a stator model",
         )
         .computed_record_with(
             "of_evaluated",

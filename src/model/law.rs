@@ -5,9 +5,11 @@
 //! evaluation), whatever the physics refuses, named: the table and its why
 //! in docs/contact-model.md §11.8.
 #![forbid(unsafe_code)]
-use super::{ContactLaw, ContactMode, Excitation, Variables};
+use super::vars::{self, Var};
+use super::{ContactLaw, ContactMode, Variables};
 use crate::physics::law::Law;
 use crate::physics::PhysicsError;
+use fmi2_shell::Variable as _;
 
 /// The message of a physics error of the compliant law.
 pub fn law_error(e: &PhysicsError) -> String {
@@ -23,26 +25,22 @@ impl Variables {
         }
     }
 
-    /// The combination of parameters the compliant law refuses (modal
-    /// inputs); a state with it cannot be restored either.
-    pub fn check_law_parameters(&self) -> Result<(), String> {
-        if self.params.contact_law == ContactLaw::Compliant
-            && self.params.excitation != Excitation::Sinusoidal
-        {
-            return Err("contact_law = 2 (compliant) needs excitation = 1 (sinusoidal): the layer's deflection depends on the contact's history over the carrier period, which the modal inputs of excitation = 2 do not give; use contact_law = 1 with a stator model".into());
-        }
-        Ok(())
-    }
-
-    /// The combinations of parameters and inputs (now) that the compliant
-    /// law refuses, for an evaluation or a step; Ok for the rigid law. (The
-    /// inputs may leave the ideal wave and come back: a state that holds
-    /// such inputs is valid, only not evaluated.)
+    /// What the compliant law refuses now, for an evaluation or a step (Ok
+    /// for the rigid law): the declared rules (`vars::RULES`: modal inputs),
+    /// here already in Initialization Mode, and a non-ideal wave in the
+    /// instantaneous mode (the inputs may leave it and come back: a state
+    /// that holds such inputs is valid, only not evaluated).
     pub fn check_law_now(&self) -> Result<(), String> {
-        self.check_law_parameters()?;
         if self.params.contact_law == ContactLaw::Rigid {
             return Ok(());
         }
+        let value = |vr| {
+            let value = Var::from_vr(vr).and_then(|v| self.held_value(v));
+            value
+                .map(|v| v.as_f64())
+                .ok_or_else(|| format!("no parameter {vr}"))
+        };
+        fmi2_shell::rules::check_requires(&vars::DESCRIPTION, &vars::RULES, value)?;
         let i = self.inputs_now();
         if self.params.contact_mode == ContactMode::Instantaneous && !i.sinusoidal().is_ideal() {
             return Err(format!(

@@ -173,7 +173,7 @@ impl fmi2_shell::Model for UsmContact {
     type Var = Var;
 
     const DESCRIPTION: &'static ModelDescription = &vars::DESCRIPTION;
-    /// contact_mode = 2 needs excitation = 1 (build.rs).
+    /// contact_mode = 2 and contact_law = 2 need excitation = 1 (build.rs).
     const RULES: &'static [fmi2_shell::Rule] = &vars::RULES;
 
     fn from_start_values() -> Self {

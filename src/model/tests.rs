@@ -351,6 +351,48 @@ mod values {
             other => panic!("restored: {other:?}"),
         }
     }
+    /// The compliant layer needs the carrier too (build.rs, `vars::RULES`):
+    /// the same standard message, from the shell at exit from
+    /// initialisation and in a restored state from then on; the law's own
+    /// check (`law.rs`) refuses an evaluation with it already in
+    /// Initialization Mode, where the shell does not check the rules yet.
+    #[test]
+    fn the_compliant_layer_without_a_carrier_is_refused_where_the_rule_holds() {
+        use fmi2_shell::Experiment;
+        let words = "contact_law = 2 (compliant) needs excitation = 1 (sinusoidal): the layer's deflection depends on the contact's history over the carrier period, which the modal inputs of excitation = 2 do not give; use contact_law = 1 with a stator model";
+        let mut i = Inst::new(Interface::ModelExchange, Logger::disabled());
+        assert_eq!(set(&mut i, Var::contact_law, Value::Integer(2)), Ok(()));
+        assert_eq!(set(&mut i, Var::excitation, Value::Integer(2)), Ok(()));
+        let passing_through = i.snapshot();
+        assert_eq!(i.restore(&passing_through), Ok(()));
+        let exp = Experiment {
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+        };
+        assert_eq!(i.setup_experiment(exp), Ok(()));
+        assert_eq!(i.enter_initialization_mode(), Ok(()));
+        assert_eq!(
+            fmi2_shell::Model::get(i.model_mut(), Var::M_R),
+            Err(words.to_string()),
+            "an evaluation in Initialization Mode"
+        );
+        assert_eq!(
+            i.exit_initialization_mode(),
+            Err(Failure::Error(words.into()))
+        );
+        let mut j = Inst::new(Interface::ModelExchange, Logger::disabled());
+        assert_eq!(j.setup_experiment(exp), Ok(()));
+        assert_eq!(j.enter_initialization_mode(), Ok(()));
+        assert_eq!(j.exit_initialization_mode(), Ok(()));
+        let mut forged = j.snapshot();
+        forged.model.vars.params.contact_law = super::super::ContactLaw::Compliant;
+        forged.model.vars.params.excitation = super::super::Excitation::ModalInputs;
+        match j.restore(&forged) {
+            Err(Failure::Error(m)) => assert!(m.contains(words), "{m}"),
+            other => panic!("restored: {other:?}"),
+        }
+    }
 }
 
 /// The Co-Simulation right-hand side's closed-form Jacobian against fourth-order

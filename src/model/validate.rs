@@ -90,7 +90,6 @@ pub(super) fn check_fields(
     let cs = interface == Interface::CoSimulation;
     m.solver.validate()?;
     check_phase(v, exp, mode, cs)?;
-    v.check_law_parameters()?;
     if m.initializing != (mode == Mode::InitializationMode) {
         return Err(format!(
             "initializing = {} in {mode:?} (true exactly in Initialization Mode)",
