@@ -383,6 +383,48 @@ mod values {
             other => panic!("restored: {other:?}"),
         }
     }
+    /// The compliant layer needs the carrier too (build.rs, `vars::RULES`):
+    /// the same standard message, from the shell at exit from
+    /// initialisation and in a restored state from then on; the law's own
+    /// check (`law.rs`) refuses an evaluation with it already in
+    /// Initialization Mode, where the shell does not check the rules yet.
+    #[test]
+    fn the_compliant_layer_without_a_carrier_is_refused_where_the_rule_holds() {
+        use fmi2_shell::Experiment;
+        let words = "contact_law = 2 (compliant) needs excitation = 1 (sinusoidal): the layer's deflection depends on the contact's history over the carrier period, which the modal inputs of excitation = 2 do not give; use contact_law = 1 with a stator model";
+        let mut i = Inst::new(Interface::ModelExchange, Logger::disabled());
+        assert_eq!(set(&mut i, Var::contact_law, Value::Integer(2)), Ok(()));
+        assert_eq!(set(&mut i, Var::excitation, Value::Integer(2)), Ok(()));
+        let passing_through = i.snapshot();
+        assert_eq!(i.restore(&passing_through), Ok(()));
+        let exp = Experiment {
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+        };
+        assert_eq!(i.setup_experiment(exp), Ok(()));
+        assert_eq!(i.enter_initialization_mode(), Ok(()));
+        assert_eq!(
+            fmi2_shell::Model::get(i.model_mut(), Var::M_R),
+            Err(words.to_string()),
+            "an evaluation in Initialization Mode"
+        );
+        assert_eq!(
+            i.exit_initialization_mode(),
+            Err(Failure::Error(words.into()))
+        );
+        let mut j = Inst::new(Interface::ModelExchange, Logger::disabled());
+        assert_eq!(j.setup_experiment(exp), Ok(()));
+        assert_eq!(j.enter_initialization_mode(), Ok(()));
+        assert_eq!(j.exit_initialization_mode(), Ok(()));
+        let mut forged = j.snapshot();
+        forged.model.vars.params.contact_law = super::super::ContactLaw::Compliant;
+        forged.model.vars.params.excitation = super::super::Excitation::ModalInputs;
+        match j.restore(&forged) {
+            Err(Failure::Error(m)) => assert!(m.contains(words), "{m}"),
+            other => panic!("restored: {other:?}"),
+        }
+    }
 }
 
 /// The Co-Simulation right-hand side's closed-form Jacobian against fourth-order
@@ -625,5 +667,28 @@ mod variables {
         let m = &model.vars;
         assert_eq!(m.start_x[state::w_R], -1e-7);
         assert_eq!(m.x, m.start_x, "a state's start resets the states");
+    }
+}
+
+mod stability {
+    use fmi2_shell::{Experiment, Logger, Model};
+
+    use super::UsmContact;
+
+    #[test]
+    fn the_limit_at_the_defaults_is_d_z_over_the_contact_stiffness() {
+        let mut m = UsmContact::from_start_values();
+        let exp = Experiment {
+            tolerance: None,
+            start_time: 0.0,
+            stop_time: None,
+        };
+        m.enter_initialization(&exp).unwrap();
+        m.exit_initialization(&exp, &Logger::disabled()).unwrap();
+        let h = m.explicit_step_limit().unwrap();
+        println!("USMContact forward Euler limit at the defaults: {h:e} s");
+        // d_Z / k_c of tests/python/test_euler_stability.py: 4.65 us; the
+        // friction's coupling to omega_R moves it little
+        assert!((4.6e-6..4.7e-6).contains(&h), "{h:e}");
     }
 }
