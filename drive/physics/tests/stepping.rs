@@ -224,3 +224,47 @@ fn a_restored_run_continues_bit_for_bit() {
         }
     }
 }
+
+/// The envelope's step out of the self-locked standstill, as pack/drive's
+/// position scheme (5) makes it: 1 ms at V_dc = 0 under M_L = 0.2 N·m (the
+/// rotor creeps backwards, stuck), then V_dc set to the PI's first command
+/// (the speed error times kp + ki h) with the wave reversed. The creep is
+/// the stiffest mode (∂ω̇_R/∂ω_R about −1e7 1/s): at the FMU's solver
+/// tolerance for its default 1e-6 (`ledger::solver_tolerance`, ROS34PW2 at
+/// 1e-8) the step takes 5 661 attempts, within half the attempts' budget.
+/// The guard of the envelope's integrator: by Gauss–Legendre collocation
+/// at 1e-6 (A-stable, not L-stable, its error estimate unfiltered) the
+/// step spent the whole budget, 9 384 steps and 10 641 rejections for
+/// 0.21 ms of it, fmi2Discard in the FMU (docs/measurements.md, "The
+/// envelope by Gauss–Legendre").
+#[test]
+fn the_envelope_leaves_the_self_locked_standstill_within_budget() {
+    let p = params(Formulation::Envelope, Waveform::Square);
+    let mut u = Inputs {
+        v_dc: 0.0,
+        phase_shift: -std::f64::consts::FRAC_PI_2,
+        m_l: 0.2,
+        ..Inputs::RATED
+    };
+    let mut s = State::at_rest(&p, &u).unwrap();
+    let tol = usm_drive_physics::ledger::solver_tolerance(1e-6, p.formulation);
+    let mut st = Stepper::new(tol, p.formulation).unwrap();
+    st.advance(&p, &u, &mut s, 0.0, 1e-3).unwrap();
+    let w = s.x[state::OMEGA_R];
+    assert!(w < 0.0 && w > -1e-3, "stuck, creeping backwards: {w}");
+    let command = -(2.0 + 2000.0 * 1e-3) * w;
+    u.v_dc = command.abs();
+    u.phase_shift = std::f64::consts::FRAC_PI_2.copysign(-command);
+    let before = st.stats();
+    st.advance(&p, &u, &mut s, 1e-3, 1e-3).unwrap();
+    let n = st.stats();
+    let (steps, work) = (
+        n.steps + n.rejected - before.steps - before.rejected,
+        n.work - before.work,
+    );
+    println!(
+        "the step out of standstill: {steps} attempts, {work} work units, omega_R {:e}",
+        s.x[state::OMEGA_R]
+    );
+    assert!(steps < STEP_BUDGET / 2 && work < WORK_BUDGET / 2, "{n:?}");
+}
