@@ -233,10 +233,10 @@ fn a_restored_run_continues_bit_for_bit() {
 /// tolerance for its default 1e-6 (`ledger::solver_tolerance`, ROS34PW2 at
 /// 1e-8) the step takes 5 661 attempts, within half the attempts' budget.
 /// The guard of the envelope's integrator: by Gauss–Legendre collocation
-/// at 1e-6 (A-stable, not L-stable, its error estimate unfiltered) the
-/// step spent the whole budget, 9 384 steps and 10 641 rejections for
-/// 0.21 ms of it, fmi2Discard in the FMU (docs/measurements.md, "The
-/// envelope by Gauss–Legendre").
+/// the step stalls at the same ω_R at every tolerance from 1e-3 to 1e-8
+/// and spends the whole budget (at 1e-6 9 384 steps, 10 641 rejections),
+/// fmi2Discard in the FMU (docs/measurements.md, "The envelope by
+/// Gauss–Legendre").
 #[test]
 fn the_envelope_leaves_the_self_locked_standstill_within_budget() {
     let p = params(Formulation::Envelope, Waveform::Square);
