@@ -115,6 +115,18 @@ impl<T> PartialEq for Derived<T> {
     }
 }
 
+impl<T: Copy> Derived<Option<T>> {
+    /// The value derived, made by `make` (and kept) if there is none yet:
+    /// a lazily filled evaluation cache, emptied by setting it to `None`.
+    /// A failed `make` keeps none.
+    pub fn get_or_try_fill<E>(&mut self, make: impl FnOnce() -> Result<T, E>) -> Result<T, E> {
+        match self.0 {
+            Some(v) => Ok(v),
+            None => Ok(*self.0.insert(make()?)),
+        }
+    }
+}
+
 /// Whether a model takes input derivatives (`MAX_INPUT_DERIVATIVE_ORDER`
 /// above 0) exactly where its description says canInterpolateInputs: the
 /// compile-time check `export_fmi2!` makes for its model.

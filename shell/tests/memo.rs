@@ -43,3 +43,26 @@ fn the_lru_keeps_a_cycle_of_its_size() {
     assert_eq!(get(&mut slots, 1), 10);
     assert_eq!(made, [1, 2, 3, 4, 1]);
 }
+
+#[test]
+fn a_derived_value_is_made_once_until_emptied_and_a_failure_keeps_none() {
+    use fmi2_shell::Derived;
+    let mut cache: Derived<Option<u32>> = Derived(None);
+    let mut made = 0;
+    let mut get = |cache: &mut Derived<Option<u32>>, fail: bool| {
+        cache.get_or_try_fill(|| {
+            made += 1;
+            if fail {
+                Err("refused")
+            } else {
+                Ok(made)
+            }
+        })
+    };
+    assert_eq!(get(&mut cache, true), Err("refused"));
+    assert_eq!(cache.0, None);
+    assert_eq!(get(&mut cache, false), Ok(2));
+    assert_eq!(get(&mut cache, true), Ok(2)); // kept: make not called
+    cache.0 = None;
+    assert_eq!(get(&mut cache, false), Ok(3));
+}
