@@ -1,8 +1,6 @@
 //! USMContact as a model of the generic FMI shell (`fmi2_shell::Model`):
-//! the variables ([`variables`]), what is cached between calls, the
-//! initialisation at axial equilibrium and the output derivatives; its
-//! answers to the shell's Co-Simulation step are in `step.rs`. Safe code;
-//! the shell does the C ABI.
+//! its caches, the axial equilibrium of Initialization Mode, the output
+//! derivatives; its answers to the Co-Simulation step in `step.rs`.
 #![forbid(unsafe_code)]
 use fmi2_shell::{
     CallResult, Derived, Experiment, Interface, Logger, Mode, Model as _, ModelDescription, Value,
@@ -41,9 +39,6 @@ fn is_envelope(v: Var) -> bool {
     )
 }
 
-/// What the variables compute at the current time, states and inputs.
-type Cache = Derived<Option<Evaluated>>;
-
 /// One USMContact instance's model: everything that decides its future.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct UsmContact {
@@ -56,8 +51,9 @@ pub struct UsmContact {
     pub steady_under: Option<Inputs>,
     /// In Initialization Mode the states follow the parameters and inputs.
     initializing: bool,
+    /// What the variables compute at the current time, states and inputs.
     #[serde(skip)]
-    cache: Cache,
+    cache: Derived<Option<Evaluated>>,
     #[serde(skip)]
     average: Derived<AverageMemo>,
     /// The powers of a held step (`step.rs`: `grow_held`) at the states
@@ -66,14 +62,10 @@ pub struct UsmContact {
     held_powers: Derived<cosim::ConstantRates<(Inputs, Rotor), { variables::N_ENERGY }>>,
 }
 
-/// `f` of the variables, with the inputs the steady hold was set at
-/// (`held`, see `UsmContact::steady_under`) while it holds (the inputs equal
-/// to those to rounding, see [`Inputs::same_to_rounding`]): the held states
-/// are the equilibrium of those inputs, and the outputs stay as constant as
-/// the states. A stator coupled under a Jacobi schedule moves its outputs in
-/// their last bits every step; outputs that followed them would move the
-/// stator's modal forces in theirs, and the stator would recompute its
-/// transition matrices every step.
+/// `f` of the variables at the inputs the steady hold was set at while
+/// those now equal them to rounding ([`Inputs::same_to_rounding`]), so the
+/// outputs stay as constant as the held states (docs/coupling.md, "The
+/// steady-state hold").
 fn at_held_inputs<R>(
     vars: &mut Variables,
     held: Option<Inputs>,
@@ -99,13 +91,9 @@ impl UsmContact {
 
     fn evaluated(&mut self) -> Result<Evaluated, String> {
         self.refresh_initial_state()?;
-        if let Some(e) = self.cache.0 {
-            return Ok(e);
-        }
-        let memo = &mut self.average.0;
-        let e = at_held_inputs(&mut self.vars, self.steady_under, |v| v.evaluate_memo(memo))?;
-        self.cache = Derived(Some(e));
-        Ok(e)
+        let (vars, memo, held) = (&mut self.vars, &mut self.average.0, self.steady_under);
+        self.cache
+            .get_or_try_fill(|| at_held_inputs(vars, held, |v| v.evaluate_memo(memo)))
     }
 
     /// [`Self::evaluated`], with the envelope of the modal forces computed
@@ -123,15 +111,12 @@ impl UsmContact {
         Ok(e)
     }
 
-    /// dⁿ/dtⁿ of output `v` now (n = `order`, 1 or 2) along the model's
-    /// own motion (docs/coupling.md, "Input and output derivatives"; those
-    /// of ω_R, a state, are der(ω_R)'s one order lower, the shell's
-    /// `sensitivity::through_state_derivative`): exact with the
-    /// instantaneous rigid contact for d/dt of F_Rz,
-    /// M_R, p_t, F_d1, F_d2; else central differences ([`along_motion`]) at
-    /// t ± δ, the states moved by ±δ ẋ + ½δ² ẍ (ẍ: w_R's ẅ_R, θ's 2π ḟ_s,
-    /// ω_R's a first difference of der(ω_R) for the second order; ẇ_R, which
-    /// no output depends on, none), δ = 1e-4/ω_s or 1e-3/ω_s (its error there).
+    /// dⁿ/dtⁿ of output `v` now (n = `order`, 1 or 2) along the model's own
+    /// motion (docs/coupling.md, "Input and output derivatives", with δ, ẍ
+    /// and their errors; ω_R's are the shell's, through der(ω_R)): d/dt of
+    /// F_Rz, M_R, p_t, F_d1, F_d2 exact for the instantaneous rigid contact,
+    /// else central differences ([`along_motion`]) at t ± δ, the states
+    /// moved by ±δ ẋ + ½δ² ẍ.
     fn output_rate(&mut self, v: Var, order: i32) -> Result<f64, String> {
         let e = self.evaluated()?;
         // The closed form is the rigid law's; the compliant law's rates are
@@ -256,13 +241,12 @@ impl fmi2_shell::Model for UsmContact {
         Ok(())
     }
 
-    /// The shell's `cosim::do_step` on this model's answers (`step.rs`).
     fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
         self.do_step_reporting(t0, h, log, &mut |_| {})
     }
 
-    /// The same, the solver's accepted steps reported to the shell (FMI
-    /// 3.0's intermediate update).
+    /// The shell's `cosim::do_step` on this model's answers (`step.rs`),
+    /// the solver's accepted steps reported (FMI 3.0's intermediate update).
     fn do_step_reporting(
         &mut self,
         t0: f64,
@@ -298,13 +282,10 @@ impl fmi2_shell::Model for UsmContact {
         self.forward_euler_limit()
     }
 
-    /// The closed forms of [`Variables::directional`] (differences for the
-    /// period average and the envelope, asked for only if an envelope row
-    /// is wanted), at the values the states and inputs have now, through the
-    /// generated dispatch (`vars::directional_rows`: the direction, ω_R's own
-    /// seed, the energies' 0); in Initialization Mode the states are taken
-    /// as they are (the axial equilibrium's own dependence on F_N is not
-    /// followed).
+    /// [`Variables::directional`] through the generated dispatch
+    /// (`vars::directional_rows`), the envelope's rows (differences) only if
+    /// one is wanted; in Initialization Mode at the axial equilibrium as it
+    /// stands (its own dependence on F_N not followed).
     fn directional_derivative(
         &mut self,
         unknown: &[u32],
@@ -331,13 +312,10 @@ impl fmi2_shell::Model for UsmContact {
         Some(self.vars.state_view(integrating, integrated_where))
     }
 
-    /// Checks every field of a restored or deserialised state and their
-    /// consistency (`validate.rs`: `check_fields`), then rebuilds the derived
-    /// data: the caches dropped, the steady-state hold re-derived (dropped
-    /// unless it still holds, `cosim::SolverStep::restored_hold_stands`).
-    /// The solver's step size and Jacobian are kept, so a restored run
-    /// continues bit for bit; they only steer the step control of a
-    /// W-method, whose results meet the tolerance with any finite Jacobian.
+    /// The fields' checks (`validate.rs`), the caches dropped, the steady
+    /// hold re-derived (`cosim::SolverStep::restored_hold_stands`); the
+    /// solver's step size and Jacobian kept, so a restored run continues bit
+    /// for bit (docs/reliability.md, "FMU states").
     fn validate(
         &mut self,
         exp: &Experiment,

@@ -1,10 +1,8 @@
 //! USMContact's answers to the shell's Co-Simulation step
-//! (`fmi2_shell::cosim::do_step` on [`cosim::SolverStep`], which does the
-//! rest): the rotor's three states (9), (10) go to the solver with the
-//! energies as its quadratures, the carrier phase θ follows its closed form
-//! beside them (`physics::excitation::PhaseLaw`), and what only this model
-//! knows — its refusals, the carrier's anchor, the step cap over the
-//! ripple, the budgets, the powers over a hold, its words.
+//! (`cosim::do_step` on [`cosim::SolverStep`]): the rotor's states (9),
+//! (10) to the solver with the energies as its quadratures, the carrier
+//! phase θ on its closed form (`PhaseLaw`) beside them, the refusals, the
+//! anchor, the step cap over the ripple, the budgets, a hold's powers.
 #![forbid(unsafe_code)]
 use fmi2_shell::cosim::{self, HoldStep, StepParts, StepPlan};
 use fmi2_shell::{CallResult, Failure, Model as _};
@@ -17,14 +15,12 @@ use crate::physics::excitation::PhaseLaw;
 use crate::solver::SolverError;
 
 /// The work budget of one doStep, whatever its length, in solver step
-/// attempts and in work units (`solver::Rhs::work`, as USMDrive's): beyond
-/// either the step ends with fmi2Discard at the last accepted point. The
-/// attempts bound the cheap right-hand sides (4 to 8 contact evaluations
-/// each; 20 000 cover about 800 carrier periods with the ripple resolved,
-/// 18 ms at 45 kHz), the units the costly ones, at most about half a second
-/// in release (docs/reliability.md).
+/// attempts (about 800 carrier periods with the ripple resolved); beyond it
+/// fmi2Discard at the last accepted point (docs/reliability.md, "Bounded
+/// doStep").
 pub const STEP_BUDGET: u64 = 20_000;
-/// The same budget in work units (see [`STEP_BUDGET`]).
+/// The same budget in work units (`solver::Rhs::work`), for the costly
+/// right-hand sides: at most about half a second in release.
 pub const WORK_BUDGET: u64 = 2_500_000;
 
 impl UsmContact {
@@ -47,17 +43,13 @@ impl cosim::SolverStep<N_ROTOR, N_ENERGY> for UsmContact {
     type Inputs = Inputs;
     type Source<'a> = StepCourse<'a>;
 
-    /// The law's refusals of inputs set since the last step, the carrier
-    /// phase anchored at `t0`, and the plan: over a rippling right-hand
-    /// side no step longer than `PhaseLaw::ripple_step` (an eighth of the
-    /// shortest carrier period in the step), the fixed budgets whatever f_s
-    /// and h are; no hold kept or set while an input follows derivatives,
-    /// none set while the right-hand side ripples.
+    /// The law's refusals of the inputs, the carrier phase anchored at
+    /// `t0`, the plan (over a ripple no step longer than
+    /// `PhaseLaw::ripple_step`, the fixed budgets) and the hold's conditions.
     #[inline]
     fn begin_step(&mut self, t0: f64, h: f64) -> CallResult<HoldStep<Inputs>> {
         self.vars.check_law_now().map_err(Failure::Error)?;
         self.anchor_phase(t0);
-        // Inputs may have changed the regime since the last step.
         let ripples = self.vars.ripples();
         let t1 = t0 + h;
         let max_step = match ripples {
@@ -107,16 +99,10 @@ impl cosim::SolverStep<N_ROTOR, N_ENERGY> for UsmContact {
         self.invalidate();
     }
 
-    /// The energies grow by the powers times the step: over a held steady
-    /// state the powers are constant (the states, the inputs and the
-    /// right-hand side are). They are evaluated at the carrier phase θ = 0,
-    /// not at the current θ: a hold needs a right-hand side constant in
-    /// time, so θ changes them only in their last bits (the ideal wave's
-    /// ŵ² (sin² θ + cos² θ)), but those bits would make the cache depend on
-    /// the θ at which it was filled, which no FMU state holds. At θ = 0
-    /// they are a function of the serialised state alone (the held inputs,
-    /// the rotor's states and the parameters), so a deserialised state,
-    /// whose cache is empty, integrates the same bits as the one in memory.
+    /// The energies grow by the held step's constant powers times h, the
+    /// powers evaluated at θ = 0 under the held inputs, so that a
+    /// deserialised hold integrates the same bits (docs/coupling.md, "The
+    /// steady-state hold").
     fn grow_held(&mut self, q: &mut Energy, h: f64) -> CallResult {
         let x = self.vars.rotor_states();
         let held = self.steady_under.unwrap_or(self.vars.inputs);
