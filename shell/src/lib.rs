@@ -296,7 +296,12 @@ pub trait Model:
     }
 
     /// Co-Simulation: integrates from `t0` (the model's time) to `t0 + h`.
-    fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult;
+    /// The default: [`do_step_reporting`](Self::do_step_reporting) with
+    /// its internal points unheard; a model whose step reports nothing
+    /// cheaper writes its own (and its `do_step_reporting` from it).
+    fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
+        self.do_step_reporting(t0, h, log, &mut |_| {})
+    }
 
     /// Co-Simulation with an importer that watches inside the step (FMI
     /// 3.0's intermediate update): [`do_step`](Self::do_step), the same
@@ -305,17 +310,16 @@ pub trait Model:
     /// model's solver, a switching instant. That is all a model does; the
     /// shell makes the values the importer reads at t (those of the same
     /// model stepped with communication points at each reported point up
-    /// to t, so exactly where an early return leaves it). The default:
-    /// no internal points.
+    /// to t, so exactly where an early return leaves it). Every model
+    /// writes it (no internal points: its `do_step`), so that the two
+    /// defaults never call each other.
     fn do_step_reporting(
         &mut self,
         t0: f64,
         h: f64,
         log: &Logger,
-        _reached: &mut dyn FnMut(f64),
-    ) -> CallResult {
-        self.do_step(t0, h, log)
-    }
+        reached: &mut dyn FnMut(f64),
+    ) -> CallResult;
 
     /// Model Exchange fmi2NewDiscreteStates: updates the discrete states at
     /// the current (event) time and returns the next time event, if any

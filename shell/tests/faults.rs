@@ -85,7 +85,13 @@ impl Model for Faulty {
         self.0.nominals(out);
         out[0] = self.fault("nominals", out[0]);
     }
-    fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
+    fn do_step_reporting(
+        &mut self,
+        t0: f64,
+        h: f64,
+        log: &Logger,
+        _reached: &mut dyn FnMut(f64),
+    ) -> CallResult {
         self.fault("do_step", 0.0);
         self.0.do_step(t0, h, log)
     }
