@@ -240,11 +240,7 @@ impl fmi2_shell::Model for UsmDrive {
 
     /// The physics' stepper from `t0` to `t0 + h`, the inputs held; beyond
     /// its work budget or on a solver failure fmi2Discard, nothing changed.
-    fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
-        self.do_step_reporting(t0, h, log, &mut |_| {})
-    }
-
-    /// The same, the stepper's internal points reported to the shell (FMI
+    /// The stepper's internal points reported to the shell (FMI
     /// 3.0's intermediate update): its solver's accepted steps and the
     /// square wave's switching instants (`Stepper::advance_reporting`); a
     /// held steady state has none.
