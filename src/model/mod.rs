@@ -2,6 +2,7 @@
 //! its caches, the axial equilibrium of Initialization Mode, the output
 //! derivatives; its answers to the Co-Simulation step in `step.rs`.
 #![forbid(unsafe_code)]
+use fmi2_shell::{cosim, sensitivity::along_motion};
 use fmi2_shell::{
     CallResult, Derived, Experiment, Interface, Logger, Mode, Model as _, ModelDescription, Value,
 };
@@ -25,18 +26,11 @@ pub use variables::{
 };
 use vars::{state, Var, DEFAULT_TOLERANCE};
 
-use fmi2_shell::cosim;
-
-/// Distance from an equilibrium (in units of the solver tolerance) below
-/// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
-pub use fmi2_shell::cosim::STEADY_TOLERANCE;
-use fmi2_shell::sensitivity::along_motion;
+/// The envelope's outputs, computed only when read.
+const ENVELOPE: [Var; 4] = [Var::F_d1_sin, Var::F_d1_cos, Var::F_d2_sin, Var::F_d2_cos];
 
 fn is_envelope(v: Var) -> bool {
-    matches!(
-        v,
-        Var::F_d1_sin | Var::F_d1_cos | Var::F_d2_sin | Var::F_d2_cos
-    )
+    ENVELOPE.contains(&v)
 }
 
 /// One USMContact instance's model: everything that decides its future.
@@ -212,20 +206,16 @@ impl fmi2_shell::Model for UsmContact {
         self.vars.check_law_now()?;
         self.refresh_initial_state()?;
         let rtol = exp.tolerance.unwrap_or(DEFAULT_TOLERANCE);
-        let solver = cosim::solver_for(rtol, self.vars.rotor_nominals())?;
+        self.solver = cosim::solver_for(rtol, self.vars.rotor_nominals())?;
         // θ = ω_s t since t = 0 (initial_state): the held-f_s law from (0, 0).
-        self.vars.anchor = (0.0, 0.0);
-        self.vars.anchor_stale = false;
-        self.solver = solver;
+        (self.vars.anchor, self.vars.anchor_stale) = ((0.0, 0.0), false);
         self.initializing = false;
         // The energies count from the end of initialisation.
         self.vars.energy = [0.0; variables::N_ENERGY];
-        let x = self.vars.x;
+        let x = &self.vars.x;
+        let (w, w_dot, omega) = (x[state::w_R], x[state::w_R_dot], x[state::omega_R]);
         log.initialised(format_args!(
-            "w_R = {:e} m, w_R_dot = {:e} m/s, omega_R = {} rad/s, solver rtol = {rtol:e}",
-            x[state::w_R],
-            x[state::w_R_dot],
-            x[state::omega_R]
+            "w_R = {w:e} m, w_R_dot = {w_dot:e} m/s, omega_R = {omega} rad/s, solver rtol = {rtol:e}"
         ));
         Ok(())
     }
@@ -239,10 +229,6 @@ impl fmi2_shell::Model for UsmContact {
     fn derivatives(&mut self, dx: &mut [f64]) -> Result<(), String> {
         dx.copy_from_slice(&self.evaluated()?.dx);
         Ok(())
-    }
-
-    fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
-        self.do_step_reporting(t0, h, log, &mut |_| {})
     }
 
     /// The shell's `cosim::do_step` on this model's answers (`step.rs`),
