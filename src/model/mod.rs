@@ -104,49 +104,6 @@ impl UsmContact {
         }
         Ok(e)
     }
-
-    /// dⁿ/dtⁿ of output `v` now (n = `order`, 1 or 2) along the model's own
-    /// motion (docs/coupling.md, "Input and output derivatives", with δ, ẍ
-    /// and their errors; ω_R's are the shell's, through der(ω_R)): d/dt of
-    /// F_Rz, M_R, p_t, F_d1, F_d2 exact for the instantaneous rigid contact,
-    /// else central differences ([`along_motion`]) at t ± δ, the states
-    /// moved by ±δ ẋ + ½δ² ẍ.
-    fn output_rate(&mut self, v: Var, order: i32) -> Result<f64, String> {
-        let e = self.evaluated()?;
-        // The closed form is the rigid law's; the compliant law's rates are
-        // differences like the averaged contact's.
-        if order == 1
-            && self.vars.params.contact_mode == ContactMode::Instantaneous
-            && self.vars.params.contact_law == ContactLaw::Rigid
-        {
-            use crate::physics::jacobian::Out;
-            let slot = match v {
-                Var::F_Rz => Some(Out::F_RZ),
-                Var::M_R => Some(Out::M_R),
-                Var::p_t => Some(Out::P_T),
-                Var::F_d1 => Some(Out::F_D1),
-                Var::F_d2 => Some(Out::F_D2),
-                _ => None,
-            };
-            if let Some(k) = slot {
-                return Ok(self.vars.contact_rates(&e.dx)[k]);
-            }
-        }
-        let omega_s = self.vars.inputs_now().sinusoidal().omega_s().max(1.0);
-        let mut acc = [0.0; vars::N_STATES];
-        acc[state::w_R] = e.dx[state::w_R_dot];
-        acc[state::theta] =
-            std::f64::consts::TAU * self.vars.rates.rate(vars::input::f_s, self.vars.time);
-        let dt = (if order == 1 { 1e-4 } else { 1e-3 }) / omega_s;
-        let x = &self.vars.x;
-        if order == 2 {
-            let der = |d, x: &_| self.vars.shifted(Var::der_omega_R, d, x);
-            acc[state::omega_R] = along_motion(1, dt, (x, &e.dx, &acc), der);
-        }
-        Ok(along_motion(order, dt, (x, &e.dx, &acc), |d, x| {
-            self.vars.shifted(v, d, x)
-        }))
-    }
 }
 
 impl fmi2_shell::Model for UsmContact {
@@ -250,8 +207,47 @@ impl fmi2_shell::Model for UsmContact {
     /// of w, ẇ over the step follows the carrier to O(h³).
     const MAX_INPUT_DERIVATIVE_ORDER: i32 = 2;
 
+    /// dⁿ/dtⁿ of output `v` now (n = `order`, 1 or 2) along the model's own
+    /// motion (docs/coupling.md, "Input and output derivatives", with δ, ẍ
+    /// and their errors; ω_R's are the shell's, through der(ω_R)): d/dt of
+    /// F_Rz, M_R, p_t, F_d1, F_d2 exact for the instantaneous rigid contact,
+    /// else central differences ([`along_motion`]) at t ± δ, the states
+    /// moved by ±δ ẋ + ½δ² ẍ.
     fn output_derivative(&mut self, v: Var, order: i32) -> Result<f64, String> {
-        self.output_rate(v, order)
+        let e = self.evaluated()?;
+        // The closed form is the rigid law's; the compliant law's rates are
+        // differences like the averaged contact's.
+        if order == 1
+            && self.vars.params.contact_mode == ContactMode::Instantaneous
+            && self.vars.params.contact_law == ContactLaw::Rigid
+        {
+            use crate::physics::jacobian::Out;
+            let slot = match v {
+                Var::F_Rz => Some(Out::F_RZ),
+                Var::M_R => Some(Out::M_R),
+                Var::p_t => Some(Out::P_T),
+                Var::F_d1 => Some(Out::F_D1),
+                Var::F_d2 => Some(Out::F_D2),
+                _ => None,
+            };
+            if let Some(k) = slot {
+                return Ok(self.vars.contact_rates(&e.dx)[k]);
+            }
+        }
+        let omega_s = self.vars.inputs_now().sinusoidal().omega_s().max(1.0);
+        let mut acc = [0.0; vars::N_STATES];
+        acc[state::w_R] = e.dx[state::w_R_dot];
+        acc[state::theta] =
+            std::f64::consts::TAU * self.vars.rates.rate(vars::input::f_s, self.vars.time);
+        let dt = (if order == 1 { 1e-4 } else { 1e-3 }) / omega_s;
+        let x = &self.vars.x;
+        if order == 2 {
+            let der = |d, x: &_| self.vars.shifted(Var::der_omega_R, d, x);
+            acc[state::omega_R] = along_motion(1, dt, (x, &e.dx, &acc), der);
+        }
+        Ok(along_motion(order, dt, (x, &e.dx, &acc), |d, x| {
+            self.vars.shifted(v, d, x)
+        }))
     }
 
     fn explicit_step_limit(&mut self) -> Option<f64> {
@@ -272,10 +268,7 @@ impl fmi2_shell::Model for UsmContact {
         self.refresh_initial_state()?;
         let v = &self.vars;
         vars::directional_rows(unknown, known, dv_known, dv_unknown, |d, wanted| {
-            let envelope = vars::UNKNOWNS
-                .iter()
-                .any(|&u| is_envelope(u) && wanted.contains(u));
-            v.directional(d, envelope)
+            v.directional(d, ENVELOPE.iter().any(|&u| wanted.contains(u)))
         })
     }
 
