@@ -96,10 +96,8 @@ impl UsmContact {
     fn evaluated_with(&mut self, v: Var) -> Result<Evaluated, String> {
         let mut e = self.evaluated()?;
         if e.envelope.is_none() && is_envelope(v) {
-            let memo = &mut self.average.0;
-            e.envelope = Some(at_held_inputs(&mut self.vars, self.steady_under, |v| {
-                v.envelope_memo(memo)
-            })?);
+            let (vars, memo, held) = (&mut self.vars, &mut self.average.0, self.steady_under);
+            e.envelope = Some(at_held_inputs(vars, held, |v| v.envelope_memo(memo))?);
             self.cache = Derived(Some(e));
         }
         Ok(e)
