@@ -1,16 +1,18 @@
 //! modelDescription.xml is the single source of truth for the FMU's
 //! variables: fmi2_codegen parses and checks it and generates the variable
 //! table (`src/model/vars.rs` includes it), with the mappings onto the
-//! contact's physics: the contact's and the rotor's parameters
-//! (`Parameters::contact()`, `::rotor()`), the wave and the modal motion of
-//! the inputs (`Inputs::sinusoidal()`, `::modal()`), and the contact mode
-//! and the excitation as the physics' `system::Mode` and `system::Source`;
+//! contact's physics: the contact's, the rotor's and the compliant layer's
+//! parameters (`Parameters::contact()`, `::rotor()`, `::layer()`), the wave
+//! and the modal motion of the inputs (`Inputs::sinusoidal()`, `::modal()`),
+//! and the contact mode and the excitation as the physics' `system::Mode`
+//! and `system::Source`;
 //! the computed outputs and locals as the fields of the physics'
 //! `system::Evaluated` (`Computed::of_evaluated`; the envelope's four, an
 //! `Option` there, P_m = M_R ω_R and speed_rpm the model's own); the
 //! energies integrated in Co-Simulation only with `integrate_energies`
-//! (the record's `state_view_in`), and the rule that the period average
-//! needs the carrier (`vars::RULES`, checked by the shell).
+//! (the record's `state_view_in`), and the rules that the period average
+//! and the compliant layer need the carrier (`vars::RULES`, checked by the
+//! shell).
 fn main() {
     let physics = |ty: &str| format!("usm_contact_physics::{ty}");
     fmi2_codegen::Build::new("modelDescription.xml")
@@ -20,6 +22,7 @@ fn main() {
             &["n", "a", "cN_k", "R_w", "mu", "v_lock"],
         )
         .record("rotor", &physics("RotorParams"), &["m_R", "d_Z", "J"])
+        .record("layer", &physics("compliant::Layer"), &["cT_k"])
         .record(
             "sinusoidal",
             &physics("Sinusoidal"),
@@ -37,6 +40,11 @@ fn main() {
             ("contact_mode", "period_averaged"),
             ("excitation", "sinusoidal"),
             "there is no carrier period to average over with modal inputs",
+        )
+        .requires(
+            ("contact_law", "compliant"),
+            ("excitation", "sinusoidal"),
+            "the layer's deflection depends on the contact's history over the carrier period, which the modal inputs of excitation = 2 do not give; use contact_law = 1 with a stator model",
         )
         .computed_record_with(
             "of_evaluated",
