@@ -1,9 +1,8 @@
 //! USMContact as a model of the generic FMI shell (`fmi2_shell::Model`):
-//! the variables ([`variables`]), what is cached between calls, the
-//! initialisation at axial equilibrium and the output derivatives; its
-//! answers to the shell's Co-Simulation step are in `step.rs`. Safe code;
-//! the shell does the C ABI.
+//! its caches, the axial equilibrium of Initialization Mode, the output
+//! derivatives; its answers to the Co-Simulation step in `step.rs`.
 #![forbid(unsafe_code)]
+use fmi2_shell::{cosim, sensitivity::along_motion};
 use fmi2_shell::{
     CallResult, Derived, Experiment, Interface, Logger, Mode, Model as _, ModelDescription, Value,
 };
@@ -26,22 +25,12 @@ pub use variables::{
 };
 use vars::{state, Var, DEFAULT_TOLERANCE};
 
-use fmi2_shell::cosim;
-
-/// Distance from an equilibrium (in units of the solver tolerance) below
-/// which Co-Simulation holds the states at it; see `UsmContact::steady_under`.
-pub use fmi2_shell::cosim::STEADY_TOLERANCE;
-use fmi2_shell::sensitivity::along_motion;
+/// The envelope's outputs, computed only when read.
+const ENVELOPE: [Var; 4] = [Var::F_d1_sin, Var::F_d1_cos, Var::F_d2_sin, Var::F_d2_cos];
 
 fn is_envelope(v: Var) -> bool {
-    matches!(
-        v,
-        Var::F_d1_sin | Var::F_d1_cos | Var::F_d2_sin | Var::F_d2_cos
-    )
+    ENVELOPE.contains(&v)
 }
-
-/// What the variables compute at the current time, states and inputs.
-type Cache = Derived<Option<Evaluated>>;
 
 /// One USMContact instance's model: everything that decides its future.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -55,8 +44,9 @@ pub struct UsmContact {
     pub steady_under: Option<Inputs>,
     /// In Initialization Mode the states follow the parameters and inputs.
     initializing: bool,
+    /// What the variables compute at the current time, states and inputs.
     #[serde(skip)]
-    cache: Cache,
+    cache: Derived<Option<Evaluated>>,
     #[serde(skip)]
     average: Derived<AverageMemo>,
     /// The powers of a held step (`step.rs`: `grow_held`) at the states
@@ -65,14 +55,10 @@ pub struct UsmContact {
     held_powers: Derived<cosim::ConstantRates<(Inputs, Rotor), { variables::N_ENERGY }>>,
 }
 
-/// `f` of the variables, with the inputs the steady hold was set at
-/// (`held`, see `UsmContact::steady_under`) while it holds (the inputs equal
-/// to those to rounding, see [`Inputs::same_to_rounding`]): the held states
-/// are the equilibrium of those inputs, and the outputs stay as constant as
-/// the states. A stator coupled under a Jacobi schedule moves its outputs in
-/// their last bits every step; outputs that followed them would move the
-/// stator's modal forces in theirs, and the stator would recompute its
-/// transition matrices every step.
+/// `f` of the variables at the inputs the steady hold was set at while
+/// those now equal them to rounding ([`Inputs::same_to_rounding`]), so the
+/// outputs stay as constant as the held states (docs/coupling.md, "The
+/// steady-state hold").
 fn at_held_inputs<R>(
     vars: &mut Variables,
     held: Option<Inputs>,
@@ -98,13 +84,9 @@ impl UsmContact {
 
     fn evaluated(&mut self) -> Result<Evaluated, String> {
         self.refresh_initial_state()?;
-        if let Some(e) = self.cache.0 {
-            return Ok(e);
-        }
-        let memo = &mut self.average.0;
-        let e = at_held_inputs(&mut self.vars, self.steady_under, |v| v.evaluate_memo(memo))?;
-        self.cache = Derived(Some(e));
-        Ok(e)
+        let (vars, memo, held) = (&mut self.vars, &mut self.average.0, self.steady_under);
+        self.cache
+            .get_or_try_fill(|| at_held_inputs(vars, held, |v| v.evaluate_memo(memo)))
     }
 
     /// [`Self::evaluated`], with the envelope of the modal forces computed
@@ -113,59 +95,11 @@ impl UsmContact {
     fn evaluated_with(&mut self, v: Var) -> Result<Evaluated, String> {
         let mut e = self.evaluated()?;
         if e.envelope.is_none() && is_envelope(v) {
-            let memo = &mut self.average.0;
-            e.envelope = Some(at_held_inputs(&mut self.vars, self.steady_under, |v| {
-                v.envelope_memo(memo)
-            })?);
+            let (vars, memo, held) = (&mut self.vars, &mut self.average.0, self.steady_under);
+            e.envelope = Some(at_held_inputs(vars, held, |v| v.envelope_memo(memo))?);
             self.cache = Derived(Some(e));
         }
         Ok(e)
-    }
-
-    /// dⁿ/dtⁿ of output `v` now (n = `order`, 1 or 2) along the model's
-    /// own motion (docs/coupling.md, "Input and output derivatives"; those
-    /// of ω_R, a state, are der(ω_R)'s one order lower, the shell's
-    /// `sensitivity::through_state_derivative`): exact with the
-    /// instantaneous rigid contact for d/dt of F_Rz,
-    /// M_R, p_t, F_d1, F_d2; else central differences ([`along_motion`]) at
-    /// t ± δ, the states moved by ±δ ẋ + ½δ² ẍ (ẍ: w_R's ẅ_R, θ's 2π ḟ_s,
-    /// ω_R's a first difference of der(ω_R) for the second order; ẇ_R, which
-    /// no output depends on, none), δ = 1e-4/ω_s or 1e-3/ω_s (its error there).
-    fn output_rate(&mut self, v: Var, order: i32) -> Result<f64, String> {
-        let e = self.evaluated()?;
-        // The closed form is the rigid law's; the compliant law's rates are
-        // differences like the averaged contact's.
-        if order == 1
-            && self.vars.params.contact_mode == ContactMode::Instantaneous
-            && self.vars.params.contact_law == ContactLaw::Rigid
-        {
-            use crate::physics::jacobian::Out;
-            let slot = match v {
-                Var::F_Rz => Some(Out::F_RZ),
-                Var::M_R => Some(Out::M_R),
-                Var::p_t => Some(Out::P_T),
-                Var::F_d1 => Some(Out::F_D1),
-                Var::F_d2 => Some(Out::F_D2),
-                _ => None,
-            };
-            if let Some(k) = slot {
-                return Ok(self.vars.contact_rates(&e.dx)[k]);
-            }
-        }
-        let omega_s = self.vars.inputs_now().sinusoidal().omega_s().max(1.0);
-        let mut acc = [0.0; vars::N_STATES];
-        acc[state::w_R] = e.dx[state::w_R_dot];
-        acc[state::theta] =
-            std::f64::consts::TAU * self.vars.rates.rate(vars::input::f_s, self.vars.time);
-        let dt = (if order == 1 { 1e-4 } else { 1e-3 }) / omega_s;
-        let x = &self.vars.x;
-        if order == 2 {
-            let der = |d, x: &_| self.vars.shifted(Var::der_omega_R, d, x);
-            acc[state::omega_R] = along_motion(1, dt, (x, &e.dx, &acc), der);
-        }
-        Ok(along_motion(order, dt, (x, &e.dx, &acc), |d, x| {
-            self.vars.shifted(v, d, x)
-        }))
     }
 }
 
@@ -229,20 +163,16 @@ impl fmi2_shell::Model for UsmContact {
         self.vars.check_law_now()?;
         self.refresh_initial_state()?;
         let rtol = exp.tolerance.unwrap_or(DEFAULT_TOLERANCE);
-        let solver = cosim::solver_for(rtol, self.vars.rotor_nominals())?;
+        self.solver = cosim::solver_for(rtol, self.vars.rotor_nominals())?;
         // θ = ω_s t since t = 0 (initial_state): the held-f_s law from (0, 0).
-        self.vars.anchor = (0.0, 0.0);
-        self.vars.anchor_stale = false;
-        self.solver = solver;
+        (self.vars.anchor, self.vars.anchor_stale) = ((0.0, 0.0), false);
         self.initializing = false;
         // The energies count from the end of initialisation.
         self.vars.energy = [0.0; variables::N_ENERGY];
-        let x = self.vars.x;
+        let x = &self.vars.x;
+        let (w, w_dot, omega) = (x[state::w_R], x[state::w_R_dot], x[state::omega_R]);
         log.initialised(format_args!(
-            "w_R = {:e} m, w_R_dot = {:e} m/s, omega_R = {} rad/s, solver rtol = {rtol:e}",
-            x[state::w_R],
-            x[state::w_R_dot],
-            x[state::omega_R]
+            "w_R = {w:e} m, w_R_dot = {w_dot:e} m/s, omega_R = {omega} rad/s, solver rtol = {rtol:e}"
         ));
         Ok(())
     }
@@ -258,13 +188,8 @@ impl fmi2_shell::Model for UsmContact {
         Ok(())
     }
 
-    /// The shell's `cosim::do_step` on this model's answers (`step.rs`).
-    fn do_step(&mut self, t0: f64, h: f64, log: &Logger) -> CallResult {
-        self.do_step_reporting(t0, h, log, &mut |_| {})
-    }
-
-    /// The same, the solver's accepted steps reported to the shell (FMI
-    /// 3.0's intermediate update).
+    /// The shell's `cosim::do_step` on this model's answers (`step.rs`),
+    /// the solver's accepted steps reported (FMI 3.0's intermediate update).
     fn do_step_reporting(
         &mut self,
         t0: f64,
@@ -279,8 +204,47 @@ impl fmi2_shell::Model for UsmContact {
     /// of w, ẇ over the step follows the carrier to O(h³).
     const MAX_INPUT_DERIVATIVE_ORDER: i32 = 2;
 
+    /// dⁿ/dtⁿ of output `v` now (n = `order`, 1 or 2) along the model's own
+    /// motion (docs/coupling.md, "Input and output derivatives", with δ, ẍ
+    /// and their errors; ω_R's are the shell's, through der(ω_R)): d/dt of
+    /// F_Rz, M_R, p_t, F_d1, F_d2 exact for the instantaneous rigid contact,
+    /// else central differences ([`along_motion`]) at t ± δ, the states
+    /// moved by ±δ ẋ + ½δ² ẍ.
     fn output_derivative(&mut self, v: Var, order: i32) -> Result<f64, String> {
-        self.output_rate(v, order)
+        let e = self.evaluated()?;
+        // The closed form is the rigid law's; the compliant law's rates are
+        // differences like the averaged contact's.
+        if order == 1
+            && self.vars.params.contact_mode == ContactMode::Instantaneous
+            && self.vars.params.contact_law == ContactLaw::Rigid
+        {
+            use crate::physics::jacobian::Out;
+            let slot = match v {
+                Var::F_Rz => Some(Out::F_RZ),
+                Var::M_R => Some(Out::M_R),
+                Var::p_t => Some(Out::P_T),
+                Var::F_d1 => Some(Out::F_D1),
+                Var::F_d2 => Some(Out::F_D2),
+                _ => None,
+            };
+            if let Some(k) = slot {
+                return Ok(self.vars.contact_rates(&e.dx)[k]);
+            }
+        }
+        let omega_s = self.vars.inputs_now().sinusoidal().omega_s().max(1.0);
+        let mut acc = [0.0; vars::N_STATES];
+        acc[state::w_R] = e.dx[state::w_R_dot];
+        acc[state::theta] =
+            std::f64::consts::TAU * self.vars.rates.rate(vars::input::f_s, self.vars.time);
+        let dt = (if order == 1 { 1e-4 } else { 1e-3 }) / omega_s;
+        let x = &self.vars.x;
+        if order == 2 {
+            let der = |d, x: &_| self.vars.shifted(Var::der_omega_R, d, x);
+            acc[state::omega_R] = along_motion(1, dt, (x, &e.dx, &acc), der);
+        }
+        Ok(along_motion(order, dt, (x, &e.dx, &acc), |d, x| {
+            self.vars.shifted(v, d, x)
+        }))
     }
 
     /// The forward Euler limit for Model Exchange importers (issue 23, item
@@ -296,13 +260,10 @@ impl fmi2_shell::Model for UsmContact {
         fmi2_shell::stability::forward_euler_limit(eigenvalues)
     }
 
-    /// The closed forms of [`Variables::directional`] (differences for the
-    /// period average and the envelope, asked for only if an envelope row
-    /// is wanted), at the values the states and inputs have now, through the
-    /// generated dispatch (`vars::directional_rows`: the direction, ω_R's own
-    /// seed, the energies' 0); in Initialization Mode the states are taken
-    /// as they are (the axial equilibrium's own dependence on F_N is not
-    /// followed).
+    /// [`Variables::directional`] through the generated dispatch
+    /// (`vars::directional_rows`), the envelope's rows (differences) only if
+    /// one is wanted; in Initialization Mode at the axial equilibrium as it
+    /// stands (its own dependence on F_N not followed).
     fn directional_derivative(
         &mut self,
         unknown: &[u32],
@@ -313,20 +274,14 @@ impl fmi2_shell::Model for UsmContact {
         self.refresh_initial_state()?;
         let v = &self.vars;
         vars::directional_rows(unknown, known, dv_known, dv_unknown, |d, wanted| {
-            let envelope = vars::UNKNOWNS
-                .iter()
-                .any(|&u| is_envelope(u) && wanted.contains(u));
-            v.directional(d, envelope)
+            v.directional(d, ENVELOPE.iter().any(|&u| wanted.contains(u)))
         })
     }
 
-    /// Checks every field of a restored or deserialised state and their
-    /// consistency (`validate.rs`: `check_fields`), then rebuilds the derived
-    /// data: the caches dropped, the steady-state hold re-derived (dropped
-    /// unless it still holds, `cosim::SolverStep::restored_hold_stands`).
-    /// The solver's step size and Jacobian are kept, so a restored run
-    /// continues bit for bit; they only steer the step control of a
-    /// W-method, whose results meet the tolerance with any finite Jacobian.
+    /// The fields' checks (`validate.rs`), the caches dropped, the steady
+    /// hold re-derived (`cosim::SolverStep::restored_hold_stands`); the
+    /// solver's step size and Jacobian kept, so a restored run continues bit
+    /// for bit (docs/reliability.md, "FMU states").
     fn validate(
         &mut self,
         exp: &Experiment,
