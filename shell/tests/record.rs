@@ -219,7 +219,13 @@ impl Model for OnlyRecord {
         Ok(())
     }
 
-    fn do_step(&mut self, _t0: f64, _h: f64, _log: &fmi2_shell::Logger) -> fmi2_shell::CallResult {
+    fn do_step_reporting(
+        &mut self,
+        _t0: f64,
+        _h: f64,
+        _log: &fmi2_shell::Logger,
+        _reached: &mut dyn FnMut(f64),
+    ) -> fmi2_shell::CallResult {
         Ok(())
     }
 
