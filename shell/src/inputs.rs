@@ -247,8 +247,11 @@ impl Polynomial {
 /// the longest step from t0 that stays within it.
 pub fn check_step<M: crate::Model>(model: &M, t0: f64, h: f64) -> crate::CallResult {
     use crate::{Num, Value, Variable};
-    if M::MAX_INPUT_DERIVATIVE_ORDER == 0 {
-        // fmi2SetRealInputDerivatives refuses every call: no input varies
+    if M::MAX_INPUT_DERIVATIVE_ORDER == 0 || !model.inputs_vary() {
+        // fmi2SetRealInputDerivatives refuses every call, or no derivative
+        // is set: no input varies. Asking each Real input for its
+        // polynomial regardless cost USMContact's held step 464 of its
+        // 1 354 instructions (pack/bench --against 83e687f).
         return Ok(());
     }
     // The Real inputs only: a scan of every variable here cost USMContact's

@@ -392,6 +392,18 @@ pub trait Model:
         self.record().and_then(|r| r.input_polynomial(v))
     }
 
+    /// Whether some input may vary within the next step: false promises
+    /// that no input's [`input_polynomial`](Self::input_polynomial) varies
+    /// ([`inputs::Polynomial::varies`]), and the shell then skips their
+    /// check before the step (the
+    /// held step's cost: one test instead of a polynomial per Real input).
+    /// The default: the [`record`](Self::record)'s
+    /// ([`InstanceRecord::inputs_vary`]), true without one (a model that
+    /// overrides `input_polynomial` without a record is asked input by input).
+    fn inputs_vary(&self) -> bool {
+        self.record().map_or(true, |r| r.inputs_vary())
+    }
+
     /// fmi2GetRealOutputDerivatives: the `order`-th time derivative of the
     /// Real output `v` at the current time (1 ≤ order ≤
     /// `MAX_OUTPUT_DERIVATIVE_ORDER`; the shell answers 0 above it).

@@ -76,6 +76,12 @@ pub trait InstanceRecord {
     /// or no input).
     fn input_polynomial(&self, v: Self::Var) -> Option<crate::Polynomial>;
 
+    /// Whether some input derivative is set, so that an input varies
+    /// within the next step ([`crate::InputRates::active`]; false if the
+    /// record holds none): false, and no input's
+    /// [`input_polynomial`](Self::input_polynomial) varies.
+    fn inputs_vary(&self) -> bool;
+
     /// Sets `v` to a checked `value` where the description places it in
     /// the record: a parameter's or an input's field (an input's
     /// derivatives dropped), or a state's start value (the states reset to

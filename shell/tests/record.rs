@@ -178,7 +178,9 @@ fn the_input_derivatives_go_into_the_record_at_its_time() {
     *m.state_mut().time = 0.5;
     let held = m.input_polynomial(Var::u).expect("an input");
     assert_eq!((held.u, held.d), (1.0, [0.0; 2]), "held");
+    assert!(!m.inputs_vary(), "held: check_step skips the inputs");
     m.set_input_derivative(Var::u, 1, 4.0);
+    assert!(m.inputs_vary(), "a derivative set");
     assert_eq!((m.vars.rates.d, m.vars.rates.t_ref), ([[4.0, 0.0]], [0.5]));
     let p = m.input_polynomial(Var::u).expect("along its derivative");
     assert_eq!((p.u, p.d, p.t_ref), (1.0, [4.0, 0.0], 0.5));
@@ -188,6 +190,7 @@ fn the_input_derivatives_go_into_the_record_at_its_time() {
     Model::set(&mut m, Var::u, Value::Real(2.0));
     let held = m.input_polynomial(Var::u).expect("an input");
     assert_eq!((held.u, held.d), (2.0, [0.0; 2]));
+    assert!(!m.inputs_vary(), "held again");
 }
 
 /// A model that is its record and nothing else: the trait's defaults alone.

@@ -47,13 +47,18 @@ pub fn emit_record(c: &mut String, d: &Description, integrated_when: Option<&str
     } else {
         "let _ = interface; Ok(())"
     };
-    let (set_rate, polynomial) = if rates {
+    let (set_rate, polynomial, vary) = if rates {
         (
             "let k = Inputs::slot(v)?; self.rates.set(k, order, value, self.time); Some(k)",
             "self.inputs.polynomial(&self.rates, v)",
+            "self.rates.active",
         )
     } else {
-        ("let _ = (v, order, value); None", "let _ = v; None")
+        (
+            "let _ = (v, order, value); None",
+            "let _ = v; None",
+            "false",
+        )
     };
     let (field, start, reset, now) = if rates {
         (
@@ -165,6 +170,7 @@ impl<O> fmi2_shell::InstanceRecord for Record<O> {{
     fn check_input_rates(&self, interface: fmi2_shell::Interface) -> Result<(), String> {{ {check} }}
     fn set_input_derivative(&mut self, v: Var, order: usize, value: f64) -> Option<usize> {{ {set_rate} }}
     fn input_polynomial(&self, v: Var) -> Option<fmi2_shell::Polynomial> {{ {polynomial} }}
+    fn inputs_vary(&self) -> bool {{ {vary} }}
     fn set_described(&mut self, v: Var, value: fmi2_shell::Value) -> Described {{ self.set(v, value) }}
 }}"
     );
