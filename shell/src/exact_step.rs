@@ -31,7 +31,12 @@ pub fn within_bound(h: f64, units: f64, max: f64, what: &str, fits: f64) -> Call
 /// The name of the first of the states `x` (in the description's state
 /// order) and the integrals `q` (in its `integrals` order) that is not
 /// finite; None if all are.
+#[inline]
 pub fn first_non_finite(d: &ModelDescription, x: &[f64], q: &[f64]) -> Option<&'static str> {
+    // every step asks: the plain test first, the names only for a failure
+    if x.iter().chain(q).all(|v| v.is_finite()) {
+        return None;
+    }
     let vrs = d.states.iter().zip(x).chain(d.integrals.iter().zip(q));
     let (&vr, _) = vrs.into_iter().find(|(_, v)| !v.is_finite())?;
     Some(d.variables[vr as usize].name)

@@ -525,6 +525,7 @@ impl<const N: usize> Integrator<N> {
         ))
     }
 
+    #[inline]
     fn eval<F: Rhs<N>>(
         &mut self,
         f: &mut F,
@@ -541,6 +542,7 @@ impl<const N: usize> Integrator<N> {
     }
 
     /// f and g at an accepted point, counted as one evaluation.
+    #[inline]
     fn eval_g<F: Quadrature<N, M>, const M: usize>(
         &mut self,
         f: &mut F,

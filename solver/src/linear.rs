@@ -30,6 +30,7 @@ impl<const N: usize> Factored<N> {
     }
 
     /// The solution y of M y = b.
+    #[inline]
     pub fn solve(&self, b: &SVector<f64, N>) -> SVector<f64, N> {
         match self {
             Factored::Inverse(m_inv) => m_inv * b,
@@ -79,6 +80,7 @@ impl<const N: usize> Lu<N> {
 
     /// The solution y of M y = b: forward then back substitution.
     #[allow(clippy::needless_range_loop)]
+    #[inline]
     pub fn solve(&self, b: &[f64; N]) -> [f64; N] {
         let mut y: [f64; N] = std::array::from_fn(|i| b[self.perm[i]]);
         for i in 0..N {

@@ -1,6 +1,11 @@
 //! One step of the Rosenbrock-W method ROS34PW2 and the finite-difference
 //! Jacobian it runs on. Any fixed number of states `N`, stack only.
 //!
+//! The step's pieces are `#[inline]`: they run in the models' crates, and
+//! out of line there (this crate apart since the redesign) they cost the
+//! resolved wave some 40 M instructions per 0.25 s against 83e687f, where
+//! they were inlined (docs/measurements.md, "Old against new binaries").
+//!
 //! Coefficients: Rang & Angermann (2005), BIT 45, 761–787, method ROS34PW2,
 //! in the Hairer–Wanner form (Solving ODE II, §IV.7, eq. (7.4'') for
 //! non-autonomous problems)
@@ -65,11 +70,13 @@ pub const ORDER: u32 = 3;
 pub const ORDER_EMBEDDED: u32 = 2;
 
 /// α_i = Σ_j α_ij: stage times as fractions of h.
+#[inline]
 pub fn alpha_sum(i: usize) -> f64 {
     ALPHA[i % S].iter().sum()
 }
 
 /// γ_i = γ + Σ_{j<i} γ_ij: weight of h² f_t in stage i.
+#[inline]
 pub fn gamma_sum(i: usize) -> f64 {
     GAMMA + GAMMA_IJ[i % S].iter().sum::<f64>()
 }
@@ -113,6 +120,7 @@ pub struct StepResult<const N: usize> {
     pub err: [f64; N],
 }
 
+#[inline]
 pub(crate) fn all_finite<const N: usize>(v: &[f64; N]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
@@ -191,6 +199,7 @@ pub fn step<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]>(
 }
 
 /// I − h_w γ W̃ factorised (W̃ = D⁻¹ W D, D = diag(scale)); `None` if singular.
+#[inline]
 pub fn factor<const N: usize>(
     h_w: f64,
     jac: &Jacobian<N>,
@@ -209,6 +218,7 @@ pub fn factor<const N: usize>(
 /// a factorisation made for a nearby step serves (a W-method keeps its
 /// order with any W; h_w = h is [`step`] bit for bit).
 #[allow(clippy::too_many_arguments)]
+#[inline]
 pub fn step_factored<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]>(
     f: &mut F,
     t: f64,
@@ -273,6 +283,7 @@ pub fn step_factored<const N: usize, F: FnMut(f64, &[f64; N]) -> [f64; N]>(
 /// k_i^q = h g_i, g_i = g(t + α_i h, X_i) at the stage states (see
 /// `super::Quadrature`). The h² γ_i ∂g/∂t term is dropped with the rows:
 /// the W-method's order holds for that approximation too.
+#[inline]
 pub fn quadrature<const M: usize>(g: &[[f64; M]; S], h: f64) -> [f64; M] {
     std::array::from_fn(|c| {
         let mut s = 0.0;

@@ -256,6 +256,7 @@ impl StatorParams {
     /// `Parameters::phase()` gives them), each modal stiffness drifted by
     /// the input k_drift, k_i (1 + k_drift) — the resonance moving with
     /// temperature or wear, f_m by about k_drift/2 — and the waveform.
+    #[inline]
     pub fn drifted(phase: [PhaseParams; 2], waveform: Waveform, k_drift: f64) -> Self {
         let stiffness = 1.0 + k_drift;
         StatorParams {
