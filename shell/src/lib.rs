@@ -401,7 +401,7 @@ pub trait Model:
     /// ([`InstanceRecord::inputs_vary`]), true without one (a model that
     /// overrides `input_polynomial` without a record is asked input by input).
     fn inputs_vary(&self) -> bool {
-        self.record().map_or(true, |r| r.inputs_vary())
+        self.record().is_none_or(|r| r.inputs_vary())
     }
 
     /// fmi2GetRealOutputDerivatives: the `order`-th time derivative of the

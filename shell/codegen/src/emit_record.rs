@@ -36,30 +36,34 @@ fn integrating(d: &Description, when: Option<&str>) -> (String, String) {
     }
 }
 
+/// The bodies of `InstanceRecord`'s `check_input_rates`,
+/// `set_input_derivative`, `input_polynomial` and `inputs_vary`, with the
+/// record's input derivatives (`rates`) or without.
+fn rate_bodies(rates: bool) -> [&'static str; 4] {
+    if rates {
+        [
+            "self.rates.check_at(self.time, interface == fmi2_shell::Interface::CoSimulation, |k| INPUTS[k].info().name)",
+            "let k = Inputs::slot(v)?; self.rates.set(k, order, value, self.time); Some(k)",
+            "self.inputs.polynomial(&self.rates, v)",
+            "self.rates.active",
+        ]
+    } else {
+        [
+            "let _ = interface; Ok(())",
+            "let _ = (v, order, value); None",
+            "let _ = v; None",
+            "false",
+        ]
+    }
+}
+
 /// `Record<O>` with its methods and its `fmi2_shell::InstanceRecord`; its
 /// integrals integrated in Co-Simulation where `integrated_when` (a Boolean
 /// parameter, checked) is true, if given.
 pub fn emit_record(c: &mut String, d: &Description, integrated_when: Option<&str>) {
     let (integrating, integrated_where) = integrating(d, integrated_when);
     let rates = d.can_interpolate_inputs;
-    let check = if rates {
-        "self.rates.check_at(self.time, interface == fmi2_shell::Interface::CoSimulation, |k| INPUTS[k].info().name)"
-    } else {
-        "let _ = interface; Ok(())"
-    };
-    let (set_rate, polynomial, vary) = if rates {
-        (
-            "let k = Inputs::slot(v)?; self.rates.set(k, order, value, self.time); Some(k)",
-            "self.inputs.polynomial(&self.rates, v)",
-            "self.rates.active",
-        )
-    } else {
-        (
-            "let _ = (v, order, value); None",
-            "let _ = v; None",
-            "false",
-        )
-    };
+    let [check, set_rate, polynomial, vary] = rate_bodies(rates);
     let (field, start, reset, now) = if rates {
         (
             "    /// The input derivatives of Co-Simulation, by input slot (the shell's\n\
