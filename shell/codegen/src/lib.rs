@@ -1,7 +1,7 @@
 //! Build-time reader of an FMI 2.0 `modelDescription.xml`, the single source
 //! of truth for an FMU's variables. A model crate's build.rs calls [`build`];
-//! it parses the XML into typed data ([`parse`]), checks it ([`validate`]),
-//! and writes `$OUT_DIR/variables.rs` ([`emit`]): the `Var` enum (one variant
+//! it parses the XML into typed data ([`parse()`]), checks it ([`validate()`]),
+//! and writes `$OUT_DIR/variables.rs` ([`emit()`]): the `Var` enum (one variant
 //! per ScalarVariable, named as in the XML), the variable table of
 //! `fmi2_shell`, the GUID, the state and derivative indices with a
 //! compile-time check of their pairing, and the state nominals; and the
