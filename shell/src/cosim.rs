@@ -178,6 +178,26 @@ pub fn still_settled<const N: usize, F: Rhs<N>>(
         .is_some_and(|d| d <= STEADY_TOLERANCE)
 }
 
+/// Relative change of an input below which a steady-state hold stays
+/// (about 4500 units in the last place: rounding, not a change of the
+/// operating point; the states' error it allows is ~1e-12 relative, far
+/// below any solver tolerance).
+pub const HOLD_ROUNDING: f64 = 1e-12;
+
+/// Whether the inputs `now` are the `held` ones to rounding: each within
+/// [`HOLD_ROUNDING`] of it, relative (the generated `Inputs::same_to_rounding`
+/// over their slots). A master that passes another FMU's outputs (a stator
+/// model in steady state) changes them in their last bits every step; that
+/// must not release a hold, while any real change, or a drift that adds up
+/// past it, does.
+pub fn same_to_rounding(now: &[f64], held: &[f64]) -> bool {
+    now.len() == held.len()
+        && now
+            .iter()
+            .zip(held)
+            .all(|(a, b)| (a - b).abs() <= HOLD_ROUNDING * a.abs().max(b.abs()))
+}
+
 /// The hold kept for this step only if the right-hand side is
 /// time-invariant (no input follows derivatives) and the inputs are the
 /// held ones (`same`, to the model's rounding rule); else released.

@@ -94,3 +94,24 @@ fn output_derivatives_along_the_motion_meet_the_closed_form() {
     }
     assert_eq!(moved(&x, &dx, &ddx, 0.0), x);
 }
+
+#[test]
+fn a_hold_stays_under_rounding_and_leaves_at_a_real_change() {
+    use fmi2_shell::cosim::{same_to_rounding, HOLD_ROUNDING};
+    let held = [2.0, -3.0, 0.0];
+    // the last bits of a stator's outputs, relayed: the same inputs
+    let ulp = [2.0 + 4.0 * f64::EPSILON, -3.0 - 2.0 * f64::EPSILON, 0.0];
+    assert!(same_to_rounding(&ulp, &held));
+    // just inside and just past the relative bound, of either sign
+    let inside = [2.0 * (1.0 + 0.9 * HOLD_ROUNDING), -3.0, 0.0];
+    let past = [2.0, -3.0 * (1.0 + 1.1 * HOLD_ROUNDING), 0.0];
+    assert!(same_to_rounding(&inside, &held));
+    assert!(!same_to_rounding(&past, &held));
+    // a drift that adds up past the bound, step after step, releases it
+    let drifted = [2.0 * (1.0 + 0.6 * HOLD_ROUNDING).powi(2), -3.0, 0.0];
+    assert!(!same_to_rounding(&drifted, &held));
+    // zero has no rounding: any value beside it is a change; NaN is never the same
+    assert!(!same_to_rounding(&[2.0, -3.0, 1e-300], &held));
+    assert!(!same_to_rounding(&[f64::NAN, -3.0, 0.0], &held));
+    assert!(!same_to_rounding(&[2.0, -3.0], &held));
+}
