@@ -115,3 +115,17 @@ fn a_hold_stays_under_rounding_and_leaves_at_a_real_change() {
     assert!(!same_to_rounding(&[f64::NAN, -3.0, 0.0], &held));
     assert!(!same_to_rounding(&[2.0, -3.0], &held));
 }
+
+#[test]
+fn the_generated_inputs_hold_by_the_shells_rounding_rule() {
+    use dahlquist::vars::Inputs;
+    let held = Inputs { u: 0.5 };
+    assert!(Inputs {
+        u: 0.5 + f64::EPSILON
+    }
+    .same_to_rounding(&held));
+    assert!(!Inputs {
+        u: 0.5 * (1.0 + 2e-12)
+    }
+    .same_to_rounding(&held));
+}

@@ -11,7 +11,8 @@
 //!   `from_start_values`, `get` and `set` by `Var`;
 //! - `Inputs`: the same for the inputs (Real only), with their slots:
 //!   `N_INPUTS`, `INPUTS`, the index module `input` (`u[input::f_s]`),
-//!   `Inputs::slot`, `to_array` and `from_array`, and the inputs along
+//!   `Inputs::slot`, `to_array` and `from_array`, `same_to_rounding` (the
+//!   steady hold's rule, `fmi2_shell::cosim`), and the inputs along
 //!   their Co-Simulation derivatives (the shell's `InputRates`): `at` and
 //!   `polynomial`.
 use std::fmt::Write as _;
@@ -309,6 +310,9 @@ fn input_slots(c: &mut String, inputs: &[&Variable]) {
          \x20   pub fn to_array(&self) -> [f64; N_INPUTS] {{ [{selfs}] }}\n\
          \x20   /// The inputs of `a`, by slot.\n\
          \x20   pub fn from_array(a: [f64; N_INPUTS]) -> Self {{ let [{fields}] = a; Inputs {{ {fields} }} }}\n\
+         \x20   /// Whether these inputs are the `held` ones to rounding (`fmi2_shell::cosim::same_to_rounding`: the steady hold's rule).\n\
+         \x20   #[allow(dead_code)]\n\
+         \x20   pub fn same_to_rounding(&self, held: &Self) -> bool {{ fmi2_shell::cosim::same_to_rounding(&self.to_array(), &held.to_array()) }}\n\
          \x20   /// These inputs at time `t` along their Co-Simulation derivatives `r`\n\
          \x20   /// (the shell's `InputRates`); these themselves while none is set.\n\
          \x20   #[allow(dead_code)]\n\
