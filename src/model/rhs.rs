@@ -38,7 +38,8 @@ impl Variables {
     /// Whether the right-hand side ripples with the carrier
     /// (`System::ripples`, under the inputs as set).
     pub fn ripples(&self) -> bool {
-        let (mode, source) = self.mode_and_source();
+        let p = &self.params;
+        let (mode, source) = (p.contact_mode.into(), p.excitation.into());
         crate::physics::system::ripples(mode, source, &self.inputs.sinusoidal())
     }
 }

@@ -10,6 +10,7 @@
 //! stall, E_m and E_load negative under a driving load).
 #![forbid(unsafe_code)]
 use fmi2_shell::cosim;
+use fmi2_shell::rules::only_in_initialization;
 use fmi2_shell::state_check::before_initialisation;
 use fmi2_shell::{Experiment, Interface, Mode, Num};
 
@@ -87,12 +88,7 @@ pub(super) fn check_fields(
     let cs = interface == Interface::CoSimulation;
     m.solver.validate()?;
     check_phase(v, exp, mode, cs)?;
-    if m.initializing != (mode == Mode::InitializationMode) {
-        return Err(format!(
-            "initializing = {} in {mode:?} (true exactly in Initialization Mode)",
-            m.initializing
-        ));
-    }
+    only_in_initialization("initializing", m.initializing, mode)?;
     cosim::check_hold_in("steady_under", m.steady_under.is_some(), mode, interface)?;
     cosim::check_solver_in(&m.solver, exp, mode, DEFAULT_TOLERANCE, v.rotor_nominals())
 }

@@ -1,32 +1,28 @@
-//! USMContact's variables: the generated instance record (`vars::Record`:
-//! parameters, inputs, their derivatives, states, time, energies) with the
-//! model's own field beside it, the carrier anchor; their mapping onto the
-//! physics' [`System`] and its evaluation with the period average's memo;
-//! the outputs the model computes itself. The exhaustive matches over
-//! [`Var`] are what keeps modelDescription.xml and the code from drifting
-//! apart.
+//! USMContact's variables: the generated record with the carrier anchor
+//! beside it, their mapping onto the physics' [`System`] and its
+//! evaluation with the period average's memo, the outputs the model
+//! computes itself (docs/architecture.md, "A model: physics only").
 #![forbid(unsafe_code)]
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
 use super::vars::{input, state, OwnOfEvaluated, Var, N_STATES, STATE_NOMINALS};
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
-use crate::physics::system::{Drive, Mode, Source, System};
+use crate::physics::system::{Drive, System};
 use crate::physics::{
     self, compliant::CompliantAveraged, excitation::PhaseLaw, law::Law, ContactParams, Envelope,
     Sinusoidal,
 };
 
-/// The arguments of a period average (law, contact, excitation, w_R, ω_R).
-type AverageArgs = (Law, ContactParams, Sinusoidal, f64, f64);
-
-/// The last period average the outputs took and its arguments. At a held
-/// steady state (`UsmContact::steady_under`) the outputs, read after every
-/// doStep, average with the same arguments each time: the average, up to
-/// 18 µs (rigid) or a few hundred (compliant, non-ideal wave), is then not
-/// recomputed.
-pub type AverageMemo =
-    fmi2_shell::memo::Slot<AverageArgs, Result<CompliantAveraged, physics::PhysicsError>>;
+/// The last period average the outputs took and its arguments (law,
+/// contact, excitation, w_R, ω_R). At a held steady state the outputs,
+/// read after every doStep, average with the same arguments each time: the
+/// average, up to 18 µs (rigid) or a few hundred (compliant, non-ideal
+/// wave), is then not recomputed.
+pub type AverageMemo = fmi2_shell::memo::Slot<
+    (Law, ContactParams, Sinusoidal, f64, f64),
+    Result<CompliantAveraged, physics::PhysicsError>,
+>;
 
 /// The rotor's states (9), (10): the first three of the state vector, and
 /// all the Co-Simulation solver integrates (the carrier phase θ, the 4th,
@@ -50,27 +46,9 @@ const _: () = assert!(
 /// exceeds 2^20 rad, whose rounding is 2.3e-10 rad.
 pub const PHASE_SPAN: f64 = 1_048_576.0;
 
-/// Relative change of an input below which a steady-state hold stays
-/// (about 4500 units in the last place: rounding, not a change of the
-/// operating point; the states' error it allows is ~1e-12 relative, far
-/// below any solver tolerance).
-pub const HOLD_ROUNDING: f64 = 1e-12;
-
 pub use super::vars::InputRates;
 
 impl Inputs {
-    /// Whether these inputs are `held` to rounding: each within
-    /// [`HOLD_ROUNDING`] of it, relative. A master that passes another
-    /// FMU's outputs (a stator model in steady state) changes them in their
-    /// last bits every step; that must not release a steady-state hold, while
-    /// any real change, or a drift that adds up past it, does.
-    pub fn same_to_rounding(&self, held: &Inputs) -> bool {
-        self.to_array()
-            .iter()
-            .zip(held.to_array())
-            .all(|(a, b)| (a - b).abs() <= HOLD_ROUNDING * a.abs().max(b.abs()))
-    }
-
     /// What these inputs give the physics' [`System`] (or, for a
     /// direction or the rates of the inputs, its change).
     pub fn drive(&self) -> Drive {
@@ -104,45 +82,36 @@ pub struct CarrierAnchor {
 }
 
 impl Variables {
-    /// The contact mode and the excitation the parameters select.
-    pub fn mode_and_source(&self) -> (Mode, Source) {
-        let p = &self.params;
-        (p.contact_mode.into(), p.excitation.into())
-    }
-
     /// The contact and the rotor as the physics' one right-hand side: the
     /// law, mode and excitation the parameters select, and their values.
     pub fn system(&self) -> System {
-        let (mode, source) = self.mode_and_source();
-        let (law, contact, rotor) = (self.law(), self.params.contact(), self.params.rotor());
+        let p = &self.params;
         System {
-            law,
-            mode,
-            source,
-            contact,
-            rotor,
+            law: self.law(),
+            mode: p.contact_mode.into(),
+            source: p.excitation.into(),
+            contact: p.contact(),
+            rotor: p.rotor(),
         }
     }
 
     /// The rotor states, the first three of the state vector.
     pub fn rotor_states(&self) -> Rotor {
-        [self.x[0], self.x[1], self.x[2]]
+        std::array::from_fn(|k| self.x[k])
     }
 
     /// The carrier phase law over a Co-Simulation step from the current
     /// time: f_s along its derivatives from θ now, else the held-f_s anchor.
     pub fn phase_law(&self) -> PhaseLaw {
-        let k = input::f_s;
-        if self.rates.d[k] != [0.0; 2] {
-            let [f1, f2] = self.rates.d[k];
-            PhaseLaw {
+        let (k, f_s) = (input::f_s, self.inputs.f_s);
+        match self.rates.d[k] {
+            [0.0, 0.0] => PhaseLaw::held(self.anchor.0, self.anchor.1, f_s),
+            [f1, f2] => PhaseLaw {
                 theta0: self.x[state::theta],
                 t0: self.time,
                 t_ref: self.rates.t_ref[k],
-                f: [self.inputs.f_s, f1, f2],
-            }
-        } else {
-            PhaseLaw::held(self.anchor.0, self.anchor.1, self.inputs.f_s)
+                f: [f_s, f1, f2],
+            },
         }
     }
 
@@ -213,15 +182,8 @@ impl Variables {
     /// with the parameters (`law.rs`).
     fn average(&self, memo: &mut AverageMemo, i: &Inputs) -> Result<CompliantAveraged, String> {
         let (w_r, omega_r) = (self.x[state::w_R], self.x[state::omega_R]);
-        let args = (
-            self.law(),
-            self.params.contact(),
-            i.sinusoidal(),
-            w_r,
-            omega_r,
-        );
-        let (law, p, exc, ..) = args;
-        fmi2_shell::memo::cached_ref(memo, args, || {
+        let (law, p, exc) = (self.law(), self.params.contact(), i.sinusoidal());
+        fmi2_shell::memo::cached_ref(memo, (law, p, exc, w_r, omega_r), || {
             physics::law::period_average_with(&law, &p, &exc, w_r, omega_r)
         })
         .clone()
@@ -244,7 +206,7 @@ impl Variables {
 
     /// Nominal values of the rotor's states, the solver's.
     pub fn rotor_nominals(&self) -> Rotor {
-        [STATE_NOMINALS[0], STATE_NOMINALS[1], STATE_NOMINALS[2]]
+        std::array::from_fn(|k| STATE_NOMINALS[k])
     }
 
     /// The value of variable `v`; `e` holds what was computed at (time, x):
