@@ -16,7 +16,9 @@
 //!   `TYPE::Square`): an item without its variant does not compile;
 //! - a **record** ([`crate::Build::record`]): named Real parameters (or
 //!   inputs) onto one struct, `Parameters::NAME() -> TYPE` (`Inputs::`),
-//!   each name in lower case a field (`cN_k` → `cn_k`);
+//!   each name in lower case a field (`cN_k` → `cn_k`), or a field that
+//!   is another record of the same struct, `wave=sinusoidal()` (a record
+//!   of records: USMContact's `Inputs::drive()`);
 //! - the **computed variables as fields** ([`crate::Build::computed_record`]):
 //!   `Computed::NAME(self, &TYPE) -> Result<f64, OwnNAME>`, the computed variable
 //!   `stemN_suffix` the entry N − 1 of the array field `stem_suffix` in
@@ -127,7 +129,8 @@ pub fn emit_selector(c: &mut String, d: &Description, name: &str, ty: &str) -> R
 
 /// `Parameters::method() -> ty` (or `Inputs::`, if the variables are
 /// inputs): the struct literal `ty { name: self.name, ... }` of the Real
-/// variables `names`, each in lower case a field.
+/// variables `names`, each in lower case a field, or `field=method()`: the
+/// field from another record of the same struct (the compiler checks it).
 pub fn emit_record(
     c: &mut String,
     d: &Description,
@@ -138,6 +141,14 @@ pub fn emit_record(
     let mut of = None;
     let mut fields = String::new();
     for name in names {
+        if let Some((field, nested)) = name.split_once('=') {
+            if !nested.ends_with("()") || !is_ident(field) || !is_ident(&nested[..nested.len() - 2])
+            {
+                return Err(format!("record {method}: {name} is no field=record()"));
+            }
+            let _ = write!(fields, "{field}: self.{nested}, ");
+            continue;
+        }
         let v = d
             .variables
             .iter()
@@ -173,6 +184,14 @@ pub fn emit_record(
         names = names.join(", ")
     );
     Ok(())
+}
+
+/// A Rust identifier of ASCII letters, digits and underscores.
+fn is_ident(s: &str) -> bool {
+    s.chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && s.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
 /// `w1_hat` → `w_hat[0]`, `v_s2` → `v_s[1]`, `P_in` → `p_in`: the field of

@@ -185,7 +185,9 @@ impl Build {
 
     /// `Parameters::method() -> ty` (`Inputs::` for inputs): the Real
     /// parameters (or inputs) `names` as the struct literal
-    /// `ty { name: self.name, ... }`, each name in lower case a field.
+    /// `ty { name: self.name, ... }`, each name in lower case a field; a
+    /// name `field=method()` gives `field: self.method()`, another record
+    /// of the same struct (`"wave=sinusoidal()"`).
     pub fn record(mut self, method: &str, ty: &str, names: &[&str]) -> Self {
         let names = names.iter().map(|n| n.to_string()).collect();
         self.records.push((method.into(), ty.into(), names));

@@ -93,6 +93,21 @@ fn a_record_is_one_struct_literal_of_the_named_variables_in_lower_case() {
 }
 
 #[test]
+fn a_record_of_records_takes_a_field_from_another_record_of_the_struct() {
+    let xml = dahlquist_with(&[("cN_k", "1"), ("R_w", "2")]);
+    let build = Build::new("unused")
+        .record("contact", "physics::Contact", &["R_w", "cN_k"])
+        .record("all", "physics::All", &["contact=contact()", "lambda"]);
+    let code = generate(&build, &xml, "records").expect("valid");
+    assert!(
+        code.contains(
+            "pub fn all(&self) -> physics::All { physics::All { contact: self.contact(), lambda: self.lambda, } }"
+        ),
+        "{code}"
+    );
+}
+
+#[test]
 fn a_record_of_no_variable_a_non_real_or_mixed_kinds_is_refused_by_name() {
     let xml = dahlquist_with(&[("R_w", "2")]);
     for (names, why) in [
@@ -100,6 +115,15 @@ fn a_record_of_no_variable_a_non_real_or_mixed_kinds_is_refused_by_name() {
         (&["x"][..], "x is neither a parameter nor an input"),
         (&["R_w", "u"][..], "u is not of Parameters"),
         (&[][..], "no variables"),
+        (&["wave=sinusoidal()"][..], "no variables"),
+        (
+            &["R_w", "wave=sinusoidal"][..],
+            "wave=sinusoidal is no field=record()",
+        ),
+        (
+            &["R_w", "=sinusoidal()"][..],
+            "=sinusoidal() is no field=record()",
+        ),
     ] {
         let build = Build::new("unused").record("r", "T", names);
         let e = generate(&build, &xml, "bad-record").expect_err(why);
