@@ -3,7 +3,8 @@
 //! table (`src/model/vars.rs` includes it), with the mappings onto the
 //! contact's physics: the contact's, the rotor's and the compliant layer's
 //! parameters (`Parameters::contact()`, `::rotor()`, `::layer()`), the wave
-//! and the modal motion of the inputs (`Inputs::sinusoidal()`, `::modal()`),
+//! and the modal motion of the inputs (`Inputs::sinusoidal()`, `::modal()`)
+//! and the physics' drive of them all (`Inputs::drive()`),
 //! and the contact mode and the excitation as the physics' `system::Mode`
 //! and `system::Source`;
 //! the computed outputs and locals as the fields of the physics'
@@ -32,6 +33,11 @@ fn main() {
             "modal",
             &physics("ModalMotion"),
             &["w1", "w2", "w1_dot", "w2_dot"],
+        )
+        .record(
+            "drive",
+            &physics("system::Drive"),
+            &["wave=sinusoidal()", "modal=modal()", "F_N", "M_L"],
         )
         .selector("contact_mode", &physics("system::Mode"))
         .selector("excitation", &physics("system::Source"))

@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 
 use super::vars::{input, state, OwnOfEvaluated, Var, N_STATES, STATE_NOMINALS};
 pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
-use crate::physics::system::{Drive, System};
+use crate::physics::system::System;
 use crate::physics::{
     self, compliant::CompliantAveraged, excitation::PhaseLaw, law::Law, ContactParams, Envelope,
     Sinusoidal,
@@ -47,20 +47,6 @@ const _: () = assert!(
 pub const PHASE_SPAN: f64 = 1_048_576.0;
 
 pub use super::vars::InputRates;
-
-impl Inputs {
-    /// What these inputs give the physics' [`System`] (or, for a
-    /// direction or the rates of the inputs, its change).
-    pub fn drive(&self) -> Drive {
-        let (wave, modal) = (self.sinusoidal(), self.modal());
-        Drive {
-            wave,
-            modal,
-            f_n: self.f_n,
-            m_l: self.m_l,
-        }
-    }
-}
 
 /// Everything the model computes at one (t, x): outputs, diagnostics, derivatives.
 pub use crate::physics::system::Evaluated;
