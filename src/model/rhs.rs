@@ -44,9 +44,8 @@ impl Variables {
     }
 }
 
-/// One Co-Simulation step's source of the right-hand side
-/// (`fmi2_shell::cosim::StepSource`): the variables and the step's carrier
-/// phase law.
+/// One Co-Simulation step's `cosim::StepSource`: the variables and the
+/// step's carrier phase law.
 pub struct StepCourse<'a> {
     pub vars: &'a Variables,
     pub law: PhaseLaw,
@@ -60,7 +59,6 @@ impl<'a> StepSource<N_ROTOR, N_ENERGY, Inputs> for StepCourse<'a> {
         self.vars.course(self.law)
     }
 
-    /// The inputs the same to rounding ([`Inputs::same_to_rounding`]).
     #[inline]
     fn same(&self, held: &Inputs) -> bool {
         self.vars.inputs.same_to_rounding(held)

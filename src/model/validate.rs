@@ -1,13 +1,9 @@
-//! USMContact's own rules of an FMU state (fmi2SetFMUstate and
-//! fmi2DeSerializeFMUstate), after the shell's generic half (the identity,
-//! mode, experiment, time, parameters and inputs, build.rs's rules, and the
-//! record's states, start values, energies and input derivatives:
-//! docs/architecture.md, "FMU state and serialisation"): the solver, the
-//! carrier anchor and θ's reach, the law's refusals, the initialisation
-//! flag and the steady hold, the first that fails named with its value and
-//! rule. No energy has a declared bound:
-//! each is a work of either sign (E_n about -1e-16 J at a held ideal-wave
-//! stall, E_m and E_load negative under a driving load).
+//! USMContact's own rules of an FMU state, after the shell's generic half
+//! (docs/architecture.md, "FMU state and serialisation"): the solver, the
+//! carrier anchor and θ's reach, the initialisation flag and the steady
+//! hold, the first that fails named with its value and rule. No energy has
+//! a declared bound: each is a work of either sign (E_n about -1e-16 J at a
+//! held ideal-wave stall, E_m and E_load negative under a driving load).
 #![forbid(unsafe_code)]
 use fmi2_shell::cosim;
 use fmi2_shell::rules::only_in_initialization;
@@ -33,10 +29,13 @@ fn check_phase(v: &Variables, exp: &Experiment, mode: Mode, cs: bool) -> Result<
         return Err(format!("{anchor} is not finite"));
     }
     let initial = v.anchor == (0.0, 0.0);
-    if (!cs || before_initialisation(mode)) && !initial {
-        return Err(format!(
-            "{anchor} in {mode:?}: it is (0, 0) until a Co-Simulation step moves it"
-        ));
+    if !cs || before_initialisation(mode) {
+        return match initial {
+            true => Ok(()),
+            false => Err(format!(
+                "{anchor} in {mode:?}: it is (0, 0) until a Co-Simulation step moves it"
+            )),
+        };
     }
     let tau = std::f64::consts::TAU;
     let at_a_communication_point =
@@ -50,29 +49,21 @@ fn check_phase(v: &Variables, exp: &Experiment, mode: Mode, cs: bool) -> Result<
     }
     // theta's start (0: it is calculated) and theta = 0 in Instantiated
     // are the shell's checks from the description (`state_check`).
-    let theta = v.x[state::theta];
-    if cs && !before_initialisation(mode) {
-        let span = (v.time - t_a).abs();
-        let [f1, f2] = v.rates.d[input::f_s];
-        let since = span + (v.time - v.rates.t_ref[input::f_s]).abs();
-        let f_max = Var::f_s
-            .info()
-            .max
-            .unwrap_or(f64::INFINITY)
-            .max(v.inputs.f_s.abs())
-            + f1.abs() * since
-            + f2.abs() * since * since;
-        let bound = tau * f_max * span * (1.0 + 1e-9) + tau;
-        if (theta - theta_a).abs() > bound {
-            return Err(format!(
-                "theta = {} rad is not where the carrier can be: {} rad from the anchor theta_a = {} rad after {} s, more than 2 pi f_s,max |time - t_a| = {} rad",
-                Num(theta),
-                Num(theta - theta_a),
-                Num(theta_a),
-                Num(span),
-                Num(bound)
-            ));
-        }
+    let (theta, span) = (v.x[state::theta], (v.time - t_a).abs());
+    let [f1, f2] = v.rates.d[input::f_s];
+    let since = span + (v.time - v.rates.t_ref[input::f_s]).abs();
+    let f_s_max = Var::f_s.info().max.unwrap_or(f64::INFINITY);
+    let f_max = f_s_max.max(v.inputs.f_s.abs()) + f1.abs() * since + f2.abs() * since * since;
+    let bound = tau * f_max * span * (1.0 + 1e-9) + tau;
+    if (theta - theta_a).abs() > bound {
+        return Err(format!(
+            "theta = {} rad is not where the carrier can be: {} rad from the anchor theta_a = {} rad after {} s, more than 2 pi f_s,max |time - t_a| = {} rad",
+            Num(theta),
+            Num(theta - theta_a),
+            Num(theta_a),
+            Num(span),
+            Num(bound)
+        ));
     }
     Ok(())
 }

@@ -14,11 +14,10 @@ use crate::physics::{
     Sinusoidal,
 };
 
-/// The last period average the outputs took and its arguments (law,
-/// contact, excitation, w_R, ω_R). At a held steady state the outputs,
-/// read after every doStep, average with the same arguments each time: the
-/// average, up to 18 µs (rigid) or a few hundred (compliant, non-ideal
-/// wave), is then not recomputed.
+/// The last period average the outputs took, keyed by its arguments (law,
+/// contact, wave, w_R, ω_R): a held steady state's outputs, read after
+/// every doStep, do not recompute it (up to 18 µs rigid, a few hundred
+/// compliant on a non-ideal wave).
 pub type AverageMemo = fmi2_shell::memo::Slot<
     (Law, ContactParams, Sinusoidal, f64, f64),
     Result<CompliantAveraged, physics::PhysicsError>,
@@ -51,10 +50,8 @@ pub use super::vars::InputRates;
 /// Everything the model computes at one (t, x): outputs, diagnostics, derivatives.
 pub use crate::physics::system::Evaluated;
 
-/// One instance's variables: the generated record of the description
-/// (parameters, inputs, their derivatives, start values, states, time,
-/// the energies: [`super::vars::Record`]) with USMContact's own beside
-/// them, the carrier anchor ([`CarrierAnchor`], read as `vars.anchor`).
+/// One instance's variables: the generated record ([`super::vars::Record`])
+/// with the carrier anchor beside it (read as `vars.anchor`).
 pub type Variables = super::vars::Record<CarrierAnchor>;
 
 /// Co-Simulation's held-f_s phase law θ = θ_a + ω_s (t − t_a), serialised
@@ -101,9 +98,8 @@ impl Variables {
         }
     }
 
-    /// d/dt of (F_Rz, M_R, p_t, p_n, F_d1, F_d2) of the instantaneous
-    /// contact now, in closed form ([`System::contact_rates`]), the states
-    /// moving at `dx`, the inputs along their derivatives.
+    /// d/dt of (F_Rz, M_R, p_t, p_n, F_d1, F_d2) now ([`System::contact_rates`]),
+    /// the states moving at `dx`, the inputs along their derivatives.
     pub fn contact_rates(&self, dx: &[f64; N_STATES]) -> [f64; 6] {
         let rate = Inputs::from_array(self.rates.rates_at(self.time)).drive();
         self.system()
@@ -130,10 +126,8 @@ impl Variables {
         w.get(v, &e).as_f64()
     }
 
-    /// The envelope of the modal forces at the current time and states
-    /// (sinusoidal excitation; zero with modal inputs, which have no
-    /// carrier), its period average taken from `memo` when that holds the
-    /// same arguments (a held steady state read step after step).
+    /// The envelope of the modal forces now (zero with modal inputs, which
+    /// have no carrier), its period average from `memo` where it holds it.
     pub fn envelope_memo(&self, memo: &mut AverageMemo) -> Result<Envelope, String> {
         if self.params.excitation != Excitation::Sinusoidal {
             return Ok(Envelope::default());
@@ -147,10 +141,8 @@ impl Variables {
         self.evaluate_memo(&mut None)
     }
 
-    /// [`Self::evaluate`], its period average taken from `memo` when that
-    /// holds one for the same arguments (and stored there otherwise).
-    /// Errors: what the compliant law refuses (`law.rs`); the rigid law
-    /// always answers.
+    /// [`Self::evaluate`], its period average from `memo` where it holds it
+    /// (stored there otherwise). Errors: the compliant law's (`law.rs`).
     pub fn evaluate_memo(&self, memo: &mut AverageMemo) -> Result<Evaluated, String> {
         self.check_law_now()?;
         let i = self.inputs_now();
@@ -195,10 +187,9 @@ impl Variables {
         std::array::from_fn(|k| STATE_NOMINALS[k])
     }
 
-    /// The value of variable `v`; `e` holds what was computed at (time, x):
-    /// where the description places it (generated, `Record::value`), the
-    /// computed ones the fields of `e` (`Computed::of_evaluated`) or the
-    /// model's own (`own_output`).
+    /// The value of `v` (`Record::value`), a computed one from `e`, what was
+    /// computed at (time, x): its field (`Computed::of_evaluated`) or
+    /// [`own_output`].
     pub fn get(&self, v: Var, e: &Evaluated) -> Value {
         self.value(v, &e.dx, |c| {
             c.of_evaluated(e)
