@@ -189,7 +189,7 @@ impl Variables {
 
     /// The value of `v` (`Record::value`), a computed one from `e`, what was
     /// computed at (time, x): its field (`Computed::of_evaluated`) or
-    /// [`own_output`].
+    /// `own_output`.
     pub fn get(&self, v: Var, e: &Evaluated) -> Value {
         self.value(v, &e.dx, |c| {
             c.of_evaluated(e)
