@@ -38,14 +38,14 @@ impl Variables {
     /// Whether the right-hand side ripples with the carrier
     /// (`System::ripples`, under the inputs as set).
     pub fn ripples(&self) -> bool {
-        let (mode, source) = self.mode_and_source();
+        let p = &self.params;
+        let (mode, source) = (p.contact_mode.into(), p.excitation.into());
         crate::physics::system::ripples(mode, source, &self.inputs.sinusoidal())
     }
 }
 
-/// One Co-Simulation step's source of the right-hand side
-/// (`fmi2_shell::cosim::StepSource`): the variables and the step's carrier
-/// phase law.
+/// One Co-Simulation step's `cosim::StepSource`: the variables and the
+/// step's carrier phase law.
 pub struct StepCourse<'a> {
     pub vars: &'a Variables,
     pub law: PhaseLaw,
@@ -59,7 +59,6 @@ impl<'a> StepSource<N_ROTOR, N_ENERGY, Inputs> for StepCourse<'a> {
         self.vars.course(self.law)
     }
 
-    /// The inputs the same to rounding ([`Inputs::same_to_rounding`]).
     #[inline]
     fn same(&self, held: &Inputs) -> bool {
         self.vars.inputs.same_to_rounding(held)
