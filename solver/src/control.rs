@@ -261,7 +261,7 @@ impl<const N: usize> Integrator<N> {
         let generation = self.stats.jacobians;
         let reuse = f.factor_reuse();
         if let Some(c) = w.as_ref() {
-            if reuse > 0.0 && c.generation == generation && (h / c.h_w - 1.0).abs() <= reuse {
+            if kept_serves((c.generation, c.h_w), generation, h, reuse) {
                 return;
             }
         }
@@ -412,4 +412,13 @@ impl<const N: usize> Integrator<N> {
             false
         }
     }
+}
+
+/// Whether a factorised matrix made with Jacobian number `made.0` for a step
+/// of `made.1` may serve a step of `h` now that `generation` Jacobians have
+/// been evaluated: the same Jacobian, and h within `reuse`
+/// ([`Rhs::factor_reuse`]; 0 never). It only steers a W-method's or a
+/// simplified Newton iteration's convergence, never the result's order.
+pub(crate) fn kept_serves(made: (u64, f64), generation: u64, h: f64, reuse: f64) -> bool {
+    reuse > 0.0 && made.0 == generation && (h / made.1 - 1.0).abs() <= reuse
 }

@@ -43,7 +43,7 @@
 //! whose energy it keeps, not for stiff decay (A-stable, not L-stable:
 //! R(∞) = 1).
 
-use crate::control::{Control, Planned, FAC_FAIL, MAX_FAIL_RETRIES};
+use crate::control::{kept_serves, Control, Planned, FAC_FAIL, MAX_FAIL_RETRIES};
 use crate::linear::Lu;
 use crate::{ros34pw2::all_finite, Integrator, Jacobian, Quadrature, Rhs, SolverError};
 use nalgebra::{SMatrix, SVector};
@@ -274,7 +274,7 @@ impl<const N: usize> Integrator<N> {
         let generation = self.stats.jacobians;
         let reuse = f.factor_reuse();
         if let Some(k) = kept.as_ref() {
-            if reuse > 0.0 && k.generation == generation && (h / k.m.h_w - 1.0).abs() <= reuse {
+            if kept_serves((k.generation, k.m.h_w), generation, h, reuse) {
                 return;
             }
         }
