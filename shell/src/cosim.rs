@@ -189,13 +189,17 @@ pub const HOLD_ROUNDING: f64 = 1e-12;
 /// over their slots). A master that passes another FMU's outputs (a stator
 /// model in steady state) changes them in their last bits every step; that
 /// must not release a hold, while any real change, or a drift that adds up
-/// past it, does.
+/// past it, does. The exact equality first decides the common case (the
+/// same values set again) in one pass; it is the rounding test's answer
+/// there (`a == b` passes it, ±0 included; a NaN fails both).
+#[inline]
 pub fn same_to_rounding(now: &[f64], held: &[f64]) -> bool {
-    now.len() == held.len()
-        && now
-            .iter()
-            .zip(held)
-            .all(|(a, b)| (a - b).abs() <= HOLD_ROUNDING * a.abs().max(b.abs()))
+    now == held
+        || (now.len() == held.len()
+            && now
+                .iter()
+                .zip(held)
+                .all(|(a, b)| (a - b).abs() <= HOLD_ROUNDING * a.abs().max(b.abs())))
 }
 
 /// The hold kept for this step only if the right-hand side is
