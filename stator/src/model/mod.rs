@@ -20,6 +20,7 @@ pub mod variables;
 pub mod vars;
 
 use crate::exact;
+use crate::params::StatorParams;
 use crate::propagate::Transitions;
 pub use variables::{get_output, Evaluated, Formulation, Inputs, Variables};
 use vars::{state, Var, N_STATES};
@@ -34,7 +35,17 @@ pub const MAX_SWITCHINGS: f64 = 50_000.0;
 #[derive(Debug, Clone, Default)]
 struct Cache {
     evaluated: Option<Evaluated>,
+    /// [`Variables::params`] (the per-phase family, k_i (1 + k_drift)):
+    /// built once per change of a parameter or k_drift, not per use.
+    params: Option<StatorParams>,
     transitions: Transitions,
+}
+
+impl Cache {
+    /// The stator of `vars` ([`Variables::params`]), built if none is kept.
+    fn params<'a>(params: &'a mut Option<StatorParams>, vars: &Variables) -> &'a StatorParams {
+        params.get_or_insert_with(|| vars.params())
+    }
 }
 
 /// One USMStator instance's model: everything that decides its future.
@@ -50,13 +61,24 @@ impl UsmStator {
     /// evaluated once, borrowed together (a getter reads both).
     fn with_evaluated(&mut self) -> (&Variables, &Evaluated) {
         let (vars, cache) = (&self.vars, &mut self.cache.0);
-        (vars, cache.evaluated.get_or_insert_with(|| vars.evaluate()))
+        let p = Cache::params(&mut cache.params, vars);
+        (
+            vars,
+            cache.evaluated.get_or_insert_with(|| vars.evaluate_with(p)),
+        )
+    }
+
+    /// The evaluation at (t, x) dropped after the time, the states or an
+    /// input other than k_drift moved; the stator's parameters stay.
+    fn moved(&mut self) {
+        self.cache.0.evaluated = None;
     }
 
     /// [`MAX_SWITCHINGS`] for the square wave of the instantaneous
     /// formulation (the fundamental and the envelope cost the same for any h).
-    fn within_switching_budget(&self, h: f64) -> CallResult {
-        if !self.vars.formulated().switches(&self.vars.params()) {
+    fn within_switching_budget(&mut self, h: f64) -> CallResult {
+        let p = Cache::params(&mut self.cache.0.params, &self.vars);
+        if !self.vars.formulated().switches(p) {
             return Ok(());
         }
         let omega = self.vars.inputs.drive().omega();
@@ -107,10 +129,11 @@ impl fmi2_shell::Model for UsmStator {
         m
     }
 
-    /// The evaluation at (t, x) dropped; the propagators stay (cached
-    /// while ω and the step length stay the same).
+    /// The evaluation at (t, x) and the stator's parameters dropped; the
+    /// propagators stay (cached while ω and the step length stay the same).
     fn invalidate(&mut self) {
-        self.cache.0.evaluated = None;
+        self.moved();
+        self.cache.0.params = None;
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
@@ -122,12 +145,24 @@ impl fmi2_shell::Model for UsmStator {
         Ok(vars.value(v, &e.dx, |c| get_output(c, &e.out, gain)))
     }
 
-    /// The current half period follows θ and the phase shift.
-    fn after_set(&mut self, v: Var, _: Described) {
+    /// The current half period follows θ and the phase shift; the
+    /// stator's parameters are kept while an input other than k_drift, an
+    /// input derivative or a state's start is set (the fed-back forces,
+    /// every step).
+    fn after_set(&mut self, v: Var, described: Described) {
         if matches!(v, Var::phase_shift | Var::theta) {
             self.vars.update_levels();
         }
-        self.invalidate();
+        let stator_kept = v != Var::k_drift
+            && matches!(
+                described,
+                Described::Input(_) | Described::InputDerivative(_) | Described::StateStart(_)
+            );
+        if stator_kept {
+            self.moved();
+        } else {
+            self.invalidate();
+        }
     }
 
     fn exit_initialization(&mut self, _: &Experiment, log: &Logger) -> Result<(), String> {
@@ -160,9 +195,15 @@ impl fmi2_shell::Model for UsmStator {
         if h > 0.0 {
             // by exact propagation, its energies and E_retune's jump since
             // the last step into the ledger (`Formulated::step`)
-            let (v, t) = (&mut self.vars, &mut self.cache.0.transitions);
+            let (v, cache) = (&mut self.vars, &mut self.cache.0);
+            let p = Cache::params(&mut cache.params, v);
             let mut f = v.formulated();
-            f.step(t, &v.params(), (&mut v.energy, &mut v.own.e_end), h);
+            f.step(
+                &mut cache.transitions,
+                p,
+                (&mut v.energy, &mut v.own.e_end),
+                h,
+            );
             v.set_formulated(&f);
         }
         // the exponentials refuse beyond exact::MAX_EXPONENT_NORM with NaN:
@@ -175,7 +216,7 @@ impl fmi2_shell::Model for UsmStator {
         }
         self.vars.time = t0 + h;
         self.vars.update_levels();
-        self.invalidate();
+        self.moved();
         Ok(())
     }
 
@@ -192,7 +233,8 @@ impl fmi2_shell::Model for UsmStator {
             return self.do_step(t0, h, log); // refused, before any instant is listed
         }
         let (v, end) = (&self.vars, t0 + h);
-        let instants = v.formulated().switching_instants(&v.params(), v.time, end);
+        let p = Cache::params(&mut self.cache.0.params, v);
+        let instants = v.formulated().switching_instants(p, v.time, end);
         self.do_step(t0, h, log)?;
         instants.into_iter().for_each(reached);
         Ok(())

@@ -439,6 +439,36 @@ fn envelope_transition_cache_is_derived_data() {
     assert!(a.vars.x.iter().any(|x| *x != 0.0));
 }
 
+/// The kept stator (`Cache::params`) follows a parameter and k_drift set
+/// between steps, and stays through the other inputs: each step and
+/// output equal to an instance that rebuilds its whole cache every time.
+#[test]
+fn the_kept_stator_follows_parameters_and_k_drift() {
+    let log = Logger::disabled();
+    for formulation in [1, 2] {
+        let (mut a, mut b) = (model(formulation, 2), model(formulation, 2));
+        for n in 0..12 {
+            let sets = match n % 4 {
+                0 => (Var::k_drift, 0.004 * f64::from(n)),
+                1 => (Var::k1, 2.0e8 * (1.0 + 0.01 * f64::from(n))),
+                2 => (Var::F_d1, 40.0 + f64::from(n)),
+                _ => (Var::f_s, 44.5e3 + f64::from(n)),
+            };
+            for m in [&mut a, &mut b] {
+                m.set(sets.0, Value::Real(sets.1));
+            }
+            b.cache = Derived::default();
+            let t = a.time();
+            a.do_step(t, 2e-5, &log).unwrap();
+            b.do_step(t, 2e-5, &log).unwrap();
+            b.cache.0.params = None;
+            assert_eq!(real(&mut a, Var::E), real(&mut b, Var::E), "step {n}");
+        }
+        assert_eq!(a.vars, b.vars);
+        assert_eq!(a.cache.0.params, Some(a.vars.params()));
+    }
+}
+
 #[test]
 fn the_limits_at_the_defaults() {
     let mut m = UsmStator::from_start_values();

@@ -104,7 +104,13 @@ impl Variables {
 
     /// Outputs and derivatives at the current time and states.
     pub fn evaluate(&self) -> Evaluated {
-        let out = self.formulated().outputs(&self.params());
+        self.evaluate_with(&self.params())
+    }
+
+    /// [`evaluate`](Self::evaluate) on the stator `p`, this record's
+    /// [`params`](Self::params) (built once by a caller that keeps it).
+    pub fn evaluate_with(&self, p: &StatorParams) -> Evaluated {
+        let out = self.formulated().outputs(p);
         let dx = self.params.formulation.state_map().spread(&out.dx);
         Evaluated { out, dx }
     }
