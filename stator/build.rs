@@ -5,8 +5,9 @@
 //! `Parameters::phase() -> [PhaseParams; 2]` and the waveform selector as
 //! the physics' `Waveform` (then `StatorParams::drifted` adds k_drift); and
 //! the inverter's inputs as the physics' `Drive`; the computed outputs and
-//! locals as the fields of the physics' `Outputs` (but P_loss, a sum, and
-//! the sensor's voltages, gain times w1); and the union state
+//! locals as the fields of the physics' `Outputs` (but P_loss, a sum, the
+//! sensor's voltages, gain times w1, and φ_i1, φ_i2, each `Outputs::phi_i`
+//! of its kept ratio, an `atan2` taken only when read); and the union state
 //! vector's maps onto either formulation's physics state vector (`INST`,
 //! `ENV`, `Formulation::state_map`), in the order of
 //! `usm_stator_physics::instantaneous` and `::envelope`; the losses'
@@ -23,7 +24,7 @@ fn main() {
         .computed_record(
             "of_outputs",
             "usm_stator_physics::outputs::Outputs",
-            &["P_loss", "u_sensor", "u_sensor_hat"],
+            &["P_loss", "u_sensor", "u_sensor_hat", "phi_i1", "phi_i2"],
         )
         .state_map(
             "formulation",

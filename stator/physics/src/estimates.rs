@@ -28,7 +28,20 @@ pub struct Estimates {
 /// (−π, π] (> 0: the current leads, a capacitive load); 0 where either
 /// vanishes (no phase to speak of).
 pub fn current_phase(i: C64, u: C64) -> f64 {
-    let ratio = i * u.conj();
+    ratio_phase(current_ratio(i, u))
+}
+
+/// I U*, the phasor whose argument is [`current_phase`]: what a caller
+/// keeps to take the phase (an `atan2`) only when it is read.
+#[inline]
+pub fn current_ratio(i: C64, u: C64) -> C64 {
+    i * u.conj()
+}
+
+/// [`current_phase`] of its [`current_ratio`]: the argument, 0 for the
+/// zero phasor.
+#[inline]
+pub fn ratio_phase(ratio: C64) -> f64 {
     if ratio.re == 0.0 && ratio.im == 0.0 {
         return 0.0;
     }

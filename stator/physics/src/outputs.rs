@@ -11,7 +11,7 @@
 //! amplitudes their moduli, the powers and E carrier-period means.
 use crate::complex::C64;
 use crate::envelope;
-use crate::estimates::{current_phase, quadrature};
+use crate::estimates::{current_ratio, quadrature, ratio_phase};
 use crate::instantaneous::{self as inst, idx, I_L, U_C, W, W_DOT};
 use crate::params::{StatorParams, Waveform};
 use crate::source;
@@ -28,9 +28,10 @@ pub struct Outputs {
     pub u: [f64; 2],
     pub i_hat: [f64; 2],
     pub u_hat: [f64; 2],
-    /// arg I − arg U of each phase, rad ([`current_phase`]; instantaneous:
-    /// of the quadrature phasors).
-    pub phi_i: [f64; 2],
+    /// I U* of each phase ([`current_ratio`]; instantaneous: of the
+    /// quadrature phasors): its argument, [`Outputs::phi_i`], taken only
+    /// when read (two `atan2` an evaluation saves when nobody reads φ_i).
+    pub current_ratio: [C64; 2],
     pub p_in: f64,
     pub p_copper: f64,
     pub p_dielectric: f64,
@@ -53,6 +54,11 @@ impl Outputs {
         self.p_dielectric += p.p_dielectric;
         self.p_damping += p.p_damping;
         self.p_contact += p.p_contact;
+    }
+    /// arg I − arg U of phase q, rad ([`current_phase`](crate::estimates::current_phase): the argument of
+    /// [`current_ratio`](Self::current_ratio), bit for bit).
+    pub fn phi_i(&self, q: usize) -> f64 {
+        ratio_phase(self.current_ratio[q])
     }
     /// P_copper + P_dielectric + P_damping.
     pub fn p_loss(&self) -> f64 {
@@ -102,7 +108,7 @@ pub fn instantaneous(
         e.u_hat[q] = u.hypot(du / omega);
         e.w_hat[q] = w.hypot(wd / omega);
         let quad = |x, x_dot| quadrature(x, x_dot, omega, (sn, cs));
-        e.phi_i[q] = current_phase(quad(i, d[0]), quad(u, du));
+        e.current_ratio[q] = current_ratio(quad(i, d[0]), quad(u, du));
         phasors[idx(q, envelope::W_S)] = w * sn + wd / omega * cs;
         phasors[idx(q, envelope::W_C)] = w * cs - wd / omega * sn;
         e.add_powers(&inst::phase_powers(ph, x, q, v_s, f_d));
@@ -135,7 +141,7 @@ pub fn envelope(p: &StatorParams, x: &[f64; 9], inputs: &envelope::Inputs) -> Ou
         e.u[q] = envelope::at(z.u, theta);
         e.i_hat[q] = z.i_l.abs();
         e.u_hat[q] = z.u.abs();
-        e.phi_i[q] = current_phase(z.i_l, z.u);
+        e.current_ratio[q] = current_ratio(z.i_l, z.u);
         let w_rate = z.w_dot - C64::new(0.0, inputs.drive.omega()) * z.w;
         e.p_contact_envelope -= 0.5 * (z.f_d * w_rate.conj()).re;
     }

@@ -118,11 +118,14 @@ impl Variables {
 
 /// The outputs and calculated locals: the fields of [`Outputs`]
 /// (generated, `Computed::of_outputs`), the loss P_loss their sum, the
-/// sensor voltage `sensor_gain` times mode 1's displacement.
+/// sensor voltage `sensor_gain` times mode 1's displacement, the current
+/// phases φ_i of their kept ratios ([`Outputs::phi_i`]: the `atan2` when read).
 pub fn get_output(c: Computed, e: &Outputs, sensor_gain: f64) -> f64 {
     c.of_outputs(e).unwrap_or_else(|own| match own {
         OwnOfOutputs::P_loss => e.p_loss(),
         OwnOfOutputs::u_sensor => sensor_gain * e.w[0],
         OwnOfOutputs::u_sensor_hat => sensor_gain * e.w_hat[0],
+        OwnOfOutputs::phi_i1 => e.phi_i(0),
+        OwnOfOutputs::phi_i2 => e.phi_i(1),
     })
 }
