@@ -191,7 +191,10 @@ impl fmi2_shell::Model for UsmStator {
         // differ from the model's time by rounding)
         self.within_switching_budget(h)
             .inspect_err(|_| self.vars.time = t0)?;
-        let before = self.vars.clone();
+        // what a step moves (the states, the ledger, E at the step's end),
+        // kept to undo a refused one: not the whole record (a copy per step)
+        let v = &self.vars;
+        let before = (v.x, v.energy, v.own.e_end);
         if h > 0.0 {
             // by exact propagation, its energies and E_retune's jump since
             // the last step into the ledger (`Formulated::step`)
@@ -210,7 +213,8 @@ impl fmi2_shell::Model for UsmStator {
         // checked on the result, so a step costs no norm beforehand
         let (x, energy) = (&self.vars.x, &self.vars.energy);
         if let Some(name) = exact_step::first_non_finite(&vars::DESCRIPTION, x, energy) {
-            (self.vars, self.vars.time) = (before, t0);
+            let v = &mut self.vars;
+            (v.x, v.energy, v.own.e_end, v.time) = (before.0, before.1, before.2, t0);
             self.invalidate();
             return Err(self.unbounded_step(name, h));
         }
