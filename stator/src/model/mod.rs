@@ -76,9 +76,8 @@ impl UsmStator {
 
     /// [`MAX_SWITCHINGS`] for the square wave of the instantaneous
     /// formulation (the fundamental and the envelope cost the same for any h).
-    fn within_switching_budget(&mut self, h: f64) -> CallResult {
-        let p = Cache::params(&mut self.cache.0.params, &self.vars);
-        if !self.vars.formulated().switches(p) {
+    fn within_switching_budget(&self, h: f64) -> CallResult {
+        if !self.vars.switches() {
             return Ok(());
         }
         let omega = self.vars.inputs.drive().omega();

@@ -439,6 +439,17 @@ fn envelope_transition_cache_is_derived_data() {
     assert!(a.vars.x.iter().any(|x| *x != 0.0));
 }
 
+/// The record's `switches` is the physics' `Formulated::switches`.
+#[test]
+fn the_record_switches_where_the_physics_does() {
+    for (formulation, waveform) in [(1, 1), (1, 2), (2, 1), (2, 2)] {
+        let m = model(formulation, waveform);
+        let physics = m.vars.formulated().switches(&m.vars.params());
+        assert_eq!(m.vars.switches(), physics, "{formulation}, {waveform}");
+        assert_eq!(physics, (formulation, waveform) == (1, 1));
+    }
+}
+
 /// The kept stator (`Cache::params`) follows a parameter and k_drift set
 /// between steps, and stays through the other inputs: each step and
 /// output equal to an instance that rebuilds its whole cache every time.

@@ -63,6 +63,14 @@ impl Variables {
         StatorParams::drifted(p.phase(), p.waveform.into(), self.inputs.k_drift)
     }
 
+    /// Whether the square wave switches ([`Formulated::switches`]'s rule
+    /// read off the record: the instantaneous formulation of the square
+    /// waveform), without gathering the states into a [`Formulated`].
+    pub fn switches(&self) -> bool {
+        let p = &self.params;
+        p.formulation == Formulation::Instantaneous && p.waveform == super::vars::Waveform::Square
+    }
+
     /// The square-wave levels for the current θ ([`switching::levels`]).
     pub fn update_levels(&mut self) {
         self.own.level = switching::levels(&self.inputs.drive(), self.x[state::theta]);
