@@ -1,17 +1,12 @@
-//! fmi2GetDirectionalDerivative: the change of the state derivatives and
-//! outputs along a direction of the states and continuous inputs, for the
-//! importers' implicit solvers and linearisations. The rows are the
-//! physics' (`physics::system::System::directional`, in closed form); here
-//! the direction's inputs become the physics' drive.
+//! fmi2GetDirectionalDerivative: the physics' rows in closed form
+//! (`physics::system::System::directional`) along the direction's drive.
 #![forbid(unsafe_code)]
 use super::law::law_error;
 use super::vars::{Direction, Var, N_UNKNOWNS, UNKNOWNS};
 use super::{Inputs, Variables};
 use crate::physics::system::N_ROWS;
 
-// The physics' rows are in the order of the XML's ModelStructure (its
-// derivatives, then its outputs that depend on a known): a reordered XML
-// fails to compile here.
+// The physics' rows in the XML's ModelStructure order: else no build.
 const _: () = assert!(
     N_UNKNOWNS == N_ROWS
         && matches!(
@@ -36,11 +31,9 @@ const _: () = assert!(
 );
 
 impl Variables {
-    /// The change of every entry of [`UNKNOWNS`] along `d` at the current
-    /// time, states and inputs (the envelope rows only if `envelope`, since
-    /// with the instantaneous contact they cost a period average; 0
-    /// otherwise). A direction the compliant law's instantaneous field
-    /// cannot follow is refused (`System::directional_along`).
+    /// The change of every [`UNKNOWNS`] along `d` now (the envelope's only
+    /// if `envelope`: a period average); refused where the compliant law's
+    /// field cannot follow (`System::directional_along`).
     pub fn directional(&self, d: &Direction, envelope: bool) -> Result<[f64; N_UNKNOWNS], String> {
         let (system, dd) = (self.system(), Inputs::from_array(d.du).drive());
         if !system.directional_along(&dd) {

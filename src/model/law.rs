@@ -1,15 +1,10 @@
-//! The contact law (`contact_law`, issue 22): the parameters passed to the
-//! physics' choice of law (`physics::law`), and what USMContact refuses with
-//! the compliant layer, never falling back to the rigid law silently — modal
-//! inputs, the instantaneous field of a wave that is not ideal (0.6–7 ms per
-//! evaluation), whatever the physics refuses, named: the table and its why
-//! in docs/contact-model.md §11.8.
+//! The contact law (`contact_law`, issue 22) and what USMContact refuses
+//! with the compliant layer, never the rigid law silently instead: the
+//! table and its why in docs/contact-model.md §11.8.
 #![forbid(unsafe_code)]
-use super::vars::{self, Var};
 use super::{ContactLaw, ContactMode, Variables};
 use crate::physics::law::Law;
 use crate::physics::PhysicsError;
-use fmi2_shell::Variable as _;
 
 /// The message of a physics error of the compliant law.
 pub fn law_error(e: &PhysicsError) -> String {
@@ -25,22 +20,14 @@ impl Variables {
         }
     }
 
-    /// What the compliant law refuses now, for an evaluation or a step (Ok
-    /// for the rigid law): the declared rules (`vars::RULES`: modal inputs),
-    /// here already in Initialization Mode, and a non-ideal wave in the
-    /// instantaneous mode (the inputs may leave it and come back: a state
-    /// that holds such inputs is valid, only not evaluated).
+    /// What the compliant law refuses now (`vars::RULES`, here already in
+    /// Initialization Mode; a non-ideal wave instantaneously: a state that
+    /// holds such inputs is valid, only not evaluated).
     pub fn check_law_now(&self) -> Result<(), String> {
         if self.params.contact_law == ContactLaw::Rigid {
             return Ok(());
         }
-        let value = |vr| {
-            let value = Var::from_vr(vr).and_then(|v| self.held_value(v));
-            value
-                .map(|v| v.as_f64())
-                .ok_or_else(|| format!("no parameter {vr}"))
-        };
-        fmi2_shell::rules::check_requires(&vars::DESCRIPTION, &vars::RULES, value)?;
+        self.check_rules()?;
         let i = self.inputs_now();
         if self.params.contact_mode == ContactMode::Instantaneous && !i.sinusoidal().is_ideal() {
             return Err(format!(

@@ -1,6 +1,5 @@
-//! USMContact as a model of the generic FMI shell (`fmi2_shell::Model`):
-//! its caches, the axial equilibrium of Initialization Mode, the output
-//! derivatives; its answers to the Co-Simulation step in `step.rs`.
+//! USMContact as a model of the generic FMI shell (`fmi2_shell::Model`;
+//! docs/architecture.md, "A model: physics only").
 #![forbid(unsafe_code)]
 use fmi2_shell::{cosim, sensitivity::along_motion};
 use fmi2_shell::{
@@ -28,37 +27,29 @@ use vars::{state, Var, DEFAULT_TOLERANCE};
 /// The envelope's outputs, computed only when read.
 const ENVELOPE: [Var; 4] = [Var::F_d1_sin, Var::F_d1_cos, Var::F_d2_sin, Var::F_d2_cos];
 
-fn is_envelope(v: Var) -> bool {
-    ENVELOPE.contains(&v)
-}
-
 /// One USMContact instance's model: everything that decides its future.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct UsmContact {
     pub vars: Variables,
-    /// The Co-Simulation solver, set up at fmi2ExitInitializationMode.
+    /// Co-Simulation's solver.
     pub solver: Integrator<N_ROTOR>,
-    /// Set when Co-Simulation found the states at a stable equilibrium under
-    /// these inputs (time-invariant right-hand side only): while the inputs
-    /// stay the same, a doStep leaves the states where they are.
+    /// The inputs of a steady-state hold (docs/coupling.md, "The
+    /// steady-state hold"): while they stay, a doStep leaves the states.
     pub steady_under: Option<Inputs>,
     /// In Initialization Mode the states follow the parameters and inputs.
     initializing: bool,
-    /// What the variables compute at the current time, states and inputs.
+    /// What the variables compute now.
     #[serde(skip)]
     cache: Derived<Option<Evaluated>>,
     #[serde(skip)]
     average: Derived<AverageMemo>,
-    /// The powers of a held step (`step.rs`: `grow_held`) at the states
-    /// and held inputs they were evaluated at: constant while the hold lasts.
+    /// A held step's constant powers (`step.rs`: `grow_held`).
     #[serde(skip)]
     held_powers: Derived<cosim::ConstantRates<(Inputs, Rotor), { variables::N_ENERGY }>>,
 }
 
-/// `f` of the variables at the inputs the steady hold was set at while
-/// those now equal them to rounding ([`Inputs::same_to_rounding`]), so the
-/// outputs stay as constant as the held states (docs/coupling.md, "The
-/// steady-state hold").
+/// `f` at the held inputs while those now equal them to rounding
+/// ([`Inputs::same_to_rounding`]; docs/coupling.md, "The steady-state hold").
 fn at_held_inputs<R>(
     vars: &mut Variables,
     held: Option<Inputs>,
@@ -69,8 +60,8 @@ fn at_held_inputs<R>(
 }
 
 impl UsmContact {
-    /// In Initialization Mode the states follow the parameters and inputs
-    /// (axial equilibrium), so every read sees the values exit would give.
+    /// In Initialization Mode the states follow the axial equilibrium, so
+    /// every read sees what exit would give.
     fn refresh_initial_state(&mut self) -> Result<(), String> {
         if self.initializing {
             let x = self.vars.initial_state()?;
@@ -89,12 +80,11 @@ impl UsmContact {
             .get_or_try_fill(|| at_held_inputs(vars, held, |v| v.evaluate_memo(memo)))
     }
 
-    /// [`Self::evaluated`], with the envelope of the modal forces computed
-    /// if `v` is one of its outputs and it is not there yet: with the
-    /// instantaneous contact it costs a period average, only when read.
+    /// [`Self::evaluated`], the envelope added if `v` is one of its outputs
+    /// (instantaneously it costs a period average: only when read).
     fn evaluated_with(&mut self, v: Var) -> Result<Evaluated, String> {
         let mut e = self.evaluated()?;
-        if e.envelope.is_none() && is_envelope(v) {
+        if e.envelope.is_none() && ENVELOPE.contains(&v) {
             let (vars, memo, held) = (&mut self.vars, &mut self.average.0, self.steady_under);
             e.envelope = Some(at_held_inputs(vars, held, |v| v.envelope_memo(memo))?);
             self.cache = Derived(Some(e));
@@ -125,15 +115,13 @@ impl fmi2_shell::Model for UsmContact {
 
     fmi2_shell::record_access!(vars);
 
-    /// The evaluation at (t, x) dropped; the period average's memo stays
-    /// (keyed on its exact arguments).
+    /// The evaluation dropped; the memo stays (keyed on its arguments).
     fn invalidate(&mut self) {
         self.cache = Derived(None);
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
-        // A parameter or input needs no evaluation (which a refused
-        // combination of them would fail: they stay readable).
+        // Parameters and inputs stay readable under a refused combination.
         if let Some(value) = self.vars.held_value(v) {
             return Ok(value);
         }
@@ -141,9 +129,7 @@ impl fmi2_shell::Model for UsmContact {
         Ok(self.vars.get(v, &e))
     }
 
-    /// After the record's set (an input's derivatives dropped, a state's
-    /// start resetting the states): a new f_s re-anchors the carrier phase
-    /// at the next step; an input derivative ends a steady-state hold.
+    /// A new f_s re-anchors θ at the next step; an input derivative ends a hold.
     fn after_set(&mut self, v: Var, described: fmi2_shell::Described) {
         match described {
             fmi2_shell::Described::InputDerivative(_) => self.steady_under = None,
@@ -188,8 +174,7 @@ impl fmi2_shell::Model for UsmContact {
         Ok(())
     }
 
-    /// The shell's `cosim::do_step` on this model's answers (`step.rs`),
-    /// the solver's accepted steps reported (FMI 3.0's intermediate update).
+    /// The shell's `cosim::do_step` on this model's answers (`step.rs`).
     fn do_step_reporting(
         &mut self,
         t0: f64,
@@ -200,36 +185,29 @@ impl fmi2_shell::Model for UsmContact {
         cosim::do_step(self, t0, h, log, reached).map(|_| ())
     }
 
-    /// Second order pays: with the modal inputs a quadratic extrapolation
-    /// of w, ẇ over the step follows the carrier to O(h³).
+    /// Modal inputs' w, ẇ extrapolated quadratically follow the carrier to O(h³).
     const MAX_INPUT_DERIVATIVE_ORDER: i32 = 2;
 
     /// dⁿ/dtⁿ of output `v` now (n = `order`, 1 or 2) along the model's own
     /// motion (docs/coupling.md, "Input and output derivatives", with δ, ẍ
     /// and their errors; ω_R's are the shell's, through der(ω_R)): d/dt of
-    /// F_Rz, M_R, p_t, F_d1, F_d2 exact for the instantaneous rigid contact,
-    /// else central differences ([`along_motion`]) at t ± δ, the states
-    /// moved by ±δ ẋ + ½δ² ẍ.
+    /// F_Rz, M_R, p_t, F_d1, F_d2 the physics' closed form where it has one
+    /// ([`Variables::contact_rates`]), else central differences
+    /// ([`along_motion`]) at t ± δ, the states moved by ±δ ẋ + ½δ² ẍ.
     fn output_derivative(&mut self, v: Var, order: i32) -> Result<f64, String> {
+        use crate::physics::jacobian::Out;
         let e = self.evaluated()?;
-        // The closed form is the rigid law's; the compliant law's rates are
-        // differences like the averaged contact's.
-        if order == 1
-            && self.vars.params.contact_mode == ContactMode::Instantaneous
-            && self.vars.params.contact_law == ContactLaw::Rigid
-        {
-            use crate::physics::jacobian::Out;
-            let slot = match v {
-                Var::F_Rz => Some(Out::F_RZ),
-                Var::M_R => Some(Out::M_R),
-                Var::p_t => Some(Out::P_T),
-                Var::F_d1 => Some(Out::F_D1),
-                Var::F_d2 => Some(Out::F_D2),
-                _ => None,
-            };
-            if let Some(k) = slot {
-                return Ok(self.vars.contact_rates(&e.dx)[k]);
-            }
+        let slot = match v {
+            Var::F_Rz => Some(Out::F_RZ),
+            Var::M_R => Some(Out::M_R),
+            Var::p_t => Some(Out::P_T),
+            Var::F_d1 => Some(Out::F_D1),
+            Var::F_d2 => Some(Out::F_D2),
+            _ => None,
+        };
+        let closed = slot.filter(|_| order == 1);
+        if let Some(rate) = closed.and_then(|k| Some(self.vars.contact_rates(&e.dx)?[k])) {
+            return Ok(rate);
         }
         let omega_s = self.vars.inputs_now().sinusoidal().omega_s().max(1.0);
         let mut acc = [0.0; vars::N_STATES];
@@ -247,10 +225,8 @@ impl fmi2_shell::Model for UsmContact {
         }))
     }
 
-    /// The forward Euler limit for Model Exchange importers (issue 23, item
-    /// 7; the shell warns with it): h* = min −2 Re λ / |λ|² over the
-    /// eigenvalues of the rotor's exact Jacobian of (9), (10) at the current
-    /// time, states and inputs (`Course::eigenvalues`: h* ≈ d_Z/k_c).
+    /// The forward Euler limit (issue 23, item 7): h* = min −2 Re λ / |λ|²
+    /// over the eigenvalues of (9), (10)'s Jacobian (h* ≈ d_Z/k_c).
     fn explicit_step_limit(&mut self) -> Option<f64> {
         self.refresh_initial_state().ok()?;
         let v = &self.vars;
@@ -260,10 +236,8 @@ impl fmi2_shell::Model for UsmContact {
         fmi2_shell::stability::forward_euler_limit(eigenvalues)
     }
 
-    /// [`Variables::directional`] through the generated dispatch
-    /// (`vars::directional_rows`), the envelope's rows (differences) only if
-    /// one is wanted; in Initialization Mode at the axial equilibrium as it
-    /// stands (its own dependence on F_N not followed).
+    /// [`Variables::directional`] (the envelope's only if wanted); in
+    /// Initialization Mode at the equilibrium as it stands (F_N's not followed).
     fn directional_derivative(
         &mut self,
         unknown: &[u32],
@@ -278,10 +252,8 @@ impl fmi2_shell::Model for UsmContact {
         })
     }
 
-    /// The fields' checks (`validate.rs`), the caches dropped, the steady
-    /// hold re-derived (`cosim::SolverStep::restored_hold_stands`); the
-    /// solver's step size and Jacobian kept, so a restored run continues bit
-    /// for bit (docs/reliability.md, "FMU states").
+    /// The fields' checks (`validate.rs`), the caches dropped, the hold
+    /// re-derived; the solver kept (docs/reliability.md, "FMU states").
     fn validate(
         &mut self,
         exp: &Experiment,

@@ -1,7 +1,5 @@
-//! The inputs over a Co-Simulation step, held or along their derivatives
-//! (the shell's `InputRates`), as the physics' drive of its right-hand
-//! side over the step (`physics::system::Course`: (9), (10) with its
-//! Jacobian, powers and carrier period, for `usm_solver`).
+//! The inputs over a Co-Simulation step as the physics' drive of (9), (10)
+//! (`physics::system::Course`, for `usm_solver`).
 #![forbid(unsafe_code)]
 use super::variables::N_ENERGY;
 use super::{Inputs, Variables, N_ROTOR};
@@ -29,14 +27,12 @@ impl DriveCourse for &Variables {
 pub type RotorRhs<'a> = Course<&'a Variables>;
 
 impl Variables {
-    /// The right-hand side over a Co-Simulation step from the current
-    /// time, the carrier phase along `law`, for the solver.
+    /// The right-hand side over a step from now, θ along `law`.
     pub fn course(&self, law: PhaseLaw) -> RotorRhs<'_> {
         Course::new(self.system(), self.inputs.drive(), self, law)
     }
 
-    /// Whether the right-hand side ripples with the carrier
-    /// (`System::ripples`, under the inputs as set).
+    /// Whether the right-hand side ripples (`System::ripples`).
     pub fn ripples(&self) -> bool {
         let p = &self.params;
         let (mode, source) = (p.contact_mode.into(), p.excitation.into());
@@ -44,8 +40,7 @@ impl Variables {
     }
 }
 
-/// One Co-Simulation step's `cosim::StepSource`: the variables and the
-/// step's carrier phase law.
+/// One step's `cosim::StepSource`: the variables and θ's law.
 pub struct StepCourse<'a> {
     pub vars: &'a Variables,
     pub law: PhaseLaw,

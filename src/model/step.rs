@@ -1,8 +1,6 @@
-//! USMContact's answers to the shell's Co-Simulation step
-//! (`cosim::do_step` on [`cosim::SolverStep`]): the rotor's states (9),
-//! (10) to the solver with the energies as its quadratures, the carrier
-//! phase θ on its closed form (`PhaseLaw`) beside them, the refusals, the
-//! anchor, the step cap over the ripple, the budgets, a hold's powers.
+//! USMContact's answers to `cosim::do_step` ([`cosim::SolverStep`]): the
+//! rotor's states (9), (10) to the solver, the energies its quadratures,
+//! θ on its closed form (`PhaseLaw`) beside them (docs/architecture.md).
 #![forbid(unsafe_code)]
 use fmi2_shell::cosim::{self, HoldStep, StepParts, StepPlan};
 use fmi2_shell::{CallResult, Failure, Model as _};
@@ -14,20 +12,15 @@ use super::{at_held_inputs, ContactLaw, Inputs, Rotor, UsmContact, N_ROTOR, PHAS
 use crate::physics::excitation::PhaseLaw;
 use crate::solver::SolverError;
 
-/// The work budget of one doStep, whatever its length, in solver step
-/// attempts (about 800 carrier periods with the ripple resolved); beyond it
-/// fmi2Discard at the last accepted point (docs/reliability.md, "Bounded
-/// doStep").
+/// One doStep's budget in solver step attempts (about 800 carrier periods
+/// resolved), then fmi2Discard (docs/reliability.md, "Bounded doStep").
 pub const STEP_BUDGET: u64 = 20_000;
-/// The same budget in work units (`solver::Rhs::work`), for the costly
-/// right-hand sides: at most about half a second in release.
+/// The same in work units (`solver::Rhs::work`): about 0.5 s in release.
 pub const WORK_BUDGET: u64 = 2_500_000;
 
 impl UsmContact {
-    /// Re-anchors the held-f_s phase law at `t0` where
-    /// [`PhaseLaw::reanchored`] says: f_s changed (`anchor_stale`) or
-    /// follows its derivatives, or θ − θ_a passed [`PHASE_SPAN`]. A run
-    /// with f_s held keeps θ = ω_s t bit for bit up to that span.
+    /// Re-anchors θ at `t0` where [`PhaseLaw::reanchored`] says (f_s
+    /// changed or follows its derivatives, θ − θ_a past [`PHASE_SPAN`]).
     fn anchor_phase(&mut self, t0: f64) {
         let v = &mut self.vars;
         let due = v.anchor_stale || v.rates.d[input::f_s] != [0.0; 2];
@@ -43,9 +36,8 @@ impl cosim::SolverStep<N_ROTOR, N_ENERGY> for UsmContact {
     type Inputs = Inputs;
     type Source<'a> = StepCourse<'a>;
 
-    /// The law's refusals of the inputs, the carrier phase anchored at
-    /// `t0`, the plan (over a ripple no step longer than
-    /// `PhaseLaw::ripple_step`, the fixed budgets) and the hold's conditions.
+    /// The law's refusals, θ anchored, the plan (over a ripple no step
+    /// longer than `PhaseLaw::ripple_step`) and the hold's conditions.
     #[inline]
     fn begin_step(&mut self, t0: f64, h: f64) -> CallResult<HoldStep<Inputs>> {
         self.vars.check_law_now().map_err(Failure::Error)?;
@@ -99,10 +91,8 @@ impl cosim::SolverStep<N_ROTOR, N_ENERGY> for UsmContact {
         self.invalidate();
     }
 
-    /// The energies grow by the held step's constant powers times h, the
-    /// powers evaluated at θ = 0 under the held inputs, so that a
-    /// deserialised hold integrates the same bits (docs/coupling.md, "The
-    /// steady-state hold").
+    /// The energies grow by the held powers × h, at θ = 0 under the held
+    /// inputs (docs/coupling.md, "The steady-state hold").
     fn grow_held(&mut self, q: &mut Energy, h: f64) -> CallResult {
         let x = self.vars.rotor_states();
         let held = self.steady_under.unwrap_or(self.vars.inputs);

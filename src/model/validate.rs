@@ -1,9 +1,6 @@
-//! USMContact's own rules of an FMU state, after the shell's generic half
-//! (docs/architecture.md, "FMU state and serialisation"): the solver, the
-//! carrier anchor and θ's reach, the initialisation flag and the steady
-//! hold, the first that fails named with its value and rule. No energy has
-//! a declared bound: each is a work of either sign (E_n about -1e-16 J at a
-//! held ideal-wave stall, E_m and E_load negative under a driving load).
+//! USMContact's own rules of an FMU state after the shell's
+//! (docs/architecture.md, "FMU state and serialisation"). No energy has a
+//! bound: each is a work of either sign (E_n ≈ -1e-16 J at a held stall).
 #![forbid(unsafe_code)]
 use fmi2_shell::cosim;
 use fmi2_shell::rules::only_in_initialization;
@@ -14,10 +11,8 @@ use super::variables::Variables;
 use super::vars::{input, state, Var, DEFAULT_TOLERANCE};
 use super::UsmContact;
 
-/// The carrier phase θ and its Co-Simulation anchor (θ_a, t_a): the
-/// anchor (0, 0) until a Co-Simulation step moves it, then at a
-/// communication point with θ_a in [0, 2π]; θ no farther from the
-/// anchor (2π f_s at most over |time − t_a|, f_s along its derivatives).
+/// The anchor (θ_a, t_a): (0, 0) until a Co-Simulation step, then at a
+/// communication point with θ_a in [0, 2π]; θ within 2π f_s,max |t − t_a|.
 fn check_phase(v: &Variables, exp: &Experiment, mode: Mode, cs: bool) -> Result<(), String> {
     let (theta_a, t_a) = v.anchor;
     let anchor = format!(
@@ -47,8 +42,6 @@ fn check_phase(v: &Variables, exp: &Experiment, mode: Mode, cs: bool) -> Result<
             Num(exp.start_time)
         ));
     }
-    // theta's start (0: it is calculated) and theta = 0 in Instantiated
-    // are the shell's checks from the description (`state_check`).
     let (theta, span) = (v.x[state::theta], (v.time - t_a).abs());
     let [f1, f2] = v.rates.d[input::f_s];
     let since = span + (v.time - v.rates.t_ref[input::f_s]).abs();
@@ -68,7 +61,7 @@ fn check_phase(v: &Variables, exp: &Experiment, mode: Mode, cs: bool) -> Result<
     Ok(())
 }
 
-/// The fields of a [`UsmContact`] state, in order; the first that fails.
+/// The fields of a [`UsmContact`] state; the first that fails.
 pub(super) fn check_fields(
     m: &UsmContact,
     exp: &Experiment,

@@ -1,37 +1,30 @@
-//! USMContact's variables: the generated record with the carrier anchor
-//! beside it, their mapping onto the physics' [`System`] and its
-//! evaluation with the period average's memo, the outputs the model
-//! computes itself (docs/architecture.md, "A model: physics only").
+//! USMContact's variables (the generated record, the carrier anchor beside
+//! it) on the physics' [`System`] (docs/architecture.md, "A model: physics only").
 #![forbid(unsafe_code)]
 use fmi2_shell::Value;
 use serde::{Deserialize, Serialize};
 
 use super::vars::{input, state, OwnOfEvaluated, Var, N_STATES, STATE_NOMINALS};
-pub use super::vars::{ContactLaw, ContactMode, Excitation, Inputs, Parameters};
+pub use super::vars::{ContactLaw, ContactMode, Excitation, InputRates, Inputs, Parameters};
 use crate::physics::system::System;
 use crate::physics::{
     self, compliant::CompliantAveraged, excitation::PhaseLaw, law::Law, ContactParams, Envelope,
     Sinusoidal,
 };
 
-/// The last period average the outputs took, keyed by its arguments (law,
-/// contact, wave, w_R, ω_R): a held steady state's outputs, read after
-/// every doStep, do not recompute it (up to 18 µs rigid, a few hundred
-/// compliant on a non-ideal wave).
+/// The last period average, keyed by (law, contact, wave, w_R, ω_R): a held
+/// steady state's outputs, read after every doStep, do not recompute it
+/// (up to 18 µs rigid, a few hundred compliant on a non-ideal wave).
 pub type AverageMemo = fmi2_shell::memo::Slot<
     (Law, ContactParams, Sinusoidal, f64, f64),
     Result<CompliantAveraged, physics::PhysicsError>,
 >;
 
-/// The rotor's states (9), (10): the first three of the state vector, and
-/// all the Co-Simulation solver integrates (the carrier phase θ, the 4th,
-/// is integrated in closed form beside it).
+/// The rotor's states (9), (10), the solver's (θ, the 4th, has a closed form).
 pub const N_ROTOR: usize = 3;
 pub type Rotor = [f64; N_ROTOR];
 
-// The physics' rotor right-hand side (9), (10) orders its state vector as
-// modelDescription.xml does, with θ after the rotor's: a reordered XML
-// fails to compile here.
+// The physics' (9), (10) order the states as the XML, θ last: else no build.
 const _: () = assert!(
     state::w_R == physics::RotorState::W_R
         && state::w_R_dot == physics::RotorState::W_R_DOT
@@ -45,17 +38,12 @@ const _: () = assert!(
 /// exceeds 2^20 rad, whose rounding is 2.3e-10 rad.
 pub const PHASE_SPAN: f64 = 1_048_576.0;
 
-pub use super::vars::InputRates;
-
-/// Everything the model computes at one (t, x): outputs, diagnostics, derivatives.
 pub use crate::physics::system::Evaluated;
 
-/// One instance's variables: the generated record ([`super::vars::Record`])
-/// with the carrier anchor beside it (read as `vars.anchor`).
+/// The generated record ([`super::vars::Record`]), the carrier anchor beside it.
 pub type Variables = super::vars::Record<CarrierAnchor>;
 
-/// Co-Simulation's held-f_s phase law θ = θ_a + ω_s (t − t_a), serialised
-/// beside the record's fields as they always were.
+/// Co-Simulation's held-f_s phase law θ = θ_a + ω_s (t − t_a).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct CarrierAnchor {
     /// (θ_a, t_a).
@@ -65,8 +53,7 @@ pub struct CarrierAnchor {
 }
 
 impl Variables {
-    /// The contact and the rotor as the physics' one right-hand side: the
-    /// law, mode and excitation the parameters select, and their values.
+    /// The contact and the rotor as the parameters select them.
     pub fn system(&self) -> System {
         let p = &self.params;
         System {
@@ -83,8 +70,8 @@ impl Variables {
         std::array::from_fn(|k| self.x[k])
     }
 
-    /// The carrier phase law over a Co-Simulation step from the current
-    /// time: f_s along its derivatives from θ now, else the held-f_s anchor.
+    /// The carrier phase over a step from now: f_s along its derivatives
+    /// from θ now, else the held-f_s anchor.
     pub fn phase_law(&self) -> PhaseLaw {
         let (k, f_s) = (input::f_s, self.inputs.f_s);
         match self.rates.d[k] {
@@ -98,17 +85,17 @@ impl Variables {
         }
     }
 
-    /// d/dt of (F_Rz, M_R, p_t, p_n, F_d1, F_d2) now ([`System::contact_rates`]),
-    /// the states moving at `dx`, the inputs along their derivatives.
-    pub fn contact_rates(&self, dx: &[f64; N_STATES]) -> [f64; 6] {
+    /// d/dt of (F_Rz, M_R, p_t, p_n, F_d1, F_d2) now where the physics has
+    /// their closed form ([`System::contact_rates`]), the states moving at
+    /// `dx`, the inputs along their derivatives.
+    pub fn contact_rates(&self, dx: &[f64; N_STATES]) -> Option<[f64; 6]> {
         let rate = Inputs::from_array(self.rates.rates_at(self.time)).drive();
         self.system()
             .contact_rates(&self.inputs_now().drive(), &rate, &self.x, dx)
     }
 
-    /// Output `v` at time + d with the states `x` (moved along the model's
-    /// own motion, `fmi2_shell::sensitivity::along_motion`) and the inputs
-    /// along their derivatives: for differences in time.
+    /// Output `v` at time + d, the states `x`, the inputs along their
+    /// derivatives (`sensitivity::along_motion`'s differences).
     pub fn shifted(&self, v: Var, d: f64, x: &[f64; N_STATES]) -> f64 {
         let mut w = self.clone();
         w.time += d;
@@ -117,7 +104,7 @@ impl Variables {
         let Ok(mut e) = w.evaluate() else {
             return f64::NAN;
         };
-        if super::is_envelope(v) {
+        if super::ENVELOPE.contains(&v) {
             let Ok(envelope) = w.envelope_memo(&mut None) else {
                 return f64::NAN;
             };
@@ -126,8 +113,7 @@ impl Variables {
         w.get(v, &e).as_f64()
     }
 
-    /// The envelope of the modal forces now (zero with modal inputs, which
-    /// have no carrier), its period average from `memo` where it holds it.
+    /// The modal forces' envelope now (zero with modal inputs: no carrier).
     pub fn envelope_memo(&self, memo: &mut AverageMemo) -> Result<Envelope, String> {
         if self.params.excitation != Excitation::Sinusoidal {
             return Ok(Envelope::default());
@@ -136,13 +122,12 @@ impl Variables {
         Ok(self.average(memo, &i)?.avg.envelope(i.phi_m))
     }
 
-    /// Outputs, diagnostics and derivatives at the current time and states.
+    /// Outputs, diagnostics and derivatives now.
     pub fn evaluate(&self) -> Result<Evaluated, String> {
         self.evaluate_memo(&mut None)
     }
 
-    /// [`Self::evaluate`], its period average from `memo` where it holds it
-    /// (stored there otherwise). Errors: the compliant law's (`law.rs`).
+    /// [`Self::evaluate`], the period average from (or into) `memo`.
     pub fn evaluate_memo(&self, memo: &mut AverageMemo) -> Result<Evaluated, String> {
         self.check_law_now()?;
         let i = self.inputs_now();
@@ -155,9 +140,7 @@ impl Variables {
             .map_err(|e| super::law::law_error(&e))
     }
 
-    /// [`physics::law::period_average_with`] under the inputs `i` at the
-    /// states now, from `memo` if it holds its arguments; its error named
-    /// with the parameters (`law.rs`).
+    /// [`physics::law::period_average_with`] under `i` now, from `memo`.
     fn average(&self, memo: &mut AverageMemo, i: &Inputs) -> Result<CompliantAveraged, String> {
         let (w_r, omega_r) = (self.x[state::w_R], self.x[state::omega_R]);
         let (law, p, exc) = (self.law(), self.params.contact(), i.sinusoidal());
@@ -187,9 +170,8 @@ impl Variables {
         std::array::from_fn(|k| STATE_NOMINALS[k])
     }
 
-    /// The value of `v` (`Record::value`), a computed one from `e`, what was
-    /// computed at (time, x): its field (`Computed::of_evaluated`) or
-    /// `own_output`.
+    /// The value of `v` (`Record::value`), a computed one `e`'s field
+    /// (`Computed::of_evaluated`) or `own_output`.
     pub fn get(&self, v: Var, e: &Evaluated) -> Value {
         self.value(v, &e.dx, |c| {
             c.of_evaluated(e)
@@ -198,9 +180,8 @@ impl Variables {
     }
 }
 
-/// The outputs that are no field of [`Evaluated`] (build.rs): P_m = M_R ω_R,
-/// the speed in rpm, and the envelope of the modal forces (computed only
-/// when read, so an `Option` there).
+/// The outputs that are no field of [`Evaluated`]: P_m = M_R ω_R, the speed
+/// in rpm, the envelope (computed only when read, an `Option` there).
 fn own_output(c: OwnOfEvaluated, e: &Evaluated, omega_r: f64) -> f64 {
     let envelope = e.envelope.unwrap_or_default();
     match c {
@@ -216,7 +197,7 @@ fn own_output(c: OwnOfEvaluated, e: &Evaluated, omega_r: f64) -> f64 {
 /// The integrated energies (J) since initialisation, Co-Simulation only:
 /// ∫p_n, ∫p_t, ∫M_R ω_R, ∫M_L ω_R (the outputs E_n, E_t, E_m, E_load).
 pub const N_ENERGY: usize = super::vars::N_INTEGRALS;
-// the energies are the XML's integrals, in the order the powers are written
+// the XML's integrals in the powers' order
 const _: () = assert!(matches!(
     super::vars::INTEGRALS,
     [Var::E_n, Var::E_t, Var::E_m, Var::E_load]

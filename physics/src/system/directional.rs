@@ -148,8 +148,20 @@ impl System {
     /// θ) moving at `dx`, in closed form: the contact's partial derivatives
     /// (`jacobian`) along ẇ_R, ω̇_R and the modal motion's rate (the stator
     /// model's, or the wave's with θ̇ = 2π f_s and the rates of ŵ1, ŵ2, φm,
-    /// f_s, §7).
-    pub fn contact_rates(&self, d: &Drive, rate: &Drive, x: &[f64; 4], dx: &[f64; 4]) -> [f64; 6] {
+    /// f_s, §7). `None` where no closed form exists: the period average
+    /// and the compliant law (its field is the period average's, whose
+    /// rates are differences: docs/coupling.md, "Input and output
+    /// derivatives").
+    pub fn contact_rates(
+        &self,
+        d: &Drive,
+        rate: &Drive,
+        x: &[f64; 4],
+        dx: &[f64; 4],
+    ) -> Option<[f64; 6]> {
+        if self.mode != Mode::Instantaneous || self.law != Law::Rigid {
+            return None;
+        }
         let theta = x[THETA];
         let m = self.modal(d, theta);
         let cj = contact_jacobian(&self.contact, &m, x[W_R], x[OMEGA_R]);
@@ -160,7 +172,7 @@ impl System {
                 sinusoidal_direction(&d.wave, theta, &rate.wave, theta_dot)
             }
         };
-        cj.along_states_and_motion(dx[W_R], dx[OMEGA_R], &dm)
+        Some(cj.along_states_and_motion(dx[W_R], dx[OMEGA_R], &dm))
     }
 }
 

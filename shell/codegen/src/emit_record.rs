@@ -150,6 +150,13 @@ impl<O> Record<O> {{
     #[inline]
     pub fn held_value(&self, v: Var) -> Option<fmi2_shell::Value> {{ self.params.get(v).or_else(|| self.inputs.get(v)) }}
 
+    /// The declared parameter rules (`RULES`, [`fmi2_shell::rules::check_requires`])
+    /// at the parameters and inputs as set: the first broken, in Initialization Mode too.
+    pub fn check_rules(&self) -> Result<(), String> {{
+        let held = |vr| <Var as fmi2_shell::Variable>::from_vr(vr).and_then(|v| self.held_value(v));
+        fmi2_shell::rules::check_requires(&DESCRIPTION, &RULES, |vr| held(vr).map(|v| v.as_f64()).ok_or_else(|| format!(\"no parameter {{vr}}\")))
+    }}
+
     /// Sets `v` to a checked `value` where the description places it
     /// ([`Var::set_described`]; an input's derivatives dropped); what it set.
     #[allow(clippy::let_and_return)]

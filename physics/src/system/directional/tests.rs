@@ -118,7 +118,18 @@ fn the_contact_rates_are_central_differences_along_the_motion() {
         };
         // The states move at their own derivatives, θ at 2π f_s.
         let dx = s.evaluate(&d, &x, None).unwrap().dx;
-        let got = s.contact_rates(&d, &rate, &x, &dx);
+        let got = s
+            .contact_rates(&d, &rate, &x, &dx)
+            .expect("rigid, instantaneous");
+        let averaged = System {
+            mode: Mode::PeriodAveraged,
+            ..s
+        };
+        assert_eq!(
+            averaged.contact_rates(&d, &rate, &x, &dx),
+            None,
+            "no closed form"
+        );
         let h = 1e-9;
         let at = |k: f64| {
             let xs = std::array::from_fn(|i| x[i] + k * h * dx[i]);
