@@ -39,6 +39,23 @@ fn main() {
             &physics("system::Drive"),
             &["wave=sinusoidal()", "modal=modal()", "F_N", "M_L"],
         )
+        // `system::System::directional`'s rows (src/model/directional.rs).
+        .unknowns_in_order(&[
+            "der(w_R)",
+            "der(w_R_dot)",
+            "der(omega_R)",
+            "der(theta)",
+            "omega_R",
+            "M_R",
+            "F_Rz",
+            "p_t",
+            "F_d1",
+            "F_d2",
+            "F_d1_sin",
+            "F_d1_cos",
+            "F_d2_sin",
+            "F_d2_cos",
+        ])
         .selector("contact_mode", &physics("system::Mode"))
         .selector("excitation", &physics("system::Source"))
         .integrated_when("integrate_energies")

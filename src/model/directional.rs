@@ -2,38 +2,17 @@
 //! (`physics::system::System::directional`) along the direction's drive.
 #![forbid(unsafe_code)]
 use super::law::law_error;
-use super::vars::{Direction, Var, N_UNKNOWNS, UNKNOWNS};
+use super::vars::{Direction, N_UNKNOWNS};
 use super::{Inputs, Variables};
 use crate::physics::system::N_ROWS;
 
-// The physics' rows in the XML's ModelStructure order: else no build.
-const _: () = assert!(
-    N_UNKNOWNS == N_ROWS
-        && matches!(
-            UNKNOWNS,
-            [
-                Var::der_w_R,
-                Var::der_w_R_dot,
-                Var::der_omega_R,
-                Var::der_theta,
-                Var::omega_R,
-                Var::M_R,
-                Var::F_Rz,
-                Var::p_t,
-                Var::F_d1,
-                Var::F_d2,
-                Var::F_d1_sin,
-                Var::F_d1_cos,
-                Var::F_d2_sin,
-                Var::F_d2_cos,
-            ]
-        )
-);
+// The physics' rows in the XML's order: build.rs's `unknowns_in_order`.
+const _: () = assert!(N_UNKNOWNS == N_ROWS);
 
 impl Variables {
-    /// The change of every [`UNKNOWNS`] along `d` now (the envelope's only
-    /// if `envelope`: a period average); refused where the compliant law's
-    /// field cannot follow (`System::directional_along`).
+    /// The change of every [`UNKNOWNS`](super::vars::UNKNOWNS) along `d`
+    /// now (the envelope's only if `envelope`: a period average); refused
+    /// where the compliant law's field cannot follow (`directional_along`).
     pub fn directional(&self, d: &Direction, envelope: bool) -> Result<[f64; N_UNKNOWNS], String> {
         let (system, dd) = (self.system(), Inputs::from_array(d.du).drive());
         if !system.directional_along(&dd) {

@@ -23,12 +23,7 @@ use crate::{Description, Variable};
 pub fn directional(c: &mut String, d: &Description) {
     let var = |u: &crate::Unknown| &d.variables[u.index - 1];
     let constant = |u: &&crate::Unknown| u.dependencies_given && u.dependencies.is_empty();
-    let rows: Vec<&Variable> = d
-        .derivatives
-        .iter()
-        .chain(d.outputs.iter().filter(|u| !constant(u)))
-        .map(var)
-        .collect();
+    let rows = rows(d);
     let zero: Vec<&Variable> = d.outputs.iter().filter(constant).map(var).collect();
     let n = rows.len();
     let names = |vs: &[&Variable]| -> String {
@@ -207,3 +202,28 @@ pub fn directional_rows(
     Ok(())
 }
 "#;
+
+/// The rows of `UNKNOWNS`: the state derivatives, then the outputs that
+/// depend on a known.
+fn rows(d: &Description) -> Vec<&Variable> {
+    let var = |u: &crate::Unknown| &d.variables[u.index - 1];
+    let constant = |u: &&crate::Unknown| u.dependencies_given && u.dependencies.is_empty();
+    (d.derivatives.iter())
+        .chain(d.outputs.iter().filter(|u| !constant(u)))
+        .map(var)
+        .collect()
+}
+
+/// [`crate::Build::unknowns_in_order`]: the rows of `UNKNOWNS` by XML name
+/// are `expected` (the physics' rows), else the error that names both.
+pub fn check_unknown_order(d: &Description, expected: &[String]) -> Result<(), String> {
+    let rows: Vec<&str> = rows(d).iter().map(|v| v.name.as_str()).collect();
+    if rows == expected {
+        return Ok(());
+    }
+    Err(format!(
+        "the ModelStructure's unknowns that depend on a known are [{}], not the physics' rows in order [{}]",
+        rows.join(", "),
+        expected.join(", ")
+    ))
+}

@@ -158,6 +158,8 @@ pub struct Build {
     integral_rates: Vec<(String, String)>,
     /// The Boolean parameter of [`Build::integrated_when`].
     integrated_when: Option<String>,
+    /// The XML names of [`Build::unknowns_in_order`].
+    unknown_order: Option<Vec<String>>,
 }
 
 impl Build {
@@ -314,6 +316,15 @@ impl Build {
         self
     }
 
+    /// The directional rows (`UNKNOWNS`: the state derivatives, then the
+    /// outputs that depend on a known) are the physics' `names` (XML names)
+    /// in this order, else the build fails: a reordered ModelStructure
+    /// never reaches a model that indexes the physics' rows by them.
+    pub fn unknowns_in_order(mut self, names: &[&str]) -> Self {
+        self.unknown_order = Some(names.iter().map(|&n| n.into()).collect());
+        self
+    }
+
     /// parse → validate → emit with the mappings, from `xml` to `out`.
     pub fn generate_file(&self, xml: &Path, out: &Path) -> Result<(), String> {
         let text = std::fs::read_to_string(xml).map_err(|e| format!("{}: {e}", xml.display()))?;
@@ -322,6 +333,9 @@ impl Build {
         let when = self.integrated_when.as_deref();
         if let Some(name) = when {
             emit_record::check_integrated_when(&d, name)?;
+        }
+        if let Some(names) = &self.unknown_order {
+            emit_directional::check_unknown_order(&d, names)?;
         }
         let mut code = emit::emit_with(&d, when);
         for (method, ty) in &self.families {

@@ -157,3 +157,27 @@ fn the_states_outside_each_state_map_are_unstepped_rules_of_its_item() {
     .expect_err("no state maps");
     assert!(e.contains("form has no state maps"), "{e}");
 }
+
+/// `unknowns_in_order`: the build fails where the directional rows are not
+/// the declared physics' rows in their order, and names both.
+#[test]
+fn the_directional_rows_must_be_the_declared_ones_in_order() {
+    let wrong = Build::new("unused").unknowns_in_order(&["p_gain", "P_loss"]);
+    let e = generate(&wrong, "order-wrong").expect_err("not the XML's rows");
+    assert!(
+        e.contains("not the physics' rows in order [p_gain, P_loss]"),
+        "{e}"
+    );
+    let rows = e
+        .split('[')
+        .nth(1)
+        .and_then(|r| r.split(']').next())
+        .expect("the XML's rows");
+    let rows: Vec<&str> = rows.split(", ").collect();
+    assert!(
+        rows.ends_with(&["P_loss", "p_gain"]),
+        "{rows:?}: no integral is a row"
+    );
+    let right = Build::new("unused").unknowns_in_order(&rows);
+    generate(&right, "order-right").expect("the XML's rows in order");
+}
