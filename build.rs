@@ -56,6 +56,8 @@ fn main() {
             "F_d2_sin",
             "F_d2_cos",
         ])
+        // the energies in the order `system::Evaluated::powers` writes their rates
+        .integrals_in_order(&["E_n", "E_t", "E_m", "E_load"])
         .selector("contact_mode", &physics("system::Mode"))
         .selector("excitation", &physics("system::Source"))
         .integrated_when("integrate_energies")

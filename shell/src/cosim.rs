@@ -330,6 +330,26 @@ pub fn check_solver_in<const N: usize>(
     check_solver(solver, rtol, nominal)
 }
 
+/// Whether a Co-Simulation step after initialisation can have moved a
+/// restored field (`what`, for the message) off its initial value
+/// (`initial`: it is there): where none can have, `Ok(false)` (nothing more
+/// to check) if it is there, else the error, `why` saying what it is
+/// before a step.
+pub fn moved_by_a_step(
+    what: &str,
+    initial: bool,
+    (mode, interface): (Mode, Interface),
+    why: &str,
+) -> Result<bool, String> {
+    if interface == Interface::CoSimulation && !before_initialisation(mode) {
+        return Ok(true);
+    }
+    match initial {
+        true => Ok(false),
+        false => Err(format!("{what} in {mode:?}: {why}")),
+    }
+}
+
 /// A restored hold (the model's field `name`, `held` if set) stands only
 /// where a Co-Simulation step after initialisation can have set it.
 pub fn check_hold_in(

@@ -547,6 +547,28 @@ fn a_restored_solver_and_hold_follow_the_mode() {
 }
 
 #[test]
+fn a_field_only_a_step_moves_is_at_its_initial_value_until_one_can_have() {
+    use fmi2_shell::{Interface, Mode};
+    let (cs, why) = (Interface::CoSimulation, "it is 0 until a step moves it");
+    for mode in [Mode::StepComplete, Mode::StepFailed] {
+        for initial in [true, false] {
+            let moved = cosim::moved_by_a_step("anchor", initial, (mode, cs), why);
+            assert_eq!(moved, Ok(true), "{mode:?}: a step can have moved it");
+        }
+    }
+    for (mode, interface) in [
+        (Mode::Instantiated, cs),
+        (Mode::InitializationMode, cs),
+        (Mode::ContinuousTimeMode, Interface::ModelExchange),
+    ] {
+        let at = (mode, interface);
+        assert_eq!(cosim::moved_by_a_step("anchor", true, at, why), Ok(false));
+        let msg = cosim::moved_by_a_step("anchor", false, at, why).expect_err("moved");
+        assert_eq!(msg, format!("anchor in {mode:?}: {why}"));
+    }
+}
+
+#[test]
 fn outputs_take_the_held_inputs_only_while_the_inputs_differ_in_rounding() {
     let same = |now: f64| move |held: &f64| (now - held).abs() <= 1e-12 * now.abs();
     let now = 0.5 * (1.0 + 1e-14);

@@ -4,7 +4,6 @@
 #![forbid(unsafe_code)]
 use fmi2_shell::cosim;
 use fmi2_shell::rules::only_in_initialization;
-use fmi2_shell::state_check::before_initialisation;
 use fmi2_shell::{Experiment, Interface, Mode, Num};
 
 use super::variables::Variables;
@@ -13,7 +12,7 @@ use super::UsmContact;
 
 /// The anchor (θ_a, t_a): (0, 0) until a Co-Simulation step, then at a
 /// communication point with θ_a in [0, 2π]; θ within 2π f_s,max |t − t_a|.
-fn check_phase(v: &Variables, exp: &Experiment, mode: Mode, cs: bool) -> Result<(), String> {
+fn check_phase(v: &Variables, exp: &Experiment, at: (Mode, Interface)) -> Result<(), String> {
     let (theta_a, t_a) = v.anchor;
     let anchor = format!(
         "the carrier anchor (theta_a, t_a) = ({} rad, {} s)",
@@ -24,13 +23,9 @@ fn check_phase(v: &Variables, exp: &Experiment, mode: Mode, cs: bool) -> Result<
         return Err(format!("{anchor} is not finite"));
     }
     let initial = v.anchor == (0.0, 0.0);
-    if !cs || before_initialisation(mode) {
-        return match initial {
-            true => Ok(()),
-            false => Err(format!(
-                "{anchor} in {mode:?}: it is (0, 0) until a Co-Simulation step moves it"
-            )),
-        };
+    let why = "it is (0, 0) until a Co-Simulation step moves it";
+    if !cosim::moved_by_a_step(&anchor, initial, at, why)? {
+        return Ok(());
     }
     let tau = std::f64::consts::TAU;
     let at_a_communication_point =
@@ -69,9 +64,8 @@ pub(super) fn check_fields(
     interface: Interface,
 ) -> Result<(), String> {
     let v = &m.vars;
-    let cs = interface == Interface::CoSimulation;
     m.solver.validate()?;
-    check_phase(v, exp, mode, cs)?;
+    check_phase(v, exp, (mode, interface))?;
     only_in_initialization("initializing", m.initializing, mode)?;
     cosim::check_hold_in("steady_under", m.steady_under.is_some(), mode, interface)?;
     cosim::check_solver_in(&m.solver, exp, mode, DEFAULT_TOLERANCE, v.rotor_nominals())

@@ -197,9 +197,5 @@ fn own_output(c: OwnOfEvaluated, e: &Evaluated, omega_r: f64) -> f64 {
 /// The integrated energies (J) since initialisation, Co-Simulation only:
 /// ∫p_n, ∫p_t, ∫M_R ω_R, ∫M_L ω_R (the outputs E_n, E_t, E_m, E_load).
 pub const N_ENERGY: usize = super::vars::N_INTEGRALS;
-// the XML's integrals in the powers' order
-const _: () = assert!(matches!(
-    super::vars::INTEGRALS,
-    [Var::E_n, Var::E_t, Var::E_m, Var::E_load]
-));
+// in the powers' order: build.rs's `integrals_in_order`
 pub type Energy = [f64; N_ENERGY];

@@ -214,16 +214,35 @@ fn rows(d: &Description) -> Vec<&Variable> {
         .collect()
 }
 
-/// [`crate::Build::unknowns_in_order`]: the rows of `UNKNOWNS` by XML name
-/// are `expected` (the physics' rows), else the error that names both.
-pub fn check_unknown_order(d: &Description, expected: &[String]) -> Result<(), String> {
-    let rows: Vec<&str> = rows(d).iter().map(|v| v.name.as_str()).collect();
-    if rows == expected {
-        return Ok(());
+/// [`crate::Build::unknowns_in_order`] and [`crate::Build::integrals_in_order`]:
+/// the directional rows (`UNKNOWNS`) and the integrals (`INTEGRALS`) by XML
+/// name are the `expected` ones (the physics' order), else the error that
+/// names both.
+pub fn check_order(
+    d: &Description,
+    (rows, integrals): (Option<&[String]>, Option<&[String]>),
+) -> Result<(), String> {
+    let names = |vs: Vec<&Variable>| vs.iter().map(|v| v.name.clone()).collect::<Vec<_>>();
+    let declared = [
+        (
+            "the ModelStructure's unknowns that depend on a known",
+            rows,
+            names(self::rows(d)),
+        ),
+        (
+            "the integrals",
+            integrals,
+            names(crate::emit::integrals(d).collect()),
+        ),
+    ];
+    for (what, expected, xml) in declared {
+        if let Some(expected) = expected.filter(|e| *e != xml.as_slice()) {
+            return Err(format!(
+                "{what} are [{}], not the physics' in order [{}]",
+                xml.join(", "),
+                expected.join(", ")
+            ));
+        }
     }
-    Err(format!(
-        "the ModelStructure's unknowns that depend on a known are [{}], not the physics' rows in order [{}]",
-        rows.join(", "),
-        expected.join(", ")
-    ))
+    Ok(())
 }

@@ -160,6 +160,8 @@ pub struct Build {
     integrated_when: Option<String>,
     /// The XML names of [`Build::unknowns_in_order`].
     unknown_order: Option<Vec<String>>,
+    /// The XML names of [`Build::integrals_in_order`].
+    integral_order: Option<Vec<String>>,
 }
 
 impl Build {
@@ -325,6 +327,14 @@ impl Build {
         self
     }
 
+    /// The integrals (`INTEGRALS`, `integral::`) are the physics' `names`
+    /// (XML names) in this order, the order its rates are written in, else
+    /// the build fails (USMContact's energies and `Evaluated::powers`).
+    pub fn integrals_in_order(mut self, names: &[&str]) -> Self {
+        self.integral_order = Some(names.iter().map(|&n| n.into()).collect());
+        self
+    }
+
     /// parse → validate → emit with the mappings, from `xml` to `out`.
     pub fn generate_file(&self, xml: &Path, out: &Path) -> Result<(), String> {
         let text = std::fs::read_to_string(xml).map_err(|e| format!("{}: {e}", xml.display()))?;
@@ -334,9 +344,11 @@ impl Build {
         if let Some(name) = when {
             emit_record::check_integrated_when(&d, name)?;
         }
-        if let Some(names) = &self.unknown_order {
-            emit_directional::check_unknown_order(&d, names)?;
-        }
+        let orders = (
+            self.unknown_order.as_deref(),
+            self.integral_order.as_deref(),
+        );
+        emit_directional::check_order(&d, orders)?;
         let mut code = emit::emit_with(&d, when);
         for (method, ty) in &self.families {
             emit_mapped::emit_family(&mut code, &d, method, ty)?;

@@ -165,7 +165,7 @@ fn the_directional_rows_must_be_the_declared_ones_in_order() {
     let wrong = Build::new("unused").unknowns_in_order(&["p_gain", "P_loss"]);
     let e = generate(&wrong, "order-wrong").expect_err("not the XML's rows");
     assert!(
-        e.contains("not the physics' rows in order [p_gain, P_loss]"),
+        e.contains("not the physics' in order [p_gain, P_loss]"),
         "{e}"
     );
     let rows = e
@@ -180,4 +180,18 @@ fn the_directional_rows_must_be_the_declared_ones_in_order() {
     );
     let right = Build::new("unused").unknowns_in_order(&rows);
     generate(&right, "order-right").expect("the XML's rows in order");
+}
+
+/// `integrals_in_order`: the build fails where the integrals are not the
+/// declared ones in their order.
+#[test]
+fn the_integrals_must_be_the_declared_ones_in_order() {
+    let wrong = Build::new("unused").integrals_in_order(&["E_gain", "E_loss", "E_jump"]);
+    let e = generate(&wrong, "integrals-wrong").expect_err("not the XML's order");
+    assert_eq!(
+        e,
+        "the integrals are [E_loss, E_gain, E_jump], not the physics' in order [E_gain, E_loss, E_jump]"
+    );
+    let right = Build::new("unused").integrals_in_order(&["E_loss", "E_gain", "E_jump"]);
+    generate(&right, "integrals-right").expect("the XML's order");
 }
