@@ -23,12 +23,7 @@ use crate::{Description, Variable};
 pub fn directional(c: &mut String, d: &Description) {
     let var = |u: &crate::Unknown| &d.variables[u.index - 1];
     let constant = |u: &&crate::Unknown| u.dependencies_given && u.dependencies.is_empty();
-    let rows: Vec<&Variable> = d
-        .derivatives
-        .iter()
-        .chain(d.outputs.iter().filter(|u| !constant(u)))
-        .map(var)
-        .collect();
+    let rows = rows(d);
     let zero: Vec<&Variable> = d.outputs.iter().filter(constant).map(var).collect();
     let n = rows.len();
     let names = |vs: &[&Variable]| -> String {
@@ -207,3 +202,47 @@ pub fn directional_rows(
     Ok(())
 }
 "#;
+
+/// The rows of `UNKNOWNS`: the state derivatives, then the outputs that
+/// depend on a known.
+fn rows(d: &Description) -> Vec<&Variable> {
+    let var = |u: &crate::Unknown| &d.variables[u.index - 1];
+    let constant = |u: &&crate::Unknown| u.dependencies_given && u.dependencies.is_empty();
+    (d.derivatives.iter())
+        .chain(d.outputs.iter().filter(|u| !constant(u)))
+        .map(var)
+        .collect()
+}
+
+/// [`crate::Build::unknowns_in_order`] and [`crate::Build::integrals_in_order`]:
+/// the directional rows (`UNKNOWNS`) and the integrals (`INTEGRALS`) by XML
+/// name are the `expected` ones (the physics' order), else the error that
+/// names both.
+pub fn check_order(
+    d: &Description,
+    (rows, integrals): (Option<&[String]>, Option<&[String]>),
+) -> Result<(), String> {
+    let names = |vs: Vec<&Variable>| vs.iter().map(|v| v.name.clone()).collect::<Vec<_>>();
+    let declared = [
+        (
+            "the ModelStructure's unknowns that depend on a known",
+            rows,
+            names(self::rows(d)),
+        ),
+        (
+            "the integrals",
+            integrals,
+            names(crate::emit::integrals(d).collect()),
+        ),
+    ];
+    for (what, expected, xml) in declared {
+        if let Some(expected) = expected.filter(|e| *e != xml.as_slice()) {
+            return Err(format!(
+                "{what} are [{}], not the physics' in order [{}]",
+                xml.join(", "),
+                expected.join(", ")
+            ));
+        }
+    }
+    Ok(())
+}
