@@ -1,4 +1,4 @@
-//! The hostile single calls of the reliability issue, timed, through the C
+//! The hostile single calls of docs/reliability.md, timed, through the C
 //! API of any build of the FMU's binary (so the same probe measures before
 //! and after a change): one case per run, one line on stdout,
 //! `case,status,wall_s,last_successful_time`.

@@ -256,7 +256,8 @@ def _report_steps(tag, r, name, steps):
 
 
 def control_schemes(a):
-    """Schemes 1, 2, 5 of issue 21 around USMDrive, 1 ms samples."""
+    """Schemes 1, 2, 5 around USMDrive (docs/drive.md, "USMDrive right at any
+    step, and the paper's control schemes"), 1 ms samples."""
     print("6 control schemes around USMDrive (sampled at 1 ms)")
     for k, (run, steps, act, title) in {
         1: (schemes.speed_by_vdc, schemes.VDC_SPEED, "V_dc", "Scheme 1: speed by V_dc (PI, 1 ms samples)"),

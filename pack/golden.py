@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Golden records: what an FMU computes and answers, bit for bit, over a fixed
-set of runs -- the proof that a change which must not move results (issue
-19's redesign) did not.
+set of runs -- the proof that a change which must not move results (a
+restructuring, such as thinning the model layers onto the shell) did not.
 
     .venv/bin/python pack/golden.py --check [FMU ...]  # against tests/golden/ (default:
                                                        # target/fmu/*.fmu); exit 1 if moved
@@ -32,7 +32,7 @@ build the FMUs (pack/build), run `.venv/bin/python pack/golden.py --baseline`
 it ran on in its header lines, and tests/golden/<model>.messages.txt), run
 `git diff --stat tests/golden` and the test, and commit the new records with
 the change that moved them, in a commit whose message says which records
-moved and why. Messages alone may be reworded (issue 23): their file is
+moved and why. Messages alone may be reworded (docs/reliability.md): their file is
 informational and no test compares it.
 
 A record is one line: FMU, interface (cs, me), case, step, what, values.

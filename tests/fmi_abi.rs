@@ -15,7 +15,7 @@
 //! - `standard_table`: every function in every state against the standard's
 //!   tables (fuzz/standard.rs), every variable against the footnotes
 //! - `ranges`: every parameter and input at the ends of its range, the
-//!   values of issue 23 refused
+//!   values that once passed (w2_hat = 1e300) refused
 //! - `reliability`: bounded doSteps, non-finite results, FMU-state checks,
 //!   the fmusim FreeFMUstate misuse, non-UTF-8 instance names
 

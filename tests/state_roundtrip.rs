@@ -4,7 +4,7 @@
 //! cases (steady holds and energies on); and forged states — payloads edited
 //! and re-checksummed, or snapshots built by hand for fmi2SetFMUstate's path
 //! — are refused by the one semantic validation with a message naming the
-//! field (issue 23, item 3).
+//! field (docs/reliability.md, "FMU states").
 use fmi2_shell::instance::crc32;
 use fmi2_shell::{Experiment, Instance, Interface, Logger, Snapshot, Value};
 use usm_contact::model::vars::Var;

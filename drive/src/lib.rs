@@ -1,7 +1,7 @@
 //! USMDrive, the FMU of the whole rotary travelling-wave ultrasonic motor:
 //! the two-phase resonant inverter, the piezoelectric stator, the
 //! stator/rotor contact and the rotor (Maas, Ide, Grotstollen), coupled in
-//! one implicit solver (issue 21).
+//! one implicit solver (docs/drive.md, "The USMDrive FMU").
 //!
 //! Two rooms here: the physics is the crate `usm_drive_physics`
 //! (drive/physics/, plain Rust, no FMI), re-exported at this crate's root;

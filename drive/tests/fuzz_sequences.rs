@@ -29,8 +29,8 @@ const CALLS: usize = 40;
 /// A hang detector, not a benchmark.
 const MAX_CALL: Duration = Duration::from_secs(20);
 /// Steps of up to 1 ms, as the other FMUs': a doStep's work is bounded by
-/// what it costs (`usm_drive_physics::step::WORK_BUDGET`, issue 23), so
-/// the fuzzer's far-off stators (phase 2's C_p = 1e-5 F, whose 1 ms
+/// what it costs (`usm_drive_physics::step::WORK_BUDGET`, docs/reliability.md,
+/// "Bounded doStep"), so the fuzzer's far-off stators (phase 2's C_p = 1e-5 F, whose 1 ms
 /// envelope step took 2.1 s in release before,
 /// `cargo run --release -p usm_drive_physics --example hostile_step`) end
 /// in fmi2Discard within the budget. The long run (`pack/fuzz SECONDS

@@ -1,8 +1,9 @@
-//! Issue 23 on USMDrive through its exported FMI 2.0 functions: what a
-//! careless or hostile importer does, each case refused with a message
-//! naming the function, the variable, the value and the rule, or answered
-//! with finite values — never OK with a wrong one. Loops run over the
-//! generated variable table, so a new variable is covered unasked.
+//! Misuse on USMDrive (docs/reliability.md; docs/drive.md, "USMDrive under
+//! misuse") through its exported FMI 2.0 functions: what a careless or hostile
+//! importer does, each case refused with a message naming the function, the
+//! variable, the value and the rule, or answered with finite values — never OK
+//! with a wrong one. Loops run over the generated variable table, so a new
+//! variable is covered unasked.
 mod common;
 #[path = "../../tests/common/fmu_state.rs"]
 mod fmu_state;
@@ -21,7 +22,7 @@ fn real_inputs() -> impl Iterator<Item = &'static fmi2_shell::VarInfo> {
         .filter(|v| v.ty == VarType::Real && v.causality == Causality::Input)
 }
 
-/// Item 2: canInterpolateInputs = false, so fmi2SetRealInputDerivatives is
+/// Input derivatives: canInterpolateInputs = false, so fmi2SetRealInputDerivatives is
 /// refused with fmi2Error for every input, naming the function, the
 /// variable and the allowed order; the next step is unaffected (OK).
 #[test]
@@ -47,7 +48,7 @@ fn input_derivatives_are_refused_for_every_input_with_the_order_rule() {
     assert!(n >= 3, "USMDrive has V_dc, f_s, F_N, M_L... as inputs: {n}");
 }
 
-/// Item 8: with a stop time, a step that ends past it by more than the
+/// The stop time: with a stop time, a step that ends past it by more than the
 /// rounding margin is fmi2Error naming the rule and the step that would
 /// work, the state unchanged; ten steps of 1e-4 s that sum to 1e-3 s up to
 /// rounding (the last from 0.0009000000000000002) reach a stop time of
@@ -88,9 +89,9 @@ fn a_step_past_the_stop_time_is_an_error_within_the_rounding_margin_ok() {
     assert_eq!(m.do_step(t, 1e-4), OK, "{:?}", messages("stop_time_at"));
 }
 
-/// Item 4: directional derivatives seeded with ±1e300 and the largest
-/// double, in Model Exchange along every state and every input: never a
-/// non-finite value with fmi2OK (the FMU refuses the overflow instead).
+/// Overflowing directional derivatives: directional derivatives seeded with
+/// ±1e300 and the largest double, in Model Exchange along every state and every
+/// input: never a non-finite value with fmi2OK (the FMU refuses the overflow instead).
 #[test]
 fn extreme_directional_seeds_never_give_a_non_finite_value_with_ok() {
     let m = Fmu::new("seeds", true);
@@ -128,7 +129,7 @@ fn extreme_directional_seeds_never_give_a_non_finite_value_with_ok() {
     assert!(log.contains("fmi2GetDirectionalDerivative"), "{log}");
 }
 
-/// Item 5: a pointer to a small foreign allocation is refused with
+/// A foreign pointer: a pointer to a small foreign allocation is refused with
 /// fmi2Error by every function tried, and nothing is written through it
 /// (the magic number is the instance's first field, read alone).
 #[test]
@@ -151,10 +152,10 @@ fn a_foreign_component_pointer_is_refused_and_left_untouched() {
     );
 }
 
-/// Item 6: fmusim v0.0.39 hands fmi2FreeFMUstate the state itself instead
-/// of its address: freed with fmi2OK and a logged warning naming the
-/// mistake; the freed state is then refused (fmi2Error), and after
-/// fmi2Reset the instance runs again.
+/// fmusim's state round trip (docs/importers.md, "fmusim"): fmusim v0.0.39
+/// hands fmi2FreeFMUstate the state itself instead of its address: freed with
+/// fmi2OK and a logged warning naming the mistake; the freed state is then
+/// refused (fmi2Error), and after fmi2Reset the instance runs again.
 #[test]
 fn free_fmu_state_given_the_state_itself_frees_it_with_ok_and_a_warning() {
     let inst = "fmusim_free";
@@ -177,7 +178,7 @@ fn free_fmu_state_given_the_state_itself_frees_it_with_ok_and_a_warning() {
     assert_eq!(m.do_step(0.0, 1e-4), OK, "{:?}", messages(inst));
 }
 
-/// Item 9, spot checks: a refused value names the function, the variable,
+/// Messages, spot checks: a refused value names the function, the variable,
 /// the value in its shortest round-trip form (a denormal is 5e-324, not
 /// 330 digits) and the range.
 #[test]
@@ -207,13 +208,14 @@ fn forged(bytes: &[u8], pointer: &str, v: serde_json::Value) -> Vec<u8> {
     fmu_state::reframe(format!("x\n{j}").as_bytes())
 }
 
-/// Item 3: FMU states whose checksum was recomputed but whose content no
-/// run could produce are refused by fmi2DeSerializeFMUstate with fmi2Error
-/// naming the field, and the instance's own state is unchanged: the time,
-/// the carrier phase θ against the square-wave levels, a negative loss, the
-/// inactive formulation's states, states off their start values in
-/// Instantiated, and the compliant law in formulation 1 (the shell's rules
-/// of drive/build.rs). The unedited bytes load (OK) and continue bit for bit
+/// Forged states (docs/reliability.md, "FMU states"): FMU states whose checksum
+/// was recomputed but whose content no run could produce are refused by
+/// fmi2DeSerializeFMUstate with fmi2Error naming the field, and the instance's
+/// own state is unchanged: the time, the carrier phase θ against the
+/// square-wave levels, a negative loss, the inactive formulation's states,
+/// states off their start values in Instantiated, and the compliant law in
+/// formulation 1 (the shell's rules of drive/build.rs). The unedited bytes load
+/// (OK) and continue bit for bit
 /// (drive/tests/fmu.rs `a_serialised_state_continues_bit_for_bit`).
 #[test]
 fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
@@ -321,7 +323,7 @@ unsafe extern "C" fn log3(
     log.push(m.to_string_lossy().into_owned());
 }
 
-/// Item 8 through FMI 3.0 (the same exported binary): fmi3DoStep past the
+/// The stop time through FMI 3.0 (the same exported binary): fmi3DoStep past the
 /// stopTime of fmi3EnterInitializationMode is fmi3Error naming the rule;
 /// the step that ends at it (to rounding) is fmi3OK.
 #[test]

@@ -1,9 +1,9 @@
-//! Issue 23 item 1 on USMDrive: every Real parameter and input has a
-//! documented range (modelDescription.xml, docs/drive.md), and the corners
-//! of those ranges (tests/common/corners.rs, shared with USMStator: each
-//! at each end with the others at their defaults, all at min, all at max)
-//! run in Co-Simulation with every Real finite, or are refused with a
-//! message naming what would work. Through the exported C functions.
+//! A bounded doStep on USMDrive (docs/reliability.md, "Bounded doStep"): every
+//! Real parameter and input has a documented range (modelDescription.xml,
+//! docs/drive.md), and the corners of those ranges (tests/common/corners.rs,
+//! shared with USMStator: each at each end with the others at their defaults,
+//! all at min, all at max) run in Co-Simulation with every Real finite, or are
+//! refused with a message naming what would work. Through the exported C functions.
 mod common;
 #[path = "../../tests/common/corners.rs"]
 mod corners;

@@ -1,4 +1,4 @@
-//! The hostile cases of issue 23 for every FMU and both versions, the
+//! The hostile cases (docs/reliability.md) for every FMU and both versions, the
 //! ranges and variables taken from its generated table: parameters and
 //! inputs at and one ulp beyond the corners of their ranges, extreme seeds
 //! of directional (and FMI 3.0's adjoint) derivatives, and foreign
@@ -103,14 +103,15 @@ impl<F: Fmi, S: Source> Driver<'_, '_, F, S> {
     }
 
     /// A value at a bound of the description was refused: a violation,
-    /// or issue 23 item 1's known defect (recorded, clearly marked).
+    /// or the known defect of description bounds the model refuses (recorded,
+    /// clearly marked).
     fn at_bound_refused(&mut self, what: String) {
         if self.fmu.at_bounds_accepted() {
             self.fail(&what);
         }
         self.stats.known_defect_item1 += 1;
         self.log.push(format!(
-            "KNOWN DEFECT (issue 23 item 1), not failed: {what}"
+            "KNOWN DEFECT (a value at a described bound refused), not failed: {what}"
         ));
     }
 

@@ -37,7 +37,7 @@
 //!   after OK is the step's end, with no event, termination or early
 //!   return) and the instance is in stepFailed;
 //! - a state vector of the wrong length is refused;
-//! - the hostile cases of issue 23 (`misuse.rs`, `forge.rs`): a parameter
+//! - the hostile cases of docs/reliability.md (`misuse.rs`, `forge.rs`): a parameter
 //!   or input one ulp beyond its min or max is refused, one at a bound (or
 //!   all at their minima or maxima) accepted before initialisation ends; a
 //!   step whose input derivatives carry an input past its bound is refused

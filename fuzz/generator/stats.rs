@@ -30,12 +30,14 @@ pub struct Stats {
     /// Co-Simulation steps after input derivatives that carry an input
     /// past its bound within the step.
     pub overrun_steps: u64,
-    /// KNOWN DEFECT, issue 23 item 2, recorded and not failed while
+    /// KNOWN DEFECT, inputs carried past their bounds along their
+    /// derivatives (docs/reliability.md), recorded and not failed while
     /// `Fmu::input_derivatives_bounded` is false: such a step returned OK
     /// with the extrapolated input out of range (or changed the state
     /// while refusing).
     pub known_defect_item2: u64,
-    /// KNOWN DEFECT, issue 23 item 1, recorded and not failed while
+    /// KNOWN DEFECT, a value at a described bound refused (the documented
+    /// ranges, docs/reliability.md, "Bounded doStep"), recorded and not failed while
     /// `Fmu::at_bounds_accepted` is false: a value exactly at a bound of
     /// the description refused before initialisation ended.
     pub known_defect_item1: u64,

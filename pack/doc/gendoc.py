@@ -30,7 +30,7 @@ SOURCES = {
     "v_lock": "assumed: self-locking treatment of a still stator; not in the paper",
     "excitation": "model option",
     "contact_mode": "model option",
-    "contact_law": "model option (beyond the paper: 2 = tangentially compliant layer, issue 22)",
+    "contact_law": "model option (beyond the paper: 2 = tangentially compliant layer, docs/contact-model.md section 11)",
     "cT_k": "assumed: 0.3 c_N/k, a thin isotropic layer with Poisson ratio 0.3; not in the paper (its layer is rigid tangentially)",
     "equilibrium_start": "model option",
 }

@@ -1,4 +1,5 @@
-"""USMDrive "right at any step" (issue 21): the rated start-up from rest
+"""USMDrive "right at any step" (docs/drive.md, the section of that name): the
+rated start-up from rest
 (V_dc 65.3 V, f_s 45 kHz, phase_shift -90 deg, F_N 400 N, M_L 0.5 N m,
 20 ms), envelope formulation, tolerance 1e-6, in FMPy's simulate_fmu
 (pack/fmus.FMU.simulate) at communication steps of 10 us, 0.1 ms, 1 ms and

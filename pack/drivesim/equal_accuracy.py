@@ -1,4 +1,6 @@
-"""Issue 21's instantaneous speed target measured as it asks, at equal
+"""USMDrive's instantaneous speed target (formulation 1 at least 10x the
+two-FMU co-simulation; docs/measurements.md, "USMDrive: where the time
+goes") measured at equal
 accuracy: today's two-FMU instantaneous co-simulation (USMStator formulation
 1 + USMContact excitation 2, square wave, libcosim's fixed-step Jacobi at
 0.2 us, as pack/bench's row drive_libcosim_inst_0.2us runs it) against

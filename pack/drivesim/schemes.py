@@ -1,4 +1,5 @@
-"""The paper's control schemes around USMDrive (issue 21), Python
+"""The paper's control schemes around USMDrive (docs/drive.md, "USMDrive right at any
+step, and the paper's control schemes"), Python
 controllers sampled every h that command the FMU's inputs through
 usmdrive.UsmDrive (pack/fmus.py underneath):
 

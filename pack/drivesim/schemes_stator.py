@@ -1,4 +1,5 @@
-"""The control schemes of issue 21 that need the stator as built
+"""The control schemes (docs/drive.md, "USMDrive right at any step, and the
+paper's control schemes") that need the stator as built
 (USMDrive's per-mode parameters, the stiffness-drift input, phase 2's
 amplitude ratio, the current-to-voltage phase and the sensor electrode):
 

@@ -4,7 +4,8 @@ its signals named as the FMU names them (omega_R, w1_hat, ...).
 
 A controller sampled at h steps the FMU once per sample (substeps=1) or in
 `substeps` doSteps of h/substeps with the inputs held: the FMU's error
-control inside each doStep makes both the same trajectory (issue 21)."""
+control inside each doStep makes both the same trajectory (docs/drive.md,
+"USMDrive right at any step, and the paper's control schemes")."""
 import math
 import os
 import sys
@@ -17,7 +18,8 @@ from fmus import FMU  # noqa: E402
 
 # $USMDRIVE_FMU: another build of USMDrive (as $USMCONTACT_FMU for the tests)
 PATH = Path(os.environ.get("USMDRIVE_FMU", FMU_DIR / "USMDrive.fmu"))
-# the rated start-up of issue 21 (V_dc 65.3 V, f_s 45 kHz, F_N 400 N are the start values)
+# the rated start-up (docs/drive.md, "USMDrive right at any step"; V_dc 65.3 V,
+# f_s 45 kHz, F_N 400 N are the start values)
 RATED = dict(phase_shift=-math.pi / 2, M_L=0.5)
 
 
@@ -34,7 +36,8 @@ def missing(fmu, names):
 
 
 class UsmDrive:
-    """One Co-Simulation instance of USMDrive at tolerance 1e-6 (issue 21's),
+    """One Co-Simulation instance of USMDrive at tolerance 1e-6 (the
+    drive's DefaultExperiment),
     sampled every h, each sample `substeps` doSteps of h / substeps."""
 
     def __init__(self, h, substeps=1, fmu=None, tolerance=1e-6, **start):

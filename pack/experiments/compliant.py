@@ -1,5 +1,5 @@
 """(e) Beyond the paper: the tangentially compliant contact layer
-(contact_law = 2, issue 22, docs/contact-model.md section 11) against the
+(contact_law = 2, docs/contact-model.md section 11) against the
 paper's rigid layer -- speed, efficiency and stick fraction vs torque at
 the rated point (ideal wave, F_N = 400 N) for c_T/c_N = infinity (the rigid
 law, contact_law = 1), 1, 0.3 and 0.1.

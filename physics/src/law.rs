@@ -1,4 +1,4 @@
-//! The contact law as a choice (issue 22, docs/contact-model.md §11.8): the
+//! The contact law as a choice (docs/contact-model.md §11.8): the
 //! paper's tangentially rigid layer or the compliant layer of
 //! [`crate::compliant`], behind one function per use, each returning the
 //! same structure for both laws. An FMU passes its `contact_law` parameter

@@ -74,8 +74,9 @@ fn reference_series(
 }
 
 /// Worst |method − reference| at `phases` of the reference's samples over
-/// a period, in units of the tolerances: 1e-3 of μF_Rz R_w (M_R),
-/// of μF_Rz v̂_h (p_t) and of μF_Rz a k (F_d); and the stick fraction's.
+/// a period, in units of the tolerances of the accuracy target
+/// (docs/contact-model.md §11.4): 1e-3 of μF_Rz R_w (M_R), of μF_Rz v̂_h (p_t)
+/// and of μF_Rz a k (F_d); and the stick fraction's.
 fn worst(name: &str, e: &Sinusoidal, w_r: f64, omega_r: f64, ratio: f64) -> [f64; 5] {
     let p = ContactParams::TABLE_I;
     let layer = Layer {

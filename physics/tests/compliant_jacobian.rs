@@ -44,7 +44,8 @@ fn states(p: &ContactParams) -> Vec<(&'static str, Sinusoidal, f64, f64)> {
 
 /// Each entry in units of its row's scale per unit of its variable's scale
 /// (μF_Rz R_w for M_R, μF_Rz v̂_h for p_t and the loss, F_Rz for the
-/// forces), so that 1e-3 is the tolerance over the variable's scale.
+/// forces), so that 1e-3 is the tolerance of the accuracy target
+/// (docs/contact-model.md §11.4) over the variable's scale.
 fn normalised(p: &ContactParams, e: &Sinusoidal, j: &CompliantJacobian) -> [[f64; 5]; 8] {
     let f = j.value.avg.f_rz;
     let v_hat = p.a * p.k() * e.omega_s() * W;

@@ -1,6 +1,6 @@
 //! The compliant layer's method (usm_contact_physics::compliant,
 //! docs/contact-model.md §11) against the brute-force reference
-//! (tests/common/reference.rs) at the issue's states, and its own
+//! (tests/common/reference.rs) at the states of docs/contact-model.md §11.4, and its own
 //! identities: the rigid limit, the energy balance, the power identity of
 //! the modal forces.
 //!
@@ -38,7 +38,7 @@ fn reference(p: &ContactParams, e: &Sinusoidal, w_r: f64, omega_r: f64, ct_k: f6
 }
 
 /// The reference converges to first order (tests/compliant_reference.rs,
-/// `convergence_study`; its error is up to 0.4 of the issue's tolerance at
+/// `convergence_study`; its error is up to 0.4 of the target's tolerance at
 /// 1000 elements at stall with cT/cN = 0.1, halving with each doubling):
 /// 2·fine − coarse removes that term. At 8000 elements the extrapolation
 /// from (1000, 2000) agrees with the method to 5e-4 of the tolerance there.
@@ -91,7 +91,8 @@ struct Row {
     tol_p: f64,
 }
 
-/// The issue's tolerances: 1e-3 of μ F_Rz R_w (torque) and of μ F_Rz v̂_h (power).
+/// The tolerances of the accuracy target (docs/contact-model.md §11.4): 1e-3 of
+/// μ F_Rz R_w (torque) and of μ F_Rz v̂_h (power).
 fn row(p: &ContactParams, name: &str, e: &Sinusoidal, w_r: f64, om: f64, ratio: f64) -> Row {
     let layer = Layer {
         ct_k: ratio * p.cn_k,
@@ -398,12 +399,12 @@ fn non_ideal_balance_power_identity_and_rigid_limit() {
     }
 }
 
-/// The issue's figures for the ideal wave at 400 N by the method: no-load
-/// speed and stall torque for cT/cN = ∞ (the rigid law), 1, 0.3, 0.1. The
-/// reference (`compliant_reference -- --ignored issue_figures`: 1000
-/// elements for the speeds, 2000 for the torques) gave 5.446, 4.685, 3.563,
-/// 2.663 rad/s and 1.7652, 1.6446, 1.4053, 1.0093 N·m; the issue says 5.45,
-/// ~4.7, ~3.6, ~2.7 rad/s and 1.77 → ~1.0 N·m.
+/// The expected figures (docs/contact-model.md §11.5) for the ideal wave at
+/// 400 N by the method: no-load speed and stall torque for cT/cN = ∞ (the rigid
+/// law), 1, 0.3, 0.1. The reference (`compliant_reference -- --ignored
+/// issue_figures`: 1000 elements for the speeds, 2000 for the torques) gave
+/// 5.446, 4.685, 3.563, 2.663 rad/s and 1.7652, 1.6446, 1.4053, 1.0093 N·m; the
+/// figures asked for are 5.45, ~4.7, ~3.6, ~2.7 rad/s and 1.77 → ~1.0 N·m.
 #[test]
 fn issue_figures_by_the_method() {
     let p = ContactParams::TABLE_I;

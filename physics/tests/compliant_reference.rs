@@ -4,7 +4,7 @@
 //! rigid limit c_T → ∞ against the rigid law's `period_average`.
 //!
 //! The default run is short (coarser in debug builds); the long convergence
-//! study and the issue's figures are `#[ignore]`d:
+//! study and the figures of docs/contact-model.md §11.5 are `#[ignore]`d:
 //! `cargo test --release -p usm_contact_physics --test compliant_reference -- --ignored --nocapture`
 mod common;
 use common::reference::{simulate, simulate_with_series, RefAverages, RefState, Resolution};
@@ -67,7 +67,8 @@ fn non_ideal() -> Sinusoidal {
     }
 }
 
-/// The issue's tolerance scales: μ F_Rz R_w (torque) and μ F_Rz v̂_h (power).
+/// The tolerance scales of the accuracy target (docs/contact-model.md §11.4):
+/// μ F_Rz R_w (torque) and μ F_Rz v̂_h (power).
 fn scales(p: &ContactParams, a: &RefAverages, exc: &Sinusoidal) -> (f64, f64) {
     let v_hat = p.a * p.k() * exc.omega_s() * exc.w1_hat.max(exc.w2_hat);
     (p.mu * a.f_rz * p.r_w, p.mu * a.f_rz * v_hat)
@@ -143,7 +144,7 @@ fn converges_as_elements_and_steps_are_refined() {
             2 * n
         );
         // The difference of two resolutions, a bound on the coarse one's
-        // error for a first-order scheme: well inside the issue's 1e-3.
+        // error for a first-order scheme: well inside the target's 1e-3.
         assert!(dm.abs() <= 5e-4 && dp.abs() <= 5e-4, "{dm:e} {dp:e}");
         // The field is periodic: the last two periods agree.
         assert!(fine.m_r_period_change.abs() <= 1e-5 * tm);
@@ -237,9 +238,9 @@ fn speed_for_torque(p: &ContactParams, ratio: f64, target: f64, n: usize) -> f64
     0.5 * (a + b)
 }
 
-/// The issue's figures for the ideal wave at 400 N (φm = +90°, so the rotor
-/// turns negative): no-load speed and stall torque for cT/cN = ∞ (1e5), 1,
-/// 0.3, 0.1.
+/// The expected figures (docs/contact-model.md §11.5) for the ideal wave at
+/// 400 N (φm = +90°, so the rotor turns negative): no-load speed and stall torque
+/// for cT/cN = ∞ (1e5), 1, 0.3, 0.1.
 #[test]
 #[ignore]
 fn issue_figures() {

@@ -235,7 +235,8 @@ impl Polynomial {
     }
 }
 
-/// Before a Co-Simulation step [t0, t0 + h], issue 23 item 2: every input
+/// Before a Co-Simulation step [t0, t0 + h] (docs/reliability.md, "Inputs
+/// along their derivatives obey the bounds"): every input
 /// with derivatives set keeps, at each of its extreme values over the
 /// step ([`Polynomial::extreme_times`]), to what a value set directly must
 /// meet ([`crate::instance::check_value`]: the variable table's min/max and

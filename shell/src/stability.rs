@@ -1,6 +1,6 @@
 //! Model Exchange under an explicit importer: forward Euler steps above the
-//! model's explicit stability limit, and states that diverge (issue 23,
-//! item 7).
+//! model's explicit stability limit, and states that diverge (docs/importers.md,
+//! "The warning: `logExplicitStability`").
 //!
 //! Forward Euler, x_{k+1} = x_k + h f(t_k, x_k), multiplies a mode of the
 //! Jacobian ∂f/∂x with eigenvalue λ by 1 + hλ per step: it is stable while

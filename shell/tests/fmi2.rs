@@ -10,7 +10,7 @@
 //! - `fmu_state`: get/set/free and serialise/deserialise round trips
 //! - `logging`: categories, fmi2SetDebugLogging, the function's name
 //! - `threads`: separate instances in threads
-//! - `misuse`: issue 23's shell items (foreign pointers, fmusim's
+//! - `misuse`: the shell's misuse cases (docs/reliability.md; foreign pointers, fmusim's
 //!   fmi2FreeFMUstate, the stop time, messages, non-finite results)
 //!
 //! Panics inside a model are tested in tests/faults.rs, with a model of its

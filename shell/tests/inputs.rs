@@ -1,8 +1,9 @@
 //! The Co-Simulation input-derivative policy of `fmi2_shell::inputs`, on its
 //! own: the invariants its module documentation states, each checked
-//! against a closed form or a count; and issue 23 item 2, the bounds along
-//! the derivatives, on [`Polynomial`] and through the C ABI of the test
-//! model (Dahlquist's equation, its input u within [-1e6, 1e6]).
+//! against a closed form or a count; and the bounds along the derivatives
+//! (docs/reliability.md, "Inputs along their derivatives obey the bounds"), on
+//! [`Polynomial`] and through the C ABI of the test model (Dahlquist's
+//! equation, its input u within [-1e6, 1e6]).
 use fmi2_shell::{InputRates, Polynomial};
 
 mod common;
@@ -137,7 +138,7 @@ fn serialised_rates_come_back_bit_for_bit_and_of_their_length() {
     assert!(serde_json::from_str::<InputRates<41>>(&text).is_err());
 }
 
-// ---- issue 23 item 2: an input along its derivatives obeys its bounds ----
+// ---- an input along its derivatives obeys its bounds (docs/reliability.md) ----
 
 /// The rule of a value within [-1, 1] (as the variable table's min/max).
 fn within_one(u: f64) -> Result<(), String> {

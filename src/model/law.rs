@@ -1,5 +1,5 @@
-//! The contact law (`contact_law`, issue 22) and what USMContact refuses
-//! with the compliant layer, never the rigid law silently instead: the
+//! The contact law (`contact_law`, docs/contact-model.md §11.8) and what
+//! USMContact refuses with the compliant layer, never the rigid law silently instead: the
 //! table and its why in docs/contact-model.md §11.8.
 #![forbid(unsafe_code)]
 use super::{ContactLaw, ContactMode, Variables};

@@ -225,7 +225,8 @@ impl fmi2_shell::Model for UsmContact {
         }))
     }
 
-    /// The forward Euler limit (issue 23, item 7): h* = min −2 Re λ / |λ|²
+    /// The forward Euler limit for Model Exchange importers (docs/importers.md,
+    /// "Model Exchange with explicit fixed-step solvers"): h* = min −2 Re λ / |λ|²
     /// over the eigenvalues of (9), (10)'s Jacobian (h* ≈ d_Z/k_c).
     fn explicit_step_limit(&mut self) -> Option<f64> {
         self.refresh_initial_state().ok()?;

@@ -1,6 +1,6 @@
-//! USMStator's directional derivatives (issue 21: exact, as USMContact's and
-//! USMDrive's) against central differences of the model's own derivatives
-//! and outputs, along every state of the chosen formulation and every input,
+//! USMStator's directional derivatives (docs/stator.md, "Variables": exact, as
+//! USMContact's and USMDrive's) against central differences of the model's own
+//! derivatives and outputs, along every state of the chosen formulation and every input,
 //! in both formulations and waveforms, at a state of a run with the contact's
 //! forces on and the modes unequal.
 use fmi2_shell::{Experiment, Logger, Model, Value};

@@ -1,6 +1,7 @@
 //! Every Real parameter and input of USMStator in its range, and every
-//! doStep bounded (issue 23, item 1): through the exported C functions (the
-//! crate linked into the test, as `fuzz_sequences` does).
+//! doStep bounded (docs/reliability.md, "Bounded doStep"; docs/stator.md,
+//! "Ranges"): through the exported C functions (the crate linked into the test,
+//! as `fuzz_sequences` does).
 //!
 //! - The extreme values that hung fmi2DoStep (stiffness 1e90, damping and
 //!   resistances 1e100, capacitance 1e-100: nalgebra's scaling and
@@ -200,7 +201,7 @@ fn within_time<T: Send + 'static>(what: &str, f: impl FnOnce() -> T + Send + 'st
     }
 }
 
-/// The values of issue 23 that hung fmi2DoStep (Co-Simulation, 1e-5 s step,
+/// The extreme values that once hung fmi2DoStep (Co-Simulation, 1e-5 s step,
 /// the rest at their start values): now refused when set, naming the
 /// variable and its bound; and whatever is accepted steps in bounded time.
 #[test]
@@ -496,7 +497,8 @@ fn a_step_beyond_the_exponent_bound_names_a_step_that_passes() {
     all_finite(&j, "after the named step");
 }
 
-/// Issue 23 item 2 on USMStator: its inputs cannot be carried past their
+/// Inputs along their derivatives obey the bounds (docs/reliability.md) on
+/// USMStator: its inputs cannot be carried past their
 /// bounds along input derivatives, because it takes none
 /// (canInterpolateInputs = false, the shell's MAX_INPUT_DERIVATIVE_ORDER
 /// 0): fmi2SetRealInputDerivatives is refused with fmi2Error saying it

@@ -3,7 +3,7 @@
 //! restored in memory, over every formulation, waveform and load at several
 //! save points; forged states (payload edited, CRC-32 recomputed; or a
 //! snapshot built by hand for fmi2SetFMUstate's path) are refused by the one
-//! validation with a message naming the field (issue 23, item 3).
+//! validation with a message naming the field (docs/reliability.md, "FMU states").
 use fmi2_shell::instance::crc32;
 use fmi2_shell::{Experiment, Instance, Interface, Logger, Snapshot, Value};
 use serde_json::json;

@@ -1,5 +1,5 @@
-//! The stator as built (issue 21): modes 1 % and 3 % apart and every
-//! per-phase parameter different, through USMStator's model (both
+//! The stator as built (docs/drive.md, "The USMDrive FMU"): modes 1 % and 3 %
+//! apart and every per-phase parameter different, through USMStator's model (both
 //! formulations, Co-Simulation), against the closed-form steady state of
 //! each phase as a driven, damped two-degree-of-freedom circuit, written
 //! here from the circuit itself (not the physics' matrices):

@@ -1,7 +1,8 @@
-//! The corners of an FMU's documented ranges (issue 23, item 1), from its
-//! generated variable table: each Real parameter and continuous input at
-//! each end of its range with the others at their start values, then all at
-//! their minima and all at their maxima. Shared by the FMUs' range tests
+//! The corners of an FMU's documented ranges (docs/reliability.md, "Bounded
+//! doStep"), from its generated variable table: each Real parameter and
+//! continuous input at each end of its range with the others at their start
+//! values, then all at their minima and all at their maxima. Shared by the
+//! FMUs' range tests
 //! (stator/tests/ranges.rs, drive/tests/ranges.rs).
 #![allow(dead_code)]
 
@@ -12,7 +13,8 @@ pub type Corner = Vec<(&'static str, f64)>;
 
 /// The Real parameters and continuous inputs, by name, with their ranges
 /// and start values: (name, min, max, start). A variable without a min,
-/// max or start fails here: every one needs a range (item 1).
+/// max or start fails here: every one needs a range (docs/reliability.md,
+/// "Bounded doStep").
 pub fn ranged(desc: &'static ModelDescription) -> Vec<(&'static str, f64, f64, f64)> {
     desc.variables
         .iter()

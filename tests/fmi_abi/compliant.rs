@@ -1,4 +1,4 @@
-//! The compliant contact layer (contact_law = 2, issue 22) through the C
+//! The compliant contact layer (contact_law = 2, docs/contact-model.md §11) through the C
 //! ABI: the outputs are the physics crate's functions bit for bit (the
 //! averaged mode in Co-Simulation, the ideal wave's instantaneous field in
 //! Model Exchange), the combinations it refuses answer fmi2Error naming
@@ -107,7 +107,8 @@ fn averaged_outputs_are_the_physics_averages_bit_for_bit() {
     }
     assert!(a.stick_fraction > 0.05 && a.friction_loss > 0.0, "{a:?}");
     // The energy balance of the periodic field, ⟨p_t⟩ = ⟨M_R⟩ω_R + ⟨loss⟩,
-    // the loss integrated on its own: within the issue's 1e-3 of μ F_Rz v̂_h.
+    // the loss integrated on its own: within the 1e-3 (docs/contact-model.md
+    // §11.4) of μ F_Rz v̂_h.
     let pm = i.real(P_M);
     let v_hat = p.a * p.k() * exc.omega_s() * exc.w1_hat.max(exc.w2_hat);
     let tol = 1e-3 * p.mu * got[1] * v_hat;

@@ -1,11 +1,11 @@
-//! Every Real parameter and input of USMContact in its range (issue 23,
-//! item 1): the value of the issue that gave NaN directional derivatives
-//! with fmi2OK (w2_hat = 1e300) is refused when set, and every corner of the
-//! documented ranges runs: each ranged variable at each end with the others
-//! at their start values, all at their minima and all at their maxima;
-//! Co-Simulation steps of 1e-4 s and 1e-3 s, and in Model Exchange the
-//! derivatives and every directional derivative (each unknown along each
-//! state and continuous input): fmi2OK with every value finite, or
+//! Every Real parameter and input of USMContact in its range
+//! (docs/reliability.md, "Bounded doStep"): the value (w2_hat = 1e300) that
+//! gave NaN directional derivatives with fmi2OK is refused
+//! when set, and every corner of the documented ranges runs: each ranged
+//! variable at each end with the others at their start values, all at their
+//! minima and all at their maxima; Co-Simulation steps of 1e-4 s and 1e-3 s,
+//! and in Model Exchange the derivatives and every directional derivative (each
+//! unknown along each state and continuous input): fmi2OK with every value finite, or
 //! fmi2Discard with a message for the cases of [`EXPECTED_REFUSALS`].
 use crate::harness::*;
 use fmi_sys::fmi2::fmi2Type;
@@ -165,7 +165,7 @@ fn me_corner(config: (i32, i32), corner: &Corner) -> Outcome {
     Outcome::Finite
 }
 
-/// The value of issue 23: w2_hat = 1e300 was accepted and the directional
+/// The value that once passed: w2_hat = 1e300 was accepted and the directional
 /// derivatives then came back NaN with fmi2OK. Refused when set, naming the
 /// variable and its bound.
 #[test]

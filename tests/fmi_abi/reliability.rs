@@ -316,7 +316,7 @@ fn free_fmu_state_given_the_state_itself_frees_it_with_ok_and_a_logged_warning()
     i.clear_logs();
     // fmusim: fmi2FreeFMUstate(c, state) instead of (c, &state).
     let status = unsafe { (api().fmi2FreeFMUstate)(i.c, s as *mut fmi2FMUstate) };
-    // fmi2OK: fmusim v0.0.39 stops on any other status (issue 23 item 6).
+    // fmi2OK: fmusim v0.0.39 stops on any other status (docs/importers.md, "fmusim").
     assert_eq!(status, OK, "{:#?}", i.logs());
     let logs = i.logs();
     assert!(
@@ -361,10 +361,10 @@ fn a_non_utf8_instance_name_is_said_in_the_log() {
     );
 }
 
-/// Issue 23 item 3 through the C ABI: states whose content is impossible,
-/// the checksum recomputed, are refused by fmi2DeSerializeFMUstate with an
-/// error naming the function and the field; the model-level cases of both
-/// paths (set and deserialise) are tests/state_roundtrip.rs.
+/// Forged FMU states (docs/reliability.md, "FMU states") through the C ABI:
+/// states whose content is impossible, the checksum recomputed, are refused by
+/// fmi2DeSerializeFMUstate with an error naming the function and the field; the
+/// model-level cases of both paths (set and deserialise) are tests/state_roundtrip.rs.
 #[test]
 fn forged_states_with_a_valid_checksum_are_refused_naming_the_field() {
     use serde_json::json;
@@ -419,10 +419,10 @@ fn set_input_derivative(i: &Inst, vr: u32, order: i32, value: f64) -> fmi2Status
     unsafe { (api().fmi2SetRealInputDerivatives)(i.c, &vr, 1, &order, &value) }
 }
 
-/// Issue 23 item 2: an input along its derivatives obeys the bounds of a
-/// value set directly. The fuzzer's case (w1_dot, min −1e3 m/s, driven
-/// down at −1e8 m/s²) and a parabola that peaks past w1's max inside the
-/// step while both ends are in range: each step is refused with
+/// Inputs along their derivatives (docs/reliability.md): an input along its
+/// derivatives obeys the bounds of a value set directly. The fuzzer's case
+/// (w1_dot, min −1e3 m/s, driven down at −1e8 m/s²) and a parabola that peaks
+/// past w1's max inside the step while both ends are in range: each step is refused with
 /// fmi2Discard before any work, the values unchanged, the message naming
 /// the variable, the value, the time, the bound and the longest step; the
 /// step it names then succeeds. On main before the fix both steps

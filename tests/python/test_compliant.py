@@ -1,6 +1,8 @@
-"""The compliant contact layer (contact_law = 2, issue 22) through the FMU.
+"""The compliant contact layer (contact_law = 2, docs/contact-model.md section 11) through
+the FMU.
 
-The issue's figures: the no-load speed at F_N = 400 N, the ideal wave
+The expected figures (docs/contact-model.md section 11.5): the no-load speed at
+F_N = 400 N, the ideal wave
 (phi_m = -90 deg, 0.98 um, 45 kHz), reached from rest in Co-Simulation:
 5.45 rad/s for the rigid law (c_T/c_N = infinity), 4.685, 3.563 and 2.663 rad/s
 for c_T/c_N = 1, 0.3, 0.1 (docs/contact-model.md section 11.5, the physics'
@@ -91,8 +93,9 @@ def test_instantaneous_ideal_wave_reaches_the_averaged_speed(model):
 def test_power_balance_under_load(model, ratio, mode, phi_deg, w2):
     """p_t = M_R omega_R + P_fric: the layer's stored energy is periodic (for
     the ideal wave constant), so the tangential input power is the
-    mechanical power plus the friction loss, to the issue's accuracy 1e-3
-    of mu F_Rz v_h_hat (the loss is integrated on its own by the physics)."""
+    mechanical power plus the friction loss, to the accuracy 1e-3
+    (docs/contact-model.md section 11.4) of mu F_Rz v_h_hat (the loss is
+    integrated on its own by the physics)."""
     end = run_to_steady(model, ratio, t_end=0.02, M_L=0.4, phi_m_deg=phi_deg, w2_hat=w2,
                         contact_mode=mode)
     tol = 1e-3 * 0.12 * end["F_Rz"] * end["v_h_hat"]

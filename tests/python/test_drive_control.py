@@ -1,4 +1,5 @@
-"""The paper's control schemes around USMDrive (issue 21, pack/drivesim/schemes.py),
+"""The paper's control schemes around USMDrive (docs/drive.md, "USMDrive right at any
+step, and the paper's control schemes"; pack/drivesim/schemes.py),
 each closed loop checked on what it is for, in about 10 s:
 
 - scheme 1, speed by V_dc sampled at 1 ms: one 1 ms doStep per sample and

@@ -1,8 +1,8 @@
-"""USMDrive, the whole motor as one FMU (issue 21), against the two-FMU
-Model Exchange composition of USMStator and USMContact (pack/drivesim/me_ref.py:
-both FMUs' states integrated together by scipy's BDF, the coupling exact at
-every right-hand side), over the rated start-up from rest (V_dc 65.3 V, f_s
-45 kHz, phase_shift -90 deg, F_N 400 N, M_L 0.5 N m):
+"""USMDrive, the whole motor as one FMU (docs/drive.md, "The USMDrive FMU"),
+against the two-FMU Model Exchange composition of USMStator and USMContact
+(pack/drivesim/me_ref.py: both FMUs' states integrated together by scipy's BDF,
+the coupling exact at every right-hand side), over the rated start-up from rest
+(V_dc 65.3 V, f_s 45 kHz, phase_shift -90 deg, F_N 400 N, M_L 0.5 N m):
 
 - (i) envelope, Co-Simulation at 1 ms and 10 ms communication steps: within
   1e-4 of each signal's peak (omega_R, w1_hat, i1_hat) at every point;
@@ -10,13 +10,14 @@ every right-hand side), over the rated start-up from rest (V_dc 65.3 V, f_s
 - (iii) instantaneous (fundamental waveform), Co-Simulation, 1 ms from rest
   against USMStator formulation 1 + USMContact excitation 2 in ME;
 - (iv) FMI 3.0 Co-Simulation bit-identical to FMI 2.0;
-- (v) issue 21's "right at any step" in FMPy's simulate_fmu, each waveform:
+- (v) "right at any step" (docs/drive.md, the section of that name) in FMPy's
+  simulate_fmu, each waveform:
   communication steps of 10 us, 0.1 ms, 1 ms and 10 ms agree at their common
   points (0, 10, 20 ms) within 1e-4 of each peak, and the 1 ms run is the ME
   composition within 1e-4 of each peak at every 1 ms point;
 - fmpy validation of both archives; the ledger closes in Co-Simulation.
 
-The longer studies (the 10 us and 0.1 ms steps of issue 21 (a), 2 ms of the
+The longer studies (communication steps of 10 us and 0.1 ms, 2 ms of the
 instantaneous formulation): USMDRIVE_LONG=1 pytest tests/python/test_drive_fmu.py.
 """
 import math
@@ -185,7 +186,7 @@ NAMES = ["E_in", "E_retune", "E_copper", "E_dielectric", "E_damping", "E_t", "E_
          "E_axial_damping", "E_preload", "E_contact_envelope", "E_n", "E_axial", "E_stored"]
 
 
-@pytest.mark.skipif(not LONG, reason="USMDRIVE_LONG=1: the communication steps of issue 21 (a)")
+@pytest.mark.skipif(not LONG, reason="USMDRIVE_LONG=1: the 10 us and 0.1 ms communication steps")
 @pytest.mark.parametrize("h", [1e-5, 1e-4])
 def test_envelope_short_steps_agree(drive, envelope_reference, h):
     every = int(round(1e-3 / h))

@@ -74,5 +74,6 @@ def test_euler_lands_on_the_closed_form_only_below_the_limit(model, factor):
         assert warned == []
     else:
         assert not abs(omega / want - 1) < 1e-2
-        # the FMU saw the forward Euler steps above its limit diverge (issue 23, item 7)
+        # the FMU saw the forward Euler steps above its limit diverge
+        # (docs/importers.md, logExplicitStability)
         assert len(warned) == 1, warned

@@ -1,5 +1,5 @@
 """Model Exchange under explicit importers: the FMU knows its own stiffness
-(issue 23, item 7).
+(docs/importers.md, "The warning: `logExplicitStability`").
 
 With FMPy's forward Euler (simulate_fmu(solver='Euler'), what the FMU
 Compliance Checker's default Model Exchange run and fmusim's default solver
@@ -83,7 +83,8 @@ def test_euler_above_the_limit_is_warned_once(fmus, name):
     assert limit and float(limit.group(1)) == pytest.approx(seen_limit, rel=2e-3), text
 
 
-# the issue's runs: forward Euler at the default experiment's output interval
+# the runs that once failed silently: forward Euler at the default experiment's
+# output interval
 # (fmusim's default; USMContact 1e-4 s = 21 limits, USMStator's square wave at
 # its stepSize 2e-6 s = 80 limits): USMContact ended at -12.19 rad/s, USMStator
 # overflows

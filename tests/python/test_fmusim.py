@@ -16,7 +16,7 @@ an fmusim binary (docs/importers.md says how to build one); skipped otherwise.
   `--final-fmu-state-file`, a second from T/2 starts with
   `--initial-fmu-state-file`; its outputs are the one run's to T. fmusim
   v0.0.39 hands the state itself, not its address, to fmi2FreeFMUstate and
-  stops on any status but fmi2OK (issue 23, item 6): the FMUs recognise
+  stops on any status but fmi2OK (docs/importers.md, "fmusim"): the FMUs recognise
   their own state by its pointer, free it and answer fmi2OK.
 """
 import os
@@ -50,7 +50,7 @@ CASES = {
 
 class FreeStateRefused(AssertionError):
     """fmusim stopped because the FMU did not answer its fmi2FreeFMUstate(state
-    itself) with fmi2OK: issue 23, item 6."""
+    itself) with fmi2OK (docs/importers.md, "fmusim")."""
 
 
 @pytest.fixture(scope="module")
@@ -77,8 +77,9 @@ def fmus(fmu_path):
 
 def run_fmusim(fmusim, fmu, out, *options, start=None, logs=None):
     """Runs fmusim, returns the output CSV as a structured array; a failing
-    run raises with fmusim's log (FreeStateRefused for issue 23's item 6).
-    logs: a list that receives fmusim's log (stdout and stderr) as one string."""
+    run raises with fmusim's log (FreeStateRefused: fmusim's fmi2FreeFMUstate
+    given the state itself). logs: a list that receives fmusim's log (stdout and
+    stderr) as one string."""
     cmd = [str(fmusim), "--logging-on", "--log-level", "warning", *options, "--output-file", str(out)]
     for name, value in (start or {}).items():
         cmd += ["--start-value", name, repr(value)]
@@ -177,7 +178,8 @@ def test_state_round_trip(fmusim, fmus, model, version, interface, tmp_path):
 
 
 # fmusim's default Model Exchange solver, forward Euler at the output interval
-# (issue 23, item 7): per FMU the forward Euler limit at its start values
+# (docs/importers.md, "The warning: `logExplicitStability`"): per FMU the
+# forward Euler limit at its start values
 # (tests/python/test_explicit_stability.py), a multiple above it, a stop time
 EULER = {
     "USMContact": dict(limit=4.653e-6, above=2.0, stop=0.02),

@@ -55,11 +55,12 @@ def test_a_restored_fmu_state_repeats_the_run(records, name):
     serialised and deserialised into a fresh instance, the steps repeat the
     first continuation bit for bit (in both interfaces, every case).
 
-    Until issue 23 item 3 the deserialised records were held to the baseline
-    only: USMContact's held steady state (cs ideal) continued with E_n off
-    in its last bits (-8.053260788326957e-17 J, deserialised
-    -8.053260788326241e-17), its held powers cached at the carrier phase of
-    the step that filled the cache; they are now evaluated at theta = 0."""
+    Until forged states were refused (docs/reliability.md, "FMU states") the
+    deserialised records were held to the baseline only: USMContact's held
+    steady state (cs ideal) continued with E_n off in its last bits
+    (-8.053260788326957e-17 J, deserialised -8.053260788326241e-17), its held
+    powers cached at the carrier phase of the step that filled the cache; they
+    are now evaluated at theta = 0."""
     first = {}
     again = {"restored": {}, "deserialized": {}}
     for line in records(name):

@@ -84,7 +84,8 @@ def assert_differ(a, b, tol, what):
 
 
 def test_libcosim_offers_the_modes_as_integer_parameters(fmu):
-    """The issue: with Enumeration, libcosim dropped both variables."""
+    """The defect fixed: with Enumeration, libcosim dropped both variables
+    (docs/importers.md, "Other FMI tools")."""
     s = System(H)
     i = s.add(fmu[0], "usm")
     seen = {v.name.decode(): v for v in s.ex.slave_variables(i)}

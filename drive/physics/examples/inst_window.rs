@@ -1,7 +1,9 @@
 //! Formulation 1 (square wave) from rest at the rated inputs over a window
 //! at communication steps of h, through the physics' `Stepper` (what
-//! USMDrive's fmi2DoStep runs, without the shell): for issue 21's
-//! instantaneous speed target at equal accuracy (pack/drivesim/equal_accuracy.py).
+//! USMDrive's fmi2DoStep runs, without the shell): for USMDrive's
+//! instantaneous speed target (at least 10× the two-FMU co-simulation) at equal accuracy
+//! (docs/measurements.md, "USMDrive: where the time goes";
+//! pack/drivesim/equal_accuracy.py).
 //!
 //!     cargo run --release -p usm_drive_physics --example inst_window -- TOL [T_END H REPEATS OUT.csv]
 //!

@@ -182,8 +182,8 @@ pub struct Inputs {
 }
 
 impl Inputs {
-    /// The start-up of issue 21: V_dc 65.3 V, f_s 45 kHz, Δ = −90°,
-    /// F_N 400 N, M_L 0.5 N·m.
+    /// The rated start-up (docs/drive.md, "USMDrive right at any step"): V_dc
+    /// 65.3 V, f_s 45 kHz, Δ = −90°, F_N 400 N, M_L 0.5 N·m.
     pub const RATED: Inputs = Inputs {
         v_dc: 65.3,
         f_s: 45e3,

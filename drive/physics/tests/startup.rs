@@ -1,6 +1,6 @@
-//! The 20 ms start-up from rest of issue 21 (V_dc 65.3 V, f_s 45 kHz,
-//! phase_shift −90°, F_N 400 N, M_L 0.5 N·m), envelope formulation,
-//! tolerance 1e-6: the result does not depend on the communication step,
+//! The rated 20 ms start-up from rest (docs/drive.md, "USMDrive's physics";
+//! V_dc 65.3 V, f_s 45 kHz, phase_shift −90°, F_N 400 N, M_L 0.5 N·m), envelope
+//! formulation, tolerance 1e-6: the result does not depend on the communication step,
 //! agrees with a tight reference, and its ledger closes.
 //!
 //! Release builds run the whole 20 ms at 10 µs, 0.1 ms, 1 ms and 10 ms

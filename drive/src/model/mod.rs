@@ -269,7 +269,9 @@ impl fmi2_shell::Model for UsmDrive {
     }
 
     /// h* over the eigenvalues of the physics' exact Jacobian at the
-    /// current point (issue 23, item 7; the shell warns with it).
+    /// current point: the forward Euler limit for Model Exchange importers
+    /// (docs/importers.md, "Model Exchange with explicit fixed-step
+    /// solvers"; the shell warns with it).
     fn explicit_step_limit(&mut self) -> Option<f64> {
         let (p, u, x) = (self.drive_params(), self.drive_inputs(), self.physics_x());
         forward_euler_limit(eigenvalues(&p, &u, &x))

@@ -257,6 +257,6 @@ impl Drop for Fmu {
     }
 }
 
-/// The rated start-up of issue 21 as start values (V_dc, f_s, F_N are the
-/// start values already).
+/// The rated start-up (docs/drive.md, "USMDrive right at any step") as start
+/// values (V_dc, f_s, F_N are the start values already).
 pub const RATED: [(&str, f64); 2] = [("phase_shift", -std::f64::consts::FRAC_PI_2), ("M_L", 0.5)];

@@ -25,16 +25,17 @@ pub struct Fmu {
     /// test that names the defect says so).
     pub max_step: f64,
     /// Whether a step whose input derivatives carry an input past its
-    /// bound must be refused (issue 23 item 2, fixed in the shell: true for
+    /// bound must be refused (docs/reliability.md, "Inputs along their
+    /// derivatives obey the bounds"; fixed in the shell: true for
     /// every FMU on it); false counts such steps in
     /// [`super::Stats::known_defect_item2`] instead of failing.
     pub input_derivatives_bounded: bool,
     /// Whether a parameter or input exactly at its min or max must be
     /// accepted before initialisation ends: false while the description's
-    /// bounds are not those the model checks (issue 23 item 1: USMStator's
-    /// m, k, C_p and L have min="0" and refuse 0 until the `ranges` branch
-    /// lands); the refusals are then counted in
-    /// [`super::Stats::known_defect_item1`].
+    /// bounds are not those the model checks (the documented ranges,
+    /// docs/reliability.md, "Bounded doStep": USMStator's m, k, C_p and L have
+    /// min="0" and refuse 0 until the `ranges` branch lands); the refusals are
+    /// then counted in [`super::Stats::known_defect_item1`].
     pub at_bounds_accepted: bool,
 }
 

@@ -1,4 +1,5 @@
-//! FMI 2.0's own hostile case (issue 23 item 2): input derivatives that
+//! FMI 2.0's own hostile case (docs/reliability.md, "Inputs along their
+//! derivatives obey the bounds"): input derivatives that
 //! carry the extrapolated inputs past their bounds within a Co-Simulation
 //! step. FMI 3.0 has no input derivatives (no fmi3SetInputDerivatives), so
 //! it has no counterpart there.
@@ -143,16 +144,16 @@ impl<S: Source> Driver<'_, '_, Fmu, S> {
         })
     }
 
-    /// A step carried an input past its bound: a violation, or issue 23
-    /// item 2's known defect where the FMU says so (recorded, clearly
-    /// marked).
+    /// A step carried an input past its bound: a violation, or the known
+    /// defect of inputs extrapolated past their bounds where the FMU says so
+    /// (recorded, clearly marked).
     fn overrun_found(&mut self, what: String) {
         if self.fmu.input_derivatives_bounded {
             self.fail(&what);
         }
         self.stats.known_defect_item2 += 1;
         self.log.push(format!(
-            "KNOWN DEFECT (issue 23 item 2), not failed: {what}"
+            "KNOWN DEFECT (input derivatives carried past the bounds), not failed: {what}"
         ));
     }
 }

@@ -1,4 +1,4 @@
-//! The tangentially compliant contact layer (contact law 2, issue 22;
+//! The tangentially compliant contact layer (contact law 2;
 //! docs/contact-model.md §11): beyond the paper, which neglects the layer's
 //! tangential deformation and with it the stick zones.
 //!

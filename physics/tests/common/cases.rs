@@ -18,9 +18,9 @@ pub fn base() -> usize {
     }
 }
 
-/// The layer stiffnesses (c_T/c_N) of the accuracy tables: the issue's
-/// three in release, the middle one in debug builds (the reference is slow
-/// there).
+/// The layer stiffnesses (c_T/c_N) of the accuracy tables: the three of
+/// docs/contact-model.md §11.4 in release, the middle one in debug builds (the
+/// reference is slow there).
 pub fn ratios() -> &'static [f64] {
     if cfg!(debug_assertions) {
         &[0.3]

@@ -1,6 +1,7 @@
 //! Model Exchange under forward Euler on dx/dt = λ x, whose limit is
 //! 2/|λ| (the test model's explicit_step_limit): the shell's one message in
-//! logExplicitStability (issue 23, item 7) above it, none below it, none
+//! logExplicitStability (docs/importers.md, "The warning:
+//! `logExplicitStability`") above it, none below it, none
 //! for another method at the same step, none with logging off.
 use crate::api;
 use crate::common::*;

@@ -1,9 +1,9 @@
-//! Issue 23's shell items, each a regression test that failed before its fix:
-//! a foreign pointer to a small allocation (item 5), fmusim's
-//! fmi2FreeFMUstate (item 6), a step past the stop time (item 8), messages
-//! that name the function, the variable, the value and the rule with
-//! numbers in their shortest form (item 9), and non-finite directional
-//! derivatives (item 4).
+//! The shell's misuse cases (docs/reliability.md), each a regression test
+//! that failed before its fix: a foreign pointer to a small allocation,
+//! fmusim's fmi2FreeFMUstate given the state itself (docs/importers.md,
+//! "fmusim"), a step past the stop time, messages that name the function,
+//! the variable, the value and the rule with numbers in their shortest
+//! form, and non-finite directional derivatives.
 use std::ptr::null_mut;
 
 use crate::api;

@@ -103,7 +103,8 @@ pub const MAX_EXPONENT_NORM: f64 = 1_099_511_627_776.0;
 /// Above this 1-norm nalgebra's exponential is not handed the matrix as it
 /// is: its Padé scaling forms A⁴ … A¹⁰ of the unscaled matrix, which
 /// overflow beyond about 1e30, and an infinite norm made it square 2⁶⁴
-/// times (the hang of issue 23); [`exp_bounded`] halves the matrix first.
+/// times (USMStator's fmi2DoStep hung at k ≥ 1e90, C_p ≤ 1e-100 before);
+/// [`exp_bounded`] halves the matrix first.
 const PADE_NORM_MAX: f64 = 1e20;
 
 /// The 1-norm (largest column sum of magnitudes); NaN if an entry is not

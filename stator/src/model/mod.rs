@@ -214,11 +214,11 @@ impl fmi2_shell::Model for UsmStator {
         })
     }
 
-    /// The forward Euler limit for Model Exchange importers (issue 23, item
-    /// 7; the shell warns with it): h* = min −2 Re λ / |λ|² over the
-    /// eigenvalues λ of the formulation's exact Jacobian at the current
-    /// point (`Formulated::eigenvalues`; the other formulation's states, at
-    /// rest, have eigenvalue 0).
+    /// The forward Euler limit for Model Exchange importers (docs/importers.md,
+    /// "Model Exchange with explicit fixed-step solvers"; the shell warns with
+    /// it): h* = min −2 Re λ / |λ|² over the eigenvalues λ of the formulation's
+    /// exact Jacobian at the current point (`Formulated::eigenvalues`; the
+    /// other formulation's states, at rest, have eigenvalue 0).
     fn explicit_step_limit(&mut self) -> Option<f64> {
         let v = &self.vars;
         forward_euler_limit(v.formulated().eigenvalues(&v.params()))
