@@ -26,7 +26,7 @@ pub(super) fn rows(v: &Variables, d: &Direction, wanted: &Wanted) -> [f64; N_UNK
         let mut w = v.clone();
         let (x, u) = d.displaced(&v.x, &u0, s * eps);
         (w.x, w.inputs) = (x, Inputs::from_array(u));
-        w.evaluate().out
+        w.evaluate_with(&w.params()).out
     };
     let mut sides = None;
     for (r, c) in wanted.computed() {

@@ -35,17 +35,9 @@ pub const MAX_SWITCHINGS: f64 = 50_000.0;
 #[derive(Debug, Clone, Default)]
 struct Cache {
     evaluated: Option<Evaluated>,
-    /// [`Variables::params`] (the per-phase family, k_i (1 + k_drift)):
-    /// built once per change of a parameter or k_drift, not per use.
+    /// [`Variables::params`], built once per change of a parameter or k_drift.
     params: Option<StatorParams>,
     transitions: Transitions,
-}
-
-impl Cache {
-    /// The stator of `vars` ([`Variables::params`]), built if none is kept.
-    fn params<'a>(params: &'a mut Option<StatorParams>, vars: &Variables) -> &'a StatorParams {
-        params.get_or_insert_with(|| vars.params())
-    }
 }
 
 /// One USMStator instance's model: everything that decides its future.
@@ -61,17 +53,9 @@ impl UsmStator {
     /// evaluated once, borrowed together (a getter reads both).
     fn with_evaluated(&mut self) -> (&Variables, &Evaluated) {
         let (vars, cache) = (&self.vars, &mut self.cache.0);
-        let p = Cache::params(&mut cache.params, vars);
-        (
-            vars,
-            cache.evaluated.get_or_insert_with(|| vars.evaluate_with(p)),
-        )
-    }
-
-    /// The evaluation at (t, x) dropped after the time, the states or an
-    /// input other than k_drift moved; the stator's parameters stay.
-    fn moved(&mut self) {
-        self.cache.0.evaluated = None;
+        let p = cache.params.get_or_insert_with(|| vars.params());
+        let e = cache.evaluated.get_or_insert_with(|| vars.evaluate_with(p));
+        (vars, e)
     }
 
     /// [`MAX_SWITCHINGS`] for the square wave of the instantaneous
@@ -131,8 +115,7 @@ impl fmi2_shell::Model for UsmStator {
     /// The evaluation at (t, x) and the stator's parameters dropped; the
     /// propagators stay (cached while ω and the step length stay the same).
     fn invalidate(&mut self) {
-        self.moved();
-        self.cache.0.params = None;
+        (self.cache.0.evaluated, self.cache.0.params) = (None, None);
     }
 
     fn get(&mut self, v: Var) -> Result<Value, String> {
@@ -144,23 +127,15 @@ impl fmi2_shell::Model for UsmStator {
         Ok(vars.value(v, &e.dx, |c| get_output(c, &e.out, gain)))
     }
 
-    /// The current half period follows θ and the phase shift; the
-    /// stator's parameters are kept while an input other than k_drift, an
-    /// input derivative or a state's start is set (the fed-back forces,
-    /// every step).
+    /// The current half period follows θ and the phase shift; the stator
+    /// stays unless a parameter or k_drift moved (not the fed-back forces).
     fn after_set(&mut self, v: Var, described: Described) {
         if matches!(v, Var::phase_shift | Var::theta) {
             self.vars.update_levels();
         }
-        let stator_kept = v != Var::k_drift
-            && matches!(
-                described,
-                Described::Input(_) | Described::InputDerivative(_) | Described::StateStart(_)
-            );
-        if stator_kept {
-            self.moved();
-        } else {
-            self.invalidate();
+        self.cache.0.evaluated = None;
+        if v == Var::k_drift || matches!(described, Described::Parameter | Described::Other) {
+            self.cache.0.params = None;
         }
     }
 
@@ -190,22 +165,15 @@ impl fmi2_shell::Model for UsmStator {
         // differ from the model's time by rounding)
         self.within_switching_budget(h)
             .inspect_err(|_| self.vars.time = t0)?;
-        // what a step moves (the states, the ledger, E at the step's end),
-        // kept to undo a refused one: not the whole record (a copy per step)
-        let v = &self.vars;
+        let v = &self.vars; // what a step moves, to undo a refused one
         let before = (v.x, v.energy, v.own.e_end);
         if h > 0.0 {
             // by exact propagation, its energies and E_retune's jump since
             // the last step into the ledger (`Formulated::step`)
-            let (v, cache) = (&mut self.vars, &mut self.cache.0);
-            let p = Cache::params(&mut cache.params, v);
+            let (v, c) = (&mut self.vars, &mut self.cache.0);
+            let p = c.params.get_or_insert_with(|| v.params());
             let mut f = v.formulated();
-            f.step(
-                &mut cache.transitions,
-                p,
-                (&mut v.energy, &mut v.own.e_end),
-                h,
-            );
+            f.step(&mut c.transitions, p, (&mut v.energy, &mut v.own.e_end), h);
             v.set_formulated(&f);
         }
         // the exponentials refuse beyond exact::MAX_EXPONENT_NORM with NaN:
@@ -219,7 +187,7 @@ impl fmi2_shell::Model for UsmStator {
         }
         self.vars.time = t0 + h;
         self.vars.update_levels();
-        self.moved();
+        self.cache.0.evaluated = None; // the stator stays
         Ok(())
     }
 
@@ -236,7 +204,7 @@ impl fmi2_shell::Model for UsmStator {
             return self.do_step(t0, h, log); // refused, before any instant is listed
         }
         let (v, end) = (&self.vars, t0 + h);
-        let p = Cache::params(&mut self.cache.0.params, v);
+        let p = self.cache.0.params.get_or_insert_with(|| v.params());
         let instants = v.formulated().switching_instants(p, v.time, end);
         self.do_step(t0, h, log)?;
         instants.into_iter().for_each(reached);

@@ -5,6 +5,7 @@
 #![forbid(unsafe_code)]
 use serde::{Deserialize, Serialize};
 
+use super::vars::Waveform::Square;
 use super::vars::{state, Computed, OwnOfOutputs, Record, Var, ENV, INST, INTEGRALS, N_STATES};
 pub use super::vars::{Formulation, Inputs, Parameters};
 use crate::envelope::{self, Coefficients};
@@ -63,12 +64,9 @@ impl Variables {
         StatorParams::drifted(p.phase(), p.waveform.into(), self.inputs.k_drift)
     }
 
-    /// Whether the square wave switches ([`Formulated::switches`]'s rule
-    /// read off the record: the instantaneous formulation of the square
-    /// waveform), without gathering the states into a [`Formulated`].
+    /// [`Formulated::switches`] read off the record, without gathering a `Formulated`.
     pub fn switches(&self) -> bool {
-        let p = &self.params;
-        p.formulation == Formulation::Instantaneous && p.waveform == super::vars::Waveform::Square
+        (self.params.formulation, self.params.waveform) == (Formulation::Instantaneous, Square)
     }
 
     /// The square-wave levels for the current θ ([`switching::levels`]).
@@ -110,13 +108,8 @@ impl Variables {
         map.scatter(&mut self.x, f.x());
     }
 
-    /// Outputs and derivatives at the current time and states.
-    pub fn evaluate(&self) -> Evaluated {
-        self.evaluate_with(&self.params())
-    }
-
-    /// [`evaluate`](Self::evaluate) on the stator `p`, this record's
-    /// [`params`](Self::params) (built once by a caller that keeps it).
+    /// Outputs and derivatives at the current time and states, on `p`, this
+    /// record's [`params`](Self::params) (built once by a caller that keeps it).
     pub fn evaluate_with(&self, p: &StatorParams) -> Evaluated {
         let out = self.formulated().outputs(p);
         let dx = self.params.formulation.state_map().spread(&out.dx);
@@ -126,8 +119,7 @@ impl Variables {
 
 /// The outputs and calculated locals: the fields of [`Outputs`]
 /// (generated, `Computed::of_outputs`), the loss P_loss their sum, the
-/// sensor voltage `sensor_gain` times mode 1's displacement, the current
-/// phases φ_i of their kept ratios ([`Outputs::phi_i`]: the `atan2` when read).
+/// sensor voltage `sensor_gain` times mode 1's displacement, φ_i [`Outputs::phi_i`].
 pub fn get_output(c: Computed, e: &Outputs, sensor_gain: f64) -> f64 {
     c.of_outputs(e).unwrap_or_else(|own| match own {
         OwnOfOutputs::P_loss => e.p_loss(),
