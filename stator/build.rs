@@ -53,5 +53,16 @@ fn main() {
             ],
         )
         .grows(&["E_copper", "E_dielectric", "E_damping"])
+        // The description's integrals in the order of the physics' ledger
+        // (`usm_stator_physics::ledger::Energies`), else the build fails.
+        .integrals_in_order(&[
+            "E_in",
+            "E_copper",
+            "E_dielectric",
+            "E_damping",
+            "E_contact",
+            "E_contact_envelope",
+            "E_retune",
+        ])
         .run();
 }

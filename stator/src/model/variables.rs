@@ -6,7 +6,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::vars::Waveform::Square;
-use super::vars::{state, Computed, OwnOfOutputs, Record, Var, ENV, INST, INTEGRALS, N_STATES};
+use super::vars::{state, Computed, OwnOfOutputs, Record, ENV, INST, N_STATES};
 pub use super::vars::{Formulation, Inputs, Parameters};
 use crate::envelope::{self, Coefficients};
 use crate::formulated::Formulated;
@@ -14,21 +14,6 @@ use crate::instantaneous as inst;
 pub use crate::outputs::Outputs;
 use crate::params::StatorParams;
 use crate::switching;
-
-// The description's integrals (outputs without dependencies) in the order
-// of the physics' ledger (`crate::ledger::Energies`).
-const _: () = assert!(matches!(
-    INTEGRALS,
-    [
-        Var::E_in,
-        Var::E_copper,
-        Var::E_dielectric,
-        Var::E_damping,
-        Var::E_contact,
-        Var::E_contact_envelope,
-        Var::E_retune,
-    ]
-));
 
 /// What the physics shows at one (t, x) ([`Outputs`]), with the state's
 /// rate in the FMU's order (0 for the other formulation's states).
