@@ -4,9 +4,11 @@
 //! against the properties listed in the generator (no panic, no non-finite
 //! value with fmi2OK, statuses as the standard's table allows, bounded time
 //! per call, FMU states that survive their own round trip and refuse bit
-//! flips). Deterministic: the same seeds give the same sequences. The same
-//! through the binary's FMI 3.0 functions (fuzz/generator/fmi3/), from the
-//! same seeds.
+//! flips). Seeded: one seed replays its sequence call for call; a run of
+//! many seeds in one process need not repeat bit for bit (a freed FMU
+//! state's address reused by the allocator changes what the driver keeps:
+//! docs/reliability.md). The same through the binary's FMI 3.0 functions
+//! (fuzz/generator/fmi3/), from the same seeds.
 //! USMStator's run is stator/tests/fuzz_sequences.rs (one FMU crate per
 //! binary: both export the same C names).
 
